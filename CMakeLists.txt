@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(PhongEditor VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(PHONG_WERROR "Treat warnings as errors" OFF)
+option(PHONG_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(PHONG_BUILD_UI "Build the Qt/OpenGL editor, GL backend and GL tests" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(PHONG_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(PHONG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glm REQUIRED)
+find_package(Threads REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(GTest REQUIRED)
+
+add_subdirectory(core)
+if(PHONG_BUILD_UI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Test)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,15 @@
+# app/: the executables. phong-render links only core (no Qt, no GL): its `--backend gl` path
+# dlopen()s the module phong_glbackend (built from ui/), so `--backend cpu` loads no GL library.
+add_executable(phong-render ${CMAKE_CURRENT_SOURCE_DIR}/render/main.cpp)
+target_link_libraries(phong-render PRIVATE phong_core phong_io phong_cpu ${CMAKE_DL_LIBS})
+target_compile_definitions(phong-render PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
+
+if(PHONG_BUILD_UI)
+  add_library(phong_glbackend MODULE ${CMAKE_CURRENT_SOURCE_DIR}/glbackend/glbackend.cpp)
+  target_link_libraries(phong_glbackend PRIVATE phong_ui)
+  add_dependencies(phong-render phong_glbackend)
+
+  add_executable(phong-editor ${CMAKE_CURRENT_SOURCE_DIR}/editor/main.cpp)
+  target_link_libraries(phong-editor PRIVATE phong_ui)
+  target_compile_definitions(phong-editor PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
+endif()

@@ -1,0 +1,7 @@
+# core/: the shading model and everything testable without Qt GUI or OpenGL.
+#   phong_core  (model/) : value types, shading equation, tessellation, metrics. GLM + std only.
+#   phong_io    (io/)    : scene JSON, image files, presets, model import (Assimp adapter).
+#   phong_cpu   (cpu/)   : the exact CPU renderer (ground truth).
+add_subdirectory(model)
+add_subdirectory(io)
+add_subdirectory(cpu)

@@ -1,0 +1,228 @@
+#pragma once
+// The shading equation of CONTRACT §1 (Phong 1975; Angel & Shreiner, Interactive Computer
+// Graphics, §5.3), written as small pure functions with the lecture's names:
+//   ka kd ks alpha  material;  l n v r h  unit vectors;  I  light intensity.
+// Templated on the scalar so the same code runs in double (ground truth) and float (to measure
+// what the GPU's precision costs). shaders/phong.frag follows the same names and term order.
+#include "core/model/scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace core {
+
+template<typename T>
+using V3 = glm::vec<3, T, glm::defaultp>;
+
+/// The three terms of the equation, kept apart so the editor can show each alone.
+template<typename T>
+struct Terms
+{
+    V3<T> ambient{T(0)};
+    V3<T> diffuse{T(0)};
+    V3<T> specular{T(0)};
+    V3<T> sum() const { return ambient + diffuse + specular; }
+};
+
+/// Material in the evaluation precision.
+template<typename T>
+struct MaterialT
+{
+    V3<T> ka{T(0)}, kd{T(0)}, ks{T(0)};
+    T alpha = T(0);
+};
+
+/// Light in the evaluation precision, with the values the equation needs precomputed
+/// (s = normalize(direction), cos(cutoff)).
+template<typename T>
+struct LightT
+{
+    LightType type = LightType::Point;
+    V3<T> I{T(0)};
+    V3<T> position{T(0)};
+    V3<T> s{T(0), T(-1), T(0)};      ///< normalized direction
+    V3<T> attenuation{T(1), T(0), T(0)};
+    T cosCutoff = T(-1);
+    bool isCone = false;              ///< spot with cutoff < 180°
+    T exponent = T(0);
+};
+
+/// `x^a` with the contract's `0^0 = 1` for every power, defined for x ≥ 0 (negative x → 0).
+/// Evaluated as exp2(a·log2 x) so that it is the same formula as the GLSL's `powContract`.
+template<typename T>
+T powContract(T x, T a)
+{
+    if (a == T(0))
+        return T(1);
+    if (!(x > T(0)))
+        return T(0);
+    return std::exp2(a * std::log2(x));
+}
+
+/// normalize(v), or the zero vector when v is zero or not finite. Scales by the largest
+/// component first so that |v|² cannot overflow (a light at 1e20 in float) or underflow.
+template<typename T>
+V3<T> safeNormalize(V3<T> v)
+{
+    const T m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    if (!(m > T(0)) || !std::isfinite(m))
+        return V3<T>(T(0));
+    v /= m;
+    return v / std::sqrt(glm::dot(v, v));
+}
+
+/// |v| without overflow of the squares.
+template<typename T>
+T safeLength(V3<T> v)
+{
+    const T m = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    if (!(m > T(0)))
+        return T(0);
+    if (!std::isfinite(m))
+        return std::numeric_limits<T>::infinity();
+    v /= m;
+    return m * std::sqrt(glm::dot(v, v));
+}
+
+/// f_att = 1 / (a + b·d + c·d²), evaluated as a + d·(b + c·d) so that huge d gives 0 rather
+/// than inf/inf, and capped so that a zero denominator (a = 0, light on the surface) stays finite.
+template<typename T>
+T attenuationFactor(V3<T> abc, T d)
+{
+    const T denom = abc.x + d * (abc.y + abc.z * d);
+    const T maxAtt = T(1e12);
+    if (!(denom > T(1) / maxAtt))
+        return maxAtt;
+    return T(1) / denom;
+}
+
+/// f_spot of CONTRACT §1: 1 for a 180° spot; else 0 outside the cone (cosγ < cos cutoff),
+/// max(cosγ, 0)^exponent inside, with cosγ = (−l)·s.
+template<typename T>
+T spotFactor(const LightT<T> &light, V3<T> l)
+{
+    if (!light.isCone)
+        return T(1);
+    const T cosGamma = glm::dot(-l, light.s);
+    if (cosGamma < light.cosCutoff)
+        return T(0);
+    return powContract(std::max(cosGamma, T(0)), light.exponent);
+}
+
+/// What one light contributes at point p with unit normal n (already flipped towards v) and
+/// unit view vector v:
+///   ambient:  ka ⊙ I
+///   others:   f_att · f_spot · ( kd ⊙ I · max(n·l, 0) + [n·l > 0] · ks ⊙ I · max(r·v, 0)^alpha )
+/// with r = 2(n·l)n − l (Phong) or, for Blinn-Phong, max(n·h, 0)^alpha, h = normalize(l + v).
+template<typename T>
+Terms<T> shadeLight(const MaterialT<T> &m, const LightT<T> &light, V3<T> p, V3<T> n, V3<T> v,
+                    Reflection reflection)
+{
+    Terms<T> t;
+    if (light.type == LightType::Ambient) {
+        t.ambient = m.ka * light.I;
+        return t;
+    }
+    V3<T> l;
+    T fatt = T(1);
+    if (light.type == LightType::Directional) {
+        l = -light.s;
+    } else {
+        const V3<T> toLight = light.position - p;
+        l = safeNormalize(toLight);
+        fatt = attenuationFactor(light.attenuation, safeLength(toLight));
+    }
+    const T fspot = light.type == LightType::Spot ? spotFactor(light, l) : T(1);
+    const T nl = glm::dot(n, l);
+    if (!(nl > T(0)) || fspot == T(0))
+        return t;  // light behind the surface or outside the cone: no diffuse, no specular
+    const T scale = fatt * fspot;
+    t.diffuse = scale * (m.kd * light.I * nl);
+    T specAngle;
+    if (reflection == Reflection::Phong) {
+        const V3<T> r = T(2) * nl * n - l;
+        specAngle = std::max(glm::dot(r, v), T(0));
+    } else {
+        const V3<T> h = safeNormalize(l + v);
+        specAngle = std::max(glm::dot(n, h), T(0));
+    }
+    t.specular = scale * (m.ks * light.I * powContract(specAngle, m.alpha));
+    return t;
+}
+
+/// Two-sided lighting: the unit normal facing the viewer (−n when n·v < 0).
+template<typename T>
+V3<T> faceForward(V3<T> n, V3<T> v)
+{
+    return glm::dot(n, v) < T(0) ? -n : n;
+}
+
+/// The whole equation at p: Σ over enabled lights of shadeLight, with n made unit and
+/// two-sided. n and v need not be unit on entry; zero vectors give ambient only.
+template<typename T>
+Terms<T> shade(const MaterialT<T> &m, const std::vector<LightT<T>> &lights, V3<T> p, V3<T> n,
+               V3<T> v, Reflection reflection)
+{
+    v = safeNormalize(v);
+    n = faceForward(safeNormalize(n), v);
+    Terms<T> sum;
+    for (const LightT<T> &light : lights) {
+        const Terms<T> t = shadeLight(m, light, p, n, v, reflection);
+        sum.ambient += t.ambient;
+        sum.diffuse += t.diffuse;
+        sum.specular += t.specular;
+    }
+    return sum;
+}
+
+template<typename T>
+MaterialT<T> toEval(const Material &m)
+{
+    return {V3<T>(m.ka), V3<T>(m.kd), V3<T>(m.ks), T(m.shininess)};
+}
+
+template<typename T>
+LightT<T> toEval(const Light &l)
+{
+    LightT<T> e;
+    e.type = l.type;
+    e.I = V3<T>(l.intensity);
+    e.position = V3<T>(l.position);
+    e.s = V3<T>(safeNormalize(l.direction));
+    e.attenuation = V3<T>(l.attenuation);
+    e.isCone = l.type == LightType::Spot && l.cutoffDeg < 180.0;
+    e.cosCutoff = T(std::cos(glm::radians(std::clamp(l.cutoffDeg, 0.0, 180.0))));
+    e.exponent = T(l.exponent);
+    return e;
+}
+
+/// The enabled lights of a scene, ready for evaluation.
+template<typename T>
+std::vector<LightT<T>> enabledLights(const Scene &scene)
+{
+    std::vector<LightT<T>> out;
+    for (const Light &l : scene.lights)
+        if (l.enabled)
+            out.push_back(toEval<T>(l));
+    return out;
+}
+
+/// Final pixel value of CONTRACT §1: clamp to [0, 1], NaN → 0.
+inline double clamp01(double x) { return x > 0.0 ? (x < 1.0 ? x : 1.0) : 0.0; }
+/// The sRGB transfer function (IEC 61966-2-1) for a value in [0, 1].
+inline double srgbEncode(double x)
+{
+    return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1.0 / 2.4) - 0.055;
+}
+/// Clamp then encode, per output.encoding.
+inline double encodeChannel(double x, Encoding e)
+{
+    const double c = clamp01(x);
+    return e == Encoding::Srgb ? srgbEncode(c) : c;
+}
+/// 8-bit output: floor(255·value + 0.5).
+inline int quantize8(double value) { return int(std::floor(255.0 * clamp01(value) + 0.5)); }
+
+} // namespace core

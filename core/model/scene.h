@@ -1,0 +1,121 @@
+#pragma once
+// Plain value types of the domain: material, lights, camera, transform, objects, scene.
+// Units: positions and distances in scene units (metres by convention), angles in degrees,
+// colours and coefficients as linear RGB triples. No Qt, no GL. Defaults are the contract's
+// (../shared/CONTRACT.md §2) and are written next to each field.
+#include <glm/glm.hpp>
+
+#include <string>
+#include <vector>
+
+namespace core {
+
+using Vec3 = glm::dvec3;
+using Color = glm::dvec3;
+
+/// A Phong material: ambient, diffuse and specular reflection coefficients (per channel, ≥ 0)
+/// and the shininess exponent alpha (≥ 0; 5–10 looks like plastic, 100–200 like metal).
+struct Material
+{
+    std::string name = "default";
+    Color ka{0.1, 0.1, 0.1};   ///< ambient reflectance k_a
+    Color kd{0.6, 0.6, 0.6};   ///< diffuse reflectance k_d
+    Color ks{0.5, 0.5, 0.5};   ///< specular reflectance k_s
+    double shininess = 32.0;   ///< Phong exponent alpha
+    bool operator==(const Material &) const = default;
+};
+
+enum class LightType { Ambient, Point, Directional, Spot };
+
+/// One light of the lecture. A single value type for all four kinds, so that the editor can
+/// change a light's type without losing its other fields; fields a type does not use are ignored.
+struct Light
+{
+    LightType type = LightType::Point;
+    std::string name;                 ///< optional, "" when absent
+    bool enabled = true;              ///< default true
+    Color intensity{1.0, 1.0, 1.0};   ///< I, per channel, ≥ 0
+    Vec3 position{0.0, 0.0, 0.0};     ///< point, spot
+    Vec3 direction{0.0, -1.0, 0.0};   ///< directional (light travels along it), spot (cone axis)
+    Vec3 attenuation{1.0, 0.0, 0.0};  ///< [a, b, c] of 1/(a + b·d + c·d²); point, spot
+    double cutoffDeg = 180.0;         ///< spot half-angle in [0, 180]; 180 = a point light
+    double exponent = 0.0;            ///< spot falloff exponent ≥ 0; 0 lights the cone evenly
+    bool operator==(const Light &) const = default;
+};
+
+/// Perspective camera: view = lookAt(eye, target, up), vertical field of view in degrees.
+struct Camera
+{
+    Vec3 eye{0.0, 0.0, 4.0};
+    Vec3 target{0.0, 0.0, 0.0};
+    Vec3 up{0.0, 1.0, 0.0};
+    double fovYDeg = 45.0;  ///< in (0, 180)
+    bool operator==(const Camera &) const = default;
+};
+
+/// M = T · Rz · Ry · Rx · S (degrees, right-handed, as glm::rotate).
+struct Transform
+{
+    Vec3 translate{0.0, 0.0, 0.0};
+    Vec3 rotateDeg{0.0, 0.0, 0.0};
+    Vec3 scale{1.0, 1.0, 1.0};
+    bool operator==(const Transform &) const = default;
+};
+
+enum class GeometryKind { Sphere, Plane, Cube, File };
+
+struct Geometry
+{
+    GeometryKind kind = GeometryKind::Sphere;
+    int segments = 64;   ///< sphere only: N longitudes, N/2 latitudes when tessellated
+    std::string file;    ///< File only: path as written in the scene (relative to the scene's folder)
+    bool operator==(const Geometry &) const = default;
+};
+
+struct Object
+{
+    std::string name;
+    Geometry geometry;
+    Transform transform;
+    Material material;
+    /// When the scene file named the material by a string ("gold"), that name; "" for inline.
+    /// The resolved values are in `material`; a writer writes the reference back.
+    std::string materialRef;
+    bool operator==(const Object &) const = default;
+};
+
+enum class Reflection { Phong, BlinnPhong };
+enum class Interpolation { Flat, Gouraud, Phong };
+enum class Encoding { Direct, Srgb };
+
+struct Shading
+{
+    Reflection reflection = Reflection::Phong;
+    Interpolation interpolation = Interpolation::Phong;
+    bool operator==(const Shading &) const = default;
+};
+
+struct Scene
+{
+    Camera camera;
+    Color background{0.05, 0.05, 0.08};
+    Shading shading;
+    Encoding encoding = Encoding::Direct;  ///< output.encoding
+    std::vector<Light> lights;
+    std::vector<Object> objects;
+    bool operator==(const Scene &) const = default;
+};
+
+/// The model matrix M = T · Rz · Ry · Rx · S of CONTRACT §2.
+glm::dmat4 modelMatrix(const Transform &t);
+/// The normal matrix: inverse transpose of the upper 3×3 of M.
+glm::dmat3 normalMatrix(const glm::dmat4 &model);
+/// view = lookAt(eye, target, up).
+glm::dmat4 viewMatrix(const Camera &c);
+/// Perspective projection with fovYDeg, aspect = width/height and the given clip planes.
+glm::dmat4 projectionMatrix(const Camera &c, double aspect, double zNear, double zFar);
+
+/// The scene the editor opens with (also printed by `phong-render --print-default-scene`).
+Scene defaultScene();
+
+} // namespace core

@@ -1,0 +1,46 @@
+# One executable per *_test.cpp. tests/core needs nothing (no display, no Qt GUI);
+# tests/gl needs an OpenGL context (Xvfb) and carries the ctest label "gl": `ctest -LE gl`
+# runs everywhere. Discovery runs at test time so GL tests are listed under Xvfb too.
+include(GoogleTest)
+find_package(rapidcheck QUIET)
+
+set(PHONG_TEST_DEFS
+    PHONG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PHONG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    PHONG_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+
+file(GLOB CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
+foreach(src IN LISTS CORE_TESTS)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE phong_core phong_io phong_cpu GTest::gtest GTest::gtest_main)
+  if(rapidcheck_FOUND)
+    target_link_libraries(${name} PRIVATE rapidcheck)
+    target_compile_definitions(${name} PRIVATE PHONG_HAVE_RAPIDCHECK=1)
+  endif()
+  target_compile_definitions(${name} PRIVATE ${PHONG_TEST_DEFS})
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+endforeach()
+
+if(PHONG_BUILD_UI)
+  file(GLOB GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*_test.cpp)
+  foreach(src IN LISTS GL_TESTS)
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE phong_ui Qt6::Test GTest::gtest)
+    target_compile_definitions(${name} PRIVATE ${PHONG_TEST_DEFS})
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS gl ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+  endforeach()
+endif()
+
+# Command-line tests run the installed-layout binaries (build/bin) as a user would.
+file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
+foreach(src IN LISTS CLI_TESTS)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE phong_core phong_io GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE ${PHONG_TEST_DEFS})
+  add_dependencies(${name} phong-render)
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+endforeach()
