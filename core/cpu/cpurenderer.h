@@ -10,9 +10,6 @@
 
 namespace core {
 
-/// Which terms of the equation to show (the editor's term views).
-enum class TermView { Combined, Ambient, Diffuse, Specular };
-
 struct CpuRenderOptions
 {
     int width = 800;

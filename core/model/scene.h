@@ -87,6 +87,8 @@ struct Object
 enum class Reflection { Phong, BlinnPhong };
 enum class Interpolation { Flat, Gouraud, Phong };
 enum class Encoding { Direct, Srgb };
+/// Which terms of the equation a renderer shows (the editor's term views; not in the file).
+enum class TermView { Combined, Ambient, Diffuse, Specular };
 
 struct Shading
 {

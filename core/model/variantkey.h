@@ -1,0 +1,41 @@
+#pragma once
+// Model only what a scene requires: the shader variant a scene needs, as a small value.
+// Computed here without a GPU and unit-tested; ui/ turns it into #defines after #version
+// (glslDefines) and caches one program per key; the CPU renderer skips the same features.
+#include "core/model/scene.h"
+
+#include <string>
+
+namespace core {
+
+struct VariantKey
+{
+    int ambientLights = 0;      ///< enabled lights of each type
+    int pointLights = 0;
+    int directionalLights = 0;
+    int spotLights = 0;
+    bool attenuation = false;   ///< some enabled point/spot light has attenuation ≠ [1, 0, 0]
+    bool spotCone = false;      ///< some enabled spot has cutoffDeg < 180
+    bool spotExponent = false;  ///< some enabled spot cone has exponent ≠ 0
+    bool specular = false;      ///< some object has k_s ≠ 0 (and the term view shows specular)
+    Interpolation interpolation = Interpolation::Phong;
+    Reflection reflection = Reflection::Phong;
+    TermView termView = TermView::Combined;
+    Encoding encoding = Encoding::Direct;
+    bool operator==(const VariantKey &) const = default;
+
+    /// Short stable name, e.g. "A1P1D0S0-att-spec-phong-phong-combined-direct".
+    std::string name() const;
+};
+
+/// The key for a scene and term view.
+VariantKey variantKeyFor(const Scene &scene, TermView termView = TermView::Combined);
+/// The key that enables every feature with `maxLightsPerType` lights each: the uber shader.
+VariantKey uberKey(int maxLightsPerType);
+/// The #define lines (after #version) for a key: NUM_AMBIENT_LIGHTS, NUM_POINT_LIGHTS,
+/// NUM_DIRECTIONAL_LIGHTS, NUM_SPOT_LIGHTS, HAS_ATTENUATION, HAS_SPOT_CONE, HAS_SPOT_EXPONENT,
+/// HAS_SPECULAR, INTERP_FLAT / INTERP_GOURAUD / INTERP_PHONG, REFLECT_BLINN_PHONG,
+/// TERM_AMBIENT / TERM_DIFFUSE / TERM_SPECULAR (absent = combined), ENCODE_SRGB.
+std::string glslDefines(const VariantKey &key);
+
+} // namespace core
