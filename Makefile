@@ -1,0 +1,64 @@
+# Phong Editor — the two commands of the README, plus helpers.
+#   make run    install what is missing, build, open the editor on the default scene
+#   make test   install what is missing, build, run the whole test suite (ctest; Xvfb if no DISPLAY)
+#   make build  build only            make bench   run the benchmarks of docs/performance.md
+#   make asan   build and test under AddressSanitizer + UBSan (build-asan/)
+# Options: WERROR=1 turns warnings into errors (CI sets it). BUILD_DIR=... changes build/.
+
+BUILD_DIR ?= build
+WERROR ?= 0
+CMAKE_FLAGS ?=
+XVFB := xvfb-run -a -s "-screen 0 1920x1080x24"
+
+# Debian 12 packages the build, the tests and the benchmarks need.
+PACKAGES := g++ cmake ninja-build pkg-config \
+  qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-charts-dev \
+  libglm-dev libassimp-dev assimp-utils nlohmann-json3-dev libstb-dev \
+  libembree-dev libtbb-dev googletest libgtest-dev librapidcheck-dev \
+  xvfb xauth libgl1-mesa-dri mesa-utils fonts-dejavu-core glmark2-data glmark2-x11 hyperfine
+
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+ifeq ($(WERROR),1)
+  WERROR_FLAG := -DPHONG_WERROR=ON
+else
+  WERROR_FLAG := -DPHONG_WERROR=OFF
+endif
+
+.PHONY: all deps configure build run test bench asan clean
+
+all: build
+
+# Installs only what is missing (dpkg-query), so a prepared machine touches nothing.
+deps:
+	@missing=$$(for p in $(PACKAGES); do \
+	    dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q '^install ok installed' || echo $$p; \
+	  done); \
+	if [ -n "$$missing" ]; then \
+	  echo "Installing missing Debian packages:" $$missing; \
+	  $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing; \
+	fi
+
+configure: deps
+	cmake -S . -B $(BUILD_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release $(WERROR_FLAG) $(CMAKE_FLAGS)
+
+build: configure
+	cmake --build $(BUILD_DIR) -j$$(nproc)
+
+run: build
+	@if [ -n "$$DISPLAY" ]; then $(BUILD_DIR)/bin/phong-editor; \
+	else echo "No DISPLAY: running the editor under Xvfb (invisible)"; $(XVFB) $(BUILD_DIR)/bin/phong-editor; fi
+
+test: build
+	@if [ -n "$$DISPLAY" ]; then cd $(BUILD_DIR) && ctest --output-on-failure -j2; \
+	else cd $(BUILD_DIR) && $(XVFB) ctest --output-on-failure -j2; fi
+
+bench: build
+	bash docs/bench.sh $(BUILD_DIR)
+
+asan:
+	$(MAKE) test BUILD_DIR=build-asan CMAKE_FLAGS="-DPHONG_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo"
+
+clean:
+	rm -rf $(BUILD_DIR) build-asan
