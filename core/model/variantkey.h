@@ -31,7 +31,12 @@ struct VariantKey
 /// The key for a scene and term view.
 VariantKey variantKeyFor(const Scene &scene, TermView termView = TermView::Combined);
 /// The key that enables every feature with `maxLightsPerType` lights each: the uber shader.
+/// Every HAS_* flag is true and every light count is `maxLightsPerType` (negative → 0);
+/// interpolation, reflection, term view and encoding are not features but choices, so they
+/// are copied from `base` (the one-argument form uses a default VariantKey: Phong, Phong,
+/// Combined, Direct). An uber program is therefore still one per such choice.
 VariantKey uberKey(int maxLightsPerType);
+VariantKey uberKey(int maxLightsPerType, const VariantKey &base);
 /// The #define lines (after #version) for a key: NUM_AMBIENT_LIGHTS, NUM_POINT_LIGHTS,
 /// NUM_DIRECTIONAL_LIGHTS, NUM_SPOT_LIGHTS, HAS_ATTENUATION, HAS_SPOT_CONE, HAS_SPOT_EXPONENT,
 /// HAS_SPECULAR, INTERP_FLAT / INTERP_GOURAUD / INTERP_PHONG, REFLECT_BLINN_PHONG,

@@ -1,0 +1,179 @@
+#include "core/model/variantkey.h"
+
+#include <algorithm>
+
+namespace core {
+
+namespace {
+
+const char *interpolationName(Interpolation i)
+{
+    switch (i) {
+    case Interpolation::Flat: return "flat";
+    case Interpolation::Gouraud: return "gouraud";
+    case Interpolation::Phong: return "phong";
+    }
+    return "phong";
+}
+
+// "blinn", not "blinn-phong": '-' separates the parts of a name.
+const char *reflectionName(Reflection r)
+{
+    return r == Reflection::BlinnPhong ? "blinn" : "phong";
+}
+
+const char *termViewName(TermView t)
+{
+    switch (t) {
+    case TermView::Combined: return "combined";
+    case TermView::Ambient: return "ambient";
+    case TermView::Diffuse: return "diffuse";
+    case TermView::Specular: return "specular";
+    }
+    return "combined";
+}
+
+const char *encodingName(Encoding e)
+{
+    return e == Encoding::Srgb ? "srgb" : "direct";
+}
+
+bool isUnitAttenuation(const Vec3 &att)
+{
+    // Exact comparison on purpose: [1, 0, 0] is the contract's default and means f_att = 1;
+    // any other value, however close, changes the image and needs the attenuation code.
+    return att == Vec3(1.0, 0.0, 0.0);
+}
+
+} // namespace
+
+std::string VariantKey::name() const
+{
+    std::string s = "A" + std::to_string(ambientLights) + "P" + std::to_string(pointLights) + "D"
+                    + std::to_string(directionalLights) + "S" + std::to_string(spotLights);
+    if (attenuation)
+        s += "-att";
+    if (spotCone)
+        s += "-cone";
+    if (spotExponent)
+        s += "-spotexp";
+    if (specular)
+        s += "-spec";
+    s += '-';
+    s += interpolationName(interpolation);
+    s += '-';
+    s += reflectionName(reflection);
+    s += '-';
+    s += termViewName(termView);
+    s += '-';
+    s += encodingName(encoding);
+    return s;
+}
+
+VariantKey variantKeyFor(const Scene &scene, TermView termView)
+{
+    VariantKey key;
+    for (const Light &light : scene.lights) {
+        if (!light.enabled)
+            continue;  // a disabled light contributes nothing, so it needs no shader code
+        switch (light.type) {
+        case LightType::Ambient:
+            ++key.ambientLights;
+            break;
+        case LightType::Point:
+            ++key.pointLights;
+            if (!isUnitAttenuation(light.attenuation))
+                key.attenuation = true;
+            break;
+        case LightType::Directional:
+            ++key.directionalLights;
+            break;
+        case LightType::Spot:
+            ++key.spotLights;
+            if (!isUnitAttenuation(light.attenuation))
+                key.attenuation = true;
+            // cutoffDeg = 180 makes f_spot = 1 whatever the exponent (CONTRACT §1), so the
+            // exponent only matters inside a real cone.
+            if (light.cutoffDeg < 180.0) {
+                key.spotCone = true;
+                if (light.exponent != 0.0)
+                    key.spotExponent = true;
+            }
+            break;
+        }
+    }
+    const bool showsSpecular = termView == TermView::Combined || termView == TermView::Specular;
+    if (showsSpecular) {
+        key.specular = std::any_of(scene.objects.begin(), scene.objects.end(),
+                                   [](const Object &o) { return o.material.ks != Color(0.0); });
+    }
+    key.interpolation = scene.shading.interpolation;
+    key.reflection = scene.shading.reflection;
+    key.termView = termView;
+    key.encoding = scene.encoding;
+    return key;
+}
+
+VariantKey uberKey(int maxLightsPerType)
+{
+    return uberKey(maxLightsPerType, VariantKey{});
+}
+
+VariantKey uberKey(int maxLightsPerType, const VariantKey &base)
+{
+    const int n = std::max(maxLightsPerType, 0);
+    VariantKey key = base;
+    key.ambientLights = n;
+    key.pointLights = n;
+    key.directionalLights = n;
+    key.spotLights = n;
+    key.attenuation = true;
+    key.spotCone = true;
+    key.spotExponent = true;
+    key.specular = true;
+    return key;
+}
+
+std::string glslDefines(const VariantKey &key)
+{
+    std::string s;
+    auto define = [&s](const char *name, int value) {
+        s += "#define ";
+        s += name;
+        s += ' ';
+        s += std::to_string(value);
+        s += '\n';
+    };
+    // Counts are always defined (0 included) so a shader can size arrays and loops on them
+    // without #ifdef; feature flags are defined only when on, so `#ifdef` tests them.
+    define("NUM_AMBIENT_LIGHTS", key.ambientLights);
+    define("NUM_POINT_LIGHTS", key.pointLights);
+    define("NUM_DIRECTIONAL_LIGHTS", key.directionalLights);
+    define("NUM_SPOT_LIGHTS", key.spotLights);
+    if (key.attenuation)
+        define("HAS_ATTENUATION", 1);
+    if (key.spotCone)
+        define("HAS_SPOT_CONE", 1);
+    if (key.spotExponent)
+        define("HAS_SPOT_EXPONENT", 1);
+    if (key.specular)
+        define("HAS_SPECULAR", 1);
+    switch (key.interpolation) {
+    case Interpolation::Flat: define("INTERP_FLAT", 1); break;
+    case Interpolation::Gouraud: define("INTERP_GOURAUD", 1); break;
+    case Interpolation::Phong: define("INTERP_PHONG", 1); break;
+    }
+    if (key.reflection == Reflection::BlinnPhong)
+        define("REFLECT_BLINN_PHONG", 1);
+    switch (key.termView) {
+    case TermView::Combined: break;  // absent = combined
+    case TermView::Ambient: define("TERM_AMBIENT", 1); break;
+    case TermView::Diffuse: define("TERM_DIFFUSE", 1); break;
+    case TermView::Specular: define("TERM_SPECULAR", 1); break;
+    }
+    if (key.encoding == Encoding::Srgb)
+        define("ENCODE_SRGB", 1);
+    return s;
+}
+
+} // namespace core
