@@ -2,6 +2,7 @@
 // A float RGBA image: the output of every renderer in the project (CPU and GL), row 0 at the
 // top. Values are final pixel values: clamped and encoded per output.encoding, not yet
 // quantized; `toRgba8` applies CONTRACT §1's floor(255·v + 0.5).
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
