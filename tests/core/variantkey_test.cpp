@@ -1,0 +1,742 @@
+// Laws of the shader variant key: it changes exactly when a property that needs different
+// shader code changes, and never for properties that are only uniform values.
+#include "core/model/variantkey.h"
+
+#include <gtest/gtest.h>
+
+#ifdef PHONG_HAVE_RAPIDCHECK
+#include <rapidcheck/gtest.h>
+#endif
+
+#include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace core;
+
+namespace {
+
+Light makeLight(LightType type)
+{
+    Light l;
+    l.type = type;
+    l.name = "light";
+    l.position = Vec3(1.0, 2.0, 3.0);
+    l.direction = Vec3(0.0, -1.0, 0.0);
+    return l;
+}
+
+/// A scene with one light of each type, all plain: unit attenuation, spot with cutoff 180 and
+/// exponent 0, one object with k_s ≠ 0. Every test mutates one thing from here.
+Scene baseScene()
+{
+    Scene s;
+    s.lights.push_back(makeLight(LightType::Ambient));
+    s.lights.push_back(makeLight(LightType::Point));
+    s.lights.push_back(makeLight(LightType::Directional));
+    s.lights.push_back(makeLight(LightType::Spot));
+    Object o;
+    o.name = "ball";
+    s.objects.push_back(o);
+    Object p;
+    p.name = "floor";
+    p.geometry.kind = GeometryKind::Plane;
+    s.objects.push_back(p);
+    return s;
+}
+
+constexpr int kSpot = 3;
+constexpr int kPoint = 1;
+
+// ---- parsing the #defines back, to check they carry the whole key ----
+
+std::map<std::string, std::string> parseDefines(const std::string &text)
+{
+    std::map<std::string, std::string> defs;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+        std::istringstream words(line);
+        std::string directive, name, value, extra;
+        words >> directive >> name >> value;
+        EXPECT_EQ(directive, "#define") << line;
+        EXPECT_FALSE(name.empty()) << line;
+        EXPECT_FALSE(value.empty()) << line;
+        EXPECT_FALSE(words >> extra) << "trailing text in: " << line;
+        EXPECT_EQ(defs.count(name), 0u) << "defined twice: " << name;
+        defs[name] = value;
+    }
+    return defs;
+}
+
+VariantKey keyFromDefines(const std::string &text)
+{
+    const auto defs = parseDefines(text);
+    auto has = [&](const char *n) { return defs.count(n) == 1; };
+    auto count = [&](const char *n) {
+        EXPECT_TRUE(has(n)) << n << " missing";
+        return has(n) ? std::stoi(defs.at(n)) : -1;
+    };
+    VariantKey k;
+    k.ambientLights = count("NUM_AMBIENT_LIGHTS");
+    k.pointLights = count("NUM_POINT_LIGHTS");
+    k.directionalLights = count("NUM_DIRECTIONAL_LIGHTS");
+    k.spotLights = count("NUM_SPOT_LIGHTS");
+    k.attenuation = has("HAS_ATTENUATION");
+    k.spotCone = has("HAS_SPOT_CONE");
+    k.spotExponent = has("HAS_SPOT_EXPONENT");
+    k.specular = has("HAS_SPECULAR");
+    const int interps = int(has("INTERP_FLAT")) + int(has("INTERP_GOURAUD")) + int(has("INTERP_PHONG"));
+    EXPECT_EQ(interps, 1) << "exactly one INTERP_* expected in:\n" << text;
+    k.interpolation = has("INTERP_FLAT")      ? Interpolation::Flat
+                      : has("INTERP_GOURAUD") ? Interpolation::Gouraud
+                                              : Interpolation::Phong;
+    k.reflection = has("REFLECT_BLINN_PHONG") ? Reflection::BlinnPhong : Reflection::Phong;
+    const int terms = int(has("TERM_AMBIENT")) + int(has("TERM_DIFFUSE")) + int(has("TERM_SPECULAR"));
+    EXPECT_LE(terms, 1) << "at most one TERM_* expected in:\n" << text;
+    k.termView = has("TERM_AMBIENT")    ? TermView::Ambient
+                 : has("TERM_DIFFUSE")  ? TermView::Diffuse
+                 : has("TERM_SPECULAR") ? TermView::Specular
+                                        : TermView::Combined;
+    k.encoding = has("ENCODE_SRGB") ? Encoding::Srgb : Encoding::Direct;
+    static const std::set<std::string> known = {
+        "NUM_AMBIENT_LIGHTS", "NUM_POINT_LIGHTS", "NUM_DIRECTIONAL_LIGHTS", "NUM_SPOT_LIGHTS",
+        "HAS_ATTENUATION", "HAS_SPOT_CONE", "HAS_SPOT_EXPONENT", "HAS_SPECULAR",
+        "INTERP_FLAT", "INTERP_GOURAUD", "INTERP_PHONG", "REFLECT_BLINN_PHONG",
+        "TERM_AMBIENT", "TERM_DIFFUSE", "TERM_SPECULAR", "ENCODE_SRGB"};
+    for (const auto &[name, value] : defs)
+        EXPECT_EQ(known.count(name), 1u) << "unknown define " << name;
+    return k;
+}
+
+/// Every combination of the key's fields, with light counts 0 and 2 (and 1 for ambient).
+std::vector<VariantKey> allKeys()
+{
+    std::vector<VariantKey> keys;
+    for (int bits = 0; bits < (1 << 8); ++bits)
+        for (int interp = 0; interp < 3; ++interp)
+            for (int refl = 0; refl < 2; ++refl)
+                for (int term = 0; term < 4; ++term)
+                    for (int enc = 0; enc < 2; ++enc) {
+                        VariantKey k;
+                        k.ambientLights = (bits & 1) ? 1 : 0;
+                        k.pointLights = (bits & 2) ? 2 : 0;
+                        k.directionalLights = (bits & 4) ? 2 : 0;
+                        k.spotLights = (bits & 8) ? 2 : 0;
+                        k.attenuation = bits & 16;
+                        k.spotCone = bits & 32;
+                        k.spotExponent = bits & 64;
+                        k.specular = bits & 128;
+                        k.interpolation = Interpolation(interp);
+                        k.reflection = Reflection(refl);
+                        k.termView = TermView(term);
+                        k.encoding = Encoding(enc);
+                        keys.push_back(k);
+                    }
+    return keys;
+}
+
+// ---- random scenes for the property test ----
+
+double uniform(std::mt19937 &rng, double lo, double hi)
+{
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
+
+bool coin(std::mt19937 &rng)
+{
+    return std::bernoulli_distribution(0.5)(rng);
+}
+
+Vec3 randomVec(std::mt19937 &rng, double lo, double hi)
+{
+    return Vec3(uniform(rng, lo, hi), uniform(rng, lo, hi), uniform(rng, lo, hi));
+}
+
+Vec3 randomNonZeroDirection(std::mt19937 &rng)
+{
+    Vec3 d = randomVec(rng, -1.0, 1.0);
+    if (d == Vec3(0.0))
+        d.y = -1.0;
+    return d;
+}
+
+/// k_s with at least one channel > 0.
+Color randomNonZeroColor(std::mt19937 &rng)
+{
+    Color c = randomVec(rng, 0.0, 1.0);
+    c[std::uniform_int_distribution<int>(0, 2)(rng)] = uniform(rng, 0.01, 1.0);
+    return c;
+}
+
+std::string randomName(std::mt19937 &rng)
+{
+    std::string s;
+    const int n = std::uniform_int_distribution<int>(0, 8)(rng);
+    for (int i = 0; i < n; ++i)
+        s += char('a' + std::uniform_int_distribution<int>(0, 25)(rng));
+    return s;
+}
+
+/// A random valid scene that exercises every branch of the key: lights of every type,
+/// enabled or not, attenuation unit or not, spots with and without a cone and an exponent,
+/// objects with and without k_s.
+Scene randomScene(std::mt19937 &rng)
+{
+    Scene s;
+    const int lights = std::uniform_int_distribution<int>(0, 7)(rng);
+    for (int i = 0; i < lights; ++i) {
+        Light l;
+        l.type = LightType(std::uniform_int_distribution<int>(0, 3)(rng));
+        l.enabled = std::bernoulli_distribution(0.75)(rng);
+        l.name = randomName(rng);
+        l.intensity = randomVec(rng, 0.0, 2.0);
+        l.position = randomVec(rng, -5.0, 5.0);
+        l.direction = randomNonZeroDirection(rng);
+        if (coin(rng))
+            l.attenuation = Vec3(uniform(rng, 0.1, 2.0), uniform(rng, 0.0, 1.0), uniform(rng, 0.0, 1.0));
+        l.cutoffDeg = coin(rng) ? 180.0 : uniform(rng, 0.0, 179.0);
+        l.exponent = coin(rng) ? 0.0 : uniform(rng, 0.1, 64.0);
+        s.lights.push_back(l);
+    }
+    const int objects = std::uniform_int_distribution<int>(0, 4)(rng);
+    for (int i = 0; i < objects; ++i) {
+        Object o;
+        o.name = randomName(rng);
+        o.material.ks = coin(rng) ? Color(0.0) : randomNonZeroColor(rng);
+        s.objects.push_back(o);
+    }
+    s.shading.interpolation = Interpolation(std::uniform_int_distribution<int>(0, 2)(rng));
+    s.shading.reflection = Reflection(std::uniform_int_distribution<int>(0, 1)(rng));
+    s.encoding = Encoding(std::uniform_int_distribution<int>(0, 1)(rng));
+    return s;
+}
+
+/// A copy of `s` with every field the key must ignore given new random values: light
+/// position, direction, intensity, name; spot exponent where the spot has no cone; attenuation
+/// of lights that do not use it; camera, background, object names, geometry, transforms,
+/// k_a, k_d, shininess, and k_s values (keeping whether k_s is zero).
+Scene randomiseIrrelevant(const Scene &s, std::mt19937 &rng)
+{
+    Scene t = s;
+    for (Light &l : t.lights) {
+        l.name = randomName(rng);
+        l.intensity = randomVec(rng, 0.0, 3.0);
+        l.position = randomVec(rng, -9.0, 9.0);
+        l.direction = randomNonZeroDirection(rng);
+        const bool usesAttenuation = l.enabled && (l.type == LightType::Point || l.type == LightType::Spot);
+        if (!usesAttenuation)
+            l.attenuation = Vec3(uniform(rng, 0.1, 2.0), uniform(rng, 0.0, 1.0), uniform(rng, 0.0, 1.0));
+        const bool usesCone = l.enabled && l.type == LightType::Spot;
+        if (!usesCone)
+            l.cutoffDeg = uniform(rng, 0.0, 180.0);
+        if (!usesCone || l.cutoffDeg >= 180.0)
+            l.exponent = uniform(rng, 0.0, 64.0);
+    }
+    t.camera.eye = randomVec(rng, -9.0, 9.0) + Vec3(0.0, 0.0, 20.0);
+    t.camera.target = randomVec(rng, -1.0, 1.0);
+    t.camera.fovYDeg = uniform(rng, 10.0, 120.0);
+    t.background = randomVec(rng, 0.0, 1.0);
+    for (Object &o : t.objects) {
+        o.name = randomName(rng);
+        o.geometry.kind = GeometryKind(std::uniform_int_distribution<int>(0, 2)(rng));
+        o.geometry.segments = std::uniform_int_distribution<int>(4, 128)(rng);
+        o.transform.translate = randomVec(rng, -5.0, 5.0);
+        o.transform.rotateDeg = randomVec(rng, -180.0, 180.0);
+        o.transform.scale = randomVec(rng, 0.1, 3.0);
+        o.material.name = randomName(rng);
+        o.material.ka = randomVec(rng, 0.0, 1.0);
+        o.material.kd = randomVec(rng, 0.0, 1.0);
+        o.material.shininess = uniform(rng, 0.0, 256.0);
+        if (o.material.ks != Color(0.0))
+            o.material.ks = randomNonZeroColor(rng);
+    }
+    return t;
+}
+
+/// The laws checked on one random scene (shared by the rapidcheck and the seeded-loop form).
+/// Returns "" when they hold, else what failed: no gtest assertion here, so rapidcheck can
+/// shrink and rerun without earlier failures sticking.
+std::string checkRandomScene(std::uint32_t seed)
+{
+    std::mt19937 rng(seed);
+    const Scene s = randomScene(rng);
+    const Scene t = randomiseIrrelevant(s, rng);
+    const std::string where = "seed " + std::to_string(seed) + ": ";
+    for (int term = 0; term < 4; ++term) {
+        const VariantKey k = variantKeyFor(s, TermView(term));
+        const VariantKey kt = variantKeyFor(t, TermView(term));
+        if (!(k == kt))
+            return where + "key " + k.name() + " became " + kt.name() + " after value-only edits";
+        if (!(keyFromDefines(glslDefines(k)) == k))
+            return where + "#defines of " + k.name() + " do not parse back to it";
+        // The uber shader covers every scene: as many lights of each type, every flag on.
+        const int most = std::max({k.ambientLights, k.pointLights, k.directionalLights, k.spotLights});
+        const VariantKey u = uberKey(most, k);
+        const bool covers = u.ambientLights >= k.ambientLights && u.pointLights >= k.pointLights
+                            && u.directionalLights >= k.directionalLights
+                            && u.spotLights >= k.spotLights && u.attenuation && u.spotCone
+                            && u.spotExponent && u.specular && u.termView == k.termView
+                            && u.interpolation == k.interpolation && u.reflection == k.reflection
+                            && u.encoding == k.encoding;
+        if (!covers)
+            return where + "uber key " + u.name() + " does not cover " + k.name();
+    }
+    return "";
+}
+
+VariantKey keyOf(const Scene &s, TermView t = TermView::Combined)
+{
+    return variantKeyFor(s, t);
+}
+
+} // namespace
+
+// ---- what the key holds ----
+
+TEST(VariantKey, baseSceneCountsOneLightOfEachTypeAndNoOptionalFeatureButSpecular)
+{
+    const VariantKey k = keyOf(baseScene());
+    EXPECT_EQ(k.ambientLights, 1);
+    EXPECT_EQ(k.pointLights, 1);
+    EXPECT_EQ(k.directionalLights, 1);
+    EXPECT_EQ(k.spotLights, 1);
+    EXPECT_FALSE(k.attenuation);
+    EXPECT_FALSE(k.spotCone);
+    EXPECT_FALSE(k.spotExponent);
+    EXPECT_TRUE(k.specular);
+    EXPECT_EQ(k.name(), "A1P1D1S1-spec-phong-phong-combined-direct");
+}
+
+TEST(VariantKey, emptySceneHasNoLightsAndNoSpecular)
+{
+    const VariantKey k = keyOf(Scene{});
+    EXPECT_EQ(k, VariantKey{});
+    EXPECT_EQ(k.name(), "A0P0D0S0-phong-phong-combined-direct");
+}
+
+TEST(VariantKey, countsEnabledLightsPerType)
+{
+    Scene s;
+    for (int i = 0; i < 3; ++i)
+        s.lights.push_back(makeLight(LightType::Point));
+    s.lights.push_back(makeLight(LightType::Spot));
+    s.lights.push_back(makeLight(LightType::Spot));
+    s.lights.back().enabled = false;
+    const VariantKey k = keyOf(s);
+    EXPECT_EQ(k.pointLights, 3);
+    EXPECT_EQ(k.spotLights, 1);
+    EXPECT_EQ(k.ambientLights, 0);
+    EXPECT_EQ(k.directionalLights, 0);
+}
+
+TEST(VariantKey, defaultSceneKeyMatchesItsLights)
+{
+    const Scene s = defaultScene();
+    const VariantKey k = keyOf(s);
+    int counts[4] = {0, 0, 0, 0};
+    for (const Light &l : s.lights)
+        counts[int(l.type)] += l.enabled ? 1 : 0;
+    EXPECT_EQ(k.ambientLights, counts[0]);
+    EXPECT_EQ(k.pointLights, counts[1]);
+    EXPECT_EQ(k.directionalLights, counts[2]);
+    EXPECT_EQ(k.spotLights, counts[3]);
+}
+
+// ---- relevant properties change the key ----
+
+TEST(VariantKeyChanges, whenALightIsDisabled)
+{
+    Scene s = baseScene();
+    const VariantKey before = keyOf(s);
+    s.lights[kPoint].enabled = false;
+    const VariantKey after = keyOf(s);
+    EXPECT_NE(before, after);
+    EXPECT_EQ(after.pointLights, 0);
+    s.lights[kPoint].enabled = true;
+    EXPECT_EQ(keyOf(s), before) << "re-enabling restores the key";
+}
+
+TEST(VariantKeyChanges, whenALightIsEnabled)
+{
+    Scene s = baseScene();
+    s.lights[kSpot].enabled = false;
+    const VariantKey before = keyOf(s);
+    s.lights[kSpot].enabled = true;
+    EXPECT_NE(keyOf(s), before);
+    EXPECT_EQ(keyOf(s).spotLights, 1);
+}
+
+TEST(VariantKeyChanges, whenALightChangesType)
+{
+    Scene s = baseScene();
+    const VariantKey before = keyOf(s);
+    s.lights[kPoint].type = LightType::Directional;
+    const VariantKey after = keyOf(s);
+    EXPECT_NE(before, after);
+    EXPECT_EQ(after.pointLights, 0);
+    EXPECT_EQ(after.directionalLights, 2);
+}
+
+TEST(VariantKeyChanges, whenPointAttenuationLeavesUnit)
+{
+    Scene s = baseScene();
+    const VariantKey before = keyOf(s);
+    s.lights[kPoint].attenuation = Vec3(1.0, 0.1, 0.0);
+    EXPECT_NE(keyOf(s), before);
+    EXPECT_TRUE(keyOf(s).attenuation);
+}
+
+TEST(VariantKeyChanges, whenSpotAttenuationLeavesUnit)
+{
+    Scene s = baseScene();
+    const VariantKey before = keyOf(s);
+    s.lights[kSpot].attenuation = Vec3(1.0, 0.1, 0.0);
+    EXPECT_NE(keyOf(s), before);
+    EXPECT_TRUE(keyOf(s).attenuation);
+}
+
+TEST(VariantKeyChanges, whenSpotCutoffDropsBelow180)
+{
+    Scene s = baseScene();
+    const VariantKey before = keyOf(s);
+    s.lights[kSpot].cutoffDeg = 30.0;
+    EXPECT_NE(keyOf(s), before);
+    EXPECT_TRUE(keyOf(s).spotCone);
+    EXPECT_FALSE(keyOf(s).spotExponent) << "exponent is still 0";
+}
+
+TEST(VariantKeyChanges, whenSpotConeExponentLeavesZero)
+{
+    Scene s = baseScene();
+    s.lights[kSpot].cutoffDeg = 30.0;
+    const VariantKey before = keyOf(s);
+    s.lights[kSpot].exponent = 8.0;
+    EXPECT_NE(keyOf(s), before);
+    EXPECT_TRUE(keyOf(s).spotExponent);
+}
+
+TEST(VariantKeyChanges, whenKsBecomesZeroOnAllObjects)
+{
+    Scene s = baseScene();
+    const VariantKey before = keyOf(s);
+    s.objects[0].material.ks = Color(0.0);
+    EXPECT_EQ(keyOf(s), before) << "one object still has k_s != 0";
+    s.objects[1].material.ks = Color(0.0);
+    EXPECT_NE(keyOf(s), before);
+    EXPECT_FALSE(keyOf(s).specular);
+}
+
+TEST(VariantKeyChanges, whenInterpolationChanges)
+{
+    Scene s = baseScene();
+    std::set<std::string> names;
+    for (Interpolation i : {Interpolation::Flat, Interpolation::Gouraud, Interpolation::Phong}) {
+        s.shading.interpolation = i;
+        EXPECT_EQ(keyOf(s).interpolation, i);
+        names.insert(keyOf(s).name());
+    }
+    EXPECT_EQ(names.size(), 3u);
+}
+
+TEST(VariantKeyChanges, whenReflectionChanges)
+{
+    Scene s = baseScene();
+    const VariantKey before = keyOf(s);
+    s.shading.reflection = Reflection::BlinnPhong;
+    EXPECT_NE(keyOf(s), before);
+    EXPECT_EQ(keyOf(s).reflection, Reflection::BlinnPhong);
+}
+
+TEST(VariantKeyChanges, whenTermViewChanges)
+{
+    const Scene s = baseScene();
+    std::set<std::string> names;
+    for (TermView t : {TermView::Combined, TermView::Ambient, TermView::Diffuse, TermView::Specular}) {
+        EXPECT_EQ(keyOf(s, t).termView, t);
+        names.insert(keyOf(s, t).name());
+    }
+    EXPECT_EQ(names.size(), 4u);
+}
+
+TEST(VariantKeyChanges, whenEncodingChanges)
+{
+    Scene s = baseScene();
+    const VariantKey before = keyOf(s);
+    s.encoding = Encoding::Srgb;
+    EXPECT_NE(keyOf(s), before);
+    EXPECT_EQ(keyOf(s).encoding, Encoding::Srgb);
+}
+
+// ---- features that have no effect are not in the key ----
+
+TEST(VariantKeyIgnores, exponentOfASpotWithoutCone)
+{
+    Scene s = baseScene();
+    const VariantKey before = keyOf(s);
+    s.lights[kSpot].exponent = 8.0;  // cutoff 180: f_spot = 1 whatever the exponent
+    EXPECT_EQ(keyOf(s), before);
+    EXPECT_FALSE(keyOf(s).spotExponent);
+}
+
+TEST(VariantKeyIgnores, featuresOfDisabledLights)
+{
+    Scene s = baseScene();
+    s.lights[kPoint].enabled = false;
+    s.lights[kSpot].enabled = false;
+    const VariantKey before = keyOf(s);
+    s.lights[kPoint].attenuation = Vec3(1.0, 0.1, 0.0);
+    s.lights[kSpot].attenuation = Vec3(1.0, 0.0, 0.5);
+    s.lights[kSpot].cutoffDeg = 30.0;
+    s.lights[kSpot].exponent = 8.0;
+    EXPECT_EQ(keyOf(s), before);
+}
+
+TEST(VariantKeyIgnores, attenuationOfDirectionalAndAmbientLights)
+{
+    Scene s = baseScene();
+    const VariantKey before = keyOf(s);
+    s.lights[0].attenuation = Vec3(1.0, 0.1, 0.0);
+    s.lights[2].attenuation = Vec3(1.0, 0.1, 0.0);
+    EXPECT_EQ(keyOf(s), before);
+}
+
+TEST(VariantKeyIgnores, specularUnderAmbientAndDiffuseTermViews)
+{
+    const Scene s = baseScene();
+    EXPECT_FALSE(keyOf(s, TermView::Ambient).specular);
+    EXPECT_FALSE(keyOf(s, TermView::Diffuse).specular);
+    EXPECT_TRUE(keyOf(s, TermView::Specular).specular);
+    EXPECT_TRUE(keyOf(s, TermView::Combined).specular);
+}
+
+TEST(VariantKeyIgnores, everyValueOnlyProperty)
+{
+    const Scene base = baseScene();
+    const VariantKey k = keyOf(base);
+    const std::vector<std::pair<const char *, std::function<void(Scene &)>>> edits = {
+        {"light position", [](Scene &s) { s.lights[kPoint].position = Vec3(-4.0, 7.0, 1.0); }},
+        {"spot position", [](Scene &s) { s.lights[kSpot].position = Vec3(0.0, 9.0, 0.0); }},
+        {"light intensity", [](Scene &s) { s.lights[kPoint].intensity = Color(0.3, 0.7, 2.0); }},
+        {"ambient intensity", [](Scene &s) { s.lights[0].intensity = Color(0.0); }},
+        {"light direction", [](Scene &s) { s.lights[2].direction = Vec3(1.0, -1.0, -1.0); }},
+        {"spot direction", [](Scene &s) { s.lights[kSpot].direction = Vec3(0.0, 0.0, -1.0); }},
+        {"light name", [](Scene &s) { s.lights[kPoint].name = "key light"; }},
+        {"ka", [](Scene &s) { s.objects[0].material.ka = Color(0.9, 0.0, 0.2); }},
+        {"kd", [](Scene &s) { s.objects[0].material.kd = Color(0.0); }},
+        {"ks value", [](Scene &s) { s.objects[0].material.ks = Color(0.0, 0.01, 0.0); }},
+        {"material alpha", [](Scene &s) { s.objects[0].material.shininess = 128.0; }},
+        {"material alpha 0", [](Scene &s) { s.objects[1].material.shininess = 0.0; }},
+        {"material name", [](Scene &s) { s.objects[0].material.name = "gold"; }},
+        {"material ref", [](Scene &s) { s.objects[0].materialRef = "gold"; }},
+        {"camera eye", [](Scene &s) { s.camera.eye = Vec3(3.0, 1.0, 5.0); }},
+        {"camera fov", [](Scene &s) { s.camera.fovYDeg = 90.0; }},
+        {"camera up", [](Scene &s) { s.camera.up = Vec3(1.0, 0.0, 0.0); }},
+        {"background", [](Scene &s) { s.background = Color(1.0, 0.0, 0.0); }},
+        {"object translate", [](Scene &s) { s.objects[0].transform.translate = Vec3(1.0, 2.0, 3.0); }},
+        {"object rotate", [](Scene &s) { s.objects[0].transform.rotateDeg = Vec3(0.0, 45.0, 0.0); }},
+        {"object scale", [](Scene &s) { s.objects[0].transform.scale = Vec3(2.0); }},
+        {"object name", [](Scene &s) { s.objects[0].name = "other"; }},
+        {"geometry", [](Scene &s) { s.objects[0].geometry.kind = GeometryKind::Cube; }},
+        {"segments", [](Scene &s) { s.objects[0].geometry.segments = 8; }},
+        {"light order", [](Scene &s) { std::swap(s.lights[0], s.lights[3]); }},
+    };
+    for (const auto &[what, edit] : edits) {
+        Scene s = base;
+        edit(s);
+        ASSERT_NE(s, base) << what << " edit did nothing: the test is wrong";
+        EXPECT_EQ(keyOf(s), k) << what;
+    }
+}
+
+TEST(VariantKeyIgnores, attenuationValueOnceNonUnit)
+{
+    Scene s = baseScene();
+    s.lights[kPoint].attenuation = Vec3(1.0, 0.1, 0.0);
+    const VariantKey before = keyOf(s);
+    s.lights[kPoint].attenuation = Vec3(0.5, 0.0, 0.2);
+    EXPECT_EQ(keyOf(s), before);
+}
+
+TEST(VariantKeyIgnores, cutoffAndExponentValuesOnceOn)
+{
+    Scene s = baseScene();
+    s.lights[kSpot].cutoffDeg = 30.0;
+    s.lights[kSpot].exponent = 8.0;
+    const VariantKey before = keyOf(s);
+    s.lights[kSpot].cutoffDeg = 0.0;
+    s.lights[kSpot].exponent = 100.0;
+    EXPECT_EQ(keyOf(s), before);
+}
+
+// ---- the random-scene property ----
+
+#ifdef PHONG_HAVE_RAPIDCHECK
+RC_GTEST_PROP(VariantKeyProperty, keyIgnoresRandomisedValueOnlyFields, ())
+{
+    const auto seed = *rc::gen::arbitrary<std::uint32_t>();
+    const std::string failure = checkRandomScene(seed);
+    RC_LOG() << failure;
+    RC_ASSERT(failure.empty());
+}
+#endif
+
+TEST(VariantKeyProperty, keyIgnoresRandomisedValueOnlyFieldsSeededLoop)
+{
+    for (std::uint32_t seed = 1; seed <= 500; ++seed)
+        ASSERT_EQ(checkRandomScene(seed), "");
+}
+
+TEST(VariantKeyProperty, randomScenesReachEveryFlag)
+{
+    // Guards the property test itself: its scenes must exercise both values of every flag.
+    std::set<int> seen;
+    for (std::uint32_t seed = 1; seed <= 500; ++seed) {
+        std::mt19937 rng(seed);
+        const VariantKey k = variantKeyFor(randomScene(rng));
+        const bool flags[4] = {k.attenuation, k.spotCone, k.spotExponent, k.specular};
+        for (int f = 0; f < 4; ++f)
+            seen.insert(2 * f + int(flags[f]));
+    }
+    EXPECT_EQ(seen.size(), 8u);
+}
+
+// ---- names ----
+
+TEST(VariantKeyName, everyFlagAndChoiceAppearsInOrder)
+{
+    VariantKey k;
+    k.ambientLights = 1;
+    k.pointLights = 2;
+    k.directionalLights = 0;
+    k.spotLights = 3;
+    k.attenuation = true;
+    k.spotCone = true;
+    k.spotExponent = true;
+    k.specular = true;
+    k.interpolation = Interpolation::Gouraud;
+    k.reflection = Reflection::BlinnPhong;
+    k.termView = TermView::Diffuse;
+    k.encoding = Encoding::Srgb;
+    EXPECT_EQ(k.name(), "A1P2D0S3-att-cone-spotexp-spec-gouraud-blinn-diffuse-srgb");
+}
+
+TEST(VariantKeyName, distinctKeysHaveDistinctNames)
+{
+    std::set<std::string> names;
+    const auto keys = allKeys();
+    for (const VariantKey &k : keys) {
+        EXPECT_EQ(k.name().find(' '), std::string::npos);
+        names.insert(k.name());
+    }
+    EXPECT_EQ(names.size(), keys.size());
+}
+
+// ---- #defines ----
+
+TEST(VariantKeyDefines, exactTextForAKnownKey)
+{
+    VariantKey k;
+    k.ambientLights = 1;
+    k.pointLights = 2;
+    k.directionalLights = 0;
+    k.spotLights = 1;
+    k.attenuation = true;
+    k.spotCone = true;
+    k.spotExponent = false;
+    k.specular = true;
+    k.interpolation = Interpolation::Phong;
+    k.reflection = Reflection::BlinnPhong;
+    k.termView = TermView::Specular;
+    k.encoding = Encoding::Srgb;
+    EXPECT_EQ(glslDefines(k),
+              "#define NUM_AMBIENT_LIGHTS 1\n"
+              "#define NUM_POINT_LIGHTS 2\n"
+              "#define NUM_DIRECTIONAL_LIGHTS 0\n"
+              "#define NUM_SPOT_LIGHTS 1\n"
+              "#define HAS_ATTENUATION 1\n"
+              "#define HAS_SPOT_CONE 1\n"
+              "#define HAS_SPECULAR 1\n"
+              "#define INTERP_PHONG 1\n"
+              "#define REFLECT_BLINN_PHONG 1\n"
+              "#define TERM_SPECULAR 1\n"
+              "#define ENCODE_SRGB 1\n");
+}
+
+TEST(VariantKeyDefines, defaultKeyDefinesOnlyCountsAndInterpolation)
+{
+    EXPECT_EQ(glslDefines(VariantKey{}),
+              "#define NUM_AMBIENT_LIGHTS 0\n"
+              "#define NUM_POINT_LIGHTS 0\n"
+              "#define NUM_DIRECTIONAL_LIGHTS 0\n"
+              "#define NUM_SPOT_LIGHTS 0\n"
+              "#define INTERP_PHONG 1\n");
+}
+
+TEST(VariantKeyDefines, everyCountIsPresentEvenWhenZero)
+{
+    for (const VariantKey &k : allKeys()) {
+        const auto defs = parseDefines(glslDefines(k));
+        for (const char *n : {"NUM_AMBIENT_LIGHTS", "NUM_POINT_LIGHTS", "NUM_DIRECTIONAL_LIGHTS",
+                              "NUM_SPOT_LIGHTS"})
+            ASSERT_EQ(defs.count(n), 1u) << n << " missing for " << k.name();
+    }
+}
+
+TEST(VariantKeyDefines, parseBackToTheSameKey)
+{
+    for (const VariantKey &k : allKeys())
+        ASSERT_EQ(keyFromDefines(glslDefines(k)), k) << k.name();
+}
+
+TEST(VariantKeyDefines, combinedTermViewDefinesNoTerm)
+{
+    VariantKey k;
+    k.termView = TermView::Combined;
+    EXPECT_EQ(glslDefines(k).find("TERM_"), std::string::npos);
+    k.termView = TermView::Ambient;
+    EXPECT_NE(glslDefines(k).find("#define TERM_AMBIENT 1\n"), std::string::npos);
+}
+
+// ---- uber key ----
+
+TEST(VariantKeyUber, setsEveryFeatureAndCountKeepingChoices)
+{
+    VariantKey base;
+    base.interpolation = Interpolation::Gouraud;
+    base.reflection = Reflection::BlinnPhong;
+    base.termView = TermView::Ambient;
+    base.encoding = Encoding::Srgb;
+    const VariantKey u = uberKey(4, base);
+    EXPECT_EQ(u.ambientLights, 4);
+    EXPECT_EQ(u.pointLights, 4);
+    EXPECT_EQ(u.directionalLights, 4);
+    EXPECT_EQ(u.spotLights, 4);
+    EXPECT_TRUE(u.attenuation);
+    EXPECT_TRUE(u.spotCone);
+    EXPECT_TRUE(u.spotExponent);
+    EXPECT_TRUE(u.specular);
+    EXPECT_EQ(u.interpolation, Interpolation::Gouraud);
+    EXPECT_EQ(u.reflection, Reflection::BlinnPhong);
+    EXPECT_EQ(u.termView, TermView::Ambient);
+    EXPECT_EQ(u.encoding, Encoding::Srgb);
+    EXPECT_EQ(u.name(), "A4P4D4S4-att-cone-spotexp-spec-gouraud-blinn-ambient-srgb");
+}
+
+TEST(VariantKeyUber, oneArgumentFormUsesDefaultChoices)
+{
+    const VariantKey u = uberKey(2);
+    EXPECT_EQ(u, uberKey(2, VariantKey{}));
+    EXPECT_EQ(u.name(), "A2P2D2S2-att-cone-spotexp-spec-phong-phong-combined-direct");
+}
+
+TEST(VariantKeyUber, negativeCountClampsToZero)
+{
+    EXPECT_EQ(uberKey(-3).pointLights, 0);
+}
