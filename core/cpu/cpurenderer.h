@@ -23,6 +23,13 @@ struct CpuRenderOptions
     const std::vector<Mesh> *meshes = nullptr;
 };
 
+/// The sub-pixel sample positions for `n` samples per pixel (offsets in [0, 1)² from the
+/// pixel's top-left corner; n < 1 counts as 1). The pixel is cut into n cells of equal area
+/// 1/n and each cell is sampled at its centre: R = ceil(sqrt n) rows, row r holding
+/// n_r = floor((r+1)·n/R) − floor(r·n/R) cells of width 1/n_r, its height n_r/n. A square n
+/// is the regular √n × √n grid; n = 1 is the pixel centre (0.5, 0.5).
+std::vector<glm::dvec2> stratifiedSamples(int n);
+
 /// Renders the scene; each pixel's value is clamped and encoded per scene.encoding.
 /// Alpha is 1 where an object covers the pixel sample(s) (fraction for several samples), else 0.
 Image renderCpu(const Scene &scene, const CpuRenderOptions &options);

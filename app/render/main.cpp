@@ -1,0 +1,347 @@
+// phong-render: renders a scene file to an image (CONTRACT §3).
+//   phong-render SCENE.json -o OUT.png [--size WxH] [--backend gl|cpu] [--samples N]
+//   phong-render --print-default-scene | --help | --version
+// Links no Qt and no GL: `--backend gl` dlopen()s the phong_glbackend module from ../lib next to
+// this executable, so `--backend cpu` runs with no display and loads no GL library.
+#include "app/glbackend/glbackend.h"
+#include "core/cpu/cpurenderer.h"
+#include "core/io/imageio.h"
+#include "core/io/sceneio.h"
+#if __has_include("core/io/modelimport.h")
+#include "core/io/modelimport.h"
+#define PHONG_HAVE_MODEL_IMPORT 1
+#endif
+
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#ifndef PHONG_VERSION
+#define PHONG_VERSION "0.0.0"
+#endif
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitBadInput = 2;
+constexpr int kExitNoContext = 3;
+constexpr int kMaxSide = 16384;
+constexpr long long kMaxPixels = 8192LL * 8192LL;  // 1 GiB of float RGBA
+constexpr int kMaxSamples = 256;
+
+const char *const kUsage =
+    "usage: phong-render SCENE.json -o OUT.png [--size WxH] [--backend gl|cpu] [--samples N]"
+    " | --print-default-scene | --help | --version";
+
+void printHelp()
+{
+    std::cout
+        << "phong-render " PHONG_VERSION " - render a phong-scene v1 file to an image\n\n"
+        << "  phong-render SCENE.json -o OUT.png [--size WxH] [--backend gl|cpu] [--samples N]\n"
+        << "  phong-render --print-default-scene\n\n"
+        << "  -o OUT            output image; the format follows the extension (.png, .jpg, .jpeg)\n"
+        << "  --size WxH        image size in pixels (default 800x600)\n"
+        << "  --backend cpu     the exact CPU renderer (double precision, no display, no GPU)\n"
+        << "  --backend gl      the editor's OpenGL renderer (needs an OpenGL 3.3 context)\n"
+        << "                    default: gl where a context can be made, else cpu\n"
+        << "  --samples N       samples per pixel (cpu: N stratified samples; gl: N x MSAA; default 1)\n"
+        << "  --print-default-scene   print the editor's default scene as a v1 file\n"
+        << "  --help, --version\n\n"
+        << "Exit status: 0 success, 2 bad input or arguments, 3 no OpenGL context for --backend gl.\n";
+}
+
+/// Bad arguments: one line with the problem and the usage.
+int usageError(const std::string &problem)
+{
+    std::cerr << "phong-render: " << problem << " (" << kUsage << ")\n";
+    return kExitBadInput;
+}
+
+int inputError(const std::string &message)
+{
+    std::cerr << "phong-render: " << message << "\n";
+    return kExitBadInput;
+}
+
+/// A decimal integer made only of digits, within [lo, hi].
+std::optional<int> parseInt(const std::string &s, int lo, int hi)
+{
+    if (s.empty() || s.size() > 9 || !std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); }))
+        return std::nullopt;
+    const int v = std::stoi(s);
+    if (v < lo || v > hi)
+        return std::nullopt;
+    return v;
+}
+
+std::string lowerExtension(const std::string &path)
+{
+    const size_t slash = path.find_last_of('/');
+    const size_t dot = path.find_last_of('.');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+        return "";
+    std::string ext = path.substr(dot + 1);
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext;
+}
+
+std::string directoryOf(const std::string &path)
+{
+    const size_t slash = path.find_last_of('/');
+    if (slash == std::string::npos)
+        return ".";
+    return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+/// The folder holding this executable (/proc/self/exe), "" if unknown.
+std::string executableDir()
+{
+    std::vector<char> buf(4096);
+    const ssize_t n = readlink("/proc/self/exe", buf.data(), buf.size() - 1);
+    if (n <= 0)
+        return "";
+    return directoryOf(std::string(buf.data(), size_t(n)));
+}
+
+/// The dlopen()ed GL backend, or why there is none.
+struct GlBackend
+{
+    void *handle = nullptr;
+    PhongGlAvailableFn available = nullptr;
+    PhongGlRenderFn render = nullptr;
+    std::string problem;
+};
+
+GlBackend loadGlBackend()
+{
+    GlBackend gl;
+    const std::string libDir = executableDir() + "/../lib/";
+    // CMake names a MODULE library with the platform prefix unless told otherwise: try both.
+    std::string firstError;
+    for (const char *name : {"phong_glbackend.so", "libphong_glbackend.so"}) {
+        gl.handle = dlopen((libDir + name).c_str(), RTLD_NOW | RTLD_LOCAL);
+        if (gl.handle)
+            break;
+        if (firstError.empty())
+            firstError = dlerror();
+    }
+    if (!gl.handle) {
+        gl.problem = "the GL backend module is not available: " + firstError;
+        return gl;
+    }
+    gl.available = reinterpret_cast<PhongGlAvailableFn>(dlsym(gl.handle, "phongGlAvailable"));
+    gl.render = reinterpret_cast<PhongGlRenderFn>(dlsym(gl.handle, "phongGlRender"));
+    if (!gl.available || !gl.render)
+        gl.problem = "the GL backend module lacks its entry points";
+    return gl;
+}
+
+bool hasDisplay()
+{
+    for (const char *var : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"}) {
+        const char *v = std::getenv(var);
+        if (v && *v)
+            return true;
+    }
+    return false;
+}
+
+/// Can the GL backend render here? Fills `why` with the reason when not, or the renderer name.
+bool glUsable(GlBackend &gl, std::string &why)
+{
+    // Without any display Qt cannot make a context here (its offscreen platform has no GL), and
+    // it would abort trying: do not even load the module.
+    if (!hasDisplay()) {
+        why = "no display (DISPLAY is not set)";
+        return false;
+    }
+    gl = loadGlBackend();
+    if (!gl.problem.empty()) {
+        why = gl.problem;
+        return false;
+    }
+    std::string name;
+    if (!gl.available(&name)) {
+        why = name.empty() ? "no OpenGL 3.3 context can be made" : name;
+        return false;
+    }
+    why = name;
+    return true;
+}
+
+struct Options
+{
+    std::string scenePath;
+    std::string outPath;
+    int width = 800;
+    int height = 600;
+    int samples = 1;
+    std::string backend;  // "", "gl" or "cpu"
+};
+
+int run(int argc, char **argv)
+{
+    Options opt;
+    std::vector<std::string> args(argv + 1, argv + argc);
+    for (const std::string &a : args) {
+        if (a == "--help" || a == "-h") {
+            printHelp();
+            return kExitOk;
+        }
+        if (a == "--version") {
+            std::cout << "phong-render " PHONG_VERSION "\n";
+            return kExitOk;
+        }
+        if (a == "--print-default-scene") {
+            if (args.size() != 1)
+                return usageError("--print-default-scene takes no other arguments");
+            std::cout << core::writeScene(core::defaultScene());
+            std::cout.flush();
+            return std::cout ? kExitOk : kExitBadInput;
+        }
+    }
+    for (size_t k = 0; k < args.size(); ++k) {
+        std::string a = args[k];
+        std::string value;
+        bool hasValue = false;
+        if (a.rfind("--", 0) == 0 && a.find('=') != std::string::npos) {
+            value = a.substr(a.find('=') + 1);
+            a = a.substr(0, a.find('='));
+            hasValue = true;
+        }
+        const bool takesValue = a == "-o" || a == "--output" || a == "--size" || a == "--backend"
+            || a == "--samples";
+        if (takesValue && !hasValue) {
+            if (k + 1 >= args.size())
+                return usageError("option " + a + " needs a value");
+            value = args[++k];
+        }
+        if (a == "-o" || a == "--output") {
+            if (value.empty())
+                return usageError("empty output path");
+            opt.outPath = value;
+        } else if (a == "--size") {
+            const size_t x = value.find_first_of("xX");
+            const auto w = x == std::string::npos ? std::nullopt : parseInt(value.substr(0, x), 1, kMaxSide);
+            const auto h = x == std::string::npos ? std::nullopt : parseInt(value.substr(x + 1), 1, kMaxSide);
+            if (!w || !h || (long long)*w * *h > kMaxPixels)
+                return usageError("bad --size '" + value + "': expected WxH, 1 to " + std::to_string(kMaxSide)
+                                  + " pixels a side, at most " + std::to_string(kMaxPixels) + " pixels");
+            opt.width = *w;
+            opt.height = *h;
+        } else if (a == "--backend") {
+            if (value != "gl" && value != "cpu")
+                return usageError("bad --backend '" + value + "': expected gl or cpu");
+            opt.backend = value;
+        } else if (a == "--samples") {
+            const auto n = parseInt(value, 1, kMaxSamples);
+            if (!n)
+                return usageError("bad --samples '" + value + "': expected 1 to " + std::to_string(kMaxSamples));
+            opt.samples = *n;
+        } else if (hasValue || (a.size() > 1 && a[0] == '-')) {
+            return usageError("unknown option '" + args[k] + "'");
+        } else if (opt.scenePath.empty()) {
+            opt.scenePath = a;
+        } else {
+            return usageError("unexpected argument '" + a + "'");
+        }
+    }
+    if (opt.scenePath.empty())
+        return usageError("no scene file given");
+    if (opt.outPath.empty())
+        return usageError("no output file given (-o OUT.png)");
+    const std::string ext = lowerExtension(opt.outPath);
+    if (ext != "png" && ext != "jpg" && ext != "jpeg")
+        return usageError(opt.outPath + ": unsupported output format '" + ext + "' (use .png, .jpg or .jpeg)");
+
+    core::Result<core::Scene> sceneResult = core::readSceneFile(opt.scenePath);
+    if (!sceneResult)
+        return inputError(sceneResult.error().message());
+    const core::Scene &scene = sceneResult.value();
+    const std::string sceneDir = directoryOf(opt.scenePath);
+
+    // Backend choice (CONTRACT §3): gl where a context can be made, else cpu, said on stderr.
+    GlBackend gl;
+    bool useGl = false;
+    if (opt.backend == "gl") {
+        std::string why;
+        if (!glUsable(gl, why)) {
+            std::cerr << "phong-render: no OpenGL 3.3 context: " << why << "\n";
+            return kExitNoContext;
+        }
+        useGl = true;
+    } else if (opt.backend.empty()) {
+        std::string why;
+        useGl = glUsable(gl, why);
+        if (useGl)
+            std::cerr << "phong-render: using the gl backend (" << why << ")\n";
+        else
+            std::cerr << "phong-render: using the cpu backend (no OpenGL 3.3 context: " << why << ")\n";
+    }
+
+    core::Image image;
+    if (useGl) {
+        std::string error;
+        const int status = gl.render(&scene, sceneDir.c_str(), opt.width, opt.height, opt.samples, &image, &error);
+        if (status == PhongGlNoContext) {
+            std::cerr << "phong-render: no OpenGL 3.3 context: " << error << "\n";
+            return kExitNoContext;
+        }
+        if (status != PhongGlOk)
+            return inputError(error.empty() ? opt.scenePath + ": the GL backend failed" : error);
+    } else {
+        // File geometry: the meshes are read here, paths relative to the scene file's folder.
+        std::vector<core::Mesh> meshes(scene.objects.size());
+        for (size_t i = 0; i < scene.objects.size(); ++i) {
+            const core::Geometry &g = scene.objects[i].geometry;
+            if (g.kind != core::GeometryKind::File)
+                continue;
+            const std::string where = opt.scenePath + ": objects[" + std::to_string(i) + "].geometry.file: ";
+#ifdef PHONG_HAVE_MODEL_IMPORT
+            const std::string path = !g.file.empty() && g.file[0] == '/' ? g.file : sceneDir + "/" + g.file;
+            core::Result<core::Mesh> mesh = core::importModel(path);
+            if (!mesh)
+                return inputError(where + mesh.error().message());
+            meshes[i] = std::move(mesh).value();
+#else
+            return inputError(where + "model import not available");
+#endif
+        }
+        core::CpuRenderOptions ro;
+        ro.width = opt.width;
+        ro.height = opt.height;
+        ro.samples = opt.samples;
+        ro.meshes = &meshes;
+        image = core::renderCpu(scene, ro);
+    }
+    if (image.width != opt.width || image.height != opt.height)
+        return inputError(opt.outPath + ": the renderer returned no image of the requested size");
+
+    const core::Result<bool> written = core::writeImageFile(image, opt.outPath);
+    if (!written)
+        return inputError(written.error().message());
+    return kExitOk;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    try {
+        return run(argc, argv);
+    } catch (const std::bad_alloc &) {
+        std::cerr << "phong-render: out of memory\n";
+    } catch (const std::exception &e) {
+        std::cerr << "phong-render: " << e.what() << "\n";
+    }
+    return kExitBadInput;
+}

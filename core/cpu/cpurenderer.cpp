@@ -1,0 +1,500 @@
+#include "core/cpu/cpurenderer.h"
+
+#include "core/model/phongshading.h"
+
+#include <embree3/rtcore.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+// The exact renderer: one primary ray per sample, nearest hit over all objects, CONTRACT §1 at
+// the hit. Builtins are intersected analytically in object space (the world ray mapped by M⁻¹;
+// the ray parameter t is the same in both spaces because M is affine), so a sphere is a sphere
+// whatever its `segments`. File meshes go through Embree (float geometry, built once per render).
+//
+// Interpolation: the analytic builtins have an exact normal at every point, so they are always
+// shaded per pixel with it (the ground truth that "phong" interpolation approximates; a cube and a
+// plane look the same under every mode). Meshes follow shading.interpolation: "phong" interpolates
+// the vertex normals, "flat" uses the triangle's geometric normal, "gouraud" evaluates the
+// equation at the three vertices and interpolates the (unclamped) terms.
+
+namespace core {
+
+std::vector<glm::dvec2> stratifiedSamples(int n)
+{
+    n = std::max(n, 1);
+    const int rows = int(std::ceil(std::sqrt(double(n)) - 1e-9));
+    std::vector<glm::dvec2> out;
+    out.reserve(size_t(n));
+    double top = 0.0;
+    for (int r = 0; r < rows; ++r) {
+        // Equal-area cells: a row with k cells is k/n high, each cell 1/k wide.
+        const int k = int((long long)(r + 1) * n / rows - (long long)r * n / rows);
+        const double height = double(k) / double(n);
+        for (int c = 0; c < k; ++c)
+            out.emplace_back((double(c) + 0.5) / double(k), top + 0.5 * height);
+        top += height;
+    }
+    return out;
+}
+
+namespace {
+
+template<typename T>
+using M3 = glm::mat<3, 3, T, glm::defaultp>;
+template<typename T>
+using M4 = glm::mat<4, 4, T, glm::defaultp>;
+
+/// A builtin object prepared for intersection.
+template<typename T>
+struct AnalyticObject
+{
+    GeometryKind kind = GeometryKind::Sphere;
+    V3<T> eyeObj{T(0)};      ///< the eye in object space (every primary ray starts there)
+    M3<T> invLinear{T(1)};   ///< upper 3×3 of M⁻¹, maps world directions to object space
+    M3<T> normalMat{T(1)};
+    MaterialT<T> material;
+};
+
+/// A triangle mesh in world space (positions and normals already transformed).
+template<typename T>
+struct WorldMesh
+{
+    std::vector<V3<T>> positions;
+    std::vector<V3<T>> normals;   // empty when the mesh has none: the geometric normal is used
+    std::vector<std::uint32_t> indices;
+    MaterialT<T> material;
+};
+
+/// What a ray hit: the parameter t along the world ray, the world-space normal (not unit) and
+/// the point. For Gouraud meshes, `gouraudTerms` already holds the interpolated terms.
+template<typename T>
+struct Hit
+{
+    T t = std::numeric_limits<T>::infinity();
+    V3<T> p{T(0)};
+    V3<T> n{T(0)};
+    const MaterialT<T> *material = nullptr;
+    bool hasTerms = false;
+    Terms<T> terms;
+};
+
+/// Unit sphere |x| = 1. Roots of |o + t d|² = 1 in the stable form (Ray Tracing Gems, ch. 7):
+/// the discriminant from the point of closest approach, the smaller root as c/q.
+template<typename T>
+bool intersectSphere(V3<T> o, V3<T> d, T tMax, T &tHit, V3<T> &nObj)
+{
+    const T a = glm::dot(d, d);
+    const T b = glm::dot(o, d);  // half of the usual b
+    const T c = glm::dot(o, o) - T(1);
+    const V3<T> f = o - (b / a) * d;
+    const T disc = a * (T(1) - glm::dot(f, f));
+    if (!(disc >= T(0)))
+        return false;
+    const T q = -b - std::copysign(std::sqrt(disc), b);
+    // Roots q/a and c/q of a·t² + 2b·t + c = 0 (q = 0 only when o is on the sphere, b = 0).
+    T t0 = q / a;
+    T t1 = q != T(0) ? c / q : T(0);
+    if (t0 > t1)
+        std::swap(t0, t1);
+    T t = t0 > T(0) ? t0 : t1;
+    if (!(t > T(0)) || !(t < tMax))
+        return false;
+    tHit = t;
+    nObj = o + t * d;
+    return true;
+}
+
+/// The square [−1, 1]² in y = 0.
+template<typename T>
+bool intersectPlane(V3<T> o, V3<T> d, T tMax, T &tHit, V3<T> &nObj)
+{
+    if (d.y == T(0))
+        return false;
+    const T t = -o.y / d.y;
+    if (!(t > T(0)) || !(t < tMax))
+        return false;
+    const T x = o.x + t * d.x, z = o.z + t * d.z;
+    if (!(std::abs(x) <= T(1)) || !(std::abs(z) <= T(1)))
+        return false;
+    tHit = t;
+    nObj = V3<T>(T(0), T(1), T(0));
+    return true;
+}
+
+/// The cube [−1, 1]³ by slabs; the normal is the face the ray enters (or leaves, from inside).
+template<typename T>
+bool intersectCube(V3<T> o, V3<T> d, T tMax, T &tHit, V3<T> &nObj)
+{
+    T tNear = -std::numeric_limits<T>::infinity(), tFar = std::numeric_limits<T>::infinity();
+    int nearAxis = -1, farAxis = -1;
+    for (int k = 0; k < 3; ++k) {
+        if (d[k] == T(0)) {
+            if (std::abs(o[k]) > T(1))
+                return false;
+            continue;
+        }
+        T t1 = (T(-1) - o[k]) / d[k];
+        T t2 = (T(1) - o[k]) / d[k];
+        if (t1 > t2)
+            std::swap(t1, t2);
+        if (t1 > tNear) {
+            tNear = t1;
+            nearAxis = k;
+        }
+        if (t2 < tFar) {
+            tFar = t2;
+            farAxis = k;
+        }
+    }
+    if (!(tNear <= tFar))
+        return false;
+    T t;
+    int axis;
+    if (tNear > T(0)) {
+        t = tNear;
+        axis = nearAxis;
+    } else {
+        t = tFar;
+        axis = farAxis;
+    }
+    if (axis < 0 || !(t > T(0)) || !(t < tMax))
+        return false;
+    tHit = t;
+    nObj = V3<T>(T(0));
+    nObj[axis] = d[axis] < T(0) ? T(tNear > T(0) ? 1 : -1) : T(tNear > T(0) ? -1 : 1);
+    return true;
+}
+
+/// Embree scene of all File meshes; empty (no device at all) when the scene has none.
+class MeshScene
+{
+public:
+    MeshScene() = default;
+    MeshScene(const MeshScene &) = delete;
+    MeshScene &operator=(const MeshScene &) = delete;
+    ~MeshScene()
+    {
+        if (m_scene)
+            rtcReleaseScene(m_scene);
+        if (m_device)
+            rtcReleaseDevice(m_device);
+    }
+
+    /// Adds a world-space triangle list as geometry `id`.
+    void add(unsigned id, const std::vector<glm::vec3> &positions,
+             const std::vector<std::uint32_t> &indices)
+    {
+        if (!m_device) {
+            m_device = rtcNewDevice(nullptr);
+            if (!m_device)
+                return;
+            m_scene = rtcNewScene(m_device);
+        }
+        RTCGeometry g = rtcNewGeometry(m_device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        auto *v = static_cast<float *>(rtcSetNewGeometryBuffer(
+            g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), positions.size()));
+        for (size_t k = 0; k < positions.size(); ++k) {
+            v[3 * k + 0] = positions[k].x;
+            v[3 * k + 1] = positions[k].y;
+            v[3 * k + 2] = positions[k].z;
+        }
+        auto *ix = static_cast<unsigned *>(rtcSetNewGeometryBuffer(
+            g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), indices.size() / 3));
+        std::copy(indices.begin(), indices.begin() + std::ptrdiff_t(indices.size() / 3 * 3), ix);
+        rtcCommitGeometry(g);
+        rtcAttachGeometryByID(m_scene, g, id);
+        rtcReleaseGeometry(g);
+        m_any = true;
+    }
+    void commit()
+    {
+        if (m_scene)
+            rtcCommitScene(m_scene);
+    }
+    bool empty() const { return !m_any || !m_scene; }
+
+    /// Nearest hit with t in (0, tMax): geometry id, triangle, barycentrics (Embree's u, v).
+    bool intersect(const glm::vec3 &org, const glm::vec3 &dir, float tMax, unsigned &geomId,
+                   unsigned &primId, float &t, float &u, float &v) const
+    {
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        RTCRayHit rh{};
+        rh.ray.org_x = org.x;
+        rh.ray.org_y = org.y;
+        rh.ray.org_z = org.z;
+        rh.ray.dir_x = dir.x;
+        rh.ray.dir_y = dir.y;
+        rh.ray.dir_z = dir.z;
+        rh.ray.tnear = 0.0f;
+        rh.ray.tfar = tMax;
+        rh.ray.mask = 0xFFFFFFFFu;
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(m_scene, &ctx, &rh);
+        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+            return false;
+        geomId = rh.hit.geomID;
+        primId = rh.hit.primID;
+        t = rh.ray.tfar;
+        u = rh.hit.u;
+        v = rh.hit.v;
+        return true;
+    }
+
+private:
+    RTCDevice m_device = nullptr;
+    RTCScene m_scene = nullptr;
+    bool m_any = false;
+};
+
+template<typename T>
+class Renderer
+{
+public:
+    Renderer(const Scene &scene, const CpuRenderOptions &options)
+        : m_scene(scene), m_options(options)
+    {
+        m_lights = enabledLights<T>(scene);
+        m_reflection = scene.shading.reflection;
+        m_interpolation = scene.shading.interpolation;
+
+        // Camera basis from the inverse of lookAt, so the rays agree with the rasterizer's view.
+        const glm::dmat4 invView = glm::inverse(viewMatrix(scene.camera));
+        const double tanHalf = std::tan(glm::radians(scene.camera.fovYDeg) / 2.0);
+        const double aspect = double(options.width) / double(options.height);
+        m_eye = V3<T>(glm::dvec3(invView[3]));
+        m_right = V3<T>(glm::dvec3(invView[0]) * (tanHalf * aspect));
+        m_up = V3<T>(glm::dvec3(invView[1]) * tanHalf);
+        m_forward = V3<T>(-glm::dvec3(invView[2]));
+
+        for (size_t i = 0; i < scene.objects.size(); ++i)
+            addObject(i, scene.objects[i]);
+        m_meshScene.commit();
+
+        for (int k = 0; k < 3; ++k)
+            m_background[k] = encodeChannel(scene.background[k], scene.encoding);
+        m_samples = stratifiedSamples(options.samples);
+    }
+
+    Image render()
+    {
+        Image image(m_options.width, m_options.height);
+        unsigned threads = m_options.threads > 0 ? unsigned(m_options.threads)
+                                                 : std::max(1u, std::thread::hardware_concurrency());
+        threads = std::min(threads, unsigned(m_options.height));
+        // Rows interleaved so every thread gets a similar share of the covered rows.
+        auto work = [&](unsigned first) {
+            for (int j = int(first); j < m_options.height; j += int(threads))
+                renderRow(image, j);
+        };
+        std::vector<std::thread> pool;
+        for (unsigned k = 1; k < threads; ++k)
+            pool.emplace_back(work, k);
+        work(0);
+        for (std::thread &t : pool)
+            t.join();
+        return image;
+    }
+
+private:
+    void addObject(size_t index, const Object &object)
+    {
+        Transform tf = object.transform;
+        // A plane squashed along y is still the same square; keep M invertible for it.
+        if (object.geometry.kind == GeometryKind::Plane && tf.scale.y == 0.0)
+            tf.scale.y = 1.0;
+        const glm::dmat4 model = modelMatrix(tf);
+        const double det = glm::determinant(glm::dmat3(model));
+        if (!(std::abs(det) > 1e-300) || !std::isfinite(det))
+            return;  // zero volume (a zero scale): nothing to see
+        const glm::dmat3 nm = normalMatrix(model);
+        const MaterialT<T> material = toEval<T>(object.material);
+
+        if (object.geometry.kind != GeometryKind::File) {
+            AnalyticObject<T> a;
+            a.kind = object.geometry.kind;
+            const glm::dmat4 inv = glm::inverse(model);
+            a.eyeObj = V3<T>(glm::dvec3(inv * glm::dvec4(scene().camera.eye, 1.0)));
+            a.invLinear = M3<T>(glm::dmat3(inv));
+            a.normalMat = M3<T>(nm);
+            a.material = material;
+            m_analytic.push_back(a);
+            return;
+        }
+        if (!m_options.meshes || index >= m_options.meshes->size())
+            return;
+        const Mesh &mesh = (*m_options.meshes)[index];
+        WorldMesh<T> w;
+        w.material = material;
+        const bool hasNormals = mesh.normals.size() == mesh.positions.size();
+        std::vector<glm::vec3> embreePositions;
+        embreePositions.reserve(mesh.positions.size());
+        for (size_t k = 0; k < mesh.positions.size(); ++k) {
+            const glm::dvec3 p = glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.positions[k]), 1.0));
+            w.positions.emplace_back(p);
+            embreePositions.emplace_back(p);
+            if (hasNormals)
+                w.normals.emplace_back(nm * glm::dvec3(mesh.normals[k]));
+        }
+        // Triangles that name a missing vertex are dropped rather than read out of bounds.
+        for (size_t k = 0; k + 2 < mesh.indices.size(); k += 3) {
+            if (mesh.indices[k] < mesh.positions.size() && mesh.indices[k + 1] < mesh.positions.size()
+                && mesh.indices[k + 2] < mesh.positions.size())
+                w.indices.insert(w.indices.end(), mesh.indices.begin() + std::ptrdiff_t(k),
+                                 mesh.indices.begin() + std::ptrdiff_t(k + 3));
+        }
+        if (w.indices.empty())
+            return;
+        m_meshScene.add(unsigned(m_meshes.size()), embreePositions, w.indices);
+        m_meshes.push_back(std::move(w));
+    }
+
+    /// Nearest hit along eye + t·d, t > 0.
+    bool trace(V3<T> d, Hit<T> &hit) const
+    {
+        const AnalyticObject<T> *best = nullptr;
+        V3<T> bestNormalObj{T(0)};
+        for (const AnalyticObject<T> &a : m_analytic) {
+            const V3<T> &o = a.eyeObj;
+            const V3<T> od = a.invLinear * d;
+            T t;
+            V3<T> nObj;
+            bool ok = false;
+            switch (a.kind) {
+            case GeometryKind::Sphere: ok = intersectSphere(o, od, hit.t, t, nObj); break;
+            case GeometryKind::Plane: ok = intersectPlane(o, od, hit.t, t, nObj); break;
+            case GeometryKind::Cube: ok = intersectCube(o, od, hit.t, t, nObj); break;
+            case GeometryKind::File: break;
+            }
+            if (ok) {
+                hit.t = t;
+                best = &a;
+                bestNormalObj = nObj;
+            }
+        }
+        if (best) {
+            hit.p = m_eye + hit.t * d;
+            hit.n = best->normalMat * bestNormalObj;
+            hit.material = &best->material;
+        }
+        if (!m_meshScene.empty()) {
+            unsigned geomId = 0, primId = 0;
+            float tf = 0.0f, u = 0.0f, v = 0.0f;
+            const float tMax = std::isfinite(hit.t) ? float(hit.t) : std::numeric_limits<float>::infinity();
+            if (m_meshScene.intersect(glm::vec3(m_eye), glm::vec3(d), tMax, geomId, primId, tf, u, v)
+                && geomId < m_meshes.size() && T(tf) < hit.t) {
+                meshHit(m_meshes[geomId], primId, T(u), T(v), T(tf), hit);
+                best = nullptr;
+                return true;
+            }
+        }
+        return best != nullptr;
+    }
+
+    void meshHit(const WorldMesh<T> &m, unsigned prim, T u, T v, T t, Hit<T> &hit) const
+    {
+        const std::uint32_t i0 = m.indices[3 * size_t(prim)], i1 = m.indices[3 * size_t(prim) + 1],
+                            i2 = m.indices[3 * size_t(prim) + 2];
+        const T w = T(1) - u - v;
+        const V3<T> &p0 = m.positions[i0], &p1 = m.positions[i1], &p2 = m.positions[i2];
+        hit.t = t;
+        hit.p = w * p0 + u * p1 + v * p2;
+        hit.material = &m.material;
+        const V3<T> faceNormal = glm::cross(p1 - p0, p2 - p0);
+        if (m.normals.empty() || m_interpolation == Interpolation::Flat) {
+            hit.n = faceNormal;
+            return;
+        }
+        if (m_interpolation == Interpolation::Phong) {
+            hit.n = w * m.normals[i0] + u * m.normals[i1] + v * m.normals[i2];
+            return;
+        }
+        // Gouraud: the equation at the vertices, each seen from the eye; terms interpolated.
+        const V3<T> *ps[3] = {&p0, &p1, &p2};
+        const V3<T> *ns[3] = {&m.normals[i0], &m.normals[i1], &m.normals[i2]};
+        const T ws[3] = {w, u, v};
+        hit.hasTerms = true;
+        hit.terms = Terms<T>();
+        for (int k = 0; k < 3; ++k) {
+            const Terms<T> tk = shade(m.material, m_lights, *ps[k], *ns[k], m_eye - *ps[k], m_reflection);
+            hit.terms.ambient += ws[k] * tk.ambient;
+            hit.terms.diffuse += ws[k] * tk.diffuse;
+            hit.terms.specular += ws[k] * tk.specular;
+        }
+    }
+
+    const Scene &scene() const { return m_scene; }
+
+    V3<T> selectTerm(const Terms<T> &t) const
+    {
+        switch (m_options.termView) {
+        case TermView::Ambient: return t.ambient;
+        case TermView::Diffuse: return t.diffuse;
+        case TermView::Specular: return t.specular;
+        case TermView::Combined: break;
+        }
+        return t.sum();
+    }
+
+    void renderRow(Image &image, int j) const
+    {
+        const double w = double(m_options.width), h = double(m_options.height);
+        const double invN = 1.0 / double(m_samples.size());
+        for (int i = 0; i < m_options.width; ++i) {
+            double acc[3] = {0.0, 0.0, 0.0};
+            double covered = 0.0;
+            for (const glm::dvec2 &s : m_samples) {
+                // CONTRACT §2: NDC x = 2(i+0.5)/W − 1, y = 1 − 2(j+0.5)/H for the pixel centre.
+                const T x = T(2.0 * (double(i) + s.x) / w - 1.0);
+                const T y = T(1.0 - 2.0 * (double(j) + s.y) / h);
+                const V3<T> d = m_forward + x * m_right + y * m_up;
+                Hit<T> hit;
+                if (!trace(d, hit)) {
+                    for (int k = 0; k < 3; ++k)
+                        acc[k] += m_background[k];
+                    continue;
+                }
+                covered += 1.0;
+                const Terms<T> terms = hit.hasTerms
+                    ? hit.terms
+                    : shade(*hit.material, m_lights, hit.p, hit.n, m_eye - hit.p, m_reflection);
+                const V3<T> c = selectTerm(terms);
+                for (int k = 0; k < 3; ++k)
+                    acc[k] += encodeChannel(double(c[k]), m_scene.encoding);
+            }
+            float *px = image.pixel(i, j);
+            for (int k = 0; k < 3; ++k)
+                px[k] = float(acc[k] * invN);
+            px[3] = float(covered * invN);
+        }
+    }
+
+    const Scene &m_scene;
+    const CpuRenderOptions &m_options;
+    std::vector<LightT<T>> m_lights;
+    Reflection m_reflection = Reflection::Phong;
+    Interpolation m_interpolation = Interpolation::Phong;
+    V3<T> m_eye{T(0)}, m_right{T(0)}, m_up{T(0)}, m_forward{T(0)};
+    std::vector<AnalyticObject<T>> m_analytic;
+    std::vector<WorldMesh<T>> m_meshes;
+    MeshScene m_meshScene;
+    double m_background[3] = {0.0, 0.0, 0.0};
+    std::vector<glm::dvec2> m_samples;
+};
+
+} // namespace
+
+Image renderCpu(const Scene &scene, const CpuRenderOptions &options)
+{
+    if (options.width <= 0 || options.height <= 0)
+        return Image();
+    if (options.floatPrecision)
+        return Renderer<float>(scene, options).render();
+    return Renderer<double>(scene, options).render();
+}
+
+} // namespace core
