@@ -49,8 +49,16 @@ bool isUnitAttenuation(const Vec3 &att)
 
 std::string VariantKey::name() const
 {
-    std::string s = "A" + std::to_string(ambientLights) + "P" + std::to_string(pointLights) + "D"
-                    + std::to_string(directionalLights) + "S" + std::to_string(spotLights);
+    // Built by appending: `"A" + std::to_string(n)` trips GCC 12's false -Wrestrict at -O2.
+    std::string s;
+    s += 'A';
+    s += std::to_string(ambientLights);
+    s += 'P';
+    s += std::to_string(pointLights);
+    s += 'D';
+    s += std::to_string(directionalLights);
+    s += 'S';
+    s += std::to_string(spotLights);
     if (attenuation)
         s += "-att";
     if (spotCone)
