@@ -47,9 +47,16 @@ struct LightT
     T cosCutoff = T(-1);
     bool isCone = false;              ///< spot with cutoff < 180°
     T exponent = T(0);
+    /// The cone boundary as a squared chord, exact in either precision even for tiny cutoffs
+    /// (cos(1e-4°) rounds to 1 in float, 4·sin²(1e-4°/2) = 3e-12 does not):
+    /// cutoff ≤ 90°: 4·sin²(cutoff/2) = |s_boundary − s|²;  cutoff > 90°: 4·cos²(cutoff/2) = |s_boundary + s|².
+    T coneChord2 = T(4);
+    bool coneWide = false;            ///< cutoff > 90°: compare against −s (see spotFactor)
 };
 
-/// `x^a` with the contract's `0^0 = 1` for every power, defined for x ≥ 0 (negative x → 0).
+/// `x^a` for a cosine x, with the contract's `0^0 = 1` for every power: x ≤ 0 or NaN → 0
+/// (unless a = 0), and x is clamped to ≤ 1 first, because rounding pushes the dot product of
+/// two unit vectors past 1 (1 + 1.2e-7 in float) and (1 + ε)^1e6 would exceed the term's bound.
 /// Evaluated as exp2(a·log2 x) so that it is the same formula as the GLSL's `powContract`.
 template<typename T>
 T powContract(T x, T a)
@@ -58,6 +65,8 @@ T powContract(T x, T a)
         return T(1);
     if (!(x > T(0)))
         return T(0);
+    if (x >= T(1))
+        return T(1);
     return std::exp2(a * std::log2(x));
 }
 
@@ -86,33 +95,50 @@ T safeLength(V3<T> v)
     return m * std::sqrt(glm::dot(v, v));
 }
 
-/// f_att = 1 / (a + b·d + c·d²), evaluated as a + d·(b + c·d) so that huge d gives 0 rather
-/// than inf/inf, and capped so that a zero denominator (a = 0, light on the surface) stays finite.
+/// Largest value attenuationFactor returns: the cap for a vanishing denominator.
+inline constexpr double kMaxAttenuation = 1e12;
+
+/// f_att = min(1 / (a + b·d + c·d²), 1e12) for a, b, c ≥ 0 and d ≥ 0 (d may be +inf).
+/// A term whose coefficient is 0 is left out rather than multiplied, so d = inf never makes
+/// 0·inf = NaN; c·d·d may overflow to inf (d = 1e20 in float), which correctly gives 0.
+/// The cap keeps a zero denominator (a = 0 and the light on the surface) finite.
 template<typename T>
 T attenuationFactor(V3<T> abc, T d)
 {
-    const T denom = abc.x + d * (abc.y + abc.z * d);
-    const T maxAtt = T(1e12);
+    T denom = abc.x;
+    if (abc.y > T(0))
+        denom += abc.y * d;
+    if (abc.z > T(0))
+        denom += abc.z * d * d;
+    const T maxAtt = T(kMaxAttenuation);
     if (!(denom > T(1) / maxAtt))
         return maxAtt;
     return T(1) / denom;
 }
 
 /// f_spot of CONTRACT §1: 1 for a 180° spot; else 0 outside the cone (cosγ < cos cutoff),
-/// max(cosγ, 0)^exponent inside, with cosγ = (−l)·s.
+/// max(cosγ, 0)^exponent inside, with cosγ = (−l)·s. A cone with no axis (s = 0) or an
+/// undefined l (l = 0, light at p) gives 0.
+/// The inside test is done on chords, not cosines: with u = −l, cosγ < cos θ is the same as
+/// |u − s|² > 4 sin²(θ/2) (θ ≤ 90°) and as |u + s|² < 4 cos²(θ/2) (θ > 90°); both sides stay
+/// well-conditioned near the axis, where cosines of small angles all round to 1 in float.
 template<typename T>
 T spotFactor(const LightT<T> &light, V3<T> l)
 {
     if (!light.isCone)
         return T(1);
-    const T cosGamma = glm::dot(-l, light.s);
-    if (cosGamma < light.cosCutoff)
+    const V3<T> u = -l;
+    if (glm::dot(light.s, light.s) == T(0) || glm::dot(u, u) == T(0))
         return T(0);
-    return powContract(std::max(cosGamma, T(0)), light.exponent);
+    const bool outside = light.coneWide ? glm::dot(u + light.s, u + light.s) < light.coneChord2
+                                        : glm::dot(u - light.s, u - light.s) > light.coneChord2;
+    if (outside)
+        return T(0);
+    return powContract(std::max(glm::dot(u, light.s), T(0)), light.exponent);
 }
 
 /// What one light contributes at point p with unit normal n (already flipped towards v) and
-/// unit view vector v:
+/// unit view vector v (v = 0, the eye at p, leaves the specular term undefined: it is 0):
 ///   ambient:  ka ⊙ I
 ///   others:   f_att · f_spot · ( kd ⊙ I · max(n·l, 0) + [n·l > 0] · ks ⊙ I · max(r·v, 0)^alpha )
 /// with r = 2(n·l)n − l (Phong) or, for Blinn-Phong, max(n·h, 0)^alpha, h = normalize(l + v).
@@ -140,6 +166,8 @@ Terms<T> shadeLight(const MaterialT<T> &m, const LightT<T> &light, V3<T> p, V3<T
         return t;  // light behind the surface or outside the cone: no diffuse, no specular
     const T scale = fatt * fspot;
     t.diffuse = scale * (m.kd * light.I * nl);
+    if (v == V3<T>(T(0)))
+        return t;
     T specAngle;
     if (reflection == Reflection::Phong) {
         const V3<T> r = T(2) * nl * n - l;
@@ -193,7 +221,12 @@ LightT<T> toEval(const Light &l)
     e.s = V3<T>(safeNormalize(l.direction));
     e.attenuation = V3<T>(l.attenuation);
     e.isCone = l.type == LightType::Spot && l.cutoffDeg < 180.0;
-    e.cosCutoff = T(std::cos(glm::radians(std::clamp(l.cutoffDeg, 0.0, 180.0))));
+    const double cutoffDeg = std::clamp(l.cutoffDeg, 0.0, 180.0);
+    const double theta = glm::radians(cutoffDeg);
+    e.cosCutoff = T(std::cos(theta));
+    e.coneWide = cutoffDeg > 90.0;
+    e.coneChord2 = T(e.coneWide ? 4.0 * std::pow(std::cos(0.5 * theta), 2)
+                                : 4.0 * std::pow(std::sin(0.5 * theta), 2));
     e.exponent = T(l.exponent);
     return e;
 }
