@@ -55,7 +55,7 @@ test: build
 	else cd $(BUILD_DIR) && $(XVFB) ctest --output-on-failure -j2; fi
 
 bench: build
-	bash docs/bench.sh $(BUILD_DIR)
+	bash app/bench/run-benchmarks.sh $(BUILD_DIR)
 
 asan:
 	$(MAKE) test BUILD_DIR=build-asan CMAKE_FLAGS="-DPHONG_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo"
