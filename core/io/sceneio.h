@@ -4,6 +4,8 @@
 #include "core/io/error.h"
 #include "core/model/scene.h"
 
+#include <functional>
+#include <optional>
 #include <string>
 
 namespace core {
@@ -18,10 +20,26 @@ inline constexpr size_t kMaxSceneFileBytes = 64u * 1024u * 1024u;
 Result<Scene> parseScene(const std::string &text, const std::string &fileLabel = "");
 /// Reads and parses a scene file (missing, directory, empty, too large, binary: an Error).
 Result<Scene> readSceneFile(const std::string &path);
+
+/// Resolves a string material that is not in the built-in library (e.g. a saved preset of
+/// the user's); nullopt when unknown. The built-in library is always asked first.
+using MaterialResolver = std::function<std::optional<Material>(const std::string &name)>;
+/// parseScene / readSceneFile that also look string materials up through `resolver`.
+Result<Scene> parseScene(const std::string &text, const std::string &fileLabel,
+                         const MaterialResolver &resolver);
+Result<Scene> readSceneFile(const std::string &path, const MaterialResolver &resolver);
+
+/// Checks a scene value against every value rule of CONTRACT §2 (finite numbers, ranges,
+/// non-zero directions, camera). The Error has the JSON path the value would have in a file.
+Result<bool> validateScene(const Scene &scene);
+
+/// The path of a `{"file": …}` geometry as a program opens it: `relative` resolved against the
+/// folder of `sceneFile` (absolute paths and an empty `sceneFile` leave it unchanged).
+std::string resolveScenePath(const std::string &sceneFile, const std::string &relative);
 /// The scene as v1 JSON (2-space indent, trailing newline); parseScene(writeScene(s)) == s.
 std::string writeScene(const Scene &scene);
-/// Writes atomically (temporary file in the same folder, then rename); the old file stays
-/// intact on any failure.
+/// Validates (validateScene), then writes atomically (temporary file in the same folder, then
+/// rename); the old file stays intact on any failure.
 Result<bool> saveSceneFile(const Scene &scene, const std::string &path);
 
 /// Writes `bytes` to `path` atomically: a temporary file beside it, fsync, rename.

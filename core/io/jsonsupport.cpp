@@ -1,0 +1,636 @@
+#include "core/io/jsonsupport.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <optional>
+
+namespace core::jsonio {
+
+namespace {
+
+[[noreturn]] void fail(const std::string &where, std::string reason)
+{
+    throw JsonReadError{where, std::move(reason)};
+}
+
+/// One pass over the raw bytes before nlohmann sees them: rejects invalid UTF-8 (anywhere, so
+/// that the error has a line and column even outside strings) and nesting deeper than
+/// kMaxJsonDepth, at the byte where it happens. Returns the offending offset and reason.
+std::optional<std::pair<size_t, std::string>> prescan(std::string_view text)
+{
+    const size_t n = text.size();
+    int depth = 0;
+    bool inString = false;
+    size_t i = 0;
+    while (i < n) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        if (c < 0x80) {
+            if (inString) {
+                if (c == '\\' && i + 1 < n && static_cast<unsigned char>(text[i + 1]) < 0x80) {
+                    i += 2;  // an escaped quote must not end the string
+                    continue;
+                }
+                if (c == '"')
+                    inString = false;
+            } else if (c == '"') {
+                inString = true;
+            } else if (c == '[' || c == '{') {
+                if (++depth > kMaxJsonDepth)
+                    return std::pair{i, "nesting is deeper than " + std::to_string(kMaxJsonDepth)
+                                            + " levels"};
+            } else if (c == ']' || c == '}') {
+                --depth;  // unbalanced input is the parser's to report
+            }
+            ++i;
+            continue;
+        }
+        // Multi-byte sequence: RFC 3629 (no overlongs, no surrogates, ≤ U+10FFFF).
+        size_t len = 0;
+        unsigned char lo = 0x80, hi = 0xBF;
+        if (c >= 0xC2 && c <= 0xDF) {
+            len = 2;
+        } else if (c >= 0xE0 && c <= 0xEF) {
+            len = 3;
+            if (c == 0xE0)
+                lo = 0xA0;
+            if (c == 0xED)
+                hi = 0x9F;
+        } else if (c >= 0xF0 && c <= 0xF4) {
+            len = 4;
+            if (c == 0xF0)
+                lo = 0x90;
+            if (c == 0xF4)
+                hi = 0x8F;
+        }
+        bool ok = len != 0 && i + len <= n;
+        for (size_t k = 1; ok && k < len; ++k) {
+            const auto b = static_cast<unsigned char>(text[i + k]);
+            ok = k == 1 ? (b >= lo && b <= hi) : (b >= 0x80 && b <= 0xBF);
+        }
+        if (!ok) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "0x%02x", c);
+            return std::pair{i, std::string("invalid UTF-8 (byte ") + buf + ")"};
+        }
+        i += len;
+    }
+    return std::nullopt;
+}
+
+/// nlohmann's message without its "[json.exception…] parse error at line…: " prefix and its
+/// "; last read: '…'" echo (the position is reported separately, from the byte offset).
+std::string cleanParseReason(const std::string &what)
+{
+    std::string s = what;
+    if (const size_t col = s.find("column "); col != std::string::npos) {
+        if (const size_t colon = s.find(": ", col); colon != std::string::npos)
+            s = s.substr(colon + 2);
+    } else if (const size_t bracket = s.find("] "); bracket != std::string::npos) {
+        s = s.substr(bracket + 2);
+    }
+    if (const size_t lr = s.find("; last read: "); lr != std::string::npos) {
+        const size_t next = s.find("; expected", lr + 1);
+        s.erase(lr, next == std::string::npos ? std::string::npos : next - lr);
+    }
+    return s;
+}
+
+/// A DOM-building SAX handler. Unlike nlohmann's own DOM parser it keeps the byte position of a
+/// number overflow (1e999) and rejects duplicate keys, naming their JSON path.
+class StrictDomBuilder final : public nlohmann::json_sax<Json>
+{
+public:
+    explicit StrictDomBuilder(Json &root) : m_root(root) {}
+
+    bool null() override { return add(Json(nullptr)); }
+    bool boolean(bool v) override { return add(Json(v)); }
+    bool number_integer(number_integer_t v) override { return add(Json(v)); }
+    bool number_unsigned(number_unsigned_t v) override { return add(Json(v)); }
+    bool number_float(number_float_t v, const string_t &) override { return add(Json(v)); }
+    bool string(string_t &v) override { return add(Json(std::move(v))); }
+    bool binary(binary_t &v) override { return add(Json::binary(std::move(v))); }
+    bool start_object(std::size_t) override { return open(Json::object()); }
+    bool start_array(std::size_t) override { return open(Json::array()); }
+    bool end_object() override { return close(); }
+    bool end_array() override { return close(); }
+
+    bool key(string_t &k) override
+    {
+        Frame &top = m_stack.back();
+        if (top.value->contains(k)) {
+            m_duplicatePath = childPath(top.path, k);
+            return false;
+        }
+        top.key = std::move(k);
+        return true;
+    }
+
+    bool parse_error(std::size_t position, const std::string &lastToken,
+                     const nlohmann::json::exception &ex) override
+    {
+        m_errorPosition = position;
+        m_errorToken = lastToken;
+        m_errorId = ex.id;
+        m_errorWhat = ex.what();
+        return false;
+    }
+
+    std::string m_duplicatePath;
+    size_t m_errorPosition = 0;
+    std::string m_errorToken;
+    int m_errorId = 0;
+    std::string m_errorWhat;
+
+private:
+    struct Frame
+    {
+        Json *value;
+        std::string path;
+        std::string key;
+    };
+
+    /// Places `v` into the current container; returns where it now lives and its path.
+    std::pair<Json *, std::string> place(Json &&v)
+    {
+        if (m_stack.empty()) {
+            m_root = std::move(v);
+            return {&m_root, std::string()};
+        }
+        Frame &top = m_stack.back();
+        if (top.value->is_array()) {
+            top.value->push_back(std::move(v));
+            return {&top.value->back(), indexPath(top.path, top.value->size() - 1)};
+        }
+        Json &slot = (*top.value)[top.key];
+        slot = std::move(v);
+        return {&slot, childPath(top.path, top.key)};
+    }
+    bool add(Json &&v)
+    {
+        place(std::move(v));
+        return true;
+    }
+    bool open(Json &&container)
+    {
+        auto [where, path] = place(std::move(container));
+        m_stack.push_back(Frame{where, std::move(path), std::string()});
+        return true;
+    }
+    bool close()
+    {
+        m_stack.pop_back();
+        return true;
+    }
+
+    Json &m_root;
+    std::vector<Frame> m_stack;
+};
+
+bool allFinite(const Vec3 &v)
+{
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+void checkFinite(double x, const std::string &path)
+{
+    if (!std::isfinite(x))
+        fail(path, "must be finite");
+}
+
+void checkFinite(const Vec3 &v, const std::string &path)
+{
+    if (!allFinite(v))
+        fail(path, "must be finite");
+}
+
+void checkNonNegative(const Vec3 &v, const std::string &path)
+{
+    checkFinite(v, path);
+    if (v.x < 0.0 || v.y < 0.0 || v.z < 0.0)
+        fail(path, "must not be negative");
+}
+
+void checkNonZeroLength(const Vec3 &v, const std::string &path)
+{
+    checkFinite(v, path);
+    if (glm::length(v) == 0.0)
+        fail(path, "must not be zero-length");
+}
+
+LightType parseLightType(const std::string &s, const std::string &path)
+{
+    if (s == "ambient")
+        return LightType::Ambient;
+    if (s == "point")
+        return LightType::Point;
+    if (s == "directional")
+        return LightType::Directional;
+    if (s == "spot")
+        return LightType::Spot;
+    fail(path, "unknown light type \"" + s
+                   + "\" (expected \"ambient\", \"point\", \"directional\" or \"spot\")");
+}
+
+} // namespace
+
+std::string lineColumn(std::string_view text, size_t offset)
+{
+    offset = std::min(offset, text.size());
+    size_t line = 1, column = 1;
+    for (size_t i = 0; i < offset; ++i) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        if (c == '\n') {
+            ++line;
+            column = 1;
+        } else if ((c & 0xC0) != 0x80) {  // continuation bytes belong to the previous column
+            ++column;
+        }
+    }
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+Result<Json> parseJsonText(const std::string &text, const std::string &fileLabel)
+{
+    if (auto bad = prescan(text))
+        return Error{fileLabel, lineColumn(text, bad->first), bad->second};
+
+    Json root;
+    StrictDomBuilder builder(root);
+    const bool ok = Json::sax_parse(text, &builder, Json::input_format_t::json, /*strict=*/true);
+    if (ok)
+        return root;
+    if (!builder.m_duplicatePath.empty())
+        return Error{fileLabel, builder.m_duplicatePath, "duplicate key"};
+    // nlohmann's position is the count of characters read, i.e. the 1-based offset of the last
+    // one; a number overflow is reported at the start of the number.
+    size_t offset = builder.m_errorPosition == 0 ? 0 : builder.m_errorPosition - 1;
+    std::string reason = cleanParseReason(builder.m_errorWhat);
+    if (builder.m_errorId == 406) {
+        offset = builder.m_errorPosition >= builder.m_errorToken.size()
+                     ? builder.m_errorPosition - builder.m_errorToken.size()
+                     : 0;
+        reason = "number " + builder.m_errorToken + " is out of range of a double";
+    }
+    return Error{fileLabel, lineColumn(text, offset), reason};
+}
+
+std::string errnoText(int err)
+{
+    std::string s = std::strerror(err);
+    if (!s.empty() && s[0] >= 'A' && s[0] <= 'Z' && !(s.size() > 1 && s[1] >= 'A' && s[1] <= 'Z'))
+        s[0] = static_cast<char>(s[0] - 'A' + 'a');
+    return s;
+}
+
+Result<std::string> readTextFile(const std::string &path, size_t maxBytes)
+{
+    // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer forever.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+    if (fd < 0)
+        return Error{path, "", "cannot open: " + errnoText(errno)};
+    struct Closer
+    {
+        int fd;
+        ~Closer() { ::close(fd); }
+    } closer{fd};
+
+    struct stat st {};
+    if (::fstat(fd, &st) != 0)
+        return Error{path, "", "cannot read: " + errnoText(errno)};
+    if (S_ISDIR(st.st_mode))
+        return Error{path, "", "is a directory, not a file"};
+    if (!S_ISREG(st.st_mode))
+        return Error{path, "", "is not a regular file"};
+    const std::string limit = std::to_string(maxBytes) + " bytes";
+    if (static_cast<unsigned long long>(st.st_size) > maxBytes)
+        return Error{path, "", "is too large (" + std::to_string(st.st_size)
+                                   + " bytes; the limit is " + limit + ")"};
+
+    std::string text;
+    text.resize(static_cast<size_t>(st.st_size));
+    size_t got = 0;
+    for (;;) {
+        if (got == text.size()) {
+            if (text.size() > maxBytes)
+                return Error{path, "", "is too large (the limit is " + limit + ")"};
+            text.resize(text.size() + 4096);  // the file grew since fstat
+        }
+        const ssize_t r = ::read(fd, text.data() + got, text.size() - got);
+        if (r < 0) {
+            if (errno == EINTR)
+                continue;
+            return Error{path, "", "cannot read: " + errnoText(errno)};
+        }
+        if (r == 0)
+            break;
+        got += static_cast<size_t>(r);
+    }
+    text.resize(got);
+    if (text.size() > maxBytes)
+        return Error{path, "", "is too large (the limit is " + limit + ")"};
+    if (text.empty())
+        return Error{path, "", "is empty"};
+    if (text.find('\0') != std::string::npos)
+        return Error{path, "", "is a binary file, not JSON text (it contains NUL bytes)"};
+    return text;
+}
+
+std::string childPath(const std::string &path, std::string_view key)
+{
+    return path.empty() ? std::string(key) : path + "." + std::string(key);
+}
+
+std::string indexPath(const std::string &path, size_t index)
+{
+    return path + "[" + std::to_string(index) + "]";
+}
+
+void expectObject(const Json &j, const std::string &path)
+{
+    if (!j.is_object())
+        fail(path, "must be an object");
+}
+
+const Json *member(const Json &obj, std::string_view key)
+{
+    const auto it = obj.find(key);
+    return it == obj.end() ? nullptr : &*it;
+}
+
+const Json &required(const Json &obj, std::string_view key, const std::string &path)
+{
+    const Json *m = member(obj, key);
+    if (!m)
+        fail(childPath(path, key), "is required");
+    return *m;
+}
+
+double readNumber(const Json &j, const std::string &path)
+{
+    if (!j.is_number())
+        fail(path, "must be a number");
+    const double x = j.get<double>();
+    checkFinite(x, path);
+    return x;
+}
+
+long long readInteger(const Json &j, const std::string &path, long long lo, long long hi)
+{
+    const std::string range = "must be within [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    if (j.is_number_unsigned()) {
+        const auto u = j.get<unsigned long long>();
+        if (u > static_cast<unsigned long long>(hi))
+            fail(path, range);
+        return static_cast<long long>(u);
+    }
+    long long v = 0;
+    if (j.is_number_integer()) {
+        v = j.get<long long>();
+    } else if (j.is_number_float()) {
+        const double d = j.get<double>();
+        if (!std::isfinite(d) || d != std::floor(d))
+            fail(path, "must be an integer");
+        if (d < static_cast<double>(lo) || d > static_cast<double>(hi))
+            fail(path, range);
+        v = static_cast<long long>(d);
+    } else {
+        fail(path, "must be an integer");
+    }
+    if (v < lo || v > hi)
+        fail(path, range);
+    return v;
+}
+
+bool readBool(const Json &j, const std::string &path)
+{
+    if (!j.is_boolean())
+        fail(path, "must be true or false");
+    return j.get<bool>();
+}
+
+std::string readString(const Json &j, const std::string &path)
+{
+    if (!j.is_string())
+        fail(path, "must be a string");
+    return j.get<std::string>();
+}
+
+Vec3 readVec3(const Json &j, const std::string &path)
+{
+    if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number()
+        || !j[2].is_number())
+        fail(path, "must be an array of 3 numbers");
+    const Vec3 v(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
+    checkFinite(v, path);
+    return v;
+}
+
+void checkHeader(const Json &root, std::string_view format, int maxVersion)
+{
+    const std::string f = readString(required(root, "format", ""), "format");
+    if (f != format)
+        fail("format", "unknown format \"" + f + "\" (expected \"" + std::string(format) + "\")");
+    const Json &vj = required(root, "version", "");
+    if (!vj.is_number())
+        fail("version", "must be an integer");
+    if (vj.is_number_float() && vj.get<double>() != std::floor(vj.get<double>()))
+        fail("version", "must be an integer");
+    const double v = vj.get<double>();
+    if (v < 1.0)
+        fail("version", "must be at least 1");
+    if (v > maxVersion) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.0f", v);
+        fail("version", std::string("version ") + buf + " is newer than this program reads ("
+                            + std::to_string(maxVersion) + ")");
+    }
+}
+
+Material readMaterial(const Json &j, const std::string &path)
+{
+    expectObject(j, path);
+    Material m;
+    if (const Json *name = member(j, "name"))
+        m.name = readString(*name, childPath(path, "name"));
+    m.ka = readVec3(required(j, "ka", path), childPath(path, "ka"));
+    m.kd = readVec3(required(j, "kd", path), childPath(path, "kd"));
+    m.ks = readVec3(required(j, "ks", path), childPath(path, "ks"));
+    m.shininess = readNumber(required(j, "shininess", path), childPath(path, "shininess"));
+    validateMaterial(m, path);
+    return m;
+}
+
+Light readLight(const Json &j, const std::string &path)
+{
+    expectObject(j, path);
+    Light l;
+    const std::string typePath = childPath(path, "type");
+    l.type = parseLightType(readString(required(j, "type", path), typePath), typePath);
+    const bool positioned = l.type == LightType::Point || l.type == LightType::Spot;
+    const bool aimed = l.type == LightType::Directional || l.type == LightType::Spot;
+
+    if (const Json *v = member(j, "name"))
+        l.name = readString(*v, childPath(path, "name"));
+    if (const Json *v = member(j, "enabled"))
+        l.enabled = readBool(*v, childPath(path, "enabled"));
+    l.intensity = readVec3(required(j, "intensity", path), childPath(path, "intensity"));
+
+    // Fields the type uses are required (or defaulted per the contract); fields it does not use
+    // are still read when present, so an editor that switched a light's type loses nothing.
+    auto vec = [&](const char *key, bool need, Vec3 &out) {
+        const Json *v = need ? &required(j, key, path) : member(j, key);
+        if (v)
+            out = readVec3(*v, childPath(path, key));
+    };
+    auto num = [&](const char *key, bool need, double &out) {
+        const Json *v = need ? &required(j, key, path) : member(j, key);
+        if (v)
+            out = readNumber(*v, childPath(path, key));
+    };
+    vec("position", positioned, l.position);
+    vec("direction", aimed, l.direction);
+    vec("attenuation", false, l.attenuation);
+    num("cutoffDeg", l.type == LightType::Spot, l.cutoffDeg);
+    num("exponent", false, l.exponent);
+    validateLight(l, path);
+    return l;
+}
+
+std::vector<Light> readLights(const Json &j, const std::string &path)
+{
+    if (!j.is_array())
+        fail(path, "must be an array");
+    std::vector<Light> lights;
+    lights.reserve(j.size());
+    for (size_t i = 0; i < j.size(); ++i)
+        lights.push_back(readLight(j[i], indexPath(path, i)));
+    return lights;
+}
+
+void validateMaterial(const Material &m, const std::string &path)
+{
+    checkNonNegative(m.ka, childPath(path, "ka"));
+    checkNonNegative(m.kd, childPath(path, "kd"));
+    checkNonNegative(m.ks, childPath(path, "ks"));
+    checkFinite(m.shininess, childPath(path, "shininess"));
+    if (m.shininess < 0.0)
+        fail(childPath(path, "shininess"), "must not be negative");
+}
+
+void validateLight(const Light &l, const std::string &path)
+{
+    checkNonNegative(l.intensity, childPath(path, "intensity"));
+    checkFinite(l.position, childPath(path, "position"));
+    checkNonZeroLength(l.direction, childPath(path, "direction"));
+    const std::string att = childPath(path, "attenuation");
+    checkNonNegative(l.attenuation, att);
+    if (l.attenuation == Vec3(0.0))
+        fail(att, "must not be all zero");
+    const std::string cutoff = childPath(path, "cutoffDeg");
+    checkFinite(l.cutoffDeg, cutoff);
+    if (l.cutoffDeg < 0.0 || l.cutoffDeg > 180.0)
+        fail(cutoff, "must be within [0, 180]");
+    checkFinite(l.exponent, childPath(path, "exponent"));
+    if (l.exponent < 0.0)
+        fail(childPath(path, "exponent"), "must not be negative");
+}
+
+void validateCamera(const Camera &c, const std::string &path)
+{
+    checkFinite(c.eye, childPath(path, "eye"));
+    checkFinite(c.target, childPath(path, "target"));
+    const std::string up = childPath(path, "up");
+    checkNonZeroLength(c.up, up);
+    const std::string fov = childPath(path, "fovYDeg");
+    checkFinite(c.fovYDeg, fov);
+    if (!(c.fovYDeg > 0.0 && c.fovYDeg < 180.0))
+        fail(fov, "must be within (0, 180)");
+    if (c.eye == c.target)
+        fail(childPath(path, "target"), "must differ from the eye position");
+    // lookAt needs up × (target − eye) ≠ 0; compare the sine of the angle between them with a
+    // tolerance, because nearly parallel vectors give a degenerate (noisy) view basis too.
+    const Vec3 f = c.target - c.eye;
+    const double sine = glm::length(glm::cross(c.up, f)) / (glm::length(c.up) * glm::length(f));
+    if (!(sine > 1e-9))
+        fail(up, "up is parallel to the view direction");
+}
+
+void validateFinite(const Vec3 &v, const std::string &path)
+{
+    checkFinite(v, path);
+}
+
+OrderedJson numberJson(double x)
+{
+    if (std::isfinite(x) && x == std::floor(x) && std::fabs(x) < 9007199254740992.0
+        && !(x == 0.0 && std::signbit(x)))
+        return OrderedJson(static_cast<long long>(x));
+    return OrderedJson(x);
+}
+
+OrderedJson vec3Json(const Vec3 &v)
+{
+    return OrderedJson::array({numberJson(v.x), numberJson(v.y), numberJson(v.z)});
+}
+
+OrderedJson materialJson(const Material &m)
+{
+    OrderedJson j = OrderedJson::object();
+    j["name"] = m.name;
+    j["ka"] = vec3Json(m.ka);
+    j["kd"] = vec3Json(m.kd);
+    j["ks"] = vec3Json(m.ks);
+    j["shininess"] = numberJson(m.shininess);
+    return j;
+}
+
+std::string_view lightTypeName(LightType t)
+{
+    switch (t) {
+    case LightType::Ambient: return "ambient";
+    case LightType::Point: return "point";
+    case LightType::Directional: return "directional";
+    case LightType::Spot: return "spot";
+    }
+    return "point";
+}
+
+OrderedJson lightJson(const Light &l)
+{
+    const Light defaults;
+    const bool positioned = l.type == LightType::Point || l.type == LightType::Spot;
+    const bool aimed = l.type == LightType::Directional || l.type == LightType::Spot;
+    OrderedJson j = OrderedJson::object();
+    j["type"] = std::string(lightTypeName(l.type));
+    if (!l.name.empty())
+        j["name"] = l.name;
+    j["enabled"] = l.enabled;
+    j["intensity"] = vec3Json(l.intensity);
+    // What the type uses is always written; what it ignores only when it differs from the
+    // default, so that the round trip is exact without cluttering ambient lights.
+    if (positioned || l.position != defaults.position)
+        j["position"] = vec3Json(l.position);
+    if (aimed || l.direction != defaults.direction)
+        j["direction"] = vec3Json(l.direction);
+    if (l.type == LightType::Spot || l.cutoffDeg != defaults.cutoffDeg)
+        j["cutoffDeg"] = numberJson(l.cutoffDeg);
+    if (l.type == LightType::Spot || l.exponent != defaults.exponent)
+        j["exponent"] = numberJson(l.exponent);
+    if (positioned || l.attenuation != defaults.attenuation)
+        j["attenuation"] = vec3Json(l.attenuation);
+    return j;
+}
+
+std::string dumpDocument(const OrderedJson &doc)
+{
+    // error_handler replace: a string that is not UTF-8 (only possible from a caller's value)
+    // is written with U+FFFD instead of throwing.
+    return doc.dump(2, ' ', false, OrderedJson::error_handler_t::replace) + "\n";
+}
+
+} // namespace core::jsonio
