@@ -308,10 +308,10 @@ int run(int argc, char **argv)
             const std::string where = opt.scenePath + ": objects[" + std::to_string(i) + "].geometry.file: ";
 #ifdef PHONG_HAVE_MODEL_IMPORT
             const std::string path = !g.file.empty() && g.file[0] == '/' ? g.file : sceneDir + "/" + g.file;
-            core::Result<core::Mesh> mesh = core::importModel(path);
-            if (!mesh)
-                return inputError(where + mesh.error().message());
-            meshes[i] = std::move(mesh).value();
+            core::Result<core::ImportedModel> model = core::importModel(path);
+            if (!model)
+                return inputError(where + model.error().message());
+            meshes[i] = std::move(model.value().mesh);
 #else
             return inputError(where + "model import not available");
 #endif
