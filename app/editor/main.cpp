@@ -1,0 +1,191 @@
+// phong-editor [SCENE.json]
+// phong-editor SCENE.json --screenshot OUT.png [--size WxH] [--samples N]
+// The screenshot path opens the real window, then renders through the viewport's own export
+// path (GlRenderer::renderToImage), so it gives the same image as `phong-render --backend gl`.
+#include "core/io/sceneio.h"
+#include "ui/document.h"
+#include "ui/mainwindow.h"
+#include "ui/objectmeshes.h"
+#include "ui/viewport.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDeadlineTimer>
+#include <QFileInfo>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QRegularExpression>
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitBadInput = 2;
+constexpr int kExitNoContext = 3;
+constexpr int kMaxImageSide = 16384;
+
+int fail(int status, const QString &line)
+{
+    std::fprintf(stderr, "phong-editor: %s\n", qPrintable(line));
+    return status;
+}
+
+bool parseSize(const QString &text, int &w, int &h)
+{
+    static const QRegularExpression re(QStringLiteral("^(\\d{1,5})x(\\d{1,5})$"));
+    const QRegularExpressionMatch m = re.match(text);
+    if (!m.hasMatch())
+        return false;
+    w = m.captured(1).toInt();
+    h = m.captured(2).toInt();
+    return w > 0 && h > 0 && w <= kMaxImageSide && h <= kMaxImageSide;
+}
+
+// Qt's xcb platform aborts the process when it cannot reach a display; say so instead.
+bool displayAvailable()
+{
+    const QByteArray platform = qgetenv("QT_QPA_PLATFORM");
+    if (!platform.isEmpty() && !platform.startsWith("xcb"))
+        return true;  // the user chose another platform; let Qt try it
+    return !qEnvironmentVariableIsEmpty("DISPLAY");
+}
+
+// Can this platform give an OpenGL 3.3 core context? (Qt's offscreen platform cannot.)
+bool canMakeGlContext(QString &why)
+{
+    QOpenGLContext ctx;
+    ctx.setFormat(ui::Viewport::requestedFormat());
+    if (!ctx.create()) {
+        why = QStringLiteral("cannot create an OpenGL context");
+        return false;
+    }
+    if (ctx.isOpenGLES() || ctx.format().version() < qMakePair(3, 3)) {
+        why = QStringLiteral("OpenGL %1.%2 only, 3.3 core needed").arg(ctx.format().majorVersion()).arg(ctx.format().minorVersion());
+        return false;
+    }
+    QOffscreenSurface surface;
+    surface.setFormat(ctx.format());
+    surface.create();
+    if (!ctx.makeCurrent(&surface)) {
+        why = QStringLiteral("cannot make an OpenGL context current");
+        return false;
+    }
+    ctx.doneCurrent();
+    return true;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    QCoreApplication::setApplicationName(QStringLiteral("phong-editor"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(PHONG_VERSION));
+
+    QStringList args;
+    for (int i = 0; i < argc; ++i)
+        args << QString::fromLocal8Bit(argv[i]);
+    // Parsed before any QApplication exists so --help, --version and bad input need no display.
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Phong Editor: edit Phong materials and lights on a scene (CONTRACT v1).\n"
+        "With --screenshot, renders the viewport to OUT through the export path and exits."));
+    const QCommandLineOption helpOption = parser.addHelpOption();
+    const QCommandLineOption versionOption = parser.addVersionOption();
+    const QCommandLineOption screenshotOption(QStringLiteral("screenshot"),
+                                              QStringLiteral("Render the viewport to <OUT> (PNG, JPEG) and exit."),
+                                              QStringLiteral("OUT"));
+    const QCommandLineOption sizeOption(QStringLiteral("size"),
+                                        QStringLiteral("Screenshot size, default the viewport's size."),
+                                        QStringLiteral("WxH"));
+    const QCommandLineOption samplesOption(QStringLiteral("samples"),
+                                           QStringLiteral("Multisampling samples per pixel (default 1)."),
+                                           QStringLiteral("N"), QStringLiteral("1"));
+    parser.addOptions({screenshotOption, sizeOption, samplesOption});
+    parser.addPositionalArgument(QStringLiteral("SCENE.json"), QStringLiteral("Scene file to open."), QStringLiteral("[SCENE.json]"));
+
+    if (!parser.parse(args))
+        return fail(kExitBadInput, parser.errorText());
+    if (parser.isSet(helpOption)) {
+        std::fputs(qPrintable(parser.helpText()), stdout);
+        return kExitOk;
+    }
+    if (parser.isSet(versionOption)) {
+        std::printf("phong-editor %s\n", PHONG_VERSION);
+        return kExitOk;
+    }
+    const QStringList positional = parser.positionalArguments();
+    if (positional.size() > 1)
+        return fail(kExitBadInput, QStringLiteral("more than one scene file given"));
+    const bool screenshot = parser.isSet(screenshotOption);
+    const QString outPath = parser.value(screenshotOption);
+    if (screenshot && positional.isEmpty())
+        return fail(kExitBadInput, QStringLiteral("--screenshot needs a scene file"));
+    if (!screenshot && (parser.isSet(sizeOption) || parser.isSet(samplesOption)))
+        return fail(kExitBadInput, QStringLiteral("--size and --samples go with --screenshot"));
+    int width = 0, height = 0;
+    if (parser.isSet(sizeOption) && !parseSize(parser.value(sizeOption), width, height))
+        return fail(kExitBadInput, QStringLiteral("--size %1: expected WxH, each 1..%2").arg(parser.value(sizeOption)).arg(kMaxImageSide));
+    bool samplesOk = false;
+    const int samples = parser.value(samplesOption).toInt(&samplesOk);
+    if (!samplesOk || samples < 1 || samples > 64)
+        return fail(kExitBadInput, QStringLiteral("--samples %1: expected a whole number 1..64").arg(parser.value(samplesOption)));
+    if (screenshot) {
+        const QString ext = QFileInfo(outPath).suffix().toLower();
+        if (ext != QLatin1String("png") && ext != QLatin1String("jpg") && ext != QLatin1String("jpeg"))
+            return fail(kExitBadInput, QStringLiteral("%1: unsupported image format '%2' (use .png, .jpg or .jpeg)").arg(outPath, ext));
+    }
+
+    // The scene is read before the window exists: bad input is exit 2 even without a display.
+    core::Scene scene = core::defaultScene();
+    std::vector<core::Mesh> meshes;
+    QString scenePath;
+    if (!positional.isEmpty()) {
+        scenePath = positional.first();
+        const core::Result<core::Scene> read = core::readSceneFile(scenePath.toStdString());
+        if (!read)
+            return fail(kExitBadInput, QString::fromStdString(read.error().message()));
+        scene = read.value();
+        auto loaded = ui::loadObjectMeshes(scene, QFileInfo(scenePath).absolutePath().toStdString());
+        if (!loaded)
+            return fail(kExitBadInput, QString::fromStdString(loaded.error().message()));
+        meshes = std::move(loaded.value());
+    }
+
+    if (!displayAvailable())
+        return fail(kExitNoContext, QStringLiteral("no OpenGL 3.3 context: no display (DISPLAY is not set)"));
+    QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
+    QApplication app(argc, argv);
+    QString why;
+    if (!canMakeGlContext(why))
+        return fail(kExitNoContext, QStringLiteral("no OpenGL 3.3 context: %1").arg(why));
+
+    ui::MainWindow window;
+    window.document()->setScene(scene, scenePath, std::move(meshes));
+    window.show();
+    if (!screenshot)
+        return app.exec();
+
+    // Wait (bounded) until the viewport has made its context, as a user would see the window.
+    ui::Viewport *viewport = window.viewport();
+    const QDeadlineTimer deadline(20000);
+    while (!viewport->glInitializeAttempted() && !deadline.hasExpired())
+        app.processEvents(QEventLoop::AllEvents, 50);
+    if (!viewport->glReady())
+        return fail(kExitNoContext, QStringLiteral("no OpenGL 3.3 context: %1")
+                                        .arg(viewport->glError().isEmpty() ? QStringLiteral("the viewport did not initialize")
+                                                                           : viewport->glError()));
+    if (width == 0) {
+        const qreal dpr = viewport->devicePixelRatioF();
+        width = int(viewport->width() * dpr);
+        height = int(viewport->height() * dpr);
+    }
+    QString error;
+    const core::Image image = viewport->renderToImage(width, height, samples, &error);
+    if (image.empty())
+        return fail(kExitBadInput, QStringLiteral("%1: cannot render: %2").arg(scenePath, error));
+    if (!ui::MainWindow::writeImage(image, outPath, &error))
+        return fail(kExitBadInput, error);
+    return kExitOk;
+}

@@ -1,0 +1,29 @@
+// Vertex stage. The program is "#version 330 core" + core::glslDefines(key) +
+// phongshading.glsl + this file (ui::GlRenderer assembles it).
+// Positions go to clip space through modelViewProjection (multiplied in double on the CPU);
+// world-space position and normal go on to the fragment stage. INTERP_GOURAUD evaluates the
+// equation here, per vertex, and hands the fragment stage the linear (unclamped) colour of
+// the selected term.
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+
+uniform mat4 modelMatrix;
+uniform mat4 modelViewProjection;
+uniform mat3 normalMatrix;
+uniform vec3 eye;
+
+out vec3 worldPosition;
+out vec3 worldNormal;
+#ifdef INTERP_GOURAUD
+out vec3 vertexColor;
+#endif
+
+void main()
+{
+    worldPosition = (modelMatrix * vec4(position, 1.0)).xyz;
+    worldNormal = normalMatrix * normal;
+#ifdef INTERP_GOURAUD
+    vertexColor = selectTerm(shade(worldPosition, worldNormal, eye - worldPosition));
+#endif
+    gl_Position = modelViewProjection * vec4(position, 1.0);
+}

@@ -1,0 +1,229 @@
+// The shading equation of CONTRACT §1 in GLSL: the same functions, names (ka kd ks alpha,
+// l n v r h, I) and term order as core/model/phongshading.h, which is the reference. Included
+// by phong.vert and phong.frag after `#version 330 core` and the variant's #defines
+// (core::glslDefines): NUM_*_LIGHTS size the light arrays and loops; HAS_* and REFLECT_*,
+// TERM_*, ENCODE_SRGB switch features. Lights are summed per type (ambient, point, directional,
+// spot) instead of in file order; addition commutes, so only rounding can differ.
+
+#ifndef NUM_AMBIENT_LIGHTS
+#define NUM_AMBIENT_LIGHTS 0
+#endif
+#ifndef NUM_POINT_LIGHTS
+#define NUM_POINT_LIGHTS 0
+#endif
+#ifndef NUM_DIRECTIONAL_LIGHTS
+#define NUM_DIRECTIONAL_LIGHTS 0
+#endif
+#ifndef NUM_SPOT_LIGHTS
+#define NUM_SPOT_LIGHTS 0
+#endif
+
+// Material (the lecture's names).
+uniform vec3 ka;
+uniform vec3 kd;
+uniform vec3 ks;
+uniform float alpha;
+
+// Lights, one array per type, sized by the variant. Directions are already normalized (s).
+#if NUM_AMBIENT_LIGHTS > 0
+uniform vec3 ambientI[NUM_AMBIENT_LIGHTS];
+#endif
+#if NUM_POINT_LIGHTS > 0
+uniform vec3 pointPosition[NUM_POINT_LIGHTS];
+uniform vec3 pointI[NUM_POINT_LIGHTS];
+uniform vec3 pointAttenuation[NUM_POINT_LIGHTS];
+#endif
+#if NUM_DIRECTIONAL_LIGHTS > 0
+uniform vec3 directionalS[NUM_DIRECTIONAL_LIGHTS];
+uniform vec3 directionalI[NUM_DIRECTIONAL_LIGHTS];
+#endif
+#if NUM_SPOT_LIGHTS > 0
+uniform vec3 spotPosition[NUM_SPOT_LIGHTS];
+uniform vec3 spotS[NUM_SPOT_LIGHTS];
+uniform vec3 spotI[NUM_SPOT_LIGHTS];
+uniform vec3 spotAttenuation[NUM_SPOT_LIGHTS];
+uniform float spotCosCutoff[NUM_SPOT_LIGHTS];
+uniform float spotExponent[NUM_SPOT_LIGHTS];
+uniform int spotIsCone[NUM_SPOT_LIGHTS];  // 0 for a 180° spot (a point light)
+#endif
+
+struct Terms
+{
+    vec3 ambient;
+    vec3 diffuse;
+    vec3 specular;
+};
+
+bool isFiniteFloat(float x)
+{
+    return !isinf(x) && !isnan(x);
+}
+
+// x^a with 0^0 = 1, defined for x >= 0 (negative x -> 0); exp2(a·log2 x) as in the C++.
+float powContract(float x, float a)
+{
+    if (a == 0.0)
+        return 1.0;
+    if (!(x > 0.0))
+        return 0.0;
+    return exp2(a * log2(x));
+}
+
+// normalize(v), or 0 for a zero or non-finite v; scaled by the largest component first so
+// that dot(v, v) cannot overflow or underflow.
+vec3 safeNormalize(vec3 v)
+{
+    float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+    if (!(m > 0.0) || !isFiniteFloat(m))
+        return vec3(0.0);
+    v /= m;
+    return v / sqrt(dot(v, v));
+}
+
+// |v| without overflow of the squares.
+float safeLength(vec3 v)
+{
+    float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+    if (!(m > 0.0))
+        return 0.0;
+    if (!isFiniteFloat(m))
+        return 1.0 / 0.0;
+    v /= m;
+    return m * sqrt(dot(v, v));
+}
+
+// f_att = 1 / (a + b·d + c·d²) as a + d·(b + c·d), capped at 1e12 for a zero denominator.
+float attenuationFactor(vec3 abc, float d)
+{
+    float denom = abc.x + d * (abc.y + abc.z * d);
+    const float maxAtt = 1e12;
+    if (!(denom > 1.0 / maxAtt))
+        return maxAtt;
+    return 1.0 / denom;
+}
+
+// f_spot: 1 for a 180° spot; 0 outside the cone; max(cosγ, 0)^exponent inside, cosγ = (−l)·s.
+float spotFactor(bool isCone, vec3 s, float cosCutoff, float exponent, vec3 l)
+{
+    if (!isCone)
+        return 1.0;
+    float cosGamma = dot(-l, s);
+    if (cosGamma < cosCutoff)
+        return 0.0;
+    return powContract(max(cosGamma, 0.0), exponent);
+}
+
+// The non-ambient part of shadeLight():
+//   f_att · f_spot · ( kd ⊙ I · max(n·l, 0) + [n·l > 0] · ks ⊙ I · max(r·v, 0)^alpha )
+// r = 2(n·l)n − l (Phong) or max(n·h, 0)^alpha with h = normalize(l + v) (Blinn-Phong).
+void shadeDirectLight(inout Terms t, vec3 I, vec3 l, float fatt, float fspot, vec3 n, vec3 v)
+{
+    float nl = dot(n, l);
+    if (!(nl > 0.0) || fspot == 0.0)
+        return;  // light behind the surface or outside the cone: no diffuse, no specular
+    float scale = fatt * fspot;
+    t.diffuse += scale * (kd * I * nl);
+#ifdef HAS_SPECULAR
+#ifdef REFLECT_BLINN_PHONG
+    vec3 h = safeNormalize(l + v);
+    float specAngle = max(dot(n, h), 0.0);
+#else
+    vec3 r = 2.0 * nl * n - l;
+    float specAngle = max(dot(r, v), 0.0);
+#endif
+    t.specular += scale * (ks * I * powContract(specAngle, alpha));
+#endif
+}
+
+// Two-sided lighting: the normal facing the viewer.
+vec3 faceForward(vec3 n, vec3 v)
+{
+    return dot(n, v) < 0.0 ? -n : n;
+}
+
+// The whole equation at p; n and v need not be unit (zero vectors give ambient only).
+Terms shade(vec3 p, vec3 n, vec3 v)
+{
+    v = safeNormalize(v);
+    n = faceForward(safeNormalize(n), v);
+    Terms t = Terms(vec3(0.0), vec3(0.0), vec3(0.0));
+#if NUM_AMBIENT_LIGHTS > 0
+    for (int i = 0; i < NUM_AMBIENT_LIGHTS; ++i)
+        t.ambient += ka * ambientI[i];
+#endif
+#if NUM_POINT_LIGHTS > 0
+    for (int i = 0; i < NUM_POINT_LIGHTS; ++i) {
+        vec3 toLight = pointPosition[i] - p;
+        vec3 l = safeNormalize(toLight);
+#ifdef HAS_ATTENUATION
+        float fatt = attenuationFactor(pointAttenuation[i], safeLength(toLight));
+#else
+        float fatt = 1.0;
+#endif
+        shadeDirectLight(t, pointI[i], l, fatt, 1.0, n, v);
+    }
+#endif
+#if NUM_DIRECTIONAL_LIGHTS > 0
+    for (int i = 0; i < NUM_DIRECTIONAL_LIGHTS; ++i)
+        shadeDirectLight(t, directionalI[i], -directionalS[i], 1.0, 1.0, n, v);
+#endif
+#if NUM_SPOT_LIGHTS > 0
+    for (int i = 0; i < NUM_SPOT_LIGHTS; ++i) {
+        vec3 toLight = spotPosition[i] - p;
+        vec3 l = safeNormalize(toLight);
+#ifdef HAS_ATTENUATION
+        float fatt = attenuationFactor(spotAttenuation[i], safeLength(toLight));
+#else
+        float fatt = 1.0;
+#endif
+#ifdef HAS_SPOT_CONE
+#ifdef HAS_SPOT_EXPONENT
+        float exponent = spotExponent[i];
+#else
+        float exponent = 0.0;
+#endif
+        float fspot = spotFactor(spotIsCone[i] != 0, spotS[i], spotCosCutoff[i], exponent, l);
+#else
+        float fspot = 1.0;
+#endif
+        shadeDirectLight(t, spotI[i], l, fatt, fspot, n, v);
+    }
+#endif
+    return t;
+}
+
+// The term the view shows (absent TERM_* = the combined colour).
+vec3 selectTerm(Terms t)
+{
+#if defined(TERM_AMBIENT)
+    return t.ambient;
+#elif defined(TERM_DIFFUSE)
+    return t.diffuse;
+#elif defined(TERM_SPECULAR)
+    return t.specular;
+#else
+    return t.ambient + t.diffuse + t.specular;
+#endif
+}
+
+// Clamp to [0, 1] with NaN -> 0 (GLSL's clamp() leaves NaN undefined).
+float clamp01(float x)
+{
+    return x > 0.0 ? (x < 1.0 ? x : 1.0) : 0.0;
+}
+
+// The sRGB transfer function (IEC 61966-2-1) for x in [0, 1].
+float srgbEncode(float x)
+{
+    return x <= 0.0031308 ? 12.92 * x : 1.055 * pow(x, 1.0 / 2.4) - 0.055;
+}
+
+// Final pixel value: clamp, then encode per output.encoding.
+vec3 encodeOutput(vec3 c)
+{
+    c = vec3(clamp01(c.r), clamp01(c.g), clamp01(c.b));
+#ifdef ENCODE_SRGB
+    c = vec3(srgbEncode(c.r), srgbEncode(c.g), srgbEncode(c.b));
+#endif
+    return c;
+}

@@ -1,0 +1,467 @@
+#include "ui/glrenderer.h"
+
+#include "core/model/phongshading.h"
+
+#include <QFile>
+#include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
+#include <QOpenGLShaderProgram>
+#include <QOpenGLVersionFunctionsFactory>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace ui {
+
+namespace {
+
+QByteArray readResource(const QString &path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return f.readAll();
+}
+
+std::string builtinMeshKey(const core::Geometry &g)
+{
+    switch (g.kind) {
+    case core::GeometryKind::Sphere: return "sphere:" + std::to_string(std::max(g.segments, 3));
+    case core::GeometryKind::Plane: return "plane";
+    case core::GeometryKind::Cube: return "cube";
+    case core::GeometryKind::File: break;
+    }
+    return {};
+}
+
+// Object-space bounds: builtins are within [-1, 1]³ (the plane is flat in y); a File mesh
+// from its positions. False when there is nothing to bound.
+bool objectBounds(const core::Object &o, const core::Mesh *mesh, glm::dvec3 &lo, glm::dvec3 &hi)
+{
+    switch (o.geometry.kind) {
+    case core::GeometryKind::Sphere:
+    case core::GeometryKind::Cube:
+        lo = glm::dvec3(-1.0);
+        hi = glm::dvec3(1.0);
+        return true;
+    case core::GeometryKind::Plane:
+        lo = glm::dvec3(-1.0, 0.0, -1.0);
+        hi = glm::dvec3(1.0, 0.0, 1.0);
+        return true;
+    case core::GeometryKind::File:
+        if (!mesh || mesh->positions.empty())
+            return false;
+        lo = glm::dvec3(std::numeric_limits<double>::infinity());
+        hi = -lo;
+        for (const glm::vec3 &p : mesh->positions) {
+            lo = glm::min(lo, glm::dvec3(p));
+            hi = glm::max(hi, glm::dvec3(p));
+        }
+        return true;
+    }
+    return false;
+}
+
+glm::vec3 encodedBackground(const core::Scene &scene)
+{
+    return glm::vec3(float(core::encodeChannel(scene.background.r, scene.encoding)),
+                     float(core::encodeChannel(scene.background.g, scene.encoding)),
+                     float(core::encodeChannel(scene.background.b, scene.encoding)));
+}
+
+constexpr GLenum kFloatFormat = GL_RGBA32F;
+
+} // namespace
+
+GlRenderer::GlRenderer() = default;
+GlRenderer::~GlRenderer() = default;
+
+bool GlRenderer::initialize(QString *error)
+{
+    QOpenGLContext *ctx = QOpenGLContext::currentContext();
+    const auto fail = [&](const QString &why) {
+        m_lastError = why;
+        if (error)
+            *error = why;
+        return false;
+    };
+    if (!ctx)
+        return fail(QStringLiteral("no current OpenGL context"));
+    const QSurfaceFormat f = ctx->format();
+    if (ctx->isOpenGLES() || f.version() < qMakePair(3, 3))
+        return fail(QStringLiteral("OpenGL 3.3 core needed, the context has %1.%2")
+                        .arg(f.majorVersion())
+                        .arg(f.minorVersion()));
+    m_gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_3_3_Core>(ctx);
+    if (!m_gl || !m_gl->initializeOpenGLFunctions())
+        return fail(QStringLiteral("the context does not provide the OpenGL 3.3 core functions"));
+    m_rendererName = QString::fromLatin1(reinterpret_cast<const char *>(m_gl->glGetString(GL_RENDERER)));
+    m_initialized = true;
+    return true;
+}
+
+void GlRenderer::setObjectMeshes(std::vector<core::Mesh> meshes)
+{
+    m_objectMeshes = std::move(meshes);
+    m_fileMeshesDirty = true;
+}
+
+QByteArray GlRenderer::shaderSource(const core::VariantKey &key, bool fragmentStage)
+{
+    QByteArray src = "#version 330 core\n";
+    src += QByteArray::fromStdString(core::glslDefines(key));
+    src += "#line 1 1\n";  // errors in the shared file report source string 1
+    src += readResource(QStringLiteral(":/shaders/phongshading.glsl"));
+    src += "\n#line 1 2\n";
+    src += readResource(fragmentStage ? QStringLiteral(":/shaders/phong.frag")
+                                      : QStringLiteral(":/shaders/phong.vert"));
+    return src;
+}
+
+QOpenGLShaderProgram *GlRenderer::programFor(const core::VariantKey &key)
+{
+    const std::string name = key.name();
+    auto it = m_programs.find(name);
+    if (it != m_programs.end())
+        return it->second.get();
+    auto program = std::make_unique<QOpenGLShaderProgram>();
+    const bool ok = program->addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(key, false))
+                    && program->addShaderFromSourceCode(QOpenGLShader::Fragment, shaderSource(key, true))
+                    && program->link();
+    if (!ok) {
+        m_lastError = QStringLiteral("shader variant %1: %2").arg(QString::fromStdString(name), program->log());
+        program.reset();  // cached as null: a broken variant is not recompiled every frame
+    }
+    QOpenGLShaderProgram *p = program.get();
+    m_programs.emplace(name, std::move(program));
+    return p;
+}
+
+GlRenderer::GpuMesh GlRenderer::upload(const core::Mesh &mesh)
+{
+    GpuMesh g;
+    if (mesh.positions.empty() || mesh.indices.empty() || mesh.normals.size() != mesh.positions.size())
+        return g;
+    // Interleaved position, normal.
+    std::vector<float> data;
+    data.reserve(mesh.positions.size() * 6);
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+        const glm::vec3 &p = mesh.positions[i];
+        const glm::vec3 &n = mesh.normals[i];
+        data.insert(data.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
+    }
+    m_gl->glGenVertexArrays(1, &g.vao);
+    m_gl->glBindVertexArray(g.vao);
+    m_gl->glGenBuffers(1, &g.vbo);
+    m_gl->glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+    m_gl->glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+    m_gl->glEnableVertexAttribArray(0);
+    m_gl->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    m_gl->glEnableVertexAttribArray(1);
+    m_gl->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                                reinterpret_cast<const void *>(3 * sizeof(float)));
+    m_gl->glGenBuffers(1, &g.ibo);
+    m_gl->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
+    m_gl->glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)),
+                       mesh.indices.data(), GL_STATIC_DRAW);
+    m_gl->glBindVertexArray(0);
+    g.indexCount = int(mesh.indices.size());
+    return g;
+}
+
+void GlRenderer::freeMesh(GpuMesh &mesh)
+{
+    if (mesh.vao)
+        m_gl->glDeleteVertexArrays(1, &mesh.vao);
+    if (mesh.vbo)
+        m_gl->glDeleteBuffers(1, &mesh.vbo);
+    if (mesh.ibo)
+        m_gl->glDeleteBuffers(1, &mesh.ibo);
+    mesh = {};
+}
+
+const GlRenderer::GpuMesh *GlRenderer::meshFor(size_t objectIndex, const core::Object &object)
+{
+    if (object.geometry.kind == core::GeometryKind::File) {
+        if (m_fileMeshesDirty) {
+            for (auto &entry : m_fileMeshes)
+                freeMesh(entry.second);
+            m_fileMeshes.clear();
+            m_fileMeshesDirty = false;
+        }
+        auto it = m_fileMeshes.find(objectIndex);
+        if (it == m_fileMeshes.end()) {
+            GpuMesh g;
+            if (objectIndex < m_objectMeshes.size())
+                g = upload(m_objectMeshes[objectIndex]);
+            it = m_fileMeshes.emplace(objectIndex, g).first;
+        }
+        return it->second.indexCount > 0 ? &it->second : nullptr;
+    }
+    const std::string key = builtinMeshKey(object.geometry);
+    auto it = m_builtinMeshes.find(key);
+    if (it == m_builtinMeshes.end())
+        it = m_builtinMeshes.emplace(key, upload(core::makeBuiltin(object.geometry))).first;
+    return it->second.indexCount > 0 ? &it->second : nullptr;
+}
+
+ClipPlanes GlRenderer::clipPlanes(const core::Scene &scene, const std::vector<core::Mesh> &meshes)
+{
+    const glm::dmat4 view = core::viewMatrix(scene.camera);
+    double minDepth = std::numeric_limits<double>::infinity();
+    double maxDepth = -minDepth;
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const core::Object &o = scene.objects[i];
+        glm::dvec3 lo, hi;
+        if (!objectBounds(o, i < meshes.size() ? &meshes[i] : nullptr, lo, hi))
+            continue;
+        const glm::dmat4 mv = view * core::modelMatrix(o.transform);
+        for (int c = 0; c < 8; ++c) {
+            const glm::dvec3 corner((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z);
+            const double depth = -(mv * glm::dvec4(corner, 1.0)).z;  // the camera looks along −z
+            minDepth = std::min(minDepth, depth);
+            maxDepth = std::max(maxDepth, depth);
+        }
+    }
+    ClipPlanes planes;
+    if (!(maxDepth > 0.0) || !std::isfinite(maxDepth))
+        return planes;  // nothing in front of the eye
+    planes.zFar = maxDepth * 1.01;
+    planes.zNear = std::max(minDepth * 0.99, planes.zFar * 1e-4);
+    return planes;
+}
+
+void GlRenderer::setLightUniforms(QOpenGLShaderProgram &program, const core::Scene &scene)
+{
+    std::vector<GLfloat> ambientI, pointPos, pointI, pointAtt, dirS, dirI;
+    std::vector<GLfloat> spotPos, spotS, spotI, spotAtt, spotCos, spotExp;
+    std::vector<GLint> spotCone;
+    const auto push = [](std::vector<GLfloat> &v, const glm::vec3 &x) { v.insert(v.end(), {x.x, x.y, x.z}); };
+    // The same conversion as the CPU (core::toEval<float>): s normalized, cos(cutoff).
+    for (const core::LightT<float> &l : core::enabledLights<float>(scene)) {
+        switch (l.type) {
+        case core::LightType::Ambient: push(ambientI, l.I); break;
+        case core::LightType::Point:
+            push(pointPos, l.position);
+            push(pointI, l.I);
+            push(pointAtt, l.attenuation);
+            break;
+        case core::LightType::Directional:
+            push(dirS, l.s);
+            push(dirI, l.I);
+            break;
+        case core::LightType::Spot:
+            push(spotPos, l.position);
+            push(spotS, l.s);
+            push(spotI, l.I);
+            push(spotAtt, l.attenuation);
+            spotCos.push_back(l.cosCutoff);
+            spotExp.push_back(l.exponent);
+            spotCone.push_back(l.isCone ? 1 : 0);
+            break;
+        }
+    }
+    const GLuint id = program.programId();
+    const auto set3 = [&](const char *name, const std::vector<GLfloat> &v) {
+        const GLint loc = m_gl->glGetUniformLocation(id, name);
+        if (loc >= 0 && !v.empty())
+            m_gl->glUniform3fv(loc, GLsizei(v.size() / 3), v.data());
+    };
+    const auto set1 = [&](const char *name, const std::vector<GLfloat> &v) {
+        const GLint loc = m_gl->glGetUniformLocation(id, name);
+        if (loc >= 0 && !v.empty())
+            m_gl->glUniform1fv(loc, GLsizei(v.size()), v.data());
+    };
+    set3("ambientI", ambientI);
+    set3("pointPosition", pointPos);
+    set3("pointI", pointI);
+    set3("pointAttenuation", pointAtt);
+    set3("directionalS", dirS);
+    set3("directionalI", dirI);
+    set3("spotPosition", spotPos);
+    set3("spotS", spotS);
+    set3("spotI", spotI);
+    set3("spotAttenuation", spotAtt);
+    set1("spotCosCutoff", spotCos);
+    set1("spotExponent", spotExp);
+    const GLint coneLoc = m_gl->glGetUniformLocation(id, "spotIsCone");
+    if (coneLoc >= 0 && !spotCone.empty())
+        m_gl->glUniform1iv(coneLoc, GLsizei(spotCone.size()), spotCone.data());
+}
+
+bool GlRenderer::render(const core::Scene &scene, int width, int height, const RenderOptions &options)
+{
+    if (!m_initialized || width <= 0 || height <= 0)
+        return false;
+    m_gl->glViewport(0, 0, width, height);
+    const glm::vec3 bg = encodedBackground(scene);
+    m_gl->glClearColor(bg.r, bg.g, bg.b, 0.0f);
+    m_gl->glClearDepth(1.0);
+    m_gl->glDepthMask(GL_TRUE);
+    m_gl->glDisable(GL_BLEND);
+    m_gl->glDisable(GL_FRAMEBUFFER_SRGB);  // encoding is the shader's job (ENCODE_SRGB)
+    m_gl->glDisable(GL_CULL_FACE);         // two-sided lighting: back faces are drawn too
+    m_gl->glEnable(GL_DEPTH_TEST);
+    m_gl->glDepthFunc(GL_LESS);
+    m_gl->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    if (scene.objects.empty())
+        return true;
+
+    QOpenGLShaderProgram *program = programFor(core::variantKeyFor(scene, options.termView));
+    if (!program)
+        return false;
+    program->bind();
+    setLightUniforms(*program, scene);
+
+    const ClipPlanes planes = clipPlanes(scene, m_objectMeshes);
+    const glm::dmat4 viewProjection =
+        core::projectionMatrix(scene.camera, double(width) / double(height), planes.zNear, planes.zFar)
+        * core::viewMatrix(scene.camera);
+    const glm::vec3 eye(scene.camera.eye);
+    const GLuint id = program->programId();
+    const GLint locModel = m_gl->glGetUniformLocation(id, "modelMatrix");
+    const GLint locMvp = m_gl->glGetUniformLocation(id, "modelViewProjection");
+    const GLint locNormal = m_gl->glGetUniformLocation(id, "normalMatrix");
+    const GLint locEye = m_gl->glGetUniformLocation(id, "eye");
+    const GLint locKa = m_gl->glGetUniformLocation(id, "ka");
+    const GLint locKd = m_gl->glGetUniformLocation(id, "kd");
+    const GLint locKs = m_gl->glGetUniformLocation(id, "ks");
+    const GLint locAlpha = m_gl->glGetUniformLocation(id, "alpha");
+    m_gl->glUniform3fv(locEye, 1, glm::value_ptr(eye));
+
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const core::Object &o = scene.objects[i];
+        const GpuMesh *mesh = meshFor(i, o);
+        if (!mesh)
+            continue;
+        const glm::dmat4 model = core::modelMatrix(o.transform);
+        const glm::mat4 modelF(model);
+        const glm::mat4 mvp(viewProjection * model);  // multiplied in double, then rounded
+        const glm::mat3 normalF(core::normalMatrix(model));
+        const core::MaterialT<float> m = core::toEval<float>(o.material);
+        m_gl->glUniformMatrix4fv(locModel, 1, GL_FALSE, glm::value_ptr(modelF));
+        m_gl->glUniformMatrix4fv(locMvp, 1, GL_FALSE, glm::value_ptr(mvp));
+        m_gl->glUniformMatrix3fv(locNormal, 1, GL_FALSE, glm::value_ptr(normalF));
+        m_gl->glUniform3fv(locKa, 1, glm::value_ptr(m.ka));
+        m_gl->glUniform3fv(locKd, 1, glm::value_ptr(m.kd));
+        m_gl->glUniform3fv(locKs, 1, glm::value_ptr(m.ks));
+        m_gl->glUniform1f(locAlpha, m.alpha);
+        m_gl->glBindVertexArray(mesh->vao);
+        m_gl->glDrawElements(GL_TRIANGLES, mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+    }
+    m_gl->glBindVertexArray(0);
+    program->release();
+    return true;
+}
+
+bool GlRenderer::ensureFramebuffers(int width, int height, int samples)
+{
+    GLint maxSamples = 0;
+    m_gl->glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    samples = samples > 1 ? std::min(samples, int(maxSamples)) : 0;
+    const QSize size(width, height);
+    if (m_renderFbo && m_renderFbo->size() == size && m_fboSamples == samples)
+        return true;
+    m_renderFbo.reset();
+    m_resolveFbo.reset();
+    QOpenGLFramebufferObjectFormat format;
+    format.setAttachment(QOpenGLFramebufferObject::Depth);
+    format.setInternalTextureFormat(kFloatFormat);
+    format.setSamples(samples);
+    m_renderFbo = std::make_unique<QOpenGLFramebufferObject>(size, format);
+    if (!m_renderFbo->isValid()) {
+        m_renderFbo.reset();
+        m_lastError = QStringLiteral("cannot make a %1x%2 float framebuffer with %3 samples")
+                          .arg(width).arg(height).arg(samples);
+        return false;
+    }
+    if (samples > 1) {
+        QOpenGLFramebufferObjectFormat resolveFormat;
+        resolveFormat.setAttachment(QOpenGLFramebufferObject::NoAttachment);
+        resolveFormat.setInternalTextureFormat(kFloatFormat);
+        m_resolveFbo = std::make_unique<QOpenGLFramebufferObject>(size, resolveFormat);
+        if (!m_resolveFbo->isValid()) {
+            m_renderFbo.reset();
+            m_resolveFbo.reset();
+            m_lastError = QStringLiteral("cannot make a %1x%2 float resolve framebuffer").arg(width).arg(height);
+            return false;
+        }
+    }
+    m_fboSamples = samples;
+    return true;
+}
+
+core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int height, int samples,
+                                      const RenderOptions &options)
+{
+    if (!m_initialized) {
+        m_lastError = QStringLiteral("renderer not initialized");
+        return {};
+    }
+    GLint maxSize = 0;
+    m_gl->glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+    if (width <= 0 || height <= 0 || width > maxSize || height > maxSize) {
+        m_lastError = QStringLiteral("image size %1x%2 outside 1..%3").arg(width).arg(height).arg(maxSize);
+        return {};
+    }
+    GLint previousFbo = 0;
+    std::array<GLint, 4> previousViewport{};
+    m_gl->glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previousFbo);
+    m_gl->glGetIntegerv(GL_VIEWPORT, previousViewport.data());
+    const auto restore = [&] {
+        m_gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previousFbo));
+        m_gl->glViewport(previousViewport[0], previousViewport[1], previousViewport[2], previousViewport[3]);
+    };
+
+    if (!ensureFramebuffers(width, height, samples)) {
+        restore();
+        return {};
+    }
+    m_renderFbo->bind();
+    const bool ok = render(scene, width, height, options);
+    QOpenGLFramebufferObject *source = m_renderFbo.get();
+    if (ok && m_resolveFbo) {
+        QOpenGLFramebufferObject::blitFramebuffer(m_resolveFbo.get(), m_renderFbo.get(),
+                                                  GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        source = m_resolveFbo.get();
+    }
+    core::Image image;
+    if (ok) {
+        source->bind();
+        std::vector<float> rows(size_t(width) * size_t(height) * 4);
+        m_gl->glPixelStorei(GL_PACK_ALIGNMENT, 4);
+        m_gl->glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rows.data());
+        image = core::Image(width, height);
+        const size_t rowFloats = size_t(width) * 4;
+        for (int j = 0; j < height; ++j)  // GL's row 0 is the bottom
+            std::copy_n(rows.data() + size_t(height - 1 - j) * rowFloats, rowFloats,
+                        image.rgba.data() + size_t(j) * rowFloats);
+    }
+    restore();
+    return image;
+}
+
+void GlRenderer::releaseResources()
+{
+    if (!m_initialized)
+        return;
+    for (auto &entry : m_builtinMeshes)
+        freeMesh(entry.second);
+    m_builtinMeshes.clear();
+    for (auto &entry : m_fileMeshes)
+        freeMesh(entry.second);
+    m_fileMeshes.clear();
+    m_fileMeshesDirty = false;
+    m_programs.clear();
+    m_renderFbo.reset();
+    m_resolveFbo.reset();
+    m_fboSamples = 0;
+    m_initialized = false;
+    m_gl = nullptr;
+}
+
+} // namespace ui

@@ -1,0 +1,44 @@
+#pragma once
+// The editor window: the viewport in the centre, a "Material" dock for the first object's
+// material, File→Open / Export Image / Quit, and a status bar with the frame time and the
+// GL_RENDERER string. Panels edit the Document; only the viewport talks to GL.
+#include "core/model/image.h"
+
+#include <QMainWindow>
+
+class QLabel;
+
+namespace ui {
+
+class Document;
+class MaterialPanel;
+class Viewport;
+
+class MainWindow : public QMainWindow
+{
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget *parent = nullptr);
+
+    Document *document() const { return m_document; }
+    Viewport *viewport() const { return m_viewport; }
+
+    /// Reads a scene file (core::readSceneFile) into the document. On error the previous scene
+    /// stays and `error` holds the one-line message.
+    bool openScene(const QString &path, QString *error);
+    /// Writes an image atomically (QSaveFile + QImageWriter, format from the extension),
+    /// 8-bit per CONTRACT §1: floor(255·v + 0.5), alpha kept.
+    static bool writeImage(const core::Image &image, const QString &path, QString *error);
+
+private:
+    void openSceneDialog();
+    void exportImageDialog();
+
+    Document *m_document;
+    Viewport *m_viewport;
+    MaterialPanel *m_materialPanel;
+    QLabel *m_frameLabel;
+    QLabel *m_rendererLabel;
+};
+
+} // namespace ui
