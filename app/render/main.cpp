@@ -326,6 +326,10 @@ int run(int argc, char **argv)
     if (image.width != opt.width || image.height != opt.height)
         return inputError(opt.outPath + ": the renderer returned no image of the requested size");
 
+    // The file is opaque: CONTRACT §1 gives uncovered pixels the background colour, and a
+    // viewer would show transparency instead if alpha (the coverage) were kept.
+    for (size_t k = 3; k < image.rgba.size(); k += 4)
+        image.rgba[k] = 1.0f;
     const core::Result<bool> written = core::writeImageFile(image, opt.outPath);
     if (!written)
         return inputError(written.error().message());

@@ -72,10 +72,20 @@ Result<bool> writeImageFile(const Image &image, const std::string &path)
         return Error{path, "", "empty image"};
     if (image.width > INT_MAX / 4 || image.height > 65535)
         return Error{path, "", "image too large"};
-    const std::vector<std::uint8_t> rgba = image.toRgba8();
+    // CONTRACT §1's floor(255·v + 0.5) on the clamped value; for v in [0, 1] the truncation of
+    // a positive number is its floor, which spares a libm call per channel.
+    std::vector<std::uint8_t> rgba(image.rgba.size());
+    for (size_t k = 0; k < rgba.size(); ++k) {
+        const float v = image.rgba[k];
+        const double c = v > 0.0f ? (v < 1.0f ? double(v) : 1.0) : 0.0;
+        rgba[k] = std::uint8_t(255.0 * c + 0.5);
+    }
     std::string bytes;
     int ok = 0;
     if (format == Format::Png) {
+        // stb's lowest effort (its minimum is 5): renders are mostly flat colour, which even the
+        // short match chains compress well, and the default (8) doubled the time of a render.
+        stbi_write_png_compression_level = 5;
         ok = stbi_write_png_to_func(appendBytes, &bytes, image.width, image.height, 4, rgba.data(),
                                     image.width * 4);
     } else {
