@@ -13,3 +13,16 @@ if(PHONG_BUILD_UI)
   target_link_libraries(phong-editor PRIVATE phong_ui)
   target_compile_definitions(phong-editor PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
 endif()
+
+# phong-bench: the speed/accuracy benchmark (docs/performance.md). Qt GUI only paints the plot
+# (QPainter on a QImage); the GL configurations will link phong_ui here.
+if(PHONG_BUILD_UI)
+  add_executable(phong-bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/main.cpp
+                             ${CMAKE_CURRENT_SOURCE_DIR}/bench/tradeoffplot.cpp)
+  target_link_libraries(phong-bench PRIVATE phong_core phong_io phong_cpu Qt6::Gui)
+  target_compile_definitions(phong-bench PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
+endif()
+
+# Float-vs-double measurement of the shading equation at its extremes (docs/numerics.md).
+add_executable(phong-numerics ${CMAKE_CURRENT_SOURCE_DIR}/numerics/main.cpp)
+target_link_libraries(phong-numerics PRIVATE phong_core)
