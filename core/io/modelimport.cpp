@@ -1,0 +1,778 @@
+// The one Assimp adapter of the project: every Assimp call sits in this file (STYLE.md §1).
+#include "core/io/modelimport.h"
+
+#include <assimp/DefaultLogger.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/Logger.hpp>
+#include <assimp/ProgressHandler.hpp>
+#include <assimp/config.h>
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <optional>
+#include <system_error>
+#include <unordered_set>
+
+namespace core {
+
+namespace {
+
+constexpr std::uint64_t kMiB = 1024ull * 1024ull;
+constexpr std::uint64_t kU64Max = std::numeric_limits<std::uint64_t>::max();
+/// How much of a PLY/OFF/STL file is read to check its header (the header must end in it).
+constexpr std::uint64_t kHeaderProbeBytes = 1 * kMiB;
+
+std::uint64_t satMul(std::uint64_t a, std::uint64_t b)
+{
+    if (a != 0 && b > kU64Max / a)
+        return kU64Max;
+    return a * b;
+}
+
+std::uint64_t satAdd(std::uint64_t a, std::uint64_t b)
+{
+    return b > kU64Max - a ? kU64Max : a + b;
+}
+
+std::optional<std::uint64_t> positiveFromEnv(const char *name)
+{
+    const char *text = std::getenv(name);
+    if (!text || !*text)
+        return std::nullopt;
+    std::uint64_t value = 0;
+    const char *end = text + std::strlen(text);
+    auto [ptr, ec] = std::from_chars(text, end, value);
+    if (ec != std::errc() || ptr != end || value == 0)
+        return std::nullopt;
+    return value;
+}
+
+/// "37 bytes", "3 MiB", "600.5 MiB": sizes in the user's terms (MiB unless below one).
+std::string formatBytes(std::uint64_t bytes)
+{
+    char buf[64];
+    if (bytes < kMiB)
+        std::snprintf(buf, sizeof buf, "%llu bytes", static_cast<unsigned long long>(bytes));
+    else if (bytes % kMiB == 0)
+        std::snprintf(buf, sizeof buf, "%llu MiB", static_cast<unsigned long long>(bytes / kMiB));
+    else
+        std::snprintf(buf, sizeof buf, "%.1f MiB", static_cast<double>(bytes) / double(kMiB));
+    return buf;
+}
+
+std::string lowerExtension(const std::string &path)
+{
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Logging: Assimp's default logger is silent, but a process-wide logger is still installed so
+// that nothing ever reaches stdout/stderr and so that errors an importer logs (and then
+// carries on after, e.g. the OFF reader clamping an out-of-range index) can be turned into a
+// failed import. Assimp runs on the calling thread, so a thread_local sink keeps concurrent
+// imports apart.
+
+thread_local std::vector<std::string> *t_loggedErrors = nullptr;
+
+class CapturingLogger final : public Assimp::Logger
+{
+public:
+    CapturingLogger() : Assimp::Logger(Assimp::Logger::NORMAL) {}
+    bool attachStream(Assimp::LogStream *stream, unsigned int) override
+    {
+        delete stream;  // this logger prints nowhere, and owns what it is given
+        return true;
+    }
+    bool detachStream(Assimp::LogStream *, unsigned int) override { return true; }
+
+private:
+    void OnDebug(const char *) override {}
+    void OnVerboseDebug(const char *) override {}
+    void OnInfo(const char *) override {}
+    void OnWarn(const char *) override {}
+    void OnError(const char *message) override
+    {
+        if (t_loggedErrors && t_loggedErrors->size() < 8)
+            t_loggedErrors->emplace_back(message ? message : "");
+    }
+};
+
+void installLogger()
+{
+    static std::once_flag once;
+    std::call_once(once, [] { Assimp::DefaultLogger::set(new CapturingLogger); });
+}
+
+class ErrorCapture
+{
+public:
+    ErrorCapture() { t_loggedErrors = &m_errors; }
+    ~ErrorCapture() { t_loggedErrors = nullptr; }
+    ErrorCapture(const ErrorCapture &) = delete;
+    ErrorCapture &operator=(const ErrorCapture &) = delete;
+    std::vector<std::string> &errors() { return m_errors; }
+
+private:
+    std::vector<std::string> m_errors;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Progress: Assimp's fractions mapped into the window of the current stage, never decreasing.
+// Assimp 5.2.5 ignores the return value of Update() (checked: an import runs to the end when
+// it returns false), so cancelling is honoured by us at each stage boundary.
+
+class ProgressBridge final : public Assimp::ProgressHandler
+{
+public:
+    explicit ProgressBridge(const std::function<bool(float)> &callback) : m_callback(callback) {}
+
+    bool Update(float fraction) override
+    {
+        if (!(fraction >= 0.0f))  // -1 means "unknown"; NaN too
+            fraction = 0.0f;
+        return report(m_lo + std::min(fraction, 1.0f) * (m_hi - m_lo));
+    }
+    void UpdateFileRead(int step, int steps) override
+    {
+        Update(steps > 0 ? float(step) / float(steps) : 1.0f);
+    }
+    void UpdatePostProcess(int step, int steps) override
+    {
+        Update(steps > 0 ? float(step) / float(steps) : 1.0f);
+    }
+
+    void setWindow(float lo, float hi)
+    {
+        m_lo = lo;
+        m_hi = hi;
+    }
+    /// Forwards `fraction` to the caller (clamped to be monotone); false once cancelled.
+    bool report(float fraction)
+    {
+        if (m_cancelled)
+            return false;
+        if (!m_callback)
+            return true;
+        m_last = std::max(m_last, std::clamp(fraction, 0.0f, 1.0f));
+        try {
+            if (!m_callback(m_last))
+                m_cancelled = true;
+        } catch (...) {
+            // Assimp forbids exceptions from a progress handler; a throwing callback cancels.
+            m_cancelled = true;
+        }
+        return !m_cancelled;
+    }
+    bool cancelled() const { return m_cancelled; }
+
+private:
+    const std::function<bool(float)> &m_callback;
+    float m_lo = 0.0f;
+    float m_hi = 1.0f;
+    float m_last = 0.0f;
+    bool m_cancelled = false;
+};
+
+/// Keeps the Importer from deleting our stack-allocated handler: Assimp deletes the handler it
+/// holds when destroyed, but a handler replaced by nullptr stays the caller's.
+class HandlerGuard
+{
+public:
+    HandlerGuard(Assimp::Importer &importer, ProgressBridge &bridge) : m_importer(importer)
+    {
+        m_importer.SetProgressHandler(&bridge);
+    }
+    ~HandlerGuard() { m_importer.SetProgressHandler(nullptr); }
+    HandlerGuard(const HandlerGuard &) = delete;
+    HandlerGuard &operator=(const HandlerGuard &) = delete;
+
+private:
+    Assimp::Importer &m_importer;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Header pre-validation. Assimp 5.2.5's PLY and OFF readers allocate what the header claims
+// before reading a single element (measured: `element vertex 1000000000` in a 200-byte ASCII
+// PLY asks for ~12 GB; the same in binary PLY spins ~30 s before failing). So the counts are
+// checked against the bytes that follow the header first, with a lower bound on the bytes
+// each element needs: binary PLY, the sum of its property sizes (a list at least its count);
+// ASCII PLY and OFF, two bytes per value (a digit and a separator); binary STL, exactly
+// 84 + 50 × triangles bytes. The bound can only reject files that cannot be whole.
+
+std::string readHead(const std::string &path, std::uint64_t fileSize)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::string head(static_cast<size_t>(std::min(fileSize, kHeaderProbeBytes)), '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+    return head;
+}
+
+std::uint64_t plyTypeSize(const std::string &type)
+{
+    if (type == "char" || type == "uchar" || type == "int8" || type == "uint8")
+        return 1;
+    if (type == "short" || type == "ushort" || type == "int16" || type == "uint16")
+        return 2;
+    if (type == "double" || type == "float64")
+        return 8;
+    return 4;  // int, uint, float, int32, uint32, float32 (and unknown names: Assimp fails them)
+}
+
+std::optional<std::string> checkPlyHeader(const std::string &head, std::uint64_t fileSize)
+{
+    struct Element
+    {
+        std::string name;
+        std::uint64_t count = 0;
+        std::uint64_t binaryBytes = 0;  // lower bound per instance, binary
+        std::uint64_t values = 0;       // properties per instance (a list counts one)
+    };
+    std::vector<Element> elements;
+    bool ascii = true;
+    size_t pos = 0;
+    bool first = true;
+    std::optional<size_t> dataStart;
+    while (pos < head.size()) {
+        size_t eol = head.find('\n', pos);
+        if (eol == std::string::npos)
+            break;
+        std::string line = head.substr(pos, eol - pos);
+        pos = eol + 1;
+        if (!line.empty() && line.back() == '\r')
+            line.pop_back();
+        std::vector<std::string> tok;
+        for (size_t i = 0; i < line.size();) {
+            while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i])))
+                ++i;
+            size_t j = i;
+            while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j])))
+                ++j;
+            if (j > i)
+                tok.push_back(line.substr(i, j - i));
+            i = j;
+        }
+        if (first) {
+            if (tok.empty() || tok[0] != "ply")
+                return std::nullopt;  // not PLY after all: Assimp says why
+            first = false;
+            continue;
+        }
+        if (tok.empty())
+            continue;
+        if (tok[0] == "format" && tok.size() >= 2) {
+            ascii = tok[1] == "ascii";
+        } else if (tok[0] == "element" && tok.size() >= 3) {
+            Element e;
+            e.name = tok[1];
+            const std::string &c = tok[2];
+            auto [ptr, ec] = std::from_chars(c.data(), c.data() + c.size(), e.count);
+            if (ec == std::errc::result_out_of_range)
+                e.count = kU64Max;
+            else if (ec != std::errc() || ptr != c.data() + c.size())
+                return "PLY header: element '" + e.name + "' has count '" + c +
+                       "', not a whole number";
+            elements.push_back(e);
+        } else if (tok[0] == "property" && !elements.empty()) {
+            Element &e = elements.back();
+            e.values += 1;
+            if (tok.size() >= 2 && tok[1] == "list")
+                e.binaryBytes += tok.size() >= 3 ? plyTypeSize(tok[2]) : 1;
+            else
+                e.binaryBytes += tok.size() >= 2 ? plyTypeSize(tok[1]) : 1;
+        } else if (tok[0] == "end_header") {
+            dataStart = pos;
+            break;
+        }
+    }
+    if (!dataStart)
+        return head.size() < fileSize ? "PLY header does not end (no end_header) within the "
+                                        "first " + formatBytes(kHeaderProbeBytes)
+                                      : std::string("PLY header has no end_header line");
+    const std::uint64_t available = fileSize - *dataStart;
+    std::uint64_t needed = 0;
+    const Element *largest = nullptr;
+    for (const Element &e : elements) {
+        std::uint64_t per = ascii ? (e.values == 0 ? 1 : 2 * e.values)
+                                  : std::max<std::uint64_t>(e.binaryBytes, 1);
+        needed = satAdd(needed, satMul(e.count, per));
+        if (!largest || e.count > largest->count)
+            largest = &e;
+    }
+    // ASCII: the last value may end the file without a separator.
+    if (needed > (ascii ? satAdd(available, 1) : available) && largest) {
+        return "PLY header claims " + std::to_string(largest->count) + " '" + largest->name +
+               "' elements; all elements need at least " +
+               (needed == kU64Max ? std::string("2^64") : std::to_string(needed)) +
+               " bytes, but only " + std::to_string(available) + " bytes follow the header";
+    }
+    return std::nullopt;
+}
+
+std::optional<std::string> checkOffHeader(const std::string &head, std::uint64_t fileSize)
+{
+    // Follows Assimp's OFF header grammar: comments (#) and blank lines skipped, an optional
+    // [ST][C][N][4][n]OFF keyword, a dimension when 'n' was given, then vertex and face counts.
+    size_t i = 0;
+    auto skip = [&] {
+        for (;;) {
+            while (i < head.size() && std::isspace(static_cast<unsigned char>(head[i])))
+                ++i;
+            if (i < head.size() && head[i] == '#') {
+                while (i < head.size() && head[i] != '\n')
+                    ++i;
+                continue;
+            }
+            return;
+        }
+    };
+    auto number = [&](std::uint64_t &out) {
+        skip();
+        const char *b = head.data() + i;
+        auto [ptr, ec] = std::from_chars(b, head.data() + head.size(), out);
+        if (ec == std::errc::result_out_of_range)
+            out = kU64Max;
+        else if (ec != std::errc())
+            return false;
+        i = static_cast<size_t>(ptr - head.data());
+        return true;
+    };
+    skip();
+    size_t k = i;
+    if (head.compare(k, 2, "ST") == 0)
+        k += 2;
+    bool hasDimension = false;
+    for (char c : {'C', 'N', '4'})
+        if (k < head.size() && head[k] == c)
+            ++k;
+    if (k < head.size() && head[k] == 'n') {
+        hasDimension = true;
+        ++k;
+    }
+    if (head.compare(k, 3, "OFF") == 0) {
+        i = k + 3;
+        std::uint64_t dimension = 0;
+        if (hasDimension && !number(dimension))
+            return std::nullopt;
+    }
+    std::uint64_t vertices = 0, faces = 0;
+    if (!number(vertices) || !number(faces))
+        return std::nullopt;  // Assimp reports the malformed header itself
+    const std::uint64_t available = fileSize - std::min<std::uint64_t>(fileSize, i);
+    const std::uint64_t needed = satMul(satAdd(vertices, faces), 2);
+    if (needed > satAdd(available, 1))
+        return "OFF header claims " + std::to_string(vertices) + " vertices and " +
+               std::to_string(faces) + " faces, which need at least " +
+               (needed == kU64Max ? std::string("2^64") : std::to_string(needed)) +
+               " bytes, but only " + std::to_string(available) + " bytes follow the header";
+    return std::nullopt;
+}
+
+std::optional<std::string> checkStlHeader(const std::string &head, std::uint64_t fileSize)
+{
+    if (head.size() < 84)
+        return std::nullopt;  // too small to be binary: ASCII or Assimp's error
+    std::uint32_t count = 0;
+    std::memcpy(&count, head.data() + 80, 4);  // little-endian, as the machines here
+    const std::uint64_t expected = 84ull + 50ull * count;
+    if (expected == fileSize)
+        return std::nullopt;
+    // Assimp decides "binary" when 84 + 50 n, computed in 32 bits, equals the size: reject a
+    // count that only matches after wrapping. Otherwise a file not starting with "solid" is
+    // binary and its count must fit.
+    const std::uint32_t wrapped = static_cast<std::uint32_t>(count * 50u + 84u);
+    size_t s = 0;
+    while (s < head.size() && std::isspace(static_cast<unsigned char>(head[s])))
+        ++s;
+    const bool looksAscii = head.compare(s, 5, "solid") == 0;
+    if (wrapped == fileSize || (!looksAscii && expected > fileSize))
+        return "binary STL header claims " + std::to_string(count) + " triangles, which need " +
+               std::to_string(expected) + " bytes, but the file has " +
+               std::to_string(fileSize) + " bytes";
+    return std::nullopt;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Checks on Assimp's scene.
+
+std::uint64_t meshTriangles(const aiMesh &mesh)
+{
+    std::uint64_t n = 0;
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f)
+        if (mesh.mFaces[f].mNumIndices >= 3)
+            n += mesh.mFaces[f].mNumIndices - 2;
+    return n;
+}
+
+/// Triangles once every node's meshes are instanced (what PreTransformVertices will make).
+std::uint64_t instancedTriangles(const aiScene &scene)
+{
+    std::vector<std::uint64_t> perMesh(scene.mNumMeshes);
+    for (unsigned m = 0; m < scene.mNumMeshes; ++m)
+        perMesh[m] = scene.mMeshes[m] ? meshTriangles(*scene.mMeshes[m]) : 0;
+    std::uint64_t total = 0;
+    std::vector<const aiNode *> stack;
+    std::unordered_set<const aiNode *> seen;  // a node graph with a cycle is counted once
+    if (scene.mRootNode)
+        stack.push_back(scene.mRootNode);
+    while (!stack.empty()) {
+        const aiNode *node = stack.back();
+        stack.pop_back();
+        if (!seen.insert(node).second)
+            continue;
+        for (unsigned k = 0; k < node->mNumMeshes; ++k)
+            if (node->mMeshes[k] < scene.mNumMeshes)
+                total = satAdd(total, perMesh[node->mMeshes[k]]);
+        for (unsigned c = 0; c < node->mNumChildren; ++c)
+            if (node->mChildren[c])
+                stack.push_back(node->mChildren[c]);
+    }
+    return total;
+}
+
+std::uint64_t sceneTriangles(const aiScene &scene)
+{
+    std::uint64_t total = 0;
+    for (unsigned m = 0; m < scene.mNumMeshes; ++m)
+        if (scene.mMeshes[m])
+            total = satAdd(total, meshTriangles(*scene.mMeshes[m]));
+    return total;
+}
+
+std::optional<std::string> findNonFinite(const aiScene &scene)
+{
+    for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+        const aiMesh *mesh = scene.mMeshes[m];
+        if (!mesh || !mesh->mVertices)
+            continue;
+        for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+            const aiVector3D &p = mesh->mVertices[v];
+            if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+                return "vertex " + std::to_string(v) + " of mesh " + std::to_string(m) +
+                       " has a non-finite coordinate (NaN or infinity)";
+        }
+    }
+    return std::nullopt;
+}
+
+Color colorOr(const aiMaterial &m, const char *key, unsigned type, unsigned index, Color fallback)
+{
+    aiColor3D c;
+    if (m.Get(key, type, index, c) != AI_SUCCESS)
+        return fallback;
+    Color out{c.r, c.g, c.b};
+    for (int i = 0; i < 3; ++i)
+        out[i] = std::isfinite(out[i]) ? std::max(out[i], 0.0) : fallback[i];
+    return out;
+}
+
+Material convertMaterial(const aiMaterial &m)
+{
+    Material out;
+    aiString name;
+    if (m.Get(AI_MATKEY_NAME, name) == AI_SUCCESS)
+        out.name = name.C_Str();
+    out.ka = colorOr(m, AI_MATKEY_COLOR_AMBIENT, out.ka);
+    out.kd = colorOr(m, AI_MATKEY_COLOR_DIFFUSE, out.kd);
+    out.ks = colorOr(m, AI_MATKEY_COLOR_SPECULAR, out.ks);
+    float strength = 1.0f;
+    if (m.Get(AI_MATKEY_SHININESS_STRENGTH, strength) == AI_SUCCESS && std::isfinite(strength) &&
+        strength >= 0.0f)
+        out.ks *= double(strength);  // Assimp: "scales the specular colour"
+    float shininess = 0.0f;
+    if (m.Get(AI_MATKEY_SHININESS, shininess) == AI_SUCCESS && std::isfinite(shininess) &&
+        shininess >= 0.0f)
+        out.shininess = shininess;
+    return out;
+}
+
+bool isPlaceholderMaterial(const aiMaterial &m)
+{
+    aiString name;
+    if (m.Get(AI_MATKEY_NAME, name) != AI_SUCCESS)
+        return true;
+    const std::string n = name.C_Str();
+    return n.empty() || n == AI_DEFAULT_MATERIAL_NAME;
+}
+
+/// Makes every normal unit length: a missing, zero or non-finite one takes the normal of a
+/// triangle that uses the vertex (or +Z for a vertex no triangle uses).
+void repairNormals(Mesh &mesh)
+{
+    std::vector<char> bad(mesh.positions.size(), 0);
+    size_t badCount = 0;
+    for (size_t v = 0; v < mesh.normals.size(); ++v) {
+        const glm::vec3 &n = mesh.normals[v];
+        const float len = glm::length(n);
+        if (!std::isfinite(len) || len < 1e-20f) {
+            bad[v] = 1;
+            ++badCount;
+        } else {
+            mesh.normals[v] = n / len;
+        }
+    }
+    if (badCount == 0)
+        return;
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const std::uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
+        glm::vec3 n = glm::cross(mesh.positions[b] - mesh.positions[a],
+                                 mesh.positions[c] - mesh.positions[a]);
+        const float len = glm::length(n);
+        if (!std::isfinite(len) || len <= 0.0f)
+            continue;
+        n /= len;
+        for (std::uint32_t v : {a, b, c})
+            if (bad[v] == 1) {
+                mesh.normals[v] = n;
+                bad[v] = 2;
+            }
+    }
+    for (size_t v = 0; v < bad.size(); ++v)
+        if (bad[v] == 1)
+            mesh.normals[v] = glm::vec3(0.0f, 0.0f, 1.0f);
+}
+
+Error importError(const std::string &path, const std::string &reason)
+{
+    return Error{path, "", reason};
+}
+
+std::string assimpReason(Assimp::Importer &importer, const std::vector<std::string> &logged)
+{
+    std::string reason = importer.GetErrorString();
+    if (reason.empty() && !logged.empty())
+        reason = logged.front();
+    if (reason.empty())
+        reason = "the file could not be read";
+    while (!reason.empty() && (reason.back() == '\n' || reason.back() == '.' || reason.back() == ' '))
+        reason.pop_back();
+    return "Assimp: " + reason;
+}
+
+} // namespace
+
+std::uint64_t defaultMaxModelFileBytes()
+{
+    if (auto mib = positiveFromEnv("PHONG_MAX_MODEL_MIB"))
+        return satMul(*mib, kMiB);
+    return kDefaultMaxModelFileBytes;
+}
+
+std::uint64_t defaultMaxModelTriangles()
+{
+    if (auto n = positiveFromEnv("PHONG_MAX_MODEL_TRIANGLES"))
+        return *n;
+    return kDefaultMaxModelTriangles;
+}
+
+bool isModelFileSupported(const std::string &path)
+{
+    const std::string ext = lowerExtension(path);
+    if (ext.size() < 2)
+        return false;
+    installLogger();
+    Assimp::Importer importer;
+    return importer.IsExtensionSupported(ext);
+}
+
+std::string supportedModelExtensions()
+{
+    installLogger();
+    Assimp::Importer importer;
+    std::string list;
+    importer.GetExtensionList(list);
+    return list;
+}
+
+Result<ImportedModel> importModel(const std::string &path, const ImportOptions &options)
+{
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::file_status status = fs::status(path, ec);
+    if (ec || !fs::exists(status))
+        return importError(path, "no such file");
+    if (fs::is_directory(status))
+        return importError(path, "is a directory, not a model file");
+    if (!fs::is_regular_file(status))
+        return importError(path, "not a regular file");
+    const std::uint64_t size = fs::file_size(path, ec);
+    if (ec)
+        return importError(path, "cannot read the file size: " + ec.message());
+    if (size == 0)
+        return importError(path, "file is empty");
+    if (size > options.maxFileBytes)
+        return importError(path, "file is " + formatBytes(size) + ", above the limit of " +
+                                     formatBytes(options.maxFileBytes) +
+                                     " (raise it with PHONG_MAX_MODEL_MIB=N)");
+    {
+        std::ifstream probe(path, std::ios::binary);
+        if (!probe)
+            return importError(path, "cannot open the file for reading");
+    }
+
+    installLogger();
+    Assimp::Importer importer;
+    const std::string ext = lowerExtension(path);
+    if (ext.size() < 2 || !importer.IsExtensionSupported(ext))
+        return importError(path, (ext.empty() ? std::string("no file extension")
+                                              : "unsupported model format '" + ext + "'") +
+                                     " (Assimp reads .obj .ply .stl .off .gltf .glb .dae .fbx "
+                                     ".3ds and more)");
+
+    std::optional<std::string> headerProblem;
+    if (ext == ".ply" || ext == ".off" || ext == ".stl") {
+        const std::string head = readHead(path, size);
+        headerProblem = ext == ".ply"   ? checkPlyHeader(head, size)
+                        : ext == ".off" ? checkOffHeader(head, size)
+                                        : checkStlHeader(head, size);
+    }
+    if (headerProblem)
+        return importError(path, *headerProblem);
+
+    ProgressBridge progress(options.progress);
+    HandlerGuard guard(importer, progress);
+    ErrorCapture capture;
+    const auto cancelled = [&] { return importError(path, "cancelled"); };
+
+    // Points and lines are dropped by SortByPType; degenerate triangles removed outright.
+    importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+    importer.SetPropertyBool(AI_CONFIG_PP_FD_REMOVE, true);
+    importer.SetPropertyBool(AI_CONFIG_PP_PTV_NORMALIZE, false);
+
+    if (!progress.report(0.0f))
+        return cancelled();
+    progress.setWindow(0.0f, 0.4f);
+    const aiScene *scene = nullptr;
+    try {
+        // Validation runs as the first post-processing step, after the checks below, so that
+        // a file of points alone gets "no faces" rather than a validation message.
+        scene = importer.ReadFile(path, 0);
+    } catch (const std::exception &e) {
+        return importError(path, std::string("Assimp: ") + e.what());
+    }
+    if (progress.cancelled())
+        return cancelled();
+    if (!scene)
+        return importError(path, assimpReason(importer, capture.errors()));
+    // A reader that logs an index out of range and goes on has clamped it (Assimp's OFF
+    // reader does): the model would not be what the file says. Other logged errors (an FBX
+    // layer that names missing normals, say) mean a part was skipped and stay non-fatal.
+    for (const std::string &logged : capture.errors())
+        if (logged.find("out of range") != std::string::npos)
+            return importError(path, "Assimp: " + logged);
+    if (auto bad = findNonFinite(*scene))
+        return importError(path, *bad);
+    const std::uint64_t trianglesRead = instancedTriangles(*scene);
+    if (trianglesRead > options.maxTriangles)
+        return importError(path, "model has " + std::to_string(trianglesRead) +
+                                     " triangles, above the limit of " +
+                                     std::to_string(options.maxTriangles) +
+                                     " (raise it with PHONG_MAX_MODEL_TRIANGLES=N)");
+    if (trianglesRead == 0)
+        return importError(path, "no faces (the file holds only points, lines or nothing)");
+
+    // Assimp's own order of these steps (PostStepRegistry.cpp), one call each so that a
+    // cancel is honoured between them. Smooth normals and joining share a spatial sort.
+    const unsigned steps[] = {
+        aiProcess_ValidateDataStructure,
+        aiProcess_PreTransformVertices,
+        aiProcess_Triangulate,
+        aiProcess_FindDegenerates,
+        aiProcess_SortByPType,
+        aiProcess_FindInvalidData,
+        aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices,
+        aiProcess_ImproveCacheLocality,
+    };
+    const float stepCount = float(std::size(steps));
+    for (size_t s = 0; s < std::size(steps); ++s) {
+        progress.setWindow(0.4f + 0.55f * float(s) / stepCount, 0.4f + 0.55f * float(s + 1) / stepCount);
+        try {
+            scene = importer.ApplyPostProcessing(steps[s]);
+        } catch (const std::exception &e) {
+            return importError(path, std::string("Assimp: ") + e.what());
+        }
+        if (progress.cancelled() || !progress.report(0.4f + 0.55f * float(s + 1) / stepCount))
+            return cancelled();
+        if (!scene)
+            return importError(path, assimpReason(importer, capture.errors()));
+        if (sceneTriangles(*scene) > options.maxTriangles)
+            return importError(path, "model has more than " + std::to_string(options.maxTriangles) +
+                                         " triangles (raise it with PHONG_MAX_MODEL_TRIANGLES=N)");
+    }
+
+    ImportedModel model;
+    Mesh &mesh = model.mesh;
+    std::vector<char> materialUsed(scene->mNumMaterials, 0);
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+        const aiMesh *in = scene->mMeshes[m];
+        if (!in || !(in->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || !in->mVertices)
+            continue;
+        const std::uint64_t base = mesh.positions.size();
+        if (base + in->mNumVertices > std::numeric_limits<std::uint32_t>::max())
+            return importError(path, "model has more than 2^32 vertices");
+        bool usedAny = false;
+        for (unsigned f = 0; f < in->mNumFaces; ++f) {
+            const aiFace &face = in->mFaces[f];
+            if (face.mNumIndices != 3)
+                continue;  // SortByPType has removed points and lines; nothing else is left
+            for (unsigned k = 0; k < 3; ++k) {
+                if (face.mIndices[k] >= in->mNumVertices)
+                    return importError(path, "face " + std::to_string(f) + " of mesh " +
+                                                 std::to_string(m) + " uses vertex " +
+                                                 std::to_string(face.mIndices[k]) + " of " +
+                                                 std::to_string(in->mNumVertices));
+                mesh.indices.push_back(static_cast<std::uint32_t>(base + face.mIndices[k]));
+            }
+            usedAny = true;
+        }
+        for (unsigned v = 0; v < in->mNumVertices; ++v) {
+            const aiVector3D &p = in->mVertices[v];
+            mesh.positions.emplace_back(p.x, p.y, p.z);
+            if (in->mNormals)
+                mesh.normals.emplace_back(in->mNormals[v].x, in->mNormals[v].y, in->mNormals[v].z);
+            else
+                mesh.normals.emplace_back(0.0f, 0.0f, 0.0f);  // repaired below
+        }
+        if (usedAny && in->mMaterialIndex < scene->mNumMaterials)
+            materialUsed[in->mMaterialIndex] = 1;
+        if (!progress.report(0.95f + 0.05f * float(m + 1) / float(scene->mNumMeshes)))
+            return cancelled();
+    }
+    if (mesh.indices.empty())
+        return importError(path, "no faces (the file holds only points, lines or degenerate "
+                                 "triangles)");
+    for (const glm::vec3 &p : mesh.positions)
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+            return importError(path, "a node transform makes a coordinate non-finite");
+    repairNormals(mesh);
+
+    model.boundsMin = glm::dvec3(std::numeric_limits<double>::infinity());
+    model.boundsMax = -model.boundsMin;
+    for (const glm::vec3 &p : mesh.positions) {
+        model.boundsMin = glm::min(model.boundsMin, glm::dvec3(p));
+        model.boundsMax = glm::max(model.boundsMax, glm::dvec3(p));
+    }
+    for (unsigned i = 0; i < scene->mNumMaterials; ++i)
+        if (materialUsed[i] && scene->mMaterials[i] && !isPlaceholderMaterial(*scene->mMaterials[i]))
+            model.materials.push_back(convertMaterial(*scene->mMaterials[i]));
+
+    if (!progress.report(1.0f))
+        return cancelled();
+    return model;
+}
+
+} // namespace core

@@ -1,0 +1,77 @@
+#pragma once
+// Model files (OBJ, PLY, STL, OFF, glTF 2.0/GLB, Collada, FBX, 3DS and the rest of what
+// Assimp 5.2 reads) turned into one triangle mesh plus the file's own materials.
+// This header is the project's only window on Assimp: every Assimp call sits in
+// modelimport.cpp. See docs/models.md for formats, post-processing, caps and test files.
+#include "core/io/error.h"
+#include "core/model/mesh.h"
+#include "core/model/scene.h"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace core {
+
+/// Built-in cap on the size of a model file: 512 MiB. Overridden by the environment variable
+/// PHONG_MAX_MODEL_MIB (a positive whole number of MiB), read when ImportOptions is built.
+inline constexpr std::uint64_t kDefaultMaxModelFileBytes = 512ull * 1024ull * 1024ull;
+/// Built-in cap on the triangles of one model: 50 million (about 1.2 GiB of vertex data once
+/// imported). Overridden by PHONG_MAX_MODEL_TRIANGLES (a positive whole number).
+inline constexpr std::uint64_t kDefaultMaxModelTriangles = 50'000'000ull;
+
+/// kDefaultMaxModelFileBytes, or PHONG_MAX_MODEL_MIB × 2^20 when that variable holds a positive
+/// whole number.
+std::uint64_t defaultMaxModelFileBytes();
+/// kDefaultMaxModelTriangles, or PHONG_MAX_MODEL_TRIANGLES when it holds a positive whole number.
+std::uint64_t defaultMaxModelTriangles();
+
+struct ImportOptions
+{
+    /// Files larger than this are refused before any parsing (default 512 MiB, see above).
+    std::uint64_t maxFileBytes = defaultMaxModelFileBytes();
+    /// Models with more triangles are refused, checked after reading and after each
+    /// post-processing step (default 50 million, see above).
+    std::uint64_t maxTriangles = defaultMaxModelTriangles();
+    /// Called with the fraction done in [0, 1], never decreasing, last call 1 on success.
+    /// Return false to cancel: importModel then returns the Error "cancelled". Assimp 5.2
+    /// ignores its own handler's return value, so a cancel takes effect at the next stage
+    /// boundary (after reading, between post-processing steps, during conversion).
+    std::function<bool(float)> progress;
+};
+
+struct ImportedModel
+{
+    /// All triangle meshes of the file flattened into one, node transforms applied (so the
+    /// mesh is in the file's world space); normals unit length, generated where absent.
+    Mesh mesh;
+    /// The file's own materials that some triangle mesh uses, in file order, converted to
+    /// Phong (Ka, Kd, Ks × shininess strength, shininess). Placeholders that Assimp invents
+    /// for formats without materials (unnamed, or named "DefaultMaterial") are left out.
+    std::vector<Material> materials;
+    /// Axis-aligned bounds of mesh.positions.
+    glm::dvec3 boundsMin{0.0, 0.0, 0.0};
+    glm::dvec3 boundsMax{0.0, 0.0, 0.0};
+};
+
+/// Reads the model at `path` through Assimp with Triangulate, GenSmoothNormals (only where a
+/// mesh has no normals), JoinIdenticalVertices, ValidateDataStructure, FindInvalidData,
+/// FindDegenerates (degenerate triangles removed), SortByPType (points and lines dropped),
+/// ImproveCacheLocality and PreTransformVertices.
+/// Before Assimp runs: the file must exist, be a regular file, be non-empty, be no larger than
+/// options.maxFileBytes, have an extension Assimp reads, and for PLY, OFF and STL have a header
+/// whose element counts fit in the file (so a 300-byte file claiming a billion vertices fails
+/// at once instead of allocating gigabytes). After reading: no index out of range logged by
+/// the reader, finite coordinates, at least one triangle and at most options.maxTriangles
+/// (counted per node instance), then validation; after each step the cap again; indices in
+/// range at the end.
+/// Errors: Error{path, "", reason}; reasons that come from Assimp start with "Assimp: ".
+Result<ImportedModel> importModel(const std::string &path, const ImportOptions &options = {});
+
+/// True when Assimp has a reader for the extension of `path` (case-insensitive).
+bool isModelFileSupported(const std::string &path);
+/// Every extension Assimp reads, as "*.3ds;*.obj;..." (for file dialogs).
+std::string supportedModelExtensions();
+
+} // namespace core

@@ -1,0 +1,552 @@
+// Model import through the Assimp adapter: every listed format loads the same tetrahedron,
+// real models load, and every kind of bad file gives a one-line Error quickly.
+#include "core/io/modelimport.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using core::ImportedModel;
+using core::ImportOptions;
+using core::importModel;
+
+namespace {
+
+const std::string kModels = std::string(PHONG_TEST_DATA_DIR) + "/models/";
+const std::string kGlmark = "/usr/share/glmark2/models/";
+
+// The regular tetrahedron of tests/data/models: vertices at alternate corners of [-1, 1]^3,
+// faces counter-clockwise seen from outside.
+const float kV[4][3] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+const std::uint32_t kF[4][3] = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+
+fs::path scratchDir()
+{
+    static const fs::path dir = [] {
+        fs::path d = fs::temp_directory_path() /
+                     ("phong-modelimport-" + std::to_string(::getpid()));
+        fs::create_directories(d);
+        return d;
+    }();
+    return dir;
+}
+
+std::string writeFile(const std::string &name, const std::string &bytes)
+{
+    const fs::path p = scratchDir() / name;
+    std::ofstream out(p, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    return p.string();
+}
+
+std::string readFile(const std::string &path)
+{
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+template<typename T>
+void put(std::string &s, T v)
+{
+    char b[sizeof(T)];
+    std::memcpy(b, &v, sizeof(T));
+    s.append(b, sizeof(T));
+}
+
+std::string binaryStl(std::uint32_t claimedCount, size_t writtenTriangles)
+{
+    std::string s(80, ' ');
+    s.replace(0, 20, "binary tetrahedron  ");
+    put<std::uint32_t>(s, claimedCount);
+    for (size_t t = 0; t < writtenTriangles; ++t) {
+        const auto &f = kF[t % 4];
+        const glm::vec3 a(kV[f[0]][0], kV[f[0]][1], kV[f[0]][2]);
+        const glm::vec3 b(kV[f[1]][0], kV[f[1]][1], kV[f[1]][2]);
+        const glm::vec3 c(kV[f[2]][0], kV[f[2]][1], kV[f[2]][2]);
+        const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+        for (const glm::vec3 &v : {n, a, b, c})
+            for (int i = 0; i < 3; ++i)
+                put<float>(s, v[i]);
+        put<std::uint16_t>(s, 0);
+    }
+    return s;
+}
+
+std::string binaryPly(std::uint32_t claimedVertices)
+{
+    std::string s = "ply\nformat binary_little_endian 1.0\nelement vertex " +
+                    std::to_string(claimedVertices) +
+                    "\nproperty float x\nproperty float y\nproperty float z\n"
+                    "element face 4\nproperty list uchar int vertex_indices\nend_header\n";
+    for (const auto &v : kV)
+        for (float c : v)
+            put<float>(s, c);
+    for (const auto &f : kF) {
+        put<std::uint8_t>(s, 3);
+        for (std::uint32_t i : f)
+            put<std::int32_t>(s, static_cast<std::int32_t>(i));
+    }
+    return s;
+}
+
+/// GLB 2.0: 12-byte header, a JSON chunk and a BIN chunk (each padded to 4 bytes).
+std::string glb()
+{
+    std::string bin;
+    for (const auto &v : kV)
+        for (float c : v)
+            put<float>(bin, c);
+    for (const auto &f : kF)
+        for (std::uint32_t i : f)
+            put<std::uint16_t>(bin, static_cast<std::uint16_t>(i));
+    std::string json =
+        R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],)"
+        R"("nodes":[{"mesh":0,"translation":[0,5,0]}],)"
+        R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
+        R"("buffers":[{"byteLength":72}],)"
+        R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},)"
+        R"({"buffer":0,"byteOffset":48,"byteLength":24}],)"
+        R"("accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3",)"
+        R"("min":[-1,-1,-1],"max":[1,1,1]},)"
+        R"({"bufferView":1,"componentType":5123,"count":12,"type":"SCALAR"}]})";
+    while (json.size() % 4)
+        json += ' ';
+    while (bin.size() % 4)
+        bin += '\0';
+    std::string s = "glTF";
+    put<std::uint32_t>(s, 2);
+    put<std::uint32_t>(s, static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + bin.size()));
+    put<std::uint32_t>(s, static_cast<std::uint32_t>(json.size()));
+    put<std::uint32_t>(s, 0x4E4F534A);  // "JSON"
+    s += json;
+    put<std::uint32_t>(s, static_cast<std::uint32_t>(bin.size()));
+    put<std::uint32_t>(s, 0x004E4942);  // "BIN\0"
+    s += bin;
+    return s;
+}
+
+void expectUnitNormals(const core::Mesh &m)
+{
+    ASSERT_EQ(m.normals.size(), m.positions.size());
+    for (const glm::vec3 &n : m.normals)
+        ASSERT_NEAR(glm::length(n), 1.0f, 1e-4f);
+}
+
+void expectIndicesInRange(const core::Mesh &m)
+{
+    ASSERT_EQ(m.indices.size() % 3, 0u);
+    for (std::uint32_t i : m.indices)
+        ASSERT_LT(i, m.positions.size());
+}
+
+/// Every triangle faces away from `centre` (counter-clockwise seen from outside) and every
+/// vertex normal points outwards: true of any convex solid around `centre`.
+void expectOutwardFacing(const core::Mesh &m, glm::vec3 centre)
+{
+    for (size_t t = 0; t < m.indices.size(); t += 3) {
+        const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]],
+                        c = m.positions[m.indices[t + 2]];
+        const glm::vec3 faceNormal = glm::cross(b - a, c - a);
+        EXPECT_GT(glm::dot(faceNormal, (a + b + c) / 3.0f - centre), 0.0f) << "triangle " << t / 3;
+    }
+    for (size_t v = 0; v < m.positions.size(); ++v)
+        EXPECT_GT(glm::dot(m.normals[v], m.positions[v] - centre), 0.0f) << "vertex " << v;
+}
+
+/// The tetrahedron, translated by `offset`, loaded from any format.
+void expectTetrahedron(const std::string &path, glm::dvec3 offset = {0, 0, 0})
+{
+    SCOPED_TRACE(path);
+    auto r = importModel(path);
+    ASSERT_TRUE(r.ok()) << r.error().message();
+    const ImportedModel &m = r.value();
+    EXPECT_EQ(m.mesh.triangleCount(), 4u);
+    expectIndicesInRange(m.mesh);
+    expectUnitNormals(m.mesh);
+    expectOutwardFacing(m.mesh, glm::vec3(offset));
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(m.boundsMin[i], offset[i] - 1.0, 1e-6);
+        EXPECT_NEAR(m.boundsMax[i], offset[i] + 1.0, 1e-6);
+    }
+}
+
+std::string reasonOf(const std::string &path, const ImportOptions &options = {})
+{
+    auto r = importModel(path, options);
+    EXPECT_FALSE(r.ok()) << path << " loaded but should not";
+    if (r.ok())
+        return "";
+    EXPECT_EQ(r.error().file, path);
+    EXPECT_EQ(r.error().message().find('\n'), std::string::npos) << "one line";
+    return r.error().reason;
+}
+
+/// Imports and prints the time taken (not asserted: tests never assert wall-clock times).
+std::string timedReason(const std::string &label, const std::string &path)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    std::string reason = reasonOf(path);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("[ timing   ] %s rejected in %.3f ms: %s\n", label.c_str(), ms, reason.c_str());
+    return reason;
+}
+
+bool contains(const std::string &s, const std::string &part)
+{
+    return s.find(part) != std::string::npos;
+}
+
+} // namespace
+
+// ---- every listed format loads ---------------------------------------------------------------
+
+TEST(ModelImport, objWithoutNormalsGetsSmoothUnitNormals)
+{
+    auto r = importModel(kModels + "tetra.obj");
+    ASSERT_TRUE(r.ok()) << r.error().message();
+    const core::Mesh &m = r.value().mesh;
+    // JoinIdenticalVertices merges the per-face corners back into the 4 vertices, and the
+    // smooth normal at a corner of a regular tetrahedron is the corner's own direction.
+    ASSERT_EQ(m.positions.size(), 4u);
+    for (size_t v = 0; v < 4; ++v) {
+        const glm::vec3 expected = glm::normalize(m.positions[v]);
+        EXPECT_NEAR(glm::dot(m.normals[v], expected), 1.0f, 1e-5f) << "vertex " << v;
+    }
+    expectTetrahedron(kModels + "tetra.obj");
+}
+
+TEST(ModelImport, plyAsciiLoads) { expectTetrahedron(kModels + "tetra-ascii.ply"); }
+
+TEST(ModelImport, plyBinaryLoads)
+{
+    expectTetrahedron(writeFile("tetra-binary.ply", binaryPly(4)));
+}
+
+TEST(ModelImport, stlAsciiLoadsWithItsFaceNormals)
+{
+    auto r = importModel(kModels + "tetra-ascii.stl");
+    ASSERT_TRUE(r.ok()) << r.error().message();
+    const core::Mesh &m = r.value().mesh;
+    // STL stores one normal per facet, so corners are not shared: every vertex normal equals
+    // the normal of its triangle.
+    for (size_t t = 0; t < m.indices.size(); t += 3) {
+        const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]],
+                        c = m.positions[m.indices[t + 2]];
+        const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+        for (int k = 0; k < 3; ++k)
+            EXPECT_NEAR(glm::dot(m.normals[m.indices[t + k]], n), 1.0f, 1e-5f);
+    }
+    expectTetrahedron(kModels + "tetra-ascii.stl");
+}
+
+TEST(ModelImport, stlBinaryLoads)
+{
+    expectTetrahedron(writeFile("tetra-binary.stl", binaryStl(4, 4)));
+}
+
+TEST(ModelImport, offLoads) { expectTetrahedron(kModels + "tetra.off"); }
+
+TEST(ModelImport, gltfWithEmbeddedBufferLoadsWithItsNodeTranslation)
+{
+    expectTetrahedron(kModels + "tetra.gltf", {10, 0, 0});
+}
+
+TEST(ModelImport, glbLoadsWithItsNodeTranslation)
+{
+    expectTetrahedron(writeFile("tetra.glb", glb()), {0, 5, 0});
+}
+
+TEST(ModelImport, colladaLoads) { expectTetrahedron(kModels + "tetra.dae"); }
+
+TEST(ModelImport, fbxAsciiLoads) { expectTetrahedron(kModels + "tetra.fbx"); }
+
+TEST(ModelImport, threeDsLoads) { expectTetrahedron(kModels + "tetra.3ds"); }
+
+TEST(ModelImport, objMaterialIsConvertedExactly)
+{
+    auto r = importModel(kModels + "tetra-material.obj");
+    ASSERT_TRUE(r.ok()) << r.error().message();
+    ASSERT_EQ(r.value().materials.size(), 1u) << "Assimp's placeholder material is left out";
+    const core::Material &brass = r.value().materials[0];
+    EXPECT_EQ(brass.name, "brass");
+    EXPECT_EQ(brass.ka, core::Color(0.25, 0.125, 0.0625));
+    EXPECT_EQ(brass.kd, core::Color(0.5, 0.375, 0.25));
+    EXPECT_EQ(brass.ks, core::Color(0.75, 0.75, 0.5));
+    EXPECT_EQ(brass.shininess, 64.0);
+}
+
+TEST(ModelImport, gltfBaseColourBecomesDiffuse)
+{
+    auto r = importModel(kModels + "tetra.gltf");
+    ASSERT_TRUE(r.ok()) << r.error().message();
+    ASSERT_EQ(r.value().materials.size(), 1u);
+    EXPECT_EQ(r.value().materials[0].name, "red");
+    EXPECT_NEAR(r.value().materials[0].kd.r, 0.8, 1e-6);
+    EXPECT_NEAR(r.value().materials[0].kd.g, 0.1, 1e-6);
+}
+
+TEST(ModelImport, fileWithoutMaterialsYieldsNoMaterials)
+{
+    auto r = importModel(kModels + "tetra.obj");
+    ASSERT_TRUE(r.ok()) << r.error().message();
+    EXPECT_TRUE(r.value().materials.empty());
+}
+
+TEST(ModelImport, progressIsMonotoneAndEndsAtOne)
+{
+    std::vector<float> seen;
+    ImportOptions o;
+    o.progress = [&](float f) {
+        seen.push_back(f);
+        return true;
+    };
+    ASSERT_TRUE(importModel(kModels + "tetra.obj", o).ok());
+    ASSERT_GE(seen.size(), 3u);
+    for (size_t i = 1; i < seen.size(); ++i)
+        EXPECT_GE(seen[i], seen[i - 1]);
+    EXPECT_GE(seen.front(), 0.0f);
+    EXPECT_EQ(seen.back(), 1.0f);
+}
+
+// ---- real models no one here wrote (Debian glmark2-data) -------------------------------------
+
+void expectRealModel(const std::string &name, size_t minTriangles)
+{
+    SCOPED_TRACE(name);
+    auto r = importModel(kGlmark + name);
+    ASSERT_TRUE(r.ok()) << r.error().message();
+    const ImportedModel &m = r.value();
+    std::printf("[ info     ] %s: %zu triangles, %zu vertices, bounds (%g %g %g)..(%g %g %g)\n",
+                name.c_str(), m.mesh.triangleCount(), m.mesh.positions.size(), m.boundsMin.x,
+                m.boundsMin.y, m.boundsMin.z, m.boundsMax.x, m.boundsMax.y, m.boundsMax.z);
+    EXPECT_GE(m.mesh.triangleCount(), minTriangles);
+    expectIndicesInRange(m.mesh);
+    expectUnitNormals(m.mesh);
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_TRUE(std::isfinite(m.boundsMin[i]) && std::isfinite(m.boundsMax[i]));
+        EXPECT_LT(m.boundsMin[i], m.boundsMax[i]) << "a solid model has extent on every axis";
+    }
+    for (const glm::vec3 &p : m.mesh.positions)
+        for (int i = 0; i < 3; ++i) {
+            ASSERT_GE(p[i], m.boundsMin[i]);
+            ASSERT_LE(p[i], m.boundsMax[i]);
+        }
+}
+
+TEST(ModelImport, glmarkBunnyObjLoads) { expectRealModel("bunny.obj", 60000); }
+TEST(ModelImport, glmarkHorse3dsLoads) { expectRealModel("horse.3ds", 7000); }
+TEST(ModelImport, glmarkCat3dsLoads) { expectRealModel("cat.3ds", 14000); }
+
+// ---- bad models ------------------------------------------------------------------------------
+
+TEST(ModelImportErrors, missingFile)
+{
+    EXPECT_EQ(reasonOf(kModels + "no-such-model.obj"), "no such file");
+}
+
+TEST(ModelImportErrors, directory)
+{
+    EXPECT_TRUE(contains(reasonOf(scratchDir().string()), "directory"));
+}
+
+TEST(ModelImportErrors, unsupportedExtension)
+{
+    const std::string reason = reasonOf(writeFile("tetra.xyz", readFile(kModels + "tetra.obj")));
+    EXPECT_TRUE(contains(reason, "unsupported model format '.xyz'")) << reason;
+}
+
+TEST(ModelImportErrors, noExtension)
+{
+    EXPECT_TRUE(contains(reasonOf(writeFile("tetra", readFile(kModels + "tetra.obj"))),
+                         "no file extension"));
+}
+
+TEST(ModelImportErrors, emptyFile)
+{
+    EXPECT_EQ(reasonOf(writeFile("empty.obj", "")), "file is empty");
+}
+
+TEST(ModelImportErrors, truncatedBinaryStl)
+{
+    const std::string whole = binaryStl(4, 4);
+    const std::string reason =
+        reasonOf(writeFile("truncated.stl", whole.substr(0, whole.size() / 2)));
+    EXPECT_TRUE(contains(reason, "claims 4 triangles")) << reason;
+}
+
+TEST(ModelImportErrors, truncatedBinaryPly)
+{
+    const std::string whole = binaryPly(4);
+    const std::string reason =
+        reasonOf(writeFile("truncated.ply", whole.substr(0, whole.size() - 30)));
+    EXPECT_FALSE(reason.empty());
+}
+
+TEST(ModelImportErrors, truncatedGlb)
+{
+    const std::string whole = glb();
+    EXPECT_TRUE(contains(reasonOf(writeFile("truncated.glb", whole.substr(0, whole.size() / 2))),
+                         "Assimp: "));
+}
+
+TEST(ModelImportErrors, garbageBytes)
+{
+    std::mt19937 rng(7);
+    std::string junk(4096, '\0');
+    for (char &c : junk)
+        c = static_cast<char>(rng() & 0xFF);
+    for (const char *ext : {".glb", ".3ds", ".ply", ".fbx", ".dae", ".stl", ".off", ".obj"}) {
+        SCOPED_TRACE(ext);
+        const std::string reason = reasonOf(writeFile(std::string("garbage") + ext, junk));
+        EXPECT_FALSE(reason.empty());
+    }
+}
+
+TEST(ModelImportErrors, objFaceIndexOutOfRange)
+{
+    const std::string path = writeFile("out-of-range.obj",
+                                       "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 99\n");
+    EXPECT_TRUE(contains(reasonOf(path), "Assimp: ")) << reasonOf(path);
+}
+
+TEST(ModelImportErrors, offFaceIndexOutOfRange)
+{
+    // Assimp's OFF reader clamps such an index and logs an error; the import must fail.
+    const std::string path = writeFile("out-of-range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 99\n");
+    EXPECT_TRUE(contains(reasonOf(path), "out of range")) << reasonOf(path);
+}
+
+TEST(ModelImportErrors, objWithOnlyVerticesHasNoFaces)
+{
+    const std::string path = writeFile("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
+    EXPECT_TRUE(contains(reasonOf(path), "no faces")) << reasonOf(path);
+}
+
+TEST(ModelImportErrors, objWithOnlyLinesHasNoFaces)
+{
+    const std::string path = writeFile("lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\n");
+    EXPECT_TRUE(contains(reasonOf(path), "no faces")) << reasonOf(path);
+}
+
+TEST(ModelImportErrors, nanCoordinates)
+{
+    const std::string obj = writeFile("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+    EXPECT_TRUE(contains(reasonOf(obj), "non-finite")) << reasonOf(obj);
+    const std::string ply = writeFile(
+        "inf.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                   "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                   "end_header\n0 0 0\n1 0 inf\n0 1 0\n3 0 1 2\n");
+    EXPECT_TRUE(contains(reasonOf(ply), "non-finite")) << reasonOf(ply);
+}
+
+TEST(ModelImportErrors, fileAboveTheSizeCapIsRefusedBeforeParsing)
+{
+    ImportOptions o;
+    o.maxFileBytes = 100;
+    const std::string reason = reasonOf(kModels + "tetra.gltf", o);
+    EXPECT_TRUE(contains(reason, "above the limit of 100 bytes")) << reason;
+    EXPECT_TRUE(contains(reason, "PHONG_MAX_MODEL_MIB")) << reason;
+}
+
+TEST(ModelImportErrors, modelAboveTheTriangleCapIsRefused)
+{
+    ImportOptions o;
+    o.maxTriangles = 3;
+    const std::string reason = reasonOf(kModels + "tetra.obj", o);
+    EXPECT_TRUE(contains(reason, "4 triangles, above the limit of 3")) << reason;
+}
+
+TEST(ModelImportErrors, plyAsciiBillionVertexHeaderFailsFast)
+{
+    const std::string path = writeFile(
+        "billion-ascii.ply",
+        "ply\nformat ascii 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+        "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    const std::string reason = timedReason("ASCII PLY, 10^9 vertices", path);
+    EXPECT_TRUE(contains(reason, "claims 1000000000 'vertex' elements")) << reason;
+}
+
+TEST(ModelImportErrors, plyBinaryBillionVertexHeaderFailsFast)
+{
+    const std::string reason =
+        timedReason("binary PLY, 10^9 vertices", writeFile("billion-binary.ply", binaryPly(1000000000)));
+    EXPECT_TRUE(contains(reason, "claims 1000000000 'vertex' elements")) << reason;
+}
+
+TEST(ModelImportErrors, offBillionVertexHeaderFailsFast)
+{
+    const std::string path = writeFile(
+        "billion.off", "OFF\n1000000000 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    const std::string reason = timedReason("OFF, 10^9 vertices and faces", path);
+    EXPECT_TRUE(contains(reason, "claims 1000000000 vertices")) << reason;
+}
+
+TEST(ModelImportErrors, stlBinaryBillionTriangleHeaderFailsFast)
+{
+    const std::string reason =
+        timedReason("binary STL, 10^9 triangles", writeFile("billion.stl", binaryStl(1000000000, 2)));
+    EXPECT_TRUE(contains(reason, "claims 1000000000 triangles")) << reason;
+}
+
+TEST(ModelImportErrors, stlTriangleCountThatOnlyFitsAfter32BitWrapIsRejected)
+{
+    // 85899346 × 50 + 84 = 2^32 + 88: a 32-bit size check sees an 88-byte file as whole.
+    std::string s = binaryStl(85899346, 0);
+    s += std::string(4, '\0');
+    ASSERT_EQ(s.size(), 88u);
+    const std::string reason = timedReason("binary STL, 32-bit wrapped count", writeFile("wrap.stl", s));
+    EXPECT_TRUE(contains(reason, "claims 85899346 triangles")) << reason;
+}
+
+TEST(ModelImportErrors, cancelAtTheFirstProgressCall)
+{
+    ImportOptions o;
+    int calls = 0;
+    o.progress = [&](float) {
+        ++calls;
+        return false;
+    };
+    EXPECT_EQ(reasonOf(kModels + "tetra.obj", o), "cancelled");
+    EXPECT_EQ(calls, 1) << "no call after the one that cancelled";
+}
+
+TEST(ModelImportErrors, cancelHalfWay)
+{
+    ImportOptions o;
+    o.progress = [](float f) { return f < 0.5f; };
+    EXPECT_EQ(reasonOf(kGlmark + "bunny.obj", o), "cancelled");
+}
+
+TEST(ModelImportErrors, throwingProgressCallbackCancels)
+{
+    ImportOptions o;
+    o.progress = [](float f) -> bool {
+        if (f > 0.2f)
+            throw std::runtime_error("callback failed");
+        return true;
+    };
+    EXPECT_EQ(reasonOf(kModels + "tetra.obj", o), "cancelled");
+}
+
+TEST(ModelImport, supportedExtensionsAreReported)
+{
+    EXPECT_TRUE(core::isModelFileSupported("a/b/Model.OBJ"));
+    EXPECT_TRUE(core::isModelFileSupported("x.glb"));
+    EXPECT_FALSE(core::isModelFileSupported("x.xyz"));
+    EXPECT_FALSE(core::isModelFileSupported("noext"));
+    EXPECT_TRUE(contains(core::supportedModelExtensions(), "*.ply"));
+}
