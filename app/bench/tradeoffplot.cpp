@@ -221,11 +221,11 @@ QImage plotTradeoff(const std::vector<core::TradeoffRow> &rows, const QString &t
     }
 
     // Legend, top right inside the plot.
-    const double lx = plot.right() - 250, ly = plot.top() + 12;
+    const double lx = plot.right() - 300, ly = plot.top() + 12;
     p.setPen(QPen(QColor(160, 160, 160), 1.0));
     p.setBrush(QColor(255, 255, 255, 230));
     const double legendHeight = (double(refs.size()) + 2.0) * (fm.height() + 4) + 8;
-    p.drawRect(QRectF(lx - 10, ly - 8, 250, legendHeight));
+    p.drawRect(QRectF(lx - 10, ly - 8, 300, legendHeight));
     double y = ly + fm.height() / 2.0;
     for (const std::string &ref : refs) {
         const QColor c = colourOf(ref);
