@@ -70,6 +70,33 @@ T powContract(T x, T a)
     return std::exp2(a * std::log2(x));
 }
 
+/// 1 − a·b for unit vectors a and b, computed as |a − b|²/2. Near a·b = 1 (the peak of a
+/// highlight or the axis of a spot) the dot product has an absolute rounding error of ~1e-7 in
+/// float, while the chord's error shrinks with the angle; α·(1 − cos) is what a high power
+/// sees, so this is what keeps float usable at α = 1e6.
+template<typename T>
+T oneMinusCos(V3<T> a, V3<T> b)
+{
+    const V3<T> d = a - b;
+    return T(0.5) * glm::dot(d, d);
+}
+
+/// cos^a for cos = 1 − c given as its complement c = 1 − cos (from oneMinusCos), with the
+/// contract's max(cos, 0) and 0^0 = 1: a = 0 → 1; c ≥ 1 (cos ≤ 0) or NaN → 0; c ≤ 0 (cos ≥ 1,
+/// only by rounding) → 1. Otherwise exp2(a · log1p(−c) / ln 2): log1p keeps the exponent accurate
+/// for small c, where log2(1 − c) would first round 1 − c.
+template<typename T>
+T powCosine(T c, T a)
+{
+    if (a == T(0))
+        return T(1);
+    if (!(c < T(1)))
+        return T(0);
+    if (!(c > T(0)))
+        return T(1);
+    return std::exp2(a * (std::log1p(-c) * T(1.4426950408889634)));
+}
+
 /// normalize(v), or the zero vector when v is zero or not finite. Scales by the largest
 /// component first so that |v|² cannot overflow (a light at 1e20 in float) or underflow.
 template<typename T>
@@ -134,7 +161,7 @@ T spotFactor(const LightT<T> &light, V3<T> l)
                                         : glm::dot(u - light.s, u - light.s) > light.coneChord2;
     if (outside)
         return T(0);
-    return powContract(std::max(glm::dot(u, light.s), T(0)), light.exponent);
+    return powCosine(oneMinusCos(u, light.s), light.exponent);
 }
 
 /// What one light contributes at point p with unit normal n (already flipped towards v) and
@@ -168,15 +195,16 @@ Terms<T> shadeLight(const MaterialT<T> &m, const LightT<T> &light, V3<T> p, V3<T
     t.diffuse = scale * (m.kd * light.I * nl);
     if (v == V3<T>(T(0)))
         return t;
-    T specAngle;
+    // 1 − cos of the specular angle: 1 − r·v (Phong) or 1 − n·h (Blinn-Phong), as a chord.
+    T specC;
     if (reflection == Reflection::Phong) {
         const V3<T> r = T(2) * nl * n - l;
-        specAngle = std::max(glm::dot(r, v), T(0));
+        specC = oneMinusCos(r, v);
     } else {
         const V3<T> h = safeNormalize(l + v);
-        specAngle = std::max(glm::dot(n, h), T(0));
+        specC = h == V3<T>(T(0)) ? T(1) : oneMinusCos(n, h);
     }
-    t.specular = scale * (m.ks * light.I * powContract(specAngle, m.alpha));
+    t.specular = scale * (m.ks * light.I * powCosine(specC, m.alpha));
     return t;
 }
 
