@@ -1,0 +1,431 @@
+// phong-render as a user runs it (CONTRACT §3): build/bin/phong-render started with
+// posix_spawn, its exit status, stdout and stderr captured. Every failure must exit 2 with one
+// stderr line naming the file, and never leave an OUT file behind (nor touch an existing one).
+#include "core/io/imageio.h"
+#include "core/io/sceneio.h"
+
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+extern char **environ;
+
+namespace {
+
+const std::string kRender = std::string(PHONG_BIN_DIR) + "/phong-render";
+
+struct RunResult
+{
+    int status = -1;  // exit status, or 128 + signal
+    std::string out;
+    std::string err;
+};
+
+std::string readAll(const std::string &path)
+{
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void writeAll(const std::string &path, const std::string &bytes)
+{
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << bytes;
+}
+
+bool exists(const std::string &path)
+{
+    struct stat st;
+    return ::stat(path.c_str(), &st) == 0;
+}
+
+class RenderCli : public testing::Test
+{
+protected:
+    void SetUp() override
+    {
+        char tmpl[] = "/tmp/phong-render-cli-XXXXXX";
+        ASSERT_NE(mkdtemp(tmpl), nullptr);
+        m_dir = tmpl;
+    }
+    void TearDown() override
+    {
+        const std::string cmd = "rm -rf '" + m_dir + "'";
+        EXPECT_EQ(std::system(cmd.c_str()), 0);
+    }
+
+    std::string path(const std::string &name) const { return m_dir + "/" + name; }
+
+    /// Runs phong-render with `args`; `unset` names environment variables to remove and `set`
+    /// holds "NAME=value" entries to add.
+    RunResult run(const std::vector<std::string> &args, const std::vector<std::string> &unset = {},
+                  const std::vector<std::string> &set = {}) const
+    {
+        std::vector<std::string> env;
+        for (char **e = environ; *e; ++e) {
+            const std::string entry = *e;
+            const std::string name = entry.substr(0, entry.find('='));
+            const bool drop = std::find(unset.begin(), unset.end(), name) != unset.end()
+                || std::any_of(set.begin(), set.end(), [&](const std::string &s) { return s.rfind(name + "=", 0) == 0; });
+            if (!drop)
+                env.push_back(entry);
+        }
+        env.insert(env.end(), set.begin(), set.end());
+        std::vector<char *> envp, argv;
+        for (std::string &e : env)
+            envp.push_back(e.data());
+        envp.push_back(nullptr);
+        std::vector<std::string> all = {kRender};
+        all.insert(all.end(), args.begin(), args.end());
+        for (std::string &a : all)
+            argv.push_back(a.data());
+        argv.push_back(nullptr);
+
+        const std::string outFile = path(".stdout"), errFile = path(".stderr");
+        posix_spawn_file_actions_t fa;
+        posix_spawn_file_actions_init(&fa);
+        posix_spawn_file_actions_addopen(&fa, 1, outFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        posix_spawn_file_actions_addopen(&fa, 2, errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        pid_t pid = 0;
+        RunResult r;
+        const int rc = posix_spawn(&pid, kRender.c_str(), &fa, nullptr, argv.data(), envp.data());
+        posix_spawn_file_actions_destroy(&fa);
+        if (rc != 0) {
+            r.err = std::string("posix_spawn failed: ") + std::strerror(rc);
+            return r;
+        }
+        int st = 0;
+        waitpid(pid, &st, 0);
+        r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+        r.out = readAll(outFile);
+        r.err = readAll(errFile);
+        std::remove(outFile.c_str());
+        std::remove(errFile.c_str());
+        return r;
+    }
+
+    std::string defaultScenePath()
+    {
+        const std::string p = path("default.json");
+        writeAll(p, core::writeScene(core::defaultScene()));
+        return p;
+    }
+
+    /// A failing run: exit 2, exactly one stderr line containing `mustContain`, and no OUT
+    /// (a fresh one is not created; an existing one keeps its bytes).
+    void expectBadInput(const std::vector<std::string> &args, const std::string &out,
+                        const std::string &mustContain)
+    {
+        std::remove(out.c_str());
+        RunResult r = run(args);
+        EXPECT_EQ(r.status, 2) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_FALSE(r.err.empty() || r.err.back() != '\n') << r.err;
+        EXPECT_NE(r.err.find(mustContain), std::string::npos) << "stderr: " << r.err << " wanted: " << mustContain;
+        EXPECT_FALSE(exists(out)) << out;
+
+        writeAll(out, "previous contents");
+        r = run(args);
+        EXPECT_EQ(r.status, 2) << r.err;
+        EXPECT_EQ(readAll(out), "previous contents");
+        std::remove(out.c_str());
+    }
+
+    std::string m_dir;
+};
+
+TEST_F(RenderCli, rendersPngOfRequestedSize)
+{
+    const std::string scene = defaultScenePath(), out = path("out.png");
+    const RunResult r = run({scene, "-o", out, "--size", "320x240", "--backend", "cpu"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const core::Result<core::Image> img = core::readImageFile(out);
+    ASSERT_TRUE(img.ok()) << img.error().message();
+    EXPECT_EQ(img.value().width, 320);
+    EXPECT_EQ(img.value().height, 240);
+    // The corner is the background (opaque), the centre the red ball.
+    const float *corner = img.value().pixel(0, 0);
+    EXPECT_EQ(int(std::lround(corner[0] * 255)), 13);   // floor(255 · 0.05 + 0.5)
+    EXPECT_EQ(int(std::lround(corner[2] * 255)), 20);   // floor(255 · 0.08 + 0.5)
+    EXPECT_EQ(corner[3], 1.0f);
+    const float *centre = img.value().pixel(160, 120);
+    EXPECT_GT(centre[0], centre[1] + 0.1f);
+    EXPECT_EQ(r.out, "");
+}
+
+TEST_F(RenderCli, rendersJpegOfRequestedSizeWithSamples)
+{
+    const std::string scene = defaultScenePath();
+    for (const char *name : {"out.jpg", "out.JPEG"}) {
+        const std::string out = path(name);
+        const RunResult r = run({scene, "-o", out, "--size", "64x48", "--backend", "cpu", "--samples", "4"});
+        ASSERT_EQ(r.status, 0) << r.err;
+        EXPECT_EQ(readAll(out).substr(0, 3), std::string("\xFF\xD8\xFF"));  // JPEG SOI marker
+        const core::Result<core::Image> img = core::readImageFile(out);
+        ASSERT_TRUE(img.ok()) << img.error().message();
+        EXPECT_EQ(img.value().width, 64);
+        EXPECT_EQ(img.value().height, 48);
+    }
+}
+
+TEST_F(RenderCli, defaultSizeIs800x600)
+{
+    const std::string scene = defaultScenePath(), out = path("out.png");
+    const RunResult r = run({scene, "-o", out, "--backend", "cpu"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const core::Result<core::Image> img = core::readImageFile(out);
+    ASSERT_TRUE(img.ok());
+    EXPECT_EQ(img.value().width, 800);
+    EXPECT_EQ(img.value().height, 600);
+}
+
+TEST_F(RenderCli, printDefaultSceneIsTheDefaultSceneAsValidV1)
+{
+    const RunResult r = run({"--print-default-scene"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const core::Result<core::Scene> s = core::parseScene(r.out, "stdout");
+    ASSERT_TRUE(s.ok()) << s.error().message();
+    EXPECT_EQ(s.value(), core::defaultScene());
+}
+
+TEST_F(RenderCli, helpAndVersionExitZero)
+{
+    RunResult r = run({"--help"});
+    EXPECT_EQ(r.status, 0);
+    EXPECT_NE(r.out.find("--backend"), std::string::npos);
+    r = run({"--version"});
+    EXPECT_EQ(r.status, 0);
+    EXPECT_EQ(r.out.rfind("phong-render ", 0), 0u) << r.out;
+}
+
+TEST_F(RenderCli, unreadableScenesExitTwoNamingTheFile)
+{
+    const std::string out = path("out.png");
+    const std::string missing = path("missing.json");
+    expectBadInput({missing, "-o", out, "--backend", "cpu"}, out, missing);
+
+    expectBadInput({m_dir, "-o", out, "--backend", "cpu"}, out, m_dir);
+
+    const std::string empty = path("empty.json");
+    writeAll(empty, "");
+    expectBadInput({empty, "-o", out, "--backend", "cpu"}, out, empty);
+
+    const std::string garbage = path("garbage.json");
+    std::string bytes;
+    for (int k = 0; k < 4096; ++k)
+        bytes.push_back(char((k * 7919 + 13) & 0xFF));
+    writeAll(garbage, bytes);
+    expectBadInput({garbage, "-o", out, "--backend", "cpu"}, out, garbage);
+
+    const std::string nested = path("nested.json");
+    writeAll(nested, std::string(100000, '[') + std::string(100000, ']'));
+    expectBadInput({nested, "-o", out, "--backend", "cpu"}, out, nested);
+
+    const std::string syntax = path("syntax.json");
+    writeAll(syntax, "{\n  \"format\": \"phong-scene\",\n  \"version\": 1,,\n}\n");
+    expectBadInput({syntax, "-o", out, "--backend", "cpu"}, out, "line 3");
+}
+
+/// The default scene's JSON with one textual replacement applied.
+std::string defaultSceneWith(const std::string &from, const std::string &to)
+{
+    std::string text = core::writeScene(core::defaultScene());
+    const size_t at = text.find(from);
+    if (at == std::string::npos)
+        return "";
+    return text.replace(at, from.size(), to);
+}
+
+TEST_F(RenderCli, invalidSceneValuesExitTwoWithTheJsonPath)
+{
+    const std::string out = path("out.png");
+    struct Case
+    {
+        const char *name, *from, *to, *expect;
+    };
+    const Case cases[] = {
+        {"huge.json", "\"fovYDeg\": 45", "\"fovYDeg\": 1e999", "column"},  // a syntax-level error: its place
+        {"fov.json", "\"fovYDeg\": 45", "\"fovYDeg\": 180", "camera.fovYDeg"},
+        {"format.json", "\"phong-scene\"", "\"other-format\"", "format"},
+        {"version.json", "\"version\": 1", "\"version\": 2", "version"},
+        {"shininess.json", "\"shininess\": 32", "\"shininess\": -1", "objects[0].material.shininess"},
+        {"type.json", "\"fovYDeg\": 45", "\"fovYDeg\": \"wide\"", "camera.fovYDeg"},
+    };
+    for (const Case &c : cases) {
+        const std::string text = defaultSceneWith(c.from, c.to);
+        ASSERT_FALSE(text.empty()) << c.from;
+        const std::string file = path(c.name);
+        writeAll(file, text);
+        SCOPED_TRACE(c.name);
+        expectBadInput({file, "-o", out, "--backend", "cpu"}, out, file);
+        expectBadInput({file, "-o", out, "--backend", "cpu"}, out, c.expect);
+    }
+}
+
+TEST_F(RenderCli, badArgumentsExitTwoWithUsage)
+{
+    const std::string scene = defaultScenePath(), out = path("out.png");
+    const std::vector<std::vector<std::string>> cases = {
+        {scene, "-o", out, "--size", "0x10"},
+        {scene, "-o", out, "--size", "800"},
+        {scene, "-o", out, "--size", "axb"},
+        {scene, "-o", out, "--size", "100000x100000"},
+        {scene, "-o", out, "--size"},
+        {scene, "-o", out, "--frobnicate"},
+        {scene, "-o", out, "--backend", "vulkan"},
+        {scene, "-o", out, "--samples", "0"},
+        {scene, "-o", out, "--samples", "many"},
+        {scene},
+        {"-o", out},
+        {scene, "extra.json", "-o", out},
+    };
+    for (const auto &args : cases) {
+        SCOPED_TRACE(args.back());
+        expectBadInput(args, out, "usage: phong-render");
+    }
+    const std::string bmp = path("out.bmp");
+    expectBadInput({scene, "-o", bmp, "--backend", "cpu"}, bmp, "out.bmp");
+    const std::string noExt = path("out");
+    expectBadInput({scene, "-o", noExt, "--backend", "cpu"}, noExt, "unsupported output format");
+}
+
+TEST_F(RenderCli, unwritableOutputExitsTwoNamingIt)
+{
+    const std::string scene = defaultScenePath();
+    const std::string out = path("no-such-folder/out.png");
+    const RunResult r = run({scene, "-o", out, "--backend", "cpu", "--size", "16x16"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find(out), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+bool mentionsGlLibrary(const std::string &trace, std::string &which)
+{
+    for (const char *lib : {"libGL", "libEGL", "libOpenGL", "libGLX", "libQt", "libgbm", "phong_glbackend"}) {
+        if (trace.find(lib) != std::string::npos) {
+            which = lib;
+            return true;
+        }
+    }
+    return false;
+}
+
+TEST_F(RenderCli, cpuBackendNeedsNoDisplayAndLoadsNoGlLibrary)
+{
+    const std::string scene = defaultScenePath(), out = path("out.png");
+    const RunResult r = run({scene, "-o", out, "--backend", "cpu", "--size", "64x48"}, {"DISPLAY", "WAYLAND_DISPLAY"},
+                            {"LD_DEBUG=files"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    // The dynamic loader's trace lists every object it loads; make sure it really is a trace.
+    ASSERT_NE(r.err.find("file="), std::string::npos) << r.err.substr(0, 500);
+    EXPECT_NE(r.err.find("libc.so"), std::string::npos);
+    std::string which;
+    EXPECT_FALSE(mentionsGlLibrary(r.err, which)) << which;
+    EXPECT_TRUE(exists(out));
+}
+
+TEST_F(RenderCli, withoutDisplayDefaultBackendIsCpuAndSaysSo)
+{
+    const std::string scene = defaultScenePath(), out = path("out.png");
+    const RunResult r = run({scene, "-o", out, "--size", "32x24"}, {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("phong-render: using the cpu backend (no OpenGL 3.3 context: ", 0), 0u) << r.err;
+    EXPECT_TRUE(exists(out));
+}
+
+TEST_F(RenderCli, glBackendWithoutContextExitsThree)
+{
+    const std::string scene = defaultScenePath(), out = path("out.png");
+    const RunResult r = run({scene, "-o", out, "--backend", "gl", "--size", "32x24"},
+                            {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"});
+    EXPECT_EQ(r.status, 3) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(exists(out));
+}
+
+/// The cube [−1, 1]³ as an OBJ with face normals (what the builtin cube is).
+std::string cubeObj()
+{
+    std::ostringstream o;
+    const int axes[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    int v = 1;
+    for (int f = 0; f < 6; ++f) {
+        const int *n = axes[f];
+        // Two tangents u, w with u × w = n, so the corners run counter-clockwise seen from outside.
+        int u[3] = {0, 0, 0}, w[3] = {0, 0, 0};
+        const int a = n[0] != 0 ? 0 : (n[1] != 0 ? 1 : 2);
+        const int b = (a + 1) % 3, c = (a + 2) % 3;
+        u[b] = 1;
+        w[c] = n[a];  // (e_b × e_c) = e_a, flipped with the normal's sign
+        const int corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+        for (const auto &k : corners) {
+            int p[3] = {n[0], n[1], n[2]};
+            for (int d = 0; d < 3; ++d)
+                p[d] += k[0] * u[d] + k[1] * w[d];
+            o << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
+        }
+        o << "vn " << n[0] << " " << n[1] << " " << n[2] << "\n";
+        o << "f " << v << "//" << f + 1 << " " << v + 1 << "//" << f + 1 << " " << v + 2 << "//" << f + 1 << "\n";
+        o << "f " << v << "//" << f + 1 << " " << v + 2 << "//" << f + 1 << " " << v + 3 << "//" << f + 1 << "\n";
+        v += 4;
+    }
+    return o.str();
+}
+
+TEST_F(RenderCli, fileGeometryRendersLikeTheBuiltinCube)
+{
+    writeAll(path("cube.obj"), cubeObj());
+    core::Scene s = core::defaultScene();
+    s.objects[0].geometry.kind = core::GeometryKind::Cube;
+    s.objects[0].transform.rotateDeg = {25, 40, 0};
+    s.objects[0].transform.scale = core::Vec3(0.8);
+    writeAll(path("builtin.json"), core::writeScene(s));
+    s.objects[0].geometry.kind = core::GeometryKind::File;
+    s.objects[0].geometry.file = "cube.obj";
+    writeAll(path("file.json"), core::writeScene(s));
+
+    RunResult r = run({path("builtin.json"), "-o", path("builtin.png"), "--backend", "cpu", "--size", "160x120"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    r = run({path("file.json"), "-o", path("file.png"), "--backend", "cpu", "--size", "160x120"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const core::Result<core::Image> a = core::readImageFile(path("builtin.png"));
+    const core::Result<core::Image> b = core::readImageFile(path("file.png"));
+    ASSERT_TRUE(a.ok() && b.ok());
+    const std::vector<std::uint8_t> pa = a.value().toRgba8(), pb = b.value().toRgba8();
+    int differ = 0, maxDiff = 0;
+    for (size_t k = 0; k < pa.size(); k += 4) {
+        int d = 0;
+        for (size_t c = 0; c < 3; ++c)
+            d = std::max(d, std::abs(int(pa[k + c]) - int(pb[k + c])));
+        if (d > 1)
+            ++differ;  // silhouette pixels, where float and double geometry may part ways
+        else
+            maxDiff = std::max(maxDiff, d);
+    }
+    EXPECT_LE(differ, 12);
+    EXPECT_LE(maxDiff, 1);
+    EXPECT_NE(pa, std::vector<std::uint8_t>(pa.size(), pa[0]));  // something was drawn
+
+    // A missing model is bad input naming the scene and the model.
+    s.objects[0].geometry.file = "nowhere.obj";
+    writeAll(path("missing-model.json"), core::writeScene(s));
+    const std::string out = path("missing.png");
+    expectBadInput({path("missing-model.json"), "-o", out, "--backend", "cpu"}, out, "nowhere.obj");
+}
+
+} // namespace
