@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -384,7 +385,7 @@ long long readInteger(const Json &j, const std::string &path, long long lo, long
     const std::string range = "must be within [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
     if (j.is_number_unsigned()) {
         const auto u = j.get<unsigned long long>();
-        if (u > static_cast<unsigned long long>(hi))
+        if (u > static_cast<unsigned long long>(hi) || static_cast<long long>(u) < lo)
             fail(path, range);
         return static_cast<long long>(u);
     }
@@ -626,11 +627,60 @@ OrderedJson lightJson(const Light &l)
     return j;
 }
 
+namespace {
+
+/// Pretty printing with 2-space indent, except that an array of scalars ("eye": [0, 0, 4])
+/// stays on one line. Scalars are printed by nlohmann (exact shortest doubles, JSON escapes);
+/// a string that is not UTF-8 (only possible from a caller's value) gets U+FFFD instead of
+/// throwing. Recursion is bounded by the documents we build (≤ 5 levels).
+void appendPretty(std::string &out, const OrderedJson &j, size_t indent)
+{
+    const auto scalar = [](const OrderedJson &v) {
+        return v.dump(-1, ' ', false, OrderedJson::error_handler_t::replace);
+    };
+    const bool flatArray = j.is_array()
+                           && std::none_of(j.begin(), j.end(), [](const OrderedJson &e) {
+                                  return e.is_structured();
+                              });
+    if (!j.is_structured() || j.empty() || flatArray) {
+        if (!j.is_structured()) {
+            out += scalar(j);
+            return;
+        }
+        out += j.is_object() ? "{" : "[";
+        bool first = true;
+        for (const OrderedJson &e : j) {
+            out += first ? "" : ", ";
+            out += scalar(e);
+            first = false;
+        }
+        out += j.is_object() ? "}" : "]";
+        return;
+    }
+    const std::string pad(indent + 2, ' ');
+    out += j.is_object() ? "{\n" : "[\n";
+    bool first = true;
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        out += first ? "" : ",\n";
+        first = false;
+        out += pad;
+        if (j.is_object()) {
+            out += scalar(OrderedJson(it.key()));
+            out += ": ";
+        }
+        appendPretty(out, it.value(), indent + 2);
+    }
+    out += "\n" + std::string(indent, ' ') + (j.is_object() ? "}" : "]");
+}
+
+} // namespace
+
 std::string dumpDocument(const OrderedJson &doc)
 {
-    // error_handler replace: a string that is not UTF-8 (only possible from a caller's value)
-    // is written with U+FFFD instead of throwing.
-    return doc.dump(2, ' ', false, OrderedJson::error_handler_t::replace) + "\n";
+    std::string out;
+    appendPretty(out, doc, 0);
+    out += "\n";
+    return out;
 }
 
 } // namespace core::jsonio

@@ -1,0 +1,118 @@
+#include "core/io/presetio.h"
+
+#include "core/io/jsonsupport.h"
+#include "core/io/sceneio.h"
+
+namespace core {
+
+using namespace jsonio;
+
+namespace {
+
+constexpr int kPresetVersion = 1;
+constexpr const char *kMaterialFormat = "phong-material";
+constexpr const char *kLightsFormat = "phong-lights";
+
+/// Parses `text`, checks the header and hands the root object to `read`; every failure becomes
+/// an Error carrying `fileLabel`.
+template<typename T, typename Read>
+Result<T> parsePreset(const std::string &text, const std::string &fileLabel, const char *format,
+                      Read read)
+{
+    Result<Json> root = parseJsonText(text, fileLabel);
+    if (!root)
+        return root.error();
+    try {
+        const Json &j = root.value();
+        if (!j.is_object())
+            throw JsonReadError{"", "the top level must be a JSON object"};
+        checkHeader(j, format, kPresetVersion);
+        return T(read(j));
+    } catch (const JsonReadError &e) {
+        return Error{fileLabel, e.where, e.reason};
+    }
+}
+
+template<typename Validate>
+Result<bool> savePreset(const std::string &path, const std::string &bytes, Validate validate)
+{
+    try {
+        validate();
+    } catch (const JsonReadError &e) {
+        return Error{path, e.where, "not saved: " + e.reason};
+    }
+    return writeFileAtomically(path, bytes);
+}
+
+OrderedJson header(const char *format)
+{
+    OrderedJson doc = OrderedJson::object();
+    doc["format"] = format;
+    doc["version"] = kPresetVersion;
+    return doc;
+}
+
+} // namespace
+
+Result<Material> parseMaterialPreset(const std::string &text, const std::string &fileLabel)
+{
+    return parsePreset<Material>(text, fileLabel, kMaterialFormat, [](const Json &j) {
+        return readMaterial(required(j, "material", ""), "material");
+    });
+}
+
+std::string writeMaterialPreset(const Material &material)
+{
+    OrderedJson doc = header(kMaterialFormat);
+    doc["material"] = materialJson(material);
+    return dumpDocument(doc);
+}
+
+Result<Material> readMaterialPresetFile(const std::string &path)
+{
+    Result<std::string> text = readTextFile(path, kMaxPresetFileBytes);
+    if (!text)
+        return text.error();
+    return parseMaterialPreset(text.value(), path);
+}
+
+Result<bool> saveMaterialPresetFile(const Material &material, const std::string &path)
+{
+    return savePreset(path, writeMaterialPreset(material),
+                      [&] { validateMaterial(material, "material"); });
+}
+
+Result<std::vector<Light>> parseLightRigPreset(const std::string &text, const std::string &fileLabel)
+{
+    return parsePreset<std::vector<Light>>(text, fileLabel, kLightsFormat, [](const Json &j) {
+        return readLights(required(j, "lights", ""), "lights");
+    });
+}
+
+std::string writeLightRigPreset(const std::vector<Light> &lights)
+{
+    OrderedJson doc = header(kLightsFormat);
+    OrderedJson arr = OrderedJson::array();
+    for (const Light &l : lights)
+        arr.push_back(lightJson(l));
+    doc["lights"] = std::move(arr);
+    return dumpDocument(doc);
+}
+
+Result<std::vector<Light>> readLightRigPresetFile(const std::string &path)
+{
+    Result<std::string> text = readTextFile(path, kMaxPresetFileBytes);
+    if (!text)
+        return text.error();
+    return parseLightRigPreset(text.value(), path);
+}
+
+Result<bool> saveLightRigPresetFile(const std::vector<Light> &lights, const std::string &path)
+{
+    return savePreset(path, writeLightRigPreset(lights), [&] {
+        for (size_t i = 0; i < lights.size(); ++i)
+            validateLight(lights[i], indexPath("lights", i));
+    });
+}
+
+} // namespace core
