@@ -83,15 +83,17 @@ bool MainWindow::writeImage(const core::Image &image, const QString &path, QStri
     };
     if (image.empty())
         return fail(QStringLiteral("empty image"));
-    const std::vector<std::uint8_t> rgba8 = image.toRgba8();
+    // The file is opaque, as phong-render's: CONTRACT §1 gives uncovered pixels the background
+    // colour, and a viewer would show transparency instead if alpha (the coverage) were kept.
+    std::vector<std::uint8_t> rgba8 = image.toRgba8();
+    for (size_t k = 3; k < rgba8.size(); k += 4)
+        rgba8[k] = 255;
     const QImage q(rgba8.data(), image.width, image.height, image.width * 4, QImage::Format_RGBA8888);
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly))
         return fail(file.errorString());
     QImageWriter writer(&file, QFileInfo(path).suffix().toLower().toLatin1());
-    // JPEG has no alpha: flatten what is left uncovered onto its (already encoded) colour.
-    const bool keepsAlpha = writer.format() == "png";
-    if (!writer.write(keepsAlpha ? q : q.convertToFormat(QImage::Format_RGB888))) {
+    if (!writer.write(q.convertToFormat(QImage::Format_RGB888))) {
         file.cancelWriting();
         return fail(writer.errorString());
     }

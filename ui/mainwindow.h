@@ -27,7 +27,7 @@ public:
     /// stays and `error` holds the one-line message.
     bool openScene(const QString &path, QString *error);
     /// Writes an image atomically (QSaveFile + QImageWriter, format from the extension),
-    /// 8-bit per CONTRACT §1: floor(255·v + 0.5), alpha kept.
+    /// 8-bit per CONTRACT §1: floor(255·v + 0.5), opaque (RGB) like phong-render's files.
     static bool writeImage(const core::Image &image, const QString &path, QString *error);
 
 private:

@@ -60,6 +60,7 @@ MaterialPanel::MaterialPanel(Document *document, QWidget *parent) : QWidget(pare
         r.spin->setRange(0.0, 1e6);
         r.spin->setDecimals(3);
         r.spin->setSingleStep(0.01);
+        r.spin->setMaximumWidth(110);  // the size hint would fit the text of the maximum
         grid->addWidget(new QLabel(QLatin1String(kRowNames[row]), this), row, 0);
         grid->addWidget(r.colorButton, row, 1);
         grid->addWidget(r.slider, row, 2);
@@ -74,6 +75,7 @@ MaterialPanel::MaterialPanel(Document *document, QWidget *parent) : QWidget(pare
     m_alphaSpin = new QDoubleSpinBox(this);
     m_alphaSpin->setRange(0.0, std::numeric_limits<double>::max());
     m_alphaSpin->setDecimals(3);
+    m_alphaSpin->setMaximumWidth(110);
     m_alphaSpin->setToolTip(tr("Shininess alpha: 5–10 plastic, 100–200 metal"));
     grid->addWidget(new QLabel(tr("alpha (shininess)"), this), 3, 0);
     grid->addWidget(m_alphaSlider, 3, 2);

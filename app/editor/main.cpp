@@ -163,6 +163,9 @@ int main(int argc, char **argv)
 
     ui::MainWindow window;
     window.document()->setScene(scene, scenePath, std::move(meshes));
+    // resize(), unlike the first show's adjustSize(), does not cap the window at 2/3 of the
+    // screen: the viewport gets its 800x600 size hint, the size phong-render uses by default.
+    window.resize(window.sizeHint());
     window.show();
     if (!screenshot)
         return app.exec();

@@ -1,0 +1,313 @@
+// GL renderer against the CPU ground truth and against its own laws. Needs an OpenGL 3.3
+// context: run under Xvfb (`xvfb-run -a ctest -L gl`). Own main: a QGuiApplication and one
+// offscreen context current for every test.
+#include "core/cpu/cpurenderer.h"
+#include "core/model/phongshading.h"
+#include "ui/glrenderer.h"
+#include "ui/viewport.h"
+
+#include <QGuiApplication>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+namespace {
+
+QOpenGLContext *g_context = nullptr;
+QOffscreenSurface *g_surface = nullptr;
+
+class GlRendererTest : public ::testing::Test
+{
+protected:
+    void SetUp() override
+    {
+        ASSERT_NE(g_context, nullptr) << "no OpenGL 3.3 context";
+        ASSERT_TRUE(g_context->makeCurrent(g_surface));
+        QString error;
+        ASSERT_TRUE(m_renderer.initialize(&error)) << error.toStdString();
+    }
+    void TearDown() override
+    {
+        m_renderer.releaseResources();
+        g_context->doneCurrent();
+    }
+    core::Image render(const core::Scene &scene, int w, int h, core::TermView view = core::TermView::Combined,
+                       int samples = 1)
+    {
+        ui::RenderOptions options;
+        options.termView = view;
+        core::Image image = m_renderer.renderToImage(scene, w, h, samples, options);
+        EXPECT_FALSE(image.empty()) << m_renderer.lastError().toStdString();
+        return image;
+    }
+    ui::GlRenderer m_renderer;
+};
+
+core::Light light(core::LightType type, core::Color intensity)
+{
+    core::Light l;
+    l.type = type;
+    l.intensity = intensity;
+    return l;
+}
+
+// A plane (exact in both renderers) under a point light, an ambient and a directional light,
+// seen at an angle so that the image holds the plane, its highlight and background.
+core::Scene planeScene()
+{
+    core::Scene s;
+    s.camera.eye = {0.0, 2.0, 3.5};
+    s.camera.target = {0.0, 0.0, 0.0};
+    s.camera.fovYDeg = 45.0;
+    s.background = {0.05, 0.05, 0.08};
+    s.shading.interpolation = core::Interpolation::Phong;
+    core::Light ambient = light(core::LightType::Ambient, {0.2, 0.2, 0.2});
+    core::Light point = light(core::LightType::Point, {1.0, 0.9, 0.8});
+    point.position = {0.3, 1.2, 0.5};
+    point.attenuation = {1.0, 0.1, 0.05};
+    core::Light directional = light(core::LightType::Directional, {0.3, 0.3, 0.4});
+    directional.direction = {-1.0, -2.0, -0.5};
+    s.lights = {ambient, point, directional};
+    core::Object plane;
+    plane.name = "floor";
+    plane.geometry.kind = core::GeometryKind::Plane;
+    plane.transform.scale = {1.5, 1.0, 1.5};
+    plane.transform.rotateDeg = {0.0, 20.0, 0.0};
+    plane.material.ka = {0.3, 0.3, 0.3};
+    plane.material.kd = {0.5, 0.4, 0.3};
+    plane.material.ks = {0.6, 0.6, 0.6};
+    plane.material.shininess = 20.0;
+    s.objects = {plane};
+    return s;
+}
+
+struct Agreement
+{
+    double fractionWithin = 0.0;
+    double maxDiff = 0.0;
+};
+
+// Per pixel, the largest |a − b| over r, g, b; the fraction of pixels within `tolerance`.
+Agreement compare(const core::Image &a, const core::Image &b, double tolerance)
+{
+    Agreement r;
+    size_t within = 0;
+    const size_t n = size_t(a.width) * size_t(a.height);
+    for (size_t p = 0; p < n; ++p) {
+        double d = 0.0;
+        for (int c = 0; c < 3; ++c)
+            d = std::max(d, double(std::abs(a.rgba[p * 4 + size_t(c)] - b.rgba[p * 4 + size_t(c)])));
+        r.maxDiff = std::max(r.maxDiff, d);
+        within += d <= tolerance ? 1 : 0;
+    }
+    r.fractionWithin = double(within) / double(n);
+    return r;
+}
+
+TEST_F(GlRendererTest, planeMatchesCpuGroundTruthWithinTwoLevelsOnNearlyAllPixels)
+{
+    const core::Scene scene = planeScene();
+    const int w = 200, h = 150;
+    const core::Image gl = render(scene, w, h);
+    core::CpuRenderOptions options;
+    options.width = w;
+    options.height = h;
+    const core::Image cpu = core::renderCpu(scene, options);
+    ASSERT_EQ(gl.width, cpu.width);
+    ASSERT_EQ(gl.height, cpu.height);
+    const Agreement a = compare(gl, cpu, 2.0 / 255.0);
+    std::printf("GL vs CPU, plane %dx%d: %.4f %% of pixels within 2/255, max diff %.5f (%.2f/255)\n", w, h,
+                100.0 * a.fractionWithin, a.maxDiff, 255.0 * a.maxDiff);
+    EXPECT_GE(a.fractionWithin, 0.995);
+    // The plane must be in the picture, or the comparison says nothing.
+    size_t covered = 0;
+    for (size_t p = 0; p < size_t(w) * size_t(h); ++p)
+        covered += cpu.rgba[p * 4 + 3] > 0.5f ? 1 : 0;
+    EXPECT_GT(covered, size_t(w) * size_t(h) / 4);
+}
+
+TEST_F(GlRendererTest, sphereCentreIsLitInItsMaterialColourAboveBackground)
+{
+    const core::Scene scene = core::defaultScene();  // red plastic ball, key light
+    const core::Image img = render(scene, 128, 128);
+    const float *centre = img.pixel(64, 64);
+    const float *corner = img.pixel(0, 0);
+    EXPECT_GT(centre[0], corner[0] + 0.2f);  // red well above the background
+    EXPECT_GT(centre[0], 2.0f * centre[1]);  // red material: red dominates
+    EXPECT_GT(centre[0], 2.0f * centre[2]);
+    EXPECT_FLOAT_EQ(centre[3], 1.0f);        // covered
+    EXPECT_FLOAT_EQ(corner[3], 0.0f);        // background
+    EXPECT_NEAR(corner[0], 0.05f, 1e-6f);
+    EXPECT_NEAR(corner[2], 0.08f, 1e-6f);
+}
+
+TEST_F(GlRendererTest, renderToImageHasTheAskedSizeWithAndWithoutMultisampling)
+{
+    const core::Scene scene = core::defaultScene();
+    for (int samples : {1, 4}) {
+        const core::Image img = render(scene, 123, 45, core::TermView::Combined, samples);
+        EXPECT_EQ(img.width, 123);
+        EXPECT_EQ(img.height, 45);
+        EXPECT_EQ(img.rgba.size(), size_t(123) * 45 * 4);
+    }
+}
+
+TEST_F(GlRendererTest, imageRowZeroIsTheTop)
+{
+    core::Scene scene = planeScene();  // the plane is below the eye: it fills the bottom rows
+    scene.camera.eye = {0.0, 0.5, 2.0};
+    scene.camera.target = {0.0, 0.5, 0.0};
+    const core::Image img = render(scene, 64, 64);
+    EXPECT_FLOAT_EQ(img.pixel(32, 0)[3], 0.0f);   // top row: sky
+    EXPECT_FLOAT_EQ(img.pixel(32, 63)[3], 1.0f);  // bottom row: the plane
+}
+
+TEST_F(GlRendererTest, multisamplingAveragesCoverageAtTheSilhouette)
+{
+    const core::Scene scene = core::defaultScene();
+    const core::Image img = render(scene, 96, 96, core::TermView::Combined, 4);
+    size_t partial = 0;
+    for (size_t p = 0; p < size_t(96) * 96; ++p) {
+        const float a = img.rgba[p * 4 + 3];
+        partial += (a > 0.0f && a < 1.0f) ? 1 : 0;
+    }
+    EXPECT_GT(partial, size_t(20));  // edge pixels have fractional alpha
+}
+
+TEST_F(GlRendererTest, ambientDiffuseAndSpecularTermViewsAddUpToCombined)
+{
+    // Dim enough that no channel clamps, background black so it does not add up three times.
+    core::Scene scene = planeScene();
+    scene.background = {0.0, 0.0, 0.0};
+    for (core::Light &l : scene.lights)
+        l.intensity *= 0.25;
+    scene.objects.push_back(core::defaultScene().objects.front());
+    scene.objects.back().transform.translate = {0.0, 0.6, 0.0};
+    scene.objects.back().transform.scale = {0.5, 0.5, 0.5};
+    const int w = 120, h = 90;
+    const core::Image ambient = render(scene, w, h, core::TermView::Ambient);
+    const core::Image diffuse = render(scene, w, h, core::TermView::Diffuse);
+    const core::Image specular = render(scene, w, h, core::TermView::Specular);
+    const core::Image combined = render(scene, w, h, core::TermView::Combined);
+    double maxDiff = 0.0, maxCombined = 0.0, maxSpecular = 0.0;
+    for (size_t i = 0; i < combined.rgba.size(); ++i) {
+        if (i % 4 == 3)
+            continue;
+        maxDiff = std::max(maxDiff, double(std::abs(ambient.rgba[i] + diffuse.rgba[i] + specular.rgba[i] - combined.rgba[i])));
+        maxCombined = std::max(maxCombined, double(combined.rgba[i]));
+        maxSpecular = std::max(maxSpecular, double(specular.rgba[i]));
+    }
+    EXPECT_LT(maxCombined, 1.0);   // nothing clamped, or the law would not hold
+    EXPECT_GT(maxSpecular, 0.01);  // each term is really there
+    EXPECT_LT(maxDiff, 1e-5);
+}
+
+TEST_F(GlRendererTest, flatShadingOfAPlaneEqualsPhongShadingBecauseItsNormalIsConstant)
+{
+    core::Scene scene = planeScene();
+    const core::Image phong = render(scene, 100, 75);
+    scene.shading.interpolation = core::Interpolation::Flat;
+    const core::Image flat = render(scene, 100, 75);
+    EXPECT_LT(compare(phong, flat, 0.0).maxDiff, 1e-4);
+}
+
+TEST_F(GlRendererTest, gouraudInterpolatesVertexColoursSoItMissesAHighlightInsideAFace)
+{
+    // The point light's highlight sits in the middle of the plane, away from its 4 vertices.
+    core::Scene scene = planeScene();
+    scene.lights = {scene.lights[1]};
+    scene.lights[0].position = {0.0, 0.5, 0.6};
+    scene.objects[0].material.shininess = 200.0;
+    const core::Image phong = render(scene, 100, 75);
+    scene.shading.interpolation = core::Interpolation::Gouraud;
+    const core::Image gouraud = render(scene, 100, 75);
+    double peakPhong = 0.0, peakGouraud = 0.0;
+    for (size_t i = 0; i < phong.rgba.size(); i += 4) {
+        peakPhong = std::max(peakPhong, double(phong.rgba[i]));
+        peakGouraud = std::max(peakGouraud, double(gouraud.rgba[i]));
+    }
+    EXPECT_GT(peakPhong, peakGouraud + 0.2);
+}
+
+TEST_F(GlRendererTest, srgbEncodingAppliesToObjectsAndBackground)
+{
+    core::Scene scene = core::defaultScene();
+    const core::Image direct = render(scene, 64, 64);
+    scene.encoding = core::Encoding::Srgb;
+    const core::Image srgb = render(scene, 64, 64);
+    EXPECT_NEAR(srgb.pixel(0, 0)[0], core::srgbEncode(0.05), 1e-5);
+    const float *d = direct.pixel(32, 32), *s = srgb.pixel(32, 32);
+    EXPECT_NEAR(s[0], core::srgbEncode(d[0]), 1e-4);
+}
+
+TEST_F(GlRendererTest, everyShaderVariantCompilesAndRenders)
+{
+    core::Scene scene = planeScene();
+    core::Light spot = light(core::LightType::Spot, {1.0, 1.0, 1.0});
+    spot.position = {0.0, 2.0, 0.0};
+    spot.cutoffDeg = 30.0;
+    spot.exponent = 4.0;
+    spot.attenuation = {1.0, 0.0, 0.1};
+    core::Light wideSpot = spot;
+    wideSpot.cutoffDeg = 180.0;
+    scene.lights.push_back(spot);
+    scene.lights.push_back(wideSpot);
+    for (auto interp : {core::Interpolation::Flat, core::Interpolation::Gouraud, core::Interpolation::Phong})
+        for (auto refl : {core::Reflection::Phong, core::Reflection::BlinnPhong})
+            for (auto enc : {core::Encoding::Direct, core::Encoding::Srgb})
+                for (auto view : {core::TermView::Combined, core::TermView::Ambient, core::TermView::Diffuse,
+                                  core::TermView::Specular}) {
+                    scene.shading = {refl, interp};
+                    scene.encoding = enc;
+                    const core::Image img = render(scene, 32, 24, view);
+                    ASSERT_FALSE(img.empty()) << core::variantKeyFor(scene, view).name();
+                    EXPECT_TRUE(m_renderer.lastError().isEmpty()) << m_renderer.lastError().toStdString();
+                }
+}
+
+TEST_F(GlRendererTest, spotConeLightsOnlyInsideItsCutoff)
+{
+    core::Scene scene = planeScene();
+    core::Light spot = light(core::LightType::Spot, {1.0, 1.0, 1.0});
+    spot.position = {0.0, 1.0, 0.0};
+    spot.direction = {0.0, -1.0, 0.0};
+    spot.cutoffDeg = 20.0;
+    scene.lights = {spot};
+    scene.camera.eye = {0.0, 3.0, 0.0};
+    scene.camera.up = {0.0, 0.0, -1.0};
+    scene.objects[0].transform = {};
+    scene.objects[0].material.ks = {0.0, 0.0, 0.0};
+    const core::Image img = render(scene, 101, 101);
+    EXPECT_GT(img.pixel(50, 50)[0], 0.3f);   // under the spot
+    EXPECT_FLOAT_EQ(img.pixel(85, 50)[0], 0.0f);  // on the plane, outside the cone
+    EXPECT_FLOAT_EQ(img.pixel(85, 50)[3], 1.0f);
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    ::testing::InitGoogleTest(&argc, argv);
+    if (::testing::GTEST_FLAG(list_tests))
+        return RUN_ALL_TESTS();  // test discovery needs no display
+    QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
+    QGuiApplication app(argc, argv);
+    QOffscreenSurface surface;
+    QOpenGLContext context;
+    context.setFormat(ui::Viewport::requestedFormat());
+    if (context.create()) {
+        surface.setFormat(context.format());
+        surface.create();
+        g_context = &context;
+        g_surface = &surface;
+    } else {
+        std::fprintf(stderr, "glrenderer_test: cannot create an OpenGL 3.3 context\n");
+    }
+    return RUN_ALL_TESTS();
+}
