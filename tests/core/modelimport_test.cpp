@@ -550,3 +550,45 @@ TEST(ModelImport, supportedExtensionsAreReported)
     EXPECT_FALSE(core::isModelFileSupported("noext"));
     EXPECT_TRUE(contains(core::supportedModelExtensions(), "*.ply"));
 }
+
+TEST(ModelImportErrors, plyHeaderWithoutEndHeader)
+{
+    const std::string path = writeFile("no-end.ply", "ply\nformat ascii 1.0\nelement vertex 3\n"
+                                                     "property float x\n0 0 0\n");
+    EXPECT_TRUE(contains(reasonOf(path), "no end_header")) << reasonOf(path);
+}
+
+TEST(ModelImportErrors, gltfAccessorBeyondItsBufferFailsFast)
+{
+    std::string text = readFile(kModels + "tetra.gltf");
+    const std::string from = "\"count\": 4,";
+    ASSERT_NE(text.find(from), std::string::npos);
+    text.replace(text.find(from), from.size(), "\"count\": 1000000000,");
+    const std::string reason = timedReason("glTF, accessor of 10^9 vertices", writeFile("huge.gltf", text));
+    EXPECT_TRUE(contains(reason, "Assimp: ")) << reason;
+}
+
+TEST(ModelImportErrors, colladaHugePolylistCountFailsFast)
+{
+    std::string text = readFile(kModels + "tetra.dae");
+    const std::string from = "polylist count=\"4\"";
+    ASSERT_NE(text.find(from), std::string::npos);
+    text.replace(text.find(from), from.size(), "polylist count=\"1000000000\"");
+    const std::string reason =
+        timedReason("Collada, polylist of 10^9 faces", writeFile("huge.dae", text));
+    EXPECT_TRUE(contains(reason, "Assimp: ")) << reason;
+}
+
+TEST(ModelImport, environmentOverridesTheCaps)
+{
+    ASSERT_EQ(::setenv("PHONG_MAX_MODEL_MIB", "3", 1), 0);
+    ASSERT_EQ(::setenv("PHONG_MAX_MODEL_TRIANGLES", "1234", 1), 0);
+    const ImportOptions o;
+    EXPECT_EQ(o.maxFileBytes, 3u * 1024u * 1024u);
+    EXPECT_EQ(o.maxTriangles, 1234u);
+    ASSERT_EQ(::setenv("PHONG_MAX_MODEL_MIB", "zero", 1), 0);  // not a positive number: ignored
+    EXPECT_EQ(ImportOptions().maxFileBytes, core::kDefaultMaxModelFileBytes);
+    ::unsetenv("PHONG_MAX_MODEL_MIB");
+    ::unsetenv("PHONG_MAX_MODEL_TRIANGLES");
+    EXPECT_EQ(ImportOptions().maxTriangles, core::kDefaultMaxModelTriangles);
+}
