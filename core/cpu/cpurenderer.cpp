@@ -56,6 +56,9 @@ struct AnalyticObject
     M3<T> invLinear{T(1)};   ///< upper 3×3 of M⁻¹, maps world directions to object space
     M3<T> normalMat{T(1)};
     MaterialT<T> material;
+    /// Conservative screen bounds in NDC (the projected corners of the object's box); rays
+    /// outside skip the object. Infinite when part of the box is behind the eye.
+    double minX = -HUGE_VAL, maxX = HUGE_VAL, minY = -HUGE_VAL, maxY = HUGE_VAL;
 };
 
 /// A triangle mesh in world space (positions and normals already transformed).
@@ -264,11 +267,11 @@ public:
 
         // Camera basis from the inverse of lookAt, so the rays agree with the rasterizer's view.
         const glm::dmat4 invView = glm::inverse(viewMatrix(scene.camera));
-        const double tanHalf = std::tan(glm::radians(scene.camera.fovYDeg) / 2.0);
-        const double aspect = double(options.width) / double(options.height);
+        m_tanHalf = std::tan(glm::radians(scene.camera.fovYDeg) / 2.0);
+        m_aspect = double(options.width) / double(options.height);
         m_eye = V3<T>(glm::dvec3(invView[3]));
-        m_right = V3<T>(glm::dvec3(invView[0]) * (tanHalf * aspect));
-        m_up = V3<T>(glm::dvec3(invView[1]) * tanHalf);
+        m_right = V3<T>(glm::dvec3(invView[0]) * (m_tanHalf * m_aspect));
+        m_up = V3<T>(glm::dvec3(invView[1]) * m_tanHalf);
         m_forward = V3<T>(-glm::dvec3(invView[2]));
 
         for (size_t i = 0; i < scene.objects.size(); ++i)
@@ -322,6 +325,7 @@ private:
             a.invLinear = M3<T>(glm::dmat3(inv));
             a.normalMat = M3<T>(nm);
             a.material = material;
+            screenBounds(model, object.geometry.kind == GeometryKind::Plane, a);
             m_analytic.push_back(a);
             return;
         }
@@ -353,12 +357,40 @@ private:
         m_meshes.push_back(std::move(w));
     }
 
-    /// Nearest hit along eye + t·d, t > 0.
-    bool trace(V3<T> d, Hit<T> &hit) const
+    /// The NDC rectangle that holds the projection of the object's box (its 8 corners; a
+    /// perspective image of a convex hull is the hull of the images while all are in front).
+    void screenBounds(const glm::dmat4 &model, bool flat, AnalyticObject<T> &a) const
+    {
+        const glm::dmat4 view = viewMatrix(m_scene.camera);
+        double minX = HUGE_VAL, maxX = -HUGE_VAL, minY = HUGE_VAL, maxY = -HUGE_VAL;
+        for (int c = 0; c < 8; ++c) {
+            const glm::dvec4 corner((c & 1) ? 1.0 : -1.0, flat ? 0.0 : ((c & 2) ? 1.0 : -1.0),
+                                    (c & 4) ? 1.0 : -1.0, 1.0);
+            const glm::dvec4 e = view * model * corner;
+            if (!(-e.z > 1e-9 * (1.0 + std::abs(e.x) + std::abs(e.y))))
+                return;  // a corner at or behind the eye plane: no bounds
+            const double x = e.x / (-e.z * m_tanHalf * m_aspect), y = e.y / (-e.z * m_tanHalf);
+            minX = std::min(minX, x);
+            maxX = std::max(maxX, x);
+            minY = std::min(minY, y);
+            maxY = std::max(maxY, y);
+        }
+        // A margin far above rounding so that culling never removes a true hit.
+        const double margin = 1e-6 * (1.0 + std::max({std::abs(minX), std::abs(maxX), std::abs(minY), std::abs(maxY)}));
+        a.minX = minX - margin;
+        a.maxX = maxX + margin;
+        a.minY = minY - margin;
+        a.maxY = maxY + margin;
+    }
+
+    /// Nearest hit along eye + t·d, t > 0; (x, y) is the ray's NDC position.
+    bool trace(V3<T> d, double x, double y, Hit<T> &hit) const
     {
         const AnalyticObject<T> *best = nullptr;
         V3<T> bestNormalObj{T(0)};
         for (const AnalyticObject<T> &a : m_analytic) {
+            if (x < a.minX || x > a.maxX || y < a.minY || y > a.maxY)
+                continue;
             const V3<T> &o = a.eyeObj;
             const V3<T> od = a.invLinear * d;
             T t;
@@ -449,11 +481,11 @@ private:
             double covered = 0.0;
             for (const glm::dvec2 &s : m_samples) {
                 // CONTRACT §2: NDC x = 2(i+0.5)/W − 1, y = 1 − 2(j+0.5)/H for the pixel centre.
-                const T x = T(2.0 * (double(i) + s.x) / w - 1.0);
-                const T y = T(1.0 - 2.0 * (double(j) + s.y) / h);
-                const V3<T> d = m_forward + x * m_right + y * m_up;
+                const double x = 2.0 * (double(i) + s.x) / w - 1.0;
+                const double y = 1.0 - 2.0 * (double(j) + s.y) / h;
+                const V3<T> d = m_forward + T(x) * m_right + T(y) * m_up;
                 Hit<T> hit;
-                if (!trace(d, hit)) {
+                if (!trace(d, x, y, hit)) {
                     for (int k = 0; k < 3; ++k)
                         acc[k] += m_background[k];
                     continue;
@@ -478,6 +510,7 @@ private:
     std::vector<LightT<T>> m_lights;
     Reflection m_reflection = Reflection::Phong;
     Interpolation m_interpolation = Interpolation::Phong;
+    double m_tanHalf = 1.0, m_aspect = 1.0;
     V3<T> m_eye{T(0)}, m_right{T(0)}, m_up{T(0)}, m_forward{T(0)};
     std::vector<AnalyticObject<T>> m_analytic;
     std::vector<WorldMesh<T>> m_meshes;

@@ -358,6 +358,30 @@ TEST(CpuRenderer, meshCubeMatchesBuiltinCube)
     EXPECT_EQ(coverageBox(none).maxI, -1e9);
 }
 
+TEST(CpuRenderer, objectsAroundOrBehindTheEyeAreStillHit)
+{
+    // Screen-space culling must not drop objects whose box reaches behind the eye.
+    core::Scene s = core::defaultScene();
+    s.camera.eye = {0, 0, 0.5};  // inside the unit sphere: its inside covers every pixel
+    s.camera.target = {0, 0, -1};
+    Image img = render(s, 40, 30);
+    for (int j = 0; j < img.height; ++j)
+        for (int i = 0; i < img.width; ++i)
+            ASSERT_EQ(img.pixel(i, j)[3], 1.0f) << i << "," << j;
+
+    // A floor reaching behind a camera that looks at the horizon: the lower half is floor.
+    core::Object floor = object(core::GeometryKind::Plane);
+    floor.transform.scale = core::Vec3(100.0);
+    s.objects = {floor};
+    s.camera.eye = {0, 0.5, 0};
+    s.camera.target = {0, 0.5, -10};
+    img = render(s, 40, 30);
+    for (int i = 0; i < img.width; ++i) {
+        EXPECT_EQ(img.pixel(i, 29)[3], 1.0f) << i;
+        EXPECT_EQ(img.pixel(i, 0)[3], 0.0f) << i;
+    }
+}
+
 TEST(CpuRenderer, disabledLightsChangeNothing)
 {
     // Disabled lights do no work and change nothing.
