@@ -108,7 +108,10 @@ int main(int argc, char **argv)
     if (!parser.parse(args))
         return fail(kExitBadInput, parser.errorText());
     if (parser.isSet(helpOption)) {
-        std::fputs(qPrintable(parser.helpText()), stdout);
+        // No QCoreApplication exists yet, so Qt cannot name the program in the usage line.
+        std::fputs(qPrintable(parser.helpText().replace(QStringLiteral("<executable_name>"),
+                                                        QStringLiteral("phong-editor"))),
+                   stdout);
         return kExitOk;
     }
     if (parser.isSet(versionOption)) {

@@ -91,6 +91,7 @@ struct Agreement
 {
     double fractionWithin = 0.0;
     double maxDiff = 0.0;
+    double maxDiffSameCoverage = 0.0;  // over pixels that both images cover or both leave empty
 };
 
 // Per pixel, the largest |a − b| over r, g, b; the fraction of pixels within `tolerance`.
@@ -104,6 +105,8 @@ Agreement compare(const core::Image &a, const core::Image &b, double tolerance)
         for (int c = 0; c < 3; ++c)
             d = std::max(d, double(std::abs(a.rgba[p * 4 + size_t(c)] - b.rgba[p * 4 + size_t(c)])));
         r.maxDiff = std::max(r.maxDiff, d);
+        if (a.rgba[p * 4 + 3] == b.rgba[p * 4 + 3])
+            r.maxDiffSameCoverage = std::max(r.maxDiffSameCoverage, d);
         within += d <= tolerance ? 1 : 0;
     }
     r.fractionWithin = double(within) / double(n);
@@ -122,14 +125,45 @@ TEST_F(GlRendererTest, planeMatchesCpuGroundTruthWithinTwoLevelsOnNearlyAllPixel
     ASSERT_EQ(gl.width, cpu.width);
     ASSERT_EQ(gl.height, cpu.height);
     const Agreement a = compare(gl, cpu, 2.0 / 255.0);
-    std::printf("GL vs CPU, plane %dx%d: %.4f %% of pixels within 2/255, max diff %.5f (%.2f/255)\n", w, h,
-                100.0 * a.fractionWithin, a.maxDiff, 255.0 * a.maxDiff);
+    std::printf("GL vs CPU, plane %dx%d: %.4f %% of pixels within 2/255, max diff %.2f/255 (%.4f/255 where "
+                "coverage agrees)\n",
+                w, h, 100.0 * a.fractionWithin, 255.0 * a.maxDiff, 255.0 * a.maxDiffSameCoverage);
     EXPECT_GE(a.fractionWithin, 0.995);
     // The plane must be in the picture, or the comparison says nothing.
     size_t covered = 0;
     for (size_t p = 0; p < size_t(w) * size_t(h); ++p)
         covered += cpu.rgba[p * 4 + 3] > 0.5f ? 1 : 0;
     EXPECT_GT(covered, size_t(w) * size_t(h) / 4);
+}
+
+TEST_F(GlRendererTest, planeUnderSpotsWithBlinnPhongAndSrgbMatchesCpuGroundTruth)
+{
+    core::Scene scene = planeScene();
+    scene.shading.reflection = core::Reflection::BlinnPhong;
+    scene.encoding = core::Encoding::Srgb;
+    core::Light spot = light(core::LightType::Spot, {0.9, 0.9, 1.0});
+    spot.position = {-0.4, 1.5, 0.2};
+    spot.direction = {0.2, -1.0, 0.1};
+    spot.cutoffDeg = 35.0;
+    spot.exponent = 6.0;
+    spot.attenuation = {1.0, 0.0, 0.2};
+    core::Light wide = spot;  // a 180° spot is a point light
+    wide.cutoffDeg = 180.0;
+    wide.position = {0.8, 0.7, -0.6};
+    wide.intensity = {0.3, 0.2, 0.1};
+    scene.lights.push_back(spot);
+    scene.lights.push_back(wide);
+    const int w = 200, h = 150;
+    const core::Image gl = render(scene, w, h);
+    core::CpuRenderOptions options;
+    options.width = w;
+    options.height = h;
+    const core::Image cpu = core::renderCpu(scene, options);
+    const Agreement a = compare(gl, cpu, 2.0 / 255.0);
+    std::printf("GL vs CPU, spots + blinn-phong + srgb plane %dx%d: %.4f %% within 2/255, max diff %.2f/255 "
+                "(%.2f/255 where coverage agrees)\n",
+                w, h, 100.0 * a.fractionWithin, 255.0 * a.maxDiff, 255.0 * a.maxDiffSameCoverage);
+    EXPECT_GE(a.fractionWithin, 0.995);
 }
 
 TEST_F(GlRendererTest, sphereCentreIsLitInItsMaterialColourAboveBackground)
