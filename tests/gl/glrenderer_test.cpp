@@ -161,7 +161,7 @@ TEST_F(GlRendererTest, planeUnderSpotsWithBlinnPhongAndSrgbMatchesCpuGroundTruth
     const core::Image cpu = core::renderCpu(scene, options);
     const Agreement a = compare(gl, cpu, 2.0 / 255.0);
     std::printf("GL vs CPU, spots + blinn-phong + srgb plane %dx%d: %.4f %% within 2/255, max diff %.2f/255 "
-                "(%.2f/255 where coverage agrees)\n",
+                "(%.4f/255 where coverage agrees)\n",
                 w, h, 100.0 * a.fractionWithin, 255.0 * a.maxDiff, 255.0 * a.maxDiffSameCoverage);
     EXPECT_GE(a.fractionWithin, 0.995);
 }
