@@ -1,0 +1,114 @@
+// The editor window as a user drives it: open a scene (a bad one keeps the old scene), export
+// an image, render the shown viewport through the export path. Needs a display (Xvfb).
+#include "core/io/imageio.h"
+#include "core/io/sceneio.h"
+#include "ui/document.h"
+#include "ui/mainwindow.h"
+#include "ui/viewport.h"
+
+#include <QApplication>
+#include <QDeadlineTimer>
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+TEST(MainWindow, openingABadSceneKeepsThePreviousSceneAndSaysWhy)
+{
+    ui::MainWindow window;
+    QTemporaryDir dir;
+    const QString good = dir.filePath(QStringLiteral("good.json"));
+    core::Scene scene = core::defaultScene();
+    scene.objects[0].material.shininess = 77.0;
+    ASSERT_TRUE(core::saveSceneFile(scene, good.toStdString()).ok());
+    QString error;
+    ASSERT_TRUE(window.openScene(good, &error)) << error.toStdString();
+    EXPECT_EQ(window.document()->scene(), scene);
+
+    const QString bad = dir.filePath(QStringLiteral("bad.json"));
+    QFile f(bad);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(R"({"format": "phong-scene", "version": 1, "lights": [{"type": "spot", "cutoffDeg": 200}]})");
+    f.close();
+    EXPECT_FALSE(window.openScene(bad, &error));
+    EXPECT_TRUE(error.contains(QStringLiteral("bad.json"))) << error.toStdString();
+    EXPECT_EQ(window.document()->scene(), scene);  // unchanged
+    EXPECT_FALSE(window.openScene(dir.filePath(QStringLiteral("missing.json")), &error));
+    EXPECT_EQ(window.document()->scene(), scene);
+}
+
+TEST(MainWindow, exportedImageHasTheImageSizeIsOpaqueAndQuantizedHalvesUp)
+{
+    QTemporaryDir dir;
+    core::Image image(5, 3);
+    for (size_t k = 0; k < image.rgba.size(); k += 4) {
+        image.rgba[k] = 0.5f / 255.0f + 1e-6f;  // just above a half step: rounds up to 1
+        image.rgba[k + 1] = 1.0f;
+        image.rgba[k + 2] = 0.0f;
+        image.rgba[k + 3] = 0.0f;  // uncovered: the file is opaque all the same
+    }
+    const QString path = dir.filePath(QStringLiteral("out.png"));
+    QString error;
+    ASSERT_TRUE(ui::MainWindow::writeImage(image, path, &error)) << error.toStdString();
+    const core::Result<core::Image> back = core::readImageFile(path.toStdString());
+    ASSERT_TRUE(back.ok());
+    EXPECT_EQ(back.value().width, 5);
+    EXPECT_EQ(back.value().height, 3);
+    const float *p = back.value().pixel(4, 2);
+    EXPECT_FLOAT_EQ(p[0], 1.0f / 255.0f);
+    EXPECT_FLOAT_EQ(p[1], 1.0f);
+    EXPECT_FLOAT_EQ(p[3], 1.0f);
+}
+
+TEST(MainWindow, failedExportLeavesNoFile)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("no/such/folder/out.png"));
+    QString error;
+    EXPECT_FALSE(ui::MainWindow::writeImage(core::Image(4, 4), path, &error));
+    EXPECT_FALSE(error.isEmpty());
+    EXPECT_FALSE(QFile::exists(path));
+    EXPECT_FALSE(ui::MainWindow::writeImage(core::Image(), dir.filePath(QStringLiteral("empty.png")), &error));
+    EXPECT_FALSE(QFile::exists(dir.filePath(QStringLiteral("empty.png"))));
+}
+
+TEST(MainWindow, shownViewportRendersTheDocumentThroughTheExportPath)
+{
+    ui::MainWindow window;
+    window.resize(window.sizeHint());
+    window.show();
+    ui::Viewport *viewport = window.viewport();
+    const QDeadlineTimer deadline(20000);
+    while (!viewport->glInitializeAttempted() && !deadline.hasExpired())
+        QApplication::processEvents(QEventLoop::AllEvents, 50);
+    ASSERT_TRUE(viewport->glReady()) << viewport->glError().toStdString();
+    EXPECT_FALSE(viewport->glRendererName().isEmpty());
+    EXPECT_EQ(viewport->size(), QSize(800, 600));  // the default size phong-render uses
+    QString error;
+    const core::Image img = viewport->renderToImage(77, 55, 1, &error);
+    ASSERT_EQ(img.width, 77) << error.toStdString();
+    ASSERT_EQ(img.height, 55);
+    const float *centre = img.pixel(38, 27);
+    EXPECT_GT(centre[0], 2.0f * centre[1]);  // the default red ball
+    // An edit reaches the next render: a black diffuse and ambient leave only the highlight.
+    core::Material m = window.document()->scene().objects[0].material;
+    m.kd = m.ka = m.ks = core::Color(0.0);
+    ASSERT_TRUE(window.document()->setMaterial(0, m));
+    const core::Image black = viewport->renderToImage(77, 55, 1, &error);
+    EXPECT_FLOAT_EQ(black.pixel(38, 27)[0], 0.0f);
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    ::testing::InitGoogleTest(&argc, argv);
+    if (::testing::GTEST_FLAG(list_tests))
+        return RUN_ALL_TESTS();  // test discovery needs no display
+    QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
+    QApplication app(argc, argv);
+    return RUN_ALL_TESTS();
+}
