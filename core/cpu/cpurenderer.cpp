@@ -281,6 +281,12 @@ public:
         for (int k = 0; k < 3; ++k)
             m_background[k] = encodeChannel(scene.background[k], scene.encoding);
         m_samples = stratifiedSamples(options.samples);
+        // NDC x = 2(i+0.5)/W − 1 (CONTRACT §2) for every column and sample, computed once.
+        m_ndcX.resize(size_t(options.width) * m_samples.size());
+        for (int i = 0; i < options.width; ++i)
+            for (size_t k = 0; k < m_samples.size(); ++k)
+                m_ndcX[size_t(i) * m_samples.size() + k] =
+                    2.0 * (double(i) + m_samples[k].x) / double(options.width) - 1.0;
     }
 
     Image render()
@@ -474,15 +480,19 @@ private:
 
     void renderRow(Image &image, int j) const
     {
-        const double w = double(m_options.width), h = double(m_options.height);
-        const double invN = 1.0 / double(m_samples.size());
+        const double h = double(m_options.height);
+        const size_t ns = m_samples.size();
+        const double invN = 1.0 / double(ns);
+        // CONTRACT §2: NDC y = 1 − 2(j+0.5)/H for the pixel centre; here for each sample's row.
+        std::vector<double> ys(ns);
+        for (size_t k = 0; k < ns; ++k)
+            ys[k] = 1.0 - 2.0 * (double(j) + m_samples[k].y) / h;
         for (int i = 0; i < m_options.width; ++i) {
             double acc[3] = {0.0, 0.0, 0.0};
             double covered = 0.0;
-            for (const glm::dvec2 &s : m_samples) {
-                // CONTRACT §2: NDC x = 2(i+0.5)/W − 1, y = 1 − 2(j+0.5)/H for the pixel centre.
-                const double x = 2.0 * (double(i) + s.x) / w - 1.0;
-                const double y = 1.0 - 2.0 * (double(j) + s.y) / h;
+            const double *xs = &m_ndcX[size_t(i) * ns];
+            for (size_t k = 0; k < ns; ++k) {
+                const double x = xs[k], y = ys[k];
                 const V3<T> d = m_forward + T(x) * m_right + T(y) * m_up;
                 Hit<T> hit;
                 if (!trace(d, x, y, hit)) {
@@ -517,6 +527,7 @@ private:
     MeshScene m_meshScene;
     double m_background[3] = {0.0, 0.0, 0.0};
     std::vector<glm::dvec2> m_samples;
+    std::vector<double> m_ndcX;
 };
 
 } // namespace
