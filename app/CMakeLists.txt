@@ -18,8 +18,9 @@ endif()
 # (QPainter on a QImage); the GL configurations will link phong_ui here.
 if(PHONG_BUILD_UI)
   add_executable(phong-bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/main.cpp
-                             ${CMAKE_CURRENT_SOURCE_DIR}/bench/tradeoffplot.cpp)
-  target_link_libraries(phong-bench PRIVATE phong_core phong_io phong_cpu Qt6::Gui)
+                             ${CMAKE_CURRENT_SOURCE_DIR}/bench/tradeoffplot.cpp
+                             ${CMAKE_CURRENT_SOURCE_DIR}/bench/frame.cpp)
+  target_link_libraries(phong-bench PRIVATE phong_core phong_io phong_cpu Qt6::Gui phong_ui)
   target_compile_definitions(phong-bench PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
 endif()
 

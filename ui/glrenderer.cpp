@@ -311,7 +311,8 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
     if (scene.objects.empty())
         return true;
 
-    QOpenGLShaderProgram *program = programFor(core::variantKeyFor(scene, options.termView));
+    QOpenGLShaderProgram *program =
+        programFor(options.forcedKey ? *options.forcedKey : core::variantKeyFor(scene, options.termView));
     if (!program)
         return false;
     program->bind();

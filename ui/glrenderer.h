@@ -14,6 +14,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,12 @@ namespace ui {
 struct RenderOptions
 {
     core::TermView termView = core::TermView::Combined;
+    /// When set, draw with this key's program instead of core::variantKeyFor(scene, termView),
+    /// e.g. core::uberKey(n, key) for the uber-shader comparison of `phong-bench frame --uber`.
+    /// The key must cover the scene (at least as many lights of each type, every flag the
+    /// scene needs). Light slots beyond the scene's lights are not set: they keep the values
+    /// last set in that program (zero, i.e. no light, until a scene with more lights used it).
+    std::optional<core::VariantKey> forcedKey;
 };
 
 /// Clip planes chosen from the scene: the view-space depth range of the objects' world

@@ -5,6 +5,7 @@
 // renderer at 1, 4 and 16 samples in float and double), times each (median wall clock), compares
 // it with the exact references and writes DIR/tradeoff.csv, DIR/tradeoff.json, DIR/tradeoff.png.
 // The GL configurations (glTradeoffConfigs) plug in as another TradeoffRenderFn.
+#include "app/bench/frame.h"
 #include "app/bench/tradeoffplot.h"
 #include "core/cpu/cpurenderer.h"
 #include "core/io/sceneio.h"
@@ -242,6 +243,8 @@ int main(int argc, char **argv)
     std::vector<std::string> args(argv + 1, argv + argc);
     if (args.empty())
         return usageError("no command given");
+    if (args[0] == "frame")
+        return runFrameBench(argc, argv);  // app/bench/frame.h; parses its own options
     if (std::find(args.begin(), args.end(), "--help") != args.end() || args[0] == "-h") {
         printHelp();
         return kExitOk;

@@ -1,0 +1,358 @@
+// `phong-bench frame`: times frames of a scene through ui::GlRenderer, the editor's one drawing
+// path, so the figure is the editor's own frame cost. See frame.h for the command and
+// docs/performance.md for how it is used against glmark2.
+#include "app/bench/frame.h"
+
+#include "core/io/sceneio.h"
+#include "core/model/variantkey.h"
+#include "ui/glrenderer.h"
+#include "ui/objectmeshes.h"
+#include "ui/viewport.h"
+
+#include <QGuiApplication>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
+#include <QOpenGLFunctions_3_3_Core>
+#include <QOpenGLVersionFunctionsFactory>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr int kExitOk = 0;
+constexpr int kExitRenderFailed = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitNoContext = 3;
+constexpr int kMaxSide = 8192;
+constexpr int kMaxFrames = 100000;
+constexpr int kMaxLightsPerType = 64;
+
+const char *const kFrameUsage =
+    "usage: phong-bench frame SCENE [--size WxH] [--frames N] [--warmup N] [--uber] [--uber-lights N]"
+    " [--turn DEG] [--target rgba8|rgba32f]";
+
+struct FrameOptions
+{
+    std::string scenePath;
+    int width = 800;
+    int height = 600;
+    int frames = 200;
+    int warmup = 20;
+    bool uber = false;
+    std::optional<int> uberLights;  ///< default: the scene's largest per-type light count
+    double turnDeg = 0.0;           ///< y-rotation swept over the timed frames
+    bool floatTarget = false;       ///< RGBA32F like the image export, else RGBA8 like a window
+};
+
+void printFrameHelp()
+{
+    std::cout
+        << kFrameUsage << "\n\n"
+        << "Draws SCENE offscreen through the editor's GL renderer and prints one JSON line:\n"
+        << "  {\"frames\":N,\"gpu_ms_median\":G,\"wall_ms_median\":W,\"variant\":\"NAME\"}\n\n"
+        << "  --size WxH       framebuffer size (default 800x600)\n"
+        << "  --frames N       timed frames (default 200); medians over them are printed\n"
+        << "  --warmup N       untimed frames first (default 20; the first compiles the program)\n"
+        << "  --uber           draw with the uber shader core::uberKey(n, scene key): every feature\n"
+        << "                   on, n lights of every type, instead of the scene's own variant\n"
+        << "  --uber-lights N  n for --uber (default: the scene's largest count of one light type)\n"
+        << "  --turn DEG       every object turns about its y axis, rotateDeg[1] + DEG*i/N on timed\n"
+        << "                   frame i (default 0: the scene as saved on every frame)\n"
+        << "  --target T       colour format: rgba8 (default, like a window or glmark2's FBO) or\n"
+        << "                   rgba32f (like the editor's image export)\n\n"
+        << "gpu_ms is a GL_TIME_ELAPSED query around the frame's draw calls; wall_ms is the wall\n"
+        << "clock from the start of the frame to the end of glFinish. Needs an OpenGL 3.3 core\n"
+        << "context: run under Xvfb without a display (xvfb-run -a phong-bench frame ...).\n"
+        << "Exit status: 0 success, 1 a frame failed, 2 bad input or arguments, 3 no OpenGL context.\n";
+}
+
+int frameUsageError(const std::string &problem)
+{
+    std::cerr << "phong-bench frame: " << problem << " (" << kFrameUsage << ")\n";
+    return kExitBadInput;
+}
+
+std::optional<long long> parseWhole(const std::string &s, long long lo, long long hi)
+{
+    if (s.empty() || s.size() > 12)
+        return std::nullopt;
+    long long v = 0;
+    for (char c : s) {
+        if (c < '0' || c > '9')
+            return std::nullopt;
+        v = v * 10 + (c - '0');
+    }
+    if (v < lo || v > hi)
+        return std::nullopt;
+    return v;
+}
+
+std::optional<double> parseFinite(const std::string &s)
+{
+    if (s.empty())
+        return std::nullopt;
+    char *end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (end != s.c_str() + s.size() || !std::isfinite(v))
+        return std::nullopt;
+    return v;
+}
+
+/// Parses the arguments after "frame"; an error message, or nullopt when `opt` is complete.
+std::optional<std::string> parseFrameArgs(const std::vector<std::string> &args, FrameOptions &opt)
+{
+    for (size_t k = 0; k < args.size(); ++k) {
+        const std::string &a = args[k];
+        const bool takesValue = a == "--size" || a == "--frames" || a == "--warmup" || a == "--uber-lights"
+                                || a == "--turn" || a == "--target";
+        std::string value;
+        if (takesValue) {
+            if (k + 1 >= args.size())
+                return "option " + a + " needs a value";
+            value = args[++k];
+        }
+        if (a == "--size") {
+            const size_t x = value.find_first_of("xX");
+            const auto w = x == std::string::npos ? std::nullopt : parseWhole(value.substr(0, x), 1, kMaxSide);
+            const auto h = x == std::string::npos ? std::nullopt : parseWhole(value.substr(x + 1), 1, kMaxSide);
+            if (!w || !h)
+                return "bad --size '" + value + "': expected WxH, 1 to " + std::to_string(kMaxSide)
+                       + " pixels a side";
+            opt.width = int(*w);
+            opt.height = int(*h);
+        } else if (a == "--frames") {
+            const auto n = parseWhole(value, 1, kMaxFrames);
+            if (!n)
+                return "bad --frames '" + value + "': expected 1 to " + std::to_string(kMaxFrames);
+            opt.frames = int(*n);
+        } else if (a == "--warmup") {
+            const auto n = parseWhole(value, 0, kMaxFrames);
+            if (!n)
+                return "bad --warmup '" + value + "': expected 0 to " + std::to_string(kMaxFrames);
+            opt.warmup = int(*n);
+        } else if (a == "--uber-lights") {
+            const auto n = parseWhole(value, 1, kMaxLightsPerType);
+            if (!n)
+                return "bad --uber-lights '" + value + "': expected 1 to " + std::to_string(kMaxLightsPerType);
+            opt.uberLights = int(*n);
+        } else if (a == "--turn") {
+            const auto d = parseFinite(value);
+            if (!d || std::abs(*d) > 1e6)
+                return "bad --turn '" + value + "': expected a number of degrees";
+            opt.turnDeg = *d;
+        } else if (a == "--target") {
+            if (value == "rgba8")
+                opt.floatTarget = false;
+            else if (value == "rgba32f")
+                opt.floatTarget = true;
+            else
+                return "bad --target '" + value + "': expected rgba8 or rgba32f";
+        } else if (a == "--uber") {
+            opt.uber = true;
+        } else if (a.size() > 1 && a[0] == '-') {
+            return "unknown option '" + a + "'";
+        } else if (opt.scenePath.empty()) {
+            opt.scenePath = a;
+        } else {
+            return "unexpected argument '" + a + "'";
+        }
+    }
+    if (opt.scenePath.empty())
+        return std::string("no scene file given");
+    return std::nullopt;
+}
+
+/// The median of `v` (mean of the two middle values for an even count).
+double median(std::vector<double> v)
+{
+    if (v.empty())
+        return std::nan("");
+    std::sort(v.begin(), v.end());
+    const size_t m = v.size() / 2;
+    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+/// Qt's xcb platform aborts the process without a display: check first, then make the app.
+bool makeApplication(std::unique_ptr<QGuiApplication> &app, int &argc, char **argv, std::string &why)
+{
+    const QByteArray platform = qgetenv("QT_QPA_PLATFORM");
+    if (platform.isEmpty())
+        qputenv("QT_QPA_PLATFORM", "xcb");  // the offscreen/minimal platforms have no GL here
+    if ((platform.isEmpty() || platform.startsWith("xcb")) && qEnvironmentVariableIsEmpty("DISPLAY")) {
+        why = "no display (DISPLAY is not set; run under xvfb-run -a)";
+        return false;
+    }
+    QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
+    app = std::make_unique<QGuiApplication>(argc, argv);
+    return true;
+}
+
+std::string jsonEscape(const std::string &s)
+{
+    std::string out;
+    for (char c : s) {
+        if (c == '"' || c == '\\')
+            out += '\\';
+        out += c;
+    }
+    return out;
+}
+
+std::string formatMs(double ms)
+{
+    if (!std::isfinite(ms))
+        return "null";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4f", ms);
+    return buf;
+}
+
+/// The n of uberKey(n): enough slots for the scene's most numerous light type, at least one.
+int uberLightsFor(const core::VariantKey &key)
+{
+    return std::max({1, key.ambientLights, key.pointLights, key.directionalLights, key.spotLights});
+}
+
+} // namespace
+
+int runFrameBench(int argc, char **argv)
+{
+    std::vector<std::string> args;
+    for (int i = 2; i < argc; ++i)
+        args.emplace_back(argv[i]);
+    if (std::find(args.begin(), args.end(), "--help") != args.end()
+        || std::find(args.begin(), args.end(), "-h") != args.end()) {
+        printFrameHelp();
+        return kExitOk;
+    }
+    FrameOptions opt;
+    if (const auto problem = parseFrameArgs(args, opt))
+        return frameUsageError(*problem);
+
+    auto sceneRead = core::readSceneFile(opt.scenePath);
+    if (!sceneRead) {
+        std::cerr << "phong-bench frame: " << sceneRead.error().message() << "\n";
+        return kExitBadInput;
+    }
+    const core::Scene scene = std::move(sceneRead).value();
+    const std::string sceneDir = std::filesystem::path(opt.scenePath).parent_path().string();
+    auto meshes = ui::loadObjectMeshes(scene, sceneDir);
+    if (!meshes) {
+        std::cerr << "phong-bench frame: " << meshes.error().message() << "\n";
+        return kExitBadInput;
+    }
+
+    std::unique_ptr<QGuiApplication> app;
+    std::string why;
+    if (!makeApplication(app, argc, argv, why)) {
+        std::cerr << "phong-bench frame: " << why << "\n";
+        return kExitNoContext;
+    }
+    QOpenGLContext context;
+    context.setFormat(ui::Viewport::requestedFormat());
+    QOffscreenSurface surface;
+    if (!context.create()) {
+        std::cerr << "phong-bench frame: cannot create an OpenGL 3.3 core context\n";
+        return kExitNoContext;
+    }
+    surface.setFormat(context.format());
+    surface.create();
+    if (!surface.isValid() || !context.makeCurrent(&surface)) {
+        std::cerr << "phong-bench frame: cannot make an OpenGL context current\n";
+        return kExitNoContext;
+    }
+    ui::GlRenderer renderer;
+    QString error;
+    if (!renderer.initialize(&error)) {
+        std::cerr << "phong-bench frame: " << error.toStdString() << "\n";
+        context.doneCurrent();
+        return kExitNoContext;
+    }
+    auto *gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_3_3_Core>(&context);
+
+    int status = kExitOk;
+    {
+        // The frame target: RGBA8 (the format of a window and of glmark2's --off-screen FBO)
+        // or RGBA32F (the editor's export), with a depth attachment, one sample.
+        QOpenGLFramebufferObjectFormat format;
+        format.setAttachment(QOpenGLFramebufferObject::Depth);
+        format.setInternalTextureFormat(opt.floatTarget ? GL_RGBA32F : GL_RGBA8);
+        QOpenGLFramebufferObject fbo(opt.width, opt.height, format);
+        if (!fbo.isValid()) {
+            std::cerr << "phong-bench frame: cannot make a " << opt.width << "x" << opt.height
+                      << " framebuffer\n";
+            status = kExitRenderFailed;
+        }
+
+        renderer.setObjectMeshes(std::move(meshes.value()));
+        const core::VariantKey sceneKey = core::variantKeyFor(scene);
+        ui::RenderOptions renderOptions;
+        if (opt.uber)
+            renderOptions.forcedKey = core::uberKey(opt.uberLights.value_or(uberLightsFor(sceneKey)), sceneKey);
+        const core::VariantKey usedKey = renderOptions.forcedKey.value_or(sceneKey);
+
+        GLuint query = 0;
+        gl->glGenQueries(1, &query);
+        std::vector<double> gpuMs, wallMs, firstFrameMs;
+        gpuMs.reserve(size_t(opt.frames));
+        wallMs.reserve(size_t(opt.frames));
+        core::Scene frameScene = scene;
+        using Clock = std::chrono::steady_clock;
+        const int total = opt.warmup + opt.frames;
+        for (int i = 0; status == kExitOk && i < total; ++i) {
+            const bool timed = i >= opt.warmup;
+            if (opt.turnDeg != 0.0 && timed) {
+                // The scene is edited outside the timed interval: only drawing is measured.
+                const double angle = opt.turnDeg * double(i - opt.warmup) / double(opt.frames);
+                for (size_t o = 0; o < scene.objects.size(); ++o)
+                    frameScene.objects[o].transform.rotateDeg.y = scene.objects[o].transform.rotateDeg.y + angle;
+            }
+            fbo.bind();
+            const Clock::time_point start = Clock::now();
+            gl->glBeginQuery(GL_TIME_ELAPSED, query);
+            const bool ok = renderer.render(frameScene, opt.width, opt.height, renderOptions);
+            gl->glEndQuery(GL_TIME_ELAPSED);
+            gl->glFinish();
+            const Clock::time_point end = Clock::now();
+            GLuint64 elapsedNs = 0;
+            gl->glGetQueryObjectui64v(query, GL_QUERY_RESULT, &elapsedNs);
+            if (!ok) {
+                std::cerr << "phong-bench frame: " << opt.scenePath << ": cannot render: "
+                          << renderer.lastError().toStdString() << "\n";
+                status = kExitRenderFailed;
+                break;
+            }
+            const double wall = std::chrono::duration<double, std::milli>(end - start).count();
+            if (i == 0)
+                firstFrameMs.push_back(wall);
+            if (timed) {
+                gpuMs.push_back(double(elapsedNs) * 1e-6);
+                wallMs.push_back(wall);
+            }
+        }
+        gl->glDeleteQueries(1, &query);
+        fbo.release();
+
+        if (status == kExitOk) {
+            std::cerr << "phong-bench frame: " << renderer.rendererName().toStdString() << ", " << opt.width << "x"
+                      << opt.height << (opt.floatTarget ? " rgba32f" : " rgba8") << ", first frame (compile) "
+                      << formatMs(firstFrameMs.empty() ? std::nan("") : firstFrameMs.front()) << " ms\n";
+            std::cout << "{\"frames\":" << opt.frames << ",\"gpu_ms_median\":" << formatMs(median(gpuMs))
+                      << ",\"wall_ms_median\":" << formatMs(median(wallMs)) << ",\"variant\":\""
+                      << jsonEscape(usedKey.name()) << "\"}" << std::endl;
+        }
+    }
+    renderer.releaseResources();
+    context.doneCurrent();
+    return status;
+}
