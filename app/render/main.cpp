@@ -307,7 +307,7 @@ int run(int argc, char **argv)
                 continue;
             const std::string where = opt.scenePath + ": objects[" + std::to_string(i) + "].geometry.file: ";
 #ifdef PHONG_HAVE_MODEL_IMPORT
-            const std::string path = !g.file.empty() && g.file[0] == '/' ? g.file : sceneDir + "/" + g.file;
+            const std::string path = core::resolveScenePath(opt.scenePath, g.file);
             core::Result<core::ImportedModel> model = core::importModel(path);
             if (!model)
                 return inputError(where + model.error().message());

@@ -32,6 +32,9 @@ std::vector<glm::dvec2> stratifiedSamples(int n);
 
 /// Renders the scene; each pixel's value is clamped and encoded per scene.encoding.
 /// Alpha is 1 where an object covers the pixel sample(s) (fraction for several samples), else 0.
+/// With several samples (at stratifiedSamples(n)), every sample is clamped and encoded on its
+/// own (it is a final value of CONTRACT §1, background included) and the pixel is the mean of
+/// its samples' final values.
 Image renderCpu(const Scene &scene, const CpuRenderOptions &options);
 
 } // namespace core
