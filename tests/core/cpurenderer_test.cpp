@@ -358,6 +358,50 @@ TEST(CpuRenderer, meshCubeMatchesBuiltinCube)
     EXPECT_EQ(coverageBox(none).maxI, -1e9);
 }
 
+TEST(CpuRenderer, meshInterpolationModesAgreeWhereLightingIsLinearAndDifferOnCurvedMeshes)
+{
+    // Diffuse-only under a directional light on flat faces is constant per face: flat, Gouraud
+    // and Phong interpolation must give the same image. On a coarse sphere with a highlight they
+    // must not (Gouraud smears the highlight, flat shows facets).
+    core::Scene s;
+    s.lights = {ambientLight(0.2), directionalLight({-1, -2, -3}, 0.8)};
+    core::Object o = object(core::GeometryKind::File);
+    o.transform.rotateDeg = {20, 30, 0};
+    o.material.ks = core::Color(0.0);
+    s.objects = {o};
+    const std::vector<core::Mesh> cube = {core::makeCube()};
+    core::CpuRenderOptions opt;
+    opt.width = 64;
+    opt.height = 48;
+    opt.meshes = &cube;
+    std::vector<Image> images;
+    for (core::Interpolation mode : {core::Interpolation::Flat, core::Interpolation::Gouraud, core::Interpolation::Phong}) {
+        s.shading.interpolation = mode;
+        images.push_back(core::renderCpu(s, opt));
+    }
+    for (size_t k = 0; k < images[0].rgba.size(); ++k) {
+        ASSERT_NEAR(images[0].rgba[k], images[1].rgba[k], 1e-5f) << k;
+        ASSERT_NEAR(images[0].rgba[k], images[2].rgba[k], 1e-5f) << k;
+    }
+
+    const std::vector<core::Mesh> ball = {core::makeSphere(12)};
+    opt.meshes = &ball;
+    s.objects[0].material.ks = core::Color(0.6);
+    s.objects[0].material.shininess = 40;
+    images.clear();
+    for (core::Interpolation mode : {core::Interpolation::Flat, core::Interpolation::Gouraud, core::Interpolation::Phong}) {
+        s.shading.interpolation = mode;
+        images.push_back(core::renderCpu(s, opt));
+    }
+    double dFlat = 0.0, dGouraud = 0.0;
+    for (size_t k = 0; k < images[0].rgba.size(); ++k) {
+        dFlat = std::max(dFlat, double(std::abs(images[0].rgba[k] - images[2].rgba[k])));
+        dGouraud = std::max(dGouraud, double(std::abs(images[1].rgba[k] - images[2].rgba[k])));
+    }
+    EXPECT_GT(dFlat, 0.05);
+    EXPECT_GT(dGouraud, 0.05);
+}
+
 TEST(CpuRenderer, objectsAroundOrBehindTheEyeAreStillHit)
 {
     // Screen-space culling must not drop objects whose box reaches behind the eye.
