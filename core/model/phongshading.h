@@ -58,6 +58,8 @@ struct LightT
 /// (unless a = 0), and x is clamped to ≤ 1 first, because rounding pushes the dot product of
 /// two unit vectors past 1 (1 + 1.2e-7 in float) and (1 + ε)^1e6 would exceed the term's bound.
 /// Evaluated as exp2(a·log2 x) so that it is the same formula as the GLSL's `powContract`.
+/// The equation itself uses powCosine (below), which takes 1 − x and stays accurate in float
+/// for large a; this form is for callers that only have the cosine.
 template<typename T>
 T powContract(T x, T a)
 {
