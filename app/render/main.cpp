@@ -272,6 +272,7 @@ int run(int argc, char **argv)
     // Backend choice (CONTRACT §3): gl where a context can be made, else cpu, said on stderr.
     GlBackend gl;
     bool useGl = false;
+    std::string backendNote;
     if (opt.backend == "gl") {
         std::string why;
         if (!glUsable(gl, why)) {
@@ -282,10 +283,9 @@ int run(int argc, char **argv)
     } else if (opt.backend.empty()) {
         std::string why;
         useGl = glUsable(gl, why);
-        if (useGl)
-            std::cerr << "phong-render: using the gl backend (" << why << ")\n";
-        else
-            std::cerr << "phong-render: using the cpu backend (no OpenGL 3.3 context: " << why << ")\n";
+        // Said once the image is written, so that a failure is still the one line on stderr.
+        backendNote = useGl ? "phong-render: using the gl backend (" + why + ")"
+                            : "phong-render: using the cpu backend (no OpenGL 3.3 context: " + why + ")";
     }
 
     core::Image image;
@@ -333,6 +333,8 @@ int run(int argc, char **argv)
     const core::Result<bool> written = core::writeImageFile(image, opt.outPath);
     if (!written)
         return inputError(written.error().message());
+    if (!backendNote.empty())
+        std::cerr << backendNote << "\n";
     return kExitOk;
 }
 

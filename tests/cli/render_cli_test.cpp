@@ -348,6 +348,21 @@ TEST_F(RenderCli, withoutDisplayDefaultBackendIsCpuAndSaysSo)
     EXPECT_TRUE(exists(out));
 }
 
+TEST_F(RenderCli, withoutBackendBadInputIsStillOneLine)
+{
+    // The backend note must not come on top of the error line.
+    core::Scene s = core::defaultScene();
+    s.objects[0].geometry.kind = core::GeometryKind::File;
+    s.objects[0].geometry.file = "absent.obj";
+    writeAll(path("absent.json"), core::writeScene(s));
+    const std::string out = path("out.png");
+    const RunResult r = run({path("absent.json"), "-o", out, "--size", "16x16"}, {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("absent.obj"), std::string::npos) << r.err;
+    EXPECT_FALSE(exists(out));
+}
+
 TEST_F(RenderCli, glBackendWithoutContextExitsThree)
 {
     const std::string scene = defaultScenePath(), out = path("out.png");
