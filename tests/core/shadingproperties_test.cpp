@@ -6,7 +6,7 @@
 //   diffuse  ≤ Σ_others  f_att · (kd ⊙ I)        (f_spot ≤ 1, n·l ≤ 1)
 //   specular ≤ Σ_others  f_att · (ks ⊙ I)        (f_spot ≤ 1, cos^α ≤ 1)
 // with f_att = min(1/(a + b·d + c·d²), 1e12) recomputed here in long double from the positions
-// each precision actually saw. 2 × 60,000 parameter sets per run (≥ 1e5 in total).
+// each precision actually saw. 2 × 50,000 parameter sets per run (1e5 in total, plus 20,000 for attenuation).
 #include "core/model/phongshading.h"
 
 #include <gtest/gtest.h>
@@ -27,7 +27,7 @@ using core::Light;
 using core::LightType;
 using core::Reflection;
 
-constexpr int kCasesPerProperty = 60000;
+constexpr int kCasesPerProperty = 50000;
 
 /// Uniform in [lo, hi), independent of rapidcheck's growing size parameter.
 rc::Gen<double> uniform(double lo, double hi)
