@@ -38,4 +38,13 @@ bool Document::setCamera(const core::Camera &camera)
     return true;
 }
 
+bool Document::setShading(const core::Shading &shading)
+{
+    if (shading == m_scene.shading)
+        return false;
+    m_scene.shading = shading;
+    emit changed();
+    return true;
+}
+
 } // namespace ui

@@ -32,6 +32,8 @@ public:
     bool setMaterial(int index, const core::Material &material);
     /// Sets the camera; false (no signal) when unchanged.
     bool setCamera(const core::Camera &camera);
+    /// Sets reflection model and interpolation; false (no signal) when unchanged.
+    bool setShading(const core::Shading &shading);
 
 signals:
     void changed();

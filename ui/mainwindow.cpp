@@ -6,6 +6,7 @@
 #include "ui/objectmeshes.h"
 #include "ui/viewport.h"
 
+#include <QActionGroup>
 #include <QApplication>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -42,6 +43,8 @@ MainWindow::MainWindow(QWidget *parent)
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, qApp, &QApplication::quit);
 
+    buildViewMenu();
+
     statusBar()->addWidget(m_frameLabel);
     statusBar()->addPermanentWidget(m_rendererLabel);
     connect(m_viewport, &Viewport::frameRendered, this,
@@ -53,6 +56,62 @@ MainWindow::MainWindow(QWidget *parent)
         const QString path = m_document->filePath();
         setWindowTitle(path.isEmpty() ? tr("Phong Editor") : tr("%1 — Phong Editor").arg(QFileInfo(path).fileName()));
     });
+}
+
+void MainWindow::buildViewMenu()
+{
+    QMenu *view = menuBar()->addMenu(tr("&View"));
+    // Term views are a view setting (not saved); interpolation and reflection are scene data.
+    auto *terms = new QActionGroup(this);
+    const std::pair<QString, core::TermView> termItems[] = {
+        {tr("&Combined"), core::TermView::Combined},
+        {tr("&Ambient term"), core::TermView::Ambient},
+        {tr("&Diffuse term"), core::TermView::Diffuse},
+        {tr("&Specular term"), core::TermView::Specular}};
+    for (const auto &[label, term] : termItems) {
+        QAction *a = view->addAction(label);
+        a->setCheckable(true);
+        a->setChecked(term == m_viewport->termView());
+        terms->addAction(a);
+        connect(a, &QAction::triggered, this, [this, term = term] { m_viewport->setTermView(term); });
+    }
+    view->addSeparator();
+    auto *interpolation = new QActionGroup(this);
+    const std::pair<QString, core::Interpolation> interpItems[] = {
+        {tr("&Flat"), core::Interpolation::Flat},
+        {tr("&Gouraud"), core::Interpolation::Gouraud},
+        {tr("&Phong interpolation"), core::Interpolation::Phong}};
+    for (const auto &[label, mode] : interpItems) {
+        QAction *a = view->addAction(label);
+        a->setCheckable(true);
+        interpolation->addAction(a);
+        connect(a, &QAction::triggered, this, [this, mode = mode] {
+            core::Shading s = m_document->scene().shading;
+            s.interpolation = mode;
+            m_document->setShading(s);
+        });
+        connect(m_document, &Document::changed, a,
+                [this, a, mode = mode] { a->setChecked(m_document->scene().shading.interpolation == mode); });
+        a->setChecked(m_document->scene().shading.interpolation == mode);
+    }
+    view->addSeparator();
+    auto *reflection = new QActionGroup(this);
+    const std::pair<QString, core::Reflection> reflItems[] = {
+        {tr("Phong &reflection"), core::Reflection::Phong},
+        {tr("&Blinn-Phong reflection"), core::Reflection::BlinnPhong}};
+    for (const auto &[label, model] : reflItems) {
+        QAction *a = view->addAction(label);
+        a->setCheckable(true);
+        reflection->addAction(a);
+        connect(a, &QAction::triggered, this, [this, model = model] {
+            core::Shading s = m_document->scene().shading;
+            s.reflection = model;
+            m_document->setShading(s);
+        });
+        connect(m_document, &Document::changed, a,
+                [this, a, model = model] { a->setChecked(m_document->scene().shading.reflection == model); });
+        a->setChecked(m_document->scene().shading.reflection == model);
+    }
 }
 
 bool MainWindow::openScene(const QString &path, QString *error)

@@ -1,7 +1,8 @@
 #pragma once
 // The editor window: the viewport in the centre, a "Material" dock for the first object's
-// material, File→Open / Export Image / Quit, and a status bar with the frame time and the
-// GL_RENDERER string. Panels edit the Document; only the viewport talks to GL.
+// material, File→Open / Export Image / Quit, View→term view, interpolation and reflection,
+// and a status bar with the frame time and the GL_RENDERER string. Panels edit the Document;
+// only the viewport talks to GL.
 #include "core/model/image.h"
 
 #include <QMainWindow>
@@ -31,6 +32,7 @@ public:
     static bool writeImage(const core::Image &image, const QString &path, QString *error);
 
 private:
+    void buildViewMenu();
     void openSceneDialog();
     void exportImageDialog();
 

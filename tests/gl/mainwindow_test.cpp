@@ -10,7 +10,9 @@
 #include <QDeadlineTimer>
 #include <QDir>
 #include <QFile>
+#include <QMouseEvent>
 #include <QTemporaryDir>
+#include <QWheelEvent>
 
 #include <gtest/gtest.h>
 
@@ -99,6 +101,31 @@ TEST(MainWindow, shownViewportRendersTheDocumentThroughTheExportPath)
     ASSERT_TRUE(window.document()->setMaterial(0, m));
     const core::Image black = viewport->renderToImage(77, 55, 1, &error);
     EXPECT_FLOAT_EQ(black.pixel(38, 27)[0], 0.0f);
+}
+
+TEST(MainWindow, leftDragOrbitsAndWheelZoomsTheDocumentCamera)
+{
+    ui::MainWindow window;
+    ui::Viewport *viewport = window.viewport();
+    viewport->resize(400, 300);
+    const core::Camera before = window.document()->scene().camera;
+    const QPointF a(100, 100), b(160, 120);
+    QMouseEvent press(QEvent::MouseButtonPress, a, viewport->mapToGlobal(a), Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+    QMouseEvent move(QEvent::MouseMove, b, viewport->mapToGlobal(b), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QMouseEvent release(QEvent::MouseButtonRelease, b, viewport->mapToGlobal(b), Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(viewport, &press);
+    QApplication::sendEvent(viewport, &move);
+    QApplication::sendEvent(viewport, &release);
+    const core::Camera orbited = window.document()->scene().camera;
+    EXPECT_NE(orbited.eye, before.eye);
+    EXPECT_EQ(orbited.target, before.target);
+    EXPECT_NEAR(glm::length(orbited.eye - orbited.target), glm::length(before.eye - before.target), 1e-9);
+
+    QWheelEvent wheel(QPointF(50, 50), viewport->mapToGlobal(QPointF(50, 50)), QPoint(), QPoint(0, 120), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(viewport, &wheel);
+    const core::Camera zoomed = window.document()->scene().camera;
+    EXPECT_NEAR(glm::length(zoomed.eye - zoomed.target), 0.9 * glm::length(orbited.eye - orbited.target), 1e-9);
 }
 
 } // namespace
