@@ -19,6 +19,40 @@ namespace {
     throw JsonReadError{where, std::move(reason)};
 }
 
+/// Length of the valid UTF-8 sequence starting at text[i] (RFC 3629: no overlongs, no
+/// surrogates, ≤ U+10FFFF), or 0 if it is not one.
+size_t utf8SequenceLength(std::string_view text, size_t i)
+{
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c < 0x80)
+        return 1;
+    size_t len = 0;
+    unsigned char lo = 0x80, hi = 0xBF;
+    if (c >= 0xC2 && c <= 0xDF) {
+        len = 2;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+        len = 3;
+        if (c == 0xE0)
+            lo = 0xA0;
+        if (c == 0xED)
+            hi = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+        len = 4;
+        if (c == 0xF0)
+            lo = 0x90;
+        if (c == 0xF4)
+            hi = 0x8F;
+    }
+    if (len == 0 || i + len > text.size())
+        return 0;
+    for (size_t k = 1; k < len; ++k) {
+        const auto b = static_cast<unsigned char>(text[i + k]);
+        if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xBF))
+            return 0;
+    }
+    return len;
+}
+
 /// One pass over the raw bytes before nlohmann sees them: rejects invalid UTF-8 (anywhere, so
 /// that the error has a line and column even outside strings) and nesting deeper than
 /// kMaxJsonDepth, at the byte where it happens. Returns the offending offset and reason.
@@ -50,30 +84,8 @@ std::optional<std::pair<size_t, std::string>> prescan(std::string_view text)
             ++i;
             continue;
         }
-        // Multi-byte sequence: RFC 3629 (no overlongs, no surrogates, ≤ U+10FFFF).
-        size_t len = 0;
-        unsigned char lo = 0x80, hi = 0xBF;
-        if (c >= 0xC2 && c <= 0xDF) {
-            len = 2;
-        } else if (c >= 0xE0 && c <= 0xEF) {
-            len = 3;
-            if (c == 0xE0)
-                lo = 0xA0;
-            if (c == 0xED)
-                hi = 0x9F;
-        } else if (c >= 0xF0 && c <= 0xF4) {
-            len = 4;
-            if (c == 0xF0)
-                lo = 0x90;
-            if (c == 0xF4)
-                hi = 0x8F;
-        }
-        bool ok = len != 0 && i + len <= n;
-        for (size_t k = 1; ok && k < len; ++k) {
-            const auto b = static_cast<unsigned char>(text[i + k]);
-            ok = k == 1 ? (b >= lo && b <= hi) : (b >= 0x80 && b <= 0xBF);
-        }
-        if (!ok) {
+        const size_t len = utf8SequenceLength(text, i);
+        if (len == 0) {
             char buf[8];
             std::snprintf(buf, sizeof buf, "0x%02x", c);
             return std::pair{i, std::string("invalid UTF-8 (byte ") + buf + ")"};
@@ -238,6 +250,23 @@ LightType parseLightType(const std::string &s, const std::string &path)
 }
 
 } // namespace
+
+bool isValidUtf8(std::string_view text)
+{
+    for (size_t i = 0; i < text.size();) {
+        const size_t len = utf8SequenceLength(text, i);
+        if (len == 0)
+            return false;
+        i += len;
+    }
+    return true;
+}
+
+void validateText(const std::string &s, const std::string &path)
+{
+    if (!isValidUtf8(s))
+        fail(path, "must be valid UTF-8");
+}
 
 std::string lineColumn(std::string_view text, size_t offset)
 {
@@ -515,6 +544,7 @@ std::vector<Light> readLights(const Json &j, const std::string &path)
 
 void validateMaterial(const Material &m, const std::string &path)
 {
+    validateText(m.name, childPath(path, "name"));
     checkNonNegative(m.ka, childPath(path, "ka"));
     checkNonNegative(m.kd, childPath(path, "kd"));
     checkNonNegative(m.ks, childPath(path, "ks"));
@@ -525,6 +555,7 @@ void validateMaterial(const Material &m, const std::string &path)
 
 void validateLight(const Light &l, const std::string &path)
 {
+    validateText(l.name, childPath(path, "name"));
     checkNonNegative(l.intensity, childPath(path, "intensity"));
     checkFinite(l.position, childPath(path, "position"));
     checkNonZeroLength(l.direction, childPath(path, "direction"));

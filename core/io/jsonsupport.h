@@ -82,6 +82,10 @@ std::vector<Light> readLights(const Json &j, const std::string &path);
 void validateMaterial(const Material &m, const std::string &path);
 void validateLight(const Light &l, const std::string &path);
 void validateCamera(const Camera &c, const std::string &path);
+/// Whether `text` is well-formed UTF-8 (RFC 3629).
+bool isValidUtf8(std::string_view text);
+/// Throws "must be valid UTF-8" unless `s` is (names from the editor end up in JSON text).
+void validateText(const std::string &s, const std::string &path);
 /// Throws "must be finite" unless all three components are.
 void validateFinite(const Vec3 &v, const std::string &path);
 

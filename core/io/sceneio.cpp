@@ -271,7 +271,9 @@ Result<bool> validateScene(const Scene &s)
         for (size_t i = 0; i < s.objects.size(); ++i) {
             const Object &o = s.objects[i];
             const std::string p = indexPath("objects", i);
+            validateText(o.name, p + ".name");
             const Geometry &g = o.geometry;
+            validateText(g.file, p + ".geometry.file");
             if (g.segments < 3 || g.segments > kMaxSphereSegments)
                 fail(p + ".geometry.segments",
                      "must be within [3, " + std::to_string(kMaxSphereSegments) + "]");
@@ -282,6 +284,7 @@ Result<bool> validateScene(const Scene &s)
                                   std::pair{o.transform.scale, "scale"}})
                 validateFinite(v, p + ".transform." + key);
             validateMaterial(o.material, p + ".material");
+            validateText(o.materialRef, p + ".material");
         }
     } catch (const JsonReadError &e) {
         return Error{"", e.where, e.reason};

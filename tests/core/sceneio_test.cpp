@@ -961,3 +961,161 @@ TEST(SceneFile, geometryPathsResolveAgainstTheSceneFolder)
     EXPECT_EQ(core::resolveScenePath("a.json", "b.obj"), "b.obj");
     EXPECT_EQ(core::resolveScenePath("", "b.obj"), "b.obj");
 }
+
+TEST(SceneFile, namesThatAreNotUtf8AreNotSaved)
+{
+    Scene s = core::defaultScene();
+    s.lights[1].name = "caf\xe9";
+    const core::Result<bool> v = core::validateScene(s);
+    ASSERT_FALSE(v.ok());
+    EXPECT_EQ(v.error().where, "lights[1].name");
+    EXPECT_EQ(v.error().reason, "must be valid UTF-8");
+}
+
+// ---- properties -------------------------------------------------------------------------------
+
+#ifdef PHONG_HAVE_RAPIDCHECK
+#include <rapidcheck/gtest.h>
+
+#include <cstring>
+
+namespace {
+
+/// Any finite double, from its bit pattern: denormals, huge values, negative zero.
+rc::Gen<double> wildDouble()
+{
+    return rc::gen::map(rc::gen::arbitrary<std::uint64_t>(), [](std::uint64_t bits) {
+        double d;
+        std::memcpy(&d, &bits, sizeof d);
+        return std::isfinite(d) ? d : 0.5;
+    });
+}
+
+/// Moderate values (k/16 in [-64, 64]) where the value rules need geometry to work
+/// (camera, directions: a denormal direction has zero length in double arithmetic).
+rc::Gen<double> tameDouble()
+{
+    return rc::gen::map(rc::gen::inRange(-1024, 1025), [](int k) { return k / 16.0; });
+}
+
+core::Vec3 vec(const rc::Gen<double> &g)
+{
+    return {*g, *g, *g};
+}
+
+core::Vec3 nonNegative(const rc::Gen<double> &g)
+{
+    return {std::fabs(*g), std::fabs(*g), std::fabs(*g)};
+}
+
+std::string text()
+{
+    std::string s = *rc::gen::string<std::string>();
+    for (char &c : s)
+        c = static_cast<char>(c & 0x7f);  // any ASCII, control characters and quotes included
+    if (*rc::gen::arbitrary<bool>())
+        s += "é€𝄞";
+    return s;
+}
+
+Scene randomValidScene()
+{
+    Scene s;
+    // No retry loops: while shrinking, rapidcheck may hand back the same values forever.
+    s.camera.eye = vec(tameDouble());
+    core::Vec3 f = vec(tameDouble());
+    if (f == core::Vec3(0.0))
+        f = {0, 0, -1};
+    s.camera.target = s.camera.eye + f;
+    s.camera.up = vec(tameDouble());
+    if (glm::length(glm::cross(s.camera.up, f)) < 1e-6 * glm::length(f) * glm::length(s.camera.up)
+        || s.camera.up == core::Vec3(0.0)) {
+        s.camera.up = glm::cross(f, core::Vec3(1, 0, 0));
+        if (s.camera.up == core::Vec3(0.0))
+            s.camera.up = glm::cross(f, core::Vec3(0, 1, 0));
+    }
+    s.camera.fovYDeg = *rc::gen::map(rc::gen::inRange(1, 180000), [](int k) { return k / 1000.0; });
+    s.background = vec(wildDouble());
+    s.shading.reflection = *rc::gen::element(core::Reflection::Phong, core::Reflection::BlinnPhong);
+    s.shading.interpolation = *rc::gen::element(core::Interpolation::Flat, core::Interpolation::Gouraud,
+                                                core::Interpolation::Phong);
+    s.encoding = *rc::gen::element(core::Encoding::Direct, core::Encoding::Srgb);
+    const int lightCount = *rc::gen::inRange(0, 6);
+    for (int i = 0; i < lightCount; ++i) {
+        core::Light l;
+        l.type = *rc::gen::element(core::LightType::Ambient, core::LightType::Point,
+                                   core::LightType::Directional, core::LightType::Spot);
+        l.name = text();
+        l.enabled = *rc::gen::arbitrary<bool>();
+        l.intensity = nonNegative(wildDouble());
+        l.position = vec(wildDouble());
+        l.direction = vec(tameDouble());
+        if (l.direction == core::Vec3(0.0))
+            l.direction = {0, -1, 0};
+        l.attenuation = nonNegative(wildDouble());
+        if (l.attenuation == core::Vec3(0.0))
+            l.attenuation.x = 1.0;
+        l.cutoffDeg = std::fmod(std::fabs(*wildDouble()), 180.0);
+        l.exponent = std::fabs(*wildDouble());
+        s.lights.push_back(l);
+    }
+    const int objectCount = *rc::gen::inRange(0, 5);
+    for (int i = 0; i < objectCount; ++i) {
+        core::Object o;
+        o.name = text();
+        o.geometry.kind = *rc::gen::element(core::GeometryKind::Sphere, core::GeometryKind::Plane,
+                                            core::GeometryKind::Cube, core::GeometryKind::File);
+        o.geometry.segments = *rc::gen::inRange(3, 1025);
+        o.geometry.file = o.geometry.kind == core::GeometryKind::File || *rc::gen::arbitrary<bool>()
+                              ? "m/" + text() + ".obj"
+                              : "";
+        o.transform = {vec(wildDouble()), vec(wildDouble()), vec(wildDouble())};
+        if (*rc::gen::arbitrary<bool>()) {
+            const auto &lib = core::materialLibrary();
+            const auto &entry = lib[*rc::gen::inRange<size_t>(0, lib.size())];
+            o.material = entry.material;
+            o.materialRef = entry.material.name;
+            if (*rc::gen::arbitrary<bool>())
+                o.materialRef[0] = static_cast<char>(o.materialRef[0] - 'a' + 'A');
+        } else {
+            o.material = {text(), nonNegative(wildDouble()), nonNegative(wildDouble()),
+                          nonNegative(wildDouble()), std::fabs(*wildDouble())};
+        }
+        s.objects.push_back(o);
+    }
+    return s;
+}
+
+} // namespace
+
+RC_GTEST_PROP(SceneProperties, everyValidSceneRoundTripsExactly, ())
+{
+    const Scene s = randomValidScene();
+    RC_ASSERT(core::validateScene(s).ok());
+    const core::Result<Scene> back = parseScene(core::writeScene(s));
+    RC_ASSERT(back.ok());
+    RC_ASSERT(back.value() == s);
+}
+
+RC_GTEST_PROP(SceneProperties, mangledTextGivesAValueOrAnErrorNeverACrash, ())
+{
+    std::string t = core::writeScene(core::defaultScene());
+    const int edits = *rc::gen::inRange(1, 8);
+    for (int e = 0; e < edits; ++e) {
+        const size_t at = *rc::gen::inRange<size_t>(0, t.size());
+        const char c = *rc::gen::arbitrary<char>();
+        switch (*rc::gen::inRange(0, 3)) {
+        case 0: t[at] = c; break;
+        case 1: t.insert(t.begin() + static_cast<std::ptrdiff_t>(at), c); break;
+        default: t.erase(at, 1); break;
+        }
+    }
+    const core::Result<Scene> r = parseScene(t, "m.json");
+    if (r.ok()) {
+        RC_ASSERT(core::validateScene(r.value()).ok());
+    } else {
+        RC_ASSERT(!r.error().reason.empty());
+        RC_ASSERT(r.error().message().find('\n') == std::string::npos);
+    }
+}
+#endif
