@@ -206,6 +206,20 @@ void appendBytes(void *context, void *data, int size)
     out->append(static_cast<const char *>(data), size_t(size));
 }
 
+/// 8-bit values floor(255·v + 0.5) of the clamped v (NaN → 0). `v > 0 ? v : 0` is maxps and
+/// maps NaN to 0; a float times 255 is exact in double, so the rounding is the contract's.
+/// GCC if-converts (and so vectorizes) these comparisons only without -ftrapping-math; the
+/// project never enables floating-point traps, so the attribute changes no result.
+__attribute__((optimize("no-trapping-math"))) void quantize(const float *src, std::uint8_t *dst, size_t n)
+{
+    for (size_t k = 0; k < n; ++k) {
+        float v = src[k];
+        v = v > 0.0f ? v : 0.0f;
+        v = v < 1.0f ? v : 1.0f;
+        dst[k] = std::uint8_t(int(double(v) * 255.0 + 0.5));
+    }
+}
+
 } // namespace
 
 Result<bool> writeImageFile(const Image &image, const std::string &path)
@@ -219,17 +233,8 @@ Result<bool> writeImageFile(const Image &image, const std::string &path)
         return Error{path, "", "image too large"};
     // CONTRACT §1's floor(255·v + 0.5) on the clamped value; for v in [0, 1] the truncation of
     // a positive number is its floor, which spares a libm call per channel.
-    // (written so that it vectorizes: `v > 0 ? v : 0` is maxps and maps NaN to 0; a float
-    // times 255 is exact in double, so the rounding is the contract's).
     std::vector<std::uint8_t> rgba(image.rgba.size());
-    const float *src = image.rgba.data();
-    std::uint8_t *dst = rgba.data();
-    for (size_t k = 0, n = rgba.size(); k < n; ++k) {
-        float v = src[k];
-        v = v > 0.0f ? v : 0.0f;
-        v = v < 1.0f ? v : 1.0f;
-        dst[k] = std::uint8_t(int(double(v) * 255.0 + 0.5));
-    }
+    quantize(image.rgba.data(), rgba.data(), rgba.size());
     std::string bytes;
     int ok = 0;
     if (format == Format::Png) {
