@@ -267,8 +267,10 @@ std::optional<std::string> checkPlyHeader(const std::string &head, std::uint64_t
             i = j;
         }
         if (first) {
-            if (tok.empty() || tok[0] != "ply")
-                return std::nullopt;  // not PLY after all: Assimp says why
+            // Assimp takes any file starting with the three bytes "ply" as PLY (then hangs on
+            // some of them, e.g. "ply123" with no end_header), so the same test is used here.
+            if (line.compare(0, 3, "ply") != 0)
+                return std::string("not a PLY file: it does not start with 'ply'");
             first = false;
             continue;
         }
@@ -323,62 +325,194 @@ std::optional<std::string> checkPlyHeader(const std::string &head, std::uint64_t
     return std::nullopt;
 }
 
-std::optional<std::string> checkOffHeader(const std::string &head, std::uint64_t fileSize)
+/// A problem found in a file before Assimp reads it: the place ("line 7" or "") and the reason.
+struct PreProblem
 {
-    // Follows Assimp's OFF header grammar: comments (#) and blank lines skipped, an optional
-    // [ST][C][N][4][n]OFF keyword, a dimension when 'n' was given, then vertex and face counts.
-    size_t i = 0;
-    auto skip = [&] {
-        for (;;) {
-            while (i < head.size() && std::isspace(static_cast<unsigned char>(head[i])))
-                ++i;
-            if (i < head.size() && head[i] == '#') {
-                while (i < head.size() && head[i] != '\n')
+    std::string where;
+    std::string reason;
+};
+
+/// OFF is read strictly here and handed to Assimp as canonical text ("OFF" or "NOFF", one
+/// vertex per line, faces of 3–9 corners), because Assimp 5.2.5's OFF reader is unsafe on
+/// malformed files: fuzzing found 13-byte files that crash it (segfault), it allocates what the
+/// header claims, clamps out-of-range indices to the last vertex and drops faces of more than 9
+/// corners. Here: comments (#) and blank lines are skipped; the keyword [ST][C][N][4]OFF is
+/// optional; counts "V F [E]" follow on one line; each vertex line holds 3 coordinates (4 with
+/// '4', divided by w), then 3 normal components with 'N' (kept), then anything (colours and
+/// texture coordinates, dropped); each face line holds k and k vertex indices, then anything.
+/// Faces of fewer than 3 corners are skipped (points and lines); of more than 9, split into a
+/// fan. Before anything is allocated, V and F must fit in the file at two bytes per record.
+std::optional<PreProblem> canonicalOff(const std::string &text, std::string &out)
+{
+    const std::uint64_t fileSize = text.size();
+    size_t pos = 0;
+    size_t lineNo = 0;
+    std::vector<std::string> tok;
+    // The next line that holds anything besides a comment, split into words; false at the end.
+    auto nextLine = [&]() {
+        while (pos < text.size()) {
+            size_t eol = text.find('\n', pos);
+            if (eol == std::string::npos)
+                eol = text.size();
+            std::string line = text.substr(pos, eol - pos);
+            pos = eol + 1;
+            ++lineNo;
+            if (size_t hash = line.find('#'); hash != std::string::npos)
+                line.resize(hash);
+            tok.clear();
+            for (size_t i = 0; i < line.size();) {
+                while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i])))
                     ++i;
-                continue;
+                size_t j = i;
+                while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j])))
+                    ++j;
+                if (j > i)
+                    tok.push_back(line.substr(i, j - i));
+                i = j;
             }
-            return;
+            if (!tok.empty())
+                return true;
         }
+        return false;
     };
-    auto number = [&](std::uint64_t &out) {
-        skip();
-        const char *b = head.data() + i;
-        auto [ptr, ec] = std::from_chars(b, head.data() + head.size(), out);
-        if (ec == std::errc::result_out_of_range)
-            out = kU64Max;
-        else if (ec != std::errc())
-            return false;
-        i = static_cast<size_t>(ptr - head.data());
-        return true;
+    auto at = [&] { return "line " + std::to_string(lineNo); };
+    auto count = [&](const std::string &w, std::uint64_t &v) {
+        auto [ptr, ec] = std::from_chars(w.data(), w.data() + w.size(), v);
+        if (ec == std::errc::result_out_of_range) {
+            v = kU64Max;
+            return true;
+        }
+        return ec == std::errc() && ptr == w.data() + w.size();
     };
-    skip();
-    size_t k = i;
-    if (head.compare(k, 2, "ST") == 0)
-        k += 2;
-    bool hasDimension = false;
-    for (char c : {'C', 'N', '4'})
-        if (k < head.size() && head[k] == c)
+    auto real = [&](const std::string &w, float &v) {
+        const char *b = w.data() + (!w.empty() && w[0] == '+' ? 1 : 0);
+        auto [ptr, ec] = std::from_chars(b, w.data() + w.size(), v);
+        return ec == std::errc() && ptr == w.data() + w.size() && std::isfinite(v);
+    };
+
+    if (!nextLine())
+        return PreProblem{"", "no OFF header"};
+    bool hasNormals = false, homogeneous = false;
+    size_t first = 0;
+    {
+        const std::string &w = tok[0];
+        size_t k = 0;
+        if (w.compare(k, 2, "ST") == 0)
+            k += 2;
+        if (k < w.size() && w[k] == 'C')
             ++k;
-    if (k < head.size() && head[k] == 'n') {
-        hasDimension = true;
-        ++k;
+        if (k < w.size() && w[k] == 'N') {
+            hasNormals = true;
+            ++k;
+        }
+        if (k < w.size() && w[k] == '4') {
+            homogeneous = true;
+            ++k;
+        }
+        if (w.compare(k, std::string::npos, "OFF") == 0) {
+            first = 1;
+        } else if (w.compare(k, std::string::npos, "nOFF") == 0) {
+            return PreProblem{at(), "nOFF (a dimension other than 3) is not supported"};
+        } else if (!std::isdigit(static_cast<unsigned char>(w[0]))) {
+            return PreProblem{at(), "not an OFF file: it starts with '" + w.substr(0, 20) + "'"};
+        } else {
+            hasNormals = homogeneous = false;  // no keyword: the counts come first
+        }
+        if (first == 1 && tok.size() == 1) {  // the counts are on a line of their own
+            if (!nextLine())
+                return PreProblem{"", "OFF header has no vertex and face counts"};
+            first = 0;
+        }
     }
-    if (head.compare(k, 3, "OFF") == 0) {
-        i = k + 3;
-        std::uint64_t dimension = 0;
-        if (hasDimension && !number(dimension))
-            return std::nullopt;
-    }
-    std::uint64_t vertices = 0, faces = 0;
-    if (!number(vertices) || !number(faces))
-        return std::nullopt;  // Assimp reports the malformed header itself
-    const std::uint64_t available = fileSize - std::min<std::uint64_t>(fileSize, i);
+    std::uint64_t vertices = 0, faces = 0, edges = 0;
+    if (tok.size() < first + 2 || tok.size() > first + 3 || !count(tok[first], vertices) ||
+        !count(tok[first + 1], faces) || (tok.size() == first + 3 && !count(tok[first + 2], edges)))
+        return PreProblem{at(), "OFF counts must be \"vertices faces [edges]\", whole numbers"};
+    const std::uint64_t available = fileSize - std::min<std::uint64_t>(fileSize, pos);
     const std::uint64_t needed = satMul(satAdd(vertices, faces), 2);
     if (needed > satAdd(available, 1))
-        return "OFF header claims " + std::to_string(vertices) + " vertices and " +
-               std::to_string(faces) + " faces, which need at least " +
-               (needed == kU64Max ? std::string("2^64") : std::to_string(needed)) +
-               " bytes, but only " + std::to_string(available) + " bytes follow the header";
+        return PreProblem{"", "OFF header claims " + std::to_string(vertices) + " vertices and " +
+                                  std::to_string(faces) + " faces, which need at least " +
+                                  (needed == kU64Max ? std::string("2^64") : std::to_string(needed)) +
+                                  " bytes, but only " + std::to_string(available) +
+                                  " bytes follow the header"};
+    if (vertices == 0)
+        return PreProblem{at(), "OFF file has no vertices"};
+
+    std::string body;
+    body.reserve(static_cast<size_t>(std::min<std::uint64_t>(fileSize, 64 * kMiB)) + 64);
+    char buf[160];
+    const size_t coords = homogeneous ? 4 : 3;
+    for (std::uint64_t v = 0; v < vertices; ++v) {
+        if (!nextLine())
+            return PreProblem{"", "OFF file ends after " + std::to_string(v) + " of " +
+                                      std::to_string(vertices) + " vertices"};
+        const size_t want = coords + (hasNormals ? 3 : 0);
+        if (tok.size() < want)
+            return PreProblem{at(), "OFF vertex needs " + std::to_string(want) + " numbers, got " +
+                                        std::to_string(tok.size())};
+        float x[7] = {};
+        for (size_t i = 0; i < want; ++i)
+            if (!real(tok[i], x[i]))
+                return PreProblem{at(), "OFF vertex: '" + tok[i].substr(0, 40) +
+                                            "' is not a finite number"};
+        if (homogeneous) {
+            if (x[3] == 0.0f)
+                return PreProblem{at(), "OFF vertex has w = 0"};
+            x[0] /= x[3];
+            x[1] /= x[3];
+            x[2] /= x[3];
+            for (size_t i = 3; i < 6; ++i)
+                x[i] = x[i + 1];  // the normal follows the four coordinates
+        }
+        int n = hasNormals ? std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g %.9g %.9g %.9g\n", x[0],
+                                           x[1], x[2], x[3], x[4], x[5])
+                           : std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g\n", x[0], x[1], x[2]);
+        body.append(buf, static_cast<size_t>(n));
+    }
+    std::uint64_t written = 0;
+    std::vector<std::uint64_t> corners;
+    for (std::uint64_t f = 0; f < faces; ++f) {
+        if (!nextLine())
+            return PreProblem{"", "OFF file ends after " + std::to_string(f) + " of " +
+                                      std::to_string(faces) + " faces"};
+        std::uint64_t k = 0;
+        if (!count(tok[0], k) || k >= tok.size())
+            return PreProblem{at(), "OFF face must be \"k i1 ... ik\" with k whole and k indices"};
+        corners.assign(static_cast<size_t>(k), 0);
+        for (size_t i = 0; i < k; ++i) {
+            if (!count(tok[i + 1], corners[i]))
+                return PreProblem{at(), "OFF face: '" + tok[i + 1].substr(0, 40) +
+                                            "' is not a vertex index"};
+            if (corners[i] >= vertices)
+                return PreProblem{at(), "OFF face uses vertex " + tok[i + 1] +
+                                            ", out of range (the file has " +
+                                            std::to_string(vertices) + " vertices)"};
+        }
+        if (k < 3)
+            continue;  // a point or a line: nothing to draw
+        auto emit = [&](std::initializer_list<std::uint64_t> idx) {
+            body += std::to_string(idx.size());
+            for (std::uint64_t i : idx)
+                body += ' ' + std::to_string(i);
+            body += '\n';
+            ++written;
+        };
+        if (k <= 9) {
+            body += std::to_string(k);
+            for (std::uint64_t i : corners)
+                body += ' ' + std::to_string(i);
+            body += '\n';
+            ++written;
+        } else {
+            for (size_t i = 1; i + 1 < k; ++i)
+                emit({corners[0], corners[i], corners[i + 1]});
+        }
+    }
+    if (written == 0)
+        return PreProblem{"", "no faces (every OFF face has fewer than 3 corners)"};
+    out = std::string(hasNormals ? "NOFF\n" : "OFF\n") + std::to_string(vertices) + " " +
+          std::to_string(written) + " 0\n" + body;
     return std::nullopt;
 }
 
@@ -634,11 +768,17 @@ Result<ImportedModel> importModel(const std::string &path, const ImportOptions &
                                      ".3ds and more)");
 
     std::optional<std::string> headerProblem;
-    if (ext == ".ply" || ext == ".off" || ext == ".stl") {
+    std::string offText;  // canonical OFF for Assimp, see canonicalOff
+    if (ext == ".ply" || ext == ".stl") {
         const std::string head = readHead(path, size);
-        headerProblem = ext == ".ply"   ? checkPlyHeader(head, size)
-                        : ext == ".off" ? checkOffHeader(head, size)
-                                        : checkStlHeader(head, size);
+        headerProblem = ext == ".ply" ? checkPlyHeader(head, size) : checkStlHeader(head, size);
+    } else if (ext == ".off") {
+        std::ifstream in(path, std::ios::binary);
+        std::string text(static_cast<size_t>(size), '\0');
+        in.read(text.data(), static_cast<std::streamsize>(text.size()));
+        text.resize(static_cast<size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+        if (auto problem = canonicalOff(text, offText))
+            return Error{path, problem->where, problem->reason};
     }
     if (headerProblem)
         return importError(path, *headerProblem);
@@ -660,7 +800,9 @@ Result<ImportedModel> importModel(const std::string &path, const ImportOptions &
     try {
         // Validation runs as the first post-processing step, after the checks below, so that
         // a file of points alone gets "no faces" rather than a validation message.
-        scene = importer.ReadFile(path, 0);
+        scene = offText.empty()
+                    ? importer.ReadFile(path, 0)
+                    : importer.ReadFileFromMemory(offText.data(), offText.size(), 0, "off");
     } catch (const std::exception &e) {
         return importError(path, std::string("Assimp: ") + e.what());
     }

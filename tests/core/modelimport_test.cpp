@@ -592,3 +592,42 @@ TEST(ModelImport, environmentOverridesTheCaps)
     ::unsetenv("PHONG_MAX_MODEL_TRIANGLES");
     EXPECT_EQ(ImportOptions().maxTriangles, core::kDefaultMaxModelTriangles);
 }
+
+TEST(ModelImportErrors, offFilesThatCrashAssimpsReaderAreRejected)
+{
+    // Found by fuzzing: Assimp 5.2.5's own OFF reader segfaults on these bytes.
+    const std::string path = writeFile("crash.off", "1 1 1\n1-1-1\n-\n-");
+    const auto r = importModel(path);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().where, "line 2");
+    EXPECT_TRUE(contains(r.error().reason, "OFF vertex needs 3 numbers")) << r.error().message();
+}
+
+TEST(ModelImport, offFaceWithMoreThanNineCornersBecomesAFan)
+{
+    // A regular 12-gon in the XY plane: Assimp's reader would drop it (more than 9 corners).
+    std::string off = "OFF\n12 1 0\n";
+    for (int i = 0; i < 12; ++i)
+        off += std::to_string(std::cos(i * M_PI / 6)) + " " + std::to_string(std::sin(i * M_PI / 6)) +
+               " 0\n";
+    off += "12 0 1 2 3 4 5 6 7 8 9 10 11\n";
+    auto r = importModel(writeFile("dodecagon.off", off));
+    ASSERT_TRUE(r.ok()) << r.error().message();
+    EXPECT_EQ(r.value().mesh.triangleCount(), 10u);
+    for (const glm::vec3 &n : r.value().mesh.normals)
+        EXPECT_NEAR(n.z, 1.0f, 1e-5f) << "counter-clockwise seen from +Z";
+}
+
+TEST(ModelImport, noffKeepsItsNormalsAnd4offDividesByW)
+{
+    auto n = importModel(writeFile("normals.off", "NOFF\n3 1 0\n0 0 0 0 1 0\n1 0 0 0 1 0\n"
+                                                  "0 1 0 0 1 0\n3 0 1 2\n"));
+    ASSERT_TRUE(n.ok()) << n.error().message();
+    for (const glm::vec3 &v : n.value().mesh.normals)
+        EXPECT_NEAR(v.y, 1.0f, 1e-6f) << "the file's normals, not generated ones";
+    auto h = importModel(writeFile("homogeneous.off", "4OFF\n3 1 0\n0 0 0 2\n4 0 0 2\n0 4 0 2\n"
+                                                      "3 0 1 2\n"));
+    ASSERT_TRUE(h.ok()) << h.error().message();
+    EXPECT_NEAR(h.value().boundsMax.x, 2.0, 1e-6);
+    EXPECT_NEAR(h.value().boundsMax.y, 2.0, 1e-6);
+}
