@@ -24,7 +24,7 @@ namespace core {
 
 std::vector<glm::dvec2> stratifiedSamples(int n)
 {
-    n = std::max(n, 1);
+    n = std::clamp(n, 1, kMaxCpuSamples);
     const int rows = int(std::ceil(std::sqrt(double(n)) - 1e-9));
     std::vector<glm::dvec2> out;
     out.reserve(size_t(n));

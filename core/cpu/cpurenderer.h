@@ -14,7 +14,7 @@ struct CpuRenderOptions
 {
     int width = 800;
     int height = 600;
-    int samples = 1;          ///< per pixel: 1 = the pixel centre; N = N stratified samples
+    int samples = 1;          ///< per pixel: 1 = the pixel centre; N = N stratified samples (≤ 4096)
     int threads = 0;          ///< 0 = all hardware threads
     bool floatPrecision = false;  ///< evaluate in float instead of double
     TermView termView = TermView::Combined;
@@ -23,11 +23,15 @@ struct CpuRenderOptions
     const std::vector<Mesh> *meshes = nullptr;
 };
 
+/// Most samples per pixel the CPU renderer takes (a 64 × 64 grid); more count as this many.
+inline constexpr int kMaxCpuSamples = 4096;
+
 /// The sub-pixel sample positions for `n` samples per pixel (offsets in [0, 1)² from the
 /// pixel's top-left corner; n < 1 counts as 1). The pixel is cut into n cells of equal area
 /// 1/n and each cell is sampled at its centre: R = ceil(sqrt n) rows, row r holding
 /// n_r = floor((r+1)·n/R) − floor(r·n/R) cells of width 1/n_r, its height n_r/n. A square n
-/// is the regular √n × √n grid; n = 1 is the pixel centre (0.5, 0.5).
+/// is the regular √n × √n grid; n = 1 is the pixel centre (0.5, 0.5). n is capped at
+/// kMaxCpuSamples.
 std::vector<glm::dvec2> stratifiedSamples(int n);
 
 /// Renders the scene; each pixel's value is clamped and encoded per scene.encoding.
