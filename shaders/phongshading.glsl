@@ -42,9 +42,10 @@ uniform vec3 spotPosition[NUM_SPOT_LIGHTS];
 uniform vec3 spotS[NUM_SPOT_LIGHTS];
 uniform vec3 spotI[NUM_SPOT_LIGHTS];
 uniform vec3 spotAttenuation[NUM_SPOT_LIGHTS];
-uniform float spotCosCutoff[NUM_SPOT_LIGHTS];
+uniform float spotConeChord2[NUM_SPOT_LIGHTS];  // see spotFactor
+uniform int spotConeWide[NUM_SPOT_LIGHTS];       // cutoff > 90°
 uniform float spotExponent[NUM_SPOT_LIGHTS];
-uniform int spotIsCone[NUM_SPOT_LIGHTS];  // 0 for a 180° spot (a point light)
+uniform int spotIsCone[NUM_SPOT_LIGHTS];         // 0 for a 180° spot (a point light)
 #endif
 
 struct Terms
@@ -59,14 +60,47 @@ bool isFiniteFloat(float x)
     return !isinf(x) && !isnan(x);
 }
 
-// x^a with 0^0 = 1, defined for x >= 0 (negative x -> 0); exp2(a·log2 x) as in the C++.
+// x^a for a cosine x, with 0^0 = 1: x <= 0 or NaN -> 0 (unless a = 0), x clamped to <= 1
+// (rounding pushes unit dot products past 1); exp2(a·log2 x) as in the C++.
 float powContract(float x, float a)
 {
     if (a == 0.0)
         return 1.0;
     if (!(x > 0.0))
         return 0.0;
+    if (x >= 1.0)
+        return 1.0;
     return exp2(a * log2(x));
+}
+
+// 1 − a·b for unit vectors as |a − b|²/2: accurate near a·b = 1, where a high power looks.
+float oneMinusCos(vec3 a, vec3 b)
+{
+    vec3 d = a - b;
+    return 0.5 * dot(d, d);
+}
+
+// log(1 + x), accurate for small |x| (GLSL has no log1p): the rounding of u = 1 + x is
+// divided out again (Goldberg 1991, "What every computer scientist should know...", thm 4).
+float log1pAccurate(float x)
+{
+    float u = 1.0 + x;
+    if (u == 1.0)
+        return x;
+    return log(u) * (x / (u - 1.0));
+}
+
+// cos^a for cos = 1 − c given as c = 1 − cos, with max(cos, 0) and 0^0 = 1:
+// a = 0 -> 1; c >= 1 or NaN -> 0; c <= 0 -> 1; else exp2(a · log1p(−c) / ln 2).
+float powCosine(float c, float a)
+{
+    if (a == 0.0)
+        return 1.0;
+    if (!(c < 1.0))
+        return 0.0;
+    if (!(c > 0.0))
+        return 1.0;
+    return exp2(a * (log1pAccurate(-c) * 1.4426950408889634));
 }
 
 // normalize(v), or 0 for a zero or non-finite v; scaled by the largest component first so
@@ -92,10 +126,15 @@ float safeLength(vec3 v)
     return m * sqrt(dot(v, v));
 }
 
-// f_att = 1 / (a + b·d + c·d²) as a + d·(b + c·d), capped at 1e12 for a zero denominator.
+// f_att = min(1 / (a + b·d + c·d²), 1e12); a term with a zero coefficient is left out, so
+// d = inf never gives 0·inf = NaN. The cap keeps a zero denominator finite.
 float attenuationFactor(vec3 abc, float d)
 {
-    float denom = abc.x + d * (abc.y + abc.z * d);
+    float denom = abc.x;
+    if (abc.y > 0.0)
+        denom += abc.y * d;
+    if (abc.z > 0.0)
+        denom += abc.z * d * d;
     const float maxAtt = 1e12;
     if (!(denom > 1.0 / maxAtt))
         return maxAtt;
@@ -103,19 +142,26 @@ float attenuationFactor(vec3 abc, float d)
 }
 
 // f_spot: 1 for a 180° spot; 0 outside the cone; max(cosγ, 0)^exponent inside, cosγ = (−l)·s.
-float spotFactor(bool isCone, vec3 s, float cosCutoff, float exponent, vec3 l)
+// No axis (s = 0) or no l (light at p) gives 0. The inside test is on chords (u = −l):
+// cutoff <= 90°: outside when |u − s|² > coneChord2 = 4 sin²(cutoff/2);
+// cutoff > 90° (coneWide): outside when |u + s|² < coneChord2 = 4 cos²(cutoff/2).
+float spotFactor(bool isCone, vec3 s, bool coneWide, float coneChord2, float exponent, vec3 l)
 {
     if (!isCone)
         return 1.0;
-    float cosGamma = dot(-l, s);
-    if (cosGamma < cosCutoff)
+    vec3 u = -l;
+    if (dot(s, s) == 0.0 || dot(u, u) == 0.0)
         return 0.0;
-    return powContract(max(cosGamma, 0.0), exponent);
+    bool outside = coneWide ? dot(u + s, u + s) < coneChord2 : dot(u - s, u - s) > coneChord2;
+    if (outside)
+        return 0.0;
+    return powCosine(oneMinusCos(u, s), exponent);
 }
 
 // The non-ambient part of shadeLight():
 //   f_att · f_spot · ( kd ⊙ I · max(n·l, 0) + [n·l > 0] · ks ⊙ I · max(r·v, 0)^alpha )
-// r = 2(n·l)n − l (Phong) or max(n·h, 0)^alpha with h = normalize(l + v) (Blinn-Phong).
+// r = 2(n·l)n − l (Phong) or max(n·h, 0)^alpha with h = normalize(l + v) (Blinn-Phong); the
+// power is taken of 1 − cos as a chord (powCosine). v = 0 (eye at p): no specular.
 void shadeDirectLight(inout Terms t, vec3 I, vec3 l, float fatt, float fspot, vec3 n, vec3 v)
 {
     float nl = dot(n, l);
@@ -124,14 +170,16 @@ void shadeDirectLight(inout Terms t, vec3 I, vec3 l, float fatt, float fspot, ve
     float scale = fatt * fspot;
     t.diffuse += scale * (kd * I * nl);
 #ifdef HAS_SPECULAR
+    if (v == vec3(0.0))
+        return;
 #ifdef REFLECT_BLINN_PHONG
     vec3 h = safeNormalize(l + v);
-    float specAngle = max(dot(n, h), 0.0);
+    float specC = h == vec3(0.0) ? 1.0 : oneMinusCos(n, h);
 #else
     vec3 r = 2.0 * nl * n - l;
-    float specAngle = max(dot(r, v), 0.0);
+    float specC = oneMinusCos(r, v);
 #endif
-    t.specular += scale * (ks * I * powContract(specAngle, alpha));
+    t.specular += scale * (ks * I * powCosine(specC, alpha));
 #endif
 }
 
@@ -182,7 +230,8 @@ Terms shade(vec3 p, vec3 n, vec3 v)
 #else
         float exponent = 0.0;
 #endif
-        float fspot = spotFactor(spotIsCone[i] != 0, spotS[i], spotCosCutoff[i], exponent, l);
+        float fspot = spotFactor(spotIsCone[i] != 0, spotS[i], spotConeWide[i] != 0, spotConeChord2[i],
+                                 exponent, l);
 #else
         float fspot = 1.0;
 #endif

@@ -238,10 +238,10 @@ ClipPlanes GlRenderer::clipPlanes(const core::Scene &scene, const std::vector<co
 void GlRenderer::setLightUniforms(QOpenGLShaderProgram &program, const core::Scene &scene)
 {
     std::vector<GLfloat> ambientI, pointPos, pointI, pointAtt, dirS, dirI;
-    std::vector<GLfloat> spotPos, spotS, spotI, spotAtt, spotCos, spotExp;
-    std::vector<GLint> spotCone;
+    std::vector<GLfloat> spotPos, spotS, spotI, spotAtt, spotChord2, spotExp;
+    std::vector<GLint> spotCone, spotWide;
     const auto push = [](std::vector<GLfloat> &v, const glm::vec3 &x) { v.insert(v.end(), {x.x, x.y, x.z}); };
-    // The same conversion as the CPU (core::toEval<float>): s normalized, cos(cutoff).
+    // The same conversion as the CPU (core::toEval<float>): s normalized, the cone's chord.
     for (const core::LightT<float> &l : core::enabledLights<float>(scene)) {
         switch (l.type) {
         case core::LightType::Ambient: push(ambientI, l.I); break;
@@ -259,9 +259,10 @@ void GlRenderer::setLightUniforms(QOpenGLShaderProgram &program, const core::Sce
             push(spotS, l.s);
             push(spotI, l.I);
             push(spotAtt, l.attenuation);
-            spotCos.push_back(l.cosCutoff);
+            spotChord2.push_back(l.coneChord2);
             spotExp.push_back(l.exponent);
             spotCone.push_back(l.isCone ? 1 : 0);
+            spotWide.push_back(l.coneWide ? 1 : 0);
             break;
         }
     }
@@ -286,11 +287,15 @@ void GlRenderer::setLightUniforms(QOpenGLShaderProgram &program, const core::Sce
     set3("spotS", spotS);
     set3("spotI", spotI);
     set3("spotAttenuation", spotAtt);
-    set1("spotCosCutoff", spotCos);
+    set1("spotConeChord2", spotChord2);
     set1("spotExponent", spotExp);
-    const GLint coneLoc = m_gl->glGetUniformLocation(id, "spotIsCone");
-    if (coneLoc >= 0 && !spotCone.empty())
-        m_gl->glUniform1iv(coneLoc, GLsizei(spotCone.size()), spotCone.data());
+    const auto setInt = [&](const char *name, const std::vector<GLint> &v) {
+        const GLint loc = m_gl->glGetUniformLocation(id, name);
+        if (loc >= 0 && !v.empty())
+            m_gl->glUniform1iv(loc, GLsizei(v.size()), v.data());
+    };
+    setInt("spotIsCone", spotCone);
+    setInt("spotConeWide", spotWide);
 }
 
 bool GlRenderer::render(const core::Scene &scene, int width, int height, const RenderOptions &options)

@@ -166,6 +166,34 @@ TEST_F(GlRendererTest, planeUnderSpotsWithBlinnPhongAndSrgbMatchesCpuGroundTruth
     EXPECT_GE(a.fractionWithin, 0.995);
 }
 
+TEST_F(GlRendererTest, veryShinyHighlightMatchesCpuInFloat)
+{
+    // alpha = 1e4: the highlight is a few pixels wide, where cos^alpha needs 1 − cos accurately
+    // (powCosine on chords); a float dot product would be off by 1e-7 · 1e4 in the exponent.
+    core::Scene scene = planeScene();
+    scene.lights = {scene.lights[1]};
+    scene.lights[0].attenuation = {1.0, 0.0, 0.0};
+    scene.objects[0].material.shininess = 1e4;
+    scene.objects[0].material.ks = {1.0, 1.0, 1.0};
+    scene.objects[0].material.kd = {0.0, 0.0, 0.0};  // specular only: the peak is the highlight
+    const int w = 200, h = 150;
+    const core::Image gl = render(scene, w, h);
+    core::CpuRenderOptions options;
+    options.width = w;
+    options.height = h;
+    const core::Image cpu = core::renderCpu(scene, options);
+    const Agreement a = compare(gl, cpu, 2.0 / 255.0);
+    double peak = 0.0;
+    for (size_t i = 0; i < cpu.rgba.size(); i += 4)
+        peak = std::max(peak, double(cpu.rgba[i + 2]));
+    std::printf("GL vs CPU, alpha 1e4 highlight: %.4f %% within 2/255, max diff %.4f/255 where coverage agrees, "
+                "peak %.3f\n",
+                100.0 * a.fractionWithin, 255.0 * a.maxDiffSameCoverage, peak);
+    EXPECT_GT(peak, 0.05);  // the highlight is in the picture (its peak falls between pixel centres)
+    EXPECT_GE(a.fractionWithin, 0.995);
+    EXPECT_LE(a.maxDiffSameCoverage, 2.0 / 255.0);
+}
+
 TEST_F(GlRendererTest, sphereCentreIsLitInItsMaterialColourAboveBackground)
 {
     const core::Scene scene = core::defaultScene();  // red plastic ball, key light
