@@ -1,0 +1,151 @@
+#!/usr/bin/env bash
+# run-benchmarks.sh BUILD_DIR — the frame-time benchmarks of docs/performance.md ("Peer:
+# glmark2 shading=phong"), run as `make bench`:
+#   1. glmark2 `shading:shading=phong` against `phong-bench frame app/bench/glmark2-shading.json`,
+#      interleaved, ROUNDS rounds (wall clock), and the same pair as CPU time per frame with
+#      single-threaded llvmpipe (robust when other jobs share the machine);
+#   2. the specialised variant against the uber shader on that one-light scene;
+#   3. 1, 4 and 16 lights (glmark2 num-lights=N against app/bench/glmark2-shading[-lightsN].json).
+# Everything runs under one X server (Xvfb when there is no DISPLAY), offscreen, 800x600.
+# Environment: ROUNDS (default 5), FRAMES (timed frames per phong-bench run, default 300),
+# GLMARK2_DURATION (seconds per glmark2 run, default 4), SKIP_CPU_TIME=1 skips the CPU-time part.
+set -euo pipefail
+
+if [[ $# -lt 1 || "$1" == "-h" || "$1" == "--help" ]]; then
+    sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'
+    [[ $# -lt 1 ]] && exit 2 || exit 0
+fi
+
+BUILD_DIR=$(cd "$1" && pwd)
+HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+BENCH="$BUILD_DIR/bin/phong-bench"
+ROUNDS=${ROUNDS:-5}
+FRAMES=${FRAMES:-300}
+DURATION=${GLMARK2_DURATION:-4}
+SIZE=800x600
+# glmark2 turns the cat at 36°/s: 0° → 36·DURATION° over a run; ours sweeps the same angles.
+TURN=$((36 * DURATION))
+
+if [[ ! -x "$BENCH" ]]; then
+    echo "run-benchmarks.sh: $BENCH not found (build with PHONG_BUILD_UI=ON first)" >&2
+    exit 2
+fi
+if ! command -v glmark2 >/dev/null; then
+    echo "run-benchmarks.sh: glmark2 not found (Debian packages glmark2-x11 glmark2-data)" >&2
+    exit 2
+fi
+# One X server for every run, so both programs see the same display and the same load.
+if [[ -z "${DISPLAY:-}" ]]; then
+    exec xvfb-run -a -s "-screen 0 1920x1080x24" bash "$0" "$@"
+fi
+
+# median of the numbers on stdin
+median() {
+    sort -g | awk '{ v[NR] = $1 } END { if (NR == 0) print "nan"; else if (NR % 2) print v[(NR + 1) / 2];
+                                           else printf "%.4f\n", (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
+}
+ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "nan" }'; }
+
+# glmark2 frame time in ms (FrameTime = 1000 / FPS over the run); extra scene options in $1.
+glmark2_ms() {
+    glmark2 --off-screen --size "$SIZE" -b "shading:shading=phong${1:-}:duration=$DURATION" 2>&1 |
+        grep -oE 'FrameTime: [0-9.]+' | awk '{ print $2 }'
+}
+# phong-bench frame: prints "WALL GPU VARIANT" (medians over the timed frames).
+ours() {
+    "$BENCH" frame "$@" --size "$SIZE" --frames "$FRAMES" 2>/dev/null |
+        sed -E 's/.*"gpu_ms_median":([^,]*),"wall_ms_median":([^,]*),"variant":"([^"]*)".*/\2 \1 \3/'
+}
+
+echo "== machine"
+echo "date:     $(date -u '+%Y-%m-%d %H:%M UTC')"
+echo "cpu:      $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores"
+echo "gl:       $(glxinfo -B 2>/dev/null | grep -m1 'OpenGL renderer' | cut -d: -f2 | sed 's/^ //')"
+echo "glmark2:  $(dpkg-query -W -f='${Version}' glmark2-x11 2>/dev/null || echo unknown)"
+echo "load:     $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min) at start"
+echo "settings: ROUNDS=$ROUNDS FRAMES=$FRAMES GLMARK2_DURATION=$DURATION (our --turn $TURN) size $SIZE"
+echo
+
+scene1="$HERE/glmark2-shading.json"
+
+echo "== 1. glmark2 shading=phong vs phong-bench frame $(basename "$scene1"), wall clock, $ROUNDS rounds"
+g=(); o=(); of=(); og=(); variant=
+for ((r = 1; r <= ROUNDS; ++r)); do
+    # Alternate the order so that a drift in the machine's load favours neither.
+    if ((r % 2)); then gm=$(glmark2_ms); fi
+    read -r w gpu variant < <(ours "$scene1" --turn "$TURN")
+    read -r wf _ _ < <(ours "$scene1")
+    if ((r % 2 == 0)); then gm=$(glmark2_ms); fi
+    g+=("$gm"); o+=("$w"); og+=("$gpu"); of+=("$wf")
+    echo "round $r: glmark2 ${gm} ms | ours turning ${w} ms (gpu query ${gpu} ms) | ours fixed angle ${wf} ms"
+done
+gmed=$(printf '%s\n' "${g[@]}" | median)
+omed=$(printf '%s\n' "${o[@]}" | median)
+ofmed=$(printf '%s\n' "${of[@]}" | median)
+ogmed=$(printf '%s\n' "${og[@]}" | median)
+echo "median: glmark2 $gmed ms; ours turning $omed ms (ratio $(ratio "$omed" "$gmed"), target <= 0.80);" \
+     "ours fixed angle $ofmed ms (ratio $(ratio "$ofmed" "$gmed")); gpu query $ogmed ms; variant $variant"
+echo
+
+if [[ "${SKIP_CPU_TIME:-0}" != 1 ]]; then
+    echo "== 1b. the same pair as CPU time per frame, single-threaded llvmpipe (LP_NUM_THREADS=0)"
+    echo "   (difference of a short and a long run divided by the difference in frames, so start-up"
+    echo "    cancels; CPU time does not count the time a busy machine leaves a process waiting)"
+    cpu_s() { local TIMEFORMAT='%U %S'; { time "$@" >/dev/null 2>&1; } 2>&1 | awk '{ print $1 + $2 }'; }
+    glmark2_frames() { # duration -> "frames cpu_seconds"
+        local out t
+        t=$( { TIMEFORMAT='%U %S'; time LP_NUM_THREADS=0 glmark2 --off-screen --size "$SIZE" \
+                 -b "shading:shading=phong:duration=$1" > /tmp/phong-bench-glmark2.$$ 2>&1; } 2>&1 |
+             awk '{ print $1 + $2 }')
+        out=$(grep -oE 'FPS: [0-9]+' /tmp/phong-bench-glmark2.$$ | awk '{ print $2 }')
+        rm -f /tmp/phong-bench-glmark2.$$
+        echo "$((out * $1)) $t"
+    }
+    gc=(); oc=()
+    for ((r = 1; r <= 3; ++r)); do
+        read -r f1 c1 < <(glmark2_frames 2)
+        read -r f2 c2 < <(glmark2_frames 6)
+        gcpu=$(awk -v a="$c1" -v b="$c2" -v fa="$f1" -v fb="$f2" 'BEGIN { printf "%.3f", 1000 * (b - a) / (fb - fa) }')
+        c1=$(LP_NUM_THREADS=0 cpu_s "$BENCH" frame "$scene1" --size "$SIZE" --turn "$TURN" --frames 100 --warmup 5)
+        c2=$(LP_NUM_THREADS=0 cpu_s "$BENCH" frame "$scene1" --size "$SIZE" --turn "$TURN" --frames 400 --warmup 5)
+        ocpu=$(awk -v a="$c1" -v b="$c2" 'BEGIN { printf "%.3f", 1000 * (b - a) / 300 }')
+        gc+=("$gcpu"); oc+=("$ocpu")
+        echo "round $r: glmark2 $gcpu ms/frame | ours turning $ocpu ms/frame"
+    done
+    gcm=$(printf '%s\n' "${gc[@]}" | median)
+    ocm=$(printf '%s\n' "${oc[@]}" | median)
+    echo "median: glmark2 $gcm ms/frame; ours $ocm ms/frame (ratio $(ratio "$ocm" "$gcm"))"
+    echo
+fi
+
+echo "== 2. specialised variant vs uber shader, $(basename "$scene1") (fixed angle), $ROUNDS rounds"
+s=(); u=(); sv=; uv=
+for ((r = 1; r <= ROUNDS; ++r)); do
+    if ((r % 2)); then
+        read -r ws _ sv < <(ours "$scene1"); read -r wu _ uv < <(ours "$scene1" --uber)
+    else
+        read -r wu _ uv < <(ours "$scene1" --uber); read -r ws _ sv < <(ours "$scene1")
+    fi
+    s+=("$ws"); u+=("$wu")
+    echo "round $r: specialised $ws ms | uber $wu ms"
+done
+smed=$(printf '%s\n' "${s[@]}" | median)
+umed=$(printf '%s\n' "${u[@]}" | median)
+echo "median: specialised $smed ms ($sv); uber $umed ms ($uv); uber/specialised $(ratio "$umed" "$smed") (target >= 1.5)"
+echo
+
+echo "== 3. lights: 1, 4, 16 point lights (glmark2 num-lights=N), turning, 3 rounds each"
+for n in 1 4 16; do
+    if ((n == 1)); then scene="$scene1"; else scene="$HERE/glmark2-shading-lights$n.json"; fi
+    g=(); o=(); ov=
+    for ((r = 1; r <= 3; ++r)); do
+        g+=("$(glmark2_ms ":num-lights=$n")")
+        read -r w _ ov < <(ours "$scene" --turn "$TURN")
+        o+=("$w")
+    done
+    gmed=$(printf '%s\n' "${g[@]}" | median)
+    omed=$(printf '%s\n' "${o[@]}" | median)
+    echo "lights $n: glmark2 $gmed ms; ours $omed ms (ratio $(ratio "$omed" "$gmed")); variant $ov"
+done
+echo
+echo "load:     $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min) at end"
