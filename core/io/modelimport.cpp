@@ -21,6 +21,7 @@
 #include <limits>
 #include <mutex>
 #include <optional>
+#include <string_view>
 #include <system_error>
 #include <unordered_set>
 
@@ -233,17 +234,110 @@ std::uint64_t plyTypeSize(const std::string &type)
     return 4;  // int, uint, float, int32, uint32, float32 (and unknown names: Assimp fails them)
 }
 
-std::optional<std::string> checkPlyHeader(const std::string &head, std::uint64_t fileSize)
+struct PlyProperty
 {
-    struct Element
-    {
-        std::string name;
-        std::uint64_t count = 0;
-        std::uint64_t binaryBytes = 0;  // lower bound per instance, binary
-        std::uint64_t values = 0;       // properties per instance (a list counts one)
+    bool list = false;
+    std::uint64_t countSize = 0;  // list only
+    bool countSigned = false;     // list only
+    std::uint64_t itemSize = 4;   // a scalar's size, or a list item's
+};
+
+struct PlyElement
+{
+    std::string name;
+    std::uint64_t count = 0;
+    std::uint64_t binaryBytes = 0;  // lower bound per instance, binary
+    std::uint64_t values = 0;       // properties per instance (a list counts one)
+    std::vector<PlyProperty> properties;
+};
+
+bool plyTypeSigned(const std::string &type)
+{
+    return type == "char" || type == "int8" || type == "short" || type == "int16" ||
+           type == "int" || type == "int32";
+}
+
+/// Walks every element of the body with the header's structure, checking that each list's
+/// count fits in what is left of the file. Assimp reads a list count as it finds it and
+/// allocates that many entries (fuzzing: an ASCII list count of 30200043003 made it fill
+/// 540 MB over 2.4 s; a count type of int allows 2^31 in binary), so this runs before it.
+/// ASCII: words separated by white space, a list item at least two bytes; binary: sizes.
+std::optional<std::string> checkPlyBody(const std::string &data, size_t start, bool ascii,
+                                        bool bigEndian, const std::vector<PlyElement> &elements)
+{
+    size_t p = start;
+    const size_t end = data.size();
+    auto word = [&](std::string_view &out) {
+        while (p < end && std::isspace(static_cast<unsigned char>(data[p])))
+            ++p;
+        const size_t b = p;
+        while (p < end && !std::isspace(static_cast<unsigned char>(data[p])))
+            ++p;
+        out = std::string_view(data).substr(b, p - b);
+        return p > b;
     };
+    auto place = [](const PlyElement &e, std::uint64_t i) {
+        return "PLY element '" + e.name + "' #" + std::to_string(i);
+    };
+    for (const PlyElement &e : elements) {
+        for (std::uint64_t i = 0; i < e.count; ++i) {
+            for (const PlyProperty &prop : e.properties) {
+                std::uint64_t items = 1;
+                if (ascii) {
+                    std::string_view w;
+                    if (prop.list) {
+                        if (!word(w))
+                            return place(e, i) + ": the file ends inside it";
+                        std::int64_t c = 0;
+                        auto [ptr, ec] = std::from_chars(w.data(), w.data() + w.size(), c);
+                        if (ec != std::errc() || ptr != w.data() + w.size() || c < 0)
+                            return place(e, i) + ": list count '" +
+                                   std::string(w.substr(0, 24)) + "' is not a whole number";
+                        items = static_cast<std::uint64_t>(c);
+                        if (items > (end - p) / 2 + 1)
+                            return place(e, i) + ": a list of " + std::to_string(items) +
+                                   " entries, more than the " + std::to_string(end - p) +
+                                   " bytes left can hold";
+                    }
+                    for (std::uint64_t k = 0; k < items; ++k)
+                        if (!word(w))
+                            return place(e, i) + ": the file ends inside it";
+                } else {
+                    if (prop.list) {
+                        if (end - p < prop.countSize)
+                            return place(e, i) + ": the file ends inside it";
+                        unsigned char b[8] = {};
+                        std::memcpy(b, data.data() + p, static_cast<size_t>(prop.countSize));
+                        p += static_cast<size_t>(prop.countSize);
+                        std::uint64_t c = 0;
+                        for (std::uint64_t k = 0; k < prop.countSize; ++k) {
+                            const std::uint64_t byte = b[bigEndian ? k : prop.countSize - 1 - k];
+                            c = (c << 8) | byte;
+                        }
+                        if (prop.countSigned && (c >> (8 * prop.countSize - 1)) & 1)
+                            return place(e, i) + ": negative list count";
+                        items = c;
+                    }
+                    const std::uint64_t bytes = satMul(items, prop.itemSize);
+                    if (bytes > end - p)
+                        return place(e, i) + (prop.list ? ": a list of " + std::to_string(items) +
+                                                              " entries runs past the end of the file"
+                                                        : std::string(": the file ends inside it"));
+                    p += static_cast<size_t>(bytes);
+                }
+            }
+        }
+    }
+    return std::nullopt;
+}
+
+std::optional<std::string> checkPlyHeader(const std::string &head, std::uint64_t fileSize,
+                                          const std::string &path)
+{
+    using Element = PlyElement;
     std::vector<Element> elements;
     bool ascii = true;
+    bool bigEndian = false;
     size_t pos = 0;
     bool first = true;
     std::optional<size_t> dataStart;
@@ -278,6 +372,7 @@ std::optional<std::string> checkPlyHeader(const std::string &head, std::uint64_t
             continue;
         if (tok[0] == "format" && tok.size() >= 2) {
             ascii = tok[1] == "ascii";
+            bigEndian = tok[1] == "binary_big_endian";
         } else if (tok[0] == "element" && tok.size() >= 3) {
             Element e;
             e.name = tok[1];
@@ -292,10 +387,18 @@ std::optional<std::string> checkPlyHeader(const std::string &head, std::uint64_t
         } else if (tok[0] == "property" && !elements.empty()) {
             Element &e = elements.back();
             e.values += 1;
-            if (tok.size() >= 2 && tok[1] == "list")
-                e.binaryBytes += tok.size() >= 3 ? plyTypeSize(tok[2]) : 1;
-            else
-                e.binaryBytes += tok.size() >= 2 ? plyTypeSize(tok[1]) : 1;
+            PlyProperty prop;
+            if (tok.size() >= 2 && tok[1] == "list") {
+                prop.list = true;
+                prop.countSize = tok.size() >= 3 ? plyTypeSize(tok[2]) : 1;
+                prop.countSigned = tok.size() >= 3 && plyTypeSigned(tok[2]);
+                prop.itemSize = tok.size() >= 4 ? plyTypeSize(tok[3]) : 1;
+                e.binaryBytes += prop.countSize;
+            } else {
+                prop.itemSize = tok.size() >= 2 ? plyTypeSize(tok[1]) : 1;
+                e.binaryBytes += prop.itemSize;
+            }
+            e.properties.push_back(prop);
         } else if (tok[0] == "end_header") {
             dataStart = pos;
             break;
@@ -322,7 +425,14 @@ std::optional<std::string> checkPlyHeader(const std::string &head, std::uint64_t
                (needed == kU64Max ? std::string("2^64") : std::to_string(needed)) +
                " bytes, but only " + std::to_string(available) + " bytes follow the header";
     }
-    return std::nullopt;
+    // The counts fit: now the lists, which needs the whole file (at most the size cap).
+    std::ifstream in(path, std::ios::binary);
+    std::string data(static_cast<size_t>(fileSize), '\0');
+    in.read(data.data(), static_cast<std::streamsize>(data.size()));
+    data.resize(static_cast<size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+    if (data.size() < *dataStart)
+        return std::string("the file could not be read whole");
+    return checkPlyBody(data, *dataStart, ascii, bigEndian, elements);
 }
 
 /// A problem found in a file before Assimp reads it: the place ("line 7" or "") and the reason.
@@ -771,7 +881,7 @@ Result<ImportedModel> importModel(const std::string &path, const ImportOptions &
     std::string offText;  // canonical OFF for Assimp, see canonicalOff
     if (ext == ".ply" || ext == ".stl") {
         const std::string head = readHead(path, size);
-        headerProblem = ext == ".ply" ? checkPlyHeader(head, size) : checkStlHeader(head, size);
+        headerProblem = ext == ".ply" ? checkPlyHeader(head, size, path) : checkStlHeader(head, size);
     } else if (ext == ".off") {
         std::ifstream in(path, std::ios::binary);
         std::string text(static_cast<size_t>(size), '\0');

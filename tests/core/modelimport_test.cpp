@@ -631,3 +631,29 @@ TEST(ModelImport, noffKeepsItsNormalsAnd4offDividesByW)
     EXPECT_NEAR(h.value().boundsMax.x, 2.0, 1e-6);
     EXPECT_NEAR(h.value().boundsMax.y, 2.0, 1e-6);
 }
+
+TEST(ModelImportErrors, plyAsciiListCountBeyondTheFileFailsFast)
+{
+    // Found by fuzzing: Assimp allocates the list (30200043003 wraps to 135 million entries)
+    // and fills it for seconds before failing.
+    std::string text = readFile(kModels + "tetra-ascii.ply");
+    const std::string from = "3 1 3 2";
+    ASSERT_NE(text.find(from), std::string::npos);
+    text.replace(text.find(from), from.size(), "30200043003 1 3 2");
+    const std::string reason = timedReason("ASCII PLY, list of 3*10^10 entries", writeFile("long-list.ply", text));
+    EXPECT_TRUE(contains(reason, "PLY element 'face' #3: a list of 30200043003 entries")) << reason;
+}
+
+TEST(ModelImportErrors, plyBinaryListCountBeyondTheFileFailsFast)
+{
+    std::string s = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                    "property float y\nproperty float z\nelement face 1\n"
+                    "property list int int vertex_indices\nend_header\n";
+    for (int i = 0; i < 9; ++i)
+        put<float>(s, float(i % 2));
+    put<std::int32_t>(s, 2000000000);
+    for (int i = 0; i < 3; ++i)
+        put<std::int32_t>(s, i);
+    const std::string reason = timedReason("binary PLY, list of 2*10^9 entries", writeFile("long-list-binary.ply", s));
+    EXPECT_TRUE(contains(reason, "a list of 2000000000 entries runs past the end")) << reason;
+}
