@@ -18,6 +18,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -626,6 +627,37 @@ std::optional<PreProblem> canonicalOff(const std::string &text, std::string &out
     return std::nullopt;
 }
 
+/// Assimp 5.2.5's Collada reader parses a <p> index list with `while (*c) { strtol10(c, &c);
+/// push_back; }`, which never moves past a character that is not part of a number: one stray
+/// letter in <p> (found by fuzzing) grows the list without end, 3 GB in 7 s here. So every <p>
+/// must hold only digits, signs and white space.
+std::optional<PreProblem> checkColladaIndexLists(const std::string &text)
+{
+    for (size_t at = text.find("<p"); at != std::string::npos; at = text.find("<p", at + 2)) {
+        const size_t after = at + 2;
+        if (after >= text.size())
+            break;
+        const char c = text[after];
+        if (c != '>' && !std::isspace(static_cast<unsigned char>(c)))
+            continue;  // <param>, <polylist>, ...
+        const size_t open = text.find('>', after);
+        if (open == std::string::npos)
+            break;
+        if (text[open - 1] == '/')
+            continue;  // <p/>
+        for (size_t i = open + 1; i < text.size() && text[i] != '<'; ++i) {
+            const unsigned char ch = static_cast<unsigned char>(text[i]);
+            if (std::isdigit(ch) || std::isspace(ch) || ch == '-' || ch == '+')
+                continue;
+            const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(i), '\n');
+            return PreProblem{"line " + std::to_string(line),
+                              "Collada <p> index list holds '" + std::string(1, text[i]) +
+                                  "', not a number"};
+        }
+    }
+    return std::nullopt;
+}
+
 std::optional<std::string> checkStlHeader(const std::string &head, std::uint64_t fileSize)
 {
     if (head.size() < 84)
@@ -888,6 +920,11 @@ Result<ImportedModel> importModel(const std::string &path, const ImportOptions &
         in.read(text.data(), static_cast<std::streamsize>(text.size()));
         text.resize(static_cast<size_t>(std::max<std::streamsize>(in.gcount(), 0)));
         if (auto problem = canonicalOff(text, offText))
+            return Error{path, problem->where, problem->reason};
+    } else if (ext == ".dae") {
+        std::ifstream in(path, std::ios::binary);
+        const std::string text((std::istreambuf_iterator<char>(in)), {});
+        if (auto problem = checkColladaIndexLists(text))
             return Error{path, problem->where, problem->reason};
     }
     if (headerProblem)

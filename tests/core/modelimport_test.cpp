@@ -657,3 +657,18 @@ TEST(ModelImportErrors, plyBinaryListCountBeyondTheFileFailsFast)
     const std::string reason = timedReason("binary PLY, list of 2*10^9 entries", writeFile("long-list-binary.ply", s));
     EXPECT_TRUE(contains(reason, "a list of 2000000000 entries runs past the end")) << reason;
 }
+
+TEST(ModelImportErrors, colladaLetterInAnIndexListFailsFast)
+{
+    // Found by fuzzing: Assimp's <p> reader never moves past a letter and grows without end.
+    std::string text = readFile(kModels + "tetra.dae");
+    const std::string from = "<p>0 1 2 ";
+    ASSERT_NE(text.find(from), std::string::npos);
+    text.replace(text.find(from), from.size(), "<p>0 G 2 ");
+    const std::string path = writeFile("letter-in-p.dae", text);
+    const auto r = importModel(path);
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().where.rfind("line ", 0), 0u);
+    EXPECT_TRUE(contains(r.error().reason, "<p> index list holds 'G'")) << r.error().message();
+    timedReason("Collada, letter in <p>", path);
+}
