@@ -10,6 +10,8 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -658,6 +660,74 @@ std::optional<PreProblem> checkColladaIndexLists(const std::string &text)
     return std::nullopt;
 }
 
+/// glTF and GLB: the JSON is checked before Assimp sees it. Assimp parses it with a recursive
+/// parser (a 400 KB file of nested '[' overflows the stack: a segfault, checked), and when its
+/// two glTF readers both refuse a file (broken JSON, or no asset.version 1.x/2.x) it falls back
+/// to asking every other reader, one of which spent 1.7 s and 760 MB on a fuzzed 600-byte GLB.
+/// So: the GLB container well formed, the JSON at most 256 levels deep, valid, with an
+/// "asset" object whose "version" starts with 1 or 2.
+std::optional<std::string> checkGltf(const std::string &bytes, bool binary)
+{
+    std::string_view json = bytes;
+    if (binary) {
+        if (bytes.size() < 20)
+            return "GLB file is too short for its header";
+        if (bytes.compare(0, 4, "glTF") != 0)
+            return "not a GLB file: it does not start with 'glTF'";
+        std::uint32_t version = 0, length = 0, chunkLength = 0, chunkType = 0;
+        std::memcpy(&version, bytes.data() + 4, 4);
+        std::memcpy(&length, bytes.data() + 8, 4);
+        std::memcpy(&chunkLength, bytes.data() + 12, 4);
+        std::memcpy(&chunkType, bytes.data() + 16, 4);
+        if (version != 2)
+            return version == 1 ? std::nullopt  // glTF 1.0 binary: another layout, Assimp's
+                                : std::optional<std::string>("GLB version " + std::to_string(version) +
+                                                             " is not supported (2 is)");
+        if (length > bytes.size())
+            return "GLB header says " + std::to_string(length) + " bytes, the file has " +
+                   std::to_string(bytes.size());
+        if (chunkType != 0x4E4F534Au)
+            return std::string("GLB's first chunk is not JSON");
+        if (chunkLength > length - 20)
+            return "GLB JSON chunk of " + std::to_string(chunkLength) +
+                   " bytes runs past the end of the file";
+        json = json.substr(20, chunkLength);
+    }
+    int depth = 0;
+    bool inString = false;
+    for (size_t i = 0; i < json.size(); ++i) {
+        const char c = json[i];
+        if (inString) {
+            if (c == '\\')
+                ++i;
+            else if (c == '"')
+                inString = false;
+        } else if (c == '"') {
+            inString = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > 256)
+                return std::string("glTF JSON nests deeper than 256 levels");
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+    try {
+        const nlohmann::json doc = nlohmann::json::parse(json.begin(), json.end());
+        const auto asset = doc.find("asset");
+        if (!doc.is_object() || asset == doc.end() || !asset->is_object())
+            return std::string("glTF JSON has no \"asset\" object");
+        const auto version = asset->find("version");
+        if (version == asset->end() || !version->is_string() || version->get<std::string>().empty() ||
+            (version->get<std::string>()[0] != '2' && version->get<std::string>()[0] != '1'))
+            return std::string("glTF asset.version must be \"2.0\" (or 1.x)");
+    } catch (const nlohmann::json::exception &e) {
+        const auto *parse = dynamic_cast<const nlohmann::json::parse_error *>(&e);
+        return parse ? "glTF JSON is not valid (at byte " + std::to_string(parse->byte) + ")"
+                     : std::string("glTF JSON is not valid");
+    }
+    return std::nullopt;
+}
+
 std::optional<std::string> checkStlHeader(const std::string &head, std::uint64_t fileSize)
 {
     if (head.size() < 84)
@@ -921,6 +991,10 @@ Result<ImportedModel> importModel(const std::string &path, const ImportOptions &
         text.resize(static_cast<size_t>(std::max<std::streamsize>(in.gcount(), 0)));
         if (auto problem = canonicalOff(text, offText))
             return Error{path, problem->where, problem->reason};
+    } else if (ext == ".gltf" || ext == ".glb") {
+        std::ifstream in(path, std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+        headerProblem = checkGltf(bytes, ext == ".glb");
     } else if (ext == ".dae") {
         std::ifstream in(path, std::ios::binary);
         const std::string text((std::istreambuf_iterator<char>(in)), {});

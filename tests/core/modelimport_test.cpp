@@ -399,7 +399,7 @@ TEST(ModelImportErrors, truncatedGlb)
 {
     const std::string whole = glb();
     EXPECT_TRUE(contains(reasonOf(writeFile("truncated.glb", whole.substr(0, whole.size() / 2))),
-                         "Assimp: "));
+                         "GLB header says"));
 }
 
 TEST(ModelImportErrors, garbageBytes)
@@ -671,4 +671,44 @@ TEST(ModelImportErrors, colladaLetterInAnIndexListFailsFast)
     EXPECT_EQ(r.error().where.rfind("line ", 0), 0u);
     EXPECT_TRUE(contains(r.error().reason, "<p> index list holds 'G'")) << r.error().message();
     timedReason("Collada, letter in <p>", path);
+}
+
+TEST(ModelImportErrors, gltfNestedTooDeepIsRejectedBeforeAssimp)
+{
+    // Assimp's recursive JSON parser overflows the stack on this (checked: a segfault).
+    std::string text = readFile(kModels + "tetra.gltf");
+    const std::string from = "\"asset\": {";
+    ASSERT_NE(text.find(from), std::string::npos);
+    text.insert(text.find(from) + from.size(),
+                "\"extras\": " + std::string(200000, '[') + std::string(200000, ']') + ",");
+    const std::string reason = timedReason("glTF, 200000 nested arrays", writeFile("deep.gltf", text));
+    EXPECT_TRUE(contains(reason, "nests deeper than 256 levels")) << reason;
+}
+
+TEST(ModelImportErrors, glbWithBrokenJsonFailsFast)
+{
+    // Found by fuzzing: with neither glTF reader willing, Assimp asks every other reader, and
+    // one spent 1.7 s and 760 MB on it.
+    std::string s = glb();
+    const size_t at = s.find("\"scene\"");
+    ASSERT_NE(at, std::string::npos);
+    s.replace(at, 7, "163879\"");
+    const std::string reason = timedReason("GLB, broken JSON", writeFile("broken-json.glb", s));
+    EXPECT_TRUE(contains(reason, "glTF JSON is not valid (at byte")) << reason;
+}
+
+TEST(ModelImportErrors, gltfWithoutAssetVersion)
+{
+    std::string text = readFile(kModels + "tetra.gltf");
+    const std::string from = "\"version\": \"2.0\"";
+    ASSERT_NE(text.find(from), std::string::npos);
+    text.replace(text.find(from), from.size(), "\"version\": \"3.0\"");
+    EXPECT_TRUE(contains(reasonOf(writeFile("v3.gltf", text)), "asset.version must be"));
+}
+
+TEST(ModelImportErrors, glbHeaderLongerThanTheFile)
+{
+    std::string s = glb();
+    s.resize(s.size() - 8);
+    EXPECT_TRUE(contains(reasonOf(writeFile("short.glb", s)), "GLB header says"));
 }
