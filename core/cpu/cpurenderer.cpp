@@ -1,4 +1,5 @@
 #include "core/cpu/cpurenderer.h"
+#include "core/cpu/raycast.h"
 
 #include "core/model/phongshading.h"
 
@@ -56,6 +57,7 @@ struct AnalyticObject
     M3<T> invLinear{T(1)};   ///< upper 3×3 of M⁻¹, maps world directions to object space
     M3<T> normalMat{T(1)};
     MaterialT<T> material;
+    int objectIndex = -1;    ///< index into scene.objects (for core::castRay)
     /// Conservative screen bounds in NDC (the projected corners of the object's box); rays
     /// outside skip the object. Infinite when part of the box is behind the eye.
     double minX = -HUGE_VAL, maxX = HUGE_VAL, minY = -HUGE_VAL, maxY = HUGE_VAL;
@@ -69,31 +71,37 @@ struct WorldMesh
     std::vector<V3<T>> normals;   // empty when the mesh has none: the geometric normal is used
     std::vector<std::uint32_t> indices;
     MaterialT<T> material;
+    int objectIndex = -1;
 };
 
 /// What a ray hit: the parameter t along the world ray, the world-space normal (not unit) and
-/// the point. For Gouraud meshes, `gouraudTerms` already holds the interpolated terms.
+/// the point. For Gouraud meshes the interpolated terms come with it.
+/// (No initializers on the vectors: one Hit is made per sample, and zeroing it cost more than
+/// the sphere test. They are written before they are read, whenever `material` is set.)
 template<typename T>
 struct Hit
 {
     T t = std::numeric_limits<T>::infinity();
-    V3<T> p{T(0)};
-    V3<T> n{T(0)};
     const MaterialT<T> *material = nullptr;
+    int objectIndex = -1;
     bool hasTerms = false;
-    Terms<T> terms;
+    V3<T> p;
+    V3<T> n;
+    V3<T> ambient, diffuse, specular;  // the interpolated Gouraud terms when hasTerms
 };
 
 /// Unit sphere |x| = 1. Roots of |o + t d|² = 1 in the stable form (Ray Tracing Gems, ch. 7):
-/// the discriminant from the point of closest approach, the smaller root as c/q.
+/// the discriminant from the line's distance to the centre, the smaller root as c/q.
 template<typename T>
 bool intersectSphere(V3<T> o, V3<T> d, T tMax, T &tHit, V3<T> &nObj)
 {
     const T a = glm::dot(d, d);
     const T b = glm::dot(o, d);  // half of the usual b
     const T c = glm::dot(o, o) - T(1);
-    const V3<T> f = o - (b / a) * d;
-    const T disc = a * (T(1) - glm::dot(f, f));
+    // b² − a·c = a·(1 − |o × d|²/a): the squared distance of the line from the centre is
+    // |o × d|²/a, which keeps the digits that b² − a·c would cancel, and needs no division.
+    const V3<T> od = glm::cross(o, d);
+    const T disc = a - glm::dot(od, od);
     if (!(disc >= T(0)))
         return false;
     const T q = -b - std::copysign(std::sqrt(disc), b);
@@ -309,6 +317,12 @@ public:
         return image;
     }
 
+    /// The nearest hit of the primary ray through NDC (x, y): what renderRow shades there.
+    bool castRay(double x, double y, Hit<T> &hit) const
+    {
+        return trace(m_forward + T(x) * m_right + T(y) * m_up, x, y, hit);
+    }
+
 private:
     void addObject(size_t index, const Object &object)
     {
@@ -331,6 +345,7 @@ private:
             a.invLinear = M3<T>(glm::dmat3(inv));
             a.normalMat = M3<T>(nm);
             a.material = material;
+            a.objectIndex = int(index);
             screenBounds(model, object.geometry.kind == GeometryKind::Plane, a);
             m_analytic.push_back(a);
             return;
@@ -340,6 +355,7 @@ private:
         const Mesh &mesh = (*m_options.meshes)[index];
         WorldMesh<T> w;
         w.material = material;
+        w.objectIndex = int(index);
         const bool hasNormals = mesh.normals.size() == mesh.positions.size();
         std::vector<glm::vec3> embreePositions;
         embreePositions.reserve(mesh.positions.size());
@@ -418,6 +434,7 @@ private:
             hit.p = m_eye + hit.t * d;
             hit.n = best->normalMat * bestNormalObj;
             hit.material = &best->material;
+            hit.objectIndex = best->objectIndex;
         }
         if (!m_meshScene.empty()) {
             unsigned geomId = 0, primId = 0;
@@ -442,6 +459,7 @@ private:
         hit.t = t;
         hit.p = w * p0 + u * p1 + v * p2;
         hit.material = &m.material;
+        hit.objectIndex = m.objectIndex;
         const V3<T> faceNormal = glm::cross(p1 - p0, p2 - p0);
         if (m.normals.empty() || m_interpolation == Interpolation::Flat) {
             hit.n = faceNormal;
@@ -452,16 +470,18 @@ private:
             return;
         }
         // Gouraud: the equation at the vertices, each seen from the eye; terms interpolated.
+        // The interpolated normal is not shaded with; it is kept for core::castRay.
+        hit.n = w * m.normals[i0] + u * m.normals[i1] + v * m.normals[i2];
         const V3<T> *ps[3] = {&p0, &p1, &p2};
         const V3<T> *ns[3] = {&m.normals[i0], &m.normals[i1], &m.normals[i2]};
         const T ws[3] = {w, u, v};
         hit.hasTerms = true;
-        hit.terms = Terms<T>();
+        hit.ambient = hit.diffuse = hit.specular = V3<T>(T(0));
         for (int k = 0; k < 3; ++k) {
             const Terms<T> tk = shade(m.material, m_lights, *ps[k], *ns[k], m_eye - *ps[k], m_reflection);
-            hit.terms.ambient += ws[k] * tk.ambient;
-            hit.terms.diffuse += ws[k] * tk.diffuse;
-            hit.terms.specular += ws[k] * tk.specular;
+            hit.ambient += ws[k] * tk.ambient;
+            hit.diffuse += ws[k] * tk.diffuse;
+            hit.specular += ws[k] * tk.specular;
         }
     }
 
@@ -501,9 +521,14 @@ private:
                     continue;
                 }
                 covered += 1.0;
-                const Terms<T> terms = hit.hasTerms
-                    ? hit.terms
-                    : shade(*hit.material, m_lights, hit.p, hit.n, m_eye - hit.p, m_reflection);
+                Terms<T> terms;
+                if (hit.hasTerms) {
+                    terms.ambient = hit.ambient;
+                    terms.diffuse = hit.diffuse;
+                    terms.specular = hit.specular;
+                } else {
+                    terms = shade(*hit.material, m_lights, hit.p, hit.n, m_eye - hit.p, m_reflection);
+                }
                 const V3<T> c = selectTerm(terms);
                 for (int k = 0; k < 3; ++k)
                     acc[k] += encodeChannel(double(c[k]), m_scene.encoding);
@@ -539,6 +564,25 @@ Image renderCpu(const Scene &scene, const CpuRenderOptions &options)
     if (options.floatPrecision)
         return Renderer<float>(scene, options).render();
     return Renderer<double>(scene, options).render();
+}
+
+RayHit castRay(const Scene &scene, const CpuRenderOptions &options, double ndcX, double ndcY)
+{
+    RayHit out;
+    if (options.width <= 0 || options.height <= 0)
+        return out;
+    CpuRenderOptions one = options;
+    one.samples = 1;  // width and height give the aspect ratio; one sample keeps the tables small
+    const Renderer<double> renderer(scene, one);
+    Hit<double> hit;
+    if (!renderer.castRay(ndcX, ndcY, hit))
+        return out;
+    out.hit = true;
+    out.objectIndex = hit.objectIndex;
+    out.t = hit.t;
+    out.p = hit.p;
+    out.n = safeNormalize(hit.n);
+    return out;
 }
 
 } // namespace core
