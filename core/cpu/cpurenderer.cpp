@@ -507,7 +507,31 @@ private:
         std::vector<double> ys(ns);
         for (size_t k = 0; k < ns; ++k)
             ys[k] = 1.0 - 2.0 * (double(j) + m_samples[k].y) / h;
+        // The pixel's NDC extent (a hair wider than its samples can round to): where it meets no
+        // object's screen bounds, every sample would miss every object, so it is background.
+        const double eps = 1e-12;
+        const double yTop = 1.0 - 2.0 * double(j) / h + eps, yBottom = 1.0 - 2.0 * double(j + 1) / h - eps;
+        const double w = double(m_options.width);
+        bool rowMeetsAnything = !m_meshScene.empty();
+        for (const AnalyticObject<T> &a : m_analytic)
+            rowMeetsAnything = rowMeetsAnything || (yTop >= a.minY && yBottom <= a.maxY);
         for (int i = 0; i < m_options.width; ++i) {
+            float *px = image.pixel(i, j);
+            bool pixelMeetsAnything = !m_meshScene.empty();
+            if (rowMeetsAnything && !pixelMeetsAnything) {
+                const double xLeft = 2.0 * double(i) / w - 1.0 - eps, xRight = 2.0 * double(i + 1) / w - 1.0 + eps;
+                for (const AnalyticObject<T> &a : m_analytic)
+                    if (xRight >= a.minX && xLeft <= a.maxX && yTop >= a.minY && yBottom <= a.maxY) {
+                        pixelMeetsAnything = true;
+                        break;
+                    }
+            }
+            if (!pixelMeetsAnything) {
+                for (int k = 0; k < 3; ++k)
+                    px[k] = float(m_background[k]);
+                px[3] = 0.0f;
+                continue;
+            }
             double acc[3] = {0.0, 0.0, 0.0};
             double covered = 0.0;
             const double *xs = &m_ndcX[size_t(i) * ns];
@@ -533,7 +557,6 @@ private:
                 for (int k = 0; k < 3; ++k)
                     acc[k] += encodeChannel(double(c[k]), m_scene.encoding);
             }
-            float *px = image.pixel(i, j);
             for (int k = 0; k < 3; ++k)
                 px[k] = float(acc[k] * invN);
             px[3] = float(covered * invN);
