@@ -34,6 +34,9 @@ namespace {
 
 constexpr std::uint64_t kMiB = 1024ull * 1024ull;
 constexpr std::uint64_t kU64Max = std::numeric_limits<std::uint64_t>::max();
+/// Deepest nesting accepted where Assimp recurses (JSON, XML, ASCII FBX, glTF nodes): real
+/// files stay below 50; Assimp overflows its stack somewhere past 10^4 (checked).
+constexpr int kMaxNesting = 1024;
 /// How much of a PLY/OFF/STL file is read to check its header (the header must end in it).
 constexpr std::uint64_t kHeaderProbeBytes = 1 * kMiB;
 
@@ -705,8 +708,8 @@ std::optional<std::string> checkGltf(const std::string &bytes, bool binary)
         } else if (c == '"') {
             inString = true;
         } else if (c == '[' || c == '{') {
-            if (++depth > 256)
-                return std::string("glTF JSON nests deeper than 256 levels");
+            if (++depth > kMaxNesting)
+                return "glTF JSON nests deeper than " + std::to_string(kMaxNesting) + " levels";
         } else if (c == ']' || c == '}') {
             --depth;
         }
@@ -720,10 +723,119 @@ std::optional<std::string> checkGltf(const std::string &bytes, bool binary)
         if (version == asset->end() || !version->is_string() || version->get<std::string>().empty() ||
             (version->get<std::string>()[0] != '2' && version->get<std::string>()[0] != '1'))
             return std::string("glTF asset.version must be \"2.0\" (or 1.x)");
+        // Assimp walks the node tree recursively: a chain of 20000 nodes overflows its stack
+        // (checked). Depth is measured without recursion; a cycle is Assimp's to report.
+        const auto nodes = doc.find("nodes");
+        if (nodes != doc.end() && nodes->is_array()) {
+            const size_t n = nodes->size();
+            std::vector<int> depth(n, 0);  // 0 = not reached yet
+            std::vector<std::pair<size_t, int>> stack;
+            for (size_t root = 0; root < n; ++root) {
+                if (depth[root] != 0)
+                    continue;
+                stack.assign(1, {root, 1});
+                while (!stack.empty()) {
+                    auto [node, d] = stack.back();
+                    stack.pop_back();
+                    if (depth[node] >= d)
+                        continue;
+                    depth[node] = d;
+                    if (d > kMaxNesting)
+                        return "glTF node hierarchy is deeper than " + std::to_string(kMaxNesting) +
+                               " levels";
+                    const auto &entry = (*nodes)[node];
+                    const auto children = entry.is_object() ? entry.find("children") : entry.end();
+                    if (entry.is_object() && children != entry.end() && children->is_array())
+                        for (const auto &c : *children)
+                            if (c.is_number_unsigned() && c.get<std::uint64_t>() < n &&
+                                c.get<size_t>() != node)
+                                stack.emplace_back(c.get<size_t>(), d + 1);
+                }
+            }
+        }
     } catch (const nlohmann::json::exception &e) {
         const auto *parse = dynamic_cast<const nlohmann::json::parse_error *>(&e);
         return parse ? "glTF JSON is not valid (at byte " + std::to_string(parse->byte) + ")"
                      : std::string("glTF JSON is not valid");
+    }
+    return std::nullopt;
+}
+
+/// Element depth of XML text (Collada): Assimp recurses per <node>, and 100000 nested nodes
+/// overflow its stack (checked). Comments, CDATA, <?...?>, <!...> and quoted attribute values
+/// are skipped.
+std::optional<PreProblem> checkXmlDepth(const std::string &text)
+{
+    int depth = 0;
+    for (size_t i = text.find('<'); i != std::string::npos; i = text.find('<', i)) {
+        if (text.compare(i, 4, "<!--") == 0) {
+            i = text.find("-->", i + 4);
+            if (i == std::string::npos)
+                break;
+            continue;
+        }
+        if (text.compare(i, 9, "<![CDATA[") == 0) {
+            i = text.find("]]>", i + 9);
+            if (i == std::string::npos)
+                break;
+            continue;
+        }
+        const bool closing = i + 1 < text.size() && text[i + 1] == '/';
+        const bool special = i + 1 < text.size() && (text[i + 1] == '?' || text[i + 1] == '!');
+        size_t j = i + 1;
+        char quote = 0;
+        for (; j < text.size(); ++j) {
+            if (quote) {
+                if (text[j] == quote)
+                    quote = 0;
+            } else if (text[j] == '"' || text[j] == '\'') {
+                quote = text[j];
+            } else if (text[j] == '>') {
+                break;
+            }
+        }
+        if (j >= text.size())
+            break;
+        if (closing)
+            --depth;
+        else if (!special && text[j - 1] != '/' && ++depth > kMaxNesting) {
+            const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(i), '\n');
+            return PreProblem{"line " + std::to_string(line),
+                              "XML nests deeper than " + std::to_string(kMaxNesting) + " levels"};
+        }
+        i = j;
+    }
+    return std::nullopt;
+}
+
+/// Brace depth of an ASCII FBX file (Assimp parses its scopes recursively: 100000 nested
+/// scopes overflow the stack, checked). Strings and ';' comments are skipped. Binary FBX is
+/// not checked (see docs/models.md, known limits).
+std::optional<PreProblem> checkFbxAsciiDepth(const std::string &text)
+{
+    if (text.compare(0, 18, "Kaydara FBX Binary") == 0)
+        return std::nullopt;
+    int depth = 0;
+    size_t line = 1;
+    for (size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == '\n') {
+            ++line;
+        } else if (c == ';') {
+            while (i + 1 < text.size() && text[i + 1] != '\n')
+                ++i;
+        } else if (c == '"') {
+            while (i + 1 < text.size() && text[i + 1] != '"' && text[i + 1] != '\n')
+                ++i;
+            ++i;
+        } else if (c == '{') {
+            if (++depth > kMaxNesting)
+                return PreProblem{"line " + std::to_string(line),
+                                  "FBX scopes nest deeper than " + std::to_string(kMaxNesting) +
+                                      " levels"};
+        } else if (c == '}') {
+            --depth;
+        }
     }
     return std::nullopt;
 }
@@ -999,6 +1111,13 @@ Result<ImportedModel> importModel(const std::string &path, const ImportOptions &
         std::ifstream in(path, std::ios::binary);
         const std::string text((std::istreambuf_iterator<char>(in)), {});
         if (auto problem = checkColladaIndexLists(text))
+            return Error{path, problem->where, problem->reason};
+        if (auto problem = checkXmlDepth(text))
+            return Error{path, problem->where, problem->reason};
+    } else if (ext == ".fbx") {
+        std::ifstream in(path, std::ios::binary);
+        const std::string text((std::istreambuf_iterator<char>(in)), {});
+        if (auto problem = checkFbxAsciiDepth(text))
             return Error{path, problem->where, problem->reason};
     }
     if (headerProblem)

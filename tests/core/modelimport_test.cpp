@@ -682,7 +682,7 @@ TEST(ModelImportErrors, gltfNestedTooDeepIsRejectedBeforeAssimp)
     text.insert(text.find(from) + from.size(),
                 "\"extras\": " + std::string(200000, '[') + std::string(200000, ']') + ",");
     const std::string reason = timedReason("glTF, 200000 nested arrays", writeFile("deep.gltf", text));
-    EXPECT_TRUE(contains(reason, "nests deeper than 256 levels")) << reason;
+    EXPECT_TRUE(contains(reason, "nests deeper than 1024 levels")) << reason;
 }
 
 TEST(ModelImportErrors, glbWithBrokenJsonFailsFast)
@@ -711,4 +711,51 @@ TEST(ModelImportErrors, glbHeaderLongerThanTheFile)
     std::string s = glb();
     s.resize(s.size() - 8);
     EXPECT_TRUE(contains(reasonOf(writeFile("short.glb", s)), "GLB header says"));
+}
+
+// Deep nesting: Assimp recurses, and each of these overflowed its stack (a segfault) before
+// the depth checks.
+TEST(ModelImportErrors, colladaNodesNestedTooDeep)
+{
+    std::string text = readFile(kModels + "tetra.dae");
+    const size_t at = text.find('>', text.find("<visual_scene")) + 1;
+    text.insert(at, [] {
+        std::string s;
+        for (int i = 0; i < 100000; ++i)
+            s += "<node>";
+        for (int i = 0; i < 100000; ++i)
+            s += "</node>";
+        return s;
+    }());
+    const std::string reason = timedReason("Collada, 100000 nested nodes", writeFile("deep.dae", text));
+    EXPECT_TRUE(contains(reason, "XML nests deeper than 1024 levels")) << reason;
+}
+
+TEST(ModelImportErrors, fbxScopesNestedTooDeep)
+{
+    std::string text = readFile(kModels + "tetra.fbx");
+    const std::string from = "FBXHeaderExtension:  {";
+    ASSERT_NE(text.find(from), std::string::npos);
+    std::string deep;
+    for (int i = 0; i < 100000; ++i)
+        deep += "\nA: {";
+    deep += std::string(100000, '}');
+    text.insert(text.find(from) + from.size(), deep);
+    const std::string reason = timedReason("ASCII FBX, 100000 nested scopes", writeFile("deep.fbx", text));
+    EXPECT_TRUE(contains(reason, "FBX scopes nest deeper than 1024 levels")) << reason;
+}
+
+TEST(ModelImportErrors, gltfNodeChainTooDeep)
+{
+    std::string nodes;
+    for (int i = 0; i < 20000; ++i)
+        nodes += "{\"children\":[" + std::to_string(i + 1) + "]},";
+    nodes += "{\"mesh\":0}";
+    std::string text = readFile(kModels + "tetra.gltf");
+    const size_t b = text.find("\"nodes\"", text.find("\"nodes\"") + 1);  // not the scene's
+    const size_t e = text.find("\n ]", b);  // the end of the top-level array (1-space indent)
+    ASSERT_TRUE(b != std::string::npos && e != std::string::npos);
+    text.replace(b, e + 3 - b, "\"nodes\": [" + nodes + "]");
+    const std::string reason = timedReason("glTF, chain of 20000 nodes", writeFile("chain.gltf", text));
+    EXPECT_TRUE(contains(reason, "node hierarchy is deeper than 1024 levels")) << reason;
 }
