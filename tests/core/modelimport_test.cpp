@@ -43,6 +43,19 @@ fs::path scratchDir()
     return dir;
 }
 
+/// Removes the scratch folder when the whole run ends.
+class ScratchCleanup : public ::testing::Environment
+{
+public:
+    void TearDown() override
+    {
+        std::error_code ec;
+        fs::remove_all(scratchDir(), ec);
+    }
+};
+[[maybe_unused]] ::testing::Environment *const kScratchCleanup =
+    ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
 std::string writeFile(const std::string &name, const std::string &bytes)
 {
     const fs::path p = scratchDir() / name;

@@ -29,6 +29,19 @@ fs::path scratchDir()
     return dir;
 }
 
+/// Removes the scratch folder when the whole run ends.
+class ScratchCleanup : public ::testing::Environment
+{
+public:
+    void TearDown() override
+    {
+        std::error_code ec;
+        fs::remove_all(scratchDir(), ec);
+    }
+};
+[[maybe_unused]] ::testing::Environment *const kScratchCleanup =
+    ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
 Material make(const std::string &name, core::Color ka, core::Color kd, core::Color ks, double ns)
 {
     Material m;
