@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cmath>
 #include <limits>
 
@@ -36,34 +37,6 @@ std::string builtinMeshKey(const core::Geometry &g)
     case core::GeometryKind::File: break;
     }
     return {};
-}
-
-// Object-space bounds: builtins are within [-1, 1]³ (the plane is flat in y); a File mesh
-// from its positions. False when there is nothing to bound.
-bool objectBounds(const core::Object &o, const core::Mesh *mesh, glm::dvec3 &lo, glm::dvec3 &hi)
-{
-    switch (o.geometry.kind) {
-    case core::GeometryKind::Sphere:
-    case core::GeometryKind::Cube:
-        lo = glm::dvec3(-1.0);
-        hi = glm::dvec3(1.0);
-        return true;
-    case core::GeometryKind::Plane:
-        lo = glm::dvec3(-1.0, 0.0, -1.0);
-        hi = glm::dvec3(1.0, 0.0, 1.0);
-        return true;
-    case core::GeometryKind::File:
-        if (!mesh || mesh->positions.empty())
-            return false;
-        lo = glm::dvec3(std::numeric_limits<double>::infinity());
-        hi = -lo;
-        for (const glm::vec3 &p : mesh->positions) {
-            lo = glm::min(lo, glm::dvec3(p));
-            hi = glm::max(hi, glm::dvec3(p));
-        }
-        return true;
-    }
-    return false;
 }
 
 glm::vec3 encodedBackground(const core::Scene &scene)
@@ -303,6 +276,7 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
     if (!m_initialized || width <= 0 || height <= 0)
         return false;
     m_gl->glViewport(0, 0, width, height);
+    m_gl->glDisable(GL_SCISSOR_TEST);
     const glm::vec3 bg = encodedBackground(scene);
     m_gl->glClearColor(bg.r, bg.g, bg.b, 0.0f);
     m_gl->glClearDepth(1.0);
@@ -313,11 +287,58 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
     m_gl->glEnable(GL_DEPTH_TEST);
     m_gl->glDepthFunc(GL_LESS);
     m_gl->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (scene.objects.empty())
-        return true;
 
-    QOpenGLShaderProgram *program =
-        programFor(options.forcedKey ? *options.forcedKey : core::variantKeyFor(scene, options.termView));
+    bool ok = true;
+    const std::vector<ViewRect> rects = viewRects(options.layout, width, height, options.termView);
+    // Rects are in widget pixels from the top; GL's viewport origin is the bottom-left.
+    const auto glY = [height](const ViewRect &r) { return height - r.y - r.height; };
+    if (options.layout == ViewLayout::Compare) {
+        const int split = width / 2;
+        core::Scene b = scene;
+        if (options.compareObject >= 0 && size_t(options.compareObject) < b.objects.size())
+            b.objects[size_t(options.compareObject)].material = options.compareMaterial;
+        m_gl->glEnable(GL_SCISSOR_TEST);
+        m_gl->glScissor(0, 0, split, height);
+        ok = drawObjects(scene, 0, 0, width, height, options.termView, options.forcedKey);
+        m_gl->glScissor(split, 0, width - split, height);
+        ok = drawObjects(b, 0, 0, width, height, options.termView, options.forcedKey) && ok;
+        m_gl->glDisable(GL_SCISSOR_TEST);
+    } else {
+        for (const ViewRect &r : rects)
+            ok = drawObjects(scene, r.x, glY(r), r.width, r.height, r.termView, options.forcedKey) && ok;
+    }
+
+    m_lastOverlayVertices = 0;
+    if (options.overlays) {
+        const SceneSphere bounds = sceneSphere(scene, m_objectMeshes);
+        for (const ViewRect &r : rects) {
+            OverlayLines lines;
+            appendLightGizmos(scene, bounds, options.selectedLight, r.height, lines);
+            lines.vertices.insert(lines.vertices.end(), options.overlayLines.begin(), options.overlayLines.end());
+            ok = drawOverlays(scene, lines.vertices, r.x, glY(r), r.width, r.height) && ok;
+        }
+        if (options.layout == ViewLayout::Compare && width > 1) {
+            // The split line: a one-pixel column cleared to light grey.
+            m_gl->glEnable(GL_SCISSOR_TEST);
+            m_gl->glScissor(width / 2, 0, 1, height);
+            m_gl->glClearColor(0.85f, 0.85f, 0.85f, 1.0f);
+            m_gl->glClear(GL_COLOR_BUFFER_BIT);
+            m_gl->glDisable(GL_SCISSOR_TEST);
+        }
+    }
+    m_gl->glViewport(0, 0, width, height);
+    return ok;
+}
+
+bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, int height, core::TermView termView,
+                             const std::optional<core::VariantKey> &forcedKey)
+{
+    if (scene.objects.empty() || width <= 0 || height <= 0)
+        return true;
+    m_gl->glViewport(x, y, width, height);
+    m_gl->glEnable(GL_DEPTH_TEST);
+
+    QOpenGLShaderProgram *program = programFor(forcedKey ? *forcedKey : core::variantKeyFor(scene, termView));
     if (!program)
         return false;
     program->bind();
@@ -361,6 +382,72 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
     }
     m_gl->glBindVertexArray(0);
     program->release();
+    return true;
+}
+
+bool GlRenderer::drawOverlays(const core::Scene &scene, const std::vector<OverlayVertex> &lines, int x, int y,
+                              int width, int height)
+{
+    if (lines.empty() || width <= 0 || height <= 0)
+        return true;
+    if (!m_overlayProgram && !m_overlayProgramFailed) {
+        static const char *vertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 colour;
+uniform mat4 viewProjection;
+out vec3 lineColour;
+void main()
+{
+    gl_Position = viewProjection * vec4(position, 1.0);
+    lineColour = colour;
+}
+)";
+        static const char *fragment = R"(#version 330 core
+in vec3 lineColour;
+out vec4 fragColour;
+void main() { fragColour = vec4(lineColour, 1.0); }
+)";
+        auto program = std::make_unique<QOpenGLShaderProgram>();
+        if (program->addShaderFromSourceCode(QOpenGLShader::Vertex, vertex)
+            && program->addShaderFromSourceCode(QOpenGLShader::Fragment, fragment) && program->link()) {
+            m_overlayProgram = std::move(program);
+            m_gl->glGenVertexArrays(1, &m_overlayVao);
+            m_gl->glGenBuffers(1, &m_overlayVbo);
+            m_gl->glBindVertexArray(m_overlayVao);
+            m_gl->glBindBuffer(GL_ARRAY_BUFFER, m_overlayVbo);
+            m_gl->glEnableVertexAttribArray(0);
+            m_gl->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(OverlayVertex), nullptr);
+            m_gl->glEnableVertexAttribArray(1);
+            m_gl->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(OverlayVertex),
+                                        reinterpret_cast<const void *>(offsetof(OverlayVertex, colour)));
+            m_gl->glBindVertexArray(0);
+        } else {
+            m_lastError = QStringLiteral("overlay program: %1").arg(program->log());
+            m_overlayProgramFailed = true;  // not recompiled every frame
+        }
+    }
+    if (!m_overlayProgram)
+        return false;
+    // Own clip planes: gizmos may lie far outside the objects' depth range, and with the depth
+    // test off only the clipping matters, so a wide range costs nothing.
+    const double distance = std::max(glm::length(scene.camera.eye - scene.camera.target), 1e-6);
+    const glm::mat4 viewProjection(
+        core::projectionMatrix(scene.camera, double(width) / double(height), distance * 1e-4, distance * 1e5)
+        * core::viewMatrix(scene.camera));
+    m_gl->glViewport(x, y, width, height);
+    m_gl->glDisable(GL_DEPTH_TEST);
+    m_overlayProgram->bind();
+    m_gl->glUniformMatrix4fv(m_gl->glGetUniformLocation(m_overlayProgram->programId(), "viewProjection"), 1,
+                             GL_FALSE, glm::value_ptr(viewProjection));
+    m_gl->glBindVertexArray(m_overlayVao);
+    m_gl->glBindBuffer(GL_ARRAY_BUFFER, m_overlayVbo);
+    m_gl->glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(lines.size() * sizeof(OverlayVertex)), lines.data(),
+                       GL_STREAM_DRAW);
+    m_gl->glDrawArrays(GL_LINES, 0, GLsizei(lines.size()));
+    m_gl->glBindVertexArray(0);
+    m_overlayProgram->release();
+    m_gl->glEnable(GL_DEPTH_TEST);
+    m_lastOverlayVertices += int(lines.size());
     return true;
 }
 
@@ -463,6 +550,13 @@ void GlRenderer::releaseResources()
     m_fileMeshes.clear();
     m_fileMeshesDirty = false;
     m_programs.clear();
+    m_overlayProgram.reset();
+    m_overlayProgramFailed = false;
+    if (m_overlayVao)
+        m_gl->glDeleteVertexArrays(1, &m_overlayVao);
+    if (m_overlayVbo)
+        m_gl->glDeleteBuffers(1, &m_overlayVbo);
+    m_overlayVao = m_overlayVbo = 0;
     m_renderFbo.reset();
     m_resolveFbo.reset();
     m_fboSamples = 0;

@@ -8,6 +8,7 @@
 #include "core/model/mesh.h"
 #include "core/model/scene.h"
 #include "core/model/variantkey.h"
+#include "ui/gizmos.h"
 
 #include <QOpenGLFunctions_3_3_Core>
 #include <QString>
@@ -32,6 +33,23 @@ struct RenderOptions
     /// scene needs). Light slots beyond the scene's lights are not set: they keep the values
     /// last set in that program (zero, i.e. no light, until a scene with more lights used it).
     std::optional<core::VariantKey> forcedKey;
+
+    /// Single (the default), FourUp (combined/ambient/diffuse/specular quadrants, termView
+    /// unused) or Compare (A/B split, see ui::ViewLayout).
+    ViewLayout layout = ViewLayout::Single;
+    /// Compare: object `compareObject` wears `compareMaterial` on the right half
+    /// (x ≥ ⌊width/2⌋); the left half shows the scene as it is. Out of range: both halves alike.
+    int compareObject = 0;
+    core::Material compareMaterial;
+
+    /// Interactive overlays, drawn after the scene in the same pass with the depth test off:
+    /// the light gizmos (ui::appendLightGizmos), `overlayLines` and, in Compare, the split
+    /// line. Off by default, so exports (renderToImage) never show them unless asked.
+    bool overlays = false;
+    /// The light drawn highlighted (−1: none).
+    int selectedLight = -1;
+    /// Extra world-space line pairs drawn with the overlays, e.g. the probe's arrows.
+    std::vector<OverlayVertex> overlayLines;
 };
 
 /// Clip planes chosen from the scene: the view-space depth range of the objects' world
@@ -69,7 +87,10 @@ public:
 
     /// Draws the scene into the currently bound framebuffer, viewport (0, 0, w, h): clears to
     /// the clamped and encoded background (alpha 0), then every object with the program of
-    /// core::variantKeyFor(scene, options.termView) (alpha 1). False if the program fails.
+    /// core::variantKeyFor(scene, options.termView) (alpha 1). FourUp draws the scene four
+    /// times into the quadrants of ui::viewRects with their term views; Compare draws it twice
+    /// through scissor halves (see RenderOptions). Then the overlays when asked (alpha 1).
+    /// False if a program fails.
     bool render(const core::Scene &scene, int width, int height, const RenderOptions &options = {});
 
     /// Renders into an offscreen RGBA32F framebuffer (samples > 1: multisampled, resolved by a
@@ -83,6 +104,8 @@ public:
 
     /// The program source of one stage for a key (for tests and the docs).
     static QByteArray shaderSource(const core::VariantKey &key, bool fragmentStage);
+    /// Number of overlay vertices the last render drew (0 without overlays; for tests).
+    int lastOverlayVertexCount() const { return m_lastOverlayVertices; }
     /// Near and far planes for a scene (see ClipPlanes).
     static ClipPlanes clipPlanes(const core::Scene &scene, const std::vector<core::Mesh> &meshes);
 
@@ -99,6 +122,12 @@ private:
     QOpenGLShaderProgram *programFor(const core::VariantKey &key);
     void setLightUniforms(QOpenGLShaderProgram &program, const core::Scene &scene);
     bool ensureFramebuffers(int width, int height, int samples);
+    /// The objects into viewport (x, y, w, h) (GL's bottom-left origin), no clear.
+    bool drawObjects(const core::Scene &scene, int x, int y, int width, int height, core::TermView termView,
+                     const std::optional<core::VariantKey> &forcedKey);
+    /// Overlay lines into viewport (x, y, w, h) with the scene camera, depth test off.
+    bool drawOverlays(const core::Scene &scene, const std::vector<OverlayVertex> &lines, int x, int y, int width,
+                      int height);
 
     QOpenGLFunctions_3_3_Core *m_gl = nullptr;
     bool m_initialized = false;
@@ -112,6 +141,10 @@ private:
     std::unique_ptr<QOpenGLFramebufferObject> m_renderFbo;     // RGBA32F + depth, maybe MSAA
     std::unique_ptr<QOpenGLFramebufferObject> m_resolveFbo;    // RGBA32F, single sample
     int m_fboSamples = 0;
+    std::unique_ptr<QOpenGLShaderProgram> m_overlayProgram;    // position + colour lines
+    bool m_overlayProgramFailed = false;
+    unsigned m_overlayVao = 0, m_overlayVbo = 0;
+    int m_lastOverlayVertices = 0;
 };
 
 } // namespace ui
