@@ -60,13 +60,16 @@ struct ImportedModel
 /// FindDegenerates (degenerate triangles removed), SortByPType (points and lines dropped),
 /// ImproveCacheLocality and PreTransformVertices.
 /// Before Assimp runs: the file must exist, be a regular file, be non-empty, be no larger than
-/// options.maxFileBytes, have an extension Assimp reads, and for PLY, OFF and STL have a header
-/// whose element counts fit in the file (so a 300-byte file claiming a billion vertices fails
-/// at once instead of allocating gigabytes). After reading: no index out of range logged by
-/// the reader, finite coordinates, at least one triangle and at most options.maxTriangles
+/// options.maxFileBytes and have an extension Assimp reads; then, per format, the checks that
+/// keep Assimp 5.2.5 from allocating what a header claims, hanging or overflowing its stack
+/// (PLY header and lists, OFF read strictly and passed on as canonical text, binary STL count,
+/// GLB container and glTF JSON, Collada index lists, nesting depth of XML, ASCII FBX and glTF
+/// nodes; docs/models.md lists them). After reading: no index out of range logged by the
+/// reader, finite coordinates, at least one triangle and at most options.maxTriangles
 /// (counted per node instance), then validation; after each step the cap again; indices in
 /// range at the end.
-/// Errors: Error{path, "", reason}; reasons that come from Assimp start with "Assimp: ".
+/// Errors: Error{path, where, reason}, where = "line N" when a check of ours knows the line;
+/// reasons that come from Assimp start with "Assimp: ".
 Result<ImportedModel> importModel(const std::string &path, const ImportOptions &options = {});
 
 /// True when Assimp has a reader for the extension of `path` (case-insensitive).
