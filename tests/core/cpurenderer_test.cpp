@@ -34,7 +34,6 @@ core::Light directionalLight(core::Vec3 dir, double i)
 core::Object object(core::GeometryKind kind)
 {
     core::Object o;
-    o.name = "o";
     o.geometry.kind = kind;
     return o;
 }
