@@ -2,6 +2,9 @@
 
 #include "core/io/sceneio.h"
 #include "ui/document.h"
+#include "ui/editorpanels.h"
+#include "ui/exportdialog.h"
+#include "ui/filecontroller.h"
 #include "ui/materialpanel.h"
 #include "ui/objectmeshes.h"
 #include "ui/viewport.h"
@@ -37,13 +40,11 @@ MainWindow::MainWindow(QWidget *parent)
     dock->setWidget(m_materialPanel);
     addDockWidget(Qt::RightDockWidgetArea, dock);
 
-    QMenu *file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::openSceneDialog);
-    file->addAction(tr("&Export Image…"), QKeySequence(tr("Ctrl+E")), this, &MainWindow::exportImageDialog);
-    file->addSeparator();
-    file->addAction(tr("&Quit"), QKeySequence::Quit, qApp, &QApplication::quit);
+    menuBar()->addMenu(tr("&File"));  // filled by FileController (below)
 
     buildViewMenu();
+    new EditorPanels(this);  // Lights/Objects/Scene docks, Edit menu, layout in QSettings
+    m_fileController = new FileController(this);  // File menu, presets dock, models, export, recovery
 
     statusBar()->addWidget(m_frameLabel);
     statusBar()->addPermanentWidget(m_rendererLabel);
@@ -51,10 +52,6 @@ MainWindow::MainWindow(QWidget *parent)
             [this](double ms) { m_frameLabel->setText(tr("frame %1 ms").arg(ms, 0, 'f', 2)); });
     connect(m_viewport, &Viewport::glInitialized, this, [this](bool ok) {
         m_rendererLabel->setText(ok ? m_viewport->glRendererName() : tr("no OpenGL: %1").arg(m_viewport->glError()));
-    });
-    connect(m_document, &Document::sceneReplaced, this, [this] {
-        const QString path = m_document->filePath();
-        setWindowTitle(path.isEmpty() ? tr("Phong Editor") : tr("%1 — Phong Editor").arg(QFileInfo(path).fileName()));
     });
 }
 
@@ -135,54 +132,7 @@ bool MainWindow::openScene(const QString &path, QString *error)
 
 bool MainWindow::writeImage(const core::Image &image, const QString &path, QString *error)
 {
-    const auto fail = [&](const QString &why) {
-        if (error)
-            *error = QStringLiteral("%1: %2").arg(path, why);
-        return false;
-    };
-    if (image.empty())
-        return fail(QStringLiteral("empty image"));
-    // The file is opaque, as phong-render's: CONTRACT §1 gives uncovered pixels the background
-    // colour, and a viewer would show transparency instead if alpha (the coverage) were kept.
-    std::vector<std::uint8_t> rgba8 = image.toRgba8();
-    for (size_t k = 3; k < rgba8.size(); k += 4)
-        rgba8[k] = 255;
-    const QImage q(rgba8.data(), image.width, image.height, image.width * 4, QImage::Format_RGBA8888);
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return fail(file.errorString());
-    QImageWriter writer(&file, QFileInfo(path).suffix().toLower().toLatin1());
-    if (!writer.write(q.convertToFormat(QImage::Format_RGB888))) {
-        file.cancelWriting();
-        return fail(writer.errorString());
-    }
-    if (!file.commit())
-        return fail(file.errorString());
-    return true;
-}
-
-void MainWindow::openSceneDialog()
-{
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open Scene"), {}, tr("Phong scenes (*.json);;All files (*)"));
-    if (path.isEmpty())
-        return;
-    QString error;
-    if (!openScene(path, &error))
-        QMessageBox::warning(this, tr("Cannot open scene"), error);
-}
-
-void MainWindow::exportImageDialog()
-{
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export Image"), QStringLiteral("render.png"),
-                                                      tr("Images (*.png *.jpg *.jpeg)"));
-    if (path.isEmpty())
-        return;
-    const qreal dpr = m_viewport->devicePixelRatioF();
-    QString error;
-    const core::Image image = m_viewport->renderToImage(int(m_viewport->width() * dpr),
-                                                        int(m_viewport->height() * dpr), 1, &error);
-    if (image.empty() || !writeImage(image, path, &error))
-        QMessageBox::warning(this, tr("Cannot export image"), error);
+    return writeImageFile(image, path, {}, error);  // the one image-writing path (exportdialog.h)
 }
 
 } // namespace ui

@@ -1,25 +1,26 @@
 #include "ui/materialpanel.h"
 
+#include "ui/colorbutton.h"
 #include "ui/document.h"
+#include "ui/numberslider.h"
 
-#include <QColorDialog>
-#include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QLabel>
-#include <QPushButton>
-#include <QSignalBlocker>
+#include <QLineEdit>
+#include <QPainter>
 #include <QSlider>
+#include <QStyle>
+#include <QStyleOptionSlider>
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace ui {
 
 namespace {
 
-constexpr int kStrengthSteps = 1000;  // slider covers strength [0, 1]; the spin box goes beyond
-const char *const kRowNames[3] = {"ka (ambient)", "kd (diffuse)", "ks (specular)"};
+const char *const kRowNames[3] = {"k_a (ambient)", "k_d (diffuse)", "k_s (specular)"};
+const char *const kRowKeys[3] = {"ka", "kd", "ks"};
 
 double maxChannel(const core::Color &c)
 {
@@ -31,6 +32,53 @@ QColor toQColor(const core::Color &c)
     return QColor::fromRgbF(float(std::clamp(c.r, 0.0, 1.0)), float(std::clamp(c.g, 0.0, 1.0)),
                             float(std::clamp(c.b, 0.0, 1.0)));
 }
+
+core::Color &coefficient(core::Material &m, int row)
+{
+    return row == 0 ? m.ka : row == 1 ? m.kd : m.ks;
+}
+
+/// The lecture's two shininess bands drawn under alpha's log slider, aligned with the slider's
+/// handle positions: plastic (5–10) and metal (100–200).
+class AlphaMarks : public QWidget
+{
+public:
+    AlphaMarks(QSlider *slider, QWidget *parent) : QWidget(parent), m_slider(slider)
+    {
+        setMinimumHeight(fontMetrics().height() + 6);
+        setToolTip(tr("α bands of the lecture: 5–10 looks like plastic, 100–200 like metal"));
+    }
+
+protected:
+    void paintEvent(QPaintEvent *) override
+    {
+        QPainter p(this);
+        QStyleOptionSlider opt;
+        opt.initFrom(m_slider);
+        opt.orientation = Qt::Horizontal;
+        opt.minimum = m_slider->minimum();
+        opt.maximum = m_slider->maximum();
+        const int handle = m_slider->style()->pixelMetric(QStyle::PM_SliderLength, &opt, m_slider);
+        const int left = m_slider->mapTo(parentWidget(), QPoint(0, 0)).x() - x() + handle / 2;
+        const int span = std::max(m_slider->width() - handle, 1);
+        const auto xOf = [&](double alpha) {
+            return left + QStyle::sliderPositionFromValue(opt.minimum, opt.maximum,
+                                                          MaterialPanel::sliderFromAlpha(alpha), span);
+        };
+        const struct { double lo, hi; QColor colour; const char *label; } bands[] = {
+            {5.0, 10.0, QColor(80, 160, 255), "plastic"}, {100.0, 200.0, QColor(255, 170, 40), "metal"}};
+        for (const auto &b : bands) {
+            const int x0 = xOf(b.lo), x1 = std::max(xOf(b.hi), x0 + 2);
+            p.fillRect(QRect(x0, 0, x1 - x0, 4), b.colour);
+            p.setPen(palette().color(QPalette::WindowText));
+            p.drawText(QRect(x0 - 30, 4, x1 - x0 + 60, height() - 4), Qt::AlignHCenter | Qt::AlignTop,
+                       QString::fromLatin1(b.label));
+        }
+    }
+
+private:
+    QSlider *m_slider;
+};
 
 } // namespace
 
@@ -48,42 +96,58 @@ int MaterialPanel::sliderFromAlpha(double alpha)
 
 MaterialPanel::MaterialPanel(Document *document, QWidget *parent) : QWidget(parent), m_document(document)
 {
+    const QString tips[3] = {
+        tr("k_a — ambient reflectance: Σ_ambient k_a ⊙ I"),
+        tr("k_d — diffuse reflectance: f_att · f_spot · k_d ⊙ I · max(n·l, 0)"),
+        tr("k_s — specular reflectance: f_att · f_spot · k_s ⊙ I · max(r·v, 0)^α (Blinn-Phong: max(n·h, 0)^α)")};
     auto *grid = new QGridLayout(this);
+    m_objectLabel = new QLabel(this);
+    grid->addWidget(m_objectLabel, 0, 0, 1, 3);
+    m_name = new QLineEdit(this);
+    m_name->setToolTip(tr("The material's name (saved in the scene file)"));
+    grid->addWidget(new QLabel(tr("name"), this), 1, 0);
+    grid->addWidget(m_name, 1, 1, 1, 2);
+    connect(m_name, &QLineEdit::editingFinished, this, &MaterialPanel::applyName);
     for (int row = 0; row < 3; ++row) {
         CoefficientRow &r = m_rows[size_t(row)];
-        r.colorButton = new QPushButton(this);
-        r.colorButton->setToolTip(tr("Colour of %1").arg(QLatin1String(kRowNames[row])));
-        r.colorButton->setFixedWidth(40);
-        r.slider = new QSlider(Qt::Horizontal, this);
-        r.slider->setRange(0, kStrengthSteps);
-        r.spin = new QDoubleSpinBox(this);
-        r.spin->setRange(0.0, 1e6);
-        r.spin->setDecimals(3);
-        r.spin->setSingleStep(0.01);
-        r.spin->setMaximumWidth(110);  // the size hint would fit the text of the maximum
-        grid->addWidget(new QLabel(QLatin1String(kRowNames[row]), this), row, 0);
-        grid->addWidget(r.colorButton, row, 1);
-        grid->addWidget(r.slider, row, 2);
-        grid->addWidget(r.spin, row, 3);
-        connect(r.colorButton, &QPushButton::clicked, this, [this, row] { chooseColor(row); });
-        connect(r.slider, &QSlider::valueChanged, this,
-                [this, row](int v) { applyCoefficient(row, double(v) / kStrengthSteps); });
-        connect(r.spin, &QDoubleSpinBox::valueChanged, this, [this, row](double v) { applyCoefficient(row, v); });
+        r.colorButton = new ColorButton(this);
+        r.colorButton->setToolTip(tr("Colour of %1").arg(tips[row]));
+        r.colorButton->setDialogTitle(tr("Colour of %1").arg(QLatin1String(kRowNames[row])));
+        r.strength = new NumberSlider(0.0, 1.0, 0.0, 1e6, 3, this);
+        r.strength->setTermToolTip(tr("Strength (largest channel) of %1").arg(tips[row]));
+        grid->addWidget(new QLabel(QLatin1String(kRowNames[row]), this), row + 2, 0);
+        grid->addWidget(r.colorButton, row + 2, 1);
+        grid->addWidget(r.strength, row + 2, 2);
+        connect(r.colorButton, &ColorButton::colorChosen, this, [this, row](const QColor &chosen) {
+            const core::Color c(chosen.redF(), chosen.greenF(), chosen.blueF());
+            const double top = maxChannel(c);
+            if (!(top > 0.0))
+                return;  // black carries no hue: use strength 0 instead
+            m_rows[size_t(row)].color = c / top;
+            m_document->endInteraction();  // a picked colour is a step of its own
+            applyCoefficient(row, m_rows[size_t(row)].strength->value());
+            m_document->endInteraction();
+        });
+        connect(r.strength, &NumberSlider::valueEdited, this, [this, row](double v) { applyCoefficient(row, v); });
+        connect(r.strength, &NumberSlider::interactionStarted, this,
+                [this, row] { m_document->beginInteraction(mergeKey(kRowKeys[row])); });
+        connect(r.strength, &NumberSlider::interactionFinished, m_document, &Document::endInteraction);
     }
-    m_alphaSlider = new QSlider(Qt::Horizontal, this);
-    m_alphaSlider->setRange(0, kAlphaSteps);
-    m_alphaSpin = new QDoubleSpinBox(this);
-    m_alphaSpin->setRange(0.0, std::numeric_limits<double>::max());
-    m_alphaSpin->setDecimals(3);
-    m_alphaSpin->setMaximumWidth(110);
-    m_alphaSpin->setToolTip(tr("Shininess alpha: 5–10 plastic, 100–200 metal"));
-    grid->addWidget(new QLabel(tr("alpha (shininess)"), this), 3, 0);
-    grid->addWidget(m_alphaSlider, 3, 2);
-    grid->addWidget(m_alphaSpin, 3, 3);
-    grid->setRowStretch(4, 1);
-    connect(m_alphaSlider, &QSlider::valueChanged, this, [this](int v) { applyAlpha(alphaFromSlider(v)); });
-    connect(m_alphaSpin, &QDoubleSpinBox::valueChanged, this, [this](double v) { applyAlpha(v); });
+    m_alpha = new NumberSlider(0.0, kAlphaSliderMax, 0.0, 1e9, 3, this);
+    m_alpha->setMapping(&MaterialPanel::alphaFromSlider, &MaterialPanel::sliderFromAlpha, kAlphaSteps);
+    m_alpha->setTermToolTip(tr("α — shininess, the exponent of max(r·v, 0)^α (Blinn-Phong: max(n·h, 0)^α); "
+                               "logarithmic slider: 5–10 looks like plastic, 100–200 like metal"));
+    grid->addWidget(new QLabel(tr("α (shininess)"), this), 5, 0);
+    grid->addWidget(m_alpha, 5, 1, 1, 2);
+    grid->addWidget(new AlphaMarks(m_alpha->slider(), this), 6, 1, 1, 2);
+    grid->setRowStretch(7, 1);
+    connect(m_alpha, &NumberSlider::valueEdited, this, &MaterialPanel::applyAlpha);
+    connect(m_alpha, &NumberSlider::interactionStarted, this,
+            [this] { m_document->beginInteraction(mergeKey("alpha")); });
+    connect(m_alpha, &NumberSlider::interactionFinished, m_document, &Document::endInteraction);
     connect(m_document, &Document::changed, this, &MaterialPanel::refresh);
+    connect(m_document, &Document::selectedObjectChanged, this, &MaterialPanel::setObjectIndex);
+    m_objectIndex = m_document->selectedObject();
     refresh();
 }
 
@@ -93,15 +157,9 @@ void MaterialPanel::setObjectIndex(int index)
     refresh();
 }
 
-core::Color MaterialPanel::coefficient(const core::Material &m, int row) const
+QString MaterialPanel::mergeKey(const char *control) const
 {
-    return row == 0 ? m.ka : row == 1 ? m.kd : m.ks;
-}
-
-void MaterialPanel::updateButton(int row)
-{
-    CoefficientRow &r = m_rows[size_t(row)];
-    r.colorButton->setStyleSheet(QStringLiteral("background-color: %1").arg(toQColor(r.color).name()));
+    return QStringLiteral("material:%1:%2").arg(m_objectIndex).arg(QLatin1String(control));
 }
 
 void MaterialPanel::refresh()
@@ -109,23 +167,26 @@ void MaterialPanel::refresh()
     const auto &objects = m_document->scene().objects;
     const bool valid = m_objectIndex >= 0 && size_t(m_objectIndex) < objects.size();
     setEnabled(valid);
-    if (!valid)
+    if (!valid) {
+        m_objectLabel->setText(tr("No object selected"));
         return;
-    const core::Material &m = objects[size_t(m_objectIndex)].material;
+    }
+    const core::Object &o = objects[size_t(m_objectIndex)];
+    m_objectLabel->setText(tr("Object: %1").arg(QString::fromStdString(o.name)));
+    const core::Material &m = o.material;
+    if (!m_name->hasFocus())
+        m_name->setText(QString::fromStdString(m.name));
     for (int row = 0; row < 3; ++row) {
         CoefficientRow &r = m_rows[size_t(row)];
-        const core::Color k = coefficient(m, row);
+        core::Material copy = m;
+        const core::Color k = coefficient(copy, row);
         const double strength = maxChannel(k);
         if (strength > 0.0)
             r.color = k / strength;  // a zero coefficient keeps the last colour
-        const QSignalBlocker b1(r.slider), b2(r.spin);
-        r.slider->setValue(int(std::lround(std::min(strength, 1.0) * kStrengthSteps)));
-        r.spin->setValue(strength);
-        updateButton(row);
+        r.strength->setValue(strength);
+        r.colorButton->setColor(toQColor(r.color));
     }
-    const QSignalBlocker b1(m_alphaSlider), b2(m_alphaSpin);
-    m_alphaSlider->setValue(sliderFromAlpha(m.shininess));
-    m_alphaSpin->setValue(m.shininess);
+    m_alpha->setValue(m.shininess);
 }
 
 void MaterialPanel::applyCoefficient(int row, double strength)
@@ -134,24 +195,8 @@ void MaterialPanel::applyCoefficient(int row, double strength)
     if (m_objectIndex < 0 || size_t(m_objectIndex) >= objects.size())
         return;
     core::Material m = objects[size_t(m_objectIndex)].material;
-    const core::Color k = m_rows[size_t(row)].color * std::max(strength, 0.0);
-    (row == 0 ? m.ka : row == 1 ? m.kd : m.ks) = k;
-    m_document->setMaterial(m_objectIndex, m);
-}
-
-void MaterialPanel::chooseColor(int row)
-{
-    CoefficientRow &r = m_rows[size_t(row)];
-    const QColor chosen = QColorDialog::getColor(toQColor(r.color), this, tr("Colour of %1").arg(QLatin1String(kRowNames[row])));
-    if (!chosen.isValid())
-        return;
-    const core::Color c(chosen.redF(), chosen.greenF(), chosen.blueF());
-    const double top = maxChannel(c);
-    if (!(top > 0.0))
-        return;  // black carries no hue: use strength 0 instead
-    r.color = c / top;
-    updateButton(row);
-    applyCoefficient(row, r.spin->value());
+    coefficient(m, row) = m_rows[size_t(row)].color * std::max(strength, 0.0);
+    m_document->setMaterial(m_objectIndex, m, mergeKey(kRowKeys[row]));
 }
 
 void MaterialPanel::applyAlpha(double alpha)
@@ -161,7 +206,18 @@ void MaterialPanel::applyAlpha(double alpha)
         return;
     core::Material m = objects[size_t(m_objectIndex)].material;
     m.shininess = std::max(alpha, 0.0);
-    m_document->setMaterial(m_objectIndex, m);
+    m_document->setMaterial(m_objectIndex, m, mergeKey("alpha"));
+}
+
+void MaterialPanel::applyName()
+{
+    const auto &objects = m_document->scene().objects;
+    if (m_objectIndex < 0 || size_t(m_objectIndex) >= objects.size())
+        return;
+    core::Material m = objects[size_t(m_objectIndex)].material;
+    m.name = m_name->text().toStdString();
+    if (m_document->setMaterial(m_objectIndex, m, mergeKey("name")))
+        m_document->endInteraction();
 }
 
 } // namespace ui

@@ -1,29 +1,32 @@
 #pragma once
-// The "Material" dock's content: edits the material of one object of the Document.
+// The "Material" dock's content: edits the material of the Document's selected object.
 // ka, kd, ks each as a colour (QColorDialog) times a strength (slider + spin box), so
-// k = colour · strength with strength = the largest channel; alpha (shininess) with a
-// logarithmic slider over [0, 1e4] and a spin box that takes any value ≥ 0.
+// k = colour · strength with strength = the largest channel; alpha (shininess) on a
+// logarithmic slider over [0, 1e4] with marks for plastic (5–10) and metal (100–200), and a
+// spin box that takes any value ≥ 0; the material's name. Each slider drag is one undo step.
 #include "core/model/scene.h"
 
 #include <QWidget>
 
 #include <array>
 
-class QDoubleSpinBox;
-class QPushButton;
-class QSlider;
+class QLabel;
+class QLineEdit;
 
 namespace ui {
 
+class ColorButton;
 class Document;
+class NumberSlider;
 
 class MaterialPanel : public QWidget
 {
     Q_OBJECT
 public:
     explicit MaterialPanel(Document *document, QWidget *parent = nullptr);
-    /// Which object the panel edits (the first one for now).
+    /// Which object the panel edits; it follows Document::selectedObject() on its own.
     void setObjectIndex(int index);
+    int objectIndex() const { return m_objectIndex; }
 
     /// Slider position (0..kAlphaSteps) ↔ alpha: alpha = (1e4 + 1)^(t / kAlphaSteps) − 1,
     /// so 0 ↦ 0, the top ↦ 1e4, and each step is the same ratio for alpha ≫ 1.
@@ -32,26 +35,31 @@ public:
     static constexpr int kAlphaSteps = 1000;
     static constexpr double kAlphaSliderMax = 1e4;
 
+    /// The controls, for tests and for other panels' layouts: row 0 ka, 1 kd, 2 ks.
+    NumberSlider *strengthControl(int row) const { return m_rows[size_t(row)].strength; }
+    ColorButton *colorControl(int row) const { return m_rows[size_t(row)].colorButton; }
+    NumberSlider *alphaControl() const { return m_alpha; }
+    QLineEdit *nameControl() const { return m_name; }
+
 private:
     struct CoefficientRow
     {
-        QPushButton *colorButton = nullptr;
-        QSlider *slider = nullptr;
-        QDoubleSpinBox *spin = nullptr;
+        ColorButton *colorButton = nullptr;
+        NumberSlider *strength = nullptr;
         core::Color color{1.0, 1.0, 1.0};  // unit colour (largest channel 1)
     };
     void refresh();
     void applyCoefficient(int row, double strength);
-    void chooseColor(int row);
     void applyAlpha(double alpha);
-    core::Color coefficient(const core::Material &m, int row) const;
-    void updateButton(int row);
+    void applyName();
+    QString mergeKey(const char *control) const;
 
     Document *m_document;
     int m_objectIndex = 0;
+    QLabel *m_objectLabel = nullptr;
+    QLineEdit *m_name = nullptr;
     std::array<CoefficientRow, 3> m_rows;  // ka, kd, ks
-    QSlider *m_alphaSlider = nullptr;
-    QDoubleSpinBox *m_alphaSpin = nullptr;
+    NumberSlider *m_alpha = nullptr;
 };
 
 } // namespace ui

@@ -1,0 +1,120 @@
+#include "ui/editorpanels.h"
+
+#include "ui/document.h"
+#include "ui/lightspanel.h"
+#include "ui/mainwindow.h"
+#include "ui/objectspanel.h"
+#include "ui/scenepanel.h"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QEvent>
+#include <QMenu>
+#include <QMenuBar>
+#include <QScrollArea>
+#include <QSettings>
+#include <QUndoStack>
+
+namespace ui {
+
+namespace {
+
+QDockWidget *makeDock(MainWindow *window, const QString &title, const char *objectName, QWidget *content)
+{
+    auto *dock = new QDockWidget(title, window);
+    dock->setObjectName(QLatin1String(objectName));
+    // Long panels scroll rather than forcing the window taller than the screen.
+    auto *scroll = new QScrollArea(dock);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidget(content);
+    dock->setWidget(scroll);
+    return dock;
+}
+
+QMenu *findMenu(QMenuBar *bar, const QString &title)
+{
+    for (QAction *a : bar->actions())
+        if (a->menu() && a->menu()->title() == title)
+            return a->menu();
+    return nullptr;
+}
+
+} // namespace
+
+EditorPanels::EditorPanels(MainWindow *window) : QObject(window), m_window(window)
+{
+    Document *document = window->document();
+    m_lights = new LightsPanel(document);
+    m_objects = new ObjectsPanel(document);
+    m_scene = new ScenePanel(document, window->viewport());
+    QDockWidget *objects = makeDock(window, tr("Objects"), "objectsDock", m_objects);
+    QDockWidget *lights = makeDock(window, tr("Lights"), "lightsDock", m_lights);
+    QDockWidget *scene = makeDock(window, tr("Scene"), "sceneDock", m_scene);
+    window->addDockWidget(Qt::LeftDockWidgetArea, objects);
+    window->addDockWidget(Qt::LeftDockWidgetArea, scene);
+    window->tabifyDockWidget(objects, scene);
+    objects->raise();
+    window->addDockWidget(Qt::RightDockWidgetArea, lights);
+
+    // Edit menu, between File and View.
+    auto *edit = new QMenu(tr("&Edit"), window);
+    m_undo = document->undoStack()->createUndoAction(edit, tr("&Undo"));
+    m_undo->setShortcuts(QKeySequence::Undo);
+    m_redo = document->undoStack()->createRedoAction(edit, tr("&Redo"));
+    m_redo->setShortcuts(QKeySequence::Redo);
+    edit->addAction(m_undo);
+    edit->addAction(m_redo);
+    edit->addSeparator();
+    m_reset = edit->addAction(tr("Reset to &Defaults"), document, &Document::resetToDefaults);
+    m_reset->setToolTip(tr("The default scene (undoable)"));
+    QMenuBar *bar = window->menuBar();
+    QMenu *view = findMenu(bar, tr("&View"));
+    if (view)
+        bar->insertMenu(view->menuAction(), edit);
+    else
+        bar->addMenu(edit);
+    if (!view)
+        view = bar->addMenu(tr("&View"));
+    view->addSeparator();
+    view->addAction(tr("&Frame All"), QKeySequence(Qt::Key_F), m_scene, &ScenePanel::frameAllObjects);
+    view->addAction(tr("Reset &Camera"), QKeySequence(Qt::CTRL | Qt::Key_0), m_scene, &ScenePanel::resetCamera);
+    QMenu *docks = view->addMenu(tr("&Panels"));
+    for (QDockWidget *d : window->findChildren<QDockWidget *>())
+        docks->addAction(d->toggleViewAction());
+
+    window->installEventFilter(this);
+}
+
+bool EditorPanels::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched == m_window) {
+        if (event->type() == QEvent::Show && !m_restored) {
+            m_restored = true;
+            restoreLayout();
+        } else if (event->type() == QEvent::Close) {
+            saveLayout();
+        }
+    }
+    return QObject::eventFilter(watched, event);
+}
+
+void EditorPanels::restoreLayout()
+{
+    QSettings settings{QString::fromLatin1(kOrganization), QString::fromLatin1(kApplication)};
+    const QByteArray geometry = settings.value(QStringLiteral("window/geometry")).toByteArray();
+    const QByteArray state = settings.value(QStringLiteral("window/state")).toByteArray();
+    if (!geometry.isEmpty())
+        m_window->restoreGeometry(geometry);
+    if (!state.isEmpty())
+        m_window->restoreState(state);
+}
+
+void EditorPanels::saveLayout()
+{
+    QSettings settings{QString::fromLatin1(kOrganization), QString::fromLatin1(kApplication)};
+    settings.setValue(QStringLiteral("window/geometry"), m_window->saveGeometry());
+    settings.setValue(QStringLiteral("window/state"), m_window->saveState());
+}
+
+} // namespace ui
