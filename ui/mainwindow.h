@@ -12,6 +12,7 @@ class QLabel;
 namespace ui {
 
 class Document;
+class FileController;
 class MaterialPanel;
 class Viewport;
 
@@ -23,22 +24,23 @@ public:
 
     Document *document() const { return m_document; }
     Viewport *viewport() const { return m_viewport; }
+    FileController *fileController() const { return m_fileController; }
 
     /// Reads a scene file (core::readSceneFile) into the document. On error the previous scene
     /// stays and `error` holds the one-line message.
     bool openScene(const QString &path, QString *error);
     /// Writes an image atomically (QSaveFile + QImageWriter, format from the extension),
     /// 8-bit per CONTRACT §1: floor(255·v + 0.5), opaque (RGB) like phong-render's files.
+    /// Forwards to ui::writeImageFile (exportdialog.h), the path File → Export Image uses.
     static bool writeImage(const core::Image &image, const QString &path, QString *error);
 
 private:
     void buildViewMenu();
-    void openSceneDialog();
-    void exportImageDialog();
 
     Document *m_document;
     Viewport *m_viewport;
     MaterialPanel *m_materialPanel;
+    FileController *m_fileController = nullptr;
     QLabel *m_frameLabel;
     QLabel *m_rendererLabel;
 };

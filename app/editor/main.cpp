@@ -4,6 +4,7 @@
 // path (GlRenderer::renderToImage), so it gives the same image as `phong-render --backend gl`.
 #include "core/io/sceneio.h"
 #include "ui/document.h"
+#include "ui/filecontroller.h"
 #include "ui/mainwindow.h"
 #include "ui/objectmeshes.h"
 #include "ui/viewport.h"
@@ -170,8 +171,10 @@ int main(int argc, char **argv)
     // screen: the viewport gets its 800x600 size hint, the size phong-render uses by default.
     window.resize(window.sizeHint());
     window.show();
-    if (!screenshot)
+    if (!screenshot) {
+        window.fileController()->offerRecovery();  // after a crash: restore the unsaved scene?
         return app.exec();
+    }
 
     // Wait (bounded) until the viewport has made its context, as a user would see the window.
     ui::Viewport *viewport = window.viewport();
