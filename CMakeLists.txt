@@ -17,6 +17,11 @@ option(PHONG_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(PHONG_BUILD_UI "Build the Qt/OpenGL editor, GL backend and GL tests" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string at -O2/-O3
+# (GCC bug 105329), which -Werror turns into failed builds of correct code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(PHONG_WERROR)
   add_compile_options(-Werror)
 endif()
