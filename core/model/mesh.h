@@ -27,4 +27,17 @@ Mesh makeCube();
 /// yields an empty mesh (model import fills it).
 Mesh makeBuiltin(const Geometry &g);
 
+/// True when the mesh is a closed, consistently oriented surface: after welding vertices at
+/// the same position (to within 1e-6 of the largest coordinate, so a UV seam or a split
+/// vertex of an imported model counts as one vertex) and dropping triangles that collapse to
+/// an edge or a point, every directed edge a→b occurs exactly once and its reverse b→a exactly
+/// once (each edge shared by exactly two triangles that traverse it in opposite directions).
+/// Empty meshes are not closed. Seen from outside such a surface, a back face is always hidden
+/// behind a front face of the same mesh, which is what makes back-face culling exact.
+bool isClosedManifold(const Mesh &mesh);
+/// Signed volume Σ p0·(p1 × p2) / 6 over the triangles: positive when a closed mesh's
+/// triangles are counter-clockwise seen from outside (its front faces face out), negative when
+/// they face in.
+double signedVolume(const Mesh &mesh);
+
 } // namespace core
