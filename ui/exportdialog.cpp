@@ -78,7 +78,6 @@ bool writeImageFile(const core::Image &image, const QString &path, const ImageWr
     QImageWriter writer(&file, format);
     if (options.quality >= 0)
         writer.setQuality(options.quality);
-    // zTXt rather than tEXt for long texts: a scene is several kB of JSON.
     if (!writer.write(q)) {
         file.cancelWriting();
         return fail(writer.errorString());

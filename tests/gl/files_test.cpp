@@ -1,0 +1,736 @@
+// Files as a user meets them in the editor window: save/open round trips, failed saves that
+// keep the old file, the unsaved-changes prompt, crash recovery, presets, the classic library
+// (one undo step), models on the worker thread (load, bad file, cancel, size cap), image export
+// (size, transparency, scene JSON in the PNG) and drag and drop. Needs a display (Xvfb).
+// Every box goes through ui::setDialogHook, which answers it and records what it said.
+#include "core/io/presetio.h"
+#include "core/io/sceneio.h"
+#include "ui/dialogs.h"
+#include "ui/document.h"
+#include "ui/exportdialog.h"
+#include "ui/filecontroller.h"
+#include "ui/mainwindow.h"
+#include "ui/modelloader.h"
+#include "ui/presetbrowser.h"
+#include "ui/viewport.h"
+
+#include <QApplication>
+#include <QDeadlineTimer>
+#include <QDir>
+#include <QDropEvent>
+#include <QFile>
+#include <QImageReader>
+#include <QMimeData>
+#include <QSaveFile>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTreeWidget>
+#include <QProgressDialog>
+#include <QPushButton>
+#include <QUndoStack>
+#include <QUrl>
+
+#include <gtest/gtest.h>
+
+#include <deque>
+
+namespace {
+
+const QString kBunny = QStringLiteral("/usr/share/glmark2/models/bunny.obj");
+
+// Answers every box: the queued answers first, then `fallback`; keeps what each box said.
+struct DialogRecorder
+{
+    std::vector<ui::DialogRequest> requests;
+    std::deque<ui::DialogAnswer> answers;
+    ui::DialogAnswer fallback{QMessageBox::Ok, false};
+
+    DialogRecorder()
+    {
+        ui::setDialogHook([this](const ui::DialogRequest &r) {
+            requests.push_back(r);
+            if (answers.empty())
+                return fallback;
+            const ui::DialogAnswer a = answers.front();
+            answers.pop_front();
+            return a;
+        });
+    }
+    ~DialogRecorder() { ui::setDialogHook({}); }
+    int warnings() const
+    {
+        return int(std::count_if(requests.begin(), requests.end(),
+                                 [](const ui::DialogRequest &r) { return r.icon == QMessageBox::Warning; }));
+    }
+};
+
+QByteArray readAll(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+void writeBytes(const QString &path, const QByteArray &bytes)
+{
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(bytes);
+}
+
+// A fresh AppDataLocation and settings for each test (QStandardPaths test mode).
+class Files : public ::testing::Test
+{
+protected:
+    void SetUp() override
+    {
+        QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).removeRecursively();
+        QSettings().clear();
+        ASSERT_TRUE(m_dir.isValid());
+    }
+    void TearDown() override
+    {
+        QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).removeRecursively();
+        QSettings().clear();
+    }
+    QString path(const QString &name) const { return m_dir.filePath(name); }
+
+    // Waits (bounded) for the loader to finish; true when it reported success.
+    static bool waitForLoader(ui::ModelLoader *loader, QSignalSpy &spy)
+    {
+        const QDeadlineTimer deadline(120000);
+        while (loader->busy() && !deadline.hasExpired())
+            spy.wait(100);
+        return !spy.isEmpty() && spy.last().at(0).toBool();
+    }
+
+    static void showAndWaitForGl(ui::MainWindow &window)
+    {
+        window.resize(window.sizeHint());
+        window.show();
+        const QDeadlineTimer deadline(20000);
+        while (!window.viewport()->glInitializeAttempted() && !deadline.hasExpired())
+            QApplication::processEvents(QEventLoop::AllEvents, 50);
+        ASSERT_TRUE(window.viewport()->glReady()) << window.viewport()->glError().toStdString();
+    }
+
+    QTemporaryDir m_dir;
+};
+
+TEST_F(Files, savedSceneOpensBackEqualAndBecomesTheRecentFileAndTitle)
+{
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    ui::FileController *files = window.fileController();
+    core::Material m = window.document()->scene().objects[0].material;
+    m.shininess = 77.0;
+    m.kd = {0.25, 0.5, 0.75};
+    ASSERT_TRUE(window.document()->setMaterial(0, m));
+    EXPECT_TRUE(files->isModified());
+    EXPECT_TRUE(window.isWindowModified());
+    const core::Scene edited = window.document()->scene();
+
+    const QString file = path(QStringLiteral("round.json"));
+    ASSERT_TRUE(files->saveAs(file));
+    EXPECT_FALSE(files->isModified());
+    EXPECT_FALSE(window.isWindowModified());
+    EXPECT_TRUE(window.windowTitle().startsWith(QStringLiteral("round.json[*]"))) << window.windowTitle().toStdString();
+    ASSERT_TRUE(files->newScene());
+    EXPECT_EQ(window.document()->scene(), core::defaultScene());
+    ASSERT_TRUE(files->openScene(file));
+    EXPECT_EQ(window.document()->scene(), edited);
+    EXPECT_EQ(files->currentPath(), QFileInfo(file).absoluteFilePath());
+    ASSERT_FALSE(files->recentFiles().isEmpty());
+    EXPECT_EQ(files->recentFiles().first(), QFileInfo(file).absoluteFilePath());
+    EXPECT_EQ(dialogs.requests.size(), 0u);  // nothing unsaved was ever at stake
+}
+
+TEST_F(Files, recentFilesKeepTheEightNewestWithoutDuplicates)
+{
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    ui::FileController *files = window.fileController();
+    for (int i = 0; i < 10; ++i)
+        ASSERT_TRUE(files->saveAs(path(QStringLiteral("s%1.json").arg(i))));
+    ASSERT_TRUE(files->saveAs(path(QStringLiteral("s5.json"))));
+    const QStringList recent = files->recentFiles();
+    ASSERT_EQ(recent.size(), ui::FileController::kMaxRecentFiles);
+    EXPECT_EQ(recent[0], QFileInfo(path(QStringLiteral("s5.json"))).absoluteFilePath());
+    EXPECT_EQ(recent[1], QFileInfo(path(QStringLiteral("s9.json"))).absoluteFilePath());
+    EXPECT_EQ(recent.count(recent[0]), 1);
+}
+
+TEST_F(Files, saveUnderARegularFileFailsWithAMessageAndTheOldFileStaysIntact)
+{
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    ui::FileController *files = window.fileController();
+    const QString good = path(QStringLiteral("good.json"));
+    ASSERT_TRUE(files->saveAs(good));
+    const QByteArray before = readAll(good);
+    ASSERT_FALSE(before.isEmpty());
+    writeBytes(path(QStringLiteral("blocker")), "a regular file");
+
+    core::Material m = window.document()->scene().objects[0].material;
+    m.shininess = 5.0;
+    ASSERT_TRUE(window.document()->setMaterial(0, m));
+    EXPECT_FALSE(files->saveAs(path(QStringLiteral("blocker/scene.json"))));
+    ASSERT_EQ(dialogs.warnings(), 1);
+    EXPECT_TRUE(dialogs.requests.back().text.contains(QStringLiteral("blocker"))) << dialogs.requests.back().text.toStdString();
+    EXPECT_EQ(readAll(good), before);
+    EXPECT_EQ(readAll(path(QStringLiteral("blocker"))), QByteArray("a regular file"));
+    EXPECT_EQ(files->currentPath(), QFileInfo(good).absoluteFilePath());  // still the good file
+    EXPECT_TRUE(files->isModified());                                     // the edit is not saved
+}
+
+TEST_F(Files, saveOntoAFolderInTheWayFailsAndLeavesTheFolderAndTheOldFile)
+{
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    ui::FileController *files = window.fileController();
+    const QString good = path(QStringLiteral("good.json"));
+    ASSERT_TRUE(files->saveAs(good));
+    const QByteArray before = readAll(good);
+    ASSERT_TRUE(QDir().mkpath(path(QStringLiteral("folder.json"))));
+    writeBytes(path(QStringLiteral("folder.json/keep.txt")), "kept");
+
+    EXPECT_FALSE(files->saveAs(path(QStringLiteral("folder.json"))));
+    EXPECT_EQ(dialogs.warnings(), 1);
+    EXPECT_TRUE(QFileInfo(path(QStringLiteral("folder.json"))).isDir());
+    EXPECT_EQ(readAll(path(QStringLiteral("folder.json/keep.txt"))), QByteArray("kept"));
+    EXPECT_EQ(readAll(good), before);
+    // No temporary file is left beside the target.
+    EXPECT_EQ(QDir(m_dir.path()).entryList(QDir::Files), QStringList{QStringLiteral("good.json")});
+}
+
+TEST_F(Files, interruptedImageWriteKeepsTheOldFile)
+{
+    // The export path writes through QSaveFile: an interrupted write (cancelWriting, as after a
+    // failed encoder) never replaces the old file.
+    const QString file = path(QStringLiteral("image.png"));
+    core::Image image(8, 8);
+    QString error;
+    ASSERT_TRUE(ui::writeImageFile(image, file, {}, &error)) << error.toStdString();
+    const QByteArray before = readAll(file);
+    QSaveFile partial(file);
+    ASSERT_TRUE(partial.open(QIODevice::WriteOnly));
+    partial.write("\x89PNG half a file");
+    partial.cancelWriting();
+    EXPECT_FALSE(partial.commit());
+    EXPECT_EQ(readAll(file), before);
+    // A write that fails (transparency JPEG cannot hold) leaves the old file too.
+    const QString jpeg = path(QStringLiteral("image.jpg"));
+    ASSERT_TRUE(ui::writeImageFile(image, jpeg, {}, &error));
+    const QByteArray jpegBefore = readAll(jpeg);
+    ui::ImageWriteOptions transparent;
+    transparent.transparent = true;
+    EXPECT_FALSE(ui::writeImageFile(image, jpeg, transparent, &error));
+    EXPECT_TRUE(error.contains(QStringLiteral("image.jpg")));
+    EXPECT_EQ(readAll(jpeg), jpegBefore);
+}
+
+TEST_F(Files, unsavedChangesPromptOnNewCancelKeepsDiscardDropsSaveWrites)
+{
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    ui::FileController *files = window.fileController();
+    const QString file = path(QStringLiteral("prompt.json"));
+    ASSERT_TRUE(files->saveAs(file));
+    core::Material m = window.document()->scene().objects[0].material;
+    m.shininess = 9.0;
+    ASSERT_TRUE(window.document()->setMaterial(0, m));
+    const core::Scene edited = window.document()->scene();
+
+    dialogs.answers = {{QMessageBox::Cancel, false}};
+    EXPECT_FALSE(files->newScene());
+    ASSERT_EQ(dialogs.requests.size(), 1u);
+    EXPECT_EQ(dialogs.requests[0].buttons, QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    EXPECT_TRUE(dialogs.requests[0].text.contains(QStringLiteral("prompt.json")));
+    EXPECT_EQ(window.document()->scene(), edited);
+
+    // Closing the window asks the same; Cancel keeps it open.
+    window.show();
+    dialogs.answers = {{QMessageBox::Cancel, false}};
+    EXPECT_FALSE(window.close());
+    EXPECT_EQ(dialogs.requests.size(), 2u);
+    EXPECT_TRUE(window.isVisible());
+
+    dialogs.answers = {{QMessageBox::Save, false}};
+    EXPECT_TRUE(files->newScene());
+    EXPECT_EQ(window.document()->scene(), core::defaultScene());
+    auto back = core::readSceneFile(file.toStdString());
+    ASSERT_TRUE(back.ok());
+    EXPECT_EQ(back.value(), edited);
+
+    ASSERT_TRUE(window.document()->setMaterial(0, m));
+    dialogs.answers = {{QMessageBox::Discard, false}};
+    EXPECT_TRUE(files->newScene());
+    EXPECT_EQ(window.document()->scene(), core::defaultScene());
+    EXPECT_EQ(dialogs.requests.size(), 4u);
+    EXPECT_EQ(core::readSceneFile(file.toStdString()).value(), edited);  // Discard wrote nothing
+}
+
+TEST_F(Files, recoveryFileHoldsUnsavedWorkAndIsOfferedAfterAnUncleanExit)
+{
+    DialogRecorder dialogs;
+    const QString recovery = ui::FileController::recoveryPath();
+    QByteArray crashed;
+    core::Scene edited;
+    {
+        ui::MainWindow window;
+        ui::FileController *files = window.fileController();
+        EXPECT_FALSE(files->writeRecovery());  // nothing unsaved: no file
+        EXPECT_FALSE(QFile::exists(recovery));
+        core::Material m = window.document()->scene().objects[0].material;
+        m.shininess = 42.0;
+        ASSERT_TRUE(window.document()->setMaterial(0, m));
+        edited = window.document()->scene();
+        // The debounced autosave follows the edit by itself.
+        const QDeadlineTimer deadline(ui::FileController::kAutosaveDebounceMs + 10000);
+        while (!QFile::exists(recovery) && !deadline.hasExpired())
+            QTest::qWait(100);
+        ASSERT_TRUE(QFile::exists(recovery));
+        auto saved = core::readSceneFile(recovery.toStdString());
+        ASSERT_TRUE(saved.ok()) << saved.error().message();
+        EXPECT_EQ(saved.value(), edited);
+        crashed = readAll(recovery);
+    }
+    // A clean end removed it; a crash would not have: put it back as a crash leaves it.
+    EXPECT_FALSE(QFile::exists(recovery));
+    writeBytes(recovery, crashed);
+
+    ui::MainWindow window;
+    dialogs.answers = {{QMessageBox::Yes, false}};
+    EXPECT_TRUE(window.fileController()->offerRecovery());
+    ASSERT_EQ(dialogs.requests.size(), 1u);
+    EXPECT_EQ(dialogs.requests[0].icon, QMessageBox::Question);
+    EXPECT_EQ(window.document()->scene(), edited);
+    EXPECT_TRUE(window.fileController()->isModified());  // restored work is not saved work
+    EXPECT_TRUE(QFile::exists(recovery));
+
+    // Declining deletes the file, and nothing is offered next time.
+    dialogs.answers = {{QMessageBox::No, false}};
+    ui::MainWindow other;
+    EXPECT_FALSE(other.fileController()->offerRecovery());
+    EXPECT_FALSE(QFile::exists(recovery));
+    EXPECT_FALSE(other.fileController()->offerRecovery());
+    EXPECT_EQ(dialogs.requests.size(), 2u);
+}
+
+TEST_F(Files, materialAndLightPresetsSaveLoadRenameAndDelete)
+{
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    ui::PresetBrowser *presets = window.fileController()->presetBrowser();
+    ui::Document *doc = window.document();
+    core::Material m = doc->scene().objects[0].material;
+    m.ka = {0.01, 0.02, 0.03};
+    m.shininess = 64.5;
+    ASSERT_TRUE(doc->setMaterial(0, m));
+    QString error;
+    ASSERT_TRUE(presets->saveCurrentMaterial(QStringLiteral("My Red"), &error)) << error.toStdString();
+    ASSERT_TRUE(presets->saveCurrentLights(QStringLiteral("Studio"), &error)) << error.toStdString();
+    const std::vector<core::Light> rig = doc->scene().lights;
+
+    // A second browser (a new session) reads them from the folder.
+    ui::PresetBrowser fresh(doc);
+    const ui::PresetBrowser::Preset *red = fresh.find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("My Red"));
+    ASSERT_NE(red, nullptr);
+    EXPECT_EQ(red->material.ka, m.ka);
+    EXPECT_EQ(red->material.shininess, 64.5);
+    EXPECT_TRUE(red->path.startsWith(ui::PresetBrowser::presetDirectory()));
+    const ui::PresetBrowser::Preset *studio = fresh.find(ui::PresetBrowser::Kind::UserLights, QStringLiteral("Studio"));
+    ASSERT_NE(studio, nullptr);
+    EXPECT_EQ(studio->lights, rig);
+
+    // Applying the rig after removing a light brings the rig back (one undo step).
+    ASSERT_TRUE(doc->removeLight(0));
+    const int steps = doc->undoStack()->count();
+    EXPECT_TRUE(fresh.apply(*studio));
+    EXPECT_EQ(doc->scene().lights, rig);
+    EXPECT_EQ(doc->undoStack()->count(), steps + 1);
+
+    ASSERT_TRUE(presets->renamePreset(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("My Red"),
+                                      QStringLiteral("Crimson"), &error)) << error.toStdString();
+    EXPECT_EQ(presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("My Red")), nullptr);
+    const ui::PresetBrowser::Preset *crimson = presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson"));
+    ASSERT_NE(crimson, nullptr);
+    EXPECT_EQ(crimson->material.shininess, 64.5);
+    EXPECT_EQ(crimson->material.name, "Crimson");
+    EXPECT_FALSE(QFile::exists(ui::PresetBrowser::presetPath(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("My Red"))));
+    // A taken name is refused.
+    ASSERT_TRUE(presets->saveCurrentMaterial(QStringLiteral("Other"), &error));
+    EXPECT_FALSE(presets->renamePreset(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Other"),
+                                       QStringLiteral("Crimson"), &error));
+
+    // Export, delete, import back: the same values.
+    const QString exported = path(QStringLiteral("crimson.json"));
+    ASSERT_TRUE(presets->exportPreset(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson"), exported, &error));
+    ASSERT_TRUE(presets->deletePreset(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson"), &error));
+    EXPECT_EQ(presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson")), nullptr);
+    QString name;
+    ASSERT_TRUE(presets->importPresetFile(exported, &error, &name)) << error.toStdString();
+    EXPECT_EQ(name, QStringLiteral("Crimson"));
+    ASSERT_NE(presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson")), nullptr);
+    EXPECT_EQ(presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson"))->material.ka, m.ka);
+
+    // A bad preset is refused with the reason and nothing is copied in.
+    const QString bad = path(QStringLiteral("bad.json"));
+    writeBytes(bad, R"({"format": "phong-material", "version": 1, "material": {"ks": [-1, 0, 0]}})");
+    const size_t before = presets->presets().size();
+    EXPECT_FALSE(presets->importPresetFile(bad, &error));
+    EXPECT_TRUE(error.contains(QStringLiteral("bad.json"))) << error.toStdString();
+    EXPECT_EQ(presets->presets().size(), before);
+}
+
+TEST_F(Files, mtlExportAndImportKeepEveryValue)
+{
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    ui::PresetBrowser *presets = window.fileController()->presetBrowser();
+    core::Material a;
+    a.name = "brass like";
+    a.ka = {0.329412, 0.223529, 0.027451};
+    a.kd = {0.780392, 0.568627, 0.113725};
+    a.ks = {0.992157, 0.941176, 0.807843};
+    a.shininess = 27.8974;
+    core::Material b;
+    b.name = "matte";
+    b.ks = {0.0, 0.0, 0.0};
+    b.shininess = 1.0 / 3.0;
+    const QString file = path(QStringLiteral("mats.mtl"));
+    QString error;
+    ASSERT_TRUE(ui::PresetBrowser::exportMtl({a, b}, file, &error)) << error.toStdString();
+    int count = 0;
+    ASSERT_TRUE(presets->importMtl(file, &error, &count)) << error.toStdString();
+    EXPECT_EQ(count, 2);
+    const auto *pa = presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("brass like"));
+    const auto *pb = presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("matte"));
+    ASSERT_NE(pa, nullptr);
+    ASSERT_NE(pb, nullptr);
+    EXPECT_EQ(pa->material, a);
+    EXPECT_EQ(pb->material, b);
+    // Importing again numbers the names instead of overwriting.
+    ASSERT_TRUE(presets->importMtl(file, &error, &count));
+    EXPECT_NE(presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("matte 2")), nullptr);
+}
+
+TEST_F(Files, libraryHasTheClassicGroupsAndApplyingOneIsOneUndoStep)
+{
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    ui::PresetBrowser *presets = window.fileController()->presetBrowser();
+    int library = 0;
+    for (const auto &p : presets->presets())
+        library += p.kind == ui::PresetBrowser::Kind::Library;
+    EXPECT_EQ(library, 29);
+    QStringList groups;
+    for (int i = 0; i < presets->tree()->topLevelItemCount(); ++i)
+        groups << presets->tree()->topLevelItem(i)->text(0);
+    EXPECT_EQ(groups.mid(0, 4), QStringList({QStringLiteral("Metals"), QStringLiteral("Gems"),
+                                             QStringLiteral("Plastics"), QStringLiteral("Rubbers")}))
+        << groups.join(QLatin1Char(',')).toStdString();
+
+    ui::Document *doc = window.document();
+    doc->setSelectedObject(0);
+    const core::Material before = doc->scene().objects[0].material;
+    QUndoStack *stack = doc->undoStack();
+    const int steps = stack->count();
+    ASSERT_TRUE(presets->applyLibraryMaterial(QStringLiteral("gold")));
+    const core::Material gold = presets->find(ui::PresetBrowser::Kind::Library, QStringLiteral("gold"))->material;
+    EXPECT_EQ(doc->scene().objects[0].material, gold);
+    EXPECT_EQ(stack->count(), steps + 1);
+    // A second apply right after is its own step, not merged into the first.
+    ASSERT_TRUE(presets->applyLibraryMaterial(QStringLiteral("jade")));
+    EXPECT_EQ(stack->count(), steps + 2);
+    stack->undo();
+    EXPECT_EQ(doc->scene().objects[0].material, gold);
+    stack->undo();
+    EXPECT_EQ(doc->scene().objects[0].material, before);
+}
+
+TEST_F(Files, thumbnailsAreRenderedSpheresAndCachedPerMaterial)
+{
+    core::Material red;
+    red.ka = {0.0, 0.0, 0.0};
+    red.kd = {0.9, 0.0, 0.0};
+    red.ks = {0.0, 0.0, 0.0};
+    const QImage image = ui::PresetBrowser::renderThumbnail(red, 64);
+    ASSERT_EQ(image.size(), QSize(64, 64));
+    const QColor centre = image.pixelColor(32, 32);
+    EXPECT_GT(centre.red(), 40);
+    EXPECT_EQ(centre.green(), 0);
+    EXPECT_EQ(centre.alpha(), 255);
+    EXPECT_EQ(image.pixelColor(0, 0).alpha(), 0);  // background outside the sphere
+
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    ui::PresetBrowser *presets = window.fileController()->presetBrowser();
+    const QDeadlineTimer deadline(120000);
+    while (presets->pendingThumbnails() > 0 && !deadline.hasExpired())
+        QTest::qWait(50);
+    EXPECT_EQ(presets->pendingThumbnails(), 0);
+    const core::Material gold = presets->find(ui::PresetBrowser::Kind::Library, QStringLiteral("gold"))->material;
+    const QImage cached = presets->thumbnail(gold);
+    ASSERT_FALSE(cached.isNull());
+    EXPECT_EQ(cached, ui::PresetBrowser::renderThumbnail(gold, 64));
+    EXPECT_FALSE(presets->tree()->topLevelItem(0)->child(0)->icon(0).isNull());
+}
+
+TEST_F(Files, bunnyLoadsOnTheWorkerAddsAFileObjectAndTheCameraFramesIt)
+{
+    ASSERT_TRUE(QFile::exists(kBunny)) << "glmark2-data is needed";
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    ui::ModelLoader *loader = window.fileController()->modelLoader();
+    const size_t objectsBefore = window.document()->scene().objects.size();
+    QSignalSpy spy(loader, &ui::ModelLoader::finished);
+    ASSERT_TRUE(loader->importModel(kBunny));
+    EXPECT_TRUE(loader->busy());
+    EXPECT_FALSE(loader->importModel(kBunny));  // one load at a time, and it says so
+    EXPECT_EQ(dialogs.warnings(), 1);
+    ASSERT_TRUE(waitForLoader(loader, spy)) << (spy.isEmpty() ? "" : spy.last().at(1).toString().toStdString());
+    EXPECT_EQ(dialogs.warnings(), 1);
+
+    const core::Scene &scene = window.document()->scene();
+    ASSERT_EQ(scene.objects.size(), objectsBefore + 1);
+    const core::Object &bunny = scene.objects.back();
+    EXPECT_EQ(bunny.geometry.kind, core::GeometryKind::File);
+    EXPECT_EQ(bunny.geometry.file, kBunny.toStdString());  // absolute: the scene is untitled
+    ASSERT_EQ(window.document()->objectMeshes().size(), scene.objects.size());
+    const core::Mesh &mesh = window.document()->objectMeshes().back();
+    ASSERT_FALSE(mesh.positions.empty());
+    glm::dvec3 lo(1e300), hi(-1e300);
+    for (const auto &p : mesh.positions) {
+        lo = glm::min(lo, glm::dvec3(p));
+        hi = glm::max(hi, glm::dvec3(p));
+    }
+    const glm::dvec3 centre = 0.5 * (lo + hi);
+    EXPECT_NEAR(glm::length(scene.camera.target - centre), 0.0, 1e-6 * glm::length(hi - lo));
+    // Every corner of the bounds is in front of the camera and inside the field of view.
+    const glm::dmat4 vp = core::projectionMatrix(scene.camera, 1.0, 1e-3, 1e6) * core::viewMatrix(scene.camera);
+    for (int k = 0; k < 8; ++k) {
+        const glm::dvec3 c((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z);
+        const glm::dvec4 clip = vp * glm::dvec4(c, 1.0);
+        ASSERT_GT(clip.w, 0.0);
+        EXPECT_LE(std::abs(clip.y / clip.w), 1.0);
+        EXPECT_LE(std::abs(clip.x / clip.w), 1.0);
+    }
+}
+
+TEST_F(Files, garbageModelShowsTheFileAndReasonAndKeepsThePreviousScene)
+{
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    ui::ModelLoader *loader = window.fileController()->modelLoader();
+    const QString bad = path(QStringLiteral("garbage.obj"));
+    QByteArray bytes;
+    for (int i = 0; i < 4096; ++i)
+        bytes.append(char((i * 7919 + 13) & 0xff));
+    writeBytes(bad, bytes);
+    const core::Scene before = window.document()->scene();
+    QSignalSpy spy(loader, &ui::ModelLoader::finished);
+    ASSERT_TRUE(loader->importModel(bad));
+    EXPECT_FALSE(waitForLoader(loader, spy));
+    ASSERT_EQ(spy.size(), 1);
+    EXPECT_EQ(dialogs.warnings(), 1);
+    EXPECT_TRUE(dialogs.requests.back().text.contains(QStringLiteral("garbage.obj"))) << dialogs.requests.back().text.toStdString();
+    EXPECT_EQ(window.document()->scene(), before);
+
+    // A scene naming the bad model does not open; the scene before stays.
+    core::Scene withModel = core::defaultScene();
+    withModel.objects[0].geometry.kind = core::GeometryKind::File;
+    withModel.objects[0].geometry.file = "garbage.obj";
+    const QString sceneFile = path(QStringLiteral("withmodel.json"));
+    ASSERT_TRUE(core::saveSceneFile(withModel, sceneFile.toStdString()).ok());
+    ASSERT_TRUE(window.fileController()->openScene(sceneFile));
+    EXPECT_FALSE(waitForLoader(loader, spy));
+    EXPECT_EQ(dialogs.warnings(), 2);
+    EXPECT_EQ(window.document()->scene(), before);
+    EXPECT_NE(window.fileController()->currentPath(), QFileInfo(sceneFile).absoluteFilePath());
+}
+
+TEST_F(Files, cancelledLoadChangesNothingAndSaysNothing)
+{
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    ui::ModelLoader *loader = window.fileController()->modelLoader();
+    const core::Scene before = window.document()->scene();
+    QSignalSpy spy(loader, &ui::ModelLoader::finished);
+    ASSERT_TRUE(loader->importModel(kBunny));
+    ASSERT_NE(loader->progressDialog(), nullptr);
+    const QList<QPushButton *> buttons = loader->progressDialog()->findChildren<QPushButton *>();
+    ASSERT_EQ(buttons.size(), 1);
+    buttons.front()->click();  // the dialog's Cancel button, as the user presses it
+    EXPECT_FALSE(waitForLoader(loader, spy));
+    ASSERT_EQ(spy.size(), 1);
+    EXPECT_EQ(spy.last().at(1).toString(), QStringLiteral("cancelled"));
+    EXPECT_EQ(window.document()->scene(), before);
+    EXPECT_EQ(dialogs.requests.size(), 0u);
+    EXPECT_EQ(loader->progressDialog(), nullptr);
+}
+
+TEST_F(Files, modelAboveTheSizeCapIsRefusedUnlessLoadAnywayIsTicked)
+{
+    DialogRecorder dialogs;
+    QSettings().setValue(QString::fromLatin1(ui::kMaxModelBytesKey), 1000);
+    ui::MainWindow window;
+    ui::ModelLoader *loader = window.fileController()->modelLoader();
+    const size_t before = window.document()->scene().objects.size();
+    QSignalSpy spy(loader, &ui::ModelLoader::finished);
+    dialogs.answers = {{QMessageBox::Ok, false}};
+    ASSERT_TRUE(loader->importModel(kBunny));
+    EXPECT_FALSE(waitForLoader(loader, spy));
+    ASSERT_EQ(dialogs.requests.size(), 1u);
+    EXPECT_FALSE(dialogs.requests[0].checkBoxText.isEmpty());
+    EXPECT_TRUE(dialogs.requests[0].text.contains(QStringLiteral("bunny.obj")));
+    EXPECT_EQ(window.document()->scene().objects.size(), before);
+
+    dialogs.answers = {{QMessageBox::Ok, true}};  // "Load anyway" ticked
+    ASSERT_TRUE(loader->importModel(kBunny));
+    EXPECT_TRUE(waitForLoader(loader, spy));
+    EXPECT_EQ(window.document()->scene().objects.size(), before + 1);
+}
+
+TEST_F(Files, exportAt4096x4096HasThatSize)
+{
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    showAndWaitForGl(window);
+    ui::ExportSettings s;
+    s.path = path(QStringLiteral("big.png"));
+    s.width = 4096;
+    s.height = 4096;
+    QString error;
+    ASSERT_TRUE(ui::exportImage(window.viewport(), *window.document(), s, &error)) << error.toStdString();
+    EXPECT_EQ(QImageReader(s.path).size(), QSize(4096, 4096));
+    s.width = ui::kMaxExportSide + 1;
+    EXPECT_FALSE(ui::exportImage(window.viewport(), *window.document(), s, &error));
+}
+
+TEST_F(Files, transparentExportHasAlphaZeroOffTheObjectAnd255OnIt)
+{
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    showAndWaitForGl(window);
+    core::Scene scene = core::defaultScene();
+    scene.objects.resize(1);
+    scene.objects[0].geometry.kind = core::GeometryKind::Sphere;
+    scene.objects[0].transform = core::Transform{};
+    scene.camera = core::Camera{};  // sphere of radius 1 at the origin, seen from z = 4
+    window.document()->setScene(scene);
+    ui::ExportSettings s;
+    s.path = path(QStringLiteral("alpha.png"));
+    s.width = 96;
+    s.height = 64;
+    s.samples = 4;
+    s.transparent = true;
+    QString error;
+    ASSERT_TRUE(ui::exportImage(window.viewport(), *window.document(), s, &error)) << error.toStdString();
+    const QImage image(s.path);
+    ASSERT_EQ(image.size(), QSize(96, 64));
+    ASSERT_TRUE(image.hasAlphaChannel());
+    EXPECT_EQ(qAlpha(image.pixel(0, 0)), 0);
+    EXPECT_EQ(qAlpha(image.pixel(95, 63)), 0);
+    EXPECT_EQ(qAlpha(image.pixel(48, 32)), 255);
+    // The same export without transparency is opaque everywhere.
+    s.transparent = false;
+    ASSERT_TRUE(ui::exportImage(window.viewport(), *window.document(), s, &error));
+    EXPECT_EQ(qAlpha(QImage(s.path).pixel(0, 0)), 255);
+}
+
+TEST_F(Files, pngMetadataHoldsTheSceneJsonWhichParsesBack)
+{
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    showAndWaitForGl(window);
+    core::Material m = window.document()->scene().objects[0].material;
+    m.shininess = 123.0;
+    ASSERT_TRUE(window.document()->setMaterial(0, m));
+    ui::ExportSettings s;
+    s.path = path(QStringLiteral("meta.png"));
+    s.width = 40;
+    s.height = 30;
+    QString error;
+    ASSERT_TRUE(ui::exportImage(window.viewport(), *window.document(), s, &error)) << error.toStdString();
+    QImageReader reader(s.path);
+    const QString json = reader.text(QString::fromLatin1(ui::kSceneTextKey));
+    ASSERT_FALSE(json.isEmpty());
+    const auto parsed = core::parseScene(json.toStdString(), "meta.png");
+    ASSERT_TRUE(parsed.ok()) << parsed.error().message();
+    EXPECT_EQ(parsed.value(), window.document()->scene());
+}
+
+TEST_F(Files, everyWritableFormatExportsAndTransparencyNeedsAnAlphaFormat)
+{
+    core::Image image(6, 4);
+    QString error;
+    const QList<QByteArray> formats = ui::writableImageFormats();
+    ASSERT_TRUE(formats.contains("png"));
+    ASSERT_TRUE(formats.contains("jpeg"));
+    for (const QByteArray &f : formats) {
+        const QString file = path(QStringLiteral("out.") + QString::fromLatin1(f));
+        ui::ImageWriteOptions o;
+        o.format = f;
+        EXPECT_TRUE(ui::writeImageFile(image, file, o, &error)) << f.toStdString() << ": " << error.toStdString();
+        o.transparent = true;
+        EXPECT_EQ(ui::writeImageFile(image, file, o, &error), ui::formatSupportsAlpha(f)) << f.toStdString();
+    }
+}
+
+TEST_F(Files, droppedSceneOpensAndDroppedMaterialPresetIsImportedAndApplied)
+{
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    core::Scene scene = core::defaultScene();
+    scene.background = {0.3, 0.2, 0.1};
+    const QString sceneFile = path(QStringLiteral("dropped.json"));
+    ASSERT_TRUE(core::saveSceneFile(scene, sceneFile.toStdString()).ok());
+    const auto drop = [&](const QString &file) {
+        QMimeData mime;
+        mime.setUrls({QUrl::fromLocalFile(file)});
+        QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        enter.ignore();  // only the window's handler may accept it
+        QApplication::sendEvent(&window, &enter);
+        EXPECT_TRUE(enter.isAccepted());
+        QDropEvent dropEvent(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(&window, &dropEvent);
+    };
+    drop(sceneFile);
+    EXPECT_EQ(window.document()->scene(), scene);
+    EXPECT_EQ(window.fileController()->currentPath(), QFileInfo(sceneFile).absoluteFilePath());
+
+    core::Material m;
+    m.name = "dropped red";
+    m.kd = {0.8, 0.1, 0.1};
+    const QString presetFile = path(QStringLiteral("red.json"));
+    ASSERT_TRUE(core::saveMaterialPresetFile(m, presetFile.toStdString()).ok());
+    window.document()->setSelectedObject(0);
+    drop(presetFile);
+    EXPECT_EQ(window.document()->scene().objects[0].material, m);
+    EXPECT_NE(window.fileController()->presetBrowser()->find(ui::PresetBrowser::Kind::UserMaterial,
+                                                             QStringLiteral("dropped red")),
+              nullptr);
+
+    const QString unknown = path(QStringLiteral("notes.txt"));
+    writeBytes(unknown, "hello");
+    drop(unknown);
+    EXPECT_EQ(dialogs.warnings(), 1);
+    EXPECT_TRUE(dialogs.requests.back().text.contains(QStringLiteral("notes.txt")));
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    ::testing::InitGoogleTest(&argc, argv);
+    if (::testing::GTEST_FLAG(list_tests))
+        return RUN_ALL_TESTS();  // test discovery needs no display
+    QStandardPaths::setTestModeEnabled(true);  // presets, recovery and settings in a test location
+    QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
+    QApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("phong-files-test"));
+    return RUN_ALL_TESTS();
+}
