@@ -15,11 +15,12 @@ if(PHONG_BUILD_UI)
 endif()
 
 # phong-bench: the speed/accuracy benchmark (docs/performance.md). Qt GUI only paints the plot
-# (QPainter on a QImage); the GL configurations will link phong_ui here.
+# (QPainter on a QImage); the GL configurations draw through phong_ui's GlRenderer.
 if(PHONG_BUILD_UI)
   add_executable(phong-bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/main.cpp
                              ${CMAKE_CURRENT_SOURCE_DIR}/bench/tradeoffplot.cpp
-                             ${CMAKE_CURRENT_SOURCE_DIR}/bench/frame.cpp)
+                             ${CMAKE_CURRENT_SOURCE_DIR}/bench/frame.cpp
+                             ${CMAKE_CURRENT_SOURCE_DIR}/bench/glbench.cpp)
   target_link_libraries(phong-bench PRIVATE phong_core phong_io phong_cpu Qt6::Gui phong_ui)
   target_compile_definitions(phong-bench PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
 endif()

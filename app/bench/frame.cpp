@@ -3,21 +3,17 @@
 // docs/performance.md for how it is used against glmark2.
 #include "app/bench/frame.h"
 
+#include "app/bench/glbench.h"
+
 #include "core/io/sceneio.h"
 #include "core/model/variantkey.h"
 #include "ui/glrenderer.h"
 #include "ui/objectmeshes.h"
-#include "ui/viewport.h"
 
 #include <QGuiApplication>
-#include <QOffscreenSurface>
-#include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
-#include <QOpenGLFunctions_3_3_Core>
-#include <QOpenGLVersionFunctionsFactory>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -182,21 +178,6 @@ double median(std::vector<double> v)
     return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
-/// Qt's xcb platform aborts the process without a display: check first, then make the app.
-bool makeApplication(std::unique_ptr<QGuiApplication> &app, int &argc, char **argv, std::string &why)
-{
-    const QByteArray platform = qgetenv("QT_QPA_PLATFORM");
-    if (platform.isEmpty())
-        qputenv("QT_QPA_PLATFORM", "xcb");  // the offscreen/minimal platforms have no GL here
-    if ((platform.isEmpty() || platform.startsWith("xcb")) && qEnvironmentVariableIsEmpty("DISPLAY")) {
-        why = "no display (DISPLAY is not set; run under xvfb-run -a)";
-        return false;
-    }
-    QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
-    app = std::make_unique<QGuiApplication>(argc, argv);
-    return true;
-}
-
 std::string jsonEscape(const std::string &s)
 {
     std::string out;
@@ -254,31 +235,16 @@ int runFrameBench(int argc, char **argv)
 
     std::unique_ptr<QGuiApplication> app;
     std::string why;
-    if (!makeApplication(app, argc, argv, why)) {
+    if (!bench::makeGlApplication(app, argc, argv, why)) {
         std::cerr << "phong-bench frame: " << why << "\n";
         return kExitNoContext;
     }
-    QOpenGLContext context;
-    context.setFormat(ui::Viewport::requestedFormat());
-    QOffscreenSurface surface;
-    if (!context.create()) {
-        std::cerr << "phong-bench frame: cannot create an OpenGL 3.3 core context\n";
+    bench::OffscreenGl offscreen;
+    if (!offscreen.create(why)) {
+        std::cerr << "phong-bench frame: " << why << "\n";
         return kExitNoContext;
     }
-    surface.setFormat(context.format());
-    surface.create();
-    if (!surface.isValid() || !context.makeCurrent(&surface)) {
-        std::cerr << "phong-bench frame: cannot make an OpenGL context current\n";
-        return kExitNoContext;
-    }
-    ui::GlRenderer renderer;
-    QString error;
-    if (!renderer.initialize(&error)) {
-        std::cerr << "phong-bench frame: " << error.toStdString() << "\n";
-        context.doneCurrent();
-        return kExitNoContext;
-    }
-    auto *gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_3_3_Core>(&context);
+    ui::GlRenderer &renderer = offscreen.renderer();
 
     int status = kExitOk;
     {
@@ -301,13 +267,11 @@ int runFrameBench(int argc, char **argv)
             renderOptions.forcedKey = core::uberKey(opt.uberLights.value_or(uberLightsFor(sceneKey)), sceneKey);
         const core::VariantKey usedKey = renderOptions.forcedKey.value_or(sceneKey);
 
-        GLuint query = 0;
-        gl->glGenQueries(1, &query);
+        bench::GlFrameTimer timer(offscreen.gl());
         std::vector<double> gpuMs, wallMs, firstFrameMs;
         gpuMs.reserve(size_t(opt.frames));
         wallMs.reserve(size_t(opt.frames));
         core::Scene frameScene = scene;
-        using Clock = std::chrono::steady_clock;
         const int total = opt.warmup + opt.frames;
         for (int i = 0; status == kExitOk && i < total; ++i) {
             const bool timed = i >= opt.warmup;
@@ -318,29 +282,21 @@ int runFrameBench(int argc, char **argv)
                     frameScene.objects[o].transform.rotateDeg.y = scene.objects[o].transform.rotateDeg.y + angle;
             }
             fbo.bind();
-            const Clock::time_point start = Clock::now();
-            gl->glBeginQuery(GL_TIME_ELAPSED, query);
-            const bool ok = renderer.render(frameScene, opt.width, opt.height, renderOptions);
-            gl->glEndQuery(GL_TIME_ELAPSED);
-            gl->glFinish();
-            const Clock::time_point end = Clock::now();
-            GLuint64 elapsedNs = 0;
-            gl->glGetQueryObjectui64v(query, GL_QUERY_RESULT, &elapsedNs);
+            bench::GlFrameTimer::Times t;
+            const bool ok = timer.time([&] { return renderer.render(frameScene, opt.width, opt.height, renderOptions); }, t);
             if (!ok) {
                 std::cerr << "phong-bench frame: " << opt.scenePath << ": cannot render: "
                           << renderer.lastError().toStdString() << "\n";
                 status = kExitRenderFailed;
                 break;
             }
-            const double wall = std::chrono::duration<double, std::milli>(end - start).count();
             if (i == 0)
-                firstFrameMs.push_back(wall);
+                firstFrameMs.push_back(t.wallMs);
             if (timed) {
-                gpuMs.push_back(double(elapsedNs) * 1e-6);
-                wallMs.push_back(wall);
+                gpuMs.push_back(t.gpuMs);
+                wallMs.push_back(t.wallMs);
             }
         }
-        gl->glDeleteQueries(1, &query);
         fbo.release();
 
         if (status == kExitOk) {
@@ -352,7 +308,5 @@ int runFrameBench(int argc, char **argv)
                       << jsonEscape(usedKey.name()) << "\"}" << std::endl;
         }
     }
-    renderer.releaseResources();
-    context.doneCurrent();
-    return status;
+    return status;  // offscreen releases the renderer's GL objects, then the context
 }
