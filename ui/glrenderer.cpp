@@ -2,7 +2,10 @@
 
 #include "core/model/phongshading.h"
 
+#include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QFile>
+#include <QTimer>
 #include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
 #include <QOpenGLShaderProgram>
@@ -10,9 +13,14 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <time.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdio>
+#include <cstring>
 #include <cmath>
 #include <limits>
 
@@ -48,6 +56,42 @@ glm::vec3 encodedBackground(const core::Scene &scene)
 
 constexpr GLenum kFloatFormat = GL_RGBA32F;
 
+/// Milliseconds since this process started: now (CLOCK_BOOTTIME) minus the start time the
+/// kernel records in /proc/self/stat (field 22, in clock ticks since boot; 10 ms resolution).
+double msSinceProcessStart()
+{
+    QFile stat(QStringLiteral("/proc/self/stat"));
+    if (!stat.open(QIODevice::ReadOnly))
+        return -1.0;
+    const QByteArray text = stat.readAll();
+    const int close = text.lastIndexOf(')');  // the command name may hold spaces
+    const QList<QByteArray> fields = text.mid(close + 2).split(' ');
+    if (fields.size() < 20)
+        return -1.0;
+    const double startTicks = fields[19].toDouble();  // field 22 = index 19 after "pid (comm)"
+    timespec now{};
+    clock_gettime(CLOCK_BOOTTIME, &now);
+    return (double(now.tv_sec) + double(now.tv_nsec) * 1e-9 - startTicks / double(sysconf(_SC_CLK_TCK))) * 1e3;
+}
+
+/// PHONG_MEASURE_STARTUP=1: after the process's first render into a window (the editor's first
+/// paintGL), print "startup to first frame: X ms" to stderr; =exit also quits the application
+/// then (so /usr/bin/time -v reports the peak RSS of start-up and one frame).
+void reportStartupOnce(QOpenGLFunctions_3_3_Core *gl)
+{
+    static bool done = false;
+    if (done)
+        return;
+    done = true;
+    const QByteArray mode = qgetenv("PHONG_MEASURE_STARTUP");
+    if (mode.isEmpty())
+        return;
+    gl->glFinish();
+    std::fprintf(stderr, "startup to first frame: %.1f ms\n", msSinceProcessStart());
+    if (mode == "exit")
+        QTimer::singleShot(0, [] { QCoreApplication::quit(); });
+}
+
 } // namespace
 
 GlRenderer::GlRenderer() = default;
@@ -77,16 +121,71 @@ bool GlRenderer::initialize(QString *error)
     return true;
 }
 
+namespace {
+bool sameMesh(const core::Mesh &a, const core::Mesh &b)
+{
+    return a.positions == b.positions && a.normals == b.normals && a.indices == b.indices;
+}
+} // namespace
+
 void GlRenderer::setObjectMeshes(std::vector<core::Mesh> meshes)
 {
+    // Only a mesh that changed is uploaded again: handing over the same meshes (e.g. after an
+    // edit of a material) costs a comparison, not a buffer upload.
+    const size_t n = std::max(meshes.size(), m_objectMeshes.size());
+    for (size_t i = 0; i < n; ++i) {
+        const bool same = i < meshes.size() && i < m_objectMeshes.size() && sameMesh(meshes[i], m_objectMeshes[i]);
+        if (!same)
+            m_staleFileMeshes.push_back(i);
+    }
     m_objectMeshes = std::move(meshes);
-    m_fileMeshesDirty = true;
 }
 
-QByteArray GlRenderer::shaderSource(const core::VariantKey &key, bool fragmentStage)
+bool GlRenderer::isUberKey(const core::VariantKey &key)
+{
+    return key.attenuation && key.spotCone && key.spotExponent && key.specular && key.pointLights >= 1
+           && key.ambientLights == key.pointLights && key.directionalLights == key.pointLights
+           && key.spotLights == key.pointLights;
+}
+
+void GlRenderer::setUniform(ProgramEntry &entry, const char *name, UniformKind kind, const void *data, int count)
+{
+    auto loc = entry.locations.find(name);
+    if (loc == entry.locations.end())
+        loc = entry.locations.emplace(name, m_gl->glGetUniformLocation(entry.program->programId(), name)).first;
+    const GLint location = loc->second;
+    if (location < 0 || count <= 0)
+        return;
+    size_t bytes = 0;
+    switch (kind) {
+    case UniformKind::Float: bytes = sizeof(GLfloat); break;
+    case UniformKind::Vec3: bytes = 3 * sizeof(GLfloat); break;
+    case UniformKind::Mat3: bytes = 9 * sizeof(GLfloat); break;
+    case UniformKind::Mat4: bytes = 16 * sizeof(GLfloat); break;
+    case UniformKind::Int: bytes = sizeof(GLint); break;
+    }
+    bytes *= size_t(count);
+    std::vector<unsigned char> &held = entry.values[location];
+    if (held.size() == bytes && std::memcmp(held.data(), data, bytes) == 0)
+        return;  // the program holds this value already: no idle uniform update
+    held.assign(static_cast<const unsigned char *>(data), static_cast<const unsigned char *>(data) + bytes);
+    const auto *f = static_cast<const GLfloat *>(data);
+    switch (kind) {
+    case UniformKind::Float: m_gl->glUniform1fv(location, count, f); break;
+    case UniformKind::Vec3: m_gl->glUniform3fv(location, count, f); break;
+    case UniformKind::Mat3: m_gl->glUniformMatrix3fv(location, count, GL_FALSE, f); break;
+    case UniformKind::Mat4: m_gl->glUniformMatrix4fv(location, count, GL_FALSE, f); break;
+    case UniformKind::Int: m_gl->glUniform1iv(location, count, static_cast<const GLint *>(data)); break;
+    }
+    ++m_counters.uniformUpdates;
+}
+
+QByteArray GlRenderer::shaderSource(const core::VariantKey &key, bool fragmentStage, bool uber)
 {
     QByteArray src = "#version 330 core\n";
     src += QByteArray::fromStdString(core::glslDefines(key));
+    if (uber)
+        src += "#define UBER 1\n";
     src += "#line 1 1\n";  // errors in the shared file report source string 1
     src += readResource(QStringLiteral(":/shaders/phongshading.glsl"));
     src += "\n#line 1 2\n";
@@ -95,23 +194,29 @@ QByteArray GlRenderer::shaderSource(const core::VariantKey &key, bool fragmentSt
     return src;
 }
 
-QOpenGLShaderProgram *GlRenderer::programFor(const core::VariantKey &key)
+GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bool uber)
 {
-    const std::string name = key.name();
+    const std::string name = key.name() + (uber ? "+uber" : "");
     auto it = m_programs.find(name);
     if (it != m_programs.end())
-        return it->second.get();
+        return it->second.program ? &it->second : nullptr;
+    QElapsedTimer timer;
+    timer.start();
     auto program = std::make_unique<QOpenGLShaderProgram>();
-    const bool ok = program->addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(key, false))
-                    && program->addShaderFromSourceCode(QOpenGLShader::Fragment, shaderSource(key, true))
+    const bool ok = program->addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(key, false, uber))
+                    && program->addShaderFromSourceCode(QOpenGLShader::Fragment, shaderSource(key, true, uber))
                     && program->link();
+    m_lastCompileMs = double(timer.nsecsElapsed()) / 1e6;
+    m_lastCompileKey = QString::fromStdString(name);
+    ++m_counters.programBuilds;
     if (!ok) {
         m_lastError = QStringLiteral("shader variant %1: %2").arg(QString::fromStdString(name), program->log());
         program.reset();  // cached as null: a broken variant is not recompiled every frame
     }
-    QOpenGLShaderProgram *p = program.get();
-    m_programs.emplace(name, std::move(program));
-    return p;
+    ProgramEntry &entry = m_programs[name];
+    entry.program = std::move(program);
+    entry.uber = uber;
+    return entry.program ? &entry : nullptr;
 }
 
 GlRenderer::GpuMesh GlRenderer::upload(const core::Mesh &mesh)
@@ -143,6 +248,16 @@ GlRenderer::GpuMesh GlRenderer::upload(const core::Mesh &mesh)
                        mesh.indices.data(), GL_STATIC_DRAW);
     m_gl->glBindVertexArray(0);
     g.indexCount = int(mesh.indices.size());
+    // Closedness and orientation once per upload (a geometry change), not per frame.
+    g.closed = core::isClosedManifold(mesh);
+    g.outward = core::signedVolume(mesh) >= 0.0;
+    g.lo = glm::dvec3(std::numeric_limits<double>::infinity());
+    g.hi = -g.lo;
+    for (const glm::vec3 &p : mesh.positions) {
+        g.lo = glm::min(g.lo, glm::dvec3(p));
+        g.hi = glm::max(g.hi, glm::dvec3(p));
+    }
+    ++m_counters.meshUploads;
     return g;
 }
 
@@ -160,12 +275,14 @@ void GlRenderer::freeMesh(GpuMesh &mesh)
 const GlRenderer::GpuMesh *GlRenderer::meshFor(size_t objectIndex, const core::Object &object)
 {
     if (object.geometry.kind == core::GeometryKind::File) {
-        if (m_fileMeshesDirty) {
-            for (auto &entry : m_fileMeshes)
-                freeMesh(entry.second);
-            m_fileMeshes.clear();
-            m_fileMeshesDirty = false;
+        for (size_t stale : m_staleFileMeshes) {
+            auto old = m_fileMeshes.find(stale);
+            if (old != m_fileMeshes.end()) {
+                freeMesh(old->second);
+                m_fileMeshes.erase(old);
+            }
         }
+        m_staleFileMeshes.clear();
         auto it = m_fileMeshes.find(objectIndex);
         if (it == m_fileMeshes.end()) {
             GpuMesh g;
@@ -208,7 +325,7 @@ ClipPlanes GlRenderer::clipPlanes(const core::Scene &scene, const std::vector<co
     return planes;
 }
 
-void GlRenderer::setLightUniforms(QOpenGLShaderProgram &program, const core::Scene &scene)
+void GlRenderer::setLightUniforms(ProgramEntry &entry, const core::Scene &scene)
 {
     std::vector<GLfloat> ambientI, pointPos, pointI, pointAtt, dirS, dirI;
     std::vector<GLfloat> spotPos, spotS, spotI, spotAtt, spotChord2, spotExp;
@@ -239,16 +356,17 @@ void GlRenderer::setLightUniforms(QOpenGLShaderProgram &program, const core::Sce
             break;
         }
     }
-    const GLuint id = program.programId();
     const auto set3 = [&](const char *name, const std::vector<GLfloat> &v) {
-        const GLint loc = m_gl->glGetUniformLocation(id, name);
-        if (loc >= 0 && !v.empty())
-            m_gl->glUniform3fv(loc, GLsizei(v.size() / 3), v.data());
+        if (!v.empty())
+            setUniform(entry, name, UniformKind::Vec3, v.data(), int(v.size() / 3));
     };
     const auto set1 = [&](const char *name, const std::vector<GLfloat> &v) {
-        const GLint loc = m_gl->glGetUniformLocation(id, name);
-        if (loc >= 0 && !v.empty())
-            m_gl->glUniform1fv(loc, GLsizei(v.size()), v.data());
+        if (!v.empty())
+            setUniform(entry, name, UniformKind::Float, v.data(), int(v.size()));
+    };
+    const auto setInt = [&](const char *name, const std::vector<GLint> &v) {
+        if (!v.empty())
+            setUniform(entry, name, UniformKind::Int, v.data(), int(v.size()));
     };
     set3("ambientI", ambientI);
     set3("pointPosition", pointPos);
@@ -262,11 +380,6 @@ void GlRenderer::setLightUniforms(QOpenGLShaderProgram &program, const core::Sce
     set3("spotAttenuation", spotAtt);
     set1("spotConeChord2", spotChord2);
     set1("spotExponent", spotExp);
-    const auto setInt = [&](const char *name, const std::vector<GLint> &v) {
-        const GLint loc = m_gl->glGetUniformLocation(id, name);
-        if (loc >= 0 && !v.empty())
-            m_gl->glUniform1iv(loc, GLsizei(v.size()), v.data());
-    };
     setInt("spotIsCone", spotCone);
     setInt("spotConeWide", spotWide);
 }
@@ -283,7 +396,9 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
     m_gl->glDepthMask(GL_TRUE);
     m_gl->glDisable(GL_BLEND);
     m_gl->glDisable(GL_FRAMEBUFFER_SRGB);  // encoding is the shader's job (ENCODE_SRGB)
-    m_gl->glDisable(GL_CULL_FACE);         // two-sided lighting: back faces are drawn too
+    m_gl->glDisable(GL_CULL_FACE);         // two-sided lighting: culled per object in drawObjects
+    m_lastCulledDraws = 0;
+    m_lastDraws = 0;
     m_gl->glEnable(GL_DEPTH_TEST);
     m_gl->glDepthFunc(GL_LESS);
     m_gl->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -327,6 +442,8 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
         }
     }
     m_gl->glViewport(0, 0, width, height);
+    if (!m_offscreenRender && QCoreApplication::instance())
+        reportStartupOnce(m_gl);
     return ok;
 }
 
@@ -338,27 +455,43 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
     m_gl->glViewport(x, y, width, height);
     m_gl->glEnable(GL_DEPTH_TEST);
 
-    QOpenGLShaderProgram *program = programFor(forcedKey ? *forcedKey : core::variantKeyFor(scene, termView));
-    if (!program)
+    const core::VariantKey sceneKey = core::variantKeyFor(scene, termView);
+    const bool uber = forcedKey && isUberKey(*forcedKey);
+    if (uber) {
+        const core::VariantKey &k = *forcedKey;
+        if (sceneKey.ambientLights > k.ambientLights || sceneKey.pointLights > k.pointLights
+            || sceneKey.directionalLights > k.directionalLights || sceneKey.spotLights > k.spotLights) {
+            m_lastError = QStringLiteral("the uber shader %1 has fewer light slots than the scene (%2)")
+                              .arg(QString::fromStdString(k.name()), QString::fromStdString(sceneKey.name()));
+            return false;
+        }
+    }
+    ProgramEntry *entry = programFor(forcedKey ? *forcedKey : sceneKey, uber);
+    if (!entry)
         return false;
-    program->bind();
-    setLightUniforms(*program, scene);
+    entry->program->bind();
+    setLightUniforms(*entry, scene);
+    if (uber) {
+        // The scene's own counts and features as runtime values (see phongshading.glsl).
+        const GLint counts[4] = {sceneKey.ambientLights, sceneKey.pointLights, sceneKey.directionalLights,
+                                 sceneKey.spotLights};
+        setUniform(*entry, "numAmbientLights", UniformKind::Int, &counts[0]);
+        setUniform(*entry, "numPointLights", UniformKind::Int, &counts[1]);
+        setUniform(*entry, "numDirectionalLights", UniformKind::Int, &counts[2]);
+        setUniform(*entry, "numSpotLights", UniformKind::Int, &counts[3]);
+        const GLint flags[4] = {sceneKey.attenuation, sceneKey.spotCone, sceneKey.spotExponent, sceneKey.specular};
+        setUniform(*entry, "useAttenuation", UniformKind::Int, &flags[0]);
+        setUniform(*entry, "useSpotCone", UniformKind::Int, &flags[1]);
+        setUniform(*entry, "useSpotExponent", UniformKind::Int, &flags[2]);
+        setUniform(*entry, "useSpecular", UniformKind::Int, &flags[3]);
+    }
 
     const ClipPlanes planes = clipPlanes(scene, m_objectMeshes);
+    const glm::dmat4 view = core::viewMatrix(scene.camera);
     const glm::dmat4 viewProjection =
-        core::projectionMatrix(scene.camera, double(width) / double(height), planes.zNear, planes.zFar)
-        * core::viewMatrix(scene.camera);
+        core::projectionMatrix(scene.camera, double(width) / double(height), planes.zNear, planes.zFar) * view;
     const glm::vec3 eye(scene.camera.eye);
-    const GLuint id = program->programId();
-    const GLint locModel = m_gl->glGetUniformLocation(id, "modelMatrix");
-    const GLint locMvp = m_gl->glGetUniformLocation(id, "modelViewProjection");
-    const GLint locNormal = m_gl->glGetUniformLocation(id, "normalMatrix");
-    const GLint locEye = m_gl->glGetUniformLocation(id, "eye");
-    const GLint locKa = m_gl->glGetUniformLocation(id, "ka");
-    const GLint locKd = m_gl->glGetUniformLocation(id, "kd");
-    const GLint locKs = m_gl->glGetUniformLocation(id, "ks");
-    const GLint locAlpha = m_gl->glGetUniformLocation(id, "alpha");
-    m_gl->glUniform3fv(locEye, 1, glm::value_ptr(eye));
+    setUniform(*entry, "eye", UniformKind::Vec3, glm::value_ptr(eye));
 
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const core::Object &o = scene.objects[i];
@@ -370,18 +503,48 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         const glm::mat4 mvp(viewProjection * model);  // multiplied in double, then rounded
         const glm::mat3 normalF(core::normalMatrix(model));
         const core::MaterialT<float> m = core::toEval<float>(o.material);
-        m_gl->glUniformMatrix4fv(locModel, 1, GL_FALSE, glm::value_ptr(modelF));
-        m_gl->glUniformMatrix4fv(locMvp, 1, GL_FALSE, glm::value_ptr(mvp));
-        m_gl->glUniformMatrix3fv(locNormal, 1, GL_FALSE, glm::value_ptr(normalF));
-        m_gl->glUniform3fv(locKa, 1, glm::value_ptr(m.ka));
-        m_gl->glUniform3fv(locKd, 1, glm::value_ptr(m.kd));
-        m_gl->glUniform3fv(locKs, 1, glm::value_ptr(m.ks));
-        m_gl->glUniform1f(locAlpha, m.alpha);
+        setUniform(*entry, "modelMatrix", UniformKind::Mat4, glm::value_ptr(modelF));
+        setUniform(*entry, "modelViewProjection", UniformKind::Mat4, glm::value_ptr(mvp));
+        setUniform(*entry, "normalMatrix", UniformKind::Mat3, glm::value_ptr(normalF));
+        setUniform(*entry, "ka", UniformKind::Vec3, glm::value_ptr(m.ka));
+        setUniform(*entry, "kd", UniformKind::Vec3, glm::value_ptr(m.kd));
+        setUniform(*entry, "ks", UniformKind::Vec3, glm::value_ptr(m.ks));
+        setUniform(*entry, "alpha", UniformKind::Float, &m.alpha);
+
+        // Back-face culling where it is exact: a closed, consistently oriented mesh whose
+        // bounds lie wholly beyond the near plane (so the eye is outside it and no clipping
+        // opens it). A ray from the eye then meets a front face before any back face, so the
+        // back faces two-sided lighting would shade are always hidden: culling them changes
+        // no pixel. Otherwise (a plane, an open model, the eye inside) every face is drawn.
+        bool cull = false;
+        if (mesh->closed) {
+            const glm::dmat4 mv = view * model;
+            double nearest = std::numeric_limits<double>::infinity();
+            for (int c = 0; c < 8; ++c) {
+                const glm::dvec3 corner((c & 1) ? mesh->hi.x : mesh->lo.x, (c & 2) ? mesh->hi.y : mesh->lo.y,
+                                        (c & 4) ? mesh->hi.z : mesh->lo.z);
+                nearest = std::min(nearest, -(mv * glm::dvec4(corner, 1.0)).z);
+            }
+            cull = nearest > planes.zNear;
+        }
+        if (cull) {
+            // A mirroring transform (det < 0) or an inward-facing mesh turns the winding.
+            const bool ccwOutside = mesh->outward == (glm::determinant(glm::dmat3(model)) > 0.0);
+            m_gl->glEnable(GL_CULL_FACE);
+            m_gl->glCullFace(GL_BACK);
+            m_gl->glFrontFace(ccwOutside ? GL_CCW : GL_CW);
+            ++m_lastCulledDraws;
+        } else {
+            m_gl->glDisable(GL_CULL_FACE);
+        }
+        ++m_lastDraws;
         m_gl->glBindVertexArray(mesh->vao);
         m_gl->glDrawElements(GL_TRIANGLES, mesh->indexCount, GL_UNSIGNED_INT, nullptr);
     }
     m_gl->glBindVertexArray(0);
-    program->release();
+    m_gl->glDisable(GL_CULL_FACE);
+    m_gl->glFrontFace(GL_CCW);
+    entry->program->release();
     return true;
 }
 
@@ -515,7 +678,9 @@ core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int h
         return {};
     }
     m_renderFbo->bind();
+    m_offscreenRender = true;
     const bool ok = render(scene, width, height, options);
+    m_offscreenRender = false;
     QOpenGLFramebufferObject *source = m_renderFbo.get();
     if (ok && m_resolveFbo) {
         QOpenGLFramebufferObject::blitFramebuffer(m_resolveFbo.get(), m_renderFbo.get(),
@@ -548,7 +713,7 @@ void GlRenderer::releaseResources()
     for (auto &entry : m_fileMeshes)
         freeMesh(entry.second);
     m_fileMeshes.clear();
-    m_fileMeshesDirty = false;
+    m_staleFileMeshes.clear();
     m_programs.clear();
     m_overlayProgram.reset();
     m_overlayProgramFailed = false;

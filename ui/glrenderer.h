@@ -30,8 +30,10 @@ struct RenderOptions
     /// When set, draw with this key's program instead of core::variantKeyFor(scene, termView),
     /// e.g. core::uberKey(n, key) for the uber-shader comparison of `phong-bench frame --uber`.
     /// The key must cover the scene (at least as many lights of each type, every flag the
-    /// scene needs). Light slots beyond the scene's lights are not set: they keep the values
-    /// last set in that program (zero, i.e. no light, until a scene with more lights used it).
+    /// scene needs), else render() fails. A key for which GlRenderer::isUberKey holds is
+    /// compiled with UBER: the loops stop at the scene's light counts and every feature is a
+    /// runtime bool set from the scene's own key, so one program draws any scene up to its
+    /// maxima and no stale light slot is ever read.
     std::optional<core::VariantKey> forcedKey;
 
     /// Single (the default), FourUp (combined/ambient/diffuse/specular quadrants, termView
@@ -82,7 +84,8 @@ public:
     QString lastError() const { return m_lastError; }
 
     /// Meshes for File geometry, index = object index (as core::CpuRenderOptions::meshes);
-    /// objects with no or an empty mesh are not drawn. Uploaded on the next render.
+    /// objects with no or an empty mesh are not drawn. Uploaded on the next render, and only
+    /// those that differ from the mesh already uploaded for that index.
     void setObjectMeshes(std::vector<core::Mesh> meshes);
 
     /// Draws the scene into the currently bound framebuffer, viewport (0, 0, w, h): clears to
@@ -103,24 +106,62 @@ public:
     void releaseResources();
 
     /// The program source of one stage for a key (for tests and the docs).
-    static QByteArray shaderSource(const core::VariantKey &key, bool fragmentStage);
+    /// uber: with `#define UBER 1` (see RenderOptions::forcedKey).
+    static QByteArray shaderSource(const core::VariantKey &key, bool fragmentStage, bool uber = false);
     /// Number of overlay vertices the last render drew (0 without overlays; for tests).
     int lastOverlayVertexCount() const { return m_lastOverlayVertices; }
     /// Near and far planes for a scene (see ClipPlanes).
     static ClipPlanes clipPlanes(const core::Scene &scene, const std::vector<core::Mesh> &meshes);
+
+    /// True for a key of the form core::uberKey(n, base): every HAS_* flag on and the same
+    /// count n ≥ 1 for every light type. As RenderOptions::forcedKey it selects the UBER program.
+    static bool isUberKey(const core::VariantKey &key);
+    /// Work done so far, for tests and the status bar ("no idle work" is checked on these):
+    /// meshUploads = vertex/index buffers created; uniformUpdates = glUniform* calls made
+    /// (a value equal to the one the program already holds is not sent again);
+    /// programBuilds = shader programs compiled and linked (one per new key).
+    struct Counters
+    {
+        long long meshUploads = 0;
+        long long uniformUpdates = 0;
+        long long programBuilds = 0;
+    };
+    const Counters &counters() const { return m_counters; }
+    /// Compile + link time of the last program built (ms; llvmpipe's JIT at the first draw is
+    /// not in it), and its key's name with "+uber" for an UBER program ("" before any).
+    double lastCompileMs() const { return m_lastCompileMs; }
+    QString lastCompileKey() const { return m_lastCompileKey; }
+    /// Objects the last render drew with back faces culled (closed mesh, wholly in front of the
+    /// near plane), and all objects it drew; for tests.
+    int lastCulledDraws() const { return m_lastCulledDraws; }
+    int lastDraws() const { return m_lastDraws; }
 
 private:
     struct GpuMesh
     {
         unsigned vao = 0, vbo = 0, ibo = 0;
         int indexCount = 0;
+        bool closed = false;   ///< core::isClosedManifold, computed once at upload
+        bool outward = true;   ///< core::signedVolume ≥ 0: counter-clockwise from outside
+        glm::dvec3 lo{0.0}, hi{0.0};  ///< object-space bounds of the positions
     };
+    /// A program and the uniform state it holds, so that an unchanged value is not sent again.
+    struct ProgramEntry
+    {
+        std::unique_ptr<QOpenGLShaderProgram> program;
+        bool uber = false;
+        std::map<std::string, int> locations;           ///< by uniform name (−1: not active)
+        std::map<int, std::vector<unsigned char>> values;  ///< by location: bytes last sent
+    };
+    enum class UniformKind { Float, Vec3, Mat3, Mat4, Int };
+    /// Sends `count` values of `kind` to uniform `name` unless the program already holds them.
+    void setUniform(ProgramEntry &entry, const char *name, UniformKind kind, const void *data, int count = 1);
 
     const GpuMesh *meshFor(size_t objectIndex, const core::Object &object);
     GpuMesh upload(const core::Mesh &mesh);
     void freeMesh(GpuMesh &mesh);
-    QOpenGLShaderProgram *programFor(const core::VariantKey &key);
-    void setLightUniforms(QOpenGLShaderProgram &program, const core::Scene &scene);
+    ProgramEntry *programFor(const core::VariantKey &key, bool uber);
+    void setLightUniforms(ProgramEntry &entry, const core::Scene &scene);
     bool ensureFramebuffers(int width, int height, int samples);
     /// The objects into viewport (x, y, w, h) (GL's bottom-left origin), no clear.
     bool drawObjects(const core::Scene &scene, int x, int y, int width, int height, core::TermView termView,
@@ -136,8 +177,14 @@ private:
     std::map<std::string, GpuMesh> m_builtinMeshes;            // by "sphere:64", "plane", "cube"
     std::vector<core::Mesh> m_objectMeshes;                    // File geometry, by object index
     std::map<size_t, GpuMesh> m_fileMeshes;                    // uploaded m_objectMeshes
-    bool m_fileMeshesDirty = false;
-    std::map<std::string, std::unique_ptr<QOpenGLShaderProgram>> m_programs;  // by key name
+    std::vector<size_t> m_staleFileMeshes;                     // indices whose mesh changed
+    std::map<std::string, ProgramEntry> m_programs;  // by key name (+ "+uber"); null program: failed
+    Counters m_counters;
+    double m_lastCompileMs = 0.0;
+    QString m_lastCompileKey;
+    int m_lastCulledDraws = 0;
+    bool m_offscreenRender = false;  // inside renderToImage (not a window's frame)
+    int m_lastDraws = 0;
     std::unique_ptr<QOpenGLFramebufferObject> m_renderFbo;     // RGBA32F + depth, maybe MSAA
     std::unique_ptr<QOpenGLFramebufferObject> m_resolveFbo;    // RGBA32F, single sample
     int m_fboSamples = 0;

@@ -1,12 +1,15 @@
 #include "ui/mainwindow.h"
 
 #include "core/io/sceneio.h"
+#include "ui/accuracypanel.h"
 #include "ui/document.h"
 #include "ui/editorpanels.h"
 #include "ui/exportdialog.h"
 #include "ui/filecontroller.h"
 #include "ui/materialpanel.h"
 #include "ui/objectmeshes.h"
+#include "ui/stabilityindicator.h"
+#include "ui/viewcontroller.h"
 #include "ui/viewport.h"
 
 #include <QActionGroup>
@@ -43,13 +46,31 @@ MainWindow::MainWindow(QWidget *parent)
     menuBar()->addMenu(tr("&File"));  // filled by FileController (below)
 
     buildViewMenu();
+    new ViewController(this, ViewController::findViewMenu(this), m_document, m_viewport);  // four-up, A/B, probe dock, fps
     new EditorPanels(this);  // Lights/Objects/Scene docks, Edit menu, layout in QSettings
     m_fileController = new FileController(this);  // File menu, presets dock, models, export, recovery
 
+    // Accuracy dock (ui/accuracypanel.h): hidden until asked for, since it renders references.
+    auto *accuracyDock = new QDockWidget(tr("Accuracy"), this);
+    accuracyDock->setObjectName(QStringLiteral("accuracyDock"));
+    accuracyDock->setWidget(new AccuracyPanel(m_document, m_viewport, accuracyDock));
+    addDockWidget(Qt::RightDockWidgetArea, accuracyDock);
+    accuracyDock->hide();
+    if (QMenu *viewMenu = menuBar()->findChild<QMenu *>(QStringLiteral("viewMenu")))
+        viewMenu->addAction(accuracyDock->toggleViewAction());
+
     statusBar()->addWidget(m_frameLabel);
+    statusBar()->addWidget(new StabilityIndicator(m_document, this));  // numerics.md: values past their stable range
     statusBar()->addPermanentWidget(m_rendererLabel);
     connect(m_viewport, &Viewport::frameRendered, this,
-            [this](double ms) { m_frameLabel->setText(tr("frame %1 ms").arg(ms, 0, 'f', 2)); });
+            [this](double ms) {
+                // The last new shader variant and its compile + link time (GlRenderer).
+                const GlRenderer &r = m_viewport->renderer();
+                QString text = tr("frame %1 ms").arg(ms, 0, 'f', 2);
+                if (!r.lastCompileKey().isEmpty())
+                    text += tr("  ·  variant %1 compiled in %2 ms").arg(r.lastCompileKey()).arg(r.lastCompileMs(), 0, 'f', 1);
+                m_frameLabel->setText(text);
+            });
     connect(m_viewport, &Viewport::glInitialized, this, [this](bool ok) {
         m_rendererLabel->setText(ok ? m_viewport->glRendererName() : tr("no OpenGL: %1").arg(m_viewport->glError()));
     });
@@ -58,6 +79,7 @@ MainWindow::MainWindow(QWidget *parent)
 void MainWindow::buildViewMenu()
 {
     QMenu *view = menuBar()->addMenu(tr("&View"));
+    view->setObjectName(QStringLiteral("viewMenu"));
     // Term views are a view setting (not saved); interpolation and reflection are scene data.
     auto *terms = new QActionGroup(this);
     const std::pair<QString, core::TermView> termItems[] = {

@@ -38,6 +38,8 @@ public:
     bool glInitializeAttempted() const { return m_initAttempted; }
     QString glError() const { return m_glError; }
     QString glRendererName() const { return m_renderer.rendererName(); }
+    /// The renderer, read-only: its counters and last compile (for the status bar and tests).
+    const GlRenderer &renderer() const { return m_renderer; }
     core::TermView termView() const { return m_options.termView; }
     void setTermView(core::TermView view);
 

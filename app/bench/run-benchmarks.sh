@@ -5,14 +5,17 @@
 #      interleaved, ROUNDS rounds (wall clock), and the same pair as CPU time per frame with
 #      single-threaded llvmpipe (robust when other jobs share the machine);
 #   2. the specialised variant against the uber shader on that one-light scene;
-#   3. 1, 4 and 16 lights (glmark2 num-lights=N against app/bench/glmark2-shading[-lightsN].json).
+#   3. 1, 4 and 16 lights (glmark2 num-lights=N against app/bench/glmark2-shading[-lightsN].json),
+#      ours specialised and uber;
+#   4. program compile time per new variant; 5. the CPU renderer at 1, 4, 16 lights (CPU time);
+#   6. editor start-up to first frame and peak RSS on the default scene (/usr/bin/time -v).
 # Everything runs under one X server (Xvfb when there is no DISPLAY), offscreen, 800x600.
 # Environment: ROUNDS (default 5), FRAMES (timed frames per phong-bench run, default 300),
 # GLMARK2_DURATION (seconds per glmark2 run, default 4), SKIP_CPU_TIME=1 skips the CPU-time part.
 set -euo pipefail
 
 if [[ $# -lt 1 || "$1" == "-h" || "$1" == "--help" ]]; then
-    sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'
     [[ $# -lt 1 ]] && exit 2 || exit 0
 fi
 
@@ -134,18 +137,59 @@ umed=$(printf '%s\n' "${u[@]}" | median)
 echo "median: specialised $smed ms ($sv); uber $umed ms ($uv); uber/specialised $(ratio "$umed" "$smed") (target >= 1.5)"
 echo
 
-echo "== 3. lights: 1, 4, 16 point lights (glmark2 num-lights=N), turning, 3 rounds each"
+echo "== 3. lights: 1, 4, 16 point lights (glmark2 num-lights=N), turning, 3 rounds each (100 frames)"
 for n in 1 4 16; do
     if ((n == 1)); then scene="$scene1"; else scene="$HERE/glmark2-shading-lights$n.json"; fi
-    g=(); o=(); ov=
+    g=(); o=(); u=(); ov=; uv=
     for ((r = 1; r <= 3; ++r)); do
         g+=("$(glmark2_ms ":num-lights=$n")")
-        read -r w _ ov < <(ours "$scene" --turn "$TURN")
-        o+=("$w")
+        read -r w _ ov < <(FRAMES=100 ours "$scene" --turn "$TURN")
+        read -r wu _ uv < <(FRAMES=100 ours "$scene" --turn "$TURN" --uber)
+        o+=("$w"); u+=("$wu")
     done
     gmed=$(printf '%s\n' "${g[@]}" | median)
     omed=$(printf '%s\n' "${o[@]}" | median)
-    echo "lights $n: glmark2 $gmed ms; ours $omed ms (ratio $(ratio "$omed" "$gmed")); variant $ov"
+    umed=$(printf '%s\n' "${u[@]}" | median)
+    echo "lights $n: glmark2 $gmed ms; ours $omed ms (ratio $(ratio "$omed" "$gmed")); uber $umed ms" \
+         "(uber/specialised $(ratio "$umed" "$omed")); variant $ov; uber $uv"
 done
+echo
+
+echo "== 4. compile + first draw (llvmpipe JIT) of a new variant, ms (phong-bench frame's first frame)"
+for args in "$scene1" "$scene1 --uber" "$HERE/glmark2-shading-lights16.json" "$HERE/glmark2-shading-lights16.json --uber"; do
+    # shellcheck disable=SC2086
+    first=$("$BENCH" frame $args --size "$SIZE" --frames 1 --warmup 0 2>&1 >/dev/null |
+            grep -oE 'first frame \(compile\) [0-9.]+' | awk '{ print $4 }')
+    echo "$(basename "${args%% *}")${args#*.json}: ${first} ms"
+done
+echo
+
+echo "== 5. CPU renderer (phong-render --backend cpu), 1, 4, 16 point lights, CPU seconds, median of 3"
+RENDER="$BUILD_DIR/bin/phong-render"
+cpu_of() { local TIMEFORMAT='%U %S'; { time "$@" >/dev/null 2>&1; } 2>&1 | awk '{ printf "%.3f\n", $1 + $2 }'; }
+for n in 1 4 16; do
+    if ((n == 1)); then scene="$scene1"; else scene="$HERE/glmark2-shading-lights$n.json"; fi
+    c=()
+    for ((r = 1; r <= 3; ++r)); do
+        c+=("$(cpu_of "$RENDER" "$scene" -o "/tmp/phong-bench-cpu.$$.png" --backend cpu)")
+    done
+    rm -f "/tmp/phong-bench-cpu.$$.png"
+    echo "lights $n: $(printf '%s\n' "${c[@]}" | median) s CPU (user + sys, whole command)"
+done
+echo
+
+echo "== 6. editor start-up to first frame, peak RSS, default scene (PHONG_MEASURE_STARTUP=exit), 3 runs"
+EDITOR="$BUILD_DIR/bin/phong-editor"
+if [[ -x /usr/bin/time && -x "$EDITOR" ]]; then
+    for ((r = 1; r <= 3; ++r)); do
+        PHONG_MEASURE_STARTUP=exit /usr/bin/time -v "$EDITOR" > /dev/null 2> "/tmp/phong-bench-editor.$$"
+        echo "run $r: $(grep -oE 'startup to first frame: [0-9.]+ ms' "/tmp/phong-bench-editor.$$");" \
+             "peak RSS $(grep -oE 'Maximum resident set size \(kbytes\): [0-9]+' "/tmp/phong-bench-editor.$$" |
+                         awk '{ print $NF }') kB"
+    done
+    rm -f "/tmp/phong-bench-editor.$$"
+else
+    echo "skipped: needs /usr/bin/time (Debian package time) and $EDITOR"
+fi
 echo
 echo "load:     $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min) at end"
