@@ -1,15 +1,12 @@
 #include "ui/mainwindow.h"
 
 #include "core/io/sceneio.h"
-#include "ui/accuracypanel.h"
 #include "ui/document.h"
 #include "ui/editorpanels.h"
 #include "ui/exportdialog.h"
 #include "ui/filecontroller.h"
 #include "ui/materialpanel.h"
 #include "ui/objectmeshes.h"
-#include "ui/stabilityindicator.h"
-#include "ui/viewcontroller.h"
 #include "ui/viewport.h"
 
 #include <QActionGroup>
@@ -46,21 +43,10 @@ MainWindow::MainWindow(QWidget *parent)
     menuBar()->addMenu(tr("&File"));  // filled by FileController (below)
 
     buildViewMenu();
-    new ViewController(this, ViewController::findViewMenu(this), m_document, m_viewport);  // four-up, A/B, probe dock, fps
     new EditorPanels(this);  // Lights/Objects/Scene docks, Edit menu, layout in QSettings
     m_fileController = new FileController(this);  // File menu, presets dock, models, export, recovery
 
-    // Accuracy dock (ui/accuracypanel.h): hidden until asked for, since it renders references.
-    auto *accuracyDock = new QDockWidget(tr("Accuracy"), this);
-    accuracyDock->setObjectName(QStringLiteral("accuracyDock"));
-    accuracyDock->setWidget(new AccuracyPanel(m_document, m_viewport, accuracyDock));
-    addDockWidget(Qt::RightDockWidgetArea, accuracyDock);
-    accuracyDock->hide();
-    if (QMenu *viewMenu = menuBar()->findChild<QMenu *>(QStringLiteral("viewMenu")))
-        viewMenu->addAction(accuracyDock->toggleViewAction());
-
     statusBar()->addWidget(m_frameLabel);
-    statusBar()->addWidget(new StabilityIndicator(m_document, this));  // numerics.md: values past their stable range
     statusBar()->addPermanentWidget(m_rendererLabel);
     connect(m_viewport, &Viewport::frameRendered, this,
             [this](double ms) {
@@ -79,7 +65,6 @@ MainWindow::MainWindow(QWidget *parent)
 void MainWindow::buildViewMenu()
 {
     QMenu *view = menuBar()->addMenu(tr("&View"));
-    view->setObjectName(QStringLiteral("viewMenu"));
     // Term views are a view setting (not saved); interpolation and reflection are scene data.
     auto *terms = new QActionGroup(this);
     const std::pair<QString, core::TermView> termItems[] = {
