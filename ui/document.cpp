@@ -210,7 +210,7 @@ void Document::clampSelection()
     const int lights = int(m_scene.lights.size());
     if (m_selectedObject >= objects || (m_selectedObject < 0 && objects > 0))
         setSelectedObject(objects - 1);
-    if (m_selectedLight >= lights)
+    if (m_selectedLight >= lights || (m_selectedLight < 0 && lights > 0))
         setSelectedLight(lights - 1);
 }
 

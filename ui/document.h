@@ -16,7 +16,8 @@
 //   most kMergeWindowMs ago (keyboard steps, typing into a spin box). A merge that returns
 //   to the state before the step removes the step.
 // - Selection (selectedObject/selectedLight) is view state: not undoable, own signals; it is
-//   kept in range after every change (undo of an add, remove, reset).
+//   kept in range after every change (undo of an add, remove, reset): one is selected whenever
+//   the scene has any (undoing the removal of the last light selects the restored one).
 // - setScene (File→Open) starts a new history (clears the stack); resetToDefaults is undoable.
 #include "core/model/mesh.h"
 #include "core/model/scene.h"
