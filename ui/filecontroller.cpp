@@ -80,6 +80,12 @@ FileController::FileController(MainWindow *window)
     dock->setObjectName(QStringLiteral("presetDock"));
     dock->setWidget(m_presets);
     window->addDockWidget(Qt::RightDockWidgetArea, dock);
+    // A tab beside the Material dock: stacked, it would make the window taller than the
+    // viewport's 800x600 size hint asks for.
+    if (auto *material = window->findChild<QDockWidget *>(QStringLiteral("materialDock"))) {
+        window->tabifyDockWidget(material, dock);
+        material->raise();
+    }
 
     buildMenus();
     window->setAcceptDrops(true);
