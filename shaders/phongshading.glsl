@@ -4,6 +4,16 @@
 // (core::glslDefines): NUM_*_LIGHTS size the light arrays and loops; HAS_* and REFLECT_*,
 // TERM_*, ENCODE_SRGB switch features. Lights are summed per type (ambient, point, directional,
 // spot) instead of in file order; addition commutes, so only rounding can differ.
+//
+// Two ways to compile it:
+// - a specialised variant (the scene's own key): code for an absent feature is removed by the
+//   preprocessor and the loops run exactly NUM_*_LIGHTS times;
+// - UBER (ui::GlRenderer, when RenderOptions::forcedKey is a core::uberKey): the arrays are
+//   sized by the key's maxima, the loops stop at the runtime counts num*Lights, and each
+//   feature is switched by a runtime bool (useAttenuation, useSpotCone, useSpotExponent,
+//   useSpecular). One such program draws any scene up to its maxima: the fair comparison.
+// llvmpipe (the renderer of the build machines) runs both sides of a branch under a mask, so
+// what makes a variant cheap is the code it does not contain, not the branches it skips.
 
 #ifndef NUM_AMBIENT_LIGHTS
 #define NUM_AMBIENT_LIGHTS 0
@@ -46,6 +56,18 @@ uniform float spotConeChord2[NUM_SPOT_LIGHTS];  // see spotFactor
 uniform int spotConeWide[NUM_SPOT_LIGHTS];       // cutoff > 90°
 uniform float spotExponent[NUM_SPOT_LIGHTS];
 uniform int spotIsCone[NUM_SPOT_LIGHTS];         // 0 for a 180° spot (a point light)
+#endif
+
+#ifdef UBER
+// The scene's own counts and features, at run time (≤ the maxima NUM_*_LIGHTS).
+uniform int numAmbientLights;
+uniform int numPointLights;
+uniform int numDirectionalLights;
+uniform int numSpotLights;
+uniform bool useAttenuation;
+uniform bool useSpotCone;
+uniform bool useSpotExponent;
+uniform bool useSpecular;
 #endif
 
 struct Terms
@@ -110,14 +132,15 @@ float powCosine(float c, float a)
 }
 
 // normalize(v), or 0 for a zero or non-finite v; scaled by the largest component first so
-// that dot(v, v) cannot overflow or underflow.
+// that dot(v, v) cannot overflow or underflow. Written without branches (one reciprocal, one
+// inversesqrt, a select): the same result as the C++'s guard, in fewer operations.
 vec3 safeNormalize(vec3 v)
 {
     float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
-    if (!(m > 0.0) || !isFiniteFloat(m))
-        return vec3(0.0);
-    v /= m;
-    return v / sqrt(dot(v, v));
+    vec3 u = v * (1.0 / m);
+    vec3 r = u * inversesqrt(dot(u, u));
+    // m > 0 and finite; NaN fails both comparisons.
+    return (m > 0.0 && m <= 3.40282347e38) ? r : vec3(0.0);
 }
 
 // |v| without overflow of the squares.
@@ -165,18 +188,24 @@ float spotFactor(bool isCone, vec3 s, bool coneWide, float coneChord2, float exp
 }
 
 // The non-ambient part of shadeLight():
-//   f_att · f_spot · ( kd ⊙ I · max(n·l, 0) + [n·l > 0] · ks ⊙ I · max(r·v, 0)^alpha )
+//   scale · ( kd ⊙ I · max(n·l, 0) + [n·l > 0] · ks ⊙ I · max(r·v, 0)^alpha ),  scale = f_att · f_spot
 // r = 2(n·l)n − l (Phong) or max(n·h, 0)^alpha with h = normalize(l + v) (Blinn-Phong); the
-// power is taken of 1 − cos as a chord (powCosine). v = 0 (eye at p): no specular.
-void shadeDirectLight(inout Terms t, vec3 I, vec3 l, float fatt, float fspot, vec3 n, vec3 v)
+// power is taken of 1 − cos as a chord (powCosine). hasV false (eye at p): no specular.
+// The C++ also returns early when f_spot = 0; here scale = 0 then, and 0 · (finite) adds 0.
+// A specialised variant passes scale as the literal 1.0 when it has no attenuation and no
+// cone, so the multiplication folds away.
+void shadeDirectLight(inout Terms t, vec3 I, vec3 l, float scale, vec3 n, vec3 v, bool hasV)
 {
     float nl = dot(n, l);
-    if (!(nl > 0.0) || fspot == 0.0)
-        return;  // light behind the surface or outside the cone: no diffuse, no specular
-    float scale = fatt * fspot;
+    if (!(nl > 0.0))
+        return;  // light behind the surface: no diffuse, no specular
     t.diffuse += scale * (kd * I * nl);
 #ifdef HAS_SPECULAR
-    if (v == vec3(0.0))
+#ifdef UBER
+    if (!useSpecular)
+        return;
+#endif
+    if (!hasV)
         return;
 #ifdef REFLECT_BLINN_PHONG
     vec3 h = safeNormalize(l + v);
@@ -200,48 +229,79 @@ Terms shade(vec3 p, vec3 n, vec3 v)
 {
     v = safeNormalize(v);
     n = faceForward(safeNormalize(n), v);
+    bool hasV = v != vec3(0.0);
     Terms t = Terms(vec3(0.0), vec3(0.0), vec3(0.0));
 #if NUM_AMBIENT_LIGHTS > 0
-    for (int i = 0; i < NUM_AMBIENT_LIGHTS; ++i)
+    for (int i = 0; i < NUM_AMBIENT_LIGHTS; ++i) {
+#ifdef UBER
+        if (i >= numAmbientLights)
+            break;
+#endif
         t.ambient += ka * ambientI[i];
+    }
 #endif
 #if NUM_POINT_LIGHTS > 0
     for (int i = 0; i < NUM_POINT_LIGHTS; ++i) {
+#ifdef UBER
+        if (i >= numPointLights)
+            break;
+#endif
         vec3 toLight = pointPosition[i] - p;
         vec3 l = safeNormalize(toLight);
 #ifdef HAS_ATTENUATION
         float fatt = attenuationFactor(pointAttenuation[i], safeLength(toLight));
-#else
-        float fatt = 1.0;
+#ifdef UBER
+        fatt = useAttenuation ? fatt : 1.0;
 #endif
-        shadeDirectLight(t, pointI[i], l, fatt, 1.0, n, v);
+        shadeDirectLight(t, pointI[i], l, fatt, n, v, hasV);
+#else
+        shadeDirectLight(t, pointI[i], l, 1.0, n, v, hasV);
+#endif
     }
 #endif
 #if NUM_DIRECTIONAL_LIGHTS > 0
-    for (int i = 0; i < NUM_DIRECTIONAL_LIGHTS; ++i)
-        shadeDirectLight(t, directionalI[i], -directionalS[i], 1.0, 1.0, n, v);
+    for (int i = 0; i < NUM_DIRECTIONAL_LIGHTS; ++i) {
+#ifdef UBER
+        if (i >= numDirectionalLights)
+            break;
+#endif
+        // No distance, no attenuation: s is already unit, l = −s.
+        shadeDirectLight(t, directionalI[i], -directionalS[i], 1.0, n, v, hasV);
+    }
 #endif
 #if NUM_SPOT_LIGHTS > 0
     for (int i = 0; i < NUM_SPOT_LIGHTS; ++i) {
+#ifdef UBER
+        if (i >= numSpotLights)
+            break;
+#endif
         vec3 toLight = spotPosition[i] - p;
         vec3 l = safeNormalize(toLight);
+        float scale = 1.0;
 #ifdef HAS_ATTENUATION
         float fatt = attenuationFactor(spotAttenuation[i], safeLength(toLight));
-#else
-        float fatt = 1.0;
+#ifdef UBER
+        fatt = useAttenuation ? fatt : 1.0;
+#endif
+        scale = fatt;
 #endif
 #ifdef HAS_SPOT_CONE
 #ifdef HAS_SPOT_EXPONENT
         float exponent = spotExponent[i];
+#ifdef UBER
+        exponent = useSpotExponent ? exponent : 0.0;
+#endif
 #else
         float exponent = 0.0;
 #endif
         float fspot = spotFactor(spotIsCone[i] != 0, spotS[i], spotConeWide[i] != 0, spotConeChord2[i],
                                  exponent, l);
-#else
-        float fspot = 1.0;
+#ifdef UBER
+        fspot = useSpotCone ? fspot : 1.0;
 #endif
-        shadeDirectLight(t, spotI[i], l, fatt, fspot, n, v);
+        scale *= fspot;
+#endif
+        shadeDirectLight(t, spotI[i], l, scale, n, v, hasV);
     }
 #endif
     return t;
