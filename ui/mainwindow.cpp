@@ -7,6 +7,7 @@
 #include "ui/filecontroller.h"
 #include "ui/materialpanel.h"
 #include "ui/objectmeshes.h"
+#include "ui/stabilityindicator.h"
 #include "ui/viewport.h"
 
 #include <QActionGroup>
@@ -47,6 +48,7 @@ MainWindow::MainWindow(QWidget *parent)
     m_fileController = new FileController(this);  // File menu, presets dock, models, export, recovery
 
     statusBar()->addWidget(m_frameLabel);
+    statusBar()->addWidget(new StabilityIndicator(m_document, this));  // numerics.md: values past their stable range
     statusBar()->addPermanentWidget(m_rendererLabel);
     connect(m_viewport, &Viewport::frameRendered, this,
             [this](double ms) {
