@@ -1,0 +1,45 @@
+#pragma once
+// The viewport's modes in the window: View-menu entries for the four-up and A/B compare
+// layouts, the compare material (the built-in library), the probe tool and clearing the
+// probe, and the "Probe" dock. Built by MainWindow after its View menu; owns nothing but
+// its actions (children of the window). The Probe dock appears at the first probe.
+#include <QObject>
+
+class QAction;
+class QDockWidget;
+class QMainWindow;
+class QMenu;
+
+namespace ui {
+
+class Document;
+class ProbePanel;
+class Viewport;
+
+class ViewController : public QObject
+{
+    Q_OBJECT
+public:
+    /// Adds its entries to `viewMenu` and the Probe dock to `window`.
+    ViewController(QMainWindow *window, QMenu *viewMenu, Document *document, Viewport *viewport);
+
+    QAction *fourUpAction() const { return m_fourUp; }
+    QAction *compareAction() const { return m_compare; }
+    QAction *probeToolAction() const { return m_probeTool; }
+    /// The Probe dock's panel; null until the first probe (or View → Show Probe Dock).
+    ProbePanel *probePanel() const { return m_probePanel; }
+
+    /// The View menu of a window: the menu-bar menu named "viewMenu", else the one titled
+    /// "&View"; null if none.
+    static QMenu *findViewMenu(QMainWindow *window);
+
+private:
+    Viewport *m_viewport;
+    QAction *m_fourUp;
+    QAction *m_compare;
+    QAction *m_probeTool;
+    ProbePanel *m_probePanel = nullptr;
+    QDockWidget *m_probeDock = nullptr;
+};
+
+} // namespace ui
