@@ -8,6 +8,7 @@
 #include "ui/materialpanel.h"
 #include "ui/objectmeshes.h"
 #include "ui/stabilityindicator.h"
+#include "ui/viewcontroller.h"
 #include "ui/viewport.h"
 
 #include <QActionGroup>
@@ -44,6 +45,7 @@ MainWindow::MainWindow(QWidget *parent)
     menuBar()->addMenu(tr("&File"));  // filled by FileController (below)
 
     buildViewMenu();
+    new ViewController(this, ViewController::findViewMenu(this), m_document, m_viewport);  // four-up, A/B, probe dock, fps
     new EditorPanels(this);  // Lights/Objects/Scene docks, Edit menu, layout in QSettings
     m_fileController = new FileController(this);  // File menu, presets dock, models, export, recovery
 
