@@ -7,6 +7,9 @@ add_library(phong_ui STATIC ${PHONG_UI_SOURCES})
 set_target_properties(phong_ui PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(phong_ui PUBLIC Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
                                       phong_core phong_io phong_cpu)
+# QtCharts for the Accuracy panel's trade-off chart (Debian qt6-charts-dev).
+find_package(Qt6 REQUIRED COMPONENTS Charts)
+target_link_libraries(phong_ui PUBLIC Qt6::Charts)
 
 # The GLSL is compiled in as Qt resources (":/shaders/phong.vert"), so the binaries need no
 # shader files at run time. For a static library, Qt links the resource object into every

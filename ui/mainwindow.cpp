@@ -1,6 +1,7 @@
 #include "ui/mainwindow.h"
 
 #include "core/io/sceneio.h"
+#include "ui/accuracypanel.h"
 #include "ui/document.h"
 #include "ui/editorpanels.h"
 #include "ui/exportdialog.h"
@@ -49,6 +50,15 @@ MainWindow::MainWindow(QWidget *parent)
     new EditorPanels(this);  // Lights/Objects/Scene docks, Edit menu, layout in QSettings
     m_fileController = new FileController(this);  // File menu, presets dock, models, export, recovery
 
+    // Accuracy dock (ui/accuracypanel.h): hidden until asked for, since it renders references.
+    auto *accuracyDock = new QDockWidget(tr("Accuracy"), this);
+    accuracyDock->setObjectName(QStringLiteral("accuracyDock"));
+    accuracyDock->setWidget(new AccuracyPanel(m_document, m_viewport, accuracyDock));
+    addDockWidget(Qt::RightDockWidgetArea, accuracyDock);
+    accuracyDock->hide();
+    if (QMenu *viewMenu = menuBar()->findChild<QMenu *>(QStringLiteral("viewMenu")))
+        viewMenu->addAction(accuracyDock->toggleViewAction());
+
     statusBar()->addWidget(m_frameLabel);
     statusBar()->addWidget(new StabilityIndicator(m_document, this));  // numerics.md: values past their stable range
     statusBar()->addPermanentWidget(m_rendererLabel);
@@ -69,6 +79,7 @@ MainWindow::MainWindow(QWidget *parent)
 void MainWindow::buildViewMenu()
 {
     QMenu *view = menuBar()->addMenu(tr("&View"));
+    view->setObjectName(QStringLiteral("viewMenu"));
     // Term views are a view setting (not saved); interpolation and reflection are scene data.
     auto *terms = new QActionGroup(this);
     const std::pair<QString, core::TermView> termItems[] = {
