@@ -731,6 +731,10 @@ int main(int argc, char **argv)
     QStandardPaths::setTestModeEnabled(true);  // presets, recovery and settings in a test location
     QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
     QApplication app(argc, argv);
-    QCoreApplication::setApplicationName(QStringLiteral("phong-files-test"));
-    return RUN_ALL_TESTS();
+    // One name per process: ctest may run these tests in parallel, each in its own process,
+    // and they must not share presets, recovery file or settings.
+    QCoreApplication::setApplicationName(QStringLiteral("phong-files-test-%1").arg(QCoreApplication::applicationPid()));
+    const int status = RUN_ALL_TESTS();
+    QFile::remove(QSettings().fileName());
+    return status;
 }
