@@ -5,6 +5,7 @@
 
 #include "ui/glrenderer.h"
 #include "ui/objectmeshes.h"
+#include "ui/qtenvironment.h"
 #include "ui/viewport.h"
 
 #include <QGuiApplication>
@@ -34,6 +35,7 @@ bool ensureApplication(std::string *why)
             *why = "no display (DISPLAY is not set)";
         return false;
     }
+    ui::prepareQtEnvironment();
     QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
     // Created once and left alive for the process: QGuiApplication must outlive every Qt
     // object, and destroying it from a module's static destructor at exit is not safe.
