@@ -20,7 +20,8 @@ if(PHONG_BUILD_UI)
   add_executable(phong-bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/main.cpp
                              ${CMAKE_CURRENT_SOURCE_DIR}/bench/tradeoffplot.cpp
                              ${CMAKE_CURRENT_SOURCE_DIR}/bench/frame.cpp
-                             ${CMAKE_CURRENT_SOURCE_DIR}/bench/glbench.cpp)
+                             ${CMAKE_CURRENT_SOURCE_DIR}/bench/glbench.cpp
+                             ${CMAKE_CURRENT_SOURCE_DIR}/bench/numericsbench.cpp)
   target_link_libraries(phong-bench PRIVATE phong_core phong_io phong_cpu Qt6::Gui phong_ui)
   target_compile_definitions(phong-bench PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
 endif()

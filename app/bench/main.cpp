@@ -9,6 +9,7 @@
 // GL_TIME_ELAPSED queries and median wall clock to the end of glFinish), compares it with the
 // exact references and writes DIR/tradeoff.csv, DIR/tradeoff.json, DIR/tradeoff.png.
 #include "app/bench/frame.h"
+#include "app/bench/numericsbench.h"
 #include "app/bench/glbench.h"
 #include "app/bench/tradeoffplot.h"
 #include "core/cpu/cpurenderer.h"
@@ -444,6 +445,8 @@ int main(int argc, char **argv)
         return usageError("no command given");
     if (args[0] == "frame")
         return runFrameBench(argc, argv);  // app/bench/frame.h; parses its own options
+    if (args[0] == "numerics")
+        return bench::runNumericsBench(argc, argv);  // app/bench/numericsbench.h
     if (std::find(args.begin(), args.end(), "--help") != args.end() || args[0] == "-h") {
         printHelp();
         return kExitOk;

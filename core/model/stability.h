@@ -11,18 +11,21 @@
 
 namespace core {
 
-/// Shininess α above which the GLSL highlight first deviates by more than 1/255 from double
-/// (phong-bench numerics, sweep "alpha"; the C++ float limit is 5.6e9).
-inline constexpr double kStableShininessMax = 1e8;
-/// Spot exponent above which the GLSL lobe first deviates by more than 1/255 (sweep "exponent").
-inline constexpr double kStableSpotExponentMax = 1e8;
-/// A spot cutoff in (0°, this) is a cone float cannot resolve to 1 % (sweep "cutoff": the
-/// first deviation past 1/255 at 1e-6° in both C++ float and GLSL, 1e-4° still agrees).
+/// Shininess α up to which the GLSL highlight was measured within 1/255 of double
+/// (`phong-bench numerics`, sweep "alpha": 3.4e-3 at 1e10, 5.0e-3 at 1.8e10; the C++ float
+/// sweep first passes 1/255 at 5.6e9).
+inline constexpr double kStableShininessMax = 1e10;
+/// Spot exponent up to which the GLSL lobe was measured within 1/255 (sweep "exponent": never
+/// passed up to its end, 1e12, 3.5e-3 there; the C++ float sweep passes 1/255 at 1.8e10).
+inline constexpr double kStableSpotExponentMax = 1e12;
+/// A spot cutoff in (0°, this) is a cone the GLSL cannot resolve to 1 % (sweep "cutoff":
+/// 1.2e-7 at 3.16e-5°, the cone lost at 1.78e-5°; the C++ float sweep loses it at 1e-4°).
 /// 0° itself is exact (only the axis is lit).
-inline constexpr double kStableCutoffMinDeg = 1e-4;
-/// 180° − cutoff in (0°, this): the dark cone behind the spot is too narrow for float
-/// (sweep "cutoff_180_minus"); 180° itself is exact (a point light).
-inline constexpr double kStableCutoffBehindMinDeg = 1e-4;
+inline constexpr double kStableCutoffMinDeg = 3.16e-5;
+/// 180° − cutoff in (0°, this): the dark cone behind the spot is too narrow for the GLSL
+/// (sweep "cutoff_180_minus": fine at 3.16e-5°, lost at 1.78e-5°; C++ float at 1e-4°);
+/// 180° itself is exact (a point light).
+inline constexpr double kStableCutoffBehindMinDeg = 3.16e-5;
 /// Intensity channels above float's largest value (3.4e38) are +inf in float: the first
 /// deviation of sweep "intensity" (1e39).
 inline constexpr double kStableIntensityMax = 3.4028234663852886e38;
