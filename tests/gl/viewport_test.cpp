@@ -7,10 +7,12 @@
 #include "ui/document.h"
 #include "ui/gizmos.h"
 #include "ui/glrenderer.h"
+#include "ui/mainwindow.h"
 #include "ui/probe.h"
 #include "ui/probepanel.h"
 #include "ui/viewport.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QDeadlineTimer>
 #include <QElapsedTimer>
@@ -452,6 +454,31 @@ TEST(ViewportShown, shownFrameHasTheGizmoAndTheExportOfTheSameViewDoesNot)
         }
     EXPECT_GT(gizmoPixels, 3);
     EXPECT_EQ(exportedNonBackground, 0);
+}
+
+TEST(ViewportShown, viewMenuSwitchesBetweenSingleFourUpAndCompareExclusively)
+{
+    ui::MainWindow window;
+    QAction *fourUp = nullptr, *compare = nullptr, *probeTool = nullptr;
+    for (QAction *a : window.findChildren<QAction *>()) {
+        if (a->text().startsWith(QStringLiteral("&Four-Up")))
+            fourUp = a;
+        else if (a->text().startsWith(QStringLiteral("A/B &Compare")))
+            compare = a;
+        else if (a->text().startsWith(QStringLiteral("&Probe Tool")))
+            probeTool = a;
+    }
+    ASSERT_TRUE(fourUp && compare && probeTool);
+    ui::Viewport *viewport = window.viewport();
+    fourUp->trigger();
+    EXPECT_EQ(viewport->viewLayout(), ui::ViewLayout::FourUp);
+    compare->trigger();
+    EXPECT_EQ(viewport->viewLayout(), ui::ViewLayout::Compare);
+    EXPECT_FALSE(fourUp->isChecked());
+    compare->trigger();
+    EXPECT_EQ(viewport->viewLayout(), ui::ViewLayout::Single);
+    probeTool->trigger();
+    EXPECT_TRUE(viewport->probeTool());
 }
 
 } // namespace
