@@ -23,6 +23,15 @@ foreach(src IN LISTS CORE_TESTS)
 endforeach()
 
 if(PHONG_BUILD_UI)
+  # GL tests open real editor windows, which read and write QSettings, presets and recovery
+  # files. They get a home of their own inside the build tree, emptied before each ctest run,
+  # so neither the user's settings nor an earlier run can change what a test sees.
+  set(PHONG_TEST_HOME ${CMAKE_CURRENT_BINARY_DIR}/test-home)
+  add_test(NAME clean-test-home COMMAND ${CMAKE_COMMAND} -E rm -rf ${PHONG_TEST_HOME})
+  set_tests_properties(clean-test-home PROPERTIES FIXTURES_SETUP test-home LABELS gl)
+  # HOME moves QSettings (~/.config), AppDataLocation (~/.local/share) and caches at once.
+  # Qt's default platform with a DISPLAY is xcb, the one that has GL here.
+  set(PHONG_GL_TEST_ENV "HOME=${PHONG_TEST_HOME}")
   file(GLOB GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*_test.cpp)
   foreach(src IN LISTS GL_TESTS)
     get_filename_component(name ${src} NAME_WE)
@@ -30,7 +39,8 @@ if(PHONG_BUILD_UI)
     target_link_libraries(${name} PRIVATE phong_ui Qt6::Test GTest::gtest)
     target_compile_definitions(${name} PRIVATE ${PHONG_TEST_DEFS})
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                         PROPERTIES LABELS gl ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+                         PROPERTIES LABELS gl ENVIRONMENT ${PHONG_GL_TEST_ENV}
+                                    FIXTURES_REQUIRED test-home)
   endforeach()
 endif()
 
