@@ -15,7 +15,7 @@ PACKAGES := g++ cmake ninja-build pkg-config \
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-charts-dev \
   libglm-dev libassimp-dev assimp-utils nlohmann-json3-dev libstb-dev \
   libembree-dev libtbb-dev googletest libgtest-dev librapidcheck-dev \
-  xvfb xauth libgl1-mesa-dri mesa-utils fonts-dejavu-core glmark2-data glmark2-x11 hyperfine
+  xvfb xauth libgl1-mesa-dri mesa-utils fonts-dejavu-core glmark2-data glmark2-x11 hyperfine time
 
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 

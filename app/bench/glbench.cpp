@@ -1,6 +1,7 @@
 #include "app/bench/glbench.h"
 
 #include "ui/viewport.h"
+#include "ui/qtenvironment.h"
 
 #include <QOpenGLVersionFunctionsFactory>
 
@@ -18,6 +19,7 @@ bool makeGlApplication(std::unique_ptr<QGuiApplication> &app, int &argc, char **
         return false;
     }
     QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
+    ui::prepareQtEnvironment();
     app = std::make_unique<QGuiApplication>(argc, argv);
     return true;
 }

@@ -17,6 +17,7 @@
 #include "core/model/tradeoff.h"
 #if __has_include("core/io/modelimport.h")
 #include "core/io/modelimport.h"
+#include "ui/qtenvironment.h"
 #define PHONG_HAVE_MODEL_IMPORT 1
 #endif
 
@@ -323,6 +324,7 @@ int runTradeoffCommand(const Options &opt, int argc, char **argv)
         if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY")
             && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
             qputenv("QT_QPA_PLATFORM", "offscreen");
+        ui::prepareQtEnvironment();
         app = std::make_unique<QGuiApplication>(argc, argv);
     }
 

@@ -8,6 +8,7 @@
 #include "ui/mainwindow.h"
 #include "ui/objectmeshes.h"
 #include "ui/viewport.h"
+#include "ui/qtenvironment.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -160,6 +161,7 @@ int main(int argc, char **argv)
     if (!displayAvailable())
         return fail(kExitNoContext, QStringLiteral("no OpenGL 3.3 context: no display (DISPLAY is not set)"));
     QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
+    ui::prepareQtEnvironment();
     QApplication app(argc, argv);
     QString why;
     if (!canMakeGlContext(why))
