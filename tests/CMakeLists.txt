@@ -32,11 +32,14 @@ if(PHONG_BUILD_UI)
   # HOME moves QSettings (~/.config), AppDataLocation (~/.local/share) and caches at once.
   # Qt's default platform with a DISPLAY is xcb, the one that has GL here.
   set(PHONG_GL_TEST_ENV "HOME=${PHONG_TEST_HOME}")
+  # Set-up every GL test shares (main with the Qt application, offscreen context, fixture).
+  add_library(phong_gltest_support STATIC gl/support/gltestsupport.cpp)
+  target_link_libraries(phong_gltest_support PUBLIC phong_ui GTest::gtest)
   file(GLOB GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*_test.cpp)
   foreach(src IN LISTS GL_TESTS)
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE phong_ui Qt6::Test GTest::gtest)
+    target_link_libraries(${name} PRIVATE phong_gltest_support phong_ui Qt6::Test GTest::gtest)
     target_compile_definitions(${name} PRIVATE ${PHONG_TEST_DEFS})
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                          PROPERTIES LABELS gl ENVIRONMENT ${PHONG_GL_TEST_ENV}

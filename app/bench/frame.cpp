@@ -5,6 +5,7 @@
 
 #include "app/bench/glbench.h"
 
+#include "core/io/cliargs.h"
 #include "core/io/sceneio.h"
 #include "core/model/variantkey.h"
 #include "ui/glrenderer.h"
@@ -25,10 +26,7 @@
 
 namespace {
 
-constexpr int kExitOk = 0;
 constexpr int kExitRenderFailed = 1;
-constexpr int kExitBadInput = 2;
-constexpr int kExitNoContext = 3;
 constexpr int kMaxSide = 8192;
 constexpr int kMaxFrames = 100000;
 constexpr int kMaxLightsPerType = 64;
@@ -74,24 +72,12 @@ void printFrameHelp()
 
 int frameUsageError(const std::string &problem)
 {
-    std::cerr << "phong-bench frame: " << problem << " (" << kFrameUsage << ")\n";
-    return kExitBadInput;
+    core::printCliUsageError(std::cerr, "phong-bench frame", problem, kFrameUsage);
+    return core::kExitBadInput;
 }
 
-std::optional<long long> parseWhole(const std::string &s, long long lo, long long hi)
-{
-    if (s.empty() || s.size() > 12)
-        return std::nullopt;
-    long long v = 0;
-    for (char c : s) {
-        if (c < '0' || c > '9')
-            return std::nullopt;
-        v = v * 10 + (c - '0');
-    }
-    if (v < lo || v > hi)
-        return std::nullopt;
-    return v;
-}
+/// Whole-number options take up to 12 digits (leading zeros included).
+constexpr int kMaxDigits = 12;
 
 std::optional<double> parseFinite(const std::string &s)
 {
@@ -113,33 +99,31 @@ std::optional<std::string> parseFrameArgs(const std::vector<std::string> &args, 
                                 || a == "--turn" || a == "--target";
         std::string value;
         if (takesValue) {
-            if (k + 1 >= args.size())
-                return "option " + a + " needs a value";
-            value = args[++k];
+            const auto next = core::takeCliValue(args, k);
+            if (!next)
+                return core::cliMissingValueMessage(a);
+            value = *next;
         }
         if (a == "--size") {
-            const size_t x = value.find_first_of("xX");
-            const auto w = x == std::string::npos ? std::nullopt : parseWhole(value.substr(0, x), 1, kMaxSide);
-            const auto h = x == std::string::npos ? std::nullopt : parseWhole(value.substr(x + 1), 1, kMaxSide);
-            if (!w || !h)
-                return "bad --size '" + value + "': expected WxH, 1 to " + std::to_string(kMaxSide)
-                       + " pixels a side";
-            opt.width = int(*w);
-            opt.height = int(*h);
+            const auto size = core::parseCliSize(value, kMaxSide, kMaxDigits);
+            if (!size)
+                return core::cliBadSizeMessage(value, kMaxSide);
+            opt.width = size->width;
+            opt.height = size->height;
         } else if (a == "--frames") {
-            const auto n = parseWhole(value, 1, kMaxFrames);
+            const auto n = core::parseCliInteger(value, 1, kMaxFrames, kMaxDigits);
             if (!n)
-                return "bad --frames '" + value + "': expected 1 to " + std::to_string(kMaxFrames);
+                return core::cliBadRangeMessage(a, value, 1, kMaxFrames);
             opt.frames = int(*n);
         } else if (a == "--warmup") {
-            const auto n = parseWhole(value, 0, kMaxFrames);
+            const auto n = core::parseCliInteger(value, 0, kMaxFrames, kMaxDigits);
             if (!n)
-                return "bad --warmup '" + value + "': expected 0 to " + std::to_string(kMaxFrames);
+                return core::cliBadRangeMessage(a, value, 0, kMaxFrames);
             opt.warmup = int(*n);
         } else if (a == "--uber-lights") {
-            const auto n = parseWhole(value, 1, kMaxLightsPerType);
+            const auto n = core::parseCliInteger(value, 1, kMaxLightsPerType, kMaxDigits);
             if (!n)
-                return "bad --uber-lights '" + value + "': expected 1 to " + std::to_string(kMaxLightsPerType);
+                return core::cliBadRangeMessage(a, value, 1, kMaxLightsPerType);
             opt.uberLights = int(*n);
         } else if (a == "--turn") {
             const auto d = parseFinite(value);
@@ -214,7 +198,7 @@ int runFrameBench(int argc, char **argv)
     if (std::find(args.begin(), args.end(), "--help") != args.end()
         || std::find(args.begin(), args.end(), "-h") != args.end()) {
         printFrameHelp();
-        return kExitOk;
+        return core::kExitOk;
     }
     FrameOptions opt;
     if (const auto problem = parseFrameArgs(args, opt))
@@ -223,30 +207,30 @@ int runFrameBench(int argc, char **argv)
     auto sceneRead = core::readSceneFile(opt.scenePath);
     if (!sceneRead) {
         std::cerr << "phong-bench frame: " << sceneRead.error().message() << "\n";
-        return kExitBadInput;
+        return core::kExitBadInput;
     }
     const core::Scene scene = std::move(sceneRead).value();
     const std::string sceneDir = std::filesystem::path(opt.scenePath).parent_path().string();
     auto meshes = ui::loadObjectMeshes(scene, sceneDir);
     if (!meshes) {
         std::cerr << "phong-bench frame: " << meshes.error().message() << "\n";
-        return kExitBadInput;
+        return core::kExitBadInput;
     }
 
     std::unique_ptr<QGuiApplication> app;
     std::string why;
     if (!bench::makeGlApplication(app, argc, argv, why)) {
         std::cerr << "phong-bench frame: " << why << "\n";
-        return kExitNoContext;
+        return core::kExitNoContext;
     }
     bench::OffscreenGl offscreen;
     if (!offscreen.create(why)) {
         std::cerr << "phong-bench frame: " << why << "\n";
-        return kExitNoContext;
+        return core::kExitNoContext;
     }
     ui::GlRenderer &renderer = offscreen.renderer();
 
-    int status = kExitOk;
+    int status = core::kExitOk;
     {
         // The frame target: RGBA8 (the format of a window and of glmark2's --off-screen FBO)
         // or RGBA32F (the editor's export), with a depth attachment, one sample.
@@ -273,7 +257,7 @@ int runFrameBench(int argc, char **argv)
         wallMs.reserve(size_t(opt.frames));
         core::Scene frameScene = scene;
         const int total = opt.warmup + opt.frames;
-        for (int i = 0; status == kExitOk && i < total; ++i) {
+        for (int i = 0; status == core::kExitOk && i < total; ++i) {
             const bool timed = i >= opt.warmup;
             if (opt.turnDeg != 0.0 && timed) {
                 // The scene is edited outside the timed interval: only drawing is measured.
@@ -299,7 +283,7 @@ int runFrameBench(int argc, char **argv)
         }
         fbo.release();
 
-        if (status == kExitOk) {
+        if (status == core::kExitOk) {
             std::cerr << "phong-bench frame: " << renderer.rendererName().toStdString() << ", " << opt.width << "x"
                       << opt.height << (opt.floatTarget ? " rgba32f" : " rgba8") << ", first frame (compile) "
                       << formatMs(firstFrameMs.empty() ? std::nan("") : firstFrameMs.front()) << " ms\n";

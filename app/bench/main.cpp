@@ -13,6 +13,7 @@
 #include "app/bench/glbench.h"
 #include "app/bench/tradeoffplot.h"
 #include "core/cpu/cpurenderer.h"
+#include "core/io/cliargs.h"
 #include "core/io/sceneio.h"
 #include "core/model/tradeoff.h"
 #if __has_include("core/io/modelimport.h")
@@ -39,16 +40,9 @@
 #include <string>
 #include <vector>
 
-#ifndef PHONG_VERSION
-#define PHONG_VERSION "0.0.0"
-#endif
-
 namespace {
 
-constexpr int kExitOk = 0;
 constexpr int kExitWriteFailed = 1;
-constexpr int kExitBadInput = 2;
-constexpr int kExitNoContext = 3;
 constexpr int kMaxSide = 8192;
 constexpr int kMaxRuns = 100;
 constexpr int kMaxFrames = 100000;
@@ -97,33 +91,15 @@ void printHelp()
 
 int usageError(const std::string &problem)
 {
-    std::cerr << "phong-bench: " << problem << " (" << kUsage << ")\n";
-    return kExitBadInput;
+    core::printCliUsageError(std::cerr, "phong-bench", problem, kUsage);
+    return core::kExitBadInput;
 }
 
 int inputError(const std::string &message)
 {
-    std::cerr << "phong-bench: " << message << "\n";
-    return kExitBadInput;
+    core::printCliInputError(std::cerr, "phong-bench", message);
+    return core::kExitBadInput;
 }
-
-std::optional<int> parseInt(const std::string &s, int lo, int hi)
-{
-    if (s.empty() || s.size() > 9 || !std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); }))
-        return std::nullopt;
-    const int v = std::stoi(s);
-    if (v < lo || v > hi)
-        return std::nullopt;
-    return v;
-}
-
-#ifdef PHONG_HAVE_MODEL_IMPORT
-std::string directoryOf(const std::string &path)
-{
-    const size_t slash = path.find_last_of('/');
-    return slash == std::string::npos ? std::string(".") : (slash == 0 ? std::string("/") : path.substr(0, slash));
-}
-#endif
 
 struct Options
 {
@@ -294,7 +270,7 @@ int runTradeoffCommand(const Options &opt, int argc, char **argv)
             continue;
         const std::string where = opt.scenePath + ": objects[" + std::to_string(i) + "].geometry.file: ";
 #ifdef PHONG_HAVE_MODEL_IMPORT
-        const std::string path = !g.file.empty() && g.file[0] == '/' ? g.file : directoryOf(opt.scenePath) + "/" + g.file;
+        const std::string path = !g.file.empty() && g.file[0] == '/' ? g.file : core::cliDirectoryOf(opt.scenePath) + "/" + g.file;
         auto model = core::importModel(path);
         if (!model)
             return inputError(where + model.error().message());
@@ -312,12 +288,12 @@ int runTradeoffCommand(const Options &opt, int argc, char **argv)
         std::string why;
         if (!bench::makeGlApplication(app, argc, argv, why)) {
             std::cerr << "phong-bench: " << why << " (or use --cpu-only)\n";
-            return kExitNoContext;
+            return core::kExitNoContext;
         }
         gl = std::make_unique<bench::OffscreenGl>();
         if (!gl->create(why)) {
             std::cerr << "phong-bench: " << why << " (or use --cpu-only)\n";
-            return kExitNoContext;
+            return core::kExitNoContext;
         }
         gl->renderer().setObjectMeshes(meshes);
     } else {
@@ -435,7 +411,7 @@ int runTradeoffCommand(const Options &opt, int argc, char **argv)
     }
     std::cerr << "phong-bench: sweep of " << configs.size() << " configurations took " << sweepSeconds << " s\n";
     std::cerr << "phong-bench: wrote " << csvPath << ", " << jsonPath << ", " << pngPath << "\n";
-    return kExitOk;
+    return core::kExitOk;
 }
 
 } // namespace
@@ -451,11 +427,11 @@ int main(int argc, char **argv)
         return bench::runNumericsBench(argc, argv);  // app/bench/numericsbench.h
     if (std::find(args.begin(), args.end(), "--help") != args.end() || args[0] == "-h") {
         printHelp();
-        return kExitOk;
+        return core::kExitOk;
     }
     if (std::find(args.begin(), args.end(), "--version") != args.end()) {
         std::cout << "phong-bench " PHONG_VERSION "\n";
-        return kExitOk;
+        return core::kExitOk;
     }
     if (args[0] != "tradeoff")
         return usageError("unknown command '" + args[0] + "'");
@@ -467,33 +443,31 @@ int main(int argc, char **argv)
                                 || a == "--metrics";
         std::string value;
         if (takesValue) {
-            if (k + 1 >= args.size())
-                return usageError("option " + a + " needs a value");
-            value = args[++k];
+            const auto next = core::takeCliValue(args, k);
+            if (!next)
+                return usageError(core::cliMissingValueMessage(a));
+            value = *next;
         }
         if (a == "--out" || a == "-o") {
             if (value.empty())
                 return usageError("empty output folder");
             opt.outDir = value;
         } else if (a == "--size") {
-            const size_t x = value.find_first_of("xX");
-            const auto w = x == std::string::npos ? std::nullopt : parseInt(value.substr(0, x), 1, kMaxSide);
-            const auto h = x == std::string::npos ? std::nullopt : parseInt(value.substr(x + 1), 1, kMaxSide);
-            if (!w || !h)
-                return usageError("bad --size '" + value + "': expected WxH, 1 to " + std::to_string(kMaxSide)
-                                  + " pixels a side");
-            opt.width = *w;
-            opt.height = *h;
+            const auto size = core::parseCliSize(value, kMaxSide);
+            if (!size)
+                return usageError(core::cliBadSizeMessage(value, kMaxSide));
+            opt.width = size->width;
+            opt.height = size->height;
         } else if (a == "--runs") {
-            const auto n = parseInt(value, 1, kMaxRuns);
+            const auto n = core::parseCliInteger(value, 1, kMaxRuns);
             if (!n)
-                return usageError("bad --runs '" + value + "': expected 1 to " + std::to_string(kMaxRuns));
-            opt.runs = *n;
+                return usageError(core::cliBadRangeMessage(a, value, 1, kMaxRuns));
+            opt.runs = int(*n);
         } else if (a == "--frames") {
-            const auto n = parseInt(value, 1, kMaxFrames);
+            const auto n = core::parseCliInteger(value, 1, kMaxFrames);
             if (!n)
-                return usageError("bad --frames '" + value + "': expected 1 to " + std::to_string(kMaxFrames));
-            opt.frames = *n;
+                return usageError(core::cliBadRangeMessage(a, value, 1, kMaxFrames));
+            opt.frames = int(*n);
         } else if (a == "--cpu-only") {
             opt.cpuOnly = true;
         } else if (a == "--metrics") {

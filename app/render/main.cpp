@@ -5,6 +5,7 @@
 // this executable, so `--backend cpu` runs with no display and loads no GL library.
 #include "app/glbackend/glbackend.h"
 #include "core/cpu/cpurenderer.h"
+#include "core/io/cliargs.h"
 #include "core/io/imageio.h"
 #include "core/io/sceneio.h"
 #if __has_include("core/io/modelimport.h")
@@ -25,15 +26,8 @@
 #include <string>
 #include <vector>
 
-#ifndef PHONG_VERSION
-#define PHONG_VERSION "0.0.0"
-#endif
-
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitBadInput = 2;
-constexpr int kExitNoContext = 3;
 constexpr int kMaxSide = 16384;
 constexpr long long kMaxPixels = 8192LL * 8192LL;  // 1 GiB of float RGBA
 constexpr int kMaxSamples = 256;
@@ -62,25 +56,14 @@ void printHelp()
 /// Bad arguments: one line with the problem and the usage.
 int usageError(const std::string &problem)
 {
-    std::cerr << "phong-render: " << problem << " (" << kUsage << ")\n";
-    return kExitBadInput;
+    core::printCliUsageError(std::cerr, "phong-render", problem, kUsage);
+    return core::kExitBadInput;
 }
 
 int inputError(const std::string &message)
 {
-    std::cerr << "phong-render: " << message << "\n";
-    return kExitBadInput;
-}
-
-/// A decimal integer made only of digits, within [lo, hi].
-std::optional<int> parseInt(const std::string &s, int lo, int hi)
-{
-    if (s.empty() || s.size() > 9 || !std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); }))
-        return std::nullopt;
-    const int v = std::stoi(s);
-    if (v < lo || v > hi)
-        return std::nullopt;
-    return v;
+    core::printCliInputError(std::cerr, "phong-render", message);
+    return core::kExitBadInput;
 }
 
 std::string lowerExtension(const std::string &path)
@@ -94,14 +77,6 @@ std::string lowerExtension(const std::string &path)
     return ext;
 }
 
-std::string directoryOf(const std::string &path)
-{
-    const size_t slash = path.find_last_of('/');
-    if (slash == std::string::npos)
-        return ".";
-    return slash == 0 ? "/" : path.substr(0, slash);
-}
-
 /// The folder holding this executable (/proc/self/exe), "" if unknown.
 std::string executableDir()
 {
@@ -109,7 +84,7 @@ std::string executableDir()
     const ssize_t n = readlink("/proc/self/exe", buf.data(), buf.size() - 1);
     if (n <= 0)
         return "";
-    return directoryOf(std::string(buf.data(), size_t(n)));
+    return core::cliDirectoryOf(std::string(buf.data(), size_t(n)));
 }
 
 /// The dlopen()ed GL backend, or why there is none.
@@ -195,18 +170,18 @@ int run(int argc, char **argv)
     for (const std::string &a : args) {
         if (a == "--help" || a == "-h") {
             printHelp();
-            return kExitOk;
+            return core::kExitOk;
         }
         if (a == "--version") {
             std::cout << "phong-render " PHONG_VERSION "\n";
-            return kExitOk;
+            return core::kExitOk;
         }
         if (a == "--print-default-scene") {
             if (args.size() != 1)
                 return usageError("--print-default-scene takes no other arguments");
             std::cout << core::writeScene(core::defaultScene());
             std::cout.flush();
-            return std::cout ? kExitOk : kExitBadInput;
+            return std::cout ? core::kExitOk : core::kExitBadInput;
         }
     }
     for (size_t k = 0; k < args.size(); ++k) {
@@ -221,32 +196,31 @@ int run(int argc, char **argv)
         const bool takesValue = a == "-o" || a == "--output" || a == "--size" || a == "--backend"
             || a == "--samples";
         if (takesValue && !hasValue) {
-            if (k + 1 >= args.size())
-                return usageError("option " + a + " needs a value");
-            value = args[++k];
+            const auto next = core::takeCliValue(args, k);
+            if (!next)
+                return usageError(core::cliMissingValueMessage(a));
+            value = *next;
         }
         if (a == "-o" || a == "--output") {
             if (value.empty())
                 return usageError("empty output path");
             opt.outPath = value;
         } else if (a == "--size") {
-            const size_t x = value.find_first_of("xX");
-            const auto w = x == std::string::npos ? std::nullopt : parseInt(value.substr(0, x), 1, kMaxSide);
-            const auto h = x == std::string::npos ? std::nullopt : parseInt(value.substr(x + 1), 1, kMaxSide);
-            if (!w || !h || (long long)*w * *h > kMaxPixels)
-                return usageError("bad --size '" + value + "': expected WxH, 1 to " + std::to_string(kMaxSide)
-                                  + " pixels a side, at most " + std::to_string(kMaxPixels) + " pixels");
-            opt.width = *w;
-            opt.height = *h;
+            const auto size = core::parseCliSize(value, kMaxSide);
+            if (!size || (long long)size->width * size->height > kMaxPixels)
+                return usageError(core::cliBadSizeMessage(value, kMaxSide) + ", at most " + std::to_string(kMaxPixels)
+                                  + " pixels");
+            opt.width = size->width;
+            opt.height = size->height;
         } else if (a == "--backend") {
             if (value != "gl" && value != "cpu")
                 return usageError("bad --backend '" + value + "': expected gl or cpu");
             opt.backend = value;
         } else if (a == "--samples") {
-            const auto n = parseInt(value, 1, kMaxSamples);
+            const auto n = core::parseCliInteger(value, 1, kMaxSamples);
             if (!n)
-                return usageError("bad --samples '" + value + "': expected 1 to " + std::to_string(kMaxSamples));
-            opt.samples = *n;
+                return usageError(core::cliBadRangeMessage(a, value, 1, kMaxSamples));
+            opt.samples = int(*n);
         } else if (hasValue || (a.size() > 1 && a[0] == '-')) {
             return usageError("unknown option '" + args[k] + "'");
         } else if (opt.scenePath.empty()) {
@@ -267,7 +241,7 @@ int run(int argc, char **argv)
     if (!sceneResult)
         return inputError(sceneResult.error().message());
     const core::Scene &scene = sceneResult.value();
-    const std::string sceneDir = directoryOf(opt.scenePath);
+    const std::string sceneDir = core::cliDirectoryOf(opt.scenePath);
 
     // Backend choice (CONTRACT §3): gl where a context can be made, else cpu, said on stderr.
     GlBackend gl;
@@ -277,7 +251,7 @@ int run(int argc, char **argv)
         std::string why;
         if (!glUsable(gl, why)) {
             std::cerr << "phong-render: no OpenGL 3.3 context: " << why << "\n";
-            return kExitNoContext;
+            return core::kExitNoContext;
         }
         useGl = true;
     } else if (opt.backend.empty()) {
@@ -294,7 +268,7 @@ int run(int argc, char **argv)
         const int status = gl.render(&scene, sceneDir.c_str(), opt.width, opt.height, opt.samples, &image, &error);
         if (status == PhongGlNoContext) {
             std::cerr << "phong-render: no OpenGL 3.3 context: " << error << "\n";
-            return kExitNoContext;
+            return core::kExitNoContext;
         }
         if (status != PhongGlOk)
             return inputError(error.empty() ? opt.scenePath + ": the GL backend failed" : error);
@@ -335,7 +309,7 @@ int run(int argc, char **argv)
         return inputError(written.error().message());
     if (!backendNote.empty())
         std::cerr << backendNote << "\n";
-    return kExitOk;
+    return core::kExitOk;
 }
 
 } // namespace
@@ -349,5 +323,5 @@ int main(int argc, char **argv)
     } catch (const std::exception &e) {
         std::cerr << "phong-render: " << e.what() << "\n";
     }
-    return kExitBadInput;
+    return core::kExitBadInput;
 }

@@ -1,6 +1,7 @@
 // Model import through the Assimp adapter: every listed format loads the same tetrahedron,
 // real models load, and every kind of bad file gives a one-line Error quickly.
 #include "core/io/modelimport.h"
+#include "support/testfiles.h"
 
 #include <gtest/gtest.h>
 
@@ -34,27 +35,13 @@ const std::uint32_t kF[4][3] = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
 
 fs::path scratchDir()
 {
-    static const fs::path dir = [] {
-        fs::path d = fs::temp_directory_path() /
-                     ("phong-modelimport-" + std::to_string(::getpid()));
-        fs::create_directories(d);
-        return d;
-    }();
+    static const fs::path dir = testfiles::makeScratchDir("phong-modelimport-");
     return dir;
 }
 
 /// Removes the scratch folder when the whole run ends.
-class ScratchCleanup : public ::testing::Environment
-{
-public:
-    void TearDown() override
-    {
-        std::error_code ec;
-        fs::remove_all(scratchDir(), ec);
-    }
-};
 [[maybe_unused]] ::testing::Environment *const kScratchCleanup =
-    ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+    ::testing::AddGlobalTestEnvironment(new testfiles::RemoveAtEnd(scratchDir));
 
 std::string writeFile(const std::string &name, const std::string &bytes)
 {

@@ -1,6 +1,7 @@
 // Wavefront MTL: exact round trips, the library survives MTL, bad input names its line.
 #include "core/io/materiallibrary.h"
 #include "core/io/mtl.h"
+#include "support/testfiles.h"
 
 #include <gtest/gtest.h>
 
@@ -21,26 +22,13 @@ namespace {
 
 fs::path scratchDir()
 {
-    static const fs::path dir = [] {
-        fs::path d = fs::temp_directory_path() / ("phong-mtl-" + std::to_string(::getpid()));
-        fs::create_directories(d);
-        return d;
-    }();
+    static const fs::path dir = testfiles::makeScratchDir("phong-mtl-");
     return dir;
 }
 
 /// Removes the scratch folder when the whole run ends.
-class ScratchCleanup : public ::testing::Environment
-{
-public:
-    void TearDown() override
-    {
-        std::error_code ec;
-        fs::remove_all(scratchDir(), ec);
-    }
-};
 [[maybe_unused]] ::testing::Environment *const kScratchCleanup =
-    ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+    ::testing::AddGlobalTestEnvironment(new testfiles::RemoveAtEnd(scratchDir));
 
 Material make(const std::string &name, core::Color ka, core::Color kd, core::Color ks, double ns)
 {

@@ -3,6 +3,7 @@
 #include "core/io/materiallibrary.h"
 #include "core/io/presetio.h"
 #include "core/io/sceneio.h"
+#include "support/testfiles.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -52,28 +53,13 @@ json lightPreset()
     return json::parse(core::writeLightRigPreset(allKindsOfLight()));
 }
 
-struct TempDir
+/// A folder of its own for each test (tests/core/support/testfiles.h).
+struct TempDir : testfiles::TempDir
 {
-    fs::path path;
-    TempDir()
-    {
-        path = fs::temp_directory_path()
-               / ("phong-presetio-" + std::to_string(::getpid()) + "-"
-                  + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() { fs::remove_all(path); }
-    std::string file(const std::string &name) const { return (path / name).string(); }
+    TempDir() : testfiles::TempDir("phong-presetio-") {}
 };
 
-std::string readBytes(const std::string &path)
-{
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using testfiles::readBytes;
 
 } // namespace
 

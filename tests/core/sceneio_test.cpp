@@ -2,6 +2,7 @@
 // reason, syntax errors with line/column, hostile input, file errors and atomic saving.
 #include "core/io/materiallibrary.h"
 #include "core/io/sceneio.h"
+#include "support/testfiles.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -144,33 +145,14 @@ Scene everythingNonDefault()
     return s;
 }
 
-struct TempDir
+/// A folder of its own for each test (tests/core/support/testfiles.h).
+struct TempDir : testfiles::TempDir
 {
-    fs::path path;
-    TempDir()
-    {
-        path = fs::temp_directory_path()
-               / ("phong-sceneio-" + std::to_string(::getpid()) + "-"
-                  + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(path);
-        fs::create_directories(path);
-    }
-    ~TempDir() { fs::remove_all(path); }
-    std::string file(const std::string &name) const { return (path / name).string(); }
+    TempDir() : testfiles::TempDir("phong-sceneio-") {}
 };
 
-void writeBytes(const std::string &path, const std::string &bytes)
-{
-    std::ofstream(path, std::ios::binary) << bytes;
-}
-
-std::string readBytes(const std::string &path)
-{
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using testfiles::writeBytes;
+using testfiles::readBytes;
 
 size_t entryCount(const fs::path &dir)
 {

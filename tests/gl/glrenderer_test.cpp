@@ -5,10 +5,9 @@
 #include "core/model/phongshading.h"
 #include "ui/glrenderer.h"
 #include "ui/viewport.h"
+#include "support/gltestsupport.h"
 
 #include <QGuiApplication>
-#include <QOffscreenSurface>
-#include <QOpenGLContext>
 
 #include <gtest/gtest.h>
 
@@ -19,24 +18,9 @@
 
 namespace {
 
-QOpenGLContext *g_context = nullptr;
-QOffscreenSurface *g_surface = nullptr;
-
-class GlRendererTest : public ::testing::Test
+class GlRendererTest : public gltest::RendererTest
 {
 protected:
-    void SetUp() override
-    {
-        ASSERT_NE(g_context, nullptr) << "no OpenGL 3.3 context";
-        ASSERT_TRUE(g_context->makeCurrent(g_surface));
-        QString error;
-        ASSERT_TRUE(m_renderer.initialize(&error)) << error.toStdString();
-    }
-    void TearDown() override
-    {
-        m_renderer.releaseResources();
-        g_context->doneCurrent();
-    }
     core::Image render(const core::Scene &scene, int w, int h, core::TermView view = core::TermView::Combined,
                        int samples = 1)
     {
@@ -46,16 +30,9 @@ protected:
         EXPECT_FALSE(image.empty()) << m_renderer.lastError().toStdString();
         return image;
     }
-    ui::GlRenderer m_renderer;
 };
 
-core::Light light(core::LightType type, core::Color intensity)
-{
-    core::Light l;
-    l.type = type;
-    l.intensity = intensity;
-    return l;
-}
+using gltest::makeLight;
 
 // A plane (exact in both renderers) under a point light, an ambient and a directional light,
 // seen at an angle so that the image holds the plane, its highlight and background.
@@ -67,11 +44,11 @@ core::Scene planeScene()
     s.camera.fovYDeg = 45.0;
     s.background = {0.05, 0.05, 0.08};
     s.shading.interpolation = core::Interpolation::Phong;
-    core::Light ambient = light(core::LightType::Ambient, {0.2, 0.2, 0.2});
-    core::Light point = light(core::LightType::Point, {1.0, 0.9, 0.8});
+    core::Light ambient = makeLight(core::LightType::Ambient, {0.2, 0.2, 0.2});
+    core::Light point = makeLight(core::LightType::Point, {1.0, 0.9, 0.8});
     point.position = {0.3, 1.2, 0.5};
     point.attenuation = {1.0, 0.1, 0.05};
-    core::Light directional = light(core::LightType::Directional, {0.3, 0.3, 0.4});
+    core::Light directional = makeLight(core::LightType::Directional, {0.3, 0.3, 0.4});
     directional.direction = {-1.0, -2.0, -0.5};
     s.lights = {ambient, point, directional};
     core::Object plane;
@@ -141,7 +118,7 @@ TEST_F(GlRendererTest, planeUnderSpotsWithBlinnPhongAndSrgbMatchesCpuGroundTruth
     core::Scene scene = planeScene();
     scene.shading.reflection = core::Reflection::BlinnPhong;
     scene.encoding = core::Encoding::Srgb;
-    core::Light spot = light(core::LightType::Spot, {0.9, 0.9, 1.0});
+    core::Light spot = makeLight(core::LightType::Spot, {0.9, 0.9, 1.0});
     spot.position = {-0.4, 1.5, 0.2};
     spot.direction = {0.2, -1.0, 0.1};
     spot.cutoffDeg = 35.0;
@@ -311,7 +288,7 @@ TEST_F(GlRendererTest, srgbEncodingAppliesToObjectsAndBackground)
 TEST_F(GlRendererTest, everyShaderVariantCompilesAndRenders)
 {
     core::Scene scene = planeScene();
-    core::Light spot = light(core::LightType::Spot, {1.0, 1.0, 1.0});
+    core::Light spot = makeLight(core::LightType::Spot, {1.0, 1.0, 1.0});
     spot.position = {0.0, 2.0, 0.0};
     spot.cutoffDeg = 30.0;
     spot.exponent = 4.0;
@@ -336,7 +313,7 @@ TEST_F(GlRendererTest, everyShaderVariantCompilesAndRenders)
 TEST_F(GlRendererTest, spotConeLightsOnlyInsideItsCutoff)
 {
     core::Scene scene = planeScene();
-    core::Light spot = light(core::LightType::Spot, {1.0, 1.0, 1.0});
+    core::Light spot = makeLight(core::LightType::Spot, {1.0, 1.0, 1.0});
     spot.position = {0.0, 1.0, 0.0};
     spot.direction = {0.0, -1.0, 0.0};
     spot.cutoffDeg = 20.0;
@@ -355,21 +332,5 @@ TEST_F(GlRendererTest, spotConeLightsOnlyInsideItsCutoff)
 
 int main(int argc, char **argv)
 {
-    ::testing::InitGoogleTest(&argc, argv);
-    if (::testing::GTEST_FLAG(list_tests))
-        return RUN_ALL_TESTS();  // test discovery needs no display
-    QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
-    QGuiApplication app(argc, argv);
-    QOffscreenSurface surface;
-    QOpenGLContext context;
-    context.setFormat(ui::Viewport::requestedFormat());
-    if (context.create()) {
-        surface.setFormat(context.format());
-        surface.create();
-        g_context = &context;
-        g_surface = &surface;
-    } else {
-        std::fprintf(stderr, "glrenderer_test: cannot create an OpenGL 3.3 context\n");
-    }
-    return RUN_ALL_TESTS();
+    return gltest::runGlTests(argc, argv, gltest::AppKind::Gui, true, "glrenderer_test");
 }

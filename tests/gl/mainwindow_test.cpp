@@ -5,6 +5,7 @@
 #include "ui/document.h"
 #include "ui/mainwindow.h"
 #include "ui/viewport.h"
+#include "support/gltestsupport.h"
 
 #include <QApplication>
 #include <QDeadlineTimer>
@@ -132,10 +133,5 @@ TEST(MainWindow, leftDragOrbitsAndWheelZoomsTheDocumentCamera)
 
 int main(int argc, char **argv)
 {
-    ::testing::InitGoogleTest(&argc, argv);
-    if (::testing::GTEST_FLAG(list_tests))
-        return RUN_ALL_TESTS();  // test discovery needs no display
-    QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
-    QApplication app(argc, argv);
-    return RUN_ALL_TESTS();
+    return gltest::runGlTests(argc, argv, gltest::AppKind::Widgets, false, "mainwindow_test");
 }

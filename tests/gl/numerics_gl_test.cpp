@@ -14,10 +14,9 @@
 #include "ui/glrenderer.h"
 #include "ui/stabilityindicator.h"
 #include "ui/viewport.h"
+#include "support/gltestsupport.h"
 
 #include <QApplication>
-#include <QOffscreenSurface>
-#include <QOpenGLContext>
 
 #include <gtest/gtest.h>
 
@@ -28,9 +27,6 @@
 #include <numbers>
 
 namespace {
-
-QOpenGLContext *g_context = nullptr;
-QOffscreenSurface *g_surface = nullptr;
 
 constexpr int kW = 64;
 constexpr int kH = 48;
@@ -64,21 +60,9 @@ D3 pixelOnGround(const core::Scene &s, int i, int j)
     return o - d * (o.y / d.y);
 }
 
-class NumericsGl : public ::testing::Test
+class NumericsGl : public gltest::RendererTest
 {
 protected:
-    void SetUp() override
-    {
-        ASSERT_NE(g_context, nullptr) << "no OpenGL 3.3 context";
-        ASSERT_TRUE(g_context->makeCurrent(g_surface));
-        QString error;
-        ASSERT_TRUE(m_renderer.initialize(&error)) << error.toStdString();
-    }
-    void TearDown() override
-    {
-        m_renderer.releaseResources();
-        g_context->doneCurrent();
-    }
 
     core::Image renderGl(const core::Scene &scene, core::TermView view = core::TermView::Combined)
     {
@@ -134,7 +118,6 @@ protected:
         EXPECT_LE(c.maxDiff, tolerance) << what;
     }
 
-    ui::GlRenderer m_renderer;
 };
 
 core::Light makeLight(core::LightType type, D3 intensity = D3(1.0))
@@ -704,21 +687,5 @@ TEST(NumericsEditor, shininessPastTheStableRangeWarnsAndIsStillApplied)
 
 int main(int argc, char **argv)
 {
-    ::testing::InitGoogleTest(&argc, argv);
-    if (::testing::GTEST_FLAG(list_tests))
-        return RUN_ALL_TESTS();  // test discovery needs no display
-    QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
-    QApplication app(argc, argv);
-    QOffscreenSurface surface;
-    QOpenGLContext context;
-    context.setFormat(ui::Viewport::requestedFormat());
-    if (context.create()) {
-        surface.setFormat(context.format());
-        surface.create();
-        g_context = &context;
-        g_surface = &surface;
-    } else {
-        std::fprintf(stderr, "numerics_gl_test: cannot create an OpenGL 3.3 context\n");
-    }
-    return RUN_ALL_TESTS();
+    return gltest::runGlTests(argc, argv, gltest::AppKind::Widgets, true, "numerics_gl_test");
 }

@@ -8,6 +8,7 @@
 #include "core/model/tradeoff.h"
 #include "ui/glrenderer.h"
 #include "ui/viewport.h"
+#include "support/gltestsupport.h"
 #if __has_include("ui/accuracypanel.h")
 #include "ui/accuracypanel.h"
 #include "ui/document.h"
@@ -17,8 +18,6 @@
 #endif
 
 #include <QApplication>
-#include <QOffscreenSurface>
-#include <QOpenGLContext>
 
 #include <gtest/gtest.h>
 
@@ -35,27 +34,12 @@
 
 namespace {
 
-QOpenGLContext *g_context = nullptr;
-QOffscreenSurface *g_surface = nullptr;
-
 constexpr int kW = 160;
 constexpr int kH = 120;
 
-class TradeoffGlTest : public ::testing::Test
+class TradeoffGlTest : public gltest::RendererTest
 {
 protected:
-    void SetUp() override
-    {
-        ASSERT_NE(g_context, nullptr) << "no OpenGL 3.3 context";
-        ASSERT_TRUE(g_context->makeCurrent(g_surface));
-        QString error;
-        ASSERT_TRUE(m_renderer.initialize(&error)) << error.toStdString();
-    }
-    void TearDown() override
-    {
-        m_renderer.releaseResources();
-        g_context->doneCurrent();
-    }
     core::Image gl(const core::Scene &scene, int samples = 1)
     {
         core::Image image = m_renderer.renderToImage(scene, kW, kH, samples);
@@ -70,7 +54,6 @@ protected:
         o.samples = 1;
         return core::renderCpu(scene, o);
     }
-    ui::GlRenderer m_renderer;
 };
 
 /// The default scene's sphere made strongly specular (white highlight, α = 100).
@@ -284,21 +267,5 @@ TEST(AccuracyPanel, metricsOfTheCurrentViewEqualCompareImagesOfItsImages)
 
 int main(int argc, char **argv)
 {
-    ::testing::InitGoogleTest(&argc, argv);
-    if (::testing::GTEST_FLAG(list_tests))
-        return RUN_ALL_TESTS();  // test discovery needs no display
-    QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
-    QApplication app(argc, argv);
-    QOffscreenSurface surface;
-    QOpenGLContext context;
-    context.setFormat(ui::Viewport::requestedFormat());
-    if (context.create()) {
-        surface.setFormat(context.format());
-        surface.create();
-        g_context = &context;
-        g_surface = &surface;
-    } else {
-        std::fprintf(stderr, "tradeoff_gl_test: cannot create an OpenGL 3.3 context\n");
-    }
-    return RUN_ALL_TESTS();
+    return gltest::runGlTests(argc, argv, gltest::AppKind::Widgets, true, "tradeoff_gl_test");
 }

@@ -6,11 +6,10 @@
 #include "ui/document.h"
 #include "ui/glrenderer.h"
 #include "ui/viewport.h"
+#include "support/gltestsupport.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
-#include <QOffscreenSurface>
-#include <QOpenGLContext>
 
 #include <gtest/gtest.h>
 
@@ -22,24 +21,9 @@
 
 namespace {
 
-QOpenGLContext *g_context = nullptr;
-QOffscreenSurface *g_surface = nullptr;
-
-class VariantsTest : public ::testing::Test
+class VariantsTest : public gltest::RendererTest
 {
 protected:
-    void SetUp() override
-    {
-        ASSERT_NE(g_context, nullptr) << "no OpenGL 3.3 context";
-        ASSERT_TRUE(g_context->makeCurrent(g_surface));
-        QString error;
-        ASSERT_TRUE(m_renderer.initialize(&error)) << error.toStdString();
-    }
-    void TearDown() override
-    {
-        m_renderer.releaseResources();
-        g_context->doneCurrent();
-    }
     core::Image render(const core::Scene &scene, core::TermView view, const std::optional<core::VariantKey> &forced)
     {
         ui::RenderOptions options;
@@ -49,16 +33,9 @@ protected:
         EXPECT_FALSE(image.empty()) << m_renderer.lastError().toStdString();
         return image;
     }
-    ui::GlRenderer m_renderer;
 };
 
-core::Light makeLight(core::LightType type, core::Color intensity)
-{
-    core::Light l;
-    l.type = type;
-    l.intensity = intensity;
-    return l;
-}
+using gltest::makeLight;
 
 // A sphere (closed: culled) resting on a plane (open: not culled), seen from above at an angle.
 core::Scene baseScene()
@@ -345,23 +322,5 @@ TEST(VariantsViewport, stillSceneDrawsNoFramesAndUploadsNothing)
 
 int main(int argc, char **argv)
 {
-    ::testing::InitGoogleTest(&argc, argv);
-    if (::testing::GTEST_FLAG(list_tests))
-        return RUN_ALL_TESTS();  // test discovery needs no display
-    QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
-    QApplication app(argc, argv);
-    QOpenGLContext context;
-    context.setFormat(ui::Viewport::requestedFormat());
-    QOffscreenSurface surface;
-    surface.setFormat(context.format());
-    surface.create();
-    if (context.create() && context.format().version() >= qMakePair(3, 3)) {
-        g_context = &context;
-        g_surface = &surface;
-    } else {
-        std::fprintf(stderr, "variants_test: cannot create an OpenGL 3.3 context\n");
-    }
-    const int result = RUN_ALL_TESTS();
-    g_context = nullptr;
-    return result;
+    return gltest::runGlTests(argc, argv, gltest::AppKind::Widgets, true, "variants_test");
 }

@@ -11,13 +11,12 @@
 #include "ui/probe.h"
 #include "ui/probepanel.h"
 #include "ui/viewport.h"
+#include "support/gltestsupport.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QDeadlineTimer>
 #include <QElapsedTimer>
-#include <QOffscreenSurface>
-#include <QOpenGLContext>
 #include <QTableWidget>
 #include <QTest>
 #include <QUndoStack>
@@ -279,31 +278,15 @@ TEST(Probe, reflectedVectorMirrorsLAboutNAndHalfVectorAppearsOnlyForBlinnPhong)
 
 // ---- view modes (renderer, offscreen context) ------------------------------------------
 
-QOpenGLContext *g_context = nullptr;
-QOffscreenSurface *g_surface = nullptr;
-
-class ViewModes : public ::testing::Test
+class ViewModes : public gltest::RendererTest
 {
 protected:
-    void SetUp() override
-    {
-        ASSERT_NE(g_context, nullptr) << "no OpenGL 3.3 context";
-        ASSERT_TRUE(g_context->makeCurrent(g_surface));
-        QString error;
-        ASSERT_TRUE(m_renderer.initialize(&error)) << error.toStdString();
-    }
-    void TearDown() override
-    {
-        m_renderer.releaseResources();
-        g_context->doneCurrent();
-    }
     core::Image render(const core::Scene &scene, int w, int h, const ui::RenderOptions &options = {})
     {
         core::Image image = m_renderer.renderToImage(scene, w, h, 1, options);
         EXPECT_FALSE(image.empty()) << m_renderer.lastError().toStdString();
         return image;
     }
-    ui::GlRenderer m_renderer;
 };
 
 float maxDifference(const core::Image &a, int ax, int ay, const core::Image &b, int bx, int by, int w, int h)
@@ -485,21 +468,5 @@ TEST(ViewportShown, viewMenuSwitchesBetweenSingleFourUpAndCompareExclusively)
 
 int main(int argc, char **argv)
 {
-    ::testing::InitGoogleTest(&argc, argv);
-    if (::testing::GTEST_FLAG(list_tests))
-        return RUN_ALL_TESTS();  // test discovery needs no display
-    QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
-    QApplication app(argc, argv);
-    QOpenGLContext context;
-    context.setFormat(ui::Viewport::requestedFormat());
-    QOffscreenSurface surface;
-    surface.setFormat(context.format());
-    surface.create();
-    if (context.create() && context.format().version() >= qMakePair(3, 3)) {
-        g_context = &context;
-        g_surface = &surface;
-    }
-    const int result = RUN_ALL_TESTS();
-    g_context = nullptr;
-    return result;
+    return gltest::runGlTests(argc, argv, gltest::AppKind::Widgets, true, "viewport_test");
 }

@@ -1,0 +1,46 @@
+// Set-up shared by the GL tests (tests/gl/*_test.cpp): the main() that creates the Qt
+// application and, when asked, one offscreen OpenGL 3.3 context for every renderer test; a
+// fixture that makes that context current around a ui::GlRenderer; small scene builders.
+#pragma once
+
+#include "core/model/scene.h"
+#include "ui/glrenderer.h"
+
+#include <gtest/gtest.h>
+
+class QOffscreenSurface;
+class QOpenGLContext;
+
+namespace gltest {
+
+/// Which Qt application main() creates: QGuiApplication suffices for offscreen rendering,
+/// QApplication is needed as soon as a test shows a widget.
+enum class AppKind { Gui, Widgets };
+
+/// The offscreen context made by runGlTests, or nullptr when none (or none of at least
+/// OpenGL 3.3) could be created or none was asked for.
+QOpenGLContext *sharedContext();
+/// The offscreen surface matching sharedContext().
+QOffscreenSurface *sharedSurface();
+
+/// The body of a GL test's main(): parses gtest's flags; when only listing tests (discovery)
+/// runs them without a display; otherwise sets ui::Viewport::requestedFormat() as the default
+/// format, creates the application of kind `app` and, if `withContext`, one offscreen context
+/// of that format (a line naming `testName` on stderr when it cannot be OpenGL 3.3), then
+/// returns RUN_ALL_TESTS().
+int runGlTests(int argc, char **argv, AppKind app, bool withContext, const char *testName);
+
+/// Fixture for renderer tests: each test runs with sharedContext() current and a freshly
+/// initialized m_renderer, whose GL objects are released before the context is let go.
+class RendererTest : public ::testing::Test
+{
+protected:
+    void SetUp() override;
+    void TearDown() override;
+    ui::GlRenderer m_renderer;
+};
+
+/// A light of the given type and intensity, every other field at its default.
+core::Light makeLight(core::LightType type, core::Color intensity);
+
+} // namespace gltest
