@@ -70,11 +70,8 @@ void printFrameHelp()
         << "Exit status: 0 success, 1 a frame failed, 2 bad input or arguments, 3 no OpenGL context.\n";
 }
 
-int frameUsageError(const std::string &problem)
-{
-    core::printCliUsageError(std::cerr, "phong-bench frame", problem, kFrameUsage);
-    return core::kExitBadInput;
-}
+/// Bad arguments and bad input of `phong-bench frame`: one line each.
+const core::CliErrors kFrameErrors{"phong-bench frame", kFrameUsage};
 
 /// Whole-number options take up to 12 digits (leading zeros included).
 constexpr int kMaxDigits = 12;
@@ -202,20 +199,16 @@ int runFrameBench(int argc, char **argv)
     }
     FrameOptions opt;
     if (const auto problem = parseFrameArgs(args, opt))
-        return frameUsageError(*problem);
+        return kFrameErrors.usageError(*problem);
 
     auto sceneRead = core::readSceneFile(opt.scenePath);
-    if (!sceneRead) {
-        std::cerr << "phong-bench frame: " << sceneRead.error().message() << "\n";
-        return core::kExitBadInput;
-    }
+    if (!sceneRead)
+        return kFrameErrors.inputError(sceneRead.error().message());
     const core::Scene scene = std::move(sceneRead).value();
     const std::string sceneDir = std::filesystem::path(opt.scenePath).parent_path().string();
     auto meshes = ui::loadObjectMeshes(scene, sceneDir);
-    if (!meshes) {
-        std::cerr << "phong-bench frame: " << meshes.error().message() << "\n";
-        return core::kExitBadInput;
-    }
+    if (!meshes)
+        return kFrameErrors.inputError(meshes.error().message());
 
     std::unique_ptr<QGuiApplication> app;
     std::string why;

@@ -89,17 +89,8 @@ void printHelp()
         << "2 bad input or arguments, 3 no OpenGL context (no display).\n";
 }
 
-int usageError(const std::string &problem)
-{
-    core::printCliUsageError(std::cerr, "phong-bench", problem, kUsage);
-    return core::kExitBadInput;
-}
-
-int inputError(const std::string &message)
-{
-    core::printCliInputError(std::cerr, "phong-bench", message);
-    return core::kExitBadInput;
-}
+/// Bad arguments (one line with the problem and the usage) and bad input (one line).
+const core::CliErrors kErrors{"phong-bench", kUsage};
 
 struct Options
 {
@@ -258,7 +249,7 @@ int runTradeoffCommand(const Options &opt, int argc, char **argv)
     } else {
         core::Result<core::Scene> read = core::readSceneFile(opt.scenePath);
         if (!read)
-            return inputError(read.error().message());
+            return kErrors.inputError(read.error().message());
         scene = std::move(read).value();
     }
 
@@ -273,10 +264,10 @@ int runTradeoffCommand(const Options &opt, int argc, char **argv)
         const std::string path = !g.file.empty() && g.file[0] == '/' ? g.file : core::cliDirectoryOf(opt.scenePath) + "/" + g.file;
         auto model = core::importModel(path);
         if (!model)
-            return inputError(where + model.error().message());
+            return kErrors.inputError(where + model.error().message());
         meshes[i] = std::move(model).value().mesh;
 #else
-        return inputError(where + "model import not available");
+        return kErrors.inputError(where + "model import not available");
 #endif
     }
 
@@ -420,7 +411,7 @@ int main(int argc, char **argv)
 {
     std::vector<std::string> args(argv + 1, argv + argc);
     if (args.empty())
-        return usageError("no command given");
+        return kErrors.usageError("no command given");
     if (args[0] == "frame")
         return runFrameBench(argc, argv);  // app/bench/frame.h; parses its own options
     if (args[0] == "numerics")
@@ -434,7 +425,7 @@ int main(int argc, char **argv)
         return core::kExitOk;
     }
     if (args[0] != "tradeoff")
-        return usageError("unknown command '" + args[0] + "'");
+        return kErrors.usageError("unknown command '" + args[0] + "'");
 
     Options opt;
     for (size_t k = 1; k < args.size(); ++k) {
@@ -445,28 +436,28 @@ int main(int argc, char **argv)
         if (takesValue) {
             const auto next = core::takeCliValue(args, k);
             if (!next)
-                return usageError(core::cliMissingValueMessage(a));
+                return kErrors.usageError(core::cliMissingValueMessage(a));
             value = *next;
         }
         if (a == "--out" || a == "-o") {
             if (value.empty())
-                return usageError("empty output folder");
+                return kErrors.usageError("empty output folder");
             opt.outDir = value;
         } else if (a == "--size") {
             const auto size = core::parseCliSize(value, kMaxSide);
             if (!size)
-                return usageError(core::cliBadSizeMessage(value, kMaxSide));
+                return kErrors.usageError(core::cliBadSizeMessage(value, kMaxSide));
             opt.width = size->width;
             opt.height = size->height;
         } else if (a == "--runs") {
             const auto n = core::parseCliInteger(value, 1, kMaxRuns);
             if (!n)
-                return usageError(core::cliBadRangeMessage(a, value, 1, kMaxRuns));
+                return kErrors.usageError(core::cliBadRangeMessage(a, value, 1, kMaxRuns));
             opt.runs = int(*n);
         } else if (a == "--frames") {
             const auto n = core::parseCliInteger(value, 1, kMaxFrames);
             if (!n)
-                return usageError(core::cliBadRangeMessage(a, value, 1, kMaxFrames));
+                return kErrors.usageError(core::cliBadRangeMessage(a, value, 1, kMaxFrames));
             opt.frames = int(*n);
         } else if (a == "--cpu-only") {
             opt.cpuOnly = true;
@@ -476,18 +467,18 @@ int main(int argc, char **argv)
             else if (value == "float")
                 opt.mode = core::MetricsMode::Float;
             else
-                return usageError("bad --metrics '" + value + "': expected 8bit or float");
+                return kErrors.usageError("bad --metrics '" + value + "': expected 8bit or float");
         } else if (a.size() > 1 && a[0] == '-' && a != ":default") {
-            return usageError("unknown option '" + a + "'");
+            return kErrors.usageError("unknown option '" + a + "'");
         } else if (opt.scenePath.empty()) {
             opt.scenePath = a;
         } else {
-            return usageError("unexpected argument '" + a + "'");
+            return kErrors.usageError("unexpected argument '" + a + "'");
         }
     }
     if (opt.scenePath.empty())
-        return usageError("no scene file given");
+        return kErrors.usageError("no scene file given");
     if (opt.outDir.empty())
-        return usageError("no output folder given (--out DIR)");
+        return kErrors.usageError("no output folder given (--out DIR)");
     return runTradeoffCommand(opt, argc, argv);
 }

@@ -53,18 +53,8 @@ void printHelp()
         << "Exit status: 0 success, 2 bad input or arguments, 3 no OpenGL context for --backend gl.\n";
 }
 
-/// Bad arguments: one line with the problem and the usage.
-int usageError(const std::string &problem)
-{
-    core::printCliUsageError(std::cerr, "phong-render", problem, kUsage);
-    return core::kExitBadInput;
-}
-
-int inputError(const std::string &message)
-{
-    core::printCliInputError(std::cerr, "phong-render", message);
-    return core::kExitBadInput;
-}
+/// Bad arguments (one line with the problem and the usage) and bad input (one line).
+const core::CliErrors kErrors{"phong-render", kUsage};
 
 std::string lowerExtension(const std::string &path)
 {
@@ -178,7 +168,7 @@ int run(int argc, char **argv)
         }
         if (a == "--print-default-scene") {
             if (args.size() != 1)
-                return usageError("--print-default-scene takes no other arguments");
+                return kErrors.usageError("--print-default-scene takes no other arguments");
             std::cout << core::writeScene(core::defaultScene());
             std::cout.flush();
             return std::cout ? core::kExitOk : core::kExitBadInput;
@@ -198,48 +188,48 @@ int run(int argc, char **argv)
         if (takesValue && !hasValue) {
             const auto next = core::takeCliValue(args, k);
             if (!next)
-                return usageError(core::cliMissingValueMessage(a));
+                return kErrors.usageError(core::cliMissingValueMessage(a));
             value = *next;
         }
         if (a == "-o" || a == "--output") {
             if (value.empty())
-                return usageError("empty output path");
+                return kErrors.usageError("empty output path");
             opt.outPath = value;
         } else if (a == "--size") {
             const auto size = core::parseCliSize(value, kMaxSide);
             if (!size || (long long)size->width * size->height > kMaxPixels)
-                return usageError(core::cliBadSizeMessage(value, kMaxSide) + ", at most " + std::to_string(kMaxPixels)
+                return kErrors.usageError(core::cliBadSizeMessage(value, kMaxSide) + ", at most " + std::to_string(kMaxPixels)
                                   + " pixels");
             opt.width = size->width;
             opt.height = size->height;
         } else if (a == "--backend") {
             if (value != "gl" && value != "cpu")
-                return usageError("bad --backend '" + value + "': expected gl or cpu");
+                return kErrors.usageError("bad --backend '" + value + "': expected gl or cpu");
             opt.backend = value;
         } else if (a == "--samples") {
             const auto n = core::parseCliInteger(value, 1, kMaxSamples);
             if (!n)
-                return usageError(core::cliBadRangeMessage(a, value, 1, kMaxSamples));
+                return kErrors.usageError(core::cliBadRangeMessage(a, value, 1, kMaxSamples));
             opt.samples = int(*n);
         } else if (hasValue || (a.size() > 1 && a[0] == '-')) {
-            return usageError("unknown option '" + args[k] + "'");
+            return kErrors.usageError("unknown option '" + args[k] + "'");
         } else if (opt.scenePath.empty()) {
             opt.scenePath = a;
         } else {
-            return usageError("unexpected argument '" + a + "'");
+            return kErrors.usageError("unexpected argument '" + a + "'");
         }
     }
     if (opt.scenePath.empty())
-        return usageError("no scene file given");
+        return kErrors.usageError("no scene file given");
     if (opt.outPath.empty())
-        return usageError("no output file given (-o OUT.png)");
+        return kErrors.usageError("no output file given (-o OUT.png)");
     const std::string ext = lowerExtension(opt.outPath);
     if (ext != "png" && ext != "jpg" && ext != "jpeg")
-        return usageError(opt.outPath + ": unsupported output format '" + ext + "' (use .png, .jpg or .jpeg)");
+        return kErrors.usageError(opt.outPath + ": unsupported output format '" + ext + "' (use .png, .jpg or .jpeg)");
 
     core::Result<core::Scene> sceneResult = core::readSceneFile(opt.scenePath);
     if (!sceneResult)
-        return inputError(sceneResult.error().message());
+        return kErrors.inputError(sceneResult.error().message());
     const core::Scene &scene = sceneResult.value();
     const std::string sceneDir = core::cliDirectoryOf(opt.scenePath);
 
@@ -271,7 +261,7 @@ int run(int argc, char **argv)
             return core::kExitNoContext;
         }
         if (status != PhongGlOk)
-            return inputError(error.empty() ? opt.scenePath + ": the GL backend failed" : error);
+            return kErrors.inputError(error.empty() ? opt.scenePath + ": the GL backend failed" : error);
     } else {
         // File geometry: the meshes are read here, paths relative to the scene file's folder.
         std::vector<core::Mesh> meshes(scene.objects.size());
@@ -284,10 +274,10 @@ int run(int argc, char **argv)
             const std::string path = core::resolveScenePath(opt.scenePath, g.file);
             core::Result<core::ImportedModel> model = core::importModel(path);
             if (!model)
-                return inputError(where + model.error().message());
+                return kErrors.inputError(where + model.error().message());
             meshes[i] = std::move(model.value().mesh);
 #else
-            return inputError(where + "model import not available");
+            return kErrors.inputError(where + "model import not available");
 #endif
         }
         core::CpuRenderOptions ro;
@@ -298,7 +288,7 @@ int run(int argc, char **argv)
         image = core::renderCpu(scene, ro);
     }
     if (image.width != opt.width || image.height != opt.height)
-        return inputError(opt.outPath + ": the renderer returned no image of the requested size");
+        return kErrors.inputError(opt.outPath + ": the renderer returned no image of the requested size");
 
     // The file is opaque: CONTRACT §1 gives uncovered pixels the background colour, and a
     // viewer would show transparency instead if alpha (the coverage) were kept.
@@ -306,7 +296,7 @@ int run(int argc, char **argv)
         image.rgba[k] = 1.0f;
     const core::Result<bool> written = core::writeImageFile(image, opt.outPath);
     if (!written)
-        return inputError(written.error().message());
+        return kErrors.inputError(written.error().message());
     if (!backendNote.empty())
         std::cerr << backendNote << "\n";
     return core::kExitOk;

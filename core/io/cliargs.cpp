@@ -1,5 +1,7 @@
 #include "core/io/cliargs.h"
 
+#include <iostream>
+
 namespace core {
 
 std::optional<long long> parseCliInteger(const std::string &s, long long lo, long long hi, int maxDigits)
@@ -60,6 +62,18 @@ void printCliUsageError(std::ostream &out, const std::string &program, const std
 void printCliInputError(std::ostream &out, const std::string &program, const std::string &message)
 {
     out << program << ": " << message << "\n";
+}
+
+int CliErrors::usageError(const std::string &problem) const
+{
+    printCliUsageError(std::cerr, program, problem, usage);
+    return kExitBadInput;
+}
+
+int CliErrors::inputError(const std::string &message) const
+{
+    printCliInputError(std::cerr, program, message);
+    return kExitBadInput;
 }
 
 std::string cliDirectoryOf(const std::string &path)

@@ -45,6 +45,17 @@ std::string cliMissingValueMessage(const std::string &option);
 /// (k unchanged) when the option is the last argument.
 std::optional<std::string> takeCliValue(const std::vector<std::string> &args, size_t &k);
 
+/// The error lines of one command on std::cerr; both return kExitBadInput, the status to exit with.
+struct CliErrors
+{
+    std::string program;  ///< "phong-render", "phong-bench frame", ...
+    std::string usage;    ///< the one-line usage
+    /// Bad arguments: "PROGRAM: PROBLEM (USAGE)".
+    int usageError(const std::string &problem) const;
+    /// Bad input: "PROGRAM: MESSAGE".
+    int inputError(const std::string &message) const;
+};
+
 /// Writes the one line "PROGRAM: PROBLEM (USAGE)" for bad arguments.
 void printCliUsageError(std::ostream &out, const std::string &program, const std::string &problem,
                         const std::string &usage);
