@@ -1,0 +1,77 @@
+// One equation, written twice on purpose: core/model/phongshading.h (C++, the reference) and
+// shaders/phongshading.glsl (GLSL). The GL tests hold their *results* equal; this test holds
+// their *vocabulary* equal — the same building blocks under the same names, the lecture's
+// material uniforms and the same formulas for r, h and n·l — so a rename or a rewrite on one
+// side only fails here, without a GPU.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+
+namespace {
+
+std::string readSource(const std::string &relative)
+{
+    std::ifstream in(std::string(PHONG_SOURCE_DIR) + "/" + relative);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+// A function definition at the start of a line: "[inline] <return type> name(".
+bool definesFunction(const std::string &source, const std::string &name)
+{
+    const std::regex definition("(^|\\n)(inline +)?[A-Za-z0-9_<>:]+ +" + name + "\\(");
+    return std::regex_search(source, definition);
+}
+
+std::string withoutSpaces(std::string s)
+{
+    std::erase_if(s, [](char c) { return c == ' ' || c == '\t'; });
+    return s;
+}
+
+const std::string kCpp = readSource("core/model/phongshading.h");
+const std::string kGlsl = readSource("shaders/phongshading.glsl");
+
+} // namespace
+
+TEST(ShaderNames, bothSourcesAreReadable)
+{
+    ASSERT_FALSE(kCpp.empty());
+    ASSERT_FALSE(kGlsl.empty());
+}
+
+TEST(ShaderNames, cppAndGlslDefineTheSameBuildingBlocksOfTheEquation)
+{
+    for (const char *name : {"powContract", "powCosine", "oneMinusCos", "safeNormalize",
+                             "safeLength", "attenuationFactor", "spotFactor", "faceForward",
+                             "shade", "clamp01", "srgbEncode"}) {
+        EXPECT_TRUE(definesFunction(kCpp, name)) << name << " missing in phongshading.h";
+        EXPECT_TRUE(definesFunction(kGlsl, name)) << name << " missing in phongshading.glsl";
+    }
+}
+
+TEST(ShaderNames, glslMaterialUniformsUseTheLectureNames)
+{
+    for (const char *line : {"uniform vec3 ka;", "uniform vec3 kd;", "uniform vec3 ks;",
+                             "uniform float alpha;"})
+        EXPECT_NE(kGlsl.find(line), std::string::npos) << line;
+}
+
+TEST(ShaderNames, reflectionHalfVectorAndLambertCosineAreTheSameFormulaOnBothSides)
+{
+    const std::string cpp = withoutSpaces(kCpp);
+    const std::string glsl = withoutSpaces(kGlsl);
+    // r = 2(n·l)n − l
+    EXPECT_NE(cpp.find("r=T(2)*nl*n-l;"), std::string::npos);
+    EXPECT_NE(glsl.find("r=2.0*nl*n-l;"), std::string::npos);
+    // h = normalize(l + v)
+    EXPECT_NE(cpp.find("h=safeNormalize(l+v);"), std::string::npos);
+    EXPECT_NE(glsl.find("h=safeNormalize(l+v);"), std::string::npos);
+    // n·l
+    EXPECT_NE(cpp.find("nl=glm::dot(n,l);"), std::string::npos);
+    EXPECT_NE(glsl.find("nl=dot(n,l);"), std::string::npos);
+}
