@@ -57,8 +57,14 @@ test: build
 bench: build
 	bash app/bench/run-benchmarks.sh $(BUILD_DIR)
 
+# Core and CLI tests run with LeakSanitizer on. GL tests run with it off: Qt's D-Bus connection
+# and Mesa's dlopen()ed driver keep allocations until exit that are not the project's (seen as
+# leaks from libdbus and an unloaded module); ASan and UBSan still check every access there.
 asan:
-	$(MAKE) test BUILD_DIR=build-asan CMAKE_FLAGS="-DPHONG_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo"
+	$(MAKE) build BUILD_DIR=build-asan CMAKE_FLAGS="-DPHONG_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo"
+	cd build-asan && ctest --output-on-failure -j2 -LE gl
+	@if [ -n "$$DISPLAY" ]; then cd build-asan && ASAN_OPTIONS=detect_leaks=0 ctest --output-on-failure -j2 -L gl; \
+	else cd build-asan && ASAN_OPTIONS=detect_leaks=0 $(XVFB) ctest --output-on-failure -j2 -L gl; fi
 
 clean:
 	rm -rf $(BUILD_DIR) build-asan
