@@ -32,6 +32,22 @@ namespace core {
 
 namespace {
 
+/// The whitespace-separated tokens of one header line, into `tok` (cleared first).
+void splitWhitespace(const std::string &line, std::vector<std::string> &tok)
+{
+    tok.clear();
+    for (size_t i = 0; i < line.size();) {
+        while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i])))
+            ++i;
+        size_t j = i;
+        while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j])))
+            ++j;
+        if (j > i)
+            tok.push_back(line.substr(i, j - i));
+        i = j;
+    }
+}
+
 constexpr std::uint64_t kMiB = 1024ull * 1024ull;
 constexpr std::uint64_t kU64Max = std::numeric_limits<std::uint64_t>::max();
 /// Deepest nesting accepted where Assimp recurses (JSON, XML, ASCII FBX, glTF nodes): real
@@ -356,16 +372,7 @@ std::optional<std::string> checkPlyHeader(const std::string &head, std::uint64_t
         if (!line.empty() && line.back() == '\r')
             line.pop_back();
         std::vector<std::string> tok;
-        for (size_t i = 0; i < line.size();) {
-            while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i])))
-                ++i;
-            size_t j = i;
-            while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j])))
-                ++j;
-            if (j > i)
-                tok.push_back(line.substr(i, j - i));
-            i = j;
-        }
+        splitWhitespace(line, tok);
         if (first) {
             // Assimp takes any file starting with the three bytes "ply" as PLY (then hangs on
             // some of them, e.g. "ply123" with no end_header), so the same test is used here.
@@ -475,17 +482,7 @@ std::optional<PreProblem> canonicalOff(const std::string &text, std::string &out
             ++lineNo;
             if (size_t hash = line.find('#'); hash != std::string::npos)
                 line.resize(hash);
-            tok.clear();
-            for (size_t i = 0; i < line.size();) {
-                while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i])))
-                    ++i;
-                size_t j = i;
-                while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j])))
-                    ++j;
-                if (j > i)
-                    tok.push_back(line.substr(i, j - i));
-                i = j;
-            }
+            splitWhitespace(line, tok);
             if (!tok.empty())
                 return true;
         }
