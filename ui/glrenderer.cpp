@@ -219,11 +219,79 @@ GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bo
     return entry.program ? &entry : nullptr;
 }
 
+namespace {
+
+/// Spreads the low 21 bits of v to every third bit (for a 63-bit Morton code).
+std::uint64_t spreadBits(std::uint64_t v)
+{
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+}
+
+constexpr int kRunTriangles = 128;
+
+} // namespace
+
 GlRenderer::GpuMesh GlRenderer::upload(const core::Mesh &mesh)
 {
     GpuMesh g;
     if (mesh.positions.empty() || mesh.indices.empty() || mesh.normals.size() != mesh.positions.size())
         return g;
+    g.lo = glm::dvec3(std::numeric_limits<double>::infinity());
+    g.hi = -g.lo;
+    for (const glm::vec3 &p : mesh.positions) {
+        g.lo = glm::min(g.lo, glm::dvec3(p));
+        g.hi = glm::max(g.hi, glm::dvec3(p));
+    }
+    // Orientation and holes once per upload (a geometry change), not per frame. A surface
+    // without volume (a plane: mesh + cap enclose nothing) has no outside to cull from, and
+    // one with many holes would have its second pass cover most of it.
+    core::SurfaceTopology topology = core::surfaceTopology(mesh);
+    const glm::dvec3 size = g.hi - g.lo;
+    const double extent = std::max({size.x, size.y, size.z});
+    const double minVolume = 1e-6 * extent * extent * extent;
+    g.cullable = topology.oriented && std::abs(topology.cappedVolume) > minVolume
+                 && topology.caps.size() / 3 <= mesh.triangleCount() / 4;
+    g.outward = topology.cappedVolume >= 0.0;
+    std::vector<std::uint32_t> indices = mesh.indices;
+    if (g.cullable && !topology.caps.empty()) {
+        g.caps = std::move(topology.caps);
+        // Runs of nearby triangles for the hole pass: sort by the Morton code of the centroid.
+        const size_t n = mesh.triangleCount();
+        std::vector<std::pair<std::uint64_t, std::uint32_t>> order(n);
+        const glm::dvec3 scale = 2097151.0 / glm::max(size, glm::dvec3(1e-30));
+        for (size_t t = 0; t < n; ++t) {
+            glm::dvec3 c(0.0);
+            for (int k = 0; k < 3; ++k)
+                c += glm::dvec3(mesh.positions[mesh.indices[t * 3 + size_t(k)]]);
+            const glm::dvec3 q = glm::clamp((c / 3.0 - g.lo) * scale, 0.0, 2097151.0);
+            order[t] = {spreadBits(std::uint64_t(q.x)) | spreadBits(std::uint64_t(q.y)) << 1
+                            | spreadBits(std::uint64_t(q.z)) << 2,
+                        std::uint32_t(t)};
+        }
+        std::sort(order.begin(), order.end());
+        for (size_t k = 0; k < n; ++k)
+            for (int v = 0; v < 3; ++v)
+                indices[k * 3 + size_t(v)] = mesh.indices[size_t(order[k].second) * 3 + size_t(v)];
+        for (size_t first = 0; first < n; first += kRunTriangles) {
+            GpuMesh::Run run;
+            run.firstIndex = int(first * 3);
+            run.indexCount = int(std::min<size_t>(kRunTriangles, n - first) * 3);
+            run.lo = glm::dvec3(std::numeric_limits<double>::infinity());
+            run.hi = -run.lo;
+            for (int i = 0; i < run.indexCount; ++i) {
+                const glm::dvec3 p(mesh.positions[indices[size_t(run.firstIndex + i)]]);
+                run.lo = glm::min(run.lo, p);
+                run.hi = glm::max(run.hi, p);
+            }
+            g.runs.push_back(run);
+        }
+    }
     // Interleaved position, normal.
     std::vector<float> data;
     data.reserve(mesh.positions.size() * 6);
@@ -244,19 +312,10 @@ GlRenderer::GpuMesh GlRenderer::upload(const core::Mesh &mesh)
                                 reinterpret_cast<const void *>(3 * sizeof(float)));
     m_gl->glGenBuffers(1, &g.ibo);
     m_gl->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
-    m_gl->glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)),
-                       mesh.indices.data(), GL_STATIC_DRAW);
+    m_gl->glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
+                       indices.data(), GL_STATIC_DRAW);
     m_gl->glBindVertexArray(0);
     g.indexCount = int(mesh.indices.size());
-    // Closedness and orientation once per upload (a geometry change), not per frame.
-    g.closed = core::isClosedManifold(mesh);
-    g.outward = core::signedVolume(mesh) >= 0.0;
-    g.lo = glm::dvec3(std::numeric_limits<double>::infinity());
-    g.hi = -g.lo;
-    for (const glm::vec3 &p : mesh.positions) {
-        g.lo = glm::min(g.lo, glm::dvec3(p));
-        g.hi = glm::max(g.hi, glm::dvec3(p));
-    }
     ++m_counters.meshUploads;
     return g;
 }
@@ -398,6 +457,7 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
     m_gl->glDisable(GL_FRAMEBUFFER_SRGB);  // encoding is the shader's job (ENCODE_SRGB)
     m_gl->glDisable(GL_CULL_FACE);         // two-sided lighting: culled per object in drawObjects
     m_lastCulledDraws = 0;
+    m_lastHoleDraws = 0;
     m_lastDraws = 0;
     m_gl->glEnable(GL_DEPTH_TEST);
     m_gl->glDepthFunc(GL_LESS);
@@ -413,14 +473,18 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
         if (options.compareObject >= 0 && size_t(options.compareObject) < b.objects.size())
             b.objects[size_t(options.compareObject)].material = options.compareMaterial;
         m_gl->glEnable(GL_SCISSOR_TEST);
+        m_scissor = std::array<int, 4>{0, 0, split, height};
         m_gl->glScissor(0, 0, split, height);
-        ok = drawObjects(scene, 0, 0, width, height, options.termView, options.forcedKey);
+        ok = drawObjects(scene, 0, 0, width, height, options.termView, options.forcedKey, options.cullHidden);
+        m_scissor = std::array<int, 4>{split, 0, width - split, height};
         m_gl->glScissor(split, 0, width - split, height);
-        ok = drawObjects(b, 0, 0, width, height, options.termView, options.forcedKey) && ok;
+        ok = drawObjects(b, 0, 0, width, height, options.termView, options.forcedKey, options.cullHidden) && ok;
+        m_scissor.reset();
         m_gl->glDisable(GL_SCISSOR_TEST);
     } else {
         for (const ViewRect &r : rects)
-            ok = drawObjects(scene, r.x, glY(r), r.width, r.height, r.termView, options.forcedKey) && ok;
+            ok = drawObjects(scene, r.x, glY(r), r.width, r.height, r.termView, options.forcedKey,
+                             options.cullHidden) && ok;
     }
 
     m_lastOverlayVertices = 0;
@@ -447,8 +511,83 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
     return ok;
 }
 
+namespace {
+
+/// The window rectangle (GL's bottom-left origin; x0 ≤ x < x1, y0 ≤ y < y1) through which a
+/// ray from the eye can enter an open mesh: the union of the window bounds of the cap
+/// triangles whose outer side faces the eye, widened by a pixel for rounding, clipped to
+/// `within` (the viewport, or less under a scissor). Empty (x0 ≥ x1) when every hole faces
+/// away; all of `within` when a cap vertex cannot be projected (at or behind the eye).
+struct WindowRect
+{
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x0 >= x1 || y0 >= y1; }
+};
+
+WindowRect holeWindow(const std::vector<glm::vec3> &caps, bool outward, const glm::dvec3 &eyeObject,
+                      const glm::dmat4 &objectToClip, const WindowRect &viewport, const WindowRect &within)
+{
+    const double inf = std::numeric_limits<double>::infinity();
+    double lo[2] = {inf, inf}, hi[2] = {-inf, -inf};
+    const double side = outward ? 1.0 : -1.0;
+    for (size_t t = 0; t + 2 < caps.size(); t += 3) {
+        const glm::dvec3 a(caps[t]), b(caps[t + 1]), c(caps[t + 2]);
+        const glm::dvec3 n = glm::cross(b - a, c - a) * side;  // outward for the capped surface
+        const glm::dvec3 toEye = eyeObject - a;
+        // Seen from its inner side a cap lets no ray in; edge-on (within rounding) counts as seen.
+        if (glm::dot(n, toEye) < -1e-9 * glm::length(n) * glm::length(toEye))
+            continue;
+        for (const glm::dvec3 &p : {a, b, c}) {
+            const glm::dvec4 clip = objectToClip * glm::dvec4(p, 1.0);
+            if (!(clip.w > 0.0))
+                return within;
+            const double ndc[2] = {clip.x / clip.w, clip.y / clip.w};
+            for (int k = 0; k < 2; ++k) {
+                const double origin = k == 0 ? viewport.x0 : viewport.y0;
+                const double extent = k == 0 ? viewport.x1 - viewport.x0 : viewport.y1 - viewport.y0;
+                const double w = origin + (ndc[k] + 1.0) * 0.5 * extent;
+                lo[k] = std::min(lo[k], w);
+                hi[k] = std::max(hi[k], w);
+            }
+        }
+    }
+    if (!(lo[0] <= hi[0]) || !(lo[1] <= hi[1]))
+        return {};  // no cap faces the eye
+    const auto clampTo = [](double v, int a, int b) { return int(std::clamp(v, double(a), double(b))); };
+    WindowRect r;
+    r.x0 = clampTo(std::floor(lo[0]) - 1.0, within.x0, within.x1);
+    r.y0 = clampTo(std::floor(lo[1]) - 1.0, within.y0, within.y1);
+    r.x1 = clampTo(std::ceil(hi[0]) + 1.0, within.x0, within.x1);
+    r.y1 = clampTo(std::ceil(hi[1]) + 1.0, within.y0, within.y1);
+    return r;
+}
+
+/// Whether the window bounds of the object-space box [lo, hi] meet `rect` (true when a corner
+/// cannot be projected).
+bool boxMeetsWindow(const glm::dvec3 &lo, const glm::dvec3 &hi, const glm::dmat4 &objectToClip,
+                    const WindowRect &viewport, const WindowRect &rect)
+{
+    double minX = std::numeric_limits<double>::infinity(), minY = minX, maxX = -minX, maxY = -minX;
+    for (int c = 0; c < 8; ++c) {
+        const glm::dvec3 p((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z);
+        const glm::dvec4 clip = objectToClip * glm::dvec4(p, 1.0);
+        if (!(clip.w > 0.0))
+            return true;
+        const double wx = viewport.x0 + (clip.x / clip.w + 1.0) * 0.5 * (viewport.x1 - viewport.x0);
+        const double wy = viewport.y0 + (clip.y / clip.w + 1.0) * 0.5 * (viewport.y1 - viewport.y0);
+        minX = std::min(minX, wx);
+        maxX = std::max(maxX, wx);
+        minY = std::min(minY, wy);
+        maxY = std::max(maxY, wy);
+    }
+    // A pixel is covered when its centre (i + 0.5) is inside: widened by a pixel for rounding.
+    return maxX + 1.0 >= rect.x0 && minX - 1.0 <= rect.x1 && maxY + 1.0 >= rect.y0 && minY - 1.0 <= rect.y1;
+}
+
+} // namespace
+
 bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, int height, core::TermView termView,
-                             const std::optional<core::VariantKey> &forcedKey)
+                             const std::optional<core::VariantKey> &forcedKey, bool cullHidden)
 {
     if (scene.objects.empty() || width <= 0 || height <= 0)
         return true;
@@ -511,35 +650,90 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         setUniform(*entry, "ks", UniformKind::Vec3, glm::value_ptr(m.ks));
         setUniform(*entry, "alpha", UniformKind::Float, &m.alpha);
 
-        // Back-face culling where it is exact: a closed, consistently oriented mesh whose
-        // bounds lie wholly beyond the near plane (so the eye is outside it and no clipping
-        // opens it). A ray from the eye then meets a front face before any back face, so the
-        // back faces two-sided lighting would shade are always hidden: culling them changes
-        // no pixel. Otherwise (a plane, an open model, the eye inside) every face is drawn.
+        // Back-face culling where it changes no pixel. Take mesh + caps (its holes closed by
+        // fans, core::SurfaceTopology): a closed, consistently oriented surface. Along a ray
+        // from an eye outside its bounds the first crossing enters it, through a front face or
+        // through a cap from outside; so a back face that is the nearest hit of the mesh lies
+        // behind a cap that faces the eye, inside the window bounds of that cap. Pass 1 draws
+        // the front faces; pass 2 the back faces, scissored to those bounds (none when every
+        // hole faces away; a closed mesh has no caps). Both passes keep the nearest fragment,
+        // so the image is the one-pass image. This assumes the capped surface does not pass
+        // through itself inside out; tests/gl/culling_test.cpp holds the images equal on the
+        // builtins, on cups seen into and on real models (docs/performance.md).
+        // Otherwise (no volume, many holes, the eye inside the bounds) every face is drawn.
         bool cull = false;
-        if (mesh->closed) {
-            const glm::dmat4 mv = view * model;
+        const glm::dmat4 mv = view * model;
+        if (cullHidden && mesh->cullable) {
             double nearest = std::numeric_limits<double>::infinity();
             for (int c = 0; c < 8; ++c) {
                 const glm::dvec3 corner((c & 1) ? mesh->hi.x : mesh->lo.x, (c & 2) ? mesh->hi.y : mesh->lo.y,
                                         (c & 4) ? mesh->hi.z : mesh->lo.z);
                 nearest = std::min(nearest, -(mv * glm::dvec4(corner, 1.0)).z);
             }
-            cull = nearest > planes.zNear;
-        }
-        if (cull) {
-            // A mirroring transform (det < 0) or an inward-facing mesh turns the winding.
-            const bool ccwOutside = mesh->outward == (glm::determinant(glm::dmat3(model)) > 0.0);
-            m_gl->glEnable(GL_CULL_FACE);
-            m_gl->glCullFace(GL_BACK);
-            m_gl->glFrontFace(ccwOutside ? GL_CCW : GL_CW);
-            ++m_lastCulledDraws;
-        } else {
-            m_gl->glDisable(GL_CULL_FACE);
+            const double det = glm::determinant(glm::dmat3(model));
+            cull = nearest > planes.zNear && std::isfinite(det) && det != 0.0;
         }
         ++m_lastDraws;
         m_gl->glBindVertexArray(mesh->vao);
+        if (!cull) {
+            m_gl->glDisable(GL_CULL_FACE);
+            m_gl->glDrawElements(GL_TRIANGLES, mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+            continue;
+        }
+        // A mirroring transform (det < 0) or an inward-facing mesh turns the winding.
+        const bool ccwOutside = mesh->outward == (glm::determinant(glm::dmat3(model)) > 0.0);
+        m_gl->glEnable(GL_CULL_FACE);
+        m_gl->glFrontFace(ccwOutside ? GL_CCW : GL_CW);
+        m_gl->glCullFace(GL_BACK);
         m_gl->glDrawElements(GL_TRIANGLES, mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+        ++m_lastCulledDraws;
+        if (mesh->caps.empty())
+            continue;
+        WindowRect bounds{x, y, x + width, y + height};
+        if (m_scissor) {
+            const std::array<int, 4> &sc = *m_scissor;
+            bounds = {std::max(bounds.x0, sc[0]), std::max(bounds.y0, sc[1]), std::min(bounds.x1, sc[0] + sc[2]),
+                      std::min(bounds.y1, sc[1] + sc[3])};
+        }
+        if (bounds.empty())
+            continue;
+        const glm::dvec3 eyeObject(glm::inverse(model) * glm::dvec4(scene.camera.eye, 1.0));
+        const WindowRect viewport{x, y, x + width, y + height};
+        const WindowRect hole =
+            holeWindow(mesh->caps, mesh->outward, eyeObject, viewProjection * model, viewport, bounds);
+        if (hole.empty())
+            continue;
+        m_gl->glEnable(GL_SCISSOR_TEST);
+        m_gl->glScissor(hole.x0, hole.y0, hole.x1 - hole.x0, hole.y1 - hole.y0);
+        m_gl->glCullFace(GL_FRONT);
+        // Only the runs of triangles whose window bounds meet the hole window, contiguous
+        // runs in one call.
+        const glm::dmat4 objectToClip = viewProjection * model;
+        int first = 0, count = 0;
+        const auto flush = [&] {
+            if (count > 0)
+                m_gl->glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT,
+                                     reinterpret_cast<const void *>(size_t(first) * sizeof(std::uint32_t)));
+            count = 0;
+        };
+        for (const GpuMesh::Run &run : mesh->runs) {
+            if (!boxMeetsWindow(run.lo, run.hi, objectToClip, viewport, hole)) {
+                flush();
+                continue;
+            }
+            if (count == 0)
+                first = run.firstIndex;
+            count += run.indexCount;
+        }
+        flush();
+        m_gl->glCullFace(GL_BACK);
+        if (m_scissor) {
+            const std::array<int, 4> &sc = *m_scissor;
+            m_gl->glScissor(sc[0], sc[1], sc[2], sc[3]);
+        } else {
+            m_gl->glDisable(GL_SCISSOR_TEST);
+        }
+        ++m_lastHoleDraws;
     }
     m_gl->glBindVertexArray(0);
     m_gl->glDisable(GL_CULL_FACE);

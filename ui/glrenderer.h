@@ -13,6 +13,7 @@
 #include <QOpenGLFunctions_3_3_Core>
 #include <QString>
 
+#include <array>
 #include <map>
 #include <memory>
 #include <optional>
@@ -43,6 +44,11 @@ struct RenderOptions
     /// (x ≥ ⌊width/2⌋); the left half shows the scene as it is. Out of range: both halves alike.
     int compareObject = 0;
     core::Material compareMaterial;
+
+    /// Cull back faces where that changes no pixel (closed meshes, and open ones whose holes
+    /// are drawn through; see GlRenderer::drawObjects). False draws every face of every
+    /// object in one pass, for the tests that hold the two images equal.
+    bool cullHidden = true;
 
     /// Interactive overlays, drawn after the scene in the same pass with the depth test off:
     /// the light gizmos (ui::appendLightGizmos), `overlayLines` and, in Compare, the split
@@ -134,6 +140,9 @@ public:
     /// Objects the last render drew with back faces culled (closed mesh, wholly in front of the
     /// near plane), and all objects it drew; for tests.
     int lastCulledDraws() const { return m_lastCulledDraws; }
+    /// Of those, the draws of back faces seen through a hole (the second pass of an open mesh,
+    /// scissored to its holes; see drawObjects); for tests.
+    int lastHoleDraws() const { return m_lastHoleDraws; }
     int lastDraws() const { return m_lastDraws; }
 
 private:
@@ -141,8 +150,20 @@ private:
     {
         unsigned vao = 0, vbo = 0, ibo = 0;
         int indexCount = 0;
-        bool closed = false;   ///< core::isClosedManifold, computed once at upload
-        bool outward = true;   ///< core::signedVolume ≥ 0: counter-clockwise from outside
+        /// Back faces may be culled (see drawObjects): the surface is consistently oriented
+        /// (core::surfaceTopology), its holes are few (cap triangles ≤ a quarter of the
+        /// triangles) and mesh + caps encloses a volume whose sign says which side is out.
+        bool cullable = false;
+        bool outward = true;   ///< capped volume > 0: counter-clockwise from outside
+        std::vector<glm::vec3> caps;  ///< core::SurfaceTopology::caps (empty: closed)
+        /// With caps: the triangles are stored in runs of nearby ones (Morton order of their
+        /// centroids), so the hole pass draws only the runs whose bounds meet the hole window.
+        struct Run
+        {
+            int firstIndex = 0, indexCount = 0;
+            glm::dvec3 lo{0.0}, hi{0.0};
+        };
+        std::vector<Run> runs;
         glm::dvec3 lo{0.0}, hi{0.0};  ///< object-space bounds of the positions
     };
     /// A program and the uniform state it holds, so that an unchanged value is not sent again.
@@ -165,7 +186,7 @@ private:
     bool ensureFramebuffers(int width, int height, int samples);
     /// The objects into viewport (x, y, w, h) (GL's bottom-left origin), no clear.
     bool drawObjects(const core::Scene &scene, int x, int y, int width, int height, core::TermView termView,
-                     const std::optional<core::VariantKey> &forcedKey);
+                     const std::optional<core::VariantKey> &forcedKey, bool cullHidden);
     /// Overlay lines into viewport (x, y, w, h) with the scene camera, depth test off.
     bool drawOverlays(const core::Scene &scene, const std::vector<OverlayVertex> &lines, int x, int y, int width,
                       int height);
@@ -183,6 +204,9 @@ private:
     double m_lastCompileMs = 0.0;
     QString m_lastCompileKey;
     int m_lastCulledDraws = 0;
+    int m_lastHoleDraws = 0;
+    /// The scissor box render() has set around drawObjects (Compare halves), else none.
+    std::optional<std::array<int, 4>> m_scissor;
     bool m_offscreenRender = false;  // inside renderToImage (not a window's frame)
     int m_lastDraws = 0;
     std::unique_ptr<QOpenGLFramebufferObject> m_renderFbo;     // RGBA32F + depth, maybe MSAA

@@ -79,22 +79,34 @@ Mesh makeBuiltin(const Geometry &g)
     return {};
 }
 
-bool isClosedManifold(const Mesh &mesh)
+namespace {
+
+/// Directed edges of the welded, non-collapsed triangles (a << 32 | b), sorted, and the welded
+/// vertex of each position with one representative position per welded vertex. Empty when an
+/// index is out of range or a coordinate is not finite.
+struct WeldedEdges
 {
+    std::vector<std::uint64_t> edges;
+    std::vector<glm::vec3> position;  ///< by welded id: the first position welded to it
+};
+
+WeldedEdges weldedEdges(const Mesh &mesh)
+{
+    WeldedEdges out;
     if (mesh.indices.empty() || mesh.indices.size() % 3 != 0)
-        return false;
+        return out;
     for (std::uint32_t i : mesh.indices)
         if (i >= mesh.positions.size())
-            return false;
+            return out;
     // Weld by position on a grid of 1e-6 of the largest coordinate: exact duplicates (and
     // -0 vs +0) always weld; a UV seam whose positions differ in the last bits (sin 2π ≠ 0)
-    // welds too. Two points straddling a cell border stay apart: the mesh is then called open,
-    // which only costs the culling, never correctness.
+    // welds too. Two points straddling a cell border stay apart: the mesh then has a hole
+    // there, which only costs culling work, never correctness.
     double extent = 0.0;
     for (const glm::vec3 &p : mesh.positions)
         extent = std::max({extent, std::abs(double(p.x)), std::abs(double(p.y)), std::abs(double(p.z))});
     if (!std::isfinite(extent))
-        return false;
+        return out;
     const double cell = extent > 0.0 ? extent * 1e-6 : 1.0;
     std::map<std::array<long long, 3>, std::uint32_t> ids;
     std::vector<std::uint32_t> weld(mesh.positions.size());
@@ -102,28 +114,157 @@ bool isClosedManifold(const Mesh &mesh)
         const glm::vec3 &p = mesh.positions[i];
         const std::array<long long, 3> key{std::llround(double(p.x) / cell), std::llround(double(p.y) / cell),
                                            std::llround(double(p.z) / cell)};
-        weld[i] = ids.emplace(key, std::uint32_t(ids.size())).first->second;
+        const auto [it, added] = ids.emplace(key, std::uint32_t(ids.size()));
+        if (added)
+            out.position.push_back(p);
+        weld[i] = it->second;
     }
-    std::vector<std::uint64_t> edges;
-    edges.reserve(mesh.indices.size());
+    out.edges.reserve(mesh.indices.size());
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         const std::uint32_t v[3] = {weld[mesh.indices[t]], weld[mesh.indices[t + 1]], weld[mesh.indices[t + 2]]};
         if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0])
             continue;  // collapsed (e.g. at a UV sphere's pole): covers no area, bounds nothing
         for (int e = 0; e < 3; ++e)
-            edges.push_back((std::uint64_t(v[e]) << 32) | v[(e + 1) % 3]);
+            out.edges.push_back((std::uint64_t(v[e]) << 32) | v[(e + 1) % 3]);
     }
-    if (edges.empty())
-        return false;
-    std::sort(edges.begin(), edges.end());
-    for (size_t i = 0; i < edges.size(); ++i) {
-        if (i + 1 < edges.size() && edges[i + 1] == edges[i])
-            return false;  // the same directed edge twice: inconsistent orientation or > 2 faces
-        const std::uint64_t reverse = (edges[i] << 32) | (edges[i] >> 32);
-        if (!std::binary_search(edges.begin(), edges.end(), reverse))
-            return false;  // a border edge (or one traversed twice the same way)
+    std::sort(out.edges.begin(), out.edges.end());
+    return out;
+}
+
+std::uint64_t reversed(std::uint64_t edge)
+{
+    return (edge << 32) | (edge >> 32);
+}
+
+double cross2(const glm::dvec2 &a, const glm::dvec2 &b, const glm::dvec2 &c)
+{
+    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+/// Triangles (corner indices into `loop`) of the polygon `loop` by ear clipping in the plane
+/// of its Newell normal, each counter-clockwise there as the loop is; empty when the
+/// projected polygon has no ear left (it crosses itself, or the loop is degenerate).
+std::vector<std::array<size_t, 3>> earClip(const std::vector<glm::dvec3> &loop)
+{
+    const size_t n = loop.size();
+    glm::dvec3 normal(0.0);
+    for (size_t i = 0; i < n; ++i)
+        normal += glm::cross(loop[i], loop[(i + 1) % n]);
+    const double area2 = glm::length(normal);
+    if (!(area2 > 0.0) || !std::isfinite(area2))
+        return {};
+    normal /= area2;
+    const glm::dvec3 u = glm::normalize(std::abs(normal.x) < 0.9 ? glm::cross(normal, glm::dvec3(1, 0, 0))
+                                                                  : glm::cross(normal, glm::dvec3(0, 1, 0)));
+    const glm::dvec3 w = glm::cross(normal, u);  // (u, w, normal) right-handed: the loop runs CCW in (u, w)
+    std::vector<glm::dvec2> p(n);
+    for (size_t i = 0; i < n; ++i)
+        p[i] = {glm::dot(loop[i], u), glm::dot(loop[i], w)};
+    std::vector<size_t> left(n);
+    for (size_t i = 0; i < n; ++i)
+        left[i] = i;
+    std::vector<std::array<size_t, 3>> out;
+    while (left.size() > 3) {
+        bool clipped = false;
+        for (size_t k = 0; k < left.size() && !clipped; ++k) {
+            const size_t a = left[(k + left.size() - 1) % left.size()], b = left[k], c = left[(k + 1) % left.size()];
+            if (!(cross2(p[a], p[b], p[c]) > 0.0))
+                continue;  // reflex or flat corner
+            bool empty = true;
+            for (size_t q : left) {
+                if (q == a || q == b || q == c || p[q] == p[a] || p[q] == p[b] || p[q] == p[c])
+                    continue;
+                if (cross2(p[a], p[b], p[q]) >= 0.0 && cross2(p[b], p[c], p[q]) >= 0.0
+                    && cross2(p[c], p[a], p[q]) >= 0.0) {
+                    empty = false;
+                    break;
+                }
+            }
+            if (!empty)
+                continue;
+            out.push_back({a, b, c});
+            left.erase(left.begin() + std::ptrdiff_t(k));
+            clipped = true;
+        }
+        if (!clipped)
+            return {};
     }
-    return true;
+    if (!(cross2(p[left[0]], p[left[1]], p[left[2]]) > 0.0))
+        return {};
+    out.push_back({left[0], left[1], left[2]});
+    return out;
+}
+
+} // namespace
+
+bool isClosedManifold(const Mesh &mesh)
+{
+    const SurfaceTopology t = surfaceTopology(mesh);
+    return t.oriented && t.holes == 0;
+}
+
+SurfaceTopology surfaceTopology(const Mesh &mesh)
+{
+    SurfaceTopology out;
+    const WeldedEdges w = weldedEdges(mesh);
+    if (w.edges.empty())
+        return out;
+    // Border edges, grouped by their start vertex (already sorted by it).
+    std::vector<std::uint64_t> border;
+    for (size_t i = 0; i < w.edges.size(); ++i) {
+        if (i + 1 < w.edges.size() && w.edges[i + 1] == w.edges[i])
+            return out;  // the same directed edge twice: inconsistent orientation or > 2 faces
+        if (!std::binary_search(w.edges.begin(), w.edges.end(), reversed(w.edges[i])))
+            border.push_back(w.edges[i]);
+    }
+    out.oriented = true;
+    // Every triangle enters and leaves each of its vertices once and the paired edges cancel,
+    // so at every vertex as many border edges start as end: following unused border edges
+    // from a start vertex can only stop back at that vertex. Each walk is one loop.
+    std::vector<bool> used(border.size(), false);
+    const auto firstFrom = [&](std::uint32_t v) {
+        return size_t(std::lower_bound(border.begin(), border.end(), std::uint64_t(v) << 32) - border.begin());
+    };
+    double volume = signedVolume(mesh);
+    for (size_t start = 0; start < border.size(); ++start) {
+        if (used[start])
+            continue;
+        std::vector<std::uint32_t> loop;
+        size_t e = start;
+        const std::uint32_t origin = std::uint32_t(border[start] >> 32);
+        while (true) {
+            used[e] = true;
+            loop.push_back(std::uint32_t(border[e] >> 32));
+            const std::uint32_t next = std::uint32_t(border[e] & 0xffffffffu);
+            if (next == origin)
+                break;
+            size_t k = firstFrom(next);
+            while (k < border.size() && (border[k] >> 32) == next && used[k])
+                ++k;
+            if (k >= border.size() || (border[k] >> 32) != next)
+                return SurfaceTopology{};  // cannot happen for the edges above; refuse rather than guess
+            e = k;
+        }
+        ++out.holes;
+        // The cap: the loop ear-clipped in its own plane, so no cap triangle is folded back
+        // (a fan over a concave loop would be, and would face the eye from a hole's inside);
+        // a fan from v0 when the loop is too twisted to clip. Either closes the hole.
+        std::vector<glm::dvec3> corners;
+        for (std::uint32_t v : loop)
+            corners.emplace_back(w.position[v]);
+        std::vector<std::array<size_t, 3>> triangles = earClip(corners);
+        if (triangles.empty())
+            for (size_t i = 1; i + 1 < loop.size(); ++i)
+                triangles.push_back({0, i, i + 1});
+        for (const std::array<size_t, 3> &t : triangles) {
+            // Against the loop's direction (the mesh runs along it): c, b, a.
+            const glm::vec3 a = w.position[loop[t[2]]], b = w.position[loop[t[1]]], c = w.position[loop[t[0]]];
+            out.caps.insert(out.caps.end(), {a, b, c});
+            volume += glm::dot(glm::dvec3(a), glm::cross(glm::dvec3(b), glm::dvec3(c))) / 6.0;
+        }
+    }
+    out.cappedVolume = volume;
+    return out;
 }
 
 double signedVolume(const Mesh &mesh)

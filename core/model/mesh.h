@@ -35,6 +35,25 @@ Mesh makeBuiltin(const Geometry &g);
 /// Empty meshes are not closed. Seen from outside such a surface, a back face is always hidden
 /// behind a front face of the same mesh, which is what makes back-face culling exact.
 bool isClosedManifold(const Mesh &mesh);
+
+/// What exact back-face culling needs to know about a mesh (ui::GlRenderer, docs/performance.md
+/// "Culling open meshes"), computed on the welded surface of isClosedManifold.
+struct SurfaceTopology
+{
+    /// Every directed edge a→b occurs at most once and the mesh has a triangle with area: the
+    /// triangles are consistently oriented and no edge is shared by more than two of them.
+    bool oriented = false;
+    /// Triangles (three positions each) that close every hole: the border edges (those whose
+    /// reverse no triangle has) decompose into loops v0→v1→…→v0, and each loop is closed by the
+    /// fan (v0, v[i+1], v[i]), wound against the loop, so mesh + caps is a closed, consistently
+    /// oriented surface. Empty for a closed mesh, and when `oriented` is false.
+    std::vector<glm::vec3> caps;
+    /// Number of holes (loops).
+    int holes = 0;
+    /// signedVolume of mesh + caps: its sign says which side of the capped surface is out.
+    double cappedVolume = 0.0;
+};
+SurfaceTopology surfaceTopology(const Mesh &mesh);
 /// Signed volume Σ p0·(p1 × p2) / 6 over the triangles: positive when a closed mesh's
 /// triangles are counter-clockwise seen from outside (its front faces face out), negative when
 /// they face in.

@@ -1,0 +1,233 @@
+// Back-face culling changes no pixel: closed meshes, open meshes whose holes the second pass
+// draws through (ui::GlRenderer::drawObjects), and real models no one here wrote, each drawn
+// with RenderOptions::cullHidden on and off and compared pixel for pixel. Needs an OpenGL 3.3
+// context: run under Xvfb (`xvfb-run -a ctest -L gl`).
+#include "core/io/modelimport.h"
+#include "core/model/mesh.h"
+#include "ui/glrenderer.h"
+#include "support/gltestsupport.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace {
+
+using gltest::makeLight;
+
+/// The builtin cube without its top face (+y): a cup, open at the top.
+core::Mesh cup()
+{
+    core::Mesh m = core::makeCube();
+    std::vector<std::uint32_t> kept;
+    for (size_t t = 0; t < m.triangleCount(); ++t) {
+        bool top = true;
+        for (int k = 0; k < 3; ++k)
+            top = top && m.positions[m.indices[t * 3 + size_t(k)]].y > 0.99f;
+        if (!top)
+            kept.insert(kept.end(), m.indices.begin() + std::ptrdiff_t(t * 3), m.indices.begin() + std::ptrdiff_t(t * 3 + 3));
+    }
+    m.indices = kept;
+    return m;
+}
+
+core::Scene oneFileObject(const core::Vec3 &eye)
+{
+    core::Scene s;
+    s.camera.eye = eye;
+    s.camera.target = {0.0, 0.0, 0.0};
+    s.camera.fovYDeg = 40.0;
+    s.background = {0.05, 0.05, 0.08};
+    s.lights = {makeLight(core::LightType::Ambient, {0.2, 0.2, 0.2}),
+                makeLight(core::LightType::Point, {0.9, 0.9, 0.9})};
+    s.lights[1].position = {1.5, 4.0, 2.5};
+    core::Object o;
+    o.geometry.kind = core::GeometryKind::File;
+    o.material.ka = {0.3, 0.3, 0.3};
+    o.material.kd = {0.2, 0.5, 0.8};
+    o.material.ks = {0.8, 0.8, 0.8};
+    o.material.shininess = 30.0;
+    s.objects = {o};
+    return s;
+}
+
+class CullingTest : public gltest::RendererTest
+{
+protected:
+    core::Image render(const core::Scene &scene, bool cull, int w = 96, int h = 72,
+                       ui::ViewLayout layout = ui::ViewLayout::Single)
+    {
+        ui::RenderOptions options;
+        options.cullHidden = cull;
+        options.layout = layout;
+        options.compareObject = 0;
+        options.compareMaterial = scene.objects.empty() ? core::Material{} : scene.objects[0].material;
+        options.compareMaterial.kd = {0.8, 0.3, 0.1};
+        core::Image image = m_renderer.renderToImage(scene, w, h, 1, options);
+        EXPECT_FALSE(image.empty()) << m_renderer.lastError().toStdString();
+        return image;
+    }
+
+    /// Pixels whose RGBA differ at all between the two images.
+    static int differingPixels(const core::Image &a, const core::Image &b)
+    {
+        return compare(a, b).differing;
+    }
+
+    struct Comparison
+    {
+        int differing = 0;          ///< pixels with any channel different
+        int coverageDiffers = 0;    ///< pixels covered in one image and not in the other
+        float largest = 0.0f;       ///< largest channel difference
+    };
+    static Comparison compare(const core::Image &a, const core::Image &b)
+    {
+        Comparison r;
+        if (a.width != b.width || a.height != b.height)
+            return {-1, -1, 1.0f};
+        for (int y = 0; y < a.height; ++y)
+            for (int x = 0; x < a.width; ++x) {
+                bool differs = false;
+                for (int c = 0; c < 4; ++c) {
+                    const float d = std::abs(a.pixel(x, y)[c] - b.pixel(x, y)[c]);
+                    differs = differs || d != 0.0f;
+                    r.largest = std::max(r.largest, d);
+                }
+                r.differing += differs ? 1 : 0;
+                r.coverageDiffers += a.pixel(x, y)[3] != b.pixel(x, y)[3] ? 1 : 0;
+            }
+        return r;
+    }
+};
+
+TEST_F(CullingTest, aCupSeenIntoThroughItsMouthIsTheSameImageCulledAndUnculled)
+{
+    m_renderer.setObjectMeshes({cup()});
+    const core::Scene scene = oneFileObject({0.8, 4.0, 2.0});
+    const core::Image unculled = render(scene, false);
+    EXPECT_EQ(m_renderer.lastCulledDraws(), 0);
+    const core::Image culled = render(scene, true);
+    EXPECT_EQ(m_renderer.lastCulledDraws(), 1);
+    EXPECT_EQ(m_renderer.lastHoleDraws(), 1);  // the inside is seen through the mouth
+    EXPECT_EQ(differingPixels(culled, unculled), 0);
+
+    // The centre ray passes the mouth and meets the floor from inside, a back face: covered,
+    // so the hole pass drew it (culling alone would show the background there).
+    EXPECT_EQ(culled.pixel(48, 36)[3], 1.0f);
+}
+
+TEST_F(CullingTest, aCupWhoseMouthFacesAwayNeedsNoHolePass)
+{
+    m_renderer.setObjectMeshes({cup()});
+    const core::Scene scene = oneFileObject({0.8, -4.0, 2.0});
+    const core::Image unculled = render(scene, false);
+    const core::Image culled = render(scene, true);
+    EXPECT_EQ(m_renderer.lastCulledDraws(), 1);
+    EXPECT_EQ(m_renderer.lastHoleDraws(), 0);
+    EXPECT_EQ(differingPixels(culled, unculled), 0);
+}
+
+TEST_F(CullingTest, aCupSeenEdgeOnFromTheSideIsTheSameImageCulledAndUnculled)
+{
+    m_renderer.setObjectMeshes({cup()});
+    for (double y : {0.9, 1.0, 1.1, 1.4}) {
+        const core::Scene scene = oneFileObject({0.5, y, 4.5});
+        const core::Image unculled = render(scene, false);
+        const core::Image culled = render(scene, true);
+        EXPECT_EQ(differingPixels(culled, unculled), 0) << "eye height " << y;
+    }
+}
+
+TEST_F(CullingTest, theCompareSplitKeepsEachHalfsHolePassInsideItsHalf)
+{
+    m_renderer.setObjectMeshes({cup()});
+    const core::Scene scene = oneFileObject({0.3, 4.0, 1.5});
+    const core::Image unculled = render(scene, false, 96, 72, ui::ViewLayout::Compare);
+    const core::Image culled = render(scene, true, 96, 72, ui::ViewLayout::Compare);
+    EXPECT_EQ(m_renderer.lastHoleDraws(), 2);  // once per half
+    EXPECT_EQ(differingPixels(culled, unculled), 0);
+}
+
+TEST_F(CullingTest, aMirroredCupIsStillTheSameImageCulledAndUnculled)
+{
+    m_renderer.setObjectMeshes({cup()});
+    core::Scene scene = oneFileObject({0.8, 4.0, 2.0});
+    scene.objects[0].transform.scale = {-1.0, 1.0, 1.0};
+    const core::Image unculled = render(scene, false);
+    const core::Image culled = render(scene, true);
+    EXPECT_EQ(m_renderer.lastHoleDraws(), 1);
+    EXPECT_EQ(differingPixels(culled, unculled), 0);
+}
+
+TEST_F(CullingTest, aPlaneHasNoOutsideAndIsNeverCulled)
+{
+    m_renderer.setObjectMeshes({core::makePlane()});
+    for (double y : {2.0, -2.0}) {
+        const core::Scene scene = oneFileObject({0.3, y, 2.0});
+        const core::Image unculled = render(scene, false);
+        const core::Image culled = render(scene, true);
+        EXPECT_EQ(m_renderer.lastCulledDraws(), 0);
+        EXPECT_EQ(differingPixels(culled, unculled), 0);
+    }
+}
+
+// Models from Debian's glmark2-data, turned all the way round and seen from above, level and
+// below: culling changes no pixel's coverage. The cat is open (five holes: its eyes and its
+// flat underside), so it needs the hole pass wherever its eyes face the camera. Where two
+// triangles meet at a silhouette edge at the same depth, which one a pixel shows depends on
+// the drawing order (the one-pass image itself changes with it); where the two have different
+// vertex normals (the 3DS loader splits them by smoothing group) the colour differs, by at
+// most 2.3/255 here. That happens in single edge pixels: up to 3 of the 10 800 are allowed.
+TEST_F(CullingTest, realModelsFromEveryAngleCoverTheSamePixelsCulledAndUnculled)
+{
+    const std::string dir = "/usr/share/glmark2/models/";
+    ASSERT_TRUE(std::filesystem::exists(dir + "cat.3ds")) << "glmark2-data is needed";
+    struct Expect
+    {
+        const char *name;
+        bool cullable;
+    };
+    // The horse has 26 edges that two of its triangles traverse the same way (its orientation
+    // is not consistent), so it is drawn in one pass, every face.
+    const Expect models[] = {{"cat.3ds", true}, {"horse.3ds", false}, {"asteroid-low.3ds", true}, {"cube.3ds", true}};
+    int catHoleDraws = 0;
+    for (const Expect &m : models) {
+        auto imported = core::importModel(dir + m.name);
+        ASSERT_TRUE(imported) << m.name << ": " << imported.error().message();
+        const core::ImportedModel &model = imported.value();
+        const glm::dvec3 centre = 0.5 * (model.boundsMin + model.boundsMax);
+        const double radius = 0.5 * glm::length(model.boundsMax - model.boundsMin);
+        m_renderer.setObjectMeshes(std::vector<core::Mesh>{model.mesh});
+        core::Scene scene = oneFileObject({0.0, 0.0, 0.0});
+        scene.objects[0].transform.translate = {-centre.x / radius, -centre.y / radius, -centre.z / radius};
+        scene.objects[0].transform.scale = {1.0 / radius, 1.0 / radius, 1.0 / radius};
+        for (int turn = 0; turn < 12; ++turn) {
+            for (double elevation : {-0.6, 0.0, 0.7}) {
+                const double a = turn * M_PI / 6.0;
+                scene.camera.eye = {3.2 * std::sin(a), 3.2 * elevation, 3.2 * std::cos(a)};
+                const core::Image unculled = render(scene, false, 120, 90);
+                const core::Image culled = render(scene, true, 120, 90);
+                EXPECT_EQ(m_renderer.lastCulledDraws(), m.cullable ? 1 : 0) << m.name;
+                if (std::string(m.name) == "cat.3ds")
+                    catHoleDraws += m_renderer.lastHoleDraws();
+                const Comparison c = compare(culled, unculled);
+                const std::string where = std::string(m.name) + " turn " + std::to_string(turn) + " elevation "
+                                          + std::to_string(elevation);
+                EXPECT_EQ(c.coverageDiffers, 0) << where;
+                EXPECT_LE(c.differing, 3) << where;
+            }
+        }
+    }
+    EXPECT_GT(catHoleDraws, 0);
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    return gltest::runGlTests(argc, argv, gltest::AppKind::Gui, true, "culling_test");
+}
