@@ -64,8 +64,15 @@ ModelLoader::ModelLoader(Document *document, QWidget *dialogParent)
 {
     m_poll->setInterval(50);
     connect(m_poll, &QTimer::timeout, this, [this] {
-        if (m_job && m_progress)
-            m_progress->setValue(m_job->permille.load());
+        if (!m_job || !m_progress || m_inSetValue)
+            return;
+        m_inSetValue = true;
+        m_progress->setValue(m_job->permille.load());
+        m_inSetValue = false;
+        if (m_endPending) {
+            m_endPending = false;
+            jobEnded();
+        }
     });
 }
 
@@ -134,6 +141,10 @@ bool ModelLoader::start(std::shared_ptr<Job> job)
 
 void ModelLoader::jobEnded()
 {
+    if (m_inSetValue) {
+        m_endPending = true;  // finished() arrived inside setValue's event loop: end after it
+        return;
+    }
     m_poll->stop();
     m_thread->wait();
     delete m_thread;

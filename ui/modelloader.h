@@ -83,6 +83,11 @@ private:
     QThread *m_thread = nullptr;
     QProgressDialog *m_progress = nullptr;
     QTimer *m_poll;
+    /// A window-modal QProgressDialog::setValue runs the event loop, where the worker's queued
+    /// finished() may arrive: jobEnded then waits (m_endPending) until setValue has returned,
+    /// instead of deleting the dialog under it.
+    bool m_inSetValue = false;
+    bool m_endPending = false;
 };
 
 } // namespace ui

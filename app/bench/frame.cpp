@@ -33,7 +33,7 @@ constexpr int kMaxLightsPerType = 64;
 
 const char *const kFrameUsage =
     "usage: phong-bench frame SCENE [--size WxH] [--frames N] [--warmup N] [--uber] [--uber-lights N]"
-    " [--turn DEG] [--target rgba8|rgba32f]";
+    " [--turn DEG] [--target rgba8|rgba32f] [--term combined|ambient|diffuse|specular] [--no-cull]";
 
 struct FrameOptions
 {
@@ -46,6 +46,8 @@ struct FrameOptions
     std::optional<int> uberLights;  ///< default: the scene's largest per-type light count
     double turnDeg = 0.0;           ///< y-rotation swept over the timed frames
     bool floatTarget = false;       ///< RGBA32F like the image export, else RGBA8 like a window
+    core::TermView termView = core::TermView::Combined;
+    bool cull = true;               ///< ui::RenderOptions::cullHidden
 };
 
 void printFrameHelp()
@@ -63,7 +65,11 @@ void printFrameHelp()
         << "  --turn DEG       every object turns about its y axis, rotateDeg[1] + DEG*i/N on timed\n"
         << "                   frame i (default 0: the scene as saved on every frame)\n"
         << "  --target T       colour format: rgba8 (default, like a window or glmark2's FBO) or\n"
-        << "                   rgba32f (like the editor's image export)\n\n"
+        << "                   rgba32f (like the editor's image export)\n"
+        << "  --term T         the term view drawn (default combined); ambient draws the same\n"
+        << "                   geometry with almost no per-pixel work: the floor of a frame\n"
+        << "  --no-cull        draw every face in one pass (RenderOptions::cullHidden off), to\n"
+        << "                   measure what exact back-face culling saves\n\n"
         << "gpu_ms is a GL_TIME_ELAPSED query around the frame's draw calls; wall_ms is the wall\n"
         << "clock from the start of the frame to the end of glFinish. Needs an OpenGL 3.3 core\n"
         << "context: run under Xvfb without a display (xvfb-run -a phong-bench frame ...).\n"
@@ -93,7 +99,7 @@ std::optional<std::string> parseFrameArgs(const std::vector<std::string> &args, 
     for (size_t k = 0; k < args.size(); ++k) {
         const std::string &a = args[k];
         const bool takesValue = a == "--size" || a == "--frames" || a == "--warmup" || a == "--uber-lights"
-                                || a == "--turn" || a == "--target";
+                                || a == "--turn" || a == "--target" || a == "--term";
         std::string value;
         if (takesValue) {
             const auto next = core::takeCliValue(args, k);
@@ -134,6 +140,19 @@ std::optional<std::string> parseFrameArgs(const std::vector<std::string> &args, 
                 opt.floatTarget = true;
             else
                 return "bad --target '" + value + "': expected rgba8 or rgba32f";
+        } else if (a == "--term") {
+            if (value == "combined")
+                opt.termView = core::TermView::Combined;
+            else if (value == "ambient")
+                opt.termView = core::TermView::Ambient;
+            else if (value == "diffuse")
+                opt.termView = core::TermView::Diffuse;
+            else if (value == "specular")
+                opt.termView = core::TermView::Specular;
+            else
+                return "bad --term '" + value + "': expected combined, ambient, diffuse or specular";
+        } else if (a == "--no-cull") {
+            opt.cull = false;
         } else if (a == "--uber") {
             opt.uber = true;
         } else if (a.size() > 1 && a[0] == '-') {
@@ -238,8 +257,10 @@ int runFrameBench(int argc, char **argv)
         }
 
         renderer.setObjectMeshes(std::move(meshes.value()));
-        const core::VariantKey sceneKey = core::variantKeyFor(scene);
+        const core::VariantKey sceneKey = core::variantKeyFor(scene, opt.termView);
         ui::RenderOptions renderOptions;
+        renderOptions.termView = opt.termView;
+        renderOptions.cullHidden = opt.cull;
         if (opt.uber)
             renderOptions.forcedKey = core::uberKey(opt.uberLights.value_or(uberLightsFor(sceneKey)), sceneKey);
         const core::VariantKey usedKey = renderOptions.forcedKey.value_or(sceneKey);
