@@ -71,23 +71,52 @@ echo
 
 scene1="$HERE/glmark2-shading.json"
 
+# The floor of both programs: the same draw with no lighting work. glmark2's from a copy of its
+# data folder whose light-phong.frag returns a constant colour (glmark2 --data-path); ours
+# from the ambient term view (the lighting compiles away, culling stays).
+FLOOR_DATA=$(mktemp -d)
+trap 'rm -rf "$FLOOR_DATA"' EXIT
+cp -r /usr/share/glmark2/. "$FLOOR_DATA/"
+cat > "$FLOOR_DATA/shaders/light-phong.frag" <<'GLSL'
+varying vec3 vertex_normal;
+varying vec4 vertex_position;
+vec4 compute_color(vec4 light_position, vec4 diffuse_light_color) { return vec4(0.02, 0.02, 0.2, 1.0); }
+void main(void)
+{
+$DO_LIGHTS$
+}
+GLSL
+glmark2_floor_ms() {
+    glmark2 --data-path "$FLOOR_DATA" --off-screen --size "$SIZE" -b "shading:shading=phong:duration=$DURATION" 2>&1 |
+        grep -oE 'FrameTime: [0-9.]+' | awk '{ print $2 }'
+}
+
 echo "== 1. glmark2 shading=phong vs phong-bench frame $(basename "$scene1"), wall clock, $ROUNDS rounds"
-g=(); o=(); of=(); og=(); variant=
+echo "   (floor: no lighting work at all, glmark2 with a constant-colour shader, ours the ambient term)"
+g=(); gf=(); o=(); of=(); og=(); on=(); oa=(); variant=
 for ((r = 1; r <= ROUNDS; ++r)); do
     # Alternate the order so that a drift in the machine's load favours neither.
-    if ((r % 2)); then gm=$(glmark2_ms); fi
+    if ((r % 2)); then gm=$(glmark2_ms); gfl=$(glmark2_floor_ms); fi
     read -r w gpu variant < <(ours "$scene1" --turn "$TURN")
     read -r wf _ _ < <(ours "$scene1")
-    if ((r % 2 == 0)); then gm=$(glmark2_ms); fi
-    g+=("$gm"); o+=("$w"); og+=("$gpu"); of+=("$wf")
-    echo "round $r: glmark2 ${gm} ms | ours turning ${w} ms (gpu query ${gpu} ms) | ours fixed angle ${wf} ms"
+    read -r wn _ _ < <(ours "$scene1" --turn "$TURN" --no-cull)
+    read -r wa _ _ < <(ours "$scene1" --turn "$TURN" --term ambient)
+    if ((r % 2 == 0)); then gm=$(glmark2_ms); gfl=$(glmark2_floor_ms); fi
+    g+=("$gm"); gf+=("$gfl"); o+=("$w"); og+=("$gpu"); of+=("$wf"); on+=("$wn"); oa+=("$wa")
+    echo "round $r: glmark2 ${gm} ms (floor ${gfl}) | ours turning ${w} ms (gpu query ${gpu} ms) |" \
+         "fixed angle ${wf} ms | no culling ${wn} ms | floor ${wa} ms"
 done
 gmed=$(printf '%s\n' "${g[@]}" | median)
+gfmed=$(printf '%s\n' "${gf[@]}" | median)
 omed=$(printf '%s\n' "${o[@]}" | median)
 ofmed=$(printf '%s\n' "${of[@]}" | median)
 ogmed=$(printf '%s\n' "${og[@]}" | median)
+onmed=$(printf '%s\n' "${on[@]}" | median)
+oamed=$(printf '%s\n' "${oa[@]}" | median)
 echo "median: glmark2 $gmed ms; ours turning $omed ms (ratio $(ratio "$omed" "$gmed"), target <= 0.80);" \
      "ours fixed angle $ofmed ms (ratio $(ratio "$ofmed" "$gmed")); gpu query $ogmed ms; variant $variant"
+echo "median: no culling $onmed ms (ratio $(ratio "$onmed" "$gmed")); floors: glmark2 $gfmed ms" \
+     "(ratio $(ratio "$gfmed" "$gmed")), ours $oamed ms (ratio $(ratio "$oamed" "$gmed"))"
 echo
 
 if [[ "${SKIP_CPU_TIME:-0}" != 1 ]]; then
