@@ -8,7 +8,10 @@
 BUILD_DIR ?= build
 WERROR ?= 0
 CMAKE_FLAGS ?=
-XVFB := xvfb-run -a -s "-screen 0 1920x1080x24"
+# -noreset: an X server resets when its last client leaves; a test process connecting during
+# the reset is the suspected cause of the rare "could not connect to display" (not proven).
+# -e keeps the server's own messages in /tmp/phong-editor-xvfb.log for the next flake hunt.
+XVFB := xvfb-run -a -e /tmp/phong-editor-xvfb.log -s "-screen 0 1920x1080x24 -noreset"
 
 # Debian 12 packages the build, the tests and the benchmarks need.
 PACKAGES := g++ cmake ninja-build pkg-config \
