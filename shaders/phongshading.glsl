@@ -120,6 +120,9 @@ float log1pAccurate(float x)
 
 // cos^a for cos = 1 − c given as c = 1 − cos, with max(cos, 0) and 0^0 = 1:
 // a = 0 -> 1; c >= 1 or NaN -> 0; c <= 0 -> 1; else exp2(a · log1p(−c) / ln 2).
+// Without HAS_STEEP_POWER (every exponent of the variant below core::kSteepPower = 1000)
+// log2(1 − c) is used instead of the series: its error (about 1.2e-7 absolute, from rounding
+// 1 − c and from log2 near 1) times a < 1000 changes cos^a by under 1.2e-4 of itself.
 float powCosine(float c, float a)
 {
     if (a == 0.0)
@@ -128,7 +131,11 @@ float powCosine(float c, float a)
         return 0.0;
     if (!(c > 0.0))
         return 1.0;
+#ifdef HAS_STEEP_POWER
     return exp2(a * (log1pAccurate(-c) * 1.4426950408889634));
+#else
+    return exp2(a * log2(1.0 - c));
+#endif
 }
 
 // normalize(v), or 0 for a zero or non-finite v; scaled by the largest component first so

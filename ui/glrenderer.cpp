@@ -143,7 +143,7 @@ void GlRenderer::setObjectMeshes(std::vector<core::Mesh> meshes)
 
 bool GlRenderer::isUberKey(const core::VariantKey &key)
 {
-    return key.attenuation && key.spotCone && key.spotExponent && key.specular && key.pointLights >= 1
+    return key.attenuation && key.spotCone && key.spotExponent && key.specular && key.steepPower && key.pointLights >= 1
            && key.ambientLights == key.pointLights && key.directionalLights == key.pointLights
            && key.spotLights == key.pointLights;
 }

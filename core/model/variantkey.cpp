@@ -67,6 +67,8 @@ std::string VariantKey::name() const
         s += "-spotexp";
     if (specular)
         s += "-spec";
+    if (steepPower)
+        s += "-steep";
     s += '-';
     s += interpolationName(interpolation);
     s += '-';
@@ -106,6 +108,10 @@ VariantKey variantKeyFor(const Scene &scene, TermView termView)
                 key.spotCone = true;
                 if (light.exponent != 0.0)
                     key.spotExponent = true;
+                // f_spot scales the diffuse and specular terms, so its power shows unless only
+                // the ambient term does.
+                if (light.exponent >= kSteepPower && termView != TermView::Ambient)
+                    key.steepPower = true;
             }
             break;
         }
@@ -114,6 +120,10 @@ VariantKey variantKeyFor(const Scene &scene, TermView termView)
     if (showsSpecular) {
         key.specular = std::any_of(scene.objects.begin(), scene.objects.end(),
                                    [](const Object &o) { return o.material.ks != Color(0.0); });
+        if (std::any_of(scene.objects.begin(), scene.objects.end(), [](const Object &o) {
+                return o.material.ks != Color(0.0) && o.material.shininess >= kSteepPower;
+            }))
+            key.steepPower = true;
     }
     key.interpolation = scene.shading.interpolation;
     key.reflection = scene.shading.reflection;
@@ -139,6 +149,7 @@ VariantKey uberKey(int maxLightsPerType, const VariantKey &base)
     key.spotCone = true;
     key.spotExponent = true;
     key.specular = true;
+    key.steepPower = true;
     return key;
 }
 
@@ -166,6 +177,8 @@ std::string glslDefines(const VariantKey &key)
         define("HAS_SPOT_EXPONENT", 1);
     if (key.specular)
         define("HAS_SPECULAR", 1);
+    if (key.steepPower)
+        define("HAS_STEEP_POWER", 1);
     switch (key.interpolation) {
     case Interpolation::Flat: define("INTERP_FLAT", 1); break;
     case Interpolation::Gouraud: define("INTERP_GOURAUD", 1); break;

@@ -8,6 +8,9 @@
 
 namespace core {
 
+/// The exponent from which cos^e is computed with the accurate log(1 − c) (VariantKey::steepPower).
+constexpr double kSteepPower = 1000.0;
+
 struct VariantKey
 {
     int ambientLights = 0;      ///< enabled lights of each type
@@ -18,6 +21,11 @@ struct VariantKey
     bool spotCone = false;      ///< some enabled spot has cutoffDeg < 180
     bool spotExponent = false;  ///< some enabled spot cone has exponent ≠ 0
     bool specular = false;      ///< some object has k_s ≠ 0 (and the term view shows specular)
+    /// Some power the picture uses has an exponent ≥ kSteepPower: α of an object with k_s ≠ 0
+    /// (when the specular term shows) or the exponent of a spot cone. Only then does cos^e
+    /// need the accurate log(1 − c) of docs/numerics.md; below, log2(1 − c) is within
+    /// e · 1.2e-7 of it (relative), under 1.2e-4 (0.03/255).
+    bool steepPower = false;
     Interpolation interpolation = Interpolation::Phong;
     Reflection reflection = Reflection::Phong;
     TermView termView = TermView::Combined;
@@ -39,7 +47,7 @@ VariantKey uberKey(int maxLightsPerType);
 VariantKey uberKey(int maxLightsPerType, const VariantKey &base);
 /// The #define lines (after #version) for a key: NUM_AMBIENT_LIGHTS, NUM_POINT_LIGHTS,
 /// NUM_DIRECTIONAL_LIGHTS, NUM_SPOT_LIGHTS, HAS_ATTENUATION, HAS_SPOT_CONE, HAS_SPOT_EXPONENT,
-/// HAS_SPECULAR, INTERP_FLAT / INTERP_GOURAUD / INTERP_PHONG, REFLECT_BLINN_PHONG,
+/// HAS_SPECULAR, HAS_STEEP_POWER, INTERP_FLAT / INTERP_GOURAUD / INTERP_PHONG, REFLECT_BLINN_PHONG,
 /// TERM_AMBIENT / TERM_DIFFUSE / TERM_SPECULAR (absent = combined), ENCODE_SRGB.
 std::string glslDefines(const VariantKey &key);
 

@@ -92,6 +92,7 @@ VariantKey keyFromDefines(const std::string &text)
     k.spotCone = has("HAS_SPOT_CONE");
     k.spotExponent = has("HAS_SPOT_EXPONENT");
     k.specular = has("HAS_SPECULAR");
+    k.steepPower = has("HAS_STEEP_POWER");
     const int interps = int(has("INTERP_FLAT")) + int(has("INTERP_GOURAUD")) + int(has("INTERP_PHONG"));
     EXPECT_EQ(interps, 1) << "exactly one INTERP_* expected in:\n" << text;
     k.interpolation = has("INTERP_FLAT")      ? Interpolation::Flat
@@ -107,7 +108,7 @@ VariantKey keyFromDefines(const std::string &text)
     k.encoding = has("ENCODE_SRGB") ? Encoding::Srgb : Encoding::Direct;
     static const std::set<std::string> known = {
         "NUM_AMBIENT_LIGHTS", "NUM_POINT_LIGHTS", "NUM_DIRECTIONAL_LIGHTS", "NUM_SPOT_LIGHTS",
-        "HAS_ATTENUATION", "HAS_SPOT_CONE", "HAS_SPOT_EXPONENT", "HAS_SPECULAR",
+        "HAS_ATTENUATION", "HAS_SPOT_CONE", "HAS_SPOT_EXPONENT", "HAS_SPECULAR", "HAS_STEEP_POWER",
         "INTERP_FLAT", "INTERP_GOURAUD", "INTERP_PHONG", "REFLECT_BLINN_PHONG",
         "TERM_AMBIENT", "TERM_DIFFUSE", "TERM_SPECULAR", "ENCODE_SRGB"};
     for (const auto &[name, value] : defs)
@@ -119,7 +120,7 @@ VariantKey keyFromDefines(const std::string &text)
 std::vector<VariantKey> allKeys()
 {
     std::vector<VariantKey> keys;
-    for (int bits = 0; bits < (1 << 8); ++bits)
+    for (int bits = 0; bits < (1 << 9); ++bits)
         for (int interp = 0; interp < 3; ++interp)
             for (int refl = 0; refl < 2; ++refl)
                 for (int term = 0; term < 4; ++term)
@@ -133,6 +134,7 @@ std::vector<VariantKey> allKeys()
                         k.spotCone = bits & 32;
                         k.spotExponent = bits & 64;
                         k.specular = bits & 128;
+                        k.steepPower = bits & 256;
                         k.interpolation = Interpolation(interp);
                         k.reflection = Reflection(refl);
                         k.termView = TermView(term);
@@ -433,6 +435,48 @@ TEST(VariantKeyChanges, whenKsBecomesZeroOnAllObjects)
     EXPECT_FALSE(keyOf(s).specular);
 }
 
+TEST(VariantKeyChanges, whenAShininessReachesTheSteepPower)
+{
+    // α ≥ 1000 needs the accurate log(1 − c) in cos^α; below, log2(1 − c) suffices.
+    Scene s = baseScene();
+    s.objects[0].material.shininess = 999.0;
+    const VariantKey before = keyOf(s);
+    EXPECT_FALSE(before.steepPower);
+    s.objects[0].material.shininess = core::kSteepPower;
+    EXPECT_NE(keyOf(s), before);
+    EXPECT_TRUE(keyOf(s).steepPower);
+    s.objects[0].material.shininess = 1e6;
+    EXPECT_TRUE(keyOf(s).steepPower);
+}
+
+TEST(VariantKeyChanges, whenASpotConeExponentReachesTheSteepPower)
+{
+    Scene s = baseScene();
+    s.lights[kSpot].cutoffDeg = 20.0;
+    s.lights[kSpot].exponent = 500.0;
+    const VariantKey before = keyOf(s);
+    EXPECT_FALSE(before.steepPower);
+    s.lights[kSpot].exponent = 5000.0;
+    EXPECT_NE(keyOf(s), before);
+    EXPECT_TRUE(keyOf(s).steepPower);
+}
+
+TEST(VariantKeyIgnores, steepPowersThePictureDoesNotUse)
+{
+    // A steep α on an object without k_s, a steep exponent on a spot without a cone, and a
+    // steep α under a term view that hides the specular term draw no power at all.
+    Scene s = baseScene();
+    s.objects[1].material.ks = Color(0.0);
+    s.objects[1].material.shininess = 1e5;
+    s.lights[kSpot].exponent = 1e5;  // cutoff 180: a point light
+    EXPECT_FALSE(keyOf(s).steepPower);
+    s.objects[0].material.shininess = 1e5;
+    EXPECT_TRUE(variantKeyFor(s, TermView::Combined).steepPower);
+    EXPECT_TRUE(variantKeyFor(s, TermView::Specular).steepPower);
+    EXPECT_FALSE(variantKeyFor(s, TermView::Diffuse).steepPower);
+    EXPECT_FALSE(variantKeyFor(s, TermView::Ambient).steepPower);
+}
+
 TEST(VariantKeyChanges, whenInterpolationChanges)
 {
     Scene s = baseScene();
@@ -620,11 +664,12 @@ TEST(VariantKeyName, everyFlagAndChoiceAppearsInOrder)
     k.spotCone = true;
     k.spotExponent = true;
     k.specular = true;
+    k.steepPower = true;
     k.interpolation = Interpolation::Gouraud;
     k.reflection = Reflection::BlinnPhong;
     k.termView = TermView::Diffuse;
     k.encoding = Encoding::Srgb;
-    EXPECT_EQ(k.name(), "A1P2D0S3-att-cone-spotexp-spec-gouraud-blinn-diffuse-srgb");
+    EXPECT_EQ(k.name(), "A1P2D0S3-att-cone-spotexp-spec-steep-gouraud-blinn-diffuse-srgb");
 }
 
 TEST(VariantKeyName, distinctKeysHaveDistinctNames)
@@ -722,18 +767,19 @@ TEST(VariantKeyUber, setsEveryFeatureAndCountKeepingChoices)
     EXPECT_TRUE(u.spotCone);
     EXPECT_TRUE(u.spotExponent);
     EXPECT_TRUE(u.specular);
+    EXPECT_TRUE(u.steepPower);
     EXPECT_EQ(u.interpolation, Interpolation::Gouraud);
     EXPECT_EQ(u.reflection, Reflection::BlinnPhong);
     EXPECT_EQ(u.termView, TermView::Ambient);
     EXPECT_EQ(u.encoding, Encoding::Srgb);
-    EXPECT_EQ(u.name(), "A4P4D4S4-att-cone-spotexp-spec-gouraud-blinn-ambient-srgb");
+    EXPECT_EQ(u.name(), "A4P4D4S4-att-cone-spotexp-spec-steep-gouraud-blinn-ambient-srgb");
 }
 
 TEST(VariantKeyUber, oneArgumentFormUsesDefaultChoices)
 {
     const VariantKey u = uberKey(2);
     EXPECT_EQ(u, uberKey(2, VariantKey{}));
-    EXPECT_EQ(u.name(), "A2P2D2S2-att-cone-spotexp-spec-phong-phong-combined-direct");
+    EXPECT_EQ(u.name(), "A2P2D2S2-att-cone-spotexp-spec-steep-phong-phong-combined-direct");
 }
 
 TEST(VariantKeyUber, negativeCountClampsToZero)

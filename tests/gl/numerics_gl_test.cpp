@@ -11,6 +11,7 @@
 #include "core/model/phongshading.h"
 #include "core/model/stability.h"
 #include "ui/document.h"
+#include "core/model/variantkey.h"
 #include "ui/glrenderer.h"
 #include "ui/stabilityindicator.h"
 #include "ui/viewport.h"
@@ -255,6 +256,19 @@ TEST_F(NumericsGl, alphaThousandHighlightFollowsTheCosinePower)
         const Comparison c = compare(s);
         expectAgrees(c, "alpha 1e3");
         EXPECT_GT(peakOf(c.gl), 0.9);  // the peak is in the picture
+    }
+}
+
+TEST_F(NumericsGl, alphaJustBelowTheSteepPowerAgreesWithoutTheAccurateLog)
+{
+    // α = 999 < core::kSteepPower: the variant takes cos^α as exp2(α·log2(1 − c)), without the
+    // log1p series; the error bound (α · 1.2e-7, relative) must hold where the highlight peaks.
+    for (core::Reflection refl : {core::Reflection::Phong, core::Reflection::BlinnPhong}) {
+        const core::Scene s = highlightScene(999.0, refl);
+        EXPECT_FALSE(core::variantKeyFor(s).steepPower);
+        const Comparison c = compare(s);
+        expectAgrees(c, "alpha 999", 1.5e-4);  // measured 9.5e-5
+        EXPECT_GT(peakOf(c.gl), 0.9);
     }
 }
 
