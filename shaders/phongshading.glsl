@@ -231,6 +231,79 @@ vec3 faceForward(vec3 n, vec3 v)
     return dot(n, v) < 0.0 ? -n : n;
 }
 
+// One light of each type, by index into its arrays. A specialised variant calls them with
+// constant indices, unrolled by FOR_EACH_*_LIGHT (ui::GlRenderer defines the lists, one F(i)
+// per light): every uniform is then read directly, where a loop over an array index would have
+// llvmpipe gather it per pixel (a quarter of the frame at 16 lights). UBER loops instead.
+#if NUM_AMBIENT_LIGHTS > 0
+void ambientLight(inout Terms t, int i)
+{
+    t.ambient += ka * ambientI[i];
+}
+#endif
+
+#if NUM_POINT_LIGHTS > 0
+void pointLight(inout Terms t, int i, vec3 p, vec3 n, vec3 v, bool hasV)
+{
+    vec3 toLight = pointPosition[i] - p;
+    vec3 l = safeNormalize(toLight);
+#ifdef HAS_ATTENUATION
+    float fatt = attenuationFactor(pointAttenuation[i], safeLength(toLight));
+#ifdef UBER
+    fatt = useAttenuation ? fatt : 1.0;
+#endif
+    shadeDirectLight(t, pointI[i], l, fatt, n, v, hasV);
+#else
+    shadeDirectLight(t, pointI[i], l, 1.0, n, v, hasV);
+#endif
+}
+#endif
+
+#if NUM_DIRECTIONAL_LIGHTS > 0
+void directionalLight(inout Terms t, int i, vec3 n, vec3 v, bool hasV)
+{
+    // No distance, no attenuation: s is already unit, l = −s.
+    shadeDirectLight(t, directionalI[i], -directionalS[i], 1.0, n, v, hasV);
+}
+#endif
+
+#if NUM_SPOT_LIGHTS > 0
+void spotLight(inout Terms t, int i, vec3 p, vec3 n, vec3 v, bool hasV)
+{
+    vec3 toLight = spotPosition[i] - p;
+    vec3 l = safeNormalize(toLight);
+    float scale = 1.0;
+#ifdef HAS_ATTENUATION
+    float fatt = attenuationFactor(spotAttenuation[i], safeLength(toLight));
+#ifdef UBER
+    fatt = useAttenuation ? fatt : 1.0;
+#endif
+    scale = fatt;
+#endif
+#ifdef HAS_SPOT_CONE
+#ifdef HAS_SPOT_EXPONENT
+    float exponent = spotExponent[i];
+#ifdef UBER
+    exponent = useSpotExponent ? exponent : 0.0;
+#endif
+#else
+    float exponent = 0.0;
+#endif
+    float fspot = spotFactor(spotIsCone[i] != 0, spotS[i], spotConeWide[i] != 0, spotConeChord2[i], exponent, l);
+#ifdef UBER
+    fspot = useSpotCone ? fspot : 1.0;
+#endif
+    scale *= fspot;
+#endif
+    shadeDirectLight(t, spotI[i], l, scale, n, v, hasV);
+}
+#endif
+
+#define AMBIENT_LIGHT(i) ambientLight(t, i);
+#define POINT_LIGHT(i) pointLight(t, i, p, n, v, hasV);
+#define DIRECTIONAL_LIGHT(i) directionalLight(t, i, n, v, hasV);
+#define SPOT_LIGHT(i) spotLight(t, i, p, n, v, hasV);
+
 // The whole equation at p; n and v need not be unit (zero vectors give ambient only).
 Terms shade(vec3 p, vec3 n, vec3 v)
 {
@@ -238,78 +311,28 @@ Terms shade(vec3 p, vec3 n, vec3 v)
     n = faceForward(safeNormalize(n), v);
     bool hasV = v != vec3(0.0);
     Terms t = Terms(vec3(0.0), vec3(0.0), vec3(0.0));
-#if NUM_AMBIENT_LIGHTS > 0
-    for (int i = 0; i < NUM_AMBIENT_LIGHTS; ++i) {
 #ifdef UBER
-        if (i >= numAmbientLights)
-            break;
-#endif
-        t.ambient += ka * ambientI[i];
-    }
+#if NUM_AMBIENT_LIGHTS > 0
+    for (int i = 0; i < NUM_AMBIENT_LIGHTS && i < numAmbientLights; ++i)
+        AMBIENT_LIGHT(i)
 #endif
 #if NUM_POINT_LIGHTS > 0
-    for (int i = 0; i < NUM_POINT_LIGHTS; ++i) {
-#ifdef UBER
-        if (i >= numPointLights)
-            break;
-#endif
-        vec3 toLight = pointPosition[i] - p;
-        vec3 l = safeNormalize(toLight);
-#ifdef HAS_ATTENUATION
-        float fatt = attenuationFactor(pointAttenuation[i], safeLength(toLight));
-#ifdef UBER
-        fatt = useAttenuation ? fatt : 1.0;
-#endif
-        shadeDirectLight(t, pointI[i], l, fatt, n, v, hasV);
-#else
-        shadeDirectLight(t, pointI[i], l, 1.0, n, v, hasV);
-#endif
-    }
+    for (int i = 0; i < NUM_POINT_LIGHTS && i < numPointLights; ++i)
+        POINT_LIGHT(i)
 #endif
 #if NUM_DIRECTIONAL_LIGHTS > 0
-    for (int i = 0; i < NUM_DIRECTIONAL_LIGHTS; ++i) {
-#ifdef UBER
-        if (i >= numDirectionalLights)
-            break;
-#endif
-        // No distance, no attenuation: s is already unit, l = −s.
-        shadeDirectLight(t, directionalI[i], -directionalS[i], 1.0, n, v, hasV);
-    }
+    for (int i = 0; i < NUM_DIRECTIONAL_LIGHTS && i < numDirectionalLights; ++i)
+        DIRECTIONAL_LIGHT(i)
 #endif
 #if NUM_SPOT_LIGHTS > 0
-    for (int i = 0; i < NUM_SPOT_LIGHTS; ++i) {
-#ifdef UBER
-        if (i >= numSpotLights)
-            break;
-#endif
-        vec3 toLight = spotPosition[i] - p;
-        vec3 l = safeNormalize(toLight);
-        float scale = 1.0;
-#ifdef HAS_ATTENUATION
-        float fatt = attenuationFactor(spotAttenuation[i], safeLength(toLight));
-#ifdef UBER
-        fatt = useAttenuation ? fatt : 1.0;
-#endif
-        scale = fatt;
-#endif
-#ifdef HAS_SPOT_CONE
-#ifdef HAS_SPOT_EXPONENT
-        float exponent = spotExponent[i];
-#ifdef UBER
-        exponent = useSpotExponent ? exponent : 0.0;
+    for (int i = 0; i < NUM_SPOT_LIGHTS && i < numSpotLights; ++i)
+        SPOT_LIGHT(i)
 #endif
 #else
-        float exponent = 0.0;
-#endif
-        float fspot = spotFactor(spotIsCone[i] != 0, spotS[i], spotConeWide[i] != 0, spotConeChord2[i],
-                                 exponent, l);
-#ifdef UBER
-        fspot = useSpotCone ? fspot : 1.0;
-#endif
-        scale *= fspot;
-#endif
-        shadeDirectLight(t, spotI[i], l, scale, n, v, hasV);
-    }
+    FOR_EACH_AMBIENT_LIGHT(AMBIENT_LIGHT)
+    FOR_EACH_POINT_LIGHT(POINT_LIGHT)
+    FOR_EACH_DIRECTIONAL_LIGHT(DIRECTIONAL_LIGHT)
+    FOR_EACH_SPOT_LIGHT(SPOT_LIGHT)
 #endif
     return t;
 }

@@ -23,6 +23,7 @@
 #include <cstring>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace ui {
 
@@ -186,6 +187,18 @@ QByteArray GlRenderer::shaderSource(const core::VariantKey &key, bool fragmentSt
     src += QByteArray::fromStdString(core::glslDefines(key));
     if (uber)
         src += "#define UBER 1\n";
+    // The unrolled light lists of a specialised variant: FOR_EACH_POINT_LIGHT(F) is
+    // F(0) F(1) … F(n − 1) (phongshading.glsl calls each light with a constant index).
+    const std::pair<const char *, int> lists[] = {{"AMBIENT", key.ambientLights},
+                                                  {"POINT", key.pointLights},
+                                                  {"DIRECTIONAL", key.directionalLights},
+                                                  {"SPOT", key.spotLights}};
+    for (const auto &[type, count] : lists) {
+        src += QByteArray("#define FOR_EACH_") + type + "_LIGHT(F)";
+        for (int i = 0; i < (uber ? 0 : count); ++i)
+            src += " F(" + QByteArray::number(i) + ")";
+        src += '\n';
+    }
     src += "#line 1 1\n";  // errors in the shared file report source string 1
     src += readResource(QStringLiteral(":/shaders/phongshading.glsl"));
     src += "\n#line 1 2\n";
