@@ -1,13 +1,13 @@
 // The shading equation of CONTRACT §1 in GLSL: the same functions, names (ka kd ks alpha,
 // l n v r h, I) and term order as core/model/phongshading.h, which is the reference. Included
 // by phong.vert and phong.frag after `#version 330 core` and the variant's #defines
-// (core::glslDefines): NUM_*_LIGHTS size the light arrays and loops; HAS_* and REFLECT_*,
+// (core::glslDefines): NUM_*_LIGHTS size the light arrays; HAS_* and REFLECT_*,
 // TERM_*, ENCODE_SRGB switch features. Lights are summed per type (ambient, point, directional,
 // spot) instead of in file order; addition commutes, so only rounding can differ.
 //
 // Two ways to compile it:
 // - a specialised variant (the scene's own key): code for an absent feature is removed by the
-//   preprocessor and the loops run exactly NUM_*_LIGHTS times;
+//   preprocessor and each light is one call with a constant index (FOR_EACH_*_LIGHT);
 // - UBER (ui::GlRenderer, when RenderOptions::forcedKey is a core::uberKey): the arrays are
 //   sized by the key's maxima, the loops stop at the runtime counts num*Lights, and each
 //   feature is switched by a runtime bool (useAttenuation, useSpotCone, useSpotExponent,

@@ -161,6 +161,23 @@ TEST_F(VariantsTest, everyVariantRendersTheSameImageAsTheUberShaderWithinOneLeve
     EXPECT_GT(nonBlank, 20);
 }
 
+TEST(VariantsSource, aSpecialisedVariantCallsEachLightOnceWithAConstantIndexAndUberLoops)
+{
+    core::VariantKey key;
+    key.ambientLights = 1;
+    key.pointLights = 3;
+    key.spotLights = 2;
+    const std::string source = ui::GlRenderer::shaderSource(key, true).toStdString();
+    EXPECT_NE(source.find("#define FOR_EACH_AMBIENT_LIGHT(F) F(0)\n"), std::string::npos);
+    EXPECT_NE(source.find("#define FOR_EACH_POINT_LIGHT(F) F(0) F(1) F(2)\n"), std::string::npos);
+    EXPECT_NE(source.find("#define FOR_EACH_DIRECTIONAL_LIGHT(F)\n"), std::string::npos);
+    EXPECT_NE(source.find("#define FOR_EACH_SPOT_LIGHT(F) F(0) F(1)\n"), std::string::npos);
+    // The uber program loops to its runtime counts instead: its lists are empty.
+    const std::string uber = ui::GlRenderer::shaderSource(core::uberKey(4), true, true).toStdString();
+    EXPECT_NE(uber.find("#define UBER 1\n"), std::string::npos);
+    EXPECT_NE(uber.find("#define FOR_EACH_POINT_LIGHT(F)\n"), std::string::npos);
+}
+
 TEST_F(VariantsTest, oneUberProgramDrawsScenesWithAnyLightCountUpToItsMaxima)
 {
     const core::VariantKey uber = core::uberKey(4);
