@@ -141,10 +141,19 @@ double cross2(const glm::dvec2 &a, const glm::dvec2 &b, const glm::dvec2 &c)
     return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
 }
 
+/// Corner tests the ear clipping of one mesh's holes may spend (a fraction of a second): it is
+/// quadratic in the corners for a nice loop and cubic for a hostile one, so a huge or
+/// pathological loop stops here and is capped by a fan instead. That closes the hole too: for
+/// a flat loop every cap gives the same winding off its plane, so only the hole window gets
+/// wider (folded fan triangles face the eye); a twisted loop rests on the same assumption as
+/// any cap (ui::GlRenderer::drawObjects: mesh + caps never inside out).
+constexpr long long kEarClipBudget = 50'000'000;
+
 /// Triangles (corner indices into `loop`) of the polygon `loop` by ear clipping in the plane
 /// of its Newell normal, each counter-clockwise there as the loop is; empty when the
-/// projected polygon has no ear left (it crosses itself, or the loop is degenerate).
-std::vector<std::array<size_t, 3>> earClip(const std::vector<glm::dvec3> &loop)
+/// projected polygon has no ear left (it crosses itself, or the loop is degenerate) or the
+/// work done so far for the mesh (`work`, shared by its loops) exceeds kEarClipBudget.
+std::vector<std::array<size_t, 3>> earClip(const std::vector<glm::dvec3> &loop, long long &work)
 {
     const size_t n = loop.size();
     glm::dvec3 normal(0.0);
@@ -165,12 +174,16 @@ std::vector<std::array<size_t, 3>> earClip(const std::vector<glm::dvec3> &loop)
         left[i] = i;
     std::vector<std::array<size_t, 3>> out;
     while (left.size() > 3) {
+        if (work > kEarClipBudget)
+            return {};
         bool clipped = false;
         for (size_t k = 0; k < left.size() && !clipped; ++k) {
+            ++work;
             const size_t a = left[(k + left.size() - 1) % left.size()], b = left[k], c = left[(k + 1) % left.size()];
             if (!(cross2(p[a], p[b], p[c]) > 0.0))
                 continue;  // reflex or flat corner
             bool empty = true;
+            work += (long long)left.size();
             for (size_t q : left) {
                 if (q == a || q == b || q == c || p[q] == p[a] || p[q] == p[b] || p[q] == p[c])
                     continue;
@@ -226,6 +239,7 @@ SurfaceTopology surfaceTopology(const Mesh &mesh)
         return size_t(std::lower_bound(border.begin(), border.end(), std::uint64_t(v) << 32) - border.begin());
     };
     double volume = signedVolume(mesh);
+    long long earClipWork = 0;
     for (size_t start = 0; start < border.size(); ++start) {
         if (used[start])
             continue;
@@ -252,7 +266,7 @@ SurfaceTopology surfaceTopology(const Mesh &mesh)
         std::vector<glm::dvec3> corners;
         for (std::uint32_t v : loop)
             corners.emplace_back(w.position[v]);
-        std::vector<std::array<size_t, 3>> triangles = earClip(corners);
+        std::vector<std::array<size_t, 3>> triangles = earClip(corners, earClipWork);
         if (triangles.empty())
             for (size_t i = 1; i + 1 < loop.size(); ++i)
                 triangles.push_back({0, i, i + 1});

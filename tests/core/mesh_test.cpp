@@ -216,6 +216,32 @@ TEST(MeshHoles, aConcaveHoleIsCappedWithoutFoldedTriangles)
     EXPECT_NEAR(std::max(positive, negative), 63.0, 1e-4);
 }
 
+TEST(MeshHoles, aHoleWithTwentyThousandCornersIsStillCapped)
+{
+    // Ear clipping costs O(k²) and more for k corners; past its budget a fan closes the loop.
+    // A ring between two circles of 20 000 corners: both holes capped, areas exact.
+    const int k = 20000;
+    core::Mesh band;
+    for (int ring = 0; ring < 2; ++ring)
+        for (int i = 0; i < k; ++i) {
+            const double a = 2.0 * M_PI * i / k, r = ring == 0 ? 1.0 : 2.0;
+            band.positions.push_back({float(r * std::cos(a)), 0.0f, float(r * std::sin(a))});
+        }
+    band.normals.assign(band.positions.size(), glm::vec3(0, 1, 0));
+    for (std::uint32_t i = 0; i < std::uint32_t(k); ++i) {
+        const std::uint32_t a = i, b = (i + 1) % k, c = k + (i + 1) % k, d = k + i;
+        band.indices.insert(band.indices.end(), {a, c, d, a, b, c});
+    }
+    const core::SurfaceTopology t = core::surfaceTopology(band);
+    ASSERT_TRUE(t.oriented);
+    EXPECT_EQ(t.holes, 2);
+    EXPECT_EQ(t.caps.size(), size_t(2 * (k - 2) * 3));
+    double area = 0.0;
+    for (size_t q = 0; q + 2 < t.caps.size(); q += 3)
+        area += std::abs(glm::cross(t.caps[q + 1] - t.caps[q], t.caps[q + 2] - t.caps[q]).y) / 2.0;
+    EXPECT_NEAR(area, M_PI * (1.0 + 4.0), 1e-2);  // the two discs, nothing folded
+}
+
 TEST(MeshHoles, aPlaneIsOrientedButEnclosesNoVolume)
 {
     const core::SurfaceTopology t = core::surfaceTopology(core::makePlane());
