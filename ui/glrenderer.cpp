@@ -537,11 +537,22 @@ struct WindowRect
     bool empty() const { return x0 >= x1 || y0 >= y1; }
 };
 
+/// Window coordinates (GL's bottom-left origin) of object-space point p in `viewport`; false
+/// when p is at or behind the eye (clip w ≤ 0) and has none.
+bool toWindow(const glm::dmat4 &objectToClip, const WindowRect &viewport, const glm::dvec3 &p, glm::dvec2 &w)
+{
+    const glm::dvec4 clip = objectToClip * glm::dvec4(p, 1.0);
+    if (!(clip.w > 0.0))
+        return false;
+    w.x = viewport.x0 + (clip.x / clip.w + 1.0) * 0.5 * (viewport.x1 - viewport.x0);
+    w.y = viewport.y0 + (clip.y / clip.w + 1.0) * 0.5 * (viewport.y1 - viewport.y0);
+    return true;
+}
+
 WindowRect holeWindow(const std::vector<glm::vec3> &caps, bool outward, const glm::dvec3 &eyeObject,
                       const glm::dmat4 &objectToClip, const WindowRect &viewport, const WindowRect &within)
 {
-    const double inf = std::numeric_limits<double>::infinity();
-    double lo[2] = {inf, inf}, hi[2] = {-inf, -inf};
+    glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi = -lo;
     const double side = outward ? 1.0 : -1.0;
     for (size_t t = 0; t + 2 < caps.size(); t += 3) {
         const glm::dvec3 a(caps[t]), b(caps[t + 1]), c(caps[t + 2]);
@@ -551,27 +562,21 @@ WindowRect holeWindow(const std::vector<glm::vec3> &caps, bool outward, const gl
         if (glm::dot(n, toEye) < -1e-9 * glm::length(n) * glm::length(toEye))
             continue;
         for (const glm::dvec3 &p : {a, b, c}) {
-            const glm::dvec4 clip = objectToClip * glm::dvec4(p, 1.0);
-            if (!(clip.w > 0.0))
+            glm::dvec2 w;
+            if (!toWindow(objectToClip, viewport, p, w))
                 return within;
-            const double ndc[2] = {clip.x / clip.w, clip.y / clip.w};
-            for (int k = 0; k < 2; ++k) {
-                const double origin = k == 0 ? viewport.x0 : viewport.y0;
-                const double extent = k == 0 ? viewport.x1 - viewport.x0 : viewport.y1 - viewport.y0;
-                const double w = origin + (ndc[k] + 1.0) * 0.5 * extent;
-                lo[k] = std::min(lo[k], w);
-                hi[k] = std::max(hi[k], w);
-            }
+            lo = glm::min(lo, w);
+            hi = glm::max(hi, w);
         }
     }
-    if (!(lo[0] <= hi[0]) || !(lo[1] <= hi[1]))
+    if (!(lo.x <= hi.x) || !(lo.y <= hi.y))
         return {};  // no cap faces the eye
     const auto clampTo = [](double v, int a, int b) { return int(std::clamp(v, double(a), double(b))); };
     WindowRect r;
-    r.x0 = clampTo(std::floor(lo[0]) - 1.0, within.x0, within.x1);
-    r.y0 = clampTo(std::floor(lo[1]) - 1.0, within.y0, within.y1);
-    r.x1 = clampTo(std::ceil(hi[0]) + 1.0, within.x0, within.x1);
-    r.y1 = clampTo(std::ceil(hi[1]) + 1.0, within.y0, within.y1);
+    r.x0 = clampTo(std::floor(lo.x) - 1.0, within.x0, within.x1);
+    r.y0 = clampTo(std::floor(lo.y) - 1.0, within.y0, within.y1);
+    r.x1 = clampTo(std::ceil(hi.x) + 1.0, within.x0, within.x1);
+    r.y1 = clampTo(std::ceil(hi.y) + 1.0, within.y0, within.y1);
     return r;
 }
 
@@ -580,21 +585,16 @@ WindowRect holeWindow(const std::vector<glm::vec3> &caps, bool outward, const gl
 bool boxMeetsWindow(const glm::dvec3 &lo, const glm::dvec3 &hi, const glm::dmat4 &objectToClip,
                     const WindowRect &viewport, const WindowRect &rect)
 {
-    double minX = std::numeric_limits<double>::infinity(), minY = minX, maxX = -minX, maxY = -minX;
+    glm::dvec2 wlo(std::numeric_limits<double>::infinity()), whi = -wlo;
     for (int c = 0; c < 8; ++c) {
-        const glm::dvec3 p((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z);
-        const glm::dvec4 clip = objectToClip * glm::dvec4(p, 1.0);
-        if (!(clip.w > 0.0))
+        glm::dvec2 w;
+        if (!toWindow(objectToClip, viewport, {(c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z}, w))
             return true;
-        const double wx = viewport.x0 + (clip.x / clip.w + 1.0) * 0.5 * (viewport.x1 - viewport.x0);
-        const double wy = viewport.y0 + (clip.y / clip.w + 1.0) * 0.5 * (viewport.y1 - viewport.y0);
-        minX = std::min(minX, wx);
-        maxX = std::max(maxX, wx);
-        minY = std::min(minY, wy);
-        maxY = std::max(maxY, wy);
+        wlo = glm::min(wlo, w);
+        whi = glm::max(whi, w);
     }
     // A pixel is covered when its centre (i + 0.5) is inside: widened by a pixel for rounding.
-    return maxX + 1.0 >= rect.x0 && minX - 1.0 <= rect.x1 && maxY + 1.0 >= rect.y0 && minY - 1.0 <= rect.y1;
+    return whi.x + 1.0 >= rect.x0 && wlo.x - 1.0 <= rect.x1 && whi.y + 1.0 >= rect.y0 && wlo.y - 1.0 <= rect.y1;
 }
 
 } // namespace
@@ -652,7 +652,8 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
             continue;
         const glm::dmat4 model = core::modelMatrix(o.transform);
         const glm::mat4 modelF(model);
-        const glm::mat4 mvp(viewProjection * model);  // multiplied in double, then rounded
+        const glm::dmat4 objectToClip = viewProjection * model;
+        const glm::mat4 mvp(objectToClip);  // multiplied in double, then rounded
         const glm::mat3 normalF(core::normalMatrix(model));
         const core::MaterialT<float> m = core::toEval<float>(o.material);
         setUniform(*entry, "modelMatrix", UniformKind::Mat4, glm::value_ptr(modelF));
@@ -663,8 +664,8 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         setUniform(*entry, "ks", UniformKind::Vec3, glm::value_ptr(m.ks));
         setUniform(*entry, "alpha", UniformKind::Float, &m.alpha);
 
-        // Back-face culling where it changes no pixel. Take mesh + caps (its holes closed by
-        // fans, core::SurfaceTopology): a closed, consistently oriented surface. Along a ray
+        // Back-face culling where it changes no pixel. Take mesh + caps (its holes closed,
+        // core::SurfaceTopology): a closed, consistently oriented surface. Along a ray
         // from an eye outside its bounds the first crossing enters it, through a front face or
         // through a cap from outside; so a back face that is the nearest hit of the mesh lies
         // behind a cap that faces the eye, inside the window bounds of that cap. Pass 1 draws
@@ -675,16 +676,16 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         // builtins, on cups seen into and on real models (docs/performance.md).
         // Otherwise (no volume, many holes, the eye inside the bounds) every face is drawn.
         bool cull = false;
-        const glm::dmat4 mv = view * model;
-        if (cullHidden && mesh->cullable) {
+        const double det = glm::determinant(glm::dmat3(model));
+        if (cullHidden && mesh->cullable && std::isfinite(det) && det != 0.0) {
+            const glm::dmat4 mv = view * model;
             double nearest = std::numeric_limits<double>::infinity();
             for (int c = 0; c < 8; ++c) {
                 const glm::dvec3 corner((c & 1) ? mesh->hi.x : mesh->lo.x, (c & 2) ? mesh->hi.y : mesh->lo.y,
                                         (c & 4) ? mesh->hi.z : mesh->lo.z);
                 nearest = std::min(nearest, -(mv * glm::dvec4(corner, 1.0)).z);
             }
-            const double det = glm::determinant(glm::dmat3(model));
-            cull = nearest > planes.zNear && std::isfinite(det) && det != 0.0;
+            cull = nearest > planes.zNear;
         }
         ++m_lastDraws;
         m_gl->glBindVertexArray(mesh->vao);
@@ -694,7 +695,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
             continue;
         }
         // A mirroring transform (det < 0) or an inward-facing mesh turns the winding.
-        const bool ccwOutside = mesh->outward == (glm::determinant(glm::dmat3(model)) > 0.0);
+        const bool ccwOutside = mesh->outward == (det > 0.0);
         m_gl->glEnable(GL_CULL_FACE);
         m_gl->glFrontFace(ccwOutside ? GL_CCW : GL_CW);
         m_gl->glCullFace(GL_BACK);
@@ -702,7 +703,8 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         ++m_lastCulledDraws;
         if (mesh->caps.empty())
             continue;
-        WindowRect bounds{x, y, x + width, y + height};
+        const WindowRect viewport{x, y, x + width, y + height};
+        WindowRect bounds = viewport;
         if (m_scissor) {
             const std::array<int, 4> &sc = *m_scissor;
             bounds = {std::max(bounds.x0, sc[0]), std::max(bounds.y0, sc[1]), std::min(bounds.x1, sc[0] + sc[2]),
@@ -711,9 +713,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         if (bounds.empty())
             continue;
         const glm::dvec3 eyeObject(glm::inverse(model) * glm::dvec4(scene.camera.eye, 1.0));
-        const WindowRect viewport{x, y, x + width, y + height};
-        const WindowRect hole =
-            holeWindow(mesh->caps, mesh->outward, eyeObject, viewProjection * model, viewport, bounds);
+        const WindowRect hole = holeWindow(mesh->caps, mesh->outward, eyeObject, objectToClip, viewport, bounds);
         if (hole.empty())
             continue;
         m_gl->glEnable(GL_SCISSOR_TEST);
@@ -721,7 +721,6 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         m_gl->glCullFace(GL_FRONT);
         // Only the runs of triangles whose window bounds meet the hole window, contiguous
         // runs in one call.
-        const glm::dmat4 objectToClip = viewProjection * model;
         int first = 0, count = 0;
         const auto flush = [&] {
             if (count > 0)

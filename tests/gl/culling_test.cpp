@@ -82,21 +82,17 @@ protected:
     {
         int differing = 0;          ///< pixels with any channel different
         int coverageDiffers = 0;    ///< pixels covered in one image and not in the other
-        float largest = 0.0f;       ///< largest channel difference
     };
     static Comparison compare(const core::Image &a, const core::Image &b)
     {
         Comparison r;
         if (a.width != b.width || a.height != b.height)
-            return {-1, -1, 1.0f};
+            return {-1, -1};  // fails every check
         for (int y = 0; y < a.height; ++y)
             for (int x = 0; x < a.width; ++x) {
                 bool differs = false;
-                for (int c = 0; c < 4; ++c) {
-                    const float d = std::abs(a.pixel(x, y)[c] - b.pixel(x, y)[c]);
-                    differs = differs || d != 0.0f;
-                    r.largest = std::max(r.largest, d);
-                }
+                for (int c = 0; c < 4; ++c)
+                    differs = differs || a.pixel(x, y)[c] != b.pixel(x, y)[c];
                 r.differing += differs ? 1 : 0;
                 r.coverageDiffers += a.pixel(x, y)[3] != b.pixel(x, y)[3] ? 1 : 0;
             }
