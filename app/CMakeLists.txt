@@ -6,7 +6,7 @@ target_compile_definitions(phong-render PRIVATE PHONG_VERSION="${PROJECT_VERSION
 
 if(PHONG_BUILD_UI)
   add_library(phong_glbackend MODULE ${CMAKE_CURRENT_SOURCE_DIR}/glbackend/glbackend.cpp)
-  target_link_libraries(phong_glbackend PRIVATE phong_ui)
+  target_link_libraries(phong_glbackend PRIVATE phong_ui_gl)
   add_dependencies(phong-render phong_glbackend)
 
   add_executable(phong-editor ${CMAKE_CURRENT_SOURCE_DIR}/editor/main.cpp)
@@ -15,14 +15,15 @@ if(PHONG_BUILD_UI)
 endif()
 
 # phong-bench: the speed/accuracy benchmark (docs/performance.md). Qt GUI only paints the plot
-# (QPainter on a QImage); the GL configurations draw through phong_ui's GlRenderer.
+# (QPainter on a QImage); the GL configurations draw through phong_ui_gl's GlRenderer (no Qt
+# Widgets, no Qt Charts).
 if(PHONG_BUILD_UI)
   add_executable(phong-bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/main.cpp
                              ${CMAKE_CURRENT_SOURCE_DIR}/bench/tradeoffplot.cpp
                              ${CMAKE_CURRENT_SOURCE_DIR}/bench/frame.cpp
                              ${CMAKE_CURRENT_SOURCE_DIR}/bench/glbench.cpp
                              ${CMAKE_CURRENT_SOURCE_DIR}/bench/numericsbench.cpp)
-  target_link_libraries(phong-bench PRIVATE phong_core phong_io phong_cpu Qt6::Gui phong_ui)
+  target_link_libraries(phong-bench PRIVATE phong_core phong_io phong_cpu Qt6::Gui phong_ui_gl)
   target_compile_definitions(phong-bench PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
 endif()
 

@@ -23,6 +23,18 @@ foreach(src IN LISTS CORE_TESTS)
 endforeach()
 
 if(PHONG_BUILD_UI)
+  # tests/editing: the editing layer (Document, undo) with Qt but no window and no GL; Qt's
+  # offscreen platform, so they need no display either.
+  file(GLOB EDITING_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/editing/*_test.cpp)
+  foreach(src IN LISTS EDITING_TESTS)
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE phong_ui_editing Qt6::Test GTest::gtest)
+    target_compile_definitions(${name} PRIVATE ${PHONG_TEST_DEFS})
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS editing ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+  endforeach()
+
   # GL tests open real editor windows, which read and write QSettings, presets and recovery
   # files. They get a home of their own inside the build tree, emptied before each ctest run,
   # so neither the user's settings nor an earlier run can change what a test sees.

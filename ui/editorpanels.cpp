@@ -1,10 +1,10 @@
 #include "ui/editorpanels.h"
 
-#include "ui/document.h"
-#include "ui/lightspanel.h"
+#include "ui/editing/document.h"
+#include "ui/panels/lightspanel.h"
 #include "ui/mainwindow.h"
-#include "ui/objectspanel.h"
-#include "ui/scenepanel.h"
+#include "ui/panels/objectspanel.h"
+#include "ui/panels/scenepanel.h"
 
 #include <QAction>
 #include <QDockWidget>

@@ -2,13 +2,13 @@
 
 #include "core/io/modelimport.h"
 #include "core/io/sceneio.h"
-#include "ui/dialogs.h"
-#include "ui/document.h"
-#include "ui/exportdialog.h"
+#include "ui/editing/dialogs.h"
+#include "ui/editing/document.h"
+#include "ui/panels/exportdialog.h"
 #include "ui/mainwindow.h"
-#include "ui/modelloader.h"
-#include "ui/presetbrowser.h"
-#include "ui/viewport.h"
+#include "ui/editing/modelloader.h"
+#include "ui/panels/presetbrowser.h"
+#include "ui/widgets/viewport.h"
 
 #include <QApplication>
 #include <QDateTime>

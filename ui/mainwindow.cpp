@@ -1,16 +1,16 @@
 #include "ui/mainwindow.h"
 
 #include "core/io/sceneio.h"
-#include "ui/accuracypanel.h"
-#include "ui/document.h"
+#include "ui/panels/accuracypanel.h"
+#include "ui/editing/document.h"
 #include "ui/editorpanels.h"
-#include "ui/exportdialog.h"
+#include "ui/panels/exportdialog.h"
 #include "ui/filecontroller.h"
-#include "ui/materialpanel.h"
-#include "ui/objectmeshes.h"
-#include "ui/stabilityindicator.h"
+#include "ui/panels/materialpanel.h"
+#include "ui/gl/objectmeshes.h"
+#include "ui/widgets/stabilityindicator.h"
 #include "ui/viewcontroller.h"
-#include "ui/viewport.h"
+#include "ui/widgets/viewport.h"
 
 #include <QActionGroup>
 #include <QApplication>

@@ -1,9 +1,9 @@
 #include "ui/viewcontroller.h"
 
 #include "core/io/materiallibrary.h"
-#include "ui/document.h"
-#include "ui/probepanel.h"
-#include "ui/viewport.h"
+#include "ui/editing/document.h"
+#include "ui/panels/probepanel.h"
+#include "ui/widgets/viewport.h"
 
 #include <QActionGroup>
 #include <QLabel>

@@ -8,8 +8,8 @@
 #include "core/io/cliargs.h"
 #include "core/io/sceneio.h"
 #include "core/model/variantkey.h"
-#include "ui/glrenderer.h"
-#include "ui/objectmeshes.h"
+#include "ui/gl/glrenderer.h"
+#include "ui/gl/objectmeshes.h"
 
 #include <QGuiApplication>
 #include <QOpenGLFramebufferObject>

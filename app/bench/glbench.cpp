@@ -1,7 +1,6 @@
 #include "app/bench/glbench.h"
 
-#include "ui/viewport.h"
-#include "ui/qtenvironment.h"
+#include "ui/gl/qtenvironment.h"
 
 #include <QOpenGLVersionFunctionsFactory>
 
@@ -18,7 +17,7 @@ bool makeGlApplication(std::unique_ptr<QGuiApplication> &app, int &argc, char **
         why = "no display (DISPLAY is not set; run under xvfb-run -a)";
         return false;
     }
-    QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
+    QSurfaceFormat::setDefaultFormat(ui::glSurfaceFormat());
     ui::prepareQtEnvironment();
     app = std::make_unique<QGuiApplication>(argc, argv);
     return true;
@@ -34,15 +33,9 @@ OffscreenGl::~OffscreenGl()
 
 bool OffscreenGl::create(std::string &why)
 {
-    m_context.setFormat(ui::Viewport::requestedFormat());
-    if (!m_context.create()) {
-        why = "cannot create an OpenGL 3.3 core context";
-        return false;
-    }
-    m_surface.setFormat(m_context.format());
-    m_surface.create();
-    if (!m_surface.isValid() || !m_context.makeCurrent(&m_surface)) {
-        why = "cannot make an OpenGL context current";
+    QString reason;
+    if (!m_context.create(&reason)) {
+        why = reason.toStdString();
         return false;
     }
     m_current = true;
@@ -51,7 +44,7 @@ bool OffscreenGl::create(std::string &why)
         why = error.toStdString();
         return false;
     }
-    m_gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_3_3_Core>(&m_context);
+    m_gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_3_3_Core>(m_context.context());
     if (!m_gl) {
         why = "no OpenGL 3.3 core functions";
         return false;

@@ -3,11 +3,10 @@
 // application on a platform that has OpenGL here, an offscreen OpenGL 3.3 core context with
 // ui::GlRenderer initialised in it, and a frame timer (GL_TIME_ELAPSED query + wall clock up to
 // the end of glFinish).
-#include "ui/glrenderer.h"
+#include "ui/gl/glrenderer.h"
+#include "ui/gl/offscreencontext.h"
 
 #include <QGuiApplication>
-#include <QOffscreenSurface>
-#include <QOpenGLContext>
 #include <QOpenGLFunctions_3_3_Core>
 
 #include <functional>
@@ -38,8 +37,7 @@ public:
     QOpenGLFunctions_3_3_Core *gl() const { return m_gl; }
 
 private:
-    QOpenGLContext m_context;
-    QOffscreenSurface m_surface;
+    ui::OffscreenContext m_context;
     ui::GlRenderer m_renderer;
     QOpenGLFunctions_3_3_Core *m_gl = nullptr;
     bool m_current = false;

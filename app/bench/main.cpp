@@ -18,7 +18,7 @@
 #include "core/model/tradeoff.h"
 #if __has_include("core/io/modelimport.h")
 #include "core/io/modelimport.h"
-#include "ui/qtenvironment.h"
+#include "ui/gl/qtenvironment.h"
 #define PHONG_HAVE_MODEL_IMPORT 1
 #endif
 

@@ -3,14 +3,12 @@
 #include "core/cpu/cpurenderer.h"
 #include "core/io/sceneio.h"
 #include "core/model/precisionsweep.h"
-#include "ui/glrenderer.h"
-#include "ui/viewport.h"
+#include "ui/gl/glrenderer.h"
+#include "ui/gl/offscreencontext.h"
 
 #include <QBuffer>
 #include <QGuiApplication>
 #include <QImage>
-#include <QOffscreenSurface>
-#include <QOpenGLContext>
 #include <QPainter>
 #include <QPainterPath>
 
@@ -406,19 +404,12 @@ int runNumericsBench(int argc, char **argv)
     if (outDir.empty())
         return usage("no output folder given (--out DIR)");
 
-    QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
+    QSurfaceFormat::setDefaultFormat(ui::glSurfaceFormat());
     QGuiApplication app(argc, argv);
-    QOffscreenSurface surface;
-    QOpenGLContext context;
-    context.setFormat(ui::Viewport::requestedFormat());
-    if (!context.create()) {
-        std::cerr << "phong-bench numerics: cannot create an OpenGL 3.3 context (run under a display, e.g. xvfb-run)\n";
-        return kExitNoContext;
-    }
-    surface.setFormat(context.format());
-    surface.create();
-    if (!context.makeCurrent(&surface)) {
-        std::cerr << "phong-bench numerics: cannot make the OpenGL context current\n";
+    ui::OffscreenContext context;
+    QString why;
+    if (!context.create(&why)) {
+        std::cerr << "phong-bench numerics: " << why.toStdString() << " (run under a display, e.g. xvfb-run)\n";
         return kExitNoContext;
     }
     ui::GlRenderer renderer;

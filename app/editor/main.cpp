@@ -3,19 +3,18 @@
 // The screenshot path opens the real window, then renders through the viewport's own export
 // path (GlRenderer::renderToImage), so it gives the same image as `phong-render --backend gl`.
 #include "core/io/sceneio.h"
-#include "ui/document.h"
+#include "ui/editing/document.h"
 #include "ui/filecontroller.h"
 #include "ui/mainwindow.h"
-#include "ui/objectmeshes.h"
-#include "ui/viewport.h"
-#include "ui/qtenvironment.h"
+#include "ui/gl/objectmeshes.h"
+#include "ui/gl/offscreencontext.h"
+#include "ui/widgets/viewport.h"
+#include "ui/gl/qtenvironment.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDeadlineTimer>
 #include <QFileInfo>
-#include <QOffscreenSurface>
-#include <QOpenGLContext>
 #include <QRegularExpression>
 
 #include <cstdio>
@@ -57,24 +56,10 @@ bool displayAvailable()
 // Can this platform give an OpenGL 3.3 core context? (Qt's offscreen platform cannot.)
 bool canMakeGlContext(QString &why)
 {
-    QOpenGLContext ctx;
-    ctx.setFormat(ui::Viewport::requestedFormat());
-    if (!ctx.create()) {
-        why = QStringLiteral("cannot create an OpenGL context");
+    ui::OffscreenContext probe;
+    if (!probe.create(&why))
         return false;
-    }
-    if (ctx.isOpenGLES() || ctx.format().version() < qMakePair(3, 3)) {
-        why = QStringLiteral("OpenGL %1.%2 only, 3.3 core needed").arg(ctx.format().majorVersion()).arg(ctx.format().minorVersion());
-        return false;
-    }
-    QOffscreenSurface surface;
-    surface.setFormat(ctx.format());
-    surface.create();
-    if (!ctx.makeCurrent(&surface)) {
-        why = QStringLiteral("cannot make an OpenGL context current");
-        return false;
-    }
-    ctx.doneCurrent();
+    probe.doneCurrent();
     return true;
 }
 
@@ -160,7 +145,7 @@ int main(int argc, char **argv)
 
     if (!displayAvailable())
         return fail(kExitNoContext, QStringLiteral("no OpenGL 3.3 context: no display (DISPLAY is not set)"));
-    QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
+    QSurfaceFormat::setDefaultFormat(ui::glSurfaceFormat());
     ui::prepareQtEnvironment();
     QApplication app(argc, argv);
     QString why;

@@ -3,14 +3,12 @@
 // GlRenderer::renderToImage — the same renderer and framebuffer path as the editor's export.
 #include "app/glbackend/glbackend.h"
 
-#include "ui/glrenderer.h"
-#include "ui/objectmeshes.h"
-#include "ui/qtenvironment.h"
-#include "ui/viewport.h"
+#include "ui/gl/glrenderer.h"
+#include "ui/gl/objectmeshes.h"
+#include "ui/gl/offscreencontext.h"
+#include "ui/gl/qtenvironment.h"
 
 #include <QGuiApplication>
-#include <QOffscreenSurface>
-#include <QOpenGLContext>
 
 #include <cstdlib>
 #include <memory>
@@ -36,7 +34,7 @@ bool ensureApplication(std::string *why)
         return false;
     }
     ui::prepareQtEnvironment();
-    QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
+    QSurfaceFormat::setDefaultFormat(ui::glSurfaceFormat());
     // Created once and left alive for the process: QGuiApplication must outlive every Qt
     // object, and destroying it from a module's static destructor at exit is not safe.
     static int argc = 1;
@@ -49,21 +47,14 @@ bool ensureApplication(std::string *why)
 // One context for one render, torn down in order: GL objects, context, surface.
 struct GlSession
 {
-    QOffscreenSurface surface;
-    QOpenGLContext context;
+    ui::OffscreenContext context;
     ui::GlRenderer renderer;
 
     bool open(std::string *why)
     {
-        context.setFormat(ui::Viewport::requestedFormat());
-        if (!context.create()) {
-            *why = "cannot create an OpenGL context";
-            return false;
-        }
-        surface.setFormat(context.format());
-        surface.create();
-        if (!surface.isValid() || !context.makeCurrent(&surface)) {
-            *why = "cannot make an OpenGL context current";
+        QString reason;
+        if (!context.create(&reason)) {
+            *why = reason.toStdString();
             return false;
         }
         QString error;
@@ -76,7 +67,7 @@ struct GlSession
     }
     ~GlSession()
     {
-        if (renderer.isInitialized() && context.makeCurrent(&surface)) {
+        if (renderer.isInitialized() && context.makeCurrent()) {
             renderer.releaseResources();
             context.doneCurrent();
         }

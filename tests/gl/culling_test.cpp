@@ -4,7 +4,7 @@
 // context: run under Xvfb (`xvfb-run -a ctest -L gl`).
 #include "core/io/modelimport.h"
 #include "core/model/mesh.h"
-#include "ui/glrenderer.h"
+#include "ui/gl/glrenderer.h"
 #include "support/gltestsupport.h"
 
 #include <gtest/gtest.h>

@@ -3,17 +3,17 @@
 // way the lecture predicts. Plus the Document's undo laws (exact restore, one step per drag,
 // a signal only on a real change, a consistent selection). Needs a display (Xvfb).
 #include "core/cpu/cpurenderer.h"
-#include "ui/attenuationplot.h"
-#include "ui/colorbutton.h"
-#include "ui/document.h"
+#include "ui/widgets/attenuationplot.h"
+#include "ui/widgets/colorbutton.h"
+#include "ui/editing/document.h"
 #include "ui/editorpanels.h"
-#include "ui/lightspanel.h"
+#include "ui/panels/lightspanel.h"
 #include "ui/mainwindow.h"
-#include "ui/materialpanel.h"
-#include "ui/numberslider.h"
-#include "ui/objectspanel.h"
-#include "ui/scenepanel.h"
-#include "ui/viewport.h"
+#include "ui/panels/materialpanel.h"
+#include "ui/widgets/numberslider.h"
+#include "ui/panels/objectspanel.h"
+#include "ui/panels/scenepanel.h"
+#include "ui/widgets/viewport.h"
 
 #include <QApplication>
 #include <QComboBox>

@@ -3,8 +3,8 @@
 // offscreen context current for every test.
 #include "core/cpu/cpurenderer.h"
 #include "core/model/phongshading.h"
-#include "ui/glrenderer.h"
-#include "ui/viewport.h"
+#include "ui/gl/glrenderer.h"
+#include "ui/widgets/viewport.h"
 #include "support/gltestsupport.h"
 
 #include <QGuiApplication>

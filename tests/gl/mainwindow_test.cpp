@@ -2,9 +2,9 @@
 // an image, render the shown viewport through the export path. Needs a display (Xvfb).
 #include "core/io/imageio.h"
 #include "core/io/sceneio.h"
-#include "ui/document.h"
+#include "ui/editing/document.h"
 #include "ui/mainwindow.h"
-#include "ui/viewport.h"
+#include "ui/widgets/viewport.h"
 #include "support/gltestsupport.h"
 
 #include <QApplication>

@@ -10,11 +10,11 @@
 #include "core/cpu/cpurenderer.h"
 #include "core/model/phongshading.h"
 #include "core/model/stability.h"
-#include "ui/document.h"
+#include "ui/editing/document.h"
 #include "core/model/variantkey.h"
-#include "ui/glrenderer.h"
-#include "ui/stabilityindicator.h"
-#include "ui/viewport.h"
+#include "ui/gl/glrenderer.h"
+#include "ui/widgets/stabilityindicator.h"
+#include "ui/widgets/viewport.h"
 #include "support/gltestsupport.h"
 
 #include <QApplication>

@@ -6,12 +6,12 @@
 #include "core/cpu/cpurenderer.h"
 #include "core/model/metrics.h"
 #include "core/model/tradeoff.h"
-#include "ui/glrenderer.h"
-#include "ui/viewport.h"
+#include "ui/gl/glrenderer.h"
+#include "ui/widgets/viewport.h"
 #include "support/gltestsupport.h"
-#if __has_include("ui/accuracypanel.h")
-#include "ui/accuracypanel.h"
-#include "ui/document.h"
+#if __has_include("ui/panels/accuracypanel.h")
+#include "ui/panels/accuracypanel.h"
+#include "ui/editing/document.h"
 #include "ui/mainwindow.h"
 #define PHONG_HAVE_ACCURACY_PANEL 1
 #include <QSignalSpy>

@@ -3,9 +3,9 @@
 // viewport test shows a widget) and one offscreen context for the renderer tests.
 #include "core/model/mesh.h"
 #include "core/model/variantkey.h"
-#include "ui/document.h"
-#include "ui/glrenderer.h"
-#include "ui/viewport.h"
+#include "ui/editing/document.h"
+#include "ui/gl/glrenderer.h"
+#include "ui/widgets/viewport.h"
 #include "support/gltestsupport.h"
 
 #include <QApplication>

@@ -1,11 +1,9 @@
 #include "gltestsupport.h"
 
-#include "ui/viewport.h"
+#include "ui/gl/offscreencontext.h"
 
 #include <QApplication>
 #include <QGuiApplication>
-#include <QOffscreenSurface>
-#include <QOpenGLContext>
 
 #include <cstdio>
 #include <memory>
@@ -32,24 +30,22 @@ int runGlTests(int argc, char **argv, AppKind app, bool withContext, const char 
     ::testing::InitGoogleTest(&argc, argv);
     if (::testing::GTEST_FLAG(list_tests))
         return RUN_ALL_TESTS();  // test discovery needs no display
-    QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
+    QSurfaceFormat::setDefaultFormat(ui::glSurfaceFormat());
     std::unique_ptr<QGuiApplication> application;
     if (app == AppKind::Widgets)
         application = std::make_unique<QApplication>(argc, argv);
     else
         application = std::make_unique<QGuiApplication>(argc, argv);
-    // Declared after the application so that they are destroyed before it.
-    QOpenGLContext context;
-    QOffscreenSurface surface;
+    // Declared after the application so that it is destroyed before it.
+    ui::OffscreenContext context;
     if (withContext) {
-        context.setFormat(ui::Viewport::requestedFormat());
-        if (context.create() && context.format().version() >= qMakePair(3, 3)) {
-            surface.setFormat(context.format());
-            surface.create();
-            g_context = &context;
-            g_surface = &surface;
+        QString why;
+        if (context.create(&why)) {
+            context.doneCurrent();
+            g_context = context.context();
+            g_surface = context.surface();
         } else {
-            std::fprintf(stderr, "%s: cannot create an OpenGL 3.3 context\n", testName);
+            std::fprintf(stderr, "%s: %s\n", testName, qPrintable(why));
         }
     }
     const int result = RUN_ALL_TESTS();

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "core/model/scene.h"
-#include "ui/glrenderer.h"
+#include "ui/gl/glrenderer.h"
 
 #include <gtest/gtest.h>
 

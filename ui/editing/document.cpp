@@ -1,0 +1,437 @@
+#include "ui/editing/document.h"
+
+#include "core/io/sceneio.h"
+
+#include <QUndoCommand>
+#include <QUndoStack>
+
+#include <algorithm>
+
+namespace ui {
+
+/// One undoable edit: the scene (and, for structural object edits, the File meshes) before and
+/// after. Commands with the same non-empty key merge per the rules in document.h.
+class SceneCommand : public QUndoCommand
+{
+public:
+    using Meshes = std::shared_ptr<const std::vector<core::Mesh>>;
+
+    SceneCommand(Document *document, const QString &text, const QString &key, core::Scene before,
+                 core::Scene after, Meshes meshesBefore, Meshes meshesAfter, qint64 timeMs)
+        : QUndoCommand(text), m_document(document), m_key(key), m_before(std::move(before)),
+          m_after(std::move(after)), m_meshesBefore(std::move(meshesBefore)),
+          m_meshesAfter(std::move(meshesAfter)), m_timeMs(timeMs)
+    {
+    }
+
+    // Every SceneCommand has the same id so QUndoStack offers each push to mergeWith, which
+    // decides by key, interaction and time.
+    int id() const override { return 1; }
+    void redo() override { m_document->applyState(m_after, m_meshesAfter); }
+    void undo() override { m_document->applyState(m_before, m_meshesBefore); }
+
+    bool mergeWith(const QUndoCommand *other) override
+    {
+        const auto *o = static_cast<const SceneCommand *>(other);
+        if (m_key.isEmpty() || o->m_key != m_key || m_document->m_mergeTarget != this)
+            return false;
+        if (m_meshesAfter || o->m_meshesAfter)
+            return false;  // structural edits are single steps
+        const bool interacting = m_document->m_interactionKey == m_key;
+        if (!interacting && o->m_timeMs - m_timeMs > Document::kMergeWindowMs)
+            return false;
+        m_after = o->m_after;
+        m_timeMs = o->m_timeMs;
+        if (m_after == m_before)
+            setObsolete(true);  // back where the step began: QUndoStack drops it
+        return true;
+    }
+
+private:
+    Document *m_document;
+    QString m_key;
+    core::Scene m_before;
+    core::Scene m_after;
+    Meshes m_meshesBefore;
+    Meshes m_meshesAfter;
+    qint64 m_timeMs;
+};
+
+namespace {
+
+const char *typeName(core::LightType type)
+{
+    switch (type) {
+    case core::LightType::Ambient: return "ambient";
+    case core::LightType::Point: return "point";
+    case core::LightType::Directional: return "directional";
+    case core::LightType::Spot: return "spot";
+    }
+    return "light";
+}
+
+const char *kindName(core::GeometryKind kind)
+{
+    switch (kind) {
+    case core::GeometryKind::Sphere: return "sphere";
+    case core::GeometryKind::Plane: return "plane";
+    case core::GeometryKind::Cube: return "cube";
+    case core::GeometryKind::File: return "model";
+    }
+    return "object";
+}
+
+bool inRange(int index, size_t count)
+{
+    return index >= 0 && size_t(index) < count;
+}
+
+/// The selection after removing element `removed` of `count`: the element that takes its
+/// place, else the new last one; indices above it shift down.
+int selectionAfterRemoval(int selected, int removed, int count)
+{
+    if (selected == removed)
+        return std::min(removed, count - 2);
+    return selected > removed ? selected - 1 : selected;
+}
+
+} // namespace
+
+Document::Document(QObject *parent) : QObject(parent), m_undoStack(new QUndoStack(this))
+{
+    m_clock.start();
+    m_selectedObject = m_scene.objects.empty() ? -1 : 0;
+    m_selectedLight = m_scene.lights.empty() ? -1 : 0;
+    // Undo and redo close the current step: an edit after them never merges into an old one.
+    connect(m_undoStack, &QUndoStack::indexChanged, this, [this] {
+        if (!m_pushing)
+            m_mergeTarget = nullptr;
+    });
+}
+
+Document::~Document()
+{
+    // The stack's commands call back into the document only on undo/redo, never on deletion;
+    // clearing first keeps that true while members are destroyed.
+    m_undoStack->clear();
+}
+
+void Document::setScene(const core::Scene &scene, const QString &filePath,
+                        std::vector<core::Mesh> objectMeshes)
+{
+    // Meshes have no equality; a new mesh list counts as a change whenever it is non-empty.
+    if (scene == m_scene && filePath == m_filePath && objectMeshes.empty() && m_objectMeshes.empty())
+        return;
+    m_undoStack->clear();
+    m_mergeTarget = nullptr;
+    m_interactionKey.clear();
+    m_scene = scene;
+    m_filePath = filePath;
+    m_objectMeshes = std::move(objectMeshes);
+    setSelectedObject(m_scene.objects.empty() ? -1 : 0);
+    setSelectedLight(m_scene.lights.empty() ? -1 : 0);
+    clampSelection();
+    emit sceneReplaced();
+    emit changed();
+}
+
+bool Document::resetToDefaults()
+{
+    const core::Scene defaults = core::defaultScene();
+    if (defaults == m_scene && m_objectMeshes.empty())
+        return false;
+    SceneCommand::Meshes meshes;
+    if (!m_objectMeshes.empty())
+        meshes = std::make_shared<const std::vector<core::Mesh>>();
+    if (!pushEdit(tr("Reset to defaults"), {}, defaults, meshes))
+        return false;
+    setSelectedObject(0);
+    setSelectedLight(0);
+    return true;
+}
+
+void Document::beginInteraction(const QString &mergeKey)
+{
+    // A new interaction is a new step even if the previous edit had the same key.
+    m_mergeTarget = nullptr;
+    m_interactionKey = mergeKey;
+}
+
+void Document::endInteraction()
+{
+    m_interactionKey.clear();
+    m_mergeTarget = nullptr;
+}
+
+bool Document::pushEdit(const QString &text, const QString &key, const core::Scene &after,
+                        std::shared_ptr<const std::vector<core::Mesh>> meshesAfter)
+{
+    if (after == m_scene && !meshesAfter)
+        return false;
+    if (!core::validateScene(after))
+        return false;
+    SceneCommand::Meshes meshesBefore;
+    if (meshesAfter)
+        meshesBefore = std::make_shared<const std::vector<core::Mesh>>(m_objectMeshes);
+    const int index = m_undoStack->index();
+    const QUndoCommand *previousTop = index > 0 ? m_undoStack->command(index - 1) : nullptr;
+    auto *command = new SceneCommand(this, text, key, m_scene, after, std::move(meshesBefore),
+                                     std::move(meshesAfter), m_clock.elapsed());
+    const auto commandAddress = reinterpret_cast<quintptr>(command);
+    m_pushing = true;
+    m_undoStack->push(command);  // runs redo(): the scene is now `after`
+    m_pushing = false;
+    // Find out what push did: a new step (top is ours), a merge (top is the previous one) or a
+    // merge that cancelled the step (it was dropped; nothing to merge into).
+    const int newIndex = m_undoStack->index();
+    const QUndoCommand *top = newIndex > 0 ? m_undoStack->command(newIndex - 1) : nullptr;
+    if (reinterpret_cast<quintptr>(top) == commandAddress || (top && top == previousTop))
+        m_mergeTarget = static_cast<const SceneCommand *>(top);
+    else
+        m_mergeTarget = nullptr;
+    return true;
+}
+
+void Document::applyState(const core::Scene &scene,
+                          const std::shared_ptr<const std::vector<core::Mesh>> &meshes)
+{
+    m_scene = scene;
+    if (meshes)
+        m_objectMeshes = *meshes;
+    clampSelection();
+    if (meshes)
+        emit sceneReplaced();
+    emit changed();
+}
+
+void Document::clampSelection()
+{
+    const int objects = int(m_scene.objects.size());
+    const int lights = int(m_scene.lights.size());
+    if (m_selectedObject >= objects || (m_selectedObject < 0 && objects > 0))
+        setSelectedObject(objects - 1);
+    if (m_selectedLight >= lights || (m_selectedLight < 0 && lights > 0))
+        setSelectedLight(lights - 1);
+}
+
+void Document::setSelectedObject(int index)
+{
+    index = std::clamp(index, -1, int(m_scene.objects.size()) - 1);
+    if (index == m_selectedObject)
+        return;
+    m_selectedObject = index;
+    emit selectedObjectChanged(index);
+}
+
+void Document::setSelectedLight(int index)
+{
+    index = std::clamp(index, -1, int(m_scene.lights.size()) - 1);
+    if (index == m_selectedLight)
+        return;
+    m_selectedLight = index;
+    emit selectedLightChanged(index);
+}
+
+bool Document::setMaterial(int index, const core::Material &material, const QString &mergeKey)
+{
+    if (!inRange(index, m_scene.objects.size()))
+        return false;
+    core::Scene after = m_scene;
+    core::Object &o = after.objects[size_t(index)];
+    if (o.material == material)
+        return false;
+    o.material = material;
+    o.materialRef.clear();
+    return pushEdit(tr("Edit material of %1").arg(QString::fromStdString(o.name)),
+                    mergeKey.isEmpty() ? QStringLiteral("material:%1").arg(index) : mergeKey, after);
+}
+
+bool Document::setLight(int index, const core::Light &light, const QString &mergeKey)
+{
+    if (!inRange(index, m_scene.lights.size()))
+        return false;
+    core::Scene after = m_scene;
+    after.lights[size_t(index)] = light;
+    return pushEdit(tr("Edit light %1").arg(QString::fromStdString(light.name)),
+                    mergeKey.isEmpty() ? QStringLiteral("light:%1").arg(index) : mergeKey, after);
+}
+
+int Document::addLight(core::LightType type)
+{
+    core::Light l;
+    l.type = type;
+    int sameType = 1;
+    for (const core::Light &other : m_scene.lights)
+        sameType += other.type == type ? 1 : 0;
+    l.name = std::string(typeName(type)) + " " + std::to_string(sameType);
+    switch (type) {
+    case core::LightType::Ambient:
+        l.intensity = core::Color(0.2);
+        break;
+    case core::LightType::Point:
+        l.position = core::Vec3(2.0, 2.0, 3.0);
+        break;
+    case core::LightType::Directional:
+        l.direction = core::Vec3(-1.0, -1.0, -1.0);
+        l.intensity = core::Color(0.5);
+        break;
+    case core::LightType::Spot:
+        l.position = core::Vec3(0.0, 3.0, 0.0);
+        l.direction = core::Vec3(0.0, -1.0, 0.0);
+        l.cutoffDeg = 30.0;
+        l.exponent = 8.0;
+        l.attenuation = core::Vec3(1.0, 0.0, 0.1);
+        break;
+    }
+    core::Scene after = m_scene;
+    after.lights.push_back(l);
+    if (!pushEdit(tr("Add %1 light").arg(QLatin1String(typeName(type))), {}, after))
+        return -1;
+    const int index = int(m_scene.lights.size()) - 1;
+    setSelectedLight(index);
+    return index;
+}
+
+bool Document::removeLight(int index)
+{
+    if (!inRange(index, m_scene.lights.size()))
+        return false;
+    const int selection = selectionAfterRemoval(m_selectedLight, index, int(m_scene.lights.size()));
+    core::Scene after = m_scene;
+    const QString name = QString::fromStdString(after.lights[size_t(index)].name);
+    after.lights.erase(after.lights.begin() + index);
+    if (!pushEdit(tr("Remove light %1").arg(name), {}, after))
+        return false;
+    setSelectedLight(selection);
+    return true;
+}
+
+int Document::duplicateLight(int index)
+{
+    if (!inRange(index, m_scene.lights.size()))
+        return -1;
+    core::Scene after = m_scene;
+    core::Light copy = after.lights[size_t(index)];
+    copy.name += " copy";
+    after.lights.insert(after.lights.begin() + index + 1, copy);
+    if (!pushEdit(tr("Duplicate light %1").arg(QString::fromStdString(copy.name)), {}, after))
+        return -1;
+    setSelectedLight(index + 1);
+    return index + 1;
+}
+
+bool Document::setLightEnabled(int index, bool enabled)
+{
+    if (!inRange(index, m_scene.lights.size()))
+        return false;
+    core::Light l = m_scene.lights[size_t(index)];
+    l.enabled = enabled;
+    core::Scene after = m_scene;
+    after.lights[size_t(index)] = l;
+    return pushEdit(enabled ? tr("Enable light") : tr("Disable light"), {}, after);
+}
+
+bool Document::renameLight(int index, const QString &name)
+{
+    if (!inRange(index, m_scene.lights.size()))
+        return false;
+    core::Scene after = m_scene;
+    after.lights[size_t(index)].name = name.toStdString();
+    return pushEdit(tr("Rename light to %1").arg(name), {}, after);
+}
+
+int Document::addObject(core::GeometryKind builtin)
+{
+    if (builtin == core::GeometryKind::File)
+        return -1;
+    core::Object o;
+    int sameKind = 1;
+    for (const core::Object &other : m_scene.objects)
+        sameKind += other.geometry.kind == builtin ? 1 : 0;
+    o.name = std::string(kindName(builtin)) + " " + std::to_string(sameKind);
+    o.geometry.kind = builtin;
+    core::Scene after = m_scene;
+    after.objects.push_back(o);
+    // Keep the mesh list aligned with the objects when it is in use (File objects exist).
+    SceneCommand::Meshes meshes;
+    if (!m_objectMeshes.empty()) {
+        auto grown = std::make_shared<std::vector<core::Mesh>>(m_objectMeshes);
+        grown->resize(after.objects.size());
+        meshes = std::move(grown);
+    }
+    if (!pushEdit(tr("Add %1").arg(QLatin1String(kindName(builtin))), {}, after, meshes))
+        return -1;
+    const int index = int(m_scene.objects.size()) - 1;
+    setSelectedObject(index);
+    return index;
+}
+
+bool Document::removeObject(int index)
+{
+    if (!inRange(index, m_scene.objects.size()))
+        return false;
+    const int selection = selectionAfterRemoval(m_selectedObject, index, int(m_scene.objects.size()));
+    core::Scene after = m_scene;
+    const QString name = QString::fromStdString(after.objects[size_t(index)].name);
+    after.objects.erase(after.objects.begin() + index);
+    SceneCommand::Meshes meshes;
+    if (!m_objectMeshes.empty()) {
+        auto shrunk = std::make_shared<std::vector<core::Mesh>>(m_objectMeshes);
+        if (size_t(index) < shrunk->size())
+            shrunk->erase(shrunk->begin() + index);
+        meshes = std::move(shrunk);
+    }
+    if (!pushEdit(tr("Remove %1").arg(name), {}, after, meshes))
+        return false;
+    setSelectedObject(selection);
+    return true;
+}
+
+bool Document::setObject(int index, const core::Object &object, const QString &mergeKey)
+{
+    if (!inRange(index, m_scene.objects.size()))
+        return false;
+    core::Object o = object;
+    const core::Object &current = m_scene.objects[size_t(index)];
+    if (o.geometry.kind == core::GeometryKind::File && !(o.geometry == current.geometry))
+        return false;  // a different file would need a mesh the document does not have
+    if (o.geometry.kind == core::GeometryKind::Sphere)
+        o.geometry.segments = std::clamp(o.geometry.segments, kMinSegments, kMaxSegments);
+    if (!(o.material == current.material))
+        o.materialRef.clear();
+    core::Scene after = m_scene;
+    after.objects[size_t(index)] = o;
+    return pushEdit(tr("Edit %1").arg(QString::fromStdString(o.name)),
+                    mergeKey.isEmpty() ? QStringLiteral("object:%1").arg(index) : mergeKey, after);
+}
+
+bool Document::setCamera(const core::Camera &camera, const QString &mergeKey)
+{
+    core::Scene after = m_scene;
+    after.camera = camera;
+    return pushEdit(tr("Move camera"), mergeKey.isEmpty() ? QStringLiteral("camera") : mergeKey, after);
+}
+
+bool Document::setBackground(const core::Color &background, const QString &mergeKey)
+{
+    core::Scene after = m_scene;
+    after.background = background;
+    return pushEdit(tr("Background colour"), mergeKey.isEmpty() ? QStringLiteral("background") : mergeKey,
+                    after);
+}
+
+bool Document::setShading(const core::Shading &shading)
+{
+    core::Scene after = m_scene;
+    after.shading = shading;
+    return pushEdit(tr("Shading"), {}, after);
+}
+
+bool Document::setEncoding(core::Encoding encoding)
+{
+    core::Scene after = m_scene;
+    after.encoding = encoding;
+    return pushEdit(tr("Output encoding"), {}, after);
+}
+
+} // namespace ui

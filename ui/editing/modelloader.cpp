@@ -1,0 +1,262 @@
+#include "ui/editing/modelloader.h"
+
+#include "core/io/sceneio.h"
+#include "ui/editing/dialogs.h"
+#include "ui/editing/document.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QProgressDialog>
+#include <QSettings>
+#include <QThread>
+#include <QTimer>
+
+#include <atomic>
+#include <cmath>
+#include <limits>
+
+namespace ui {
+
+core::Camera frameBounds(const core::Camera &camera, const glm::dvec3 &boundsMin, const glm::dvec3 &boundsMax)
+{
+    const glm::dvec3 c = 0.5 * (boundsMin + boundsMax);
+    const double r = std::max(0.5 * glm::length(boundsMax - boundsMin), 1e-6);
+    glm::dvec3 dir = camera.target - camera.eye;
+    dir = glm::length(dir) > 0.0 ? glm::normalize(dir) : glm::dvec3(0.0, 0.0, -1.0);
+    const double halfFov = 0.5 * glm::radians(camera.fovYDeg);
+    const double d = 1.1 * r / std::sin(halfFov);
+    core::Camera out = camera;
+    out.target = c;
+    out.eye = c - d * dir;
+    if (glm::length(glm::cross(dir, glm::normalize(out.up))) < 1e-6)
+        out.up = std::abs(dir.y) > 0.9 ? glm::dvec3(0.0, 0.0, 1.0) : glm::dvec3(0.0, 1.0, 0.0);
+    return out;
+}
+
+struct ModelLoader::Job
+{
+    bool importOne = true;         // true: importModel; false: File objects of `scene`
+    QString path;                  // the model (import) or the scene file (scene)
+    QString scenePath;             // import: the scene file relative paths are written against
+    core::Scene scene;
+    std::function<void(bool)> done;
+    std::uint64_t maxBytes = core::defaultMaxModelFileBytes();
+    std::atomic<bool> cancel{false};
+    std::atomic<int> permille{0};
+    // Results, written by the worker, read after it finished.
+    bool ok = false;
+    QString error;
+    QString failedFile;
+    core::ImportedModel model;
+    std::vector<core::Mesh> meshes;
+};
+
+std::uint64_t ModelLoader::maxFileBytes()
+{
+    const QVariant v = QSettings().value(QString::fromLatin1(kMaxModelBytesKey));
+    bool ok = false;
+    const qulonglong bytes = v.toULongLong(&ok);
+    return ok && bytes > 0 ? std::uint64_t(bytes) : core::defaultMaxModelFileBytes();
+}
+
+ModelLoader::ModelLoader(Document *document, QWidget *dialogParent)
+    : QObject(dialogParent), m_document(document), m_dialogParent(dialogParent), m_poll(new QTimer(this))
+{
+    m_poll->setInterval(50);
+    connect(m_poll, &QTimer::timeout, this, [this] {
+        if (!m_job || !m_progress || m_inSetValue)
+            return;
+        m_inSetValue = true;
+        m_progress->setValue(m_job->permille.load());
+        m_inSetValue = false;
+        if (m_endPending) {
+            m_endPending = false;
+            jobEnded();
+        }
+    });
+}
+
+ModelLoader::~ModelLoader()
+{
+    if (m_thread) {
+        m_job->cancel = true;
+        m_thread->wait();
+        delete m_thread;
+    }
+}
+
+bool ModelLoader::importModel(const QString &path, const QString &scenePath)
+{
+    auto job = std::make_shared<Job>();
+    job->importOne = true;
+    job->path = path;
+    job->scenePath = scenePath;
+    return start(std::move(job));
+}
+
+bool ModelLoader::openScene(const core::Scene &scene, const QString &scenePath, std::function<void(bool)> done)
+{
+    auto job = std::make_shared<Job>();
+    job->importOne = false;
+    job->path = scenePath;
+    job->scene = scene;
+    job->done = std::move(done);
+    return start(std::move(job));
+}
+
+void ModelLoader::cancel()
+{
+    if (m_job)
+        m_job->cancel = true;
+}
+
+bool ModelLoader::start(std::shared_ptr<Job> job)
+{
+    if (m_job) {
+        showError(m_dialogParent, tr("Model import"), tr("%1: another model is still loading").arg(job->path));
+        if (job->done)
+            job->done(false);
+        return false;
+    }
+    if (job->maxBytes == core::defaultMaxModelFileBytes())
+        job->maxBytes = maxFileBytes();
+    m_job = std::move(job);
+    const QString name = QFileInfo(m_job->path).fileName();
+    m_progress = new QProgressDialog(tr("Loading %1…").arg(name), tr("Cancel"), 0, 1000, m_dialogParent);
+    m_progress->setWindowTitle(tr("Loading model"));
+    m_progress->setWindowModality(Qt::WindowModal);
+    m_progress->setMinimumDuration(300);  // fast loads never flash a dialog
+    m_progress->setAutoReset(false);
+    m_progress->setAutoClose(false);
+    m_progress->setValue(0);
+    connect(m_progress, &QProgressDialog::canceled, this, &ModelLoader::cancel);
+    Job *raw = m_job.get();
+    m_thread = QThread::create([raw] { ModelLoader::runJob(raw); });
+    // finished() comes from the worker; queued, jobEnded runs on this (the GUI) thread.
+    connect(m_thread, &QThread::finished, this, &ModelLoader::jobEnded, Qt::QueuedConnection);
+    m_poll->start();
+    m_thread->start();
+    return true;
+}
+
+void ModelLoader::jobEnded()
+{
+    if (m_inSetValue) {
+        m_endPending = true;  // finished() arrived inside setValue's event loop: end after it
+        return;
+    }
+    m_poll->stop();
+    m_thread->wait();
+    delete m_thread;
+    m_thread = nullptr;
+    delete m_progress;
+    m_progress = nullptr;
+    std::shared_ptr<Job> job = std::move(m_job);
+    m_job.reset();
+
+    bool ok = job->ok && !job->cancel;
+    QString error = job->cancel ? QStringLiteral("cancelled") : job->error;
+    if (!job->cancel && !ok) {
+        const bool overCap = !job->failedFile.isEmpty() && QFileInfo(job->failedFile).size() >= 0 &&
+                             std::uint64_t(QFileInfo(job->failedFile).size()) > job->maxBytes;
+        const QString title = job->importOne ? tr("Cannot import model") : tr("Cannot open scene");
+        if (overCap) {
+            const DialogAnswer a = showDialog(
+                m_dialogParent, {QMessageBox::Warning, title, error, QMessageBox::Ok, QMessageBox::Ok,
+                                 tr("Load anyway (ignore the size cap this once)")});
+            if (a.checked) {
+                auto retry = std::make_shared<Job>();
+                retry->importOne = job->importOne;
+                retry->path = job->path;
+                retry->scenePath = job->scenePath;
+                retry->scene = job->scene;
+                retry->done = std::move(job->done);
+                retry->maxBytes = std::numeric_limits<std::uint64_t>::max();
+                start(std::move(retry));
+                return;
+            }
+        } else {
+            showError(m_dialogParent, title, error);
+        }
+    }
+    if (ok && job->importOne) {
+        core::Scene scene = m_document->scene();
+        std::vector<core::Mesh> meshes = m_document->objectMeshes();
+        meshes.resize(scene.objects.size());
+        core::Object object;
+        const QFileInfo info(job->path);
+        object.name = info.completeBaseName().toStdString();
+        object.geometry.kind = core::GeometryKind::File;
+        // Relative to the scene's folder when the model lies below it, so the pair can move.
+        QString file = info.absoluteFilePath();
+        if (!job->scenePath.isEmpty()) {
+            const QDir sceneDir = QFileInfo(job->scenePath).absoluteDir();
+            const QString rel = sceneDir.relativeFilePath(file);
+            if (!rel.startsWith(QLatin1String("..")))
+                file = rel;
+        }
+        object.geometry.file = file.toStdString();
+        if (!job->model.materials.empty())
+            object.material = job->model.materials.front();
+        scene.objects.push_back(object);
+        meshes.push_back(std::move(job->model.mesh));
+        m_document->setScene(scene, m_document->filePath(), std::move(meshes));
+        m_document->setCamera(frameBounds(m_document->scene().camera, job->model.boundsMin, job->model.boundsMax));
+        if (!job->model.materials.empty())
+            emit modelMaterials(info.fileName(), job->model.materials);
+    } else if (ok) {
+        m_document->setScene(job->scene, job->path, std::move(job->meshes));
+    }
+    if (job->done)
+        job->done(ok);
+    emit finished(ok, ok ? QString() : error);
+}
+
+void ModelLoader::runJob(Job *job)
+{
+    core::ImportOptions options;
+    options.maxFileBytes = job->maxBytes;
+    if (job->importOne) {
+        options.progress = [job](float f) {
+            job->permille = int(std::lround(1000.0f * f));
+            return !job->cancel.load();
+        };
+        auto model = core::importModel(job->path.toStdString(), options);
+        if (!model) {
+            job->error = QString::fromStdString(model.error().message());
+            job->failedFile = job->path;
+            return;
+        }
+        job->model = std::move(model.value());
+        job->ok = true;
+        return;
+    }
+    const std::vector<core::Object> &objects = job->scene.objects;
+    size_t files = 0;
+    for (const core::Object &o : objects)
+        files += o.geometry.kind == core::GeometryKind::File;
+    job->meshes.assign(objects.size(), core::Mesh{});
+    size_t done = 0;
+    for (size_t i = 0; i < objects.size(); ++i) {
+        if (objects[i].geometry.kind != core::GeometryKind::File)
+            continue;
+        if (job->cancel)
+            return;
+        const std::string path = core::resolveScenePath(job->path.toStdString(), objects[i].geometry.file);
+        options.progress = [job, done, files](float f) {
+            job->permille = int(std::lround(1000.0 * (double(done) + f) / double(files)));
+            return !job->cancel.load();
+        };
+        auto model = core::importModel(path, options);
+        if (!model) {
+            job->error = QString::fromStdString(model.error().message());
+            job->failedFile = QString::fromStdString(path);
+            return;
+        }
+        job->meshes[i] = std::move(model.value().mesh);
+        ++done;
+    }
+    job->ok = true;
+}
+
+} // namespace ui

@@ -1,0 +1,261 @@
+#include "ui/gl/gizmos.h"
+
+#include "core/model/phongshading.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ui {
+
+namespace {
+
+/// Two unit vectors perpendicular to unit `a` and to each other.
+void basisAround(const glm::dvec3 &a, glm::dvec3 &u, glm::dvec3 &w)
+{
+    const glm::dvec3 helper = std::abs(a.x) < 0.9 ? glm::dvec3(1.0, 0.0, 0.0) : glm::dvec3(0.0, 1.0, 0.0);
+    u = glm::normalize(glm::cross(a, helper));
+    w = glm::cross(a, u);
+}
+
+glm::vec3 lightColour(const core::Light &light, bool selected)
+{
+    if (selected)
+        return glm::vec3(1.0f);
+    if (!light.enabled)
+        return glm::vec3(0.45f);
+    const double m = std::max({light.intensity.r, light.intensity.g, light.intensity.b});
+    // A dim or black light is still drawn: scale to a maximum of 1, never darker than 0.25.
+    const glm::dvec3 c = m > 0.0 ? light.intensity / m : glm::dvec3(1.0);
+    return glm::vec3(glm::max(c, glm::dvec3(0.25)));
+}
+
+void addMarker(OverlayLines &out, const glm::dvec3 &p, double size, const glm::vec3 &colour)
+{
+    const glm::dvec3 axes[3] = {{size, 0, 0}, {0, size, 0}, {0, 0, size}};
+    // Octahedron: every pair of tips on different axes is an edge.
+    for (int a = 0; a < 3; ++a)
+        for (int b = a + 1; b < 3; ++b)
+            for (int sa = -1; sa <= 1; sa += 2)
+                for (int sb = -1; sb <= 1; sb += 2)
+                    out.add(p + double(sa) * axes[a], p + double(sb) * axes[b], colour);
+    for (int a = 0; a < 3; ++a)  // ticks through the centre
+        out.add(p - 0.4 * axes[a], p + 0.4 * axes[a], colour);
+}
+
+} // namespace
+
+void OverlayLines::add(const glm::dvec3 &a, const glm::dvec3 &b, const glm::vec3 &colour)
+{
+    vertices.push_back({glm::vec3(a), colour});
+    vertices.push_back({glm::vec3(b), colour});
+}
+
+void OverlayLines::addArrow(const glm::dvec3 &from, const glm::dvec3 &to, const glm::vec3 &colour, double head)
+{
+    const glm::dvec3 d = to - from;
+    const double len = glm::length(d);
+    if (!(len > 0.0) || !std::isfinite(len))
+        return;
+    add(from, to, colour);
+    const glm::dvec3 a = d / len;
+    head = std::min(head, 0.35 * len);
+    glm::dvec3 u, w;
+    basisAround(a, u, w);
+    const glm::dvec3 base = to - a * head;
+    for (const glm::dvec3 &side : {u, -u, w, -w})
+        add(to, base + side * (0.4 * head), colour);
+}
+
+std::vector<ViewRect> viewRects(ViewLayout layout, int width, int height, core::TermView single)
+{
+    if (layout != ViewLayout::FourUp)
+        return {ViewRect{0, 0, width, height, single}};
+    const int w0 = width / 2, h0 = height / 2;
+    return {ViewRect{0, 0, w0, h0, core::TermView::Combined},
+            ViewRect{w0, 0, width - w0, h0, core::TermView::Ambient},
+            ViewRect{0, h0, w0, height - h0, core::TermView::Diffuse},
+            ViewRect{w0, h0, width - w0, height - h0, core::TermView::Specular}};
+}
+
+bool objectBounds(const core::Object &o, const core::Mesh *mesh, glm::dvec3 &lo, glm::dvec3 &hi)
+{
+    switch (o.geometry.kind) {
+    case core::GeometryKind::Sphere:
+    case core::GeometryKind::Cube:
+        lo = glm::dvec3(-1.0);
+        hi = glm::dvec3(1.0);
+        return true;
+    case core::GeometryKind::Plane:
+        lo = glm::dvec3(-1.0, 0.0, -1.0);
+        hi = glm::dvec3(1.0, 0.0, 1.0);
+        return true;
+    case core::GeometryKind::File:
+        if (!mesh || mesh->positions.empty())
+            return false;
+        lo = glm::dvec3(std::numeric_limits<double>::infinity());
+        hi = -lo;
+        for (const glm::vec3 &p : mesh->positions) {
+            lo = glm::min(lo, glm::dvec3(p));
+            hi = glm::max(hi, glm::dvec3(p));
+        }
+        return true;
+    }
+    return false;
+}
+
+SceneSphere sceneSphere(const core::Scene &scene, const std::vector<core::Mesh> &meshes)
+{
+    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        glm::dvec3 a, b;
+        if (!objectBounds(scene.objects[i], i < meshes.size() ? &meshes[i] : nullptr, a, b))
+            continue;
+        const glm::dmat4 m = core::modelMatrix(scene.objects[i].transform);
+        for (int c = 0; c < 8; ++c) {
+            const glm::dvec3 corner((c & 1) ? b.x : a.x, (c & 2) ? b.y : a.y, (c & 4) ? b.z : a.z);
+            const glm::dvec3 w(m * glm::dvec4(corner, 1.0));
+            lo = glm::min(lo, w);
+            hi = glm::max(hi, w);
+        }
+    }
+    SceneSphere s;
+    if (!(lo.x <= hi.x) || !std::isfinite(glm::length(hi - lo))) {
+        s.centre = scene.camera.target;
+        return s;
+    }
+    s.centre = 0.5 * (lo + hi);
+    s.radius = std::max(0.5 * glm::length(hi - lo), 1e-3);
+    return s;
+}
+
+std::optional<glm::dvec3> gizmoAnchor(const core::Scene &scene, const SceneSphere &bounds, int lightIndex)
+{
+    if (lightIndex < 0 || size_t(lightIndex) >= scene.lights.size())
+        return std::nullopt;
+    const core::Light &l = scene.lights[size_t(lightIndex)];
+    switch (l.type) {
+    case core::LightType::Ambient: return std::nullopt;
+    case core::LightType::Point:
+    case core::LightType::Spot: return l.position;
+    case core::LightType::Directional: {
+        const glm::dvec3 s = core::safeNormalize(l.direction);
+        return bounds.centre - s * (1.6 * bounds.radius);
+    }
+    }
+    return std::nullopt;
+}
+
+core::Light moveGizmo(const core::Light &light, const SceneSphere &bounds, const glm::dvec3 &anchor)
+{
+    core::Light l = light;
+    switch (l.type) {
+    case core::LightType::Ambient: break;
+    case core::LightType::Point:
+    case core::LightType::Spot: l.position = anchor; break;
+    case core::LightType::Directional: {
+        const glm::dvec3 s = core::safeNormalize(bounds.centre - anchor);
+        if (s != glm::dvec3(0.0))
+            l.direction = s;
+        break;
+    }
+    }
+    return l;
+}
+
+double worldPerPixel(const core::Camera &camera, const glm::dvec3 &point, int viewHeight, double pixels)
+{
+    const glm::dvec3 forward = core::safeNormalize(camera.target - camera.eye);
+    const double depth = std::max(glm::dot(point - camera.eye, forward), 1e-6);
+    return pixels * 2.0 * depth * std::tan(glm::radians(camera.fovYDeg) / 2.0) / double(std::max(viewHeight, 1));
+}
+
+void appendLightGizmos(const core::Scene &scene, const SceneSphere &bounds, int selectedLight, int viewHeight,
+                       OverlayLines &out)
+{
+    for (size_t i = 0; i < scene.lights.size(); ++i) {
+        const core::Light &l = scene.lights[i];
+        const std::optional<glm::dvec3> anchor = gizmoAnchor(scene, bounds, int(i));
+        if (!anchor)
+            continue;
+        const bool selected = int(i) == selectedLight;
+        const glm::vec3 colour = lightColour(l, selected);
+        const double px = worldPerPixel(scene.camera, *anchor, viewHeight, 1.0);
+        const double marker = (selected ? 11.0 : 8.0) * px;
+        if (l.type == core::LightType::Directional) {
+            const glm::dvec3 s = core::safeNormalize(l.direction);
+            const glm::dvec3 head = bounds.centre - s * (1.1 * bounds.radius);
+            out.addArrow(*anchor, head, colour, 14.0 * px);
+            addMarker(out, *anchor, 0.6 * marker, colour);  // the handle
+            continue;
+        }
+        addMarker(out, *anchor, marker, colour);
+        if (l.type != core::LightType::Spot)
+            continue;
+        const glm::dvec3 s = core::safeNormalize(l.direction);
+        if (s == glm::dvec3(0.0))
+            continue;
+        const double length = std::clamp(glm::length(bounds.centre - *anchor), 0.5 * bounds.radius, 4.0 * bounds.radius);
+        out.addArrow(*anchor, *anchor + s * (0.35 * length), colour, 10.0 * px);
+        if (l.cutoffDeg >= 180.0)
+            continue;  // a 180° spot lights every direction: no cone to draw
+        const double theta = glm::radians(std::clamp(l.cutoffDeg, 0.0, 180.0));
+        glm::dvec3 u, w;
+        basisAround(s, u, w);
+        constexpr int kLines = 16;
+        glm::dvec3 previous{0.0};
+        for (int k = 0; k <= kLines; ++k) {
+            const double phi = 2.0 * M_PI * double(k) / kLines;
+            const glm::dvec3 dir = std::cos(theta) * s + std::sin(theta) * (std::cos(phi) * u + std::sin(phi) * w);
+            const glm::dvec3 end = *anchor + dir * length;
+            if (k < kLines)
+                out.add(*anchor, end, colour);
+            if (k > 0)
+                out.add(previous, end, colour);
+            previous = end;
+        }
+    }
+}
+
+glm::dvec2 rectNdc(const ViewRect &rect, double px, double py)
+{
+    return {2.0 * (px - rect.x) / double(std::max(rect.width, 1)) - 1.0,
+            1.0 - 2.0 * (py - rect.y) / double(std::max(rect.height, 1))};
+}
+
+Ray cameraRay(const core::Camera &camera, const ViewRect &rect, double px, double py)
+{
+    // The CPU renderer's basis: from the inverse of lookAt, scaled by tan(fov/2) and aspect.
+    const glm::dmat4 invView = glm::inverse(core::viewMatrix(camera));
+    const double tanHalf = std::tan(glm::radians(camera.fovYDeg) / 2.0);
+    const double aspect = double(std::max(rect.width, 1)) / double(std::max(rect.height, 1));
+    const glm::dvec2 ndc = rectNdc(rect, px, py);
+    const glm::dvec3 d = -glm::dvec3(invView[2]) + ndc.x * tanHalf * aspect * glm::dvec3(invView[0])
+                         + ndc.y * tanHalf * glm::dvec3(invView[1]);
+    return {glm::dvec3(invView[3]), glm::normalize(d)};
+}
+
+std::optional<glm::dvec2> projectToRect(const core::Camera &camera, const ViewRect &rect, const glm::dvec3 &world)
+{
+    const glm::dvec4 e = core::viewMatrix(camera) * glm::dvec4(world, 1.0);
+    if (!(-e.z > 1e-9))
+        return std::nullopt;
+    const double tanHalf = std::tan(glm::radians(camera.fovYDeg) / 2.0);
+    const double aspect = double(std::max(rect.width, 1)) / double(std::max(rect.height, 1));
+    const double x = e.x / (-e.z * tanHalf * aspect), y = e.y / (-e.z * tanHalf);
+    return glm::dvec2(rect.x + 0.5 * (x + 1.0) * rect.width, rect.y + 0.5 * (1.0 - y) * rect.height);
+}
+
+std::optional<glm::dvec3> intersectViewPlane(const core::Camera &camera, const glm::dvec3 &point, const Ray &ray)
+{
+    const glm::dvec3 f = core::safeNormalize(camera.target - camera.eye);
+    const double denom = glm::dot(ray.direction, f);
+    if (!(std::abs(denom) > 1e-12))
+        return std::nullopt;
+    const double t = glm::dot(point - ray.origin, f) / denom;
+    if (!(t > 0.0) || !std::isfinite(t))
+        return std::nullopt;
+    return ray.origin + t * ray.direction;
+}
+
+} // namespace ui

@@ -1,0 +1,938 @@
+#include "ui/gl/glrenderer.h"
+
+#include "core/model/phongshading.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QTimer>
+#include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
+#include <QOpenGLShaderProgram>
+#include <QOpenGLVersionFunctionsFactory>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdio>
+#include <cstring>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace ui {
+
+namespace {
+
+QByteArray readResource(const QString &path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return f.readAll();
+}
+
+std::string builtinMeshKey(const core::Geometry &g)
+{
+    switch (g.kind) {
+    case core::GeometryKind::Sphere: return "sphere:" + std::to_string(std::max(g.segments, 3));
+    case core::GeometryKind::Plane: return "plane";
+    case core::GeometryKind::Cube: return "cube";
+    case core::GeometryKind::File: break;
+    }
+    return {};
+}
+
+glm::vec3 encodedBackground(const core::Scene &scene)
+{
+    return glm::vec3(float(core::encodeChannel(scene.background.r, scene.encoding)),
+                     float(core::encodeChannel(scene.background.g, scene.encoding)),
+                     float(core::encodeChannel(scene.background.b, scene.encoding)));
+}
+
+constexpr GLenum kFloatFormat = GL_RGBA32F;
+
+/// Milliseconds since this process started: now (CLOCK_BOOTTIME) minus the start time the
+/// kernel records in /proc/self/stat (field 22, in clock ticks since boot; 10 ms resolution).
+double msSinceProcessStart()
+{
+    QFile stat(QStringLiteral("/proc/self/stat"));
+    if (!stat.open(QIODevice::ReadOnly))
+        return -1.0;
+    const QByteArray text = stat.readAll();
+    const int close = text.lastIndexOf(')');  // the command name may hold spaces
+    const QList<QByteArray> fields = text.mid(close + 2).split(' ');
+    if (fields.size() < 20)
+        return -1.0;
+    const double startTicks = fields[19].toDouble();  // field 22 = index 19 after "pid (comm)"
+    timespec now{};
+    clock_gettime(CLOCK_BOOTTIME, &now);
+    return (double(now.tv_sec) + double(now.tv_nsec) * 1e-9 - startTicks / double(sysconf(_SC_CLK_TCK))) * 1e3;
+}
+
+/// PHONG_MEASURE_STARTUP=1: after the process's first render into a window (the editor's first
+/// paintGL), print "startup to first frame: X ms" to stderr; =exit also quits the application
+/// then (so /usr/bin/time -v reports the peak RSS of start-up and one frame).
+void reportStartupOnce(QOpenGLFunctions_3_3_Core *gl)
+{
+    static bool done = false;
+    if (done)
+        return;
+    done = true;
+    const QByteArray mode = qgetenv("PHONG_MEASURE_STARTUP");
+    if (mode.isEmpty())
+        return;
+    gl->glFinish();
+    std::fprintf(stderr, "startup to first frame: %.1f ms\n", msSinceProcessStart());
+    if (mode == "exit")
+        QTimer::singleShot(0, [] { QCoreApplication::quit(); });
+}
+
+} // namespace
+
+GlRenderer::GlRenderer() = default;
+GlRenderer::~GlRenderer() = default;
+
+bool GlRenderer::initialize(QString *error)
+{
+    QOpenGLContext *ctx = QOpenGLContext::currentContext();
+    const auto fail = [&](const QString &why) {
+        m_lastError = why;
+        if (error)
+            *error = why;
+        return false;
+    };
+    if (!ctx)
+        return fail(QStringLiteral("no current OpenGL context"));
+    const QSurfaceFormat f = ctx->format();
+    if (ctx->isOpenGLES() || f.version() < qMakePair(3, 3))
+        return fail(QStringLiteral("OpenGL 3.3 core needed, the context has %1.%2")
+                        .arg(f.majorVersion())
+                        .arg(f.minorVersion()));
+    m_gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_3_3_Core>(ctx);
+    if (!m_gl || !m_gl->initializeOpenGLFunctions())
+        return fail(QStringLiteral("the context does not provide the OpenGL 3.3 core functions"));
+    m_rendererName = QString::fromLatin1(reinterpret_cast<const char *>(m_gl->glGetString(GL_RENDERER)));
+    m_initialized = true;
+    return true;
+}
+
+namespace {
+bool sameMesh(const core::Mesh &a, const core::Mesh &b)
+{
+    return a.positions == b.positions && a.normals == b.normals && a.indices == b.indices;
+}
+} // namespace
+
+void GlRenderer::setObjectMeshes(std::vector<core::Mesh> meshes)
+{
+    // Only a mesh that changed is uploaded again: handing over the same meshes (e.g. after an
+    // edit of a material) costs a comparison, not a buffer upload.
+    const size_t n = std::max(meshes.size(), m_objectMeshes.size());
+    for (size_t i = 0; i < n; ++i) {
+        const bool same = i < meshes.size() && i < m_objectMeshes.size() && sameMesh(meshes[i], m_objectMeshes[i]);
+        if (!same)
+            m_staleFileMeshes.push_back(i);
+    }
+    m_objectMeshes = std::move(meshes);
+}
+
+bool GlRenderer::isUberKey(const core::VariantKey &key)
+{
+    return key.attenuation && key.spotCone && key.spotExponent && key.specular && key.steepPower && key.pointLights >= 1
+           && key.ambientLights == key.pointLights && key.directionalLights == key.pointLights
+           && key.spotLights == key.pointLights;
+}
+
+void GlRenderer::setUniform(ProgramEntry &entry, const char *name, UniformKind kind, const void *data, int count)
+{
+    auto loc = entry.locations.find(name);
+    if (loc == entry.locations.end())
+        loc = entry.locations.emplace(name, m_gl->glGetUniformLocation(entry.program->programId(), name)).first;
+    const GLint location = loc->second;
+    if (location < 0 || count <= 0)
+        return;
+    size_t bytes = 0;
+    switch (kind) {
+    case UniformKind::Float: bytes = sizeof(GLfloat); break;
+    case UniformKind::Vec3: bytes = 3 * sizeof(GLfloat); break;
+    case UniformKind::Mat3: bytes = 9 * sizeof(GLfloat); break;
+    case UniformKind::Mat4: bytes = 16 * sizeof(GLfloat); break;
+    case UniformKind::Int: bytes = sizeof(GLint); break;
+    }
+    bytes *= size_t(count);
+    std::vector<unsigned char> &held = entry.values[location];
+    if (held.size() == bytes && std::memcmp(held.data(), data, bytes) == 0)
+        return;  // the program holds this value already: no idle uniform update
+    held.assign(static_cast<const unsigned char *>(data), static_cast<const unsigned char *>(data) + bytes);
+    const auto *f = static_cast<const GLfloat *>(data);
+    switch (kind) {
+    case UniformKind::Float: m_gl->glUniform1fv(location, count, f); break;
+    case UniformKind::Vec3: m_gl->glUniform3fv(location, count, f); break;
+    case UniformKind::Mat3: m_gl->glUniformMatrix3fv(location, count, GL_FALSE, f); break;
+    case UniformKind::Mat4: m_gl->glUniformMatrix4fv(location, count, GL_FALSE, f); break;
+    case UniformKind::Int: m_gl->glUniform1iv(location, count, static_cast<const GLint *>(data)); break;
+    }
+    ++m_counters.uniformUpdates;
+}
+
+QByteArray GlRenderer::shaderSource(const core::VariantKey &key, bool fragmentStage, bool uber)
+{
+    QByteArray src = "#version 330 core\n";
+    src += QByteArray::fromStdString(core::glslDefines(key));
+    if (uber)
+        src += "#define UBER 1\n";
+    // The unrolled light lists of a specialised variant: FOR_EACH_POINT_LIGHT(F) is
+    // F(0) F(1) … F(n − 1) (phongshading.glsl calls each light with a constant index).
+    const std::pair<const char *, int> lists[] = {{"AMBIENT", key.ambientLights},
+                                                  {"POINT", key.pointLights},
+                                                  {"DIRECTIONAL", key.directionalLights},
+                                                  {"SPOT", key.spotLights}};
+    for (const auto &[type, count] : lists) {
+        src += QByteArray("#define FOR_EACH_") + type + "_LIGHT(F)";
+        for (int i = 0; i < (uber ? 0 : count); ++i)
+            src += " F(" + QByteArray::number(i) + ")";
+        src += '\n';
+    }
+    src += "#line 1 1\n";  // errors in the shared file report source string 1
+    src += readResource(QStringLiteral(":/shaders/phongshading.glsl"));
+    src += "\n#line 1 2\n";
+    src += readResource(fragmentStage ? QStringLiteral(":/shaders/phong.frag")
+                                      : QStringLiteral(":/shaders/phong.vert"));
+    return src;
+}
+
+GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bool uber)
+{
+    const std::string name = key.name() + (uber ? "+uber" : "");
+    auto it = m_programs.find(name);
+    if (it != m_programs.end())
+        return it->second.program ? &it->second : nullptr;
+    QElapsedTimer timer;
+    timer.start();
+    auto program = std::make_unique<QOpenGLShaderProgram>();
+    const bool ok = program->addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(key, false, uber))
+                    && program->addShaderFromSourceCode(QOpenGLShader::Fragment, shaderSource(key, true, uber))
+                    && program->link();
+    m_lastCompileMs = double(timer.nsecsElapsed()) / 1e6;
+    m_lastCompileKey = QString::fromStdString(name);
+    ++m_counters.programBuilds;
+    if (!ok) {
+        m_lastError = QStringLiteral("shader variant %1: %2").arg(QString::fromStdString(name), program->log());
+        program.reset();  // cached as null: a broken variant is not recompiled every frame
+    }
+    ProgramEntry &entry = m_programs[name];
+    entry.program = std::move(program);
+    entry.uber = uber;
+    return entry.program ? &entry : nullptr;
+}
+
+namespace {
+
+/// Spreads the low 21 bits of v to every third bit (for a 63-bit Morton code).
+std::uint64_t spreadBits(std::uint64_t v)
+{
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+}
+
+constexpr int kRunTriangles = 128;
+
+} // namespace
+
+GlRenderer::GpuMesh GlRenderer::upload(const core::Mesh &mesh)
+{
+    GpuMesh g;
+    if (mesh.positions.empty() || mesh.indices.empty() || mesh.normals.size() != mesh.positions.size())
+        return g;
+    g.lo = glm::dvec3(std::numeric_limits<double>::infinity());
+    g.hi = -g.lo;
+    for (const glm::vec3 &p : mesh.positions) {
+        g.lo = glm::min(g.lo, glm::dvec3(p));
+        g.hi = glm::max(g.hi, glm::dvec3(p));
+    }
+    // Orientation and holes once per upload (a geometry change), not per frame. A surface
+    // without volume (a plane: mesh + cap enclose nothing) has no outside to cull from, and
+    // one with many holes would have its second pass cover most of it.
+    core::SurfaceTopology topology = core::surfaceTopology(mesh);
+    const glm::dvec3 size = g.hi - g.lo;
+    const double extent = std::max({size.x, size.y, size.z});
+    const double minVolume = 1e-6 * extent * extent * extent;
+    g.cullable = topology.oriented && std::abs(topology.cappedVolume) > minVolume
+                 && topology.caps.size() / 3 <= mesh.triangleCount() / 4;
+    g.outward = topology.cappedVolume >= 0.0;
+    std::vector<std::uint32_t> indices = mesh.indices;
+    if (g.cullable && !topology.caps.empty()) {
+        g.caps = std::move(topology.caps);
+        // Runs of nearby triangles for the hole pass: sort by the Morton code of the centroid.
+        const size_t n = mesh.triangleCount();
+        std::vector<std::pair<std::uint64_t, std::uint32_t>> order(n);
+        const glm::dvec3 scale = 2097151.0 / glm::max(size, glm::dvec3(1e-30));
+        for (size_t t = 0; t < n; ++t) {
+            glm::dvec3 c(0.0);
+            for (int k = 0; k < 3; ++k)
+                c += glm::dvec3(mesh.positions[mesh.indices[t * 3 + size_t(k)]]);
+            const glm::dvec3 q = glm::clamp((c / 3.0 - g.lo) * scale, 0.0, 2097151.0);
+            order[t] = {spreadBits(std::uint64_t(q.x)) | spreadBits(std::uint64_t(q.y)) << 1
+                            | spreadBits(std::uint64_t(q.z)) << 2,
+                        std::uint32_t(t)};
+        }
+        std::sort(order.begin(), order.end());
+        for (size_t k = 0; k < n; ++k)
+            for (int v = 0; v < 3; ++v)
+                indices[k * 3 + size_t(v)] = mesh.indices[size_t(order[k].second) * 3 + size_t(v)];
+        for (size_t first = 0; first < n; first += kRunTriangles) {
+            GpuMesh::Run run;
+            run.firstIndex = int(first * 3);
+            run.indexCount = int(std::min<size_t>(kRunTriangles, n - first) * 3);
+            run.lo = glm::dvec3(std::numeric_limits<double>::infinity());
+            run.hi = -run.lo;
+            for (int i = 0; i < run.indexCount; ++i) {
+                const glm::dvec3 p(mesh.positions[indices[size_t(run.firstIndex + i)]]);
+                run.lo = glm::min(run.lo, p);
+                run.hi = glm::max(run.hi, p);
+            }
+            g.runs.push_back(run);
+        }
+    }
+    // Interleaved position, normal.
+    std::vector<float> data;
+    data.reserve(mesh.positions.size() * 6);
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+        const glm::vec3 &p = mesh.positions[i];
+        const glm::vec3 &n = mesh.normals[i];
+        data.insert(data.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
+    }
+    m_gl->glGenVertexArrays(1, &g.vao);
+    m_gl->glBindVertexArray(g.vao);
+    m_gl->glGenBuffers(1, &g.vbo);
+    m_gl->glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+    m_gl->glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+    m_gl->glEnableVertexAttribArray(0);
+    m_gl->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    m_gl->glEnableVertexAttribArray(1);
+    m_gl->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                                reinterpret_cast<const void *>(3 * sizeof(float)));
+    m_gl->glGenBuffers(1, &g.ibo);
+    m_gl->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
+    m_gl->glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
+                       indices.data(), GL_STATIC_DRAW);
+    m_gl->glBindVertexArray(0);
+    g.indexCount = int(mesh.indices.size());
+    ++m_counters.meshUploads;
+    return g;
+}
+
+void GlRenderer::freeMesh(GpuMesh &mesh)
+{
+    if (mesh.vao)
+        m_gl->glDeleteVertexArrays(1, &mesh.vao);
+    if (mesh.vbo)
+        m_gl->glDeleteBuffers(1, &mesh.vbo);
+    if (mesh.ibo)
+        m_gl->glDeleteBuffers(1, &mesh.ibo);
+    mesh = {};
+}
+
+const GlRenderer::GpuMesh *GlRenderer::meshFor(size_t objectIndex, const core::Object &object)
+{
+    if (object.geometry.kind == core::GeometryKind::File) {
+        for (size_t stale : m_staleFileMeshes) {
+            auto old = m_fileMeshes.find(stale);
+            if (old != m_fileMeshes.end()) {
+                freeMesh(old->second);
+                m_fileMeshes.erase(old);
+            }
+        }
+        m_staleFileMeshes.clear();
+        auto it = m_fileMeshes.find(objectIndex);
+        if (it == m_fileMeshes.end()) {
+            GpuMesh g;
+            if (objectIndex < m_objectMeshes.size())
+                g = upload(m_objectMeshes[objectIndex]);
+            it = m_fileMeshes.emplace(objectIndex, g).first;
+        }
+        return it->second.indexCount > 0 ? &it->second : nullptr;
+    }
+    const std::string key = builtinMeshKey(object.geometry);
+    auto it = m_builtinMeshes.find(key);
+    if (it == m_builtinMeshes.end())
+        it = m_builtinMeshes.emplace(key, upload(core::makeBuiltin(object.geometry))).first;
+    return it->second.indexCount > 0 ? &it->second : nullptr;
+}
+
+ClipPlanes GlRenderer::clipPlanes(const core::Scene &scene, const std::vector<core::Mesh> &meshes)
+{
+    const glm::dmat4 view = core::viewMatrix(scene.camera);
+    double minDepth = std::numeric_limits<double>::infinity();
+    double maxDepth = -minDepth;
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const core::Object &o = scene.objects[i];
+        glm::dvec3 lo, hi;
+        if (!objectBounds(o, i < meshes.size() ? &meshes[i] : nullptr, lo, hi))
+            continue;
+        const glm::dmat4 mv = view * core::modelMatrix(o.transform);
+        for (int c = 0; c < 8; ++c) {
+            const glm::dvec3 corner((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z);
+            const double depth = -(mv * glm::dvec4(corner, 1.0)).z;  // the camera looks along −z
+            minDepth = std::min(minDepth, depth);
+            maxDepth = std::max(maxDepth, depth);
+        }
+    }
+    ClipPlanes planes;
+    if (!(maxDepth > 0.0) || !std::isfinite(maxDepth))
+        return planes;  // nothing in front of the eye
+    planes.zFar = maxDepth * 1.01;
+    planes.zNear = std::max(minDepth * 0.99, planes.zFar * 1e-4);
+    return planes;
+}
+
+void GlRenderer::setLightUniforms(ProgramEntry &entry, const core::Scene &scene)
+{
+    std::vector<GLfloat> ambientI, pointPos, pointI, pointAtt, dirS, dirI;
+    std::vector<GLfloat> spotPos, spotS, spotI, spotAtt, spotChord2, spotExp;
+    std::vector<GLint> spotCone, spotWide;
+    const auto push = [](std::vector<GLfloat> &v, const glm::vec3 &x) { v.insert(v.end(), {x.x, x.y, x.z}); };
+    // The same conversion as the CPU (core::toEval<float>): s normalized, the cone's chord.
+    for (const core::LightT<float> &l : core::enabledLights<float>(scene)) {
+        switch (l.type) {
+        case core::LightType::Ambient: push(ambientI, l.I); break;
+        case core::LightType::Point:
+            push(pointPos, l.position);
+            push(pointI, l.I);
+            push(pointAtt, l.attenuation);
+            break;
+        case core::LightType::Directional:
+            push(dirS, l.s);
+            push(dirI, l.I);
+            break;
+        case core::LightType::Spot:
+            push(spotPos, l.position);
+            push(spotS, l.s);
+            push(spotI, l.I);
+            push(spotAtt, l.attenuation);
+            spotChord2.push_back(l.coneChord2);
+            spotExp.push_back(l.exponent);
+            spotCone.push_back(l.isCone ? 1 : 0);
+            spotWide.push_back(l.coneWide ? 1 : 0);
+            break;
+        }
+    }
+    const auto set3 = [&](const char *name, const std::vector<GLfloat> &v) {
+        if (!v.empty())
+            setUniform(entry, name, UniformKind::Vec3, v.data(), int(v.size() / 3));
+    };
+    const auto set1 = [&](const char *name, const std::vector<GLfloat> &v) {
+        if (!v.empty())
+            setUniform(entry, name, UniformKind::Float, v.data(), int(v.size()));
+    };
+    const auto setInt = [&](const char *name, const std::vector<GLint> &v) {
+        if (!v.empty())
+            setUniform(entry, name, UniformKind::Int, v.data(), int(v.size()));
+    };
+    set3("ambientI", ambientI);
+    set3("pointPosition", pointPos);
+    set3("pointI", pointI);
+    set3("pointAttenuation", pointAtt);
+    set3("directionalS", dirS);
+    set3("directionalI", dirI);
+    set3("spotPosition", spotPos);
+    set3("spotS", spotS);
+    set3("spotI", spotI);
+    set3("spotAttenuation", spotAtt);
+    set1("spotConeChord2", spotChord2);
+    set1("spotExponent", spotExp);
+    setInt("spotIsCone", spotCone);
+    setInt("spotConeWide", spotWide);
+}
+
+bool GlRenderer::render(const core::Scene &scene, int width, int height, const RenderOptions &options)
+{
+    if (!m_initialized || width <= 0 || height <= 0)
+        return false;
+    m_gl->glViewport(0, 0, width, height);
+    m_gl->glDisable(GL_SCISSOR_TEST);
+    const glm::vec3 bg = encodedBackground(scene);
+    m_gl->glClearColor(bg.r, bg.g, bg.b, 0.0f);
+    m_gl->glClearDepth(1.0);
+    m_gl->glDepthMask(GL_TRUE);
+    m_gl->glDisable(GL_BLEND);
+    m_gl->glDisable(GL_FRAMEBUFFER_SRGB);  // encoding is the shader's job (ENCODE_SRGB)
+    m_gl->glDisable(GL_CULL_FACE);         // two-sided lighting: culled per object in drawObjects
+    m_lastCulledDraws = 0;
+    m_lastHoleDraws = 0;
+    m_lastDraws = 0;
+    m_gl->glEnable(GL_DEPTH_TEST);
+    m_gl->glDepthFunc(GL_LESS);
+    m_gl->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    bool ok = true;
+    const std::vector<ViewRect> rects = viewRects(options.layout, width, height, options.termView);
+    // Rects are in widget pixels from the top; GL's viewport origin is the bottom-left.
+    const auto glY = [height](const ViewRect &r) { return height - r.y - r.height; };
+    if (options.layout == ViewLayout::Compare) {
+        const int split = width / 2;
+        core::Scene b = scene;
+        if (options.compareObject >= 0 && size_t(options.compareObject) < b.objects.size())
+            b.objects[size_t(options.compareObject)].material = options.compareMaterial;
+        m_gl->glEnable(GL_SCISSOR_TEST);
+        m_scissor = std::array<int, 4>{0, 0, split, height};
+        m_gl->glScissor(0, 0, split, height);
+        ok = drawObjects(scene, 0, 0, width, height, options.termView, options.forcedKey, options.cullHidden);
+        m_scissor = std::array<int, 4>{split, 0, width - split, height};
+        m_gl->glScissor(split, 0, width - split, height);
+        ok = drawObjects(b, 0, 0, width, height, options.termView, options.forcedKey, options.cullHidden) && ok;
+        m_scissor.reset();
+        m_gl->glDisable(GL_SCISSOR_TEST);
+    } else {
+        for (const ViewRect &r : rects)
+            ok = drawObjects(scene, r.x, glY(r), r.width, r.height, r.termView, options.forcedKey,
+                             options.cullHidden) && ok;
+    }
+
+    m_lastOverlayVertices = 0;
+    if (options.overlays) {
+        const SceneSphere bounds = sceneSphere(scene, m_objectMeshes);
+        for (const ViewRect &r : rects) {
+            OverlayLines lines;
+            appendLightGizmos(scene, bounds, options.selectedLight, r.height, lines);
+            lines.vertices.insert(lines.vertices.end(), options.overlayLines.begin(), options.overlayLines.end());
+            ok = drawOverlays(scene, lines.vertices, r.x, glY(r), r.width, r.height) && ok;
+        }
+        if (options.layout == ViewLayout::Compare && width > 1) {
+            // The split line: a one-pixel column cleared to light grey.
+            m_gl->glEnable(GL_SCISSOR_TEST);
+            m_gl->glScissor(width / 2, 0, 1, height);
+            m_gl->glClearColor(0.85f, 0.85f, 0.85f, 1.0f);
+            m_gl->glClear(GL_COLOR_BUFFER_BIT);
+            m_gl->glDisable(GL_SCISSOR_TEST);
+        }
+    }
+    m_gl->glViewport(0, 0, width, height);
+    if (!m_offscreenRender && QCoreApplication::instance())
+        reportStartupOnce(m_gl);
+    return ok;
+}
+
+namespace {
+
+/// The window rectangle (GL's bottom-left origin; x0 ≤ x < x1, y0 ≤ y < y1) through which a
+/// ray from the eye can enter an open mesh: the union of the window bounds of the cap
+/// triangles whose outer side faces the eye, widened by a pixel for rounding, clipped to
+/// `within` (the viewport, or less under a scissor). Empty (x0 ≥ x1) when every hole faces
+/// away; all of `within` when a cap vertex cannot be projected (at or behind the eye).
+struct WindowRect
+{
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x0 >= x1 || y0 >= y1; }
+};
+
+/// Window coordinates (GL's bottom-left origin) of object-space point p in `viewport`; false
+/// when p is at or behind the eye (clip w ≤ 0) and has none.
+bool toWindow(const glm::dmat4 &objectToClip, const WindowRect &viewport, const glm::dvec3 &p, glm::dvec2 &w)
+{
+    const glm::dvec4 clip = objectToClip * glm::dvec4(p, 1.0);
+    if (!(clip.w > 0.0))
+        return false;
+    w.x = viewport.x0 + (clip.x / clip.w + 1.0) * 0.5 * (viewport.x1 - viewport.x0);
+    w.y = viewport.y0 + (clip.y / clip.w + 1.0) * 0.5 * (viewport.y1 - viewport.y0);
+    return true;
+}
+
+WindowRect holeWindow(const std::vector<glm::vec3> &caps, bool outward, const glm::dvec3 &eyeObject,
+                      const glm::dmat4 &objectToClip, const WindowRect &viewport, const WindowRect &within)
+{
+    glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi = -lo;
+    const double side = outward ? 1.0 : -1.0;
+    for (size_t t = 0; t + 2 < caps.size(); t += 3) {
+        const glm::dvec3 a(caps[t]), b(caps[t + 1]), c(caps[t + 2]);
+        const glm::dvec3 n = glm::cross(b - a, c - a) * side;  // outward for the capped surface
+        const glm::dvec3 toEye = eyeObject - a;
+        // Seen from its inner side a cap lets no ray in; edge-on (within rounding) counts as seen.
+        if (glm::dot(n, toEye) < -1e-9 * glm::length(n) * glm::length(toEye))
+            continue;
+        for (const glm::dvec3 &p : {a, b, c}) {
+            glm::dvec2 w;
+            if (!toWindow(objectToClip, viewport, p, w))
+                return within;
+            lo = glm::min(lo, w);
+            hi = glm::max(hi, w);
+        }
+    }
+    if (!(lo.x <= hi.x) || !(lo.y <= hi.y))
+        return {};  // no cap faces the eye
+    const auto clampTo = [](double v, int a, int b) { return int(std::clamp(v, double(a), double(b))); };
+    WindowRect r;
+    r.x0 = clampTo(std::floor(lo.x) - 1.0, within.x0, within.x1);
+    r.y0 = clampTo(std::floor(lo.y) - 1.0, within.y0, within.y1);
+    r.x1 = clampTo(std::ceil(hi.x) + 1.0, within.x0, within.x1);
+    r.y1 = clampTo(std::ceil(hi.y) + 1.0, within.y0, within.y1);
+    return r;
+}
+
+/// Whether the window bounds of the object-space box [lo, hi] meet `rect` (true when a corner
+/// cannot be projected).
+bool boxMeetsWindow(const glm::dvec3 &lo, const glm::dvec3 &hi, const glm::dmat4 &objectToClip,
+                    const WindowRect &viewport, const WindowRect &rect)
+{
+    glm::dvec2 wlo(std::numeric_limits<double>::infinity()), whi = -wlo;
+    for (int c = 0; c < 8; ++c) {
+        glm::dvec2 w;
+        if (!toWindow(objectToClip, viewport, {(c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z}, w))
+            return true;
+        wlo = glm::min(wlo, w);
+        whi = glm::max(whi, w);
+    }
+    // A pixel is covered when its centre (i + 0.5) is inside: widened by a pixel for rounding.
+    return whi.x + 1.0 >= rect.x0 && wlo.x - 1.0 <= rect.x1 && whi.y + 1.0 >= rect.y0 && wlo.y - 1.0 <= rect.y1;
+}
+
+} // namespace
+
+bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, int height, core::TermView termView,
+                             const std::optional<core::VariantKey> &forcedKey, bool cullHidden)
+{
+    if (scene.objects.empty() || width <= 0 || height <= 0)
+        return true;
+    m_gl->glViewport(x, y, width, height);
+    m_gl->glEnable(GL_DEPTH_TEST);
+
+    const core::VariantKey sceneKey = core::variantKeyFor(scene, termView);
+    const bool uber = forcedKey && isUberKey(*forcedKey);
+    if (uber) {
+        const core::VariantKey &k = *forcedKey;
+        if (sceneKey.ambientLights > k.ambientLights || sceneKey.pointLights > k.pointLights
+            || sceneKey.directionalLights > k.directionalLights || sceneKey.spotLights > k.spotLights) {
+            m_lastError = QStringLiteral("the uber shader %1 has fewer light slots than the scene (%2)")
+                              .arg(QString::fromStdString(k.name()), QString::fromStdString(sceneKey.name()));
+            return false;
+        }
+    }
+    ProgramEntry *entry = programFor(forcedKey ? *forcedKey : sceneKey, uber);
+    if (!entry)
+        return false;
+    entry->program->bind();
+    setLightUniforms(*entry, scene);
+    if (uber) {
+        // The scene's own counts and features as runtime values (see phongshading.glsl).
+        const GLint counts[4] = {sceneKey.ambientLights, sceneKey.pointLights, sceneKey.directionalLights,
+                                 sceneKey.spotLights};
+        setUniform(*entry, "numAmbientLights", UniformKind::Int, &counts[0]);
+        setUniform(*entry, "numPointLights", UniformKind::Int, &counts[1]);
+        setUniform(*entry, "numDirectionalLights", UniformKind::Int, &counts[2]);
+        setUniform(*entry, "numSpotLights", UniformKind::Int, &counts[3]);
+        const GLint flags[4] = {sceneKey.attenuation, sceneKey.spotCone, sceneKey.spotExponent, sceneKey.specular};
+        setUniform(*entry, "useAttenuation", UniformKind::Int, &flags[0]);
+        setUniform(*entry, "useSpotCone", UniformKind::Int, &flags[1]);
+        setUniform(*entry, "useSpotExponent", UniformKind::Int, &flags[2]);
+        setUniform(*entry, "useSpecular", UniformKind::Int, &flags[3]);
+    }
+
+    const ClipPlanes planes = clipPlanes(scene, m_objectMeshes);
+    const glm::dmat4 view = core::viewMatrix(scene.camera);
+    const glm::dmat4 viewProjection =
+        core::projectionMatrix(scene.camera, double(width) / double(height), planes.zNear, planes.zFar) * view;
+    const glm::vec3 eye(scene.camera.eye);
+    setUniform(*entry, "eye", UniformKind::Vec3, glm::value_ptr(eye));
+
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const core::Object &o = scene.objects[i];
+        const GpuMesh *mesh = meshFor(i, o);
+        if (!mesh)
+            continue;
+        const glm::dmat4 model = core::modelMatrix(o.transform);
+        const glm::mat4 modelF(model);
+        const glm::dmat4 objectToClip = viewProjection * model;
+        const glm::mat4 mvp(objectToClip);  // multiplied in double, then rounded
+        const glm::mat3 normalF(core::normalMatrix(model));
+        const core::MaterialT<float> m = core::toEval<float>(o.material);
+        setUniform(*entry, "modelMatrix", UniformKind::Mat4, glm::value_ptr(modelF));
+        setUniform(*entry, "modelViewProjection", UniformKind::Mat4, glm::value_ptr(mvp));
+        setUniform(*entry, "normalMatrix", UniformKind::Mat3, glm::value_ptr(normalF));
+        setUniform(*entry, "ka", UniformKind::Vec3, glm::value_ptr(m.ka));
+        setUniform(*entry, "kd", UniformKind::Vec3, glm::value_ptr(m.kd));
+        setUniform(*entry, "ks", UniformKind::Vec3, glm::value_ptr(m.ks));
+        setUniform(*entry, "alpha", UniformKind::Float, &m.alpha);
+
+        // Back-face culling where it changes no pixel. Take mesh + caps (its holes closed,
+        // core::SurfaceTopology): a closed, consistently oriented surface. Along a ray
+        // from an eye outside its bounds the first crossing enters it, through a front face or
+        // through a cap from outside; so a back face that is the nearest hit of the mesh lies
+        // behind a cap that faces the eye, inside the window bounds of that cap. Pass 1 draws
+        // the front faces; pass 2 the back faces, scissored to those bounds (none when every
+        // hole faces away; a closed mesh has no caps). Both passes keep the nearest fragment,
+        // so the image is the one-pass image. This assumes the capped surface does not pass
+        // through itself inside out; tests/gl/culling_test.cpp holds the images equal on the
+        // builtins, on cups seen into and on real models (docs/performance.md).
+        // Otherwise (no volume, many holes, the eye inside the bounds) every face is drawn.
+        bool cull = false;
+        const double det = glm::determinant(glm::dmat3(model));
+        if (cullHidden && mesh->cullable && std::isfinite(det) && det != 0.0) {
+            const glm::dmat4 mv = view * model;
+            double nearest = std::numeric_limits<double>::infinity();
+            for (int c = 0; c < 8; ++c) {
+                const glm::dvec3 corner((c & 1) ? mesh->hi.x : mesh->lo.x, (c & 2) ? mesh->hi.y : mesh->lo.y,
+                                        (c & 4) ? mesh->hi.z : mesh->lo.z);
+                nearest = std::min(nearest, -(mv * glm::dvec4(corner, 1.0)).z);
+            }
+            cull = nearest > planes.zNear;
+        }
+        ++m_lastDraws;
+        m_gl->glBindVertexArray(mesh->vao);
+        if (!cull) {
+            m_gl->glDisable(GL_CULL_FACE);
+            m_gl->glDrawElements(GL_TRIANGLES, mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+            continue;
+        }
+        // A mirroring transform (det < 0) or an inward-facing mesh turns the winding.
+        const bool ccwOutside = mesh->outward == (det > 0.0);
+        m_gl->glEnable(GL_CULL_FACE);
+        m_gl->glFrontFace(ccwOutside ? GL_CCW : GL_CW);
+        m_gl->glCullFace(GL_BACK);
+        m_gl->glDrawElements(GL_TRIANGLES, mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+        ++m_lastCulledDraws;
+        if (mesh->caps.empty())
+            continue;
+        const WindowRect viewport{x, y, x + width, y + height};
+        WindowRect bounds = viewport;
+        if (m_scissor) {
+            const std::array<int, 4> &sc = *m_scissor;
+            bounds = {std::max(bounds.x0, sc[0]), std::max(bounds.y0, sc[1]), std::min(bounds.x1, sc[0] + sc[2]),
+                      std::min(bounds.y1, sc[1] + sc[3])};
+        }
+        if (bounds.empty())
+            continue;
+        const glm::dvec3 eyeObject(glm::inverse(model) * glm::dvec4(scene.camera.eye, 1.0));
+        const WindowRect hole = holeWindow(mesh->caps, mesh->outward, eyeObject, objectToClip, viewport, bounds);
+        if (hole.empty())
+            continue;
+        m_gl->glEnable(GL_SCISSOR_TEST);
+        m_gl->glScissor(hole.x0, hole.y0, hole.x1 - hole.x0, hole.y1 - hole.y0);
+        m_gl->glCullFace(GL_FRONT);
+        // Only the runs of triangles whose window bounds meet the hole window, contiguous
+        // runs in one call.
+        int first = 0, count = 0;
+        const auto flush = [&] {
+            if (count > 0)
+                m_gl->glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT,
+                                     reinterpret_cast<const void *>(size_t(first) * sizeof(std::uint32_t)));
+            count = 0;
+        };
+        for (const GpuMesh::Run &run : mesh->runs) {
+            if (!boxMeetsWindow(run.lo, run.hi, objectToClip, viewport, hole)) {
+                flush();
+                continue;
+            }
+            if (count == 0)
+                first = run.firstIndex;
+            count += run.indexCount;
+        }
+        flush();
+        m_gl->glCullFace(GL_BACK);
+        if (m_scissor) {
+            const std::array<int, 4> &sc = *m_scissor;
+            m_gl->glScissor(sc[0], sc[1], sc[2], sc[3]);
+        } else {
+            m_gl->glDisable(GL_SCISSOR_TEST);
+        }
+        ++m_lastHoleDraws;
+    }
+    m_gl->glBindVertexArray(0);
+    m_gl->glDisable(GL_CULL_FACE);
+    m_gl->glFrontFace(GL_CCW);
+    entry->program->release();
+    return true;
+}
+
+bool GlRenderer::drawOverlays(const core::Scene &scene, const std::vector<OverlayVertex> &lines, int x, int y,
+                              int width, int height)
+{
+    if (lines.empty() || width <= 0 || height <= 0)
+        return true;
+    if (!m_overlayProgram && !m_overlayProgramFailed) {
+        static const char *vertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 colour;
+uniform mat4 viewProjection;
+out vec3 lineColour;
+void main()
+{
+    gl_Position = viewProjection * vec4(position, 1.0);
+    lineColour = colour;
+}
+)";
+        static const char *fragment = R"(#version 330 core
+in vec3 lineColour;
+out vec4 fragColour;
+void main() { fragColour = vec4(lineColour, 1.0); }
+)";
+        auto program = std::make_unique<QOpenGLShaderProgram>();
+        if (program->addShaderFromSourceCode(QOpenGLShader::Vertex, vertex)
+            && program->addShaderFromSourceCode(QOpenGLShader::Fragment, fragment) && program->link()) {
+            m_overlayProgram = std::move(program);
+            m_gl->glGenVertexArrays(1, &m_overlayVao);
+            m_gl->glGenBuffers(1, &m_overlayVbo);
+            m_gl->glBindVertexArray(m_overlayVao);
+            m_gl->glBindBuffer(GL_ARRAY_BUFFER, m_overlayVbo);
+            m_gl->glEnableVertexAttribArray(0);
+            m_gl->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(OverlayVertex), nullptr);
+            m_gl->glEnableVertexAttribArray(1);
+            m_gl->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(OverlayVertex),
+                                        reinterpret_cast<const void *>(offsetof(OverlayVertex, colour)));
+            m_gl->glBindVertexArray(0);
+        } else {
+            m_lastError = QStringLiteral("overlay program: %1").arg(program->log());
+            m_overlayProgramFailed = true;  // not recompiled every frame
+        }
+    }
+    if (!m_overlayProgram)
+        return false;
+    // Own clip planes: gizmos may lie far outside the objects' depth range, and with the depth
+    // test off only the clipping matters, so a wide range costs nothing.
+    const double distance = std::max(glm::length(scene.camera.eye - scene.camera.target), 1e-6);
+    const glm::mat4 viewProjection(
+        core::projectionMatrix(scene.camera, double(width) / double(height), distance * 1e-4, distance * 1e5)
+        * core::viewMatrix(scene.camera));
+    m_gl->glViewport(x, y, width, height);
+    m_gl->glDisable(GL_DEPTH_TEST);
+    m_overlayProgram->bind();
+    m_gl->glUniformMatrix4fv(m_gl->glGetUniformLocation(m_overlayProgram->programId(), "viewProjection"), 1,
+                             GL_FALSE, glm::value_ptr(viewProjection));
+    m_gl->glBindVertexArray(m_overlayVao);
+    m_gl->glBindBuffer(GL_ARRAY_BUFFER, m_overlayVbo);
+    m_gl->glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(lines.size() * sizeof(OverlayVertex)), lines.data(),
+                       GL_STREAM_DRAW);
+    m_gl->glDrawArrays(GL_LINES, 0, GLsizei(lines.size()));
+    m_gl->glBindVertexArray(0);
+    m_overlayProgram->release();
+    m_gl->glEnable(GL_DEPTH_TEST);
+    m_lastOverlayVertices += int(lines.size());
+    return true;
+}
+
+bool GlRenderer::ensureFramebuffers(int width, int height, int samples)
+{
+    GLint maxSamples = 0;
+    m_gl->glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
+    samples = samples > 1 ? std::min(samples, int(maxSamples)) : 0;
+    const QSize size(width, height);
+    if (m_renderFbo && m_renderFbo->size() == size && m_fboSamples == samples)
+        return true;
+    m_renderFbo.reset();
+    m_resolveFbo.reset();
+    QOpenGLFramebufferObjectFormat format;
+    format.setAttachment(QOpenGLFramebufferObject::Depth);
+    format.setInternalTextureFormat(kFloatFormat);
+    format.setSamples(samples);
+    m_renderFbo = std::make_unique<QOpenGLFramebufferObject>(size, format);
+    if (!m_renderFbo->isValid()) {
+        m_renderFbo.reset();
+        m_lastError = QStringLiteral("cannot make a %1x%2 float framebuffer with %3 samples")
+                          .arg(width).arg(height).arg(samples);
+        return false;
+    }
+    if (samples > 1) {
+        QOpenGLFramebufferObjectFormat resolveFormat;
+        resolveFormat.setAttachment(QOpenGLFramebufferObject::NoAttachment);
+        resolveFormat.setInternalTextureFormat(kFloatFormat);
+        m_resolveFbo = std::make_unique<QOpenGLFramebufferObject>(size, resolveFormat);
+        if (!m_resolveFbo->isValid()) {
+            m_renderFbo.reset();
+            m_resolveFbo.reset();
+            m_lastError = QStringLiteral("cannot make a %1x%2 float resolve framebuffer").arg(width).arg(height);
+            return false;
+        }
+    }
+    m_fboSamples = samples;
+    return true;
+}
+
+core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int height, int samples,
+                                      const RenderOptions &options)
+{
+    if (!m_initialized) {
+        m_lastError = QStringLiteral("renderer not initialized");
+        return {};
+    }
+    GLint maxSize = 0;
+    m_gl->glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+    if (width <= 0 || height <= 0 || width > maxSize || height > maxSize) {
+        m_lastError = QStringLiteral("image size %1x%2 outside 1..%3").arg(width).arg(height).arg(maxSize);
+        return {};
+    }
+    GLint previousFbo = 0;
+    std::array<GLint, 4> previousViewport{};
+    m_gl->glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previousFbo);
+    m_gl->glGetIntegerv(GL_VIEWPORT, previousViewport.data());
+    const auto restore = [&] {
+        m_gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previousFbo));
+        m_gl->glViewport(previousViewport[0], previousViewport[1], previousViewport[2], previousViewport[3]);
+    };
+
+    if (!ensureFramebuffers(width, height, samples)) {
+        restore();
+        return {};
+    }
+    m_renderFbo->bind();
+    m_offscreenRender = true;
+    const bool ok = render(scene, width, height, options);
+    m_offscreenRender = false;
+    QOpenGLFramebufferObject *source = m_renderFbo.get();
+    if (ok && m_resolveFbo) {
+        QOpenGLFramebufferObject::blitFramebuffer(m_resolveFbo.get(), m_renderFbo.get(),
+                                                  GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        source = m_resolveFbo.get();
+    }
+    core::Image image;
+    if (ok) {
+        source->bind();
+        std::vector<float> rows(size_t(width) * size_t(height) * 4);
+        m_gl->glPixelStorei(GL_PACK_ALIGNMENT, 4);
+        m_gl->glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rows.data());
+        image = core::Image(width, height);
+        const size_t rowFloats = size_t(width) * 4;
+        for (int j = 0; j < height; ++j)  // GL's row 0 is the bottom
+            std::copy_n(rows.data() + size_t(height - 1 - j) * rowFloats, rowFloats,
+                        image.rgba.data() + size_t(j) * rowFloats);
+    }
+    restore();
+    return image;
+}
+
+void GlRenderer::releaseResources()
+{
+    if (!m_initialized)
+        return;
+    for (auto &entry : m_builtinMeshes)
+        freeMesh(entry.second);
+    m_builtinMeshes.clear();
+    for (auto &entry : m_fileMeshes)
+        freeMesh(entry.second);
+    m_fileMeshes.clear();
+    m_staleFileMeshes.clear();
+    m_programs.clear();
+    m_overlayProgram.reset();
+    m_overlayProgramFailed = false;
+    if (m_overlayVao)
+        m_gl->glDeleteVertexArrays(1, &m_overlayVao);
+    if (m_overlayVbo)
+        m_gl->glDeleteBuffers(1, &m_overlayVbo);
+    m_overlayVao = m_overlayVbo = 0;
+    m_renderFbo.reset();
+    m_resolveFbo.reset();
+    m_fboSamples = 0;
+    m_initialized = false;
+    m_gl = nullptr;
+}
+
+} // namespace ui

@@ -1,0 +1,221 @@
+#pragma once
+// The one OpenGL drawing path of the project. GlRenderer owns every GL object (meshes,
+// programs, framebuffers) and draws a core::Scene per CONTRACT §1–2 into the current
+// framebuffer (the viewport) or into an offscreen float framebuffer (image export,
+// `phong-editor --screenshot`, `phong-render --backend gl`), so all of them give the same image.
+// Every call needs a current OpenGL 3.3 core context; the same context for its whole life.
+#include "core/model/image.h"
+#include "core/model/mesh.h"
+#include "core/model/scene.h"
+#include "core/model/variantkey.h"
+#include "ui/gl/gizmos.h"
+
+#include <QOpenGLFunctions_3_3_Core>
+#include <QString>
+
+#include <array>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+class QOpenGLShaderProgram;
+class QOpenGLFramebufferObject;
+
+namespace ui {
+
+struct RenderOptions
+{
+    core::TermView termView = core::TermView::Combined;
+    /// When set, draw with this key's program instead of core::variantKeyFor(scene, termView),
+    /// e.g. core::uberKey(n, key) for the uber-shader comparison of `phong-bench frame --uber`.
+    /// The key must cover the scene (at least as many lights of each type, every flag the
+    /// scene needs), else render() fails. A key for which GlRenderer::isUberKey holds is
+    /// compiled with UBER: the loops stop at the scene's light counts and every feature is a
+    /// runtime bool set from the scene's own key, so one program draws any scene up to its
+    /// maxima and no stale light slot is ever read.
+    std::optional<core::VariantKey> forcedKey;
+
+    /// Single (the default), FourUp (combined/ambient/diffuse/specular quadrants, termView
+    /// unused) or Compare (A/B split, see ui::ViewLayout).
+    ViewLayout layout = ViewLayout::Single;
+    /// Compare: object `compareObject` wears `compareMaterial` on the right half
+    /// (x ≥ ⌊width/2⌋); the left half shows the scene as it is. Out of range: both halves alike.
+    int compareObject = 0;
+    core::Material compareMaterial;
+
+    /// Cull back faces where that changes no pixel (closed meshes, and open ones whose holes
+    /// are drawn through; see GlRenderer::drawObjects). False draws every face of every
+    /// object in one pass, for the tests that hold the two images equal.
+    bool cullHidden = true;
+
+    /// Interactive overlays, drawn after the scene in the same pass with the depth test off:
+    /// the light gizmos (ui::appendLightGizmos), `overlayLines` and, in Compare, the split
+    /// line. Off by default, so exports (renderToImage) never show them unless asked.
+    bool overlays = false;
+    /// The light drawn highlighted (−1: none).
+    int selectedLight = -1;
+    /// Extra world-space line pairs drawn with the overlays, e.g. the probe's arrows.
+    std::vector<OverlayVertex> overlayLines;
+};
+
+/// Clip planes chosen from the scene: the view-space depth range of the objects' world
+/// bounding boxes, widened by 1 % each way; near is at least far · 1e-4 (the eye may sit
+/// inside the bounds) so the 24-bit depth buffer keeps its resolution. An empty scene gives
+/// [0.1, 100].
+struct ClipPlanes
+{
+    double zNear = 0.1;
+    double zFar = 100.0;
+};
+
+class GlRenderer
+{
+public:
+    GlRenderer();
+    /// Does not free GL objects (there may be no current context): call releaseResources()
+    /// first, e.g. from QOpenGLContext::aboutToBeDestroyed.
+    ~GlRenderer();
+    GlRenderer(const GlRenderer &) = delete;
+    GlRenderer &operator=(const GlRenderer &) = delete;
+
+    /// Resolves the GL 3.3 core functions of the current context. False (with `error`) when
+    /// the context cannot give them.
+    bool initialize(QString *error = nullptr);
+    bool isInitialized() const { return m_initialized; }
+    /// GL_RENDERER of the context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
+    QString rendererName() const { return m_rendererName; }
+    /// The last compile/link/framebuffer error ("" if none).
+    QString lastError() const { return m_lastError; }
+
+    /// Meshes for File geometry, index = object index (as core::CpuRenderOptions::meshes);
+    /// objects with no or an empty mesh are not drawn. Uploaded on the next render, and only
+    /// those that differ from the mesh already uploaded for that index.
+    void setObjectMeshes(std::vector<core::Mesh> meshes);
+
+    /// Draws the scene into the currently bound framebuffer, viewport (0, 0, w, h): clears to
+    /// the clamped and encoded background (alpha 0), then every object with the program of
+    /// core::variantKeyFor(scene, options.termView) (alpha 1). FourUp draws the scene four
+    /// times into the quadrants of ui::viewRects with their term views; Compare draws it twice
+    /// through scissor halves (see RenderOptions). Then the overlays when asked (alpha 1).
+    /// False if a program fails.
+    bool render(const core::Scene &scene, int width, int height, const RenderOptions &options = {});
+
+    /// Renders into an offscreen RGBA32F framebuffer (samples > 1: multisampled, resolved by a
+    /// blit) and reads it back, row 0 at the top. The previously bound framebuffer and viewport
+    /// are restored. Empty image (and lastError) on failure or a size beyond the GL's limits.
+    core::Image renderToImage(const core::Scene &scene, int width, int height, int samples = 1,
+                              const RenderOptions &options = {});
+
+    /// Frees every GL object; needs the renderer's context current. Idempotent.
+    void releaseResources();
+
+    /// The program source of one stage for a key (for tests and the docs).
+    /// uber: with `#define UBER 1` (see RenderOptions::forcedKey).
+    static QByteArray shaderSource(const core::VariantKey &key, bool fragmentStage, bool uber = false);
+    /// Number of overlay vertices the last render drew (0 without overlays; for tests).
+    int lastOverlayVertexCount() const { return m_lastOverlayVertices; }
+    /// Near and far planes for a scene (see ClipPlanes).
+    static ClipPlanes clipPlanes(const core::Scene &scene, const std::vector<core::Mesh> &meshes);
+
+    /// True for a key of the form core::uberKey(n, base): every HAS_* flag on and the same
+    /// count n ≥ 1 for every light type. As RenderOptions::forcedKey it selects the UBER program.
+    static bool isUberKey(const core::VariantKey &key);
+    /// Work done so far, for tests and the status bar ("no idle work" is checked on these):
+    /// meshUploads = vertex/index buffers created; uniformUpdates = glUniform* calls made
+    /// (a value equal to the one the program already holds is not sent again);
+    /// programBuilds = shader programs compiled and linked (one per new key).
+    struct Counters
+    {
+        long long meshUploads = 0;
+        long long uniformUpdates = 0;
+        long long programBuilds = 0;
+    };
+    const Counters &counters() const { return m_counters; }
+    /// Compile + link time of the last program built (ms; llvmpipe's JIT at the first draw is
+    /// not in it), and its key's name with "+uber" for an UBER program ("" before any).
+    double lastCompileMs() const { return m_lastCompileMs; }
+    QString lastCompileKey() const { return m_lastCompileKey; }
+    /// Objects the last render drew with back faces culled (closed mesh, wholly in front of the
+    /// near plane), and all objects it drew; for tests.
+    int lastCulledDraws() const { return m_lastCulledDraws; }
+    /// Of those, the draws of back faces seen through a hole (the second pass of an open mesh,
+    /// scissored to its holes; see drawObjects); for tests.
+    int lastHoleDraws() const { return m_lastHoleDraws; }
+    int lastDraws() const { return m_lastDraws; }
+
+private:
+    struct GpuMesh
+    {
+        unsigned vao = 0, vbo = 0, ibo = 0;
+        int indexCount = 0;
+        /// Back faces may be culled (see drawObjects): the surface is consistently oriented
+        /// (core::surfaceTopology), its holes are few (cap triangles ≤ a quarter of the
+        /// triangles) and mesh + caps encloses a volume whose sign says which side is out.
+        bool cullable = false;
+        bool outward = true;   ///< capped volume > 0: counter-clockwise from outside
+        std::vector<glm::vec3> caps;  ///< core::SurfaceTopology::caps (empty: closed)
+        /// With caps: the triangles are stored in runs of nearby ones (Morton order of their
+        /// centroids), so the hole pass draws only the runs whose bounds meet the hole window.
+        struct Run
+        {
+            int firstIndex = 0, indexCount = 0;
+            glm::dvec3 lo{0.0}, hi{0.0};
+        };
+        std::vector<Run> runs;
+        glm::dvec3 lo{0.0}, hi{0.0};  ///< object-space bounds of the positions
+    };
+    /// A program and the uniform state it holds, so that an unchanged value is not sent again.
+    struct ProgramEntry
+    {
+        std::unique_ptr<QOpenGLShaderProgram> program;
+        bool uber = false;
+        std::map<std::string, int> locations;           ///< by uniform name (−1: not active)
+        std::map<int, std::vector<unsigned char>> values;  ///< by location: bytes last sent
+    };
+    enum class UniformKind { Float, Vec3, Mat3, Mat4, Int };
+    /// Sends `count` values of `kind` to uniform `name` unless the program already holds them.
+    void setUniform(ProgramEntry &entry, const char *name, UniformKind kind, const void *data, int count = 1);
+
+    const GpuMesh *meshFor(size_t objectIndex, const core::Object &object);
+    GpuMesh upload(const core::Mesh &mesh);
+    void freeMesh(GpuMesh &mesh);
+    ProgramEntry *programFor(const core::VariantKey &key, bool uber);
+    void setLightUniforms(ProgramEntry &entry, const core::Scene &scene);
+    bool ensureFramebuffers(int width, int height, int samples);
+    /// The objects into viewport (x, y, w, h) (GL's bottom-left origin), no clear.
+    bool drawObjects(const core::Scene &scene, int x, int y, int width, int height, core::TermView termView,
+                     const std::optional<core::VariantKey> &forcedKey, bool cullHidden);
+    /// Overlay lines into viewport (x, y, w, h) with the scene camera, depth test off.
+    bool drawOverlays(const core::Scene &scene, const std::vector<OverlayVertex> &lines, int x, int y, int width,
+                      int height);
+
+    QOpenGLFunctions_3_3_Core *m_gl = nullptr;
+    bool m_initialized = false;
+    QString m_rendererName;
+    QString m_lastError;
+    std::map<std::string, GpuMesh> m_builtinMeshes;            // by "sphere:64", "plane", "cube"
+    std::vector<core::Mesh> m_objectMeshes;                    // File geometry, by object index
+    std::map<size_t, GpuMesh> m_fileMeshes;                    // uploaded m_objectMeshes
+    std::vector<size_t> m_staleFileMeshes;                     // indices whose mesh changed
+    std::map<std::string, ProgramEntry> m_programs;  // by key name (+ "+uber"); null program: failed
+    Counters m_counters;
+    double m_lastCompileMs = 0.0;
+    QString m_lastCompileKey;
+    int m_lastCulledDraws = 0;
+    int m_lastHoleDraws = 0;
+    /// The scissor box render() has set around drawObjects (Compare halves), else none.
+    std::optional<std::array<int, 4>> m_scissor;
+    bool m_offscreenRender = false;  // inside renderToImage (not a window's frame)
+    int m_lastDraws = 0;
+    std::unique_ptr<QOpenGLFramebufferObject> m_renderFbo;     // RGBA32F + depth, maybe MSAA
+    std::unique_ptr<QOpenGLFramebufferObject> m_resolveFbo;    // RGBA32F, single sample
+    int m_fboSamples = 0;
+    std::unique_ptr<QOpenGLShaderProgram> m_overlayProgram;    // position + colour lines
+    bool m_overlayProgramFailed = false;
+    unsigned m_overlayVao = 0, m_overlayVbo = 0;
+    int m_lastOverlayVertices = 0;
+};
+
+} // namespace ui

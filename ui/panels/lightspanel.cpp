@@ -1,0 +1,324 @@
+#include "ui/panels/lightspanel.h"
+
+#include "ui/widgets/attenuationplot.h"
+#include "ui/widgets/colorbutton.h"
+#include "ui/editing/document.h"
+#include "ui/widgets/numberslider.h"
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QMenu>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QToolButton>
+#include <QTreeWidget>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace ui {
+
+namespace {
+
+const char *const kTypeNames[4] = {"ambient", "point", "directional", "spot"};
+const char *const kAxes[3] = {"x", "y", "z"};
+
+double maxChannel(const core::Color &c)
+{
+    return std::max({c.r, c.g, c.b});
+}
+
+QColor toQColor(const core::Color &c)
+{
+    return QColor::fromRgbF(float(std::clamp(c.r, 0.0, 1.0)), float(std::clamp(c.g, 0.0, 1.0)),
+                            float(std::clamp(c.b, 0.0, 1.0)));
+}
+
+} // namespace
+
+bool LightsPanel::usesPosition(core::LightType t)
+{
+    return t == core::LightType::Point || t == core::LightType::Spot;
+}
+
+bool LightsPanel::usesDirection(core::LightType t)
+{
+    return t == core::LightType::Directional || t == core::LightType::Spot;
+}
+
+bool LightsPanel::usesCone(core::LightType t)
+{
+    return t == core::LightType::Spot;
+}
+
+bool LightsPanel::usesAttenuation(core::LightType t)
+{
+    return t == core::LightType::Point || t == core::LightType::Spot;
+}
+
+LightsPanel::LightsPanel(Document *document, QWidget *parent) : QWidget(parent), m_document(document)
+{
+    auto *layout = new QVBoxLayout(this);
+
+    m_list = new QTreeWidget(this);
+    m_list->setColumnCount(2);
+    m_list->setHeaderLabels({tr("Light"), tr("Type")});
+    m_list->setRootIsDecorated(false);
+    m_list->setEditTriggers(QAbstractItemView::NoEditTriggers);  // double-click on the name only
+    m_list->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+    m_list->setToolTip(tr("Check box: the light takes part in the sum Σ of the equation. Double-click a name to rename."));
+    layout->addWidget(m_list, 1);
+
+    auto *buttons = new QHBoxLayout;
+    m_add = new QToolButton(this);
+    m_add->setText(tr("Add"));
+    m_add->setPopupMode(QToolButton::InstantPopup);
+    auto *addMenu = new QMenu(m_add);
+    const core::LightType types[4] = {core::LightType::Ambient, core::LightType::Point,
+                                      core::LightType::Directional, core::LightType::Spot};
+    for (core::LightType t : types) {
+        QAction *a = addMenu->addAction(tr("%1 light").arg(QLatin1String(kTypeNames[int(t)])));
+        a->setObjectName(QStringLiteral("add_%1_light").arg(QLatin1String(kTypeNames[int(t)])));
+        connect(a, &QAction::triggered, this, [this, t] { m_document->addLight(t); });
+        m_addActions[size_t(t)] = a;
+    }
+    m_add->setMenu(addMenu);
+    m_remove = new QPushButton(tr("Remove"), this);
+    m_duplicate = new QPushButton(tr("Duplicate"), this);
+    buttons->addWidget(m_add);
+    buttons->addWidget(m_remove);
+    buttons->addWidget(m_duplicate);
+    buttons->addStretch(1);
+    layout->addLayout(buttons);
+    connect(m_remove, &QPushButton::clicked, this, [this] { m_document->removeLight(m_document->selectedLight()); });
+    connect(m_duplicate, &QPushButton::clicked, this,
+            [this] { m_document->duplicateLight(m_document->selectedLight()); });
+
+    m_details = new QWidget(this);
+    auto *details = new QVBoxLayout(m_details);
+    details->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(m_details);
+
+    auto *general = new QFormLayout;
+    details->addLayout(general);
+    m_type = new QComboBox(m_details);
+    for (core::LightType t : types)
+        m_type->addItem(QLatin1String(kTypeNames[int(t)]), int(t));
+    m_type->setToolTip(tr("Light type: ambient adds k_a ⊙ I; point, directional and spot add "
+                          "f_att · f_spot · (diffuse + specular)"));
+    general->addRow(tr("type"), m_type);
+    connect(m_type, &QComboBox::activated, this, [this](int row) {
+        editLight("type", [&](core::Light &l) { l.type = core::LightType(m_type->itemData(row).toInt()); });
+        m_document->endInteraction();
+    });
+
+    auto *intensityRow = new QHBoxLayout;
+    m_intensityColor = new ColorButton(m_details);
+    m_intensityColor->setDialogTitle(tr("Light colour"));
+    m_intensityColor->setToolTip(tr("Colour of I — the light's intensity, multiplied into every term: "
+                                    "k_a ⊙ I, k_d ⊙ I · max(n·l, 0), k_s ⊙ I · max(r·v, 0)^α"));
+    m_intensity = new NumberSlider(0.0, 1.0, 0.0, 1e6, 3, m_details);
+    m_intensity->setTermToolTip(tr("Strength (largest channel) of I — the light's intensity: "
+                                   "k_a ⊙ I, k_d ⊙ I · max(n·l, 0), k_s ⊙ I · max(r·v, 0)^α"));
+    intensityRow->addWidget(m_intensityColor);
+    intensityRow->addWidget(m_intensity, 1);
+    general->addRow(tr("I (intensity)"), intensityRow);
+    connect(m_intensityColor, &ColorButton::colorChosen, this, [this](const QColor &chosen) {
+        const core::Color c(chosen.redF(), chosen.greenF(), chosen.blueF());
+        if (!(maxChannel(c) > 0.0))
+            return;  // black carries no hue: use strength 0 instead
+        m_unitIntensity = c / maxChannel(c);
+        m_document->endInteraction();
+        editLight("intensityColor", [&](core::Light &l) { l.intensity = m_unitIntensity * m_intensity->value(); });
+        m_document->endInteraction();
+    });
+    connectNumber(m_intensity, QStringLiteral("intensity"),
+                  [this](core::Light &l, double v) { l.intensity = m_unitIntensity * std::max(v, 0.0); });
+
+    m_positionGroup = new QGroupBox(tr("Position"), m_details);
+    auto *position = new QFormLayout(m_positionGroup);
+    m_directionGroup = new QGroupBox(tr("Direction"), m_details);
+    auto *direction = new QFormLayout(m_directionGroup);
+    for (int axis = 0; axis < 3; ++axis) {
+        m_position[size_t(axis)] = new NumberSlider(-10.0, 10.0, -1e6, 1e6, 3, m_positionGroup);
+        m_position[size_t(axis)]->setTermToolTip(
+            tr("Light position %1: l = normalize(position − p), d = |position − p| in f_att").arg(QLatin1String(kAxes[axis])));
+        position->addRow(QLatin1String(kAxes[axis]), m_position[size_t(axis)]);
+        connectNumber(m_position[size_t(axis)], QStringLiteral("position.%1").arg(QLatin1String(kAxes[axis])),
+                      [axis](core::Light &l, double v) { l.position[axis] = v; });
+        m_direction[size_t(axis)] = new NumberSlider(-1.0, 1.0, -1e6, 1e6, 3, m_directionGroup);
+        m_direction[size_t(axis)]->setTermToolTip(
+            tr("Direction %1: directional l = −normalize(direction); spot axis s = normalize(direction), "
+               "cosγ = (−l)·s").arg(QLatin1String(kAxes[axis])));
+        direction->addRow(QLatin1String(kAxes[axis]), m_direction[size_t(axis)]);
+        connectNumber(m_direction[size_t(axis)], QStringLiteral("direction.%1").arg(QLatin1String(kAxes[axis])),
+                      [axis](core::Light &l, double v) { l.direction[axis] = v; });
+    }
+    details->addWidget(m_positionGroup);
+    details->addWidget(m_directionGroup);
+
+    m_spotGroup = new QGroupBox(tr("Spot cone"), m_details);
+    auto *spot = new QFormLayout(m_spotGroup);
+    m_cutoff = new NumberSlider(0.0, 180.0, 0.0, 180.0, 2, m_spotGroup, 1800);
+    m_cutoff->setTermToolTip(tr("cutoffDeg — the cone's half-angle: f_spot = 0 where cosγ < cos(cutoff); 180° = a point light"));
+    spot->addRow(tr("cutoff °"), m_cutoff);
+    connectNumber(m_cutoff, QStringLiteral("cutoff"), [](core::Light &l, double v) { l.cutoffDeg = v; });
+    m_exponent = new NumberSlider(0.0, 128.0, 0.0, 1e6, 2, m_spotGroup);
+    m_exponent->setTermToolTip(tr("exponent — falloff inside the cone: f_spot = max(cosγ, 0)^exponent; 0 lights it evenly"));
+    spot->addRow(tr("exponent"), m_exponent);
+    connectNumber(m_exponent, QStringLiteral("exponent"), [](core::Light &l, double v) { l.exponent = v; });
+    details->addWidget(m_spotGroup);
+
+    m_attenuationGroup = new QGroupBox(tr("Attenuation f_att = 1/(a + b·d + c·d²)"), m_details);
+    auto *attenuation = new QFormLayout(m_attenuationGroup);
+    const char *const terms[3] = {"a", "b", "c"};
+    const QString termTips[3] = {tr("a — constant term of f_att = 1/(a + b·d + c·d²)"),
+                                 tr("b — linear term of f_att = 1/(a + b·d + c·d²), d = distance to the light"),
+                                 tr("c — quadratic term of f_att = 1/(a + b·d + c·d²), d = distance to the light")};
+    for (int term = 0; term < 3; ++term) {
+        m_attenuation[size_t(term)] = new NumberSlider(0.0, term == 0 ? 2.0 : 1.0, 0.0, 1e6, 4, m_attenuationGroup);
+        m_attenuation[size_t(term)]->setTermToolTip(termTips[term]);
+        attenuation->addRow(QLatin1String(terms[term]), m_attenuation[size_t(term)]);
+        connectNumber(m_attenuation[size_t(term)], QStringLiteral("attenuation.%1").arg(QLatin1String(terms[term])),
+                      [term](core::Light &l, double v) { l.attenuation[term] = v; });
+    }
+    m_plot = new AttenuationPlot(m_attenuationGroup);
+    attenuation->addRow(m_plot);
+    details->addWidget(m_attenuationGroup);
+    details->addStretch(1);
+
+    connect(m_list, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem *item) {
+        if (!m_refreshing && item)
+            m_document->setSelectedLight(m_list->indexOfTopLevelItem(item));
+    });
+    connect(m_list, &QTreeWidget::itemDoubleClicked, this, [this](QTreeWidgetItem *item, int) {
+        m_list->editItem(item, 0);
+    });
+    connect(m_list, &QTreeWidget::itemChanged, this, &LightsPanel::onItemChanged);
+    connect(m_document, &Document::changed, this, [this] {
+        refreshList();
+        refreshDetails();
+    });
+    connect(m_document, &Document::selectedLightChanged, this, [this] {
+        refreshList();
+        refreshDetails();
+    });
+    connect(m_document, &Document::selectedObjectChanged, this, &LightsPanel::refreshDetails);
+    refreshList();
+    refreshDetails();
+}
+
+QString LightsPanel::mergeKey(const QString &control) const
+{
+    return QStringLiteral("light:%1:%2").arg(m_document->selectedLight()).arg(control);
+}
+
+template <typename Edit>
+void LightsPanel::editLight(const char *control, Edit edit)
+{
+    const int index = m_document->selectedLight();
+    const auto &lights = m_document->scene().lights;
+    if (index < 0 || size_t(index) >= lights.size())
+        return;
+    core::Light l = lights[size_t(index)];
+    edit(l);
+    if (!m_document->setLight(index, l, mergeKey(QLatin1String(control))) && !(l == lights[size_t(index)]))
+        refreshDetails();  // rejected (e.g. all attenuation terms zero): show the document's value
+}
+
+void LightsPanel::connectNumber(NumberSlider *control, const QString &controlKey,
+                                std::function<void(core::Light &, double)> apply)
+{
+    connect(control, &NumberSlider::valueEdited, this, [this, controlKey, apply](double v) {
+        editLight(controlKey.toLatin1().constData(), [&](core::Light &l) { apply(l, v); });
+    });
+    connect(control, &NumberSlider::interactionStarted, this,
+            [this, controlKey] { m_document->beginInteraction(mergeKey(controlKey)); });
+    connect(control, &NumberSlider::interactionFinished, m_document, &Document::endInteraction);
+}
+
+void LightsPanel::refreshList()
+{
+    const auto &lights = m_document->scene().lights;
+    const QSignalBlocker block(m_list);
+    m_refreshing = true;
+    while (m_list->topLevelItemCount() > int(lights.size()))
+        delete m_list->takeTopLevelItem(m_list->topLevelItemCount() - 1);
+    for (size_t k = 0; k < lights.size(); ++k) {
+        QTreeWidgetItem *item = m_list->topLevelItem(int(k));
+        if (!item) {
+            item = new QTreeWidgetItem(m_list);
+            item->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled | Qt::ItemIsUserCheckable | Qt::ItemIsEditable);
+        }
+        const core::Light &l = lights[k];
+        item->setText(0, QString::fromStdString(l.name));
+        item->setText(1, QLatin1String(kTypeNames[int(l.type)]));
+        item->setCheckState(0, l.enabled ? Qt::Checked : Qt::Unchecked);
+    }
+    const int selected = m_document->selectedLight();
+    m_list->setCurrentItem(selected >= 0 ? m_list->topLevelItem(selected) : nullptr);
+    m_refreshing = false;
+    m_remove->setEnabled(selected >= 0);
+    m_duplicate->setEnabled(selected >= 0);
+}
+
+void LightsPanel::onItemChanged(QTreeWidgetItem *item, int column)
+{
+    if (m_refreshing || column != 0)
+        return;
+    const int index = m_list->indexOfTopLevelItem(item);
+    const auto &lights = m_document->scene().lights;
+    if (index < 0 || size_t(index) >= lights.size())
+        return;
+    const bool enabled = item->checkState(0) == Qt::Checked;
+    if (enabled != lights[size_t(index)].enabled)
+        m_document->setLightEnabled(index, enabled);
+    else if (item->text(0).toStdString() != lights[size_t(index)].name)
+        m_document->renameLight(index, item->text(0));
+}
+
+void LightsPanel::refreshDetails()
+{
+    const int index = m_document->selectedLight();
+    const auto &scene = m_document->scene();
+    const bool valid = index >= 0 && size_t(index) < scene.lights.size();
+    m_details->setEnabled(valid);
+    if (!valid) {
+        m_positionGroup->setVisible(false);
+        m_directionGroup->setVisible(false);
+        m_spotGroup->setVisible(false);
+        m_attenuationGroup->setVisible(false);
+        return;
+    }
+    const core::Light &l = scene.lights[size_t(index)];
+    m_type->setCurrentIndex(m_type->findData(int(l.type)));
+    const double strength = maxChannel(l.intensity);
+    if (strength > 0.0)
+        m_unitIntensity = l.intensity / strength;  // a black light keeps the last colour
+    m_intensity->setValue(strength);
+    m_intensityColor->setColor(toQColor(m_unitIntensity));
+    for (int axis = 0; axis < 3; ++axis) {
+        m_position[size_t(axis)]->setValue(l.position[axis]);
+        m_direction[size_t(axis)]->setValue(l.direction[axis]);
+        m_attenuation[size_t(axis)]->setValue(l.attenuation[axis]);
+    }
+    m_cutoff->setValue(l.cutoffDeg);
+    m_exponent->setValue(l.exponent);
+    m_positionGroup->setVisible(usesPosition(l.type));
+    m_directionGroup->setVisible(usesDirection(l.type));
+    m_spotGroup->setVisible(usesCone(l.type));
+    m_attenuationGroup->setVisible(usesAttenuation(l.type));
+    m_plot->setCoefficients(l.attenuation);
+    // The plot reaches past the selected object, whose distance it marks.
+    const int object = m_document->selectedObject();
+    double marker = -1.0;
+    if (object >= 0 && size_t(object) < scene.objects.size())
+        marker = glm::length(l.position - scene.objects[size_t(object)].transform.translate);
+    m_plot->setMaxDistance(std::max(10.0, marker * 1.5));
+    m_plot->setMarker(marker);
+}
+
+} // namespace ui

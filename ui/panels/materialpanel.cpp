@@ -1,0 +1,223 @@
+#include "ui/panels/materialpanel.h"
+
+#include "ui/widgets/colorbutton.h"
+#include "ui/editing/document.h"
+#include "ui/widgets/numberslider.h"
+
+#include <QGridLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPainter>
+#include <QSlider>
+#include <QStyle>
+#include <QStyleOptionSlider>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ui {
+
+namespace {
+
+const char *const kRowNames[3] = {"k_a (ambient)", "k_d (diffuse)", "k_s (specular)"};
+const char *const kRowKeys[3] = {"ka", "kd", "ks"};
+
+double maxChannel(const core::Color &c)
+{
+    return std::max({c.r, c.g, c.b});
+}
+
+QColor toQColor(const core::Color &c)
+{
+    return QColor::fromRgbF(float(std::clamp(c.r, 0.0, 1.0)), float(std::clamp(c.g, 0.0, 1.0)),
+                            float(std::clamp(c.b, 0.0, 1.0)));
+}
+
+core::Color &coefficient(core::Material &m, int row)
+{
+    return row == 0 ? m.ka : row == 1 ? m.kd : m.ks;
+}
+
+/// The lecture's two shininess bands drawn under alpha's log slider, aligned with the slider's
+/// handle positions: plastic (5–10) and metal (100–200).
+class AlphaMarks : public QWidget
+{
+public:
+    AlphaMarks(QSlider *slider, QWidget *parent) : QWidget(parent), m_slider(slider)
+    {
+        setMinimumHeight(fontMetrics().height() + 6);
+        setToolTip(tr("α bands of the lecture: 5–10 looks like plastic, 100–200 like metal"));
+    }
+
+protected:
+    void paintEvent(QPaintEvent *) override
+    {
+        QPainter p(this);
+        QStyleOptionSlider opt;
+        opt.initFrom(m_slider);
+        opt.orientation = Qt::Horizontal;
+        opt.minimum = m_slider->minimum();
+        opt.maximum = m_slider->maximum();
+        const int handle = m_slider->style()->pixelMetric(QStyle::PM_SliderLength, &opt, m_slider);
+        const int left = m_slider->mapTo(parentWidget(), QPoint(0, 0)).x() - x() + handle / 2;
+        const int span = std::max(m_slider->width() - handle, 1);
+        const auto xOf = [&](double alpha) {
+            return left + QStyle::sliderPositionFromValue(opt.minimum, opt.maximum,
+                                                          MaterialPanel::sliderFromAlpha(alpha), span);
+        };
+        const struct { double lo, hi; QColor colour; const char *label; } bands[] = {
+            {5.0, 10.0, QColor(80, 160, 255), "plastic"}, {100.0, 200.0, QColor(255, 170, 40), "metal"}};
+        for (const auto &b : bands) {
+            const int x0 = xOf(b.lo), x1 = std::max(xOf(b.hi), x0 + 2);
+            p.fillRect(QRect(x0, 0, x1 - x0, 4), b.colour);
+            p.setPen(palette().color(QPalette::WindowText));
+            p.drawText(QRect(x0 - 30, 4, x1 - x0 + 60, height() - 4), Qt::AlignHCenter | Qt::AlignTop,
+                       QString::fromLatin1(b.label));
+        }
+    }
+
+private:
+    QSlider *m_slider;
+};
+
+} // namespace
+
+double MaterialPanel::alphaFromSlider(int position)
+{
+    const double t = double(std::clamp(position, 0, kAlphaSteps)) / kAlphaSteps;
+    return std::pow(kAlphaSliderMax + 1.0, t) - 1.0;
+}
+
+int MaterialPanel::sliderFromAlpha(double alpha)
+{
+    const double t = std::log(std::max(alpha, 0.0) + 1.0) / std::log(kAlphaSliderMax + 1.0);
+    return std::clamp(int(std::lround(t * kAlphaSteps)), 0, kAlphaSteps);
+}
+
+MaterialPanel::MaterialPanel(Document *document, QWidget *parent) : QWidget(parent), m_document(document)
+{
+    const QString tips[3] = {
+        tr("k_a — ambient reflectance: Σ_ambient k_a ⊙ I"),
+        tr("k_d — diffuse reflectance: f_att · f_spot · k_d ⊙ I · max(n·l, 0)"),
+        tr("k_s — specular reflectance: f_att · f_spot · k_s ⊙ I · max(r·v, 0)^α (Blinn-Phong: max(n·h, 0)^α)")};
+    auto *grid = new QGridLayout(this);
+    m_objectLabel = new QLabel(this);
+    grid->addWidget(m_objectLabel, 0, 0, 1, 3);
+    m_name = new QLineEdit(this);
+    m_name->setToolTip(tr("The material's name (saved in the scene file)"));
+    grid->addWidget(new QLabel(tr("name"), this), 1, 0);
+    grid->addWidget(m_name, 1, 1, 1, 2);
+    connect(m_name, &QLineEdit::editingFinished, this, &MaterialPanel::applyName);
+    for (int row = 0; row < 3; ++row) {
+        CoefficientRow &r = m_rows[size_t(row)];
+        r.colorButton = new ColorButton(this);
+        r.colorButton->setToolTip(tr("Colour of %1").arg(tips[row]));
+        r.colorButton->setDialogTitle(tr("Colour of %1").arg(QLatin1String(kRowNames[row])));
+        r.strength = new NumberSlider(0.0, 1.0, 0.0, 1e6, 3, this);
+        r.strength->setTermToolTip(tr("Strength (largest channel) of %1").arg(tips[row]));
+        grid->addWidget(new QLabel(QLatin1String(kRowNames[row]), this), row + 2, 0);
+        grid->addWidget(r.colorButton, row + 2, 1);
+        grid->addWidget(r.strength, row + 2, 2);
+        connect(r.colorButton, &ColorButton::colorChosen, this, [this, row](const QColor &chosen) {
+            const core::Color c(chosen.redF(), chosen.greenF(), chosen.blueF());
+            const double top = maxChannel(c);
+            if (!(top > 0.0))
+                return;  // black carries no hue: use strength 0 instead
+            m_rows[size_t(row)].color = c / top;
+            m_document->endInteraction();  // a picked colour is a step of its own
+            applyCoefficient(row, m_rows[size_t(row)].strength->value());
+            m_document->endInteraction();
+        });
+        connect(r.strength, &NumberSlider::valueEdited, this, [this, row](double v) { applyCoefficient(row, v); });
+        connect(r.strength, &NumberSlider::interactionStarted, this,
+                [this, row] { m_document->beginInteraction(mergeKey(kRowKeys[row])); });
+        connect(r.strength, &NumberSlider::interactionFinished, m_document, &Document::endInteraction);
+    }
+    m_alpha = new NumberSlider(0.0, kAlphaSliderMax, 0.0, 1e9, 3, this);
+    m_alpha->setMapping(&MaterialPanel::alphaFromSlider, &MaterialPanel::sliderFromAlpha, kAlphaSteps);
+    m_alpha->setTermToolTip(tr("α — shininess, the exponent of max(r·v, 0)^α (Blinn-Phong: max(n·h, 0)^α); "
+                               "logarithmic slider: 5–10 looks like plastic, 100–200 like metal"));
+    grid->addWidget(new QLabel(tr("α (shininess)"), this), 5, 0);
+    grid->addWidget(m_alpha, 5, 1, 1, 2);
+    grid->addWidget(new AlphaMarks(m_alpha->slider(), this), 6, 1, 1, 2);
+    grid->setRowStretch(7, 1);
+    connect(m_alpha, &NumberSlider::valueEdited, this, &MaterialPanel::applyAlpha);
+    connect(m_alpha, &NumberSlider::interactionStarted, this,
+            [this] { m_document->beginInteraction(mergeKey("alpha")); });
+    connect(m_alpha, &NumberSlider::interactionFinished, m_document, &Document::endInteraction);
+    connect(m_document, &Document::changed, this, &MaterialPanel::refresh);
+    connect(m_document, &Document::selectedObjectChanged, this, &MaterialPanel::setObjectIndex);
+    m_objectIndex = m_document->selectedObject();
+    refresh();
+}
+
+void MaterialPanel::setObjectIndex(int index)
+{
+    m_objectIndex = index;
+    refresh();
+}
+
+QString MaterialPanel::mergeKey(const char *control) const
+{
+    return QStringLiteral("material:%1:%2").arg(m_objectIndex).arg(QLatin1String(control));
+}
+
+void MaterialPanel::refresh()
+{
+    const auto &objects = m_document->scene().objects;
+    const bool valid = m_objectIndex >= 0 && size_t(m_objectIndex) < objects.size();
+    setEnabled(valid);
+    if (!valid) {
+        m_objectLabel->setText(tr("No object selected"));
+        return;
+    }
+    const core::Object &o = objects[size_t(m_objectIndex)];
+    m_objectLabel->setText(tr("Object: %1").arg(QString::fromStdString(o.name)));
+    const core::Material &m = o.material;
+    if (!m_name->hasFocus())
+        m_name->setText(QString::fromStdString(m.name));
+    for (int row = 0; row < 3; ++row) {
+        CoefficientRow &r = m_rows[size_t(row)];
+        core::Material copy = m;
+        const core::Color k = coefficient(copy, row);
+        const double strength = maxChannel(k);
+        if (strength > 0.0)
+            r.color = k / strength;  // a zero coefficient keeps the last colour
+        r.strength->setValue(strength);
+        r.colorButton->setColor(toQColor(r.color));
+    }
+    m_alpha->setValue(m.shininess);
+}
+
+void MaterialPanel::applyCoefficient(int row, double strength)
+{
+    const auto &objects = m_document->scene().objects;
+    if (m_objectIndex < 0 || size_t(m_objectIndex) >= objects.size())
+        return;
+    core::Material m = objects[size_t(m_objectIndex)].material;
+    coefficient(m, row) = m_rows[size_t(row)].color * std::max(strength, 0.0);
+    m_document->setMaterial(m_objectIndex, m, mergeKey(kRowKeys[row]));
+}
+
+void MaterialPanel::applyAlpha(double alpha)
+{
+    const auto &objects = m_document->scene().objects;
+    if (m_objectIndex < 0 || size_t(m_objectIndex) >= objects.size())
+        return;
+    core::Material m = objects[size_t(m_objectIndex)].material;
+    m.shininess = std::max(alpha, 0.0);
+    m_document->setMaterial(m_objectIndex, m, mergeKey("alpha"));
+}
+
+void MaterialPanel::applyName()
+{
+    const auto &objects = m_document->scene().objects;
+    if (m_objectIndex < 0 || size_t(m_objectIndex) >= objects.size())
+        return;
+    core::Material m = objects[size_t(m_objectIndex)].material;
+    m.name = m_name->text().toStdString();
+    if (m_document->setMaterial(m_objectIndex, m, mergeKey("name")))
+        m_document->endInteraction();
+}
+
+} // namespace ui

@@ -1,0 +1,199 @@
+#include "ui/panels/scenepanel.h"
+
+#include "ui/widgets/colorbutton.h"
+#include "ui/editing/document.h"
+#include "ui/widgets/numberslider.h"
+#include "ui/widgets/viewport.h"
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ui {
+
+namespace {
+
+QColor toQColor(const core::Color &c)
+{
+    return QColor::fromRgbF(float(std::clamp(c.r, 0.0, 1.0)), float(std::clamp(c.g, 0.0, 1.0)),
+                            float(std::clamp(c.b, 0.0, 1.0)));
+}
+
+void selectData(QComboBox *box, int value)
+{
+    const QSignalBlocker block(box);
+    box->setCurrentIndex(box->findData(value));
+}
+
+} // namespace
+
+core::Camera ScenePanel::frameAll(const core::Scene &scene, const std::vector<core::Mesh> &meshes)
+{
+    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    for (size_t k = 0; k < scene.objects.size(); ++k) {
+        const core::Object &o = scene.objects[k];
+        const glm::dmat4 m = core::modelMatrix(o.transform);
+        const auto add = [&](const glm::dvec3 &p) {
+            const glm::dvec3 w(m * glm::dvec4(p, 1.0));
+            lo = glm::min(lo, w);
+            hi = glm::max(hi, w);
+        };
+        if (o.geometry.kind == core::GeometryKind::File) {
+            if (k < meshes.size())
+                for (const glm::vec3 &p : meshes[k].positions)
+                    add(glm::dvec3(p));
+            continue;
+        }
+        const double yExtent = o.geometry.kind == core::GeometryKind::Plane ? 0.0 : 1.0;
+        for (int corner = 0; corner < 8; ++corner)
+            add({corner & 1 ? 1.0 : -1.0, corner & 2 ? yExtent : -yExtent, corner & 4 ? 1.0 : -1.0});
+    }
+    core::Camera c = scene.camera;
+    if (!(lo.x <= hi.x))
+        return c;  // nothing to frame
+    const glm::dvec3 centre = 0.5 * (lo + hi);
+    const double radius = std::max(0.5 * glm::length(hi - lo), 1e-3);
+    glm::dvec3 back = c.eye - c.target;
+    back = glm::length(back) > 0.0 ? glm::normalize(back) : glm::dvec3(0.0, 0.0, 1.0);
+    const double distance = radius / std::sin(glm::radians(c.fovYDeg) / 2.0) * 1.05;
+    c.target = centre;
+    c.eye = centre + back * distance;
+    return c;
+}
+
+ScenePanel::ScenePanel(Document *document, Viewport *viewport, QWidget *parent)
+    : QWidget(parent), m_document(document), m_viewport(viewport)
+{
+    auto *layout = new QVBoxLayout(this);
+    auto *shading = new QGroupBox(tr("Shading"), this);
+    auto *form = new QFormLayout(shading);
+    m_reflection = new QComboBox(shading);
+    m_reflection->addItem(tr("Phong: max(r·v, 0)^α"), int(core::Reflection::Phong));
+    m_reflection->addItem(tr("Blinn-Phong: max(n·h, 0)^α"), int(core::Reflection::BlinnPhong));
+    m_reflection->setToolTip(tr("The specular term: Phong uses r = 2(n·l)n − l against v; Blinn-Phong uses "
+                                "h = normalize(l + v) against n"));
+    form->addRow(tr("reflection"), m_reflection);
+    m_interpolation = new QComboBox(shading);
+    m_interpolation->addItem(tr("flat (one normal per face)"), int(core::Interpolation::Flat));
+    m_interpolation->addItem(tr("Gouraud (colour interpolated)"), int(core::Interpolation::Gouraud));
+    m_interpolation->addItem(tr("Phong (normal interpolated)"), int(core::Interpolation::Phong));
+    m_interpolation->setToolTip(tr("Where the equation is evaluated: per face (flat), per vertex with the colour "
+                                   "interpolated (Gouraud) or per pixel with n interpolated (Phong)"));
+    form->addRow(tr("interpolation"), m_interpolation);
+    if (m_viewport) {
+        m_termView = new QComboBox(shading);
+        m_termView->addItem(tr("combined"), int(core::TermView::Combined));
+        m_termView->addItem(tr("ambient only: Σ k_a ⊙ I"), int(core::TermView::Ambient));
+        m_termView->addItem(tr("diffuse only: k_d ⊙ I · max(n·l, 0)"), int(core::TermView::Diffuse));
+        m_termView->addItem(tr("specular only: k_s ⊙ I · max(r·v, 0)^α"), int(core::TermView::Specular));
+        m_termView->setToolTip(tr("Which terms of the sum the viewport shows (a view option: not saved, not undone)"));
+        form->addRow(tr("term view"), m_termView);
+        connect(m_termView, &QComboBox::activated, this, [this](int row) {
+            m_viewport->setTermView(core::TermView(m_termView->itemData(row).toInt()));
+        });
+        // The View menu sets the term view too; every repaint after it brings the combo along.
+        connect(m_viewport, &Viewport::frameRendered, this, &ScenePanel::syncTermView);
+    }
+    m_encoding = new QComboBox(shading);
+    m_encoding->addItem(tr("direct"), int(core::Encoding::Direct));
+    m_encoding->addItem(tr("sRGB"), int(core::Encoding::Srgb));
+    m_encoding->setToolTip(tr("output.encoding: the clamped colour written as is (direct) or through the sRGB transfer function"));
+    form->addRow(tr("encoding"), m_encoding);
+    m_background = new ColorButton(shading);
+    m_background->setDialogTitle(tr("Background colour"));
+    m_background->setToolTip(tr("background: the colour of pixels no object covers (clamped and encoded like the rest)"));
+    form->addRow(tr("background"), m_background);
+    layout->addWidget(shading);
+
+    auto *camera = new QGroupBox(tr("Camera"), this);
+    auto *cameraForm = new QFormLayout(camera);
+    m_fov = new NumberSlider(5.0, 120.0, 0.1, 179.9, 1, camera, 1150);
+    m_fov->setTermToolTip(tr("fovYDeg — vertical field of view of the perspective camera (0, 180)"));
+    cameraForm->addRow(tr("field of view °"), m_fov);
+    auto *buttons = new QHBoxLayout;
+    m_frameAll = new QPushButton(tr("Frame all"), camera);
+    m_frameAll->setToolTip(tr("Look at the centre of all objects from a distance that fits them (F)"));
+    m_resetCamera = new QPushButton(tr("Reset"), camera);
+    m_resetCamera->setToolTip(tr("The default camera: eye (0, 0, 4), target 0, up +Y, 45°"));
+    buttons->addWidget(m_frameAll);
+    buttons->addWidget(m_resetCamera);
+    cameraForm->addRow(buttons);
+    layout->addWidget(camera);
+    layout->addStretch(1);
+
+    const auto setShading = [this] {
+        core::Shading s;
+        s.reflection = core::Reflection(m_reflection->currentData().toInt());
+        s.interpolation = core::Interpolation(m_interpolation->currentData().toInt());
+        m_document->setShading(s);
+    };
+    connect(m_reflection, &QComboBox::activated, this, setShading);
+    connect(m_interpolation, &QComboBox::activated, this, setShading);
+    connect(m_encoding, &QComboBox::activated, this,
+            [this](int row) { m_document->setEncoding(core::Encoding(m_encoding->itemData(row).toInt())); });
+    connect(m_background, &ColorButton::colorChosen, this, [this](const QColor &c) {
+        m_document->endInteraction();
+        m_document->setBackground(core::Color(c.redF(), c.greenF(), c.blueF()));
+        m_document->endInteraction();
+    });
+    connect(m_fov, &NumberSlider::valueEdited, this, [this](double v) {
+        core::Camera c = m_document->scene().camera;
+        c.fovYDeg = v;
+        if (!m_document->setCamera(c, QStringLiteral("camera:fov")))
+            refresh();
+    });
+    connect(m_fov, &NumberSlider::interactionStarted, this,
+            [this] { m_document->beginInteraction(QStringLiteral("camera:fov")); });
+    connect(m_fov, &NumberSlider::interactionFinished, m_document, &Document::endInteraction);
+    connect(m_frameAll, &QPushButton::clicked, this, &ScenePanel::frameAllObjects);
+    connect(m_resetCamera, &QPushButton::clicked, this, &ScenePanel::resetCamera);
+    connect(m_document, &Document::changed, this, &ScenePanel::refresh);
+    refresh();
+}
+
+void ScenePanel::frameAllObjects()
+{
+    m_document->endInteraction();
+    m_document->setCamera(frameAll(m_document->scene(), m_document->objectMeshes()), QStringLiteral("camera:frame"));
+    m_document->endInteraction();
+}
+
+void ScenePanel::resetCamera()
+{
+    m_document->endInteraction();
+    m_document->setCamera(core::Camera{}, QStringLiteral("camera:reset"));
+    m_document->endInteraction();
+}
+
+void ScenePanel::showEvent(QShowEvent *event)
+{
+    QWidget::showEvent(event);
+    syncTermView();
+}
+
+void ScenePanel::syncTermView()
+{
+    if (m_termView && m_viewport)
+        selectData(m_termView, int(m_viewport->termView()));
+}
+
+void ScenePanel::refresh()
+{
+    const core::Scene &s = m_document->scene();
+    selectData(m_reflection, int(s.shading.reflection));
+    selectData(m_interpolation, int(s.shading.interpolation));
+    selectData(m_encoding, int(s.encoding));
+    m_background->setColor(toQColor(s.background));
+    m_fov->setValue(s.camera.fovYDeg);
+    syncTermView();
+}
+
+} // namespace ui

@@ -1,0 +1,91 @@
+#include "ui/widgets/probe.h"
+
+#include "core/cpu/raycast.h"
+
+#include <algorithm>
+
+namespace ui {
+
+Probe evaluateProbe(const core::Scene &scene, int objectIndex, const core::Material &material,
+                    const glm::dvec3 &p, const glm::dvec3 &normal)
+{
+    Probe probe;
+    probe.valid = true;
+    probe.objectIndex = objectIndex;
+    probe.material = material;
+    probe.p = p;
+    // The same preparation as core::shade: unit v, unit n turned to the viewer.
+    probe.v = core::safeNormalize(scene.camera.eye - p);
+    probe.n = core::faceForward(core::safeNormalize(normal), probe.v);
+    const core::MaterialT<double> m = core::toEval<double>(material);
+    for (size_t i = 0; i < scene.lights.size(); ++i) {
+        const core::Light &light = scene.lights[i];
+        if (!light.enabled)
+            continue;
+        const core::LightT<double> e = core::toEval<double>(light);
+        ProbeLight pl;
+        pl.lightIndex = int(i);
+        pl.terms = core::shadeLight(m, e, p, probe.n, probe.v, scene.shading.reflection);
+        if (light.type == core::LightType::Directional)
+            pl.l = -e.s;
+        else if (light.type != core::LightType::Ambient)
+            pl.l = core::safeNormalize(e.position - p);
+        if (pl.l != glm::dvec3(0.0)) {
+            pl.r = 2.0 * glm::dot(probe.n, pl.l) * probe.n - pl.l;
+            pl.h = core::safeNormalize(pl.l + probe.v);
+        }
+        probe.total.ambient += pl.terms.ambient;
+        probe.total.diffuse += pl.terms.diffuse;
+        probe.total.specular += pl.terms.specular;
+        probe.lights.push_back(pl);
+    }
+    return probe;
+}
+
+Probe probeAt(const core::Scene &scene, const std::vector<core::Mesh> &meshes, const ViewRect &rect, double px,
+              double py)
+{
+    core::CpuRenderOptions options;
+    options.width = std::max(rect.width, 1);
+    options.height = std::max(rect.height, 1);
+    options.meshes = &meshes;
+    const glm::dvec2 ndc = rectNdc(rect, px, py);
+    const core::RayHit hit = core::castRay(scene, options, ndc.x, ndc.y);
+    if (!hit.hit || hit.objectIndex < 0 || size_t(hit.objectIndex) >= scene.objects.size())
+        return {};
+    return evaluateProbe(scene, hit.objectIndex, scene.objects[size_t(hit.objectIndex)].material, hit.p, hit.n);
+}
+
+int probeFocusLight(const Probe &probe, const core::Scene &scene, int preferred)
+{
+    int first = -1;
+    for (const ProbeLight &pl : probe.lights) {
+        if (scene.lights[size_t(pl.lightIndex)].type == core::LightType::Ambient || pl.l == glm::dvec3(0.0))
+            continue;
+        if (pl.lightIndex == preferred)
+            return preferred;
+        if (first < 0)
+            first = pl.lightIndex;
+    }
+    return first;
+}
+
+void appendProbeArrows(const Probe &probe, const core::Scene &scene, int focusLight, double length, OverlayLines &out)
+{
+    if (!probe.valid)
+        return;
+    const double head = 0.18 * length;
+    out.addArrow(probe.p, probe.p + probe.n * length, kProbeN, head);
+    out.addArrow(probe.p, probe.p + probe.v * length, kProbeV, head);
+    for (const ProbeLight &pl : probe.lights) {
+        if (pl.lightIndex != focusLight)
+            continue;
+        out.addArrow(probe.p, probe.p + pl.l * length, kProbeL, head);
+        if (glm::dot(probe.n, pl.l) > 0.0)  // r and h only mean something for a lit side
+            out.addArrow(probe.p, probe.p + pl.r * length, kProbeR, head);
+        if (scene.shading.reflection == core::Reflection::BlinnPhong && pl.h != glm::dvec3(0.0))
+            out.addArrow(probe.p, probe.p + pl.h * length, kProbeH, head);
+    }
+}
+
+} // namespace ui

@@ -1,0 +1,63 @@
+#pragma once
+// The probe: the surface point under a click, found with the CPU renderer's own ray cast
+// (core::castRay), and the equation's terms there per light, evaluated with the same
+// core::shadeLight the CPU renderer calls, in double precision. The viewport draws its
+// vectors; the Probe dock shows its numbers.
+#include "core/model/mesh.h"
+#include "core/model/phongshading.h"
+#include "core/model/scene.h"
+#include "ui/gl/gizmos.h"
+
+#include <vector>
+
+namespace ui {
+
+/// One enabled light's contribution at the probe point and its vectors (unit; zero when
+/// undefined, e.g. l for an ambient light).
+struct ProbeLight
+{
+    int lightIndex = -1;           ///< index into scene.lights
+    core::Terms<double> terms;     ///< core::shadeLight at (p, n, v)
+    glm::dvec3 l{0.0};             ///< towards the light
+    glm::dvec3 r{0.0};             ///< 2(n·l)n − l
+    glm::dvec3 h{0.0};             ///< normalize(l + v)
+};
+
+struct Probe
+{
+    bool valid = false;
+    int objectIndex = -1;
+    core::Material material;       ///< the material shaded with (the compare material on B's side)
+    glm::dvec3 p{0.0};
+    glm::dvec3 n{0.0};             ///< unit, turned towards the viewer (core::faceForward)
+    glm::dvec3 v{0.0};             ///< unit, towards the eye
+    std::vector<ProbeLight> lights;
+    core::Terms<double> total;     ///< Σ of the lights' terms: core::shade at the point
+};
+
+/// Evaluates the equation at world point p with raw normal `normal` on an object wearing
+/// `material`, for the scene's enabled lights and eye: n = faceForward(normalize(normal), v),
+/// v = normalize(eye − p), each light through core::shadeLight<double> (as core::shade does).
+Probe evaluateProbe(const core::Scene &scene, int objectIndex, const core::Material &material,
+                    const glm::dvec3 &p, const glm::dvec3 &normal);
+
+/// Casts the camera ray through widget pixel (px, py) of `rect` with core::castRay (the exact
+/// renderer's intersection) and evaluates there with the hit object's material. No hit:
+/// valid = false.
+Probe probeAt(const core::Scene &scene, const std::vector<core::Mesh> &meshes, const ViewRect &rect,
+              double px, double py);
+
+/// The light whose l, r and h the probe draws: `preferred` when it is an enabled non-ambient
+/// light among the probe's lights, else the first such; −1 when none.
+int probeFocusLight(const Probe &probe, const core::Scene &scene, int preferred);
+
+/// Colours of the probe's arrows (the lecture's figure): l yellow, n blue, v green, r red,
+/// h magenta.
+inline const glm::vec3 kProbeL{1.0f, 0.85f, 0.1f}, kProbeN{0.25f, 0.5f, 1.0f}, kProbeV{0.2f, 0.9f, 0.3f},
+    kProbeR{1.0f, 0.25f, 0.2f}, kProbeH{0.95f, 0.3f, 0.95f};
+
+/// Appends the arrows n, v and — for `focusLight` — l and r (and h under Blinn-Phong), each
+/// `length` long from p.
+void appendProbeArrows(const Probe &probe, const core::Scene &scene, int focusLight, double length, OverlayLines &out);
+
+} // namespace ui

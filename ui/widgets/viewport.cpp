@@ -1,0 +1,466 @@
+#include "ui/widgets/viewport.h"
+
+#include "ui/gl/offscreencontext.h"
+
+#include "core/cpu/raycast.h"
+#include "core/io/materiallibrary.h"
+#include "ui/editing/document.h"
+
+#include <QElapsedTimer>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QWheelEvent>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ui {
+
+core::Camera orbitCamera(const core::Camera &camera, double yawRad, double pitchRad)
+{
+    core::Camera c = camera;
+    const glm::dvec3 up = glm::normalize(camera.up);
+    glm::dvec3 offset = camera.eye - camera.target;
+    const double distance = glm::length(offset);
+    if (!(distance > 0.0))
+        return camera;
+    offset = glm::dvec3(glm::rotate(glm::dmat4(1.0), yawRad, up) * glm::dvec4(offset, 0.0));
+    // Angle between up and the offset (eye side); pitch moves it, clamped to [1°, 179°].
+    const double current = std::acos(std::clamp(glm::dot(up, offset / distance), -1.0, 1.0));
+    const double wanted = std::clamp(current - pitchRad, glm::radians(1.0), glm::radians(179.0));
+    const glm::dvec3 axis = glm::cross(up, offset);
+    if (glm::length(axis) > 0.0)
+        offset = glm::dvec3(glm::rotate(glm::dmat4(1.0), wanted - current, glm::normalize(axis))
+                            * glm::dvec4(offset, 0.0));
+    c.eye = camera.target + offset;
+    return c;
+}
+
+core::Camera panCamera(const core::Camera &camera, double right, double up)
+{
+    const glm::dmat4 invView = glm::inverse(core::viewMatrix(camera));
+    const glm::dvec3 shift = right * glm::dvec3(invView[0]) + up * glm::dvec3(invView[1]);
+    core::Camera c = camera;
+    c.eye += shift;
+    c.target += shift;
+    return c;
+}
+
+core::Camera zoomCamera(const core::Camera &camera, double factor)
+{
+    core::Camera c = camera;
+    const glm::dvec3 offset = camera.eye - camera.target;
+    const double distance = glm::length(offset);
+    if (!(distance > 0.0) || !(factor > 0.0))
+        return camera;
+    c.eye = camera.target + offset * (std::max(distance * factor, 1e-3) / distance);
+    return c;
+}
+
+namespace {
+
+core::Material defaultCompareMaterial()
+{
+    if (std::optional<core::Material> m = core::findLibraryMaterial("chrome"))
+        return *m;
+    core::Material metal;  // the lecture's metal: dark diffuse, strong narrow highlight
+    metal.name = "metal";
+    metal.ka = core::Color(0.05);
+    metal.kd = core::Color(0.2);
+    metal.ks = core::Color(0.8);
+    metal.shininess = 150.0;
+    return metal;
+}
+
+} // namespace
+
+Viewport::Viewport(Document *document, QWidget *parent) : QOpenGLWidget(parent), m_document(document)
+{
+    setFormat(requestedFormat());
+    setFocusPolicy(Qt::StrongFocus);
+    m_options.compareMaterial = defaultCompareMaterial();
+    m_options.compareObject = m_document->selectedObject();
+    m_options.selectedLight = m_document->selectedLight();
+    connect(m_document, &Document::changed, this, [this] {
+        reevaluateProbe();
+        update();
+    });
+    connect(m_document, &Document::sceneReplaced, this, [this] {
+        m_meshesDirty = true;
+        clearProbe();
+    });
+    connect(m_document, &Document::selectedLightChanged, this, [this](int index) {
+        m_options.selectedLight = index;
+        update();
+    });
+    connect(m_document, &Document::selectedObjectChanged, this, [this](int index) {
+        m_options.compareObject = index;
+        if (m_options.layout == ViewLayout::Compare)
+            update();
+    });
+}
+
+Viewport::~Viewport()
+{
+    // QOpenGLWidget's destructor destroys the context after our members are gone: free the GL
+    // objects now, while the context can still be made current, and drop the hook first.
+    disconnect(m_contextConnection);
+    if (context() && m_renderer.isInitialized()) {
+        makeCurrent();
+        releaseGl();
+        doneCurrent();
+    }
+}
+
+QSurfaceFormat Viewport::requestedFormat()
+{
+    return glSurfaceFormat();
+}
+
+void Viewport::setTermView(core::TermView view)
+{
+    if (view == m_options.termView)
+        return;
+    m_options.termView = view;
+    update();
+}
+
+void Viewport::setViewLayout(ViewLayout layout)
+{
+    if (layout == m_options.layout)
+        return;
+    m_options.layout = layout;
+    // A probe placed in one layout names a point seen through a rectangle that is gone.
+    clearProbe();
+    emit viewLayoutChanged(layout);
+    update();
+}
+
+void Viewport::setCompareMaterial(const core::Material &material)
+{
+    if (material == m_options.compareMaterial)
+        return;
+    m_options.compareMaterial = material;
+    reevaluateProbe();
+    if (m_options.layout == ViewLayout::Compare)
+        update();
+}
+
+void Viewport::setProbeTool(bool on)
+{
+    if (on == m_probeTool)
+        return;
+    m_probeTool = on;
+    setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
+    emit probeToolChanged(on);
+}
+
+void Viewport::releaseGl()
+{
+    m_renderer.releaseResources();
+}
+
+void Viewport::syncMeshes()
+{
+    if (!m_meshesDirty)
+        return;
+    m_renderer.setObjectMeshes(m_document->objectMeshes());
+    m_meshesDirty = false;
+}
+
+std::vector<ViewRect> Viewport::rects() const
+{
+    return viewRects(m_options.layout, width(), height(), m_options.termView);
+}
+
+ViewRect Viewport::rectAt(const QPointF &pos) const
+{
+    const std::vector<ViewRect> all = rects();
+    for (const ViewRect &r : all)
+        if (r.contains(pos.x(), pos.y()))
+            return r;
+    return all.front();
+}
+
+void Viewport::initializeGL()
+{
+    m_initAttempted = true;
+    // GL objects go with the context: free them when it is about to be destroyed (the widget
+    // may be reparented or closed), never in a destructor without a current context.
+    disconnect(m_contextConnection);
+    m_contextConnection = connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+        makeCurrent();
+        releaseGl();
+        doneCurrent();
+    });
+    const bool ok = m_renderer.initialize(&m_glError);
+    m_meshesDirty = true;
+    emit glInitialized(ok);
+}
+
+void Viewport::resizeGL(int, int) {}
+
+void Viewport::paintGL()
+{
+    ++m_paintCount;
+    if (!m_renderer.isInitialized())
+        return;
+    syncMeshes();
+    const qreal dpr = devicePixelRatioF();
+    RenderOptions options = m_options;
+    options.overlays = true;
+    if (m_probe.valid) {
+        // Arrows about 60 pixels long in the (first) view rectangle.
+        const ViewRect r = rects().front();
+        const core::Scene &scene = m_document->scene();
+        OverlayLines arrows;
+        appendProbeArrows(m_probe, scene, probeFocusLight(m_probe, scene, m_options.selectedLight),
+                          worldPerPixel(scene.camera, m_probe.p, r.height, 60.0), arrows);
+        options.overlayLines = std::move(arrows.vertices);
+    }
+    QElapsedTimer timer;
+    timer.start();
+    if (!m_renderer.render(m_document->scene(), int(std::lround(width() * dpr)),
+                           int(std::lround(height() * dpr)), options))
+        m_glError = m_renderer.lastError();
+    // glFinish so the figure is the frame's cost, not the time to queue commands.
+    context()->functions()->glFinish();
+    const double ms = double(timer.nsecsElapsed()) / 1e6;
+    m_frameTimes.push_back(ms);
+    while (m_frameTimes.size() > size_t(kStatFrames))
+        m_frameTimes.pop_front();
+    emit frameRendered(ms);
+}
+
+double Viewport::meanFrameMs() const
+{
+    if (m_frameTimes.empty())
+        return 0.0;
+    double sum = 0.0;
+    for (double t : m_frameTimes)
+        sum += t;
+    return sum / double(m_frameTimes.size());
+}
+
+double Viewport::framesPerSecond() const
+{
+    const double ms = meanFrameMs();
+    return ms > 0.0 ? 1000.0 / ms : 0.0;
+}
+
+core::Image Viewport::renderToImage(int width, int height, int samples, QString *error)
+{
+    if (!m_renderer.isInitialized()) {
+        if (error)
+            *error = m_glError.isEmpty() ? QStringLiteral("OpenGL is not initialized") : m_glError;
+        return {};
+    }
+    makeCurrent();
+    syncMeshes();
+    RenderOptions options = m_options;
+    options.overlays = false;  // exports show the scene, never the editing aids
+    core::Image image = m_renderer.renderToImage(m_document->scene(), width, height, samples, options);
+    doneCurrent();
+    if (image.empty() && error)
+        *error = m_renderer.lastError();
+    return image;
+}
+
+// ---- probe ------------------------------------------------------------------------------
+
+bool Viewport::probeAt(const QPointF &pos)
+{
+    const ViewRect r = rectAt(pos);
+    const core::Scene &scene = m_document->scene();
+    core::CpuRenderOptions o;
+    o.width = std::max(r.width, 1);
+    o.height = std::max(r.height, 1);
+    o.meshes = &m_document->objectMeshes();
+    const glm::dvec2 ndc = rectNdc(r, pos.x(), pos.y());
+    const core::RayHit hit = core::castRay(scene, o, ndc.x, ndc.y);
+    if (!hit.hit || hit.objectIndex < 0 || size_t(hit.objectIndex) >= scene.objects.size()) {
+        clearProbe();
+        return false;
+    }
+    // Kept: the point and the normal before face-forwarding, to re-evaluate after edits.
+    m_probeNormal = hit.n;
+    m_probeOnCompareSide = m_options.layout == ViewLayout::Compare && pos.x() >= width() / 2;
+    m_probe.valid = true;
+    m_probe.objectIndex = hit.objectIndex;
+    m_probe.p = hit.p;
+    reevaluateProbe();
+    update();
+    return true;
+}
+
+void Viewport::clearProbe()
+{
+    if (!m_probe.valid)
+        return;
+    m_probe = {};
+    emit probeChanged();
+    update();
+}
+
+void Viewport::reevaluateProbe()
+{
+    if (!m_probe.valid)
+        return;
+    const core::Scene &scene = m_document->scene();
+    const int object = m_probe.objectIndex;
+    if (object < 0 || size_t(object) >= scene.objects.size()) {
+        clearProbe();
+        return;
+    }
+    const bool compare = m_probeOnCompareSide && m_options.layout == ViewLayout::Compare
+                         && object == m_options.compareObject;
+    m_probe = evaluateProbe(scene, object,
+                            compare ? m_options.compareMaterial : scene.objects[size_t(object)].material,
+                            m_probe.p, m_probeNormal);
+    emit probeChanged();
+}
+
+// ---- gizmos -----------------------------------------------------------------------------
+
+std::optional<QPointF> Viewport::gizmoPosition(int index, const QPointF &near) const
+{
+    const core::Scene &scene = m_document->scene();
+    const std::optional<glm::dvec3> anchor =
+        gizmoAnchor(scene, sceneSphere(scene, m_document->objectMeshes()), index);
+    if (!anchor)
+        return std::nullopt;
+    const std::optional<glm::dvec2> p = projectToRect(scene.camera, rectAt(near), *anchor);
+    if (!p)
+        return std::nullopt;
+    return QPointF(p->x, p->y);
+}
+
+int Viewport::gizmoAt(const QPointF &pos) const
+{
+    int best = -1;
+    double bestDistance = kPickRadius;
+    for (size_t i = 0; i < m_document->scene().lights.size(); ++i) {
+        const std::optional<QPointF> p = gizmoPosition(int(i), pos);
+        if (!p)
+            continue;
+        const double d = std::hypot(p->x() - pos.x(), p->y() - pos.y());
+        if (d <= bestDistance) {
+            bestDistance = d;
+            best = int(i);
+        }
+    }
+    return best;
+}
+
+void Viewport::dragGizmoTo(const QPointF &pos)
+{
+    const core::Scene &scene = m_document->scene();
+    if (m_dragLight < 0 || size_t(m_dragLight) >= scene.lights.size())
+        return;
+    const core::Light &light = scene.lights[size_t(m_dragLight)];
+    const std::optional<glm::dvec3> anchor = gizmoAnchor(scene, m_dragBounds, m_dragLight);
+    if (!anchor)
+        return;
+    // The plane through the gizmo parallel to the view plane; keep the grab offset.
+    const std::optional<glm::dvec3> hit =
+        intersectViewPlane(scene.camera, *anchor, cameraRay(scene.camera, m_dragRect, pos.x(), pos.y()));
+    if (!hit)
+        return;
+    m_document->setLight(m_dragLight, moveGizmo(light, m_dragBounds, *hit + m_grabOffset),
+                         QStringLiteral("gizmo:%1").arg(m_dragLight));
+}
+
+void Viewport::endDrag()
+{
+    if (m_drag == Drag::Gizmo)
+        m_document->endInteraction();
+    m_drag = Drag::None;
+    m_dragLight = -1;
+}
+
+// ---- mouse ------------------------------------------------------------------------------
+
+void Viewport::mousePressEvent(QMouseEvent *event)
+{
+    if (m_drag != Drag::None)
+        return;  // one drag at a time; a second button changes nothing
+    const QPointF pos = event->position();
+    m_lastPos = pos.toPoint();
+    if (event->button() == Qt::MiddleButton
+        || (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier))) {
+        m_drag = Drag::Pan;
+        return;
+    }
+    if (event->button() != Qt::LeftButton)
+        return;
+    const int light = gizmoAt(pos);
+    if (light >= 0) {
+        const core::Scene &scene = m_document->scene();
+        m_dragLight = light;
+        m_dragRect = rectAt(pos);
+        m_dragBounds = sceneSphere(scene, m_document->objectMeshes());
+        const glm::dvec3 anchor = *gizmoAnchor(scene, m_dragBounds, light);
+        const std::optional<glm::dvec3> grab =
+            intersectViewPlane(scene.camera, anchor, cameraRay(scene.camera, m_dragRect, pos.x(), pos.y()));
+        m_grabOffset = grab ? anchor - *grab : glm::dvec3(0.0);
+        m_document->setSelectedLight(light);
+        // One drag, one undo step.
+        m_document->beginInteraction(QStringLiteral("gizmo:%1").arg(light));
+        m_drag = Drag::Gizmo;
+        return;
+    }
+    if (m_probeTool || (event->modifiers() & Qt::ControlModifier)) {
+        probeAt(pos);
+        m_drag = Drag::Probe;  // dragging slides the probe over the surface
+        return;
+    }
+    m_drag = Drag::Orbit;
+}
+
+void Viewport::mouseMoveEvent(QMouseEvent *event)
+{
+    const QPointF posF = event->position();
+    const QPoint pos = posF.toPoint();
+    const QPoint delta = pos - m_lastPos;
+    m_lastPos = pos;
+    switch (m_drag) {
+    case Drag::None: return;
+    case Drag::Gizmo: dragGizmoTo(posF); return;
+    case Drag::Probe: probeAt(posF); return;
+    case Drag::Pan: {
+        // The target's plane follows the cursor: world units per pixel at the target's depth.
+        const core::Camera &c = m_document->scene().camera;
+        const double perPixel = worldPerPixel(c, c.target, rectAt(posF).height, 1.0);
+        m_document->setCamera(panCamera(c, -delta.x() * perPixel, delta.y() * perPixel));
+        return;
+    }
+    case Drag::Orbit: {
+        // Half a turn per viewport width.
+        const double radiansPerPixel = M_PI / std::max(width(), 1);
+        m_document->setCamera(orbitCamera(m_document->scene().camera, -delta.x() * radiansPerPixel,
+                                          -delta.y() * radiansPerPixel));
+        return;
+    }
+    }
+}
+
+void Viewport::mouseReleaseEvent(QMouseEvent *event)
+{
+    const bool panButton = event->button() == Qt::MiddleButton || event->button() == Qt::LeftButton;
+    if (m_drag != Drag::None && panButton)
+        endDrag();
+}
+
+void Viewport::wheelEvent(QWheelEvent *event)
+{
+    // One notch (120) moves the eye 10 % closer; the inverse factor moves it back exactly.
+    const double notches = event->angleDelta().y() / 120.0;
+    if (notches != 0.0)
+        m_document->setCamera(zoomCamera(m_document->scene().camera, std::pow(0.9, notches)));
+    event->accept();
+}
+
+} // namespace ui

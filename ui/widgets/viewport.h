@@ -1,0 +1,150 @@
+#pragma once
+// The editor's 3D view: a thin QOpenGLWidget that forwards to GlRenderer (which owns every GL
+// object) and turns mouse input into edits on the Document: left drag orbits, middle drag (or
+// Shift + left drag) pans, the wheel zooms, a left press on a light gizmo drags that light,
+// Ctrl + left click (or any left click with the probe tool on) places the probe. It redraws
+// only when the document, the selection or a view setting changes, or the widget resizes;
+// there is no redraw loop.
+#include "ui/gl/glrenderer.h"
+#include "ui/widgets/probe.h"
+
+#include <QOpenGLWidget>
+#include <QPoint>
+
+#include <deque>
+#include <optional>
+
+namespace ui {
+
+class Document;
+
+class Viewport : public QOpenGLWidget
+{
+    Q_OBJECT
+public:
+    explicit Viewport(Document *document, QWidget *parent = nullptr);
+    ~Viewport() override;
+
+    /// The format every GL surface of the project asks for: OpenGL 3.3 core, 24-bit depth,
+    /// no multisampling in the interactive view (llvmpipe pays per sample).
+    static QSurfaceFormat requestedFormat();
+
+    /// Renders the document's scene offscreen at width×height with `samples`× MSAA through
+    /// GlRenderer::renderToImage (the export path): the current term view and layout (four-up,
+    /// A/B compare), never the overlays (gizmos, probe). Empty image and `error` on failure.
+    core::Image renderToImage(int width, int height, int samples, QString *error = nullptr);
+    /// True once initializeGL succeeded; glError() says why not otherwise.
+    bool glReady() const { return m_renderer.isInitialized(); }
+    bool glInitializeAttempted() const { return m_initAttempted; }
+    QString glError() const { return m_glError; }
+    QString glRendererName() const { return m_renderer.rendererName(); }
+    /// The renderer, read-only: its counters and last compile (for the status bar and tests).
+    const GlRenderer &renderer() const { return m_renderer; }
+    core::TermView termView() const { return m_options.termView; }
+    void setTermView(core::TermView view);
+
+    // ---- view modes (view state, not in the document or the file) ------------------------
+    ViewLayout viewLayout() const { return m_options.layout; }
+    void setViewLayout(ViewLayout layout);
+    /// The material the selected object wears on the right half of the A/B compare view
+    /// (default: the library's "chrome", a metal against the default scene's red plastic).
+    const core::Material &compareMaterial() const { return m_options.compareMaterial; }
+    void setCompareMaterial(const core::Material &material);
+
+    // ---- probe ---------------------------------------------------------------------------
+    /// With the tool on, a plain left click probes; off, Ctrl + left click does.
+    bool probeTool() const { return m_probeTool; }
+    void setProbeTool(bool on);
+    /// The current probe (valid = false when none). Re-evaluated after every document change
+    /// at the same surface point and normal (lights, material and eye as they are now).
+    const Probe &probe() const { return m_probe; }
+    /// Probes the surface under widget position `pos` (what a Ctrl + click does); false and
+    /// no probe when nothing is hit.
+    bool probeAt(const QPointF &pos);
+    void clearProbe();
+
+    // ---- gizmos --------------------------------------------------------------------------
+    /// Widget position of light `index`'s gizmo in the view rectangle containing `near`
+    /// (default: the first one); nullopt for ambient lights or when behind the eye.
+    std::optional<QPointF> gizmoPosition(int index, const QPointF &near = QPointF(0, 0)) const;
+    /// The light whose gizmo is within kPickRadius pixels of `pos` (nearest), −1 when none.
+    int gizmoAt(const QPointF &pos) const;
+    static constexpr double kPickRadius = 10.0;
+
+    // ---- statistics ----------------------------------------------------------------------
+    /// paintGL calls so far (a still scene adds none).
+    int paintCount() const { return m_paintCount; }
+    /// Mean frame time over the last kStatFrames frames (ms, glFinish included); 0 before any.
+    double meanFrameMs() const;
+    /// 1000 / meanFrameMs(): the rate the view could sustain redrawing continuously.
+    double framesPerSecond() const;
+    static constexpr int kStatFrames = 30;
+
+    QSize sizeHint() const override { return {800, 600}; }
+    QSize minimumSizeHint() const override { return {64, 48}; }
+
+signals:
+    /// After each paint: the time GlRenderer::render took, glFinish included (ms).
+    void frameRendered(double milliseconds);
+    /// initializeGL finished; ok false when no usable 3.3 context.
+    void glInitialized(bool ok);
+    /// The probe was placed, moved, re-evaluated or cleared.
+    void probeChanged();
+    void viewLayoutChanged(ViewLayout layout);
+    void probeToolChanged(bool on);
+
+protected:
+    void initializeGL() override;
+    void paintGL() override;
+    void resizeGL(int w, int h) override;
+    void mousePressEvent(QMouseEvent *event) override;
+    void mouseMoveEvent(QMouseEvent *event) override;
+    void mouseReleaseEvent(QMouseEvent *event) override;
+    void wheelEvent(QWheelEvent *event) override;
+
+private:
+    enum class Drag { None, Orbit, Pan, Gizmo, Probe };
+
+    void releaseGl();
+    void syncMeshes();
+    std::vector<ViewRect> rects() const;
+    /// The rectangle holding `pos` (the first one if none does).
+    ViewRect rectAt(const QPointF &pos) const;
+    void reevaluateProbe();
+    void dragGizmoTo(const QPointF &pos);
+    void endDrag();
+
+    Document *m_document;
+    GlRenderer m_renderer;
+    RenderOptions m_options;
+    bool m_initAttempted = false;
+    bool m_meshesDirty = true;
+    QString m_glError;
+    Drag m_drag = Drag::None;
+    QPoint m_lastPos;
+    QMetaObject::Connection m_contextConnection;
+    // Gizmo drag: the light, its rectangle, and anchor − grab point (no jump on the first move).
+    int m_dragLight = -1;
+    ViewRect m_dragRect;
+    glm::dvec3 m_grabOffset{0.0};
+    SceneSphere m_dragBounds;
+    // Probe: where it was placed (surface point and raw normal), and on which compare side.
+    bool m_probeTool = false;
+    Probe m_probe;
+    glm::dvec3 m_probeNormal{0.0};
+    bool m_probeOnCompareSide = false;
+    int m_paintCount = 0;
+    std::deque<double> m_frameTimes;
+};
+
+/// Orbits the camera's eye about its target: `yawRad` about `up`, `pitchRad` about the
+/// horizontal axis, keeping the angle between view direction and up within [1°, 179°] so
+/// that up never becomes parallel to the view (which CONTRACT §2 rejects).
+core::Camera orbitCamera(const core::Camera &camera, double yawRad, double pitchRad);
+/// Moves the eye along the view ray: distance · factor, at least 1e-3.
+core::Camera zoomCamera(const core::Camera &camera, double factor);
+/// Moves eye and target together by `right`·R + `up`·U in the view plane (R, U the camera's
+/// unit right and up vectors), in world units.
+core::Camera panCamera(const core::Camera &camera, double right, double up);
+
+} // namespace ui
