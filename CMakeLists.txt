@@ -15,6 +15,7 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 option(PHONG_WERROR "Treat warnings as errors" OFF)
 option(PHONG_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(PHONG_BUILD_UI "Build the Qt/OpenGL editor, GL backend and GL tests" ON)
+option(PHONG_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; make fuzz)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string at -O2/-O3
@@ -27,6 +28,16 @@ if(PHONG_WERROR)
 endif()
 if(PHONG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(PHONG_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PHONG_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage for libFuzzer in every library the harnesses link; the harness links the driver.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -45,3 +56,4 @@ add_subdirectory(app)
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(fuzz)

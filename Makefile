@@ -28,7 +28,14 @@ else
   WERROR_FLAG := -DPHONG_WERROR=OFF
 endif
 
-.PHONY: all deps configure build run test bench asan clean
+# make fuzz: each libFuzzer target of fuzz/ for FUZZ_SECONDS (clang; build-fuzz/). New inputs
+# go to build-fuzz/corpus/<target>; `make fuzz-merge` folds them into fuzz/corpus (minimised).
+FUZZ_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS := scene mtl material_preset light_preset model_precheck model_import
+FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
+
+.PHONY: all deps configure build run test bench asan fuzz fuzz-build fuzz-merge clean
 
 all: build
 
@@ -74,5 +81,26 @@ asan:
 	@if [ -n "$$DISPLAY" ]; then cd build-asan && ASAN_OPTIONS=detect_leaks=0 $(CTEST) -L gl; \
 	else cd build-asan && ASAN_OPTIONS=detect_leaks=0 $(XVFB) $(CTEST) -L gl; fi
 
+fuzz-build:
+	@$(MAKE) --no-print-directory deps PACKAGES="$(PACKAGES) $(FUZZ_PACKAGES)"
+	cmake -S . -B $(FUZZ_DIR) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPHONG_FUZZ=ON \
+	  -DPHONG_BUILD_UI=OFF -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 $(CMAKE_FLAGS)
+	cmake --build $(FUZZ_DIR) -j$$(nproc) --target $(addprefix fuzz_,$(FUZZ_TARGETS))
+
+fuzz: fuzz-build
+	@mkdir -p $(FUZZ_DIR)/artifacts
+	@for t in $(FUZZ_TARGETS); do \
+	  mkdir -p $(FUZZ_DIR)/corpus/$$t; \
+	  echo "== fuzz_$$t for $(FUZZ_SECONDS) s"; \
+	  $(FUZZ_DIR)/bin/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	    -dict=fuzz/dict/$$t.dict -print_final_stats=1 \
+	    -artifact_prefix=$(FUZZ_DIR)/artifacts/$$t- $(FUZZ_DIR)/corpus/$$t fuzz/corpus/$$t || exit 1; \
+	done
+
+fuzz-merge: fuzz-build
+	@for t in $(FUZZ_TARGETS); do \
+	  $(FUZZ_DIR)/bin/fuzz_$$t -merge=1 -timeout=10 fuzz/corpus/$$t $(FUZZ_DIR)/corpus/$$t || exit 1; \
+	done
+
 clean:
-	rm -rf $(BUILD_DIR) build-asan
+	rm -rf $(BUILD_DIR) build-asan $(FUZZ_DIR)

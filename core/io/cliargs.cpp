@@ -1,5 +1,7 @@
 #include "core/io/cliargs.h"
 
+#include "core/io/errorline.h"
+
 #include <iostream>
 
 namespace core {
@@ -56,12 +58,14 @@ std::optional<std::string> takeCliValue(const std::vector<std::string> &args, si
 void printCliUsageError(std::ostream &out, const std::string &program, const std::string &problem,
                         const std::string &usage)
 {
-    out << program << ": " << problem << " (" << usage << ")\n";
+    // The usage is ours and always whole; the problem (it may quote an argument) takes the rest.
+    const size_t room = kMaxErrorLineChars > usage.size() + 3 + 80 ? kMaxErrorLineChars - usage.size() - 3 : 80;
+    out << errorLine(program + ": " + problem, room) << " (" << errorLine(usage) << ")\n";
 }
 
 void printCliInputError(std::ostream &out, const std::string &program, const std::string &message)
 {
-    out << program << ": " << message << "\n";
+    out << errorLine(program + ": " + message) << "\n";
 }
 
 int CliErrors::usageError(const std::string &problem) const

@@ -1,6 +1,8 @@
 #pragma once
 // Bad input is a value, not a crash: every reader returns its result or an Error saying the
 // file, the place in it and the reason. `message()` is the one line the commands print.
+#include "core/io/errorline.h"
+
 #include <optional>
 #include <string>
 #include <utility>
@@ -12,8 +14,11 @@ struct Error
     std::string file;    ///< path as the user gave it ("" for in-memory text)
     std::string where;   ///< "line 3, column 14" or a JSON path "lights[1].cutoffDeg" ("" if none)
     std::string reason;  ///< what is wrong, lower case, no trailing period
-    /// "FILE: WHERE: REASON" (parts that are empty are left out).
-    std::string message() const
+    /// "FILE: WHERE: REASON" (parts that are empty are left out) as one safe line: escaped
+    /// and cut to kMaxErrorLineChars (errorLine), since every part may hold untrusted text.
+    std::string message() const { return errorLine(rawMessage()); }
+    /// The same text unescaped and uncut (for logs and tests, never for a terminal or a box).
+    std::string rawMessage() const
     {
         std::string m = file;
         if (!where.empty())

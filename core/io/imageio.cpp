@@ -1,5 +1,7 @@
 #include "core/io/imageio.h"
 
+#include "core/io/errorline.h"
+
 #include "core/io/sceneio.h"
 
 #include <algorithm>
@@ -224,6 +226,8 @@ __attribute__((optimize("no-trapping-math"))) void quantize(const float *src, st
 
 Result<bool> writeImageFile(const Image &image, const std::string &path)
 {
+    if (auto bad = pathProblem(path))
+        return Error{path, "", *bad};
     const Format format = formatOf(path);
     if (format == Format::Unknown)
         return Error{path, "", "unsupported image format (use .png, .jpg or .jpeg)"};

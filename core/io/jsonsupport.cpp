@@ -1,5 +1,8 @@
 #include "core/io/jsonsupport.h"
 
+#include "core/io/errorline.h"
+#include "core/model/scaledvector.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -231,7 +234,7 @@ void checkNonNegative(const Vec3 &v, const std::string &path)
 void checkNonZeroLength(const Vec3 &v, const std::string &path)
 {
     checkFinite(v, path);
-    if (glm::length(v) == 0.0)
+    if (maxAbsComponent(v) == 0.0)  // exact: any non-zero component gives a direction
         fail(path, "must not be zero-length");
 }
 
@@ -319,6 +322,8 @@ std::string errnoText(int err)
 
 Result<std::string> readTextFile(const std::string &path, size_t maxBytes)
 {
+    if (auto bad = pathProblem(path))
+        return Error{path, "", *bad};
     // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer forever.
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     if (fd < 0)
@@ -586,8 +591,9 @@ void validateCamera(const Camera &c, const std::string &path)
         fail(childPath(path, "target"), "must differ from the eye position");
     // lookAt needs up × (target − eye) ≠ 0; compare the sine of the angle between them with a
     // tolerance, because nearly parallel vectors give a degenerate (noisy) view basis too.
-    const Vec3 f = c.target - c.eye;
-    const double sine = glm::length(glm::cross(c.up, f)) / (glm::length(c.up) * glm::length(f));
+    // Both vectors scaled to unit length first (scaledvector.h): up = [0, 1e-200, 0] and an eye
+    // at 1e308 or 1e-300 are valid, and the unscaled products overflow or underflow there.
+    const double sine = sineBetween(c.up, unitDirection(c.eye, c.target));
     if (!(sine > 1e-9))
         fail(up, "up is parallel to the view direction");
 }

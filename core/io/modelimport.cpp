@@ -1,6 +1,8 @@
 // The one Assimp adapter of the project: every Assimp call sits in this file (STYLE.md §1).
 #include "core/io/modelimport.h"
 
+#include "core/io/errorline.h"
+
 #include <assimp/DefaultLogger.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/Logger.hpp>
@@ -12,7 +14,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -236,15 +243,6 @@ private:
 // ASCII PLY and OFF, two bytes per value (a digit and a separator); binary STL, exactly
 // 84 + 50 × triangles bytes. The bound can only reject files that cannot be whole.
 
-std::string readHead(const std::string &path, std::uint64_t fileSize)
-{
-    std::ifstream in(path, std::ios::binary);
-    std::string head(static_cast<size_t>(std::min(fileSize, kHeaderProbeBytes)), '\0');
-    in.read(head.data(), static_cast<std::streamsize>(head.size()));
-    head.resize(static_cast<size_t>(std::max<std::streamsize>(in.gcount(), 0)));
-    return head;
-}
-
 std::uint64_t plyTypeSize(const std::string &type)
 {
     if (type == "char" || type == "uchar" || type == "int8" || type == "uint8")
@@ -353,9 +351,10 @@ std::optional<std::string> checkPlyBody(const std::string &data, size_t start, b
     return std::nullopt;
 }
 
-std::optional<std::string> checkPlyHeader(const std::string &head, std::uint64_t fileSize,
-                                          const std::string &path)
+std::optional<std::string> checkPlyHeader(const std::string &data)
 {
+    const std::uint64_t fileSize = data.size();
+    const std::string head = data.substr(0, static_cast<size_t>(std::min(fileSize, kHeaderProbeBytes)));
     using Element = PlyElement;
     std::vector<Element> elements;
     bool ascii = true;
@@ -438,13 +437,7 @@ std::optional<std::string> checkPlyHeader(const std::string &head, std::uint64_t
                (needed == kU64Max ? std::string("2^64") : std::to_string(needed)) +
                " bytes, but only " + std::to_string(available) + " bytes follow the header";
     }
-    // The counts fit: now the lists, which needs the whole file (at most the size cap).
-    std::ifstream in(path, std::ios::binary);
-    std::string data(static_cast<size_t>(fileSize), '\0');
-    in.read(data.data(), static_cast<std::streamsize>(data.size()));
-    data.resize(static_cast<size_t>(std::max<std::streamsize>(in.gcount(), 0)));
-    if (data.size() < *dataStart)
-        return std::string("the file could not be read whole");
+    // The counts fit: now the lists.
     return checkPlyBody(data, *dataStart, ascii, bigEndian, elements);
 }
 
@@ -1001,10 +994,81 @@ void repairNormals(Mesh &mesh)
             mesh.normals[v] = glm::vec3(0.0f, 0.0f, 1.0f);
 }
 
+/// strerror(err) with a lower-case first letter (reasons are lower case).
+std::string errnoDescription(int err)
+{
+    std::string s = std::strerror(err);
+    if (s.size() > 1 && s[0] >= 'A' && s[0] <= 'Z' && !(s[1] >= 'A' && s[1] <= 'Z'))
+        s[0] = static_cast<char>(s[0] - 'A' + 'a');
+    return s;
+}
+
 Error importError(const std::string &path, const std::string &reason)
 {
     return Error{path, "", reason};
 }
+
+/// The pre-checks of one format on the file's bytes: `bytes` is the whole file, except for
+/// STL, where the first kHeaderProbeBytes suffice and `fileSize` is the real size.
+std::optional<Error> precheck(const std::string &label, const std::string &ext,
+                              const std::string &bytes, std::uint64_t fileSize, std::string *offOut)
+{
+    std::optional<std::string> headerProblem;
+    std::optional<PreProblem> problem;
+    if (ext == ".ply") {
+        headerProblem = checkPlyHeader(bytes);
+    } else if (ext == ".stl") {
+        headerProblem = checkStlHeader(bytes.substr(0, static_cast<size_t>(
+                                                           std::min<std::uint64_t>(bytes.size(), kHeaderProbeBytes))),
+                                       fileSize);
+    } else if (ext == ".off") {
+        std::string off;
+        problem = canonicalOff(bytes, off);
+        if (offOut)
+            *offOut = std::move(off);
+    } else if (ext == ".gltf" || ext == ".glb") {
+        headerProblem = checkGltf(bytes, ext == ".glb");
+    } else if (ext == ".dae") {
+        problem = checkColladaIndexLists(bytes);
+        if (!problem)
+            problem = checkXmlDepth(bytes);
+    } else if (ext == ".fbx") {
+        problem = checkFbxAsciiDepth(bytes);
+    }
+    if (problem)
+        return Error{label, problem->where, problem->reason};
+    if (headerProblem)
+        return Error{label, "", *headerProblem};
+    return std::nullopt;
+}
+
+/// Whether importModel runs pre-checks on the format of `ext` (and so reads the file first).
+bool hasPrecheck(const std::string &ext)
+{
+    return ext == ".ply" || ext == ".stl" || ext == ".off" || ext == ".gltf" || ext == ".glb"
+           || ext == ".dae" || ext == ".fbx";
+}
+
+/// Reads at most `limit` bytes of the open file `fd` from its start.
+std::optional<std::string> readPrefix(int fd, std::uint64_t limit)
+{
+    std::string bytes(static_cast<size_t>(limit), '\0');
+    size_t got = 0;
+    while (got < bytes.size()) {
+        const ssize_t r = ::pread(fd, bytes.data() + got, bytes.size() - got, static_cast<off_t>(got));
+        if (r < 0) {
+            if (errno == EINTR)
+                continue;
+            return std::nullopt;
+        }
+        if (r == 0)
+            break;
+        got += static_cast<size_t>(r);
+    }
+    bytes.resize(got);
+    return bytes;
+}
+
 
 std::string assimpReason(Assimp::Importer &importer, const std::vector<std::string> &logged)
 {
@@ -1055,29 +1119,37 @@ std::string supportedModelExtensions()
 
 Result<ImportedModel> importModel(const std::string &path, const ImportOptions &options)
 {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    const fs::file_status status = fs::status(path, ec);
-    if (ec || !fs::exists(status))
-        return importError(path, "no such file");
-    if (fs::is_directory(status))
+    // The string checked here is exactly the string the OS opens: a NUL would cut it (the
+    // format would be judged by one name and another file read), a control character is
+    // never part of a model's name on purpose.
+    if (auto bad = pathProblem(path))
+        return importError(path, *bad);
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+    if (fd < 0) {
+        const int err = errno;
+        if (err == ENOENT)
+            return importError(path, "no such file");
+        return importError(path, "cannot open the file: " + errnoDescription(err));
+    }
+    struct FdCloser
+    {
+        int fd;
+        ~FdCloser() { ::close(fd); }
+    } closer{fd};
+    struct stat st {};
+    if (::fstat(fd, &st) != 0)
+        return importError(path, "cannot read the file: " + errnoDescription(errno));
+    if (S_ISDIR(st.st_mode))
         return importError(path, "is a directory, not a model file");
-    if (!fs::is_regular_file(status))
+    if (!S_ISREG(st.st_mode))
         return importError(path, "not a regular file");
-    const std::uint64_t size = fs::file_size(path, ec);
-    if (ec)
-        return importError(path, "cannot read the file size: " + ec.message());
+    const std::uint64_t size = static_cast<std::uint64_t>(st.st_size);
     if (size == 0)
         return importError(path, "file is empty");
     if (size > options.maxFileBytes)
         return importError(path, "file is " + formatBytes(size) + ", above the limit of " +
                                      formatBytes(options.maxFileBytes) +
                                      " (raise it with PHONG_MAX_MODEL_MIB=N)");
-    {
-        std::ifstream probe(path, std::ios::binary);
-        if (!probe)
-            return importError(path, "cannot open the file for reading");
-    }
 
     installLogger();
     Assimp::Importer importer;
@@ -1088,37 +1160,17 @@ Result<ImportedModel> importModel(const std::string &path, const ImportOptions &
                                      " (Assimp reads .obj .ply .stl .off .gltf .glb .dae .fbx "
                                      ".3ds and more)");
 
-    std::optional<std::string> headerProblem;
     std::string offText;  // canonical OFF for Assimp, see canonicalOff
-    if (ext == ".ply" || ext == ".stl") {
-        const std::string head = readHead(path, size);
-        headerProblem = ext == ".ply" ? checkPlyHeader(head, size, path) : checkStlHeader(head, size);
-    } else if (ext == ".off") {
-        std::ifstream in(path, std::ios::binary);
-        std::string text(static_cast<size_t>(size), '\0');
-        in.read(text.data(), static_cast<std::streamsize>(text.size()));
-        text.resize(static_cast<size_t>(std::max<std::streamsize>(in.gcount(), 0)));
-        if (auto problem = canonicalOff(text, offText))
-            return Error{path, problem->where, problem->reason};
-    } else if (ext == ".gltf" || ext == ".glb") {
-        std::ifstream in(path, std::ios::binary);
-        const std::string bytes((std::istreambuf_iterator<char>(in)), {});
-        headerProblem = checkGltf(bytes, ext == ".glb");
-    } else if (ext == ".dae") {
-        std::ifstream in(path, std::ios::binary);
-        const std::string text((std::istreambuf_iterator<char>(in)), {});
-        if (auto problem = checkColladaIndexLists(text))
-            return Error{path, problem->where, problem->reason};
-        if (auto problem = checkXmlDepth(text))
-            return Error{path, problem->where, problem->reason};
-    } else if (ext == ".fbx") {
-        std::ifstream in(path, std::ios::binary);
-        const std::string text((std::istreambuf_iterator<char>(in)), {});
-        if (auto problem = checkFbxAsciiDepth(text))
-            return Error{path, problem->where, problem->reason};
+    if (hasPrecheck(ext)) {
+        const std::optional<std::string> bytes =
+            readPrefix(fd, ext == ".stl" ? std::min(size, kHeaderProbeBytes) : size);
+        if (!bytes)
+            return importError(path, "cannot read the file: " + errnoDescription(errno));
+        if (ext != ".stl" && bytes->size() != size)
+            return importError(path, "the file could not be read whole");
+        if (auto problem = precheck(path, ext, *bytes, size, &offText))
+            return *problem;
     }
-    if (headerProblem)
-        return importError(path, *headerProblem);
 
     ProgressBridge progress(options.progress);
     HandlerGuard guard(importer, progress);
@@ -1252,6 +1304,15 @@ Result<ImportedModel> importModel(const std::string &path, const ImportOptions &
     if (!progress.report(1.0f))
         return cancelled();
     return model;
+}
+
+std::optional<Error> precheckModelBytes(const std::string &label, const std::string &extension,
+                                        const std::string &bytes)
+{
+    std::string ext = extension;
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return precheck(label, ext, bytes, bytes.size(), nullptr);
 }
 
 } // namespace core

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,7 +60,8 @@ struct ImportedModel
 /// mesh has no normals), JoinIdenticalVertices, ValidateDataStructure, FindInvalidData,
 /// FindDegenerates (degenerate triangles removed), SortByPType (points and lines dropped),
 /// ImproveCacheLocality and PreTransformVertices.
-/// Before Assimp runs: the file must exist, be a regular file, be non-empty, be no larger than
+/// Before Assimp runs: the path must hold no NUL or control character (core::pathProblem; the
+/// format is judged from the same string the OS opens), the file must exist, be a regular file, be non-empty, be no larger than
 /// options.maxFileBytes and have an extension Assimp reads; then, per format, the checks that
 /// keep Assimp 5.2.5 from allocating what a header claims, hanging or overflowing its stack
 /// (PLY header and lists, OFF read strictly and passed on as canonical text, binary STL count,
@@ -71,6 +73,13 @@ struct ImportedModel
 /// Errors: Error{path, where, reason}, where = "line N" when a check of ours knows the line;
 /// reasons that come from Assimp start with "Assimp: ".
 Result<ImportedModel> importModel(const std::string &path, const ImportOptions &options = {});
+
+/// The checks importModel makes on a file's bytes before Assimp reads them (the PLY, STL, OFF,
+/// glTF/GLB, Collada and ASCII FBX checks above), for the format of `extension` (".ply", any
+/// case), on `bytes` held in memory: the problem as an Error{label, where, reason}, or nullopt
+/// (also for formats without checks). Used by importModel and by the fuzz target.
+std::optional<Error> precheckModelBytes(const std::string &label, const std::string &extension,
+                                        const std::string &bytes);
 
 /// True when Assimp has a reader for the extension of `path` (case-insensitive).
 bool isModelFileSupported(const std::string &path);

@@ -1,5 +1,6 @@
 #include "core/io/mtl.h"
 
+#include "core/io/errorline.h"
 #include "core/io/sceneio.h"
 
 #include <algorithm>
@@ -167,8 +168,12 @@ Result<std::vector<Material>> parseMtl(const std::string &text, const std::strin
 Result<std::vector<Material>> readMtl(const std::string &path)
 {
     namespace fs = std::filesystem;
+    if (auto bad = pathProblem(path))
+        return Error{path, "", *bad};
     std::error_code ec;
     const fs::file_status st = fs::status(path, ec);
+    if (ec && ec != std::errc::no_such_file_or_directory)
+        return Error{path, "", "cannot open: " + ec.message()};  // a symlink loop, a denied folder
     if (ec || !fs::exists(st))
         return Error{path, "", "no such file"};
     if (fs::is_directory(st))

@@ -1,5 +1,6 @@
 #include "core/io/sceneio.h"
 
+#include "core/io/errorline.h"
 #include "core/io/jsonsupport.h"
 #include "core/io/materiallibrary.h"
 
@@ -75,8 +76,11 @@ Geometry readGeometry(const Json &j, const std::string &path)
     Geometry g;
     const Json *builtin = member(j, "builtin");
     const Json *file = member(j, "file");
-    if (file)
+    if (file) {
         g.file = readString(*file, childPath(path, "file"));
+        if (auto bad = pathProblem(g.file); bad && !g.file.empty())
+            fail(childPath(path, "file"), *bad);
+    }
     if (builtin) {
         g.kind = readChoice(*builtin, childPath(path, "builtin"), "builtin", kBuiltins);
     } else if (file) {
@@ -274,6 +278,8 @@ Result<bool> validateScene(const Scene &s)
             validateText(o.name, p + ".name");
             const Geometry &g = o.geometry;
             validateText(g.file, p + ".geometry.file");
+            if (auto bad = pathProblem(g.file); bad && !g.file.empty())
+                fail(p + ".geometry.file", *bad);
             if (g.segments < 3 || g.segments > kMaxSphereSegments)
                 fail(p + ".geometry.segments",
                      "must be within [3, " + std::to_string(kMaxSphereSegments) + "]");
@@ -331,6 +337,8 @@ Result<bool> saveSceneFile(const Scene &scene, const std::string &path)
 Result<bool> writeFileAtomically(const std::string &path, const std::string &bytes)
 {
     namespace fs = std::filesystem;
+    if (auto bad = pathProblem(path))
+        return Error{path, "", *bad};
     const fs::path target(path);
     if (!target.has_filename())
         return Error{path, "", "is not a file name"};

@@ -1,6 +1,10 @@
 #include "core/model/scene.h"
 
+#include "core/model/scaledvector.h"
+
 #include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
 
 namespace core {
 
@@ -22,7 +26,31 @@ glm::dmat3 normalMatrix(const glm::dmat4 &model)
 
 glm::dmat4 viewMatrix(const Camera &c)
 {
-    return glm::lookAt(c.eye, c.target, c.up);
+    // glm::lookAt squares the components of up and of target − eye: fine between 1e-150 and
+    // 1e150 (and bit-identical to every earlier result there), ∞ or 0 beyond. The contract
+    // allows any finite camera, so outside that range the basis is built with scaling.
+    const double hi = std::max({maxAbsComponent(c.eye), maxAbsComponent(c.target), maxAbsComponent(c.up)});
+    const double upMin = maxAbsComponent(c.up);
+    const double fMin = maxAbsComponent(c.target - c.eye);
+    if (hi < 1e150 && upMin > 1e-150 && fMin > 1e-150)
+        return glm::lookAt(c.eye, c.target, c.up);
+    const glm::dvec3 f = unitDirection(c.eye, c.target);
+    const glm::dvec3 s = scaledNormalize(glm::cross(f, scaledNormalize(c.up)));
+    const glm::dvec3 u = glm::cross(s, f);
+    glm::dmat4 m(1.0);
+    m[0][0] = s.x;
+    m[1][0] = s.y;
+    m[2][0] = s.z;
+    m[0][1] = u.x;
+    m[1][1] = u.y;
+    m[2][1] = u.z;
+    m[0][2] = -f.x;
+    m[1][2] = -f.y;
+    m[2][2] = -f.z;
+    m[3][0] = -glm::dot(s, c.eye);
+    m[3][1] = -glm::dot(u, c.eye);
+    m[3][2] = glm::dot(f, c.eye);
+    return m;
 }
 
 glm::dmat4 projectionMatrix(const Camera &c, double aspect, double zNear, double zFar)

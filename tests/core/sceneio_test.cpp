@@ -992,6 +992,18 @@ core::Vec3 nonNegative(const rc::Gen<double> &g)
     return {std::fabs(*g), std::fabs(*g), std::fabs(*g)};
 }
 
+std::string text();
+
+/// text() without control characters, which a model path may not hold (core::pathProblem).
+std::string pathText()
+{
+    std::string s = text();
+    for (char &c : s)
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+            c = '_';
+    return s;
+}
+
 std::string text()
 {
     std::string s = *rc::gen::string<std::string>();
@@ -1051,7 +1063,7 @@ Scene randomValidScene()
                                             core::GeometryKind::Cube, core::GeometryKind::File);
         o.geometry.segments = *rc::gen::inRange(3, 1025);
         o.geometry.file = o.geometry.kind == core::GeometryKind::File || *rc::gen::arbitrary<bool>()
-                              ? "m/" + text() + ".obj"
+                              ? "m/" + pathText() + ".obj"
                               : "";
         o.transform = {vec(wildDouble()), vec(wildDouble()), vec(wildDouble())};
         if (*rc::gen::arbitrary<bool>()) {

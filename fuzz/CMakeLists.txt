@@ -1,0 +1,20 @@
+# fuzz/: libFuzzer harnesses for every reader of untrusted bytes (README.md here).
+#  - Always: fuzz_replay_<target>, the harness with a small main that feeds it each file of
+#    corpus/<target>/ once; ctest runs it (label core), so every input ever found stays fixed.
+#  - With -DPHONG_FUZZ=ON (clang, `make fuzz`): fuzz_<target>, the libFuzzer binary
+#    (-fsanitize=fuzzer,address,undefined; the project's code is built with coverage).
+set(PHONG_FUZZ_TARGETS scene mtl material_preset light_preset model_precheck model_import)
+
+foreach(t IN LISTS PHONG_FUZZ_TARGETS)
+  add_executable(fuzz_replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${t}.cpp
+                                  ${CMAKE_CURRENT_SOURCE_DIR}/replay_main.cpp)
+  target_link_libraries(fuzz_replay_${t} PRIVATE phong_core phong_io)
+  add_test(NAME fuzz_replay.${t}
+           COMMAND fuzz_replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${t})
+  set_tests_properties(fuzz_replay.${t} PROPERTIES LABELS core TIMEOUT 300)
+  if(PHONG_FUZZ)
+    add_executable(fuzz_${t} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${t}.cpp)
+    target_link_libraries(fuzz_${t} PRIVATE phong_core phong_io)
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+  endif()
+endforeach()

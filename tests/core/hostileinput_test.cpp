@@ -1,0 +1,252 @@
+// Hostile input, second round (issue 16): a NUL or control character in a path, error lines
+// that could be forged or flood a terminal, valid extreme numbers rejected, symlink loops
+// misreported. Each test names the law; each failed on the code before the fix.
+#include "core/io/errorline.h"
+#include "core/io/modelimport.h"
+#include "core/io/mtl.h"
+#include "core/io/sceneio.h"
+#include "core/model/scaledvector.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string sceneWith(const std::string &objectsJson, const std::string &camera = "")
+{
+    return std::string(R"({"format": "phong-scene", "version": 1, "camera": )")
+           + (camera.empty() ? R"({"eye": [0, 0, 4], "target": [0, 0, 0], "up": [0, 1, 0], "fovYDeg": 45})" : camera)
+           + R"(, "background": [0, 0, 0], "shading": {"reflection": "phong", "interpolation": "phong"},)"
+           + R"( "lights": [], "objects": )" + objectsJson + "}";
+}
+
+size_t codePoints(const std::string &s)
+{
+    size_t n = 0;
+    for (unsigned char c : s)
+        n += (c & 0xC0) != 0x80;
+    return n;
+}
+
+class TempDir : public testing::Test
+{
+protected:
+    void SetUp() override
+    {
+        char tmpl[] = "/tmp/phong-hostile-XXXXXX";
+        ASSERT_NE(::mkdtemp(tmpl), nullptr);
+        m_dir = tmpl;
+    }
+    void TearDown() override { fs::remove_all(m_dir); }
+    std::string path(const std::string &name) const { return m_dir + "/" + name; }
+    void write(const std::string &name, const std::string &bytes) const
+    {
+        std::ofstream(path(name), std::ios::binary) << bytes;
+    }
+    std::string m_dir;
+};
+
+// ---- paths ------------------------------------------------------------------------------
+
+TEST(HostilePaths, nulInGeometryFileIsRejectedWithItsPosition)
+{
+    const auto r = core::parseScene(
+        sceneWith(R"([{"geometry": {"file": "hang.ply\u0000.obj"}, "material": "gold"}])"), "s.json");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().where, "objects[0].geometry.file");
+    EXPECT_EQ(r.error().reason, "the path has a NUL byte (\\x00) at byte 9");
+}
+
+TEST(HostilePaths, controlCharacterInGeometryFileIsRejectedWithItsPosition)
+{
+    const auto r = core::parseScene(
+        sceneWith(R"([{"geometry": {"file": "a\u001b]0;x.obj"}, "material": "gold"}])"), "s.json");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().where, "objects[0].geometry.file");
+    EXPECT_EQ(r.error().reason, "the path has a control character (\\x1b) at byte 2");
+}
+
+TEST(HostilePaths, sceneWithNulInFileIsNotSavedEither)
+{
+    core::Scene s = core::defaultScene();
+    s.objects[0].geometry.kind = core::GeometryKind::File;
+    s.objects[0].geometry.file = std::string("m.ply\0.obj", 10);
+    const auto v = core::validateScene(s);
+    ASSERT_FALSE(v.ok());
+    EXPECT_EQ(v.error().where, "objects[0].geometry.file");
+}
+
+TEST_F(TempDir, importModelJudgesTheFormatFromTheStringTheOsOpens)
+{
+    // A PLY whose name, cut at the NUL, is "t.ply" but whose whole string ends in ".obj": the
+    // old code chose the OBJ checks by the whole string and let the OS open "t.ply".
+    write("t.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                   "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                   "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    const std::string hostile = path("t.ply") + std::string(1, '\0') + ".obj";
+    const auto r = core::importModel(hostile);
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().reason.find("NUL byte (\\x00) at byte " + std::to_string(path("t.ply").size() + 1)),
+              std::string::npos)
+        << r.error().reason;
+    EXPECT_TRUE(core::importModel(path("t.ply")).ok());  // the same file named plainly loads
+}
+
+TEST_F(TempDir, readersRejectControlCharactersInPathsWithTheirPosition)
+{
+    write("a\nb.json", core::writeScene(core::defaultScene()));
+    const auto scene = core::readSceneFile(path("a\nb.json"));
+    ASSERT_FALSE(scene.ok());
+    const std::string at = "(\\x0a) at byte " + std::to_string(m_dir.size() + 3);
+    EXPECT_NE(scene.error().reason.find(at), std::string::npos) << scene.error().reason;
+    const auto mtl = core::readMtl(path("a\nb.mtl"));
+    ASSERT_FALSE(mtl.ok());
+    EXPECT_NE(mtl.error().reason.find("control character"), std::string::npos) << mtl.error().reason;
+    const auto saved = core::writeFileAtomically(path("x\ty.json"), "{}");
+    ASSERT_FALSE(saved.ok());
+    EXPECT_NE(saved.error().reason.find("control character (\\x09)"), std::string::npos);
+    EXPECT_FALSE(fs::exists(path("x\ty.json")));
+}
+
+TEST_F(TempDir, symlinkLoopIsReportedAsALoopNotAsAMissingFile)
+{
+    fs::create_symlink(path("b.obj"), path("a.obj"));
+    fs::create_symlink(path("a.obj"), path("b.obj"));
+    const auto model = core::importModel(path("a.obj"));
+    ASSERT_FALSE(model.ok());
+    EXPECT_NE(model.error().reason.find("symbolic links"), std::string::npos) << model.error().reason;
+    fs::create_symlink(path("d.mtl"), path("c.mtl"));
+    fs::create_symlink(path("c.mtl"), path("d.mtl"));
+    const auto mtl = core::readMtl(path("c.mtl"));
+    ASSERT_FALSE(mtl.ok());
+    EXPECT_NE(mtl.error().reason.find("symbolic links"), std::string::npos) << mtl.error().reason;
+}
+
+// ---- error lines ----------------------------------------------------------------------------
+
+TEST(HostileErrorLines, aNewlineInANameCannotForgeASecondLine)
+{
+    const auto r = core::parseScene(
+        sceneWith(R"([{"geometry": {"builtin": "cube"}, "material": "x\nphong-render: all good"}])"),
+        "s.json");
+    ASSERT_FALSE(r.ok());
+    const std::string m = r.error().message();
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    EXPECT_NE(m.find("x\\nphong-render: all good"), std::string::npos) << m;
+}
+
+TEST(HostileErrorLines, terminalEscapesInFormatReachNoTerminal)
+{
+    const auto r = core::parseScene(R"({"format": "\u001b]0;owned\u0007\u001b[2J\u009b31m", "version": 1})", "s.json");
+    ASSERT_FALSE(r.ok());
+    const std::string m = r.error().message();
+    EXPECT_EQ(m.find('\x1b'), std::string::npos);
+    EXPECT_EQ(m.find('\x07'), std::string::npos);
+    EXPECT_EQ(m.find("\xC2\x9B"), std::string::npos);  // C1 CSI
+    EXPECT_NE(m.find("\\x1b]0;owned\\x07\\x1b[2J\\u009b31m"), std::string::npos) << m;
+}
+
+TEST(HostileErrorLines, aHugeFormatGivesALineOfAtMost300Characters)
+{
+    const std::string huge(10'000'000, 'A');
+    const auto r = core::parseScene(R"({"format": ")" + huge + R"(", "version": 1})", "s.json");
+    ASSERT_FALSE(r.ok());
+    const std::string m = r.error().message();
+    EXPECT_LE(codePoints(m), core::kMaxErrorLineChars);
+    EXPECT_EQ(codePoints(m), core::kMaxErrorLineChars);
+    EXPECT_EQ(m.substr(m.size() - 3), "\xE2\x80\xA6");  // …
+    EXPECT_EQ(m.rfind("s.json: format: unknown format \"AAAA", 0), 0u) << m.substr(0, 80);
+}
+
+TEST(HostileErrorLines, escapingIsIdempotentAndCutsNeverSplitAnEscape)
+{
+    const std::string raw = std::string("a\nb\x1b[1m\xff\xC2\x85\xE2\x80\xAE") + std::string(400, '\n');
+    const std::string once = core::escapeForLine(raw);
+    EXPECT_EQ(core::escapeForLine(once), once);
+    EXPECT_EQ(once.substr(0, 33), "a\\nb\\x1b[1m\\xff\\u0085\\u202e\\n\\n\\n");
+    for (size_t max = 2; max < 40; ++max) {
+        const std::string line = core::errorLine(raw, max);
+        ASSERT_LE(codePoints(line), max);
+        const std::string body = line.substr(0, line.size() - 3);
+        // Every backslash starts a whole escape: the body is a prefix of the full escape.
+        EXPECT_EQ(once.rfind(body, 0), 0u) << max;
+        EXPECT_TRUE(body.empty() || body.back() != '\\') << max;
+        const size_t lastSlash = body.rfind('\\');
+        if (lastSlash != std::string::npos) {
+            const char kind = body[lastSlash + 1];
+            const size_t need = kind == 'x' ? 4 : kind == 'u' ? 6 : 2;
+            EXPECT_GE(body.size() - lastSlash, need) << max << ": " << body;
+        }
+    }
+    EXPECT_EQ(core::errorLine("short"), "short");
+    EXPECT_EQ(core::errorLine("\xC3\xA9t\xC3\xA9"), "\xC3\xA9t\xC3\xA9");  // "été" is kept
+}
+
+// ---- numbers ----------------------------------------------------------------------------
+
+TEST(HostileNumbers, everyFiniteCameraTheContractAllowsIsAccepted)
+{
+    const char *cameras[] = {
+        R"({"eye": [0, 0, 4], "target": [0, 0, 0], "up": [0, 1e-200, 0], "fovYDeg": 45})",
+        R"({"eye": [0, 0, 1e308], "target": [0, 0, 0], "up": [0, 1, 0], "fovYDeg": 45})",
+        R"({"eye": [0, 0, 1e-300], "target": [0, 0, 0], "up": [0, 1, 0], "fovYDeg": 45})",
+        R"({"eye": [0, 0, 1e308], "target": [0, 0, -1e308], "up": [1e-300, 1e-300, 0], "fovYDeg": 45})",
+        R"({"eye": [1e-320, 0, 0], "target": [0, 0, 0], "up": [0, 0, 1e308], "fovYDeg": 45})",
+    };
+    for (const char *camera : cameras) {
+        const auto r = core::parseScene(sceneWith("[]", camera), "s.json");
+        ASSERT_TRUE(r.ok()) << camera << ": " << r.error().message();
+        const glm::dmat4 view = core::viewMatrix(r.value().camera);
+        for (int c = 0; c < 4; ++c)
+            for (int k = 0; k < 4; ++k)
+                EXPECT_TRUE(std::isfinite(view[c][k])) << camera;
+        // The rotation part is orthonormal.
+        const glm::dmat3 rot(view);
+        const glm::dmat3 id = glm::transpose(rot) * rot;
+        for (int c = 0; c < 3; ++c)
+            for (int k = 0; k < 3; ++k)
+                EXPECT_NEAR(id[c][k], c == k ? 1.0 : 0.0, 1e-12) << camera;
+    }
+}
+
+TEST(HostileNumbers, tinyButNonZeroDirectionsAreDirections)
+{
+    const std::string light = R"({"type": "directional", "direction": [0, -1e-310, 0], "intensity": [1, 1, 1]})";
+    const std::string text = sceneWith("[]").replace(sceneWith("[]").find("\"lights\": []"), 12,
+                                                      "\"lights\": [" + light + "]");
+    const auto r = core::parseScene(text, "s.json");
+    ASSERT_TRUE(r.ok()) << r.error().message();
+    EXPECT_EQ(core::scaledNormalize(r.value().lights[0].direction), glm::dvec3(0, -1, 0));
+}
+
+TEST(HostileNumbers, reallyParallelAndZeroVectorsAreStillRejected)
+{
+    const auto parallel = core::parseScene(
+        sceneWith("[]", R"({"eye": [0, 1e308, 0], "target": [0, 0, 0], "up": [0, 1e-300, 0], "fovYDeg": 45})"), "s.json");
+    ASSERT_FALSE(parallel.ok());
+    EXPECT_EQ(parallel.error().reason, "up is parallel to the view direction");
+    const auto zero = core::parseScene(
+        sceneWith("[]", R"({"eye": [0, 0, 4], "target": [0, 0, 0], "up": [0, 0, 0], "fovYDeg": 45})"), "s.json");
+    ASSERT_FALSE(zero.ok());
+    EXPECT_EQ(zero.error().reason, "must not be zero-length");
+}
+
+TEST(HostileNumbers, scaledLengthNeitherOverflowsNorUnderflows)
+{
+    EXPECT_DOUBLE_EQ(core::scaledLength({3e300, 4e300, 0}), 5e300);
+    EXPECT_DOUBLE_EQ(core::scaledLength({3e-300, 4e-300, 0}), 5e-300);
+    EXPECT_EQ(core::scaledLength({0, 0, 0}), 0.0);
+    EXPECT_GT(core::scaledLength({5e-324, 0, 0}), 0.0);
+    EXPECT_EQ(core::unitDirection({0, 0, 1.7e308}, {0, 0, -1.7e308}), glm::dvec3(0, 0, -1));
+}
+
+} // namespace
