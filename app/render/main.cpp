@@ -6,6 +6,7 @@
 #include "app/glbackend/glbackend.h"
 #include "core/cpu/cpurenderer.h"
 #include "core/io/cliargs.h"
+#include "core/io/errorline.h"
 #include "core/io/imageio.h"
 #include "core/io/sceneio.h"
 #if __has_include("core/io/modelimport.h")
@@ -240,7 +241,7 @@ int run(int argc, char **argv)
     if (opt.backend == "gl") {
         std::string why;
         if (!glUsable(gl, why)) {
-            std::cerr << "phong-render: no OpenGL 3.3 context: " << why << "\n";
+            std::cerr << core::errorLine("phong-render: no OpenGL 3.3 context: " + why) << "\n";
             return core::kExitNoContext;
         }
         useGl = true;
@@ -257,7 +258,7 @@ int run(int argc, char **argv)
         std::string error;
         const int status = gl.render(&scene, sceneDir.c_str(), opt.width, opt.height, opt.samples, &image, &error);
         if (status == PhongGlNoContext) {
-            std::cerr << "phong-render: no OpenGL 3.3 context: " << error << "\n";
+            std::cerr << core::errorLine("phong-render: no OpenGL 3.3 context: " + error) << "\n";
             return core::kExitNoContext;
         }
         if (status != PhongGlOk)
@@ -298,7 +299,7 @@ int run(int argc, char **argv)
     if (!written)
         return kErrors.inputError(written.error().message());
     if (!backendNote.empty())
-        std::cerr << backendNote << "\n";
+        std::cerr << core::errorLine(backendNote) << "\n";
     return core::kExitOk;
 }
 
@@ -306,12 +307,14 @@ int run(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
+    // Ctrl-C or a kill during the write removes the temporary file (exit 130 / 143).
+    core::removeTemporaryFilesOnSignals("phong-render");
     try {
         return run(argc, argv);
     } catch (const std::bad_alloc &) {
         std::cerr << "phong-render: out of memory\n";
     } catch (const std::exception &e) {
-        std::cerr << "phong-render: " << e.what() << "\n";
+        std::cerr << core::errorLine(std::string("phong-render: ") + e.what()) << "\n";
     }
     return core::kExitBadInput;
 }

@@ -17,9 +17,9 @@ namespace core::jsonio {
 
 namespace {
 
-[[noreturn]] void fail(const std::string &where, std::string reason)
+[[noreturn]] void fail(const JsonPath &where, std::string reason)
 {
-    throw JsonReadError{where, std::move(reason)};
+    throw JsonReadError{where.str(), std::move(reason)};
 }
 
 /// Length of the valid UTF-8 sequence starting at text[i] (RFC 3629: no overlongs, no
@@ -64,9 +64,13 @@ std::optional<std::pair<size_t, std::string>> prescan(std::string_view text)
     const size_t n = text.size();
     int depth = 0;
     bool inString = false;
+    size_t stringStart = 0;
     size_t i = 0;
     while (i < n) {
         const auto c = static_cast<unsigned char>(text[i]);
+        if (inString && i - stringStart > kMaxStringTokenBytes)
+            return std::pair{stringStart, "a string longer than " + std::to_string(kMaxStringTokenBytes)
+                                              + " bytes (the limit for any string in the file)"};
         if (c < 0x80) {
             if (inString) {
                 if (c == '\\' && i + 1 < n && static_cast<unsigned char>(text[i + 1]) < 0x80) {
@@ -77,6 +81,7 @@ std::optional<std::pair<size_t, std::string>> prescan(std::string_view text)
                     inString = false;
             } else if (c == '"') {
                 inString = true;
+                stringStart = i;
             } else if (c == '[' || c == '{') {
                 if (++depth > kMaxJsonDepth)
                     return std::pair{i, "nesting is deeper than " + std::to_string(kMaxJsonDepth)
@@ -117,29 +122,53 @@ std::string cleanParseReason(const std::string &what)
 }
 
 /// A DOM-building SAX handler. Unlike nlohmann's own DOM parser it keeps the byte position of a
-/// number overflow (1e999) and rejects duplicate keys, naming their JSON path.
-class StrictDomBuilder final : public nlohmann::json_sax<Json>
+/// number overflow (1e999), rejects duplicate keys, stores only what the schema names (so that
+/// a 64 MiB array nobody reads costs no memory), holds arrays to the schema's limits and checks
+/// the header the moment its values arrive. Paths are built only for an error.
+class SchemaDomBuilder final : public nlohmann::json_sax<Json>
 {
 public:
-    explicit StrictDomBuilder(Json &root) : m_root(root) {}
+    SchemaDomBuilder(Json &root, const JsonSchema *schema, const HeaderRule *header)
+        : m_root(root), m_rootSchema(schema), m_header(header)
+    {
+    }
 
-    bool null() override { return add(Json(nullptr)); }
-    bool boolean(bool v) override { return add(Json(v)); }
-    bool number_integer(number_integer_t v) override { return add(Json(v)); }
-    bool number_unsigned(number_unsigned_t v) override { return add(Json(v)); }
-    bool number_float(number_float_t v, const string_t &) override { return add(Json(v)); }
-    bool string(string_t &v) override { return add(Json(std::move(v))); }
-    bool binary(binary_t &v) override { return add(Json::binary(std::move(v))); }
-    bool start_object(std::size_t) override { return open(Json::object()); }
-    bool start_array(std::size_t) override { return open(Json::array()); }
+    bool null() override { return scalar(Json(nullptr)); }
+    bool boolean(bool v) override { return scalar(Json(v)); }
+    bool number_integer(number_integer_t v) override { return scalar(Json(v)); }
+    bool number_unsigned(number_unsigned_t v) override { return scalar(Json(v)); }
+    bool number_float(number_float_t v, const string_t &) override { return scalar(Json(v)); }
+    bool string(string_t &v) override { return scalar(Json(std::move(v))); }
+    bool binary(binary_t &) override { return scalar(Json(nullptr)); }  // not in JSON text
+    bool start_object(std::size_t) override { return open(true); }
+    bool start_array(std::size_t) override { return open(false); }
     bool end_object() override { return close(); }
     bool end_array() override { return close(); }
 
     bool key(string_t &k) override
     {
+        if (m_skip > 0)
+            return true;
         Frame &top = m_stack.back();
+        top.skipChild = false;
+        top.childSchema = nullptr;
+        if (top.schema) {
+            const JsonSchema::Member *m = nullptr;
+            for (size_t i = 0; i < top.schema->memberCount; ++i)
+                if (top.schema->members[i].key == k)
+                    m = &top.schema->members[i];
+            if (!m) {
+                top.skipChild = true;  // unknown keys are ignored (CONTRACT §2)
+                return true;
+            }
+            top.childSchema = m->schema;
+        } else if (m_rootSchema) {
+            top.skipChild = true;  // a leaf object: its keys are never read
+            return true;
+        }
         if (top.value->contains(k)) {
-            m_duplicatePath = childPath(top.path, k);
+            m_readError = JsonReadError{containerPath(m_stack.size()) + (m_stack.size() > 1 ? "." : "") + k,
+                                        "duplicate key"};
             return false;
         }
         top.key = std::move(k);
@@ -156,7 +185,8 @@ public:
         return false;
     }
 
-    std::string m_duplicatePath;
+    /// A problem found while building (duplicate key, limit, header), with its path.
+    std::optional<JsonReadError> m_readError;
     size_t m_errorPosition = 0;
     std::string m_errorToken;
     int m_errorId = 0;
@@ -166,45 +196,178 @@ private:
     struct Frame
     {
         Json *value;
-        std::string path;
-        std::string key;
+        const JsonSchema *schema;   // nullptr: a leaf container (or no schema at all)
+        std::string key;            // object: the current key
+        size_t count = 0;           // array: elements seen
+        bool skipChild = false;     // object: the current key's value is dropped
+        const JsonSchema *childSchema = nullptr;
     };
 
-    /// Places `v` into the current container; returns where it now lives and its path.
-    std::pair<Json *, std::string> place(Json &&v)
+    /// The path of the container at depth `depth` (1 = the root container).
+    std::string containerPath(size_t depth) const
+    {
+        std::string out;
+        for (size_t i = 0; i + 1 < depth; ++i) {
+            const Frame &f = m_stack[i];
+            if (f.value->is_array()) {
+                out += '[' + std::to_string(f.count - 1) + ']';
+            } else {
+                if (!out.empty())
+                    out += '.';
+                out += f.key;
+            }
+        }
+        return out;
+    }
+
+    /// The path of the value just placed (decide() has counted it).
+    std::string valuePath() const
+    {
+        std::string out = containerPath(m_stack.size());
+        if (m_stack.empty())
+            return out;
+        const Frame &f = m_stack.back();
+        if (f.value->is_array())
+            return out + '[' + std::to_string(f.count - 1) + ']';
+        return out + (out.empty() ? "" : ".") + f.key;
+    }
+
+    enum class Place { Drop, Store, StoreEmpty };
+    /// Where the next value goes, and (for a container) its schema.
+    Place decide(const JsonSchema *&schema)
+    {
+        schema = nullptr;
+        if (m_stack.empty()) {
+            schema = m_rootSchema;
+            return Place::Store;
+        }
+        Frame &top = m_stack.back();
+        if (top.value->is_object()) {
+            if (top.skipChild)
+                return Place::Drop;
+            schema = top.childSchema;
+            return Place::Store;
+        }
+        const size_t index = top.count++;
+        if (top.schema) {
+            if (index >= top.schema->maxElements) {
+                m_readError = JsonReadError{containerPath(m_stack.size()),
+                                            "more than " + std::to_string(top.schema->maxElements) + " "
+                                                + top.schema->elementNoun + " (the limit)"};
+                return Place::Drop;
+            }
+            schema = top.schema->element;
+            return Place::Store;
+        }
+        if (!m_rootSchema)
+            return Place::Store;  // no schema: the whole document
+        return index < kLeafArrayKeep ? Place::StoreEmpty : Place::Drop;
+    }
+
+    Json *put(Json &&v)
     {
         if (m_stack.empty()) {
             m_root = std::move(v);
-            return {&m_root, std::string()};
+            return &m_root;
         }
         Frame &top = m_stack.back();
         if (top.value->is_array()) {
             top.value->push_back(std::move(v));
-            return {&top.value->back(), indexPath(top.path, top.value->size() - 1)};
+            return &top.value->back();
         }
         Json &slot = (*top.value)[top.key];
         slot = std::move(v);
-        return {&slot, childPath(top.path, top.key)};
+        return &slot;
     }
-    bool add(Json &&v)
+
+    bool scalar(Json &&v)
     {
-        place(std::move(v));
+        if (m_skip > 0)
+            return true;
+        const JsonSchema *schema = nullptr;
+        const Place place = decide(schema);
+        if (m_readError)
+            return false;
+        if (place == Place::Drop)
+            return true;
+        const bool headerKey = m_header && m_stack.size() == 1 && m_stack[0].value->is_object()
+                               && (m_stack[0].key == "format" || m_stack[0].key == "version");
+        if (!headerKey && v.is_string() && v.get_ref<const std::string &>().size() > kMaxStringBytes) {
+            m_readError = JsonReadError{valuePath(), "is longer than " + std::to_string(kMaxStringBytes)
+                                                         + " bytes (the limit for a string)"};
+            return false;
+        }
+        Json *stored = put(std::move(v));
+        if (headerKey)
+            return checkHeaderValue(m_stack[0].key == "format", *stored);
         return true;
     }
-    bool open(Json &&container)
+
+    bool open(bool object)
     {
-        auto [where, path] = place(std::move(container));
-        m_stack.push_back(Frame{where, std::move(path), std::string()});
+        if (m_skip > 0) {
+            ++m_skip;
+            return true;
+        }
+        const JsonSchema *schema = nullptr;
+        const Place place = decide(schema);
+        if (m_readError)
+            return false;
+        if (place == Place::Drop) {
+            m_skip = 1;
+            return true;
+        }
+        Json *where = put(object ? Json::object() : Json::array());
+        if (place == Place::StoreEmpty) {
+            m_skip = 1;  // an element of a leaf array: its type is kept, its content never read
+            return true;
+        }
+        // A container of the kind its schema expects is read by the schema; any other (an
+        // object where an array belongs, a container at a leaf) is a leaf.
+        if (schema && !(object ? schema->members != nullptr : schema->maxElements > 0))
+            schema = nullptr;
+        if (!schema && m_rootSchema && object) {
+            m_skip = 1;  // a leaf object is stored empty: "must be …" is all a reader says of it
+            return true;
+        }
+        m_stack.push_back(Frame{where, schema, std::string(), 0, false, nullptr});
         return true;
     }
+
     bool close()
     {
+        if (m_skip > 0) {
+            --m_skip;
+            return true;
+        }
         m_stack.pop_back();
         return true;
     }
 
+    /// "format" and "version" are checked the moment both are known (a wrong format at once).
+    bool checkHeaderValue(bool isFormat, const Json &value)
+    {
+        (isFormat ? m_format : m_version) = &value;
+        try {
+            if (m_format) {
+                checkFormatValue(*m_format, m_header->format);
+                if (m_version)
+                    checkVersionValue(*m_version, m_header->maxVersion);
+            }
+        } catch (const JsonReadError &e) {
+            m_readError = e;
+            return false;
+        }
+        return true;
+    }
+
     Json &m_root;
+    const JsonSchema *m_rootSchema;
+    const HeaderRule *m_header;
+    const Json *m_format = nullptr;
+    const Json *m_version = nullptr;
     std::vector<Frame> m_stack;
+    int m_skip = 0;  // depth inside a dropped container
 };
 
 bool allFinite(const Vec3 &v)
@@ -212,33 +375,33 @@ bool allFinite(const Vec3 &v)
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-void checkFinite(double x, const std::string &path)
+void checkFinite(double x, const JsonPath &path)
 {
     if (!std::isfinite(x))
         fail(path, "must be finite");
 }
 
-void checkFinite(const Vec3 &v, const std::string &path)
+void checkFinite(const Vec3 &v, const JsonPath &path)
 {
     if (!allFinite(v))
         fail(path, "must be finite");
 }
 
-void checkNonNegative(const Vec3 &v, const std::string &path)
+void checkNonNegative(const Vec3 &v, const JsonPath &path)
 {
     checkFinite(v, path);
     if (v.x < 0.0 || v.y < 0.0 || v.z < 0.0)
         fail(path, "must not be negative");
 }
 
-void checkNonZeroLength(const Vec3 &v, const std::string &path)
+void checkNonZeroLength(const Vec3 &v, const JsonPath &path)
 {
     checkFinite(v, path);
     if (maxAbsComponent(v) == 0.0)  // exact: any non-zero component gives a direction
         fail(path, "must not be zero-length");
 }
 
-LightType parseLightType(const std::string &s, const std::string &path)
+LightType parseLightType(const std::string &s, const JsonPath &path)
 {
     if (s == "ambient")
         return LightType::Ambient;
@@ -265,7 +428,7 @@ bool isValidUtf8(std::string_view text)
     return true;
 }
 
-void validateText(const std::string &s, const std::string &path)
+void validateText(const std::string &s, const JsonPath &path)
 {
     if (!isValidUtf8(s))
         fail(path, "must be valid UTF-8");
@@ -287,18 +450,19 @@ std::string lineColumn(std::string_view text, size_t offset)
     return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
-Result<Json> parseJsonText(const std::string &text, const std::string &fileLabel)
+Result<Json> parseJsonText(const std::string &text, const std::string &fileLabel,
+                           const JsonSchema *schema, const HeaderRule *header)
 {
     if (auto bad = prescan(text))
         return Error{fileLabel, lineColumn(text, bad->first), bad->second};
 
     Json root;
-    StrictDomBuilder builder(root);
+    SchemaDomBuilder builder(root, schema, header);
     const bool ok = Json::sax_parse(text, &builder, Json::input_format_t::json, /*strict=*/true);
     if (ok)
         return root;
-    if (!builder.m_duplicatePath.empty())
-        return Error{fileLabel, builder.m_duplicatePath, "duplicate key"};
+    if (builder.m_readError)
+        return Error{fileLabel, builder.m_readError->where, builder.m_readError->reason};
     // nlohmann's position is the count of characters read, i.e. the 1-based offset of the last
     // one; a number overflow is reported at the start of the number.
     size_t offset = builder.m_errorPosition == 0 ? 0 : builder.m_errorPosition - 1;
@@ -347,6 +511,9 @@ Result<std::string> readTextFile(const std::string &path, size_t maxBytes)
                                    + " bytes; the limit is " + limit + ")"};
 
     std::string text;
+    // Capacity for the end-of-file probe below too: growing the string at the end would copy
+    // it, and for a 64 MiB file hold both copies at once (a peak of 2× the file).
+    text.reserve(static_cast<size_t>(st.st_size) + 4096);
     text.resize(static_cast<size_t>(st.st_size));
     size_t got = 0;
     for (;;) {
@@ -375,17 +542,28 @@ Result<std::string> readTextFile(const std::string &path, size_t maxBytes)
     return text;
 }
 
-std::string childPath(const std::string &path, std::string_view key)
+std::string JsonPath::str() const
 {
-    return path.empty() ? std::string(key) : path + "." + std::string(key);
+    // Collect the links root-first, then join: "a", ".b", "[3]".
+    const JsonPath *links[kMaxJsonDepth * 2 + 8];
+    size_t n = 0;
+    for (const JsonPath *p = this; p && n < std::size(links); p = p->m_parent)
+        links[n++] = p;
+    std::string out;
+    while (n > 0) {
+        const JsonPath &l = *links[--n];
+        if (l.m_kind == Kind::Key && !l.m_key.empty()) {
+            if (!out.empty())
+                out += '.';
+            out += l.m_key;
+        } else if (l.m_kind == Kind::Index) {
+            out += '[' + std::to_string(l.m_index) + ']';
+        }
+    }
+    return out;
 }
 
-std::string indexPath(const std::string &path, size_t index)
-{
-    return path + "[" + std::to_string(index) + "]";
-}
-
-void expectObject(const Json &j, const std::string &path)
+void expectObject(const Json &j, const JsonPath &path)
 {
     if (!j.is_object())
         fail(path, "must be an object");
@@ -397,15 +575,15 @@ const Json *member(const Json &obj, std::string_view key)
     return it == obj.end() ? nullptr : &*it;
 }
 
-const Json &required(const Json &obj, std::string_view key, const std::string &path)
+const Json &required(const Json &obj, std::string_view key, const JsonPath &path)
 {
     const Json *m = member(obj, key);
     if (!m)
-        fail(childPath(path, key), "is required");
+        fail(path.key(key), "is required");
     return *m;
 }
 
-double readNumber(const Json &j, const std::string &path)
+double readNumber(const Json &j, const JsonPath &path)
 {
     if (!j.is_number())
         fail(path, "must be a number");
@@ -414,7 +592,7 @@ double readNumber(const Json &j, const std::string &path)
     return x;
 }
 
-long long readInteger(const Json &j, const std::string &path, long long lo, long long hi)
+long long readInteger(const Json &j, const JsonPath &path, long long lo, long long hi)
 {
     const std::string range = "must be within [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
     if (j.is_number_unsigned()) {
@@ -441,21 +619,21 @@ long long readInteger(const Json &j, const std::string &path, long long lo, long
     return v;
 }
 
-bool readBool(const Json &j, const std::string &path)
+bool readBool(const Json &j, const JsonPath &path)
 {
     if (!j.is_boolean())
         fail(path, "must be true or false");
     return j.get<bool>();
 }
 
-std::string readString(const Json &j, const std::string &path)
+std::string readString(const Json &j, const JsonPath &path)
 {
     if (!j.is_string())
         fail(path, "must be a string");
     return j.get<std::string>();
 }
 
-Vec3 readVec3(const Json &j, const std::string &path)
+Vec3 readVec3(const Json &j, const JsonPath &path)
 {
     if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number()
         || !j[2].is_number())
@@ -465,12 +643,15 @@ Vec3 readVec3(const Json &j, const std::string &path)
     return v;
 }
 
-void checkHeader(const Json &root, std::string_view format, int maxVersion)
+void checkFormatValue(const Json &value, std::string_view format)
 {
-    const std::string f = readString(required(root, "format", ""), "format");
+    const std::string f = readString(value, "format");
     if (f != format)
         fail("format", "unknown format \"" + f + "\" (expected \"" + std::string(format) + "\")");
-    const Json &vj = required(root, "version", "");
+}
+
+void checkVersionValue(const Json &vj, int maxVersion)
+{
     if (!vj.is_number())
         fail("version", "must be an integer");
     if (vj.is_number_float() && vj.get<double>() != std::floor(vj.get<double>()))
@@ -486,46 +667,52 @@ void checkHeader(const Json &root, std::string_view format, int maxVersion)
     }
 }
 
-Material readMaterial(const Json &j, const std::string &path)
+void checkHeader(const Json &root, std::string_view format, int maxVersion)
+{
+    checkFormatValue(required(root, "format", ""), format);
+    checkVersionValue(required(root, "version", ""), maxVersion);
+}
+
+Material readMaterial(const Json &j, const JsonPath &path)
 {
     expectObject(j, path);
     Material m;
     if (const Json *name = member(j, "name"))
-        m.name = readString(*name, childPath(path, "name"));
-    m.ka = readVec3(required(j, "ka", path), childPath(path, "ka"));
-    m.kd = readVec3(required(j, "kd", path), childPath(path, "kd"));
-    m.ks = readVec3(required(j, "ks", path), childPath(path, "ks"));
-    m.shininess = readNumber(required(j, "shininess", path), childPath(path, "shininess"));
+        m.name = readString(*name, path.key("name"));
+    m.ka = readVec3(required(j, "ka", path), path.key("ka"));
+    m.kd = readVec3(required(j, "kd", path), path.key("kd"));
+    m.ks = readVec3(required(j, "ks", path), path.key("ks"));
+    m.shininess = readNumber(required(j, "shininess", path), path.key("shininess"));
     validateMaterial(m, path);
     return m;
 }
 
-Light readLight(const Json &j, const std::string &path)
+Light readLight(const Json &j, const JsonPath &path)
 {
     expectObject(j, path);
     Light l;
-    const std::string typePath = childPath(path, "type");
+    const JsonPath typePath = path.key("type");
     l.type = parseLightType(readString(required(j, "type", path), typePath), typePath);
     const bool positioned = l.type == LightType::Point || l.type == LightType::Spot;
     const bool aimed = l.type == LightType::Directional || l.type == LightType::Spot;
 
     if (const Json *v = member(j, "name"))
-        l.name = readString(*v, childPath(path, "name"));
+        l.name = readString(*v, path.key("name"));
     if (const Json *v = member(j, "enabled"))
-        l.enabled = readBool(*v, childPath(path, "enabled"));
-    l.intensity = readVec3(required(j, "intensity", path), childPath(path, "intensity"));
+        l.enabled = readBool(*v, path.key("enabled"));
+    l.intensity = readVec3(required(j, "intensity", path), path.key("intensity"));
 
     // Fields the type uses are required (or defaulted per the contract); fields it does not use
     // are still read when present, so an editor that switched a light's type loses nothing.
     auto vec = [&](const char *key, bool need, Vec3 &out) {
         const Json *v = need ? &required(j, key, path) : member(j, key);
         if (v)
-            out = readVec3(*v, childPath(path, key));
+            out = readVec3(*v, path.key(key));
     };
     auto num = [&](const char *key, bool need, double &out) {
         const Json *v = need ? &required(j, key, path) : member(j, key);
         if (v)
-            out = readNumber(*v, childPath(path, key));
+            out = readNumber(*v, path.key(key));
     };
     vec("position", positioned, l.position);
     vec("direction", aimed, l.direction);
@@ -536,59 +723,59 @@ Light readLight(const Json &j, const std::string &path)
     return l;
 }
 
-std::vector<Light> readLights(const Json &j, const std::string &path)
+std::vector<Light> readLights(const Json &j, const JsonPath &path)
 {
     if (!j.is_array())
         fail(path, "must be an array");
     std::vector<Light> lights;
     lights.reserve(j.size());
     for (size_t i = 0; i < j.size(); ++i)
-        lights.push_back(readLight(j[i], indexPath(path, i)));
+        lights.push_back(readLight(j[i], path.index(i)));
     return lights;
 }
 
-void validateMaterial(const Material &m, const std::string &path)
+void validateMaterial(const Material &m, const JsonPath &path)
 {
-    validateText(m.name, childPath(path, "name"));
-    checkNonNegative(m.ka, childPath(path, "ka"));
-    checkNonNegative(m.kd, childPath(path, "kd"));
-    checkNonNegative(m.ks, childPath(path, "ks"));
-    checkFinite(m.shininess, childPath(path, "shininess"));
+    validateText(m.name, path.key("name"));
+    checkNonNegative(m.ka, path.key("ka"));
+    checkNonNegative(m.kd, path.key("kd"));
+    checkNonNegative(m.ks, path.key("ks"));
+    checkFinite(m.shininess, path.key("shininess"));
     if (m.shininess < 0.0)
-        fail(childPath(path, "shininess"), "must not be negative");
+        fail(path.key("shininess"), "must not be negative");
 }
 
-void validateLight(const Light &l, const std::string &path)
+void validateLight(const Light &l, const JsonPath &path)
 {
-    validateText(l.name, childPath(path, "name"));
-    checkNonNegative(l.intensity, childPath(path, "intensity"));
-    checkFinite(l.position, childPath(path, "position"));
-    checkNonZeroLength(l.direction, childPath(path, "direction"));
-    const std::string att = childPath(path, "attenuation");
+    validateText(l.name, path.key("name"));
+    checkNonNegative(l.intensity, path.key("intensity"));
+    checkFinite(l.position, path.key("position"));
+    checkNonZeroLength(l.direction, path.key("direction"));
+    const JsonPath att = path.key("attenuation");
     checkNonNegative(l.attenuation, att);
     if (l.attenuation == Vec3(0.0))
         fail(att, "must not be all zero");
-    const std::string cutoff = childPath(path, "cutoffDeg");
+    const JsonPath cutoff = path.key("cutoffDeg");
     checkFinite(l.cutoffDeg, cutoff);
     if (l.cutoffDeg < 0.0 || l.cutoffDeg > 180.0)
         fail(cutoff, "must be within [0, 180]");
-    checkFinite(l.exponent, childPath(path, "exponent"));
+    checkFinite(l.exponent, path.key("exponent"));
     if (l.exponent < 0.0)
-        fail(childPath(path, "exponent"), "must not be negative");
+        fail(path.key("exponent"), "must not be negative");
 }
 
-void validateCamera(const Camera &c, const std::string &path)
+void validateCamera(const Camera &c, const JsonPath &path)
 {
-    checkFinite(c.eye, childPath(path, "eye"));
-    checkFinite(c.target, childPath(path, "target"));
-    const std::string up = childPath(path, "up");
+    checkFinite(c.eye, path.key("eye"));
+    checkFinite(c.target, path.key("target"));
+    const JsonPath up = path.key("up");
     checkNonZeroLength(c.up, up);
-    const std::string fov = childPath(path, "fovYDeg");
+    const JsonPath fov = path.key("fovYDeg");
     checkFinite(c.fovYDeg, fov);
     if (!(c.fovYDeg > 0.0 && c.fovYDeg < 180.0))
         fail(fov, "must be within (0, 180)");
     if (c.eye == c.target)
-        fail(childPath(path, "target"), "must differ from the eye position");
+        fail(path.key("target"), "must differ from the eye position");
     // lookAt needs up × (target − eye) ≠ 0; compare the sine of the angle between them with a
     // tolerance, because nearly parallel vectors give a degenerate (noisy) view basis too.
     // Both vectors scaled to unit length first (scaledvector.h): up = [0, 1e-200, 0] and an eye
@@ -598,7 +785,7 @@ void validateCamera(const Camera &c, const std::string &path)
         fail(up, "up is parallel to the view direction");
 }
 
-void validateFinite(const Vec3 &v, const std::string &path)
+void validateFinite(const Vec3 &v, const JsonPath &path)
 {
     checkFinite(v, path);
 }
@@ -719,5 +906,46 @@ std::string dumpDocument(const OrderedJson &doc)
     out += "\n";
     return out;
 }
+
+namespace {
+
+using M = JsonSchema::Member;
+// Every key a reader of this folder reads; keep in step with readCamera, readLight, readObject …
+const M kCameraMembers[] = {{"eye", nullptr}, {"target", nullptr}, {"up", nullptr}, {"fovYDeg", nullptr}};
+const JsonSchema kCamera{kCameraMembers, std::size(kCameraMembers)};
+const M kShadingMembers[] = {{"reflection", nullptr}, {"interpolation", nullptr}};
+const JsonSchema kShading{kShadingMembers, std::size(kShadingMembers)};
+const M kOutputMembers[] = {{"encoding", nullptr}};
+const JsonSchema kOutput{kOutputMembers, std::size(kOutputMembers)};
+const M kLightMembers[] = {{"type", nullptr},      {"name", nullptr},        {"enabled", nullptr},
+                           {"intensity", nullptr}, {"position", nullptr},    {"direction", nullptr},
+                           {"attenuation", nullptr}, {"cutoffDeg", nullptr}, {"exponent", nullptr}};
+const JsonSchema kLight{kLightMembers, std::size(kLightMembers)};
+const JsonSchema kLights{nullptr, 0, &kLight, kMaxLights, "lights"};
+const M kMaterialMembers[] = {{"name", nullptr}, {"ka", nullptr}, {"kd", nullptr}, {"ks", nullptr},
+                              {"shininess", nullptr}};
+const JsonSchema kMaterial{kMaterialMembers, std::size(kMaterialMembers)};
+const M kGeometryMembers[] = {{"builtin", nullptr}, {"file", nullptr}, {"segments", nullptr}};
+const JsonSchema kGeometry{kGeometryMembers, std::size(kGeometryMembers)};
+const M kTransformMembers[] = {{"translate", nullptr}, {"rotateDeg", nullptr}, {"scale", nullptr}};
+const JsonSchema kTransform{kTransformMembers, std::size(kTransformMembers)};
+const M kObjectMembers[] = {{"name", nullptr}, {"geometry", &kGeometry}, {"transform", &kTransform},
+                            {"material", &kMaterial}};
+const JsonSchema kObject{kObjectMembers, std::size(kObjectMembers)};
+const JsonSchema kObjects{nullptr, 0, &kObject, kMaxObjects, "objects"};
+const M kSceneMembers[] = {{"format", nullptr},     {"version", nullptr}, {"camera", &kCamera},
+                           {"background", nullptr}, {"shading", &kShading}, {"output", &kOutput},
+                           {"lights", &kLights},    {"objects", &kObjects}};
+const JsonSchema kScene{kSceneMembers, std::size(kSceneMembers)};
+const M kMaterialPresetMembers[] = {{"format", nullptr}, {"version", nullptr}, {"material", &kMaterial}};
+const JsonSchema kMaterialPreset{kMaterialPresetMembers, std::size(kMaterialPresetMembers)};
+const M kLightRigMembers[] = {{"format", nullptr}, {"version", nullptr}, {"lights", &kLights}};
+const JsonSchema kLightRig{kLightRigMembers, std::size(kLightRigMembers)};
+
+} // namespace
+
+const JsonSchema &sceneSchema() { return kScene; }
+const JsonSchema &materialPresetSchema() { return kMaterialPreset; }
+const JsonSchema &lightRigPresetSchema() { return kLightRig; }
 
 } // namespace core::jsonio

@@ -17,9 +17,10 @@ constexpr const char *kLightsFormat = "phong-lights";
 /// an Error carrying `fileLabel`.
 template<typename T, typename Read>
 Result<T> parsePreset(const std::string &text, const std::string &fileLabel, const char *format,
-                      Read read)
+                      const JsonSchema &schema, Read read)
 {
-    Result<Json> root = parseJsonText(text, fileLabel);
+    const HeaderRule header{format, kPresetVersion};
+    Result<Json> root = parseJsonText(text, fileLabel, &schema, &header);
     if (!root)
         return root.error();
     try {
@@ -56,7 +57,7 @@ OrderedJson header(const char *format)
 
 Result<Material> parseMaterialPreset(const std::string &text, const std::string &fileLabel)
 {
-    return parsePreset<Material>(text, fileLabel, kMaterialFormat, [](const Json &j) {
+    return parsePreset<Material>(text, fileLabel, kMaterialFormat, materialPresetSchema(), [](const Json &j) {
         return readMaterial(required(j, "material", ""), "material");
     });
 }
@@ -84,7 +85,7 @@ Result<bool> saveMaterialPresetFile(const Material &material, const std::string 
 
 Result<std::vector<Light>> parseLightRigPreset(const std::string &text, const std::string &fileLabel)
 {
-    return parsePreset<std::vector<Light>>(text, fileLabel, kLightsFormat, [](const Json &j) {
+    return parsePreset<std::vector<Light>>(text, fileLabel, kLightsFormat, lightRigPresetSchema(), [](const Json &j) {
         return readLights(required(j, "lights", ""), "lights");
     });
 }
@@ -110,8 +111,9 @@ Result<std::vector<Light>> readLightRigPresetFile(const std::string &path)
 Result<bool> saveLightRigPresetFile(const std::vector<Light> &lights, const std::string &path)
 {
     return savePreset(path, writeLightRigPreset(lights), [&] {
+        const JsonPath lightsPath("lights");
         for (size_t i = 0; i < lights.size(); ++i)
-            validateLight(lights[i], indexPath("lights", i));
+            validateLight(lights[i], lightsPath.index(i));
     });
 }
 

@@ -4,11 +4,17 @@
 #include "core/io/jsonsupport.h"
 #include "core/io/materiallibrary.h"
 
+#include <dirent.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdlib>
+#include <cstring>
+#include <iterator>
+#include <string_view>
 #include <cerrno>
 #include <filesystem>
 #include <random>
@@ -21,13 +27,13 @@ namespace {
 
 constexpr int kSceneVersion = 1;
 
-[[noreturn]] void fail(const std::string &where, std::string reason)
+[[noreturn]] void fail(const JsonPath &where, std::string reason)
 {
-    throw JsonReadError{where, std::move(reason)};
+    throw JsonReadError{where.str(), std::move(reason)};
 }
 
 template<typename Enum, size_t N>
-Enum readChoice(const Json &j, const std::string &path, const char *what,
+Enum readChoice(const Json &j, const JsonPath &path, const char *what,
                 const std::pair<const char *, Enum> (&choices)[N])
 {
     const std::string s = readString(j, path);
@@ -58,54 +64,54 @@ const char *choiceName(Enum e, const std::pair<const char *, Enum> (&choices)[N]
     return choices[0].first;
 }
 
-Camera readCamera(const Json &j, const std::string &path)
+Camera readCamera(const Json &j, const JsonPath &path)
 {
     expectObject(j, path);
     Camera c;
-    c.eye = readVec3(required(j, "eye", path), childPath(path, "eye"));
-    c.target = readVec3(required(j, "target", path), childPath(path, "target"));
-    c.up = readVec3(required(j, "up", path), childPath(path, "up"));
-    c.fovYDeg = readNumber(required(j, "fovYDeg", path), childPath(path, "fovYDeg"));
+    c.eye = readVec3(required(j, "eye", path), path.key("eye"));
+    c.target = readVec3(required(j, "target", path), path.key("target"));
+    c.up = readVec3(required(j, "up", path), path.key("up"));
+    c.fovYDeg = readNumber(required(j, "fovYDeg", path), path.key("fovYDeg"));
     validateCamera(c, path);
     return c;
 }
 
-Geometry readGeometry(const Json &j, const std::string &path)
+Geometry readGeometry(const Json &j, const JsonPath &path)
 {
     expectObject(j, path);
     Geometry g;
     const Json *builtin = member(j, "builtin");
     const Json *file = member(j, "file");
     if (file) {
-        g.file = readString(*file, childPath(path, "file"));
+        g.file = readString(*file, path.key("file"));
         if (auto bad = pathProblem(g.file); bad && !g.file.empty())
-            fail(childPath(path, "file"), *bad);
+            fail(path.key("file"), *bad);
     }
     if (builtin) {
-        g.kind = readChoice(*builtin, childPath(path, "builtin"), "builtin", kBuiltins);
+        g.kind = readChoice(*builtin, path.key("builtin"), "builtin", kBuiltins);
     } else if (file) {
         g.kind = GeometryKind::File;
         if (g.file.empty())
-            fail(childPath(path, "file"), "must not be empty");
+            fail(path.key("file"), "must not be empty");
     } else {
         fail(path, "must have \"builtin\" or \"file\"");
     }
     if (const Json *seg = member(j, "segments"))
         g.segments = static_cast<int>(
-            readInteger(*seg, childPath(path, "segments"), 3, kMaxSphereSegments));
+            readInteger(*seg, path.key("segments"), 3, kMaxSphereSegments));
     return g;
 }
 
-Transform readTransform(const Json &j, const std::string &path)
+Transform readTransform(const Json &j, const JsonPath &path)
 {
     expectObject(j, path);
     Transform t;
     if (const Json *v = member(j, "translate"))
-        t.translate = readVec3(*v, childPath(path, "translate"));
+        t.translate = readVec3(*v, path.key("translate"));
     if (const Json *v = member(j, "rotateDeg"))
-        t.rotateDeg = readVec3(*v, childPath(path, "rotateDeg"));
+        t.rotateDeg = readVec3(*v, path.key("rotateDeg"));
     if (const Json *v = member(j, "scale")) {
-        const std::string sp = childPath(path, "scale");
+        const JsonPath sp = path.key("scale");
         if (v->is_number()) {
             t.scale = Vec3(readNumber(*v, sp));
         } else if (!v->is_array()) {
@@ -117,17 +123,17 @@ Transform readTransform(const Json &j, const std::string &path)
     return t;
 }
 
-Object readObject(const Json &j, const std::string &path, const MaterialResolver &resolver)
+Object readObject(const Json &j, const JsonPath &path, const MaterialResolver &resolver)
 {
     expectObject(j, path);
     Object o;
     if (const Json *v = member(j, "name"))
-        o.name = readString(*v, childPath(path, "name"));
-    o.geometry = readGeometry(required(j, "geometry", path), childPath(path, "geometry"));
+        o.name = readString(*v, path.key("name"));
+    o.geometry = readGeometry(required(j, "geometry", path), path.key("geometry"));
     if (const Json *v = member(j, "transform"))
-        o.transform = readTransform(*v, childPath(path, "transform"));
+        o.transform = readTransform(*v, path.key("transform"));
     const Json &mj = required(j, "material", path);
-    const std::string mp = childPath(path, "material");
+    const JsonPath mp = path.key("material");
     if (mj.is_string()) {
         const std::string name = mj.get<std::string>();
         std::optional<Material> m = findLibraryMaterial(name);
@@ -173,8 +179,9 @@ Scene readSceneJson(const Json &root, const MaterialResolver &resolver)
     if (!objects.is_array())
         fail("objects", "must be an array");
     s.objects.reserve(objects.size());
+    const JsonPath objectsPath("objects");
     for (size_t i = 0; i < objects.size(); ++i)
-        s.objects.push_back(readObject(objects[i], indexPath("objects", i), resolver));
+        s.objects.push_back(readObject(objects[i], objectsPath.index(i), resolver));
     return s;
 }
 
@@ -232,6 +239,127 @@ std::string randomSuffix()
     return s;
 }
 
+// ---- temporary files: named by PID, removed on a signal, and when stale -------------------
+
+/// The temporary files this process is writing now, for the signal handler: fixed storage,
+/// written before the file exists and cleared after the rename, read with atomics only.
+struct TempSlot
+{
+    std::atomic<bool> taken{false};
+    std::atomic<bool> active{false};
+    char path[4096] = {};
+};
+TempSlot g_tempSlots[16];
+
+int registerTemp(const std::string &path)
+{
+    if (path.size() >= sizeof g_tempSlots[0].path)
+        return -1;
+    for (int i = 0; i < int(std::size(g_tempSlots)); ++i) {
+        bool expected = false;
+        if (g_tempSlots[i].taken.compare_exchange_strong(expected, true)) {
+            std::memcpy(g_tempSlots[i].path, path.c_str(), path.size() + 1);
+            g_tempSlots[i].active.store(true);
+            return i;
+        }
+    }
+    return -1;  // more than 16 writes at once: this one is not cleaned up on a signal
+}
+
+void releaseTemp(int slot)
+{
+    if (slot < 0)
+        return;
+    g_tempSlots[slot].active.store(false);
+    g_tempSlots[slot].taken.store(false);
+}
+
+char g_signalProgram[64] = "";
+
+extern "C" void removeTempsAndExit(int sig)
+{
+    for (TempSlot &t : g_tempSlots)
+        if (t.active.load())
+            ::unlink(t.path);
+    if (g_signalProgram[0]) {
+        const char *what = sig == SIGINT ? ": interrupted (SIGINT); nothing was written\n"
+                                         : ": terminated (SIGTERM); nothing was written\n";
+        (void)!::write(2, g_signalProgram, std::strlen(g_signalProgram));
+        (void)!::write(2, what, std::strlen(what));
+    }
+    ::_exit(128 + sig);
+}
+
+/// The PID in a temporary name ".NAME.tmp-PID-XXXXXXXX" of ours, or 0.
+pid_t tempOwner(const char *name)
+{
+    const std::string_view n(name);
+    if (n.size() < 16 || n[0] != '.')
+        return 0;
+    const size_t tag = n.rfind(".tmp-");
+    if (tag == std::string_view::npos)
+        return 0;
+    const std::string_view rest = n.substr(tag + 5);  // "PID-XXXXXXXX"
+    const size_t dash = rest.find('-');
+    if (dash == 0 || dash == std::string_view::npos || rest.size() != dash + 9)
+        return 0;
+    long long pid = 0;
+    for (size_t i = 0; i < dash; ++i) {
+        if (rest[i] < '0' || rest[i] > '9' || pid > 4'194'304)
+            return 0;
+        pid = pid * 10 + (rest[i] - '0');
+    }
+    for (size_t i = dash + 1; i < rest.size(); ++i)
+        if (!((rest[i] >= 'a' && rest[i] <= 'z') || (rest[i] >= '0' && rest[i] <= '9')))
+            return 0;
+    return static_cast<pid_t>(pid);
+}
+
+} // namespace
+
+size_t removeStaleTemporaryFiles(const std::string &folder)
+{
+    const int dfd = ::open(folder.empty() ? "." : folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dfd < 0)
+        return 0;
+    DIR *d = ::fdopendir(dfd);
+    if (!d) {
+        ::close(dfd);
+        return 0;
+    }
+    size_t removed = 0;
+    const pid_t self = ::getpid();
+    while (const dirent *e = ::readdir(d)) {
+        const pid_t owner = tempOwner(e->d_name);
+        if (owner <= 0 || owner == self)
+            continue;
+        // Gone means ESRCH: a live process (EPERM: someone else's) keeps its file.
+        if (::kill(owner, 0) == 0 || errno != ESRCH)
+            continue;
+        struct stat st {};
+        if (::fstatat(dfd, e->d_name, &st, AT_SYMLINK_NOFOLLOW) != 0 || !S_ISREG(st.st_mode)
+            || st.st_uid != ::geteuid())
+            continue;
+        if (::unlinkat(dfd, e->d_name, 0) == 0)
+            ++removed;
+    }
+    ::closedir(d);
+    return removed;
+}
+
+void removeTemporaryFilesOnSignals(const char *program)
+{
+    std::snprintf(g_signalProgram, sizeof g_signalProgram, "%s", program ? program : "");
+    struct sigaction sa {};
+    sa.sa_handler = removeTempsAndExit;
+    sigemptyset(&sa.sa_mask);
+    sigaddset(&sa.sa_mask, SIGINT);
+    sigaddset(&sa.sa_mask, SIGTERM);
+    ::sigaction(SIGINT, &sa, nullptr);
+    ::sigaction(SIGTERM, &sa, nullptr);
+}
+
+namespace {
 } // namespace
 
 Result<Scene> parseScene(const std::string &text, const std::string &fileLabel)
@@ -242,7 +370,8 @@ Result<Scene> parseScene(const std::string &text, const std::string &fileLabel)
 Result<Scene> parseScene(const std::string &text, const std::string &fileLabel,
                          const MaterialResolver &resolver)
 {
-    Result<Json> root = parseJsonText(text, fileLabel);
+    const HeaderRule header{"phong-scene", kSceneVersion};
+    Result<Json> root = parseJsonText(text, fileLabel, &sceneSchema(), &header);
     if (!root)
         return root.error();
     try {
@@ -270,27 +399,28 @@ Result<bool> validateScene(const Scene &s)
     try {
         validateCamera(s.camera, "camera");
         validateFinite(s.background, "background");
+        const JsonPath lightsPath("lights"), objectsPath("objects");
         for (size_t i = 0; i < s.lights.size(); ++i)
-            validateLight(s.lights[i], indexPath("lights", i));
+            validateLight(s.lights[i], lightsPath.index(i));
         for (size_t i = 0; i < s.objects.size(); ++i) {
             const Object &o = s.objects[i];
-            const std::string p = indexPath("objects", i);
-            validateText(o.name, p + ".name");
+            const JsonPath p = objectsPath.index(i);
+            validateText(o.name, p.key("name"));
             const Geometry &g = o.geometry;
-            validateText(g.file, p + ".geometry.file");
+            validateText(g.file, p.key("geometry.file"));
             if (auto bad = pathProblem(g.file); bad && !g.file.empty())
-                fail(p + ".geometry.file", *bad);
+                fail(p.key("geometry.file"), *bad);
             if (g.segments < 3 || g.segments > kMaxSphereSegments)
-                fail(p + ".geometry.segments",
+                fail(p.key("geometry.segments"),
                      "must be within [3, " + std::to_string(kMaxSphereSegments) + "]");
             if (g.kind == GeometryKind::File && g.file.empty())
-                fail(p + ".geometry.file", "must not be empty");
+                fail(p.key("geometry.file"), "must not be empty");
             for (auto [v, key] : {std::pair{o.transform.translate, "translate"},
                                   std::pair{o.transform.rotateDeg, "rotateDeg"},
                                   std::pair{o.transform.scale, "scale"}})
-                validateFinite(v, p + ".transform." + key);
-            validateMaterial(o.material, p + ".material");
-            validateText(o.materialRef, p + ".material");
+                validateFinite(v, p.key("transform").key(key));
+            validateMaterial(o.material, p.key("material"));
+            validateText(o.materialRef, p.key("material"));
         }
     } catch (const JsonReadError &e) {
         return Error{"", e.where, e.reason};
@@ -347,19 +477,33 @@ Result<bool> writeFileAtomically(const std::string &path, const std::string &byt
     // The temporary file lives in the target's folder so that rename() is atomic (same file
     // system); O_EXCL makes sure we never write through someone else's file or symlink.
     // (Built with append: GCC 12's -Wrestrict misfires on `"." + std::string` at -O3.)
+    // The name carries our PID, so that a later write can tell a file left by a killed
+    // writer (its PID gone) from one being written now, and remove it.
+    removeStaleTemporaryFiles(dir.string());
     std::string prefix = ".";
-    prefix.append(target.filename().string()).append(".tmp-");
+    prefix.append(target.filename().string()).append(".tmp-").append(std::to_string(::getpid())).append("-");
     std::string tmp;
     int fd = -1;
+    int slot = -1;
     for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
         tmp = (dir / (prefix + randomSuffix())).string();
+        slot = registerTemp(tmp);  // before it exists: a signal right after open() removes it
         fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd < 0 && errno != EEXIST)
-            return Error{path, "", "cannot create a temporary file in " + dir.string() + ": "
-                                       + errnoText(errno)};
+        if (fd < 0) {
+            const int err = errno;
+            releaseTemp(slot);
+            if (err != EEXIST)
+                return Error{path, "", "cannot create a temporary file in " + dir.string() + ": "
+                                           + errnoText(err)};
+        }
     }
     if (fd < 0)
         return Error{path, "", "cannot create a temporary file in " + dir.string()};
+    struct SlotRelease
+    {
+        int slot;
+        ~SlotRelease() { releaseTemp(slot); }
+    } slotRelease{slot};
 
     auto abandon = [&](const std::string &what, int err) -> Result<bool> {
         if (fd >= 0)
@@ -385,6 +529,11 @@ Result<bool> writeFileAtomically(const std::string &path, const std::string &byt
     }
     if (::fsync(fd) != 0)
         return abandon("cannot write", errno);
+    // Test hook (tests/cli): stop with the temporary file complete, so that a test can signal
+    // a writer that is certainly mid-write.
+    static const bool stopInWrite = std::getenv("PHONG_TEST_STOP_IN_WRITE") != nullptr;
+    if (stopInWrite)
+        ::raise(SIGSTOP);
     const int closed = ::close(fd);
     fd = -1;
     if (closed != 0)

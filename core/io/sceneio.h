@@ -43,7 +43,20 @@ std::string writeScene(const Scene &scene);
 Result<bool> saveSceneFile(const Scene &scene, const std::string &path);
 
 /// Writes `bytes` to `path` atomically: a temporary file beside it, fsync, rename.
-/// On failure nothing at `path` changes and no temporary file is left.
+/// On failure nothing at `path` changes and no temporary file is left. The temporary file is
+/// ".NAME.tmp-PID-XXXXXXXX" (PID: the writer's); each write first removes the temporary files
+/// in the folder whose writer is gone (removeStaleTemporaryFiles).
 Result<bool> writeFileAtomically(const std::string &path, const std::string &bytes);
+
+/// Removes from `folder` every ".NAME.tmp-PID-XXXXXXXX" file (a regular file of this user)
+/// whose PID names no running process (kill(PID, 0) fails with ESRCH); files of live writers,
+/// this process's own and anything else are kept. Returns how many were removed.
+size_t removeStaleTemporaryFiles(const std::string &folder);
+
+/// Installs SIGINT and SIGTERM handlers that remove the temporary files of writes in progress
+/// (writeFileAtomically), write "PROGRAM: interrupted (SIGINT); nothing was written" on stderr
+/// and exit with 128 + the signal (130, 143). For commands (phong-render); the editor has
+/// its own shutdown.
+void removeTemporaryFilesOnSignals(const char *program);
 
 } // namespace core

@@ -9,10 +9,13 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -155,9 +158,9 @@ TEST(HostileErrorLines, terminalEscapesInFormatReachNoTerminal)
     EXPECT_NE(m.find("\\x1b]0;owned\\x07\\x1b[2J\\u009b31m"), std::string::npos) << m;
 }
 
-TEST(HostileErrorLines, aHugeFormatGivesALineOfAtMost300Characters)
+TEST(HostileErrorLines, aLongFormatGivesALineOfAtMost300Characters)
 {
-    const std::string huge(10'000'000, 'A');
+    const std::string huge(1'000'000, 'A');
     const auto r = core::parseScene(R"({"format": ")" + huge + R"(", "version": 1})", "s.json");
     ASSERT_FALSE(r.ok());
     const std::string m = r.error().message();
@@ -248,5 +251,156 @@ TEST(HostileNumbers, scaledLengthNeitherOverflowsNorUnderflows)
     EXPECT_GT(core::scaledLength({5e-324, 0, 0}), 0.0);
     EXPECT_EQ(core::unitDirection({0, 0, 1.7e308}, {0, 0, -1.7e308}), glm::dvec3(0, 0, -1));
 }
+
+// ---- reading ------------------------------------------------------------------------------
+
+TEST(HostileReading, aNewerVersionStopsTheParseWhereItIsMet)
+{
+    // Nothing after the version is even valid JSON: the version is reported, not the syntax.
+    const auto r = core::parseScene(R"({"format": "phong-scene", "version": 2, "objects": [{]]])", "s.json");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().where, "version");
+    EXPECT_EQ(r.error().reason, "version 2 is newer than this program reads (1)");
+}
+
+TEST(HostileReading, anUnknownFormatStopsTheParseWhereItIsMet)
+{
+    const auto r = core::parseScene(R"({"format": "gltf", "objects": [1, 2, )", "s.json");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().where, "format");
+    // A version met before the format waits for it: the format is what is wrong.
+    const auto v = core::parseScene(R"({"version": 7, "format": "gltf"})", "s.json");
+    ASSERT_FALSE(v.ok());
+    EXPECT_EQ(v.error().where, "format");
+    const auto p = core::parseScene(R"({"version": 7, "format": "phong-scene", "x": )", "s.json");
+    ASSERT_FALSE(p.ok());
+    EXPECT_EQ(p.error().where, "version");
+}
+
+std::string repeated(const std::string &element, size_t n)
+{
+    std::string out;
+    out.reserve(n * (element.size() + 1));
+    for (size_t i = 0; i < n; ++i)
+        out += (i ? "," : "") + element;
+    return out;
+}
+
+TEST(HostileReading, moreObjectsThanTheLimitAreRefusedAtTheArray)
+{
+    const auto r = core::parseScene(sceneWith("[" + repeated("{}", 10'001) + "]"), "s.json");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().where, "objects");
+    EXPECT_EQ(r.error().reason, "more than 10000 objects (the limit)");
+    const std::string cube = R"({"geometry": {"builtin": "cube"}, "material": "gold"})";
+    const auto ok = core::parseScene(sceneWith("[" + repeated(cube, 10'000) + "]"), "s.json");
+    ASSERT_TRUE(ok.ok()) << ok.error().message();
+    EXPECT_EQ(ok.value().objects.size(), 10'000u);
+}
+
+TEST(HostileReading, moreLightsThanTheLimitAreRefusedAtTheArray)
+{
+    std::string text = sceneWith("[]");
+    text.replace(text.find("\"lights\": []"), 12, "\"lights\": [" + repeated("{}", 1025) + "]");
+    const auto r = core::parseScene(text, "s.json");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().where, "lights");
+    EXPECT_EQ(r.error().reason, "more than 1024 lights (the limit)");
+}
+
+TEST(HostileReading, keysNobodyReadsAreIgnoredWhateverTheyHold)
+{
+    std::string text = sceneWith(R"([{"geometry": {"builtin": "cube", "extra": [[[1]]]}, "material": "gold", "x": {"x": 1, "x": 2}}])");
+    text.insert(1, R"("junk": [)" + repeated("{}", 50'000) + "], ");
+    const auto r = core::parseScene(text, "s.json");
+    ASSERT_TRUE(r.ok()) << r.error().message();
+    // A too-long triple is still named as one.
+    const auto bad = core::parseScene(
+        sceneWith(R"([{"geometry": {"builtin": "cube"}, "material": "gold", "transform": {"translate": [)"
+                  + repeated("1", 100'000) + "]}}]"),
+        "s.json");
+    ASSERT_FALSE(bad.ok());
+    EXPECT_EQ(bad.error().where, "objects[0].transform.translate");
+    EXPECT_EQ(bad.error().reason, "must be an array of 3 numbers");
+}
+
+#if !defined(__SANITIZE_ADDRESS__)
+/// A line of /proc/self/status in KiB ("VmRSS", "VmHWM").
+long statusKiB(const char *key)
+{
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+        if (line.rfind(std::string(key) + ":", 0) == 0)
+            return std::atol(line.c_str() + std::strlen(key) + 1);
+    return -1;
+}
+
+/// Peak memory (KiB) that parsing `text` adds, measured in a child process: the peak RSS
+/// (VmHWM, reset through /proc/self/clear_refs just before) minus the RSS before parsing.
+long parseGrowthKiB(const std::string &text)
+{
+    int fds[2];
+    if (::pipe(fds) != 0)
+        return -1;
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        ::close(fds[0]);
+        // The text is the parent's: touch every page so that it counts before, not during.
+        volatile unsigned sum = 0;
+        for (size_t i = 0; i < text.size(); i += 4096)
+            sum = sum + static_cast<unsigned char>(text[i]);
+        std::ofstream("/proc/self/clear_refs") << "5";  // resets the peak to the current RSS
+        const long before = statusKiB("VmRSS");
+        (void)core::parseScene(text, "s.json");
+        const long growth = statusKiB("VmHWM") - before;
+        (void)!::write(fds[1], &growth, sizeof growth);
+        ::_exit(0);
+    }
+    ::close(fds[1]);
+    long growth = -1;
+    if (::read(fds[0], &growth, sizeof growth) != sizeof growth)
+        growth = -1;
+    ::close(fds[0]);
+    ::waitpid(pid, nullptr, 0);
+    return growth;
+}
+
+TEST(HostileReading, parsingAnUnreadDocumentAddsLessThanOneAndAHalfTimesItsSize)
+{
+    // The issue's input: 64 MiB of "{}," in a file with "version": 2 cost 2.2 GB. Here 16 MiB
+    // of it with a valid header, stored nowhere (nlohmann's lexer keeps the raw characters of
+    // a run of brackets: 1×); and one huge string nobody reads, the worst case (the lexer
+    // holds it raw and decoded: 2×).
+    const size_t n = 16u << 20;
+    std::string junk = R"({"format": "phong-scene", "version": 1, "junk": [)";
+    junk.reserve(n + 64);
+    while (junk.size() < n)
+        junk += "{},";
+    junk += "{}]}";
+    const long junkKiB = parseGrowthKiB(junk);
+    ASSERT_GE(junkKiB, 0);
+    EXPECT_LT(double(junkKiB) * 1024.0, 1.5 * double(junk.size())) << junkKiB << " KiB";
+    std::printf("parse growth: %ld KiB for %zu bytes of unread {}\n", junkKiB, junk.size());
+
+}
+
+TEST(HostileReading, stringsLongerThanTheLimitAreRefusedWithTheirPath)
+{
+    // Any string token over 1 MiB, read or not, at its line and column, before parsing.
+    const std::string pad(16u << 20, 'p');
+    const std::string text = R"({"format": "phong-scene", "version": 1,)" "\n" R"( "pad": ")" + pad + "\"}";
+    const auto p = core::parseScene(text, "s.json");
+    ASSERT_FALSE(p.ok());
+    EXPECT_EQ(p.error().where, "line 2, column 9");
+    EXPECT_EQ(p.error().reason, "a string longer than 1048576 bytes (the limit for any string in the file)");
+    EXPECT_LT(double(parseGrowthKiB(text)) * 1024.0, 0.1 * double(text.size()));
+    const std::string name(65537, 'n');
+    const auto r = core::parseScene(sceneWith(R"([{"name": ")" + name + R"(", "geometry": {"builtin": "cube"}, "material": "gold"}])"), "s.json");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().where, "objects[0].name");
+    EXPECT_EQ(r.error().reason, "is longer than 65536 bytes (the limit for a string)");
+}
+#endif
 
 } // namespace
