@@ -36,9 +36,9 @@ if(PHONG_FUZZ)
     message(FATAL_ERROR "PHONG_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
   endif()
   # Coverage for libFuzzer in every library the harnesses link; the harness links the driver.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # ASan only (UBSan runs in `make asan`): on these shared 2-core machines every exec counts.
+  add_compile_options(-fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address)
 endif()
 
 find_package(glm REQUIRED)
