@@ -3,6 +3,7 @@
 #   make test   install what is missing, build, run the whole test suite (ctest; Xvfb if no DISPLAY)
 #   make build  build only            make bench   run the benchmarks of docs/performance.md
 #   make asan   build and test under AddressSanitizer + UBSan (build-asan/)
+#   make format apply .clang-format to every C++ file git knows; format-check only reports
 # Options: WERROR=1 turns warnings into errors (CI sets it). BUILD_DIR=... changes build/.
 
 BUILD_DIR ?= build
@@ -35,7 +36,7 @@ FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := scene mtl material_preset light_preset model_precheck model_import
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
 
-.PHONY: all deps configure build run test bench asan fuzz fuzz-build fuzz-merge clean
+.PHONY: all deps configure build run test bench asan fuzz fuzz-build fuzz-merge format format-check clean
 
 all: build
 
@@ -101,6 +102,18 @@ fuzz-merge: fuzz-build
 	@for t in $(FUZZ_TARGETS); do \
 	  $(FUZZ_DIR)/bin/fuzz_$$t -merge=1 -timeout=10 fuzz/corpus/$$t $(FUZZ_DIR)/corpus/$$t || exit 1; \
 	done
+
+# clang-format (Debian clang-format) over the C and C++ sources git tracks; GLSL is left alone.
+CLANG_FORMAT ?= clang-format
+FORMAT_FILES = $$(git ls-files '*.cpp' '*.h' '*.c')
+
+format:
+	@command -v $(CLANG_FORMAT) >/dev/null || { echo "make format: $(CLANG_FORMAT) not found (apt-get install clang-format)"; exit 2; }
+	$(CLANG_FORMAT) -i --style=file $(FORMAT_FILES)
+
+format-check:
+	@command -v $(CLANG_FORMAT) >/dev/null || { echo "make format-check: $(CLANG_FORMAT) not found (apt-get install clang-format)"; exit 2; }
+	$(CLANG_FORMAT) --dry-run --Werror --style=file $(FORMAT_FILES)
 
 clean:
 	rm -rf $(BUILD_DIR) build-asan $(FUZZ_DIR)
