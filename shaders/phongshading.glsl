@@ -1,20 +1,29 @@
 // The shading equation of CONTRACT §1 in GLSL: the same functions, names (ka kd ks alpha,
 // l n v r h, I) and term order as core/model/phongshading.h, which is the reference. Included
 // by phong.vert and phong.frag after `#version 330 core` and the variant's #defines
-// (core::glslDefines): NUM_*_LIGHTS size the light arrays; HAS_* and REFLECT_*,
-// TERM_*, ENCODE_SRGB switch features. Lights are summed per type (ambient, point, directional,
-// spot) instead of in file order; addition commutes, so only rounding can differ.
+// (core::glslDefines): NUM_LIGHTS sizes the one light array, NUM_<TYPE>_LIGHTS say how many
+// of each type it holds; HAS_* and REFLECT_*, TERM_*, ENCODE_SRGB switch features.
+//
+// Lights are one std140 array of type-tagged structs, `lights` in the uniform block
+// LightBlock, filled from core::gpuLights (core/model/gpulight.h, the same byte layout):
+// grouped by type in core::lightTypes() order (ambient, point, directional, spot) and summed
+// in that order; addition commutes, so only rounding can differ from the file order.
 //
 // Two ways to compile it:
 // - a specialised variant (the scene's own key): code for an absent feature is removed by the
-//   preprocessor and each light is one call with a constant index (FOR_EACH_*_LIGHT);
-// - UBER (ui::GlRenderer, when RenderOptions::forcedKey is a core::uberKey): the arrays are
-//   sized by the key's maxima, the loops stop at the runtime counts num*Lights, and each
-//   feature is switched by a runtime bool (useAttenuation, useSpotCone, useSpotExponent,
-//   useSpecular). One such program draws any scene up to its maxima: the fair comparison.
+//   preprocessor and each light is one call of its type's function with a constant index
+//   (FOR_EACH_LIGHT, written by ui::GlRenderer: e.g. AMBIENT_LIGHT(0) POINT_LIGHT(1));
+// - UBER (ui::GlRenderer, when RenderOptions::forcedKey is a core::uberKey): the array is
+//   sized by the key's maxima, one loop per type runs over that type's range of the array
+//   (lightFirst, lightCount at run time), and each feature is switched by a runtime bool
+//   (useAttenuation, useSpotCone, useSpotExponent, useSpecular). One such program draws any
+//   scene up to its maxima: the fair comparison.
 // llvmpipe (the renderer of the build machines) runs both sides of a branch under a mask, so
 // what makes a variant cheap is the code it does not contain, not the branches it skips.
 
+#ifndef NUM_LIGHTS
+#define NUM_LIGHTS 0
+#endif
 #ifndef NUM_AMBIENT_LIGHTS
 #define NUM_AMBIENT_LIGHTS 0
 #endif
@@ -27,6 +36,9 @@
 #ifndef NUM_SPOT_LIGHTS
 #define NUM_SPOT_LIGHTS 0
 #endif
+#ifndef FOR_EACH_LIGHT
+#define FOR_EACH_LIGHT
+#endif
 
 // Material (the lecture's names).
 uniform vec3 ka;
@@ -34,36 +46,31 @@ uniform vec3 kd;
 uniform vec3 ks;
 uniform float alpha;
 
-// Lights, one array per type, sized by the variant. Directions are already normalized (s).
-#if NUM_AMBIENT_LIGHTS > 0
-uniform vec3 ambientI[NUM_AMBIENT_LIGHTS];
-#endif
-#if NUM_POINT_LIGHTS > 0
-uniform vec3 pointPosition[NUM_POINT_LIGHTS];
-uniform vec3 pointI[NUM_POINT_LIGHTS];
-uniform vec3 pointAttenuation[NUM_POINT_LIGHTS];
-#endif
-#if NUM_DIRECTIONAL_LIGHTS > 0
-uniform vec3 directionalS[NUM_DIRECTIONAL_LIGHTS];
-uniform vec3 directionalI[NUM_DIRECTIONAL_LIGHTS];
-#endif
-#if NUM_SPOT_LIGHTS > 0
-uniform vec3 spotPosition[NUM_SPOT_LIGHTS];
-uniform vec3 spotS[NUM_SPOT_LIGHTS];
-uniform vec3 spotI[NUM_SPOT_LIGHTS];
-uniform vec3 spotAttenuation[NUM_SPOT_LIGHTS];
-uniform float spotConeChord2[NUM_SPOT_LIGHTS];  // see spotFactor
-uniform int spotConeWide[NUM_SPOT_LIGHTS];       // cutoff > 90°
-uniform float spotExponent[NUM_SPOT_LIGHTS];
-uniform int spotIsCone[NUM_SPOT_LIGHTS];         // 0 for a 180° spot (a point light)
+// One light, std140 (core::GpuLight): four 16-byte rows. s is already normalized.
+struct Light
+{
+    vec3 position;
+    int type;           // core::LightType
+    vec3 s;
+    float coneChord2;   // see spotFactor
+    vec3 I;
+    float exponent;
+    vec3 attenuation;
+    int flags;          // 1: a cone (cutoff < 180°), 2: a wide cone (cutoff > 90°)
+};
+
+#if NUM_LIGHTS > 0
+layout(std140) uniform LightBlock
+{
+    Light lights[NUM_LIGHTS];
+};
 #endif
 
 #ifdef UBER
-// The scene's own counts and features, at run time (≤ the maxima NUM_*_LIGHTS).
-uniform int numAmbientLights;
-uniform int numPointLights;
-uniform int numDirectionalLights;
-uniform int numSpotLights;
+// The scene's own counts and features, at run time (≤ the maxima NUM_*_LIGHTS): type t's
+// lights are lights[lightFirst[t]] … lights[lightFirst[t] + lightCount[t] − 1].
+uniform int lightFirst[4];
+uniform int lightCount[4];
 uniform bool useAttenuation;
 uniform bool useSpotCone;
 uniform bool useSpotExponent;
@@ -231,30 +238,30 @@ vec3 faceForward(vec3 n, vec3 v)
     return dot(n, v) < 0.0 ? -n : n;
 }
 
-// One light of each type, by index into its arrays. A specialised variant calls them with
-// constant indices, unrolled by FOR_EACH_*_LIGHT (ui::GlRenderer defines the lists, one F(i)
-// per light): every uniform is then read directly, where a loop over an array index would have
-// llvmpipe gather it per pixel (a quarter of the frame at 16 lights). UBER loops instead.
+// One function per light type, called with the light's index in `lights`. A specialised
+// variant calls them with constant indices (FOR_EACH_LIGHT): every field is then read
+// directly, where a loop over an array index would have llvmpipe gather it per pixel (a
+// quarter of the frame at 16 lights). UBER loops instead.
 #if NUM_AMBIENT_LIGHTS > 0
 void ambientLight(inout Terms t, int i)
 {
-    t.ambient += ka * ambientI[i];
+    t.ambient += ka * lights[i].I;
 }
 #endif
 
 #if NUM_POINT_LIGHTS > 0
 void pointLight(inout Terms t, int i, vec3 p, vec3 n, vec3 v, bool hasV)
 {
-    vec3 toLight = pointPosition[i] - p;
+    vec3 toLight = lights[i].position - p;
     vec3 l = safeNormalize(toLight);
 #ifdef HAS_ATTENUATION
-    float fatt = attenuationFactor(pointAttenuation[i], safeLength(toLight));
+    float fatt = attenuationFactor(lights[i].attenuation, safeLength(toLight));
 #ifdef UBER
     fatt = useAttenuation ? fatt : 1.0;
 #endif
-    shadeDirectLight(t, pointI[i], l, fatt, n, v, hasV);
+    shadeDirectLight(t, lights[i].I, l, fatt, n, v, hasV);
 #else
-    shadeDirectLight(t, pointI[i], l, 1.0, n, v, hasV);
+    shadeDirectLight(t, lights[i].I, l, 1.0, n, v, hasV);
 #endif
 }
 #endif
@@ -263,18 +270,18 @@ void pointLight(inout Terms t, int i, vec3 p, vec3 n, vec3 v, bool hasV)
 void directionalLight(inout Terms t, int i, vec3 n, vec3 v, bool hasV)
 {
     // No distance, no attenuation: s is already unit, l = −s.
-    shadeDirectLight(t, directionalI[i], -directionalS[i], 1.0, n, v, hasV);
+    shadeDirectLight(t, lights[i].I, -lights[i].s, 1.0, n, v, hasV);
 }
 #endif
 
 #if NUM_SPOT_LIGHTS > 0
 void spotLight(inout Terms t, int i, vec3 p, vec3 n, vec3 v, bool hasV)
 {
-    vec3 toLight = spotPosition[i] - p;
+    vec3 toLight = lights[i].position - p;
     vec3 l = safeNormalize(toLight);
     float scale = 1.0;
 #ifdef HAS_ATTENUATION
-    float fatt = attenuationFactor(spotAttenuation[i], safeLength(toLight));
+    float fatt = attenuationFactor(lights[i].attenuation, safeLength(toLight));
 #ifdef UBER
     fatt = useAttenuation ? fatt : 1.0;
 #endif
@@ -282,20 +289,21 @@ void spotLight(inout Terms t, int i, vec3 p, vec3 n, vec3 v, bool hasV)
 #endif
 #ifdef HAS_SPOT_CONE
 #ifdef HAS_SPOT_EXPONENT
-    float exponent = spotExponent[i];
+    float exponent = lights[i].exponent;
 #ifdef UBER
     exponent = useSpotExponent ? exponent : 0.0;
 #endif
 #else
     float exponent = 0.0;
 #endif
-    float fspot = spotFactor(spotIsCone[i] != 0, spotS[i], spotConeWide[i] != 0, spotConeChord2[i], exponent, l);
+    int flags = lights[i].flags;
+    float fspot = spotFactor((flags & 1) != 0, lights[i].s, (flags & 2) != 0, lights[i].coneChord2, exponent, l);
 #ifdef UBER
     fspot = useSpotCone ? fspot : 1.0;
 #endif
     scale *= fspot;
 #endif
-    shadeDirectLight(t, spotI[i], l, scale, n, v, hasV);
+    shadeDirectLight(t, lights[i].I, l, scale, n, v, hasV);
 }
 #endif
 
@@ -312,27 +320,25 @@ Terms shade(vec3 p, vec3 n, vec3 v)
     bool hasV = v != vec3(0.0);
     Terms t = Terms(vec3(0.0), vec3(0.0), vec3(0.0));
 #ifdef UBER
+    // One loop per type over its range; the type index is core::LightType.
 #if NUM_AMBIENT_LIGHTS > 0
-    for (int i = 0; i < NUM_AMBIENT_LIGHTS && i < numAmbientLights; ++i)
-        AMBIENT_LIGHT(i)
+    for (int i = 0; i < NUM_AMBIENT_LIGHTS && i < lightCount[0]; ++i)
+        AMBIENT_LIGHT(lightFirst[0] + i)
 #endif
 #if NUM_POINT_LIGHTS > 0
-    for (int i = 0; i < NUM_POINT_LIGHTS && i < numPointLights; ++i)
-        POINT_LIGHT(i)
+    for (int i = 0; i < NUM_POINT_LIGHTS && i < lightCount[1]; ++i)
+        POINT_LIGHT(lightFirst[1] + i)
 #endif
 #if NUM_DIRECTIONAL_LIGHTS > 0
-    for (int i = 0; i < NUM_DIRECTIONAL_LIGHTS && i < numDirectionalLights; ++i)
-        DIRECTIONAL_LIGHT(i)
+    for (int i = 0; i < NUM_DIRECTIONAL_LIGHTS && i < lightCount[2]; ++i)
+        DIRECTIONAL_LIGHT(lightFirst[2] + i)
 #endif
 #if NUM_SPOT_LIGHTS > 0
-    for (int i = 0; i < NUM_SPOT_LIGHTS && i < numSpotLights; ++i)
-        SPOT_LIGHT(i)
+    for (int i = 0; i < NUM_SPOT_LIGHTS && i < lightCount[3]; ++i)
+        SPOT_LIGHT(lightFirst[3] + i)
 #endif
 #else
-    FOR_EACH_AMBIENT_LIGHT(AMBIENT_LIGHT)
-    FOR_EACH_POINT_LIGHT(POINT_LIGHT)
-    FOR_EACH_DIRECTIONAL_LIGHT(DIRECTIONAL_LIGHT)
-    FOR_EACH_SPOT_LIGHT(SPOT_LIGHT)
+    FOR_EACH_LIGHT
 #endif
     return t;
 }

@@ -201,7 +201,7 @@ std::string formatMs(double ms)
 /// The n of uberKey(n): enough slots for the scene's most numerous light type, at least one.
 int uberLightsFor(const core::VariantKey &key)
 {
-    return std::max({1, key.ambientLights, key.pointLights, key.directionalLights, key.spotLights});
+    return std::max(1, *std::max_element(key.lightCounts.begin(), key.lightCounts.end()));
 }
 
 } // namespace

@@ -2,6 +2,7 @@
 
 #include "core/io/errorline.h"
 #include "core/model/scaledvector.h"
+#include "core/model/lighttypes.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -403,16 +404,19 @@ void checkNonZeroLength(const Vec3 &v, const JsonPath &path)
 
 LightType parseLightType(const std::string &s, const JsonPath &path)
 {
-    if (s == "ambient")
-        return LightType::Ambient;
-    if (s == "point")
-        return LightType::Point;
-    if (s == "directional")
-        return LightType::Directional;
-    if (s == "spot")
-        return LightType::Spot;
-    fail(path, "unknown light type \"" + s
-                   + "\" (expected \"ambient\", \"point\", \"directional\" or \"spot\")");
+    if (const std::optional<LightType> type = lightTypeFromName(s))
+        return *type;
+    // "(expected "ambient", "point", "directional" or "spot")", from the table.
+    std::string expected;
+    const auto types = lightTypes();
+    for (size_t i = 0; i < types.size(); ++i) {
+        if (i > 0)
+            expected += i + 1 == types.size() ? " or " : ", ";
+        expected += '"';
+        expected += types[i].name;
+        expected += '"';
+    }
+    fail(path, "unknown light type \"" + s + "\" (expected " + expected + ")");
 }
 
 } // namespace
@@ -693,8 +697,8 @@ Light readLight(const Json &j, const JsonPath &path)
     Light l;
     const JsonPath typePath = path.key("type");
     l.type = parseLightType(readString(required(j, "type", path), typePath), typePath);
-    const bool positioned = l.type == LightType::Point || l.type == LightType::Spot;
-    const bool aimed = l.type == LightType::Directional || l.type == LightType::Spot;
+    const bool positioned = usesField(l.type, kFieldPosition);
+    const bool aimed = usesField(l.type, kFieldDirection);
 
     if (const Json *v = member(j, "name"))
         l.name = readString(*v, path.key("name"));
@@ -717,7 +721,7 @@ Light readLight(const Json &j, const JsonPath &path)
     vec("position", positioned, l.position);
     vec("direction", aimed, l.direction);
     vec("attenuation", false, l.attenuation);
-    num("cutoffDeg", l.type == LightType::Spot, l.cutoffDeg);
+    num("cutoffDeg", usesField(l.type, kFieldCone), l.cutoffDeg);
     num("exponent", false, l.exponent);
     validateLight(l, path);
     return l;
@@ -816,20 +820,16 @@ OrderedJson materialJson(const Material &m)
 
 std::string_view lightTypeName(LightType t)
 {
-    switch (t) {
-    case LightType::Ambient: return "ambient";
-    case LightType::Point: return "point";
-    case LightType::Directional: return "directional";
-    case LightType::Spot: return "spot";
-    }
-    return "point";
+    return lightTypeInfo(t).name;
 }
 
 OrderedJson lightJson(const Light &l)
 {
     const Light defaults;
-    const bool positioned = l.type == LightType::Point || l.type == LightType::Spot;
-    const bool aimed = l.type == LightType::Directional || l.type == LightType::Spot;
+    const bool positioned = usesField(l.type, kFieldPosition);
+    const bool aimed = usesField(l.type, kFieldDirection);
+    const bool cone = usesField(l.type, kFieldCone);
+    const bool attenuated = usesField(l.type, kFieldAttenuation);
     OrderedJson j = OrderedJson::object();
     j["type"] = std::string(lightTypeName(l.type));
     if (!l.name.empty())
@@ -842,11 +842,11 @@ OrderedJson lightJson(const Light &l)
         j["position"] = vec3Json(l.position);
     if (aimed || l.direction != defaults.direction)
         j["direction"] = vec3Json(l.direction);
-    if (l.type == LightType::Spot || l.cutoffDeg != defaults.cutoffDeg)
+    if (cone || l.cutoffDeg != defaults.cutoffDeg)
         j["cutoffDeg"] = numberJson(l.cutoffDeg);
-    if (l.type == LightType::Spot || l.exponent != defaults.exponent)
+    if (cone || l.exponent != defaults.exponent)
         j["exponent"] = numberJson(l.exponent);
-    if (positioned || l.attenuation != defaults.attenuation)
+    if (attenuated || l.attenuation != defaults.attenuation)
         j["attenuation"] = vec3Json(l.attenuation);
     return j;
 }

@@ -47,18 +47,22 @@ bool isUnitAttenuation(const Vec3 &att)
 
 } // namespace
 
+int VariantKey::totalLights() const
+{
+    int n = 0;
+    for (int c : lightCounts)
+        n += c;
+    return n;
+}
+
 std::string VariantKey::name() const
 {
     // Built by appending: `"A" + std::to_string(n)` trips GCC 12's false -Wrestrict at -O2.
     std::string s;
-    s += 'A';
-    s += std::to_string(ambientLights);
-    s += 'P';
-    s += std::to_string(pointLights);
-    s += 'D';
-    s += std::to_string(directionalLights);
-    s += 'S';
-    s += std::to_string(spotLights);
+    for (const LightTypeInfo &info : lightTypes()) {
+        s += info.keyLetter;
+        s += std::to_string(lights(info.type));
+    }
     if (attenuation)
         s += "-att";
     if (spotCone)
@@ -86,34 +90,19 @@ VariantKey variantKeyFor(const Scene &scene, TermView termView)
     for (const Light &light : scene.lights) {
         if (!light.enabled)
             continue;  // a disabled light contributes nothing, so it needs no shader code
-        switch (light.type) {
-        case LightType::Ambient:
-            ++key.ambientLights;
-            break;
-        case LightType::Point:
-            ++key.pointLights;
-            if (!isUnitAttenuation(light.attenuation))
-                key.attenuation = true;
-            break;
-        case LightType::Directional:
-            ++key.directionalLights;
-            break;
-        case LightType::Spot:
-            ++key.spotLights;
-            if (!isUnitAttenuation(light.attenuation))
-                key.attenuation = true;
-            // cutoffDeg = 180 makes f_spot = 1 whatever the exponent (CONTRACT §1), so the
-            // exponent only matters inside a real cone.
-            if (light.cutoffDeg < 180.0) {
-                key.spotCone = true;
-                if (light.exponent != 0.0)
-                    key.spotExponent = true;
-                // f_spot scales the diffuse and specular terms, so its power shows unless only
-                // the ambient term does.
-                if (light.exponent >= kSteepPower && termView != TermView::Ambient)
-                    key.steepPower = true;
-            }
-            break;
+        ++key.lights(light.type);
+        if (usesField(light.type, kFieldAttenuation) && !isUnitAttenuation(light.attenuation))
+            key.attenuation = true;
+        // cutoffDeg = 180 makes f_spot = 1 whatever the exponent (CONTRACT §1), so the
+        // exponent only matters inside a real cone.
+        if (usesField(light.type, kFieldCone) && light.cutoffDeg < 180.0) {
+            key.spotCone = true;
+            if (light.exponent != 0.0)
+                key.spotExponent = true;
+            // f_spot scales the diffuse and specular terms, so its power shows unless only
+            // the ambient term does.
+            if (light.exponent >= kSteepPower && termView != TermView::Ambient)
+                key.steepPower = true;
         }
     }
     const bool showsSpecular = termView == TermView::Combined || termView == TermView::Specular;
@@ -141,10 +130,7 @@ VariantKey uberKey(int maxLightsPerType, const VariantKey &base)
 {
     const int n = std::max(maxLightsPerType, 0);
     VariantKey key = base;
-    key.ambientLights = n;
-    key.pointLights = n;
-    key.directionalLights = n;
-    key.spotLights = n;
+    key.lightCounts.fill(n);
     key.attenuation = true;
     key.spotCone = true;
     key.spotExponent = true;
@@ -165,10 +151,9 @@ std::string glslDefines(const VariantKey &key)
     };
     // Counts are always defined (0 included) so a shader can size arrays and loops on them
     // without #ifdef; feature flags are defined only when on, so `#ifdef` tests them.
-    define("NUM_AMBIENT_LIGHTS", key.ambientLights);
-    define("NUM_POINT_LIGHTS", key.pointLights);
-    define("NUM_DIRECTIONAL_LIGHTS", key.directionalLights);
-    define("NUM_SPOT_LIGHTS", key.spotLights);
+    define("NUM_LIGHTS", key.totalLights());
+    for (const LightTypeInfo &info : lightTypes())
+        define(("NUM_" + std::string(info.glsl) + "_LIGHTS").c_str(), key.lights(info.type));
     if (key.attenuation)
         define("HAS_ATTENUATION", 1);
     if (key.spotCone)

@@ -2,8 +2,10 @@
 // Model only what a scene requires: the shader variant a scene needs, as a small value.
 // Computed here without a GPU and unit-tested; ui/ turns it into #defines after #version
 // (glslDefines) and caches one program per key; the CPU renderer skips the same features.
+#include "core/model/lighttypes.h"
 #include "core/model/scene.h"
 
+#include <array>
 #include <string>
 
 namespace core {
@@ -13,10 +15,8 @@ constexpr double kSteepPower = 1000.0;
 
 struct VariantKey
 {
-    int ambientLights = 0;      ///< enabled lights of each type
-    int pointLights = 0;
-    int directionalLights = 0;
-    int spotLights = 0;
+    /// Enabled lights of each type, indexed by LightType (core::lightTypes() order).
+    std::array<int, kLightTypeCount> lightCounts{};
     bool attenuation = false;   ///< some enabled point/spot light has attenuation ≠ [1, 0, 0]
     bool spotCone = false;      ///< some enabled spot has cutoffDeg < 180
     bool spotExponent = false;  ///< some enabled spot cone has exponent ≠ 0
@@ -32,7 +32,13 @@ struct VariantKey
     Encoding encoding = Encoding::Direct;
     bool operator==(const VariantKey &) const = default;
 
-    /// Short stable name, e.g. "A1P1D0S0-att-spec-phong-phong-combined-direct".
+    int &lights(LightType type) { return lightCounts[static_cast<std::size_t>(type)]; }
+    int lights(LightType type) const { return lightCounts[static_cast<std::size_t>(type)]; }
+    /// All enabled lights: the length of the shader's light array (NUM_LIGHTS).
+    int totalLights() const;
+
+    /// Short stable name, e.g. "A1P1D0S0-att-spec-phong-phong-combined-direct" (one letter
+    /// and count per light type, LightTypeInfo::keyLetter).
     std::string name() const;
 };
 
@@ -45,8 +51,8 @@ VariantKey variantKeyFor(const Scene &scene, TermView termView = TermView::Combi
 /// Combined, Direct). An uber program is therefore still one per such choice.
 VariantKey uberKey(int maxLightsPerType);
 VariantKey uberKey(int maxLightsPerType, const VariantKey &base);
-/// The #define lines (after #version) for a key: NUM_AMBIENT_LIGHTS, NUM_POINT_LIGHTS,
-/// NUM_DIRECTIONAL_LIGHTS, NUM_SPOT_LIGHTS, HAS_ATTENUATION, HAS_SPOT_CONE, HAS_SPOT_EXPONENT,
+/// The #define lines (after #version) for a key: NUM_LIGHTS (all), NUM_<TYPE>_LIGHTS per row
+/// of core::lightTypes() (NUM_AMBIENT_LIGHTS, NUM_POINT_LIGHTS, …), HAS_ATTENUATION, HAS_SPOT_CONE, HAS_SPOT_EXPONENT,
 /// HAS_SPECULAR, HAS_STEEP_POWER, INTERP_FLAT / INTERP_GOURAUD / INTERP_PHONG, REFLECT_BLINN_PHONG,
 /// TERM_AMBIENT / TERM_DIFFUSE / TERM_SPECULAR (absent = combined), ENCODE_SRGB.
 std::string glslDefines(const VariantKey &key);

@@ -84,10 +84,11 @@ VariantKey keyFromDefines(const std::string &text)
         return has(n) ? std::stoi(defs.at(n)) : -1;
     };
     VariantKey k;
-    k.ambientLights = count("NUM_AMBIENT_LIGHTS");
-    k.pointLights = count("NUM_POINT_LIGHTS");
-    k.directionalLights = count("NUM_DIRECTIONAL_LIGHTS");
-    k.spotLights = count("NUM_SPOT_LIGHTS");
+    k.lights(core::LightType::Ambient) = count("NUM_AMBIENT_LIGHTS");
+    k.lights(core::LightType::Point) = count("NUM_POINT_LIGHTS");
+    k.lights(core::LightType::Directional) = count("NUM_DIRECTIONAL_LIGHTS");
+    k.lights(core::LightType::Spot) = count("NUM_SPOT_LIGHTS");
+    EXPECT_EQ(count("NUM_LIGHTS"), k.totalLights()) << "NUM_LIGHTS is the sum of the per-type counts";
     k.attenuation = has("HAS_ATTENUATION");
     k.spotCone = has("HAS_SPOT_CONE");
     k.spotExponent = has("HAS_SPOT_EXPONENT");
@@ -107,7 +108,7 @@ VariantKey keyFromDefines(const std::string &text)
                                         : TermView::Combined;
     k.encoding = has("ENCODE_SRGB") ? Encoding::Srgb : Encoding::Direct;
     static const std::set<std::string> known = {
-        "NUM_AMBIENT_LIGHTS", "NUM_POINT_LIGHTS", "NUM_DIRECTIONAL_LIGHTS", "NUM_SPOT_LIGHTS",
+        "NUM_LIGHTS", "NUM_AMBIENT_LIGHTS", "NUM_POINT_LIGHTS", "NUM_DIRECTIONAL_LIGHTS", "NUM_SPOT_LIGHTS",
         "HAS_ATTENUATION", "HAS_SPOT_CONE", "HAS_SPOT_EXPONENT", "HAS_SPECULAR", "HAS_STEEP_POWER",
         "INTERP_FLAT", "INTERP_GOURAUD", "INTERP_PHONG", "REFLECT_BLINN_PHONG",
         "TERM_AMBIENT", "TERM_DIFFUSE", "TERM_SPECULAR", "ENCODE_SRGB"};
@@ -126,10 +127,10 @@ std::vector<VariantKey> allKeys()
                 for (int term = 0; term < 4; ++term)
                     for (int enc = 0; enc < 2; ++enc) {
                         VariantKey k;
-                        k.ambientLights = (bits & 1) ? 1 : 0;
-                        k.pointLights = (bits & 2) ? 2 : 0;
-                        k.directionalLights = (bits & 4) ? 2 : 0;
-                        k.spotLights = (bits & 8) ? 2 : 0;
+                        k.lights(core::LightType::Ambient) = (bits & 1) ? 1 : 0;
+                        k.lights(core::LightType::Point) = (bits & 2) ? 2 : 0;
+                        k.lights(core::LightType::Directional) = (bits & 4) ? 2 : 0;
+                        k.lights(core::LightType::Spot) = (bits & 8) ? 2 : 0;
                         k.attenuation = bits & 16;
                         k.spotCone = bits & 32;
                         k.spotExponent = bits & 64;
@@ -279,11 +280,11 @@ std::string checkRandomScene(std::uint32_t seed)
         if (!(keyFromDefines(glslDefines(k)) == k))
             return where + "#defines of " + k.name() + " do not parse back to it";
         // The uber shader covers every scene: as many lights of each type, every flag on.
-        const int most = std::max({k.ambientLights, k.pointLights, k.directionalLights, k.spotLights});
+        const int most = std::max({k.lights(core::LightType::Ambient), k.lights(core::LightType::Point), k.lights(core::LightType::Directional), k.lights(core::LightType::Spot)});
         const VariantKey u = uberKey(most, k);
-        const bool covers = u.ambientLights >= k.ambientLights && u.pointLights >= k.pointLights
-                            && u.directionalLights >= k.directionalLights
-                            && u.spotLights >= k.spotLights && u.attenuation && u.spotCone
+        const bool covers = u.lights(core::LightType::Ambient) >= k.lights(core::LightType::Ambient) && u.lights(core::LightType::Point) >= k.lights(core::LightType::Point)
+                            && u.lights(core::LightType::Directional) >= k.lights(core::LightType::Directional)
+                            && u.lights(core::LightType::Spot) >= k.lights(core::LightType::Spot) && u.attenuation && u.spotCone
                             && u.spotExponent && u.specular && u.termView == k.termView
                             && u.interpolation == k.interpolation && u.reflection == k.reflection
                             && u.encoding == k.encoding;
@@ -305,10 +306,10 @@ VariantKey keyOf(const Scene &s, TermView t = TermView::Combined)
 TEST(VariantKey, baseSceneCountsOneLightOfEachTypeAndNoOptionalFeatureButSpecular)
 {
     const VariantKey k = keyOf(baseScene());
-    EXPECT_EQ(k.ambientLights, 1);
-    EXPECT_EQ(k.pointLights, 1);
-    EXPECT_EQ(k.directionalLights, 1);
-    EXPECT_EQ(k.spotLights, 1);
+    EXPECT_EQ(k.lights(core::LightType::Ambient), 1);
+    EXPECT_EQ(k.lights(core::LightType::Point), 1);
+    EXPECT_EQ(k.lights(core::LightType::Directional), 1);
+    EXPECT_EQ(k.lights(core::LightType::Spot), 1);
     EXPECT_FALSE(k.attenuation);
     EXPECT_FALSE(k.spotCone);
     EXPECT_FALSE(k.spotExponent);
@@ -332,10 +333,10 @@ TEST(VariantKey, countsEnabledLightsPerType)
     s.lights.push_back(makeLight(LightType::Spot));
     s.lights.back().enabled = false;
     const VariantKey k = keyOf(s);
-    EXPECT_EQ(k.pointLights, 3);
-    EXPECT_EQ(k.spotLights, 1);
-    EXPECT_EQ(k.ambientLights, 0);
-    EXPECT_EQ(k.directionalLights, 0);
+    EXPECT_EQ(k.lights(core::LightType::Point), 3);
+    EXPECT_EQ(k.lights(core::LightType::Spot), 1);
+    EXPECT_EQ(k.lights(core::LightType::Ambient), 0);
+    EXPECT_EQ(k.lights(core::LightType::Directional), 0);
 }
 
 TEST(VariantKey, defaultSceneKeyMatchesItsLights)
@@ -345,10 +346,10 @@ TEST(VariantKey, defaultSceneKeyMatchesItsLights)
     int counts[4] = {0, 0, 0, 0};
     for (const Light &l : s.lights)
         counts[int(l.type)] += l.enabled ? 1 : 0;
-    EXPECT_EQ(k.ambientLights, counts[0]);
-    EXPECT_EQ(k.pointLights, counts[1]);
-    EXPECT_EQ(k.directionalLights, counts[2]);
-    EXPECT_EQ(k.spotLights, counts[3]);
+    EXPECT_EQ(k.lights(core::LightType::Ambient), counts[0]);
+    EXPECT_EQ(k.lights(core::LightType::Point), counts[1]);
+    EXPECT_EQ(k.lights(core::LightType::Directional), counts[2]);
+    EXPECT_EQ(k.lights(core::LightType::Spot), counts[3]);
 }
 
 // ---- relevant properties change the key ----
@@ -360,7 +361,7 @@ TEST(VariantKeyChanges, whenALightIsDisabled)
     s.lights[kPoint].enabled = false;
     const VariantKey after = keyOf(s);
     EXPECT_NE(before, after);
-    EXPECT_EQ(after.pointLights, 0);
+    EXPECT_EQ(after.lights(core::LightType::Point), 0);
     s.lights[kPoint].enabled = true;
     EXPECT_EQ(keyOf(s), before) << "re-enabling restores the key";
 }
@@ -372,7 +373,7 @@ TEST(VariantKeyChanges, whenALightIsEnabled)
     const VariantKey before = keyOf(s);
     s.lights[kSpot].enabled = true;
     EXPECT_NE(keyOf(s), before);
-    EXPECT_EQ(keyOf(s).spotLights, 1);
+    EXPECT_EQ(keyOf(s).lights(core::LightType::Spot), 1);
 }
 
 TEST(VariantKeyChanges, whenALightChangesType)
@@ -382,8 +383,8 @@ TEST(VariantKeyChanges, whenALightChangesType)
     s.lights[kPoint].type = LightType::Directional;
     const VariantKey after = keyOf(s);
     EXPECT_NE(before, after);
-    EXPECT_EQ(after.pointLights, 0);
-    EXPECT_EQ(after.directionalLights, 2);
+    EXPECT_EQ(after.lights(core::LightType::Point), 0);
+    EXPECT_EQ(after.lights(core::LightType::Directional), 2);
 }
 
 TEST(VariantKeyChanges, whenPointAttenuationLeavesUnit)
@@ -656,10 +657,10 @@ TEST(VariantKeyProperty, randomScenesReachEveryFlag)
 TEST(VariantKeyName, everyFlagAndChoiceAppearsInOrder)
 {
     VariantKey k;
-    k.ambientLights = 1;
-    k.pointLights = 2;
-    k.directionalLights = 0;
-    k.spotLights = 3;
+    k.lights(core::LightType::Ambient) = 1;
+    k.lights(core::LightType::Point) = 2;
+    k.lights(core::LightType::Directional) = 0;
+    k.lights(core::LightType::Spot) = 3;
     k.attenuation = true;
     k.spotCone = true;
     k.spotExponent = true;
@@ -688,10 +689,10 @@ TEST(VariantKeyName, distinctKeysHaveDistinctNames)
 TEST(VariantKeyDefines, exactTextForAKnownKey)
 {
     VariantKey k;
-    k.ambientLights = 1;
-    k.pointLights = 2;
-    k.directionalLights = 0;
-    k.spotLights = 1;
+    k.lights(core::LightType::Ambient) = 1;
+    k.lights(core::LightType::Point) = 2;
+    k.lights(core::LightType::Directional) = 0;
+    k.lights(core::LightType::Spot) = 1;
     k.attenuation = true;
     k.spotCone = true;
     k.spotExponent = false;
@@ -701,6 +702,7 @@ TEST(VariantKeyDefines, exactTextForAKnownKey)
     k.termView = TermView::Specular;
     k.encoding = Encoding::Srgb;
     EXPECT_EQ(glslDefines(k),
+              "#define NUM_LIGHTS 4\n"
               "#define NUM_AMBIENT_LIGHTS 1\n"
               "#define NUM_POINT_LIGHTS 2\n"
               "#define NUM_DIRECTIONAL_LIGHTS 0\n"
@@ -717,6 +719,7 @@ TEST(VariantKeyDefines, exactTextForAKnownKey)
 TEST(VariantKeyDefines, defaultKeyDefinesOnlyCountsAndInterpolation)
 {
     EXPECT_EQ(glslDefines(VariantKey{}),
+              "#define NUM_LIGHTS 0\n"
               "#define NUM_AMBIENT_LIGHTS 0\n"
               "#define NUM_POINT_LIGHTS 0\n"
               "#define NUM_DIRECTIONAL_LIGHTS 0\n"
@@ -759,10 +762,10 @@ TEST(VariantKeyUber, setsEveryFeatureAndCountKeepingChoices)
     base.termView = TermView::Ambient;
     base.encoding = Encoding::Srgb;
     const VariantKey u = uberKey(4, base);
-    EXPECT_EQ(u.ambientLights, 4);
-    EXPECT_EQ(u.pointLights, 4);
-    EXPECT_EQ(u.directionalLights, 4);
-    EXPECT_EQ(u.spotLights, 4);
+    EXPECT_EQ(u.lights(core::LightType::Ambient), 4);
+    EXPECT_EQ(u.lights(core::LightType::Point), 4);
+    EXPECT_EQ(u.lights(core::LightType::Directional), 4);
+    EXPECT_EQ(u.lights(core::LightType::Spot), 4);
     EXPECT_TRUE(u.attenuation);
     EXPECT_TRUE(u.spotCone);
     EXPECT_TRUE(u.spotExponent);
@@ -784,5 +787,5 @@ TEST(VariantKeyUber, oneArgumentFormUsesDefaultChoices)
 
 TEST(VariantKeyUber, negativeCountClampsToZero)
 {
-    EXPECT_EQ(uberKey(-3).pointLights, 0);
+    EXPECT_EQ(uberKey(-3).lights(core::LightType::Point), 0);
 }

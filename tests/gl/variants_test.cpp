@@ -164,18 +164,20 @@ TEST_F(VariantsTest, everyVariantRendersTheSameImageAsTheUberShaderWithinOneLeve
 TEST(VariantsSource, aSpecialisedVariantCallsEachLightOnceWithAConstantIndexAndUberLoops)
 {
     core::VariantKey key;
-    key.ambientLights = 1;
-    key.pointLights = 3;
-    key.spotLights = 2;
+    key.lights(core::LightType::Ambient) = 1;
+    key.lights(core::LightType::Point) = 3;
+    key.lights(core::LightType::Spot) = 2;
     const std::string source = ui::GlRenderer::shaderSource(key, true).toStdString();
-    EXPECT_NE(source.find("#define FOR_EACH_AMBIENT_LIGHT(F) F(0)\n"), std::string::npos);
-    EXPECT_NE(source.find("#define FOR_EACH_POINT_LIGHT(F) F(0) F(1) F(2)\n"), std::string::npos);
-    EXPECT_NE(source.find("#define FOR_EACH_DIRECTIONAL_LIGHT(F)\n"), std::string::npos);
-    EXPECT_NE(source.find("#define FOR_EACH_SPOT_LIGHT(F) F(0) F(1)\n"), std::string::npos);
-    // The uber program loops to its runtime counts instead: its lists are empty.
+    // One type-tagged array, grouped by type in core::lightTypes() order: each light is one
+    // call of its type's function with its constant index.
+    EXPECT_NE(source.find("#define FOR_EACH_LIGHT AMBIENT_LIGHT(0) POINT_LIGHT(1) POINT_LIGHT(2) POINT_LIGHT(3) "
+                          "SPOT_LIGHT(4) SPOT_LIGHT(5)\n"),
+              std::string::npos);
+    EXPECT_NE(source.find("#define NUM_LIGHTS 6\n"), std::string::npos);
+    // The uber program loops to its runtime counts instead: its list is empty.
     const std::string uber = ui::GlRenderer::shaderSource(core::uberKey(4), true, true).toStdString();
     EXPECT_NE(uber.find("#define UBER 1\n"), std::string::npos);
-    EXPECT_NE(uber.find("#define FOR_EACH_POINT_LIGHT(F)\n"), std::string::npos);
+    EXPECT_NE(uber.find("#define FOR_EACH_LIGHT\n"), std::string::npos);
 }
 
 TEST_F(VariantsTest, oneUberProgramDrawsScenesWithAnyLightCountUpToItsMaxima)

@@ -1,6 +1,7 @@
 #include "ui/editing/document.h"
 
 #include "core/io/sceneio.h"
+#include "core/model/lighttypes.h"
 
 #include <QUndoCommand>
 #include <QUndoStack>
@@ -59,15 +60,9 @@ private:
 
 namespace {
 
-const char *typeName(core::LightType type)
+std::string typeName(core::LightType type)
 {
-    switch (type) {
-    case core::LightType::Ambient: return "ambient";
-    case core::LightType::Point: return "point";
-    case core::LightType::Directional: return "directional";
-    case core::LightType::Spot: return "spot";
-    }
-    return "light";
+    return std::string(core::lightTypeInfo(type).name);
 }
 
 const char *kindName(core::GeometryKind kind)
@@ -258,34 +253,15 @@ bool Document::setLight(int index, const core::Light &light, const QString &merg
 
 int Document::addLight(core::LightType type)
 {
-    core::Light l;
+    core::Light l = core::lightTypeInfo(type).defaults;  // the type's defaults (core/model/lighttypes)
     l.type = type;
     int sameType = 1;
     for (const core::Light &other : m_scene.lights)
         sameType += other.type == type ? 1 : 0;
-    l.name = std::string(typeName(type)) + " " + std::to_string(sameType);
-    switch (type) {
-    case core::LightType::Ambient:
-        l.intensity = core::Color(0.2);
-        break;
-    case core::LightType::Point:
-        l.position = core::Vec3(2.0, 2.0, 3.0);
-        break;
-    case core::LightType::Directional:
-        l.direction = core::Vec3(-1.0, -1.0, -1.0);
-        l.intensity = core::Color(0.5);
-        break;
-    case core::LightType::Spot:
-        l.position = core::Vec3(0.0, 3.0, 0.0);
-        l.direction = core::Vec3(0.0, -1.0, 0.0);
-        l.cutoffDeg = 30.0;
-        l.exponent = 8.0;
-        l.attenuation = core::Vec3(1.0, 0.0, 0.1);
-        break;
-    }
+    l.name = typeName(type) + " " + std::to_string(sameType);
     core::Scene after = m_scene;
     after.lights.push_back(l);
-    if (!pushEdit(tr("Add %1 light").arg(QLatin1String(typeName(type))), {}, after))
+    if (!pushEdit(tr("Add %1 light").arg(QString::fromStdString(typeName(type))), {}, after))
         return -1;
     const int index = int(m_scene.lights.size()) - 1;
     setSelectedLight(index);

@@ -1,5 +1,6 @@
 #include "ui/gl/gizmos.h"
 
+#include "core/model/lighttypes.h"
 #include "core/model/phongshading.h"
 
 #include <algorithm>
@@ -134,11 +135,11 @@ std::optional<glm::dvec3> gizmoAnchor(const core::Scene &scene, const SceneSpher
     if (lightIndex < 0 || size_t(lightIndex) >= scene.lights.size())
         return std::nullopt;
     const core::Light &l = scene.lights[size_t(lightIndex)];
-    switch (l.type) {
-    case core::LightType::Ambient: return std::nullopt;
-    case core::LightType::Point:
-    case core::LightType::Spot: return l.position;
-    case core::LightType::Directional: {
+    switch (core::lightTypeInfo(l.type).gizmo) {
+    case core::GizmoKind::None: return std::nullopt;
+    case core::GizmoKind::Marker:
+    case core::GizmoKind::Cone: return l.position;
+    case core::GizmoKind::Arrow: {
         const glm::dvec3 s = core::safeNormalize(l.direction);
         return bounds.centre - s * (1.6 * bounds.radius);
     }
@@ -149,11 +150,11 @@ std::optional<glm::dvec3> gizmoAnchor(const core::Scene &scene, const SceneSpher
 core::Light moveGizmo(const core::Light &light, const SceneSphere &bounds, const glm::dvec3 &anchor)
 {
     core::Light l = light;
-    switch (l.type) {
-    case core::LightType::Ambient: break;
-    case core::LightType::Point:
-    case core::LightType::Spot: l.position = anchor; break;
-    case core::LightType::Directional: {
+    switch (core::lightTypeInfo(l.type).gizmo) {
+    case core::GizmoKind::None: break;
+    case core::GizmoKind::Marker:
+    case core::GizmoKind::Cone: l.position = anchor; break;
+    case core::GizmoKind::Arrow: {
         const glm::dvec3 s = core::safeNormalize(bounds.centre - anchor);
         if (s != glm::dvec3(0.0))
             l.direction = s;
@@ -182,7 +183,8 @@ void appendLightGizmos(const core::Scene &scene, const SceneSphere &bounds, int 
         const glm::vec3 colour = lightColour(l, selected);
         const double px = worldPerPixel(scene.camera, *anchor, viewHeight, 1.0);
         const double marker = (selected ? 11.0 : 8.0) * px;
-        if (l.type == core::LightType::Directional) {
+        const core::GizmoKind kind = core::lightTypeInfo(l.type).gizmo;
+        if (kind == core::GizmoKind::Arrow) {
             const glm::dvec3 s = core::safeNormalize(l.direction);
             const glm::dvec3 head = bounds.centre - s * (1.1 * bounds.radius);
             out.addArrow(*anchor, head, colour, 14.0 * px);
@@ -190,7 +192,7 @@ void appendLightGizmos(const core::Scene &scene, const SceneSphere &bounds, int 
             continue;
         }
         addMarker(out, *anchor, marker, colour);
-        if (l.type != core::LightType::Spot)
+        if (kind != core::GizmoKind::Cone)
             continue;
         const glm::dvec3 s = core::safeNormalize(l.direction);
         if (s == glm::dvec3(0.0))

@@ -144,9 +144,9 @@ void GlRenderer::setObjectMeshes(std::vector<core::Mesh> meshes)
 
 bool GlRenderer::isUberKey(const core::VariantKey &key)
 {
-    return key.attenuation && key.spotCone && key.spotExponent && key.specular && key.steepPower && key.pointLights >= 1
-           && key.ambientLights == key.pointLights && key.directionalLights == key.pointLights
-           && key.spotLights == key.pointLights;
+    const int n = key.lightCounts[0];
+    return key.attenuation && key.spotCone && key.spotExponent && key.specular && key.steepPower && n >= 1
+           && std::all_of(key.lightCounts.begin(), key.lightCounts.end(), [n](int c) { return c == n; });
 }
 
 void GlRenderer::setUniform(ProgramEntry &entry, const char *name, UniformKind kind, const void *data, int count)
@@ -187,18 +187,18 @@ QByteArray GlRenderer::shaderSource(const core::VariantKey &key, bool fragmentSt
     src += QByteArray::fromStdString(core::glslDefines(key));
     if (uber)
         src += "#define UBER 1\n";
-    // The unrolled light lists of a specialised variant: FOR_EACH_POINT_LIGHT(F) is
-    // F(0) F(1) … F(n − 1) (phongshading.glsl calls each light with a constant index).
-    const std::pair<const char *, int> lists[] = {{"AMBIENT", key.ambientLights},
-                                                  {"POINT", key.pointLights},
-                                                  {"DIRECTIONAL", key.directionalLights},
-                                                  {"SPOT", key.spotLights}};
-    for (const auto &[type, count] : lists) {
-        src += QByteArray("#define FOR_EACH_") + type + "_LIGHT(F)";
-        for (int i = 0; i < (uber ? 0 : count); ++i)
-            src += " F(" + QByteArray::number(i) + ")";
-        src += '\n';
+    // The unrolled light list of a specialised variant: each light's type function with its
+    // constant index in the type-grouped array (core::gpuLights' order), e.g.
+    // "AMBIENT_LIGHT(0) POINT_LIGHT(1) POINT_LIGHT(2)". UBER loops instead: empty.
+    src += "#define FOR_EACH_LIGHT";
+    if (!uber) {
+        int index = 0;
+        for (const core::LightTypeInfo &info : core::lightTypes())
+            for (int i = 0; i < key.lights(info.type); ++i)
+                src += ' ' + QByteArray::fromStdString(std::string(info.glsl)) + "_LIGHT("
+                       + QByteArray::number(index++) + ')';
     }
+    src += '\n';
     src += "#line 1 1\n";  // errors in the shared file report source string 1
     src += readResource(QStringLiteral(":/shaders/phongshading.glsl"));
     src += "\n#line 1 2\n";
@@ -225,6 +225,12 @@ GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bo
     if (!ok) {
         m_lastError = QStringLiteral("shader variant %1: %2").arg(QString::fromStdString(name), program->log());
         program.reset();  // cached as null: a broken variant is not recompiled every frame
+    }
+    if (program) {
+        // GLSL 3.30 has no layout(binding): the block is bound here, once per program.
+        const GLuint block = m_gl->glGetUniformBlockIndex(program->programId(), "LightBlock");
+        if (block != GL_INVALID_INDEX)
+            m_gl->glUniformBlockBinding(program->programId(), block, kLightBlockBinding);
     }
     ProgramEntry &entry = m_programs[name];
     entry.program = std::move(program);
@@ -397,63 +403,34 @@ ClipPlanes GlRenderer::clipPlanes(const core::Scene &scene, const std::vector<co
     return planes;
 }
 
-void GlRenderer::setLightUniforms(ProgramEntry &entry, const core::Scene &scene)
+core::GpuLights GlRenderer::setLights(ProgramEntry &entry, const core::Scene &scene, int slotCount)
 {
-    std::vector<GLfloat> ambientI, pointPos, pointI, pointAtt, dirS, dirI;
-    std::vector<GLfloat> spotPos, spotS, spotI, spotAtt, spotChord2, spotExp;
-    std::vector<GLint> spotCone, spotWide;
-    const auto push = [](std::vector<GLfloat> &v, const glm::vec3 &x) { v.insert(v.end(), {x.x, x.y, x.z}); };
     // The same conversion as the CPU (core::toEval<float>): s normalized, the cone's chord.
-    for (const core::LightT<float> &l : core::enabledLights<float>(scene)) {
-        switch (l.type) {
-        case core::LightType::Ambient: push(ambientI, l.I); break;
-        case core::LightType::Point:
-            push(pointPos, l.position);
-            push(pointI, l.I);
-            push(pointAtt, l.attenuation);
-            break;
-        case core::LightType::Directional:
-            push(dirS, l.s);
-            push(dirI, l.I);
-            break;
-        case core::LightType::Spot:
-            push(spotPos, l.position);
-            push(spotS, l.s);
-            push(spotI, l.I);
-            push(spotAtt, l.attenuation);
-            spotChord2.push_back(l.coneChord2);
-            spotExp.push_back(l.exponent);
-            spotCone.push_back(l.isCone ? 1 : 0);
-            spotWide.push_back(l.coneWide ? 1 : 0);
-            break;
-        }
+    core::GpuLights gpu = core::gpuLights(scene);
+    // The buffer backs the whole block: an uber program's block has more slots than lights.
+    if (int(gpu.lights.size()) < slotCount)
+        gpu.lights.resize(size_t(slotCount), core::GpuLight{});
+    const bool same = m_lightUboValid && gpu.lights.size() == m_lightUboContents.size()
+                      && std::memcmp(gpu.lights.data(), m_lightUboContents.data(),
+                                     gpu.lights.size() * sizeof(core::GpuLight)) == 0;
+    if (!same && !gpu.lights.empty()) {
+        if (!m_lightUbo)
+            m_gl->glGenBuffers(1, &m_lightUbo);
+        m_gl->glBindBuffer(GL_UNIFORM_BUFFER, m_lightUbo);
+        m_gl->glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(gpu.lights.size() * sizeof(core::GpuLight)),
+                           gpu.lights.data(), GL_DYNAMIC_DRAW);
+        m_gl->glBindBuffer(GL_UNIFORM_BUFFER, 0);
+        m_lightUboContents = gpu.lights;
+        m_lightUboValid = true;
+        ++m_counters.uniformUpdates;
     }
-    const auto set3 = [&](const char *name, const std::vector<GLfloat> &v) {
-        if (!v.empty())
-            setUniform(entry, name, UniformKind::Vec3, v.data(), int(v.size() / 3));
-    };
-    const auto set1 = [&](const char *name, const std::vector<GLfloat> &v) {
-        if (!v.empty())
-            setUniform(entry, name, UniformKind::Float, v.data(), int(v.size()));
-    };
-    const auto setInt = [&](const char *name, const std::vector<GLint> &v) {
-        if (!v.empty())
-            setUniform(entry, name, UniformKind::Int, v.data(), int(v.size()));
-    };
-    set3("ambientI", ambientI);
-    set3("pointPosition", pointPos);
-    set3("pointI", pointI);
-    set3("pointAttenuation", pointAtt);
-    set3("directionalS", dirS);
-    set3("directionalI", dirI);
-    set3("spotPosition", spotPos);
-    set3("spotS", spotS);
-    set3("spotI", spotI);
-    set3("spotAttenuation", spotAtt);
-    set1("spotConeChord2", spotChord2);
-    set1("spotExponent", spotExp);
-    setInt("spotIsCone", spotCone);
-    setInt("spotConeWide", spotWide);
+    if (m_lightUbo)
+        m_gl->glBindBufferBase(GL_UNIFORM_BUFFER, kLightBlockBinding, m_lightUbo);
+    if (entry.uber) {
+        setUniform(entry, "lightFirst", UniformKind::Int, gpu.first.data(), int(gpu.first.size()));
+        setUniform(entry, "lightCount", UniformKind::Int, gpu.count.data(), int(gpu.count.size()));
+    }
+    return gpu;
 }
 
 bool GlRenderer::render(const core::Scene &scene, int width, int height, const RenderOptions &options)
@@ -611,8 +588,10 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
     const bool uber = forcedKey && isUberKey(*forcedKey);
     if (uber) {
         const core::VariantKey &k = *forcedKey;
-        if (sceneKey.ambientLights > k.ambientLights || sceneKey.pointLights > k.pointLights
-            || sceneKey.directionalLights > k.directionalLights || sceneKey.spotLights > k.spotLights) {
+        bool fits = true;
+        for (size_t t = 0; t < core::kLightTypeCount; ++t)
+            fits = fits && sceneKey.lightCounts[t] <= k.lightCounts[t];
+        if (!fits) {
             m_lastError = QStringLiteral("the uber shader %1 has fewer light slots than the scene (%2)")
                               .arg(QString::fromStdString(k.name()), QString::fromStdString(sceneKey.name()));
             return false;
@@ -622,15 +601,10 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
     if (!entry)
         return false;
     entry->program->bind();
-    setLightUniforms(*entry, scene);
+    setLights(*entry, scene, (forcedKey ? *forcedKey : sceneKey).totalLights());
     if (uber) {
-        // The scene's own counts and features as runtime values (see phongshading.glsl).
-        const GLint counts[4] = {sceneKey.ambientLights, sceneKey.pointLights, sceneKey.directionalLights,
-                                 sceneKey.spotLights};
-        setUniform(*entry, "numAmbientLights", UniformKind::Int, &counts[0]);
-        setUniform(*entry, "numPointLights", UniformKind::Int, &counts[1]);
-        setUniform(*entry, "numDirectionalLights", UniformKind::Int, &counts[2]);
-        setUniform(*entry, "numSpotLights", UniformKind::Int, &counts[3]);
+        // The scene's own features as runtime values (see phongshading.glsl); its per-type
+        // ranges of the light array were set by setLights.
         const GLint flags[4] = {sceneKey.attenuation, sceneKey.spotCone, sceneKey.spotExponent, sceneKey.specular};
         setUniform(*entry, "useAttenuation", UniformKind::Int, &flags[0]);
         setUniform(*entry, "useSpotCone", UniformKind::Int, &flags[1]);
@@ -928,6 +902,11 @@ void GlRenderer::releaseResources()
     if (m_overlayVbo)
         m_gl->glDeleteBuffers(1, &m_overlayVbo);
     m_overlayVao = m_overlayVbo = 0;
+    if (m_lightUbo)
+        m_gl->glDeleteBuffers(1, &m_lightUbo);
+    m_lightUbo = 0;
+    m_lightUboContents.clear();
+    m_lightUboValid = false;
     m_renderFbo.reset();
     m_resolveFbo.reset();
     m_fboSamples = 0;

@@ -4,6 +4,7 @@
 // framebuffer (the viewport) or into an offscreen float framebuffer (image export,
 // `phong-editor --screenshot`, `phong-render --backend gl`), so all of them give the same image.
 // Every call needs a current OpenGL 3.3 core context; the same context for its whole life.
+#include "core/model/gpulight.h"
 #include "core/model/image.h"
 #include "core/model/mesh.h"
 #include "core/model/scene.h"
@@ -124,6 +125,7 @@ public:
     static bool isUberKey(const core::VariantKey &key);
     /// Work done so far, for tests and the status bar ("no idle work" is checked on these):
     /// meshUploads = vertex/index buffers created; uniformUpdates = glUniform* calls made
+    /// (an upload of the light uniform buffer counts as one)
     /// (a value equal to the one the program already holds is not sent again);
     /// programBuilds = shader programs compiled and linked (one per new key).
     struct Counters
@@ -182,7 +184,11 @@ private:
     GpuMesh upload(const core::Mesh &mesh);
     void freeMesh(GpuMesh &mesh);
     ProgramEntry *programFor(const core::VariantKey &key, bool uber);
-    void setLightUniforms(ProgramEntry &entry, const core::Scene &scene);
+    /// Uploads the scene's lights (core::gpuLights, std140) into the light uniform buffer,
+    /// which every program's LightBlock reads (binding kLightBlockBinding), unless it holds
+    /// them already (padded to `slotCount`, the program's NUM_LIGHTS); for the uber program also
+    /// its per-type ranges. Returns the lights.
+    core::GpuLights setLights(ProgramEntry &entry, const core::Scene &scene, int slotCount);
     bool ensureFramebuffers(int width, int height, int samples);
     /// The objects into viewport (x, y, w, h) (GL's bottom-left origin), no clear.
     bool drawObjects(const core::Scene &scene, int x, int y, int width, int height, core::TermView termView,
@@ -215,6 +221,10 @@ private:
     std::unique_ptr<QOpenGLShaderProgram> m_overlayProgram;    // position + colour lines
     bool m_overlayProgramFailed = false;
     unsigned m_overlayVao = 0, m_overlayVbo = 0;
+    static constexpr unsigned kLightBlockBinding = 0;
+    unsigned m_lightUbo = 0;                                    // LightBlock's buffer
+    std::vector<core::GpuLight> m_lightUboContents;             // what it holds
+    bool m_lightUboValid = false;
     int m_lastOverlayVertices = 0;
 };
 

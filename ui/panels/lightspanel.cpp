@@ -23,7 +23,11 @@ namespace ui {
 
 namespace {
 
-const char *const kTypeNames[4] = {"ambient", "point", "directional", "spot"};
+QLatin1String typeName(core::LightType t)
+{
+    const std::string_view name = core::lightTypeInfo(t).name;
+    return QLatin1String(name.data(), qsizetype(name.size()));
+}
 const char *const kAxes[3] = {"x", "y", "z"};
 
 double maxChannel(const core::Color &c)
@@ -41,22 +45,22 @@ QColor toQColor(const core::Color &c)
 
 bool LightsPanel::usesPosition(core::LightType t)
 {
-    return t == core::LightType::Point || t == core::LightType::Spot;
+    return core::usesField(t, core::kFieldPosition);
 }
 
 bool LightsPanel::usesDirection(core::LightType t)
 {
-    return t == core::LightType::Directional || t == core::LightType::Spot;
+    return core::usesField(t, core::kFieldDirection);
 }
 
 bool LightsPanel::usesCone(core::LightType t)
 {
-    return t == core::LightType::Spot;
+    return core::usesField(t, core::kFieldCone);
 }
 
 bool LightsPanel::usesAttenuation(core::LightType t)
 {
-    return t == core::LightType::Point || t == core::LightType::Spot;
+    return core::usesField(t, core::kFieldAttenuation);
 }
 
 LightsPanel::LightsPanel(Document *document, QWidget *parent) : QWidget(parent), m_document(document)
@@ -77,11 +81,10 @@ LightsPanel::LightsPanel(Document *document, QWidget *parent) : QWidget(parent),
     m_add->setText(tr("Add"));
     m_add->setPopupMode(QToolButton::InstantPopup);
     auto *addMenu = new QMenu(m_add);
-    const core::LightType types[4] = {core::LightType::Ambient, core::LightType::Point,
-                                      core::LightType::Directional, core::LightType::Spot};
-    for (core::LightType t : types) {
-        QAction *a = addMenu->addAction(tr("%1 light").arg(QLatin1String(kTypeNames[int(t)])));
-        a->setObjectName(QStringLiteral("add_%1_light").arg(QLatin1String(kTypeNames[int(t)])));
+    for (const core::LightTypeInfo &info : core::lightTypes()) {
+        const core::LightType t = info.type;
+        QAction *a = addMenu->addAction(tr("%1 light").arg(typeName(t)));
+        a->setObjectName(QStringLiteral("add_%1_light").arg(typeName(t)));
         connect(a, &QAction::triggered, this, [this, t] { m_document->addLight(t); });
         m_addActions[size_t(t)] = a;
     }
@@ -105,8 +108,8 @@ LightsPanel::LightsPanel(Document *document, QWidget *parent) : QWidget(parent),
     auto *general = new QFormLayout;
     details->addLayout(general);
     m_type = new QComboBox(m_details);
-    for (core::LightType t : types)
-        m_type->addItem(QLatin1String(kTypeNames[int(t)]), int(t));
+    for (const core::LightTypeInfo &info : core::lightTypes())
+        m_type->addItem(typeName(info.type), int(info.type));
     m_type->setToolTip(tr("Light type: ambient adds k_a ⊙ I; point, directional and spot add "
                           "f_att · f_spot · (diffuse + specular)"));
     general->addRow(tr("type"), m_type);
@@ -255,7 +258,7 @@ void LightsPanel::refreshList()
         }
         const core::Light &l = lights[k];
         item->setText(0, QString::fromStdString(l.name));
-        item->setText(1, QLatin1String(kTypeNames[int(l.type)]));
+        item->setText(1, typeName(l.type));
         item->setCheckState(0, l.enabled ? Qt::Checked : Qt::Unchecked);
     }
     const int selected = m_document->selectedLight();

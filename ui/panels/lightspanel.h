@@ -5,6 +5,7 @@
 // (directional, spot), cutoff and exponent (spot), attenuation a, b, c with a plot of
 // 1/(a + b·d + c·d²) (point, spot). Controls a type does not use are hidden. Every edit goes
 // through the Document (one undo step per slider drag); the selection is the Document's.
+#include "core/model/lighttypes.h"
 #include "core/model/scene.h"
 
 #include <QWidget>
@@ -76,7 +77,7 @@ private:
     Document *m_document;
     bool m_refreshing = false;
     QTreeWidget *m_list;
-    std::array<QAction *, 4> m_addActions{};
+    std::array<QAction *, core::kLightTypeCount> m_addActions{};
     QToolButton *m_add;
     QPushButton *m_remove;
     QPushButton *m_duplicate;

@@ -1,5 +1,7 @@
 #include "ui/panels/probepanel.h"
 
+#include "core/model/lighttypes.h"
+
 #include "ui/editing/document.h"
 #include "ui/widgets/viewport.h"
 
@@ -24,13 +26,8 @@ QString vec(const glm::dvec3 &v)
 
 QString typeName(core::LightType t)
 {
-    switch (t) {
-    case core::LightType::Ambient: return QStringLiteral("ambient");
-    case core::LightType::Point: return QStringLiteral("point");
-    case core::LightType::Directional: return QStringLiteral("directional");
-    case core::LightType::Spot: return QStringLiteral("spot");
-    }
-    return {};
+    const std::string_view name = core::lightTypeInfo(t).name;
+    return QString::fromLatin1(name.data(), qsizetype(name.size()));
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 #include "ui/widgets/probe.h"
 
 #include "core/cpu/raycast.h"
+#include "core/model/lighttypes.h"
 
 #include <algorithm>
 
@@ -26,10 +27,11 @@ Probe evaluateProbe(const core::Scene &scene, int objectIndex, const core::Mater
         ProbeLight pl;
         pl.lightIndex = int(i);
         pl.terms = core::shadeLight(m, e, p, probe.n, probe.v, scene.shading.reflection);
-        if (light.type == core::LightType::Directional)
-            pl.l = -e.s;
-        else if (light.type != core::LightType::Ambient)
+        // l: towards the light's position when it has one, else against its direction.
+        if (core::usesField(light.type, core::kFieldPosition))
             pl.l = core::safeNormalize(e.position - p);
+        else if (core::usesField(light.type, core::kFieldDirection))
+            pl.l = -e.s;
         if (pl.l != glm::dvec3(0.0)) {
             pl.r = 2.0 * glm::dot(probe.n, pl.l) * probe.n - pl.l;
             pl.h = core::safeNormalize(pl.l + probe.v);
