@@ -1,6 +1,7 @@
 #include "ui/editorpanels.h"
 
 #include "ui/editing/document.h"
+#include "ui/editing/settings.h"
 #include "ui/panels/lightspanel.h"
 #include "ui/mainwindow.h"
 #include "ui/panels/objectspanel.h"
@@ -13,7 +14,6 @@
 #include <QMenuBar>
 #include <QScrollArea>
 #include <QScrollBar>
-#include <QSettings>
 #include <QUndoStack>
 
 #include <algorithm>
@@ -117,9 +117,9 @@ bool EditorPanels::eventFilter(QObject *watched, QEvent *event)
 
 void EditorPanels::restoreLayout()
 {
-    QSettings settings{QString::fromLatin1(kOrganization), QString::fromLatin1(kApplication)};
-    const QByteArray geometry = settings.value(QStringLiteral("window/geometry")).toByteArray();
-    const QByteArray state = settings.value(QStringLiteral("window/state")).toByteArray();
+    const std::unique_ptr<QSettings> settings = editorSettings();
+    const QByteArray geometry = settings->value(QStringLiteral("window/geometry")).toByteArray();
+    const QByteArray state = settings->value(QStringLiteral("window/state")).toByteArray();
     if (!geometry.isEmpty())
         m_window->restoreGeometry(geometry);
     if (!state.isEmpty())
@@ -128,9 +128,9 @@ void EditorPanels::restoreLayout()
 
 void EditorPanels::saveLayout()
 {
-    QSettings settings{QString::fromLatin1(kOrganization), QString::fromLatin1(kApplication)};
-    settings.setValue(QStringLiteral("window/geometry"), m_window->saveGeometry());
-    settings.setValue(QStringLiteral("window/state"), m_window->saveState());
+    const std::unique_ptr<QSettings> settings = editorSettings();
+    settings->setValue(QStringLiteral("window/geometry"), m_window->saveGeometry());
+    settings->setValue(QStringLiteral("window/state"), m_window->saveState());
 }
 
 } // namespace ui

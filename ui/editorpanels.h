@@ -2,7 +2,7 @@
 // Wires the editing side into a MainWindow without growing the shared window class: the
 // Lights, Objects and Scene docks, the Edit menu (Undo/Redo from the Document's QUndoStack with
 // QKeySequence::Undo/Redo, Reset to defaults), View→Frame All (F) / Reset Camera, and the
-// window's geometry and dock layout remembered with QSettings ("PhongEditor"/"Phong Editor"):
+// window's geometry and dock layout remembered in the editor's settings (ui/editing/settings.h):
 // restored when the window is first shown, saved when it closes.
 #include <QObject>
 
@@ -28,9 +28,6 @@ public:
     QAction *undoAction() const { return m_undo; }
     QAction *redoAction() const { return m_redo; }
     QAction *resetAction() const { return m_reset; }
-
-    static constexpr const char *kOrganization = "PhongEditor";
-    static constexpr const char *kApplication = "Phong Editor";
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override;

@@ -7,6 +7,7 @@
 #include "ui/panels/exportdialog.h"
 #include "ui/mainwindow.h"
 #include "ui/editing/modelloader.h"
+#include "ui/editing/settings.h"
 #include "ui/panels/presetbrowser.h"
 #include "ui/widgets/viewport.h"
 
@@ -23,7 +24,6 @@
 #include <QJsonObject>
 #include <QMenuBar>
 #include <QMimeData>
-#include <QSettings>
 #include <QStandardPaths>
 #include <QTimer>
 
@@ -309,7 +309,7 @@ bool FileController::openFile(const QString &path)
 
 QStringList FileController::recentFiles() const
 {
-    return QSettings().value(kRecentKey).toStringList();
+    return editorSettings()->value(kRecentKey).toStringList();
 }
 
 void FileController::addRecent(const QString &path)
@@ -319,7 +319,7 @@ void FileController::addRecent(const QString &path)
     list.prepend(path);
     while (list.size() > kMaxRecentFiles)
         list.removeLast();
-    QSettings().setValue(kRecentKey, list);
+    editorSettings()->setValue(kRecentKey, list);
 }
 
 void FileController::rebuildRecentMenu()
@@ -334,7 +334,7 @@ void FileController::rebuildRecentMenu()
     }
     if (!list.isEmpty())
         m_recentMenu->addSeparator();
-    QAction *clear = m_recentMenu->addAction(tr("Clear List"), this, [] { QSettings().remove(kRecentKey); });
+    QAction *clear = m_recentMenu->addAction(tr("Clear List"), this, [] { editorSettings()->remove(kRecentKey); });
     clear->setEnabled(!list.isEmpty());
 }
 
@@ -360,14 +360,14 @@ bool FileController::writeRecovery()
                                   .toStdString();
     const core::Result<bool> saved = core::saveSceneFile(scene, recoveryPath().toStdString());
     if (saved)
-        QSettings().setValue(kRecoveryOriginKey, m_path);
+        editorSettings()->setValue(kRecoveryOriginKey, m_path);
     return saved.ok();
 }
 
 void FileController::removeRecovery()
 {
     QFile::remove(recoveryPath());
-    QSettings().remove(kRecoveryOriginKey);
+    editorSettings()->remove(kRecoveryOriginKey);
 }
 
 bool FileController::offerRecovery()
@@ -375,7 +375,7 @@ bool FileController::offerRecovery()
     const QString path = recoveryPath();
     if (!QFileInfo::exists(path))
         return false;
-    const QString origin = QSettings().value(kRecoveryOriginKey).toString();
+    const QString origin = editorSettings()->value(kRecoveryOriginKey).toString();
     const QString when = QFileInfo(path).lastModified().toString(Qt::TextDate);
     const DialogAnswer a = showDialog(
         m_window, {QMessageBox::Question, tr("Recover unsaved work"),

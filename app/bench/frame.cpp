@@ -7,6 +7,7 @@
 
 #include "core/io/cliargs.h"
 #include "core/io/sceneio.h"
+#include "core/model/image.h"
 #include "core/model/variantkey.h"
 #include "ui/gl/glrenderer.h"
 #include "ui/gl/objectmeshes.h"
@@ -27,7 +28,7 @@
 namespace {
 
 constexpr int kExitRenderFailed = 1;
-constexpr int kMaxSide = 8192;
+constexpr int kMaxSide = core::kMaxImageSide;  // the one limit (core/model/image.h)
 constexpr int kMaxFrames = 100000;
 constexpr int kMaxLightsPerType = 64;
 
@@ -109,8 +110,9 @@ std::optional<std::string> parseFrameArgs(const std::vector<std::string> &args, 
         }
         if (a == "--size") {
             const auto size = core::parseCliSize(value, kMaxSide, kMaxDigits);
-            if (!size)
-                return core::cliBadSizeMessage(value, kMaxSide);
+            if (!size || !core::imageSizeAllowed(size->width, size->height))
+                return core::cliBadSizeMessage(value, kMaxSide) + ", at most " + std::to_string(core::kMaxImagePixels)
+                       + " pixels";
             opt.width = size->width;
             opt.height = size->height;
         } else if (a == "--frames") {

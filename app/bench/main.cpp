@@ -15,6 +15,7 @@
 #include "core/cpu/cpurenderer.h"
 #include "core/io/cliargs.h"
 #include "core/io/sceneio.h"
+#include "core/model/image.h"
 #include "core/model/tradeoff.h"
 #if __has_include("core/io/modelimport.h")
 #include "core/io/modelimport.h"
@@ -43,7 +44,7 @@
 namespace {
 
 constexpr int kExitWriteFailed = 1;
-constexpr int kMaxSide = 8192;
+constexpr int kMaxSide = core::kMaxImageSide;  // the one limit (core/model/image.h)
 constexpr int kMaxRuns = 100;
 constexpr int kMaxFrames = 100000;
 // GL timing: warm-up frames (the first compiles the program and uploads the mesh), then at
@@ -445,8 +446,9 @@ int main(int argc, char **argv)
             opt.outDir = value;
         } else if (a == "--size") {
             const auto size = core::parseCliSize(value, kMaxSide);
-            if (!size)
-                return kErrors.usageError(core::cliBadSizeMessage(value, kMaxSide));
+            if (!size || !core::imageSizeAllowed(size->width, size->height))
+                return kErrors.usageError(core::cliBadSizeMessage(value, kMaxSide) + ", at most "
+                                          + std::to_string(core::kMaxImagePixels) + " pixels");
             opt.width = size->width;
             opt.height = size->height;
         } else if (a == "--runs") {

@@ -3,6 +3,7 @@
 // The screenshot path opens the real window, then renders through the viewport's own export
 // path (GlRenderer::renderToImage), so it gives the same image as `phong-render --backend gl`.
 #include "core/io/sceneio.h"
+#include "core/model/image.h"
 #include "ui/editing/document.h"
 #include "ui/filecontroller.h"
 #include "ui/mainwindow.h"
@@ -25,7 +26,6 @@ namespace {
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
 constexpr int kExitNoContext = 3;
-constexpr int kMaxImageSide = 16384;
 
 int fail(int status, const QString &line)
 {
@@ -41,7 +41,7 @@ bool parseSize(const QString &text, int &w, int &h)
         return false;
     w = m.captured(1).toInt();
     h = m.captured(2).toInt();
-    return w > 0 && h > 0 && w <= kMaxImageSide && h <= kMaxImageSide;
+    return core::imageSizeAllowed(w, h);  // the one limit (core/model/image.h)
 }
 
 // Qt's xcb platform aborts the process when it cannot reach a display; say so instead.
@@ -116,7 +116,7 @@ int main(int argc, char **argv)
         return fail(kExitBadInput, QStringLiteral("--size and --samples go with --screenshot"));
     int width = 0, height = 0;
     if (parser.isSet(sizeOption) && !parseSize(parser.value(sizeOption), width, height))
-        return fail(kExitBadInput, QStringLiteral("--size %1: expected WxH, each 1..%2").arg(parser.value(sizeOption)).arg(kMaxImageSide));
+        return fail(kExitBadInput, QStringLiteral("--size %1: expected WxH, each 1..%2, at most %3 pixels").arg(parser.value(sizeOption)).arg(core::kMaxImageSide).arg(core::kMaxImagePixels));
     bool samplesOk = false;
     const int samples = parser.value(samplesOption).toInt(&samplesOk);
     if (!samplesOk || samples < 1 || samples > 64)

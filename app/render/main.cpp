@@ -11,6 +11,7 @@
 #include "core/io/sceneio.h"
 #if __has_include("core/io/modelimport.h")
 #include "core/io/modelimport.h"
+#include "core/model/image.h"
 #define PHONG_HAVE_MODEL_IMPORT 1
 #endif
 
@@ -29,8 +30,8 @@
 
 namespace {
 
-constexpr int kMaxSide = 16384;
-constexpr long long kMaxPixels = 8192LL * 8192LL;  // 1 GiB of float RGBA
+constexpr int kMaxSide = core::kMaxImageSide;  // the one limit (core/model/image.h)
+constexpr long long kMaxPixels = core::kMaxImagePixels;
 constexpr int kMaxSamples = 256;
 
 const char *const kUsage =

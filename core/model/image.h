@@ -8,6 +8,17 @@
 
 namespace core {
 
+/// The one image-size limit of every image the project renders (phong-render, phong-editor
+/// --screenshot, File → Export Image, phong-bench): each side 1..kMaxImageSide and at most
+/// kMaxImagePixels pixels in all (8192², 1 GiB as float RGBA), so 8192x8192 and 16384x4096 fit.
+inline constexpr int kMaxImageSide = 16384;
+inline constexpr long long kMaxImagePixels = 8192LL * 8192LL;
+constexpr bool imageSizeAllowed(long long width, long long height)
+{
+    return width >= 1 && height >= 1 && width <= kMaxImageSide && height <= kMaxImageSide
+           && width * height <= kMaxImagePixels;
+}
+
 struct Image
 {
     int width = 0;

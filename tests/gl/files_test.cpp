@@ -7,6 +7,7 @@
 #include "core/io/sceneio.h"
 #include "ui/editing/dialogs.h"
 #include "ui/editing/document.h"
+#include "ui/editing/settings.h"
 #include "ui/panels/exportdialog.h"
 #include "ui/filecontroller.h"
 #include "ui/mainwindow.h"
@@ -22,7 +23,6 @@
 #include <QImageReader>
 #include <QMimeData>
 #include <QSaveFile>
-#include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -87,13 +87,13 @@ protected:
     void SetUp() override
     {
         QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).removeRecursively();
-        QSettings().clear();
+        ui::editorSettings()->clear();
         ASSERT_TRUE(m_dir.isValid());
     }
     void TearDown() override
     {
         QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).removeRecursively();
-        QSettings().clear();
+        ui::editorSettings()->clear();
     }
     QString path(const QString &name) const { return m_dir.filePath(name); }
 
@@ -575,7 +575,7 @@ TEST_F(Files, cancelledLoadChangesNothingAndSaysNothing)
 TEST_F(Files, modelAboveTheSizeCapIsRefusedUnlessLoadAnywayIsTicked)
 {
     DialogRecorder dialogs;
-    QSettings().setValue(QString::fromLatin1(ui::kMaxModelBytesKey), 1000);
+    ui::editorSettings()->setValue(QString::fromLatin1(ui::kMaxModelBytesKey), 1000);
     ui::MainWindow window;
     ui::ModelLoader *loader = window.fileController()->modelLoader();
     const size_t before = window.document()->scene().objects.size();
@@ -734,7 +734,8 @@ int main(int argc, char **argv)
     // One name per process: ctest may run these tests in parallel, each in its own process,
     // and they must not share presets, recovery file or settings.
     QCoreApplication::setApplicationName(QStringLiteral("phong-files-test-%1").arg(QCoreApplication::applicationPid()));
+    ui::setEditorSettingsApplication(QCoreApplication::applicationName());
     const int status = RUN_ALL_TESTS();
-    QFile::remove(QSettings().fileName());
+    QFile::remove(ui::editorSettings()->fileName());
     return status;
 }

@@ -3,11 +3,11 @@
 #include "core/io/sceneio.h"
 #include "ui/editing/dialogs.h"
 #include "ui/editing/document.h"
+#include "ui/editing/settings.h"
 
 #include <QDir>
 #include <QFileInfo>
 #include <QProgressDialog>
-#include <QSettings>
 #include <QThread>
 #include <QTimer>
 
@@ -53,7 +53,7 @@ struct ModelLoader::Job
 
 std::uint64_t ModelLoader::maxFileBytes()
 {
-    const QVariant v = QSettings().value(QString::fromLatin1(kMaxModelBytesKey));
+    const QVariant v = editorSettings()->value(QString::fromLatin1(kMaxModelBytesKey));
     bool ok = false;
     const qulonglong bytes = v.toULongLong(&ok);
     return ok && bytes > 0 ? std::uint64_t(bytes) : core::defaultMaxModelFileBytes();

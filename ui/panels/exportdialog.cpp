@@ -89,11 +89,11 @@ bool writeImageFile(const core::Image &image, const QString &path, const ImageWr
 
 bool exportImage(Viewport *viewport, const Document &document, const ExportSettings &settings, QString *error)
 {
-    if (settings.width < 1 || settings.height < 1 || settings.width > kMaxExportSide ||
-        settings.height > kMaxExportSide) {
+    if (!core::imageSizeAllowed(settings.width, settings.height)) {
         if (error)
-            *error = QStringLiteral("%1: size %2x%3 is outside 1..%4")
-                         .arg(settings.path).arg(settings.width).arg(settings.height).arg(kMaxExportSide);
+            *error = QStringLiteral("%1: size %2x%3 is outside 1..%4 a side or over %5 pixels")
+                         .arg(settings.path).arg(settings.width).arg(settings.height).arg(kMaxExportSide)
+                         .arg(core::kMaxImagePixels);
         return false;
     }
     QString why;

@@ -21,7 +21,7 @@ class Document;
 class Viewport;
 
 /// Largest exported side, in pixels.
-inline constexpr int kMaxExportSide = 8192;
+inline constexpr int kMaxExportSide = core::kMaxImageSide;  // the one limit (core/model/image.h)
 /// Key of the PNG text chunk that holds the scene's JSON (core::writeScene).
 inline constexpr char kSceneTextKey[] = "phong-scene";
 
