@@ -10,6 +10,7 @@
 #include "core/io/imageio.h"
 #include "core/io/sceneio.h"
 #if __has_include("core/io/modelimport.h")
+#include "core/io/isolatedimport.h"
 #include "core/io/modelimport.h"
 #include "core/model/image.h"
 #define PHONG_HAVE_MODEL_IMPORT 1
@@ -274,7 +275,8 @@ int run(int argc, char **argv)
             const std::string where = opt.scenePath + ": objects[" + std::to_string(i) + "].geometry.file: ";
 #ifdef PHONG_HAVE_MODEL_IMPORT
             const std::string path = core::resolveScenePath(opt.scenePath, g.file);
-            core::Result<core::ImportedModel> model = core::importModel(path);
+            // In a child process with a time limit: a model that hangs Assimp is stopped.
+            core::Result<core::ImportedModel> model = core::importModelIsolated(path);
             if (!model)
                 return kErrors.inputError(where + model.error().message());
             meshes[i] = std::move(model.value().mesh);

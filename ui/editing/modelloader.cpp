@@ -1,5 +1,6 @@
 #include "ui/editing/modelloader.h"
 
+#include "core/io/isolatedimport.h"
 #include "core/io/sceneio.h"
 #include "ui/editing/dialogs.h"
 #include "ui/editing/document.h"
@@ -221,7 +222,10 @@ void ModelLoader::runJob(Job *job)
             job->permille = int(std::lround(1000.0f * f));
             return !job->cancel.load();
         };
-        auto model = core::importModel(job->path.toStdString(), options);
+        core::IsolatedImportOptions iso;
+        iso.import = options;
+        iso.cancel = &job->cancel;
+        auto model = core::importModelIsolated(job->path.toStdString(), iso);
         if (!model) {
             job->error = QString::fromStdString(model.error().message());
             job->failedFile = job->path;
@@ -247,7 +251,10 @@ void ModelLoader::runJob(Job *job)
             job->permille = int(std::lround(1000.0 * (double(done) + f) / double(files)));
             return !job->cancel.load();
         };
-        auto model = core::importModel(path, options);
+        core::IsolatedImportOptions iso;
+        iso.import = options;
+        iso.cancel = &job->cancel;
+        auto model = core::importModelIsolated(path, iso);
         if (!model) {
             job->error = QString::fromStdString(model.error().message());
             job->failedFile = QString::fromStdString(path);

@@ -1,7 +1,7 @@
 #pragma once
 // Loads model files (File → Import Model, dropped files, File geometry of an opened scene)
-// through core::importModel on a worker thread, with a progress dialog whose Cancel stops the
-// import at its next stage boundary. The editor stays responsive; the document changes only
+// through core::importModelIsolated (Assimp in a child process with a time limit) on a worker
+// thread, with a progress dialog whose Cancel kills the import at once. The editor stays responsive; the document changes only
 // when everything loaded, so a bad or cancelled model keeps the previous scene.
 #include "core/io/modelimport.h"
 #include "core/model/scene.h"
@@ -38,7 +38,8 @@ class ModelLoader : public QObject
 public:
     /// Boxes (progress, errors) are parented to `dialogParent`.
     ModelLoader(Document *document, QWidget *dialogParent);
-    /// Cancels a running import and waits for the worker.
+    /// Cancels a running import and waits for the worker, which returns within one poll
+    /// (50 ms): Assimp runs in a child process (core::importModelIsolated) that is killed.
     ~ModelLoader() override;
 
     /// The size cap in force: QSettings kMaxModelBytesKey, else core::defaultMaxModelFileBytes().

@@ -1,6 +1,6 @@
 #include "ui/gl/objectmeshes.h"
 
-#include "core/io/modelimport.h"
+#include "core/io/isolatedimport.h"
 
 namespace ui {
 
@@ -13,7 +13,7 @@ core::Result<std::vector<core::Mesh>> loadObjectMeshes(const core::Scene &scene,
             continue;
         const std::string path = (!g.file.empty() && g.file[0] == '/') || sceneDir.empty() ? g.file
                                                                                             : sceneDir + "/" + g.file;
-        auto model = core::importModel(path);
+        auto model = core::importModelIsolated(path);  // a hanging or crashing Assimp is stopped
         if (!model)
             return model.error();
         meshes[i] = std::move(model.value().mesh);
