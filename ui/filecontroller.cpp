@@ -1,5 +1,7 @@
 #include "ui/filecontroller.h"
 
+#include "ui/editing/recoverystore.h"
+
 #include "core/io/modelimport.h"
 #include "core/io/sceneio.h"
 #include "ui/editing/dialogs.h"
@@ -25,6 +27,7 @@
 #include <QMenuBar>
 #include <QMimeData>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTimer>
 
 namespace ui {
@@ -32,7 +35,6 @@ namespace ui {
 namespace {
 
 const QString kRecentKey = QStringLiteral("recentFiles");
-const QString kRecoveryOriginKey = QStringLiteral("recovery/originalPath");
 
 bool hasFileObjects(const core::Scene &scene)
 {
@@ -70,6 +72,7 @@ FileController::FileController(MainWindow *window)
       m_document(window->document()),
       m_presets(new PresetBrowser(window->document(), window)),
       m_loader(new ModelLoader(window->document(), window)),
+      m_recovery(new RecoveryStore(this)),
       m_autosave(new QTimer(this)),
       m_debounce(new QTimer(this)),
       m_savedScene(window->document()->scene())
@@ -103,6 +106,19 @@ FileController::FileController(MainWindow *window)
     m_debounce->setSingleShot(true);
     m_debounce->setInterval(kAutosaveDebounceMs);
     connect(m_debounce, &QTimer::timeout, this, &FileController::writeRecovery);
+    // A failed autosave is said in the status bar, and in a box the first time in a row.
+    connect(m_recovery, &RecoveryStore::writeFailed, this, [this](const QString &message) {
+        const QString line = errorLine(tr("Autosave failed: %1").arg(message));
+        m_window->statusBar()->showMessage(line);
+        if (!m_autosaveFailing)
+            showError(m_window, tr("Autosave failed"), line);
+        m_autosaveFailing = true;
+    });
+    connect(m_recovery, &RecoveryStore::writeSucceeded, this, [this] {
+        if (m_autosaveFailing)
+            m_window->statusBar()->clearMessage();
+        m_autosaveFailing = false;
+    });
     updateTitle();
 }
 
@@ -338,11 +354,9 @@ void FileController::rebuildRecentMenu()
     clear->setEnabled(!list.isEmpty());
 }
 
-QString FileController::recoveryPath()
+QString FileController::recoveryPath() const
 {
-    const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
-    QDir().mkpath(dir);
-    return dir + QStringLiteral("/recovery.json");
+    return m_recovery->path();
 }
 
 bool FileController::writeRecovery()
@@ -358,45 +372,58 @@ bool FileController::writeRecovery()
             o.geometry.file = QFileInfo(QString::fromStdString(core::resolveScenePath(m_path.toStdString(), o.geometry.file)))
                                   .absoluteFilePath()
                                   .toStdString();
-    const core::Result<bool> saved = core::saveSceneFile(scene, recoveryPath().toStdString());
-    if (saved)
-        editorSettings()->setValue(kRecoveryOriginKey, m_path);
-    return saved.ok();
+    m_recovery->save(scene, m_path);  // serialised and written on the store's own thread
+    return true;
 }
 
 void FileController::removeRecovery()
 {
-    QFile::remove(recoveryPath());
-    editorSettings()->remove(kRecoveryOriginKey);
+    m_recovery->remove();
+}
+
+void FileController::flushRecovery()
+{
+    m_recovery->flush();
 }
 
 bool FileController::offerRecovery()
 {
-    const QString path = recoveryPath();
-    if (!QFileInfo::exists(path))
+    // Only files whose instance is gone: a live editor's autosave is its own business.
+    const QList<RecoveryStore::Orphan> orphans = RecoveryStore::orphans();
+    if (orphans.isEmpty())
         return false;
-    const QString origin = editorSettings()->value(kRecoveryOriginKey).toString();
-    const QString when = QFileInfo(path).lastModified().toString(Qt::TextDate);
+    const RecoveryStore::Orphan orphan = orphans.front();
+    const QString origin = orphan.origin;
+    const QString when = orphan.when.toString(Qt::TextDate);
     const DialogAnswer a = showDialog(
         m_window, {QMessageBox::Question, tr("Recover unsaved work"),
                    tr("Phong Editor did not exit cleanly. Restore the unsaved scene%1 from %2?")
                        .arg(origin.isEmpty() ? QString() : tr(" (%1)").arg(QFileInfo(origin).fileName()), when),
                    QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes, {}});
     if (a.button != QMessageBox::Yes) {
-        removeRecovery();
+        RecoveryStore::discard(orphan.path);
         return false;
     }
+    // A recovery that cannot be restored is kept (never offered again) and its place named.
+    const auto keep = [this](const QString &path, const QString &why) {
+        const QString kept = RecoveryStore::keepFailed(path);
+        showError(m_window, tr("Cannot recover"),
+                  kept.isEmpty() ? why : tr("The unsaved work is kept in %1. %2").arg(kept, why));
+    };
     const core::MaterialResolver resolver = [this](const std::string &name) { return m_presets->findUserMaterial(name); };
-    const core::Result<core::Scene> scene = core::readSceneFile(path.toStdString(), resolver);
+    const core::Result<core::Scene> scene = core::readSceneFile(orphan.path.toStdString(), resolver);
     if (!scene) {
-        showError(m_window, tr("Cannot recover"), QString::fromStdString(scene.error().message()));
+        keep(orphan.path, QString::fromStdString(scene.error().message()));
         return false;
     }
-    const auto restored = [this, origin] {
+    const QString orphanPath = orphan.path;
+    const auto restored = [this, origin, orphanPath] {
         markSaved(origin);
-        // Not what the file holds: modified until saved, and the recovery file stays until then.
+        // Not what the file holds: modified until saved; this instance's own autosave holds
+        // it from now on, so the orphan goes.
         m_forceModified = true;
         writeRecovery();
+        RecoveryStore::discard(orphanPath);
         updateTitle();
     };
     m_docPathSeen = origin;
@@ -405,9 +432,11 @@ bool FileController::offerRecovery()
         restored();
         return true;
     }
-    return m_loader->openScene(scene.value(), origin, [restored](bool ok) {
+    return m_loader->openScene(scene.value(), origin, [restored, keep, orphanPath](bool ok) {
         if (ok)
             restored();
+        else
+            keep(orphanPath, tr("its models could not be loaded"));
     });
 }
 

@@ -7,10 +7,12 @@
 // renames it, so a failed save (no permission, a folder in the way, a parent that is a file,
 // a full disk) leaves the old file as it was and a box says why.
 //
-// Recovery: while the scene has unsaved changes it is written (atomically) to
-// AppDataLocation/recovery.json every 30 s and 2 s after the last edit. A clean end (the
-// window closes, the controller is destroyed, the scene is saved or discarded) removes the
-// file, so a recovery file found at start means the last session ended uncleanly.
+// Recovery: while the scene has unsaved changes it is written (atomically, on a thread of its
+// own: ui::RecoveryStore) to this instance's AppDataLocation/recovery/recovery-PID-N.json,
+// locked with a QLockFile, every 30 s and 2 s after the last edit; a failed write is shown in
+// the status bar (and a box, the first time in a row). A clean end (the window closes, the
+// controller is destroyed, the scene is saved or discarded) removes the file. At start only
+// files whose instance is gone are offered; one that fails to load is kept and its place named.
 #include "core/model/scene.h"
 
 #include <QObject>
@@ -27,6 +29,7 @@ class Document;
 class MainWindow;
 class ModelLoader;
 class PresetBrowser;
+class RecoveryStore;
 
 class FileController : public QObject
 {
@@ -47,7 +50,10 @@ public:
     /// True when the scene differs from the file (or was restored from recovery).
     bool isModified() const;
     QStringList recentFiles() const;
-    static QString recoveryPath();
+    /// This instance's recovery file.
+    QString recoveryPath() const;
+    /// Waits until the autosave writes asked so far are on disk (tests).
+    void flushRecovery();
     ModelLoader *modelLoader() const { return m_loader; }
     PresetBrowser *presetBrowser() const { return m_presets; }
 
@@ -100,12 +106,14 @@ private:
     PresetBrowser *m_presets;
     ModelLoader *m_loader;
     QMenu *m_recentMenu = nullptr;
+    RecoveryStore *m_recovery;
     QTimer *m_autosave;
     QTimer *m_debounce;
     QString m_path;
     QString m_docPathSeen;            // Document::filePath() when we last installed a scene
     core::Scene m_savedScene;         // the scene as it is in m_path (or the default)
-    bool m_forceModified = false;     // restored from recovery: modified until saved
+    bool m_forceModified = false;
+    bool m_autosaveFailing = false;   // the last autosave failed (shown once per streak)     // restored from recovery: modified until saved
     QString m_lastExportPath;
 };
 

@@ -2,6 +2,7 @@
 
 #include "core/io/sceneio.h"
 #include "ui/panels/accuracypanel.h"
+#include "ui/editing/dialogs.h"
 #include "ui/editing/document.h"
 #include "ui/editorpanels.h"
 #include "ui/panels/exportdialog.h"
@@ -72,7 +73,7 @@ MainWindow::MainWindow(QWidget *parent)
                 m_frameLabel->setText(text);
             });
     connect(m_viewport, &Viewport::glInitialized, this, [this](bool ok) {
-        m_rendererLabel->setText(ok ? m_viewport->glRendererName() : tr("no OpenGL: %1").arg(m_viewport->glError()));
+        m_rendererLabel->setText(errorLine(ok ? m_viewport->glRendererName() : tr("no OpenGL: %1").arg(m_viewport->glError())));
     });
 }
 

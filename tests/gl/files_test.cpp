@@ -9,6 +9,7 @@
 #include "ui/editing/document.h"
 #include "ui/editing/settings.h"
 #include "ui/panels/exportdialog.h"
+#include "ui/editing/recoverystore.h"
 #include "ui/filecontroller.h"
 #include "ui/mainwindow.h"
 #include "ui/editing/modelloader.h"
@@ -26,6 +27,7 @@
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QStatusBar>
 #include <QTest>
 #include <QTreeWidget>
 #include <QProgressDialog>
@@ -34,6 +36,11 @@
 #include <QUrl>
 
 #include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <memory>
 
 #include <deque>
 
@@ -272,34 +279,72 @@ TEST_F(Files, unsavedChangesPromptOnNewCancelKeepsDiscardDropsSaveWrites)
     EXPECT_EQ(core::readSceneFile(file.toStdString()).value(), edited);  // Discard wrote nothing
 }
 
+/// AppDataLocation in a folder of the test's own while it lives: recovery tests plant and
+/// look for orphans, and GL tests run in parallel under one HOME.
+struct PrivateAppData
+{
+    QTemporaryDir dir;
+    QByteArray saved = qgetenv("XDG_DATA_HOME");
+    PrivateAppData() { qputenv("XDG_DATA_HOME", dir.path().toUtf8()); }
+    ~PrivateAppData()
+    {
+        if (saved.isEmpty())
+            qunsetenv("XDG_DATA_HOME");
+        else
+            qputenv("XDG_DATA_HOME", saved);
+    }
+};
+
+/// A recovery file as an editor that crashed leaves it: named by a PID that is gone, with its
+/// origin beside it and no live lock.
+QString plantCrashedRecovery(const QByteArray &bytes, const QString &origin = {})
+{
+    const pid_t dead = ::fork();
+    if (dead == 0)
+        ::_exit(0);
+    ::waitpid(dead, nullptr, 0);
+    const QString path = ui::RecoveryStore::directory() + QStringLiteral("/recovery-%1-0.json").arg(dead);
+    writeBytes(path, bytes);
+    writeBytes(path + QStringLiteral(".origin"), origin.toUtf8());
+    return path;
+}
+
 TEST_F(Files, recoveryFileHoldsUnsavedWorkAndIsOfferedAfterAnUncleanExit)
 {
+    PrivateAppData appData;
     DialogRecorder dialogs;
-    const QString recovery = ui::FileController::recoveryPath();
     QByteArray crashed;
     core::Scene edited;
+    QString own;
     {
         ui::MainWindow window;
         ui::FileController *files = window.fileController();
+        own = files->recoveryPath();
         EXPECT_FALSE(files->writeRecovery());  // nothing unsaved: no file
-        EXPECT_FALSE(QFile::exists(recovery));
+        files->flushRecovery();
+        EXPECT_FALSE(QFile::exists(own));
         core::Material m = window.document()->scene().objects[0].material;
         m.shininess = 42.0;
         ASSERT_TRUE(window.document()->setMaterial(0, m));
         edited = window.document()->scene();
         // The debounced autosave follows the edit by itself.
         const QDeadlineTimer deadline(ui::FileController::kAutosaveDebounceMs + 10000);
-        while (!QFile::exists(recovery) && !deadline.hasExpired())
+        while (!QFile::exists(own) && !deadline.hasExpired())
             QTest::qWait(100);
-        ASSERT_TRUE(QFile::exists(recovery));
-        auto saved = core::readSceneFile(recovery.toStdString());
+        files->flushRecovery();
+        ASSERT_TRUE(QFile::exists(own));
+        auto saved = core::readSceneFile(own.toStdString());
         ASSERT_TRUE(saved.ok()) << saved.error().message();
         EXPECT_EQ(saved.value(), edited);
-        crashed = readAll(recovery);
+        crashed = readAll(own);
+        // A live instance's autosave is never offered, not even to another window.
+        ui::MainWindow second;
+        EXPECT_FALSE(second.fileController()->offerRecovery());
+        EXPECT_TRUE(dialogs.requests.empty());
     }
     // A clean end removed it; a crash would not have: put it back as a crash leaves it.
-    EXPECT_FALSE(QFile::exists(recovery));
-    writeBytes(recovery, crashed);
+    EXPECT_FALSE(QFile::exists(own));
+    const QString orphan = plantCrashedRecovery(crashed);
 
     ui::MainWindow window;
     dialogs.answers = {{QMessageBox::Yes, false}};
@@ -308,15 +353,91 @@ TEST_F(Files, recoveryFileHoldsUnsavedWorkAndIsOfferedAfterAnUncleanExit)
     EXPECT_EQ(dialogs.requests[0].icon, QMessageBox::Question);
     EXPECT_EQ(window.document()->scene(), edited);
     EXPECT_TRUE(window.fileController()->isModified());  // restored work is not saved work
-    EXPECT_TRUE(QFile::exists(recovery));
+    window.fileController()->flushRecovery();
+    EXPECT_TRUE(QFile::exists(window.fileController()->recoveryPath()));  // now this instance's
+    EXPECT_FALSE(QFile::exists(orphan));
 
     // Declining deletes the file, and nothing is offered next time.
+    const QString another = plantCrashedRecovery(crashed);
     dialogs.answers = {{QMessageBox::No, false}};
     ui::MainWindow other;
     EXPECT_FALSE(other.fileController()->offerRecovery());
-    EXPECT_FALSE(QFile::exists(recovery));
+    EXPECT_FALSE(QFile::exists(another));
     EXPECT_FALSE(other.fileController()->offerRecovery());
     EXPECT_EQ(dialogs.requests.size(), 2u);
+}
+
+TEST_F(Files, closingOneInstanceKeepsTheOtherInstancesAutosave)
+{
+    PrivateAppData appData;
+    DialogRecorder dialogs;
+    auto first = std::make_unique<ui::MainWindow>();
+    ui::MainWindow second;
+    for (ui::MainWindow *w : {first.get(), &second}) {
+        core::Material m = w->document()->scene().objects[0].material;
+        m.shininess = w == &second ? 7.0 : 9.0;
+        ASSERT_TRUE(w->document()->setMaterial(0, m));
+        EXPECT_TRUE(w->fileController()->writeRecovery());
+        w->fileController()->flushRecovery();
+    }
+    const QString a = first->fileController()->recoveryPath(), b = second.fileController()->recoveryPath();
+    EXPECT_NE(a, b);
+    ASSERT_TRUE(QFile::exists(a));
+    ASSERT_TRUE(QFile::exists(b));
+    first.reset();  // a clean end of the first
+    EXPECT_FALSE(QFile::exists(a));
+    EXPECT_TRUE(QFile::exists(b));
+    EXPECT_EQ(core::readSceneFile(b.toStdString()).value().objects[0].material.shininess, 7.0);
+}
+
+TEST_F(Files, aRecoveryThatFailsToLoadIsKeptAndTheUserToldWhere)
+{
+    PrivateAppData appData;
+    DialogRecorder dialogs;
+    const QString orphan = plantCrashedRecovery("{\"format\": \"phong-scene\", \"version\": 1, broken");
+    ui::MainWindow window;
+    dialogs.answers = {{QMessageBox::Yes, false}, {QMessageBox::Ok, false}};
+    EXPECT_FALSE(window.fileController()->offerRecovery());
+    ASSERT_EQ(dialogs.requests.size(), 2u);
+    EXPECT_EQ(dialogs.requests[1].icon, QMessageBox::Warning);
+    const QString text = dialogs.requests[1].text;
+    ASSERT_TRUE(text.startsWith(QStringLiteral("The unsaved work is kept in "))) << text.toStdString();
+    const QString kept = text.mid(28, text.indexOf(QStringLiteral(". "), 28) - 28);
+    EXPECT_TRUE(QFile::exists(kept)) << kept.toStdString();
+    EXPECT_EQ(readAll(kept), QByteArray("{\"format\": \"phong-scene\", \"version\": 1, broken"));
+    EXPECT_FALSE(QFile::exists(orphan));
+    // It is not offered again (the next timer tick or start deletes nothing either).
+    EXPECT_FALSE(window.fileController()->offerRecovery());
+    EXPECT_EQ(dialogs.requests.size(), 2u);
+    EXPECT_TRUE(QFile::exists(kept));
+}
+
+TEST_F(Files, aFailedAutosaveIsShown)
+{
+    PrivateAppData appData;
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    ui::FileController *files = window.fileController();
+    // A folder where the file belongs: the rename fails, whoever runs the test (root too).
+    ASSERT_TRUE(QDir().mkpath(files->recoveryPath()));
+    core::Material m = window.document()->scene().objects[0].material;
+    m.shininess = 3.0;
+    ASSERT_TRUE(window.document()->setMaterial(0, m));
+    dialogs.answers = {{QMessageBox::Ok, false}};
+    EXPECT_TRUE(files->writeRecovery());
+    files->flushRecovery();
+    QTest::qWait(50);  // the failure is queued to the GUI thread
+    QCoreApplication::processEvents();
+    ASSERT_EQ(dialogs.requests.size(), 1u);
+    EXPECT_TRUE(dialogs.requests[0].text.startsWith(QStringLiteral("Autosave failed: "))) << dialogs.requests[0].text.toStdString();
+    EXPECT_TRUE(window.statusBar()->currentMessage().startsWith(QStringLiteral("Autosave failed: ")));
+    // Once per streak: a second failure updates the status bar only.
+    EXPECT_TRUE(files->writeRecovery());
+    files->flushRecovery();
+    QTest::qWait(50);
+    QCoreApplication::processEvents();
+    EXPECT_EQ(dialogs.requests.size(), 1u);
+    QDir(files->recoveryPath()).removeRecursively();
 }
 
 TEST_F(Files, materialAndLightPresetsSaveLoadRenameAndDelete)

@@ -1,5 +1,7 @@
 #include "ui/editing/dialogs.h"
 
+#include "core/io/errorline.h"
+
 #include <QCheckBox>
 
 namespace ui {
@@ -22,6 +24,7 @@ DialogAnswer showDialog(QWidget *parent, const DialogRequest &request)
     if (hook())
         return hook()(request);
     QMessageBox box(request.icon, request.title, request.text, request.buttons, parent);
+    box.setTextFormat(Qt::PlainText);  // a file named "<img src=…>" is a name, not markup
     if (request.defaultButton != QMessageBox::NoButton)
         box.setDefaultButton(request.defaultButton);
     QCheckBox *check = nullptr;
@@ -40,7 +43,13 @@ DialogAnswer showDialog(QWidget *parent, const DialogRequest &request)
 
 void showError(QWidget *parent, const QString &title, const QString &text)
 {
-    showDialog(parent, {QMessageBox::Warning, title, text, QMessageBox::Ok, QMessageBox::Ok, {}});
+    showDialog(parent, {QMessageBox::Warning, title, errorLine(text), QMessageBox::Ok, QMessageBox::Ok, {}});
+}
+
+QString errorLine(const QString &text)
+{
+    const QByteArray utf8 = text.toUtf8();
+    return QString::fromStdString(core::errorLine(std::string_view(utf8.constData(), size_t(utf8.size()))));
 }
 
 } // namespace ui

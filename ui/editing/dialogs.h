@@ -35,7 +35,12 @@ void setDialogHook(DialogHook hook);
 
 /// Shows `request` as a modal QMessageBox (or hands it to the hook) and returns the answer.
 DialogAnswer showDialog(QWidget *parent, const DialogRequest &request);
-/// A warning box with one OK button: `title`, then `text` (the one-line error).
+/// A warning box with one OK button: `title`, then errorLine(`text`) (the one-line error).
 void showError(QWidget *parent, const QString &title, const QString &text);
+
+/// `text` as one safe error line (core::errorLine: control characters, bidirectional
+/// controls and bad UTF-8 escaped, at most 300 characters with "…"), for boxes and the status
+/// bar. Every box shows its text as plain text, never as HTML.
+QString errorLine(const QString &text);
 
 } // namespace ui

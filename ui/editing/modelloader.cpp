@@ -163,7 +163,7 @@ void ModelLoader::jobEnded()
         const QString title = job->importOne ? tr("Cannot import model") : tr("Cannot open scene");
         if (overCap) {
             const DialogAnswer a = showDialog(
-                m_dialogParent, {QMessageBox::Warning, title, error, QMessageBox::Ok, QMessageBox::Ok,
+                m_dialogParent, {QMessageBox::Warning, title, errorLine(error), QMessageBox::Ok, QMessageBox::Ok,
                                  tr("Load anyway (ignore the size cap this once)")});
             if (a.checked) {
                 auto retry = std::make_shared<Job>();
