@@ -723,9 +723,9 @@ TEST(SceneSyntax, hundredThousandNestedArraysAreRejectedWithoutCrashing)
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().where, "line 1, column 257");
     EXPECT_EQ(r.error().reason, "nesting is deeper than 256 levels");
-    // brackets inside strings are text, not nesting
+    // brackets inside strings are text, not nesting (60 000: names are at most 64 KiB)
     json j = base();
-    j["objects"][0]["name"] = std::string(100000, '[');
+    j["objects"][0]["name"] = std::string(60000, '[');
     EXPECT_TRUE(parseScene(j.dump()).ok());
     // an unterminated deep text too
     EXPECT_FALSE(parseScene(std::string(100000, '{')).ok());

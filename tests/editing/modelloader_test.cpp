@@ -67,6 +67,9 @@ TEST(ModelLoaderCancel, withoutAHangTheModelStillLoads)
 
 int main(int argc, char **argv)
 {
+    // Widgets without a display (ctest lists the tests before it sets the environment).
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
     QApplication app(argc, argv);
     ::testing::InitGoogleTest(&argc, argv);
     return RUN_ALL_TESTS();
