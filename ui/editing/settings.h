@@ -1,8 +1,8 @@
 #pragma once
 // The editor's one settings store: QSettings organisation "PhongEditor", application
 // "Phong Editor" (on Linux ~/.config/PhongEditor/Phong Editor.conf). Everything the editor
-// remembers goes there: the window geometry and dock layout, recent files, the recovery
-// file's origin, the model size cap. Nothing calls QSettings() directly, whose location would
+// remembers goes there: the window geometry and dock layout, recent files, the model size cap
+// (a recovery file's origin lives beside it: ui::RecoveryStore). Nothing calls QSettings() directly, whose location would
 // follow QCoreApplication's names instead.
 #include <QSettings>
 #include <QString>
