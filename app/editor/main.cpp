@@ -2,6 +2,7 @@
 // phong-editor SCENE.json --screenshot OUT.png [--size WxH] [--samples N]
 // The screenshot path opens the real window, then renders through the viewport's own export
 // path (GlRenderer::renderToImage), so it gives the same image as `phong-render --backend gl`.
+#include "core/io/errorline.h"
 #include "core/io/sceneio.h"
 #include "core/model/image.h"
 #include "ui/editing/document.h"
@@ -29,7 +30,8 @@ constexpr int kExitNoContext = 3;
 
 int fail(int status, const QString &line)
 {
-    std::fprintf(stderr, "phong-editor: %s\n", qPrintable(line));
+    // One safe line: file names and messages in `line` may hold anything (core::errorLine).
+    std::fprintf(stderr, "%s\n", core::errorLine(QStringLiteral("phong-editor: %1").arg(line).toStdString()).c_str());
     return status;
 }
 
