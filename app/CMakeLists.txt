@@ -30,3 +30,14 @@ endif()
 # Float-vs-double measurement of the shading equation at its extremes (docs/numerics.md).
 add_executable(phong-numerics ${CMAKE_CURRENT_SOURCE_DIR}/numerics/main.cpp)
 target_link_libraries(phong-numerics PRIVATE phong_core)
+
+# `cmake --install build --prefix DIR` gives DIR/bin/{phong-render,phong-editor,phong-bench,
+# phong-numerics} and DIR/lib/libphong_glbackend.so. phong-render finds the module at
+# <its own folder>/../lib (app/render/main.cpp), so the tree runs from anywhere; the shaders
+# are compiled into the binaries (Qt resources), and everything else of ours is linked
+# statically. "lib" and not CMAKE_INSTALL_LIBDIR: the relative path is the executable's rule.
+install(TARGETS phong-render phong-numerics RUNTIME DESTINATION bin)
+if(PHONG_BUILD_UI)
+  install(TARGETS phong-editor phong-bench RUNTIME DESTINATION bin)
+  install(TARGETS phong_glbackend LIBRARY DESTINATION lib)
+endif()

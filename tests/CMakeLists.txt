@@ -59,6 +59,15 @@ if(PHONG_BUILD_UI)
   endforeach()
 endif()
 
+if(PHONG_BUILD_UI)
+  # The install rules: `cmake --install` into a temporary prefix, then both commands run from
+  # another folder and find their GL module there. Needs a display (gl) for the GL backend.
+  add_test(NAME InstallTree.commandsRunFromAnyFolderAndLoadTheInstalledGlModule
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_tree_test.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(InstallTree.commandsRunFromAnyFolderAndLoadTheInstalledGlModule PROPERTIES
+                       LABELS gl ENVIRONMENT "${PHONG_GL_TEST_ENV}" FIXTURES_REQUIRED test-home)
+endif()
+
 # Command-line tests run the installed-layout binaries (build/bin) as a user would.
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 foreach(src IN LISTS CLI_TESTS)

@@ -3,8 +3,9 @@
 file(GLOB PHONG_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(phong_io STATIC ${PHONG_IO_SOURCES})
 target_link_libraries(phong_io PUBLIC phong_core PRIVATE nlohmann_json::nlohmann_json assimp::assimp)
-target_include_directories(phong_io PRIVATE /usr/include/stb)
-target_compile_definitions(phong_io PRIVATE PHONG_DATA_DIR="${PROJECT_SOURCE_DIR}/core/data")
+# stb (Debian libstb-dev) has no CMake package: find its header rather than naming a path.
+find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
+target_include_directories(phong_io SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 set_target_properties(phong_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The built-in material library is compiled in: each CSV row becomes a C++ initializer in
