@@ -57,42 +57,6 @@ glm::vec3 encodedBackground(const core::Scene &scene)
 
 constexpr GLenum kFloatFormat = GL_RGBA32F;
 
-/// Milliseconds since this process started: now (CLOCK_BOOTTIME) minus the start time the
-/// kernel records in /proc/self/stat (field 22, in clock ticks since boot; 10 ms resolution).
-double msSinceProcessStart()
-{
-    QFile stat(QStringLiteral("/proc/self/stat"));
-    if (!stat.open(QIODevice::ReadOnly))
-        return -1.0;
-    const QByteArray text = stat.readAll();
-    const int close = text.lastIndexOf(')');  // the command name may hold spaces
-    const QList<QByteArray> fields = text.mid(close + 2).split(' ');
-    if (fields.size() < 20)
-        return -1.0;
-    const double startTicks = fields[19].toDouble();  // field 22 = index 19 after "pid (comm)"
-    timespec now{};
-    clock_gettime(CLOCK_BOOTTIME, &now);
-    return (double(now.tv_sec) + double(now.tv_nsec) * 1e-9 - startTicks / double(sysconf(_SC_CLK_TCK))) * 1e3;
-}
-
-/// PHONG_MEASURE_STARTUP=1: after the process's first render into a window (the editor's first
-/// paintGL), print "startup to first frame: X ms" to stderr; =exit also quits the application
-/// then (so /usr/bin/time -v reports the peak RSS of start-up and one frame).
-void reportStartupOnce(QOpenGLFunctions_3_3_Core *gl)
-{
-    static bool done = false;
-    if (done)
-        return;
-    done = true;
-    const QByteArray mode = qgetenv("PHONG_MEASURE_STARTUP");
-    if (mode.isEmpty())
-        return;
-    gl->glFinish();
-    std::fprintf(stderr, "startup to first frame: %.1f ms\n", msSinceProcessStart());
-    if (mode == "exit")
-        QTimer::singleShot(0, [] { QCoreApplication::quit(); });
-}
-
 } // namespace
 
 GlRenderer::GlRenderer() = default;
@@ -207,12 +171,18 @@ QByteArray GlRenderer::shaderSource(const core::VariantKey &key, bool fragmentSt
     return src;
 }
 
+GlRenderer::ProgramEntry *GlRenderer::cachedProgram(const std::string &name)
+{
+    auto it = m_programs.find(name);
+    return it == m_programs.end() ? nullptr : &it->second;
+}
+
 GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bool uber)
 {
     const std::string name = key.name() + (uber ? "+uber" : "");
-    auto it = m_programs.find(name);
-    if (it != m_programs.end())
-        return it->second.program ? &it->second : nullptr;
+    const std::string cacheName = std::string(passName(Pass::Scene)) + ":" + name;
+    if (ProgramEntry *cached = cachedProgram(cacheName))
+        return cached->program ? cached : nullptr;
     QElapsedTimer timer;
     timer.start();
     auto program = std::make_unique<QOpenGLShaderProgram>();
@@ -232,7 +202,7 @@ GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bo
         if (block != GL_INVALID_INDEX)
             m_gl->glUniformBlockBinding(program->programId(), block, kLightBlockBinding);
     }
-    ProgramEntry &entry = m_programs[name];
+    ProgramEntry &entry = m_programs[cacheName];
     entry.program = std::move(program);
     entry.uber = uber;
     return entry.program ? &entry : nullptr;
@@ -453,10 +423,46 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
     m_gl->glDepthFunc(GL_LESS);
     m_gl->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
+    const Frame frame{scene, width, height, options, viewRects(options.layout, width, height, options.termView)};
     bool ok = true;
-    const std::vector<ViewRect> rects = viewRects(options.layout, width, height, options.termView);
+    for (Pass pass : kFramePasses)
+        ok = runPass(pass, frame) && ok;
+    m_gl->glViewport(0, 0, width, height);
+    return ok;
+}
+
+bool GlRenderer::runPass(Pass pass, const Frame &frame)
+{
+    switch (pass) {
+    case Pass::Scene: return scenePass(frame);
+    case Pass::Overlay: return overlayPass(frame);
+    }
+    return false;
+}
+
+const char *GlRenderer::passName(Pass pass)
+{
+    switch (pass) {
+    case Pass::Scene: return "scene";
+    case Pass::Overlay: return "overlay";
+    }
+    return "?";
+}
+
+int GlRenderer::glY(const Frame &frame, const ViewRect &r)
+{
     // Rects are in widget pixels from the top; GL's viewport origin is the bottom-left.
-    const auto glY = [height](const ViewRect &r) { return height - r.y - r.height; };
+    return frame.height - r.y - r.height;
+}
+
+/// The objects, lit: one view per ViewRect (FourUp: four term views), or the A/B halves of
+/// Compare through two scissors.
+bool GlRenderer::scenePass(const Frame &frame)
+{
+    const core::Scene &scene = frame.scene;
+    const RenderOptions &options = frame.options;
+    const int width = frame.width, height = frame.height;
+    bool ok = true;
     if (options.layout == ViewLayout::Compare) {
         const int split = width / 2;
         core::Scene b = scene;
@@ -472,19 +478,30 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
         m_scissor.reset();
         m_gl->glDisable(GL_SCISSOR_TEST);
     } else {
-        for (const ViewRect &r : rects)
-            ok = drawObjects(scene, r.x, glY(r), r.width, r.height, r.termView, options.forcedKey,
+        for (const ViewRect &r : frame.rects)
+            ok = drawObjects(scene, r.x, glY(frame, r), r.width, r.height, r.termView, options.forcedKey,
                              options.cullHidden) && ok;
     }
 
+    return ok;
+}
+
+/// Interactive overlays after the scene, depth test off: light gizmos, the caller's lines
+/// (the probe's arrows) and the Compare split line. Nothing unless options.overlays.
+bool GlRenderer::overlayPass(const Frame &frame)
+{
+    const core::Scene &scene = frame.scene;
+    const RenderOptions &options = frame.options;
+    const int width = frame.width, height = frame.height;
+    bool ok = true;
     m_lastOverlayVertices = 0;
     if (options.overlays) {
         const SceneSphere bounds = sceneSphere(scene, m_objectMeshes);
-        for (const ViewRect &r : rects) {
+        for (const ViewRect &r : frame.rects) {
             OverlayLines lines;
             appendLightGizmos(scene, bounds, options.selectedLight, r.height, lines);
             lines.vertices.insert(lines.vertices.end(), options.overlayLines.begin(), options.overlayLines.end());
-            ok = drawOverlays(scene, lines.vertices, r.x, glY(r), r.width, r.height) && ok;
+            ok = drawOverlays(scene, lines.vertices, r.x, glY(frame, r), r.width, r.height) && ok;
         }
         if (options.layout == ViewLayout::Compare && width > 1) {
             // The split line: a one-pixel column cleared to light grey.
@@ -495,9 +512,6 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
             m_gl->glDisable(GL_SCISSOR_TEST);
         }
     }
-    m_gl->glViewport(0, 0, width, height);
-    if (!m_offscreenRender && QCoreApplication::instance())
-        reportStartupOnce(m_gl);
     return ok;
 }
 
@@ -733,7 +747,9 @@ bool GlRenderer::drawOverlays(const core::Scene &scene, const std::vector<Overla
 {
     if (lines.empty() || width <= 0 || height <= 0)
         return true;
-    if (!m_overlayProgram && !m_overlayProgramFailed) {
+    const std::string cacheName = std::string(passName(Pass::Overlay)) + ":lines";
+    ProgramEntry *entry = cachedProgram(cacheName);
+    if (!entry) {
         static const char *vertex = R"(#version 330 core
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 colour;
@@ -753,7 +769,6 @@ void main() { fragColour = vec4(lineColour, 1.0); }
         auto program = std::make_unique<QOpenGLShaderProgram>();
         if (program->addShaderFromSourceCode(QOpenGLShader::Vertex, vertex)
             && program->addShaderFromSourceCode(QOpenGLShader::Fragment, fragment) && program->link()) {
-            m_overlayProgram = std::move(program);
             m_gl->glGenVertexArrays(1, &m_overlayVao);
             m_gl->glGenBuffers(1, &m_overlayVbo);
             m_gl->glBindVertexArray(m_overlayVao);
@@ -766,10 +781,12 @@ void main() { fragColour = vec4(lineColour, 1.0); }
             m_gl->glBindVertexArray(0);
         } else {
             m_lastError = QStringLiteral("overlay program: %1").arg(program->log());
-            m_overlayProgramFailed = true;  // not recompiled every frame
+            program.reset();  // cached as null: not recompiled every frame
         }
+        entry = &m_programs[cacheName];
+        entry->program = std::move(program);
     }
-    if (!m_overlayProgram)
+    if (!entry->program)
         return false;
     // Own clip planes: gizmos may lie far outside the objects' depth range, and with the depth
     // test off only the clipping matters, so a wide range costs nothing.
@@ -779,8 +796,8 @@ void main() { fragColour = vec4(lineColour, 1.0); }
         * core::viewMatrix(scene.camera));
     m_gl->glViewport(x, y, width, height);
     m_gl->glDisable(GL_DEPTH_TEST);
-    m_overlayProgram->bind();
-    m_gl->glUniformMatrix4fv(m_gl->glGetUniformLocation(m_overlayProgram->programId(), "viewProjection"), 1,
+    entry->program->bind();
+    m_gl->glUniformMatrix4fv(m_gl->glGetUniformLocation(entry->program->programId(), "viewProjection"), 1,
                              GL_FALSE, glm::value_ptr(viewProjection));
     m_gl->glBindVertexArray(m_overlayVao);
     m_gl->glBindBuffer(GL_ARRAY_BUFFER, m_overlayVbo);
@@ -788,7 +805,7 @@ void main() { fragColour = vec4(lineColour, 1.0); }
                        GL_STREAM_DRAW);
     m_gl->glDrawArrays(GL_LINES, 0, GLsizei(lines.size()));
     m_gl->glBindVertexArray(0);
-    m_overlayProgram->release();
+    entry->program->release();
     m_gl->glEnable(GL_DEPTH_TEST);
     m_lastOverlayVertices += int(lines.size());
     return true;
@@ -800,17 +817,17 @@ bool GlRenderer::ensureFramebuffers(int width, int height, int samples)
     m_gl->glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
     samples = samples > 1 ? std::min(samples, int(maxSamples)) : 0;
     const QSize size(width, height);
-    if (m_renderFbo && m_renderFbo->size() == size && m_fboSamples == samples)
+    if (m_targets.render && m_targets.render->size() == size && m_targets.samples == samples)
         return true;
-    m_renderFbo.reset();
-    m_resolveFbo.reset();
+    m_targets.render.reset();
+    m_targets.resolve.reset();
     QOpenGLFramebufferObjectFormat format;
     format.setAttachment(QOpenGLFramebufferObject::Depth);
     format.setInternalTextureFormat(kFloatFormat);
     format.setSamples(samples);
-    m_renderFbo = std::make_unique<QOpenGLFramebufferObject>(size, format);
-    if (!m_renderFbo->isValid()) {
-        m_renderFbo.reset();
+    m_targets.render = std::make_unique<QOpenGLFramebufferObject>(size, format);
+    if (!m_targets.render->isValid()) {
+        m_targets.render.reset();
         m_lastError = QStringLiteral("cannot make a %1x%2 float framebuffer with %3 samples")
                           .arg(width).arg(height).arg(samples);
         return false;
@@ -819,15 +836,15 @@ bool GlRenderer::ensureFramebuffers(int width, int height, int samples)
         QOpenGLFramebufferObjectFormat resolveFormat;
         resolveFormat.setAttachment(QOpenGLFramebufferObject::NoAttachment);
         resolveFormat.setInternalTextureFormat(kFloatFormat);
-        m_resolveFbo = std::make_unique<QOpenGLFramebufferObject>(size, resolveFormat);
-        if (!m_resolveFbo->isValid()) {
-            m_renderFbo.reset();
-            m_resolveFbo.reset();
+        m_targets.resolve = std::make_unique<QOpenGLFramebufferObject>(size, resolveFormat);
+        if (!m_targets.resolve->isValid()) {
+            m_targets.render.reset();
+            m_targets.resolve.reset();
             m_lastError = QStringLiteral("cannot make a %1x%2 float resolve framebuffer").arg(width).arg(height);
             return false;
         }
     }
-    m_fboSamples = samples;
+    m_targets.samples = samples;
     return true;
 }
 
@@ -857,15 +874,13 @@ core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int h
         restore();
         return {};
     }
-    m_renderFbo->bind();
-    m_offscreenRender = true;
+    m_targets.render->bind();
     const bool ok = render(scene, width, height, options);
-    m_offscreenRender = false;
-    QOpenGLFramebufferObject *source = m_renderFbo.get();
-    if (ok && m_resolveFbo) {
-        QOpenGLFramebufferObject::blitFramebuffer(m_resolveFbo.get(), m_renderFbo.get(),
+    QOpenGLFramebufferObject *source = m_targets.render.get();
+    if (ok && m_targets.resolve) {
+        QOpenGLFramebufferObject::blitFramebuffer(m_targets.resolve.get(), m_targets.render.get(),
                                                   GL_COLOR_BUFFER_BIT, GL_NEAREST);
-        source = m_resolveFbo.get();
+        source = m_targets.resolve.get();
     }
     core::Image image;
     if (ok) {
@@ -895,8 +910,6 @@ void GlRenderer::releaseResources()
     m_fileMeshes.clear();
     m_staleFileMeshes.clear();
     m_programs.clear();
-    m_overlayProgram.reset();
-    m_overlayProgramFailed = false;
     if (m_overlayVao)
         m_gl->glDeleteVertexArrays(1, &m_overlayVao);
     if (m_overlayVbo)
@@ -907,9 +920,9 @@ void GlRenderer::releaseResources()
     m_lightUbo = 0;
     m_lightUboContents.clear();
     m_lightUboValid = false;
-    m_renderFbo.reset();
-    m_resolveFbo.reset();
-    m_fboSamples = 0;
+    m_targets.render.reset();
+    m_targets.resolve.reset();
+    m_targets.samples = 0;
     m_initialized = false;
     m_gl = nullptr;
 }

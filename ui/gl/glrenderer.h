@@ -135,8 +135,8 @@ public:
         long long programBuilds = 0;
     };
     const Counters &counters() const { return m_counters; }
-    /// Compile + link time of the last program built (ms; llvmpipe's JIT at the first draw is
-    /// not in it), and its key's name with "+uber" for an UBER program ("" before any).
+    /// Compile + link time of the last scene program built (ms; llvmpipe's JIT at the first
+    /// draw is not in it), and its key's name with "+uber" for an UBER program ("" before any).
     double lastCompileMs() const { return m_lastCompileMs; }
     QString lastCompileKey() const { return m_lastCompileKey; }
     /// Objects the last render drew with back faces culled (closed mesh, wholly in front of the
@@ -177,6 +177,30 @@ private:
         std::map<int, std::vector<unsigned char>> values;  ///< by location: bytes last sent
     };
     enum class UniformKind { Float, Vec3, Mat3, Mat4, Int };
+
+    /// The passes of a frame, run in this order by render(); each draws into the bound
+    /// framebuffer (the frame's targets: the window's, or FrameTargets for renderToImage).
+    /// A new pass (shadow maps) is one enumerator, one entry here and one function; the
+    /// others do not change. Programs are cached per pass and variant (programFor).
+    enum class Pass { Scene, Overlay };
+    static constexpr std::array<Pass, 2> kFramePasses{Pass::Scene, Pass::Overlay};
+    static const char *passName(Pass pass);
+    /// What every pass of one frame sees.
+    struct Frame
+    {
+        const core::Scene &scene;
+        int width, height;
+        const RenderOptions &options;
+        std::vector<ViewRect> rects;  ///< ui::viewRects of the layout, widget pixels from the top
+    };
+    bool runPass(Pass pass, const Frame &frame);
+    bool scenePass(const Frame &frame);
+    bool overlayPass(const Frame &frame);
+    /// GL's bottom-left y of a view rect.
+    static int glY(const Frame &frame, const ViewRect &r);
+    /// The program cache: one program per (pass, variant), by "PASS:NAME" ("scene:A1P1…",
+    /// "scene:…+uber", "overlay:lines"); a null program is a failed build, not rebuilt.
+    ProgramEntry *cachedProgram(const std::string &name);
     /// Sends `count` values of `kind` to uniform `name` unless the program already holds them.
     void setUniform(ProgramEntry &entry, const char *name, UniformKind kind, const void *data, int count = 1);
 
@@ -205,7 +229,7 @@ private:
     std::vector<core::Mesh> m_objectMeshes;                    // File geometry, by object index
     std::map<size_t, GpuMesh> m_fileMeshes;                    // uploaded m_objectMeshes
     std::vector<size_t> m_staleFileMeshes;                     // indices whose mesh changed
-    std::map<std::string, ProgramEntry> m_programs;  // by key name (+ "+uber"); null program: failed
+    std::map<std::string, ProgramEntry> m_programs;  // by "PASS:NAME" (cachedProgram); null program: failed
     Counters m_counters;
     double m_lastCompileMs = 0.0;
     QString m_lastCompileKey;
@@ -213,13 +237,15 @@ private:
     int m_lastHoleDraws = 0;
     /// The scissor box render() has set around drawObjects (Compare halves), else none.
     std::optional<std::array<int, 4>> m_scissor;
-    bool m_offscreenRender = false;  // inside renderToImage (not a window's frame)
     int m_lastDraws = 0;
-    std::unique_ptr<QOpenGLFramebufferObject> m_renderFbo;     // RGBA32F + depth, maybe MSAA
-    std::unique_ptr<QOpenGLFramebufferObject> m_resolveFbo;    // RGBA32F, single sample
-    int m_fboSamples = 0;
-    std::unique_ptr<QOpenGLShaderProgram> m_overlayProgram;    // position + colour lines
-    bool m_overlayProgramFailed = false;
+    /// The frame targets of renderToImage (a window's frame draws into the window's own).
+    struct FrameTargets
+    {
+        std::unique_ptr<QOpenGLFramebufferObject> render;   ///< RGBA32F + depth, maybe MSAA
+        std::unique_ptr<QOpenGLFramebufferObject> resolve;  ///< RGBA32F, single sample
+        int samples = 0;
+    };
+    FrameTargets m_targets;
     unsigned m_overlayVao = 0, m_overlayVbo = 0;
     static constexpr unsigned kLightBlockBinding = 0;
     unsigned m_lightUbo = 0;                                    // LightBlock's buffer

@@ -1,6 +1,7 @@
 #include "ui/widgets/viewport.h"
 
 #include "ui/gl/offscreencontext.h"
+#include "ui/widgets/startupmeasure.h"
 
 #include "core/cpu/raycast.h"
 #include "core/io/materiallibrary.h"
@@ -229,6 +230,7 @@ void Viewport::paintGL()
     // glFinish so the figure is the frame's cost, not the time to queue commands.
     context()->functions()->glFinish();
     const double ms = double(timer.nsecsElapsed()) / 1e6;
+    reportStartupOnce();  // PHONG_MEASURE_STARTUP (ui/widgets/startupmeasure.h)
     m_frameTimes.push_back(ms);
     while (m_frameTimes.size() > size_t(kStatFrames))
         m_frameTimes.pop_front();
