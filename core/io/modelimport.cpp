@@ -650,6 +650,33 @@ std::optional<PreProblem> checkColladaIndexLists(const std::string &text)
                                   "', not a number"};
         }
     }
+    // Every data array (<float_array>, <int_array>, <Name_array>, …) must say its count:
+    // Assimp 5.2.5 dereferences a null pointer on one without (fuzzing: a segfault).
+    for (size_t at = text.find("_array"); at != std::string::npos; at = text.find("_array", at + 6)) {
+        size_t b = at;
+        while (b > 0 && (std::isalnum(static_cast<unsigned char>(text[b - 1])) || text[b - 1] == '_'))
+            --b;
+        const size_t after = at + 6;
+        if (b == 0 || text[b - 1] != '<' || after >= text.size()
+            || !(std::isspace(static_cast<unsigned char>(text[after])) || text[after] == '>' || text[after] == '/'))
+            continue;  // a closing tag, an attribute value, text
+        const size_t close = text.find('>', after);
+        const std::string_view tag = std::string_view(text).substr(after, close == std::string::npos ? std::string::npos : close - after);
+        bool counted = false;
+        for (size_t c = tag.find("count"); c != std::string_view::npos; c = tag.find("count", c + 5)) {
+            size_t e = c + 5;
+            while (e < tag.size() && std::isspace(static_cast<unsigned char>(tag[e])))
+                ++e;
+            const bool startsWord = c == 0 || std::isspace(static_cast<unsigned char>(tag[c - 1]));
+            if (startsWord && e < tag.size() && tag[e] == '=')
+                counted = true;
+        }
+        if (!counted) {
+            const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(b), '\n');
+            return PreProblem{"line " + std::to_string(line),
+                              "Collada <" + std::string(text.substr(b, after - b)) + "> has no count attribute"};
+        }
+    }
     return std::nullopt;
 }
 

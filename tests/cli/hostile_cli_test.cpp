@@ -185,6 +185,17 @@ TEST_F(HostileCli, aNulInAModelPathIsRejectedNotOpenedUnderAnotherName)
 }
 
 
+TEST_F(HostileCli, aModelThatCrashedAssimpIsOneErrorLine)
+{
+    fs::copy_file(std::string(PHONG_TEST_DATA_DIR) + "/models/no-count-array.dae", path("m.dae"));
+    write("s.json", sceneWithObject(R"({"geometry": {"file": "m.dae"}, "material": "gold"})"));
+    const pid_t pid = start({path("s.json"), "-o", path("out.png"), "--backend", "cpu"});
+    ASSERT_GT(pid, 0);
+    EXPECT_EQ(finish(pid), 2);  // 94441bf: 139 (SIGSEGV inside Assimp)
+    expectOneSafeLine(stderrText());
+    EXPECT_FALSE(fs::exists(path("out.png")));
+}
+
 TEST_F(HostileCli, sigtermDuringTheWriteRemovesTheTemporaryFileAndExits143)
 {
     write("s.json", core::writeScene(core::defaultScene()));

@@ -134,6 +134,17 @@ TEST_F(TempDir, symlinkLoopIsReportedAsALoopNotAsAMissingFile)
     EXPECT_NE(mtl.error().reason.find("symbolic links"), std::string::npos) << mtl.error().reason;
 }
 
+TEST(HostileModels, aColladaArrayWithoutCountIsRefusedBeforeAssimpCrashesOnIt)
+{
+    // Found by fuzz/fuzz_model_import: Assimp 5.2.5 segfaults on this file (one attribute
+    // of tetra.dae renamed); phong-render of 94441bf died with SIGSEGV (exit 139).
+    const auto r = core::importModel(std::string(PHONG_TEST_DATA_DIR) + "/models/no-count-array.dae");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().where, "line 58");
+    EXPECT_EQ(r.error().reason, "Collada <float_array> has no count attribute");
+    EXPECT_TRUE(core::importModel(std::string(PHONG_TEST_DATA_DIR) + "/models/tetra.dae").ok());
+}
+
 // ---- error lines ----------------------------------------------------------------------------
 
 TEST(HostileErrorLines, aNewlineInANameCannotForgeASecondLine)
