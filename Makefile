@@ -17,7 +17,7 @@ XVFB := xvfb-run -a -e /tmp/phong-editor-xvfb.log -s "-screen 0 1920x1080x24 -no
 # Debian 12 packages the build, the tests and the benchmarks need.
 PACKAGES := g++ cmake ninja-build pkg-config \
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-charts-dev \
-  libglm-dev libassimp-dev assimp-utils nlohmann-json3-dev libstb-dev \
+  libglm-dev zlib1g-dev libassimp-dev assimp-utils nlohmann-json3-dev libstb-dev \
   libembree-dev libtbb-dev googletest libgtest-dev librapidcheck-dev \
   xvfb xauth libgl1-mesa-dri mesa-utils fonts-dejavu-core glmark2-data glmark2-x11 hyperfine time
 

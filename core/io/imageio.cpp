@@ -14,141 +14,29 @@
 #include <iterator>
 #include <vector>
 
+#include <zlib.h>
+
 namespace {
 
-/// A fast zlib stream (RFC 1950/1951) for PNG data: greedy LZ77 with one hash-table probe per
-/// position and a single fixed-Huffman block. stb's own compressor searches hash chains and took
-/// as long as the whole render; renders are mostly flat colour, which PNG's row filters turn into
-/// long runs that one probe finds. The buffer is malloc()ed: stb frees it with free().
-unsigned char *fastZlibCompress(unsigned char *data, int dataLen, int *outLen, int /*quality*/)
+/// zlib level for PNG data. 1 (Z_BEST_SPEED) because renders are mostly flat colour, which
+/// PNG's row filters turn into long runs that the fastest level already finds; higher levels
+/// cost time for a few percent of size (docs/performance.md "PNG compression").
+constexpr int kPngZlibLevel = 1;
+
+/// stb_image_write's compression hook, through zlib (Debian zlib1g) instead of stb's own
+/// compressor or a hand-written deflate. The buffer is malloc()ed: stb frees it with free().
+unsigned char *zlibCompress(unsigned char *data, int dataLen, int *outLen, int /*quality*/)
 {
-    static const unsigned short lengthBase[29] = {3,  4,  5,  6,  7,  8,  9,  10, 11,  13,  15,  17,  19,  23, 27,
-                                                  31, 35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258};
-    static const unsigned char lengthExtra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
-                                                  2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
-    static const unsigned short distBase[30] = {1,    2,    3,    4,    5,    7,     9,     13,    17,  25,
-                                                33,   49,   65,   97,   129,  193,   257,   385,   513, 769,
-                                                1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577};
-    static const unsigned char distExtra[30] = {0, 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6,
-                                                6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
-    const size_t n = dataLen > 0 ? size_t(dataLen) : 0;
-    // Worst case: every byte a 9-bit literal, plus header, block codes and Adler-32.
-    const size_t capacity = n + n / 8 + 64;
+    const uLong n = dataLen > 0 ? uLong(dataLen) : 0;
+    uLongf capacity = compressBound(n);
     auto *out = static_cast<unsigned char *>(std::malloc(capacity));
     if (!out)
         return nullptr;
-    size_t o = 0;
-    out[o++] = 0x78;  // deflate, 32 KiB window
-    out[o++] = 0x01;  // (0x78·256 + 0x01) % 31 == 0, fastest-compression flag
-    std::uint64_t bits = 0;
-    int nbits = 0;
-    // Huffman codes go most-significant bit first into the LSB-first stream: write them reversed.
-    const auto put = [&](std::uint32_t value, int count) {
-        bits |= std::uint64_t(value) << nbits;
-        nbits += count;
-        while (nbits >= 8) {
-            out[o++] = std::uint8_t(bits);
-            bits >>= 8;
-            nbits -= 8;
-        }
-    };
-    const auto reversed = [](std::uint32_t code, int len) {
-        std::uint32_t r = 0;
-        for (int k = 0; k < len; ++k)
-            r |= ((code >> k) & 1u) << (len - 1 - k);
-        return r;
-    };
-    // The fixed literal/length code of RFC 1951 §3.2.6.
-    std::uint32_t litCode[288];
-    int litLen[288];
-    for (int sym = 0; sym < 288; ++sym) {
-        if (sym < 144) {
-            litCode[sym] = reversed(0x30u + unsigned(sym), 8);
-            litLen[sym] = 8;
-        } else if (sym < 256) {
-            litCode[sym] = reversed(0x190u + unsigned(sym - 144), 9);
-            litLen[sym] = 9;
-        } else if (sym < 280) {
-            litCode[sym] = reversed(unsigned(sym - 256), 7);
-            litLen[sym] = 7;
-        } else {
-            litCode[sym] = reversed(0xC0u + unsigned(sym - 280), 8);
-            litLen[sym] = 8;
-        }
+    if (compress2(out, &capacity, data, n, kPngZlibLevel) != Z_OK) {
+        std::free(out);
+        return nullptr;
     }
-    unsigned char lengthIndex[259];
-    for (int len = 3, k = 0; len <= 258; ++len) {
-        while (k + 1 < 29 && lengthBase[k + 1] <= len)
-            ++k;
-        lengthIndex[len] = std::uint8_t(k);
-    }
-    put(1, 1);  // BFINAL
-    put(1, 2);  // BTYPE = 01, fixed Huffman
-
-    constexpr int kHashBits = 15;
-    std::vector<std::int32_t> head(size_t(1) << kHashBits, -1);
-    const auto hash4 = [&](size_t i) {
-        std::uint32_t v;
-        std::memcpy(&v, data + i, 4);
-        return (v * 2654435761u) >> (32 - kHashBits);
-    };
-    size_t i = 0;
-    while (i < n) {
-        size_t bestLen = 0, bestDist = 0;
-        if (i + 4 <= n) {
-            const std::uint32_t h = hash4(i);
-            const std::int32_t cand = head[h];
-            head[h] = std::int32_t(i);
-            if (cand >= 0 && i - size_t(cand) <= 32768) {
-                const size_t limit = std::min<size_t>(258, n - i);
-                size_t len = 0;
-                while (len < limit && data[size_t(cand) + len] == data[i + len])
-                    ++len;
-                if (len >= 4) {
-                    bestLen = len;
-                    bestDist = i - size_t(cand);
-                }
-            }
-        }
-        if (bestLen == 0) {
-            put(litCode[data[i]], litLen[data[i]]);
-            ++i;
-            continue;
-        }
-        const int li = lengthIndex[bestLen];
-        put(litCode[257 + li], litLen[257 + li]);
-        put(std::uint32_t(bestLen - lengthBase[li]), lengthExtra[li]);
-        int di = 0;
-        while (di + 1 < 30 && distBase[di + 1] <= bestDist)
-            ++di;
-        put(reversed(std::uint32_t(di), 5), 5);
-        put(std::uint32_t(bestDist - distBase[di]), distExtra[di]);
-        // Keep the table fresh at the end of the match so that the next run finds a near copy.
-        const size_t end = i + bestLen;
-        if (end + 4 <= n && end >= 1)
-            head[hash4(end - 1)] = std::int32_t(end - 1);
-        i = end;
-    }
-    put(litCode[256], litLen[256]);  // end of block
-    if (nbits > 0)
-        put(0, 8 - nbits);
-    // Adler-32 of the uncompressed data, big-endian (5552: the most sums that cannot overflow).
-    std::uint32_t a = 1, b = 0;
-    for (size_t k = 0; k < n;) {
-        const size_t stop = std::min(n, k + 5552);
-        for (; k < stop; ++k) {
-            a += data[k];
-            b += a;
-        }
-        a %= 65521u;
-        b %= 65521u;
-    }
-    const std::uint32_t adler = (b << 16) | a;
-    out[o++] = std::uint8_t(adler >> 24);
-    out[o++] = std::uint8_t(adler >> 16);
-    out[o++] = std::uint8_t(adler >> 8);
-    out[o++] = std::uint8_t(adler);
-    *outLen = int(o);
+    *outLen = int(capacity);
     return out;
 }
 
@@ -168,7 +56,7 @@ unsigned char *fastZlibCompress(unsigned char *data, int dataLen, int *outLen, i
 #pragma GCC diagnostic ignored "-Wcast-qual"
 #pragma GCC diagnostic ignored "-Wconversion"
 #define STB_IMAGE_WRITE_IMPLEMENTATION
-#define STBIW_ZLIB_COMPRESS fastZlibCompress
+#define STBIW_ZLIB_COMPRESS zlibCompress
 #define STB_IMAGE_WRITE_STATIC
 #define STBI_WRITE_NO_STDIO
 #include <stb_image_write.h>
