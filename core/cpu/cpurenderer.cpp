@@ -1,5 +1,6 @@
 #include "core/cpu/cpurenderer.h"
 #include "core/cpu/raycast.h"
+#include "core/cpu/shadows.h"
 
 #include "core/model/phongshading.h"
 
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <thread>
 
 // The exact renderer: one primary ray per sample, nearest hit over all objects, CONTRACT §1 at
@@ -85,6 +87,9 @@ struct Hit
     const MaterialT<T> *material = nullptr;
     int objectIndex = -1;
     bool hasTerms = false;
+    const WorldMesh<T> *mesh = nullptr;  ///< the mesh hit (Gouraud with shadows recomputes per light)
+    unsigned prim = 0;
+    T u = T(0), v = T(0);
     V3<T> p;
     V3<T> n;
     V3<T> ambient, diffuse, specular;  // the interpolated Gouraud terms when hasTerms
@@ -270,6 +275,15 @@ public:
         : m_scene(scene), m_options(options)
     {
         m_lights = enabledLights<T>(scene);
+        for (const Light &l : scene.lights)
+            if (l.enabled) {
+                m_sceneLights.push_back(&l);
+                m_anyShadows = m_anyShadows || (l.shadows && l.type != LightType::Ambient);
+            }
+        // CONTRACT §4: occluders only when some light casts shadows (a scene without them
+        // renders exactly as before, at the same cost).
+        if (m_anyShadows)
+            m_shadows = std::make_unique<ShadowTracer>(scene, options.meshes);
         m_reflection = scene.shading.reflection;
         m_interpolation = scene.shading.interpolation;
 
@@ -458,6 +472,10 @@ private:
         const V3<T> &p0 = m.positions[i0], &p1 = m.positions[i1], &p2 = m.positions[i2];
         hit.t = t;
         hit.p = w * p0 + u * p1 + v * p2;
+        hit.mesh = &m;
+        hit.prim = prim;
+        hit.u = u;
+        hit.v = v;
         hit.material = &m.material;
         hit.objectIndex = m.objectIndex;
         const V3<T> faceNormal = glm::cross(p1 - p0, p2 - p0);
@@ -486,6 +504,69 @@ private:
     }
 
     const Scene &scene() const { return m_scene; }
+
+    /// Light `i`'s term at the hit without V: shadeLight at p, or for Gouraud meshes the
+    /// light's terms at the three vertices interpolated (as meshHit does for the sum).
+    Terms<T> lightTerms(const Hit<T> &hit, size_t i, V3<T> n, V3<T> v) const
+    {
+        if (!hit.hasTerms || !hit.mesh)
+            return shadeLight(*hit.material, m_lights[i], hit.p, n, v, m_reflection);
+        const WorldMesh<T> &m = *hit.mesh;
+        const std::uint32_t *ix = &m.indices[3 * size_t(hit.prim)];
+        const T ws[3] = {T(1) - hit.u - hit.v, hit.u, hit.v};
+        Terms<T> sum;
+        for (int k = 0; k < 3; ++k) {
+            const V3<T> &pk = m.positions[ix[k]];
+            const V3<T> vk = safeNormalize(V3<T>(m_eye - pk));
+            const V3<T> nk = faceForward(safeNormalize(m.normals[ix[k]]), vk);
+            const Terms<T> t = shadeLight(m.material, m_lights[i], pk, nk, vk, m_reflection);
+            sum.ambient += ws[k] * t.ambient;
+            sum.diffuse += ws[k] * t.diffuse;
+            sum.specular += ws[k] * t.specular;
+        }
+        return sum;
+    }
+
+    /// CONTRACT §4: Σ over lights of V · (the light's term). V is asked for only where the term
+    /// can show; its tolerance splits the 8-bit bound among the lights whose V is not exact:
+    /// |Σ term_i · δV_i| < 1/255 divided by the encoding's steepest slope (12.92 for sRGB) keeps
+    /// every 8-bit value within 1 of the exact V's.
+    Terms<T> shadeWithShadows(const Hit<T> &hit) const
+    {
+        const V3<T> v = safeNormalize(V3<T>(m_eye - hit.p));
+        const V3<T> n = faceForward(safeNormalize(hit.n), v);
+        thread_local std::vector<Terms<T>> perLight;
+        perLight.resize(m_lights.size());
+        int soft = 0;
+        for (size_t i = 0; i < m_lights.size(); ++i) {
+            perLight[i] = lightTerms(hit, i, n, v);
+            const Light &l = *m_sceneLights[i];
+            if (l.shadows && (l.radius > 0.0 || l.angularDiameterDeg > 0.0))
+                ++soft;
+        }
+        const double slope = m_scene.encoding == Encoding::Srgb ? 12.92 : 1.0;
+        const Vec3 p(hit.p);
+        const Vec3 nOut = safeNormalize(Vec3(hit.n));  // outward, as the geometry gives it
+        Terms<T> sum;
+        for (size_t i = 0; i < m_lights.size(); ++i) {
+            Terms<T> &t = perLight[i];
+            const Light &l = *m_sceneLights[i];
+            if (l.shadows && l.type != LightType::Ambient) {
+                const V3<T> shown = selectTerm(Terms<T>{V3<T>(T(0)), t.diffuse, t.specular});
+                const double magnitude = std::max({double(shown.x), double(shown.y), double(shown.z)});
+                if (magnitude > 0.0) {
+                    const double tolerance = 0.9 / (255.0 * slope * magnitude * std::max(soft, 1));
+                    const T vis = T(m_shadows->visibility(l, p, nOut, hit.objectIndex, tolerance).v);
+                    t.diffuse *= vis;
+                    t.specular *= vis;
+                }
+            }
+            sum.ambient += t.ambient;
+            sum.diffuse += t.diffuse;
+            sum.specular += t.specular;
+        }
+        return sum;
+    }
 
     V3<T> selectTerm(const Terms<T> &t) const
     {
@@ -546,7 +627,9 @@ private:
                 }
                 covered += 1.0;
                 Terms<T> terms;
-                if (hit.hasTerms) {
+                if (m_anyShadows) {
+                    terms = shadeWithShadows(hit);
+                } else if (hit.hasTerms) {
                     terms.ambient = hit.ambient;
                     terms.diffuse = hit.diffuse;
                     terms.specular = hit.specular;
@@ -566,6 +649,9 @@ private:
     const Scene &m_scene;
     const CpuRenderOptions &m_options;
     std::vector<LightT<T>> m_lights;
+    std::vector<const Light *> m_sceneLights;  ///< the enabled lights, parallel to m_lights
+    bool m_anyShadows = false;
+    std::unique_ptr<ShadowTracer> m_shadows;
     Reflection m_reflection = Reflection::Phong;
     Interpolation m_interpolation = Interpolation::Phong;
     double m_tanHalf = 1.0, m_aspect = 1.0;

@@ -723,6 +723,11 @@ Light readLight(const Json &j, const JsonPath &path)
     vec("attenuation", false, l.attenuation);
     num("cutoffDeg", usesField(l.type, kFieldCone), l.cutoffDeg);
     num("exponent", false, l.exponent);
+    // CONTRACT §4 (optional everywhere; read when present whatever the type, as above).
+    if (const Json *v = member(j, "shadows"))
+        l.shadows = readBool(*v, path.key("shadows"));
+    num("radius", false, l.radius);
+    num("angularDiameterDeg", false, l.angularDiameterDeg);
     validateLight(l, path);
     return l;
 }
@@ -766,6 +771,13 @@ void validateLight(const Light &l, const JsonPath &path)
     checkFinite(l.exponent, path.key("exponent"));
     if (l.exponent < 0.0)
         fail(path.key("exponent"), "must not be negative");
+    checkFinite(l.radius, path.key("radius"));
+    if (l.radius < 0.0)
+        fail(path.key("radius"), "must not be negative");
+    const JsonPath angular = path.key("angularDiameterDeg");
+    checkFinite(l.angularDiameterDeg, angular);
+    if (l.angularDiameterDeg < 0.0 || l.angularDiameterDeg > 90.0)
+        fail(angular, "must be within [0, 90]");
 }
 
 void validateCamera(const Camera &c, const JsonPath &path)
@@ -848,6 +860,14 @@ OrderedJson lightJson(const Light &l)
         j["exponent"] = numberJson(l.exponent);
     if (attenuated || l.attenuation != defaults.attenuation)
         j["attenuation"] = vec3Json(l.attenuation);
+    // CONTRACT §4: optional, written only when they differ from the default, so that a scene
+    // without shadows is written exactly as before.
+    if (l.shadows != defaults.shadows)
+        j["shadows"] = l.shadows;
+    if (l.radius != defaults.radius)
+        j["radius"] = numberJson(l.radius);
+    if (l.angularDiameterDeg != defaults.angularDiameterDeg)
+        j["angularDiameterDeg"] = numberJson(l.angularDiameterDeg);
     return j;
 }
 
@@ -919,7 +939,8 @@ const M kOutputMembers[] = {{"encoding", nullptr}};
 const JsonSchema kOutput{kOutputMembers, std::size(kOutputMembers)};
 const M kLightMembers[] = {{"type", nullptr},      {"name", nullptr},        {"enabled", nullptr},
                            {"intensity", nullptr}, {"position", nullptr},    {"direction", nullptr},
-                           {"attenuation", nullptr}, {"cutoffDeg", nullptr}, {"exponent", nullptr}};
+                           {"attenuation", nullptr}, {"cutoffDeg", nullptr}, {"exponent", nullptr},
+                           {"shadows", nullptr},   {"radius", nullptr},      {"angularDiameterDeg", nullptr}};
 const JsonSchema kLight{kLightMembers, std::size(kLightMembers)};
 const JsonSchema kLights{nullptr, 0, &kLight, kMaxLights, "lights"};
 const M kMaterialMembers[] = {{"name", nullptr}, {"ka", nullptr}, {"kd", nullptr}, {"ks", nullptr},
@@ -930,7 +951,7 @@ const JsonSchema kGeometry{kGeometryMembers, std::size(kGeometryMembers)};
 const M kTransformMembers[] = {{"translate", nullptr}, {"rotateDeg", nullptr}, {"scale", nullptr}};
 const JsonSchema kTransform{kTransformMembers, std::size(kTransformMembers)};
 const M kObjectMembers[] = {{"name", nullptr}, {"geometry", &kGeometry}, {"transform", &kTransform},
-                            {"material", &kMaterial}};
+                            {"material", &kMaterial}, {"castsShadows", nullptr}};
 const JsonSchema kObject{kObjectMembers, std::size(kObjectMembers)};
 const JsonSchema kObjects{nullptr, 0, &kObject, kMaxObjects, "objects"};
 const M kSceneMembers[] = {{"format", nullptr},     {"version", nullptr}, {"camera", &kCamera},

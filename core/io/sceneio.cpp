@@ -132,6 +132,8 @@ Object readObject(const Json &j, const JsonPath &path, const MaterialResolver &r
     o.geometry = readGeometry(required(j, "geometry", path), path.key("geometry"));
     if (const Json *v = member(j, "transform"))
         o.transform = readTransform(*v, path.key("transform"));
+    if (const Json *v = member(j, "castsShadows"))
+        o.castsShadows = readBool(*v, path.key("castsShadows"));
     const Json &mj = required(j, "material", path);
     const JsonPath mp = path.key("material");
     if (mj.is_string()) {
@@ -219,6 +221,8 @@ OrderedJson objectJson(const Object &o)
         j["material"] = o.materialRef;
     else
         j["material"] = materialJson(o.material);
+    if (!o.castsShadows)
+        j["castsShadows"] = false;  // CONTRACT §4: written only when not the default
     return j;
 }
 

@@ -40,6 +40,10 @@ struct Light
     Vec3 attenuation{1.0, 0.0, 0.0};  ///< [a, b, c] of 1/(a + b·d + c·d²); point, spot
     double cutoffDeg = 180.0;         ///< spot half-angle in [0, 180]; 180 = a point light
     double exponent = 0.0;            ///< spot falloff exponent ≥ 0; 0 lights the cone evenly
+    /// CONTRACT §4: the light's term is multiplied by the visibility V (default false: V = 1).
+    bool shadows = false;             ///< point, spot, directional
+    double radius = 0.0;              ///< point, spot: the light is a sphere of radius R ≥ 0
+    double angularDiameterDeg = 0.0;  ///< directional: disc of directions θ in [0, 90] (sun 0.53)
     bool operator==(const Light &) const = default;
 };
 
@@ -81,6 +85,8 @@ struct Object
     /// When the scene file named the material by a string ("gold"), that name; "" for inline.
     /// The resolved values are in `material`; a writer writes the reference back.
     std::string materialRef;
+    /// CONTRACT §4: the object's surfaces occlude shadowed lights (default true).
+    bool castsShadows = true;
     bool operator==(const Object &) const = default;
 };
 

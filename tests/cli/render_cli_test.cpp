@@ -264,6 +264,10 @@ TEST_F(RenderCli, invalidSceneValuesExitTwoWithTheJsonPath)
         {"version.json", "\"version\": 1", "\"version\": 2", "version"},
         {"shininess.json", "\"shininess\": 32", "\"shininess\": -1", "objects[0].material.shininess"},
         {"type.json", "\"fovYDeg\": 45", "\"fovYDeg\": \"wide\"", "camera.fovYDeg"},
+        // CONTRACT §4
+        {"radius.json", "\"name\": \"key\",", "\"name\": \"key\", \"radius\": -0.5,", "lights[1].radius"},
+        {"shadows.json", "\"name\": \"key\",", "\"name\": \"key\", \"shadows\": \"yes\",", "lights[1].shadows"},
+        {"casts.json", "\"name\": \"ball\",", "\"name\": \"ball\", \"castsShadows\": 0,", "objects[0].castsShadows"},
     };
     for (const Case &c : cases) {
         const std::string text = defaultSceneWith(c.from, c.to);

@@ -958,6 +958,94 @@ TEST(SceneFile, namesThatAreNotUtf8AreNotSaved)
 
 // Not under AddressSanitizer: in the Debug+ASan build the round-trip property did not finish
 // within minutes (cause not yet found; the Release build runs 3000 cases in 0.4 s).
+// ---- CONTRACT §4: shadows and finite-size lights ------------------------------------------
+
+TEST(SceneShadowFields, absentShadowFieldsTakeTheDefaultsNoShadowsPointLightsAndCasters)
+{
+    const Scene s = mustParse(kBase);
+    for (const core::Light &l : s.lights) {
+        EXPECT_FALSE(l.shadows);
+        EXPECT_EQ(l.radius, 0.0);
+        EXPECT_EQ(l.angularDiameterDeg, 0.0);
+    }
+    EXPECT_TRUE(s.objects.at(0).castsShadows);
+    // … and writing such a scene adds none of the keys (files without them stay as they were).
+    const std::string text = core::writeScene(s);
+    for (const char *key : {"\"shadows\"", "\"radius\"", "\"angularDiameterDeg\"", "\"castsShadows\""})
+        EXPECT_EQ(text.find(key), std::string::npos) << key;
+}
+
+TEST(SceneShadowFields, shadowFieldsAreReadAndRoundTripExactly)
+{
+    json j = base();
+    j["lights"][1]["shadows"] = true;
+    j["lights"][1]["radius"] = 0.4;
+    j["lights"][2]["shadows"] = true;
+    j["lights"][2]["angularDiameterDeg"] = 0.53;
+    j["lights"][3]["shadows"] = false;
+    j["lights"][3]["radius"] = 90;
+    j["objects"][0]["castsShadows"] = false;
+    const Scene s = mustParse(j.dump());
+    EXPECT_TRUE(s.lights[1].shadows);
+    EXPECT_EQ(s.lights[1].radius, 0.4);
+    EXPECT_TRUE(s.lights[2].shadows);
+    EXPECT_EQ(s.lights[2].angularDiameterDeg, 0.53);
+    EXPECT_EQ(s.lights[3].radius, 90.0);
+    EXPECT_FALSE(s.objects[0].castsShadows);
+    const Scene back = mustParse(core::writeScene(s));
+    EXPECT_EQ(back, s);
+}
+
+TEST(SceneShadowFields, boundaryValuesZeroRadiusAndZeroAndNinetyDegreesAreAccepted)
+{
+    for (double theta : {0.0, 90.0}) {
+        json j = base();
+        j["lights"][1]["radius"] = 0;
+        j["lights"][2]["angularDiameterDeg"] = theta;
+        const Scene s = mustParse(j.dump());
+        EXPECT_EQ(s.lights[2].angularDiameterDeg, theta);
+    }
+}
+
+TEST(SceneShadowRejects, negativeRadiusAngularDiameterOutsideZeroToNinetyAndNonBooleanFlags)
+{
+    json j = base();
+    j["lights"][1]["radius"] = -0.001;
+    expectRejected(j, "lights[1].radius", "must not be negative");
+    j = base();
+    j["lights"][3]["radius"] = -1;
+    expectRejected(j, "lights[3].radius", "must not be negative");
+    for (double theta : {-0.5, 90.001, 180.0}) {
+        j = base();
+        j["lights"][2]["angularDiameterDeg"] = theta;
+        expectRejected(j, "lights[2].angularDiameterDeg", "must be within [0, 90]");
+    }
+    j = base();
+    j["lights"][1]["shadows"] = 1;
+    expectRejected(j, "lights[1].shadows", "must be true or false");
+    j = base();
+    j["lights"][2]["shadows"] = "true";
+    expectRejected(j, "lights[2].shadows", "must be true or false");
+    j = base();
+    j["objects"][0]["castsShadows"] = nullptr;
+    expectRejected(j, "objects[0].castsShadows", "must be true or false");
+    j = base();
+    j["lights"][1]["radius"] = "big";
+    EXPECT_EQ(rejection(j).where, "lights[1].radius");
+}
+
+TEST(SceneShadowRejects, validateSceneHoldsAnEditedSceneToTheSameRules)
+{
+    Scene s = mustParse(kBase);
+    s.lights[1].radius = -1;
+    ASSERT_FALSE(core::validateScene(s));
+    EXPECT_EQ(core::validateScene(s).error().where, "lights[1].radius");
+    s = mustParse(kBase);
+    s.lights[2].angularDiameterDeg = std::nan("");
+    ASSERT_FALSE(core::validateScene(s));
+    EXPECT_EQ(core::validateScene(s).error().where, "lights[2].angularDiameterDeg");
+}
+
 #if defined(PHONG_HAVE_RAPIDCHECK) && !defined(__SANITIZE_ADDRESS__)
 #include <rapidcheck/gtest.h>
 

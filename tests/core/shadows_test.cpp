@@ -1,0 +1,513 @@
+// CONTRACT §4: the visibility V of finite-size lights in the exact CPU renderer
+// (core/cpu/shadows), against closed forms, and its effect on rendered pixels.
+#include "core/cpu/cpurenderer.h"
+#include "core/cpu/raycast.h"
+#include "core/cpu/shadows.h"
+#include "core/model/mesh.h"
+#include "core/model/phongshading.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+
+namespace {
+
+using core::Light;
+using core::LightType;
+using core::Object;
+using core::Scene;
+using core::ShadowTracer;
+using core::Vec3;
+using core::VisibilityMethod;
+
+constexpr double kPi = std::numbers::pi;
+const Vec3 kUp(0.0, 1.0, 0.0);
+
+Object sphere(Vec3 centre, double r, std::string name = "ball")
+{
+    Object o;
+    o.name = std::move(name);
+    o.geometry.kind = core::GeometryKind::Sphere;
+    o.transform.translate = centre;
+    o.transform.scale = Vec3(r);
+    return o;
+}
+
+Object floorPlane(double y = 0.0, double half = 50.0)
+{
+    Object o;
+    o.name = "floor";
+    o.geometry.kind = core::GeometryKind::Plane;
+    o.transform.translate = Vec3(0.0, y, 0.0);
+    o.transform.scale = Vec3(half, 1.0, half);
+    return o;
+}
+
+Light sphereLight(Vec3 position, double radius)
+{
+    Light l;
+    l.type = LightType::Point;
+    l.position = position;
+    l.radius = radius;
+    l.shadows = true;
+    return l;
+}
+
+/// The test scene of the similar-triangles laws, scaled by `k`: a sphere light of radius 0.3k at
+/// height 6k, a sphere of radius 0.5k at height 2k, the floor y = 0 (object 1).
+struct Umbra
+{
+    double k;
+    Scene scene;
+    Light light;
+    explicit Umbra(double scale) : k(scale)
+    {
+        scene.objects = {sphere(Vec3(0.0, 2.0 * k, 0.0), 0.5 * k), floorPlane(0.0, 50.0 * k)};
+        light = sphereLight(Vec3(0.0, 6.0 * k, 0.0), 0.3 * k);
+        scene.lights = {light};
+    }
+    // Similar triangles on the common tangent cones of the two spheres (centres L = 4k apart):
+    // the internal cone's apex divides L in the ratio R : r (4.5k above the floor), its
+    // half-angle has sine (R + r)/L; the external cone's apex lies r·L/(r − R) = 10k above the
+    // occluder (12k above the floor), its sine (r − R)/L.
+    double penumbraRadius() const { return 4.5 * k * std::tan(std::asin(0.8 / 4.0)); }
+    double umbraRadius() const { return 12.0 * k * std::tan(std::asin(0.2 / 4.0)); }
+};
+
+double floorV(const ShadowTracer &t, const Umbra &u, double rho, VisibilityMethod *method = nullptr)
+{
+    const core::VisibilityResult r = t.visibility(u.light, Vec3(rho, 0.0, 0.0), kUp, 1, 1e-3);
+    if (method)
+        *method = r.method;
+    return r.v;
+}
+
+TEST(ShadowCaps, capIntersectionIsTheSmallerCapWhenNestedZeroWhenApartAndHalfForTwoHemispheresAtRightAngles)
+{
+    EXPECT_NEAR(core::capIntersectionSolidAngle(0.3, 0.1, 0.05), core::capSolidAngle(0.1), 1e-15);
+    EXPECT_EQ(core::capIntersectionSolidAngle(0.3, 0.1, 0.41), 0.0);
+    // Two hemispheres whose poles are 90° apart meet in a lune of a quarter sphere.
+    EXPECT_NEAR(core::capIntersectionSolidAngle(kPi / 2, kPi / 2, kPi / 2), kPi, 1e-12);
+    // A cap against a hemisphere through its centre: exactly half of it.
+    EXPECT_NEAR(core::capIntersectionSolidAngle(0.4, kPi / 2, kPi / 2), 0.5 * core::capSolidAngle(0.4), 1e-12);
+    EXPECT_NEAR(core::capSolidAngle(kPi), 4.0 * kPi, 1e-12);
+}
+
+TEST(ShadowCaps, capIntersectionAgreesWithMonteCarloOverTheSphere)
+{
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int trial = 0; trial < 5; ++trial) {
+        const double a1 = 0.2 + 1.2 * u(rng), a2 = 0.2 + 1.2 * u(rng), g = 2.0 * u(rng);
+        const Vec3 c1(0, 0, 1), c2(std::sin(g), 0, std::cos(g));
+        const int n = 400000;
+        int in = 0;
+        std::mt19937_64 r2(trial);
+        for (int i = 0; i < n; ++i) {
+            const double z = 2.0 * u(r2) - 1.0, phi = 2.0 * kPi * u(r2);
+            const double s = std::sqrt(1 - z * z);
+            const Vec3 w(s * std::cos(phi), s * std::sin(phi), z);
+            in += (glm::dot(w, c1) >= std::cos(a1) && glm::dot(w, c2) >= std::cos(a2)) ? 1 : 0;
+        }
+        const double mc = 4.0 * kPi * in / n;
+        EXPECT_NEAR(core::capIntersectionSolidAngle(a1, a2, g), mc, 4.0 * kPi * 3e-3) << a1 << " " << a2 << " " << g;
+    }
+}
+
+TEST(ShadowVisibility, umbraAndPenumbraRadiiOfASphereBetweenASphereLightAndAPlaneMatchSimilarTriangles)
+{
+    const Umbra u(1.0);
+    const ShadowTracer t(u.scene, nullptr);
+    const double ru = u.umbraRadius(), rp = u.penumbraRadius();
+    VisibilityMethod m{};
+    EXPECT_EQ(floorV(t, u, 0.0, &m), 0.0);
+    EXPECT_EQ(m, VisibilityMethod::ClosedForm);
+    EXPECT_EQ(floorV(t, u, ru * (1 - 1e-6)), 0.0);
+    EXPECT_GT(floorV(t, u, ru * (1 + 1e-4)), 0.0);
+    EXPECT_LT(floorV(t, u, rp * (1 - 1e-4)), 1.0);
+    EXPECT_EQ(floorV(t, u, rp * (1 + 1e-6)), 1.0);
+    // V grows monotonically across the penumbra.
+    double last = 0.0;
+    for (int i = 0; i <= 50; ++i) {
+        const double v = floorV(t, u, ru + (rp - ru) * i / 50.0);
+        EXPECT_GE(v, last - 1e-12);
+        last = v;
+    }
+}
+
+TEST(ShadowVisibility, closedFormAgreesWithHighCountSamplingAcrossThePenumbra)
+{
+    const Umbra u(1.0);
+    const ShadowTracer t(u.scene, nullptr);
+    for (int i = 0; i <= 12; ++i) {
+        const double rho = u.umbraRadius() + (u.penumbraRadius() - u.umbraRadius()) * i / 12.0;
+        const double exact = floorV(t, u, rho);
+        const double sampled = t.sampledVisibility(u.light, Vec3(rho, 0, 0), kUp, 1, 65536);
+        EXPECT_NEAR(sampled, exact, 1e-3) << rho;
+    }
+}
+
+/// The visible fraction of a sphere light (centre at height d above p, radius R) when the
+/// horizontal plane y = s (d − R < s < d) hides what lies above it: the light's near side
+/// below the plane is the cap θ ≤ θ* with cos θ* (d cos θ* − √(R² − d² sin² θ*)) = s.
+double planeCutV(double d, double R, double s)
+{
+    const double alpha = std::asin(R / d);
+    auto height = [&](double th) {
+        return std::cos(th) * (d * std::cos(th) - std::sqrt(std::max(0.0, R * R - d * d * std::sin(th) * std::sin(th))));
+    };
+    double lo = 0.0, hi = alpha;
+    for (int i = 0; i < 200; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (height(mid) < s ? lo : hi) = mid;
+    }
+    return (1.0 - std::cos(lo)) / (1.0 - std::cos(alpha));
+}
+
+TEST(ShadowVisibility, aPlaneCuttingTheLightHidesTheCapBeyondItWithinTheAskedTolerance)
+{
+    Scene s;
+    s.objects = {floorPlane(3.5, 100.0)};
+    const Light l = sphereLight(Vec3(0, 4, 0), 1.0);
+    s.lights = {l};
+    const ShadowTracer t(s, nullptr);
+    const double exact = planeCutV(4.0, 1.0, 3.5);
+    ASSERT_GT(exact, 0.05);
+    ASSERT_LT(exact, 0.95);
+    for (double tol : {0.05, 0.01, 0.9 / 255.0, 1e-3}) {
+        const core::VisibilityResult r = t.visibility(l, Vec3(0, 0, 0), kUp, -1, tol);
+        EXPECT_EQ(r.method, VisibilityMethod::Sampled);
+        EXPECT_NEAR(r.v, exact, tol) << "tolerance " << tol << " samples " << r.samples;
+    }
+}
+
+TEST(ShadowVisibility, visibilityIsOneWithNoOccluderAndTheRenderIsUnchanged)
+{
+    Scene s = core::defaultScene();  // one sphere, an ambient and a point light
+    for (Light &l : s.lights)
+        l.shadows = true;
+    const ShadowTracer t(s, nullptr);
+    const core::VisibilityResult r = t.visibility(sphereLight(Vec3(0, 5, 0), 0.5), Vec3(3, 0, 0), kUp, -1, 1e-3);
+    EXPECT_EQ(r.v, 1.0);
+    EXPECT_EQ(r.method, VisibilityMethod::NoOccluder);
+    // A hard light on a lone sphere: nothing but the sphere itself, which hides no lit point.
+    core::CpuRenderOptions o;
+    o.width = 64;
+    o.height = 48;
+    const core::Image shadowed = core::renderCpu(s, o);
+    for (Light &l : s.lights)
+        l.shadows = false;
+    const core::Image plain = core::renderCpu(s, o);
+    EXPECT_EQ(shadowed.rgba, plain.rgba);
+}
+
+TEST(ShadowVisibility, anObjectThatDoesNotCastShadowsHidesNothing)
+{
+    Umbra u(1.0);
+    u.scene.objects[0].castsShadows = false;
+    const ShadowTracer t(u.scene, nullptr);
+    EXPECT_EQ(floorV(t, u, 0.0), 1.0);
+    Light hard = u.light;
+    hard.radius = 0.0;
+    EXPECT_EQ(t.visibility(hard, Vec3(0, 0, 0), kUp, 1, 1e-3).v, 1.0);
+}
+
+TEST(ShadowVisibility, aSphereShadowsItsOwnFarSideAndHalfOfALightOnItsTangentPlane)
+{
+    Scene s;
+    s.objects = {sphere(Vec3(0.0), 1.0)};
+    const ShadowTracer t(s, nullptr);
+    // Hard: from the far side, the segment to the light crosses the sphere itself.
+    EXPECT_TRUE(t.occluded(Vec3(0, -1, 0), kUp, 9.0, 0));
+    EXPECT_FALSE(t.occluded(Vec3(0, 1, 0), kUp, 9.0, 0));  // the start itself does not count
+    // A sphere light centred on the tangent plane at p: its lower half lies inside the body.
+    const Light l = sphereLight(Vec3(1, 5, 0), 0.8);
+    const core::VisibilityResult r = t.visibility(l, Vec3(1, 0, 0), Vec3(1, 0, 0), 0, 1e-3);
+    EXPECT_EQ(r.method, VisibilityMethod::ClosedForm);
+    EXPECT_NEAR(r.v, 0.5, 1e-12);
+    EXPECT_NEAR(t.sampledVisibility(l, Vec3(1, 0, 0), Vec3(1, 0, 0), 0, 16384), 0.5, 2e-3);
+}
+
+TEST(ShadowVisibility, selfShadowTogetherWithAnotherSphereAgreesWithSampling)
+{
+    Scene s;
+    s.objects = {sphere(Vec3(0.0), 1.0), sphere(Vec3(1.6, 2.0, 0.0), 0.5, "other")};
+    const ShadowTracer t(s, nullptr);
+    const Light l = sphereLight(Vec3(2, 6, 0), 1.5);
+    for (double ang : {0.2, 0.35, 0.5}) {
+        const Vec3 n(std::cos(ang), std::sin(ang), 0.0);
+        const core::VisibilityResult r = t.visibility(l, n, n, 0, 1e-4);
+        const double ref = t.sampledVisibility(l, n, n, 0, 65536);
+        EXPECT_NEAR(r.v, ref, 2e-3) << ang << " method " << int(r.method);
+    }
+}
+
+TEST(ShadowVisibility, radiusToZeroGivesTheHardShadow)
+{
+    Umbra u(1.0);
+    const ShadowTracer t(u.scene, nullptr);
+    Light hard = u.light;
+    hard.radius = 0.0;
+    Light tiny = u.light;
+    tiny.radius = 1e-9;
+    // The hard shadow's edge: the line from the light's centre tangent to the occluder.
+    const double edge = 6.0 * std::tan(std::asin(0.5 / 4.0));
+    for (int i = 0; i <= 40; ++i) {
+        const double rho = 2.0 * edge * i / 40.0;
+        if (std::abs(rho - edge) < 1e-3)
+            continue;
+        const Vec3 p(rho, 0, 0);
+        const core::VisibilityResult h = t.visibility(hard, p, kUp, 1, 1e-3);
+        EXPECT_EQ(h.method, VisibilityMethod::Segment);
+        EXPECT_EQ(h.v, rho < edge ? 0.0 : 1.0) << rho;
+        EXPECT_EQ(t.visibility(tiny, p, kUp, 1, 1e-3).v, h.v) << rho;
+    }
+}
+
+TEST(ShadowVisibility, aHugeLightStaysWithinZeroAndOneAndAgreesWithSampling)
+{
+    Scene s;
+    s.objects = {sphere(Vec3(0, 1e6, 0), 2e5), floorPlane(0.0, 1e8)};
+    const Light l = sphereLight(Vec3(0, 2e12, 0), 1e12);  // a 60° cone
+    s.lights = {l};
+    const ShadowTracer t(s, nullptr);
+    for (double x : {0.0, 3e5, 1e6, 3e6}) {
+        const core::VisibilityResult r = t.visibility(l, Vec3(x, 0, 0), kUp, 1, 1e-3);
+        ASSERT_TRUE(std::isfinite(r.v));
+        EXPECT_GE(r.v, 0.0);
+        EXPECT_LE(r.v, 1.0);
+        EXPECT_NEAR(r.v, t.sampledVisibility(l, Vec3(x, 0, 0), kUp, 1, 65536), 2e-3) << x;
+    }
+    // A light far larger than the scene, with every point within its radius: V = 1.
+    EXPECT_EQ(t.visibility(sphereLight(Vec3(0, 1, 0), 1e30), Vec3(0, 0, 0), kUp, 1, 1e-3).v, 1.0);
+}
+
+TEST(ShadowVisibility, aLightInsideAnObjectIsHiddenFromEveryPointOutside)
+{
+    Scene s;
+    s.objects = {sphere(Vec3(0, 3, 0), 1.0), floorPlane()};
+    const ShadowTracer t(s, nullptr);
+    for (double R : {0.0, 0.2, 0.9}) {
+        const Light l = sphereLight(Vec3(0, 3, 0), R);
+        for (double x : {0.0, 2.0, 10.0})
+            EXPECT_EQ(t.visibility(l, Vec3(x, 0, 0), kUp, 1, 1e-3).v, 0.0) << R << " " << x;
+    }
+}
+
+TEST(ShadowVisibility, pointsWithinTheLightsRadiusSeeAllOfIt)
+{
+    Umbra u(1.0);
+    Light big = u.light;
+    big.radius = 7.0;  // the floor's centre lies inside the light (d = 6)
+    const ShadowTracer t(u.scene, nullptr);
+    const core::VisibilityResult r = t.visibility(big, Vec3(0, 0, 0), kUp, 1, 1e-3);
+    EXPECT_EQ(r.v, 1.0);
+    EXPECT_EQ(r.method, VisibilityMethod::NoOccluder);
+    big.radius = 6.0;  // d = R exactly
+    EXPECT_EQ(t.visibility(big, Vec3(0, 0, 0), kUp, 1, 1e-3).v, 1.0);
+}
+
+TEST(ShadowVisibility, aGrazingReceiverHasNoAcneAndNoNaN)
+{
+    Scene s;
+    s.objects = {floorPlane(), sphere(Vec3(0, 1, 0), 1.0)};
+    const ShadowTracer t(s, nullptr);
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(-40.0, 40.0);
+    for (double elevationDeg : {1e-4, 0.01, 1.0}) {
+        Light dir;
+        dir.type = LightType::Directional;
+        dir.shadows = true;
+        const double e = elevationDeg * kPi / 180.0;
+        dir.direction = Vec3(-std::cos(e), -std::sin(e), 0.0);
+        for (int i = 0; i < 200; ++i) {
+            const Vec3 p(u(rng), 0.0, 50.0 * (i % 2 ? 1 : -1) * (0.1 + 0.8 * (i / 200.0)));
+            EXPECT_EQ(t.visibility(dir, p, kUp, 0, 1e-3).v, 1.0) << p.x << " " << p.z;  // the plane never hides itself
+        }
+        // Lit points of the sphere (n·l > 1e-6) see the light: no self-intersection at the start.
+        for (int i = 0; i < 200; ++i) {
+            const double a = 2.0 * kPi * i / 200.0;
+            const Vec3 n(std::cos(a), std::sin(a), 0.0);
+            if (glm::dot(n, -dir.direction) > 1e-6 && n.y > -0.5) {
+                EXPECT_EQ(t.visibility(dir, Vec3(0, 1, 0) + n, n, 1, 1e-3).v, 1.0) << a;
+            }
+        }
+        dir.angularDiameterDeg = 0.53;
+        const double v = t.visibility(dir, Vec3(5, 0, 0), kUp, 0, 1e-3).v;
+        EXPECT_TRUE(v >= 0.0 && v <= 1.0);
+    }
+}
+
+TEST(ShadowVisibility, aCasterTouchingItsReceiverLeavesNoLightAtTheContact)
+{
+    Scene s;
+    s.objects = {sphere(Vec3(0, 1, 0), 1.0), floorPlane()};
+    const ShadowTracer t(s, nullptr);
+    const Light hard = sphereLight(Vec3(0.5, 5, 0.3), 0.0);
+    const Light soft = sphereLight(Vec3(0.5, 5, 0.3), 0.5);
+    for (double rho : {0.0, 1e-9, 1e-6, 1e-3, 0.05}) {
+        EXPECT_EQ(t.visibility(hard, Vec3(rho, 0, 0), kUp, 1, 1e-3).v, 0.0) << rho;
+        EXPECT_LT(t.visibility(soft, Vec3(rho, 0, 0), kUp, 1, 1e-3).v, 1e-3) << rho;
+    }
+}
+
+TEST(ShadowVisibility, scenesAtOneThousandthAndTenThousandUnitsCastTheSameShadows)
+{
+    const Umbra unit(1.0);
+    const ShadowTracer tu(unit.scene, nullptr);
+    for (double k : {1e-3, 1e4}) {
+        const Umbra u(k);
+        const ShadowTracer t(u.scene, nullptr);
+        for (int i = 0; i <= 20; ++i) {
+            const double rho = 1.2 * unit.penumbraRadius() * i / 20.0;
+            EXPECT_NEAR(floorV(t, u, rho * k), floorV(tu, unit, rho), 1e-9) << k << " " << rho;
+        }
+        // Hard shadows at both scales: inside and outside the tangent line's edge.
+        Light hard = u.light;
+        hard.radius = 0.0;
+        EXPECT_EQ(t.visibility(hard, Vec3(0.5 * k, 0, 0), kUp, 1, 1e-3).v, 0.0);
+        EXPECT_EQ(t.visibility(hard, Vec3(1.0 * k, 0, 0), kUp, 1, 1e-3).v, 1.0);
+    }
+}
+
+TEST(ShadowVisibility, noNaNAnywhereForRandomScenesLightsAndPoints)
+{
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-3.0, 3.0), pos(0.0, 2.0);
+    for (int trial = 0; trial < 20; ++trial) {
+        Scene s;
+        s.objects = {sphere(Vec3(u(rng), pos(rng), u(rng)), 0.2 + pos(rng)), floorPlane()};
+        Object cube;
+        cube.geometry.kind = core::GeometryKind::Cube;
+        cube.transform.translate = Vec3(u(rng), 1.0, u(rng));
+        cube.transform.rotateDeg = Vec3(10 * u(rng), 10 * u(rng), 0);
+        cube.transform.scale = Vec3(0.3, 0.7, 0.4);
+        s.objects.push_back(cube);
+        const ShadowTracer t(s, nullptr);
+        const Light l = sphereLight(Vec3(u(rng), 3 + pos(rng), u(rng)), trial % 3 == 0 ? 0.0 : pos(rng));
+        Light sun;
+        sun.type = LightType::Directional;
+        sun.shadows = true;
+        sun.direction = Vec3(u(rng), -1.0 - pos(rng), u(rng));
+        sun.angularDiameterDeg = trial * 4.5;
+        for (int i = 0; i < 10; ++i) {
+            const Vec3 p(u(rng), 0.0, u(rng));
+            for (const Light &light : {l, sun}) {
+                const double v = t.visibility(light, p, kUp, 1, 0.02).v;
+                EXPECT_TRUE(v >= 0.0 && v <= 1.0) << v;
+            }
+        }
+    }
+}
+
+TEST(ShadowVisibility, aMeshOccluderThroughEmbreeCastsTheShadowOfTheSameBuiltinCube)
+{
+    Scene builtin;
+    Object cube;
+    cube.geometry.kind = core::GeometryKind::Cube;
+    cube.transform.translate = Vec3(0, 2, 0);
+    cube.transform.scale = Vec3(0.5);
+    builtin.objects = {cube, floorPlane()};
+    Scene mesh = builtin;
+    mesh.objects[0].geometry.kind = core::GeometryKind::File;
+    mesh.objects[0].geometry.file = "cube.obj";
+    const std::vector<core::Mesh> meshes = {core::makeCube(), core::Mesh{}};
+    const ShadowTracer tb(builtin, nullptr), tm(mesh, &meshes);
+    const Light hard = sphereLight(Vec3(0.3, 6, 0.2), 0.0);
+    const Light soft = sphereLight(Vec3(0.3, 6, 0.2), 0.4);
+    for (int i = 0; i <= 30; ++i) {
+        const Vec3 p(-1.5 + 0.1 * i, 0.0, 0.05 * i - 0.7);
+        EXPECT_EQ(tm.visibility(hard, p, kUp, 1, 1e-3).v, tb.visibility(hard, p, kUp, 1, 1e-3).v) << p.x;
+        EXPECT_NEAR(tm.visibility(soft, p, kUp, 1, 5e-3).v, tb.visibility(soft, p, kUp, 1, 5e-3).v, 1e-2) << p.x;
+    }
+}
+
+/// The sampled path's error law (docs/shadows.md): over penumbra points of the similar-
+/// triangles scene (closed form) and the plane cutting the light (closed form), the largest
+/// |V_N − V| stays below 1/N^¾ for every N the renderer may pick. Prints the table for the docs.
+TEST(ShadowSampling, sampledErrorStaysBelowOneOverNToTheThreeQuartersWhichTheCountRuleInverts)
+{
+    const Umbra u(1.0);
+    const ShadowTracer t(u.scene, nullptr);
+    Scene cut;
+    cut.objects = {floorPlane(3.5, 100.0)};
+    const ShadowTracer tc(cut, nullptr);
+    std::printf("N,max_abs_error_sphere_penumbra,max_abs_error_plane_cut,bound_N^-0.75\n");
+    for (int n : {16, 64, 256, 1024, 4096, 16384, 65536}) {
+        double worstSphere = 0.0, worstCut = 0.0;
+        for (int i = 1; i < 40; ++i) {
+            const double rho = u.umbraRadius() + (u.penumbraRadius() - u.umbraRadius()) * i / 40.0;
+            for (double phi : {0.0, 0.7, 2.1}) {
+                const Vec3 p(rho * std::cos(phi), 0.0, rho * std::sin(phi));
+                const double exact = t.visibility(u.light, p, kUp, 1, 1e-3).v;
+                worstSphere = std::max(worstSphere, std::abs(t.sampledVisibility(u.light, p, kUp, 1, n) - exact));
+            }
+        }
+        for (double s : {3.05, 3.2, 3.35, 3.5, 3.65, 3.8, 3.95}) {
+            Scene c2;
+            c2.objects = {floorPlane(s, 100.0)};
+            const ShadowTracer t2(c2, nullptr);
+            const Light l = sphereLight(Vec3(0, 4, 0), 1.0);
+            worstCut = std::max(worstCut, std::abs(t2.sampledVisibility(l, Vec3(0, 0, 0), kUp, -1, n) - planeCutV(4, 1, s)));
+        }
+        const double bound = std::pow(double(n), -0.75);
+        std::printf("%d,%.3g,%.3g,%.3g\n", n, worstSphere, worstCut, bound);
+        EXPECT_LE(worstSphere, bound) << n;
+        EXPECT_LE(worstCut, bound) << n;
+    }
+    for (double tol : {0.1, 0.01, 0.9 / 255.0, 1e-3})
+        EXPECT_LE(std::pow(double(ShadowTracer::sampleCountFor(tol)), -0.75), tol * (1 + 1e-12));
+    (void)tc;
+}
+
+TEST(ShadowRender, floorPixelsInTheUmbraKeepOnlyTheAmbientTermAndPixelsBeyondThePenumbraAreUnchanged)
+{
+    Umbra u(1.0);
+    Light ambient;
+    ambient.type = LightType::Ambient;
+    ambient.intensity = Vec3(0.2);
+    u.scene.lights = {ambient, u.light};
+    u.scene.camera.eye = Vec3(0, 10, 6);
+    u.scene.camera.target = Vec3(0, 0, 0);
+    u.scene.camera.up = Vec3(0, 1, 0);
+    u.scene.camera.fovYDeg = 20;
+    core::CpuRenderOptions o;
+    o.width = 64;
+    o.height = 64;
+    Scene noShadow = u.scene;
+    noShadow.lights[1].shadows = false;
+    Scene ambientOnly = u.scene;
+    ambientOnly.lights.pop_back();
+    const core::Image shadowed = core::renderCpu(u.scene, o), plain = core::renderCpu(noShadow, o),
+                      dark = core::renderCpu(ambientOnly, o);
+    int umbra = 0, lit = 0, penumbra = 0;
+    for (int j = 0; j < o.height; ++j)
+        for (int i = 0; i < o.width; ++i) {
+            const core::RayHit hit = core::castPixelRay(u.scene, o, i + 0.5, j + 0.5);
+            if (!hit.hit || hit.objectIndex != 1)
+                continue;
+            const double rho = std::hypot(hit.p.x, hit.p.z);
+            const core::Image *expected = rho < 0.99 * u.umbraRadius()      ? &dark
+                                          : rho > 1.01 * u.penumbraRadius() ? &plain
+                                                                            : nullptr;
+            if (!expected) {
+                // In the penumbra: between the two, strictly inside (V ≈ 1 rounds to plain at the edge).
+                EXPECT_GE(shadowed.pixel(i, j)[0], dark.pixel(i, j)[0]) << i << "," << j;
+                EXPECT_LE(shadowed.pixel(i, j)[0], plain.pixel(i, j)[0]) << i << "," << j;
+                if (shadowed.pixel(i, j)[0] > dark.pixel(i, j)[0] && shadowed.pixel(i, j)[0] < plain.pixel(i, j)[0])
+                    ++penumbra;
+                continue;
+            }
+            (expected == &dark ? umbra : lit) += 1;
+            for (int k = 0; k < 3; ++k)
+                EXPECT_EQ(shadowed.pixel(i, j)[k], expected->pixel(i, j)[k]) << i << "," << j;
+        }
+    EXPECT_GT(umbra, 10);
+    EXPECT_GT(penumbra, 10);
+    EXPECT_GT(lit, 100);
+}
+
+} // namespace
