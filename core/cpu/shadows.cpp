@@ -154,6 +154,11 @@ struct ShadowTracer::Occluder
     double boundRadius = 0.0;
     bool round = false;     ///< a sphere scaled uniformly: a world sphere (centre, boundRadius)
     bool convex = true;     ///< sphere, ellipsoid, cube: the tangent-plane rule applies to self
+    /// Plane: its one plane (either side separates). Cube: its six face planes, outward. Unit
+    /// world normal and offset (n·x = offset on the plane).
+    int planeCount = 0;
+    Vec3 planeN[6];
+    double planeD[6] = {};
 };
 
 struct ShadowTracer::Cone
@@ -225,6 +230,22 @@ ShadowTracer::ShadowTracer(const Scene &scene, const std::vector<Mesh> *meshes)
                 o.boundRadius = std::sqrt(sx * sx + sy * sy + sz * sz);
             }
             o.convex = o.kind != GeometryKind::Plane;
+            const glm::dmat3 nm = normalMatrix(model);
+            auto addPlane = [&](const Vec3 &nObj, const Vec3 &pointObj) {
+                const Vec3 nw = glm::normalize(nm * nObj);
+                o.planeN[o.planeCount] = nw;
+                o.planeD[o.planeCount] = glm::dot(nw, Vec3(model * glm::dvec4(pointObj, 1.0)));
+                ++o.planeCount;
+            };
+            if (o.kind == GeometryKind::Plane)
+                addPlane(Vec3(0, 1, 0), Vec3(0.0));
+            else if (o.kind == GeometryKind::Cube)
+                for (int k = 0; k < 3; ++k)
+                    for (double sgn : {-1.0, 1.0}) {
+                        Vec3 e(0.0);
+                        e[k] = sgn;
+                        addPlane(e, e);
+                    }
             m_occluders.push_back(o);
             continue;
         }
@@ -345,6 +366,34 @@ bool ShadowTracer::occluded(const Vec3 &p, const Vec3 &w, double tMax, int self)
     return false;
 }
 
+namespace {
+
+/// Whether a plane through which no segment from p to the light can pass separates them: p and
+/// every point of the light (the sphere, or the cone of directions to infinity) on one side.
+bool sameSide(const Vec3 &n, double offset, const ShadowTracer::Cone &cone, double sign)
+{
+    const double scale = std::max({std::abs(cone.p.x), std::abs(cone.p.y), std::abs(cone.p.z), std::abs(offset)});
+    const double dp = sign * (glm::dot(n, cone.p) - offset);
+    if (dp < -1e-12 * scale)
+        return false;
+    if (cone.directional)  // every direction of C points away: the angle of a to n ≤ π/2 − α
+        return std::acos(clampUnit(sign * glm::dot(n, cone.a))) <= 0.5 * kPi - cone.alpha;
+    const Vec3 centre = cone.p + cone.d * cone.a;
+    return sign * (glm::dot(n, centre) - offset) >= cone.R;
+}
+
+} // namespace
+
+bool ShadowTracer::separated(const Occluder &o, const Cone &cone)
+{
+    if (o.kind == GeometryKind::Plane)
+        return sameSide(o.planeN[0], o.planeD[0], cone, 1.0) || sameSide(o.planeN[0], o.planeD[0], cone, -1.0);
+    for (int k = 0; k < o.planeCount; ++k)  // a cube: p and the light beyond one face plane
+        if (sameSide(o.planeN[k], o.planeD[k], cone, 1.0))
+            return true;
+    return false;
+}
+
 bool ShadowTracer::anyCandidate(const Cone &cone, int self, std::vector<int> &candidates) const
 {
     candidates.clear();
@@ -361,6 +410,8 @@ bool ShadowTracer::anyCandidate(const Cone &cone, int self, std::vector<int> &ca
             if (g - std::asin(std::min(1.0, r / D)) > cone.alpha)
                 continue;  // outside the cone
         }
+        if (separated(o, cone))
+            continue;
         if (o.kind == GeometryKind::File) {
             if (meshAdded)
                 continue;

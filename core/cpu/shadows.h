@@ -68,6 +68,7 @@ public:
     struct Cone;
 
 private:
+    static bool separated(const Occluder &o, const Cone &cone);
     bool anyCandidate(const Cone &cone, int self, std::vector<int> &candidates) const;
     double sampleCone(const Cone &cone, const std::vector<int> &candidates, int self, int count) const;
     bool occludedBy(int index, const Vec3 &p, const Vec3 &w, double tMax, int self) const;
