@@ -1,5 +1,6 @@
 // Fragment stage (see phong.vert for how the program is assembled).
-//   INTERP_PHONG:   normal interpolated, the equation per pixel.
+//   INTERP_PHONG:   normal interpolated (turned to the side of its triangle the eye sees),
+//                   the equation per pixel.
 //   INTERP_FLAT:    one normal per face: the geometric normal cross(dFdx p, dFdy p) of the
 //                   triangle's plane (exact for a plane, no duplicated vertices needed), the
 //                   equation per pixel with that normal; faceForward makes its sign irrelevant.
@@ -13,6 +14,10 @@ in vec3 vertexColor;
 #endif
 
 uniform vec3 eye;
+#if defined(TERM_AMBIENT) || defined(TERM_DIFFUSE) || defined(TERM_SPECULAR)
+// The term views' exposure (ui::RenderOptions::termExposure): scaled before clamping.
+uniform float exposure;
+#endif
 
 out vec4 fragColor;
 
@@ -24,7 +29,23 @@ void main()
     vec3 faceNormal = cross(dFdx(worldPosition), dFdy(worldPosition));
     vec3 color = selectTerm(shade(worldPosition, faceNormal, eye - worldPosition));
 #else
-    vec3 color = selectTerm(shade(worldPosition, worldNormal, eye - worldPosition));
+    // Two-sided lighting on a mesh: the side is the triangle's, not the interpolated normal's.
+    // Near a tessellated silhouette the interpolated normal of a triangle that faces the eye
+    // can point away from it; flipping it by n·v (shade()) would light the dark limb from
+    // behind (bright dots). So the triangle's own facing decides: g, the normal of its plane
+    // turned to the eye (exact for a plane; it agrees with gl_FrontFacing whenever the
+    // winding agrees with the vertex normals, which imported models do not promise), and the
+    // interpolated normal is flipped to g's side. A degenerate g (no area on screen) falls
+    // back to the flip by n·v.
+    vec3 v = safeNormalize(eye - worldPosition);
+    vec3 n = safeNormalize(worldNormal);
+    vec3 g = cross(dFdx(worldPosition), dFdy(worldPosition));
+    vec3 side = dot(g, g) > 0.0 ? faceForward(g, v) : v;
+    n = dot(n, side) < 0.0 ? -n : n;
+    vec3 color = selectTerm(shadeFacing(worldPosition, n, v));
+#endif
+#if defined(TERM_AMBIENT) || defined(TERM_DIFFUSE) || defined(TERM_SPECULAR)
+    color *= exposure;
 #endif
     fragColor = vec4(encodeOutput(color), 1.0);
 }

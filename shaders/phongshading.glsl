@@ -312,11 +312,10 @@ void spotLight(inout Terms t, int i, vec3 p, vec3 n, vec3 v, bool hasV)
 #define DIRECTIONAL_LIGHT(i) directionalLight(t, i, n, v, hasV);
 #define SPOT_LIGHT(i) spotLight(t, i, p, n, v, hasV);
 
-// The whole equation at p; n and v need not be unit (zero vectors give ambient only).
-Terms shade(vec3 p, vec3 n, vec3 v)
+// The whole equation at p with n already on the viewer's side (unit or zero) and v unit
+// (or zero): the two-sided flip of CONTRACT §1 is the caller's (shade() or phong.frag).
+Terms shadeFacing(vec3 p, vec3 n, vec3 v)
 {
-    v = safeNormalize(v);
-    n = faceForward(safeNormalize(n), v);
     bool hasV = v != vec3(0.0);
     Terms t = Terms(vec3(0.0), vec3(0.0), vec3(0.0));
 #ifdef UBER
@@ -341,6 +340,14 @@ Terms shade(vec3 p, vec3 n, vec3 v)
     FOR_EACH_LIGHT
 #endif
     return t;
+}
+
+// The whole equation at p; n and v need not be unit (zero vectors give ambient only).
+// Two-sided by CONTRACT §1: n is turned towards v.
+Terms shade(vec3 p, vec3 n, vec3 v)
+{
+    v = safeNormalize(v);
+    return shadeFacing(p, faceForward(safeNormalize(n), v), v);
 }
 
 // The term the view shows (absent TERM_* = the combined colour).

@@ -57,6 +57,15 @@ if(PHONG_BUILD_UI)
                          PROPERTIES LABELS gl ENVIRONMENT ${PHONG_GL_TEST_ENV}
                                     FIXTURES_REQUIRED test-home)
   endforeach()
+  # The window layout again on a laptop screen: layout_test on an Xvfb of its own at 1366x768
+  # (xvfb-run -a picks a free display, so it runs inside the suite's own xvfb-run too).
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    add_test(NAME layout-1366x768
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1366x768x24 -noreset" $<TARGET_FILE:layout_test>)
+    set_tests_properties(layout-1366x768 PROPERTIES LABELS gl FIXTURES_REQUIRED test-home
+                         ENVIRONMENT "${PHONG_GL_TEST_ENV};PHONG_EXPECT_SCREEN=1366x768")
+  endif()
 endif()
 
 if(PHONG_BUILD_UI)

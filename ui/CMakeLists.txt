@@ -19,3 +19,19 @@ add_library(phong_ui STATIC ${PHONG_UI_SOURCES})
 set_target_properties(phong_ui PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(phong_ui PUBLIC phong_ui_panels phong_ui_widgets phong_ui_editing phong_ui_gl
                                       Qt6::Widgets phong_core phong_io phong_cpu)
+
+# The documents for Help → User Guide, rendered in the app (ui/helpmenu.h): ":/docs/README.md",
+# ":/docs/docs/user-guide.md", … so the relative links between them resolve.
+file(GLOB PHONG_DOC_PAGES RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+qt_add_resources(phong_ui phong_docs
+    PREFIX /docs
+    BASE ${PROJECT_SOURCE_DIR}
+    FILES ${PROJECT_SOURCE_DIR}/README.md
+          ${PROJECT_SOURCE_DIR}/docs/images/editor.png)
+foreach(page IN LISTS PHONG_DOC_PAGES)
+  list(APPEND PHONG_DOC_FILES ${PROJECT_SOURCE_DIR}/${page})
+endforeach()
+qt_add_resources(phong_ui phong_doc_pages
+    PREFIX /docs
+    BASE ${PROJECT_SOURCE_DIR}
+    FILES ${PHONG_DOC_FILES})

@@ -6,6 +6,7 @@
 #include "ui/mainwindow.h"
 #include "ui/panels/objectspanel.h"
 #include "ui/panels/scenepanel.h"
+#include "ui/windowlayout.h"
 
 #include <QAction>
 #include <QDockWidget>
@@ -94,12 +95,32 @@ EditorPanels::EditorPanels(MainWindow *window) : QObject(window), m_window(windo
         view = bar->addMenu(tr("&View"));
     view->addSeparator();
     view->addAction(tr("&Frame All"), QKeySequence(Qt::Key_F), m_scene, &ScenePanel::frameAllObjects);
+    m_frameSelected = view->addAction(tr("Frame &Selected"), QKeySequence(Qt::SHIFT | Qt::Key_F), this, [this] {
+        Document *doc = m_window->document();
+        doc->endInteraction();
+        doc->setCamera(frameSelected(doc->scene(), doc->objectMeshes(), doc->selectedObject()),
+                       QStringLiteral("camera:frame"));
+        doc->endInteraction();
+    });
+    m_frameSelected->setToolTip(tr("Aim the camera at the selected object and fit it in the view"));
     view->addAction(tr("Reset &Camera"), QKeySequence(Qt::CTRL | Qt::Key_0), m_scene, &ScenePanel::resetCamera);
     QMenu *docks = view->addMenu(tr("&Panels"));
     for (QDockWidget *d : window->findChildren<QDockWidget *>())
         docks->addAction(d->toggleViewAction());
 
     window->installEventFilter(this);
+}
+
+core::Camera EditorPanels::frameSelected(const core::Scene &scene, const std::vector<core::Mesh> &meshes, int object)
+{
+    if (object < 0 || object >= int(scene.objects.size()))
+        return ScenePanel::frameAll(scene, meshes);
+    core::Scene only = scene;
+    only.objects = {scene.objects[size_t(object)]};
+    std::vector<core::Mesh> mesh;
+    if (size_t(object) < meshes.size())
+        mesh.push_back(meshes[size_t(object)]);
+    return ScenePanel::frameAll(only, mesh);
 }
 
 bool EditorPanels::eventFilter(QObject *watched, QEvent *event)
@@ -122,6 +143,8 @@ void EditorPanels::restoreLayout()
     const QByteArray state = settings->value(QStringLiteral("window/state")).toByteArray();
     if (!geometry.isEmpty())
         m_window->restoreGeometry(geometry);
+    else if (WindowLayout *layout = m_window->findChild<WindowLayout *>())
+        layout->firstShowWithoutSavedLayout();  // the default: fitted to the screen
     if (!state.isEmpty())
         m_window->restoreState(state);
 }

@@ -1,10 +1,16 @@
 #pragma once
 // Wires the editing side into a MainWindow without growing the shared window class: the
 // Lights, Objects and Scene docks, the Edit menu (Undo/Redo from the Document's QUndoStack with
-// QKeySequence::Undo/Redo, Reset to defaults), View→Frame All (F) / Reset Camera, and the
-// window's geometry and dock layout remembered in the editor's settings (ui/editing/settings.h):
+// QKeySequence::Undo/Redo, Reset to defaults), View→Frame All (F) / Frame Selected (Shift+F) /
+// Reset Camera, and the window's geometry and dock layout remembered in the editor's settings
+// (ui/editing/settings.h):
 // restored when the window is first shown, saved when it closes.
+#include "core/model/mesh.h"
+#include "core/model/scene.h"
+
 #include <QObject>
+
+#include <vector>
 
 class QAction;
 
@@ -28,6 +34,10 @@ public:
     QAction *undoAction() const { return m_undo; }
     QAction *redoAction() const { return m_redo; }
     QAction *resetAction() const { return m_reset; }
+    QAction *frameSelectedAction() const { return m_frameSelected; }
+    /// ScenePanel::frameAll for object `object` alone (View → Frame Selected, Shift+F); an
+    /// out-of-range index frames everything.
+    static core::Camera frameSelected(const core::Scene &scene, const std::vector<core::Mesh> &meshes, int object);
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
@@ -43,6 +53,7 @@ private:
     QAction *m_undo;
     QAction *m_redo;
     QAction *m_reset;
+    QAction *m_frameSelected = nullptr;
     bool m_restored = false;
 };
 

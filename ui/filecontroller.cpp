@@ -6,6 +6,7 @@
 #include "core/io/sceneio.h"
 #include "ui/editing/dialogs.h"
 #include "ui/editing/document.h"
+#include "ui/editing/importplacement.h"
 #include "ui/panels/exportdialog.h"
 #include "ui/mainwindow.h"
 #include "ui/editing/modelloader.h"
@@ -140,6 +141,14 @@ void FileController::buildMenus()
     file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, &FileController::saveAsDialog);
     file->addSeparator();
     file->addAction(tr("&Import Model…"), QKeySequence(tr("Ctrl+I")), this, &FileController::importModelDialog);
+    QAction *normalise = file->addAction(tr("&Normalise Imported Models"));
+    normalise->setObjectName(QStringLiteral("normaliseImportsAction"));
+    normalise->setCheckable(true);
+    normalise->setChecked(editorSettings()->value(QLatin1String(kNormaliseImportsKey), true).toBool());
+    normalise->setToolTip(tr("On import: turn Z-up models (3DS, STL) upright, size them like the scene's objects, "
+                             "place them beside them, frame the view and select the model"));
+    connect(normalise, &QAction::toggled, this,
+            [](bool on) { editorSettings()->setValue(QLatin1String(kNormaliseImportsKey), on); });
     file->addAction(tr("&Export Image…"), QKeySequence(tr("Ctrl+E")), this, &FileController::exportImageDialog);
     file->addSeparator();
     // close() rather than quit(): the close event brings the unsaved-changes prompt.

@@ -5,13 +5,17 @@
 #include "ui/editing/dialogs.h"
 #include "ui/editing/document.h"
 #include "ui/editorpanels.h"
-#include "ui/panels/exportdialog.h"
+#include "ui/editing/inputfeedback.h"
 #include "ui/filecontroller.h"
-#include "ui/panels/materialpanel.h"
 #include "ui/gl/objectmeshes.h"
-#include "ui/widgets/stabilityindicator.h"
+#include "ui/helpmenu.h"
+#include "ui/panels/equationpanel.h"
+#include "ui/panels/exportdialog.h"
+#include "ui/panels/materialpanel.h"
 #include "ui/viewcontroller.h"
+#include "ui/widgets/stabilityindicator.h"
 #include "ui/widgets/viewport.h"
+#include "ui/windowlayout.h"
 
 #include <QActionGroup>
 #include <QApplication>
@@ -59,6 +63,16 @@ MainWindow::MainWindow(QWidget *parent)
     accuracyDock->hide();
     if (QMenu *viewMenu = menuBar()->findChild<QMenu *>(QStringLiteral("viewMenu")))
         viewMenu->addAction(accuracyDock->toggleViewAction());
+    // The live equation (ui/equationpanel.h): a tab beside Lights.
+    auto *equationDock = new QDockWidget(tr("Equation"), this);
+    equationDock->setObjectName(QStringLiteral("equationDock"));
+    m_equationPanel = new EquationPanel(m_document, m_viewport, equationDock);
+    equationDock->setWidget(m_equationPanel);
+    addDockWidget(Qt::RightDockWidgetArea, equationDock);
+    if (QMenu *viewMenu = menuBar()->findChild<QMenu *>(QStringLiteral("viewMenu")))
+        viewMenu->addAction(equationDock->toggleViewAction());
+    new HelpMenu(this, m_viewport);  // the last menu: User Guide (F1), shortcuts, About
+    m_layout = new WindowLayout(this);  // last: every dock exists (ui/windowlayout.h)
 
     statusBar()->addWidget(m_frameLabel);
     statusBar()->addWidget(new StabilityIndicator(m_document, this));  // numerics.md: values past their stable range
@@ -68,10 +82,19 @@ MainWindow::MainWindow(QWidget *parent)
                 // The last new shader variant and its compile + link time (GlRenderer).
                 const GlRenderer &r = m_viewport->renderer();
                 QString text = tr("frame %1 ms").arg(ms, 0, 'f', 2);
-                if (!r.lastCompileKey().isEmpty())
-                    text += tr("  ·  variant %1 compiled in %2 ms").arg(r.lastCompileKey()).arg(r.lastCompileMs(), 0, 'f', 1);
+                if (!r.lastCompileKey().isEmpty()) {
+                    // In the user's words; the variant key (docs/variants.md) is in the tooltip.
+                    text += tr("  ·  shader for this scene built in %1 ms").arg(r.lastCompileMs(), 0, 'f', 1);
+                    m_frameLabel->setToolTip(tr("The viewport compiles a shader specialised to the scene's lights and "
+                                                "shading (docs/variants.md); the last one was %1.")
+                                                 .arg(r.lastCompileKey()));
+                }
                 m_frameLabel->setText(text);
             });
+    // Refused inputs (out of range, or what CONTRACT §2 forbids) are said, not swallowed.
+    connect(InputFeedback::instance(), &InputFeedback::rejected, this,
+            [this](const QString &reason) { statusBar()->showMessage(reason, 10000); });
+    new DocumentUndoKeys(this);  // Ctrl+Z undoes the document, whatever has the focus
     connect(m_viewport, &Viewport::glInitialized, this, [this](bool ok) {
         m_rendererLabel->setText(errorLine(ok ? m_viewport->glRendererName() : tr("no OpenGL: %1").arg(m_viewport->glError())));
     });

@@ -12,9 +12,11 @@ class QLabel;
 namespace ui {
 
 class Document;
+class EquationPanel;
 class FileController;
 class MaterialPanel;
 class Viewport;
+class WindowLayout;
 
 class MainWindow : public QMainWindow
 {
@@ -25,6 +27,8 @@ public:
     Document *document() const { return m_document; }
     Viewport *viewport() const { return m_viewport; }
     FileController *fileController() const { return m_fileController; }
+    WindowLayout *windowLayout() const { return m_layout; }
+    EquationPanel *equationPanel() const { return m_equationPanel; }
 
     /// Reads a scene file (core::readSceneFile) into the document. On error the previous scene
     /// stays and `error` holds the one-line message.
@@ -41,6 +45,8 @@ private:
     Viewport *m_viewport;
     MaterialPanel *m_materialPanel;
     FileController *m_fileController = nullptr;
+    WindowLayout *m_layout = nullptr;
+    EquationPanel *m_equationPanel = nullptr;
     QLabel *m_frameLabel;
     QLabel *m_rendererLabel;
 };

@@ -2,10 +2,13 @@
 
 #include "core/io/materiallibrary.h"
 #include "ui/editing/document.h"
+#include "ui/panels/presetbrowser.h"
 #include "ui/panels/probepanel.h"
 #include "ui/widgets/viewport.h"
+#include "ui/windowlayout.h"
 
 #include <QActionGroup>
+#include <QComboBox>
 #include <QLabel>
 #include <QDockWidget>
 #include <QMainWindow>
@@ -13,7 +16,51 @@
 #include <QMenuBar>
 #include <QStatusBar>
 
+#include <tuple>
+
 namespace ui {
+
+void ViewController::fillCompareMenu(QMenu *menu, QMainWindow *window, Document *document)
+{
+    menu->clear();
+    auto *group = new QActionGroup(menu);
+    const auto add = [&](const core::Material &m, const QString &label) {
+        QAction *a = menu->addAction(label);
+        a->setCheckable(true);
+        a->setChecked(m == m_viewport->compareMaterial());
+        group->addAction(a);
+        connect(a, &QAction::triggered, this, [this, m] {
+            m_viewport->setCompareMaterial(m);
+            if (m_viewport->viewLayout() != ViewLayout::Compare)
+                m_viewport->setViewLayout(ViewLayout::Compare);  // choosing one means: show it
+        });
+    };
+    menu->addSection(tr("Library"));
+    for (const core::LibraryMaterial &entry : core::materialLibrary())
+        add(entry.material, QString::fromStdString(entry.material.name));
+    if (const auto *presets = window->findChild<PresetBrowser *>()) {
+        bool any = false;
+        for (const PresetBrowser::Preset &p : presets->presets()) {
+            if (p.kind != PresetBrowser::Kind::UserMaterial && p.kind != PresetBrowser::Kind::ModelMaterial)
+                continue;
+            if (!any)
+                menu->addSection(tr("Your presets"));
+            any = true;
+            add(p.material, p.name);
+        }
+    }
+    const core::Scene &scene = document->scene();
+    bool anyObject = false;
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        if (int(i) == document->selectedObject())
+            continue;
+        if (!anyObject)
+            menu->addSection(tr("Materials in the scene"));
+        anyObject = true;
+        const core::Object &o = scene.objects[i];
+        add(o.material, tr("%1 (on %2)").arg(QString::fromStdString(o.material.name), QString::fromStdString(o.name)));
+    }
+}
 
 QMenu *ViewController::findViewMenu(QMainWindow *window)
 {
@@ -56,18 +103,69 @@ ViewController::ViewController(QMainWindow *window, QMenu *viewMenu, Document *d
         m_compare->setChecked(layout == ViewLayout::Compare);
     });
 
+    // Compare material: the library, the user's presets and the materials of the scene's
+    // other objects, read again each time the menu opens (presets come and go).
     QMenu *materials = viewMenu->addMenu(tr("Compare &Material"));
-    auto *group = new QActionGroup(materials);
-    for (const core::LibraryMaterial &entry : core::materialLibrary()) {
-        QAction *a = materials->addAction(QString::fromStdString(entry.material.name));
+    materials->setObjectName(QStringLiteral("compareMaterialMenu"));
+    connect(materials, &QMenu::aboutToShow, this, [this, materials, window, document] {
+        fillCompareMenu(materials, window, document);
+    });
+    fillCompareMenu(materials, window, document);
+
+    // Term exposure: the ambient term of a lit scene is dim (k_a ⊙ I_a ≈ 0.02), so its view
+    // reads as empty; ×N scales the term views (not the combined view) before clamping.
+    QMenu *exposure = viewMenu->addMenu(tr("Term &Exposure"));
+    exposure->setObjectName(QStringLiteral("termExposureMenu"));
+    auto *exposures = new QActionGroup(exposure);
+    m_exposureBox = new QComboBox(window);
+    m_exposureBox->setObjectName(QStringLiteral("termExposureBox"));
+    m_exposureBox->setToolTip(tr("Exposure of the term views (ambient, diffuse, specular; four-up too): "
+                                 "the term is multiplied by it before clamping, so a dim term becomes visible"));
+    for (const double e : kExposures) {
+        const QString label = tr("×%1").arg(e, 0, 'g', 3);
+        QAction *a = exposure->addAction(label);
         a->setCheckable(true);
-        a->setChecked(entry.material == m_viewport->compareMaterial());
-        group->addAction(a);
-        connect(a, &QAction::triggered, this, [this, m = entry.material] {
-            m_viewport->setCompareMaterial(m);
-            if (m_viewport->viewLayout() != ViewLayout::Compare)
-                m_viewport->setViewLayout(ViewLayout::Compare);  // choosing one means: show it
-        });
+        a->setChecked(e == 1.0);
+        exposures->addAction(a);
+        connect(a, &QAction::triggered, m_viewport, [this, e] { m_viewport->setTermExposure(e); });
+        m_exposureBox->addItem(tr("term exposure %1").arg(label), e);
+    }
+    connect(m_exposureBox, &QComboBox::activated, this,
+            [this](int i) { m_viewport->setTermExposure(m_exposureBox->itemData(i).toDouble()); });
+    connect(m_viewport, &Viewport::termExposureChanged, this, [this, exposure](double e) {
+        for (QAction *a : exposure->actions())
+            a->setChecked(a->text() == tr("×%1").arg(e, 0, 'g', 3));
+        const int i = m_exposureBox->findData(e);
+        if (i >= 0)
+            m_exposureBox->setCurrentIndex(i);
+    });
+    window->statusBar()->addPermanentWidget(m_exposureBox);
+    // Shown only where it acts: a term view or the four-up view.
+    const auto showExposure = [this] {
+        m_exposureBox->setVisible(m_viewport->viewLayout() == ViewLayout::FourUp
+                                  || (m_viewport->viewLayout() == ViewLayout::Single
+                                      && m_viewport->termView() != core::TermView::Combined));
+    };
+    connect(m_viewport, &Viewport::viewLayoutChanged, this, showExposure);
+    connect(m_viewport, &Viewport::termViewChanged, this, showExposure);
+    showExposure();
+
+    // The selected object's handles (ui/transformgizmo.h).
+    QMenu *transform = viewMenu->addMenu(tr("&Transform Handles"));
+    transform->setObjectName(QStringLiteral("transformMenu"));
+    auto *modes = new QActionGroup(transform);
+    const std::tuple<QString, QKeySequence, GizmoMode> modeItems[] = {
+        {tr("&Move"), QKeySequence(Qt::Key_W), GizmoMode::Move},
+        {tr("&Rotate"), QKeySequence(Qt::Key_E), GizmoMode::Rotate},
+        {tr("&Scale"), QKeySequence(Qt::Key_R), GizmoMode::Scale}};
+    for (const auto &[label, key, mode] : modeItems) {
+        QAction *a = transform->addAction(label);
+        a->setShortcut(key);
+        a->setCheckable(true);
+        a->setChecked(mode == m_viewport->gizmoMode());
+        modes->addAction(a);
+        connect(a, &QAction::triggered, m_viewport, [this, mode = mode] { m_viewport->setGizmoMode(mode); });
+        connect(m_viewport, &Viewport::gizmoModeChanged, a, [a, mode = mode](GizmoMode m) { a->setChecked(m == mode); });
     }
 
     viewMenu->addSeparator();
@@ -88,6 +186,13 @@ ViewController::ViewController(QMainWindow *window, QMenu *viewMenu, Document *d
         m_probeDock->setObjectName(QStringLiteral("probeDock"));
         m_probeDock->setWidget(m_probePanel);
         window->addDockWidget(Qt::RightDockWidgetArea, m_probeDock);
+        WindowLayout::makeScrolling(m_probeDock);
+        // A tab beside Lights (ui/windowlayout.h), raised once: made at the first probe.
+        if (auto *lights = window->findChild<QDockWidget *>(QStringLiteral("lightsDock"))) {
+            window->tabifyDockWidget(lights, m_probeDock);
+            m_probeDock->raise();
+        }
+        m_probeDockIsNew = true;
         return m_probeDock;
     };
     viewMenu->addAction(tr("Show Probe &Dock"), this, [ensureDock] {
@@ -98,9 +203,12 @@ ViewController::ViewController(QMainWindow *window, QMenu *viewMenu, Document *d
     connect(m_viewport, &Viewport::probeChanged, this, [this, ensureDock] {
         if (!m_viewport->probe().valid)
             return;
+        // Shown at the first probe only: a user who closed it keeps it closed (View → Show
+        // Probe Dock brings it back).
         QDockWidget *dock = ensureDock();
-        if (dock->isHidden())
+        if (m_probeDockIsNew && dock->isHidden())
             dock->show();
+        m_probeDockIsNew = false;
     });
 
     // Rolling statistics next to the last frame's time (MainWindow's label).

@@ -6,6 +6,7 @@
 #include <QObject>
 
 class QAction;
+class QComboBox;
 class QDockWidget;
 class QMainWindow;
 class QMenu;
@@ -32,14 +33,21 @@ public:
     /// The View menu of a window: the menu-bar menu named "viewMenu", else the one titled
     /// "&View"; null if none.
     static QMenu *findViewMenu(QMainWindow *window);
+    /// The term exposures offered (View → Term Exposure, the status bar's box).
+    static constexpr double kExposures[] = {1.0, 2.0, 4.0, 8.0, 16.0, 32.0};
+    QComboBox *exposureBox() const { return m_exposureBox; }
 
 private:
+    void fillCompareMenu(QMenu *menu, QMainWindow *window, Document *document);
+
     Viewport *m_viewport;
     QAction *m_fourUp;
     QAction *m_compare;
     QAction *m_probeTool;
     ProbePanel *m_probePanel = nullptr;
+    QComboBox *m_exposureBox = nullptr;
     QDockWidget *m_probeDock = nullptr;
+    bool m_probeDockIsNew = false;
 };
 
 } // namespace ui

@@ -10,8 +10,9 @@
 #include "ui/mainwindow.h"
 #include "ui/gl/objectmeshes.h"
 #include "ui/gl/offscreencontext.h"
-#include "ui/widgets/viewport.h"
 #include "ui/gl/qtenvironment.h"
+#include "ui/widgets/viewport.h"
+#include "ui/windowlayout.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -156,9 +157,14 @@ int main(int argc, char **argv)
 
     ui::MainWindow window;
     window.document()->setScene(scene, scenePath, std::move(meshes));
-    // resize(), unlike the first show's adjustSize(), does not cap the window at 2/3 of the
-    // screen: the viewport gets its 800x600 size hint, the size phong-render uses by default.
-    window.resize(window.sizeHint());
+    // Interactive: the window fits the screen (ui/windowlayout.h) or takes the saved layout.
+    // --screenshot: resize(), unlike the first show's adjustSize(), does not cap the window at
+    // 2/3 of the screen, so the viewport gets its 800x600 size hint, the size phong-render
+    // uses by default.
+    if (screenshot) {
+        window.windowLayout()->setFitOnFirstShow(false);
+        window.resize(window.sizeHint());
+    }
     window.show();
     if (!screenshot) {
         window.fileController()->offerRecovery();  // after a crash: restore the unsaved scene?

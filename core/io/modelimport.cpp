@@ -11,6 +11,7 @@
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/version.h>
 
 #include <nlohmann/json.hpp>
 
@@ -1340,6 +1341,12 @@ std::optional<Error> precheckModelBytes(const std::string &label, const std::str
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return precheck(label, ext, bytes, bytes.size(), nullptr);
+}
+
+std::string assimpVersion()
+{
+    return std::to_string(aiGetVersionMajor()) + "." + std::to_string(aiGetVersionMinor()) + "." +
+           std::to_string(aiGetVersionPatch());
 }
 
 } // namespace core

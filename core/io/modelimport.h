@@ -85,5 +85,7 @@ std::optional<Error> precheckModelBytes(const std::string &label, const std::str
 bool isModelFileSupported(const std::string &path);
 /// Every extension Assimp reads, as "*.3ds;*.obj;..." (for file dialogs).
 std::string supportedModelExtensions();
+/// The Assimp library's version as "major.minor.patch" (Help → About).
+std::string assimpVersion();
 
 } // namespace core

@@ -11,6 +11,7 @@
 #include "ui/panels/exportdialog.h"
 #include "ui/editing/recoverystore.h"
 #include "ui/filecontroller.h"
+#include "ui/editing/importplacement.h"
 #include "ui/mainwindow.h"
 #include "ui/editing/modelloader.h"
 #include "ui/panels/presetbrowser.h"
@@ -603,6 +604,9 @@ TEST_F(Files, thumbnailsAreRenderedSpheresAndCachedPerMaterial)
 TEST_F(Files, bunnyLoadsOnTheWorkerAddsAFileObjectAndTheCameraFramesIt)
 {
     ASSERT_TRUE(QFile::exists(kBunny)) << "glmark2-data is needed";
+    // The model as the file has it, framed alone (the normalise step is off; importplacement
+    // has its own test in viewing_test).
+    ui::editorSettings()->setValue(QLatin1String(ui::kNormaliseImportsKey), false);
     DialogRecorder dialogs;
     ui::MainWindow window;
     ui::ModelLoader *loader = window.fileController()->modelLoader();

@@ -12,6 +12,7 @@
 #include "core/model/stability.h"
 #include "ui/editing/document.h"
 #include "core/model/variantkey.h"
+#include "ui/editing/userwords.h"
 #include "ui/gl/glrenderer.h"
 #include "ui/widgets/stabilityindicator.h"
 #include "ui/widgets/viewport.h"
@@ -689,8 +690,12 @@ TEST(NumericsEditor, shininessPastTheStableRangeWarnsAndIsStillApplied)
     EXPECT_DOUBLE_EQ(doc.scene().objects.at(0).material.shininess, 2.0 * core::kStableShininessMax);
     EXPECT_EQ(indicator.warningCount(), 1);
     EXPECT_FALSE(indicator.isHidden());
-    EXPECT_TRUE(indicator.text().contains("objects[0].material.shininess"));
-    EXPECT_TRUE(indicator.toolTip().contains("objects[0].material.shininess"));
+    // In the panels' words (ui/userwords.h), not the file's JSON path.
+    const QString where = ui::describeScenePath("objects[0].material.shininess", doc.scene());
+    EXPECT_TRUE(where.contains(QStringLiteral("shininess α"))) << where.toStdString();
+    EXPECT_TRUE(indicator.text().contains(where)) << indicator.text().toStdString();
+    EXPECT_TRUE(indicator.toolTip().contains(where));
+    EXPECT_FALSE(indicator.text().contains(QStringLiteral("objects[0]")));
     m.shininess = 32.0;
     ASSERT_TRUE(doc.setMaterial(0, m));
     EXPECT_EQ(indicator.warningCount(), 0);

@@ -2,6 +2,9 @@
 
 #include "core/io/sceneio.h"
 #include "core/model/lighttypes.h"
+#include "ui/editing/inputfeedback.h"
+#include "ui/editing/lightplacement.h"
+#include "ui/editing/userwords.h"
 
 #include <QUndoCommand>
 #include <QUndoStack>
@@ -163,8 +166,12 @@ bool Document::pushEdit(const QString &text, const QString &key, const core::Sce
 {
     if (after == m_scene && !meshesAfter)
         return false;
-    if (!core::validateScene(after))
+    if (const core::Result<bool> valid = core::validateScene(after); !valid) {
+        // Refused, and said so (in the panels' words) instead of silently keeping the value.
+        InputFeedback::reportRejected(
+            tr("Not applied: %1").arg(describeProblem(valid.error().where, valid.error().reason, after)));
         return false;
+    }
     SceneCommand::Meshes meshesBefore;
     if (meshesAfter)
         meshesBefore = std::make_shared<const std::vector<core::Mesh>>(m_objectMeshes);
@@ -255,10 +262,14 @@ int Document::addLight(core::LightType type)
 {
     core::Light l = core::lightTypeInfo(type).defaults;  // the type's defaults (core/model/lighttypes)
     l.type = type;
-    int sameType = 1;
-    for (const core::Light &other : m_scene.lights)
+    int sameType = 1, placed = 0;
+    for (const core::Light &other : m_scene.lights) {
         sameType += other.type == type ? 1 : 0;
-    l.name = typeName(type) + " " + std::to_string(sameType);
+        placed += other.type != core::LightType::Ambient ? 1 : 0;
+    }
+    l.name = uniqueLightName(m_scene, typeName(type) + " " + std::to_string(sameType));
+    // Placed where the user sees it, each new one elsewhere (ui/editing/lightplacement.h).
+    l = placeNewLight(l, m_scene, m_objectMeshes, placed);
     core::Scene after = m_scene;
     after.lights.push_back(l);
     if (!pushEdit(tr("Add %1 light").arg(QString::fromStdString(typeName(type))), {}, after))
@@ -288,7 +299,7 @@ int Document::duplicateLight(int index)
         return -1;
     core::Scene after = m_scene;
     core::Light copy = after.lights[size_t(index)];
-    copy.name += " copy";
+    copy.name = uniqueLightName(m_scene, copy.name + " copy");
     after.lights.insert(after.lights.begin() + index + 1, copy);
     if (!pushEdit(tr("Duplicate light %1").arg(QString::fromStdString(copy.name)), {}, after))
         return -1;

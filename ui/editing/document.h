@@ -76,9 +76,9 @@ public:
     bool setMaterial(int index, const core::Material &material, const QString &mergeKey = {});
     /// Light `index` (any field, type included). Rejected when CONTRACT §2 would reject it.
     bool setLight(int index, const core::Light &light, const QString &mergeKey = {});
-    /// Appends a light of `type` with the contract example's values (ambient 0.2; point at
-    /// (2, 2, 3); directional along (−1, −1, −1) at 0.5; spot at (0, 3, 0) down, cutoff 30°,
-    /// exponent 8, attenuation (1, 0, 0.1)), selects it and returns its index.
+    /// Appends a light of `type` with the contract example's values (ambient 0.2; directional
+    /// at 0.5; spot cutoff 30°, exponent 8, attenuation (1, 0, 0.1)), placed where the view
+    /// shows it and named uniquely (ui/lightplacement.h), selects it and returns its index.
     int addLight(core::LightType type);
     /// Removes light `index`; the selection moves to the light now at that place (or the last).
     bool removeLight(int index);

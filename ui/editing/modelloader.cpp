@@ -4,6 +4,8 @@
 #include "core/io/sceneio.h"
 #include "ui/editing/dialogs.h"
 #include "ui/editing/document.h"
+#include "ui/editing/importplacement.h"
+#include "ui/editing/scenebounds.h"
 #include "ui/editing/settings.h"
 
 #include <QDir>
@@ -199,10 +201,20 @@ void ModelLoader::jobEnded()
         object.geometry.file = file.toStdString();
         if (!job->model.materials.empty())
             object.material = job->model.materials.front();
+        // Normalise and frame (ui/importplacement.h), unless the user turned it off.
+        const bool normalise = editorSettings()->value(QLatin1String(kNormaliseImportsKey), true).toBool();
+        if (normalise)
+            object.transform = normalisedPlacement(scene, meshes, job->model.boundsMin, job->model.boundsMax,
+                                                   job->path.toStdString());
         scene.objects.push_back(object);
         meshes.push_back(std::move(job->model.mesh));
         m_document->setScene(scene, m_document->filePath(), std::move(meshes));
-        m_document->setCamera(frameBounds(m_document->scene().camera, job->model.boundsMin, job->model.boundsMax));
+        glm::dvec3 lo, hi;
+        if (normalise && sceneWorldBox(m_document->scene(), m_document->objectMeshes(), lo, hi))
+            m_document->setCamera(frameBounds(m_document->scene().camera, lo, hi));  // everything
+        else
+            m_document->setCamera(frameBounds(m_document->scene().camera, job->model.boundsMin, job->model.boundsMax));
+        m_document->setSelectedObject(int(m_document->scene().objects.size()) - 1);
         if (!job->model.materials.empty())
             emit modelMaterials(info.fileName(), job->model.materials);
     } else if (ok) {

@@ -463,6 +463,7 @@ bool GlRenderer::scenePass(const Frame &frame)
     const RenderOptions &options = frame.options;
     const int width = frame.width, height = frame.height;
     bool ok = true;
+    m_termExposure = options.termExposure;  // drawObjects sends it to the term variants
     if (options.layout == ViewLayout::Compare) {
         const int split = width / 2;
         core::Scene b = scene;
@@ -632,6 +633,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         core::projectionMatrix(scene.camera, double(width) / double(height), planes.zNear, planes.zFar) * view;
     const glm::vec3 eye(scene.camera.eye);
     setUniform(*entry, "eye", UniformKind::Vec3, glm::value_ptr(eye));
+    setUniform(*entry, "exposure", UniformKind::Float, &m_termExposure);  // term variants only
 
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const core::Object &o = scene.objects[i];

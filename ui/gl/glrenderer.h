@@ -59,6 +59,10 @@ struct RenderOptions
     int selectedLight = -1;
     /// Extra world-space line pairs drawn with the overlays, e.g. the probe's arrows.
     std::vector<OverlayVertex> overlayLines;
+    /// Exposure of the term views (ambient, diffuse, specular; the single view and the
+    /// four-up quadrants): the term is multiplied by it before clamping, so a dim ambient term
+    /// becomes visible. The combined view is never scaled. 1 = the term as it is.
+    float termExposure = 1.0f;
 };
 
 /// Clip planes chosen from the scene: the view-space depth range of the objects' world
@@ -238,6 +242,7 @@ private:
     /// The scissor box render() has set around drawObjects (Compare halves), else none.
     std::optional<std::array<int, 4>> m_scissor;
     int m_lastDraws = 0;
+    float m_termExposure = 1.0f;  ///< RenderOptions::termExposure of the frame being drawn
     /// The frame targets of renderToImage (a window's frame draws into the window's own).
     struct FrameTargets
     {

@@ -1,8 +1,9 @@
 #include "ui/panels/lightspanel.h"
 
+#include "ui/editing/document.h"
 #include "ui/widgets/attenuationplot.h"
 #include "ui/widgets/colorbutton.h"
-#include "ui/editing/document.h"
+#include "ui/widgets/colorfield.h"
 #include "ui/widgets/numberslider.h"
 
 #include <QComboBox>
@@ -129,6 +130,14 @@ LightsPanel::LightsPanel(Document *document, QWidget *parent) : QWidget(parent),
     intensityRow->addWidget(m_intensityColor);
     intensityRow->addWidget(m_intensity, 1);
     general->addRow(tr("I (intensity)"), intensityRow);
+    m_intensityField = new ColorField(m_details);
+    m_intensityField->setToolTip(tr("I as red, green, blue (linear floats, above 1 allowed); Enter applies"));
+    general->addRow(QString(), m_intensityField);
+    connect(m_intensityField, &ColorField::colorEdited, this, [this](const core::Color &I) {
+        m_document->endInteraction();
+        editLight("intensityColor", [&](core::Light &l) { l.intensity = I; });
+        m_document->endInteraction();
+    });
     connect(m_intensityColor, &ColorButton::colorChosen, this, [this](const QColor &chosen) {
         const core::Color c(chosen.redF(), chosen.greenF(), chosen.blueF());
         if (!(maxChannel(c) > 0.0))
@@ -184,6 +193,7 @@ LightsPanel::LightsPanel(Document *document, QWidget *parent) : QWidget(parent),
     for (int term = 0; term < 3; ++term) {
         m_attenuation[size_t(term)] = new NumberSlider(0.0, term == 0 ? 2.0 : 1.0, 0.0, 1e6, 4, m_attenuationGroup);
         m_attenuation[size_t(term)]->setTermToolTip(termTips[term]);
+        m_attenuation[size_t(term)]->setLabel(tr("attenuation %1").arg(QLatin1String(terms[term])));
         attenuation->addRow(QLatin1String(terms[term]), m_attenuation[size_t(term)]);
         connectNumber(m_attenuation[size_t(term)], QStringLiteral("attenuation.%1").arg(QLatin1String(terms[term])),
                       [term](core::Light &l, double v) { l.attenuation[term] = v; });
@@ -220,7 +230,7 @@ QString LightsPanel::mergeKey(const QString &control) const
 }
 
 template <typename Edit>
-void LightsPanel::editLight(const char *control, Edit edit)
+void LightsPanel::editLight(const char *control, Edit edit, bool keepRejected)
 {
     const int index = m_document->selectedLight();
     const auto &lights = m_document->scene().lights;
@@ -228,15 +238,19 @@ void LightsPanel::editLight(const char *control, Edit edit)
         return;
     core::Light l = lights[size_t(index)];
     edit(l);
-    if (!m_document->setLight(index, l, mergeKey(QLatin1String(control))) && !(l == lights[size_t(index)]))
-        refreshDetails();  // rejected (e.g. all attenuation terms zero): show the document's value
+    // Rejected (e.g. all attenuation terms zero): a number control keeps the typed value,
+    // framed red, the reason in the status bar (NumberSlider); other controls show the
+    // document's value again.
+    if (!m_document->setLight(index, l, mergeKey(QLatin1String(control))) && !(l == lights[size_t(index)])
+        && !keepRejected)
+        refreshDetails();
 }
 
 void LightsPanel::connectNumber(NumberSlider *control, const QString &controlKey,
                                 std::function<void(core::Light &, double)> apply)
 {
     connect(control, &NumberSlider::valueEdited, this, [this, controlKey, apply](double v) {
-        editLight(controlKey.toLatin1().constData(), [&](core::Light &l) { apply(l, v); });
+        editLight(controlKey.toLatin1().constData(), [&](core::Light &l) { apply(l, v); }, true);
     });
     connect(control, &NumberSlider::interactionStarted, this,
             [this, controlKey] { m_document->beginInteraction(mergeKey(controlKey)); });
@@ -303,6 +317,7 @@ void LightsPanel::refreshDetails()
         m_unitIntensity = l.intensity / strength;  // a black light keeps the last colour
     m_intensity->setValue(strength);
     m_intensityColor->setColor(toQColor(m_unitIntensity));
+    m_intensityField->setColor(l.intensity);
     for (int axis = 0; axis < 3; ++axis) {
         m_position[size_t(axis)]->setValue(l.position[axis]);
         m_direction[size_t(axis)]->setValue(l.direction[axis]);

@@ -25,6 +25,7 @@ namespace ui {
 
 class AttenuationPlot;
 class ColorButton;
+class ColorField;
 class Document;
 class NumberSlider;
 
@@ -43,6 +44,7 @@ public:
     QComboBox *typeControl() const { return m_type; }
     NumberSlider *intensityControl() const { return m_intensity; }
     ColorButton *intensityColorControl() const { return m_intensityColor; }
+    ColorField *intensityFieldControl() const { return m_intensityField; }
     NumberSlider *positionControl(int axis) const { return m_position[size_t(axis)]; }
     NumberSlider *directionControl(int axis) const { return m_direction[size_t(axis)]; }
     NumberSlider *cutoffControl() const { return m_cutoff; }
@@ -69,7 +71,7 @@ private:
     /// Applies `edit` to a copy of the selected light and sends it with merge key
     /// "light:<i>:<control>"; a rejected value (CONTRACT §2) puts the controls back.
     template <typename Edit>
-    void editLight(const char *control, Edit edit);
+    void editLight(const char *control, Edit edit, bool keepRejected = false);
     void connectNumber(NumberSlider *control, const QString &controlKey,
                        std::function<void(core::Light &, double)> apply);
     QString mergeKey(const QString &control) const;
@@ -84,6 +86,7 @@ private:
     QWidget *m_details;
     QComboBox *m_type;
     ColorButton *m_intensityColor;
+    ColorField *m_intensityField = nullptr;
     NumberSlider *m_intensity;
     core::Color m_unitIntensity{1.0, 1.0, 1.0};
     QGroupBox *m_positionGroup;

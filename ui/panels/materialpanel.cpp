@@ -1,7 +1,8 @@
 #include "ui/panels/materialpanel.h"
 
-#include "ui/widgets/colorbutton.h"
 #include "ui/editing/document.h"
+#include "ui/widgets/colorbutton.h"
+#include "ui/widgets/colorfield.h"
 #include "ui/widgets/numberslider.h"
 
 #include <QGridLayout>
@@ -115,9 +116,23 @@ MaterialPanel::MaterialPanel(Document *document, QWidget *parent) : QWidget(pare
         r.colorButton->setDialogTitle(tr("Colour of %1").arg(QLatin1String(kRowNames[row])));
         r.strength = new NumberSlider(0.0, 1.0, 0.0, 1e6, 3, this);
         r.strength->setTermToolTip(tr("Strength (largest channel) of %1").arg(tips[row]));
-        grid->addWidget(new QLabel(QLatin1String(kRowNames[row]), this), row + 2, 0);
-        grid->addWidget(r.colorButton, row + 2, 1);
-        grid->addWidget(r.strength, row + 2, 2);
+        grid->addWidget(new QLabel(QLatin1String(kRowNames[row]), this), 2 + 2 * row, 0);
+        grid->addWidget(r.colorButton, 2 + 2 * row, 1);
+        grid->addWidget(r.strength, 2 + 2 * row, 2);
+        // The coefficient as three floats, beside the swatch (under it in the grid).
+        r.field = new ColorField(this);
+        r.field->setToolTip(tr("%1 as red, green, blue (linear floats); Enter applies").arg(tips[row]));
+        grid->addWidget(r.field, 3 + 2 * row, 1, 1, 2);
+        connect(r.field, &ColorField::colorEdited, this, [this, row](const core::Color &k) {
+            const auto &objects = m_document->scene().objects;
+            if (m_objectIndex < 0 || size_t(m_objectIndex) >= objects.size())
+                return;
+            core::Material m = objects[size_t(m_objectIndex)].material;
+            coefficient(m, row) = k;
+            m_document->endInteraction();  // a typed colour is a step of its own
+            m_document->setMaterial(m_objectIndex, m, mergeKey(kRowKeys[row]));
+            m_document->endInteraction();
+        });
         connect(r.colorButton, &ColorButton::colorChosen, this, [this, row](const QColor &chosen) {
             const core::Color c(chosen.redF(), chosen.greenF(), chosen.blueF());
             const double top = maxChannel(c);
@@ -135,12 +150,13 @@ MaterialPanel::MaterialPanel(Document *document, QWidget *parent) : QWidget(pare
     }
     m_alpha = new NumberSlider(0.0, kAlphaSliderMax, 0.0, 1e9, 3, this);
     m_alpha->setMapping(&MaterialPanel::alphaFromSlider, &MaterialPanel::sliderFromAlpha, kAlphaSteps);
+    m_alpha->setLabel(tr("α"));
     m_alpha->setTermToolTip(tr("α — shininess, the exponent of max(r·v, 0)^α (Blinn-Phong: max(n·h, 0)^α); "
                                "logarithmic slider: 5–10 looks like plastic, 100–200 like metal"));
-    grid->addWidget(new QLabel(tr("α (shininess)"), this), 5, 0);
-    grid->addWidget(m_alpha, 5, 1, 1, 2);
-    grid->addWidget(new AlphaMarks(m_alpha->slider(), this), 6, 1, 1, 2);
-    grid->setRowStretch(7, 1);
+    grid->addWidget(new QLabel(tr("α (shininess)"), this), 8, 0);
+    grid->addWidget(m_alpha, 8, 1, 1, 2);
+    grid->addWidget(new AlphaMarks(m_alpha->slider(), this), 9, 1, 1, 2);
+    grid->setRowStretch(10, 1);
     connect(m_alpha, &NumberSlider::valueEdited, this, &MaterialPanel::applyAlpha);
     connect(m_alpha, &NumberSlider::interactionStarted, this,
             [this] { m_document->beginInteraction(mergeKey("alpha")); });
@@ -185,6 +201,9 @@ void MaterialPanel::refresh()
             r.color = k / strength;  // a zero coefficient keeps the last colour
         r.strength->setValue(strength);
         r.colorButton->setColor(toQColor(r.color));
+        r.colorButton->setToolTip(tr("Colour of %1\nnow %2 — click to pick a colour")
+                                      .arg(QLatin1String(kRowNames[row]), ColorField::format(k)));
+        r.field->setColor(k);
     }
     m_alpha->setValue(m.shininess);
 }

@@ -16,6 +16,7 @@ class QLineEdit;
 namespace ui {
 
 class ColorButton;
+class ColorField;
 class Document;
 class NumberSlider;
 
@@ -38,6 +39,7 @@ public:
     /// The controls, for tests and for other panels' layouts: row 0 ka, 1 kd, 2 ks.
     NumberSlider *strengthControl(int row) const { return m_rows[size_t(row)].strength; }
     ColorButton *colorControl(int row) const { return m_rows[size_t(row)].colorButton; }
+    ColorField *colorFieldControl(int row) const { return m_rows[size_t(row)].field; }
     NumberSlider *alphaControl() const { return m_alpha; }
     QLineEdit *nameControl() const { return m_name; }
 
@@ -45,6 +47,7 @@ private:
     struct CoefficientRow
     {
         ColorButton *colorButton = nullptr;
+        ColorField *field = nullptr;
         NumberSlider *strength = nullptr;
         core::Color color{1.0, 1.0, 1.0};  // unit colour (largest channel 1)
     };

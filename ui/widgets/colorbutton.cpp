@@ -20,7 +20,10 @@ ColorButton::ColorButton(QWidget *parent) : QPushButton(parent)
 void ColorButton::setColor(const QColor &color)
 {
     m_color = color;
-    setStyleSheet(QStringLiteral("background-color: %1").arg(color.name()));
+    // Scoped to the button: an unscoped rule would paint the tooltip in the swatch's colour
+    // too (red text on red). The tooltip names the colour in numbers.
+    setStyleSheet(QStringLiteral("QPushButton { background-color: %1; border: 1px solid palette(mid); }").arg(color.name()));
+    setProperty("swatchColor", color.name());
 }
 
 } // namespace ui

@@ -2,6 +2,7 @@
 
 #include "core/model/stability.h"
 #include "ui/editing/document.h"
+#include "ui/editing/userwords.h"
 
 #include <QHBoxLayout>
 #include <QLabel>
@@ -37,13 +38,14 @@ void StabilityIndicator::refresh()
         setVisible(false);
         return;
     }
-    QString shown = QString::fromStdString(warnings.front().path + ": " + warnings.front().message);
+    const core::Scene &scene = m_document->scene();
+    QString shown = describeProblem(warnings.front().path, warnings.front().message, scene);
     if (warnings.size() > 1)
         shown += tr(" (+%1 more)").arg(warnings.size() - 1);
     m_text->setText(shown);
     QStringList lines;
     for (const core::StabilityWarning &w : warnings)
-        lines << QString::fromStdString(w.path + ": " + w.message);
+        lines << describeProblem(w.path, w.message, scene);
     setToolTip(tr("Values outside the numerically stable range (they are applied; the viewport's "
                   "float evaluation may differ from the exact render):\n")
                + lines.join('\n'));

@@ -6,8 +6,10 @@
 #include "core/cpu/raycast.h"
 #include "core/io/materiallibrary.h"
 #include "ui/editing/document.h"
+#include "ui/widgets/viewlabels.h"
 
 #include <QElapsedTimer>
+#include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
@@ -85,8 +87,10 @@ Viewport::Viewport(Document *document, QWidget *parent) : QOpenGLWidget(parent),
     m_options.compareMaterial = defaultCompareMaterial();
     m_options.compareObject = m_document->selectedObject();
     m_options.selectedLight = m_document->selectedLight();
+    m_labels = new ViewLabels(this, m_document);
     connect(m_document, &Document::changed, this, [this] {
         reevaluateProbe();
+        m_labels->refresh();
         update();
     });
     connect(m_document, &Document::sceneReplaced, this, [this] {
@@ -99,8 +103,8 @@ Viewport::Viewport(Document *document, QWidget *parent) : QOpenGLWidget(parent),
     });
     connect(m_document, &Document::selectedObjectChanged, this, [this](int index) {
         m_options.compareObject = index;
-        if (m_options.layout == ViewLayout::Compare)
-            update();
+        m_labels->refresh();
+        update();  // the transform handles follow the selection
     });
 }
 
@@ -126,7 +130,79 @@ void Viewport::setTermView(core::TermView view)
     if (view == m_options.termView)
         return;
     m_options.termView = view;
+    m_labels->refresh();
+    emit termViewChanged(view);
     update();
+}
+
+void Viewport::setTermExposure(double exposure)
+{
+    if (!(exposure > 0.0) || !std::isfinite(exposure) || float(exposure) == m_options.termExposure)
+        return;
+    m_options.termExposure = float(exposure);
+    m_labels->refresh();
+    emit termExposureChanged(exposure);
+    update();
+}
+
+void Viewport::setGizmoMode(GizmoMode mode)
+{
+    if (mode == m_gizmoMode)
+        return;
+    m_gizmoMode = mode;
+    emit gizmoModeChanged(mode);
+    update();
+}
+
+int Viewport::transformHandleAt(const QPointF &pos) const
+{
+    const int object = m_document->selectedObject();
+    if (object < 0 || object >= int(m_document->scene().objects.size()) || m_options.layout == ViewLayout::FourUp)
+        return -1;
+    const ViewRect r = rects().front();
+    const core::Camera &camera = m_document->scene().camera;
+    const core::Transform &t = m_document->scene().objects[size_t(object)].transform;
+    return pickTransformHandle(camera, r, t, m_gizmoMode, handleLength(camera, t, r.height), pos, kPickRadius);
+}
+
+std::optional<QPointF> Viewport::transformHandlePosition(int axis) const
+{
+    const int object = m_document->selectedObject();
+    if (object < 0 || object >= int(m_document->scene().objects.size()) || axis < 0 || axis > 2)
+        return std::nullopt;
+    const ViewRect r = rects().front();
+    const core::Camera &camera = m_document->scene().camera;
+    const core::Transform &t = m_document->scene().objects[size_t(object)].transform;
+    const auto handles = transformHandles(t, m_gizmoMode, handleLength(camera, t, r.height));
+    const auto &line = handles[size_t(axis)];
+    const glm::dvec3 at = m_gizmoMode == GizmoMode::Rotate ? line[line.size() / 8] : line.back();
+    const std::optional<glm::dvec2> p = projectToRect(camera, r, at);
+    if (!p)
+        return std::nullopt;
+    return QPointF(p->x, p->y);
+}
+
+void Viewport::keyPressEvent(QKeyEvent *event)
+{
+    switch (event->key()) {
+    case Qt::Key_W: setGizmoMode(GizmoMode::Move); return;
+    case Qt::Key_E: setGizmoMode(GizmoMode::Rotate); return;
+    case Qt::Key_R: setGizmoMode(GizmoMode::Scale); return;
+    default: QOpenGLWidget::keyPressEvent(event);
+    }
+}
+
+void Viewport::resizeEvent(QResizeEvent *event)
+{
+    QOpenGLWidget::resizeEvent(event);
+    m_labels->refresh();
+}
+
+int Viewport::objectAt(const QPointF &pos) const
+{
+    const ViewRect r = rectAt(pos);
+    const Probe hit = ui::probeAt(m_document->scene(), m_document->objectMeshes(), r, pos.x(), pos.y());
+    return hit.valid ? hit.objectIndex : -1;
 }
 
 void Viewport::setViewLayout(ViewLayout layout)
@@ -137,6 +213,7 @@ void Viewport::setViewLayout(ViewLayout layout)
     // A probe placed in one layout names a point seen through a rectangle that is gone.
     clearProbe();
     emit viewLayoutChanged(layout);
+    m_labels->refresh();
     update();
 }
 
@@ -145,6 +222,7 @@ void Viewport::setCompareMaterial(const core::Material &material)
     if (material == m_options.compareMaterial)
         return;
     m_options.compareMaterial = material;
+    m_labels->refresh();
     reevaluateProbe();
     if (m_options.layout == ViewLayout::Compare)
         update();
@@ -221,6 +299,15 @@ void Viewport::paintGL()
         appendProbeArrows(m_probe, scene, probeFocusLight(m_probe, scene, m_options.selectedLight),
                           worldPerPixel(scene.camera, m_probe.p, r.height, 60.0), arrows);
         options.overlayLines = std::move(arrows.vertices);
+    }
+    if (const int object = m_document->selectedObject();
+        object >= 0 && object < int(m_document->scene().objects.size()) && m_options.layout != ViewLayout::FourUp) {
+        const ViewRect r = rects().front();
+        const core::Transform &t = m_document->scene().objects[size_t(object)].transform;
+        OverlayLines handles;
+        appendTransformGizmo(t, m_gizmoMode, handleLength(m_document->scene().camera, t, r.height),
+                             m_drag == Drag::Transform ? m_dragAxis : -1, handles);
+        options.overlayLines.insert(options.overlayLines.end(), handles.vertices.begin(), handles.vertices.end());
     }
     QElapsedTimer timer;
     timer.start();
@@ -377,8 +464,12 @@ void Viewport::dragGizmoTo(const QPointF &pos)
 
 void Viewport::endDrag()
 {
-    if (m_drag == Drag::Gizmo)
+    if (m_drag == Drag::Gizmo || m_drag == Drag::Transform)
         m_document->endInteraction();
+    if (m_drag == Drag::Transform)
+        update();
+    m_dragObject = -1;
+    m_dragAxis = -1;
     m_drag = Drag::None;
     m_dragLight = -1;
 }
@@ -398,6 +489,19 @@ void Viewport::mousePressEvent(QMouseEvent *event)
     }
     if (event->button() != Qt::LeftButton)
         return;
+    if (const int axis = transformHandleAt(pos); axis >= 0 && !(event->modifiers() & Qt::ControlModifier)) {
+        // The selected object's handle: one drag, one undo step.
+        m_dragObject = m_document->selectedObject();
+        m_dragAxis = axis;
+        m_dragRect = rects().front();
+        m_dragStart = m_document->scene().objects[size_t(m_dragObject)].transform;
+        m_dragFrom = pos;
+        m_dragLength = handleLength(m_document->scene().camera, m_dragStart, m_dragRect.height);
+        m_document->beginInteraction(QStringLiteral("transform:%1").arg(m_dragObject));
+        m_drag = Drag::Transform;
+        update();
+        return;
+    }
     const int light = gizmoAt(pos);
     if (light >= 0) {
         const core::Scene &scene = m_document->scene();
@@ -420,6 +524,8 @@ void Viewport::mousePressEvent(QMouseEvent *event)
         return;
     }
     m_drag = Drag::Orbit;
+    m_pressPos = pos;
+    m_dragged = false;
 }
 
 void Viewport::mouseMoveEvent(QMouseEvent *event)
@@ -432,6 +538,15 @@ void Viewport::mouseMoveEvent(QMouseEvent *event)
     case Drag::None: return;
     case Drag::Gizmo: dragGizmoTo(posF); return;
     case Drag::Probe: probeAt(posF); return;
+    case Drag::Transform: {
+        if (m_dragObject < 0 || m_dragObject >= int(m_document->scene().objects.size()))
+            return;
+        core::Object o = m_document->scene().objects[size_t(m_dragObject)];
+        o.transform = dragTransform(m_document->scene().camera, m_dragRect, m_dragStart, m_gizmoMode, m_dragAxis,
+                                    m_dragLength, m_dragFrom, posF, event->modifiers() & Qt::ShiftModifier);
+        m_document->setObject(m_dragObject, o, QStringLiteral("transform:%1").arg(m_dragObject));
+        return;
+    }
     case Drag::Pan: {
         // The target's plane follows the cursor: world units per pixel at the target's depth.
         const core::Camera &c = m_document->scene().camera;
@@ -440,6 +555,10 @@ void Viewport::mouseMoveEvent(QMouseEvent *event)
         return;
     }
     case Drag::Orbit: {
+        // A press that has not moved a few pixels yet may still be a click (select).
+        if (!m_dragged && (posF - m_pressPos).manhattanLength() < kClickSlop)
+            return;
+        m_dragged = true;
         // Half a turn per viewport width.
         const double radiansPerPixel = M_PI / std::max(width(), 1);
         m_document->setCamera(orbitCamera(m_document->scene().camera, -delta.x() * radiansPerPixel,
@@ -452,6 +571,12 @@ void Viewport::mouseMoveEvent(QMouseEvent *event)
 void Viewport::mouseReleaseEvent(QMouseEvent *event)
 {
     const bool panButton = event->button() == Qt::MiddleButton || event->button() == Qt::LeftButton;
+    if (m_drag == Drag::Orbit && event->button() == Qt::LeftButton && !m_dragged) {
+        // A click, not a drag: select what is under it (nothing there keeps the selection).
+        const int object = objectAt(event->position());
+        if (object >= 0)
+            m_document->setSelectedObject(object);
+    }
     if (m_drag != Drag::None && panButton)
         endDrag();
 }

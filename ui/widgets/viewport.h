@@ -6,6 +6,7 @@
 // only when the document, the selection or a view setting changes, or the widget resizes;
 // there is no redraw loop.
 #include "ui/gl/glrenderer.h"
+#include "ui/gl/transformgizmo.h"
 #include "ui/widgets/probe.h"
 
 #include <QOpenGLWidget>
@@ -17,6 +18,7 @@
 namespace ui {
 
 class Document;
+class ViewLabels;
 
 class Viewport : public QOpenGLWidget
 {
@@ -50,6 +52,16 @@ public:
     /// (default: the library's "chrome", a metal against the default scene's red plastic).
     const core::Material &compareMaterial() const { return m_options.compareMaterial; }
     void setCompareMaterial(const core::Material &material);
+    /// The term views' exposure (RenderOptions::termExposure), > 0; default 1.
+    double termExposure() const { return m_options.termExposure; }
+    void setTermExposure(double exposure);
+    /// The labels drawn over the picture (four-up quadrants, A/B halves, term view).
+    ViewLabels *labels() const { return m_labels; }
+
+    // ---- selection -----------------------------------------------------------------------
+    /// The object seen at widget position `pos` (the exact renderer's ray cast), −1 for none.
+    /// A left click that does not drag selects it (or the light whose gizmo is under it).
+    int objectAt(const QPointF &pos) const;
 
     // ---- probe ---------------------------------------------------------------------------
     /// With the tool on, a plain left click probes; off, Ctrl + left click does.
@@ -70,6 +82,18 @@ public:
     /// The light whose gizmo is within kPickRadius pixels of `pos` (nearest), −1 when none.
     int gizmoAt(const QPointF &pos) const;
     static constexpr double kPickRadius = 10.0;
+    /// A left press that moves less than this (Manhattan pixels) before release is a click.
+    static constexpr int kClickSlop = 4;
+
+    // ---- the selected object's move / rotate / scale handles (ui/transformgizmo.h) ---------
+    GizmoMode gizmoMode() const { return m_gizmoMode; }
+    /// W move, E rotate, R scale (keys on the viewport, View → Transform).
+    void setGizmoMode(GizmoMode mode);
+    /// The axis (0 x, 1 y, 2 z) of the selected object's handle within kPickRadius of `pos`,
+    /// −1 when none (or no object, or the four-up layout, which draws no handles).
+    int transformHandleAt(const QPointF &pos) const;
+    /// Where handle `axis`'s far end (move, scale) or a point of its ring (rotate) is drawn.
+    std::optional<QPointF> transformHandlePosition(int axis) const;
 
     // ---- statistics ----------------------------------------------------------------------
     /// paintGL calls so far (a still scene adds none).
@@ -91,19 +115,24 @@ signals:
     /// The probe was placed, moved, re-evaluated or cleared.
     void probeChanged();
     void viewLayoutChanged(ViewLayout layout);
+    void termExposureChanged(double exposure);
+    void termViewChanged(core::TermView view);
+    void gizmoModeChanged(GizmoMode mode);
     void probeToolChanged(bool on);
 
 protected:
     void initializeGL() override;
     void paintGL() override;
     void resizeGL(int w, int h) override;
+    void resizeEvent(QResizeEvent *event) override;
     void mousePressEvent(QMouseEvent *event) override;
     void mouseMoveEvent(QMouseEvent *event) override;
     void mouseReleaseEvent(QMouseEvent *event) override;
     void wheelEvent(QWheelEvent *event) override;
+    void keyPressEvent(QKeyEvent *event) override;
 
 private:
-    enum class Drag { None, Orbit, Pan, Gizmo, Probe };
+    enum class Drag { None, Orbit, Pan, Gizmo, Probe, Transform };
 
     void releaseGl();
     void syncMeshes();
@@ -115,6 +144,7 @@ private:
     void endDrag();
 
     Document *m_document;
+    ViewLabels *m_labels = nullptr;
     GlRenderer m_renderer;
     RenderOptions m_options;
     bool m_initAttempted = false;
@@ -122,6 +152,8 @@ private:
     QString m_glError;
     Drag m_drag = Drag::None;
     QPoint m_lastPos;
+    QPointF m_pressPos;    ///< where the left button went down (a click selects)
+    bool m_dragged = false; ///< the press moved more than a few pixels
     QMetaObject::Connection m_contextConnection;
     // Gizmo drag: the light, its rectangle, and anchor − grab point (no jump on the first move).
     int m_dragLight = -1;
@@ -133,6 +165,13 @@ private:
     Probe m_probe;
     glm::dvec3 m_probeNormal{0.0};
     bool m_probeOnCompareSide = false;
+    // Transform drag: the object, its axis, its transform and the cursor at the press.
+    GizmoMode m_gizmoMode = GizmoMode::Move;
+    int m_dragObject = -1;
+    int m_dragAxis = -1;
+    core::Transform m_dragStart;
+    QPointF m_dragFrom;
+    double m_dragLength = 1.0;
     int m_paintCount = 0;
     std::deque<double> m_frameTimes;
 };

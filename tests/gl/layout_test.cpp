@@ -1,0 +1,185 @@
+// The window as a new user meets it on the screen they have: it fits the available area, the
+// viewport keeps at least half the width, no dock makes the window taller than the screen
+// (Accuracy included: the status bar stays on screen), the user's layout is remembered and
+// View → Reset Layout brings the default back. Runs in a real window under Xvfb; ctest runs
+// it twice, on the suite's 1920x1080 screen and on its own 1366x768 Xvfb (layout-1366x768),
+// where PHONG_EXPECT_SCREEN says which screen the test must find.
+#include "ui/editing/settings.h"
+#include "ui/editorpanels.h"
+#include "ui/mainwindow.h"
+#include "ui/widgets/viewport.h"
+#include "ui/windowlayout.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDeadlineTimer>
+#include <QDockWidget>
+#include <QMenuBar>
+#include <QScreen>
+#include <QSettings>
+#include <QStatusBar>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+std::unique_ptr<QSettings> layoutSettings()
+{
+    return ui::editorSettings();
+}
+
+void settle(int ms = 300)
+{
+    const QDeadlineTimer deadline(ms);
+    while (!deadline.hasExpired())
+        QApplication::processEvents(QEventLoop::AllEvents, 20);
+}
+
+QRect available()
+{
+    return QGuiApplication::primaryScreen()->availableGeometry();
+}
+
+QRect globalRect(const QWidget *w)
+{
+    return QRect(w->mapToGlobal(QPoint(0, 0)), w->size());
+}
+
+// Shown as phong-editor shows it (no resize: the window fits itself), GL ready.
+void showAsTheEditorDoes(ui::MainWindow &window)
+{
+    window.show();
+    const QDeadlineTimer deadline(20000);
+    while (!window.viewport()->glInitializeAttempted() && !deadline.hasExpired())
+        QApplication::processEvents(QEventLoop::AllEvents, 50);
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    settle();
+}
+
+class Layout : public ::testing::Test
+{
+protected:
+    void SetUp() override { layoutSettings()->clear(); }
+    void TearDown() override { layoutSettings()->clear(); }
+};
+
+TEST(LayoutGeometry, defaultGeometryFitsAndIsCentredOnCommonScreens)
+{
+    for (const QRect screen : {QRect(0, 0, 1366, 768), QRect(0, 0, 1920, 1080), QRect(0, 0, 1280, 800),
+                               QRect(1920, 0, 2560, 1410)}) {
+        const QRect r = ui::WindowLayout::defaultGeometry(screen);
+        EXPECT_TRUE(screen.contains(r)) << screen.width() << "x" << screen.height();
+        EXPECT_GE(r.width(), screen.width() * 0.9);
+        EXPECT_GE(r.height(), screen.height() * 0.9);
+        EXPECT_LE(std::abs(r.center().x() - screen.center().x()), 1);
+    }
+}
+
+TEST_F(Layout, testRunsOnTheScreenSizeItWasStartedFor)
+{
+    const QByteArray expected = qgetenv("PHONG_EXPECT_SCREEN");
+    if (expected.isEmpty())
+        GTEST_SKIP() << "no PHONG_EXPECT_SCREEN";
+    const QSize screen = QGuiApplication::primaryScreen()->size();
+    EXPECT_EQ(QStringLiteral("%1x%2").arg(screen.width()).arg(screen.height()).toLatin1(), expected);
+}
+
+TEST_F(Layout, defaultWindowFitsTheScreenAndTheViewportHasHalfTheWidth)
+{
+    ui::MainWindow window;
+    showAsTheEditorDoes(window);
+    const QRect screen = available();
+    std::printf("screen %dx%d: window %dx%d, viewport %dx%d\n", screen.width(), screen.height(), window.width(),
+                window.height(), window.viewport()->width(), window.viewport()->height());
+    EXPECT_TRUE(screen.contains(window.frameGeometry())) << window.width() << "x" << window.height();
+    EXPECT_GE(window.height(), screen.height() * 0.85);  // uses the screen, not 60 % of it
+    EXPECT_GE(window.viewport()->width(), window.width() / 2);
+    EXPECT_GE(window.viewport()->height(), window.height() / 2);
+    EXPECT_TRUE(screen.contains(globalRect(window.statusBar())));
+    const QSize minimum = window.minimumSizeHint();
+    EXPECT_LE(minimum.width(), screen.width());
+    EXPECT_LE(minimum.height(), screen.height());
+}
+
+TEST_F(Layout, accuracyDockLeavesTheStatusBarOnScreen)
+{
+    ui::MainWindow window;
+    showAsTheEditorDoes(window);
+    auto *accuracy = window.findChild<QDockWidget *>(QStringLiteral("accuracyDock"));
+    ASSERT_NE(accuracy, nullptr);
+    accuracy->toggleViewAction()->trigger();
+    settle();
+    ASSERT_TRUE(accuracy->isVisible());
+    const QRect screen = available();
+    EXPECT_TRUE(screen.contains(window.frameGeometry())) << window.width() << "x" << window.height();
+    EXPECT_LE(window.minimumSizeHint().height(), screen.height());
+    EXPECT_TRUE(screen.contains(globalRect(window.statusBar())));
+    EXPECT_GE(window.viewport()->width(), window.width() / 2);
+    // Every dock, however long its panel, stays within the screen too.
+    for (QDockWidget *d : window.findChildren<QDockWidget *>()) {
+        if (d->isVisible() && !d->isFloating()) {
+            EXPECT_LE(d->minimumSizeHint().height(), screen.height() / 2) << d->objectName().toStdString();
+        }
+    }
+}
+
+TEST_F(Layout, layoutIsRememberedAndResetLayoutRestoresTheDefault)
+{
+    int defaultLightsWidth = 0;
+    {
+        ui::MainWindow window;
+        showAsTheEditorDoes(window);
+        auto *lights = window.findChild<QDockWidget *>(QStringLiteral("lightsDock"));
+        ASSERT_NE(lights, nullptr);
+        defaultLightsWidth = lights->width();
+        window.removeDockWidget(lights);
+        window.addDockWidget(Qt::LeftDockWidgetArea, lights);  // the user moves Lights to the left
+        lights->show();
+        settle();
+        ASSERT_EQ(window.dockWidgetArea(lights), Qt::LeftDockWidgetArea);
+        window.close();  // saves the layout
+    }
+    {
+        ui::MainWindow window;
+        showAsTheEditorDoes(window);
+        auto *lights = window.findChild<QDockWidget *>(QStringLiteral("lightsDock"));
+        EXPECT_EQ(window.dockWidgetArea(lights), Qt::LeftDockWidgetArea);  // remembered
+        QAction *reset = window.windowLayout()->resetAction();
+        ASSERT_NE(reset, nullptr);
+        EXPECT_FALSE(reset->text().isEmpty());
+        reset->trigger();
+        settle();
+        EXPECT_EQ(window.dockWidgetArea(lights), Qt::RightDockWidgetArea);
+        EXPECT_TRUE(lights->isVisible());
+        EXPECT_NEAR(lights->width(), defaultLightsWidth, 8);
+        const QRect screen = available();
+        EXPECT_TRUE(screen.contains(window.frameGeometry()));
+        EXPECT_GE(window.viewport()->width(), window.width() / 2);
+        window.close();
+    }
+}
+
+TEST_F(Layout, resetLayoutIsInTheViewMenu)
+{
+    ui::MainWindow window;
+    QMenu *view = window.menuBar()->findChild<QMenu *>(QStringLiteral("viewMenu"));
+    ASSERT_NE(view, nullptr);
+    EXPECT_TRUE(view->actions().contains(window.windowLayout()->resetAction()));
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    ::testing::InitGoogleTest(&argc, argv);
+    if (::testing::GTEST_FLAG(list_tests))
+        return RUN_ALL_TESTS();  // test discovery needs no display
+    QTemporaryDir config;  // the layout lives in QSettings: keep the tests' away from the user's
+    qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());
+    QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
+    QApplication app(argc, argv);
+    return RUN_ALL_TESTS();
+}

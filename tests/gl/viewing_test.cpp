@@ -1,0 +1,425 @@
+// The views and the viewport as a new user works in them, on the real MainWindow: labels in
+// the picture for four-up and A/B, the term exposure, A/B against the user's presets, click to
+// select, new lights placed in view and named uniquely, Frame Selected, and the
+// normalise-and-frame step of model import. Needs a display (Xvfb).
+#include "ui/editing/document.h"
+#include "ui/editorpanels.h"
+#include "ui/filecontroller.h"
+#include "ui/editing/importplacement.h"
+#include "ui/editing/settings.h"
+#include "ui/mainwindow.h"
+#include "ui/editing/modelloader.h"
+#include "ui/panels/presetbrowser.h"
+#include "ui/panels/scenepanel.h"
+#include "ui/widgets/viewlabels.h"
+#include "ui/widgets/viewport.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDeadlineTimer>
+#include <QDir>
+#include <QLabel>
+#include <QMenu>
+#include <QMouseEvent>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+namespace {
+
+class Viewing : public ::testing::Test
+{
+protected:
+    void SetUp() override
+    {
+        ui::editorSettings()->clear();
+        QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).removeRecursively();
+        m_window = std::make_unique<ui::MainWindow>();
+        m_window->show();
+        const QDeadlineTimer deadline(20000);
+        while (!viewport()->glInitializeAttempted() && !deadline.hasExpired())
+            QApplication::processEvents(QEventLoop::AllEvents, 50);
+        ASSERT_TRUE(viewport()->glReady()) << viewport()->glError().toStdString();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+        QApplication::processEvents();
+    }
+    void TearDown() override
+    {
+        m_window.reset();
+        ui::editorSettings()->clear();
+        QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).removeRecursively();
+    }
+    ui::Document *doc() { return m_window->document(); }
+    ui::Viewport *viewport() { return m_window->viewport(); }
+
+    // Widget position of world point p in the single view.
+    QPointF project(const glm::dvec3 &p)
+    {
+        const core::Camera &c = doc()->scene().camera;
+        const double aspect = double(viewport()->width()) / viewport()->height();
+        const glm::dvec4 clip = core::projectionMatrix(c, aspect, 0.01, 1000.0) * core::viewMatrix(c) * glm::dvec4(p, 1.0);
+        return {(clip.x / clip.w * 0.5 + 0.5) * viewport()->width(), (0.5 - clip.y / clip.w * 0.5) * viewport()->height()};
+    }
+    void click(const QPointF &at)
+    {
+        QMouseEvent press(QEvent::MouseButtonPress, at, viewport()->mapToGlobal(at), Qt::LeftButton, Qt::LeftButton,
+                          Qt::NoModifier);
+        QMouseEvent release(QEvent::MouseButtonRelease, at, viewport()->mapToGlobal(at), Qt::LeftButton,
+                            Qt::NoButton, Qt::NoModifier);
+        QApplication::sendEvent(viewport(), &press);
+        QApplication::sendEvent(viewport(), &release);
+    }
+    QStringList labelTexts()
+    {
+        QStringList out;
+        for (QLabel *l : viewport()->labels()->visibleLabels())
+            out << l->text();
+        return out;
+    }
+
+    std::unique_ptr<ui::MainWindow> m_window;
+};
+
+// ---- labels, exposure, A/B --------------------------------------------------------------------
+
+TEST_F(Viewing, fourUpQuadrantsCarryTheirTermAsALabelInThePicture)
+{
+    EXPECT_TRUE(labelTexts().isEmpty());  // the single combined view needs none
+    viewport()->setViewLayout(ui::ViewLayout::FourUp);
+    const std::vector<QLabel *> labels = viewport()->labels()->visibleLabels();
+    ASSERT_EQ(labels.size(), 4u);
+    const std::vector<ui::ViewRect> rects = ui::viewRects(ui::ViewLayout::FourUp, viewport()->width(),
+                                                          viewport()->height(), core::TermView::Combined);
+    const char *const words[] = {"Combined", "Ambient", "Diffuse", "Specular"};
+    for (const ui::ViewRect &r : rects) {
+        const int term = int(r.termView);
+        bool found = false;
+        for (QLabel *l : labels) {
+            const QPoint c = l->geometry().center();
+            if (r.contains(c.x(), c.y())) {
+                found = true;
+                EXPECT_TRUE(l->text().startsWith(QLatin1String(words[term]))) << l->text().toStdString();
+            }
+        }
+        EXPECT_TRUE(found) << words[term];
+    }
+    viewport()->setViewLayout(ui::ViewLayout::Single);
+    EXPECT_TRUE(labelTexts().isEmpty());
+}
+
+TEST_F(Viewing, compareHalvesNameTheirMaterials)
+{
+    viewport()->setViewLayout(ui::ViewLayout::Compare);
+    const QString a = QString::fromStdString(doc()->scene().objects[0].material.name);
+    EXPECT_TRUE(labelTexts().contains(QStringLiteral("A: ") + a)) << labelTexts().join('|').toStdString();
+    EXPECT_TRUE(labelTexts().contains(QStringLiteral("B: chrome"))) << labelTexts().join('|').toStdString();
+    std::vector<QLabel *> labels = viewport()->labels()->visibleLabels();
+    ASSERT_EQ(labels.size(), 2u);
+    for (QLabel *l : labels) {  // each in its half
+        const bool isA = l->text().startsWith(QLatin1String("A:"));
+        EXPECT_EQ(l->geometry().center().x() < viewport()->width() / 2, isA);
+    }
+    core::Material gold = doc()->scene().objects[0].material;
+    gold.name = "my gold";
+    viewport()->setCompareMaterial(gold);
+    EXPECT_TRUE(labelTexts().contains(QStringLiteral("B: my gold")));
+}
+
+TEST_F(Viewing, termExposureScalesTermViewsAndLeavesTheCombinedViewAlone)
+{
+    viewport()->setTermView(core::TermView::Ambient);
+    QString error;
+    const core::Image x1 = viewport()->renderToImage(64, 48, 1, &error);
+    ASSERT_FALSE(x1.empty()) << error.toStdString();
+    viewport()->setTermExposure(8.0);
+    const core::Image x8 = viewport()->renderToImage(64, 48, 1, &error);
+    const float *p1 = x1.pixel(32, 24), *p8 = x8.pixel(32, 24);
+    ASSERT_GT(p1[0], 0.0f);
+    EXPECT_NEAR(p8[0], std::min(1.0f, 8.0f * p1[0]), 1e-5f);  // the ambient term ×8, then clamped
+    EXPECT_TRUE(labelTexts().join(' ').contains(QStringLiteral("×8")));
+    viewport()->setTermView(core::TermView::Combined);
+    const core::Image combined8 = viewport()->renderToImage(64, 48, 1, &error);
+    viewport()->setTermExposure(1.0);
+    const core::Image combined1 = viewport()->renderToImage(64, 48, 1, &error);
+    EXPECT_EQ(combined8.rgba, combined1.rgba);
+}
+
+TEST_F(Viewing, compareMaterialMenuOffersTheUsersPresets)
+{
+    auto *presets = m_window->findChild<ui::PresetBrowser *>();
+    ASSERT_NE(presets, nullptr);
+    core::Material m = doc()->scene().objects[0].material;
+    m.kd = {0.1, 0.7, 0.2};
+    m.name = "my green";
+    ASSERT_TRUE(doc()->setMaterial(0, m));
+    QString error;
+    ASSERT_TRUE(presets->saveCurrentMaterial(QStringLiteral("my green"), &error)) << error.toStdString();
+    auto *menu = m_window->findChild<QMenu *>(QStringLiteral("compareMaterialMenu"));
+    ASSERT_NE(menu, nullptr);
+    emit menu->aboutToShow();
+    QAction *mine = nullptr;
+    for (QAction *a : menu->actions())
+        if (a->text() == QLatin1String("my green"))
+            mine = a;
+    ASSERT_NE(mine, nullptr) << "the user's preset is offered";
+    mine->trigger();
+    EXPECT_EQ(viewport()->viewLayout(), ui::ViewLayout::Compare);
+    EXPECT_EQ(viewport()->compareMaterial().kd, core::Color(0.1, 0.7, 0.2));
+}
+
+// ---- selecting, lights, framing ---------------------------------------------------------------
+
+TEST_F(Viewing, clickSelectsTheObjectUnderTheCursorAndADragDoesNot)
+{
+    const int cube = doc()->addObject(core::GeometryKind::Cube);
+    ASSERT_EQ(cube, 1);
+    core::Object o = doc()->scene().objects[1];
+    o.transform.translate = {2.5, 0.0, 0.0};
+    o.transform.scale = glm::dvec3(0.5);
+    ASSERT_TRUE(doc()->setObject(1, o));
+    doc()->setCamera(ui::ScenePanel::frameAll(doc()->scene(), doc()->objectMeshes()));
+    doc()->setSelectedObject(0);
+    click(project({2.5, 0.0, 0.0}));
+    EXPECT_EQ(doc()->selectedObject(), 1);
+    click(project({0.0, 0.0, 0.0}));
+    EXPECT_EQ(doc()->selectedObject(), 0);
+    // Clicking the background keeps the selection; dragging orbits and selects nothing.
+    click(QPointF(2, 2));
+    EXPECT_EQ(doc()->selectedObject(), 0);
+    const QPointF a = project({2.5, 0.0, 0.0}), b = a + QPointF(40, 0);
+    const core::Camera before = doc()->scene().camera;
+    QMouseEvent press(QEvent::MouseButtonPress, a, viewport()->mapToGlobal(a), Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+    QMouseEvent move(QEvent::MouseMove, b, viewport()->mapToGlobal(b), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+    QMouseEvent release(QEvent::MouseButtonRelease, b, viewport()->mapToGlobal(b), Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(viewport(), &press);
+    QApplication::sendEvent(viewport(), &move);
+    QApplication::sendEvent(viewport(), &release);
+    EXPECT_EQ(doc()->selectedObject(), 0);
+    EXPECT_NE(doc()->scene().camera.eye, before.eye);
+}
+
+TEST_F(Viewing, newLightsAppearInTheViewWithUniqueNames)
+{
+    std::set<std::string> names;
+    std::vector<glm::dvec3> places;
+    for (const core::LightType type : {core::LightType::Point, core::LightType::Point, core::LightType::Spot,
+                                       core::LightType::Point, core::LightType::Directional, core::LightType::Spot}) {
+        const int index = doc()->addLight(type);
+        ASSERT_GE(index, 0);
+        const core::Light &l = doc()->scene().lights[size_t(index)];
+        EXPECT_TRUE(names.insert(l.name).second) << l.name;
+        const std::optional<QPointF> at = viewport()->gizmoPosition(index);
+        ASSERT_TRUE(at.has_value());
+        EXPECT_TRUE(QRectF(viewport()->rect()).contains(*at)) << l.name << " at " << at->x() << ", " << at->y();
+        if (type != core::LightType::Directional) {
+            for (const glm::dvec3 &p : places)
+                EXPECT_GT(glm::length(p - l.position), 0.1) << l.name;
+            places.push_back(l.position);
+        }
+        if (type == core::LightType::Spot) {  // aimed at the scene: the sphere's centre is in its cone
+            EXPECT_GT(glm::dot(glm::normalize(l.direction), glm::normalize(-l.position)), 0.999);
+        }
+    }
+    // Names stay unique after a rename and a duplicate.
+    ASSERT_TRUE(doc()->renameLight(2, "Key"));
+    ASSERT_GE(doc()->duplicateLight(2), 0);
+    ASSERT_GE(doc()->duplicateLight(2), 0);
+    std::set<std::string> all;
+    for (const core::Light &l : doc()->scene().lights)
+        EXPECT_TRUE(all.insert(l.name).second) << l.name;
+}
+
+TEST_F(Viewing, frameSelectedAimsAtTheSelectedObjectAndFitsIt)
+{
+    const int cube = doc()->addObject(core::GeometryKind::Cube);
+    core::Object o = doc()->scene().objects[size_t(cube)];
+    o.transform.translate = {6.0, 1.0, -2.0};
+    ASSERT_TRUE(doc()->setObject(cube, o));
+    doc()->setSelectedObject(cube);
+    auto *panels = m_window->findChild<ui::EditorPanels *>();
+    ASSERT_NE(panels, nullptr);
+    ASSERT_NE(panels->frameSelectedAction(), nullptr);
+    EXPECT_EQ(panels->frameSelectedAction()->shortcut(), QKeySequence(Qt::SHIFT | Qt::Key_F));
+    panels->frameSelectedAction()->trigger();
+    const core::Camera &c = doc()->scene().camera;
+    EXPECT_NEAR(glm::length(c.target - glm::dvec3(6.0, 1.0, -2.0)), 0.0, 1e-9);
+    // Every corner of the cube in view.
+    for (int k = 0; k < 8; ++k) {
+        const glm::dvec3 corner(6.0 + ((k & 1) ? 1 : -1), 1.0 + ((k & 2) ? 1 : -1), -2.0 + ((k & 4) ? 1 : -1));
+        const QPointF p = project(corner);
+        EXPECT_TRUE(QRectF(viewport()->rect()).contains(p));
+    }
+    doc()->undoStack();  // (framing is an undoable camera step like Frame All)
+}
+
+// ---- move / rotate / scale handles ---------------------------------------------------------------
+
+void drag(ui::Viewport *viewport, const QPointF &from, const QPointF &to)
+{
+    QMouseEvent press(QEvent::MouseButtonPress, from, viewport->mapToGlobal(from), Qt::LeftButton, Qt::LeftButton,
+                      Qt::NoModifier);
+    QApplication::sendEvent(viewport, &press);
+    for (int k = 1; k <= 8; ++k) {
+        const QPointF at = from + (to - from) * (k / 8.0);
+        QMouseEvent move(QEvent::MouseMove, at, viewport->mapToGlobal(at), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(viewport, &move);
+    }
+    QMouseEvent release(QEvent::MouseButtonRelease, to, viewport->mapToGlobal(to), Qt::LeftButton, Qt::NoButton,
+                        Qt::NoModifier);
+    QApplication::sendEvent(viewport, &release);
+}
+
+TEST_F(Viewing, handlesMoveRotateAndScaleTheSelectionOneUndoStepPerDrag)
+{
+    doc()->setSelectedObject(0);
+    const core::Transform start = doc()->scene().objects[0].transform;
+    const QPointF centre = project(start.translate);
+    QUndoStack *undo = doc()->undoStack();
+
+    // Move: drag the X arrow's tip 45 px further along its screen direction.
+    viewport()->setGizmoMode(ui::GizmoMode::Move);
+    std::optional<QPointF> tip = viewport()->transformHandlePosition(0);
+    ASSERT_TRUE(tip.has_value());
+    EXPECT_EQ(viewport()->transformHandleAt(*tip), 0);
+    QPointF dir = *tip - centre;
+    dir /= std::hypot(dir.x(), dir.y());
+    int steps = undo->index();
+    drag(viewport(), *tip, *tip + 45.0 * dir);
+    core::Transform t = doc()->scene().objects[0].transform;
+    EXPECT_GT(t.translate.x, start.translate.x + 0.1);
+    EXPECT_DOUBLE_EQ(t.translate.y, start.translate.y);
+    EXPECT_DOUBLE_EQ(t.translate.z, start.translate.z);
+    EXPECT_NEAR(project(t.translate).x() - centre.x(), 45.0 * dir.x(), 2.0);  // the object follows the cursor
+    EXPECT_EQ(undo->index(), steps + 1);
+    undo->undo();
+    EXPECT_EQ(doc()->scene().objects[0].transform, start);
+
+    // Scale: pull the Y handle's end out by half its length: scale.y × 1.5.
+    viewport()->setGizmoMode(ui::GizmoMode::Scale);
+    tip = viewport()->transformHandlePosition(1);
+    ASSERT_TRUE(tip.has_value());
+    const QPointF along = *tip - centre;
+    steps = undo->index();
+    drag(viewport(), *tip, *tip + 0.5 * along);
+    t = doc()->scene().objects[0].transform;
+    EXPECT_NEAR(t.scale.y, 1.5 * start.scale.y, 0.02);
+    EXPECT_DOUBLE_EQ(t.scale.x, start.scale.x);
+    EXPECT_EQ(undo->index(), steps + 1);
+    undo->undo();
+
+    // Rotate: sweep a point of the Z ring (Z points at the eye) a quarter turn
+    // counter-clockwise as seen: +90° about Z.
+    viewport()->setGizmoMode(ui::GizmoMode::Rotate);
+    const std::optional<QPointF> ring = viewport()->transformHandlePosition(2);
+    ASSERT_TRUE(ring.has_value());
+    ASSERT_EQ(viewport()->transformHandleAt(*ring), 2);
+    const QPointF r = *ring - centre;
+    const QPointF quarter(r.y(), -r.x());  // screen y is down: (x, y) → (y, −x) turns CCW as seen
+    steps = undo->index();
+    QMouseEvent press(QEvent::MouseButtonPress, *ring, viewport()->mapToGlobal(*ring), Qt::LeftButton, Qt::LeftButton,
+                      Qt::NoModifier);
+    QApplication::sendEvent(viewport(), &press);
+    for (int k = 1; k <= 9; ++k) {
+        const double a = M_PI / 2.0 * k / 9.0;
+        const QPointF at = centre + r * std::cos(a) + quarter * std::sin(a);
+        QMouseEvent move(QEvent::MouseMove, at, viewport()->mapToGlobal(at), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(viewport(), &move);
+    }
+    QMouseEvent release(QEvent::MouseButtonRelease, centre + quarter, viewport()->mapToGlobal(centre + quarter),
+                        Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(viewport(), &release);
+    t = doc()->scene().objects[0].transform;
+    EXPECT_NEAR(t.rotateDeg.z, start.rotateDeg.z + 90.0, 1.0);
+    EXPECT_EQ(undo->index(), steps + 1);
+    // Keys switch the mode.
+    viewport()->setFocus();
+    QTest::keyClick(viewport(), Qt::Key_W);
+    EXPECT_EQ(viewport()->gizmoMode(), ui::GizmoMode::Move);
+}
+
+// ---- import -----------------------------------------------------------------------------------
+
+bool importAndWait(ui::MainWindow &window, const QString &path)
+{
+    ui::ModelLoader *loader = window.fileController()->modelLoader();
+    QSignalSpy spy(loader, &ui::ModelLoader::finished);
+    if (!loader->importModel(path))
+        return false;
+    const QDeadlineTimer deadline(120000);
+    while (loader->busy() && !deadline.hasExpired())
+        spy.wait(100);
+    return !spy.isEmpty() && spy.last().at(0).toBool();
+}
+
+TEST_F(Viewing, importNormalisesAZUpModelSizesAndPlacesItBesideTheSceneFramesAndSelectsIt)
+{
+    const QString cat = QStringLiteral("/usr/share/glmark2/models/cat.3ds");
+    const QString model = QFile::exists(cat) ? cat : QStringLiteral(PHONG_TEST_DATA_DIR "/models/tetra.3ds");
+    ASSERT_TRUE(importAndWait(*m_window, model));
+    const core::Scene &scene = doc()->scene();
+    ASSERT_EQ(scene.objects.size(), 2u);
+    const core::Object &o = scene.objects[1];
+    EXPECT_EQ(o.transform.rotateDeg, glm::dvec3(-90.0, 0.0, 0.0));  // 3DS is Z-up
+    EXPECT_EQ(doc()->selectedObject(), 1);
+    // World box: largest extent 2 (a builtin's size), right of the sphere, bottoms level.
+    const core::Mesh &mesh = doc()->objectMeshes()[1];
+    const glm::dmat4 m = core::modelMatrix(o.transform);
+    glm::dvec3 lo(1e300), hi(-1e300);
+    for (const glm::vec3 &p : mesh.positions) {
+        const glm::dvec3 w(m * glm::dvec4(glm::dvec3(p), 1.0));
+        lo = glm::min(lo, w);
+        hi = glm::max(hi, w);
+    }
+    const glm::dvec3 size = hi - lo;
+    EXPECT_NEAR(std::max({size.x, size.y, size.z}), 2.0, 1e-3);
+    EXPECT_GT(lo.x, 1.0);  // beside the unit sphere, not overlapping it
+    EXPECT_NEAR(lo.y, -1.0, 1e-3);
+    // Both objects in view.
+    for (const glm::dvec3 &p : {lo, hi, glm::dvec3(-1.0), glm::dvec3(1.0)})
+        EXPECT_TRUE(QRectF(viewport()->rect()).contains(project(p))) << p.x << " " << p.y << " " << p.z;
+
+    // Turned off (File → Normalise Imported Models), the model comes in as the file has it.
+    auto *normalise = m_window->findChild<QAction *>(QStringLiteral("normaliseImportsAction"));
+    ASSERT_NE(normalise, nullptr);
+    ASSERT_TRUE(normalise->isChecked());
+    normalise->trigger();
+    EXPECT_FALSE(ui::editorSettings()->value(QLatin1String(ui::kNormaliseImportsKey), true).toBool());
+    ASSERT_TRUE(importAndWait(*m_window, model));
+    EXPECT_EQ(doc()->scene().objects.back().transform, core::Transform{});
+}
+
+TEST(ImportPlacement, zUpFormatsAreTheOnesWhoseToolsAreZUp)
+{
+    EXPECT_TRUE(ui::isZUpFormat("a/cat.3DS"));
+    EXPECT_TRUE(ui::isZUpFormat("part.stl"));
+    EXPECT_FALSE(ui::isZUpFormat("bunny.obj"));
+    EXPECT_FALSE(ui::isZUpFormat("scene.gltf"));
+    EXPECT_FALSE(ui::isZUpFormat("noextension"));
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    ::testing::InitGoogleTest(&argc, argv);
+    if (::testing::GTEST_FLAG(list_tests))
+        return RUN_ALL_TESTS();  // test discovery needs no display
+    QTemporaryDir config;  // the window's layout lives in QSettings: keep the tests' away from the user's
+    qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());
+    QStandardPaths::setTestModeEnabled(true);
+    QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
+    QApplication app(argc, argv);
+    // One name per process (ctest runs the cases in parallel processes): presets of their own.
+    QCoreApplication::setApplicationName(QStringLiteral("phong-viewing-test-%1").arg(QCoreApplication::applicationPid()));
+    const int status = RUN_ALL_TESTS();
+    QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).removeRecursively();
+    return status;
+}

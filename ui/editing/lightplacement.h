@@ -1,0 +1,27 @@
+#pragma once
+// Where a new light goes and what it is called, so that a user who adds lights sees each one
+// and can tell them apart: point and spot lights sit in front of the scene, beside its centre,
+// each new one a further 100° around the view axis, pulled in until the gizmo is well inside
+// the default view (80 % of the frustum at aspect 4:3); a spot aims at the scene's centre; a
+// directional light's handle (centre − 1.6·r·s, see gizmoAnchor) is placed the same way.
+// Names are unique in the scene ("Point 2", "Key copy 2").
+#include "core/model/scene.h"
+#include "core/model/mesh.h"
+
+#include <string>
+#include <vector>
+
+namespace ui {
+
+/// `light` (type and intensity already set) with position/direction chosen as above for the
+/// `ordinal`-th light added (0, 1, …).
+/// `meshes`: the File meshes (index = object index), for the scene's bounds.
+core::Light placeNewLight(core::Light light, const core::Scene &scene, const std::vector<core::Mesh> &meshes,
+                          int ordinal);
+/// `base` if no light of `scene` has that name, else "base 2", "base 3", … the first free one.
+std::string uniqueLightName(const core::Scene &scene, const std::string &base);
+/// True when world point `p` projects inside `fraction` of the camera's view (aspect 4:3) and
+/// lies in front of the eye.
+bool insideView(const core::Camera &camera, const glm::dvec3 &p, double fraction = 0.8);
+
+} // namespace ui

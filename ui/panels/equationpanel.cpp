@@ -1,0 +1,457 @@
+#include "ui/panels/equationpanel.h"
+
+#include "core/model/phongshading.h"
+#include "ui/editing/document.h"
+#include "ui/editing/userwords.h"
+#include "ui/widgets/viewport.h"
+
+#include <QFontDatabase>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QScrollArea>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ui {
+
+std::vector<EquationLight> equationLights(const core::Scene &scene, const core::Material &material,
+                                          const glm::dvec3 &p, const glm::dvec3 &n, const glm::dvec3 &v)
+{
+    std::vector<EquationLight> out;
+    const core::MaterialT<double> m = core::toEval<double>(material);
+    for (size_t i = 0; i < scene.lights.size(); ++i) {
+        const core::Light &light = scene.lights[i];
+        if (!light.enabled)
+            continue;
+        const core::LightT<double> e = core::toEval<double>(light);
+        EquationLight q;
+        q.lightIndex = int(i);
+        q.type = light.type;
+        const core::Terms<double> t = core::shadeLight(m, e, p, n, v, scene.shading.reflection);
+        q.ambient = t.ambient;
+        q.diffuse = t.diffuse;
+        q.specular = t.specular;
+        if (light.type != core::LightType::Ambient) {
+            glm::dvec3 l;
+            if (light.type == core::LightType::Directional) {
+                l = -e.s;
+            } else {
+                const glm::dvec3 toLight = e.position - p;
+                l = core::safeNormalize(toLight);
+                q.d = core::safeLength(toLight);
+                q.fatt = core::attenuationFactor(e.attenuation, q.d);
+            }
+            if (light.type == core::LightType::Spot) {
+                q.fspot = core::spotFactor(e, l);
+                q.cosGamma = glm::dot(-l, e.s);
+            }
+            q.nl = glm::dot(n, l);
+            if (scene.shading.reflection == core::Reflection::Phong) {
+                const glm::dvec3 r = 2.0 * q.nl * n - l;
+                q.rv = glm::dot(r, v);
+            } else {
+                q.rv = glm::dot(n, core::safeNormalize(l + v));
+            }
+        }
+        out.push_back(q);
+    }
+    return out;
+}
+
+namespace {
+
+QString num(double x)
+{
+    if (x != 0.0 && (std::abs(x) >= 1e5 || std::abs(x) < 1e-3))
+        return QString::number(x, 'g', 3);
+    return QString::number(x, 'f', 3);
+}
+
+QString vec(const glm::dvec3 &c)
+{
+    return QStringLiteral("(%1, %2, %3)").arg(num(c.x), num(c.y), num(c.z));
+}
+
+using Token = EquationView::Token;
+using Line = EquationView::Line;
+
+Token text(const QString &s, bool strong = false)
+{
+    Token t;
+    t.text = s;
+    t.strong = strong;
+    return t;
+}
+
+} // namespace
+
+// ---- EquationView ---------------------------------------------------------------------------
+
+EquationView::EquationView(Document *document, QWidget *parent) : QWidget(parent), m_document(document)
+{
+    QFont f = QFontDatabase::systemFont(QFontDatabase::FixedFont);
+    setFont(f);
+    setMouseTracking(true);
+    setToolTip(tr("Drag a blue number left or right to change it (Shift: faster, Alt: finer); one drag is one undo step"));
+}
+
+void EquationView::setLines(std::vector<Line> lines)
+{
+    m_lines = std::move(lines);
+    const QFontMetricsF fm(font());
+    QFont bold = font();
+    bold.setBold(true);
+    const QFontMetricsF fmBold(bold);
+    const double lineHeight = fm.height() + 3.0;
+    double y = 4.0, width = 0.0;
+    for (Line &line : m_lines) {
+        double x = 6.0;
+        for (Token &t : line) {
+            const double w = (t.strong ? fmBold : fm).horizontalAdvance(t.text);
+            t.rect = QRectF(x, y, w, fm.height());
+            x += w;
+        }
+        width = std::max(width, x + 6.0);
+        y += lineHeight;
+    }
+    m_size = QSize(int(std::ceil(width)), int(std::ceil(y + 4.0)));
+    setMinimumSize(m_size);
+    updateGeometry();
+    update();
+}
+
+QStringList EquationView::text() const
+{
+    QStringList out;
+    for (const Line &line : m_lines) {
+        QString s;
+        for (const Token &t : line)
+            s += t.text;
+        out << s;
+    }
+    return out;
+}
+
+void EquationView::paintEvent(QPaintEvent *)
+{
+    QPainter p(this);
+    p.fillRect(rect(), palette().color(QPalette::Base));
+    QFont bold = font();
+    bold.setBold(true);
+    const QColor textColour = palette().color(QPalette::Text);
+    const QColor link = palette().color(QPalette::Link);
+    for (const Line &line : m_lines)
+        for (const Token &t : line) {
+            p.setFont(t.strong ? bold : font());
+            if (!t.key.isEmpty()) {
+                const bool active = t.key == m_dragKey;
+                QColor back = link;
+                back.setAlphaF(active ? 0.30f : 0.12f);
+                p.fillRect(t.rect.adjusted(-1, 0, 1, 0), back);
+                p.setPen(link);
+                p.drawText(t.rect, Qt::AlignLeft | Qt::AlignVCenter, t.text);
+                p.drawLine(t.rect.bottomLeft(), t.rect.bottomRight());
+            } else {
+                p.setPen(t.colour.isValid() ? t.colour : textColour);
+                p.drawText(t.rect, Qt::AlignLeft | Qt::AlignVCenter, t.text);
+            }
+        }
+}
+
+const EquationView::Token *EquationView::tokenAt(const QPointF &pos) const
+{
+    for (const Line &line : m_lines)
+        for (const Token &t : line)
+            if (!t.key.isEmpty() && t.rect.adjusted(-2, -1, 2, 1).contains(pos))
+                return &t;
+    return nullptr;
+}
+
+void EquationView::mousePressEvent(QMouseEvent *event)
+{
+    const Token *t = event->button() == Qt::LeftButton ? tokenAt(event->position()) : nullptr;
+    if (!t) {
+        QWidget::mousePressEvent(event);
+        return;
+    }
+    m_dragToken = *t;
+    m_dragKey = t->key;
+    m_dragStart = t->value;
+    m_dragX = event->position().x();
+    m_document->beginInteraction(QStringLiteral("equation:") + m_dragKey);
+    update();
+}
+
+void EquationView::mouseMoveEvent(QMouseEvent *event)
+{
+    if (m_dragKey.isEmpty()) {
+        setCursor(tokenAt(event->position()) ? Qt::SizeHorCursor : Qt::ArrowCursor);
+        return;
+    }
+    double dx = event->position().x() - m_dragX;
+    if (event->modifiers() & Qt::ShiftModifier)
+        dx *= 10.0;
+    if (event->modifiers() & Qt::AltModifier)
+        dx *= 0.1;
+    double value;
+    if (m_dragToken.multiplicative) {
+        // α: a decade per 230 px; from 0 the first pixels step linearly.
+        const double base = m_dragStart > 0.5 ? m_dragStart : 0.5;
+        value = base * std::exp(0.01 * dx);
+        if (m_dragStart <= 0.5 && dx <= 0.0)
+            value = std::max(0.0, m_dragStart + dx * 0.05);
+    } else {
+        value = m_dragStart + dx * m_dragToken.step;
+    }
+    value = std::clamp(value, m_dragToken.lo, m_dragToken.hi);
+    if (m_dragToken.set)
+        m_dragToken.set(value, QStringLiteral("equation:") + m_dragKey);
+}
+
+void EquationView::mouseReleaseEvent(QMouseEvent *event)
+{
+    if (m_dragKey.isEmpty()) {
+        QWidget::mouseReleaseEvent(event);
+        return;
+    }
+    m_dragKey.clear();
+    m_document->endInteraction();
+    update();
+}
+
+// ---- EquationPanel --------------------------------------------------------------------------
+
+EquationPanel::EquationPanel(Document *document, Viewport *viewport, QWidget *parent)
+    : QWidget(parent), m_document(document), m_viewport(viewport), m_view(new EquationView(document, this))
+{
+    auto *layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    auto *scroll = new QScrollArea(this);
+    scroll->setWidget(m_view);
+    scroll->setWidgetResizable(false);
+    scroll->setFrameShape(QFrame::NoFrame);
+    layout->addWidget(scroll);
+    connect(m_document, &Document::changed, this, &EquationPanel::refresh);
+    connect(m_document, &Document::selectedObjectChanged, this, &EquationPanel::refresh);
+    connect(m_viewport, &Viewport::probeChanged, this, &EquationPanel::refresh);
+    refresh();
+}
+
+QStringList EquationPanel::lines() const
+{
+    return m_view->text();
+}
+
+QRectF EquationPanel::numberRect(const QString &key) const
+{
+    for (const EquationView::Line &line : m_view->tokenLines())
+        for (const Token &t : line)
+            if (t.key == key)
+                return t.rect;
+    return {};
+}
+
+void EquationPanel::refresh()
+{
+    const core::Scene &scene = m_document->scene();
+    const Probe &probe = m_viewport->probe();
+    const bool probed = probe.valid && probe.objectIndex >= 0 && probe.objectIndex < int(scene.objects.size());
+    const int object = probed ? probe.objectIndex : m_document->selectedObject();
+    std::vector<Line> lines;
+    const bool blinn = scene.shading.reflection == core::Reflection::BlinnPhong;
+    const QString spec = blinn ? QStringLiteral("n·h") : QStringLiteral("r·v");
+
+    lines.push_back({text(tr("I = Σ_ambient k_a ⊙ I + Σ_others f_att · f_spot · (k_d ⊙ I · max(n·l, 0)"), true)});
+    lines.push_back({text(tr("                              + [n·l > 0] · k_s ⊙ I · max(%1, 0)^α)").arg(spec), true)});
+    if (object < 0 || object >= int(scene.objects.size())) {
+        lines.push_back({text(tr("No object in the scene."))});
+        m_view->setLines(std::move(lines));
+        return;
+    }
+    const core::Material &material = probed ? probe.material : scene.objects[size_t(object)].material;
+    Document *doc = m_document;
+
+    // A draggable number bound to a material channel (0..2) of k_a/k_d/k_s or α.
+    const auto materialNumber = [&](int which, int channel) {
+        Token t;
+        const glm::dvec3 *k = which == 0 ? &material.ka : which == 1 ? &material.kd : &material.ks;
+        static const char *const names[] = {"ka", "kd", "ks"};
+        if (which < 3) {
+            t.value = (*k)[channel];
+            t.key = QStringLiteral("material:%1:%2").arg(QLatin1String(names[which])).arg(channel);
+            t.hi = 1e6;
+        } else {
+            t.value = material.shininess;
+            t.key = QStringLiteral("material:alpha");
+            t.multiplicative = true;
+            t.hi = 1e9;
+        }
+        t.text = which < 3 ? num(t.value) : QString::number(t.value, 'g', 4);
+        t.set = [doc, object, which, channel](double value, const QString &key) {
+            if (object >= int(doc->scene().objects.size()))
+                return false;
+            core::Material m = doc->scene().objects[size_t(object)].material;
+            if (which == 0)
+                m.ka[channel] = value;
+            else if (which == 1)
+                m.kd[channel] = value;
+            else if (which == 2)
+                m.ks[channel] = value;
+            else
+                m.shininess = value;
+            return doc->setMaterial(object, m, key);
+        };
+        return t;
+    };
+    const auto materialVector = [&](Line &line, int which) {
+        line.push_back(text(QStringLiteral("(")));
+        for (int c = 0; c < 3; ++c) {
+            line.push_back(materialNumber(which, c));
+            line.push_back(text(c < 2 ? QStringLiteral(", ") : QStringLiteral(")")));
+        }
+    };
+    // A draggable number bound to a light field: 0 intensity[c], 1 attenuation[c], 2 exponent,
+    // 3 cutoff.
+    const auto lightNumber = [&](int lightIndex, int field, int channel) {
+        const core::Light &light = scene.lights[size_t(lightIndex)];
+        Token t;
+        static const char *const names[] = {"intensity", "attenuation", "exponent", "cutoff"};
+        t.key = QStringLiteral("light:%1:%2:%3").arg(lightIndex).arg(QLatin1String(names[field])).arg(channel);
+        switch (field) {
+        case 0: t.value = light.intensity[channel]; break;
+        case 1: t.value = light.attenuation[channel]; break;
+        case 2: t.value = light.exponent; t.step = 0.1; break;
+        default: t.value = light.cutoffDeg; t.step = 0.25; t.hi = 180.0; break;
+        }
+        t.text = field == 3 ? QString::number(t.value, 'f', 1) + QStringLiteral("°") : num(t.value);
+        t.set = [doc, lightIndex, field, channel](double value, const QString &key) {
+            if (lightIndex >= int(doc->scene().lights.size()))
+                return false;
+            core::Light l = doc->scene().lights[size_t(lightIndex)];
+            switch (field) {
+            case 0: l.intensity[channel] = value; break;
+            case 1: l.attenuation[channel] = value; break;
+            case 2: l.exponent = value; break;
+            default: l.cutoffDeg = value; break;
+            }
+            return doc->setLight(lightIndex, l, key);
+        };
+        return t;
+    };
+    const auto intensityVector = [&](Line &line, int lightIndex) {
+        line.push_back(text(QStringLiteral("(")));
+        for (int c = 0; c < 3; ++c) {
+            line.push_back(lightNumber(lightIndex, 0, c));
+            line.push_back(text(c < 2 ? QStringLiteral(", ") : QStringLiteral(")")));
+        }
+    };
+
+    // The coefficients, all draggable.
+    {
+        Line coefficients{text(tr("k_a = "))};
+        materialVector(coefficients, 0);
+        coefficients.push_back(text(tr("   k_d = ")));
+        materialVector(coefficients, 1);
+        lines.push_back(std::move(coefficients));
+        Line more{text(tr("k_s = "))};
+        materialVector(more, 2);
+        more.push_back(text(tr("   α = ")));
+        more.push_back(materialNumber(3, 0));
+        more.push_back(text(tr("   (%1)").arg(objectLabel(scene, object))));
+        lines.push_back(std::move(more));
+    }
+    if (!probed) {
+        lines.push_back({});
+        lines.push_back({text(tr("Ctrl+click a surface in the viewport to see the equation evaluated there."))});
+        m_view->setLines(std::move(lines));
+        return;
+    }
+    lines.push_back({text(tr("at p = %1 on %2").arg(vec(probe.p), objectLabel(scene, probe.objectIndex)))});
+    lines.push_back({text(tr("   n = %1   v = %2").arg(vec(probe.n), vec(probe.v)))});
+
+    const std::vector<EquationLight> terms = equationLights(scene, material, probe.p, probe.n, probe.v);
+    glm::dvec3 sum(0.0);
+    const QColor dim = palette().color(QPalette::PlaceholderText);
+    for (const EquationLight &q : terms) {
+        const core::Light &light = scene.lights[size_t(q.lightIndex)];
+        lines.push_back({});
+        lines.push_back({text(lightLabel(scene, q.lightIndex), true)});
+        if (q.type == core::LightType::Ambient) {
+            Line l{text(tr("   ambient  = k_a ⊙ I = "))};
+            materialVector(l, 0);
+            l.push_back(text(QStringLiteral(" ⊙ ")));
+            intensityVector(l, q.lightIndex);
+            l.push_back(text(QStringLiteral(" = ") + vec(q.ambient), true));
+            lines.push_back(std::move(l));
+            sum += q.ambient;
+            continue;
+        }
+        if (q.type == core::LightType::Directional) {
+            lines.push_back({text(tr("   f_att = 1 (directional)   f_spot = 1"))});
+        } else {
+            Line att{text(tr("   d = %1   f_att = 1 / (").arg(num(q.d)))};
+            att.push_back(lightNumber(q.lightIndex, 1, 0));
+            att.push_back(text(QStringLiteral(" + ")));
+            att.push_back(lightNumber(q.lightIndex, 1, 1));
+            att.push_back(text(QStringLiteral("·d + ")));
+            att.push_back(lightNumber(q.lightIndex, 1, 2));
+            att.push_back(text(QStringLiteral("·d²) = ")));
+            att.push_back(text(num(q.fatt), true));
+            lines.push_back(std::move(att));
+            if (q.type == core::LightType::Spot && light.cutoffDeg < 180.0) {
+                const double gamma = glm::degrees(std::acos(std::clamp(q.cosGamma, -1.0, 1.0)));
+                Line spot{text(tr("   f_spot: γ = %1°, cutoff ").arg(QString::number(gamma, 'f', 1)))};
+                spot.push_back(lightNumber(q.lightIndex, 3, 0));
+                if (q.fspot > 0.0) {
+                    spot.push_back(text(tr(": max(cos γ, 0)^e = %1^").arg(num(q.cosGamma))));
+                    spot.push_back(lightNumber(q.lightIndex, 2, 0));
+                    spot.push_back(text(QStringLiteral(" = ")));
+                    spot.push_back(text(num(q.fspot), true));
+                } else {
+                    spot.push_back(text(tr(": outside the cone, f_spot = 0"), true));
+                }
+                lines.push_back(std::move(spot));
+            } else {
+                lines.push_back({text(tr("   f_spot = 1"))});
+            }
+        }
+        lines.push_back({text(tr("   n·l = %1   %2 = %3").arg(num(q.nl), spec, num(q.rv)))});
+        if (!(q.nl > 0.0) || q.fspot == 0.0) {
+            Token why = text(q.nl > 0.0 ? tr("   outside the cone: no diffuse, no specular")
+                                        : tr("   n·l ≤ 0, the light is behind the surface: no diffuse, no specular"));
+            why.colour = dim;
+            lines.push_back({why});
+            Line iLine{text(tr("   I = "))};
+            intensityVector(iLine, q.lightIndex);
+            lines.push_back(std::move(iLine));
+            continue;
+        }
+        const double scale = q.fatt * q.fspot;
+        Line diffuse{text(tr("   diffuse  = %1 · ").arg(num(scale)))};
+        materialVector(diffuse, 1);
+        diffuse.push_back(text(QStringLiteral(" ⊙ ")));
+        intensityVector(diffuse, q.lightIndex);
+        diffuse.push_back(text(tr(" · %1 = ").arg(num(q.nl))));
+        diffuse.push_back(text(vec(q.diffuse), true));
+        lines.push_back(std::move(diffuse));
+        Line specular{text(tr("   specular = %1 · ").arg(num(scale)))};
+        materialVector(specular, 2);
+        specular.push_back(text(QStringLiteral(" ⊙ I · %1^").arg(num(std::max(q.rv, 0.0)))));
+        specular.push_back(materialNumber(3, 0));
+        specular.push_back(text(QStringLiteral(" = ")));
+        specular.push_back(text(vec(q.specular), true));
+        lines.push_back(std::move(specular));
+        sum += q.diffuse + q.specular;
+    }
+    if (terms.empty())
+        lines.push_back({text(tr("No light is on: the point is black."))});
+    lines.push_back({});
+    const glm::dvec3 clamped(core::clamp01(sum.x), core::clamp01(sum.y), core::clamp01(sum.z));
+    lines.push_back({text(tr("I = Σ = ")), text(vec(sum), true)});
+    lines.push_back({text(tr("on screen (each channel clamped to [0, 1]) = ")), text(vec(clamped), true)});
+    m_view->setLines(std::move(lines));
+}
+
+} // namespace ui

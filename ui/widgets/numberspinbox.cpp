@@ -1,0 +1,134 @@
+#include "ui/widgets/numberspinbox.h"
+
+#include <QLineEdit>
+#include <QLocale>
+#include <QRegularExpression>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ui {
+
+namespace {
+
+constexpr double kWide = 1e300;
+
+QString trimmed(const QString &text, const QString &prefix, const QString &suffix)
+{
+    QString t = text.trimmed();
+    if (!prefix.isEmpty() && t.startsWith(prefix))
+        t.remove(0, prefix.size());
+    if (!suffix.isEmpty() && t.endsWith(suffix))
+        t.chop(suffix.size());
+    return t.trimmed();
+}
+
+} // namespace
+
+NumberSpinBox::NumberSpinBox(QWidget *parent) : QDoubleSpinBox(parent)
+{
+    QDoubleSpinBox::setRange(-kWide, kWide);
+    setCorrectionMode(QAbstractSpinBox::CorrectToPreviousValue);
+}
+
+void NumberSpinBox::setAllowedRange(double lo, double hi)
+{
+    m_lo = lo;
+    m_hi = hi;
+}
+
+QString NumberSpinBox::rangeReason(double value) const
+{
+    if (!std::isfinite(value))
+        return tr("must be a finite number");
+    const QLocale c = QLocale::c();
+    const bool noTop = m_hi >= 1e299;
+    const bool noBottom = m_lo <= -1e299;
+    if (allows(value))
+        return {};
+    if (noTop)
+        return tr("must be at least %1").arg(c.toString(m_lo, 'g', 6));
+    if (noBottom)
+        return tr("must be at most %1").arg(c.toString(m_hi, 'g', 6));
+    return tr("must be between %1 and %2").arg(c.toString(m_lo, 'g', 6), c.toString(m_hi, 'g', 6));
+}
+
+void NumberSpinBox::setInvalid(const QString &reason)
+{
+    if (reason == m_reason)
+        return;
+    m_reason = reason;
+    setProperty("invalidInput", !reason.isEmpty());
+    setStyleSheet(reason.isEmpty() ? QString()
+                                   : QStringLiteral("QDoubleSpinBox { border: 2px solid #d01818; border-radius: 2px; }"));
+    setToolTip(reason.isEmpty() ? m_toolTip : (tr("Not applied: %1").arg(reason) + (m_toolTip.isEmpty() ? QString() : QStringLiteral("\n\n") + m_toolTip)));
+}
+
+void NumberSpinBox::setNormalToolTip(const QString &text)
+{
+    m_toolTip = text;
+    setToolTip(isInvalid() ? tr("Not applied: %1").arg(m_reason) + QStringLiteral("\n\n") + text : text);
+}
+
+double NumberSpinBox::parse(const QString &text, bool *ok)
+{
+    QString t = text.trimmed();
+    bool parsed = false;
+    double v = QLocale::c().toDouble(t, &parsed);
+    if (!parsed)
+        v = QLocale().toDouble(t, &parsed);
+    if (!parsed) {
+        // The user's locale with group separators removed ("1,000,000").
+        t.remove(QLocale().groupSeparator());
+        v = QLocale().toDouble(t, &parsed);
+    }
+    if (ok)
+        *ok = parsed && std::isfinite(v);
+    return parsed ? v : 0.0;
+}
+
+QValidator::State NumberSpinBox::validate(QString &input, int &) const
+{
+    const QString t = trimmed(input, prefix(), suffix());
+    if (t.isEmpty())
+        return QValidator::Intermediate;
+    bool ok = false;
+    const double v = parse(t, &ok);
+    if (ok && std::abs(v) <= kWide)
+        return QValidator::Acceptable;
+    // A number being typed: "-", "1e", "1e-", "2.", ".".
+    static const QRegularExpression partial(QStringLiteral(R"(^[+-]?(\d+[.,]?\d*|[.,]\d*)?([eE][+-]?)?$)"));
+    return partial.match(t).hasMatch() ? QValidator::Intermediate : QValidator::Invalid;
+}
+
+double NumberSpinBox::valueFromText(const QString &text) const
+{
+    bool ok = false;
+    const double v = parse(trimmed(text, prefix(), suffix()), &ok);
+    return ok ? v : value();
+}
+
+QString NumberSpinBox::textFromValue(double value) const
+{
+    const double a = std::abs(value);
+    const double smallest = std::pow(10.0, -decimals());
+    if (value != 0.0 && (a >= 1e7 || a < smallest))
+        return QLocale().toString(value, 'g', 6);
+    return QDoubleSpinBox::textFromValue(value);
+}
+
+void NumberSpinBox::fixup(QString &input) const
+{
+    QDoubleSpinBox::fixup(input);
+}
+
+void NumberSpinBox::stepBy(int steps)
+{
+    // Steps stay within the allowed range (typing may leave it; the arrows do not).
+    const double next = std::clamp(value() + steps * singleStep(), m_lo, m_hi);
+    setValue(next);
+    selectAll();
+}
+
+} // namespace ui

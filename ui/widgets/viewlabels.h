@@ -1,0 +1,35 @@
+#pragma once
+// Labels in the picture of the viewport: which term each four-up quadrant shows (with the
+// term exposure when it is not ×1), which material each half of the A/B compare view wears,
+// and the term of a single term view. Child QLabels over the GL widget (composited by Qt),
+// so they never reach an exported image and need no GL state. The Viewport calls refresh()
+// whenever the layout, term view, exposure, compare material, scene or size changes.
+#include <QObject>
+
+#include <vector>
+
+class QLabel;
+
+namespace ui {
+
+class Document;
+class Viewport;
+
+class ViewLabels : public QObject
+{
+    Q_OBJECT
+public:
+    ViewLabels(Viewport *viewport, Document *document);
+    void refresh();
+    /// The labels shown now, top-left first (for tests).
+    std::vector<QLabel *> visibleLabels() const;
+
+private:
+    QLabel *label(size_t i);
+
+    Viewport *m_viewport;
+    Document *m_document;
+    std::vector<QLabel *> m_labels;
+};
+
+} // namespace ui

@@ -1,0 +1,160 @@
+#include "ui/windowlayout.h"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QEvent>
+#include <QGuiApplication>
+#include <QMainWindow>
+#include <QMenu>
+#include <QMenuBar>
+#include <QScreen>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QTimer>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ui {
+
+namespace {
+
+/// A scroll area that asks for little height: docks share the window's height, and a long
+/// panel must scroll rather than push the window past the screen.
+class DockScrollArea : public QScrollArea
+{
+public:
+    using QScrollArea::QScrollArea;
+    QSize sizeHint() const override
+    {
+        const QSize content = widget() ? widget()->sizeHint() : QSize(200, 150);
+        return {content.width() + verticalScrollBar()->sizeHint().width(), std::min(content.height(), 240)};
+    }
+    QSize minimumSizeHint() const override
+    {
+        const QSize content = widget() ? widget()->minimumSizeHint() : QSize(100, 60);
+        return {std::min(content.width(), 160) + verticalScrollBar()->sizeHint().width(), 60};
+    }
+};
+
+QDockWidget *dock(QMainWindow *window, const char *name)
+{
+    return window->findChild<QDockWidget *>(QLatin1String(name));
+}
+
+QMenu *viewMenu(QMainWindow *window)
+{
+    if (QMenu *byName = window->menuBar()->findChild<QMenu *>(QStringLiteral("viewMenu")))
+        return byName;
+    return window->menuBar()->addMenu(QObject::tr("&View"));
+}
+
+} // namespace
+
+QRect WindowLayout::defaultGeometry(const QRect &available)
+{
+    const int w = std::min(available.width(), int(std::lround(available.width() * 0.92)));
+    const int h = std::min(available.height(), int(std::lround(available.height() * 0.92)));
+    QRect r(0, 0, w, h);
+    r.moveCenter(available.center());
+    return r;
+}
+
+void WindowLayout::makeScrolling(QDockWidget *dock)
+{
+    if (!dock || !dock->widget() || qobject_cast<QScrollArea *>(dock->widget()))
+        return;
+    QWidget *content = dock->widget();
+    auto *scroll = new DockScrollArea(dock);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidget(content);  // reparents content
+    dock->setWidget(scroll);
+}
+
+WindowLayout::WindowLayout(QMainWindow *window) : QObject(window), m_window(window)
+{
+    arrangeDocks();
+    m_reset = new QAction(tr("Reset &Layout"), this);
+    m_reset->setObjectName(QStringLiteral("resetLayoutAction"));
+    m_reset->setToolTip(tr("Put every panel back where it was when the editor first opened, and fit the window to the screen"));
+    connect(m_reset, &QAction::triggered, this, &WindowLayout::resetLayout);
+    QMenu *view = viewMenu(window);
+    view->addSeparator();
+    view->addAction(m_reset);
+    m_defaultState = window->saveState();
+}
+
+void WindowLayout::firstShowWithoutSavedLayout()
+{
+    // A window given a size before it was shown (resize(): tests, --screenshot) keeps it.
+    if (m_fitOnFirstShow && !m_window->testAttribute(Qt::WA_Resized))
+        applyDefaultGeometry();
+}
+
+void WindowLayout::arrangeDocks()
+{
+    for (QDockWidget *d : m_window->findChildren<QDockWidget *>())
+        makeScrolling(d);
+    QDockWidget *material = dock(m_window, "materialDock");
+    QDockWidget *lights = dock(m_window, "lightsDock");
+    if (material && lights) {
+        m_window->addDockWidget(Qt::RightDockWidgetArea, material);
+        m_window->splitDockWidget(material, lights, Qt::Vertical);
+    }
+    if (QDockWidget *presets = dock(m_window, "presetDock"); presets && material)
+        m_window->tabifyDockWidget(material, presets);
+    for (const char *name : {"probeDock", "equationDock", "accuracyDock"})
+        if (QDockWidget *d = dock(m_window, name); d && lights)
+            m_window->tabifyDockWidget(lights, d);
+    if (material)
+        material->raise();
+    if (lights)
+        lights->raise();
+    if (QDockWidget *objects = dock(m_window, "objectsDock"))
+        objects->raise();
+}
+
+void WindowLayout::sizeDocks()
+{
+    const int w = m_window->width();
+    QList<QDockWidget *> columns, rows;
+    QList<int> widths;
+    if (QDockWidget *objects = dock(m_window, "objectsDock"); objects && !objects->isFloating()) {
+        columns << objects;
+        widths << int(w * kLeftShare);
+    }
+    QDockWidget *material = dock(m_window, "materialDock");
+    QDockWidget *lights = dock(m_window, "lightsDock");
+    if (material && !material->isFloating()) {
+        columns << material;
+        widths << int(w * kRightShare);
+    }
+    if (!columns.isEmpty())
+        m_window->resizeDocks(columns, widths, Qt::Horizontal);
+    if (material && lights) {
+        const int h = m_window->centralWidget() ? m_window->centralWidget()->height() : m_window->height();
+        m_window->resizeDocks({material, lights}, {h * 55 / 100, h * 45 / 100}, Qt::Vertical);
+    }
+}
+
+void WindowLayout::applyDefaultGeometry()
+{
+    QScreen *screen = m_window->screen() ? m_window->screen() : QGuiApplication::primaryScreen();
+    if (screen)
+        m_window->setGeometry(defaultGeometry(screen->availableGeometry()));
+    sizeDocks();
+    // The dock layout takes its new size on the next layout pass: size the columns again then.
+    QTimer::singleShot(0, this, &WindowLayout::sizeDocks);
+}
+
+void WindowLayout::resetLayout()
+{
+    if (m_window->isMaximized() || m_window->isFullScreen())
+        m_window->showNormal();
+    m_window->restoreState(m_defaultState);
+    arrangeDocks();  // docks made after the default was recorded (Probe) join their column
+    applyDefaultGeometry();
+}
+
+} // namespace ui
