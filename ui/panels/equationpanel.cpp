@@ -263,8 +263,9 @@ void EquationPanel::refresh()
     const bool blinn = scene.shading.reflection == core::Reflection::BlinnPhong;
     const QString spec = blinn ? QStringLiteral("n·h") : QStringLiteral("r·v");
 
-    lines.push_back({text(tr("I = Σ_ambient k_a ⊙ I + Σ_others f_att · f_spot · (k_d ⊙ I · max(n·l, 0)"), true)});
-    lines.push_back({text(tr("                              + [n·l > 0] · k_s ⊙ I · max(%1, 0)^α)").arg(spec), true)});
+    lines.push_back({text(tr("I = Σ_ambient k_a ⊙ I"), true)});
+    lines.push_back({text(tr("  + Σ_others f_att · f_spot · (k_d ⊙ I · max(n·l, 0)"), true)});
+    lines.push_back({text(tr("             + [n·l > 0] · k_s ⊙ I · max(%1, 0)^α)").arg(spec), true)});
     if (object < 0 || object >= int(scene.objects.size())) {
         lines.push_back({text(tr("No object in the scene."))});
         m_view->setLines(std::move(lines));
@@ -350,17 +351,18 @@ void EquationPanel::refresh()
 
     // The coefficients, all draggable.
     {
-        Line coefficients{text(tr("k_a = "))};
-        materialVector(coefficients, 0);
-        coefficients.push_back(text(tr("   k_d = ")));
-        materialVector(coefficients, 1);
-        lines.push_back(std::move(coefficients));
-        Line more{text(tr("k_s = "))};
-        materialVector(more, 2);
-        more.push_back(text(tr("   α = ")));
-        more.push_back(materialNumber(3, 0));
-        more.push_back(text(tr("   (%1)").arg(objectLabel(scene, object))));
-        lines.push_back(std::move(more));
+        lines.push_back({text(tr("%1:").arg(objectLabel(scene, object)))});
+        Line ka{text(tr("  k_a = "))};
+        materialVector(ka, 0);
+        lines.push_back(std::move(ka));
+        Line kd{text(tr("  k_d = "))};
+        materialVector(kd, 1);
+        lines.push_back(std::move(kd));
+        Line ks{text(tr("  k_s = "))};
+        materialVector(ks, 2);
+        ks.push_back(text(tr("   α = ")));
+        ks.push_back(materialNumber(3, 0));
+        lines.push_back(std::move(ks));
     }
     if (!probed) {
         lines.push_back({});
@@ -368,8 +370,9 @@ void EquationPanel::refresh()
         m_view->setLines(std::move(lines));
         return;
     }
-    lines.push_back({text(tr("at p = %1 on %2").arg(vec(probe.p), objectLabel(scene, probe.objectIndex)))});
-    lines.push_back({text(tr("   n = %1   v = %2").arg(vec(probe.n), vec(probe.v)))});
+    lines.push_back({text(tr("at p = %1").arg(vec(probe.p)))});
+    lines.push_back({text(tr("   n = %1").arg(vec(probe.n)))});
+    lines.push_back({text(tr("   v = %1").arg(vec(probe.v)))});
 
     const std::vector<EquationLight> terms = equationLights(scene, material, probe.p, probe.n, probe.v);
     glm::dvec3 sum(0.0);
@@ -383,15 +386,16 @@ void EquationPanel::refresh()
             materialVector(l, 0);
             l.push_back(text(QStringLiteral(" ⊙ ")));
             intensityVector(l, q.lightIndex);
-            l.push_back(text(QStringLiteral(" = ") + vec(q.ambient), true));
             lines.push_back(std::move(l));
+            lines.push_back({text(QStringLiteral("            = ")), text(vec(q.ambient), true)});
             sum += q.ambient;
             continue;
         }
         if (q.type == core::LightType::Directional) {
             lines.push_back({text(tr("   f_att = 1 (directional)   f_spot = 1"))});
         } else {
-            Line att{text(tr("   d = %1   f_att = 1 / (").arg(num(q.d)))};
+            lines.push_back({text(tr("   d = %1").arg(num(q.d)))});
+            Line att{text(tr("   f_att = 1 / ("))};
             att.push_back(lightNumber(q.lightIndex, 1, 0));
             att.push_back(text(QStringLiteral(" + ")));
             att.push_back(lightNumber(q.lightIndex, 1, 1));
@@ -404,15 +408,16 @@ void EquationPanel::refresh()
                 const double gamma = glm::degrees(std::acos(std::clamp(q.cosGamma, -1.0, 1.0)));
                 Line spot{text(tr("   f_spot: γ = %1°, cutoff ").arg(QString::number(gamma, 'f', 1)))};
                 spot.push_back(lightNumber(q.lightIndex, 3, 0));
-                if (q.fspot > 0.0) {
-                    spot.push_back(text(tr(": max(cos γ, 0)^e = %1^").arg(num(q.cosGamma))));
-                    spot.push_back(lightNumber(q.lightIndex, 2, 0));
-                    spot.push_back(text(QStringLiteral(" = ")));
-                    spot.push_back(text(num(q.fspot), true));
-                } else {
-                    spot.push_back(text(tr(": outside the cone, f_spot = 0"), true));
-                }
                 lines.push_back(std::move(spot));
+                if (q.fspot > 0.0) {
+                    Line f{text(tr("     = max(cos γ, 0)^e = %1^").arg(num(q.cosGamma)))};
+                    f.push_back(lightNumber(q.lightIndex, 2, 0));
+                    f.push_back(text(QStringLiteral(" = ")));
+                    f.push_back(text(num(q.fspot), true));
+                    lines.push_back(std::move(f));
+                } else {
+                    lines.push_back({text(tr("     outside the cone: f_spot = 0"), true)});
+                }
             } else {
                 lines.push_back({text(tr("   f_spot = 1"))});
             }
@@ -429,20 +434,20 @@ void EquationPanel::refresh()
             continue;
         }
         const double scale = q.fatt * q.fspot;
+        Line iLine{text(tr("   I = "))};
+        intensityVector(iLine, q.lightIndex);
+        lines.push_back(std::move(iLine));
         Line diffuse{text(tr("   diffuse  = %1 · ").arg(num(scale)))};
         materialVector(diffuse, 1);
-        diffuse.push_back(text(QStringLiteral(" ⊙ ")));
-        intensityVector(diffuse, q.lightIndex);
-        diffuse.push_back(text(tr(" · %1 = ").arg(num(q.nl))));
-        diffuse.push_back(text(vec(q.diffuse), true));
+        diffuse.push_back(text(tr(" ⊙ I · %1").arg(num(q.nl))));
         lines.push_back(std::move(diffuse));
+        lines.push_back({text(QStringLiteral("            = ")), text(vec(q.diffuse), true)});
         Line specular{text(tr("   specular = %1 · ").arg(num(scale)))};
         materialVector(specular, 2);
         specular.push_back(text(QStringLiteral(" ⊙ I · %1^").arg(num(std::max(q.rv, 0.0)))));
         specular.push_back(materialNumber(3, 0));
-        specular.push_back(text(QStringLiteral(" = ")));
-        specular.push_back(text(vec(q.specular), true));
         lines.push_back(std::move(specular));
+        lines.push_back({text(QStringLiteral("            = ")), text(vec(q.specular), true)});
         sum += q.diffuse + q.specular;
     }
     if (terms.empty())
@@ -450,7 +455,7 @@ void EquationPanel::refresh()
     lines.push_back({});
     const glm::dvec3 clamped(core::clamp01(sum.x), core::clamp01(sum.y), core::clamp01(sum.z));
     lines.push_back({text(tr("I = Σ = ")), text(vec(sum), true)});
-    lines.push_back({text(tr("on screen (each channel clamped to [0, 1]) = ")), text(vec(clamped), true)});
+    lines.push_back({text(tr("on screen (clamped to [0, 1]) = ")), text(vec(clamped), true)});
     m_view->setLines(std::move(lines));
 }
 
