@@ -133,8 +133,13 @@ void WindowLayout::sizeDocks()
     if (!columns.isEmpty())
         m_window->resizeDocks(columns, widths, Qt::Horizontal);
     if (material && lights) {
+        // Material as tall as its panel (at most 55 %), so it is not half empty on a tall
+        // screen; Lights and its tabs take the rest.
         const int h = m_window->centralWidget() ? m_window->centralWidget()->height() : m_window->height();
-        m_window->resizeDocks({material, lights}, {h * 55 / 100, h * 45 / 100}, Qt::Vertical);
+        int wanted = h * 55 / 100;
+        if (auto *scroll = qobject_cast<QScrollArea *>(material->widget()); scroll && scroll->widget())
+            wanted = std::min(wanted, scroll->widget()->sizeHint().height() + 8);
+        m_window->resizeDocks({material, lights}, {wanted, h - wanted}, Qt::Vertical);
     }
 }
 

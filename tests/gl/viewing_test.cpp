@@ -175,6 +175,25 @@ TEST_F(Viewing, compareMaterialMenuOffersTheUsersPresets)
     EXPECT_EQ(viewport()->compareMaterial().kd, core::Color(0.1, 0.7, 0.2));
 }
 
+TEST_F(Viewing, aLightOutOfViewIsMarkedAtTheEdgeInItsDirection)
+{
+    // The default key light, (2, 2, 3), is up, right and beside the eye at (0, 0, 4).
+    const int key = 1;
+    ASSERT_EQ(doc()->scene().lights[size_t(key)].type, core::LightType::Point);
+    std::vector<QLabel *> markers = viewport()->labels()->lightMarkers();
+    ASSERT_EQ(markers.size(), 1u);
+    EXPECT_TRUE(markers[0]->text().contains(QString::fromStdString(doc()->scene().lights[size_t(key)].name)));
+    const QPoint c = markers[0]->geometry().center();
+    EXPECT_GT(c.x(), viewport()->width() / 2);   // to the right
+    EXPECT_LT(c.y(), viewport()->height() / 2);  // and up
+    EXPECT_TRUE(viewport()->rect().contains(markers[0]->geometry()));
+    // Moved into view, the gizmo itself shows and the marker goes.
+    core::Light l = doc()->scene().lights[size_t(key)];
+    l.position = {0.8, 0.8, 1.5};
+    ASSERT_TRUE(doc()->setLight(key, l));
+    EXPECT_TRUE(viewport()->labels()->lightMarkers().empty());
+}
+
 // ---- selecting, lights, framing ---------------------------------------------------------------
 
 TEST_F(Viewing, clickSelectsTheObjectUnderTheCursorAndADragDoesNot)

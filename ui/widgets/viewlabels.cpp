@@ -1,9 +1,14 @@
 #include "ui/widgets/viewlabels.h"
 
 #include "ui/editing/document.h"
+#include "ui/editing/userwords.h"
+#include "ui/gl/gizmos.h"
 #include "ui/widgets/viewport.h"
 
 #include <QLabel>
+
+#include <algorithm>
+#include <cmath>
 
 namespace ui {
 
@@ -53,7 +58,16 @@ std::vector<QLabel *> ViewLabels::visibleLabels() const
 {
     std::vector<QLabel *> out;
     for (QLabel *l : m_labels)
-        if (!l->isHidden())
+        if (!l->isHidden() && !l->property("lightMarker").toBool())
+            out.push_back(l);
+    return out;
+}
+
+std::vector<QLabel *> ViewLabels::lightMarkers() const
+{
+    std::vector<QLabel *> out;
+    for (QLabel *l : m_labels)
+        if (!l->isHidden() && l->property("lightMarker").toBool())
             out.push_back(l);
     return out;
 }
@@ -65,6 +79,7 @@ void ViewLabels::refresh()
         QString text;
         int x, y;
         bool right;  // anchored at its right edge (the right half of the compare view)
+        bool marker = false;  // an off-view light's marker
     };
     std::vector<Shown> shown;
     const int w = m_viewport->width(), h = m_viewport->height();
@@ -91,12 +106,51 @@ void ViewLabels::refresh()
             shown.push_back({termText(m_viewport->termView(), exposure), margin, margin, false});
         break;
     }
+    // Lights whose gizmo is outside the view: a marker at the edge, pointing at it, so the
+    // user knows where the light is (the default key light sits beside and behind the eye).
+    if (m_viewport->viewLayout() != ViewLayout::FourUp && w > 0 && h > 0) {
+        const core::Scene &scene = m_document->scene();
+        const SceneSphere bounds = sceneSphere(scene, m_document->objectMeshes());
+        const ViewRect rect = viewRects(ViewLayout::Single, w, h, core::TermView::Combined).front();
+        const glm::dmat4 view = core::viewMatrix(scene.camera);
+        static const char *const arrows[8] = {"→", "↗", "↑", "↖", "←", "↙", "↓", "↘"};
+        for (size_t i = 0; i < scene.lights.size(); ++i) {
+            const std::optional<glm::dvec3> anchor = gizmoAnchor(scene, bounds, int(i));
+            if (!anchor)
+                continue;
+            const std::optional<glm::dvec2> at = projectToRect(scene.camera, rect, *anchor);
+            if (at && rect.contains(at->x, at->y))
+                continue;  // its gizmo is in view
+            // Direction on screen (y down): from the projection, or from the view-space
+            // position when the light is behind the eye.
+            glm::dvec2 dir;
+            if (at) {
+                dir = *at - glm::dvec2(w / 2.0, h / 2.0);
+            } else {
+                const glm::dvec4 q = view * glm::dvec4(*anchor, 1.0);
+                dir = glm::dvec2(q.x, -q.y);
+            }
+            if (glm::length(dir) < 1e-9)
+                continue;
+            dir = glm::normalize(dir);
+            const double angle = std::atan2(-dir.y, dir.x);  // counter-clockwise, y up
+            const int octant = int(std::lround(angle / (M_PI / 4.0)) + 8) % 8;
+            // Where the ray from the centre leaves the view, inset by the margin.
+            const double tx = std::abs(dir.x) > 1e-9 ? (w / 2.0 - 60.0) / std::abs(dir.x) : 1e9;
+            const double ty = std::abs(dir.y) > 1e-9 ? (h / 2.0 - 20.0) / std::abs(dir.y) : 1e9;
+            const double t = std::max(0.0, std::min(tx, ty));
+            const glm::dvec2 edge = glm::dvec2(w / 2.0, h / 2.0) + t * dir;
+            shown.push_back({tr("%1 %2").arg(QString::fromUtf8(arrows[octant]), lightLabel(scene, int(i))),
+                             int(edge.x) - 40, int(edge.y) - 10, false, true});
+        }
+    }
     for (size_t i = 0; i < m_labels.size() || i < shown.size(); ++i) {
         if (i >= shown.size()) {
             m_labels[i]->hide();
             continue;
         }
         QLabel *l = label(i);
+        l->setProperty("lightMarker", shown[i].marker);
         l->setText(shown[i].text);
         l->adjustSize();
         l->move(shown[i].right ? shown[i].x - l->width() : shown[i].x, shown[i].y);

@@ -1,7 +1,8 @@
 #pragma once
 // Labels in the picture of the viewport: which term each four-up quadrant shows (with the
 // term exposure when it is not ×1), which material each half of the A/B compare view wears,
-// and the term of a single term view. Child QLabels over the GL widget (composited by Qt),
+// the term of a single term view, and a marker at the edge for each light whose gizmo is
+// out of view, pointing at it ("↗ key"). Child QLabels over the GL widget (composited by Qt),
 // so they never reach an exported image and need no GL state. The Viewport calls refresh()
 // whenever the layout, term view, exposure, compare material, scene or size changes.
 #include <QObject>
@@ -21,8 +22,10 @@ class ViewLabels : public QObject
 public:
     ViewLabels(Viewport *viewport, Document *document);
     void refresh();
-    /// The labels shown now, top-left first (for tests).
+    /// The view labels shown now (terms, materials), top-left first (for tests).
     std::vector<QLabel *> visibleLabels() const;
+    /// The markers of lights whose gizmo is out of view.
+    std::vector<QLabel *> lightMarkers() const;
 
 private:
     QLabel *label(size_t i);
