@@ -138,7 +138,7 @@ void WindowLayout::sizeDocks()
         const int h = m_window->centralWidget() ? m_window->centralWidget()->height() : m_window->height();
         int wanted = h * 55 / 100;
         if (auto *scroll = qobject_cast<QScrollArea *>(material->widget()); scroll && scroll->widget())
-            wanted = std::min(wanted, scroll->widget()->sizeHint().height() + 8);
+            wanted = std::min(wanted, scroll->widget()->sizeHint().height() + 40);  // + title and tabs
         m_window->resizeDocks({material, lights}, {wanted, h - wanted}, Qt::Vertical);
     }
 }
