@@ -17,6 +17,7 @@
 #include <cmath>
 #include <numbers>
 #include <ostream>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -183,7 +184,11 @@ void assertWithin(const core::V3<T> &got, const D3 &bound, double rel, const cha
     for (int i = 0; i < 3; ++i) {
         RC_ASSERT(std::isfinite(got[i]));
         RC_ASSERT(got[i] >= T(0));
-        if (!(double(got[i]) <= bound[i] * (1.0 + rel) + 1e-300)) {
+        // Absolute slack of a few subnormal steps of T: below FLT_MIN a float keeps fewer
+        // significant bits, so a relative tolerance alone fails there (seen: 6.3723e-41 against
+        // a bound of 6.3722e-41, one step of 1.4e-45 being 2.2e-5 of the value).
+        const double slack = 4.0 * double(std::numeric_limits<T>::denorm_min()) + 1e-300;
+        if (!(double(got[i]) <= bound[i] * (1.0 + rel) + slack)) {
             std::ostringstream ss;
             ss.precision(17);
             ss << what << " channel " << i << " = " << double(got[i]) << " exceeds bound " << bound[i];
