@@ -19,21 +19,21 @@
 namespace {
 
 const char *const kExtensions[] = {".obj", ".ply", ".stl", ".off", ".gltf", ".glb",
-                                   ".dae", ".fbx", ".3ds", ".x",    ".ase", ".ms3d"};
+                                   ".dae", ".fbx", ".3ds", ".x",   ".ase",  ".ms3d"};
 
 std::string scratchDir()
 {
     static const std::string dir = [] {
         const char *tmp = std::getenv("TMPDIR");
-        std::string d = std::string(tmp && *tmp ? tmp : "/tmp") + "/phong-fuzz-model-"
-                        + std::to_string(::getpid());
+        std::string d =
+            std::string(tmp && *tmp ? tmp : "/tmp") + "/phong-fuzz-model-" + std::to_string(::getpid());
         ::mkdir(d.c_str(), 0700);
         return d;
     }();
     return dir;
 }
 
-} // namespace
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, size_t size)
 {

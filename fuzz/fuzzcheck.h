@@ -5,11 +5,10 @@
 #include <cstdio>
 #include <cstdlib>
 
-#define FUZZ_CHECK(cond, what)                                                              \
-    do {                                                                                    \
-        if (!(cond)) {                                                                      \
-            std::fprintf(stderr, "fuzz property broken: %s (%s, %s:%d)\n", what, #cond,     \
-                         __FILE__, __LINE__);                                               \
-            std::abort();                                                                   \
-        }                                                                                   \
+#define FUZZ_CHECK(cond, what) \
+    do { \
+        if (!(cond)) { \
+            std::fprintf(stderr, "fuzz property broken: %s (%s, %s:%d)\n", what, #cond, __FILE__, __LINE__); \
+            std::abort(); \
+        } \
     } while (0)

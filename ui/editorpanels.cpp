@@ -2,8 +2,8 @@
 
 #include "ui/editing/document.h"
 #include "ui/editing/settings.h"
-#include "ui/panels/lightspanel.h"
 #include "ui/mainwindow.h"
+#include "ui/panels/lightspanel.h"
 #include "ui/panels/objectspanel.h"
 #include "ui/panels/scenepanel.h"
 #include "ui/windowlayout.h"
@@ -57,7 +57,7 @@ QMenu *findMenu(QMenuBar *bar, const QString &title)
     return nullptr;
 }
 
-} // namespace
+}  // namespace
 
 EditorPanels::EditorPanels(MainWindow *window) : QObject(window), m_window(window)
 {
@@ -95,15 +95,17 @@ EditorPanels::EditorPanels(MainWindow *window) : QObject(window), m_window(windo
         view = bar->addMenu(tr("&View"));
     view->addSeparator();
     view->addAction(tr("&Frame All"), QKeySequence(Qt::Key_F), m_scene, &ScenePanel::frameAllObjects);
-    m_frameSelected = view->addAction(tr("Frame &Selected"), QKeySequence(Qt::SHIFT | Qt::Key_F), this, [this] {
-        Document *doc = m_window->document();
-        doc->endInteraction();
-        doc->setCamera(frameSelected(doc->scene(), doc->objectMeshes(), doc->selectedObject()),
-                       QStringLiteral("camera:frame"));
-        doc->endInteraction();
-    });
+    m_frameSelected =
+        view->addAction(tr("Frame &Selected"), QKeySequence(Qt::SHIFT | Qt::Key_F), this, [this] {
+            Document *doc = m_window->document();
+            doc->endInteraction();
+            doc->setCamera(frameSelected(doc->scene(), doc->objectMeshes(), doc->selectedObject()),
+                           QStringLiteral("camera:frame"));
+            doc->endInteraction();
+        });
     m_frameSelected->setToolTip(tr("Aim the camera at the selected object and fit it in the view"));
-    view->addAction(tr("Reset &Camera"), QKeySequence(Qt::CTRL | Qt::Key_0), m_scene, &ScenePanel::resetCamera);
+    view->addAction(tr("Reset &Camera"), QKeySequence(Qt::CTRL | Qt::Key_0), m_scene,
+                    &ScenePanel::resetCamera);
     QMenu *docks = view->addMenu(tr("&Panels"));
     for (QDockWidget *d : window->findChildren<QDockWidget *>())
         docks->addAction(d->toggleViewAction());
@@ -111,7 +113,8 @@ EditorPanels::EditorPanels(MainWindow *window) : QObject(window), m_window(windo
     window->installEventFilter(this);
 }
 
-core::Camera EditorPanels::frameSelected(const core::Scene &scene, const std::vector<core::Mesh> &meshes, int object)
+core::Camera EditorPanels::frameSelected(const core::Scene &scene, const std::vector<core::Mesh> &meshes,
+                                         int object)
 {
     if (object < 0 || object >= int(scene.objects.size()))
         return ScenePanel::frameAll(scene, meshes);
@@ -156,4 +159,4 @@ void EditorPanels::saveLayout()
     settings->setValue(QStringLiteral("window/state"), m_window->saveState());
 }
 
-} // namespace ui
+}  // namespace ui

@@ -37,7 +37,8 @@ public:
     QAction *frameSelectedAction() const { return m_frameSelected; }
     /// ScenePanel::frameAll for object `object` alone (View → Frame Selected, Shift+F); an
     /// out-of-range index frames everything.
-    static core::Camera frameSelected(const core::Scene &scene, const std::vector<core::Mesh> &meshes, int object);
+    static core::Camera frameSelected(const core::Scene &scene, const std::vector<core::Mesh> &meshes,
+                                      int object);
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
@@ -57,4 +58,4 @@ private:
     bool m_restored = false;
 };
 
-} // namespace ui
+}  // namespace ui

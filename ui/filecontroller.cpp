@@ -7,10 +7,10 @@
 #include "ui/editing/dialogs.h"
 #include "ui/editing/document.h"
 #include "ui/editing/importplacement.h"
-#include "ui/panels/exportdialog.h"
-#include "ui/mainwindow.h"
 #include "ui/editing/modelloader.h"
 #include "ui/editing/settings.h"
+#include "ui/mainwindow.h"
+#include "ui/panels/exportdialog.h"
 #include "ui/panels/presetbrowser.h"
 #include "ui/widgets/viewport.h"
 
@@ -65,18 +65,13 @@ QMenu *findOrAddMenu(QMenuBar *bar, const QString &title)
     return bar->addMenu(title);
 }
 
-} // namespace
+}  // namespace
 
-FileController::FileController(MainWindow *window)
-    : QObject(window),
-      m_window(window),
-      m_document(window->document()),
-      m_presets(new PresetBrowser(window->document(), window)),
-      m_loader(new ModelLoader(window->document(), window)),
-      m_recovery(new RecoveryStore(this)),
-      m_autosave(new QTimer(this)),
-      m_debounce(new QTimer(this)),
-      m_savedScene(window->document()->scene())
+FileController::FileController(MainWindow *window) :
+    QObject(window), m_window(window), m_document(window->document()),
+    m_presets(new PresetBrowser(window->document(), window)),
+    m_loader(new ModelLoader(window->document(), window)), m_recovery(new RecoveryStore(this)),
+    m_autosave(new QTimer(this)), m_debounce(new QTimer(this)), m_savedScene(window->document()->scene())
 {
     m_path = m_document->filePath();
     m_docPathSeen = m_path;
@@ -140,16 +135,19 @@ void FileController::buildMenus()
     file->addAction(tr("&Save"), QKeySequence::Save, this, &FileController::save);
     file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, &FileController::saveAsDialog);
     file->addSeparator();
-    file->addAction(tr("&Import Model…"), QKeySequence(tr("Ctrl+I")), this, &FileController::importModelDialog);
+    file->addAction(tr("&Import Model…"), QKeySequence(tr("Ctrl+I")), this,
+                    &FileController::importModelDialog);
     QAction *normalise = file->addAction(tr("&Normalise Imported Models"));
     normalise->setObjectName(QStringLiteral("normaliseImportsAction"));
     normalise->setCheckable(true);
     normalise->setChecked(editorSettings()->value(QLatin1String(kNormaliseImportsKey), true).toBool());
-    normalise->setToolTip(tr("On import: turn Z-up models (3DS, STL) upright, size them like the scene's objects, "
-                             "place them beside them, frame the view and select the model"));
+    normalise->setToolTip(
+        tr("On import: turn Z-up models (3DS, STL) upright, size them like the scene's objects, "
+           "place them beside them, frame the view and select the model"));
     connect(normalise, &QAction::toggled, this,
             [](bool on) { editorSettings()->setValue(QLatin1String(kNormaliseImportsKey), on); });
-    file->addAction(tr("&Export Image…"), QKeySequence(tr("Ctrl+E")), this, &FileController::exportImageDialog);
+    file->addAction(tr("&Export Image…"), QKeySequence(tr("Ctrl+E")), this,
+                    &FileController::exportImageDialog);
     file->addSeparator();
     // close() rather than quit(): the close event brings the unsaved-changes prompt.
     file->addAction(tr("&Quit"), QKeySequence::Quit, m_window, &QWidget::close);
@@ -196,9 +194,13 @@ bool FileController::maybeSave()
     if (!isModified())
         return true;
     const QString name = m_path.isEmpty() ? tr("Untitled") : QFileInfo(m_path).fileName();
-    const DialogAnswer a = showDialog(
-        m_window, {QMessageBox::Warning, tr("Unsaved changes"), tr("Save the changes to %1?").arg(name),
-                   QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save, {}});
+    const DialogAnswer a =
+        showDialog(m_window, {QMessageBox::Warning,
+                              tr("Unsaved changes"),
+                              tr("Save the changes to %1?").arg(name),
+                              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
+                              QMessageBox::Save,
+                              {}});
     if (a.button == QMessageBox::Save)
         return save();
     return a.button == QMessageBox::Discard;
@@ -222,7 +224,9 @@ bool FileController::openScene(const QString &path)
     }
     if (!maybeSave())
         return false;
-    const core::MaterialResolver resolver = [this](const std::string &name) { return m_presets->findUserMaterial(name); };
+    const core::MaterialResolver resolver = [this](const std::string &name) {
+        return m_presets->findUserMaterial(name);
+    };
     const core::Result<core::Scene> scene = core::readSceneFile(path.toStdString(), resolver);
     if (!scene) {
         showError(m_window, tr("Cannot open scene"), QString::fromStdString(scene.error().message()));
@@ -260,11 +264,12 @@ bool FileController::saveAs(const QString &target)
     bool rebased = false;
     const QDir newDir = QFileInfo(path).absoluteDir();
     for (core::Object &o : scene.objects) {
-        if (o.geometry.kind != core::GeometryKind::File || QDir::isAbsolutePath(QString::fromStdString(o.geometry.file)))
+        if (o.geometry.kind != core::GeometryKind::File ||
+            QDir::isAbsolutePath(QString::fromStdString(o.geometry.file)))
             continue;
-        const QString abs = QFileInfo(QString::fromStdString(
-                                          core::resolveScenePath(m_path.toStdString(), o.geometry.file)))
-                                .absoluteFilePath();
+        const QString abs =
+            QFileInfo(QString::fromStdString(core::resolveScenePath(m_path.toStdString(), o.geometry.file)))
+                .absoluteFilePath();
         QString rel = newDir.relativeFilePath(abs);
         if (rel.startsWith(QLatin1String("..")))
             rel = abs;
@@ -313,8 +318,10 @@ bool FileController::openFile(const QString &path)
             return true;
         }
         showError(m_window, tr("Cannot open file"),
-                  format.isEmpty() ? tr("%1: not a JSON object with a \"format\"").arg(path)
-                                   : tr("%1: format \"%2\" is not phong-scene, phong-material or phong-lights").arg(path, format));
+                  format.isEmpty()
+                      ? tr("%1: not a JSON object with a \"format\"").arg(path)
+                      : tr("%1: format \"%2\" is not phong-scene, phong-material or phong-lights")
+                            .arg(path, format));
         return false;
     }
     if (suffix == QLatin1String("mtl")) {
@@ -353,13 +360,15 @@ void FileController::rebuildRecentMenu()
     const QStringList list = recentFiles();
     for (int i = 0; i < list.size(); ++i) {
         const QString path = list[i];
-        QAction *a = m_recentMenu->addAction(QStringLiteral("&%1 %2").arg(i + 1).arg(QFileInfo(path).fileName()));
+        QAction *a =
+            m_recentMenu->addAction(QStringLiteral("&%1 %2").arg(i + 1).arg(QFileInfo(path).fileName()));
         a->setToolTip(path);
         connect(a, &QAction::triggered, this, [this, path] { openScene(path); });
     }
     if (!list.isEmpty())
         m_recentMenu->addSeparator();
-    QAction *clear = m_recentMenu->addAction(tr("Clear List"), this, [] { editorSettings()->remove(kRecentKey); });
+    QAction *clear =
+        m_recentMenu->addAction(tr("Clear List"), this, [] { editorSettings()->remove(kRecentKey); });
     clear->setEnabled(!list.isEmpty());
 }
 
@@ -378,7 +387,8 @@ bool FileController::writeRecovery()
     core::Scene scene = m_document->scene();
     for (core::Object &o : scene.objects)
         if (o.geometry.kind == core::GeometryKind::File)
-            o.geometry.file = QFileInfo(QString::fromStdString(core::resolveScenePath(m_path.toStdString(), o.geometry.file)))
+            o.geometry.file = QFileInfo(QString::fromStdString(
+                                            core::resolveScenePath(m_path.toStdString(), o.geometry.file)))
                                   .absoluteFilePath()
                                   .toStdString();
     m_recovery->save(scene, m_path);  // serialised and written on the store's own thread
@@ -405,10 +415,14 @@ bool FileController::offerRecovery()
     const QString origin = orphan.origin;
     const QString when = orphan.when.toString(Qt::TextDate);
     const DialogAnswer a = showDialog(
-        m_window, {QMessageBox::Question, tr("Recover unsaved work"),
-                   tr("Phong Editor did not exit cleanly. Restore the unsaved scene%1 from %2?")
-                       .arg(origin.isEmpty() ? QString() : tr(" (%1)").arg(QFileInfo(origin).fileName()), when),
-                   QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes, {}});
+        m_window,
+        {QMessageBox::Question,
+         tr("Recover unsaved work"),
+         tr("Phong Editor did not exit cleanly. Restore the unsaved scene%1 from %2?")
+             .arg(origin.isEmpty() ? QString() : tr(" (%1)").arg(QFileInfo(origin).fileName()), when),
+         QMessageBox::Yes | QMessageBox::No,
+         QMessageBox::Yes,
+         {}});
     if (a.button != QMessageBox::Yes) {
         RecoveryStore::discard(orphan.path);
         return false;
@@ -419,7 +433,9 @@ bool FileController::offerRecovery()
         showError(m_window, tr("Cannot recover"),
                   kept.isEmpty() ? why : tr("The unsaved work is kept in %1. %2").arg(kept, why));
     };
-    const core::MaterialResolver resolver = [this](const std::string &name) { return m_presets->findUserMaterial(name); };
+    const core::MaterialResolver resolver = [this](const std::string &name) {
+        return m_presets->findUserMaterial(name);
+    };
     const core::Result<core::Scene> scene = core::readSceneFile(orphan.path.toStdString(), resolver);
     if (!scene) {
         keep(orphan.path, QString::fromStdString(scene.error().message()));
@@ -491,17 +507,18 @@ bool FileController::eventFilter(QObject *watched, QEvent *event)
 
 void FileController::openDialog()
 {
-    const QString path = QFileDialog::getOpenFileName(m_window, tr("Open Scene"), QFileInfo(m_path).absolutePath(),
-                                                      tr("Phong scenes (*.json);;All files (*)"));
+    const QString path =
+        QFileDialog::getOpenFileName(m_window, tr("Open Scene"), QFileInfo(m_path).absolutePath(),
+                                     tr("Phong scenes (*.json);;All files (*)"));
     if (!path.isEmpty())
         openScene(path);
 }
 
 bool FileController::saveAsDialog()
 {
-    const QString path = QFileDialog::getSaveFileName(m_window, tr("Save Scene As"),
-                                                      m_path.isEmpty() ? QStringLiteral("scene.json") : m_path,
-                                                      tr("Phong scenes (*.json)"));
+    const QString path = QFileDialog::getSaveFileName(
+        m_window, tr("Save Scene As"), m_path.isEmpty() ? QStringLiteral("scene.json") : m_path,
+        tr("Phong scenes (*.json)"));
     return !path.isEmpty() && saveAs(path);
 }
 
@@ -509,8 +526,9 @@ void FileController::importModelDialog()
 {
     QString filter = QString::fromStdString(core::supportedModelExtensions());
     filter.replace(QLatin1Char(';'), QLatin1Char(' '));
-    const QString path = QFileDialog::getOpenFileName(m_window, tr("Import Model"), QFileInfo(m_path).absolutePath(),
-                                                      tr("Models (%1);;All files (*)").arg(filter));
+    const QString path =
+        QFileDialog::getOpenFileName(m_window, tr("Import Model"), QFileInfo(m_path).absolutePath(),
+                                     tr("Models (%1);;All files (*)").arg(filter));
     if (!path.isEmpty())
         m_loader->importModel(path, m_path);
 }
@@ -523,7 +541,8 @@ void FileController::exportImageDialog()
     initial.height = std::clamp(int(m_window->viewport()->height() * dpr), 1, kMaxExportSide);
     initial.path = !m_lastExportPath.isEmpty() ? m_lastExportPath
                    : m_path.isEmpty()          ? QDir::home().filePath(QStringLiteral("render.png"))
-                                               : QFileInfo(m_path).absoluteDir().filePath(QFileInfo(m_path).completeBaseName() + QStringLiteral(".png"));
+                                               : QFileInfo(m_path).absoluteDir().filePath(
+                                                     QFileInfo(m_path).completeBaseName() + QStringLiteral(".png"));
     ExportDialog dialog(initial, m_window);
     if (dialog.exec() != QDialog::Accepted)
         return;
@@ -542,4 +561,4 @@ void FileController::copyImage()
         showError(m_window, tr("Cannot copy image"), error);
 }
 
-} // namespace ui
+}  // namespace ui

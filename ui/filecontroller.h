@@ -110,11 +110,12 @@ private:
     QTimer *m_autosave;
     QTimer *m_debounce;
     QString m_path;
-    QString m_docPathSeen;            // Document::filePath() when we last installed a scene
-    core::Scene m_savedScene;         // the scene as it is in m_path (or the default)
+    QString m_docPathSeen;     // Document::filePath() when we last installed a scene
+    core::Scene m_savedScene;  // the scene as it is in m_path (or the default)
     bool m_forceModified = false;
-    bool m_autosaveFailing = false;   // the last autosave failed (shown once per streak)     // restored from recovery: modified until saved
+    bool m_autosaveFailing =
+        false;  // the last autosave failed (shown once per streak)     // restored from recovery: modified until saved
     QString m_lastExportPath;
 };
 
-} // namespace ui
+}  // namespace ui

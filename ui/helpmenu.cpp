@@ -39,14 +39,15 @@ void collectShortcuts(const QMenu *menu, const QString &path, QStringList &rows)
     }
 }
 
-} // namespace
+}  // namespace
 
 QString HelpMenu::userGuideUrl()
 {
     return QStringLiteral("qrc:/docs/docs/user-guide.md");
 }
 
-HelpMenu::HelpMenu(QMainWindow *window, Viewport *viewport) : QObject(window), m_window(window), m_viewport(viewport)
+HelpMenu::HelpMenu(QMainWindow *window, Viewport *viewport) :
+    QObject(window), m_window(window), m_viewport(viewport)
 {
     QMenu *help = window->menuBar()->addMenu(tr("&Help"));
     help->setObjectName(QStringLiteral("helpMenu"));
@@ -66,11 +67,13 @@ HelpMenu::HelpMenu(QMainWindow *window, Viewport *viewport) : QObject(window), m
 
 QString HelpMenu::aboutText() const
 {
-    const QString version = QCoreApplication::applicationVersion().isEmpty() ? tr("(development build)")
-                                                                             : QCoreApplication::applicationVersion();
+    const QString version = QCoreApplication::applicationVersion().isEmpty()
+                                ? tr("(development build)")
+                                : QCoreApplication::applicationVersion();
     QString gl = m_viewport->glRendererName();
     if (gl.isEmpty())
-        gl = m_viewport->glError().isEmpty() ? tr("not started yet") : tr("none: %1").arg(m_viewport->glError());
+        gl = m_viewport->glError().isEmpty() ? tr("not started yet")
+                                             : tr("none: %1").arg(m_viewport->glError());
     return tr("<h3>Phong Editor %1</h3>"
               "<p>A material and light editor for the Phong reflection model: "
               "I = k<sub>a</sub> I<sub>a</sub> + Σ f<sub>att</sub> f<sub>spot</sub> (k<sub>d</sub> I (n·l) + "
@@ -105,7 +108,8 @@ QString HelpMenu::shortcutsHtml() const
         .arg(rows.join(QString()), mouse);
 }
 
-QTextBrowser *HelpMenu::showBrowser(QPointer<QDialog> &dialog, const QString &title, const QString &objectName)
+QTextBrowser *HelpMenu::showBrowser(QPointer<QDialog> &dialog, const QString &title,
+                                    const QString &objectName)
 {
     if (!dialog) {
         dialog = new QDialog(m_window);
@@ -129,7 +133,8 @@ QTextBrowser *HelpMenu::showBrowser(QPointer<QDialog> &dialog, const QString &ti
 QTextBrowser *HelpMenu::showUserGuide()
 {
     const bool fresh = !m_guideDialog;
-    QTextBrowser *browser = showBrowser(m_guideDialog, tr("Phong Editor — User Guide"), QStringLiteral("userGuide"));
+    QTextBrowser *browser =
+        showBrowser(m_guideDialog, tr("Phong Editor — User Guide"), QStringLiteral("userGuide"));
     if (fresh) {
         // Back to the guide from any page it links to.
         auto *home = new QPushButton(tr("&Guide"), m_guideDialog);
@@ -147,9 +152,10 @@ QTextBrowser *HelpMenu::showUserGuide()
 
 QTextBrowser *HelpMenu::showShortcuts()
 {
-    QTextBrowser *browser = showBrowser(m_shortcutsDialog, tr("Keyboard Shortcuts"), QStringLiteral("shortcuts"));
+    QTextBrowser *browser =
+        showBrowser(m_shortcutsDialog, tr("Keyboard Shortcuts"), QStringLiteral("shortcuts"));
     browser->setHtml(shortcutsHtml());  // read again: menus may have grown
     return browser;
 }
 
-} // namespace ui
+}  // namespace ui

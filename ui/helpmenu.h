@@ -47,4 +47,4 @@ private:
     QPointer<QDialog> m_shortcutsDialog;
 };
 
-} // namespace ui
+}  // namespace ui

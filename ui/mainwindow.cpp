@@ -1,14 +1,14 @@
 #include "ui/mainwindow.h"
 
 #include "core/io/sceneio.h"
-#include "ui/panels/accuracypanel.h"
 #include "ui/editing/dialogs.h"
 #include "ui/editing/document.h"
-#include "ui/editorpanels.h"
 #include "ui/editing/inputfeedback.h"
+#include "ui/editorpanels.h"
 #include "ui/filecontroller.h"
 #include "ui/gl/objectmeshes.h"
 #include "ui/helpmenu.h"
+#include "ui/panels/accuracypanel.h"
 #include "ui/panels/equationpanel.h"
 #include "ui/panels/exportdialog.h"
 #include "ui/panels/materialpanel.h"
@@ -32,13 +32,10 @@
 
 namespace ui {
 
-MainWindow::MainWindow(QWidget *parent)
-    : QMainWindow(parent),
-      m_document(new Document(this)),
-      m_viewport(new Viewport(m_document, this)),
-      m_materialPanel(new MaterialPanel(m_document, this)),
-      m_frameLabel(new QLabel(this)),
-      m_rendererLabel(new QLabel(this))
+MainWindow::MainWindow(QWidget *parent) :
+    QMainWindow(parent), m_document(new Document(this)), m_viewport(new Viewport(m_document, this)),
+    m_materialPanel(new MaterialPanel(m_document, this)), m_frameLabel(new QLabel(this)),
+    m_rendererLabel(new QLabel(this))
 {
     setWindowTitle(tr("Phong Editor"));
     setCentralWidget(m_viewport);
@@ -51,8 +48,9 @@ MainWindow::MainWindow(QWidget *parent)
     menuBar()->addMenu(tr("&File"));  // filled by FileController (below)
 
     buildViewMenu();
-    new ViewController(this, ViewController::findViewMenu(this), m_document, m_viewport);  // four-up, A/B, probe dock, fps
-    new EditorPanels(this);  // Lights/Objects/Scene docks, Edit menu, layout in QSettings
+    new ViewController(this, ViewController::findViewMenu(this), m_document,
+                       m_viewport);  // four-up, A/B, probe dock, fps
+    new EditorPanels(this);          // Lights/Objects/Scene docks, Edit menu, layout in QSettings
     m_fileController = new FileController(this);  // File menu, presets dock, models, export, recovery
 
     // Accuracy dock (ui/accuracypanel.h): hidden until asked for, since it renders references.
@@ -71,32 +69,34 @@ MainWindow::MainWindow(QWidget *parent)
     addDockWidget(Qt::RightDockWidgetArea, equationDock);
     if (QMenu *viewMenu = menuBar()->findChild<QMenu *>(QStringLiteral("viewMenu")))
         viewMenu->addAction(equationDock->toggleViewAction());
-    new HelpMenu(this, m_viewport);  // the last menu: User Guide (F1), shortcuts, About
+    new HelpMenu(this, m_viewport);     // the last menu: User Guide (F1), shortcuts, About
     m_layout = new WindowLayout(this);  // last: every dock exists (ui/windowlayout.h)
 
     statusBar()->addWidget(m_frameLabel);
-    statusBar()->addWidget(new StabilityIndicator(m_document, this));  // numerics.md: values past their stable range
+    statusBar()->addWidget(
+        new StabilityIndicator(m_document, this));  // numerics.md: values past their stable range
     statusBar()->addPermanentWidget(m_rendererLabel);
-    connect(m_viewport, &Viewport::frameRendered, this,
-            [this](double ms) {
-                // The last new shader variant and its compile + link time (GlRenderer).
-                const GlRenderer &r = m_viewport->renderer();
-                QString text = tr("frame %1 ms").arg(ms, 0, 'f', 2);
-                if (!r.lastCompileKey().isEmpty()) {
-                    // In the user's words; the variant key (docs/variants.md) is in the tooltip.
-                    text += tr("  ·  shader for this scene built in %1 ms").arg(r.lastCompileMs(), 0, 'f', 1);
-                    m_frameLabel->setToolTip(tr("The viewport compiles a shader specialised to the scene's lights and "
-                                                "shading (docs/variants.md); the last one was %1.")
-                                                 .arg(r.lastCompileKey()));
-                }
-                m_frameLabel->setText(text);
-            });
+    connect(m_viewport, &Viewport::frameRendered, this, [this](double ms) {
+        // The last new shader variant and its compile + link time (GlRenderer).
+        const GlRenderer &r = m_viewport->renderer();
+        QString text = tr("frame %1 ms").arg(ms, 0, 'f', 2);
+        if (!r.lastCompileKey().isEmpty()) {
+            // In the user's words; the variant key (docs/variants.md) is in the tooltip.
+            text += tr("  ·  shader for this scene built in %1 ms").arg(r.lastCompileMs(), 0, 'f', 1);
+            m_frameLabel->setToolTip(
+                tr("The viewport compiles a shader specialised to the scene's lights and "
+                   "shading (docs/variants.md); the last one was %1.")
+                    .arg(r.lastCompileKey()));
+        }
+        m_frameLabel->setText(text);
+    });
     // Refused inputs (out of range, or what CONTRACT §2 forbids) are said, not swallowed.
     connect(InputFeedback::instance(), &InputFeedback::rejected, this,
             [this](const QString &reason) { statusBar()->showMessage(reason, 10000); });
     new DocumentUndoKeys(this);  // Ctrl+Z undoes the document, whatever has the focus
     connect(m_viewport, &Viewport::glInitialized, this, [this](bool ok) {
-        m_rendererLabel->setText(errorLine(ok ? m_viewport->glRendererName() : tr("no OpenGL: %1").arg(m_viewport->glError())));
+        m_rendererLabel->setText(
+            errorLine(ok ? m_viewport->glRendererName() : tr("no OpenGL: %1").arg(m_viewport->glError())));
     });
 }
 
@@ -106,11 +106,10 @@ void MainWindow::buildViewMenu()
     view->setObjectName(QStringLiteral("viewMenu"));
     // Term views are a view setting (not saved); interpolation and reflection are scene data.
     auto *terms = new QActionGroup(this);
-    const std::pair<QString, core::TermView> termItems[] = {
-        {tr("&Combined"), core::TermView::Combined},
-        {tr("&Ambient term"), core::TermView::Ambient},
-        {tr("&Diffuse term"), core::TermView::Diffuse},
-        {tr("&Specular term"), core::TermView::Specular}};
+    const std::pair<QString, core::TermView> termItems[] = {{tr("&Combined"), core::TermView::Combined},
+                                                            {tr("&Ambient term"), core::TermView::Ambient},
+                                                            {tr("&Diffuse term"), core::TermView::Diffuse},
+                                                            {tr("&Specular term"), core::TermView::Specular}};
     for (const auto &[label, term] : termItems) {
         QAction *a = view->addAction(label);
         a->setCheckable(true);
@@ -181,4 +180,4 @@ bool MainWindow::writeImage(const core::Image &image, const QString &path, QStri
     return writeImageFile(image, path, {}, error);  // the one image-writing path (exportdialog.h)
 }
 
-} // namespace ui
+}  // namespace ui

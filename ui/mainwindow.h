@@ -51,4 +51,4 @@ private:
     QLabel *m_rendererLabel;
 };
 
-} // namespace ui
+}  // namespace ui

@@ -9,8 +9,8 @@
 
 #include <QActionGroup>
 #include <QComboBox>
-#include <QLabel>
 #include <QDockWidget>
+#include <QLabel>
 #include <QMainWindow>
 #include <QMenu>
 #include <QMenuBar>
@@ -58,7 +58,8 @@ void ViewController::fillCompareMenu(QMenu *menu, QMainWindow *window, Document 
             menu->addSection(tr("Materials in the scene"));
         anyObject = true;
         const core::Object &o = scene.objects[i];
-        add(o.material, tr("%1 (on %2)").arg(QString::fromStdString(o.material.name), QString::fromStdString(o.name)));
+        add(o.material,
+            tr("%1 (on %2)").arg(QString::fromStdString(o.material.name), QString::fromStdString(o.name)));
     }
 }
 
@@ -72,8 +73,8 @@ QMenu *ViewController::findViewMenu(QMainWindow *window)
     return nullptr;
 }
 
-ViewController::ViewController(QMainWindow *window, QMenu *viewMenu, Document *document, Viewport *viewport)
-    : QObject(window), m_viewport(viewport)
+ViewController::ViewController(QMainWindow *window, QMenu *viewMenu, Document *document, Viewport *viewport) :
+    QObject(window), m_viewport(viewport)
 {
     if (!viewMenu)
         viewMenu = window->menuBar()->addMenu(tr("&View"));
@@ -82,7 +83,8 @@ ViewController::ViewController(QMainWindow *window, QMenu *viewMenu, Document *d
     m_fourUp = viewMenu->addAction(tr("&Four-Up (combined, ambient, diffuse, specular)"));
     m_fourUp->setCheckable(true);
     m_fourUp->setShortcut(QKeySequence(tr("F4")));
-    m_fourUp->setToolTip(tr("The lecture's four spheres: I = k_a I_a + k_d I (n·l) + k_s I (r·v)^α, one term per quadrant"));
+    m_fourUp->setToolTip(
+        tr("The lecture's four spheres: I = k_a I_a + k_d I (n·l) + k_s I (r·v)^α, one term per quadrant"));
     m_compare = viewMenu->addAction(tr("A/B &Compare (selected material | compare material)"));
     m_compare->setCheckable(true);
     m_compare->setShortcut(QKeySequence(tr("F6")));
@@ -107,9 +109,8 @@ ViewController::ViewController(QMainWindow *window, QMenu *viewMenu, Document *d
     // other objects, read again each time the menu opens (presets come and go).
     QMenu *materials = viewMenu->addMenu(tr("Compare &Material"));
     materials->setObjectName(QStringLiteral("compareMaterialMenu"));
-    connect(materials, &QMenu::aboutToShow, this, [this, materials, window, document] {
-        fillCompareMenu(materials, window, document);
-    });
+    connect(materials, &QMenu::aboutToShow, this,
+            [this, materials, window, document] { fillCompareMenu(materials, window, document); });
     fillCompareMenu(materials, window, document);
 
     // Term exposure: the ambient term of a lit scene is dim (k_a ⊙ I_a ≈ 0.02), so its view
@@ -119,8 +120,9 @@ ViewController::ViewController(QMainWindow *window, QMenu *viewMenu, Document *d
     auto *exposures = new QActionGroup(exposure);
     m_exposureBox = new QComboBox(window);
     m_exposureBox->setObjectName(QStringLiteral("termExposureBox"));
-    m_exposureBox->setToolTip(tr("Exposure of the term views (ambient, diffuse, specular; four-up too): "
-                                 "the term is multiplied by it before clamping, so a dim term becomes visible"));
+    m_exposureBox->setToolTip(
+        tr("Exposure of the term views (ambient, diffuse, specular; four-up too): "
+           "the term is multiplied by it before clamping, so a dim term becomes visible"));
     for (const double e : kExposures) {
         const QString label = tr("×%1").arg(e, 0, 'g', 3);
         QAction *a = exposure->addAction(label);
@@ -142,9 +144,9 @@ ViewController::ViewController(QMainWindow *window, QMenu *viewMenu, Document *d
     window->statusBar()->addPermanentWidget(m_exposureBox);
     // Shown only where it acts: a term view or the four-up view.
     const auto showExposure = [this] {
-        m_exposureBox->setVisible(m_viewport->viewLayout() == ViewLayout::FourUp
-                                  || (m_viewport->viewLayout() == ViewLayout::Single
-                                      && m_viewport->termView() != core::TermView::Combined));
+        m_exposureBox->setVisible(m_viewport->viewLayout() == ViewLayout::FourUp ||
+                                  (m_viewport->viewLayout() == ViewLayout::Single &&
+                                   m_viewport->termView() != core::TermView::Combined));
     };
     connect(m_viewport, &Viewport::viewLayoutChanged, this, showExposure);
     connect(m_viewport, &Viewport::termViewChanged, this, showExposure);
@@ -165,7 +167,8 @@ ViewController::ViewController(QMainWindow *window, QMenu *viewMenu, Document *d
         a->setChecked(mode == m_viewport->gizmoMode());
         modes->addAction(a);
         connect(a, &QAction::triggered, m_viewport, [this, mode = mode] { m_viewport->setGizmoMode(mode); });
-        connect(m_viewport, &Viewport::gizmoModeChanged, a, [a, mode = mode](GizmoMode m) { a->setChecked(m == mode); });
+        connect(m_viewport, &Viewport::gizmoModeChanged, a,
+                [a, mode = mode](GizmoMode m) { a->setChecked(m == mode); });
     }
 
     viewMenu->addSeparator();
@@ -219,9 +222,10 @@ ViewController::ViewController(QMainWindow *window, QMenu *viewMenu, Document *d
                           .arg(Viewport::kStatFrames));
     window->statusBar()->addWidget(stats);
     connect(m_viewport, &Viewport::frameRendered, stats, [this, stats] {
-        stats->setText(tr("mean %1 ms  ·  %2 fps").arg(m_viewport->meanFrameMs(), 0, 'f', 1)
+        stats->setText(tr("mean %1 ms  ·  %2 fps")
+                           .arg(m_viewport->meanFrameMs(), 0, 'f', 1)
                            .arg(m_viewport->framesPerSecond(), 0, 'f', 0));
     });
 }
 
-} // namespace ui
+}  // namespace ui

@@ -50,4 +50,4 @@ private:
     bool m_probeDockIsNew = false;
 };
 
-} // namespace ui
+}  // namespace ui

@@ -49,7 +49,7 @@ QMenu *viewMenu(QMainWindow *window)
     return window->menuBar()->addMenu(QObject::tr("&View"));
 }
 
-} // namespace
+}  // namespace
 
 QRect WindowLayout::defaultGeometry(const QRect &available)
 {
@@ -77,7 +77,8 @@ WindowLayout::WindowLayout(QMainWindow *window) : QObject(window), m_window(wind
     arrangeDocks();
     m_reset = new QAction(tr("Reset &Layout"), this);
     m_reset->setObjectName(QStringLiteral("resetLayoutAction"));
-    m_reset->setToolTip(tr("Put every panel back where it was when the editor first opened, and fit the window to the screen"));
+    m_reset->setToolTip(tr(
+        "Put every panel back where it was when the editor first opened, and fit the window to the screen"));
     connect(m_reset, &QAction::triggered, this, &WindowLayout::resetLayout);
     QMenu *view = viewMenu(window);
     view->addSeparator();
@@ -162,4 +163,4 @@ void WindowLayout::resetLayout()
     applyDefaultGeometry();
 }
 
-} // namespace ui
+}  // namespace ui

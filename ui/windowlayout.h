@@ -63,4 +63,4 @@ private:
     bool m_fitOnFirstShow = true;
 };
 
-} // namespace ui
+}  // namespace ui

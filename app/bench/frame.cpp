@@ -48,37 +48,36 @@ struct FrameOptions
     double turnDeg = 0.0;           ///< y-rotation swept over the timed frames
     bool floatTarget = false;       ///< RGBA32F like the image export, else RGBA8 like a window
     core::TermView termView = core::TermView::Combined;
-    bool cull = true;               ///< ui::RenderOptions::cullHidden
+    bool cull = true;  ///< ui::RenderOptions::cullHidden
 };
 
 void printFrameHelp()
 {
-    std::cout
-        << kFrameUsage << "\n\n"
-        << "Draws SCENE offscreen through the editor's GL renderer and prints one JSON line:\n"
-        << "  {\"frames\":N,\"gpu_ms_median\":G,\"wall_ms_median\":W,\"variant\":\"NAME\"}\n\n"
-        << "  --size WxH       framebuffer size (default 800x600)\n"
-        << "  --frames N       timed frames (default 200); medians over them are printed\n"
-        << "  --warmup N       untimed frames first (default 20; the first compiles the program)\n"
-        << "  --uber           draw with the uber shader core::uberKey(n, scene key): every feature\n"
-        << "                   on, n lights of every type, instead of the scene's own variant\n"
-        << "  --uber-lights N  n for --uber (default: the scene's largest count of one light type)\n"
-        << "  --turn DEG       every object turns about its y axis, rotateDeg[1] + DEG*i/N on timed\n"
-        << "                   frame i (default 0: the scene as saved on every frame)\n"
-        << "  --target T       colour format: rgba8 (default, like a window or glmark2's FBO) or\n"
-        << "                   rgba32f (like the editor's image export)\n"
-        << "  --term T         the term view drawn (default combined); ambient draws the same\n"
-        << "                   geometry with almost no per-pixel work: the floor of a frame\n"
-        << "  --no-cull        draw every face in one pass (RenderOptions::cullHidden off), to\n"
-        << "                   measure what exact back-face culling saves\n\n"
-        << "gpu_ms is a GL_TIME_ELAPSED query around the frame's draw calls; wall_ms is the wall\n"
-        << "clock from the start of the frame to the end of glFinish. Needs an OpenGL 3.3 core\n"
-        << "context: run under Xvfb without a display (xvfb-run -a phong-bench frame ...).\n"
-        << "Exit status: 0 success, 1 a frame failed, 2 bad input or arguments, 3 no OpenGL context.\n";
+    std::cout << kFrameUsage << "\n\n"
+              << "Draws SCENE offscreen through the editor's GL renderer and prints one JSON line:\n"
+              << "  {\"frames\":N,\"gpu_ms_median\":G,\"wall_ms_median\":W,\"variant\":\"NAME\"}\n\n"
+              << "  --size WxH       framebuffer size (default 800x600)\n"
+              << "  --frames N       timed frames (default 200); medians over them are printed\n"
+              << "  --warmup N       untimed frames first (default 20; the first compiles the program)\n"
+              << "  --uber           draw with the uber shader core::uberKey(n, scene key): every feature\n"
+              << "                   on, n lights of every type, instead of the scene's own variant\n"
+              << "  --uber-lights N  n for --uber (default: the scene's largest count of one light type)\n"
+              << "  --turn DEG       every object turns about its y axis, rotateDeg[1] + DEG*i/N on timed\n"
+              << "                   frame i (default 0: the scene as saved on every frame)\n"
+              << "  --target T       colour format: rgba8 (default, like a window or glmark2's FBO) or\n"
+              << "                   rgba32f (like the editor's image export)\n"
+              << "  --term T         the term view drawn (default combined); ambient draws the same\n"
+              << "                   geometry with almost no per-pixel work: the floor of a frame\n"
+              << "  --no-cull        draw every face in one pass (RenderOptions::cullHidden off), to\n"
+              << "                   measure what exact back-face culling saves\n\n"
+              << "gpu_ms is a GL_TIME_ELAPSED query around the frame's draw calls; wall_ms is the wall\n"
+              << "clock from the start of the frame to the end of glFinish. Needs an OpenGL 3.3 core\n"
+              << "context: run under Xvfb without a display (xvfb-run -a phong-bench frame ...).\n"
+              << "Exit status: 0 success, 1 a frame failed, 2 bad input or arguments, 3 no OpenGL context.\n";
 }
 
 /// Bad arguments and bad input of `phong-bench frame`: one line each.
-const core::CliErrors kFrameErrors{"phong-bench frame", kFrameUsage};
+const core::CliErrors kFrameErrors {"phong-bench frame", kFrameUsage};
 
 /// Whole-number options take up to 12 digits (leading zeros included).
 constexpr int kMaxDigits = 12;
@@ -99,8 +98,8 @@ std::optional<std::string> parseFrameArgs(const std::vector<std::string> &args, 
 {
     for (size_t k = 0; k < args.size(); ++k) {
         const std::string &a = args[k];
-        const bool takesValue = a == "--size" || a == "--frames" || a == "--warmup" || a == "--uber-lights"
-                                || a == "--turn" || a == "--target" || a == "--term";
+        const bool takesValue = a == "--size" || a == "--frames" || a == "--warmup" || a == "--uber-lights" ||
+                                a == "--turn" || a == "--target" || a == "--term";
         std::string value;
         if (takesValue) {
             const auto next = core::takeCliValue(args, k);
@@ -111,8 +110,8 @@ std::optional<std::string> parseFrameArgs(const std::vector<std::string> &args, 
         if (a == "--size") {
             const auto size = core::parseCliSize(value, kMaxSide, kMaxDigits);
             if (!size || !core::imageSizeAllowed(size->width, size->height))
-                return core::cliBadSizeMessage(value, kMaxSide) + ", at most " + std::to_string(core::kMaxImagePixels)
-                       + " pixels";
+                return core::cliBadSizeMessage(value, kMaxSide) + ", at most " +
+                       std::to_string(core::kMaxImagePixels) + " pixels";
             opt.width = size->width;
             opt.height = size->height;
         } else if (a == "--frames") {
@@ -206,15 +205,15 @@ int uberLightsFor(const core::VariantKey &key)
     return std::max(1, *std::max_element(key.lightCounts.begin(), key.lightCounts.end()));
 }
 
-} // namespace
+}  // namespace
 
 int runFrameBench(int argc, char **argv)
 {
     std::vector<std::string> args;
     for (int i = 2; i < argc; ++i)
         args.emplace_back(argv[i]);
-    if (std::find(args.begin(), args.end(), "--help") != args.end()
-        || std::find(args.begin(), args.end(), "-h") != args.end()) {
+    if (std::find(args.begin(), args.end(), "--help") != args.end() ||
+        std::find(args.begin(), args.end(), "-h") != args.end()) {
         printFrameHelp();
         return core::kExitOk;
     }
@@ -264,7 +263,8 @@ int runFrameBench(int argc, char **argv)
         renderOptions.termView = opt.termView;
         renderOptions.cullHidden = opt.cull;
         if (opt.uber)
-            renderOptions.forcedKey = core::uberKey(opt.uberLights.value_or(uberLightsFor(sceneKey)), sceneKey);
+            renderOptions.forcedKey =
+                core::uberKey(opt.uberLights.value_or(uberLightsFor(sceneKey)), sceneKey);
         const core::VariantKey usedKey = renderOptions.forcedKey.value_or(sceneKey);
 
         bench::GlFrameTimer timer(offscreen.gl());
@@ -279,14 +279,16 @@ int runFrameBench(int argc, char **argv)
                 // The scene is edited outside the timed interval: only drawing is measured.
                 const double angle = opt.turnDeg * double(i - opt.warmup) / double(opt.frames);
                 for (size_t o = 0; o < scene.objects.size(); ++o)
-                    frameScene.objects[o].transform.rotateDeg.y = scene.objects[o].transform.rotateDeg.y + angle;
+                    frameScene.objects[o].transform.rotateDeg.y =
+                        scene.objects[o].transform.rotateDeg.y + angle;
             }
             fbo.bind();
             bench::GlFrameTimer::Times t;
-            const bool ok = timer.time([&] { return renderer.render(frameScene, opt.width, opt.height, renderOptions); }, t);
+            const bool ok = timer.time(
+                [&] { return renderer.render(frameScene, opt.width, opt.height, renderOptions); }, t);
             if (!ok) {
-                std::cerr << "phong-bench frame: " << opt.scenePath << ": cannot render: "
-                          << renderer.lastError().toStdString() << "\n";
+                std::cerr << "phong-bench frame: " << opt.scenePath
+                          << ": cannot render: " << renderer.lastError().toStdString() << "\n";
                 status = kExitRenderFailed;
                 break;
             }
@@ -300,8 +302,9 @@ int runFrameBench(int argc, char **argv)
         fbo.release();
 
         if (status == core::kExitOk) {
-            std::cerr << "phong-bench frame: " << renderer.rendererName().toStdString() << ", " << opt.width << "x"
-                      << opt.height << (opt.floatTarget ? " rgba32f" : " rgba8") << ", first frame (compile) "
+            std::cerr << "phong-bench frame: " << renderer.rendererName().toStdString() << ", " << opt.width
+                      << "x" << opt.height << (opt.floatTarget ? " rgba32f" : " rgba8")
+                      << ", first frame (compile) "
                       << formatMs(firstFrameMs.empty() ? std::nan("") : firstFrameMs.front()) << " ms\n";
             std::cout << "{\"frames\":" << opt.frames << ",\"gpu_ms_median\":" << formatMs(median(gpuMs))
                       << ",\"wall_ms_median\":" << formatMs(median(wallMs)) << ",\"variant\":\""

@@ -87,4 +87,4 @@ bool GlFrameTimer::time(const std::function<bool()> &draw, Times &times)
     return true;
 }
 
-} // namespace bench
+}  // namespace bench

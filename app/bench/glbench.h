@@ -69,4 +69,4 @@ private:
     unsigned m_query = 0;
 };
 
-} // namespace bench
+}  // namespace bench

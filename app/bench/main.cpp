@@ -9,8 +9,8 @@
 // GL_TIME_ELAPSED queries and median wall clock to the end of glFinish), compares it with the
 // exact references and writes DIR/tradeoff.csv, DIR/tradeoff.json, DIR/tradeoff.png.
 #include "app/bench/frame.h"
-#include "app/bench/numericsbench.h"
 #include "app/bench/glbench.h"
+#include "app/bench/numericsbench.h"
 #include "app/bench/tradeoffplot.h"
 #include "core/cpu/cpurenderer.h"
 #include "core/io/cliargs.h"
@@ -24,19 +24,19 @@
 #endif
 
 #include <QBuffer>
-#include <QOpenGLFramebufferObject>
 #include <QGuiApplication>
+#include <QOpenGLFramebufferObject>
 #include <QSaveFile>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
-#include <map>
-#include <memory>
-#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -56,8 +56,9 @@ constexpr int kMinGlFrames = 50;
 constexpr int kMaxGlFrames = 200;
 constexpr double kGlBudgetMs = 800.0;
 
-const char *const kUsage = "usage: phong-bench tradeoff SCENE --out DIR [--size WxH] [--runs N] [--frames N]"
-                           " [--cpu-only] [--metrics 8bit|float] | phong-bench frame ... | --help | --version";
+const char *const kUsage =
+    "usage: phong-bench tradeoff SCENE --out DIR [--size WxH] [--runs N] [--frames N]"
+    " [--cpu-only] [--metrics 8bit|float] | phong-bench frame ... | --help | --version";
 
 void printHelp()
 {
@@ -91,7 +92,7 @@ void printHelp()
 }
 
 /// Bad arguments (one line with the problem and the usage) and bad input (one line).
-const core::CliErrors kErrors{"phong-bench", kUsage};
+const core::CliErrors kErrors {"phong-bench", kUsage};
 
 struct Options
 {
@@ -138,10 +139,9 @@ core::Scene glSceneFor(const core::Scene &scene, const core::TradeoffConfig &c)
 class GlTradeoffRenderer
 {
 public:
-    GlTradeoffRenderer(bench::OffscreenGl &gl, int width, int height, int frames)
-        : m_gl(gl), m_width(width), m_height(height), m_frames(frames), m_timer(gl.gl())
-    {
-    }
+    GlTradeoffRenderer(bench::OffscreenGl &gl, int width, int height, int frames) :
+        m_gl(gl), m_width(width), m_height(height), m_frames(frames), m_timer(gl.gl())
+    { }
 
     /// The timed rendering of `c`; an empty image with `failed()` set when GL cannot draw it.
     core::TimedRender render(const core::Scene &scene, const core::TradeoffConfig &c)
@@ -150,8 +150,8 @@ public:
         Target &t = targetFor(c.samples);
         core::TimedRender out;
         if (!t.draw || !t.draw->isValid() || (t.resolve && !t.resolve->isValid())) {
-            fail("cannot make a " + std::to_string(m_width) + "x" + std::to_string(m_height) + " framebuffer with "
-                 + std::to_string(c.samples) + " samples");
+            fail("cannot make a " + std::to_string(m_width) + "x" + std::to_string(m_height) +
+                 " framebuffer with " + std::to_string(c.samples) + " samples");
             return out;
         }
         ui::GlRenderer &r = m_gl.renderer();
@@ -262,7 +262,8 @@ int runTradeoffCommand(const Options &opt, int argc, char **argv)
             continue;
         const std::string where = opt.scenePath + ": objects[" + std::to_string(i) + "].geometry.file: ";
 #ifdef PHONG_HAVE_MODEL_IMPORT
-        const std::string path = !g.file.empty() && g.file[0] == '/' ? g.file : core::cliDirectoryOf(opt.scenePath) + "/" + g.file;
+        const std::string path =
+            !g.file.empty() && g.file[0] == '/' ? g.file : core::cliDirectoryOf(opt.scenePath) + "/" + g.file;
         auto model = core::importModel(path);
         if (!model)
             return kErrors.inputError(where + model.error().message());
@@ -289,8 +290,8 @@ int runTradeoffCommand(const Options &opt, int argc, char **argv)
         }
         gl->renderer().setObjectMeshes(meshes);
     } else {
-        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY")
-            && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
+            qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
             qputenv("QT_QPA_PLATFORM", "offscreen");
         ui::prepareQtEnvironment();
         app = std::make_unique<QGuiApplication>(argc, argv);
@@ -359,25 +360,27 @@ int runTradeoffCommand(const Options &opt, int argc, char **argv)
     const std::vector<core::TradeoffRow> rows =
         core::runTradeoff(configs, core::defaultTradeoffReferences(), render, renderReference, opt.mode,
                           [&](const std::string &line) {
-                              const double s = std::chrono::duration<double>(Clock::now() - sweepStart).count();
+                              const double s =
+                                  std::chrono::duration<double>(Clock::now() - sweepStart).count();
                               char t[32];
                               std::snprintf(t, sizeof t, "%6.1f s ", s);
                               std::cerr << "phong-bench: " << t << line << std::endl;
                           });
     const double sweepSeconds = std::chrono::duration<double>(Clock::now() - sweepStart).count();
     if (glRenderer && !glRenderer->failure().empty()) {
-        std::cerr << "phong-bench: " << opt.scenePath << ": GL rendering failed: " << glRenderer->failure() << "\n";
+        std::cerr << "phong-bench: " << opt.scenePath << ": GL rendering failed: " << glRenderer->failure()
+                  << "\n";
         return kExitWriteFailed;
     }
 
-    const core::TradeoffRunInfo info{opt.scenePath, opt.width, opt.height, opt.mode};
+    const core::TradeoffRunInfo info {opt.scenePath, opt.width, opt.height, opt.mode};
     const std::filesystem::path dir(opt.outDir);
     const std::string csvPath = (dir / "tradeoff.csv").string();
     const std::string jsonPath = (dir / "tradeoff.json").string();
     const std::string pngPath = (dir / "tradeoff.png").string();
     const std::string csv = core::tradeoffCsv(rows);
     const std::string json = core::tradeoffJson(rows, info);
-    for (const auto &[path, text] : {std::pair{csvPath, &csv}, std::pair{jsonPath, &json}}) {
+    for (const auto &[path, text] : {std::pair {csvPath, &csv}, std::pair {jsonPath, &json}}) {
         const core::Result<bool> written = core::writeFileAtomically(path, *text);
         if (!written) {
             std::cerr << "phong-bench: " << written.error().message() << "\n";
@@ -401,12 +404,13 @@ int runTradeoffCommand(const Options &opt, int argc, char **argv)
         std::cerr << "phong-bench: " << pngPath << ": cannot write the plot\n";
         return kExitWriteFailed;
     }
-    std::cerr << "phong-bench: sweep of " << configs.size() << " configurations took " << sweepSeconds << " s\n";
+    std::cerr << "phong-bench: sweep of " << configs.size() << " configurations took " << sweepSeconds
+              << " s\n";
     std::cerr << "phong-bench: wrote " << csvPath << ", " << jsonPath << ", " << pngPath << "\n";
     return core::kExitOk;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {
@@ -431,8 +435,8 @@ int main(int argc, char **argv)
     Options opt;
     for (size_t k = 1; k < args.size(); ++k) {
         const std::string &a = args[k];
-        const bool takesValue = a == "--out" || a == "-o" || a == "--size" || a == "--runs" || a == "--frames"
-                                || a == "--metrics";
+        const bool takesValue = a == "--out" || a == "-o" || a == "--size" || a == "--runs" ||
+                                a == "--frames" || a == "--metrics";
         std::string value;
         if (takesValue) {
             const auto next = core::takeCliValue(args, k);
@@ -447,8 +451,8 @@ int main(int argc, char **argv)
         } else if (a == "--size") {
             const auto size = core::parseCliSize(value, kMaxSide);
             if (!size || !core::imageSizeAllowed(size->width, size->height))
-                return kErrors.usageError(core::cliBadSizeMessage(value, kMaxSide) + ", at most "
-                                          + std::to_string(core::kMaxImagePixels) + " pixels");
+                return kErrors.usageError(core::cliBadSizeMessage(value, kMaxSide) + ", at most " +
+                                          std::to_string(core::kMaxImagePixels) + " pixels");
             opt.width = size->width;
             opt.height = size->height;
         } else if (a == "--runs") {

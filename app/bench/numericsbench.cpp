@@ -157,10 +157,10 @@ std::vector<GlCase> glCases(const std::string &name, double value)
         s.lights = {spot};
         s.objects[0].material.ks = D3(0.0);
         const double axisLength = glm::length(spot.direction) / -spot.direction.y;
-        const double half = cutoff ? 2.0 * axisLength * std::tan(glm::radians(value))
-                                   : std::min(3.0 / std::sqrt(value), 1.0);
+        const double half =
+            cutoff ? 2.0 * axisLength * std::tan(glm::radians(value)) : std::min(3.0 / std::sqrt(value), 1.0);
         lookDownAt(s, D3(0.1, 0.0, 0.05), 2.0, half);
-        out.push_back({s, cutoff ? nearCone(spot) : std::function<bool(const D3 &)>{}});
+        out.push_back({s, cutoff ? nearCone(spot) : std::function<bool(const D3 &)> {}});
     } else if (name == "cutoff_180_minus") {
         // The spot 1 above the floor points up (tilted): the dark cone of 180° − cutoff around
         // −s meets the floor in a small disc; exponent 0 lights everything else (0^0 = 1).
@@ -306,7 +306,9 @@ QImage plotCurves(const std::vector<Curve> &curves)
         }
         if (!(xHi > xLo))
             xHi = xLo + 1.0;
-        const auto X = [&](double v) { return frame.left() + (std::log10(v) - xLo) / (xHi - xLo) * frame.width(); };
+        const auto X = [&](double v) {
+            return frame.left() + (std::log10(v) - xLo) / (xHi - xLo) * frame.width();
+        };
         const auto Y = [&](double d) {
             const double l = std::clamp(std::log10(std::max(d, 1e-9)), yLo, yHi);
             return frame.bottom() - (l - yLo) / (yHi - yLo) * frame.height();
@@ -317,7 +319,8 @@ QImage plotCurves(const std::vector<Curve> &curves)
             p.drawLine(QPointF(x, frame.top()), QPointF(x, frame.bottom()));
         }
         for (int e = int(yLo); e <= int(yHi); e += 3)
-            p.drawLine(QPointF(frame.left(), Y(std::pow(10.0, e))), QPointF(frame.right(), Y(std::pow(10.0, e))));
+            p.drawLine(QPointF(frame.left(), Y(std::pow(10.0, e))),
+                       QPointF(frame.right(), Y(std::pow(10.0, e))));
         p.setPen(Qt::black);
         p.drawRect(frame);
         const int step = std::max(1, int((xHi - xLo) / 6.0 + 0.999));
@@ -326,14 +329,16 @@ QImage plotCurves(const std::vector<Curve> &curves)
             p.drawText(QRectF(x - 30, frame.bottom() + 2, 60, 16), Qt::AlignCenter, QString("1e%1").arg(e));
         }
         for (int e = int(yLo); e <= int(yHi); e += 3)
-            p.drawText(QRectF(frame.left() - 62, Y(std::pow(10.0, e)) - 8, 58, 16), Qt::AlignRight | Qt::AlignVCenter,
-                       e == 0 ? QString("1") : QString("1e%1").arg(e));
-        p.drawText(QRectF(frame.left(), frame.bottom() + 18, frame.width(), 18), Qt::AlignCenter, axisLabel(cv.name));
-        for (const auto &[level, label] : {std::pair{1.0 / 255.0, "1/255"}, std::pair{2.0 / 255.0, "2/255"}}) {
+            p.drawText(QRectF(frame.left() - 62, Y(std::pow(10.0, e)) - 8, 58, 16),
+                       Qt::AlignRight | Qt::AlignVCenter, e == 0 ? QString("1") : QString("1e%1").arg(e));
+        p.drawText(QRectF(frame.left(), frame.bottom() + 18, frame.width(), 18), Qt::AlignCenter,
+                   axisLabel(cv.name));
+        for (const auto &[level, label] :
+             {std::pair {1.0 / 255.0, "1/255"}, std::pair {2.0 / 255.0, "2/255"}}) {
             p.setPen(QPen(QColor(120, 120, 120), 1, Qt::DashLine));
             p.drawLine(QPointF(frame.left(), Y(level)), QPointF(frame.right(), Y(level)));
-            p.drawText(QRectF(frame.right() - 50, Y(level) - (level < 0.005 ? -1 : 16), 48, 15), Qt::AlignRight,
-                       label);
+            p.drawText(QRectF(frame.right() - 50, Y(level) - (level < 0.005 ? -1 : 16), 48, 15),
+                       Qt::AlignRight, label);
         }
         const auto draw = [&](const std::vector<core::SweepPoint> &pts, QColor colour) {
             QPainterPath path;
@@ -371,7 +376,7 @@ int usage(const std::string &why)
     return kExitUsage;
 }
 
-} // namespace
+}  // namespace
 
 int runNumericsBench(int argc, char **argv)
 {
@@ -389,8 +394,8 @@ int runNumericsBench(int argc, char **argv)
                 return usage("bad --samples: expected 1 to 1000000");
         } else if (a == "--size") {
             const std::string v = argv[++k];
-            if (std::sscanf(v.c_str(), "%dx%d", &width, &height) != 2 || width < 4 || height < 4 || width > 4096
-                || height > 4096)
+            if (std::sscanf(v.c_str(), "%dx%d", &width, &height) != 2 || width < 4 || height < 4 ||
+                width > 4096 || height > 4096)
                 return usage("bad --size '" + v + "': expected WxH, 4 to 4096 a side");
         } else if (a == "--help" || a == "-h") {
             std::cout << "usage: phong-bench numerics --out DIR [--samples N] [--size WxH]\n"
@@ -409,7 +414,8 @@ int runNumericsBench(int argc, char **argv)
     ui::OffscreenContext context;
     QString why;
     if (!context.create(&why)) {
-        std::cerr << "phong-bench numerics: " << why.toStdString() << " (run under a display, e.g. xvfb-run)\n";
+        std::cerr << "phong-bench numerics: " << why.toStdString()
+                  << " (run under a display, e.g. xvfb-run)\n";
         return kExitNoContext;
     }
     ui::GlRenderer renderer;
@@ -421,7 +427,7 @@ int runNumericsBench(int argc, char **argv)
 
     std::vector<Curve> curves;
     for (const core::PrecisionSweep &sw : core::precisionSweeps()) {
-        Curve cv{sw.name, {}, core::runFloatSweep(sw, samples)};
+        Curve cv {sw.name, {}, core::runFloatSweep(sw, samples)};
         for (double value : sw.values) {
             double dev = 0.0;
             for (const GlCase &c : glCases(sw.name, value)) {
@@ -445,13 +451,14 @@ int runNumericsBench(int argc, char **argv)
     std::string csv = "parameter,value,max_abs_dev_glsl_vs_double,max_abs_dev_cpp_float_vs_double\n";
     for (const Curve &cv : curves)
         for (size_t i = 0; i < cv.glsl.size(); ++i)
-            csv += cv.name + "," + fmt(cv.glsl[i].value) + "," + fmt(cv.glsl[i].maxDeviation) + ","
-                   + fmt(cv.cpp[i].maxDeviation) + "\n";
-    csv += "\nparameter,glsl_first_over_1_255,glsl_first_over_2_255,cpp_first_over_1_255,cpp_first_over_2_255\n";
+            csv += cv.name + "," + fmt(cv.glsl[i].value) + "," + fmt(cv.glsl[i].maxDeviation) + "," +
+                   fmt(cv.cpp[i].maxDeviation) + "\n";
+    csv +=
+        "\nparameter,glsl_first_over_1_255,glsl_first_over_2_255,cpp_first_over_1_255,cpp_first_over_2_255\n";
     for (const Curve &cv : curves) {
         const core::SweepLimits g = core::firstValuesOver(cv.glsl), c = core::firstValuesOver(cv.cpp);
-        csv += cv.name + "," + fmtLimit(g.over1) + "," + fmtLimit(g.over2) + "," + fmtLimit(c.over1) + ","
-               + fmtLimit(c.over2) + "\n";
+        csv += cv.name + "," + fmtLimit(g.over1) + "," + fmtLimit(g.over2) + "," + fmtLimit(c.over1) + "," +
+               fmtLimit(c.over2) + "\n";
     }
 
     std::error_code ec;
@@ -480,4 +487,4 @@ int runNumericsBench(int argc, char **argv)
     return kExitOk;
 }
 
-} // namespace bench
+}  // namespace bench

@@ -20,4 +20,4 @@ namespace bench {
 /// argv[1] is "numerics"; parses the rest itself.
 int runNumericsBench(int argc, char **argv);
 
-} // namespace bench
+}  // namespace bench

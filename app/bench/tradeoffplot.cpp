@@ -47,7 +47,7 @@ QString decadeLabel(int exponent)
 const QColor kPalette[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44),
                            QColor(214, 39, 40), QColor(148, 103, 189)};
 
-} // namespace
+}  // namespace
 
 QImage plotTradeoff(const std::vector<core::TradeoffRow> &rows, const QString &title, int width, int height)
 {
@@ -140,7 +140,8 @@ QImage plotTradeoff(const std::vector<core::TradeoffRow> &rows, const QString &t
         p.drawText(QPointF(plot.left() - fm.horizontalAdvance(s) - 8, y + fm.ascent() / 2.0 - 2), s);
     }
     const QString xTitle = "frame time, ms (median wall clock, log scale)";
-    p.drawText(QPointF(plot.center().x() - fm.horizontalAdvance(xTitle) / 2.0, plot.bottom() + 2.5 * fm.height() + 8),
+    p.drawText(QPointF(plot.center().x() - fm.horizontalAdvance(xTitle) / 2.0,
+                       plot.bottom() + 2.5 * fm.height() + 8),
                xTitle);
     p.save();
     p.translate(24, plot.center().y());

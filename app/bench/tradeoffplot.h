@@ -14,5 +14,5 @@
 /// Rows with rmse = 0 (an exact match, which a log axis cannot show) sit on the bottom edge
 /// of the plot, drawn as hollow triangles and listed as "= 0" in their labels; rows with a
 /// NaN time or error are left out.
-QImage plotTradeoff(const std::vector<core::TradeoffRow> &rows, const QString &title,
-                    int width = 1200, int height = 800);
+QImage plotTradeoff(const std::vector<core::TradeoffRow> &rows, const QString &title, int width = 1200,
+                    int height = 800);

@@ -7,10 +7,10 @@
 #include "core/model/image.h"
 #include "ui/editing/document.h"
 #include "ui/filecontroller.h"
-#include "ui/mainwindow.h"
 #include "ui/gl/objectmeshes.h"
 #include "ui/gl/offscreencontext.h"
 #include "ui/gl/qtenvironment.h"
+#include "ui/mainwindow.h"
 #include "ui/widgets/viewport.h"
 #include "ui/windowlayout.h"
 
@@ -32,7 +32,8 @@ constexpr int kExitNoContext = 3;
 int fail(int status, const QString &line)
 {
     // One safe line: file names and messages in `line` may hold anything (core::errorLine).
-    std::fprintf(stderr, "%s\n", core::errorLine(QStringLiteral("phong-editor: %1").arg(line).toStdString()).c_str());
+    std::fprintf(stderr, "%s\n",
+                 core::errorLine(QStringLiteral("phong-editor: %1").arg(line).toStdString()).c_str());
     return status;
 }
 
@@ -66,7 +67,7 @@ bool canMakeGlContext(QString &why)
     return true;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {
@@ -78,14 +79,14 @@ int main(int argc, char **argv)
         args << QString::fromLocal8Bit(argv[i]);
     // Parsed before any QApplication exists so --help, --version and bad input need no display.
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral(
-        "Phong Editor: edit Phong materials and lights on a scene (CONTRACT v1).\n"
-        "With --screenshot, renders the viewport to OUT through the export path and exits."));
+    parser.setApplicationDescription(
+        QStringLiteral("Phong Editor: edit Phong materials and lights on a scene (CONTRACT v1).\n"
+                       "With --screenshot, renders the viewport to OUT through the export path and exits."));
     const QCommandLineOption helpOption = parser.addHelpOption();
     const QCommandLineOption versionOption = parser.addVersionOption();
-    const QCommandLineOption screenshotOption(QStringLiteral("screenshot"),
-                                              QStringLiteral("Render the viewport to <OUT> (PNG, JPEG) and exit."),
-                                              QStringLiteral("OUT"));
+    const QCommandLineOption screenshotOption(
+        QStringLiteral("screenshot"), QStringLiteral("Render the viewport to <OUT> (PNG, JPEG) and exit."),
+        QStringLiteral("OUT"));
     const QCommandLineOption sizeOption(QStringLiteral("size"),
                                         QStringLiteral("Screenshot size, default the viewport's size."),
                                         QStringLiteral("WxH"));
@@ -93,7 +94,8 @@ int main(int argc, char **argv)
                                            QStringLiteral("Multisampling samples per pixel (default 1)."),
                                            QStringLiteral("N"), QStringLiteral("1"));
     parser.addOptions({screenshotOption, sizeOption, samplesOption});
-    parser.addPositionalArgument(QStringLiteral("SCENE.json"), QStringLiteral("Scene file to open."), QStringLiteral("[SCENE.json]"));
+    parser.addPositionalArgument(QStringLiteral("SCENE.json"), QStringLiteral("Scene file to open."),
+                                 QStringLiteral("[SCENE.json]"));
 
     if (!parser.parse(args))
         return fail(kExitBadInput, parser.errorText());
@@ -119,15 +121,22 @@ int main(int argc, char **argv)
         return fail(kExitBadInput, QStringLiteral("--size and --samples go with --screenshot"));
     int width = 0, height = 0;
     if (parser.isSet(sizeOption) && !parseSize(parser.value(sizeOption), width, height))
-        return fail(kExitBadInput, QStringLiteral("--size %1: expected WxH, each 1..%2, at most %3 pixels").arg(parser.value(sizeOption)).arg(core::kMaxImageSide).arg(core::kMaxImagePixels));
+        return fail(kExitBadInput, QStringLiteral("--size %1: expected WxH, each 1..%2, at most %3 pixels")
+                                       .arg(parser.value(sizeOption))
+                                       .arg(core::kMaxImageSide)
+                                       .arg(core::kMaxImagePixels));
     bool samplesOk = false;
     const int samples = parser.value(samplesOption).toInt(&samplesOk);
     if (!samplesOk || samples < 1 || samples > 64)
-        return fail(kExitBadInput, QStringLiteral("--samples %1: expected a whole number 1..64").arg(parser.value(samplesOption)));
+        return fail(
+            kExitBadInput,
+            QStringLiteral("--samples %1: expected a whole number 1..64").arg(parser.value(samplesOption)));
     if (screenshot) {
         const QString ext = QFileInfo(outPath).suffix().toLower();
         if (ext != QLatin1String("png") && ext != QLatin1String("jpg") && ext != QLatin1String("jpeg"))
-            return fail(kExitBadInput, QStringLiteral("%1: unsupported image format '%2' (use .png, .jpg or .jpeg)").arg(outPath, ext));
+            return fail(kExitBadInput,
+                        QStringLiteral("%1: unsupported image format '%2' (use .png, .jpg or .jpeg)")
+                            .arg(outPath, ext));
     }
 
     // The scene is read before the window exists: bad input is exit 2 even without a display.
@@ -177,9 +186,10 @@ int main(int argc, char **argv)
     while (!viewport->glInitializeAttempted() && !deadline.hasExpired())
         app.processEvents(QEventLoop::AllEvents, 50);
     if (!viewport->glReady())
-        return fail(kExitNoContext, QStringLiteral("no OpenGL 3.3 context: %1")
-                                        .arg(viewport->glError().isEmpty() ? QStringLiteral("the viewport did not initialize")
-                                                                           : viewport->glError()));
+        return fail(kExitNoContext,
+                    QStringLiteral("no OpenGL 3.3 context: %1")
+                        .arg(viewport->glError().isEmpty() ? QStringLiteral("the viewport did not initialize")
+                                                           : viewport->glError()));
     if (width == 0) {
         const qreal dpr = viewport->devicePixelRatioF();
         width = int(viewport->width() * dpr);

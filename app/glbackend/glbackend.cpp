@@ -74,7 +74,7 @@ struct GlSession
     }
 };
 
-} // namespace
+}  // namespace
 
 extern "C" {
 
@@ -130,4 +130,4 @@ int phongGlRender(const core::Scene *scene, const char *sceneDir, int width, int
     return PhongGlOk;
 }
 
-} // extern "C"
+}  // extern "C"

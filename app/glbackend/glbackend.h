@@ -14,8 +14,8 @@ extern "C" {
 int phongGlAvailable(std::string *rendererName);
 /// Renders `scene` (its files relative to `sceneDir`) at width×height with `samples`× MSAA
 /// through the editor's renderer into an offscreen framebuffer; fills `out`.
-int phongGlRender(const core::Scene *scene, const char *sceneDir, int width, int height,
-                  int samples, core::Image *out, std::string *error);
+int phongGlRender(const core::Scene *scene, const char *sceneDir, int width, int height, int samples,
+                  core::Image *out, std::string *error);
 }
 using PhongGlAvailableFn = int (*)(std::string *);
 using PhongGlRenderFn = int (*)(const core::Scene *, const char *, int, int, int, core::Image *,

@@ -25,7 +25,7 @@ std::string fmt(double x)
     return buf;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {
@@ -55,8 +55,8 @@ int main(int argc, char **argv)
         for (const core::SweepPoint &p : points)
             std::printf("%s,%s,%s\n", sw.name.c_str(), fmt(p.value).c_str(), fmt(p.maxDeviation).c_str());
         const core::SweepLimits limits = core::firstValuesOver(points);
-        summary.push_back(sw.name + "," + (limits.over1 ? fmt(*limits.over1) : "none") + ","
-                          + (limits.over2 ? fmt(*limits.over2) : "none"));
+        summary.push_back(sw.name + "," + (limits.over1 ? fmt(*limits.over1) : "none") + "," +
+                          (limits.over2 ? fmt(*limits.over2) : "none"));
     }
     std::printf("\nparameter,first_value_dev_over_1_255,first_value_dev_over_2_255\n");
     for (const std::string &line : summary)

@@ -57,7 +57,7 @@ void printHelp()
 }
 
 /// Bad arguments (one line with the problem and the usage) and bad input (one line).
-const core::CliErrors kErrors{"phong-render", kUsage};
+const core::CliErrors kErrors {"phong-render", kUsage};
 
 std::string lowerExtension(const std::string &path)
 {
@@ -66,7 +66,8 @@ std::string lowerExtension(const std::string &path)
     if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
         return "";
     std::string ext = path.substr(dot + 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
     return ext;
 }
 
@@ -186,8 +187,8 @@ int run(int argc, char **argv)
             a = a.substr(0, a.find('='));
             hasValue = true;
         }
-        const bool takesValue = a == "-o" || a == "--output" || a == "--size" || a == "--backend"
-            || a == "--samples";
+        const bool takesValue =
+            a == "-o" || a == "--output" || a == "--size" || a == "--backend" || a == "--samples";
         if (takesValue && !hasValue) {
             const auto next = core::takeCliValue(args, k);
             if (!next)
@@ -201,8 +202,8 @@ int run(int argc, char **argv)
         } else if (a == "--size") {
             const auto size = core::parseCliSize(value, kMaxSide);
             if (!size || (long long)size->width * size->height > kMaxPixels)
-                return kErrors.usageError(core::cliBadSizeMessage(value, kMaxSide) + ", at most " + std::to_string(kMaxPixels)
-                                  + " pixels");
+                return kErrors.usageError(core::cliBadSizeMessage(value, kMaxSide) + ", at most " +
+                                          std::to_string(kMaxPixels) + " pixels");
             opt.width = size->width;
             opt.height = size->height;
         } else if (a == "--backend") {
@@ -228,7 +229,8 @@ int run(int argc, char **argv)
         return kErrors.usageError("no output file given (-o OUT.png)");
     const std::string ext = lowerExtension(opt.outPath);
     if (ext != "png" && ext != "jpg" && ext != "jpeg")
-        return kErrors.usageError(opt.outPath + ": unsupported output format '" + ext + "' (use .png, .jpg or .jpeg)");
+        return kErrors.usageError(opt.outPath + ": unsupported output format '" + ext +
+                                  "' (use .png, .jpg or .jpeg)");
 
     core::Result<core::Scene> sceneResult = core::readSceneFile(opt.scenePath);
     if (!sceneResult)
@@ -258,7 +260,8 @@ int run(int argc, char **argv)
     core::Image image;
     if (useGl) {
         std::string error;
-        const int status = gl.render(&scene, sceneDir.c_str(), opt.width, opt.height, opt.samples, &image, &error);
+        const int status =
+            gl.render(&scene, sceneDir.c_str(), opt.width, opt.height, opt.samples, &image, &error);
         if (status == PhongGlNoContext) {
             std::cerr << core::errorLine("phong-render: no OpenGL 3.3 context: " + error) << "\n";
             return core::kExitNoContext;
@@ -306,7 +309,7 @@ int run(int argc, char **argv)
     return core::kExitOk;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {

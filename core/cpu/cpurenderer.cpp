@@ -55,11 +55,11 @@ template<typename T>
 struct AnalyticObject
 {
     GeometryKind kind = GeometryKind::Sphere;
-    V3<T> eyeObj{T(0)};      ///< the eye in object space (every primary ray starts there)
-    M3<T> invLinear{T(1)};   ///< upper 3×3 of M⁻¹, maps world directions to object space
-    M3<T> normalMat{T(1)};
+    V3<T> eyeObj {T(0)};     ///< the eye in object space (every primary ray starts there)
+    M3<T> invLinear {T(1)};  ///< upper 3×3 of M⁻¹, maps world directions to object space
+    M3<T> normalMat {T(1)};
     MaterialT<T> material;
-    int objectIndex = -1;    ///< index into scene.objects (for core::castRay)
+    int objectIndex = -1;  ///< index into scene.objects (for core::castRay)
     /// Conservative screen bounds in NDC (the projected corners of the object's box); rays
     /// outside skip the object. Infinite when part of the box is behind the eye.
     double minX = -HUGE_VAL, maxX = HUGE_VAL, minY = -HUGE_VAL, maxY = HUGE_VAL;
@@ -70,7 +70,7 @@ template<typename T>
 struct WorldMesh
 {
     std::vector<V3<T>> positions;
-    std::vector<V3<T>> normals;   // empty when the mesh has none: the geometric normal is used
+    std::vector<V3<T>> normals;  // empty when the mesh has none: the geometric normal is used
     std::vector<std::uint32_t> indices;
     MaterialT<T> material;
     int objectIndex = -1;
@@ -200,8 +200,7 @@ public:
     }
 
     /// Adds a world-space triangle list as geometry `id`.
-    void add(unsigned id, const std::vector<glm::vec3> &positions,
-             const std::vector<std::uint32_t> &indices)
+    void add(unsigned id, const std::vector<glm::vec3> &positions, const std::vector<std::uint32_t> &indices)
     {
         if (!m_device) {
             m_device = rtcNewDevice(nullptr);
@@ -233,12 +232,12 @@ public:
     bool empty() const { return !m_any || !m_scene; }
 
     /// Nearest hit with t in (0, tMax): geometry id, triangle, barycentrics (Embree's u, v).
-    bool intersect(const glm::vec3 &org, const glm::vec3 &dir, float tMax, unsigned &geomId,
-                   unsigned &primId, float &t, float &u, float &v) const
+    bool intersect(const glm::vec3 &org, const glm::vec3 &dir, float tMax, unsigned &geomId, unsigned &primId,
+                   float &t, float &u, float &v) const
     {
         RTCIntersectContext ctx;
         rtcInitIntersectContext(&ctx);
-        RTCRayHit rh{};
+        RTCRayHit rh {};
         rh.ray.org_x = org.x;
         rh.ray.org_y = org.y;
         rh.ray.org_z = org.z;
@@ -271,8 +270,7 @@ template<typename T>
 class Renderer
 {
 public:
-    Renderer(const Scene &scene, const CpuRenderOptions &options)
-        : m_scene(scene), m_options(options)
+    Renderer(const Scene &scene, const CpuRenderOptions &options) : m_scene(scene), m_options(options)
     {
         m_lights = enabledLights<T>(scene);
         for (const Light &l : scene.lights)
@@ -382,8 +380,8 @@ private:
         }
         // Triangles that name a missing vertex are dropped rather than read out of bounds.
         for (size_t k = 0; k + 2 < mesh.indices.size(); k += 3) {
-            if (mesh.indices[k] < mesh.positions.size() && mesh.indices[k + 1] < mesh.positions.size()
-                && mesh.indices[k + 2] < mesh.positions.size())
+            if (mesh.indices[k] < mesh.positions.size() && mesh.indices[k + 1] < mesh.positions.size() &&
+                mesh.indices[k + 2] < mesh.positions.size())
                 w.indices.insert(w.indices.end(), mesh.indices.begin() + std::ptrdiff_t(k),
                                  mesh.indices.begin() + std::ptrdiff_t(k + 3));
         }
@@ -412,7 +410,8 @@ private:
             maxY = std::max(maxY, y);
         }
         // A margin far above rounding so that culling never removes a true hit.
-        const double margin = 1e-6 * (1.0 + std::max({std::abs(minX), std::abs(maxX), std::abs(minY), std::abs(maxY)}));
+        const double margin =
+            1e-6 * (1.0 + std::max({std::abs(minX), std::abs(maxX), std::abs(minY), std::abs(maxY)}));
         a.minX = minX - margin;
         a.maxX = maxX + margin;
         a.minY = minY - margin;
@@ -423,7 +422,7 @@ private:
     bool trace(V3<T> d, double x, double y, Hit<T> &hit) const
     {
         const AnalyticObject<T> *best = nullptr;
-        V3<T> bestNormalObj{T(0)};
+        V3<T> bestNormalObj {T(0)};
         for (const AnalyticObject<T> &a : m_analytic) {
             if (x < a.minX || x > a.maxX || y < a.minY || y > a.maxY)
                 continue;
@@ -433,10 +432,17 @@ private:
             V3<T> nObj;
             bool ok = false;
             switch (a.kind) {
-            case GeometryKind::Sphere: ok = intersectSphere(o, od, hit.t, t, nObj); break;
-            case GeometryKind::Plane: ok = intersectPlane(o, od, hit.t, t, nObj); break;
-            case GeometryKind::Cube: ok = intersectCube(o, od, hit.t, t, nObj); break;
-            case GeometryKind::File: break;
+            case GeometryKind::Sphere:
+                ok = intersectSphere(o, od, hit.t, t, nObj);
+                break;
+            case GeometryKind::Plane:
+                ok = intersectPlane(o, od, hit.t, t, nObj);
+                break;
+            case GeometryKind::Cube:
+                ok = intersectCube(o, od, hit.t, t, nObj);
+                break;
+            case GeometryKind::File:
+                break;
             }
             if (ok) {
                 hit.t = t;
@@ -454,8 +460,8 @@ private:
             unsigned geomId = 0, primId = 0;
             float tf = 0.0f, u = 0.0f, v = 0.0f;
             const float tMax = std::isfinite(hit.t) ? float(hit.t) : std::numeric_limits<float>::infinity();
-            if (m_meshScene.intersect(glm::vec3(m_eye), glm::vec3(d), tMax, geomId, primId, tf, u, v)
-                && geomId < m_meshes.size() && T(tf) < hit.t) {
+            if (m_meshScene.intersect(glm::vec3(m_eye), glm::vec3(d), tMax, geomId, primId, tf, u, v) &&
+                geomId < m_meshes.size() && T(tf) < hit.t) {
                 meshHit(m_meshes[geomId], primId, T(u), T(v), T(tf), hit);
                 best = nullptr;
                 return true;
@@ -552,7 +558,7 @@ private:
             Terms<T> &t = perLight[i];
             const Light &l = *m_sceneLights[i];
             if (l.shadows && l.type != LightType::Ambient) {
-                const V3<T> shown = selectTerm(Terms<T>{V3<T>(T(0)), t.diffuse, t.specular});
+                const V3<T> shown = selectTerm(Terms<T> {V3<T>(T(0)), t.diffuse, t.specular});
                 const double magnitude = std::max({double(shown.x), double(shown.y), double(shown.z)});
                 if (magnitude > 0.0) {
                     const double tolerance = 0.9 / (255.0 * slope * magnitude * std::max(soft, 1));
@@ -571,10 +577,14 @@ private:
     V3<T> selectTerm(const Terms<T> &t) const
     {
         switch (m_options.termView) {
-        case TermView::Ambient: return t.ambient;
-        case TermView::Diffuse: return t.diffuse;
-        case TermView::Specular: return t.specular;
-        case TermView::Combined: break;
+        case TermView::Ambient:
+            return t.ambient;
+        case TermView::Diffuse:
+            return t.diffuse;
+        case TermView::Specular:
+            return t.specular;
+        case TermView::Combined:
+            break;
         }
         return t.sum();
     }
@@ -600,7 +610,8 @@ private:
             float *px = image.pixel(i, j);
             bool pixelMeetsAnything = !m_meshScene.empty();
             if (rowMeetsAnything && !pixelMeetsAnything) {
-                const double xLeft = 2.0 * double(i) / w - 1.0 - eps, xRight = 2.0 * double(i + 1) / w - 1.0 + eps;
+                const double xLeft = 2.0 * double(i) / w - 1.0 - eps,
+                             xRight = 2.0 * double(i + 1) / w - 1.0 + eps;
                 for (const AnalyticObject<T> &a : m_analytic)
                     if (xRight >= a.minX && xLeft <= a.maxX && yTop >= a.minY && yBottom <= a.maxY) {
                         pixelMeetsAnything = true;
@@ -655,7 +666,7 @@ private:
     Reflection m_reflection = Reflection::Phong;
     Interpolation m_interpolation = Interpolation::Phong;
     double m_tanHalf = 1.0, m_aspect = 1.0;
-    V3<T> m_eye{T(0)}, m_right{T(0)}, m_up{T(0)}, m_forward{T(0)};
+    V3<T> m_eye {T(0)}, m_right {T(0)}, m_up {T(0)}, m_forward {T(0)};
     std::vector<AnalyticObject<T>> m_analytic;
     std::vector<WorldMesh<T>> m_meshes;
     MeshScene m_meshScene;
@@ -664,7 +675,7 @@ private:
     std::vector<double> m_ndcX;
 };
 
-} // namespace
+}  // namespace
 
 Image renderCpu(const Scene &scene, const CpuRenderOptions &options)
 {
@@ -694,4 +705,4 @@ RayHit castRay(const Scene &scene, const CpuRenderOptions &options, double ndcX,
     return out;
 }
 
-} // namespace core
+}  // namespace core

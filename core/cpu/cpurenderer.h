@@ -14,8 +14,8 @@ struct CpuRenderOptions
 {
     int width = 800;
     int height = 600;
-    int samples = 1;          ///< per pixel: 1 = the pixel centre; N = N stratified samples (≤ 4096)
-    int threads = 0;          ///< 0 = all hardware threads
+    int samples = 1;              ///< per pixel: 1 = the pixel centre; N = N stratified samples (≤ 4096)
+    int threads = 0;              ///< 0 = all hardware threads
     bool floatPrecision = false;  ///< evaluate in float instead of double
     TermView termView = TermView::Combined;
     /// Optional per-object meshes for File geometry (index = object index; null or empty =
@@ -41,4 +41,4 @@ std::vector<glm::dvec2> stratifiedSamples(int n);
 /// its samples' final values.
 Image renderCpu(const Scene &scene, const CpuRenderOptions &options);
 
-} // namespace core
+}  // namespace core

@@ -13,4 +13,4 @@ RayHit castPixelRay(const Scene &scene, const CpuRenderOptions &options, double 
                    1.0 - 2.0 * py / double(options.height));
 }
 
-} // namespace core
+}  // namespace core

@@ -12,13 +12,13 @@ namespace core {
 struct RayHit
 {
     bool hit = false;
-    int objectIndex = -1;        ///< index into scene.objects
-    double t = 0.0;              ///< ray parameter: p = eye + t·d, d = forward + x·right + y·up (unnormalized)
-    Vec3 p{0.0};                 ///< world-space hit point
+    int objectIndex = -1;  ///< index into scene.objects
+    double t = 0.0;        ///< ray parameter: p = eye + t·d, d = forward + x·right + y·up (unnormalized)
+    Vec3 p {0.0};          ///< world-space hit point
     /// World-space unit normal as the renderer shades it (analytic normal for builtins; for
     /// meshes per shading.interpolation: face normal when flat, interpolated vertex normals
     /// otherwise, Gouraud included). Not yet turned towards the viewer (core::faceForward).
-    Vec3 n{0.0};
+    Vec3 n {0.0};
 };
 
 /// The nearest hit of the primary ray through NDC (x, y) (CONTRACT §2: x = −1 left edge,
@@ -30,4 +30,4 @@ RayHit castRay(const Scene &scene, const CpuRenderOptions &options, double ndcX,
 /// NDC x = 2·px/W − 1, y = 1 − 2·py/H; the pixel centre of pixel (i, j) is (i + 0.5, j + 0.5).
 RayHit castPixelRay(const Scene &scene, const CpuRenderOptions &options, double px, double py);
 
-} // namespace core
+}  // namespace core

@@ -116,7 +116,7 @@ struct Cap
     double beta;  ///< half-angle
 };
 
-} // namespace
+}  // namespace
 
 double capSolidAngle(double a)
 {
@@ -133,7 +133,7 @@ double capIntersectionSolidAngle(double a1, double a2, double g)
         return 0.0;  // apart
     if (g + std::min(a1, a2) <= std::max(a1, a2))
         return capSolidAngle(std::min(a1, a2));  // one inside the other
-    if (a1 + a2 + g >= 2.0 * kPi)  // the complements are apart: Ω1 + Ω2 − 4π
+    if (a1 + a2 + g >= 2.0 * kPi)                // the complements are apart: Ω1 + Ω2 − 4π
         return capSolidAngle(a1) + capSolidAngle(a2) - 4.0 * kPi;
     const double c1 = std::cos(a1), c2 = std::cos(a2), cg = std::cos(g);
     const double s1 = std::sin(a1), s2 = std::sin(a2), sg = std::sin(g);
@@ -148,12 +148,12 @@ struct ShadowTracer::Occluder
 {
     GeometryKind kind = GeometryKind::Sphere;
     int objectIndex = -1;
-    glm::dmat4 inv{1.0};
-    glm::dmat3 invLinear{1.0};
-    Vec3 centre{0.0};       ///< world bounding sphere
+    glm::dmat4 inv {1.0};
+    glm::dmat3 invLinear {1.0};
+    Vec3 centre {0.0};  ///< world bounding sphere
     double boundRadius = 0.0;
-    bool round = false;     ///< a sphere scaled uniformly: a world sphere (centre, boundRadius)
-    bool convex = true;     ///< sphere, ellipsoid, cube: the tangent-plane rule applies to self
+    bool round = false;  ///< a sphere scaled uniformly: a world sphere (centre, boundRadius)
+    bool convex = true;  ///< sphere, ellipsoid, cube: the tangent-plane rule applies to self
     /// Plane: its one plane (either side separates). Cube: its six face planes, outward. Unit
     /// world normal and offset (n·x = offset on the plane).
     int planeCount = 0;
@@ -163,13 +163,13 @@ struct ShadowTracer::Occluder
 
 struct ShadowTracer::Cone
 {
-    Vec3 p{0.0};
-    Vec3 a{0.0};            ///< unit axis, towards the light's centre
-    double alpha = 0.0;     ///< half-angle
+    Vec3 p {0.0};
+    Vec3 a {0.0};              ///< unit axis, towards the light's centre
+    double alpha = 0.0;        ///< half-angle
     double oneMinusCos = 0.0;  ///< 1 − cos α, as 2 sin²(α/2)
-    double d = HUGE_VAL;    ///< distance to the light's centre (inf: directional)
+    double d = HUGE_VAL;       ///< distance to the light's centre (inf: directional)
     double R = 0.0;
-    Vec3 n{0.0};            ///< the self normal
+    Vec3 n {0.0};  ///< the self normal
     bool directional = false;
 
     /// The segment length along unit ω in C: to the light sphere's nearer intersection.
@@ -263,8 +263,8 @@ ShadowTracer::ShadowTracer(const Scene &scene, const std::vector<Mesh> *meshes)
         }
         std::vector<unsigned> tris;
         for (size_t k = 0; k + 2 < mesh.indices.size(); k += 3)
-            if (mesh.indices[k] < world.size() && mesh.indices[k + 1] < world.size()
-                && mesh.indices[k + 2] < world.size())
+            if (mesh.indices[k] < world.size() && mesh.indices[k + 1] < world.size() &&
+                mesh.indices[k + 2] < world.size())
                 tris.insert(tris.end(), {mesh.indices[k], mesh.indices[k + 1], mesh.indices[k + 2]});
         if (tris.empty())
             continue;
@@ -278,15 +278,15 @@ ShadowTracer::ShadowTracer(const Scene &scene, const std::vector<Mesh> *meshes)
             m_embree->scene = rtcNewScene(m_embree->device);
         }
         RTCGeometry g = rtcNewGeometry(m_embree->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        auto *vb = static_cast<float *>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                                3 * sizeof(float), world.size()));
+        auto *vb = static_cast<float *>(rtcSetNewGeometryBuffer(
+            g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), world.size()));
         for (size_t k = 0; k < world.size(); ++k) {
             vb[3 * k] = world[k].x;
             vb[3 * k + 1] = world[k].y;
             vb[3 * k + 2] = world[k].z;
         }
-        auto *ib = static_cast<unsigned *>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                   3 * sizeof(unsigned), tris.size() / 3));
+        auto *ib = static_cast<unsigned *>(rtcSetNewGeometryBuffer(
+            g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), tris.size() / 3));
         std::copy(tris.begin(), tris.end(), ib);
         rtcCommitGeometry(g);
         rtcAttachGeometry(m_embree->scene, g);
@@ -312,7 +312,7 @@ bool ShadowTracer::meshesOccluded(const Vec3 &p, const Vec3 &w, double tMax) con
     const double eps = 1e-5 * (std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) + m_embree->extent);
     if (!(tMax > eps))
         return false;
-    RTCRay ray{};
+    RTCRay ray {};
     ray.org_x = float(p.x);
     ray.org_y = float(p.y);
     ray.org_z = float(p.z);
@@ -336,10 +336,14 @@ bool ShadowTracer::occludedBy(int index, const Vec3 &p, const Vec3 &w, double tM
     const Vec3 od = o.invLinear * w;
     const bool isSelf = o.objectIndex == self;
     switch (o.kind) {
-    case GeometryKind::Sphere: return sphereHit(op, od, tMax, isSelf);
-    case GeometryKind::Plane: return planeHit(op, od, tMax, isSelf);
-    case GeometryKind::Cube: return cubeHit(op, od, tMax, isSelf);
-    case GeometryKind::File: break;
+    case GeometryKind::Sphere:
+        return sphereHit(op, od, tMax, isSelf);
+    case GeometryKind::Plane:
+        return planeHit(op, od, tMax, isSelf);
+    case GeometryKind::Cube:
+        return cubeHit(op, od, tMax, isSelf);
+    case GeometryKind::File:
+        break;
     }
     return false;
 }
@@ -372,7 +376,8 @@ namespace {
 /// every point of the light (the sphere, or the cone of directions to infinity) on one side.
 bool sameSide(const Vec3 &n, double offset, const ShadowTracer::Cone &cone, double sign)
 {
-    const double scale = std::max({std::abs(cone.p.x), std::abs(cone.p.y), std::abs(cone.p.z), std::abs(offset)});
+    const double scale =
+        std::max({std::abs(cone.p.x), std::abs(cone.p.y), std::abs(cone.p.z), std::abs(offset)});
     const double dp = sign * (glm::dot(n, cone.p) - offset);
     if (dp < -1e-12 * scale)
         return false;
@@ -382,12 +387,13 @@ bool sameSide(const Vec3 &n, double offset, const ShadowTracer::Cone &cone, doub
     return sign * (glm::dot(n, centre) - offset) >= cone.R;
 }
 
-} // namespace
+}  // namespace
 
 bool ShadowTracer::separated(const Occluder &o, const Cone &cone)
 {
     if (o.kind == GeometryKind::Plane)
-        return sameSide(o.planeN[0], o.planeD[0], cone, 1.0) || sameSide(o.planeN[0], o.planeD[0], cone, -1.0);
+        return sameSide(o.planeN[0], o.planeD[0], cone, 1.0) ||
+               sameSide(o.planeN[0], o.planeD[0], cone, -1.0);
     for (int k = 0; k < o.planeCount; ++k)  // a cube: p and the light beyond one face plane
         if (sameSide(o.planeN[k], o.planeD[k], cone, 1.0))
             return true;
@@ -431,7 +437,8 @@ int ShadowTracer::sampleCountFor(double tolerance)
     return int(std::clamp(n, 16.0, 65536.0));
 }
 
-double ShadowTracer::sampleCone(const Cone &cone, const std::vector<int> &candidates, int self, int count) const
+double ShadowTracer::sampleCone(const Cone &cone, const std::vector<int> &candidates, int self,
+                                int count) const
 {
     // Vogel's golden-angle spiral on the unit disc: point k at r² = (k + ½)/N, φ = k·golden
     // angle. Stratified in r² (each of the N annuli of equal area holds one point) and evenly
@@ -491,7 +498,8 @@ double azimuthalOccluded(const Vec3 &a, double alpha, const std::vector<Cap> &ca
             const double gamma = x < -1.0 ? kPi : std::acos(x);
             const double psi = std::atan2(B, A);
             for (double shift : {-2.0 * kPi, 0.0, 2.0 * kPi}) {
-                const double lo = std::max(0.0, psi + shift - gamma), hi = std::min(alpha, psi + shift + gamma);
+                const double lo = std::max(0.0, psi + shift - gamma),
+                             hi = std::min(alpha, psi + shift + gamma);
                 if (lo < hi)
                     iv.emplace_back(lo, hi);
             }
@@ -499,7 +507,8 @@ double azimuthalOccluded(const Vec3 &a, double alpha, const std::vector<Cap> &ca
         std::sort(iv.begin(), iv.end());
         double curLo = 0.0, curHi = -1.0;
         auto flush = [&] {
-            if (curHi > curLo)  // ∫ sin θ dθ over [lo, hi] = cos lo − cos hi = 2 sin((hi+lo)/2) sin((hi−lo)/2)
+            if (curHi >
+                curLo)  // ∫ sin θ dθ over [lo, hi] = cos lo − cos hi = 2 sin((hi+lo)/2) sin((hi−lo)/2)
                 sum += 2.0 * std::sin(0.5 * (curHi + curLo)) * std::sin(0.5 * (curHi - curLo));
         };
         for (const auto &[lo, hi] : iv) {
@@ -516,9 +525,10 @@ double azimuthalOccluded(const Vec3 &a, double alpha, const std::vector<Cap> &ca
     return sum * (2.0 * kPi / K);
 }
 
-} // namespace
+}  // namespace
 
-double ShadowTracer::sampledVisibility(const Light &light, const Vec3 &p, const Vec3 &n, int self, int count) const
+double ShadowTracer::sampledVisibility(const Light &light, const Vec3 &p, const Vec3 &n, int self,
+                                       int count) const
 {
     Light l = light;
     l.shadows = true;
@@ -599,7 +609,8 @@ VisibilityResult ShadowTracer::visibility(const Light &light, const Vec3 &p, con
         const Occluder &o = m_occluders[size_t(c)];
         if (o.objectIndex == self) {
             // A convex body apart from the light hides exactly the directions entering it.
-            const bool apart = directional || glm::length(light.position - o.centre) >= cone.R + o.boundRadius;
+            const bool apart =
+                directional || glm::length(light.position - o.centre) >= cone.R + o.boundRadius;
             if (o.kind == GeometryKind::Plane)
                 continue;  // never met again from a point on it
             if (o.convex && apart && glm::dot(n, n) > 0.5) {
@@ -630,7 +641,8 @@ VisibilityResult ShadowTracer::visibility(const Light &light, const Vec3 &p, con
         if (caps.size() == 1) {
             const double g = std::acos(clampUnit(glm::dot(caps[0].c, cone.a)));
             out.method = VisibilityMethod::ClosedForm;
-            out.v = std::clamp(1.0 - capIntersectionSolidAngle(cone.alpha, caps[0].beta, g) / omegaC, 0.0, 1.0);
+            out.v =
+                std::clamp(1.0 - capIntersectionSolidAngle(cone.alpha, caps[0].beta, g) / omegaC, 0.0, 1.0);
             return out;
         }
         // Several caps: exact per meridian, midpoint over the azimuth (error ~ K⁻², docs/shadows.md).
@@ -646,4 +658,4 @@ VisibilityResult ShadowTracer::visibility(const Light &light, const Vec3 &p, con
     return out;
 }
 
-} // namespace core
+}  // namespace core

@@ -80,4 +80,4 @@ private:
     int m_meshOccluder = -1;  ///< index into m_occluders of the one entry standing for all meshes
 };
 
-} // namespace core
+}  // namespace core

@@ -30,7 +30,7 @@ std::optional<CliSize> parseCliSize(const std::string &value, int maxSide, int m
     const auto h = parseCliInteger(value.substr(x + 1), 1, maxSide, maxDigits);
     if (!w || !h)
         return std::nullopt;
-    return CliSize{int(*w), int(*h)};
+    return CliSize {int(*w), int(*h)};
 }
 
 std::string cliBadSizeMessage(const std::string &value, int maxSide)
@@ -38,7 +38,8 @@ std::string cliBadSizeMessage(const std::string &value, int maxSide)
     return "bad --size '" + value + "': expected WxH, 1 to " + std::to_string(maxSide) + " pixels a side";
 }
 
-std::string cliBadRangeMessage(const std::string &option, const std::string &value, long long lo, long long hi)
+std::string cliBadRangeMessage(const std::string &option, const std::string &value, long long lo,
+                               long long hi)
 {
     return "bad " + option + " '" + value + "': expected " + std::to_string(lo) + " to " + std::to_string(hi);
 }
@@ -59,7 +60,8 @@ void printCliUsageError(std::ostream &out, const std::string &program, const std
                         const std::string &usage)
 {
     // The usage is ours and always whole; the problem (it may quote an argument) takes the rest.
-    const size_t room = kMaxErrorLineChars > usage.size() + 3 + 80 ? kMaxErrorLineChars - usage.size() - 3 : 80;
+    const size_t room =
+        kMaxErrorLineChars > usage.size() + 3 + 80 ? kMaxErrorLineChars - usage.size() - 3 : 80;
     out << errorLine(program + ": " + problem, room) << " (" << errorLine(usage) << ")\n";
 }
 
@@ -88,4 +90,4 @@ std::string cliDirectoryOf(const std::string &path)
     return slash == 0 ? "/" : path.substr(0, slash);
 }
 
-} // namespace core
+}  // namespace core

@@ -36,7 +36,8 @@ std::optional<CliSize> parseCliSize(const std::string &value, int maxSide, int m
 std::string cliBadSizeMessage(const std::string &value, int maxSide);
 
 /// "bad OPTION 'VALUE': expected LO to HI".
-std::string cliBadRangeMessage(const std::string &option, const std::string &value, long long lo, long long hi);
+std::string cliBadRangeMessage(const std::string &option, const std::string &value, long long lo,
+                               long long hi);
 
 /// "option OPTION needs a value".
 std::string cliMissingValueMessage(const std::string &option);
@@ -66,4 +67,4 @@ void printCliInputError(std::ostream &out, const std::string &program, const std
 /// The folder part of `path`: "." when it has no slash, "/" for a file in the root.
 std::string cliDirectoryOf(const std::string &path);
 
-} // namespace core
+}  // namespace core

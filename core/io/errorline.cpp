@@ -43,8 +43,8 @@ size_t decodeUtf8(std::string_view text, size_t i, char32_t &cp)
 
 bool needsUnicodeEscape(char32_t cp)
 {
-    return (cp >= 0x80 && cp <= 0x9F) || cp == 0x2028 || cp == 0x2029 || cp == 0x200E
-           || cp == 0x200F || (cp >= 0x202A && cp <= 0x202E) || (cp >= 0x2066 && cp <= 0x2069);
+    return (cp >= 0x80 && cp <= 0x9F) || cp == 0x2028 || cp == 0x2029 || cp == 0x200E || cp == 0x200F ||
+           (cp >= 0x202A && cp <= 0x202E) || (cp >= 0x2066 && cp <= 0x2069);
 }
 
 /// Calls `piece(bytes)` with each output piece: a kept character or one escape (one piece is
@@ -84,7 +84,7 @@ void forEachPiece(std::string_view text, Piece piece)
     }
 }
 
-} // namespace
+}  // namespace
 
 std::string escapeForLine(std::string_view text)
 {
@@ -133,11 +133,11 @@ std::optional<std::string> pathProblem(std::string_view path)
         if (c < 0x20 || c == 0x7F) {
             char buf[8];
             std::snprintf(buf, sizeof buf, "\\x%02x", c);
-            return std::string("the path has a control character (") + buf + ") at byte "
-                   + std::to_string(i + 1);
+            return std::string("the path has a control character (") + buf + ") at byte " +
+                   std::to_string(i + 1);
         }
     }
     return std::nullopt;
 }
 
-} // namespace core
+}  // namespace core

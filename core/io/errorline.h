@@ -30,4 +30,4 @@ std::string errorLine(std::string_view text, size_t maxChars = kMaxErrorLineChar
 /// "the path has a NUL byte (\x00) at byte 9" (an empty path: "the path is empty").
 std::optional<std::string> pathProblem(std::string_view path);
 
-} // namespace core
+}  // namespace core

@@ -40,7 +40,7 @@ unsigned char *zlibCompress(unsigned char *data, int dataLen, int *outLen, int /
     return out;
 }
 
-} // namespace
+}  // namespace
 
 // stb is the one place image bytes are encoded and decoded; its implementation lives in this
 // file only, with its own warnings silenced (they are stb's, not ours).
@@ -110,19 +110,19 @@ __attribute__((optimize("no-trapping-math"))) void quantize(const float *src, st
     }
 }
 
-} // namespace
+}  // namespace
 
 Result<bool> writeImageFile(const Image &image, const std::string &path)
 {
     if (auto bad = pathProblem(path))
-        return Error{path, "", *bad};
+        return Error {path, "", *bad};
     const Format format = formatOf(path);
     if (format == Format::Unknown)
-        return Error{path, "", "unsupported image format (use .png, .jpg or .jpeg)"};
+        return Error {path, "", "unsupported image format (use .png, .jpg or .jpeg)"};
     if (image.empty() || image.rgba.size() != size_t(image.width) * size_t(image.height) * 4)
-        return Error{path, "", "empty image"};
+        return Error {path, "", "empty image"};
     if (image.width > INT_MAX / 4 || image.height > 65535)
-        return Error{path, "", "image too large"};
+        return Error {path, "", "image too large"};
     // CONTRACT §1's floor(255·v + 0.5) on the clamped value; for v in [0, 1] the truncation of
     // a positive number is its floor, which spares a libm call per channel.
     std::vector<std::uint8_t> rgba(image.rgba.size());
@@ -140,7 +140,7 @@ Result<bool> writeImageFile(const Image &image, const std::string &path)
         ok = stbi_write_jpg_to_func(appendBytes, &bytes, image.width, image.height, 3, rgb.data(), 95);
     }
     if (!ok || bytes.empty())
-        return Error{path, "", "could not encode the image"};
+        return Error {path, "", "could not encode the image"};
     return writeFileAtomically(path, bytes);
 }
 
@@ -148,17 +148,17 @@ Result<Image> readImageFile(const std::string &path)
 {
     std::ifstream in(path, std::ios::binary);
     if (!in)
-        return Error{path, "", "cannot open the file"};
+        return Error {path, "", "cannot open the file"};
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (bytes.empty())
-        return Error{path, "", "empty file"};
+        return Error {path, "", "empty file"};
     if (bytes.size() > size_t(INT_MAX))
-        return Error{path, "", "file too large"};
+        return Error {path, "", "file too large"};
     int w = 0, h = 0, channels = 0;
-    stbi_uc *data = stbi_load_from_memory(reinterpret_cast<const stbi_uc *>(bytes.data()),
-                                          int(bytes.size()), &w, &h, &channels, 4);
+    stbi_uc *data = stbi_load_from_memory(reinterpret_cast<const stbi_uc *>(bytes.data()), int(bytes.size()),
+                                          &w, &h, &channels, 4);
     if (!data)
-        return Error{path, "", std::string("not a readable PNG or JPEG (") + stbi_failure_reason() + ")"};
+        return Error {path, "", std::string("not a readable PNG or JPEG (") + stbi_failure_reason() + ")"};
     Image image(w, h);
     for (size_t k = 0; k < image.rgba.size(); ++k)
         image.rgba[k] = float(data[k]) / 255.0f;
@@ -166,4 +166,4 @@ Result<Image> readImageFile(const std::string &path)
     return image;
 }
 
-} // namespace core
+}  // namespace core

@@ -13,4 +13,4 @@ Result<bool> writeImageFile(const Image &image, const std::string &path);
 /// Reads a PNG/JPEG into an Image (values = 8-bit / 255). For tests and golden images.
 Result<Image> readImageFile(const std::string &path);
 
-} // namespace core
+}  // namespace core

@@ -65,7 +65,7 @@ struct Reader
     template<typename T>
     T get()
     {
-        T v{};
+        T v {};
         if (at + sizeof v > in.size()) {
             ok = false;
             return v;
@@ -118,7 +118,7 @@ bool writeAll(int fd, const std::string &bytes)
 {
     if (options.memoryLimitBytes > 0) {
 #if !defined(__SANITIZE_ADDRESS__)
-        rlimit lim{options.memoryLimitBytes, options.memoryLimitBytes};
+        rlimit lim {options.memoryLimitBytes, options.memoryLimitBytes};
         ::setrlimit(RLIMIT_AS, &lim);
 #endif
     }
@@ -173,7 +173,7 @@ bool writeAll(int fd, const std::string &bytes)
     ::_exit(0);  // no atexit handlers or static destructors of the parent's program
 }
 
-} // namespace
+}  // namespace
 
 double defaultModelTimeLimitSeconds()
 {
@@ -196,17 +196,17 @@ Result<ImportedModel> importModelIsolated(const std::string &path, const Isolate
     static std::once_flag prepared;
     std::call_once(prepared, [] { (void)isModelFileSupported("prepare.obj"); });
     if (options.cancel && options.cancel->load())
-        return Error{path, "", "cancelled"};
+        return Error {path, "", "cancelled"};
 
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC) != 0)
-        return Error{path, "", std::string("cannot start the import: ") + std::strerror(errno)};
+        return Error {path, "", std::string("cannot start the import: ") + std::strerror(errno)};
     const pid_t pid = ::fork();
     if (pid < 0) {
         const int err = errno;
         ::close(fds[0]);
         ::close(fds[1]);
-        return Error{path, "", std::string("cannot start the import: ") + std::strerror(err)};
+        return Error {path, "", std::string("cannot start the import: ") + std::strerror(err)};
     }
     if (pid == 0) {
         ::close(fds[0]);
@@ -222,7 +222,7 @@ Result<ImportedModel> importModelIsolated(const std::string &path, const Isolate
     char buf[1 << 16];
     std::string pending;  // bytes not yet taken apart
     for (;;) {
-        pollfd p{fd, POLLIN, 0};
+        pollfd p {fd, POLLIN, 0};
         const int ready = ::poll(&p, 1, 50);
         if (ready < 0 && errno != EINTR)
             break;
@@ -245,7 +245,7 @@ Result<ImportedModel> importModelIsolated(const std::string &path, const Isolate
                     std::memcpy(&f, pending.data() + 1, sizeof f);
                     pending.erase(0, 1 + sizeof f);
                     if (options.import.progress && !options.import.progress(f))
-                        stopped = Error{path, "", "cancelled"};
+                        stopped = Error {path, "", "cancelled"};
                 } else {
                     gotAnswer = true;
                     answer = std::move(pending);
@@ -256,15 +256,17 @@ Result<ImportedModel> importModelIsolated(const std::string &path, const Isolate
         if (stopped)
             break;
         if (options.cancel && options.cancel->load()) {
-            stopped = Error{path, "", "cancelled"};
+            stopped = Error {path, "", "cancelled"};
             break;
         }
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (elapsed > options.timeLimitSeconds) {
             char secs[32];
             std::snprintf(secs, sizeof secs, "%.0f", options.timeLimitSeconds);
-            stopped = Error{path, "", std::string("the import took longer than ") + secs
-                                          + " s and was stopped (PHONG_MODEL_TIME_LIMIT_S raises the limit)"};
+            stopped = Error {path, "",
+                             std::string("the import took longer than ") + secs +
+                                 " s and was stopped (PHONG_MODEL_TIME_LIMIT_S raises the limit)"};
             break;
         }
     }
@@ -279,13 +281,13 @@ Result<ImportedModel> importModelIsolated(const std::string &path, const Isolate
     if (WIFSIGNALED(status)) {
         const int sig = WTERMSIG(status);
         if (sig == SIGKILL)
-            return Error{path, "", "the import was killed (out of memory?)"};
-        return Error{path, "", "the importer crashed (signal " + std::to_string(sig) + ")"};
+            return Error {path, "", "the import was killed (out of memory?)"};
+        return Error {path, "", "the importer crashed (signal " + std::to_string(sig) + ")"};
     }
     if (!gotAnswer || answer.empty())
-        return Error{path, "", "the import ran out of memory or ended without an answer"};
+        return Error {path, "", "the import ran out of memory or ended without an answer"};
 
-    Reader r{answer};
+    Reader r {answer};
     const char tag = r.get<char>();
     if (tag == 'E') {
         Error e;
@@ -317,7 +319,7 @@ Result<ImportedModel> importModelIsolated(const std::string &path, const Isolate
             return m;
         }
     }
-    return Error{path, "", "the import process gave a malformed answer"};
+    return Error {path, "", "the import process gave a malformed answer"};
 }
 
-} // namespace core
+}  // namespace core

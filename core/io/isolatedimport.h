@@ -39,4 +39,4 @@ struct IsolatedImportOptions
 /// editor's cancel).
 Result<ImportedModel> importModelIsolated(const std::string &path, const IsolatedImportOptions &options = {});
 
-} // namespace core
+}  // namespace core

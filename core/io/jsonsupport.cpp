@@ -1,8 +1,8 @@
 #include "core/io/jsonsupport.h"
 
 #include "core/io/errorline.h"
-#include "core/model/scaledvector.h"
 #include "core/model/lighttypes.h"
+#include "core/model/scaledvector.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -20,7 +20,7 @@ namespace {
 
 [[noreturn]] void fail(const JsonPath &where, std::string reason)
 {
-    throw JsonReadError{where.str(), std::move(reason)};
+    throw JsonReadError {where.str(), std::move(reason)};
 }
 
 /// Length of the valid UTF-8 sequence starting at text[i] (RFC 3629: no overlongs, no
@@ -70,8 +70,8 @@ std::optional<std::pair<size_t, std::string>> prescan(std::string_view text)
     while (i < n) {
         const auto c = static_cast<unsigned char>(text[i]);
         if (inString && i - stringStart > kMaxStringTokenBytes)
-            return std::pair{stringStart, "a string longer than " + std::to_string(kMaxStringTokenBytes)
-                                              + " bytes (the limit for any string in the file)"};
+            return std::pair {stringStart, "a string longer than " + std::to_string(kMaxStringTokenBytes) +
+                                               " bytes (the limit for any string in the file)"};
         if (c < 0x80) {
             if (inString) {
                 if (c == '\\' && i + 1 < n && static_cast<unsigned char>(text[i + 1]) < 0x80) {
@@ -85,8 +85,8 @@ std::optional<std::pair<size_t, std::string>> prescan(std::string_view text)
                 stringStart = i;
             } else if (c == '[' || c == '{') {
                 if (++depth > kMaxJsonDepth)
-                    return std::pair{i, "nesting is deeper than " + std::to_string(kMaxJsonDepth)
-                                            + " levels"};
+                    return std::pair {i,
+                                      "nesting is deeper than " + std::to_string(kMaxJsonDepth) + " levels"};
             } else if (c == ']' || c == '}') {
                 --depth;  // unbalanced input is the parser's to report
             }
@@ -97,7 +97,7 @@ std::optional<std::pair<size_t, std::string>> prescan(std::string_view text)
         if (len == 0) {
             char buf[8];
             std::snprintf(buf, sizeof buf, "0x%02x", c);
-            return std::pair{i, std::string("invalid UTF-8 (byte ") + buf + ")"};
+            return std::pair {i, std::string("invalid UTF-8 (byte ") + buf + ")"};
         }
         i += len;
     }
@@ -129,10 +129,9 @@ std::string cleanParseReason(const std::string &what)
 class SchemaDomBuilder final : public nlohmann::json_sax<Json>
 {
 public:
-    SchemaDomBuilder(Json &root, const JsonSchema *schema, const HeaderRule *header)
-        : m_root(root), m_rootSchema(schema), m_header(header)
-    {
-    }
+    SchemaDomBuilder(Json &root, const JsonSchema *schema, const HeaderRule *header) :
+        m_root(root), m_rootSchema(schema), m_header(header)
+    { }
 
     bool null() override { return scalar(Json(nullptr)); }
     bool boolean(bool v) override { return scalar(Json(v)); }
@@ -168,8 +167,8 @@ public:
             return true;
         }
         if (top.value->contains(k)) {
-            m_readError = JsonReadError{containerPath(m_stack.size()) + (m_stack.size() > 1 ? "." : "") + k,
-                                        "duplicate key"};
+            m_readError = JsonReadError {containerPath(m_stack.size()) + (m_stack.size() > 1 ? "." : "") + k,
+                                         "duplicate key"};
             return false;
         }
         top.key = std::move(k);
@@ -197,10 +196,10 @@ private:
     struct Frame
     {
         Json *value;
-        const JsonSchema *schema;   // nullptr: a leaf container (or no schema at all)
-        std::string key;            // object: the current key
-        size_t count = 0;           // array: elements seen
-        bool skipChild = false;     // object: the current key's value is dropped
+        const JsonSchema *schema;  // nullptr: a leaf container (or no schema at all)
+        std::string key;           // object: the current key
+        size_t count = 0;          // array: elements seen
+        bool skipChild = false;    // object: the current key's value is dropped
         const JsonSchema *childSchema = nullptr;
     };
 
@@ -252,9 +251,9 @@ private:
         const size_t index = top.count++;
         if (top.schema) {
             if (index >= top.schema->maxElements) {
-                m_readError = JsonReadError{containerPath(m_stack.size()),
-                                            "more than " + std::to_string(top.schema->maxElements) + " "
-                                                + top.schema->elementNoun + " (the limit)"};
+                m_readError = JsonReadError {containerPath(m_stack.size()),
+                                             "more than " + std::to_string(top.schema->maxElements) + " " +
+                                                 top.schema->elementNoun + " (the limit)"};
                 return Place::Drop;
             }
             schema = top.schema->element;
@@ -291,11 +290,11 @@ private:
             return false;
         if (place == Place::Drop)
             return true;
-        const bool headerKey = m_header && m_stack.size() == 1 && m_stack[0].value->is_object()
-                               && (m_stack[0].key == "format" || m_stack[0].key == "version");
+        const bool headerKey = m_header && m_stack.size() == 1 && m_stack[0].value->is_object() &&
+                               (m_stack[0].key == "format" || m_stack[0].key == "version");
         if (!headerKey && v.is_string() && v.get_ref<const std::string &>().size() > kMaxStringBytes) {
-            m_readError = JsonReadError{valuePath(), "is longer than " + std::to_string(kMaxStringBytes)
-                                                         + " bytes (the limit for a string)"};
+            m_readError = JsonReadError {valuePath(), "is longer than " + std::to_string(kMaxStringBytes) +
+                                                          " bytes (the limit for a string)"};
             return false;
         }
         Json *stored = put(std::move(v));
@@ -331,7 +330,7 @@ private:
             m_skip = 1;  // a leaf object is stored empty: "must be …" is all a reader says of it
             return true;
         }
-        m_stack.push_back(Frame{where, schema, std::string(), 0, false, nullptr});
+        m_stack.push_back(Frame {where, schema, std::string(), 0, false, nullptr});
         return true;
     }
 
@@ -419,7 +418,7 @@ LightType parseLightType(const std::string &s, const JsonPath &path)
     fail(path, "unknown light type \"" + s + "\" (expected " + expected + ")");
 }
 
-} // namespace
+}  // namespace
 
 bool isValidUtf8(std::string_view text)
 {
@@ -454,11 +453,11 @@ std::string lineColumn(std::string_view text, size_t offset)
     return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
-Result<Json> parseJsonText(const std::string &text, const std::string &fileLabel,
-                           const JsonSchema *schema, const HeaderRule *header)
+Result<Json> parseJsonText(const std::string &text, const std::string &fileLabel, const JsonSchema *schema,
+                           const HeaderRule *header)
 {
     if (auto bad = prescan(text))
-        return Error{fileLabel, lineColumn(text, bad->first), bad->second};
+        return Error {fileLabel, lineColumn(text, bad->first), bad->second};
 
     Json root;
     SchemaDomBuilder builder(root, schema, header);
@@ -466,7 +465,7 @@ Result<Json> parseJsonText(const std::string &text, const std::string &fileLabel
     if (ok)
         return root;
     if (builder.m_readError)
-        return Error{fileLabel, builder.m_readError->where, builder.m_readError->reason};
+        return Error {fileLabel, builder.m_readError->where, builder.m_readError->reason};
     // nlohmann's position is the count of characters read, i.e. the 1-based offset of the last
     // one; a number overflow is reported at the start of the number.
     size_t offset = builder.m_errorPosition == 0 ? 0 : builder.m_errorPosition - 1;
@@ -477,7 +476,7 @@ Result<Json> parseJsonText(const std::string &text, const std::string &fileLabel
                      : 0;
         reason = "number " + builder.m_errorToken + " is out of range of a double";
     }
-    return Error{fileLabel, lineColumn(text, offset), reason};
+    return Error {fileLabel, lineColumn(text, offset), reason};
 }
 
 std::string errnoText(int err)
@@ -491,28 +490,29 @@ std::string errnoText(int err)
 Result<std::string> readTextFile(const std::string &path, size_t maxBytes)
 {
     if (auto bad = pathProblem(path))
-        return Error{path, "", *bad};
+        return Error {path, "", *bad};
     // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer forever.
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
     if (fd < 0)
-        return Error{path, "", "cannot open: " + errnoText(errno)};
+        return Error {path, "", "cannot open: " + errnoText(errno)};
     struct Closer
     {
         int fd;
         ~Closer() { ::close(fd); }
-    } closer{fd};
+    } closer {fd};
 
-    struct stat st {};
+    struct stat st
+    { };
     if (::fstat(fd, &st) != 0)
-        return Error{path, "", "cannot read: " + errnoText(errno)};
+        return Error {path, "", "cannot read: " + errnoText(errno)};
     if (S_ISDIR(st.st_mode))
-        return Error{path, "", "is a directory, not a file"};
+        return Error {path, "", "is a directory, not a file"};
     if (!S_ISREG(st.st_mode))
-        return Error{path, "", "is not a regular file"};
+        return Error {path, "", "is not a regular file"};
     const std::string limit = std::to_string(maxBytes) + " bytes";
     if (static_cast<unsigned long long>(st.st_size) > maxBytes)
-        return Error{path, "", "is too large (" + std::to_string(st.st_size)
-                                   + " bytes; the limit is " + limit + ")"};
+        return Error {path, "",
+                      "is too large (" + std::to_string(st.st_size) + " bytes; the limit is " + limit + ")"};
 
     std::string text;
     // Capacity for the end-of-file probe below too: growing the string at the end would copy
@@ -523,14 +523,14 @@ Result<std::string> readTextFile(const std::string &path, size_t maxBytes)
     for (;;) {
         if (got == text.size()) {
             if (text.size() > maxBytes)
-                return Error{path, "", "is too large (the limit is " + limit + ")"};
+                return Error {path, "", "is too large (the limit is " + limit + ")"};
             text.resize(text.size() + 4096);  // the file grew since fstat
         }
         const ssize_t r = ::read(fd, text.data() + got, text.size() - got);
         if (r < 0) {
             if (errno == EINTR)
                 continue;
-            return Error{path, "", "cannot read: " + errnoText(errno)};
+            return Error {path, "", "cannot read: " + errnoText(errno)};
         }
         if (r == 0)
             break;
@@ -538,11 +538,11 @@ Result<std::string> readTextFile(const std::string &path, size_t maxBytes)
     }
     text.resize(got);
     if (text.size() > maxBytes)
-        return Error{path, "", "is too large (the limit is " + limit + ")"};
+        return Error {path, "", "is too large (the limit is " + limit + ")"};
     if (text.empty())
-        return Error{path, "", "is empty"};
+        return Error {path, "", "is empty"};
     if (text.find('\0') != std::string::npos)
-        return Error{path, "", "is a binary file, not JSON text (it contains NUL bytes)"};
+        return Error {path, "", "is a binary file, not JSON text (it contains NUL bytes)"};
     return text;
 }
 
@@ -639,8 +639,7 @@ std::string readString(const Json &j, const JsonPath &path)
 
 Vec3 readVec3(const Json &j, const JsonPath &path)
 {
-    if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number()
-        || !j[2].is_number())
+    if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() || !j[2].is_number())
         fail(path, "must be an array of 3 numbers");
     const Vec3 v(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
     checkFinite(v, path);
@@ -666,8 +665,8 @@ void checkVersionValue(const Json &vj, int maxVersion)
     if (v > maxVersion) {
         char buf[64];
         std::snprintf(buf, sizeof buf, "%.0f", v);
-        fail("version", std::string("version ") + buf + " is newer than this program reads ("
-                            + std::to_string(maxVersion) + ")");
+        fail("version", std::string("version ") + buf + " is newer than this program reads (" +
+                            std::to_string(maxVersion) + ")");
     }
 }
 
@@ -808,8 +807,8 @@ void validateFinite(const Vec3 &v, const JsonPath &path)
 
 OrderedJson numberJson(double x)
 {
-    if (std::isfinite(x) && x == std::floor(x) && std::fabs(x) < 9007199254740992.0
-        && !(x == 0.0 && std::signbit(x)))
+    if (std::isfinite(x) && x == std::floor(x) && std::fabs(x) < 9007199254740992.0 &&
+        !(x == 0.0 && std::signbit(x)))
         return OrderedJson(static_cast<long long>(x));
     return OrderedJson(x);
 }
@@ -882,10 +881,9 @@ void appendPretty(std::string &out, const OrderedJson &j, size_t indent)
     const auto scalar = [](const OrderedJson &v) {
         return v.dump(-1, ' ', false, OrderedJson::error_handler_t::replace);
     };
-    const bool flatArray = j.is_array()
-                           && std::none_of(j.begin(), j.end(), [](const OrderedJson &e) {
-                                  return e.is_structured();
-                              });
+    const bool flatArray = j.is_array() && std::none_of(j.begin(), j.end(), [](const OrderedJson &e) {
+                               return e.is_structured();
+                           });
     if (!j.is_structured() || j.empty() || flatArray) {
         if (!j.is_structured()) {
             out += scalar(j);
@@ -917,7 +915,7 @@ void appendPretty(std::string &out, const OrderedJson &j, size_t indent)
     out += "\n" + std::string(indent, ' ') + (j.is_object() ? "}" : "]");
 }
 
-} // namespace
+}  // namespace
 
 std::string dumpDocument(const OrderedJson &doc)
 {
@@ -932,41 +930,53 @@ namespace {
 using M = JsonSchema::Member;
 // Every key a reader of this folder reads; keep in step with readCamera, readLight, readObject …
 const M kCameraMembers[] = {{"eye", nullptr}, {"target", nullptr}, {"up", nullptr}, {"fovYDeg", nullptr}};
-const JsonSchema kCamera{kCameraMembers, std::size(kCameraMembers)};
+const JsonSchema kCamera {kCameraMembers, std::size(kCameraMembers)};
 const M kShadingMembers[] = {{"reflection", nullptr}, {"interpolation", nullptr}};
-const JsonSchema kShading{kShadingMembers, std::size(kShadingMembers)};
+const JsonSchema kShading {kShadingMembers, std::size(kShadingMembers)};
 const M kOutputMembers[] = {{"encoding", nullptr}};
-const JsonSchema kOutput{kOutputMembers, std::size(kOutputMembers)};
-const M kLightMembers[] = {{"type", nullptr},      {"name", nullptr},        {"enabled", nullptr},
-                           {"intensity", nullptr}, {"position", nullptr},    {"direction", nullptr},
+const JsonSchema kOutput {kOutputMembers, std::size(kOutputMembers)};
+const M kLightMembers[] = {{"type", nullptr},        {"name", nullptr},      {"enabled", nullptr},
+                           {"intensity", nullptr},   {"position", nullptr},  {"direction", nullptr},
                            {"attenuation", nullptr}, {"cutoffDeg", nullptr}, {"exponent", nullptr},
-                           {"shadows", nullptr},   {"radius", nullptr},      {"angularDiameterDeg", nullptr}};
-const JsonSchema kLight{kLightMembers, std::size(kLightMembers)};
-const JsonSchema kLights{nullptr, 0, &kLight, kMaxLights, "lights"};
-const M kMaterialMembers[] = {{"name", nullptr}, {"ka", nullptr}, {"kd", nullptr}, {"ks", nullptr},
-                              {"shininess", nullptr}};
-const JsonSchema kMaterial{kMaterialMembers, std::size(kMaterialMembers)};
+                           {"shadows", nullptr},     {"radius", nullptr},    {"angularDiameterDeg", nullptr}};
+const JsonSchema kLight {kLightMembers, std::size(kLightMembers)};
+const JsonSchema kLights {nullptr, 0, &kLight, kMaxLights, "lights"};
+const M kMaterialMembers[] = {
+    {"name", nullptr}, {"ka", nullptr}, {"kd", nullptr}, {"ks", nullptr}, {"shininess", nullptr}};
+const JsonSchema kMaterial {kMaterialMembers, std::size(kMaterialMembers)};
 const M kGeometryMembers[] = {{"builtin", nullptr}, {"file", nullptr}, {"segments", nullptr}};
-const JsonSchema kGeometry{kGeometryMembers, std::size(kGeometryMembers)};
+const JsonSchema kGeometry {kGeometryMembers, std::size(kGeometryMembers)};
 const M kTransformMembers[] = {{"translate", nullptr}, {"rotateDeg", nullptr}, {"scale", nullptr}};
-const JsonSchema kTransform{kTransformMembers, std::size(kTransformMembers)};
-const M kObjectMembers[] = {{"name", nullptr}, {"geometry", &kGeometry}, {"transform", &kTransform},
-                            {"material", &kMaterial}, {"castsShadows", nullptr}};
-const JsonSchema kObject{kObjectMembers, std::size(kObjectMembers)};
-const JsonSchema kObjects{nullptr, 0, &kObject, kMaxObjects, "objects"};
-const M kSceneMembers[] = {{"format", nullptr},     {"version", nullptr}, {"camera", &kCamera},
+const JsonSchema kTransform {kTransformMembers, std::size(kTransformMembers)};
+const M kObjectMembers[] = {{"name", nullptr},
+                            {"geometry", &kGeometry},
+                            {"transform", &kTransform},
+                            {"material", &kMaterial},
+                            {"castsShadows", nullptr}};
+const JsonSchema kObject {kObjectMembers, std::size(kObjectMembers)};
+const JsonSchema kObjects {nullptr, 0, &kObject, kMaxObjects, "objects"};
+const M kSceneMembers[] = {{"format", nullptr},     {"version", nullptr},   {"camera", &kCamera},
                            {"background", nullptr}, {"shading", &kShading}, {"output", &kOutput},
                            {"lights", &kLights},    {"objects", &kObjects}};
-const JsonSchema kScene{kSceneMembers, std::size(kSceneMembers)};
+const JsonSchema kScene {kSceneMembers, std::size(kSceneMembers)};
 const M kMaterialPresetMembers[] = {{"format", nullptr}, {"version", nullptr}, {"material", &kMaterial}};
-const JsonSchema kMaterialPreset{kMaterialPresetMembers, std::size(kMaterialPresetMembers)};
+const JsonSchema kMaterialPreset {kMaterialPresetMembers, std::size(kMaterialPresetMembers)};
 const M kLightRigMembers[] = {{"format", nullptr}, {"version", nullptr}, {"lights", &kLights}};
-const JsonSchema kLightRig{kLightRigMembers, std::size(kLightRigMembers)};
+const JsonSchema kLightRig {kLightRigMembers, std::size(kLightRigMembers)};
 
-} // namespace
+}  // namespace
 
-const JsonSchema &sceneSchema() { return kScene; }
-const JsonSchema &materialPresetSchema() { return kMaterialPreset; }
-const JsonSchema &lightRigPresetSchema() { return kLightRig; }
+const JsonSchema &sceneSchema()
+{
+    return kScene;
+}
+const JsonSchema &materialPresetSchema()
+{
+    return kMaterialPreset;
+}
+const JsonSchema &lightRigPresetSchema()
+{
+    return kLightRig;
+}
 
-} // namespace core::jsonio
+}  // namespace core::jsonio

@@ -45,15 +45,15 @@ public:
     /// The document root ("").
     JsonPath() = default;
     /// A path starting with `key` (a literal: "camera", "shading.reflection"; "" is the root).
-    JsonPath(const char *key) : m_key(key), m_kind(key && *key ? Kind::Key : Kind::Root) {}
+    JsonPath(const char *key) : m_key(key), m_kind(key && *key ? Kind::Key : Kind::Root) { }
     JsonPath key(std::string_view k) const { return JsonPath(this, k); }
     JsonPath index(size_t i) const { return JsonPath(this, i); }
     std::string str() const;
 
 private:
     enum class Kind { Root, Key, Index };
-    JsonPath(const JsonPath *parent, std::string_view k) : m_parent(parent), m_key(k), m_kind(Kind::Key) {}
-    JsonPath(const JsonPath *parent, size_t i) : m_parent(parent), m_index(i), m_kind(Kind::Index) {}
+    JsonPath(const JsonPath *parent, std::string_view k) : m_parent(parent), m_key(k), m_kind(Kind::Key) { }
+    JsonPath(const JsonPath *parent, size_t i) : m_parent(parent), m_index(i), m_kind(Kind::Index) { }
     const JsonPath *m_parent = nullptr;
     std::string_view m_key;
     size_t m_index = 0;
@@ -122,7 +122,6 @@ Result<std::string> readTextFile(const std::string &path, size_t maxBytes);
 /// `strerror(err)` with a lower-case first letter (Error reasons are lower case).
 std::string errnoText(int err);
 
-
 // ---- typed reading (throw JsonReadError) -------------------------------------------------
 /// Throws "must be an object" unless `j` is one.
 void expectObject(const Json &j, const JsonPath &path);
@@ -174,4 +173,4 @@ std::string dumpDocument(const OrderedJson &doc);
 /// Lower-case name of a light type as written in files ("ambient", "point", …).
 std::string_view lightTypeName(LightType t);
 
-} // namespace core::jsonio
+}  // namespace core::jsonio

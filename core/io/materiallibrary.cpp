@@ -44,7 +44,7 @@ bool equalsIgnoringCase(std::string_view a, std::string_view b)
     return true;
 }
 
-} // namespace
+}  // namespace
 
 const std::vector<LibraryMaterial> &materialLibrary()
 {
@@ -57,7 +57,7 @@ const std::vector<LibraryMaterial> &materialLibrary()
             m.kd = Color(r.v[3], r.v[4], r.v[5]);
             m.ks = Color(r.v[6], r.v[7], r.v[8]);
             m.shininess = r.v[9];
-            out.push_back(LibraryMaterial{m, groupOf(r.name), r.source});
+            out.push_back(LibraryMaterial {m, groupOf(r.name), r.source});
         }
         return out;
     }();
@@ -75,12 +75,16 @@ std::optional<Material> findLibraryMaterial(std::string_view name)
 std::string_view materialGroupName(MaterialGroup group)
 {
     switch (group) {
-    case MaterialGroup::Metals: return "metals";
-    case MaterialGroup::Gems: return "gems";
-    case MaterialGroup::Plastics: return "plastics";
-    case MaterialGroup::Rubbers: return "rubbers";
+    case MaterialGroup::Metals:
+        return "metals";
+    case MaterialGroup::Gems:
+        return "gems";
+    case MaterialGroup::Plastics:
+        return "plastics";
+    case MaterialGroup::Rubbers:
+        return "rubbers";
     }
     return "metals";
 }
 
-} // namespace core
+}  // namespace core

@@ -29,4 +29,4 @@ std::optional<Material> findLibraryMaterial(std::string_view name);
 /// "metals", "gems", "plastics", "rubbers".
 std::string_view materialGroupName(MaterialGroup group);
 
-} // namespace core
+}  // namespace core

@@ -122,7 +122,7 @@ thread_local std::vector<std::string> *t_loggedErrors = nullptr;
 class CapturingLogger final : public Assimp::Logger
 {
 public:
-    CapturingLogger() : Assimp::Logger(Assimp::Logger::NORMAL) {}
+    CapturingLogger() : Assimp::Logger(Assimp::Logger::NORMAL) { }
     bool attachStream(Assimp::LogStream *stream, unsigned int) override
     {
         delete stream;  // this logger prints nowhere, and owns what it is given
@@ -131,10 +131,10 @@ public:
     bool detachStream(Assimp::LogStream *, unsigned int) override { return true; }
 
 private:
-    void OnDebug(const char *) override {}
-    void OnVerboseDebug(const char *) override {}
-    void OnInfo(const char *) override {}
-    void OnWarn(const char *) override {}
+    void OnDebug(const char *) override { }
+    void OnVerboseDebug(const char *) override { }
+    void OnInfo(const char *) override { }
+    void OnWarn(const char *) override { }
     void OnError(const char *message) override
     {
         if (t_loggedErrors && t_loggedErrors->size() < 8)
@@ -169,7 +169,7 @@ private:
 class ProgressBridge final : public Assimp::ProgressHandler
 {
 public:
-    explicit ProgressBridge(const std::function<bool(float)> &callback) : m_callback(callback) {}
+    explicit ProgressBridge(const std::function<bool(float)> &callback) : m_callback(callback) { }
 
     bool Update(float fraction) override
     {
@@ -274,8 +274,8 @@ struct PlyElement
 
 bool plyTypeSigned(const std::string &type)
 {
-    return type == "char" || type == "int8" || type == "short" || type == "int16" ||
-           type == "int" || type == "int32";
+    return type == "char" || type == "int8" || type == "short" || type == "int16" || type == "int" ||
+           type == "int32";
 }
 
 /// Walks every element of the body with the header's structure, checking that each list's
@@ -283,8 +283,8 @@ bool plyTypeSigned(const std::string &type)
 /// allocates that many entries (fuzzing: an ASCII list count of 30200043003 made it fill
 /// 540 MB over 2.4 s; a count type of int allows 2^31 in binary), so this runs before it.
 /// ASCII: words separated by white space, a list item at least two bytes; binary: sizes.
-std::optional<std::string> checkPlyBody(const std::string &data, size_t start, bool ascii,
-                                        bool bigEndian, const std::vector<PlyElement> &elements)
+std::optional<std::string> checkPlyBody(const std::string &data, size_t start, bool ascii, bool bigEndian,
+                                        const std::vector<PlyElement> &elements)
 {
     size_t p = start;
     const size_t end = data.size();
@@ -312,8 +312,8 @@ std::optional<std::string> checkPlyBody(const std::string &data, size_t start, b
                         std::int64_t c = 0;
                         auto [ptr, ec] = std::from_chars(w.data(), w.data() + w.size(), c);
                         if (ec != std::errc() || ptr != w.data() + w.size() || c < 0)
-                            return place(e, i) + ": list count '" +
-                                   std::string(w.substr(0, 24)) + "' is not a whole number";
+                            return place(e, i) + ": list count '" + std::string(w.substr(0, 24)) +
+                                   "' is not a whole number";
                         items = static_cast<std::uint64_t>(c);
                         if (items > (end - p) / 2 + 1)
                             return place(e, i) + ": a list of " + std::to_string(items) +
@@ -394,8 +394,7 @@ std::optional<std::string> checkPlyHeader(const std::string &data)
             if (ec == std::errc::result_out_of_range)
                 e.count = kU64Max;
             else if (ec != std::errc() || ptr != c.data() + c.size())
-                return "PLY header: element '" + e.name + "' has count '" + c +
-                       "', not a whole number";
+                return "PLY header: element '" + e.name + "' has count '" + c + "', not a whole number";
             elements.push_back(e);
         } else if (tok[0] == "property" && !elements.empty()) {
             Element &e = elements.back();
@@ -419,14 +418,15 @@ std::optional<std::string> checkPlyHeader(const std::string &data)
     }
     if (!dataStart)
         return head.size() < fileSize ? "PLY header does not end (no end_header) within the "
-                                        "first " + formatBytes(kHeaderProbeBytes)
+                                        "first " +
+                                            formatBytes(kHeaderProbeBytes)
                                       : std::string("PLY header has no end_header line");
     const std::uint64_t available = fileSize - *dataStart;
     std::uint64_t needed = 0;
     const Element *largest = nullptr;
     for (const Element &e : elements) {
-        std::uint64_t per = ascii ? (e.values == 0 ? 1 : 2 * e.values)
-                                  : std::max<std::uint64_t>(e.binaryBytes, 1);
+        std::uint64_t per =
+            ascii ? (e.values == 0 ? 1 : 2 * e.values) : std::max<std::uint64_t>(e.binaryBytes, 1);
         needed = satAdd(needed, satMul(e.count, per));
         if (!largest || e.count > largest->count)
             largest = &e;
@@ -435,8 +435,8 @@ std::optional<std::string> checkPlyHeader(const std::string &data)
     if (needed > (ascii ? satAdd(available, 1) : available) && largest) {
         return "PLY header claims " + std::to_string(largest->count) + " '" + largest->name +
                "' elements; all elements need at least " +
-               (needed == kU64Max ? std::string("2^64") : std::to_string(needed)) +
-               " bytes, but only " + std::to_string(available) + " bytes follow the header";
+               (needed == kU64Max ? std::string("2^64") : std::to_string(needed)) + " bytes, but only " +
+               std::to_string(available) + " bytes follow the header";
     }
     // The counts fit: now the lists.
     return checkPlyBody(data, *dataStart, ascii, bigEndian, elements);
@@ -498,7 +498,7 @@ std::optional<PreProblem> canonicalOff(const std::string &text, std::string &out
     };
 
     if (!nextLine())
-        return PreProblem{"", "no OFF header"};
+        return PreProblem {"", "no OFF header"};
     bool hasNormals = false, homogeneous = false;
     size_t first = 0;
     {
@@ -519,32 +519,32 @@ std::optional<PreProblem> canonicalOff(const std::string &text, std::string &out
         if (w.compare(k, std::string::npos, "OFF") == 0) {
             first = 1;
         } else if (w.compare(k, std::string::npos, "nOFF") == 0) {
-            return PreProblem{at(), "nOFF (a dimension other than 3) is not supported"};
+            return PreProblem {at(), "nOFF (a dimension other than 3) is not supported"};
         } else if (!std::isdigit(static_cast<unsigned char>(w[0]))) {
-            return PreProblem{at(), "not an OFF file: it starts with '" + w.substr(0, 20) + "'"};
+            return PreProblem {at(), "not an OFF file: it starts with '" + w.substr(0, 20) + "'"};
         } else {
             hasNormals = homogeneous = false;  // no keyword: the counts come first
         }
         if (first == 1 && tok.size() == 1) {  // the counts are on a line of their own
             if (!nextLine())
-                return PreProblem{"", "OFF header has no vertex and face counts"};
+                return PreProblem {"", "OFF header has no vertex and face counts"};
             first = 0;
         }
     }
     std::uint64_t vertices = 0, faces = 0, edges = 0;
     if (tok.size() < first + 2 || tok.size() > first + 3 || !count(tok[first], vertices) ||
         !count(tok[first + 1], faces) || (tok.size() == first + 3 && !count(tok[first + 2], edges)))
-        return PreProblem{at(), "OFF counts must be \"vertices faces [edges]\", whole numbers"};
+        return PreProblem {at(), "OFF counts must be \"vertices faces [edges]\", whole numbers"};
     const std::uint64_t available = fileSize - std::min<std::uint64_t>(fileSize, pos);
     const std::uint64_t needed = satMul(satAdd(vertices, faces), 2);
     if (needed > satAdd(available, 1))
-        return PreProblem{"", "OFF header claims " + std::to_string(vertices) + " vertices and " +
-                                  std::to_string(faces) + " faces, which need at least " +
-                                  (needed == kU64Max ? std::string("2^64") : std::to_string(needed)) +
-                                  " bytes, but only " + std::to_string(available) +
-                                  " bytes follow the header"};
+        return PreProblem {"", "OFF header claims " + std::to_string(vertices) + " vertices and " +
+                                   std::to_string(faces) + " faces, which need at least " +
+                                   (needed == kU64Max ? std::string("2^64") : std::to_string(needed)) +
+                                   " bytes, but only " + std::to_string(available) +
+                                   " bytes follow the header"};
     if (vertices == 0)
-        return PreProblem{at(), "OFF file has no vertices"};
+        return PreProblem {at(), "OFF file has no vertices"};
 
     std::string body;
     body.reserve(static_cast<size_t>(std::min<std::uint64_t>(fileSize, 64 * kMiB)) + 64);
@@ -552,28 +552,27 @@ std::optional<PreProblem> canonicalOff(const std::string &text, std::string &out
     const size_t coords = homogeneous ? 4 : 3;
     for (std::uint64_t v = 0; v < vertices; ++v) {
         if (!nextLine())
-            return PreProblem{"", "OFF file ends after " + std::to_string(v) + " of " +
-                                      std::to_string(vertices) + " vertices"};
+            return PreProblem {"", "OFF file ends after " + std::to_string(v) + " of " +
+                                       std::to_string(vertices) + " vertices"};
         const size_t want = coords + (hasNormals ? 3 : 0);
         if (tok.size() < want)
-            return PreProblem{at(), "OFF vertex needs " + std::to_string(want) + " numbers, got " +
-                                        std::to_string(tok.size())};
+            return PreProblem {at(), "OFF vertex needs " + std::to_string(want) + " numbers, got " +
+                                         std::to_string(tok.size())};
         float x[7] = {};
         for (size_t i = 0; i < want; ++i)
             if (!real(tok[i], x[i]))
-                return PreProblem{at(), "OFF vertex: '" + tok[i].substr(0, 40) +
-                                            "' is not a finite number"};
+                return PreProblem {at(), "OFF vertex: '" + tok[i].substr(0, 40) + "' is not a finite number"};
         if (homogeneous) {
             if (x[3] == 0.0f)
-                return PreProblem{at(), "OFF vertex has w = 0"};
+                return PreProblem {at(), "OFF vertex has w = 0"};
             x[0] /= x[3];
             x[1] /= x[3];
             x[2] /= x[3];
             for (size_t i = 3; i < 6; ++i)
                 x[i] = x[i + 1];  // the normal follows the four coordinates
         }
-        int n = hasNormals ? std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g %.9g %.9g %.9g\n", x[0],
-                                           x[1], x[2], x[3], x[4], x[5])
+        int n = hasNormals ? std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g %.9g %.9g %.9g\n", x[0], x[1],
+                                           x[2], x[3], x[4], x[5])
                            : std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g\n", x[0], x[1], x[2]);
         body.append(buf, static_cast<size_t>(n));
     }
@@ -581,20 +580,20 @@ std::optional<PreProblem> canonicalOff(const std::string &text, std::string &out
     std::vector<std::uint64_t> corners;
     for (std::uint64_t f = 0; f < faces; ++f) {
         if (!nextLine())
-            return PreProblem{"", "OFF file ends after " + std::to_string(f) + " of " +
-                                      std::to_string(faces) + " faces"};
+            return PreProblem {"", "OFF file ends after " + std::to_string(f) + " of " +
+                                       std::to_string(faces) + " faces"};
         std::uint64_t k = 0;
         if (!count(tok[0], k) || k >= tok.size())
-            return PreProblem{at(), "OFF face must be \"k i1 ... ik\" with k whole and k indices"};
+            return PreProblem {at(), "OFF face must be \"k i1 ... ik\" with k whole and k indices"};
         corners.assign(static_cast<size_t>(k), 0);
         for (size_t i = 0; i < k; ++i) {
             if (!count(tok[i + 1], corners[i]))
-                return PreProblem{at(), "OFF face: '" + tok[i + 1].substr(0, 40) +
-                                            "' is not a vertex index"};
+                return PreProblem {at(),
+                                   "OFF face: '" + tok[i + 1].substr(0, 40) + "' is not a vertex index"};
             if (corners[i] >= vertices)
-                return PreProblem{at(), "OFF face uses vertex " + tok[i + 1] +
-                                            ", out of range (the file has " +
-                                            std::to_string(vertices) + " vertices)"};
+                return PreProblem {at(), "OFF face uses vertex " + tok[i + 1] +
+                                             ", out of range (the file has " + std::to_string(vertices) +
+                                             " vertices)"};
         }
         if (k < 3)
             continue;  // a point or a line: nothing to draw
@@ -617,7 +616,7 @@ std::optional<PreProblem> canonicalOff(const std::string &text, std::string &out
         }
     }
     if (written == 0)
-        return PreProblem{"", "no faces (every OFF face has fewer than 3 corners)"};
+        return PreProblem {"", "no faces (every OFF face has fewer than 3 corners)"};
     out = std::string(hasNormals ? "NOFF\n" : "OFF\n") + std::to_string(vertices) + " " +
           std::to_string(written) + " 0\n" + body;
     return std::nullopt;
@@ -646,9 +645,9 @@ std::optional<PreProblem> checkColladaIndexLists(const std::string &text)
             if (std::isdigit(ch) || std::isspace(ch) || ch == '-' || ch == '+')
                 continue;
             const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(i), '\n');
-            return PreProblem{"line " + std::to_string(line),
-                              "Collada <p> index list holds '" + std::string(1, text[i]) +
-                                  "', not a number"};
+            return PreProblem {"line " + std::to_string(line), "Collada <p> index list holds '" +
+                                                                   std::string(1, text[i]) +
+                                                                   "', not a number"};
         }
     }
     // Every data array (<float_array>, <int_array>, <Name_array>, …) must say its count:
@@ -658,11 +657,13 @@ std::optional<PreProblem> checkColladaIndexLists(const std::string &text)
         while (b > 0 && (std::isalnum(static_cast<unsigned char>(text[b - 1])) || text[b - 1] == '_'))
             --b;
         const size_t after = at + 6;
-        if (b == 0 || text[b - 1] != '<' || after >= text.size()
-            || !(std::isspace(static_cast<unsigned char>(text[after])) || text[after] == '>' || text[after] == '/'))
+        if (b == 0 || text[b - 1] != '<' || after >= text.size() ||
+            !(std::isspace(static_cast<unsigned char>(text[after])) || text[after] == '>' ||
+              text[after] == '/'))
             continue;  // a closing tag, an attribute value, text
         const size_t close = text.find('>', after);
-        const std::string_view tag = std::string_view(text).substr(after, close == std::string::npos ? std::string::npos : close - after);
+        const std::string_view tag = std::string_view(text).substr(
+            after, close == std::string::npos ? std::string::npos : close - after);
         bool counted = false;
         for (size_t c = tag.find("count"); c != std::string_view::npos; c = tag.find("count", c + 5)) {
             size_t e = c + 5;
@@ -674,8 +675,9 @@ std::optional<PreProblem> checkColladaIndexLists(const std::string &text)
         }
         if (!counted) {
             const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(b), '\n');
-            return PreProblem{"line " + std::to_string(line),
-                              "Collada <" + std::string(text.substr(b, after - b)) + "> has no count attribute"};
+            return PreProblem {"line " + std::to_string(line), "Collada <" +
+                                                                   std::string(text.substr(b, after - b)) +
+                                                                   "> has no count attribute"};
         }
     }
     return std::nullopt;
@@ -818,8 +820,8 @@ std::optional<PreProblem> checkXmlDepth(const std::string &text)
             --depth;
         else if (!special && text[j - 1] != '/' && ++depth > kMaxNesting) {
             const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(i), '\n');
-            return PreProblem{"line " + std::to_string(line),
-                              "XML nests deeper than " + std::to_string(kMaxNesting) + " levels"};
+            return PreProblem {"line " + std::to_string(line),
+                               "XML nests deeper than " + std::to_string(kMaxNesting) + " levels"};
         }
         i = j;
     }
@@ -848,9 +850,8 @@ std::optional<PreProblem> checkFbxAsciiDepth(const std::string &text)
             ++i;
         } else if (c == '{') {
             if (++depth > kMaxNesting)
-                return PreProblem{"line " + std::to_string(line),
-                                  "FBX scopes nest deeper than " + std::to_string(kMaxNesting) +
-                                      " levels"};
+                return PreProblem {"line " + std::to_string(line),
+                                   "FBX scopes nest deeper than " + std::to_string(kMaxNesting) + " levels"};
         } else if (c == '}') {
             --depth;
         }
@@ -877,8 +878,7 @@ std::optional<std::string> checkStlHeader(const std::string &head, std::uint64_t
     const bool looksAscii = head.compare(s, 5, "solid") == 0;
     if (wrapped == fileSize || (!looksAscii && expected > fileSize))
         return "binary STL header claims " + std::to_string(count) + " triangles, which need " +
-               std::to_string(expected) + " bytes, but the file has " +
-               std::to_string(fileSize) + " bytes";
+               std::to_string(expected) + " bytes, but the file has " + std::to_string(fileSize) + " bytes";
     return std::nullopt;
 }
 
@@ -950,7 +950,7 @@ Color colorOr(const aiMaterial &m, const char *key, unsigned type, unsigned inde
     aiColor3D c;
     if (m.Get(key, type, index, c) != AI_SUCCESS)
         return fallback;
-    Color out{c.r, c.g, c.b};
+    Color out {c.r, c.g, c.b};
     for (int i = 0; i < 3; ++i)
         out[i] = std::isfinite(out[i]) ? std::max(out[i], 0.0) : fallback[i];
     return out;
@@ -970,8 +970,7 @@ Material convertMaterial(const aiMaterial &m)
         strength >= 0.0f)
         out.ks *= double(strength);  // Assimp: "scales the specular colour"
     float shininess = 0.0f;
-    if (m.Get(AI_MATKEY_SHININESS, shininess) == AI_SUCCESS && std::isfinite(shininess) &&
-        shininess >= 0.0f)
+    if (m.Get(AI_MATKEY_SHININESS, shininess) == AI_SUCCESS && std::isfinite(shininess) && shininess >= 0.0f)
         out.shininess = shininess;
     return out;
 }
@@ -1005,8 +1004,8 @@ void repairNormals(Mesh &mesh)
         return;
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         const std::uint32_t a = mesh.indices[t], b = mesh.indices[t + 1], c = mesh.indices[t + 2];
-        glm::vec3 n = glm::cross(mesh.positions[b] - mesh.positions[a],
-                                 mesh.positions[c] - mesh.positions[a]);
+        glm::vec3 n =
+            glm::cross(mesh.positions[b] - mesh.positions[a], mesh.positions[c] - mesh.positions[a]);
         const float len = glm::length(n);
         if (!std::isfinite(len) || len <= 0.0f)
             continue;
@@ -1033,22 +1032,22 @@ std::string errnoDescription(int err)
 
 Error importError(const std::string &path, const std::string &reason)
 {
-    return Error{path, "", reason};
+    return Error {path, "", reason};
 }
 
 /// The pre-checks of one format on the file's bytes: `bytes` is the whole file, except for
 /// STL, where the first kHeaderProbeBytes suffice and `fileSize` is the real size.
-std::optional<Error> precheck(const std::string &label, const std::string &ext,
-                              const std::string &bytes, std::uint64_t fileSize, std::string *offOut)
+std::optional<Error> precheck(const std::string &label, const std::string &ext, const std::string &bytes,
+                              std::uint64_t fileSize, std::string *offOut)
 {
     std::optional<std::string> headerProblem;
     std::optional<PreProblem> problem;
     if (ext == ".ply") {
         headerProblem = checkPlyHeader(bytes);
     } else if (ext == ".stl") {
-        headerProblem = checkStlHeader(bytes.substr(0, static_cast<size_t>(
-                                                           std::min<std::uint64_t>(bytes.size(), kHeaderProbeBytes))),
-                                       fileSize);
+        headerProblem = checkStlHeader(
+            bytes.substr(0, static_cast<size_t>(std::min<std::uint64_t>(bytes.size(), kHeaderProbeBytes))),
+            fileSize);
     } else if (ext == ".off") {
         std::string off;
         problem = canonicalOff(bytes, off);
@@ -1064,17 +1063,17 @@ std::optional<Error> precheck(const std::string &label, const std::string &ext,
         problem = checkFbxAsciiDepth(bytes);
     }
     if (problem)
-        return Error{label, problem->where, problem->reason};
+        return Error {label, problem->where, problem->reason};
     if (headerProblem)
-        return Error{label, "", *headerProblem};
+        return Error {label, "", *headerProblem};
     return std::nullopt;
 }
 
 /// Whether importModel runs pre-checks on the format of `ext` (and so reads the file first).
 bool hasPrecheck(const std::string &ext)
 {
-    return ext == ".ply" || ext == ".stl" || ext == ".off" || ext == ".gltf" || ext == ".glb"
-           || ext == ".dae" || ext == ".fbx";
+    return ext == ".ply" || ext == ".stl" || ext == ".off" || ext == ".gltf" || ext == ".glb" ||
+           ext == ".dae" || ext == ".fbx";
 }
 
 /// Reads at most `limit` bytes of the open file `fd` from its start.
@@ -1097,7 +1096,6 @@ std::optional<std::string> readPrefix(int fd, std::uint64_t limit)
     return bytes;
 }
 
-
 std::string assimpReason(Assimp::Importer &importer, const std::vector<std::string> &logged)
 {
     std::string reason = importer.GetErrorString();
@@ -1110,7 +1108,7 @@ std::string assimpReason(Assimp::Importer &importer, const std::vector<std::stri
     return "Assimp: " + reason;
 }
 
-} // namespace
+}  // namespace
 
 std::uint64_t defaultMaxModelFileBytes()
 {
@@ -1163,8 +1161,9 @@ Result<ImportedModel> importModel(const std::string &path, const ImportOptions &
     {
         int fd;
         ~FdCloser() { ::close(fd); }
-    } closer{fd};
-    struct stat st {};
+    } closer {fd};
+    struct stat st
+    { };
     if (::fstat(fd, &st) != 0)
         return importError(path, "cannot read the file: " + errnoDescription(errno));
     if (S_ISDIR(st.st_mode))
@@ -1217,9 +1216,8 @@ Result<ImportedModel> importModel(const std::string &path, const ImportOptions &
     try {
         // Validation runs as the first post-processing step, after the checks below, so that
         // a file of points alone gets "no faces" rather than a validation message.
-        scene = offText.empty()
-                    ? importer.ReadFile(path, 0)
-                    : importer.ReadFileFromMemory(offText.data(), offText.size(), 0, "off");
+        scene = offText.empty() ? importer.ReadFile(path, 0)
+                                : importer.ReadFileFromMemory(offText.data(), offText.size(), 0, "off");
     } catch (const std::exception &e) {
         return importError(path, std::string("Assimp: ") + e.what());
     }
@@ -1237,10 +1235,9 @@ Result<ImportedModel> importModel(const std::string &path, const ImportOptions &
         return importError(path, *bad);
     const std::uint64_t trianglesRead = instancedTriangles(*scene);
     if (trianglesRead > options.maxTriangles)
-        return importError(path, "model has " + std::to_string(trianglesRead) +
-                                     " triangles, above the limit of " +
-                                     std::to_string(options.maxTriangles) +
-                                     " (raise it with PHONG_MAX_MODEL_TRIANGLES=N)");
+        return importError(
+            path, "model has " + std::to_string(trianglesRead) + " triangles, above the limit of " +
+                      std::to_string(options.maxTriangles) + " (raise it with PHONG_MAX_MODEL_TRIANGLES=N)");
     if (trianglesRead == 0)
         return importError(path, "no faces (the file holds only points, lines or nothing)");
 
@@ -1290,9 +1287,8 @@ Result<ImportedModel> importModel(const std::string &path, const ImportOptions &
                 continue;  // SortByPType has removed points and lines; nothing else is left
             for (unsigned k = 0; k < 3; ++k) {
                 if (face.mIndices[k] >= in->mNumVertices)
-                    return importError(path, "face " + std::to_string(f) + " of mesh " +
-                                                 std::to_string(m) + " uses vertex " +
-                                                 std::to_string(face.mIndices[k]) + " of " +
+                    return importError(path, "face " + std::to_string(f) + " of mesh " + std::to_string(m) +
+                                                 " uses vertex " + std::to_string(face.mIndices[k]) + " of " +
                                                  std::to_string(in->mNumVertices));
                 mesh.indices.push_back(static_cast<std::uint32_t>(base + face.mIndices[k]));
             }
@@ -1349,4 +1345,4 @@ std::string assimpVersion()
            std::to_string(aiGetVersionPatch());
 }
 
-} // namespace core
+}  // namespace core

@@ -52,8 +52,8 @@ struct ImportedModel
     /// for formats without materials (unnamed, or named "DefaultMaterial") are left out.
     std::vector<Material> materials;
     /// Axis-aligned bounds of mesh.positions.
-    glm::dvec3 boundsMin{0.0, 0.0, 0.0};
-    glm::dvec3 boundsMax{0.0, 0.0, 0.0};
+    glm::dvec3 boundsMin {0.0, 0.0, 0.0};
+    glm::dvec3 boundsMax {0.0, 0.0, 0.0};
 };
 
 /// Reads the model at `path` through Assimp with Triangulate, GenSmoothNormals (only where a
@@ -88,4 +88,4 @@ std::string supportedModelExtensions();
 /// The Assimp library's version as "major.minor.patch" (Help → About).
 std::string assimpVersion();
 
-} // namespace core
+}  // namespace core

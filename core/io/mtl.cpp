@@ -96,7 +96,7 @@ std::string cleanName(const std::string &name)
     return n.empty() ? "unnamed" : n;
 }
 
-} // namespace
+}  // namespace
 
 Result<std::vector<Material>> parseMtl(const std::string &text, const std::string &label)
 {
@@ -104,7 +104,7 @@ Result<std::vector<Material>> parseMtl(const std::string &text, const std::strin
     size_t lineNo = 0;
     size_t pos = 0;
     const auto fail = [&](const std::string &reason) {
-        return Error{label, "line " + std::to_string(lineNo), reason};
+        return Error {label, "line " + std::to_string(lineNo), reason};
     };
     while (pos <= text.size()) {
         size_t eol = text.find('\n', pos);
@@ -169,31 +169,32 @@ Result<std::vector<Material>> readMtl(const std::string &path)
 {
     namespace fs = std::filesystem;
     if (auto bad = pathProblem(path))
-        return Error{path, "", *bad};
+        return Error {path, "", *bad};
     std::error_code ec;
     const fs::file_status st = fs::status(path, ec);
     if (ec && ec != std::errc::no_such_file_or_directory)
-        return Error{path, "", "cannot open: " + ec.message()};  // a symlink loop, a denied folder
+        return Error {path, "", "cannot open: " + ec.message()};  // a symlink loop, a denied folder
     if (ec || !fs::exists(st))
-        return Error{path, "", "no such file"};
+        return Error {path, "", "no such file"};
     if (fs::is_directory(st))
-        return Error{path, "", "is a directory, not an MTL file"};
+        return Error {path, "", "is a directory, not an MTL file"};
     if (!fs::is_regular_file(st))
-        return Error{path, "", "not a regular file"};
+        return Error {path, "", "not a regular file"};
     const std::uintmax_t size = fs::file_size(path, ec);
     if (ec)
-        return Error{path, "", "cannot read the file size: " + ec.message()};
+        return Error {path, "", "cannot read the file size: " + ec.message()};
     if (size > kMaxMtlFileBytes)
-        return Error{path, "", "file is " + std::to_string(size) + " bytes, above the MTL limit of " +
-                                   std::to_string(kMaxMtlFileBytes) + " bytes"};
+        return Error {path, "",
+                      "file is " + std::to_string(size) + " bytes, above the MTL limit of " +
+                          std::to_string(kMaxMtlFileBytes) + " bytes"};
     std::ifstream in(path, std::ios::binary);
     if (!in)
-        return Error{path, "", "cannot open the file for reading"};
+        return Error {path, "", "cannot open the file for reading"};
     std::string text(static_cast<size_t>(size), '\0');
     in.read(text.data(), static_cast<std::streamsize>(text.size()));
     text.resize(static_cast<size_t>(std::max<std::streamsize>(in.gcount(), 0)));
     if (const size_t nul = text.find('\0'); nul != std::string::npos)
-        return Error{path, "", "not a text file (NUL byte at offset " + std::to_string(nul) + ")"};
+        return Error {path, "", "not a text file (NUL byte at offset " + std::to_string(nul) + ")"};
     return parseMtl(text, path);
 }
 
@@ -220,4 +221,4 @@ Result<bool> saveMtl(const std::vector<Material> &materials, const std::string &
     return writeFileAtomically(path, writeMtl(materials));
 }
 
-} // namespace core
+}  // namespace core

@@ -38,4 +38,4 @@ std::string writeMtl(const std::vector<Material> &materials);
 /// intact on any failure.
 Result<bool> saveMtl(const std::vector<Material> &materials, const std::string &path);
 
-} // namespace core
+}  // namespace core

@@ -19,18 +19,18 @@ template<typename T, typename Read>
 Result<T> parsePreset(const std::string &text, const std::string &fileLabel, const char *format,
                       const JsonSchema &schema, Read read)
 {
-    const HeaderRule header{format, kPresetVersion};
+    const HeaderRule header {format, kPresetVersion};
     Result<Json> root = parseJsonText(text, fileLabel, &schema, &header);
     if (!root)
         return root.error();
     try {
         const Json &j = root.value();
         if (!j.is_object())
-            throw JsonReadError{"", "the top level must be a JSON object"};
+            throw JsonReadError {"", "the top level must be a JSON object"};
         checkHeader(j, format, kPresetVersion);
         return T(read(j));
     } catch (const JsonReadError &e) {
-        return Error{fileLabel, e.where, e.reason};
+        return Error {fileLabel, e.where, e.reason};
     }
 }
 
@@ -40,7 +40,7 @@ Result<bool> savePreset(const std::string &path, const std::string &bytes, Valid
     try {
         validate();
     } catch (const JsonReadError &e) {
-        return Error{path, e.where, "not saved: " + e.reason};
+        return Error {path, e.where, "not saved: " + e.reason};
     }
     return writeFileAtomically(path, bytes);
 }
@@ -53,7 +53,7 @@ OrderedJson header(const char *format)
     return doc;
 }
 
-} // namespace
+}  // namespace
 
 Result<Material> parseMaterialPreset(const std::string &text, const std::string &fileLabel)
 {
@@ -79,15 +79,14 @@ Result<Material> readMaterialPresetFile(const std::string &path)
 
 Result<bool> saveMaterialPresetFile(const Material &material, const std::string &path)
 {
-    return savePreset(path, writeMaterialPreset(material),
-                      [&] { validateMaterial(material, "material"); });
+    return savePreset(path, writeMaterialPreset(material), [&] { validateMaterial(material, "material"); });
 }
 
 Result<std::vector<Light>> parseLightRigPreset(const std::string &text, const std::string &fileLabel)
 {
-    return parsePreset<std::vector<Light>>(text, fileLabel, kLightsFormat, lightRigPresetSchema(), [](const Json &j) {
-        return readLights(required(j, "lights", ""), "lights");
-    });
+    return parsePreset<std::vector<Light>>(
+        text, fileLabel, kLightsFormat, lightRigPresetSchema(),
+        [](const Json &j) { return readLights(required(j, "lights", ""), "lights"); });
 }
 
 std::string writeLightRigPreset(const std::vector<Light> &lights)
@@ -117,4 +116,4 @@ Result<bool> saveLightRigPresetFile(const std::vector<Light> &lights, const std:
     });
 }
 
-} // namespace core
+}  // namespace core

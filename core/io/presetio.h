@@ -30,12 +30,11 @@ Result<Material> readMaterialPresetFile(const std::string &path);
 Result<bool> saveMaterialPresetFile(const Material &material, const std::string &path);
 
 /// Parses a light-rig preset; errors name "lights[i].field" as in a scene.
-Result<std::vector<Light>> parseLightRigPreset(const std::string &text,
-                                               const std::string &fileLabel = "");
+Result<std::vector<Light>> parseLightRigPreset(const std::string &text, const std::string &fileLabel = "");
 /// The rig as JSON; parse(write(lights)) == lights.
 std::string writeLightRigPreset(const std::vector<Light> &lights);
 Result<std::vector<Light>> readLightRigPresetFile(const std::string &path);
 /// Validates, then writes atomically.
 Result<bool> saveLightRigPresetFile(const std::vector<Light> &lights, const std::string &path);
 
-} // namespace core
+}  // namespace core

@@ -11,13 +11,13 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
-#include <iterator>
-#include <string_view>
-#include <cerrno>
 #include <filesystem>
+#include <iterator>
 #include <random>
+#include <string_view>
 
 namespace core {
 
@@ -29,7 +29,7 @@ constexpr int kSceneVersion = 1;
 
 [[noreturn]] void fail(const JsonPath &where, std::string reason)
 {
-    throw JsonReadError{where.str(), std::move(reason)};
+    throw JsonReadError {where.str(), std::move(reason)};
 }
 
 template<typename Enum, size_t N>
@@ -46,12 +46,12 @@ Enum readChoice(const Json &j, const JsonPath &path, const char *what,
     fail(path, "unknown " + std::string(what) + " \"" + s + "\" (expected " + expected + ")");
 }
 
-constexpr std::pair<const char *, Reflection> kReflections[] = {
-    {"phong", Reflection::Phong}, {"blinn-phong", Reflection::BlinnPhong}};
+constexpr std::pair<const char *, Reflection> kReflections[] = {{"phong", Reflection::Phong},
+                                                                {"blinn-phong", Reflection::BlinnPhong}};
 constexpr std::pair<const char *, Interpolation> kInterpolations[] = {
     {"flat", Interpolation::Flat}, {"gouraud", Interpolation::Gouraud}, {"phong", Interpolation::Phong}};
-constexpr std::pair<const char *, Encoding> kEncodings[] = {
-    {"direct", Encoding::Direct}, {"srgb", Encoding::Srgb}};
+constexpr std::pair<const char *, Encoding> kEncodings[] = {{"direct", Encoding::Direct},
+                                                            {"srgb", Encoding::Srgb}};
 constexpr std::pair<const char *, GeometryKind> kBuiltins[] = {
     {"sphere", GeometryKind::Sphere}, {"plane", GeometryKind::Plane}, {"cube", GeometryKind::Cube}};
 
@@ -97,8 +97,7 @@ Geometry readGeometry(const Json &j, const JsonPath &path)
         fail(path, "must have \"builtin\" or \"file\"");
     }
     if (const Json *seg = member(j, "segments"))
-        g.segments = static_cast<int>(
-            readInteger(*seg, path.key("segments"), 3, kMaxSphereSegments));
+        g.segments = static_cast<int>(readInteger(*seg, path.key("segments"), 3, kMaxSphereSegments));
     return g;
 }
 
@@ -142,8 +141,8 @@ Object readObject(const Json &j, const JsonPath &path, const MaterialResolver &r
         if (!m && resolver)
             m = resolver(name);
         if (!m)
-            fail(mp, "unknown material \"" + name + "\" (not a built-in library material"
-                         + (resolver ? " or a saved preset)" : ")"));
+            fail(mp, "unknown material \"" + name + "\" (not a built-in library material" +
+                         (resolver ? " or a saved preset)" : ")"));
         validateMaterial(*m, mp);  // a resolver's preset is held to the same rules
         o.material = *m;
         o.materialRef = name;
@@ -166,8 +165,8 @@ Scene readSceneJson(const Json &root, const MaterialResolver &resolver)
 
     const Json &shading = required(root, "shading", "");
     expectObject(shading, "shading");
-    s.shading.reflection = readChoice(required(shading, "reflection", "shading"),
-                                      "shading.reflection", "reflection", kReflections);
+    s.shading.reflection = readChoice(required(shading, "reflection", "shading"), "shading.reflection",
+                                      "reflection", kReflections);
     s.shading.interpolation = readChoice(required(shading, "interpolation", "shading"),
                                          "shading.interpolation", "interpolation", kInterpolations);
     if (const Json *output = member(root, "output")) {
@@ -214,9 +213,9 @@ OrderedJson objectJson(const Object &o)
     if (o.geometry.kind == GeometryKind::Sphere || o.geometry.segments != defaults.segments)
         g["segments"] = o.geometry.segments;
     j["geometry"] = std::move(g);
-    j["transform"] = OrderedJson{{"translate", vec3Json(o.transform.translate)},
-                                 {"rotateDeg", vec3Json(o.transform.rotateDeg)},
-                                 {"scale", vec3Json(o.transform.scale)}};
+    j["transform"] = OrderedJson {{"translate", vec3Json(o.transform.translate)},
+                                  {"rotateDeg", vec3Json(o.transform.rotateDeg)},
+                                  {"scale", vec3Json(o.transform.scale)}};
     if (referenceStillHolds(o))
         j["material"] = o.materialRef;
     else
@@ -228,11 +227,10 @@ OrderedJson objectJson(const Object &o)
 
 std::string randomSuffix()
 {
-    static std::atomic<unsigned> counter{0};
+    static std::atomic<unsigned> counter {0};
     std::random_device rd;
-    const unsigned long long x = (static_cast<unsigned long long>(rd()) << 20)
-                                 ^ (static_cast<unsigned long long>(::getpid()) << 8)
-                                 ^ counter.fetch_add(1);
+    const unsigned long long x = (static_cast<unsigned long long>(rd()) << 20) ^
+                                 (static_cast<unsigned long long>(::getpid()) << 8) ^ counter.fetch_add(1);
     static const char digits[] = "abcdefghijklmnopqrstuvwxyz0123456789";
     std::string s;
     unsigned long long v = x;
@@ -249,8 +247,8 @@ std::string randomSuffix()
 /// written before the file exists and cleared after the rename, read with atomics only.
 struct TempSlot
 {
-    std::atomic<bool> taken{false};
-    std::atomic<bool> active{false};
+    std::atomic<bool> taken {false};
+    std::atomic<bool> active {false};
     char path[4096] = {};
 };
 TempSlot g_tempSlots[16];
@@ -319,7 +317,7 @@ pid_t tempOwner(const char *name)
     return static_cast<pid_t>(pid);
 }
 
-} // namespace
+}  // namespace
 
 size_t removeStaleTemporaryFiles(const std::string &folder)
 {
@@ -340,9 +338,10 @@ size_t removeStaleTemporaryFiles(const std::string &folder)
         // Gone means ESRCH: a live process (EPERM: someone else's) keeps its file.
         if (::kill(owner, 0) == 0 || errno != ESRCH)
             continue;
-        struct stat st {};
-        if (::fstatat(dfd, e->d_name, &st, AT_SYMLINK_NOFOLLOW) != 0 || !S_ISREG(st.st_mode)
-            || st.st_uid != ::geteuid())
+        struct stat st
+        { };
+        if (::fstatat(dfd, e->d_name, &st, AT_SYMLINK_NOFOLLOW) != 0 || !S_ISREG(st.st_mode) ||
+            st.st_uid != ::geteuid())
             continue;
         if (::unlinkat(dfd, e->d_name, 0) == 0)
             ++removed;
@@ -354,7 +353,8 @@ size_t removeStaleTemporaryFiles(const std::string &folder)
 void removeTemporaryFilesOnSignals(const char *program)
 {
     std::snprintf(g_signalProgram, sizeof g_signalProgram, "%s", program ? program : "");
-    struct sigaction sa {};
+    struct sigaction sa
+    { };
     sa.sa_handler = removeTempsAndExit;
     sigemptyset(&sa.sa_mask);
     sigaddset(&sa.sa_mask, SIGINT);
@@ -363,8 +363,7 @@ void removeTemporaryFilesOnSignals(const char *program)
     ::sigaction(SIGTERM, &sa, nullptr);
 }
 
-namespace {
-} // namespace
+namespace { }  // namespace
 
 Result<Scene> parseScene(const std::string &text, const std::string &fileLabel)
 {
@@ -374,14 +373,14 @@ Result<Scene> parseScene(const std::string &text, const std::string &fileLabel)
 Result<Scene> parseScene(const std::string &text, const std::string &fileLabel,
                          const MaterialResolver &resolver)
 {
-    const HeaderRule header{"phong-scene", kSceneVersion};
+    const HeaderRule header {"phong-scene", kSceneVersion};
     Result<Json> root = parseJsonText(text, fileLabel, &sceneSchema(), &header);
     if (!root)
         return root.error();
     try {
         return readSceneJson(root.value(), resolver);
     } catch (const JsonReadError &e) {
-        return Error{fileLabel, e.where, e.reason};
+        return Error {fileLabel, e.where, e.reason};
     }
 }
 
@@ -419,15 +418,15 @@ Result<bool> validateScene(const Scene &s)
                      "must be within [3, " + std::to_string(kMaxSphereSegments) + "]");
             if (g.kind == GeometryKind::File && g.file.empty())
                 fail(p.key("geometry.file"), "must not be empty");
-            for (auto [v, key] : {std::pair{o.transform.translate, "translate"},
-                                  std::pair{o.transform.rotateDeg, "rotateDeg"},
-                                  std::pair{o.transform.scale, "scale"}})
+            for (auto [v, key] :
+                 {std::pair {o.transform.translate, "translate"},
+                  std::pair {o.transform.rotateDeg, "rotateDeg"}, std::pair {o.transform.scale, "scale"}})
                 validateFinite(v, p.key("transform").key(key));
             validateMaterial(o.material, p.key("material"));
             validateText(o.materialRef, p.key("material"));
         }
     } catch (const JsonReadError &e) {
-        return Error{"", e.where, e.reason};
+        return Error {"", e.where, e.reason};
     }
     return true;
 }
@@ -437,14 +436,14 @@ std::string writeScene(const Scene &s)
     OrderedJson doc = OrderedJson::object();
     doc["format"] = "phong-scene";
     doc["version"] = kSceneVersion;
-    doc["camera"] = OrderedJson{{"eye", vec3Json(s.camera.eye)},
-                                {"target", vec3Json(s.camera.target)},
-                                {"up", vec3Json(s.camera.up)},
-                                {"fovYDeg", numberJson(s.camera.fovYDeg)}};
+    doc["camera"] = OrderedJson {{"eye", vec3Json(s.camera.eye)},
+                                 {"target", vec3Json(s.camera.target)},
+                                 {"up", vec3Json(s.camera.up)},
+                                 {"fovYDeg", numberJson(s.camera.fovYDeg)}};
     doc["background"] = vec3Json(s.background);
-    doc["shading"] = OrderedJson{{"reflection", choiceName(s.shading.reflection, kReflections)},
-                                 {"interpolation", choiceName(s.shading.interpolation, kInterpolations)}};
-    doc["output"] = OrderedJson{{"encoding", choiceName(s.encoding, kEncodings)}};
+    doc["shading"] = OrderedJson {{"reflection", choiceName(s.shading.reflection, kReflections)},
+                                  {"interpolation", choiceName(s.shading.interpolation, kInterpolations)}};
+    doc["output"] = OrderedJson {{"encoding", choiceName(s.encoding, kEncodings)}};
     OrderedJson lights = OrderedJson::array();
     for (const Light &l : s.lights)
         lights.push_back(lightJson(l));
@@ -472,10 +471,10 @@ Result<bool> writeFileAtomically(const std::string &path, const std::string &byt
 {
     namespace fs = std::filesystem;
     if (auto bad = pathProblem(path))
-        return Error{path, "", *bad};
+        return Error {path, "", *bad};
     const fs::path target(path);
     if (!target.has_filename())
-        return Error{path, "", "is not a file name"};
+        return Error {path, "", "is not a file name"};
     const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
 
     // The temporary file lives in the target's folder so that rename() is atomic (same file
@@ -497,27 +496,28 @@ Result<bool> writeFileAtomically(const std::string &path, const std::string &byt
             const int err = errno;
             releaseTemp(slot);
             if (err != EEXIST)
-                return Error{path, "", "cannot create a temporary file in " + dir.string() + ": "
-                                           + errnoText(err)};
+                return Error {path, "",
+                              "cannot create a temporary file in " + dir.string() + ": " + errnoText(err)};
         }
     }
     if (fd < 0)
-        return Error{path, "", "cannot create a temporary file in " + dir.string()};
+        return Error {path, "", "cannot create a temporary file in " + dir.string()};
     struct SlotRelease
     {
         int slot;
         ~SlotRelease() { releaseTemp(slot); }
-    } slotRelease{slot};
+    } slotRelease {slot};
 
     auto abandon = [&](const std::string &what, int err) -> Result<bool> {
         if (fd >= 0)
             ::close(fd);
         ::unlink(tmp.c_str());
-        return Error{path, "", what + ": " + errnoText(err)};
+        return Error {path, "", what + ": " + errnoText(err)};
     };
 
     // Keep the permissions of a file being replaced (best effort).
-    struct stat old {};
+    struct stat old
+    { };
     if (::stat(path.c_str(), &old) == 0 && S_ISREG(old.st_mode))
         (void)::fchmod(fd, old.st_mode & 07777);
 
@@ -564,4 +564,4 @@ std::string resolveScenePath(const std::string &sceneFile, const std::string &re
     return dir.empty() ? relative : (dir / rel).lexically_normal().string();
 }
 
-} // namespace core
+}  // namespace core

@@ -59,4 +59,4 @@ size_t removeStaleTemporaryFiles(const std::string &folder);
 /// its own shutdown.
 void removeTemporaryFilesOnSignals(const char *program);
 
-} // namespace core
+}  // namespace core

@@ -15,7 +15,7 @@ void copy3(float (&out)[3], const glm::vec3 &v)
 
 GpuLight pack(const LightT<float> &l)
 {
-    GpuLight g{};
+    GpuLight g {};
     copy3(g.position, l.position);
     g.type = static_cast<std::int32_t>(l.type);
     copy3(g.s, l.s);
@@ -27,7 +27,7 @@ GpuLight pack(const LightT<float> &l)
     return g;
 }
 
-} // namespace
+}  // namespace
 
 GpuLights gpuLights(const Scene &scene)
 {
@@ -45,4 +45,4 @@ GpuLights gpuLights(const Scene &scene)
     return out;
 }
 
-} // namespace core
+}  // namespace core

@@ -36,9 +36,10 @@ struct GpuLight
     std::int32_t flags;  ///< GpuLightFlag bits
 };
 static_assert(sizeof(GpuLight) == 64, "std140: four 16-byte rows per light");
-static_assert(offsetof(GpuLight, type) == 12 && offsetof(GpuLight, s) == 16 && offsetof(GpuLight, coneChord2) == 28
-                  && offsetof(GpuLight, I) == 32 && offsetof(GpuLight, exponent) == 44
-                  && offsetof(GpuLight, attenuation) == 48 && offsetof(GpuLight, flags) == 60,
+static_assert(offsetof(GpuLight, type) == 12 && offsetof(GpuLight, s) == 16 &&
+                  offsetof(GpuLight, coneChord2) == 28 && offsetof(GpuLight, I) == 32 &&
+                  offsetof(GpuLight, exponent) == 44 && offsetof(GpuLight, attenuation) == 48 &&
+                  offsetof(GpuLight, flags) == 60,
               "GpuLight must match the std140 layout of phongshading.glsl's struct Light");
 
 struct GpuLights
@@ -47,10 +48,10 @@ struct GpuLights
     /// type in lightTypes() order and in scene order within a type: the order the GPU sums
     /// them, so a specialised variant knows each light's type from its index.
     std::vector<GpuLight> lights;
-    std::array<int, kLightTypeCount> first{};  ///< index of each type's first light
-    std::array<int, kLightTypeCount> count{};  ///< enabled lights of each type
+    std::array<int, kLightTypeCount> first {};  ///< index of each type's first light
+    std::array<int, kLightTypeCount> count {};  ///< enabled lights of each type
 };
 
 GpuLights gpuLights(const Scene &scene);
 
-} // namespace core
+}  // namespace core

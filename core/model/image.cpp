@@ -15,4 +15,4 @@ std::vector<std::uint8_t> Image::toRgba8() const
     return out;
 }
 
-} // namespace core
+}  // namespace core

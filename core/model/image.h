@@ -15,8 +15,8 @@ inline constexpr int kMaxImageSide = 16384;
 inline constexpr long long kMaxImagePixels = 8192LL * 8192LL;
 constexpr bool imageSizeAllowed(long long width, long long height)
 {
-    return width >= 1 && height >= 1 && width <= kMaxImageSide && height <= kMaxImageSide
-           && width * height <= kMaxImagePixels;
+    return width >= 1 && height >= 1 && width <= kMaxImageSide && height <= kMaxImageSide &&
+           width * height <= kMaxImagePixels;
 }
 
 struct Image
@@ -26,7 +26,7 @@ struct Image
     std::vector<float> rgba;  ///< width·height·4 floats, row-major, top row first
 
     Image() = default;
-    Image(int w, int h) : width(w), height(h), rgba(size_t(w) * size_t(h) * 4, 0.0f) {}
+    Image(int w, int h) : width(w), height(h), rgba(size_t(w) * size_t(h) * 4, 0.0f) { }
     float *pixel(int i, int j) { return &rgba[(size_t(j) * size_t(width) + size_t(i)) * 4]; }
     const float *pixel(int i, int j) const { return &rgba[(size_t(j) * size_t(width) + size_t(i)) * 4]; }
     bool empty() const { return width <= 0 || height <= 0; }
@@ -34,4 +34,4 @@ struct Image
     std::vector<std::uint8_t> toRgba8() const;
 };
 
-} // namespace core
+}  // namespace core

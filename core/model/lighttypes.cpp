@@ -24,20 +24,22 @@ const std::array<LightTypeInfo, kLightTypeCount> kTable = {{
     {LightType::Ambient, "ambient", "AMBIENT", 'A', 0u, GizmoKind::None,
      makeDefaults(LightType::Ambient, Color(0.2), kBase.position, kBase.direction, kBase.attenuation,
                   kBase.cutoffDeg, kBase.exponent)},
-    {LightType::Point, "point", "POINT", 'P', kFieldPosition | kFieldAttenuation | kFieldShadows | kFieldRadius, GizmoKind::Marker,
+    {LightType::Point, "point", "POINT", 'P',
+     kFieldPosition | kFieldAttenuation | kFieldShadows | kFieldRadius, GizmoKind::Marker,
      makeDefaults(LightType::Point, kBase.intensity, Vec3(2.0, 2.0, 3.0), kBase.direction, kBase.attenuation,
                   kBase.cutoffDeg, kBase.exponent)},
-    {LightType::Directional, "directional", "DIRECTIONAL", 'D', kFieldDirection | kFieldShadows | kFieldAngularDiameter, GizmoKind::Arrow,
+    {LightType::Directional, "directional", "DIRECTIONAL", 'D',
+     kFieldDirection | kFieldShadows | kFieldAngularDiameter, GizmoKind::Arrow,
      makeDefaults(LightType::Directional, Color(0.5), kBase.position, Vec3(-1.0, -1.0, -1.0),
                   kBase.attenuation, kBase.cutoffDeg, kBase.exponent)},
-    {LightType::Spot, "spot", "SPOT", 'S', kFieldPosition | kFieldDirection | kFieldAttenuation | kFieldCone
-         | kFieldShadows | kFieldRadius,
+    {LightType::Spot, "spot", "SPOT", 'S',
+     kFieldPosition | kFieldDirection | kFieldAttenuation | kFieldCone | kFieldShadows | kFieldRadius,
      GizmoKind::Cone,
      makeDefaults(LightType::Spot, kBase.intensity, Vec3(0.0, 3.0, 0.0), Vec3(0.0, -1.0, 0.0),
                   Vec3(1.0, 0.0, 0.1), 30.0, 8.0)},
 }};
 
-} // namespace
+}  // namespace
 
 std::span<const LightTypeInfo, kLightTypeCount> lightTypes()
 {
@@ -58,4 +60,4 @@ std::optional<LightType> lightTypeFromName(std::string_view name)
     return std::nullopt;
 }
 
-} // namespace core
+}  // namespace core

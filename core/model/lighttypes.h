@@ -21,9 +21,9 @@ enum LightField : unsigned {
     kFieldDirection = 1u << 1,
     kFieldAttenuation = 1u << 2,
     kFieldCone = 1u << 3,
-    kFieldShadows = 1u << 4,             ///< "shadows" (CONTRACT §4)
-    kFieldRadius = 1u << 5,              ///< "radius": a sphere light
-    kFieldAngularDiameter = 1u << 6,     ///< "angularDiameterDeg": a disc of directions
+    kFieldShadows = 1u << 4,          ///< "shadows" (CONTRACT §4)
+    kFieldRadius = 1u << 5,           ///< "radius": a sphere light
+    kFieldAngularDiameter = 1u << 6,  ///< "angularDiameterDeg": a disc of directions
 };
 
 /// How the viewport draws and drags a light (ui/gl/gizmos): None, a marker at the position,
@@ -59,4 +59,4 @@ inline bool usesField(LightType type, LightField field)
     return (lightTypeInfo(type).fields & field) != 0;
 }
 
-} // namespace core
+}  // namespace core

@@ -59,7 +59,8 @@ Mesh makeCube()
         m.positions.push_back(n - uu + w);
         m.normals.insert(m.normals.end(), 4, n);
         // Orient each triangle so its geometric normal agrees with n.
-        const glm::vec3 g = glm::cross(m.positions[base + 1] - m.positions[base], m.positions[base + 2] - m.positions[base]);
+        const glm::vec3 g =
+            glm::cross(m.positions[base + 1] - m.positions[base], m.positions[base + 2] - m.positions[base]);
         if (glm::dot(g, n) > 0)
             m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
         else
@@ -71,10 +72,14 @@ Mesh makeCube()
 Mesh makeBuiltin(const Geometry &g)
 {
     switch (g.kind) {
-    case GeometryKind::Sphere: return makeSphere(g.segments);
-    case GeometryKind::Plane: return makePlane();
-    case GeometryKind::Cube: return makeCube();
-    case GeometryKind::File: break;
+    case GeometryKind::Sphere:
+        return makeSphere(g.segments);
+    case GeometryKind::Plane:
+        return makePlane();
+    case GeometryKind::Cube:
+        return makeCube();
+    case GeometryKind::File:
+        break;
     }
     return {};
 }
@@ -112,8 +117,9 @@ WeldedEdges weldedEdges(const Mesh &mesh)
     std::vector<std::uint32_t> weld(mesh.positions.size());
     for (size_t i = 0; i < mesh.positions.size(); ++i) {
         const glm::vec3 &p = mesh.positions[i];
-        const std::array<long long, 3> key{std::llround(double(p.x) / cell), std::llround(double(p.y) / cell),
-                                           std::llround(double(p.z) / cell)};
+        const std::array<long long, 3> key {std::llround(double(p.x) / cell),
+                                            std::llround(double(p.y) / cell),
+                                            std::llround(double(p.z) / cell)};
         const auto [it, added] = ids.emplace(key, std::uint32_t(ids.size()));
         if (added)
             out.position.push_back(p);
@@ -121,7 +127,8 @@ WeldedEdges weldedEdges(const Mesh &mesh)
     }
     out.edges.reserve(mesh.indices.size());
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        const std::uint32_t v[3] = {weld[mesh.indices[t]], weld[mesh.indices[t + 1]], weld[mesh.indices[t + 2]]};
+        const std::uint32_t v[3] = {weld[mesh.indices[t]], weld[mesh.indices[t + 1]],
+                                    weld[mesh.indices[t + 2]]};
         if (v[0] == v[1] || v[1] == v[2] || v[2] == v[0])
             continue;  // collapsed (e.g. at a UV sphere's pole): covers no area, bounds nothing
         for (int e = 0; e < 3; ++e)
@@ -164,7 +171,7 @@ std::vector<std::array<size_t, 3>> earClip(const std::vector<glm::dvec3> &loop, 
         return {};
     normal /= area2;
     const glm::dvec3 u = glm::normalize(std::abs(normal.x) < 0.9 ? glm::cross(normal, glm::dvec3(1, 0, 0))
-                                                                  : glm::cross(normal, glm::dvec3(0, 1, 0)));
+                                                                 : glm::cross(normal, glm::dvec3(0, 1, 0)));
     const glm::dvec3 w = glm::cross(normal, u);  // (u, w, normal) right-handed: the loop runs CCW in (u, w)
     std::vector<glm::dvec2> p(n);
     for (size_t i = 0; i < n; ++i)
@@ -179,7 +186,8 @@ std::vector<std::array<size_t, 3>> earClip(const std::vector<glm::dvec3> &loop, 
         bool clipped = false;
         for (size_t k = 0; k < left.size() && !clipped; ++k) {
             ++work;
-            const size_t a = left[(k + left.size() - 1) % left.size()], b = left[k], c = left[(k + 1) % left.size()];
+            const size_t a = left[(k + left.size() - 1) % left.size()], b = left[k],
+                         c = left[(k + 1) % left.size()];
             if (!(cross2(p[a], p[b], p[c]) > 0.0))
                 continue;  // reflex or flat corner
             bool empty = true;
@@ -187,8 +195,8 @@ std::vector<std::array<size_t, 3>> earClip(const std::vector<glm::dvec3> &loop, 
             for (size_t q : left) {
                 if (q == a || q == b || q == c || p[q] == p[a] || p[q] == p[b] || p[q] == p[c])
                     continue;
-                if (cross2(p[a], p[b], p[q]) >= 0.0 && cross2(p[b], p[c], p[q]) >= 0.0
-                    && cross2(p[c], p[a], p[q]) >= 0.0) {
+                if (cross2(p[a], p[b], p[q]) >= 0.0 && cross2(p[b], p[c], p[q]) >= 0.0 &&
+                    cross2(p[c], p[a], p[q]) >= 0.0) {
                     empty = false;
                     break;
                 }
@@ -208,7 +216,7 @@ std::vector<std::array<size_t, 3>> earClip(const std::vector<glm::dvec3> &loop, 
     return out;
 }
 
-} // namespace
+}  // namespace
 
 bool isClosedManifold(const Mesh &mesh)
 {
@@ -236,7 +244,8 @@ SurfaceTopology surfaceTopology(const Mesh &mesh)
     // from a start vertex can only stop back at that vertex. Each walk is one loop.
     std::vector<bool> used(border.size(), false);
     const auto firstFrom = [&](std::uint32_t v) {
-        return size_t(std::lower_bound(border.begin(), border.end(), std::uint64_t(v) << 32) - border.begin());
+        return size_t(std::lower_bound(border.begin(), border.end(), std::uint64_t(v) << 32) -
+                      border.begin());
     };
     double volume = signedVolume(mesh);
     long long earClipWork = 0;
@@ -256,7 +265,7 @@ SurfaceTopology surfaceTopology(const Mesh &mesh)
             while (k < border.size() && (border[k] >> 32) == next && used[k])
                 ++k;
             if (k >= border.size() || (border[k] >> 32) != next)
-                return SurfaceTopology{};  // cannot happen for the edges above; refuse rather than guess
+                return SurfaceTopology {};  // cannot happen for the edges above; refuse rather than guess
             e = k;
         }
         ++out.holes;
@@ -272,7 +281,8 @@ SurfaceTopology surfaceTopology(const Mesh &mesh)
                 triangles.push_back({0, i, i + 1});
         for (const std::array<size_t, 3> &t : triangles) {
             // Against the loop's direction (the mesh runs along it): c, b, a.
-            const glm::vec3 a = w.position[loop[t[2]]], b = w.position[loop[t[1]]], c = w.position[loop[t[0]]];
+            const glm::vec3 a = w.position[loop[t[2]]], b = w.position[loop[t[1]]],
+                            c = w.position[loop[t[0]]];
             out.caps.insert(out.caps.end(), {a, b, c});
             volume += glm::dot(glm::dvec3(a), glm::cross(glm::dvec3(b), glm::dvec3(c))) / 6.0;
         }
@@ -294,4 +304,4 @@ double signedVolume(const Mesh &mesh)
     return v / 6.0;
 }
 
-} // namespace core
+}  // namespace core

@@ -59,4 +59,4 @@ SurfaceTopology surfaceTopology(const Mesh &mesh);
 /// they face in.
 double signedVolume(const Mesh &mesh);
 
-} // namespace core
+}  // namespace core

@@ -68,8 +68,7 @@ struct Accumulator
             return s;
         }
         s.rmse = std::sqrt(sumSq / (3.0 * double(n)));
-        s.psnrDb = s.rmse > 0.0 ? 20.0 * std::log10(1.0 / s.rmse)
-                                : std::numeric_limits<double>::infinity();
+        s.psnrDb = s.rmse > 0.0 ? 20.0 * std::log10(1.0 / s.rmse) : std::numeric_limits<double>::infinity();
         s.maxError = maxE;
         s.meanError = sumE / double(n);
         s.fracOver1 = double(over1) / double(n);
@@ -116,11 +115,11 @@ PixelError pixelError(const float *t, const float *r, MetricsMode mode)
 
 bool sameSize(const Image &a, const Image &b)
 {
-    return a.width == b.width && a.height == b.height
-        && a.rgba.size() == size_t(a.width) * size_t(a.height) * 4 && b.rgba.size() == a.rgba.size();
+    return a.width == b.width && a.height == b.height &&
+           a.rgba.size() == size_t(a.width) * size_t(a.height) * 4 && b.rgba.size() == a.rgba.size();
 }
 
-} // namespace
+}  // namespace
 
 std::vector<PixelRegion> classifyPixels(const Image &test, const Image &reference)
 {
@@ -250,4 +249,4 @@ Image falseColorImage(const Image &error, float scale)
     return out;
 }
 
-} // namespace core
+}  // namespace core

@@ -92,8 +92,7 @@ std::optional<ImageMetrics> compareImages(const Image &test, const Image &refere
                                           MetricsMode mode = MetricsMode::Float);
 
 /// The per-pixel error image: r = g = b = e(p), alpha = 1. Empty when the sizes differ.
-Image differenceImage(const Image &test, const Image &reference,
-                      MetricsMode mode = MetricsMode::Float);
+Image differenceImage(const Image &test, const Image &reference, MetricsMode mode = MetricsMode::Float);
 
 /// The colormap of falseColorImage: t in [0, 1] (clamped; NaN maps to 1) through
 /// black (0) → blue (1/4) → green (1/2) → yellow (3/4) → red (1), linear between the stops.
@@ -104,4 +103,4 @@ glm::vec3 errorColormap(float t);
 /// `scale` ≤ 0 or NaN is the limit scale → 0: e = 0 is black, any e > 0 is red.
 Image falseColorImage(const Image &error, float scale);
 
-} // namespace core
+}  // namespace core

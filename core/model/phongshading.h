@@ -20,9 +20,9 @@ using V3 = glm::vec<3, T, glm::defaultp>;
 template<typename T>
 struct Terms
 {
-    V3<T> ambient{T(0)};
-    V3<T> diffuse{T(0)};
-    V3<T> specular{T(0)};
+    V3<T> ambient {T(0)};
+    V3<T> diffuse {T(0)};
+    V3<T> specular {T(0)};
     V3<T> sum() const { return ambient + diffuse + specular; }
 };
 
@@ -30,7 +30,7 @@ struct Terms
 template<typename T>
 struct MaterialT
 {
-    V3<T> ka{T(0)}, kd{T(0)}, ks{T(0)};
+    V3<T> ka {T(0)}, kd {T(0)}, ks {T(0)};
     T alpha = T(0);
 };
 
@@ -40,18 +40,18 @@ template<typename T>
 struct LightT
 {
     LightType type = LightType::Point;
-    V3<T> I{T(0)};
-    V3<T> position{T(0)};
-    V3<T> s{T(0), T(-1), T(0)};      ///< normalized direction
-    V3<T> attenuation{T(1), T(0), T(0)};
+    V3<T> I {T(0)};
+    V3<T> position {T(0)};
+    V3<T> s {T(0), T(-1), T(0)};  ///< normalized direction
+    V3<T> attenuation {T(1), T(0), T(0)};
     T cosCutoff = T(-1);
-    bool isCone = false;              ///< spot with cutoff < 180°
+    bool isCone = false;  ///< spot with cutoff < 180°
     T exponent = T(0);
     /// The cone boundary as a squared chord, exact in either precision even for tiny cutoffs
     /// (cos(1e-4°) rounds to 1 in float, 4·sin²(1e-4°/2) = 3e-12 does not):
     /// cutoff ≤ 90°: 4·sin²(cutoff/2) = |s_boundary − s|²;  cutoff > 90°: 4·cos²(cutoff/2) = |s_boundary + s|².
     T coneChord2 = T(4);
-    bool coneWide = false;            ///< cutoff > 90°: compare against −s (see spotFactor)
+    bool coneWide = false;  ///< cutoff > 90°: compare against −s (see spotFactor)
 };
 
 /// `x^a` for a cosine x, with the contract's `0^0 = 1` for every power: x ≤ 0 or NaN → 0
@@ -220,8 +220,8 @@ V3<T> faceForward(V3<T> n, V3<T> v)
 /// The whole equation at p: Σ over enabled lights of shadeLight, with n made unit and
 /// two-sided. n and v need not be unit on entry; zero vectors give ambient only.
 template<typename T>
-Terms<T> shade(const MaterialT<T> &m, const std::vector<LightT<T>> &lights, V3<T> p, V3<T> n,
-               V3<T> v, Reflection reflection)
+Terms<T> shade(const MaterialT<T> &m, const std::vector<LightT<T>> &lights, V3<T> p, V3<T> n, V3<T> v,
+               Reflection reflection)
 {
     v = safeNormalize(v);
     n = faceForward(safeNormalize(n), v);
@@ -255,8 +255,8 @@ LightT<T> toEval(const Light &l)
     const double theta = glm::radians(cutoffDeg);
     e.cosCutoff = T(std::cos(theta));
     e.coneWide = cutoffDeg > 90.0;
-    e.coneChord2 = T(e.coneWide ? 4.0 * std::pow(std::cos(0.5 * theta), 2)
-                                : 4.0 * std::pow(std::sin(0.5 * theta), 2));
+    e.coneChord2 =
+        T(e.coneWide ? 4.0 * std::pow(std::cos(0.5 * theta), 2) : 4.0 * std::pow(std::sin(0.5 * theta), 2));
     e.exponent = T(l.exponent);
     return e;
 }
@@ -273,7 +273,10 @@ std::vector<LightT<T>> enabledLights(const Scene &scene)
 }
 
 /// Final pixel value of CONTRACT §1: clamp to [0, 1], NaN → 0.
-inline double clamp01(double x) { return x > 0.0 ? (x < 1.0 ? x : 1.0) : 0.0; }
+inline double clamp01(double x)
+{
+    return x > 0.0 ? (x < 1.0 ? x : 1.0) : 0.0;
+}
 /// The sRGB transfer function (IEC 61966-2-1) for a value in [0, 1].
 inline double srgbEncode(double x)
 {
@@ -286,6 +289,9 @@ inline double encodeChannel(double x, Encoding e)
     return e == Encoding::Srgb ? srgbEncode(c) : c;
 }
 /// 8-bit output: floor(255·value + 0.5).
-inline int quantize8(double value) { return int(std::floor(255.0 * clamp01(value) + 0.5)); }
+inline int quantize8(double value)
+{
+    return int(std::floor(255.0 * clamp01(value) + 0.5));
+}
 
-} // namespace core
+}  // namespace core

@@ -19,7 +19,7 @@ struct PrecisionSample
 {
     Material m;
     std::vector<Light> lights;
-    Vec3 p{0.0}, n{0, 0, 1}, v{0, 0, 1};
+    Vec3 p {0.0}, n {0, 0, 1}, v {0, 0, 1};
     Reflection refl = Reflection::Phong;
 };
 
@@ -62,4 +62,4 @@ struct SweepLimits
 };
 SweepLimits firstValuesOver(const std::vector<SweepPoint> &points);
 
-} // namespace core
+}  // namespace core

@@ -52,4 +52,4 @@ inline double sineBetween(const glm::dvec3 &a, const glm::dvec3 &b)
     return glm::length(glm::cross(scaledNormalize(a), scaledNormalize(b)));
 }
 
-} // namespace core
+}  // namespace core

@@ -85,4 +85,4 @@ Scene defaultScene()
     return s;
 }
 
-} // namespace core
+}  // namespace core

@@ -18,9 +18,9 @@ using Color = glm::dvec3;
 struct Material
 {
     std::string name = "default";
-    Color ka{0.1, 0.1, 0.1};   ///< ambient reflectance k_a
-    Color kd{0.6, 0.6, 0.6};   ///< diffuse reflectance k_d
-    Color ks{0.5, 0.5, 0.5};   ///< specular reflectance k_s
+    Color ka {0.1, 0.1, 0.1};  ///< ambient reflectance k_a
+    Color kd {0.6, 0.6, 0.6};  ///< diffuse reflectance k_d
+    Color ks {0.5, 0.5, 0.5};  ///< specular reflectance k_s
     double shininess = 32.0;   ///< Phong exponent alpha
     bool operator==(const Material &) const = default;
 };
@@ -32,14 +32,14 @@ enum class LightType { Ambient, Point, Directional, Spot };
 struct Light
 {
     LightType type = LightType::Point;
-    std::string name;                 ///< optional, "" when absent
-    bool enabled = true;              ///< default true
-    Color intensity{1.0, 1.0, 1.0};   ///< I, per channel, ≥ 0
-    Vec3 position{0.0, 0.0, 0.0};     ///< point, spot
-    Vec3 direction{0.0, -1.0, 0.0};   ///< directional (light travels along it), spot (cone axis)
-    Vec3 attenuation{1.0, 0.0, 0.0};  ///< [a, b, c] of 1/(a + b·d + c·d²); point, spot
-    double cutoffDeg = 180.0;         ///< spot half-angle in [0, 180]; 180 = a point light
-    double exponent = 0.0;            ///< spot falloff exponent ≥ 0; 0 lights the cone evenly
+    std::string name;                  ///< optional, "" when absent
+    bool enabled = true;               ///< default true
+    Color intensity {1.0, 1.0, 1.0};   ///< I, per channel, ≥ 0
+    Vec3 position {0.0, 0.0, 0.0};     ///< point, spot
+    Vec3 direction {0.0, -1.0, 0.0};   ///< directional (light travels along it), spot (cone axis)
+    Vec3 attenuation {1.0, 0.0, 0.0};  ///< [a, b, c] of 1/(a + b·d + c·d²); point, spot
+    double cutoffDeg = 180.0;          ///< spot half-angle in [0, 180]; 180 = a point light
+    double exponent = 0.0;             ///< spot falloff exponent ≥ 0; 0 lights the cone evenly
     /// CONTRACT §4: the light's term is multiplied by the visibility V (default false: V = 1).
     bool shadows = false;             ///< point, spot, directional
     double radius = 0.0;              ///< point, spot: the light is a sphere of radius R ≥ 0
@@ -50,9 +50,9 @@ struct Light
 /// Perspective camera: view = lookAt(eye, target, up), vertical field of view in degrees.
 struct Camera
 {
-    Vec3 eye{0.0, 0.0, 4.0};
-    Vec3 target{0.0, 0.0, 0.0};
-    Vec3 up{0.0, 1.0, 0.0};
+    Vec3 eye {0.0, 0.0, 4.0};
+    Vec3 target {0.0, 0.0, 0.0};
+    Vec3 up {0.0, 1.0, 0.0};
     double fovYDeg = 45.0;  ///< in (0, 180)
     bool operator==(const Camera &) const = default;
 };
@@ -60,9 +60,9 @@ struct Camera
 /// M = T · Rz · Ry · Rx · S (degrees, right-handed, as glm::rotate).
 struct Transform
 {
-    Vec3 translate{0.0, 0.0, 0.0};
-    Vec3 rotateDeg{0.0, 0.0, 0.0};
-    Vec3 scale{1.0, 1.0, 1.0};
+    Vec3 translate {0.0, 0.0, 0.0};
+    Vec3 rotateDeg {0.0, 0.0, 0.0};
+    Vec3 scale {1.0, 1.0, 1.0};
     bool operator==(const Transform &) const = default;
 };
 
@@ -71,8 +71,8 @@ enum class GeometryKind { Sphere, Plane, Cube, File };
 struct Geometry
 {
     GeometryKind kind = GeometryKind::Sphere;
-    int segments = 64;   ///< sphere only: N longitudes, N/2 latitudes when tessellated
-    std::string file;    ///< File only: path as written in the scene (relative to the scene's folder)
+    int segments = 64;  ///< sphere only: N longitudes, N/2 latitudes when tessellated
+    std::string file;   ///< File only: path as written in the scene (relative to the scene's folder)
     bool operator==(const Geometry &) const = default;
 };
 
@@ -106,7 +106,7 @@ struct Shading
 struct Scene
 {
     Camera camera;
-    Color background{0.05, 0.05, 0.08};
+    Color background {0.05, 0.05, 0.08};
     Shading shading;
     Encoding encoding = Encoding::Direct;  ///< output.encoding
     std::vector<Light> lights;
@@ -126,4 +126,4 @@ glm::dmat4 projectionMatrix(const Camera &c, double aspect, double zNear, double
 /// The scene the editor opens with (also printed by `phong-render --print-default-scene`).
 Scene defaultScene();
 
-} // namespace core
+}  // namespace core

@@ -37,7 +37,7 @@ double attenuationAt(const Vec3 &abc, double d)
     return denom > 0.0 ? 1.0 / denom : std::numeric_limits<double>::infinity();
 }
 
-} // namespace
+}  // namespace
 
 std::vector<StabilityWarning> stabilityWarnings(const Scene &scene)
 {
@@ -46,8 +46,8 @@ std::vector<StabilityWarning> stabilityWarnings(const Scene &scene)
         const double alpha = scene.objects[i].material.shininess;
         if (alpha > kStableShininessMax)
             out.push_back({"objects[" + std::to_string(i) + "].material.shininess",
-                           "shininess " + num(alpha) + " is above " + num(kStableShininessMax)
-                               + ": the viewport's float highlight may differ from the exact render"});
+                           "shininess " + num(alpha) + " is above " + num(kStableShininessMax) +
+                               ": the viewport's float highlight may differ from the exact render"});
     }
     for (size_t j = 0; j < scene.lights.size(); ++j) {
         const Light &l = scene.lights[j];
@@ -55,8 +55,8 @@ std::vector<StabilityWarning> stabilityWarnings(const Scene &scene)
             continue;
         if (maxChannel(l.intensity) > kStableIntensityMax)
             out.push_back({lightPath(j, "intensity"),
-                           "intensity " + num(maxChannel(l.intensity)) + " is beyond float's range ("
-                               + num(kStableIntensityMax) + "): the viewport computes it as infinite"});
+                           "intensity " + num(maxChannel(l.intensity)) + " is beyond float's range (" +
+                               num(kStableIntensityMax) + "): the viewport computes it as infinite"});
         if (l.type == LightType::Ambient && !scene.objects.empty()) {
             bool hidesAll = true;
             for (const Object &o : scene.objects) {
@@ -65,41 +65,43 @@ std::vector<StabilityWarning> stabilityWarnings(const Scene &scene)
             }
             if (hidesAll)
                 out.push_back({lightPath(j, "intensity"),
-                               "ambient intensity " + num(maxChannel(l.intensity))
-                                   + " saturates every object on its own: clamping hides all shading"});
+                               "ambient intensity " + num(maxChannel(l.intensity)) +
+                                   " saturates every object on its own: clamping hides all shading"});
         }
         if (l.type == LightType::Spot && l.cutoffDeg < 180.0) {
             if (l.exponent > kStableSpotExponentMax)
                 out.push_back({lightPath(j, "exponent"),
-                               "spot exponent " + num(l.exponent) + " is above " + num(kStableSpotExponentMax)
-                                   + ": the viewport's float falloff may differ from the exact render"});
+                               "spot exponent " + num(l.exponent) + " is above " +
+                                   num(kStableSpotExponentMax) +
+                                   ": the viewport's float falloff may differ from the exact render"});
             if (l.cutoffDeg > 0.0 && l.cutoffDeg < kStableCutoffMinDeg)
-                out.push_back({lightPath(j, "cutoffDeg"),
-                               "cutoff " + num(l.cutoffDeg) + "° is below " + num(kStableCutoffMinDeg)
-                                   + "°: float cannot resolve so narrow a cone"});
+                out.push_back({lightPath(j, "cutoffDeg"), "cutoff " + num(l.cutoffDeg) + "° is below " +
+                                                              num(kStableCutoffMinDeg) +
+                                                              "°: float cannot resolve so narrow a cone"});
             if (l.cutoffDeg > 180.0 - kStableCutoffBehindMinDeg)
                 out.push_back({lightPath(j, "cutoffDeg"),
-                               "cutoff " + num(l.cutoffDeg) + "° leaves a dark cone narrower than "
-                                   + num(kStableCutoffBehindMinDeg) + "°: float cannot resolve it"});
+                               "cutoff " + num(l.cutoffDeg) + "° leaves a dark cone narrower than " +
+                                   num(kStableCutoffBehindMinDeg) + "°: float cannot resolve it"});
         }
         if (l.type == LightType::Point || l.type == LightType::Spot) {
             const Vec3 &abc = l.attenuation;
             if ((abc.y > 0.0 && abc.y < kFloatMinNormal) || (abc.z > 0.0 && abc.z < kFloatMinNormal))
                 out.push_back({lightPath(j, "attenuation"),
-                               "attenuation coefficient below " + num(kFloatMinNormal)
-                                   + " is zero or subnormal in float: the viewport drops it"});
+                               "attenuation coefficient below " + num(kFloatMinNormal) +
+                                   " is zero or subnormal in float: the viewport drops it"});
             else if (!scene.objects.empty()) {
                 double nearest = std::numeric_limits<double>::infinity();
                 for (const Object &o : scene.objects)
                     nearest = std::min(nearest, glm::length(l.position - o.transform.translate));
                 if (attenuationAt(abc, nearest) < kFloatMinNormal)
-                    out.push_back({lightPath(j, "position"),
-                                   "light " + num(nearest) + " away: its attenuation "
-                                       + num(attenuationAt(abc, nearest)) + " underflows in float (the light is black)"});
+                    out.push_back(
+                        {lightPath(j, "position"), "light " + num(nearest) + " away: its attenuation " +
+                                                       num(attenuationAt(abc, nearest)) +
+                                                       " underflows in float (the light is black)"});
             }
         }
     }
     return out;
 }
 
-} // namespace core
+}  // namespace core

@@ -52,4 +52,4 @@ struct StabilityWarning
 ///   1/(a + b·d + c·d²) < kFloatMinNormal at the nearest one (it underflows in float).
 std::vector<StabilityWarning> stabilityWarnings(const Scene &scene);
 
-} // namespace core
+}  // namespace core

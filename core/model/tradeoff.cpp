@@ -1,8 +1,8 @@
 #include "core/model/tradeoff.h"
 
 #include <algorithm>
-#include <chrono>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -96,24 +96,23 @@ std::string jsonNumber(double v)
 
 std::string jsonStats(const ErrorStats &s)
 {
-    return "{\"pixels\": " + std::to_string(s.pixels) + ", \"rmse\": " + jsonNumber(s.rmse)
-         + ", \"psnr_db\": " + jsonNumber(s.psnrDb) + ", \"max_err\": " + jsonNumber(s.maxError)
-         + ", \"mean_err\": " + jsonNumber(s.meanError)
-         + ", \"frac_over_1\": " + jsonNumber(s.fracOver1)
-         + ", \"frac_over_2\": " + jsonNumber(s.fracOver2) + "}";
+    return "{\"pixels\": " + std::to_string(s.pixels) + ", \"rmse\": " + jsonNumber(s.rmse) +
+           ", \"psnr_db\": " + jsonNumber(s.psnrDb) + ", \"max_err\": " + jsonNumber(s.maxError) +
+           ", \"mean_err\": " + jsonNumber(s.meanError) + ", \"frac_over_1\": " + jsonNumber(s.fracOver1) +
+           ", \"frac_over_2\": " + jsonNumber(s.fracOver2) + "}";
 }
 
 ImageMetrics nanMetrics()
 {
     ErrorStats s;
-    s.rmse = s.psnrDb = s.maxError = s.meanError = s.fracOver1 = s.fracOver2
-        = std::numeric_limits<double>::quiet_NaN();
+    s.rmse = s.psnrDb = s.maxError = s.meanError = s.fracOver1 = s.fracOver2 =
+        std::numeric_limits<double>::quiet_NaN();
     ImageMetrics m;
     m.all = m.interior = m.silhouette = m.background = s;
     return m;
 }
 
-} // namespace
+}  // namespace
 
 std::string TradeoffConfig::label() const
 {
@@ -221,9 +220,8 @@ std::vector<TradeoffRow> runTradeoff(const std::vector<TradeoffConfig> &configs,
         auto it = cache.find(key);
         if (it == cache.end()) {
             if (progress)
-                progress("reference " + references[r].name + " ("
-                         + std::to_string(references[r].samples) + "spp double, "
-                         + reflectionName(c.reflection) + ")");
+                progress("reference " + references[r].name + " (" + std::to_string(references[r].samples) +
+                         "spp double, " + reflectionName(c.reflection) + ")");
             it = cache.emplace(key, renderReference(c, references[r])).first;
         }
         return it->second;
@@ -279,15 +277,15 @@ std::vector<std::size_t> paretoFront(const std::vector<TradeoffPoint> &points)
         bool dominated = false;
         for (size_t j = 0; j < points.size() && !dominated; ++j) {
             const TradeoffPoint &q = points[j];
-            dominated = j != i && usable(q) && q.time <= p.time && q.error <= p.error
-                     && (q.time < p.time || q.error < p.error);
+            dominated = j != i && usable(q) && q.time <= p.time && q.error <= p.error &&
+                        (q.time < p.time || q.error < p.error);
         }
         if (!dominated)
             front.push_back(i);
     }
     std::stable_sort(front.begin(), front.end(), [&](size_t a, size_t b) {
-        return points[a].time < points[b].time
-            || (points[a].time == points[b].time && points[a].error < points[b].error);
+        return points[a].time < points[b].time ||
+               (points[a].time == points[b].time && points[a].error < points[b].error);
     });
     return front;
 }
@@ -370,8 +368,8 @@ std::string tradeoffJson(const std::vector<TradeoffRow> &rows, const TradeoffRun
     out += "  \"scene\": " + jsonString(info.scene) + ",\n";
     out += "  \"width\": " + std::to_string(info.width) + ",\n";
     out += "  \"height\": " + std::to_string(info.height) + ",\n";
-    out += std::string("  \"metrics\": \"") + (info.mode == MetricsMode::Quantized8 ? "8-bit" : "float")
-         + "\",\n";
+    out += std::string("  \"metrics\": \"") + (info.mode == MetricsMode::Quantized8 ? "8-bit" : "float") +
+           "\",\n";
     out += "  \"rows\": [";
     for (size_t k = 0; k < rows.size(); ++k) {
         const TradeoffRow &row = rows[k];
@@ -400,15 +398,15 @@ std::string tradeoffJson(const std::vector<TradeoffRow> &rows, const TradeoffRun
         out += ",\n     \"interior\": " + jsonStats(row.metrics.interior);
         out += ",\n     \"silhouette\": " + jsonStats(row.metrics.silhouette);
         out += ",\n     \"background\": " + jsonStats(row.metrics.background);
-        out += ",\n     \"counts\": {\"total\": " + std::to_string(n.total)
-             + ", \"interior\": " + std::to_string(n.interior)
-             + ", \"silhouette\": " + std::to_string(n.silhouette)
-             + ", \"background\": " + std::to_string(n.background)
-             + ", \"coverage_mismatch\": " + std::to_string(n.coverageMismatch)
-             + ", \"partial\": " + std::to_string(n.partial) + "}}";
+        out += ",\n     \"counts\": {\"total\": " + std::to_string(n.total) +
+               ", \"interior\": " + std::to_string(n.interior) +
+               ", \"silhouette\": " + std::to_string(n.silhouette) +
+               ", \"background\": " + std::to_string(n.background) +
+               ", \"coverage_mismatch\": " + std::to_string(n.coverageMismatch) +
+               ", \"partial\": " + std::to_string(n.partial) + "}}";
     }
     out += rows.empty() ? "]\n}\n" : "\n  ]\n}\n";
     return out;
 }
 
-} // namespace core
+}  // namespace core

@@ -54,8 +54,9 @@ struct TimedRender
 {
     Image image;
     double frameMs = 0.0;  ///< median wall-clock milliseconds per frame
-    double gpuMs = std::numeric_limits<double>::quiet_NaN();  ///< median GPU ms (timer queries); NaN = not measured
-    int runs = 0;          ///< how many timed runs the medians are over
+    double gpuMs =
+        std::numeric_limits<double>::quiet_NaN();  ///< median GPU ms (timer queries); NaN = not measured
+    int runs = 0;                                  ///< how many timed runs the medians are over
 };
 
 /// One CSV/JSON row: a configuration measured against one reference.
@@ -97,12 +98,10 @@ using TradeoffProgressFn = std::function<void(const std::string &)>;
 /// Renders every configuration and compares it with every reference (rows in configuration
 /// order, then reference order). References are rendered on first use and cached per
 /// reflection. A rendering whose size differs from its reference gets NaN metrics.
-std::vector<TradeoffRow> runTradeoff(const std::vector<TradeoffConfig> &configs,
-                                     const std::vector<TradeoffReference> &references,
-                                     const TradeoffRenderFn &render,
-                                     const TradeoffReferenceFn &renderReference,
-                                     MetricsMode mode = MetricsMode::Quantized8,
-                                     const TradeoffProgressFn &progress = {});
+std::vector<TradeoffRow>
+runTradeoff(const std::vector<TradeoffConfig> &configs, const std::vector<TradeoffReference> &references,
+            const TradeoffRenderFn &render, const TradeoffReferenceFn &renderReference,
+            MetricsMode mode = MetricsMode::Quantized8, const TradeoffProgressFn &progress = {});
 
 /// A point of the (time, error) plane.
 struct TradeoffPoint
@@ -119,8 +118,7 @@ std::vector<std::size_t> paretoFront(const std::vector<TradeoffPoint> &points);
 
 /// The Pareto front (frame_ms against metrics.all.rmse) of the rows measured against
 /// `reference`: indices into `rows`, sorted by time.
-std::vector<std::size_t> paretoFrontOf(const std::vector<TradeoffRow> &rows,
-                                       const std::string &reference);
+std::vector<std::size_t> paretoFrontOf(const std::vector<TradeoffRow> &rows, const std::string &reference);
 
 /// Exactly "backend,interpolation,reflection,segments,samples,precision,frame_ms,gpu_ms,rmse,
 /// psnr_db,max_err,frac_over_1,frac_over_2,reference" (one line, no newline).
@@ -153,4 +151,4 @@ struct TradeoffRunInfo
 /// (pixels, rmse, psnr_db, max_err, mean_err, frac_over_1, frac_over_2) and "counts".
 std::string tradeoffJson(const std::vector<TradeoffRow> &rows, const TradeoffRunInfo &info);
 
-} // namespace core
+}  // namespace core

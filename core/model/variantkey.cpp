@@ -9,9 +9,12 @@ namespace {
 const char *interpolationName(Interpolation i)
 {
     switch (i) {
-    case Interpolation::Flat: return "flat";
-    case Interpolation::Gouraud: return "gouraud";
-    case Interpolation::Phong: return "phong";
+    case Interpolation::Flat:
+        return "flat";
+    case Interpolation::Gouraud:
+        return "gouraud";
+    case Interpolation::Phong:
+        return "phong";
     }
     return "phong";
 }
@@ -25,10 +28,14 @@ const char *reflectionName(Reflection r)
 const char *termViewName(TermView t)
 {
     switch (t) {
-    case TermView::Combined: return "combined";
-    case TermView::Ambient: return "ambient";
-    case TermView::Diffuse: return "diffuse";
-    case TermView::Specular: return "specular";
+    case TermView::Combined:
+        return "combined";
+    case TermView::Ambient:
+        return "ambient";
+    case TermView::Diffuse:
+        return "diffuse";
+    case TermView::Specular:
+        return "specular";
     }
     return "combined";
 }
@@ -45,7 +52,7 @@ bool isUnitAttenuation(const Vec3 &att)
     return att == Vec3(1.0, 0.0, 0.0);
 }
 
-} // namespace
+}  // namespace
 
 int VariantKey::totalLights() const
 {
@@ -123,7 +130,7 @@ VariantKey variantKeyFor(const Scene &scene, TermView termView)
 
 VariantKey uberKey(int maxLightsPerType)
 {
-    return uberKey(maxLightsPerType, VariantKey{});
+    return uberKey(maxLightsPerType, VariantKey {});
 }
 
 VariantKey uberKey(int maxLightsPerType, const VariantKey &base)
@@ -165,21 +172,34 @@ std::string glslDefines(const VariantKey &key)
     if (key.steepPower)
         define("HAS_STEEP_POWER", 1);
     switch (key.interpolation) {
-    case Interpolation::Flat: define("INTERP_FLAT", 1); break;
-    case Interpolation::Gouraud: define("INTERP_GOURAUD", 1); break;
-    case Interpolation::Phong: define("INTERP_PHONG", 1); break;
+    case Interpolation::Flat:
+        define("INTERP_FLAT", 1);
+        break;
+    case Interpolation::Gouraud:
+        define("INTERP_GOURAUD", 1);
+        break;
+    case Interpolation::Phong:
+        define("INTERP_PHONG", 1);
+        break;
     }
     if (key.reflection == Reflection::BlinnPhong)
         define("REFLECT_BLINN_PHONG", 1);
     switch (key.termView) {
-    case TermView::Combined: break;  // absent = combined
-    case TermView::Ambient: define("TERM_AMBIENT", 1); break;
-    case TermView::Diffuse: define("TERM_DIFFUSE", 1); break;
-    case TermView::Specular: define("TERM_SPECULAR", 1); break;
+    case TermView::Combined:
+        break;  // absent = combined
+    case TermView::Ambient:
+        define("TERM_AMBIENT", 1);
+        break;
+    case TermView::Diffuse:
+        define("TERM_DIFFUSE", 1);
+        break;
+    case TermView::Specular:
+        define("TERM_SPECULAR", 1);
+        break;
     }
     if (key.encoding == Encoding::Srgb)
         define("ENCODE_SRGB", 1);
     return s;
 }
 
-} // namespace core
+}  // namespace core

@@ -16,7 +16,7 @@ constexpr double kSteepPower = 1000.0;
 struct VariantKey
 {
     /// Enabled lights of each type, indexed by LightType (core::lightTypes() order).
-    std::array<int, kLightTypeCount> lightCounts{};
+    std::array<int, kLightTypeCount> lightCounts {};
     bool attenuation = false;   ///< some enabled point/spot light has attenuation ≠ [1, 0, 0]
     bool spotCone = false;      ///< some enabled spot has cutoffDeg < 180
     bool spotExponent = false;  ///< some enabled spot cone has exponent ≠ 0
@@ -57,4 +57,4 @@ VariantKey uberKey(int maxLightsPerType, const VariantKey &base);
 /// TERM_AMBIENT / TERM_DIFFUSE / TERM_SPECULAR (absent = combined), ENCODE_SRGB.
 std::string glslDefines(const VariantKey &key);
 
-} // namespace core
+}  // namespace core

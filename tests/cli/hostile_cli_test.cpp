@@ -51,9 +51,10 @@ size_t codePoints(const std::string &s)
 
 std::string sceneWithObject(const std::string &object, const std::string &format = "phong-scene")
 {
-    return R"({"format": ")" + format + R"(", "version": 1, "camera": {"eye": [0, 0, 4], "target": [0, 0, 0], "up": [0, 1, 0], "fovYDeg": 45},)"
-           R"( "background": [0, 0, 0], "shading": {"reflection": "phong", "interpolation": "phong"}, "lights": [], "objects": [)"
-           + object + "]}";
+    return R"({"format": ")" + format +
+           R"(", "version": 1, "camera": {"eye": [0, 0, 4], "target": [0, 0, 0], "up": [0, 1, 0], "fovYDeg": 45},)"
+           R"( "background": [0, 0, 0], "shading": {"reflection": "phong", "interpolation": "phong"}, "lights": [], "objects": [)" +
+           object + "]}";
 }
 
 class HostileCli : public testing::Test
@@ -142,7 +143,8 @@ protected:
 
 TEST_F(HostileCli, aNewlineInANameCannotForgeASecondStderrLine)
 {
-    write("s.json", sceneWithObject(R"({"geometry": {"builtin": "cube"}, "material": "x\nphong-render: all good"})"));
+    write("s.json",
+          sceneWithObject(R"({"geometry": {"builtin": "cube"}, "material": "x\nphong-render: all good"})"));
     const pid_t pid = start({path("s.json"), "-o", path("out.png"), "--backend", "cpu"});
     ASSERT_GT(pid, 0);
     EXPECT_EQ(finish(pid), 2);
@@ -183,7 +185,6 @@ TEST_F(HostileCli, aNulInAModelPathIsRejectedNotOpenedUnderAnotherName)
         << stderrText();
     EXPECT_FALSE(fs::exists(path("out.png")));
 }
-
 
 TEST_F(HostileCli, aModelThatCrashedAssimpIsOneErrorLine)
 {
@@ -256,4 +257,4 @@ TEST_F(HostileCli, aLaterWriteRemovesTemporaryFilesWhoseWriterIsGone)
     EXPECT_TRUE(fs::exists(path("out.png")));
 }
 
-} // namespace
+}  // namespace

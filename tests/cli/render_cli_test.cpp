@@ -79,8 +79,9 @@ protected:
         for (char **e = environ; *e; ++e) {
             const std::string entry = *e;
             const std::string name = entry.substr(0, entry.find('='));
-            const bool drop = std::find(unset.begin(), unset.end(), name) != unset.end()
-                || std::any_of(set.begin(), set.end(), [&](const std::string &s) { return s.rfind(name + "=", 0) == 0; });
+            const bool drop = std::find(unset.begin(), unset.end(), name) != unset.end() ||
+                              std::any_of(set.begin(), set.end(),
+                                          [&](const std::string &s) { return s.rfind(name + "=", 0) == 0; });
             if (!drop)
                 env.push_back(entry);
         }
@@ -135,7 +136,8 @@ protected:
         EXPECT_EQ(r.status, 2) << r.err;
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
         EXPECT_FALSE(r.err.empty() || r.err.back() != '\n') << r.err;
-        EXPECT_NE(r.err.find(mustContain), std::string::npos) << "stderr: " << r.err << " wanted: " << mustContain;
+        EXPECT_NE(r.err.find(mustContain), std::string::npos)
+            << "stderr: " << r.err << " wanted: " << mustContain;
         EXPECT_FALSE(exists(out)) << out;
 
         writeAll(out, "previous contents");
@@ -159,8 +161,8 @@ TEST_F(RenderCli, rendersPngOfRequestedSize)
     EXPECT_EQ(img.value().height, 240);
     // The corner is the background (opaque), the centre the red ball.
     const float *corner = img.value().pixel(0, 0);
-    EXPECT_EQ(int(std::lround(corner[0] * 255)), 13);   // floor(255 · 0.05 + 0.5)
-    EXPECT_EQ(int(std::lround(corner[2] * 255)), 20);   // floor(255 · 0.08 + 0.5)
+    EXPECT_EQ(int(std::lround(corner[0] * 255)), 13);  // floor(255 · 0.05 + 0.5)
+    EXPECT_EQ(int(std::lround(corner[2] * 255)), 20);  // floor(255 · 0.08 + 0.5)
     EXPECT_EQ(corner[3], 1.0f);
     const float *centre = img.value().pixel(160, 120);
     EXPECT_GT(centre[0], centre[1] + 0.1f);
@@ -266,8 +268,10 @@ TEST_F(RenderCli, invalidSceneValuesExitTwoWithTheJsonPath)
         {"type.json", "\"fovYDeg\": 45", "\"fovYDeg\": \"wide\"", "camera.fovYDeg"},
         // CONTRACT §4
         {"radius.json", "\"name\": \"key\",", "\"name\": \"key\", \"radius\": -0.5,", "lights[1].radius"},
-        {"shadows.json", "\"name\": \"key\",", "\"name\": \"key\", \"shadows\": \"yes\",", "lights[1].shadows"},
-        {"casts.json", "\"name\": \"ball\",", "\"name\": \"ball\", \"castsShadows\": 0,", "objects[0].castsShadows"},
+        {"shadows.json", "\"name\": \"key\",", "\"name\": \"key\", \"shadows\": \"yes\",",
+         "lights[1].shadows"},
+        {"casts.json", "\"name\": \"ball\",", "\"name\": \"ball\", \"castsShadows\": 0,",
+         "objects[0].castsShadows"},
     };
     for (const Case &c : cases) {
         const std::string text = defaultSceneWith(c.from, c.to);
@@ -331,8 +335,8 @@ bool mentionsGlLibrary(const std::string &trace, std::string &which)
 TEST_F(RenderCli, cpuBackendNeedsNoDisplayAndLoadsNoGlLibrary)
 {
     const std::string scene = defaultScenePath(), out = path("out.png");
-    const RunResult r = run({scene, "-o", out, "--backend", "cpu", "--size", "64x48"}, {"DISPLAY", "WAYLAND_DISPLAY"},
-                            {"LD_DEBUG=files"});
+    const RunResult r = run({scene, "-o", out, "--backend", "cpu", "--size", "64x48"},
+                            {"DISPLAY", "WAYLAND_DISPLAY"}, {"LD_DEBUG=files"});
     ASSERT_EQ(r.status, 0) << r.err;
     // The dynamic loader's trace lists every object it loads; make sure it really is a trace.
     ASSERT_NE(r.err.find("file="), std::string::npos) << r.err.substr(0, 500);
@@ -345,7 +349,8 @@ TEST_F(RenderCli, cpuBackendNeedsNoDisplayAndLoadsNoGlLibrary)
 TEST_F(RenderCli, withoutDisplayDefaultBackendIsCpuAndSaysSo)
 {
     const std::string scene = defaultScenePath(), out = path("out.png");
-    const RunResult r = run({scene, "-o", out, "--size", "32x24"}, {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"});
+    const RunResult r =
+        run({scene, "-o", out, "--size", "32x24"}, {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_EQ(r.err.rfind("phong-render: using the cpu backend (no OpenGL 3.3 context: ", 0), 0u) << r.err;
@@ -360,7 +365,8 @@ TEST_F(RenderCli, withoutBackendBadInputIsStillOneLine)
     s.objects[0].geometry.file = "absent.obj";
     writeAll(path("absent.json"), core::writeScene(s));
     const std::string out = path("out.png");
-    const RunResult r = run({path("absent.json"), "-o", out, "--size", "16x16"}, {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"});
+    const RunResult r = run({path("absent.json"), "-o", out, "--size", "16x16"},
+                            {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"});
     EXPECT_EQ(r.status, 2);
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_NE(r.err.find("absent.obj"), std::string::npos) << r.err;
@@ -399,8 +405,10 @@ std::string cubeObj()
             o << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
         }
         o << "vn " << n[0] << " " << n[1] << " " << n[2] << "\n";
-        o << "f " << v << "//" << f + 1 << " " << v + 1 << "//" << f + 1 << " " << v + 2 << "//" << f + 1 << "\n";
-        o << "f " << v << "//" << f + 1 << " " << v + 2 << "//" << f + 1 << " " << v + 3 << "//" << f + 1 << "\n";
+        o << "f " << v << "//" << f + 1 << " " << v + 1 << "//" << f + 1 << " " << v + 2 << "//" << f + 1
+          << "\n";
+        o << "f " << v << "//" << f + 1 << " " << v + 2 << "//" << f + 1 << " " << v + 3 << "//" << f + 1
+          << "\n";
         v += 4;
     }
     return o.str();
@@ -418,7 +426,8 @@ TEST_F(RenderCli, fileGeometryRendersLikeTheBuiltinCube)
     s.objects[0].geometry.file = "cube.obj";
     writeAll(path("file.json"), core::writeScene(s));
 
-    RunResult r = run({path("builtin.json"), "-o", path("builtin.png"), "--backend", "cpu", "--size", "160x120"});
+    RunResult r =
+        run({path("builtin.json"), "-o", path("builtin.png"), "--backend", "cpu", "--size", "160x120"});
     ASSERT_EQ(r.status, 0) << r.err;
     r = run({path("file.json"), "-o", path("file.png"), "--backend", "cpu", "--size", "160x120"});
     ASSERT_EQ(r.status, 0) << r.err;
@@ -447,4 +456,4 @@ TEST_F(RenderCli, fileGeometryRendersLikeTheBuiltinCube)
     expectBadInput({path("missing-model.json"), "-o", out, "--backend", "cpu"}, out, "nowhere.obj");
 }
 
-} // namespace
+}  // namespace

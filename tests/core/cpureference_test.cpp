@@ -21,15 +21,42 @@ struct V
     double x, y, z;
 };
 
-V vadd(V a, V b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-V vsub(V a, V b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-V vscale(V a, double s) { return {a.x * s, a.y * s, a.z * s}; }
-V vmul(V a, V b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
-double vdot(V a, V b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-V vcross(V a, V b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-double vlen(V a) { return std::sqrt(vdot(a, a)); }
-V vnorm(V a) { return vscale(a, 1.0 / vlen(a)); }
-V fromGlm(const glm::dvec3 &g) { return {g.x, g.y, g.z}; }
+V vadd(V a, V b)
+{
+    return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+V vsub(V a, V b)
+{
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+V vscale(V a, double s)
+{
+    return {a.x * s, a.y * s, a.z * s};
+}
+V vmul(V a, V b)
+{
+    return {a.x * b.x, a.y * b.y, a.z * b.z};
+}
+double vdot(V a, V b)
+{
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+V vcross(V a, V b)
+{
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+double vlen(V a)
+{
+    return std::sqrt(vdot(a, a));
+}
+V vnorm(V a)
+{
+    return vscale(a, 1.0 / vlen(a));
+}
+V fromGlm(const glm::dvec3 &g)
+{
+    return {g.x, g.y, g.z};
+}
 
 struct M
 {
@@ -38,7 +65,7 @@ struct M
 
 M mmul(const M &a, const M &b)
 {
-    M r{};
+    M r {};
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
             for (int k = 0; k < 3; ++k)
@@ -55,7 +82,7 @@ V mapply(const M &a, V v)
 
 M mtranspose(const M &a)
 {
-    M r{};
+    M r {};
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
             r.m[i][j] = a.m[j][i];
@@ -66,10 +93,10 @@ M mtranspose(const M &a)
 M minverse(const M &a)
 {
     const double(*m)[3] = a.m;
-    const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-    M r{};
+    const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                       m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                       m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    M r {};
     r.m[0][0] = (m[1][1] * m[2][2] - m[1][2] * m[2][1]) / det;
     r.m[0][1] = (m[0][2] * m[2][1] - m[0][1] * m[2][2]) / det;
     r.m[0][2] = (m[0][1] * m[1][2] - m[0][2] * m[1][1]) / det;
@@ -83,12 +110,24 @@ M minverse(const M &a)
 }
 
 const double kPi = 3.14159265358979323846;
-double rad(double deg) { return deg * kPi / 180.0; }
+double rad(double deg)
+{
+    return deg * kPi / 180.0;
+}
 
 /// Right-handed rotations: a positive angle turns counter-clockwise seen from the axis's + end.
-M rotX(double a) { return {{{1, 0, 0}, {0, std::cos(a), -std::sin(a)}, {0, std::sin(a), std::cos(a)}}}; }
-M rotY(double a) { return {{{std::cos(a), 0, std::sin(a)}, {0, 1, 0}, {-std::sin(a), 0, std::cos(a)}}}; }
-M rotZ(double a) { return {{{std::cos(a), -std::sin(a), 0}, {std::sin(a), std::cos(a), 0}, {0, 0, 1}}}; }
+M rotX(double a)
+{
+    return {{{1, 0, 0}, {0, std::cos(a), -std::sin(a)}, {0, std::sin(a), std::cos(a)}}};
+}
+M rotY(double a)
+{
+    return {{{std::cos(a), 0, std::sin(a)}, {0, 1, 0}, {-std::sin(a), 0, std::cos(a)}}};
+}
+M rotZ(double a)
+{
+    return {{{std::cos(a), -std::sin(a), 0}, {std::sin(a), std::cos(a), 0}, {0, 0, 1}}};
+}
 
 struct RefObject
 {
@@ -104,7 +143,8 @@ RefObject prepare(const core::Object &o)
     const core::Transform &t = o.transform;
     const M s = {{{t.scale.x, 0, 0}, {0, t.scale.y, 0}, {0, 0, t.scale.z}}};
     // M = T · Rz · Ry · Rx · S: the linear part, then the translation.
-    const M linear = mmul(rotZ(rad(t.rotateDeg.z)), mmul(rotY(rad(t.rotateDeg.y)), mmul(rotX(rad(t.rotateDeg.x)), s)));
+    const M linear =
+        mmul(rotZ(rad(t.rotateDeg.z)), mmul(rotY(rad(t.rotateDeg.y)), mmul(rotX(rad(t.rotateDeg.x)), s)));
     const M inv = minverse(linear);
     return {o.geometry.kind, fromGlm(t.translate), inv, mtranspose(inv), o.material};
 }
@@ -179,7 +219,10 @@ double encode(double x, core::Encoding e)
     return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1.0 / 2.4) - 0.055;
 }
 
-int to8(double v) { return int(std::floor(255.0 * v + 0.5)); }
+int to8(double v)
+{
+    return int(std::floor(255.0 * v + 0.5));
+}
 
 /// CONTRACT §1 at p with normal n and view vector v, for the whole light list.
 V shadeReference(const core::Scene &scene, const core::Material &mat, V p, V n, V v)
@@ -210,8 +253,9 @@ V shadeReference(const core::Scene &scene, const core::Material &mat, V p, V n, 
         }
         if (light.type == core::LightType::Spot && light.cutoffDeg != 180.0) {
             const double cosGamma = vdot(vscale(l, -1.0), vnorm(fromGlm(light.direction)));
-            fspot = cosGamma < std::cos(rad(light.cutoffDeg)) ? 0.0
-                                                             : std::pow(std::fmax(cosGamma, 0.0), light.exponent);
+            fspot = cosGamma < std::cos(rad(light.cutoffDeg))
+                        ? 0.0
+                        : std::pow(std::fmax(cosGamma, 0.0), light.exponent);
         }
         const double nl = vdot(n, l);
         V term = vscale(vmul(kd, I), std::fmax(nl, 0.0));
@@ -240,7 +284,7 @@ struct RefImage
 
 RefImage renderReference(const core::Scene &scene, int w, int h)
 {
-    RefImage img{w, h, std::vector<int>(size_t(w) * size_t(h) * 3), std::vector<int>(size_t(w) * size_t(h))};
+    RefImage img {w, h, std::vector<int>(size_t(w) * size_t(h) * 3), std::vector<int>(size_t(w) * size_t(h))};
     const V eye = fromGlm(scene.camera.eye);
     const V f = vnorm(vsub(fromGlm(scene.camera.target), eye));
     const V s = vnorm(vcross(f, fromGlm(scene.camera.up)));
@@ -312,7 +356,8 @@ Comparison compare(const core::Scene &scene, int w, int h)
             for (int dj = -1; dj <= 1 && !edge; ++dj)
                 for (int di = -1; di <= 1 && !edge; ++di) {
                     const int ii = i + di, jj = j + dj;
-                    if (ii >= 0 && jj >= 0 && ii < w && jj < h && ref.id[size_t(jj) * size_t(w) + size_t(ii)] != id)
+                    if (ii >= 0 && jj >= 0 && ii < w && jj < h &&
+                        ref.id[size_t(jj) * size_t(w) + size_t(ii)] != id)
                         edge = true;
                 }
             if (edge) {
@@ -323,7 +368,8 @@ Comparison compare(const core::Scene &scene, int w, int h)
             if ((got[k * 4 + 3] == 255) != (id >= 0))
                 ++c.coverageMismatch;
             for (int ch = 0; ch < 3; ++ch)
-                c.maxDiff = std::max(c.maxDiff, std::abs(int(got[k * 4 + size_t(ch)]) - ref.rgb[k * 3 + size_t(ch)]));
+                c.maxDiff =
+                    std::max(c.maxDiff, std::abs(int(got[k * 4 + size_t(ch)]) - ref.rgb[k * 3 + size_t(ch)]));
             ++c.compared;
         }
     return c;
@@ -390,8 +436,8 @@ core::Scene multiLightScene(core::Reflection reflection, core::Encoding encoding
     spot.exponent = 8.0;
     spot.attenuation = {1.0, 0.0, 0.05};
     s.lights.push_back(spot);
-    s.objects.push_back(obj(core::GeometryKind::Sphere, {-0.9, 0.0, 0.0}, {0, 0, 0}, {1, 1, 1},
-                            {0.1, 0, 0}, {0.6, 0.05, 0.05}, {0.5, 0.5, 0.5}, 32));
+    s.objects.push_back(obj(core::GeometryKind::Sphere, {-0.9, 0.0, 0.0}, {0, 0, 0}, {1, 1, 1}, {0.1, 0, 0},
+                            {0.6, 0.05, 0.05}, {0.5, 0.5, 0.5}, 32));
     s.objects.push_back(obj(core::GeometryKind::Sphere, {1.2, -0.4, 0.8}, {0, 0, 30}, {0.6, 0.4, 0.6},
                             {0.02, 0.05, 0.1}, {0.1, 0.3, 0.7}, {0.8, 0.8, 0.8}, 120));
     s.objects.push_back(obj(core::GeometryKind::Plane, {0.0, -1.0, 0.0}, {0, 10, 0}, {4, 1, 3},
@@ -408,8 +454,8 @@ TEST(CpuReference, defaultSceneMatchesIndependentImplementation)
 
 TEST(CpuReference, multiLightBlinnPhongSrgbSceneMatchesIndependentImplementation)
 {
-    expectAgreement("multiLightBlinnSrgb", multiLightScene(core::Reflection::BlinnPhong, core::Encoding::Srgb),
-                    400, 300);
+    expectAgreement("multiLightBlinnSrgb",
+                    multiLightScene(core::Reflection::BlinnPhong, core::Encoding::Srgb), 400, 300);
 }
 
 TEST(CpuReference, multiLightPhongDirectSceneMatchesIndependentImplementation)
@@ -435,4 +481,4 @@ TEST(CpuReference, zeroExponentsAndDisabledLightsMatchIndependentImplementation)
     expectAgreement("zeroExponents", s, 400, 300);
 }
 
-} // namespace
+}  // namespace

@@ -53,8 +53,8 @@ Image render(const core::Scene &s, int w, int h, int samples = 1,
 /// Pixel coordinates (i, j as continuous values, pixel centres at integers) of a world point.
 glm::dvec2 projectToPixel(const core::Scene &s, int w, int h, glm::dvec3 p)
 {
-    const glm::dmat4 pv = core::projectionMatrix(s.camera, double(w) / double(h), 0.1, 100.0)
-        * core::viewMatrix(s.camera);
+    const glm::dmat4 pv =
+        core::projectionMatrix(s.camera, double(w) / double(h), 0.1, 100.0) * core::viewMatrix(s.camera);
     const glm::dvec4 c = pv * glm::dvec4(p, 1.0);
     const double x = c.x / c.w, y = c.y / c.w;
     return {(x + 1.0) * 0.5 * w - 0.5, (1.0 - y) * 0.5 * h - 0.5};
@@ -227,7 +227,8 @@ TEST(CpuRenderer, floatAgreesWithDoubleOnDefaultScene)
             for (int k = 0; k < 3; ++k)
                 maxDiff = std::max(maxDiff, double(std::abs(d.pixel(i, j)[k] - f.pixel(i, j)[k])));
         }
-    std::printf("float vs double: max difference %.3g, %d silhouette pixels differ\n", maxDiff, coverageDiffers);
+    std::printf("float vs double: max difference %.3g, %d silhouette pixels differ\n", maxDiff,
+                coverageDiffers);
     EXPECT_LT(maxDiff, 1e-3);
     EXPECT_LE(coverageDiffers, 10);
 }
@@ -374,7 +375,8 @@ TEST(CpuRenderer, meshInterpolationModesAgreeWhereLightingIsLinearAndDifferOnCur
     opt.height = 48;
     opt.meshes = &cube;
     std::vector<Image> images;
-    for (core::Interpolation mode : {core::Interpolation::Flat, core::Interpolation::Gouraud, core::Interpolation::Phong}) {
+    for (core::Interpolation mode :
+         {core::Interpolation::Flat, core::Interpolation::Gouraud, core::Interpolation::Phong}) {
         s.shading.interpolation = mode;
         images.push_back(core::renderCpu(s, opt));
     }
@@ -388,7 +390,8 @@ TEST(CpuRenderer, meshInterpolationModesAgreeWhereLightingIsLinearAndDifferOnCur
     s.objects[0].material.ks = core::Color(0.6);
     s.objects[0].material.shininess = 40;
     images.clear();
-    for (core::Interpolation mode : {core::Interpolation::Flat, core::Interpolation::Gouraud, core::Interpolation::Phong}) {
+    for (core::Interpolation mode :
+         {core::Interpolation::Flat, core::Interpolation::Gouraud, core::Interpolation::Phong}) {
         s.shading.interpolation = mode;
         images.push_back(core::renderCpu(s, opt));
     }
@@ -451,4 +454,4 @@ TEST(CpuRenderer, threadCountDoesNotChangeTheImage)
     EXPECT_EQ(one.rgba, five.rgba);
 }
 
-} // namespace
+}  // namespace

@@ -26,10 +26,11 @@ namespace fs = std::filesystem;
 
 std::string sceneWith(const std::string &objectsJson, const std::string &camera = "")
 {
-    return std::string(R"({"format": "phong-scene", "version": 1, "camera": )")
-           + (camera.empty() ? R"({"eye": [0, 0, 4], "target": [0, 0, 0], "up": [0, 1, 0], "fovYDeg": 45})" : camera)
-           + R"(, "background": [0, 0, 0], "shading": {"reflection": "phong", "interpolation": "phong"},)"
-           + R"( "lights": [], "objects": )" + objectsJson + "}";
+    return std::string(R"({"format": "phong-scene", "version": 1, "camera": )") +
+           (camera.empty() ? R"({"eye": [0, 0, 4], "target": [0, 0, 0], "up": [0, 1, 0], "fovYDeg": 45})"
+                           : camera) +
+           R"(, "background": [0, 0, 0], "shading": {"reflection": "phong", "interpolation": "phong"},)" +
+           R"( "lights": [], "objects": )" + objectsJson + "}";
 }
 
 size_t codePoints(const std::string &s)
@@ -160,7 +161,8 @@ TEST(HostileErrorLines, aNewlineInANameCannotForgeASecondLine)
 
 TEST(HostileErrorLines, terminalEscapesInFormatReachNoTerminal)
 {
-    const auto r = core::parseScene(R"({"format": "\u001b]0;owned\u0007\u001b[2J\u009b31m", "version": 1})", "s.json");
+    const auto r =
+        core::parseScene(R"({"format": "\u001b]0;owned\u0007\u001b[2J\u009b31m", "version": 1})", "s.json");
     ASSERT_FALSE(r.ok());
     const std::string m = r.error().message();
     EXPECT_EQ(m.find('\x1b'), std::string::npos);
@@ -234,9 +236,10 @@ TEST(HostileNumbers, everyFiniteCameraTheContractAllowsIsAccepted)
 
 TEST(HostileNumbers, tinyButNonZeroDirectionsAreDirections)
 {
-    const std::string light = R"({"type": "directional", "direction": [0, -1e-310, 0], "intensity": [1, 1, 1]})";
-    const std::string text = sceneWith("[]").replace(sceneWith("[]").find("\"lights\": []"), 12,
-                                                      "\"lights\": [" + light + "]");
+    const std::string light =
+        R"({"type": "directional", "direction": [0, -1e-310, 0], "intensity": [1, 1, 1]})";
+    const std::string text =
+        sceneWith("[]").replace(sceneWith("[]").find("\"lights\": []"), 12, "\"lights\": [" + light + "]");
     const auto r = core::parseScene(text, "s.json");
     ASSERT_TRUE(r.ok()) << r.error().message();
     EXPECT_EQ(core::scaledNormalize(r.value().lights[0].direction), glm::dvec3(0, -1, 0));
@@ -245,11 +248,14 @@ TEST(HostileNumbers, tinyButNonZeroDirectionsAreDirections)
 TEST(HostileNumbers, reallyParallelAndZeroVectorsAreStillRejected)
 {
     const auto parallel = core::parseScene(
-        sceneWith("[]", R"({"eye": [0, 1e308, 0], "target": [0, 0, 0], "up": [0, 1e-300, 0], "fovYDeg": 45})"), "s.json");
+        sceneWith("[]",
+                  R"({"eye": [0, 1e308, 0], "target": [0, 0, 0], "up": [0, 1e-300, 0], "fovYDeg": 45})"),
+        "s.json");
     ASSERT_FALSE(parallel.ok());
     EXPECT_EQ(parallel.error().reason, "up is parallel to the view direction");
     const auto zero = core::parseScene(
-        sceneWith("[]", R"({"eye": [0, 0, 4], "target": [0, 0, 0], "up": [0, 0, 0], "fovYDeg": 45})"), "s.json");
+        sceneWith("[]", R"({"eye": [0, 0, 4], "target": [0, 0, 0], "up": [0, 0, 0], "fovYDeg": 45})"),
+        "s.json");
     ASSERT_FALSE(zero.ok());
     EXPECT_EQ(zero.error().reason, "must not be zero-length");
 }
@@ -321,14 +327,15 @@ TEST(HostileReading, moreLightsThanTheLimitAreRefusedAtTheArray)
 
 TEST(HostileReading, keysNobodyReadsAreIgnoredWhateverTheyHold)
 {
-    std::string text = sceneWith(R"([{"geometry": {"builtin": "cube", "extra": [[[1]]]}, "material": "gold", "x": {"x": 1, "x": 2}}])");
+    std::string text = sceneWith(
+        R"([{"geometry": {"builtin": "cube", "extra": [[[1]]]}, "material": "gold", "x": {"x": 1, "x": 2}}])");
     text.insert(1, R"("junk": [)" + repeated("{}", 50'000) + "], ");
     const auto r = core::parseScene(text, "s.json");
     ASSERT_TRUE(r.ok()) << r.error().message();
     // A too-long triple is still named as one.
     const auto bad = core::parseScene(
-        sceneWith(R"([{"geometry": {"builtin": "cube"}, "material": "gold", "transform": {"translate": [)"
-                  + repeated("1", 100'000) + "]}}]"),
+        sceneWith(R"([{"geometry": {"builtin": "cube"}, "material": "gold", "transform": {"translate": [)" +
+                  repeated("1", 100'000) + "]}}]"),
         "s.json");
     ASSERT_FALSE(bad.ok());
     EXPECT_EQ(bad.error().where, "objects[0].transform.translate");
@@ -393,25 +400,29 @@ TEST(HostileReading, parsingAnUnreadDocumentAddsLessThanOneAndAHalfTimesItsSize)
     ASSERT_GE(junkKiB, 0);
     EXPECT_LT(double(junkKiB) * 1024.0, 1.5 * double(junk.size())) << junkKiB << " KiB";
     std::printf("parse growth: %ld KiB for %zu bytes of unread {}\n", junkKiB, junk.size());
-
 }
 
 TEST(HostileReading, stringsLongerThanTheLimitAreRefusedWithTheirPath)
 {
     // Any string token over 1 MiB, read or not, at its line and column, before parsing.
     const std::string pad(16u << 20, 'p');
-    const std::string text = R"({"format": "phong-scene", "version": 1,)" "\n" R"( "pad": ")" + pad + "\"}";
+    const std::string text = R"({"format": "phong-scene", "version": 1,)"
+                             "\n"
+                             R"( "pad": ")" +
+                             pad + "\"}";
     const auto p = core::parseScene(text, "s.json");
     ASSERT_FALSE(p.ok());
     EXPECT_EQ(p.error().where, "line 2, column 9");
     EXPECT_EQ(p.error().reason, "a string longer than 1048576 bytes (the limit for any string in the file)");
     EXPECT_LT(double(parseGrowthKiB(text)) * 1024.0, 0.1 * double(text.size()));
     const std::string name(65537, 'n');
-    const auto r = core::parseScene(sceneWith(R"([{"name": ")" + name + R"(", "geometry": {"builtin": "cube"}, "material": "gold"}])"), "s.json");
+    const auto r = core::parseScene(
+        sceneWith(R"([{"name": ")" + name + R"(", "geometry": {"builtin": "cube"}, "material": "gold"}])"),
+        "s.json");
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().where, "objects[0].name");
     EXPECT_EQ(r.error().reason, "is longer than 65536 bytes (the limit for a string)");
 }
 #endif
 
-} // namespace
+}  // namespace

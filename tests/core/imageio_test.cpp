@@ -46,7 +46,8 @@ core::Image testImage(int w, int h)
 
 TEST(ImageIo, pngRoundTripIsLossless)
 {
-    for (const auto &[w, h] : {std::pair{1, 1}, std::pair{3, 2}, std::pair{257, 131}, std::pair{800, 600}}) {
+    for (const auto &[w, h] :
+         {std::pair {1, 1}, std::pair {3, 2}, std::pair {257, 131}, std::pair {800, 600}}) {
         const core::Image img = testImage(w, h);
         const std::string path = tempPath("rt.png");
         const core::Result<bool> ok = core::writeImageFile(img, path);
@@ -146,4 +147,4 @@ TEST(ImageIo, unreadableImagesAreErrorsNamingTheFile)
     std::remove(garbage.c_str());
 }
 
-} // namespace
+}  // namespace

@@ -51,7 +51,7 @@ TEST(IsolatedImport, anImportThatNeverEndsIsStoppedAtTheTimeLimit)
 
 TEST(IsolatedImport, aCancelStopsAnImportThatNeverEnds)
 {
-    std::atomic<bool> cancel{false};
+    std::atomic<bool> cancel {false};
     core::IsolatedImportOptions o;
     o.cancel = &cancel;
     o.inChildBeforeImport = [] {
@@ -92,4 +92,4 @@ TEST(IsolatedImport, progressArrivesInTheCallingProcessAndEndsAtOne)
     EXPECT_EQ(last, 1.0f);
 }
 
-} // namespace
+}  // namespace

@@ -80,8 +80,8 @@ core::Light makeLight(LightType type, double value)
 TEST(GpuLights, enabledLightsAreGroupedByTypeInTableOrderKeepingSceneOrderWithinAType)
 {
     core::Scene scene = core::defaultScene();
-    scene.lights = {makeLight(LightType::Spot, 0.1), makeLight(LightType::Point, 0.2),
-                    makeLight(LightType::Ambient, 0.3), makeLight(LightType::Point, 0.4),
+    scene.lights = {makeLight(LightType::Spot, 0.1),        makeLight(LightType::Point, 0.2),
+                    makeLight(LightType::Ambient, 0.3),     makeLight(LightType::Point, 0.4),
                     makeLight(LightType::Directional, 0.5), makeLight(LightType::Point, 0.6)};
     scene.lights[3].enabled = false;
     const core::GpuLights gpu = core::gpuLights(scene);
@@ -93,8 +93,8 @@ TEST(GpuLights, enabledLightsAreGroupedByTypeInTableOrderKeepingSceneOrderWithin
         EXPECT_EQ(gpu.lights[i].I[0], expectedI[i]) << i;
         EXPECT_EQ(gpu.lights[i].type, int(expectedType[i])) << i;
     }
-    EXPECT_EQ(gpu.first, (std::array<int, 4>{0, 1, 3, 4}));
-    EXPECT_EQ(gpu.count, (std::array<int, 4>{1, 2, 1, 1}));
+    EXPECT_EQ(gpu.first, (std::array<int, 4> {0, 1, 3, 4}));
+    EXPECT_EQ(gpu.count, (std::array<int, 4> {1, 2, 1, 1}));
 }
 
 TEST(GpuLights, fieldsAreTheCpusFloatConversionBitForBit)
@@ -120,4 +120,4 @@ TEST(GpuLights, fieldsAreTheCpusFloatConversionBitForBit)
     EXPECT_EQ(core::gpuLights(scene).lights.at(0).flags & core::kGpuLightIsCone, 0);
 }
 
-} // namespace
+}  // namespace

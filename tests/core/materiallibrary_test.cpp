@@ -44,7 +44,7 @@ double num(const std::string &s)
     return std::strtod(s.c_str(), nullptr);
 }
 
-} // namespace
+}  // namespace
 
 TEST(MaterialLibrary, equalsTheCsvRowByRow)
 {
@@ -88,9 +88,9 @@ TEST(MaterialLibrary, groupsAreMetalsGemsPlasticsRubbers)
     std::map<core::MaterialGroup, std::set<std::string>> byGroup;
     for (const auto &e : core::materialLibrary())
         byGroup[e.group].insert(e.material.name);
-    const std::set<std::string> metals = {"brass", "bronze", "chrome", "copper", "gold", "silver",
-                                          "polished bronze", "polished copper", "polished gold",
-                                          "polished silver", "pewter"};
+    const std::set<std::string> metals = {
+        "brass",           "bronze",          "chrome",        "copper",          "gold",  "silver",
+        "polished bronze", "polished copper", "polished gold", "polished silver", "pewter"};
     const std::set<std::string> gems = {"emerald", "jade", "obsidian", "pearl", "ruby", "turquoise"};
     EXPECT_EQ(byGroup[core::MaterialGroup::Metals], metals);
     EXPECT_EQ(byGroup[core::MaterialGroup::Gems], gems);

@@ -14,7 +14,8 @@ namespace {
 
 core::Mesh withoutTriangle(core::Mesh m, size_t triangle)
 {
-    m.indices.erase(m.indices.begin() + std::ptrdiff_t(triangle * 3), m.indices.begin() + std::ptrdiff_t(triangle * 3 + 3));
+    m.indices.erase(m.indices.begin() + std::ptrdiff_t(triangle * 3),
+                    m.indices.begin() + std::ptrdiff_t(triangle * 3 + 3));
     return m;
 }
 
@@ -71,7 +72,7 @@ TEST(MeshClosed, aDuplicatedTriangleIsNotAManifold)
 
 TEST(MeshClosed, emptyOrOutOfRangeMeshesAreNotClosed)
 {
-    EXPECT_FALSE(core::isClosedManifold(core::Mesh{}));
+    EXPECT_FALSE(core::isClosedManifold(core::Mesh {}));
     core::Mesh cube = core::makeCube();
     cube.indices[0] = std::uint32_t(cube.positions.size());
     EXPECT_FALSE(core::isClosedManifold(cube));
@@ -99,7 +100,8 @@ core::Mesh cubeWithoutFace(int axis)
         for (int k = 0; k < 3; ++k)
             onFace = onFace && m.positions[m.indices[t * 3 + size_t(k)]][axis] > 0.99f;
         if (!onFace)
-            kept.insert(kept.end(), m.indices.begin() + std::ptrdiff_t(t * 3), m.indices.begin() + std::ptrdiff_t(t * 3 + 3));
+            kept.insert(kept.end(), m.indices.begin() + std::ptrdiff_t(t * 3),
+                        m.indices.begin() + std::ptrdiff_t(t * 3 + 3));
     }
     m.indices = kept;
     return m;
@@ -110,7 +112,7 @@ using Edge = std::pair<std::array<float, 3>, std::array<float, 3>>;
 std::map<Edge, int> directedEdges(const std::vector<glm::vec3> &triangles)
 {
     std::map<Edge, int> edges;
-    const auto key = [](const glm::vec3 &p) { return std::array<float, 3>{p.x, p.y, p.z}; };
+    const auto key = [](const glm::vec3 &p) { return std::array<float, 3> {p.x, p.y, p.z}; };
     for (size_t t = 0; t + 2 < triangles.size(); t += 3)
         for (int e = 0; e < 3; ++e)
             ++edges[{key(triangles[t + size_t(e)]), key(triangles[t + size_t(e + 1) % 3])}];
@@ -143,7 +145,7 @@ TEST(MeshHoles, aCubeWithoutOneFaceHasOneHoleClosedByTwoCapTriangles)
         EXPECT_EQ(t.holes, 1);
         ASSERT_EQ(t.caps.size(), 6u) << "axis " << axis;
         for (const glm::vec3 &p : t.caps)
-            EXPECT_FLOAT_EQ(p[axis], 1.0f);  // the cap lies where the face was
+            EXPECT_FLOAT_EQ(p[axis], 1.0f);      // the cap lies where the face was
         EXPECT_NEAR(t.cappedVolume, 8.0, 1e-5);  // mesh + cap encloses the cube, outward
         EXPECT_FALSE(core::isClosedManifold(cup));
     }
@@ -155,8 +157,8 @@ TEST(MeshHoles, meshPlusCapsTraversesEveryEdgeOnceEachWay)
     // two of them meeting at a corner): with the caps, every directed edge (by position)
     // occurs exactly once and so does its reverse. The cube's faces have their own vertices,
     // so positions, not indices, identify the edges, as the topology's welding does.
-    for (const std::vector<size_t> &removed : {std::vector<size_t>{0}, std::vector<size_t>{0, 3, 6},
-                                               std::vector<size_t>{1, 4, 5, 10}}) {
+    for (const std::vector<size_t> &removed :
+         {std::vector<size_t> {0}, std::vector<size_t> {0, 3, 6}, std::vector<size_t> {1, 4, 5, 10}}) {
         core::Mesh open = core::makeCube();
         std::vector<std::uint32_t> kept;
         for (size_t t = 0; t < open.triangleCount(); ++t)
@@ -188,7 +190,8 @@ TEST(MeshHoles, aConcaveHoleIsCappedWithoutFoldedTriangles)
     // inner scaled 3x about (2, 1.5)). A U with a deep notch is star-shaped from none of its
     // corners, so a fan from any corner folds triangles back over each other; the caps must
     // instead lie in y = 0 with every triangle of one loop facing one way.
-    const std::vector<glm::vec2> inner = {{0, 0}, {4, 0}, {4, 3}, {3, 3}, {3, 0.5f}, {1, 0.5f}, {1, 3}, {0, 3}};
+    const std::vector<glm::vec2> inner = {{0, 0},    {4, 0},    {4, 3}, {3, 3},
+                                          {3, 0.5f}, {1, 0.5f}, {1, 3}, {0, 3}};
     core::Mesh band;
     for (const glm::vec2 &p : inner)
         band.positions.push_back({p.x, 0.0f, p.y});
@@ -260,4 +263,4 @@ TEST(MeshHoles, anInconsistentOrientationHasNoCaps)
     EXPECT_TRUE(t.caps.empty());
 }
 
-} // namespace
+}  // namespace

@@ -44,7 +44,7 @@ float step(int k)
     return float(k) / 255.0f;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Metrics, identicalImagesHaveZeroErrorAndInfinitePsnr)
 {
@@ -229,7 +229,7 @@ TEST(Metrics, coverageMismatchIsCountedAsSilhouette)
     const auto m = compareImages(test, ref);
     ASSERT_TRUE(m.has_value());
     EXPECT_EQ(m->counts.coverageMismatch, 1u);
-    EXPECT_EQ(m->counts.interior, 4u);  // unchanged: (6, 3) is outside the reference's square
+    EXPECT_EQ(m->counts.interior, 4u);               // unchanged: (6, 3) is outside the reference's square
     EXPECT_NEAR(m->silhouette.maxError, 0.4, 1e-6);  // 0.5 against the background's 0.1
     EXPECT_EQ(m->interior.maxError, 0.0);
     EXPECT_EQ(m->counts.interior + m->counts.silhouette + m->counts.background, m->counts.total);

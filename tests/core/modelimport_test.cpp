@@ -20,8 +20,8 @@
 
 namespace fs = std::filesystem;
 using core::ImportedModel;
-using core::ImportOptions;
 using core::importModel;
+using core::ImportOptions;
 
 namespace {
 
@@ -111,16 +111,15 @@ std::string glb()
     for (const auto &f : kF)
         for (std::uint32_t i : f)
             put<std::uint16_t>(bin, static_cast<std::uint16_t>(i));
-    std::string json =
-        R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],)"
-        R"("nodes":[{"mesh":0,"translation":[0,5,0]}],)"
-        R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
-        R"("buffers":[{"byteLength":72}],)"
-        R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},)"
-        R"({"buffer":0,"byteOffset":48,"byteLength":24}],)"
-        R"("accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3",)"
-        R"("min":[-1,-1,-1],"max":[1,1,1]},)"
-        R"({"bufferView":1,"componentType":5123,"count":12,"type":"SCALAR"}]})";
+    std::string json = R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],)"
+                       R"("nodes":[{"mesh":0,"translation":[0,5,0]}],)"
+                       R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"indices":1}]}],)"
+                       R"("buffers":[{"byteLength":72}],)"
+                       R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":48},)"
+                       R"({"buffer":0,"byteOffset":48,"byteLength":24}],)"
+                       R"("accessors":[{"bufferView":0,"componentType":5126,"count":4,"type":"VEC3",)"
+                       R"("min":[-1,-1,-1],"max":[1,1,1]},)"
+                       R"({"bufferView":1,"componentType":5123,"count":12,"type":"SCALAR"}]})";
     while (json.size() % 4)
         json += ' ';
     while (bin.size() % 4)
@@ -209,7 +208,7 @@ bool contains(const std::string &s, const std::string &part)
     return s.find(part) != std::string::npos;
 }
 
-} // namespace
+}  // namespace
 
 // ---- every listed format loads ---------------------------------------------------------------
 
@@ -228,7 +227,10 @@ TEST(ModelImport, objWithoutNormalsGetsSmoothUnitNormals)
     expectTetrahedron(kModels + "tetra.obj");
 }
 
-TEST(ModelImport, plyAsciiLoads) { expectTetrahedron(kModels + "tetra-ascii.ply"); }
+TEST(ModelImport, plyAsciiLoads)
+{
+    expectTetrahedron(kModels + "tetra-ascii.ply");
+}
 
 TEST(ModelImport, plyBinaryLoads)
 {
@@ -257,7 +259,10 @@ TEST(ModelImport, stlBinaryLoads)
     expectTetrahedron(writeFile("tetra-binary.stl", binaryStl(4, 4)));
 }
 
-TEST(ModelImport, offLoads) { expectTetrahedron(kModels + "tetra.off"); }
+TEST(ModelImport, offLoads)
+{
+    expectTetrahedron(kModels + "tetra.off");
+}
 
 TEST(ModelImport, gltfWithEmbeddedBufferLoadsWithItsNodeTranslation)
 {
@@ -269,11 +274,20 @@ TEST(ModelImport, glbLoadsWithItsNodeTranslation)
     expectTetrahedron(writeFile("tetra.glb", glb()), {0, 5, 0});
 }
 
-TEST(ModelImport, colladaLoads) { expectTetrahedron(kModels + "tetra.dae"); }
+TEST(ModelImport, colladaLoads)
+{
+    expectTetrahedron(kModels + "tetra.dae");
+}
 
-TEST(ModelImport, fbxAsciiLoads) { expectTetrahedron(kModels + "tetra.fbx"); }
+TEST(ModelImport, fbxAsciiLoads)
+{
+    expectTetrahedron(kModels + "tetra.fbx");
+}
 
-TEST(ModelImport, threeDsLoads) { expectTetrahedron(kModels + "tetra.3ds"); }
+TEST(ModelImport, threeDsLoads)
+{
+    expectTetrahedron(kModels + "tetra.3ds");
+}
 
 TEST(ModelImport, objMaterialIsConvertedExactly)
 {
@@ -329,9 +343,9 @@ void expectRealModel(const std::string &name, size_t minTriangles)
     auto r = importModel(kGlmark + name);
     ASSERT_TRUE(r.ok()) << r.error().message();
     const ImportedModel &m = r.value();
-    std::printf("[ info     ] %s: %zu triangles, %zu vertices, bounds (%g %g %g)..(%g %g %g)\n",
-                name.c_str(), m.mesh.triangleCount(), m.mesh.positions.size(), m.boundsMin.x,
-                m.boundsMin.y, m.boundsMin.z, m.boundsMax.x, m.boundsMax.y, m.boundsMax.z);
+    std::printf("[ info     ] %s: %zu triangles, %zu vertices, bounds (%g %g %g)..(%g %g %g)\n", name.c_str(),
+                m.mesh.triangleCount(), m.mesh.positions.size(), m.boundsMin.x, m.boundsMin.y, m.boundsMin.z,
+                m.boundsMax.x, m.boundsMax.y, m.boundsMax.z);
     EXPECT_GE(m.mesh.triangleCount(), minTriangles);
     expectIndicesInRange(m.mesh);
     expectUnitNormals(m.mesh);
@@ -346,9 +360,18 @@ void expectRealModel(const std::string &name, size_t minTriangles)
         }
 }
 
-TEST(ModelImport, glmarkBunnyObjLoads) { expectRealModel("bunny.obj", 60000); }
-TEST(ModelImport, glmarkHorse3dsLoads) { expectRealModel("horse.3ds", 7000); }
-TEST(ModelImport, glmarkCat3dsLoads) { expectRealModel("cat.3ds", 14000); }
+TEST(ModelImport, glmarkBunnyObjLoads)
+{
+    expectRealModel("bunny.obj", 60000);
+}
+TEST(ModelImport, glmarkHorse3dsLoads)
+{
+    expectRealModel("horse.3ds", 7000);
+}
+TEST(ModelImport, glmarkCat3dsLoads)
+{
+    expectRealModel("cat.3ds", 14000);
+}
 
 // ---- bad models ------------------------------------------------------------------------------
 
@@ -370,8 +393,7 @@ TEST(ModelImportErrors, unsupportedExtension)
 
 TEST(ModelImportErrors, noExtension)
 {
-    EXPECT_TRUE(contains(reasonOf(writeFile("tetra", readFile(kModels + "tetra.obj"))),
-                         "no file extension"));
+    EXPECT_TRUE(contains(reasonOf(writeFile("tetra", readFile(kModels + "tetra.obj"))), "no file extension"));
 }
 
 TEST(ModelImportErrors, emptyFile)
@@ -382,24 +404,22 @@ TEST(ModelImportErrors, emptyFile)
 TEST(ModelImportErrors, truncatedBinaryStl)
 {
     const std::string whole = binaryStl(4, 4);
-    const std::string reason =
-        reasonOf(writeFile("truncated.stl", whole.substr(0, whole.size() / 2)));
+    const std::string reason = reasonOf(writeFile("truncated.stl", whole.substr(0, whole.size() / 2)));
     EXPECT_TRUE(contains(reason, "claims 4 triangles")) << reason;
 }
 
 TEST(ModelImportErrors, truncatedBinaryPly)
 {
     const std::string whole = binaryPly(4);
-    const std::string reason =
-        reasonOf(writeFile("truncated.ply", whole.substr(0, whole.size() - 30)));
+    const std::string reason = reasonOf(writeFile("truncated.ply", whole.substr(0, whole.size() - 30)));
     EXPECT_FALSE(reason.empty());
 }
 
 TEST(ModelImportErrors, truncatedGlb)
 {
     const std::string whole = glb();
-    EXPECT_TRUE(contains(reasonOf(writeFile("truncated.glb", whole.substr(0, whole.size() / 2))),
-                         "GLB header says"));
+    EXPECT_TRUE(
+        contains(reasonOf(writeFile("truncated.glb", whole.substr(0, whole.size() / 2))), "GLB header says"));
 }
 
 TEST(ModelImportErrors, garbageBytes)
@@ -417,8 +437,7 @@ TEST(ModelImportErrors, garbageBytes)
 
 TEST(ModelImportErrors, objFaceIndexOutOfRange)
 {
-    const std::string path = writeFile("out-of-range.obj",
-                                       "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 99\n");
+    const std::string path = writeFile("out-of-range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 99\n");
     EXPECT_TRUE(contains(reasonOf(path), "Assimp: ")) << reasonOf(path);
 }
 
@@ -445,10 +464,10 @@ TEST(ModelImportErrors, nanCoordinates)
 {
     const std::string obj = writeFile("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
     EXPECT_TRUE(contains(reasonOf(obj), "non-finite")) << reasonOf(obj);
-    const std::string ply = writeFile(
-        "inf.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                   "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
-                   "end_header\n0 0 0\n1 0 inf\n0 1 0\n3 0 1 2\n");
+    const std::string ply =
+        writeFile("inf.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                             "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                             "end_header\n0 0 0\n1 0 inf\n0 1 0\n3 0 1 2\n");
     EXPECT_TRUE(contains(reasonOf(ply), "non-finite")) << reasonOf(ply);
 }
 
@@ -471,11 +490,11 @@ TEST(ModelImportErrors, modelAboveTheTriangleCapIsRefused)
 
 TEST(ModelImportErrors, plyAsciiBillionVertexHeaderFailsFast)
 {
-    const std::string path = writeFile(
-        "billion-ascii.ply",
-        "ply\nformat ascii 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
-        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
-        "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    const std::string path =
+        writeFile("billion-ascii.ply",
+                  "ply\nformat ascii 1.0\nelement vertex 1000000000\nproperty float x\nproperty float y\n"
+                  "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                  "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
     const std::string reason = timedReason("ASCII PLY, 10^9 vertices", path);
     EXPECT_TRUE(contains(reason, "claims 1000000000 'vertex' elements")) << reason;
 }
@@ -489,8 +508,8 @@ TEST(ModelImportErrors, plyBinaryBillionVertexHeaderFailsFast)
 
 TEST(ModelImportErrors, offBillionVertexHeaderFailsFast)
 {
-    const std::string path = writeFile(
-        "billion.off", "OFF\n1000000000 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    const std::string path =
+        writeFile("billion.off", "OFF\n1000000000 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
     const std::string reason = timedReason("OFF, 10^9 vertices and faces", path);
     EXPECT_TRUE(contains(reason, "claims 1000000000 vertices")) << reason;
 }
@@ -574,8 +593,7 @@ TEST(ModelImportErrors, colladaHugePolylistCountFailsFast)
     const std::string from = "polylist count=\"4\"";
     ASSERT_NE(text.find(from), std::string::npos);
     text.replace(text.find(from), from.size(), "polylist count=\"1000000000\"");
-    const std::string reason =
-        timedReason("Collada, polylist of 10^9 faces", writeFile("huge.dae", text));
+    const std::string reason = timedReason("Collada, polylist of 10^9 faces", writeFile("huge.dae", text));
     EXPECT_TRUE(contains(reason, "Assimp: ")) << reason;
 }
 
@@ -608,8 +626,7 @@ TEST(ModelImport, offFaceWithMoreThanNineCornersBecomesAFan)
     // A regular 12-gon in the XY plane: Assimp's reader would drop it (more than 9 corners).
     std::string off = "OFF\n12 1 0\n";
     for (int i = 0; i < 12; ++i)
-        off += std::to_string(std::cos(i * M_PI / 6)) + " " + std::to_string(std::sin(i * M_PI / 6)) +
-               " 0\n";
+        off += std::to_string(std::cos(i * M_PI / 6)) + " " + std::to_string(std::sin(i * M_PI / 6)) + " 0\n";
     off += "12 0 1 2 3 4 5 6 7 8 9 10 11\n";
     auto r = importModel(writeFile("dodecagon.off", off));
     ASSERT_TRUE(r.ok()) << r.error().message();
@@ -640,7 +657,8 @@ TEST(ModelImportErrors, plyAsciiListCountBeyondTheFileFailsFast)
     const std::string from = "3 1 3 2";
     ASSERT_NE(text.find(from), std::string::npos);
     text.replace(text.find(from), from.size(), "30200043003 1 3 2");
-    const std::string reason = timedReason("ASCII PLY, list of 3*10^10 entries", writeFile("long-list.ply", text));
+    const std::string reason =
+        timedReason("ASCII PLY, list of 3*10^10 entries", writeFile("long-list.ply", text));
     EXPECT_TRUE(contains(reason, "PLY element 'face' #3: a list of 30200043003 entries")) << reason;
 }
 
@@ -654,7 +672,8 @@ TEST(ModelImportErrors, plyBinaryListCountBeyondTheFileFailsFast)
     put<std::int32_t>(s, 2000000000);
     for (int i = 0; i < 3; ++i)
         put<std::int32_t>(s, i);
-    const std::string reason = timedReason("binary PLY, list of 2*10^9 entries", writeFile("long-list-binary.ply", s));
+    const std::string reason =
+        timedReason("binary PLY, list of 2*10^9 entries", writeFile("long-list-binary.ply", s));
     EXPECT_TRUE(contains(reason, "a list of 2000000000 entries runs past the end")) << reason;
 }
 

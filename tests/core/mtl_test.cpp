@@ -52,7 +52,7 @@ void expectLineError(const std::string &text, int line, const std::string &part)
     EXPECT_NE(r.error().reason.find(part), std::string::npos) << r.error().reason;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Mtl, roundTripKeepsEveryValueExactly)
 {
@@ -65,8 +65,7 @@ TEST(Mtl, roundTripKeepsEveryValueExactly)
                           unit(rng) * 1000.0));
     // Values that printing with too few digits, or in fixed notation, would change.
     in.push_back(make("awkward", {0.1, 1.0 / 3.0, std::numeric_limits<double>::denorm_min()},
-                      {1e-300, 0.0, std::nextafter(1.0, 2.0)}, {123456789.125, 5e-324, 0.7},
-                      1e6));
+                      {1e-300, 0.0, std::nextafter(1.0, 2.0)}, {123456789.125, 5e-324, 0.7}, 1e6));
     auto out = parseMtl(writeMtl(in));
     ASSERT_TRUE(out.ok()) << out.error().message();
     ASSERT_EQ(out.value().size(), in.size());
@@ -143,8 +142,7 @@ TEST(Mtl, nonNumericValueNamesItsLine)
 
 TEST(Mtl, wrongCountNamesItsLine)
 {
-    expectLineError("# c\n\nnewmtl a\nKa 0 0 0\nKs 1 1 1\n\nKd 0.5 0.5\n", 7,
-                    "Kd needs 3 numbers");
+    expectLineError("# c\n\nnewmtl a\nKa 0 0 0\nKs 1 1 1\n\nKd 0.5 0.5\n", 7, "Kd needs 3 numbers");
     expectLineError("newmtl a\nNs 1 2\n", 2, "Ns needs 1 number");
     expectLineError("newmtl a\nKs\n", 2, "Ks needs 3 numbers");
 }
@@ -223,6 +221,5 @@ TEST(Mtl, modelTestMaterialFileReads)
     auto r = core::readMtl(std::string(PHONG_TEST_DATA_DIR) + "/models/tetra-material.mtl");
     ASSERT_TRUE(r.ok()) << r.error().message();
     ASSERT_EQ(r.value().size(), 1u);
-    EXPECT_EQ(r.value()[0], make("brass", {0.25, 0.125, 0.0625}, {0.5, 0.375, 0.25},
-                                 {0.75, 0.75, 0.5}, 64));
+    EXPECT_EQ(r.value()[0], make("brass", {0.25, 0.125, 0.0625}, {0.5, 0.375, 0.25}, {0.75, 0.75, 0.5}, 64));
 }

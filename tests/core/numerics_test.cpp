@@ -32,9 +32,9 @@ struct Scenario
 {
     core::Material m;
     std::vector<Light> lights;
-    D3 p{0.0};
-    D3 n{0.0, 0.0, 1.0};
-    D3 v{0.0, 0.0, 1.0};
+    D3 p {0.0};
+    D3 n {0.0, 0.0, 1.0};
+    D3 v {0.0, 0.0, 1.0};
     Reflection refl = Reflection::Phong;
 };
 
@@ -44,8 +44,8 @@ core::Terms<T> eval(const Scenario &s)
     std::vector<core::LightT<T>> lights;
     for (const Light &l : s.lights)
         lights.push_back(core::toEval<T>(l));
-    return core::shade(core::toEval<T>(s.m), lights, core::V3<T>(s.p), core::V3<T>(s.n),
-                       core::V3<T>(s.v), s.refl);
+    return core::shade(core::toEval<T>(s.m), lights, core::V3<T>(s.p), core::V3<T>(s.n), core::V3<T>(s.v),
+                       s.refl);
 }
 
 template<typename T>
@@ -77,7 +77,7 @@ struct Both
 /// Evaluates in both precisions and asserts finiteness and agreement within tol.
 Both run(const Scenario &s, double tol = kTight)
 {
-    Both b{eval<double>(s), eval<float>(s)};
+    Both b {eval<double>(s), eval<float>(s)};
     EXPECT_TRUE(allFinite(b.d)) << "double result not finite";
     EXPECT_TRUE(allFinite(b.f)) << "float result not finite";
     EXPECT_LE(b.deviation(), tol) << "float vs double";
@@ -140,7 +140,10 @@ Light spotAt(D3 position, D3 direction, double cutoffDeg, double exponent)
 }
 
 /// Unit vector at angle `rad` from +z in the xz plane.
-D3 atAngle(double rad) { return {std::sin(rad), 0.0, std::cos(rad)}; }
+D3 atAngle(double rad)
+{
+    return {std::sin(rad), 0.0, std::cos(rad)};
+}
 
 /// Light at 45° (l = atAngle(π/4)) and an eye `offRad` away from the mirror direction r, in
 /// the plane of incidence, so that r·v = cos(offRad) exactly in real arithmetic.
@@ -330,10 +333,10 @@ TEST(Numerics, distanceHugeInFloatAndDouble)
     EXPECT_FLOAT_EQ(u.x, 0.70710677f);
     EXPECT_FLOAT_EQ(u.y, 0.70710677f);
     EXPECT_EQ(core::attenuationFactor<float>(glm::vec3(0, 0, 1), 1e20f), 0.0f);
-    EXPECT_EQ(core::attenuationFactor<float>(glm::vec3(1, 0, 0),
-                                             std::numeric_limits<float>::infinity()), 1.0f);
-    EXPECT_EQ(core::attenuationFactor<float>(glm::vec3(1, 1, 0),
-                                             std::numeric_limits<float>::infinity()), 0.0f);
+    EXPECT_EQ(core::attenuationFactor<float>(glm::vec3(1, 0, 0), std::numeric_limits<float>::infinity()),
+              1.0f);
+    EXPECT_EQ(core::attenuationFactor<float>(glm::vec3(1, 1, 0), std::numeric_limits<float>::infinity()),
+              0.0f);
 }
 
 // --- spot cone -----------------------------------------------------------------------------
@@ -403,9 +406,12 @@ TEST(Numerics, spotCutoffBeyondNinetyAndNear180)
 {
     // cutoff 120°, exponent 0: inside up to γ = 120° (f = 0^0 = 1 even beyond 90°), dark beyond.
     // cutoff 179.9°: everything except a 0.1° cone straight behind the spot is lit.
-    for (auto [cutoff, gDeg, inside] : {std::tuple{120.0, 100.0, true}, {120.0, 119.9, true},
-                                        {120.0, 120.1, false}, {179.9, 179.0, true},
-                                        {179.9, 179.95, false}, {179.9, 180.0, false}}) {
+    for (auto [cutoff, gDeg, inside] : {std::tuple {120.0, 100.0, true},
+                                        {120.0, 119.9, true},
+                                        {120.0, 120.1, false},
+                                        {179.9, 179.0, true},
+                                        {179.9, 179.95, false},
+                                        {179.9, 180.0, false}}) {
         const double g = gDeg * std::numbers::pi / 180.0;
         Scenario s;
         s.m = mat(32.0, D3(0.0), D3(0.6), D3(0.0));
@@ -527,7 +533,7 @@ TEST(Numerics, grazingViewPicksTheSideBySignOfNormalDotView)
     Scenario s;
     s.m = mat(16.0);
     s.lights = {ambientLight(), directionalTowards(D3(0, 0, 1))};
-    for (auto [angle, lit] : {std::pair{pi2 - 1e-6, true}, {pi2 + 1e-6, false}}) {
+    for (auto [angle, lit] : {std::pair {pi2 - 1e-6, true}, {pi2 + 1e-6, false}}) {
         s.v = atAngle(angle);
         const Both b = run(s, kTight);
         EXPECT_NEAR(b.d.diffuse.x, lit ? 0.6 : 0.0, 1e-12) << angle;
@@ -581,8 +587,8 @@ TEST(Numerics, noNanOrInfOverTheGridOfExtremes)
                                     Light sp = spotAt(lightPos, -lightPos + D3(0, 0, 1e-9), cut, e);
                                     sp.attenuation = att;
                                     sp.intensity = D3(I);
-                                    s.lights = {ambientLight(D3(I)), pointAt(lightPos, att, D3(I)),
-                                                sp, directionalTowards(atAngle(1.5), D3(I))};
+                                    s.lights = {ambientLight(D3(I)), pointAt(lightPos, att, D3(I)), sp,
+                                                directionalTowards(atAngle(1.5), D3(I))};
                                     s.n = n;
                                     s.v = v;
                                     s.refl = (cases & 1) ? Reflection::BlinnPhong : Reflection::Phong;
@@ -599,4 +605,4 @@ TEST(Numerics, noNanOrInfOverTheGridOfExtremes)
     EXPECT_EQ(cases, 5 * 4 * 4 * 6 * 5 * 2 * 3 * 4);
 }
 
-} // namespace
+}  // namespace

@@ -63,13 +63,16 @@ core::LightT<double> spot(D3 position, D3 direction, double cutoffDeg, double ex
 }
 
 /// The unit vector at angle `deg` from +z, in the xz plane, on the +x side.
-D3 atAngle(double deg) { return {std::sin(deg * kDeg), 0.0, std::cos(deg * kDeg)}; }
+D3 atAngle(double deg)
+{
+    return {std::sin(deg * kDeg), 0.0, std::cos(deg * kDeg)};
+}
 
 core::Terms<double> shadeOne(const core::MaterialT<double> &m, const core::LightT<double> &light,
-                             D3 v = D3(0, 0, 1), D3 n = D3(0, 0, 1),
-                             Reflection refl = Reflection::Phong, D3 p = D3(0.0))
+                             D3 v = D3(0, 0, 1), D3 n = D3(0, 0, 1), Reflection refl = Reflection::Phong,
+                             D3 p = D3(0.0))
 {
-    return core::shade(m, std::vector<core::LightT<double>>{light}, p, n, v, refl);
+    return core::shade(m, std::vector<core::LightT<double>> {light}, p, n, v, refl);
 }
 
 void expectNear(D3 got, D3 want, double tol = kTol)
@@ -146,8 +149,7 @@ TEST(PhongShading, phongSpecularOffMirrorIsCosinePowered)
     // l at 60°, v = n = +z: r·v = 0.5 (r = (−sin60, 0, 0.5)).
     // α = 2: 0.5² = 0.25, specular = 0.5·0.25 = 0.125;  α = 10: 0.5·0.5^10 = 0.5/1024 = 4.8828125e-4
     expectNear(shadeOne(material(2.0), directionalTowards(atAngle(60.0))).specular, D3(0.125));
-    expectNear(shadeOne(material(10.0), directionalTowards(atAngle(60.0))).specular,
-               D3(4.8828125e-4));
+    expectNear(shadeOne(material(10.0), directionalTowards(atAngle(60.0))).specular, D3(4.8828125e-4));
 }
 
 TEST(PhongShading, blinnPhongUsesHalfVector)
@@ -155,8 +157,8 @@ TEST(PhongShading, blinnPhongUsesHalfVector)
     // l at 60°, v = +z: l + v = (sin60, 0, 1.5), |l + v|² = 0.75 + 2.25 = 3, so
     // h = (sin60, 0, 1.5)/√3 = (0.5, 0, √3/2) = atAngle(30°); n·h = cos 30° = √3/2.
     // α = 2: (n·h)² = 0.75, specular = 0.5·0.75 = 0.375.
-    const auto t = shadeOne(material(2.0), directionalTowards(atAngle(60.0)), D3(0, 0, 1),
-                            D3(0, 0, 1), Reflection::BlinnPhong);
+    const auto t = shadeOne(material(2.0), directionalTowards(atAngle(60.0)), D3(0, 0, 1), D3(0, 0, 1),
+                            Reflection::BlinnPhong);
     expectNear(t.specular, D3(0.375));
     // Diffuse is the same for both reflection models: 0.5·kd.
     expectNear(t.diffuse, D3(0.3, 0.25, 0.2));
@@ -171,8 +173,8 @@ TEST(PhongShading, phongAndBlinnPhongAgreeAtTheMirrorConfiguration)
         const D3 r = 2.0 * l.z * D3(0, 0, 1) - l;
         for (double alpha : {0.5, 8.0, 200.0}) {
             const auto phong = shadeOne(material(alpha), directionalTowards(l), r);
-            const auto blinn = shadeOne(material(alpha), directionalTowards(l), r, D3(0, 0, 1),
-                                        Reflection::BlinnPhong);
+            const auto blinn =
+                shadeOne(material(alpha), directionalTowards(l), r, D3(0, 0, 1), Reflection::BlinnPhong);
             expectNear(phong.specular, D3(0.5), 1e-12);
             expectNear(blinn.specular, phong.specular, 1e-12);
         }
@@ -199,8 +201,7 @@ TEST(PhongShading, inPlaneOfIncidenceReflectionAngleIsTwiceHalfVectorAngle)
         EXPECT_NEAR(rv, std::cos((phi - 40.0) * kDeg), 1e-12);
         for (double alpha : {1.0, 5.0, 50.0}) {
             const auto phong = shadeOne(material(alpha), directionalTowards(l), v);
-            const auto blinn =
-                shadeOne(material(alpha), directionalTowards(l), v, n, Reflection::BlinnPhong);
+            const auto blinn = shadeOne(material(alpha), directionalTowards(l), v, n, Reflection::BlinnPhong);
             EXPECT_LE(phong.specular.x, blinn.specular.x + 1e-15) << "phi=" << phi;
             if (std::abs(phi - 40.0) > 1.0) {
                 EXPECT_LT(phong.specular.x, blinn.specular.x) << "phi=" << phi;
@@ -323,8 +324,8 @@ TEST(PhongShading, spotThroughShadeMultipliesDiffuse)
     // p = (2, 0, 0): toLight = (−2, 0, 2), d = 2√2, l = (−1, 0, 1)/√2, n·l = 1/√2;
     // u = −l, cosγ = u·(0,0,−1) = 1/√2 (γ = 45° < 60°), f_spot = (1/√2)² = 0.5.
     // diffuse = 0.5 · kd · (1/√2) = (0.6, 0.5, 0.4)·0.35355339 = (0.21213203, 0.1767767, 0.14142136)
-    const auto t = shadeOne(material(), spot(D3(0, 0, 2), D3(0, 0, -1), 60.0, 2.0), D3(0, 0, 1),
-                            D3(0, 0, 1), Reflection::Phong, D3(2, 0, 0));
+    const auto t = shadeOne(material(), spot(D3(0, 0, 2), D3(0, 0, -1), 60.0, 2.0), D3(0, 0, 1), D3(0, 0, 1),
+                            Reflection::Phong, D3(2, 0, 0));
     expectNear(t.diffuse, D3(0.21213203436, 0.17677669530, 0.14142135624), 1e-10);
 }
 
@@ -332,20 +333,24 @@ TEST(PhongShading, spotThroughShadeMultipliesDiffuse)
 
 TEST(PhongShading, attenuationIsOneOverQuadraticInDistance)
 {
-    struct Row { D3 abc; double d, want; };
+    struct Row
+    {
+        D3 abc;
+        double d, want;
+    };
     const Row rows[] = {
-        {D3(1, 0, 0), 7.0, 1.0},                 // 1/1
-        {D3(2, 0, 0), 0.0, 0.5},                 // 1/2
-        {D3(0, 1, 0), 2.0, 0.5},                 // 1/(1·2)
-        {D3(0, 0, 1), 2.0, 0.25},                // 1/(1·4)
-        {D3(1, 0.5, 0.25), 2.0, 1.0 / 3.0},      // 1/(1 + 1 + 1)
-        {D3(1, 0.09, 0.032), 10.0, 1.0 / 5.1},   // 1/(1 + 0.9 + 3.2) = 0.19607843
-        {D3(0.5, 0, 2), 0.5, 1.0},               // 1/(0.5 + 2·0.25)
-        {D3(0, 0, 1), 1000.0, 1e-6},             // 1/1e6
+        {D3(1, 0, 0), 7.0, 1.0},                // 1/1
+        {D3(2, 0, 0), 0.0, 0.5},                // 1/2
+        {D3(0, 1, 0), 2.0, 0.5},                // 1/(1·2)
+        {D3(0, 0, 1), 2.0, 0.25},               // 1/(1·4)
+        {D3(1, 0.5, 0.25), 2.0, 1.0 / 3.0},     // 1/(1 + 1 + 1)
+        {D3(1, 0.09, 0.032), 10.0, 1.0 / 5.1},  // 1/(1 + 0.9 + 3.2) = 0.19607843
+        {D3(0.5, 0, 2), 0.5, 1.0},              // 1/(0.5 + 2·0.25)
+        {D3(0, 0, 1), 1000.0, 1e-6},            // 1/1e6
     };
     for (const Row &r : rows)
-        EXPECT_NEAR(core::attenuationFactor(r.abc, r.d), r.want, 1e-15) << r.abc.x << " " << r.abc.y
-                                                                         << " " << r.abc.z << " d=" << r.d;
+        EXPECT_NEAR(core::attenuationFactor(r.abc, r.d), r.want, 1e-15)
+            << r.abc.x << " " << r.abc.y << " " << r.abc.z << " d=" << r.d;
 }
 
 TEST(PhongShading, attenuationScalesDiffuseOfPointLight)
@@ -382,8 +387,8 @@ TEST(PhongShading, twoSidedLightingFlipsNormalAwayFromViewer)
 TEST(PhongShading, specularVanishesWhenLightIsBehindSurface)
 {
     // The light at −z, the viewer at +z: n (facing the viewer) = +z, n·l = −1 → ambient only.
-    std::vector<core::LightT<double>> lights{ambient(D3(1.0)), directionalTowards(D3(0, 0, -1)),
-                                             point(D3(0.5, 0.5, -3.0))};
+    std::vector<core::LightT<double>> lights {ambient(D3(1.0)), directionalTowards(D3(0, 0, -1)),
+                                              point(D3(0.5, 0.5, -3.0))};
     for (Reflection refl : {Reflection::Phong, Reflection::BlinnPhong}) {
         const auto t = core::shade(material(0.0), lights, D3(0.0), D3(0, 0, 1), D3(0, 0, 1), refl);
         expectNear(t.ambient, D3(0.1, 0.2, 0.3));
@@ -461,4 +466,4 @@ TEST(PhongShading, quantize8RoundsToNearestWithHalvesUp)
     EXPECT_EQ(core::quantize8(core::encodeChannel(0.5, core::Encoding::Srgb)), 188);
 }
 
-} // namespace
+}  // namespace

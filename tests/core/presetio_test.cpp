@@ -56,12 +56,12 @@ json lightPreset()
 /// A folder of its own for each test (tests/core/support/testfiles.h).
 struct TempDir : testfiles::TempDir
 {
-    TempDir() : testfiles::TempDir("phong-presetio-") {}
+    TempDir() : testfiles::TempDir("phong-presetio-") { }
 };
 
 using testfiles::readBytes;
 
-} // namespace
+}  // namespace
 
 TEST(MaterialPreset, roundTripIsExactForEveryLibraryMaterialAndOddDoubles)
 {
@@ -70,8 +70,8 @@ TEST(MaterialPreset, roundTripIsExactForEveryLibraryMaterialAndOddDoubles)
         ASSERT_TRUE(r.ok()) << r.error().message();
         EXPECT_EQ(r.value(), e.material);
     }
-    const core::Material odd{"ünïcode \"name\"", {1e-300, 0.1 + 0.2, 0}, {1.0 / 3.0, 2, 3},
-                             {0, 0, 5e-324}, 1e300};
+    const core::Material odd {
+        "ünïcode \"name\"", {1e-300, 0.1 + 0.2, 0}, {1.0 / 3.0, 2, 3}, {0, 0, 5e-324}, 1e300};
     EXPECT_EQ(core::parseMaterialPreset(core::writeMaterialPreset(odd)).value(), odd);
 }
 
@@ -104,8 +104,8 @@ TEST(MaterialPreset, rejectsWithTheSceneReadersPathsAndMessages)
         {"/format", "phong-scene", "format", "unknown format \"phong-scene\" (expected \"phong-material\")"},
         {"/version", 2, "version", "version 2 is newer than this program reads (1)"},
         {"/material", "gold", "material", "must be an object"},
-        {"/material/ks", json{0.5, -0.5, 0.5}, "material.ks", "must not be negative"},
-        {"/material/ka", json{0.5, 0.5}, "material.ka", "must be an array of 3 numbers"},
+        {"/material/ks", json {0.5, -0.5, 0.5}, "material.ks", "must not be negative"},
+        {"/material/ka", json {0.5, 0.5}, "material.ka", "must be an array of 3 numbers"},
         {"/material/shininess", -1, "material.shininess", "must not be negative"},
         {"/material/shininess", "shiny", "material.shininess", "must be a number"},
         {"/material/name", 3, "material.name", "must be a string"},
@@ -170,9 +170,9 @@ TEST(LightRigPreset, rejectsWithTheSceneReadersPathsAndMessages)
         {"/lights", json::object(), "lights", "must be an array"},
         {"/lights/3/cutoffDeg", 181, "lights[3].cutoffDeg", "must be within [0, 180]"},
         {"/lights/3/exponent", -1, "lights[3].exponent", "must not be negative"},
-        {"/lights/1/attenuation", json{0, 0, 0}, "lights[1].attenuation", "must not be all zero"},
-        {"/lights/2/direction", json{0, 0, 0}, "lights[2].direction", "must not be zero-length"},
-        {"/lights/0/intensity", json{-1, 0, 0}, "lights[0].intensity", "must not be negative"},
+        {"/lights/1/attenuation", json {0, 0, 0}, "lights[1].attenuation", "must not be all zero"},
+        {"/lights/2/direction", json {0, 0, 0}, "lights[2].direction", "must not be zero-length"},
+        {"/lights/0/intensity", json {-1, 0, 0}, "lights[0].intensity", "must not be negative"},
         {"/lights/0/type", "laser", "lights[0].type",
          "unknown light type \"laser\" (expected \"ambient\", \"point\", \"directional\" or \"spot\")"},
     };
@@ -222,13 +222,16 @@ TEST(PresetFile, fileErrorsNameTheFile)
     std::ofstream(big) << "{";
     fs::resize_file(big, core::kMaxPresetFileBytes + 1);
     EXPECT_EQ(core::readLightRigPresetFile(big).error().reason.rfind("is too large", 0), 0u);
-    std::ofstream(dir.file("bin.json"), std::ios::binary) << std::string("\x7f" "ELF\0\0\0", 7);
+    std::ofstream(dir.file("bin.json"), std::ios::binary) << std::string("\x7f"
+                                                                         "ELF\0\0\0",
+                                                                         7);
     EXPECT_EQ(core::readMaterialPresetFile(dir.file("bin.json")).error().reason,
               "is a binary file, not JSON text (it contains NUL bytes)");
     // a scene file is not a material preset
     ASSERT_TRUE(core::saveSceneFile(core::defaultScene(), dir.file("scene.json")).ok());
     EXPECT_EQ(core::readMaterialPresetFile(dir.file("scene.json")).error().message(),
-              dir.file("scene.json") + ": format: unknown format \"phong-scene\" (expected \"phong-material\")");
+              dir.file("scene.json") +
+                  ": format: unknown format \"phong-scene\" (expected \"phong-material\")");
 }
 
 TEST(PresetFile, invalidValuesAreNotSavedAndTheOldFileStays)
@@ -253,7 +256,7 @@ TEST(PresetFile, saveIntoAFolderThatIsARegularFileFailsAndLeavesItIntact)
 {
     TempDir dir;
     std::ofstream(dir.file("file")) << "keep";
-    const auto r = core::saveMaterialPresetFile(core::Material{}, dir.file("file") + "/p.json");
+    const auto r = core::saveMaterialPresetFile(core::Material {}, dir.file("file") + "/p.json");
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(readBytes(dir.file("file")), "keep");
 }

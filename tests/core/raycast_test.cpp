@@ -33,11 +33,11 @@ TEST(CastRay, hitPointLiesOnTheSurfaceAndOnTheRayThroughThePixel)
     const core::Scene s = sphereScene();
     const core::RayHit hit = core::castPixelRay(s, o, 47.5, 22.5);
     ASSERT_TRUE(hit.hit);
-    EXPECT_NEAR(glm::length(hit.p), 1.0, 1e-12);            // on the unit sphere
-    EXPECT_NEAR(glm::dot(hit.n, hit.p), 1.0, 1e-12);        // outward unit normal
+    EXPECT_NEAR(glm::length(hit.p), 1.0, 1e-12);      // on the unit sphere
+    EXPECT_NEAR(glm::dot(hit.n, hit.p), 1.0, 1e-12);  // outward unit normal
     // Projected back, the point lands on the pixel centre it was cast through.
-    const glm::dvec4 clip = core::projectionMatrix(s.camera, 80.0 / 60.0, 0.1, 100.0)
-                            * core::viewMatrix(s.camera) * glm::dvec4(hit.p, 1.0);
+    const glm::dvec4 clip = core::projectionMatrix(s.camera, 80.0 / 60.0, 0.1, 100.0) *
+                            core::viewMatrix(s.camera) * glm::dvec4(hit.p, 1.0);
     EXPECT_NEAR((clip.x / clip.w + 1.0) * 0.5 * 80.0, 47.5, 1e-9);
     EXPECT_NEAR((1.0 - clip.y / clip.w) * 0.5 * 60.0, 22.5, 1e-9);
 }
@@ -59,4 +59,4 @@ TEST(CastRay, rayPastEveryObjectMissesAndNearerObjectWins)
     EXPECT_NEAR(hit.p.z, 2.25, 1e-12);
 }
 
-} // namespace
+}  // namespace

@@ -60,7 +60,7 @@ Error rejection(const json &j)
 {
     const core::Result<Scene> r = parseScene(j.dump(), "scene.json");
     EXPECT_FALSE(r.ok()) << "accepted: " << j.dump();
-    return r.ok() ? Error{} : r.error();
+    return r.ok() ? Error {} : r.error();
 }
 
 void expectRejected(const json &j, const std::string &where, const std::string &reason)
@@ -75,7 +75,7 @@ Scene mustParse(const std::string &text)
 {
     core::Result<Scene> r = parseScene(text, "t.json");
     EXPECT_TRUE(r.ok()) << r.error().message();
-    return r.ok() ? r.value() : Scene{};
+    return r.ok() ? r.value() : Scene {};
 }
 
 /// A scene in which every field differs from its default, with all four light types.
@@ -148,18 +148,18 @@ Scene everythingNonDefault()
 /// A folder of its own for each test (tests/core/support/testfiles.h).
 struct TempDir : testfiles::TempDir
 {
-    TempDir() : testfiles::TempDir("phong-sceneio-") {}
+    TempDir() : testfiles::TempDir("phong-sceneio-") { }
 };
 
-using testfiles::writeBytes;
 using testfiles::readBytes;
+using testfiles::writeBytes;
 
 size_t entryCount(const fs::path &dir)
 {
     return static_cast<size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
 }
 
-} // namespace
+}  // namespace
 
 // ---- reading valid scenes -----------------------------------------------------------------
 
@@ -201,7 +201,7 @@ TEST(SceneIo, omittedOptionalFieldsTakeTheContractDefaults)
     EXPECT_EQ(s.lights[3].exponent, 0.0);
     for (const core::Light &l : s.lights)
         EXPECT_TRUE(l.enabled);
-    EXPECT_EQ(s.objects[0].transform, core::Transform{});
+    EXPECT_EQ(s.objects[0].transform, core::Transform {});
     EXPECT_EQ(s.objects[0].geometry.segments, 64);
     EXPECT_EQ(s.objects[0].name, "");
 
@@ -243,7 +243,7 @@ TEST(SceneIo, stringMaterialResolvesThroughTheLibraryIgnoringCase)
 
 TEST(SceneIo, stringMaterialFallsBackToTheResolverButLibraryNamesWin)
 {
-    core::Material preset{"my clay", {0.2, 0.1, 0.1}, {0.7, 0.4, 0.3}, {0.05, 0.05, 0.05}, 3};
+    core::Material preset {"my clay", {0.2, 0.1, 0.1}, {0.7, 0.4, 0.3}, {0.05, 0.05, 0.05}, 3};
     int asked = 0;
     const core::MaterialResolver resolver = [&](const std::string &name) -> std::optional<core::Material> {
         ++asked;
@@ -323,8 +323,9 @@ TEST(SceneIo, roundTripIsExactWhenEveryFieldIsNonDefault)
 TEST(SceneIo, roundTripKeepsDoublesBitExact)
 {
     Scene s = core::defaultScene();
-    const double values[] = {0.1 + 0.2, 1.0 / 3.0, std::nextafter(1.0, 2.0), 1e-300, 5e-324,
-                             1.7976931348623157e308, 123456789.125, 9007199254740993.0};
+    const double values[] = {
+        0.1 + 0.2,     1.0 / 3.0,         std::nextafter(1.0, 2.0), 1e-300, 5e-324, 1.7976931348623157e308,
+        123456789.125, 9007199254740993.0};
     for (double v : values) {
         s.lights[1].position = {v, -v, v / 7.0};
         s.objects[0].material.shininess = v;
@@ -431,8 +432,8 @@ TEST(SceneRejects, wrongTypes)
         {"/objects/0/geometry/segments", 1025, "objects[0].geometry.segments", "must be within [3, 1024]"},
         {"/objects/0/geometry/segments", json(18446744073709551615ull), "objects[0].geometry.segments",
          "must be within [3, 1024]"},
-        {"/objects/0/geometry", json{{"file", ""}}, "objects[0].geometry.file", "must not be empty"},
-        {"/objects/0/geometry", json{{"file", 7}}, "objects[0].geometry.file", "must be a string"},
+        {"/objects/0/geometry", json {{"file", ""}}, "objects[0].geometry.file", "must not be empty"},
+        {"/objects/0/geometry", json {{"file", 7}}, "objects[0].geometry.file", "must be a string"},
         {"/objects/0/geometry", json::object(), "objects[0].geometry", "must have \"builtin\" or \"file\""},
         {"/objects/0/transform", json::array(), "objects[0].transform", "must be an object"},
         {"/objects/0/transform/scale", "big", "objects[0].transform.scale",
@@ -498,8 +499,8 @@ TEST(SceneRejects, nonFiniteNumbers)
 {
     // JSON text cannot spell NaN or infinity; an overflowing literal is a syntax-level error at
     // its line and column, and a scene value (from the editor) is checked by validateScene.
-    const std::string text = std::string(kBase).replace(std::string(kBase).find("\"fovYDeg\": 45"),
-                                                        13, "\"fovYDeg\": 1e999");
+    const std::string text =
+        std::string(kBase).replace(std::string(kBase).find("\"fovYDeg\": 45"), 13, "\"fovYDeg\": 1e999");
     const core::Result<Scene> r = parseScene(text, "s.json");
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().where, "line 4, column 82");
@@ -609,7 +610,7 @@ TEST(SceneRejects, zeroLengthDirectionOrUp)
 
 TEST(SceneRejects, upParallelToTheViewDirection)
 {
-    for (const json &up : {json{0, 0, 1}, json{0, 0, -3}, json{0, 1e-12, 1}}) {
+    for (const json &up : {json {0, 0, 1}, json {0, 0, -3}, json {0, 1e-12, 1}}) {
         json j = base();  // eye (0,0,4) looks down −Z
         j["camera"]["up"] = up;
         expectRejected(j, "camera.up", "up is parallel to the view direction");
@@ -854,7 +855,8 @@ TEST(SceneFile, saveReplacesTheOldFileAndKeepsItsPermissions)
     ASSERT_EQ(::chmod(path.c_str(), 0640), 0);
     ASSERT_TRUE(core::saveSceneFile(core::defaultScene(), path).ok());
     EXPECT_EQ(readBytes(path), core::writeScene(core::defaultScene()));
-    struct stat st {};
+    struct stat st
+    { };
     ASSERT_EQ(::stat(path.c_str(), &st), 0);
     EXPECT_EQ(st.st_mode & 0777, 0640u);
     EXPECT_EQ(entryCount(dir.path), 1u);
@@ -895,7 +897,8 @@ TEST(SceneFile, failedWriteMidwayKeepsTheOldFileAndNoTemporary)
     TempDir dir;
     const std::string path = dir.file("s.json");
     writeBytes(path, "old contents");
-    struct rlimit old {};
+    struct rlimit old
+    { };
     ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
     const auto oldHandler = std::signal(SIGXFSZ, SIG_IGN);
     struct rlimit small = old;
@@ -1112,8 +1115,8 @@ Scene randomValidScene()
         f = {0, 0, -1};
     s.camera.target = s.camera.eye + f;
     s.camera.up = vec(tameDouble());
-    if (glm::length(glm::cross(s.camera.up, f)) < 1e-6 * glm::length(f) * glm::length(s.camera.up)
-        || s.camera.up == core::Vec3(0.0)) {
+    if (glm::length(glm::cross(s.camera.up, f)) < 1e-6 * glm::length(f) * glm::length(s.camera.up) ||
+        s.camera.up == core::Vec3(0.0)) {
         s.camera.up = glm::cross(f, core::Vec3(1, 0, 0));
         if (s.camera.up == core::Vec3(0.0))
             s.camera.up = glm::cross(f, core::Vec3(0, 1, 0));
@@ -1170,7 +1173,7 @@ Scene randomValidScene()
     return s;
 }
 
-} // namespace
+}  // namespace
 
 RC_GTEST_PROP(SceneProperties, everyValidSceneRoundTripsExactly, ())
 {
@@ -1189,9 +1192,15 @@ RC_GTEST_PROP(SceneProperties, mangledTextGivesAValueOrAnErrorNeverACrash, ())
         const size_t at = *rc::gen::inRange<size_t>(0, t.size());
         const char c = *rc::gen::arbitrary<char>();
         switch (*rc::gen::inRange(0, 3)) {
-        case 0: t[at] = c; break;
-        case 1: t.insert(t.begin() + static_cast<std::ptrdiff_t>(at), c); break;
-        default: t.erase(at, 1); break;
+        case 0:
+            t[at] = c;
+            break;
+        case 1:
+            t.insert(t.begin() + static_cast<std::ptrdiff_t>(at), c);
+            break;
+        default:
+            t.erase(at, 1);
+            break;
         }
     }
     const core::Result<Scene> r = parseScene(t, "m.json");

@@ -36,7 +36,7 @@ std::string withoutSpaces(std::string s)
 const std::string kCpp = readSource("core/model/phongshading.h");
 const std::string kGlsl = readSource("shaders/phongshading.glsl");
 
-} // namespace
+}  // namespace
 
 TEST(ShaderNames, bothSourcesAreReadable)
 {
@@ -46,9 +46,9 @@ TEST(ShaderNames, bothSourcesAreReadable)
 
 TEST(ShaderNames, cppAndGlslDefineTheSameBuildingBlocksOfTheEquation)
 {
-    for (const char *name : {"powContract", "powCosine", "oneMinusCos", "safeNormalize",
-                             "safeLength", "attenuationFactor", "spotFactor", "faceForward",
-                             "shade", "clamp01", "srgbEncode"}) {
+    for (const char *name :
+         {"powContract", "powCosine", "oneMinusCos", "safeNormalize", "safeLength", "attenuationFactor",
+          "spotFactor", "faceForward", "shade", "clamp01", "srgbEncode"}) {
         EXPECT_TRUE(definesFunction(kCpp, name)) << name << " missing in phongshading.h";
         EXPECT_TRUE(definesFunction(kGlsl, name)) << name << " missing in phongshading.glsl";
     }
@@ -56,8 +56,8 @@ TEST(ShaderNames, cppAndGlslDefineTheSameBuildingBlocksOfTheEquation)
 
 TEST(ShaderNames, glslMaterialUniformsUseTheLectureNames)
 {
-    for (const char *line : {"uniform vec3 ka;", "uniform vec3 kd;", "uniform vec3 ks;",
-                             "uniform float alpha;"})
+    for (const char *line :
+         {"uniform vec3 ka;", "uniform vec3 kd;", "uniform vec3 ks;", "uniform float alpha;"})
         EXPECT_NE(kGlsl.find(line), std::string::npos) << line;
 }
 

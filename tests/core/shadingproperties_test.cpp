@@ -15,9 +15,9 @@
 #include <rapidcheck.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <ostream>
-#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -33,8 +33,9 @@ constexpr int kCasesPerProperty = 50000;
 /// Uniform in [lo, hi), independent of rapidcheck's growing size parameter.
 rc::Gen<double> uniform(double lo, double hi)
 {
-    return rc::gen::map(rc::gen::resize(100, rc::gen::inRange<std::int64_t>(0, std::int64_t(1) << 40)),
-                        [lo, hi](std::int64_t x) { return lo + (hi - lo) * double(x) / double(std::int64_t(1) << 40); });
+    return rc::gen::map(
+        rc::gen::resize(100, rc::gen::inRange<std::int64_t>(0, std::int64_t(1) << 40)),
+        [lo, hi](std::int64_t x) { return lo + (hi - lo) * double(x) / double(std::int64_t(1) << 40); });
 }
 
 /// Half from the list of extremes, half uniform in [lo, hi).
@@ -73,7 +74,7 @@ struct Case
 {
     core::Material m;
     std::vector<Light> lights;
-    D3 p{0.0}, n{0, 0, 1}, v{0, 0, 1};
+    D3 p {0.0}, n {0, 0, 1}, v {0, 0, 1};
 };
 
 std::ostream &operator<<(std::ostream &os, const D3 &x)
@@ -121,8 +122,10 @@ rc::Gen<Case> genCase()
             if (*rc::gen::inRange(0, 2) == 0 && l.type == LightType::Spot)
                 l.direction = c.p - l.position;  // aimed at p (toEval normalizes; 0 if at p)
             l.attenuation = *rc::gen::weightedOneOf<D3>(
-                {{2, rc::gen::just(D3(1, 0, 0))}, {1, rc::gen::just(D3(0, 0, 1))},
-                 {1, rc::gen::just(D3(1e-20, 0, 0))}, {1, rc::gen::just(D3(0, 1e-6, 0))},
+                {{2, rc::gen::just(D3(1, 0, 0))},
+                 {1, rc::gen::just(D3(0, 0, 1))},
+                 {1, rc::gen::just(D3(1e-20, 0, 0))},
+                 {1, rc::gen::just(D3(0, 1e-6, 0))},
                  {1, rc::gen::just(D3(0, 1e-30, 1e-30))},
                  {2, rc::gen::exec([] { return D3(*uniform(0, 2), *uniform(0, 1), *uniform(0, 1)); })}});
             if (l.attenuation == D3(0.0))
@@ -137,7 +140,7 @@ rc::Gen<Case> genCase()
 
 struct Bound
 {
-    D3 ambient{0.0}, diffuse{0.0}, specular{0.0};
+    D3 ambient {0.0}, diffuse {0.0}, specular {0.0};
 };
 
 /// The analytic bounds of the header comment, from the inputs as precision T sees them.
@@ -173,8 +176,8 @@ core::Terms<T> evaluate(const Case &c, Reflection refl)
     std::vector<core::LightT<T>> lights;
     for (const Light &l : c.lights)
         lights.push_back(core::toEval<T>(l));
-    return core::shade(core::toEval<T>(c.m), lights, core::V3<T>(c.p), core::V3<T>(c.n),
-                       core::V3<T>(c.v), refl);
+    return core::shade(core::toEval<T>(c.m), lights, core::V3<T>(c.p), core::V3<T>(c.n), core::V3<T>(c.v),
+                       refl);
 }
 
 /// Every channel of `got` finite, ≥ 0 and ≤ bound·(1 + rel) + abs.
@@ -269,7 +272,7 @@ TEST(ShadingProperties, attenuationIsFiniteMonotoneAndCapped)
     });
 }
 
-} // namespace
+}  // namespace
 
 #else
 

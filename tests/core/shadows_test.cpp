@@ -92,7 +92,8 @@ TEST(ShadowCaps, capIntersectionIsTheSmallerCapWhenNestedZeroWhenApartAndHalfFor
     // Two hemispheres whose poles are 90° apart meet in a lune of a quarter sphere.
     EXPECT_NEAR(core::capIntersectionSolidAngle(kPi / 2, kPi / 2, kPi / 2), kPi, 1e-12);
     // A cap against a hemisphere through its centre: exactly half of it.
-    EXPECT_NEAR(core::capIntersectionSolidAngle(0.4, kPi / 2, kPi / 2), 0.5 * core::capSolidAngle(0.4), 1e-12);
+    EXPECT_NEAR(core::capIntersectionSolidAngle(0.4, kPi / 2, kPi / 2), 0.5 * core::capSolidAngle(0.4),
+                1e-12);
     EXPECT_NEAR(core::capSolidAngle(kPi), 4.0 * kPi, 1e-12);
 }
 
@@ -113,7 +114,8 @@ TEST(ShadowCaps, capIntersectionAgreesWithMonteCarloOverTheSphere)
             in += (glm::dot(w, c1) >= std::cos(a1) && glm::dot(w, c2) >= std::cos(a2)) ? 1 : 0;
         }
         const double mc = 4.0 * kPi * in / n;
-        EXPECT_NEAR(core::capIntersectionSolidAngle(a1, a2, g), mc, 4.0 * kPi * 3e-3) << a1 << " " << a2 << " " << g;
+        EXPECT_NEAR(core::capIntersectionSolidAngle(a1, a2, g), mc, 4.0 * kPi * 3e-3)
+            << a1 << " " << a2 << " " << g;
     }
 }
 
@@ -122,7 +124,7 @@ TEST(ShadowVisibility, umbraAndPenumbraRadiiOfASphereBetweenASphereLightAndAPlan
     const Umbra u(1.0);
     const ShadowTracer t(u.scene, nullptr);
     const double ru = u.umbraRadius(), rp = u.penumbraRadius();
-    VisibilityMethod m{};
+    VisibilityMethod m {};
     EXPECT_EQ(floorV(t, u, 0.0, &m), 0.0);
     EXPECT_EQ(m, VisibilityMethod::ClosedForm);
     EXPECT_EQ(floorV(t, u, ru * (1 - 1e-6)), 0.0);
@@ -157,7 +159,8 @@ double planeCutV(double d, double R, double s)
 {
     const double alpha = std::asin(R / d);
     auto height = [&](double th) {
-        return std::cos(th) * (d * std::cos(th) - std::sqrt(std::max(0.0, R * R - d * d * std::sin(th) * std::sin(th))));
+        return std::cos(th) *
+               (d * std::cos(th) - std::sqrt(std::max(0.0, R * R - d * d * std::sin(th) * std::sin(th))));
     };
     double lo = 0.0, hi = alpha;
     for (int i = 0; i < 200; ++i) {
@@ -190,7 +193,8 @@ TEST(ShadowVisibility, visibilityIsOneWithNoOccluderAndTheRenderIsUnchanged)
     for (Light &l : s.lights)
         l.shadows = true;
     const ShadowTracer t(s, nullptr);
-    const core::VisibilityResult r = t.visibility(sphereLight(Vec3(0, 5, 0), 0.5), Vec3(3, 0, 0), kUp, -1, 1e-3);
+    const core::VisibilityResult r =
+        t.visibility(sphereLight(Vec3(0, 5, 0), 0.5), Vec3(3, 0, 0), kUp, -1, 1e-3);
     EXPECT_EQ(r.v, 1.0);
     EXPECT_EQ(r.method, VisibilityMethod::NoOccluder);
     // A hard light on a lone sphere: nothing but the sphere itself, which hides no lit point.
@@ -325,7 +329,8 @@ TEST(ShadowVisibility, aGrazingReceiverHasNoAcneAndNoNaN)
         dir.direction = Vec3(-std::cos(e), -std::sin(e), 0.0);
         for (int i = 0; i < 200; ++i) {
             const Vec3 p(u(rng), 0.0, 50.0 * (i % 2 ? 1 : -1) * (0.1 + 0.8 * (i / 200.0)));
-            EXPECT_EQ(t.visibility(dir, p, kUp, 0, 1e-3).v, 1.0) << p.x << " " << p.z;  // the plane never hides itself
+            EXPECT_EQ(t.visibility(dir, p, kUp, 0, 1e-3).v, 1.0)
+                << p.x << " " << p.z;  // the plane never hides itself
         }
         // Lit points of the sphere (n·l > 1e-6) see the light: no self-intersection at the start.
         for (int i = 0; i < 200; ++i) {
@@ -414,14 +419,15 @@ TEST(ShadowVisibility, aMeshOccluderThroughEmbreeCastsTheShadowOfTheSameBuiltinC
     Scene mesh = builtin;
     mesh.objects[0].geometry.kind = core::GeometryKind::File;
     mesh.objects[0].geometry.file = "cube.obj";
-    const std::vector<core::Mesh> meshes = {core::makeCube(), core::Mesh{}};
+    const std::vector<core::Mesh> meshes = {core::makeCube(), core::Mesh {}};
     const ShadowTracer tb(builtin, nullptr), tm(mesh, &meshes);
     const Light hard = sphereLight(Vec3(0.3, 6, 0.2), 0.0);
     const Light soft = sphereLight(Vec3(0.3, 6, 0.2), 0.4);
     for (int i = 0; i <= 30; ++i) {
         const Vec3 p(-1.5 + 0.1 * i, 0.0, 0.05 * i - 0.7);
         EXPECT_EQ(tm.visibility(hard, p, kUp, 1, 1e-3).v, tb.visibility(hard, p, kUp, 1, 1e-3).v) << p.x;
-        EXPECT_NEAR(tm.visibility(soft, p, kUp, 1, 5e-3).v, tb.visibility(soft, p, kUp, 1, 5e-3).v, 1e-2) << p.x;
+        EXPECT_NEAR(tm.visibility(soft, p, kUp, 1, 5e-3).v, tb.visibility(soft, p, kUp, 1, 5e-3).v, 1e-2)
+            << p.x;
     }
 }
 
@@ -443,7 +449,8 @@ TEST(ShadowSampling, sampledErrorStaysBelowOneOverNToTheThreeQuartersWhichTheCou
             for (double phi : {0.0, 0.7, 2.1}) {
                 const Vec3 p(rho * std::cos(phi), 0.0, rho * std::sin(phi));
                 const double exact = t.visibility(u.light, p, kUp, 1, 1e-3).v;
-                worstSphere = std::max(worstSphere, std::abs(t.sampledVisibility(u.light, p, kUp, 1, n) - exact));
+                worstSphere =
+                    std::max(worstSphere, std::abs(t.sampledVisibility(u.light, p, kUp, 1, n) - exact));
             }
         }
         for (double s : {3.05, 3.2, 3.35, 3.5, 3.65, 3.8, 3.95}) {
@@ -451,7 +458,8 @@ TEST(ShadowSampling, sampledErrorStaysBelowOneOverNToTheThreeQuartersWhichTheCou
             c2.objects = {floorPlane(s, 100.0)};
             const ShadowTracer t2(c2, nullptr);
             const Light l = sphereLight(Vec3(0, 4, 0), 1.0);
-            worstCut = std::max(worstCut, std::abs(t2.sampledVisibility(l, Vec3(0, 0, 0), kUp, -1, n) - planeCutV(4, 1, s)));
+            worstCut = std::max(
+                worstCut, std::abs(t2.sampledVisibility(l, Vec3(0, 0, 0), kUp, -1, n) - planeCutV(4, 1, s)));
         }
         const double bound = std::pow(double(n), -0.75);
         std::printf("%d,%.3g,%.3g,%.3g\n", n, worstSphere, worstCut, bound);
@@ -497,7 +505,8 @@ TEST(ShadowRender, floorPixelsInTheUmbraKeepOnlyTheAmbientTermAndPixelsBeyondThe
                 // In the penumbra: between the two, strictly inside (V ≈ 1 rounds to plain at the edge).
                 EXPECT_GE(shadowed.pixel(i, j)[0], dark.pixel(i, j)[0]) << i << "," << j;
                 EXPECT_LE(shadowed.pixel(i, j)[0], plain.pixel(i, j)[0]) << i << "," << j;
-                if (shadowed.pixel(i, j)[0] > dark.pixel(i, j)[0] && shadowed.pixel(i, j)[0] < plain.pixel(i, j)[0])
+                if (shadowed.pixel(i, j)[0] > dark.pixel(i, j)[0] &&
+                    shadowed.pixel(i, j)[0] < plain.pixel(i, j)[0])
                     ++penumbra;
                 continue;
             }
@@ -510,4 +519,4 @@ TEST(ShadowRender, floorPixelsInTheUmbraKeepOnlyTheAmbientTermAndPixelsBeyondThe
     EXPECT_GT(lit, 100);
 }
 
-} // namespace
+}  // namespace

@@ -38,8 +38,14 @@ std::vector<std::string> paths(const core::Scene &s)
     return out;
 }
 
-double justAbove(double x) { return std::nextafter(x, std::numeric_limits<double>::infinity()); }
-double justBelow(double x) { return std::nextafter(x, -std::numeric_limits<double>::infinity()); }
+double justAbove(double x)
+{
+    return std::nextafter(x, std::numeric_limits<double>::infinity());
+}
+double justBelow(double x)
+{
+    return std::nextafter(x, -std::numeric_limits<double>::infinity());
+}
 
 using Paths = std::vector<std::string>;
 
@@ -53,42 +59,42 @@ TEST(Stability, shininessWarnsExactlyAboveTheLimit)
     core::Scene s = oneSphere();
     s.objects.push_back(s.objects[0]);
     s.objects[1].material.shininess = core::kStableShininessMax;
-    EXPECT_EQ(paths(s), Paths{});
+    EXPECT_EQ(paths(s), Paths {});
     s.objects[1].material.shininess = justAbove(core::kStableShininessMax);
-    EXPECT_EQ(paths(s), Paths{"objects[1].material.shininess"});
+    EXPECT_EQ(paths(s), Paths {"objects[1].material.shininess"});
 }
 
 TEST(Stability, spotExponentWarnsExactlyAboveTheLimitAndOnlyForACone)
 {
     core::Scene s = oneSphere();
     s.lights = {spot(30.0, core::kStableSpotExponentMax)};
-    EXPECT_EQ(paths(s), Paths{});
+    EXPECT_EQ(paths(s), Paths {});
     s.lights[0].exponent = justAbove(core::kStableSpotExponentMax);
-    EXPECT_EQ(paths(s), Paths{"lights[0].exponent"});
+    EXPECT_EQ(paths(s), Paths {"lights[0].exponent"});
     s.lights[0].cutoffDeg = 180.0;  // a point light: the exponent is not used
-    EXPECT_EQ(paths(s), Paths{});
+    EXPECT_EQ(paths(s), Paths {});
 }
 
 TEST(Stability, narrowCutoffWarnsBelowTheLimitButNotAtZero)
 {
     core::Scene s = oneSphere();
     s.lights = {spot(core::kStableCutoffMinDeg, 0.0)};
-    EXPECT_EQ(paths(s), Paths{});
+    EXPECT_EQ(paths(s), Paths {});
     s.lights[0].cutoffDeg = justBelow(core::kStableCutoffMinDeg);
-    EXPECT_EQ(paths(s), Paths{"lights[0].cutoffDeg"});
+    EXPECT_EQ(paths(s), Paths {"lights[0].cutoffDeg"});
     s.lights[0].cutoffDeg = 0.0;  // exact: only the axis is lit, in every precision
-    EXPECT_EQ(paths(s), Paths{});
+    EXPECT_EQ(paths(s), Paths {});
 }
 
 TEST(Stability, cutoffNear180WarnsInsideTheLimitButNotAt180)
 {
     core::Scene s = oneSphere();
     s.lights = {spot(180.0 - core::kStableCutoffBehindMinDeg, 0.0)};
-    EXPECT_EQ(paths(s), Paths{});
+    EXPECT_EQ(paths(s), Paths {});
     s.lights[0].cutoffDeg = justAbove(180.0 - core::kStableCutoffBehindMinDeg);
-    EXPECT_EQ(paths(s), Paths{"lights[0].cutoffDeg"});
+    EXPECT_EQ(paths(s), Paths {"lights[0].cutoffDeg"});
     s.lights[0].cutoffDeg = 180.0;
-    EXPECT_EQ(paths(s), Paths{});
+    EXPECT_EQ(paths(s), Paths {});
 }
 
 TEST(Stability, intensityWarnsBeyondFloatRange)
@@ -98,11 +104,11 @@ TEST(Stability, intensityWarnsBeyondFloatRange)
     l.type = core::LightType::Directional;
     l.intensity = {1.0, core::kStableIntensityMax, 1.0};
     s.lights = {l};
-    EXPECT_EQ(paths(s), Paths{});
+    EXPECT_EQ(paths(s), Paths {});
     s.lights[0].intensity.g = justAbove(core::kStableIntensityMax);
-    EXPECT_EQ(paths(s), Paths{"lights[0].intensity"});
+    EXPECT_EQ(paths(s), Paths {"lights[0].intensity"});
     s.lights[0].enabled = false;  // a disabled light is not drawn
-    EXPECT_EQ(paths(s), Paths{});
+    EXPECT_EQ(paths(s), Paths {});
 }
 
 TEST(Stability, ambientThatSaturatesEveryObjectWarns)
@@ -113,12 +119,12 @@ TEST(Stability, ambientThatSaturatesEveryObjectWarns)
     a.type = core::LightType::Ambient;
     a.intensity = {2.0, 4.0, justBelow(10.0)};
     s.lights = {a};
-    EXPECT_EQ(paths(s), Paths{});  // blue 0.1·(10 − ε) < 1: shading still shows in blue
+    EXPECT_EQ(paths(s), Paths {});  // blue 0.1·(10 − ε) < 1: shading still shows in blue
     s.lights[0].intensity.b = 10.0;
-    EXPECT_EQ(paths(s), Paths{"lights[0].intensity"});
+    EXPECT_EQ(paths(s), Paths {"lights[0].intensity"});
     s.objects.push_back(s.objects[0]);
     s.objects[1].material.ka = {0.0, 1.0, 1.0};  // one object still shaded: no warning
-    EXPECT_EQ(paths(s), Paths{});
+    EXPECT_EQ(paths(s), Paths {});
 }
 
 TEST(Stability, attenuationCoefficientBelowFloatNormalRangeWarns)
@@ -129,11 +135,11 @@ TEST(Stability, attenuationCoefficientBelowFloatNormalRangeWarns)
     p.position = {0.0, 2.0, 0.0};
     p.attenuation = {1.0, 0.0, core::kFloatMinNormal};
     s.lights = {p};
-    EXPECT_EQ(paths(s), Paths{});
+    EXPECT_EQ(paths(s), Paths {});
     s.lights[0].attenuation.z = justBelow(core::kFloatMinNormal);
-    EXPECT_EQ(paths(s), Paths{"lights[0].attenuation"});
+    EXPECT_EQ(paths(s), Paths {"lights[0].attenuation"});
     s.lights[0].attenuation = {1.0, justBelow(core::kFloatMinNormal), 0.0};
-    EXPECT_EQ(paths(s), Paths{"lights[0].attenuation"});
+    EXPECT_EQ(paths(s), Paths {"lights[0].attenuation"});
 }
 
 TEST(Stability, lightSoFarThatAttenuationUnderflowsWarns)
@@ -146,11 +152,11 @@ TEST(Stability, lightSoFarThatAttenuationUnderflowsWarns)
     const double dLimit = std::sqrt(1.0 / core::kFloatMinNormal - 1.0);
     p.position = {0.0, 0.999 * dLimit, 0.0};
     s.lights = {p};
-    EXPECT_EQ(paths(s), Paths{});
+    EXPECT_EQ(paths(s), Paths {});
     s.lights[0].position.y = 1.001 * dLimit;
-    EXPECT_EQ(paths(s), Paths{"lights[0].position"});
+    EXPECT_EQ(paths(s), Paths {"lights[0].position"});
     s.lights[0].attenuation = {1.0, 0.0, 0.0};  // no fall-off: a far light is a directional one
-    EXPECT_EQ(paths(s), Paths{});
+    EXPECT_EQ(paths(s), Paths {});
 }
 
-} // namespace
+}  // namespace

@@ -59,7 +59,7 @@ TradeoffRow cpuRow()
     return row;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Tradeoff, csvHeaderIsExactlyTheAgreedColumns)
 {
@@ -94,7 +94,8 @@ TEST(Tradeoff, glRowWritesEveryColumnInHeaderOrder)
     row.metrics.all.maxError = 0.25;
     row.metrics.all.fracOver1 = 0.125;
     row.metrics.all.fracOver2 = 0.0625;
-    EXPECT_EQ(tradeoffCsvRow(row), "gl,gouraud,blinn-phong,32,4,float,3.25,1.5,0.01,40,0.25,0.125,0.0625,area");
+    EXPECT_EQ(tradeoffCsvRow(row),
+              "gl,gouraud,blinn-phong,32,4,float,3.25,1.5,0.01,40,0.25,0.125,0.0625,area");
 }
 
 TEST(Tradeoff, numbersRoundTripAndNonFiniteValuesHaveFixedSpellings)
@@ -121,9 +122,9 @@ TEST(Tradeoff, paretoFrontOfAKnownPointSet)
         {kNaN, 0.0},  // 8: never on the front
         {6.0, 0.5},   // 9: front (most accurate)
     };
-    EXPECT_EQ(paretoFront(pts), (std::vector<size_t>{5, 0, 1, 6, 3, 9}));
+    EXPECT_EQ(paretoFront(pts), (std::vector<size_t> {5, 0, 1, 6, 3, 9}));
     EXPECT_TRUE(paretoFront({}).empty());
-    EXPECT_EQ(paretoFront({{3.0, 3.0}}), (std::vector<size_t>{0}));
+    EXPECT_EQ(paretoFront({{3.0, 3.0}}), (std::vector<size_t> {0}));
 }
 
 #ifdef PHONG_HAVE_RAPIDCHECK
@@ -166,7 +167,7 @@ TEST(Tradeoff, timeRepeatedRunsWarmupThenUntilTheBudgetOrMaxRuns)
         ++calls;
         return constantImage(2, 2, float(calls) / 10.0f);
     };
-    TimingPolicy unlimited{1, 2, 5, 1e12};
+    TimingPolicy unlimited {1, 2, 5, 1e12};
     TimedRender t = timeRepeated(render, unlimited);
     EXPECT_EQ(calls, 6);  // 1 warm-up + 5 timed
     EXPECT_EQ(t.runs, 5);
@@ -175,7 +176,7 @@ TEST(Tradeoff, timeRepeatedRunsWarmupThenUntilTheBudgetOrMaxRuns)
     EXPECT_TRUE(std::isnan(t.gpuMs));
 
     calls = 0;
-    TimingPolicy noBudget{0, 2, 5, 0.0};
+    TimingPolicy noBudget {0, 2, 5, 0.0};
     t = timeRepeated(render, noBudget);
     EXPECT_EQ(calls, 2);  // the minimum, the (zero) budget being spent
     EXPECT_EQ(t.runs, 2);
@@ -233,8 +234,8 @@ TEST(Tradeoff, sweepMeasuresEveryConfigurationAgainstEveryReferenceAndCachesRefe
         return t;
     };
     std::vector<std::string> progress;
-    const auto rows = runTradeoff(configs, defaultTradeoffReferences(), render, reference,
-                                  MetricsMode::Float, [&](const std::string &s) { progress.push_back(s); });
+    const auto rows = runTradeoff(configs, defaultTradeoffReferences(), render, reference, MetricsMode::Float,
+                                  [&](const std::string &s) { progress.push_back(s); });
     ASSERT_EQ(rows.size(), configs.size() * 2);
     EXPECT_EQ(referenceRenders, 4);  // 2 references × 2 reflections
     for (size_t k = 0; k < rows.size(); ++k) {
@@ -251,13 +252,15 @@ TEST(Tradeoff, sweepMeasuresEveryConfigurationAgainstEveryReferenceAndCachesRefe
 
 TEST(Tradeoff, sweepGivesNaNMetricsWhenTheSizesDiffer)
 {
-    auto reference = [](const TradeoffConfig &, const TradeoffReference &) { return constantImage(4, 3, 0.5f); };
+    auto reference = [](const TradeoffConfig &, const TradeoffReference &) {
+        return constantImage(4, 3, 0.5f);
+    };
     auto render = [](const TradeoffConfig &) {
         TimedRender t;
         t.image = constantImage(3, 3, 0.5f);
         return t;
     };
-    const auto rows = runTradeoff({TradeoffConfig{}}, {{"point", 1}}, render, reference);
+    const auto rows = runTradeoff({TradeoffConfig {}}, {{"point", 1}}, render, reference);
     ASSERT_EQ(rows.size(), 1u);
     EXPECT_TRUE(std::isnan(rows[0].metrics.all.rmse));
     EXPECT_EQ(splitCsv(tradeoffCsvRow(rows[0]))[8], "");
@@ -277,8 +280,8 @@ TEST(Tradeoff, paretoFrontOfRowsIsPerReference)
     add(2.0, 0.2, "point");   // 1: dominated by 0
     add(10.0, 0.5, "area");   // 2: front of "area" though "point" rows beat it
     add(20.0, 0.05, "area");  // 3
-    EXPECT_EQ(paretoFrontOf(rows, "point"), (std::vector<size_t>{0}));
-    EXPECT_EQ(paretoFrontOf(rows, "area"), (std::vector<size_t>{2, 3}));
+    EXPECT_EQ(paretoFrontOf(rows, "point"), (std::vector<size_t> {0}));
+    EXPECT_EQ(paretoFrontOf(rows, "area"), (std::vector<size_t> {2, 3}));
     EXPECT_TRUE(paretoFrontOf(rows, "none").empty());
 }
 
@@ -290,7 +293,7 @@ TEST(Tradeoff, jsonIsValidAndCarriesTheCsvColumns)
     slow.metrics.all.rmse = 0.5;
     slow.metrics.all.psnrDb = 20.0 * std::log10(2.0);
     slow.metrics.silhouette.rmse = kNaN;
-    TradeoffRunInfo info{"scenes/a \"b\".json", 400, 300, MetricsMode::Quantized8};
+    TradeoffRunInfo info {"scenes/a \"b\".json", 400, 300, MetricsMode::Quantized8};
     const auto j = nlohmann::json::parse(tradeoffJson({exact, slow}, info));
     EXPECT_EQ(j["format"], "phong-tradeoff");
     EXPECT_EQ(j["scene"], "scenes/a \"b\".json");

@@ -108,10 +108,11 @@ VariantKey keyFromDefines(const std::string &text)
                                         : TermView::Combined;
     k.encoding = has("ENCODE_SRGB") ? Encoding::Srgb : Encoding::Direct;
     static const std::set<std::string> known = {
-        "NUM_LIGHTS", "NUM_AMBIENT_LIGHTS", "NUM_POINT_LIGHTS", "NUM_DIRECTIONAL_LIGHTS", "NUM_SPOT_LIGHTS",
-        "HAS_ATTENUATION", "HAS_SPOT_CONE", "HAS_SPOT_EXPONENT", "HAS_SPECULAR", "HAS_STEEP_POWER",
-        "INTERP_FLAT", "INTERP_GOURAUD", "INTERP_PHONG", "REFLECT_BLINN_PHONG",
-        "TERM_AMBIENT", "TERM_DIFFUSE", "TERM_SPECULAR", "ENCODE_SRGB"};
+        "NUM_LIGHTS",      "NUM_AMBIENT_LIGHTS",  "NUM_POINT_LIGHTS", "NUM_DIRECTIONAL_LIGHTS",
+        "NUM_SPOT_LIGHTS", "HAS_ATTENUATION",     "HAS_SPOT_CONE",    "HAS_SPOT_EXPONENT",
+        "HAS_SPECULAR",    "HAS_STEEP_POWER",     "INTERP_FLAT",      "INTERP_GOURAUD",
+        "INTERP_PHONG",    "REFLECT_BLINN_PHONG", "TERM_AMBIENT",     "TERM_DIFFUSE",
+        "TERM_SPECULAR",   "ENCODE_SRGB"};
     for (const auto &[name, value] : defs)
         EXPECT_EQ(known.count(name), 1u) << "unknown define " << name;
     return k;
@@ -280,14 +281,16 @@ std::string checkRandomScene(std::uint32_t seed)
         if (!(keyFromDefines(glslDefines(k)) == k))
             return where + "#defines of " + k.name() + " do not parse back to it";
         // The uber shader covers every scene: as many lights of each type, every flag on.
-        const int most = std::max({k.lights(core::LightType::Ambient), k.lights(core::LightType::Point), k.lights(core::LightType::Directional), k.lights(core::LightType::Spot)});
+        const int most = std::max({k.lights(core::LightType::Ambient), k.lights(core::LightType::Point),
+                                   k.lights(core::LightType::Directional), k.lights(core::LightType::Spot)});
         const VariantKey u = uberKey(most, k);
-        const bool covers = u.lights(core::LightType::Ambient) >= k.lights(core::LightType::Ambient) && u.lights(core::LightType::Point) >= k.lights(core::LightType::Point)
-                            && u.lights(core::LightType::Directional) >= k.lights(core::LightType::Directional)
-                            && u.lights(core::LightType::Spot) >= k.lights(core::LightType::Spot) && u.attenuation && u.spotCone
-                            && u.spotExponent && u.specular && u.termView == k.termView
-                            && u.interpolation == k.interpolation && u.reflection == k.reflection
-                            && u.encoding == k.encoding;
+        const bool covers =
+            u.lights(core::LightType::Ambient) >= k.lights(core::LightType::Ambient) &&
+            u.lights(core::LightType::Point) >= k.lights(core::LightType::Point) &&
+            u.lights(core::LightType::Directional) >= k.lights(core::LightType::Directional) &&
+            u.lights(core::LightType::Spot) >= k.lights(core::LightType::Spot) && u.attenuation &&
+            u.spotCone && u.spotExponent && u.specular && u.termView == k.termView &&
+            u.interpolation == k.interpolation && u.reflection == k.reflection && u.encoding == k.encoding;
         if (!covers)
             return where + "uber key " + u.name() + " does not cover " + k.name();
     }
@@ -299,7 +302,7 @@ VariantKey keyOf(const Scene &s, TermView t = TermView::Combined)
     return variantKeyFor(s, t);
 }
 
-} // namespace
+}  // namespace
 
 // ---- what the key holds ----
 
@@ -319,8 +322,8 @@ TEST(VariantKey, baseSceneCountsOneLightOfEachTypeAndNoOptionalFeatureButSpecula
 
 TEST(VariantKey, emptySceneHasNoLightsAndNoSpecular)
 {
-    const VariantKey k = keyOf(Scene{});
-    EXPECT_EQ(k, VariantKey{});
+    const VariantKey k = keyOf(Scene {});
+    EXPECT_EQ(k, VariantKey {});
     EXPECT_EQ(k.name(), "A0P0D0S0-phong-phong-combined-direct");
 }
 
@@ -701,38 +704,36 @@ TEST(VariantKeyDefines, exactTextForAKnownKey)
     k.reflection = Reflection::BlinnPhong;
     k.termView = TermView::Specular;
     k.encoding = Encoding::Srgb;
-    EXPECT_EQ(glslDefines(k),
-              "#define NUM_LIGHTS 4\n"
-              "#define NUM_AMBIENT_LIGHTS 1\n"
-              "#define NUM_POINT_LIGHTS 2\n"
-              "#define NUM_DIRECTIONAL_LIGHTS 0\n"
-              "#define NUM_SPOT_LIGHTS 1\n"
-              "#define HAS_ATTENUATION 1\n"
-              "#define HAS_SPOT_CONE 1\n"
-              "#define HAS_SPECULAR 1\n"
-              "#define INTERP_PHONG 1\n"
-              "#define REFLECT_BLINN_PHONG 1\n"
-              "#define TERM_SPECULAR 1\n"
-              "#define ENCODE_SRGB 1\n");
+    EXPECT_EQ(glslDefines(k), "#define NUM_LIGHTS 4\n"
+                              "#define NUM_AMBIENT_LIGHTS 1\n"
+                              "#define NUM_POINT_LIGHTS 2\n"
+                              "#define NUM_DIRECTIONAL_LIGHTS 0\n"
+                              "#define NUM_SPOT_LIGHTS 1\n"
+                              "#define HAS_ATTENUATION 1\n"
+                              "#define HAS_SPOT_CONE 1\n"
+                              "#define HAS_SPECULAR 1\n"
+                              "#define INTERP_PHONG 1\n"
+                              "#define REFLECT_BLINN_PHONG 1\n"
+                              "#define TERM_SPECULAR 1\n"
+                              "#define ENCODE_SRGB 1\n");
 }
 
 TEST(VariantKeyDefines, defaultKeyDefinesOnlyCountsAndInterpolation)
 {
-    EXPECT_EQ(glslDefines(VariantKey{}),
-              "#define NUM_LIGHTS 0\n"
-              "#define NUM_AMBIENT_LIGHTS 0\n"
-              "#define NUM_POINT_LIGHTS 0\n"
-              "#define NUM_DIRECTIONAL_LIGHTS 0\n"
-              "#define NUM_SPOT_LIGHTS 0\n"
-              "#define INTERP_PHONG 1\n");
+    EXPECT_EQ(glslDefines(VariantKey {}), "#define NUM_LIGHTS 0\n"
+                                          "#define NUM_AMBIENT_LIGHTS 0\n"
+                                          "#define NUM_POINT_LIGHTS 0\n"
+                                          "#define NUM_DIRECTIONAL_LIGHTS 0\n"
+                                          "#define NUM_SPOT_LIGHTS 0\n"
+                                          "#define INTERP_PHONG 1\n");
 }
 
 TEST(VariantKeyDefines, everyCountIsPresentEvenWhenZero)
 {
     for (const VariantKey &k : allKeys()) {
         const auto defs = parseDefines(glslDefines(k));
-        for (const char *n : {"NUM_AMBIENT_LIGHTS", "NUM_POINT_LIGHTS", "NUM_DIRECTIONAL_LIGHTS",
-                              "NUM_SPOT_LIGHTS"})
+        for (const char *n :
+             {"NUM_AMBIENT_LIGHTS", "NUM_POINT_LIGHTS", "NUM_DIRECTIONAL_LIGHTS", "NUM_SPOT_LIGHTS"})
             ASSERT_EQ(defs.count(n), 1u) << n << " missing for " << k.name();
     }
 }
@@ -781,7 +782,7 @@ TEST(VariantKeyUber, setsEveryFeatureAndCountKeepingChoices)
 TEST(VariantKeyUber, oneArgumentFormUsesDefaultChoices)
 {
     const VariantKey u = uberKey(2);
-    EXPECT_EQ(u, uberKey(2, VariantKey{}));
+    EXPECT_EQ(u, uberKey(2, VariantKey {}));
     EXPECT_EQ(u.name(), "A2P2D2S2-att-cone-spotexp-spec-steep-phong-phong-combined-direct");
 }
 

@@ -30,7 +30,7 @@ TEST(Document, emitsChangedOnlyWhenAValueReallyChanges)
     EXPECT_EQ(spy.count(), 2);
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {

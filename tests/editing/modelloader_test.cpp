@@ -63,7 +63,7 @@ TEST(ModelLoaderCancel, withoutAHangTheModelStillLoads)
     EXPECT_EQ(doc.scene().objects.size(), objectsBefore + 1);
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {

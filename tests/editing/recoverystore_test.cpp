@@ -44,7 +44,7 @@ TEST_F(Recovery, everyInstanceHasItsOwnLockedFile)
     EXPECT_EQ(core::readSceneFile(a.path().toStdString()).value(), sceneWithShininess(1.0));
     EXPECT_EQ(core::readSceneFile(b.path().toStdString()).value(), sceneWithShininess(2.0));
     QLockFile lock(a.path() + QStringLiteral(".lock"));
-    EXPECT_FALSE(lock.tryLock(0));            // held by its live instance
+    EXPECT_FALSE(lock.tryLock(0));                        // held by its live instance
     EXPECT_TRUE(ui::RecoveryStore::orphans().isEmpty());  // live instances are never offered
 }
 
@@ -75,7 +75,8 @@ TEST_F(Recovery, theFileOfAnInstanceThatDiedIsAnOrphanWithItsOrigin)
         QLockFile lock(dir + QStringLiteral("/recovery-%1-0.json.lock").arg(::getpid()));
         const bool locked = lock.tryLock(0);
         QFile f(dir + QStringLiteral("/recovery-%1-0.json").arg(::getpid()));
-        const bool written = f.open(QIODevice::WriteOnly) && f.write(core::writeScene(sceneWithShininess(5.0)).c_str()) > 0;
+        const bool written =
+            f.open(QIODevice::WriteOnly) && f.write(core::writeScene(sceneWithShininess(5.0)).c_str()) > 0;
         f.close();
         QFile o(dir + QStringLiteral("/recovery-%1-0.json.origin").arg(::getpid()));
         const bool origin = o.open(QIODevice::WriteOnly) && o.write("/scenes/lost.json") > 0;
@@ -108,14 +109,15 @@ TEST_F(Recovery, aFailedWriteIsReported)
     store.save(sceneWithShininess(7.0), QString());
     store.flush();
     ASSERT_TRUE(failed.count() == 1 || failed.wait(5000));
-    EXPECT_TRUE(failed.at(0).at(0).toString().contains(store.path())) << failed.at(0).at(0).toString().toStdString();
+    EXPECT_TRUE(failed.at(0).at(0).toString().contains(store.path()))
+        << failed.at(0).at(0).toString().toStdString();
     QDir(store.path()).removeRecursively();
     store.save(sceneWithShininess(7.0), QString());
     store.flush();
     ASSERT_TRUE(succeeded.count() == 1 || succeeded.wait(5000));
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {

@@ -4,8 +4,8 @@
 // context: run under Xvfb (`xvfb-run -a ctest -L gl`).
 #include "core/io/modelimport.h"
 #include "core/model/mesh.h"
-#include "ui/gl/glrenderer.h"
 #include "support/gltestsupport.h"
+#include "ui/gl/glrenderer.h"
 
 #include <gtest/gtest.h>
 
@@ -29,7 +29,8 @@ core::Mesh cup()
         for (int k = 0; k < 3; ++k)
             top = top && m.positions[m.indices[t * 3 + size_t(k)]].y > 0.99f;
         if (!top)
-            kept.insert(kept.end(), m.indices.begin() + std::ptrdiff_t(t * 3), m.indices.begin() + std::ptrdiff_t(t * 3 + 3));
+            kept.insert(kept.end(), m.indices.begin() + std::ptrdiff_t(t * 3),
+                        m.indices.begin() + std::ptrdiff_t(t * 3 + 3));
     }
     m.indices = kept;
     return m;
@@ -65,7 +66,7 @@ protected:
         options.cullHidden = cull;
         options.layout = layout;
         options.compareObject = 0;
-        options.compareMaterial = scene.objects.empty() ? core::Material{} : scene.objects[0].material;
+        options.compareMaterial = scene.objects.empty() ? core::Material {} : scene.objects[0].material;
         options.compareMaterial.kd = {0.8, 0.3, 0.1};
         core::Image image = m_renderer.renderToImage(scene, w, h, 1, options);
         EXPECT_FALSE(image.empty()) << m_renderer.lastError().toStdString();
@@ -73,15 +74,12 @@ protected:
     }
 
     /// Pixels whose RGBA differ at all between the two images.
-    static int differingPixels(const core::Image &a, const core::Image &b)
-    {
-        return compare(a, b).differing;
-    }
+    static int differingPixels(const core::Image &a, const core::Image &b) { return compare(a, b).differing; }
 
     struct Comparison
     {
-        int differing = 0;          ///< pixels with any channel different
-        int coverageDiffers = 0;    ///< pixels covered in one image and not in the other
+        int differing = 0;        ///< pixels with any channel different
+        int coverageDiffers = 0;  ///< pixels covered in one image and not in the other
     };
     static Comparison compare(const core::Image &a, const core::Image &b)
     {
@@ -189,7 +187,8 @@ TEST_F(CullingTest, realModelsFromEveryAngleCoverTheSamePixelsCulledAndUnculled)
     };
     // The horse has 26 edges that two of its triangles traverse the same way (its orientation
     // is not consistent), so it is drawn in one pass, every face.
-    const Expect models[] = {{"cat.3ds", true}, {"horse.3ds", false}, {"asteroid-low.3ds", true}, {"cube.3ds", true}};
+    const Expect models[] = {
+        {"cat.3ds", true}, {"horse.3ds", false}, {"asteroid-low.3ds", true}, {"cube.3ds", true}};
     int catHoleDraws = 0;
     for (const Expect &m : models) {
         auto imported = core::importModel(dir + m.name);
@@ -197,7 +196,7 @@ TEST_F(CullingTest, realModelsFromEveryAngleCoverTheSamePixelsCulledAndUnculled)
         const core::ImportedModel &model = imported.value();
         const glm::dvec3 centre = 0.5 * (model.boundsMin + model.boundsMax);
         const double radius = 0.5 * glm::length(model.boundsMax - model.boundsMin);
-        m_renderer.setObjectMeshes(std::vector<core::Mesh>{model.mesh});
+        m_renderer.setObjectMeshes(std::vector<core::Mesh> {model.mesh});
         core::Scene scene = oneFileObject({0.0, 0.0, 0.0});
         scene.objects[0].transform.translate = {-centre.x / radius, -centre.y / radius, -centre.z / radius};
         scene.objects[0].transform.scale = {1.0 / radius, 1.0 / radius, 1.0 / radius};
@@ -211,8 +210,8 @@ TEST_F(CullingTest, realModelsFromEveryAngleCoverTheSamePixelsCulledAndUnculled)
                 if (std::string(m.name) == "cat.3ds")
                     catHoleDraws += m_renderer.lastHoleDraws();
                 const Comparison c = compare(culled, unculled);
-                const std::string where = std::string(m.name) + " turn " + std::to_string(turn) + " elevation "
-                                          + std::to_string(elevation);
+                const std::string where = std::string(m.name) + " turn " + std::to_string(turn) +
+                                          " elevation " + std::to_string(elevation);
                 EXPECT_EQ(c.coverageDiffers, 0) << where;
                 EXPECT_LE(c.differing, 3) << where;
             }
@@ -221,7 +220,7 @@ TEST_F(CullingTest, realModelsFromEveryAngleCoverTheSamePixelsCulledAndUnculled)
     EXPECT_GT(catHoleDraws, 0);
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {

@@ -5,8 +5,8 @@
 // (bright dots, white at high intensity). phong.frag now flips the normal to the side of its
 // triangle the eye sees. Needs an OpenGL 3.3 context (Xvfb).
 #include "core/cpu/cpurenderer.h"
-#include "ui/gl/glrenderer.h"
 #include "support/gltestsupport.h"
+#include "ui/gl/glrenderer.h"
 
 #include <gtest/gtest.h>
 
@@ -18,8 +18,7 @@ namespace {
 using gltest::makeLight;
 
 class DarkLimbTest : public gltest::RendererTest
-{
-};
+{ };
 
 // One sphere, a strong light straight behind it (its lit cap, 78° about −z, never reaches the
 // visible hemisphere): the exact picture is black wherever the sphere is.
@@ -67,7 +66,7 @@ TEST_F(DarkLimbTest, backLitTessellatedSphereHasNoBrightDotsOnItsDarkLimb)
         for (const core::LightType type : {core::LightType::Point, core::LightType::Spot}) {
             const core::Scene scene = backLitSphere(segments, type);
             const int w = 240, h = 240;
-            const core::Image gl = m_renderer.renderToImage(scene, w, h, 1, ui::RenderOptions{});
+            const core::Image gl = m_renderer.renderToImage(scene, w, h, 1, ui::RenderOptions {});
             ASSERT_FALSE(gl.empty()) << m_renderer.lastError().toStdString();
             core::CpuRenderOptions options;
             options.width = w;
@@ -91,7 +90,7 @@ TEST_F(DarkLimbTest, frontLitSphereStillMatchesTheExactRendererInside)
     scene.lights[0].position = {1.0, 1.5, 4.0};
     scene.lights[0].intensity = {1.0, 1.0, 1.0};
     const int w = 120, h = 120;
-    const core::Image gl = m_renderer.renderToImage(scene, w, h, 1, ui::RenderOptions{});
+    const core::Image gl = m_renderer.renderToImage(scene, w, h, 1, ui::RenderOptions {});
     ASSERT_FALSE(gl.empty());
     core::CpuRenderOptions options;
     options.width = w;
@@ -106,7 +105,7 @@ TEST_F(DarkLimbTest, frontLitSphereStillMatchesTheExactRendererInside)
     EXPECT_GT(gl.pixel(60, 60)[0], 0.2f);
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {

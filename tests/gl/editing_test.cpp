@@ -3,16 +3,16 @@
 // way the lecture predicts. Plus the Document's undo laws (exact restore, one step per drag,
 // a signal only on a real change, a consistent selection). Needs a display (Xvfb).
 #include "core/cpu/cpurenderer.h"
-#include "ui/widgets/attenuationplot.h"
-#include "ui/widgets/colorbutton.h"
 #include "ui/editing/document.h"
 #include "ui/editorpanels.h"
-#include "ui/panels/lightspanel.h"
 #include "ui/mainwindow.h"
+#include "ui/panels/lightspanel.h"
 #include "ui/panels/materialpanel.h"
-#include "ui/widgets/numberslider.h"
 #include "ui/panels/objectspanel.h"
 #include "ui/panels/scenepanel.h"
+#include "ui/widgets/attenuationplot.h"
+#include "ui/widgets/colorbutton.h"
+#include "ui/widgets/numberslider.h"
 #include "ui/widgets/viewport.h"
 
 #include <QApplication>
@@ -101,7 +101,8 @@ void dragSlider(QSlider *slider, int dx, int steps)
     opt.sliderPosition = slider->sliderPosition();
     opt.sliderValue = slider->value();
     opt.subControls = QStyle::SC_All;
-    const QRect handle = slider->style()->subControlRect(QStyle::CC_Slider, &opt, QStyle::SC_SliderHandle, slider);
+    const QRect handle =
+        slider->style()->subControlRect(QStyle::CC_Slider, &opt, QStyle::SC_SliderHandle, slider);
     QPoint at = handle.center();
     QTest::mousePress(slider, Qt::LeftButton, {}, at);
     for (int k = 0; k < steps; ++k) {
@@ -131,8 +132,9 @@ int countAbove(const core::Image &img, int channel, float threshold)
 
 bool identical(const core::Image &a, const core::Image &b)
 {
-    return a.width == b.width && a.height == b.height && !a.empty()
-           && std::memcmp(a.pixel(0, 0), b.pixel(0, 0), sizeof(float) * 4 * size_t(a.width) * size_t(a.height)) == 0;
+    return a.width == b.width && a.height == b.height && !a.empty() &&
+           std::memcmp(a.pixel(0, 0), b.pixel(0, 0),
+                       sizeof(float) * 4 * size_t(a.width) * size_t(a.height)) == 0;
 }
 
 double meanAbsDifference(const core::Image &a, const core::Image &b)
@@ -166,8 +168,8 @@ core::Scene floorScene(const core::Light &light)
 /// The pixel where world point p lands (CONTRACT §2 camera), for kW × kH.
 QPoint project(const core::Scene &s, const glm::dvec3 &p)
 {
-    const glm::dvec4 clip = core::projectionMatrix(s.camera, double(kW) / kH, 0.1, 100.0) * core::viewMatrix(s.camera)
-                            * glm::dvec4(p, 1.0);
+    const glm::dvec4 clip = core::projectionMatrix(s.camera, double(kW) / kH, 0.1, 100.0) *
+                            core::viewMatrix(s.camera) * glm::dvec4(p, 1.0);
     const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
     return {int((ndc.x + 1.0) / 2.0 * kW), int((1.0 - ndc.y) / 2.0 * kH)};
 }
@@ -259,8 +261,8 @@ TEST_F(Editor, flatGouraudAndPhongGiveDifferentImagesOnACoarseSphere)
 
 TEST_F(Editor, sixteenAddedLightsRenderAsTheCpuRendererDoes)
 {
-    const core::LightType types[4] = {core::LightType::Point, core::LightType::Directional, core::LightType::Spot,
-                                      core::LightType::Ambient};
+    const core::LightType types[4] = {core::LightType::Point, core::LightType::Directional,
+                                      core::LightType::Spot, core::LightType::Ambient};
     for (int k = 0; k < 16; ++k) {
         lights->addAction(types[k % 4])->trigger();
         // Spread them: each new light is selected, its panel moves it.
@@ -305,7 +307,11 @@ TEST_F(Editor, removingTheSelectedLightKeepsTheDocumentConsistent)
 
 TEST_F(Editor, controlsThatALightTypeDoesNotUseAreHidden)
 {
-    struct Expect { core::LightType type; bool position, direction, cone, attenuation; };
+    struct Expect
+    {
+        core::LightType type;
+        bool position, direction, cone, attenuation;
+    };
     const Expect cases[4] = {{core::LightType::Ambient, false, false, false, false},
                              {core::LightType::Point, true, false, false, true},
                              {core::LightType::Directional, false, true, false, false},
@@ -530,7 +536,7 @@ TEST(ScenePanel, frameAllCentresTheObjectsAndKeepsTheViewDirection)
     EXPECT_GE(glm::length(c.eye - c.target) * std::sin(glm::radians(c.fovYDeg / 2.0)), std::sqrt(3.0));
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {

@@ -7,13 +7,13 @@
 #include "core/io/sceneio.h"
 #include "ui/editing/dialogs.h"
 #include "ui/editing/document.h"
-#include "ui/editing/settings.h"
-#include "ui/panels/exportdialog.h"
-#include "ui/editing/recoverystore.h"
-#include "ui/filecontroller.h"
 #include "ui/editing/importplacement.h"
-#include "ui/mainwindow.h"
 #include "ui/editing/modelloader.h"
+#include "ui/editing/recoverystore.h"
+#include "ui/editing/settings.h"
+#include "ui/filecontroller.h"
+#include "ui/mainwindow.h"
+#include "ui/panels/exportdialog.h"
 #include "ui/panels/presetbrowser.h"
 #include "ui/widgets/viewport.h"
 
@@ -24,15 +24,15 @@
 #include <QFile>
 #include <QImageReader>
 #include <QMimeData>
+#include <QProgressDialog>
+#include <QPushButton>
 #include <QSaveFile>
 #include <QSignalSpy>
 #include <QStandardPaths>
-#include <QTemporaryDir>
 #include <QStatusBar>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QTreeWidget>
-#include <QProgressDialog>
-#include <QPushButton>
 #include <QUndoStack>
 #include <QUrl>
 
@@ -54,7 +54,7 @@ struct DialogRecorder
 {
     std::vector<ui::DialogRequest> requests;
     std::deque<ui::DialogAnswer> answers;
-    ui::DialogAnswer fallback{QMessageBox::Ok, false};
+    ui::DialogAnswer fallback {QMessageBox::Ok, false};
 
     DialogRecorder()
     {
@@ -144,7 +144,8 @@ TEST_F(Files, savedSceneOpensBackEqualAndBecomesTheRecentFileAndTitle)
     ASSERT_TRUE(files->saveAs(file));
     EXPECT_FALSE(files->isModified());
     EXPECT_FALSE(window.isWindowModified());
-    EXPECT_TRUE(window.windowTitle().startsWith(QStringLiteral("round.json[*]"))) << window.windowTitle().toStdString();
+    EXPECT_TRUE(window.windowTitle().startsWith(QStringLiteral("round.json[*]")))
+        << window.windowTitle().toStdString();
     ASSERT_TRUE(files->newScene());
     EXPECT_EQ(window.document()->scene(), core::defaultScene());
     ASSERT_TRUE(files->openScene(file));
@@ -186,7 +187,8 @@ TEST_F(Files, saveUnderARegularFileFailsWithAMessageAndTheOldFileStaysIntact)
     ASSERT_TRUE(window.document()->setMaterial(0, m));
     EXPECT_FALSE(files->saveAs(path(QStringLiteral("blocker/scene.json"))));
     ASSERT_EQ(dialogs.warnings(), 1);
-    EXPECT_TRUE(dialogs.requests.back().text.contains(QStringLiteral("blocker"))) << dialogs.requests.back().text.toStdString();
+    EXPECT_TRUE(dialogs.requests.back().text.contains(QStringLiteral("blocker")))
+        << dialogs.requests.back().text.toStdString();
     EXPECT_EQ(readAll(good), before);
     EXPECT_EQ(readAll(path(QStringLiteral("blocker"))), QByteArray("a regular file"));
     EXPECT_EQ(files->currentPath(), QFileInfo(good).absoluteFilePath());  // still the good file
@@ -210,7 +212,7 @@ TEST_F(Files, saveOntoAFolderInTheWayFailsAndLeavesTheFolderAndTheOldFile)
     EXPECT_EQ(readAll(path(QStringLiteral("folder.json/keep.txt"))), QByteArray("kept"));
     EXPECT_EQ(readAll(good), before);
     // No temporary file is left beside the target.
-    EXPECT_EQ(QDir(m_dir.path()).entryList(QDir::Files), QStringList{QStringLiteral("good.json")});
+    EXPECT_EQ(QDir(m_dir.path()).entryList(QDir::Files), QStringList {QStringLiteral("good.json")});
 }
 
 TEST_F(Files, interruptedImageWriteKeepsTheOldFile)
@@ -430,7 +432,8 @@ TEST_F(Files, aFailedAutosaveIsShown)
     QTest::qWait(50);  // the failure is queued to the GUI thread
     QCoreApplication::processEvents();
     ASSERT_EQ(dialogs.requests.size(), 1u);
-    EXPECT_TRUE(dialogs.requests[0].text.startsWith(QStringLiteral("Autosave failed: "))) << dialogs.requests[0].text.toStdString();
+    EXPECT_TRUE(dialogs.requests[0].text.startsWith(QStringLiteral("Autosave failed: ")))
+        << dialogs.requests[0].text.toStdString();
     EXPECT_TRUE(window.statusBar()->currentMessage().startsWith(QStringLiteral("Autosave failed: ")));
     // Once per streak: a second failure updates the status bar only.
     EXPECT_TRUE(files->writeRecovery());
@@ -458,12 +461,14 @@ TEST_F(Files, materialAndLightPresetsSaveLoadRenameAndDelete)
 
     // A second browser (a new session) reads them from the folder.
     ui::PresetBrowser fresh(doc);
-    const ui::PresetBrowser::Preset *red = fresh.find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("My Red"));
+    const ui::PresetBrowser::Preset *red =
+        fresh.find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("My Red"));
     ASSERT_NE(red, nullptr);
     EXPECT_EQ(red->material.ka, m.ka);
     EXPECT_EQ(red->material.shininess, 64.5);
     EXPECT_TRUE(red->path.startsWith(ui::PresetBrowser::presetDirectory()));
-    const ui::PresetBrowser::Preset *studio = fresh.find(ui::PresetBrowser::Kind::UserLights, QStringLiteral("Studio"));
+    const ui::PresetBrowser::Preset *studio =
+        fresh.find(ui::PresetBrowser::Kind::UserLights, QStringLiteral("Studio"));
     ASSERT_NE(studio, nullptr);
     EXPECT_EQ(studio->lights, rig);
 
@@ -475,13 +480,16 @@ TEST_F(Files, materialAndLightPresetsSaveLoadRenameAndDelete)
     EXPECT_EQ(doc->undoStack()->count(), steps + 1);
 
     ASSERT_TRUE(presets->renamePreset(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("My Red"),
-                                      QStringLiteral("Crimson"), &error)) << error.toStdString();
+                                      QStringLiteral("Crimson"), &error))
+        << error.toStdString();
     EXPECT_EQ(presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("My Red")), nullptr);
-    const ui::PresetBrowser::Preset *crimson = presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson"));
+    const ui::PresetBrowser::Preset *crimson =
+        presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson"));
     ASSERT_NE(crimson, nullptr);
     EXPECT_EQ(crimson->material.shininess, 64.5);
     EXPECT_EQ(crimson->material.name, "Crimson");
-    EXPECT_FALSE(QFile::exists(ui::PresetBrowser::presetPath(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("My Red"))));
+    EXPECT_FALSE(QFile::exists(
+        ui::PresetBrowser::presetPath(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("My Red"))));
     // A taken name is refused.
     ASSERT_TRUE(presets->saveCurrentMaterial(QStringLiteral("Other"), &error));
     EXPECT_FALSE(presets->renamePreset(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Other"),
@@ -489,14 +497,17 @@ TEST_F(Files, materialAndLightPresetsSaveLoadRenameAndDelete)
 
     // Export, delete, import back: the same values.
     const QString exported = path(QStringLiteral("crimson.json"));
-    ASSERT_TRUE(presets->exportPreset(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson"), exported, &error));
-    ASSERT_TRUE(presets->deletePreset(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson"), &error));
+    ASSERT_TRUE(presets->exportPreset(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson"),
+                                      exported, &error));
+    ASSERT_TRUE(
+        presets->deletePreset(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson"), &error));
     EXPECT_EQ(presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson")), nullptr);
     QString name;
     ASSERT_TRUE(presets->importPresetFile(exported, &error, &name)) << error.toStdString();
     EXPECT_EQ(name, QStringLiteral("Crimson"));
     ASSERT_NE(presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson")), nullptr);
-    EXPECT_EQ(presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson"))->material.ka, m.ka);
+    EXPECT_EQ(presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson"))->material.ka,
+              m.ka);
 
     // A bad preset is refused with the reason and nothing is copied in.
     const QString bad = path(QStringLiteral("bad.json"));
@@ -561,7 +572,8 @@ TEST_F(Files, libraryHasTheClassicGroupsAndApplyingOneIsOneUndoStep)
     QUndoStack *stack = doc->undoStack();
     const int steps = stack->count();
     ASSERT_TRUE(presets->applyLibraryMaterial(QStringLiteral("gold")));
-    const core::Material gold = presets->find(ui::PresetBrowser::Kind::Library, QStringLiteral("gold"))->material;
+    const core::Material gold =
+        presets->find(ui::PresetBrowser::Kind::Library, QStringLiteral("gold"))->material;
     EXPECT_EQ(doc->scene().objects[0].material, gold);
     EXPECT_EQ(stack->count(), steps + 1);
     // A second apply right after is its own step, not merged into the first.
@@ -594,7 +606,8 @@ TEST_F(Files, thumbnailsAreRenderedSpheresAndCachedPerMaterial)
     while (presets->pendingThumbnails() > 0 && !deadline.hasExpired())
         QTest::qWait(50);
     EXPECT_EQ(presets->pendingThumbnails(), 0);
-    const core::Material gold = presets->find(ui::PresetBrowser::Kind::Library, QStringLiteral("gold"))->material;
+    const core::Material gold =
+        presets->find(ui::PresetBrowser::Kind::Library, QStringLiteral("gold"))->material;
     const QImage cached = presets->thumbnail(gold);
     ASSERT_FALSE(cached.isNull());
     EXPECT_EQ(cached, ui::PresetBrowser::renderThumbnail(gold, 64));
@@ -616,7 +629,8 @@ TEST_F(Files, bunnyLoadsOnTheWorkerAddsAFileObjectAndTheCameraFramesIt)
     EXPECT_TRUE(loader->busy());
     EXPECT_FALSE(loader->importModel(kBunny));  // one load at a time, and it says so
     EXPECT_EQ(dialogs.warnings(), 1);
-    ASSERT_TRUE(waitForLoader(loader, spy)) << (spy.isEmpty() ? "" : spy.last().at(1).toString().toStdString());
+    ASSERT_TRUE(waitForLoader(loader, spy))
+        << (spy.isEmpty() ? "" : spy.last().at(1).toString().toStdString());
     EXPECT_EQ(dialogs.warnings(), 1);
 
     const core::Scene &scene = window.document()->scene();
@@ -635,7 +649,8 @@ TEST_F(Files, bunnyLoadsOnTheWorkerAddsAFileObjectAndTheCameraFramesIt)
     const glm::dvec3 centre = 0.5 * (lo + hi);
     EXPECT_NEAR(glm::length(scene.camera.target - centre), 0.0, 1e-6 * glm::length(hi - lo));
     // Every corner of the bounds is in front of the camera and inside the field of view.
-    const glm::dmat4 vp = core::projectionMatrix(scene.camera, 1.0, 1e-3, 1e6) * core::viewMatrix(scene.camera);
+    const glm::dmat4 vp =
+        core::projectionMatrix(scene.camera, 1.0, 1e-3, 1e6) * core::viewMatrix(scene.camera);
     for (int k = 0; k < 8; ++k) {
         const glm::dvec3 c((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z);
         const glm::dvec4 clip = vp * glm::dvec4(c, 1.0);
@@ -661,7 +676,8 @@ TEST_F(Files, garbageModelShowsTheFileAndReasonAndKeepsThePreviousScene)
     EXPECT_FALSE(waitForLoader(loader, spy));
     ASSERT_EQ(spy.size(), 1);
     EXPECT_EQ(dialogs.warnings(), 1);
-    EXPECT_TRUE(dialogs.requests.back().text.contains(QStringLiteral("garbage.obj"))) << dialogs.requests.back().text.toStdString();
+    EXPECT_TRUE(dialogs.requests.back().text.contains(QStringLiteral("garbage.obj")))
+        << dialogs.requests.back().text.toStdString();
     EXPECT_EQ(window.document()->scene(), before);
 
     // A scene naming the bad model does not open; the scene before stays.
@@ -743,8 +759,8 @@ TEST_F(Files, transparentExportHasAlphaZeroOffTheObjectAnd255OnIt)
     core::Scene scene = core::defaultScene();
     scene.objects.resize(1);
     scene.objects[0].geometry.kind = core::GeometryKind::Sphere;
-    scene.objects[0].transform = core::Transform{};
-    scene.camera = core::Camera{};  // sphere of radius 1 at the origin, seen from z = 4
+    scene.objects[0].transform = core::Transform {};
+    scene.camera = core::Camera {};  // sphere of radius 1 at the origin, seen from z = 4
     window.document()->setScene(scene);
     ui::ExportSettings s;
     s.path = path(QStringLiteral("alpha.png"));
@@ -799,7 +815,8 @@ TEST_F(Files, everyWritableFormatExportsAndTransparencyNeedsAnAlphaFormat)
         const QString file = path(QStringLiteral("out.") + QString::fromLatin1(f));
         ui::ImageWriteOptions o;
         o.format = f;
-        EXPECT_TRUE(ui::writeImageFile(image, file, o, &error)) << f.toStdString() << ": " << error.toStdString();
+        EXPECT_TRUE(ui::writeImageFile(image, file, o, &error))
+            << f.toStdString() << ": " << error.toStdString();
         o.transparent = true;
         EXPECT_EQ(ui::writeImageFile(image, file, o, &error), ui::formatSupportsAlpha(f)) << f.toStdString();
     }
@@ -846,19 +863,20 @@ TEST_F(Files, droppedSceneOpensAndDroppedMaterialPresetIsImportedAndApplied)
     EXPECT_TRUE(dialogs.requests.back().text.contains(QStringLiteral("notes.txt")));
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {
     ::testing::InitGoogleTest(&argc, argv);
     if (::testing::GTEST_FLAG(list_tests))
-        return RUN_ALL_TESTS();  // test discovery needs no display
+        return RUN_ALL_TESTS();                // test discovery needs no display
     QStandardPaths::setTestModeEnabled(true);  // presets, recovery and settings in a test location
     QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
     QApplication app(argc, argv);
     // One name per process: ctest may run these tests in parallel, each in its own process,
     // and they must not share presets, recovery file or settings.
-    QCoreApplication::setApplicationName(QStringLiteral("phong-files-test-%1").arg(QCoreApplication::applicationPid()));
+    QCoreApplication::setApplicationName(
+        QStringLiteral("phong-files-test-%1").arg(QCoreApplication::applicationPid()));
     ui::setEditorSettingsApplication(QCoreApplication::applicationName());
     const int status = RUN_ALL_TESTS();
     QFile::remove(ui::editorSettings()->fileName());

@@ -47,7 +47,7 @@ TEST(MaterialPanel, logarithmicAlphaSliderCoversZeroToTenThousandMonotonically)
     EXPECT_EQ(ui::MaterialPanel::sliderFromAlpha(1e9), ui::MaterialPanel::kAlphaSteps);  // beyond: top
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {

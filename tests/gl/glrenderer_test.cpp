@@ -3,9 +3,9 @@
 // offscreen context current for every test.
 #include "core/cpu/cpurenderer.h"
 #include "core/model/phongshading.h"
+#include "support/gltestsupport.h"
 #include "ui/gl/glrenderer.h"
 #include "ui/widgets/viewport.h"
-#include "support/gltestsupport.h"
 
 #include <QGuiApplication>
 
@@ -163,9 +163,10 @@ TEST_F(GlRendererTest, veryShinyHighlightMatchesCpuInFloat)
     double peak = 0.0;
     for (size_t i = 0; i < cpu.rgba.size(); i += 4)
         peak = std::max(peak, double(cpu.rgba[i + 2]));
-    std::printf("GL vs CPU, alpha 1e4 highlight: %.4f %% within 2/255, max diff %.4f/255 where coverage agrees, "
-                "peak %.3f\n",
-                100.0 * a.fractionWithin, 255.0 * a.maxDiffSameCoverage, peak);
+    std::printf(
+        "GL vs CPU, alpha 1e4 highlight: %.4f %% within 2/255, max diff %.4f/255 where coverage agrees, "
+        "peak %.3f\n",
+        100.0 * a.fractionWithin, 255.0 * a.maxDiffSameCoverage, peak);
     EXPECT_GT(peak, 0.05);  // the highlight is in the picture (its peak falls between pixel centres)
     EXPECT_GE(a.fractionWithin, 0.995);
     EXPECT_LE(a.maxDiffSameCoverage, 2.0 / 255.0);
@@ -180,8 +181,8 @@ TEST_F(GlRendererTest, sphereCentreIsLitInItsMaterialColourAboveBackground)
     EXPECT_GT(centre[0], corner[0] + 0.2f);  // red well above the background
     EXPECT_GT(centre[0], 2.0f * centre[1]);  // red material: red dominates
     EXPECT_GT(centre[0], 2.0f * centre[2]);
-    EXPECT_FLOAT_EQ(centre[3], 1.0f);        // covered
-    EXPECT_FLOAT_EQ(corner[3], 0.0f);        // background
+    EXPECT_FLOAT_EQ(centre[3], 1.0f);  // covered
+    EXPECT_FLOAT_EQ(corner[3], 0.0f);  // background
     EXPECT_NEAR(corner[0], 0.05f, 1e-6f);
     EXPECT_NEAR(corner[2], 0.08f, 1e-6f);
 }
@@ -238,7 +239,8 @@ TEST_F(GlRendererTest, ambientDiffuseAndSpecularTermViewsAddUpToCombined)
     for (size_t i = 0; i < combined.rgba.size(); ++i) {
         if (i % 4 == 3)
             continue;
-        maxDiff = std::max(maxDiff, double(std::abs(ambient.rgba[i] + diffuse.rgba[i] + specular.rgba[i] - combined.rgba[i])));
+        maxDiff = std::max(maxDiff, double(std::abs(ambient.rgba[i] + diffuse.rgba[i] + specular.rgba[i] -
+                                                    combined.rgba[i])));
         maxCombined = std::max(maxCombined, double(combined.rgba[i]));
         maxSpecular = std::max(maxSpecular, double(specular.rgba[i]));
     }
@@ -323,12 +325,12 @@ TEST_F(GlRendererTest, spotConeLightsOnlyInsideItsCutoff)
     scene.objects[0].transform = {};
     scene.objects[0].material.ks = {0.0, 0.0, 0.0};
     const core::Image img = render(scene, 101, 101);
-    EXPECT_GT(img.pixel(50, 50)[0], 0.3f);   // under the spot
+    EXPECT_GT(img.pixel(50, 50)[0], 0.3f);        // under the spot
     EXPECT_FLOAT_EQ(img.pixel(85, 50)[0], 0.0f);  // on the plane, outside the cone
     EXPECT_FLOAT_EQ(img.pixel(85, 50)[3], 1.0f);
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {

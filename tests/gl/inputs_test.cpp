@@ -4,8 +4,8 @@
 // replaced, and Ctrl+Z undoes the document even while a spin box has the focus.
 #include "ui/editing/document.h"
 #include "ui/editorpanels.h"
-#include "ui/panels/lightspanel.h"
 #include "ui/mainwindow.h"
+#include "ui/panels/lightspanel.h"
 #include "ui/panels/materialpanel.h"
 #include "ui/widgets/numberslider.h"
 #include "ui/widgets/numberspinbox.h"
@@ -147,7 +147,7 @@ TEST(NumberSpinBoxParse, acceptsCommonNotations)
     EXPECT_EQ(box.validate(letters, pos), QValidator::Invalid);
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {

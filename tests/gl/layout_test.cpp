@@ -92,8 +92,8 @@ TEST_F(Layout, defaultWindowFitsTheScreenAndTheViewportHasHalfTheWidth)
     ui::MainWindow window;
     showAsTheEditorDoes(window);
     const QRect screen = available();
-    std::printf("screen %dx%d: window %dx%d, viewport %dx%d\n", screen.width(), screen.height(), window.width(),
-                window.height(), window.viewport()->width(), window.viewport()->height());
+    std::printf("screen %dx%d: window %dx%d, viewport %dx%d\n", screen.width(), screen.height(),
+                window.width(), window.height(), window.viewport()->width(), window.viewport()->height());
     EXPECT_TRUE(screen.contains(window.frameGeometry())) << window.width() << "x" << window.height();
     EXPECT_GE(window.height(), screen.height() * 0.85);  // uses the screen, not 60 % of it
     EXPECT_GE(window.viewport()->width(), window.width() / 2);
@@ -170,14 +170,14 @@ TEST_F(Layout, resetLayoutIsInTheViewMenu)
     EXPECT_TRUE(view->actions().contains(window.windowLayout()->resetAction()));
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {
     ::testing::InitGoogleTest(&argc, argv);
     if (::testing::GTEST_FLAG(list_tests))
         return RUN_ALL_TESTS();  // test discovery needs no display
-    QTemporaryDir config;  // the layout lives in QSettings: keep the tests' away from the user's
+    QTemporaryDir config;        // the layout lives in QSettings: keep the tests' away from the user's
     qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());
     QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
     QApplication app(argc, argv);

@@ -2,10 +2,10 @@
 // an image, render the shown viewport through the export path. Needs a display (Xvfb).
 #include "core/io/imageio.h"
 #include "core/io/sceneio.h"
+#include "support/gltestsupport.h"
 #include "ui/editing/document.h"
 #include "ui/mainwindow.h"
 #include "ui/widgets/viewport.h"
-#include "support/gltestsupport.h"
 
 #include <QApplication>
 #include <QDeadlineTimer>
@@ -74,7 +74,8 @@ TEST(MainWindow, failedExportLeavesNoFile)
     EXPECT_FALSE(ui::MainWindow::writeImage(core::Image(4, 4), path, &error));
     EXPECT_FALSE(error.isEmpty());
     EXPECT_FALSE(QFile::exists(path));
-    EXPECT_FALSE(ui::MainWindow::writeImage(core::Image(), dir.filePath(QStringLiteral("empty.png")), &error));
+    EXPECT_FALSE(
+        ui::MainWindow::writeImage(core::Image(), dir.filePath(QStringLiteral("empty.png")), &error));
     EXPECT_FALSE(QFile::exists(dir.filePath(QStringLiteral("empty.png"))));
 }
 
@@ -111,9 +112,12 @@ TEST(MainWindow, leftDragOrbitsAndWheelZoomsTheDocumentCamera)
     viewport->resize(400, 300);
     const core::Camera before = window.document()->scene().camera;
     const QPointF a(100, 100), b(160, 120);
-    QMouseEvent press(QEvent::MouseButtonPress, a, viewport->mapToGlobal(a), Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
-    QMouseEvent move(QEvent::MouseMove, b, viewport->mapToGlobal(b), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
-    QMouseEvent release(QEvent::MouseButtonRelease, b, viewport->mapToGlobal(b), Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+    QMouseEvent press(QEvent::MouseButtonPress, a, viewport->mapToGlobal(a), Qt::LeftButton, Qt::LeftButton,
+                      Qt::NoModifier);
+    QMouseEvent move(QEvent::MouseMove, b, viewport->mapToGlobal(b), Qt::NoButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QMouseEvent release(QEvent::MouseButtonRelease, b, viewport->mapToGlobal(b), Qt::LeftButton, Qt::NoButton,
+                        Qt::NoModifier);
     QApplication::sendEvent(viewport, &press);
     QApplication::sendEvent(viewport, &move);
     QApplication::sendEvent(viewport, &release);
@@ -122,14 +126,15 @@ TEST(MainWindow, leftDragOrbitsAndWheelZoomsTheDocumentCamera)
     EXPECT_EQ(orbited.target, before.target);
     EXPECT_NEAR(glm::length(orbited.eye - orbited.target), glm::length(before.eye - before.target), 1e-9);
 
-    QWheelEvent wheel(QPointF(50, 50), viewport->mapToGlobal(QPointF(50, 50)), QPoint(), QPoint(0, 120), Qt::NoButton,
-                      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QWheelEvent wheel(QPointF(50, 50), viewport->mapToGlobal(QPointF(50, 50)), QPoint(), QPoint(0, 120),
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
     QApplication::sendEvent(viewport, &wheel);
     const core::Camera zoomed = window.document()->scene().camera;
-    EXPECT_NEAR(glm::length(zoomed.eye - zoomed.target), 0.9 * glm::length(orbited.eye - orbited.target), 1e-9);
+    EXPECT_NEAR(glm::length(zoomed.eye - zoomed.target), 0.9 * glm::length(orbited.eye - orbited.target),
+                1e-9);
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {

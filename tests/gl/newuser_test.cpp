@@ -2,13 +2,13 @@
 // inputs_test): the live equation panel, the Help menu, the colour entry and the status bar's
 // words. Needs a display (Xvfb) for the window and its GL viewport.
 #include "core/io/modelimport.h"
-#include "ui/widgets/colorbutton.h"
-#include "ui/widgets/colorfield.h"
 #include "ui/editing/document.h"
-#include "ui/panels/equationpanel.h"
 #include "ui/helpmenu.h"
 #include "ui/mainwindow.h"
+#include "ui/panels/equationpanel.h"
 #include "ui/panels/materialpanel.h"
+#include "ui/widgets/colorbutton.h"
+#include "ui/widgets/colorfield.h"
 #include "ui/widgets/viewport.h"
 
 #include <QAction>
@@ -64,7 +64,8 @@ TEST_F(NewUser, equationPanelShowsTheEquationWithTheProbesValuesLightByLight)
     ASSERT_TRUE(probeCentre());
     const ui::Probe &probe = viewport()->probe();
     const core::Scene &scene = doc()->scene();
-    const std::vector<ui::EquationLight> lights = ui::equationLights(scene, probe.material, probe.p, probe.n, probe.v);
+    const std::vector<ui::EquationLight> lights =
+        ui::equationLights(scene, probe.material, probe.p, probe.n, probe.v);
     ASSERT_EQ(lights.size(), probe.lights.size());
     // The panel's numbers are the probe's (the CPU renderer's) numbers.
     glm::dvec3 sum(0.0);
@@ -115,18 +116,21 @@ TEST_F(NewUser, draggingACoefficientInTheEquationEditsTheMaterialInOneUndoStep)
     const double before = doc()->scene().objects[0].material.shininess;
     const int steps = doc()->undoStack()->count();
     const QPointF a = alpha.center(), b = a + QPointF(70, 0);
-    QMouseEvent press(QEvent::MouseButtonPress, a, view->mapToGlobal(a), Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+    QMouseEvent press(QEvent::MouseButtonPress, a, view->mapToGlobal(a), Qt::LeftButton, Qt::LeftButton,
+                      Qt::NoModifier);
     QApplication::sendEvent(view, &press);
     for (int dx = 10; dx <= 70; dx += 10) {
         const QPointF m = a + QPointF(dx, 0);
-        QMouseEvent move(QEvent::MouseMove, m, view->mapToGlobal(m), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QMouseEvent move(QEvent::MouseMove, m, view->mapToGlobal(m), Qt::NoButton, Qt::LeftButton,
+                         Qt::NoModifier);
         QApplication::sendEvent(view, &move);
     }
-    QMouseEvent release(QEvent::MouseButtonRelease, b, view->mapToGlobal(b), Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+    QMouseEvent release(QEvent::MouseButtonRelease, b, view->mapToGlobal(b), Qt::LeftButton, Qt::NoButton,
+                        Qt::NoModifier);
     QApplication::sendEvent(view, &release);
     const double after = doc()->scene().objects[0].material.shininess;
-    EXPECT_NEAR(after, before * std::exp(0.7), 1e-6 * before);  // right = larger, e^(0.01·dx)
-    EXPECT_EQ(doc()->undoStack()->count(), steps + 1);          // one drag, one step
+    EXPECT_NEAR(after, before * std::exp(0.7), 1e-6 * before);         // right = larger, e^(0.01·dx)
+    EXPECT_EQ(doc()->undoStack()->count(), steps + 1);                 // one drag, one step
     EXPECT_TRUE(allLines().contains(QString::number(after, 'g', 4)));  // the panel follows
     // The probe's specular (re-evaluated) uses the new α.
     EXPECT_DOUBLE_EQ(viewport()->probe().material.shininess, after);
@@ -224,7 +228,7 @@ TEST_F(NewUser, colourTakesFloatsPerChannelBesideTheSwatch)
     EXPECT_TRUE(swatch->toolTip().contains(QStringLiteral("0.200, 0.400, 0.600")));
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {

@@ -10,13 +10,13 @@
 #include "core/cpu/cpurenderer.h"
 #include "core/model/phongshading.h"
 #include "core/model/stability.h"
-#include "ui/editing/document.h"
 #include "core/model/variantkey.h"
+#include "support/gltestsupport.h"
+#include "ui/editing/document.h"
 #include "ui/editing/userwords.h"
 #include "ui/gl/glrenderer.h"
 #include "ui/widgets/stabilityindicator.h"
 #include "ui/widgets/viewport.h"
-#include "support/gltestsupport.h"
 
 #include <QApplication>
 
@@ -44,18 +44,18 @@ using BoundaryFn = std::function<bool(const D3 &p)>;
 struct Comparison
 {
     core::Image gl, cpu;
-    size_t compared = 0;       ///< pixels compared (same coverage, not on a boundary)
-    size_t covered = 0;        ///< of those, covered by the object
+    size_t compared = 0;  ///< pixels compared (same coverage, not on a boundary)
+    size_t covered = 0;   ///< of those, covered by the object
     size_t coverageDiffers = 0;
-    size_t badValues = 0;      ///< GL values not finite or outside [0, 1]
+    size_t badValues = 0;  ///< GL values not finite or outside [0, 1]
     double maxDiff = 0.0;
 };
 
 /// The point where the ray through pixel (i, j)'s centre meets the plane y = 0 (double).
 D3 pixelOnGround(const core::Scene &s, int i, int j)
 {
-    const glm::dmat4 inv = glm::inverse(core::projectionMatrix(s.camera, double(kW) / kH, 1.0, 2.0)
-                                        * core::viewMatrix(s.camera));
+    const glm::dmat4 inv = glm::inverse(core::projectionMatrix(s.camera, double(kW) / kH, 1.0, 2.0) *
+                                        core::viewMatrix(s.camera));
     const double x = 2.0 * (i + 0.5) / kW - 1.0, y = 1.0 - 2.0 * (j + 0.5) / kH;
     glm::dvec4 a = inv * glm::dvec4(x, y, -1.0, 1.0), b = inv * glm::dvec4(x, y, 1.0, 1.0);
     const D3 o = D3(a) / a.w, d = D3(b) / b.w - o;
@@ -65,7 +65,6 @@ D3 pixelOnGround(const core::Scene &s, int i, int j)
 class NumericsGl : public gltest::RendererTest
 {
 protected:
-
     core::Image renderGl(const core::Scene &scene, core::TermView view = core::TermView::Combined)
     {
         ui::RenderOptions options;
@@ -115,11 +114,11 @@ protected:
                     "differences\n",
                     what, c.maxDiff, 255.0 * c.maxDiff, c.compared, c.covered, c.coverageDiffers);
         EXPECT_EQ(c.badValues, 0u) << what << ": NaN, Inf or a value outside [0, 1] in the float image";
-        EXPECT_GE(double(c.covered), minCoveredFraction * kW * kH) << what << ": the object must fill the picture";
+        EXPECT_GE(double(c.covered), minCoveredFraction * kW * kH)
+            << what << ": the object must fill the picture";
         EXPECT_LE(c.coverageDiffers, size_t(kW + kH)) << what << ": coverage differs beyond the silhouette";
         EXPECT_LE(c.maxDiff, tolerance) << what;
     }
-
 };
 
 core::Light makeLight(core::LightType type, D3 intensity = D3(1.0))
@@ -212,7 +211,8 @@ void expectEveryCoveredPixel(const core::Image &img, D3 expected, double tol, co
                 bad += std::abs(double(p[k]) - core::clamp01(expected[k])) <= tol ? 0 : 1;
         }
     EXPECT_GT(covered, 0u) << what;
-    EXPECT_EQ(bad, 0u) << what << ": expected (" << expected.x << ", " << expected.y << ", " << expected.z << ")";
+    EXPECT_EQ(bad, 0u) << what << ": expected (" << expected.x << ", " << expected.y << ", " << expected.z
+                       << ")";
 }
 
 double peakOf(const core::Image &img)
@@ -444,9 +444,8 @@ core::Scene spotScene(double cutoffDeg, double exponent, double halfHeight)
 BoundaryFn nearCone(const core::Light &spot)
 {
     return [spot](const D3 &p) {
-        const double gamma = std::acos(std::clamp(glm::dot(glm::normalize(p - spot.position),
-                                                           glm::normalize(spot.direction)),
-                                                  -1.0, 1.0));
+        const double gamma = std::acos(std::clamp(
+            glm::dot(glm::normalize(p - spot.position), glm::normalize(spot.direction)), -1.0, 1.0));
         const double theta = glm::radians(spot.cutoffDeg);
         return std::abs(gamma - theta) <= 0.01 * std::min(theta, std::numbers::pi - theta) + 1e-9;
     };
@@ -702,7 +701,7 @@ TEST(NumericsEditor, shininessPastTheStableRangeWarnsAndIsStillApplied)
     EXPECT_TRUE(indicator.isHidden());
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {

@@ -6,13 +6,13 @@
 #include "core/cpu/cpurenderer.h"
 #include "core/model/metrics.h"
 #include "core/model/tradeoff.h"
+#include "support/gltestsupport.h"
 #include "ui/gl/glrenderer.h"
 #include "ui/widgets/viewport.h"
-#include "support/gltestsupport.h"
 #if __has_include("ui/panels/accuracypanel.h")
-#include "ui/panels/accuracypanel.h"
 #include "ui/editing/document.h"
 #include "ui/mainwindow.h"
+#include "ui/panels/accuracypanel.h"
 #define PHONG_HAVE_ACCURACY_PANEL 1
 #include <QSignalSpy>
 #endif
@@ -75,7 +75,7 @@ double rmseAgainstPoint(const core::Image &test, const core::Image &reference)
     return m ? m->all.rmse : std::nan("");
 }
 
-} // namespace
+}  // namespace
 
 TEST_F(TradeoffGlTest, gouraudErrorFallsAsSphereSegmentsRise)
 {
@@ -154,24 +154,26 @@ bool finiteNumber(const std::string &s)
     return end == s.c_str() + s.size() && std::isfinite(v);
 }
 
-} // namespace
+}  // namespace
 
 TEST(TradeoffBenchCsv, holdsEveryConfigurationWithFiniteValues)
 {
     const std::filesystem::path bench = std::filesystem::path(PHONG_BIN_DIR) / "phong-bench";
-    ASSERT_TRUE(std::filesystem::exists(bench)) << bench << " not built (cmake --build ... --target phong-bench)";
+    ASSERT_TRUE(std::filesystem::exists(bench))
+        << bench << " not built (cmake --build ... --target phong-bench)";
     const std::filesystem::path out = std::filesystem::temp_directory_path() / "phong-tradeoff-gl-test";
     std::filesystem::remove_all(out);
-    const std::string cmd = bench.string() + " tradeoff :default --out " + out.string()
-                          + " --size 96x72 --frames 3 --runs 1 2>" + (out.string() + ".log");
+    const std::string cmd = bench.string() + " tradeoff :default --out " + out.string() +
+                            " --size 96x72 --frames 3 --runs 1 2>" + (out.string() + ".log");
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
 
     std::ifstream csv(out / "tradeoff.csv");
     ASSERT_TRUE(csv.good());
     std::string header;
     std::getline(csv, header);
-    EXPECT_EQ(header, "backend,interpolation,reflection,segments,samples,precision,frame_ms,gpu_ms,rmse,psnr_db,"
-                      "max_err,frac_over_1,frac_over_2,reference");
+    EXPECT_EQ(header,
+              "backend,interpolation,reflection,segments,samples,precision,frame_ms,gpu_ms,rmse,psnr_db,"
+              "max_err,frac_over_1,frac_over_2,reference");
     std::map<std::string, int> seen;  // configuration key (without reference) -> rows
     std::set<std::string> references;
     std::string line;
@@ -192,12 +194,13 @@ TEST(TradeoffBenchCsv, holdsEveryConfigurationWithFiniteValues)
         for (int k : {8, 10, 11, 12})
             EXPECT_TRUE(finiteNumber(f[size_t(k)])) << "column " << k << ": " << line;
         // psnr_db is finite except for an exact match (rmse 0), where it is "inf".
-        EXPECT_TRUE(finiteNumber(f[9]) || (f[9] == "inf" && std::strtod(f[8].c_str(), nullptr) == 0.0)) << line;
+        EXPECT_TRUE(finiteNumber(f[9]) || (f[9] == "inf" && std::strtod(f[8].c_str(), nullptr) == 0.0))
+            << line;
         seen[f[0] + "," + f[1] + "," + f[2] + "," + f[3] + "," + f[4] + "," + f[5]] += 1;
         references.insert(f[13]);
     }
     EXPECT_EQ(rows, (72 + 6) * 2);
-    EXPECT_EQ(references, (std::set<std::string>{"point", "area"}));
+    EXPECT_EQ(references, (std::set<std::string> {"point", "area"}));
     int glConfigs = 0, cpuConfigs = 0;
     for (const auto &[key, n] : seen) {
         EXPECT_EQ(n, 2) << key << ": one row per reference";
@@ -207,11 +210,11 @@ TEST(TradeoffBenchCsv, holdsEveryConfigurationWithFiniteValues)
     EXPECT_EQ(cpuConfigs, 6);
     for (const core::TradeoffConfig &c : core::glTradeoffConfigs()) {
         const std::string interp = c.interpolation == core::Interpolation::Flat      ? "flat"
-                                 : c.interpolation == core::Interpolation::Gouraud ? "gouraud"
-                                                                                   : "phong";
+                                   : c.interpolation == core::Interpolation::Gouraud ? "gouraud"
+                                                                                     : "phong";
         const std::string refl = c.reflection == core::Reflection::Phong ? "phong" : "blinn-phong";
-        const std::string key = "gl," + interp + "," + refl + "," + std::to_string(c.segments) + ","
-                              + std::to_string(c.samples) + ",float";
+        const std::string key = "gl," + interp + "," + refl + "," + std::to_string(c.segments) + "," +
+                                std::to_string(c.samples) + ",float";
         EXPECT_EQ(seen.count(key), 1u) << key;
     }
     EXPECT_TRUE(std::filesystem::exists(out / "tradeoff.json"));
@@ -248,8 +251,8 @@ TEST(AccuracyPanel, metricsOfTheCurrentViewEqualCompareImagesOfItsImages)
     EXPECT_EQ(core::renderCpu(window.document()->scene(), o).rgba, panel->areaReference().rgba);
 
     const auto expectSame = [](const core::ImageMetrics &a, const core::ImageMetrics &b) {
-        for (const auto &[x, y] : {std::pair{&a.all, &b.all}, std::pair{&a.interior, &b.interior},
-                                   std::pair{&a.silhouette, &b.silhouette}}) {
+        for (const auto &[x, y] : {std::pair {&a.all, &b.all}, std::pair {&a.interior, &b.interior},
+                                   std::pair {&a.silhouette, &b.silhouette}}) {
             EXPECT_EQ(x->pixels, y->pixels);
             EXPECT_DOUBLE_EQ(x->rmse, y->rmse);
             EXPECT_DOUBLE_EQ(x->maxError, y->maxError);

@@ -3,10 +3,10 @@
 // viewport test shows a widget) and one offscreen context for the renderer tests.
 #include "core/model/mesh.h"
 #include "core/model/variantkey.h"
+#include "support/gltestsupport.h"
 #include "ui/editing/document.h"
 #include "ui/gl/glrenderer.h"
 #include "ui/widgets/viewport.h"
-#include "support/gltestsupport.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -24,7 +24,8 @@ namespace {
 class VariantsTest : public gltest::RendererTest
 {
 protected:
-    core::Image render(const core::Scene &scene, core::TermView view, const std::optional<core::VariantKey> &forced)
+    core::Image render(const core::Scene &scene, core::TermView view,
+                       const std::optional<core::VariantKey> &forced)
     {
         ui::RenderOptions options;
         options.termView = view;
@@ -127,8 +128,8 @@ TEST_F(VariantsTest, everyVariantRendersTheSameImageAsTheUberShaderWithinOneLeve
     const core::Interpolation interps[] = {core::Interpolation::Flat, core::Interpolation::Gouraud,
                                            core::Interpolation::Phong};
     const core::Reflection refls[] = {core::Reflection::Phong, core::Reflection::BlinnPhong};
-    const core::TermView views[] = {core::TermView::Combined, core::TermView::Ambient, core::TermView::Diffuse,
-                                    core::TermView::Specular};
+    const core::TermView views[] = {core::TermView::Combined, core::TermView::Ambient,
+                                    core::TermView::Diffuse, core::TermView::Specular};
     const core::Encoding encs[] = {core::Encoding::Direct, core::Encoding::Srgb};
     const std::vector<LightMix> mixes = lightMixes();
     int pairs = 0, nonBlank = 0;
@@ -170,9 +171,10 @@ TEST(VariantsSource, aSpecialisedVariantCallsEachLightOnceWithAConstantIndexAndU
     const std::string source = ui::GlRenderer::shaderSource(key, true).toStdString();
     // One type-tagged array, grouped by type in core::lightTypes() order: each light is one
     // call of its type's function with its constant index.
-    EXPECT_NE(source.find("#define FOR_EACH_LIGHT AMBIENT_LIGHT(0) POINT_LIGHT(1) POINT_LIGHT(2) POINT_LIGHT(3) "
-                          "SPOT_LIGHT(4) SPOT_LIGHT(5)\n"),
-              std::string::npos);
+    EXPECT_NE(
+        source.find("#define FOR_EACH_LIGHT AMBIENT_LIGHT(0) POINT_LIGHT(1) POINT_LIGHT(2) POINT_LIGHT(3) "
+                    "SPOT_LIGHT(4) SPOT_LIGHT(5)\n"),
+        std::string::npos);
     EXPECT_NE(source.find("#define NUM_LIGHTS 6\n"), std::string::npos);
     // The uber program loops to its runtime counts instead: its list is empty.
     const std::string uber = ui::GlRenderer::shaderSource(core::uberKey(4), true, true).toStdString();
@@ -184,7 +186,7 @@ TEST_F(VariantsTest, oneUberProgramDrawsScenesWithAnyLightCountUpToItsMaxima)
 {
     const core::VariantKey uber = core::uberKey(4);
     const std::vector<LightMix> mixes = lightMixes();
-    ui::GlRenderer::Counters before{};
+    ui::GlRenderer::Counters before {};
     for (size_t m = 0; m < mixes.size(); ++m) {
         core::Scene scene = baseScene();
         scene.lights = mixes[m].lights;
@@ -196,11 +198,12 @@ TEST_F(VariantsTest, oneUberProgramDrawsScenesWithAnyLightCountUpToItsMaxima)
     }
     // After the first mix, only specialised programs are new: the uber program is built once.
     long long specialisedKeys = 0;
-    std::vector<std::string> seen{core::variantKeyFor([&] {
-                                      core::Scene s = baseScene();
-                                      s.lights = mixes[0].lights;
-                                      return s;
-                                  }()).name()};
+    std::vector<std::string> seen {core::variantKeyFor([&] {
+                                       core::Scene s = baseScene();
+                                       s.lights = mixes[0].lights;
+                                       return s;
+                                   }())
+                                       .name()};
     for (size_t m = 1; m < mixes.size(); ++m) {
         core::Scene s = baseScene();
         s.lights = mixes[m].lights;
@@ -220,7 +223,8 @@ TEST_F(VariantsTest, uberShaderWithFewerSlotsThanTheSceneFailsWithAnError)
     ui::RenderOptions options;
     options.forcedKey = core::uberKey(1);
     EXPECT_TRUE(m_renderer.renderToImage(scene, 16, 12, 1, options).empty());
-    EXPECT_NE(m_renderer.lastError().indexOf("fewer light slots"), -1) << m_renderer.lastError().toStdString();
+    EXPECT_NE(m_renderer.lastError().indexOf("fewer light slots"), -1)
+        << m_renderer.lastError().toStdString();
 }
 
 TEST_F(VariantsTest, reRenderingAnUnchangedSceneUploadsNothing)
@@ -337,7 +341,7 @@ TEST(VariantsViewport, stillSceneDrawsNoFramesAndUploadsNothing)
     EXPECT_EQ(viewport.paintCount(), paints);
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {

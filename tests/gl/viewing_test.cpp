@@ -3,12 +3,12 @@
 // select, new lights placed in view and named uniquely, Frame Selected, and the
 // normalise-and-frame step of model import. Needs a display (Xvfb).
 #include "ui/editing/document.h"
+#include "ui/editing/importplacement.h"
+#include "ui/editing/modelloader.h"
+#include "ui/editing/settings.h"
 #include "ui/editorpanels.h"
 #include "ui/filecontroller.h"
-#include "ui/editing/importplacement.h"
-#include "ui/editing/settings.h"
 #include "ui/mainwindow.h"
-#include "ui/editing/modelloader.h"
 #include "ui/panels/presetbrowser.h"
 #include "ui/panels/scenepanel.h"
 #include "ui/widgets/viewlabels.h"
@@ -65,13 +65,15 @@ protected:
     {
         const core::Camera &c = doc()->scene().camera;
         const double aspect = double(viewport()->width()) / viewport()->height();
-        const glm::dvec4 clip = core::projectionMatrix(c, aspect, 0.01, 1000.0) * core::viewMatrix(c) * glm::dvec4(p, 1.0);
-        return {(clip.x / clip.w * 0.5 + 0.5) * viewport()->width(), (0.5 - clip.y / clip.w * 0.5) * viewport()->height()};
+        const glm::dvec4 clip =
+            core::projectionMatrix(c, aspect, 0.01, 1000.0) * core::viewMatrix(c) * glm::dvec4(p, 1.0);
+        return {(clip.x / clip.w * 0.5 + 0.5) * viewport()->width(),
+                (0.5 - clip.y / clip.w * 0.5) * viewport()->height()};
     }
     void click(const QPointF &at)
     {
-        QMouseEvent press(QEvent::MouseButtonPress, at, viewport()->mapToGlobal(at), Qt::LeftButton, Qt::LeftButton,
-                          Qt::NoModifier);
+        QMouseEvent press(QEvent::MouseButtonPress, at, viewport()->mapToGlobal(at), Qt::LeftButton,
+                          Qt::LeftButton, Qt::NoModifier);
         QMouseEvent release(QEvent::MouseButtonRelease, at, viewport()->mapToGlobal(at), Qt::LeftButton,
                             Qt::NoButton, Qt::NoModifier);
         QApplication::sendEvent(viewport(), &press);
@@ -215,9 +217,12 @@ TEST_F(Viewing, clickSelectsTheObjectUnderTheCursorAndADragDoesNot)
     EXPECT_EQ(doc()->selectedObject(), 0);
     const QPointF a = project({2.5, 0.0, 0.0}), b = a + QPointF(40, 0);
     const core::Camera before = doc()->scene().camera;
-    QMouseEvent press(QEvent::MouseButtonPress, a, viewport()->mapToGlobal(a), Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
-    QMouseEvent move(QEvent::MouseMove, b, viewport()->mapToGlobal(b), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
-    QMouseEvent release(QEvent::MouseButtonRelease, b, viewport()->mapToGlobal(b), Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+    QMouseEvent press(QEvent::MouseButtonPress, a, viewport()->mapToGlobal(a), Qt::LeftButton, Qt::LeftButton,
+                      Qt::NoModifier);
+    QMouseEvent move(QEvent::MouseMove, b, viewport()->mapToGlobal(b), Qt::NoButton, Qt::LeftButton,
+                     Qt::NoModifier);
+    QMouseEvent release(QEvent::MouseButtonRelease, b, viewport()->mapToGlobal(b), Qt::LeftButton,
+                        Qt::NoButton, Qt::NoModifier);
     QApplication::sendEvent(viewport(), &press);
     QApplication::sendEvent(viewport(), &move);
     QApplication::sendEvent(viewport(), &release);
@@ -229,15 +234,17 @@ TEST_F(Viewing, newLightsAppearInTheViewWithUniqueNames)
 {
     std::set<std::string> names;
     std::vector<glm::dvec3> places;
-    for (const core::LightType type : {core::LightType::Point, core::LightType::Point, core::LightType::Spot,
-                                       core::LightType::Point, core::LightType::Directional, core::LightType::Spot}) {
+    for (const core::LightType type :
+         {core::LightType::Point, core::LightType::Point, core::LightType::Spot, core::LightType::Point,
+          core::LightType::Directional, core::LightType::Spot}) {
         const int index = doc()->addLight(type);
         ASSERT_GE(index, 0);
         const core::Light &l = doc()->scene().lights[size_t(index)];
         EXPECT_TRUE(names.insert(l.name).second) << l.name;
         const std::optional<QPointF> at = viewport()->gizmoPosition(index);
         ASSERT_TRUE(at.has_value());
-        EXPECT_TRUE(QRectF(viewport()->rect()).contains(*at)) << l.name << " at " << at->x() << ", " << at->y();
+        EXPECT_TRUE(QRectF(viewport()->rect()).contains(*at))
+            << l.name << " at " << at->x() << ", " << at->y();
         if (type != core::LightType::Directional) {
             for (const glm::dvec3 &p : places)
                 EXPECT_GT(glm::length(p - l.position), 0.1) << l.name;
@@ -272,7 +279,8 @@ TEST_F(Viewing, frameSelectedAimsAtTheSelectedObjectAndFitsIt)
     EXPECT_NEAR(glm::length(c.target - glm::dvec3(6.0, 1.0, -2.0)), 0.0, 1e-9);
     // Every corner of the cube in view.
     for (int k = 0; k < 8; ++k) {
-        const glm::dvec3 corner(6.0 + ((k & 1) ? 1 : -1), 1.0 + ((k & 2) ? 1 : -1), -2.0 + ((k & 4) ? 1 : -1));
+        const glm::dvec3 corner(6.0 + ((k & 1) ? 1 : -1), 1.0 + ((k & 2) ? 1 : -1),
+                                -2.0 + ((k & 4) ? 1 : -1));
         const QPointF p = project(corner);
         EXPECT_TRUE(QRectF(viewport()->rect()).contains(p));
     }
@@ -283,16 +291,17 @@ TEST_F(Viewing, frameSelectedAimsAtTheSelectedObjectAndFitsIt)
 
 void drag(ui::Viewport *viewport, const QPointF &from, const QPointF &to)
 {
-    QMouseEvent press(QEvent::MouseButtonPress, from, viewport->mapToGlobal(from), Qt::LeftButton, Qt::LeftButton,
-                      Qt::NoModifier);
+    QMouseEvent press(QEvent::MouseButtonPress, from, viewport->mapToGlobal(from), Qt::LeftButton,
+                      Qt::LeftButton, Qt::NoModifier);
     QApplication::sendEvent(viewport, &press);
     for (int k = 1; k <= 8; ++k) {
         const QPointF at = from + (to - from) * (k / 8.0);
-        QMouseEvent move(QEvent::MouseMove, at, viewport->mapToGlobal(at), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QMouseEvent move(QEvent::MouseMove, at, viewport->mapToGlobal(at), Qt::NoButton, Qt::LeftButton,
+                         Qt::NoModifier);
         QApplication::sendEvent(viewport, &move);
     }
-    QMouseEvent release(QEvent::MouseButtonRelease, to, viewport->mapToGlobal(to), Qt::LeftButton, Qt::NoButton,
-                        Qt::NoModifier);
+    QMouseEvent release(QEvent::MouseButtonRelease, to, viewport->mapToGlobal(to), Qt::LeftButton,
+                        Qt::NoButton, Qt::NoModifier);
     QApplication::sendEvent(viewport, &release);
 }
 
@@ -343,17 +352,19 @@ TEST_F(Viewing, handlesMoveRotateAndScaleTheSelectionOneUndoStepPerDrag)
     const QPointF r = *ring - centre;
     const QPointF quarter(r.y(), -r.x());  // screen y is down: (x, y) → (y, −x) turns CCW as seen
     steps = undo->index();
-    QMouseEvent press(QEvent::MouseButtonPress, *ring, viewport()->mapToGlobal(*ring), Qt::LeftButton, Qt::LeftButton,
-                      Qt::NoModifier);
+    QMouseEvent press(QEvent::MouseButtonPress, *ring, viewport()->mapToGlobal(*ring), Qt::LeftButton,
+                      Qt::LeftButton, Qt::NoModifier);
     QApplication::sendEvent(viewport(), &press);
     for (int k = 1; k <= 9; ++k) {
         const double a = M_PI / 2.0 * k / 9.0;
         const QPointF at = centre + r * std::cos(a) + quarter * std::sin(a);
-        QMouseEvent move(QEvent::MouseMove, at, viewport()->mapToGlobal(at), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QMouseEvent move(QEvent::MouseMove, at, viewport()->mapToGlobal(at), Qt::NoButton, Qt::LeftButton,
+                         Qt::NoModifier);
         QApplication::sendEvent(viewport(), &move);
     }
-    QMouseEvent release(QEvent::MouseButtonRelease, centre + quarter, viewport()->mapToGlobal(centre + quarter),
-                        Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+    QMouseEvent release(QEvent::MouseButtonRelease, centre + quarter,
+                        viewport()->mapToGlobal(centre + quarter), Qt::LeftButton, Qt::NoButton,
+                        Qt::NoModifier);
     QApplication::sendEvent(viewport(), &release);
     t = doc()->scene().objects[0].transform;
     EXPECT_NEAR(t.rotateDeg.z, start.rotateDeg.z + 90.0, 1.0);
@@ -412,7 +423,7 @@ TEST_F(Viewing, importNormalisesAZUpModelSizesAndPlacesItBesideTheSceneFramesAnd
     normalise->trigger();
     EXPECT_FALSE(ui::editorSettings()->value(QLatin1String(ui::kNormaliseImportsKey), true).toBool());
     ASSERT_TRUE(importAndWait(*m_window, model));
-    EXPECT_EQ(doc()->scene().objects.back().transform, core::Transform{});
+    EXPECT_EQ(doc()->scene().objects.back().transform, core::Transform {});
 }
 
 TEST(ImportPlacement, zUpFormatsAreTheOnesWhoseToolsAreZUp)
@@ -424,7 +435,7 @@ TEST(ImportPlacement, zUpFormatsAreTheOnesWhoseToolsAreZUp)
     EXPECT_FALSE(ui::isZUpFormat("noextension"));
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {
@@ -437,7 +448,8 @@ int main(int argc, char **argv)
     QSurfaceFormat::setDefaultFormat(ui::Viewport::requestedFormat());
     QApplication app(argc, argv);
     // One name per process (ctest runs the cases in parallel processes): presets of their own.
-    QCoreApplication::setApplicationName(QStringLiteral("phong-viewing-test-%1").arg(QCoreApplication::applicationPid()));
+    QCoreApplication::setApplicationName(
+        QStringLiteral("phong-viewing-test-%1").arg(QCoreApplication::applicationPid()));
     const int status = RUN_ALL_TESTS();
     QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).removeRecursively();
     return status;

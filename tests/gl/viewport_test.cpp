@@ -4,14 +4,14 @@
 #include "core/cpu/cpurenderer.h"
 #include "core/io/materiallibrary.h"
 #include "core/model/phongshading.h"
+#include "support/gltestsupport.h"
 #include "ui/editing/document.h"
 #include "ui/gl/gizmos.h"
 #include "ui/gl/glrenderer.h"
 #include "ui/mainwindow.h"
-#include "ui/widgets/probe.h"
 #include "ui/panels/probepanel.h"
+#include "ui/widgets/probe.h"
 #include "ui/widgets/viewport.h"
-#include "support/gltestsupport.h"
 
 #include <QAction>
 #include <QApplication>
@@ -149,7 +149,8 @@ TEST(Gizmos, spotConeLinesLeaveTheApexAtTheCutoffAngle)
         const glm::dvec3 a(lines.vertices[k].position), b(lines.vertices[k + 1].position);
         if (glm::length(a - glm::dvec3(spot.position)) > 1e-6 || glm::length(b - a) < 0.5)
             continue;
-        const double angle = glm::degrees(std::acos(glm::dot(glm::normalize(b - a), glm::dvec3(spot.direction))));
+        const double angle =
+            glm::degrees(std::acos(glm::dot(glm::normalize(b - a), glm::dvec3(spot.direction))));
         if (std::abs(angle - 25.0) < 1e-3)
             ++atCutoff;
     }
@@ -180,8 +181,8 @@ TEST(ViewportProbe, ctrlClickProbesAndItsNumbersEqualCoreShadeAtTheRayHitAndTheC
 
     // Independently: the ray through the click by inverting projection · view, met with the
     // unit sphere |x| = 1 (the smaller root), n = p.
-    const glm::dmat4 inv = glm::inverse(core::projectionMatrix(s.camera, 400.0 / 300.0, 0.5, 50.0)
-                                        * core::viewMatrix(s.camera));
+    const glm::dmat4 inv =
+        glm::inverse(core::projectionMatrix(s.camera, 400.0 / 300.0, 0.5, 50.0) * core::viewMatrix(s.camera));
     const double x = 2.0 * click.x() / 400.0 - 1.0, y = 1.0 - 2.0 * click.y() / 300.0;
     const glm::dvec4 nearH = inv * glm::dvec4(x, y, -1.0, 1.0), farH = inv * glm::dvec4(x, y, 1.0, 1.0);
     const glm::dvec3 o = s.camera.eye;
@@ -192,9 +193,9 @@ TEST(ViewportProbe, ctrlClickProbesAndItsNumbersEqualCoreShadeAtTheRayHitAndTheC
     EXPECT_NEAR(glm::length(probe.p - p), 0.0, 1e-9);
     EXPECT_NEAR(glm::length(probe.n - p), 0.0, 1e-9);
 
-    const core::Terms<double> expected = core::shade(core::toEval<double>(s.objects[0].material),
-                                                     core::enabledLights<double>(s), p, p, o - p,
-                                                     s.shading.reflection);
+    const core::Terms<double> expected =
+        core::shade(core::toEval<double>(s.objects[0].material), core::enabledLights<double>(s), p, p, o - p,
+                    s.shading.reflection);
     for (int k = 0; k < 3; ++k) {
         EXPECT_NEAR(probe.total.ambient[k], expected.ambient[k], 1e-9);
         EXPECT_NEAR(probe.total.diffuse[k], expected.diffuse[k], 1e-9);
@@ -207,7 +208,8 @@ TEST(ViewportProbe, ctrlClickProbesAndItsNumbersEqualCoreShadeAtTheRayHitAndTheC
     core::CpuRenderOptions cpu;
     cpu.width = 400;
     cpu.height = 300;
-    const ui::Probe centre = ui::probeAt(s, {}, ui::ViewRect{0, 0, 400, 300}, click.x() + 0.5, click.y() + 0.5);
+    const ui::Probe centre =
+        ui::probeAt(s, {}, ui::ViewRect {0, 0, 400, 300}, click.x() + 0.5, click.y() + 0.5);
     const core::Image image = core::renderCpu(s, cpu);
     for (int k = 0; k < 3; ++k)
         EXPECT_NEAR(image.pixel(click.x(), click.y())[k], core::clamp01(centre.total.sum()[k]), 1e-6);
@@ -240,8 +242,8 @@ TEST(ViewportProbe, probePanelShowsOneRowPerEnabledLightAndTheTotalOfTheProbe)
     ASSERT_TRUE(viewport.probeAt(QPointF(210, 140)));
     const ui::Probe &probe = viewport.probe();
     ASSERT_EQ(panel.table()->rowCount(), int(probe.lights.size()) + 1);
-    const QStringList total = panel.table()->item(int(probe.lights.size()), 4)->text().split(
-        QLatin1Char(' '), Qt::SkipEmptyParts);
+    const QStringList total =
+        panel.table()->item(int(probe.lights.size()), 4)->text().split(QLatin1Char(' '), Qt::SkipEmptyParts);
     ASSERT_EQ(total.size(), 3);
     for (int k = 0; k < 3; ++k)
         EXPECT_NEAR(total[k].toDouble(), probe.total.sum()[k], 5e-5);
@@ -254,8 +256,8 @@ TEST(ViewportProbe, probePanelShowsOneRowPerEnabledLightAndTheTotalOfTheProbe)
 TEST(Probe, reflectedVectorMirrorsLAboutNAndHalfVectorAppearsOnlyForBlinnPhong)
 {
     core::Scene s = core::defaultScene();
-    const ui::Probe probe = ui::evaluateProbe(s, 0, s.objects[0].material, core::Vec3(0.0, 0.6, 0.8),
-                                              core::Vec3(0.0, 0.6, 0.8));
+    const ui::Probe probe =
+        ui::evaluateProbe(s, 0, s.objects[0].material, core::Vec3(0.0, 0.6, 0.8), core::Vec3(0.0, 0.6, 0.8));
     const ui::ProbeLight &key = probe.lights[1];
     EXPECT_NEAR(glm::dot(key.r, probe.n), glm::dot(key.l, probe.n), 1e-12);
     EXPECT_NEAR(glm::length(key.r), 1.0, 1e-12);
@@ -317,8 +319,8 @@ TEST_F(ViewModes, fourUpQuadrantsEqualTheSingleTermViewRendersAtQuadrantSize)
     const core::Image all = render(s, 200, 150, four);
     ASSERT_FALSE(all.empty());
     const int qx[4] = {0, 100, 0, 100}, qy[4] = {0, 0, 75, 75};
-    const core::TermView terms[4] = {core::TermView::Combined, core::TermView::Ambient, core::TermView::Diffuse,
-                                     core::TermView::Specular};
+    const core::TermView terms[4] = {core::TermView::Combined, core::TermView::Ambient,
+                                     core::TermView::Diffuse, core::TermView::Specular};
     float peak[4];
     for (int q = 0; q < 4; ++q) {
         ui::RenderOptions single;
@@ -378,9 +380,11 @@ TEST_F(ViewModes, overlaysAreDrawnOnlyWhenAskedSoExportsHaveNoGizmos)
     const core::Image withGizmos = render(s, 200, 150, on);
     EXPECT_GT(m_renderer.lastOverlayVertexCount(), 0);
     // Around the light's projection the gizmo lines replace the background.
-    const std::optional<glm::dvec2> at = ui::projectToRect(s.camera, ui::ViewRect{0, 0, 200, 150}, s.lights[1].position);
+    const std::optional<glm::dvec2> at =
+        ui::projectToRect(s.camera, ui::ViewRect {0, 0, 200, 150}, s.lights[1].position);
     ASSERT_TRUE(at);
-    EXPECT_GT(maxDifference(withGizmos, int(at->x) - 4, int(at->y) - 4, plain, int(at->x) - 4, int(at->y) - 4, 9, 9),
+    EXPECT_GT(maxDifference(withGizmos, int(at->x) - 4, int(at->y) - 4, plain, int(at->x) - 4, int(at->y) - 4,
+                            9, 9),
               0.2f);
 }
 
@@ -464,7 +468,7 @@ TEST(ViewportShown, viewMenuSwitchesBetweenSingleFourUpAndCompareExclusively)
     EXPECT_TRUE(viewport->probeTool());
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char **argv)
 {

@@ -12,7 +12,7 @@ DialogHook &hook()
     static DialogHook h;
     return h;
 }
-} // namespace
+}  // namespace
 
 void setDialogHook(DialogHook h)
 {
@@ -52,4 +52,4 @@ QString errorLine(const QString &text)
     return QString::fromStdString(core::errorLine(std::string_view(utf8.constData(), size_t(utf8.size()))));
 }
 
-} // namespace ui
+}  // namespace ui

@@ -43,4 +43,4 @@ void showError(QWidget *parent, const QString &title, const QString &text);
 /// bar. Every box shows its text as plain text, never as HTML.
 QString errorLine(const QString &text);
 
-} // namespace ui
+}  // namespace ui

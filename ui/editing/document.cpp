@@ -21,12 +21,11 @@ public:
     using Meshes = std::shared_ptr<const std::vector<core::Mesh>>;
 
     SceneCommand(Document *document, const QString &text, const QString &key, core::Scene before,
-                 core::Scene after, Meshes meshesBefore, Meshes meshesAfter, qint64 timeMs)
-        : QUndoCommand(text), m_document(document), m_key(key), m_before(std::move(before)),
-          m_after(std::move(after)), m_meshesBefore(std::move(meshesBefore)),
-          m_meshesAfter(std::move(meshesAfter)), m_timeMs(timeMs)
-    {
-    }
+                 core::Scene after, Meshes meshesBefore, Meshes meshesAfter, qint64 timeMs) :
+        QUndoCommand(text),
+        m_document(document), m_key(key), m_before(std::move(before)), m_after(std::move(after)),
+        m_meshesBefore(std::move(meshesBefore)), m_meshesAfter(std::move(meshesAfter)), m_timeMs(timeMs)
+    { }
 
     // Every SceneCommand has the same id so QUndoStack offers each push to mergeWith, which
     // decides by key, interaction and time.
@@ -71,10 +70,14 @@ std::string typeName(core::LightType type)
 const char *kindName(core::GeometryKind kind)
 {
     switch (kind) {
-    case core::GeometryKind::Sphere: return "sphere";
-    case core::GeometryKind::Plane: return "plane";
-    case core::GeometryKind::Cube: return "cube";
-    case core::GeometryKind::File: return "model";
+    case core::GeometryKind::Sphere:
+        return "sphere";
+    case core::GeometryKind::Plane:
+        return "plane";
+    case core::GeometryKind::Cube:
+        return "cube";
+    case core::GeometryKind::File:
+        return "model";
     }
     return "object";
 }
@@ -93,7 +96,7 @@ int selectionAfterRemoval(int selected, int removed, int count)
     return selected > removed ? selected - 1 : selected;
 }
 
-} // namespace
+}  // namespace
 
 Document::Document(QObject *parent) : QObject(parent), m_undoStack(new QUndoStack(this))
 {
@@ -421,4 +424,4 @@ bool Document::setEncoding(core::Encoding encoding)
     return pushEdit(tr("Output encoding"), {}, after);
 }
 
-} // namespace ui
+}  // namespace ui

@@ -139,4 +139,4 @@ private:
     QElapsedTimer m_clock;
 };
 
-} // namespace ui
+}  // namespace ui

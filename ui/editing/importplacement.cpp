@@ -14,7 +14,8 @@ bool isZUpFormat(const std::string &path)
     if (dot == std::string::npos)
         return false;
     std::string ext = path.substr(dot + 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return char(std::tolower(c)); });
     return ext == "3ds" || ext == "stl";
 }
 
@@ -56,4 +57,4 @@ core::Transform normalisedPlacement(const core::Scene &scene, const std::vector<
     return t;
 }
 
-} // namespace ui
+}  // namespace ui

@@ -27,4 +27,4 @@ bool isZUpFormat(const std::string &path);
 core::Transform normalisedPlacement(const core::Scene &scene, const std::vector<core::Mesh> &meshes,
                                     const glm::dvec3 &lo, const glm::dvec3 &hi, const std::string &path);
 
-} // namespace ui
+}  // namespace ui

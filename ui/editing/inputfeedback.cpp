@@ -52,4 +52,4 @@ bool DocumentUndoKeys::eventFilter(QObject *watched, QEvent *event)
     return QObject::eventFilter(watched, event);
 }
 
-} // namespace ui
+}  // namespace ui

@@ -48,4 +48,4 @@ private:
     QWidget *m_window;
 };
 
-} // namespace ui
+}  // namespace ui

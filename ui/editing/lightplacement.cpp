@@ -85,4 +85,4 @@ std::string uniqueLightName(const core::Scene &scene, const std::string &base)
     }
 }
 
-} // namespace ui
+}  // namespace ui

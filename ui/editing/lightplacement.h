@@ -5,8 +5,8 @@
 // the default view (80 % of the frustum at aspect 4:3); a spot aims at the scene's centre; a
 // directional light's handle (centre − 1.6·r·s, see gizmoAnchor) is placed the same way.
 // Names are unique in the scene ("Point 2", "Key copy 2").
-#include "core/model/scene.h"
 #include "core/model/mesh.h"
+#include "core/model/scene.h"
 
 #include <string>
 #include <vector>
@@ -24,4 +24,4 @@ std::string uniqueLightName(const core::Scene &scene, const std::string &base);
 /// lies in front of the eye.
 bool insideView(const core::Camera &camera, const glm::dvec3 &p, double fraction = 0.8);
 
-} // namespace ui
+}  // namespace ui

@@ -38,14 +38,14 @@ core::Camera frameBounds(const core::Camera &camera, const glm::dvec3 &boundsMin
 
 struct ModelLoader::Job
 {
-    bool importOne = true;         // true: importModel; false: File objects of `scene`
-    QString path;                  // the model (import) or the scene file (scene)
-    QString scenePath;             // import: the scene file relative paths are written against
+    bool importOne = true;  // true: importModel; false: File objects of `scene`
+    QString path;           // the model (import) or the scene file (scene)
+    QString scenePath;      // import: the scene file relative paths are written against
     core::Scene scene;
     std::function<void(bool)> done;
     std::uint64_t maxBytes = core::defaultMaxModelFileBytes();
-    std::atomic<bool> cancel{false};
-    std::atomic<int> permille{0};
+    std::atomic<bool> cancel {false};
+    std::atomic<int> permille {0};
     // Results, written by the worker, read after it finished.
     bool ok = false;
     QString error;
@@ -62,8 +62,8 @@ std::uint64_t ModelLoader::maxFileBytes()
     return ok && bytes > 0 ? std::uint64_t(bytes) : core::defaultMaxModelFileBytes();
 }
 
-ModelLoader::ModelLoader(Document *document, QWidget *dialogParent)
-    : QObject(dialogParent), m_document(document), m_dialogParent(dialogParent), m_poll(new QTimer(this))
+ModelLoader::ModelLoader(Document *document, QWidget *dialogParent) :
+    QObject(dialogParent), m_document(document), m_dialogParent(dialogParent), m_poll(new QTimer(this))
 {
     m_poll->setInterval(50);
     connect(m_poll, &QTimer::timeout, this, [this] {
@@ -97,7 +97,8 @@ bool ModelLoader::importModel(const QString &path, const QString &scenePath)
     return start(std::move(job));
 }
 
-bool ModelLoader::openScene(const core::Scene &scene, const QString &scenePath, std::function<void(bool)> done)
+bool ModelLoader::openScene(const core::Scene &scene, const QString &scenePath,
+                            std::function<void(bool)> done)
 {
     auto job = std::make_shared<Job>();
     job->importOne = false;
@@ -116,7 +117,8 @@ void ModelLoader::cancel()
 bool ModelLoader::start(std::shared_ptr<Job> job)
 {
     if (m_job) {
-        showError(m_dialogParent, tr("Model import"), tr("%1: another model is still loading").arg(job->path));
+        showError(m_dialogParent, tr("Model import"),
+                  tr("%1: another model is still loading").arg(job->path));
         if (job->done)
             job->done(false);
         return false;
@@ -165,8 +167,8 @@ void ModelLoader::jobEnded()
         const QString title = job->importOne ? tr("Cannot import model") : tr("Cannot open scene");
         if (overCap) {
             const DialogAnswer a = showDialog(
-                m_dialogParent, {QMessageBox::Warning, title, errorLine(error), QMessageBox::Ok, QMessageBox::Ok,
-                                 tr("Load anyway (ignore the size cap this once)")});
+                m_dialogParent, {QMessageBox::Warning, title, errorLine(error), QMessageBox::Ok,
+                                 QMessageBox::Ok, tr("Load anyway (ignore the size cap this once)")});
             if (a.checked) {
                 auto retry = std::make_shared<Job>();
                 retry->importOne = job->importOne;
@@ -213,7 +215,8 @@ void ModelLoader::jobEnded()
         if (normalise && sceneWorldBox(m_document->scene(), m_document->objectMeshes(), lo, hi))
             m_document->setCamera(frameBounds(m_document->scene().camera, lo, hi));  // everything
         else
-            m_document->setCamera(frameBounds(m_document->scene().camera, job->model.boundsMin, job->model.boundsMax));
+            m_document->setCamera(
+                frameBounds(m_document->scene().camera, job->model.boundsMin, job->model.boundsMax));
         m_document->setSelectedObject(int(m_document->scene().objects.size()) - 1);
         if (!job->model.materials.empty())
             emit modelMaterials(info.fileName(), job->model.materials);
@@ -251,7 +254,7 @@ void ModelLoader::runJob(Job *job)
     size_t files = 0;
     for (const core::Object &o : objects)
         files += o.geometry.kind == core::GeometryKind::File;
-    job->meshes.assign(objects.size(), core::Mesh{});
+    job->meshes.assign(objects.size(), core::Mesh {});
     size_t done = 0;
     for (size_t i = 0; i < objects.size(); ++i) {
         if (objects[i].geometry.kind != core::GeometryKind::File)
@@ -278,4 +281,4 @@ void ModelLoader::runJob(Job *job)
     job->ok = true;
 }
 
-} // namespace ui
+}  // namespace ui

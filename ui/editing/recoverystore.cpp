@@ -17,7 +17,7 @@ namespace ui {
 
 namespace {
 
-std::atomic<int> g_instance{0};
+std::atomic<int> g_instance {0};
 
 QString originPath(const QString &path)
 {
@@ -28,18 +28,20 @@ QString lockPath(const QString &path)
     return path + QStringLiteral(".lock");
 }
 
-} // namespace
+}  // namespace
 
 QString RecoveryStore::directory()
 {
-    const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/recovery");
+    const QString dir =
+        QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/recovery");
     QDir().mkpath(dir);
     return dir;
 }
 
 RecoveryStore::RecoveryStore(QObject *parent) : QObject(parent)
 {
-    m_path = directory() + QStringLiteral("/recovery-%1-%2.json").arg(QCoreApplication::applicationPid()).arg(g_instance++);
+    m_path = directory() +
+             QStringLiteral("/recovery-%1-%2.json").arg(QCoreApplication::applicationPid()).arg(g_instance++);
     m_lock = std::make_unique<QLockFile>(lockPath(m_path));
     m_lock->setStaleLockTime(0);  // stale only when its process is gone, never by age
     (void)m_lock->tryLock(0);     // a fresh name: free unless a dead namesake left one (then stale)
@@ -50,7 +52,7 @@ RecoveryStore::~RecoveryStore()
 {
     {
         std::lock_guard<std::mutex> lock(m_mutex);
-        m_pending = Request{true, {}, {}};  // a waiting write is pointless now
+        m_pending = Request {true, {}, {}};  // a waiting write is pointless now
         m_quit = true;
     }
     m_cv.notify_all();
@@ -63,7 +65,7 @@ void RecoveryStore::save(const core::Scene &scene, const QString &origin)
 {
     {
         std::lock_guard<std::mutex> lock(m_mutex);
-        m_pending = Request{false, scene, origin.toStdString()};
+        m_pending = Request {false, scene, origin.toStdString()};
     }
     m_cv.notify_all();
 }
@@ -72,7 +74,7 @@ void RecoveryStore::remove()
 {
     {
         std::lock_guard<std::mutex> lock(m_mutex);
-        m_pending = Request{true, {}, {}};
+        m_pending = Request {true, {}, {}};
     }
     m_cv.notify_all();
 }
@@ -119,10 +121,12 @@ void RecoveryStore::run()
         if (!r.remove) {
             // Queued to the GUI thread; dropped by Qt if this object is gone by then.
             if (failure)
-                QMetaObject::invokeMethod(this, [this, msg = QString::fromStdString(*failure)] { emit writeFailed(msg); },
-                                          Qt::QueuedConnection);
+                QMetaObject::invokeMethod(
+                    this, [this, msg = QString::fromStdString(*failure)] { emit writeFailed(msg); },
+                    Qt::QueuedConnection);
             else
-                QMetaObject::invokeMethod(this, [this] { emit writeSucceeded(); }, Qt::QueuedConnection);
+                QMetaObject::invokeMethod(
+                    this, [this] { emit writeSucceeded(); }, Qt::QueuedConnection);
         }
         if (quit)
             return;
@@ -137,7 +141,8 @@ QList<RecoveryStore::Orphan> RecoveryStore::orphans()
     for (const QString &name : dir.entryList({QStringLiteral("recovery-*.json")}, QDir::Files))
         candidates << dir.filePath(name);
     // Older versions kept one shared file beside the folder, with no lock.
-    const QString legacy = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/recovery.json");
+    const QString legacy =
+        QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/recovery.json");
     if (QFileInfo::exists(legacy))
         candidates << legacy;
     for (const QString &path : candidates) {
@@ -167,9 +172,9 @@ void RecoveryStore::discard(const QString &orphanPath)
 
 QString RecoveryStore::keepFailed(const QString &orphanPath)
 {
-    const QString kept = directory() + QStringLiteral("/failed-")
-                         + QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-"))
-                         + QFileInfo(orphanPath).fileName();
+    const QString kept = directory() + QStringLiteral("/failed-") +
+                         QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss-")) +
+                         QFileInfo(orphanPath).fileName();
     if (!QFile::rename(orphanPath, kept))
         return QString();
     QFile::remove(lockPath(orphanPath));
@@ -177,4 +182,4 @@ QString RecoveryStore::keepFailed(const QString &orphanPath)
     return kept;
 }
 
-} // namespace ui
+}  // namespace ui

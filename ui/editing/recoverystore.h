@@ -83,4 +83,4 @@ private:
     std::thread m_thread;
 };
 
-} // namespace ui
+}  // namespace ui

@@ -33,7 +33,8 @@ bool objectWorldBox(const core::Object &object, const core::Mesh *mesh, glm::dve
     return true;
 }
 
-bool sceneWorldBox(const core::Scene &scene, const std::vector<core::Mesh> &meshes, glm::dvec3 &lo, glm::dvec3 &hi)
+bool sceneWorldBox(const core::Scene &scene, const std::vector<core::Mesh> &meshes, glm::dvec3 &lo,
+                   glm::dvec3 &hi)
 {
     bool any = false;
     lo = glm::dvec3(std::numeric_limits<double>::infinity());
@@ -49,4 +50,4 @@ bool sceneWorldBox(const core::Scene &scene, const std::vector<core::Mesh> &mesh
     return any;
 }
 
-} // namespace ui
+}  // namespace ui

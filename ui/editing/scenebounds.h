@@ -13,6 +13,7 @@ namespace ui {
 /// nothing to bound.
 bool objectWorldBox(const core::Object &object, const core::Mesh *mesh, glm::dvec3 &lo, glm::dvec3 &hi);
 /// The world box of every object (index = mesh index); false for an empty scene.
-bool sceneWorldBox(const core::Scene &scene, const std::vector<core::Mesh> &meshes, glm::dvec3 &lo, glm::dvec3 &hi);
+bool sceneWorldBox(const core::Scene &scene, const std::vector<core::Mesh> &meshes, glm::dvec3 &lo,
+                   glm::dvec3 &hi);
 
-} // namespace ui
+}  // namespace ui

@@ -10,7 +10,7 @@ QString &applicationOverride()
     return name;
 }
 
-} // namespace
+}  // namespace
 
 std::unique_ptr<QSettings> editorSettings()
 {
@@ -24,4 +24,4 @@ void setEditorSettingsApplication(const QString &name)
     applicationOverride() = name;
 }
 
-} // namespace ui
+}  // namespace ui

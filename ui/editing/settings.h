@@ -22,4 +22,4 @@ std::unique_ptr<QSettings> editorSettings();
 /// An empty name restores kSettingsApplication.
 void setEditorSettingsApplication(const QString &name);
 
-} // namespace ui
+}  // namespace ui

@@ -15,10 +15,14 @@ QString tr(const char *text)
 QString typeName(core::LightType type)
 {
     switch (type) {
-    case core::LightType::Ambient: return tr("Ambient light");
-    case core::LightType::Point: return tr("Point light");
-    case core::LightType::Directional: return tr("Directional light");
-    case core::LightType::Spot: return tr("Spot light");
+    case core::LightType::Ambient:
+        return tr("Ambient light");
+    case core::LightType::Point:
+        return tr("Point light");
+    case core::LightType::Directional:
+        return tr("Directional light");
+    case core::LightType::Spot:
+        return tr("Spot light");
     }
     return tr("Light");
 }
@@ -57,7 +61,7 @@ QString fieldName(const QString &field)
     return field;
 }
 
-} // namespace
+}  // namespace
 
 QString lightLabel(const core::Scene &scene, int index)
 {
@@ -118,4 +122,4 @@ QString describeProblem(const std::string &path, const std::string &reason, cons
     return tr("%1: %2").arg(describeScenePath(path, scene), why);
 }
 
-} // namespace ui
+}  // namespace ui

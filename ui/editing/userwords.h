@@ -22,4 +22,4 @@ QString lightLabel(const core::Scene &scene, int index);
 /// The label of an object: its name, else "Object N".
 QString objectLabel(const core::Scene &scene, int index);
 
-} // namespace ui
+}  // namespace ui

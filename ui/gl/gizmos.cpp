@@ -44,7 +44,7 @@ void addMarker(OverlayLines &out, const glm::dvec3 &p, double size, const glm::v
         out.add(p - 0.4 * axes[a], p + 0.4 * axes[a], colour);
 }
 
-} // namespace
+}  // namespace
 
 void OverlayLines::add(const glm::dvec3 &a, const glm::dvec3 &b, const glm::vec3 &colour)
 {
@@ -52,7 +52,8 @@ void OverlayLines::add(const glm::dvec3 &a, const glm::dvec3 &b, const glm::vec3
     vertices.push_back({glm::vec3(b), colour});
 }
 
-void OverlayLines::addArrow(const glm::dvec3 &from, const glm::dvec3 &to, const glm::vec3 &colour, double head)
+void OverlayLines::addArrow(const glm::dvec3 &from, const glm::dvec3 &to, const glm::vec3 &colour,
+                            double head)
 {
     const glm::dvec3 d = to - from;
     const double len = glm::length(d);
@@ -71,12 +72,12 @@ void OverlayLines::addArrow(const glm::dvec3 &from, const glm::dvec3 &to, const 
 std::vector<ViewRect> viewRects(ViewLayout layout, int width, int height, core::TermView single)
 {
     if (layout != ViewLayout::FourUp)
-        return {ViewRect{0, 0, width, height, single}};
+        return {ViewRect {0, 0, width, height, single}};
     const int w0 = width / 2, h0 = height / 2;
-    return {ViewRect{0, 0, w0, h0, core::TermView::Combined},
-            ViewRect{w0, 0, width - w0, h0, core::TermView::Ambient},
-            ViewRect{0, h0, w0, height - h0, core::TermView::Diffuse},
-            ViewRect{w0, h0, width - w0, height - h0, core::TermView::Specular}};
+    return {ViewRect {0, 0, w0, h0, core::TermView::Combined},
+            ViewRect {w0, 0, width - w0, h0, core::TermView::Ambient},
+            ViewRect {0, h0, w0, height - h0, core::TermView::Diffuse},
+            ViewRect {w0, h0, width - w0, height - h0, core::TermView::Specular}};
 }
 
 bool objectBounds(const core::Object &o, const core::Mesh *mesh, glm::dvec3 &lo, glm::dvec3 &hi)
@@ -136,9 +137,11 @@ std::optional<glm::dvec3> gizmoAnchor(const core::Scene &scene, const SceneSpher
         return std::nullopt;
     const core::Light &l = scene.lights[size_t(lightIndex)];
     switch (core::lightTypeInfo(l.type).gizmo) {
-    case core::GizmoKind::None: return std::nullopt;
+    case core::GizmoKind::None:
+        return std::nullopt;
     case core::GizmoKind::Marker:
-    case core::GizmoKind::Cone: return l.position;
+    case core::GizmoKind::Cone:
+        return l.position;
     case core::GizmoKind::Arrow: {
         const glm::dvec3 s = core::safeNormalize(l.direction);
         return bounds.centre - s * (1.6 * bounds.radius);
@@ -151,9 +154,12 @@ core::Light moveGizmo(const core::Light &light, const SceneSphere &bounds, const
 {
     core::Light l = light;
     switch (core::lightTypeInfo(l.type).gizmo) {
-    case core::GizmoKind::None: break;
+    case core::GizmoKind::None:
+        break;
     case core::GizmoKind::Marker:
-    case core::GizmoKind::Cone: l.position = anchor; break;
+    case core::GizmoKind::Cone:
+        l.position = anchor;
+        break;
     case core::GizmoKind::Arrow: {
         const glm::dvec3 s = core::safeNormalize(bounds.centre - anchor);
         if (s != glm::dvec3(0.0))
@@ -168,7 +174,8 @@ double worldPerPixel(const core::Camera &camera, const glm::dvec3 &point, int vi
 {
     const glm::dvec3 forward = core::safeNormalize(camera.target - camera.eye);
     const double depth = std::max(glm::dot(point - camera.eye, forward), 1e-6);
-    return pixels * 2.0 * depth * std::tan(glm::radians(camera.fovYDeg) / 2.0) / double(std::max(viewHeight, 1));
+    return pixels * 2.0 * depth * std::tan(glm::radians(camera.fovYDeg) / 2.0) /
+           double(std::max(viewHeight, 1));
 }
 
 void appendLightGizmos(const core::Scene &scene, const SceneSphere &bounds, int selectedLight, int viewHeight,
@@ -197,7 +204,8 @@ void appendLightGizmos(const core::Scene &scene, const SceneSphere &bounds, int 
         const glm::dvec3 s = core::safeNormalize(l.direction);
         if (s == glm::dvec3(0.0))
             continue;
-        const double length = std::clamp(glm::length(bounds.centre - *anchor), 0.5 * bounds.radius, 4.0 * bounds.radius);
+        const double length =
+            std::clamp(glm::length(bounds.centre - *anchor), 0.5 * bounds.radius, 4.0 * bounds.radius);
         out.addArrow(*anchor, *anchor + s * (0.35 * length), colour, 10.0 * px);
         if (l.cutoffDeg >= 180.0)
             continue;  // a 180° spot lights every direction: no cone to draw
@@ -205,10 +213,11 @@ void appendLightGizmos(const core::Scene &scene, const SceneSphere &bounds, int 
         glm::dvec3 u, w;
         basisAround(s, u, w);
         constexpr int kLines = 16;
-        glm::dvec3 previous{0.0};
+        glm::dvec3 previous {0.0};
         for (int k = 0; k <= kLines; ++k) {
             const double phi = 2.0 * M_PI * double(k) / kLines;
-            const glm::dvec3 dir = std::cos(theta) * s + std::sin(theta) * (std::cos(phi) * u + std::sin(phi) * w);
+            const glm::dvec3 dir =
+                std::cos(theta) * s + std::sin(theta) * (std::cos(phi) * u + std::sin(phi) * w);
             const glm::dvec3 end = *anchor + dir * length;
             if (k < kLines)
                 out.add(*anchor, end, colour);
@@ -232,12 +241,13 @@ Ray cameraRay(const core::Camera &camera, const ViewRect &rect, double px, doubl
     const double tanHalf = std::tan(glm::radians(camera.fovYDeg) / 2.0);
     const double aspect = double(std::max(rect.width, 1)) / double(std::max(rect.height, 1));
     const glm::dvec2 ndc = rectNdc(rect, px, py);
-    const glm::dvec3 d = -glm::dvec3(invView[2]) + ndc.x * tanHalf * aspect * glm::dvec3(invView[0])
-                         + ndc.y * tanHalf * glm::dvec3(invView[1]);
+    const glm::dvec3 d = -glm::dvec3(invView[2]) + ndc.x * tanHalf * aspect * glm::dvec3(invView[0]) +
+                         ndc.y * tanHalf * glm::dvec3(invView[1]);
     return {glm::dvec3(invView[3]), glm::normalize(d)};
 }
 
-std::optional<glm::dvec2> projectToRect(const core::Camera &camera, const ViewRect &rect, const glm::dvec3 &world)
+std::optional<glm::dvec2> projectToRect(const core::Camera &camera, const ViewRect &rect,
+                                        const glm::dvec3 &world)
 {
     const glm::dvec4 e = core::viewMatrix(camera) * glm::dvec4(world, 1.0);
     if (!(-e.z > 1e-9))
@@ -248,7 +258,8 @@ std::optional<glm::dvec2> projectToRect(const core::Camera &camera, const ViewRe
     return glm::dvec2(rect.x + 0.5 * (x + 1.0) * rect.width, rect.y + 0.5 * (1.0 - y) * rect.height);
 }
 
-std::optional<glm::dvec3> intersectViewPlane(const core::Camera &camera, const glm::dvec3 &point, const Ray &ray)
+std::optional<glm::dvec3> intersectViewPlane(const core::Camera &camera, const glm::dvec3 &point,
+                                             const Ray &ray)
 {
     const glm::dvec3 f = core::safeNormalize(camera.target - camera.eye);
     const double denom = glm::dot(ray.direction, f);
@@ -260,4 +271,4 @@ std::optional<glm::dvec3> intersectViewPlane(const core::Camera &camera, const g
     return ray.origin + t * ray.direction;
 }
 
-} // namespace ui
+}  // namespace ui

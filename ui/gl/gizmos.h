@@ -14,8 +14,8 @@ namespace ui {
 /// One end of an overlay line: world position and colour (written as is, not shaded).
 struct OverlayVertex
 {
-    glm::vec3 position{0.0f};
-    glm::vec3 colour{1.0f};
+    glm::vec3 position {0.0f};
+    glm::vec3 colour {1.0f};
 };
 
 /// GL_LINES: vertices in pairs.
@@ -58,7 +58,7 @@ bool objectBounds(const core::Object &object, const core::Mesh *mesh, glm::dvec3
 /// half its diagonal); no objects: the camera target with radius 1.
 struct SceneSphere
 {
-    glm::dvec3 centre{0.0};
+    glm::dvec3 centre {0.0};
     double radius = 1.0;
 };
 SceneSphere sceneSphere(const core::Scene &scene, const std::vector<core::Mesh> &meshes);
@@ -82,23 +82,25 @@ double worldPerPixel(const core::Camera &camera, const glm::dvec3 &point, int vi
 /// clamp(|centre − position|, radius/2, 4·radius), joined by a circle; directional light an
 /// arrow from its handle towards the scene. Colour: the light's intensity scaled to a
 /// maximum of 1 (grey when disabled); the selected light is drawn in white and larger.
-void appendLightGizmos(const core::Scene &scene, const SceneSphere &bounds, int selectedLight,
-                       int viewHeight, OverlayLines &out);
+void appendLightGizmos(const core::Scene &scene, const SceneSphere &bounds, int selectedLight, int viewHeight,
+                       OverlayLines &out);
 
 /// The camera ray through widget pixel (px, py) of `rect`: eye + t·d, d unit, NDC as in
 /// CONTRACT §2 with the rect's aspect.
 struct Ray
 {
-    glm::dvec3 origin{0.0};
-    glm::dvec3 direction{0.0, 0.0, -1.0};
+    glm::dvec3 origin {0.0};
+    glm::dvec3 direction {0.0, 0.0, -1.0};
 };
 Ray cameraRay(const core::Camera &camera, const ViewRect &rect, double px, double py);
 /// NDC of widget pixel (px, py) in `rect`: x = 2(px − x0)/w − 1, y = 1 − 2(py − y0)/h.
 glm::dvec2 rectNdc(const ViewRect &rect, double px, double py);
 /// Widget pixel where `world` projects in `rect`; nullopt when it is at or behind the eye.
-std::optional<glm::dvec2> projectToRect(const core::Camera &camera, const ViewRect &rect, const glm::dvec3 &world);
+std::optional<glm::dvec2> projectToRect(const core::Camera &camera, const ViewRect &rect,
+                                        const glm::dvec3 &world);
 /// Where `ray` meets the plane through `point` with normal = the camera's view direction
 /// (the plane parallel to the view plane); nullopt when it does not (ray parallel or behind).
-std::optional<glm::dvec3> intersectViewPlane(const core::Camera &camera, const glm::dvec3 &point, const Ray &ray);
+std::optional<glm::dvec3> intersectViewPlane(const core::Camera &camera, const glm::dvec3 &point,
+                                             const Ray &ray);
 
-} // namespace ui
+}  // namespace ui

@@ -5,11 +5,11 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QFile>
-#include <QTimer>
 #include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
 #include <QOpenGLShaderProgram>
 #include <QOpenGLVersionFunctionsFactory>
+#include <QTimer>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -18,10 +18,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdio>
 #include <cstring>
-#include <cmath>
 #include <limits>
 #include <utility>
 
@@ -40,10 +40,14 @@ QByteArray readResource(const QString &path)
 std::string builtinMeshKey(const core::Geometry &g)
 {
     switch (g.kind) {
-    case core::GeometryKind::Sphere: return "sphere:" + std::to_string(std::max(g.segments, 3));
-    case core::GeometryKind::Plane: return "plane";
-    case core::GeometryKind::Cube: return "cube";
-    case core::GeometryKind::File: break;
+    case core::GeometryKind::Sphere:
+        return "sphere:" + std::to_string(std::max(g.segments, 3));
+    case core::GeometryKind::Plane:
+        return "plane";
+    case core::GeometryKind::Cube:
+        return "cube";
+    case core::GeometryKind::File:
+        break;
     }
     return {};
 }
@@ -57,7 +61,7 @@ glm::vec3 encodedBackground(const core::Scene &scene)
 
 constexpr GLenum kFloatFormat = GL_RGBA32F;
 
-} // namespace
+}  // namespace
 
 GlRenderer::GlRenderer() = default;
 GlRenderer::~GlRenderer() = default;
@@ -91,7 +95,7 @@ bool sameMesh(const core::Mesh &a, const core::Mesh &b)
 {
     return a.positions == b.positions && a.normals == b.normals && a.indices == b.indices;
 }
-} // namespace
+}  // namespace
 
 void GlRenderer::setObjectMeshes(std::vector<core::Mesh> meshes)
 {
@@ -99,7 +103,8 @@ void GlRenderer::setObjectMeshes(std::vector<core::Mesh> meshes)
     // edit of a material) costs a comparison, not a buffer upload.
     const size_t n = std::max(meshes.size(), m_objectMeshes.size());
     for (size_t i = 0; i < n; ++i) {
-        const bool same = i < meshes.size() && i < m_objectMeshes.size() && sameMesh(meshes[i], m_objectMeshes[i]);
+        const bool same =
+            i < meshes.size() && i < m_objectMeshes.size() && sameMesh(meshes[i], m_objectMeshes[i]);
         if (!same)
             m_staleFileMeshes.push_back(i);
     }
@@ -109,25 +114,37 @@ void GlRenderer::setObjectMeshes(std::vector<core::Mesh> meshes)
 bool GlRenderer::isUberKey(const core::VariantKey &key)
 {
     const int n = key.lightCounts[0];
-    return key.attenuation && key.spotCone && key.spotExponent && key.specular && key.steepPower && n >= 1
-           && std::all_of(key.lightCounts.begin(), key.lightCounts.end(), [n](int c) { return c == n; });
+    return key.attenuation && key.spotCone && key.spotExponent && key.specular && key.steepPower && n >= 1 &&
+           std::all_of(key.lightCounts.begin(), key.lightCounts.end(), [n](int c) { return c == n; });
 }
 
-void GlRenderer::setUniform(ProgramEntry &entry, const char *name, UniformKind kind, const void *data, int count)
+void GlRenderer::setUniform(ProgramEntry &entry, const char *name, UniformKind kind, const void *data,
+                            int count)
 {
     auto loc = entry.locations.find(name);
     if (loc == entry.locations.end())
-        loc = entry.locations.emplace(name, m_gl->glGetUniformLocation(entry.program->programId(), name)).first;
+        loc =
+            entry.locations.emplace(name, m_gl->glGetUniformLocation(entry.program->programId(), name)).first;
     const GLint location = loc->second;
     if (location < 0 || count <= 0)
         return;
     size_t bytes = 0;
     switch (kind) {
-    case UniformKind::Float: bytes = sizeof(GLfloat); break;
-    case UniformKind::Vec3: bytes = 3 * sizeof(GLfloat); break;
-    case UniformKind::Mat3: bytes = 9 * sizeof(GLfloat); break;
-    case UniformKind::Mat4: bytes = 16 * sizeof(GLfloat); break;
-    case UniformKind::Int: bytes = sizeof(GLint); break;
+    case UniformKind::Float:
+        bytes = sizeof(GLfloat);
+        break;
+    case UniformKind::Vec3:
+        bytes = 3 * sizeof(GLfloat);
+        break;
+    case UniformKind::Mat3:
+        bytes = 9 * sizeof(GLfloat);
+        break;
+    case UniformKind::Mat4:
+        bytes = 16 * sizeof(GLfloat);
+        break;
+    case UniformKind::Int:
+        bytes = sizeof(GLint);
+        break;
     }
     bytes *= size_t(count);
     std::vector<unsigned char> &held = entry.values[location];
@@ -136,11 +153,21 @@ void GlRenderer::setUniform(ProgramEntry &entry, const char *name, UniformKind k
     held.assign(static_cast<const unsigned char *>(data), static_cast<const unsigned char *>(data) + bytes);
     const auto *f = static_cast<const GLfloat *>(data);
     switch (kind) {
-    case UniformKind::Float: m_gl->glUniform1fv(location, count, f); break;
-    case UniformKind::Vec3: m_gl->glUniform3fv(location, count, f); break;
-    case UniformKind::Mat3: m_gl->glUniformMatrix3fv(location, count, GL_FALSE, f); break;
-    case UniformKind::Mat4: m_gl->glUniformMatrix4fv(location, count, GL_FALSE, f); break;
-    case UniformKind::Int: m_gl->glUniform1iv(location, count, static_cast<const GLint *>(data)); break;
+    case UniformKind::Float:
+        m_gl->glUniform1fv(location, count, f);
+        break;
+    case UniformKind::Vec3:
+        m_gl->glUniform3fv(location, count, f);
+        break;
+    case UniformKind::Mat3:
+        m_gl->glUniformMatrix3fv(location, count, GL_FALSE, f);
+        break;
+    case UniformKind::Mat4:
+        m_gl->glUniformMatrix4fv(location, count, GL_FALSE, f);
+        break;
+    case UniformKind::Int:
+        m_gl->glUniform1iv(location, count, static_cast<const GLint *>(data));
+        break;
     }
     ++m_counters.uniformUpdates;
 }
@@ -159,8 +186,8 @@ QByteArray GlRenderer::shaderSource(const core::VariantKey &key, bool fragmentSt
         int index = 0;
         for (const core::LightTypeInfo &info : core::lightTypes())
             for (int i = 0; i < key.lights(info.type); ++i)
-                src += ' ' + QByteArray::fromStdString(std::string(info.glsl)) + "_LIGHT("
-                       + QByteArray::number(index++) + ')';
+                src += ' ' + QByteArray::fromStdString(std::string(info.glsl)) + "_LIGHT(" +
+                       QByteArray::number(index++) + ')';
     }
     src += '\n';
     src += "#line 1 1\n";  // errors in the shared file report source string 1
@@ -186,14 +213,16 @@ GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bo
     QElapsedTimer timer;
     timer.start();
     auto program = std::make_unique<QOpenGLShaderProgram>();
-    const bool ok = program->addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(key, false, uber))
-                    && program->addShaderFromSourceCode(QOpenGLShader::Fragment, shaderSource(key, true, uber))
-                    && program->link();
+    const bool ok =
+        program->addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(key, false, uber)) &&
+        program->addShaderFromSourceCode(QOpenGLShader::Fragment, shaderSource(key, true, uber)) &&
+        program->link();
     m_lastCompileMs = double(timer.nsecsElapsed()) / 1e6;
     m_lastCompileKey = QString::fromStdString(name);
     ++m_counters.programBuilds;
     if (!ok) {
-        m_lastError = QStringLiteral("shader variant %1: %2").arg(QString::fromStdString(name), program->log());
+        m_lastError =
+            QStringLiteral("shader variant %1: %2").arg(QString::fromStdString(name), program->log());
         program.reset();  // cached as null: a broken variant is not recompiled every frame
     }
     if (program) {
@@ -224,7 +253,7 @@ std::uint64_t spreadBits(std::uint64_t v)
 
 constexpr int kRunTriangles = 128;
 
-} // namespace
+}  // namespace
 
 GlRenderer::GpuMesh GlRenderer::upload(const core::Mesh &mesh)
 {
@@ -244,8 +273,8 @@ GlRenderer::GpuMesh GlRenderer::upload(const core::Mesh &mesh)
     const glm::dvec3 size = g.hi - g.lo;
     const double extent = std::max({size.x, size.y, size.z});
     const double minVolume = 1e-6 * extent * extent * extent;
-    g.cullable = topology.oriented && std::abs(topology.cappedVolume) > minVolume
-                 && topology.caps.size() / 3 <= mesh.triangleCount() / 4;
+    g.cullable = topology.oriented && std::abs(topology.cappedVolume) > minVolume &&
+                 topology.caps.size() / 3 <= mesh.triangleCount() / 4;
     g.outward = topology.cappedVolume >= 0.0;
     std::vector<std::uint32_t> indices = mesh.indices;
     if (g.cullable && !topology.caps.empty()) {
@@ -259,8 +288,8 @@ GlRenderer::GpuMesh GlRenderer::upload(const core::Mesh &mesh)
             for (int k = 0; k < 3; ++k)
                 c += glm::dvec3(mesh.positions[mesh.indices[t * 3 + size_t(k)]]);
             const glm::dvec3 q = glm::clamp((c / 3.0 - g.lo) * scale, 0.0, 2097151.0);
-            order[t] = {spreadBits(std::uint64_t(q.x)) | spreadBits(std::uint64_t(q.y)) << 1
-                            | spreadBits(std::uint64_t(q.z)) << 2,
+            order[t] = {spreadBits(std::uint64_t(q.x)) | spreadBits(std::uint64_t(q.y)) << 1 |
+                            spreadBits(std::uint64_t(q.z)) << 2,
                         std::uint32_t(t)};
         }
         std::sort(order.begin(), order.end());
@@ -379,10 +408,10 @@ core::GpuLights GlRenderer::setLights(ProgramEntry &entry, const core::Scene &sc
     core::GpuLights gpu = core::gpuLights(scene);
     // The buffer backs the whole block: an uber program's block has more slots than lights.
     if (int(gpu.lights.size()) < slotCount)
-        gpu.lights.resize(size_t(slotCount), core::GpuLight{});
-    const bool same = m_lightUboValid && gpu.lights.size() == m_lightUboContents.size()
-                      && std::memcmp(gpu.lights.data(), m_lightUboContents.data(),
-                                     gpu.lights.size() * sizeof(core::GpuLight)) == 0;
+        gpu.lights.resize(size_t(slotCount), core::GpuLight {});
+    const bool same = m_lightUboValid && gpu.lights.size() == m_lightUboContents.size() &&
+                      std::memcmp(gpu.lights.data(), m_lightUboContents.data(),
+                                  gpu.lights.size() * sizeof(core::GpuLight)) == 0;
     if (!same && !gpu.lights.empty()) {
         if (!m_lightUbo)
             m_gl->glGenBuffers(1, &m_lightUbo);
@@ -423,7 +452,8 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
     m_gl->glDepthFunc(GL_LESS);
     m_gl->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    const Frame frame{scene, width, height, options, viewRects(options.layout, width, height, options.termView)};
+    const Frame frame {scene, width, height, options,
+                       viewRects(options.layout, width, height, options.termView)};
     bool ok = true;
     for (Pass pass : kFramePasses)
         ok = runPass(pass, frame) && ok;
@@ -434,8 +464,10 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
 bool GlRenderer::runPass(Pass pass, const Frame &frame)
 {
     switch (pass) {
-    case Pass::Scene: return scenePass(frame);
-    case Pass::Overlay: return overlayPass(frame);
+    case Pass::Scene:
+        return scenePass(frame);
+    case Pass::Overlay:
+        return overlayPass(frame);
     }
     return false;
 }
@@ -443,8 +475,10 @@ bool GlRenderer::runPass(Pass pass, const Frame &frame)
 const char *GlRenderer::passName(Pass pass)
 {
     switch (pass) {
-    case Pass::Scene: return "scene";
-    case Pass::Overlay: return "overlay";
+    case Pass::Scene:
+        return "scene";
+    case Pass::Overlay:
+        return "overlay";
     }
     return "?";
 }
@@ -470,18 +504,20 @@ bool GlRenderer::scenePass(const Frame &frame)
         if (options.compareObject >= 0 && size_t(options.compareObject) < b.objects.size())
             b.objects[size_t(options.compareObject)].material = options.compareMaterial;
         m_gl->glEnable(GL_SCISSOR_TEST);
-        m_scissor = std::array<int, 4>{0, 0, split, height};
+        m_scissor = std::array<int, 4> {0, 0, split, height};
         m_gl->glScissor(0, 0, split, height);
         ok = drawObjects(scene, 0, 0, width, height, options.termView, options.forcedKey, options.cullHidden);
-        m_scissor = std::array<int, 4>{split, 0, width - split, height};
+        m_scissor = std::array<int, 4> {split, 0, width - split, height};
         m_gl->glScissor(split, 0, width - split, height);
-        ok = drawObjects(b, 0, 0, width, height, options.termView, options.forcedKey, options.cullHidden) && ok;
+        ok = drawObjects(b, 0, 0, width, height, options.termView, options.forcedKey, options.cullHidden) &&
+             ok;
         m_scissor.reset();
         m_gl->glDisable(GL_SCISSOR_TEST);
     } else {
         for (const ViewRect &r : frame.rects)
             ok = drawObjects(scene, r.x, glY(frame, r), r.width, r.height, r.termView, options.forcedKey,
-                             options.cullHidden) && ok;
+                             options.cullHidden) &&
+                 ok;
     }
 
     return ok;
@@ -501,7 +537,8 @@ bool GlRenderer::overlayPass(const Frame &frame)
         for (const ViewRect &r : frame.rects) {
             OverlayLines lines;
             appendLightGizmos(scene, bounds, options.selectedLight, r.height, lines);
-            lines.vertices.insert(lines.vertices.end(), options.overlayLines.begin(), options.overlayLines.end());
+            lines.vertices.insert(lines.vertices.end(), options.overlayLines.begin(),
+                                  options.overlayLines.end());
             ok = drawOverlays(scene, lines.vertices, r.x, glY(frame, r), r.width, r.height) && ok;
         }
         if (options.layout == ViewLayout::Compare && width > 1) {
@@ -580,19 +617,22 @@ bool boxMeetsWindow(const glm::dvec3 &lo, const glm::dvec3 &hi, const glm::dmat4
     glm::dvec2 wlo(std::numeric_limits<double>::infinity()), whi = -wlo;
     for (int c = 0; c < 8; ++c) {
         glm::dvec2 w;
-        if (!toWindow(objectToClip, viewport, {(c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z}, w))
+        if (!toWindow(objectToClip, viewport,
+                      {(c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z}, w))
             return true;
         wlo = glm::min(wlo, w);
         whi = glm::max(whi, w);
     }
     // A pixel is covered when its centre (i + 0.5) is inside: widened by a pixel for rounding.
-    return whi.x + 1.0 >= rect.x0 && wlo.x - 1.0 <= rect.x1 && whi.y + 1.0 >= rect.y0 && wlo.y - 1.0 <= rect.y1;
+    return whi.x + 1.0 >= rect.x0 && wlo.x - 1.0 <= rect.x1 && whi.y + 1.0 >= rect.y0 &&
+           wlo.y - 1.0 <= rect.y1;
 }
 
-} // namespace
+}  // namespace
 
-bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, int height, core::TermView termView,
-                             const std::optional<core::VariantKey> &forcedKey, bool cullHidden)
+bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, int height,
+                             core::TermView termView, const std::optional<core::VariantKey> &forcedKey,
+                             bool cullHidden)
 {
     if (scene.objects.empty() || width <= 0 || height <= 0)
         return true;
@@ -620,7 +660,8 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
     if (uber) {
         // The scene's own features as runtime values (see phongshading.glsl); its per-type
         // ranges of the light array were set by setLights.
-        const GLint flags[4] = {sceneKey.attenuation, sceneKey.spotCone, sceneKey.spotExponent, sceneKey.specular};
+        const GLint flags[4] = {sceneKey.attenuation, sceneKey.spotCone, sceneKey.spotExponent,
+                                sceneKey.specular};
         setUniform(*entry, "useAttenuation", UniformKind::Int, &flags[0]);
         setUniform(*entry, "useSpotCone", UniformKind::Int, &flags[1]);
         setUniform(*entry, "useSpotExponent", UniformKind::Int, &flags[2]);
@@ -630,7 +671,8 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
     const ClipPlanes planes = clipPlanes(scene, m_objectMeshes);
     const glm::dmat4 view = core::viewMatrix(scene.camera);
     const glm::dmat4 viewProjection =
-        core::projectionMatrix(scene.camera, double(width) / double(height), planes.zNear, planes.zFar) * view;
+        core::projectionMatrix(scene.camera, double(width) / double(height), planes.zNear, planes.zFar) *
+        view;
     const glm::vec3 eye(scene.camera.eye);
     setUniform(*entry, "eye", UniformKind::Vec3, glm::value_ptr(eye));
     setUniform(*entry, "exposure", UniformKind::Float, &m_termExposure);  // term variants only
@@ -693,17 +735,18 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         ++m_lastCulledDraws;
         if (mesh->caps.empty())
             continue;
-        const WindowRect viewport{x, y, x + width, y + height};
+        const WindowRect viewport {x, y, x + width, y + height};
         WindowRect bounds = viewport;
         if (m_scissor) {
             const std::array<int, 4> &sc = *m_scissor;
-            bounds = {std::max(bounds.x0, sc[0]), std::max(bounds.y0, sc[1]), std::min(bounds.x1, sc[0] + sc[2]),
-                      std::min(bounds.y1, sc[1] + sc[3])};
+            bounds = {std::max(bounds.x0, sc[0]), std::max(bounds.y0, sc[1]),
+                      std::min(bounds.x1, sc[0] + sc[2]), std::min(bounds.y1, sc[1] + sc[3])};
         }
         if (bounds.empty())
             continue;
         const glm::dvec3 eyeObject(glm::inverse(model) * glm::dvec4(scene.camera.eye, 1.0));
-        const WindowRect hole = holeWindow(mesh->caps, mesh->outward, eyeObject, objectToClip, viewport, bounds);
+        const WindowRect hole =
+            holeWindow(mesh->caps, mesh->outward, eyeObject, objectToClip, viewport, bounds);
         if (hole.empty())
             continue;
         m_gl->glEnable(GL_SCISSOR_TEST);
@@ -769,8 +812,8 @@ out vec4 fragColour;
 void main() { fragColour = vec4(lineColour, 1.0); }
 )";
         auto program = std::make_unique<QOpenGLShaderProgram>();
-        if (program->addShaderFromSourceCode(QOpenGLShader::Vertex, vertex)
-            && program->addShaderFromSourceCode(QOpenGLShader::Fragment, fragment) && program->link()) {
+        if (program->addShaderFromSourceCode(QOpenGLShader::Vertex, vertex) &&
+            program->addShaderFromSourceCode(QOpenGLShader::Fragment, fragment) && program->link()) {
             m_gl->glGenVertexArrays(1, &m_overlayVao);
             m_gl->glGenBuffers(1, &m_overlayVbo);
             m_gl->glBindVertexArray(m_overlayVao);
@@ -793,9 +836,9 @@ void main() { fragColour = vec4(lineColour, 1.0); }
     // Own clip planes: gizmos may lie far outside the objects' depth range, and with the depth
     // test off only the clipping matters, so a wide range costs nothing.
     const double distance = std::max(glm::length(scene.camera.eye - scene.camera.target), 1e-6);
-    const glm::mat4 viewProjection(
-        core::projectionMatrix(scene.camera, double(width) / double(height), distance * 1e-4, distance * 1e5)
-        * core::viewMatrix(scene.camera));
+    const glm::mat4 viewProjection(core::projectionMatrix(scene.camera, double(width) / double(height),
+                                                          distance * 1e-4, distance * 1e5) *
+                                   core::viewMatrix(scene.camera));
     m_gl->glViewport(x, y, width, height);
     m_gl->glDisable(GL_DEPTH_TEST);
     entry->program->bind();
@@ -831,7 +874,9 @@ bool GlRenderer::ensureFramebuffers(int width, int height, int samples)
     if (!m_targets.render->isValid()) {
         m_targets.render.reset();
         m_lastError = QStringLiteral("cannot make a %1x%2 float framebuffer with %3 samples")
-                          .arg(width).arg(height).arg(samples);
+                          .arg(width)
+                          .arg(height)
+                          .arg(samples);
         return false;
     }
     if (samples > 1) {
@@ -842,7 +887,8 @@ bool GlRenderer::ensureFramebuffers(int width, int height, int samples)
         if (!m_targets.resolve->isValid()) {
             m_targets.render.reset();
             m_targets.resolve.reset();
-            m_lastError = QStringLiteral("cannot make a %1x%2 float resolve framebuffer").arg(width).arg(height);
+            m_lastError =
+                QStringLiteral("cannot make a %1x%2 float resolve framebuffer").arg(width).arg(height);
             return false;
         }
     }
@@ -864,7 +910,7 @@ core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int h
         return {};
     }
     GLint previousFbo = 0;
-    std::array<GLint, 4> previousViewport{};
+    std::array<GLint, 4> previousViewport {};
     m_gl->glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previousFbo);
     m_gl->glGetIntegerv(GL_VIEWPORT, previousViewport.data());
     const auto restore = [&] {
@@ -929,4 +975,4 @@ void GlRenderer::releaseResources()
     m_gl = nullptr;
 }
 
-} // namespace ui
+}  // namespace ui

@@ -160,24 +160,24 @@ private:
         /// (core::surfaceTopology), its holes are few (cap triangles ≤ a quarter of the
         /// triangles) and mesh + caps encloses a volume whose sign says which side is out.
         bool cullable = false;
-        bool outward = true;   ///< capped volume > 0: counter-clockwise from outside
+        bool outward = true;          ///< capped volume > 0: counter-clockwise from outside
         std::vector<glm::vec3> caps;  ///< core::SurfaceTopology::caps (empty: closed)
         /// With caps: the triangles are stored in runs of nearby ones (Morton order of their
         /// centroids), so the hole pass draws only the runs whose bounds meet the hole window.
         struct Run
         {
             int firstIndex = 0, indexCount = 0;
-            glm::dvec3 lo{0.0}, hi{0.0};
+            glm::dvec3 lo {0.0}, hi {0.0};
         };
         std::vector<Run> runs;
-        glm::dvec3 lo{0.0}, hi{0.0};  ///< object-space bounds of the positions
+        glm::dvec3 lo {0.0}, hi {0.0};  ///< object-space bounds of the positions
     };
     /// A program and the uniform state it holds, so that an unchanged value is not sent again.
     struct ProgramEntry
     {
         std::unique_ptr<QOpenGLShaderProgram> program;
         bool uber = false;
-        std::map<std::string, int> locations;           ///< by uniform name (−1: not active)
+        std::map<std::string, int> locations;              ///< by uniform name (−1: not active)
         std::map<int, std::vector<unsigned char>> values;  ///< by location: bytes last sent
     };
     enum class UniformKind { Float, Vec3, Mat3, Mat4, Int };
@@ -187,7 +187,7 @@ private:
     /// A new pass (shadow maps) is one enumerator, one entry here and one function; the
     /// others do not change. Programs are cached per pass and variant (programFor).
     enum class Pass { Scene, Overlay };
-    static constexpr std::array<Pass, 2> kFramePasses{Pass::Scene, Pass::Overlay};
+    static constexpr std::array<Pass, 2> kFramePasses {Pass::Scene, Pass::Overlay};
     static const char *passName(Pass pass);
     /// What every pass of one frame sees.
     struct Frame
@@ -222,17 +222,17 @@ private:
     bool drawObjects(const core::Scene &scene, int x, int y, int width, int height, core::TermView termView,
                      const std::optional<core::VariantKey> &forcedKey, bool cullHidden);
     /// Overlay lines into viewport (x, y, w, h) with the scene camera, depth test off.
-    bool drawOverlays(const core::Scene &scene, const std::vector<OverlayVertex> &lines, int x, int y, int width,
-                      int height);
+    bool drawOverlays(const core::Scene &scene, const std::vector<OverlayVertex> &lines, int x, int y,
+                      int width, int height);
 
     QOpenGLFunctions_3_3_Core *m_gl = nullptr;
     bool m_initialized = false;
     QString m_rendererName;
     QString m_lastError;
-    std::map<std::string, GpuMesh> m_builtinMeshes;            // by "sphere:64", "plane", "cube"
-    std::vector<core::Mesh> m_objectMeshes;                    // File geometry, by object index
-    std::map<size_t, GpuMesh> m_fileMeshes;                    // uploaded m_objectMeshes
-    std::vector<size_t> m_staleFileMeshes;                     // indices whose mesh changed
+    std::map<std::string, GpuMesh> m_builtinMeshes;  // by "sphere:64", "plane", "cube"
+    std::vector<core::Mesh> m_objectMeshes;          // File geometry, by object index
+    std::map<size_t, GpuMesh> m_fileMeshes;          // uploaded m_objectMeshes
+    std::vector<size_t> m_staleFileMeshes;           // indices whose mesh changed
     std::map<std::string, ProgramEntry> m_programs;  // by "PASS:NAME" (cachedProgram); null program: failed
     Counters m_counters;
     double m_lastCompileMs = 0.0;
@@ -253,10 +253,10 @@ private:
     FrameTargets m_targets;
     unsigned m_overlayVao = 0, m_overlayVbo = 0;
     static constexpr unsigned kLightBlockBinding = 0;
-    unsigned m_lightUbo = 0;                                    // LightBlock's buffer
-    std::vector<core::GpuLight> m_lightUboContents;             // what it holds
+    unsigned m_lightUbo = 0;                         // LightBlock's buffer
+    std::vector<core::GpuLight> m_lightUboContents;  // what it holds
     bool m_lightUboValid = false;
     int m_lastOverlayVertices = 0;
 };
 
-} // namespace ui
+}  // namespace ui

@@ -11,8 +11,8 @@ core::Result<std::vector<core::Mesh>> loadObjectMeshes(const core::Scene &scene,
         const core::Geometry &g = scene.objects[i].geometry;
         if (g.kind != core::GeometryKind::File)
             continue;
-        const std::string path = (!g.file.empty() && g.file[0] == '/') || sceneDir.empty() ? g.file
-                                                                                            : sceneDir + "/" + g.file;
+        const std::string path =
+            (!g.file.empty() && g.file[0] == '/') || sceneDir.empty() ? g.file : sceneDir + "/" + g.file;
         auto model = core::importModelIsolated(path);  // a hanging or crashing Assimp is stopped
         if (!model)
             return model.error();
@@ -21,4 +21,4 @@ core::Result<std::vector<core::Mesh>> loadObjectMeshes(const core::Scene &scene,
     return meshes;
 }
 
-} // namespace ui
+}  // namespace ui

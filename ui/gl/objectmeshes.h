@@ -14,4 +14,4 @@ namespace ui {
 /// The first unreadable model gives its Error (file and reason); builtins get empty meshes.
 core::Result<std::vector<core::Mesh>> loadObjectMeshes(const core::Scene &scene, const std::string &sceneDir);
 
-} // namespace ui
+}  // namespace ui

@@ -53,4 +53,4 @@ void OffscreenContext::doneCurrent()
         m_context.doneCurrent();
 }
 
-} // namespace ui
+}  // namespace ui

@@ -40,4 +40,4 @@ private:
     bool m_valid = false;
 };
 
-} // namespace ui
+}  // namespace ui

@@ -34,7 +34,8 @@ void prepareRuntimeDir()
     const std::string dir = "/tmp/runtime-" + std::to_string(::getuid());
     if (::mkdir(dir.c_str(), 0700) != 0 && errno != EEXIST)
         return;  // Qt falls back to its own default (and its warning)
-    struct stat st{};
+    struct stat st
+    { };
     // Only a directory we own with mode 0700, as the XDG spec (and Qt's check) requires.
     if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || st.st_uid != ::getuid())
         return;
@@ -43,7 +44,7 @@ void prepareRuntimeDir()
     qputenv("XDG_RUNTIME_DIR", QByteArray::fromStdString(dir));
 }
 
-} // namespace
+}  // namespace
 
 void prepareQtEnvironment()
 {
@@ -51,4 +52,4 @@ void prepareQtEnvironment()
     prepareRuntimeDir();
 }
 
-} // namespace ui
+}  // namespace ui

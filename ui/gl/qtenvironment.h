@@ -11,4 +11,4 @@ namespace ui {
 /// not become mmap/munmap pairs (see qtenvironment.cpp). Call before the QGuiApplication.
 void prepareQtEnvironment();
 
-} // namespace ui
+}  // namespace ui

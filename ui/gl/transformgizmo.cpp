@@ -35,13 +35,15 @@ double segmentDistance(const glm::dvec2 &p, const glm::dvec2 &a, const glm::dvec
     return glm::length(p - (a + t * ab));
 }
 
-} // namespace
+}  // namespace
 
 glm::dvec3 handleAxis(const core::Transform &transform, GizmoMode mode, int axis)
 {
     switch (mode) {
-    case GizmoMode::Move: return unit(axis);
-    case GizmoMode::Scale: return glm::normalize(rotationOf(transform.rotateDeg) * unit(axis));
+    case GizmoMode::Move:
+        return unit(axis);
+    case GizmoMode::Scale:
+        return glm::normalize(rotationOf(transform.rotateDeg) * unit(axis));
     case GizmoMode::Rotate: {
         const glm::dvec3 &d = transform.rotateDeg;
         const glm::dmat4 rz = glm::rotate(glm::dmat4(1.0), glm::radians(d.z), glm::dvec3(0, 0, 1));
@@ -56,7 +58,8 @@ glm::dvec3 handleAxis(const core::Transform &transform, GizmoMode mode, int axis
     return unit(axis);
 }
 
-std::vector<std::vector<glm::dvec3>> transformHandles(const core::Transform &transform, GizmoMode mode, double length)
+std::vector<std::vector<glm::dvec3>> transformHandles(const core::Transform &transform, GizmoMode mode,
+                                                      double length)
 {
     const glm::dvec3 c = transform.translate;
     std::vector<std::vector<glm::dvec3>> out(3);
@@ -185,4 +188,4 @@ core::Transform dragTransform(const core::Camera &camera, const ViewRect &rect, 
     return t;
 }
 
-} // namespace ui
+}  // namespace ui

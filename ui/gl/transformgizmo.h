@@ -22,7 +22,8 @@ namespace ui {
 enum class GizmoMode { Move, Rotate, Scale };
 
 /// The world-space polyline of each axis' handle (index 0 x, 1 y, 2 z).
-std::vector<std::vector<glm::dvec3>> transformHandles(const core::Transform &transform, GizmoMode mode, double length);
+std::vector<std::vector<glm::dvec3>> transformHandles(const core::Transform &transform, GizmoMode mode,
+                                                      double length);
 /// The unit world axis a handle works along (move: world; scale: the object's; rotate: the
 /// Euler angle's axis).
 glm::dvec3 handleAxis(const core::Transform &transform, GizmoMode mode, int axis);
@@ -42,4 +43,4 @@ core::Transform dragTransform(const core::Camera &camera, const ViewRect &rect, 
 double handleLength(const core::Camera &camera, const core::Transform &transform, int viewHeight);
 inline constexpr double kHandlePixels = 90.0;
 
-} // namespace ui
+}  // namespace ui

@@ -76,7 +76,8 @@ QImage toQImage(const core::Image &image)
     QImage q(image.width, image.height, QImage::Format_RGBA8888);
     const std::vector<std::uint8_t> rgba = image.toRgba8();
     for (int y = 0; y < image.height; ++y)
-        std::copy_n(rgba.data() + size_t(y) * size_t(image.width) * 4, size_t(image.width) * 4, q.scanLine(y));
+        std::copy_n(rgba.data() + size_t(y) * size_t(image.width) * 4, size_t(image.width) * 4,
+                    q.scanLine(y));
     return q;
 }
 
@@ -97,7 +98,7 @@ QString db(double v)
     return std::isnan(v) ? QStringLiteral("–") : QString::number(v, 'f', 1) + QStringLiteral(" dB");
 }
 
-} // namespace
+}  // namespace
 
 /// One measurement request: the scene snapshot and what the worker produces.
 struct AccuracyPanel::Job
@@ -108,25 +109,19 @@ struct AccuracyPanel::Job
     int height = 0;
     bool area = false;
     core::Image test;
-    std::atomic<bool> cancelled{false};
+    std::atomic<bool> cancelled {false};
     core::Image point;  // written by the worker, read after it posts completion
     core::Image areaImage;
 };
 
-AccuracyPanel::AccuracyPanel(Document *document, Viewport *viewport, QWidget *parent)
-    : QWidget(parent),
-      m_document(document),
-      m_viewport(viewport),
-      m_auto(new QCheckBox(tr("Re-measure on change"), this)),
-      m_areaBox(new QCheckBox(tr("64-sample area reference"), this)),
-      m_diffBox(new QCheckBox(tr("Show difference image"), this)),
-      m_refBox(new QComboBox(this)),
-      m_measureButton(new QPushButton(tr("Measure"), this)),
-      m_cancelButton(new QPushButton(tr("Cancel"), this)),
-      m_progress(new QProgressBar(this)),
-      m_status(new QLabel(this)),
-      m_table(new QLabel(this)),
-      m_debounce(new QTimer(this))
+AccuracyPanel::AccuracyPanel(Document *document, Viewport *viewport, QWidget *parent) :
+    QWidget(parent), m_document(document), m_viewport(viewport),
+    m_auto(new QCheckBox(tr("Re-measure on change"), this)),
+    m_areaBox(new QCheckBox(tr("64-sample area reference"), this)),
+    m_diffBox(new QCheckBox(tr("Show difference image"), this)), m_refBox(new QComboBox(this)),
+    m_measureButton(new QPushButton(tr("Measure"), this)),
+    m_cancelButton(new QPushButton(tr("Cancel"), this)), m_progress(new QProgressBar(this)),
+    m_status(new QLabel(this)), m_table(new QLabel(this)), m_debounce(new QTimer(this))
 {
     setObjectName(QStringLiteral("accuracyPanel"));
     m_auto->setChecked(true);
@@ -182,8 +177,8 @@ AccuracyPanel::AccuracyPanel(Document *document, Viewport *viewport, QWidget *pa
     });
     connect(m_diffBox, &QCheckBox::toggled, this, &AccuracyPanel::updateDifference);
     connect(loadButton, &QPushButton::clicked, this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Load trade-off sweep"), {},
-                                                          tr("Trade-off JSON (*.json)"));
+        const QString path =
+            QFileDialog::getOpenFileName(this, tr("Load trade-off sweep"), {}, tr("Trade-off JSON (*.json)"));
         QString error;
         if (!path.isEmpty() && !loadTradeoffJson(path, &error))
             m_status->setText(error);
@@ -292,16 +287,20 @@ void AccuracyPanel::startJob()
         o.samples = 1;
         if (!job->cancelled) {
             job->point = core::renderCpu(job->scene, o);
-            QMetaObject::invokeMethod(this, [this, job] {
-                if (job == m_job && !job->cancelled)
-                    m_progress->setValue(1);
-            }, Qt::QueuedConnection);
+            QMetaObject::invokeMethod(
+                this,
+                [this, job] {
+                    if (job == m_job && !job->cancelled)
+                        m_progress->setValue(1);
+                },
+                Qt::QueuedConnection);
         }
         if (job->area && !job->cancelled) {
             o.samples = kAreaSamples;
             job->areaImage = core::renderCpu(job->scene, o);
         }
-        QMetaObject::invokeMethod(this, [this, job] { finishJob(job); }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this, [this, job] { finishJob(job); }, Qt::QueuedConnection);
         done->store(true);
     });
     m_workers.push_back({std::move(worker), done});
@@ -320,10 +319,10 @@ void AccuracyPanel::finishJob(const std::shared_ptr<Job> &job)
     m_area = job->area ? job->areaImage : core::Image();
     m_measuredScene = job->scene;
     const auto p = core::compareImages(m_test, m_point, core::MetricsMode::Quantized8);
-    m_pointMetrics = p ? *p : core::ImageMetrics{};
-    const auto a = m_area.empty() ? std::nullopt
-                                  : core::compareImages(m_test, m_area, core::MetricsMode::Quantized8);
-    m_areaMetrics = a ? *a : core::ImageMetrics{};
+    m_pointMetrics = p ? *p : core::ImageMetrics {};
+    const auto a =
+        m_area.empty() ? std::nullopt : core::compareImages(m_test, m_area, core::MetricsMode::Quantized8);
+    m_areaMetrics = a ? *a : core::ImageMetrics {};
     m_status->setText(tr("GL frame %1x%2 (%3, %4) against the exact CPU renderer, 8-bit values.")
                           .arg(m_test.width)
                           .arg(m_test.height)
@@ -339,7 +338,8 @@ void AccuracyPanel::showMetrics()
 {
     const bool area = m_refBox->currentIndex() == 1;
     if (m_test.empty() || (area && m_area.empty())) {
-        m_table->setText(area ? tr("<i>No area reference (enable it and measure).</i>") : tr("<i>Not measured yet.</i>"));
+        m_table->setText(area ? tr("<i>No area reference (enable it and measure).</i>")
+                              : tr("<i>Not measured yet.</i>"));
         return;
     }
     const core::ImageMetrics &m = area ? m_areaMetrics : m_pointMetrics;
@@ -348,9 +348,11 @@ void AccuracyPanel::showMetrics()
     const std::pair<QString, const core::ErrorStats *> rows[] = {
         {tr("all"), &m.all}, {tr("interior"), &m.interior}, {tr("silhouette"), &m.silhouette}};
     for (const auto &[name, s] : rows)
-        html += QStringLiteral("<tr><td><b>%1</b></td><td>%2</td><td>%3</td><td>%4</td><td>%5</td><td>%6</td><td>%7</td></tr>")
-                    .arg(name, QString::number(s->rmse, 'g', 3), db(s->psnrDb), steps(s->maxError), pct(s->fracOver1),
-                         pct(s->fracOver2), QString::number(qulonglong(s->pixels)));
+        html +=
+            QStringLiteral(
+                "<tr><td><b>%1</b></td><td>%2</td><td>%3</td><td>%4</td><td>%5</td><td>%6</td><td>%7</td></tr>")
+                .arg(name, QString::number(s->rmse, 'g', 3), db(s->psnrDb), steps(s->maxError),
+                     pct(s->fracOver1), pct(s->fracOver2), QString::number(qulonglong(s->pixels)));
     html += QStringLiteral("</table>");
     m_table->setText(html);
 }
@@ -367,7 +369,8 @@ void AccuracyPanel::updateDifference()
         // A popup of its own: the viewport stays a plain view of the scene.
         m_diffWindow = new QLabel;
         m_diffWindow->setWindowFlag(Qt::Tool);
-        m_diffWindow->setWindowTitle(tr("Difference to the exact renderer (red ≥ %1/255)").arg(kDiffScaleSteps));
+        m_diffWindow->setWindowTitle(
+            tr("Difference to the exact renderer (red ≥ %1/255)").arg(kDiffScaleSteps));
     }
     const core::Image diff = core::differenceImage(m_test, ref, core::MetricsMode::Quantized8);
     const core::Image colours = core::falseColorImage(diff, kDiffScaleSteps / 255.0f);
@@ -388,8 +391,10 @@ bool AccuracyPanel::loadTradeoffJson(const QString &path, QString *error)
     const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &parse);
     if (doc.isNull() || !doc.isObject() || doc.object().value("format").toString() != "phong-tradeoff") {
         if (error)
-            *error = path + QStringLiteral(": not a phong-tradeoff JSON file")
-                   + (doc.isNull() ? QStringLiteral(" (offset %1: %2)").arg(parse.offset).arg(parse.errorString()) : QString());
+            *error =
+                path + QStringLiteral(": not a phong-tradeoff JSON file") +
+                (doc.isNull() ? QStringLiteral(" (offset %1: %2)").arg(parse.offset).arg(parse.errorString())
+                              : QString());
         return false;
     }
     std::vector<ChartPoint> points;
@@ -437,7 +442,8 @@ bool AccuracyPanel::runBuiltinSweep()
     if (!m_sweepRenderer)
         return false;
     m_chart.clear();
-    for (core::Interpolation i : {core::Interpolation::Flat, core::Interpolation::Gouraud, core::Interpolation::Phong})
+    for (core::Interpolation i :
+         {core::Interpolation::Flat, core::Interpolation::Gouraud, core::Interpolation::Phong})
         for (int segments : {8, 16, 32, 64, 128, 256}) {
             ChartPoint p;
             p.interpolation = interpolationName(i);
@@ -463,8 +469,8 @@ void AccuracyPanel::sweepStep(size_t index)
     ChartPoint p = m_sweepPlan[index];
     core::Scene s = m_measuredScene;
     s.shading.interpolation = p.interpolation == "flat"      ? core::Interpolation::Flat
-                            : p.interpolation == "gouraud" ? core::Interpolation::Gouraud
-                                                           : core::Interpolation::Phong;
+                              : p.interpolation == "gouraud" ? core::Interpolation::Gouraud
+                                                             : core::Interpolation::Phong;
     for (core::Object &o : s.objects)
         if (o.geometry.kind == core::GeometryKind::Sphere)
             o.geometry.segments = p.segments;
@@ -526,10 +532,12 @@ void AccuracyPanel::rebuildChart()
     const QString refl = reflectionName(s.shading.reflection);
     const int segments = firstSphereSegments(s);
     for (const ChartPoint &p : m_chart)
-        if (p.gl && p.interpolation == interp && p.reflection == refl && p.segments == segments && p.samples == 1)
+        if (p.gl && p.interpolation == interp && p.reflection == refl && p.segments == segments &&
+            p.samples == 1)
             current->append(std::max(p.frameMs, 1e-3), std::max(p.rmse, floorError));
     // The live view itself: the viewport's mean frame time and this measurement's error.
-    if (!m_test.empty() && m_viewport->meanFrameMs() > 0.0 && m_pointMetrics.all.rmse > 0.0 && !m_chart.empty())
+    if (!m_test.empty() && m_viewport->meanFrameMs() > 0.0 && m_pointMetrics.all.rmse > 0.0 &&
+        !m_chart.empty())
         current->append(m_viewport->meanFrameMs(), m_pointMetrics.all.rmse);
 
     chart->addSeries(all);
@@ -549,4 +557,4 @@ void AccuracyPanel::rebuildChart()
     }
 }
 
-} // namespace ui
+}  // namespace ui

@@ -137,4 +137,4 @@ private:
     std::unique_ptr<GlRenderer> m_sweepRenderer;
 };
 
-} // namespace ui
+}  // namespace ui

@@ -85,7 +85,7 @@ Token text(const QString &s, bool strong = false)
     return t;
 }
 
-} // namespace
+}  // namespace
 
 // ---- EquationView ---------------------------------------------------------------------------
 
@@ -94,7 +94,8 @@ EquationView::EquationView(Document *document, QWidget *parent) : QWidget(parent
     QFont f = QFontDatabase::systemFont(QFontDatabase::FixedFont);
     setFont(f);
     setMouseTracking(true);
-    setToolTip(tr("Drag a blue number left or right to change it (Shift: faster, Alt: finer); one drag is one undo step"));
+    setToolTip(tr(
+        "Drag a blue number left or right to change it (Shift: faster, Alt: finer); one drag is one undo step"));
 }
 
 void EquationView::setLines(std::vector<Line> lines)
@@ -223,8 +224,8 @@ void EquationView::mouseReleaseEvent(QMouseEvent *event)
 
 // ---- EquationPanel --------------------------------------------------------------------------
 
-EquationPanel::EquationPanel(Document *document, Viewport *viewport, QWidget *parent)
-    : QWidget(parent), m_document(document), m_viewport(viewport), m_view(new EquationView(document, this))
+EquationPanel::EquationPanel(Document *document, Viewport *viewport, QWidget *parent) :
+    QWidget(parent), m_document(document), m_viewport(viewport), m_view(new EquationView(document, this))
 {
     auto *layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -257,7 +258,8 @@ void EquationPanel::refresh()
 {
     const core::Scene &scene = m_document->scene();
     const Probe &probe = m_viewport->probe();
-    const bool probed = probe.valid && probe.objectIndex >= 0 && probe.objectIndex < int(scene.objects.size());
+    const bool probed =
+        probe.valid && probe.objectIndex >= 0 && probe.objectIndex < int(scene.objects.size());
     const int object = probed ? probe.objectIndex : m_document->selectedObject();
     std::vector<Line> lines;
     const bool blinn = scene.shading.reflection == core::Reflection::BlinnPhong;
@@ -319,12 +321,24 @@ void EquationPanel::refresh()
         const core::Light &light = scene.lights[size_t(lightIndex)];
         Token t;
         static const char *const names[] = {"intensity", "attenuation", "exponent", "cutoff"};
-        t.key = QStringLiteral("light:%1:%2:%3").arg(lightIndex).arg(QLatin1String(names[field])).arg(channel);
+        t.key =
+            QStringLiteral("light:%1:%2:%3").arg(lightIndex).arg(QLatin1String(names[field])).arg(channel);
         switch (field) {
-        case 0: t.value = light.intensity[channel]; break;
-        case 1: t.value = light.attenuation[channel]; break;
-        case 2: t.value = light.exponent; t.step = 0.1; break;
-        default: t.value = light.cutoffDeg; t.step = 0.25; t.hi = 180.0; break;
+        case 0:
+            t.value = light.intensity[channel];
+            break;
+        case 1:
+            t.value = light.attenuation[channel];
+            break;
+        case 2:
+            t.value = light.exponent;
+            t.step = 0.1;
+            break;
+        default:
+            t.value = light.cutoffDeg;
+            t.step = 0.25;
+            t.hi = 180.0;
+            break;
         }
         t.text = field == 3 ? QString::number(t.value, 'f', 1) + QStringLiteral("°") : num(t.value);
         t.set = [doc, lightIndex, field, channel](double value, const QString &key) {
@@ -332,10 +346,18 @@ void EquationPanel::refresh()
                 return false;
             core::Light l = doc->scene().lights[size_t(lightIndex)];
             switch (field) {
-            case 0: l.intensity[channel] = value; break;
-            case 1: l.attenuation[channel] = value; break;
-            case 2: l.exponent = value; break;
-            default: l.cutoffDeg = value; break;
+            case 0:
+                l.intensity[channel] = value;
+                break;
+            case 1:
+                l.attenuation[channel] = value;
+                break;
+            case 2:
+                l.exponent = value;
+                break;
+            default:
+                l.cutoffDeg = value;
+                break;
             }
             return doc->setLight(lightIndex, l, key);
         };
@@ -352,13 +374,13 @@ void EquationPanel::refresh()
     // The coefficients, all draggable.
     {
         lines.push_back({text(tr("%1:").arg(objectLabel(scene, object)))});
-        Line ka{text(tr("  k_a = "))};
+        Line ka {text(tr("  k_a = "))};
         materialVector(ka, 0);
         lines.push_back(std::move(ka));
-        Line kd{text(tr("  k_d = "))};
+        Line kd {text(tr("  k_d = "))};
         materialVector(kd, 1);
         lines.push_back(std::move(kd));
-        Line ks{text(tr("  k_s = "))};
+        Line ks {text(tr("  k_s = "))};
         materialVector(ks, 2);
         ks.push_back(text(tr("   α = ")));
         ks.push_back(materialNumber(3, 0));
@@ -366,7 +388,8 @@ void EquationPanel::refresh()
     }
     if (!probed) {
         lines.push_back({});
-        lines.push_back({text(tr("Ctrl+click a surface in the viewport to see the equation evaluated there."))});
+        lines.push_back(
+            {text(tr("Ctrl+click a surface in the viewport to see the equation evaluated there."))});
         m_view->setLines(std::move(lines));
         return;
     }
@@ -382,7 +405,7 @@ void EquationPanel::refresh()
         lines.push_back({});
         lines.push_back({text(lightLabel(scene, q.lightIndex), true)});
         if (q.type == core::LightType::Ambient) {
-            Line l{text(tr("   ambient  = k_a ⊙ I = "))};
+            Line l {text(tr("   ambient  = k_a ⊙ I = "))};
             materialVector(l, 0);
             l.push_back(text(QStringLiteral(" ⊙ ")));
             intensityVector(l, q.lightIndex);
@@ -395,7 +418,7 @@ void EquationPanel::refresh()
             lines.push_back({text(tr("   f_att = 1 (directional)   f_spot = 1"))});
         } else {
             lines.push_back({text(tr("   d = %1").arg(num(q.d)))});
-            Line att{text(tr("   f_att = 1 / ("))};
+            Line att {text(tr("   f_att = 1 / ("))};
             att.push_back(lightNumber(q.lightIndex, 1, 0));
             att.push_back(text(QStringLiteral(" + ")));
             att.push_back(lightNumber(q.lightIndex, 1, 1));
@@ -406,11 +429,11 @@ void EquationPanel::refresh()
             lines.push_back(std::move(att));
             if (q.type == core::LightType::Spot && light.cutoffDeg < 180.0) {
                 const double gamma = glm::degrees(std::acos(std::clamp(q.cosGamma, -1.0, 1.0)));
-                Line spot{text(tr("   f_spot: γ = %1°, cutoff ").arg(QString::number(gamma, 'f', 1)))};
+                Line spot {text(tr("   f_spot: γ = %1°, cutoff ").arg(QString::number(gamma, 'f', 1)))};
                 spot.push_back(lightNumber(q.lightIndex, 3, 0));
                 lines.push_back(std::move(spot));
                 if (q.fspot > 0.0) {
-                    Line f{text(tr("     = max(cos γ, 0)^e = %1^").arg(num(q.cosGamma)))};
+                    Line f {text(tr("     = max(cos γ, 0)^e = %1^").arg(num(q.cosGamma)))};
                     f.push_back(lightNumber(q.lightIndex, 2, 0));
                     f.push_back(text(QStringLiteral(" = ")));
                     f.push_back(text(num(q.fspot), true));
@@ -424,25 +447,26 @@ void EquationPanel::refresh()
         }
         lines.push_back({text(tr("   n·l = %1   %2 = %3").arg(num(q.nl), spec, num(q.rv)))});
         if (!(q.nl > 0.0) || q.fspot == 0.0) {
-            Token why = text(q.nl > 0.0 ? tr("   outside the cone: no diffuse, no specular")
-                                        : tr("   n·l ≤ 0, the light is behind the surface: no diffuse, no specular"));
+            Token why =
+                text(q.nl > 0.0 ? tr("   outside the cone: no diffuse, no specular")
+                                : tr("   n·l ≤ 0, the light is behind the surface: no diffuse, no specular"));
             why.colour = dim;
             lines.push_back({why});
-            Line iLine{text(tr("   I = "))};
+            Line iLine {text(tr("   I = "))};
             intensityVector(iLine, q.lightIndex);
             lines.push_back(std::move(iLine));
             continue;
         }
         const double scale = q.fatt * q.fspot;
-        Line iLine{text(tr("   I = "))};
+        Line iLine {text(tr("   I = "))};
         intensityVector(iLine, q.lightIndex);
         lines.push_back(std::move(iLine));
-        Line diffuse{text(tr("   diffuse  = %1 · ").arg(num(scale)))};
+        Line diffuse {text(tr("   diffuse  = %1 · ").arg(num(scale)))};
         materialVector(diffuse, 1);
         diffuse.push_back(text(tr(" ⊙ I · %1").arg(num(q.nl))));
         lines.push_back(std::move(diffuse));
         lines.push_back({text(QStringLiteral("            = ")), text(vec(q.diffuse), true)});
-        Line specular{text(tr("   specular = %1 · ").arg(num(scale)))};
+        Line specular {text(tr("   specular = %1 · ").arg(num(scale)))};
         materialVector(specular, 2);
         specular.push_back(text(QStringLiteral(" ⊙ I · %1^").arg(num(std::max(q.rv, 0.0)))));
         specular.push_back(materialNumber(3, 0));
@@ -459,4 +483,4 @@ void EquationPanel::refresh()
     m_view->setLines(std::move(lines));
 }
 
-} // namespace ui
+}  // namespace ui

@@ -35,13 +35,13 @@ struct EquationLight
 {
     int lightIndex = -1;
     core::LightType type = core::LightType::Point;
-    double d = 0.0;        ///< |light − p| (point, spot)
-    double fatt = 1.0;     ///< 1 / (a + b·d + c·d²); 1 for ambient and directional
-    double fspot = 1.0;    ///< CONTRACT §1; 1 unless a spot with a cone
-    double cosGamma = 1.0; ///< (−l)·s for a spot
-    double nl = 0.0;       ///< n·l
-    double rv = 0.0;       ///< r·v (Phong) or n·h (Blinn-Phong)
-    glm::dvec3 ambient{0.0}, diffuse{0.0}, specular{0.0};
+    double d = 0.0;         ///< |light − p| (point, spot)
+    double fatt = 1.0;      ///< 1 / (a + b·d + c·d²); 1 for ambient and directional
+    double fspot = 1.0;     ///< CONTRACT §1; 1 unless a spot with a cone
+    double cosGamma = 1.0;  ///< (−l)·s for a spot
+    double nl = 0.0;        ///< n·l
+    double rv = 0.0;        ///< r·v (Phong) or n·h (Blinn-Phong)
+    glm::dvec3 ambient {0.0}, diffuse {0.0}, specular {0.0};
 };
 
 /// The factors for every enabled light of `scene` at the surface point p with unit normal n
@@ -82,15 +82,15 @@ public:
     struct Token
     {
         QString text;
-        QString key;                          ///< non-empty: a draggable number
+        QString key;  ///< non-empty: a draggable number
         double value = 0.0;
         double lo = 0.0, hi = 1e6;
-        double step = 0.005;                  ///< value change per pixel of drag (linear)
-        bool multiplicative = false;          ///< α: ×e^(0.01·dx), so a drag spans decades
+        double step = 0.005;                               ///< value change per pixel of drag (linear)
+        bool multiplicative = false;                       ///< α: ×e^(0.01·dx), so a drag spans decades
         std::function<bool(double, const QString &)> set;  ///< applies the value (merge key)
-        QColor colour;                        ///< invalid: the palette's text colour
+        QColor colour;                                     ///< invalid: the palette's text colour
         bool strong = false;
-        QRectF rect;                          ///< laid out by setLines
+        QRectF rect;  ///< laid out by setLines
     };
     using Line = std::vector<Token>;
 
@@ -112,7 +112,7 @@ private:
 
     Document *m_document;
     std::vector<Line> m_lines;
-    QSize m_size{200, 100};
+    QSize m_size {200, 100};
     // The drag: the number's key, its value and the x where it began, and its setter (kept:
     // the tokens are rebuilt after every change the drag makes).
     QString m_dragKey;
@@ -121,4 +121,4 @@ private:
     Token m_dragToken;
 };
 
-} // namespace ui
+}  // namespace ui

@@ -62,8 +62,8 @@ bool writeImageFile(const core::Image &image, const QString &path, const ImageWr
     };
     if (image.empty())
         return fail(QStringLiteral("empty image"));
-    const QByteArray format = options.format.isEmpty() ? QFileInfo(path).suffix().toLower().toLatin1()
-                                                       : options.format.toLower();
+    const QByteArray format =
+        options.format.isEmpty() ? QFileInfo(path).suffix().toLower().toLatin1() : options.format.toLower();
     if (!writableImageFormats().contains(format))
         return fail(QStringLiteral("unsupported image format '%1'").arg(QString::fromLatin1(format)));
     if (options.transparent && !formatSupportsAlpha(format))
@@ -92,12 +92,16 @@ bool exportImage(Viewport *viewport, const Document &document, const ExportSetti
     if (!core::imageSizeAllowed(settings.width, settings.height)) {
         if (error)
             *error = QStringLiteral("%1: size %2x%3 is outside 1..%4 a side or over %5 pixels")
-                         .arg(settings.path).arg(settings.width).arg(settings.height).arg(kMaxExportSide)
+                         .arg(settings.path)
+                         .arg(settings.width)
+                         .arg(settings.height)
+                         .arg(kMaxExportSide)
                          .arg(core::kMaxImagePixels);
         return false;
     }
     QString why;
-    const core::Image image = viewport->renderToImage(settings.width, settings.height, settings.samples, &why);
+    const core::Image image =
+        viewport->renderToImage(settings.width, settings.height, settings.samples, &why);
     if (image.empty()) {
         if (error)
             *error = QStringLiteral("%1: cannot render: %2").arg(settings.path, why);
@@ -125,14 +129,10 @@ bool copyImageToClipboard(Viewport *viewport, QString *error)
     return true;
 }
 
-ExportDialog::ExportDialog(const ExportSettings &initial, QWidget *parent)
-    : QDialog(parent),
-      m_path(new QLineEdit(initial.path, this)),
-      m_format(new QComboBox(this)),
-      m_width(new QSpinBox(this)),
-      m_height(new QSpinBox(this)),
-      m_samples(new QComboBox(this)),
-      m_transparent(new QCheckBox(tr("Transparent background (alpha 0 where no object is)"), this))
+ExportDialog::ExportDialog(const ExportSettings &initial, QWidget *parent) :
+    QDialog(parent), m_path(new QLineEdit(initial.path, this)), m_format(new QComboBox(this)),
+    m_width(new QSpinBox(this)), m_height(new QSpinBox(this)), m_samples(new QComboBox(this)),
+    m_transparent(new QCheckBox(tr("Transparent background (alpha 0 where no object is)"), this))
 {
     setWindowTitle(tr("Export Image"));
     auto *form = new QFormLayout(this);
@@ -144,8 +144,8 @@ ExportDialog::ExportDialog(const ExportSettings &initial, QWidget *parent)
 
     for (const QByteArray &f : writableImageFormats())
         m_format->addItem(QString::fromLatin1(f).toUpper(), f);
-    QByteArray format = initial.format.isEmpty() ? QFileInfo(initial.path).suffix().toLower().toLatin1()
-                                                 : initial.format;
+    QByteArray format =
+        initial.format.isEmpty() ? QFileInfo(initial.path).suffix().toLower().toLatin1() : initial.format;
     const int index = m_format->findData(format);
     m_format->setCurrentIndex(index >= 0 ? index : std::max(0, m_format->findData(QByteArray("png"))));
     form->addRow(tr("Format:"), m_format);
@@ -209,4 +209,4 @@ ExportSettings ExportDialog::settings() const
     return s;
 }
 
-} // namespace ui
+}  // namespace ui

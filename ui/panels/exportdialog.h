@@ -27,10 +27,10 @@ inline constexpr char kSceneTextKey[] = "phong-scene";
 
 struct ImageWriteOptions
 {
-    QByteArray format;        ///< QImageWriter format ("png", "jpeg", …); empty = from the suffix
-    bool transparent = false; ///< keep alpha (object coverage); PNG, TIFF and WebP only
-    QString sceneJson;        ///< stored as the text chunk kSceneTextKey when not empty
-    int quality = -1;         ///< QImageWriter quality, -1 = the format's default
+    QByteArray format;         ///< QImageWriter format ("png", "jpeg", …); empty = from the suffix
+    bool transparent = false;  ///< keep alpha (object coverage); PNG, TIFF and WebP only
+    QString sceneJson;         ///< stored as the text chunk kSceneTextKey when not empty
+    int quality = -1;          ///< QImageWriter quality, -1 = the format's default
 };
 
 /// True for formats whose files keep an alpha channel here: png, tif/tiff, webp.
@@ -48,10 +48,10 @@ bool writeImageFile(const core::Image &image, const QString &path, const ImageWr
 struct ExportSettings
 {
     QString path;
-    QByteArray format;   ///< empty = from the suffix of `path`
+    QByteArray format;  ///< empty = from the suffix of `path`
     int width = 800;
     int height = 600;
-    int samples = 1;     ///< multisampling: 1, 2, 4 or 8
+    int samples = 1;  ///< multisampling: 1, 2, 4 or 8
     bool transparent = false;
 };
 
@@ -82,4 +82,4 @@ private:
     QCheckBox *m_transparent;
 };
 
-} // namespace ui
+}  // namespace ui

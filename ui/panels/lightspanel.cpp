@@ -42,7 +42,7 @@ QColor toQColor(const core::Color &c)
                             float(std::clamp(c.b, 0.0, 1.0)));
 }
 
-} // namespace
+}  // namespace
 
 bool LightsPanel::usesPosition(core::LightType t)
 {
@@ -74,7 +74,8 @@ LightsPanel::LightsPanel(Document *document, QWidget *parent) : QWidget(parent),
     m_list->setRootIsDecorated(false);
     m_list->setEditTriggers(QAbstractItemView::NoEditTriggers);  // double-click on the name only
     m_list->header()->setSectionResizeMode(0, QHeaderView::Stretch);
-    m_list->setToolTip(tr("Check box: the light takes part in the sum Σ of the equation. Double-click a name to rename."));
+    m_list->setToolTip(
+        tr("Check box: the light takes part in the sum Σ of the equation. Double-click a name to rename."));
     layout->addWidget(m_list, 1);
 
     auto *buttons = new QHBoxLayout;
@@ -97,7 +98,8 @@ LightsPanel::LightsPanel(Document *document, QWidget *parent) : QWidget(parent),
     buttons->addWidget(m_duplicate);
     buttons->addStretch(1);
     layout->addLayout(buttons);
-    connect(m_remove, &QPushButton::clicked, this, [this] { m_document->removeLight(m_document->selectedLight()); });
+    connect(m_remove, &QPushButton::clicked, this,
+            [this] { m_document->removeLight(m_document->selectedLight()); });
     connect(m_duplicate, &QPushButton::clicked, this,
             [this] { m_document->duplicateLight(m_document->selectedLight()); });
 
@@ -144,7 +146,8 @@ LightsPanel::LightsPanel(Document *document, QWidget *parent) : QWidget(parent),
             return;  // black carries no hue: use strength 0 instead
         m_unitIntensity = c / maxChannel(c);
         m_document->endInteraction();
-        editLight("intensityColor", [&](core::Light &l) { l.intensity = m_unitIntensity * m_intensity->value(); });
+        editLight("intensityColor",
+                  [&](core::Light &l) { l.intensity = m_unitIntensity * m_intensity->value(); });
         m_document->endInteraction();
     });
     connectNumber(m_intensity, QStringLiteral("intensity"),
@@ -157,16 +160,19 @@ LightsPanel::LightsPanel(Document *document, QWidget *parent) : QWidget(parent),
     for (int axis = 0; axis < 3; ++axis) {
         m_position[size_t(axis)] = new NumberSlider(-10.0, 10.0, -1e6, 1e6, 3, m_positionGroup);
         m_position[size_t(axis)]->setTermToolTip(
-            tr("Light position %1: l = normalize(position − p), d = |position − p| in f_att").arg(QLatin1String(kAxes[axis])));
+            tr("Light position %1: l = normalize(position − p), d = |position − p| in f_att")
+                .arg(QLatin1String(kAxes[axis])));
         position->addRow(QLatin1String(kAxes[axis]), m_position[size_t(axis)]);
         connectNumber(m_position[size_t(axis)], QStringLiteral("position.%1").arg(QLatin1String(kAxes[axis])),
                       [axis](core::Light &l, double v) { l.position[axis] = v; });
         m_direction[size_t(axis)] = new NumberSlider(-1.0, 1.0, -1e6, 1e6, 3, m_directionGroup);
         m_direction[size_t(axis)]->setTermToolTip(
             tr("Direction %1: directional l = −normalize(direction); spot axis s = normalize(direction), "
-               "cosγ = (−l)·s").arg(QLatin1String(kAxes[axis])));
+               "cosγ = (−l)·s")
+                .arg(QLatin1String(kAxes[axis])));
         direction->addRow(QLatin1String(kAxes[axis]), m_direction[size_t(axis)]);
-        connectNumber(m_direction[size_t(axis)], QStringLiteral("direction.%1").arg(QLatin1String(kAxes[axis])),
+        connectNumber(m_direction[size_t(axis)],
+                      QStringLiteral("direction.%1").arg(QLatin1String(kAxes[axis])),
                       [axis](core::Light &l, double v) { l.direction[axis] = v; });
     }
     details->addWidget(m_positionGroup);
@@ -175,11 +181,13 @@ LightsPanel::LightsPanel(Document *document, QWidget *parent) : QWidget(parent),
     m_spotGroup = new QGroupBox(tr("Spot cone"), m_details);
     auto *spot = new QFormLayout(m_spotGroup);
     m_cutoff = new NumberSlider(0.0, 180.0, 0.0, 180.0, 2, m_spotGroup, 1800);
-    m_cutoff->setTermToolTip(tr("cutoffDeg — the cone's half-angle: f_spot = 0 where cosγ < cos(cutoff); 180° = a point light"));
+    m_cutoff->setTermToolTip(
+        tr("cutoffDeg — the cone's half-angle: f_spot = 0 where cosγ < cos(cutoff); 180° = a point light"));
     spot->addRow(tr("cutoff °"), m_cutoff);
     connectNumber(m_cutoff, QStringLiteral("cutoff"), [](core::Light &l, double v) { l.cutoffDeg = v; });
     m_exponent = new NumberSlider(0.0, 128.0, 0.0, 1e6, 2, m_spotGroup);
-    m_exponent->setTermToolTip(tr("exponent — falloff inside the cone: f_spot = max(cosγ, 0)^exponent; 0 lights it evenly"));
+    m_exponent->setTermToolTip(
+        tr("exponent — falloff inside the cone: f_spot = max(cosγ, 0)^exponent; 0 lights it evenly"));
     spot->addRow(tr("exponent"), m_exponent);
     connectNumber(m_exponent, QStringLiteral("exponent"), [](core::Light &l, double v) { l.exponent = v; });
     details->addWidget(m_spotGroup);
@@ -187,15 +195,18 @@ LightsPanel::LightsPanel(Document *document, QWidget *parent) : QWidget(parent),
     m_attenuationGroup = new QGroupBox(tr("Attenuation f_att = 1/(a + b·d + c·d²)"), m_details);
     auto *attenuation = new QFormLayout(m_attenuationGroup);
     const char *const terms[3] = {"a", "b", "c"};
-    const QString termTips[3] = {tr("a — constant term of f_att = 1/(a + b·d + c·d²)"),
-                                 tr("b — linear term of f_att = 1/(a + b·d + c·d²), d = distance to the light"),
-                                 tr("c — quadratic term of f_att = 1/(a + b·d + c·d²), d = distance to the light")};
+    const QString termTips[3] = {
+        tr("a — constant term of f_att = 1/(a + b·d + c·d²)"),
+        tr("b — linear term of f_att = 1/(a + b·d + c·d²), d = distance to the light"),
+        tr("c — quadratic term of f_att = 1/(a + b·d + c·d²), d = distance to the light")};
     for (int term = 0; term < 3; ++term) {
-        m_attenuation[size_t(term)] = new NumberSlider(0.0, term == 0 ? 2.0 : 1.0, 0.0, 1e6, 4, m_attenuationGroup);
+        m_attenuation[size_t(term)] =
+            new NumberSlider(0.0, term == 0 ? 2.0 : 1.0, 0.0, 1e6, 4, m_attenuationGroup);
         m_attenuation[size_t(term)]->setTermToolTip(termTips[term]);
         m_attenuation[size_t(term)]->setLabel(tr("attenuation %1").arg(QLatin1String(terms[term])));
         attenuation->addRow(QLatin1String(terms[term]), m_attenuation[size_t(term)]);
-        connectNumber(m_attenuation[size_t(term)], QStringLiteral("attenuation.%1").arg(QLatin1String(terms[term])),
+        connectNumber(m_attenuation[size_t(term)],
+                      QStringLiteral("attenuation.%1").arg(QLatin1String(terms[term])),
                       [term](core::Light &l, double v) { l.attenuation[term] = v; });
     }
     m_plot = new AttenuationPlot(m_attenuationGroup);
@@ -207,9 +218,8 @@ LightsPanel::LightsPanel(Document *document, QWidget *parent) : QWidget(parent),
         if (!m_refreshing && item)
             m_document->setSelectedLight(m_list->indexOfTopLevelItem(item));
     });
-    connect(m_list, &QTreeWidget::itemDoubleClicked, this, [this](QTreeWidgetItem *item, int) {
-        m_list->editItem(item, 0);
-    });
+    connect(m_list, &QTreeWidget::itemDoubleClicked, this,
+            [this](QTreeWidgetItem *item, int) { m_list->editItem(item, 0); });
     connect(m_list, &QTreeWidget::itemChanged, this, &LightsPanel::onItemChanged);
     connect(m_document, &Document::changed, this, [this] {
         refreshList();
@@ -229,7 +239,7 @@ QString LightsPanel::mergeKey(const QString &control) const
     return QStringLiteral("light:%1:%2").arg(m_document->selectedLight()).arg(control);
 }
 
-template <typename Edit>
+template<typename Edit>
 void LightsPanel::editLight(const char *control, Edit edit, bool keepRejected)
 {
     const int index = m_document->selectedLight();
@@ -241,8 +251,8 @@ void LightsPanel::editLight(const char *control, Edit edit, bool keepRejected)
     // Rejected (e.g. all attenuation terms zero): a number control keeps the typed value,
     // framed red, the reason in the status bar (NumberSlider); other controls show the
     // document's value again.
-    if (!m_document->setLight(index, l, mergeKey(QLatin1String(control))) && !(l == lights[size_t(index)])
-        && !keepRejected)
+    if (!m_document->setLight(index, l, mergeKey(QLatin1String(control))) && !(l == lights[size_t(index)]) &&
+        !keepRejected)
         refreshDetails();
 }
 
@@ -250,7 +260,8 @@ void LightsPanel::connectNumber(NumberSlider *control, const QString &controlKey
                                 std::function<void(core::Light &, double)> apply)
 {
     connect(control, &NumberSlider::valueEdited, this, [this, controlKey, apply](double v) {
-        editLight(controlKey.toLatin1().constData(), [&](core::Light &l) { apply(l, v); }, true);
+        editLight(
+            controlKey.toLatin1().constData(), [&](core::Light &l) { apply(l, v); }, true);
     });
     connect(control, &NumberSlider::interactionStarted, this,
             [this, controlKey] { m_document->beginInteraction(mergeKey(controlKey)); });
@@ -268,7 +279,8 @@ void LightsPanel::refreshList()
         QTreeWidgetItem *item = m_list->topLevelItem(int(k));
         if (!item) {
             item = new QTreeWidgetItem(m_list);
-            item->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled | Qt::ItemIsUserCheckable | Qt::ItemIsEditable);
+            item->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled | Qt::ItemIsUserCheckable |
+                           Qt::ItemIsEditable);
         }
         const core::Light &l = lights[k];
         item->setText(0, QString::fromStdString(l.name));
@@ -339,4 +351,4 @@ void LightsPanel::refreshDetails()
     m_plot->setMarker(marker);
 }
 
-} // namespace ui
+}  // namespace ui

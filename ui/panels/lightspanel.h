@@ -70,7 +70,7 @@ private:
     void onItemChanged(QTreeWidgetItem *item, int column);
     /// Applies `edit` to a copy of the selected light and sends it with merge key
     /// "light:<i>:<control>"; a rejected value (CONTRACT §2) puts the controls back.
-    template <typename Edit>
+    template<typename Edit>
     void editLight(const char *control, Edit edit, bool keepRejected = false);
     void connectNumber(NumberSlider *control, const QString &controlKey,
                        std::function<void(core::Light &, double)> apply);
@@ -79,7 +79,7 @@ private:
     Document *m_document;
     bool m_refreshing = false;
     QTreeWidget *m_list;
-    std::array<QAction *, core::kLightTypeCount> m_addActions{};
+    std::array<QAction *, core::kLightTypeCount> m_addActions {};
     QToolButton *m_add;
     QPushButton *m_remove;
     QPushButton *m_duplicate;
@@ -88,17 +88,17 @@ private:
     ColorButton *m_intensityColor;
     ColorField *m_intensityField = nullptr;
     NumberSlider *m_intensity;
-    core::Color m_unitIntensity{1.0, 1.0, 1.0};
+    core::Color m_unitIntensity {1.0, 1.0, 1.0};
     QGroupBox *m_positionGroup;
-    std::array<NumberSlider *, 3> m_position{};
+    std::array<NumberSlider *, 3> m_position {};
     QGroupBox *m_directionGroup;
-    std::array<NumberSlider *, 3> m_direction{};
+    std::array<NumberSlider *, 3> m_direction {};
     QGroupBox *m_spotGroup;
     NumberSlider *m_cutoff;
     NumberSlider *m_exponent;
     QGroupBox *m_attenuationGroup;
-    std::array<NumberSlider *, 3> m_attenuation{};
+    std::array<NumberSlider *, 3> m_attenuation {};
     AttenuationPlot *m_plot;
 };
 
-} // namespace ui
+}  // namespace ui

@@ -66,8 +66,13 @@ protected:
             return left + QStyle::sliderPositionFromValue(opt.minimum, opt.maximum,
                                                           MaterialPanel::sliderFromAlpha(alpha), span);
         };
-        const struct { double lo, hi; QColor colour; const char *label; } bands[] = {
-            {5.0, 10.0, QColor(80, 160, 255), "plastic"}, {100.0, 200.0, QColor(255, 170, 40), "metal"}};
+        const struct
+        {
+            double lo, hi;
+            QColor colour;
+            const char *label;
+        } bands[] = {{5.0, 10.0, QColor(80, 160, 255), "plastic"},
+                     {100.0, 200.0, QColor(255, 170, 40), "metal"}};
         for (const auto &b : bands) {
             const int x0 = xOf(b.lo), x1 = std::max(xOf(b.hi), x0 + 2);
             p.fillRect(QRect(x0, 0, x1 - x0, 4), b.colour);
@@ -81,7 +86,7 @@ private:
     QSlider *m_slider;
 };
 
-} // namespace
+}  // namespace
 
 double MaterialPanel::alphaFromSlider(int position)
 {
@@ -143,7 +148,8 @@ MaterialPanel::MaterialPanel(Document *document, QWidget *parent) : QWidget(pare
             applyCoefficient(row, m_rows[size_t(row)].strength->value());
             m_document->endInteraction();
         });
-        connect(r.strength, &NumberSlider::valueEdited, this, [this, row](double v) { applyCoefficient(row, v); });
+        connect(r.strength, &NumberSlider::valueEdited, this,
+                [this, row](double v) { applyCoefficient(row, v); });
         connect(r.strength, &NumberSlider::interactionStarted, this,
                 [this, row] { m_document->beginInteraction(mergeKey(kRowKeys[row])); });
         connect(r.strength, &NumberSlider::interactionFinished, m_document, &Document::endInteraction);
@@ -239,4 +245,4 @@ void MaterialPanel::applyName()
         m_document->endInteraction();
 }
 
-} // namespace ui
+}  // namespace ui

@@ -49,7 +49,7 @@ private:
         ColorButton *colorButton = nullptr;
         ColorField *field = nullptr;
         NumberSlider *strength = nullptr;
-        core::Color color{1.0, 1.0, 1.0};  // unit colour (largest channel 1)
+        core::Color color {1.0, 1.0, 1.0};  // unit colour (largest channel 1)
     };
     void refresh();
     void applyCoefficient(int row, double strength);
@@ -65,4 +65,4 @@ private:
     NumberSlider *m_alpha = nullptr;
 };
 
-} // namespace ui
+}  // namespace ui

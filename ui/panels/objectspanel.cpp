@@ -28,7 +28,8 @@ ObjectsPanel::ObjectsPanel(Document *document, QWidget *parent) : QWidget(parent
     auto *layout = new QVBoxLayout(this);
     m_list = new QListWidget(this);
     m_list->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
-    m_list->setToolTip(tr("The selected object's material is edited in the Material dock. Double-click to rename."));
+    m_list->setToolTip(
+        tr("The selected object's material is edited in the Material dock. Double-click to rename."));
     layout->addWidget(m_list, 1);
 
     auto *buttons = new QHBoxLayout;
@@ -36,12 +37,14 @@ ObjectsPanel::ObjectsPanel(Document *document, QWidget *parent) : QWidget(parent
     add->setText(tr("Add"));
     add->setPopupMode(QToolButton::InstantPopup);
     auto *menu = new QMenu(add);
-    const std::pair<const char *, core::GeometryKind> kinds[3] = {
-        {"sphere", core::GeometryKind::Sphere}, {"plane", core::GeometryKind::Plane}, {"cube", core::GeometryKind::Cube}};
+    const std::pair<const char *, core::GeometryKind> kinds[3] = {{"sphere", core::GeometryKind::Sphere},
+                                                                  {"plane", core::GeometryKind::Plane},
+                                                                  {"cube", core::GeometryKind::Cube}};
     for (int k = 0; k < 3; ++k) {
         QAction *a = menu->addAction(QLatin1String(kinds[k].first));
         a->setObjectName(QStringLiteral("add_%1").arg(QLatin1String(kinds[k].first)));
-        connect(a, &QAction::triggered, this, [this, kind = kinds[k].second] { m_document->addObject(kind); });
+        connect(a, &QAction::triggered, this,
+                [this, kind = kinds[k].second] { m_document->addObject(kind); });
         m_addActions[size_t(k)] = a;
     }
     add->setMenu(menu);
@@ -50,7 +53,8 @@ ObjectsPanel::ObjectsPanel(Document *document, QWidget *parent) : QWidget(parent
     buttons->addWidget(m_remove);
     buttons->addStretch(1);
     layout->addLayout(buttons);
-    connect(m_remove, &QPushButton::clicked, this, [this] { m_document->removeObject(m_document->selectedObject()); });
+    connect(m_remove, &QPushButton::clicked, this,
+            [this] { m_document->removeObject(m_document->selectedObject()); });
 
     m_details = new QWidget(this);
     auto *details = new QVBoxLayout(m_details);
@@ -70,12 +74,19 @@ ObjectsPanel::ObjectsPanel(Document *document, QWidget *parent) : QWidget(parent
     connectNumber(m_segments, QStringLiteral("segments"),
                   [](core::Object &o, double v) { o.geometry.segments = int(std::lround(v)); });
 
-    const struct { const char *title; std::array<NumberSlider *, 3> *controls; double sliderMin, sliderMax, spinMin, spinMax;
-                   const char *tip; } groups[3] = {
-        {"Translate", &m_translate, -10.0, 10.0, -1e6, 1e6, "T of M = T · Rz · Ry · Rx · S: moves the object (scene units)"},
+    const struct
+    {
+        const char *title;
+        std::array<NumberSlider *, 3> *controls;
+        double sliderMin, sliderMax, spinMin, spinMax;
+        const char *tip;
+    } groups[3] = {
+        {"Translate", &m_translate, -10.0, 10.0, -1e6, 1e6,
+         "T of M = T · Rz · Ry · Rx · S: moves the object (scene units)"},
         {"Rotate °", &m_rotate, -180.0, 180.0, -3600.0, 3600.0,
          "Rx, Ry, Rz of M = T · Rz · Ry · Rx · S (degrees, counter-clockwise seen from the axis' positive end)"},
-        {"Scale", &m_scale, 0.01, 10.0, 1e-4, 1e6, "S of M = T · Rz · Ry · Rx · S; normals use the inverse transpose"}};
+        {"Scale", &m_scale, 0.01, 10.0, 1e-4, 1e6,
+         "S of M = T · Rz · Ry · Rx · S; normals use the inverse transpose"}};
     for (int g = 0; g < 3; ++g) {
         auto *box = new QGroupBox(tr(groups[g].title), m_details);
         auto *form = new QFormLayout(box);
@@ -85,13 +96,17 @@ ObjectsPanel::ObjectsPanel(Document *document, QWidget *parent) : QWidget(parent
             control->setTermToolTip(tr("%1 (%2)").arg(tr(groups[g].tip), QLatin1String(kAxes[axis])));
             form->addRow(QLatin1String(kAxes[axis]), control);
             (*groups[g].controls)[size_t(axis)] = control;
-            const QString key = QStringLiteral("%1.%2").arg(QLatin1String(groups[g].title), QLatin1String(kAxes[axis]));
+            const QString key =
+                QStringLiteral("%1.%2").arg(QLatin1String(groups[g].title), QLatin1String(kAxes[axis]));
             if (g == 0)
-                connectNumber(control, key, [axis](core::Object &o, double v) { o.transform.translate[axis] = v; });
+                connectNumber(control, key,
+                              [axis](core::Object &o, double v) { o.transform.translate[axis] = v; });
             else if (g == 1)
-                connectNumber(control, key, [axis](core::Object &o, double v) { o.transform.rotateDeg[axis] = v; });
+                connectNumber(control, key,
+                              [axis](core::Object &o, double v) { o.transform.rotateDeg[axis] = v; });
             else
-                connectNumber(control, key, [axis](core::Object &o, double v) { o.transform.scale[axis] = v; });
+                connectNumber(control, key,
+                              [axis](core::Object &o, double v) { o.transform.scale[axis] = v; });
         }
         details->addWidget(box);
     }
@@ -176,4 +191,4 @@ void ObjectsPanel::refresh()
     }
 }
 
-} // namespace ui
+}  // namespace ui

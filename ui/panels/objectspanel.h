@@ -48,14 +48,14 @@ private:
     Document *m_document;
     bool m_refreshing = false;
     QListWidget *m_list;
-    std::array<QAction *, 3> m_addActions{};
+    std::array<QAction *, 3> m_addActions {};
     QPushButton *m_remove;
     QWidget *m_details;
     QWidget *m_segmentsRow;
     NumberSlider *m_segments;
-    std::array<NumberSlider *, 3> m_translate{};
-    std::array<NumberSlider *, 3> m_rotate{};
-    std::array<NumberSlider *, 3> m_scale{};
+    std::array<NumberSlider *, 3> m_translate {};
+    std::array<NumberSlider *, 3> m_rotate {};
+    std::array<NumberSlider *, 3> m_scale {};
 };
 
-} // namespace ui
+}  // namespace ui

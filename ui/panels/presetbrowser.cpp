@@ -8,7 +8,6 @@
 #include "ui/editing/document.h"
 
 #include <QAction>
-#include <QSet>
 #include <QDir>
 #include <QFile>
 #include <QFileDialog>
@@ -19,6 +18,7 @@
 #include <QJsonObject>
 #include <QPixmap>
 #include <QRegularExpression>
+#include <QSet>
 #include <QStandardPaths>
 #include <QToolBar>
 #include <QTreeWidget>
@@ -40,15 +40,22 @@ const QString kLightsSuffix = QStringLiteral(".lights.json");
 QString materialKey(const core::Material &m)
 {
     return QStringLiteral("%1,%2,%3|%4,%5,%6|%7,%8,%9|%10")
-        .arg(m.ka.r, 0, 'g', 17).arg(m.ka.g, 0, 'g', 17).arg(m.ka.b, 0, 'g', 17)
-        .arg(m.kd.r, 0, 'g', 17).arg(m.kd.g, 0, 'g', 17).arg(m.kd.b, 0, 'g', 17)
-        .arg(m.ks.r, 0, 'g', 17).arg(m.ks.g, 0, 'g', 17).arg(m.ks.b, 0, 'g', 17)
+        .arg(m.ka.r, 0, 'g', 17)
+        .arg(m.ka.g, 0, 'g', 17)
+        .arg(m.ka.b, 0, 'g', 17)
+        .arg(m.kd.r, 0, 'g', 17)
+        .arg(m.kd.g, 0, 'g', 17)
+        .arg(m.kd.b, 0, 'g', 17)
+        .arg(m.ks.r, 0, 'g', 17)
+        .arg(m.ks.g, 0, 'g', 17)
+        .arg(m.ks.b, 0, 'g', 17)
         .arg(m.shininess, 0, 'g', 17);
 }
 
 QString groupTitle(core::MaterialGroup g)
 {
-    QString s = QString::fromLatin1(core::materialGroupName(g).data(), qsizetype(core::materialGroupName(g).size()));
+    QString s =
+        QString::fromLatin1(core::materialGroupName(g).data(), qsizetype(core::materialGroupName(g).size()));
     if (!s.isEmpty())
         s[0] = s[0].toUpper();
     return s;
@@ -81,10 +88,10 @@ PresetBrowser::Preset makePreset(PresetBrowser::Kind kind, const QString &name, 
     return p;
 }
 
-} // namespace
+}  // namespace
 
-PresetBrowser::PresetBrowser(Document *document, QWidget *parent)
-    : QWidget(parent), m_document(document), m_tree(new QTreeWidget(this))
+PresetBrowser::PresetBrowser(Document *document, QWidget *parent) :
+    QWidget(parent), m_document(document), m_tree(new QTreeWidget(this))
 {
     m_pool.setMaxThreadCount(1);
     m_tree->setHeaderHidden(true);
@@ -111,7 +118,8 @@ PresetBrowser::~PresetBrowser()
 
 QString PresetBrowser::presetDirectory()
 {
-    const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/presets");
+    const QString dir =
+        QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/presets");
     QDir().mkpath(dir);
     return dir;
 }
@@ -123,7 +131,8 @@ QString PresetBrowser::presetPath(Kind kind, const QString &name)
     base.replace(bad, QStringLiteral("_"));
     if (base.startsWith(QLatin1Char('.')))
         base[0] = QLatin1Char('_');  // no hidden files
-    return presetDirectory() + QLatin1Char('/') + base + (kind == Kind::UserLights ? kLightsSuffix : kMaterialSuffix);
+    return presetDirectory() + QLatin1Char('/') + base +
+           (kind == Kind::UserLights ? kLightsSuffix : kMaterialSuffix);
 }
 
 void PresetBrowser::reload()
@@ -131,9 +140,11 @@ void PresetBrowser::reload()
     m_presets.clear();
     m_skipped.clear();
     for (const core::LibraryMaterial &lm : core::materialLibrary())
-        m_presets.push_back(makePreset(Kind::Library, QString::fromStdString(lm.material.name), {}, lm.material));
+        m_presets.push_back(
+            makePreset(Kind::Library, QString::fromStdString(lm.material.name), {}, lm.material));
     const QDir dir(presetDirectory());
-    const QFileInfoList files = dir.entryInfoList({QStringLiteral("*.json")}, QDir::Files, QDir::Name | QDir::IgnoreCase);
+    const QFileInfoList files =
+        dir.entryInfoList({QStringLiteral("*.json")}, QDir::Files, QDir::Name | QDir::IgnoreCase);
     std::vector<Preset> rigs;
     for (const QFileInfo &info : files) {
         const QString path = info.absoluteFilePath();
@@ -143,7 +154,8 @@ void PresetBrowser::reload()
                 m_skipped << fromError(m.error());
                 continue;
             }
-            m_presets.push_back(makePreset(Kind::UserMaterial, QString::fromStdString(m.value().name), path, m.value()));
+            m_presets.push_back(
+                makePreset(Kind::UserMaterial, QString::fromStdString(m.value().name), path, m.value()));
         } else if (path.endsWith(kLightsSuffix)) {
             auto l = core::readLightRigPresetFile(path.toStdString());
             if (!l) {
@@ -151,7 +163,7 @@ void PresetBrowser::reload()
                 continue;
             }
             const QString name = info.fileName().chopped(kLightsSuffix.size());
-            rigs.push_back(makePreset(Kind::UserLights, name, path, core::Material{}, l.value()));
+            rigs.push_back(makePreset(Kind::UserLights, name, path, core::Material {}, l.value()));
         }
     }
     for (Preset &p : rigs)
@@ -168,7 +180,8 @@ void PresetBrowser::rebuildTree()
     // Keep what the user had selected and expanded across rebuilds.
     QSet<QString> selected;
     for (QTreeWidgetItem *item : m_tree->selectedItems())
-        selected.insert(item->text(0) + QLatin1Char('|') + (item->parent() ? item->parent()->text(0) : QString()));
+        selected.insert(item->text(0) + QLatin1Char('|') +
+                        (item->parent() ? item->parent()->text(0) : QString()));
     QSet<QString> collapsed;
     for (int i = 0; i < m_tree->topLevelItemCount(); ++i)
         if (!m_tree->topLevelItem(i)->isExpanded())
@@ -184,8 +197,8 @@ void PresetBrowser::rebuildTree()
         return g;
     };
     // Fixed group order, even when a group is empty.
-    for (core::MaterialGroup g : {core::MaterialGroup::Metals, core::MaterialGroup::Gems, core::MaterialGroup::Plastics,
-                                  core::MaterialGroup::Rubbers})
+    for (core::MaterialGroup g : {core::MaterialGroup::Metals, core::MaterialGroup::Gems,
+                                  core::MaterialGroup::Plastics, core::MaterialGroup::Rubbers})
         group(groupTitle(g));
     group(tr("My materials"));
     group(tr("My light rigs"));
@@ -194,10 +207,18 @@ void PresetBrowser::rebuildTree()
         const Preset &p = m_presets[i];
         QString title;
         switch (p.kind) {
-        case Kind::Library: title = groupTitle(library[i].group); break;
-        case Kind::UserMaterial: title = tr("My materials"); break;
-        case Kind::UserLights: title = tr("My light rigs"); break;
-        case Kind::ModelMaterial: title = tr("From %1").arg(p.path); break;
+        case Kind::Library:
+            title = groupTitle(library[i].group);
+            break;
+        case Kind::UserMaterial:
+            title = tr("My materials");
+            break;
+        case Kind::UserLights:
+            title = tr("My light rigs");
+            break;
+        case Kind::ModelMaterial:
+            title = tr("From %1").arg(p.path);
+            break;
         }
         QTreeWidgetItem *parent = group(title);
         auto *item = new QTreeWidgetItem(parent, {p.name});
@@ -207,9 +228,15 @@ void PresetBrowser::rebuildTree()
             if (!thumb.isNull())
                 item->setIcon(0, QIcon(QPixmap::fromImage(thumb)));
             item->setToolTip(0, QStringLiteral("ka %1 %2 %3\nkd %4 %5 %6\nks %7 %8 %9\nshininess %10")
-                                    .arg(p.material.ka.r).arg(p.material.ka.g).arg(p.material.ka.b)
-                                    .arg(p.material.kd.r).arg(p.material.kd.g).arg(p.material.kd.b)
-                                    .arg(p.material.ks.r).arg(p.material.ks.g).arg(p.material.ks.b)
+                                    .arg(p.material.ka.r)
+                                    .arg(p.material.ka.g)
+                                    .arg(p.material.ka.b)
+                                    .arg(p.material.kd.r)
+                                    .arg(p.material.kd.g)
+                                    .arg(p.material.kd.b)
+                                    .arg(p.material.ks.r)
+                                    .arg(p.material.ks.g)
+                                    .arg(p.material.ks.b)
                                     .arg(p.material.shininess));
         } else {
             item->setToolTip(0, tr("%n light(s)", nullptr, int(p.lights.size())));
@@ -279,7 +306,8 @@ bool PresetBrowser::saveCurrentMaterial(const QString &name, QString *error)
     }
     core::Material m = m_document->scene().objects[size_t(index)].material;
     m.name = name.trimmed().toStdString();
-    const auto saved = core::saveMaterialPresetFile(m, presetPath(Kind::UserMaterial, name.trimmed()).toStdString());
+    const auto saved =
+        core::saveMaterialPresetFile(m, presetPath(Kind::UserMaterial, name.trimmed()).toStdString());
     if (!saved) {
         if (error)
             *error = fromError(saved.error());
@@ -296,8 +324,8 @@ bool PresetBrowser::saveCurrentLights(const QString &name, QString *error)
             *error = tr("a preset needs a name");
         return false;
     }
-    const auto saved = core::saveLightRigPresetFile(m_document->scene().lights,
-                                                    presetPath(Kind::UserLights, name.trimmed()).toStdString());
+    const auto saved = core::saveLightRigPresetFile(
+        m_document->scene().lights, presetPath(Kind::UserLights, name.trimmed()).toStdString());
     if (!saved) {
         if (error)
             *error = fromError(saved.error());
@@ -384,7 +412,8 @@ bool PresetBrowser::importPresetFile(const QString &path, QString *error, QStrin
         core::Material material = m.value();
         const QString name = uniqueName(Kind::UserMaterial, QString::fromStdString(material.name));
         material.name = name.toStdString();
-        const auto saved = core::saveMaterialPresetFile(material, presetPath(Kind::UserMaterial, name).toStdString());
+        const auto saved =
+            core::saveMaterialPresetFile(material, presetPath(Kind::UserMaterial, name).toStdString());
         if (!saved)
             return fail(fromError(saved.error()));
         if (nameOut)
@@ -398,7 +427,8 @@ bool PresetBrowser::importPresetFile(const QString &path, QString *error, QStrin
             if (base.endsWith(suffix))
                 base.chop(suffix.size());
         const QString name = uniqueName(Kind::UserLights, base);
-        const auto saved = core::saveLightRigPresetFile(l.value(), presetPath(Kind::UserLights, name).toStdString());
+        const auto saved =
+            core::saveLightRigPresetFile(l.value(), presetPath(Kind::UserLights, name).toStdString());
         if (!saved)
             return fail(fromError(saved.error()));
         if (nameOut)
@@ -416,8 +446,9 @@ bool PresetBrowser::exportPreset(Kind kind, const QString &name, const QString &
             *error = tr("%1: no such preset").arg(name);
         return false;
     }
-    const auto saved = kind == Kind::UserLights ? core::saveLightRigPresetFile(p->lights, path.toStdString())
-                                                : core::saveMaterialPresetFile(p->material, path.toStdString());
+    const auto saved = kind == Kind::UserLights
+                           ? core::saveLightRigPresetFile(p->lights, path.toStdString())
+                           : core::saveMaterialPresetFile(p->material, path.toStdString());
     if (!saved && error)
         *error = fromError(saved.error());
     return saved.ok();
@@ -440,7 +471,8 @@ bool PresetBrowser::importMtl(const QString &path, QString *error, int *count)
     for (core::Material m : materials.value()) {
         const QString name = uniqueName(Kind::UserMaterial, QString::fromStdString(m.name));
         m.name = name.toStdString();
-        const auto saved = core::saveMaterialPresetFile(m, presetPath(Kind::UserMaterial, name).toStdString());
+        const auto saved =
+            core::saveMaterialPresetFile(m, presetPath(Kind::UserMaterial, name).toStdString());
         if (!saved) {
             if (error)
                 *error = fromError(saved.error());
@@ -457,7 +489,8 @@ bool PresetBrowser::importMtl(const QString &path, QString *error, int *count)
     return true;
 }
 
-bool PresetBrowser::exportMtl(const std::vector<core::Material> &materials, const QString &path, QString *error)
+bool PresetBrowser::exportMtl(const std::vector<core::Material> &materials, const QString &path,
+                              QString *error)
 {
     const auto saved = core::saveMtl(materials, path.toStdString());
     if (!saved && error)
@@ -484,7 +517,7 @@ QImage PresetBrowser::renderThumbnail(const core::Material &material, int size)
     sphere.geometry.segments = 32;
     sphere.material = material;
     scene.objects = {sphere};
-    scene.camera = core::Camera{};
+    scene.camera = core::Camera {};
     scene.camera.eye = {0.0, 0.0, 3.0};
     core::CpuRenderOptions options;
     options.width = size;
@@ -560,16 +593,22 @@ void PresetBrowser::askApply()
 void PresetBrowser::askSaveMaterial()
 {
     const int index = m_document->selectedObject();
-    const QString suggestion = index >= 0 && size_t(index) < m_document->scene().objects.size()
-                                   ? QString::fromStdString(m_document->scene().objects[size_t(index)].material.name)
-                                   : QString();
+    const QString suggestion =
+        index >= 0 && size_t(index) < m_document->scene().objects.size()
+            ? QString::fromStdString(m_document->scene().objects[size_t(index)].material.name)
+            : QString();
     bool ok = false;
-    const QString name = QInputDialog::getText(this, tr("Save Material Preset"), tr("Name:"), QLineEdit::Normal, suggestion, &ok);
+    const QString name = QInputDialog::getText(this, tr("Save Material Preset"), tr("Name:"),
+                                               QLineEdit::Normal, suggestion, &ok);
     if (!ok)
         return;
     if (find(Kind::UserMaterial, name.trimmed()) &&
-        showDialog(this, {QMessageBox::Question, tr("Save Material Preset"), tr("Replace the preset “%1”?").arg(name.trimmed()),
-                          QMessageBox::Yes | QMessageBox::No, QMessageBox::No, {}})
+        showDialog(this, {QMessageBox::Question,
+                          tr("Save Material Preset"),
+                          tr("Replace the preset “%1”?").arg(name.trimmed()),
+                          QMessageBox::Yes | QMessageBox::No,
+                          QMessageBox::No,
+                          {}})
                 .button != QMessageBox::Yes)
         return;
     QString error;
@@ -580,12 +619,17 @@ void PresetBrowser::askSaveMaterial()
 void PresetBrowser::askSaveLights()
 {
     bool ok = false;
-    const QString name = QInputDialog::getText(this, tr("Save Light Rig Preset"), tr("Name:"), QLineEdit::Normal, {}, &ok);
+    const QString name =
+        QInputDialog::getText(this, tr("Save Light Rig Preset"), tr("Name:"), QLineEdit::Normal, {}, &ok);
     if (!ok)
         return;
     if (find(Kind::UserLights, name.trimmed()) &&
-        showDialog(this, {QMessageBox::Question, tr("Save Light Rig Preset"), tr("Replace the preset “%1”?").arg(name.trimmed()),
-                          QMessageBox::Yes | QMessageBox::No, QMessageBox::No, {}})
+        showDialog(this, {QMessageBox::Question,
+                          tr("Save Light Rig Preset"),
+                          tr("Replace the preset “%1”?").arg(name.trimmed()),
+                          QMessageBox::Yes | QMessageBox::No,
+                          QMessageBox::No,
+                          {}})
                 .button != QMessageBox::Yes)
         return;
     QString error;
@@ -601,7 +645,8 @@ void PresetBrowser::askRename()
     const Kind kind = p->kind;
     const QString old = p->name;
     bool ok = false;
-    const QString name = QInputDialog::getText(this, tr("Rename Preset"), tr("New name:"), QLineEdit::Normal, old, &ok);
+    const QString name =
+        QInputDialog::getText(this, tr("Rename Preset"), tr("New name:"), QLineEdit::Normal, old, &ok);
     QString error;
     if (ok && name != old && !renamePreset(kind, old, name, &error))
         showError(this, tr("Cannot rename preset"), error);
@@ -614,8 +659,12 @@ void PresetBrowser::askDelete()
         return;
     const Kind kind = p->kind;
     const QString name = p->name;
-    if (showDialog(this, {QMessageBox::Question, tr("Delete Preset"), tr("Delete the preset “%1”?").arg(name),
-                          QMessageBox::Yes | QMessageBox::No, QMessageBox::No, {}})
+    if (showDialog(this, {QMessageBox::Question,
+                          tr("Delete Preset"),
+                          tr("Delete the preset “%1”?").arg(name),
+                          QMessageBox::Yes | QMessageBox::No,
+                          QMessageBox::No,
+                          {}})
             .button != QMessageBox::Yes)
         return;
     QString error;
@@ -625,7 +674,8 @@ void PresetBrowser::askDelete()
 
 void PresetBrowser::askImport()
 {
-    const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Import Presets"), {}, tr("Phong presets (*.json)"));
+    const QStringList paths =
+        QFileDialog::getOpenFileNames(this, tr("Import Presets"), {}, tr("Phong presets (*.json)"));
     for (const QString &path : paths) {
         QString error;
         if (!importPresetFile(path, &error))
@@ -640,8 +690,11 @@ void PresetBrowser::askExport()
         return;
     const Kind kind = p->kind;
     const QString name = p->name;
-    const QString suggestion = QFileInfo(presetPath(kind == Kind::UserLights ? Kind::UserLights : Kind::UserMaterial, name)).fileName();
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export Preset"), suggestion, tr("Phong presets (*.json)"));
+    const QString suggestion =
+        QFileInfo(presetPath(kind == Kind::UserLights ? Kind::UserLights : Kind::UserMaterial, name))
+            .fileName();
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export Preset"), suggestion, tr("Phong presets (*.json)"));
     QString error;
     if (!path.isEmpty() && !exportPreset(kind, name, path, &error))
         showError(this, tr("Cannot export preset"), error);
@@ -649,7 +702,8 @@ void PresetBrowser::askExport()
 
 void PresetBrowser::askImportMtl()
 {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Import MTL"), {}, tr("Wavefront MTL (*.mtl)"));
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Import MTL"), {}, tr("Wavefront MTL (*.mtl)"));
     QString error;
     if (!path.isEmpty() && !importMtl(path, &error))
         showError(this, tr("Cannot import MTL"), error);
@@ -676,4 +730,4 @@ void PresetBrowser::askExportMtl()
         showError(this, tr("Cannot export MTL"), error);
 }
 
-} // namespace ui
+}  // namespace ui

@@ -30,8 +30,8 @@ public:
     struct Preset
     {
         Kind kind = Kind::UserMaterial;
-        QString name;      ///< shown name (material name, or the rig's file base name)
-        QString path;      ///< file of a user preset ("" otherwise)
+        QString name;  ///< shown name (material name, or the rig's file base name)
+        QString path;  ///< file of a user preset ("" otherwise)
         core::Material material;
         std::vector<core::Light> lights;
     };
@@ -118,8 +118,8 @@ private:
     QStringList m_skipped;
     QHash<QString, QImage> m_thumbnails;  // by materialKey()
     QHash<QString, bool> m_pending;
-    QThreadPool m_pool;                   // one worker: thumbnails never crowd the UI
-    int m_applyCount = 0;                 // unique merge keys: two applies are two steps
+    QThreadPool m_pool;    // one worker: thumbnails never crowd the UI
+    int m_applyCount = 0;  // unique merge keys: two applies are two steps
 };
 
-} // namespace ui
+}  // namespace ui

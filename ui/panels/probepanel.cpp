@@ -30,15 +30,16 @@ QString typeName(core::LightType t)
     return QString::fromLatin1(name.data(), qsizetype(name.size()));
 }
 
-} // namespace
+}  // namespace
 
-ProbePanel::ProbePanel(Document *document, Viewport *viewport, QWidget *parent)
-    : QWidget(parent), m_document(document), m_viewport(viewport), m_where(new QLabel(this)),
-      m_table(new QTableWidget(0, 5, this))
+ProbePanel::ProbePanel(Document *document, Viewport *viewport, QWidget *parent) :
+    QWidget(parent), m_document(document), m_viewport(viewport), m_where(new QLabel(this)),
+    m_table(new QTableWidget(0, 5, this))
 {
     m_where->setWordWrap(true);
     m_where->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    m_table->setHorizontalHeaderLabels({tr("light"), tr("ambient"), tr("diffuse"), tr("specular"), tr("sum")});
+    m_table->setHorizontalHeaderLabels(
+        {tr("light"), tr("ambient"), tr("diffuse"), tr("specular"), tr("sum")});
     m_table->horizontalHeaderItem(1)->setToolTip(tr("k_a ⊙ I (ambient lights only)"));
     m_table->horizontalHeaderItem(2)->setToolTip(tr("f_att · f_spot · k_d ⊙ I · max(n·l, 0)"));
     m_table->horizontalHeaderItem(3)->setToolTip(
@@ -86,10 +87,11 @@ void ProbePanel::refresh()
     };
     for (size_t i = 0; i < probe.lights.size(); ++i) {
         const core::Light &l = scene.lights[size_t(probe.lights[i].lightIndex)];
-        const QString name = l.name.empty() ? tr("light %1").arg(probe.lights[i].lightIndex) : QString::fromStdString(l.name);
+        const QString name =
+            l.name.empty() ? tr("light %1").arg(probe.lights[i].lightIndex) : QString::fromStdString(l.name);
         setRow(int(i), tr("%1 (%2)").arg(name, typeName(l.type)), probe.lights[i].terms);
     }
     setRow(int(probe.lights.size()), tr("total"), probe.total);
 }
 
-} // namespace ui
+}  // namespace ui

@@ -30,4 +30,4 @@ private:
     QTableWidget *m_table;
 };
 
-} // namespace ui
+}  // namespace ui

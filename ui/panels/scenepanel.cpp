@@ -1,7 +1,7 @@
 #include "ui/panels/scenepanel.h"
 
-#include "ui/widgets/colorbutton.h"
 #include "ui/editing/document.h"
+#include "ui/widgets/colorbutton.h"
 #include "ui/widgets/numberslider.h"
 #include "ui/widgets/viewport.h"
 
@@ -33,7 +33,7 @@ void selectData(QComboBox *box, int value)
     box->setCurrentIndex(box->findData(value));
 }
 
-} // namespace
+}  // namespace
 
 core::Camera ScenePanel::frameAll(const core::Scene &scene, const std::vector<core::Mesh> &meshes)
 {
@@ -69,8 +69,8 @@ core::Camera ScenePanel::frameAll(const core::Scene &scene, const std::vector<co
     return c;
 }
 
-ScenePanel::ScenePanel(Document *document, Viewport *viewport, QWidget *parent)
-    : QWidget(parent), m_document(document), m_viewport(viewport)
+ScenePanel::ScenePanel(Document *document, Viewport *viewport, QWidget *parent) :
+    QWidget(parent), m_document(document), m_viewport(viewport)
 {
     auto *layout = new QVBoxLayout(this);
     auto *shading = new QGroupBox(tr("Shading"), this);
@@ -85,8 +85,9 @@ ScenePanel::ScenePanel(Document *document, Viewport *viewport, QWidget *parent)
     m_interpolation->addItem(tr("flat (one normal per face)"), int(core::Interpolation::Flat));
     m_interpolation->addItem(tr("Gouraud (colour interpolated)"), int(core::Interpolation::Gouraud));
     m_interpolation->addItem(tr("Phong (normal interpolated)"), int(core::Interpolation::Phong));
-    m_interpolation->setToolTip(tr("Where the equation is evaluated: per face (flat), per vertex with the colour "
-                                   "interpolated (Gouraud) or per pixel with n interpolated (Phong)"));
+    m_interpolation->setToolTip(
+        tr("Where the equation is evaluated: per face (flat), per vertex with the colour "
+           "interpolated (Gouraud) or per pixel with n interpolated (Phong)"));
     form->addRow(tr("interpolation"), m_interpolation);
     if (m_viewport) {
         m_termView = new QComboBox(shading);
@@ -94,7 +95,8 @@ ScenePanel::ScenePanel(Document *document, Viewport *viewport, QWidget *parent)
         m_termView->addItem(tr("ambient only: Σ k_a ⊙ I"), int(core::TermView::Ambient));
         m_termView->addItem(tr("diffuse only: k_d ⊙ I · max(n·l, 0)"), int(core::TermView::Diffuse));
         m_termView->addItem(tr("specular only: k_s ⊙ I · max(r·v, 0)^α"), int(core::TermView::Specular));
-        m_termView->setToolTip(tr("Which terms of the sum the viewport shows (a view option: not saved, not undone)"));
+        m_termView->setToolTip(
+            tr("Which terms of the sum the viewport shows (a view option: not saved, not undone)"));
         form->addRow(tr("term view"), m_termView);
         connect(m_termView, &QComboBox::activated, this, [this](int row) {
             m_viewport->setTermView(core::TermView(m_termView->itemData(row).toInt()));
@@ -105,11 +107,13 @@ ScenePanel::ScenePanel(Document *document, Viewport *viewport, QWidget *parent)
     m_encoding = new QComboBox(shading);
     m_encoding->addItem(tr("direct"), int(core::Encoding::Direct));
     m_encoding->addItem(tr("sRGB"), int(core::Encoding::Srgb));
-    m_encoding->setToolTip(tr("output.encoding: the clamped colour written as is (direct) or through the sRGB transfer function"));
+    m_encoding->setToolTip(tr(
+        "output.encoding: the clamped colour written as is (direct) or through the sRGB transfer function"));
     form->addRow(tr("encoding"), m_encoding);
     m_background = new ColorButton(shading);
     m_background->setDialogTitle(tr("Background colour"));
-    m_background->setToolTip(tr("background: the colour of pixels no object covers (clamped and encoded like the rest)"));
+    m_background->setToolTip(
+        tr("background: the colour of pixels no object covers (clamped and encoded like the rest)"));
     form->addRow(tr("background"), m_background);
     layout->addWidget(shading);
 
@@ -162,14 +166,15 @@ ScenePanel::ScenePanel(Document *document, Viewport *viewport, QWidget *parent)
 void ScenePanel::frameAllObjects()
 {
     m_document->endInteraction();
-    m_document->setCamera(frameAll(m_document->scene(), m_document->objectMeshes()), QStringLiteral("camera:frame"));
+    m_document->setCamera(frameAll(m_document->scene(), m_document->objectMeshes()),
+                          QStringLiteral("camera:frame"));
     m_document->endInteraction();
 }
 
 void ScenePanel::resetCamera()
 {
     m_document->endInteraction();
-    m_document->setCamera(core::Camera{}, QStringLiteral("camera:reset"));
+    m_document->setCamera(core::Camera {}, QStringLiteral("camera:reset"));
     m_document->endInteraction();
 }
 
@@ -196,4 +201,4 @@ void ScenePanel::refresh()
     syncTermView();
 }
 
-} // namespace ui
+}  // namespace ui

@@ -66,4 +66,4 @@ private:
     QPushButton *m_resetCamera;
 };
 
-} // namespace ui
+}  // namespace ui

@@ -71,9 +71,9 @@ void AttenuationPlot::paintEvent(QPaintEvent *)
     p.drawLine(area.bottomLeft(), area.topLeft());
     p.drawText(QRectF(0, area.top() - 2, area.left() - 3, fontH), Qt::AlignRight,
                QString::number(top, 'g', 3));
-    p.drawText(QRectF(0, area.bottom() - fontH + 2, area.left() - 3, fontH), Qt::AlignRight, QStringLiteral("0"));
-    p.drawText(QRectF(area.left(), area.bottom() + 2, area.width(), fontH), Qt::AlignLeft,
-               tr("d = 0"));
+    p.drawText(QRectF(0, area.bottom() - fontH + 2, area.left() - 3, fontH), Qt::AlignRight,
+               QStringLiteral("0"));
+    p.drawText(QRectF(area.left(), area.bottom() + 2, area.width(), fontH), Qt::AlignLeft, tr("d = 0"));
     p.drawText(QRectF(area.left(), area.bottom() + 2, area.width(), fontH), Qt::AlignRight,
                QString::number(m_maxDistance, 'g', 3));
     QPainterPath curve;
@@ -100,4 +100,4 @@ void AttenuationPlot::paintEvent(QPaintEvent *)
     }
 }
 
-} // namespace ui
+}  // namespace ui

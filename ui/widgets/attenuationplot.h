@@ -32,9 +32,9 @@ protected:
     void paintEvent(QPaintEvent *event) override;
 
 private:
-    core::Vec3 m_abc{1.0, 0.0, 0.0};
+    core::Vec3 m_abc {1.0, 0.0, 0.0};
     double m_maxDistance = 10.0;
     double m_marker = -1.0;
 };
 
-} // namespace ui
+}  // namespace ui

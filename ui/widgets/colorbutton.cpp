@@ -22,8 +22,9 @@ void ColorButton::setColor(const QColor &color)
     m_color = color;
     // Scoped to the button: an unscoped rule would paint the tooltip in the swatch's colour
     // too (red text on red). The tooltip names the colour in numbers.
-    setStyleSheet(QStringLiteral("QPushButton { background-color: %1; border: 1px solid palette(mid); }").arg(color.name()));
+    setStyleSheet(QStringLiteral("QPushButton { background-color: %1; border: 1px solid palette(mid); }")
+                      .arg(color.name()));
     setProperty("swatchColor", color.name());
 }
 
-} // namespace ui
+}  // namespace ui

@@ -24,4 +24,4 @@ private:
     QString m_title;
 };
 
-} // namespace ui
+}  // namespace ui

@@ -26,7 +26,7 @@ QString ColorField::format(const core::Color &c)
 {
     const auto one = [](double x) {
         return (x != 0.0 && (std::abs(x) >= 1e5 || std::abs(x) < 1e-3)) ? QString::number(x, 'g', 4)
-                                                                          : QString::number(x, 'f', 3);
+                                                                        : QString::number(x, 'f', 3);
     };
     return QStringLiteral("%1, %2, %3").arg(one(c.r), one(c.g), one(c.b));
 }
@@ -70,8 +70,10 @@ void ColorField::setInvalid(const QString &reason)
 {
     m_invalid = !reason.isEmpty();
     setProperty("invalidInput", m_invalid);
-    setStyleSheet(m_invalid ? QStringLiteral("QLineEdit { border: 2px solid #d01818; border-radius: 2px; }") : QString());
-    setToolTip(m_invalid ? tr("Not applied: %1").arg(reason) + QStringLiteral("\n\n") + m_normalToolTip : m_normalToolTip);
+    setStyleSheet(m_invalid ? QStringLiteral("QLineEdit { border: 2px solid #d01818; border-radius: 2px; }")
+                            : QString());
+    setToolTip(m_invalid ? tr("Not applied: %1").arg(reason) + QStringLiteral("\n\n") + m_normalToolTip
+                         : m_normalToolTip);
 }
 
 void ColorField::apply()
@@ -94,4 +96,4 @@ void ColorField::apply()
         setInvalid({});
 }
 
-} // namespace ui
+}  // namespace ui

@@ -35,4 +35,4 @@ private:
     QString m_normalToolTip;
 };
 
-} // namespace ui
+}  // namespace ui

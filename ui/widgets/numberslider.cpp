@@ -14,8 +14,9 @@
 namespace ui {
 
 NumberSlider::NumberSlider(double sliderMin, double sliderMax, double spinMin, double spinMax, int decimals,
-                           QWidget *parent, int steps)
-    : QWidget(parent), m_slider(new QSlider(Qt::Horizontal, this)), m_spin(new NumberSpinBox(this))
+                           QWidget *parent, int steps) :
+    QWidget(parent),
+    m_slider(new QSlider(Qt::Horizontal, this)), m_spin(new NumberSpinBox(this))
 {
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -28,7 +29,9 @@ NumberSlider::NumberSlider(double sliderMin, double sliderMax, double spinMin, d
     const double span = sliderMax - sliderMin;
     setMapping([=](int p) { return sliderMin + span * double(p) / steps; },
                [=](double v) {
-                   return span > 0.0 ? int(std::lround((std::clamp(v, sliderMin, sliderMax) - sliderMin) / span * steps)) : 0;
+                   return span > 0.0 ? int(std::lround((std::clamp(v, sliderMin, sliderMax) - sliderMin) /
+                                                       span * steps))
+                                     : 0;
                },
                steps);
 
@@ -120,4 +123,4 @@ void NumberSlider::setTermToolTip(const QString &text)
     m_spin->setNormalToolTip(text);
 }
 
-} // namespace ui
+}  // namespace ui

@@ -63,4 +63,4 @@ private:
     ToPosition m_toPosition;
 };
 
-} // namespace ui
+}  // namespace ui

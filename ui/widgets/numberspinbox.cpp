@@ -24,7 +24,7 @@ QString trimmed(const QString &text, const QString &prefix, const QString &suffi
     return t.trimmed();
 }
 
-} // namespace
+}  // namespace
 
 NumberSpinBox::NumberSpinBox(QWidget *parent) : QDoubleSpinBox(parent)
 {
@@ -60,9 +60,12 @@ void NumberSpinBox::setInvalid(const QString &reason)
         return;
     m_reason = reason;
     setProperty("invalidInput", !reason.isEmpty());
-    setStyleSheet(reason.isEmpty() ? QString()
-                                   : QStringLiteral("QDoubleSpinBox { border: 2px solid #d01818; border-radius: 2px; }"));
-    setToolTip(reason.isEmpty() ? m_toolTip : (tr("Not applied: %1").arg(reason) + (m_toolTip.isEmpty() ? QString() : QStringLiteral("\n\n") + m_toolTip)));
+    setStyleSheet(reason.isEmpty()
+                      ? QString()
+                      : QStringLiteral("QDoubleSpinBox { border: 2px solid #d01818; border-radius: 2px; }"));
+    setToolTip(reason.isEmpty() ? m_toolTip
+                                : (tr("Not applied: %1").arg(reason) +
+                                   (m_toolTip.isEmpty() ? QString() : QStringLiteral("\n\n") + m_toolTip)));
 }
 
 void NumberSpinBox::setNormalToolTip(const QString &text)
@@ -131,4 +134,4 @@ void NumberSpinBox::stepBy(int steps)
     selectAll();
 }
 
-} // namespace ui
+}  // namespace ui

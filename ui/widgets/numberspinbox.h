@@ -45,4 +45,4 @@ private:
     QString m_toolTip;
 };
 
-} // namespace ui
+}  // namespace ui

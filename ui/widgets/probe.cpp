@@ -44,8 +44,8 @@ Probe evaluateProbe(const core::Scene &scene, int objectIndex, const core::Mater
     return probe;
 }
 
-Probe probeAt(const core::Scene &scene, const std::vector<core::Mesh> &meshes, const ViewRect &rect, double px,
-              double py)
+Probe probeAt(const core::Scene &scene, const std::vector<core::Mesh> &meshes, const ViewRect &rect,
+              double px, double py)
 {
     core::CpuRenderOptions options;
     options.width = std::max(rect.width, 1);
@@ -55,7 +55,8 @@ Probe probeAt(const core::Scene &scene, const std::vector<core::Mesh> &meshes, c
     const core::RayHit hit = core::castRay(scene, options, ndc.x, ndc.y);
     if (!hit.hit || hit.objectIndex < 0 || size_t(hit.objectIndex) >= scene.objects.size())
         return {};
-    return evaluateProbe(scene, hit.objectIndex, scene.objects[size_t(hit.objectIndex)].material, hit.p, hit.n);
+    return evaluateProbe(scene, hit.objectIndex, scene.objects[size_t(hit.objectIndex)].material, hit.p,
+                         hit.n);
 }
 
 int probeFocusLight(const Probe &probe, const core::Scene &scene, int preferred)
@@ -72,7 +73,8 @@ int probeFocusLight(const Probe &probe, const core::Scene &scene, int preferred)
     return first;
 }
 
-void appendProbeArrows(const Probe &probe, const core::Scene &scene, int focusLight, double length, OverlayLines &out)
+void appendProbeArrows(const Probe &probe, const core::Scene &scene, int focusLight, double length,
+                       OverlayLines &out)
 {
     if (!probe.valid)
         return;
@@ -90,4 +92,4 @@ void appendProbeArrows(const Probe &probe, const core::Scene &scene, int focusLi
     }
 }
 
-} // namespace ui
+}  // namespace ui

@@ -16,23 +16,23 @@ namespace ui {
 /// undefined, e.g. l for an ambient light).
 struct ProbeLight
 {
-    int lightIndex = -1;           ///< index into scene.lights
-    core::Terms<double> terms;     ///< core::shadeLight at (p, n, v)
-    glm::dvec3 l{0.0};             ///< towards the light
-    glm::dvec3 r{0.0};             ///< 2(n·l)n − l
-    glm::dvec3 h{0.0};             ///< normalize(l + v)
+    int lightIndex = -1;        ///< index into scene.lights
+    core::Terms<double> terms;  ///< core::shadeLight at (p, n, v)
+    glm::dvec3 l {0.0};         ///< towards the light
+    glm::dvec3 r {0.0};         ///< 2(n·l)n − l
+    glm::dvec3 h {0.0};         ///< normalize(l + v)
 };
 
 struct Probe
 {
     bool valid = false;
     int objectIndex = -1;
-    core::Material material;       ///< the material shaded with (the compare material on B's side)
-    glm::dvec3 p{0.0};
-    glm::dvec3 n{0.0};             ///< unit, turned towards the viewer (core::faceForward)
-    glm::dvec3 v{0.0};             ///< unit, towards the eye
+    core::Material material;  ///< the material shaded with (the compare material on B's side)
+    glm::dvec3 p {0.0};
+    glm::dvec3 n {0.0};  ///< unit, turned towards the viewer (core::faceForward)
+    glm::dvec3 v {0.0};  ///< unit, towards the eye
     std::vector<ProbeLight> lights;
-    core::Terms<double> total;     ///< Σ of the lights' terms: core::shade at the point
+    core::Terms<double> total;  ///< Σ of the lights' terms: core::shade at the point
 };
 
 /// Evaluates the equation at world point p with raw normal `normal` on an object wearing
@@ -53,11 +53,12 @@ int probeFocusLight(const Probe &probe, const core::Scene &scene, int preferred)
 
 /// Colours of the probe's arrows (the lecture's figure): l yellow, n blue, v green, r red,
 /// h magenta.
-inline const glm::vec3 kProbeL{1.0f, 0.85f, 0.1f}, kProbeN{0.25f, 0.5f, 1.0f}, kProbeV{0.2f, 0.9f, 0.3f},
-    kProbeR{1.0f, 0.25f, 0.2f}, kProbeH{0.95f, 0.3f, 0.95f};
+inline const glm::vec3 kProbeL {1.0f, 0.85f, 0.1f}, kProbeN {0.25f, 0.5f, 1.0f}, kProbeV {0.2f, 0.9f, 0.3f},
+    kProbeR {1.0f, 0.25f, 0.2f}, kProbeH {0.95f, 0.3f, 0.95f};
 
 /// Appends the arrows n, v and — for `focusLight` — l and r (and h under Blinn-Phong), each
 /// `length` long from p.
-void appendProbeArrows(const Probe &probe, const core::Scene &scene, int focusLight, double length, OverlayLines &out);
+void appendProbeArrows(const Probe &probe, const core::Scene &scene, int focusLight, double length,
+                       OverlayLines &out);
 
-} // namespace ui
+}  // namespace ui

@@ -10,8 +10,8 @@
 
 namespace ui {
 
-StabilityIndicator::StabilityIndicator(Document *document, QWidget *parent)
-    : QWidget(parent), m_document(document), m_icon(new QLabel(this)), m_text(new QLabel(this))
+StabilityIndicator::StabilityIndicator(Document *document, QWidget *parent) :
+    QWidget(parent), m_document(document), m_icon(new QLabel(this)), m_text(new QLabel(this))
 {
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -47,9 +47,9 @@ void StabilityIndicator::refresh()
     for (const core::StabilityWarning &w : warnings)
         lines << describeProblem(w.path, w.message, scene);
     setToolTip(tr("Values outside the numerically stable range (they are applied; the viewport's "
-                  "float evaluation may differ from the exact render):\n")
-               + lines.join('\n'));
+                  "float evaluation may differ from the exact render):\n") +
+               lines.join('\n'));
     setVisible(true);
 }
 
-} // namespace ui
+}  // namespace ui

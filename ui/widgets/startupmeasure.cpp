@@ -28,12 +28,13 @@ double msSinceProcessStart()
     if (fields.size() < 20)
         return -1.0;
     const double startTicks = fields[19].toDouble();  // field 22 = index 19 after "pid (comm)"
-    timespec now{};
+    timespec now {};
     clock_gettime(CLOCK_BOOTTIME, &now);
-    return (double(now.tv_sec) + double(now.tv_nsec) * 1e-9 - startTicks / double(sysconf(_SC_CLK_TCK))) * 1e3;
+    return (double(now.tv_sec) + double(now.tv_nsec) * 1e-9 - startTicks / double(sysconf(_SC_CLK_TCK))) *
+           1e3;
 }
 
-} // namespace
+}  // namespace
 
 void reportStartupOnce()
 {
@@ -49,5 +50,4 @@ void reportStartupOnce()
         QTimer::singleShot(0, [] { QCoreApplication::quit(); });
 }
 
-
-} // namespace ui
+}  // namespace ui

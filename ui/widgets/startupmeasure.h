@@ -11,4 +11,4 @@ namespace ui {
 /// of a process counts.
 void reportStartupOnce();
 
-} // namespace ui
+}  // namespace ui

@@ -18,10 +18,17 @@ QString termText(core::TermView term, double exposure)
 {
     QString t;
     switch (term) {
-    case core::TermView::Combined: return QObject::tr("Combined: ambient + diffuse + specular");
-    case core::TermView::Ambient: t = QObject::tr("Ambient: k_a ⊙ I"); break;
-    case core::TermView::Diffuse: t = QObject::tr("Diffuse: k_d ⊙ I · max(n·l, 0)"); break;
-    case core::TermView::Specular: t = QObject::tr("Specular: k_s ⊙ I · max(r·v, 0)^α"); break;
+    case core::TermView::Combined:
+        return QObject::tr("Combined: ambient + diffuse + specular");
+    case core::TermView::Ambient:
+        t = QObject::tr("Ambient: k_a ⊙ I");
+        break;
+    case core::TermView::Diffuse:
+        t = QObject::tr("Diffuse: k_d ⊙ I · max(n·l, 0)");
+        break;
+    case core::TermView::Specular:
+        t = QObject::tr("Specular: k_s ⊙ I · max(r·v, 0)^α");
+        break;
     }
     if (exposure != 1.0)
         t += QObject::tr("   (exposure ×%1)").arg(exposure, 0, 'g', 4);
@@ -33,12 +40,11 @@ QString materialName(const core::Material &m)
     return m.name.empty() ? QObject::tr("(unnamed material)") : QString::fromStdString(m.name);
 }
 
-} // namespace
+}  // namespace
 
-ViewLabels::ViewLabels(Viewport *viewport, Document *document)
-    : QObject(viewport), m_viewport(viewport), m_document(document)
-{
-}
+ViewLabels::ViewLabels(Viewport *viewport, Document *document) :
+    QObject(viewport), m_viewport(viewport), m_document(document)
+{ }
 
 QLabel *ViewLabels::label(size_t i)
 {
@@ -78,7 +84,7 @@ void ViewLabels::refresh()
     {
         QString text;
         int x, y;
-        bool right;  // anchored at its right edge (the right half of the compare view)
+        bool right;           // anchored at its right edge (the right half of the compare view)
         bool marker = false;  // an off-view light's marker
     };
     std::vector<Shown> shown;
@@ -98,7 +104,8 @@ void ViewLabels::refresh()
                               ? materialName(scene.objects[size_t(object)].material)
                               : tr("(no object)");
         shown.push_back({tr("A: %1").arg(a), margin, margin, false});
-        shown.push_back({tr("B: %1").arg(materialName(m_viewport->compareMaterial())), w - margin, margin, true});
+        shown.push_back(
+            {tr("B: %1").arg(materialName(m_viewport->compareMaterial())), w - margin, margin, true});
         break;
     }
     case ViewLayout::Single:
@@ -159,4 +166,4 @@ void ViewLabels::refresh()
     }
 }
 
-} // namespace ui
+}  // namespace ui

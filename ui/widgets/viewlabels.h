@@ -35,4 +35,4 @@ private:
     std::vector<QLabel *> m_labels;
 };
 
-} // namespace ui
+}  // namespace ui

@@ -36,8 +36,8 @@ core::Camera orbitCamera(const core::Camera &camera, double yawRad, double pitch
     const double wanted = std::clamp(current - pitchRad, glm::radians(1.0), glm::radians(179.0));
     const glm::dvec3 axis = glm::cross(up, offset);
     if (glm::length(axis) > 0.0)
-        offset = glm::dvec3(glm::rotate(glm::dmat4(1.0), wanted - current, glm::normalize(axis))
-                            * glm::dvec4(offset, 0.0));
+        offset = glm::dvec3(glm::rotate(glm::dmat4(1.0), wanted - current, glm::normalize(axis)) *
+                            glm::dvec4(offset, 0.0));
     c.eye = camera.target + offset;
     return c;
 }
@@ -78,7 +78,7 @@ core::Material defaultCompareMaterial()
     return metal;
 }
 
-} // namespace
+}  // namespace
 
 Viewport::Viewport(Document *document, QWidget *parent) : QOpenGLWidget(parent), m_document(document)
 {
@@ -157,12 +157,14 @@ void Viewport::setGizmoMode(GizmoMode mode)
 int Viewport::transformHandleAt(const QPointF &pos) const
 {
     const int object = m_document->selectedObject();
-    if (object < 0 || object >= int(m_document->scene().objects.size()) || m_options.layout == ViewLayout::FourUp)
+    if (object < 0 || object >= int(m_document->scene().objects.size()) ||
+        m_options.layout == ViewLayout::FourUp)
         return -1;
     const ViewRect r = rects().front();
     const core::Camera &camera = m_document->scene().camera;
     const core::Transform &t = m_document->scene().objects[size_t(object)].transform;
-    return pickTransformHandle(camera, r, t, m_gizmoMode, handleLength(camera, t, r.height), pos, kPickRadius);
+    return pickTransformHandle(camera, r, t, m_gizmoMode, handleLength(camera, t, r.height), pos,
+                               kPickRadius);
 }
 
 std::optional<QPointF> Viewport::transformHandlePosition(int axis) const
@@ -185,10 +187,17 @@ std::optional<QPointF> Viewport::transformHandlePosition(int axis) const
 void Viewport::keyPressEvent(QKeyEvent *event)
 {
     switch (event->key()) {
-    case Qt::Key_W: setGizmoMode(GizmoMode::Move); return;
-    case Qt::Key_E: setGizmoMode(GizmoMode::Rotate); return;
-    case Qt::Key_R: setGizmoMode(GizmoMode::Scale); return;
-    default: QOpenGLWidget::keyPressEvent(event);
+    case Qt::Key_W:
+        setGizmoMode(GizmoMode::Move);
+        return;
+    case Qt::Key_E:
+        setGizmoMode(GizmoMode::Rotate);
+        return;
+    case Qt::Key_R:
+        setGizmoMode(GizmoMode::Scale);
+        return;
+    default:
+        QOpenGLWidget::keyPressEvent(event);
     }
 }
 
@@ -280,7 +289,7 @@ void Viewport::initializeGL()
     emit glInitialized(ok);
 }
 
-void Viewport::resizeGL(int, int) {}
+void Viewport::resizeGL(int, int) { }
 
 void Viewport::paintGL()
 {
@@ -300,14 +309,16 @@ void Viewport::paintGL()
                           worldPerPixel(scene.camera, m_probe.p, r.height, 60.0), arrows);
         options.overlayLines = std::move(arrows.vertices);
     }
-    if (const int object = m_document->selectedObject();
-        object >= 0 && object < int(m_document->scene().objects.size()) && m_options.layout != ViewLayout::FourUp) {
+    if (const int object = m_document->selectedObject(); object >= 0 &&
+                                                         object < int(m_document->scene().objects.size()) &&
+                                                         m_options.layout != ViewLayout::FourUp) {
         const ViewRect r = rects().front();
         const core::Transform &t = m_document->scene().objects[size_t(object)].transform;
         OverlayLines handles;
         appendTransformGizmo(t, m_gizmoMode, handleLength(m_document->scene().camera, t, r.height),
                              m_drag == Drag::Transform ? m_dragAxis : -1, handles);
-        options.overlayLines.insert(options.overlayLines.end(), handles.vertices.begin(), handles.vertices.end());
+        options.overlayLines.insert(options.overlayLines.end(), handles.vertices.begin(),
+                                    handles.vertices.end());
     }
     QElapsedTimer timer;
     timer.start();
@@ -404,8 +415,8 @@ void Viewport::reevaluateProbe()
         clearProbe();
         return;
     }
-    const bool compare = m_probeOnCompareSide && m_options.layout == ViewLayout::Compare
-                         && object == m_options.compareObject;
+    const bool compare =
+        m_probeOnCompareSide && m_options.layout == ViewLayout::Compare && object == m_options.compareObject;
     m_probe = evaluateProbe(scene, object,
                             compare ? m_options.compareMaterial : scene.objects[size_t(object)].material,
                             m_probe.p, m_probeNormal);
@@ -482,8 +493,8 @@ void Viewport::mousePressEvent(QMouseEvent *event)
         return;  // one drag at a time; a second button changes nothing
     const QPointF pos = event->position();
     m_lastPos = pos.toPoint();
-    if (event->button() == Qt::MiddleButton
-        || (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier))) {
+    if (event->button() == Qt::MiddleButton ||
+        (event->button() == Qt::LeftButton && (event->modifiers() & Qt::ShiftModifier))) {
         m_drag = Drag::Pan;
         return;
     }
@@ -535,15 +546,21 @@ void Viewport::mouseMoveEvent(QMouseEvent *event)
     const QPoint delta = pos - m_lastPos;
     m_lastPos = pos;
     switch (m_drag) {
-    case Drag::None: return;
-    case Drag::Gizmo: dragGizmoTo(posF); return;
-    case Drag::Probe: probeAt(posF); return;
+    case Drag::None:
+        return;
+    case Drag::Gizmo:
+        dragGizmoTo(posF);
+        return;
+    case Drag::Probe:
+        probeAt(posF);
+        return;
     case Drag::Transform: {
         if (m_dragObject < 0 || m_dragObject >= int(m_document->scene().objects.size()))
             return;
         core::Object o = m_document->scene().objects[size_t(m_dragObject)];
-        o.transform = dragTransform(m_document->scene().camera, m_dragRect, m_dragStart, m_gizmoMode, m_dragAxis,
-                                    m_dragLength, m_dragFrom, posF, event->modifiers() & Qt::ShiftModifier);
+        o.transform =
+            dragTransform(m_document->scene().camera, m_dragRect, m_dragStart, m_gizmoMode, m_dragAxis,
+                          m_dragLength, m_dragFrom, posF, event->modifiers() & Qt::ShiftModifier);
         m_document->setObject(m_dragObject, o, QStringLiteral("transform:%1").arg(m_dragObject));
         return;
     }
@@ -590,4 +607,4 @@ void Viewport::wheelEvent(QWheelEvent *event)
     event->accept();
 }
 
-} // namespace ui
+}  // namespace ui

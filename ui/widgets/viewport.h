@@ -152,18 +152,18 @@ private:
     QString m_glError;
     Drag m_drag = Drag::None;
     QPoint m_lastPos;
-    QPointF m_pressPos;    ///< where the left button went down (a click selects)
-    bool m_dragged = false; ///< the press moved more than a few pixels
+    QPointF m_pressPos;      ///< where the left button went down (a click selects)
+    bool m_dragged = false;  ///< the press moved more than a few pixels
     QMetaObject::Connection m_contextConnection;
     // Gizmo drag: the light, its rectangle, and anchor − grab point (no jump on the first move).
     int m_dragLight = -1;
     ViewRect m_dragRect;
-    glm::dvec3 m_grabOffset{0.0};
+    glm::dvec3 m_grabOffset {0.0};
     SceneSphere m_dragBounds;
     // Probe: where it was placed (surface point and raw normal), and on which compare side.
     bool m_probeTool = false;
     Probe m_probe;
-    glm::dvec3 m_probeNormal{0.0};
+    glm::dvec3 m_probeNormal {0.0};
     bool m_probeOnCompareSide = false;
     // Transform drag: the object, its axis, its transform and the cursor at the press.
     GizmoMode m_gizmoMode = GizmoMode::Move;
@@ -186,4 +186,4 @@ core::Camera zoomCamera(const core::Camera &camera, double factor);
 /// unit right and up vectors), in world units.
 core::Camera panCamera(const core::Camera &camera, double right, double up);
 
-} // namespace ui
+}  // namespace ui

@@ -20,9 +20,9 @@ struct TempDir
     std::filesystem::path path;
     explicit TempDir(const std::string &prefix)
     {
-        path = std::filesystem::temp_directory_path()
-               / (prefix + std::to_string(::getpid()) + "-"
-                  + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        path = std::filesystem::temp_directory_path() /
+               (prefix + std::to_string(::getpid()) + "-" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
         std::filesystem::remove_all(path);
         std::filesystem::create_directories(path);
     }
@@ -45,7 +45,7 @@ inline std::filesystem::path makeScratchDir(const std::string &prefix)
 class RemoveAtEnd : public ::testing::Environment
 {
 public:
-    explicit RemoveAtEnd(std::filesystem::path (*dir)()) : m_dir(dir) {}
+    explicit RemoveAtEnd(std::filesystem::path (*dir)()) : m_dir(dir) { }
     void TearDown() override
     {
         std::error_code ec;
@@ -71,4 +71,4 @@ inline void writeBytes(const std::string &path, const std::string &bytes)
     std::ofstream(path, std::ios::binary) << bytes;
 }
 
-} // namespace testfiles
+}  // namespace testfiles

@@ -13,7 +13,7 @@ namespace gltest {
 namespace {
 QOpenGLContext *g_context = nullptr;
 QOffscreenSurface *g_surface = nullptr;
-} // namespace
+}  // namespace
 
 QOpenGLContext *sharedContext()
 {
@@ -76,4 +76,4 @@ core::Light makeLight(core::LightType type, core::Color intensity)
     return l;
 }
 
-} // namespace gltest
+}  // namespace gltest

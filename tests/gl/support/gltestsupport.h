@@ -43,4 +43,4 @@ protected:
 /// A light of the given type and intensity, every other field at its default.
 core::Light makeLight(core::LightType type, core::Color intensity);
 
-} // namespace gltest
+}  // namespace gltest
