@@ -71,7 +71,12 @@ TEST(IsolatedImport, aCancelStopsAnImportThatNeverEnds)
 TEST(IsolatedImport, aCrashingImporterIsAnErrorNotACrash)
 {
     core::IsolatedImportOptions o;
-    o.inChildBeforeImport = [] { ::raise(SIGSEGV); };
+    // SIG_DFL first: under `make asan` AddressSanitizer's own SEGV handler would turn the crash
+    // into exit status 1; the law is about a child that dies by a signal.
+    o.inChildBeforeImport = [] {
+        ::signal(SIGSEGV, SIG_DFL);
+        ::raise(SIGSEGV);
+    };
     const auto r = core::importModelIsolated(kTetra, o);
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().reason, "the importer crashed (signal 11)");
