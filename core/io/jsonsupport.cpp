@@ -686,6 +686,8 @@ Material readMaterial(const Json &j, const JsonPath &path)
     m.kd = readVec3(required(j, "kd", path), path.key("kd"));
     m.ks = readVec3(required(j, "ks", path), path.key("ks"));
     m.shininess = readNumber(required(j, "shininess", path), path.key("shininess"));
+    if (const Json *km = member(j, "km"))  // CONTRACT §5, optional
+        m.km = readVec3(*km, path.key("km"));
     validateMaterial(m, path);
     return m;
 }
@@ -751,6 +753,7 @@ void validateMaterial(const Material &m, const JsonPath &path)
     checkFinite(m.shininess, path.key("shininess"));
     if (m.shininess < 0.0)
         fail(path.key("shininess"), "must not be negative");
+    checkNonNegative(m.km, path.key("km"));
 }
 
 void validateLight(const Light &l, const JsonPath &path)
@@ -800,6 +803,13 @@ void validateCamera(const Camera &c, const JsonPath &path)
         fail(up, "up is parallel to the view direction");
 }
 
+void validateIllumination(const Illumination &i, const JsonPath &path)
+{
+    if (i.bounces < 0 || i.bounces > kMaxBounces)
+        fail(path.key("bounces"), "must be within [0, " + std::to_string(kMaxBounces) + "]");
+    checkNonNegative(i.environment, path.key("environment"));
+}
+
 void validateFinite(const Vec3 &v, const JsonPath &path)
 {
     checkFinite(v, path);
@@ -826,6 +836,8 @@ OrderedJson materialJson(const Material &m)
     j["kd"] = vec3Json(m.kd);
     j["ks"] = vec3Json(m.ks);
     j["shininess"] = numberJson(m.shininess);
+    if (m.km != Material {}.km)
+        j["km"] = vec3Json(m.km);  // CONTRACT §5: only when not the default
     return j;
 }
 
@@ -942,7 +954,7 @@ const M kLightMembers[] = {{"type", nullptr},        {"name", nullptr},      {"e
 const JsonSchema kLight {kLightMembers, std::size(kLightMembers)};
 const JsonSchema kLights {nullptr, 0, &kLight, kMaxLights, "lights"};
 const M kMaterialMembers[] = {
-    {"name", nullptr}, {"ka", nullptr}, {"kd", nullptr}, {"ks", nullptr}, {"shininess", nullptr}};
+    {"name", nullptr}, {"ka", nullptr}, {"kd", nullptr}, {"ks", nullptr}, {"shininess", nullptr}, {"km", nullptr}};
 const JsonSchema kMaterial {kMaterialMembers, std::size(kMaterialMembers)};
 const M kGeometryMembers[] = {{"builtin", nullptr}, {"file", nullptr}, {"segments", nullptr}};
 const JsonSchema kGeometry {kGeometryMembers, std::size(kGeometryMembers)};
@@ -955,9 +967,11 @@ const M kObjectMembers[] = {{"name", nullptr},
                             {"castsShadows", nullptr}};
 const JsonSchema kObject {kObjectMembers, std::size(kObjectMembers)};
 const JsonSchema kObjects {nullptr, 0, &kObject, kMaxObjects, "objects"};
+const M kIlluminationMembers[] = {{"model", nullptr}, {"bounces", nullptr}, {"environment", nullptr}};
+const JsonSchema kIllumination {kIlluminationMembers, std::size(kIlluminationMembers)};
 const M kSceneMembers[] = {{"format", nullptr},     {"version", nullptr},   {"camera", &kCamera},
                            {"background", nullptr}, {"shading", &kShading}, {"output", &kOutput},
-                           {"lights", &kLights},    {"objects", &kObjects}};
+                           {"lights", &kLights},    {"objects", &kObjects}, {"illumination", &kIllumination}};
 const JsonSchema kScene {kSceneMembers, std::size(kSceneMembers)};
 const M kMaterialPresetMembers[] = {{"format", nullptr}, {"version", nullptr}, {"material", &kMaterial}};
 const JsonSchema kMaterialPreset {kMaterialPresetMembers, std::size(kMaterialPresetMembers)};

@@ -153,6 +153,8 @@ std::vector<Light> readLights(const Json &j, const JsonPath &path);
 void validateMaterial(const Material &m, const JsonPath &path);
 void validateLight(const Light &l, const JsonPath &path);
 void validateCamera(const Camera &c, const JsonPath &path);
+/// CONTRACT §5: bounces in [0, 64], a finite non-negative environment.
+void validateIllumination(const Illumination &i, const JsonPath &path);
 /// Whether `text` is well-formed UTF-8 (RFC 3629).
 bool isValidUtf8(std::string_view text);
 /// Throws "must be valid UTF-8" unless `s` is (names from the editor end up in JSON text).

@@ -52,6 +52,8 @@ constexpr std::pair<const char *, Interpolation> kInterpolations[] = {
     {"flat", Interpolation::Flat}, {"gouraud", Interpolation::Gouraud}, {"phong", Interpolation::Phong}};
 constexpr std::pair<const char *, Encoding> kEncodings[] = {{"direct", Encoding::Direct},
                                                             {"srgb", Encoding::Srgb}};
+constexpr std::pair<const char *, IlluminationModel> kIlluminationModels[] = {
+    {"local", IlluminationModel::Local}, {"global", IlluminationModel::Global}};
 constexpr std::pair<const char *, GeometryKind> kBuiltins[] = {
     {"sphere", GeometryKind::Sphere}, {"plane", GeometryKind::Plane}, {"cube", GeometryKind::Cube}};
 
@@ -154,6 +156,21 @@ Object readObject(const Json &j, const JsonPath &path, const MaterialResolver &r
     return o;
 }
 
+/// CONTRACT §5: {model, bounces, environment}, each optional.
+Illumination readIllumination(const Json &j, const JsonPath &path)
+{
+    expectObject(j, path);
+    Illumination i;
+    if (const Json *v = member(j, "model"))
+        i.model = readChoice(*v, path.key("model"), "illumination model", kIlluminationModels);
+    if (const Json *v = member(j, "bounces"))
+        i.bounces = static_cast<int>(readInteger(*v, path.key("bounces"), 0, kMaxBounces));
+    if (const Json *v = member(j, "environment"))
+        i.environment = readVec3(*v, path.key("environment"));
+    validateIllumination(i, path);
+    return i;
+}
+
 Scene readSceneJson(const Json &root, const MaterialResolver &resolver)
 {
     if (!root.is_object())
@@ -174,6 +191,8 @@ Scene readSceneJson(const Json &root, const MaterialResolver &resolver)
         if (const Json *enc = member(*output, "encoding"))
             s.encoding = readChoice(*enc, "output.encoding", "encoding", kEncodings);
     }
+    if (const Json *illumination = member(root, "illumination"))
+        s.illumination = readIllumination(*illumination, "illumination");
     s.lights = readLights(required(root, "lights", ""), "lights");
 
     const Json &objects = required(root, "objects", "");
@@ -402,6 +421,7 @@ Result<bool> validateScene(const Scene &s)
     try {
         validateCamera(s.camera, "camera");
         validateFinite(s.background, "background");
+        validateIllumination(s.illumination, "illumination");
         const JsonPath lightsPath("lights"), objectsPath("objects");
         for (size_t i = 0; i < s.lights.size(); ++i)
             validateLight(s.lights[i], lightsPath.index(i));
@@ -444,6 +464,11 @@ std::string writeScene(const Scene &s)
     doc["shading"] = OrderedJson {{"reflection", choiceName(s.shading.reflection, kReflections)},
                                   {"interpolation", choiceName(s.shading.interpolation, kInterpolations)}};
     doc["output"] = OrderedJson {{"encoding", choiceName(s.encoding, kEncodings)}};
+    // CONTRACT §5: written only when it differs from the default (a local scene is written as before).
+    if (s.illumination != Illumination {})
+        doc["illumination"] = OrderedJson {{"model", choiceName(s.illumination.model, kIlluminationModels)},
+                                           {"bounces", s.illumination.bounces},
+                                           {"environment", vec3Json(s.illumination.environment)}};
     OrderedJson lights = OrderedJson::array();
     for (const Light &l : s.lights)
         lights.push_back(lightJson(l));

@@ -22,6 +22,9 @@ struct Material
     Color kd {0.6, 0.6, 0.6};  ///< diffuse reflectance k_d
     Color ks {0.5, 0.5, 0.5};  ///< specular reflectance k_s
     double shininess = 32.0;   ///< Phong exponent alpha
+    /// CONTRACT §5: the perfect mirror's reflectance k_m (per channel, ≥ 0; default 0). Only
+    /// the global illumination model uses it; the local model (§1) ignores it.
+    Color km {0.0, 0.0, 0.0};
     bool operator==(const Material &) const = default;
 };
 
@@ -103,12 +106,29 @@ struct Shading
     bool operator==(const Shading &) const = default;
 };
 
+/// CONTRACT §5: which equation a renderer solves. Local: §1 with §4's shadows; Global: the
+/// rendering equation of §5 (path traced by --backend cpu).
+enum class IlluminationModel { Local, Global };
+
+/// CONTRACT §5 `illumination` (optional; the defaults are a file without it).
+struct Illumination
+{
+    IlluminationModel model = IlluminationModel::Local;
+    int bounces = 4;                      ///< B in [0, 64]: at depth B the integral terms are left out
+    Color environment {0.0, 0.0, 0.0};   ///< radiance a ray meeting nothing receives (each part ≥ 0)
+    bool operator==(const Illumination &) const = default;
+};
+
+/// Largest `illumination.bounces` (CONTRACT §5).
+inline constexpr int kMaxBounces = 64;
+
 struct Scene
 {
     Camera camera;
     Color background {0.05, 0.05, 0.08};
     Shading shading;
     Encoding encoding = Encoding::Direct;  ///< output.encoding
+    Illumination illumination;             ///< CONTRACT §5 (optional)
     std::vector<Light> lights;
     std::vector<Object> objects;
     bool operator==(const Scene &) const = default;

@@ -1049,6 +1049,101 @@ TEST(SceneShadowRejects, validateSceneHoldsAnEditedSceneToTheSameRules)
     EXPECT_EQ(core::validateScene(s).error().where, "lights[2].angularDiameterDeg");
 }
 
+// ---- CONTRACT §5: global illumination fields ------------------------------------------------
+
+TEST(SceneIlluminationFields, absentFieldsAreTheLocalModelFourBouncesBlackEnvironmentAndNoMirror)
+{
+    const Scene s = mustParse(kBase);
+    EXPECT_EQ(s.illumination.model, core::IlluminationModel::Local);
+    EXPECT_EQ(s.illumination.bounces, 4);
+    EXPECT_EQ(s.illumination.environment, core::Color(0.0));
+    EXPECT_EQ(s.objects.at(0).material.km, core::Color(0.0));
+    // Writing such a scene adds neither key: files without them stay as they were.
+    const std::string text = core::writeScene(s);
+    EXPECT_EQ(text.find("\"illumination\""), std::string::npos);
+    EXPECT_EQ(text.find("\"km\""), std::string::npos);
+}
+
+TEST(SceneIlluminationFields, illuminationAndKmAreReadAndRoundTripExactly)
+{
+    json j = base();
+    j["illumination"] = {{"model", "global"}, {"bounces", 64}, {"environment", {0.25, 0.5, 1e3}}};
+    j["objects"][0]["material"]["km"] = {0.8, 0.1, 0};
+    const Scene s = mustParse(j.dump());
+    EXPECT_EQ(s.illumination.model, core::IlluminationModel::Global);
+    EXPECT_EQ(s.illumination.bounces, 64);
+    EXPECT_EQ(s.illumination.environment, core::Color(0.25, 0.5, 1e3));
+    EXPECT_EQ(s.objects[0].material.km, core::Color(0.8, 0.1, 0.0));
+    const std::string text = core::writeScene(s);
+    EXPECT_NE(text.find("\"illumination\""), std::string::npos);
+    EXPECT_NE(text.find("\"km\""), std::string::npos);
+    EXPECT_EQ(mustParse(text), s);
+}
+
+TEST(SceneIlluminationFields, eachFieldIsOptionalAndBoundsZeroAndSixtyFourAreAccepted)
+{
+    json j = base();
+    j["illumination"] = json::object();
+    EXPECT_EQ(mustParse(j.dump()).illumination, core::Illumination {});
+    j["illumination"] = {{"bounces", 0}};
+    Scene s = mustParse(j.dump());
+    EXPECT_EQ(s.illumination.bounces, 0);
+    EXPECT_EQ(s.illumination.model, core::IlluminationModel::Local);
+    j["illumination"] = {{"bounces", 64.0}, {"model", "local"}};
+    EXPECT_EQ(mustParse(j.dump()).illumination.bounces, 64);
+    // A local scene with a non-default field is written (and read back) too.
+    s.illumination.bounces = 0;
+    EXPECT_EQ(mustParse(core::writeScene(s)), s);
+}
+
+TEST(SceneIlluminationRejects, unknownModelBouncesOutsideZeroToSixtyFourNegativeEnvironmentOrKm)
+{
+    json j = base();
+    j["illumination"] = {{"model", "radiosity"}};
+    expectRejected(j, "illumination.model",
+                   "unknown illumination model \"radiosity\" (expected \"local\" or \"global\")");
+    j["illumination"] = {{"model", 1}};
+    expectRejected(j, "illumination.model", "must be a string");
+    for (json b : {json(-1), json(65), json(1000000)}) {
+        j["illumination"] = {{"bounces", b}};
+        expectRejected(j, "illumination.bounces", "must be within [0, 64]");
+    }
+    for (json b : {json(2.5), json("4"), json(true)}) {
+        j["illumination"] = {{"bounces", b}};
+        expectRejected(j, "illumination.bounces", "must be an integer");
+    }
+    j["illumination"] = {{"environment", {0, -0.1, 0}}};
+    expectRejected(j, "illumination.environment", "must not be negative");
+    j["illumination"] = {{"environment", {0, 1}}};
+    expectRejected(j, "illumination.environment", "must be an array of 3 numbers");
+    j["illumination"] = {{"environment", 1}};
+    expectRejected(j, "illumination.environment", "must be an array of 3 numbers");
+    j["illumination"] = "global";
+    expectRejected(j, "illumination", "must be an object");
+    j = base();
+    j["objects"][0]["material"]["km"] = {0.5, -1e-9, 0};
+    expectRejected(j, "objects[0].material.km", "must not be negative");
+    j["objects"][0]["material"]["km"] = 0.5;
+    expectRejected(j, "objects[0].material.km", "must be an array of 3 numbers");
+}
+
+TEST(SceneIlluminationRejects, validateSceneHoldsAnEditedSceneToTheSameRules)
+{
+    Scene s = mustParse(kBase);
+    s.illumination.bounces = 65;
+    ASSERT_FALSE(core::validateScene(s));
+    EXPECT_EQ(core::validateScene(s).error().where, "illumination.bounces");
+    s = mustParse(kBase);
+    s.illumination.environment = core::Color(std::numeric_limits<double>::infinity());
+    ASSERT_FALSE(core::validateScene(s));
+    EXPECT_EQ(core::validateScene(s).error().where, "illumination.environment");
+    EXPECT_EQ(core::validateScene(s).error().reason, "must be finite");
+    s = mustParse(kBase);
+    s.objects[0].material.km = core::Color(0, 0, -1);
+    ASSERT_FALSE(core::validateScene(s));
+    EXPECT_EQ(core::validateScene(s).error().where, "objects[0].material.km");
+}
+
 #if defined(PHONG_HAVE_RAPIDCHECK) && !defined(__SANITIZE_ADDRESS__)
 #include <rapidcheck/gtest.h>
 
