@@ -1,0 +1,723 @@
+#include "core/cpu/pathtracer.h"
+
+#include "core/cpu/cpurenderer.h"
+#include "core/cpu/shadows.h"
+#include "core/model/phongshading.h"
+
+#include <embree3/rtcore.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <numeric>
+
+// The estimator (docs/global-illumination.md). One path per pixel and pass, from the camera:
+//   at every vertex   L += β ⊙ local(p, v), each non-ambient light's term times a one-sample
+//                     estimate of V (§4): exact for hard lights (one segment, ShadowTracer), a
+//                     uniformly drawn direction of the light's cone C otherwise (E[V̂] = V);
+//   below depth B     one of the two integral terms is drawn with probability proportional to
+//                     max(k_d) and max(k_m): diffuse by cosine-weighted sampling (the pdf
+//                     (n·ω)/π cancels the cosine and the 1/π), the mirror along 2(n·v)n − v;
+//                     β ⊙= k / P(lobe), so that E[β] is the exact product of both terms;
+//   Russian roulette  where max(β) < 1/4 the path goes on with probability q = 4·max(β) and
+//                     β /= q: unbiased (E[β/q · 1{survive}] = β), it only adds variance;
+//   a miss            adds β ⊙ environment and ends the path; at depth 0 a miss is `background`.
+// Nothing is clamped: a non-finite path value is counted and left out of the mean.
+
+namespace core {
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kRouletteBelow = 0.25;
+
+/// splitmix64 (Steele, Lea & Flood 2014): a counter-based generator, one stream per path.
+struct Rng
+{
+    std::uint64_t state;
+    static std::uint64_t mix(std::uint64_t z)
+    {
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+        return z ^ (z >> 31);
+    }
+    Rng(std::uint64_t seed, std::uint64_t pixel, std::uint64_t sample)
+        : state(mix(mix(seed + 0x9E3779B97F4A7C15ull * (pixel + 1)) ^ (0xD1B54A32D192ED03ull * (sample + 1))))
+    { }
+    /// Uniform in [0, 1) with 53 random bits.
+    double next()
+    {
+        state += 0x9E3779B97F4A7C15ull;
+        return double(mix(state) >> 11) * 0x1.0p-53;
+    }
+};
+
+/// An orthonormal basis (e1, e2) perpendicular to the unit vector a (Duff et al. 2017).
+void basis(const Vec3 &a, Vec3 &e1, Vec3 &e2)
+{
+    const double s = std::copysign(1.0, a.z);
+    const double g = -1.0 / (s + a.z);
+    const double h = a.x * a.y * g;
+    e1 = Vec3(1.0 + s * a.x * a.x * g, s * h, -s * a.x);
+    e2 = Vec3(h, s + a.y * a.y * g, -a.y);
+}
+
+/// A direction about the unit axis a with cos θ = 1 − c (c in [0, 2]) and azimuth φ.
+Vec3 around(const Vec3 &a, double c, double phi)
+{
+    Vec3 e1, e2;
+    basis(a, e1, e2);
+    const double cosT = 1.0 - c;
+    const double sinT = std::sqrt(std::max(0.0, c * (2.0 - c)));
+    return cosT * a + sinT * (std::cos(phi) * e1 + std::sin(phi) * e2);
+}
+
+double maxComponent(const Color &c)
+{
+    return std::max({c.x, c.y, c.z});
+}
+
+struct Surface
+{
+    GeometryKind kind = GeometryKind::Sphere;
+    glm::dmat4 inv {1.0};
+    glm::dmat3 invLinear {1.0};
+    glm::dmat3 normalMat {1.0};
+    Vec3 eyeObj {0.0};  ///< the eye in object space (camera rays, as the CPU renderer)
+    Vec3 centre {0.0};  ///< world bounding sphere (cull test for secondary rays)
+    double boundRadius = HUGE_VAL;
+    MaterialT<double> material;
+    Color km {0.0};
+    int objectIndex = -1;
+    bool casts = true;
+};
+
+struct MeshData
+{
+    std::vector<Vec3> positions, normals;
+    std::vector<std::uint32_t> indices;
+    MaterialT<double> material;
+    Color km {0.0};
+    int objectIndex = -1;
+};
+
+struct Hit
+{
+    double t = HUGE_VAL;
+    Vec3 p {0.0};
+    Vec3 n {0.0};  ///< not unit, not turned towards the viewer
+    const MaterialT<double> *material = nullptr;
+    const Color *km = nullptr;
+    int objectIndex = -1;
+};
+
+/// Nearest root of the unit sphere in (0, tMax); from a point on it (`self`) the chord's far
+/// root q/a, so the start itself never counts (as ShadowTracer does).
+bool sphereRoot(const Vec3 &o, const Vec3 &d, double tMax, bool self, double &tHit)
+{
+    const double a = glm::dot(d, d);
+    const double b = glm::dot(o, d);
+    const double c = glm::dot(o, o) - 1.0;
+    const Vec3 od = glm::cross(o, d);
+    const double disc = a - glm::dot(od, od);
+    if (!(disc >= 0.0) || !(a > 0.0))
+        return false;
+    const double q = -b - std::copysign(std::sqrt(disc), b);
+    double t;
+    if (self) {
+        if (!(b < 0.0))
+            return false;  // leaving the sphere: only the start point lies on the ray
+        t = q / a;
+    } else {
+        double t0 = q / a;
+        double t1 = q != 0.0 ? c / q : 0.0;
+        if (t0 > t1)
+            std::swap(t0, t1);
+        t = t0 > 0.0 ? t0 : t1;
+    }
+    if (!(t > 0.0) || !(t < tMax))
+        return false;
+    tHit = t;
+    return true;
+}
+
+bool planeRoot(const Vec3 &o, const Vec3 &d, double tMax, bool self, double &tHit)
+{
+    if (self || d.y == 0.0)
+        return false;
+    const double t = -o.y / d.y;
+    if (!(t > 0.0) || !(t < tMax))
+        return false;
+    if (!(std::abs(o.x + t * d.x) <= 1.0) || !(std::abs(o.z + t * d.z) <= 1.0))
+        return false;
+    tHit = t;
+    return true;
+}
+
+/// The cube by slabs; the normal is the face the hit lies on. From a point on it (`self`) the
+/// slab root nearer 0 is the start and not counted.
+bool cubeRoot(const Vec3 &o, const Vec3 &d, double tMax, bool self, double &tHit, Vec3 &nObj)
+{
+    double tNear = -HUGE_VAL, tFar = HUGE_VAL;
+    int nearAxis = -1, farAxis = -1;
+    for (int k = 0; k < 3; ++k) {
+        if (d[k] == 0.0) {
+            if (std::abs(o[k]) > 1.0)
+                return false;
+            continue;
+        }
+        double t1 = (-1.0 - o[k]) / d[k], t2 = (1.0 - o[k]) / d[k];
+        if (t1 > t2)
+            std::swap(t1, t2);
+        if (t1 > tNear) {
+            tNear = t1;
+            nearAxis = k;
+        }
+        if (t2 < tFar) {
+            tFar = t2;
+            farAxis = k;
+        }
+    }
+    if (!(tNear <= tFar))
+        return false;
+    double t;
+    int axis;
+    if (self) {
+        const bool farIsHit = std::abs(tNear) < std::abs(tFar);
+        t = farIsHit ? tFar : tNear;
+        axis = farIsHit ? farAxis : nearAxis;
+    } else if (tNear > 0.0) {
+        t = tNear;
+        axis = nearAxis;
+    } else {
+        t = tFar;
+        axis = farAxis;
+    }
+    if (axis < 0 || !(t > 0.0) || !(t < tMax))
+        return false;
+    tHit = t;
+    nObj = Vec3(0.0);
+    nObj[axis] = o[axis] + t * d[axis] > 0.0 ? 1.0 : -1.0;
+    return true;
+}
+
+}  // namespace
+
+std::vector<int> stratumOrder(int n)
+{
+    n = std::clamp(n, 1, kMaxCpuSamples);
+    int g = std::max(1, int(std::lround(double(n) * 0.6180339887498949)));
+    while (std::gcd(g, n) != 1)
+        ++g;
+    std::vector<int> order(static_cast<size_t>(n));
+    for (int k = 0; k < n; ++k)
+        order[size_t(k)] = int((long long)k * g % n);
+    return order;
+}
+
+struct PathTracer::Impl
+{
+    Scene scene;
+    PathTraceOptions options;
+    int bounces = 4;
+    std::unique_ptr<ShadowTracer> shadows;
+    std::vector<LightT<double>> lights;
+    std::vector<Light> sceneLights;  ///< the enabled lights, parallel to `lights`, each with shadows on (§5)
+    std::vector<Surface> surfaces;
+    std::vector<MeshData> meshes;
+    RTCDevice device = nullptr;
+    RTCScene rtc = nullptr;
+    double meshExtent = 0.0;
+    Vec3 eye {0.0}, right {0.0}, up {0.0}, forward {0.0};
+    std::vector<glm::dvec2> cells;
+    std::vector<int> order;
+
+    // The accumulated estimate, per pixel: Welford's running mean and sum of squared deviations
+    // of the linear radiance, the paths accumulated, those whose camera ray met an object.
+    std::vector<double> mean, m2;
+    std::vector<int> count, covered;
+    // One pass's values before they are merged (a cancelled pass leaves no trace).
+    std::vector<double> passValue;
+    std::vector<unsigned char> passState;  // 0 miss, 1 hit, 2 non-finite
+    int passes = 0;
+    long long paths = 0;
+    long long nonFinite = 0;
+
+    ~Impl()
+    {
+        if (rtc)
+            rtcReleaseScene(rtc);
+        if (device)
+            rtcReleaseDevice(device);
+    }
+
+    void prepare()
+    {
+        bounces = options.bounces >= 0 ? std::min(options.bounces, kMaxBounces) : scene.illumination.bounces;
+        bounces = std::clamp(bounces, 0, kMaxBounces);
+        for (const Light &l : scene.lights)
+            if (l.enabled) {
+                lights.push_back(toEval<double>(l));
+                sceneLights.push_back(l);
+                sceneLights.back().shadows = true;  // §5: every light is shadowed, whatever its flag
+            }
+        // ShadowTracer keeps references into the scene: ours, which lives as long as it does.
+        shadows = std::make_unique<ShadowTracer>(scene, options.meshes);
+
+        const glm::dmat4 invView = glm::inverse(viewMatrix(scene.camera));
+        const double tanHalf = std::tan(glm::radians(scene.camera.fovYDeg) / 2.0);
+        const double aspect = double(options.width) / double(options.height);
+        eye = Vec3(invView[3]);
+        right = Vec3(invView[0]) * (tanHalf * aspect);
+        up = Vec3(invView[1]) * tanHalf;
+        forward = -Vec3(invView[2]);
+
+        for (size_t i = 0; i < scene.objects.size(); ++i)
+            addObject(i, scene.objects[i]);
+        if (rtc)
+            rtcCommitScene(rtc);
+
+        cells = stratifiedSamples(options.samples);
+        order = stratumOrder(int(cells.size()));
+        const size_t n = size_t(options.width) * size_t(options.height);
+        mean.assign(3 * n, 0.0);
+        m2.assign(3 * n, 0.0);
+        count.assign(n, 0);
+        covered.assign(n, 0);
+        passValue.assign(3 * n, 0.0);
+        passState.assign(n, 0);
+    }
+
+    void addObject(size_t index, const Object &object)
+    {
+        Transform tf = object.transform;
+        if (object.geometry.kind == GeometryKind::Plane && tf.scale.y == 0.0)
+            tf.scale.y = 1.0;  // as the CPU renderer: the same square
+        const glm::dmat4 model = modelMatrix(tf);
+        const double det = glm::determinant(glm::dmat3(model));
+        if (!(std::abs(det) > 1e-300) || !std::isfinite(det))
+            return;
+        const glm::dmat3 nm = normalMatrix(model);
+        if (object.geometry.kind != GeometryKind::File) {
+            Surface s;
+            s.kind = object.geometry.kind;
+            s.inv = glm::inverse(model);
+            s.invLinear = glm::dmat3(s.inv);
+            s.normalMat = nm;
+            s.eyeObj = Vec3(s.inv * glm::dvec4(scene.camera.eye, 1.0));
+            s.material = toEval<double>(object.material);
+            s.km = object.material.km;
+            s.objectIndex = int(index);
+            s.casts = object.castsShadows;
+            const glm::dmat3 lin(model);
+            const double sx = glm::length(lin[0]), sy = glm::length(lin[1]), sz = glm::length(lin[2]);
+            s.centre = Vec3(model[3]);
+            s.boundRadius = (s.kind == GeometryKind::Sphere  ? std::max({sx, sy, sz})
+                             : s.kind == GeometryKind::Plane ? std::sqrt(sx * sx + sz * sz)
+                                                             : std::sqrt(sx * sx + sy * sy + sz * sz)) *
+                            (1.0 + 1e-9);
+            surfaces.push_back(s);
+            return;
+        }
+        if (!options.meshes || index >= options.meshes->size())
+            return;
+        const Mesh &mesh = (*options.meshes)[index];
+        MeshData m;
+        m.material = toEval<double>(object.material);
+        m.km = object.material.km;
+        m.objectIndex = int(index);
+        const bool hasNormals = mesh.normals.size() == mesh.positions.size();
+        for (size_t k = 0; k < mesh.positions.size(); ++k) {
+            m.positions.push_back(Vec3(model * glm::dvec4(Vec3(mesh.positions[k]), 1.0)));
+            if (hasNormals)
+                m.normals.push_back(nm * Vec3(mesh.normals[k]));
+            meshExtent = std::max(meshExtent, std::abs(m.positions.back().x) + std::abs(m.positions.back().y) +
+                                                  std::abs(m.positions.back().z));
+        }
+        for (size_t k = 0; k + 2 < mesh.indices.size(); k += 3)
+            if (mesh.indices[k] < mesh.positions.size() && mesh.indices[k + 1] < mesh.positions.size() &&
+                mesh.indices[k + 2] < mesh.positions.size())
+                m.indices.insert(m.indices.end(), {mesh.indices[k], mesh.indices[k + 1], mesh.indices[k + 2]});
+        if (m.indices.empty())
+            return;
+        if (!device) {
+            device = rtcNewDevice(nullptr);
+            if (!device)
+                return;
+            rtc = rtcNewScene(device);
+        }
+        RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        auto *vb = static_cast<float *>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                                3 * sizeof(float), m.positions.size()));
+        for (size_t k = 0; k < m.positions.size(); ++k) {
+            vb[3 * k] = float(m.positions[k].x);
+            vb[3 * k + 1] = float(m.positions[k].y);
+            vb[3 * k + 2] = float(m.positions[k].z);
+        }
+        auto *ib = static_cast<unsigned *>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                   3 * sizeof(unsigned), m.indices.size() / 3));
+        std::copy(m.indices.begin(), m.indices.end(), ib);
+        // Mask bit 1: seen by camera rays; bit 2: a surface for L_in (castsShadows, §5).
+        rtcSetGeometryMask(g, object.castsShadows ? 3u : 1u);
+        rtcCommitGeometry(g);
+        rtcAttachGeometryByID(rtc, g, unsigned(meshes.size()));
+        rtcReleaseGeometry(g);
+        meshes.push_back(std::move(m));
+    }
+
+    /// Nearest surface along o + t·d. Camera rays (`camera`, o = the eye, d unnormalised as the
+    /// CPU renderer makes it) see every object; the others only castsShadows ones (§5), and not
+    /// the start point on object `self`.
+    bool intersect(const Vec3 &o, const Vec3 &d, bool camera, int self, Hit &hit) const
+    {
+        const Surface *best = nullptr;
+        Vec3 bestN(0.0);
+        for (const Surface &s : surfaces) {
+            if (!camera) {
+                if (!s.casts)
+                    continue;
+                // Cull by the bounding sphere (d is unit here).
+                const Vec3 c = s.centre - o;
+                const Vec3 off = c - std::max(glm::dot(c, d), 0.0) * d;  // nearest point of the ray
+                if (glm::dot(off, off) > s.boundRadius * s.boundRadius)
+                    continue;
+            }
+            const Vec3 oo = camera ? s.eyeObj : Vec3(s.inv * glm::dvec4(o, 1.0));
+            const Vec3 od = s.invLinear * d;
+            const bool isSelf = s.objectIndex == self;
+            double t = 0.0;
+            Vec3 nObj(0.0);
+            bool ok = false;
+            switch (s.kind) {
+            case GeometryKind::Sphere:
+                ok = sphereRoot(oo, od, hit.t, isSelf, t);
+                if (ok)
+                    nObj = oo + t * od;
+                break;
+            case GeometryKind::Plane:
+                ok = planeRoot(oo, od, hit.t, isSelf, t);
+                nObj = Vec3(0.0, 1.0, 0.0);
+                break;
+            case GeometryKind::Cube:
+                ok = cubeRoot(oo, od, hit.t, isSelf, t, nObj);
+                break;
+            case GeometryKind::File:
+                break;
+            }
+            if (ok) {
+                hit.t = t;
+                best = &s;
+                bestN = nObj;
+            }
+        }
+        if (best) {
+            hit.p = o + hit.t * d;
+            hit.n = best->normalMat * bestN;
+            hit.material = &best->material;
+            hit.km = &best->km;
+            hit.objectIndex = best->objectIndex;
+        }
+        if (rtc && intersectMeshes(o, d, camera, hit))
+            return true;
+        return best != nullptr;
+    }
+
+    bool intersectMeshes(const Vec3 &o, const Vec3 &d, bool camera, Hit &hit) const
+    {
+        RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        RTCRayHit rh {};
+        rh.ray.org_x = float(o.x);
+        rh.ray.org_y = float(o.y);
+        rh.ray.org_z = float(o.z);
+        rh.ray.dir_x = float(d.x);
+        rh.ray.dir_y = float(d.y);
+        rh.ray.dir_z = float(d.z);
+        // Embree is float: a secondary ray starts a little off its surface (as ShadowTracer's).
+        rh.ray.tnear = camera ? 0.0f
+                              : float(1e-5 * (std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)}) + meshExtent));
+        rh.ray.tfar = std::isfinite(hit.t) ? float(hit.t) : std::numeric_limits<float>::infinity();
+        rh.ray.mask = camera ? 1u : 2u;
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        rtcIntersect1(rtc, &ctx, &rh);
+        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || rh.hit.geomID >= meshes.size() || !(rh.ray.tfar < hit.t))
+            return false;
+        const MeshData &m = meshes[rh.hit.geomID];
+        const std::uint32_t *ix = &m.indices[3 * size_t(rh.hit.primID)];
+        const double u = rh.hit.u, v = rh.hit.v, w = 1.0 - u - v;
+        const Vec3 &p0 = m.positions[ix[0]], &p1 = m.positions[ix[1]], &p2 = m.positions[ix[2]];
+        hit.t = rh.ray.tfar;
+        hit.p = w * p0 + u * p1 + v * p2;
+        if (m.normals.empty() || scene.shading.interpolation == Interpolation::Flat)
+            hit.n = glm::cross(p1 - p0, p2 - p0);
+        else  // phong and gouraud: the interpolated normal (the path tracer shades per point)
+            hit.n = w * m.normals[ix[0]] + u * m.normals[ix[1]] + v * m.normals[ix[2]];
+        hit.material = &m.material;
+        hit.km = &m.km;
+        hit.objectIndex = m.objectIndex;
+        return true;
+    }
+
+    /// A one-sample estimate of light i's V at p (CONTRACT §4): exact for a hard light, else
+    /// 1 or 0 for one direction drawn uniformly (by solid angle) from the light's cone C.
+    double visibility(size_t i, const Hit &hit, Rng &rng) const
+    {
+        const Light &l = sceneLights[i];
+        const bool directional = l.type == LightType::Directional;
+        const bool soft = directional ? l.angularDiameterDeg > 0.0 : l.radius > 0.0;
+        const Vec3 nOut = safeNormalize(hit.n);
+        if (!soft)
+            return shadows->visibility(l, hit.p, nOut, hit.objectIndex, 1.0).v;
+        Vec3 axis;
+        double d = HUGE_VAL, halfAngle;
+        if (directional) {
+            axis = -lights[i].s;
+            halfAngle = 0.5 * glm::radians(l.angularDiameterDeg);
+        } else {
+            const Vec3 toLight = l.position - hit.p;
+            d = safeLength(toLight);
+            if (!(d > l.radius))
+                return 1.0;  // p inside or on the light's sphere: V = 1
+            axis = toLight / d;
+            halfAngle = std::asin(l.radius / d);
+        }
+        const double s = std::sin(0.5 * halfAngle);
+        const double c = 2.0 * s * s * rng.next();  // 1 − cos θ uniform in [0, 1 − cos α]
+        const Vec3 w = around(axis, c, 2.0 * kPi * rng.next());
+        double tMax = HUGE_VAL;
+        if (!directional) {
+            // The nearer intersection of the ray with the light's sphere.
+            const double ct = glm::dot(w, axis);
+            const double st2 = std::max(0.0, 1.0 - ct * ct);
+            tMax = std::max(0.0, d * ct - std::sqrt(std::max(0.0, l.radius * l.radius - d * d * st2)));
+        }
+        return shadows->occluded(hit.p, w, tMax, hit.objectIndex) ? 0.0 : 1.0;
+    }
+
+    /// local(p, v) of §5: §1 with every non-ambient light's term times V.
+    Color local(const Hit &hit, const Vec3 &n, const Vec3 &v, Rng &rng) const
+    {
+        Color ambient(0.0), direct(0.0);
+        for (size_t i = 0; i < lights.size(); ++i) {
+            const Terms<double> t = shadeLight(*hit.material, lights[i], hit.p, n, v, scene.shading.reflection);
+            if (lights[i].type == LightType::Ambient) {
+                ambient += t.ambient;
+                continue;
+            }
+            const Color term = t.diffuse + t.specular;
+            if (!(maxComponent(term) > 0.0))
+                continue;  // nothing to shadow (V is asked for only where the term shows, as §4's renderer)
+            const double vis = visibility(i, hit, rng);
+            direct += vis * term;
+        }
+        return ambient + direct;
+    }
+
+    /// One path through NDC (x, y); `state` 0 when the camera ray met nothing.
+    Color tracePath(double x, double y, Rng &rng, unsigned char &state) const
+    {
+        const Vec3 d = forward + x * right + y * up;
+        Hit hit;
+        if (!intersect(eye, d, true, -1, hit)) {
+            state = 0;
+            return scene.background;
+        }
+        state = 1;
+        Color L(0.0), beta(1.0);
+        Vec3 v = safeNormalize(Vec3(eye - hit.p));
+        for (int depth = 0;; ++depth) {
+            const Vec3 n = faceForward(safeNormalize(hit.n), v);
+            L += beta * local(hit, n, v, rng);
+            if (depth >= bounces || n == Vec3(0.0))
+                break;  // at depth B the integral terms are left out; no normal, no hemisphere
+            const Color &kd = hit.material->kd;
+            const Color &km = *hit.km;
+            const double wd = maxComponent(kd), wm = maxComponent(km);
+            if (!(wd + wm > 0.0))
+                break;
+            Vec3 w;
+            if (rng.next() * (wd + wm) < wd) {
+                // Cosine-weighted: the pdf (n·ω)/π cancels (1/π)(n·ω); β ⊙= k_d / P(diffuse).
+                const double u1 = rng.next(), u2 = rng.next();
+                w = around(n, 1.0 - std::sqrt(1.0 - u1), 2.0 * kPi * u2);
+                beta *= kd * ((wd + wm) / wd);
+            } else {
+                w = 2.0 * glm::dot(n, v) * n - v;
+                beta *= km * ((wd + wm) / wm);
+            }
+            const double b = maxComponent(beta);
+            if (!(b > 0.0))
+                break;
+            if (b < kRouletteBelow) {
+                const double q = b / kRouletteBelow;
+                if (rng.next() >= q)
+                    break;
+                beta /= q;
+            }
+            const Vec3 origin = hit.p;
+            const int self = hit.objectIndex;
+            hit = Hit {};
+            if (!intersect(origin, w, false, self, hit)) {
+                L += beta * scene.illumination.environment;
+                break;
+            }
+            v = -w;
+        }
+        return L;
+    }
+
+    void traceRow(int j, int sample)
+    {
+        const glm::dvec2 cell = cells[size_t(order[size_t(sample % int(cells.size()))])];
+        const double y = 1.0 - 2.0 * (double(j) + cell.y) / double(options.height);
+        for (int i = 0; i < options.width; ++i) {
+            const size_t px = size_t(j) * size_t(options.width) + size_t(i);
+            const double x = 2.0 * (double(i) + cell.x) / double(options.width) - 1.0;
+            Rng rng(options.seed, px, std::uint64_t(sample));
+            unsigned char state = 0;
+            const Color c = tracePath(x, y, rng, state);
+            if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z))
+                state = 2;
+            passState[px] = state;
+            passValue[3 * px] = c.x;
+            passValue[3 * px + 1] = c.y;
+            passValue[3 * px + 2] = c.z;
+        }
+    }
+
+    bool runPass(const std::atomic<bool> *cancel)
+    {
+        const int sample = passes;
+        std::atomic<bool> stopped {false};
+        auto body = [&](const tbb::blocked_range<int> &rows) {
+            for (int j = rows.begin(); j != rows.end(); ++j) {
+                if (cancel && cancel->load(std::memory_order_relaxed)) {
+                    stopped.store(true, std::memory_order_relaxed);
+                    return;
+                }
+                traceRow(j, sample);
+            }
+        };
+        if (options.threads > 0) {
+            tbb::task_arena arena(options.threads);
+            arena.execute([&] { tbb::parallel_for(tbb::blocked_range<int>(0, options.height, 1), body); });
+        } else {
+            tbb::parallel_for(tbb::blocked_range<int>(0, options.height, 1), body);
+        }
+        if (stopped.load() || (cancel && cancel->load()))
+            return false;
+        // Merge: Welford's update per pixel, in pixel order (deterministic).
+        const size_t n = count.size();
+        for (size_t px = 0; px < n; ++px) {
+            if (passState[px] == 2) {
+                ++nonFinite;
+                continue;
+            }
+            const int k = ++count[px];
+            covered[px] += passState[px];
+            for (int c = 0; c < 3; ++c) {
+                const double x = passValue[3 * px + size_t(c)];
+                double &mu = mean[3 * px + size_t(c)];
+                const double delta = x - mu;
+                mu += delta / double(k);
+                m2[3 * px + size_t(c)] += delta * (x - mu);
+            }
+        }
+        ++passes;
+        paths += (long long)n;
+        return true;
+    }
+};
+
+PathTracer::PathTracer(const Scene &scene, const PathTraceOptions &options) : m_impl(std::make_unique<Impl>())
+{
+    m_impl->scene = scene;
+    m_impl->options = options;
+    m_impl->options.width = std::max(options.width, 1);
+    m_impl->options.height = std::max(options.height, 1);
+    m_impl->prepare();
+}
+
+PathTracer::~PathTracer() = default;
+
+bool PathTracer::pass(const std::atomic<bool> *cancel)
+{
+    return m_impl->runPass(cancel);
+}
+
+Image PathTracer::image() const
+{
+    const Impl &m = *m_impl;
+    Image image(m.options.width, m.options.height);
+    for (int j = 0; j < m.options.height; ++j)
+        for (int i = 0; i < m.options.width; ++i) {
+            const size_t px = size_t(j) * size_t(m.options.width) + size_t(i);
+            float *out = image.pixel(i, j);
+            const bool any = m.count[px] > 0;
+            for (int c = 0; c < 3; ++c)
+                out[c] = float(encodeChannel(any ? m.mean[3 * px + size_t(c)] : m.scene.background[c], m.scene.encoding));
+            out[3] = any ? float(double(m.covered[px]) / double(m.count[px])) : 0.0f;
+        }
+    return image;
+}
+
+const std::vector<double> &PathTracer::meanRadiance() const
+{
+    return m_impl->mean;
+}
+
+PathTraceStats PathTracer::stats() const
+{
+    const Impl &m = *m_impl;
+    PathTraceStats s;
+    s.passes = m.passes;
+    s.paths = m.paths;
+    s.nonFinitePaths = m.nonFinite;
+    double sum = 0.0;
+    size_t terms = 0;
+    for (size_t px = 0; px < m.count.size(); ++px) {
+        const int k = m.count[px];
+        if (k < 2)
+            continue;
+        for (int c = 0; c < 3; ++c)
+            sum += m.m2[3 * px + size_t(c)] / (double(k - 1) * double(k));
+        terms += 3;
+    }
+    s.noise = terms ? std::sqrt(sum / double(terms)) : 0.0;
+    return s;
+}
+
+int PathTracer::width() const
+{
+    return m_impl->options.width;
+}
+
+int PathTracer::height() const
+{
+    return m_impl->options.height;
+}
+
+Image renderPathTraced(const Scene &scene, const PathTraceOptions &options, PathTraceStats *stats,
+                       const std::atomic<bool> *cancel, const PathTraceProgress &progress)
+{
+    if (options.width <= 0 || options.height <= 0)
+        return Image();
+    PathTracer tracer(scene, options);
+    const int passes = std::max(1, options.samples);
+    for (int k = 0; k < passes; ++k) {
+        if (!tracer.pass(cancel))
+            break;
+        if (progress)
+            progress(tracer.stats());
+    }
+    if (stats)
+        *stats = tracer.stats();
+    return tracer.image();
+}
+
+}  // namespace core

@@ -1,0 +1,98 @@
+#pragma once
+// Global illumination (CONTRACT §5): the rendering equation of the project solved by path
+// tracing on the CPU, in double precision, with the exact geometry of the CPU renderer
+// (analytic builtins, Embree for meshes) and the visibility of §4 through core::ShadowTracer.
+// See docs/global-illumination.md for the estimator and why it is unbiased.
+//
+//   L(p, v) = local(p, v)                                   every non-ambient light shadowed (§4)
+//           + k_d ⊙ (1/π) ∫_hemisphere L_in(p, ω) (n·ω) dω   cosine-weighted sampling
+//           + k_m ⊙ L_in(p, 2(n·v)n − v)                    the perfect mirror
+//
+// Progressive: every pass adds one path per pixel; an image is available after every pass.
+// Deterministic: path k of pixel (i, j) draws its random numbers from a generator seeded by
+// (seed, i, j, k) alone, so the image depends on neither the thread count nor the schedule.
+#include "core/model/image.h"
+#include "core/model/mesh.h"
+#include "core/model/scene.h"
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace core {
+
+struct PathTraceOptions
+{
+    int width = 800;
+    int height = 600;
+    /// Paths per pixel the render aims at (CLI --samples): the pixel's area is cut into this many
+    /// cells as core::stratifiedSamples does (§3) and path k goes through the centre of cell
+    /// order(k); passes beyond it start over. 1 = the pixel centre.
+    int samples = 1;
+    int bounces = -1;   ///< B; −1: the scene's illumination.bounces
+    int threads = 0;    ///< 0 = every hardware thread (TBB)
+    std::uint64_t seed = 0;
+    /// Optional per-object meshes for File geometry (as CpuRenderOptions::meshes).
+    const std::vector<Mesh> *meshes = nullptr;
+};
+
+/// What the accumulated estimate says about itself.
+struct PathTraceStats
+{
+    int passes = 0;               ///< paths per pixel so far
+    long long paths = 0;          ///< paths traced (every pixel, every pass)
+    long long nonFinitePaths = 0; ///< paths whose value was NaN or infinite: counted, never accumulated
+    /// The estimated noise of the image: the root mean square over pixels and channels of the
+    /// standard error of each pixel's mean, sqrt(s²/n) with s² the per-pixel sample variance of
+    /// the linear (unclamped) radiance. 0 before two passes.
+    double noise = 0.0;
+};
+
+/// A progressive path tracer for one scene and image size. Not copyable; pass() and the
+/// readers must not run concurrently (the editor's worker calls them from one thread).
+class PathTracer
+{
+public:
+    PathTracer(const Scene &scene, const PathTraceOptions &options);
+    ~PathTracer();
+    PathTracer(const PathTracer &) = delete;
+    PathTracer &operator=(const PathTracer &) = delete;
+
+    /// One pass: one more path through every pixel, on TBB worker threads. Returns false, and
+    /// leaves the accumulated image as it was before the pass, when `cancel` became true.
+    bool pass(const std::atomic<bool> *cancel = nullptr);
+
+    /// The mean of the paths so far per pixel, clamped and encoded as CONTRACT §1 says (the
+    /// camera rays that meet nothing give `background`); alpha = the fraction of paths whose
+    /// camera ray met an object. Before the first pass: an image of the background.
+    Image image() const;
+    /// The per-pixel mean linear radiance (rgb, 3 doubles a pixel, row-major): what image()
+    /// clamps and encodes. For tests and the trade-off measurements.
+    const std::vector<double> &meanRadiance() const;
+    PathTraceStats stats() const;
+
+    int width() const;
+    int height() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+/// Called on the rendering thread after every pass with the stats so far.
+using PathTraceProgress = std::function<void(const PathTraceStats &)>;
+
+/// Renders `options.samples` passes (paths per pixel) and returns the image. `progress`, when
+/// given, is called after every pass; `cancel` stops between rows (the image returned is then
+/// of the passes completed). `stats`, when given, receives the final stats.
+Image renderPathTraced(const Scene &scene, const PathTraceOptions &options, PathTraceStats *stats = nullptr,
+                       const std::atomic<bool> *cancel = nullptr, const PathTraceProgress &progress = {});
+
+/// Cell visit order for n stratified samples: a permutation of 0 … n−1 that spreads the first
+/// cells over the whole pixel (k ↦ k·g mod n with g the integer nearest n·0.618… coprime to n),
+/// so an early image of a progressive render already averages over the pixel's area.
+std::vector<int> stratumOrder(int n);
+
+}  // namespace core

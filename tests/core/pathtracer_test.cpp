@@ -1,0 +1,536 @@
+// CONTRACT §5: the path tracer (core/cpu/pathtracer) against closed forms derived from the
+// rendering equation (furnaces, mirrors, enclosures), the bounces = 0 identity with the local
+// renderer, determinism, the 1/√N law of its noise, cancel, and no NaN at the extremes.
+#include "core/cpu/cpurenderer.h"
+#include "core/cpu/pathtracer.h"
+#include "core/model/phongshading.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <numeric>
+#include <set>
+
+namespace {
+
+using core::Color;
+using core::Light;
+using core::LightType;
+using core::Object;
+using core::PathTracer;
+using core::PathTraceOptions;
+using core::Scene;
+using core::Vec3;
+
+Object sphere(Vec3 centre, double r)
+{
+    Object o;
+    o.name = "ball";
+    o.geometry.kind = core::GeometryKind::Sphere;
+    o.transform.translate = centre;
+    o.transform.scale = Vec3(r);
+    return o;
+}
+
+Object plane(Vec3 at, Vec3 rotateDeg, double half)
+{
+    Object o;
+    o.name = "plane";
+    o.geometry.kind = core::GeometryKind::Plane;
+    o.transform.translate = at;
+    o.transform.rotateDeg = rotateDeg;
+    o.transform.scale = Vec3(half, 1.0, half);
+    return o;
+}
+
+core::Material matte(Color kd, Color ka = Color(0.0))
+{
+    core::Material m;
+    m.ka = ka;
+    m.kd = kd;
+    m.ks = Color(0.0);
+    m.shininess = 1.0;
+    return m;
+}
+
+Scene globalScene(int bounces, Color environment = Color(0.0))
+{
+    Scene s;
+    s.background = Color(0.0);
+    s.illumination.model = core::IlluminationModel::Global;
+    s.illumination.bounces = bounces;
+    s.illumination.environment = environment;
+    return s;
+}
+
+Light ambientLight(Color i)
+{
+    Light l;
+    l.type = LightType::Ambient;
+    l.intensity = i;
+    return l;
+}
+
+PathTraceOptions small(int w, int h, int samples = 1)
+{
+    PathTraceOptions o;
+    o.width = w;
+    o.height = h;
+    o.samples = samples;
+    return o;
+}
+
+/// Runs `passes` passes; returns the tracer.
+std::unique_ptr<PathTracer> traced(const Scene &s, const PathTraceOptions &o, int passes)
+{
+    auto t = std::make_unique<PathTracer>(s, o);
+    for (int k = 0; k < passes; ++k)
+        EXPECT_TRUE(t->pass());
+    return t;
+}
+
+Color radianceAt(const PathTracer &t, int i, int j)
+{
+    const std::vector<double> &m = t.meanRadiance();
+    const size_t px = size_t(j) * size_t(t.width()) + size_t(i);
+    return {m[3 * px], m[3 * px + 1], m[3 * px + 2]};
+}
+
+/// The pixels whose every path met an object (alpha 1).
+std::vector<std::pair<int, int>> coveredPixels(const PathTracer &t)
+{
+    const core::Image img = t.image();
+    std::vector<std::pair<int, int>> out;
+    for (int j = 0; j < img.height; ++j)
+        for (int i = 0; i < img.width; ++i)
+            if (img.pixel(i, j)[3] == 1.0f)
+                out.emplace_back(i, j);
+    return out;
+}
+
+// ---- closed forms -----------------------------------------------------------------------------
+
+// A convex object in a uniform environment E, no lights: every diffuse ray leaves it, so
+// L = k_d ⊙ E exactly (every path: P(diffuse) = 1 and β = k_d), for any B ≥ 1; 0 for B = 0.
+TEST(PathTracerFurnace, aConvexObjectInAUniformEnvironmentReflectsKdTimesTheEnvironment)
+{
+    const Color E(1.0, 2.0, 0.5);
+    const Color kd(0.5, 0.3, 0.8);
+    for (int bounces : {0, 1, 4, 64}) {
+        Scene s = globalScene(bounces, E);
+        Object ball = sphere(Vec3(0.0), 1.0);
+        ball.material = matte(kd);
+        s.objects = {ball};
+        const auto t = traced(s, small(24, 18), 8);
+        const auto px = coveredPixels(*t);
+        ASSERT_GT(px.size(), 50u);
+        const Color expected = bounces == 0 ? Color(0.0) : kd * E;
+        for (auto [i, j] : px) {
+            const Color c = radianceAt(*t, i, j);
+            for (int k = 0; k < 3; ++k)
+                ASSERT_NEAR(c[k], expected[k], 1e-12) << "B " << bounces << " pixel " << i << "," << j;
+        }
+        EXPECT_EQ(t->stats().nonFinitePaths, 0);
+    }
+}
+
+// A uniform enclosure: the eye inside a sphere of albedo a whose every point emits e = k_a ⊙ I
+// (an ambient light is the local term everywhere, unshadowed). Each bounce sees the same
+// radiance one order lower, so L_B = e (1 + a + … + a^B) = e (1 − a^(B+1)) / (1 − a).
+// For B ≤ 2 no path meets Russian roulette (β ≥ 1/4) and every path gives the sum exactly.
+TEST(PathTracerFurnace, aUniformEnclosureGivesTheGeometricSeriesOfItsAlbedo)
+{
+    const double a = 0.5, e = 0.2;
+    for (int bounces : {0, 1, 2, 3, 8, 64}) {
+        Scene s = globalScene(bounces);
+        s.camera.eye = Vec3(0.3, -0.2, 0.1);
+        s.camera.target = Vec3(0.0, 0.0, -5.0);
+        s.lights = {ambientLight(Color(1.0))};
+        Object room = sphere(Vec3(0.0), 10.0);
+        room.material = matte(Color(a), Color(e));
+        s.objects = {room};
+        const int passes = 64;
+        const auto t = traced(s, small(16, 12), passes);
+        const double expected = e * (1.0 - std::pow(a, bounces + 1)) / (1.0 - a);
+        const auto px = coveredPixels(*t);
+        ASSERT_EQ(px.size(), 16u * 12u);  // closed: every camera ray meets the room
+        double sum = 0.0;
+        for (auto [i, j] : px) {
+            const Color c = radianceAt(*t, i, j);
+            if (bounces <= 2) {
+                ASSERT_NEAR(c.x, expected, 1e-12) << "B " << bounces;
+            }
+            sum += c.x;
+        }
+        const double mean = sum / double(px.size());
+        // 16·12·64 paths; the per-path spread is below e·a³·4 (a roulette survivor's weight).
+        const double standardError = t->stats().noise / std::sqrt(double(px.size()));
+        EXPECT_NEAR(mean, expected, 5.0 * standardError + 1e-12) << "B " << bounces;
+    }
+}
+
+// k_d = 1 with 64 bounces: no roulette (β stays 1), L = e (B + 1) exactly: bounded, no energy
+// beyond the closed form.
+TEST(PathTracerFurnace, aWhiteEnclosureWithSixtyFourBouncesAddsExactlyBPlusOneTimesTheEmission)
+{
+    Scene s = globalScene(64);
+    s.camera.eye = Vec3(0.0);
+    s.camera.target = Vec3(0.0, 0.0, -1.0);
+    s.lights = {ambientLight(Color(1.0))};
+    Object room = sphere(Vec3(0.0), 3.0);
+    room.material = matte(Color(1.0), Color(0.01));
+    s.objects = {room};
+    const auto t = traced(s, small(8, 6), 4);
+    for (auto [i, j] : coveredPixels(*t))
+        ASSERT_NEAR(radianceAt(*t, i, j).y, 0.01 * 65.0, 1e-12);
+    EXPECT_EQ(t->stats().nonFinitePaths, 0);
+}
+
+// A perfect mirror (k_d = 0) in a uniform environment: L = k_m ⊙ E on every pixel it covers.
+TEST(PathTracerMirror, aMirrorReflectsTheEnvironmentTimesKm)
+{
+    const Color E(1.0, 0.5, 2.0), km(0.8, 0.5, 0.3);
+    for (auto kind : {core::GeometryKind::Sphere, core::GeometryKind::Cube}) {
+        Scene s = globalScene(1, E);
+        Object o = sphere(Vec3(0.0), 1.0);
+        o.geometry.kind = kind;
+        o.transform.rotateDeg = Vec3(20.0, 30.0, 0.0);
+        o.material = matte(Color(0.0));
+        o.material.km = km;
+        s.objects = {o};
+        const auto t = traced(s, small(20, 16), 2);
+        const auto px = coveredPixels(*t);
+        ASSERT_GT(px.size(), 20u);
+        for (auto [i, j] : px) {
+            const Color c = radianceAt(*t, i, j);
+            for (int k = 0; k < 3; ++k)
+                ASSERT_NEAR(c[k], km[k] * E[k], 1e-12);
+        }
+    }
+}
+
+// Two facing mirrors (k_m = 1) with an ambient term e: the path bounces between them and ends at
+// depth B with L = e (B + 1); no path escapes, none diverges.
+TEST(PathTracerMirror, twoFacingMirrorsEndThePathAtBouncesWithBPlusOneTimesTheLocalTerm)
+{
+    for (int bounces : {0, 5, 64}) {
+        Scene s = globalScene(bounces, Color(100.0));
+        s.camera.eye = Vec3(0.0, 0.0, 0.0);
+        s.camera.target = Vec3(0.0, -1.0, 0.05);
+        s.camera.up = Vec3(0.0, 0.0, 1.0);
+        s.camera.fovYDeg = 10.0;
+        s.lights = {ambientLight(Color(1.0))};
+        Object lower = plane(Vec3(0.0, -1.0, 0.0), Vec3(0.0), 1e6);
+        Object upper = plane(Vec3(0.0, 1.0, 0.0), Vec3(0.0), 1e6);
+        for (Object *o : {&lower, &upper}) {
+            o->material = matte(Color(0.0), Color(0.02));
+            o->material.km = Color(1.0);
+        }
+        s.objects = {lower, upper};
+        const auto t = traced(s, small(4, 4), 1);
+        for (int j = 0; j < 4; ++j)
+            for (int i = 0; i < 4; ++i)
+                ASSERT_NEAR(radianceAt(*t, i, j).x, 0.02 * (bounces + 1), 1e-12) << bounces;
+        EXPECT_EQ(t->stats().nonFinitePaths, 0);
+    }
+}
+
+// ---- bounces = 0 is the shadowed local model ---------------------------------------------------
+
+Scene litScene()
+{
+    Scene s = core::defaultScene();
+    Object floor = plane(Vec3(0.0, -1.0, 0.0), Vec3(0.0), 4.0);
+    floor.material = matte(Color(0.6, 0.6, 0.5), Color(0.1));
+    Object box = sphere(Vec3(1.3, -0.5, -0.8), 0.5);
+    box.geometry.kind = core::GeometryKind::Cube;
+    box.transform.rotateDeg = Vec3(0.0, 30.0, 0.0);
+    s.objects.push_back(floor);
+    s.objects.push_back(box);
+    Light spot;
+    spot.type = LightType::Spot;
+    spot.position = Vec3(-1.0, 3.0, 1.0);
+    spot.direction = Vec3(0.3, -1.0, -0.2);
+    spot.cutoffDeg = 35.0;
+    spot.exponent = 4.0;
+    spot.intensity = Color(0.6, 0.5, 0.4);
+    Light sun;
+    sun.type = LightType::Directional;
+    sun.direction = Vec3(-1.0, -2.0, -0.5);
+    sun.intensity = Color(0.3);
+    s.lights.push_back(spot);
+    s.lights.push_back(sun);
+    return s;
+}
+
+TEST(PathTracerLocal, bouncesZeroEqualsTheCpuRendererWithEveryLightShadowed)
+{
+    for (auto reflection : {core::Reflection::Phong, core::Reflection::BlinnPhong}) {
+        Scene s = litScene();
+        s.shading.reflection = reflection;
+        s.illumination.model = core::IlluminationModel::Global;
+        s.illumination.bounces = 0;
+        s.objects[0].material.km = Color(0.9);  // km and kd do not matter at B = 0
+        Scene local = s;
+        for (Light &l : local.lights)
+            l.shadows = true;
+        core::CpuRenderOptions ro;
+        ro.width = 64;
+        ro.height = 48;
+        const core::Image expected = core::renderCpu(local, ro);
+        const auto t = traced(s, small(64, 48), 1);
+        const core::Image got = t->image();
+        int shadowed = 0;
+        for (int j = 0; j < 48; ++j)
+            for (int i = 0; i < 64; ++i)
+                for (int k = 0; k < 4; ++k)
+                    ASSERT_NEAR(got.pixel(i, j)[k], expected.pixel(i, j)[k], 1e-6) << i << "," << j;
+        // … and shadows are there: the unshadowed image differs.
+        Scene unshadowed = local;
+        for (Light &l : unshadowed.lights)
+            l.shadows = false;
+        const core::Image plain = core::renderCpu(unshadowed, ro);
+        for (size_t k = 0; k < plain.rgba.size(); ++k)
+            shadowed += std::abs(plain.rgba[k] - expected.rgba[k]) > 1e-3f;
+        EXPECT_GT(shadowed, 20);
+    }
+}
+
+// With a sphere light the local term's V is sampled (one cone direction a path): its mean
+// converges to the CPU renderer's V.
+TEST(PathTracerLocal, bouncesZeroWithASphereLightConvergesToTheCpuRenderersSoftShadow)
+{
+    Scene s = litScene();
+    s.lights[1].radius = 0.6;
+    s.illumination.model = core::IlluminationModel::Global;
+    s.illumination.bounces = 0;
+    Scene local = s;
+    for (Light &l : local.lights)
+        l.shadows = true;
+    core::CpuRenderOptions ro;
+    ro.width = 32;
+    ro.height = 24;
+    const core::Image expected = core::renderCpu(local, ro);
+    const auto t = traced(s, small(32, 24), 256);
+    const core::Image got = t->image();
+    double se = 0.0;
+    for (size_t k = 0; k < got.rgba.size(); ++k)
+        if (k % 4 != 3)
+            se += std::pow(double(got.rgba[k]) - double(expected.rgba[k]), 2);
+    const double rmse = std::sqrt(se / double(got.rgba.size() * 3 / 4));
+    EXPECT_LT(rmse, 3.0 * t->stats().noise + 1.0 / 255.0);
+    EXPECT_GT(t->stats().noise, 0.0);  // sampled: there is noise, and it is small
+    EXPECT_LT(t->stats().noise, 0.02);
+}
+
+// ---- determinism, noise, progress, cancel -----------------------------------------------------
+
+Scene cornell()
+{
+    Scene s = globalScene(4);
+    s.camera.eye = Vec3(0.0, 0.0, 3.4);
+    s.camera.target = Vec3(0.0);
+    Object floor = plane(Vec3(0.0, -1.0, 0.0), Vec3(0.0), 1.0);
+    Object ceiling = plane(Vec3(0.0, 1.0, 0.0), Vec3(180.0, 0.0, 0.0), 1.0);
+    Object back = plane(Vec3(0.0, 0.0, -1.0), Vec3(90.0, 0.0, 0.0), 1.0);
+    Object left = plane(Vec3(-1.0, 0.0, 0.0), Vec3(0.0, 0.0, -90.0), 1.0);
+    Object right = plane(Vec3(1.0, 0.0, 0.0), Vec3(0.0, 0.0, 90.0), 1.0);
+    for (Object *o : {&floor, &ceiling, &back})
+        o->material = matte(Color(0.7));
+    left.material = matte(Color(0.7, 0.1, 0.1));
+    right.material = matte(Color(0.1, 0.7, 0.1));
+    Object ball = sphere(Vec3(0.3, -0.6, -0.2), 0.4);
+    ball.material = matte(Color(0.7));
+    s.objects = {floor, ceiling, back, left, right, ball};
+    Light lamp;
+    lamp.type = LightType::Point;
+    lamp.position = Vec3(0.0, 0.9, 0.0);
+    lamp.intensity = Color(0.8);
+    lamp.radius = 0.05;
+    s.lights = {lamp};
+    return s;
+}
+
+TEST(PathTracerDeterminism, theSameSceneAndSampleCountGiveTheSameImageWhateverTheThreadCount)
+{
+    const Scene s = cornell();
+    std::vector<double> first;
+    for (int threads : {1, 2, 0, 3}) {
+        PathTraceOptions o = small(24, 18, 8);
+        o.threads = threads;
+        const auto t = traced(s, o, 8);
+        if (first.empty())
+            first = t->meanRadiance();
+        else
+            ASSERT_EQ(t->meanRadiance(), first) << threads << " threads";
+    }
+    PathTraceOptions other = small(24, 18, 8);
+    other.seed = 7;
+    EXPECT_NE(traced(s, other, 8)->meanRadiance(), first);  // the seed is the only source of change
+}
+
+TEST(PathTracerNoise, noiseFallsLikeOneOverTheSquareRootOfTheSampleCount)
+{
+    const Scene s = cornell();
+    const auto t = std::make_unique<PathTracer>(s, small(20, 16, 256));
+    double at16 = 0.0;
+    for (int k = 1; k <= 256; ++k) {
+        ASSERT_TRUE(t->pass());
+        if (k == 16)
+            at16 = t->stats().noise;
+    }
+    const double at256 = t->stats().noise;
+    ASSERT_GT(at256, 0.0);
+    EXPECT_NEAR(at16 / at256, 4.0, 0.8);  // √(256/16)
+    // The RMSE between two independent renders (seeds) falls the same way: 4× from N to 16 N.
+    auto rmseBetweenSeeds = [&](int n) {
+        PathTraceOptions a = small(20, 16, n), b = a;
+        b.seed = 99;
+        const auto ta = traced(s, a, n), tb = traced(s, b, n);
+        double se = 0.0;
+        for (size_t k = 0; k < ta->meanRadiance().size(); ++k)
+            se += std::pow(ta->meanRadiance()[k] - tb->meanRadiance()[k], 2);
+        return std::sqrt(se / double(ta->meanRadiance().size()));
+    };
+    EXPECT_NEAR(rmseBetweenSeeds(4) / rmseBetweenSeeds(64), 4.0, 0.8);
+}
+
+TEST(PathTracerProgress, anImageIsAvailableAfterEveryPassAndTheRenderStopsAtTheSampleCount)
+{
+    const Scene s = cornell();
+    int calls = 0;
+    core::PathTraceStats last;
+    core::PathTraceStats final;
+    const core::Image img = core::renderPathTraced(s, small(12, 9, 5), &final, nullptr,
+                                                   [&](const core::PathTraceStats &st) {
+                                                       ++calls;
+                                                       EXPECT_EQ(st.passes, calls);
+                                                       last = st;
+                                                   });
+    EXPECT_EQ(calls, 5);
+    EXPECT_EQ(final.passes, 5);
+    EXPECT_EQ(final.paths, 5LL * 12 * 9);
+    EXPECT_EQ(img.width, 12);
+    PathTracer t(s, small(12, 9, 5));
+    const core::Image before = t.image();  // the background before any pass
+    EXPECT_EQ(before.pixel(5, 5)[3], 0.0f);
+    ASSERT_TRUE(t.pass());
+    EXPECT_GT(t.image().pixel(5, 5)[3], 0.0f);
+}
+
+TEST(PathTracerCancel, aCancelledPassLeavesTheImageAndTheCountsAsTheyWere)
+{
+    const Scene s = cornell();
+    PathTracer t(s, small(16, 12, 4));
+    ASSERT_TRUE(t.pass());
+    const std::vector<double> before = t.meanRadiance();
+    std::atomic<bool> cancel {true};
+    EXPECT_FALSE(t.pass(&cancel));
+    EXPECT_EQ(t.stats().passes, 1);
+    EXPECT_EQ(t.meanRadiance(), before);
+    cancel = false;
+    EXPECT_TRUE(t.pass(&cancel));
+    EXPECT_EQ(t.stats().passes, 2);
+    // renderPathTraced with a cancel raised from its own progress callback stops after that pass.
+    core::PathTraceStats st;
+    std::atomic<bool> stop {false};
+    core::renderPathTraced(s, small(16, 12, 50), &st, &stop, [&](const core::PathTraceStats &p) {
+        if (p.passes == 3)
+            stop = true;
+    });
+    EXPECT_EQ(st.passes, 3);
+}
+
+TEST(PathTracerStrata, theCellOrderIsAPermutationThatSpreadsTheFirstCells)
+{
+    for (int n : {1, 2, 3, 4, 5, 16, 17, 64, 100, 4096}) {
+        const std::vector<int> order = core::stratumOrder(n);
+        ASSERT_EQ(order.size(), size_t(n));
+        EXPECT_EQ(std::set<int>(order.begin(), order.end()).size(), size_t(n));
+        EXPECT_EQ(*std::max_element(order.begin(), order.end()), n - 1);
+    }
+    // The first two of 64 cells are far apart (not two neighbours of the top row).
+    const auto cells = core::stratifiedSamples(64);
+    const auto order = core::stratumOrder(64);
+    const glm::dvec2 d = cells[size_t(order[1])] - cells[size_t(order[0])];
+    EXPECT_GT(glm::length(d), 0.3);
+}
+
+// ---- colour bleed, which no ambient term gives ------------------------------------------------
+
+TEST(PathTracerInterreflection, aRedWallBleedsRedOntoTheWhiteFloorBesideIt)
+{
+    const Scene s = cornell();
+    Scene local = s;
+    local.illumination.bounces = 0;
+    const int w = 40, h = 30;
+    const auto g = traced(s, small(w, h, 64), 64);
+    const auto l = traced(local, small(w, h, 1), 1);
+    // The floor near the red (left) wall and near the green (right) wall, low in the picture.
+    const Color nearRed = radianceAt(*g, 9, 26), nearGreen = radianceAt(*g, 30, 26);
+    EXPECT_GT(nearRed.x - nearRed.y, 0.02);
+    EXPECT_GT(nearGreen.y - nearGreen.x, 0.02);
+    EXPECT_GT(nearRed.x, nearGreen.x);
+    const Color localRed = radianceAt(*l, 9, 26);
+    EXPECT_NEAR(localRed.x, localRed.y, 1e-12);  // the local model: white floor stays white
+}
+
+// ---- numerics: no NaN or infinity reaches a pixel ---------------------------------------------
+
+TEST(PathTracerNumerics, theNonFiniteCounterStaysZeroAtTheExtremes)
+{
+    struct Case
+    {
+        const char *name;
+        std::function<void(Scene &)> edit;
+    };
+    const std::vector<Case> cases = {
+        {"alpha 0", [](Scene &s) { s.objects[5].material.shininess = 0.0; s.objects[5].material.ks = Color(0.5); }},
+        {"alpha 1e6", [](Scene &s) { s.objects[5].material.shininess = 1e6; s.objects[5].material.ks = Color(0.5); }},
+        {"light on a surface", [](Scene &s) {
+             s.lights[0].position = Vec3(0.0, 1.0, 0.0);
+             s.lights[0].attenuation = Vec3(0.0, 0.0, 1.0);
+         }},
+        {"light inside the ball", [](Scene &s) { s.lights[0].position = Vec3(0.3, -0.6, -0.2); }},
+        {"spot with a zero axis", [](Scene &s) {
+             s.lights[0].type = LightType::Spot;
+             s.lights[0].cutoffDeg = 30.0;
+             s.lights[0].direction = Vec3(0.0);
+         }},
+        {"zero scale", [](Scene &s) { s.objects[5].transform.scale = Vec3(0.0); }},
+        {"huge environment", [](Scene &s) {
+             s.objects.resize(1);
+             s.illumination.environment = Color(1e300);
+         }},
+        {"huge light", [](Scene &s) { s.lights[0].intensity = Color(1e300); }},
+        {"kd 1 and km 1, 64 bounces", [](Scene &s) {
+             s.illumination.bounces = 64;
+             for (Object &o : s.objects) {
+                 o.material.kd = Color(1.0);
+                 o.material.km = Color(1.0);
+             }
+         }},
+        {"eye inside the ball", [](Scene &s) {
+             s.camera.eye = Vec3(0.3, -0.6, -0.2);
+             s.camera.target = Vec3(0.0, -0.6, -1.0);
+         }},
+        {"grazing view of the floor", [](Scene &s) {
+             s.camera.eye = Vec3(0.0, -1.0 + 1e-9, 0.9);
+             s.camera.target = Vec3(0.0, -1.0 + 1e-9, -1.0);
+         }},
+    };
+    for (const Case &c : cases) {
+        Scene s = cornell();
+        c.edit(s);
+        const auto t = traced(s, small(16, 12, 4), 4);
+        EXPECT_EQ(t->stats().nonFinitePaths, 0) << c.name;
+        for (double x : t->meanRadiance())
+            ASSERT_TRUE(std::isfinite(x)) << c.name;
+        for (float x : t->image().rgba)
+            ASSERT_TRUE(std::isfinite(x)) << c.name;
+    }
+}
+
+}  // namespace
