@@ -5,6 +5,7 @@
 // this executable, so `--backend cpu` runs with no display and loads no GL library.
 #include "app/glbackend/glbackend.h"
 #include "core/cpu/cpurenderer.h"
+#include "core/cpu/pathtracer.h"
 #include "core/io/cliargs.h"
 #include "core/io/errorline.h"
 #include "core/io/imageio.h"
@@ -21,6 +22,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -34,10 +37,13 @@ namespace {
 constexpr int kMaxSide = core::kMaxImageSide;  // the one limit (core/model/image.h)
 constexpr long long kMaxPixels = core::kMaxImagePixels;
 constexpr int kMaxSamples = 256;
+/// Paths per pixel under global illumination (CONTRACT §5): a path is far cheaper than a
+/// local sample's worth of image, and noise falls only like 1/√N.
+constexpr int kMaxPaths = 65536;
 
 const char *const kUsage =
     "usage: phong-render SCENE.json -o OUT.png [--size WxH] [--backend gl|cpu] [--samples N]"
-    " | --print-default-scene | --help | --version";
+    " [--illumination local|global] [--bounces B] | --print-default-scene | --help | --version";
 
 void printHelp()
 {
@@ -50,7 +56,12 @@ void printHelp()
         << "  --backend cpu     the exact CPU renderer (double precision, no display, no GPU)\n"
         << "  --backend gl      the editor's OpenGL renderer (needs an OpenGL 3.3 context)\n"
         << "                    default: gl where a context can be made, else cpu\n"
-        << "  --samples N       samples per pixel (cpu: N stratified samples; gl: N x MSAA; default 1)\n"
+        << "  --samples N       samples per pixel (cpu: N stratified samples; gl: N x MSAA; default 1);\n"
+        << "                    global illumination: N paths per pixel (at most 65536)\n"
+        << "  --illumination local|global   override the scene's illumination.model (CONTRACT 5);\n"
+        << "                    global is path traced by the cpu backend, with a summary line on\n"
+        << "                    stderr (time, paths/s, noise) and a progress bar while it is a terminal\n"
+        << "  --bounces B       override illumination.bounces (0 to 64; 0 = the shadowed local model)\n"
         << "  --print-default-scene   print the editor's default scene as a v1 file\n"
         << "  --help, --version\n\n"
         << "Exit status: 0 success, 2 bad input or arguments, 3 no OpenGL context for --backend gl.\n";
@@ -154,8 +165,22 @@ struct Options
     int width = 800;
     int height = 600;
     int samples = 1;
-    std::string backend;  // "", "gl" or "cpu"
+    std::string backend;       // "", "gl" or "cpu"
+    std::string illumination;  // "", "local" or "global"
+    int bounces = -1;          // −1: the scene's
 };
+
+/// The progress bar on stderr (a terminal): one line redrawn after every pass.
+void drawProgress(const core::PathTraceStats &st, int total, double seconds)
+{
+    constexpr int kWidth = 30;
+    const int filled = int(double(kWidth) * st.passes / std::max(total, 1));
+    std::string bar(size_t(filled), '#');
+    bar.resize(kWidth, '.');
+    std::fprintf(stderr, "\r[%s] %d/%d paths per pixel, %.1f s, noise %.3g ", bar.c_str(), st.passes, total,
+                 seconds, st.noise);
+    std::fflush(stderr);
+}
 
 int run(int argc, char **argv)
 {
@@ -187,8 +212,8 @@ int run(int argc, char **argv)
             a = a.substr(0, a.find('='));
             hasValue = true;
         }
-        const bool takesValue =
-            a == "-o" || a == "--output" || a == "--size" || a == "--backend" || a == "--samples";
+        const bool takesValue = a == "-o" || a == "--output" || a == "--size" || a == "--backend" ||
+                                a == "--samples" || a == "--illumination" || a == "--bounces";
         if (takesValue && !hasValue) {
             const auto next = core::takeCliValue(args, k);
             if (!next)
@@ -211,10 +236,19 @@ int run(int argc, char **argv)
                 return kErrors.usageError("bad --backend '" + value + "': expected gl or cpu");
             opt.backend = value;
         } else if (a == "--samples") {
-            const auto n = core::parseCliInteger(value, 1, kMaxSamples);
+            const auto n = core::parseCliInteger(value, 1, kMaxPaths);
             if (!n)
-                return kErrors.usageError(core::cliBadRangeMessage(a, value, 1, kMaxSamples));
+                return kErrors.usageError(core::cliBadRangeMessage(a, value, 1, kMaxPaths));
             opt.samples = int(*n);
+        } else if (a == "--illumination") {
+            if (value != "local" && value != "global")
+                return kErrors.usageError("bad --illumination '" + value + "': expected local or global");
+            opt.illumination = value;
+        } else if (a == "--bounces") {
+            const auto n = core::parseCliInteger(value, 0, core::kMaxBounces);
+            if (!n)
+                return kErrors.usageError(core::cliBadRangeMessage(a, value, 0, core::kMaxBounces));
+            opt.bounces = int(*n);
         } else if (hasValue || (a.size() > 1 && a[0] == '-')) {
             return kErrors.usageError("unknown option '" + args[k] + "'");
         } else if (opt.scenePath.empty()) {
@@ -235,8 +269,22 @@ int run(int argc, char **argv)
     core::Result<core::Scene> sceneResult = core::readSceneFile(opt.scenePath);
     if (!sceneResult)
         return kErrors.inputError(sceneResult.error().message());
-    const core::Scene &scene = sceneResult.value();
+    core::Scene &scene = sceneResult.value();
     const std::string sceneDir = core::cliDirectoryOf(opt.scenePath);
+    if (opt.illumination == "global")
+        scene.illumination.model = core::IlluminationModel::Global;
+    else if (opt.illumination == "local")
+        scene.illumination.model = core::IlluminationModel::Local;
+    if (opt.bounces >= 0)
+        scene.illumination.bounces = opt.bounces;
+    const bool global = scene.illumination.model == core::IlluminationModel::Global;
+    if (!global && opt.samples > kMaxSamples)
+        return kErrors.usageError(core::cliBadRangeMessage("--samples", std::to_string(opt.samples), 1, kMaxSamples) +
+                                  " (up to " + std::to_string(kMaxPaths) + " paths under --illumination global)");
+    // CONTRACT §5: global illumination is the cpu backend's (its default for such a scene).
+    if (global && opt.backend == "gl")
+        return kErrors.inputError(opt.scenePath +
+                                  ": global illumination needs --backend cpu (the gl backend renders the local model)");
 
     // Backend choice (CONTRACT §3): gl where a context can be made, else cpu, said on stderr.
     GlBackend gl;
@@ -249,6 +297,8 @@ int run(int argc, char **argv)
             return core::kExitNoContext;
         }
         useGl = true;
+    } else if (opt.backend.empty() && global) {
+        backendNote = "phong-render: using the cpu backend (global illumination is path traced on the cpu)";
     } else if (opt.backend.empty()) {
         std::string why;
         useGl = glUsable(gl, why);
@@ -258,6 +308,7 @@ int run(int argc, char **argv)
     }
 
     core::Image image;
+    std::string summary;
     if (useGl) {
         std::string error;
         const int status =
@@ -287,12 +338,41 @@ int run(int argc, char **argv)
             return kErrors.inputError(where + "model import not available");
 #endif
         }
-        core::CpuRenderOptions ro;
-        ro.width = opt.width;
-        ro.height = opt.height;
-        ro.samples = opt.samples;
-        ro.meshes = &meshes;
-        image = core::renderCpu(scene, ro);
+        if (global) {
+            core::PathTraceOptions po;
+            po.width = opt.width;
+            po.height = opt.height;
+            po.samples = opt.samples;
+            po.meshes = &meshes;
+            const bool tty = ::isatty(STDERR_FILENO) == 1;
+            const auto start = std::chrono::steady_clock::now();
+            auto elapsed = [&] {
+                return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            };
+            core::PathTraceStats st;
+            image = core::renderPathTraced(scene, po, &st, nullptr, [&](const core::PathTraceStats &p) {
+                if (tty)
+                    drawProgress(p, opt.samples, elapsed());
+            });
+            const double seconds = elapsed();
+            if (tty)
+                std::fprintf(stderr, "\r\033[K");
+            char line[400];
+            std::snprintf(line, sizeof line,
+                          "phong-render: global illumination, %d paths per pixel, %d bounces: %.3f s, %.3g paths/s, "
+                          "noise %.3g (RMS standard error of the pixel means), %lld non-finite paths%s",
+                          st.passes, scene.illumination.bounces, seconds,
+                          seconds > 0.0 ? double(st.paths) / seconds : 0.0, st.noise, st.nonFinitePaths,
+                          st.nonFinitePaths > 0 ? " (a bug: please report the scene)" : "");
+            summary = line;
+        } else {
+            core::CpuRenderOptions ro;
+            ro.width = opt.width;
+            ro.height = opt.height;
+            ro.samples = opt.samples;
+            ro.meshes = &meshes;
+            image = core::renderCpu(scene, ro);
+        }
     }
     if (image.width != opt.width || image.height != opt.height)
         return kErrors.inputError(opt.outPath + ": the renderer returned no image of the requested size");
@@ -306,6 +386,8 @@ int run(int argc, char **argv)
         return kErrors.inputError(written.error().message());
     if (!backendNote.empty())
         std::cerr << core::errorLine(backendNote) << "\n";
+    if (!summary.empty())
+        std::cerr << summary << "\n";
     return core::kExitOk;
 }
 

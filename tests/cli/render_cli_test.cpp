@@ -457,3 +457,124 @@ TEST_F(RenderCli, fileGeometryRendersLikeTheBuiltinCube)
 }
 
 }  // namespace
+
+// ---- CONTRACT §5: global illumination on the command line ---------------------------------------
+
+namespace {
+
+/// The default scene under global illumination (model, bounces), as a file's text.
+std::string globalSceneText(int bounces)
+{
+    core::Scene s = core::defaultScene();
+    s.illumination.model = core::IlluminationModel::Global;
+    s.illumination.bounces = bounces;
+    return core::writeScene(s);
+}
+
+}  // namespace
+
+TEST_F(RenderCli, aGlobalSceneIsPathTracedOnTheCpuWithOneSummaryLine)
+{
+    const std::string scene = path("global.json"), out = path("out.png");
+    writeAll(scene, globalSceneText(2));
+    // No --backend: the cpu is the default for a global scene, said on stderr (no display asked).
+    const RunResult r = run({scene, "-o", out, "--size", "40x30", "--samples", "8"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const core::Result<core::Image> img = core::readImageFile(out);
+    ASSERT_TRUE(img.ok());
+    EXPECT_EQ(img.value().width, 40);
+    EXPECT_NE(r.err.find("using the cpu backend"), std::string::npos) << r.err;
+    // The summary: time, paths/s and the noise estimate, on one line (stderr is no terminal
+    // here, so no progress bar).
+    EXPECT_NE(r.err.find("8 paths per pixel, 2 bounces"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(" paths/s"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("noise "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("0 non-finite paths"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 2) << r.err;
+}
+
+TEST_F(RenderCli, illuminationAndBouncesOverrideTheFileAndBouncesZeroIsTheShadowedLocalModel)
+{
+    // The default scene with its key light shadowed renders the same locally and with
+    // --illumination global --bounces 0 (one path per pixel: the pixel centre, as --samples 1).
+    core::Scene s = core::defaultScene();
+    for (core::Light &l : s.lights)
+        l.shadows = true;
+    const std::string scene = path("local.json"), a = path("a.png"), b = path("b.png");
+    writeAll(scene, core::writeScene(s));
+    RunResult r = run({scene, "-o", a, "--size", "48x36", "--backend", "cpu"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    r = run({scene, "-o", b, "--size", "48x36", "--illumination", "global", "--bounces", "0"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("0 bounces"), std::string::npos) << r.err;
+    EXPECT_EQ(readAll(a), readAll(b));
+    // --illumination local turns a global file back into the local model (no summary line).
+    const std::string g = path("global.json"), c = path("c.png");
+    writeAll(g, globalSceneText(4));
+    r = run({g, "-o", c, "--size", "48x36", "--backend", "cpu", "--illumination", "local"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+}
+
+TEST_F(RenderCli, theGlBackendWithAGlobalSceneExitsTwoSayingItNeedsTheCpu)
+{
+    const std::string scene = path("global.json"), out = path("out.png");
+    writeAll(scene, globalSceneText(4));
+    expectBadInput({scene, "-o", out, "--backend", "gl"}, out, "global illumination needs --backend cpu");
+    const std::string local = defaultScenePath();
+    expectBadInput({local, "-o", out, "--backend", "gl", "--illumination", "global"}, out,
+                   "global illumination needs --backend cpu");
+}
+
+TEST_F(RenderCli, badIlluminationFieldsExitTwoWithTheJsonPathAndWriteNothing)
+{
+    const std::string out = path("out.png");
+    struct Case
+    {
+        const char *name, *from, *to, *expect;
+    };
+    const Case cases[] = {
+        {"model.json", "\"output\":", "\"illumination\": {\"model\": \"radiosity\"}, \"output\":",
+         "illumination.model: unknown illumination model"},
+        {"bounces.json", "\"output\":", "\"illumination\": {\"bounces\": 65}, \"output\":",
+         "illumination.bounces: must be within [0, 64]"},
+        {"fraction.json", "\"output\":", "\"illumination\": {\"bounces\": 1.5}, \"output\":",
+         "illumination.bounces: must be an integer"},
+        {"environment.json", "\"output\":", "\"illumination\": {\"environment\": [0, -1, 0]}, \"output\":",
+         "illumination.environment: must not be negative"},
+        {"object.json", "\"output\":", "\"illumination\": 4, \"output\":", "illumination: must be an object"},
+        {"km.json", "\"shininess\": 32", "\"shininess\": 32, \"km\": [1, 1]",
+         "objects[0].material.km: must be an array of 3 numbers"},
+        {"kmneg.json", "\"shininess\": 32", "\"shininess\": 32, \"km\": [1, -1, 0]",
+         "objects[0].material.km: must not be negative"},
+    };
+    for (const Case &c : cases) {
+        const std::string text = defaultSceneWith(c.from, c.to);
+        ASSERT_FALSE(text.empty()) << c.from;
+        const std::string file = path(c.name);
+        writeAll(file, text);
+        SCOPED_TRACE(c.name);
+        expectBadInput({file, "-o", out, "--backend", "cpu"}, out, c.expect);
+        expectBadInput({file, "-o", out}, out, file);
+    }
+}
+
+TEST_F(RenderCli, badIlluminationArgumentsExitTwoWithUsage)
+{
+    const std::string scene = defaultScenePath(), out = path("out.png");
+    for (const std::vector<std::string> &args : std::vector<std::vector<std::string>> {
+             {scene, "-o", out, "--illumination", "radiosity"},
+             {scene, "-o", out, "--illumination"},
+             {scene, "-o", out, "--bounces", "65"},
+             {scene, "-o", out, "--bounces", "-1"},
+             {scene, "-o", out, "--bounces", "two"},
+             {scene, "-o", out, "--samples", "65537", "--illumination", "global"},
+             {scene, "-o", out, "--samples", "257", "--backend", "cpu"},  // local: at most 256
+         }) {
+        const RunResult r = run(args);
+        EXPECT_EQ(r.status, 2) << args[3];
+        EXPECT_NE(r.err.find("usage:"), std::string::npos) << r.err;
+        EXPECT_FALSE(exists(out));
+    }
+}
