@@ -4,6 +4,7 @@
 
 #include "core/io/modelimport.h"
 #include "core/io/sceneio.h"
+#include "core/model/scenepresets.h"
 #include "ui/editing/dialogs.h"
 #include "ui/editing/document.h"
 #include "ui/editing/importplacement.h"
@@ -128,6 +129,14 @@ void FileController::buildMenus()
     QMenuBar *bar = m_window->menuBar();
     QMenu *file = findOrAddMenu(bar, tr("&File"));
     file->addAction(tr("&New"), QKeySequence::New, this, &FileController::newScene);
+    QMenu *presets = file->addMenu(tr("New from &Preset"));
+    presets->setObjectName(QStringLiteral("scenePresetMenu"));
+    for (const core::ScenePreset &p : core::scenePresets()) {
+        QAction *a = presets->addAction(QString::fromUtf8(p.name.data(), qsizetype(p.name.size())));
+        a->setToolTip(QString::fromUtf8(p.what.data(), qsizetype(p.what.size())));
+        a->setStatusTip(a->toolTip());
+        connect(a, &QAction::triggered, this, [this, make = p.make] { newSceneFrom(make()); });
+    }
     file->addAction(tr("&Open…"), QKeySequence::Open, this, &FileController::openDialog);
     m_recentMenu = file->addMenu(tr("Open &Recent"));
     connect(m_recentMenu, &QMenu::aboutToShow, this, &FileController::rebuildRecentMenu);
@@ -208,10 +217,15 @@ bool FileController::maybeSave()
 
 bool FileController::newScene()
 {
+    return newSceneFrom(core::defaultScene());
+}
+
+bool FileController::newSceneFrom(const core::Scene &scene)
+{
     if (!maybeSave())
         return false;
     m_docPathSeen = QString();
-    m_document->setScene(core::defaultScene(), {}, {});
+    m_document->setScene(scene, {}, {});
     markSaved({});
     return true;
 }

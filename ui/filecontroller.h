@@ -62,6 +62,8 @@ public:
     bool maybeSave();
     /// File → New: after maybeSave(), the default scene, untitled.
     bool newScene();
+    /// A new untitled document holding `scene` (File → New from Preset); asks to save first.
+    bool newSceneFrom(const core::Scene &scene);
     /// File → Open: after maybeSave(), reads `path` (core::readSceneFile; string materials
     /// also from the user's presets); File geometry loads on the model worker and the scene
     /// is installed when it all loaded. Errors: a box, the previous scene kept. True when the
