@@ -3,6 +3,7 @@
 #include "ui/editing/document.h"
 #include "ui/editing/settings.h"
 #include "ui/mainwindow.h"
+#include "ui/panels/globalview.h"
 #include "ui/panels/lightspanel.h"
 #include "ui/panels/objectspanel.h"
 #include "ui/panels/scenepanel.h"
@@ -74,6 +75,17 @@ EditorPanels::EditorPanels(MainWindow *window) : QObject(window), m_window(windo
     objects->raise();
     window->addDockWidget(Qt::RightDockWidgetArea, lights);
 
+    // The Global view (CONTRACT §5): local | global of the current view, path traced while the
+    // dock is shown. Hidden at first, floating, so it never takes room from the viewport.
+    m_global = new GlobalView(document);
+    auto *global = new QDockWidget(tr("Global"), window);
+    global->setObjectName(QStringLiteral("globalDock"));
+    global->setWidget(m_global);
+    window->addDockWidget(Qt::RightDockWidgetArea, global);
+    global->setFloating(true);
+    global->hide();
+    connect(global, &QDockWidget::visibilityChanged, m_global, &GlobalView::setActive);
+
     // Edit menu, between File and View.
     auto *edit = new QMenu(tr("&Edit"), window);
     m_undo = document->undoStack()->createUndoAction(edit, tr("&Undo"));
@@ -106,6 +118,11 @@ EditorPanels::EditorPanels(MainWindow *window) : QObject(window), m_window(windo
     m_frameSelected->setToolTip(tr("Aim the camera at the selected object and fit it in the view"));
     view->addAction(tr("Reset &Camera"), QKeySequence(Qt::CTRL | Qt::Key_0), m_scene,
                     &ScenePanel::resetCamera);
+    QAction *toggleGlobal = global->toggleViewAction();
+    toggleGlobal->setText(tr("&Global View (path traced)"));
+    toggleGlobal->setShortcut(QKeySequence(Qt::Key_F7));
+    toggleGlobal->setToolTip(tr("The current view path-traced beside the local model, with a split line to drag"));
+    view->addAction(toggleGlobal);
     QMenu *docks = view->addMenu(tr("&Panels"));
     for (QDockWidget *d : window->findChildren<QDockWidget *>())
         docks->addAction(d->toggleViewAction());

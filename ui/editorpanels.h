@@ -16,6 +16,7 @@ class QAction;
 
 namespace ui {
 
+class GlobalView;
 class LightsPanel;
 class MainWindow;
 class ObjectsPanel;
@@ -31,6 +32,7 @@ public:
     LightsPanel *lightsPanel() const { return m_lights; }
     ObjectsPanel *objectsPanel() const { return m_objects; }
     ScenePanel *scenePanel() const { return m_scene; }
+    GlobalView *globalView() const { return m_global; }
     QAction *undoAction() const { return m_undo; }
     QAction *redoAction() const { return m_redo; }
     QAction *resetAction() const { return m_reset; }
@@ -51,6 +53,7 @@ private:
     LightsPanel *m_lights;
     ObjectsPanel *m_objects;
     ScenePanel *m_scene;
+    GlobalView *m_global = nullptr;
     QAction *m_undo;
     QAction *m_redo;
     QAction *m_reset;

@@ -1,0 +1,101 @@
+// The editor's Global view (ui/panels/globalview): the document's view path-traced on a worker
+// thread beside the local model, restarted by every edit, stopped at its target, cancelled on
+// hide. It needs a QApplication (a widget) but no GL context.
+#include "support/gltestsupport.h"
+
+#include "core/model/scenepresets.h"
+#include "ui/editing/document.h"
+#include "ui/panels/globalview.h"
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+core::Scene smallCornell()
+{
+    core::Scene s = core::cornellBoxScene();
+    s.illumination.bounces = 2;
+    return s;
+}
+
+/// Processes events until `done` or `ms` passed.
+template<typename F>
+bool waitFor(F done, int ms)
+{
+    QElapsedTimer t;
+    t.start();
+    while (!done() && t.elapsed() < ms)
+        QTest::qWait(5);
+    return done();
+}
+
+TEST(GlobalView, rendersProgressivelyWhileActiveAndStopsAtTheTargetSampleCount)
+{
+    ui::Document doc;
+    doc.setScene(smallCornell());
+    ui::GlobalView view(&doc);
+    view.resize(200, 150);
+    view.setTargetSamples(6);
+    EXPECT_EQ(view.passes(), 0);  // inactive: nothing runs
+    view.setActive(true);
+    ASSERT_TRUE(view.waitConverged(60000));
+    EXPECT_EQ(view.passes(), 6);
+    const QImage img = view.globalImage();
+    ASSERT_FALSE(img.isNull());
+    EXPECT_EQ(img.width(), int(view.width() * view.devicePixelRatioF()) / 2);  // half the widget's pixels
+    // Colour bleed on screen: the floor beside the red wall (lower left) is redder than green.
+    const QColor floor = img.pixelColor(img.width() * 23 / 100, img.height() * 91 / 100);
+    EXPECT_GT(floor.red(), floor.green());
+}
+
+TEST(GlobalView, anEditCancelsTheRunningRenderAndRestartsItOnTheNewScene)
+{
+    ui::Document doc;
+    doc.setScene(smallCornell());
+    ui::GlobalView view(&doc);
+    view.resize(200, 150);
+    view.setTargetSamples(100);
+    view.setActive(true);
+    ASSERT_TRUE(waitFor([&] { return view.passes() >= 1; }, 60000));
+    // An edit: the ball turns black. The running pass is cancelled and the count starts again
+    // from 0 at once (the restart is synchronous with the edit: well within 100 ms).
+    core::Material m = doc.scene().objects.back().material;
+    m.kd = core::Color(0.0);
+    const int restarts = view.restarts();
+    QElapsedTimer t;
+    t.start();
+    ASSERT_TRUE(doc.setMaterial(int(doc.scene().objects.size()) - 1, m));
+    EXPECT_EQ(view.restarts(), restarts + 1);  // restarted inside the edit's own signal
+    EXPECT_LT(t.elapsed(), 1000);  // generous on a loaded machine; the cancel is seen within a row
+    ASSERT_TRUE(waitFor([&] { return view.passes() >= 1; }, 60000));
+    // Hiding stops the worker (setActive(false) joins it) and keeps the last image.
+    view.setActive(false);
+    const int passes = view.passes();
+    QTest::qWait(50);
+    EXPECT_EQ(view.passes(), passes);
+}
+
+TEST(GlobalView, theSplitLineFollowsTheMouseAndStaysWithinTheView)
+{
+    ui::Document doc;
+    ui::GlobalView view(&doc);
+    view.resize(200, 100);
+    view.setSplit(2.0);
+    EXPECT_EQ(view.split(), 1.0);
+    QTest::mousePress(&view, Qt::LeftButton, {}, QPoint(50, 50));
+    EXPECT_NEAR(view.split(), 0.25, 1e-9);
+    QMouseEvent move(QEvent::MouseMove, QPointF(150, 50), QPointF(150, 50), Qt::NoButton, Qt::LeftButton, {});
+    QApplication::sendEvent(&view, &move);
+    EXPECT_NEAR(view.split(), 0.75, 1e-9);
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    return gltest::runGlTests(argc, argv, gltest::AppKind::Widgets, false, "globalview_test");
+}

@@ -1,0 +1,284 @@
+#include "ui/panels/globalview.h"
+
+#include "core/cpu/cpurenderer.h"
+#include "core/cpu/pathtracer.h"
+#include "core/model/phongshading.h"
+#include "ui/editing/document.h"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <QThread>
+
+#include <algorithm>
+#include <chrono>
+
+namespace ui {
+
+namespace {
+
+/// A clamped, encoded core image as an opaque 8-bit QImage (CONTRACT §1's quantisation).
+QImage toQImage(const core::Image &img)
+{
+    QImage out(img.width, img.height, QImage::Format_RGB888);
+    for (int j = 0; j < img.height; ++j) {
+        uchar *line = out.scanLine(j);
+        for (int i = 0; i < img.width; ++i) {
+            const float *p = img.pixel(i, j);
+            for (int c = 0; c < 3; ++c)
+                line[3 * i + c] = uchar(core::quantize8(p[c]));
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+GlobalView::GlobalView(Document *document, QWidget *parent) : QWidget(parent), m_document(document)
+{
+    setObjectName(QStringLiteral("globalView"));
+    setMinimumSize(160, 120);
+    setMouseTracking(false);
+    setToolTip(tr("Local model (left) | global illumination, path traced (right): drag the line"));
+    // Any edit: cancel the pass in flight and start over (the cancel is seen within a row).
+    connect(document, &Document::changed, this, &GlobalView::restart);
+    connect(document, &Document::sceneReplaced, this, &GlobalView::restart);
+}
+
+GlobalView::~GlobalView()
+{
+    stop();
+}
+
+void GlobalView::setActive(bool active)
+{
+    if (active == m_active)
+        return;
+    m_active = active;
+    if (active)
+        restart();
+    else
+        stop();
+    update();
+}
+
+void GlobalView::setSplit(double fraction)
+{
+    m_split = std::clamp(fraction, 0.0, 1.0);
+    update();
+}
+
+void GlobalView::setTargetSamples(int samples)
+{
+    m_targetSamples = std::clamp(samples, 1, 65536);
+    restart();
+}
+
+void GlobalView::setTargetNoise(double noise)
+{
+    m_targetNoise = std::max(0.0, noise);
+    restart();
+}
+
+int GlobalView::passes() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_passes;
+}
+
+bool GlobalView::converged() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_converged;
+}
+
+QImage GlobalView::globalImage() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_global;
+}
+
+bool GlobalView::waitConverged(int ms)
+{
+    QElapsedTimer t;
+    t.start();
+    while (!converged() && t.elapsed() < ms && m_worker.joinable())
+        QThread::msleep(5);
+    return converged();
+}
+
+QSize GlobalView::renderSize() const
+{
+    // Half the device pixels, at most 640 wide: a path tracer's image converges 4× sooner at
+    // half the resolution, and the view scales it up.
+    const QSize s = size() * devicePixelRatioF();
+    int w = std::clamp(s.width() / 2, 16, 640);
+    int h = std::max(12, int(double(w) * double(s.height()) / double(std::max(s.width(), 1))));
+    return {w, h};
+}
+
+void GlobalView::stop()
+{
+    m_cancel = true;
+    if (m_worker.joinable())
+        m_worker.join();
+    m_cancel = false;
+}
+
+void GlobalView::restart()
+{
+    stop();
+    {
+        std::lock_guard lock(m_mutex);
+        m_passes = 0;
+        m_converged = false;
+        m_pathsPerSecond = 0.0;
+        m_noise = 0.0;
+        m_nonFinite = 0;
+        m_global = QImage();
+    }
+    if (!m_active)
+        return;
+    ++m_restarts;
+    const QSize s = renderSize();
+    core::Scene scene = m_document->scene();
+    scene.illumination.model = core::IlluminationModel::Global;
+    auto meshes = std::make_shared<const std::vector<core::Mesh>>(m_document->objectMeshes());
+    m_worker = std::thread(&GlobalView::work, this, std::move(scene), std::move(meshes), s.width(), s.height(),
+                           m_targetSamples, m_targetNoise);
+    emit progressed();
+    update();
+}
+
+void GlobalView::work(core::Scene scene, std::shared_ptr<const std::vector<core::Mesh>> meshes, int width,
+                      int height, int target, double targetNoise)
+{
+    // The local model of the same view (sections 1 and 4), as the editor's ground truth draws it.
+    core::CpuRenderOptions ro;
+    ro.width = width;
+    ro.height = height;
+    ro.meshes = meshes.get();
+    const QImage local = toQImage(core::renderCpu(scene, ro));
+    if (m_cancel)
+        return;
+    {
+        std::lock_guard lock(m_mutex);
+        m_local = local;
+    }
+    core::PathTraceOptions po;
+    po.width = width;
+    po.height = height;
+    po.samples = target;
+    po.meshes = meshes.get();
+    core::PathTracer tracer(scene, po);
+    const auto start = std::chrono::steady_clock::now();
+    for (int k = 0; k < target; ++k) {
+        if (!tracer.pass(&m_cancel))
+            return;
+        const core::PathTraceStats st = tracer.stats();
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const bool done = st.passes >= target || (targetNoise > 0.0 && st.passes >= 4 && st.noise <= targetNoise);
+        {
+            std::lock_guard lock(m_mutex);
+            m_global = toQImage(tracer.image());
+            m_passes = st.passes;
+            m_noise = st.noise;
+            m_nonFinite = st.nonFinitePaths;
+            m_pathsPerSecond = seconds > 0.0 ? double(st.paths) / seconds : 0.0;
+            m_converged = done;
+        }
+        QMetaObject::invokeMethod(
+            this,
+            [this] {
+                update();
+                emit progressed();
+            },
+            Qt::QueuedConnection);
+        if (done)
+            return;
+    }
+}
+
+void GlobalView::paintEvent(QPaintEvent *)
+{
+    QPainter p(this);
+    p.fillRect(rect(), QColor(32, 32, 36));
+    if (!m_active) {
+        p.setPen(Qt::white);
+        p.drawText(rect(), Qt::AlignCenter, tr("The global view renders while it is shown."));
+        return;
+    }
+    QImage local, global;
+    int passes;
+    double pps, noise;
+    long long bad;
+    bool done;
+    {
+        std::lock_guard lock(m_mutex);
+        local = m_local;
+        global = m_global;
+        passes = m_passes;
+        pps = m_pathsPerSecond;
+        noise = m_noise;
+        bad = m_nonFinite;
+        done = m_converged;
+    }
+    const QRect r = rect();
+    const int splitX = int(std::lround(m_split * r.width()));
+    p.setRenderHint(QPainter::SmoothPixmapTransform);
+    if (!local.isNull())
+        p.drawImage(r, local);
+    if (!global.isNull()) {
+        p.save();
+        p.setClipRect(QRect(splitX, 0, r.width() - splitX, r.height()));
+        p.drawImage(r, global);
+        p.restore();
+    }
+    p.setPen(QPen(Qt::white, 2));
+    p.drawLine(splitX, 0, splitX, r.height());
+    const QString status =
+        tr("global: %1/%2 paths per pixel · %3 paths/s · noise %4%5%6")
+            .arg(passes)
+            .arg(m_targetSamples)
+            .arg(pps, 0, 'g', 3)
+            .arg(noise, 0, 'g', 3)
+            .arg(done ? tr(" · converged") : QString())
+            .arg(bad > 0 ? tr(" · %1 non-finite paths (a bug)").arg(bad) : QString());
+    const QFontMetrics fm(font());
+    auto label = [&](const QString &text, int x, int y, Qt::Alignment align) {
+        QRect box = fm.boundingRect(text).adjusted(-4, -2, 4, 2);
+        box.moveTop(y);
+        if (align & Qt::AlignRight)
+            box.moveRight(x);
+        else
+            box.moveLeft(x);
+        p.fillRect(box, QColor(0, 0, 0, 160));
+        p.setPen(Qt::white);
+        p.drawText(box, Qt::AlignCenter, text);
+    };
+    label(tr("local"), 6, 6, Qt::AlignLeft);
+    label(status, r.width() - 6, 6, Qt::AlignRight);
+}
+
+void GlobalView::resizeEvent(QResizeEvent *)
+{
+    QSize shown;
+    {
+        std::lock_guard lock(m_mutex);
+        shown = m_local.size();
+    }
+    if (m_active && renderSize() != shown)
+        restart();
+}
+
+void GlobalView::mousePressEvent(QMouseEvent *e)
+{
+    setSplit(e->position().x() / std::max(1, width()));
+}
+
+void GlobalView::mouseMoveEvent(QMouseEvent *e)
+{
+    if (e->buttons() & Qt::LeftButton)
+        setSplit(e->position().x() / std::max(1, width()));
+}
+
+}  // namespace ui

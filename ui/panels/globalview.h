@@ -1,0 +1,92 @@
+#pragma once
+// The "Global" view (CONTRACT §5): the document's current view path-traced progressively on a
+// worker thread (core::PathTracer), beside the local model of the same view (core::renderCpu)
+// with a draggable split line — the lecture's comparison of the local and the global model on
+// the user's own scene. Shows paths per pixel, paths/s and the noise estimate; stops at a target
+// sample count or noise; any edit cancels the running pass and restarts at once.
+#include "core/model/image.h"
+#include "core/model/mesh.h"
+#include "core/model/scene.h"
+
+#include <QElapsedTimer>
+#include <QImage>
+#include <QWidget>
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+namespace ui {
+
+class Document;
+
+class GlobalView : public QWidget
+{
+    Q_OBJECT
+public:
+    explicit GlobalView(Document *document, QWidget *parent = nullptr);
+    ~GlobalView() override;
+
+    /// Runs the path tracer while active (the dock is shown); stops and frees it otherwise.
+    void setActive(bool active);
+    bool isActive() const { return m_active; }
+
+    /// Where the split line is, as a fraction of the width: local to its left, global to its right.
+    double split() const { return m_split; }
+    void setSplit(double fraction);
+
+    int targetSamples() const { return m_targetSamples; }
+    void setTargetSamples(int samples);
+    /// Stop when the noise estimate falls below this (0: only the sample count stops it).
+    void setTargetNoise(double noise);
+
+    /// Paths per pixel accumulated in the image shown (0 while none).
+    int passes() const;
+    /// How many renders were started (each edit while active starts one).
+    int restarts() const { return m_restarts; }
+    /// Whether the render reached its target (sample count or noise) for the current scene.
+    bool converged() const;
+    /// The global image shown (clamped, encoded; empty before the first pass).
+    QImage globalImage() const;
+    /// Waits (for tests and export) until the render is converged or `ms` passed; true if converged.
+    bool waitConverged(int ms);
+
+    QSize sizeHint() const override { return {480, 360}; }
+
+signals:
+    /// After every pass and when a render restarts (the status text changed).
+    void progressed();
+
+protected:
+    void paintEvent(QPaintEvent *) override;
+    void resizeEvent(QResizeEvent *) override;
+    void mousePressEvent(QMouseEvent *) override;
+    void mouseMoveEvent(QMouseEvent *) override;
+
+private:
+    void restart();
+    void stop();
+    void work(core::Scene scene, std::shared_ptr<const std::vector<core::Mesh>> meshes, int width, int height,
+              int target, double targetNoise);
+    QSize renderSize() const;
+
+    Document *m_document;
+    bool m_active = false;
+    double m_split = 0.5;
+    int m_targetSamples = 256;
+    double m_targetNoise = 0.0;
+
+    std::thread m_worker;
+    std::atomic<bool> m_cancel {false};
+    mutable std::mutex m_mutex;  // guards the fields below, written by the worker
+    QImage m_local, m_global;
+    int m_passes = 0;
+    double m_pathsPerSecond = 0.0;
+    double m_noise = 0.0;
+    long long m_nonFinite = 0;
+    bool m_converged = false;
+    int m_restarts = 0;
+};
+
+}  // namespace ui
