@@ -31,6 +31,10 @@ endif()
 add_executable(phong-numerics ${CMAKE_CURRENT_SOURCE_DIR}/numerics/main.cpp)
 target_link_libraries(phong-numerics PRIVATE phong_core)
 
+# The global-illumination trade-off measurements (docs/tradeoff.md, CONTRACT §5). Core only.
+add_executable(phong-gi-tradeoff ${CMAKE_CURRENT_SOURCE_DIR}/gitradeoff/main.cpp)
+target_link_libraries(phong-gi-tradeoff PRIVATE phong_core phong_io phong_cpu)
+
 # `cmake --install build --prefix DIR` gives DIR/bin/{phong-render,phong-editor,phong-bench,
 # phong-numerics} and DIR/lib/libphong_glbackend.so. phong-render finds the module at
 # <its own folder>/../lib (app/render/main.cpp), so the tree runs from anywhere; the shaders
