@@ -12,6 +12,7 @@
 #include "ui/editing/settings.h"
 #include "ui/mainwindow.h"
 #include "ui/panels/exportdialog.h"
+#include "ui/panels/globalview.h"
 #include "ui/panels/presetbrowser.h"
 #include "ui/widgets/viewport.h"
 
@@ -562,7 +563,11 @@ void FileController::exportImageDialog()
         return;
     const ExportSettings s = dialog.settings();
     QString error;
-    if (!exportImage(m_window->viewport(), *m_document, s, &error))
+    // While the Global view is shown, the export is its converged global image (CONTRACT §5).
+    const GlobalView *global = m_window->findChild<GlobalView *>();
+    const bool ok = global && global->isActive() ? global->exportConverged(s, m_window, &error)
+                                                 : exportImage(m_window->viewport(), *m_document, s, &error);
+    if (!ok)
         showError(m_window, tr("Cannot export image"), error);
     else
         m_lastExportPath = s.path;

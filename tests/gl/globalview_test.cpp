@@ -5,7 +5,11 @@
 
 #include "core/model/scenepresets.h"
 #include "ui/editing/document.h"
+#include "ui/panels/exportdialog.h"
 #include "ui/panels/globalview.h"
+
+#include <QImage>
+#include <QTemporaryDir>
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -77,6 +81,26 @@ TEST(GlobalView, anEditCancelsTheRunningRenderAndRestartsItOnTheNewScene)
     const int passes = view.passes();
     QTest::qWait(50);
     EXPECT_EQ(view.passes(), passes);
+}
+
+TEST(GlobalView, theExportWhileActiveIsTheConvergedGlobalImageAtTheExportSize)
+{
+    ui::Document doc;
+    doc.setScene(smallCornell());
+    ui::GlobalView view(&doc);
+    view.setTargetSamples(8);
+    QTemporaryDir dir;
+    ui::ExportSettings s;
+    s.path = dir.filePath(QStringLiteral("global.png"));
+    s.width = 64;
+    s.height = 48;
+    QString error;
+    ASSERT_TRUE(view.exportConverged(s, nullptr, &error)) << error.toStdString();
+    const QImage img(s.path);
+    ASSERT_FALSE(img.isNull());
+    EXPECT_EQ(img.size(), QSize(64, 48));
+    const QColor floor = img.pixelColor(64 * 23 / 100, 48 * 91 / 100);
+    EXPECT_GT(floor.red(), floor.green());  // the bleed, which the GL viewport's local model lacks
 }
 
 TEST(GlobalView, theSplitLineFollowsTheMouseAndStaysWithinTheView)

@@ -3,7 +3,14 @@
 #include "core/cpu/cpurenderer.h"
 #include "core/cpu/pathtracer.h"
 #include "core/model/phongshading.h"
+#include "core/io/sceneio.h"
 #include "ui/editing/document.h"
+#include "ui/panels/exportdialog.h"
+
+#include <QApplication>
+#include <QEventLoop>
+#include <QProgressDialog>
+#include <QTimer>
 
 #include <QMouseEvent>
 #include <QPainter>
@@ -196,6 +203,58 @@ void GlobalView::work(core::Scene scene, std::shared_ptr<const std::vector<core:
         if (done)
             return;
     }
+}
+
+bool GlobalView::exportConverged(const ExportSettings &settings, QWidget *parent, QString *error) const
+{
+    if (!core::imageSizeAllowed(settings.width, settings.height)) {
+        if (error)
+            *error = tr("%1: size %2x%3 is too large").arg(settings.path).arg(settings.width).arg(settings.height);
+        return false;
+    }
+    core::Scene scene = m_document->scene();
+    scene.illumination.model = core::IlluminationModel::Global;
+    const std::vector<core::Mesh> meshes = m_document->objectMeshes();
+    core::PathTraceOptions po;
+    po.width = settings.width;
+    po.height = settings.height;
+    po.samples = m_targetSamples;
+    po.meshes = &meshes;
+    std::atomic<bool> cancel {false};
+    std::atomic<int> done {0};
+    std::atomic<bool> finished {false};
+    core::Image image;
+    std::thread worker([&] {
+        image = core::renderPathTraced(scene, po, nullptr, &cancel,
+                                       [&](const core::PathTraceStats &st) { done = st.passes; });
+        finished = true;
+    });
+    QProgressDialog progress(tr("Path tracing the export (%1 paths per pixel)…").arg(m_targetSamples), tr("Cancel"),
+                             0, m_targetSamples, parent);
+    progress.setWindowModality(Qt::WindowModal);
+    progress.setMinimumDuration(300);
+    QEventLoop loop;
+    QTimer poll;
+    QObject::connect(&poll, &QTimer::timeout, &loop, [&] {
+        progress.setValue(done);
+        if (progress.wasCanceled())
+            cancel = true;
+        if (finished)
+            loop.quit();
+    });
+    poll.start(30);
+    loop.exec();
+    worker.join();
+    if (cancel || done < m_targetSamples) {
+        if (error)
+            *error = tr("%1: export cancelled; nothing was written").arg(settings.path);
+        return false;
+    }
+    ImageWriteOptions options;
+    options.format = settings.format;
+    options.transparent = settings.transparent;
+    options.sceneJson = QString::fromStdString(core::writeScene(scene));
+    return writeImageFile(image, settings.path, options, error);
 }
 
 void GlobalView::paintEvent(QPaintEvent *)

@@ -20,6 +20,7 @@
 namespace ui {
 
 class Document;
+struct ExportSettings;
 
 class GlobalView : public QWidget
 {
@@ -51,6 +52,12 @@ public:
     QImage globalImage() const;
     /// Waits (for tests and export) until the render is converged or `ms` passed; true if converged.
     bool waitConverged(int ms);
+
+    /// File → Export Image while the view is active: path-traces the document's view at the
+    /// export size to the view's target sample count (worker thread, a progress dialog with
+    /// Cancel over `parent`) and writes that converged global image. False with `error` when
+    /// cancelled or the file cannot be written (nothing is written then).
+    bool exportConverged(const ExportSettings &settings, QWidget *parent, QString *error) const;
 
     QSize sizeHint() const override { return {480, 360}; }
 
