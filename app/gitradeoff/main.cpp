@@ -123,6 +123,7 @@ void writeSvg(const std::string &path, const std::string &title, const std::stri
 
 int main(int argc, char **argv)
 {
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);  // tables appear as they are measured
     std::string scenePath, svgDir;
     int w = 160, h = 120, reference = 4096;
     for (int k = 1; k < argc; ++k) {
@@ -180,6 +181,7 @@ int main(int argc, char **argv)
     std::printf("| ---: | ---: | ---: | ---: | ---: |\n");
     std::vector<std::pair<double, double>> bySamples, byTime;
     for (int n = 1; n <= std::min(1024, reference / 4); n *= 2) {
+        std::fprintf(stderr, "samples %d\n", n);
         const Run r = trace(scene, w, h, n, 7);
         const double e = rmse(r.radiance, ref.radiance);
         std::printf("| %d | %.3f | %.4g | %.4g | %.3g |\n", n, r.seconds, e, r.stats.noise,
@@ -190,7 +192,7 @@ int main(int argc, char **argv)
     std::printf("\n");
 
     // 2. bounces against 64 (same seed: identical paths up to the cut).
-    const int nB = 256;
+    const int nB = 128;
     const Run deep = trace(scene, w, h, nB, 11, 64);
     std::printf("| bounces | RMSE vs 64 bounces (linear) | relative to the 64-bounce mean | RMSE of 8-bit values | time (s) |\n");
     std::printf("| ---: | ---: | ---: | ---: | ---: |\n");
@@ -226,7 +228,7 @@ int main(int argc, char **argv)
         if (l.type == core::LightType::Ambient)
             l.enabled = false;
     const Run g = trace(globalNoAmbient, w, h, reference, 1000);
-    const Run l0 = trace(local, w, h, std::min(reference, 1024), 1000);
+    const Run l0 = trace(local, w, h, std::min(reference, 512), 1000);
     const Run a1 = trace(ambientOnly, w, h, 1, 1000);
     double num = 0.0, den = 0.0;
     for (size_t k = 0; k < g.radiance.size(); ++k) {
