@@ -357,12 +357,17 @@ int run(int argc, char **argv)
             const double seconds = elapsed();
             if (tty)
                 std::fprintf(stderr, "\r\033[K");
+            char noise[96];
+            if (st.passes >= 2)
+                std::snprintf(noise, sizeof noise, "noise %.3g (RMS standard error of the pixel means)", st.noise);
+            else
+                std::snprintf(noise, sizeof noise, "noise unknown (one path per pixel has no variance)");
             char line[400];
             std::snprintf(line, sizeof line,
                           "phong-render: global illumination, %d paths per pixel, %d bounces: %.3f s, %.3g paths/s, "
-                          "noise %.3g (RMS standard error of the pixel means), %lld non-finite paths%s",
+                          "%s, %lld non-finite paths%s",
                           st.passes, scene.illumination.bounces, seconds,
-                          seconds > 0.0 ? double(st.paths) / seconds : 0.0, st.noise, st.nonFinitePaths,
+                          seconds > 0.0 ? double(st.paths) / seconds : 0.0, noise, st.nonFinitePaths,
                           st.nonFinitePaths > 0 ? " (a bug: please report the scene)" : "");
             summary = line;
         } else {

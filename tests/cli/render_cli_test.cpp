@@ -508,6 +508,7 @@ TEST_F(RenderCli, illuminationAndBouncesOverrideTheFileAndBouncesZeroIsTheShadow
     r = run({scene, "-o", b, "--size", "48x36", "--illumination", "global", "--bounces", "0"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.err.find("0 bounces"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("noise unknown"), std::string::npos) << r.err;  // one path: no variance
     EXPECT_EQ(readAll(a), readAll(b));
     // --illumination local turns a global file back into the local model (no summary line).
     const std::string g = path("global.json"), c = path("c.png");

@@ -108,7 +108,7 @@ bool GlobalView::waitConverged(int ms)
 {
     QElapsedTimer t;
     t.start();
-    while (!converged() && t.elapsed() < ms && m_worker.joinable())
+    while (!converged() && t.elapsed() < ms && !m_runs.empty() && !m_runs.back().finished->load())
         QThread::msleep(5);
     return converged();
 }
@@ -125,17 +125,35 @@ QSize GlobalView::renderSize() const
 
 void GlobalView::stop()
 {
-    m_cancel = true;
-    if (m_worker.joinable())
-        m_worker.join();
-    m_cancel = false;
+    for (Run &r : m_runs)
+        *r.cancel = true;
+    for (Run &r : m_runs)
+        if (r.thread.joinable())
+            r.thread.join();
+    m_runs.clear();
+}
+
+void GlobalView::joinFinishedRuns()
+{
+    for (auto it = m_runs.begin(); it != m_runs.end();) {
+        if (it->finished->load()) {
+            it->thread.join();
+            it = m_runs.erase(it);
+        } else {
+            ++it;
+        }
+    }
 }
 
 void GlobalView::restart()
 {
-    stop();
+    for (Run &r : m_runs)
+        *r.cancel = true;  // seen within a row of the current pass
+    joinFinishedRuns();
+    unsigned generation;
     {
         std::lock_guard lock(m_mutex);
+        generation = ++m_generation;
         m_passes = 0;
         m_converged = false;
         m_pathsPerSecond = 0.0;
@@ -150,25 +168,37 @@ void GlobalView::restart()
     core::Scene scene = m_document->scene();
     scene.illumination.model = core::IlluminationModel::Global;
     auto meshes = std::make_shared<const std::vector<core::Mesh>>(m_document->objectMeshes());
-    m_worker = std::thread(&GlobalView::work, this, std::move(scene), std::move(meshes), s.width(), s.height(),
-                           m_targetSamples, m_targetNoise);
+    Run run;
+    run.cancel = std::make_shared<std::atomic<bool>>(false);
+    run.finished = std::make_shared<std::atomic<bool>>(false);
+    run.thread = std::thread(&GlobalView::work, this, std::move(scene), std::move(meshes), s.width(), s.height(),
+                             m_targetSamples, m_targetNoise, run.cancel, run.finished, generation);
+    m_runs.push_back(std::move(run));
     emit progressed();
     update();
 }
 
 void GlobalView::work(core::Scene scene, std::shared_ptr<const std::vector<core::Mesh>> meshes, int width,
-                      int height, int target, double targetNoise)
+                      int height, int target, double targetNoise, std::shared_ptr<std::atomic<bool>> cancel,
+                      std::shared_ptr<std::atomic<bool>> finished, unsigned generation)
 {
+    struct Finish
+    {
+        std::atomic<bool> &flag;
+        ~Finish() { flag = true; }
+    } finish {*finished};
     // The local model of the same view (sections 1 and 4), as the editor's ground truth draws it.
     core::CpuRenderOptions ro;
     ro.width = width;
     ro.height = height;
     ro.meshes = meshes.get();
     const QImage local = toQImage(core::renderCpu(scene, ro));
-    if (m_cancel)
+    if (*cancel)
         return;
     {
         std::lock_guard lock(m_mutex);
+        if (generation != m_generation)
+            return;
         m_local = local;
     }
     core::PathTraceOptions po;
@@ -179,14 +209,17 @@ void GlobalView::work(core::Scene scene, std::shared_ptr<const std::vector<core:
     core::PathTracer tracer(scene, po);
     const auto start = std::chrono::steady_clock::now();
     for (int k = 0; k < target; ++k) {
-        if (!tracer.pass(&m_cancel))
+        if (!tracer.pass(cancel.get()))
             return;
         const core::PathTraceStats st = tracer.stats();
         const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const bool done = st.passes >= target || (targetNoise > 0.0 && st.passes >= 4 && st.noise <= targetNoise);
+        const QImage image = toQImage(tracer.image());
         {
             std::lock_guard lock(m_mutex);
-            m_global = toQImage(tracer.image());
+            if (generation != m_generation)
+                return;
+            m_global = image;
             m_passes = st.passes;
             m_noise = st.noise;
             m_nonFinite = st.nonFinitePaths;

@@ -74,8 +74,17 @@ protected:
 private:
     void restart();
     void stop();
+    /// One render on its worker thread: its own cancel flag, and whether it has returned.
+    struct Run
+    {
+        std::thread thread;
+        std::shared_ptr<std::atomic<bool>> cancel;
+        std::shared_ptr<std::atomic<bool>> finished;
+    };
     void work(core::Scene scene, std::shared_ptr<const std::vector<core::Mesh>> meshes, int width, int height,
-              int target, double targetNoise);
+              int target, double targetNoise, std::shared_ptr<std::atomic<bool>> cancel,
+              std::shared_ptr<std::atomic<bool>> finished, unsigned generation);
+    void joinFinishedRuns();
     QSize renderSize() const;
 
     Document *m_document;
@@ -84,9 +93,11 @@ private:
     int m_targetSamples = 256;
     double m_targetNoise = 0.0;
 
-    std::thread m_worker;
-    std::atomic<bool> m_cancel {false};
-    mutable std::mutex m_mutex;  // guards the fields below, written by the worker
+    // An edit cancels the current run and starts a new one at once, without waiting for the old
+    // one (its local image, core::renderCpu, cannot stop midway): cancelled runs finish on their
+    // own and are joined later, or in stop().
+    std::vector<Run> m_runs;
+    mutable std::mutex m_mutex;  // guards the fields below, written by the current run
     QImage m_local, m_global;
     int m_passes = 0;
     double m_pathsPerSecond = 0.0;
@@ -94,6 +105,7 @@ private:
     long long m_nonFinite = 0;
     bool m_converged = false;
     int m_restarts = 0;
+    unsigned m_generation = 0;  // the current run's; older runs' results are dropped
 };
 
 }  // namespace ui
