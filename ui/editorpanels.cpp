@@ -7,6 +7,7 @@
 #include "ui/panels/lightspanel.h"
 #include "ui/panels/objectspanel.h"
 #include "ui/panels/scenepanel.h"
+#include "ui/widgets/viewport.h"
 #include "ui/windowlayout.h"
 
 #include <QAction>
@@ -85,6 +86,19 @@ EditorPanels::EditorPanels(MainWindow *window) : QObject(window), m_window(windo
     global->setFloating(true);
     global->hide();
     connect(global, &QDockWidget::visibilityChanged, m_global, &GlobalView::setActive);
+    // Shown for the first time, the floating dock covers the viewport's right two thirds, so the
+    // comparison is at the size of the picture it compares (and never off the window: without a
+    // window manager a new floating dock sits at the screen's corner).
+    connect(global, &QDockWidget::visibilityChanged, this, [global, window](bool visible) {
+        if (!visible || !global->isFloating() || global->property("placed").toBool())
+            return;
+        global->setProperty("placed", true);
+        QWidget *viewport = window->viewport();
+        const QRect area(viewport->mapToGlobal(QPoint(0, 0)), viewport->size());
+        const int width = std::max(320, area.width() * 2 / 3);
+        const int height = std::max(240, area.height() * 2 / 3);
+        global->setGeometry(area.right() - width, area.top(), width, height);
+    });
 
     // Edit menu, between File and View.
     auto *edit = new QMenu(tr("&Edit"), window);
