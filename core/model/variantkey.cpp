@@ -1,5 +1,7 @@
 #include "core/model/variantkey.h"
 
+#include "core/model/shadowcasters.h"
+
 #include <algorithm>
 
 namespace core {
@@ -80,6 +82,10 @@ std::string VariantKey::name() const
         s += "-spec";
     if (steepPower)
         s += "-steep";
+    if (shadows)
+        s += "-shadow";
+    if (softShadows)
+        s += "-soft";
     s += '-';
     s += interpolationName(interpolation);
     s += '-';
@@ -91,7 +97,7 @@ std::string VariantKey::name() const
     return s;
 }
 
-VariantKey variantKeyFor(const Scene &scene, TermView termView)
+VariantKey variantKeyFor(const Scene &scene, TermView termView, const std::vector<Mesh> *meshes)
 {
     VariantKey key;
     for (const Light &light : scene.lights) {
@@ -121,6 +127,13 @@ VariantKey variantKeyFor(const Scene &scene, TermView termView)
             }))
             key.steepPower = true;
     }
+    // V multiplies the diffuse and specular terms, never the ambient one.
+    if (termView != TermView::Ambient)
+        for (const Light &light : scene.lights)
+            if (light.enabled && light.shadows && !shadowCasters(scene, light, meshes).empty()) {
+                key.shadows = true;
+                key.softShadows = key.softShadows || hasSoftShadows(light);
+            }
     key.interpolation = scene.shading.interpolation;
     key.reflection = scene.shading.reflection;
     key.termView = termView;
@@ -171,6 +184,10 @@ std::string glslDefines(const VariantKey &key)
         define("HAS_SPECULAR", 1);
     if (key.steepPower)
         define("HAS_STEEP_POWER", 1);
+    if (key.shadows)
+        define("HAS_SHADOWS", 1);
+    if (key.softShadows)
+        define("HAS_SOFT_SHADOWS", 1);
     switch (key.interpolation) {
     case Interpolation::Flat:
         define("INTERP_FLAT", 1);

@@ -3,10 +3,12 @@
 // Computed here without a GPU and unit-tested; ui/ turns it into #defines after #version
 // (glslDefines) and caches one program per key; the CPU renderer skips the same features.
 #include "core/model/lighttypes.h"
+#include "core/model/mesh.h"
 #include "core/model/scene.h"
 
 #include <array>
 #include <string>
+#include <vector>
 
 namespace core {
 
@@ -26,6 +28,12 @@ struct VariantKey
     /// need the accurate log(1 − c) of docs/numerics.md; below, log2(1 − c) is within
     /// e · 1.2e-7 of it (relative), under 1.2e-4 (0.03/255).
     bool steepPower = false;
+    /// CONTRACT §4: some enabled light with shadows true has a caster that can reach a
+    /// receiver (core::shadowCasters) and the term view shows a lit term (not ambient).
+    bool shadows = false;
+    /// Of those lights, some is finite (core::hasSoftShadows): the soft-shadow code (PCSS, the
+    /// convex self-shadow of a finite light).
+    bool softShadows = false;
     Interpolation interpolation = Interpolation::Phong;
     Reflection reflection = Reflection::Phong;
     TermView termView = TermView::Combined;
@@ -38,12 +46,14 @@ struct VariantKey
     int totalLights() const;
 
     /// Short stable name, e.g. "A1P1D0S0-att-spec-phong-phong-combined-direct" (one letter
-    /// and count per light type, LightTypeInfo::keyLetter).
+    /// and count per light type, LightTypeInfo::keyLetter; "-shadow", "-soft" for the shadow flags).
     std::string name() const;
 };
 
-/// The key for a scene and term view.
-VariantKey variantKeyFor(const Scene &scene, TermView termView = TermView::Combined);
+/// The key for a scene and term view. `meshes` (as CpuRenderOptions::meshes) bound File
+/// objects for the shadow flags; without them a File object neither casts nor receives.
+VariantKey variantKeyFor(const Scene &scene, TermView termView = TermView::Combined,
+                         const std::vector<Mesh> *meshes = nullptr);
 /// The key that enables every feature with `maxLightsPerType` lights each: the uber shader.
 /// Every HAS_* flag is true and every light count is `maxLightsPerType` (negative → 0);
 /// interpolation, reflection, term view and encoding are not features but choices, so they
@@ -53,7 +63,7 @@ VariantKey uberKey(int maxLightsPerType);
 VariantKey uberKey(int maxLightsPerType, const VariantKey &base);
 /// The #define lines (after #version) for a key: NUM_LIGHTS (all), NUM_<TYPE>_LIGHTS per row
 /// of core::lightTypes() (NUM_AMBIENT_LIGHTS, NUM_POINT_LIGHTS, …), HAS_ATTENUATION, HAS_SPOT_CONE, HAS_SPOT_EXPONENT,
-/// HAS_SPECULAR, HAS_STEEP_POWER, INTERP_FLAT / INTERP_GOURAUD / INTERP_PHONG, REFLECT_BLINN_PHONG,
+/// HAS_SPECULAR, HAS_STEEP_POWER, HAS_SHADOWS, HAS_SOFT_SHADOWS, INTERP_FLAT / INTERP_GOURAUD / INTERP_PHONG, REFLECT_BLINN_PHONG,
 /// TERM_AMBIENT / TERM_DIFFUSE / TERM_SPECULAR (absent = combined), ENCODE_SRGB.
 std::string glslDefines(const VariantKey &key);
 

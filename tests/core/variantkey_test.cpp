@@ -1,6 +1,7 @@
 // Laws of the shader variant key: it changes exactly when a property that needs different
 // shader code changes, and never for properties that are only uniform values.
 #include "core/model/variantkey.h"
+#include "core/model/shadowcasters.h"
 
 #include <gtest/gtest.h>
 
@@ -94,6 +95,8 @@ VariantKey keyFromDefines(const std::string &text)
     k.spotExponent = has("HAS_SPOT_EXPONENT");
     k.specular = has("HAS_SPECULAR");
     k.steepPower = has("HAS_STEEP_POWER");
+    k.shadows = has("HAS_SHADOWS");
+    k.softShadows = has("HAS_SOFT_SHADOWS");
     const int interps = int(has("INTERP_FLAT")) + int(has("INTERP_GOURAUD")) + int(has("INTERP_PHONG"));
     EXPECT_EQ(interps, 1) << "exactly one INTERP_* expected in:\n" << text;
     k.interpolation = has("INTERP_FLAT")      ? Interpolation::Flat
@@ -110,7 +113,7 @@ VariantKey keyFromDefines(const std::string &text)
     static const std::set<std::string> known = {
         "NUM_LIGHTS",      "NUM_AMBIENT_LIGHTS",  "NUM_POINT_LIGHTS", "NUM_DIRECTIONAL_LIGHTS",
         "NUM_SPOT_LIGHTS", "HAS_ATTENUATION",     "HAS_SPOT_CONE",    "HAS_SPOT_EXPONENT",
-        "HAS_SPECULAR",    "HAS_STEEP_POWER",     "INTERP_FLAT",      "INTERP_GOURAUD",
+        "HAS_SPECULAR",    "HAS_STEEP_POWER",     "HAS_SHADOWS",      "HAS_SOFT_SHADOWS", "INTERP_FLAT",      "INTERP_GOURAUD",
         "INTERP_PHONG",    "REFLECT_BLINN_PHONG", "TERM_AMBIENT",     "TERM_DIFFUSE",
         "TERM_SPECULAR",   "ENCODE_SRGB"};
     for (const auto &[name, value] : defs)
@@ -122,7 +125,7 @@ VariantKey keyFromDefines(const std::string &text)
 std::vector<VariantKey> allKeys()
 {
     std::vector<VariantKey> keys;
-    for (int bits = 0; bits < (1 << 9); ++bits)
+    for (int bits = 0; bits < (1 << 11); ++bits)
         for (int interp = 0; interp < 3; ++interp)
             for (int refl = 0; refl < 2; ++refl)
                 for (int term = 0; term < 4; ++term)
@@ -137,6 +140,8 @@ std::vector<VariantKey> allKeys()
                         k.spotExponent = bits & 64;
                         k.specular = bits & 128;
                         k.steepPower = bits & 256;
+                        k.shadows = bits & 512;
+                        k.softShadows = bits & 1024;
                         k.interpolation = Interpolation(interp);
                         k.reflection = Reflection(refl);
                         k.termView = TermView(term);
@@ -621,6 +626,120 @@ TEST(VariantKeyIgnores, cutoffAndExponentValuesOnceOn)
     s.lights[kSpot].cutoffDeg = 0.0;
     s.lights[kSpot].exponent = 100.0;
     EXPECT_EQ(keyOf(s), before);
+}
+
+// ---- shadows (CONTRACT §4): the shadow code only when a caster can reach a receiver ----
+
+namespace {
+
+/// A unit sphere resting on a 4 × 4 floor under one point light straight above.
+Scene sphereOnFloor()
+{
+    Scene s;
+    Light l = makeLight(LightType::Point);
+    l.position = Vec3(0.0, 5.0, 0.0);
+    l.shadows = true;
+    s.lights.push_back(l);
+    Object ball;
+    ball.name = "ball";
+    ball.transform.translate = Vec3(0.0, 1.0, 0.0);
+    s.objects.push_back(ball);
+    Object floor;
+    floor.name = "floor";
+    floor.geometry.kind = GeometryKind::Plane;
+    floor.transform.scale = Vec3(2.0, 1.0, 2.0);
+    s.objects.push_back(floor);
+    return s;
+}
+
+}  // namespace
+
+TEST(VariantKeyShadows, aSphereOverAFloorUnderAShadowedLightNeedsHardShadowCode)
+{
+    const VariantKey k = keyOf(sphereOnFloor());
+    EXPECT_TRUE(k.shadows);
+    EXPECT_FALSE(k.softShadows);
+    EXPECT_NE(k.name().find("-shadow"), std::string::npos);
+    EXPECT_NE(glslDefines(k).find("#define HAS_SHADOWS 1\n"), std::string::npos);
+}
+
+TEST(VariantKeyShadows, aFiniteLightAddsTheSoftShadowCode)
+{
+    Scene s = sphereOnFloor();
+    s.lights[0].radius = 0.3;
+    EXPECT_TRUE(keyOf(s).softShadows);
+    Light sun = makeLight(LightType::Directional);
+    sun.shadows = true;
+    sun.angularDiameterDeg = 0.53;
+    s.lights = {sun};
+    EXPECT_TRUE(keyOf(s).shadows);
+    EXPECT_TRUE(keyOf(s).softShadows);
+}
+
+TEST(VariantKeyShadows, noShadowCodeWhenNothingCanShadow)
+{
+    const Scene base = sphereOnFloor();
+    const std::vector<std::pair<const char *, std::function<void(Scene &)>>> edits = {
+        {"shadows off", [](Scene &s) { s.lights[0].shadows = false; }},
+        {"light disabled", [](Scene &s) { s.lights[0].enabled = false; }},
+        {"no object casts", [](Scene &s) {
+             for (Object &o : s.objects)
+                 o.castsShadows = false;
+         }},
+        // A convex object under a hard light hides only what n·l > 0 already leaves dark.
+        {"a lone sphere", [](Scene &s) { s.objects.pop_back(); }},
+        // The ball far to the side: no segment from the floor to the light comes near it, and
+        // the floor lies below every segment from the ball to the light.
+        {"ball far aside", [](Scene &s) { s.objects[0].transform.translate = Vec3(20.0, 1.0, 0.0); }},
+        {"ambient light", [](Scene &s) { s.lights[0].type = LightType::Ambient; }},
+    };
+    for (const auto &[what, edit] : edits) {
+        Scene s = base;
+        edit(s);
+        EXPECT_FALSE(keyOf(s).shadows) << what;
+        EXPECT_EQ(glslDefines(keyOf(s)).find("SHADOWS"), std::string::npos) << what;
+    }
+    EXPECT_FALSE(keyOf(base, TermView::Ambient).shadows) << "V never scales the ambient term";
+    EXPECT_TRUE(keyOf(base, TermView::Diffuse).shadows);
+}
+
+TEST(VariantKeyShadows, aLoneConvexObjectUnderAFiniteLightShadowsItsOwnTerminator)
+{
+    Scene s = sphereOnFloor();
+    s.objects.pop_back();
+    s.lights[0].radius = 0.5;
+    EXPECT_TRUE(keyOf(s).shadows);
+}
+
+TEST(VariantKeyShadows, aLoneMeshCanShadowItselfOnceItsMeshIsKnown)
+{
+    Scene s = sphereOnFloor();
+    s.objects.pop_back();
+    s.objects[0].geometry.kind = GeometryKind::File;
+    s.objects[0].geometry.file = "cup.obj";
+    EXPECT_FALSE(keyOf(s).shadows) << "a File object without a mesh is not drawn";
+    const std::vector<Mesh> meshes = {core::makeBuiltin(Geometry {})};
+    EXPECT_TRUE(variantKeyFor(s, TermView::Combined, &meshes).shadows);
+}
+
+TEST(ShadowCasters, aCasterBetweenLightAndReceiverCountsOneBesideTheSegmentDoesNot)
+{
+    Light l = makeLight(LightType::Point);
+    l.position = Vec3(0.0, 10.0, 0.0);
+    const BoundingSphere receiver {Vec3(0.0), 1.0};
+    EXPECT_TRUE(canShadow(l, {Vec3(0.0, 5.0, 0.0), 0.1}, receiver));
+    EXPECT_TRUE(canShadow(l, {Vec3(1.05, 5.0, 0.0), 0.1}, receiver)) << "within the receiver's radius";
+    EXPECT_FALSE(canShadow(l, {Vec3(1.2, 5.0, 0.0), 0.1}, receiver));
+    EXPECT_FALSE(canShadow(l, {Vec3(0.0, 11.5, 0.0), 0.1}, receiver)) << "beyond the light";
+    l.radius = 2.0;
+    EXPECT_TRUE(canShadow(l, {Vec3(2.0, 9.0, 0.0), 0.1}, receiver)) << "the light's sphere widens the hull";
+    Light sun = makeLight(LightType::Directional);
+    sun.direction = Vec3(0.0, -1.0, 0.0);
+    EXPECT_TRUE(canShadow(sun, {Vec3(0.0, 100.0, 0.0), 0.1}, receiver));
+    EXPECT_FALSE(canShadow(sun, {Vec3(0.0, -5.0, 0.0), 0.1}, receiver)) << "below, along the light";
+    EXPECT_FALSE(canShadow(sun, {Vec3(5.0, 100.0, 0.0), 0.1}, receiver));
+    sun.angularDiameterDeg = 10.0;  // the cone widens by tan(5°) per unit: 8.7 at 100
+    EXPECT_TRUE(canShadow(sun, {Vec3(5.0, 100.0, 0.0), 0.1}, receiver));
 }
 
 // ---- the random-scene property ----

@@ -1,0 +1,131 @@
+#include "core/model/shadowcasters.h"
+
+#include "core/model/lighttypes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace core {
+
+std::optional<BoundingSphere> worldBoundingSphere(const Object &object, const Mesh *mesh)
+{
+    Vec3 lo(-1.0), hi(1.0);
+    switch (object.geometry.kind) {
+    case GeometryKind::Sphere:
+    case GeometryKind::Cube:
+        break;
+    case GeometryKind::Plane:
+        lo.y = hi.y = 0.0;
+        break;
+    case GeometryKind::File:
+        if (!mesh || mesh->positions.empty())
+            return std::nullopt;
+        lo = Vec3(std::numeric_limits<double>::infinity());
+        hi = -lo;
+        for (const glm::vec3 &p : mesh->positions) {
+            lo = glm::min(lo, Vec3(p));
+            hi = glm::max(hi, Vec3(p));
+        }
+        break;
+    }
+    const glm::dmat4 m = modelMatrix(object.transform);
+    Vec3 wlo(std::numeric_limits<double>::infinity()), whi = -wlo;
+    for (int c = 0; c < 8; ++c) {
+        const Vec3 corner((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z);
+        const Vec3 w(m * glm::dvec4(corner, 1.0));
+        wlo = glm::min(wlo, w);
+        whi = glm::max(whi, w);
+    }
+    BoundingSphere s;
+    s.centre = 0.5 * (wlo + whi);
+    s.radius = 0.5 * glm::length(whi - wlo);
+    if (!std::isfinite(s.radius) || !std::isfinite(glm::length(s.centre)))
+        return std::nullopt;
+    return s;
+}
+
+bool isConvexBuiltin(const Object &object)
+{
+    return object.geometry.kind != GeometryKind::File;
+}
+
+bool hasSoftShadows(const Light &light)
+{
+    if (usesField(light.type, kFieldRadius))
+        return light.radius > 0.0;
+    if (usesField(light.type, kFieldAngularDiameter))
+        return light.angularDiameterDeg > 0.0;
+    return false;
+}
+
+namespace {
+
+/// Distance from c to the segment a→b (b may be at infinity along `dir` when `ray`); `t` gets
+/// the parameter along the unit direction of the nearest point.
+double distanceToSegment(const Vec3 &c, const Vec3 &a, const Vec3 &dir, double length, double &t)
+{
+    t = std::clamp(glm::dot(c - a, dir), 0.0, length);
+    return glm::length(c - (a + t * dir));
+}
+
+}  // namespace
+
+bool canShadow(const Light &light, const BoundingSphere &caster, const BoundingSphere &receiver)
+{
+    if (!usesField(light.type, kFieldShadows))
+        return false;
+    const double slack = caster.radius + receiver.radius;
+    if (usesField(light.type, kFieldPosition)) {
+        const Vec3 axis = light.position - receiver.centre;
+        const double length = glm::length(axis);
+        const double R = usesField(light.type, kFieldRadius) ? std::max(light.radius, 0.0) : 0.0;
+        if (!(length > 0.0))
+            return glm::length(caster.centre - receiver.centre) <= slack + R;
+        double t = 0.0;
+        const double dist = distanceToSegment(caster.centre, receiver.centre, axis / length, length, t);
+        // The hull of the receiver's sphere and the light's lies within the capsule of radius
+        // max(r, R) around the segment between the centres.
+        return dist <= caster.radius + std::max(receiver.radius, R);
+    }
+    // Directional: rays from the receiver along l = −direction, the cone widening by tan(θ/2).
+    const double len = glm::length(light.direction);
+    if (!(len > 0.0))
+        return false;
+    const Vec3 l = -light.direction / len;
+    const double halfAngle = 0.5 * glm::radians(std::clamp(light.angularDiameterDeg, 0.0, 90.0));
+    double t = 0.0;
+    const double dist = distanceToSegment(caster.centre, receiver.centre, l,
+                                          std::numeric_limits<double>::infinity(), t);
+    return dist <= slack + t * std::tan(halfAngle);
+}
+
+std::vector<int> shadowCasters(const Scene &scene, const Light &light, const std::vector<Mesh> *meshes,
+                               const std::vector<bool> *receivers)
+{
+    std::vector<int> casters;
+    if (!light.enabled || !light.shadows || !usesField(light.type, kFieldShadows))
+        return casters;
+    const size_t n = scene.objects.size();
+    std::vector<std::optional<BoundingSphere>> spheres(n);
+    for (size_t i = 0; i < n; ++i)
+        spheres[i] = worldBoundingSphere(scene.objects[i], meshes && i < meshes->size() ? &(*meshes)[i] : nullptr);
+    const bool soft = hasSoftShadows(light);
+    for (size_t c = 0; c < n; ++c) {
+        if (!scene.objects[c].castsShadows || !spheres[c])
+            continue;
+        for (size_t r = 0; r < n; ++r) {
+            if (!spheres[r] || (receivers && (r >= receivers->size() || !(*receivers)[r])))
+                continue;
+            if (r == c && isConvexBuiltin(scene.objects[c]) && !soft)
+                continue;
+            if (canShadow(light, *spheres[c], *spheres[r])) {
+                casters.push_back(int(c));
+                break;
+            }
+        }
+    }
+    return casters;
+}
+
+}  // namespace core

@@ -1,0 +1,48 @@
+#pragma once
+// Which objects can shadow what (CONTRACT §4), from bounding spheres alone: the part of the
+// shadow work both renderers share and the variant key asks about (HAS_SHADOWS). "Can" is
+// conservative: a caster that passes may still hide nothing, one that fails hides nothing.
+#include "core/model/mesh.h"
+#include "core/model/scene.h"
+
+#include <optional>
+#include <vector>
+
+namespace core {
+
+struct BoundingSphere
+{
+    Vec3 centre {0.0};
+    double radius = 0.0;
+};
+
+/// The world bounding sphere of an object: the sphere around the world box of its object-space
+/// box (builtins [−1, 1]³, the plane flat in y; a File mesh its positions). nullopt for a File
+/// object without a mesh (nothing is drawn or traced for it).
+std::optional<BoundingSphere> worldBoundingSphere(const Object &object, const Mesh *mesh);
+
+/// Whether an object that is convex by construction (builtin sphere, cube, plane under any
+/// transform) — it never hides a point of its own surface from a light the point faces, so
+/// a hard light's self-shadow is already the n·l > 0 of the equation.
+bool isConvexBuiltin(const Object &object);
+
+/// Whether some segment from a point in `receiver` to a point of `light` (its sphere of
+/// radius R, or for a directional light the cone of rays of half-angle θ/2 around l) can meet
+/// `caster`: the caster's sphere meets the capsule around the segment from the receiver's
+/// centre to the light's centre (a directional light: the ray along l, widened with the
+/// distance by tan(θ/2)). Ambient lights: false.
+bool canShadow(const Light &light, const BoundingSphere &caster, const BoundingSphere &receiver);
+
+/// The objects that can shadow some receiver under `light`: castsShadows true and canShadow
+/// onto a receiver for which `receivers` is true (null: every object). An object counts as its
+/// own receiver unless it is a convex builtin under a hard light (see isConvexBuiltin). Empty
+/// when the light is disabled, ambient or has shadows false. `meshes` as CpuRenderOptions::meshes;
+/// a File object without a mesh is neither caster nor receiver.
+std::vector<int> shadowCasters(const Scene &scene, const Light &light, const std::vector<Mesh> *meshes,
+                               const std::vector<bool> *receivers = nullptr);
+
+/// Whether the light is a finite one for §4: radius > 0 (point, spot) or angularDiameterDeg > 0
+/// (directional).
+bool hasSoftShadows(const Light &light);
+
+}  // namespace core
