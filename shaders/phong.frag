@@ -19,6 +19,10 @@ uniform vec3 eye;
 uniform float exposure;
 #endif
 
+#ifdef ACCUMULATE
+uniform float accumWeight;
+#endif
+
 out vec4 fragColor;
 
 void main()
@@ -47,5 +51,11 @@ void main()
 #if defined(TERM_AMBIENT) || defined(TERM_DIFFUSE) || defined(TERM_SPECULAR)
     color *= exposure;
 #endif
+#ifdef ACCUMULATE
+    // One of the passes over points of a finite light (ui::GlRenderer::renderToImage): the
+    // linear colour, weighted and summed by blending; clamped and encoded after the last.
+    fragColor = vec4(color, 1.0) * accumWeight;
+#else
     fragColor = vec4(encodeOutput(color), 1.0);
+#endif
 }

@@ -238,6 +238,12 @@ vec3 faceForward(vec3 n, vec3 v)
     return dot(n, v) < 0.0 ? -n : n;
 }
 
+#ifdef HAS_SHADOWS
+// V of CONTRACT §4 for light i at p, n the normal facing the viewer, l and d the light
+// centre's direction and distance (d unused for a directional light): shaders/shadows.glsl.
+float visibility(int i, vec3 p, vec3 n, vec3 l, float d);
+#endif
+
 // One function per light type, called with the light's index in `lights`. A specialised
 // variant calls them with constant indices (FOR_EACH_LIGHT): every field is then read
 // directly, where a loop over an array index would have llvmpipe gather it per pixel (a
@@ -259,18 +265,25 @@ void pointLight(inout Terms t, int i, vec3 p, vec3 n, vec3 v, bool hasV)
 #ifdef UBER
     fatt = useAttenuation ? fatt : 1.0;
 #endif
-    shadeDirectLight(t, lights[i].I, l, fatt, n, v, hasV);
 #else
-    shadeDirectLight(t, lights[i].I, l, 1.0, n, v, hasV);
+    float fatt = 1.0;
 #endif
+#ifdef HAS_SHADOWS
+    fatt *= visibility(i, p, n, l, safeLength(toLight));
+#endif
+    shadeDirectLight(t, lights[i].I, l, fatt, n, v, hasV);
 }
 #endif
 
 #if NUM_DIRECTIONAL_LIGHTS > 0
-void directionalLight(inout Terms t, int i, vec3 n, vec3 v, bool hasV)
+void directionalLight(inout Terms t, int i, vec3 p, vec3 n, vec3 v, bool hasV)
 {
     // No distance, no attenuation: s is already unit, l = −s.
+#ifdef HAS_SHADOWS
+    shadeDirectLight(t, lights[i].I, -lights[i].s, visibility(i, p, n, -lights[i].s, 0.0), n, v, hasV);
+#else
     shadeDirectLight(t, lights[i].I, -lights[i].s, 1.0, n, v, hasV);
+#endif
 }
 #endif
 
@@ -303,13 +316,16 @@ void spotLight(inout Terms t, int i, vec3 p, vec3 n, vec3 v, bool hasV)
 #endif
     scale *= fspot;
 #endif
+#ifdef HAS_SHADOWS
+    scale *= visibility(i, p, n, l, safeLength(toLight));
+#endif
     shadeDirectLight(t, lights[i].I, l, scale, n, v, hasV);
 }
 #endif
 
 #define AMBIENT_LIGHT(i) ambientLight(t, i);
 #define POINT_LIGHT(i) pointLight(t, i, p, n, v, hasV);
-#define DIRECTIONAL_LIGHT(i) directionalLight(t, i, n, v, hasV);
+#define DIRECTIONAL_LIGHT(i) directionalLight(t, i, p, n, v, hasV);
 #define SPOT_LIGHT(i) spotLight(t, i, p, n, v, hasV);
 
 // The whole equation at p with n already on the viewer's side (unit or zero) and v unit

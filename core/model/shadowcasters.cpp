@@ -30,6 +30,15 @@ std::optional<BoundingSphere> worldBoundingSphere(const Object &object, const Me
         break;
     }
     const glm::dmat4 m = modelMatrix(object.transform);
+    if (object.geometry.kind == GeometryKind::Sphere) {
+        // The unit sphere under M = T·R·S: an ellipsoid within the sphere of its longest axis.
+        const double r = std::max({std::abs(object.transform.scale.x), std::abs(object.transform.scale.y),
+                                   std::abs(object.transform.scale.z)});
+        const Vec3 c(m * glm::dvec4(0.0, 0.0, 0.0, 1.0));
+        if (!std::isfinite(r) || !std::isfinite(glm::length(c)))
+            return std::nullopt;
+        return BoundingSphere {c, r};
+    }
     Vec3 wlo(std::numeric_limits<double>::infinity()), whi = -wlo;
     for (int c = 0; c < 8; ++c) {
         const Vec3 corner((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z);
@@ -100,6 +109,41 @@ bool canShadow(const Light &light, const BoundingSphere &caster, const BoundingS
     return dist <= slack + t * std::tan(halfAngle);
 }
 
+namespace {
+
+/// A plane caster lies wholly on one side of neither the receiver nor the light: false when
+/// the receiver's sphere and the light (its sphere, or a directional light's rays leaving the
+/// receiver) are on the same side of the plane's supporting plane, so no segment between them
+/// crosses it.
+bool planeCanShadow(const Object &plane, const Light &light, const BoundingSphere &receiver)
+{
+    const glm::dmat4 m = modelMatrix(plane.transform);
+    const Vec3 p0(m * glm::dvec4(0.0, 0.0, 0.0, 1.0));
+    const Vec3 n = normalMatrix(m) * Vec3(0.0, 1.0, 0.0);
+    const double len = glm::length(n);
+    if (!(len > 0.0) || !std::isfinite(len))
+        return true;
+    const Vec3 u = n / len;
+    const double dr = glm::dot(u, receiver.centre - p0);
+    if (std::abs(dr) < receiver.radius)
+        return true;  // the receiver reaches across the plane (touching it does not count)
+    const double side = dr > 0.0 ? 1.0 : -1.0;
+    if (usesField(light.type, kFieldPosition)) {
+        const double R = usesField(light.type, kFieldRadius) ? std::max(light.radius, 0.0) : 0.0;
+        return !(side * glm::dot(u, light.position - p0) > R);
+    }
+    const Vec3 l = -light.direction;
+    // Rays along l leave the plane's side, or run parallel to it: they never reach it. A sun's
+    // cone of rays within θ/2 of l, likewise when l points away by more than θ/2.
+    const double ll = glm::length(l);
+    if (!(ll > 0.0))
+        return false;
+    const double halfAngle = 0.5 * glm::radians(std::clamp(light.angularDiameterDeg, 0.0, 90.0));
+    return !(side * glm::dot(u, l / ll) >= std::sin(halfAngle));
+}
+
+}  // namespace
+
 std::vector<int> shadowCasters(const Scene &scene, const Light &light, const std::vector<Mesh> *meshes,
                                const std::vector<bool> *receivers)
 {
@@ -110,14 +154,18 @@ std::vector<int> shadowCasters(const Scene &scene, const Light &light, const std
     std::vector<std::optional<BoundingSphere>> spheres(n);
     for (size_t i = 0; i < n; ++i)
         spheres[i] = worldBoundingSphere(scene.objects[i], meshes && i < meshes->size() ? &(*meshes)[i] : nullptr);
-    const bool soft = hasSoftShadows(light);
     for (size_t c = 0; c < n; ++c) {
         if (!scene.objects[c].castsShadows || !spheres[c])
             continue;
         for (size_t r = 0; r < n; ++r) {
             if (!spheres[r] || (receivers && (r >= receivers->size() || !(*receivers)[r])))
                 continue;
-            if (r == c && isConvexBuiltin(scene.objects[c]) && !soft)
+            // A convex builtin's own shadow is its terminator (n·l ≤ 0; a finite light's by
+            // the tangent plane), which needs no map.
+            if (r == c && isConvexBuiltin(scene.objects[c]))
+                continue;
+            if (scene.objects[c].geometry.kind == GeometryKind::Plane &&
+                !planeCanShadow(scene.objects[c], light, *spheres[r]))
                 continue;
             if (canShadow(light, *spheres[c], *spheres[r])) {
                 casters.push_back(int(c));

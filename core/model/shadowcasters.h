@@ -16,8 +16,9 @@ struct BoundingSphere
     double radius = 0.0;
 };
 
-/// The world bounding sphere of an object: the sphere around the world box of its object-space
-/// box (builtins [−1, 1]³, the plane flat in y; a File mesh its positions). nullopt for a File
+/// The world bounding sphere of an object: a builtin sphere's own (centre T, radius the largest
+/// |scale|); otherwise the sphere around the world box of its object-space box (cube [−1, 1]³,
+/// the plane flat in y; a File mesh its positions). nullopt for a File
 /// object without a mesh (nothing is drawn or traced for it).
 std::optional<BoundingSphere> worldBoundingSphere(const Object &object, const Mesh *mesh);
 
@@ -34,8 +35,9 @@ bool isConvexBuiltin(const Object &object);
 bool canShadow(const Light &light, const BoundingSphere &caster, const BoundingSphere &receiver);
 
 /// The objects that can shadow some receiver under `light`: castsShadows true and canShadow
-/// onto a receiver for which `receivers` is true (null: every object). An object counts as its
-/// own receiver unless it is a convex builtin under a hard light (see isConvexBuiltin). Empty
+/// onto a receiver for which `receivers` is true (null: every object); a plane also needs the
+/// receiver and the light on different sides of it. A convex builtin is not its own receiver
+/// here: its self-shadow is its terminator, which needs no caster (isConvexBuiltin). Empty
 /// when the light is disabled, ambient or has shadows false. `meshes` as CpuRenderOptions::meshes;
 /// a File object without a mesh is neither caster nor receiver.
 std::vector<int> shadowCasters(const Scene &scene, const Light &light, const std::vector<Mesh> *meshes,

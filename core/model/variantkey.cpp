@@ -130,7 +130,11 @@ VariantKey variantKeyFor(const Scene &scene, TermView termView, const std::vecto
     // V multiplies the diffuse and specular terms, never the ambient one.
     if (termView != TermView::Ambient)
         for (const Light &light : scene.lights)
-            if (light.enabled && light.shadows && !shadowCasters(scene, light, meshes).empty()) {
+            // A finite light also softens a convex object's own terminator (no caster needed).
+            if (light.enabled && light.shadows && usesField(light.type, kFieldShadows) &&
+                (!shadowCasters(scene, light, meshes).empty() ||
+                 (hasSoftShadows(light) && std::any_of(scene.objects.begin(), scene.objects.end(),
+                                                       [](const Object &o) { return o.castsShadows; })))) {
                 key.shadows = true;
                 key.softShadows = key.softShadows || hasSoftShadows(light);
             }

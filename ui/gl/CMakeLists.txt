@@ -14,4 +14,5 @@ qt_add_resources(phong_ui_gl phong_shaders
     BASE ${PROJECT_SOURCE_DIR}/shaders
     FILES ${PROJECT_SOURCE_DIR}/shaders/phong.vert
           ${PROJECT_SOURCE_DIR}/shaders/phong.frag
-          ${PROJECT_SOURCE_DIR}/shaders/phongshading.glsl)
+          ${PROJECT_SOURCE_DIR}/shaders/phongshading.glsl
+          ${PROJECT_SOURCE_DIR}/shaders/shadows.glsl)

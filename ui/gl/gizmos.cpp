@@ -178,6 +178,24 @@ double worldPerPixel(const core::Camera &camera, const glm::dvec3 &point, int vi
            double(std::max(viewHeight, 1));
 }
 
+namespace {
+
+/// A circle of `radius` around `centre` in the plane spanned by the unit vectors u, w.
+void addCircle(OverlayLines &out, const glm::dvec3 &centre, const glm::dvec3 &u, const glm::dvec3 &w,
+               double radius, const glm::vec3 &colour)
+{
+    constexpr int kSegments = 32;
+    glm::dvec3 previous = centre + radius * u;
+    for (int k = 1; k <= kSegments; ++k) {
+        const double phi = 2.0 * M_PI * double(k) / kSegments;
+        const glm::dvec3 next = centre + radius * (std::cos(phi) * u + std::sin(phi) * w);
+        out.add(previous, next, colour);
+        previous = next;
+    }
+}
+
+}  // namespace
+
 void appendLightGizmos(const core::Scene &scene, const SceneSphere &bounds, int selectedLight, int viewHeight,
                        OverlayLines &out)
 {
@@ -196,9 +214,24 @@ void appendLightGizmos(const core::Scene &scene, const SceneSphere &bounds, int 
             const glm::dvec3 head = bounds.centre - s * (1.1 * bounds.radius);
             out.addArrow(*anchor, head, colour, 14.0 * px);
             addMarker(out, *anchor, 0.6 * marker, colour);  // the handle
+            // A sun's size (CONTRACT §4): its disc as seen from the scene's centre, drawn at
+            // the handle, perpendicular to the light.
+            if (l.angularDiameterDeg > 0.0 && s != glm::dvec3(0.0)) {
+                glm::dvec3 u, w;
+                basisAround(s, u, w);
+                const double half = 0.5 * glm::radians(std::clamp(l.angularDiameterDeg, 0.0, 90.0));
+                addCircle(out, *anchor, u, w, glm::length(*anchor - bounds.centre) * std::tan(half), colour);
+            }
             continue;
         }
         addMarker(out, *anchor, marker, colour);
+        // A sphere light's size (CONTRACT §4): three great circles of radius R.
+        if (core::usesField(l.type, core::kFieldRadius) && l.radius > 0.0) {
+            const glm::dvec3 x(1.0, 0.0, 0.0), y(0.0, 1.0, 0.0), z(0.0, 0.0, 1.0);
+            addCircle(out, *anchor, x, y, l.radius, colour);
+            addCircle(out, *anchor, y, z, l.radius, colour);
+            addCircle(out, *anchor, z, x, l.radius, colour);
+        }
         if (kind != core::GizmoKind::Cone)
             continue;
         const glm::dvec3 s = core::safeNormalize(l.direction);

@@ -1,6 +1,7 @@
 #include "ui/gl/glrenderer.h"
 
 #include "core/model/phongshading.h"
+#include "core/model/shadowcasters.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -105,8 +106,10 @@ void GlRenderer::setObjectMeshes(std::vector<core::Mesh> meshes)
     for (size_t i = 0; i < n; ++i) {
         const bool same =
             i < meshes.size() && i < m_objectMeshes.size() && sameMesh(meshes[i], m_objectMeshes[i]);
-        if (!same)
+        if (!same) {
             m_staleFileMeshes.push_back(i);
+            ++m_meshGeneration;  // the shadow maps drawn with the old mesh are stale
+        }
     }
     m_objectMeshes = std::move(meshes);
 }
@@ -136,6 +139,9 @@ void GlRenderer::setUniform(ProgramEntry &entry, const char *name, UniformKind k
     case UniformKind::Vec3:
         bytes = 3 * sizeof(GLfloat);
         break;
+    case UniformKind::Vec4:
+        bytes = 4 * sizeof(GLfloat);
+        break;
     case UniformKind::Mat3:
         bytes = 9 * sizeof(GLfloat);
         break;
@@ -159,6 +165,9 @@ void GlRenderer::setUniform(ProgramEntry &entry, const char *name, UniformKind k
     case UniformKind::Vec3:
         m_gl->glUniform3fv(location, count, f);
         break;
+    case UniformKind::Vec4:
+        m_gl->glUniform4fv(location, count, f);
+        break;
     case UniformKind::Mat3:
         m_gl->glUniformMatrix3fv(location, count, GL_FALSE, f);
         break;
@@ -172,12 +181,16 @@ void GlRenderer::setUniform(ProgramEntry &entry, const char *name, UniformKind k
     ++m_counters.uniformUpdates;
 }
 
-QByteArray GlRenderer::shaderSource(const core::VariantKey &key, bool fragmentStage, bool uber)
+QByteArray GlRenderer::shaderSource(const core::VariantKey &key, bool fragmentStage, bool uber, bool accumulate)
 {
     QByteArray src = "#version 330 core\n";
     src += QByteArray::fromStdString(core::glslDefines(key));
     if (uber)
         src += "#define UBER 1\n";
+    if (accumulate)
+        src += "#define ACCUMULATE 1\n";
+    if (key.shadows)
+        src += "#define MAX_SHADOW_LAYERS " + QByteArray::number(kMaxShadowLayers) + "\n";
     // The unrolled light list of a specialised variant: each light's type function with its
     // constant index in the type-grouped array (core::gpuLights' order), e.g.
     // "AMBIENT_LIGHT(0) POINT_LIGHT(1) POINT_LIGHT(2)". UBER loops instead: empty.
@@ -192,6 +205,8 @@ QByteArray GlRenderer::shaderSource(const core::VariantKey &key, bool fragmentSt
     src += '\n';
     src += "#line 1 1\n";  // errors in the shared file report source string 1
     src += readResource(QStringLiteral(":/shaders/phongshading.glsl"));
+    src += "\n#line 1 3\n";  // shadows.glsl: empty without HAS_SHADOWS
+    src += readResource(QStringLiteral(":/shaders/shadows.glsl"));
     src += "\n#line 1 2\n";
     src += readResource(fragmentStage ? QStringLiteral(":/shaders/phong.frag")
                                       : QStringLiteral(":/shaders/phong.vert"));
@@ -204,9 +219,9 @@ GlRenderer::ProgramEntry *GlRenderer::cachedProgram(const std::string &name)
     return it == m_programs.end() ? nullptr : &it->second;
 }
 
-GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bool uber)
+GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bool uber, bool accumulate)
 {
-    const std::string name = key.name() + (uber ? "+uber" : "");
+    const std::string name = key.name() + (uber ? "+uber" : "") + (accumulate ? "+accum" : "");
     const std::string cacheName = std::string(passName(Pass::Scene)) + ":" + name;
     if (ProgramEntry *cached = cachedProgram(cacheName))
         return cached->program ? cached : nullptr;
@@ -214,8 +229,8 @@ GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bo
     timer.start();
     auto program = std::make_unique<QOpenGLShaderProgram>();
     const bool ok =
-        program->addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(key, false, uber)) &&
-        program->addShaderFromSourceCode(QOpenGLShader::Fragment, shaderSource(key, true, uber)) &&
+        program->addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(key, false, uber, accumulate)) &&
+        program->addShaderFromSourceCode(QOpenGLShader::Fragment, shaderSource(key, true, uber, accumulate)) &&
         program->link();
     m_lastCompileMs = double(timer.nsecsElapsed()) / 1e6;
     m_lastCompileKey = QString::fromStdString(name);
@@ -438,7 +453,7 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
         return false;
     m_gl->glViewport(0, 0, width, height);
     m_gl->glDisable(GL_SCISSOR_TEST);
-    const glm::vec3 bg = encodedBackground(scene);
+    const glm::vec3 bg = m_accumulating ? glm::vec3(0.0f) : encodedBackground(scene);
     m_gl->glClearColor(bg.r, bg.g, bg.b, 0.0f);
     m_gl->glClearDepth(1.0);
     m_gl->glDepthMask(GL_TRUE);
@@ -450,7 +465,9 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
     m_lastDraws = 0;
     m_gl->glEnable(GL_DEPTH_TEST);
     m_gl->glDepthFunc(GL_LESS);
-    m_gl->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    // An accumulation pass after the first adds to the colour so far (see renderToImage).
+    m_gl->glClear(m_accumulating && m_shadowSample > 0 ? GL_DEPTH_BUFFER_BIT
+                                                       : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     const Frame frame {scene, width, height, options,
                        viewRects(options.layout, width, height, options.termView)};
@@ -464,6 +481,8 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
 bool GlRenderer::runPass(Pass pass, const Frame &frame)
 {
     switch (pass) {
+    case Pass::Shadow:
+        return shadowPass(frame);
     case Pass::Scene:
         return scenePass(frame);
     case Pass::Overlay:
@@ -475,6 +494,8 @@ bool GlRenderer::runPass(Pass pass, const Frame &frame)
 const char *GlRenderer::passName(Pass pass)
 {
     switch (pass) {
+    case Pass::Shadow:
+        return "shadow";
     case Pass::Scene:
         return "scene";
     case Pass::Overlay:
@@ -498,6 +519,10 @@ bool GlRenderer::scenePass(const Frame &frame)
     const int width = frame.width, height = frame.height;
     bool ok = true;
     m_termExposure = options.termExposure;  // drawObjects sends it to the term variants
+    if (m_accumulating) {
+        m_gl->glEnable(GL_BLEND);
+        m_gl->glBlendFunc(GL_ONE, GL_ONE);
+    }
     if (options.layout == ViewLayout::Compare) {
         const int split = width / 2;
         core::Scene b = scene;
@@ -519,7 +544,7 @@ bool GlRenderer::scenePass(const Frame &frame)
                              options.cullHidden) &&
                  ok;
     }
-
+    m_gl->glDisable(GL_BLEND);
     return ok;
 }
 
@@ -639,7 +664,11 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
     m_gl->glViewport(x, y, width, height);
     m_gl->glEnable(GL_DEPTH_TEST);
 
-    const core::VariantKey sceneKey = core::variantKeyFor(scene, termView);
+    core::VariantKey sceneKey = core::variantKeyFor(scene, termView, &m_objectMeshes);
+    // The shadow pass knows which receivers are in view: no map, no shadow code.
+    sceneKey.shadows = sceneKey.shadows && m_anyShadowMap;
+    sceneKey.softShadows = sceneKey.shadows && sceneKey.softShadows && m_anySoftShadowMap;
+    m_lastSceneKey = sceneKey;
     const bool uber = forcedKey && isUberKey(*forcedKey);
     if (uber) {
         const core::VariantKey &k = *forcedKey;
@@ -652,11 +681,16 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
             return false;
         }
     }
-    ProgramEntry *entry = programFor(forcedKey ? *forcedKey : sceneKey, uber);
+    const core::VariantKey &drawKey = forcedKey ? *forcedKey : sceneKey;
+    ProgramEntry *entry = programFor(drawKey, uber, m_accumulating);
     if (!entry)
         return false;
     entry->program->bind();
-    setLights(*entry, scene, (forcedKey ? *forcedKey : sceneKey).totalLights());
+    setLights(*entry, scene, drawKey.totalLights());
+    if (drawKey.shadows)
+        setShadowUniforms(*entry, scene, drawKey.totalLights());
+    if (m_accumulating)
+        setUniform(*entry, "accumWeight", UniformKind::Float, &m_accumWeight);
     if (uber) {
         // The scene's own features as runtime values (see phongshading.glsl); its per-type
         // ranges of the light array were set by setLights.
@@ -695,6 +729,11 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         setUniform(*entry, "kd", UniformKind::Vec3, glm::value_ptr(m.kd));
         setUniform(*entry, "ks", UniformKind::Vec3, glm::value_ptr(m.ks));
         setUniform(*entry, "alpha", UniformKind::Float, &m.alpha);
+        if (drawKey.shadows) {
+            const GLint self[2] = {GLint(i) + 1, core::isConvexBuiltin(o) ? 1 : 0};
+            setUniform(*entry, "shadowSelf", UniformKind::Int, &self[0]);
+            setUniform(*entry, "shadowSelfConvex", UniformKind::Int, &self[1]);
+        }
 
         // Back-face culling where it changes no pixel. Take mesh + caps (its holes closed,
         // core::SurfaceTopology): a closed, consistently oriented surface. Along a ray
@@ -923,7 +962,29 @@ core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int h
         return {};
     }
     m_targets.render->bind();
-    const bool ok = render(scene, width, height, options);
+    // Finite lights, converged: the picture from `shadowSamples` points of each such light,
+    // averaged in linear light before the clamp (V enters the sum linearly, so the mean of
+    // the passes is the picture with the mean V), then clamped and encoded below.
+    const bool accumulate = options.softShadows == RenderOptions::SoftShadows::Accumulated &&
+                            !options.overlays && options.shadowSamples > 1 &&
+                            core::variantKeyFor(scene, core::TermView::Combined, &m_objectMeshes).softShadows;
+    bool ok = true;
+    m_lastAccumulatedPasses = 1;
+    if (accumulate) {
+        m_accumulating = true;
+        m_shadowSampleCount = std::min(options.shadowSamples, 4096);
+        m_accumWeight = 1.0f / float(m_shadowSampleCount);
+        for (int k = 0; k < m_shadowSampleCount && ok; ++k) {
+            m_shadowSample = k;
+            ok = render(scene, width, height, options);
+        }
+        m_lastAccumulatedPasses = m_shadowSampleCount;
+        m_accumulating = false;
+        m_shadowSample = -1;
+        m_shadowSampleCount = 0;
+    } else {
+        ok = render(scene, width, height, options);
+    }
     QOpenGLFramebufferObject *source = m_targets.render.get();
     if (ok && m_targets.resolve) {
         QOpenGLFramebufferObject::blitFramebuffer(m_targets.resolve.get(), m_targets.render.get(),
@@ -941,9 +1002,301 @@ core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int h
         for (int j = 0; j < height; ++j)  // GL's row 0 is the bottom
             std::copy_n(rows.data() + size_t(height - 1 - j) * rowFloats, rowFloats,
                         image.rgba.data() + size_t(j) * rowFloats);
+        if (accumulate) {
+            // Each pixel holds Σ w·(colour, 1) over its covered samples: the coverage a and
+            // a times the mean linear colour. Clamp and encode the mean, then lay it over the
+            // encoded background by the coverage (a multisampled edge mixes as the one-pass
+            // image does, up to encoding the mean instead of meaning the encoded samples).
+            const glm::vec3 bg = encodedBackground(scene);
+            for (size_t p = 0; p < size_t(width) * size_t(height); ++p) {
+                float *px = image.rgba.data() + p * 4;
+                const double a = std::clamp(double(px[3]), 0.0, 1.0);
+                for (int c = 0; c < 3; ++c) {
+                    const double mean = a > 0.0 ? double(px[c]) / double(px[3]) : 0.0;
+                    px[c] = float(a * core::encodeChannel(mean, scene.encoding) + (1.0 - a) * double(bg[c]));
+                }
+                px[3] = float(a);
+            }
+        }
     }
     restore();
     return image;
+}
+
+// ---- shadow maps (CONTRACT §4; docs/shadows.md "The GL side") ----
+
+GlRenderer::ProgramEntry *GlRenderer::shadowProgram()
+{
+    const std::string cacheName = std::string(passName(Pass::Shadow)) + ":metric";
+    if (ProgramEntry *cached = cachedProgram(cacheName))
+        return cached->program ? cached : nullptr;
+    // Each texel: the caster's metric (|p − origin| from an eye, or dot(p, s) along a sun's
+    // travel direction s) and its object index + 1. The world position is the scene pass's
+    // (modelMatrix · position in float), so a receiver compares like with like.
+    static const char *vertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+uniform mat4 modelMatrix;
+uniform mat4 layerMatrix;
+out vec3 worldPosition;
+void main()
+{
+    worldPosition = (modelMatrix * vec4(position, 1.0)).xyz;
+    gl_Position = layerMatrix * vec4(worldPosition, 1.0);
+}
+)";
+    static const char *fragment = R"(#version 330 core
+in vec3 worldPosition;
+uniform vec3 origin;
+uniform int ortho;
+uniform float objectId;
+out vec2 value;
+void main()
+{
+    value = vec2(ortho != 0 ? dot(worldPosition, origin) : length(worldPosition - origin), objectId);
+}
+)";
+    auto program = std::make_unique<QOpenGLShaderProgram>();
+    if (!(program->addShaderFromSourceCode(QOpenGLShader::Vertex, vertex) &&
+          program->addShaderFromSourceCode(QOpenGLShader::Fragment, fragment) && program->link())) {
+        m_lastError = QStringLiteral("shadow program: %1").arg(program->log());
+        program.reset();
+    }
+    ++m_counters.programBuilds;
+    ProgramEntry &entry = m_programs[cacheName];
+    entry.program = std::move(program);
+    return entry.program ? &entry : nullptr;
+}
+
+void GlRenderer::releaseShadowMaps()
+{
+    if (m_gl) {
+        if (m_shadowTexture)
+            m_gl->glDeleteTextures(1, &m_shadowTexture);
+        if (m_shadowDepth)
+            m_gl->glDeleteRenderbuffers(1, &m_shadowDepth);
+        if (m_shadowFbo)
+            m_gl->glDeleteFramebuffers(1, &m_shadowFbo);
+    }
+    m_shadowTexture = m_shadowDepth = m_shadowFbo = 0;
+    m_shadowTextureSize = m_shadowTextureLayers = 0;
+    m_shadowCache.clear();
+    m_shadowPlans.clear();
+    m_anyShadowMap = m_anySoftShadowMap = false;
+}
+
+bool GlRenderer::shadowPass(const Frame &frame)
+{
+    const core::Scene &scene = frame.scene;
+    m_anyShadowMap = m_anySoftShadowMap = false;
+    m_shadowPlans.assign(scene.lights.size(), ShadowMapPlan {});
+    m_shadowCache.resize(scene.lights.size());
+    const bool anyShadowed = std::any_of(scene.lights.begin(), scene.lights.end(), [](const core::Light &l) {
+        return l.enabled && l.shadows && core::usesField(l.type, core::kFieldShadows);
+    });
+    if (!anyShadowed || scene.objects.empty())
+        return true;
+
+    // Receivers in view, and every object's bounding sphere.
+    const size_t n = scene.objects.size();
+    std::vector<core::BoundingSphere> spheres(n);
+    std::vector<bool> inView(n, false);
+    const double aspect = double(frame.width) / double(std::max(frame.height, 1));
+    for (size_t i = 0; i < n; ++i) {
+        const auto b = core::worldBoundingSphere(scene.objects[i], i < m_objectMeshes.size() ? &m_objectMeshes[i] : nullptr);
+        if (!b)
+            continue;
+        spheres[i] = *b;
+        inView[i] = sphereInView(scene.camera, aspect, *b);
+    }
+    const int size = std::clamp(frame.options.shadowMapSize, 16, 8192);
+    int layers = 0;
+    for (size_t li = 0; li < scene.lights.size(); ++li) {
+        const core::Light &light = scene.lights[li];
+        if (!light.enabled || !light.shadows || !core::usesField(light.type, core::kFieldShadows)) {
+            m_shadowCache[li].reset();
+            continue;
+        }
+        const std::vector<int> casters = core::shadowCasters(scene, light, &m_objectMeshes, &inView);
+        const bool soft = core::hasSoftShadows(light);
+        const int sample = soft && m_accumulating ? m_shadowSample : -1;
+        const int count = soft && m_accumulating ? m_shadowSampleCount : 0;
+        ShadowMapPlan plan = planShadowMap(light, casters, spheres, size, sample, count);
+        if (plan.kind == ShadowMapKind::None || layers + int(plan.layers.size()) > kMaxShadowLayers) {
+            if (plan.kind != ShadowMapKind::None)
+                m_lastError = QStringLiteral("more than %1 shadow-map layers: light %2 drawn unshadowed")
+                                  .arg(kMaxShadowLayers)
+                                  .arg(li);
+            m_shadowCache[li].reset();
+            continue;
+        }
+        plan.firstLayer = layers;
+        layers += int(plan.layers.size());
+        m_shadowPlans[li] = std::move(plan);
+    }
+    if (layers == 0)
+        return true;
+
+    GLint previousFbo = 0;
+    std::array<GLint, 4> previousViewport {};
+    m_gl->glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previousFbo);
+    m_gl->glGetIntegerv(GL_VIEWPORT, previousViewport.data());
+    if (!m_shadowFbo || m_shadowTextureSize != size || m_shadowTextureLayers < layers) {
+        // New storage: every map is drawn again (the cache goes), the plans above stay.
+        std::vector<ShadowMapPlan> plans = std::move(m_shadowPlans);
+        releaseShadowMaps();
+        m_shadowPlans = std::move(plans);
+        m_shadowCache.resize(scene.lights.size());
+        m_gl->glGenTextures(1, &m_shadowTexture);
+        m_gl->glBindTexture(GL_TEXTURE_2D_ARRAY, m_shadowTexture);
+        m_gl->glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RG32F, size, size, layers, 0, GL_RG, GL_FLOAT, nullptr);
+        m_gl->glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        m_gl->glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        m_gl->glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, 0);
+        m_gl->glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        m_gl->glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        m_gl->glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+        m_gl->glGenRenderbuffers(1, &m_shadowDepth);
+        m_gl->glBindRenderbuffer(GL_RENDERBUFFER, m_shadowDepth);
+        m_gl->glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, size, size);
+        m_gl->glBindRenderbuffer(GL_RENDERBUFFER, 0);
+        m_gl->glGenFramebuffers(1, &m_shadowFbo);
+        m_gl->glBindFramebuffer(GL_FRAMEBUFFER, m_shadowFbo);
+        m_gl->glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_shadowDepth);
+        m_gl->glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, m_shadowTexture, 0, 0);
+        const GLenum status = m_gl->glCheckFramebufferStatus(GL_FRAMEBUFFER);
+        m_gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previousFbo));
+        if (status != GL_FRAMEBUFFER_COMPLETE) {
+            m_lastError = QStringLiteral("cannot make a %1x%1 shadow-map array of %2 layers").arg(size).arg(layers);
+            releaseShadowMaps();
+            m_shadowPlans.assign(scene.lights.size(), ShadowMapPlan {});
+            return false;
+        }
+        m_shadowTextureSize = size;
+        m_shadowTextureLayers = layers;
+    }
+
+    ProgramEntry *entry = shadowProgram();
+    if (!entry)
+        return false;
+    bool bound = false;
+    for (size_t li = 0; li < scene.lights.size(); ++li) {
+        const ShadowMapPlan &plan = m_shadowPlans[li];
+        if (plan.kind == ShadowMapKind::None)
+            continue;
+        m_anyShadowMap = true;
+        m_anySoftShadowMap = m_anySoftShadowMap || plan.size > 0.0;
+        // What the layers would be drawn from; equal to the last drawing: nothing to do.
+        ShadowSignature sig;
+        sig.light = scene.lights[li];
+        sig.light.name.clear();
+        sig.light.intensity = core::Color(0.0);  // V does not depend on these
+        for (int c : plan.casters) {
+            core::Object o = scene.objects[size_t(c)];
+            o.name.clear();
+            o.material = {};
+            o.materialRef.clear();
+            sig.casters.emplace_back(c, std::move(o));
+        }
+        const bool soft = plan.size > 0.0;
+        sig.sample = soft && m_accumulating ? m_shadowSample : -1;
+        sig.count = soft && m_accumulating ? m_shadowSampleCount : 0;
+        sig.size = size;
+        sig.firstLayer = plan.firstLayer;
+        sig.meshGeneration = m_meshGeneration;
+        if (m_shadowCache[li] && *m_shadowCache[li] == sig)
+            continue;
+        if (!bound) {
+            m_gl->glBindFramebuffer(GL_FRAMEBUFFER, m_shadowFbo);
+            m_gl->glViewport(0, 0, size, size);
+            m_gl->glDisable(GL_BLEND);
+            m_gl->glDisable(GL_SCISSOR_TEST);
+            m_gl->glDisable(GL_CULL_FACE);  // both faces: the nearest surface, whichever side
+            m_gl->glEnable(GL_DEPTH_TEST);
+            m_gl->glDepthFunc(GL_LESS);
+            m_gl->glDepthMask(GL_TRUE);
+            entry->program->bind();
+            bound = true;
+        }
+        const glm::vec3 origin(plan.origin);
+        const GLint ortho = plan.kind == ShadowMapKind::Ortho ? 1 : 0;
+        setUniform(*entry, "origin", UniformKind::Vec3, glm::value_ptr(origin));
+        setUniform(*entry, "ortho", UniformKind::Int, &ortho);
+        for (size_t layer = 0; layer < plan.layers.size(); ++layer) {
+            m_gl->glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, m_shadowTexture, 0,
+                                            GLint(plan.firstLayer + int(layer)));
+            // No caster: a metric beyond any receiver's, object 0.
+            const GLfloat clearValue[4] = {3.0e38f, 0.0f, 0.0f, 0.0f};
+            m_gl->glClearBufferfv(GL_COLOR, 0, clearValue);
+            m_gl->glClear(GL_DEPTH_BUFFER_BIT);
+            const glm::mat4 layerMatrix(plan.layers[layer]);
+            setUniform(*entry, "layerMatrix", UniformKind::Mat4, glm::value_ptr(layerMatrix));
+            for (int c : plan.casters) {
+                const core::Object &o = scene.objects[size_t(c)];
+                const GpuMesh *mesh = meshFor(size_t(c), o);
+                if (!mesh)
+                    continue;
+                const glm::mat4 modelF(core::modelMatrix(o.transform));
+                const GLfloat id = GLfloat(c + 1);
+                setUniform(*entry, "modelMatrix", UniformKind::Mat4, glm::value_ptr(modelF));
+                setUniform(*entry, "objectId", UniformKind::Float, &id);
+                m_gl->glBindVertexArray(mesh->vao);
+                m_gl->glDrawElements(GL_TRIANGLES, mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+            }
+            ++m_counters.shadowMapRenders;
+        }
+        m_shadowCache[li] = std::move(sig);
+    }
+    if (bound) {
+        m_gl->glBindVertexArray(0);
+        entry->program->release();
+        m_gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previousFbo));
+        m_gl->glViewport(previousViewport[0], previousViewport[1], previousViewport[2], previousViewport[3]);
+    }
+    return true;
+}
+
+void GlRenderer::setShadowUniforms(ProgramEntry &entry, const core::Scene &scene, int slotCount)
+{
+    // Per light in the GPU's order (core::gpuLights: grouped by type in table order, scene
+    // order within a type, enabled only).
+    std::vector<GLfloat> a(size_t(std::max(slotCount, 1)) * 4, 0.0f), b(a.size(), 0.0f);
+    int g = 0;
+    for (const core::LightTypeInfo &info : core::lightTypes())
+        for (size_t li = 0; li < scene.lights.size(); ++li) {
+            const core::Light &light = scene.lights[li];
+            if (!light.enabled || light.type != info.type)
+                continue;
+            if (g >= slotCount)
+                break;
+            if (li < m_shadowPlans.size() && m_shadowPlans[li].kind != ShadowMapKind::None) {
+                const ShadowMapPlan &plan = m_shadowPlans[li];
+                GLfloat *pa = &a[size_t(g) * 4];
+                GLfloat *pb = &b[size_t(g) * 4];
+                pa[0] = GLfloat(int(plan.kind));
+                pa[1] = GLfloat(plan.firstLayer);
+                pa[2] = GLfloat(plan.texel);
+                pa[3] = GLfloat(plan.size);
+                pb[0] = GLfloat(plan.origin.x);
+                pb[1] = GLfloat(plan.origin.y);
+                pb[2] = GLfloat(plan.origin.z);
+                pb[3] = GLfloat(plan.nearMetric);
+            }
+            ++g;
+        }
+    std::vector<GLfloat> matrices(size_t(kMaxShadowLayers) * 16, 0.0f);
+    for (const ShadowMapPlan &plan : m_shadowPlans)
+        for (size_t layer = 0; layer < plan.layers.size(); ++layer) {
+            const glm::mat4 m(plan.layers[layer]);
+            std::copy_n(glm::value_ptr(m), 16, matrices.data() + size_t(plan.firstLayer + int(layer)) * 16);
+        }
+    setUniform(entry, "shadowParamA", UniformKind::Vec4, a.data(), slotCount);
+    setUniform(entry, "shadowParamB", UniformKind::Vec4, b.data(), slotCount);
+    setUniform(entry, "shadowMatrix", UniformKind::Mat4, matrices.data(), kMaxShadowLayers);
+    const GLint unit = kShadowTextureUnit;
+    setUniform(entry, "shadowMaps", UniformKind::Int, &unit);
+    m_gl->glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
+    m_gl->glBindTexture(GL_TEXTURE_2D_ARRAY, m_shadowTexture);
+    m_gl->glActiveTexture(GL_TEXTURE0);
 }
 
 void GlRenderer::releaseResources()
@@ -971,6 +1324,7 @@ void GlRenderer::releaseResources()
     m_targets.render.reset();
     m_targets.resolve.reset();
     m_targets.samples = 0;
+    releaseShadowMaps();
     m_initialized = false;
     m_gl = nullptr;
 }

@@ -10,6 +10,7 @@
 #include "core/model/scene.h"
 #include "core/model/variantkey.h"
 #include "ui/gl/gizmos.h"
+#include "ui/gl/shadowplan.h"
 
 #include <QOpenGLFunctions_3_3_Core>
 #include <QString>
@@ -63,6 +64,17 @@ struct RenderOptions
     /// four-up quadrants): the term is multiplied by it before clamping, so a dim ambient term
     /// becomes visible. The combined view is never scaled. 1 = the term as it is.
     float termExposure = 1.0f;
+
+    /// Shadow maps (CONTRACT §4, docs/shadows.md): texels a side of every map (512 … 4096).
+    int shadowMapSize = 1024;
+    /// Finite lights (radius, angular diameter): Accumulated renders the picture from
+    /// `shadowSamples` points spread over each such light and averages it, converging to the
+    /// contract's V (renderToImage only: export, --screenshot, phong-render; it needs the
+    /// float target); Pcss filters one map from the light's centre by the penumbra its
+    /// blockers cast (the viewport, and renderToImage with overlays).
+    enum class SoftShadows { Accumulated, Pcss };
+    SoftShadows softShadows = SoftShadows::Accumulated;
+    int shadowSamples = 64;
 };
 
 /// Clip planes chosen from the scene: the view-space depth range of the objects' world
@@ -118,7 +130,9 @@ public:
 
     /// The program source of one stage for a key (for tests and the docs).
     /// uber: with `#define UBER 1` (see RenderOptions::forcedKey).
-    static QByteArray shaderSource(const core::VariantKey &key, bool fragmentStage, bool uber = false);
+    /// accumulate: with `#define ACCUMULATE 1` (the passes over points of a finite light).
+    static QByteArray shaderSource(const core::VariantKey &key, bool fragmentStage, bool uber = false,
+                                   bool accumulate = false);
     /// Number of overlay vertices the last render drew (0 without overlays; for tests).
     int lastOverlayVertexCount() const { return m_lastOverlayVertices; }
     /// Near and far planes for a scene (see ClipPlanes).
@@ -137,6 +151,8 @@ public:
         long long meshUploads = 0;
         long long uniformUpdates = 0;
         long long programBuilds = 0;
+        /// Shadow-map layers rendered (a cube is six); a cached map is not rendered again.
+        long long shadowMapRenders = 0;
     };
     const Counters &counters() const { return m_counters; }
     /// Compile + link time of the last scene program built (ms; llvmpipe's JIT at the first
@@ -150,6 +166,13 @@ public:
     /// scissored to its holes; see drawObjects); for tests.
     int lastHoleDraws() const { return m_lastHoleDraws; }
     int lastDraws() const { return m_lastDraws; }
+    /// The shadow maps of the last frame, by scene light index (kind None: unshadowed), and
+    /// how many passes over points of the lights the last renderToImage accumulated (1: none).
+    const std::vector<ShadowMapPlan> &lastShadowPlans() const { return m_shadowPlans; }
+    int lastAccumulatedPasses() const { return m_lastAccumulatedPasses; }
+    /// The key the last frame's single view drew with (after the renderer's own shadow test:
+    /// HAS_SHADOWS only when a caster can reach a receiver in view).
+    const core::VariantKey &lastSceneKey() const { return m_lastSceneKey; }
 
 private:
     struct GpuMesh
@@ -180,14 +203,14 @@ private:
         std::map<std::string, int> locations;              ///< by uniform name (−1: not active)
         std::map<int, std::vector<unsigned char>> values;  ///< by location: bytes last sent
     };
-    enum class UniformKind { Float, Vec3, Mat3, Mat4, Int };
+    enum class UniformKind { Float, Vec3, Vec4, Mat3, Mat4, Int };
 
     /// The passes of a frame, run in this order by render(); each draws into the bound
     /// framebuffer (the frame's targets: the window's, or FrameTargets for renderToImage).
     /// A new pass (shadow maps) is one enumerator, one entry here and one function; the
     /// others do not change. Programs are cached per pass and variant (programFor).
-    enum class Pass { Scene, Overlay };
-    static constexpr std::array<Pass, 2> kFramePasses {Pass::Scene, Pass::Overlay};
+    enum class Pass { Shadow, Scene, Overlay };
+    static constexpr std::array<Pass, 3> kFramePasses {Pass::Shadow, Pass::Scene, Pass::Overlay};
     static const char *passName(Pass pass);
     /// What every pass of one frame sees.
     struct Frame
@@ -198,6 +221,9 @@ private:
         std::vector<ViewRect> rects;  ///< ui::viewRects of the layout, widget pixels from the top
     };
     bool runPass(Pass pass, const Frame &frame);
+    /// The shadow maps of every shadowed light (planShadowMap), rendered only when their
+    /// light, their casters or the map size changed (m_shadowCache), into m_shadowTexture.
+    bool shadowPass(const Frame &frame);
     bool scenePass(const Frame &frame);
     bool overlayPass(const Frame &frame);
     /// GL's bottom-left y of a view rect.
@@ -211,7 +237,11 @@ private:
     const GpuMesh *meshFor(size_t objectIndex, const core::Object &object);
     GpuMesh upload(const core::Mesh &mesh);
     void freeMesh(GpuMesh &mesh);
-    ProgramEntry *programFor(const core::VariantKey &key, bool uber);
+    ProgramEntry *programFor(const core::VariantKey &key, bool uber, bool accumulate = false);
+    ProgramEntry *shadowProgram();
+    /// Sends the shadow uniforms of the frame's plans (when the key has HAS_SHADOWS).
+    void setShadowUniforms(ProgramEntry &entry, const core::Scene &scene, int slotCount);
+    void releaseShadowMaps();
     /// Uploads the scene's lights (core::gpuLights, std140) into the light uniform buffer,
     /// which every program's LightBlock reads (binding kLightBlockBinding), unless it holds
     /// them already (padded to `slotCount`, the program's NUM_LIGHTS); for the uber program also
@@ -257,6 +287,32 @@ private:
     std::vector<core::GpuLight> m_lightUboContents;  // what it holds
     bool m_lightUboValid = false;
     int m_lastOverlayVertices = 0;
+
+    // Shadow maps: one RG32F texture array (metric, object index + 1), a depth buffer and a
+    // framebuffer; m_shadowPlans by scene light index; per light what its layers were last
+    // rendered from, so that an unchanged light with unchanged casters is not rendered again.
+    static constexpr int kMaxShadowLayers = 24;
+    static constexpr int kShadowTextureUnit = 1;
+    unsigned m_shadowTexture = 0, m_shadowDepth = 0, m_shadowFbo = 0;
+    int m_shadowTextureSize = 0, m_shadowTextureLayers = 0;
+    std::vector<ShadowMapPlan> m_shadowPlans;
+    struct ShadowSignature
+    {
+        core::Light light;
+        std::vector<std::pair<int, core::Object>> casters;  // material and name cleared
+        int sample = -1, count = 0, size = 0, firstLayer = 0;
+        long long meshGeneration = 0;
+        bool operator==(const ShadowSignature &) const = default;
+    };
+    std::vector<std::optional<ShadowSignature>> m_shadowCache;  // by scene light index
+    long long m_meshGeneration = 0;  // bumped when a File mesh changes
+    bool m_anyShadowMap = false, m_anySoftShadowMap = false;
+    /// Accumulation over points of finite lights (renderToImage): the pass's sample, or −1.
+    int m_shadowSample = -1, m_shadowSampleCount = 0;
+    bool m_accumulating = false;
+    float m_accumWeight = 1.0f;
+    int m_lastAccumulatedPasses = 1;
+    core::VariantKey m_lastSceneKey;
 };
 
 }  // namespace ui

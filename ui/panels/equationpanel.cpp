@@ -457,22 +457,33 @@ void EquationPanel::refresh()
             lines.push_back(std::move(iLine));
             continue;
         }
-        const double scale = q.fatt * q.fspot;
+        // CONTRACT §4: V, the fraction of the light seen from p (the probe's, core::ShadowTracer).
+        double V = 1.0;
+        if (light.shadows && core::usesField(light.type, core::kFieldShadows)) {
+            for (const ProbeLight &pl : probe.lights)
+                if (pl.lightIndex == q.lightIndex)
+                    V = pl.V;
+            lines.push_back({text(tr("   V = %1 of the light is seen from p").arg(num(V)), true)});
+        }
+        const double scale = q.fatt * q.fspot * V;
+        const glm::dvec3 diffuseV = q.diffuse * V, specularV = q.specular * V;
         Line iLine {text(tr("   I = "))};
         intensityVector(iLine, q.lightIndex);
         lines.push_back(std::move(iLine));
-        Line diffuse {text(tr("   diffuse  = %1 · ").arg(num(scale)))};
+        const QString factors = V != 1.0 || light.shadows ? tr("f_att · f_spot · V = %1 · ").arg(num(scale))
+                                                           : QStringLiteral("%1 · ").arg(num(scale));
+        Line diffuse {text(tr("   diffuse  = ") + factors)};
         materialVector(diffuse, 1);
         diffuse.push_back(text(tr(" ⊙ I · %1").arg(num(q.nl))));
         lines.push_back(std::move(diffuse));
-        lines.push_back({text(QStringLiteral("            = ")), text(vec(q.diffuse), true)});
-        Line specular {text(tr("   specular = %1 · ").arg(num(scale)))};
+        lines.push_back({text(QStringLiteral("            = ")), text(vec(diffuseV), true)});
+        Line specular {text(tr("   specular = ") + factors)};
         materialVector(specular, 2);
         specular.push_back(text(QStringLiteral(" ⊙ I · %1^").arg(num(std::max(q.rv, 0.0)))));
         specular.push_back(materialNumber(3, 0));
         lines.push_back(std::move(specular));
-        lines.push_back({text(QStringLiteral("            = ")), text(vec(q.specular), true)});
-        sum += q.diffuse + q.specular;
+        lines.push_back({text(QStringLiteral("            = ")), text(vec(specularV), true)});
+        sum += diffuseV + specularV;
     }
     if (terms.empty())
         lines.push_back({text(tr("No light is on: the point is black."))});

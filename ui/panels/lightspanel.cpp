@@ -6,6 +6,7 @@
 #include "ui/widgets/colorfield.h"
 #include "ui/widgets/numberslider.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
 #include <QGroupBox>
@@ -19,6 +20,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
 
 namespace ui {
 
@@ -212,6 +214,49 @@ LightsPanel::LightsPanel(Document *document, QWidget *parent) : QWidget(parent),
     m_plot = new AttenuationPlot(m_attenuationGroup);
     attenuation->addRow(m_plot);
     details->addWidget(m_attenuationGroup);
+
+    m_shadowGroup = new QGroupBox(tr("Shadows (V)"), m_details);
+    auto *shadowForm = new QFormLayout(m_shadowGroup);
+    m_shadows = new QCheckBox(tr("casts shadows"), m_shadowGroup);
+    m_shadows->setToolTip(tr("shadows: the light's term f_att · f_spot · (diffuse + specular) is multiplied "
+                             "by V, the fraction of the light seen from the point past every object that "
+                             "casts shadows"));
+    shadowForm->addRow(m_shadows);
+    connect(m_shadows, &QCheckBox::toggled, this, [this](bool on) {
+        if (m_refreshing)
+            return;
+        editLight("shadows", [&](core::Light &l) { l.shadows = on; });
+        m_document->endInteraction();
+    });
+    constexpr int kSizeSteps = 1000;
+    m_radiusRow = new QWidget(m_shadowGroup);
+    auto *radiusForm = new QFormLayout(m_radiusRow);
+    radiusForm->setContentsMargins(0, 0, 0, 0);
+    m_radius = new NumberSlider(0.0, 10.0, 0.0, 1e6, 4, m_radiusRow);
+    m_radius->setMapping([](int p) { return logSliderValue(p, kSizeSteps, 1e-3, 10.0); },
+                         [](double v) { return logSliderPosition(v, kSizeSteps, 1e-3, 10.0); }, kSizeSteps);
+    m_radius->setLabel(tr("radius"));
+    m_radius->setTermToolTip(tr("radius R — the light is a sphere: points that see all of it are lit, none of "
+                                "it in the umbra, part of it in the penumbra; 0 = a point, hard shadows "
+                                "(logarithmic slider, 0.001 … 10)"));
+    radiusForm->addRow(tr("radius R"), m_radius);
+    shadowForm->addRow(m_radiusRow);
+    connectNumber(m_radius, QStringLiteral("radius"), [](core::Light &l, double v) { l.radius = v; });
+    m_angularRow = new QWidget(m_shadowGroup);
+    auto *angularForm = new QFormLayout(m_angularRow);
+    angularForm->setContentsMargins(0, 0, 0, 0);
+    m_angularDiameter = new NumberSlider(0.0, 90.0, 0.0, 90.0, 3, m_angularRow);
+    m_angularDiameter->setMapping([](int p) { return logSliderValue(p, kSizeSteps, 0.01, 90.0); },
+                                  [](double v) { return logSliderPosition(v, kSizeSteps, 0.01, 90.0); },
+                                  kSizeSteps);
+    m_angularDiameter->setLabel(tr("angular diameter"));
+    m_angularDiameter->setTermToolTip(tr("angularDiameterDeg θ — the light is a disc of directions (the sun: "
+                                         "0.53°); 0 = hard shadows (logarithmic slider, 0.01° … 90°)"));
+    angularForm->addRow(tr("θ °"), m_angularDiameter);
+    shadowForm->addRow(m_angularRow);
+    connectNumber(m_angularDiameter, QStringLiteral("angularDiameterDeg"),
+                  [](core::Light &l, double v) { l.angularDiameterDeg = v; });
+    details->addWidget(m_shadowGroup);
     details->addStretch(1);
 
     connect(m_list, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem *item) {
@@ -232,6 +277,22 @@ LightsPanel::LightsPanel(Document *document, QWidget *parent) : QWidget(parent),
     connect(m_document, &Document::selectedObjectChanged, this, &LightsPanel::refreshDetails);
     refreshList();
     refreshDetails();
+}
+
+double LightsPanel::logSliderValue(int position, int steps, double lo, double hi)
+{
+    if (position <= 0 || steps <= 1)
+        return 0.0;
+    const double t = double(std::min(position, steps) - 1) / double(steps - 1);
+    return lo * std::pow(hi / lo, t);
+}
+
+int LightsPanel::logSliderPosition(double value, int steps, double lo, double hi)
+{
+    if (!(value > 0.0) || steps <= 1)
+        return 0;
+    const double t = std::log(std::clamp(value, lo, hi) / lo) / std::log(hi / lo);
+    return 1 + int(std::lround(t * double(steps - 1)));
 }
 
 QString LightsPanel::mergeKey(const QString &control) const
@@ -320,6 +381,7 @@ void LightsPanel::refreshDetails()
         m_directionGroup->setVisible(false);
         m_spotGroup->setVisible(false);
         m_attenuationGroup->setVisible(false);
+        m_shadowGroup->setVisible(false);
         return;
     }
     const core::Light &l = scene.lights[size_t(index)];
@@ -341,6 +403,17 @@ void LightsPanel::refreshDetails()
     m_directionGroup->setVisible(usesDirection(l.type));
     m_spotGroup->setVisible(usesCone(l.type));
     m_attenuationGroup->setVisible(usesAttenuation(l.type));
+    m_shadowGroup->setVisible(core::usesField(l.type, core::kFieldShadows));
+    m_radiusRow->setVisible(core::usesField(l.type, core::kFieldRadius));
+    m_angularRow->setVisible(core::usesField(l.type, core::kFieldAngularDiameter));
+    {
+        const QSignalBlocker block(m_shadows);
+        m_shadows->setChecked(l.shadows);
+    }
+    m_radius->setValue(l.radius);
+    m_angularDiameter->setValue(l.angularDiameterDeg);
+    m_radiusRow->setEnabled(l.shadows);
+    m_angularRow->setEnabled(l.shadows);
     m_plot->setCoefficients(l.attenuation);
     // The plot reaches past the selected object, whose distance it marks.
     const int object = m_document->selectedObject();

@@ -14,6 +14,7 @@
 #include <functional>
 
 class QAction;
+class QCheckBox;
 class QComboBox;
 class QGroupBox;
 class QPushButton;
@@ -56,6 +57,16 @@ public:
     QGroupBox *directionGroup() const { return m_directionGroup; }
     QGroupBox *spotGroup() const { return m_spotGroup; }
     QGroupBox *attenuationGroup() const { return m_attenuationGroup; }
+    /// CONTRACT §4: shadows on/off, the sphere light's radius R, the sun's angular diameter θ
+    /// (both on logarithmic sliders; the light-type table says which a type uses).
+    QGroupBox *shadowGroup() const { return m_shadowGroup; }
+    QCheckBox *shadowsControl() const { return m_shadows; }
+    NumberSlider *radiusControl() const { return m_radius; }
+    NumberSlider *angularDiameterControl() const { return m_angularDiameter; }
+    /// The logarithmic slider of a size: position 0 is 0, positions 1…steps run from `lo` to
+    /// `hi` geometrically.
+    static double logSliderValue(int position, int steps, double lo, double hi);
+    static int logSliderPosition(double value, int steps, double lo, double hi);
 
     /// Which groups a light type shows: position (point, spot), direction (directional,
     /// spot), spot cone (spot), attenuation (point, spot).
@@ -99,6 +110,12 @@ private:
     QGroupBox *m_attenuationGroup;
     std::array<NumberSlider *, 3> m_attenuation {};
     AttenuationPlot *m_plot;
+    QGroupBox *m_shadowGroup = nullptr;
+    QCheckBox *m_shadows = nullptr;
+    QWidget *m_radiusRow = nullptr;
+    QWidget *m_angularRow = nullptr;
+    NumberSlider *m_radius = nullptr;
+    NumberSlider *m_angularDiameter = nullptr;
 };
 
 }  // namespace ui

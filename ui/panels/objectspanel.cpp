@@ -4,6 +4,7 @@
 #include "ui/editing/document.h"
 #include "ui/widgets/numberslider.h"
 
+#include <QCheckBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -71,6 +72,20 @@ ObjectsPanel::ObjectsPanel(Document *document, QWidget *parent) : QWidget(parent
                                   "flat against Gouraud against Phong interpolation"));
     segmentsForm->addRow(tr("segments"), m_segments);
     details->addWidget(m_segmentsRow);
+    m_castsShadows = new QCheckBox(tr("casts shadows"), m_details);
+    m_castsShadows->setToolTip(tr("castsShadows: the object's surfaces hide the lights that have shadows on "
+                                  "(V of their term); off, light passes through it (it is still lit)"));
+    details->addWidget(m_castsShadows);
+    connect(m_castsShadows, &QCheckBox::toggled, this, [this](bool on) {
+        const int index = m_document->selectedObject();
+        const auto &objects = m_document->scene().objects;
+        if (m_refreshing || index < 0 || size_t(index) >= objects.size())
+            return;
+        core::Object o = objects[size_t(index)];
+        o.castsShadows = on;
+        m_document->setObject(index, o, mergeKey(QStringLiteral("castsShadows")));
+        m_document->endInteraction();
+    });
     connectNumber(m_segments, QStringLiteral("segments"),
                   [](core::Object &o, double v) { o.geometry.segments = int(std::lround(v)); });
 
@@ -184,6 +199,10 @@ void ObjectsPanel::refresh()
     const core::Object &o = objects[size_t(index)];
     m_segmentsRow->setVisible(o.geometry.kind == core::GeometryKind::Sphere);
     m_segments->setValue(o.geometry.segments);
+    {
+        const QSignalBlocker block(m_castsShadows);
+        m_castsShadows->setChecked(o.castsShadows);
+    }
     for (int axis = 0; axis < 3; ++axis) {
         m_translate[size_t(axis)]->setValue(o.transform.translate[axis]);
         m_rotate[size_t(axis)]->setValue(o.transform.rotateDeg[axis]);

@@ -9,6 +9,7 @@
 #include <functional>
 
 class QAction;
+class QCheckBox;
 class QGroupBox;
 class QListWidget;
 class QListWidgetItem;
@@ -38,6 +39,8 @@ public:
     NumberSlider *translateControl(int axis) const { return m_translate[size_t(axis)]; }
     NumberSlider *rotateControl(int axis) const { return m_rotate[size_t(axis)]; }
     NumberSlider *scaleControl(int axis) const { return m_scale[size_t(axis)]; }
+    /// CONTRACT §4 castsShadows: the object hides shadowed lights from other points.
+    QCheckBox *castsShadowsControl() const { return m_castsShadows; }
 
 private:
     void refresh();
@@ -53,6 +56,7 @@ private:
     QWidget *m_details;
     QWidget *m_segmentsRow;
     NumberSlider *m_segments;
+    QCheckBox *m_castsShadows = nullptr;
     std::array<NumberSlider *, 3> m_translate {};
     std::array<NumberSlider *, 3> m_rotate {};
     std::array<NumberSlider *, 3> m_scale {};

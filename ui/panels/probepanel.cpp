@@ -34,16 +34,19 @@ QString typeName(core::LightType t)
 
 ProbePanel::ProbePanel(Document *document, Viewport *viewport, QWidget *parent) :
     QWidget(parent), m_document(document), m_viewport(viewport), m_where(new QLabel(this)),
-    m_table(new QTableWidget(0, 5, this))
+    m_table(new QTableWidget(0, 6, this))
 {
     m_where->setWordWrap(true);
     m_where->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_table->setHorizontalHeaderLabels(
-        {tr("light"), tr("ambient"), tr("diffuse"), tr("specular"), tr("sum")});
+        {tr("light"), tr("ambient"), tr("diffuse"), tr("specular"), tr("sum"), tr("V")});
     m_table->horizontalHeaderItem(1)->setToolTip(tr("k_a ⊙ I (ambient lights only)"));
     m_table->horizontalHeaderItem(2)->setToolTip(tr("f_att · f_spot · k_d ⊙ I · max(n·l, 0)"));
     m_table->horizontalHeaderItem(3)->setToolTip(
         tr("f_att · f_spot · k_s ⊙ I · max(r·v, 0)^α  (Blinn-Phong: max(n·h, 0)^α)"));
+    m_table->horizontalHeaderItem(5)->setToolTip(
+        tr("V — the fraction of the light seen from the point past the objects that cast shadows "
+           "(CONTRACT §4; 1 for a light without shadows); diffuse and specular include it"));
     m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
     m_table->verticalHeader()->setVisible(false);
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -80,18 +83,21 @@ void ProbePanel::refresh()
                          .arg(object, QString::fromStdString(probe.material.name), vec(probe.p), vec(probe.n),
                               vec(probe.v)));
     m_table->setRowCount(int(probe.lights.size()) + 1);
-    const auto setRow = [this](int row, const QString &name, const core::Terms<double> &t) {
-        const QString cells[5] = {name, rgb(t.ambient), rgb(t.diffuse), rgb(t.specular), rgb(t.sum())};
-        for (int c = 0; c < 5; ++c)
+    const auto setRow = [this](int row, const QString &name, const core::Terms<double> &t, const QString &V) {
+        const QString cells[6] = {name, rgb(t.ambient), rgb(t.diffuse), rgb(t.specular), rgb(t.sum()), V};
+        for (int c = 0; c < 6; ++c)
             m_table->setItem(row, c, new QTableWidgetItem(cells[c]));
     };
     for (size_t i = 0; i < probe.lights.size(); ++i) {
         const core::Light &l = scene.lights[size_t(probe.lights[i].lightIndex)];
         const QString name =
             l.name.empty() ? tr("light %1").arg(probe.lights[i].lightIndex) : QString::fromStdString(l.name);
-        setRow(int(i), tr("%1 (%2)").arg(name, typeName(l.type)), probe.lights[i].terms);
+        const QString V = core::usesField(l.type, core::kFieldShadows)
+                              ? QString::number(probe.lights[i].V, 'f', 4)
+                              : QString();
+        setRow(int(i), tr("%1 (%2)").arg(name, typeName(l.type)), probe.lights[i].terms, V);
     }
-    setRow(int(probe.lights.size()), tr("total"), probe.total);
+    setRow(int(probe.lights.size()), tr("total"), probe.total, QString());
 }
 
 }  // namespace ui

@@ -1,5 +1,7 @@
 #include "ui/widgets/probe.h"
 
+#include "core/cpu/shadows.h"
+
 #include "core/cpu/raycast.h"
 #include "core/model/lighttypes.h"
 
@@ -55,8 +57,26 @@ Probe probeAt(const core::Scene &scene, const std::vector<core::Mesh> &meshes, c
     const core::RayHit hit = core::castRay(scene, options, ndc.x, ndc.y);
     if (!hit.hit || hit.objectIndex < 0 || size_t(hit.objectIndex) >= scene.objects.size())
         return {};
-    return evaluateProbe(scene, hit.objectIndex, scene.objects[size_t(hit.objectIndex)].material, hit.p,
-                         hit.n);
+    Probe probe = evaluateProbe(scene, hit.objectIndex, scene.objects[size_t(hit.objectIndex)].material, hit.p,
+                                hit.n);
+    const bool anyShadowed = std::any_of(scene.lights.begin(), scene.lights.end(),
+                                         [](const core::Light &l) { return l.enabled && l.shadows; });
+    if (anyShadowed) {
+        const core::ShadowTracer tracer(scene, &meshes);
+        probe.total = {};
+        for (ProbeLight &pl : probe.lights) {
+            const core::Light &light = scene.lights[size_t(pl.lightIndex)];
+            if (light.shadows && core::usesField(light.type, core::kFieldShadows)) {
+                pl.V = tracer.visibility(light, hit.p, core::safeNormalize(hit.n), hit.objectIndex, 1e-3).v;
+                pl.terms.diffuse *= pl.V;
+                pl.terms.specular *= pl.V;
+            }
+            probe.total.ambient += pl.terms.ambient;
+            probe.total.diffuse += pl.terms.diffuse;
+            probe.total.specular += pl.terms.specular;
+        }
+    }
+    return probe;
 }
 
 int probeFocusLight(const Probe &probe, const core::Scene &scene, int preferred)

@@ -17,7 +17,9 @@ namespace ui {
 struct ProbeLight
 {
     int lightIndex = -1;        ///< index into scene.lights
-    core::Terms<double> terms;  ///< core::shadeLight at (p, n, v)
+    core::Terms<double> terms;  ///< core::shadeLight at (p, n, v), times V
+    /// CONTRACT §4: the light's visibility at p (core::ShadowTracer; 1 without shadows).
+    double V = 1.0;
     glm::dvec3 l {0.0};         ///< towards the light
     glm::dvec3 r {0.0};         ///< 2(n·l)n − l
     glm::dvec3 h {0.0};         ///< normalize(l + v)
@@ -42,8 +44,9 @@ Probe evaluateProbe(const core::Scene &scene, int objectIndex, const core::Mater
                     const glm::dvec3 &p, const glm::dvec3 &normal);
 
 /// Casts the camera ray through widget pixel (px, py) of `rect` with core::castRay (the exact
-/// renderer's intersection) and evaluates there with the hit object's material. No hit:
-/// valid = false.
+/// renderer's intersection) and evaluates there with the hit object's material; each light
+/// with shadows gets its V from core::ShadowTracer (tolerance 1e-3), which scales its diffuse
+/// and specular terms as in the renderer. No hit: valid = false.
 Probe probeAt(const core::Scene &scene, const std::vector<core::Mesh> &meshes, const ViewRect &rect,
               double px, double py);
 

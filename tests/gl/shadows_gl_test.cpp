@@ -1,0 +1,311 @@
+// Shadow maps in the GL renderer (CONTRACT §4, docs/shadows.md "The GL side") against the
+// exact CPU renderer and against their own laws: hard shadows with PCF from orthographic,
+// perspective and cube maps; finite lights accumulated over points of the light (export) or
+// filtered by PCSS (dragging); no acne down to grazing light; the contact shadow under a
+// sphere resting on the floor; maps cached across camera orbits; no shadow code when nothing
+// can shadow. Needs an OpenGL 3.3 context (Xvfb).
+#include "core/cpu/cpurenderer.h"
+#include "core/model/mesh.h"
+#include "support/gltestsupport.h"
+#include "ui/gl/glrenderer.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace {
+
+using gltest::makeLight;
+
+constexpr int kW = 200, kH = 150;
+
+/// A unit sphere resting on a 4 × 4 floor (touching it at the origin), one ambient light and
+/// one shadowed light of `type` above and to the side.
+core::Scene sphereOnFloor(core::LightType type)
+{
+    core::Scene s;
+    s.camera.eye = {0.0, 4.0, 6.5};
+    s.camera.target = {0.0, 0.4, 0.0};
+    s.camera.fovYDeg = 45.0;
+    core::Light ambient = makeLight(core::LightType::Ambient, {0.15, 0.15, 0.15});
+    core::Light light = makeLight(type, {0.9, 0.9, 0.9});
+    light.position = {1.2, 5.0, 0.8};
+    light.direction = type == core::LightType::Spot ? glm::dvec3(-1.2, -5.0, -0.8) : glm::dvec3(-0.4, -1.0, -0.3);
+    if (type == core::LightType::Spot)
+        light.cutoffDeg = 45.0;
+    light.shadows = true;
+    s.lights = {ambient, light};
+    core::Object ball;
+    ball.name = "ball";
+    ball.transform.translate = {0.0, 1.0, 0.0};
+    ball.material.kd = {0.7, 0.3, 0.3};
+    ball.material.ks = {0.3, 0.3, 0.3};
+    ball.material.shininess = 20.0;
+    core::Object floor;
+    floor.name = "floor";
+    floor.geometry.kind = core::GeometryKind::Plane;
+    floor.transform.scale = {4.0, 1.0, 4.0};
+    floor.material.kd = {0.6, 0.6, 0.6};
+    floor.material.ks = {0.0, 0.0, 0.0};
+    s.objects = {ball, floor};
+    return s;
+}
+
+struct Agreement
+{
+    double fractionWithin = 0.0;
+    double maxDiff = 0.0;
+};
+
+/// Per pixel the largest |a − b| over r, g, b; the fraction within `tolerance`.
+Agreement compare(const core::Image &a, const core::Image &b, double tolerance)
+{
+    Agreement r;
+    size_t within = 0;
+    const size_t n = size_t(a.width) * size_t(a.height);
+    for (size_t p = 0; p < n; ++p) {
+        double d = 0.0;
+        for (int c = 0; c < 3; ++c)
+            d = std::max(d, double(std::abs(a.rgba[p * 4 + size_t(c)] - b.rgba[p * 4 + size_t(c)])));
+        r.maxDiff = std::max(r.maxDiff, d);
+        within += d <= tolerance ? 1 : 0;
+    }
+    r.fractionWithin = double(within) / double(n);
+    return r;
+}
+
+/// Fraction of pixels whose r, g or b differ by more than `threshold`.
+double fractionDiffering(const core::Image &a, const core::Image &b, double threshold)
+{
+    return 1.0 - compare(a, b, threshold).fractionWithin;
+}
+
+core::Image cpuImage(const core::Scene &scene, const std::vector<core::Mesh> *meshes = nullptr)
+{
+    core::CpuRenderOptions o;
+    o.width = kW;
+    o.height = kH;
+    o.meshes = meshes;
+    return core::renderCpu(scene, o);
+}
+
+core::Scene withoutShadows(core::Scene s)
+{
+    for (core::Light &l : s.lights)
+        l.shadows = false;
+    return s;
+}
+
+class ShadowsGlTest : public gltest::RendererTest
+{
+protected:
+    core::Image gl(const core::Scene &scene, ui::RenderOptions options = {})
+    {
+        core::Image image = m_renderer.renderToImage(scene, kW, kH, 1, options);
+        EXPECT_FALSE(image.empty()) << m_renderer.lastError().toStdString();
+        return image;
+    }
+
+    /// GL against the CPU, printed, with the law that the shadow is in the picture at all.
+    Agreement expectAgreement(const core::Scene &scene, const char *what, double fraction,
+                              const std::vector<core::Mesh> *meshes = nullptr, ui::RenderOptions options = {})
+    {
+        const core::Image g = gl(scene, options);
+        const core::Image c = cpuImage(scene, meshes);
+        const core::Image unshadowed = cpuImage(withoutShadows(scene), meshes);
+        const double shadowed = fractionDiffering(c, unshadowed, 10.0 / 255.0);
+        const Agreement a = compare(g, c, 4.0 / 255.0);
+        std::printf("%s: %.2f %% of pixels within 4/255 of the CPU (max %.1f/255); the shadow changes "
+                    "%.1f %% of the picture\n",
+                    what, 100.0 * a.fractionWithin, 255.0 * a.maxDiff, 100.0 * shadowed);
+        EXPECT_GT(shadowed, 0.01) << what << ": no shadow in the picture, the comparison says nothing";
+        EXPECT_GE(a.fractionWithin, fraction) << what;
+        return a;
+    }
+};
+
+TEST_F(ShadowsGlTest, hardShadowsOfPointSpotAndDirectionalLightsMatchTheCpuOn98PercentOfPixels)
+{
+    for (core::LightType type : {core::LightType::Point, core::LightType::Spot, core::LightType::Directional}) {
+        const core::Scene s = sphereOnFloor(type);
+        const std::string what = std::string("hard ") + std::string(core::lightTypeInfo(type).name);
+        expectAgreement(s, what.c_str(), 0.98);
+        const ui::ShadowMapKind kind = m_renderer.lastShadowPlans()[1].kind;
+        EXPECT_EQ(kind, type == core::LightType::Directional ? ui::ShadowMapKind::Ortho
+                                                             : ui::ShadowMapKind::Perspective)
+            << what;
+    }
+}
+
+TEST_F(ShadowsGlTest, aPointLightAmongItsCastersUsesACubeMapAndMatchesTheCpu)
+{
+    core::Scene s = sphereOnFloor(core::LightType::Point);
+    // The light low between two balls: they lie on opposite sides, no one cone holds both.
+    s.lights[1].position = {0.0, 1.0, 0.0};
+    s.objects[0].transform.translate = {-1.6, 0.6, 0.0};
+    s.objects[0].transform.scale = glm::dvec3(0.6);
+    core::Object other = s.objects[0];
+    other.transform.translate = {1.6, 0.6, 0.0};
+    s.objects.push_back(other);
+    expectAgreement(s, "hard point, cube map", 0.98);
+    EXPECT_EQ(m_renderer.lastShadowPlans()[1].kind, ui::ShadowMapKind::Cube);
+    EXPECT_EQ(m_renderer.lastShadowPlans()[1].layers.size(), 6u);
+}
+
+TEST_F(ShadowsGlTest, noAcneOnBuiltinsOrMeshesDownToGrazingLight)
+{
+    // A sun ever lower over the floor, the ball and a mesh ball (the mesh path: its own
+    // texels are compared with the slope-scaled bias). Acne would darken lit pixels.
+    const core::Mesh ballMesh = core::makeBuiltin(core::Geometry {});
+    for (double elevationDeg : {30.0, 10.0, 3.0, 1.0}) {
+        core::Scene s = sphereOnFloor(core::LightType::Directional);
+        const double e = glm::radians(elevationDeg);
+        s.lights[1].direction = {-std::cos(e), -std::sin(e), -0.3 * std::cos(e)};
+        core::Object meshBall = s.objects[0];
+        meshBall.geometry.kind = core::GeometryKind::File;
+        meshBall.geometry.file = "ball.obj";
+        meshBall.transform.translate = {1.5, 0.5, 1.5};
+        meshBall.transform.scale = glm::dvec3(0.5);
+        s.objects.push_back(meshBall);
+        const std::vector<core::Mesh> meshes = {{}, {}, ballMesh};
+        m_renderer.setObjectMeshes(meshes);
+        const core::Image g = gl(s);
+        ASSERT_TRUE(m_renderer.lastSceneKey().shadows);
+        const core::Image c = cpuImage(s, &meshes);
+        const core::Image unshadowed = cpuImage(withoutShadows(s), &meshes);
+        // Lit in the exact renderer (its V = 1 there) but darker in GL by more than 4/255.
+        size_t lit = 0, acne = 0;
+        for (size_t p = 0; p < size_t(kW) * size_t(kH); ++p) {
+            bool isLit = true, darker = false;
+            for (int k = 0; k < 3; ++k) {
+                const size_t i = p * 4 + size_t(k);
+                isLit = isLit && c.rgba[i] == unshadowed.rgba[i];
+                darker = darker || g.rgba[i] < c.rgba[i] - 4.0f / 255.0f;
+            }
+            lit += isLit && c.rgba[p * 4 + 3] > 0.5f ? 1 : 0;
+            acne += isLit && c.rgba[p * 4 + 3] > 0.5f && darker ? 1 : 0;
+        }
+        std::printf("sun at %.0f deg: %zu of %zu lit pixels darker in GL by > 4/255\n", elevationDeg, acne, lit);
+        EXPECT_GT(lit, size_t(kW) * size_t(kH) / 4);
+        // The shadow's edge is a few pixels PCF-soft; acne would cover whole faces.
+        EXPECT_LE(double(acne), 0.01 * double(lit)) << "sun at " << elevationDeg << " deg";
+    }
+}
+
+TEST_F(ShadowsGlTest, aSphereRestingOnTheFloorKeepsItsContactShadowWithoutLeak)
+{
+    // Seen from low at the side, so that the floor under the ball, up to the contact point,
+    // is in the picture; the light straight above puts that floor in the umbra.
+    core::Scene s = sphereOnFloor(core::LightType::Point);
+    s.lights[1].position = {0.0, 6.0, 0.0};
+    s.camera.eye = {3.0, 0.35, 3.0};
+    s.camera.target = {0.0, 0.25, 0.0};
+    s.camera.fovYDeg = 30.0;
+    const core::Image g = gl(s);
+    const core::Image c = cpuImage(s);
+    const core::Image unshadowed = cpuImage(withoutShadows(s));
+    size_t umbra = 0, leaks = 0;
+    for (size_t p = 0; p < size_t(kW) * size_t(kH); ++p) {
+        // The floor's umbra: where the light would add much but the exact V is 0 (the floor
+        // is grey; its ambient-only value is 0.15 · 0.1).
+        const size_t i = p * 4;
+        const bool inUmbra = std::abs(c.rgba[i] - 0.015f) < 0.5f / 255.0f && unshadowed.rgba[i] > c.rgba[i] + 0.1f;
+        umbra += inUmbra ? 1 : 0;
+        const bool leak = inUmbra && g.rgba[i] > c.rgba[i] + 4.0f / 255.0f;
+        leaks += leak ? 1 : 0;
+        if (leak && leaks < 20)
+            std::printf("  leak at (%zu, %zu): GL %.4f CPU %.4f\n", p % kW, p / kW, g.rgba[i], c.rgba[i]);
+    }
+    std::printf("contact: %zu umbra pixels of the floor, %zu of them lit in GL\n", umbra, leaks);
+    EXPECT_GT(umbra, size_t(500)) << "the floor under the ball must be in the picture";
+    EXPECT_LE(double(leaks), 0.01 * double(umbra));
+}
+
+TEST_F(ShadowsGlTest, mapsAreRenderedOnceAndNotAgainWhenTheCameraOrbits)
+{
+    core::Scene s = sphereOnFloor(core::LightType::Point);
+    ASSERT_FALSE(gl(s).empty());
+    const long long first = m_renderer.counters().shadowMapRenders;
+    EXPECT_EQ(first, 1) << "one perspective map";
+    for (double angle : {10.0, 20.0, 30.0}) {
+        const double a = glm::radians(angle);
+        s.camera.eye = {6.5 * std::sin(a), 4.0, 6.5 * std::cos(a)};
+        ASSERT_FALSE(gl(s).empty());
+    }
+    s.objects[0].material.kd = {0.1, 0.8, 0.1};  // a material is no caster change
+    s.lights[1].intensity = {0.5, 0.5, 0.5};     // nor is the light's intensity
+    ASSERT_FALSE(gl(s).empty());
+    EXPECT_EQ(m_renderer.counters().shadowMapRenders, first) << "orbit and colour edits reuse the map";
+    s.objects[0].transform.translate.x += 0.2;
+    ASSERT_FALSE(gl(s).empty());
+    EXPECT_EQ(m_renderer.counters().shadowMapRenders, first + 1) << "a moved caster draws it again";
+    s.lights[1].position.y += 0.5;
+    ASSERT_FALSE(gl(s).empty());
+    EXPECT_EQ(m_renderer.counters().shadowMapRenders, first + 2) << "a moved light draws it again";
+}
+
+TEST_F(ShadowsGlTest, theProgramHasNoShadowCodeWhenNothingCanShadowAVisibleReceiver)
+{
+    core::Scene s = sphereOnFloor(core::LightType::Point);
+    ASSERT_FALSE(gl(s).empty());
+    EXPECT_TRUE(m_renderer.lastSceneKey().shadows);
+    EXPECT_TRUE(ui::GlRenderer::shaderSource(m_renderer.lastSceneKey(), true).contains("#define HAS_SHADOWS 1"));
+    // The ball alone (convex, hard light): nothing to shadow.
+    core::Scene lone = s;
+    lone.objects.pop_back();
+    ASSERT_FALSE(gl(lone).empty());
+    EXPECT_FALSE(m_renderer.lastSceneKey().shadows);
+    EXPECT_FALSE(ui::GlRenderer::shaderSource(m_renderer.lastSceneKey(), true).contains("#define HAS_SHADOWS"));
+    EXPECT_EQ(m_renderer.lastShadowPlans()[1].kind, ui::ShadowMapKind::None);
+    // The floor turned away out of view behind the camera, the ball beside: the ball could
+    // shadow only the floor, which is not in view.
+    core::Scene away = s;
+    away.camera.eye = {0.0, 1.0, 30.0};
+    away.camera.target = {0.0, 1.0, 60.0};
+    ASSERT_FALSE(gl(away).empty());
+    EXPECT_FALSE(m_renderer.lastSceneKey().shadows);
+    // And the unshadowed picture is the picture without the shadows flag, bit for bit.
+    const core::Image a = gl(lone);
+    const core::Image b = gl(withoutShadows(lone));
+    EXPECT_EQ(a.rgba, b.rgba);
+}
+
+TEST_F(ShadowsGlTest, accumulatedSoftShadowsOfASphereLightAndASunMatchTheCpuOn98PercentOfPixels)
+{
+    core::Scene point = sphereOnFloor(core::LightType::Point);
+    point.lights[1].radius = 0.5;
+    expectAgreement(point, "soft point R = 0.5, 64 maps", 0.98);
+    EXPECT_EQ(m_renderer.lastAccumulatedPasses(), 64);
+    core::Scene sun = sphereOnFloor(core::LightType::Directional);
+    sun.lights[1].angularDiameterDeg = 8.0;
+    expectAgreement(sun, "soft sun 8 deg, 64 maps", 0.98);
+    core::Scene spot = sphereOnFloor(core::LightType::Spot);
+    spot.lights[1].radius = 0.4;
+    expectAgreement(spot, "soft spot R = 0.4, 64 maps", 0.98);
+}
+
+TEST_F(ShadowsGlTest, pcssApproachesTheSoftShadowInOnePassAndBeatsTheHardShadowThere)
+{
+    core::Scene s = sphereOnFloor(core::LightType::Point);
+    s.lights[1].radius = 0.5;
+    ui::RenderOptions pcss;
+    pcss.softShadows = ui::RenderOptions::SoftShadows::Pcss;
+    const Agreement soft = expectAgreement(s, "soft point R = 0.5, PCSS", 0.93, nullptr, pcss);
+    EXPECT_EQ(m_renderer.lastAccumulatedPasses(), 1);
+    // The hard shadow of the light's centre against the same exact soft shadow.
+    core::Scene hard = s;
+    hard.lights[1].radius = 0.0;
+    const Agreement h = compare(gl(hard), cpuImage(s), 4.0 / 255.0);
+    std::printf("hard shadow against the soft truth: %.2f %% within 4/255\n", 100.0 * h.fractionWithin);
+    EXPECT_GT(soft.fractionWithin, h.fractionWithin);
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    return gltest::runGlTests(argc, argv, gltest::AppKind::Gui, true, "shadows_gl_test");
+}

@@ -1,0 +1,184 @@
+#include "ui/gl/shadowplan.h"
+
+#include "core/model/lighttypes.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ui {
+
+namespace {
+
+constexpr double kGoldenAngle = 2.399963229728653;  // π(3 − √5)
+/// Widest half-angle one perspective map covers before a cube is cheaper and sharper.
+constexpr double kMaxConeHalfAngle = 60.0 * 3.14159265358979323846 / 180.0;
+/// Texels of margin around the fitted casters, so that the 4 × 4 filter never reads past them.
+constexpr double kMarginTexels = 3.0;
+
+glm::dvec3 anyPerpendicular(const glm::dvec3 &a)
+{
+    const glm::dvec3 helper = std::abs(a.y) < 0.9 ? glm::dvec3(0.0, 1.0, 0.0) : glm::dvec3(1.0, 0.0, 0.0);
+    return glm::normalize(glm::cross(helper, a));
+}
+
+glm::dvec3 safeUnit(const glm::dvec3 &v, const glm::dvec3 &fallback)
+{
+    const double len = glm::length(v);
+    return len > 0.0 && std::isfinite(len) ? v / len : fallback;
+}
+
+}  // namespace
+
+glm::dvec3 lightSamplePoint(const core::Light &light, const glm::dvec3 &towards, int sample, int count)
+{
+    if (core::usesField(light.type, core::kFieldPosition)) {
+        if (sample < 0 || count <= 0 || !(light.radius > 0.0))
+            return light.position;
+        const glm::dvec3 w = safeUnit(towards, glm::dvec3(0.0, -1.0, 0.0));
+        const glm::dvec3 u = anyPerpendicular(w);
+        const glm::dvec3 v = glm::cross(w, u);
+        const double r = light.radius * std::sqrt((double(sample) + 0.5) / double(count));
+        const double phi = double(sample) * kGoldenAngle;
+        return light.position + r * (std::cos(phi) * u + std::sin(phi) * v);
+    }
+    const glm::dvec3 s = safeUnit(light.direction, glm::dvec3(0.0, -1.0, 0.0));
+    if (sample < 0 || count <= 0 || !(light.angularDiameterDeg > 0.0))
+        return s;
+    const glm::dvec3 l = -s;
+    const double half = 0.5 * glm::radians(std::clamp(light.angularDiameterDeg, 0.0, 90.0));
+    const double oneMinusCosHalf = 2.0 * std::sin(0.5 * half) * std::sin(0.5 * half);
+    const double oneMinusCos = (double(sample) + 0.5) / double(count) * oneMinusCosHalf;
+    const double cosT = 1.0 - oneMinusCos;
+    const double sinT = std::sqrt(std::max(0.0, oneMinusCos * (2.0 - oneMinusCos)));
+    const double phi = double(sample) * kGoldenAngle;
+    const glm::dvec3 u = anyPerpendicular(l);
+    const glm::dvec3 v = glm::cross(l, u);
+    return -(cosT * l + sinT * (std::cos(phi) * u + std::sin(phi) * v));
+}
+
+ShadowMapPlan planShadowMap(const core::Light &light, const std::vector<int> &casters,
+                            const std::vector<core::BoundingSphere> &spheres, int mapSize, int sample,
+                            int count)
+{
+    ShadowMapPlan plan;
+    plan.casters = casters;
+    if (casters.empty() || mapSize <= 0)
+        return plan;
+    const double texels = double(mapSize);
+    // The casters' centre, for the disc a sphere light is sampled on.
+    glm::dvec3 centroid(0.0);
+    for (int c : casters)
+        centroid += spheres[size_t(c)].centre;
+    centroid /= double(casters.size());
+
+    if (!core::usesField(light.type, core::kFieldPosition)) {
+        // Directional: orthographic, looking along s_k, square around the casters' spheres.
+        const glm::dvec3 s = lightSamplePoint(light, {}, sample, count);
+        const glm::dvec3 up = anyPerpendicular(s);
+        const glm::dmat4 view = glm::lookAt(centroid - s, centroid, up);
+        double half = 0.0, zMin = std::numeric_limits<double>::infinity(), zMax = -zMin;
+        double nearMetric = std::numeric_limits<double>::infinity();
+        for (int c : casters) {
+            const core::BoundingSphere &b = spheres[size_t(c)];
+            const glm::dvec3 q(view * glm::dvec4(b.centre, 1.0));
+            half = std::max({half, std::abs(q.x) + b.radius, std::abs(q.y) + b.radius});
+            zMin = std::min(zMin, -q.z - b.radius);
+            zMax = std::max(zMax, -q.z + b.radius);
+            nearMetric = std::min(nearMetric, glm::dot(b.centre, s) - b.radius);
+        }
+        half = std::max(half, 1e-9) * (1.0 + 2.0 * kMarginTexels / texels);
+        const double depthPad = 1e-3 * (zMax - zMin) + 1e-9;
+        plan.kind = ShadowMapKind::Ortho;
+        plan.origin = s;
+        plan.texel = 2.0 * half / texels;
+        const double tanHalf = std::tan(0.5 * glm::radians(std::clamp(light.angularDiameterDeg, 0.0, 90.0)));
+        plan.size = light.angularDiameterDeg > 0.0 ? tanHalf : 0.0;
+        plan.nearMetric = nearMetric;
+        plan.layers = {glm::ortho(-half, half, -half, half, zMin - depthPad, zMax + depthPad) * view};
+        return plan;
+    }
+
+    const glm::dvec3 towards = safeUnit(centroid - light.position, glm::dvec3(0.0, -1.0, 0.0));
+    const glm::dvec3 eye = lightSamplePoint(light, towards, sample, count);
+    plan.origin = eye;
+    plan.size = light.radius > 0.0 ? light.radius : 0.0;
+    double nearest = std::numeric_limits<double>::infinity(), farthest = 0.0;
+    bool inside = false;
+    glm::dvec3 axisSum(0.0);
+    for (int c : casters) {
+        const core::BoundingSphere &b = spheres[size_t(c)];
+        const double d = glm::length(b.centre - eye);
+        nearest = std::min(nearest, d - b.radius);
+        farthest = std::max(farthest, d + b.radius);
+        if (d <= b.radius * 1.0001)
+            inside = true;
+        else
+            axisSum += (b.centre - eye) / d;
+    }
+    farthest = std::max(farthest, 1e-9);
+    const double zNear = std::max(nearest, farthest * 1e-4);
+    const double zFar = farthest * 1.001;
+    plan.nearMetric = std::max(nearest, 0.0);
+
+    // One cone over the casters: axis the mean direction, half-angle the widest caster edge.
+    double halfAngle = 4.0;  // > π: none yet
+    glm::dvec3 axis = safeUnit(axisSum, towards);
+    if (!inside) {
+        halfAngle = 0.0;
+        for (int c : casters) {
+            const core::BoundingSphere &b = spheres[size_t(c)];
+            const glm::dvec3 w = b.centre - eye;
+            const double d = glm::length(w);
+            const double angle = std::acos(std::clamp(glm::dot(axis, w / d), -1.0, 1.0));
+            halfAngle = std::max(halfAngle, angle + std::asin(std::min(1.0, b.radius / d)));
+        }
+    }
+    // A spot's own cone, when narrower, bounds what it can light (nothing outside is lit, so
+    // nothing outside needs a shadow).
+    if (core::usesField(light.type, core::kFieldCone) && light.cutoffDeg < 80.0) {
+        const double cutoff = glm::radians(std::max(light.cutoffDeg, 0.1));
+        if (cutoff < halfAngle) {
+            halfAngle = cutoff;
+            axis = safeUnit(light.direction, axis);
+        }
+    }
+    if (halfAngle <= kMaxConeHalfAngle) {
+        const double tanHalf = std::tan(std::max(halfAngle, 1e-6)) * (1.0 + 2.0 * kMarginTexels / texels);
+        plan.kind = ShadowMapKind::Perspective;
+        plan.texel = 2.0 * tanHalf / texels;
+        plan.layers = {glm::perspective(2.0 * std::atan(tanHalf), 1.0, zNear, zFar) *
+                       glm::lookAt(eye, eye + axis, anyPerpendicular(axis))};
+        return plan;
+    }
+    // Cube: six faces, each 90° widened by the margin so that the filter stays on one face.
+    const double tanHalf = 1.0 + 2.0 * kMarginTexels / texels;
+    const glm::dmat4 projection = glm::perspective(2.0 * std::atan(tanHalf), 1.0, zNear, zFar);
+    static const glm::dvec3 dirs[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    static const glm::dvec3 ups[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+    plan.kind = ShadowMapKind::Cube;
+    plan.texel = 2.0 * tanHalf / texels;
+    for (int f = 0; f < 6; ++f)
+        plan.layers.push_back(projection * glm::lookAt(eye, eye + dirs[f], ups[f]));
+    return plan;
+}
+
+bool sphereInView(const core::Camera &camera, double aspect, const core::BoundingSphere &sphere)
+{
+    const glm::dvec3 q(core::viewMatrix(camera) * glm::dvec4(sphere.centre, 1.0));
+    const double r = sphere.radius;
+    if (-q.z + r < 0.0)
+        return false;  // wholly behind the eye
+    const double tanY = std::tan(0.5 * glm::radians(camera.fovYDeg));
+    const double tanX = tanY * std::max(aspect, 1e-6);
+    // Side planes through the eye: a point is inside when |x| ≤ −z·tanX; the plane's unit
+    // normal is (1, 0, tanX)/√(1 + tanX²) (and the mirrored ones).
+    const auto outside = [&](double coord, double t) {
+        return (std::abs(coord) + q.z * t) / std::sqrt(1.0 + t * t) > r;
+    };
+    return !outside(q.x, tanX) && !outside(q.y, tanY);
+}
+
+}  // namespace ui

@@ -1,0 +1,56 @@
+#pragma once
+// Where the shadow maps of one frame look from, without GL (CONTRACT §4, docs/shadows.md
+// "The GL side"): per shadowed light the layers of GlRenderer's map array and the
+// world → clip matrix of each, fitted to the casters that can shadow a visible receiver.
+//   directional: one orthographic map around the casters' bounding spheres;
+//   spot: one perspective map over the cone (or over the casters, when narrower);
+//   point: one perspective map when every caster lies inside one cone of ≤ 60° half-angle
+//          seen from the light, else a cube (six 90° maps, a few texels wider for the filter).
+// A finite light is sampled at `sampleCount` points (sphere lights: a disc of radius R facing
+// the casters; a sun: directions within θ/2 of l), golden-angle spiral, equal areas.
+#include "core/model/scene.h"
+#include "core/model/shadowcasters.h"
+
+#include <glm/glm.hpp>
+
+#include <vector>
+
+namespace ui {
+
+enum class ShadowMapKind { None = 0, Ortho = 1, Perspective = 2, Cube = 3 };
+
+struct ShadowMapPlan
+{
+    ShadowMapKind kind = ShadowMapKind::None;
+    int firstLayer = 0;
+    /// ortho: the unit direction the light travels (the map's metric is dot(p, origin));
+    /// perspective and cube: the eye (the metric is |p − origin|).
+    glm::dvec3 origin {0.0};
+    /// ortho: the world size of a texel; perspective and cube: per unit of distance.
+    double texel = 0.0;
+    /// For PCSS: the sphere's radius R, or tan(θ/2) of a sun; 0 for a hard light.
+    double size = 0.0;
+    /// The smallest metric of a caster (PCSS's blocker search stops there).
+    double nearMetric = 0.0;
+    std::vector<glm::dmat4> layers;  ///< world → clip, one per layer (cube: +x −x +y −y +z −z)
+    std::vector<int> casters;        ///< object indices drawn into the maps
+};
+
+/// The point (or direction) the map of a finite light is rendered from for sample `sample`
+/// of `count` (sample < 0: the centre). Sphere lights: the disc of radius R through the
+/// centre, perpendicular to `towards` (unit), at r = R·√((k + ½)/N), φ = k·137.508°. Sun: the
+/// direction l_k within θ/2 of l, 1 − cos = (k + ½)/N · (1 − cos θ/2); returns the travel
+/// direction −l_k.
+glm::dvec3 lightSamplePoint(const core::Light &light, const glm::dvec3 &towards, int sample, int count);
+
+/// The plan of one light's maps: `casters` as core::shadowCasters, `spheres` the objects'
+/// world bounding spheres (index = object), `mapSize` texels a side. kind None when there is
+/// nothing to draw. `sample`/`count` as lightSamplePoint (hard lights ignore them).
+ShadowMapPlan planShadowMap(const core::Light &light, const std::vector<int> &casters,
+                            const std::vector<core::BoundingSphere> &spheres, int mapSize, int sample,
+                            int count);
+
+/// Whether a bounding sphere meets the view frustum of `camera` (aspect = width / height).
+bool sphereInView(const core::Camera &camera, double aspect, const core::BoundingSphere &sphere);
+
+}  // namespace ui
