@@ -79,23 +79,22 @@ float texelLit(ivec3 at, float metric, float selfBias, float otherBias)
     return t.r < metric - otherBias ? 0.0 : 1.0;
 }
 
-// PCF: a 3 × 3 texel box, each bilinear (4 × 4 texels with tent weights).
+// PCF: the bilinear weights of the 2 × 2 texels around the lookup, each texel's compare
+// (what GL_LINEAR depth compare does in hardware). On llvmpipe every texelFetch is CPU work
+// per pixel, so the kernel is the smallest that filters (docs/performance.md).
 float shadowPcf(ShadowLookup s, float selfBias, float otherBias)
 {
     int size = textureSize(shadowMaps, 0).x;
     vec2 xy = s.uv * float(size) - 0.5;
     vec2 base = floor(xy);
     vec2 f = xy - base;
-    float sum = 0.0;
-    for (int dy = -1; dy <= 2; ++dy) {
-        float wy = dy == -1 ? 1.0 - f.y : (dy == 2 ? f.y : 1.0);
-        for (int dx = -1; dx <= 2; ++dx) {
-            float wx = dx == -1 ? 1.0 - f.x : (dx == 2 ? f.x : 1.0);
-            ivec2 at = clamp(ivec2(base) + ivec2(dx, dy), ivec2(0), ivec2(size - 1));
-            sum += wx * wy * texelLit(ivec3(at, s.layer), s.metric, selfBias, otherBias);
-        }
-    }
-    return sum / 9.0;
+    ivec2 b0 = clamp(ivec2(base), ivec2(0), ivec2(size - 1));
+    ivec2 b1 = clamp(ivec2(base) + 1, ivec2(0), ivec2(size - 1));
+    float v00 = texelLit(ivec3(b0.x, b0.y, s.layer), s.metric, selfBias, otherBias);
+    float v10 = texelLit(ivec3(b1.x, b0.y, s.layer), s.metric, selfBias, otherBias);
+    float v01 = texelLit(ivec3(b0.x, b1.y, s.layer), s.metric, selfBias, otherBias);
+    float v11 = texelLit(ivec3(b1.x, b1.y, s.layer), s.metric, selfBias, otherBias);
+    return mix(mix(v00, v10, f.x), mix(v01, v11, f.x), f.y);
 }
 
 #if defined(HAS_SOFT_SHADOWS) && !defined(ACCUMULATE)
@@ -111,12 +110,15 @@ float shadowPcss(ShadowLookup s, bool ortho, float size, float nearMetric, float
     float searchWorld = ortho ? size * (s.metric - nearM) : size * (s.metric - nearM) / nearM;
     float search = clamp(searchWorld / s.texelAtP, 1.0, 32.0);
     float blockers = 0.0, blockerSum = 0.0;
-    for (int y = 0; y < 5; ++y)
-        for (int x = 0; x < 5; ++x) {
-            vec2 o = (vec2(x, y) - 2.0) / 2.0 * search;
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x) {
+            vec2 o = (vec2(x, y) - 1.5) / 1.5 * search;
             ivec2 at = clamp(ivec2(floor(centre + o)), ivec2(0), ivec2(mapSize - 1));
             vec2 t = texelFetch(shadowMaps, ivec3(at, s.layer), 0).rg;
-            if (texelLit(ivec3(at, s.layer), s.metric, selfBias, otherBias) == 0.0) {
+            int id = int(t.g + 0.5);
+            bool self = id == shadowSelf;
+            float bias = self ? selfBias : otherBias;
+            if (id != 0 && !(self && shadowSelfConvex != 0) && t.r < s.metric - bias) {
                 blockers += 1.0;
                 blockerSum += t.r;
             }
@@ -126,13 +128,13 @@ float shadowPcss(ShadowLookup s, bool ortho, float size, float nearMetric, float
     float db = max(blockerSum / blockers, nearM);
     float penumbraWorld = ortho ? size * (s.metric - db) : size * (s.metric - db) / db;
     float radius = clamp(penumbraWorld / s.texelAtP, 1.0, 32.0);
-    // A disc of 6 × 6 taps in a square of side 2·radius, each with the bilinear PCF weight of
-    // nearest texels; the corners outside the disc are left out.
+    // A disc of the 5 × 5 taps in a square of side 2·radius (the 21 inside the disc), each the
+    // nearest texel's compare.
     float lit = 0.0, taps = 0.0;
-    for (int y = 0; y < 6; ++y)
-        for (int x = 0; x < 6; ++x) {
-            vec2 q = (vec2(x, y) - 2.5) / 2.5;
-            if (dot(q, q) > 1.0)
+    for (int y = 0; y < 5; ++y)
+        for (int x = 0; x < 5; ++x) {
+            vec2 q = (vec2(x, y) - 2.0) / 2.0;
+            if (dot(q, q) > 1.25)
                 continue;
             ivec2 at = clamp(ivec2(floor(centre + q * radius)), ivec2(0), ivec2(mapSize - 1));
             lit += texelLit(ivec3(at, s.layer), s.metric, selfBias, otherBias);
@@ -159,6 +161,9 @@ float visibility(int i, vec3 p, vec3 n, vec3 l, float d)
     float size = a.w;
     // CONTRACT §4: V = 1 within a sphere light.
     if (kind != 1 && size > 0.0 && d <= size)
+        return 1.0;
+    // Behind the surface the term is 0 whatever V is (shadeDirectLight): no lookups there.
+    if (!(dot(n, l) > 0.0))
         return 1.0;
     ShadowLookup s = shadowLookup(i, p);
     float c = abs(dot(n, s.toOrigin));

@@ -12,7 +12,7 @@ runs = [(s, turn) for turn in (False, True) for s in ("off", "hard", "soft")]
 wall = {r: [] for r in runs}
 for _ in range(int(sys.argv[1])):
     for s, turn in runs:
-        cmd = [B, "frame", os.path.join(D, "shadows-" + s + ".json"), "--size", "800x600", "--frames", "100"]
+        cmd = [B, "frame", os.path.join(D, "shadows-" + s + ".json"), "--size", "800x600", "--frames", os.environ.get("FRAMES", "100"), "--warmup", "5"]
         if turn:
             cmd += ["--turn", "30"]
         out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout

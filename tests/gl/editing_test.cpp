@@ -18,6 +18,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDeadlineTimer>
+#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QGroupBox>
 #include <QPushButton>
@@ -329,6 +330,47 @@ TEST_F(Editor, controlsThatALightTypeDoesNotUseAreHidden)
     QTest::keyClick(lights->typeControl(), Qt::Key_Home);  // ambient
     EXPECT_EQ(doc()->scene().lights.back().type, core::LightType::Ambient);
     EXPECT_FALSE(lights->spotGroup()->isVisibleTo(lights));
+}
+
+TEST_F(Editor, shadowControlsFollowTheLightTypeTableAndEditTheDocument)
+{
+    struct Expect
+    {
+        core::LightType type;
+        bool group, radius, angular;
+    };
+    const Expect cases[4] = {{core::LightType::Ambient, false, false, false},
+                             {core::LightType::Point, true, true, false},
+                             {core::LightType::Directional, true, false, true},
+                             {core::LightType::Spot, true, true, false}};
+    for (const Expect &e : cases) {
+        lights->addAction(e.type)->trigger();
+        SCOPED_TRACE(int(e.type));
+        EXPECT_EQ(lights->shadowGroup()->isVisibleTo(lights), e.group);
+        EXPECT_EQ(lights->radiusControl()->isVisibleTo(lights), e.radius);
+        EXPECT_EQ(lights->angularDiameterControl()->isVisibleTo(lights), e.angular);
+    }
+    lights->addAction(core::LightType::Point)->trigger();
+    const size_t last = doc()->scene().lights.size() - 1;
+    EXPECT_FALSE(doc()->scene().lights[last].shadows);
+    lights->shadowsControl()->click();
+    EXPECT_TRUE(doc()->scene().lights[last].shadows);
+    typeInto(lights->radiusControl(), 0.25);
+    EXPECT_DOUBLE_EQ(doc()->scene().lights[last].radius, 0.25);
+    // The slider is logarithmic: 0.001 … 10 over its positions, 0 at the first.
+    EXPECT_NEAR(ui::LightsPanel::logSliderValue(1, 1000, 1e-3, 10.0), 1e-3, 1e-12);
+    EXPECT_NEAR(ui::LightsPanel::logSliderValue(1000, 1000, 1e-3, 10.0), 10.0, 1e-9);
+    EXPECT_EQ(ui::LightsPanel::logSliderValue(0, 1000, 1e-3, 10.0), 0.0);
+    const int mid = ui::LightsPanel::logSliderPosition(0.1, 1000, 1e-3, 10.0);
+    EXPECT_NEAR(ui::LightsPanel::logSliderValue(mid, 1000, 1e-3, 10.0), 0.1, 0.1 * 0.01);
+    EXPECT_NEAR(mid, 500, 1) << "0.1 is halfway between 0.001 and 10 on a log scale";
+    // Casts shadows, per object.
+    doc()->setSelectedObject(0);
+    ASSERT_TRUE(objects->castsShadowsControl()->isChecked());
+    objects->castsShadowsControl()->click();
+    EXPECT_FALSE(doc()->scene().objects[0].castsShadows);
+    doc()->undoStack()->undo();
+    EXPECT_TRUE(doc()->scene().objects[0].castsShadows);
 }
 
 TEST_F(Editor, everyControlNamesItsTermInTheTooltip)

@@ -8,6 +8,7 @@
 #include "core/model/mesh.h"
 #include "support/gltestsupport.h"
 #include "ui/gl/glrenderer.h"
+#include "ui/widgets/probe.h"
 
 #include <gtest/gtest.h>
 
@@ -287,20 +288,143 @@ TEST_F(ShadowsGlTest, accumulatedSoftShadowsOfASphereLightAndASunMatchTheCpuOn98
     expectAgreement(spot, "soft spot R = 0.4, 64 maps", 0.98);
 }
 
-TEST_F(ShadowsGlTest, pcssApproachesTheSoftShadowInOnePassAndBeatsTheHardShadowThere)
+/// The exact picture's regions for light `light`: 0 lit (V = 1: as without shadows), 2 umbra
+/// (V = 0: as without the light), 1 penumbra (between), −1 background or where the light adds
+/// nothing visible.
+std::vector<int> regions(const core::Scene &scene, size_t light, const core::Image &exact)
+{
+    core::Scene off = withoutShadows(scene);
+    core::Scene dark = scene;
+    dark.lights[light].enabled = false;
+    const core::Image lit = cpuImage(off), umbra = cpuImage(dark);
+    std::vector<int> r(size_t(kW) * size_t(kH), -1);
+    for (size_t p = 0; p < r.size(); ++p) {
+        if (exact.rgba[p * 4 + 3] < 0.5f)
+            continue;
+        double toLit = 0.0, toUmbra = 0.0, span = 0.0;
+        for (int c = 0; c < 3; ++c) {
+            const size_t i = p * 4 + size_t(c);
+            toLit = std::max(toLit, double(std::abs(exact.rgba[i] - lit.rgba[i])));
+            toUmbra = std::max(toUmbra, double(std::abs(exact.rgba[i] - umbra.rgba[i])));
+            span = std::max(span, double(lit.rgba[i] - umbra.rgba[i]));
+        }
+        if (span < 4.0 / 255.0)
+            continue;
+        r[p] = toLit <= 0.5 / 255.0 ? 0 : (toUmbra <= 0.5 / 255.0 ? 2 : 1);
+    }
+    return r;
+}
+
+/// Fraction of the pixels of region `which` within 4/255 of the exact picture.
+double regionAgreement(const core::Image &a, const core::Image &exact, const std::vector<int> &r, int which)
+{
+    size_t n = 0, within = 0;
+    for (size_t p = 0; p < r.size(); ++p) {
+        if (r[p] != which)
+            continue;
+        double d = 0.0;
+        for (int c = 0; c < 3; ++c)
+            d = std::max(d, double(std::abs(a.rgba[p * 4 + size_t(c)] - exact.rgba[p * 4 + size_t(c)])));
+        ++n;
+        within += d <= 4.0 / 255.0 ? 1 : 0;
+    }
+    return n ? double(within) / double(n) : 1.0;
+}
+
+TEST_F(ShadowsGlTest, pcssApproachesTheSoftShadowInOnePassAndBeatsTheHardShadowInThePenumbra)
 {
     core::Scene s = sphereOnFloor(core::LightType::Point);
     s.lights[1].radius = 0.5;
     ui::RenderOptions pcss;
     pcss.softShadows = ui::RenderOptions::SoftShadows::Pcss;
-    const Agreement soft = expectAgreement(s, "soft point R = 0.5, PCSS", 0.93, nullptr, pcss);
+    expectAgreement(s, "soft point R = 0.5, PCSS", 0.97, nullptr, pcss);
     EXPECT_EQ(m_renderer.lastAccumulatedPasses(), 1);
+    const core::Image exact = cpuImage(s);
+    const std::vector<int> r = regions(s, 1, exact);
+    ASSERT_GT(std::count(r.begin(), r.end(), 1), 200) << "the penumbra must be in the picture";
+    const double soft = regionAgreement(gl(s, pcss), exact, r, 1);
     // The hard shadow of the light's centre against the same exact soft shadow.
     core::Scene hard = s;
     hard.lights[1].radius = 0.0;
-    const Agreement h = compare(gl(hard), cpuImage(s), 4.0 / 255.0);
-    std::printf("hard shadow against the soft truth: %.2f %% within 4/255\n", 100.0 * h.fractionWithin);
-    EXPECT_GT(soft.fractionWithin, h.fractionWithin);
+    const double h = regionAgreement(gl(hard), exact, r, 1);
+    const double accumulated = regionAgreement(gl(s), exact, r, 1);
+    std::printf("penumbra within 4/255: hard %.1f %%, PCSS %.1f %%, 64 maps %.1f %%\n", 100.0 * h, 100.0 * soft,
+                100.0 * accumulated);
+    EXPECT_GT(soft, h + 0.1);
+    EXPECT_GT(accumulated, soft);
+}
+
+// The trade of docs/tradeoff.md ("Shadows"): map size × filter against the exact renderer, per
+// region. Printed; the laws checked are that accumulating converges (64 maps ≥ 98 % in every
+// region at 1024 and up) and that more maps do not do worse in the penumbra.
+TEST_F(ShadowsGlTest, tradeOfMapSizeAndFilterPerRegionConvergesWithAccumulation)
+{
+    core::Scene s = sphereOnFloor(core::LightType::Point);
+    s.lights[1].radius = 0.5;
+    const core::Image exact = cpuImage(s);
+    const std::vector<int> r = regions(s, 1, exact);
+    std::printf("| map | filter | lit | penumbra | umbra | all |\n| ---: | --- | ---: | ---: | ---: | ---: |\n");
+    for (int size : {512, 1024, 2048, 4096}) {
+        double previousPenumbra = -1.0;
+        for (int filter = 0; filter < 4; ++filter) {
+            ui::RenderOptions o;
+            o.shadowMapSize = size;
+            core::Scene drawn = s;
+            const char *name = "";
+            switch (filter) {
+            case 0:
+                name = "PCF, hard (R = 0)";
+                drawn.lights[1].radius = 0.0;
+                break;
+            case 1:
+                name = "PCSS";
+                o.softShadows = ui::RenderOptions::SoftShadows::Pcss;
+                break;
+            case 2:
+                name = "16 maps";
+                o.shadowSamples = 16;
+                break;
+            case 3:
+                name = "64 maps";
+                o.shadowSamples = 64;
+                break;
+            }
+            const core::Image g = gl(drawn, o);
+            const double lit = regionAgreement(g, exact, r, 0), pen = regionAgreement(g, exact, r, 1),
+                         umb = regionAgreement(g, exact, r, 2);
+            const double all = compare(g, exact, 4.0 / 255.0).fractionWithin;
+            std::printf("| %d | %s | %.1f %% | %.1f %% | %.1f %% | %.2f %% |\n", size, name, 100.0 * lit, 100.0 * pen,
+                        100.0 * umb, 100.0 * all);
+            if (filter == 3 && size >= 1024) {
+                EXPECT_GE(lit, 0.98) << size;
+                EXPECT_GE(pen, 0.98) << size;
+                EXPECT_GE(umb, 0.98) << size;
+            }
+            if (filter == 3)
+                EXPECT_GE(pen, previousPenumbra - 0.01) << size << ": 64 maps worse than 16";
+            if (filter >= 2)
+                previousPenumbra = pen;
+        }
+    }
+}
+
+TEST(ShadowProbe, theProbeShowsVZeroInTheUmbraAndOneOutsideAndScalesTheTermsByIt)
+{
+    core::Scene s = sphereOnFloor(core::LightType::Point);
+    s.lights[1].position = {0.0, 6.0, 0.0};
+    s.camera.eye = {0.0, 0.5, 6.0};
+    const ui::ViewRect rect {0, 0, 101, 101};
+    s.camera.target = {0.0, 0.0, 1.1};  // under the ball's shadow (umbra radius ≈ 1.22)
+    const ui::Probe inUmbra = ui::probeAt(s, {}, rect, 50.5, 50.5);
+    ASSERT_TRUE(inUmbra.valid);
+    ASSERT_EQ(inUmbra.objectIndex, 1);
+    EXPECT_EQ(inUmbra.lights[1].V, 0.0);
+    EXPECT_EQ(inUmbra.lights[1].terms.diffuse, glm::dvec3(0.0));
+    s.camera.target = {0.0, 0.0, 2.0};  // beyond it
+    const ui::Probe lit = ui::probeAt(s, {}, rect, 50.5, 50.5);
+    ASSERT_TRUE(lit.valid);
+    EXPECT_EQ(lit.lights[1].V, 1.0);
+    EXPECT_GT(lit.lights[1].terms.diffuse.r, 0.1);
 }
 
 }  // namespace
