@@ -40,11 +40,23 @@
 #define FOR_EACH_LIGHT
 #endif
 
-// Material (the lecture's names).
-uniform vec3 ka;
+// Material (the lecture's names). k_a is not read here: every ambient light adds k_a ⊙ I_a,
+// so the renderer hands over their sum ambientTerm = k_a ⊙ ΣI_a (core::ambientTerm), one vec3
+// where k_a and three scalars per ambient light were read per pixel.
+// BAKED_MATERIAL (core::glslBakedMaterial): the object's values are compile-time constants.
+// llvmpipe gathers every uniform scalar a fragment shader reads per 8 pixels; a constant is
+// free (docs/performance.md).
+#ifdef BAKED_MATERIAL
+const vec3 kd = BAKED_KD;
+const vec3 ks = BAKED_KS;
+const float alpha = BAKED_ALPHA;
+const vec3 ambientTerm = BAKED_AMBIENT;
+#else
 uniform vec3 kd;
 uniform vec3 ks;
 uniform float alpha;
+uniform vec3 ambientTerm;
+#endif
 
 // One light, std140 (core::GpuLight): four 16-byte rows. s is already normalized.
 struct Light
@@ -60,10 +72,15 @@ struct Light
 };
 
 #if NUM_LIGHTS > 0
+#ifdef BAKED_LIGHTS
+// The scene's lights as constants (core::glslBakedLights: the same values, the same order).
+const Light lights[NUM_LIGHTS] = BAKED_LIGHTS;
+#else
 layout(std140) uniform LightBlock
 {
     Light lights[NUM_LIGHTS];
 };
+#endif
 #endif
 
 #ifdef UBER
@@ -242,13 +259,6 @@ vec3 faceForward(vec3 n, vec3 v)
 // variant calls them with constant indices (FOR_EACH_LIGHT): every field is then read
 // directly, where a loop over an array index would have llvmpipe gather it per pixel (a
 // quarter of the frame at 16 lights). UBER loops instead.
-#if NUM_AMBIENT_LIGHTS > 0
-void ambientLight(inout Terms t, int i)
-{
-    t.ambient += ka * lights[i].I;
-}
-#endif
-
 #if NUM_POINT_LIGHTS > 0
 void pointLight(inout Terms t, int i, vec3 p, vec3 n, vec3 v, bool hasV)
 {
@@ -307,7 +317,8 @@ void spotLight(inout Terms t, int i, vec3 p, vec3 n, vec3 v, bool hasV)
 }
 #endif
 
-#define AMBIENT_LIGHT(i) ambientLight(t, i);
+// Ambient lights are summed once, in ambientTerm (see the material above).
+#define AMBIENT_LIGHT(i)
 #define POINT_LIGHT(i) pointLight(t, i, p, n, v, hasV);
 #define DIRECTIONAL_LIGHT(i) directionalLight(t, i, n, v, hasV);
 #define SPOT_LIGHT(i) spotLight(t, i, p, n, v, hasV);
@@ -318,12 +329,12 @@ Terms shadeFacing(vec3 p, vec3 n, vec3 v)
 {
     bool hasV = v != vec3(0.0);
     Terms t = Terms(vec3(0.0), vec3(0.0), vec3(0.0));
-#ifdef UBER
-    // One loop per type over its range; the type index is core::LightType.
 #if NUM_AMBIENT_LIGHTS > 0
-    for (int i = 0; i < NUM_AMBIENT_LIGHTS && i < lightCount[0]; ++i)
-        AMBIENT_LIGHT(lightFirst[0] + i)
+    t.ambient = ambientTerm;
 #endif
+#ifdef UBER
+    // One loop per type over its range; the type index is core::LightType (ambient lights
+    // are in ambientTerm).
 #if NUM_POINT_LIGHTS > 0
     for (int i = 0; i < NUM_POINT_LIGHTS && i < lightCount[1]; ++i)
         POINT_LIGHT(lightFirst[1] + i)

@@ -76,8 +76,9 @@ MainWindow::MainWindow(QWidget *parent) :
     statusBar()->addWidget(
         new StabilityIndicator(m_document, this));  // numerics.md: values past their stable range
     statusBar()->addPermanentWidget(m_rendererLabel);
-    connect(m_viewport, &Viewport::frameRendered, this, [this](double ms) {
-        // The last new shader variant and its compile + link time (GlRenderer).
+    connect(m_viewport, &Viewport::statsChanged, this, [this] {
+        // At about 4 Hz. The last new shader variant and its compile + link time (GlRenderer).
+        const double ms = m_viewport->lastFrameMs();
         const GlRenderer &r = m_viewport->renderer();
         QString text = tr("frame %1 ms").arg(ms, 0, 'f', 2);
         if (!r.lastCompileKey().isEmpty()) {

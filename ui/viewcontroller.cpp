@@ -217,14 +217,20 @@ ViewController::ViewController(QMainWindow *window, QMenu *viewMenu, Document *d
     // Rolling statistics next to the last frame's time (MainWindow's label).
     auto *stats = new QLabel(window);
     stats->setObjectName(QStringLiteral("frameStatsLabel"));
-    stats->setToolTip(tr("Mean frame time over the last %1 frames (glFinish included) and the frame rate it "
-                         "allows. The view redraws only on a change, so a still scene costs nothing.")
+    stats->setToolTip(tr("Mean draw time over the last %1 frames (glFinish included), and the frame rate "
+                         "the view really shows: the median interval between frames while it redraws "
+                         "continuously (window composition and swap included). The view redraws only on a "
+                         "change, so a still scene costs nothing.")
                           .arg(Viewport::kStatFrames));
     window->statusBar()->addWidget(stats);
-    connect(m_viewport, &Viewport::frameRendered, stats, [this, stats] {
-        stats->setText(tr("mean %1 ms  ·  %2 fps")
-                           .arg(m_viewport->meanFrameMs(), 0, 'f', 1)
-                           .arg(m_viewport->framesPerSecond(), 0, 'f', 0));
+    // At about 4 Hz (Viewport::statsChanged), not per frame: a label set per frame costs a frame's
+    // share of composing the window again.
+    connect(m_viewport, &Viewport::statsChanged, stats, [this, stats] {
+        const double fps = m_viewport->framesPerSecond();
+        stats->setText(fps > 0.0 ? tr("mean %1 ms  ·  %2 fps")
+                                       .arg(m_viewport->meanFrameMs(), 0, 'f', 1)
+                                       .arg(fps, 0, 'f', 0)
+                                 : tr("mean %1 ms").arg(m_viewport->meanFrameMs(), 0, 'f', 1));
     });
 }
 

@@ -34,7 +34,8 @@ constexpr int kMaxLightsPerType = 64;
 
 const char *const kFrameUsage =
     "usage: phong-bench frame SCENE [--size WxH] [--frames N] [--warmup N] [--uber] [--uber-lights N]"
-    " [--turn DEG] [--target rgba8|rgba32f] [--term combined|ambient|diffuse|specular] [--no-cull]";
+    " [--turn DEG] [--target rgba8|rgba32f] [--term combined|ambient|diffuse|specular] [--no-cull]"
+    " [--no-bake]";
 
 struct FrameOptions
 {
@@ -49,6 +50,7 @@ struct FrameOptions
     bool floatTarget = false;       ///< RGBA32F like the image export, else RGBA8 like a window
     core::TermView termView = core::TermView::Combined;
     bool cull = true;  ///< ui::RenderOptions::cullHidden
+    bool bake = true;  ///< ui::RenderOptions::Bake::Now (lights and materials as GLSL const)
 };
 
 void printFrameHelp()
@@ -69,7 +71,9 @@ void printFrameHelp()
               << "  --term T         the term view drawn (default combined); ambient draws the same\n"
               << "                   geometry with almost no per-pixel work: the floor of a frame\n"
               << "  --no-cull        draw every face in one pass (RenderOptions::cullHidden off), to\n"
-              << "                   measure what exact back-face culling saves\n\n"
+              << "                   measure what exact back-face culling saves\n"
+              << "  --no-bake        lights and materials as uniforms (RenderOptions::Bake::Off) instead\n"
+              << "                   of baked into the program as GLSL const (the default, Bake::Now)\n\n"
               << "gpu_ms is a GL_TIME_ELAPSED query around the frame's draw calls; wall_ms is the wall\n"
               << "clock from the start of the frame to the end of glFinish. Needs an OpenGL 3.3 core\n"
               << "context: run under Xvfb without a display (xvfb-run -a phong-bench frame ...).\n"
@@ -154,6 +158,8 @@ std::optional<std::string> parseFrameArgs(const std::vector<std::string> &args, 
                 return "bad --term '" + value + "': expected combined, ambient, diffuse or specular";
         } else if (a == "--no-cull") {
             opt.cull = false;
+        } else if (a == "--no-bake") {
+            opt.bake = false;
         } else if (a == "--uber") {
             opt.uber = true;
         } else if (a.size() > 1 && a[0] == '-') {
@@ -262,6 +268,7 @@ int runFrameBench(int argc, char **argv)
         ui::RenderOptions renderOptions;
         renderOptions.termView = opt.termView;
         renderOptions.cullHidden = opt.cull;
+        renderOptions.bake = opt.bake ? ui::RenderOptions::Bake::Now : ui::RenderOptions::Bake::Off;
         if (opt.uber)
             renderOptions.forcedKey =
                 core::uberKey(opt.uberLights.value_or(uberLightsFor(sceneKey)), sceneKey);

@@ -11,7 +11,8 @@
 #   6. editor start-up to first frame and peak RSS on the default scene (/usr/bin/time -v).
 # Everything runs under one X server (Xvfb when there is no DISPLAY), offscreen, 800x600.
 # Environment: ROUNDS (default 5), FRAMES (timed frames per phong-bench run, default 300),
-# GLMARK2_DURATION (seconds per glmark2 run, default 4), SKIP_CPU_TIME=1 skips the CPU-time part.
+# GLMARK2_DURATION (seconds per glmark2 run, default 4), SKIP_CPU_TIME=1 skips the CPU-time part,
+# SECTIONS (default "1 2 3 4 5 6") the sections to run, e.g. SECTIONS=3.
 set -euo pipefail
 
 if [[ $# -lt 1 || "$1" == "-h" || "$1" == "--help" ]]; then
@@ -47,6 +48,7 @@ median() {
     sort -g | awk '{ v[NR] = $1 } END { if (NR == 0) print "nan"; else if (NR % 2) print v[(NR + 1) / 2];
                                            else printf "%.4f\n", (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
 }
+want() { [[ " ${SECTIONS:-1 2 3 4 5 6} " == *" $1 "* ]]; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "nan" }'; }
 
 # glmark2 frame time in ms (FrameTime = 1000 / FPS over the run); extra scene options in $1.
@@ -91,6 +93,7 @@ glmark2_floor_ms() {
         grep -oE 'FrameTime: [0-9.]+' | awk '{ print $2 }'
 }
 
+if want 1; then
 echo "== 1. glmark2 shading=phong vs phong-bench frame $(basename "$scene1"), wall clock, $ROUNDS rounds"
 echo "   (floor: no lighting work at all, glmark2 with a constant-colour shader, ours the ambient term)"
 g=(); gf=(); o=(); of=(); og=(); on=(); oa=(); variant=
@@ -150,6 +153,8 @@ if [[ "${SKIP_CPU_TIME:-0}" != 1 ]]; then
     echo
 fi
 
+fi
+if want 2; then
 echo "== 2. specialised variant vs uber shader, $(basename "$scene1") (fixed angle), $ROUNDS rounds"
 s=(); u=(); sv=; uv=
 for ((r = 1; r <= ROUNDS; ++r)); do
@@ -166,24 +171,45 @@ umed=$(printf '%s\n' "${u[@]}" | median)
 echo "median: specialised $smed ms ($sv); uber $umed ms ($uv); uber/specialised $(ratio "$umed" "$smed") (target >= 1.5)"
 echo
 
+fi
+if want 3; then
 echo "== 3. lights: 1, 4, 16 point lights (glmark2 num-lights=N), turning, 3 rounds each (100 frames)"
+echo "   (ours: lights and material baked into the program as GLSL const, the default; no-bake:"
+echo "   the same program reading them as uniforms; the order within a round alternates)"
+declare -A GL_MED OURS_MED
 for n in 1 4 16; do
     if ((n == 1)); then scene="$scene1"; else scene="$HERE/glmark2-shading-lights$n.json"; fi
-    g=(); o=(); u=(); ov=; uv=
+    g=(); o=(); nb=(); u=(); ov=; uv=
     for ((r = 1; r <= 3; ++r)); do
-        g+=("$(glmark2_ms ":num-lights=$n")")
-        read -r w _ ov < <(FRAMES=100 ours "$scene" --turn "$TURN")
+        if ((r % 2)); then
+            g+=("$(glmark2_ms ":num-lights=$n")")
+            read -r w _ ov < <(FRAMES=100 ours "$scene" --turn "$TURN")
+            read -r wn _ _ < <(FRAMES=100 ours "$scene" --turn "$TURN" --no-bake)
+        else
+            read -r wn _ _ < <(FRAMES=100 ours "$scene" --turn "$TURN" --no-bake)
+            read -r w _ ov < <(FRAMES=100 ours "$scene" --turn "$TURN")
+            g+=("$(glmark2_ms ":num-lights=$n")")
+        fi
         read -r wu _ uv < <(FRAMES=100 ours "$scene" --turn "$TURN" --uber)
-        o+=("$w"); u+=("$wu")
+        o+=("$w"); nb+=("$wn"); u+=("$wu")
     done
     gmed=$(printf '%s\n' "${g[@]}" | median)
     omed=$(printf '%s\n' "${o[@]}" | median)
+    nbmed=$(printf '%s\n' "${nb[@]}" | median)
     umed=$(printf '%s\n' "${u[@]}" | median)
-    echo "lights $n: glmark2 $gmed ms; ours $omed ms (ratio $(ratio "$omed" "$gmed")); uber $umed ms" \
+    GL_MED[$n]=$gmed; OURS_MED[$n]=$omed
+    echo "lights $n: glmark2 $gmed ms; ours $omed ms (ratio $(ratio "$omed" "$gmed"), target <= 1.00);" \
+         "no-bake $nbmed ms (ratio $(ratio "$nbmed" "$gmed")); uber $umed ms" \
          "(uber/specialised $(ratio "$umed" "$omed")); variant $ov; uber $uv"
 done
+# Per light: the slope from 1 to 16 lights, (t16 − t1) / 15.
+gl_per=$(awk -v a="${GL_MED[16]}" -v b="${GL_MED[1]}" 'BEGIN { printf "%.4f", (a - b) / 15 }')
+ours_per=$(awk -v a="${OURS_MED[16]}" -v b="${OURS_MED[1]}" 'BEGIN { printf "%.4f", (a - b) / 15 }')
+echo "per light (1 -> 16): glmark2 $gl_per ms; ours $ours_per ms (ratio $(ratio "$ours_per" "$gl_per"), target <= 1.10)"
 echo
 
+fi
+if want 4; then
 echo "== 4. compile + first draw (llvmpipe JIT) of a new variant, ms (phong-bench frame's first frame)"
 for args in "$scene1" "$scene1 --uber" "$HERE/glmark2-shading-lights16.json" "$HERE/glmark2-shading-lights16.json --uber"; do
     # shellcheck disable=SC2086
@@ -193,6 +219,8 @@ for args in "$scene1" "$scene1 --uber" "$HERE/glmark2-shading-lights16.json" "$H
 done
 echo
 
+fi
+if want 5; then
 echo "== 5. CPU renderer (phong-render --backend cpu), 1, 4, 16 point lights, CPU seconds, median of 3"
 RENDER="$BUILD_DIR/bin/phong-render"
 cpu_of() { local TIMEFORMAT='%U %S'; { time "$@" >/dev/null 2>&1; } 2>&1 | awk '{ printf "%.3f\n", $1 + $2 }'; }
@@ -207,6 +235,8 @@ for n in 1 4 16; do
 done
 echo
 
+fi
+if want 6; then
 echo "== 6. editor start-up to first frame, peak RSS, default scene (PHONG_MEASURE_STARTUP=exit), 3 runs"
 EDITOR="$BUILD_DIR/bin/phong-editor"
 if [[ -x /usr/bin/time && -x "$EDITOR" ]]; then
@@ -221,4 +251,5 @@ else
     echo "skipped: needs /usr/bin/time (Debian package time) and $EDITOR"
 fi
 echo
+fi
 echo "load:     $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min) at end"

@@ -121,7 +121,11 @@ int phongGlRender(const core::Scene *scene, const char *sceneDir, int width, int
         return PhongGlNoContext;
     }
     session.renderer.setObjectMeshes(std::move(meshes.value()));
-    *out = session.renderer.renderToImage(*scene, width, height, std::max(samples, 1));
+    // One render of a fixed scene: its lights and materials are baked into the program (the
+    // same image as the uniform program, bit for bit; cheaper per pixel).
+    ui::RenderOptions options;
+    options.bake = ui::RenderOptions::Bake::Now;
+    *out = session.renderer.renderToImage(*scene, width, height, std::max(samples, 1), options);
     if (out->empty()) {
         if (error)
             *error = session.renderer.lastError().toStdString();

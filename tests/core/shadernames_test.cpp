@@ -56,8 +56,11 @@ TEST(ShaderNames, cppAndGlslDefineTheSameBuildingBlocksOfTheEquation)
 
 TEST(ShaderNames, glslMaterialUniformsUseTheLectureNames)
 {
-    for (const char *line :
-         {"uniform vec3 ka;", "uniform vec3 kd;", "uniform vec3 ks;", "uniform float alpha;"})
+    // k_a reaches the shader folded with the ambient lights, as ambientTerm = k_a ⊙ ΣI_a
+    // (core::ambientTerm); baked programs declare the same names as constants.
+    for (const char *line : {"uniform vec3 kd;", "uniform vec3 ks;", "uniform float alpha;",
+                             "uniform vec3 ambientTerm;", "const vec3 kd = BAKED_KD;",
+                             "const vec3 ks = BAKED_KS;", "const float alpha = BAKED_ALPHA;"})
         EXPECT_NE(kGlsl.find(line), std::string::npos) << line;
 }
 

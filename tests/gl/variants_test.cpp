@@ -333,6 +333,14 @@ TEST(VariantsViewport, stillSceneDrawsNoFramesAndUploadsNothing)
     t.restart();
     while (t.elapsed() < 300)  // let the first expose settle
         QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    // The baked program (compiled in the background) arrives with one more frame.
+    t.restart();
+    while (!viewport.bakedAndSettled() && t.elapsed() < 60000)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    ASSERT_TRUE(viewport.bakedAndSettled());
+    t.restart();
+    while (t.elapsed() < 100)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
     const int paints = viewport.paintCount();
     ASSERT_GT(paints, 0);
     t.restart();

@@ -400,6 +400,14 @@ TEST(ViewportShown, stillSceneSchedulesNoRepaintsAndAnEditSchedulesOne)
     ASSERT_TRUE(viewport.glReady()) << viewport.glError().toStdString();
     spin(300);  // first expose and paint
     ASSERT_GT(viewport.paintCount(), 0);
+    // The first frames draw with uniforms and ask for the baked program; its arrival is one
+    // more frame (Viewport::kBakeSettleMs). After that the scene is still.
+    QElapsedTimer baking;
+    baking.start();
+    while (!viewport.bakedAndSettled() && baking.elapsed() < 60000)
+        spin(20);
+    ASSERT_TRUE(viewport.bakedAndSettled());
+    spin(100);
     const int still = viewport.paintCount();
     spin(500);
     EXPECT_EQ(viewport.paintCount(), still);
@@ -409,7 +417,31 @@ TEST(ViewportShown, stillSceneSchedulesNoRepaintsAndAnEditSchedulesOne)
     spin(200);
     EXPECT_GT(viewport.paintCount(), still);
     EXPECT_GT(viewport.meanFrameMs(), 0.0);
-    EXPECT_NEAR(viewport.framesPerSecond() * viewport.meanFrameMs(), 1000.0, 1e-6);
+}
+
+TEST(ViewportShown, fpsReadoutCountsRealFrameIntervalsNotDrawTime)
+{
+    ui::Document document;
+    ui::Viewport viewport(&document);
+    viewport.resize(160, 120);
+    viewport.show();
+    waitForGl(viewport);
+    ASSERT_TRUE(viewport.glReady()) << viewport.glError().toStdString();
+    spin(300);
+    // Twelve edits 80 ms apart: twelve frames, each interval about 80 ms however cheap the draw.
+    core::Light key = document.scene().lights[1];
+    for (int i = 0; i < 12; ++i) {
+        key.position.x += 0.05;
+        ASSERT_TRUE(document.setLight(1, key));
+        spin(80);
+    }
+    ASSERT_GT(viewport.frameIntervalMs(), 0.0);
+    EXPECT_GE(viewport.frameIntervalMs(), 70.0);
+    EXPECT_LT(viewport.framesPerSecond(), 1000.0 / 70.0);
+    EXPECT_NEAR(viewport.framesPerSecond() * viewport.frameIntervalMs(), 1000.0, 1e-6);
+    // The draw alone is far shorter than the interval: the old readout (1000 / draw time)
+    // would have claimed a higher rate than the view showed.
+    EXPECT_LT(viewport.meanFrameMs(), viewport.frameIntervalMs());
 }
 
 TEST(ViewportShown, shownFrameHasTheGizmoAndTheExportOfTheSameViewDoesNot)

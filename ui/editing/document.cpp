@@ -160,8 +160,11 @@ void Document::beginInteraction(const QString &mergeKey)
 
 void Document::endInteraction()
 {
+    const bool wasOpen = !m_interactionKey.isEmpty();
     m_interactionKey.clear();
     m_mergeTarget = nullptr;
+    if (wasOpen)
+        emit interactionEnded();
 }
 
 bool Document::pushEdit(const QString &text, const QString &key, const core::Scene &after,

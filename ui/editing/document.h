@@ -116,6 +116,8 @@ signals:
     void sceneReplaced();
     void selectedObjectChanged(int index);
     void selectedLightChanged(int index);
+    /// endInteraction() closed an open interaction (a slider or gizmo was let go).
+    void interactionEnded();
 
 private:
     friend class SceneCommand;

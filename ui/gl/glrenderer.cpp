@@ -1,5 +1,6 @@
 #include "ui/gl/glrenderer.h"
 
+#include "core/model/bakedconstants.h"
 #include "core/model/phongshading.h"
 
 #include <QCoreApplication>
@@ -8,7 +9,9 @@
 #include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
 #include <QOpenGLShaderProgram>
+#include <QOffscreenSurface>
 #include <QOpenGLVersionFunctionsFactory>
+#include <QThread>
 #include <QTimer>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -17,6 +20,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <set>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -61,10 +68,275 @@ glm::vec3 encodedBackground(const core::Scene &scene)
 
 constexpr GLenum kFloatFormat = GL_RGBA32F;
 
+/// Compiles and links a program in the current context (any thread); 0 and `log` on failure.
+GLuint buildProgram(QOpenGLFunctions_3_3_Core *gl, const QByteArray &vertex, const QByteArray &fragment,
+                    QString *log)
+{
+    const auto shader = [&](GLenum stage, const QByteArray &source, const char *what) -> GLuint {
+        const GLuint id = gl->glCreateShader(stage);
+        const char *text = source.constData();
+        const GLint length = GLint(source.size());
+        gl->glShaderSource(id, 1, &text, &length);
+        gl->glCompileShader(id);
+        GLint ok = GL_FALSE;
+        gl->glGetShaderiv(id, GL_COMPILE_STATUS, &ok);
+        if (ok != GL_TRUE) {
+            GLint size = 0;
+            gl->glGetShaderiv(id, GL_INFO_LOG_LENGTH, &size);
+            QByteArray text(std::max(size, 1), '\0');
+            gl->glGetShaderInfoLog(id, size, nullptr, text.data());
+            *log += QStringLiteral("%1 shader: %2").arg(QLatin1String(what), QString::fromUtf8(text.constData()));
+            gl->glDeleteShader(id);
+            return 0;
+        }
+        return id;
+    };
+    const GLuint vs = shader(GL_VERTEX_SHADER, vertex, "vertex");
+    const GLuint fs = vs ? shader(GL_FRAGMENT_SHADER, fragment, "fragment") : 0;
+    if (!vs || !fs) {
+        if (vs)
+            gl->glDeleteShader(vs);
+        return 0;
+    }
+    const GLuint program = gl->glCreateProgram();
+    gl->glAttachShader(program, vs);
+    gl->glAttachShader(program, fs);
+    gl->glLinkProgram(program);
+    gl->glDetachShader(program, vs);
+    gl->glDetachShader(program, fs);
+    gl->glDeleteShader(vs);
+    gl->glDeleteShader(fs);
+    GLint ok = GL_FALSE;
+    gl->glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (ok != GL_TRUE) {
+        GLint size = 0;
+        gl->glGetProgramiv(program, GL_INFO_LOG_LENGTH, &size);
+        QByteArray text(std::max(size, 1), '\0');
+        gl->glGetProgramInfoLog(program, size, nullptr, text.data());
+        *log += QStringLiteral("link: %1").arg(QString::fromUtf8(text.constData()));
+        gl->glDeleteProgram(program);
+        return 0;
+    }
+    // GLSL 3.30 has no layout(binding): the light block is bound here, once per program.
+    const GLuint block = gl->glGetUniformBlockIndex(program, "LightBlock");
+    if (block != GL_INVALID_INDEX)
+        gl->glUniformBlockBinding(program, block, 0);
+    return program;
+}
+
 }  // namespace
+
+/// Bake::Background's worker: one thread with an OpenGL context shared with the renderer's,
+/// compiling and linking the requested programs in order. Program objects are shared between
+/// the two contexts; the worker calls glFinish before it hands a program over, so the GUI
+/// thread sees it complete. The GUI thread takes the results in GlRenderer::render.
+class GlRenderer::BackgroundCompiler
+{
+public:
+    struct Job
+    {
+        std::string name;
+        QByteArray vertex, fragment;
+        bool bakedLights = false;
+    };
+    struct Result
+    {
+        std::string name;
+        GLuint id = 0;
+        QString log;
+        double ms = 0.0;
+        bool bakedLights = false;
+    };
+
+    bool start(QOpenGLContext *share, std::function<void()> ready, QString *error)
+    {
+        m_ready = std::move(ready);
+        m_surface.setFormat(share->format());
+        m_surface.create();
+        m_context = std::make_unique<QOpenGLContext>();
+        m_context->setFormat(share->format());
+        m_context->setShareContext(share);
+        if (!m_surface.isValid() || !m_context->create() || m_context->shareContext() != share) {
+            if (error)
+                *error = QStringLiteral("cannot create an OpenGL context shared with the viewport's");
+            m_context.reset();
+            return false;
+        }
+        QThread *gui = QThread::currentThread();
+        m_thread.reset(QThread::create([this, gui] { run(gui); }));
+        m_context->moveToThread(m_thread.get());
+        m_thread->start(QThread::LowPriority);
+        return true;
+    }
+
+    ~BackgroundCompiler()
+    {
+        if (!m_thread)
+            return;
+        {
+            std::lock_guard<std::mutex> lock(m_mutex);
+            m_stop = true;
+        }
+        m_wake.notify_all();
+        m_thread->wait();
+    }
+
+    void request(Job job)
+    {
+        {
+            std::lock_guard<std::mutex> lock(m_mutex);
+            if (!m_pending.insert(job.name).second)
+                return;
+            m_jobs.push_back(std::move(job));
+        }
+        m_wake.notify_one();
+    }
+    bool pending(const std::string &name) const
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        return m_pending.count(name) > 0;
+    }
+    int pendingCount() const
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        return int(m_pending.size());
+    }
+    /// The finished builds; their names stop being pending.
+    std::vector<Result> take()
+    {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        std::vector<Result> out = std::move(m_done);
+        m_done.clear();
+        for (const Result &r : out)
+            m_pending.erase(r.name);
+        return out;
+    }
+
+private:
+    void run(QThread *gui)
+    {
+        QOpenGLFunctions_3_3_Core *gl = nullptr;
+        if (m_context->makeCurrent(&m_surface))
+            gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_3_3_Core>(m_context.get());
+        if (gl && !gl->initializeOpenGLFunctions())
+            gl = nullptr;
+        for (;;) {
+            Job job;
+            {
+                std::unique_lock<std::mutex> lock(m_mutex);
+                m_wake.wait(lock, [this] { return m_stop || !m_jobs.empty(); });
+                if (m_stop)
+                    break;
+                job = std::move(m_jobs.front());
+                m_jobs.pop_front();
+            }
+            Result r;
+            r.name = job.name;
+            r.bakedLights = job.bakedLights;
+            QElapsedTimer timer;
+            timer.start();
+            if (gl) {
+                r.id = buildProgram(gl, job.vertex, job.fragment, &r.log);
+                gl->glFinish();
+            } else {
+                r.log = QStringLiteral("the background OpenGL context cannot be made current");
+            }
+            r.ms = double(timer.nsecsElapsed()) / 1e6;
+            {
+                std::lock_guard<std::mutex> lock(m_mutex);
+                m_done.push_back(std::move(r));
+            }
+            if (m_ready)
+                QMetaObject::invokeMethod(&m_receiver, m_ready, Qt::QueuedConnection);
+        }
+        // Programs nobody took are deleted here, where a context is current.
+        {
+            std::lock_guard<std::mutex> lock(m_mutex);
+            if (gl)
+                for (const Result &r : m_done)
+                    if (r.id)
+                        gl->glDeleteProgram(r.id);
+            m_done.clear();
+        }
+        m_context->doneCurrent();
+        m_context->moveToThread(gui);
+    }
+
+    QOffscreenSurface m_surface;  // destroyed after the context
+    std::unique_ptr<QOpenGLContext> m_context;
+    std::unique_ptr<QThread> m_thread;
+    QObject m_receiver;  // lives on the GUI thread: m_ready runs there
+    std::function<void()> m_ready;
+    mutable std::mutex m_mutex;
+    std::condition_variable m_wake;
+    std::deque<Job> m_jobs;
+    std::set<std::string> m_pending;
+    std::vector<Result> m_done;
+    bool m_stop = false;
+};
 
 GlRenderer::GlRenderer() = default;
 GlRenderer::~GlRenderer() = default;
+
+bool GlRenderer::setBackgroundCompile(std::function<void()> ready, QString *error)
+{
+    m_compiler.reset();
+    QOpenGLContext *ctx = QOpenGLContext::currentContext();
+    if (!m_initialized || !ctx) {
+        if (error)
+            *error = QStringLiteral("renderer not initialized");
+        return false;
+    }
+    auto compiler = std::make_unique<BackgroundCompiler>();
+    if (!compiler->start(ctx, std::move(ready), error))
+        return false;
+    m_compiler = std::move(compiler);
+    return true;
+}
+
+int GlRenderer::pendingBackgroundCompiles() const
+{
+    return m_compiler ? m_compiler->pendingCount() : 0;
+}
+
+void GlRenderer::adoptBackgroundBuilds()
+{
+    if (!m_compiler)
+        return;
+    for (BackgroundCompiler::Result &r : m_compiler->take()) {
+        ++m_counters.programBuilds;
+        m_lastCompileMs = r.ms;
+        m_lastCompileKey = QString::fromStdString(r.name.substr(0, r.name.find('\n')));
+        if (!r.id)
+            m_lastError = QStringLiteral("shader variant %1: %2").arg(m_lastCompileKey, r.log);
+        ProgramEntry &entry = m_programs[r.name];
+        if (entry.id)
+            m_gl->glDeleteProgram(entry.id);
+        entry = ProgramEntry {};
+        entry.id = r.id;
+        entry.baked = true;
+        entry.bakedLights = r.bakedLights;
+        entry.lastUse = m_frameCounter;
+    }
+    evictBakedPrograms();
+}
+
+void GlRenderer::evictBakedPrograms()
+{
+    std::vector<std::pair<long long, std::string>> baked;
+    for (const auto &[name, entry] : m_programs)
+        if (name.find('\n') != std::string::npos)
+            baked.emplace_back(entry.lastUse, name);
+    if (int(baked.size()) <= kMaxBakedPrograms)
+        return;
+    std::sort(baked.begin(), baked.end());
+    for (size_t i = 0; i + size_t(kMaxBakedPrograms) < baked.size(); ++i) {
+        auto it = m_programs.find(baked[i].second);
+        if (it->second.id)
+            m_gl->glDeleteProgram(it->second.id);
+        m_programs.erase(it);
+    }
+}
 
 bool GlRenderer::initialize(QString *error)
 {
@@ -124,7 +396,7 @@ void GlRenderer::setUniform(ProgramEntry &entry, const char *name, UniformKind k
     auto loc = entry.locations.find(name);
     if (loc == entry.locations.end())
         loc =
-            entry.locations.emplace(name, m_gl->glGetUniformLocation(entry.program->programId(), name)).first;
+            entry.locations.emplace(name, m_gl->glGetUniformLocation(entry.id, name)).first;
     const GLint location = loc->second;
     if (location < 0 || count <= 0)
         return;
@@ -172,12 +444,14 @@ void GlRenderer::setUniform(ProgramEntry &entry, const char *name, UniformKind k
     ++m_counters.uniformUpdates;
 }
 
-QByteArray GlRenderer::shaderSource(const core::VariantKey &key, bool fragmentStage, bool uber)
+QByteArray GlRenderer::shaderSource(const core::VariantKey &key, bool fragmentStage, bool uber,
+                                    const std::string &baked)
 {
     QByteArray src = "#version 330 core\n";
     src += QByteArray::fromStdString(core::glslDefines(key));
     if (uber)
         src += "#define UBER 1\n";
+    src += QByteArray::fromStdString(baked);
     // The unrolled light list of a specialised variant: each light's type function with its
     // constant index in the type-grouped array (core::gpuLights' order), e.g.
     // "AMBIENT_LIGHT(0) POINT_LIGHT(1) POINT_LIGHT(2)". UBER loops instead: empty.
@@ -204,37 +478,48 @@ GlRenderer::ProgramEntry *GlRenderer::cachedProgram(const std::string &name)
     return it == m_programs.end() ? nullptr : &it->second;
 }
 
-GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bool uber)
+GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bool uber, const std::string &baked,
+                                                 RenderOptions::Bake mode)
 {
     const std::string name = key.name() + (uber ? "+uber" : "");
-    const std::string cacheName = std::string(passName(Pass::Scene)) + ":" + name;
-    if (ProgramEntry *cached = cachedProgram(cacheName))
-        return cached->program ? cached : nullptr;
+    // A baked program's cache name carries its constants: "scene:NAME\n#define BAKED_…".
+    const std::string cacheName = std::string(passName(Pass::Scene)) + ":" + name + (baked.empty() ? "" : "\n" + baked);
+    const bool bakedLights = baked.find("#define BAKED_LIGHTS") != std::string::npos;
+    if (ProgramEntry *cached = cachedProgram(cacheName)) {
+        if (!cached->id && !baked.empty())
+            return programFor(key, uber);  // a failed baked build: the uniform program draws
+        cached->lastUse = m_frameCounter;
+        return cached->id ? cached : nullptr;
+    }
+    if (!baked.empty() && mode == RenderOptions::Bake::IfReady)
+        return programFor(key, uber);
+    if (!baked.empty() && mode == RenderOptions::Bake::Background && m_compiler) {
+        m_compiler->request({cacheName, shaderSource(key, false, uber, baked), shaderSource(key, true, uber, baked),
+                             bakedLights});
+        return programFor(key, uber);  // drawn with uniforms until the baked one is ready
+    }
     QElapsedTimer timer;
     timer.start();
-    auto program = std::make_unique<QOpenGLShaderProgram>();
-    const bool ok =
-        program->addShaderFromSourceCode(QOpenGLShader::Vertex, shaderSource(key, false, uber)) &&
-        program->addShaderFromSourceCode(QOpenGLShader::Fragment, shaderSource(key, true, uber)) &&
-        program->link();
+    QString log;
+    const GLuint id = buildProgram(m_gl, shaderSource(key, false, uber, baked), shaderSource(key, true, uber, baked), &log);
     m_lastCompileMs = double(timer.nsecsElapsed()) / 1e6;
     m_lastCompileKey = QString::fromStdString(name);
     ++m_counters.programBuilds;
-    if (!ok) {
-        m_lastError =
-            QStringLiteral("shader variant %1: %2").arg(QString::fromStdString(name), program->log());
-        program.reset();  // cached as null: a broken variant is not recompiled every frame
-    }
-    if (program) {
-        // GLSL 3.30 has no layout(binding): the block is bound here, once per program.
-        const GLuint block = m_gl->glGetUniformBlockIndex(program->programId(), "LightBlock");
-        if (block != GL_INVALID_INDEX)
-            m_gl->glUniformBlockBinding(program->programId(), block, kLightBlockBinding);
-    }
+    if (!id)  // cached as 0: a broken variant is not recompiled every frame
+        m_lastError = QStringLiteral("shader variant %1: %2").arg(QString::fromStdString(name), log);
     ProgramEntry &entry = m_programs[cacheName];
-    entry.program = std::move(program);
+    entry.id = id;
     entry.uber = uber;
-    return entry.program ? &entry : nullptr;
+    entry.baked = !baked.empty();
+    entry.bakedLights = bakedLights;
+    entry.lastUse = m_frameCounter;
+    if (!baked.empty()) {
+        evictBakedPrograms();
+        if (!id)
+            return programFor(key, uber);
+        return cachedProgram(cacheName);
+    }
+    return id ? &entry : nullptr;
 }
 
 namespace {
@@ -436,6 +721,9 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
 {
     if (!m_initialized || width <= 0 || height <= 0)
         return false;
+    ++m_frameCounter;
+    adoptBackgroundBuilds();  // a baked program finished since the last frame is used now
+    m_bake = options.bake;
     m_gl->glViewport(0, 0, width, height);
     m_gl->glDisable(GL_SCISSOR_TEST);
     const glm::vec3 bg = encodedBackground(scene);
@@ -448,6 +736,7 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
     m_lastCulledDraws = 0;
     m_lastHoleDraws = 0;
     m_lastDraws = 0;
+    m_lastBakedDraws = 0;
     m_gl->glEnable(GL_DEPTH_TEST);
     m_gl->glDepthFunc(GL_LESS);
     m_gl->glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -652,20 +941,22 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
             return false;
         }
     }
-    ProgramEntry *entry = programFor(forcedKey ? *forcedKey : sceneKey, uber);
-    if (!entry)
-        return false;
-    entry->program->bind();
-    setLights(*entry, scene, (forcedKey ? *forcedKey : sceneKey).totalLights());
-    if (uber) {
-        // The scene's own features as runtime values (see phongshading.glsl); its per-type
-        // ranges of the light array were set by setLights.
-        const GLint flags[4] = {sceneKey.attenuation, sceneKey.spotCone, sceneKey.spotExponent,
-                                sceneKey.specular};
-        setUniform(*entry, "useAttenuation", UniformKind::Int, &flags[0]);
-        setUniform(*entry, "useSpotCone", UniformKind::Int, &flags[1]);
-        setUniform(*entry, "useSpotExponent", UniformKind::Int, &flags[2]);
-        setUniform(*entry, "useSpecular", UniformKind::Int, &flags[3]);
+    const core::VariantKey &programKey = forcedKey ? *forcedKey : sceneKey;
+    // Baked constants (RenderOptions::bake): the lights once per frame, the material per object
+    // while the scene has at most kMaxBakedMaterials distinct ones. UBER never bakes: it is the
+    // comparison of one program for every scene.
+    const RenderOptions::Bake bake = uber ? RenderOptions::Bake::Off : m_bake;
+    const core::GpuLights gpu = core::gpuLights(scene);
+    std::string bakedLights;
+    bool bakeMaterials = false;
+    if (bake != RenderOptions::Bake::Off) {
+        bakedLights = core::glslBakedLights(gpu);
+        std::set<std::string> materials;
+        for (const core::Object &o : scene.objects) {
+            const core::MaterialT<float> m = core::toEval<float>(o.material);
+            materials.insert(core::glslBakedMaterial(m, core::ambientTerm(m, gpu)));
+        }
+        bakeMaterials = int(materials.size()) <= kMaxBakedMaterials;
     }
 
     const ClipPlanes planes = clipPlanes(scene, m_objectMeshes);
@@ -673,25 +964,34 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
     const glm::dmat4 viewProjection =
         core::projectionMatrix(scene.camera, double(width) / double(height), planes.zNear, planes.zFar) *
         view;
-    const glm::vec3 eye(scene.camera.eye);
-    setUniform(*entry, "eye", UniformKind::Vec3, glm::value_ptr(eye));
-    setUniform(*entry, "exposure", UniformKind::Float, &m_termExposure);  // term variants only
+    m_eye = glm::vec3(scene.camera.eye);
+    m_boundProgram = nullptr;
+    ProgramEntry *entry = nullptr;
 
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const core::Object &o = scene.objects[i];
         const GpuMesh *mesh = meshFor(i, o);
         if (!mesh)
             continue;
+        const core::MaterialT<float> m = core::toEval<float>(o.material);
+        const glm::vec3 ambient = core::ambientTerm(m, gpu);
+        const std::string baked =
+            bakedLights + (bakeMaterials ? core::glslBakedMaterial(m, ambient) : std::string());
+        entry = programFor(programKey, uber, baked, bake);
+        if (!entry)
+            return false;
+        useProgram(*entry, scene, programKey.totalLights(), sceneKey);
+        m_lastBakedDraws += entry->baked ? 1 : 0;
         const glm::dmat4 model = core::modelMatrix(o.transform);
         const glm::mat4 modelF(model);
         const glm::dmat4 objectToClip = viewProjection * model;
         const glm::mat4 mvp(objectToClip);  // multiplied in double, then rounded
         const glm::mat3 normalF(core::normalMatrix(model));
-        const core::MaterialT<float> m = core::toEval<float>(o.material);
         setUniform(*entry, "modelMatrix", UniformKind::Mat4, glm::value_ptr(modelF));
         setUniform(*entry, "modelViewProjection", UniformKind::Mat4, glm::value_ptr(mvp));
         setUniform(*entry, "normalMatrix", UniformKind::Mat3, glm::value_ptr(normalF));
-        setUniform(*entry, "ka", UniformKind::Vec3, glm::value_ptr(m.ka));
+        // Inactive in a program with the material baked (or without ambient lights): not sent.
+        setUniform(*entry, "ambientTerm", UniformKind::Vec3, glm::value_ptr(ambient));
         setUniform(*entry, "kd", UniformKind::Vec3, glm::value_ptr(m.kd));
         setUniform(*entry, "ks", UniformKind::Vec3, glm::value_ptr(m.ks));
         setUniform(*entry, "alpha", UniformKind::Float, &m.alpha);
@@ -783,8 +1083,32 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
     m_gl->glBindVertexArray(0);
     m_gl->glDisable(GL_CULL_FACE);
     m_gl->glFrontFace(GL_CCW);
-    entry->program->release();
+    m_gl->glUseProgram(0);
+    m_boundProgram = nullptr;
     return true;
+}
+
+void GlRenderer::useProgram(ProgramEntry &entry, const core::Scene &scene, int slotCount,
+                            const core::VariantKey &sceneKey)
+{
+    if (m_boundProgram == &entry)
+        return;
+    m_boundProgram = &entry;
+    m_gl->glUseProgram(entry.id);
+    if (!entry.bakedLights)
+        setLights(entry, scene, slotCount);
+    if (entry.uber) {
+        // The scene's own features as runtime values (see phongshading.glsl); its per-type
+        // ranges of the light array were set by setLights.
+        const GLint flags[4] = {sceneKey.attenuation, sceneKey.spotCone, sceneKey.spotExponent,
+                                sceneKey.specular};
+        setUniform(entry, "useAttenuation", UniformKind::Int, &flags[0]);
+        setUniform(entry, "useSpotCone", UniformKind::Int, &flags[1]);
+        setUniform(entry, "useSpotExponent", UniformKind::Int, &flags[2]);
+        setUniform(entry, "useSpecular", UniformKind::Int, &flags[3]);
+    }
+    setUniform(entry, "eye", UniformKind::Vec3, glm::value_ptr(m_eye));
+    setUniform(entry, "exposure", UniformKind::Float, &m_termExposure);  // term variants only
 }
 
 bool GlRenderer::drawOverlays(const core::Scene &scene, const std::vector<OverlayVertex> &lines, int x, int y,
@@ -811,9 +1135,9 @@ in vec3 lineColour;
 out vec4 fragColour;
 void main() { fragColour = vec4(lineColour, 1.0); }
 )";
-        auto program = std::make_unique<QOpenGLShaderProgram>();
-        if (program->addShaderFromSourceCode(QOpenGLShader::Vertex, vertex) &&
-            program->addShaderFromSourceCode(QOpenGLShader::Fragment, fragment) && program->link()) {
+        QString log;
+        const GLuint id = buildProgram(m_gl, vertex, fragment, &log);
+        if (id) {
             m_gl->glGenVertexArrays(1, &m_overlayVao);
             m_gl->glGenBuffers(1, &m_overlayVbo);
             m_gl->glBindVertexArray(m_overlayVao);
@@ -825,13 +1149,12 @@ void main() { fragColour = vec4(lineColour, 1.0); }
                                         reinterpret_cast<const void *>(offsetof(OverlayVertex, colour)));
             m_gl->glBindVertexArray(0);
         } else {
-            m_lastError = QStringLiteral("overlay program: %1").arg(program->log());
-            program.reset();  // cached as null: not recompiled every frame
+            m_lastError = QStringLiteral("overlay program: %1").arg(log);  // cached as 0: not rebuilt
         }
         entry = &m_programs[cacheName];
-        entry->program = std::move(program);
+        entry->id = id;
     }
-    if (!entry->program)
+    if (!entry->id)
         return false;
     // Own clip planes: gizmos may lie far outside the objects' depth range, and with the depth
     // test off only the clipping matters, so a wide range costs nothing.
@@ -841,8 +1164,8 @@ void main() { fragColour = vec4(lineColour, 1.0); }
                                    core::viewMatrix(scene.camera));
     m_gl->glViewport(x, y, width, height);
     m_gl->glDisable(GL_DEPTH_TEST);
-    entry->program->bind();
-    m_gl->glUniformMatrix4fv(m_gl->glGetUniformLocation(entry->program->programId(), "viewProjection"), 1,
+    m_gl->glUseProgram(entry->id);
+    m_gl->glUniformMatrix4fv(m_gl->glGetUniformLocation(entry->id, "viewProjection"), 1,
                              GL_FALSE, glm::value_ptr(viewProjection));
     m_gl->glBindVertexArray(m_overlayVao);
     m_gl->glBindBuffer(GL_ARRAY_BUFFER, m_overlayVbo);
@@ -850,7 +1173,7 @@ void main() { fragColour = vec4(lineColour, 1.0); }
                        GL_STREAM_DRAW);
     m_gl->glDrawArrays(GL_LINES, 0, GLsizei(lines.size()));
     m_gl->glBindVertexArray(0);
-    entry->program->release();
+    m_gl->glUseProgram(0);
     m_gl->glEnable(GL_DEPTH_TEST);
     m_lastOverlayVertices += int(lines.size());
     return true;
@@ -957,6 +1280,10 @@ void GlRenderer::releaseResources()
         freeMesh(entry.second);
     m_fileMeshes.clear();
     m_staleFileMeshes.clear();
+    m_compiler.reset();  // its thread deletes the programs nobody took
+    for (auto &entry : m_programs)
+        if (entry.second.id)
+            m_gl->glDeleteProgram(entry.second.id);
     m_programs.clear();
     if (m_overlayVao)
         m_gl->glDeleteVertexArrays(1, &m_overlayVao);

@@ -15,6 +15,7 @@
 #include <QString>
 
 #include <array>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -37,6 +38,21 @@ struct RenderOptions
     /// runtime bool set from the scene's own key, so one program draws any scene up to its
     /// maxima and no stale light slot is ever read.
     std::optional<core::VariantKey> forcedKey;
+
+    /// Baked constants (core/model/bakedconstants.h): a specialised program with the scene's
+    /// lights and the object's material as GLSL `const` instead of uniforms, the same image
+    /// bit for bit but cheaper per pixel on llvmpipe. One program per light set and material
+    /// (at most kMaxBakedMaterials distinct materials per frame are baked; beyond, materials
+    /// stay uniforms). Never for UBER keys.
+    ///   Off:        uniforms only (one program per variant key);
+    ///   Now:        baked, compiled when first needed (phong-render, phong-bench);
+    ///   Background: baked, compiled on a shared context in a worker thread
+    ///               (GlRenderer::setBackgroundCompile); until it is ready the uniform program
+    ///               draws, so no frame waits on a compile (the editor once an edit settles);
+    ///   IfReady:    the baked program if it is ready, else the uniform one, and nothing is
+    ///               requested (the editor while a value is dragged: it stays a uniform).
+    enum class Bake { Off, Now, Background, IfReady };
+    Bake bake = Bake::Off;
 
     /// Single (the default), FourUp (combined/ambient/diffuse/specular quadrants, termView
     /// unused) or Compare (A/B split, see ui::ViewLayout).
@@ -117,8 +133,21 @@ public:
     void releaseResources();
 
     /// The program source of one stage for a key (for tests and the docs).
-    /// uber: with `#define UBER 1` (see RenderOptions::forcedKey).
-    static QByteArray shaderSource(const core::VariantKey &key, bool fragmentStage, bool uber = false);
+    /// uber: with `#define UBER 1` (see RenderOptions::forcedKey). baked: the #defines of
+    /// core::glslBakedLights / glslBakedMaterial, after the variant's.
+    static QByteArray shaderSource(const core::VariantKey &key, bool fragmentStage, bool uber = false,
+                                   const std::string &baked = {});
+    /// Baked programs kept at most (least recently used ones are deleted beyond).
+    static constexpr int kMaxBakedPrograms = 32;
+    static constexpr int kMaxBakedMaterials = 8;
+    /// Enables RenderOptions::Bake::Background: baked programs are compiled on a context
+    /// shared with the current one, in a worker thread; `ready` is called on this (the GUI)
+    /// thread when one is ready, e.g. to schedule a repaint (it is taken into use on the next
+    /// render). Needs the renderer's context current. False (with `error`) when no shared
+    /// context can be made; Background then compiles as Now does.
+    bool setBackgroundCompile(std::function<void()> ready, QString *error = nullptr);
+    /// Baked programs requested from the worker and not yet taken into use (for tests).
+    int pendingBackgroundCompiles() const;
     /// Number of overlay vertices the last render drew (0 without overlays; for tests).
     int lastOverlayVertexCount() const { return m_lastOverlayVertices; }
     /// Near and far planes for a scene (see ClipPlanes).
@@ -150,6 +179,8 @@ public:
     /// scissored to its holes; see drawObjects); for tests.
     int lastHoleDraws() const { return m_lastHoleDraws; }
     int lastDraws() const { return m_lastDraws; }
+    /// Of those, the draws with a baked program (RenderOptions::bake); for tests.
+    int lastBakedDraws() const { return m_lastBakedDraws; }
 
 private:
     struct GpuMesh
@@ -175,8 +206,11 @@ private:
     /// A program and the uniform state it holds, so that an unchanged value is not sent again.
     struct ProgramEntry
     {
-        std::unique_ptr<QOpenGLShaderProgram> program;
+        unsigned id = 0;  ///< the GL program (0: a failed build)
         bool uber = false;
+        bool baked = false;        ///< built with baked constants
+        bool bakedLights = false;  ///< the light array is const: no LightBlock
+        long long lastUse = 0;     ///< frame counter of the last draw (baked programs' LRU)
         std::map<std::string, int> locations;              ///< by uniform name (−1: not active)
         std::map<int, std::vector<unsigned char>> values;  ///< by location: bytes last sent
     };
@@ -211,7 +245,16 @@ private:
     const GpuMesh *meshFor(size_t objectIndex, const core::Object &object);
     GpuMesh upload(const core::Mesh &mesh);
     void freeMesh(GpuMesh &mesh);
-    ProgramEntry *programFor(const core::VariantKey &key, bool uber);
+    /// The program for a key and baked constants ("" for none); Background may answer with
+    /// `fallback`'s program while the baked one compiles. Null when the build failed.
+    ProgramEntry *programFor(const core::VariantKey &key, bool uber, const std::string &baked = {},
+                             RenderOptions::Bake mode = RenderOptions::Bake::Off);
+    /// Takes finished background builds into the cache; deletes the least recently used baked
+    /// programs beyond kMaxBakedPrograms.
+    void adoptBackgroundBuilds();
+    void evictBakedPrograms();
+    /// Binds `entry` with the frame's uniforms (eye, exposure, lights) unless it is bound.
+    void useProgram(ProgramEntry &entry, const core::Scene &scene, int slotCount, const core::VariantKey &sceneKey);
     /// Uploads the scene's lights (core::gpuLights, std140) into the light uniform buffer,
     /// which every program's LightBlock reads (binding kLightBlockBinding), unless it holds
     /// them already (padded to `slotCount`, the program's NUM_LIGHTS); for the uber program also
@@ -233,7 +276,12 @@ private:
     std::vector<core::Mesh> m_objectMeshes;          // File geometry, by object index
     std::map<size_t, GpuMesh> m_fileMeshes;          // uploaded m_objectMeshes
     std::vector<size_t> m_staleFileMeshes;           // indices whose mesh changed
-    std::map<std::string, ProgramEntry> m_programs;  // by "PASS:NAME" (cachedProgram); null program: failed
+    std::map<std::string, ProgramEntry> m_programs;  // by "PASS:NAME" (cachedProgram); id 0: failed
+    class BackgroundCompiler;
+    std::unique_ptr<BackgroundCompiler> m_compiler;  // Bake::Background's worker (or none)
+    long long m_frameCounter = 0;
+    ProgramEntry *m_boundProgram = nullptr;  // during drawObjects
+    glm::vec3 m_eye {0.0f};                  // of the frame being drawn
     Counters m_counters;
     double m_lastCompileMs = 0.0;
     QString m_lastCompileKey;
@@ -242,7 +290,9 @@ private:
     /// The scissor box render() has set around drawObjects (Compare halves), else none.
     std::optional<std::array<int, 4>> m_scissor;
     int m_lastDraws = 0;
+    int m_lastBakedDraws = 0;
     float m_termExposure = 1.0f;  ///< RenderOptions::termExposure of the frame being drawn
+    RenderOptions::Bake m_bake = RenderOptions::Bake::Off;  ///< of the frame being drawn
     /// The frame targets of renderToImage (a window's frame draws into the window's own).
     struct FrameTargets
     {
@@ -252,7 +302,7 @@ private:
     };
     FrameTargets m_targets;
     unsigned m_overlayVao = 0, m_overlayVbo = 0;
-    static constexpr unsigned kLightBlockBinding = 0;
+    static constexpr unsigned kLightBlockBinding = 0;  // buildProgram binds LightBlock to 0
     unsigned m_lightUbo = 0;                         // LightBlock's buffer
     std::vector<core::GpuLight> m_lightUboContents;  // what it holds
     bool m_lightUboValid = false;

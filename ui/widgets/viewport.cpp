@@ -88,9 +88,24 @@ Viewport::Viewport(Document *document, QWidget *parent) : QOpenGLWidget(parent),
     m_options.compareObject = m_document->selectedObject();
     m_options.selectedLight = m_document->selectedLight();
     m_labels = new ViewLabels(this, m_document);
+    m_clock.start();
+    m_statsTimer.setSingleShot(true);
+    m_statsTimer.setInterval(kStatsIntervalMs);
+    connect(&m_statsTimer, &QTimer::timeout, this, [this] {
+        if (!m_statsPending)
+            return;
+        m_statsPending = false;
+        emit statsChanged();
+        m_statsTimer.start();
+    });
+    m_bakeSettle.setSingleShot(true);
+    m_bakeSettle.setInterval(kBakeSettleMs);
+    connect(&m_bakeSettle, &QTimer::timeout, this, qOverload<>(&Viewport::update));
+    connect(m_document, &Document::interactionEnded, &m_bakeSettle, qOverload<>(&QTimer::start));
     connect(m_document, &Document::changed, this, [this] {
         reevaluateProbe();
         m_labels->refresh();
+        m_bakeSettle.start();
         update();
     });
     connect(m_document, &Document::sceneReplaced, this, [this] {
@@ -285,6 +300,10 @@ void Viewport::initializeGL()
         doneCurrent();
     });
     const bool ok = m_renderer.initialize(&m_glError);
+    // Baked programs compile on a context shared with this one; a ready one repaints the view.
+    // Without it (no shared context) RenderOptions::Bake::Background compiles on this thread.
+    if (ok)
+        m_renderer.setBackgroundCompile([this] { update(); });
     m_meshesDirty = true;
     emit glInitialized(ok);
 }
@@ -294,12 +313,21 @@ void Viewport::resizeGL(int, int) { }
 void Viewport::paintGL()
 {
     ++m_paintCount;
+    const double start = double(m_clock.nsecsElapsed()) / 1e6;
+    if (m_lastFrameStart >= 0.0 && start - m_lastFrameStart <= kIdleGapMs) {
+        m_frameIntervals.push_back(start - m_lastFrameStart);
+        while (m_frameIntervals.size() > size_t(kStatFrames))
+            m_frameIntervals.pop_front();
+    }
+    m_lastFrameStart = start;
     if (!m_renderer.isInitialized())
         return;
     syncMeshes();
     const qreal dpr = devicePixelRatioF();
     RenderOptions options = m_options;
     options.overlays = true;
+    const bool settled = !m_bakeSettle.isActive() && m_drag == Drag::None && m_document->interactionKey().isEmpty();
+    options.bake = settled ? RenderOptions::Bake::Background : RenderOptions::Bake::IfReady;
     if (m_probe.valid) {
         // Arrows about 60 pixels long in the (first) view rectangle.
         const ViewRect r = rects().front();
@@ -333,6 +361,12 @@ void Viewport::paintGL()
     while (m_frameTimes.size() > size_t(kStatFrames))
         m_frameTimes.pop_front();
     emit frameRendered(ms);
+    if (m_statsTimer.isActive()) {
+        m_statsPending = true;
+    } else {
+        emit statsChanged();
+        m_statsTimer.start();
+    }
 }
 
 double Viewport::meanFrameMs() const
@@ -345,9 +379,19 @@ double Viewport::meanFrameMs() const
     return sum / double(m_frameTimes.size());
 }
 
+double Viewport::frameIntervalMs() const
+{
+    if (m_frameIntervals.empty())
+        return 0.0;
+    std::vector<double> v(m_frameIntervals.begin(), m_frameIntervals.end());
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 double Viewport::framesPerSecond() const
 {
-    const double ms = meanFrameMs();
+    const double ms = frameIntervalMs();
     return ms > 0.0 ? 1000.0 / ms : 0.0;
 }
 
@@ -473,8 +517,16 @@ void Viewport::dragGizmoTo(const QPointF &pos)
                          QStringLiteral("gizmo:%1").arg(m_dragLight));
 }
 
+bool Viewport::bakedAndSettled() const
+{
+    return m_renderer.pendingBackgroundCompiles() == 0 && m_renderer.lastDraws() > 0 &&
+           m_renderer.lastBakedDraws() == m_renderer.lastDraws() && !m_bakeSettle.isActive();
+}
+
 void Viewport::endDrag()
 {
+    if (m_drag != Drag::None && m_dragged)
+        m_bakeSettle.start();  // the bake is asked for once the drag has settled
     if (m_drag == Drag::Gizmo || m_drag == Drag::Transform)
         m_document->endInteraction();
     if (m_drag == Drag::Transform)

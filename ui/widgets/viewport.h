@@ -9,8 +9,10 @@
 #include "ui/gl/transformgizmo.h"
 #include "ui/widgets/probe.h"
 
+#include <QElapsedTimer>
 #include <QOpenGLWidget>
 #include <QPoint>
+#include <QTimer>
 
 #include <deque>
 #include <optional>
@@ -98,11 +100,31 @@ public:
     // ---- statistics ----------------------------------------------------------------------
     /// paintGL calls so far (a still scene adds none).
     int paintCount() const { return m_paintCount; }
-    /// Mean frame time over the last kStatFrames frames (ms, glFinish included); 0 before any.
+    /// Mean draw time over the last kStatFrames frames (ms, GlRenderer::render + glFinish); 0
+    /// before any. Not the frame rate: Qt composes the window and swaps after it.
     double meanFrameMs() const;
-    /// 1000 / meanFrameMs(): the rate the view could sustain redrawing continuously.
+    /// The last frame's draw time (ms), as meanFrameMs.
+    double lastFrameMs() const { return m_frameTimes.empty() ? 0.0 : m_frameTimes.back(); }
+    /// Median interval between the starts of consecutive frames while the view redraws
+    /// continuously (intervals above kIdleGapMs are pauses, not frames), over the last
+    /// kStatFrames intervals: the real frame interval, composition and swap included. 0 before two.
+    double frameIntervalMs() const;
+    /// 1000 / frameIntervalMs(): the frames per second the view really shows (0 before two).
     double framesPerSecond() const;
     static constexpr int kStatFrames = 30;
+    static constexpr double kIdleGapMs = 500.0;
+    /// statsChanged() is emitted at most this often (the status text at about 4 Hz: setting a
+    /// label every frame made Qt compose the window again, about 3 ms a frame).
+    static constexpr int kStatsIntervalMs = 250;
+    /// Baked constants (RenderOptions::Bake): the view draws with the program that has the
+    /// scene's lights and materials as GLSL const once an edit has settled — no slider or
+    /// gizmo held, no viewport drag, no document change for kBakeSettleMs. That program is
+    /// compiled in the background (GlRenderer::setBackgroundCompile) and taken into use on the
+    /// next frame after it is ready; until then, and while a value is being dragged, the
+    /// uniform program draws (a camera orbit keeps the baked one: the camera is not baked).
+    static constexpr int kBakeSettleMs = 250;
+    /// True when the last frame was drawn with baked programs only and no compile is pending.
+    bool bakedAndSettled() const;
 
     QSize sizeHint() const override { return {800, 600}; }
     QSize minimumSizeHint() const override { return {64, 48}; }
@@ -110,6 +132,9 @@ public:
 signals:
     /// After each paint: the time GlRenderer::render took, glFinish included (ms).
     void frameRendered(double milliseconds);
+    /// The frame statistics changed; at most once per kStatsIntervalMs (the last frame of a
+    /// burst is reported when the interval ends). For status text.
+    void statsChanged();
     /// initializeGL finished; ok false when no usable 3.3 context.
     void glInitialized(bool ok);
     /// The probe was placed, moved, re-evaluated or cleared.
@@ -174,6 +199,12 @@ private:
     double m_dragLength = 1.0;
     int m_paintCount = 0;
     std::deque<double> m_frameTimes;
+    std::deque<double> m_frameIntervals;
+    QElapsedTimer m_clock;
+    double m_lastFrameStart = -1.0;
+    QTimer m_statsTimer;
+    bool m_statsPending = false;
+    QTimer m_bakeSettle;  ///< runs for kBakeSettleMs after each document change
 };
 
 /// Orbits the camera's eye about its target: `yawRad` about `up`, `pitchRad` about the
