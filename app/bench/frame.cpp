@@ -8,6 +8,7 @@
 #include "core/io/cliargs.h"
 #include "core/io/sceneio.h"
 #include "core/model/image.h"
+#include "core/model/names.h"
 #include "core/model/variantkey.h"
 #include "ui/gl/glrenderer.h"
 #include "ui/gl/objectmeshes.h"
@@ -146,16 +147,10 @@ std::optional<std::string> parseFrameArgs(const std::vector<std::string> &args, 
             else
                 return "bad --target '" + value + "': expected rgba8 or rgba32f";
         } else if (a == "--term") {
-            if (value == "combined")
-                opt.termView = core::TermView::Combined;
-            else if (value == "ambient")
-                opt.termView = core::TermView::Ambient;
-            else if (value == "diffuse")
-                opt.termView = core::TermView::Diffuse;
-            else if (value == "specular")
-                opt.termView = core::TermView::Specular;
-            else
-                return "bad --term '" + value + "': expected combined, ambient, diffuse or specular";
+            const std::optional<core::TermView> term = core::fromName<core::TermView>(value);
+            if (!term)
+                return "bad --term '" + value + "': expected " + core::expectedNames<core::TermView>(0);
+            opt.termView = *term;
         } else if (a == "--no-cull") {
             opt.cull = false;
         } else if (a == "--no-bake") {

@@ -2,6 +2,8 @@
 // Untrusted text (file names, names and strings from files, Assimp's messages) made safe for
 // one error line on a terminal, in a dialog or in a status bar: nothing in it can start a new
 // line, move the cursor, set a window title or reorder the text, and it has a bounded length.
+#include "core/model/validation.h"
+
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -24,10 +26,6 @@ std::string escapeForLine(std::string_view text);
 /// maxChars − 1 characters (never half an escape) and "…".
 std::string errorLine(std::string_view text, size_t maxChars = kMaxErrorLineChars);
 
-/// Why `path` cannot be handed to the OS as it is, or nullopt: a NUL byte (the OS would open
-/// the path cut there, which is not the file the name says) or another control character
-/// (C0, DEL), reported with its byte position counted from 1, e.g.
-/// "the path has a NUL byte (\x00) at byte 9" (an empty path: "the path is empty").
-std::optional<std::string> pathProblem(std::string_view path);
+// pathProblem(path), why a path cannot be handed to the OS, is core/model/validation.h's.
 
 }  // namespace core

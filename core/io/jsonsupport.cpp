@@ -2,7 +2,8 @@
 
 #include "core/io/errorline.h"
 #include "core/model/lighttypes.h"
-#include "core/model/scaledvector.h"
+#include "core/model/names.h"
+#include "core/model/validation.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -21,40 +22,6 @@ namespace {
 [[noreturn]] void fail(const JsonPath &where, std::string reason)
 {
     throw JsonReadError {where.str(), std::move(reason)};
-}
-
-/// Length of the valid UTF-8 sequence starting at text[i] (RFC 3629: no overlongs, no
-/// surrogates, ≤ U+10FFFF), or 0 if it is not one.
-size_t utf8SequenceLength(std::string_view text, size_t i)
-{
-    const auto c = static_cast<unsigned char>(text[i]);
-    if (c < 0x80)
-        return 1;
-    size_t len = 0;
-    unsigned char lo = 0x80, hi = 0xBF;
-    if (c >= 0xC2 && c <= 0xDF) {
-        len = 2;
-    } else if (c >= 0xE0 && c <= 0xEF) {
-        len = 3;
-        if (c == 0xE0)
-            lo = 0xA0;
-        if (c == 0xED)
-            hi = 0x9F;
-    } else if (c >= 0xF0 && c <= 0xF4) {
-        len = 4;
-        if (c == 0xF0)
-            lo = 0x90;
-        if (c == 0xF4)
-            hi = 0x8F;
-    }
-    if (len == 0 || i + len > text.size())
-        return 0;
-    for (size_t k = 1; k < len; ++k) {
-        const auto b = static_cast<unsigned char>(text[i + k]);
-        if (k == 1 ? (b < lo || b > hi) : (b < 0x80 || b > 0xBF))
-            return 0;
-    }
-    return len;
 }
 
 /// One pass over the raw bytes before nlohmann sees them: rejects invalid UTF-8 (anywhere, so
@@ -370,71 +337,20 @@ private:
     int m_skip = 0;  // depth inside a dropped container
 };
 
-bool allFinite(const Vec3 &v)
-{
-    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-
-void checkFinite(double x, const JsonPath &path)
-{
-    if (!std::isfinite(x))
-        fail(path, "must be finite");
-}
-
-void checkFinite(const Vec3 &v, const JsonPath &path)
-{
-    if (!allFinite(v))
-        fail(path, "must be finite");
-}
-
-void checkNonNegative(const Vec3 &v, const JsonPath &path)
-{
-    checkFinite(v, path);
-    if (v.x < 0.0 || v.y < 0.0 || v.z < 0.0)
-        fail(path, "must not be negative");
-}
-
-void checkNonZeroLength(const Vec3 &v, const JsonPath &path)
-{
-    checkFinite(v, path);
-    if (maxAbsComponent(v) == 0.0)  // exact: any non-zero component gives a direction
-        fail(path, "must not be zero-length");
-}
-
 LightType parseLightType(const std::string &s, const JsonPath &path)
 {
-    if (const std::optional<LightType> type = lightTypeFromName(s))
+    if (const std::optional<LightType> type = fromName<LightType>(s))
         return *type;
     // "(expected "ambient", "point", "directional" or "spot")", from the table.
-    std::string expected;
-    const auto types = lightTypes();
-    for (size_t i = 0; i < types.size(); ++i) {
-        if (i > 0)
-            expected += i + 1 == types.size() ? " or " : ", ";
-        expected += '"';
-        expected += types[i].name;
-        expected += '"';
-    }
-    fail(path, "unknown light type \"" + s + "\" (expected " + expected + ")");
+    fail(path, "unknown light type \"" + s + "\" (expected " + expectedNames<LightType>() + ")");
 }
 
 }  // namespace
 
-bool isValidUtf8(std::string_view text)
+void check(const std::optional<Problem> &problem, const JsonPath &path)
 {
-    for (size_t i = 0; i < text.size();) {
-        const size_t len = utf8SequenceLength(text, i);
-        if (len == 0)
-            return false;
-        i += len;
-    }
-    return true;
-}
-
-void validateText(const std::string &s, const JsonPath &path)
-{
-    if (!isValidUtf8(s))
-        fail(path, "must be valid UTF-8");
+    if (problem)
+        fail(path.key(problem->where), problem->reason);
 }
 
 std::string lineColumn(std::string_view text, size_t offset)
@@ -592,7 +508,8 @@ double readNumber(const Json &j, const JsonPath &path)
     if (!j.is_number())
         fail(path, "must be a number");
     const double x = j.get<double>();
-    checkFinite(x, path);
+    if (!std::isfinite(x))
+        fail(path, "must be finite");
     return x;
 }
 
@@ -642,7 +559,8 @@ Vec3 readVec3(const Json &j, const JsonPath &path)
     if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() || !j[2].is_number())
         fail(path, "must be an array of 3 numbers");
     const Vec3 v(j[0].get<double>(), j[1].get<double>(), j[2].get<double>());
-    checkFinite(v, path);
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+        fail(path, "must be finite");
     return v;
 }
 
@@ -688,7 +606,7 @@ Material readMaterial(const Json &j, const JsonPath &path)
     m.shininess = readNumber(required(j, "shininess", path), path.key("shininess"));
     if (const Json *km = member(j, "km"))  // CONTRACT §5, optional
         m.km = readVec3(*km, path.key("km"));
-    validateMaterial(m, path);
+    check(materialProblem(m), path);
     return m;
 }
 
@@ -729,7 +647,7 @@ Light readLight(const Json &j, const JsonPath &path)
         l.shadows = readBool(*v, path.key("shadows"));
     num("radius", false, l.radius);
     num("angularDiameterDeg", false, l.angularDiameterDeg);
-    validateLight(l, path);
+    check(lightProblem(l), path);
     return l;
 }
 
@@ -742,77 +660,6 @@ std::vector<Light> readLights(const Json &j, const JsonPath &path)
     for (size_t i = 0; i < j.size(); ++i)
         lights.push_back(readLight(j[i], path.index(i)));
     return lights;
-}
-
-void validateMaterial(const Material &m, const JsonPath &path)
-{
-    validateText(m.name, path.key("name"));
-    checkNonNegative(m.ka, path.key("ka"));
-    checkNonNegative(m.kd, path.key("kd"));
-    checkNonNegative(m.ks, path.key("ks"));
-    checkFinite(m.shininess, path.key("shininess"));
-    if (m.shininess < 0.0)
-        fail(path.key("shininess"), "must not be negative");
-    checkNonNegative(m.km, path.key("km"));
-}
-
-void validateLight(const Light &l, const JsonPath &path)
-{
-    validateText(l.name, path.key("name"));
-    checkNonNegative(l.intensity, path.key("intensity"));
-    checkFinite(l.position, path.key("position"));
-    checkNonZeroLength(l.direction, path.key("direction"));
-    const JsonPath att = path.key("attenuation");
-    checkNonNegative(l.attenuation, att);
-    if (l.attenuation == Vec3(0.0))
-        fail(att, "must not be all zero");
-    const JsonPath cutoff = path.key("cutoffDeg");
-    checkFinite(l.cutoffDeg, cutoff);
-    if (l.cutoffDeg < 0.0 || l.cutoffDeg > 180.0)
-        fail(cutoff, "must be within [0, 180]");
-    checkFinite(l.exponent, path.key("exponent"));
-    if (l.exponent < 0.0)
-        fail(path.key("exponent"), "must not be negative");
-    checkFinite(l.radius, path.key("radius"));
-    if (l.radius < 0.0)
-        fail(path.key("radius"), "must not be negative");
-    const JsonPath angular = path.key("angularDiameterDeg");
-    checkFinite(l.angularDiameterDeg, angular);
-    if (l.angularDiameterDeg < 0.0 || l.angularDiameterDeg > 90.0)
-        fail(angular, "must be within [0, 90]");
-}
-
-void validateCamera(const Camera &c, const JsonPath &path)
-{
-    checkFinite(c.eye, path.key("eye"));
-    checkFinite(c.target, path.key("target"));
-    const JsonPath up = path.key("up");
-    checkNonZeroLength(c.up, up);
-    const JsonPath fov = path.key("fovYDeg");
-    checkFinite(c.fovYDeg, fov);
-    if (!(c.fovYDeg > 0.0 && c.fovYDeg < 180.0))
-        fail(fov, "must be within (0, 180)");
-    if (c.eye == c.target)
-        fail(path.key("target"), "must differ from the eye position");
-    // lookAt needs up × (target − eye) ≠ 0; compare the sine of the angle between them with a
-    // tolerance, because nearly parallel vectors give a degenerate (noisy) view basis too.
-    // Both vectors scaled to unit length first (scaledvector.h): up = [0, 1e-200, 0] and an eye
-    // at 1e308 or 1e-300 are valid, and the unscaled products overflow or underflow there.
-    const double sine = sineBetween(c.up, unitDirection(c.eye, c.target));
-    if (!(sine > 1e-9))
-        fail(up, "up is parallel to the view direction");
-}
-
-void validateIllumination(const Illumination &i, const JsonPath &path)
-{
-    if (i.bounces < 0 || i.bounces > kMaxBounces)
-        fail(path.key("bounces"), "must be within [0, " + std::to_string(kMaxBounces) + "]");
-    checkNonNegative(i.environment, path.key("environment"));
-}
-
-void validateFinite(const Vec3 &v, const JsonPath &path)
-{
-    checkFinite(v, path);
 }
 
 OrderedJson numberJson(double x)
@@ -841,11 +688,6 @@ OrderedJson materialJson(const Material &m)
     return j;
 }
 
-std::string_view lightTypeName(LightType t)
-{
-    return lightTypeInfo(t).name;
-}
-
 OrderedJson lightJson(const Light &l)
 {
     const Light defaults;
@@ -854,7 +696,7 @@ OrderedJson lightJson(const Light &l)
     const bool cone = usesField(l.type, kFieldCone);
     const bool attenuated = usesField(l.type, kFieldAttenuation);
     OrderedJson j = OrderedJson::object();
-    j["type"] = std::string(lightTypeName(l.type));
+    j["type"] = std::string(nameOf(l.type));
     if (!l.name.empty())
         j["name"] = l.name;
     j["enabled"] = l.enabled;
@@ -953,8 +795,8 @@ const M kLightMembers[] = {{"type", nullptr},        {"name", nullptr},      {"e
                            {"shadows", nullptr},     {"radius", nullptr},    {"angularDiameterDeg", nullptr}};
 const JsonSchema kLight {kLightMembers, std::size(kLightMembers)};
 const JsonSchema kLights {nullptr, 0, &kLight, kMaxLights, "lights"};
-const M kMaterialMembers[] = {
-    {"name", nullptr}, {"ka", nullptr}, {"kd", nullptr}, {"ks", nullptr}, {"shininess", nullptr}, {"km", nullptr}};
+const M kMaterialMembers[] = {{"name", nullptr}, {"ka", nullptr},        {"kd", nullptr},
+                              {"ks", nullptr},   {"shininess", nullptr}, {"km", nullptr}};
 const JsonSchema kMaterial {kMaterialMembers, std::size(kMaterialMembers)};
 const M kGeometryMembers[] = {{"builtin", nullptr}, {"file", nullptr}, {"segments", nullptr}};
 const JsonSchema kGeometry {kGeometryMembers, std::size(kGeometryMembers)};

@@ -7,6 +7,7 @@
 // points (sceneio.cpp, presetio.cpp) catch it and return it as a core::Error with the file name.
 #include "core/io/error.h"
 #include "core/model/scene.h"
+#include "core/model/validation.h"
 
 #include <nlohmann/json.hpp>
 
@@ -26,8 +27,6 @@ using OrderedJson = nlohmann::ordered_json;
 /// Deepest nesting of arrays/objects accepted. Scenes nest 4 levels; the limit only exists so
 /// that hostile input ("[[[[…" 100 000 deep) is rejected at the place it goes too deep.
 inline constexpr int kMaxJsonDepth = 256;
-/// Largest sphere `segments` accepted: 1024 longitudes × 512 latitudes ≈ 0.5 M vertices.
-inline constexpr int kMaxSphereSegments = 1024;
 
 struct JsonReadError
 {
@@ -149,18 +148,9 @@ Light readLight(const Json &j, const JsonPath &path);
 /// An array of lights; elements' paths are `path[i]`.
 std::vector<Light> readLights(const Json &j, const JsonPath &path);
 
-// ---- validation of values (throw JsonReadError); shared by reading and validateScene --------
-void validateMaterial(const Material &m, const JsonPath &path);
-void validateLight(const Light &l, const JsonPath &path);
-void validateCamera(const Camera &c, const JsonPath &path);
-/// CONTRACT §5: bounces in [0, 64], a finite non-negative environment.
-void validateIllumination(const Illumination &i, const JsonPath &path);
-/// Whether `text` is well-formed UTF-8 (RFC 3629).
-bool isValidUtf8(std::string_view text);
-/// Throws "must be valid UTF-8" unless `s` is (names from the editor end up in JSON text).
-void validateText(const std::string &s, const JsonPath &path);
-/// Throws "must be finite" unless all three components are.
-void validateFinite(const Vec3 &v, const JsonPath &path);
+// ---- validation of values: the rules are core/model/validation.h's ---------------------
+/// Throws `problem` (if any) as a JsonReadError at `path` + its place.
+void check(const std::optional<Problem> &problem, const JsonPath &path);
 
 // ---- writing ------------------------------------------------------------------------------
 /// A number as JSON: integral values (|x| < 2^53, not -0) as integers for readability, others
@@ -171,8 +161,5 @@ OrderedJson materialJson(const Material &m);
 OrderedJson lightJson(const Light &l);
 /// 2-space indent, UTF-8 kept as is, trailing newline.
 std::string dumpDocument(const OrderedJson &doc);
-
-/// Lower-case name of a light type as written in files ("ambient", "point", …).
-std::string_view lightTypeName(LightType t);
 
 }  // namespace core::jsonio

@@ -79,7 +79,8 @@ Result<Material> readMaterialPresetFile(const std::string &path)
 
 Result<bool> saveMaterialPresetFile(const Material &material, const std::string &path)
 {
-    return savePreset(path, writeMaterialPreset(material), [&] { validateMaterial(material, "material"); });
+    return savePreset(path, writeMaterialPreset(material),
+                      [&] { check(materialProblem(material), "material"); });
 }
 
 Result<std::vector<Light>> parseLightRigPreset(const std::string &text, const std::string &fileLabel)
@@ -112,7 +113,7 @@ Result<bool> saveLightRigPresetFile(const std::vector<Light> &lights, const std:
     return savePreset(path, writeLightRigPreset(lights), [&] {
         const JsonPath lightsPath("lights");
         for (size_t i = 0; i < lights.size(); ++i)
-            validateLight(lights[i], lightsPath.index(i));
+            check(lightProblem(lights[i]), lightsPath.index(i));
     });
 }
 

@@ -3,6 +3,7 @@
 #include "core/io/errorline.h"
 #include "core/io/jsonsupport.h"
 #include "core/io/materiallibrary.h"
+#include "core/model/names.h"
 
 #include <dirent.h>
 #include <fcntl.h>
@@ -32,38 +33,15 @@ constexpr int kSceneVersion = 1;
     throw JsonReadError {where.str(), std::move(reason)};
 }
 
-template<typename Enum, size_t N>
-Enum readChoice(const Json &j, const JsonPath &path, const char *what,
-                const std::pair<const char *, Enum> (&choices)[N])
+/// A string that must name a value of `Enum` (core/model/names.h), or "unknown WHAT \"s\"
+/// (expected \"a\", \"b\" or \"c\")".
+template<typename Enum>
+Enum readChoice(const Json &j, const JsonPath &path, const char *what)
 {
     const std::string s = readString(j, path);
-    std::string expected;
-    for (size_t i = 0; i < N; ++i) {
-        if (s == choices[i].first)
-            return choices[i].second;
-        expected += (i == 0 ? "" : i + 1 == N ? " or " : ", ") + std::string("\"") + choices[i].first + "\"";
-    }
-    fail(path, "unknown " + std::string(what) + " \"" + s + "\" (expected " + expected + ")");
-}
-
-constexpr std::pair<const char *, Reflection> kReflections[] = {{"phong", Reflection::Phong},
-                                                                {"blinn-phong", Reflection::BlinnPhong}};
-constexpr std::pair<const char *, Interpolation> kInterpolations[] = {
-    {"flat", Interpolation::Flat}, {"gouraud", Interpolation::Gouraud}, {"phong", Interpolation::Phong}};
-constexpr std::pair<const char *, Encoding> kEncodings[] = {{"direct", Encoding::Direct},
-                                                            {"srgb", Encoding::Srgb}};
-constexpr std::pair<const char *, IlluminationModel> kIlluminationModels[] = {
-    {"local", IlluminationModel::Local}, {"global", IlluminationModel::Global}};
-constexpr std::pair<const char *, GeometryKind> kBuiltins[] = {
-    {"sphere", GeometryKind::Sphere}, {"plane", GeometryKind::Plane}, {"cube", GeometryKind::Cube}};
-
-template<typename Enum, size_t N>
-const char *choiceName(Enum e, const std::pair<const char *, Enum> (&choices)[N])
-{
-    for (const auto &c : choices)
-        if (c.second == e)
-            return c.first;
-    return choices[0].first;
+    if (const std::optional<Enum> e = fromName<Enum>(s))
+        return *e;
+    fail(path, "unknown " + std::string(what) + " \"" + s + "\" (expected " + expectedNames<Enum>() + ")");
 }
 
 Camera readCamera(const Json &j, const JsonPath &path)
@@ -74,7 +52,7 @@ Camera readCamera(const Json &j, const JsonPath &path)
     c.target = readVec3(required(j, "target", path), path.key("target"));
     c.up = readVec3(required(j, "up", path), path.key("up"));
     c.fovYDeg = readNumber(required(j, "fovYDeg", path), path.key("fovYDeg"));
-    validateCamera(c, path);
+    check(cameraProblem(c), path);
     return c;
 }
 
@@ -90,7 +68,7 @@ Geometry readGeometry(const Json &j, const JsonPath &path)
             fail(path.key("file"), *bad);
     }
     if (builtin) {
-        g.kind = readChoice(*builtin, path.key("builtin"), "builtin", kBuiltins);
+        g.kind = readChoice<GeometryKind>(*builtin, path.key("builtin"), "builtin");
     } else if (file) {
         g.kind = GeometryKind::File;
         if (g.file.empty())
@@ -145,7 +123,7 @@ Object readObject(const Json &j, const JsonPath &path, const MaterialResolver &r
         if (!m)
             fail(mp, "unknown material \"" + name + "\" (not a built-in library material" +
                          (resolver ? " or a saved preset)" : ")"));
-        validateMaterial(*m, mp);  // a resolver's preset is held to the same rules
+        check(materialProblem(*m), mp);  // a resolver's preset is held to the same rules
         o.material = *m;
         o.materialRef = name;
     } else if (mj.is_object()) {
@@ -153,6 +131,7 @@ Object readObject(const Json &j, const JsonPath &path, const MaterialResolver &r
     } else {
         fail(mp, "must be an object or the name of a material");
     }
+    check(objectProblem(o), path);  // what the reads above did not already hold it to
     return o;
 }
 
@@ -162,12 +141,12 @@ Illumination readIllumination(const Json &j, const JsonPath &path)
     expectObject(j, path);
     Illumination i;
     if (const Json *v = member(j, "model"))
-        i.model = readChoice(*v, path.key("model"), "illumination model", kIlluminationModels);
+        i.model = readChoice<IlluminationModel>(*v, path.key("model"), "illumination model");
     if (const Json *v = member(j, "bounces"))
         i.bounces = static_cast<int>(readInteger(*v, path.key("bounces"), 0, kMaxBounces));
     if (const Json *v = member(j, "environment"))
         i.environment = readVec3(*v, path.key("environment"));
-    validateIllumination(i, path);
+    check(illuminationProblem(i), path);
     return i;
 }
 
@@ -182,14 +161,14 @@ Scene readSceneJson(const Json &root, const MaterialResolver &resolver)
 
     const Json &shading = required(root, "shading", "");
     expectObject(shading, "shading");
-    s.shading.reflection = readChoice(required(shading, "reflection", "shading"), "shading.reflection",
-                                      "reflection", kReflections);
-    s.shading.interpolation = readChoice(required(shading, "interpolation", "shading"),
-                                         "shading.interpolation", "interpolation", kInterpolations);
+    s.shading.reflection = readChoice<Reflection>(required(shading, "reflection", "shading"),
+                                                  "shading.reflection", "reflection");
+    s.shading.interpolation = readChoice<Interpolation>(required(shading, "interpolation", "shading"),
+                                                        "shading.interpolation", "interpolation");
     if (const Json *output = member(root, "output")) {
         expectObject(*output, "output");
         if (const Json *enc = member(*output, "encoding"))
-            s.encoding = readChoice(*enc, "output.encoding", "encoding", kEncodings);
+            s.encoding = readChoice<Encoding>(*enc, "output.encoding", "encoding");
     }
     if (const Json *illumination = member(root, "illumination"))
         s.illumination = readIllumination(*illumination, "illumination");
@@ -225,7 +204,7 @@ OrderedJson objectJson(const Object &o)
     if (o.geometry.kind == GeometryKind::File) {
         g["file"] = o.geometry.file;
     } else {
-        g["builtin"] = choiceName(o.geometry.kind, kBuiltins);
+        g["builtin"] = std::string(nameOf(o.geometry.kind));
         if (!o.geometry.file.empty())
             g["file"] = o.geometry.file;  // kept only for an exact round trip
     }
@@ -418,36 +397,8 @@ Result<Scene> readSceneFile(const std::string &path, const MaterialResolver &res
 
 Result<bool> validateScene(const Scene &s)
 {
-    try {
-        validateCamera(s.camera, "camera");
-        validateFinite(s.background, "background");
-        validateIllumination(s.illumination, "illumination");
-        const JsonPath lightsPath("lights"), objectsPath("objects");
-        for (size_t i = 0; i < s.lights.size(); ++i)
-            validateLight(s.lights[i], lightsPath.index(i));
-        for (size_t i = 0; i < s.objects.size(); ++i) {
-            const Object &o = s.objects[i];
-            const JsonPath p = objectsPath.index(i);
-            validateText(o.name, p.key("name"));
-            const Geometry &g = o.geometry;
-            validateText(g.file, p.key("geometry.file"));
-            if (auto bad = pathProblem(g.file); bad && !g.file.empty())
-                fail(p.key("geometry.file"), *bad);
-            if (g.segments < 3 || g.segments > kMaxSphereSegments)
-                fail(p.key("geometry.segments"),
-                     "must be within [3, " + std::to_string(kMaxSphereSegments) + "]");
-            if (g.kind == GeometryKind::File && g.file.empty())
-                fail(p.key("geometry.file"), "must not be empty");
-            for (auto [v, key] :
-                 {std::pair {o.transform.translate, "translate"},
-                  std::pair {o.transform.rotateDeg, "rotateDeg"}, std::pair {o.transform.scale, "scale"}})
-                validateFinite(v, p.key("transform").key(key));
-            validateMaterial(o.material, p.key("material"));
-            validateText(o.materialRef, p.key("material"));
-        }
-    } catch (const JsonReadError &e) {
-        return Error {"", e.where, e.reason};
-    }
+    if (std::optional<Problem> p = sceneProblem(s))
+        return Error {"", std::move(p->where), std::move(p->reason)};
     return true;
 }
 
@@ -461,12 +412,12 @@ std::string writeScene(const Scene &s)
                                  {"up", vec3Json(s.camera.up)},
                                  {"fovYDeg", numberJson(s.camera.fovYDeg)}};
     doc["background"] = vec3Json(s.background);
-    doc["shading"] = OrderedJson {{"reflection", choiceName(s.shading.reflection, kReflections)},
-                                  {"interpolation", choiceName(s.shading.interpolation, kInterpolations)}};
-    doc["output"] = OrderedJson {{"encoding", choiceName(s.encoding, kEncodings)}};
+    doc["shading"] = OrderedJson {{"reflection", std::string(nameOf(s.shading.reflection))},
+                                  {"interpolation", std::string(nameOf(s.shading.interpolation))}};
+    doc["output"] = OrderedJson {{"encoding", std::string(nameOf(s.encoding))}};
     // CONTRACT §5: written only when it differs from the default (a local scene is written as before).
     if (s.illumination != Illumination {})
-        doc["illumination"] = OrderedJson {{"model", choiceName(s.illumination.model, kIlluminationModels)},
+        doc["illumination"] = OrderedJson {{"model", std::string(nameOf(s.illumination.model))},
                                            {"bounces", s.illumination.bounces},
                                            {"environment", vec3Json(s.illumination.environment)}};
     OrderedJson lights = OrderedJson::array();

@@ -1,5 +1,7 @@
 #include "core/model/tradeoff.h"
 
+#include "core/model/names.h"
+
 #include <algorithm>
 #include <charconv>
 #include <chrono>
@@ -17,22 +19,15 @@ const char *backendName(TradeoffBackend b)
     return b == TradeoffBackend::Gl ? "gl" : "cpu";
 }
 
-const char *interpolationName(Interpolation i)
+// The scene file's words (names.h): "gouraud", "blinn-phong".
+std::string interpolationName(Interpolation i)
 {
-    switch (i) {
-    case Interpolation::Flat:
-        return "flat";
-    case Interpolation::Gouraud:
-        return "gouraud";
-    case Interpolation::Phong:
-        break;
-    }
-    return "phong";
+    return std::string(nameOf(i));
 }
 
-const char *reflectionName(Reflection r)
+std::string reflectionName(Reflection r)
 {
-    return r == Reflection::BlinnPhong ? "blinn-phong" : "phong";
+    return std::string(nameOf(r));
 }
 
 const char *precisionName(TradeoffPrecision p)

@@ -1,48 +1,17 @@
 #include "core/model/variantkey.h"
 
+#include "core/model/names.h"
+
 #include <algorithm>
 
 namespace core {
 
 namespace {
 
-const char *interpolationName(Interpolation i)
-{
-    switch (i) {
-    case Interpolation::Flat:
-        return "flat";
-    case Interpolation::Gouraud:
-        return "gouraud";
-    case Interpolation::Phong:
-        return "phong";
-    }
-    return "phong";
-}
-
-// "blinn", not "blinn-phong": '-' separates the parts of a name.
+// "blinn", not the scene file's "blinn-phong" (names.h): '-' separates the parts of a name.
 const char *reflectionName(Reflection r)
 {
     return r == Reflection::BlinnPhong ? "blinn" : "phong";
-}
-
-const char *termViewName(TermView t)
-{
-    switch (t) {
-    case TermView::Combined:
-        return "combined";
-    case TermView::Ambient:
-        return "ambient";
-    case TermView::Diffuse:
-        return "diffuse";
-    case TermView::Specular:
-        return "specular";
-    }
-    return "combined";
-}
-
-const char *encodingName(Encoding e)
-{
-    return e == Encoding::Srgb ? "srgb" : "direct";
 }
 
 bool isUnitAttenuation(const Vec3 &att)
@@ -81,13 +50,13 @@ std::string VariantKey::name() const
     if (steepPower)
         s += "-steep";
     s += '-';
-    s += interpolationName(interpolation);
+    s += nameOf(interpolation);
     s += '-';
     s += reflectionName(reflection);
     s += '-';
-    s += termViewName(termView);
+    s += nameOf(termView);
     s += '-';
-    s += encodingName(encoding);
+    s += nameOf(encoding);
     return s;
 }
 

@@ -2,6 +2,7 @@
 
 #include "core/io/sceneio.h"
 #include "core/model/lighttypes.h"
+#include "core/model/names.h"
 #include "ui/editing/inputfeedback.h"
 #include "ui/editing/lightplacement.h"
 #include "ui/editing/userwords.h"
@@ -67,19 +68,11 @@ std::string typeName(core::LightType type)
     return std::string(core::lightTypeInfo(type).name);
 }
 
-const char *kindName(core::GeometryKind kind)
+/// A new object's name: the builtin's file-format word (core/model/names.h), "model" for a file.
+std::string kindName(core::GeometryKind kind)
 {
-    switch (kind) {
-    case core::GeometryKind::Sphere:
-        return "sphere";
-    case core::GeometryKind::Plane:
-        return "plane";
-    case core::GeometryKind::Cube:
-        return "cube";
-    case core::GeometryKind::File:
-        return "model";
-    }
-    return "object";
+    const std::string_view name = core::nameOf(kind);
+    return name.empty() ? std::string("model") : std::string(name);
 }
 
 bool inRange(int index, size_t count)
@@ -341,7 +334,7 @@ int Document::addObject(core::GeometryKind builtin)
     int sameKind = 1;
     for (const core::Object &other : m_scene.objects)
         sameKind += other.geometry.kind == builtin ? 1 : 0;
-    o.name = std::string(kindName(builtin)) + " " + std::to_string(sameKind);
+    o.name = kindName(builtin) + " " + std::to_string(sameKind);
     o.geometry.kind = builtin;
     core::Scene after = m_scene;
     after.objects.push_back(o);
@@ -352,7 +345,7 @@ int Document::addObject(core::GeometryKind builtin)
         grown->resize(after.objects.size());
         meshes = std::move(grown);
     }
-    if (!pushEdit(tr("Add %1").arg(QLatin1String(kindName(builtin))), {}, after, meshes))
+    if (!pushEdit(tr("Add %1").arg(QString::fromStdString(kindName(builtin))), {}, after, meshes))
         return -1;
     const int index = int(m_scene.objects.size()) - 1;
     setSelectedObject(index);

@@ -1,6 +1,7 @@
 #include "ui/panels/accuracypanel.h"
 
 #include "core/cpu/cpurenderer.h"
+#include "core/model/names.h"
 #include "core/model/tradeoff.h"
 #include "ui/editing/document.h"
 #include "ui/gl/glrenderer.h"
@@ -44,22 +45,15 @@ constexpr int kAreaSamples = 64;
 /// The false-colour scale: an error of this many 8-bit steps (or more) is red.
 constexpr float kDiffScaleSteps = 8.0f;
 
+// The scene file's words (core/model/names.h).
 QString interpolationName(core::Interpolation i)
 {
-    switch (i) {
-    case core::Interpolation::Flat:
-        return QStringLiteral("flat");
-    case core::Interpolation::Gouraud:
-        return QStringLiteral("gouraud");
-    case core::Interpolation::Phong:
-        break;
-    }
-    return QStringLiteral("phong");
+    return QString::fromUtf8(core::nameOf(i));
 }
 
 QString reflectionName(core::Reflection r)
 {
-    return r == core::Reflection::BlinnPhong ? QStringLiteral("blinn-phong") : QStringLiteral("phong");
+    return QString::fromUtf8(core::nameOf(r));
 }
 
 /// The segments of the scene's first sphere (what the tessellation setting of the view is); 0 if none.
@@ -468,9 +462,8 @@ void AccuracyPanel::sweepStep(size_t index)
     }
     ChartPoint p = m_sweepPlan[index];
     core::Scene s = m_measuredScene;
-    s.shading.interpolation = p.interpolation == "flat"      ? core::Interpolation::Flat
-                              : p.interpolation == "gouraud" ? core::Interpolation::Gouraud
-                                                             : core::Interpolation::Phong;
+    s.shading.interpolation = core::fromName<core::Interpolation>(p.interpolation.toStdString())
+                                  .value_or(core::Interpolation::Phong);
     for (core::Object &o : s.objects)
         if (o.geometry.kind == core::GeometryKind::Sphere)
             o.geometry.segments = p.segments;

@@ -1,6 +1,6 @@
 #include "ui/panels/objectspanel.h"
 
-#include "core/model/scene.h"
+#include "core/model/names.h"
 #include "ui/editing/document.h"
 #include "ui/widgets/numberslider.h"
 
@@ -37,15 +37,13 @@ ObjectsPanel::ObjectsPanel(Document *document, QWidget *parent) : QWidget(parent
     add->setText(tr("Add"));
     add->setPopupMode(QToolButton::InstantPopup);
     auto *menu = new QMenu(add);
-    const std::pair<const char *, core::GeometryKind> kinds[3] = {{"sphere", core::GeometryKind::Sphere},
-                                                                  {"plane", core::GeometryKind::Plane},
-                                                                  {"cube", core::GeometryKind::Cube}};
-    for (int k = 0; k < 3; ++k) {
-        QAction *a = menu->addAction(QLatin1String(kinds[k].first));
-        a->setObjectName(QStringLiteral("add_%1").arg(QLatin1String(kinds[k].first)));
-        connect(a, &QAction::triggered, this,
-                [this, kind = kinds[k].second] { m_document->addObject(kind); });
-        m_addActions[size_t(k)] = a;
+    const auto kinds = core::enumNames<core::GeometryKind>();  // the builtins, in file-format words
+    for (size_t k = 0; k < kinds.size() && k < m_addActions.size(); ++k) {
+        const QString name = QString::fromUtf8(kinds[k].name);
+        QAction *a = menu->addAction(name);
+        a->setObjectName(QStringLiteral("add_%1").arg(name));
+        connect(a, &QAction::triggered, this, [this, kind = kinds[k].value] { m_document->addObject(kind); });
+        m_addActions[k] = a;
     }
     add->setMenu(menu);
     m_remove = new QPushButton(tr("Remove"), this);
