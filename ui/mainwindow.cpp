@@ -1,12 +1,12 @@
 #include "ui/mainwindow.h"
 
 #include "core/io/sceneio.h"
+#include "core/io/scenemeshes.h"
 #include "ui/editing/dialogs.h"
 #include "ui/editing/document.h"
 #include "ui/editing/inputfeedback.h"
 #include "ui/editorpanels.h"
 #include "ui/filecontroller.h"
-#include "ui/gl/objectmeshes.h"
 #include "ui/helpmenu.h"
 #include "ui/panels/accuracypanel.h"
 #include "ui/panels/equationpanel.h"
@@ -159,20 +159,13 @@ void MainWindow::buildViewMenu()
 
 bool MainWindow::openScene(const QString &path, QString *error)
 {
-    const core::Result<core::Scene> scene = core::readSceneFile(path.toStdString());
-    if (!scene) {
+    core::Result<core::OpenedScene> opened = core::openSceneFile(path.toStdString());
+    if (!opened) {
         if (error)
-            *error = QString::fromStdString(scene.error().message());
+            *error = QString::fromStdString(opened.error().message());
         return false;
     }
-    const core::Result<std::vector<core::Mesh>> meshes =
-        loadObjectMeshes(scene.value(), QFileInfo(path).absolutePath().toStdString());
-    if (!meshes) {
-        if (error)
-            *error = QString::fromStdString(meshes.error().message());
-        return false;
-    }
-    m_document->setScene(scene.value(), path, meshes.value());
+    m_document->setScene(opened.value().scene, path, std::move(opened.value().meshes));
     return true;
 }
 

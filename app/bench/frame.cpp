@@ -7,11 +7,11 @@
 
 #include "core/io/cliargs.h"
 #include "core/io/sceneio.h"
+#include "core/io/scenemeshes.h"
 #include "core/model/image.h"
 #include "core/model/names.h"
 #include "core/model/variantkey.h"
 #include "ui/gl/glrenderer.h"
-#include "ui/gl/objectmeshes.h"
 
 #include <QGuiApplication>
 #include <QOpenGLFramebufferObject>
@@ -227,7 +227,7 @@ int runFrameBench(int argc, char **argv)
         return kFrameErrors.inputError(sceneRead.error().message());
     const core::Scene scene = std::move(sceneRead).value();
     const std::string sceneDir = std::filesystem::path(opt.scenePath).parent_path().string();
-    auto meshes = ui::loadObjectMeshes(scene, sceneDir);
+    auto meshes = core::loadSceneMeshes(scene, sceneDir);
     if (!meshes)
         return kFrameErrors.inputError(meshes.error().message());
 

@@ -19,6 +19,7 @@
 #include "core/model/tradeoff.h"
 #if __has_include("core/io/modelimport.h")
 #include "core/io/modelimport.h"
+#include "core/io/scenemeshes.h"
 #include "ui/gl/qtenvironment.h"
 #define PHONG_HAVE_MODEL_IMPORT 1
 #endif
@@ -255,23 +256,21 @@ int runTradeoffCommand(const Options &opt, int argc, char **argv)
     }
 
     // File geometry: meshes read once, paths relative to the scene file's folder.
-    std::vector<core::Mesh> meshes(scene.objects.size());
-    for (size_t i = 0; i < scene.objects.size(); ++i) {
-        const core::Geometry &g = scene.objects[i].geometry;
-        if (g.kind != core::GeometryKind::File)
-            continue;
-        const std::string where = opt.scenePath + ": objects[" + std::to_string(i) + "].geometry.file: ";
+    std::vector<core::Mesh> meshes;
 #ifdef PHONG_HAVE_MODEL_IMPORT
-        const std::string path =
-            !g.file.empty() && g.file[0] == '/' ? g.file : core::cliDirectoryOf(opt.scenePath) + "/" + g.file;
-        auto model = core::importModel(path);
-        if (!model)
-            return kErrors.inputError(where + model.error().message());
-        meshes[i] = std::move(model).value().mesh;
+    core::SceneMeshFailure failed;
+    core::Result<std::vector<core::Mesh>> loaded =
+        core::loadSceneMeshes(scene, core::cliDirectoryOf(opt.scenePath), {}, &failed);
+    if (!loaded)
+        return kErrors.inputError(opt.scenePath + ": objects[" + std::to_string(failed.object) +
+                                  "].geometry.file: " + loaded.error().message());
+    meshes = std::move(loaded).value();
 #else
-        return kErrors.inputError(where + "model import not available");
+    for (size_t i = 0; i < scene.objects.size(); ++i)
+        if (scene.objects[i].geometry.kind == core::GeometryKind::File)
+            return kErrors.inputError(opt.scenePath + ": objects[" + std::to_string(i) +
+                                      "].geometry.file: model import not available");
 #endif
-    }
 
     // The GL configurations need a context (xcb platform, a display); the plot alone needs
     // only raster painting, for which the offscreen platform suffices.

@@ -4,10 +4,10 @@
 // path (GlRenderer::renderToImage), so it gives the same image as `phong-render --backend gl`.
 #include "core/io/errorline.h"
 #include "core/io/sceneio.h"
+#include "core/io/scenemeshes.h"
 #include "core/model/image.h"
 #include "ui/editing/document.h"
 #include "ui/filecontroller.h"
-#include "ui/gl/objectmeshes.h"
 #include "ui/gl/offscreencontext.h"
 #include "ui/gl/qtenvironment.h"
 #include "ui/mainwindow.h"
@@ -145,14 +145,11 @@ int main(int argc, char **argv)
     QString scenePath;
     if (!positional.isEmpty()) {
         scenePath = positional.first();
-        const core::Result<core::Scene> read = core::readSceneFile(scenePath.toStdString());
-        if (!read)
-            return fail(kExitBadInput, QString::fromStdString(read.error().message()));
-        scene = read.value();
-        auto loaded = ui::loadObjectMeshes(scene, QFileInfo(scenePath).absolutePath().toStdString());
-        if (!loaded)
-            return fail(kExitBadInput, QString::fromStdString(loaded.error().message()));
-        meshes = std::move(loaded.value());
+        core::Result<core::OpenedScene> opened = core::openSceneFile(scenePath.toStdString());
+        if (!opened)
+            return fail(kExitBadInput, QString::fromStdString(opened.error().message()));
+        scene = std::move(opened.value().scene);
+        meshes = std::move(opened.value().meshes);
     }
 
     if (!displayAvailable())

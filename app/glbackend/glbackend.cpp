@@ -3,8 +3,8 @@
 // GlRenderer::renderToImage — the same renderer and framebuffer path as the editor's export.
 #include "app/glbackend/glbackend.h"
 
+#include "core/io/scenemeshes.h"
 #include "ui/gl/glrenderer.h"
-#include "ui/gl/objectmeshes.h"
 #include "ui/gl/offscreencontext.h"
 #include "ui/gl/qtenvironment.h"
 
@@ -108,7 +108,7 @@ int phongGlRender(const core::Scene *scene, const char *sceneDir, int width, int
             *error = why;
         return PhongGlNoContext;
     }
-    auto meshes = ui::loadObjectMeshes(*scene, sceneDir ? sceneDir : "");
+    auto meshes = core::loadSceneMeshes(*scene, sceneDir ? sceneDir : "");
     if (!meshes) {
         if (error)
             *error = meshes.error().message();

@@ -13,6 +13,7 @@
 #if __has_include("core/io/modelimport.h")
 #include "core/io/isolatedimport.h"
 #include "core/io/modelimport.h"
+#include "core/io/scenemeshes.h"
 #include "core/model/image.h"
 #define PHONG_HAVE_MODEL_IMPORT 1
 #endif
@@ -321,23 +322,21 @@ int run(int argc, char **argv)
             return kErrors.inputError(error.empty() ? opt.scenePath + ": the GL backend failed" : error);
     } else {
         // File geometry: the meshes are read here, paths relative to the scene file's folder.
-        std::vector<core::Mesh> meshes(scene.objects.size());
-        for (size_t i = 0; i < scene.objects.size(); ++i) {
-            const core::Geometry &g = scene.objects[i].geometry;
-            if (g.kind != core::GeometryKind::File)
-                continue;
-            const std::string where = opt.scenePath + ": objects[" + std::to_string(i) + "].geometry.file: ";
+        std::vector<core::Mesh> meshes;
 #ifdef PHONG_HAVE_MODEL_IMPORT
-            const std::string path = core::resolveScenePath(opt.scenePath, g.file);
-            // In a child process with a time limit: a model that hangs Assimp is stopped.
-            core::Result<core::ImportedModel> model = core::importModelIsolated(path);
-            if (!model)
-                return kErrors.inputError(where + model.error().message());
-            meshes[i] = std::move(model.value().mesh);
+        // In a child process with a time limit: a model that hangs Assimp is stopped.
+        core::SceneMeshFailure failed;
+        core::Result<std::vector<core::Mesh>> loaded = core::loadSceneMeshes(scene, sceneDir, {}, &failed);
+        if (!loaded)
+            return kErrors.inputError(opt.scenePath + ": objects[" + std::to_string(failed.object) +
+                                      "].geometry.file: " + loaded.error().message());
+        meshes = std::move(loaded).value();
 #else
-            return kErrors.inputError(where + "model import not available");
+        for (size_t i = 0; i < scene.objects.size(); ++i)
+            if (scene.objects[i].geometry.kind == core::GeometryKind::File)
+                return kErrors.inputError(opt.scenePath + ": objects[" + std::to_string(i) +
+                                          "].geometry.file: model import not available");
 #endif
-        }
         if (global) {
             core::PathTraceOptions po;
             po.width = opt.width;

@@ -3,6 +3,7 @@
 #include "core/io/errorline.h"
 #include "core/io/jsonsupport.h"
 #include "core/io/materiallibrary.h"
+#include "core/io/scenemeshes.h"
 #include "core/model/names.h"
 
 #include <dirent.h>
@@ -532,12 +533,10 @@ Result<bool> writeFileAtomically(const std::string &path, const std::string &byt
 
 std::string resolveScenePath(const std::string &sceneFile, const std::string &relative)
 {
-    namespace fs = std::filesystem;
-    const fs::path rel(relative);
-    if (rel.is_absolute() || sceneFile.empty())
-        return relative;
-    const fs::path dir = fs::path(sceneFile).parent_path();
-    return dir.empty() ? relative : (dir / rel).lexically_normal().string();
+    // The one path rule (scenemeshes.h): relative to the scene file's folder.
+    return sceneFile.empty()
+               ? relative
+               : resolveInFolder(std::filesystem::path(sceneFile).parent_path().string(), relative);
 }
 
 }  // namespace core

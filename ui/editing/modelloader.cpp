@@ -2,6 +2,7 @@
 
 #include "core/io/isolatedimport.h"
 #include "core/io/sceneio.h"
+#include "core/io/scenemeshes.h"
 #include "ui/editing/dialogs.h"
 #include "ui/editing/document.h"
 #include "ui/editing/importplacement.h"
@@ -16,6 +17,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 namespace ui {
@@ -250,34 +252,24 @@ void ModelLoader::runJob(Job *job)
         job->ok = true;
         return;
     }
-    const std::vector<core::Object> &objects = job->scene.objects;
-    size_t files = 0;
-    for (const core::Object &o : objects)
-        files += o.geometry.kind == core::GeometryKind::File;
-    job->meshes.assign(objects.size(), core::Mesh {});
-    size_t done = 0;
-    for (size_t i = 0; i < objects.size(); ++i) {
-        if (objects[i].geometry.kind != core::GeometryKind::File)
-            continue;
-        if (job->cancel)
-            return;
-        const std::string path = core::resolveScenePath(job->path.toStdString(), objects[i].geometry.file);
-        options.progress = [job, done, files](float f) {
-            job->permille = int(std::lround(1000.0 * (double(done) + f) / double(files)));
-            return !job->cancel.load();
-        };
-        core::IsolatedImportOptions iso;
-        iso.import = options;
-        iso.cancel = &job->cancel;
-        auto model = core::importModelIsolated(path, iso);
-        if (!model) {
-            job->error = QString::fromStdString(model.error().message());
-            job->failedFile = QString::fromStdString(path);
-            return;
-        }
-        job->meshes[i] = std::move(model.value().mesh);
-        ++done;
+    core::SceneMeshOptions load;
+    load.import.import = options;
+    load.import.cancel = &job->cancel;
+    load.progress = [job](float f) {
+        job->permille = int(std::lround(1000.0 * double(f)));
+        return !job->cancel.load();
+    };
+    core::SceneMeshFailure failed;
+    core::Result<std::vector<core::Mesh>> meshes = core::loadSceneMeshes(
+        job->scene, std::filesystem::path(job->path.toStdString()).parent_path().string(), load, &failed);
+    if (!meshes) {
+        if (failed.object == core::SceneMeshFailure::kNoObject)
+            return;  // cancelled between two models: nothing failed
+        job->error = QString::fromStdString(meshes.error().message());
+        job->failedFile = QString::fromStdString(failed.path);
+        return;
     }
+    job->meshes = std::move(meshes).value();
     job->ok = true;
 }
 
