@@ -45,8 +45,8 @@ struct Rng
         z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
         return z ^ (z >> 31);
     }
-    Rng(std::uint64_t seed, std::uint64_t pixel, std::uint64_t sample) :
-        state(mix(mix(seed + 0x9E3779B97F4A7C15ull * (pixel + 1)) ^ (0xD1B54A32D192ED03ull * (sample + 1))))
+    Rng(std::uint64_t seed, std::uint64_t pixel, std::uint64_t sample)
+        : state(mix(mix(seed + 0x9E3779B97F4A7C15ull * (pixel + 1)) ^ (0xD1B54A32D192ED03ull * (sample + 1))))
     { }
     /// Uniform in [0, 1) with 53 random bits.
     double next()
@@ -335,15 +335,13 @@ struct PathTracer::Impl
             m.positions.push_back(Vec3(model * glm::dvec4(Vec3(mesh.positions[k]), 1.0)));
             if (hasNormals)
                 m.normals.push_back(nm * Vec3(mesh.normals[k]));
-            meshExtent =
-                std::max(meshExtent, std::abs(m.positions.back().x) + std::abs(m.positions.back().y) +
-                                         std::abs(m.positions.back().z));
+            meshExtent = std::max(meshExtent, std::abs(m.positions.back().x) + std::abs(m.positions.back().y) +
+                                                  std::abs(m.positions.back().z));
         }
         for (size_t k = 0; k + 2 < mesh.indices.size(); k += 3)
             if (mesh.indices[k] < mesh.positions.size() && mesh.indices[k + 1] < mesh.positions.size() &&
                 mesh.indices[k + 2] < mesh.positions.size())
-                m.indices.insert(m.indices.end(),
-                                 {mesh.indices[k], mesh.indices[k + 1], mesh.indices[k + 2]});
+                m.indices.insert(m.indices.end(), {mesh.indices[k], mesh.indices[k + 1], mesh.indices[k + 2]});
         if (m.indices.empty())
             return;
         if (!device) {
@@ -353,15 +351,15 @@ struct PathTracer::Impl
             rtc = rtcNewScene(device);
         }
         RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        auto *vb = static_cast<float *>(rtcSetNewGeometryBuffer(
-            g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.positions.size()));
+        auto *vb = static_cast<float *>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                                3 * sizeof(float), m.positions.size()));
         for (size_t k = 0; k < m.positions.size(); ++k) {
             vb[3 * k] = float(m.positions[k].x);
             vb[3 * k + 1] = float(m.positions[k].y);
             vb[3 * k + 2] = float(m.positions[k].z);
         }
-        auto *ib = static_cast<unsigned *>(rtcSetNewGeometryBuffer(
-            g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.indices.size() / 3));
+        auto *ib = static_cast<unsigned *>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                   3 * sizeof(unsigned), m.indices.size() / 3));
         std::copy(m.indices.begin(), m.indices.end(), ib);
         // Mask bit 1: seen by camera rays; bit 2: a surface for L_in (castsShadows, §5).
         rtcSetGeometryMask(g, object.castsShadows ? 3u : 1u);
@@ -440,16 +438,14 @@ struct PathTracer::Impl
         rh.ray.dir_y = float(d.y);
         rh.ray.dir_z = float(d.z);
         // Embree is float: a secondary ray starts a little off its surface (as ShadowTracer's).
-        rh.ray.tnear =
-            camera ? 0.0f
-                   : float(1e-5 * (std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)}) + meshExtent));
+        rh.ray.tnear = camera ? 0.0f
+                              : float(1e-5 * (std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)}) + meshExtent));
         rh.ray.tfar = std::isfinite(hit.t) ? float(hit.t) : std::numeric_limits<float>::infinity();
         rh.ray.mask = camera ? 1u : 2u;
         rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
         rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
         rtcIntersect1(rtc, &ctx, &rh);
-        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || rh.hit.geomID >= meshes.size() ||
-            !(rh.ray.tfar < hit.t))
+        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || rh.hit.geomID >= meshes.size() || !(rh.ray.tfar < hit.t))
             return false;
         const MeshData &m = meshes[rh.hit.geomID];
         const std::uint32_t *ix = &m.indices[3 * size_t(rh.hit.primID)];
@@ -508,8 +504,7 @@ struct PathTracer::Impl
     {
         Color ambient(0.0), direct(0.0);
         for (size_t i = 0; i < lights.size(); ++i) {
-            const Terms<double> t =
-                shadeLight(*hit.material, lights[i], hit.p, n, v, scene.shading.reflection);
+            const Terms<double> t = shadeLight(*hit.material, lights[i], hit.p, n, v, scene.shading.reflection);
             if (lights[i].type == LightType::Ambient) {
                 ambient += t.ambient;
                 continue;
@@ -665,8 +660,7 @@ Image PathTracer::image() const
             float *out = image.pixel(i, j);
             const bool any = m.count[px] > 0;
             for (int c = 0; c < 3; ++c)
-                out[c] = float(encodeChannel(any ? m.mean[3 * px + size_t(c)] : m.scene.background[c],
-                                             m.scene.encoding));
+                out[c] = float(encodeChannel(any ? m.mean[3 * px + size_t(c)] : m.scene.background[c], m.scene.encoding));
             out[3] = any ? float(double(m.covered[px]) / double(m.count[px])) : 0.0f;
         }
     return image;

@@ -31,8 +31,8 @@ struct PathTraceOptions
     /// cells as core::stratifiedSamples does (§3) and path k goes through the centre of cell
     /// order(k); passes beyond it start over. 1 = the pixel centre.
     int samples = 1;
-    int bounces = -1;  ///< B; −1: the scene's illumination.bounces
-    int threads = 0;   ///< 0 = every hardware thread (TBB)
+    int bounces = -1;   ///< B; −1: the scene's illumination.bounces
+    int threads = 0;    ///< 0 = every hardware thread (TBB)
     std::uint64_t seed = 0;
     /// Optional per-object meshes for File geometry (as CpuRenderOptions::meshes).
     const std::vector<Mesh> *meshes = nullptr;
@@ -41,9 +41,9 @@ struct PathTraceOptions
 /// What the accumulated estimate says about itself.
 struct PathTraceStats
 {
-    int passes = 0;                ///< paths per pixel so far
-    long long paths = 0;           ///< paths traced (every pixel, every pass)
-    long long nonFinitePaths = 0;  ///< paths whose value was NaN or infinite: counted, never accumulated
+    int passes = 0;               ///< paths per pixel so far
+    long long paths = 0;          ///< paths traced (every pixel, every pass)
+    long long nonFinitePaths = 0; ///< paths whose value was NaN or infinite: counted, never accumulated
     /// The estimated noise of the image: the root mean square over pixels and channels of the
     /// standard error of each pixel's mean, sqrt(s²/n) with s² the per-pixel sample variance of
     /// the linear (unclamped) radiance. 0 before two passes.

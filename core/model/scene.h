@@ -114,8 +114,8 @@ enum class IlluminationModel { Local, Global };
 struct Illumination
 {
     IlluminationModel model = IlluminationModel::Local;
-    int bounces = 4;                    ///< B in [0, 64]: at depth B the integral terms are left out
-    Color environment {0.0, 0.0, 0.0};  ///< radiance a ray meeting nothing receives (each part ≥ 0)
+    int bounces = 4;                      ///< B in [0, 64]: at depth B the integral terms are left out
+    Color environment {0.0, 0.0, 0.0};   ///< radiance a ray meeting nothing receives (each part ≥ 0)
     bool operator==(const Illumination &) const = default;
 };
 

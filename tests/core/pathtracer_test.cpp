@@ -19,8 +19,8 @@ using core::Color;
 using core::Light;
 using core::LightType;
 using core::Object;
-using core::PathTraceOptions;
 using core::PathTracer;
+using core::PathTraceOptions;
 using core::Scene;
 using core::Vec3;
 
@@ -403,12 +403,12 @@ TEST(PathTracerProgress, anImageIsAvailableAfterEveryPassAndTheRenderStopsAtTheS
     int calls = 0;
     core::PathTraceStats last;
     core::PathTraceStats final;
-    const core::Image img =
-        core::renderPathTraced(s, small(12, 9, 5), &final, nullptr, [&](const core::PathTraceStats &st) {
-            ++calls;
-            EXPECT_EQ(st.passes, calls);
-            last = st;
-        });
+    const core::Image img = core::renderPathTraced(s, small(12, 9, 5), &final, nullptr,
+                                                   [&](const core::PathTraceStats &st) {
+                                                       ++calls;
+                                                       EXPECT_EQ(st.passes, calls);
+                                                       last = st;
+                                                   });
     EXPECT_EQ(calls, 5);
     EXPECT_EQ(final.passes, 5);
     EXPECT_EQ(final.paths, 5LL * 12 * 9);
@@ -487,50 +487,36 @@ TEST(PathTracerNumerics, theNonFiniteCounterStaysZeroAtTheExtremes)
         std::function<void(Scene &)> edit;
     };
     const std::vector<Case> cases = {
-        {"alpha 0",
-         [](Scene &s) {
-             s.objects[5].material.shininess = 0.0;
-             s.objects[5].material.ks = Color(0.5);
-         }},
-        {"alpha 1e6",
-         [](Scene &s) {
-             s.objects[5].material.shininess = 1e6;
-             s.objects[5].material.ks = Color(0.5);
-         }},
-        {"light on a surface",
-         [](Scene &s) {
+        {"alpha 0", [](Scene &s) { s.objects[5].material.shininess = 0.0; s.objects[5].material.ks = Color(0.5); }},
+        {"alpha 1e6", [](Scene &s) { s.objects[5].material.shininess = 1e6; s.objects[5].material.ks = Color(0.5); }},
+        {"light on a surface", [](Scene &s) {
              s.lights[0].position = Vec3(0.0, 1.0, 0.0);
              s.lights[0].attenuation = Vec3(0.0, 0.0, 1.0);
          }},
         {"light inside the ball", [](Scene &s) { s.lights[0].position = Vec3(0.3, -0.6, -0.2); }},
-        {"spot with a zero axis",
-         [](Scene &s) {
+        {"spot with a zero axis", [](Scene &s) {
              s.lights[0].type = LightType::Spot;
              s.lights[0].cutoffDeg = 30.0;
              s.lights[0].direction = Vec3(0.0);
          }},
         {"zero scale", [](Scene &s) { s.objects[5].transform.scale = Vec3(0.0); }},
-        {"huge environment",
-         [](Scene &s) {
+        {"huge environment", [](Scene &s) {
              s.objects.resize(1);
              s.illumination.environment = Color(1e300);
          }},
         {"huge light", [](Scene &s) { s.lights[0].intensity = Color(1e300); }},
-        {"kd 1 and km 1, 64 bounces",
-         [](Scene &s) {
+        {"kd 1 and km 1, 64 bounces", [](Scene &s) {
              s.illumination.bounces = 64;
              for (Object &o : s.objects) {
                  o.material.kd = Color(1.0);
                  o.material.km = Color(1.0);
              }
          }},
-        {"eye inside the ball",
-         [](Scene &s) {
+        {"eye inside the ball", [](Scene &s) {
              s.camera.eye = Vec3(0.3, -0.6, -0.2);
              s.camera.target = Vec3(0.0, -0.6, -1.0);
          }},
-        {"grazing view of the floor",
-         [](Scene &s) {
+        {"grazing view of the floor", [](Scene &s) {
              s.camera.eye = Vec3(0.0, -1.0 + 1e-9, 0.9);
              s.camera.target = Vec3(0.0, -1.0 + 1e-9, -1.0);
          }},
