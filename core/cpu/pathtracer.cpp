@@ -1,5 +1,6 @@
 #include "core/cpu/pathtracer.h"
 
+#include "core/cpu/builtinhits.h"
 #include "core/cpu/cpurenderer.h"
 #include "core/cpu/shadows.h"
 #include "core/model/phongshading.h"
@@ -114,96 +115,6 @@ struct Hit
     const Color *km = nullptr;
     int objectIndex = -1;
 };
-
-/// Nearest root of the unit sphere in (0, tMax); from a point on it (`self`) the chord's far
-/// root q/a, so the start itself never counts (as ShadowTracer does).
-bool sphereRoot(const Vec3 &o, const Vec3 &d, double tMax, bool self, double &tHit)
-{
-    const double a = glm::dot(d, d);
-    const double b = glm::dot(o, d);
-    const double c = glm::dot(o, o) - 1.0;
-    const Vec3 od = glm::cross(o, d);
-    const double disc = a - glm::dot(od, od);
-    if (!(disc >= 0.0) || !(a > 0.0))
-        return false;
-    const double q = -b - std::copysign(std::sqrt(disc), b);
-    double t;
-    if (self) {
-        if (!(b < 0.0))
-            return false;  // leaving the sphere: only the start point lies on the ray
-        t = q / a;
-    } else {
-        double t0 = q / a;
-        double t1 = q != 0.0 ? c / q : 0.0;
-        if (t0 > t1)
-            std::swap(t0, t1);
-        t = t0 > 0.0 ? t0 : t1;
-    }
-    if (!(t > 0.0) || !(t < tMax))
-        return false;
-    tHit = t;
-    return true;
-}
-
-bool planeRoot(const Vec3 &o, const Vec3 &d, double tMax, bool self, double &tHit)
-{
-    if (self || d.y == 0.0)
-        return false;
-    const double t = -o.y / d.y;
-    if (!(t > 0.0) || !(t < tMax))
-        return false;
-    if (!(std::abs(o.x + t * d.x) <= 1.0) || !(std::abs(o.z + t * d.z) <= 1.0))
-        return false;
-    tHit = t;
-    return true;
-}
-
-/// The cube by slabs; the normal is the face the hit lies on. From a point on it (`self`) the
-/// slab root nearer 0 is the start and not counted.
-bool cubeRoot(const Vec3 &o, const Vec3 &d, double tMax, bool self, double &tHit, Vec3 &nObj)
-{
-    double tNear = -HUGE_VAL, tFar = HUGE_VAL;
-    int nearAxis = -1, farAxis = -1;
-    for (int k = 0; k < 3; ++k) {
-        if (d[k] == 0.0) {
-            if (std::abs(o[k]) > 1.0)
-                return false;
-            continue;
-        }
-        double t1 = (-1.0 - o[k]) / d[k], t2 = (1.0 - o[k]) / d[k];
-        if (t1 > t2)
-            std::swap(t1, t2);
-        if (t1 > tNear) {
-            tNear = t1;
-            nearAxis = k;
-        }
-        if (t2 < tFar) {
-            tFar = t2;
-            farAxis = k;
-        }
-    }
-    if (!(tNear <= tFar))
-        return false;
-    double t;
-    int axis;
-    if (self) {
-        const bool farIsHit = std::abs(tNear) < std::abs(tFar);
-        t = farIsHit ? tFar : tNear;
-        axis = farIsHit ? farAxis : nearAxis;
-    } else if (tNear > 0.0) {
-        t = tNear;
-        axis = nearAxis;
-    } else {
-        t = tFar;
-        axis = farAxis;
-    }
-    if (axis < 0 || !(t > 0.0) || !(t < tMax))
-        return false;
-    tHit = t;
-    nObj = Vec3(0.0);
-    nObj[axis] = o[axis] + t * d[axis] > 0.0 ? 1.0 : -1.0;
-    return true;
-}
 
 }  // namespace
 
@@ -394,16 +305,16 @@ struct PathTracer::Impl
             bool ok = false;
             switch (s.kind) {
             case GeometryKind::Sphere:
-                ok = sphereRoot(oo, od, hit.t, isSelf, t);
+                ok = builtin::sphereRoot(oo, od, hit.t, isSelf, t);
                 if (ok)
                     nObj = oo + t * od;
                 break;
             case GeometryKind::Plane:
-                ok = planeRoot(oo, od, hit.t, isSelf, t);
+                ok = builtin::planeRoot(oo, od, hit.t, isSelf, t);
                 nObj = Vec3(0.0, 1.0, 0.0);
                 break;
             case GeometryKind::Cube:
-                ok = cubeRoot(oo, od, hit.t, isSelf, t, nObj);
+                ok = builtin::cubeRoot(oo, od, hit.t, isSelf, t, nObj);
                 break;
             case GeometryKind::File:
                 break;

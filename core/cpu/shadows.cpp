@@ -1,5 +1,6 @@
 #include "core/cpu/shadows.h"
 
+#include "core/cpu/builtinhits.h"
 #include "core/model/phongshading.h"
 
 #include <embree3/rtcore.h>
@@ -39,65 +40,6 @@ constexpr double kSpiralErrorScale = 1.0;
 double clampUnit(double x)
 {
     return std::clamp(x, -1.0, 1.0);
-}
-
-/// The unit sphere |x| = 1: the first root in (0, tMax), or for `self` the chord's far root.
-bool sphereHit(const Vec3 &o, const Vec3 &d, double tMax, bool self)
-{
-    const double a = glm::dot(d, d);
-    const double b = glm::dot(o, d);
-    const double c = glm::dot(o, o) - 1.0;
-    const Vec3 od = glm::cross(o, d);
-    const double disc = a - glm::dot(od, od);
-    if (!(disc >= 0.0) || !(a > 0.0))
-        return false;
-    const double q = -b - std::copysign(std::sqrt(disc), b);
-    if (self) {
-        // o is on the sphere (c ≈ 0): the roots are ≈ 0 (the start) and q/a (the chord).
-        const double t = q / a;
-        return t > 0.0 && t < tMax;
-    }
-    double t0 = q / a;
-    double t1 = q != 0.0 ? c / q : 0.0;
-    if (t0 > t1)
-        std::swap(t0, t1);
-    return (t0 > 0.0 && t0 < tMax) || (t1 > 0.0 && t1 < tMax);
-}
-
-/// The square [−1, 1]² in y = 0 (never met again from a point on it).
-bool planeHit(const Vec3 &o, const Vec3 &d, double tMax, bool self)
-{
-    if (self || d.y == 0.0)
-        return false;
-    const double t = -o.y / d.y;
-    if (!(t > 0.0) || !(t < tMax))
-        return false;
-    return std::abs(o.x + t * d.x) <= 1.0 && std::abs(o.z + t * d.z) <= 1.0;
-}
-
-/// The cube [−1, 1]³ by slabs; for `self` the slab root nearer 0 is the start and not counted.
-bool cubeHit(const Vec3 &o, const Vec3 &d, double tMax, bool self)
-{
-    double tNear = -HUGE_VAL, tFar = HUGE_VAL;
-    for (int k = 0; k < 3; ++k) {
-        if (d[k] == 0.0) {
-            if (std::abs(o[k]) > 1.0)
-                return false;
-            continue;
-        }
-        double t1 = (-1.0 - o[k]) / d[k], t2 = (1.0 - o[k]) / d[k];
-        if (t1 > t2)
-            std::swap(t1, t2);
-        tNear = std::max(tNear, t1);
-        tFar = std::min(tFar, t2);
-    }
-    if (!(tNear <= tFar))
-        return false;
-    if (self) {
-        const double t = std::abs(tNear) < std::abs(tFar) ? tFar : tNear;
-        return t > 0.0 && t < tMax;
-    }
-    return (tNear > 0.0 && tNear < tMax) || (tNear <= 0.0 && tFar > 0.0 && tFar < tMax);
 }
 
 /// An orthonormal basis (e1, e2) perpendicular to the unit vector a (Duff et al. 2017).
@@ -335,13 +277,15 @@ bool ShadowTracer::occludedBy(int index, const Vec3 &p, const Vec3 &w, double tM
     const Vec3 op = Vec3(o.inv * glm::dvec4(p, 1.0));
     const Vec3 od = o.invLinear * w;
     const bool isSelf = o.objectIndex == self;
+    double t = 0.0;
+    Vec3 n(0.0);
     switch (o.kind) {
     case GeometryKind::Sphere:
-        return sphereHit(op, od, tMax, isSelf);
+        return builtin::sphereRoot(op, od, tMax, isSelf, t);
     case GeometryKind::Plane:
-        return planeHit(op, od, tMax, isSelf);
+        return builtin::planeRoot(op, od, tMax, isSelf, t);
     case GeometryKind::Cube:
-        return cubeHit(op, od, tMax, isSelf);
+        return builtin::cubeRoot(op, od, tMax, isSelf, t, n);
     case GeometryKind::File:
         break;
     }
