@@ -981,15 +981,15 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
     const RenderOptions::Bake bake = uber ? RenderOptions::Bake::Off : m_bake;
     const core::GpuLights gpu = core::gpuLights(scene);
     std::string bakedLights;
-    bool bakeMaterials = false;
+    std::vector<std::string> bakedMaterials;  // per object, empty beyond kMaxBakedMaterials
     if (bake != RenderOptions::Bake::Off) {
         bakedLights = core::glslBakedLights(gpu);
-        std::set<std::string> materials;
         for (const core::Object &o : scene.objects) {
             const core::MaterialT<float> m = core::toEval<float>(o.material);
-            materials.insert(core::glslBakedMaterial(m, core::ambientTerm(m, gpu)));
+            bakedMaterials.push_back(core::glslBakedMaterial(m, core::ambientTerm(m, gpu)));
         }
-        bakeMaterials = int(materials.size()) <= kMaxBakedMaterials;
+        if (int(std::set<std::string>(bakedMaterials.begin(), bakedMaterials.end()).size()) > kMaxBakedMaterials)
+            bakedMaterials.clear();
     }
 
     const ClipPlanes planes = clipPlanes(scene, m_objectMeshes);
@@ -1008,8 +1008,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
             continue;
         const core::MaterialT<float> m = core::toEval<float>(o.material);
         const glm::vec3 ambient = core::ambientTerm(m, gpu);
-        const std::string baked =
-            bakedLights + (bakeMaterials ? core::glslBakedMaterial(m, ambient) : std::string());
+        const std::string baked = bakedLights + (bakedMaterials.empty() ? std::string() : bakedMaterials[i]);
         entry = programFor(programKey, uber, baked, bake, m_accumulating);
         if (!entry)
             return false;
