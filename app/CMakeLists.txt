@@ -14,16 +14,19 @@ if(PHONG_BUILD_UI)
   target_compile_definitions(phong-editor PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
 endif()
 
-# phong-bench: the speed/accuracy benchmark (docs/performance.md). Qt GUI only paints the plot
-# (QPainter on a QImage); the GL configurations draw through phong_ui_gl's GlRenderer (no Qt
-# Widgets, no Qt Charts).
+# phong-bench: the speed/accuracy benchmark (docs/performance.md). Qt GUI paints the plot
+# (QPainter on a QImage); the GL configurations draw through phong_ui_gl's GlRenderer. Only
+# `phong-bench interact` opens the editor's window (phong_ui, Qt Widgets) and drives it with
+# Qt Test's window-system input.
 if(PHONG_BUILD_UI)
   add_executable(phong-bench ${CMAKE_CURRENT_SOURCE_DIR}/bench/main.cpp
                              ${CMAKE_CURRENT_SOURCE_DIR}/bench/tradeoffplot.cpp
                              ${CMAKE_CURRENT_SOURCE_DIR}/bench/frame.cpp
                              ${CMAKE_CURRENT_SOURCE_DIR}/bench/glbench.cpp
-                             ${CMAKE_CURRENT_SOURCE_DIR}/bench/numericsbench.cpp)
-  target_link_libraries(phong-bench PRIVATE phong_core phong_io phong_cpu Qt6::Gui phong_ui_gl)
+                             ${CMAKE_CURRENT_SOURCE_DIR}/bench/numericsbench.cpp
+                             ${CMAKE_CURRENT_SOURCE_DIR}/bench/interact.cpp)
+  target_link_libraries(phong-bench PRIVATE phong_core phong_io phong_cpu Qt6::Gui phong_ui_gl phong_ui
+                                            Qt6::Test)
   target_compile_definitions(phong-bench PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
 endif()
 

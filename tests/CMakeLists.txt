@@ -57,6 +57,8 @@ if(PHONG_BUILD_UI)
                          PROPERTIES LABELS gl ENVIRONMENT ${PHONG_GL_TEST_ENV}
                                     FIXTURES_REQUIRED test-home)
   endforeach()
+  # interact_test runs `phong-bench interact`, which opens the editor's window.
+  add_dependencies(interact_test phong-bench)
   # The window layout again on a laptop screen: layout_test on an Xvfb of its own at 1366x768
   # (xvfb-run -a picks a free display, so it runs inside the suite's own xvfb-run too).
   find_program(XVFB_RUN xvfb-run)

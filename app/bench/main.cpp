@@ -2,6 +2,7 @@
 //   phong-bench tradeoff SCENE --out DIR [--size WxH] [--runs N] [--frames N] [--cpu-only]
 //                        [--metrics 8bit|float]
 //   phong-bench frame ... (app/bench/frame.h)
+//   phong-bench interact ... (app/bench/interact.h)
 //   phong-bench --help | --version
 // `tradeoff` renders SCENE in every configuration (core/model/tradeoff.h: the CPU renderer at
 // 1, 4 and 16 samples in float and double, and the 72 GL configurations of glTradeoffConfigs
@@ -10,6 +11,7 @@
 // exact references and writes DIR/tradeoff.csv, DIR/tradeoff.json, DIR/tradeoff.png.
 #include "app/bench/frame.h"
 #include "app/bench/glbench.h"
+#include "app/bench/interact.h"
 #include "app/bench/numericsbench.h"
 #include "app/bench/tradeoffplot.h"
 #include "core/cpu/cpurenderer.h"
@@ -59,7 +61,7 @@ constexpr double kGlBudgetMs = 800.0;
 
 const char *const kUsage =
     "usage: phong-bench tradeoff SCENE --out DIR [--size WxH] [--runs N] [--frames N]"
-    " [--cpu-only] [--metrics 8bit|float] | phong-bench frame ... | --help | --version";
+    " [--cpu-only] [--metrics 8bit|float] | phong-bench frame ... | phong-bench interact ... | --help | --version";
 
 void printHelp()
 {
@@ -67,7 +69,8 @@ void printHelp()
         << "phong-bench " PHONG_VERSION " - measure the speed/accuracy trade of the rendering modes\n\n"
         << "  phong-bench tradeoff SCENE --out DIR [--size WxH] [--runs N] [--frames N] [--cpu-only]\n"
         << "                       [--metrics 8bit|float]\n"
-        << "  phong-bench frame --help       GPU frame time of one scene (see there)\n\n"
+        << "  phong-bench frame --help       GPU frame time of one scene (see there)\n"
+        << "  phong-bench interact --help    the editor's real frame while dragging (see there)\n\n"
         << "  SCENE            a phong-scene v1 file, or :default for the editor's default scene\n"
         << "  --out DIR        output folder (created): tradeoff.csv, tradeoff.json, tradeoff.png\n"
         << "  --size WxH       image size (default 400x300)\n"
@@ -418,6 +421,8 @@ int main(int argc, char **argv)
         return kErrors.usageError("no command given");
     if (args[0] == "frame")
         return runFrameBench(argc, argv);  // app/bench/frame.h; parses its own options
+    if (args[0] == "interact")
+        return runInteractBench(argc, argv);  // app/bench/interact.h
     if (args[0] == "numerics")
         return bench::runNumericsBench(argc, argv);  // app/bench/numericsbench.h
     if (std::find(args.begin(), args.end(), "--help") != args.end() || args[0] == "-h") {

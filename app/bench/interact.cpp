@@ -1,0 +1,506 @@
+// `phong-bench interact`: the editor's real frame, measured at the swap while a user drags.
+// See interact.h for the command and docs/performance.md for the figures.
+#include "app/bench/interact.h"
+
+#include "core/io/cliargs.h"
+#include "core/io/scenemeshes.h"
+#include "core/model/image.h"
+#include "ui/editing/document.h"
+#include "ui/editing/settings.h"
+#include "ui/gl/offscreencontext.h"
+#include "ui/gl/qtenvironment.h"
+#include "ui/mainwindow.h"
+#include "ui/panels/materialpanel.h"
+#include "ui/widgets/numberslider.h"
+#include "ui/widgets/viewport.h"
+#include "ui/windowlayout.h"
+
+#include <QApplication>
+#include <QDeadlineTimer>
+#include <QElapsedTimer>
+#include <QScreen>
+#include <QSlider>
+#include <QStyle>
+#include <QStyleOptionSlider>
+#include <QTest>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QWindow>
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr int kExitNothingMeasured = 1;
+constexpr int kMaxDigits = 12;
+
+const char *const kInteractUsage =
+    "usage: phong-bench interact [SCENE|:default] [--size WxH] [--maximized] [--gesture alpha|orbit|both]"
+    " [--seconds S] [--warmup S] [--input-hz N] [--qt-native none|viewport|parent]";
+
+/// Which of Qt's native-window arrangements the QOpenGLWidget viewport runs in (measured in
+/// docs/performance.md, "The editor's real frame").
+enum class QtNative { None, Viewport, Parent };
+
+struct InteractOptions
+{
+    std::string scenePath = ":default";
+    int width = 1920;
+    int height = 1080;
+    bool maximized = false;
+    bool alpha = true;
+    bool orbit = true;
+    double seconds = 4.0;
+    double warmup = 1.0;
+    int inputHz = 250;
+    QtNative qtNative = QtNative::None;
+};
+
+void printInteractHelp()
+{
+    std::cout
+        << kInteractUsage << "\n\n"
+        << "Opens the editor's MainWindow on SCENE (default :default, the editor's default scene), drives\n"
+        << "mouse drags through Qt's window-system input path (QTest on the QWindow) and times every frame\n"
+        << "when its buffer swap returns. Prints one JSON line:\n"
+        << "  {\"window\":\"WxH\",\"view\":\"WxH\",\"viewport\":\"widget\",\"alpha\":{...},\"orbit\":{...}}\n"
+        << "each gesture with frames, interval_ms_median, interval_ms_p95 (between consecutive swaps),\n"
+        << "latency_ms_median, latency_ms_p95 (from each mouse move's delivery to the swap of the first\n"
+        << "frame drawn after it), view_paints (frames the viewport drew; the other swaps compose only\n"
+        << "widgets, such as the status text), inputs (mouse moves), edits (document changes),\n"
+        << "status_updates and status_fps (the status bar's refreshes and its fps at the end), and what\n"
+        << "the gesture changed: alpha_min/alpha_max (the selected object's shininess seen), orbit_deg\n"
+        << "(the camera's turn, summed over the moves).\n\n"
+        << "  --size WxH       window size (default 1920x1080)\n"
+        << "  --maximized      show the window maximised: the screen's available area\n"
+        << "  --gesture G      alpha (drag the Material panel's alpha slider), orbit (left drag in the\n"
+        << "                   viewport) or both (default, in that order)\n"
+        << "  --seconds S      measured length of each gesture (default 4)\n"
+        << "  --warmup S       unmeasured drag first (default 1: the first frame of an alpha drag\n"
+        << "                   builds the uniform program)\n"
+        << "  --input-hz N     mouse moves per second (default 250; 1..1000); the pointer sweeps back\n"
+        << "                   and forth at 1000 pixels per second\n"
+        << "  --qt-native M    none (default); viewport: Qt::WA_NativeWindow on the QOpenGLWidget;\n"
+        << "                   parent: the viewport inside a native QWidget (measurements of Qt's\n"
+        << "                   native-window options, docs/performance.md)\n\n"
+        << "The settings are the bench's own (a fresh layout each run). Needs a display: run under\n"
+        << "xvfb-run -a -s \"-screen 0 1920x1080x24\" without one.\n"
+        << "Exit status: 0 success, 1 a gesture drew no frame or changed nothing, 2 bad input or\n"
+        << "arguments, 3 no OpenGL 3.3 context.\n";
+}
+
+const core::CliErrors kInteractErrors {"phong-bench interact", kInteractUsage};
+
+std::optional<double> parseSeconds(const std::string &s, double lo, double hi)
+{
+    if (s.empty())
+        return std::nullopt;
+    char *end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (end != s.c_str() + s.size() || !std::isfinite(v) || v < lo || v > hi)
+        return std::nullopt;
+    return v;
+}
+
+std::optional<std::string> parseInteractArgs(const std::vector<std::string> &args, InteractOptions &opt)
+{
+    bool sceneGiven = false;
+    for (size_t k = 0; k < args.size(); ++k) {
+        const std::string &a = args[k];
+        const bool takesValue = a == "--size" || a == "--gesture" || a == "--seconds" || a == "--warmup" ||
+                                a == "--input-hz" || a == "--qt-native";
+        std::string value;
+        if (takesValue) {
+            const auto next = core::takeCliValue(args, k);
+            if (!next)
+                return core::cliMissingValueMessage(a);
+            value = *next;
+        }
+        if (a == "--size") {
+            const auto size = core::parseCliSize(value, core::kMaxImageSide, kMaxDigits);
+            if (!size || !core::imageSizeAllowed(size->width, size->height))
+                return core::cliBadSizeMessage(value, core::kMaxImageSide);
+            opt.width = size->width;
+            opt.height = size->height;
+        } else if (a == "--maximized") {
+            opt.maximized = true;
+        } else if (a == "--gesture") {
+            if (value != "alpha" && value != "orbit" && value != "both")
+                return "bad --gesture '" + value + "': expected alpha, orbit or both";
+            opt.alpha = value != "orbit";
+            opt.orbit = value != "alpha";
+        } else if (a == "--seconds") {
+            const auto s = parseSeconds(value, 0.1, 600.0);
+            if (!s)
+                return "bad --seconds '" + value + "': expected 0.1 to 600";
+            opt.seconds = *s;
+        } else if (a == "--warmup") {
+            const auto s = parseSeconds(value, 0.0, 600.0);
+            if (!s)
+                return "bad --warmup '" + value + "': expected 0 to 600";
+            opt.warmup = *s;
+        } else if (a == "--input-hz") {
+            const auto n = core::parseCliInteger(value, 1, 1000, kMaxDigits);
+            if (!n)
+                return core::cliBadRangeMessage(a, value, 1, 1000);
+            opt.inputHz = int(*n);
+        } else if (a == "--qt-native") {
+            if (value == "none")
+                opt.qtNative = QtNative::None;
+            else if (value == "viewport")
+                opt.qtNative = QtNative::Viewport;
+            else if (value == "parent")
+                opt.qtNative = QtNative::Parent;
+            else
+                return "bad --qt-native '" + value + "': expected none, viewport or parent";
+        } else if (a.size() > 1 && a[0] == '-' && a != ":default") {
+            return "unknown option '" + a + "'";
+        } else if (!sceneGiven) {
+            opt.scenePath = a;
+            sceneGiven = true;
+        } else {
+            return "unexpected argument '" + a + "'";
+        }
+    }
+    return std::nullopt;
+}
+
+double median(std::vector<double> v)
+{
+    if (v.empty())
+        return std::nan("");
+    std::sort(v.begin(), v.end());
+    const size_t m = v.size() / 2;
+    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+/// The nearest-rank 95th percentile.
+double p95(std::vector<double> v)
+{
+    if (v.empty())
+        return std::nan("");
+    std::sort(v.begin(), v.end());
+    const size_t rank = size_t(std::ceil(0.95 * double(v.size())));
+    return v[std::clamp<size_t>(rank, 1, v.size()) - 1];
+}
+
+std::string number(double v, int decimals = 3)
+{
+    if (!std::isfinite(v))
+        return "null";
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    return buf;
+}
+
+/// Where a real pointer event for `widget` at its local `pos` arrives: the nearest window of
+/// the widget or its ancestors (the top-level's, unless a widget on the way is native).
+QWindow *inputWindow(QWidget *widget, QPointF local, QPointF &inWindow)
+{
+    QWidget *host = widget->internalWinId() ? widget : widget->nativeParentWidget();
+    if (!host)
+        host = widget->window();
+    inWindow = host == widget ? local : QPointF(widget->mapTo(host, local.toPoint()));
+    return host->windowHandle();
+}
+
+/// The pointer sweeps back and forth about its start at `speed` px/s, `amplitude` px each way.
+double sweep(double seconds, double speed, double amplitude)
+{
+    const double u = std::fmod(seconds * speed / amplitude, 4.0);  // 0..4: up, down, down, up
+    return amplitude * (u < 1.0 ? u : u < 3.0 ? 2.0 - u : u - 4.0);
+}
+
+struct GestureResult
+{
+    int frames = 0;
+    int paints = 0;  ///< viewport frames drawn (the other swaps compose only widgets)
+    int inputs = 0;
+    int edits = 0;
+    int statusUpdates = 0;   ///< Viewport::statsChanged (the status bar's text)
+    double statusFps = 0.0;  ///< the status bar's fps (Viewport::framesPerSecond) at the end
+    std::vector<double> intervals;
+    std::vector<double> latencies;
+    double alphaMin = std::numeric_limits<double>::infinity();
+    double alphaMax = -std::numeric_limits<double>::infinity();
+    double orbitDeg = 0.0;
+};
+
+/// One drag: press at `start` (widget-local), moves along x at the input rate, release. Frames
+/// and latencies count from `warmup` seconds after the press.
+GestureResult drag(QWidget *widget, QPointF start, double amplitude, const InteractOptions &opt,
+                   ui::Viewport *viewport, ui::Document *document)
+{
+    GestureResult r;
+    QElapsedTimer clock;
+    clock.start();
+    const auto nowMs = [&clock] { return double(clock.nsecsElapsed()) / 1e6; };
+    const double measureFromMs = opt.warmup * 1000.0;
+    const double endMs = measureFromMs + opt.seconds * 1000.0;
+    std::vector<double> pendingInputs;
+    double lastSwap = -1.0;
+    const QMetaObject::Connection swapped = QObject::connect(viewport, &QOpenGLWidget::frameSwapped, [&] {
+        const double t = nowMs();
+        if (t < measureFromMs)
+            return;
+        ++r.frames;
+        if (lastSwap >= 0.0)
+            r.intervals.push_back(t - lastSwap);
+        lastSwap = t;
+        for (double input : pendingInputs)
+            r.latencies.push_back(t - input);
+        pendingInputs.clear();
+    });
+    const QMetaObject::Connection painted = QObject::connect(viewport, &ui::Viewport::frameRendered, [&] {
+        if (nowMs() >= measureFromMs)
+            ++r.paints;
+    });
+    const QMetaObject::Connection stats = QObject::connect(viewport, &ui::Viewport::statsChanged, [&] {
+        if (nowMs() >= measureFromMs)
+            ++r.statusUpdates;
+    });
+    const core::Camera cameraBefore = document->scene().camera;
+    glm::dvec3 lastOffset = cameraBefore.eye - cameraBefore.target;
+    const auto selectedAlpha = [document]() -> double {
+        const int o = document->selectedObject();
+        const auto &objects = document->scene().objects;
+        return o >= 0 && o < int(objects.size()) ? objects[size_t(o)].material.shininess : std::nan("");
+    };
+    const QMetaObject::Connection changed = QObject::connect(document, &ui::Document::changed, [&] {
+        if (nowMs() < measureFromMs)
+            return;
+        ++r.edits;
+        const double a = selectedAlpha();
+        r.alphaMin = std::min(r.alphaMin, a);
+        r.alphaMax = std::max(r.alphaMax, a);
+        const core::Camera &c = document->scene().camera;
+        const glm::dvec3 offset = c.eye - c.target;
+        const double cosine = glm::dot(glm::normalize(offset), glm::normalize(lastOffset));
+        r.orbitDeg += glm::degrees(std::acos(std::clamp(cosine, -1.0, 1.0)));
+        lastOffset = offset;
+    });
+
+    QPointF at;
+    QWindow *window = inputWindow(widget, start, at);
+    const QPoint pressAt = at.toPoint();
+    QTest::mousePress(window, Qt::LeftButton, Qt::NoModifier, pressAt);
+    QTimer ticks;
+    ticks.setTimerType(Qt::PreciseTimer);
+    ticks.setInterval(std::max(1, int(std::lround(1000.0 / opt.inputHz))));
+    QPoint lastAt = pressAt;
+    QEventLoop loop;
+    QObject::connect(&ticks, &QTimer::timeout, [&] {
+        const double t = nowMs();
+        if (t >= endMs) {
+            loop.quit();
+            return;
+        }
+        const QPoint to = pressAt + QPoint(int(std::lround(sweep(t / 1000.0, 1000.0, amplitude))), 0);
+        if (to == lastAt)
+            return;
+        lastAt = to;
+        if (t >= measureFromMs) {
+            ++r.inputs;
+            pendingInputs.push_back(t);
+        }
+        QTest::mouseMove(window, to);  // delivered before it returns (qt_handleMouseEvent)
+    });
+    ticks.start();
+    loop.exec();
+    ticks.stop();
+    QTest::mouseRelease(window, Qt::LeftButton, Qt::NoModifier, lastAt);
+    QObject::disconnect(swapped);
+    QObject::disconnect(painted);
+    QObject::disconnect(stats);
+    r.statusFps = viewport->framesPerSecond();
+    QObject::disconnect(changed);
+    return r;
+}
+
+/// Lets the view settle after an edit: the baked program compiled and drawing (bounded).
+void settle(QApplication &app, ui::Viewport *viewport, int ms)
+{
+    const QDeadlineTimer deadline(ms);
+    while (!viewport->bakedAndSettled() && !deadline.hasExpired())
+        app.processEvents(QEventLoop::AllEvents, 20);
+    QTest::qWait(200);
+}
+
+std::string gestureJson(const GestureResult &r, bool alpha)
+{
+    std::ostringstream s;
+    s << "{\"frames\":" << r.frames << ",\"view_paints\":" << r.paints
+      << ",\"interval_ms_median\":" << number(median(r.intervals))
+      << ",\"interval_ms_p95\":" << number(p95(r.intervals))
+      << ",\"latency_ms_median\":" << number(median(r.latencies))
+      << ",\"latency_ms_p95\":" << number(p95(r.latencies)) << ",\"inputs\":" << r.inputs
+      << ",\"edits\":" << r.edits << ",\"status_updates\":" << r.statusUpdates
+      << ",\"status_fps\":" << number(r.statusFps, 1);
+    if (alpha)
+        s << ",\"alpha_min\":" << number(r.alphaMin, 4) << ",\"alpha_max\":" << number(r.alphaMax, 4);
+    else
+        s << ",\"orbit_deg\":" << number(r.orbitDeg, 2);
+    s << "}";
+    return s.str();
+}
+
+QRect sliderHandle(QSlider *slider)
+{
+    QStyleOptionSlider o;
+    o.initFrom(slider);
+    o.orientation = slider->orientation();
+    o.minimum = slider->minimum();
+    o.maximum = slider->maximum();
+    o.sliderPosition = slider->sliderPosition();
+    o.sliderValue = slider->value();
+    o.subControls = QStyle::SC_All;
+    return slider->style()->subControlRect(QStyle::CC_Slider, &o, QStyle::SC_SliderHandle, slider);
+}
+
+/// A point of the viewport where a left press orbits: no light gizmo, no transform handle.
+std::optional<QPointF> orbitStart(ui::Viewport *viewport)
+{
+    for (double fy : {0.5, 0.35, 0.65, 0.2, 0.8})
+        for (double fx : {0.5, 0.4, 0.6, 0.3, 0.7}) {
+            const QPointF p(viewport->width() * fx, viewport->height() * fy);
+            if (viewport->gizmoAt(p) < 0 && viewport->transformHandleAt(p) < 0)
+                return p;
+        }
+    return std::nullopt;
+}
+
+}  // namespace
+
+int runInteractBench(int argc, char **argv)
+{
+    std::vector<std::string> args;
+    for (int i = 2; i < argc; ++i)
+        args.emplace_back(argv[i]);
+    if (std::find(args.begin(), args.end(), "--help") != args.end() ||
+        std::find(args.begin(), args.end(), "-h") != args.end()) {
+        printInteractHelp();
+        return core::kExitOk;
+    }
+    InteractOptions opt;
+    if (const auto problem = parseInteractArgs(args, opt))
+        return kInteractErrors.usageError(*problem);
+
+    core::Scene scene = core::defaultScene();
+    std::vector<core::Mesh> meshes;
+    QString scenePath;
+    if (opt.scenePath != ":default") {
+        core::Result<core::OpenedScene> opened = core::openSceneFile(opt.scenePath);
+        if (!opened)
+            return kInteractErrors.inputError(opened.error().message());
+        scene = std::move(opened.value().scene);
+        meshes = std::move(opened.value().meshes);
+        scenePath = QString::fromStdString(opt.scenePath);
+    }
+
+    const QByteArray platform = qgetenv("QT_QPA_PLATFORM");
+    if (platform.isEmpty())
+        qputenv("QT_QPA_PLATFORM", "xcb");  // the offscreen/minimal platforms have no GL here
+    if ((platform.isEmpty() || platform.startsWith("xcb")) && qEnvironmentVariableIsEmpty("DISPLAY")) {
+        std::cerr << "phong-bench interact: no display (DISPLAY is not set; run under xvfb-run -a)\n";
+        return core::kExitNoContext;
+    }
+    QCoreApplication::setApplicationName(QStringLiteral("phong-bench"));
+    QSurfaceFormat::setDefaultFormat(ui::glSurfaceFormat());
+    ui::prepareQtEnvironment();
+    QApplication app(argc, argv);
+    // A store of the bench's own, emptied: the window opens in the default layout every run.
+    ui::setEditorSettingsApplication(QStringLiteral("phong-bench interact"));
+    ui::editorSettings()->clear();
+
+    ui::MainWindow window;
+    window.document()->setScene(scene, scenePath, std::move(meshes));
+    ui::Viewport *viewport = window.viewport();
+    if (opt.qtNative == QtNative::Viewport) {
+        viewport->setAttribute(Qt::WA_NativeWindow);
+    } else if (opt.qtNative == QtNative::Parent) {
+        auto *parent = new QWidget;
+        parent->setAttribute(Qt::WA_NativeWindow);
+        auto *layout = new QVBoxLayout(parent);
+        layout->setContentsMargins(0, 0, 0, 0);
+        window.takeCentralWidget();
+        layout->addWidget(viewport);
+        window.setCentralWidget(parent);
+    }
+    window.windowLayout()->setFitOnFirstShow(false);
+    window.resize(opt.width, opt.height);
+    if (opt.maximized) {
+        // Without a window manager (Xvfb) nothing maximises: give the window what one would.
+        if (QScreen *screen = QGuiApplication::primaryScreen())
+            window.setGeometry(screen->availableGeometry());
+        window.showMaximized();
+    } else {
+        window.show();
+    }
+    if (!QTest::qWaitForWindowExposed(&window, 20000)) {
+        std::cerr << "phong-bench interact: the window was not shown\n";
+        return core::kExitNoContext;
+    }
+    const QDeadlineTimer glDeadline(20000);
+    while (!viewport->glInitializeAttempted() && !glDeadline.hasExpired())
+        app.processEvents(QEventLoop::AllEvents, 50);
+    if (!viewport->glReady()) {
+        std::cerr << "phong-bench interact: no OpenGL 3.3 context: "
+                  << (viewport->glError().isEmpty() ? std::string("the viewport did not initialize")
+                                                    : viewport->glError().toStdString())
+                  << "\n";
+        return core::kExitNoContext;
+    }
+    settle(app, viewport, 20000);
+
+    std::ostringstream out;
+    out << "{\"window\":\"" << window.width() << "x" << window.height() << "\",\"view\":\""
+        << viewport->width() << "x" << viewport->height() << "\",\"viewport\":\""
+        << (opt.qtNative == QtNative::None       ? "widget"
+            : opt.qtNative == QtNative::Viewport ? "widget-native"
+                                                 : "widget-native-parent")
+        << "\",\"lights\":" << window.document()->scene().lights.size() << ",\"input_hz\":" << opt.inputHz;
+    bool ok = true;
+    if (opt.alpha) {
+        ui::MaterialPanel *panel = window.findChild<ui::MaterialPanel *>();
+        QSlider *slider = panel ? panel->alphaControl()->slider() : nullptr;
+        if (!slider || !slider->isVisible()) {
+            std::cerr << "phong-bench interact: the Material panel's alpha slider is not shown\n";
+            return kExitNothingMeasured;
+        }
+        const QRect handle = sliderHandle(slider);
+        // Stay on the groove: at most 100 px either way from the handle, and 6 px from its ends.
+        const double room = std::min(handle.center().x(), slider->width() - 1 - handle.center().x()) - 6.0;
+        const double amplitude = std::clamp(room, 4.0, 100.0);
+        const GestureResult r = drag(slider, handle.center(), amplitude, opt, viewport, window.document());
+        out << ",\"alpha\":" << gestureJson(r, true);
+        ok = ok && r.frames > 0 && r.alphaMax > r.alphaMin;
+        settle(app, viewport, 20000);
+    }
+    if (opt.orbit) {
+        const std::optional<QPointF> start = orbitStart(viewport);
+        if (!start) {
+            std::cerr << "phong-bench interact: no point of the viewport is free of gizmos to orbit from\n";
+            return kExitNothingMeasured;
+        }
+        const double amplitude = std::max(8.0, 0.3 * viewport->width());
+        const GestureResult r = drag(viewport, *start, amplitude, opt, viewport, window.document());
+        out << ",\"orbit\":" << gestureJson(r, false);
+        ok = ok && r.frames > 0 && r.orbitDeg > 0.0;
+    }
+    out << "}";
+    std::cout << out.str() << std::endl;
+    if (!ok) {
+        std::cerr << "phong-bench interact: a gesture drew no frame or changed nothing\n";
+        return kExitNothingMeasured;
+    }
+    return core::kExitOk;
+}
