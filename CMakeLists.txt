@@ -37,8 +37,16 @@ if(PHONG_FUZZ)
   endif()
   # Coverage for libFuzzer in every library the harnesses link; the harness links the driver.
   # ASan only (UBSan runs in `make asan`): on these shared 2-core machines every exec counts.
-  add_compile_options(-fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address)
+  # PHONG_FUZZ_ASAN=OFF drops ASan too, for the long model_import run: Assimp is not
+  # instrumented, and ASan's large-allocation path (a fresh mmap per Assimp line buffer) costs
+  # that target more than half its time (fuzz/README.md).
+  set(PHONG_FUZZ_ASAN ON CACHE BOOL "Build the libFuzzer targets with AddressSanitizer")
+  if(PHONG_FUZZ_ASAN)
+    add_compile_options(-fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address)
+  else()
+    add_compile_options(-fsanitize=fuzzer-no-link -fno-omit-frame-pointer)
+  endif()
 endif()
 
 find_package(glm REQUIRED)

@@ -34,7 +34,10 @@
 #include <optional>
 #include <string_view>
 #include <system_error>
+#include <unordered_map>
 #include <unordered_set>
+#include <utility>
+#include <vector>
 
 namespace core {
 
@@ -363,21 +366,41 @@ std::optional<std::string> checkPlyHeader(const std::string &data)
     size_t pos = 0;
     bool first = true;
     std::optional<size_t> dataStart;
+    int lineNumber = 0;
     while (pos < head.size()) {
         size_t eol = head.find('\n', pos);
         if (eol == std::string::npos)
             break;
         std::string line = head.substr(pos, eol - pos);
         pos = eol + 1;
+        ++lineNumber;
         if (!line.empty() && line.back() == '\r')
             line.pop_back();
+        // A PLY header is text. Assimp 5.2.5 splits its words at ' ' and '\t' only, so a line
+        // such as "end_header\v1 1 1" is not its end_header, and with such control characters in
+        // the header its reader spins until killed (fuzzing found two). Other control characters
+        // (NUL, \v, \f, ESC ...) are refused here, before Assimp sees them; bytes of 0x80 and up
+        // (UTF-8 in comments) are kept.
+        for (size_t c = 0; c < line.size(); ++c) {
+            const auto byte = static_cast<unsigned char>(line[c]);
+            if ((byte < 0x20 && byte != '\t') || byte == 0x7f) {
+                char code[8];
+                std::snprintf(code, sizeof code, "0x%02x", byte);
+                return "PLY header line " + std::to_string(lineNumber) + ", column " + std::to_string(c + 1) +
+                       ": control character " + code +
+                       " (a PLY header is text: words separated by spaces or tabs)";
+            }
+        }
         std::vector<std::string> tok;
         splitWhitespace(line, tok);
         if (first) {
             // Assimp takes any file starting with the three bytes "ply" as PLY (then hangs on
-            // some of them, e.g. "ply123" with no end_header), so the same test is used here.
+            // some of them, e.g. "ply123" with no end_header); the format's first line is
+            // exactly "ply".
             if (line.compare(0, 3, "ply") != 0)
                 return std::string("not a PLY file: it does not start with 'ply'");
+            if (tok.size() != 1 || tok[0] != "ply")
+                return std::string("PLY header line 1 is '") + line.substr(0, 40) + "', not 'ply'";
             first = false;
             continue;
         }
@@ -859,6 +882,92 @@ std::optional<PreProblem> checkFbxAsciiDepth(const std::string &text)
     return std::nullopt;
 }
 
+/// Object connections of an ASCII FBX file that form a cycle (`C: "OO", child, parent` in FBX 7,
+/// `Connect: "OO", "child", "parent"` in FBX 6). Assimp 5.2.5 follows the connections from the
+/// root recursively and never stops on a cycle: `C: "OO", 1000003, 1000003` overflows its stack
+/// (found by fuzz_model_import). Every object-object and object-property link is an edge from
+/// child to parent; any directed cycle is refused, with the line of the link that closes it.
+std::optional<PreProblem> checkFbxAsciiConnections(const std::string &text)
+{
+    if (text.compare(0, 18, "Kaydara FBX Binary") == 0)
+        return std::nullopt;
+    std::unordered_map<std::string, std::uint32_t> ids;
+    std::vector<std::vector<std::pair<std::uint32_t, std::uint64_t>>> parents;  // (parent, line)
+    auto idOf = [&](const std::string &name) {
+        const auto [it, inserted] = ids.emplace(name, static_cast<std::uint32_t>(parents.size()));
+        if (inserted)
+            parents.emplace_back();
+        return it->second;
+    };
+    auto field = [](std::string_view f) {
+        while (!f.empty() && (f.front() == ' ' || f.front() == '\t'))
+            f.remove_prefix(1);
+        while (!f.empty() && (f.back() == ' ' || f.back() == '\t' || f.back() == '\r'))
+            f.remove_suffix(1);
+        if (f.size() >= 2 && f.front() == '"' && f.back() == '"')
+            f = f.substr(1, f.size() - 2);
+        return std::string(f);
+    };
+    std::uint64_t lineNumber = 0;
+    for (size_t pos = 0; pos < text.size();) {
+        size_t eol = text.find('\n', pos);
+        if (eol == std::string::npos)
+            eol = text.size();
+        std::string_view line(text.data() + pos, eol - pos);
+        pos = eol + 1;
+        ++lineNumber;
+        while (!line.empty() && (line.front() == ' ' || line.front() == '\t'))
+            line.remove_prefix(1);
+        size_t start;
+        if (line.substr(0, 2) == "C:")
+            start = 2;
+        else if (line.substr(0, 8) == "Connect:")
+            start = 8;
+        else
+            continue;
+        std::vector<std::string> fields;
+        for (size_t i = start; i <= line.size() && fields.size() < 3;) {
+            size_t comma = line.find(',', i);
+            if (comma == std::string_view::npos)
+                comma = line.size();
+            fields.push_back(field(line.substr(i, comma - i)));
+            i = comma + 1;
+        }
+        if (fields.size() < 3 || (fields[0] != "OO" && fields[0] != "OP"))
+            continue;
+        const std::uint32_t child = idOf(fields[1]);
+        const std::uint32_t parent = idOf(fields[2]);
+        parents[child].emplace_back(parent, lineNumber);
+    }
+    // Iterative depth-first search (no recursion of our own on hostile input): 0 unseen,
+    // 1 on the current path, 2 done.
+    std::vector<std::uint8_t> state(parents.size(), 0);
+    std::vector<std::pair<std::uint32_t, size_t>> stack;
+    for (std::uint32_t root = 0; root < parents.size(); ++root) {
+        if (state[root] != 0)
+            continue;
+        stack.emplace_back(root, 0);
+        state[root] = 1;
+        while (!stack.empty()) {
+            auto &[node, next] = stack.back();
+            if (next == parents[node].size()) {
+                state[node] = 2;
+                stack.pop_back();
+                continue;
+            }
+            const auto [parent, line] = parents[node][next++];
+            if (state[parent] == 1)
+                return PreProblem {"line " + std::to_string(line),
+                                   "FBX connections form a cycle (an object is its own ancestor)"};
+            if (state[parent] == 0) {
+                state[parent] = 1;
+                stack.emplace_back(parent, 0);
+            }
+        }
+    }
+    return std::nullopt;
+}
+
 std::optional<std::string> checkStlHeader(const std::string &head, std::uint64_t fileSize)
 {
     if (head.size() < 84)
@@ -1061,6 +1170,8 @@ std::optional<Error> precheck(const std::string &label, const std::string &ext, 
             problem = checkXmlDepth(bytes);
     } else if (ext == ".fbx") {
         problem = checkFbxAsciiDepth(bytes);
+        if (!problem)
+            problem = checkFbxAsciiConnections(bytes);
     }
     if (problem)
         return Error {label, problem->where, problem->reason};

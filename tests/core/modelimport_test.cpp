@@ -577,6 +577,37 @@ TEST(ModelImportErrors, plyHeaderWithoutEndHeader)
     EXPECT_TRUE(contains(reasonOf(path), "no end_header")) << reasonOf(path);
 }
 
+// Two PLY files found by fuzz_model_import that Assimp 5.2.5 reads forever: each has a control
+// character in its header ("end_header\v1 1 1", NUL bytes), which Assimp does not take as a word
+// separator. The pre-check refuses them, naming the line and column.
+TEST(ModelImportErrors, plyHeaderWithAControlCharacterIsRefusedBeforeAssimpSpinsOnIt)
+{
+    const std::string first = reasonOf(kModels + "hang-control-character-1.ply");
+    EXPECT_TRUE(contains(first, "PLY header line 11, column 7: control character 0x00")) << first;
+    // The second one's first line is "ply=", refused before its NUL and \v are reached.
+    const std::string second = reasonOf(kModels + "hang-control-character-2.ply");
+    EXPECT_TRUE(contains(second, "PLY header line 1 is 'ply=', not 'ply'")) << second;
+    const std::string vt = writeFile("vt.ply", "ply\nformat ascii 1.0\nelement vertex 1\n"
+                                               "property float x\nend_header\v1\n");
+    EXPECT_TRUE(contains(reasonOf(vt), "line 5, column 11: control character 0x0b")) << reasonOf(vt);
+}
+
+TEST(ModelImportErrors, plyFirstLineMustBeExactlyPly)
+{
+    const std::string path = writeFile("ply-eq.ply", "ply=\nformat ascii 1.0\nelement vertex 3\n"
+                                                     "property float x\nend_header\n0\n0\n0\n");
+    EXPECT_TRUE(contains(reasonOf(path), "not 'ply'")) << reasonOf(path);
+}
+
+TEST(ModelImport, plyCommentInUtf8StillLoads)
+{
+    std::string text = readFile(kModels + "tetra-ascii.ply");
+    const size_t afterFormatLine = text.find('\n', text.find("format")) + 1;
+    text.insert(afterFormatLine, "comment caf\xc3\xa9 \ttab\r\n");
+    const std::string path = writeFile("utf8-comment.ply", text);
+    expectTetrahedron(path);
+}
+
 TEST(ModelImportErrors, gltfAccessorBeyondItsBufferFailsFast)
 {
     std::string text = readFile(kModels + "tetra.gltf");
@@ -762,6 +793,34 @@ TEST(ModelImportErrors, fbxScopesNestedTooDeep)
     text.insert(text.find(from) + from.size(), deep);
     const std::string reason = timedReason("ASCII FBX, 100000 nested scopes", writeFile("deep.fbx", text));
     EXPECT_TRUE(contains(reason, "FBX scopes nest deeper than 1024 levels")) << reason;
+}
+
+// fuzz_model_import found `C: "OO", 1000003, 1000003` (a model its own parent): Assimp 5.2.5
+// follows connections recursively from the root and overflows its stack.
+TEST(ModelImportErrors, fbxConnectionCycleIsRefusedBeforeAssimpRecursesForever)
+{
+    const std::string text = readFile(kModels + "tetra.fbx");
+    const std::string link = "C: \"OO\", 1000002, 1000003";
+    const size_t at = text.find(link);
+    ASSERT_NE(at, std::string::npos);
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+
+    std::string selfLoop = text;
+    selfLoop.replace(at, link.size(), "C: \"OO\", 1000003, 1000003");
+    const auto r = importModel(writeFile("self-loop.fbx", selfLoop));
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().where, "line " + std::to_string(line));
+    EXPECT_TRUE(contains(r.error().reason, "FBX connections form a cycle")) << r.error().reason;
+
+    // A longer cycle through the root's child: 1000003 -> 1000001 -> 1000003.
+    std::string twoCycle = text;
+    twoCycle.replace(at, link.size(), "C: \"OO\", 1000003, 1000001");
+    EXPECT_TRUE(contains(reasonOf(writeFile("two-cycle.fbx", twoCycle)), "FBX connections form a cycle"));
+
+    // FBX 6 spelling, quoted names.
+    std::string fbx6 = text;
+    fbx6.replace(at, link.size(), "Connect: \"OO\", \"Model::a\", \"Model::a\"");
+    EXPECT_TRUE(contains(reasonOf(writeFile("fbx6-loop.fbx", fbx6)), "FBX connections form a cycle"));
 }
 
 TEST(ModelImportErrors, gltfNodeChainTooDeep)
