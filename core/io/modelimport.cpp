@@ -673,6 +673,20 @@ std::optional<PreProblem> checkColladaIndexLists(const std::string &text)
                                                                    "', not a number"};
         }
     }
+    // Every <polylist> holds a <vcount> (corners per polygon): Assimp 5.2.5 reads a null pointer
+    // without one (fuzzing: a segfault).
+    for (size_t at = text.find("<polylist"); at != std::string::npos; at = text.find("<polylist", at + 9)) {
+        const size_t after = at + 9;
+        if (after < text.size() && !std::isspace(static_cast<unsigned char>(text[after])) &&
+            text[after] != '>' && text[after] != '/')
+            continue;  // another tag that starts with the same letters
+        const size_t end = text.find("</polylist", after);
+        const size_t vcount = text.find("<vcount", after);
+        if (vcount == std::string::npos || (end != std::string::npos && vcount > end)) {
+            const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+            return PreProblem {"line " + std::to_string(line), "Collada <polylist> has no <vcount>"};
+        }
+    }
     // Every data array (<float_array>, <int_array>, <Name_array>, …) must say its count:
     // Assimp 5.2.5 dereferences a null pointer on one without (fuzzing: a segfault).
     for (size_t at = text.find("_array"); at != std::string::npos; at = text.find("_array", at + 6)) {

@@ -708,6 +708,21 @@ TEST(ModelImportErrors, plyBinaryListCountBeyondTheFileFailsFast)
     EXPECT_TRUE(contains(reason, "a list of 2000000000 entries runs past the end")) << reason;
 }
 
+TEST(ModelImportErrors, colladaPolylistWithoutVcountIsRefusedBeforeAssimpReadsANullPointer)
+{
+    // Found by fuzz_model_import: Assimp 5.2.5 segfaults on a <polylist> without <vcount>.
+    std::string text = readFile(kModels + "tetra.dae");
+    const std::string vcount = "          <vcount>3 3 3 3 </vcount>\n";
+    ASSERT_NE(text.find(vcount), std::string::npos);
+    text.erase(text.find(vcount), vcount.size());
+    const auto line =
+        1 + std::count(text.begin(), text.begin() + static_cast<long>(text.find("<polylist")), '\n');
+    const auto r = importModel(writeFile("no-vcount.dae", text));
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().where, "line " + std::to_string(line));
+    EXPECT_EQ(r.error().reason, "Collada <polylist> has no <vcount>");
+}
+
 TEST(ModelImportErrors, colladaLetterInAnIndexListFailsFast)
 {
     // Found by fuzzing: Assimp's <p> reader never moves past a letter and grows without end.
