@@ -2,6 +2,7 @@
 #   make run    install what is missing, build, open the editor on the default scene
 #   make test   install what is missing, build, run the whole test suite (ctest; Xvfb if no DISPLAY)
 #   make build  build only            make bench   run the benchmarks of docs/performance.md
+#                                     (installs blender and povray for its peer anchors)
 #   make asan   build and test under AddressSanitizer + UBSan (build-asan/)
 #   make format apply .clang-format to every C++ file git knows; format-check only reports
 # Options: WERROR=1 turns warnings into errors (CI sets it). BUILD_DIR=... changes build/.
@@ -35,6 +36,9 @@ FUZZ_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := scene mtl material_preset light_preset model_precheck model_import
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
+# make bench only: the peer renderers of docs/performance.md's anchors (Blender 3.4 Cycles,
+# POV-Ray 3.7), installed like PACKAGES; make test never needs them.
+BENCH_PACKAGES := python3 blender povray
 
 .PHONY: all deps configure build run test bench asan fuzz fuzz-build fuzz-merge format format-check clean
 
@@ -70,8 +74,13 @@ test: build
 	@if [ -n "$$DISPLAY" ]; then cd $(BUILD_DIR) && $(CTEST); \
 	else cd $(BUILD_DIR) && $(XVFB) $(CTEST); fi
 
+# After the frame-time benchmarks, the peer anchors: Cycles and POV-Ray radiosity against the
+# path tracer (issue 13), POV-Ray area_light against the exact CPU shadows (issue 12).
 bench: build
+	@$(MAKE) --no-print-directory deps PACKAGES="$(PACKAGES) $(BENCH_PACKAGES)"
 	bash app/bench/run-benchmarks.sh $(BUILD_DIR)
+	python3 app/bench/gi-anchors.py $(BUILD_DIR)
+	python3 app/bench/shadow-anchor.py $(BUILD_DIR)
 
 # Core and CLI tests run with LeakSanitizer on. GL tests run with it off: Qt's D-Bus connection
 # and Mesa's dlopen()ed driver keep allocations until exit that are not the project's (seen as

@@ -1,6 +1,10 @@
 // phong-gi-tradeoff: the measurements of docs/tradeoff.md, "Global illumination" (CONTRACT §5).
 //   phong-gi-tradeoff [SCENE.json] [--size WxH] [--reference N] [--svg DIR]
 //   phong-gi-tradeoff --print-cornell-box     (the preset as a v1 file: app/bench/cornell-box.json)
+//   phong-gi-tradeoff [SCENE.json] [--size WxH] --render N --pfm OUT.pfm [--seed S]
+//     one render of N paths per pixel: writes the mean linear radiance (unclamped, before the
+//     encoding) as a PFM file and prints one line "seconds S paths P noise E" (the render only,
+//     from building the tracer to the last pass). The peer anchors of docs/performance.md use it.
 // Without SCENE: the Cornell box preset (core::cornellBoxScene). Prints Markdown tables:
 //   1. noise (RMSE of the linear radiance against a converged render) against paths per pixel
 //      and against time;
@@ -18,6 +22,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -66,15 +71,16 @@ double rmse8(const std::vector<double> &a, const std::vector<double> &b, core::E
 {
     double s = 0.0;
     for (size_t k = 0; k < a.size(); ++k) {
-        const int qa = core::quantize8(core::encodeChannel(a[k], e)), qb = core::quantize8(core::encodeChannel(b[k], e));
+        const int qa = core::quantize8(core::encodeChannel(a[k], e)),
+                  qb = core::quantize8(core::encodeChannel(b[k], e));
         s += double(qa - qb) * double(qa - qb);
     }
     return std::sqrt(s / double(a.size()));
 }
 
 /// A log-log line plot as SVG: one series of (x, y) points.
-void writeSvg(const std::string &path, const std::string &title, const std::string &xLabel, const std::string &yLabel,
-              const std::vector<std::pair<double, double>> &pts)
+void writeSvg(const std::string &path, const std::string &title, const std::string &xLabel,
+              const std::string &yLabel, const std::vector<std::pair<double, double>> &pts)
 {
     const double W = 560, H = 360, L = 70, R = 20, T = 40, B = 50;
     double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
@@ -101,7 +107,8 @@ void writeSvg(const std::string &path, const std::string &title, const std::stri
     for (double e = x0; e <= x1 + 1e-9; e += 1.0) {
         const double x = L + (e - x0) / (x1 - x0) * (W - L - R);
         out << "<line x1='" << x << "' y1='" << T << "' x2='" << x << "' y2='" << H - B << "' stroke='#ddd'/>"
-            << "<text x='" << x << "' y='" << H - B + 16 << "' text-anchor='middle'>1e" << int(e) << "</text>\n";
+            << "<text x='" << x << "' y='" << H - B + 16 << "' text-anchor='middle'>1e" << int(e)
+            << "</text>\n";
     }
     for (double e = y0; e <= y1 + 1e-9; e += 1.0) {
         const double y = H - B - (e - y0) / (y1 - y0) * (H - T - B);
@@ -119,13 +126,38 @@ void writeSvg(const std::string &path, const std::string &title, const std::stri
     out << "</svg>\n";
 }
 
+/// The linear radiance as a Portable Float Map (colour, little-endian, rows bottom to top),
+/// written to a temporary file renamed over `path` (no half-written file). False on failure.
+bool writePfm(const std::string &path, const std::vector<double> &rgb, int w, int h)
+{
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out)
+            return false;
+        out << "PF\n" << w << " " << h << "\n-1.0\n";
+        std::vector<float> row(size_t(w) * 3);
+        for (int j = h - 1; j >= 0; --j) {
+            for (size_t k = 0; k < row.size(); ++k)
+                row[k] = float(rgb[size_t(j) * row.size() + k]);
+            out.write(reinterpret_cast<const char *>(row.data()),
+                      std::streamsize(row.size() * sizeof(float)));
+        }
+        out.flush();
+        if (!out)
+            return false;
+    }
+    return std::rename(tmp.c_str(), path.c_str()) == 0;
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
 {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);  // tables appear as they are measured
-    std::string scenePath, svgDir;
-    int w = 160, h = 120, reference = 4096;
+    std::string scenePath, svgDir, pfmPath;
+    int w = 160, h = 120, reference = 4096, renderPaths = 0;
+    std::uint64_t seed = 7;
     for (int k = 1; k < argc; ++k) {
         const std::string a = argv[k];
         auto value = [&]() -> std::string { return k + 1 < argc ? argv[++k] : ""; };
@@ -144,14 +176,32 @@ int main(int argc, char **argv)
                 return 2;
             }
             reference = int(*n);
+        } else if (a == "--render") {
+            const auto n = core::parseCliInteger(value(), 1, 1 << 20);
+            if (!n) {
+                std::fprintf(stderr, "phong-gi-tradeoff: bad --render (1 to 1048576)\n");
+                return 2;
+            }
+            renderPaths = int(*n);
+        } else if (a == "--seed") {
+            const auto n = core::parseCliInteger(value(), 0, 1 << 30);
+            if (!n) {
+                std::fprintf(stderr, "phong-gi-tradeoff: bad --seed (0 to 1073741824)\n");
+                return 2;
+            }
+            seed = std::uint64_t(*n);
+        } else if (a == "--pfm") {
+            pfmPath = value();
         } else if (a == "--svg") {
             svgDir = value();
         } else if (a == "--print-cornell-box") {
             std::fputs(core::writeScene(core::cornellBoxScene()).c_str(), stdout);
             return 0;
         } else if (a == "--help") {
-            std::printf("usage: phong-gi-tradeoff [SCENE.json] [--size WxH] [--reference N] [--svg DIR]"
-                        " | --print-cornell-box\n");
+            std::printf(
+                "usage: phong-gi-tradeoff [SCENE.json] [--size WxH] [--reference N] [--svg DIR]"
+                " | --print-cornell-box\n"
+                "       phong-gi-tradeoff [SCENE.json] [--size WxH] --render N --pfm OUT.pfm [--seed S]\n");
             return 0;
         } else {
             scenePath = a;
@@ -167,6 +217,20 @@ int main(int argc, char **argv)
         scene = r.value();
     }
     scene.illumination.model = core::IlluminationModel::Global;
+    if (renderPaths > 0 || !pfmPath.empty()) {
+        if (renderPaths == 0 || pfmPath.empty()) {
+            std::fprintf(stderr, "phong-gi-tradeoff: --render N and --pfm OUT.pfm go together\n");
+            return 2;
+        }
+        const Run r = trace(scene, w, h, renderPaths, seed);
+        if (!writePfm(pfmPath, r.radiance, w, h)) {
+            std::fprintf(stderr, "phong-gi-tradeoff: %s: cannot write the file\n", pfmPath.c_str());
+            return 1;
+        }
+        std::printf("seconds %.6f paths %lld noise %.6g nonfinite %lld\n", r.seconds, r.stats.paths,
+                    r.stats.noise, r.stats.nonFinitePaths);
+        return 0;
+    }
     const int B = scene.illumination.bounces;
     std::printf("Scene: %s, %dx%d, %d bounces; reference: %d paths per pixel.\n\n",
                 scenePath.empty() ? "the Cornell box preset" : scenePath.c_str(), w, h, B, reference);
@@ -174,10 +238,12 @@ int main(int argc, char **argv)
     const Run ref = trace(scene, w, h, reference, 1000);
     std::printf("Reference: %.1f s, %.3g paths/s, its own noise estimate %.3g (RMS standard error), "
                 "%lld non-finite paths.\n\n",
-                ref.seconds, double(ref.stats.paths) / ref.seconds, ref.stats.noise, ref.stats.nonFinitePaths);
+                ref.seconds, double(ref.stats.paths) / ref.seconds, ref.stats.noise,
+                ref.stats.nonFinitePaths);
 
     // 1. noise against samples and time.
-    std::printf("| paths per pixel | time (s) | RMSE vs reference (linear) | noise estimate | RMSE of 8-bit values |\n");
+    std::printf(
+        "| paths per pixel | time (s) | RMSE vs reference (linear) | noise estimate | RMSE of 8-bit values |\n");
     std::printf("| ---: | ---: | ---: | ---: | ---: |\n");
     std::vector<std::pair<double, double>> bySamples, byTime;
     for (int n = 1; n <= std::min(1024, reference / 4); n *= 2) {
@@ -194,7 +260,8 @@ int main(int argc, char **argv)
     // 2. bounces against 64 (same seed: identical paths up to the cut).
     const int nB = 128;
     const Run deep = trace(scene, w, h, nB, 11, 64);
-    std::printf("| bounces | RMSE vs 64 bounces (linear) | relative to the 64-bounce mean | RMSE of 8-bit values | time (s) |\n");
+    std::printf(
+        "| bounces | RMSE vs 64 bounces (linear) | relative to the 64-bounce mean | RMSE of 8-bit values | time (s) |\n");
     std::printf("| ---: | ---: | ---: | ---: | ---: |\n");
     double meanDeep = 0.0;
     for (double x : deep.radiance)
@@ -255,14 +322,15 @@ int main(int argc, char **argv)
         return img[3 * (size_t(j) * size_t(w) + size_t(i)) + size_t(c)];
     };
     const int fi = w * 23 / 100, fj = h * 91 / 100;
-    std::printf("\nFloor beside the red wall (pixel %d,%d): global r−g = %.4g, best-ambient local r−g = %.4g.\n", fi,
-                fj, at(g.radiance, fi, fj, 0) - at(g.radiance, fi, fj, 1),
-                at(fitted, fi, fj, 0) - at(fitted, fi, fj, 1));
+    std::printf(
+        "\nFloor beside the red wall (pixel %d,%d): global r−g = %.4g, best-ambient local r−g = %.4g.\n", fi,
+        fj, at(g.radiance, fi, fj, 0) - at(g.radiance, fi, fj, 1),
+        at(fitted, fi, fj, 0) - at(fitted, fi, fj, 1));
     if (!svgDir.empty()) {
-        writeSvg(svgDir + "/gi-noise-vs-samples.svg", "Cornell box: RMSE against a converged render", "paths per pixel",
-                 "RMSE (linear radiance)", bySamples);
-        writeSvg(svgDir + "/gi-noise-vs-time.svg", "Cornell box: RMSE against time", "seconds", "RMSE (linear radiance)",
-                 byTime);
+        writeSvg(svgDir + "/gi-noise-vs-samples.svg", "Cornell box: RMSE against a converged render",
+                 "paths per pixel", "RMSE (linear radiance)", bySamples);
+        writeSvg(svgDir + "/gi-noise-vs-time.svg", "Cornell box: RMSE against time", "seconds",
+                 "RMSE (linear radiance)", byTime);
         writeSvg(svgDir + "/gi-bounces.svg", "Cornell box: error of B bounces against 64", "B + 1",
                  "RMSE vs 64 bounces", byBounces);
     }

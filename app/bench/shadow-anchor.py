@@ -1,0 +1,148 @@
+#!/usr/bin/env python3
+"""shadow-anchor.py BUILD_DIR — issue 12's anchor for the exact CPU renderer (docs/performance.md,
+"Peer anchor: POV-Ray area_light"), run by `make bench`.
+
+Scenes: app/bench/shadows-soft.json (a sphere on a floor) and shadows-cube-soft.json (a cube),
+each lit by a sphere light of radius R = 0.3 with shadows (CONTRACT §4), translated by
+app/bench/peerscenes.py for POV-Ray 3.7: a light_source with an `area_light` of the same size
+(diameter 2R, `circular`, `orient`ed to face each point, `jitter`), lighting from its centre as
+§4 says (POV-Ray's default without area_illumination).
+
+Ours, `phong-render --backend cpu`, computes V exactly (closed forms) or by stratified sampling
+with enough samples that every 8-bit value is within 1 of the exact V's (§4, tested in
+tests/core/shadows_test.cpp): one render IS its converged image, to ±1 in 8 bits. POV-Ray's
+error is measured against its own converged image (a 33 × 33 jittered grid, no adaptive
+subdivision) for a ladder of grids; "the same error" is taken as an RMSE of the 8-bit values
+≤ 1 (weaker than our max ≤ 1, so in POV-Ray's favour), and the time POV-Ray needs for it is
+interpolated along its ladder. Both: the whole command (start, parse, render, PNG), wall clock,
+pixel centres (no anti-aliasing), interleaved rounds, medians.
+
+Environment: ROUNDS (3), SIZE (400x300), WORK (a temp dir).
+"""
+import math
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import peerscenes as ps  # noqa: E402
+
+SCENES = ["soft", "cube-soft"]
+# (grid n, adaptive level): POV-Ray's adaptive area lights start from a (2^a + 1)² grid and
+# subdivide where the corners disagree; adaptive 0 shoots the whole n × n grid.
+LADDER = [(3, 0), (5, 0), (9, 0), (5, 1), (9, 1), (17, 1), (17, 2), (33, 2)]
+REFERENCE = (33, 0)
+
+
+def wall_of(cmd):
+    t = time.perf_counter()
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    wall = time.perf_counter() - t
+    if p.returncode != 0:
+        sys.exit(f"shadow-anchor: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr[-2000:]}")
+    return wall
+
+
+def levels8(rgb):
+    return [min(255, max(0, int(math.floor(255.0 * v + 0.5)))) for v in rgb]
+
+
+def errors8(a, b):
+    d = [abs(x - y) for x, y in zip(a, b)]
+    return math.sqrt(sum(x * x for x in d) / len(d)), max(d), sum(1 for x in d if x > 1) / len(d)
+
+
+def pov_render(scene, w, h, n, adaptive, work, tag, nice=False):
+    src = os.path.join(work, f"{tag}-{n}-{adaptive}.pov")
+    with open(src, "w") as f:
+        f.write(ps.pov_scene(scene, w, h, area_n=n, adaptive=adaptive))
+    out = os.path.join(work, f"{tag}-{n}-{adaptive}.png")
+    cmd = ["povray", "+I" + src, "+O" + out, "+FN8", f"+W{w}", f"+H{h}", "-D", "-V", "-A", "File_Gamma=1.0"]
+    t = wall_of((["nice", "-n", "10"] if nice else []) + cmd)
+    return t, levels8(ps.read_png(out)[2])
+
+
+def time_at(points, target):
+    """(rmse, seconds) points, log-log interpolation at target; the first level that is at or
+    below target when the RMSE does not fall monotonically."""
+    pts = sorted(points, key=lambda p: p[1])  # by time
+    for (e0, t0), (e1, t1) in zip(pts, pts[1:]):
+        if e0 > target >= e1 and e1 > 0:
+            u = (math.log(target) - math.log(e0)) / (math.log(e1) - math.log(e0))
+            return math.exp(math.log(t0) + u * (math.log(t1) - math.log(t0)))
+    for e, t in pts:
+        if e <= target:
+            return t
+    return float("nan")
+
+
+def main():
+    if len(sys.argv) < 2 or sys.argv[1] in ("-h", "--help"):
+        print(__doc__)
+        return 0 if len(sys.argv) >= 2 else 2
+    if shutil.which("povray") is None:
+        print("shadow-anchor: povray not found (Debian package povray: make bench installs it)", file=sys.stderr)
+        return 2
+    build = os.path.abspath(sys.argv[1])
+    render = os.path.join(build, "bin", "phong-render")
+    rounds = int(os.environ.get("ROUNDS", "3"))
+    size = os.environ.get("SIZE", "400x300")
+    w, h = (int(x) for x in size.split("x"))
+    work = os.environ.get("WORK") or tempfile.mkdtemp(prefix="shadow-anchor.")
+    os.makedirs(work, exist_ok=True)
+    print(f"== POV-Ray area_light anchor: {SCENES}, {w}x{h}, {rounds} rounds; POV-Ray ladder (n, adaptive) "
+          f"{LADDER}, reference {REFERENCE}")
+    print(f"load: {open('/proc/loadavg').read().split()[:3]} at start")
+    met = True
+    for tag in SCENES:
+        path = os.path.join(HERE, f"shadows-{tag}.json")
+        scene = ps.load_scene(path)
+        ours_png = os.path.join(work, f"ours-{tag}.png")
+        ours_cmd = [render, path, "-o", ours_png, "--size", size, "--backend", "cpu"]
+        wall_of(ours_cmd)
+        ours = levels8(ps.read_png(ours_png)[2])
+        tref, ref = pov_render(scene, w, h, *REFERENCE, work, tag, nice=True)
+        e, mx, frac = errors8(ours, ref)
+        print(f"\n{tag}: POV-Ray reference {REFERENCE} {tref:.1f} s; ours vs POV-Ray's reference (the translation): "
+              f"RMSE {e:.3f} levels, max {mx}, {100 * frac:.2f} % of values differ by more than 1")
+        tours, tpov, epov = [], {c: [] for c in LADDER}, {}
+        for rd in range(rounds):
+            if rd % 2 == 0:
+                tours.append(wall_of(ours_cmd))
+            for c in LADDER:
+                t, img = pov_render(scene, w, h, *c, work, tag)
+                tpov[c].append(t)
+                epov[c] = errors8(img, ref)  # POV-Ray is deterministic (its jitter is seeded)
+            if rd % 2 == 1:
+                tours.append(wall_of(ours_cmd))
+        to = statistics.median(tours)
+        print(f"| renderer | setting | median wall (s) | spread (s) | RMSE vs its converged (8-bit levels) | max | > 1 level |")
+        print("| --- | --- | ---: | ---: | ---: | ---: | ---: |")
+        print(f"| ours | exact / bounded V | {to:.3f} | {min(tours):.3f}–{max(tours):.3f} | ≤ 1 (max, by construction) | ≤ 1 | 0 |")
+        pts = []
+        for c in LADDER:
+            t = statistics.median(tpov[c])
+            er, mx, frac = epov[c]
+            pts.append((er, t))
+            print(f"| POV-Ray | area_light {c[0]}×{c[0]}, adaptive {c[1]} | {t:.3f} | {min(tpov[c]):.3f}–"
+                  f"{max(tpov[c]):.3f} | {er:.3f} | {mx} | {100 * frac:.2f} % |")
+        tp = time_at(pts, 1.0)
+        # The fastest single setting with RMSE ≤ 1 (no interpolation).
+        ok = [(t, c) for (er, t), c in zip(pts, LADDER) if er <= 1.0]
+        best = min(ok) if ok else None
+        r = to / tp if tp == tp else float("nan")
+        print(f"{tag}: POV-Ray time to RMSE 1 level (interpolated) {tp:.3f} s; fastest setting at or below it: "
+              f"{'%s %.3f s' % (best[1], best[0]) if best else 'none'}; ours {to:.3f} s; "
+              f"ours / POV-Ray = {r:.3f} (target <= 0.5: {'met' if r <= 0.5 else 'NOT met'})")
+        met = met and r <= 0.5
+    print(f"\nload: {open('/proc/loadavg').read().split()[:3]} at end; work files in {work}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
