@@ -3,6 +3,7 @@
 #include "ui/editing/document.h"
 #include "ui/editing/settings.h"
 #include "ui/mainwindow.h"
+#include "ui/panels/globaltargets.h"
 #include "ui/panels/globalview.h"
 #include "ui/panels/lightspanel.h"
 #include "ui/panels/objectspanel.h"
@@ -18,6 +19,7 @@
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QUndoStack>
+#include <QVBoxLayout>
 
 #include <algorithm>
 
@@ -78,10 +80,17 @@ EditorPanels::EditorPanels(MainWindow *window) : QObject(window), m_window(windo
 
     // The Global view (CONTRACT §5): local | global of the current view, path traced while the
     // dock is shown. Hidden at first, floating, so it never takes room from the viewport.
+    // Above it, its stopping rule (ui::GlobalTargets: paths per pixel or noise, kept in settings).
     m_global = new GlobalView(document);
+    auto *globalPanel = new QWidget;
+    auto *globalLayout = new QVBoxLayout(globalPanel);
+    globalLayout->setContentsMargins(0, 0, 0, 0);
+    globalLayout->setSpacing(0);
+    globalLayout->addWidget(new GlobalTargets(m_global, globalPanel));
+    globalLayout->addWidget(m_global, 1);
     auto *global = new QDockWidget(tr("Global"), window);
     global->setObjectName(QStringLiteral("globalDock"));
-    global->setWidget(m_global);
+    global->setWidget(globalPanel);
     window->addDockWidget(Qt::RightDockWidgetArea, global);
     global->setFloating(true);
     global->hide();
@@ -135,7 +144,8 @@ EditorPanels::EditorPanels(MainWindow *window) : QObject(window), m_window(windo
     QAction *toggleGlobal = global->toggleViewAction();
     toggleGlobal->setText(tr("&Global View (path traced)"));
     toggleGlobal->setShortcut(QKeySequence(Qt::Key_F7));
-    toggleGlobal->setToolTip(tr("The current view path-traced beside the local model, with a split line to drag"));
+    toggleGlobal->setToolTip(
+        tr("The current view path-traced beside the local model, with a split line to drag"));
     view->addAction(toggleGlobal);
     QMenu *docks = view->addMenu(tr("&Panels"));
     for (QDockWidget *d : window->findChildren<QDockWidget *>())

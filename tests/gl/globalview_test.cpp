@@ -5,14 +5,20 @@
 
 #include "core/model/scenepresets.h"
 #include "ui/editing/document.h"
+#include "ui/editing/settings.h"
 #include "ui/panels/exportdialog.h"
+#include "ui/panels/globaltargets.h"
 #include "ui/panels/globalview.h"
 
 #include <QImage>
 #include <QTemporaryDir>
 
 #include <QApplication>
+#include <QCoreApplication>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QFile>
+#include <QSpinBox>
 #include <QTest>
 
 #include <gtest/gtest.h>
@@ -117,9 +123,68 @@ TEST(GlobalView, theSplitLineFollowsTheMouseAndStaysWithinTheView)
     EXPECT_NEAR(view.split(), 0.75, 1e-9);
 }
 
+TEST(GlobalView, theNoiseTargetSetOnScreenStopsTheRenderOnceTheEstimateFallsToIt)
+{
+    ui::Document doc;
+    doc.setScene(smallCornell());
+    ui::GlobalView view(&doc);
+    view.resize(200, 150);
+    ui::GlobalTargets targets(&view);
+    // The sample count alone would run far longer than the test waits.
+    targets.samplesBox()->setValue(ui::GlobalView::kMaxTargetSamples);
+    EXPECT_EQ(view.targetSamples(), ui::GlobalView::kMaxTargetSamples);
+    // A noise the 100x75 Cornell box reaches after a few dozen paths per pixel.
+    const double target = 0.03;
+    targets.noiseBox()->setValue(target);
+    EXPECT_DOUBLE_EQ(view.targetNoise(), target);
+    view.setActive(true);
+    ASSERT_TRUE(view.waitConverged(120000));
+    // Stopped by the noise, not the count: below the target, after at least 4 passes and far
+    // short of the sample-count target.
+    EXPECT_LE(view.noise(), target);
+    EXPECT_GT(view.noise(), 0.0);
+    EXPECT_GE(view.passes(), 4);
+    EXPECT_LT(view.passes(), 1000);
+    const int passes = view.passes();
+    QTest::qWait(100);
+    EXPECT_EQ(view.passes(), passes);  // and it stays stopped
+    view.setActive(false);
+}
+
+TEST(GlobalView, theTargetsOnScreenAreKeptInTheSettingsAndReadBackByTheNextEditor)
+{
+    ui::Document doc;
+    {
+        ui::GlobalView view(&doc);
+        ui::GlobalTargets targets(&view);
+        targets.samplesBox()->setValue(300);
+        targets.noiseBox()->setValue(0.0125);
+    }
+    ui::GlobalView view(&doc);
+    ui::GlobalTargets targets(&view);
+    EXPECT_EQ(targets.samplesBox()->value(), 300);
+    EXPECT_DOUBLE_EQ(targets.noiseBox()->value(), 0.0125);
+    EXPECT_EQ(view.targetSamples(), 300);  // applied to the view, not only shown
+    EXPECT_DOUBLE_EQ(view.targetNoise(), 0.0125);
+    // A value that is not a number or out of range falls back to the view's own default.
+    ui::editorSettings()->setValue(QString::fromLatin1(ui::GlobalTargets::kSamplesKey),
+                                   QStringLiteral("many"));
+    ui::editorSettings()->setValue(QString::fromLatin1(ui::GlobalTargets::kNoiseKey), -1.0);
+    ui::GlobalView fresh(&doc);
+    ui::GlobalTargets back(&fresh);
+    EXPECT_EQ(back.samplesBox()->value(), 256);
+    EXPECT_EQ(back.noiseBox()->value(), 0.0);
+}
+
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    return gltest::runGlTests(argc, argv, gltest::AppKind::Widgets, false, "globalview_test");
+    // A settings store of this process's own (the targets are kept there), removed at the end.
+    ui::setEditorSettingsApplication(
+        QStringLiteral("phong-globalview-test-%1").arg(QCoreApplication::applicationPid()));
+    const int status = gltest::runGlTests(argc, argv, gltest::AppKind::Widgets, false, "globalview_test");
+    QFile::remove(ui::editorSettings()->fileName());
+    ui::setEditorSettingsApplication(QString());
+    return status;
 }

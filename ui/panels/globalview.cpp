@@ -2,8 +2,8 @@
 
 #include "core/cpu/cpurenderer.h"
 #include "core/cpu/pathtracer.h"
-#include "core/model/phongshading.h"
 #include "core/io/sceneio.h"
+#include "core/model/phongshading.h"
 #include "ui/editing/document.h"
 #include "ui/panels/exportdialog.h"
 
@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace ui {
 
@@ -76,14 +77,26 @@ void GlobalView::setSplit(double fraction)
 
 void GlobalView::setTargetSamples(int samples)
 {
-    m_targetSamples = std::clamp(samples, 1, 65536);
+    const int target = std::clamp(samples, 1, kMaxTargetSamples);
+    if (target == m_targetSamples)
+        return;
+    m_targetSamples = target;
     restart();
 }
 
 void GlobalView::setTargetNoise(double noise)
 {
-    m_targetNoise = std::max(0.0, noise);
+    const double target = std::isfinite(noise) ? std::max(0.0, noise) : 0.0;
+    if (target == m_targetNoise)
+        return;
+    m_targetNoise = target;
     restart();
+}
+
+double GlobalView::noise() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_noise;
 }
 
 int GlobalView::passes() const
@@ -171,8 +184,9 @@ void GlobalView::restart()
     Run run;
     run.cancel = std::make_shared<std::atomic<bool>>(false);
     run.finished = std::make_shared<std::atomic<bool>>(false);
-    run.thread = std::thread(&GlobalView::work, this, std::move(scene), std::move(meshes), s.width(), s.height(),
-                             m_targetSamples, m_targetNoise, run.cancel, run.finished, generation);
+    run.thread =
+        std::thread(&GlobalView::work, this, std::move(scene), std::move(meshes), s.width(), s.height(),
+                    m_targetSamples, m_targetNoise, run.cancel, run.finished, generation);
     m_runs.push_back(std::move(run));
     emit progressed();
     update();
@@ -212,8 +226,10 @@ void GlobalView::work(core::Scene scene, std::shared_ptr<const std::vector<core:
         if (!tracer.pass(cancel.get()))
             return;
         const core::PathTraceStats st = tracer.stats();
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const bool done = st.passes >= target || (targetNoise > 0.0 && st.passes >= 4 && st.noise <= targetNoise);
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const bool done =
+            st.passes >= target || (targetNoise > 0.0 && st.passes >= 4 && st.noise <= targetNoise);
         const QImage image = toQImage(tracer.image());
         {
             std::lock_guard lock(m_mutex);
@@ -242,7 +258,8 @@ bool GlobalView::exportConverged(const ExportSettings &settings, QWidget *parent
 {
     if (!core::imageSizeAllowed(settings.width, settings.height)) {
         if (error)
-            *error = tr("%1: size %2x%3 is too large").arg(settings.path).arg(settings.width).arg(settings.height);
+            *error =
+                tr("%1: size %2x%3 is too large").arg(settings.path).arg(settings.width).arg(settings.height);
         return false;
     }
     core::Scene scene = m_document->scene();
@@ -262,8 +279,8 @@ bool GlobalView::exportConverged(const ExportSettings &settings, QWidget *parent
                                        [&](const core::PathTraceStats &st) { done = st.passes; });
         finished = true;
     });
-    QProgressDialog progress(tr("Path tracing the export (%1 paths per pixel)…").arg(m_targetSamples), tr("Cancel"),
-                             0, m_targetSamples, parent);
+    QProgressDialog progress(tr("Path tracing the export (%1 paths per pixel)…").arg(m_targetSamples),
+                             tr("Cancel"), 0, m_targetSamples, parent);
     progress.setWindowModality(Qt::WindowModal);
     progress.setMinimumDuration(300);
     QEventLoop loop;
@@ -328,11 +345,12 @@ void GlobalView::paintEvent(QPaintEvent *)
     p.setPen(QPen(Qt::white, 2));
     p.drawLine(splitX, 0, splitX, r.height());
     const QString status =
-        tr("global: %1/%2 paths per pixel · %3 paths/s · noise %4%5%6")
+        tr("global: %1/%2 paths per pixel · %3 paths/s · noise %4%5%6%7")
             .arg(passes)
             .arg(m_targetSamples)
             .arg(pps, 0, 'g', 3)
             .arg(noise, 0, 'g', 3)
+            .arg(m_targetNoise > 0.0 ? tr(" (stop at ≤ %1)").arg(m_targetNoise, 0, 'g', 3) : QString())
             .arg(done ? tr(" · converged") : QString())
             .arg(bad > 0 ? tr(" · %1 non-finite paths (a bug)").arg(bad) : QString());
     const QFontMetrics fm(font());

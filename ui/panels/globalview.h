@@ -37,10 +37,16 @@ public:
     double split() const { return m_split; }
     void setSplit(double fraction);
 
+    /// The largest sample-count target (core's --samples limit for paths).
+    static constexpr int kMaxTargetSamples = 65536;
     int targetSamples() const { return m_targetSamples; }
     void setTargetSamples(int samples);
-    /// Stop when the noise estimate falls below this (0: only the sample count stops it).
+    /// Stop when the noise estimate falls to this or below, after at least 4 passes (0: only the
+    /// sample count stops it). On screen: ui::GlobalTargets, beside the sample-count target.
+    double targetNoise() const { return m_targetNoise; }
     void setTargetNoise(double noise);
+    /// The noise estimate of the image shown (core::PathTraceStats::noise; 0 before 2 passes).
+    double noise() const;
 
     /// Paths per pixel accumulated in the image shown (0 while none).
     int passes() const;
