@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -21,7 +22,7 @@ namespace {
 const char *const kExtensions[] = {".obj", ".ply", ".stl", ".off", ".gltf", ".glb",
                                    ".dae", ".fbx", ".3ds", ".x",   ".ase",  ".ms3d"};
 
-std::string scratchDir()
+const std::string &scratchDir()
 {
     static const std::string dir = [] {
         const char *tmp = std::getenv("TMPDIR");
@@ -30,6 +31,16 @@ std::string scratchDir()
         ::mkdir(d.c_str(), 0700);
         return d;
     }();
+    static const bool removedAtExit = [] {
+        // A normal exit (replay in ctest, the end of a fuzzing run) leaves nothing behind; a
+        // process that crashes or hangs keeps its folder and its recent inputs.
+        std::atexit([] {
+            std::error_code ignored;
+            std::filesystem::remove_all(dir, ignored);
+        });
+        return true;
+    }();
+    (void)removedAtExit;
     return dir;
 }
 
@@ -39,6 +50,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, size_t size)
 {
     if (size == 0)
         return 0;
+    // The last 16 inputs stay in the scratch folder (recent-0 … recent-15, the whole input): a
+    // heap corruption inside Assimp that glibc detects later, or a process that deadlocks in
+    // the abort it causes, can be traced back to the input that did it (fuzz/README.md).
+    static unsigned executions = 0;
+    {
+        std::ofstream recent(scratchDir() + "/recent-" + std::to_string(executions++ % 16),
+                             std::ios::binary | std::ios::trunc);
+        recent.write(reinterpret_cast<const char *>(data), static_cast<std::streamsize>(size));
+    }
     const std::string path = scratchDir() + "/model" + kExtensions[data[0] % std::size(kExtensions)];
     {
         std::ofstream out(path, std::ios::binary | std::ios::trunc);
