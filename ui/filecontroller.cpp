@@ -293,7 +293,7 @@ bool FileController::saveAs(const QString &target)
             rebased = true;
         }
     }
-    const core::Result<bool> saved = core::saveSceneFile(scene, path.toStdString());
+    const core::Result<void> saved = core::saveSceneFile(scene, path.toStdString());
     if (!saved) {
         showError(m_window, tr("Cannot save scene"), QString::fromStdString(saved.error().message()));
         return false;

@@ -383,7 +383,7 @@ int runTradeoffCommand(const Options &opt, int argc, char **argv)
     const std::string csv = core::tradeoffCsv(rows);
     const std::string json = core::tradeoffJson(rows, info);
     for (const auto &[path, text] : {std::pair {csvPath, &csv}, std::pair {jsonPath, &json}}) {
-        const core::Result<bool> written = core::writeFileAtomically(path, *text);
+        const core::Result<void> written = core::writeFileAtomically(path, *text);
         if (!written) {
             std::cerr << "phong-bench: " << written.error().message() << "\n";
             return kExitWriteFailed;

@@ -466,7 +466,7 @@ int runNumericsBench(int argc, char **argv)
     const std::filesystem::path dir(outDir);
     const std::string csvPath = (dir / "numerics-gl.csv").string();
     const std::string pngPath = (dir / "numerics.png").string();
-    const core::Result<bool> written = core::writeFileAtomically(csvPath, csv);
+    const core::Result<void> written = core::writeFileAtomically(csvPath, csv);
     if (!written) {
         std::cerr << "phong-bench numerics: " << written.error().message() << "\n";
         return kExitWriteFailed;
@@ -477,7 +477,7 @@ int runNumericsBench(int argc, char **argv)
         buffer.open(QIODevice::WriteOnly);
         plotCurves(curves).save(&buffer, "PNG");
     }
-    const core::Result<bool> pngWritten = core::writeFileAtomically(pngPath, png.toStdString());
+    const core::Result<void> pngWritten = core::writeFileAtomically(pngPath, png.toStdString());
     if (png.isEmpty() || !pngWritten) {
         std::cerr << "phong-bench numerics: " << pngPath << ": cannot write the plot\n";
         return kExitWriteFailed;

@@ -385,7 +385,7 @@ int run(int argc, char **argv)
     // viewer would show transparency instead if alpha (the coverage) were kept.
     for (size_t k = 3; k < image.rgba.size(); k += 4)
         image.rgba[k] = 1.0f;
-    const core::Result<bool> written = core::writeImageFile(image, opt.outPath);
+    const core::Result<void> written = core::writeImageFile(image, opt.outPath);
     if (!written)
         return kErrors.inputError(written.error().message());
     if (!backendNote.empty())

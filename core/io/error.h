@@ -48,4 +48,21 @@ private:
     Error m_error;
 };
 
+/// Success or an Error, for operations that give nothing back (writing a file, validating).
+/// `return {};` is success.
+template<>
+class Result<void>
+{
+public:
+    Result() = default;
+    Result(Error error) : m_failed(true), m_error(std::move(error)) { }
+    bool ok() const { return !m_failed; }
+    explicit operator bool() const { return ok(); }
+    const Error &error() const { return m_error; }
+
+private:
+    bool m_failed = false;
+    Error m_error;
+};
+
 }  // namespace core

@@ -112,7 +112,7 @@ __attribute__((optimize("no-trapping-math"))) void quantize(const float *src, st
 
 }  // namespace
 
-Result<bool> writeImageFile(const Image &image, const std::string &path)
+Result<void> writeImageFile(const Image &image, const std::string &path)
 {
     if (auto bad = pathProblem(path))
         return Error {path, "", *bad};

@@ -216,7 +216,7 @@ std::string writeMtl(const std::vector<Material> &materials)
     return s;
 }
 
-Result<bool> saveMtl(const std::vector<Material> &materials, const std::string &path)
+Result<void> saveMtl(const std::vector<Material> &materials, const std::string &path)
 {
     return writeFileAtomically(path, writeMtl(materials));
 }

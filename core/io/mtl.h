@@ -36,6 +36,6 @@ Result<std::vector<Material>> readMtl(const std::string &path);
 std::string writeMtl(const std::vector<Material> &materials);
 /// Writes writeMtl(materials) atomically (core::writeFileAtomically): the old file stays
 /// intact on any failure.
-Result<bool> saveMtl(const std::vector<Material> &materials, const std::string &path);
+Result<void> saveMtl(const std::vector<Material> &materials, const std::string &path);
 
 }  // namespace core

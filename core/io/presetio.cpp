@@ -35,7 +35,7 @@ Result<T> parsePreset(const std::string &text, const std::string &fileLabel, con
 }
 
 template<typename Validate>
-Result<bool> savePreset(const std::string &path, const std::string &bytes, Validate validate)
+Result<void> savePreset(const std::string &path, const std::string &bytes, Validate validate)
 {
     try {
         validate();
@@ -77,7 +77,7 @@ Result<Material> readMaterialPresetFile(const std::string &path)
     return parseMaterialPreset(text.value(), path);
 }
 
-Result<bool> saveMaterialPresetFile(const Material &material, const std::string &path)
+Result<void> saveMaterialPresetFile(const Material &material, const std::string &path)
 {
     return savePreset(path, writeMaterialPreset(material),
                       [&] { check(materialProblem(material), "material"); });
@@ -108,7 +108,7 @@ Result<std::vector<Light>> readLightRigPresetFile(const std::string &path)
     return parseLightRigPreset(text.value(), path);
 }
 
-Result<bool> saveLightRigPresetFile(const std::vector<Light> &lights, const std::string &path)
+Result<void> saveLightRigPresetFile(const std::vector<Light> &lights, const std::string &path)
 {
     return savePreset(path, writeLightRigPreset(lights), [&] {
         const JsonPath lightsPath("lights");

@@ -27,7 +27,7 @@ std::string writeMaterialPreset(const Material &material);
 /// Reads a material preset file (missing, directory, empty, too large, binary: an Error).
 Result<Material> readMaterialPresetFile(const std::string &path);
 /// Validates, then writes atomically (the old file stays intact on any failure).
-Result<bool> saveMaterialPresetFile(const Material &material, const std::string &path);
+Result<void> saveMaterialPresetFile(const Material &material, const std::string &path);
 
 /// Parses a light-rig preset; errors name "lights[i].field" as in a scene.
 Result<std::vector<Light>> parseLightRigPreset(const std::string &text, const std::string &fileLabel = "");
@@ -35,6 +35,6 @@ Result<std::vector<Light>> parseLightRigPreset(const std::string &text, const st
 std::string writeLightRigPreset(const std::vector<Light> &lights);
 Result<std::vector<Light>> readLightRigPresetFile(const std::string &path);
 /// Validates, then writes atomically.
-Result<bool> saveLightRigPresetFile(const std::vector<Light> &lights, const std::string &path);
+Result<void> saveLightRigPresetFile(const std::vector<Light> &lights, const std::string &path);
 
 }  // namespace core

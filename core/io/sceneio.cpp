@@ -396,11 +396,11 @@ Result<Scene> readSceneFile(const std::string &path, const MaterialResolver &res
     return parseScene(text.value(), path, resolver);
 }
 
-Result<bool> validateScene(const Scene &s)
+Result<void> validateScene(const Scene &s)
 {
     if (std::optional<Problem> p = sceneProblem(s))
         return Error {"", std::move(p->where), std::move(p->reason)};
-    return true;
+    return {};
 }
 
 std::string writeScene(const Scene &s)
@@ -432,9 +432,9 @@ std::string writeScene(const Scene &s)
     return dumpDocument(doc);
 }
 
-Result<bool> saveSceneFile(const Scene &scene, const std::string &path)
+Result<void> saveSceneFile(const Scene &scene, const std::string &path)
 {
-    Result<bool> valid = validateScene(scene);
+    Result<void> valid = validateScene(scene);
     if (!valid) {
         Error e = valid.error();
         e.file = path;
@@ -444,7 +444,7 @@ Result<bool> saveSceneFile(const Scene &scene, const std::string &path)
     return writeFileAtomically(path, writeScene(scene));
 }
 
-Result<bool> writeFileAtomically(const std::string &path, const std::string &bytes)
+Result<void> writeFileAtomically(const std::string &path, const std::string &bytes)
 {
     namespace fs = std::filesystem;
     if (auto bad = pathProblem(path))
@@ -485,7 +485,7 @@ Result<bool> writeFileAtomically(const std::string &path, const std::string &byt
         ~SlotRelease() { releaseTemp(slot); }
     } slotRelease {slot};
 
-    auto abandon = [&](const std::string &what, int err) -> Result<bool> {
+    auto abandon = [&](const std::string &what, int err) -> Result<void> {
         if (fd >= 0)
             ::close(fd);
         ::unlink(tmp.c_str());
@@ -528,7 +528,7 @@ Result<bool> writeFileAtomically(const std::string &path, const std::string &byt
         (void)::fsync(dfd);
         ::close(dfd);
     }
-    return true;
+    return {};
 }
 
 std::string resolveScenePath(const std::string &sceneFile, const std::string &relative)

@@ -31,7 +31,7 @@ Result<Scene> readSceneFile(const std::string &path, const MaterialResolver &res
 
 /// Checks a scene value against every value rule of CONTRACT §2 (finite numbers, ranges,
 /// non-zero directions, camera). The Error has the JSON path the value would have in a file.
-Result<bool> validateScene(const Scene &scene);
+Result<void> validateScene(const Scene &scene);
 
 /// The path of a `{"file": …}` geometry as a program opens it: `relative` resolved against the
 /// folder of `sceneFile` (absolute paths and an empty `sceneFile` leave it unchanged).
@@ -40,13 +40,13 @@ std::string resolveScenePath(const std::string &sceneFile, const std::string &re
 std::string writeScene(const Scene &scene);
 /// Validates (validateScene), then writes atomically (temporary file in the same folder, then
 /// rename); the old file stays intact on any failure.
-Result<bool> saveSceneFile(const Scene &scene, const std::string &path);
+Result<void> saveSceneFile(const Scene &scene, const std::string &path);
 
 /// Writes `bytes` to `path` atomically: a temporary file beside it, fsync, rename.
 /// On failure nothing at `path` changes and no temporary file is left. The temporary file is
 /// ".NAME.tmp-PID-XXXXXXXX" (PID: the writer's); each write first removes the temporary files
 /// in the folder whose writer is gone (removeStaleTemporaryFiles).
-Result<bool> writeFileAtomically(const std::string &path, const std::string &bytes);
+Result<void> writeFileAtomically(const std::string &path, const std::string &bytes);
 
 /// Removes from `folder` every ".NAME.tmp-PID-XXXXXXXX" file (a regular file of this user)
 /// whose PID names no running process (kill(PID, 0) fails with ESRCH); files of live writers,

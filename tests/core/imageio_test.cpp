@@ -50,7 +50,7 @@ TEST(ImageIo, pngRoundTripIsLossless)
          {std::pair {1, 1}, std::pair {3, 2}, std::pair {257, 131}, std::pair {800, 600}}) {
         const core::Image img = testImage(w, h);
         const std::string path = tempPath("rt.png");
-        const core::Result<bool> ok = core::writeImageFile(img, path);
+        const core::Result<void> ok = core::writeImageFile(img, path);
         ASSERT_TRUE(ok.ok()) << ok.error().message();
         const core::Result<core::Image> back = core::readImageFile(path);
         ASSERT_TRUE(back.ok()) << back.error().message();
@@ -110,7 +110,7 @@ TEST(ImageIo, jpegIsWrittenAndReadBackClose)
 TEST(ImageIo, unsupportedExtensionOrEmptyImageIsAnErrorAndWritesNothing)
 {
     const std::string bmp = tempPath("x.bmp");
-    const core::Result<bool> r = core::writeImageFile(testImage(4, 4), bmp);
+    const core::Result<void> r = core::writeImageFile(testImage(4, 4), bmp);
     EXPECT_FALSE(r.ok());
     EXPECT_NE(r.error().message().find(bmp), std::string::npos);
     EXPECT_NE(access(bmp.c_str(), F_OK), 0);
@@ -126,7 +126,7 @@ TEST(ImageIo, failedWriteLeavesTheOldFileIntact)
         std::ofstream(path) << "old";
     }
     // A directory where the file should go: the write fails, nothing else changes.
-    const core::Result<bool> r = core::writeImageFile(testImage(4, 4), tempPath("no-such-dir/x.png"));
+    const core::Result<void> r = core::writeImageFile(testImage(4, 4), tempPath("no-such-dir/x.png"));
     EXPECT_FALSE(r.ok());
     EXPECT_EQ(readAll(path), "old");
     std::remove(path.c_str());

@@ -532,7 +532,7 @@ TEST(SceneRejects, nonFiniteNumbers)
             SCOPED_TRACE(std::string(c.where) + " = " + std::to_string(bad));
             Scene s = core::defaultScene();
             c.poke(s, bad);
-            const core::Result<bool> v = core::validateScene(s);
+            const core::Result<void> v = core::validateScene(s);
             ASSERT_FALSE(v.ok());
             EXPECT_EQ(v.error().where, c.where);
             EXPECT_EQ(v.error().reason, "must be finite");
@@ -869,7 +869,7 @@ TEST(SceneFile, saveIntoAFolderThatIsARegularFileFails)
     TempDir dir;
     writeBytes(dir.file("notadir"), "keep me");
     const std::string path = dir.file("notadir") + "/s.json";
-    const core::Result<bool> r = core::saveSceneFile(core::defaultScene(), path);
+    const core::Result<void> r = core::saveSceneFile(core::defaultScene(), path);
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().file, path);
     EXPECT_NE(r.error().reason.find("not a directory"), std::string::npos) << r.error().reason;
@@ -882,7 +882,7 @@ TEST(SceneFile, saveOntoADirectoryFailsAndLeavesItAndNoTemporary)
     TempDir dir;
     fs::create_directory(dir.path / "target.json");
     writeBytes((dir.path / "target.json" / "inside").string(), "x");
-    const core::Result<bool> r = core::saveSceneFile(core::defaultScene(), dir.file("target.json"));
+    const core::Result<void> r = core::saveSceneFile(core::defaultScene(), dir.file("target.json"));
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().reason.rfind("cannot replace the file: ", 0), 0u) << r.error().reason;
     EXPECT_TRUE(fs::is_directory(dir.path / "target.json"));
@@ -904,7 +904,7 @@ TEST(SceneFile, failedWriteMidwayKeepsTheOldFileAndNoTemporary)
     struct rlimit small = old;
     small.rlim_cur = 64;
     ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
-    const core::Result<bool> r = core::writeFileAtomically(path, std::string(10000, 'n'));
+    const core::Result<void> r = core::writeFileAtomically(path, std::string(10000, 'n'));
     ::setrlimit(RLIMIT_FSIZE, &old);
     std::signal(SIGXFSZ, oldHandler);
     ASSERT_FALSE(r.ok());
@@ -920,7 +920,7 @@ TEST(SceneFile, invalidSceneIsNotSavedAndTheOldFileStays)
     writeBytes(path, "old");
     Scene s = core::defaultScene();
     s.camera.up = s.camera.target - s.camera.eye;
-    const core::Result<bool> r = core::saveSceneFile(s, path);
+    const core::Result<void> r = core::saveSceneFile(s, path);
     ASSERT_FALSE(r.ok());
     EXPECT_EQ(r.error().message(), path + ": camera.up: not saved: up is parallel to the view direction");
     EXPECT_EQ(readBytes(path), "old");
@@ -931,7 +931,7 @@ TEST(SceneFile, writeFileAtomicallyWorksWithABareFileName)
     TempDir dir;
     const fs::path cwd = fs::current_path();
     fs::current_path(dir.path);
-    const core::Result<bool> r = core::writeFileAtomically("bare.txt", "hello");
+    const core::Result<void> r = core::writeFileAtomically("bare.txt", "hello");
     fs::current_path(cwd);
     ASSERT_TRUE(r.ok()) << r.error().message();
     EXPECT_EQ(readBytes(dir.file("bare.txt")), "hello");
@@ -951,7 +951,7 @@ TEST(SceneFile, namesThatAreNotUtf8AreNotSaved)
 {
     Scene s = core::defaultScene();
     s.lights[1].name = "caf\xe9";
-    const core::Result<bool> v = core::validateScene(s);
+    const core::Result<void> v = core::validateScene(s);
     ASSERT_FALSE(v.ok());
     EXPECT_EQ(v.error().where, "lights[1].name");
     EXPECT_EQ(v.error().reason, "must be valid UTF-8");

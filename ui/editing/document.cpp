@@ -165,7 +165,7 @@ bool Document::pushEdit(const QString &text, const QString &key, const core::Sce
 {
     if (after == m_scene && !meshesAfter)
         return false;
-    if (const core::Result<bool> valid = core::validateScene(after); !valid) {
+    if (const core::Result<void> valid = core::validateScene(after); !valid) {
         // Refused, and said so (in the panels' words) instead of silently keeping the value.
         InputFeedback::reportRejected(
             tr("Not applied: %1").arg(describeProblem(valid.error().where, valid.error().reason, after)));

@@ -105,7 +105,7 @@ void RecoveryStore::run()
             std::remove((path + ".origin").c_str());
         } else {
             // The origin first: a recovery file is never without the name of its scene.
-            core::Result<bool> ok = core::writeFileAtomically(path + ".origin", r.origin);
+            core::Result<void> ok = core::writeFileAtomically(path + ".origin", r.origin);
             if (ok)
                 ok = core::saveSceneFile(r.scene, path);
             if (!ok)
