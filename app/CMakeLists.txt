@@ -25,14 +25,14 @@ if(PHONG_BUILD_UI)
                              ${CMAKE_CURRENT_SOURCE_DIR}/bench/glbench.cpp
                              ${CMAKE_CURRENT_SOURCE_DIR}/bench/numericsbench.cpp
                              ${CMAKE_CURRENT_SOURCE_DIR}/bench/interact.cpp)
-  target_link_libraries(phong-bench PRIVATE phong_core phong_io phong_cpu Qt6::Gui phong_ui_gl phong_ui
+  target_link_libraries(phong-bench PRIVATE phong_core phong_io phong_cpu phong_analysis Qt6::Gui phong_ui_gl phong_ui
                                             Qt6::Test)
   target_compile_definitions(phong-bench PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
 endif()
 
 # Float-vs-double measurement of the shading equation at its extremes (docs/numerics.md).
 add_executable(phong-numerics ${CMAKE_CURRENT_SOURCE_DIR}/numerics/main.cpp)
-target_link_libraries(phong-numerics PRIVATE phong_core)
+target_link_libraries(phong-numerics PRIVATE phong_core phong_analysis)
 
 # The global-illumination trade-off measurements (docs/tradeoff.md, CONTRACT §5). Core only.
 add_executable(phong-gi-tradeoff ${CMAKE_CURRENT_SOURCE_DIR}/gitradeoff/main.cpp)

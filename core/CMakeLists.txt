@@ -1,7 +1,9 @@
 # core/: the shading model and everything testable without Qt GUI or OpenGL.
-#   phong_core  (model/) : value types, shading equation, tessellation, metrics. GLM + std only.
+#   phong_core  (model/) : value types, shading equation, tessellation. GLM + std only.
 #   phong_io    (io/)    : scene JSON, image files, presets, model import (Assimp adapter).
 #   phong_cpu   (cpu/)   : the exact CPU renderer (ground truth).
+#   phong_analysis (analysis/): metrics, trade-off tables, precision sweeps, stability. phong_core only.
 add_subdirectory(model)
 add_subdirectory(io)
 add_subdirectory(cpu)
+add_subdirectory(analysis)

@@ -4,7 +4,7 @@
 //   phong-bench frame ... (app/bench/frame.h)
 //   phong-bench interact ... (app/bench/interact.h)
 //   phong-bench --help | --version
-// `tradeoff` renders SCENE in every configuration (core/model/tradeoff.h: the CPU renderer at
+// `tradeoff` renders SCENE in every configuration (core/analysis/tradeoff.h: the CPU renderer at
 // 1, 4 and 16 samples in float and double, and the 72 GL configurations of glTradeoffConfigs
 // through ui::GlRenderer offscreen), times each (CPU: median wall clock; GL: median GPU time of
 // GL_TIME_ELAPSED queries and median wall clock to the end of glFinish), compares it with the
@@ -14,11 +14,11 @@
 #include "app/bench/interact.h"
 #include "app/bench/numericsbench.h"
 #include "app/bench/tradeoffplot.h"
+#include "core/analysis/tradeoff.h"
 #include "core/cpu/cpurenderer.h"
 #include "core/io/cliargs.h"
 #include "core/io/sceneio.h"
 #include "core/model/image.h"
-#include "core/model/tradeoff.h"
 #if __has_include("core/io/modelimport.h")
 #include "core/io/modelimport.h"
 #include "core/io/scenemeshes.h"

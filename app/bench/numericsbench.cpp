@@ -1,8 +1,8 @@
 #include "app/bench/numericsbench.h"
 
+#include "core/analysis/precisionsweep.h"
 #include "core/cpu/cpurenderer.h"
 #include "core/io/sceneio.h"
-#include "core/model/precisionsweep.h"
 #include "ui/gl/glrenderer.h"
 #include "ui/gl/offscreencontext.h"
 

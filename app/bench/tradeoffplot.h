@@ -3,7 +3,7 @@
 // one colour per reference, each reference's Pareto front drawn as a line through its points
 // and those points labelled. Raster painting on a QImage: needs a QGuiApplication (fonts) but
 // no display and no GL, so the offscreen platform is enough.
-#include "core/model/tradeoff.h"
+#include "core/analysis/tradeoff.h"
 
 #include <QImage>
 #include <QString>

@@ -5,10 +5,10 @@
 //   parameter,value,max_abs_dev_float_vs_double      (output units: each channel clamped to [0,1])
 // then a summary block
 //   parameter,first_value_dev_over_1_255,first_value_dev_over_2_255   ("none" if never)
-// The sweeps are core::precisionSweeps (core/model/precisionsweep.h, shared with `phong-bench
+// The sweeps are core::precisionSweeps (core/analysis/precisionsweep.h, shared with `phong-bench
 // numerics`). The samples are deterministic (fixed seed), so the output is reproducible. docs/numerics.md
 // records the figures. Usage: phong-numerics [--samples N] (default 256 per value).
-#include "core/model/precisionsweep.h"
+#include "core/analysis/precisionsweep.h"
 
 #include <cstdio>
 #include <cstdlib>

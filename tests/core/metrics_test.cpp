@@ -1,5 +1,5 @@
 // Image metrics on synthetic images whose answers are known in closed form.
-#include "core/model/metrics.h"
+#include "core/analysis/metrics.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // core::stabilityWarnings: a warning appears exactly past each documented limit, not before,
 // with the value's scene-file path.
-#include "core/model/stability.h"
+#include "core/analysis/stability.h"
 
 #include <gtest/gtest.h>
 

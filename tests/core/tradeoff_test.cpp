@@ -1,6 +1,6 @@
 // The trade-off sweep's pure parts: configurations as data, Pareto front, timing repetition,
 // the sweep with fake renderers, and the CSV/JSON text.
-#include "core/model/tradeoff.h"
+#include "core/analysis/tradeoff.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

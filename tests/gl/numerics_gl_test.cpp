@@ -7,9 +7,9 @@
 // spot's cone edge), which any precision may take either way (docs/numerics.md). Each test
 // also checks the contract's own answer on the GL image, so agreement on a wrong answer fails.
 // Needs an OpenGL 3.3 context: run under Xvfb (`xvfb-run -a ctest -L gl`).
+#include "core/analysis/stability.h"
 #include "core/cpu/cpurenderer.h"
 #include "core/model/phongshading.h"
-#include "core/model/stability.h"
 #include "core/model/variantkey.h"
 #include "support/gltestsupport.h"
 #include "ui/editing/document.h"

@@ -3,9 +3,9 @@
 // within the contract's 8-bit tolerance, `phong-bench tradeoff` writes every configuration,
 // and the editor's Accuracy panel reports compareImages of the images it shows. Needs an
 // OpenGL 3.3 context: run under Xvfb (`xvfb-run -a ctest -L gl`).
+#include "core/analysis/metrics.h"
+#include "core/analysis/tradeoff.h"
 #include "core/cpu/cpurenderer.h"
-#include "core/model/metrics.h"
-#include "core/model/tradeoff.h"
 #include "support/gltestsupport.h"
 #include "ui/gl/glrenderer.h"
 #include "ui/widgets/viewport.h"

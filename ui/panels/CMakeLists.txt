@@ -6,4 +6,5 @@ set_target_properties(phong_ui_panels PROPERTIES AUTOMOC ON POSITION_INDEPENDENT
 # QtCharts for the Accuracy panel's trade-off chart (Debian qt6-charts-dev).
 find_package(Qt6 REQUIRED COMPONENTS Charts)
 target_link_libraries(phong_ui_panels PUBLIC phong_ui_widgets phong_ui_editing phong_ui_gl
-                                             Qt6::Widgets Qt6::Charts phong_core phong_io phong_cpu)
+                                             Qt6::Widgets Qt6::Charts phong_core phong_io phong_cpu
+                                             phong_analysis)

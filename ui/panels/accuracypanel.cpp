@@ -1,8 +1,8 @@
 #include "ui/panels/accuracypanel.h"
 
+#include "core/analysis/tradeoff.h"
 #include "core/cpu/cpurenderer.h"
 #include "core/model/names.h"
-#include "core/model/tradeoff.h"
 #include "ui/editing/document.h"
 #include "ui/gl/glrenderer.h"
 #include "ui/gl/offscreencontext.h"

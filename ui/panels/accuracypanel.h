@@ -12,8 +12,8 @@
 // shows error over frame time for a trade-off sweep — a tradeoff.json of `phong-bench tradeoff`
 // or a built-in sweep over segments × interpolation — with its Pareto front and the current
 // configuration highlighted.
+#include "core/analysis/metrics.h"
 #include "core/model/image.h"
-#include "core/model/metrics.h"
 #include "core/model/scene.h"
 
 #include <QString>

@@ -1,6 +1,6 @@
 #include "ui/widgets/stabilityindicator.h"
 
-#include "core/model/stability.h"
+#include "core/analysis/stability.h"
 #include "ui/editing/document.h"
 #include "ui/editing/userwords.h"
 

@@ -1,4 +1,4 @@
-#include "core/model/tradeoff.h"
+#include "core/analysis/tradeoff.h"
 
 #include "core/model/names.h"
 

@@ -1,4 +1,4 @@
-#include "core/model/stability.h"
+#include "core/analysis/stability.h"
 
 #include <algorithm>
 #include <cmath>

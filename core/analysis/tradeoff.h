@@ -1,11 +1,11 @@
 #pragma once
 // The speed/accuracy trade-off: a sweep over rendering configurations, each timed and compared
-// (core/model/metrics.h) against the exact CPU renderer's references, the Pareto front of
+// (core/analysis/metrics.h) against the exact CPU renderer's references, the Pareto front of
 // (time, error), and the rows written as CSV and JSON. Renderers come in as callbacks, so this
 // file needs neither the CPU renderer nor GL, and the sweep runs in tests with fake renderers;
 // `phong-bench tradeoff` (app/bench) plugs in the real ones.
+#include "core/analysis/metrics.h"
 #include "core/model/image.h"
-#include "core/model/metrics.h"
 #include "core/model/scene.h"
 
 #include <functional>

@@ -1,4 +1,4 @@
-#include "core/model/metrics.h"
+#include "core/analysis/metrics.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // The sweeps moved here from app/numerics/main.cpp (phong-numerics) unchanged, so that
 // phong-numerics and `phong-bench numerics` measure the same configurations.
-#include "core/model/precisionsweep.h"
+#include "core/analysis/precisionsweep.h"
 
 #include "core/model/phongshading.h"
 
