@@ -32,8 +32,9 @@
 
 namespace ui {
 
-MainWindow::MainWindow(QWidget *parent) :
-    QMainWindow(parent), m_document(new Document(this)), m_viewport(new Viewport(m_document, this)),
+MainWindow::MainWindow(QWidget *parent, std::optional<ViewportHost> host) :
+    QMainWindow(parent), m_document(new Document(this)),
+    m_viewport(new Viewport(m_document, this, host.value_or(savedViewportHost()))),
     m_materialPanel(new MaterialPanel(m_document, this)), m_frameLabel(new QLabel(this)),
     m_rendererLabel(new QLabel(this))
 {
@@ -155,6 +156,24 @@ void MainWindow::buildViewMenu()
                 [this, a, model = model] { a->setChecked(m_document->scene().shading.reflection == model); });
         a->setChecked(m_document->scene().shading.reflection == model);
     }
+    view->addSeparator();
+    // The preference for the viewport's surface (ui/widgets/viewport.h); the surface is made
+    // with the window, so the choice applies from the next start.
+    QAction *native = view->addAction(tr("&Native Viewport Window"));
+    native->setObjectName(QStringLiteral("nativeViewportAction"));
+    native->setCheckable(true);
+    native->setChecked(savedViewportHost() == ViewportHost::Native);
+    native->setToolTip(tr("Draw the 3D view in a window of its own instead of a widget, so that only the "
+                          "view is redrawn each frame, not the whole window (much faster with software "
+                          "OpenGL). Takes effect when the editor starts next."));
+    connect(native, &QAction::toggled, this, [this](bool on) {
+        saveViewportHost(on ? ViewportHost::Native : ViewportHost::Widget);
+        statusBar()->showMessage(on == (m_viewport->host() == ViewportHost::Native)
+                                     ? tr("The viewport is already drawn this way.")
+                                     : tr("The viewport will be drawn %1 when the editor starts next.")
+                                           .arg(on ? tr("in a window of its own") : tr("as a widget")),
+                                 10000);
+    });
 }
 
 bool MainWindow::openScene(const QString &path, QString *error)

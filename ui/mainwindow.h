@@ -7,6 +7,8 @@
 
 #include <QMainWindow>
 
+#include <optional>
+
 class QLabel;
 
 namespace ui {
@@ -17,12 +19,15 @@ class FileController;
 class MaterialPanel;
 class Viewport;
 class WindowLayout;
+enum class ViewportHost;
 
 class MainWindow : public QMainWindow
 {
     Q_OBJECT
 public:
-    explicit MainWindow(QWidget *parent = nullptr);
+    /// `host`: the viewport's surface (ui/widgets/viewport.h); default the saved preference
+    /// (View → Native Viewport Window), which is the QOpenGLWidget unless changed.
+    explicit MainWindow(QWidget *parent = nullptr, std::optional<ViewportHost> host = std::nullopt);
 
     Document *document() const { return m_document; }
     Viewport *viewport() const { return m_viewport; }

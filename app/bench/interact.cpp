@@ -24,7 +24,6 @@
 #include <QStyleOptionSlider>
 #include <QTest>
 #include <QTimer>
-#include <QVBoxLayout>
 #include <QWindow>
 
 #include <glm/glm.hpp>
@@ -36,6 +35,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -45,7 +45,7 @@ constexpr int kMaxDigits = 12;
 
 const char *const kInteractUsage =
     "usage: phong-bench interact [SCENE|:default] [--size WxH] [--maximized] [--gesture alpha|orbit|both]"
-    " [--seconds S] [--warmup S] [--input-hz N] [--qt-native none|viewport|parent]";
+    " [--seconds S] [--warmup S] [--input-hz N] [--viewport widget|native] [--qt-native none|viewport|parent]";
 
 /// Which of Qt's native-window arrangements the QOpenGLWidget viewport runs in (measured in
 /// docs/performance.md, "The editor's real frame").
@@ -63,6 +63,7 @@ struct InteractOptions
     double warmup = 1.0;
     int inputHz = 250;
     QtNative qtNative = QtNative::None;
+    ui::ViewportHost host = ui::ViewportHost::Widget;
 };
 
 void printInteractHelp()
@@ -73,10 +74,12 @@ void printInteractHelp()
         << "mouse drags through Qt's window-system input path (QTest on the QWindow) and times every frame\n"
         << "when its buffer swap returns. Prints one JSON line:\n"
         << "  {\"window\":\"WxH\",\"view\":\"WxH\",\"viewport\":\"widget\",\"alpha\":{...},\"orbit\":{...}}\n"
-        << "each gesture with frames, interval_ms_median, interval_ms_p95 (between consecutive swaps),\n"
+        << "each gesture with frames (swaps after the view drew a new input), interval_ms_median,\n"
+        << "interval_ms_p95 (between the swaps of consecutive frames),\n"
         << "latency_ms_median, latency_ms_p95 (from each mouse move's delivery to the swap of the first\n"
-        << "frame drawn after it), view_paints (frames the viewport drew; the other swaps compose only\n"
-        << "widgets, such as the status text), inputs (mouse moves), edits (document changes),\n"
+        << "frame drawn after it), other_frames (the view drawn again with no new input: an expose, the\n"
+        << "baked program arriving), other_swaps (swaps that composed only widgets, such as the status\n"
+        << "text: the widget host's window composition), inputs (mouse moves), edits (document changes),\n"
         << "status_updates and status_fps (the status bar's refreshes and its fps at the end), and what\n"
         << "the gesture changed: alpha_min/alpha_max (the selected object's shininess seen), orbit_deg\n"
         << "(the camera's turn, summed over the moves).\n\n"
@@ -89,9 +92,11 @@ void printInteractHelp()
         << "                   builds the uniform program)\n"
         << "  --input-hz N     mouse moves per second (default 250; 1..1000); the pointer sweeps back\n"
         << "                   and forth at 1000 pixels per second\n"
+        << "  --viewport V     widget (default: the QOpenGLWidget) or native (a QOpenGLWindow in a\n"
+        << "                   window container), as phong-editor --viewport\n"
         << "  --qt-native M    none (default); viewport: Qt::WA_NativeWindow on the QOpenGLWidget;\n"
-        << "                   parent: the viewport inside a native QWidget (measurements of Qt's\n"
-        << "                   native-window options, docs/performance.md)\n\n"
+        << "                   parent: on its parent, the Viewport widget (measurements of Qt's\n"
+        << "                   native-window options for the widget, docs/performance.md)\n\n"
         << "The settings are the bench's own (a fresh layout each run). Needs a display: run under\n"
         << "xvfb-run -a -s \"-screen 0 1920x1080x24\" without one.\n"
         << "Exit status: 0 success, 1 a gesture drew no frame or changed nothing, 2 bad input or\n"
@@ -117,7 +122,7 @@ std::optional<std::string> parseInteractArgs(const std::vector<std::string> &arg
     for (size_t k = 0; k < args.size(); ++k) {
         const std::string &a = args[k];
         const bool takesValue = a == "--size" || a == "--gesture" || a == "--seconds" || a == "--warmup" ||
-                                a == "--input-hz" || a == "--qt-native";
+                                a == "--input-hz" || a == "--qt-native" || a == "--viewport";
         std::string value;
         if (takesValue) {
             const auto next = core::takeCliValue(args, k);
@@ -153,6 +158,12 @@ std::optional<std::string> parseInteractArgs(const std::vector<std::string> &arg
             if (!n)
                 return core::cliBadRangeMessage(a, value, 1, 1000);
             opt.inputHz = int(*n);
+        } else if (a == "--viewport") {
+            const std::optional<ui::ViewportHost> host =
+                ui::viewportHostFromName(QString::fromStdString(value));
+            if (!host)
+                return "bad --viewport '" + value + "': expected widget or native";
+            opt.host = *host;
         } else if (a == "--qt-native") {
             if (value == "none")
                 opt.qtNative = QtNative::None;
@@ -171,6 +182,8 @@ std::optional<std::string> parseInteractArgs(const std::vector<std::string> &arg
             return "unexpected argument '" + a + "'";
         }
     }
+    if (opt.qtNative != QtNative::None && opt.host == ui::ViewportHost::Native)
+        return std::string("--qt-native goes with --viewport widget");
     return std::nullopt;
 }
 
@@ -203,9 +216,12 @@ std::string number(double v, int decimals = 3)
 }
 
 /// Where a real pointer event for `widget` at its local `pos` arrives: the nearest window of
-/// the widget or its ancestors (the top-level's, unless a widget on the way is native).
+/// the widget or its ancestors (the top-level's, unless a widget on the way is native); for
+/// the viewport, the window its surface has (Viewport::inputWindow).
 QWindow *inputWindow(QWidget *widget, QPointF local, QPointF &inWindow)
 {
+    if (auto *view = qobject_cast<ui::Viewport *>(widget))
+        return view->inputWindow(local, inWindow);
     QWidget *host = widget->internalWinId() ? widget : widget->nativeParentWidget();
     if (!host)
         host = widget->window();
@@ -222,8 +238,9 @@ double sweep(double seconds, double speed, double amplitude)
 
 struct GestureResult
 {
-    int frames = 0;
-    int paints = 0;  ///< viewport frames drawn (the other swaps compose only widgets)
+    int frames = 0;       ///< swaps of frames the view drew with new input
+    int otherFrames = 0;  ///< swaps of frames the view drew again with no new input
+    int otherSwaps = 0;   ///< swaps that composed only widgets (the widget host)
     int inputs = 0;
     int edits = 0;
     int statusUpdates = 0;   ///< Viewport::statsChanged (the status bar's text)
@@ -248,10 +265,24 @@ GestureResult drag(QWidget *widget, QPointF start, double amplitude, const Inter
     const double endMs = measureFromMs + opt.seconds * 1000.0;
     std::vector<double> pendingInputs;
     double lastSwap = -1.0;
-    const QMetaObject::Connection swapped = QObject::connect(viewport, &QOpenGLWidget::frameSwapped, [&] {
+    bool viewPainted = false;
+    // A frame is a swap after the view drew. The widget host also swaps when Qt composes the
+    // window for other widgets alone (the status text, the slider): those are counted apart.
+    const QMetaObject::Connection painted =
+        QObject::connect(viewport, &ui::Viewport::frameRendered, [&] { viewPainted = true; });
+    const QMetaObject::Connection swapped = QObject::connect(viewport, &ui::Viewport::frameSwapped, [&] {
         const double t = nowMs();
+        const bool viewFrame = std::exchange(viewPainted, false);
         if (t < measureFromMs)
             return;
+        if (!viewFrame) {
+            ++r.otherSwaps;
+            return;
+        }
+        if (pendingInputs.empty()) {
+            ++r.otherFrames;  // drawn again with nothing new: an expose, the baked program's swap
+            return;
+        }
         ++r.frames;
         if (lastSwap >= 0.0)
             r.intervals.push_back(t - lastSwap);
@@ -259,10 +290,6 @@ GestureResult drag(QWidget *widget, QPointF start, double amplitude, const Inter
         for (double input : pendingInputs)
             r.latencies.push_back(t - input);
         pendingInputs.clear();
-    });
-    const QMetaObject::Connection painted = QObject::connect(viewport, &ui::Viewport::frameRendered, [&] {
-        if (nowMs() >= measureFromMs)
-            ++r.paints;
     });
     const QMetaObject::Connection stats = QObject::connect(viewport, &ui::Viewport::statsChanged, [&] {
         if (nowMs() >= measureFromMs)
@@ -338,8 +365,8 @@ void settle(QApplication &app, ui::Viewport *viewport, int ms)
 std::string gestureJson(const GestureResult &r, bool alpha)
 {
     std::ostringstream s;
-    s << "{\"frames\":" << r.frames << ",\"view_paints\":" << r.paints
-      << ",\"interval_ms_median\":" << number(median(r.intervals))
+    s << "{\"frames\":" << r.frames << ",\"other_frames\":" << r.otherFrames
+      << ",\"other_swaps\":" << r.otherSwaps << ",\"interval_ms_median\":" << number(median(r.intervals))
       << ",\"interval_ms_p95\":" << number(p95(r.intervals))
       << ",\"latency_ms_median\":" << number(median(r.latencies))
       << ",\"latency_ms_p95\":" << number(p95(r.latencies)) << ",\"inputs\":" << r.inputs
@@ -421,20 +448,13 @@ int runInteractBench(int argc, char **argv)
     ui::setEditorSettingsApplication(QStringLiteral("phong-bench interact"));
     ui::editorSettings()->clear();
 
-    ui::MainWindow window;
+    ui::MainWindow window(nullptr, opt.host);
     window.document()->setScene(scene, scenePath, std::move(meshes));
     ui::Viewport *viewport = window.viewport();
-    if (opt.qtNative == QtNative::Viewport) {
-        viewport->setAttribute(Qt::WA_NativeWindow);
-    } else if (opt.qtNative == QtNative::Parent) {
-        auto *parent = new QWidget;
-        parent->setAttribute(Qt::WA_NativeWindow);
-        auto *layout = new QVBoxLayout(parent);
-        layout->setContentsMargins(0, 0, 0, 0);
-        window.takeCentralWidget();
-        layout->addWidget(viewport);
-        window.setCentralWidget(parent);
-    }
+    if (opt.qtNative == QtNative::Viewport)
+        viewport->surfaceWidget()->setAttribute(Qt::WA_NativeWindow);  // the QOpenGLWidget itself
+    else if (opt.qtNative == QtNative::Parent)
+        viewport->setAttribute(Qt::WA_NativeWindow);  // the Viewport, the QOpenGLWidget's parent
     window.windowLayout()->setFitOnFirstShow(false);
     window.resize(opt.width, opt.height);
     if (opt.maximized) {
@@ -464,9 +484,9 @@ int runInteractBench(int argc, char **argv)
     std::ostringstream out;
     out << "{\"window\":\"" << window.width() << "x" << window.height() << "\",\"view\":\""
         << viewport->width() << "x" << viewport->height() << "\",\"viewport\":\""
-        << (opt.qtNative == QtNative::None       ? "widget"
-            : opt.qtNative == QtNative::Viewport ? "widget-native"
-                                                 : "widget-native-parent")
+        << (opt.qtNative == QtNative::None       ? ui::viewportHostName(opt.host).toStdString()
+            : opt.qtNative == QtNative::Viewport ? std::string("widget-native")
+                                                 : std::string("widget-native-parent"))
         << "\",\"lights\":" << window.document()->scene().lights.size() << ",\"input_hz\":" << opt.inputHz;
     bool ok = true;
     if (opt.alpha) {

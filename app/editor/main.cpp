@@ -1,4 +1,4 @@
-// phong-editor [SCENE.json]
+// phong-editor [SCENE.json] [--viewport widget|native]
 // phong-editor SCENE.json --screenshot OUT.png [--size WxH] [--samples N]
 // The screenshot path opens the real window, then renders through the viewport's own export
 // path (GlRenderer::renderToImage), so it gives the same image as `phong-render --backend gl`.
@@ -22,6 +22,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 
 namespace {
 
@@ -93,7 +94,14 @@ int main(int argc, char **argv)
     const QCommandLineOption samplesOption(QStringLiteral("samples"),
                                            QStringLiteral("Multisampling samples per pixel (default 1)."),
                                            QStringLiteral("N"), QStringLiteral("1"));
-    parser.addOptions({screenshotOption, sizeOption, samplesOption});
+    const QCommandLineOption viewportOption(
+        QStringLiteral("viewport"),
+        QStringLiteral(
+            "The 3D view's surface: widget (a QOpenGLWidget) or native (a window of its own, which "
+            "spares composing the whole window each frame on software OpenGL). Default: View → "
+            "Native Viewport Window, else widget."),
+        QStringLiteral("widget|native"));
+    parser.addOptions({screenshotOption, sizeOption, samplesOption, viewportOption});
     parser.addPositionalArgument(QStringLiteral("SCENE.json"), QStringLiteral("Scene file to open."),
                                  QStringLiteral("[SCENE.json]"));
 
@@ -125,6 +133,14 @@ int main(int argc, char **argv)
                                        .arg(parser.value(sizeOption))
                                        .arg(core::kMaxImageSide)
                                        .arg(core::kMaxImagePixels));
+    std::optional<ui::ViewportHost> host;
+    if (parser.isSet(viewportOption)) {
+        host = ui::viewportHostFromName(parser.value(viewportOption));
+        if (!host)
+            return fail(
+                kExitBadInput,
+                QStringLiteral("--viewport %1: expected widget or native").arg(parser.value(viewportOption)));
+    }
     bool samplesOk = false;
     const int samples = parser.value(samplesOption).toInt(&samplesOk);
     if (!samplesOk || samples < 1 || samples > 64)
@@ -161,7 +177,7 @@ int main(int argc, char **argv)
     if (!canMakeGlContext(why))
         return fail(kExitNoContext, QStringLiteral("no OpenGL 3.3 context: %1").arg(why));
 
-    ui::MainWindow window;
+    ui::MainWindow window(nullptr, host);
     window.document()->setScene(scene, scenePath, std::move(meshes));
     // Interactive: the window fits the screen (ui/windowlayout.h) or takes the saved layout.
     // --screenshot: resize(), unlike the first show's adjustSize(), does not cap the window at

@@ -52,9 +52,18 @@ QLabel *ViewLabels::label(size_t i)
         auto *l = new QLabel(m_viewport);
         l->setObjectName(QStringLiteral("viewLabel%1").arg(m_labels.size()));
         l->setAttribute(Qt::WA_TransparentForMouseEvents);
-        l->setStyleSheet(QStringLiteral("QLabel { color: #f0f0f0; background: rgba(0, 0, 0, 150); "
-                                        "padding: 2px 6px; border-radius: 3px; }"));
+        if (m_viewport->host() == ViewportHost::Native) {
+            // Over a native window only another native window shows, and it cannot be
+            // translucent: an opaque plate.
+            l->setAttribute(Qt::WA_NativeWindow);
+            l->setStyleSheet(QStringLiteral("QLabel { color: #f0f0f0; background: rgb(24, 24, 28); "
+                                            "padding: 2px 6px; }"));
+        } else {
+            l->setStyleSheet(QStringLiteral("QLabel { color: #f0f0f0; background: rgba(0, 0, 0, 150); "
+                                            "padding: 2px 6px; border-radius: 3px; }"));
+        }
         l->hide();
+        l->raise();
         m_labels.push_back(l);
     }
     return m_labels[i];

@@ -6,14 +6,19 @@
 #include "core/cpu/raycast.h"
 #include "core/io/materiallibrary.h"
 #include "ui/editing/document.h"
+#include "ui/editing/settings.h"
 #include "ui/widgets/viewlabels.h"
 
+#include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
+#include <QOpenGLWidget>
+#include <QOpenGLWindow>
 #include <QWheelEvent>
+#include <QWindow>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -80,9 +85,128 @@ core::Material defaultCompareMaterial()
 
 }  // namespace
 
-Viewport::Viewport(Document *document, QWidget *parent) : QOpenGLWidget(parent), m_document(document)
+QString viewportHostName(ViewportHost host)
 {
-    setFormat(requestedFormat());
+    return host == ViewportHost::Native ? QStringLiteral("native") : QStringLiteral("widget");
+}
+
+std::optional<ViewportHost> viewportHostFromName(const QString &name)
+{
+    if (name == QLatin1String("widget"))
+        return ViewportHost::Widget;
+    if (name == QLatin1String("native"))
+        return ViewportHost::Native;
+    return std::nullopt;
+}
+
+ViewportHost savedViewportHost()
+{
+    return viewportHostFromName(editorSettings()->value(QStringLiteral("view/viewport")).toString())
+        .value_or(ViewportHost::Widget);
+}
+
+void saveViewportHost(ViewportHost host)
+{
+    editorSettings()->setValue(QStringLiteral("view/viewport"), viewportHostName(host));
+}
+
+/// What both hosts give the Viewport: a context to make current, a frame to schedule, the
+/// last frame read back, and the widget that sits in the Viewport.
+class ViewSurface
+{
+public:
+    virtual ~ViewSurface() = default;
+    virtual QWidget *widget() = 0;
+    virtual QOpenGLContext *glContext() const = 0;
+    virtual void makeGlCurrent() = 0;
+    virtual void doneGlCurrent() = 0;
+    virtual void scheduleFrame() = 0;
+    virtual QImage grabFrame() = 0;
+    virtual void setSurfaceCursor(const QCursor &cursor) = 0;
+};
+
+/// Both hosts hand their input to the Viewport's handlers, the one input handling of the view
+/// (positions need no mapping: the surface fills the Viewport from its corner).
+void forwardInput(Viewport *view, QEvent *e)
+{
+    if (e->type() == QEvent::MouseButtonPress)
+        view->setFocus(Qt::MouseFocusReason);  // W/E/R go to the view it was clicked
+    QCoreApplication::sendEvent(view, e);
+}
+
+/// The default host: a QOpenGLWidget child filling the Viewport.
+class WidgetSurface final : public QOpenGLWidget, public ViewSurface
+{
+public:
+    explicit WidgetSurface(Viewport *view) : QOpenGLWidget(view), m_view(view)
+    {
+        setFormat(Viewport::requestedFormat());
+        setFocusPolicy(Qt::NoFocus);  // a click gives the focus to the Viewport
+        connect(this, &QOpenGLWidget::frameSwapped, view, &Viewport::frameSwapped);
+    }
+    QWidget *widget() override { return this; }
+    QOpenGLContext *glContext() const override { return context(); }
+    void makeGlCurrent() override { makeCurrent(); }
+    void doneGlCurrent() override { doneCurrent(); }
+    void scheduleFrame() override { update(); }
+    QImage grabFrame() override { return grabFramebuffer(); }
+    void setSurfaceCursor(const QCursor &) override { }  // the Viewport's cursor is inherited
+
+protected:
+    void initializeGL() override { m_view->initializeGl(); }
+    void paintGL() override { m_view->paintGl(); }
+    void mousePressEvent(QMouseEvent *e) override { forwardInput(m_view, e); }
+    void mouseMoveEvent(QMouseEvent *e) override { forwardInput(m_view, e); }
+    void mouseReleaseEvent(QMouseEvent *e) override { forwardInput(m_view, e); }
+    void wheelEvent(QWheelEvent *e) override { forwardInput(m_view, e); }
+
+private:
+    Viewport *m_view;
+};
+
+/// The native host: a QOpenGLWindow in a window container. A QWindow's input does not pass
+/// through the widget tree, so it is handed to the Viewport's own handlers (positions are the
+/// same: the container fills the Viewport).
+class NativeSurface final : public QOpenGLWindow, public ViewSurface
+{
+public:
+    explicit NativeSurface(Viewport *view) : m_view(view)
+    {
+        setFormat(Viewport::requestedFormat());
+        m_container = QWidget::createWindowContainer(this, view);  // owns this window
+        m_container->setFocusPolicy(Qt::NoFocus);
+        QObject::connect(this, &QOpenGLWindow::frameSwapped, view, &Viewport::frameSwapped);
+    }
+    QWidget *widget() override { return m_container; }
+    QOpenGLContext *glContext() const override { return context(); }
+    void makeGlCurrent() override { makeCurrent(); }
+    void doneGlCurrent() override { doneCurrent(); }
+    void scheduleFrame() override { update(); }
+    QImage grabFrame() override { return grabFramebuffer(); }
+    void setSurfaceCursor(const QCursor &cursor) override { setCursor(cursor); }
+
+protected:
+    void initializeGL() override { m_view->initializeGl(); }
+    void paintGL() override { m_view->paintGl(); }
+    void mousePressEvent(QMouseEvent *e) override { forwardInput(m_view, e); }
+    void mouseMoveEvent(QMouseEvent *e) override { forwardInput(m_view, e); }
+    void mouseReleaseEvent(QMouseEvent *e) override { forwardInput(m_view, e); }
+    void wheelEvent(QWheelEvent *e) override { forwardInput(m_view, e); }
+    void keyPressEvent(QKeyEvent *e) override { forwardInput(m_view, e); }  // it may have the focus
+
+private:
+    Viewport *m_view;
+    QWidget *m_container = nullptr;
+};
+
+Viewport::Viewport(Document *document, QWidget *parent, ViewportHost host) :
+    QWidget(parent), m_document(document), m_host(host)
+{
+    if (host == ViewportHost::Native)
+        m_surface = new NativeSurface(this);
+    else
+        m_surface = new WidgetSurface(this);
+    m_surface->widget()->setGeometry(rect());
     setFocusPolicy(Qt::StrongFocus);
     m_options.compareMaterial = defaultCompareMaterial();
     m_options.compareObject = m_document->selectedObject();
@@ -100,13 +224,13 @@ Viewport::Viewport(Document *document, QWidget *parent) : QOpenGLWidget(parent),
     });
     m_bakeSettle.setSingleShot(true);
     m_bakeSettle.setInterval(kBakeSettleMs);
-    connect(&m_bakeSettle, &QTimer::timeout, this, qOverload<>(&Viewport::update));
+    connect(&m_bakeSettle, &QTimer::timeout, this, &Viewport::requestFrame);
     connect(m_document, &Document::interactionEnded, &m_bakeSettle, qOverload<>(&QTimer::start));
     connect(m_document, &Document::changed, this, [this] {
         reevaluateProbe();
         m_labels->refresh();
         m_bakeSettle.start();
-        update();
+        requestFrame();
     });
     connect(m_document, &Document::sceneReplaced, this, [this] {
         m_meshesDirty = true;
@@ -114,25 +238,55 @@ Viewport::Viewport(Document *document, QWidget *parent) : QOpenGLWidget(parent),
     });
     connect(m_document, &Document::selectedLightChanged, this, [this](int index) {
         m_options.selectedLight = index;
-        update();
+        requestFrame();
     });
     connect(m_document, &Document::selectedObjectChanged, this, [this](int index) {
         m_options.compareObject = index;
         m_labels->refresh();
-        update();  // the transform handles follow the selection
+        requestFrame();  // the transform handles follow the selection
     });
 }
 
 Viewport::~Viewport()
 {
-    // QOpenGLWidget's destructor destroys the context after our members are gone: free the GL
-    // objects now, while the context can still be made current, and drop the hook first.
+    // The surface's destructor destroys the context: free the GL objects now, while it can
+    // still be made current and our members exist, drop the hook, then delete the surface.
     disconnect(m_contextConnection);
-    if (context() && m_renderer.isInitialized()) {
-        makeCurrent();
+    if (m_surface->glContext() && m_renderer.isInitialized()) {
+        m_surface->makeGlCurrent();
         releaseGl();
-        doneCurrent();
+        m_surface->doneGlCurrent();
     }
+    delete m_surface->widget();  // the QOpenGLWidget, or the container that owns the window
+    m_surface = nullptr;
+}
+
+QWidget *Viewport::surfaceWidget() const
+{
+    return m_surface->widget();
+}
+
+QWindow *Viewport::inputWindow(QPointF local, QPointF &inWindow) const
+{
+    if (m_host == ViewportHost::Native) {
+        inWindow = local;
+        return static_cast<NativeSurface *>(m_surface);
+    }
+    const QWidget *host = internalWinId() ? this : nativeParentWidget();
+    if (!host)
+        host = window();
+    inWindow = host == this ? local : QPointF(mapTo(host, local.toPoint()));
+    return host->windowHandle();
+}
+
+void Viewport::requestFrame()
+{
+    m_surface->scheduleFrame();
+}
+
+QImage Viewport::grabFramebuffer()
+{
+    return m_surface->grabFrame();
 }
 
 QSurfaceFormat Viewport::requestedFormat()
@@ -147,7 +301,7 @@ void Viewport::setTermView(core::TermView view)
     m_options.termView = view;
     m_labels->refresh();
     emit termViewChanged(view);
-    update();
+    requestFrame();
 }
 
 void Viewport::setTermExposure(double exposure)
@@ -157,7 +311,7 @@ void Viewport::setTermExposure(double exposure)
     m_options.termExposure = float(exposure);
     m_labels->refresh();
     emit termExposureChanged(exposure);
-    update();
+    requestFrame();
 }
 
 void Viewport::setGizmoMode(GizmoMode mode)
@@ -166,7 +320,7 @@ void Viewport::setGizmoMode(GizmoMode mode)
         return;
     m_gizmoMode = mode;
     emit gizmoModeChanged(mode);
-    update();
+    requestFrame();
 }
 
 int Viewport::transformHandleAt(const QPointF &pos) const
@@ -212,14 +366,16 @@ void Viewport::keyPressEvent(QKeyEvent *event)
         setGizmoMode(GizmoMode::Scale);
         return;
     default:
-        QOpenGLWidget::keyPressEvent(event);
+        QWidget::keyPressEvent(event);
     }
 }
 
 void Viewport::resizeEvent(QResizeEvent *event)
 {
-    QOpenGLWidget::resizeEvent(event);
+    QWidget::resizeEvent(event);
+    m_surface->widget()->setGeometry(rect());
     m_labels->refresh();
+    requestFrame();
 }
 
 int Viewport::objectAt(const QPointF &pos) const
@@ -238,7 +394,7 @@ void Viewport::setViewLayout(ViewLayout layout)
     clearProbe();
     emit viewLayoutChanged(layout);
     m_labels->refresh();
-    update();
+    requestFrame();
 }
 
 void Viewport::setCompareMaterial(const core::Material &material)
@@ -249,7 +405,7 @@ void Viewport::setCompareMaterial(const core::Material &material)
     m_labels->refresh();
     reevaluateProbe();
     if (m_options.layout == ViewLayout::Compare)
-        update();
+        requestFrame();
 }
 
 void Viewport::setProbeTool(bool on)
@@ -258,6 +414,7 @@ void Viewport::setProbeTool(bool on)
         return;
     m_probeTool = on;
     setCursor(on ? Qt::CrossCursor : Qt::ArrowCursor);
+    m_surface->setSurfaceCursor(cursor());
     emit probeToolChanged(on);
 }
 
@@ -288,29 +445,27 @@ ViewRect Viewport::rectAt(const QPointF &pos) const
     return all.front();
 }
 
-void Viewport::initializeGL()
+void Viewport::initializeGl()
 {
     m_initAttempted = true;
     // GL objects go with the context: free them when it is about to be destroyed (the widget
     // may be reparented or closed), never in a destructor without a current context.
     disconnect(m_contextConnection);
-    m_contextConnection = connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
-        makeCurrent();
+    m_contextConnection = connect(m_surface->glContext(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+        m_surface->makeGlCurrent();
         releaseGl();
-        doneCurrent();
+        m_surface->doneGlCurrent();
     });
     const bool ok = m_renderer.initialize(&m_glError);
     // Baked programs compile on a context shared with this one; a ready one repaints the view.
     // Without it (no shared context) RenderOptions::Bake::Background compiles on this thread.
     if (ok)
-        m_renderer.setBackgroundCompile([this] { update(); });
+        m_renderer.setBackgroundCompile([this] { requestFrame(); });
     m_meshesDirty = true;
     emit glInitialized(ok);
 }
 
-void Viewport::resizeGL(int, int) { }
-
-void Viewport::paintGL()
+void Viewport::paintGl()
 {
     ++m_paintCount;
     const double start = double(m_clock.nsecsElapsed()) / 1e6;
@@ -326,7 +481,8 @@ void Viewport::paintGL()
     const qreal dpr = devicePixelRatioF();
     RenderOptions options = m_options;
     options.overlays = true;
-    const bool settled = !m_bakeSettle.isActive() && m_drag == Drag::None && m_document->interactionKey().isEmpty();
+    const bool settled =
+        !m_bakeSettle.isActive() && m_drag == Drag::None && m_document->interactionKey().isEmpty();
     options.bake = settled ? RenderOptions::Bake::Background : RenderOptions::Bake::IfReady;
     if (m_probe.valid) {
         // Arrows about 60 pixels long in the (first) view rectangle.
@@ -354,7 +510,7 @@ void Viewport::paintGL()
                            int(std::lround(height() * dpr)), options))
         m_glError = m_renderer.lastError();
     // glFinish so the figure is the frame's cost, not the time to queue commands.
-    context()->functions()->glFinish();
+    m_surface->glContext()->functions()->glFinish();
     const double ms = double(timer.nsecsElapsed()) / 1e6;
     reportStartupOnce();  // PHONG_MEASURE_STARTUP (ui/widgets/startupmeasure.h)
     m_frameTimes.push_back(ms);
@@ -402,12 +558,12 @@ core::Image Viewport::renderToImage(int width, int height, int samples, QString 
             *error = m_glError.isEmpty() ? QStringLiteral("OpenGL is not initialized") : m_glError;
         return {};
     }
-    makeCurrent();
+    m_surface->makeGlCurrent();
     syncMeshes();
     RenderOptions options = m_options;
     options.overlays = false;  // exports show the scene, never the editing aids
     core::Image image = m_renderer.renderToImage(m_document->scene(), width, height, samples, options);
-    doneCurrent();
+    m_surface->doneGlCurrent();
     if (image.empty() && error)
         *error = m_renderer.lastError();
     return image;
@@ -436,7 +592,7 @@ bool Viewport::probeAt(const QPointF &pos)
     m_probe.objectIndex = hit.objectIndex;
     m_probe.p = hit.p;
     reevaluateProbe();
-    update();
+    requestFrame();
     return true;
 }
 
@@ -446,7 +602,7 @@ void Viewport::clearProbe()
         return;
     m_probe = {};
     emit probeChanged();
-    update();
+    requestFrame();
 }
 
 void Viewport::reevaluateProbe()
@@ -530,7 +686,7 @@ void Viewport::endDrag()
     if (m_drag == Drag::Gizmo || m_drag == Drag::Transform)
         m_document->endInteraction();
     if (m_drag == Drag::Transform)
-        update();
+        requestFrame();
     m_dragObject = -1;
     m_dragAxis = -1;
     m_drag = Drag::None;
@@ -562,7 +718,7 @@ void Viewport::mousePressEvent(QMouseEvent *event)
         m_dragLength = handleLength(m_document->scene().camera, m_dragStart, m_dragRect.height);
         m_document->beginInteraction(QStringLiteral("transform:%1").arg(m_dragObject));
         m_drag = Drag::Transform;
-        update();
+        requestFrame();
         return;
     }
     const int light = gizmoAt(pos);

@@ -1,33 +1,66 @@
 #pragma once
-// The editor's 3D view: a thin QOpenGLWidget that forwards to GlRenderer (which owns every GL
-// object) and turns mouse input into edits on the Document: left drag orbits, middle drag (or
-// Shift + left drag) pans, the wheel zooms, a left press on a light gizmo drags that light,
-// Ctrl + left click (or any left click with the probe tool on) places the probe. It redraws
-// only when the document, the selection or a view setting changes, or the widget resizes;
-// there is no redraw loop.
+// The editor's 3D view: a thin GL surface that forwards to GlRenderer (which owns every GL
+// object), and one set of input handling that turns mouse input into edits on the Document:
+// left drag orbits, middle drag (or Shift + left drag) pans, the wheel zooms, a left press on a
+// light gizmo drags that light, Ctrl + left click (or any left click with the probe tool on)
+// places the probe. It redraws only when the document, the selection or a view setting
+// changes, or the widget resizes; there is no redraw loop.
+//
+// The surface is a QOpenGLWidget (ViewportHost::Widget, the default), or a QOpenGLWindow in
+// QWidget::createWindowContainer (ViewportHost::Native, `phong-editor --viewport native`):
+// with a QOpenGLWidget Qt composes the whole top-level window through OpenGL at every frame,
+// which on a software rasteriser costs more than the drawing (docs/performance.md, "The
+// editor's real frame"). Both hosts call the same initializeGl/paintGl and hand their input
+// events to the same handlers of this widget.
 #include "ui/gl/glrenderer.h"
 #include "ui/gl/transformgizmo.h"
 #include "ui/widgets/probe.h"
 
 #include <QElapsedTimer>
-#include <QOpenGLWidget>
+#include <QImage>
 #include <QPoint>
 #include <QTimer>
+#include <QWidget>
 
 #include <deque>
 #include <optional>
+
+class QWindow;
 
 namespace ui {
 
 class Document;
 class ViewLabels;
+class ViewSurface;
 
-class Viewport : public QOpenGLWidget
+/// What the viewport draws into (see the top of this file).
+enum class ViewportHost { Widget, Native };
+/// "widget" / "native", and back (nullopt for anything else).
+QString viewportHostName(ViewportHost host);
+std::optional<ViewportHost> viewportHostFromName(const QString &name);
+/// The View menu's preference (editorSettings() "view/viewport"), Widget when unset; the
+/// editor reads it at start unless `--viewport` is given.
+ViewportHost savedViewportHost();
+void saveViewportHost(ViewportHost host);
+
+class Viewport : public QWidget
 {
     Q_OBJECT
 public:
-    explicit Viewport(Document *document, QWidget *parent = nullptr);
+    explicit Viewport(Document *document, QWidget *parent = nullptr,
+                      ViewportHost host = ViewportHost::Widget);
     ~Viewport() override;
+
+    ViewportHost host() const { return m_host; }
+    /// The widget the surface lives in (the QOpenGLWidget, or the native window's container).
+    QWidget *surfaceWidget() const;
+    /// The QWindow pointer input for the view arrives at, and `local` (viewport coordinates)
+    /// in it: the native host's QOpenGLWindow, else the nearest native ancestor's window.
+    QWindow *inputWindow(QPointF local, QPointF &inWindow) const;
+    /// Schedules one frame (the surface's update()); QWidget::update() would repaint nothing.
+    void requestFrame();
+    /// The last frame as shown, read back from the surface's framebuffer.
+    QImage grabFramebuffer();
 
     /// The format every GL surface of the project asks for: OpenGL 3.3 core, 24-bit depth,
     /// no multisampling in the interactive view (llvmpipe pays per sample).
@@ -130,6 +163,9 @@ public:
     QSize minimumSizeHint() const override { return {64, 48}; }
 
 signals:
+    /// The surface's swap returned (QOpenGLWidget::frameSwapped, which follows every
+    /// composition of the window; QOpenGLWindow::frameSwapped, which follows our frames only).
+    void frameSwapped();
     /// After each paint: the time GlRenderer::render took, glFinish included (ms).
     void frameRendered(double milliseconds);
     /// The frame statistics changed; at most once per kStatsIntervalMs (the last frame of a
@@ -146,9 +182,6 @@ signals:
     void probeToolChanged(bool on);
 
 protected:
-    void initializeGL() override;
-    void paintGL() override;
-    void resizeGL(int w, int h) override;
     void resizeEvent(QResizeEvent *event) override;
     void mousePressEvent(QMouseEvent *event) override;
     void mouseMoveEvent(QMouseEvent *event) override;
@@ -158,7 +191,12 @@ protected:
 
 private:
     enum class Drag { None, Orbit, Pan, Gizmo, Probe, Transform };
+    friend class WidgetSurface;
+    friend class NativeSurface;
 
+    /// Called by the surface with its context current.
+    void initializeGl();
+    void paintGl();
     void releaseGl();
     void syncMeshes();
     std::vector<ViewRect> rects() const;
@@ -169,6 +207,8 @@ private:
     void endDrag();
 
     Document *m_document;
+    ViewportHost m_host;
+    ViewSurface *m_surface = nullptr;
     ViewLabels *m_labels = nullptr;
     GlRenderer m_renderer;
     RenderOptions m_options;

@@ -1,0 +1,170 @@
+// The native viewport host (ui::ViewportHost::Native: a QOpenGLWindow in a window container)
+// against the default one (a QOpenGLWidget): the same picture for the same scene, the same
+// camera after the same gestures, and the preference that chooses it.
+#include "support/gltestsupport.h"
+
+#include "core/model/scene.h"
+#include "ui/editing/document.h"
+#include "ui/editing/settings.h"
+#include "ui/mainwindow.h"
+#include "ui/widgets/viewport.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDeadlineTimer>
+#include <QTest>
+#include <QUndoStack>
+#include <QWheelEvent>
+#include <QWindow>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <memory>
+
+namespace {
+
+/// A shown top-level viewport of `host` on its own document, drawn and settled (the baked
+/// program in use), or a failed assertion.
+struct ShownView
+{
+    explicit ShownView(ui::ViewportHost host) : view(&document, nullptr, host)
+    {
+        view.resize(320, 240);
+        view.show();
+    }
+    ui::Document document;
+    ui::Viewport view;
+};
+
+void settle(ui::Viewport &view)
+{
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view, 20000));
+    const QDeadlineTimer deadline(20000);
+    while (!view.glInitializeAttempted() && !deadline.hasExpired())
+        QApplication::processEvents(QEventLoop::AllEvents, 20);
+    ASSERT_TRUE(view.glReady()) << view.glError().toStdString();
+    while (!view.bakedAndSettled() && !deadline.hasExpired())
+        QApplication::processEvents(QEventLoop::AllEvents, 20);
+    ASSERT_TRUE(view.bakedAndSettled());
+}
+
+/// A left drag in the view through the window its input arrives at (as the platform sends it).
+void orbitDrag(ui::Viewport &view, QPoint from, QPoint by, int steps)
+{
+    QPointF at;
+    QWindow *window = view.inputWindow(from, at);
+    ASSERT_NE(window, nullptr);
+    const QPoint start = at.toPoint();
+    QTest::mousePress(window, Qt::LeftButton, Qt::NoModifier, start);
+    for (int k = 1; k <= steps; ++k)
+        QTest::mouseMove(window, start + by * k / steps);
+    QTest::mouseRelease(window, Qt::LeftButton, Qt::NoModifier, start + by);
+}
+
+int maxChannelDifference(const QImage &a, const QImage &b)
+{
+    int worst = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
+            worst = std::max({worst, std::abs(qRed(p) - qRed(q)), std::abs(qGreen(p) - qGreen(q)),
+                              std::abs(qBlue(p) - qBlue(q))});
+        }
+    return worst;
+}
+
+TEST(NativeViewport, drawsTheSamePictureAsTheWidgetHostForTheSameScene)
+{
+    ShownView widget(ui::ViewportHost::Widget);
+    ShownView native(ui::ViewportHost::Native);
+    ASSERT_NO_FATAL_FAILURE(settle(widget.view));
+    ASSERT_NO_FATAL_FAILURE(settle(native.view));
+    EXPECT_EQ(native.view.host(), ui::ViewportHost::Native);
+    const QImage a = widget.view.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    const QImage b = native.view.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    ASSERT_EQ(a.size(), QSize(320, 240));
+    ASSERT_EQ(b.size(), a.size());
+    // The picture is not empty (the red sphere fills the middle), and both hosts agree on it.
+    const QRgb lit = a.pixel(130, 140);  // on the sphere, off its handles
+    EXPECT_GT(qRed(lit), 2 * qGreen(lit) + 20);
+    // The same renderer, program and scene draw both; what differs is the target (the widget's
+    // framebuffer object, the window's back buffer). Measured: 7 of 76,800 pixels 1/255 apart
+    // (a handle line on a half-pixel column, one sphere pixel), the rest equal.
+    int differing = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x)
+            differing += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
+    EXPECT_LE(maxChannelDifference(a, b), 1);
+    EXPECT_LE(differing, a.width() * a.height() / 1000) << differing << " pixels differ";
+}
+
+TEST(NativeViewport, anOrbitDragTurnsTheCameraExactlyAsInTheWidgetHost)
+{
+    ShownView widget(ui::ViewportHost::Widget);
+    ShownView native(ui::ViewportHost::Native);
+    ASSERT_NO_FATAL_FAILURE(settle(widget.view));
+    ASSERT_NO_FATAL_FAILURE(settle(native.view));
+    const core::Camera before = widget.document.scene().camera;
+    ASSERT_EQ(native.document.scene().camera, before);
+    // From the left of the sphere, clear of the handles of the selected ball.
+    ASSERT_NO_FATAL_FAILURE(orbitDrag(widget.view, QPoint(40, 60), QPoint(90, 30), 6));
+    ASSERT_NO_FATAL_FAILURE(orbitDrag(native.view, QPoint(40, 60), QPoint(90, 30), 6));
+    const core::Camera &w = widget.document.scene().camera;
+    const core::Camera &n = native.document.scene().camera;
+    EXPECT_NE(w.eye, before.eye);  // the drag orbited
+    EXPECT_EQ(n, w);
+    EXPECT_EQ(native.document.undoStack()->count(), widget.document.undoStack()->count());
+}
+
+TEST(NativeViewport, aWheelNotchZoomsAsInTheWidgetHost)
+{
+    ShownView widget(ui::ViewportHost::Widget);
+    ShownView native(ui::ViewportHost::Native);
+    ASSERT_NO_FATAL_FAILURE(settle(widget.view));
+    ASSERT_NO_FATAL_FAILURE(settle(native.view));
+    for (ShownView *v : {&widget, &native}) {
+        QPointF at;
+        QWindow *window = v->view.inputWindow(QPointF(160, 120), at);
+        QWheelEvent wheel(at, window->mapToGlobal(at), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                          Qt::NoScrollPhase, false);
+        QApplication::sendEvent(window, &wheel);
+    }
+    EXPECT_EQ(native.document.scene().camera, widget.document.scene().camera);
+    EXPECT_NE(native.document.scene().camera, core::defaultScene().camera);
+}
+
+TEST(NativeViewport, thePreferenceChoosesTheHostOfTheNextWindowAndIsKept)
+{
+    ui::setEditorSettingsApplication(QStringLiteral("nativeviewport_test"));
+    ui::editorSettings()->clear();
+    EXPECT_EQ(ui::savedViewportHost(), ui::ViewportHost::Widget);  // the default
+    {
+        ui::MainWindow window;
+        EXPECT_EQ(window.viewport()->host(), ui::ViewportHost::Widget);
+        auto *action = window.findChild<QAction *>(QStringLiteral("nativeViewportAction"));
+        ASSERT_NE(action, nullptr);
+        EXPECT_FALSE(action->isChecked());
+        action->trigger();                                               // View → Native Viewport Window
+        EXPECT_EQ(window.viewport()->host(), ui::ViewportHost::Widget);  // from the next start
+    }
+    EXPECT_EQ(ui::savedViewportHost(), ui::ViewportHost::Native);
+    {
+        ui::MainWindow window;
+        EXPECT_EQ(window.viewport()->host(), ui::ViewportHost::Native);
+        EXPECT_TRUE(window.findChild<QAction *>(QStringLiteral("nativeViewportAction"))->isChecked());
+        // The command line's choice wins over the preference.
+        ui::MainWindow forced(nullptr, ui::ViewportHost::Widget);
+        EXPECT_EQ(forced.viewport()->host(), ui::ViewportHost::Widget);
+    }
+    ui::editorSettings()->clear();
+    ui::setEditorSettingsApplication({});
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    return gltest::runGlTests(argc, argv, gltest::AppKind::Widgets, false, "nativeviewport_test");
+}
