@@ -8,15 +8,18 @@
 #   3. 1, 4 and 16 lights (glmark2 num-lights=N against app/bench/glmark2-shading[-lightsN].json),
 #      ours specialised and uber;
 #   4. program compile time per new variant; 5. the CPU renderer at 1, 4, 16 lights (CPU time);
-#   6. editor start-up to first frame and peak RSS on the default scene (/usr/bin/time -v).
+#   6. editor start-up to first frame and peak RSS on the default scene (/usr/bin/time -v);
+#   7. the editor's real frame (phong-bench interact, 1920x1080 maximised): α drag and orbit,
+#      the default scene and 16 lights, the widget and the native viewport interleaved,
+#      IROUNDS rounds (default 3) of ISECONDS (default 4) per gesture.
 # Everything runs under one X server (Xvfb when there is no DISPLAY), offscreen, 800x600.
 # Environment: ROUNDS (default 5), FRAMES (timed frames per phong-bench run, default 300),
 # GLMARK2_DURATION (seconds per glmark2 run, default 4), SKIP_CPU_TIME=1 skips the CPU-time part,
-# SECTIONS (default "1 2 3 4 5 6") the sections to run, e.g. SECTIONS=3.
+# SECTIONS (default "1 2 3 4 5 6 7") the sections to run, e.g. SECTIONS=3.
 set -euo pipefail
 
 if [[ $# -lt 1 || "$1" == "-h" || "$1" == "--help" ]]; then
-    sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'
     [[ $# -lt 1 ]] && exit 2 || exit 0
 fi
 
@@ -48,7 +51,7 @@ median() {
     sort -g | awk '{ v[NR] = $1 } END { if (NR == 0) print "nan"; else if (NR % 2) print v[(NR + 1) / 2];
                                            else printf "%.4f\n", (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
 }
-want() { [[ " ${SECTIONS:-1 2 3 4 5 6} " == *" $1 "* ]]; }
+want() { [[ " ${SECTIONS:-1 2 3 4 5 6 7} " == *" $1 "* ]]; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "nan" }'; }
 
 # glmark2 frame time in ms (FrameTime = 1000 / FPS over the run); extra scene options in $1.
@@ -250,6 +253,43 @@ if [[ -x /usr/bin/time && -x "$EDITOR" ]]; then
 else
     echo "skipped: needs /usr/bin/time (Debian package time) and $EDITOR"
 fi
+echo
+fi
+if want 7; then
+IROUNDS=${IROUNDS:-3}
+ISECONDS=${ISECONDS:-4}
+echo "== 7. the editor's real frame: phong-bench interact --maximized (1920x1080), $IROUNDS rounds," \
+     "widget and native interleaved (order flips each round), median of the rounds' medians"
+IOUT="/tmp/phong-bench-interact.$$"
+: > "$IOUT"
+for scene in :default "$HERE/interact-lights16.json"; do
+    for ((r = 1; r <= IROUNDS; ++r)); do
+        hosts=(widget native)
+        ((r % 2 == 0)) && hosts=(native widget)
+        for h in "${hosts[@]}"; do
+            line=$("$BENCH" interact "$scene" --maximized --viewport "$h" --seconds "$ISECONDS" 2>/dev/null || true)
+            echo "$(basename "$scene") $h $line" >> "$IOUT"
+        done
+    done
+done
+python3 - "$IOUT" <<'PY'
+import json, statistics, sys
+rows = {}
+for line in open(sys.argv[1]):
+    scene, host, text = line.split(' ', 2)
+    try:
+        run = json.loads(text)
+    except ValueError:
+        print(f"{scene} {host}: a run failed"); continue
+    for gesture in ('alpha', 'orbit'):
+        rows.setdefault((scene, gesture, host), []).append(run[gesture])
+print(f"{'scene':<24} {'gesture':<6} {'viewport':<7} {'interval median':>15} {'p95':>7} {'latency median':>14} {'p95':>7}  runs")
+for (scene, gesture, host), runs in sorted(rows.items()):
+    m = lambda k: statistics.median(g[k] for g in runs if g[k] is not None)
+    print(f"{scene:<24} {gesture:<6} {host:<7} {m('interval_ms_median'):>12.1f} ms {m('interval_ms_p95'):>7.1f}"
+          f" {m('latency_ms_median'):>11.1f} ms {m('latency_ms_p95'):>7.1f}  {len(runs)}")
+PY
+rm -f "$IOUT"
 echo
 fi
 echo "load:     $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min) at end"
