@@ -315,20 +315,19 @@ bool FileController::openFile(const QString &path)
         showError(m_window, tr("Cannot open file"), tr("%1: not a readable file").arg(path));
         return false;
     }
-    QString error;
     if (suffix == QLatin1String("json")) {
         const QString format = jsonFormat(path);
         if (format == QLatin1String("phong-scene"))
             return openScene(path);
         if (format == QLatin1String("phong-material") || format == QLatin1String("phong-lights")) {
-            QString name;
-            if (!m_presets->importPresetFile(path, &error, &name)) {
-                showError(m_window, tr("Cannot import preset"), error);
+            const auto imported = m_presets->importPresetFile(path);
+            if (!imported) {
+                showError(m_window, tr("Cannot import preset"), imported.error());
                 return false;
             }
             const auto kind = format == QLatin1String("phong-lights") ? PresetBrowser::Kind::UserLights
                                                                       : PresetBrowser::Kind::UserMaterial;
-            if (const PresetBrowser::Preset *p = m_presets->find(kind, name))
+            if (const PresetBrowser::Preset *p = m_presets->find(kind, imported.value()))
                 m_presets->apply(*p);
             return true;
         }
@@ -340,8 +339,8 @@ bool FileController::openFile(const QString &path)
         return false;
     }
     if (suffix == QLatin1String("mtl")) {
-        if (!m_presets->importMtl(path, &error)) {
-            showError(m_window, tr("Cannot import MTL"), error);
+        if (const auto imported = m_presets->importMtl(path); !imported) {
+            showError(m_window, tr("Cannot import MTL"), imported.error());
             return false;
         }
         return true;

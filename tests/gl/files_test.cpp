@@ -454,9 +454,10 @@ TEST_F(Files, materialAndLightPresetsSaveLoadRenameAndDelete)
     m.ka = {0.01, 0.02, 0.03};
     m.shininess = 64.5;
     ASSERT_TRUE(doc->setMaterial(0, m));
-    QString error;
-    ASSERT_TRUE(presets->saveCurrentMaterial(QStringLiteral("My Red"), &error)) << error.toStdString();
-    ASSERT_TRUE(presets->saveCurrentLights(QStringLiteral("Studio"), &error)) << error.toStdString();
+    const auto savedRed = presets->saveCurrentMaterial(QStringLiteral("My Red"));
+    ASSERT_TRUE(savedRed) << savedRed.error().toStdString();
+    const auto savedStudio = presets->saveCurrentLights(QStringLiteral("Studio"));
+    ASSERT_TRUE(savedStudio) << savedStudio.error().toStdString();
     const std::vector<core::Light> rig = doc->scene().lights;
 
     // A second browser (a new session) reads them from the folder.
@@ -479,9 +480,9 @@ TEST_F(Files, materialAndLightPresetsSaveLoadRenameAndDelete)
     EXPECT_EQ(doc->scene().lights, rig);
     EXPECT_EQ(doc->undoStack()->count(), steps + 1);
 
-    ASSERT_TRUE(presets->renamePreset(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("My Red"),
-                                      QStringLiteral("Crimson"), &error))
-        << error.toStdString();
+    const auto renamed = presets->renamePreset(ui::PresetBrowser::Kind::UserMaterial,
+                                               QStringLiteral("My Red"), QStringLiteral("Crimson"));
+    ASSERT_TRUE(renamed) << renamed.error().toStdString();
     EXPECT_EQ(presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("My Red")), nullptr);
     const ui::PresetBrowser::Preset *crimson =
         presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson"));
@@ -491,20 +492,21 @@ TEST_F(Files, materialAndLightPresetsSaveLoadRenameAndDelete)
     EXPECT_FALSE(QFile::exists(
         ui::PresetBrowser::presetPath(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("My Red"))));
     // A taken name is refused.
-    ASSERT_TRUE(presets->saveCurrentMaterial(QStringLiteral("Other"), &error));
-    EXPECT_FALSE(presets->renamePreset(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Other"),
-                                       QStringLiteral("Crimson"), &error));
+    ASSERT_TRUE(presets->saveCurrentMaterial(QStringLiteral("Other")));
+    const auto taken = presets->renamePreset(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Other"),
+                                             QStringLiteral("Crimson"));
+    EXPECT_FALSE(taken);
+    EXPECT_TRUE(taken.error().contains(QStringLiteral("exists"))) << taken.error().toStdString();
 
     // Export, delete, import back: the same values.
     const QString exported = path(QStringLiteral("crimson.json"));
-    ASSERT_TRUE(presets->exportPreset(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson"),
-                                      exported, &error));
     ASSERT_TRUE(
-        presets->deletePreset(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson"), &error));
+        presets->exportPreset(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson"), exported));
+    ASSERT_TRUE(presets->deletePreset(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson")));
     EXPECT_EQ(presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson")), nullptr);
-    QString name;
-    ASSERT_TRUE(presets->importPresetFile(exported, &error, &name)) << error.toStdString();
-    EXPECT_EQ(name, QStringLiteral("Crimson"));
+    const auto imported = presets->importPresetFile(exported);
+    ASSERT_TRUE(imported) << imported.error().toStdString();
+    EXPECT_EQ(imported.value(), QStringLiteral("Crimson"));
     ASSERT_NE(presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson")), nullptr);
     EXPECT_EQ(presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("Crimson"))->material.ka,
               m.ka);
@@ -513,8 +515,9 @@ TEST_F(Files, materialAndLightPresetsSaveLoadRenameAndDelete)
     const QString bad = path(QStringLiteral("bad.json"));
     writeBytes(bad, R"({"format": "phong-material", "version": 1, "material": {"ks": [-1, 0, 0]}})");
     const size_t before = presets->presets().size();
-    EXPECT_FALSE(presets->importPresetFile(bad, &error));
-    EXPECT_TRUE(error.contains(QStringLiteral("bad.json"))) << error.toStdString();
+    const auto refused = presets->importPresetFile(bad);
+    EXPECT_FALSE(refused);
+    EXPECT_TRUE(refused.error().contains(QStringLiteral("bad.json"))) << refused.error().toStdString();
     EXPECT_EQ(presets->presets().size(), before);
 }
 
@@ -534,11 +537,11 @@ TEST_F(Files, mtlExportAndImportKeepEveryValue)
     b.ks = {0.0, 0.0, 0.0};
     b.shininess = 1.0 / 3.0;
     const QString file = path(QStringLiteral("mats.mtl"));
-    QString error;
-    ASSERT_TRUE(ui::PresetBrowser::exportMtl({a, b}, file, &error)) << error.toStdString();
-    int count = 0;
-    ASSERT_TRUE(presets->importMtl(file, &error, &count)) << error.toStdString();
-    EXPECT_EQ(count, 2);
+    const auto exported = ui::PresetBrowser::exportMtl({a, b}, file);
+    ASSERT_TRUE(exported) << exported.error().toStdString();
+    const auto imported = presets->importMtl(file);
+    ASSERT_TRUE(imported) << imported.error().toStdString();
+    EXPECT_EQ(imported.value(), 2);
     const auto *pa = presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("brass like"));
     const auto *pb = presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("matte"));
     ASSERT_NE(pa, nullptr);
@@ -546,7 +549,9 @@ TEST_F(Files, mtlExportAndImportKeepEveryValue)
     EXPECT_EQ(pa->material, a);
     EXPECT_EQ(pb->material, b);
     // Importing again numbers the names instead of overwriting.
-    ASSERT_TRUE(presets->importMtl(file, &error, &count));
+    const auto again = presets->importMtl(file);
+    ASSERT_TRUE(again);
+    EXPECT_EQ(again.value(), 2);
     EXPECT_NE(presets->find(ui::PresetBrowser::Kind::UserMaterial, QStringLiteral("matte 2")), nullptr);
 }
 

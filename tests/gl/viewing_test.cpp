@@ -162,8 +162,8 @@ TEST_F(Viewing, compareMaterialMenuOffersTheUsersPresets)
     m.kd = {0.1, 0.7, 0.2};
     m.name = "my green";
     ASSERT_TRUE(doc()->setMaterial(0, m));
-    QString error;
-    ASSERT_TRUE(presets->saveCurrentMaterial(QStringLiteral("my green"), &error)) << error.toStdString();
+    const auto saved = presets->saveCurrentMaterial(QStringLiteral("my green"));
+    ASSERT_TRUE(saved) << saved.error().toStdString();
     auto *menu = m_window->findChild<QMenu *>(QStringLiteral("compareMaterialMenu"));
     ASSERT_NE(menu, nullptr);
     emit menu->aboutToShow();

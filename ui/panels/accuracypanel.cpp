@@ -173,9 +173,10 @@ AccuracyPanel::AccuracyPanel(Document *document, Viewport *viewport, QWidget *pa
     connect(loadButton, &QPushButton::clicked, this, [this] {
         const QString path =
             QFileDialog::getOpenFileName(this, tr("Load trade-off sweep"), {}, tr("Trade-off JSON (*.json)"));
-        QString error;
-        if (!path.isEmpty() && !loadTradeoffJson(path, &error))
-            m_status->setText(error);
+        if (path.isEmpty())
+            return;
+        if (const auto loaded = loadTradeoffJson(path); !loaded)
+            m_status->setText(loaded.error());
     });
     connect(sweepButton, &QPushButton::clicked, this, [this] {
         if (!runBuiltinSweep())
@@ -373,24 +374,18 @@ void AccuracyPanel::updateDifference()
     m_diffWindow->show();
 }
 
-bool AccuracyPanel::loadTradeoffJson(const QString &path, QString *error)
+Outcome<> AccuracyPanel::loadTradeoffJson(const QString &path)
 {
     QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        if (error)
-            *error = path + QStringLiteral(": cannot open: ") + f.errorString();
-        return false;
-    }
+    if (!f.open(QIODevice::ReadOnly))
+        return Failure {path + QStringLiteral(": cannot open: ") + f.errorString()};
     QJsonParseError parse;
     const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &parse);
-    if (doc.isNull() || !doc.isObject() || doc.object().value("format").toString() != "phong-tradeoff") {
-        if (error)
-            *error =
-                path + QStringLiteral(": not a phong-tradeoff JSON file") +
-                (doc.isNull() ? QStringLiteral(" (offset %1: %2)").arg(parse.offset).arg(parse.errorString())
-                              : QString());
-        return false;
-    }
+    if (doc.isNull() || !doc.isObject() || doc.object().value("format").toString() != "phong-tradeoff")
+        return Failure {path + QStringLiteral(": not a phong-tradeoff JSON file") +
+                        (doc.isNull()
+                             ? QStringLiteral(" (offset %1: %2)").arg(parse.offset).arg(parse.errorString())
+                             : QString())};
     std::vector<ChartPoint> points;
     for (const QJsonValue &v : doc.object().value("rows").toArray()) {
         const QJsonObject r = v.toObject();
@@ -408,14 +403,11 @@ bool AccuracyPanel::loadTradeoffJson(const QString &path, QString *error)
         if (std::isfinite(p.frameMs) && std::isfinite(p.rmse))
             points.push_back(p);
     }
-    if (points.empty()) {
-        if (error)
-            *error = path + QStringLiteral(": no rows against the point reference");
-        return false;
-    }
+    if (points.empty())
+        return Failure {path + QStringLiteral(": no rows against the point reference")};
     m_chart = std::move(points);
     rebuildChart();
-    return true;
+    return {};
 }
 
 bool AccuracyPanel::runBuiltinSweep()

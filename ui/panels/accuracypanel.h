@@ -15,6 +15,7 @@
 #include "core/analysis/metrics.h"
 #include "core/model/image.h"
 #include "core/model/scene.h"
+#include "ui/editing/outcome.h"
 
 #include <QString>
 #include <QWidget>
@@ -78,8 +79,8 @@ public:
         bool gl = true;
     };
     /// Reads the rows of reference "point" from a `phong-bench tradeoff` JSON file into the
-    /// chart. False with a one-line error (file and reason) on a bad file.
-    bool loadTradeoffJson(const QString &path, QString *error);
+    /// chart; on a bad file, the one-line error (file and reason).
+    Outcome<> loadTradeoffJson(const QString &path);
     /// Measures segments {8 … 256} × interpolation {flat, gouraud, phong} with the scene's
     /// reflection in an own offscreen GL context (wall time of renderToImage, median of 3,
     /// readback included) against the last point reference, one configuration per event-loop

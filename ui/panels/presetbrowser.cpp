@@ -61,11 +61,6 @@ QString groupTitle(core::MaterialGroup g)
     return s;
 }
 
-QString fromError(const core::Error &e)
-{
-    return QString::fromStdString(e.message());
-}
-
 // The "format" member of a JSON file, "" when the text is not a JSON object.
 QString sniffFormat(const QString &path)
 {
@@ -151,7 +146,7 @@ void PresetBrowser::reload()
         if (path.endsWith(kMaterialSuffix)) {
             auto m = core::readMaterialPresetFile(path.toStdString());
             if (!m) {
-                m_skipped << fromError(m.error());
+                m_skipped << messageOf(m.error());
                 continue;
             }
             m_presets.push_back(
@@ -159,7 +154,7 @@ void PresetBrowser::reload()
         } else if (path.endsWith(kLightsSuffix)) {
             auto l = core::readLightRigPresetFile(path.toStdString());
             if (!l) {
-                m_skipped << fromError(l.error());
+                m_skipped << messageOf(l.error());
                 continue;
             }
             const QString name = info.fileName().chopped(kLightsSuffix.size());
@@ -291,57 +286,38 @@ bool PresetBrowser::applyLibraryMaterial(const QString &name)
     return p && apply(*p);
 }
 
-bool PresetBrowser::saveCurrentMaterial(const QString &name, QString *error)
+Outcome<> PresetBrowser::saveCurrentMaterial(const QString &name)
 {
     const int index = m_document->selectedObject();
-    if (index < 0 || size_t(index) >= m_document->scene().objects.size()) {
-        if (error)
-            *error = tr("no object is selected");
-        return false;
-    }
-    if (name.trimmed().isEmpty()) {
-        if (error)
-            *error = tr("a preset needs a name");
-        return false;
-    }
+    if (index < 0 || size_t(index) >= m_document->scene().objects.size())
+        return Failure {tr("no object is selected")};
+    if (name.trimmed().isEmpty())
+        return Failure {tr("a preset needs a name")};
     core::Material m = m_document->scene().objects[size_t(index)].material;
     m.name = name.trimmed().toStdString();
     const auto saved =
         core::saveMaterialPresetFile(m, presetPath(Kind::UserMaterial, name.trimmed()).toStdString());
-    if (!saved) {
-        if (error)
-            *error = fromError(saved.error());
-        return false;
-    }
+    if (!saved)
+        return saved.error();
     reload();
-    return true;
+    return {};
 }
 
-bool PresetBrowser::saveCurrentLights(const QString &name, QString *error)
+Outcome<> PresetBrowser::saveCurrentLights(const QString &name)
 {
-    if (name.trimmed().isEmpty()) {
-        if (error)
-            *error = tr("a preset needs a name");
-        return false;
-    }
+    if (name.trimmed().isEmpty())
+        return Failure {tr("a preset needs a name")};
     const auto saved = core::saveLightRigPresetFile(
         m_document->scene().lights, presetPath(Kind::UserLights, name.trimmed()).toStdString());
-    if (!saved) {
-        if (error)
-            *error = fromError(saved.error());
-        return false;
-    }
+    if (!saved)
+        return saved.error();
     reload();
-    return true;
+    return {};
 }
 
-bool PresetBrowser::renamePreset(Kind kind, const QString &name, const QString &newName, QString *error)
+Outcome<> PresetBrowser::renamePreset(Kind kind, const QString &name, const QString &newName)
 {
-    const auto fail = [&](const QString &why) {
-        if (error)
-            *error = why;
-        return false;
-    };
+    const auto fail = [](const QString &why) { return Outcome<>(Failure {why}); };
     const Preset *p = find(kind, name);
     if (!p || p->path.isEmpty() || (kind != Kind::UserMaterial && kind != Kind::UserLights))
         return fail(tr("%1: no such preset of yours").arg(name));
@@ -357,35 +333,29 @@ bool PresetBrowser::renamePreset(Kind kind, const QString &name, const QString &
         m.name = to.toStdString();
         const auto saved = core::saveMaterialPresetFile(m, newPath.toStdString());
         if (!saved)
-            return fail(fromError(saved.error()));
+            return saved.error();
     } else if (newPath != oldPath) {
         const auto saved = core::saveLightRigPresetFile(p->lights, newPath.toStdString());
         if (!saved)
-            return fail(fromError(saved.error()));
+            return saved.error();
     }
     // The new file is complete before the old one goes: a failure never loses the preset.
     if (newPath != oldPath)
         QFile::remove(oldPath);
     reload();
-    return true;
+    return {};
 }
 
-bool PresetBrowser::deletePreset(Kind kind, const QString &name, QString *error)
+Outcome<> PresetBrowser::deletePreset(Kind kind, const QString &name)
 {
     const Preset *p = find(kind, name);
-    if (!p || p->path.isEmpty() || (kind != Kind::UserMaterial && kind != Kind::UserLights)) {
-        if (error)
-            *error = tr("%1: no such preset of yours").arg(name);
-        return false;
-    }
+    if (!p || p->path.isEmpty() || (kind != Kind::UserMaterial && kind != Kind::UserLights))
+        return Failure {tr("%1: no such preset of yours").arg(name)};
     QFile file(p->path);
-    if (!file.remove()) {
-        if (error)
-            *error = QStringLiteral("%1: %2").arg(p->path, file.errorString());
-        return false;
-    }
+    if (!file.remove())
+        return Failure {QStringLiteral("%1: %2").arg(p->path, file.errorString())};
     reload();
-    return true;
+    return {};
 }
 
 QString PresetBrowser::uniqueName(Kind kind, const QString &base) const
@@ -396,77 +366,60 @@ QString PresetBrowser::uniqueName(Kind kind, const QString &base) const
     return name;
 }
 
-bool PresetBrowser::importPresetFile(const QString &path, QString *error, QString *nameOut)
+Outcome<QString> PresetBrowser::importPresetFile(const QString &path)
 {
-    const auto fail = [&](const QString &why) {
-        if (error)
-            *error = why;
-        return false;
-    };
     const std::string file = path.toStdString();
     const bool lights = sniffFormat(path) == QLatin1String("phong-lights");
+    QString name;
     if (!lights) {
         auto m = core::readMaterialPresetFile(file);
         if (!m)
-            return fail(fromError(m.error()));
+            return m.error();
         core::Material material = m.value();
-        const QString name = uniqueName(Kind::UserMaterial, QString::fromStdString(material.name));
+        name = uniqueName(Kind::UserMaterial, QString::fromStdString(material.name));
         material.name = name.toStdString();
         const auto saved =
             core::saveMaterialPresetFile(material, presetPath(Kind::UserMaterial, name).toStdString());
         if (!saved)
-            return fail(fromError(saved.error()));
-        if (nameOut)
-            *nameOut = name;
+            return saved.error();
     } else {
         auto l = core::readLightRigPresetFile(file);
         if (!l)
-            return fail(fromError(l.error()));
+            return l.error();
         QString base = QFileInfo(path).fileName();
         for (const QString &suffix : {kLightsSuffix, QStringLiteral(".json")})
             if (base.endsWith(suffix))
                 base.chop(suffix.size());
-        const QString name = uniqueName(Kind::UserLights, base);
+        name = uniqueName(Kind::UserLights, base);
         const auto saved =
             core::saveLightRigPresetFile(l.value(), presetPath(Kind::UserLights, name).toStdString());
         if (!saved)
-            return fail(fromError(saved.error()));
-        if (nameOut)
-            *nameOut = name;
+            return saved.error();
     }
     reload();
-    return true;
+    return name;
 }
 
-bool PresetBrowser::exportPreset(Kind kind, const QString &name, const QString &path, QString *error)
+Outcome<> PresetBrowser::exportPreset(Kind kind, const QString &name, const QString &path)
 {
     const Preset *p = find(kind, name);
-    if (!p) {
-        if (error)
-            *error = tr("%1: no such preset").arg(name);
-        return false;
-    }
+    if (!p)
+        return Failure {tr("%1: no such preset").arg(name)};
     const auto saved = kind == Kind::UserLights
                            ? core::saveLightRigPresetFile(p->lights, path.toStdString())
                            : core::saveMaterialPresetFile(p->material, path.toStdString());
-    if (!saved && error)
-        *error = fromError(saved.error());
-    return saved.ok();
+    if (!saved)
+        return saved.error();
+    return {};
 }
 
-bool PresetBrowser::importMtl(const QString &path, QString *error, int *count)
+Outcome<int> PresetBrowser::importMtl(const QString &path)
 {
     auto materials = core::readMtl(path.toStdString());
-    if (!materials) {
-        if (error)
-            *error = fromError(materials.error());
-        return false;
-    }
-    if (materials.value().empty()) {
-        if (error)
-            *error = tr("%1: no materials (no newmtl line)").arg(path);
-        return false;
-    }
+    if (!materials)
+        return materials.error();
+    if (materials.value().empty())
+        return Failure {tr("%1: no materials (no newmtl line)").arg(path)};
     int n = 0;
     for (core::Material m : materials.value()) {
         const QString name = uniqueName(Kind::UserMaterial, QString::fromStdString(m.name));
@@ -474,28 +427,23 @@ bool PresetBrowser::importMtl(const QString &path, QString *error, int *count)
         const auto saved =
             core::saveMaterialPresetFile(m, presetPath(Kind::UserMaterial, name).toStdString());
         if (!saved) {
-            if (error)
-                *error = fromError(saved.error());
             reload();
-            return false;
+            return saved.error();
         }
         ++n;
         // Seen by uniqueName for the next material of the same name.
         m_presets.push_back(makePreset(Kind::UserMaterial, name, presetPath(Kind::UserMaterial, name), m));
     }
-    if (count)
-        *count = n;
     reload();
-    return true;
+    return n;
 }
 
-bool PresetBrowser::exportMtl(const std::vector<core::Material> &materials, const QString &path,
-                              QString *error)
+Outcome<> PresetBrowser::exportMtl(const std::vector<core::Material> &materials, const QString &path)
 {
     const auto saved = core::saveMtl(materials, path.toStdString());
-    if (!saved && error)
-        *error = fromError(saved.error());
-    return saved.ok();
+    if (!saved)
+        return saved.error();
+    return {};
 }
 
 void PresetBrowser::addModelMaterials(const QString &modelFile, const std::vector<core::Material> &materials)
@@ -611,9 +559,8 @@ void PresetBrowser::askSaveMaterial()
                           {}})
                 .button != QMessageBox::Yes)
         return;
-    QString error;
-    if (!saveCurrentMaterial(name, &error))
-        showError(this, tr("Cannot save preset"), error);
+    if (const auto saved = saveCurrentMaterial(name); !saved)
+        showError(this, tr("Cannot save preset"), saved.error());
 }
 
 void PresetBrowser::askSaveLights()
@@ -632,9 +579,8 @@ void PresetBrowser::askSaveLights()
                           {}})
                 .button != QMessageBox::Yes)
         return;
-    QString error;
-    if (!saveCurrentLights(name, &error))
-        showError(this, tr("Cannot save preset"), error);
+    if (const auto saved = saveCurrentLights(name); !saved)
+        showError(this, tr("Cannot save preset"), saved.error());
 }
 
 void PresetBrowser::askRename()
@@ -647,9 +593,10 @@ void PresetBrowser::askRename()
     bool ok = false;
     const QString name =
         QInputDialog::getText(this, tr("Rename Preset"), tr("New name:"), QLineEdit::Normal, old, &ok);
-    QString error;
-    if (ok && name != old && !renamePreset(kind, old, name, &error))
-        showError(this, tr("Cannot rename preset"), error);
+    if (!ok || name == old)
+        return;
+    if (const auto renamed = renamePreset(kind, old, name); !renamed)
+        showError(this, tr("Cannot rename preset"), renamed.error());
 }
 
 void PresetBrowser::askDelete()
@@ -667,9 +614,8 @@ void PresetBrowser::askDelete()
                           {}})
             .button != QMessageBox::Yes)
         return;
-    QString error;
-    if (!deletePreset(kind, name, &error))
-        showError(this, tr("Cannot delete preset"), error);
+    if (const auto deleted = deletePreset(kind, name); !deleted)
+        showError(this, tr("Cannot delete preset"), deleted.error());
 }
 
 void PresetBrowser::askImport()
@@ -677,9 +623,8 @@ void PresetBrowser::askImport()
     const QStringList paths =
         QFileDialog::getOpenFileNames(this, tr("Import Presets"), {}, tr("Phong presets (*.json)"));
     for (const QString &path : paths) {
-        QString error;
-        if (!importPresetFile(path, &error))
-            showError(this, tr("Cannot import preset"), error);
+        if (const auto imported = importPresetFile(path); !imported)
+            showError(this, tr("Cannot import preset"), imported.error());
     }
 }
 
@@ -695,18 +640,20 @@ void PresetBrowser::askExport()
             .fileName();
     const QString path =
         QFileDialog::getSaveFileName(this, tr("Export Preset"), suggestion, tr("Phong presets (*.json)"));
-    QString error;
-    if (!path.isEmpty() && !exportPreset(kind, name, path, &error))
-        showError(this, tr("Cannot export preset"), error);
+    if (path.isEmpty())
+        return;
+    if (const auto exported = exportPreset(kind, name, path); !exported)
+        showError(this, tr("Cannot export preset"), exported.error());
 }
 
 void PresetBrowser::askImportMtl()
 {
     const QString path =
         QFileDialog::getOpenFileName(this, tr("Import MTL"), {}, tr("Wavefront MTL (*.mtl)"));
-    QString error;
-    if (!path.isEmpty() && !importMtl(path, &error))
-        showError(this, tr("Cannot import MTL"), error);
+    if (path.isEmpty())
+        return;
+    if (const auto imported = importMtl(path); !imported)
+        showError(this, tr("Cannot import MTL"), imported.error());
 }
 
 void PresetBrowser::askExportMtl()
@@ -725,9 +672,10 @@ void PresetBrowser::askExportMtl()
         return;
     const QString path = QFileDialog::getSaveFileName(this, tr("Export MTL"), QStringLiteral("materials.mtl"),
                                                       tr("Wavefront MTL (*.mtl)"));
-    QString error;
-    if (!path.isEmpty() && !exportMtl(materials, path, &error))
-        showError(this, tr("Cannot export MTL"), error);
+    if (path.isEmpty())
+        return;
+    if (const auto exported = exportMtl(materials, path); !exported)
+        showError(this, tr("Cannot export MTL"), exported.error());
 }
 
 }  // namespace ui

@@ -5,6 +5,7 @@
 // entry is one undo step. Save, rename, delete, import (validated, then copied in), export,
 // and Wavefront MTL import/export.
 #include "core/model/scene.h"
+#include "ui/editing/outcome.h"
 
 #include <QHash>
 #include <QImage>
@@ -62,22 +63,23 @@ public:
     bool applyLibraryMaterial(const QString &name);
 
     /// Saves the selected object's material / the scene's lights as a user preset called
-    /// `name` (atomically; an existing preset of that name is replaced). False with `error`.
-    bool saveCurrentMaterial(const QString &name, QString *error);
-    bool saveCurrentLights(const QString &name, QString *error);
+    /// `name` (atomically; an existing preset of that name is replaced).
+    Outcome<> saveCurrentMaterial(const QString &name);
+    Outcome<> saveCurrentLights(const QString &name);
     /// Renames a user preset; fails if `newName` is taken or empty.
-    bool renamePreset(Kind kind, const QString &name, const QString &newName, QString *error);
+    Outcome<> renamePreset(Kind kind, const QString &name, const QString &newName);
     /// Deletes a user preset's file.
-    bool deletePreset(Kind kind, const QString &name, QString *error);
+    Outcome<> deletePreset(Kind kind, const QString &name);
     /// Reads `path` as a material or light-rig preset (as strictly as a scene); if valid, writes
-    /// it into the preset folder (a taken name gets " 2", " 3", …). `name` receives its name.
-    bool importPresetFile(const QString &path, QString *error, QString *name = nullptr);
+    /// it into the preset folder (a taken name gets " 2", " 3", …). Gives the name it got.
+    Outcome<QString> importPresetFile(const QString &path);
     /// Writes a user preset to `path` (atomically).
-    bool exportPreset(Kind kind, const QString &name, const QString &path, QString *error);
+    Outcome<> exportPreset(Kind kind, const QString &name, const QString &path);
     /// Each material of an MTL file becomes a user material preset (taken names numbered).
-    bool importMtl(const QString &path, QString *error, int *count = nullptr);
+    /// Gives how many were added.
+    Outcome<int> importMtl(const QString &path);
     /// Writes materials as MTL (core::saveMtl, atomic).
-    static bool exportMtl(const std::vector<core::Material> &materials, const QString &path, QString *error);
+    static Outcome<> exportMtl(const std::vector<core::Material> &materials, const QString &path);
 
     /// Shows a model's own materials in a group "From FILE" (not saved until the user does).
     void addModelMaterials(const QString &modelFile, const std::vector<core::Material> &materials);

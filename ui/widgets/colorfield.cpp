@@ -17,7 +17,7 @@ ColorField::ColorField(QWidget *parent) : QLineEdit(parent)
     setMinimumWidth(fontMetrics().horizontalAdvance(QStringLiteral("0.000, 0.000, 0.000  ")));
     connect(this, &QLineEdit::editingFinished, this, &ColorField::apply);
     connect(this, &QLineEdit::textEdited, this, [this] {
-        if (m_invalid && parse(text(), nullptr))
+        if (m_invalid && parse(text()))
             setInvalid({});
     });
 }
@@ -31,29 +31,20 @@ QString ColorField::format(const core::Color &c)
     return QStringLiteral("%1, %2, %3").arg(one(c.r), one(c.g), one(c.b));
 }
 
-std::optional<core::Color> ColorField::parse(const QString &text, QString *reason)
+Outcome<core::Color> ColorField::parse(const QString &text)
 {
     static const QRegularExpression separators(QStringLiteral(R"([\s,;()]+)"));
     const QStringList parts = text.split(separators, Qt::SkipEmptyParts);
-    if (parts.size() != 3) {
-        if (reason)
-            *reason = tr("a colour needs three numbers (red, green, blue), not %1").arg(parts.size());
-        return std::nullopt;
-    }
+    if (parts.size() != 3)
+        return Failure {tr("a colour needs three numbers (red, green, blue), not %1").arg(parts.size())};
     double v[3];
     for (int i = 0; i < 3; ++i) {
         bool ok = false;
         v[i] = NumberSpinBox::parse(parts[i], &ok);
-        if (!ok) {
-            if (reason)
-                *reason = tr("\"%1\" is not a number").arg(parts[i]);
-            return std::nullopt;
-        }
-        if (v[i] < 0.0) {
-            if (reason)
-                *reason = tr("colour channels must be at least 0 (got %1)").arg(parts[i]);
-            return std::nullopt;
-        }
+        if (!ok)
+            return Failure {tr("\"%1\" is not a number").arg(parts[i])};
+        if (v[i] < 0.0)
+            return Failure {tr("colour channels must be at least 0 (got %1)").arg(parts[i])};
     }
     return core::Color(v[0], v[1], v[2]);
 }
@@ -80,16 +71,15 @@ void ColorField::apply()
 {
     if (!isModified())
         return;
-    QString reason;
-    const std::optional<core::Color> c = parse(text(), &reason);
+    const Outcome<core::Color> c = parse(text());
     if (!c) {
-        setInvalid(reason);
-        InputFeedback::reportRejected(tr("Not applied: %1").arg(reason));
+        setInvalid(c.error());
+        InputFeedback::reportRejected(tr("Not applied: %1").arg(c.error()));
         return;
     }
     setModified(false);
     const int before = InputFeedback::rejectionCount();
-    emit colorEdited(*c);
+    emit colorEdited(c.value());
     if (InputFeedback::rejectionCount() != before)
         setInvalid(InputFeedback::lastReason());
     else

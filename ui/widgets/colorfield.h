@@ -5,6 +5,7 @@
 // semicolons between them) and Enter applies them (colorEdited); anything else stays shown with
 // a red frame and the reason in the status bar (InputFeedback), nothing applied.
 #include "core/model/scene.h"
+#include "ui/editing/outcome.h"
 
 #include <QLineEdit>
 
@@ -21,7 +22,7 @@ public:
     void setColor(const core::Color &color);
     bool isInvalid() const { return m_invalid; }
     /// "r, g, b" → the colour, or nullopt and `reason`.
-    static std::optional<core::Color> parse(const QString &text, QString *reason);
+    static Outcome<core::Color> parse(const QString &text);
     static QString format(const core::Color &color);
 
 signals:
