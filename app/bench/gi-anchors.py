@@ -12,7 +12,7 @@ Cycles: bpy.ops.render.render, i.e. sync, BVH and render; POV-Ray: its whole pro
 file, start-up < 0.1 s). The timed runs are interleaved (the order alternates per round).
 
 Environment: ROUNDS (3), SIZE (160x120), LADDER ("4 8 16 32 64", paths/samples per pixel),
-REF (1024, paths/samples of the converged images), POV_LEVELS ("1 2 3 4 5"), WORK (a temp dir).
+REF (1024, paths/samples of the converged images), POV_LEVELS ("1 2 3 4"), WORK (a temp dir).
 Prints the tables and one line per target. Exit 2 if a tool is missing.
 """
 import math
@@ -35,8 +35,8 @@ POV_LEVELS = {
     2: dict(count=50, error_bound=1.0, pretrace_end=0.02, nearest_count=5, area=5),
     3: dict(count=100, error_bound=0.6, pretrace_end=0.01, nearest_count=8, area=7),
     4: dict(count=200, error_bound=0.4, pretrace_end=0.005, nearest_count=10, area=9),
-    5: dict(count=400, error_bound=0.25, pretrace_end=0.005, nearest_count=15, area=11),
-    "ref": dict(count=1600, error_bound=0.15, pretrace_end=0.0025, nearest_count=20, area=17),
+    # The converged image: ≈ 35 s of CPU here (a tighter error_bound costs ∝ 1/error_bound²).
+    "ref": dict(count=400, error_bound=0.25, pretrace_end=0.005, nearest_count=15, area=13),
 }
 # Every POV-Ray level supersamples each pixel on the same fixed 3 × 3 grid (no AA jitter), so
 # that its pixels average over the area as ours and Cycles' do and its own reference agrees.
@@ -137,7 +137,7 @@ def main():
     w, h = (int(x) for x in os.environ.get("SIZE", "160x120").split("x"))
     ladder = [int(x) for x in os.environ.get("LADDER", "4 8 16 32 64").split()]
     ref_n = int(os.environ.get("REF", "1024"))
-    levels = [int(x) for x in os.environ.get("POV_LEVELS", "1 2 3 4 5").split()]
+    levels = [int(x) for x in os.environ.get("POV_LEVELS", "1 2 3 4").split()]
     scene_path = os.path.join(HERE, "cornell-box.json")
     scene = ps.load_scene(scene_path)
     work = os.environ.get("WORK") or tempfile.mkdtemp(prefix="gi-anchors.")
@@ -159,10 +159,16 @@ def main():
     refs[pov.name] = ps.read_pfm(path)[2]
     print(f"reference POV-Ray: level ref {POV_LEVELS['ref']}, {t:.1f} s")
     mo = ps.mean(refs["ours"])
+    # Below the top quarter of the picture, i.e. without the ceiling round the lamp, where a
+    # sphere light lit from its centre (CONTRACT §4) and Cycles' disc or POV-Ray's oriented grid
+    # differ most (they are 0.15 from the ceiling, R = 0.12).
+    low = slice(3 * w * (h // 4), None)
     for other in ("Cycles", "POV-Ray"):
         e = ps.rmse(refs[other], refs["ours"])
+        el = ps.rmse(refs[other][low], refs["ours"][low])
         print(f"converged {other} vs converged ours: mean ratio {ps.mean(refs[other]) / mo:.4f}, "
-              f"RMSE {e:.4g} ({100 * e / mo:.2f} % of our mean {mo:.4g})")
+              f"RMSE {e:.4g} ({100 * e / mo:.2f} % of our mean {mo:.4g}); below the top quarter: mean ratio "
+              f"{ps.mean(refs[other][low]) / ps.mean(refs['ours'][low]):.4f}, RMSE {el:.4g}")
 
     # Timed, interleaved.
     T = {(n, k): [] for n in ("ours", "Cycles") for k in ladder}
@@ -212,6 +218,13 @@ def main():
         print(f"time to it: {name} {tt[name]:.3f} s{' (extrapolated)' if ext else ''}")
     rc = tt["ours"] / tt["Cycles"]
     print(f"ours / Cycles = {rc:.3f} (target <= 0.5: {'met' if rc <= 0.5 else 'NOT met'})")
+    # The ratio depends on the RMSE asked for (Cycles pays a fixed sync/BVH time, its samples
+    # converge a little faster): the same ratio at both ends of the common range.
+    for e in (lo, hi):
+        a, xa = time_at(curves["ours"], e)
+        b, xb = time_at(curves["Cycles"], e)
+        print(f"  at RMSE {e:.4g}: ours {a:.3f} s, Cycles {b:.3f} s, ours / Cycles = {a / b:.3f}"
+              f"{' (extrapolated)' if xa or xb else ''}")
     print(f"ours / POV-Ray radiosity = {tt['ours'] / tt['POV-Ray']:.3f} (a reference point, no target)")
     print(f"load: {open('/proc/loadavg').read().split()[:3]} at end; work files in {work}")
     return 0

@@ -147,9 +147,15 @@ def _active_lights(scene):
     return [l for l in scene.get("lights", []) if l["enabled"]]
 
 
+_WARNED = set()
+
+
 def _warn(msg):
+    """Once per message and process."""
     import sys
-    print("peerscenes: " + msg, file=sys.stderr)
+    if msg not in _WARNED:
+        _WARNED.add(msg)
+        print("peerscenes: " + msg, file=sys.stderr)
 
 
 # ---------------------------------------------------------------- Blender (Cycles)

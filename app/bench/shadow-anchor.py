@@ -12,9 +12,9 @@ Ours, `phong-render --backend cpu`, computes V exactly (closed forms) or by stra
 with enough samples that every 8-bit value is within 1 of the exact V's (§4, tested in
 tests/core/shadows_test.cpp): one render IS its converged image, to ±1 in 8 bits. POV-Ray's
 error is measured against its own converged image (a 33 × 33 jittered grid, no adaptive
-subdivision) for a ladder of grids; "the same error" is taken as an RMSE of the 8-bit values
-≤ 1 (weaker than our max ≤ 1, so in POV-Ray's favour), and the time POV-Ray needs for it is
-interpolated along its ladder. Both: the whole command (start, parse, render, PNG), wall clock,
+subdivision) for a ladder of grids; "the same error" is read two ways: an RMSE of the 8-bit
+values ≤ 1 (weaker than our max ≤ 1, so in POV-Ray's favour), and that plus at most 0.1 % of the
+values off by more than 1; POV-Ray's time is its fastest setting that meets it. Both: the whole command (start, parse, render, PNG), wall clock,
 pixel centres (no anti-aliasing), interleaved rounds, medians.
 
 Environment: ROUNDS (3), SIZE (400x300), WORK (a temp dir).
@@ -67,20 +67,6 @@ def pov_render(scene, w, h, n, adaptive, work, tag, nice=False):
     return t, levels8(ps.read_png(out)[2])
 
 
-def time_at(points, target):
-    """(rmse, seconds) points, log-log interpolation at target; the first level that is at or
-    below target when the RMSE does not fall monotonically."""
-    pts = sorted(points, key=lambda p: p[1])  # by time
-    for (e0, t0), (e1, t1) in zip(pts, pts[1:]):
-        if e0 > target >= e1 and e1 > 0:
-            u = (math.log(target) - math.log(e0)) / (math.log(e1) - math.log(e0))
-            return math.exp(math.log(t0) + u * (math.log(t1) - math.log(t0)))
-    for e, t in pts:
-        if e <= target:
-            return t
-    return float("nan")
-
-
 def main():
     if len(sys.argv) < 2 or sys.argv[1] in ("-h", "--help"):
         print(__doc__)
@@ -111,6 +97,9 @@ def main():
         print(f"\n{tag}: POV-Ray reference {REFERENCE} {tref:.1f} s; ours vs POV-Ray's reference (the translation): "
               f"RMSE {e:.3f} levels, max {mx}, {100 * frac:.2f} % of values differ by more than 1")
         tours, tpov, epov = [], {c: [] for c in LADDER}, {}
+        # POV-Ray's floor on this scene: the same command with a point light (hard shadows).
+        thard = statistics.median(pov_render(scene, w, h, 0, 0, work, tag + "-hard")[0] for _ in range(3))
+        print(f"{tag}: POV-Ray with a point light instead (hard shadows, its floor here): {thard:.3f} s")
         for rd in range(rounds):
             if rd % 2 == 0:
                 tours.append(wall_of(ours_cmd))
@@ -124,22 +113,26 @@ def main():
         print(f"| renderer | setting | median wall (s) | spread (s) | RMSE vs its converged (8-bit levels) | max | > 1 level |")
         print("| --- | --- | ---: | ---: | ---: | ---: | ---: |")
         print(f"| ours | exact / bounded V | {to:.3f} | {min(tours):.3f}–{max(tours):.3f} | ≤ 1 (max, by construction) | ≤ 1 | 0 |")
-        pts = []
         for c in LADDER:
             t = statistics.median(tpov[c])
             er, mx, frac = epov[c]
-            pts.append((er, t))
             print(f"| POV-Ray | area_light {c[0]}×{c[0]}, adaptive {c[1]} | {t:.3f} | {min(tpov[c]):.3f}–"
                   f"{max(tpov[c]):.3f} | {er:.3f} | {mx} | {100 * frac:.2f} % |")
-        tp = time_at(pts, 1.0)
-        # The fastest single setting with RMSE ≤ 1 (no interpolation).
-        ok = [(t, c) for (er, t), c in zip(pts, LADDER) if er <= 1.0]
-        best = min(ok) if ok else None
-        r = to / tp if tp == tp else float("nan")
-        print(f"{tag}: POV-Ray time to RMSE 1 level (interpolated) {tp:.3f} s; fastest setting at or below it: "
-              f"{'%s %.3f s' % (best[1], best[0]) if best else 'none'}; ours {to:.3f} s; "
-              f"ours / POV-Ray = {r:.3f} (target <= 0.5: {'met' if r <= 0.5 else 'NOT met'})")
-        met = met and r <= 0.5
+        # "The same error", two readings: (a) RMSE <= 1 level; (b) also at most 0.1 % of the
+        # values off by more than 1 (nearer our max <= 1). POV-Ray's time: its fastest setting that
+        # meets it (its times are nearly flat across settings here, so no interpolation).
+        for label, ok in (("RMSE <= 1", lambda er, mx, fr: er <= 1.0),
+                          ("RMSE <= 1 and <= 0.1 % of values off by > 1", lambda er, mx, fr: er <= 1.0 and fr <= 0.001)):
+            meet = sorted((statistics.median(tpov[c]), c) for c in LADDER if ok(*epov[c]))
+            if not meet:
+                print(f"{tag}, {label}: no POV-Ray setting of the ladder meets it")
+                met = False
+                continue
+            tp, c = meet[0]
+            r = to / tp
+            print(f"{tag}, {label}: POV-Ray's fastest setting {c} {tp:.3f} s; ours {to:.3f} s; "
+                  f"ours / POV-Ray = {r:.3f} (target <= 0.5: {'met' if r <= 0.5 else 'NOT met'})")
+            met = met and r <= 0.5
     print(f"\nload: {open('/proc/loadavg').read().split()[:3]} at end; work files in {work}")
     return 0
 

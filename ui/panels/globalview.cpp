@@ -344,11 +344,11 @@ void GlobalView::paintEvent(QPaintEvent *)
     }
     p.setPen(QPen(Qt::white, 2));
     p.drawLine(splitX, 0, splitX, r.height());
+    // Two lines, so that a dock a third of the screen wide still shows all of it.
     const QString status =
-        tr("global: %1/%2 paths per pixel · %3 paths/s · noise %4%5%6%7")
-            .arg(passes)
-            .arg(m_targetSamples)
-            .arg(pps, 0, 'g', 3)
+        tr("global: %1/%2 paths per pixel · %3 paths/s").arg(passes).arg(m_targetSamples).arg(pps, 0, 'g', 3);
+    const QString noiseStatus =
+        tr("noise %1%2%3%4")
             .arg(noise, 0, 'g', 3)
             .arg(m_targetNoise > 0.0 ? tr(" (stop at ≤ %1)").arg(m_targetNoise, 0, 'g', 3) : QString())
             .arg(done ? tr(" · converged") : QString())
@@ -367,6 +367,7 @@ void GlobalView::paintEvent(QPaintEvent *)
     };
     label(tr("local"), 6, 6, Qt::AlignLeft);
     label(status, r.width() - 6, 6, Qt::AlignRight);
+    label(noiseStatus, r.width() - 6, 6 + fm.height() + 6, Qt::AlignRight);
 }
 
 void GlobalView::resizeEvent(QResizeEvent *)
