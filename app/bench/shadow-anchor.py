@@ -21,6 +21,7 @@ Environment: ROUNDS (3), SIZE (400x300), WORK (a temp dir).
 """
 import math
 import os
+import resource
 import shutil
 import statistics
 import subprocess
@@ -39,12 +40,21 @@ LADDER = [(3, 0), (5, 0), (9, 0), (5, 1), (9, 1), (17, 1), (17, 2), (33, 2)]
 REFERENCE = (33, 0)
 
 
-def wall_of(cmd):
+CPU = []  # (label, cpu seconds) of every timed command, for the CPU-time summary
+
+
+def wall_of(cmd, label=None):
+    """Wall seconds of the command; its CPU time (user + sys of the process and its threads)
+    is kept in CPU under `label`: CPU time does not count the waiting a loaded machine imposes."""
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
     p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     wall = time.perf_counter() - t
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     if p.returncode != 0:
         sys.exit(f"shadow-anchor: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr[-2000:]}")
+    if label is not None:
+        CPU.append((label, r1.ru_utime - r0.ru_utime + r1.ru_stime - r0.ru_stime))
     return wall
 
 
@@ -63,7 +73,7 @@ def pov_render(scene, w, h, n, adaptive, work, tag, nice=False):
         f.write(ps.pov_scene(scene, w, h, area_n=n, adaptive=adaptive))
     out = os.path.join(work, f"{tag}-{n}-{adaptive}.png")
     cmd = ["povray", "+I" + src, "+O" + out, "+FN8", f"+W{w}", f"+H{h}", "-D", "-V", "-A", "File_Gamma=1.0"]
-    t = wall_of((["nice", "-n", "10"] if nice else []) + cmd)
+    t = wall_of((["nice", "-n", "10"] if nice else []) + cmd, None if nice else (tag, n, adaptive))
     return t, levels8(ps.read_png(out)[2])
 
 
@@ -102,13 +112,13 @@ def main():
         print(f"{tag}: POV-Ray with a point light instead (hard shadows, its floor here): {thard:.3f} s")
         for rd in range(rounds):
             if rd % 2 == 0:
-                tours.append(wall_of(ours_cmd))
+                tours.append(wall_of(ours_cmd, (tag, "ours")))
             for c in LADDER:
                 t, img = pov_render(scene, w, h, *c, work, tag)
                 tpov[c].append(t)
                 epov[c] = errors8(img, ref)  # POV-Ray is deterministic (its jitter is seeded)
             if rd % 2 == 1:
-                tours.append(wall_of(ours_cmd))
+                tours.append(wall_of(ours_cmd, (tag, "ours")))
         to = statistics.median(tours)
         print(f"| renderer | setting | median wall (s) | spread (s) | RMSE vs its converged (8-bit levels) | max | > 1 level |")
         print("| --- | --- | ---: | ---: | ---: | ---: | ---: |")
@@ -133,6 +143,10 @@ def main():
             print(f"{tag}, {label}: POV-Ray's fastest setting {c} {tp:.3f} s; ours {to:.3f} s; "
                   f"ours / POV-Ray = {r:.3f} (target <= 0.5: {'met' if r <= 0.5 else 'NOT met'})")
             met = met and r <= 0.5
+            cpu_ours = statistics.median(c for l, c in CPU if l == (tag, "ours"))
+            cpu_pov = statistics.median(x for l, x in CPU if l == (tag,) + c)
+            print(f"  the same pair in CPU time (user + sys, median): ours {cpu_ours:.3f} s, POV-Ray {cpu_pov:.3f} s, "
+                  f"ratio {cpu_ours / cpu_pov:.3f}")
     print(f"\nload: {open('/proc/loadavg').read().split()[:3]} at end; work files in {work}")
     return 0
 
