@@ -255,7 +255,15 @@ std::uint64_t plyTypeSize(const std::string &type)
         return 2;
     if (type == "double" || type == "float64")
         return 8;
-    return 4;  // int, uint, float, int32, uint32, float32 (and unknown names: Assimp fails them)
+    return 4;  // int, uint, float, int32, uint32, float32 (unknown names are refused first)
+}
+
+bool plyTypeKnown(const std::string &type)
+{
+    static const char *const kTypes[] = {"char",  "uchar",  "short",   "ushort", "int",   "uint",
+                                         "float", "double", "int8",    "uint8",  "int16", "uint16",
+                                         "int32", "uint32", "float32", "float64"};
+    return std::find(std::begin(kTypes), std::end(kTypes), type) != std::end(kTypes);
 }
 
 struct PlyProperty
@@ -410,6 +418,13 @@ std::optional<std::string> checkPlyHeader(const std::string &data)
             ascii = tok[1] == "ascii";
             bigEndian = tok[1] == "binary_big_endian";
         } else if (tok[0] == "element" && tok.size() >= 3) {
+            // Assimp 5.2.5 corrupts its heap on a second element of the same name together
+            // with an unknown property type (fuzzing: "free(): invalid pointer"); the format
+            // has neither.
+            for (const Element &earlier : elements)
+                if (earlier.name == tok[1])
+                    return "PLY header line " + std::to_string(lineNumber) + ": a second element '" +
+                           tok[1].substr(0, 40) + "'";
             Element e;
             e.name = tok[1];
             const std::string &c = tok[2];
@@ -420,6 +435,11 @@ std::optional<std::string> checkPlyHeader(const std::string &data)
                 return "PLY header: element '" + e.name + "' has count '" + c + "', not a whole number";
             elements.push_back(e);
         } else if (tok[0] == "property" && !elements.empty()) {
+            const bool isList = tok.size() >= 2 && tok[1] == "list";
+            for (size_t t = isList ? 2 : 1; t < std::min<size_t>(tok.size(), isList ? 4 : 2); ++t)
+                if (!plyTypeKnown(tok[t]))
+                    return "PLY header line " + std::to_string(lineNumber) + ": '" + tok[t].substr(0, 40) +
+                           "' is not a PLY property type";
             Element &e = elements.back();
             e.values += 1;
             PlyProperty prop;

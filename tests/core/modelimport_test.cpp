@@ -582,14 +582,48 @@ TEST(ModelImportErrors, plyHeaderWithoutEndHeader)
 // separator. The pre-check refuses them, naming the line and column.
 TEST(ModelImportErrors, plyHeaderWithAControlCharacterIsRefusedBeforeAssimpSpinsOnIt)
 {
+    // The first one also repeats "element vertex" (line 6), which is found before its NUL
+    // (line 11, column 7).
     const std::string first = reasonOf(kModels + "hang-control-character-1.ply");
-    EXPECT_TRUE(contains(first, "PLY header line 11, column 7: control character 0x00")) << first;
+    EXPECT_TRUE(contains(first, "PLY header line 6: a second element 'vertex'")) << first;
+    std::string nulOnly = readFile(kModels + "hang-control-character-1.ply");
+    for (std::string::size_type at; (at = nulOnly.find("element vertex 4\n", 80)) != std::string::npos;)
+        nulOnly.erase(at, 17);
+    const std::string nul = reasonOf(writeFile("nul-in-header.ply", nulOnly));
+    EXPECT_TRUE(contains(nul, "control character 0x00")) << nul;
     // The second one's first line is "ply=", refused before its NUL and \v are reached.
     const std::string second = reasonOf(kModels + "hang-control-character-2.ply");
     EXPECT_TRUE(contains(second, "PLY header line 1 is 'ply=', not 'ply'")) << second;
     const std::string vt = writeFile("vt.ply", "ply\nformat ascii 1.0\nelement vertex 1\n"
                                                "property float x\nend_header\v1\n");
     EXPECT_TRUE(contains(reasonOf(vt), "line 5, column 11: control character 0x0b")) << reasonOf(vt);
+}
+
+// Found by fuzz_model_import (minimised to 233 bytes): a second element of the same name
+// together with an unknown property type makes Assimp 5.2.5 free an invalid pointer.
+TEST(ModelImportErrors, plyDuplicateElementOrUnknownTypeIsRefusedBeforeAssimpCorruptsItsHeap)
+{
+    const std::string found = reasonOf(kModels + "heap-corruption-duplicate-element.ply");
+    EXPECT_TRUE(contains(found, "PLY header line 9: a second element 'vertex'")) << found;
+
+    std::string text = readFile(kModels + "tetra-ascii.ply");
+    std::string unknown = text;
+    unknown.replace(unknown.find("property float y"), 16, "property flaot y");
+    EXPECT_TRUE(
+        contains(reasonOf(writeFile("unknown-type.ply", unknown)), "'flaot' is not a PLY property type"));
+    std::string unknownList = text;
+    const std::string list = "property list uchar int vertex_indices";
+    unknownList.replace(unknownList.find(list), list.size(), "property list uchar integer vertex_indices");
+    EXPECT_TRUE(contains(reasonOf(writeFile("unknown-list-type.ply", unknownList)),
+                         "'integer' is not a PLY property type"));
+    // Every type name of the format is known (the sized names too).
+    std::string sized = text;
+    sized.replace(sized.find(list), list.size(), "property list uint8 int32 vertex_indices");
+    for (const char *axis : {"x", "y", "z"}) {
+        const std::string from = std::string("property float ") + axis;
+        sized.replace(sized.find(from), from.size(), std::string("property float32 ") + axis);
+    }
+    expectTetrahedron(writeFile("sized-types.ply", sized));
 }
 
 TEST(ModelImportErrors, plyFirstLineMustBeExactlyPly)
