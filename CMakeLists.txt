@@ -53,6 +53,9 @@ find_package(glm REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(assimp REQUIRED)
+# TBB (Debian libtbb-dev): the one threading library of core/ (the CPU renderer, the path tracer,
+# PNG filtering).
+find_package(TBB REQUIRED)
 find_package(GTest REQUIRED)
 
 add_subdirectory(core)

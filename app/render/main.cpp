@@ -280,12 +280,14 @@ int run(int argc, char **argv)
         scene.illumination.bounces = opt.bounces;
     const bool global = scene.illumination.model == core::IlluminationModel::Global;
     if (!global && opt.samples > kMaxSamples)
-        return kErrors.usageError(core::cliBadRangeMessage("--samples", std::to_string(opt.samples), 1, kMaxSamples) +
-                                  " (up to " + std::to_string(kMaxPaths) + " paths under --illumination global)");
+        return kErrors.usageError(
+            core::cliBadRangeMessage("--samples", std::to_string(opt.samples), 1, kMaxSamples) + " (up to " +
+            std::to_string(kMaxPaths) + " paths under --illumination global)");
     // CONTRACT §5: global illumination is the cpu backend's (its default for such a scene).
     if (global && opt.backend == "gl")
-        return kErrors.inputError(opt.scenePath +
-                                  ": global illumination needs --backend cpu (the gl backend renders the local model)");
+        return kErrors.inputError(
+            opt.scenePath +
+            ": global illumination needs --backend cpu (the gl backend renders the local model)");
 
     // Backend choice (CONTRACT §3): gl where a context can be made, else cpu, said on stderr.
     GlBackend gl;
@@ -308,7 +310,8 @@ int run(int argc, char **argv)
                             : "phong-render: using the cpu backend (no OpenGL 3.3 context: " + why + ")";
     }
 
-    core::Image image;
+    core::Image image;        // the GL backend's and the path tracer's float image
+    core::Rgba8Image image8;  // the CPU renderer's: quantised row by row, no float image
     std::string summary;
     if (useGl) {
         std::string error;
@@ -358,16 +361,18 @@ int run(int argc, char **argv)
                 std::fprintf(stderr, "\r\033[K");
             char noise[96];
             if (st.passes >= 2)
-                std::snprintf(noise, sizeof noise, "noise %.3g (RMS standard error of the pixel means)", st.noise);
+                std::snprintf(noise, sizeof noise, "noise %.3g (RMS standard error of the pixel means)",
+                              st.noise);
             else
                 std::snprintf(noise, sizeof noise, "noise unknown (one path per pixel has no variance)");
             char line[400];
-            std::snprintf(line, sizeof line,
-                          "phong-render: global illumination, %d paths per pixel, %d bounces: %.3f s, %.3g paths/s, "
-                          "%s, %lld non-finite paths%s",
-                          st.passes, scene.illumination.bounces, seconds,
-                          seconds > 0.0 ? double(st.paths) / seconds : 0.0, noise, st.nonFinitePaths,
-                          st.nonFinitePaths > 0 ? " (a bug: please report the scene)" : "");
+            std::snprintf(
+                line, sizeof line,
+                "phong-render: global illumination, %d paths per pixel, %d bounces: %.3f s, %.3g paths/s, "
+                "%s, %lld non-finite paths%s",
+                st.passes, scene.illumination.bounces, seconds,
+                seconds > 0.0 ? double(st.paths) / seconds : 0.0, noise, st.nonFinitePaths,
+                st.nonFinitePaths > 0 ? " (a bug: please report the scene)" : "");
             summary = line;
         } else {
             core::CpuRenderOptions ro;
@@ -375,17 +380,21 @@ int run(int argc, char **argv)
             ro.height = opt.height;
             ro.samples = opt.samples;
             ro.meshes = &meshes;
-            image = core::renderCpu(scene, ro);
+            // The file is opaque (below): alpha 255 as the rows are quantised.
+            image8 = core::renderCpuRgba8(scene, ro, true);
         }
     }
-    if (image.width != opt.width || image.height != opt.height)
+    const bool eightBit = !image8.empty();
+    if ((eightBit ? image8.width : image.width) != opt.width ||
+        (eightBit ? image8.height : image.height) != opt.height)
         return kErrors.inputError(opt.outPath + ": the renderer returned no image of the requested size");
 
     // The file is opaque: CONTRACT §1 gives uncovered pixels the background colour, and a
     // viewer would show transparency instead if alpha (the coverage) were kept.
     for (size_t k = 3; k < image.rgba.size(); k += 4)
         image.rgba[k] = 1.0f;
-    const core::Result<void> written = core::writeImageFile(image, opt.outPath);
+    const core::Result<void> written = eightBit ? core::writeImageFile(std::move(image8), opt.outPath)
+                                                : core::writeImageFile(image, opt.outPath);
     if (!written)
         return kErrors.inputError(written.error().message());
     if (!backendNote.empty())

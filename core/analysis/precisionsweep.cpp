@@ -250,8 +250,7 @@ std::vector<PrecisionSweep> precisionSweeps()
                    }});
 
     // grazing light: l at angle g above the tangent plane, v anywhere in the upper hemisphere.
-    out.push_back({"grazing_light", logSweep(0.1, 1e-12, 4), [](double g, int i, std::mt19937_64 &rng) {
-                       const double pi = std::numbers::pi;
+    out.push_back({"grazing_light", logSweep(0.1, 1e-12, 4), [pi](double g, int i, std::mt19937_64 &rng) {
                        const D3 l = atAngles(pi / 2 - g, uniform(rng, 0.0, 6.28));
                        const D3 v = atAngles(uniform(rng, 0.0, 1.5), uniform(rng, 0.0, 6.28));
                        return place(material(D3(0), D3(0.7), D3(0.3), 4.0), {directionalTowards(l)}, v,
@@ -259,8 +258,7 @@ std::vector<PrecisionSweep> precisionSweeps()
                    }});
 
     // grazing view: v at angle g above the tangent plane, light in front.
-    out.push_back({"grazing_view", logSweep(0.1, 1e-12, 4), [](double g, int i, std::mt19937_64 &rng) {
-                       const double pi = std::numbers::pi;
+    out.push_back({"grazing_view", logSweep(0.1, 1e-12, 4), [pi](double g, int i, std::mt19937_64 &rng) {
                        const D3 l = atAngles(uniform(rng, 0.0, 1.2), uniform(rng, 0.0, 6.28));
                        const D3 v = atAngles(pi / 2 - g, uniform(rng, 0.0, 6.28));
                        return place(material(D3(0), D3(0.7), D3(0.3), 4.0), {directionalTowards(l)}, v,

@@ -10,7 +10,11 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <thread>
+
+#include <tbb/blocked_range.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 // The exact renderer: one primary ray per sample, nearest hit over all objects, CONTRACT §1 at
 // the hit. Builtins are intersected analytically in object space (the world ray mapped by M⁻¹;
@@ -312,21 +316,25 @@ public:
     Image render()
     {
         Image image(m_options.width, m_options.height);
-        unsigned threads = m_options.threads > 0 ? unsigned(m_options.threads)
-                                                 : std::max(1u, std::thread::hardware_concurrency());
-        threads = std::min(threads, unsigned(m_options.height));
-        // Rows interleaved so every thread gets a similar share of the covered rows.
-        auto work = [&](unsigned first) {
-            for (int j = int(first); j < m_options.height; j += int(threads))
-                renderRow(image, j);
-        };
-        std::vector<std::thread> pool;
-        for (unsigned k = 1; k < threads; ++k)
-            pool.emplace_back(work, k);
-        work(0);
-        for (std::thread &t : pool)
-            t.join();
+        forEachRow([&](int j) { renderRow(image.pixel(0, j), j); });
         return image;
+    }
+
+    /// The image quantised row by row on the thread that renders the row: no float image.
+    Rgba8Image renderRgba8(bool opaque)
+    {
+        Rgba8Image out = Rgba8Image::uninitialized(m_options.width, m_options.height);
+        const size_t n = 4 * size_t(m_options.width);
+        forEachRow([&](int j) {
+            thread_local std::vector<float> row;
+            row.resize(n);
+            renderRow(row.data(), j);
+            if (opaque)
+                for (size_t k = 3; k < n; k += 4)
+                    row[k] = 1.0f;
+            quantizeRgba8(row.data(), out.row(j), n);
+        });
+        return out;
     }
 
     /// The nearest hit of the primary ray through NDC (x, y): what renderRow shades there.
@@ -336,6 +344,27 @@ public:
     }
 
 private:
+    /// fn(j) for every row j on TBB's workers (at most options.threads of them when > 0). Each
+    /// pixel depends on nothing but its own rays, so the image is the same for every split.
+    template<typename RowFn>
+    void forEachRow(const RowFn &fn) const
+    {
+        const auto body = [&] {
+            tbb::parallel_for(tbb::blocked_range<int>(0, m_options.height, 1),
+                              [&](const tbb::blocked_range<int> &rows) {
+                                  for (int j = rows.begin(); j != rows.end(); ++j)
+                                      fn(j);
+                              });
+        };
+        if (m_options.threads > 0) {
+            // More threads than TBB has workers for is only a warning on stderr: cap it.
+            tbb::task_arena arena(std::min(m_options.threads, tbb::info::default_concurrency()));
+            arena.execute(body);
+        } else {
+            body();
+        }
+    }
+
     void addObject(size_t index, const Object &object)
     {
         Transform tf = object.transform;
@@ -589,7 +618,8 @@ private:
         return t.sum();
     }
 
-    void renderRow(Image &image, int j) const
+    /// Row j's final values (CONTRACT §1: clamped, encoded, not quantised) into 4·width floats.
+    void renderRow(float *out, int j) const
     {
         const double h = double(m_options.height);
         const size_t ns = m_samples.size();
@@ -607,7 +637,7 @@ private:
         for (const AnalyticObject<T> &a : m_analytic)
             rowMeetsAnything = rowMeetsAnything || (yTop >= a.minY && yBottom <= a.maxY);
         for (int i = 0; i < m_options.width; ++i) {
-            float *px = image.pixel(i, j);
+            float *px = out + 4 * size_t(i);
             bool pixelMeetsAnything = !m_meshScene.empty();
             if (rowMeetsAnything && !pixelMeetsAnything) {
                 const double xLeft = 2.0 * double(i) / w - 1.0 - eps,
@@ -632,8 +662,8 @@ private:
                 const V3<T> d = m_forward + T(x) * m_right + T(y) * m_up;
                 Hit<T> hit;
                 if (!trace(d, x, y, hit)) {
-                    for (int k = 0; k < 3; ++k)
-                        acc[k] += m_background[k];
+                    for (int c = 0; c < 3; ++c)
+                        acc[c] += m_background[c];
                     continue;
                 }
                 covered += 1.0;
@@ -647,9 +677,9 @@ private:
                 } else {
                     terms = shade(*hit.material, m_lights, hit.p, hit.n, m_eye - hit.p, m_reflection);
                 }
-                const V3<T> c = selectTerm(terms);
-                for (int k = 0; k < 3; ++k)
-                    acc[k] += encodeChannel(double(c[k]), m_scene.encoding);
+                const V3<T> value = selectTerm(terms);
+                for (int c = 0; c < 3; ++c)
+                    acc[c] += encodeChannel(double(value[c]), m_scene.encoding);
             }
             for (int k = 0; k < 3; ++k)
                 px[k] = float(acc[k] * invN);
@@ -684,6 +714,15 @@ Image renderCpu(const Scene &scene, const CpuRenderOptions &options)
     if (options.floatPrecision)
         return Renderer<float>(scene, options).render();
     return Renderer<double>(scene, options).render();
+}
+
+Rgba8Image renderCpuRgba8(const Scene &scene, const CpuRenderOptions &options, bool opaque)
+{
+    if (options.width <= 0 || options.height <= 0)
+        return Rgba8Image();
+    if (options.floatPrecision)
+        return Renderer<float>(scene, options).renderRgba8(opaque);
+    return Renderer<double>(scene, options).renderRgba8(opaque);
 }
 
 RayHit castRay(const Scene &scene, const CpuRenderOptions &options, double ndcX, double ndcY)

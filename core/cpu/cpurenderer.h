@@ -15,7 +15,7 @@ struct CpuRenderOptions
     int width = 800;
     int height = 600;
     int samples = 1;              ///< per pixel: 1 = the pixel centre; N = N stratified samples (≤ 4096)
-    int threads = 0;              ///< 0 = all hardware threads
+    int threads = 0;              ///< 0 = every hardware thread (TBB's workers)
     bool floatPrecision = false;  ///< evaluate in float instead of double
     TermView termView = TermView::Combined;
     /// Optional per-object meshes for File geometry (index = object index; null or empty =
@@ -40,5 +40,10 @@ std::vector<glm::dvec2> stratifiedSamples(int n);
 /// own (it is a final value of CONTRACT §1, background included) and the pixel is the mean of
 /// its samples' final values.
 Image renderCpu(const Scene &scene, const CpuRenderOptions &options);
+
+/// renderCpu's image quantised to 8 bits (quantizeRgba8, the values of Image::toRgba8), each
+/// row on the worker thread that rendered it; no float image is made (for callers that only
+/// write a file: phong-render). `opaque`: alpha 255 everywhere instead of the coverage.
+Rgba8Image renderCpuRgba8(const Scene &scene, const CpuRenderOptions &options, bool opaque = false);
 
 }  // namespace core

@@ -2,9 +2,9 @@
 # Assimp adapter. Depends on phong_core; no Qt, no GL.
 file(GLOB PHONG_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(phong_io STATIC ${PHONG_IO_SOURCES})
-# zlib (Debian zlib1g-dev) compresses PNG data (imageio.cpp).
+# zlib (Debian zlib1g-dev) compresses PNG data (imageio.cpp); TBB filters its rows in parallel.
 find_package(ZLIB REQUIRED)
-target_link_libraries(phong_io PUBLIC phong_core PRIVATE nlohmann_json::nlohmann_json assimp::assimp ZLIB::ZLIB)
+target_link_libraries(phong_io PUBLIC phong_core PRIVATE nlohmann_json::nlohmann_json assimp::assimp ZLIB::ZLIB TBB::tbb)
 # stb (Debian libstb-dev) has no CMake package: find its header rather than naming a path.
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 target_include_directories(phong_io SYSTEM PRIVATE ${STB_INCLUDE_DIR})

@@ -805,18 +805,18 @@ std::optional<std::string> checkGltf(const std::string &bytes, bool binary)
         const auto nodes = doc.find("nodes");
         if (nodes != doc.end() && nodes->is_array()) {
             const size_t n = nodes->size();
-            std::vector<int> depth(n, 0);  // 0 = not reached yet
+            std::vector<int> nodeDepth(n, 0);  // 0 = not reached yet
             std::vector<std::pair<size_t, int>> stack;
             for (size_t root = 0; root < n; ++root) {
-                if (depth[root] != 0)
+                if (nodeDepth[root] != 0)
                     continue;
                 stack.assign(1, {root, 1});
                 while (!stack.empty()) {
                     auto [node, d] = stack.back();
                     stack.pop_back();
-                    if (depth[node] >= d)
+                    if (nodeDepth[node] >= d)
                         continue;
-                    depth[node] = d;
+                    nodeDepth[node] = d;
                     if (d > kMaxNesting)
                         return "glTF node hierarchy is deeper than " + std::to_string(kMaxNesting) +
                                " levels";

@@ -444,7 +444,7 @@ Result<void> saveSceneFile(const Scene &scene, const std::string &path)
     return writeFileAtomically(path, writeScene(scene));
 }
 
-Result<void> writeFileAtomically(const std::string &path, const std::string &bytes)
+Result<void> writeFileAtomically(const std::string &path, std::string_view bytes)
 {
     namespace fs = std::filesystem;
     if (auto bad = pathProblem(path))

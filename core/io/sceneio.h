@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace core {
 
@@ -46,7 +47,7 @@ Result<void> saveSceneFile(const Scene &scene, const std::string &path);
 /// On failure nothing at `path` changes and no temporary file is left. The temporary file is
 /// ".NAME.tmp-PID-XXXXXXXX" (PID: the writer's); each write first removes the temporary files
 /// in the folder whose writer is gone (removeStaleTemporaryFiles).
-Result<void> writeFileAtomically(const std::string &path, const std::string &bytes);
+Result<void> writeFileAtomically(const std::string &path, std::string_view bytes);
 
 /// Removes from `folder` every ".NAME.tmp-PID-XXXXXXXX" file (a regular file of this user)
 /// whose PID names no running process (kill(PID, 0) fails with ESRCH); files of live writers,

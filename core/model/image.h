@@ -4,6 +4,7 @@
 // quantized; `toRgba8` applies CONTRACT §1's floor(255·v + 0.5).
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace core {
@@ -32,6 +33,35 @@ struct Image
     bool empty() const { return width <= 0 || height <= 0; }
     /// 8-bit RGBA, floor(255·v + 0.5) per channel after clamping to [0, 1].
     std::vector<std::uint8_t> toRgba8() const;
+};
+
+/// CONTRACT §1's 8-bit values of n final pixel values: floor(255·v + 0.5) of v clamped to
+/// [0, 1], NaN → 0 (what Image::toRgba8 gives, vectorised).
+void quantizeRgba8(const float *src, std::uint8_t *dst, std::size_t n);
+
+/// An 8-bit RGBA image as a file writer wants it: row j's 4·width bytes at row(j), with one
+/// spare byte in front of every row (PNG's filter-type byte, so that a PNG is encoded in place,
+/// core::writeImageFile). Made by renderCpuRgba8 (rows quantised on the threads that render
+/// them) or from a float Image; no float image is needed on the way.
+struct Rgba8Image
+{
+    int width = 0;
+    int height = 0;
+    /// height·stride() bytes; row j's pixels at bytes[j·stride() + 1]. See uninitialized().
+    std::unique_ptr<std::uint8_t[]> bytes;
+
+    Rgba8Image() = default;
+    /// Memory for w×h pixels that is NOT zeroed (a fresh page costs a fault on first touch, and
+    /// the writer of each row should take it, not one thread for all): fill every row.
+    static Rgba8Image uninitialized(int w, int h);
+    /// The quantised pixels of `image` (quantizeRgba8 per row).
+    static Rgba8Image fromImage(const Image &image);
+    std::size_t stride() const { return 4 * std::size_t(width) + 1; }
+    std::uint8_t *row(int j) { return bytes.get() + std::size_t(j) * stride() + 1; }
+    const std::uint8_t *row(int j) const { return bytes.get() + std::size_t(j) * stride() + 1; }
+    bool empty() const { return width <= 0 || height <= 0 || !bytes; }
+    /// The pixels without the spare bytes: width·height·4 bytes, as Image::toRgba8 lays them out.
+    std::vector<std::uint8_t> packed() const;
 };
 
 }  // namespace core

@@ -454,4 +454,71 @@ TEST(CpuRenderer, threadCountDoesNotChangeTheImage)
     EXPECT_EQ(one.rgba, five.rgba);
 }
 
+TEST(CpuRenderer, eightBitRowsEqualTheQuantisedFloatImage)
+{
+    // renderCpuRgba8 quantises each row on its worker: the bytes must be the float image's
+    // toRgba8() exactly, for every sample count, precision, term view and thread count, with
+    // soft shadows (per-light V), an sRGB encoding and a mesh among the objects.
+    core::Scene s = core::defaultScene();
+    s.encoding = core::Encoding::Srgb;
+    core::Object floor = object(core::GeometryKind::Plane);
+    floor.transform.translate = {0, -1, 0};
+    floor.transform.scale = core::Vec3(3.0);
+    core::Object cube = object(core::GeometryKind::File);
+    cube.geometry.file = "cube.obj";
+    cube.transform.translate = {1.4, -0.5, -0.5};
+    cube.transform.scale = core::Vec3(0.4);
+    s.objects.push_back(floor);
+    s.objects.push_back(cube);
+    s.lights[1].shadows = true;
+    s.lights[1].radius = 0.3;
+    const std::vector<core::Mesh> meshes = {core::Mesh(), core::Mesh(), core::makeCube()};
+    struct Case
+    {
+        int samples;
+        bool floatPrecision;
+        core::TermView view;
+        int threads;
+    };
+    for (const Case c :
+         {Case {1, false, core::TermView::Combined, 0}, Case {3, false, core::TermView::Combined, 1},
+          Case {4, true, core::TermView::Specular, 3}, Case {1, false, core::TermView::Ambient, 2}}) {
+        core::CpuRenderOptions o;
+        o.width = 57;  // odd sizes: no row or column is special
+        o.height = 31;
+        o.samples = c.samples;
+        o.floatPrecision = c.floatPrecision;
+        o.termView = c.view;
+        o.threads = c.threads;
+        o.meshes = &meshes;
+        const Image f = core::renderCpu(s, o);
+        const core::Rgba8Image b = core::renderCpuRgba8(s, o);
+        ASSERT_EQ(b.width, o.width);
+        ASSERT_EQ(b.height, o.height);
+        const std::vector<std::uint8_t> want = f.toRgba8();
+        EXPECT_EQ(b.packed(), want) << c.samples << " samples, threads " << c.threads;
+        // Opaque: alpha 255 everywhere, the colour bytes unchanged.
+        const std::vector<std::uint8_t> opaque = core::renderCpuRgba8(s, o, true).packed();
+        ASSERT_EQ(opaque.size(), want.size());
+        int partlyCovered = 0;
+        for (size_t k = 0; k < want.size(); ++k) {
+            if (k % 4 == 3) {
+                EXPECT_EQ(opaque[k], 255);
+                partlyCovered += want[k] != 255;
+            } else {
+                EXPECT_EQ(opaque[k], want[k]);
+            }
+        }
+        EXPECT_GT(partlyCovered, 0);  // the test would see a coverage alpha that was kept
+    }
+}
+
+TEST(CpuRenderer, eightBitRenderOfNothingIsEmpty)
+{
+    core::CpuRenderOptions o;
+    o.width = 0;
+    o.height = 10;
+    EXPECT_TRUE(core::renderCpuRgba8(core::defaultScene(), o).empty());
+}
+
 }  // namespace

@@ -1,16 +1,22 @@
 // Image files (core/io/imageio.h): PNG and JPEG written atomically, 8-bit per CONTRACT §1,
-// PNG lossless (its zlib stream comes from our own fast compressor, so the round trip is the law).
+// PNG lossless (our own encoder over zlib, so the round trip is the law, and its bytes are
+// those stb_image_write wrote before it: a golden file).
 #include "core/io/imageio.h"
+
+#include <zlib.h>
 
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -145,6 +151,100 @@ TEST(ImageIo, unreadableImagesAreErrorsNamingTheFile)
     r = core::readImageFile(garbage);
     EXPECT_FALSE(r.ok());
     std::remove(garbage.c_str());
+}
+
+/// The synthetic image of tests/data/images/pattern-67x43.png: flat, ramps both ways, noise
+/// and a varying alpha in four bands, so that every PNG filter type wins on some row.
+float patternValue(int i, int j, int c, int w, int h)
+{
+    const int band = 4 * j / h;
+    if (band == 0)
+        return c == 3 ? 1.0f : (c == 0 ? 0.8f : 0.1f);
+    if (band == 1)
+        return c == 3 ? 1.0f : float(i) / float(w - 1) * float(c + 1) / 3.0f;
+    if (band == 2)
+        return c == 3 ? float(j) / float(h) : float((i * 7 + j * 13 + c * 29) % 50) / 49.0f;
+    std::uint32_t x =
+        std::uint32_t(i * 73856093u) ^ std::uint32_t(j * 19349663u) ^ std::uint32_t(c * 83492791u);
+    x ^= x >> 13;
+    x *= 0x5bd1e995u;
+    x ^= x >> 15;
+    return float(x % 256u) / 255.0f;
+}
+
+/// The filter-type byte of every row of a PNG's image data (one IDAT chunk or several).
+std::vector<int> pngRowFilters(const std::string &png, int w, int h)
+{
+    std::string idat;
+    for (size_t p = 8; p + 12 <= png.size();) {
+        const std::uint32_t n =
+            (std::uint32_t(std::uint8_t(png[p])) << 24) | (std::uint32_t(std::uint8_t(png[p + 1])) << 16) |
+            (std::uint32_t(std::uint8_t(png[p + 2])) << 8) | std::uint32_t(std::uint8_t(png[p + 3]));
+        if (png.compare(p + 4, 4, "IDAT") == 0)
+            idat += png.substr(p + 8, n);
+        p += 12 + n;
+    }
+    std::vector<unsigned char> raw(size_t(h) * (4 * size_t(w) + 1));
+    uLongf len = uLongf(raw.size());
+    if (uncompress(raw.data(), &len, reinterpret_cast<const Bytef *>(idat.data()), uLong(idat.size())) !=
+            Z_OK ||
+        len != raw.size())
+        return {};
+    std::vector<int> out;
+    for (int j = 0; j < h; ++j)
+        out.push_back(raw[size_t(j) * (4 * size_t(w) + 1)]);
+    return out;
+}
+
+TEST(ImageIo, pngBytesAreThoseOfTheEarlierStbEncoder)
+{
+    // pattern-67x43.png was written by writeImageFile when stb_image_write encoded PNGs (its
+    // filter heuristic, zlib level 1). Ours must give the same bytes, from a float image and
+    // from 8-bit rows alike, and the golden must use all five filter types (else the test
+    // would not see a wrong one).
+    const int w = 67, h = 43;
+    core::Image img(w, h);
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i)
+            for (int c = 0; c < 4; ++c)
+                img.pixel(i, j)[c] = patternValue(i, j, c, w, h);
+    const std::string golden = readAll(std::string(PHONG_TEST_DATA_DIR) + "/images/pattern-67x43.png");
+    ASSERT_GT(golden.size(), 1000u);
+    const std::vector<int> filters = pngRowFilters(golden, w, h);
+    ASSERT_EQ(filters.size(), size_t(h));
+    for (int f = 0; f < 5; ++f)
+        EXPECT_NE(std::find(filters.begin(), filters.end(), f), filters.end()) << "filter " << f;
+
+    const std::string a = tempPath("pattern-float.png"), b = tempPath("pattern-8bit.png");
+    ASSERT_TRUE(core::writeImageFile(img, a));
+    ASSERT_TRUE(core::writeImageFile(core::Rgba8Image::fromImage(img), b));
+    EXPECT_TRUE(readAll(a) == golden);
+    EXPECT_TRUE(readAll(b) == golden);
+    std::remove(a.c_str());
+    std::remove(b.c_str());
+}
+
+TEST(ImageIo, pngOfEveryShapeDecodesToItsPixels)
+{
+    // One row, one column, and sizes around the 16 bands that filter in parallel: each band's
+    // top row reads the row above it unfiltered, which a wrong band split would break.
+    for (auto [w, h] : {std::pair {1, 1}, std::pair {1, 40}, std::pair {40, 1}, std::pair {5, 15},
+                        std::pair {7, 16}, std::pair {9, 17}, std::pair {33, 161}}) {
+        const core::Image img = testImage(w, h);
+        const core::Rgba8Image rows = core::Rgba8Image::fromImage(img);
+        const std::vector<std::uint8_t> want = rows.packed();
+        const core::EncodedImage png = core::encodePng(core::Rgba8Image::fromImage(img));
+        ASSERT_GT(png.size, 57u) << w << "x" << h;
+        const std::string path = tempPath("shape.png");
+        {
+            std::ofstream out(path, std::ios::binary);
+            out.write(reinterpret_cast<const char *>(png.bytes.get()), std::streamsize(png.size));
+        }
+        const auto back = core::readImageFile(path);
+        ASSERT_TRUE(back) << w << "x" << h;
+        EXPECT_EQ(back.value().toRgba8(), want) << w << "x" << h;
+        std::remove(path.c_str());
+    }
 }
 
 }  // namespace
