@@ -2,7 +2,6 @@
 
 #include "ui/editing/document.h"
 #include "ui/editing/settings.h"
-#include "ui/mainwindow.h"
 #include "ui/panels/globaltargets.h"
 #include "ui/panels/globalview.h"
 #include "ui/panels/lightspanel.h"
@@ -14,8 +13,8 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QEvent>
+#include <QMainWindow>
 #include <QMenu>
-#include <QMenuBar>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QUndoStack>
@@ -41,7 +40,7 @@ public:
     }
 };
 
-QDockWidget *makeDock(MainWindow *window, const QString &title, const char *objectName, QWidget *content)
+QDockWidget *makeDock(QMainWindow *window, const QString &title, const char *objectName, QWidget *content)
 {
     auto *dock = new QDockWidget(title, window);
     dock->setObjectName(QLatin1String(objectName));
@@ -53,24 +52,19 @@ QDockWidget *makeDock(MainWindow *window, const QString &title, const char *obje
     return dock;
 }
 
-QMenu *findMenu(QMenuBar *bar, const QString &title)
-{
-    for (QAction *a : bar->actions())
-        if (a->menu() && a->menu()->title() == title)
-            return a->menu();
-    return nullptr;
-}
-
 }  // namespace
 
-EditorPanels::EditorPanels(MainWindow *window) : QObject(window), m_window(window)
+EditorPanels::EditorPanels(const WindowParts &parts) :
+    QObject(parts.window), m_window(parts.window), m_document(parts.document)
 {
-    Document *document = window->document();
+    QMainWindow *window = parts.window;
+    Document *document = parts.document;
     m_lights = new LightsPanel(document);
     m_objects = new ObjectsPanel(document);
-    m_scene = new ScenePanel(document, window->viewport());
+    m_scene = new ScenePanel(document, parts.viewport);
     QDockWidget *objects = makeDock(window, tr("Objects"), "objectsDock", m_objects);
     QDockWidget *lights = makeDock(window, tr("Lights"), "lightsDock", m_lights);
+    m_lightsDock = lights;
     QDockWidget *scene = makeDock(window, tr("Scene"), "sceneDock", m_scene);
     window->addDockWidget(Qt::LeftDockWidgetArea, objects);
     window->addDockWidget(Qt::LeftDockWidgetArea, scene);
@@ -98,19 +92,19 @@ EditorPanels::EditorPanels(MainWindow *window) : QObject(window), m_window(windo
     // Shown for the first time, the floating dock covers the viewport's right two thirds, so the
     // comparison is at the size of the picture it compares (and never off the window: without a
     // window manager a new floating dock sits at the screen's corner).
-    connect(global, &QDockWidget::visibilityChanged, this, [global, window](bool visible) {
+    QWidget *viewport = parts.viewport;
+    connect(global, &QDockWidget::visibilityChanged, this, [global, viewport](bool visible) {
         if (!visible || !global->isFloating() || global->property("placed").toBool())
             return;
         global->setProperty("placed", true);
-        QWidget *viewport = window->viewport();
         const QRect area(viewport->mapToGlobal(QPoint(0, 0)), viewport->size());
         const int width = std::max(320, area.width() * 2 / 3);
         const int height = std::max(240, area.height() * 2 / 3);
         global->setGeometry(area.right() - width, area.top(), width, height);
     });
 
-    // Edit menu, between File and View.
-    auto *edit = new QMenu(tr("&Edit"), window);
+    // The Edit menu (MainWindow puts it between File and View).
+    QMenu *edit = parts.editMenu;
     m_undo = document->undoStack()->createUndoAction(edit, tr("&Undo"));
     m_undo->setShortcuts(QKeySequence::Undo);
     m_redo = document->undoStack()->createRedoAction(edit, tr("&Redo"));
@@ -120,19 +114,12 @@ EditorPanels::EditorPanels(MainWindow *window) : QObject(window), m_window(windo
     edit->addSeparator();
     m_reset = edit->addAction(tr("Reset to &Defaults"), document, &Document::resetToDefaults);
     m_reset->setToolTip(tr("The default scene (undoable)"));
-    QMenuBar *bar = window->menuBar();
-    QMenu *view = findMenu(bar, tr("&View"));
-    if (view)
-        bar->insertMenu(view->menuAction(), edit);
-    else
-        bar->addMenu(edit);
-    if (!view)
-        view = bar->addMenu(tr("&View"));
+    QMenu *view = parts.viewMenu;
     view->addSeparator();
     view->addAction(tr("&Frame All"), QKeySequence(Qt::Key_F), m_scene, &ScenePanel::frameAllObjects);
     m_frameSelected =
         view->addAction(tr("Frame &Selected"), QKeySequence(Qt::SHIFT | Qt::Key_F), this, [this] {
-            Document *doc = m_window->document();
+            Document *doc = m_document;
             doc->endInteraction();
             doc->setCamera(frameSelected(doc->scene(), doc->objectMeshes(), doc->selectedObject()),
                            QStringLiteral("camera:frame"));
@@ -187,8 +174,8 @@ void EditorPanels::restoreLayout()
     const QByteArray state = settings->value(QStringLiteral("window/state")).toByteArray();
     if (!geometry.isEmpty())
         m_window->restoreGeometry(geometry);
-    else if (WindowLayout *layout = m_window->findChild<WindowLayout *>())
-        layout->firstShowWithoutSavedLayout();  // the default: fitted to the screen
+    else if (m_layout)
+        m_layout->firstShowWithoutSavedLayout();  // the default: fitted to the screen
     if (!state.isEmpty())
         m_window->restoreState(state);
 }

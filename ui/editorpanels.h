@@ -7,32 +7,41 @@
 // restored when the window is first shown, saved when it closes.
 #include "core/model/mesh.h"
 #include "core/model/scene.h"
+#include "ui/windowparts.h"
 
 #include <QObject>
 
 #include <vector>
 
 class QAction;
+class QDockWidget;
+class QMainWindow;
 
 namespace ui {
 
+class Document;
 class GlobalView;
 class LightsPanel;
-class MainWindow;
 class ObjectsPanel;
 class ScenePanel;
+class WindowLayout;
 
 class EditorPanels : public QObject
 {
     Q_OBJECT
 public:
-    /// Builds the docks and menus into `window` (becomes its child).
-    explicit EditorPanels(MainWindow *window);
+    /// Builds the Objects, Scene, Lights and Global docks into `parts.window` (becomes its
+    /// child), fills `parts.editMenu` and adds to `parts.viewMenu`.
+    explicit EditorPanels(const WindowParts &parts);
+    /// The layout whose screen-fitted default applies when no layout was saved (set by
+    /// MainWindow once every dock exists).
+    void setWindowLayout(WindowLayout *layout) { m_layout = layout; }
 
     LightsPanel *lightsPanel() const { return m_lights; }
     ObjectsPanel *objectsPanel() const { return m_objects; }
     ScenePanel *scenePanel() const { return m_scene; }
     GlobalView *globalView() const { return m_global; }
+    QDockWidget *lightsDock() const { return m_lightsDock; }
     QAction *undoAction() const { return m_undo; }
     QAction *redoAction() const { return m_redo; }
     QAction *resetAction() const { return m_reset; }
@@ -49,7 +58,10 @@ private:
     void restoreLayout();
     void saveLayout();
 
-    MainWindow *m_window;
+    QMainWindow *m_window;
+    Document *m_document;
+    WindowLayout *m_layout = nullptr;
+    QDockWidget *m_lightsDock = nullptr;
     LightsPanel *m_lights;
     ObjectsPanel *m_objects;
     ScenePanel *m_scene;

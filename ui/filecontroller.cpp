@@ -10,7 +10,6 @@
 #include "ui/editing/importplacement.h"
 #include "ui/editing/modelloader.h"
 #include "ui/editing/settings.h"
-#include "ui/mainwindow.h"
 #include "ui/panels/exportdialog.h"
 #include "ui/panels/globalview.h"
 #include "ui/panels/presetbrowser.h"
@@ -27,7 +26,8 @@
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QMenuBar>
+#include <QMainWindow>
+#include <QMenu>
 #include <QMimeData>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -58,39 +58,31 @@ QString jsonFormat(const QString &path)
 }
 
 // The menu of the menu bar titled `title` (ignoring '&'), created when there is none.
-QMenu *findOrAddMenu(QMenuBar *bar, const QString &title)
-{
-    const QString plain = QString(title).remove(QLatin1Char('&'));
-    for (QAction *a : bar->actions())
-        if (a->menu() && a->text().remove(QLatin1Char('&')) == plain)
-            return a->menu();
-    return bar->addMenu(title);
-}
-
 }  // namespace
 
-FileController::FileController(MainWindow *window) :
-    QObject(window), m_window(window), m_document(window->document()),
-    m_presets(new PresetBrowser(window->document(), window)),
-    m_loader(new ModelLoader(window->document(), window)), m_recovery(new RecoveryStore(this)),
-    m_autosave(new QTimer(this)), m_debounce(new QTimer(this)), m_savedScene(window->document()->scene())
+FileController::FileController(const WindowParts &parts) :
+    QObject(parts.window), m_window(parts.window), m_viewport(parts.viewport), m_fileMenu(parts.fileMenu),
+    m_editMenu(parts.editMenu), m_document(parts.document),
+    m_presets(new PresetBrowser(parts.document, parts.window)),
+    m_loader(new ModelLoader(parts.document, parts.window)), m_recovery(new RecoveryStore(this)),
+    m_autosave(new QTimer(this)), m_debounce(new QTimer(this)), m_savedScene(parts.document->scene())
 {
     m_path = m_document->filePath();
     m_docPathSeen = m_path;
-    auto *dock = new QDockWidget(tr("Presets"), window);
+    auto *dock = new QDockWidget(tr("Presets"), parts.window);
     dock->setObjectName(QStringLiteral("presetDock"));
     dock->setWidget(m_presets);
-    window->addDockWidget(Qt::RightDockWidgetArea, dock);
+    parts.window->addDockWidget(Qt::RightDockWidgetArea, dock);
     // A tab beside the Material dock: stacked, it would make the window taller than the
     // viewport's 800x600 size hint asks for.
-    if (auto *material = window->findChild<QDockWidget *>(QStringLiteral("materialDock"))) {
-        window->tabifyDockWidget(material, dock);
+    if (QDockWidget *material = parts.materialDock) {
+        parts.window->tabifyDockWidget(material, dock);
         material->raise();
     }
 
     buildMenus();
-    window->setAcceptDrops(true);
-    window->installEventFilter(this);
+    parts.window->setAcceptDrops(true);
+    parts.window->installEventFilter(this);
 
     connect(m_loader, &ModelLoader::modelMaterials, m_presets, &PresetBrowser::addModelMaterials);
     connect(m_document, &Document::changed, this, [this] {
@@ -127,8 +119,7 @@ FileController::~FileController()
 
 void FileController::buildMenus()
 {
-    QMenuBar *bar = m_window->menuBar();
-    QMenu *file = findOrAddMenu(bar, tr("&File"));
+    QMenu *file = m_fileMenu;
     file->addAction(tr("&New"), QKeySequence::New, this, &FileController::newScene);
     QMenu *presets = file->addMenu(tr("New from &Preset"));
     presets->setObjectName(QStringLiteral("scenePresetMenu"));
@@ -161,8 +152,8 @@ void FileController::buildMenus()
     file->addSeparator();
     // close() rather than quit(): the close event brings the unsaved-changes prompt.
     file->addAction(tr("&Quit"), QKeySequence::Quit, m_window, &QWidget::close);
-    QMenu *edit = findOrAddMenu(bar, tr("&Edit"));
-    edit->addAction(tr("&Copy Image"), QKeySequence(tr("Ctrl+Shift+C")), this, &FileController::copyImage);
+    m_editMenu->addAction(tr("&Copy Image"), QKeySequence(tr("Ctrl+Shift+C")), this,
+                          &FileController::copyImage);
 }
 
 bool FileController::isModified() const
@@ -550,9 +541,9 @@ void FileController::importModelDialog()
 void FileController::exportImageDialog()
 {
     ExportSettings initial;
-    const qreal dpr = m_window->viewport()->devicePixelRatioF();
-    initial.width = std::clamp(int(m_window->viewport()->width() * dpr), 1, kMaxExportSide);
-    initial.height = std::clamp(int(m_window->viewport()->height() * dpr), 1, kMaxExportSide);
+    const qreal dpr = m_viewport->devicePixelRatioF();
+    initial.width = std::clamp(int(m_viewport->width() * dpr), 1, kMaxExportSide);
+    initial.height = std::clamp(int(m_viewport->height() * dpr), 1, kMaxExportSide);
     initial.path = !m_lastExportPath.isEmpty() ? m_lastExportPath
                    : m_path.isEmpty()          ? QDir::home().filePath(QStringLiteral("render.png"))
                                                : QFileInfo(m_path).absoluteDir().filePath(
@@ -563,9 +554,9 @@ void FileController::exportImageDialog()
     const ExportSettings s = dialog.settings();
     QString error;
     // While the Global view is shown, the export is its converged global image (CONTRACT §5).
-    const GlobalView *global = m_window->findChild<GlobalView *>();
+    const GlobalView *global = m_global;
     const bool ok = global && global->isActive() ? global->exportConverged(s, m_window, &error)
-                                                 : exportImage(m_window->viewport(), *m_document, s, &error);
+                                                 : exportImage(m_viewport, *m_document, s, &error);
     if (!ok)
         showError(m_window, tr("Cannot export image"), error);
     else
@@ -575,7 +566,7 @@ void FileController::exportImageDialog()
 void FileController::copyImage()
 {
     QString error;
-    if (!copyImageToClipboard(m_window->viewport(), &error))
+    if (!copyImageToClipboard(m_viewport, &error))
         showError(m_window, tr("Cannot copy image"), error);
 }
 

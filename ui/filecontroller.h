@@ -14,6 +14,7 @@
 // controller is destroyed, the scene is saved or discarded) removes the file. At start only
 // files whose instance is gone are offered; one that fails to load is kept and its place named.
 #include "core/model/scene.h"
+#include "ui/windowparts.h"
 
 #include <QObject>
 #include <QString>
@@ -26,7 +27,7 @@ class QTimer;
 namespace ui {
 
 class Document;
-class MainWindow;
+class GlobalView;
 class ModelLoader;
 class PresetBrowser;
 class RecoveryStore;
@@ -35,9 +36,11 @@ class FileController : public QObject
 {
     Q_OBJECT
 public:
-    /// Builds the File menu, Edit → Copy Image, the Presets dock and the model loader on
-    /// `window`, and accepts drops on it.
-    explicit FileController(MainWindow *window);
+    /// Fills `parts.fileMenu` (and Edit → Copy Image), adds the Presets dock beside
+    /// `parts.materialDock` and the model loader, and accepts drops on `parts.window`.
+    explicit FileController(const WindowParts &parts);
+    /// The Global view, whose converged image File → Export Image writes while it is shown.
+    void setGlobalView(const GlobalView *global) { m_global = global; }
     /// A clean end: removes the recovery file.
     ~FileController() override;
 
@@ -103,7 +106,11 @@ private:
     void copyImage();
     void documentReplaced();
 
-    MainWindow *m_window;
+    QMainWindow *m_window;
+    Viewport *m_viewport;
+    QMenu *m_fileMenu;
+    QMenu *m_editMenu;
+    const GlobalView *m_global = nullptr;
     Document *m_document;
     PresetBrowser *m_presets;
     ModelLoader *m_loader;

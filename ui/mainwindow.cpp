@@ -46,13 +46,23 @@ MainWindow::MainWindow(QWidget *parent, std::optional<ViewportHost> host) :
     dock->setWidget(m_materialPanel);
     addDockWidget(Qt::RightDockWidgetArea, dock);
 
-    menuBar()->addMenu(tr("&File"));  // filled by FileController (below)
-
-    buildViewMenu();
-    new ViewController(this, ViewController::findViewMenu(this), m_document,
-                       m_viewport);  // four-up, A/B, probe dock, fps
-    new EditorPanels(this);          // Lights/Objects/Scene docks, Edit menu, layout in QSettings
-    m_fileController = new FileController(this);  // File menu, presets dock, models, export, recovery
+    // The menus are made here, in their order, and handed to the controllers that fill them
+    // (ui/windowparts.h): no controller looks a menu or a dock up by name.
+    WindowParts parts;
+    parts.window = this;
+    parts.document = m_document;
+    parts.viewport = m_viewport;
+    parts.fileMenu = menuBar()->addMenu(tr("&File"));  // filled by FileController
+    parts.editMenu = menuBar()->addMenu(tr("&Edit"));  // by EditorPanels and FileController
+    parts.materialDock = dock;
+    m_viewMenu = buildViewMenu();
+    parts.viewMenu = m_viewMenu;
+    auto *view = new ViewController(this, m_viewMenu, m_document, m_viewport);  // four-up, A/B, probe
+    auto *panels = new EditorPanels(parts);  // Lights/Objects/Scene/Global docks, Edit, layout in QSettings
+    m_fileController = new FileController(parts);  // File menu, presets dock, models, export, recovery
+    m_fileController->setGlobalView(panels->globalView());
+    view->setPresetBrowser(m_fileController->presetBrowser());
+    view->setLightsDock(panels->lightsDock());
 
     // Accuracy dock (ui/accuracypanel.h): hidden until asked for, since it renders references.
     auto *accuracyDock = new QDockWidget(tr("Accuracy"), this);
@@ -60,18 +70,17 @@ MainWindow::MainWindow(QWidget *parent, std::optional<ViewportHost> host) :
     accuracyDock->setWidget(new AccuracyPanel(m_document, m_viewport, accuracyDock));
     addDockWidget(Qt::RightDockWidgetArea, accuracyDock);
     accuracyDock->hide();
-    if (QMenu *viewMenu = menuBar()->findChild<QMenu *>(QStringLiteral("viewMenu")))
-        viewMenu->addAction(accuracyDock->toggleViewAction());
+    m_viewMenu->addAction(accuracyDock->toggleViewAction());
     // The live equation (ui/equationpanel.h): a tab beside Lights.
     auto *equationDock = new QDockWidget(tr("Equation"), this);
     equationDock->setObjectName(QStringLiteral("equationDock"));
     m_equationPanel = new EquationPanel(m_document, m_viewport, equationDock);
     equationDock->setWidget(m_equationPanel);
     addDockWidget(Qt::RightDockWidgetArea, equationDock);
-    if (QMenu *viewMenu = menuBar()->findChild<QMenu *>(QStringLiteral("viewMenu")))
-        viewMenu->addAction(equationDock->toggleViewAction());
-    new HelpMenu(this, m_viewport);     // the last menu: User Guide (F1), shortcuts, About
-    m_layout = new WindowLayout(this);  // last: every dock exists (ui/windowlayout.h)
+    m_viewMenu->addAction(equationDock->toggleViewAction());
+    new HelpMenu(this, m_viewport);                 // the last menu: User Guide (F1), shortcuts, About
+    m_layout = new WindowLayout(this, m_viewMenu);  // last: every dock exists (ui/windowlayout.h)
+    panels->setWindowLayout(m_layout);
 
     statusBar()->addWidget(m_frameLabel);
     statusBar()->addWidget(
@@ -102,7 +111,7 @@ MainWindow::MainWindow(QWidget *parent, std::optional<ViewportHost> host) :
     });
 }
 
-void MainWindow::buildViewMenu()
+QMenu *MainWindow::buildViewMenu()
 {
     QMenu *view = menuBar()->addMenu(tr("&View"));
     view->setObjectName(QStringLiteral("viewMenu"));
@@ -174,6 +183,7 @@ void MainWindow::buildViewMenu()
                                            .arg(on ? tr("in a window of its own") : tr("as a widget")),
                                  10000);
     });
+    return view;
 }
 
 bool MainWindow::openScene(const QString &path, QString *error)

@@ -10,6 +10,7 @@
 #include <optional>
 
 class QLabel;
+class QMenu;
 
 namespace ui {
 
@@ -44,7 +45,7 @@ public:
     static bool writeImage(const core::Image &image, const QString &path, QString *error);
 
 private:
-    void buildViewMenu();
+    QMenu *buildViewMenu();
 
     Document *m_document;
     Viewport *m_viewport;
@@ -54,6 +55,7 @@ private:
     EquationPanel *m_equationPanel = nullptr;
     QLabel *m_frameLabel;
     QLabel *m_rendererLabel;
+    QMenu *m_viewMenu = nullptr;
 };
 
 }  // namespace ui

@@ -13,14 +13,13 @@
 #include <QLabel>
 #include <QMainWindow>
 #include <QMenu>
-#include <QMenuBar>
 #include <QStatusBar>
 
 #include <tuple>
 
 namespace ui {
 
-void ViewController::fillCompareMenu(QMenu *menu, QMainWindow *window, Document *document)
+void ViewController::fillCompareMenu(QMenu *menu, Document *document)
 {
     menu->clear();
     auto *group = new QActionGroup(menu);
@@ -38,7 +37,7 @@ void ViewController::fillCompareMenu(QMenu *menu, QMainWindow *window, Document 
     menu->addSection(tr("Library"));
     for (const core::LibraryMaterial &entry : core::materialLibrary())
         add(entry.material, QString::fromStdString(entry.material.name));
-    if (const auto *presets = window->findChild<PresetBrowser *>()) {
+    if (const PresetBrowser *presets = m_presets) {
         bool any = false;
         for (const PresetBrowser::Preset &p : presets->presets()) {
             if (p.kind != PresetBrowser::Kind::UserMaterial && p.kind != PresetBrowser::Kind::ModelMaterial)
@@ -63,21 +62,9 @@ void ViewController::fillCompareMenu(QMenu *menu, QMainWindow *window, Document 
     }
 }
 
-QMenu *ViewController::findViewMenu(QMainWindow *window)
-{
-    if (QMenu *byName = window->menuBar()->findChild<QMenu *>(QStringLiteral("viewMenu")))
-        return byName;
-    for (QAction *a : window->menuBar()->actions())
-        if (a->menu() && QString(a->text()).remove(QLatin1Char('&')) == tr("View"))
-            return a->menu();
-    return nullptr;
-}
-
 ViewController::ViewController(QMainWindow *window, QMenu *viewMenu, Document *document, Viewport *viewport) :
     QObject(window), m_viewport(viewport)
 {
-    if (!viewMenu)
-        viewMenu = window->menuBar()->addMenu(tr("&View"));
     viewMenu->addSeparator();
     // Layouts are exclusive but may all be off (the single view): checkable, toggled by hand.
     m_fourUp = viewMenu->addAction(tr("&Four-Up (combined, ambient, diffuse, specular)"));
@@ -110,8 +97,8 @@ ViewController::ViewController(QMainWindow *window, QMenu *viewMenu, Document *d
     QMenu *materials = viewMenu->addMenu(tr("Compare &Material"));
     materials->setObjectName(QStringLiteral("compareMaterialMenu"));
     connect(materials, &QMenu::aboutToShow, this,
-            [this, materials, window, document] { fillCompareMenu(materials, window, document); });
-    fillCompareMenu(materials, window, document);
+            [this, materials, document] { fillCompareMenu(materials, document); });
+    fillCompareMenu(materials, document);
 
     // Term exposure: the ambient term of a lit scene is dim (k_a ⊙ I_a ≈ 0.02), so its view
     // reads as empty; ×N scales the term views (not the combined view) before clamping.
@@ -191,7 +178,7 @@ ViewController::ViewController(QMainWindow *window, QMenu *viewMenu, Document *d
         window->addDockWidget(Qt::RightDockWidgetArea, m_probeDock);
         WindowLayout::makeScrolling(m_probeDock);
         // A tab beside Lights (ui/windowlayout.h), raised once: made at the first probe.
-        if (auto *lights = window->findChild<QDockWidget *>(QStringLiteral("lightsDock"))) {
+        if (QDockWidget *lights = m_lightsDock) {
             window->tabifyDockWidget(lights, m_probeDock);
             m_probeDock->raise();
         }
@@ -227,10 +214,10 @@ ViewController::ViewController(QMainWindow *window, QMenu *viewMenu, Document *d
     // share of composing the window again.
     connect(m_viewport, &Viewport::statsChanged, stats, [this, stats] {
         const double fps = m_viewport->framesPerSecond();
-        stats->setText(fps > 0.0 ? tr("mean %1 ms  ·  %2 fps")
-                                       .arg(m_viewport->meanFrameMs(), 0, 'f', 1)
-                                       .arg(fps, 0, 'f', 0)
-                                 : tr("mean %1 ms").arg(m_viewport->meanFrameMs(), 0, 'f', 1));
+        stats->setText(
+            fps > 0.0
+                ? tr("mean %1 ms  ·  %2 fps").arg(m_viewport->meanFrameMs(), 0, 'f', 1).arg(fps, 0, 'f', 0)
+                : tr("mean %1 ms").arg(m_viewport->meanFrameMs(), 0, 'f', 1));
     });
 }
 

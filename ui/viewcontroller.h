@@ -14,6 +14,7 @@ class QMenu;
 namespace ui {
 
 class Document;
+class PresetBrowser;
 class ProbePanel;
 class Viewport;
 
@@ -21,7 +22,7 @@ class ViewController : public QObject
 {
     Q_OBJECT
 public:
-    /// Adds its entries to `viewMenu` and the Probe dock to `window`.
+    /// Adds its entries to `viewMenu` (MainWindow's View menu) and the Probe dock to `window`.
     ViewController(QMainWindow *window, QMenu *viewMenu, Document *document, Viewport *viewport);
 
     QAction *fourUpAction() const { return m_fourUp; }
@@ -30,17 +31,21 @@ public:
     /// The Probe dock's panel; null until the first probe (or View → Show Probe Dock).
     ProbePanel *probePanel() const { return m_probePanel; }
 
-    /// The View menu of a window: the menu-bar menu named "viewMenu", else the one titled
-    /// "&View"; null if none.
-    static QMenu *findViewMenu(QMainWindow *window);
+    /// The user's material presets, offered in View → Compare Material (set by MainWindow once
+    /// the preset browser exists; until then the library and the scene's materials only).
+    void setPresetBrowser(const PresetBrowser *presets) { m_presets = presets; }
+    /// The Lights dock, which the Probe dock joins as a tab when it first appears.
+    void setLightsDock(QDockWidget *lights) { m_lightsDock = lights; }
     /// The term exposures offered (View → Term Exposure, the status bar's box).
     static constexpr double kExposures[] = {1.0, 2.0, 4.0, 8.0, 16.0, 32.0};
     QComboBox *exposureBox() const { return m_exposureBox; }
 
 private:
-    void fillCompareMenu(QMenu *menu, QMainWindow *window, Document *document);
+    void fillCompareMenu(QMenu *menu, Document *document);
 
     Viewport *m_viewport;
+    const PresetBrowser *m_presets = nullptr;
+    QDockWidget *m_lightsDock = nullptr;
     QAction *m_fourUp;
     QAction *m_compare;
     QAction *m_probeTool;

@@ -6,7 +6,6 @@
 #include <QGuiApplication>
 #include <QMainWindow>
 #include <QMenu>
-#include <QMenuBar>
 #include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -42,13 +41,6 @@ QDockWidget *dock(QMainWindow *window, const char *name)
     return window->findChild<QDockWidget *>(QLatin1String(name));
 }
 
-QMenu *viewMenu(QMainWindow *window)
-{
-    if (QMenu *byName = window->menuBar()->findChild<QMenu *>(QStringLiteral("viewMenu")))
-        return byName;
-    return window->menuBar()->addMenu(QObject::tr("&View"));
-}
-
 }  // namespace
 
 QRect WindowLayout::defaultGeometry(const QRect &available)
@@ -72,7 +64,7 @@ void WindowLayout::makeScrolling(QDockWidget *dock)
     dock->setWidget(scroll);
 }
 
-WindowLayout::WindowLayout(QMainWindow *window) : QObject(window), m_window(window)
+WindowLayout::WindowLayout(QMainWindow *window, QMenu *viewMenu) : QObject(window), m_window(window)
 {
     arrangeDocks();
     m_reset = new QAction(tr("Reset &Layout"), this);
@@ -80,9 +72,8 @@ WindowLayout::WindowLayout(QMainWindow *window) : QObject(window), m_window(wind
     m_reset->setToolTip(tr(
         "Put every panel back where it was when the editor first opened, and fit the window to the screen"));
     connect(m_reset, &QAction::triggered, this, &WindowLayout::resetLayout);
-    QMenu *view = viewMenu(window);
-    view->addSeparator();
-    view->addAction(m_reset);
+    viewMenu->addSeparator();
+    viewMenu->addAction(m_reset);
     m_defaultState = window->saveState();
 }
 

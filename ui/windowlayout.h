@@ -16,6 +16,7 @@
 class QAction;
 class QDockWidget;
 class QMainWindow;
+class QMenu;
 class QWidget;
 
 namespace ui {
@@ -24,9 +25,9 @@ class WindowLayout : public QObject
 {
     Q_OBJECT
 public:
-    /// Arranges the docks `window` has now (call once they all exist) and adds View → Reset
-    /// Layout. Records that arrangement as the default.
-    explicit WindowLayout(QMainWindow *window);
+    /// Arranges the docks `window` has now (call once they all exist) and adds Reset Layout to
+    /// `viewMenu`. Records that arrangement as the default.
+    WindowLayout(QMainWindow *window, QMenu *viewMenu);
 
     /// The default window rectangle within `available`: ~92 % of it (at most all of it),
     /// centred. Never larger than `available`.
