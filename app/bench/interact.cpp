@@ -83,8 +83,9 @@ void printInteractHelp()
         << "status_updates and status_fps (the status bar's refreshes and its fps at the end), and what\n"
         << "the gesture changed: alpha_min/alpha_max (the selected object's shininess seen), orbit_deg\n"
         << "(the camera's turn, summed over the moves).\n\n"
-        << "  --size WxH       window size (default 1920x1080)\n"
-        << "  --maximized      show the window maximised: the screen's available area\n"
+        << "  --size WxH       window size (default 1920x1080), docks at their size hints\n"
+        << "  --maximized      instead, open as the editor does (fitted to the screen, docks at their\n"
+        << "                   default shares), then maximise to the screen's available area\n"
         << "  --gesture G      alpha (drag the Material panel's alpha slider), orbit (left drag in the\n"
         << "                   viewport) or both (default, in that order)\n"
         << "  --seconds S      measured length of each gesture (default 4)\n"
@@ -459,6 +460,8 @@ int runInteractBench(int argc, char **argv)
     window.resize(opt.width, opt.height);
     if (opt.maximized) {
         // Without a window manager (Xvfb) nothing maximises: give the window what one would.
+        window.windowLayout()->applyDefaultGeometry();  // what a first show without a saved layout does
+        QTest::qWait(300);                              // its dock sizes apply on the next layout pass
         if (QScreen *screen = QGuiApplication::primaryScreen())
             window.setGeometry(screen->availableGeometry());
         window.showMaximized();
