@@ -28,6 +28,8 @@
 
 #include <glm/glm.hpp>
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -80,7 +82,9 @@ void printInteractHelp()
         << "frame drawn after it), other_frames (the view drawn again with no new input: an expose, the\n"
         << "baked program arriving), other_swaps (swaps that composed only widgets, such as the status\n"
         << "text: the widget host's window composition), inputs (mouse moves), edits (document changes),\n"
-        << "status_updates and status_fps (the status bar's refreshes and its fps at the end), and what\n"
+        << "status_updates and status_fps (the status bar's refreshes and its fps at the end),\n"
+        << "cpu_ms_per_frame (the process's CPU time, every thread, over the frames: with\n"
+        << "LP_NUM_THREADS=0 a load-robust estimate of a quiet machine's interval), and what\n"
         << "the gesture changed: alpha_min/alpha_max (the selected object's shininess seen), orbit_deg\n"
         << "(the camera's turn, summed over the moves).\n\n"
         << "  --size WxH       window size (default 1920x1080), docks at their size hints\n"
@@ -237,6 +241,15 @@ double sweep(double seconds, double speed, double amplitude)
     return amplitude * (u < 1.0 ? u : u < 3.0 ? 2.0 - u : u - 4.0);
 }
 
+/// User + system CPU time of the whole process so far (ms).
+double processCpuMs()
+{
+    rusage u {};
+    getrusage(RUSAGE_SELF, &u);
+    const auto ms = [](const timeval &t) { return double(t.tv_sec) * 1e3 + double(t.tv_usec) / 1e3; };
+    return ms(u.ru_utime) + ms(u.ru_stime);
+}
+
 struct GestureResult
 {
     int frames = 0;       ///< swaps of frames the view drew with new input
@@ -245,6 +258,7 @@ struct GestureResult
     int inputs = 0;
     int edits = 0;
     int statusUpdates = 0;   ///< Viewport::statsChanged (the status bar's text)
+    double cpuMs = 0.0;      ///< the process's CPU time (every thread, llvmpipe's too) while measured
     double statusFps = 0.0;  ///< the status bar's fps (Viewport::framesPerSecond) at the end
     std::vector<double> intervals;
     std::vector<double> latencies;
@@ -321,6 +335,7 @@ GestureResult drag(QWidget *widget, QPointF start, double amplitude, const Inter
     QWindow *window = inputWindow(widget, start, at);
     const QPoint pressAt = at.toPoint();
     QTest::mousePress(window, Qt::LeftButton, Qt::NoModifier, pressAt);
+    double cpuFrom = -1.0;
     QTimer ticks;
     ticks.setTimerType(Qt::PreciseTimer);
     ticks.setInterval(std::max(1, int(std::lround(1000.0 / opt.inputHz))));
@@ -328,7 +343,10 @@ GestureResult drag(QWidget *widget, QPointF start, double amplitude, const Inter
     QEventLoop loop;
     QObject::connect(&ticks, &QTimer::timeout, [&] {
         const double t = nowMs();
+        if (t >= measureFromMs && cpuFrom < 0.0)
+            cpuFrom = processCpuMs();
         if (t >= endMs) {
+            r.cpuMs = cpuFrom < 0.0 ? 0.0 : processCpuMs() - cpuFrom;
             loop.quit();
             return;
         }
@@ -372,7 +390,8 @@ std::string gestureJson(const GestureResult &r, bool alpha)
       << ",\"latency_ms_median\":" << number(median(r.latencies))
       << ",\"latency_ms_p95\":" << number(p95(r.latencies)) << ",\"inputs\":" << r.inputs
       << ",\"edits\":" << r.edits << ",\"status_updates\":" << r.statusUpdates
-      << ",\"status_fps\":" << number(r.statusFps, 1);
+      << ",\"status_fps\":" << number(r.statusFps, 1)
+      << ",\"cpu_ms_per_frame\":" << number(r.frames > 0 ? r.cpuMs / r.frames : std::nan(""));
     if (alpha)
         s << ",\"alpha_min\":" << number(r.alphaMin, 4) << ",\"alpha_max\":" << number(r.alphaMax, 4);
     else

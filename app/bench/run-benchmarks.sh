@@ -11,7 +11,8 @@
 #   6. editor start-up to first frame and peak RSS on the default scene (/usr/bin/time -v);
 #   7. the editor's real frame (phong-bench interact, 1920x1080 maximised): α drag and orbit,
 #      the default scene and 16 lights, the widget and the native viewport interleaved,
-#      IROUNDS rounds (default 3) of ISECONDS (default 4) per gesture.
+#      IROUNDS rounds (default 3) of ISECONDS (default 4) per gesture; with LP_NUM_THREADS=0
+#      its CPU time per frame is a load-robust estimate of the frame on a quiet core.
 # Everything runs under one X server (Xvfb when there is no DISPLAY), offscreen, 800x600.
 # Environment: ROUNDS (default 5), FRAMES (timed frames per phong-bench run, default 300),
 # GLMARK2_DURATION (seconds per glmark2 run, default 4), SKIP_CPU_TIME=1 skips the CPU-time part,
@@ -283,11 +284,12 @@ for line in open(sys.argv[1]):
         print(f"{scene} {host}: a run failed"); continue
     for gesture in ('alpha', 'orbit'):
         rows.setdefault((scene, gesture, host), []).append(run[gesture])
-print(f"{'scene':<24} {'gesture':<6} {'viewport':<7} {'interval median':>15} {'p95':>7} {'latency median':>14} {'p95':>7}  runs")
+print(f"{'scene':<24} {'gesture':<6} {'viewport':<7} {'interval median':>15} {'p95':>7} {'latency median':>14} {'p95':>7}"
+      f" {'CPU/frame':>10}  runs")
 for (scene, gesture, host), runs in sorted(rows.items()):
     m = lambda k: statistics.median(g[k] for g in runs if g[k] is not None)
     print(f"{scene:<24} {gesture:<6} {host:<7} {m('interval_ms_median'):>12.1f} ms {m('interval_ms_p95'):>7.1f}"
-          f" {m('latency_ms_median'):>11.1f} ms {m('latency_ms_p95'):>7.1f}  {len(runs)}")
+          f" {m('latency_ms_median'):>11.1f} ms {m('latency_ms_p95'):>7.1f} {m('cpu_ms_per_frame'):>7.1f} ms  {len(runs)}")
 PY
 rm -f "$IOUT"
 echo

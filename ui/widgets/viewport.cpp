@@ -170,7 +170,10 @@ private:
 class NativeSurface final : public QOpenGLWindow, public ViewSurface
 {
 public:
-    explicit NativeSurface(Viewport *view) : m_view(view)
+    // PartialUpdateBlit: the frame is kept in a framebuffer object and blitted to the window,
+    // so an expose alone (a label window moving over the view as the camera turns) costs a
+    // blit, not a frame: Viewport::paintGl draws nothing when nothing changed.
+    explicit NativeSurface(Viewport *view) : QOpenGLWindow(QOpenGLWindow::PartialUpdateBlit), m_view(view)
     {
         setFormat(Viewport::requestedFormat());
         m_container = QWidget::createWindowContainer(this, view);  // owns this window
@@ -281,6 +284,7 @@ QWindow *Viewport::inputWindow(QPointF local, QPointF &inWindow) const
 
 void Viewport::requestFrame()
 {
+    m_frameWanted = true;
     m_surface->scheduleFrame();
 }
 
@@ -467,6 +471,14 @@ void Viewport::initializeGl()
 
 void Viewport::paintGl()
 {
+    // The native host keeps its last frame (PartialUpdateBlit): a paint that nobody asked for
+    // at an unchanged size is an expose, and the kept frame is shown again as it is.
+    const QSize size = this->size();
+    if (m_host == ViewportHost::Native && !m_frameWanted && size == m_lastFrameSize &&
+        m_renderer.isInitialized() && m_paintCount > 0)
+        return;
+    m_frameWanted = false;
+    m_lastFrameSize = size;
     ++m_paintCount;
     const double start = double(m_clock.nsecsElapsed()) / 1e6;
     if (m_lastFrameStart >= 0.0 && start - m_lastFrameStart <= kIdleGapMs) {

@@ -238,6 +238,8 @@ private:
     QPointF m_dragFrom;
     double m_dragLength = 1.0;
     int m_paintCount = 0;
+    bool m_frameWanted = true;  ///< requestFrame() since the last frame (the native host skips exposes)
+    QSize m_lastFrameSize;
     std::deque<double> m_frameTimes;
     std::deque<double> m_frameIntervals;
     QElapsedTimer m_clock;
