@@ -1,7 +1,7 @@
 # app/: the executables. phong-render links only core (no Qt, no GL): its `--backend gl` path
 # dlopen()s the module phong_glbackend (built from ui/), so `--backend cpu` loads no GL library.
 add_executable(phong-render ${CMAKE_CURRENT_SOURCE_DIR}/render/main.cpp)
-target_link_libraries(phong-render PRIVATE phong_core phong_io phong_cpu ${CMAKE_DL_LIBS})
+target_link_libraries(phong-render PRIVATE phong_core phong_io phong_cpu phong_module)
 target_compile_definitions(phong-render PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
 
 if(PHONG_BUILD_UI)
@@ -30,6 +30,11 @@ if(PHONG_BUILD_UI)
   target_compile_definitions(phong-bench PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
 endif()
 
+# The floor that phong-render --backend cpu is measured against (docs/performance.md): the
+# default scene by a naive two-thread double loop that writes a PPM. phong_core only.
+add_executable(phong-naive-loop ${CMAKE_CURRENT_SOURCE_DIR}/bench/naiveloop.cpp)
+target_link_libraries(phong-naive-loop PRIVATE phong_core)
+
 # Float-vs-double measurement of the shading equation at its extremes (docs/numerics.md).
 add_executable(phong-numerics ${CMAKE_CURRENT_SOURCE_DIR}/numerics/main.cpp)
 target_link_libraries(phong-numerics PRIVATE phong_core phong_analysis)
@@ -39,11 +44,13 @@ add_executable(phong-gi-tradeoff ${CMAKE_CURRENT_SOURCE_DIR}/gitradeoff/main.cpp
 target_link_libraries(phong-gi-tradeoff PRIVATE phong_core phong_io phong_cpu)
 
 # `cmake --install build --prefix DIR` gives DIR/bin/{phong-render,phong-editor,phong-bench,
-# phong-numerics} and DIR/lib/libphong_glbackend.so. phong-render finds the module at
-# <its own folder>/../lib (app/render/main.cpp), so the tree runs from anywhere; the shaders
-# are compiled into the binaries (Qt resources), and everything else of ours is linked
-# statically. "lib" and not CMAKE_INSTALL_LIBDIR: the relative path is the executable's rule.
+# phong-numerics} and DIR/lib/lib{phong_glbackend,phong_assimp,phong_embree}.so. Every program
+# finds the modules at <its own folder>/../lib (core/module/runtimemodule.h), so the tree runs
+# from anywhere; the shaders are compiled into the binaries (Qt resources), and everything else
+# of ours is linked statically. "lib" and not CMAKE_INSTALL_LIBDIR: the relative path is the
+# executable's rule.
 install(TARGETS phong-render phong-numerics RUNTIME DESTINATION bin)
+install(TARGETS phong_assimp phong_embree LIBRARY DESTINATION lib)
 if(PHONG_BUILD_UI)
   install(TARGETS phong-editor phong-bench RUNTIME DESTINATION bin)
   install(TARGETS phong_glbackend LIBRARY DESTINATION lib)

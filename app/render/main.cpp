@@ -6,10 +6,12 @@
 #include "app/glbackend/glbackend.h"
 #include "core/cpu/cpurenderer.h"
 #include "core/cpu/pathtracer.h"
+#include "core/cpu/trianglerays.h"
 #include "core/io/cliargs.h"
 #include "core/io/errorline.h"
 #include "core/io/imageio.h"
 #include "core/io/sceneio.h"
+#include "core/module/runtimemodule.h"
 #if __has_include("core/io/modelimport.h")
 #include "core/io/isolatedimport.h"
 #include "core/io/modelimport.h"
@@ -18,7 +20,6 @@
 #define PHONG_HAVE_MODEL_IMPORT 1
 #endif
 
-#include <dlfcn.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -83,16 +84,6 @@ std::string lowerExtension(const std::string &path)
     return ext;
 }
 
-/// The folder holding this executable (/proc/self/exe), "" if unknown.
-std::string executableDir()
-{
-    std::vector<char> buf(4096);
-    const ssize_t n = readlink("/proc/self/exe", buf.data(), buf.size() - 1);
-    if (n <= 0)
-        return "";
-    return core::cliDirectoryOf(std::string(buf.data(), size_t(n)));
-}
-
 /// The dlopen()ed GL backend, or why there is none.
 struct GlBackend
 {
@@ -105,22 +96,14 @@ struct GlBackend
 GlBackend loadGlBackend()
 {
     GlBackend gl;
-    const std::string libDir = executableDir() + "/../lib/";
-    // CMake names a MODULE library with the platform prefix unless told otherwise: try both.
-    std::string firstError;
-    for (const char *name : {"phong_glbackend.so", "libphong_glbackend.so"}) {
-        gl.handle = dlopen((libDir + name).c_str(), RTLD_NOW | RTLD_LOCAL);
-        if (gl.handle)
-            break;
-        if (firstError.empty())
-            firstError = dlerror();
-    }
-    if (!gl.handle) {
-        gl.problem = "the GL backend module is not available: " + firstError;
+    const core::RuntimeModule &m = core::loadRuntimeModule("phong_glbackend");
+    if (!m) {
+        gl.problem = "the GL backend module is not available: " + m.problem;
         return gl;
     }
-    gl.available = reinterpret_cast<PhongGlAvailableFn>(dlsym(gl.handle, "phongGlAvailable"));
-    gl.render = reinterpret_cast<PhongGlRenderFn>(dlsym(gl.handle, "phongGlRender"));
+    gl.handle = m.handle;
+    gl.available = reinterpret_cast<PhongGlAvailableFn>(m.symbol("phongGlAvailable"));
+    gl.render = reinterpret_cast<PhongGlRenderFn>(m.symbol("phongGlRender"));
     if (!gl.available || !gl.render)
         gl.problem = "the GL backend module lacks its entry points";
     return gl;
@@ -334,6 +317,11 @@ int run(int argc, char **argv)
             return kErrors.inputError(opt.scenePath + ": objects[" + std::to_string(failed.object) +
                                       "].geometry.file: " + loaded.error().message());
         meshes = std::move(loaded).value();
+        // Meshes are traced through the Embree module: say so in one line if it cannot load.
+        if (std::any_of(meshes.begin(), meshes.end(),
+                        [](const core::Mesh &m) { return !m.positions.empty(); }))
+            if (const std::optional<std::string> why = core::TriangleRays::unavailable())
+                return kErrors.inputError(opt.scenePath + ": " + *why);
 #else
         for (size_t i = 0; i < scene.objects.size(); ++i)
             if (scene.objects[i].geometry.kind == core::GeometryKind::File)

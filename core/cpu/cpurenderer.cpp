@@ -1,10 +1,9 @@
 #include "core/cpu/cpurenderer.h"
 #include "core/cpu/raycast.h"
 #include "core/cpu/shadows.h"
+#include "core/cpu/trianglerays.h"
 
 #include "core/model/phongshading.h"
-
-#include <embree3/rtcore.h>
 
 #include <algorithm>
 #include <cmath>
@@ -19,7 +18,8 @@
 // The exact renderer: one primary ray per sample, nearest hit over all objects, CONTRACT §1 at
 // the hit. Builtins are intersected analytically in object space (the world ray mapped by M⁻¹;
 // the ray parameter t is the same in both spaces because M is affine), so a sphere is a sphere
-// whatever its `segments`. File meshes go through Embree (float geometry, built once per render).
+// whatever its `segments`. File meshes go through Embree (core::TriangleRays: float geometry,
+// built once per render; its module is loaded only when there is a mesh).
 //
 // Interpolation: the analytic builtins have an exact normal at every point, so they are always
 // shaded per pixel with it (the ground truth that "phong" interpolation approximates; a cube and a
@@ -188,88 +188,6 @@ bool intersectCube(V3<T> o, V3<T> d, T tMax, T &tHit, V3<T> &nObj)
     return true;
 }
 
-/// Embree scene of all File meshes; empty (no device at all) when the scene has none.
-class MeshScene
-{
-public:
-    MeshScene() = default;
-    MeshScene(const MeshScene &) = delete;
-    MeshScene &operator=(const MeshScene &) = delete;
-    ~MeshScene()
-    {
-        if (m_scene)
-            rtcReleaseScene(m_scene);
-        if (m_device)
-            rtcReleaseDevice(m_device);
-    }
-
-    /// Adds a world-space triangle list as geometry `id`.
-    void add(unsigned id, const std::vector<glm::vec3> &positions, const std::vector<std::uint32_t> &indices)
-    {
-        if (!m_device) {
-            m_device = rtcNewDevice(nullptr);
-            if (!m_device)
-                return;
-            m_scene = rtcNewScene(m_device);
-        }
-        RTCGeometry g = rtcNewGeometry(m_device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        auto *v = static_cast<float *>(rtcSetNewGeometryBuffer(
-            g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), positions.size()));
-        for (size_t k = 0; k < positions.size(); ++k) {
-            v[3 * k + 0] = positions[k].x;
-            v[3 * k + 1] = positions[k].y;
-            v[3 * k + 2] = positions[k].z;
-        }
-        auto *ix = static_cast<unsigned *>(rtcSetNewGeometryBuffer(
-            g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), indices.size() / 3));
-        std::copy(indices.begin(), indices.begin() + std::ptrdiff_t(indices.size() / 3 * 3), ix);
-        rtcCommitGeometry(g);
-        rtcAttachGeometryByID(m_scene, g, id);
-        rtcReleaseGeometry(g);
-        m_any = true;
-    }
-    void commit()
-    {
-        if (m_scene)
-            rtcCommitScene(m_scene);
-    }
-    bool empty() const { return !m_any || !m_scene; }
-
-    /// Nearest hit with t in (0, tMax): geometry id, triangle, barycentrics (Embree's u, v).
-    bool intersect(const glm::vec3 &org, const glm::vec3 &dir, float tMax, unsigned &geomId, unsigned &primId,
-                   float &t, float &u, float &v) const
-    {
-        RTCIntersectContext ctx;
-        rtcInitIntersectContext(&ctx);
-        RTCRayHit rh {};
-        rh.ray.org_x = org.x;
-        rh.ray.org_y = org.y;
-        rh.ray.org_z = org.z;
-        rh.ray.dir_x = dir.x;
-        rh.ray.dir_y = dir.y;
-        rh.ray.dir_z = dir.z;
-        rh.ray.tnear = 0.0f;
-        rh.ray.tfar = tMax;
-        rh.ray.mask = 0xFFFFFFFFu;
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-        rtcIntersect1(m_scene, &ctx, &rh);
-        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
-            return false;
-        geomId = rh.hit.geomID;
-        primId = rh.hit.primID;
-        t = rh.ray.tfar;
-        u = rh.hit.u;
-        v = rh.hit.v;
-        return true;
-    }
-
-private:
-    RTCDevice m_device = nullptr;
-    RTCScene m_scene = nullptr;
-    bool m_any = false;
-};
-
 template<typename T>
 class Renderer
 {
@@ -300,7 +218,7 @@ public:
 
         for (size_t i = 0; i < scene.objects.size(); ++i)
             addObject(i, scene.objects[i]);
-        m_meshScene.commit();
+        m_meshRays.commit();
 
         for (int k = 0; k < 3; ++k)
             m_background[k] = encodeChannel(scene.background[k], scene.encoding);
@@ -416,8 +334,8 @@ private:
         }
         if (w.indices.empty())
             return;
-        m_meshScene.add(unsigned(m_meshes.size()), embreePositions, w.indices);
-        m_meshes.push_back(std::move(w));
+        if (m_meshRays.add(unsigned(m_meshes.size()), embreePositions, w.indices))
+            m_meshes.push_back(std::move(w));
     }
 
     /// The NDC rectangle that holds the projection of the object's box (its 8 corners; a
@@ -485,13 +403,12 @@ private:
             hit.material = &best->material;
             hit.objectIndex = best->objectIndex;
         }
-        if (!m_meshScene.empty()) {
-            unsigned geomId = 0, primId = 0;
-            float tf = 0.0f, u = 0.0f, v = 0.0f;
+        if (!m_meshRays.empty()) {
+            TriangleRays::Hit h;
             const float tMax = std::isfinite(hit.t) ? float(hit.t) : std::numeric_limits<float>::infinity();
-            if (m_meshScene.intersect(glm::vec3(m_eye), glm::vec3(d), tMax, geomId, primId, tf, u, v) &&
-                geomId < m_meshes.size() && T(tf) < hit.t) {
-                meshHit(m_meshes[geomId], primId, T(u), T(v), T(tf), hit);
+            if (m_meshRays.intersect(glm::vec3(m_eye), glm::vec3(d), 0.0f, tMax, ~0u, h) &&
+                h.geomId < m_meshes.size() && T(h.t) < hit.t) {
+                meshHit(m_meshes[h.geomId], h.primId, T(h.u), T(h.v), T(h.t), hit);
                 best = nullptr;
                 return true;
             }
@@ -633,12 +550,12 @@ private:
         const double eps = 1e-12;
         const double yTop = 1.0 - 2.0 * double(j) / h + eps, yBottom = 1.0 - 2.0 * double(j + 1) / h - eps;
         const double w = double(m_options.width);
-        bool rowMeetsAnything = !m_meshScene.empty();
+        bool rowMeetsAnything = !m_meshRays.empty();
         for (const AnalyticObject<T> &a : m_analytic)
             rowMeetsAnything = rowMeetsAnything || (yTop >= a.minY && yBottom <= a.maxY);
         for (int i = 0; i < m_options.width; ++i) {
             float *px = out + 4 * size_t(i);
-            bool pixelMeetsAnything = !m_meshScene.empty();
+            bool pixelMeetsAnything = !m_meshRays.empty();
             if (rowMeetsAnything && !pixelMeetsAnything) {
                 const double xLeft = 2.0 * double(i) / w - 1.0 - eps,
                              xRight = 2.0 * double(i + 1) / w - 1.0 + eps;
@@ -699,7 +616,7 @@ private:
     V3<T> m_eye {T(0)}, m_right {T(0)}, m_up {T(0)}, m_forward {T(0)};
     std::vector<AnalyticObject<T>> m_analytic;
     std::vector<WorldMesh<T>> m_meshes;
-    MeshScene m_meshScene;
+    TriangleRays m_meshRays;
     double m_background[3] = {0.0, 0.0, 0.0};
     std::vector<glm::dvec2> m_samples;
     std::vector<double> m_ndcX;

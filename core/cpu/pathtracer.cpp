@@ -3,9 +3,9 @@
 #include "core/cpu/builtinhits.h"
 #include "core/cpu/cpurenderer.h"
 #include "core/cpu/shadows.h"
+#include "core/cpu/trianglerays.h"
 #include "core/model/phongshading.h"
 
-#include <embree3/rtcore.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -46,8 +46,8 @@ struct Rng
         z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
         return z ^ (z >> 31);
     }
-    Rng(std::uint64_t seed, std::uint64_t pixel, std::uint64_t sample)
-        : state(mix(mix(seed + 0x9E3779B97F4A7C15ull * (pixel + 1)) ^ (0xD1B54A32D192ED03ull * (sample + 1))))
+    Rng(std::uint64_t seed, std::uint64_t pixel, std::uint64_t sample) :
+        state(mix(mix(seed + 0x9E3779B97F4A7C15ull * (pixel + 1)) ^ (0xD1B54A32D192ED03ull * (sample + 1))))
     { }
     /// Uniform in [0, 1) with 53 random bits.
     double next()
@@ -140,8 +140,7 @@ struct PathTracer::Impl
     std::vector<Light> sceneLights;  ///< the enabled lights, parallel to `lights`, each with shadows on (§5)
     std::vector<Surface> surfaces;
     std::vector<MeshData> meshes;
-    RTCDevice device = nullptr;
-    RTCScene rtc = nullptr;
+    TriangleRays meshRays;
     double meshExtent = 0.0;
     Vec3 eye {0.0}, right {0.0}, up {0.0}, forward {0.0};
     std::vector<glm::dvec2> cells;
@@ -157,14 +156,6 @@ struct PathTracer::Impl
     int passes = 0;
     long long paths = 0;
     long long nonFinite = 0;
-
-    ~Impl()
-    {
-        if (rtc)
-            rtcReleaseScene(rtc);
-        if (device)
-            rtcReleaseDevice(device);
-    }
 
     void prepare()
     {
@@ -189,8 +180,7 @@ struct PathTracer::Impl
 
         for (size_t i = 0; i < scene.objects.size(); ++i)
             addObject(i, scene.objects[i]);
-        if (rtc)
-            rtcCommitScene(rtc);
+        meshRays.commit();
 
         cells = stratifiedSamples(options.samples);
         order = stratumOrder(int(cells.size()));
@@ -246,37 +236,24 @@ struct PathTracer::Impl
             m.positions.push_back(Vec3(model * glm::dvec4(Vec3(mesh.positions[k]), 1.0)));
             if (hasNormals)
                 m.normals.push_back(nm * Vec3(mesh.normals[k]));
-            meshExtent = std::max(meshExtent, std::abs(m.positions.back().x) + std::abs(m.positions.back().y) +
-                                                  std::abs(m.positions.back().z));
+            meshExtent =
+                std::max(meshExtent, std::abs(m.positions.back().x) + std::abs(m.positions.back().y) +
+                                         std::abs(m.positions.back().z));
         }
         for (size_t k = 0; k + 2 < mesh.indices.size(); k += 3)
             if (mesh.indices[k] < mesh.positions.size() && mesh.indices[k + 1] < mesh.positions.size() &&
                 mesh.indices[k + 2] < mesh.positions.size())
-                m.indices.insert(m.indices.end(), {mesh.indices[k], mesh.indices[k + 1], mesh.indices[k + 2]});
+                m.indices.insert(m.indices.end(),
+                                 {mesh.indices[k], mesh.indices[k + 1], mesh.indices[k + 2]});
         if (m.indices.empty())
             return;
-        if (!device) {
-            device = rtcNewDevice(nullptr);
-            if (!device)
-                return;
-            rtc = rtcNewScene(device);
-        }
-        RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        auto *vb = static_cast<float *>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                                3 * sizeof(float), m.positions.size()));
-        for (size_t k = 0; k < m.positions.size(); ++k) {
-            vb[3 * k] = float(m.positions[k].x);
-            vb[3 * k + 1] = float(m.positions[k].y);
-            vb[3 * k + 2] = float(m.positions[k].z);
-        }
-        auto *ib = static_cast<unsigned *>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                   3 * sizeof(unsigned), m.indices.size() / 3));
-        std::copy(m.indices.begin(), m.indices.end(), ib);
+        std::vector<glm::vec3> xyz;
+        xyz.reserve(m.positions.size());
+        for (const Vec3 &p : m.positions)
+            xyz.emplace_back(p);
         // Mask bit 1: seen by camera rays; bit 2: a surface for L_in (castsShadows, §5).
-        rtcSetGeometryMask(g, object.castsShadows ? 3u : 1u);
-        rtcCommitGeometry(g);
-        rtcAttachGeometryByID(rtc, g, unsigned(meshes.size()));
-        rtcReleaseGeometry(g);
+        if (!meshRays.add(unsigned(meshes.size()), xyz, m.indices, object.castsShadows ? 3u : 1u))
+            return;
         meshes.push_back(std::move(m));
     }
 
@@ -332,37 +309,27 @@ struct PathTracer::Impl
             hit.km = &best->km;
             hit.objectIndex = best->objectIndex;
         }
-        if (rtc && intersectMeshes(o, d, camera, hit))
+        if (!meshRays.empty() && intersectMeshes(o, d, camera, hit))
             return true;
         return best != nullptr;
     }
 
     bool intersectMeshes(const Vec3 &o, const Vec3 &d, bool camera, Hit &hit) const
     {
-        RTCIntersectContext ctx;
-        rtcInitIntersectContext(&ctx);
-        RTCRayHit rh {};
-        rh.ray.org_x = float(o.x);
-        rh.ray.org_y = float(o.y);
-        rh.ray.org_z = float(o.z);
-        rh.ray.dir_x = float(d.x);
-        rh.ray.dir_y = float(d.y);
-        rh.ray.dir_z = float(d.z);
         // Embree is float: a secondary ray starts a little off its surface (as ShadowTracer's).
-        rh.ray.tnear = camera ? 0.0f
-                              : float(1e-5 * (std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)}) + meshExtent));
-        rh.ray.tfar = std::isfinite(hit.t) ? float(hit.t) : std::numeric_limits<float>::infinity();
-        rh.ray.mask = camera ? 1u : 2u;
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-        rtcIntersect1(rtc, &ctx, &rh);
-        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID || rh.hit.geomID >= meshes.size() || !(rh.ray.tfar < hit.t))
+        const float tnear =
+            camera ? 0.0f
+                   : float(1e-5 * (std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)}) + meshExtent));
+        const float tfar = std::isfinite(hit.t) ? float(hit.t) : std::numeric_limits<float>::infinity();
+        TriangleRays::Hit rh;
+        if (!meshRays.intersect(glm::vec3(o), glm::vec3(d), tnear, tfar, camera ? 1u : 2u, rh) ||
+            rh.geomId >= meshes.size() || !(rh.t < hit.t))
             return false;
-        const MeshData &m = meshes[rh.hit.geomID];
-        const std::uint32_t *ix = &m.indices[3 * size_t(rh.hit.primID)];
-        const double u = rh.hit.u, v = rh.hit.v, w = 1.0 - u - v;
+        const MeshData &m = meshes[rh.geomId];
+        const std::uint32_t *ix = &m.indices[3 * size_t(rh.primId)];
+        const double u = rh.u, v = rh.v, w = 1.0 - u - v;
         const Vec3 &p0 = m.positions[ix[0]], &p1 = m.positions[ix[1]], &p2 = m.positions[ix[2]];
-        hit.t = rh.ray.tfar;
+        hit.t = rh.t;
         hit.p = w * p0 + u * p1 + v * p2;
         if (m.normals.empty() || scene.shading.interpolation == Interpolation::Flat)
             hit.n = glm::cross(p1 - p0, p2 - p0);
@@ -415,7 +382,8 @@ struct PathTracer::Impl
     {
         Color ambient(0.0), direct(0.0);
         for (size_t i = 0; i < lights.size(); ++i) {
-            const Terms<double> t = shadeLight(*hit.material, lights[i], hit.p, n, v, scene.shading.reflection);
+            const Terms<double> t =
+                shadeLight(*hit.material, lights[i], hit.p, n, v, scene.shading.reflection);
             if (lights[i].type == LightType::Ambient) {
                 ambient += t.ambient;
                 continue;
@@ -571,7 +539,8 @@ Image PathTracer::image() const
             float *out = image.pixel(i, j);
             const bool any = m.count[px] > 0;
             for (int c = 0; c < 3; ++c)
-                out[c] = float(encodeChannel(any ? m.mean[3 * px + size_t(c)] : m.scene.background[c], m.scene.encoding));
+                out[c] = float(encodeChannel(any ? m.mean[3 * px + size_t(c)] : m.scene.background[c],
+                                             m.scene.encoding));
             out[3] = any ? float(double(m.covered[px]) / double(m.count[px])) : 0.0f;
         }
     return image;

@@ -3,8 +3,6 @@
 #include "core/cpu/builtinhits.h"
 #include "core/model/phongshading.h"
 
-#include <embree3/rtcore.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,7 +11,7 @@
 // CONTRACT §4 visibility. Every castsShadows object is an occluder with a world bounding
 // sphere (the cull test: cost grows with the occluders whose bound meets the light's cone or
 // segment, not with the scene). Builtins are intersected analytically in object space; File
-// meshes go through one Embree scene of their own (rtcOccluded1).
+// meshes go through one Embree scene of their own (core::TriangleRays::occluded).
 //
 // The start point: a ray from p on object `self` must not count p itself. A sphere's start root
 // is the one near 0, so its other root q/a (the chord) is the hit; a plane cannot be met again;
@@ -127,20 +125,6 @@ struct ShadowTracer::Cone
     }
 };
 
-struct ShadowTracer::Embree
-{
-    RTCDevice device = nullptr;
-    RTCScene scene = nullptr;
-    double extent = 0.0;  ///< largest |coordinate| of any mesh vertex (for tnear)
-    ~Embree()
-    {
-        if (scene)
-            rtcReleaseScene(scene);
-        if (device)
-            rtcReleaseDevice(device);
-    }
-};
-
 ShadowTracer::ShadowTracer(const Scene &scene, const std::vector<Mesh> *meshes)
 {
     for (size_t i = 0; i < scene.objects.size(); ++i) {
@@ -210,63 +194,32 @@ ShadowTracer::ShadowTracer(const Scene &scene, const std::vector<Mesh> *meshes)
                 tris.insert(tris.end(), {mesh.indices[k], mesh.indices[k + 1], mesh.indices[k + 2]});
         if (tris.empty())
             continue;
-        if (!m_embree) {
-            m_embree = std::make_unique<Embree>();
-            m_embree->device = rtcNewDevice(nullptr);
-            if (!m_embree->device) {
-                m_embree.reset();
-                continue;
-            }
-            m_embree->scene = rtcNewScene(m_embree->device);
-        }
-        RTCGeometry g = rtcNewGeometry(m_embree->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        auto *vb = static_cast<float *>(rtcSetNewGeometryBuffer(
-            g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), world.size()));
-        for (size_t k = 0; k < world.size(); ++k) {
-            vb[3 * k] = world[k].x;
-            vb[3 * k + 1] = world[k].y;
-            vb[3 * k + 2] = world[k].z;
-        }
-        auto *ib = static_cast<unsigned *>(rtcSetNewGeometryBuffer(
-            g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), tris.size() / 3));
-        std::copy(tris.begin(), tris.end(), ib);
-        rtcCommitGeometry(g);
-        rtcAttachGeometry(m_embree->scene, g);
-        rtcReleaseGeometry(g);
-        m_embree->extent = std::max({m_embree->extent, glm::length(lo), glm::length(hi)});
+        if (!m_meshRays)
+            m_meshRays = std::make_unique<TriangleRays>();
+        if (!m_meshRays->add(m_meshCount, world, tris))
+            continue;
+        ++m_meshCount;
+        m_meshExtent = std::max({m_meshExtent, glm::length(lo), glm::length(hi)});
         o.centre = 0.5 * (lo + hi);
         o.boundRadius = 0.5 * glm::length(hi - lo) * (1.0 + 1e-6);
         o.convex = false;
         m_occluders.push_back(o);
     }
-    if (m_embree)
-        rtcCommitScene(m_embree->scene);
+    if (m_meshRays)
+        m_meshRays->commit();
 }
 
 ShadowTracer::~ShadowTracer() = default;
 
 bool ShadowTracer::meshesOccluded(const Vec3 &p, const Vec3 &w, double tMax) const
 {
-    if (!m_embree)
+    if (!m_meshRays || m_meshRays->empty())
         return false;
-    RTCIntersectContext ctx;
-    rtcInitIntersectContext(&ctx);
-    const double eps = 1e-5 * (std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) + m_embree->extent);
+    const double eps = 1e-5 * (std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) + m_meshExtent);
     if (!(tMax > eps))
         return false;
-    RTCRay ray {};
-    ray.org_x = float(p.x);
-    ray.org_y = float(p.y);
-    ray.org_z = float(p.z);
-    ray.dir_x = float(w.x);
-    ray.dir_y = float(w.y);
-    ray.dir_z = float(w.z);
-    ray.tnear = float(eps);
-    ray.tfar = std::isfinite(tMax) ? float(tMax - eps) : std::numeric_limits<float>::infinity();
-    ray.mask = 0xFFFFFFFFu;
-    ray.flags = 0;
-    rtcOccluded1(m_embree->scene, &ctx, &ray);
-    return ray.tfar < 0.0f;  // Embree sets tfar = −inf on a hit
+    const float tfar = std::isfinite(tMax) ? float(tMax - eps) : std::numeric_limits<float>::infinity();
+    return m_meshRays->occluded(glm::vec3(p), glm::vec3(w), float(eps), tfar);
 }
 
 bool ShadowTracer::occludedBy(int index, const Vec3 &p, const Vec3 &w, double tMax, int self) const

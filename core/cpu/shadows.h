@@ -3,6 +3,7 @@
 // angle seen from a point, through the surfaces of the objects whose castsShadows is true.
 // See docs/shadows.md for the method (closed forms where the occluders allow, else stratified
 // sampling with a count chosen for the asked tolerance) and its measured error.
+#include "core/cpu/trianglerays.h"
 #include "core/model/mesh.h"
 #include "core/model/scene.h"
 
@@ -75,9 +76,10 @@ private:
     bool meshesOccluded(const Vec3 &p, const Vec3 &w, double tMax) const;
 
     std::vector<Occluder> m_occluders;
-    struct Embree;
-    std::unique_ptr<Embree> m_embree;
-    int m_meshOccluder = -1;  ///< index into m_occluders of the one entry standing for all meshes
+    std::unique_ptr<TriangleRays> m_meshRays;  ///< the casting meshes; null when there are none
+    unsigned m_meshCount = 0;
+    double m_meshExtent = 0.0;  ///< largest |coordinate| of any mesh vertex (for tnear)
+    int m_meshOccluder = -1;    ///< index into m_occluders of the one entry standing for all meshes
 };
 
 }  // namespace core

@@ -1,10 +1,20 @@
-# phong_io: scene JSON (nlohmann-json), image files (stb_image_write), presets, MTL, and the one
-# Assimp adapter. Depends on phong_core; no Qt, no GL.
+# phong_io: scene JSON (nlohmann-json), image files (our PNG encoder, stb), presets, MTL, and
+# the one model-import adapter. Depends on phong_core; no Qt, no GL.
 file(GLOB PHONG_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(phong_io STATIC ${PHONG_IO_SOURCES})
 # zlib (Debian zlib1g-dev) compresses PNG data (imageio.cpp); TBB filters its rows in parallel.
 find_package(ZLIB REQUIRED)
-target_link_libraries(phong_io PUBLIC phong_core PRIVATE nlohmann_json::nlohmann_json assimp::assimp ZLIB::ZLIB TBB::tbb)
+target_link_libraries(phong_io PUBLIC phong_core PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB TBB::tbb phong_module)
+
+# Assimp (Debian libassimp-dev) is in the module phong_assimp (lib/libphong_assimp.so): every
+# Assimp call (assimp/assimpmodule.cpp), loaded by modelimport.cpp the first time a model is
+# read or a format asked about. Nothing else links libassimp, so a program that reads no model
+# never maps it (nor draco, minizip, …).
+add_library(phong_assimp MODULE ${CMAKE_CURRENT_SOURCE_DIR}/assimp/assimpmodule.cpp)
+target_link_libraries(phong_assimp PRIVATE phong_core assimp::assimp)
+set_target_properties(phong_assimp PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+# Everything that links phong_io can load it: build it first.
+add_dependencies(phong_io phong_assimp)
 # stb (Debian libstb-dev) has no CMake package: find its header rather than naming a path.
 find_path(STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb REQUIRED)
 target_include_directories(phong_io SYSTEM PRIVATE ${STB_INCLUDE_DIR})

@@ -75,6 +75,14 @@ protected:
     RunResult run(const std::vector<std::string> &args, const std::vector<std::string> &unset = {},
                   const std::vector<std::string> &set = {}) const
     {
+        return runProgram(kRender, args, unset, set);
+    }
+
+    /// As run(), for the executable at `program`.
+    RunResult runProgram(const std::string &program, const std::vector<std::string> &args,
+                         const std::vector<std::string> &unset = {},
+                         const std::vector<std::string> &set = {}) const
+    {
         std::vector<std::string> env;
         for (char **e = environ; *e; ++e) {
             const std::string entry = *e;
@@ -90,7 +98,7 @@ protected:
         for (std::string &e : env)
             envp.push_back(e.data());
         envp.push_back(nullptr);
-        std::vector<std::string> all = {kRender};
+        std::vector<std::string> all = {program};
         all.insert(all.end(), args.begin(), args.end());
         for (std::string &a : all)
             argv.push_back(a.data());
@@ -103,7 +111,7 @@ protected:
         posix_spawn_file_actions_addopen(&fa, 2, errFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
         pid_t pid = 0;
         RunResult r;
-        const int rc = posix_spawn(&pid, kRender.c_str(), &fa, nullptr, argv.data(), envp.data());
+        const int rc = posix_spawn(&pid, program.c_str(), &fa, nullptr, argv.data(), envp.data());
         posix_spawn_file_actions_destroy(&fa);
         if (rc != 0) {
             r.err = std::string("posix_spawn failed: ") + std::strerror(rc);
@@ -344,6 +352,94 @@ TEST_F(RenderCli, cpuBackendNeedsNoDisplayAndLoadsNoGlLibrary)
     std::string which;
     EXPECT_FALSE(mentionsGlLibrary(r.err, which)) << which;
     EXPECT_TRUE(exists(out));
+}
+
+/// The libraries of the Assimp and Embree modules that a trace names, if any.
+std::string mentionedMeshLibraries(const std::string &trace)
+{
+    std::string which;
+    for (const char *lib : {"libassimp", "libembree", "libphong_assimp", "libphong_embree", "libdraco"})
+        if (trace.find(lib) != std::string::npos)
+            which += std::string(which.empty() ? "" : ", ") + lib;
+    return which;
+}
+
+TEST_F(RenderCli, cpuBackendOnBuiltinsLoadsNeitherAssimpNorEmbree)
+{
+    // Assimp and Embree are modules loaded at run time, only for a scene with a model file.
+    const std::string scene = defaultScenePath(), out = path("out.png");
+    const RunResult r = run({scene, "-o", out, "--backend", "cpu", "--size", "64x48"},
+                            {"DISPLAY", "WAYLAND_DISPLAY"}, {"LD_DEBUG=files"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    ASSERT_NE(r.err.find("file="), std::string::npos) << r.err.substr(0, 500);
+    EXPECT_EQ(mentionedMeshLibraries(r.err), "");
+    EXPECT_TRUE(exists(out));
+
+    // The same trace with a model in the scene names both modules and both libraries.
+    core::Scene s = core::defaultScene();
+    core::Object tetra;
+    tetra.geometry.kind = core::GeometryKind::File;
+    tetra.geometry.file = std::string(PHONG_TEST_DATA_DIR) + "/models/tetra.obj";
+    s.objects.push_back(tetra);
+    writeAll(path("model.json"), core::writeScene(s));
+    const RunResult m = run({path("model.json"), "-o", out, "--backend", "cpu", "--size", "64x48"},
+                            {"DISPLAY", "WAYLAND_DISPLAY"}, {"LD_DEBUG=files"});
+    ASSERT_EQ(m.status, 0) << m.err.substr(m.err.size() > 2000 ? m.err.size() - 2000 : 0);
+    for (const char *lib : {"libassimp", "libembree", "libphong_assimp", "libphong_embree"})
+        EXPECT_NE(m.err.find(lib), std::string::npos) << lib;
+}
+
+TEST_F(RenderCli, missingModulesAreOneClearLineAndBuiltinsStillRender)
+{
+    // phong-render copied into a tree of its own without lib/: no module can be found.
+    const std::string bin = path("tree/bin");
+    ASSERT_EQ(std::system(("mkdir -p '" + bin + "' && cp '" + kRender + "' '" + bin + "/'").c_str()), 0);
+    const std::string lonely = bin + "/phong-render", out = path("out.png");
+    const RunResult ok =
+        runProgram(lonely, {defaultScenePath(), "-o", out, "--backend", "cpu", "--size", "32x24"});
+    EXPECT_EQ(ok.status, 0) << ok.err;
+    EXPECT_TRUE(exists(out));
+
+    core::Scene s = core::defaultScene();
+    s.objects[0].geometry.kind = core::GeometryKind::File;
+    s.objects[0].geometry.file = std::string(PHONG_TEST_DATA_DIR) + "/models/tetra.obj";
+    writeAll(path("model.json"), core::writeScene(s));
+    std::remove(out.c_str());
+    const RunResult r =
+        runProgram(lonely, {path("model.json"), "-o", out, "--backend", "cpu", "--size", "32x24"});
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("objects[0].geometry.file"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("the Assimp module cannot be loaded"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("libphong_assimp.so"), std::string::npos) << r.err;
+    EXPECT_FALSE(exists(out));
+}
+
+TEST_F(RenderCli, theNaiveLoopOfTheBenchmarkGivesPhongRendersPixels)
+{
+    // phong-naive-loop is the floor of docs/performance.md: it must render the same image.
+    const std::string ppm = path("naive.ppm"), png = path("render.png");
+    const RunResult n = runProgram(std::string(PHONG_BIN_DIR) + "/phong-naive-loop", {ppm, "800x600"});
+    ASSERT_EQ(n.status, 0) << n.err;
+    const RunResult r = run({defaultScenePath(), "-o", png, "--backend", "cpu", "--size", "800x600"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string bytes = readAll(ppm);
+    const std::string header = "P6\n800 600\n255\n";
+    ASSERT_EQ(bytes.compare(0, header.size(), header), 0);
+    ASSERT_EQ(bytes.size(), header.size() + 800u * 600u * 3u);
+    const auto image = core::readImageFile(png);
+    ASSERT_TRUE(image) << image.error().rawMessage();
+    const std::vector<std::uint8_t> rgba = image.value().toRgba8();
+    size_t differ = 0, lit = 0;
+    for (size_t k = 0; k < 800u * 600u; ++k) {
+        bool same = true;
+        for (int c = 0; c < 3; ++c)
+            same = same && std::uint8_t(bytes[header.size() + 3 * k + size_t(c)]) == rgba[4 * k + size_t(c)];
+        differ += !same;
+        lit += rgba[4 * k] > 40;  // the red sphere, not the background (13, 13, 20)
+    }
+    EXPECT_EQ(differ, 0u);
+    EXPECT_GT(lit, 20000u);
 }
 
 TEST_F(RenderCli, withoutDisplayDefaultBackendIsCpuAndSaysSo)

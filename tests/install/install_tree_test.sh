@@ -13,6 +13,8 @@ bin="$tmp/prefix/bin"
 fail() { echo "install_tree_test: $*" >&2; exit 1; }
 [ -x "$bin/phong-render" ] && [ -x "$bin/phong-editor" ] || fail "no phong-render or phong-editor in $bin"
 [ -f "$tmp/prefix/lib/libphong_glbackend.so" ] || fail "no lib/libphong_glbackend.so"
+[ -f "$tmp/prefix/lib/libphong_assimp.so" ] || fail "no lib/libphong_assimp.so"
+[ -f "$tmp/prefix/lib/libphong_embree.so" ] || fail "no lib/libphong_embree.so"
 "$bin/phong-render" --print-default-scene > scene.json
 "$bin/phong-render" scene.json -o cpu.png --size 64x48 --backend cpu || fail "phong-render --backend cpu failed"
 LD_DEBUG=files "$bin/phong-render" scene.json -o gl.png --size 64x48 --backend gl 2> ld.log ||
