@@ -12,6 +12,11 @@ uniform mat4 modelViewProjection;
 uniform mat3 normalMatrix;
 uniform vec3 eye;
 
+// The same clip position in every variant: a receiver drawn by the shadowed program inside its
+// shadow footprint and by the plain one outside it (GlRenderer::drawObjects) relies on equal
+// depths to keep each pixel once.
+invariant gl_Position;
+
 out vec3 worldPosition;
 out vec3 worldNormal;
 #ifdef INTERP_GOURAUD

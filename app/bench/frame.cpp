@@ -58,7 +58,7 @@ void printFrameHelp()
 {
     std::cout << kFrameUsage << "\n\n"
               << "Draws SCENE offscreen through the editor's GL renderer and prints one JSON line:\n"
-              << "  {\"frames\":N,\"gpu_ms_median\":G,\"wall_ms_median\":W,\"variant\":\"NAME\"}\n\n"
+              << "  {\"frames\":N,\"gpu_ms_median\":G,\"wall_ms_median\":W,\"variant\":\"NAME\",\"cpu_ms_median\":C}\n\n"
               << "  --size WxH       framebuffer size (default 800x600)\n"
               << "  --frames N       timed frames (default 200); medians over them are printed\n"
               << "  --warmup N       untimed frames first (default 20; the first compiles the program)\n"
@@ -76,7 +76,9 @@ void printFrameHelp()
               << "  --no-bake        lights and materials as uniforms (RenderOptions::Bake::Off) instead\n"
               << "                   of baked into the program as GLSL const (the default, Bake::Now)\n\n"
               << "gpu_ms is a GL_TIME_ELAPSED query around the frame's draw calls; wall_ms is the wall\n"
-              << "clock from the start of the frame to the end of glFinish. Needs an OpenGL 3.3 core\n"
+              << "clock from the start of the frame to the end of glFinish; cpu_ms is the CPU time of the\n"
+              << "whole process over the same span (every thread: llvmpipe's rasteriser threads too),\n"
+              << "which load from other processes inflates far less than wall_ms. Needs an OpenGL 3.3 core\n"
               << "context: run under Xvfb without a display (xvfb-run -a phong-bench frame ...).\n"
               << "Exit status: 0 success, 1 a frame failed, 2 bad input or arguments, 3 no OpenGL context.\n";
 }
@@ -270,7 +272,7 @@ int runFrameBench(int argc, char **argv)
         const core::VariantKey usedKey = renderOptions.forcedKey.value_or(sceneKey);
 
         bench::GlFrameTimer timer(offscreen.gl());
-        std::vector<double> gpuMs, wallMs, firstFrameMs;
+        std::vector<double> gpuMs, wallMs, cpuMs, firstFrameMs;
         gpuMs.reserve(size_t(opt.frames));
         wallMs.reserve(size_t(opt.frames));
         core::Scene frameScene = scene;
@@ -299,6 +301,7 @@ int runFrameBench(int argc, char **argv)
             if (timed) {
                 gpuMs.push_back(t.gpuMs);
                 wallMs.push_back(t.wallMs);
+                cpuMs.push_back(t.cpuMs);
             }
         }
         fbo.release();
@@ -310,7 +313,8 @@ int runFrameBench(int argc, char **argv)
                       << formatMs(firstFrameMs.empty() ? std::nan("") : firstFrameMs.front()) << " ms\n";
             std::cout << "{\"frames\":" << opt.frames << ",\"gpu_ms_median\":" << formatMs(median(gpuMs))
                       << ",\"wall_ms_median\":" << formatMs(median(wallMs)) << ",\"variant\":\""
-                      << jsonEscape(usedKey.name()) << "\"}" << std::endl;
+                      << jsonEscape(usedKey.name()) << "\",\"cpu_ms_median\":" << formatMs(median(cpuMs))
+                      << "}" << std::endl;
         }
     }
     return status;  // offscreen releases the renderer's GL objects, then the context

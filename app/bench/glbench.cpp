@@ -6,6 +6,8 @@
 
 #include <chrono>
 
+#include <time.h>
+
 namespace bench {
 
 bool makeGlApplication(std::unique_ptr<QGuiApplication> &app, int &argc, char **argv, std::string &why)
@@ -68,6 +70,12 @@ GlFrameTimer::~GlFrameTimer()
 bool GlFrameTimer::time(const std::function<bool()> &draw, Times &times)
 {
     using Clock = std::chrono::steady_clock;
+    const auto processCpuMs = [] {
+        timespec ts {};
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+        return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+    };
+    const double cpuStart = processCpuMs();
     const Clock::time_point start = Clock::now();
     m_gl->glBeginQuery(GL_TIME_ELAPSED, m_query);
     const bool ok = draw();
@@ -78,12 +86,14 @@ bool GlFrameTimer::time(const std::function<bool()> &draw, Times &times)
     m_gl->glEndQuery(GL_TIME_ELAPSED);
     m_gl->glFinish();
     const Clock::time_point end = Clock::now();
+    const double cpuEnd = processCpuMs();
     GLuint64 elapsedNs = 0;
     m_gl->glGetQueryObjectui64v(m_query, GL_QUERY_RESULT, &elapsedNs);  // always read: keeps the query free
     if (!ok)
         return false;
     times.gpuMs = double(elapsedNs) * 1e-6;
     times.wallMs = std::chrono::duration<double, std::milli>(end - start).count();
+    times.cpuMs = cpuEnd - cpuStart;
     return true;
 }
 

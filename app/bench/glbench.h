@@ -60,6 +60,10 @@ public:
     {
         double gpuMs = 0.0;
         double wallMs = 0.0;
+        /// CPU time of the whole process over the frame (every thread: a software
+        /// rasteriser's workers included), which a loaded machine inflates far less than
+        /// the wall clock.
+        double cpuMs = 0.0;
     };
     /// Runs `draw` once, timed; returns draw's result (false: the frame failed, times unset).
     bool time(const std::function<bool()> &draw, Times &times);

@@ -408,6 +408,9 @@ void GlRenderer::setUniform(ProgramEntry &entry, const char *name, UniformKind k
     case UniformKind::Float:
         bytes = sizeof(GLfloat);
         break;
+    case UniformKind::Vec2:
+        bytes = 2 * sizeof(GLfloat);
+        break;
     case UniformKind::Vec3:
         bytes = 3 * sizeof(GLfloat);
         break;
@@ -433,6 +436,9 @@ void GlRenderer::setUniform(ProgramEntry &entry, const char *name, UniformKind k
     switch (kind) {
     case UniformKind::Float:
         m_gl->glUniform1fv(location, count, f);
+        break;
+    case UniformKind::Vec2:
+        m_gl->glUniform2fv(location, count, f);
         break;
     case UniformKind::Vec3:
         m_gl->glUniform3fv(location, count, f);
@@ -1001,6 +1007,19 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
     m_boundProgram = nullptr;
     ProgramEntry *entry = nullptr;
 
+    // Shadow code only where a lookup can find a caster: a receiver's pixels outside every
+    // map's frustum (ui::shadowFootprint) are drawn with the same variant without shadows,
+    // whose V = 1 is what the lookup would give there. The shadowed program draws first,
+    // scissored to the footprint; the plain one then draws the rest, where the depth test
+    // (LESS against the equal depth of the same triangles, gl_Position is invariant) keeps
+    // the footprint's pixels. A convex builtin under a finite light needs the shadow code
+    // everywhere (its own soft terminator).
+    core::VariantKey plainKey = sceneKey;
+    plainKey.shadows = plainKey.softShadows = false;
+    const bool splitShadows = !forcedKey && sceneKey.shadows;
+    const WindowBox wholeView {x, y, x + width, y + height};
+    m_lastShadowedPixels = 0;
+
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const core::Object &o = scene.objects[i];
         const GpuMesh *mesh = meshFor(i, o);
@@ -1009,12 +1028,39 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         const core::MaterialT<float> m = core::toEval<float>(o.material);
         const glm::vec3 ambient = core::ambientTerm(m, gpu);
         const std::string baked = bakedLights + (bakedMaterials.empty() ? std::string() : bakedMaterials[i]);
-        entry = programFor(programKey, uber, baked, bake, m_accumulating);
+        const glm::dmat4 model = core::modelMatrix(o.transform);
+        WindowBox footprint = wholeView;
+        if (splitShadows) {
+            footprint = {};
+            std::vector<bool> onlyThis(scene.objects.size(), false);
+            onlyThis[i] = true;
+            for (size_t li = 0; li < m_shadowPlans.size() && li < scene.lights.size(); ++li) {
+                const ShadowMapPlan &plan = m_shadowPlans[li];
+                if (plan.kind == ShadowMapKind::None)
+                    continue;
+                if (plan.size > 0.0 && core::isConvexBuiltin(o)) {
+                    footprint = wholeView;
+                    break;
+                }
+                // No caster of this light can reach this receiver (a convex builtin is not its
+                // own): its lookups would all find V = 1.
+                if (core::shadowCasters(scene, scene.lights[li], &m_objectMeshes, &onlyThis).empty())
+                    continue;
+                const WindowBox f = shadowFootprint(plan, model, mesh->lo, mesh->hi, viewProjection, x, y, width, height);
+                if (f.empty())
+                    continue;
+                footprint = footprint.empty() ? f
+                                              : WindowBox {std::min(footprint.x0, f.x0), std::min(footprint.y0, f.y0),
+                                                           std::max(footprint.x1, f.x1), std::max(footprint.y1, f.y1)};
+            }
+        }
+        m_lastShadowedPixels += footprint.empty() ? 0 : (long long)(footprint.x1 - footprint.x0) * (footprint.y1 - footprint.y0);
+        const auto drawWith = [&](const core::VariantKey &key) -> bool {
+        entry = programFor(key, uber, baked, bake, m_accumulating);
         if (!entry)
             return false;
-        useProgram(*entry, scene, programKey.totalLights(), sceneKey);
+        useProgram(*entry, scene, key.totalLights(), sceneKey);
         m_lastBakedDraws += entry->baked ? 1 : 0;
-        const glm::dmat4 model = core::modelMatrix(o.transform);
         const glm::mat4 modelF(model);
         const glm::dmat4 objectToClip = viewProjection * model;
         const glm::mat4 mvp(objectToClip);  // multiplied in double, then rounded
@@ -1028,9 +1074,8 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         setUniform(*entry, "ks", UniformKind::Vec3, glm::value_ptr(m.ks));
         setUniform(*entry, "alpha", UniformKind::Float, &m.alpha);
         if (entry->shadows) {
-            const GLint self[2] = {GLint(i) + 1, core::isConvexBuiltin(o) ? 1 : 0};
-            setUniform(*entry, "shadowSelf", UniformKind::Int, &self[0]);
-            setUniform(*entry, "shadowSelfConvex", UniformKind::Int, &self[1]);
+            const GLint convex = core::isConvexBuiltin(o) ? 1 : 0;
+            setUniform(*entry, "shadowSelfConvex", UniformKind::Int, &convex);
         }
 
         // Back-face culling where it changes no pixel. Take mesh + caps (its holes closed,
@@ -1061,7 +1106,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         if (!cull) {
             m_gl->glDisable(GL_CULL_FACE);
             m_gl->glDrawElements(GL_TRIANGLES, mesh->indexCount, GL_UNSIGNED_INT, nullptr);
-            continue;
+            return true;
         }
         // A mirroring transform (det < 0) or an inward-facing mesh turns the winding.
         const bool ccwOutside = mesh->outward == (det > 0.0);
@@ -1071,7 +1116,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         m_gl->glDrawElements(GL_TRIANGLES, mesh->indexCount, GL_UNSIGNED_INT, nullptr);
         ++m_lastCulledDraws;
         if (mesh->caps.empty())
-            continue;
+            return true;
         const WindowRect viewport {x, y, x + width, y + height};
         WindowRect bounds = viewport;
         if (m_scissor) {
@@ -1080,12 +1125,12 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                       std::min(bounds.x1, sc[0] + sc[2]), std::min(bounds.y1, sc[1] + sc[3])};
         }
         if (bounds.empty())
-            continue;
+            return true;
         const glm::dvec3 eyeObject(glm::inverse(model) * glm::dvec4(scene.camera.eye, 1.0));
         const WindowRect hole =
             holeWindow(mesh->caps, mesh->outward, eyeObject, objectToClip, viewport, bounds);
         if (hole.empty())
-            continue;
+            return true;
         m_gl->glEnable(GL_SCISSOR_TEST);
         m_gl->glScissor(hole.x0, hole.y0, hole.x1 - hole.x0, hole.y1 - hole.y0);
         m_gl->glCullFace(GL_FRONT);
@@ -1101,7 +1146,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         for (const GpuMesh::Run &run : mesh->runs) {
             if (!boxMeetsWindow(run.lo, run.hi, objectToClip, viewport, hole)) {
                 flush();
-                continue;
+                return true;
             }
             if (count == 0)
                 first = run.firstIndex;
@@ -1116,11 +1161,45 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
             m_gl->glDisable(GL_SCISSOR_TEST);
         }
         ++m_lastHoleDraws;
+        return true;
+        };
+        if (footprint.empty()) {
+            if (!drawWith(plainKey))
+                return false;
+        } else if (footprint == wholeView) {
+            if (!drawWith(programKey))
+                return false;
+        } else {
+            const std::optional<std::array<int, 4>> outer = m_scissor;
+            std::array<int, 4> box {footprint.x0, footprint.y0, footprint.x1 - footprint.x0, footprint.y1 - footprint.y0};
+            if (outer) {
+                const std::array<int, 4> &sc = *outer;
+                const int x0 = std::max(box[0], sc[0]), y0 = std::max(box[1], sc[1]);
+                const int x1 = std::min(box[0] + box[2], sc[0] + sc[2]), y1 = std::min(box[1] + box[3], sc[1] + sc[3]);
+                box = {x0, y0, std::max(x1 - x0, 0), std::max(y1 - y0, 0)};
+            }
+            bool ok = true;
+            if (box[2] > 0 && box[3] > 0) {
+                m_scissor = box;
+                m_gl->glEnable(GL_SCISSOR_TEST);
+                m_gl->glScissor(box[0], box[1], box[2], box[3]);
+                ok = drawWith(programKey);
+                m_scissor = outer;
+                if (outer)
+                    m_gl->glScissor((*outer)[0], (*outer)[1], (*outer)[2], (*outer)[3]);
+                else
+                    m_gl->glDisable(GL_SCISSOR_TEST);
+            }
+            if (!ok || !drawWith(plainKey))
+                return false;
+        }
     }
     m_gl->glBindVertexArray(0);
     m_gl->glDisable(GL_CULL_FACE);
     m_gl->glFrontFace(GL_CCW);
     m_gl->glUseProgram(0);
+    if (m_shadowRawSampler)
+        m_gl->glBindSampler(GLuint(kShadowRawUnit), 0);  // the unit's texture reads as before
     m_boundProgram = nullptr;
     return true;
 }
@@ -1356,8 +1435,9 @@ GlRenderer::ProgramEntry *GlRenderer::shadowProgram()
     if (ProgramEntry *cached = cachedProgram(cacheName))
         return cached->id ? cached : nullptr;
     // Each texel: the caster's metric (|p − origin| from an eye, or dot(p, s) along a sun's
-    // travel direction s) and its object index + 1. The world position is the scene pass's
-    // (modelMatrix · position in float), so a receiver compares like with like.
+    // travel direction s) as the depth (m − m0) / range (ShadowMapPlan::depthOffset/Range),
+    // nearest wins. The world position is the scene pass's (modelMatrix · position in float),
+    // so a receiver compares like with like.
     static const char *vertex = R"(#version 330 core
 layout(location = 0) in vec3 position;
 uniform mat4 modelMatrix;
@@ -1373,11 +1453,11 @@ void main()
 in vec3 worldPosition;
 uniform vec3 origin;
 uniform int ortho;
-uniform float objectId;
-out vec2 value;
+uniform vec2 depthMap;  // (m0, 1 / range)
 void main()
 {
-    value = vec2(ortho != 0 ? dot(worldPosition, origin) : length(worldPosition - origin), objectId);
+    float metric = ortho != 0 ? dot(worldPosition, origin) : length(worldPosition - origin);
+    gl_FragDepth = clamp((metric - depthMap.x) * depthMap.y, 0.0, 1.0);
 }
 )";
     QString log;
@@ -1395,12 +1475,12 @@ void GlRenderer::releaseShadowMaps()
     if (m_gl) {
         if (m_shadowTexture)
             m_gl->glDeleteTextures(1, &m_shadowTexture);
-        if (m_shadowDepth)
-            m_gl->glDeleteRenderbuffers(1, &m_shadowDepth);
+        if (m_shadowRawSampler)
+            m_gl->glDeleteSamplers(1, &m_shadowRawSampler);
         if (m_shadowFbo)
             m_gl->glDeleteFramebuffers(1, &m_shadowFbo);
     }
-    m_shadowTexture = m_shadowDepth = m_shadowFbo = 0;
+    m_shadowTexture = m_shadowRawSampler = m_shadowFbo = 0;
     m_shadowTextureSize = m_shadowTextureLayers = 0;
     m_shadowCache.clear();
     m_shadowPlans.clear();
@@ -1470,22 +1550,30 @@ bool GlRenderer::shadowPass(const Frame &frame)
         m_shadowPlans = std::move(plans);
         m_shadowCache.resize(scene.lights.size());
         m_gl->glGenTextures(1, &m_shadowTexture);
+        // A depth texture: the scene pass's compares are the hardware's (GL_LINEAR: the
+        // bilinear weights of 2 × 2 compares in one fetch); the raw sampler reads the values.
         m_gl->glBindTexture(GL_TEXTURE_2D_ARRAY, m_shadowTexture);
-        m_gl->glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RG32F, size, size, layers, 0, GL_RG, GL_FLOAT, nullptr);
-        m_gl->glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        m_gl->glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        m_gl->glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_DEPTH_COMPONENT32F, size, size, layers, 0,
+                           GL_DEPTH_COMPONENT, GL_FLOAT, nullptr);
+        m_gl->glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        m_gl->glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         m_gl->glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, 0);
         m_gl->glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
         m_gl->glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        m_gl->glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+        m_gl->glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
         m_gl->glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
-        m_gl->glGenRenderbuffers(1, &m_shadowDepth);
-        m_gl->glBindRenderbuffer(GL_RENDERBUFFER, m_shadowDepth);
-        m_gl->glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, size, size);
-        m_gl->glBindRenderbuffer(GL_RENDERBUFFER, 0);
+        m_gl->glGenSamplers(1, &m_shadowRawSampler);
+        m_gl->glSamplerParameteri(m_shadowRawSampler, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        m_gl->glSamplerParameteri(m_shadowRawSampler, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        m_gl->glSamplerParameteri(m_shadowRawSampler, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        m_gl->glSamplerParameteri(m_shadowRawSampler, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        m_gl->glSamplerParameteri(m_shadowRawSampler, GL_TEXTURE_COMPARE_MODE, GL_NONE);
         m_gl->glGenFramebuffers(1, &m_shadowFbo);
         m_gl->glBindFramebuffer(GL_FRAMEBUFFER, m_shadowFbo);
-        m_gl->glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m_shadowDepth);
-        m_gl->glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, m_shadowTexture, 0, 0);
+        m_gl->glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, m_shadowTexture, 0, 0);
+        m_gl->glDrawBuffer(GL_NONE);
+        m_gl->glReadBuffer(GL_NONE);
         const GLenum status = m_gl->glCheckFramebufferStatus(GL_FRAMEBUFFER);
         m_gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previousFbo));
         if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -1542,15 +1630,14 @@ bool GlRenderer::shadowPass(const Frame &frame)
         }
         const glm::vec3 origin(plan.origin);
         const GLint ortho = plan.kind == ShadowMapKind::Ortho ? 1 : 0;
+        const GLfloat depthMap[2] = {GLfloat(plan.depthOffset), GLfloat(1.0 / plan.depthRange)};
         setUniform(*entry, "origin", UniformKind::Vec3, glm::value_ptr(origin));
         setUniform(*entry, "ortho", UniformKind::Int, &ortho);
+        setUniform(*entry, "depthMap", UniformKind::Vec2, depthMap);
         for (size_t layer = 0; layer < plan.layers.size(); ++layer) {
-            m_gl->glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, m_shadowTexture, 0,
+            m_gl->glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, m_shadowTexture, 0,
                                             GLint(plan.firstLayer + int(layer)));
-            // No caster: a metric beyond any receiver's, object 0.
-            const GLfloat clearValue[4] = {3.0e38f, 0.0f, 0.0f, 0.0f};
-            m_gl->glClearBufferfv(GL_COLOR, 0, clearValue);
-            m_gl->glClear(GL_DEPTH_BUFFER_BIT);
+            m_gl->glClear(GL_DEPTH_BUFFER_BIT);  // 1: no caster
             const glm::mat4 layerMatrix(plan.layers[layer]);
             setUniform(*entry, "layerMatrix", UniformKind::Mat4, glm::value_ptr(layerMatrix));
             for (int c : plan.casters) {
@@ -1558,10 +1645,21 @@ bool GlRenderer::shadowPass(const Frame &frame)
                 const GpuMesh *mesh = meshFor(size_t(c), o);
                 if (!mesh)
                     continue;
-                const glm::mat4 modelF(core::modelMatrix(o.transform));
-                const GLfloat id = GLfloat(c + 1);
+                const glm::dmat4 model = core::modelMatrix(o.transform);
+                const glm::mat4 modelF(model);
                 setUniform(*entry, "modelMatrix", UniformKind::Mat4, glm::value_ptr(modelF));
-                setUniform(*entry, "objectId", UniformKind::Float, &id);
+                // A closed convex builtin (sphere, cube) by its faces turned away from the light
+                // only: they lie behind its lit side along every ray from the light, so it never
+                // hides that side from itself, and its outline (its shadow) is the same.
+                const double det = glm::determinant(glm::dmat3(model));
+                const bool backOnly = core::isConvexBuiltin(o) && mesh->cullable && std::isfinite(det) && det != 0.0;
+                if (backOnly) {
+                    m_gl->glEnable(GL_CULL_FACE);
+                    m_gl->glFrontFace(mesh->outward == (det > 0.0) ? GL_CCW : GL_CW);
+                    m_gl->glCullFace(GL_FRONT);
+                } else {
+                    m_gl->glDisable(GL_CULL_FACE);
+                }
                 m_gl->glBindVertexArray(mesh->vao);
                 m_gl->glDrawElements(GL_TRIANGLES, mesh->indexCount, GL_UNSIGNED_INT, nullptr);
             }
@@ -1570,6 +1668,9 @@ bool GlRenderer::shadowPass(const Frame &frame)
         m_shadowCache[li] = std::move(sig);
     }
     if (bound) {
+        m_gl->glDisable(GL_CULL_FACE);
+        m_gl->glFrontFace(GL_CCW);
+        m_gl->glCullFace(GL_BACK);
         m_gl->glBindVertexArray(0);
         m_gl->glUseProgram(0);
         m_gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previousFbo));
@@ -1582,7 +1683,8 @@ void GlRenderer::setShadowUniforms(ProgramEntry &entry, const core::Scene &scene
 {
     // Per light in the GPU's order (core::gpuLights: grouped by type in table order, scene
     // order within a type, enabled only).
-    std::vector<GLfloat> a(size_t(std::max(slotCount, 1)) * 4, 0.0f), b(a.size(), 0.0f);
+    std::vector<GLfloat> a(size_t(std::max(slotCount, 1)) * 4, 0.0f), b(a.size(), 0.0f),
+        c(size_t(std::max(slotCount, 1)) * 2, 0.0f);
     int g = 0;
     for (const core::LightTypeInfo &info : core::lightTypes())
         for (size_t li = 0; li < scene.lights.size(); ++li) {
@@ -1603,6 +1705,8 @@ void GlRenderer::setShadowUniforms(ProgramEntry &entry, const core::Scene &scene
                 pb[1] = GLfloat(plan.origin.y);
                 pb[2] = GLfloat(plan.origin.z);
                 pb[3] = GLfloat(plan.nearMetric);
+                c[size_t(g) * 2] = GLfloat(plan.depthOffset);
+                c[size_t(g) * 2 + 1] = GLfloat(1.0 / plan.depthRange);
             }
             ++g;
         }
@@ -1614,11 +1718,17 @@ void GlRenderer::setShadowUniforms(ProgramEntry &entry, const core::Scene &scene
         }
     setUniform(entry, "shadowParamA", UniformKind::Vec4, a.data(), slotCount);
     setUniform(entry, "shadowParamB", UniformKind::Vec4, b.data(), slotCount);
+    setUniform(entry, "shadowParamC", UniformKind::Vec2, c.data(), slotCount);
     setUniform(entry, "shadowMatrix", UniformKind::Mat4, matrices.data(), kMaxShadowLayers);
-    const GLint unit = kShadowTextureUnit;
-    setUniform(entry, "shadowMaps", UniformKind::Int, &unit);
+    const GLint units[2] = {kShadowTextureUnit, kShadowRawUnit};
+    setUniform(entry, "shadowMaps", UniformKind::Int, &units[0]);
+    setUniform(entry, "shadowDepths", UniformKind::Int, &units[1]);
+    // One texture on two units: compared (its own state) and raw (the sampler object's).
     m_gl->glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
     m_gl->glBindTexture(GL_TEXTURE_2D_ARRAY, m_shadowTexture);
+    m_gl->glActiveTexture(GL_TEXTURE0 + kShadowRawUnit);
+    m_gl->glBindTexture(GL_TEXTURE_2D_ARRAY, m_shadowTexture);
+    m_gl->glBindSampler(GLuint(kShadowRawUnit), m_shadowRawSampler);
     m_gl->glActiveTexture(GL_TEXTURE0);
 }
 

@@ -203,6 +203,11 @@ public:
     const core::VariantKey &lastSceneKey() const { return m_lastSceneKey; }
     /// Of those, the draws with a baked program (RenderOptions::bake); for tests.
     int lastBakedDraws() const { return m_lastBakedDraws; }
+    /// Pixels of the last drawObjects' viewports inside the receivers' shadow footprints
+    /// (ui::shadowFootprint: where the shadowed program draws; summed over objects, so
+    /// overlapping objects count twice); the rest of a shadowed scene is drawn without shadow
+    /// code. For tests and the performance notes.
+    long long lastShadowedPixels() const { return m_lastShadowedPixels; }
 
 private:
     struct GpuMesh
@@ -238,7 +243,7 @@ private:
         std::map<std::string, int> locations;              ///< by uniform name (−1: not active)
         std::map<int, std::vector<unsigned char>> values;  ///< by location: bytes last sent
     };
-    enum class UniformKind { Float, Vec3, Vec4, Mat3, Mat4, Int };
+    enum class UniformKind { Float, Vec2, Vec3, Vec4, Mat3, Mat4, Int };
 
     /// The passes of a frame, run in this order by render(); each draws into the bound
     /// framebuffer (the frame's targets: the window's, or FrameTargets for renderToImage).
@@ -324,6 +329,7 @@ private:
     std::optional<std::array<int, 4>> m_scissor;
     int m_lastDraws = 0;
     int m_lastBakedDraws = 0;
+    long long m_lastShadowedPixels = 0;
     float m_termExposure = 1.0f;  ///< RenderOptions::termExposure of the frame being drawn
     RenderOptions::Bake m_bake = RenderOptions::Bake::Off;  ///< of the frame being drawn
     /// The frame targets of renderToImage (a window's frame draws into the window's own).
@@ -341,12 +347,13 @@ private:
     bool m_lightUboValid = false;
     int m_lastOverlayVertices = 0;
 
-    // Shadow maps: one RG32F texture array (metric, object index + 1), a depth buffer and a
-    // framebuffer; m_shadowPlans by scene light index; per light what its layers were last
+    // Shadow maps: one DEPTH_COMPONENT32F texture array (the casters' metric, mapped to [0, 1]),
+    // a sampler object that reads it raw (no compare) and a framebuffer; m_shadowPlans by scene light index; per light what its layers were last
     // rendered from, so that an unchanged light with unchanged casters is not rendered again.
     static constexpr int kMaxShadowLayers = 24;
-    static constexpr int kShadowTextureUnit = 1;
-    unsigned m_shadowTexture = 0, m_shadowDepth = 0, m_shadowFbo = 0;
+    static constexpr int kShadowTextureUnit = 1;  // compared (sampler2DArrayShadow)
+    static constexpr int kShadowRawUnit = 2;      // raw values (sampler2DArray, PCSS)
+    unsigned m_shadowTexture = 0, m_shadowRawSampler = 0, m_shadowFbo = 0;
     int m_shadowTextureSize = 0, m_shadowTextureLayers = 0;
     std::vector<ShadowMapPlan> m_shadowPlans;
     struct ShadowSignature

@@ -97,6 +97,9 @@ ShadowMapPlan planShadowMap(const core::Light &light, const std::vector<int> &ca
         const double tanHalf = std::tan(0.5 * glm::radians(std::clamp(light.angularDiameterDeg, 0.0, 90.0)));
         plan.size = light.angularDiameterDeg > 0.0 ? tanHalf : 0.0;
         plan.nearMetric = nearMetric;
+        // dot(p, s) of the casters spans [nearMetric, nearMetric + zMax − zMin].
+        plan.depthOffset = nearMetric - depthPad;
+        plan.depthRange = (zMax - zMin) + 2.0 * depthPad;
         plan.layers = {glm::ortho(-half, half, -half, half, zMin - depthPad, zMax + depthPad) * view};
         return plan;
     }
@@ -122,6 +125,8 @@ ShadowMapPlan planShadowMap(const core::Light &light, const std::vector<int> &ca
     const double zNear = std::max(nearest, farthest * 1e-4);
     const double zFar = farthest * 1.001;
     plan.nearMetric = std::max(nearest, 0.0);
+    plan.depthOffset = 0.0;
+    plan.depthRange = zFar;  // |p − eye| of a caster is below the far plane
 
     // One cone over the casters: axis the mean direction, half-angle the widest caster edge.
     double halfAngle = 4.0;  // > π: none yet
@@ -163,6 +168,79 @@ ShadowMapPlan planShadowMap(const core::Light &light, const std::vector<int> &ca
     for (int f = 0; f < 6; ++f)
         plan.layers.push_back(projection * glm::lookAt(eye, eye + dirs[f], ups[f]));
     return plan;
+}
+
+WindowBox shadowFootprint(const ShadowMapPlan &plan, const glm::dmat4 &model, const glm::dvec3 &lo,
+                          const glm::dvec3 &hi, const glm::dmat4 &viewProjection, int x, int y, int width,
+                          int height)
+{
+    const WindowBox whole {x, y, x + width, y + height};
+    if (plan.kind == ShadowMapKind::None || plan.layers.empty())
+        return {};
+    if (plan.kind == ShadowMapKind::Cube || plan.layers.size() != 1)
+        return whole;
+    // The frustum's planes as (a, b, c, d), inside where a·x + b·y + c·z + d ≥ 0: w ± x ≥ 0,
+    // w ± y ≥ 0 and, for a perspective map, w ≥ 0 (in front of its eye).
+    const glm::dmat4 &m = plan.layers.front();
+    const auto row = [&](int k) { return glm::dvec4(m[0][k], m[1][k], m[2][k], m[3][k]); };
+    std::vector<glm::dvec4> planes = {row(3) + row(0), row(3) - row(0), row(3) + row(1), row(3) - row(1)};
+    if (plan.kind == ShadowMapKind::Perspective)
+        planes.push_back(row(3));
+    // The box's six faces in world space, each clipped by every plane (Sutherland–Hodgman):
+    // the clipped faces' vertices, with the map's eye when it lies in the box, are the
+    // vertices of box ∩ frustum.
+    glm::dvec3 corner[8];
+    for (int c = 0; c < 8; ++c)
+        corner[c] = glm::dvec3(model * glm::dvec4((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y,
+                                                  (c & 4) ? hi.z : lo.z, 1.0));
+    static const int faces[6][4] = {{0, 1, 3, 2}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 3, 7, 5}};
+    std::vector<glm::dvec3> points;
+    for (const auto &face : faces) {
+        std::vector<glm::dvec3> poly = {corner[face[0]], corner[face[1]], corner[face[2]], corner[face[3]]};
+        for (const glm::dvec4 &pl : planes) {
+            std::vector<glm::dvec3> out;
+            for (size_t k = 0; k < poly.size(); ++k) {
+                const glm::dvec3 &a = poly[k];
+                const glm::dvec3 &b = poly[(k + 1) % poly.size()];
+                const double da = glm::dot(glm::dvec3(pl), a) + pl.w;
+                const double db = glm::dot(glm::dvec3(pl), b) + pl.w;
+                if (da >= 0.0)
+                    out.push_back(a);
+                if ((da >= 0.0) != (db >= 0.0))
+                    out.push_back(a + (b - a) * (da / (da - db)));
+            }
+            poly = std::move(out);
+            if (poly.empty())
+                break;
+        }
+        points.insert(points.end(), poly.begin(), poly.end());
+    }
+    if (plan.kind == ShadowMapKind::Perspective) {
+        const glm::dmat4 inverse = glm::inverse(model);
+        const glm::dvec3 q(inverse * glm::dvec4(plan.origin, 1.0));
+        if (glm::all(glm::greaterThanEqual(q, glm::min(lo, hi))) && glm::all(glm::lessThanEqual(q, glm::max(lo, hi))))
+            points.push_back(plan.origin);
+    }
+    if (points.empty())
+        return {};
+    glm::dvec2 wlo(std::numeric_limits<double>::infinity()), whi = -wlo;
+    for (const glm::dvec3 &p : points) {
+        const glm::dvec4 clip = viewProjection * glm::dvec4(p, 1.0);
+        if (!(clip.w > 1e-9 * (std::abs(clip.x) + std::abs(clip.y) + std::abs(clip.z) + 1e-300)))
+            return whole;  // at or behind the eye: no window bounds
+        const glm::dvec2 w(x + (clip.x / clip.w + 1.0) * 0.5 * width, y + (clip.y / clip.w + 1.0) * 0.5 * height);
+        wlo = glm::min(wlo, w);
+        whi = glm::max(whi, w);
+    }
+    if (!std::isfinite(wlo.x) || !std::isfinite(wlo.y) || !std::isfinite(whi.x) || !std::isfinite(whi.y))
+        return whole;
+    const auto clampTo = [](double v, int a, int b) { return int(std::clamp(v, double(a), double(b))); };
+    WindowBox r;
+    r.x0 = clampTo(std::floor(wlo.x) - 2.0, whole.x0, whole.x1);
+    r.y0 = clampTo(std::floor(wlo.y) - 2.0, whole.y0, whole.y1);
+    r.x1 = clampTo(std::ceil(whi.x) + 2.0, whole.x0, whole.x1);
+    r.y1 = clampTo(std::ceil(whi.y) + 2.0, whole.y0, whole.y1);
+    return r.empty() ? WindowBox {} : r;
 }
 
 bool sphereInView(const core::Camera &camera, double aspect, const core::BoundingSphere &sphere)

@@ -32,6 +32,10 @@ struct ShadowMapPlan
     double size = 0.0;
     /// The smallest metric of a caster (PCSS's blocker search stops there).
     double nearMetric = 0.0;
+    /// How a metric m is stored in the depth map: (m − depthOffset) / depthRange, in [0, 1)
+    /// for every caster (1: no caster).
+    double depthOffset = 0.0;
+    double depthRange = 1.0;
     std::vector<glm::dmat4> layers;  ///< world → clip, one per layer (cube: +x −x +y −y +z −z)
     std::vector<int> casters;        ///< object indices drawn into the maps
 };
@@ -49,6 +53,24 @@ glm::dvec3 lightSamplePoint(const core::Light &light, const glm::dvec3 &towards,
 ShadowMapPlan planShadowMap(const core::Light &light, const std::vector<int> &casters,
                             const std::vector<core::BoundingSphere> &spheres, int mapSize, int sample,
                             int count);
+
+/// A window rectangle in pixels, GL's bottom-left origin, [x0, x1) × [y0, y1).
+struct WindowBox
+{
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x0 >= x1 || y0 >= y1; }
+    bool operator==(const WindowBox &) const = default;
+};
+
+/// Where in the viewport (x, y, width, height; GL's origin) a receiver can lie inside the map
+/// of `plan` — the only place its lookup can find a caster: the window bounds of the
+/// receiver's box (object-space [lo, hi] under `model`) clipped to the map's frustum (its four
+/// side planes, and in front of a perspective map's eye), widened by two pixels. Empty when
+/// they do not meet; the whole viewport for a cube map, or when a clipped point lies at or
+/// behind the camera's eye. `viewProjection`: world → the camera's clip space.
+WindowBox shadowFootprint(const ShadowMapPlan &plan, const glm::dmat4 &model, const glm::dvec3 &lo,
+                          const glm::dvec3 &hi, const glm::dmat4 &viewProjection, int x, int y, int width,
+                          int height);
 
 /// Whether a bounding sphere meets the view frustum of `camera` (aspect = width / height).
 bool sphereInView(const core::Camera &camera, double aspect, const core::BoundingSphere &sphere);
