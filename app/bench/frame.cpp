@@ -58,7 +58,8 @@ void printFrameHelp()
 {
     std::cout << kFrameUsage << "\n\n"
               << "Draws SCENE offscreen through the editor's GL renderer and prints one JSON line:\n"
-              << "  {\"frames\":N,\"gpu_ms_median\":G,\"wall_ms_median\":W,\"variant\":\"NAME\",\"cpu_ms_median\":C}\n\n"
+              << "  {\"frames\":N,\"gpu_ms_median\":G,\"wall_ms_median\":W,\"variant\":\"NAME\","
+                 "\"cpu_ms_median\":C}\n\n"
               << "  --size WxH       framebuffer size (default 800x600)\n"
               << "  --frames N       timed frames (default 200); medians over them are printed\n"
               << "  --warmup N       untimed frames first (default 20; the first compiles the program)\n"
@@ -78,8 +79,8 @@ void printFrameHelp()
               << "gpu_ms is a GL_TIME_ELAPSED query around the frame's draw calls; wall_ms is the wall\n"
               << "clock from the start of the frame to the end of glFinish; cpu_ms is the CPU time of the\n"
               << "whole process over the same span (every thread: llvmpipe's rasteriser threads too),\n"
-              << "which load from other processes inflates far less than wall_ms. Needs an OpenGL 3.3 core\n"
-              << "context: run under Xvfb without a display (xvfb-run -a phong-bench frame ...).\n"
+              << "which load from other processes inflates far less than wall_ms. Needs an OpenGL 3.3\n"
+              << "core context: run under Xvfb without a display (xvfb-run -a phong-bench frame ...).\n"
               << "Exit status: 0 success, 1 a frame failed, 2 bad input or arguments, 3 no OpenGL context.\n";
 }
 

@@ -34,7 +34,8 @@ core::Scene sphereOnFloor(core::LightType type)
     core::Light ambient = makeLight(core::LightType::Ambient, {0.15, 0.15, 0.15});
     core::Light light = makeLight(type, {0.9, 0.9, 0.9});
     light.position = {1.2, 5.0, 0.8};
-    light.direction = type == core::LightType::Spot ? glm::dvec3(-1.2, -5.0, -0.8) : glm::dvec3(-0.4, -1.0, -0.3);
+    light.direction =
+        type == core::LightType::Spot ? glm::dvec3(-1.2, -5.0, -0.8) : glm::dvec3(-0.4, -1.0, -0.3);
     if (type == core::LightType::Spot)
         light.cutoffDeg = 45.0;
     light.shadows = true;
@@ -130,7 +131,8 @@ protected:
 
 TEST_F(ShadowsGlTest, hardShadowsOfPointSpotAndDirectionalLightsMatchTheCpuOn98PercentOfPixels)
 {
-    for (core::LightType type : {core::LightType::Point, core::LightType::Spot, core::LightType::Directional}) {
+    for (core::LightType type :
+         {core::LightType::Point, core::LightType::Spot, core::LightType::Directional}) {
         const core::Scene s = sphereOnFloor(type);
         const std::string what = std::string("hard ") + std::string(core::lightTypeInfo(type).name);
         expectAgreement(s, what.c_str(), 0.98);
@@ -189,7 +191,8 @@ TEST_F(ShadowsGlTest, noAcneOnBuiltinsOrMeshesDownToGrazingLight)
             lit += isLit && c.rgba[p * 4 + 3] > 0.5f ? 1 : 0;
             acne += isLit && c.rgba[p * 4 + 3] > 0.5f && darker ? 1 : 0;
         }
-        std::printf("sun at %.0f deg: %zu of %zu lit pixels darker in GL by > 4/255\n", elevationDeg, acne, lit);
+        std::printf("sun at %.0f deg: %zu of %zu lit pixels darker in GL by > 4/255\n", elevationDeg, acne,
+                    lit);
         EXPECT_GT(lit, size_t(kW) * size_t(kH) / 4);
         // The shadow's edge is a few pixels PCF-soft; acne would cover whole faces.
         EXPECT_LE(double(acne), 0.01 * double(lit)) << "sun at " << elevationDeg << " deg";
@@ -213,7 +216,8 @@ TEST_F(ShadowsGlTest, aSphereRestingOnTheFloorKeepsItsContactShadowWithoutLeak)
         // The floor's umbra: where the light would add much but the exact V is 0 (the floor
         // is grey; its ambient-only value is 0.15 · 0.1).
         const size_t i = p * 4;
-        const bool inUmbra = std::abs(c.rgba[i] - 0.015f) < 0.5f / 255.0f && unshadowed.rgba[i] > c.rgba[i] + 0.1f;
+        const bool inUmbra =
+            std::abs(c.rgba[i] - 0.015f) < 0.5f / 255.0f && unshadowed.rgba[i] > c.rgba[i] + 0.1f;
         umbra += inUmbra ? 1 : 0;
         const bool leak = inUmbra && g.rgba[i] > c.rgba[i] + 4.0f / 255.0f;
         leaks += leak ? 1 : 0;
@@ -253,13 +257,15 @@ TEST_F(ShadowsGlTest, theProgramHasNoShadowCodeWhenNothingCanShadowAVisibleRecei
     core::Scene s = sphereOnFloor(core::LightType::Point);
     ASSERT_FALSE(gl(s).empty());
     EXPECT_TRUE(m_renderer.lastSceneKey().shadows);
-    EXPECT_TRUE(ui::GlRenderer::shaderSource(m_renderer.lastSceneKey(), true).contains("#define HAS_SHADOWS 1"));
+    EXPECT_TRUE(
+        ui::GlRenderer::shaderSource(m_renderer.lastSceneKey(), true).contains("#define HAS_SHADOWS 1"));
     // The ball alone (convex, hard light): nothing to shadow.
     core::Scene lone = s;
     lone.objects.pop_back();
     ASSERT_FALSE(gl(lone).empty());
     EXPECT_FALSE(m_renderer.lastSceneKey().shadows);
-    EXPECT_FALSE(ui::GlRenderer::shaderSource(m_renderer.lastSceneKey(), true).contains("#define HAS_SHADOWS"));
+    EXPECT_FALSE(
+        ui::GlRenderer::shaderSource(m_renderer.lastSceneKey(), true).contains("#define HAS_SHADOWS"));
     EXPECT_EQ(m_renderer.lastShadowPlans()[1].kind, ui::ShadowMapKind::None);
     // The floor turned away out of view behind the camera, the ball beside: the ball could
     // shadow only the floor, which is not in view.
@@ -348,8 +354,8 @@ TEST_F(ShadowsGlTest, pcssApproachesTheSoftShadowInOnePassAndBeatsTheHardShadowI
     hard.lights[1].radius = 0.0;
     const double h = regionAgreement(gl(hard), exact, r, 1);
     const double accumulated = regionAgreement(gl(s), exact, r, 1);
-    std::printf("penumbra within 4/255: hard %.1f %%, PCSS %.1f %%, 64 maps %.1f %%\n", 100.0 * h, 100.0 * soft,
-                100.0 * accumulated);
+    std::printf("penumbra within 4/255: hard %.1f %%, PCSS %.1f %%, 64 maps %.1f %%\n", 100.0 * h,
+                100.0 * soft, 100.0 * accumulated);
     EXPECT_GT(soft, h + 0.05);
     EXPECT_GT(accumulated, soft);
 }
@@ -364,7 +370,8 @@ TEST_F(ShadowsGlTest, tradeOfMapSizeAndFilterPerRegionConvergesWithAccumulation)
     s.lights[1].radius = 0.5;
     const core::Image exact = cpuImage(s);
     const std::vector<int> r = regions(s, 1, exact);
-    std::printf("| map | filter | lit | penumbra | umbra | all |\n| ---: | --- | ---: | ---: | ---: | ---: |\n");
+    std::printf(
+        "| map | filter | lit | penumbra | umbra | all |\n| ---: | --- | ---: | ---: | ---: | ---: |\n");
     for (int size : {512, 1024, 2048, 4096}) {
         double previousPenumbra = -1.0;
         for (int filter = 0; filter < 4; ++filter) {
@@ -394,8 +401,8 @@ TEST_F(ShadowsGlTest, tradeOfMapSizeAndFilterPerRegionConvergesWithAccumulation)
             const double lit = regionAgreement(g, exact, r, 0), pen = regionAgreement(g, exact, r, 1),
                          umb = regionAgreement(g, exact, r, 2);
             const double all = compare(g, exact, 4.0 / 255.0).fractionWithin;
-            std::printf("| %d | %s | %.1f %% | %.1f %% | %.1f %% | %.2f %% |\n", size, name, 100.0 * lit, 100.0 * pen,
-                        100.0 * umb, 100.0 * all);
+            std::printf("| %d | %s | %.1f %% | %.1f %% | %.1f %% | %.2f %% |\n", size, name, 100.0 * lit,
+                        100.0 * pen, 100.0 * umb, 100.0 * all);
             if (filter == 3 && size >= 1024) {
                 EXPECT_GE(lit, 0.98) << size;
                 EXPECT_GE(pen, 0.90) << size;

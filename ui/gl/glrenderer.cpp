@@ -1046,122 +1046,127 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                 // own): its lookups would all find V = 1.
                 if (core::shadowCasters(scene, scene.lights[li], &m_objectMeshes, &onlyThis).empty())
                     continue;
-                const WindowBox f = shadowFootprint(plan, model, mesh->lo, mesh->hi, viewProjection, x, y, width, height);
+                const WindowBox f =
+                    shadowFootprint(plan, model, mesh->lo, mesh->hi, viewProjection, x, y, width, height);
                 if (f.empty())
                     continue;
-                footprint = footprint.empty() ? f
-                                              : WindowBox {std::min(footprint.x0, f.x0), std::min(footprint.y0, f.y0),
-                                                           std::max(footprint.x1, f.x1), std::max(footprint.y1, f.y1)};
+                footprint = footprint.empty()
+                                ? f
+                                : WindowBox {std::min(footprint.x0, f.x0), std::min(footprint.y0, f.y0),
+                                             std::max(footprint.x1, f.x1), std::max(footprint.y1, f.y1)};
             }
         }
-        m_lastShadowedPixels += footprint.empty() ? 0 : (long long)(footprint.x1 - footprint.x0) * (footprint.y1 - footprint.y0);
+        m_lastShadowedPixels +=
+            footprint.empty() ? 0 : (long long)(footprint.x1 - footprint.x0) * (footprint.y1 - footprint.y0);
         const auto drawWith = [&](const core::VariantKey &key) -> bool {
-        entry = programFor(key, uber, baked, bake, m_accumulating);
-        if (!entry)
-            return false;
-        useProgram(*entry, scene, key.totalLights(), sceneKey);
-        m_lastBakedDraws += entry->baked ? 1 : 0;
-        const glm::mat4 modelF(model);
-        const glm::dmat4 objectToClip = viewProjection * model;
-        const glm::mat4 mvp(objectToClip);  // multiplied in double, then rounded
-        const glm::mat3 normalF(core::normalMatrix(model));
-        setUniform(*entry, "modelMatrix", UniformKind::Mat4, glm::value_ptr(modelF));
-        setUniform(*entry, "modelViewProjection", UniformKind::Mat4, glm::value_ptr(mvp));
-        setUniform(*entry, "normalMatrix", UniformKind::Mat3, glm::value_ptr(normalF));
-        // Inactive in a program with the material baked (or without ambient lights): not sent.
-        setUniform(*entry, "ambientTerm", UniformKind::Vec3, glm::value_ptr(ambient));
-        setUniform(*entry, "kd", UniformKind::Vec3, glm::value_ptr(m.kd));
-        setUniform(*entry, "ks", UniformKind::Vec3, glm::value_ptr(m.ks));
-        setUniform(*entry, "alpha", UniformKind::Float, &m.alpha);
-        if (entry->shadows) {
-            const GLint convex = core::isConvexBuiltin(o) ? 1 : 0;
-            setUniform(*entry, "shadowSelfConvex", UniformKind::Int, &convex);
-        }
-
-        // Back-face culling where it changes no pixel. Take mesh + caps (its holes closed,
-        // core::SurfaceTopology): a closed, consistently oriented surface. Along a ray
-        // from an eye outside its bounds the first crossing enters it, through a front face or
-        // through a cap from outside; so a back face that is the nearest hit of the mesh lies
-        // behind a cap that faces the eye, inside the window bounds of that cap. Pass 1 draws
-        // the front faces; pass 2 the back faces, scissored to those bounds (none when every
-        // hole faces away; a closed mesh has no caps). Both passes keep the nearest fragment,
-        // so the image is the one-pass image. This assumes the capped surface does not pass
-        // through itself inside out; tests/gl/culling_test.cpp holds the images equal on the
-        // builtins, on cups seen into and on real models (docs/performance.md).
-        // Otherwise (no volume, many holes, the eye inside the bounds) every face is drawn.
-        bool cull = false;
-        const double det = glm::determinant(glm::dmat3(model));
-        if (cullHidden && mesh->cullable && std::isfinite(det) && det != 0.0) {
-            const glm::dmat4 mv = view * model;
-            double nearest = std::numeric_limits<double>::infinity();
-            for (int c = 0; c < 8; ++c) {
-                const glm::dvec3 corner((c & 1) ? mesh->hi.x : mesh->lo.x, (c & 2) ? mesh->hi.y : mesh->lo.y,
-                                        (c & 4) ? mesh->hi.z : mesh->lo.z);
-                nearest = std::min(nearest, -(mv * glm::dvec4(corner, 1.0)).z);
+            entry = programFor(key, uber, baked, bake, m_accumulating);
+            if (!entry)
+                return false;
+            useProgram(*entry, scene, key.totalLights(), sceneKey);
+            m_lastBakedDraws += entry->baked ? 1 : 0;
+            const glm::mat4 modelF(model);
+            const glm::dmat4 objectToClip = viewProjection * model;
+            const glm::mat4 mvp(objectToClip);  // multiplied in double, then rounded
+            const glm::mat3 normalF(core::normalMatrix(model));
+            setUniform(*entry, "modelMatrix", UniformKind::Mat4, glm::value_ptr(modelF));
+            setUniform(*entry, "modelViewProjection", UniformKind::Mat4, glm::value_ptr(mvp));
+            setUniform(*entry, "normalMatrix", UniformKind::Mat3, glm::value_ptr(normalF));
+            // Inactive in a program with the material baked (or without ambient lights): not sent.
+            setUniform(*entry, "ambientTerm", UniformKind::Vec3, glm::value_ptr(ambient));
+            setUniform(*entry, "kd", UniformKind::Vec3, glm::value_ptr(m.kd));
+            setUniform(*entry, "ks", UniformKind::Vec3, glm::value_ptr(m.ks));
+            setUniform(*entry, "alpha", UniformKind::Float, &m.alpha);
+            if (entry->shadows) {
+                const GLint convex = core::isConvexBuiltin(o) ? 1 : 0;
+                setUniform(*entry, "shadowSelfConvex", UniformKind::Int, &convex);
             }
-            cull = nearest > planes.zNear;
-        }
-        ++m_lastDraws;
-        m_gl->glBindVertexArray(mesh->vao);
-        if (!cull) {
-            m_gl->glDisable(GL_CULL_FACE);
-            m_gl->glDrawElements(GL_TRIANGLES, mesh->indexCount, GL_UNSIGNED_INT, nullptr);
-            return true;
-        }
-        // A mirroring transform (det < 0) or an inward-facing mesh turns the winding.
-        const bool ccwOutside = mesh->outward == (det > 0.0);
-        m_gl->glEnable(GL_CULL_FACE);
-        m_gl->glFrontFace(ccwOutside ? GL_CCW : GL_CW);
-        m_gl->glCullFace(GL_BACK);
-        m_gl->glDrawElements(GL_TRIANGLES, mesh->indexCount, GL_UNSIGNED_INT, nullptr);
-        ++m_lastCulledDraws;
-        if (mesh->caps.empty())
-            return true;
-        const WindowRect viewport {x, y, x + width, y + height};
-        WindowRect bounds = viewport;
-        if (m_scissor) {
-            const std::array<int, 4> &sc = *m_scissor;
-            bounds = {std::max(bounds.x0, sc[0]), std::max(bounds.y0, sc[1]),
-                      std::min(bounds.x1, sc[0] + sc[2]), std::min(bounds.y1, sc[1] + sc[3])};
-        }
-        if (bounds.empty())
-            return true;
-        const glm::dvec3 eyeObject(glm::inverse(model) * glm::dvec4(scene.camera.eye, 1.0));
-        const WindowRect hole =
-            holeWindow(mesh->caps, mesh->outward, eyeObject, objectToClip, viewport, bounds);
-        if (hole.empty())
-            return true;
-        m_gl->glEnable(GL_SCISSOR_TEST);
-        m_gl->glScissor(hole.x0, hole.y0, hole.x1 - hole.x0, hole.y1 - hole.y0);
-        m_gl->glCullFace(GL_FRONT);
-        // Only the runs of triangles whose window bounds meet the hole window, contiguous
-        // runs in one call.
-        int first = 0, count = 0;
-        const auto flush = [&] {
-            if (count > 0)
-                m_gl->glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT,
-                                     reinterpret_cast<const void *>(size_t(first) * sizeof(std::uint32_t)));
-            count = 0;
-        };
-        for (const GpuMesh::Run &run : mesh->runs) {
-            if (!boxMeetsWindow(run.lo, run.hi, objectToClip, viewport, hole)) {
-                flush();
+
+            // Back-face culling where it changes no pixel. Take mesh + caps (its holes closed,
+            // core::SurfaceTopology): a closed, consistently oriented surface. Along a ray
+            // from an eye outside its bounds the first crossing enters it, through a front face or
+            // through a cap from outside; so a back face that is the nearest hit of the mesh lies
+            // behind a cap that faces the eye, inside the window bounds of that cap. Pass 1 draws
+            // the front faces; pass 2 the back faces, scissored to those bounds (none when every
+            // hole faces away; a closed mesh has no caps). Both passes keep the nearest fragment,
+            // so the image is the one-pass image. This assumes the capped surface does not pass
+            // through itself inside out; tests/gl/culling_test.cpp holds the images equal on the
+            // builtins, on cups seen into and on real models (docs/performance.md).
+            // Otherwise (no volume, many holes, the eye inside the bounds) every face is drawn.
+            bool cull = false;
+            const double det = glm::determinant(glm::dmat3(model));
+            if (cullHidden && mesh->cullable && std::isfinite(det) && det != 0.0) {
+                const glm::dmat4 mv = view * model;
+                double nearest = std::numeric_limits<double>::infinity();
+                for (int c = 0; c < 8; ++c) {
+                    const glm::dvec3 corner((c & 1) ? mesh->hi.x : mesh->lo.x,
+                                            (c & 2) ? mesh->hi.y : mesh->lo.y,
+                                            (c & 4) ? mesh->hi.z : mesh->lo.z);
+                    nearest = std::min(nearest, -(mv * glm::dvec4(corner, 1.0)).z);
+                }
+                cull = nearest > planes.zNear;
+            }
+            ++m_lastDraws;
+            m_gl->glBindVertexArray(mesh->vao);
+            if (!cull) {
+                m_gl->glDisable(GL_CULL_FACE);
+                m_gl->glDrawElements(GL_TRIANGLES, mesh->indexCount, GL_UNSIGNED_INT, nullptr);
                 return true;
             }
-            if (count == 0)
-                first = run.firstIndex;
-            count += run.indexCount;
-        }
-        flush();
-        m_gl->glCullFace(GL_BACK);
-        if (m_scissor) {
-            const std::array<int, 4> &sc = *m_scissor;
-            m_gl->glScissor(sc[0], sc[1], sc[2], sc[3]);
-        } else {
-            m_gl->glDisable(GL_SCISSOR_TEST);
-        }
-        ++m_lastHoleDraws;
-        return true;
+            // A mirroring transform (det < 0) or an inward-facing mesh turns the winding.
+            const bool ccwOutside = mesh->outward == (det > 0.0);
+            m_gl->glEnable(GL_CULL_FACE);
+            m_gl->glFrontFace(ccwOutside ? GL_CCW : GL_CW);
+            m_gl->glCullFace(GL_BACK);
+            m_gl->glDrawElements(GL_TRIANGLES, mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+            ++m_lastCulledDraws;
+            if (mesh->caps.empty())
+                return true;
+            const WindowRect viewport {x, y, x + width, y + height};
+            WindowRect bounds = viewport;
+            if (m_scissor) {
+                const std::array<int, 4> &sc = *m_scissor;
+                bounds = {std::max(bounds.x0, sc[0]), std::max(bounds.y0, sc[1]),
+                          std::min(bounds.x1, sc[0] + sc[2]), std::min(bounds.y1, sc[1] + sc[3])};
+            }
+            if (bounds.empty())
+                return true;
+            const glm::dvec3 eyeObject(glm::inverse(model) * glm::dvec4(scene.camera.eye, 1.0));
+            const WindowRect hole =
+                holeWindow(mesh->caps, mesh->outward, eyeObject, objectToClip, viewport, bounds);
+            if (hole.empty())
+                return true;
+            m_gl->glEnable(GL_SCISSOR_TEST);
+            m_gl->glScissor(hole.x0, hole.y0, hole.x1 - hole.x0, hole.y1 - hole.y0);
+            m_gl->glCullFace(GL_FRONT);
+            // Only the runs of triangles whose window bounds meet the hole window, contiguous
+            // runs in one call.
+            int first = 0, count = 0;
+            const auto flush = [&] {
+                if (count > 0)
+                    m_gl->glDrawElements(
+                        GL_TRIANGLES, count, GL_UNSIGNED_INT,
+                        reinterpret_cast<const void *>(size_t(first) * sizeof(std::uint32_t)));
+                count = 0;
+            };
+            for (const GpuMesh::Run &run : mesh->runs) {
+                if (!boxMeetsWindow(run.lo, run.hi, objectToClip, viewport, hole)) {
+                    flush();
+                    continue;
+                }
+                if (count == 0)
+                    first = run.firstIndex;
+                count += run.indexCount;
+            }
+            flush();
+            m_gl->glCullFace(GL_BACK);
+            if (m_scissor) {
+                const std::array<int, 4> &sc = *m_scissor;
+                m_gl->glScissor(sc[0], sc[1], sc[2], sc[3]);
+            } else {
+                m_gl->glDisable(GL_SCISSOR_TEST);
+            }
+            ++m_lastHoleDraws;
+            return true;
         };
         if (footprint.empty()) {
             if (!drawWith(plainKey))
@@ -1171,11 +1176,13 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                 return false;
         } else {
             const std::optional<std::array<int, 4>> outer = m_scissor;
-            std::array<int, 4> box {footprint.x0, footprint.y0, footprint.x1 - footprint.x0, footprint.y1 - footprint.y0};
+            std::array<int, 4> box {footprint.x0, footprint.y0, footprint.x1 - footprint.x0,
+                                    footprint.y1 - footprint.y0};
             if (outer) {
                 const std::array<int, 4> &sc = *outer;
                 const int x0 = std::max(box[0], sc[0]), y0 = std::max(box[1], sc[1]);
-                const int x1 = std::min(box[0] + box[2], sc[0] + sc[2]), y1 = std::min(box[1] + box[3], sc[1] + sc[3]);
+                const int x1 = std::min(box[0] + box[2], sc[0] + sc[2]),
+                          y1 = std::min(box[1] + box[3], sc[1] + sc[3]);
                 box = {x0, y0, std::max(x1 - x0, 0), std::max(y1 - y0, 0)};
             }
             bool ok = true;
@@ -1652,7 +1659,8 @@ bool GlRenderer::shadowPass(const Frame &frame)
                 // only: they lie behind its lit side along every ray from the light, so it never
                 // hides that side from itself, and its outline (its shadow) is the same.
                 const double det = glm::determinant(glm::dmat3(model));
-                const bool backOnly = core::isConvexBuiltin(o) && mesh->cullable && std::isfinite(det) && det != 0.0;
+                const bool backOnly =
+                    core::isConvexBuiltin(o) && mesh->cullable && std::isfinite(det) && det != 0.0;
                 if (backOnly) {
                     m_gl->glEnable(GL_CULL_FACE);
                     m_gl->glFrontFace(mesh->outward == (det > 0.0) ? GL_CCW : GL_CW);

@@ -191,9 +191,10 @@ WindowBox shadowFootprint(const ShadowMapPlan &plan, const glm::dmat4 &model, co
     // vertices of box ∩ frustum.
     glm::dvec3 corner[8];
     for (int c = 0; c < 8; ++c)
-        corner[c] = glm::dvec3(model * glm::dvec4((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y,
-                                                  (c & 4) ? hi.z : lo.z, 1.0));
-    static const int faces[6][4] = {{0, 1, 3, 2}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 3, 7, 5}};
+        corner[c] = glm::dvec3(
+            model * glm::dvec4((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z, 1.0));
+    static const int faces[6][4] = {{0, 1, 3, 2}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                                    {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 3, 7, 5}};
     std::vector<glm::dvec3> points;
     for (const auto &face : faces) {
         std::vector<glm::dvec3> poly = {corner[face[0]], corner[face[1]], corner[face[2]], corner[face[3]]};
@@ -218,7 +219,8 @@ WindowBox shadowFootprint(const ShadowMapPlan &plan, const glm::dmat4 &model, co
     if (plan.kind == ShadowMapKind::Perspective) {
         const glm::dmat4 inverse = glm::inverse(model);
         const glm::dvec3 q(inverse * glm::dvec4(plan.origin, 1.0));
-        if (glm::all(glm::greaterThanEqual(q, glm::min(lo, hi))) && glm::all(glm::lessThanEqual(q, glm::max(lo, hi))))
+        if (glm::all(glm::greaterThanEqual(q, glm::min(lo, hi))) &&
+            glm::all(glm::lessThanEqual(q, glm::max(lo, hi))))
             points.push_back(plan.origin);
     }
     if (points.empty())
@@ -228,7 +230,8 @@ WindowBox shadowFootprint(const ShadowMapPlan &plan, const glm::dmat4 &model, co
         const glm::dvec4 clip = viewProjection * glm::dvec4(p, 1.0);
         if (!(clip.w > 1e-9 * (std::abs(clip.x) + std::abs(clip.y) + std::abs(clip.z) + 1e-300)))
             return whole;  // at or behind the eye: no window bounds
-        const glm::dvec2 w(x + (clip.x / clip.w + 1.0) * 0.5 * width, y + (clip.y / clip.w + 1.0) * 0.5 * height);
+        const glm::dvec2 w(x + (clip.x / clip.w + 1.0) * 0.5 * width,
+                           y + (clip.y / clip.w + 1.0) * 0.5 * height);
         wlo = glm::min(wlo, w);
         whi = glm::max(whi, w);
     }
