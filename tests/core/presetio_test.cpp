@@ -198,6 +198,92 @@ TEST(LightRigPreset, sameLightTextReadsTheSameInASceneAndInARig)
     EXPECT_EQ(s.value().lights, core::parseLightRigPreset(rig.dump()).value());
 }
 
+TEST(LightRigPreset, carriesShadowsRadiusAndAngularDiameterExactly)
+{
+    // CONTRACT §4's optional fields go into a rig and come back bit for bit; the rig reader is
+    // the scene's (core::jsonio::readLights), so a rig light reads as the same light in a scene.
+    std::vector<core::Light> lights = allKindsOfLight();
+    lights[1].shadows = true;
+    lights[1].radius = 0.4;
+    lights[2].shadows = true;
+    lights[2].angularDiameterDeg = 0.53;
+    lights[3].shadows = true;
+    lights[3].radius = 1.0 / 3.0;
+    const std::string text = core::writeLightRigPreset(lights);
+    for (const char *key : {"\"shadows\": true", "\"radius\": 0.4", "\"angularDiameterDeg\": 0.53"})
+        EXPECT_NE(text.find(key), std::string::npos) << key;
+    const auto r = core::parseLightRigPreset(text, "rig.json");
+    ASSERT_TRUE(r.ok()) << r.error().message();
+    EXPECT_EQ(r.value(), lights);
+    json scene = json::parse(core::writeScene(core::defaultScene()));
+    scene["lights"] = json::parse(text)["lights"];
+    const auto s = core::parseScene(scene.dump());
+    ASSERT_TRUE(s.ok()) << s.error().message();
+    EXPECT_EQ(s.value().lights, r.value());
+}
+
+TEST(LightRigPreset, anOldRigWithoutTheShadowFieldsLoadsUnchangedAndIsWrittenAsBefore)
+{
+    // A rig written before CONTRACT §4 (no shadows, radius, angularDiameterDeg): hard, unshadowed
+    // lights, and writing them back adds none of the fields.
+    const std::string old = R"({"format": "phong-lights", "version": 1, "lights": [
+        {"type": "ambient", "intensity": [0.1, 0.1, 0.1]},
+        {"type": "point", "position": [1, 4, 2], "intensity": [1, 1, 1]},
+        {"type": "directional", "direction": [0, -1, 0], "intensity": [0.5, 0.5, 0.5]},
+        {"type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "intensity": [1, 1, 1],
+         "cutoffDeg": 30, "exponent": 2}]})";
+    const auto r = core::parseLightRigPreset(old, "old.json");
+    ASSERT_TRUE(r.ok()) << r.error().message();
+    ASSERT_EQ(r.value().size(), 4u);
+    for (const core::Light &l : r.value()) {
+        EXPECT_FALSE(l.shadows);
+        EXPECT_EQ(l.radius, 0.0);
+        EXPECT_EQ(l.angularDiameterDeg, 0.0);
+    }
+    const std::string written = core::writeLightRigPreset(r.value());
+    for (const char *key : {"\"shadows\"", "\"radius\"", "\"angularDiameterDeg\""})
+        EXPECT_EQ(written.find(key), std::string::npos) << key;
+}
+
+TEST(LightRigPreset, badShadowFieldsNameTheFileTheJsonPathAndTheReason)
+{
+    struct Case
+    {
+        const char *pointer;
+        json value;
+        const char *where;
+        const char *reason;
+    };
+    const Case cases[] = {
+        {"/lights/1/radius", -0.001, "lights[1].radius", "must not be negative"},
+        {"/lights/3/radius", -1, "lights[3].radius", "must not be negative"},
+        {"/lights/2/angularDiameterDeg", 90.5, "lights[2].angularDiameterDeg", "must be within [0, 90]"},
+        {"/lights/2/angularDiameterDeg", -1, "lights[2].angularDiameterDeg", "must be within [0, 90]"},
+        {"/lights/1/shadows", "yes", "lights[1].shadows", "must be true or false"},
+        {"/lights/2/shadows", 1, "lights[2].shadows", "must be true or false"},
+    };
+    for (const Case &c : cases) {
+        SCOPED_TRACE(c.pointer);
+        json j = lightPreset();
+        j[json::json_pointer(c.pointer)] = c.value;
+        const auto r = core::parseLightRigPreset(j.dump(), "rig.json");
+        ASSERT_FALSE(r.ok());
+        EXPECT_EQ(r.error().file, "rig.json");
+        EXPECT_EQ(r.error().where, c.where);
+        EXPECT_EQ(r.error().reason, c.reason);
+        EXPECT_NE(r.error().message().find("rig.json"), std::string::npos) << r.error().message();
+    }
+    // Saving refuses such a rig too, by the same rule.
+    std::vector<core::Light> lights = allKindsOfLight();
+    lights[1].radius = -2.0;
+    TempDir dir;
+    const std::string path = (dir.path / "bad.json").string();
+    const auto saved = core::saveLightRigPresetFile(lights, path);
+    ASSERT_FALSE(saved.ok());
+    EXPECT_EQ(saved.error().where, "lights[1].radius");
+    EXPECT_FALSE(fs::exists(path));
+}
+
 TEST(PresetFile, saveThenReadGivesTheSameValues)
 {
     TempDir dir;

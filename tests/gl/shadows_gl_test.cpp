@@ -360,6 +360,61 @@ TEST_F(ShadowsGlTest, pcssApproachesTheSoftShadowInOnePassAndBeatsTheHardShadowI
     EXPECT_GT(accumulated, soft);
 }
 
+TEST_F(ShadowsGlTest, theStillViewAccumulatesOverFramesToTheExactVAndThenDrawsNoMorePasses)
+{
+    // The viewport's still view (SoftShadows::Progressive): each frame adds a few of the
+    // passes over points of the light into a float target kept across frames; the frames
+    // converge to the exact renderer region by region, and once they have, a frame adds no
+    // pass and renders no map; any change starts again.
+    core::Scene s = sphereOnFloor(core::LightType::Point);
+    s.lights[1].radius = 0.5;
+    ui::RenderOptions still;
+    still.softShadows = ui::RenderOptions::SoftShadows::Progressive;
+    core::Image g;
+    int frames = 0, previous = 0;
+    do {
+        g = gl(s, still);
+        ++frames;
+        ASSERT_GT(m_renderer.progressivePasses(), previous) << "every pending frame adds passes";
+        previous = m_renderer.progressivePasses();
+    } while (m_renderer.progressivePending() && frames < 1000);
+    EXPECT_FALSE(m_renderer.progressivePending());
+    EXPECT_EQ(m_renderer.progressivePasses(), still.shadowSamples);
+    std::printf("still view: %d passes in %d frames\n", m_renderer.progressivePasses(), frames);
+    const core::Image exact = cpuImage(s);
+    const Agreement all = compare(g, exact, 4.0 / 255.0);
+    const std::vector<int> r = regions(s, 1, exact);
+    const double lit = regionAgreement(g, exact, r, 0), pen = regionAgreement(g, exact, r, 1),
+                 umbra = regionAgreement(g, exact, r, 2);
+    std::printf("still view converged: %.2f %% within 4/255; lit %.1f %%, penumbra %.1f %%, umbra %.1f %%\n",
+                100.0 * all.fractionWithin, 100.0 * lit, 100.0 * pen, 100.0 * umbra);
+    ASSERT_GT(std::count(r.begin(), r.end(), 1), 200) << "the penumbra must be in the picture";
+    ASSERT_GT(std::count(r.begin(), r.end(), 2), 200) << "the umbra must be in the picture";
+    EXPECT_GE(all.fractionWithin, 0.98);
+    EXPECT_GE(lit, 0.98);
+    EXPECT_GE(umbra, 0.98);
+    EXPECT_GE(pen, 0.90);
+    // The same picture export accumulates (the same passes, resolved on the GPU instead).
+    EXPECT_GE(compare(g, gl(s), 1.5 / 255.0).fractionWithin, 0.999);
+    // Converged: a frame adds nothing and renders no map.
+    ASSERT_FALSE(gl(s, still).empty());
+    const long long maps = m_renderer.counters().shadowMapRenders;
+    const core::Image again = gl(s, still);
+    EXPECT_EQ(m_renderer.counters().shadowMapRenders, maps);
+    EXPECT_EQ(m_renderer.progressivePasses(), still.shadowSamples);
+    EXPECT_FALSE(m_renderer.progressivePending());
+    EXPECT_EQ(again.rgba, gl(s, still).rgba);
+    // An orbit starts again: new passes, new maps.
+    s.camera.eye.x += 0.5;
+    ASSERT_FALSE(gl(s, still).empty());
+    EXPECT_GT(m_renderer.counters().shadowMapRenders, maps);
+    EXPECT_LE(m_renderer.progressivePasses(), still.shadowSamples);
+    // A scene without finite lights is drawn in one pass: nothing pending.
+    s.lights[1].radius = 0.0;
+    ASSERT_FALSE(gl(s, still).empty());
+    EXPECT_FALSE(m_renderer.progressivePending());
+}
+
 // The trade of docs/tradeoff.md ("Shadows"): map size × filter against the exact renderer, per
 // region. Printed; the laws checked are that accumulating converges (64 maps: ≥ 98 % of the
 // lit and umbra pixels and of the whole picture, ≥ 90 % of the penumbra's, at 1024 and up)

@@ -419,6 +419,53 @@ TEST(ViewportShown, stillSceneSchedulesNoRepaintsAndAnEditSchedulesOne)
     EXPECT_GT(viewport.meanFrameMs(), 0.0);
 }
 
+TEST(ViewportShown, aStillViewWithASoftShadowConvergesOverFramesAndThenRepaintsNoMore)
+{
+    // A sphere light with shadows: once the view is still the viewport accumulates the passes
+    // over points of the light frame by frame (GlRenderer's SoftShadows::Progressive) and, when
+    // they are all in, stops asking for frames: no repaint loop after convergence.
+    ui::Document document;
+    core::Scene scene = document.scene();
+    scene.camera.eye = {0.0, 4.0, 6.5};
+    scene.camera.target = {0.0, 0.4, 0.0};
+    core::Light light;
+    light.type = core::LightType::Point;
+    light.position = {1.2, 5.0, 0.8};
+    light.shadows = true;
+    light.radius = 0.3;
+    scene.lights = {light};
+    core::Object ball;
+    ball.transform.translate = {0.0, 1.0, 0.0};
+    core::Object floor;
+    floor.geometry.kind = core::GeometryKind::Plane;
+    floor.transform.scale = {4.0, 1.0, 4.0};
+    scene.objects = {ball, floor};
+    document.setScene(scene);
+    ui::Viewport viewport(&document);
+    viewport.resize(320, 240);
+    viewport.show();
+    waitForGl(viewport);
+    ASSERT_TRUE(viewport.glReady()) << viewport.glError().toStdString();
+    QElapsedTimer t;
+    t.start();
+    while ((viewport.renderer().progressivePending() || viewport.renderer().progressivePasses() == 0) &&
+           t.elapsed() < 120000)
+        spin(20);
+    ASSERT_TRUE(viewport.renderer().lastSceneKey().softShadows);
+    ASSERT_FALSE(viewport.renderer().progressivePending());
+    EXPECT_EQ(viewport.renderer().progressivePasses(), ui::RenderOptions {}.shadowSamples);
+    spin(100);
+    const int still = viewport.paintCount();
+    spin(500);
+    EXPECT_EQ(viewport.paintCount(), still) << "a converged still view draws no frames";
+    // An edit starts the accumulation again, over several frames.
+    core::Object o = document.scene().objects[0];
+    o.transform.translate.x += 0.1;
+    ASSERT_TRUE(document.setObject(0, o));
+    spin(200);
+    EXPECT_GT(viewport.paintCount(), still);
+}
+
 TEST(ViewportShown, fpsReadoutCountsRealFrameIntervalsNotDrawTime)
 {
     ui::Document document;

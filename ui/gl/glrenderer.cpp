@@ -746,6 +746,12 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
 {
     if (!m_initialized || width <= 0 || height <= 0)
         return false;
+    if (options.softShadows == RenderOptions::SoftShadows::Progressive && !m_accumulating) {
+        if (options.shadowSamples > 1 &&
+            core::variantKeyFor(scene, core::TermView::Combined, &m_objectMeshes).softShadows)
+            return renderProgressive(scene, width, height, options);
+        m_progressive.active = false;  // nothing to converge: the one-pass picture is exact
+    }
     ++m_frameCounter;
     adoptBackgroundBuilds();  // a baked program finished since the last frame is used now
     m_bake = options.bake;
@@ -1346,6 +1352,152 @@ bool GlRenderer::ensureFramebuffers(int width, int height, int samples)
     return true;
 }
 
+namespace {
+
+/// Whether two option sets draw the same picture (the overlays aside).
+bool samePicture(const RenderOptions &a, const RenderOptions &b)
+{
+    return a.termView == b.termView && a.forcedKey == b.forcedKey && a.layout == b.layout &&
+           a.compareObject == b.compareObject && a.compareMaterial == b.compareMaterial &&
+           a.cullHidden == b.cullHidden && a.termExposure == b.termExposure &&
+           a.shadowMapSize == b.shadowMapSize && a.shadowSamples == b.shadowSamples;
+}
+
+}  // namespace
+
+bool GlRenderer::renderProgressive(const core::Scene &scene, int width, int height,
+                                   const RenderOptions &options)
+{
+    GLint previousFbo = 0;
+    m_gl->glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previousFbo);
+    ProgressiveState &p = m_progressive;
+    const QSize size(width, height);
+    if (!p.target || p.target->size() != size) {
+        QOpenGLFramebufferObjectFormat format;
+        format.setAttachment(QOpenGLFramebufferObject::Depth);
+        format.setInternalTextureFormat(kFloatFormat);
+        p.target = std::make_unique<QOpenGLFramebufferObject>(size, format);
+        p.active = false;
+        if (!p.target->isValid()) {
+            p.target.reset();
+            m_gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previousFbo));
+            m_lastError = QStringLiteral("cannot make a %1x%2 float framebuffer").arg(width).arg(height);
+            return false;
+        }
+    }
+    if (!p.active || !(p.scene == scene) || !samePicture(p.options, options) || p.width != width ||
+        p.height != height || p.meshGeneration != m_meshGeneration) {
+        p.active = true;
+        p.scene = scene;
+        p.options = options;
+        p.width = width;
+        p.height = height;
+        p.meshGeneration = m_meshGeneration;
+        p.passes = 0;
+        p.total = std::min(options.shadowSamples, 4096);
+    }
+    bool ok = true;
+    if (p.passes < p.total) {
+        // The passes of renderToImage's accumulation (weight 1 each: the mean is Σ / passes),
+        // a few per frame, uniforms only (no baked compile stalls a frame).
+        RenderOptions passOptions = options;
+        passOptions.overlays = false;
+        passOptions.softShadows = RenderOptions::SoftShadows::Accumulated;
+        passOptions.bake = RenderOptions::Bake::Off;
+        p.target->bind();
+        m_accumulating = true;
+        m_shadowSampleCount = p.total;
+        m_accumWeight = 1.0f;
+        QElapsedTimer timer;
+        timer.start();
+        do {
+            m_shadowSample = p.passes;
+            ok = render(scene, width, height, passOptions);
+            ++p.passes;
+        } while (ok && p.passes < p.total && double(timer.nsecsElapsed()) / 1e6 < kProgressiveBudgetMs);
+        m_accumulating = false;
+        m_shadowSample = -1;
+        m_shadowSampleCount = 0;
+        m_gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previousFbo));
+        if (!ok) {
+            p.active = false;
+            return false;
+        }
+    }
+    m_lastAccumulatedPasses = p.passes;
+
+    // Resolve: the mean of the passes, clamped, encoded and laid over the background by the
+    // coverage, as renderToImage does on the CPU.
+    const std::string cacheName = std::string(passName(Pass::Scene)) + ":resolve";
+    ProgramEntry *entry = cachedProgram(cacheName);
+    if (!entry) {
+        static const char *vertex = R"(#version 330 core
+void main()
+{
+    vec2 p = vec2(float((gl_VertexID & 1) * 4 - 1), float((gl_VertexID >> 1) * 4 - 1));
+    gl_Position = vec4(p, 0.0, 1.0);
+}
+)";
+        static const char *fragment = R"(#version 330 core
+uniform sampler2D sums;
+uniform float passes;
+uniform vec3 background;
+uniform int srgb;
+out vec4 fragColor;
+float encode(float x)
+{
+    float c = clamp(x, 0.0, 1.0);
+    return srgb != 0 ? (c <= 0.0031308 ? 12.92 * c : 1.055 * pow(c, 1.0 / 2.4) - 0.055) : c;
+}
+void main()
+{
+    vec4 s = texelFetch(sums, ivec2(gl_FragCoord.xy), 0);
+    float a = clamp(s.a / passes, 0.0, 1.0);
+    vec3 mean = s.a > 0.0 ? s.rgb / s.a : vec3(0.0);
+    fragColor = vec4(a * vec3(encode(mean.r), encode(mean.g), encode(mean.b)) + (1.0 - a) * background, a);
+}
+)";
+        QString log;
+        const GLuint id = buildProgram(m_gl, vertex, fragment, &log);
+        ++m_counters.programBuilds;
+        if (!id)
+            m_lastError = QStringLiteral("resolve program: %1").arg(log);
+        entry = &m_programs[cacheName];
+        entry->id = id;
+        if (id && !m_resolveVao)
+            m_gl->glGenVertexArrays(1, &m_resolveVao);
+    }
+    if (!entry->id)
+        return false;
+    m_gl->glViewport(0, 0, width, height);
+    m_gl->glDisable(GL_SCISSOR_TEST);
+    m_gl->glDisable(GL_BLEND);
+    m_gl->glDisable(GL_DEPTH_TEST);
+    m_gl->glDisable(GL_CULL_FACE);
+    m_gl->glUseProgram(entry->id);
+    const GLint unit = 0;
+    const GLfloat passes = GLfloat(std::max(p.passes, 1));
+    const glm::vec3 bg = encodedBackground(scene);
+    const GLint srgb = scene.encoding == core::Encoding::Srgb ? 1 : 0;
+    setUniform(*entry, "sums", UniformKind::Int, &unit);
+    setUniform(*entry, "passes", UniformKind::Float, &passes);
+    setUniform(*entry, "background", UniformKind::Vec3, glm::value_ptr(bg));
+    setUniform(*entry, "srgb", UniformKind::Int, &srgb);
+    m_gl->glActiveTexture(GL_TEXTURE0);
+    m_gl->glBindTexture(GL_TEXTURE_2D, p.target->texture());
+    m_gl->glBindVertexArray(m_resolveVao);
+    m_gl->glDrawArrays(GL_TRIANGLES, 0, 3);
+    m_gl->glBindVertexArray(0);
+    m_gl->glBindTexture(GL_TEXTURE_2D, 0);
+    m_gl->glUseProgram(0);
+    m_gl->glEnable(GL_DEPTH_TEST);
+    const Frame frame {scene, width, height, options,
+                       viewRects(options.layout, width, height, options.termView)};
+    ok = overlayPass(frame);
+    m_gl->glViewport(0, 0, width, height);
+    return ok;
+}
+
 core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int height, int samples,
                                       const RenderOptions &options)
 {
@@ -1769,6 +1921,10 @@ void GlRenderer::releaseResources()
     m_targets.render.reset();
     m_targets.resolve.reset();
     m_targets.samples = 0;
+    m_progressive = ProgressiveState {};
+    if (m_resolveVao)
+        m_gl->glDeleteVertexArrays(1, &m_resolveVao);
+    m_resolveVao = 0;
     releaseShadowMaps();
     m_initialized = false;
     m_gl = nullptr;

@@ -88,7 +88,12 @@ struct RenderOptions
     /// contract's V (renderToImage only: export, --screenshot, phong-render; it needs the
     /// float target); Pcss filters one map from the light's centre by the penumbra its
     /// blockers cast (the viewport, and renderToImage with overlays).
-    enum class SoftShadows { Accumulated, Pcss };
+    ///   Progressive (the viewport while the view is still): render() accumulates the same
+    ///   passes as Accumulated into a float target it keeps across frames, a few per call
+    ///   (GlRenderer::progressivePending), and shows their mean; any change of the scene, the
+    ///   options or the size starts again; once `shadowSamples` passes are in, a render()
+    ///   adds none and only shows the result.
+    enum class SoftShadows { Accumulated, Pcss, Progressive };
     SoftShadows softShadows = SoftShadows::Accumulated;
     int shadowSamples = 64;
 };
@@ -198,6 +203,14 @@ public:
     /// how many passes over points of the lights the last renderToImage accumulated (1: none).
     const std::vector<ShadowMapPlan> &lastShadowPlans() const { return m_shadowPlans; }
     int lastAccumulatedPasses() const { return m_lastAccumulatedPasses; }
+    /// SoftShadows::Progressive: passes accumulated so far for the picture last shown, and
+    /// whether more are due (the caller schedules another frame while this holds; false once
+    /// converged, and for a frame without finite lights).
+    int progressivePasses() const { return m_progressive.passes; }
+    bool progressivePending() const
+    {
+        return m_progressive.active && m_progressive.passes < m_progressive.total;
+    }
     /// The key the last frame's single view drew with (after the renderer's own shadow test:
     /// HAS_SHADOWS only when a caster can reach a receiver in view).
     const core::VariantKey &lastSceneKey() const { return m_lastSceneKey; }
@@ -265,6 +278,10 @@ private:
     /// light, their casters or the map size changed (m_shadowCache), into m_shadowTexture.
     bool shadowPass(const Frame &frame);
     bool scenePass(const Frame &frame);
+    /// SoftShadows::Progressive: adds passes into m_progressive's target (restarting it when
+    /// what it shows changed), then draws their mean into the bound framebuffer and the
+    /// overlays on top.
+    bool renderProgressive(const core::Scene &scene, int width, int height, const RenderOptions &options);
     bool overlayPass(const Frame &frame);
     /// GL's bottom-left y of a view rect.
     static int glY(const Frame &frame, const ViewRect &r);
@@ -373,6 +390,21 @@ private:
     float m_accumWeight = 1.0f;
     int m_lastAccumulatedPasses = 1;
     core::VariantKey m_lastSceneKey;
+    /// The viewport's still-view accumulation (SoftShadows::Progressive).
+    struct ProgressiveState
+    {
+        std::unique_ptr<QOpenGLFramebufferObject> target;  ///< RGBA32F + depth: Σ (colour, 1)
+        bool active = false;
+        core::Scene scene;
+        RenderOptions options;  ///< the fields that change the picture (overlays excluded)
+        int width = 0, height = 0;
+        long long meshGeneration = -1;
+        int passes = 0, total = 0;
+    };
+    ProgressiveState m_progressive;
+    unsigned m_resolveVao = 0;
+    /// Milliseconds of passes one Progressive render() adds at most (at least one pass).
+    static constexpr double kProgressiveBudgetMs = 30.0;
 };
 
 }  // namespace ui

@@ -496,6 +496,12 @@ void Viewport::paintGl()
     const bool settled =
         !m_bakeSettle.isActive() && m_drag == Drag::None && m_document->interactionKey().isEmpty();
     options.bake = settled ? RenderOptions::Bake::Background : RenderOptions::Bake::IfReady;
+    // Finite lights: PCSS while anything moves; once the view is still, the passes over points
+    // of each light accumulate over the next frames until the picture converges to the
+    // contract's V (RenderOptions::SoftShadows::Progressive), then no frame is drawn until
+    // something changes.
+    options.softShadows =
+        settled ? RenderOptions::SoftShadows::Progressive : RenderOptions::SoftShadows::Pcss;
     if (m_probe.valid) {
         // Arrows about 60 pixels long in the (first) view rectangle.
         const ViewRect r = rects().front();
@@ -523,6 +529,8 @@ void Viewport::paintGl()
         m_glError = m_renderer.lastError();
     // glFinish so the figure is the frame's cost, not the time to queue commands.
     m_surface->glContext()->functions()->glFinish();
+    if (m_renderer.progressivePending())
+        requestFrame();  // the still view's next passes; none once they are all in
     const double ms = double(timer.nsecsElapsed()) / 1e6;
     reportStartupOnce();  // PHONG_MEASURE_STARTUP (ui/widgets/startupmeasure.h)
     m_frameTimes.push_back(ms);
