@@ -114,23 +114,19 @@ std::string lowerExtension(const std::string &path)
 // ASCII PLY and OFF, two bytes per value (a digit and a separator); binary STL, exactly
 // 84 + 50 × triangles bytes. The bound can only reject files that cannot be whole.
 
+/// The size of a PLY property type, 0 for a name the format does not have.
 std::uint64_t plyTypeSize(const std::string &type)
 {
     if (type == "char" || type == "uchar" || type == "int8" || type == "uint8")
         return 1;
     if (type == "short" || type == "ushort" || type == "int16" || type == "uint16")
         return 2;
+    if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
+        type == "float32")
+        return 4;
     if (type == "double" || type == "float64")
         return 8;
-    return 4;  // int, uint, float, int32, uint32, float32 (unknown names are refused first)
-}
-
-bool plyTypeKnown(const std::string &type)
-{
-    static const char *const kTypes[] = {"char",  "uchar",  "short",   "ushort", "int",   "uint",
-                                         "float", "double", "int8",    "uint8",  "int16", "uint16",
-                                         "int32", "uint32", "float32", "float64"};
-    return std::find(std::begin(kTypes), std::end(kTypes), type) != std::end(kTypes);
+    return 0;
 }
 
 struct PlyProperty
@@ -304,7 +300,7 @@ std::optional<std::string> checkPlyHeader(const std::string &data)
         } else if (tok[0] == "property" && !elements.empty()) {
             const bool isList = tok.size() >= 2 && tok[1] == "list";
             for (size_t t = isList ? 2 : 1; t < std::min<size_t>(tok.size(), isList ? 4 : 2); ++t)
-                if (!plyTypeKnown(tok[t]))
+                if (plyTypeSize(tok[t]) == 0)
                     return "PLY header line " + std::to_string(lineNumber) + ": '" + tok[t].substr(0, 40) +
                            "' is not a PLY property type";
             Element &e = elements.back();
