@@ -175,6 +175,13 @@ TEST(LightRigPreset, rejectsWithTheSceneReadersPathsAndMessages)
         {"/lights/0/intensity", json {-1, 0, 0}, "lights[0].intensity", "must not be negative"},
         {"/lights/0/type", "laser", "lights[0].type",
          "unknown light type \"laser\" (expected \"ambient\", \"point\", \"directional\" or \"spot\")"},
+        // The shadow fields of CONTRACT section 4.
+        {"/lights/1/radius", -0.001, "lights[1].radius", "must not be negative"},
+        {"/lights/3/radius", -1, "lights[3].radius", "must not be negative"},
+        {"/lights/2/angularDiameterDeg", 90.5, "lights[2].angularDiameterDeg", "must be within [0, 90]"},
+        {"/lights/2/angularDiameterDeg", -1, "lights[2].angularDiameterDeg", "must be within [0, 90]"},
+        {"/lights/1/shadows", "yes", "lights[1].shadows", "must be true or false"},
+        {"/lights/2/shadows", 1, "lights[2].shadows", "must be true or false"},
     };
     for (const Case &c : cases) {
         SCOPED_TRACE(c.pointer);
@@ -182,9 +189,23 @@ TEST(LightRigPreset, rejectsWithTheSceneReadersPathsAndMessages)
         j[json::json_pointer(c.pointer)] = c.value;
         const auto r = core::parseLightRigPreset(j.dump(), "rig.json");
         ASSERT_FALSE(r.ok());
+        EXPECT_EQ(r.error().file, "rig.json");
         EXPECT_EQ(r.error().where, c.where);
         EXPECT_EQ(r.error().reason, c.reason);
+        EXPECT_NE(r.error().message().find("rig.json"), std::string::npos) << r.error().message();
     }
+}
+
+TEST(LightRigPreset, savingARigWithABadShadowFieldIsRefusedByTheSameRuleAndWritesNothing)
+{
+    std::vector<core::Light> lights = allKindsOfLight();
+    lights[1].radius = -2.0;
+    TempDir dir;
+    const std::string path = (dir.path / "bad.json").string();
+    const auto saved = core::saveLightRigPresetFile(lights, path);
+    ASSERT_FALSE(saved.ok());
+    EXPECT_EQ(saved.error().where, "lights[1].radius");
+    EXPECT_FALSE(fs::exists(path));
 }
 
 TEST(LightRigPreset, sameLightTextReadsTheSameInASceneAndInARig)
@@ -243,45 +264,6 @@ TEST(LightRigPreset, anOldRigWithoutTheShadowFieldsLoadsUnchangedAndIsWrittenAsB
     const std::string written = core::writeLightRigPreset(r.value());
     for (const char *key : {"\"shadows\"", "\"radius\"", "\"angularDiameterDeg\""})
         EXPECT_EQ(written.find(key), std::string::npos) << key;
-}
-
-TEST(LightRigPreset, badShadowFieldsNameTheFileTheJsonPathAndTheReason)
-{
-    struct Case
-    {
-        const char *pointer;
-        json value;
-        const char *where;
-        const char *reason;
-    };
-    const Case cases[] = {
-        {"/lights/1/radius", -0.001, "lights[1].radius", "must not be negative"},
-        {"/lights/3/radius", -1, "lights[3].radius", "must not be negative"},
-        {"/lights/2/angularDiameterDeg", 90.5, "lights[2].angularDiameterDeg", "must be within [0, 90]"},
-        {"/lights/2/angularDiameterDeg", -1, "lights[2].angularDiameterDeg", "must be within [0, 90]"},
-        {"/lights/1/shadows", "yes", "lights[1].shadows", "must be true or false"},
-        {"/lights/2/shadows", 1, "lights[2].shadows", "must be true or false"},
-    };
-    for (const Case &c : cases) {
-        SCOPED_TRACE(c.pointer);
-        json j = lightPreset();
-        j[json::json_pointer(c.pointer)] = c.value;
-        const auto r = core::parseLightRigPreset(j.dump(), "rig.json");
-        ASSERT_FALSE(r.ok());
-        EXPECT_EQ(r.error().file, "rig.json");
-        EXPECT_EQ(r.error().where, c.where);
-        EXPECT_EQ(r.error().reason, c.reason);
-        EXPECT_NE(r.error().message().find("rig.json"), std::string::npos) << r.error().message();
-    }
-    // Saving refuses such a rig too, by the same rule.
-    std::vector<core::Light> lights = allKindsOfLight();
-    lights[1].radius = -2.0;
-    TempDir dir;
-    const std::string path = (dir.path / "bad.json").string();
-    const auto saved = core::saveLightRigPresetFile(lights, path);
-    ASSERT_FALSE(saved.ok());
-    EXPECT_EQ(saved.error().where, "lights[1].radius");
-    EXPECT_FALSE(fs::exists(path));
 }
 
 TEST(PresetFile, saveThenReadGivesTheSameValues)
