@@ -16,5 +16,13 @@ foreach(t IN LISTS PHONG_FUZZ_TARGETS)
     add_executable(fuzz_${t} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${t}.cpp)
     target_link_libraries(fuzz_${t} PRIVATE phong_core phong_io)
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+    # The run-time modules (phong_assimp) are built with coverage too and refer to libFuzzer's
+    # own symbols (__sancov_lowest_stack): the harness must export them, or dlopen fails.
+    set_target_properties(fuzz_${t} PROPERTIES ENABLE_EXPORTS ON)
   endif()
 endforeach()
+# The import harness reaches Assimp through the phong_assimp module: build it with them.
+add_dependencies(fuzz_replay_model_import phong_assimp)
+if(PHONG_FUZZ)
+  add_dependencies(fuzz_model_import phong_assimp)
+endif()

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -67,10 +68,24 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, size_t size)
     core::ImportOptions options;
     options.maxFileBytes = 1u << 20;
     options.maxTriangles = 1u << 16;
+    // A harness that cannot reach Assimp (its run-time module fails to load in this build)
+    // would reject every input and test nothing: once, a valid triangle must import.
+    static const bool reachesAssimp = [&options] {
+        const std::string probe = scratchDir() + "/probe.obj";
+        std::ofstream(probe) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+        const auto triangle = core::importModel(probe, options);
+        ::unlink(probe.c_str());
+        if (!triangle)
+            std::fprintf(stderr, "%s\n", triangle.error().reason.c_str());
+        return bool(triangle);
+    }();
+    FUZZ_CHECK(reachesAssimp, "a valid triangle imports (the Assimp module is loaded)");
     const auto model = core::importModel(path, options);
     ::unlink(path.c_str());
     if (!model) {
         FUZZ_CHECK(!model.error().reason.empty(), "a rejection says why");
+        // A harness that cannot load the Assimp module would reject every input and reach
+        // nothing: that is a broken build, not a finding about the input.
         return 0;
     }
     const core::Mesh &m = model.value().mesh;
