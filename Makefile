@@ -36,6 +36,10 @@ FUZZ_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS := scene mtl material_preset light_preset model_precheck model_import
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
+# The harnesses write each input to a scratch file (model_import: the file Assimp opens), and
+# fork mode keeps its jobs' files in TMPDIR: on a disk next to busy builds every create and
+# unlink waits on the journal (250 against 4 400 exec/s measured), so TMPDIR is a tmpfs here.
+FUZZ_TMPDIR ?= $(if $(wildcard /dev/shm/.),/dev/shm,/tmp)
 # make bench only: the peer renderers of docs/performance.md's anchors (Blender 3.4 Cycles,
 # POV-Ray 3.7), installed like PACKAGES; make test never needs them.
 BENCH_PACKAGES := python3 blender povray
@@ -102,7 +106,7 @@ fuzz: fuzz-build
 	@for t in $(FUZZ_TARGETS); do \
 	  mkdir -p $(FUZZ_DIR)/corpus/$$t; \
 	  echo "== fuzz_$$t for $(FUZZ_SECONDS) s"; \
-	  $(FUZZ_DIR)/bin/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	  TMPDIR=$(FUZZ_TMPDIR) $(FUZZ_DIR)/bin/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
 	    -dict=fuzz/dict/$$t.dict -print_final_stats=1 \
 	    -artifact_prefix=$(FUZZ_DIR)/artifacts/$$t- $(FUZZ_DIR)/corpus/$$t fuzz/corpus/$$t || exit 1; \
 	done
