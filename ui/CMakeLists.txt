@@ -4,11 +4,13 @@
 #     └─► phong_ui_panels (docks and dialogs) ─► phong_ui_widgets (viewport, small widgets)
 #           ├─► phong_ui_editing (document, undo, model loading; no GL)
 #           └─► phong_ui_gl (renderer, shaders, offscreen context; Qt Gui + OpenGL, no Widgets)
+#   editing and gl both ─► phong_ui_base (header-only: ui::Outcome; Qt Core)
 #   └─► core/ (phong_core, phong_io, phong_cpu)
 #
 # The GL backend module (phong-render --backend gl) and phong-bench link phong_ui_gl only, so
 # they load neither Qt Widgets nor Qt Charts. All are STATIC but position-independent, because
 # the MODULE phong_glbackend links phong_ui_gl. No core target may link Qt or GL.
+add_subdirectory(base)
 add_subdirectory(gl)
 add_subdirectory(editing)
 add_subdirectory(widgets)

@@ -552,22 +552,20 @@ void FileController::exportImageDialog()
     if (dialog.exec() != QDialog::Accepted)
         return;
     const ExportSettings s = dialog.settings();
-    QString error;
     // While the Global view is shown, the export is its converged global image (CONTRACT §5).
     const GlobalView *global = m_global;
-    const bool ok = global && global->isActive() ? global->exportConverged(s, m_window, &error)
-                                                 : exportImage(m_viewport, *m_document, s, &error);
-    if (!ok)
-        showError(m_window, tr("Cannot export image"), error);
+    const Outcome<> exported = global && global->isActive() ? global->exportConverged(s, m_window)
+                                                            : exportImage(m_viewport, *m_document, s);
+    if (!exported)
+        showError(m_window, tr("Cannot export image"), exported.error());
     else
         m_lastExportPath = s.path;
 }
 
 void FileController::copyImage()
 {
-    QString error;
-    if (!copyImageToClipboard(m_viewport, &error))
-        showError(m_window, tr("Cannot copy image"), error);
+    if (const Outcome<> copied = copyImageToClipboard(m_viewport); !copied)
+        showError(m_window, tr("Cannot copy image"), copied.error());
 }
 
 }  // namespace ui

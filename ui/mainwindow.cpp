@@ -186,21 +186,18 @@ QMenu *MainWindow::buildViewMenu()
     return view;
 }
 
-bool MainWindow::openScene(const QString &path, QString *error)
+Outcome<> MainWindow::openScene(const QString &path)
 {
     core::Result<core::OpenedScene> opened = core::openSceneFile(path.toStdString());
-    if (!opened) {
-        if (error)
-            *error = QString::fromStdString(opened.error().message());
-        return false;
-    }
+    if (!opened)
+        return opened.error();  // its one safe line, as the status bar shows it
     m_document->setScene(opened.value().scene, path, std::move(opened.value().meshes));
-    return true;
+    return {};
 }
 
-bool MainWindow::writeImage(const core::Image &image, const QString &path, QString *error)
+Outcome<> MainWindow::writeImage(const core::Image &image, const QString &path)
 {
-    return writeImageFile(image, path, {}, error);  // the one image-writing path (exportdialog.h)
+    return writeImageFile(image, path, {});  // the one image-writing path (exportdialog.h)
 }
 
 }  // namespace ui

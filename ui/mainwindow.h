@@ -4,6 +4,7 @@
 // and a status bar with the frame time and the GL_RENDERER string. Panels edit the Document;
 // only the viewport talks to GL.
 #include "core/model/image.h"
+#include "ui/base/outcome.h"
 
 #include <QMainWindow>
 
@@ -37,12 +38,12 @@ public:
     EquationPanel *equationPanel() const { return m_equationPanel; }
 
     /// Reads a scene file (core::readSceneFile) into the document. On error the previous scene
-    /// stays and `error` holds the one-line message.
-    bool openScene(const QString &path, QString *error);
+    /// stays and the failure holds the one-line message.
+    Outcome<> openScene(const QString &path);
     /// Writes an image atomically (QSaveFile + QImageWriter, format from the extension),
     /// 8-bit per CONTRACT §1: floor(255·v + 0.5), opaque (RGB) like phong-render's files.
     /// Forwards to ui::writeImageFile (exportdialog.h), the path File → Export Image uses.
-    static bool writeImage(const core::Image &image, const QString &path, QString *error);
+    static Outcome<> writeImage(const core::Image &image, const QString &path);
 
 private:
     QMenu *buildViewMenu();

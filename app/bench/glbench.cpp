@@ -35,15 +35,13 @@ OffscreenGl::~OffscreenGl()
 
 bool OffscreenGl::create(std::string &why)
 {
-    QString reason;
-    if (!m_context.create(&reason)) {
-        why = reason.toStdString();
+    if (const ui::Outcome<> created = m_context.create(); !created) {
+        why = created.error().toStdString();
         return false;
     }
     m_current = true;
-    QString error;
-    if (!m_renderer.initialize(&error)) {
-        why = error.toStdString();
+    if (const ui::Outcome<> initialized = m_renderer.initialize(); !initialized) {
+        why = initialized.error().toStdString();
         return false;
     }
     m_gl = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_3_3_Core>(m_context.context());

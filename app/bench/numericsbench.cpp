@@ -412,16 +412,14 @@ int runNumericsBench(int argc, char **argv)
     QSurfaceFormat::setDefaultFormat(ui::glSurfaceFormat());
     QGuiApplication app(argc, argv);
     ui::OffscreenContext context;
-    QString why;
-    if (!context.create(&why)) {
-        std::cerr << "phong-bench numerics: " << why.toStdString()
+    if (const ui::Outcome<> created = context.create(); !created) {
+        std::cerr << "phong-bench numerics: " << created.error().toStdString()
                   << " (run under a display, e.g. xvfb-run)\n";
         return kExitNoContext;
     }
     ui::GlRenderer renderer;
-    QString error;
-    if (!renderer.initialize(&error)) {
-        std::cerr << "phong-bench numerics: " << error.toStdString() << "\n";
+    if (const ui::Outcome<> initialized = renderer.initialize(); !initialized) {
+        std::cerr << "phong-bench numerics: " << initialized.error().toStdString() << "\n";
         return kExitNoContext;
     }
 

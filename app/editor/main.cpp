@@ -62,8 +62,10 @@ bool displayAvailable()
 bool canMakeGlContext(QString &why)
 {
     ui::OffscreenContext probe;
-    if (!probe.create(&why))
+    if (const ui::Outcome<> created = probe.create(); !created) {
+        why = created.error();
         return false;
+    }
     probe.doneCurrent();
     return true;
 }
@@ -208,11 +210,10 @@ int main(int argc, char **argv)
         width = int(viewport->width() * dpr);
         height = int(viewport->height() * dpr);
     }
-    QString error;
-    const core::Image image = viewport->renderToImage(width, height, samples, &error);
-    if (image.empty())
-        return fail(kExitBadInput, QStringLiteral("%1: cannot render: %2").arg(scenePath, error));
-    if (!ui::MainWindow::writeImage(image, outPath, &error))
-        return fail(kExitBadInput, error);
+    const ui::Outcome<core::Image> image = viewport->renderToImage(width, height, samples);
+    if (!image)
+        return fail(kExitBadInput, QStringLiteral("%1: cannot render: %2").arg(scenePath, image.error()));
+    if (const ui::Outcome<> written = ui::MainWindow::writeImage(image.value(), outPath); !written)
+        return fail(kExitBadInput, written.error());
     return kExitOk;
 }

@@ -52,14 +52,12 @@ struct GlSession
 
     bool open(std::string *why)
     {
-        QString reason;
-        if (!context.create(&reason)) {
-            *why = reason.toStdString();
+        if (const ui::Outcome<> created = context.create(); !created) {
+            *why = created.error().toStdString();
             return false;
         }
-        QString error;
-        if (!renderer.initialize(&error)) {
-            *why = error.toStdString();
+        if (const ui::Outcome<> initialized = renderer.initialize(); !initialized) {
+            *why = initialized.error().toStdString();
             context.doneCurrent();
             return false;
         }

@@ -1,7 +1,7 @@
 // ui::Outcome: errors in ui/ are values. The laws: success has no message; a failure keeps its
 // message; an Outcome made from a core::Error shows that error's one safe line (escaped, so a
 // newline or an escape sequence in a file name cannot forge a second line or reach a terminal).
-#include "ui/editing/outcome.h"
+#include "ui/base/outcome.h"
 
 #include <gtest/gtest.h>
 

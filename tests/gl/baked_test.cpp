@@ -88,8 +88,9 @@ core::Scene sixteenLightScene()
     s.lights.push_back(makeLight(core::LightType::Ambient, {0.03, 0.05, 0.02}));
     for (int i = 0; i < 14; ++i) {
         const double a = 0.45 * i;
-        const core::LightType type =
-            i % 3 == 0 ? core::LightType::Point : i % 3 == 1 ? core::LightType::Spot : core::LightType::Directional;
+        const core::LightType type = i % 3 == 0   ? core::LightType::Point
+                                     : i % 3 == 1 ? core::LightType::Spot
+                                                  : core::LightType::Directional;
         core::Light l = makeLight(type, {0.1 + 0.02 * i, 0.2, 0.3 - 0.01 * i});
         l.position = {1.5 * std::cos(a), 1.2 + 0.1 * i, 1.5 * std::sin(a)};
         l.direction = {-std::cos(a), -1.5, -std::sin(a)};
@@ -148,13 +149,14 @@ TEST_F(BakedTest, bakedProgramDrawsTheUniformProgramsImageByteForByteAtOneAndSix
     empty.objects.clear();
     const core::Image background = render(empty, ui::RenderOptions::Bake::Off);
     for (const core::Scene &scene : {oneLightScene(), sixteenLightScene()}) {
-        for (core::TermView view : {core::TermView::Combined, core::TermView::Ambient, core::TermView::Specular}) {
+        for (core::TermView view :
+             {core::TermView::Combined, core::TermView::Ambient, core::TermView::Specular}) {
             const core::Image uniforms = render(scene, ui::RenderOptions::Bake::Off, view);
             EXPECT_EQ(m_renderer.lastBakedDraws(), 0);
             const core::Image baked = render(scene, ui::RenderOptions::Bake::Now, view);
             EXPECT_EQ(m_renderer.lastBakedDraws(), 3) << "every object drawn by a baked program";
-            EXPECT_TRUE(sameImage(uniforms, baked))
-                << scene.lights.size() << " lights, term view " << int(view) << ": " << differences(uniforms, baked);
+            EXPECT_TRUE(sameImage(uniforms, baked)) << scene.lights.size() << " lights, term view "
+                                                    << int(view) << ": " << differences(uniforms, baked);
             EXPECT_GT(litPixels(baked, background), 500);
         }
     }
@@ -178,8 +180,9 @@ TEST_F(BakedTest, bakedImageStaysIdenticalForBlinnPhongGouraudFlatAndSrgb)
         int bytes = 0;
         for (size_t i = 0; i < a.size(); ++i)
             bytes += a[i] != b[i];
-        EXPECT_TRUE(sameImage(uniforms, baked)) << int(interpolation) << " " << int(reflection) << ": "
-                                                << differences(uniforms, baked) << "; bytes differing " << bytes;
+        EXPECT_TRUE(sameImage(uniforms, baked))
+            << int(interpolation) << " " << int(reflection) << ": " << differences(uniforms, baked)
+            << "; bytes differing " << bytes;
     }
 }
 
@@ -201,7 +204,8 @@ TEST_F(BakedTest, bakedProgramIsKeyedByTheValuesItBaked)
     // A new material on one object: one new program only (the others are cached).
     const long long before = m_renderer.counters().programBuilds;
     scene.objects[1].material.kd = {0.1, 0.6, 0.1};
-    EXPECT_TRUE(sameImage(render(scene, ui::RenderOptions::Bake::Now), render(scene, ui::RenderOptions::Bake::Off)));
+    EXPECT_TRUE(
+        sameImage(render(scene, ui::RenderOptions::Bake::Now), render(scene, ui::RenderOptions::Bake::Off)));
     EXPECT_EQ(m_renderer.counters().programBuilds, before + 1 + 0);
 }
 
@@ -219,7 +223,8 @@ TEST_F(BakedTest, manyDistinctMaterialsKeepMaterialsUniformButStillBakeTheLights
     }
     const long long builds = m_renderer.counters().programBuilds;
     const core::Image baked = render(scene, ui::RenderOptions::Bake::Now);
-    EXPECT_EQ(m_renderer.counters().programBuilds, builds + 1) << "one program: lights baked, materials uniform";
+    EXPECT_EQ(m_renderer.counters().programBuilds, builds + 1)
+        << "one program: lights baked, materials uniform";
     EXPECT_EQ(m_renderer.lastBakedDraws(), int(scene.objects.size()));
     EXPECT_TRUE(sameImage(baked, render(scene, ui::RenderOptions::Bake::Off)));
 }
@@ -238,8 +243,8 @@ TEST_F(BakedTest, uberProgramNeverBakes)
 TEST_F(BakedTest, backgroundBakeDrawsWithUniformsUntilTheBakedProgramIsReadyThenSwapsItIn)
 {
     int ready = 0;
-    QString error;
-    ASSERT_TRUE(m_renderer.setBackgroundCompile([&ready] { ++ready; }, &error)) << error.toStdString();
+    const ui::Outcome<> started = m_renderer.setBackgroundCompile([&ready] { ++ready; });
+    ASSERT_TRUE(started) << started.error().toStdString();
     const core::Scene scene = sixteenLightScene();
     const core::Image uniforms = render(scene, ui::RenderOptions::Bake::Off);
     // The first background frame: drawn at once with the uniform program; three baked programs

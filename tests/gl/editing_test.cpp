@@ -16,9 +16,9 @@
 #include "ui/widgets/viewport.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDeadlineTimer>
-#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QGroupBox>
 #include <QPushButton>
@@ -68,10 +68,9 @@ protected:
 
     core::Image render(int w = kW, int h = kH)
     {
-        QString error;
-        core::Image img = window.viewport()->renderToImage(w, h, 1, &error);
-        EXPECT_FALSE(img.empty()) << error.toStdString();
-        return img;
+        ui::Outcome<core::Image> img = window.viewport()->renderToImage(w, h, 1);
+        EXPECT_TRUE(img) << img.error().toStdString();
+        return img ? std::move(img.value()) : core::Image {};
     }
 
     ui::MainWindow window;

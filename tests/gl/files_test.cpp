@@ -221,8 +221,8 @@ TEST_F(Files, interruptedImageWriteKeepsTheOldFile)
     // failed encoder) never replaces the old file.
     const QString file = path(QStringLiteral("image.png"));
     core::Image image(8, 8);
-    QString error;
-    ASSERT_TRUE(ui::writeImageFile(image, file, {}, &error)) << error.toStdString();
+    const ui::Outcome<> written = ui::writeImageFile(image, file, {});
+    ASSERT_TRUE(written) << written.error().toStdString();
     const QByteArray before = readAll(file);
     QSaveFile partial(file);
     ASSERT_TRUE(partial.open(QIODevice::WriteOnly));
@@ -232,12 +232,13 @@ TEST_F(Files, interruptedImageWriteKeepsTheOldFile)
     EXPECT_EQ(readAll(file), before);
     // A write that fails (transparency JPEG cannot hold) leaves the old file too.
     const QString jpeg = path(QStringLiteral("image.jpg"));
-    ASSERT_TRUE(ui::writeImageFile(image, jpeg, {}, &error));
+    ASSERT_TRUE(ui::writeImageFile(image, jpeg, {}));
     const QByteArray jpegBefore = readAll(jpeg);
     ui::ImageWriteOptions transparent;
     transparent.transparent = true;
-    EXPECT_FALSE(ui::writeImageFile(image, jpeg, transparent, &error));
-    EXPECT_TRUE(error.contains(QStringLiteral("image.jpg")));
+    const ui::Outcome<> refused = ui::writeImageFile(image, jpeg, transparent);
+    EXPECT_FALSE(refused);
+    EXPECT_TRUE(refused.error().contains(QStringLiteral("image.jpg")));
     EXPECT_EQ(readAll(jpeg), jpegBefore);
 }
 
@@ -749,11 +750,11 @@ TEST_F(Files, exportAt4096x4096HasThatSize)
     s.path = path(QStringLiteral("big.png"));
     s.width = 4096;
     s.height = 4096;
-    QString error;
-    ASSERT_TRUE(ui::exportImage(window.viewport(), *window.document(), s, &error)) << error.toStdString();
+    ui::Outcome<> exported = ui::exportImage(window.viewport(), *window.document(), s);
+    ASSERT_TRUE(exported) << exported.error().toStdString();
     EXPECT_EQ(QImageReader(s.path).size(), QSize(4096, 4096));
     s.width = ui::kMaxExportSide + 1;
-    EXPECT_FALSE(ui::exportImage(window.viewport(), *window.document(), s, &error));
+    EXPECT_FALSE(ui::exportImage(window.viewport(), *window.document(), s));
 }
 
 TEST_F(Files, transparentExportHasAlphaZeroOffTheObjectAnd255OnIt)
@@ -773,8 +774,8 @@ TEST_F(Files, transparentExportHasAlphaZeroOffTheObjectAnd255OnIt)
     s.height = 64;
     s.samples = 4;
     s.transparent = true;
-    QString error;
-    ASSERT_TRUE(ui::exportImage(window.viewport(), *window.document(), s, &error)) << error.toStdString();
+    ui::Outcome<> exported = ui::exportImage(window.viewport(), *window.document(), s);
+    ASSERT_TRUE(exported) << exported.error().toStdString();
     const QImage image(s.path);
     ASSERT_EQ(image.size(), QSize(96, 64));
     ASSERT_TRUE(image.hasAlphaChannel());
@@ -783,7 +784,7 @@ TEST_F(Files, transparentExportHasAlphaZeroOffTheObjectAnd255OnIt)
     EXPECT_EQ(qAlpha(image.pixel(48, 32)), 255);
     // The same export without transparency is opaque everywhere.
     s.transparent = false;
-    ASSERT_TRUE(ui::exportImage(window.viewport(), *window.document(), s, &error));
+    ASSERT_TRUE(ui::exportImage(window.viewport(), *window.document(), s));
     EXPECT_EQ(qAlpha(QImage(s.path).pixel(0, 0)), 255);
 }
 
@@ -799,8 +800,8 @@ TEST_F(Files, pngMetadataHoldsTheSceneJsonWhichParsesBack)
     s.path = path(QStringLiteral("meta.png"));
     s.width = 40;
     s.height = 30;
-    QString error;
-    ASSERT_TRUE(ui::exportImage(window.viewport(), *window.document(), s, &error)) << error.toStdString();
+    ui::Outcome<> exported = ui::exportImage(window.viewport(), *window.document(), s);
+    ASSERT_TRUE(exported) << exported.error().toStdString();
     QImageReader reader(s.path);
     const QString json = reader.text(QString::fromLatin1(ui::kSceneTextKey));
     ASSERT_FALSE(json.isEmpty());
@@ -812,7 +813,6 @@ TEST_F(Files, pngMetadataHoldsTheSceneJsonWhichParsesBack)
 TEST_F(Files, everyWritableFormatExportsAndTransparencyNeedsAnAlphaFormat)
 {
     core::Image image(6, 4);
-    QString error;
     const QList<QByteArray> formats = ui::writableImageFormats();
     ASSERT_TRUE(formats.contains("png"));
     ASSERT_TRUE(formats.contains("jpeg"));
@@ -820,10 +820,10 @@ TEST_F(Files, everyWritableFormatExportsAndTransparencyNeedsAnAlphaFormat)
         const QString file = path(QStringLiteral("out.") + QString::fromLatin1(f));
         ui::ImageWriteOptions o;
         o.format = f;
-        EXPECT_TRUE(ui::writeImageFile(image, file, o, &error))
-            << f.toStdString() << ": " << error.toStdString();
+        const ui::Outcome<> written = ui::writeImageFile(image, file, o);
+        EXPECT_TRUE(written) << f.toStdString() << ": " << written.error().toStdString();
         o.transparent = true;
-        EXPECT_EQ(ui::writeImageFile(image, file, o, &error), ui::formatSupportsAlpha(f)) << f.toStdString();
+        EXPECT_EQ(ui::writeImageFile(image, file, o).ok(), ui::formatSupportsAlpha(f)) << f.toStdString();
     }
 }
 

@@ -100,8 +100,8 @@ TEST(GlobalView, theExportWhileActiveIsTheConvergedGlobalImageAtTheExportSize)
     s.path = dir.filePath(QStringLiteral("global.png"));
     s.width = 64;
     s.height = 48;
-    QString error;
-    ASSERT_TRUE(view.exportConverged(s, nullptr, &error)) << error.toStdString();
+    const ui::Outcome<> exported = view.exportConverged(s, nullptr);
+    ASSERT_TRUE(exported) << exported.error().toStdString();
     const QImage img(s.path);
     ASSERT_FALSE(img.isNull());
     EXPECT_EQ(img.size(), QSize(64, 48));

@@ -27,8 +27,8 @@ TEST(MainWindow, openingABadSceneKeepsThePreviousSceneAndSaysWhy)
     core::Scene scene = core::defaultScene();
     scene.objects[0].material.shininess = 77.0;
     ASSERT_TRUE(core::saveSceneFile(scene, good.toStdString()).ok());
-    QString error;
-    ASSERT_TRUE(window.openScene(good, &error)) << error.toStdString();
+    const ui::Outcome<> opened = window.openScene(good);
+    ASSERT_TRUE(opened) << opened.error().toStdString();
     EXPECT_EQ(window.document()->scene(), scene);
 
     const QString bad = dir.filePath(QStringLiteral("bad.json"));
@@ -36,10 +36,11 @@ TEST(MainWindow, openingABadSceneKeepsThePreviousSceneAndSaysWhy)
     ASSERT_TRUE(f.open(QIODevice::WriteOnly));
     f.write(R"({"format": "phong-scene", "version": 1, "lights": [{"type": "spot", "cutoffDeg": 200}]})");
     f.close();
-    EXPECT_FALSE(window.openScene(bad, &error));
-    EXPECT_TRUE(error.contains(QStringLiteral("bad.json"))) << error.toStdString();
+    const ui::Outcome<> refused = window.openScene(bad);
+    EXPECT_FALSE(refused);
+    EXPECT_TRUE(refused.error().contains(QStringLiteral("bad.json"))) << refused.error().toStdString();
     EXPECT_EQ(window.document()->scene(), scene);  // unchanged
-    EXPECT_FALSE(window.openScene(dir.filePath(QStringLiteral("missing.json")), &error));
+    EXPECT_FALSE(window.openScene(dir.filePath(QStringLiteral("missing.json"))));
     EXPECT_EQ(window.document()->scene(), scene);
 }
 
@@ -54,8 +55,8 @@ TEST(MainWindow, exportedImageHasTheImageSizeIsOpaqueAndQuantizedHalvesUp)
         image.rgba[k + 3] = 0.0f;  // uncovered: the file is opaque all the same
     }
     const QString path = dir.filePath(QStringLiteral("out.png"));
-    QString error;
-    ASSERT_TRUE(ui::MainWindow::writeImage(image, path, &error)) << error.toStdString();
+    const ui::Outcome<> written = ui::MainWindow::writeImage(image, path);
+    ASSERT_TRUE(written) << written.error().toStdString();
     const core::Result<core::Image> back = core::readImageFile(path.toStdString());
     ASSERT_TRUE(back.ok());
     EXPECT_EQ(back.value().width, 5);
@@ -70,12 +71,11 @@ TEST(MainWindow, failedExportLeavesNoFile)
 {
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("no/such/folder/out.png"));
-    QString error;
-    EXPECT_FALSE(ui::MainWindow::writeImage(core::Image(4, 4), path, &error));
-    EXPECT_FALSE(error.isEmpty());
+    const ui::Outcome<> refused = ui::MainWindow::writeImage(core::Image(4, 4), path);
+    EXPECT_FALSE(refused);
+    EXPECT_FALSE(refused.error().isEmpty());
     EXPECT_FALSE(QFile::exists(path));
-    EXPECT_FALSE(
-        ui::MainWindow::writeImage(core::Image(), dir.filePath(QStringLiteral("empty.png")), &error));
+    EXPECT_FALSE(ui::MainWindow::writeImage(core::Image(), dir.filePath(QStringLiteral("empty.png"))));
     EXPECT_FALSE(QFile::exists(dir.filePath(QStringLiteral("empty.png"))));
 }
 
@@ -91,9 +91,10 @@ TEST(MainWindow, shownViewportRendersTheDocumentThroughTheExportPath)
     ASSERT_TRUE(viewport->glReady()) << viewport->glError().toStdString();
     EXPECT_FALSE(viewport->glRendererName().isEmpty());
     EXPECT_EQ(viewport->size(), QSize(800, 600));  // the default size phong-render uses
-    QString error;
-    const core::Image img = viewport->renderToImage(77, 55, 1, &error);
-    ASSERT_EQ(img.width, 77) << error.toStdString();
+    const ui::Outcome<core::Image> rendered = viewport->renderToImage(77, 55, 1);
+    ASSERT_TRUE(rendered) << rendered.error().toStdString();
+    const core::Image &img = rendered.value();
+    ASSERT_EQ(img.width, 77);
     ASSERT_EQ(img.height, 55);
     const float *centre = img.pixel(38, 27);
     EXPECT_GT(centre[0], 2.0f * centre[1]);  // the default red ball
@@ -101,8 +102,9 @@ TEST(MainWindow, shownViewportRendersTheDocumentThroughTheExportPath)
     core::Material m = window.document()->scene().objects[0].material;
     m.kd = m.ka = m.ks = core::Color(0.0);
     ASSERT_TRUE(window.document()->setMaterial(0, m));
-    const core::Image black = viewport->renderToImage(77, 55, 1, &error);
-    EXPECT_FLOAT_EQ(black.pixel(38, 27)[0], 0.0f);
+    const ui::Outcome<core::Image> black = viewport->renderToImage(77, 55, 1);
+    ASSERT_TRUE(black) << black.error().toStdString();
+    EXPECT_FLOAT_EQ(black.value().pixel(38, 27)[0], 0.0f);
 }
 
 TEST(MainWindow, leftDragOrbitsAndWheelZoomsTheDocumentCamera)

@@ -240,8 +240,9 @@ TEST(AccuracyPanel, metricsOfTheCurrentViewEqualCompareImagesOfItsImages)
     ASSERT_FALSE(test.empty());
     // The panel's images are what they claim: the GL frame of the view and the exact CPU
     // references of the document's scene at the same size.
-    const core::Image glNow = window.viewport()->renderToImage(test.width, test.height, 1);
-    EXPECT_EQ(glNow.rgba, test.rgba);
+    const ui::Outcome<core::Image> glNow = window.viewport()->renderToImage(test.width, test.height, 1);
+    ASSERT_TRUE(glNow) << glNow.error().toStdString();
+    EXPECT_EQ(glNow.value().rgba, test.rgba);
     core::CpuRenderOptions o;
     o.width = test.width;
     o.height = test.height;

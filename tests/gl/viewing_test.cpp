@@ -137,20 +137,24 @@ TEST_F(Viewing, compareHalvesNameTheirMaterials)
 
 TEST_F(Viewing, termExposureScalesTermViewsAndLeavesTheCombinedViewAlone)
 {
+    const auto render = [this] {
+        ui::Outcome<core::Image> image = viewport()->renderToImage(64, 48, 1);
+        EXPECT_TRUE(image) << image.error().toStdString();
+        return image ? std::move(image.value()) : core::Image {};
+    };
     viewport()->setTermView(core::TermView::Ambient);
-    QString error;
-    const core::Image x1 = viewport()->renderToImage(64, 48, 1, &error);
-    ASSERT_FALSE(x1.empty()) << error.toStdString();
+    const core::Image x1 = render();
+    ASSERT_FALSE(x1.empty());
     viewport()->setTermExposure(8.0);
-    const core::Image x8 = viewport()->renderToImage(64, 48, 1, &error);
+    const core::Image x8 = render();
     const float *p1 = x1.pixel(32, 24), *p8 = x8.pixel(32, 24);
     ASSERT_GT(p1[0], 0.0f);
     EXPECT_NEAR(p8[0], std::min(1.0f, 8.0f * p1[0]), 1e-5f);  // the ambient term ×8, then clamped
     EXPECT_TRUE(labelTexts().join(' ').contains(QStringLiteral("×8")));
     viewport()->setTermView(core::TermView::Combined);
-    const core::Image combined8 = viewport()->renderToImage(64, 48, 1, &error);
+    const core::Image combined8 = render();
     viewport()->setTermExposure(1.0);
-    const core::Image combined1 = viewport()->renderToImage(64, 48, 1, &error);
+    const core::Image combined1 = render();
     EXPECT_EQ(combined8.rgba, combined1.rgba);
 }
 

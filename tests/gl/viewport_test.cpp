@@ -501,9 +501,10 @@ TEST(ViewportShown, shownFrameHasTheGizmoAndTheExportOfTheSameViewDoesNot)
     waitForGl(viewport);
     ASSERT_TRUE(viewport.glReady()) << viewport.glError().toStdString();
     const QImage frame = viewport.grabFramebuffer();
-    QString error;
-    const core::Image exported = viewport.renderToImage(viewport.width(), viewport.height(), 1, &error);
-    ASSERT_FALSE(exported.empty()) << error.toStdString();
+    const ui::Outcome<core::Image> rendered = viewport.renderToImage(viewport.width(), viewport.height(), 1);
+    ASSERT_TRUE(rendered) << rendered.error().toStdString();
+    const core::Image &exported = rendered.value();
+    ASSERT_FALSE(exported.empty());
     const std::optional<QPointF> at = viewport.gizmoPosition(1);
     ASSERT_TRUE(at);
     const core::Color bg = document.scene().background;

@@ -69,10 +69,11 @@ glm::vec3 encodedBackground(const core::Scene &scene)
 
 constexpr GLenum kFloatFormat = GL_RGBA32F;
 
-/// Compiles and links a program in the current context (any thread); 0 and `log` on failure.
-GLuint buildProgram(QOpenGLFunctions_3_3_Core *gl, const QByteArray &vertex, const QByteArray &fragment,
-                    QString *log)
+/// Compiles and links a program in the current context (any thread): the program, or the
+/// compiler's or linker's log.
+Outcome<GLuint> buildProgram(QOpenGLFunctions_3_3_Core *gl, const QByteArray &vertex, const QByteArray &fragment)
 {
+    QString log;
     const auto shader = [&](GLenum stage, const QByteArray &source, const char *what) -> GLuint {
         const GLuint id = gl->glCreateShader(stage);
         const char *text = source.constData();
@@ -86,7 +87,7 @@ GLuint buildProgram(QOpenGLFunctions_3_3_Core *gl, const QByteArray &vertex, con
             gl->glGetShaderiv(id, GL_INFO_LOG_LENGTH, &size);
             QByteArray text(std::max(size, 1), '\0');
             gl->glGetShaderInfoLog(id, size, nullptr, text.data());
-            *log += QStringLiteral("%1 shader: %2").arg(QLatin1String(what), QString::fromUtf8(text.constData()));
+            log += QStringLiteral("%1 shader: %2").arg(QLatin1String(what), QString::fromUtf8(text.constData()));
             gl->glDeleteShader(id);
             return 0;
         }
@@ -97,7 +98,7 @@ GLuint buildProgram(QOpenGLFunctions_3_3_Core *gl, const QByteArray &vertex, con
     if (!vs || !fs) {
         if (vs)
             gl->glDeleteShader(vs);
-        return 0;
+        return Failure {log};
     }
     const GLuint program = gl->glCreateProgram();
     gl->glAttachShader(program, vs);
@@ -114,9 +115,9 @@ GLuint buildProgram(QOpenGLFunctions_3_3_Core *gl, const QByteArray &vertex, con
         gl->glGetProgramiv(program, GL_INFO_LOG_LENGTH, &size);
         QByteArray text(std::max(size, 1), '\0');
         gl->glGetProgramInfoLog(program, size, nullptr, text.data());
-        *log += QStringLiteral("link: %1").arg(QString::fromUtf8(text.constData()));
+        log += QStringLiteral("link: %1").arg(QString::fromUtf8(text.constData()));
         gl->glDeleteProgram(program);
-        return 0;
+        return Failure {log};
     }
     // GLSL 3.30 has no layout(binding): the light block is bound here, once per program.
     const GLuint block = gl->glGetUniformBlockIndex(program, "LightBlock");
@@ -149,7 +150,7 @@ public:
         bool bakedLights = false;
     };
 
-    bool start(QOpenGLContext *share, std::function<void()> ready, QString *error)
+    Outcome<> start(QOpenGLContext *share, std::function<void()> ready)
     {
         m_ready = std::move(ready);
         m_surface.setFormat(share->format());
@@ -158,16 +159,14 @@ public:
         m_context->setFormat(share->format());
         m_context->setShareContext(share);
         if (!m_surface.isValid() || !m_context->create() || m_context->shareContext() != share) {
-            if (error)
-                *error = QStringLiteral("cannot create an OpenGL context shared with the viewport's");
             m_context.reset();
-            return false;
+            return Failure {QStringLiteral("cannot create an OpenGL context shared with the viewport's")};
         }
         QThread *gui = QThread::currentThread();
         m_thread.reset(QThread::create([this, gui] { run(gui); }));
         m_context->moveToThread(m_thread.get());
         m_thread->start(QThread::LowPriority);
-        return true;
+        return {};
     }
 
     ~BackgroundCompiler()
@@ -237,7 +236,9 @@ private:
             QElapsedTimer timer;
             timer.start();
             if (gl) {
-                r.id = buildProgram(gl, job.vertex, job.fragment, &r.log);
+                const Outcome<GLuint> built = buildProgram(gl, job.vertex, job.fragment);
+                r.id = built ? built.value() : 0;
+                r.log = built.error();
                 gl->glFinish();
             } else {
                 r.log = QStringLiteral("the background OpenGL context cannot be made current");
@@ -279,20 +280,17 @@ private:
 GlRenderer::GlRenderer() = default;
 GlRenderer::~GlRenderer() = default;
 
-bool GlRenderer::setBackgroundCompile(std::function<void()> ready, QString *error)
+Outcome<> GlRenderer::setBackgroundCompile(std::function<void()> ready)
 {
     m_compiler.reset();
     QOpenGLContext *ctx = QOpenGLContext::currentContext();
-    if (!m_initialized || !ctx) {
-        if (error)
-            *error = QStringLiteral("renderer not initialized");
-        return false;
-    }
+    if (!m_initialized || !ctx)
+        return Failure {QStringLiteral("renderer not initialized")};
     auto compiler = std::make_unique<BackgroundCompiler>();
-    if (!compiler->start(ctx, std::move(ready), error))
-        return false;
+    if (Outcome<> started = compiler->start(ctx, std::move(ready)); !started)
+        return started;
     m_compiler = std::move(compiler);
-    return true;
+    return {};
 }
 
 int GlRenderer::pendingBackgroundCompiles() const
@@ -339,14 +337,12 @@ void GlRenderer::evictBakedPrograms()
     }
 }
 
-bool GlRenderer::initialize(QString *error)
+Outcome<> GlRenderer::initialize()
 {
     QOpenGLContext *ctx = QOpenGLContext::currentContext();
     const auto fail = [&](const QString &why) {
         m_lastError = why;
-        if (error)
-            *error = why;
-        return false;
+        return Failure {why};
     };
     if (!ctx)
         return fail(QStringLiteral("no current OpenGL context"));
@@ -360,7 +356,7 @@ bool GlRenderer::initialize(QString *error)
         return fail(QStringLiteral("the context does not provide the OpenGL 3.3 core functions"));
     m_rendererName = QString::fromLatin1(reinterpret_cast<const char *>(m_gl->glGetString(GL_RENDERER)));
     m_initialized = true;
-    return true;
+    return {};
 }
 
 namespace {
@@ -523,13 +519,14 @@ GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bo
     }
     QElapsedTimer timer;
     timer.start();
-    QString log;
-    const GLuint id = buildProgram(m_gl, shaderSource(key, false, uber, baked, accumulate), shaderSource(key, true, uber, baked, accumulate), &log);
+    const Outcome<GLuint> built = buildProgram(m_gl, shaderSource(key, false, uber, baked, accumulate),
+                                               shaderSource(key, true, uber, baked, accumulate));
+    const GLuint id = built ? built.value() : 0;
     m_lastCompileMs = double(timer.nsecsElapsed()) / 1e6;
     m_lastCompileKey = QString::fromStdString(name);
     ++m_counters.programBuilds;
     if (!id)  // cached as 0: a broken variant is not recompiled every frame
-        m_lastError = QStringLiteral("shader variant %1: %2").arg(QString::fromStdString(name), log);
+        m_lastError = QStringLiteral("shader variant %1: %2").arg(QString::fromStdString(name), built.error());
     ProgramEntry &entry = m_programs[cacheName];
     entry.id = id;
     entry.uber = uber;
@@ -1268,8 +1265,8 @@ in vec3 lineColour;
 out vec4 fragColour;
 void main() { fragColour = vec4(lineColour, 1.0); }
 )";
-        QString log;
-        const GLuint id = buildProgram(m_gl, vertex, fragment, &log);
+        const Outcome<GLuint> built = buildProgram(m_gl, vertex, fragment);
+        const GLuint id = built ? built.value() : 0;
         if (id) {
             m_gl->glGenVertexArrays(1, &m_overlayVao);
             m_gl->glGenBuffers(1, &m_overlayVbo);
@@ -1282,7 +1279,7 @@ void main() { fragColour = vec4(lineColour, 1.0); }
                                         reinterpret_cast<const void *>(offsetof(OverlayVertex, colour)));
             m_gl->glBindVertexArray(0);
         } else {
-            m_lastError = QStringLiteral("overlay program: %1").arg(log);  // cached as 0: not rebuilt
+            m_lastError = QStringLiteral("overlay program: %1").arg(built.error());  // cached as 0: not rebuilt
         }
         entry = &m_programs[cacheName];
         entry->id = id;
@@ -1457,11 +1454,11 @@ void main()
     fragColor = vec4(a * vec3(encode(mean.r), encode(mean.g), encode(mean.b)) + (1.0 - a) * background, a);
 }
 )";
-        QString log;
-        const GLuint id = buildProgram(m_gl, vertex, fragment, &log);
+        const Outcome<GLuint> built = buildProgram(m_gl, vertex, fragment);
+        const GLuint id = built ? built.value() : 0;
         ++m_counters.programBuilds;
         if (!id)
-            m_lastError = QStringLiteral("resolve program: %1").arg(log);
+            m_lastError = QStringLiteral("resolve program: %1").arg(built.error());
         entry = &m_programs[cacheName];
         entry->id = id;
         if (id && !m_resolveVao)
@@ -1619,10 +1616,10 @@ void main()
     gl_FragDepth = clamp((metric - depthMap.x) * depthMap.y, 0.0, 1.0);
 }
 )";
-    QString log;
-    const GLuint id = buildProgram(m_gl, vertex, fragment, &log);
+    const Outcome<GLuint> built = buildProgram(m_gl, vertex, fragment);
+    const GLuint id = built ? built.value() : 0;
     if (!id)  // cached as 0: not rebuilt every frame
-        m_lastError = QStringLiteral("shadow program: %1").arg(log);
+        m_lastError = QStringLiteral("shadow program: %1").arg(built.error());
     ++m_counters.programBuilds;
     ProgramEntry &entry = m_programs[cacheName];
     entry.id = id;

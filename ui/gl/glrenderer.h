@@ -9,6 +9,7 @@
 #include "core/model/mesh.h"
 #include "core/model/scene.h"
 #include "core/model/variantkey.h"
+#include "ui/base/outcome.h"
 #include "ui/gl/gizmos.h"
 #include "ui/gl/shadowplan.h"
 
@@ -118,9 +119,9 @@ public:
     GlRenderer(const GlRenderer &) = delete;
     GlRenderer &operator=(const GlRenderer &) = delete;
 
-    /// Resolves the GL 3.3 core functions of the current context. False (with `error`) when
-    /// the context cannot give them.
-    bool initialize(QString *error = nullptr);
+    /// Resolves the GL 3.3 core functions of the current context. A failure (also kept as
+    /// lastError()) when the context cannot give them.
+    Outcome<> initialize();
     bool isInitialized() const { return m_initialized; }
     /// GL_RENDERER of the context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
     QString rendererName() const { return m_rendererName; }
@@ -161,9 +162,9 @@ public:
     /// Enables RenderOptions::Bake::Background: baked programs are compiled on a context
     /// shared with the current one, in a worker thread; `ready` is called on this (the GUI)
     /// thread when one is ready, e.g. to schedule a repaint (it is taken into use on the next
-    /// render). Needs the renderer's context current. False (with `error`) when no shared
-    /// context can be made; Background then compiles as Now does.
-    bool setBackgroundCompile(std::function<void()> ready, QString *error = nullptr);
+    /// render). Needs the renderer's context current. A failure when no shared context can be
+    /// made; Background then compiles as Now does.
+    Outcome<> setBackgroundCompile(std::function<void()> ready);
     /// Baked programs requested from the worker and not yet taken into use (for tests).
     int pendingBackgroundCompiles() const;
     /// Number of overlay vertices the last render drew (0 without overlays; for tests).
@@ -248,12 +249,12 @@ private:
     {
         unsigned id = 0;  ///< the GL program (0: a failed build)
         bool uber = false;
-        bool baked = false;        ///< built with baked constants
-        bool bakedLights = false;  ///< the light array is const: no LightBlock
-        bool shadows = false;      ///< built with HAS_SHADOWS: reads the shadow uniforms
-        bool accumulate = false;   ///< built with ACCUMULATE: reads accumWeight
-        long long lastUse = 0;     ///< frame counter of the last draw (baked programs' LRU)
-        std::map<std::string, int> locations;              ///< by uniform name (−1: not active)
+        bool baked = false;                    ///< built with baked constants
+        bool bakedLights = false;              ///< the light array is const: no LightBlock
+        bool shadows = false;                  ///< built with HAS_SHADOWS: reads the shadow uniforms
+        bool accumulate = false;               ///< built with ACCUMULATE: reads accumWeight
+        long long lastUse = 0;                 ///< frame counter of the last draw (baked programs' LRU)
+        std::map<std::string, int> locations;  ///< by uniform name (−1: not active)
         std::map<int, std::vector<unsigned char>> values;  ///< by location: bytes last sent
     };
     enum class UniformKind { Float, Vec2, Vec3, Vec4, Mat3, Mat4, Int };
@@ -309,7 +310,8 @@ private:
     void adoptBackgroundBuilds();
     void evictBakedPrograms();
     /// Binds `entry` with the frame's uniforms (eye, exposure, lights) unless it is bound.
-    void useProgram(ProgramEntry &entry, const core::Scene &scene, int slotCount, const core::VariantKey &sceneKey);
+    void useProgram(ProgramEntry &entry, const core::Scene &scene, int slotCount,
+                    const core::VariantKey &sceneKey);
     /// Uploads the scene's lights (core::gpuLights, std140) into the light uniform buffer,
     /// which every program's LightBlock reads (binding kLightBlockBinding), unless it holds
     /// them already (padded to `slotCount`, the program's NUM_LIGHTS); for the uber program also
@@ -359,8 +361,8 @@ private:
     FrameTargets m_targets;
     unsigned m_overlayVao = 0, m_overlayVbo = 0;
     static constexpr unsigned kLightBlockBinding = 0;  // buildProgram binds LightBlock to 0
-    unsigned m_lightUbo = 0;                         // LightBlock's buffer
-    std::vector<core::GpuLight> m_lightUboContents;  // what it holds
+    unsigned m_lightUbo = 0;                           // LightBlock's buffer
+    std::vector<core::GpuLight> m_lightUboContents;    // what it holds
     bool m_lightUboValid = false;
     int m_lastOverlayVertices = 0;
 
@@ -382,7 +384,7 @@ private:
         bool operator==(const ShadowSignature &) const = default;
     };
     std::vector<std::optional<ShadowSignature>> m_shadowCache;  // by scene light index
-    long long m_meshGeneration = 0;  // bumped when a File mesh changes
+    long long m_meshGeneration = 0;                             // bumped when a File mesh changes
     bool m_anyShadowMap = false, m_anySoftShadowMap = false;
     /// Accumulation over points of finite lights (renderToImage): the pass's sample, or −1.
     int m_shadowSample = -1, m_shadowSampleCount = 0;

@@ -19,13 +19,9 @@ OffscreenContext::~OffscreenContext()
         m_context.doneCurrent();
 }
 
-bool OffscreenContext::create(QString *why)
+Outcome<> OffscreenContext::create()
 {
-    auto fail = [why](const QString &reason) {
-        if (why)
-            *why = reason;
-        return false;
-    };
+    const auto fail = [](const QString &reason) { return Failure {reason}; };
     m_valid = false;
     m_context.setFormat(glSurfaceFormat());
     if (!m_context.create())
@@ -39,7 +35,7 @@ bool OffscreenContext::create(QString *why)
     if (!m_surface.isValid() || !m_context.makeCurrent(&m_surface))
         return fail(QStringLiteral("cannot make an OpenGL context current"));
     m_valid = true;
-    return true;
+    return {};
 }
 
 bool OffscreenContext::makeCurrent()

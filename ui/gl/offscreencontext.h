@@ -3,6 +3,8 @@
 // (the viewport's QOpenGLWidget, the offscreen contexts of phong-render --backend gl, the
 // editor's start-up check and --screenshot, phong-bench, the Accuracy panel's sweep, the GL
 // tests), and every offscreen user makes its context through OffscreenContext.
+#include "ui/base/outcome.h"
+
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QString>
@@ -24,10 +26,10 @@ public:
     OffscreenContext &operator=(const OffscreenContext &) = delete;
 
     /// Creates the context (glSurfaceFormat(); OpenGL ES or a version below 3.3 is refused)
-    /// and its surface, and makes it current. False with a one-line reason in `why`:
+    /// and its surface, and makes it current. A failure carries a one-line reason:
     /// "cannot create an OpenGL context", "OpenGL M.N only, 3.3 core needed" or
     /// "cannot make an OpenGL context current".
-    bool create(QString *why = nullptr);
+    Outcome<> create();
     bool isValid() const { return m_valid; }
     bool makeCurrent();
     void doneCurrent();

@@ -249,13 +249,13 @@ void AccuracyPanel::startJob()
         m_job->cancelled = true;  // a newer request cancels the older
     const int w = std::max(1, m_viewport->width());
     const int h = std::max(1, m_viewport->height());
-    QString error;
-    core::Image test = m_viewport->renderToImage(w, h, 1, &error);
-    if (test.empty()) {
+    Outcome<core::Image> frame = m_viewport->renderToImage(w, h, 1);
+    if (!frame) {
         m_running = false;
-        m_status->setText(tr("No GL frame: %1").arg(error));
+        m_status->setText(tr("No GL frame: %1").arg(frame.error()));
         return;
     }
+    core::Image test = std::move(frame.value());
     auto job = std::make_shared<Job>();
     job->scene = m_document->scene();
     job->meshes = m_document->objectMeshes();

@@ -15,7 +15,7 @@
 #include "core/analysis/metrics.h"
 #include "core/model/image.h"
 #include "core/model/scene.h"
-#include "ui/editing/outcome.h"
+#include "ui/base/outcome.h"
 
 #include <QString>
 #include <QWidget>

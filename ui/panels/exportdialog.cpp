@@ -52,14 +52,9 @@ QImage toQImage(const core::Image &image, bool transparent)
     return transparent ? wrapped.copy() : wrapped.convertToFormat(QImage::Format_RGB888);
 }
 
-bool writeImageFile(const core::Image &image, const QString &path, const ImageWriteOptions &options,
-                    QString *error)
+Outcome<> writeImageFile(const core::Image &image, const QString &path, const ImageWriteOptions &options)
 {
-    const auto fail = [&](const QString &why) {
-        if (error)
-            *error = QStringLiteral("%1: %2").arg(path, why);
-        return false;
-    };
+    const auto fail = [&](const QString &why) { return Failure {QStringLiteral("%1: %2").arg(path, why)}; };
     if (image.empty())
         return fail(QStringLiteral("empty image"));
     const QByteArray format =
@@ -84,49 +79,38 @@ bool writeImageFile(const core::Image &image, const QString &path, const ImageWr
     }
     if (!file.commit())
         return fail(file.errorString());
-    return true;
+    return {};
 }
 
-bool exportImage(Viewport *viewport, const Document &document, const ExportSettings &settings, QString *error)
+Outcome<> exportImage(Viewport *viewport, const Document &document, const ExportSettings &settings)
 {
-    if (!core::imageSizeAllowed(settings.width, settings.height)) {
-        if (error)
-            *error = QStringLiteral("%1: size %2x%3 is outside 1..%4 a side or over %5 pixels")
-                         .arg(settings.path)
-                         .arg(settings.width)
-                         .arg(settings.height)
-                         .arg(kMaxExportSide)
-                         .arg(core::kMaxImagePixels);
-        return false;
-    }
-    QString why;
-    const core::Image image =
-        viewport->renderToImage(settings.width, settings.height, settings.samples, &why);
-    if (image.empty()) {
-        if (error)
-            *error = QStringLiteral("%1: cannot render: %2").arg(settings.path, why);
-        return false;
-    }
+    if (!core::imageSizeAllowed(settings.width, settings.height))
+        return Failure {QStringLiteral("%1: size %2x%3 is outside 1..%4 a side or over %5 pixels")
+                            .arg(settings.path)
+                            .arg(settings.width)
+                            .arg(settings.height)
+                            .arg(kMaxExportSide)
+                            .arg(core::kMaxImagePixels)};
+    const Outcome<core::Image> image =
+        viewport->renderToImage(settings.width, settings.height, settings.samples);
+    if (!image)
+        return Failure {QStringLiteral("%1: cannot render: %2").arg(settings.path, image.error())};
     ImageWriteOptions options;
     options.format = settings.format;
     options.transparent = settings.transparent;
     options.sceneJson = QString::fromStdString(core::writeScene(document.scene()));
-    return writeImageFile(image, settings.path, options, error);
+    return writeImageFile(image.value(), settings.path, options);
 }
 
-bool copyImageToClipboard(Viewport *viewport, QString *error)
+Outcome<> copyImageToClipboard(Viewport *viewport)
 {
     const qreal dpr = viewport->devicePixelRatioF();
-    QString why;
-    const core::Image image = viewport->renderToImage(std::max(1, int(viewport->width() * dpr)),
-                                                      std::max(1, int(viewport->height() * dpr)), 1, &why);
-    if (image.empty()) {
-        if (error)
-            *error = QStringLiteral("cannot render: %1").arg(why);
-        return false;
-    }
-    QGuiApplication::clipboard()->setImage(toQImage(image, false));
-    return true;
+    const Outcome<core::Image> image = viewport->renderToImage(std::max(1, int(viewport->width() * dpr)),
+                                                               std::max(1, int(viewport->height() * dpr)), 1);
+    if (!image)
+        return Failure {QStringLiteral("cannot render: %1").arg(image.error())};
+    QGuiApplication::clipboard()->setImage(toQImage(image.value(), false));
+    return {};
 }
 
 ExportDialog::ExportDialog(const ExportSettings &initial, QWidget *parent) :

@@ -4,6 +4,7 @@
 // Images come from the viewport's export path (GlRenderer::renderToImage), so a file shows
 // what phong-render --backend gl gives for the same scene and size.
 #include "core/model/image.h"
+#include "ui/base/outcome.h"
 
 #include <QByteArray>
 #include <QDialog>
@@ -41,9 +42,8 @@ QList<QByteArray> writableImageFormats();
 /// with alpha = coverage (0 where no object is, 255 on a fully covered pixel).
 QImage toQImage(const core::Image &image, bool transparent);
 /// Writes `image` atomically (QSaveFile: temporary file, then rename), so a failed write keeps
-/// an old file at `path` intact. False with `error` = "PATH: reason" on failure.
-bool writeImageFile(const core::Image &image, const QString &path, const ImageWriteOptions &options,
-                    QString *error);
+/// an old file at `path` intact. A failure says "PATH: reason".
+Outcome<> writeImageFile(const core::Image &image, const QString &path, const ImageWriteOptions &options);
 
 struct ExportSettings
 {
@@ -56,11 +56,10 @@ struct ExportSettings
 };
 
 /// Renders the document's scene through the viewport's export path at settings' size and
-/// samples and writes it with the scene's JSON in the text metadata. False with `error`.
-bool exportImage(Viewport *viewport, const Document &document, const ExportSettings &settings,
-                 QString *error);
+/// samples and writes it with the scene's JSON in the text metadata.
+Outcome<> exportImage(Viewport *viewport, const Document &document, const ExportSettings &settings);
 /// Renders at the viewport's size (device pixels) and puts the image on the clipboard.
-bool copyImageToClipboard(Viewport *viewport, QString *error);
+Outcome<> copyImageToClipboard(Viewport *viewport);
 
 /// The options dialog of File → Export Image (path, format, size, samples, transparency).
 class ExportDialog : public QDialog

@@ -254,14 +254,11 @@ void GlobalView::work(core::Scene scene, std::shared_ptr<const std::vector<core:
     }
 }
 
-bool GlobalView::exportConverged(const ExportSettings &settings, QWidget *parent, QString *error) const
+Outcome<> GlobalView::exportConverged(const ExportSettings &settings, QWidget *parent) const
 {
-    if (!core::imageSizeAllowed(settings.width, settings.height)) {
-        if (error)
-            *error =
-                tr("%1: size %2x%3 is too large").arg(settings.path).arg(settings.width).arg(settings.height);
-        return false;
-    }
+    if (!core::imageSizeAllowed(settings.width, settings.height))
+        return Failure {
+            tr("%1: size %2x%3 is too large").arg(settings.path).arg(settings.width).arg(settings.height)};
     core::Scene scene = m_document->scene();
     scene.illumination.model = core::IlluminationModel::Global;
     const std::vector<core::Mesh> meshes = m_document->objectMeshes();
@@ -295,16 +292,13 @@ bool GlobalView::exportConverged(const ExportSettings &settings, QWidget *parent
     poll.start(30);
     loop.exec();
     worker.join();
-    if (cancel || done < m_targetSamples) {
-        if (error)
-            *error = tr("%1: export cancelled; nothing was written").arg(settings.path);
-        return false;
-    }
+    if (cancel || done < m_targetSamples)
+        return Failure {tr("%1: export cancelled; nothing was written").arg(settings.path)};
     ImageWriteOptions options;
     options.format = settings.format;
     options.transparent = settings.transparent;
     options.sceneJson = QString::fromStdString(core::writeScene(scene));
-    return writeImageFile(image, settings.path, options, error);
+    return writeImageFile(image, settings.path, options);
 }
 
 void GlobalView::paintEvent(QPaintEvent *)

@@ -7,6 +7,7 @@
 #include "core/model/image.h"
 #include "core/model/mesh.h"
 #include "core/model/scene.h"
+#include "ui/base/outcome.h"
 
 #include <QElapsedTimer>
 #include <QImage>
@@ -63,7 +64,7 @@ public:
     /// export size to the view's target sample count (worker thread, a progress dialog with
     /// Cancel over `parent`) and writes that converged global image. False with `error` when
     /// cancelled or the file cannot be written (nothing is written then).
-    bool exportConverged(const ExportSettings &settings, QWidget *parent, QString *error) const;
+    Outcome<> exportConverged(const ExportSettings &settings, QWidget *parent) const;
 
     QSize sizeHint() const override { return {480, 360}; }
 

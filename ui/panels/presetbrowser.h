@@ -5,7 +5,7 @@
 // entry is one undo step. Save, rename, delete, import (validated, then copied in), export,
 // and Wavefront MTL import/export.
 #include "core/model/scene.h"
-#include "ui/editing/outcome.h"
+#include "ui/base/outcome.h"
 
 #include <QHash>
 #include <QImage>

@@ -5,7 +5,7 @@
 // semicolons between them) and Enter applies them (colorEdited); anything else stays shown with
 // a red frame and the reason in the status bar (InputFeedback), nothing applied.
 #include "core/model/scene.h"
-#include "ui/editing/outcome.h"
+#include "ui/base/outcome.h"
 
 #include <QLineEdit>
 

@@ -460,7 +460,9 @@ void Viewport::initializeGl()
         releaseGl();
         m_surface->doneGlCurrent();
     });
-    const bool ok = m_renderer.initialize(&m_glError);
+    const Outcome<> initialized = m_renderer.initialize();
+    m_glError = initialized.error();
+    const bool ok = initialized.ok();
     // Baked programs compile on a context shared with this one; a ready one repaints the view.
     // Without it (no shared context) RenderOptions::Bake::Background compiles on this thread.
     if (ok)
@@ -571,21 +573,18 @@ double Viewport::framesPerSecond() const
     return ms > 0.0 ? 1000.0 / ms : 0.0;
 }
 
-core::Image Viewport::renderToImage(int width, int height, int samples, QString *error)
+Outcome<core::Image> Viewport::renderToImage(int width, int height, int samples)
 {
-    if (!m_renderer.isInitialized()) {
-        if (error)
-            *error = m_glError.isEmpty() ? QStringLiteral("OpenGL is not initialized") : m_glError;
-        return {};
-    }
+    if (!m_renderer.isInitialized())
+        return Failure {m_glError.isEmpty() ? QStringLiteral("OpenGL is not initialized") : m_glError};
     m_surface->makeGlCurrent();
     syncMeshes();
     RenderOptions options = m_options;
     options.overlays = false;  // exports show the scene, never the editing aids
     core::Image image = m_renderer.renderToImage(m_document->scene(), width, height, samples, options);
     m_surface->doneGlCurrent();
-    if (image.empty() && error)
-        *error = m_renderer.lastError();
+    if (image.empty())
+        return Failure {m_renderer.lastError()};
     return image;
 }
 

@@ -12,6 +12,7 @@
 // which on a software rasteriser costs more than the drawing (docs/performance.md, "The
 // editor's real frame"). Both hosts call the same initializeGl/paintGl and hand their input
 // events to the same handlers of this widget.
+#include "ui/base/outcome.h"
 #include "ui/gl/glrenderer.h"
 #include "ui/gl/transformgizmo.h"
 #include "ui/widgets/probe.h"
@@ -68,8 +69,8 @@ public:
 
     /// Renders the document's scene offscreen at width×height with `samples`× MSAA through
     /// GlRenderer::renderToImage (the export path): the current term view and layout (four-up,
-    /// A/B compare), never the overlays (gizmos, probe). Empty image and `error` on failure.
-    core::Image renderToImage(int width, int height, int samples, QString *error = nullptr);
+    /// A/B compare), never the overlays (gizmos, probe): the image, or why there is none.
+    Outcome<core::Image> renderToImage(int width, int height, int samples);
     /// True once initializeGL succeeded; glError() says why not otherwise.
     bool glReady() const { return m_renderer.isInitialized(); }
     bool glInitializeAttempted() const { return m_initAttempted; }

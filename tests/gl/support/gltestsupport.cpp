@@ -39,13 +39,12 @@ int runGlTests(int argc, char **argv, AppKind app, bool withContext, const char 
     // Declared after the application so that it is destroyed before it.
     ui::OffscreenContext context;
     if (withContext) {
-        QString why;
-        if (context.create(&why)) {
+        if (const ui::Outcome<> created = context.create(); created) {
             context.doneCurrent();
             g_context = context.context();
             g_surface = context.surface();
         } else {
-            std::fprintf(stderr, "%s: %s\n", testName, qPrintable(why));
+            std::fprintf(stderr, "%s: %s\n", testName, qPrintable(created.error()));
         }
     }
     const int result = RUN_ALL_TESTS();
@@ -58,8 +57,8 @@ void RendererTest::SetUp()
 {
     ASSERT_NE(g_context, nullptr) << "no OpenGL 3.3 context";
     ASSERT_TRUE(g_context->makeCurrent(g_surface));
-    QString error;
-    ASSERT_TRUE(m_renderer.initialize(&error)) << error.toStdString();
+    const ui::Outcome<> initialized = m_renderer.initialize();
+    ASSERT_TRUE(initialized) << initialized.error().toStdString();
 }
 
 void RendererTest::TearDown()

@@ -34,6 +34,8 @@ public:
     bool ok() const { return m_value.has_value(); }
     explicit operator bool() const { return ok(); }
     const T &value() const { return *m_value; }
+    /// The value to move out of (ok() only): `core::Image image = std::move(out.value());`.
+    T &value() { return *m_value; }
     /// The message; empty when ok().
     const QString &error() const { return m_error; }
 
