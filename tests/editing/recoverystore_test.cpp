@@ -117,6 +117,42 @@ TEST_F(Recovery, aFailedWriteIsReported)
     ASSERT_TRUE(succeeded.count() == 1 || succeeded.wait(5000));
 }
 
+TEST_F(Recovery, requestsAreDoneInTheOrderAskedSoTheLastOneDecidesWhatIsOnDisk)
+{
+    ui::RecoveryStore store;
+    for (int i = 1; i <= 20; ++i)
+        store.save(sceneWithShininess(double(i)), QStringLiteral("/scenes/%1.json").arg(i));
+    store.flush();
+    EXPECT_EQ(core::readSceneFile(store.path().toStdString()).value(), sceneWithShininess(20.0));
+    QFile origin(store.path() + QStringLiteral(".origin"));
+    ASSERT_TRUE(origin.open(QIODevice::ReadOnly));
+    EXPECT_EQ(origin.readAll(), QByteArray("/scenes/20.json"));
+    origin.close();
+    // A save, then a removal: no file; a removal, then a save: the file.
+    store.save(sceneWithShininess(21.0), QString());
+    store.remove();
+    store.flush();
+    EXPECT_FALSE(QFile::exists(store.path()));
+    store.remove();
+    store.save(sceneWithShininess(22.0), QString());
+    store.flush();
+    EXPECT_EQ(core::readSceneFile(store.path().toStdString()).value(), sceneWithShininess(22.0));
+}
+
+TEST_F(Recovery, aStoreDestroyedWithAWriteWaitingWaitsForItsWorkerAndLeavesNoFile)
+{
+    QString path;
+    {
+        ui::RecoveryStore store;
+        path = store.path();
+        for (int i = 0; i < 10; ++i)
+            store.save(sceneWithShininess(double(i)), QString());
+    }  // no flush: the destructor waits for the writer, then removes the file
+    QCoreApplication::processEvents();  // the writer's queued signals are dropped with the store
+    EXPECT_FALSE(QFile::exists(path));
+    EXPECT_FALSE(QFile::exists(path + QStringLiteral(".origin")));
+}
+
 }  // namespace
 
 int main(int argc, char **argv)

@@ -18,6 +18,7 @@
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QSignalSpy>
 #include <QSpinBox>
 #include <QTest>
 
@@ -87,6 +88,30 @@ TEST(GlobalView, anEditCancelsTheRunningRenderAndRestartsItOnTheNewScene)
     const int passes = view.passes();
     QTest::qWait(50);
     EXPECT_EQ(view.passes(), passes);
+}
+
+TEST(GlobalView, aViewDestroyedWhileItsRunsAreInFlightWaitsForThemAndNothingReachesItAfterwards)
+{
+    ui::Document doc;
+    doc.setScene(smallCornell());
+    auto *view = new ui::GlobalView(&doc);
+    view->resize(200, 150);
+    view->setTargetSamples(1000);
+    view->setActive(true);
+    ASSERT_TRUE(waitFor([&] { return view->passes() >= 1; }, 60000));
+    // Three edits: three cancelled runs that may still be in their local image, and a live one.
+    for (int i = 0; i < 3; ++i) {
+        core::Material m = doc.scene().objects.back().material;
+        m.shininess += 1.0;
+        ASSERT_TRUE(doc.setMaterial(int(doc.scene().objects.size()) - 1, m));
+    }
+    QSignalSpy destroyed(view, &QObject::destroyed);
+    delete view;  // waits for every worker; their queued repaints die with the view
+    EXPECT_EQ(destroyed.count(), 1);
+    QTest::qWait(100);  // a worker still posting to the dead view would crash here
+    core::Material m = doc.scene().objects.back().material;
+    m.shininess += 1.0;
+    EXPECT_TRUE(doc.setMaterial(int(doc.scene().objects.size()) - 1, m));  // no view hears it
 }
 
 TEST(GlobalView, theExportWhileActiveIsTheConvergedGlobalImageAtTheExportSize)

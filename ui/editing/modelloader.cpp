@@ -11,8 +11,8 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QMetaObject>
 #include <QProgressDialog>
-#include <QThread>
 #include <QTimer>
 
 #include <atomic>
@@ -67,6 +67,7 @@ std::uint64_t ModelLoader::maxFileBytes()
 ModelLoader::ModelLoader(Document *document, QWidget *dialogParent) :
     QObject(dialogParent), m_document(document), m_dialogParent(dialogParent), m_poll(new QTimer(this))
 {
+    m_pool.setMaxThreadCount(1);
     m_poll->setInterval(50);
     connect(m_poll, &QTimer::timeout, this, [this] {
         if (!m_job || !m_progress || m_inSetValue)
@@ -83,11 +84,9 @@ ModelLoader::ModelLoader(Document *document, QWidget *dialogParent) :
 
 ModelLoader::~ModelLoader()
 {
-    if (m_thread) {
-        m_job->cancel = true;
-        m_thread->wait();
-        delete m_thread;
-    }
+    if (m_job)
+        m_job->cancel = true;  // kills the import's child process: the worker ends at once
+    m_pool.waitForDone();
 }
 
 bool ModelLoader::importModel(const QString &path, const QString &scenePath)
@@ -138,11 +137,12 @@ bool ModelLoader::start(std::shared_ptr<Job> job)
     m_progress->setValue(0);
     connect(m_progress, &QProgressDialog::canceled, this, &ModelLoader::cancel);
     Job *raw = m_job.get();
-    m_thread = QThread::create([raw] { ModelLoader::runJob(raw); });
-    // finished() comes from the worker; queued, jobEnded runs on this (the GUI) thread.
-    connect(m_thread, &QThread::finished, this, &ModelLoader::jobEnded, Qt::QueuedConnection);
     m_poll->start();
-    m_thread->start();
+    m_pool.start([this, raw] {
+        ModelLoader::runJob(raw);
+        // Queued: jobEnded runs on this (the GUI) thread; the destructor waits for this task.
+        QMetaObject::invokeMethod(this, &ModelLoader::jobEnded, Qt::QueuedConnection);
+    });
     return true;
 }
 
@@ -153,9 +153,7 @@ void ModelLoader::jobEnded()
         return;
     }
     m_poll->stop();
-    m_thread->wait();
-    delete m_thread;
-    m_thread = nullptr;
+    m_pool.waitForDone();  // the task has posted its end: only its return is left
     delete m_progress;
     m_progress = nullptr;
     std::shared_ptr<Job> job = std::move(m_job);

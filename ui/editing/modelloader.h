@@ -9,13 +9,13 @@
 #include <QObject>
 #include <QPointer>
 #include <QString>
+#include <QThreadPool>
 
 #include <functional>
 #include <memory>
 #include <vector>
 
 class QProgressDialog;
-class QThread;
 class QTimer;
 class QWidget;
 
@@ -82,7 +82,7 @@ private:
     Document *m_document;
     QPointer<QWidget> m_dialogParent;
     std::shared_ptr<Job> m_job;
-    QThread *m_thread = nullptr;
+    QThreadPool m_pool;  // one worker: one load at a time (busy() refuses a second)
     QProgressDialog *m_progress = nullptr;
     QTimer *m_poll;
     /// A window-modal QProgressDialog::setValue runs the event loop, where the worker's queued

@@ -45,59 +45,60 @@ RecoveryStore::RecoveryStore(QObject *parent) : QObject(parent)
     m_lock = std::make_unique<QLockFile>(lockPath(m_path));
     m_lock->setStaleLockTime(0);  // stale only when its process is gone, never by age
     (void)m_lock->tryLock(0);     // a fresh name: free unless a dead namesake left one (then stale)
-    m_thread = std::thread([this] { run(); });
+    m_pool.setMaxThreadCount(1);  // one writer: requests are done in the order they were made
 }
 
 RecoveryStore::~RecoveryStore()
 {
-    {
-        std::lock_guard<std::mutex> lock(m_mutex);
-        m_pending = Request {true, {}, {}};  // a waiting write is pointless now
-        m_quit = true;
-    }
-    m_cv.notify_all();
-    m_thread.join();
+    post(Request {true, {}, {}});  // a waiting write is pointless now: the file goes
+    m_pool.waitForDone();          // the write in progress, then the removal
     QFile::remove(originPath(m_path));
     m_lock->unlock();
 }
 
 void RecoveryStore::save(const core::Scene &scene, const QString &origin)
 {
-    {
-        std::lock_guard<std::mutex> lock(m_mutex);
-        m_pending = Request {false, scene, origin.toStdString()};
-    }
-    m_cv.notify_all();
+    post(Request {false, scene, origin.toStdString()});
 }
 
 void RecoveryStore::remove()
 {
+    post(Request {true, {}, {}});
+}
+
+void RecoveryStore::post(Request request)
+{
+    bool start = false;
     {
         std::lock_guard<std::mutex> lock(m_mutex);
-        m_pending = Request {true, {}, {}};
+        m_pending = std::move(request);  // replaces a request still waiting: the newest wins
+        start = !m_scheduled;
+        m_scheduled = true;
     }
-    m_cv.notify_all();
+    if (start)
+        m_pool.start([this] { drain(); });
 }
 
 void RecoveryStore::flush()
 {
     std::unique_lock<std::mutex> lock(m_mutex);
-    m_cv.wait(lock, [this] { return !m_pending && !m_busy; });
+    m_cv.wait(lock, [this] { return !m_scheduled; });
 }
 
-void RecoveryStore::run()
+void RecoveryStore::drain()
 {
     const std::string path = m_path.toStdString();
     for (;;) {
         Request r;
         {
-            std::unique_lock<std::mutex> lock(m_mutex);
-            m_cv.wait(lock, [this] { return m_pending || m_quit; });
-            if (!m_pending)
+            std::lock_guard<std::mutex> lock(m_mutex);
+            if (!m_pending) {
+                m_scheduled = false;
+                m_cv.notify_all();
                 return;
+            }
             r = std::move(*m_pending);
             m_pending.reset();
-            m_busy = true;
         }
         std::optional<std::string> failure;
         if (r.remove) {
@@ -111,13 +112,6 @@ void RecoveryStore::run()
             if (!ok)
                 failure = ok.error().message();
         }
-        bool quit = false;
-        {
-            std::lock_guard<std::mutex> lock(m_mutex);
-            m_busy = false;
-            quit = m_quit && !m_pending;
-        }
-        m_cv.notify_all();
         if (!r.remove) {
             // Queued to the GUI thread; dropped by Qt if this object is gone by then.
             if (failure)
@@ -128,8 +122,6 @@ void RecoveryStore::run()
                 QMetaObject::invokeMethod(
                     this, [this] { emit writeSucceeded(); }, Qt::QueuedConnection);
         }
-        if (quit)
-            return;
     }
 }
 

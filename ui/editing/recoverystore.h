@@ -1,8 +1,9 @@
 #pragma once
 // Crash-recovery files, one per editor instance: AppDataLocation/recovery/recovery-PID-N.json
 // (PID: the process, N: the instance within it) with the scene's own path in ".origin" beside
-// it and a QLockFile ".lock" held for the instance's life. Writes run on a thread of their own
-// (serialising and fsync never block the GUI); a failed write is reported by writeFailed().
+// it and a QLockFile ".lock" held for the instance's life. Writes run on a QThreadPool of one
+// thread of the store's own (serialising and fsync never block the GUI), in the order asked; a
+// failed write is reported by writeFailed().
 // At start, only files whose lock is free or stale (the instance is gone) are offered.
 #include "core/model/scene.h"
 
@@ -10,12 +11,12 @@
 #include <QList>
 #include <QObject>
 #include <QString>
+#include <QThreadPool>
 
 #include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <thread>
 
 class QLockFile;
 
@@ -71,16 +72,18 @@ private:
         core::Scene scene;
         std::string origin;
     };
-    void run();
+    /// Makes `request` the waiting one and starts the writer when none is running.
+    void post(Request request);
+    /// The writer (on m_pool): does the waiting requests until there is none.
+    void drain();
 
     QString m_path;
     std::unique_ptr<QLockFile> m_lock;
     std::mutex m_mutex;
     std::condition_variable m_cv;
     std::optional<Request> m_pending;
-    bool m_busy = false;
-    bool m_quit = false;
-    std::thread m_thread;
+    bool m_scheduled = false;  // a drain() is queued or running; it takes m_pending
+    QThreadPool m_pool;        // declared last: its destructor waits before the rest goes
 };
 
 }  // namespace ui

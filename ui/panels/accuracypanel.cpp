@@ -118,6 +118,8 @@ AccuracyPanel::AccuracyPanel(Document *document, Viewport *viewport, QWidget *pa
     m_status(new QLabel(this)), m_table(new QLabel(this)), m_debounce(new QTimer(this))
 {
     setObjectName(QStringLiteral("accuracyPanel"));
+    // Room for the newest request beside superseded ones still in core::renderCpu.
+    m_pool.setMaxThreadCount(8);
     m_auto->setChecked(true);
     m_refBox->addItem(tr("point reference (1 spp)"));
     m_refBox->addItem(tr("area reference (64 spp)"));
@@ -189,7 +191,7 @@ AccuracyPanel::~AccuracyPanel()
 {
     if (m_job)
         m_job->cancelled = true;
-    reapThreads(true);
+    m_pool.waitForDone();  // a worker posts to this panel: none may outlive it
     if (m_sweepRenderer && m_sweepContext && m_sweepContext->makeCurrent()) {
         m_sweepRenderer->releaseResources();
         m_sweepContext->doneCurrent();
@@ -230,21 +232,8 @@ void AccuracyPanel::cancel()
     m_status->setText(tr("Cancelled."));
 }
 
-void AccuracyPanel::reapThreads(bool all)
-{
-    for (auto it = m_workers.begin(); it != m_workers.end();) {
-        if (all || it->done->load()) {
-            it->thread.join();
-            it = m_workers.erase(it);
-        } else {
-            ++it;
-        }
-    }
-}
-
 void AccuracyPanel::startJob()
 {
-    reapThreads(false);
     if (m_job)
         m_job->cancelled = true;  // a newer request cancels the older
     const int w = std::max(1, m_viewport->width());
@@ -270,10 +259,9 @@ void AccuracyPanel::startJob()
     m_progress->setValue(0);
     m_status->setText(tr("Rendering the exact reference at %1x%2…").arg(w).arg(h));
 
-    auto done = std::make_shared<std::atomic<bool>>(false);
     // Leave one core to the viewport (llvmpipe draws on the CPU too).
     const int threads = std::max(1, QThread::idealThreadCount() - 1);
-    std::thread worker([this, job, done, threads] {
+    m_pool.start([this, job, threads] {
         core::CpuRenderOptions o;
         o.width = job->width;
         o.height = job->height;
@@ -296,14 +284,11 @@ void AccuracyPanel::startJob()
         }
         QMetaObject::invokeMethod(
             this, [this, job] { finishJob(job); }, Qt::QueuedConnection);
-        done->store(true);
     });
-    m_workers.push_back({std::move(worker), done});
 }
 
 void AccuracyPanel::finishJob(const std::shared_ptr<Job> &job)
 {
-    reapThreads(false);
     if (job != m_job || job->cancelled)
         return;  // superseded or cancelled: its results are dropped
     m_running = false;

@@ -18,13 +18,13 @@
 #include "ui/base/outcome.h"
 
 #include <QString>
+#include <QThreadPool>
 #include <QWidget>
 
 #include <atomic>
 #include <memory>
 #include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 class QCheckBox;
@@ -98,7 +98,6 @@ private:
     void scheduleMeasure();
     void startJob();
     void finishJob(const std::shared_ptr<Job> &job);
-    void reapThreads(bool all);
     void showMetrics();
     void updateDifference();
     void rebuildChart();
@@ -121,12 +120,6 @@ private:
 
     std::shared_ptr<Job> m_job;  ///< the newest request
     bool m_running = false;
-    struct Worker
-    {
-        std::thread thread;
-        std::shared_ptr<std::atomic<bool>> done;
-    };
-    std::vector<Worker> m_workers;
 
     core::Image m_test, m_point, m_area;
     core::ImageMetrics m_pointMetrics, m_areaMetrics;
@@ -136,6 +129,9 @@ private:
     std::vector<ChartPoint> m_sweepPlan;
     std::unique_ptr<OffscreenContext> m_sweepContext;
     std::unique_ptr<GlRenderer> m_sweepRenderer;
+    /// The CPU references' workers. A newer request cancels the older without waiting for it
+    /// (core::renderCpu cannot stop midway); the destructor waits for them all.
+    QThreadPool m_pool;
 };
 
 }  // namespace ui

@@ -44,6 +44,7 @@ QImage toQImage(const core::Image &img)
 GlobalView::GlobalView(Document *document, QWidget *parent) : QWidget(parent), m_document(document)
 {
     setObjectName(QStringLiteral("globalView"));
+    m_pool.setMaxThreadCount(16);  // a new run never queues behind cancelled ones
     setMinimumSize(160, 120);
     setMouseTracking(false);
     setToolTip(tr("Local model (left) | global illumination, path traced (right): drag the line"));
@@ -140,29 +141,22 @@ void GlobalView::stop()
 {
     for (Run &r : m_runs)
         *r.cancel = true;
-    for (Run &r : m_runs)
-        if (r.thread.joinable())
-            r.thread.join();
+    m_pool.waitForDone();
     m_runs.clear();
 }
 
-void GlobalView::joinFinishedRuns()
+void GlobalView::forgetFinishedRuns()
 {
-    for (auto it = m_runs.begin(); it != m_runs.end();) {
-        if (it->finished->load()) {
-            it->thread.join();
-            it = m_runs.erase(it);
-        } else {
-            ++it;
-        }
-    }
+    m_runs.erase(
+        std::remove_if(m_runs.begin(), m_runs.end(), [](const Run &r) { return r.finished->load(); }),
+        m_runs.end());
 }
 
 void GlobalView::restart()
 {
     for (Run &r : m_runs)
         *r.cancel = true;  // seen within a row of the current pass
-    joinFinishedRuns();
+    forgetFinishedRuns();
     unsigned generation;
     {
         std::lock_guard lock(m_mutex);
@@ -184,9 +178,11 @@ void GlobalView::restart()
     Run run;
     run.cancel = std::make_shared<std::atomic<bool>>(false);
     run.finished = std::make_shared<std::atomic<bool>>(false);
-    run.thread =
-        std::thread(&GlobalView::work, this, std::move(scene), std::move(meshes), s.width(), s.height(),
-                    m_targetSamples, m_targetNoise, run.cancel, run.finished, generation);
+    m_pool.start([this, scene = std::move(scene), meshes = std::move(meshes), w = s.width(), h = s.height(),
+                  target = m_targetSamples, noise = m_targetNoise, cancel = run.cancel,
+                  finished = run.finished, generation]() mutable {
+        work(std::move(scene), std::move(meshes), w, h, target, noise, cancel, finished, generation);
+    });
     m_runs.push_back(std::move(run));
     emit progressed();
     update();
@@ -271,7 +267,8 @@ Outcome<> GlobalView::exportConverged(const ExportSettings &settings, QWidget *p
     std::atomic<int> done {0};
     std::atomic<bool> finished {false};
     core::Image image;
-    std::thread worker([&] {
+    QThreadPool worker;  // one task; waited for below, before the locals it uses go
+    worker.start([&] {
         image = core::renderPathTraced(scene, po, nullptr, &cancel,
                                        [&](const core::PathTraceStats &st) { done = st.passes; });
         finished = true;
@@ -291,7 +288,7 @@ Outcome<> GlobalView::exportConverged(const ExportSettings &settings, QWidget *p
     });
     poll.start(30);
     loop.exec();
-    worker.join();
+    worker.waitForDone();
     if (cancel || done < m_targetSamples)
         return Failure {tr("%1: export cancelled; nothing was written").arg(settings.path)};
     ImageWriteOptions options;

@@ -11,12 +11,13 @@
 
 #include <QElapsedTimer>
 #include <QImage>
+#include <QThreadPool>
 #include <QWidget>
 
 #include <atomic>
 #include <memory>
 #include <mutex>
-#include <thread>
+#include <vector>
 
 namespace ui {
 
@@ -81,17 +82,16 @@ protected:
 private:
     void restart();
     void stop();
-    /// One render on its worker thread: its own cancel flag, and whether it has returned.
+    /// One render on a worker of m_pool: its own cancel flag, and whether it has returned.
     struct Run
     {
-        std::thread thread;
         std::shared_ptr<std::atomic<bool>> cancel;
         std::shared_ptr<std::atomic<bool>> finished;
     };
     void work(core::Scene scene, std::shared_ptr<const std::vector<core::Mesh>> meshes, int width, int height,
               int target, double targetNoise, std::shared_ptr<std::atomic<bool>> cancel,
               std::shared_ptr<std::atomic<bool>> finished, unsigned generation);
-    void joinFinishedRuns();
+    void forgetFinishedRuns();
     QSize renderSize() const;
 
     Document *m_document;
@@ -102,8 +102,9 @@ private:
 
     // An edit cancels the current run and starts a new one at once, without waiting for the old
     // one (its local image, core::renderCpu, cannot stop midway): cancelled runs finish on their
-    // own and are joined later, or in stop().
+    // own on m_pool, and stop() (the destructor too) waits for them all.
     std::vector<Run> m_runs;
+    QThreadPool m_pool;
     mutable std::mutex m_mutex;  // guards the fields below, written by the current run
     QImage m_local, m_global;
     int m_passes = 0;
