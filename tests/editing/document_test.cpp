@@ -4,6 +4,7 @@
 
 #include <QCoreApplication>
 #include <QSignalSpy>
+#include <QUndoStack>
 
 #include <gtest/gtest.h>
 
@@ -28,6 +29,77 @@ TEST(Document, emitsChangedOnlyWhenAValueReallyChanges)
     c.fovYDeg = 30.0;
     EXPECT_TRUE(doc.setCamera(c));
     EXPECT_EQ(spy.count(), 2);
+}
+
+/// A scene whose first object is a File model with a (small) mesh, and its mesh set.
+core::Scene sceneWithModel(std::vector<core::Mesh> &meshes)
+{
+    core::Scene scene = core::defaultScene();
+    scene.objects.resize(1);
+    scene.objects[0].geometry.kind = core::GeometryKind::File;
+    scene.objects[0].geometry.file = "model.obj";
+    meshes = {core::makeSphere(32)};
+    return scene;
+}
+
+TEST(Document, undoStepsShareTheOneMeshSetAndUndoPutsBackThatVerySet)
+{
+    ui::Document doc;
+    std::vector<core::Mesh> meshes;
+    const core::Scene scene = sceneWithModel(meshes);
+    doc.setScene(scene, {}, meshes);
+    const core::MeshSet loaded = doc.meshSet();
+    ASSERT_TRUE(loaded);
+    ASSERT_EQ(loaded->size(), 1u);
+    EXPECT_EQ(loaded->front().positions, meshes.front().positions);
+
+    // Value edits keep the set: the same pointer, and no step holds a copy of it.
+    core::Material m = doc.scene().objects[0].material;
+    m.shininess = 77.0;
+    ASSERT_TRUE(doc.setMaterial(0, m));
+    EXPECT_EQ(doc.meshSet(), loaded);
+    const long holders = loaded.use_count();
+
+    // Two structural steps (add, then remove a builtin): each holds sets by pointer. The
+    // loaded set is shared by the first step's "before" and the document — not copied.
+    ASSERT_EQ(doc.addObject(core::GeometryKind::Sphere), 1);
+    const core::MeshSet grown = doc.meshSet();
+    ASSERT_TRUE(grown);
+    EXPECT_NE(grown, loaded);
+    EXPECT_EQ(grown->size(), 2u);
+    EXPECT_EQ(loaded.use_count(), holders);  // the document let go, the add step took it: same count
+    ASSERT_TRUE(doc.removeObject(1));
+    const core::MeshSet shrunk = doc.meshSet();
+    EXPECT_EQ(grown.use_count(), 3);  // `grown`, and the two steps that name it (after add, before remove)
+
+    // Undo puts back the very sets, no copies: identity, not equal contents.
+    doc.undoStack()->undo();
+    EXPECT_EQ(doc.meshSet(), grown);
+    doc.undoStack()->undo();
+    EXPECT_EQ(doc.meshSet(), loaded);
+    doc.undoStack()->redo();
+    EXPECT_EQ(doc.meshSet(), grown);
+    doc.undoStack()->redo();
+    EXPECT_EQ(doc.meshSet(), shrunk);
+}
+
+TEST(Document, aSceneWithoutModelsHoldsNoMeshSet)
+{
+    ui::Document doc;
+    EXPECT_FALSE(doc.meshSet());
+    EXPECT_TRUE(doc.objectMeshes().empty());
+    ASSERT_EQ(doc.addObject(core::GeometryKind::Cube), int(core::defaultScene().objects.size()));
+    EXPECT_FALSE(doc.meshSet());  // builtins need no mesh list
+    std::vector<core::Mesh> meshes;
+    const core::Scene scene = sceneWithModel(meshes);
+    doc.setScene(scene, {}, meshes);
+    const core::MeshSet held = doc.meshSet();
+    QSignalSpy replaced(&doc, &ui::Document::sceneReplaced);
+    doc.setSceneSharing(scene, {}, held);  // the same scene and the same set: no change
+    EXPECT_EQ(replaced.count(), 0);
+    doc.setScene(scene, {}, meshes);  // equal meshes, a new set: a replacement
+    EXPECT_EQ(replaced.count(), 1);
+    EXPECT_NE(doc.meshSet(), held);
 }
 
 }  // namespace

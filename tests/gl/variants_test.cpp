@@ -277,6 +277,32 @@ TEST_F(VariantsTest, handingOverTheSameModelMeshesUploadsNothingAndAChangedOneUp
     EXPECT_EQ(m_renderer.counters().meshUploads, uploads + 1);
 }
 
+TEST_F(VariantsTest, theSameMeshSetAfterAMaterialEditUploadsNothingAndIsNotCompared)
+{
+    core::Scene scene = baseScene();
+    for (core::Object &o : scene.objects)
+        o.geometry.kind = core::GeometryKind::File;
+    const core::MeshSet meshes = std::make_shared<const std::vector<core::Mesh>>(
+        std::vector<core::Mesh> {core::makeCube(), core::makeSphere(24)});
+    m_renderer.setObjectMeshes(meshes);
+    render(scene, core::TermView::Combined, std::nullopt);
+    const long long uploads = m_renderer.counters().meshUploads;
+    EXPECT_EQ(uploads, 2);
+    // An edit of a material, as the editor makes it: the document keeps its set, the viewport
+    // hands the same pointer over again.
+    scene.objects[0].material.kd = {0.2, 0.7, 0.1};
+    m_renderer.setObjectMeshes(meshes);
+    render(scene, core::TermView::Combined, std::nullopt);
+    EXPECT_EQ(m_renderer.counters().meshUploads, uploads);
+    // A grown set (an object added) keeps the buffers of the meshes that stayed.
+    std::vector<core::Mesh> grown = *meshes;
+    grown.push_back(core::makeSphere(8));
+    scene.objects.push_back(scene.objects[1]);
+    m_renderer.setObjectMeshes(std::make_shared<const std::vector<core::Mesh>>(std::move(grown)));
+    render(scene, core::TermView::Combined, std::nullopt);
+    EXPECT_EQ(m_renderer.counters().meshUploads, uploads + 1);
+}
+
 TEST_F(VariantsTest, closedMeshesSeenFromOutsideAreCulledAndOthersAreNot)
 {
     core::Scene scene = baseScene();

@@ -19,7 +19,7 @@ namespace ui {
 class SceneCommand : public QUndoCommand
 {
 public:
-    using Meshes = std::shared_ptr<const std::vector<core::Mesh>>;
+    using Meshes = core::MeshSet;  // shared with the document: a step holds no copy
 
     SceneCommand(Document *document, const QString &text, const QString &key, core::Scene before,
                  core::Scene after, Meshes meshesBefore, Meshes meshesAfter, qint64 timeMs) :
@@ -110,18 +110,35 @@ Document::~Document()
     m_undoStack->clear();
 }
 
+const std::vector<core::Mesh> &Document::objectMeshes() const
+{
+    static const std::vector<core::Mesh> none;
+    return m_meshes ? *m_meshes : none;
+}
+
 void Document::setScene(const core::Scene &scene, const QString &filePath,
                         std::vector<core::Mesh> objectMeshes)
 {
-    // Meshes have no equality; a new mesh list counts as a change whenever it is non-empty.
-    if (scene == m_scene && filePath == m_filePath && objectMeshes.empty() && m_objectMeshes.empty())
+    setSceneSharing(scene, filePath,
+                    objectMeshes.empty()
+                        ? core::MeshSet()
+                        : std::make_shared<const std::vector<core::Mesh>>(std::move(objectMeshes)));
+}
+
+void Document::setSceneSharing(const core::Scene &scene, const QString &filePath, core::MeshSet objectMeshes)
+{
+    if (objectMeshes && objectMeshes->empty())
+        objectMeshes.reset();
+    // Meshes compare by identity; a new mesh set counts as a change whenever it is not the
+    // one held (no meshes and no meshes: no change).
+    if (scene == m_scene && filePath == m_filePath && objectMeshes == m_meshes)
         return;
     m_undoStack->clear();
     m_mergeTarget = nullptr;
     m_interactionKey.clear();
     m_scene = scene;
     m_filePath = filePath;
-    m_objectMeshes = std::move(objectMeshes);
+    m_meshes = std::move(objectMeshes);
     setSelectedObject(m_scene.objects.empty() ? -1 : 0);
     setSelectedLight(m_scene.lights.empty() ? -1 : 0);
     clampSelection();
@@ -132,10 +149,10 @@ void Document::setScene(const core::Scene &scene, const QString &filePath,
 bool Document::resetToDefaults()
 {
     const core::Scene defaults = core::defaultScene();
-    if (defaults == m_scene && m_objectMeshes.empty())
+    if (defaults == m_scene && !m_meshes)
         return false;
     SceneCommand::Meshes meshes;
-    if (!m_objectMeshes.empty())
+    if (m_meshes)
         meshes = std::make_shared<const std::vector<core::Mesh>>();
     if (!pushEdit(tr("Reset to defaults"), {}, defaults, meshes))
         return false;
@@ -161,7 +178,7 @@ void Document::endInteraction()
 }
 
 bool Document::pushEdit(const QString &text, const QString &key, const core::Scene &after,
-                        std::shared_ptr<const std::vector<core::Mesh>> meshesAfter)
+                        core::MeshSet meshesAfter)
 {
     if (after == m_scene && !meshesAfter)
         return false;
@@ -172,8 +189,8 @@ bool Document::pushEdit(const QString &text, const QString &key, const core::Sce
         return false;
     }
     SceneCommand::Meshes meshesBefore;
-    if (meshesAfter)
-        meshesBefore = std::make_shared<const std::vector<core::Mesh>>(m_objectMeshes);
+    if (meshesAfter)  // the set held now, shared: undo puts back this very set
+        meshesBefore = m_meshes ? m_meshes : std::make_shared<const std::vector<core::Mesh>>();
     const int index = m_undoStack->index();
     const QUndoCommand *previousTop = index > 0 ? m_undoStack->command(index - 1) : nullptr;
     auto *command = new SceneCommand(this, text, key, m_scene, after, std::move(meshesBefore),
@@ -193,12 +210,11 @@ bool Document::pushEdit(const QString &text, const QString &key, const core::Sce
     return true;
 }
 
-void Document::applyState(const core::Scene &scene,
-                          const std::shared_ptr<const std::vector<core::Mesh>> &meshes)
+void Document::applyState(const core::Scene &scene, const core::MeshSet &meshes)
 {
     m_scene = scene;
     if (meshes)
-        m_objectMeshes = *meshes;
+        m_meshes = meshes->empty() ? core::MeshSet() : meshes;
     clampSelection();
     if (meshes)
         emit sceneReplaced();
@@ -268,7 +284,7 @@ int Document::addLight(core::LightType type)
     }
     l.name = uniqueLightName(m_scene, typeName(type) + " " + std::to_string(sameType));
     // Placed where the user sees it, each new one elsewhere (ui/editing/lightplacement.h).
-    l = placeNewLight(l, m_scene, m_objectMeshes, placed);
+    l = placeNewLight(l, m_scene, objectMeshes(), placed);
     core::Scene after = m_scene;
     after.lights.push_back(l);
     if (!pushEdit(tr("Add %1 light").arg(QString::fromStdString(typeName(type))), {}, after))
@@ -340,8 +356,8 @@ int Document::addObject(core::GeometryKind builtin)
     after.objects.push_back(o);
     // Keep the mesh list aligned with the objects when it is in use (File objects exist).
     SceneCommand::Meshes meshes;
-    if (!m_objectMeshes.empty()) {
-        auto grown = std::make_shared<std::vector<core::Mesh>>(m_objectMeshes);
+    if (m_meshes) {
+        auto grown = std::make_shared<std::vector<core::Mesh>>(*m_meshes);
         grown->resize(after.objects.size());
         meshes = std::move(grown);
     }
@@ -361,8 +377,8 @@ bool Document::removeObject(int index)
     const QString name = QString::fromStdString(after.objects[size_t(index)].name);
     after.objects.erase(after.objects.begin() + index);
     SceneCommand::Meshes meshes;
-    if (!m_objectMeshes.empty()) {
-        auto shrunk = std::make_shared<std::vector<core::Mesh>>(m_objectMeshes);
+    if (m_meshes) {
+        auto shrunk = std::make_shared<std::vector<core::Mesh>>(*m_meshes);
         if (size_t(index) < shrunk->size())
             shrunk->erase(shrunk->begin() + index);
         meshes = std::move(shrunk);

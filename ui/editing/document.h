@@ -19,7 +19,7 @@
 //   kept in range after every change (undo of an add, remove, reset): one is selected whenever
 //   the scene has any (undoing the removal of the last light selects the restored one).
 // - setScene (File→Open) starts a new history (clears the stack); resetToDefaults is undoable.
-#include "core/model/mesh.h"
+#include "core/model/meshset.h"
 #include "core/model/scene.h"
 
 #include <QElapsedTimer>
@@ -51,7 +51,10 @@ public:
     /// The file the scene came from ("" for the default scene).
     QString filePath() const { return m_filePath; }
     /// Meshes for File geometry, index = object index (empty entries: not loaded).
-    const std::vector<core::Mesh> &objectMeshes() const { return m_objectMeshes; }
+    const std::vector<core::Mesh> &objectMeshes() const;
+    /// The same meshes as the shared, immutable set the undo steps, the renderer and the
+    /// analysis jobs hold (null: none). An edit that keeps the meshes keeps the pointer.
+    const core::MeshSet &meshSet() const { return m_meshes; }
     /// The history of edits; MainWindow makes its Undo/Redo actions from it.
     QUndoStack *undoStack() const { return m_undoStack; }
 
@@ -59,6 +62,8 @@ public:
     /// scene, path or meshes differ. Not undoable: clears the undo stack (a new document).
     void setScene(const core::Scene &scene, const QString &filePath = {},
                   std::vector<core::Mesh> objectMeshes = {});
+    /// The same, sharing a set already held (Save As that rewrote paths keeps the meshes).
+    void setSceneSharing(const core::Scene &scene, const QString &filePath, core::MeshSet objectMeshes);
     /// Undoable: the scene becomes core::defaultScene() (no File meshes); false if it is already.
     bool resetToDefaults();
 
@@ -123,14 +128,14 @@ private:
     friend class SceneCommand;
     /// Validates `after`, then pushes a command (or merges it into the top one).
     bool pushEdit(const QString &text, const QString &key, const core::Scene &after,
-                  std::shared_ptr<const std::vector<core::Mesh>> meshesAfter = nullptr);
+                  core::MeshSet meshesAfter = nullptr);
     /// Called by SceneCommand::redo/undo: installs a state and emits the signals.
-    void applyState(const core::Scene &scene, const std::shared_ptr<const std::vector<core::Mesh>> &meshes);
+    void applyState(const core::Scene &scene, const core::MeshSet &meshes);
     void clampSelection();
 
     core::Scene m_scene = core::defaultScene();
     QString m_filePath;
-    std::vector<core::Mesh> m_objectMeshes;
+    core::MeshSet m_meshes;  // null: no File meshes
     QUndoStack *m_undoStack;
     int m_selectedObject = 0;
     int m_selectedLight = 0;

@@ -196,7 +196,7 @@ bool SceneFile::saveAs(const QString &target)
     if (rebased) {
         // The document must say what the file says (a new history: the paths changed meaning).
         m_docPathSeen = path;
-        m_document->setScene(scene, path, m_document->objectMeshes());
+        m_document->setSceneSharing(scene, path, m_document->meshSet());  // the same meshes, not a copy
     }
     markSaved(path);
     return true;

@@ -366,20 +366,36 @@ bool sameMesh(const core::Mesh &a, const core::Mesh &b)
 }
 }  // namespace
 
+const std::vector<core::Mesh> &GlRenderer::objectMeshes() const
+{
+    static const std::vector<core::Mesh> none;
+    return m_meshSet ? *m_meshSet : none;
+}
+
 void GlRenderer::setObjectMeshes(std::vector<core::Mesh> meshes)
 {
-    // Only a mesh that changed is uploaded again: handing over the same meshes (e.g. after an
-    // edit of a material) costs a comparison, not a buffer upload.
-    const size_t n = std::max(meshes.size(), m_objectMeshes.size());
+    setObjectMeshes(std::make_shared<const std::vector<core::Mesh>>(std::move(meshes)));
+}
+
+void GlRenderer::setObjectMeshes(core::MeshSet meshes)
+{
+    // The set already held (the viewport hands it over after every replacement, an edit of a
+    // material keeps it): nothing to compare, nothing to upload.
+    if (meshes == m_meshSet)
+        return;
+    // A new set: only a mesh that differs from the one uploaded for its index goes again.
+    static const std::vector<core::Mesh> none;
+    const std::vector<core::Mesh> &next = meshes ? *meshes : none;
+    const std::vector<core::Mesh> &held = objectMeshes();
+    const size_t n = std::max(next.size(), held.size());
     for (size_t i = 0; i < n; ++i) {
-        const bool same =
-            i < meshes.size() && i < m_objectMeshes.size() && sameMesh(meshes[i], m_objectMeshes[i]);
+        const bool same = i < next.size() && i < held.size() && sameMesh(next[i], held[i]);
         if (!same) {
             m_staleFileMeshes.push_back(i);
             ++m_meshGeneration;  // the shadow maps drawn with the old mesh are stale
         }
     }
-    m_objectMeshes = std::move(meshes);
+    m_meshSet = std::move(meshes);
 }
 
 bool GlRenderer::isUberKey(const core::VariantKey &key)
@@ -670,8 +686,8 @@ const GlRenderer::GpuMesh *GlRenderer::meshFor(size_t objectIndex, const core::O
         auto it = m_fileMeshes.find(objectIndex);
         if (it == m_fileMeshes.end()) {
             GpuMesh g;
-            if (objectIndex < m_objectMeshes.size())
-                g = upload(m_objectMeshes[objectIndex]);
+            if (objectIndex < objectMeshes().size())
+                g = upload(objectMeshes()[objectIndex]);
             it = m_fileMeshes.emplace(objectIndex, g).first;
         }
         return it->second.indexCount > 0 ? &it->second : nullptr;
@@ -745,7 +761,7 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
         return false;
     if (options.softShadows == RenderOptions::SoftShadows::Progressive && !m_accumulating) {
         if (options.shadowSamples > 1 &&
-            core::variantKeyFor(scene, core::TermView::Combined, &m_objectMeshes).softShadows)
+            core::variantKeyFor(scene, core::TermView::Combined, &objectMeshes()).softShadows)
             return renderProgressive(scene, width, height, options);
         m_progressive.active = false;  // nothing to converge: the one-pass picture is exact
     }
@@ -860,7 +876,7 @@ bool GlRenderer::overlayPass(const Frame &frame)
     bool ok = true;
     m_lastOverlayVertices = 0;
     if (options.overlays) {
-        const SceneSphere bounds = sceneSphere(scene, m_objectMeshes);
+        const SceneSphere bounds = sceneSphere(scene, objectMeshes());
         for (const ViewRect &r : frame.rects) {
             OverlayLines lines;
             appendLightGizmos(scene, bounds, options.selectedLight, r.height, lines);
@@ -966,7 +982,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
     m_gl->glViewport(x, y, width, height);
     m_gl->glEnable(GL_DEPTH_TEST);
 
-    core::VariantKey sceneKey = core::variantKeyFor(scene, termView, &m_objectMeshes);
+    core::VariantKey sceneKey = core::variantKeyFor(scene, termView, &objectMeshes());
     // The shadow pass knows which receivers are in view: no map, no shadow code.
     sceneKey.shadows = sceneKey.shadows && m_anyShadowMap;
     sceneKey.softShadows = sceneKey.shadows && sceneKey.softShadows && m_anySoftShadowMap;
@@ -1001,7 +1017,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
             bakedMaterials.clear();
     }
 
-    const ClipPlanes planes = clipPlanes(scene, m_objectMeshes);
+    const ClipPlanes planes = clipPlanes(scene, objectMeshes());
     const glm::dmat4 view = core::viewMatrix(scene.camera);
     const glm::dmat4 viewProjection =
         core::projectionMatrix(scene.camera, double(width) / double(height), planes.zNear, planes.zFar) *
@@ -1047,7 +1063,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                 }
                 // No caster of this light can reach this receiver (a convex builtin is not its
                 // own): its lookups would all find V = 1.
-                if (core::shadowCasters(scene, scene.lights[li], &m_objectMeshes, &onlyThis).empty())
+                if (core::shadowCasters(scene, scene.lights[li], &objectMeshes(), &onlyThis).empty())
                     continue;
                 const WindowBox f =
                     shadowFootprint(plan, model, mesh->lo, mesh->hi, viewProjection, x, y, width, height);
@@ -1527,7 +1543,7 @@ core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int h
     // the passes is the picture with the mean V), then clamped and encoded below.
     const bool accumulate = options.softShadows == RenderOptions::SoftShadows::Accumulated &&
                             !options.overlays && options.shadowSamples > 1 &&
-                            core::variantKeyFor(scene, core::TermView::Combined, &m_objectMeshes).softShadows;
+                            core::variantKeyFor(scene, core::TermView::Combined, &objectMeshes()).softShadows;
     bool ok = true;
     m_lastAccumulatedPasses = 1;
     if (accumulate) {
@@ -1661,7 +1677,8 @@ bool GlRenderer::shadowPass(const Frame &frame)
     std::vector<bool> inView(n, false);
     const double aspect = double(frame.width) / double(std::max(frame.height, 1));
     for (size_t i = 0; i < n; ++i) {
-        const auto b = core::worldBoundingSphere(scene.objects[i], i < m_objectMeshes.size() ? &m_objectMeshes[i] : nullptr);
+        const auto b = core::worldBoundingSphere(scene.objects[i],
+                                                 i < objectMeshes().size() ? &objectMeshes()[i] : nullptr);
         if (!b)
             continue;
         spheres[i] = *b;
@@ -1675,7 +1692,7 @@ bool GlRenderer::shadowPass(const Frame &frame)
             m_shadowCache[li].reset();
             continue;
         }
-        const std::vector<int> casters = core::shadowCasters(scene, light, &m_objectMeshes, &inView);
+        const std::vector<int> casters = core::shadowCasters(scene, light, &objectMeshes(), &inView);
         const bool soft = core::hasSoftShadows(light);
         const int sample = soft && m_accumulating ? m_shadowSample : -1;
         const int count = soft && m_accumulating ? m_shadowSampleCount : 0;

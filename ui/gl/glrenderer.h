@@ -6,7 +6,7 @@
 // Every call needs a current OpenGL 3.3 core context; the same context for its whole life.
 #include "core/model/gpulight.h"
 #include "core/model/image.h"
-#include "core/model/mesh.h"
+#include "core/model/meshset.h"
 #include "core/model/scene.h"
 #include "core/model/variantkey.h"
 #include "ui/base/outcome.h"
@@ -129,8 +129,12 @@ public:
     QString lastError() const { return m_lastError; }
 
     /// Meshes for File geometry, index = object index (as core::CpuRenderOptions::meshes);
-    /// objects with no or an empty mesh are not drawn. Uploaded on the next render, and only
-    /// those that differ from the mesh already uploaded for that index.
+    /// objects with no or an empty mesh are not drawn. Uploaded on the next render. The set
+    /// held (core::MeshSet) is compared by identity: the same set again costs nothing, not
+    /// even a comparison; a new set uploads only the meshes that differ from those uploaded
+    /// for their index (a set grown by an object keeps the others' buffers).
+    void setObjectMeshes(core::MeshSet meshes);
+    /// The same for meshes not yet shared (phong-render, phong-bench, tests): a new set.
     void setObjectMeshes(std::vector<core::Mesh> meshes);
 
     /// Draws the scene into the currently bound framebuffer, viewport (0, 0, w, h): clears to
@@ -330,7 +334,8 @@ private:
     QString m_rendererName;
     QString m_lastError;
     std::map<std::string, GpuMesh> m_builtinMeshes;  // by "sphere:64", "plane", "cube"
-    std::vector<core::Mesh> m_objectMeshes;          // File geometry, by object index
+    core::MeshSet m_meshSet;                         // File geometry, by object index (null: none)
+    const std::vector<core::Mesh> &objectMeshes() const;
     std::map<size_t, GpuMesh> m_fileMeshes;          // uploaded m_objectMeshes
     std::vector<size_t> m_staleFileMeshes;           // indices whose mesh changed
     std::map<std::string, ProgramEntry> m_programs;  // by "PASS:NAME" (cachedProgram); id 0: failed

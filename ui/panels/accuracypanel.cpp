@@ -98,7 +98,7 @@ QString db(double v)
 struct AccuracyPanel::Job
 {
     core::Scene scene;
-    std::vector<core::Mesh> meshes;
+    core::MeshSet meshes;  // the document's set, shared (null: none)
     int width = 0;
     int height = 0;
     bool area = false;
@@ -247,7 +247,7 @@ void AccuracyPanel::startJob()
     core::Image test = std::move(frame.value());
     auto job = std::make_shared<Job>();
     job->scene = m_document->scene();
-    job->meshes = m_document->objectMeshes();
+    job->meshes = m_document->meshSet();
     job->width = w;
     job->height = h;
     job->area = m_areaBox->isChecked();
@@ -266,7 +266,8 @@ void AccuracyPanel::startJob()
         o.width = job->width;
         o.height = job->height;
         o.threads = threads;
-        o.meshes = &job->meshes;
+        static const std::vector<core::Mesh> none;
+        o.meshes = job->meshes ? job->meshes.get() : &none;
         o.samples = 1;
         if (!job->cancelled) {
             job->point = core::renderCpu(job->scene, o);
@@ -423,7 +424,7 @@ bool AccuracyPanel::runBuiltinSweep()
             p.label = QStringLiteral("%1 s%2").arg(p.interpolation).arg(segments);
             m_sweepPlan.push_back(p);
         }
-    m_sweepRenderer->setObjectMeshes(m_document->objectMeshes());
+    m_sweepRenderer->setObjectMeshes(m_document->meshSet());
     QTimer::singleShot(0, this, [this] { sweepStep(0); });
     return true;
 }

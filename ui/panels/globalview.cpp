@@ -174,7 +174,9 @@ void GlobalView::restart()
     const QSize s = renderSize();
     core::Scene scene = m_document->scene();
     scene.illumination.model = core::IlluminationModel::Global;
-    auto meshes = std::make_shared<const std::vector<core::Mesh>>(m_document->objectMeshes());
+    core::MeshSet meshes = m_document->meshSet();  // shared with the document: no copy
+    if (!meshes)
+        meshes = std::make_shared<const std::vector<core::Mesh>>();
     Run run;
     run.cancel = std::make_shared<std::atomic<bool>>(false);
     run.finished = std::make_shared<std::atomic<bool>>(false);
@@ -257,7 +259,9 @@ Outcome<> GlobalView::exportConverged(const ExportSettings &settings, QWidget *p
             tr("%1: size %2x%3 is too large").arg(settings.path).arg(settings.width).arg(settings.height)};
     core::Scene scene = m_document->scene();
     scene.illumination.model = core::IlluminationModel::Global;
-    const std::vector<core::Mesh> meshes = m_document->objectMeshes();
+    static const std::vector<core::Mesh> none;
+    const core::MeshSet held = m_document->meshSet();  // kept for the export, whatever is edited meanwhile
+    const std::vector<core::Mesh> &meshes = held ? *held : none;
     core::PathTraceOptions po;
     po.width = settings.width;
     po.height = settings.height;

@@ -431,7 +431,7 @@ void Viewport::syncMeshes()
 {
     if (!m_meshesDirty)
         return;
-    m_renderer.setObjectMeshes(m_document->objectMeshes());
+    m_renderer.setObjectMeshes(m_document->meshSet());  // shared: no copy
     m_meshesDirty = false;
 }
 
