@@ -39,12 +39,16 @@ FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
 # The harnesses write each input to a scratch file (model_import: the file Assimp opens), and
 # fork mode keeps its jobs' files in TMPDIR: on a disk next to busy builds every create and
 # unlink waits on the journal (250 against 4 400 exec/s measured), so TMPDIR is a tmpfs here.
+# make fuzz-coverage: line/branch coverage of each target's sources from replaying its corpus
+# (clang source-based coverage; llvm-14 has llvm-profdata and llvm-cov).
+COVERAGE_DIR ?= build-fuzz-coverage
+COVERAGE_FLAGS := -fprofile-instr-generate -fcoverage-mapping
 FUZZ_TMPDIR ?= $(if $(wildcard /dev/shm/.),/dev/shm,/tmp)
 # make bench only: the peer renderers of docs/performance.md's anchors (Blender 3.4 Cycles,
 # POV-Ray 3.7), installed like PACKAGES; make test never needs them.
 BENCH_PACKAGES := python3 blender povray
 
-.PHONY: all deps configure build run test bench asan fuzz fuzz-build fuzz-merge format format-check clean
+.PHONY: all deps configure build run test bench asan fuzz fuzz-build fuzz-merge fuzz-coverage format format-check clean
 
 all: build
 
@@ -115,6 +119,15 @@ fuzz-merge: fuzz-build
 	@for t in $(FUZZ_TARGETS); do \
 	  $(FUZZ_DIR)/bin/fuzz_$$t -merge=1 -timeout=10 fuzz/corpus/$$t $(FUZZ_DIR)/corpus/$$t || exit 1; \
 	done
+
+fuzz-coverage:
+	@$(MAKE) --no-print-directory deps PACKAGES="$(PACKAGES) $(FUZZ_PACKAGES) llvm-14"
+	cmake -S . -B $(COVERAGE_DIR) -G Ninja -DCMAKE_BUILD_TYPE=Release -DPHONG_BUILD_UI=OFF \
+	  -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_CXX_FLAGS="$(COVERAGE_FLAGS)" \
+	  -DCMAKE_EXE_LINKER_FLAGS=-fprofile-instr-generate -DCMAKE_MODULE_LINKER_FLAGS=-fprofile-instr-generate \
+	  -DCMAKE_SHARED_LINKER_FLAGS=-fprofile-instr-generate $(CMAKE_FLAGS)
+	cmake --build $(COVERAGE_DIR) -j$$(nproc) --target $(addprefix fuzz_replay_,$(FUZZ_TARGETS))
+	fuzz/coverage.sh $(COVERAGE_DIR)
 
 # clang-format (Debian clang-format) over the C and C++ sources git tracks; GLSL is left alone.
 CLANG_FORMAT ?= clang-format
