@@ -17,14 +17,20 @@ option(PHONG_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(PHONG_BUILD_UI "Build the Qt/OpenGL editor, GL backend and GL tests" ON)
 option(PHONG_FUZZ "Build the libFuzzer targets of fuzz/ (clang only; make fuzz)" OFF)
 
-add_compile_options(-Wall -Wextra -Wpedantic)
+# The project's warnings, as an interface target that every target built from this tree links
+# privately (phong_apply_warnings at the end of this file walks the folders, so a new target
+# gets them too); nothing else sees them, and headers of imported targets (Qt, GTest, Assimp…)
+# come in as system headers. -Wshadow: a name that hides another (a local over a member, a
+# parameter over a local, a lambda's over the enclosing one) is a bug waiting for an edit.
+add_library(phong_warnings INTERFACE)
+target_compile_options(phong_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
 # GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string at -O2/-O3
 # (GCC bug 105329), which -Werror turns into failed builds of correct code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  add_compile_options(-Wno-restrict)
+  target_compile_options(phong_warnings INTERFACE -Wno-restrict)
 endif()
 if(PHONG_WERROR)
-  add_compile_options(-Werror)
+  target_compile_options(phong_warnings INTERFACE -Werror)
 endif()
 if(PHONG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -68,3 +74,20 @@ add_subdirectory(app)
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(fuzz)
+
+# Every target that compiles sources of this tree (libraries, modules, executables, tests,
+# fuzz harnesses, Qt's generated resource objects) links phong_warnings privately.
+function(phong_apply_warnings dir)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(t IN LISTS targets)
+    get_target_property(type ${t} TYPE)
+    if(type MATCHES "^(EXECUTABLE|STATIC_LIBRARY|SHARED_LIBRARY|MODULE_LIBRARY|OBJECT_LIBRARY)$")
+      target_link_libraries(${t} PRIVATE phong_warnings)
+    endif()
+  endforeach()
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  foreach(sub IN LISTS subdirs)
+    phong_apply_warnings(${sub})
+  endforeach()
+endfunction()
+phong_apply_warnings(${PROJECT_SOURCE_DIR})

@@ -85,9 +85,9 @@ Outcome<GLuint> buildProgram(QOpenGLFunctions_3_3_Core *gl, const QByteArray &ve
         if (ok != GL_TRUE) {
             GLint size = 0;
             gl->glGetShaderiv(id, GL_INFO_LOG_LENGTH, &size);
-            QByteArray text(std::max(size, 1), '\0');
-            gl->glGetShaderInfoLog(id, size, nullptr, text.data());
-            log += QStringLiteral("%1 shader: %2").arg(QLatin1String(what), QString::fromUtf8(text.constData()));
+            QByteArray infoLog(std::max(size, 1), '\0');
+            gl->glGetShaderInfoLog(id, size, nullptr, infoLog.data());
+            log += QStringLiteral("%1 shader: %2").arg(QLatin1String(what), QString::fromUtf8(infoLog.constData()));
             gl->glDeleteShader(id);
             return 0;
         }
