@@ -1,7 +1,13 @@
 # app/: the executables. phong-render links only core (no Qt, no GL): its `--backend gl` path
 # dlopen()s the module phong_glbackend (built from ui/), so `--backend cpu` loads no GL library.
+# phong_cli: the one command-line layer (common/commandline.h) of phong-render, phong-bench's
+# commands and phong-gi-tradeoff, on CLI11 (Debian libcli11-dev, header-only). No Qt.
+find_package(CLI11 2.1 REQUIRED)
+add_library(phong_cli STATIC ${CMAKE_CURRENT_SOURCE_DIR}/common/commandline.cpp)
+target_link_libraries(phong_cli PUBLIC phong_core phong_io PRIVATE CLI11::CLI11)
+
 add_executable(phong-render ${CMAKE_CURRENT_SOURCE_DIR}/render/main.cpp)
-target_link_libraries(phong-render PRIVATE phong_core phong_io phong_cpu phong_module)
+target_link_libraries(phong-render PRIVATE phong_cli phong_core phong_io phong_cpu phong_module)
 target_compile_definitions(phong-render PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
 
 if(PHONG_BUILD_UI)
@@ -25,7 +31,7 @@ if(PHONG_BUILD_UI)
                              ${CMAKE_CURRENT_SOURCE_DIR}/bench/glbench.cpp
                              ${CMAKE_CURRENT_SOURCE_DIR}/bench/numericsbench.cpp
                              ${CMAKE_CURRENT_SOURCE_DIR}/bench/interact.cpp)
-  target_link_libraries(phong-bench PRIVATE phong_core phong_io phong_cpu phong_analysis Qt6::Gui phong_ui_gl phong_ui
+  target_link_libraries(phong-bench PRIVATE phong_cli phong_core phong_io phong_cpu phong_analysis Qt6::Gui phong_ui_gl phong_ui
                                             Qt6::Test)
   target_compile_definitions(phong-bench PRIVATE PHONG_VERSION="${PROJECT_VERSION}")
 endif()
@@ -37,11 +43,11 @@ target_link_libraries(phong-naive-loop PRIVATE phong_core)
 
 # Float-vs-double measurement of the shading equation at its extremes (docs/numerics.md).
 add_executable(phong-numerics ${CMAKE_CURRENT_SOURCE_DIR}/numerics/main.cpp)
-target_link_libraries(phong-numerics PRIVATE phong_core phong_analysis)
+target_link_libraries(phong-numerics PRIVATE phong_cli phong_core phong_analysis)
 
 # The global-illumination trade-off measurements (docs/tradeoff.md, CONTRACT §5). Core only.
 add_executable(phong-gi-tradeoff ${CMAKE_CURRENT_SOURCE_DIR}/gitradeoff/main.cpp)
-target_link_libraries(phong-gi-tradeoff PRIVATE phong_core phong_io phong_cpu)
+target_link_libraries(phong-gi-tradeoff PRIVATE phong_cli phong_core phong_io phong_cpu)
 
 # `cmake --install build --prefix DIR` gives DIR/bin/{phong-render,phong-editor,phong-bench,
 # phong-numerics} and DIR/lib/lib{phong_glbackend,phong_assimp,phong_embree}.so. Every program

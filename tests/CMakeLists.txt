@@ -79,12 +79,13 @@ if(PHONG_BUILD_UI)
                        LABELS gl ENVIRONMENT "${PHONG_GL_TEST_ENV}" FIXTURES_REQUIRED test-home)
 endif()
 
-# Command-line tests run the installed-layout binaries (build/bin) as a user would.
+# Command-line tests run the installed-layout binaries (build/bin) as a user would;
+# commandline_test checks the layer they share (phong_cli, app/common/commandline.h) directly.
 file(GLOB CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 foreach(src IN LISTS CLI_TESTS)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE phong_core phong_io GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE phong_cli phong_core phong_io GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE ${PHONG_TEST_DEFS})
   add_dependencies(${name} phong-render phong-gi-tradeoff phong-naive-loop)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)

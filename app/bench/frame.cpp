@@ -4,8 +4,8 @@
 #include "app/bench/frame.h"
 
 #include "app/bench/glbench.h"
+#include "app/common/commandline.h"
 
-#include "core/io/cliargs.h"
 #include "core/io/sceneio.h"
 #include "core/io/scenemeshes.h"
 #include "core/model/image.h"
@@ -29,7 +29,6 @@
 namespace {
 
 constexpr int kExitRenderFailed = 1;
-constexpr int kMaxSide = core::kMaxImageSide;  // the one limit (core/model/image.h)
 constexpr int kMaxFrames = 100000;
 constexpr int kMaxLightsPerType = 64;
 
@@ -84,12 +83,6 @@ void printFrameHelp()
               << "Exit status: 0 success, 1 a frame failed, 2 bad input or arguments, 3 no OpenGL context.\n";
 }
 
-/// Bad arguments and bad input of `phong-bench frame`: one line each.
-const core::CliErrors kFrameErrors {"phong-bench frame", kFrameUsage};
-
-/// Whole-number options take up to 12 digits (leading zeros included).
-constexpr int kMaxDigits = 12;
-
 std::optional<double> parseFinite(const std::string &s)
 {
     if (s.empty())
@@ -101,76 +94,51 @@ std::optional<double> parseFinite(const std::string &s)
     return v;
 }
 
-/// Parses the arguments after "frame"; an error message, or nullopt when `opt` is complete.
-std::optional<std::string> parseFrameArgs(const std::vector<std::string> &args, FrameOptions &opt)
+/// The options of `phong-bench frame`, stored into `opt` as they are parsed.
+void declareFrameOptions(cli::Command &command, FrameOptions &opt)
 {
-    for (size_t k = 0; k < args.size(); ++k) {
-        const std::string &a = args[k];
-        const bool takesValue = a == "--size" || a == "--frames" || a == "--warmup" || a == "--uber-lights" ||
-                                a == "--turn" || a == "--target" || a == "--term";
-        std::string value;
-        if (takesValue) {
-            const auto next = core::takeCliValue(args, k);
-            if (!next)
-                return core::cliMissingValueMessage(a);
-            value = *next;
-        }
-        if (a == "--size") {
-            const auto size = core::parseCliSize(value, kMaxSide, kMaxDigits);
-            if (!size || !core::imageSizeAllowed(size->width, size->height))
-                return core::cliBadSizeMessage(value, kMaxSide) + ", at most " +
-                       std::to_string(core::kMaxImagePixels) + " pixels";
-            opt.width = size->width;
-            opt.height = size->height;
-        } else if (a == "--frames") {
-            const auto n = core::parseCliInteger(value, 1, kMaxFrames, kMaxDigits);
-            if (!n)
-                return core::cliBadRangeMessage(a, value, 1, kMaxFrames);
-            opt.frames = int(*n);
-        } else if (a == "--warmup") {
-            const auto n = core::parseCliInteger(value, 0, kMaxFrames, kMaxDigits);
-            if (!n)
-                return core::cliBadRangeMessage(a, value, 0, kMaxFrames);
-            opt.warmup = int(*n);
-        } else if (a == "--uber-lights") {
-            const auto n = core::parseCliInteger(value, 1, kMaxLightsPerType, kMaxDigits);
-            if (!n)
-                return core::cliBadRangeMessage(a, value, 1, kMaxLightsPerType);
-            opt.uberLights = int(*n);
-        } else if (a == "--turn") {
-            const auto d = parseFinite(value);
-            if (!d || std::abs(*d) > 1e6)
-                return "bad --turn '" + value + "': expected a number of degrees";
-            opt.turnDeg = *d;
-        } else if (a == "--target") {
-            if (value == "rgba8")
-                opt.floatTarget = false;
-            else if (value == "rgba32f")
-                opt.floatTarget = true;
-            else
-                return "bad --target '" + value + "': expected rgba8 or rgba32f";
-        } else if (a == "--term") {
-            const std::optional<core::TermView> term = core::fromName<core::TermView>(value);
-            if (!term)
-                return "bad --term '" + value + "': expected " + core::expectedNames<core::TermView>(0);
-            opt.termView = *term;
-        } else if (a == "--no-cull") {
-            opt.cull = false;
-        } else if (a == "--no-bake") {
-            opt.bake = false;
-        } else if (a == "--uber") {
-            opt.uber = true;
-        } else if (a.size() > 1 && a[0] == '-') {
-            return "unknown option '" + a + "'";
-        } else if (opt.scenePath.empty()) {
-            opt.scenePath = a;
-        } else {
-            return "unexpected argument '" + a + "'";
-        }
-    }
-    if (opt.scenePath.empty())
-        return std::string("no scene file given");
-    return std::nullopt;
+    command.help(printFrameHelp)
+        .size(opt.width, opt.height)
+        .integer("--frames", opt.frames, 1, kMaxFrames)
+        .integer("--warmup", opt.warmup, 0, kMaxFrames)
+        .option("--uber-lights",
+                [&opt](const std::string &v) -> std::optional<std::string> {
+                    const auto n = core::parseCliInteger(v, 1, kMaxLightsPerType, cli::kMaxDigits);
+                    if (!n)
+                        return core::cliBadRangeMessage("--uber-lights", v, 1, kMaxLightsPerType);
+                    opt.uberLights = int(*n);
+                    return std::nullopt;
+                })
+        .option("--turn",
+                [&opt](const std::string &v) -> std::optional<std::string> {
+                    const auto d = parseFinite(v);
+                    if (!d || std::abs(*d) > 1e6)
+                        return "bad --turn '" + v + "': expected a number of degrees";
+                    opt.turnDeg = *d;
+                    return std::nullopt;
+                })
+        .option("--target",
+                [&opt](const std::string &v) -> std::optional<std::string> {
+                    if (v == "rgba8")
+                        opt.floatTarget = false;
+                    else if (v == "rgba32f")
+                        opt.floatTarget = true;
+                    else
+                        return "bad --target '" + v + "': expected rgba8 or rgba32f";
+                    return std::nullopt;
+                })
+        .option("--term",
+                [&opt](const std::string &v) -> std::optional<std::string> {
+                    const std::optional<core::TermView> term = core::fromName<core::TermView>(v);
+                    if (!term)
+                        return "bad --term '" + v + "': expected " + core::expectedNames<core::TermView>(0);
+                    opt.termView = *term;
+                    return std::nullopt;
+                })
+        .flag("--no-cull", [&opt] { opt.cull = false; })
+        .flag("--no-bake", [&opt] { opt.bake = false; })
+        .flag("--uber", [&opt] { opt.uber = true; })
+        .positional(opt.scenePath);
 }
 
 /// The median of `v` (mean of the two middle values for an even count).
@@ -213,41 +181,37 @@ int uberLightsFor(const core::VariantKey &key)
 
 int runFrameBench(int argc, char **argv)
 {
-    std::vector<std::string> args;
-    for (int i = 2; i < argc; ++i)
-        args.emplace_back(argv[i]);
-    if (std::find(args.begin(), args.end(), "--help") != args.end() ||
-        std::find(args.begin(), args.end(), "-h") != args.end()) {
-        printFrameHelp();
-        return core::kExitOk;
-    }
     FrameOptions opt;
-    if (const auto problem = parseFrameArgs(args, opt))
-        return kFrameErrors.usageError(*problem);
+    cli::Command command("phong-bench frame", kFrameUsage);
+    declareFrameOptions(command, opt);
+    if (const std::optional<int> status = command.parse(argc, argv, 2))
+        return *status;
+    if (opt.scenePath.empty())
+        return command.usageError("no scene file given");
 
     auto sceneRead = core::readSceneFile(opt.scenePath);
     if (!sceneRead)
-        return kFrameErrors.inputError(sceneRead.error().message());
+        return command.inputError(sceneRead.error().message());
     const core::Scene scene = std::move(sceneRead).value();
     const std::string sceneDir = std::filesystem::path(opt.scenePath).parent_path().string();
     auto meshes = core::loadSceneMeshes(scene, sceneDir);
     if (!meshes)
-        return kFrameErrors.inputError(meshes.error().message());
+        return command.inputError(meshes.error().message());
 
     std::unique_ptr<QGuiApplication> app;
     std::string why;
     if (!bench::makeGlApplication(app, argc, argv, why)) {
         std::cerr << "phong-bench frame: " << why << "\n";
-        return core::kExitNoContext;
+        return cli::kExitNoContext;
     }
     bench::OffscreenGl offscreen;
     if (!offscreen.create(why)) {
         std::cerr << "phong-bench frame: " << why << "\n";
-        return core::kExitNoContext;
+        return cli::kExitNoContext;
     }
     ui::GlRenderer &renderer = offscreen.renderer();
 
-    int status = core::kExitOk;
+    int status = cli::kExitOk;
     {
         // The frame target: RGBA8 (the format of a window and of glmark2's --off-screen FBO)
         // or RGBA32F (the editor's export), with a depth attachment, one sample.
@@ -278,7 +242,7 @@ int runFrameBench(int argc, char **argv)
         wallMs.reserve(size_t(opt.frames));
         core::Scene frameScene = scene;
         const int total = opt.warmup + opt.frames;
-        for (int i = 0; status == core::kExitOk && i < total; ++i) {
+        for (int i = 0; status == cli::kExitOk && i < total; ++i) {
             const bool timed = i >= opt.warmup;
             if (opt.turnDeg != 0.0 && timed) {
                 // The scene is edited outside the timed interval: only drawing is measured.
@@ -307,7 +271,7 @@ int runFrameBench(int argc, char **argv)
         }
         fbo.release();
 
-        if (status == core::kExitOk) {
+        if (status == cli::kExitOk) {
             std::cerr << "phong-bench frame: " << renderer.rendererName().toStdString() << ", " << opt.width
                       << "x" << opt.height << (opt.floatTarget ? " rgba32f" : " rgba8")
                       << ", first frame (compile) "

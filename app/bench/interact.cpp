@@ -2,7 +2,7 @@
 // See interact.h for the command and docs/performance.md for the figures.
 #include "app/bench/interact.h"
 
-#include "core/io/cliargs.h"
+#include "app/common/commandline.h"
 #include "core/io/scenemeshes.h"
 #include "core/model/image.h"
 #include "ui/editing/document.h"
@@ -43,7 +43,6 @@
 namespace {
 
 constexpr int kExitNothingMeasured = 1;
-constexpr int kMaxDigits = 12;
 
 const char *const kInteractUsage =
     "usage: phong-bench interact [SCENE|:default] [--size WxH] [--maximized] [--gesture alpha|orbit|both]"
@@ -108,8 +107,6 @@ void printInteractHelp()
         << "arguments, 3 no OpenGL 3.3 context.\n";
 }
 
-const core::CliErrors kInteractErrors {"phong-bench interact", kInteractUsage};
-
 std::optional<double> parseSeconds(const std::string &s, double lo, double hi)
 {
     if (s.empty())
@@ -121,75 +118,58 @@ std::optional<double> parseSeconds(const std::string &s, double lo, double hi)
     return v;
 }
 
-std::optional<std::string> parseInteractArgs(const std::vector<std::string> &args, InteractOptions &opt)
+/// The options of `phong-bench interact`, stored into `opt` as they are parsed.
+void declareInteractOptions(cli::Command &command, InteractOptions &opt)
 {
-    bool sceneGiven = false;
-    for (size_t k = 0; k < args.size(); ++k) {
-        const std::string &a = args[k];
-        const bool takesValue = a == "--size" || a == "--gesture" || a == "--seconds" || a == "--warmup" ||
-                                a == "--input-hz" || a == "--qt-native" || a == "--viewport";
-        std::string value;
-        if (takesValue) {
-            const auto next = core::takeCliValue(args, k);
-            if (!next)
-                return core::cliMissingValueMessage(a);
-            value = *next;
-        }
-        if (a == "--size") {
-            const auto size = core::parseCliSize(value, core::kMaxImageSide, kMaxDigits);
-            if (!size || !core::imageSizeAllowed(size->width, size->height))
-                return core::cliBadSizeMessage(value, core::kMaxImageSide);
-            opt.width = size->width;
-            opt.height = size->height;
-        } else if (a == "--maximized") {
-            opt.maximized = true;
-        } else if (a == "--gesture") {
-            if (value != "alpha" && value != "orbit" && value != "both")
-                return "bad --gesture '" + value + "': expected alpha, orbit or both";
-            opt.alpha = value != "orbit";
-            opt.orbit = value != "alpha";
-        } else if (a == "--seconds") {
-            const auto s = parseSeconds(value, 0.1, 600.0);
-            if (!s)
-                return "bad --seconds '" + value + "': expected 0.1 to 600";
-            opt.seconds = *s;
-        } else if (a == "--warmup") {
-            const auto s = parseSeconds(value, 0.0, 600.0);
-            if (!s)
-                return "bad --warmup '" + value + "': expected 0 to 600";
-            opt.warmup = *s;
-        } else if (a == "--input-hz") {
-            const auto n = core::parseCliInteger(value, 1, 1000, kMaxDigits);
-            if (!n)
-                return core::cliBadRangeMessage(a, value, 1, 1000);
-            opt.inputHz = int(*n);
-        } else if (a == "--viewport") {
-            const std::optional<ui::ViewportHost> host =
-                ui::viewportHostFromName(QString::fromStdString(value));
-            if (!host)
-                return "bad --viewport '" + value + "': expected widget or native";
-            opt.host = *host;
-        } else if (a == "--qt-native") {
-            if (value == "none")
-                opt.qtNative = QtNative::None;
-            else if (value == "viewport")
-                opt.qtNative = QtNative::Viewport;
-            else if (value == "parent")
-                opt.qtNative = QtNative::Parent;
-            else
-                return "bad --qt-native '" + value + "': expected none, viewport or parent";
-        } else if (a.size() > 1 && a[0] == '-' && a != ":default") {
-            return "unknown option '" + a + "'";
-        } else if (!sceneGiven) {
-            opt.scenePath = a;
-            sceneGiven = true;
-        } else {
-            return "unexpected argument '" + a + "'";
-        }
-    }
-    if (opt.qtNative != QtNative::None && opt.host == ui::ViewportHost::Native)
-        return std::string("--qt-native goes with --viewport widget");
-    return std::nullopt;
+    command.help(printInteractHelp)
+        .size(opt.width, opt.height)
+        .flag("--maximized", [&opt] { opt.maximized = true; })
+        .option("--gesture",
+                [&opt](const std::string &v) -> std::optional<std::string> {
+                    if (v != "alpha" && v != "orbit" && v != "both")
+                        return "bad --gesture '" + v + "': expected alpha, orbit or both";
+                    opt.alpha = v != "orbit";
+                    opt.orbit = v != "alpha";
+                    return std::nullopt;
+                })
+        .option("--seconds",
+                [&opt](const std::string &v) -> std::optional<std::string> {
+                    const auto s = parseSeconds(v, 0.1, 600.0);
+                    if (!s)
+                        return "bad --seconds '" + v + "': expected 0.1 to 600";
+                    opt.seconds = *s;
+                    return std::nullopt;
+                })
+        .option("--warmup",
+                [&opt](const std::string &v) -> std::optional<std::string> {
+                    const auto s = parseSeconds(v, 0.0, 600.0);
+                    if (!s)
+                        return "bad --warmup '" + v + "': expected 0 to 600";
+                    opt.warmup = *s;
+                    return std::nullopt;
+                })
+        .integer("--input-hz", opt.inputHz, 1, 1000)
+        .option("--viewport",
+                [&opt](const std::string &v) -> std::optional<std::string> {
+                    const std::optional<ui::ViewportHost> host = ui::viewportHostFromName(QString::fromStdString(v));
+                    if (!host)
+                        return "bad --viewport '" + v + "': expected widget or native";
+                    opt.host = *host;
+                    return std::nullopt;
+                })
+        .option("--qt-native",
+                [&opt](const std::string &v) -> std::optional<std::string> {
+                    if (v == "none")
+                        opt.qtNative = QtNative::None;
+                    else if (v == "viewport")
+                        opt.qtNative = QtNative::Viewport;
+                    else if (v == "parent")
+                        opt.qtNative = QtNative::Parent;
+                    else
+                        return "bad --qt-native '" + v + "': expected none, viewport or parent";
+                    return std::nullopt;
+                })
+        .positional(opt.scenePath);
 }
 
 double median(std::vector<double> v)
@@ -429,17 +409,13 @@ std::optional<QPointF> orbitStart(ui::Viewport *viewport)
 
 int runInteractBench(int argc, char **argv)
 {
-    std::vector<std::string> args;
-    for (int i = 2; i < argc; ++i)
-        args.emplace_back(argv[i]);
-    if (std::find(args.begin(), args.end(), "--help") != args.end() ||
-        std::find(args.begin(), args.end(), "-h") != args.end()) {
-        printInteractHelp();
-        return core::kExitOk;
-    }
     InteractOptions opt;
-    if (const auto problem = parseInteractArgs(args, opt))
-        return kInteractErrors.usageError(*problem);
+    cli::Command command("phong-bench interact", kInteractUsage);
+    declareInteractOptions(command, opt);
+    if (const std::optional<int> status = command.parse(argc, argv, 2))
+        return *status;
+    if (opt.qtNative != QtNative::None && opt.host == ui::ViewportHost::Native)
+        return command.usageError("--qt-native goes with --viewport widget");
 
     core::Scene scene = core::defaultScene();
     std::vector<core::Mesh> meshes;
@@ -447,7 +423,7 @@ int runInteractBench(int argc, char **argv)
     if (opt.scenePath != ":default") {
         core::Result<core::OpenedScene> opened = core::openSceneFile(opt.scenePath);
         if (!opened)
-            return kInteractErrors.inputError(opened.error().message());
+            return command.inputError(opened.error().message());
         scene = std::move(opened.value().scene);
         meshes = std::move(opened.value().meshes);
         scenePath = QString::fromStdString(opt.scenePath);
@@ -458,7 +434,7 @@ int runInteractBench(int argc, char **argv)
         qputenv("QT_QPA_PLATFORM", "xcb");  // the offscreen/minimal platforms have no GL here
     if ((platform.isEmpty() || platform.startsWith("xcb")) && qEnvironmentVariableIsEmpty("DISPLAY")) {
         std::cerr << "phong-bench interact: no display (DISPLAY is not set; run under xvfb-run -a)\n";
-        return core::kExitNoContext;
+        return cli::kExitNoContext;
     }
     QCoreApplication::setApplicationName(QStringLiteral("phong-bench"));
     QSurfaceFormat::setDefaultFormat(ui::glSurfaceFormat());
@@ -489,7 +465,7 @@ int runInteractBench(int argc, char **argv)
     }
     if (!QTest::qWaitForWindowExposed(&window, 20000)) {
         std::cerr << "phong-bench interact: the window was not shown\n";
-        return core::kExitNoContext;
+        return cli::kExitNoContext;
     }
     const QDeadlineTimer glDeadline(20000);
     while (!viewport->glInitializeAttempted() && !glDeadline.hasExpired())
@@ -499,7 +475,7 @@ int runInteractBench(int argc, char **argv)
                   << (viewport->glError().isEmpty() ? std::string("the viewport did not initialize")
                                                     : viewport->glError().toStdString())
                   << "\n";
-        return core::kExitNoContext;
+        return cli::kExitNoContext;
     }
     settle(app, viewport, 20000);
 
@@ -544,5 +520,5 @@ int runInteractBench(int argc, char **argv)
         std::cerr << "phong-bench interact: a gesture drew no frame or changed nothing\n";
         return kExitNothingMeasured;
     }
-    return core::kExitOk;
+    return cli::kExitOk;
 }

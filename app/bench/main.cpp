@@ -14,9 +14,9 @@
 #include "app/bench/interact.h"
 #include "app/bench/numericsbench.h"
 #include "app/bench/tradeoffplot.h"
+#include "app/common/commandline.h"
 #include "core/analysis/tradeoff.h"
 #include "core/cpu/cpurenderer.h"
-#include "core/io/cliargs.h"
 #include "core/io/sceneio.h"
 #include "core/model/image.h"
 #if __has_include("core/io/modelimport.h")
@@ -47,7 +47,6 @@
 namespace {
 
 constexpr int kExitWriteFailed = 1;
-constexpr int kMaxSide = core::kMaxImageSide;  // the one limit (core/model/image.h)
 constexpr int kMaxRuns = 100;
 constexpr int kMaxFrames = 100000;
 // GL timing: warm-up frames (the first compiles the program and uploads the mesh), then at
@@ -95,7 +94,8 @@ void printHelp()
         << "2 bad input or arguments, 3 no OpenGL context (no display).\n";
 }
 
-/// Bad arguments (one line with the problem and the usage) and bad input (one line).
+/// Bad arguments (one line with the problem and the usage) and bad input (one line) before the
+/// command is known.
 const core::CliErrors kErrors {"phong-bench", kUsage};
 
 struct Options
@@ -425,67 +425,45 @@ int main(int argc, char **argv)
         return runInteractBench(argc, argv);  // app/bench/interact.h
     if (args[0] == "numerics")
         return bench::runNumericsBench(argc, argv);  // app/bench/numericsbench.h
+    // The program's --help and --version come before the command's name is checked.
     if (std::find(args.begin(), args.end(), "--help") != args.end() || args[0] == "-h") {
         printHelp();
-        return core::kExitOk;
+        return cli::kExitOk;
     }
     if (std::find(args.begin(), args.end(), "--version") != args.end()) {
         std::cout << "phong-bench " PHONG_VERSION "\n";
-        return core::kExitOk;
+        return cli::kExitOk;
     }
     if (args[0] != "tradeoff")
         return kErrors.usageError("unknown command '" + args[0] + "'");
 
     Options opt;
-    for (size_t k = 1; k < args.size(); ++k) {
-        const std::string &a = args[k];
-        const bool takesValue = a == "--out" || a == "-o" || a == "--size" || a == "--runs" ||
-                                a == "--frames" || a == "--metrics";
-        std::string value;
-        if (takesValue) {
-            const auto next = core::takeCliValue(args, k);
-            if (!next)
-                return kErrors.usageError(core::cliMissingValueMessage(a));
-            value = *next;
-        }
-        if (a == "--out" || a == "-o") {
-            if (value.empty())
-                return kErrors.usageError("empty output folder");
-            opt.outDir = value;
-        } else if (a == "--size") {
-            const auto size = core::parseCliSize(value, kMaxSide);
-            if (!size || !core::imageSizeAllowed(size->width, size->height))
-                return kErrors.usageError(core::cliBadSizeMessage(value, kMaxSide) + ", at most " +
-                                          std::to_string(core::kMaxImagePixels) + " pixels");
-            opt.width = size->width;
-            opt.height = size->height;
-        } else if (a == "--runs") {
-            const auto n = core::parseCliInteger(value, 1, kMaxRuns);
-            if (!n)
-                return kErrors.usageError(core::cliBadRangeMessage(a, value, 1, kMaxRuns));
-            opt.runs = int(*n);
-        } else if (a == "--frames") {
-            const auto n = core::parseCliInteger(value, 1, kMaxFrames);
-            if (!n)
-                return kErrors.usageError(core::cliBadRangeMessage(a, value, 1, kMaxFrames));
-            opt.frames = int(*n);
-        } else if (a == "--cpu-only") {
-            opt.cpuOnly = true;
-        } else if (a == "--metrics") {
-            if (value == "8bit" || value == "8-bit")
-                opt.mode = core::MetricsMode::Quantized8;
-            else if (value == "float")
-                opt.mode = core::MetricsMode::Float;
-            else
-                return kErrors.usageError("bad --metrics '" + value + "': expected 8bit or float");
-        } else if (a.size() > 1 && a[0] == '-' && a != ":default") {
-            return kErrors.usageError("unknown option '" + a + "'");
-        } else if (opt.scenePath.empty()) {
-            opt.scenePath = a;
-        } else {
-            return kErrors.usageError("unexpected argument '" + a + "'");
-        }
-    }
+    cli::Command command("phong-bench", kUsage);
+    command.help(printHelp)
+        .option("-o,--out",
+                [&](const std::string &v) -> std::optional<std::string> {
+                    if (v.empty())
+                        return "empty output folder";
+                    opt.outDir = v;
+                    return std::nullopt;
+                })
+        .size(opt.width, opt.height)
+        .integer("--runs", opt.runs, 1, kMaxRuns)
+        .integer("--frames", opt.frames, 1, kMaxFrames)
+        .flag("--cpu-only", [&] { opt.cpuOnly = true; })
+        .option("--metrics",
+                [&](const std::string &v) -> std::optional<std::string> {
+                    if (v == "8bit" || v == "8-bit")
+                        opt.mode = core::MetricsMode::Quantized8;
+                    else if (v == "float")
+                        opt.mode = core::MetricsMode::Float;
+                    else
+                        return "bad --metrics '" + v + "': expected 8bit or float";
+                    return std::nullopt;
+                })
+        .positional(opt.scenePath);
+    if (const std::optional<int> status = command.parse(argc, argv, 2))
+        return *status;
     if (opt.scenePath.empty())
         return kErrors.usageError("no scene file given");
     if (opt.outDir.empty())

@@ -1,5 +1,7 @@
 #include "app/bench/numericsbench.h"
 
+#include "app/common/commandline.h"
+
 #include "core/analysis/precisionsweep.h"
 #include "core/cpu/cpurenderer.h"
 #include "core/io/sceneio.h"
@@ -31,7 +33,7 @@ namespace {
 
 using D3 = glm::dvec3;
 
-constexpr int kExitOk = 0, kExitUsage = 2, kExitNoContext = 3, kExitWriteFailed = 4;
+constexpr int kExitWriteFailed = 4;
 
 /// A scene for one sweep value and the pixels to leave out (the surface point on a decision
 /// boundary, see nearCone); `onBoundary` may be empty.
@@ -369,12 +371,7 @@ QImage plotCurves(const std::vector<Curve> &curves)
     return img;
 }
 
-int usage(const std::string &why)
-{
-    std::cerr << "phong-bench numerics: " << why
-              << "\nusage: phong-bench numerics --out DIR [--samples N] [--size WxH]\n";
-    return kExitUsage;
-}
+const char *const kNumericsUsage = "usage: phong-bench numerics --out DIR [--samples N] [--size WxH]";
 
 }  // namespace
 
@@ -382,32 +379,34 @@ int runNumericsBench(int argc, char **argv)
 {
     std::string outDir;
     int samples = 256, width = 64, height = 48;
-    for (int k = 2; k < argc; ++k) {
-        const std::string a = argv[k];
-        if ((a == "--out" || a == "-o" || a == "--samples" || a == "--size") && k + 1 >= argc)
-            return usage("option " + a + " needs a value");
-        if (a == "--out" || a == "-o") {
-            outDir = argv[++k];
-        } else if (a == "--samples") {
-            samples = std::atoi(argv[++k]);
-            if (samples <= 0 || samples > 1000000)
-                return usage("bad --samples: expected 1 to 1000000");
-        } else if (a == "--size") {
-            const std::string v = argv[++k];
-            if (std::sscanf(v.c_str(), "%dx%d", &width, &height) != 2 || width < 4 || height < 4 ||
-                width > 4096 || height > 4096)
-                return usage("bad --size '" + v + "': expected WxH, 4 to 4096 a side");
-        } else if (a == "--help" || a == "-h") {
-            std::cout << "usage: phong-bench numerics --out DIR [--samples N] [--size WxH]\n"
-                         "GLSL and C++ float against double at each parameter's extreme; writes\n"
+    cli::Command command("phong-bench numerics", kNumericsUsage);
+    command
+        .help([] {
+            std::cout << kNumericsUsage << "\n"
+                      << "GLSL and C++ float against double at each parameter's extreme; writes\n"
                          "DIR/numerics-gl.csv and DIR/numerics.png (docs/numerics.md).\n";
-            return kExitOk;
-        } else {
-            return usage("unknown argument '" + a + "'");
-        }
-    }
+        })
+        .option("-o,--out",
+                [&](const std::string &v) -> std::optional<std::string> {
+                    if (v.empty())
+                        return "empty output folder";
+                    outDir = v;
+                    return std::nullopt;
+                })
+        .integer("--samples", samples, 1, 1000000)
+        .option("--size", [&](const std::string &v) -> std::optional<std::string> {
+            // The sweep's plot: small on purpose, every pixel is a GL draw of its own.
+            const auto s = core::parseCliSize(v, 4096, cli::kMaxDigits);
+            if (!s || s->width < 4 || s->height < 4)
+                return "bad --size '" + v + "': expected WxH, 4 to 4096 a side";
+            width = s->width;
+            height = s->height;
+            return std::nullopt;
+        });
+    if (const std::optional<int> status = command.parse(argc, argv, 2))
+        return *status;
     if (outDir.empty())
-        return usage("no output folder given (--out DIR)");
+        return command.usageError("no output folder given (--out DIR)");
 
     QSurfaceFormat::setDefaultFormat(ui::glSurfaceFormat());
     QGuiApplication app(argc, argv);
@@ -415,12 +414,12 @@ int runNumericsBench(int argc, char **argv)
     if (const ui::Outcome<> created = context.create(); !created) {
         std::cerr << "phong-bench numerics: " << created.error().toStdString()
                   << " (run under a display, e.g. xvfb-run)\n";
-        return kExitNoContext;
+        return cli::kExitNoContext;
     }
     ui::GlRenderer renderer;
     if (const ui::Outcome<> initialized = renderer.initialize(); !initialized) {
         std::cerr << "phong-bench numerics: " << initialized.error().toStdString() << "\n";
-        return kExitNoContext;
+        return cli::kExitNoContext;
     }
 
     std::vector<Curve> curves;
@@ -482,7 +481,7 @@ int runNumericsBench(int argc, char **argv)
     }
     std::cout << csv;
     std::cerr << "phong-bench numerics: wrote " << csvPath << ", " << pngPath << "\n";
-    return kExitOk;
+    return cli::kExitOk;
 }
 
 }  // namespace bench

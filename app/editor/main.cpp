@@ -2,6 +2,7 @@
 // phong-editor SCENE.json --screenshot OUT.png [--size WxH] [--samples N]
 // The screenshot path opens the real window, then renders through the viewport's own export
 // path (GlRenderer::renderToImage), so it gives the same image as `phong-render --backend gl`.
+#include "core/io/cliargs.h"
 #include "core/io/errorline.h"
 #include "core/io/sceneio.h"
 #include "core/io/scenemeshes.h"
@@ -18,7 +19,6 @@
 #include <QCommandLineParser>
 #include <QDeadlineTimer>
 #include <QFileInfo>
-#include <QRegularExpression>
 
 #include <cstdio>
 #include <cstdlib>
@@ -26,9 +26,10 @@
 
 namespace {
 
-constexpr int kExitOk = 0;
-constexpr int kExitBadInput = 2;
-constexpr int kExitNoContext = 3;
+// The exit statuses and the size rule of every command (core/io/cliargs.h, app/README.md).
+using core::kExitBadInput;
+using core::kExitNoContext;
+using core::kExitOk;
 
 int fail(int status, const QString &line)
 {
@@ -40,13 +41,12 @@ int fail(int status, const QString &line)
 
 bool parseSize(const QString &text, int &w, int &h)
 {
-    static const QRegularExpression re(QStringLiteral("^(\\d{1,5})x(\\d{1,5})$"));
-    const QRegularExpressionMatch m = re.match(text);
-    if (!m.hasMatch())
+    const std::optional<core::CliSize> size = core::parseCliImageSize(text.toStdString());
+    if (!size)
         return false;
-    w = m.captured(1).toInt();
-    h = m.captured(2).toInt();
-    return core::imageSizeAllowed(w, h);  // the one limit (core/model/image.h)
+    w = size->width;
+    h = size->height;
+    return true;
 }
 
 // Qt's xcb platform aborts the process when it cannot reach a display; say so instead.
@@ -131,10 +131,8 @@ int main(int argc, char **argv)
         return fail(kExitBadInput, QStringLiteral("--size and --samples go with --screenshot"));
     int width = 0, height = 0;
     if (parser.isSet(sizeOption) && !parseSize(parser.value(sizeOption), width, height))
-        return fail(kExitBadInput, QStringLiteral("--size %1: expected WxH, each 1..%2, at most %3 pixels")
-                                       .arg(parser.value(sizeOption))
-                                       .arg(core::kMaxImageSide)
-                                       .arg(core::kMaxImagePixels));
+        return fail(kExitBadInput,
+                    QString::fromStdString(core::cliBadImageSizeMessage(parser.value(sizeOption).toStdString())));
     std::optional<ui::ViewportHost> host;
     if (parser.isSet(viewportOption)) {
         host = ui::viewportHostFromName(parser.value(viewportOption));

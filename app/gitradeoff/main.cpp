@@ -12,9 +12,9 @@
 //   3. the ambient term against computed interreflection: the local model with the ambient light
 //      that fits the global image best (least squares), its RMSE and where it errs.
 // With --svg DIR also writes the plots (log-log) as SVG files there. Links only core.
+#include "app/common/commandline.h"
 #include "core/cpu/cpurenderer.h"
 #include "core/cpu/pathtracer.h"
-#include "core/io/cliargs.h"
 #include "core/io/sceneio.h"
 #include "core/model/phongshading.h"
 #include "core/model/scenepresets.h"
@@ -31,6 +31,11 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+const char *const kUsage = "usage: phong-gi-tradeoff [SCENE.json] [--size WxH] [--reference N] [--svg DIR]"
+                           " | --print-cornell-box | [SCENE.json] [--size WxH] --render N --pfm OUT.pfm"
+                           " [--seed S]";
+constexpr int kMaxSide = 4096;
 
 struct Run
 {
@@ -158,70 +163,66 @@ int main(int argc, char **argv)
     std::string scenePath, svgDir, pfmPath;
     int w = 160, h = 120, reference = 4096, renderPaths = 0;
     std::uint64_t seed = 7;
-    for (int k = 1; k < argc; ++k) {
-        const std::string a = argv[k];
-        auto value = [&]() -> std::string { return k + 1 < argc ? argv[++k] : ""; };
-        if (a == "--size") {
-            const auto s = core::parseCliSize(value(), 4096);
-            if (!s) {
-                std::fprintf(stderr, "phong-gi-tradeoff: bad --size\n");
-                return 2;
-            }
-            w = s->width;
-            h = s->height;
-        } else if (a == "--reference") {
-            const auto n = core::parseCliInteger(value(), 16, 1 << 20);
-            if (!n) {
-                std::fprintf(stderr, "phong-gi-tradeoff: bad --reference (16 to 1048576)\n");
-                return 2;
-            }
-            reference = int(*n);
-        } else if (a == "--render") {
-            const auto n = core::parseCliInteger(value(), 1, 1 << 20);
-            if (!n) {
-                std::fprintf(stderr, "phong-gi-tradeoff: bad --render (1 to 1048576)\n");
-                return 2;
-            }
-            renderPaths = int(*n);
-        } else if (a == "--seed") {
-            const auto n = core::parseCliInteger(value(), 0, 1 << 30);
-            if (!n) {
-                std::fprintf(stderr, "phong-gi-tradeoff: bad --seed (0 to 1073741824)\n");
-                return 2;
-            }
-            seed = std::uint64_t(*n);
-        } else if (a == "--pfm") {
-            pfmPath = value();
-        } else if (a == "--svg") {
-            svgDir = value();
-        } else if (a == "--print-cornell-box") {
-            std::fputs(core::writeScene(core::cornellBoxScene()).c_str(), stdout);
-            return 0;
-        } else if (a == "--help") {
-            std::printf(
-                "usage: phong-gi-tradeoff [SCENE.json] [--size WxH] [--reference N] [--svg DIR]"
-                " | --print-cornell-box\n"
-                "       phong-gi-tradeoff [SCENE.json] [--size WxH] --render N --pfm OUT.pfm [--seed S]\n");
-            return 0;
-        } else {
-            scenePath = a;
-        }
-    }
+    cli::Command command("phong-gi-tradeoff", kUsage);
+    command
+        .help([] {
+            std::printf("usage: phong-gi-tradeoff [SCENE.json] [--size WxH] [--reference N] [--svg DIR]"
+                        " | --print-cornell-box\n"
+                        "       phong-gi-tradeoff [SCENE.json] [--size WxH] --render N --pfm OUT.pfm [--seed S]\n");
+        })
+        .exclusive("--print-cornell-box",
+                   [](const std::vector<std::string> &) {
+                       std::fputs(core::writeScene(core::cornellBoxScene()).c_str(), stdout);
+                       return cli::kExitOk;
+                   })
+        .option("--size",
+                [&](const std::string &v) -> std::optional<std::string> {
+                    // A measurement's size: the traces at every count of paths take minutes at 4096².
+                    const auto s = core::parseCliSize(v, kMaxSide, cli::kMaxDigits);
+                    if (!s)
+                        return core::cliBadSizeMessage(v, kMaxSide);
+                    w = s->width;
+                    h = s->height;
+                    return std::nullopt;
+                })
+        .integer("--reference", reference, 16, 1 << 20)
+        .integer("--render", renderPaths, 1, 1 << 20)
+        .option("--seed",
+                [&](const std::string &v) -> std::optional<std::string> {
+                    const auto n = core::parseCliInteger(v, 0, 1 << 30, cli::kMaxDigits);
+                    if (!n)
+                        return core::cliBadRangeMessage("--seed", v, 0, 1 << 30);
+                    seed = std::uint64_t(*n);
+                    return std::nullopt;
+                })
+        .option("--pfm",
+                [&](const std::string &v) -> std::optional<std::string> {
+                    if (v.empty())
+                        return "empty --pfm path";
+                    pfmPath = v;
+                    return std::nullopt;
+                })
+        .option("--svg",
+                [&](const std::string &v) -> std::optional<std::string> {
+                    if (v.empty())
+                        return "empty --svg folder";
+                    svgDir = v;
+                    return std::nullopt;
+                })
+        .positional(scenePath);
+    if (const std::optional<int> status = command.parse(argc, argv))
+        return *status;
     core::Scene scene = core::cornellBoxScene();
     if (!scenePath.empty()) {
         core::Result<core::Scene> r = core::readSceneFile(scenePath);
-        if (!r) {
-            std::fprintf(stderr, "phong-gi-tradeoff: %s\n", r.error().message().c_str());
-            return 2;
-        }
+        if (!r)
+            return command.inputError(r.error().message());
         scene = r.value();
     }
     scene.illumination.model = core::IlluminationModel::Global;
     if (renderPaths > 0 || !pfmPath.empty()) {
-        if (renderPaths == 0 || pfmPath.empty()) {
-            std::fprintf(stderr, "phong-gi-tradeoff: --render N and --pfm OUT.pfm go together\n");
-            return 2;
-        }
+        if (renderPaths == 0 || pfmPath.empty())
+            return command.usageError("--render N and --pfm OUT.pfm go together");
         const Run r = trace(scene, w, h, renderPaths, seed);
         if (!writePfm(pfmPath, r.radiance, w, h)) {
             std::fprintf(stderr, "phong-gi-tradeoff: %s: cannot write the file\n", pfmPath.c_str());

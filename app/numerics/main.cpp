@@ -8,15 +8,18 @@
 // The sweeps are core::precisionSweeps (core/analysis/precisionsweep.h, shared with `phong-bench
 // numerics`). The samples are deterministic (fixed seed), so the output is reproducible. docs/numerics.md
 // records the figures. Usage: phong-numerics [--samples N] (default 256 per value).
+#include "app/common/commandline.h"
 #include "core/analysis/precisionsweep.h"
 
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace {
+
+const char *const kUsage = "usage: phong-numerics [--samples N]";
+constexpr int kMaxSamples = 1000000;
 
 std::string fmt(double x)
 {
@@ -30,23 +33,17 @@ std::string fmt(double x)
 int main(int argc, char **argv)
 {
     int samples = 256;
-    for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--samples") && i + 1 < argc) {
-            samples = std::atoi(argv[++i]);
-            if (samples <= 0) {
-                std::fprintf(stderr, "phong-numerics: --samples: must be a positive integer\n");
-                return 2;
-            }
-        } else if (!std::strcmp(argv[i], "--help")) {
-            std::printf("usage: phong-numerics [--samples N]\n"
+    cli::Command command("phong-numerics", kUsage);
+    command
+        .help([] {
+            std::printf("%s\n"
                         "Prints CSV: parameter,value,max_abs_dev_float_vs_double, then the first\n"
-                        "value of each sweep whose deviation passes 1/255 and 2/255.\n");
-            return 0;
-        } else {
-            std::fprintf(stderr, "phong-numerics: unknown argument '%s' (try --help)\n", argv[i]);
-            return 2;
-        }
-    }
+                        "value of each sweep whose deviation passes 1/255 and 2/255.\n",
+                        kUsage);
+        })
+        .integer("--samples", samples, 1, kMaxSamples);
+    if (const std::optional<int> status = command.parse(argc, argv))
+        return *status;
 
     std::vector<std::string> summary;
     std::printf("parameter,value,max_abs_dev_float_vs_double\n");

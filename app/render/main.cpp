@@ -3,11 +3,11 @@
 //   phong-render --print-default-scene | --help | --version
 // Links no Qt and no GL: `--backend gl` dlopen()s the phong_glbackend module from ../lib next to
 // this executable, so `--backend cpu` runs with no display and loads no GL library.
+#include "app/common/commandline.h"
 #include "app/glbackend/glbackend.h"
 #include "core/cpu/cpurenderer.h"
 #include "core/cpu/pathtracer.h"
 #include "core/cpu/trianglerays.h"
-#include "core/io/cliargs.h"
 #include "core/io/errorline.h"
 #include "core/io/imageio.h"
 #include "core/io/sceneio.h"
@@ -36,8 +36,6 @@
 
 namespace {
 
-constexpr int kMaxSide = core::kMaxImageSide;  // the one limit (core/model/image.h)
-constexpr long long kMaxPixels = core::kMaxImagePixels;
 constexpr int kMaxSamples = 256;
 /// Paths per pixel under global illumination (CONTRACT §5): a path is far cheaper than a
 /// local sample's worth of image, and noise falls only like 1/√N.
@@ -68,9 +66,6 @@ void printHelp()
         << "  --help, --version\n\n"
         << "Exit status: 0 success, 2 bad input or arguments, 3 no OpenGL context for --backend gl.\n";
 }
-
-/// Bad arguments (one line with the problem and the usage) and bad input (one line).
-const core::CliErrors kErrors {"phong-render", kUsage};
 
 std::string lowerExtension(const std::string &path)
 {
@@ -169,90 +164,56 @@ void drawProgress(const core::PathTraceStats &st, int total, double seconds)
 int run(int argc, char **argv)
 {
     Options opt;
-    std::vector<std::string> args(argv + 1, argv + argc);
-    for (const std::string &a : args) {
-        if (a == "--help" || a == "-h") {
-            printHelp();
-            return core::kExitOk;
-        }
-        if (a == "--version") {
-            std::cout << "phong-render " PHONG_VERSION "\n";
-            return core::kExitOk;
-        }
-        if (a == "--print-default-scene") {
-            if (args.size() != 1)
-                return kErrors.usageError("--print-default-scene takes no other arguments");
-            std::cout << core::writeScene(core::defaultScene());
-            std::cout.flush();
-            return std::cout ? core::kExitOk : core::kExitBadInput;
-        }
-    }
-    for (size_t k = 0; k < args.size(); ++k) {
-        std::string a = args[k];
-        std::string value;
-        bool hasValue = false;
-        if (a.rfind("--", 0) == 0 && a.find('=') != std::string::npos) {
-            value = a.substr(a.find('=') + 1);
-            a = a.substr(0, a.find('='));
-            hasValue = true;
-        }
-        const bool takesValue = a == "-o" || a == "--output" || a == "--size" || a == "--backend" ||
-                                a == "--samples" || a == "--illumination" || a == "--bounces";
-        if (takesValue && !hasValue) {
-            const auto next = core::takeCliValue(args, k);
-            if (!next)
-                return kErrors.usageError(core::cliMissingValueMessage(a));
-            value = *next;
-        }
-        if (a == "-o" || a == "--output") {
-            if (value.empty())
-                return kErrors.usageError("empty output path");
-            opt.outPath = value;
-        } else if (a == "--size") {
-            const auto size = core::parseCliSize(value, kMaxSide);
-            if (!size || (long long)size->width * size->height > kMaxPixels)
-                return kErrors.usageError(core::cliBadSizeMessage(value, kMaxSide) + ", at most " +
-                                          std::to_string(kMaxPixels) + " pixels");
-            opt.width = size->width;
-            opt.height = size->height;
-        } else if (a == "--backend") {
-            if (value != "gl" && value != "cpu")
-                return kErrors.usageError("bad --backend '" + value + "': expected gl or cpu");
-            opt.backend = value;
-        } else if (a == "--samples") {
-            const auto n = core::parseCliInteger(value, 1, kMaxPaths);
-            if (!n)
-                return kErrors.usageError(core::cliBadRangeMessage(a, value, 1, kMaxPaths));
-            opt.samples = int(*n);
-        } else if (a == "--illumination") {
-            if (value != "local" && value != "global")
-                return kErrors.usageError("bad --illumination '" + value + "': expected local or global");
-            opt.illumination = value;
-        } else if (a == "--bounces") {
-            const auto n = core::parseCliInteger(value, 0, core::kMaxBounces);
-            if (!n)
-                return kErrors.usageError(core::cliBadRangeMessage(a, value, 0, core::kMaxBounces));
-            opt.bounces = int(*n);
-        } else if (hasValue || (a.size() > 1 && a[0] == '-')) {
-            return kErrors.usageError("unknown option '" + args[k] + "'");
-        } else if (opt.scenePath.empty()) {
-            opt.scenePath = a;
-        } else {
-            return kErrors.usageError("unexpected argument '" + a + "'");
-        }
-    }
+    cli::Command command("phong-render", kUsage);
+    command.help(printHelp)
+        .version(PHONG_VERSION)
+        .exclusive("--print-default-scene",
+                   [&command](const std::vector<std::string> &args) {
+                       if (args.size() != 1)
+                           return command.usageError("--print-default-scene takes no other arguments");
+                       std::cout << core::writeScene(core::defaultScene());
+                       std::cout.flush();
+                       return std::cout ? cli::kExitOk : cli::kExitBadInput;
+                   })
+        .option("-o,--output",
+                [&](const std::string &v) -> std::optional<std::string> {
+                    if (v.empty())
+                        return "empty output path";
+                    opt.outPath = v;
+                    return std::nullopt;
+                })
+        .size(opt.width, opt.height)
+        .option("--backend",
+                [&](const std::string &v) -> std::optional<std::string> {
+                    if (v != "gl" && v != "cpu")
+                        return "bad --backend '" + v + "': expected gl or cpu";
+                    opt.backend = v;
+                    return std::nullopt;
+                })
+        .integer("--samples", opt.samples, 1, kMaxPaths)
+        .option("--illumination",
+                [&](const std::string &v) -> std::optional<std::string> {
+                    if (v != "local" && v != "global")
+                        return "bad --illumination '" + v + "': expected local or global";
+                    opt.illumination = v;
+                    return std::nullopt;
+                })
+        .integer("--bounces", opt.bounces, 0, core::kMaxBounces)
+        .positional(opt.scenePath);
+    if (const std::optional<int> status = command.parse(argc, argv))
+        return *status;
     if (opt.scenePath.empty())
-        return kErrors.usageError("no scene file given");
+        return command.usageError("no scene file given");
     if (opt.outPath.empty())
-        return kErrors.usageError("no output file given (-o OUT.png)");
+        return command.usageError("no output file given (-o OUT.png)");
     const std::string ext = lowerExtension(opt.outPath);
     if (ext != "png" && ext != "jpg" && ext != "jpeg")
-        return kErrors.usageError(opt.outPath + ": unsupported output format '" + ext +
+        return command.usageError(opt.outPath + ": unsupported output format '" + ext +
                                   "' (use .png, .jpg or .jpeg)");
 
     core::Result<core::Scene> sceneResult = core::readSceneFile(opt.scenePath);
     if (!sceneResult)
-        return kErrors.inputError(sceneResult.error().message());
+        return command.inputError(sceneResult.error().message());
     core::Scene &scene = sceneResult.value();
     const std::string sceneDir = core::cliDirectoryOf(opt.scenePath);
     if (opt.illumination == "global")
@@ -263,12 +224,12 @@ int run(int argc, char **argv)
         scene.illumination.bounces = opt.bounces;
     const bool global = scene.illumination.model == core::IlluminationModel::Global;
     if (!global && opt.samples > kMaxSamples)
-        return kErrors.usageError(
+        return command.usageError(
             core::cliBadRangeMessage("--samples", std::to_string(opt.samples), 1, kMaxSamples) + " (up to " +
             std::to_string(kMaxPaths) + " paths under --illumination global)");
     // CONTRACT §5: global illumination is the cpu backend's (its default for such a scene).
     if (global && opt.backend == "gl")
-        return kErrors.inputError(
+        return command.inputError(
             opt.scenePath +
             ": global illumination needs --backend cpu (the gl backend renders the local model)");
 
@@ -280,7 +241,7 @@ int run(int argc, char **argv)
         std::string why;
         if (!glUsable(gl, why)) {
             std::cerr << core::errorLine("phong-render: no OpenGL 3.3 context: " + why) << "\n";
-            return core::kExitNoContext;
+            return cli::kExitNoContext;
         }
         useGl = true;
     } else if (opt.backend.empty() && global) {
@@ -302,10 +263,10 @@ int run(int argc, char **argv)
             gl.render(&scene, sceneDir.c_str(), opt.width, opt.height, opt.samples, &image, &error);
         if (status == PhongGlNoContext) {
             std::cerr << core::errorLine("phong-render: no OpenGL 3.3 context: " + error) << "\n";
-            return core::kExitNoContext;
+            return cli::kExitNoContext;
         }
         if (status != PhongGlOk)
-            return kErrors.inputError(error.empty() ? opt.scenePath + ": the GL backend failed" : error);
+            return command.inputError(error.empty() ? opt.scenePath + ": the GL backend failed" : error);
     } else {
         // File geometry: the meshes are read here, paths relative to the scene file's folder.
         std::vector<core::Mesh> meshes;
@@ -314,18 +275,18 @@ int run(int argc, char **argv)
         core::SceneMeshFailure failed;
         core::Result<std::vector<core::Mesh>> loaded = core::loadSceneMeshes(scene, sceneDir, {}, &failed);
         if (!loaded)
-            return kErrors.inputError(opt.scenePath + ": objects[" + std::to_string(failed.object) +
+            return command.inputError(opt.scenePath + ": objects[" + std::to_string(failed.object) +
                                       "].geometry.file: " + loaded.error().message());
         meshes = std::move(loaded).value();
         // Meshes are traced through the Embree module: say so in one line if it cannot load.
         if (std::any_of(meshes.begin(), meshes.end(),
                         [](const core::Mesh &m) { return !m.positions.empty(); }))
             if (const std::optional<std::string> why = core::TriangleRays::unavailable())
-                return kErrors.inputError(opt.scenePath + ": " + *why);
+                return command.inputError(opt.scenePath + ": " + *why);
 #else
         for (size_t i = 0; i < scene.objects.size(); ++i)
             if (scene.objects[i].geometry.kind == core::GeometryKind::File)
-                return kErrors.inputError(opt.scenePath + ": objects[" + std::to_string(i) +
+                return command.inputError(opt.scenePath + ": objects[" + std::to_string(i) +
                                           "].geometry.file: model import not available");
 #endif
         if (global) {
@@ -375,7 +336,7 @@ int run(int argc, char **argv)
     const bool eightBit = !image8.empty();
     if ((eightBit ? image8.width : image.width) != opt.width ||
         (eightBit ? image8.height : image.height) != opt.height)
-        return kErrors.inputError(opt.outPath + ": the renderer returned no image of the requested size");
+        return command.inputError(opt.outPath + ": the renderer returned no image of the requested size");
 
     // The file is opaque: CONTRACT §1 gives uncovered pixels the background colour, and a
     // viewer would show transparency instead if alpha (the coverage) were kept.
@@ -384,12 +345,12 @@ int run(int argc, char **argv)
     const core::Result<void> written = eightBit ? core::writeImageFile(std::move(image8), opt.outPath)
                                                 : core::writeImageFile(image, opt.outPath);
     if (!written)
-        return kErrors.inputError(written.error().message());
+        return command.inputError(written.error().message());
     if (!backendNote.empty())
         std::cerr << core::errorLine(backendNote) << "\n";
     if (!summary.empty())
         std::cerr << summary << "\n";
-    return core::kExitOk;
+    return cli::kExitOk;
 }
 
 }  // namespace
@@ -405,5 +366,5 @@ int main(int argc, char **argv)
     } catch (const std::exception &e) {
         std::cerr << core::errorLine(std::string("phong-render: ") + e.what()) << "\n";
     }
-    return core::kExitBadInput;
+    return cli::kExitBadInput;
 }

@@ -1,6 +1,7 @@
 #include "core/io/cliargs.h"
 
 #include "core/io/errorline.h"
+#include "core/model/image.h"
 
 #include <iostream>
 
@@ -36,6 +37,19 @@ std::optional<CliSize> parseCliSize(const std::string &value, int maxSide, int m
 std::string cliBadSizeMessage(const std::string &value, int maxSide)
 {
     return "bad --size '" + value + "': expected WxH, 1 to " + std::to_string(maxSide) + " pixels a side";
+}
+
+std::optional<CliSize> parseCliImageSize(const std::string &value)
+{
+    const std::optional<CliSize> size = parseCliSize(value, kMaxImageSide, 12);
+    if (!size || !imageSizeAllowed(size->width, size->height))
+        return std::nullopt;
+    return size;
+}
+
+std::string cliBadImageSizeMessage(const std::string &value)
+{
+    return cliBadSizeMessage(value, kMaxImageSide) + ", at most " + std::to_string(kMaxImagePixels) + " pixels";
 }
 
 std::string cliBadRangeMessage(const std::string &option, const std::string &value, long long lo,

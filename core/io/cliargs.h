@@ -35,6 +35,14 @@ std::optional<CliSize> parseCliSize(const std::string &value, int maxSide, int m
 /// "bad --size 'VALUE': expected WxH, 1 to MAXSIDE pixels a side".
 std::string cliBadSizeMessage(const std::string &value, int maxSide);
 
+/// The one image size of every command (phong-render, phong-bench, phong-editor): parseCliSize
+/// within core::imageSizeAllowed (core/model/image.h), up to 12 digits a side.
+std::optional<CliSize> parseCliImageSize(const std::string &value);
+
+/// "bad --size 'VALUE': expected WxH, 1 to kMaxImageSide pixels a side, at most kMaxImagePixels
+/// pixels".
+std::string cliBadImageSizeMessage(const std::string &value);
+
 /// "bad OPTION 'VALUE': expected LO to HI".
 std::string cliBadRangeMessage(const std::string &option, const std::string &value, long long lo,
                                long long hi);

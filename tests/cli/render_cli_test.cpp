@@ -319,6 +319,31 @@ TEST_F(RenderCli, badArgumentsExitTwoWithUsage)
     expectBadInput({scene, "-o", noExt, "--backend", "cpu"}, noExt, "unsupported output format");
 }
 
+TEST_F(RenderCli, badArgumentsAreNamedAsTyped)
+{
+    // The command-line layer (app/common/commandline.h): the problem names the argument as the
+    // user wrote it, whichever spelling of the option was used.
+    const std::string scene = defaultScenePath(), out = path("out.png");
+    expectBadInput({scene, "--backend", "cpu", "-o"}, out, "option -o needs a value");
+    expectBadInput({scene, "-o", out, "--backend=vulkan"}, out, "bad --backend 'vulkan': expected gl or cpu");
+    expectBadInput({scene, "-o", out, "--frobnicate=1"}, out, "unknown option '--frobnicate=1'");
+    expectBadInput({scene, "-o", out, "--bounces", "-1"}, out, "bad --bounces '-1': expected 0 to 64");
+    expectBadInput({scene, "extra.json", "-o", out}, out, "unexpected argument 'extra.json'");
+    expectBadInput({scene, "-o", out, "--print-default-scene"}, out,
+                   "--print-default-scene takes no other arguments");
+}
+
+TEST_F(RenderCli, optionValuesMayFollowAnEqualsSign)
+{
+    const std::string scene = defaultScenePath(), out = path("out.png");
+    const RunResult r = run({scene, "--output=" + out, "--size=40x30", "--backend=cpu", "--samples=2"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const core::Result<core::Image> img = core::readImageFile(out);
+    ASSERT_TRUE(img.ok()) << img.error().message();
+    EXPECT_EQ(img.value().width, 40);
+    EXPECT_EQ(img.value().height, 30);
+}
+
 TEST_F(RenderCli, unwritableOutputExitsTwoNamingIt)
 {
     const std::string scene = defaultScenePath();
