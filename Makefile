@@ -18,7 +18,7 @@ XVFB := xvfb-run -a -e /tmp/phong-editor-xvfb.log -s "-screen 0 1920x1080x24 -no
 # Debian 12 packages the build, the tests and the benchmarks need.
 PACKAGES := g++ cmake ninja-build pkg-config \
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-charts-dev \
-  libglm-dev zlib1g-dev libassimp-dev assimp-utils nlohmann-json3-dev libstb-dev \
+  libglm-dev zlib1g-dev libassimp-dev assimp-utils nlohmann-json3-dev libstb-dev libcli11-dev \
   libembree-dev libtbb-dev googletest libgtest-dev librapidcheck-dev \
   xvfb xauth libgl1-mesa-dri mesa-utils fonts-dejavu-core glmark2-data glmark2-x11 hyperfine time
 
@@ -86,9 +86,9 @@ test: build
 # path tracer (issue 13), POV-Ray area_light against the exact CPU shadows (issue 12).
 bench: build
 	@$(MAKE) --no-print-directory deps PACKAGES="$(PACKAGES) $(BENCH_PACKAGES)"
-	bash app/bench/run-benchmarks.sh $(BUILD_DIR)
-	python3 app/bench/gi-anchors.py $(BUILD_DIR)
-	python3 app/bench/shadow-anchor.py $(BUILD_DIR)
+	bash app/bench/scripts/run-benchmarks.sh $(BUILD_DIR)
+	python3 app/bench/scripts/gi-anchors.py $(BUILD_DIR)
+	python3 app/bench/scripts/shadow-anchor.py $(BUILD_DIR)
 
 # Core and CLI tests run with LeakSanitizer on. GL tests run with it off: Qt's D-Bus connection
 # and Mesa's dlopen()ed driver keep allocations until exit that are not the project's (seen as

@@ -33,9 +33,9 @@ TEST(ScenePresets, everyPresetIsAValidSceneThatRoundTripsAndTheFirstIsTheDefault
 
 TEST(ScenePresets, theShippedCornellBoxFileIsThePresetForTheCommandLine)
 {
-    // app/bench/cornell-box.json (`phong-gi-tradeoff --print-cornell-box`) is what phong-render
+    // app/bench/configs/cornell-box.json (`phong-gi-tradeoff --print-cornell-box`) is what phong-render
     // and the benchmarks read: it must stay the editor's preset.
-    std::ifstream in(std::string(PHONG_SOURCE_DIR) + "/app/bench/cornell-box.json");
+    std::ifstream in(std::string(PHONG_SOURCE_DIR) + "/app/bench/configs/cornell-box.json");
     ASSERT_TRUE(in.good());
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_EQ(text, core::writeScene(core::cornellBoxScene()));

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # compare-images.sh BEFORE_BIN AFTER_BIN [OUTDIR] — renders the test scenes of
-# make-test-scenes.py plus app/bench's scenes with two builds' phong-render, on both backends
+# make-test-scenes.py plus app/bench/configs' scenes with two builds' phong-render, on both backends
 # (--backend cpu and gl, 400x300, and gl with 4 samples), and reports for each image whether
 # the two PNG files decode to the same pixels. Exit status 1 when any pair differs.
 # GL needs a display: run under xvfb-run -a when there is none.
@@ -12,7 +12,7 @@ HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 mkdir -p "$OUT/scenes" "$OUT/before" "$OUT/after"
 "$AFTER/phong-render" --print-default-scene > "$OUT/default.json"
 python3 "$HERE/make-test-scenes.py" "$OUT/default.json" "$OUT/scenes"
-cp "$HERE"/../glmark2-shading*.json "$HERE"/../tradeoff-*.json "$OUT/scenes/"
+cp "$HERE"/../configs/glmark2-shading*.json "$HERE"/../configs/tradeoff-*.json "$OUT/scenes/"
 differ=0
 for scene in "$OUT"/scenes/*.json; do
     name=$(basename "$scene" .json)

@@ -5,7 +5,7 @@ Runs the commands interleaved (A B C A B C ...) so that the load of a shared mac
 them alike, each under `hyperfine -N -r 1` (one timed run, no shell), and prints the median,
 minimum and interquartile range of the wall times per command, and the median CPU time.
 
-    python3 app/bench/cpu-floor-bench.py ROUNDS [BEFORE_PHONG_RENDER]
+    python3 app/bench/scripts/cpu-floor-bench.py ROUNDS [BEFORE_PHONG_RENDER]
 
 BUILD (environment, default build) holds bin/phong-render and bin/phong-naive-loop; a second
 phong-render (an older build) is compared when given.

@@ -2,8 +2,8 @@
 """gi-anchors.py BUILD_DIR — the peer anchors of issue 13 (docs/performance.md, "Peer anchors:
 Blender Cycles and POV-Ray radiosity"), run by `make bench`.
 
-Scene: app/bench/cornell-box.json (CONTRACT §5, 4 bounces, sphere lamp R = 0.12), translated by
-app/bench/peerscenes.py for Blender 3.4 Cycles (CPU) and POV-Ray 3.7 (radiosity). Each renderer
+Scene: app/bench/configs/cornell-box.json (CONTRACT §5, 4 bounces, sphere lamp R = 0.12), translated by
+app/bench/scripts/peerscenes.py for Blender 3.4 Cycles (CPU) and POV-Ray 3.7 (radiosity). Each renderer
 is measured against ITS OWN converged image: the time it takes to reach a given RMSE of the
 linear radiance. Ours: phong-gi-tradeoff --render N (N paths per pixel); Cycles: N samples per
 pixel; POV-Ray: a ladder of radiosity quality levels (it is not a sampler: see the docs).
@@ -80,7 +80,7 @@ class Cycles:
     def __init__(self, scene, w, h, work):
         self.script = os.path.join(work, "cornell-box-cycles.py")
         with open(self.script, "w") as f:
-            f.write(ps.blender_script(scene, w, h, "app/bench/cornell-box.json"))
+            f.write(ps.blender_script(scene, w, h, "app/bench/configs/cornell-box.json"))
 
     def render(self, n, seed, out, nice=False):
         o, _ = run(["blender", "-b", "--factory-startup", "--python", self.script, "--", str(n), str(seed), out], nice)
@@ -138,7 +138,7 @@ def main():
     ladder = [int(x) for x in os.environ.get("LADDER", "4 8 16 32 64").split()]
     ref_n = int(os.environ.get("REF", "1024"))
     levels = [int(x) for x in os.environ.get("POV_LEVELS", "1 2 3 4").split()]
-    scene_path = os.path.join(HERE, "cornell-box.json")
+    scene_path = os.path.join(HERE, "..", "configs", "cornell-box.json")
     scene = ps.load_scene(scene_path)
     work = os.environ.get("WORK") or tempfile.mkdtemp(prefix="gi-anchors.")
     os.makedirs(work, exist_ok=True)

@@ -8,7 +8,7 @@ and interpolations, and the exact CPU renderer once, then compares the 8-bit ima
   peak kept    = brightest GL pixel / brightest reference pixel,
   max_err      = largest |GL - reference| in 8-bit steps,
   over2        = share of the reference's highlight pixels (> 10 % of its peak) off by > 2 steps.
-Usage (under Xvfb): app/bench/tradeoff-highlight.py BUILD/bin/phong-render [ALPHA] [WxH]
+Usage (under Xvfb): app/bench/scripts/tradeoff-highlight.py BUILD/bin/phong-render [ALPHA] [WxH]
 Needs only the Python standard library (a minimal PNG reader below)."""
 import json, os, struct, subprocess, sys, tempfile, zlib
 

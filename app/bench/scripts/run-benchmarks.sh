@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # run-benchmarks.sh BUILD_DIR — the frame-time benchmarks of docs/performance.md ("Peer:
 # glmark2 shading=phong"), run as `make bench`:
-#   1. glmark2 `shading:shading=phong` against `phong-bench frame app/bench/glmark2-shading.json`,
+#   1. glmark2 `shading:shading=phong` against `phong-bench frame app/bench/configs/glmark2-shading.json`,
 #      interleaved, ROUNDS rounds (wall clock), and the same pair as CPU time per frame with
 #      single-threaded llvmpipe (robust when other jobs share the machine);
 #   2. the specialised variant against the uber shader on that one-light scene;
-#   3. 1, 4 and 16 lights (glmark2 num-lights=N against app/bench/glmark2-shading[-lightsN].json),
+#   3. 1, 4 and 16 lights (glmark2 num-lights=N against app/bench/configs/glmark2-shading[-lightsN].json),
 #      ours specialised and uber;
 #   4. program compile time per new variant; 5. the CPU renderer at 1, 4, 16 lights (CPU time);
 #   6. editor start-up to first frame and peak RSS on the default scene (/usr/bin/time -v);
@@ -75,7 +75,7 @@ echo "load:     $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min) at start"
 echo "settings: ROUNDS=$ROUNDS FRAMES=$FRAMES GLMARK2_DURATION=$DURATION (our --turn $TURN) size $SIZE"
 echo
 
-scene1="$HERE/glmark2-shading.json"
+scene1="$HERE/../configs/glmark2-shading.json"
 
 # The floor of both programs: the same draw with no lighting work. glmark2's from a copy of its
 # data folder whose light-phong.frag returns a constant colour (glmark2 --data-path); ours
@@ -182,7 +182,7 @@ echo "   (ours: lights and material baked into the program as GLSL const, the de
 echo "   the same program reading them as uniforms; the order within a round alternates)"
 declare -A GL_MED OURS_MED
 for n in 1 4 16; do
-    if ((n == 1)); then scene="$scene1"; else scene="$HERE/glmark2-shading-lights$n.json"; fi
+    if ((n == 1)); then scene="$scene1"; else scene="$HERE/../configs/glmark2-shading-lights$n.json"; fi
     g=(); o=(); nb=(); u=(); ov=; uv=
     for ((r = 1; r <= 3; ++r)); do
         if ((r % 2)); then
@@ -215,7 +215,7 @@ echo
 fi
 if want 4; then
 echo "== 4. compile + first draw (llvmpipe JIT) of a new variant, ms (phong-bench frame's first frame)"
-for args in "$scene1" "$scene1 --uber" "$HERE/glmark2-shading-lights16.json" "$HERE/glmark2-shading-lights16.json --uber"; do
+for args in "$scene1" "$scene1 --uber" "$HERE/../configs/glmark2-shading-lights16.json" "$HERE/../configs/glmark2-shading-lights16.json --uber"; do
     # shellcheck disable=SC2086
     first=$("$BENCH" frame $args --size "$SIZE" --frames 1 --warmup 0 2>&1 >/dev/null |
             grep -oE 'first frame \(compile\) [0-9.]+' | awk '{ print $4 }')
@@ -229,7 +229,7 @@ echo "== 5. CPU renderer (phong-render --backend cpu), 1, 4, 16 point lights, CP
 RENDER="$BUILD_DIR/bin/phong-render"
 cpu_of() { local TIMEFORMAT='%U %S'; { time "$@" >/dev/null 2>&1; } 2>&1 | awk '{ printf "%.3f\n", $1 + $2 }'; }
 for n in 1 4 16; do
-    if ((n == 1)); then scene="$scene1"; else scene="$HERE/glmark2-shading-lights$n.json"; fi
+    if ((n == 1)); then scene="$scene1"; else scene="$HERE/../configs/glmark2-shading-lights$n.json"; fi
     c=()
     for ((r = 1; r <= 3; ++r)); do
         c+=("$(cpu_of "$RENDER" "$scene" -o "/tmp/phong-bench-cpu.$$.png" --backend cpu)")
@@ -263,7 +263,7 @@ echo "== 7. the editor's real frame: phong-bench interact --maximized (1920x1080
      "widget and native interleaved (order flips each round), median of the rounds' medians"
 IOUT="/tmp/phong-bench-interact.$$"
 : > "$IOUT"
-for scene in :default "$HERE/interact-lights16.json"; do
+for scene in :default "$HERE/../configs/interact-lights16.json"; do
     for ((r = 1; r <= IROUNDS; ++r)); do
         hosts=(widget native)
         ((r % 2 == 0)) && hosts=(native widget)

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 # The GL shadow pass's cost (docs/performance.md): ROUNDS interleaved rounds of
-# `phong-bench frame` on app/bench/shadows-{off,hard,soft}.json at 800x600 (soft = PCSS in the
+# `phong-bench frame` on app/bench/configs/shadows-{off,hard,soft}.json at 800x600 (soft = PCSS in the
 # frame bench, which draws with GlRenderer::render like the viewport), once with the objects
 # still (the maps are cached: the frame cost of reading them) and once turning (--turn 30:
 # every frame moves a caster, so every frame renders its map again). Medians of wall_ms and of
@@ -17,7 +17,7 @@ wall = {r: [] for r in runs}
 cpu = {r: [] for r in runs}
 for _ in range(int(sys.argv[1])):
     for b, s, turn in runs:
-        cmd = [b, "frame", os.path.join(D, "shadows-" + s + ".json"), "--size", "800x600", "--frames", os.environ.get("FRAMES", "100"), "--warmup", "5"]
+        cmd = [b, "frame", os.path.join(D, "..", "configs", "shadows-" + s + ".json"), "--size", "800x600", "--frames", os.environ.get("FRAMES", "100"), "--warmup", "5"]
         if turn:
             cmd += ["--turn", "30"]
         out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout

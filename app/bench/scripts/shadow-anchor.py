@@ -2,9 +2,9 @@
 """shadow-anchor.py BUILD_DIR — issue 12's anchor for the exact CPU renderer (docs/performance.md,
 "Peer anchor: POV-Ray area_light"), run by `make bench`.
 
-Scenes: app/bench/shadows-soft.json (a sphere on a floor) and shadows-cube-soft.json (a cube),
+Scenes: app/bench/configs/shadows-soft.json (a sphere on a floor) and shadows-cube-soft.json (a cube),
 each lit by a sphere light of radius R = 0.3 with shadows (CONTRACT §4), translated by
-app/bench/peerscenes.py for POV-Ray 3.7: a light_source with an `area_light` of the same size
+app/bench/scripts/peerscenes.py for POV-Ray 3.7: a light_source with an `area_light` of the same size
 (diameter 2R, `circular`, `orient`ed to face each point, `jitter`), lighting from its centre as
 §4 says (POV-Ray's default without area_illumination).
 
@@ -96,7 +96,7 @@ def main():
     print(f"load: {open('/proc/loadavg').read().split()[:3]} at start")
     met = True
     for tag in SCENES:
-        path = os.path.join(HERE, f"shadows-{tag}.json")
+        path = os.path.join(HERE, "..", "configs", f"shadows-{tag}.json")
         scene = ps.load_scene(path)
         ours_png = os.path.join(work, f"ours-{tag}.png")
         ours_cmd = [render, path, "-o", ours_png, "--size", size, "--backend", "cpu"]
