@@ -9,7 +9,7 @@
 //                   reference (clamping per vertex would flatten highlights further).
 in vec3 worldPosition;
 in vec3 worldNormal;
-#ifdef INTERP_GOURAUD
+#if defined(INTERP_GOURAUD) && !defined(TERM_VISIBILITY)
 in vec3 vertexColor;
 #endif
 
@@ -27,7 +27,21 @@ out vec4 fragColor;
 
 void main()
 {
-#if defined(INTERP_GOURAUD)
+#if defined(TERM_VISIBILITY)
+    // V as a grey, per pixel under every interpolation (V is not interpolated by the CPU
+    // either); n as the lit views take it: the face's normal (flat), else the interpolated
+    // one on the side of its triangle the eye sees.
+    vec3 v = safeNormalize(eye - worldPosition);
+    vec3 g = cross(dFdx(worldPosition), dFdy(worldPosition));
+#if defined(INTERP_FLAT)
+    vec3 n = faceForward(safeNormalize(g), v);
+#else
+    vec3 n = safeNormalize(worldNormal);
+    vec3 side = dot(g, g) > 0.0 ? faceForward(g, v) : v;
+    n = dot(n, side) < 0.0 ? -n : n;
+#endif
+    vec3 color = vec3(visibilityView(worldPosition, n));
+#elif defined(INTERP_GOURAUD)
     vec3 color = vertexColor;
 #elif defined(INTERP_FLAT)
     vec3 faceNormal = cross(dFdx(worldPosition), dFdy(worldPosition));

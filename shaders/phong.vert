@@ -19,15 +19,15 @@ invariant gl_Position;
 
 out vec3 worldPosition;
 out vec3 worldNormal;
-#ifdef INTERP_GOURAUD
-out vec3 vertexColor;
+#if defined(INTERP_GOURAUD) && !defined(TERM_VISIBILITY)
+out vec3 vertexColor;  // the visibility view is per pixel under every interpolation
 #endif
 
 void main()
 {
     worldPosition = (modelMatrix * vec4(position, 1.0)).xyz;
     worldNormal = normalMatrix * normal;
-#ifdef INTERP_GOURAUD
+#if defined(INTERP_GOURAUD) && !defined(TERM_VISIBILITY)
     vertexColor = selectTerm(shade(worldPosition, worldNormal, eye - worldPosition));
 #endif
     gl_Position = modelViewProjection * vec4(position, 1.0);

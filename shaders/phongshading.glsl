@@ -377,6 +377,41 @@ Terms shade(vec3 p, vec3 n, vec3 v)
     return shadeFacing(p, faceForward(safeNormalize(n), v), v);
 }
 
+#ifdef TERM_VISIBILITY
+// The visibility view (core::renderCpu's TermView::Visibility): V of light VISIBILITY_LIGHT
+// (its index in `lights`; absent: no light shown or its shadows off, V = 1) where its centre
+// is above the surface (n·l > 0, n facing the viewer) and, for a spot, inside the cone; 0
+// where no light of it arrives whatever V is.
+float visibilityView(vec3 p, vec3 n)
+{
+#ifdef VISIBILITY_LIGHT
+    const int i = VISIBILITY_LIGHT;
+    vec3 l;
+    float d = 0.0;
+    if (lights[i].type == 2) {
+        l = -lights[i].s;
+    } else {
+        vec3 toLight = lights[i].position - p;
+        l = safeNormalize(toLight);
+        d = safeLength(toLight);
+    }
+    if (!(dot(n, l) > 0.0))
+        return 0.0;
+    int flags = lights[i].flags;
+    if (lights[i].type == 3 &&
+        spotFactor((flags & 1) != 0, lights[i].s, (flags & 2) != 0, lights[i].coneChord2, 0.0, l) == 0.0)
+        return 0.0;
+#ifdef HAS_SHADOWS
+    return visibility(i, p, n, l, d);
+#else
+    return 1.0;  // no caster can reach a receiver: V = 1
+#endif
+#else
+    return 1.0;
+#endif
+}
+#endif
+
 // The term the view shows (absent TERM_* = the combined colour).
 vec3 selectTerm(Terms t)
 {

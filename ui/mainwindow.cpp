@@ -117,10 +117,12 @@ QMenu *MainWindow::buildViewMenu()
     view->setObjectName(QStringLiteral("viewMenu"));
     // Term views are a view setting (not saved); interpolation and reflection are scene data.
     auto *terms = new QActionGroup(this);
-    const std::pair<QString, core::TermView> termItems[] = {{tr("&Combined"), core::TermView::Combined},
-                                                            {tr("&Ambient term"), core::TermView::Ambient},
-                                                            {tr("&Diffuse term"), core::TermView::Diffuse},
-                                                            {tr("&Specular term"), core::TermView::Specular}};
+    const std::pair<QString, core::TermView> termItems[] = {
+        {tr("&Combined"), core::TermView::Combined},
+        {tr("&Ambient term"), core::TermView::Ambient},
+        {tr("&Diffuse term"), core::TermView::Diffuse},
+        {tr("&Specular term"), core::TermView::Specular},
+        {tr("&Visibility V of the selected light (shadows)"), core::TermView::Visibility}};
     for (const auto &[label, term] : termItems) {
         QAction *a = view->addAction(label);
         a->setCheckable(true);

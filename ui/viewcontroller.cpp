@@ -129,11 +129,12 @@ ViewController::ViewController(QMainWindow *window, QMenu *viewMenu, Document *d
             m_exposureBox->setCurrentIndex(i);
     });
     window->statusBar()->addPermanentWidget(m_exposureBox);
-    // Shown only where it acts: a term view or the four-up view.
+    // Shown only where it acts: a term view or the four-up view (V is shown as it is).
     const auto showExposure = [this] {
         m_exposureBox->setVisible(m_viewport->viewLayout() == ViewLayout::FourUp ||
                                   (m_viewport->viewLayout() == ViewLayout::Single &&
-                                   m_viewport->termView() != core::TermView::Combined));
+                                   m_viewport->termView() != core::TermView::Combined &&
+                                   m_viewport->termView() != core::TermView::Visibility));
     };
     connect(m_viewport, &Viewport::viewLayoutChanged, this, showExposure);
     connect(m_viewport, &Viewport::termViewChanged, this, showExposure);

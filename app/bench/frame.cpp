@@ -34,7 +34,7 @@ constexpr int kMaxLightsPerType = 64;
 
 const char *const kFrameUsage =
     "usage: phong-bench frame SCENE [--size WxH] [--frames N] [--warmup N] [--uber] [--uber-lights N]"
-    " [--turn DEG] [--target rgba8|rgba32f] [--term combined|ambient|diffuse|specular] [--no-cull]"
+    " [--turn DEG] [--target rgba8|rgba32f] [--term combined|ambient|diffuse|specular|visibility] [--no-cull]"
     " [--no-bake]";
 
 struct FrameOptions
@@ -71,6 +71,7 @@ void printFrameHelp()
               << "                   rgba32f (like the editor's image export)\n"
               << "  --term T         the term view drawn (default combined); ambient draws the same\n"
               << "                   geometry with almost no per-pixel work: the floor of a frame\n"
+              << "                   visibility draws V of the first light with shadows on as a grey\n"
               << "  --no-cull        draw every face in one pass (RenderOptions::cullHidden off), to\n"
               << "                   measure what exact back-face culling saves\n"
               << "  --no-bake        lights and materials as uniforms (RenderOptions::Bake::Off) instead\n"

@@ -4,6 +4,7 @@
 #include "core/cpu/trianglerays.h"
 
 #include "core/model/phongshading.h"
+#include "core/model/variantkey.h"
 
 #include <algorithm>
 #include <cmath>
@@ -200,6 +201,14 @@ public:
                 m_sceneLights.push_back(&l);
                 m_anyShadows = m_anyShadows || (l.shadows && l.type != LightType::Ambient);
             }
+        // The visibility view's light (−1: V = 1 everywhere), as a position in m_lights.
+        if (options.termView == TermView::Visibility) {
+            const int shown = visibilityViewLight(scene, options.visibilityLight);
+            for (size_t k = 0; k < m_sceneLights.size(); ++k)
+                if (shown >= 0 && m_sceneLights[k] == &scene.lights[size_t(shown)] &&
+                    m_sceneLights[k]->shadows && m_sceneLights[k]->type != LightType::Ambient)
+                    m_visibilityLight = int(k);
+        }
         // CONTRACT §4: occluders only when some light casts shadows (a scene without them
         // renders exactly as before, at the same cost).
         if (m_anyShadows)
@@ -520,9 +529,36 @@ private:
         return sum;
     }
 
+    /// The visibility view at a hit (renderCpu): V of the shown light where its light arrives.
+    double shownVisibility(const Hit<T> &hit) const
+    {
+        if (m_visibilityLight < 0)
+            return 1.0;  // no light shown, or its shadows are off: V = 1
+        const LightT<T> &light = m_lights[size_t(m_visibilityLight)];
+        const V3<T> v = safeNormalize(V3<T>(m_eye - hit.p));
+        const V3<T> n = faceForward(safeNormalize(hit.n), v);
+        const V3<T> l =
+            light.type == LightType::Directional ? -light.s : safeNormalize(V3<T>(light.position - hit.p));
+        if (!(glm::dot(n, l) > T(0)))
+            return 0.0;  // the surface faces away from the light's centre: its term is 0
+        if (light.type == LightType::Spot && light.isCone) {
+            LightT<T> evenCone = light;  // inside the cone whatever the falloff exponent
+            evenCone.exponent = T(0);
+            if (spotFactor(evenCone, l) == T(0))
+                return 0.0;
+        }
+        const double slope = m_scene.encoding == Encoding::Srgb ? 12.92 : 1.0;
+        return m_shadows
+            ->visibility(*m_sceneLights[size_t(m_visibilityLight)], Vec3(hit.p), safeNormalize(Vec3(hit.n)),
+                         hit.objectIndex, 0.9 / (255.0 * slope))
+            .v;
+    }
+
     V3<T> selectTerm(const Terms<T> &t) const
     {
         switch (m_options.termView) {
+        case TermView::Visibility:  // not a term: renderRow asks shownVisibility
+            break;
         case TermView::Ambient:
             return t.ambient;
         case TermView::Diffuse:
@@ -584,6 +620,12 @@ private:
                     continue;
                 }
                 covered += 1.0;
+                if (m_options.termView == TermView::Visibility) {
+                    const double vis = shownVisibility(hit);
+                    for (int c = 0; c < 3; ++c)
+                        acc[c] += encodeChannel(vis, m_scene.encoding);
+                    continue;
+                }
                 Terms<T> terms;
                 if (m_anyShadows) {
                     terms = shadeWithShadows(hit);
@@ -609,6 +651,7 @@ private:
     std::vector<LightT<T>> m_lights;
     std::vector<const Light *> m_sceneLights;  ///< the enabled lights, parallel to m_lights
     bool m_anyShadows = false;
+    int m_visibilityLight = -1;  ///< TermView::Visibility: the shown light in m_lights (−1: V = 1)
     std::unique_ptr<ShadowTracer> m_shadows;
     Reflection m_reflection = Reflection::Phong;
     Interpolation m_interpolation = Interpolation::Phong;

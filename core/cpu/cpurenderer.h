@@ -18,6 +18,10 @@ struct CpuRenderOptions
     int threads = 0;              ///< 0 = every hardware thread (TBB's workers)
     bool floatPrecision = false;  ///< evaluate in float instead of double
     TermView termView = TermView::Combined;
+    /// TermView::Visibility: the selected light (an index into scene.lights, −1 none); the
+    /// view shows the V of core::visibilityViewLight(scene, visibilityLight) as a grey (see
+    /// renderCpu). Ignored by the other views.
+    int visibilityLight = -1;
     /// Optional per-object meshes for File geometry (index = object index; null or empty =
     /// object skipped). Builtins ignore it.
     const std::vector<Mesh> *meshes = nullptr;
@@ -35,6 +39,12 @@ inline constexpr int kMaxCpuSamples = 4096;
 std::vector<glm::dvec2> stratifiedSamples(int n);
 
 /// Renders the scene; each pixel's value is clamped and encoded per scene.encoding.
+/// TermView::Visibility shows, instead of a colour, the grey (V, V, V) of the light L =
+/// visibilityViewLight(scene, options.visibilityLight) (encoded like a colour, no exposure):
+/// with L's shadows on, its exact V (CONTRACT §4, within 0.9/255) where L's centre is above the
+/// surface (n·l > 0, n the normal facing the eye) and, for a spot, inside its cone, and 0
+/// where no light of L arrives whatever V is; V = 1 (white) when L's shadows are off or
+/// there is no such light.
 /// Alpha is 1 where an object covers the pixel sample(s) (fraction for several samples), else 0.
 /// With several samples (at stratifiedSamples(n)), every sample is clamped and encoded on its
 /// own (it is a final value of CONTRACT §1, background included) and the pixel is the mean of

@@ -45,4 +45,23 @@ GpuLights gpuLights(const Scene &scene)
     return out;
 }
 
+int gpuLightIndex(const Scene &scene, int sceneIndex)
+{
+    if (sceneIndex < 0 || std::size_t(sceneIndex) >= scene.lights.size() ||
+        !scene.lights[std::size_t(sceneIndex)].enabled)
+        return -1;
+    const LightType type = scene.lights[std::size_t(sceneIndex)].type;
+    int index = 0;
+    // The types before this one, then the enabled lights of this type before it (gpuLights' order).
+    for (const LightTypeInfo &info : lightTypes()) {
+        if (info.type == type)
+            break;
+        for (const Light &l : scene.lights)
+            index += l.enabled && l.type == info.type ? 1 : 0;
+    }
+    for (int k = 0; k < sceneIndex; ++k)
+        index += scene.lights[std::size_t(k)].enabled && scene.lights[std::size_t(k)].type == type ? 1 : 0;
+    return index;
+}
+
 }  // namespace core

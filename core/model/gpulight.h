@@ -54,4 +54,8 @@ struct GpuLights
 
 GpuLights gpuLights(const Scene &scene);
 
+/// The index in gpuLights(scene).lights of scene.lights[sceneIndex]; −1 when it is out of
+/// range or disabled (a disabled light is not in the array).
+int gpuLightIndex(const Scene &scene, int sceneIndex);
+
 }  // namespace core

@@ -18,7 +18,8 @@ constexpr EnumName<GeometryKind> kBuiltins[] = {
 constexpr EnumName<TermView> kTermViews[] = {{TermView::Combined, "combined"},
                                              {TermView::Ambient, "ambient"},
                                              {TermView::Diffuse, "diffuse"},
-                                             {TermView::Specular, "specular"}};
+                                             {TermView::Specular, "specular"},
+                                             {TermView::Visibility, "visibility"}};
 constexpr EnumName<IlluminationModel> kIlluminationModels[] = {{IlluminationModel::Local, "local"},
                                                                {IlluminationModel::Global, "global"}};
 

@@ -23,7 +23,7 @@ struct EnumName
 /// The table of an enum, in enum order: Reflection {phong, blinn-phong}, Interpolation {flat,
 /// gouraud, phong}, Encoding {direct, srgb}, GeometryKind's builtins {sphere, plane, cube}
 /// (File has no name: a file geometry is written as its path), TermView {combined, ambient,
-/// diffuse, specular}, LightType {ambient, point, directional, spot}, IlluminationModel {local,
+/// diffuse, specular, visibility}, LightType {ambient, point, directional, spot}, IlluminationModel {local,
 /// global}.
 template<typename Enum>
 std::span<const EnumName<Enum>> enumNames();

@@ -97,7 +97,9 @@ enum class Reflection { Phong, BlinnPhong };
 enum class Interpolation { Flat, Gouraud, Phong };
 enum class Encoding { Direct, Srgb };
 /// Which terms of the equation a renderer shows (the editor's term views; not in the file).
-enum class TermView { Combined, Ambient, Diffuse, Specular };
+/// Visibility is not a term but the factor V of CONTRACT §4 of one light, as a grey
+/// (core::visibilityViewLight says which light; docs/shadows.md "The visibility view").
+enum class TermView { Combined, Ambient, Diffuse, Specular, Visibility };
 
 struct Shading
 {
@@ -114,8 +116,8 @@ enum class IlluminationModel { Local, Global };
 struct Illumination
 {
     IlluminationModel model = IlluminationModel::Local;
-    int bounces = 4;                      ///< B in [0, 64]: at depth B the integral terms are left out
-    Color environment {0.0, 0.0, 0.0};   ///< radiance a ray meeting nothing receives (each part ≥ 0)
+    int bounces = 4;                    ///< B in [0, 64]: at depth B the integral terms are left out
+    Color environment {0.0, 0.0, 0.0};  ///< radiance a ray meeting nothing receives (each part ≥ 0)
     bool operator==(const Illumination &) const = default;
 };
 

@@ -1,5 +1,6 @@
 #include "core/model/variantkey.h"
 
+#include "core/model/gpulight.h"
 #include "core/model/names.h"
 #include "core/model/shadowcasters.h"
 
@@ -60,13 +61,73 @@ std::string VariantKey::name() const
     s += reflectionName(reflection);
     s += '-';
     s += nameOf(termView);
+    if (termView == TermView::Visibility) {
+        s += '@';
+        s += visibilityLight >= 0 ? std::to_string(visibilityLight) : std::string("none");
+    }
     s += '-';
     s += nameOf(encoding);
     return s;
 }
 
-VariantKey variantKeyFor(const Scene &scene, TermView termView, const std::vector<Mesh> *meshes)
+int visibilityViewLight(const Scene &scene, int selected)
 {
+    if (selected >= 0 && size_t(selected) < scene.lights.size()) {
+        const Light &l = scene.lights[size_t(selected)];
+        if (l.enabled && l.type != LightType::Ambient)
+            return selected;
+    }
+    for (size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light &l = scene.lights[i];
+        if (l.enabled && l.shadows && usesField(l.type, kFieldShadows))
+            return int(i);
+    }
+    return -1;
+}
+
+namespace {
+
+/// Whether the shader needs the shadow code for `light`: shadows on, and a caster that can
+/// reach a receiver (a finite light also softens a convex object's own terminator, so any
+/// object that casts is enough).
+bool needsShadowCode(const Scene &scene, const Light &light, const std::vector<Mesh> *meshes)
+{
+    return light.enabled && light.shadows && usesField(light.type, kFieldShadows) &&
+           (!shadowCasters(scene, light, meshes).empty() ||
+            (hasSoftShadows(light) && std::any_of(scene.objects.begin(), scene.objects.end(),
+                                                  [](const Object &o) { return o.castsShadows; })));
+}
+
+/// The visibility view's key: the light counts (the array the shader indexes), the shown
+/// light and its own shadow flags; no term of the equation.
+VariantKey visibilityKeyFor(const Scene &scene, const std::vector<Mesh> *meshes, int selectedLight)
+{
+    VariantKey key;
+    for (const Light &light : scene.lights)
+        if (light.enabled)
+            ++key.lights(light.type);
+    const int shown = visibilityViewLight(scene, selectedLight);
+    if (shown >= 0 && scene.lights[size_t(shown)].shadows &&
+        usesField(scene.lights[size_t(shown)].type, kFieldShadows)) {
+        const Light &light = scene.lights[size_t(shown)];
+        key.visibilityLight = gpuLightIndex(scene, shown);
+        key.shadows = needsShadowCode(scene, light, meshes);
+        key.softShadows = key.shadows && hasSoftShadows(light);
+    }
+    key.interpolation = scene.shading.interpolation;
+    key.reflection = scene.shading.reflection;
+    key.termView = TermView::Visibility;
+    key.encoding = scene.encoding;
+    return key;
+}
+
+}  // namespace
+
+VariantKey variantKeyFor(const Scene &scene, TermView termView, const std::vector<Mesh> *meshes,
+                         int selectedLight)
+{
+    if (termView == TermView::Visibility)
+        return visibilityKeyFor(scene, meshes, selectedLight);
     VariantKey key;
     for (const Light &light : scene.lights) {
         if (!light.enabled)
@@ -98,11 +159,7 @@ VariantKey variantKeyFor(const Scene &scene, TermView termView, const std::vecto
     // V multiplies the diffuse and specular terms, never the ambient one.
     if (termView != TermView::Ambient)
         for (const Light &light : scene.lights)
-            // A finite light also softens a convex object's own terminator (no caster needed).
-            if (light.enabled && light.shadows && usesField(light.type, kFieldShadows) &&
-                (!shadowCasters(scene, light, meshes).empty() ||
-                 (hasSoftShadows(light) && std::any_of(scene.objects.begin(), scene.objects.end(),
-                                                       [](const Object &o) { return o.castsShadows; })))) {
+            if (needsShadowCode(scene, light, meshes)) {
                 key.shadows = true;
                 key.softShadows = key.softShadows || hasSoftShadows(light);
             }
@@ -184,6 +241,11 @@ std::string glslDefines(const VariantKey &key)
         break;
     case TermView::Specular:
         define("TERM_SPECULAR", 1);
+        break;
+    case TermView::Visibility:
+        define("TERM_VISIBILITY", 1);
+        if (key.visibilityLight >= 0)
+            define("VISIBILITY_LIGHT", key.visibilityLight);
         break;
     }
     if (key.encoding == Encoding::Srgb)

@@ -37,6 +37,10 @@ struct VariantKey
     Interpolation interpolation = Interpolation::Phong;
     Reflection reflection = Reflection::Phong;
     TermView termView = TermView::Combined;
+    /// TermView::Visibility only: the index in the GPU light array (core::gpuLightIndex) of
+    /// the light whose V the view shows, or −1 when that V is 1 everywhere (no light to show,
+    /// or its shadows are off). −1 in every other view.
+    int visibilityLight = -1;
     Encoding encoding = Encoding::Direct;
     bool operator==(const VariantKey &) const = default;
 
@@ -46,14 +50,26 @@ struct VariantKey
     int totalLights() const;
 
     /// Short stable name, e.g. "A1P1D0S0-att-spec-phong-phong-combined-direct" (one letter
-    /// and count per light type, LightTypeInfo::keyLetter; "-shadow", "-soft" for the shadow flags).
+    /// and count per light type, LightTypeInfo::keyLetter; "-shadow", "-soft" for the shadow
+    /// flags; the visibility view adds its light: "visibility@1", "visibility@none").
     std::string name() const;
 };
 
+/// The light whose V the visibility term view shows, as an index into scene.lights:
+/// `selected` when it names an enabled light that is not ambient (whether or not its shadows
+/// are on: with shadows off its V is 1, white); otherwise (nothing selected, an ambient or a
+/// disabled light selected) the first enabled light with shadows on that can have them
+/// (point, spot, directional); −1 when there is none (the view is white: V = 1).
+int visibilityViewLight(const Scene &scene, int selected);
+
 /// The key for a scene and term view. `meshes` (as CpuRenderOptions::meshes) bound File
 /// objects for the shadow flags; without them a File object neither casts nor receives.
+/// `selectedLight` (an index into scene.lights, −1 none) only matters for
+/// TermView::Visibility: the view shows the V of visibilityViewLight(scene, selectedLight), so
+/// its key has no specular, attenuation, cone or steep-power code, the shadow flags of that
+/// light alone, and the scene's encoding (V is written like any other colour).
 VariantKey variantKeyFor(const Scene &scene, TermView termView = TermView::Combined,
-                         const std::vector<Mesh> *meshes = nullptr);
+                         const std::vector<Mesh> *meshes = nullptr, int selectedLight = -1);
 /// The key that enables every feature with `maxLightsPerType` lights each: the uber shader.
 /// Every HAS_* flag is true and every light count is `maxLightsPerType` (negative → 0);
 /// interpolation, reflection, term view and encoding are not features but choices, so they
@@ -64,7 +80,8 @@ VariantKey uberKey(int maxLightsPerType, const VariantKey &base);
 /// The #define lines (after #version) for a key: NUM_LIGHTS (all), NUM_<TYPE>_LIGHTS per row
 /// of core::lightTypes() (NUM_AMBIENT_LIGHTS, NUM_POINT_LIGHTS, …), HAS_ATTENUATION, HAS_SPOT_CONE, HAS_SPOT_EXPONENT,
 /// HAS_SPECULAR, HAS_STEEP_POWER, HAS_SHADOWS, HAS_SOFT_SHADOWS, INTERP_FLAT / INTERP_GOURAUD / INTERP_PHONG, REFLECT_BLINN_PHONG,
-/// TERM_AMBIENT / TERM_DIFFUSE / TERM_SPECULAR (absent = combined), ENCODE_SRGB.
+/// TERM_AMBIENT / TERM_DIFFUSE / TERM_SPECULAR / TERM_VISIBILITY (absent = combined; with
+/// TERM_VISIBILITY, VISIBILITY_LIGHT k when visibilityLight ≥ 0), ENCODE_SRGB.
 std::string glslDefines(const VariantKey &key);
 
 }  // namespace core

@@ -44,7 +44,7 @@ TEST(Names, everyValueOfTheEnumsHasARowInEnumOrder)
     check(core::enumNames<core::Reflection>(), 2);
     check(core::enumNames<core::Interpolation>(), 3);
     check(core::enumNames<core::Encoding>(), 2);
-    check(core::enumNames<core::TermView>(), 4);
+    check(core::enumNames<core::TermView>(), 5);
     check(core::enumNames<core::IlluminationModel>(), 2);
     check(core::enumNames<core::LightType>(), int(core::kLightTypeCount));
     check(core::enumNames<core::GeometryKind>(), 3);  // the builtins; File has no name
@@ -68,7 +68,7 @@ TEST(Names, namesAreExactAndUnknownNamesGiveNothing)
 TEST(Names, theExpectedListIsWhatTheReaderSays)
 {
     EXPECT_EQ(core::expectedNames<core::Interpolation>(), "\"flat\", \"gouraud\" or \"phong\"");
-    EXPECT_EQ(core::expectedNames<core::TermView>(0), "combined, ambient, diffuse or specular");
+    EXPECT_EQ(core::expectedNames<core::TermView>(0), "combined, ambient, diffuse, specular or visibility");
     core::Scene s = core::defaultScene();
     std::string text = core::writeScene(s);
     const std::string written =

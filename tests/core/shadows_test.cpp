@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -517,6 +518,143 @@ TEST(ShadowRender, floorPixelsInTheUmbraKeepOnlyTheAmbientTermAndPixelsBeyondThe
     EXPECT_GT(umbra, 10);
     EXPECT_GT(penumbra, 10);
     EXPECT_GT(lit, 100);
+}
+
+// ---- the visibility term view (TermView::Visibility, docs/shadows.md) ----
+
+/// The Umbra scene (an ambient light first) seen from above, for the visibility view.
+Scene visibilityViewScene(const Umbra &u)
+{
+    Scene s = u.scene;
+    Light ambient;
+    ambient.type = LightType::Ambient;
+    ambient.intensity = Vec3(0.2);
+    s.lights = {ambient, u.light};
+    s.camera.eye = Vec3(0, 10, 6);
+    s.camera.target = Vec3(0, 0, 0);
+    s.camera.up = Vec3(0, 1, 0);
+    s.camera.fovYDeg = 20;
+    return s;
+}
+
+/// V at the floor point (rho, 0, 0) in closed form: the light's cone minus the ball's cap
+/// inside it (the ball lies nearer than the light along every direction of the cap).
+double closedFormFloorV(const Umbra &u, double rho)
+{
+    const Vec3 p(rho, 0.0, 0.0);
+    const Vec3 toLight = u.light.position - p, toBall = u.scene.objects[0].transform.translate - p;
+    const double a1 = std::asin(u.light.radius / glm::length(toLight));
+    const double a2 = std::asin(u.scene.objects[0].transform.scale.x / glm::length(toBall));
+    const double g =
+        std::acos(std::clamp(glm::dot(glm::normalize(toLight), glm::normalize(toBall)), -1.0, 1.0));
+    return 1.0 - core::capIntersectionSolidAngle(a1, a2, g) / core::capSolidAngle(a1);
+}
+
+TEST(VisibilityView, everyFloorPixelIsTheClosedFormVWithinOneEightBitStepAcrossUmbraPenumbraAndLight)
+{
+    const Umbra u(1.0);
+    const Scene s = visibilityViewScene(u);
+    core::CpuRenderOptions o;
+    o.width = 96;
+    o.height = 96;
+    o.termView = core::TermView::Visibility;
+    o.visibilityLight = 1;
+    const core::Image img = core::renderCpu(s, o);
+    int umbra = 0, penumbra = 0, lit = 0;
+    for (int j = 0; j < o.height; ++j)
+        for (int i = 0; i < o.width; ++i) {
+            const core::RayHit hit = core::castPixelRay(s, o, i + 0.5, j + 0.5);
+            if (!hit.hit || hit.objectIndex != 1)
+                continue;
+            const double v = closedFormFloorV(u, std::hypot(hit.p.x, hit.p.z));
+            const float *px = img.pixel(i, j);
+            EXPECT_NEAR(px[0], v, 1.0 / 255.0) << i << "," << j;
+            EXPECT_EQ(px[0], px[1]);
+            EXPECT_EQ(px[0], px[2]) << "a grey";
+            (v == 0.0 ? umbra : v == 1.0 ? lit : penumbra) += 1;
+        }
+    EXPECT_GT(umbra, 10);
+    EXPECT_GT(penumbra, 50);
+    EXPECT_GT(lit, 100);
+}
+
+TEST(VisibilityView, aLightWithoutShadowsIsWhiteOnEveryCoveredPixelAndTheBackgroundStays)
+{
+    const Umbra u(1.0);
+    Scene s = visibilityViewScene(u);
+    s.lights[1].shadows = false;
+    s.camera.eye = Vec3(0, 2, 6);  // the ball's dark underside in view too
+    s.camera.target = Vec3(0, 1, 0);
+    s.camera.fovYDeg = 40;
+    core::CpuRenderOptions o;
+    o.width = 64;
+    o.height = 48;
+    o.termView = core::TermView::Visibility;
+    o.visibilityLight = 1;
+    const core::Image img = core::renderCpu(s, o);
+    const core::Image combined = core::renderCpu(s, core::CpuRenderOptions {64, 48});
+    int covered = 0;
+    for (int j = 0; j < o.height; ++j)
+        for (int i = 0; i < o.width; ++i) {
+            const float *px = img.pixel(i, j);
+            if (px[3] == 0.0f) {
+                EXPECT_EQ(px[0], combined.pixel(i, j)[0]) << "the background as in every view";
+                continue;
+            }
+            ++covered;
+            EXPECT_EQ(px[0], 1.0f);
+            EXPECT_EQ(px[1], 1.0f);
+            EXPECT_EQ(px[2], 1.0f);
+        }
+    EXPECT_GT(covered, 500);
+}
+
+TEST(VisibilityView, isBlackWhereTheSurfaceFacesAwayFromTheLightAndWhiteOnTheBallsOpenTop)
+{
+    const Umbra u(1.0);
+    Scene s = visibilityViewScene(u);
+    s.camera.eye = Vec3(0, 2, 6);
+    s.camera.target = Vec3(0, 2, 0);
+    s.camera.fovYDeg = 20;
+    core::CpuRenderOptions o;
+    o.width = 64;
+    o.height = 64;
+    o.termView = core::TermView::Visibility;
+    o.visibilityLight = 1;
+    const core::Image img = core::renderCpu(s, o);
+    int away = 0, open = 0;
+    for (int j = 0; j < o.height; ++j)
+        for (int i = 0; i < o.width; ++i) {
+            const core::RayHit hit = core::castPixelRay(s, o, i + 0.5, j + 0.5);
+            if (!hit.hit || hit.objectIndex != 0)
+                continue;
+            const double nl = glm::dot(glm::normalize(hit.n), glm::normalize(u.light.position - hit.p));
+            if (nl < -0.01) {
+                EXPECT_EQ(img.pixel(i, j)[0], 0.0f) << i << "," << j;
+                ++away;
+            } else if (nl > 0.3) {
+                EXPECT_EQ(img.pixel(i, j)[0], 1.0f) << i << "," << j << ": nothing above the ball";
+                ++open;
+            }
+        }
+    EXPECT_GT(away, 50);
+    EXPECT_GT(open, 50);
+}
+
+TEST(VisibilityView, anAmbientOrNoSelectedLightShowsTheFirstShadowedLightsV)
+{
+    const Umbra u(1.0);
+    const Scene s = visibilityViewScene(u);
+    core::CpuRenderOptions o;
+    o.width = 48;
+    o.height = 48;
+    o.termView = core::TermView::Visibility;
+    o.visibilityLight = 1;
+    const core::Image shadowed = core::renderCpu(s, o);
+    for (int selected : {0, -1}) {
+        o.visibilityLight = selected;
+        EXPECT_EQ(core::renderCpu(s, o).rgba, shadowed.rgba) << selected;
+    }
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // Laws of the shader variant key: it changes exactly when a property that needs different
 // shader code changes, and never for properties that are only uniform values.
-#include "core/model/variantkey.h"
+#include "core/model/gpulight.h"
 #include "core/model/shadowcasters.h"
+#include "core/model/variantkey.h"
 
 #include <gtest/gtest.h>
 
@@ -103,19 +104,26 @@ VariantKey keyFromDefines(const std::string &text)
                       : has("INTERP_GOURAUD") ? Interpolation::Gouraud
                                               : Interpolation::Phong;
     k.reflection = has("REFLECT_BLINN_PHONG") ? Reflection::BlinnPhong : Reflection::Phong;
-    const int terms = int(has("TERM_AMBIENT")) + int(has("TERM_DIFFUSE")) + int(has("TERM_SPECULAR"));
+    const int terms = int(has("TERM_AMBIENT")) + int(has("TERM_DIFFUSE")) + int(has("TERM_SPECULAR")) +
+                      int(has("TERM_VISIBILITY"));
     EXPECT_LE(terms, 1) << "at most one TERM_* expected in:\n" << text;
-    k.termView = has("TERM_AMBIENT")    ? TermView::Ambient
-                 : has("TERM_DIFFUSE")  ? TermView::Diffuse
-                 : has("TERM_SPECULAR") ? TermView::Specular
-                                        : TermView::Combined;
+    k.termView = has("TERM_AMBIENT")      ? TermView::Ambient
+                 : has("TERM_DIFFUSE")    ? TermView::Diffuse
+                 : has("TERM_SPECULAR")   ? TermView::Specular
+                 : has("TERM_VISIBILITY") ? TermView::Visibility
+                                          : TermView::Combined;
+    if (has("VISIBILITY_LIGHT")) {
+        EXPECT_EQ(k.termView, TermView::Visibility) << "VISIBILITY_LIGHT only in the visibility view";
+        k.visibilityLight = std::stoi(defs.at("VISIBILITY_LIGHT"));
+    }
     k.encoding = has("ENCODE_SRGB") ? Encoding::Srgb : Encoding::Direct;
     static const std::set<std::string> known = {
-        "NUM_LIGHTS",      "NUM_AMBIENT_LIGHTS",  "NUM_POINT_LIGHTS", "NUM_DIRECTIONAL_LIGHTS",
-        "NUM_SPOT_LIGHTS", "HAS_ATTENUATION",     "HAS_SPOT_CONE",    "HAS_SPOT_EXPONENT",
-        "HAS_SPECULAR",    "HAS_STEEP_POWER",     "HAS_SHADOWS",      "HAS_SOFT_SHADOWS", "INTERP_FLAT",      "INTERP_GOURAUD",
-        "INTERP_PHONG",    "REFLECT_BLINN_PHONG", "TERM_AMBIENT",     "TERM_DIFFUSE",
-        "TERM_SPECULAR",   "ENCODE_SRGB"};
+        "NUM_LIGHTS",       "NUM_AMBIENT_LIGHTS", "NUM_POINT_LIGHTS", "NUM_DIRECTIONAL_LIGHTS",
+        "NUM_SPOT_LIGHTS",  "HAS_ATTENUATION",    "HAS_SPOT_CONE",    "HAS_SPOT_EXPONENT",
+        "HAS_SPECULAR",     "HAS_STEEP_POWER",    "HAS_SHADOWS",      "HAS_SOFT_SHADOWS",
+        "INTERP_FLAT",      "INTERP_GOURAUD",     "INTERP_PHONG",     "REFLECT_BLINN_PHONG",
+        "TERM_AMBIENT",     "TERM_DIFFUSE",       "TERM_SPECULAR",    "TERM_VISIBILITY",
+        "VISIBILITY_LIGHT", "ENCODE_SRGB"};
     for (const auto &[name, value] : defs)
         EXPECT_EQ(known.count(name), 1u) << "unknown define " << name;
     return k;
@@ -128,7 +136,7 @@ std::vector<VariantKey> allKeys()
     for (int bits = 0; bits < (1 << 11); ++bits)
         for (int interp = 0; interp < 3; ++interp)
             for (int refl = 0; refl < 2; ++refl)
-                for (int term = 0; term < 4; ++term)
+                for (int term = 0; term < 6; ++term)  // 4, 5: the visibility view without and with a light
                     for (int enc = 0; enc < 2; ++enc) {
                         VariantKey k;
                         k.lights(core::LightType::Ambient) = (bits & 1) ? 1 : 0;
@@ -144,7 +152,8 @@ std::vector<VariantKey> allKeys()
                         k.softShadows = bits & 1024;
                         k.interpolation = Interpolation(interp);
                         k.reflection = Reflection(refl);
-                        k.termView = TermView(term);
+                        k.termView = TermView(std::min(term, 4));
+                        k.visibilityLight = term == 5 ? 1 : -1;
                         k.encoding = Encoding(enc);
                         keys.push_back(k);
                     }
@@ -278,7 +287,7 @@ std::string checkRandomScene(std::uint32_t seed)
     const Scene s = randomScene(rng);
     const Scene t = randomiseIrrelevant(s, rng);
     const std::string where = "seed " + std::to_string(seed) + ": ";
-    for (int term = 0; term < 4; ++term) {
+    for (int term = 0; term < 5; ++term) {
         const VariantKey k = variantKeyFor(s, TermView(term));
         const VariantKey kt = variantKeyFor(t, TermView(term));
         if (!(k == kt))
@@ -511,11 +520,12 @@ TEST(VariantKeyChanges, whenTermViewChanges)
 {
     const Scene s = baseScene();
     std::set<std::string> names;
-    for (TermView t : {TermView::Combined, TermView::Ambient, TermView::Diffuse, TermView::Specular}) {
+    for (TermView t : {TermView::Combined, TermView::Ambient, TermView::Diffuse, TermView::Specular,
+                       TermView::Visibility}) {
         EXPECT_EQ(keyOf(s, t).termView, t);
         names.insert(keyOf(s, t).name());
     }
-    EXPECT_EQ(names.size(), 4u);
+    EXPECT_EQ(names.size(), 5u);
 }
 
 TEST(VariantKeyChanges, whenEncodingChanges)
@@ -682,7 +692,8 @@ TEST(VariantKeyShadows, noShadowCodeWhenNothingCanShadow)
     const std::vector<std::pair<const char *, std::function<void(Scene &)>>> edits = {
         {"shadows off", [](Scene &s) { s.lights[0].shadows = false; }},
         {"light disabled", [](Scene &s) { s.lights[0].enabled = false; }},
-        {"no object casts", [](Scene &s) {
+        {"no object casts",
+         [](Scene &s) {
              for (Object &o : s.objects)
                  o.castsShadows = false;
          }},
@@ -908,4 +919,110 @@ TEST(VariantKeyUber, oneArgumentFormUsesDefaultChoices)
 TEST(VariantKeyUber, negativeCountClampsToZero)
 {
     EXPECT_EQ(uberKey(-3).lights(core::LightType::Point), 0);
+}
+
+// ---- the visibility view (docs/shadows.md "The visibility view") ----
+
+namespace {
+
+/// An ambient light, a hard point light without shadows, a soft point light with shadows, a
+/// disabled directional light with shadows and a spot with shadows, over sphereOnFloor.
+Scene visibilityScene()
+{
+    Scene s = sphereOnFloor();
+    Light ambient = makeLight(LightType::Ambient);
+    Light plain = s.lights[0];
+    plain.shadows = false;
+    Light soft = s.lights[0];
+    soft.radius = 0.3;
+    Light sun = makeLight(LightType::Directional);
+    sun.shadows = true;
+    sun.enabled = false;
+    Light spot = makeLight(LightType::Spot);
+    spot.position = Vec3(0.0, 5.0, 0.0);
+    spot.shadows = true;
+    s.lights = {ambient, plain, soft, sun, spot};
+    return s;
+}
+
+}  // namespace
+
+TEST(VisibilityView, showsTheSelectedLightUnlessItIsAmbientOffOrNoneThenTheFirstShadowedLight)
+{
+    const Scene s = visibilityScene();
+    EXPECT_EQ(visibilityViewLight(s, 2), 2) << "the selected light";
+    EXPECT_EQ(visibilityViewLight(s, 1), 1) << "shadows off: still that light (its V is 1)";
+    EXPECT_EQ(visibilityViewLight(s, 4), 4);
+    EXPECT_EQ(visibilityViewLight(s, 0), 2) << "an ambient light has no V: the first shadowed light";
+    EXPECT_EQ(visibilityViewLight(s, 3), 2) << "a disabled light: the first shadowed light";
+    EXPECT_EQ(visibilityViewLight(s, -1), 2) << "nothing selected";
+    EXPECT_EQ(visibilityViewLight(s, 99), 2) << "out of range";
+    Scene none = s;
+    for (Light &l : none.lights)
+        l.shadows = false;
+    EXPECT_EQ(visibilityViewLight(none, -1), -1);
+    EXPECT_EQ(visibilityViewLight(none, 0), -1);
+    EXPECT_EQ(visibilityViewLight(Scene {}, 0), -1);
+}
+
+TEST(VisibilityView, gpuLightIndexIsThePositionInTheTypeGroupedGpuArray)
+{
+    Scene s = visibilityScene();
+    s.lights[3].enabled = true;
+    s.lights.push_back(s.lights[1]);  // a second point light after the spot in the file
+    const GpuLights gpu = gpuLights(s);
+    for (int i = 0; i < int(s.lights.size()); ++i) {
+        const int g = gpuLightIndex(s, i);
+        ASSERT_GE(g, 0) << i;
+        ASSERT_LT(size_t(g), gpu.lights.size());
+        EXPECT_EQ(gpu.lights[size_t(g)].type, int(s.lights[size_t(i)].type)) << i;
+        EXPECT_FLOAT_EQ(gpu.lights[size_t(g)].position[1], float(s.lights[size_t(i)].position.y)) << i;
+    }
+    EXPECT_EQ(gpuLightIndex(s, 5), 3) << "ambient, point, point, then this third point light";
+    EXPECT_EQ(gpuLightIndex(s, 4), 5) << "the spot comes after the directional light";
+    s.lights[1].enabled = false;
+    EXPECT_EQ(gpuLightIndex(s, 1), -1) << "a disabled light is not in the array";
+    EXPECT_EQ(gpuLightIndex(s, 2), 1);
+    EXPECT_EQ(gpuLightIndex(s, -1), -1);
+    EXPECT_EQ(gpuLightIndex(s, 6), -1);
+}
+
+TEST(VisibilityView, keyNamesTheShownLightAndCarriesOnlyItsShadowCode)
+{
+    const Scene s = visibilityScene();
+    const VariantKey soft = variantKeyFor(s, TermView::Visibility, nullptr, 2);
+    EXPECT_EQ(soft.visibilityLight, gpuLightIndex(s, 2));
+    EXPECT_TRUE(soft.shadows);
+    EXPECT_TRUE(soft.softShadows);
+    EXPECT_FALSE(soft.specular || soft.attenuation || soft.spotCone || soft.steepPower) << "no term is drawn";
+    EXPECT_EQ(soft.totalLights(), variantKeyFor(s).totalLights()) << "the same light array to index";
+    EXPECT_NE(glslDefines(soft).find("#define TERM_VISIBILITY 1\n#define VISIBILITY_LIGHT 2\n"),
+              std::string::npos)
+        << glslDefines(soft);
+    EXPECT_NE(soft.name().find("-visibility@2-"), std::string::npos) << soft.name();
+
+    const VariantKey hardSpot = variantKeyFor(s, TermView::Visibility, nullptr, 4);
+    EXPECT_TRUE(hardSpot.shadows);
+    EXPECT_FALSE(hardSpot.softShadows) << "the soft light is not the one shown";
+
+    const VariantKey plain = variantKeyFor(s, TermView::Visibility, nullptr, 1);
+    EXPECT_EQ(plain.visibilityLight, -1) << "shadows off: V = 1, no light to look up";
+    EXPECT_FALSE(plain.shadows);
+    EXPECT_EQ(glslDefines(plain).find("VISIBILITY_LIGHT"), std::string::npos);
+    EXPECT_NE(plain.name().find("-visibility@none-"), std::string::npos) << plain.name();
+}
+
+TEST(VisibilityView, theCombinedKeyAndItsDefinesAreTheSameWhateverLightIsSelected)
+{
+    const Scene s = visibilityScene();
+    const VariantKey combined = variantKeyFor(s);
+    for (int selected = -1; selected < 6; ++selected) {
+        EXPECT_EQ(variantKeyFor(s, TermView::Combined, nullptr, selected), combined) << selected;
+        EXPECT_EQ(variantKeyFor(s, TermView::Diffuse, nullptr, selected),
+                  variantKeyFor(s, TermView::Diffuse));
+    }
+    EXPECT_EQ(combined.visibilityLight, -1);
+    // The name and the #defines of a combined key as they were before the visibility view.
+    EXPECT_EQ(combined.name(), "A1P2D0S1-spec-shadow-soft-phong-phong-combined-direct");
+    EXPECT_EQ(glslDefines(combined).find("VISIBILITY"), std::string::npos);
 }

@@ -158,6 +158,65 @@ TEST_F(Viewing, termExposureScalesTermViewsAndLeavesTheCombinedViewAlone)
     EXPECT_EQ(combined8.rgba, combined1.rgba);
 }
 
+TEST_F(Viewing, visibilityViewFromTheViewMenuShowsTheSelectedLightsVAndNamesTheLight)
+{
+    core::Scene s = doc()->scene();
+    core::Light ambient;
+    ambient.type = core::LightType::Ambient;
+    ambient.intensity = {0.2, 0.2, 0.2};
+    core::Light key;
+    key.type = core::LightType::Point;
+    key.name = "key";
+    key.position = {1.5, 4.0, 1.0};
+    key.shadows = true;
+    key.radius = 0.3;
+    core::Light fill = key;
+    fill.name = "fill";
+    fill.shadows = false;
+    s.lights = {ambient, key, fill};
+    doc()->setScene(s);
+    doc()->setSelectedLight(0);
+    QAction *visibility = nullptr;
+    for (QAction *a : m_window->findChildren<QAction *>())
+        if (a->text().startsWith(QStringLiteral("&Visibility")))
+            visibility = a;
+    ASSERT_NE(visibility, nullptr) << "View → Visibility";
+    visibility->trigger();
+    EXPECT_EQ(viewport()->termView(), core::TermView::Visibility);
+    // The ambient light has no V: the view shows the first shadowed light and says why.
+    QString text = labelTexts().join(' ');
+    EXPECT_TRUE(text.contains(QStringLiteral("key"))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("casts no shadows"))) << text.toStdString();
+    doc()->setSelectedLight(1);
+    text = labelTexts().join(' ');
+    EXPECT_TRUE(text.contains(QStringLiteral("key"))) << text.toStdString();
+    EXPECT_FALSE(text.contains(QStringLiteral("casts no shadows"))) << text.toStdString();
+    doc()->setSelectedLight(2);
+    text = labelTexts().join(' ');
+    EXPECT_TRUE(text.contains(QStringLiteral("fill"))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("shadows are off"))) << text.toStdString();
+    // The exported picture is the view: a grey, and white for the light whose shadows are off.
+    QString error;
+    const core::Image white = viewport()->renderToImage(64, 48, 1, &error);
+    ASSERT_FALSE(white.empty()) << error.toStdString();
+    for (size_t p = 0; p < white.rgba.size(); p += 4) {
+        if (white.rgba[p + 3] == 1.0f) {
+            EXPECT_EQ(white.rgba[p], 1.0f);
+        }
+    }
+    doc()->setSelectedLight(1);
+    const core::Image grey = viewport()->renderToImage(64, 48, 1, &error);
+    ASSERT_FALSE(grey.empty()) << error.toStdString();
+    bool shadowed = false;
+    for (size_t p = 0; p < grey.rgba.size(); p += 4) {
+        if (grey.rgba[p + 3] == 1.0f) {
+            EXPECT_EQ(grey.rgba[p], grey.rgba[p + 2]);
+        }
+        shadowed = shadowed || (grey.rgba[p + 3] == 1.0f && grey.rgba[p] < 0.5f);
+    }
+    EXPECT_TRUE(shadowed) << "the key light's shadow is in the picture";
+}
+
 TEST_F(Viewing, compareMaterialMenuOffersTheUsersPresets)
 {
     auto *presets = m_window->findChild<ui::PresetBrowser *>();

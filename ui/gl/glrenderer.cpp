@@ -837,6 +837,7 @@ bool GlRenderer::scenePass(const Frame &frame)
     const int width = frame.width, height = frame.height;
     bool ok = true;
     m_termExposure = options.termExposure;  // drawObjects sends it to the term variants
+    m_selectedLight = options.selectedLight;  // the visibility view's light (drawObjects' key)
     if (m_accumulating) {
         m_gl->glEnable(GL_BLEND);
         m_gl->glBlendFunc(GL_ONE, GL_ONE);
@@ -982,7 +983,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
     m_gl->glViewport(x, y, width, height);
     m_gl->glEnable(GL_DEPTH_TEST);
 
-    core::VariantKey sceneKey = core::variantKeyFor(scene, termView, &objectMeshes());
+    core::VariantKey sceneKey = core::variantKeyFor(scene, termView, &objectMeshes(), m_selectedLight);
     // The shadow pass knows which receivers are in view: no map, no shadow code.
     sceneKey.shadows = sceneKey.shadows && m_anyShadowMap;
     sceneKey.softShadows = sceneKey.shadows && sceneKey.softShadows && m_anySoftShadowMap;
@@ -1373,7 +1374,9 @@ bool samePicture(const RenderOptions &a, const RenderOptions &b)
     return a.termView == b.termView && a.forcedKey == b.forcedKey && a.layout == b.layout &&
            a.compareObject == b.compareObject && a.compareMaterial == b.compareMaterial &&
            a.cullHidden == b.cullHidden && a.termExposure == b.termExposure &&
-           a.shadowMapSize == b.shadowMapSize && a.shadowSamples == b.shadowSamples;
+           a.shadowMapSize == b.shadowMapSize && a.shadowSamples == b.shadowSamples &&
+           // the visibility view shows the selected light's V; the highlight alone is an overlay
+           (a.termView != core::TermView::Visibility || a.selectedLight == b.selectedLight);
 }
 
 }  // namespace

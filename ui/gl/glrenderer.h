@@ -73,7 +73,9 @@ struct RenderOptions
     /// the light gizmos (ui::appendLightGizmos), `overlayLines` and, in Compare, the split
     /// line. Off by default, so exports (renderToImage) never show them unless asked.
     bool overlays = false;
-    /// The light drawn highlighted (−1: none).
+    /// The light drawn highlighted (−1: none), and the one whose V the visibility term view
+    /// shows (core::visibilityViewLight: with none, or an ambient one, the first light with
+    /// shadows on).
     int selectedLight = -1;
     /// Extra world-space line pairs drawn with the overlays, e.g. the probe's arrows.
     std::vector<OverlayVertex> overlayLines;
@@ -355,6 +357,7 @@ private:
     int m_lastBakedDraws = 0;
     long long m_lastShadowedPixels = 0;
     float m_termExposure = 1.0f;  ///< RenderOptions::termExposure of the frame being drawn
+    int m_selectedLight = -1;     ///< RenderOptions::selectedLight of the frame being drawn
     RenderOptions::Bake m_bake = RenderOptions::Bake::Off;  ///< of the frame being drawn
     /// The frame targets of renderToImage (a window's frame draws into the window's own).
     struct FrameTargets

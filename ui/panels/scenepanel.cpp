@@ -95,6 +95,7 @@ ScenePanel::ScenePanel(Document *document, Viewport *viewport, QWidget *parent) 
         m_termView->addItem(tr("ambient only: Σ k_a ⊙ I"), int(core::TermView::Ambient));
         m_termView->addItem(tr("diffuse only: k_d ⊙ I · max(n·l, 0)"), int(core::TermView::Diffuse));
         m_termView->addItem(tr("specular only: k_s ⊙ I · max(r·v, 0)^α"), int(core::TermView::Specular));
+        m_termView->addItem(tr("visibility V of the selected light (grey)"), int(core::TermView::Visibility));
         m_termView->setToolTip(
             tr("Which terms of the sum the viewport shows (a view option: not saved, not undone)"));
         form->addRow(tr("term view"), m_termView);

@@ -1,5 +1,7 @@
 #include "ui/widgets/viewlabels.h"
 
+#include "core/model/variantkey.h"
+
 #include "ui/editing/document.h"
 #include "ui/editing/userwords.h"
 #include "ui/gl/gizmos.h"
@@ -29,9 +31,33 @@ QString termText(core::TermView term, double exposure)
     case core::TermView::Specular:
         t = QObject::tr("Specular: k_s ⊙ I · max(r·v, 0)^α");
         break;
+    case core::TermView::Visibility:
+        return QObject::tr("Visibility V");  // visibilityText says of which light
     }
     if (exposure != 1.0)
         t += QObject::tr("   (exposure ×%1)").arg(exposure, 0, 'g', 4);
+    return t;
+}
+
+/// The visibility view's label: which light's V it shows, and why that light when it is not
+/// the selected one (core::visibilityViewLight).
+QString visibilityText(const core::Scene &scene, int selected)
+{
+    const int shown = core::visibilityViewLight(scene, selected);
+    if (shown < 0)
+        return QObject::tr("Visibility V: no light has shadows on, so V = 1 everywhere (Lights → shadows)");
+    const QString name = lightLabel(scene, shown);
+    if (!scene.lights[size_t(shown)].shadows)
+        return QObject::tr("Visibility V of %1: its shadows are off, so V = 1 (white) everywhere").arg(name);
+    QString t =
+        QObject::tr("Visibility V of %1: white = all of the light seen, grey = penumbra, black = umbra "
+                    "or facing away")
+            .arg(name);
+    if (shown != selected)
+        t += selected >= 0 && size_t(selected) < scene.lights.size()
+                 ? QObject::tr("\n(%1 casts no shadows: select a light to see its V)")
+                       .arg(lightLabel(scene, selected))
+                 : QObject::tr("\n(no light selected: select one to see its V)");
     return t;
 }
 
@@ -118,7 +144,10 @@ void ViewLabels::refresh()
         break;
     }
     case ViewLayout::Single:
-        if (m_viewport->termView() != core::TermView::Combined)
+        if (m_viewport->termView() == core::TermView::Visibility)
+            shown.push_back(
+                {visibilityText(m_document->scene(), m_document->selectedLight()), margin, margin, false});
+        else if (m_viewport->termView() != core::TermView::Combined)
             shown.push_back({termText(m_viewport->termView(), exposure), margin, margin, false});
         break;
     }

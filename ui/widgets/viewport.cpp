@@ -241,6 +241,7 @@ Viewport::Viewport(Document *document, QWidget *parent, ViewportHost host) :
     });
     connect(m_document, &Document::selectedLightChanged, this, [this](int index) {
         m_options.selectedLight = index;
+        m_labels->refresh();  // the visibility view's label names the selected light
         requestFrame();
     });
     connect(m_document, &Document::selectedObjectChanged, this, [this](int index) {
