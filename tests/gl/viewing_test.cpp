@@ -196,17 +196,21 @@ TEST_F(Viewing, visibilityViewFromTheViewMenuShowsTheSelectedLightsVAndNamesTheL
     EXPECT_TRUE(text.contains(QStringLiteral("fill"))) << text.toStdString();
     EXPECT_TRUE(text.contains(QStringLiteral("shadows are off"))) << text.toStdString();
     // The exported picture is the view: a grey, and white for the light whose shadows are off.
-    QString error;
-    const core::Image white = viewport()->renderToImage(64, 48, 1, &error);
-    ASSERT_FALSE(white.empty()) << error.toStdString();
+    const auto render = [this] {
+        ui::Outcome<core::Image> image = viewport()->renderToImage(64, 48, 1);
+        EXPECT_TRUE(image) << image.error().toStdString();
+        return image ? std::move(image.value()) : core::Image {};
+    };
+    const core::Image white = render();
+    ASSERT_FALSE(white.empty());
     for (size_t p = 0; p < white.rgba.size(); p += 4) {
         if (white.rgba[p + 3] == 1.0f) {
             EXPECT_EQ(white.rgba[p], 1.0f);
         }
     }
     doc()->setSelectedLight(1);
-    const core::Image grey = viewport()->renderToImage(64, 48, 1, &error);
-    ASSERT_FALSE(grey.empty()) << error.toStdString();
+    const core::Image grey = render();
+    ASSERT_FALSE(grey.empty());
     bool shadowed = false;
     for (size_t p = 0; p < grey.rgba.size(); p += 4) {
         if (grey.rgba[p + 3] == 1.0f) {
