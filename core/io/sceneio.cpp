@@ -277,18 +277,79 @@ void releaseTemp(int slot)
 
 char g_signalProgram[64] = "";
 
-extern "C" void removeTempsAndExit(int sig)
+// A signal may be taken by any thread (the CPU renderer's and the PNG encoder's TBB workers
+// too), while the writing thread goes on towards its rename. So the handler and a writer's
+// commit (close, rename) meet through two atomics, Dekker-style: the handler stores the signal
+// and then reads g_committing; a writer raises g_committing and then reads the signal. Either
+// the writer sees the signal before its rename and ends the process with nothing written, or
+// the handler sees the commit and leaves the end to the writer, which renames a complete file
+// and then ends the process, saying so. No temporary file survives either way.
+std::atomic<int> g_signal {0};
+std::atomic<int> g_committing {0};
+
+void writeSignalLine(int sig, const char *outcome)
+{
+    if (!g_signalProgram[0])
+        return;
+    const char *what = sig == SIGINT ? ": interrupted (SIGINT); " : ": terminated (SIGTERM); ";
+    (void)!::write(2, g_signalProgram, std::strlen(g_signalProgram));
+    (void)!::write(2, what, std::strlen(what));
+    (void)!::write(2, outcome, std::strlen(outcome));
+    (void)!::write(2, "\n", 1);
+}
+
+/// Removes every temporary file being written, says why and ends the process (async-signal-safe).
+[[noreturn]] void endOnSignal(int sig, const char *outcome)
 {
     for (TempSlot &t : g_tempSlots)
         if (t.active.load())
             ::unlink(t.path);
-    if (g_signalProgram[0]) {
-        const char *what = sig == SIGINT ? ": interrupted (SIGINT); nothing was written\n"
-                                         : ": terminated (SIGTERM); nothing was written\n";
-        (void)!::write(2, g_signalProgram, std::strlen(g_signalProgram));
-        (void)!::write(2, what, std::strlen(what));
-    }
+    writeSignalLine(sig, outcome);
     ::_exit(128 + sig);
+}
+
+extern "C" void removeTempsAndExit(int sig)
+{
+    g_signal.store(sig);
+    if (g_committing.load() == 0)
+        endOnSignal(sig, "nothing was written");
+    // A writer is renaming its complete file: it ends the process right after (commitFile).
+}
+
+/// close() and rename() of a complete temporary file, in the handshake with the handler above.
+/// Returns {0, nullptr}, or the errno and the failed step; does not return when a signal came.
+struct CommitFailure
+{
+    int err = 0;
+    const char *what = nullptr;
+};
+CommitFailure commitFile(int fd, const std::string &tmp, const std::string &path, int slot)
+{
+    g_committing.fetch_add(1);
+    if (const int sig = g_signal.load()) {
+        ::close(fd);
+        endOnSignal(sig, "nothing was written");  // this file's slot is still active: removed
+    }
+    // Test hook (tests/cli): PHONG_TEST_STOP_IN_WRITE=commit stops here, inside the commit, so
+    // that a signal finds the rename already decided.
+    static const bool stopInCommit = [] {
+        const char *v = std::getenv("PHONG_TEST_STOP_IN_WRITE");
+        return v && std::strcmp(v, "commit") == 0;
+    }();
+    if (stopInCommit)
+        ::raise(SIGSTOP);
+    CommitFailure failure;
+    if (::close(fd) != 0)
+        failure = {errno, "cannot write"};
+    else if (::rename(tmp.c_str(), path.c_str()) != 0)
+        failure = {errno, "cannot replace the file"};
+    if (failure.err == 0)
+        releaseTemp(slot);  // renamed: nothing left to remove
+    g_committing.fetch_sub(1);
+    if (const int sig = g_signal.load())
+        endOnSignal(sig, failure.err == 0 ? "the file being written was complete and was kept"
+                                          : "nothing was written");
+    return failure;
 }
 
 /// The PID in a temporary name ".NAME.tmp-PID-XXXXXXXX" of ours, or 0.
@@ -510,17 +571,19 @@ Result<void> writeFileAtomically(const std::string &path, std::string_view bytes
     }
     if (::fsync(fd) != 0)
         return abandon("cannot write", errno);
-    // Test hook (tests/cli): stop with the temporary file complete, so that a test can signal
-    // a writer that is certainly mid-write.
-    static const bool stopInWrite = std::getenv("PHONG_TEST_STOP_IN_WRITE") != nullptr;
+    // Test hook (tests/cli): PHONG_TEST_STOP_IN_WRITE=1 stops with the temporary file complete
+    // and the commit not begun, so that a test can signal a writer that is certainly mid-write.
+    static const bool stopInWrite = [] {
+        const char *v = std::getenv("PHONG_TEST_STOP_IN_WRITE");
+        return v && std::strcmp(v, "1") == 0;
+    }();
     if (stopInWrite)
         ::raise(SIGSTOP);
-    const int closed = ::close(fd);
+    const int written = fd;
     fd = -1;
-    if (closed != 0)
-        return abandon("cannot write", errno);
-    if (::rename(tmp.c_str(), path.c_str()) != 0)
-        return abandon("cannot replace the file", errno);
+    if (const CommitFailure failed = commitFile(written, tmp, path, slot); failed.err != 0)
+        return abandon(failed.what, failed.err);
+    slotRelease.slot = -1;  // commitFile released it with the rename (it may be taken again now)
 
     // Make the rename itself durable (best effort: some file systems refuse to fsync a folder).
     const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);

@@ -56,8 +56,9 @@ size_t removeStaleTemporaryFiles(const std::string &folder);
 
 /// Installs SIGINT and SIGTERM handlers that remove the temporary files of writes in progress
 /// (writeFileAtomically), write "PROGRAM: interrupted (SIGINT); nothing was written" on stderr
-/// and exit with 128 + the signal (130, 143). For commands (phong-render); the editor has
-/// its own shutdown.
+/// and exit with 128 + the signal (130, 143). A signal that finds a write's rename already
+/// decided lets it finish, then exits the same way, saying the complete file was kept. For
+/// commands (phong-render); the editor has its own shutdown.
 void removeTemporaryFilesOnSignals(const char *program);
 
 }  // namespace core

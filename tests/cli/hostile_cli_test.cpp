@@ -9,6 +9,7 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/stat.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -127,6 +128,28 @@ protected:
         return out;
     }
 
+    // The writer stops itself (PHONG_TEST_STOP_IN_WRITE) and the test signals it there. A
+    // process-directed signal may be taken by any of phong-render's threads (TBB workers too) while
+    // the writing thread resumes; tgkill(pid, pid) aims at the writing (main) thread itself, so
+    // those tests know which side of the commit the signal lands on.
+    pid_t stoppedWriter(const char *where) const
+    {
+        write("s.json", core::writeScene(core::defaultScene()));
+        const pid_t pid =
+            start({path("s.json"), "-o", path("out.png"), "--backend", "cpu", "--size", "64x48"},
+                  {std::string("PHONG_TEST_STOP_IN_WRITE=") + where});
+        int st = 0;
+        if (pid <= 0 || ::waitpid(pid, &st, WUNTRACED) != pid || !WIFSTOPPED(st))
+            return -1;
+        return pid;
+    }
+
+    static void signalWritingThread(pid_t pid, int sig)
+    {
+        ::syscall(SYS_tgkill, pid, pid, sig);
+        ::kill(pid, SIGCONT);
+    }
+
     /// A failing run's stderr: exactly one line, at most 300 characters, no control byte.
     void expectOneSafeLine(const std::string &err) const
     {
@@ -199,38 +222,71 @@ TEST_F(HostileCli, aModelThatCrashedAssimpIsOneErrorLine)
 
 TEST_F(HostileCli, sigtermDuringTheWriteRemovesTheTemporaryFileAndExits143)
 {
-    write("s.json", core::writeScene(core::defaultScene()));
-    const pid_t pid = start({path("s.json"), "-o", path("out.png"), "--backend", "cpu", "--size", "64x48"},
-                            {"PHONG_TEST_STOP_IN_WRITE=1"});
-    ASSERT_GT(pid, 0);
-    int st = 0;
-    ASSERT_EQ(::waitpid(pid, &st, WUNTRACED), pid);
-    ASSERT_TRUE(WIFSTOPPED(st)) << "the writer never stopped mid-write (exit " << WEXITSTATUS(st) << ")";
+    const pid_t pid = stoppedWriter("1");
+    ASSERT_GT(pid, 0) << "the writer never stopped mid-write";
     const std::vector<std::string> during = temporaries();
     ASSERT_EQ(during.size(), 1u);
     EXPECT_EQ(during[0].rfind(".out.png.tmp-" + std::to_string(pid) + "-", 0), 0u) << during[0];
-    ::kill(pid, SIGTERM);
-    ::kill(pid, SIGCONT);
+    signalWritingThread(pid, SIGTERM);
     EXPECT_EQ(finish(pid), 143);
     EXPECT_TRUE(temporaries().empty());
     EXPECT_FALSE(fs::exists(path("out.png")));
-    EXPECT_NE(stderrText().find("terminated"), std::string::npos) << stderrText();
+    EXPECT_NE(stderrText().find("terminated (SIGTERM); nothing was written"), std::string::npos)
+        << stderrText();
 }
 
 TEST_F(HostileCli, sigintDuringTheWriteRemovesTheTemporaryFileAndExits130)
 {
-    write("s.json", core::writeScene(core::defaultScene()));
-    const pid_t pid = start({path("s.json"), "-o", path("out.png"), "--backend", "cpu", "--size", "64x48"},
-                            {"PHONG_TEST_STOP_IN_WRITE=1"});
+    const pid_t pid = stoppedWriter("1");
     ASSERT_GT(pid, 0);
-    int st = 0;
-    ASSERT_EQ(::waitpid(pid, &st, WUNTRACED), pid);
-    ASSERT_TRUE(WIFSTOPPED(st));
-    ::kill(pid, SIGINT);
-    ::kill(pid, SIGCONT);
+    signalWritingThread(pid, SIGINT);
     EXPECT_EQ(finish(pid), 130);
     EXPECT_TRUE(temporaries().empty());
     EXPECT_FALSE(fs::exists(path("out.png")));
+    EXPECT_NE(stderrText().find("interrupted (SIGINT); nothing was written"), std::string::npos)
+        << stderrText();
+}
+
+TEST_F(HostileCli, aSignalThatFindsTheRenameDecidedKeepsTheCompleteFileAndStillExits143)
+{
+    const pid_t pid = stoppedWriter("commit");
+    ASSERT_GT(pid, 0);
+    ::kill(pid, SIGTERM);  // any thread: the handler sees the commit and leaves the end to the writer
+    ::kill(pid, SIGCONT);
+    EXPECT_EQ(finish(pid), 143);
+    EXPECT_TRUE(temporaries().empty());
+    ASSERT_TRUE(fs::exists(path("out.png")));
+    EXPECT_NE(stderrText().find("terminated (SIGTERM); the file being written was complete and was kept"),
+              std::string::npos)
+        << stderrText();
+    // Complete: the very bytes an undisturbed run writes.
+    const std::string kept = readAll(path("out.png"));
+    const pid_t again =
+        start({path("s.json"), "-o", path("again.png"), "--backend", "cpu", "--size", "64x48"});
+    ASSERT_GT(again, 0);
+    ASSERT_EQ(finish(again), 0);
+    EXPECT_EQ(kept, readAll(path("again.png")));
+}
+
+TEST_F(HostileCli, aSignalToAnyThreadMidWriteLeavesNoTemporaryAndEitherNoFileOrTheCompleteOne)
+{
+    // What a user's kill does: whichever thread takes the signal, the outcome is one of two.
+    const pid_t pid = stoppedWriter("1");
+    ASSERT_GT(pid, 0);
+    ::kill(pid, SIGTERM);
+    ::kill(pid, SIGCONT);
+    EXPECT_EQ(finish(pid), 143);
+    EXPECT_TRUE(temporaries().empty());
+    if (fs::exists(path("out.png"))) {
+        EXPECT_NE(stderrText().find("was complete and was kept"), std::string::npos) << stderrText();
+        const pid_t again =
+            start({path("s.json"), "-o", path("again.png"), "--backend", "cpu", "--size", "64x48"});
+        ASSERT_GT(again, 0);
+        ASSERT_EQ(finish(again), 0);
+        EXPECT_EQ(readAll(path("out.png")), readAll(path("again.png")));
+    } else {
+        EXPECT_NE(stderrText().find("nothing was written"), std::string::npos) << stderrText();
+    }
 }
 
 TEST_F(HostileCli, aLaterWriteRemovesTemporaryFilesWhoseWriterIsGone)
