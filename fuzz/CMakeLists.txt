@@ -21,6 +21,9 @@ foreach(t IN LISTS PHONG_FUZZ_TARGETS)
     set_target_properties(fuzz_${t} PROPERTIES ENABLE_EXPORTS ON)
   endif()
 endforeach()
+# Under the sanitizers (make asan) the import replay ignores leaks inside libassimp (lsan.supp).
+set_tests_properties(fuzz_replay.model_import PROPERTIES
+                     ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 # The import harness reaches Assimp through the phong_assimp module: build it with them.
 add_dependencies(fuzz_replay_model_import phong_assimp)
 if(PHONG_FUZZ)
