@@ -118,6 +118,18 @@ std::optional<double> parseSeconds(const std::string &s, double lo, double hi)
     return v;
 }
 
+/// A duration option: seconds in [lo, 600], stored into `out`; `range` is how the message says it.
+cli::ValueFn secondsOption(const char *name, double &out, double lo, const char *range)
+{
+    return [name, &out, lo, range](const std::string &v) -> std::optional<std::string> {
+        const auto s = parseSeconds(v, lo, 600.0);
+        if (!s)
+            return std::string("bad ") + name + " '" + v + "': expected " + range;
+        out = *s;
+        return std::nullopt;
+    };
+}
+
 /// The options of `phong-bench interact`, stored into `opt` as they are parsed.
 void declareInteractOptions(cli::Command &command, InteractOptions &opt)
 {
@@ -132,22 +144,8 @@ void declareInteractOptions(cli::Command &command, InteractOptions &opt)
                     opt.orbit = v != "alpha";
                     return std::nullopt;
                 })
-        .option("--seconds",
-                [&opt](const std::string &v) -> std::optional<std::string> {
-                    const auto s = parseSeconds(v, 0.1, 600.0);
-                    if (!s)
-                        return "bad --seconds '" + v + "': expected 0.1 to 600";
-                    opt.seconds = *s;
-                    return std::nullopt;
-                })
-        .option("--warmup",
-                [&opt](const std::string &v) -> std::optional<std::string> {
-                    const auto s = parseSeconds(v, 0.0, 600.0);
-                    if (!s)
-                        return "bad --warmup '" + v + "': expected 0 to 600";
-                    opt.warmup = *s;
-                    return std::nullopt;
-                })
+        .option("--seconds", secondsOption("--seconds", opt.seconds, 0.1, "0.1 to 600"))
+        .option("--warmup", secondsOption("--warmup", opt.warmup, 0.0, "0 to 600"))
         .integer("--input-hz", opt.inputHz, 1, 1000)
         .option("--viewport",
                 [&opt](const std::string &v) -> std::optional<std::string> {
