@@ -3,7 +3,9 @@
 // way the lecture predicts. Plus the Document's undo laws (exact restore, one step per drag,
 // a signal only on a real change, a consistent selection). Needs a display (Xvfb).
 #include "core/cpu/cpurenderer.h"
+#include "core/model/lighttypes.h"
 #include "ui/editing/document.h"
+#include "ui/editing/userwords.h"
 #include "ui/editorpanels.h"
 #include "ui/mainwindow.h"
 #include "ui/panels/lightspanel.h"
@@ -303,6 +305,29 @@ TEST_F(Editor, removingTheSelectedLightKeepsTheDocumentConsistent)
     EXPECT_EQ(doc()->scene(), core::defaultScene());
     EXPECT_GE(doc()->selectedLight(), 0);
     EXPECT_LT(doc()->selectedLight(), 2);
+}
+
+TEST_F(Editor, anUnnamedLightIsListedByItsLabelAndStaysUnnamedWhenToggled)
+{
+    // A scene file may leave a light unnamed ("name" is optional); the editor's own Add names them.
+    core::Scene scene = doc()->scene();
+    core::Light spot = core::lightTypeInfo(core::LightType::Spot).defaults;
+    spot.type = core::LightType::Spot;
+    spot.name.clear();
+    scene.lights.push_back(spot);
+    const int added = int(scene.lights.size()) - 1;
+    doc()->setScene(scene);
+    QTreeWidgetItem *item = lights->list()->topLevelItem(added);
+    ASSERT_NE(item, nullptr);
+    EXPECT_EQ(item->text(0), ui::lightLabel(doc()->scene(), added));
+    EXPECT_FALSE(item->text(0).isEmpty());
+    EXPECT_TRUE(item->font(0).italic());
+    item->setCheckState(0, Qt::Unchecked);  // what a click on its box does
+    EXPECT_FALSE(doc()->scene().lights[size_t(added)].enabled);
+    EXPECT_TRUE(doc()->scene().lights[size_t(added)].name.empty());
+    item->setText(0, QStringLiteral("rim"));  // what a rename does
+    EXPECT_EQ(doc()->scene().lights[size_t(added)].name, "rim");
+    EXPECT_FALSE(lights->list()->topLevelItem(added)->font(0).italic());
 }
 
 TEST_F(Editor, controlsThatALightTypeDoesNotUseAreHidden)

@@ -1,6 +1,7 @@
 #include "ui/panels/lightspanel.h"
 
 #include "ui/editing/document.h"
+#include "ui/editing/userwords.h"
 #include "ui/widgets/attenuationplot.h"
 #include "ui/widgets/colorbutton.h"
 #include "ui/widgets/colorfield.h"
@@ -8,6 +9,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QFont>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -236,9 +238,10 @@ LightsPanel::LightsPanel(Document *document, QWidget *parent) : QWidget(parent),
     m_radius->setMapping([](int p) { return logSliderValue(p, kSizeSteps, 1e-3, 10.0); },
                          [](double v) { return logSliderPosition(v, kSizeSteps, 1e-3, 10.0); }, kSizeSteps);
     m_radius->setLabel(tr("radius"));
-    m_radius->setTermToolTip(tr("radius R — the light is a sphere: points that see all of it are lit, none of "
-                                "it in the umbra, part of it in the penumbra; 0 = a point, hard shadows "
-                                "(logarithmic slider, 0.001 … 10)"));
+    m_radius->setTermToolTip(
+        tr("radius R — the light is a sphere: points that see all of it are lit, none of "
+           "it in the umbra, part of it in the penumbra; 0 = a point, hard shadows "
+           "(logarithmic slider, 0.001 … 10)"));
     radiusForm->addRow(tr("radius R"), m_radius);
     shadowForm->addRow(m_radiusRow);
     connectNumber(m_radius, QStringLiteral("radius"), [](core::Light &l, double v) { l.radius = v; });
@@ -344,7 +347,14 @@ void LightsPanel::refreshList()
                            Qt::ItemIsEditable);
         }
         const core::Light &l = lights[k];
-        item->setText(0, QString::fromStdString(l.name));
+        // An unnamed light shows the label the viewport and the probe use ("Point light 2"), in
+        // italics; it stays unnamed unless the user edits the text.
+        const bool unnamed = l.name.empty();
+        item->setText(0, unnamed ? lightLabel(m_document->scene(), int(k)) : QString::fromStdString(l.name));
+        item->setData(0, Qt::UserRole, unnamed);
+        QFont font = item->font(0);
+        font.setItalic(unnamed);
+        item->setFont(0, font);
         item->setText(1, typeName(l.type));
         item->setCheckState(0, l.enabled ? Qt::Checked : Qt::Unchecked);
     }
@@ -366,7 +376,9 @@ void LightsPanel::onItemChanged(QTreeWidgetItem *item, int column)
     const bool enabled = item->checkState(0) == Qt::Checked;
     if (enabled != lights[size_t(index)].enabled)
         m_document->setLightEnabled(index, enabled);
-    else if (item->text(0).toStdString() != lights[size_t(index)].name)
+    else if (item->text(0).toStdString() != lights[size_t(index)].name &&
+             !(item->data(0, Qt::UserRole).toBool() &&
+               item->text(0) == lightLabel(m_document->scene(), index)))
         m_document->renameLight(index, item->text(0));
 }
 

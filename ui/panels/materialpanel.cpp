@@ -73,13 +73,29 @@ protected:
             const char *label;
         } bands[] = {{5.0, 10.0, QColor(80, 160, 255), "plastic"},
                      {100.0, 200.0, QColor(255, 170, 40), "metal"}};
-        for (const auto &b : bands) {
-            const int x0 = xOf(b.lo), x1 = std::max(xOf(b.hi), x0 + 2);
-            p.fillRect(QRect(x0, 0, x1 - x0, 4), b.colour);
-            p.setPen(palette().color(QPalette::WindowText));
-            p.drawText(QRect(x0 - 30, 4, x1 - x0 + 60, height() - 4), Qt::AlignHCenter | Qt::AlignTop,
-                       QString::fromLatin1(b.label));
+        // Each label is centred under its band unless the two would touch (a narrow dock): then
+        // they are pushed apart about the point between the bands, and kept inside the widget.
+        const QFontMetrics fm = fontMetrics();
+        const int gap = fm.horizontalAdvance(QLatin1Char(' '));
+        int labelLeft[2], labelWidth[2];
+        for (int i = 0; i < 2; ++i) {
+            const int x0 = xOf(bands[i].lo), x1 = std::max(xOf(bands[i].hi), x0 + 2);
+            p.fillRect(QRect(x0, 0, x1 - x0, 4), bands[i].colour);
+            labelWidth[i] = fm.horizontalAdvance(QString::fromLatin1(bands[i].label));
+            labelLeft[i] = (x0 + x1) / 2 - labelWidth[i] / 2;
         }
+        const int overlap = labelLeft[0] + labelWidth[0] + gap - labelLeft[1];
+        if (overlap > 0) {
+            labelLeft[0] -= (overlap + 1) / 2;
+            labelLeft[1] += overlap / 2;
+        }
+        labelLeft[0] = std::max(labelLeft[0], 0);
+        labelLeft[1] =
+            std::max(std::min(labelLeft[1], width() - labelWidth[1]), labelLeft[0] + labelWidth[0] + gap);
+        p.setPen(palette().color(QPalette::WindowText));
+        for (int i = 0; i < 2; ++i)
+            p.drawText(QRect(labelLeft[i], 4, labelWidth[i] + 1, height() - 4), Qt::AlignLeft | Qt::AlignTop,
+                       QString::fromLatin1(bands[i].label));
     }
 
 private:
