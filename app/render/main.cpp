@@ -38,7 +38,7 @@ namespace {
 
 constexpr int kMaxSamples = 256;
 /// Paths per pixel under global illumination (CONTRACT §5): a path is far cheaper than a
-/// local sample's worth of image, and noise falls only like 1/√N.
+/// local sample's worth of image, and noise falls not much faster than 1/√N (docs/global-illumination.md).
 constexpr int kMaxPaths = 65536;
 
 const char *const kUsage =
@@ -313,7 +313,8 @@ int run(int argc, char **argv)
                 std::snprintf(noise, sizeof noise, "noise %.3g (RMS standard error of the pixel means)",
                               st.noise);
             else
-                std::snprintf(noise, sizeof noise, "noise unknown (one path per pixel has no variance)");
+                std::snprintf(noise, sizeof noise,
+                              "noise unknown (one path per pixel: no second replicate to compare)");
             char line[400];
             std::snprintf(
                 line, sizeof line,

@@ -2,6 +2,7 @@
 
 #include "core/cpu/builtinhits.h"
 #include "core/cpu/cpurenderer.h"
+#include "core/cpu/qmc.h"
 #include "core/cpu/shadows.h"
 #include "core/cpu/trianglerays.h"
 #include "core/model/phongshading.h"
@@ -35,25 +36,28 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kRouletteBelow = 0.25;
+/// Independent randomisations of the sampler, interleaved over the passes (path k of a pixel
+/// belongs to replicate k mod 2): the spread between their means is the noise estimate.
+constexpr int kReplicates = 2;
 
-/// splitmix64 (Steele, Lea & Flood 2014): a counter-based generator, one stream per path.
-struct Rng
+/// The random numbers of one path: randomised QMC (core/cpu/qmc.h). Path k of a pixel is
+/// point k / R of replicate k mod R's sequences, one sequence per dimension pair of the path,
+/// each keyed by (seed, pixel, replicate, pair): the R replicates are independent
+/// randomisations, which is what the noise estimate needs (PathTraceStats::noise).
+struct PathSamples
 {
-    std::uint64_t state;
-    static std::uint64_t mix(std::uint64_t z)
-    {
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
-    Rng(std::uint64_t seed, std::uint64_t pixel, std::uint64_t sample) :
-        state(mix(mix(seed + 0x9E3779B97F4A7C15ull * (pixel + 1)) ^ (0xD1B54A32D192ED03ull * (sample + 1))))
+    std::uint64_t stream;
+    std::uint32_t index;
+    int stride;  ///< dimension pairs per depth: one per light, the diffuse direction, the choices
+    PathSamples(std::uint64_t seed, std::uint64_t pixel, int sample, int pairsPerDepth) :
+        stream(qmc::mix64(qmc::mix64(seed ^ 0xA0761D6478BD642Full) + 0x9E3779B97F4A7C15ull * (pixel + 1)) ^
+               (0xD1B54A32D192ED03ull * std::uint64_t(sample % kReplicates + 1))),
+        index(std::uint32_t(sample / kReplicates)), stride(pairsPerDepth)
     { }
-    /// Uniform in [0, 1) with 53 random bits.
-    double next()
+    /// Pair `slot` of depth `depth`: slot i < lights for light i's sample, then kDirection, kChoice.
+    qmc::Point2 at(int depth, int slot) const
     {
-        state += 0x9E3779B97F4A7C15ull;
-        return double(mix(state) >> 11) * 0x1.0p-53;
+        return qmc::scrambledPoint(index, qmc::pairKey(stream, std::uint32_t(depth * stride + slot)));
     }
 };
 
@@ -138,6 +142,8 @@ struct PathTracer::Impl
     std::unique_ptr<ShadowTracer> shadows;
     std::vector<LightT<double>> lights;
     std::vector<Light> sceneLights;  ///< the enabled lights, parallel to `lights`, each with shadows on (§5)
+    std::vector<char> softLight;     ///< a sphere or disc light: V is sampled over its cone
+    std::vector<double> sunOneMinusCos;  ///< a disc light's 1 − cos of its half angle
     std::vector<Surface> surfaces;
     std::vector<MeshData> meshes;
     TriangleRays meshRays;
@@ -146,10 +152,14 @@ struct PathTracer::Impl
     std::vector<glm::dvec2> cells;
     std::vector<int> order;
 
-    // The accumulated estimate, per pixel: Welford's running mean and sum of squared deviations
-    // of the linear radiance, the paths accumulated, those whose camera ray met an object.
-    std::vector<double> mean, m2;
+    // The accumulated estimate, per pixel: the running mean of the linear radiance over every
+    // path (Welford's update), the running mean of each replicate's paths (repMean[r], the
+    // noise estimate), the paths accumulated (all, per replicate), those whose camera ray met
+    // an object.
+    std::vector<double> mean;
+    std::vector<double> repMean[kReplicates];
     std::vector<int> count, covered;
+    std::vector<int> repCount[kReplicates];
     // One pass's values before they are merged (a cancelled pass leaves no trace).
     std::vector<double> passValue;
     std::vector<unsigned char> passState;  // 0 miss, 1 hit, 2 non-finite
@@ -166,6 +176,10 @@ struct PathTracer::Impl
                 lights.push_back(toEval<double>(l));
                 sceneLights.push_back(l);
                 sceneLights.back().shadows = true;  // §5: every light is shadowed, whatever its flag
+                const bool directional = l.type == LightType::Directional;
+                softLight.push_back(directional ? l.angularDiameterDeg > 0.0 : l.radius > 0.0);
+                const double sHalf = std::sin(0.25 * glm::radians(l.angularDiameterDeg));
+                sunOneMinusCos.push_back(directional ? 2.0 * sHalf * sHalf : 0.0);
             }
         // ShadowTracer keeps references into the scene: ours, which lives as long as it does.
         shadows = std::make_unique<ShadowTracer>(scene, options.meshes);
@@ -186,7 +200,10 @@ struct PathTracer::Impl
         order = stratumOrder(int(cells.size()));
         const size_t n = size_t(options.width) * size_t(options.height);
         mean.assign(3 * n, 0.0);
-        m2.assign(3 * n, 0.0);
+        for (int r = 0; r < kReplicates; ++r) {
+            repMean[r].assign(3 * n, 0.0);
+            repCount[r].assign(n, 0);
+        }
         count.assign(n, 0);
         covered.assign(n, 0);
         passValue.assign(3 * n, 0.0);
@@ -270,7 +287,10 @@ struct PathTracer::Impl
                     continue;
                 // Cull by the bounding sphere (d is unit here).
                 const Vec3 c = s.centre - o;
-                const Vec3 off = c - std::max(glm::dot(c, d), 0.0) * d;  // nearest point of the ray
+                const double along = glm::dot(c, d);
+                if (along - s.boundRadius > hit.t)
+                    continue;  // the whole sphere lies beyond the nearest hit so far
+                const Vec3 off = c - std::max(along, 0.0) * d;  // nearest point of the ray
                 if (glm::dot(off, off) > s.boundRadius * s.boundRadius)
                     continue;
             }
@@ -343,30 +363,30 @@ struct PathTracer::Impl
 
     /// A one-sample estimate of light i's V at p (CONTRACT §4): exact for a hard light, else
     /// 1 or 0 for one direction drawn uniformly (by solid angle) from the light's cone C.
-    double visibility(size_t i, const Hit &hit, Rng &rng) const
+    /// `nUnit`: the unit normal at p (not turned to the viewer).
+    double visibility(size_t i, const Hit &hit, const Vec3 &nUnit, const qmc::Point2 &xi) const
     {
         const Light &l = sceneLights[i];
         const bool directional = l.type == LightType::Directional;
-        const bool soft = directional ? l.angularDiameterDeg > 0.0 : l.radius > 0.0;
-        const Vec3 nOut = safeNormalize(hit.n);
-        if (!soft)
-            return shadows->visibility(l, hit.p, nOut, hit.objectIndex, 1.0).v;
+        if (!softLight[i])
+            return shadows->visibility(l, hit.p, nUnit, hit.objectIndex, 1.0).v;
         Vec3 axis;
-        double d = HUGE_VAL, halfAngle;
+        double d = HUGE_VAL, oneMinusCosAlpha;
         if (directional) {
             axis = -lights[i].s;
-            halfAngle = 0.5 * glm::radians(l.angularDiameterDeg);
+            oneMinusCosAlpha = sunOneMinusCos[i];
         } else {
             const Vec3 toLight = l.position - hit.p;
             d = safeLength(toLight);
             if (!(d > l.radius))
                 return 1.0;  // p inside or on the light's sphere: V = 1
             axis = toLight / d;
-            halfAngle = std::asin(l.radius / d);
+            // sin α = R/d: 1 − cos α = sin²α / (1 + cos α), without cancellation or asin.
+            const double s = l.radius / d;
+            oneMinusCosAlpha = s * s / (1.0 + std::sqrt(std::max(0.0, 1.0 - s * s)));
         }
-        const double s = std::sin(0.5 * halfAngle);
-        const double c = 2.0 * s * s * rng.next();  // 1 − cos θ uniform in [0, 1 − cos α]
-        const Vec3 w = around(axis, c, 2.0 * kPi * rng.next());
+        const double c = oneMinusCosAlpha * xi.u;  // 1 − cos θ uniform in [0, 1 − cos α]
+        const Vec3 w = around(axis, c, 2.0 * kPi * xi.v);
         double tMax = HUGE_VAL;
         if (!directional) {
             // The nearer intersection of the ray with the light's sphere.
@@ -377,13 +397,17 @@ struct PathTracer::Impl
         return shadows->occluded(hit.p, w, tMax, hit.objectIndex) ? 0.0 : 1.0;
     }
 
-    /// local(p, v) of §5: §1 with every non-ambient light's term times V.
-    Color local(const Hit &hit, const Vec3 &n, const Vec3 &v, Rng &rng) const
+    /// local(p, v) of §5: §1 with every non-ambient light's term times V. `n`: the unit normal
+    /// turned to v; `nUnit` as it was.
+    Color local(const Hit &hit, const Vec3 &n, const Vec3 &nUnit, const Vec3 &v, const PathSamples &xi,
+                int depth) const
     {
+        // Without k_s the specular term is 0 whatever v: shadeLight skips it (and its power) for v = 0.
+        const MaterialT<double> &m = *hit.material;
+        const Vec3 vLit = m.ks == Color(0.0) ? Vec3(0.0) : v;
         Color ambient(0.0), direct(0.0);
         for (size_t i = 0; i < lights.size(); ++i) {
-            const Terms<double> t =
-                shadeLight(*hit.material, lights[i], hit.p, n, v, scene.shading.reflection);
+            const Terms<double> t = shadeLight(m, lights[i], hit.p, n, vLit, scene.shading.reflection);
             if (lights[i].type == LightType::Ambient) {
                 ambient += t.ambient;
                 continue;
@@ -391,14 +415,14 @@ struct PathTracer::Impl
             const Color term = t.diffuse + t.specular;
             if (!(maxComponent(term) > 0.0))
                 continue;  // nothing to shadow (V is asked for only where the term shows, as §4's renderer)
-            const double vis = visibility(i, hit, rng);
+            const double vis = visibility(i, hit, nUnit, xi.at(depth, int(i)));
             direct += vis * term;
         }
         return ambient + direct;
     }
 
     /// One path through NDC (x, y); `state` 0 when the camera ray met nothing.
-    Color tracePath(double x, double y, Rng &rng, unsigned char &state) const
+    Color tracePath(double x, double y, const PathSamples &xi, unsigned char &state) const
     {
         const Vec3 d = forward + x * right + y * up;
         Hit hit;
@@ -409,9 +433,11 @@ struct PathTracer::Impl
         state = 1;
         Color L(0.0), beta(1.0);
         Vec3 v = safeNormalize(Vec3(eye - hit.p));
+        const int directionSlot = int(lights.size()), choiceSlot = directionSlot + 1;
         for (int depth = 0;; ++depth) {
-            const Vec3 n = faceForward(safeNormalize(hit.n), v);
-            L += beta * local(hit, n, v, rng);
+            const Vec3 nUnit = safeNormalize(hit.n);
+            const Vec3 n = faceForward(nUnit, v);
+            L += beta * local(hit, n, nUnit, v, xi, depth);
             if (depth >= bounces || n == Vec3(0.0))
                 break;  // at depth B the integral terms are left out; no normal, no hemisphere
             const Color &kd = hit.material->kd;
@@ -419,11 +445,20 @@ struct PathTracer::Impl
             const double wd = maxComponent(kd), wm = maxComponent(km);
             if (!(wd + wm > 0.0))
                 break;
+            // The pair (which lobe, Russian roulette) is drawn only when one of them is a choice.
+            qmc::Point2 choice {0.0, 0.0};
+            bool chosen = false;
+            auto choose = [&] {
+                if (!chosen)
+                    choice = xi.at(depth, choiceSlot);
+                chosen = true;
+                return choice;
+            };
             Vec3 w;
-            if (rng.next() * (wd + wm) < wd) {
+            if (wm == 0.0 || (wd > 0.0 && choose().u * (wd + wm) < wd)) {
                 // Cosine-weighted: the pdf (n·ω)/π cancels (1/π)(n·ω); β ⊙= k_d / P(diffuse).
-                const double u1 = rng.next(), u2 = rng.next();
-                w = around(n, 1.0 - std::sqrt(1.0 - u1), 2.0 * kPi * u2);
+                const qmc::Point2 dir = xi.at(depth, directionSlot);
+                w = around(n, 1.0 - std::sqrt(1.0 - dir.u), 2.0 * kPi * dir.v);
                 beta *= kd * ((wd + wm) / wd);
             } else {
                 w = 2.0 * glm::dot(n, v) * n - v;
@@ -434,7 +469,7 @@ struct PathTracer::Impl
                 break;
             if (b < kRouletteBelow) {
                 const double q = b / kRouletteBelow;
-                if (rng.next() >= q)
+                if (choose().v >= q)
                     break;
                 beta /= q;
             }
@@ -457,9 +492,9 @@ struct PathTracer::Impl
         for (int i = 0; i < options.width; ++i) {
             const size_t px = size_t(j) * size_t(options.width) + size_t(i);
             const double x = 2.0 * (double(i) + cell.x) / double(options.width) - 1.0;
-            Rng rng(options.seed, px, std::uint64_t(sample));
+            const PathSamples xi(options.seed, px, sample, int(lights.size()) + 2);
             unsigned char state = 0;
-            const Color c = tracePath(x, y, rng, state);
+            const Color c = tracePath(x, y, xi, state);
             if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z))
                 state = 2;
             passState[px] = state;
@@ -490,21 +525,22 @@ struct PathTracer::Impl
         }
         if (stopped.load() || (cancel && cancel->load()))
             return false;
-        // Merge: Welford's update per pixel, in pixel order (deterministic).
+        // Merge: running means per pixel, in pixel order (deterministic).
         const size_t n = count.size();
+        std::vector<double> &rm = repMean[sample % kReplicates];
+        std::vector<int> &rc = repCount[sample % kReplicates];
         for (size_t px = 0; px < n; ++px) {
             if (passState[px] == 2) {
                 ++nonFinite;
                 continue;
             }
             const int k = ++count[px];
+            const int kr = ++rc[px];
             covered[px] += passState[px];
-            for (int c = 0; c < 3; ++c) {
-                const double x = passValue[3 * px + size_t(c)];
-                double &mu = mean[3 * px + size_t(c)];
-                const double delta = x - mu;
-                mu += delta / double(k);
-                m2[3 * px + size_t(c)] += delta * (x - mu);
+            for (size_t c = 0; c < 3; ++c) {
+                const double x = passValue[3 * px + c];
+                mean[3 * px + c] += (x - mean[3 * px + c]) / double(k);
+                rm[3 * px + c] += (x - rm[3 * px + c]) / double(kr);
             }
         }
         ++passes;
@@ -558,14 +594,22 @@ PathTraceStats PathTracer::stats() const
     s.passes = m.passes;
     s.paths = m.paths;
     s.nonFinitePaths = m.nonFinite;
+    // The mean of two independent estimates m0 (n0 paths) and m1 (n1) is (n0 m0 + n1 m1)/n;
+    // with Var(m_r) = c/n_r, E[(m0 − m1)²] = c n/(n0 n1), so (m0 − m1)² n0 n1/n² is an unbiased
+    // estimate of its variance c/n. For n0 = n1 (an even number of passes) it is (m0 − m1)²/4,
+    // unbiased whatever the rate at which Var(m_r) falls, i.e. also under RQMC.
+    static_assert(kReplicates == 2, "the noise estimate below is written for two replicates");
     double sum = 0.0;
     size_t terms = 0;
     for (size_t px = 0; px < m.count.size(); ++px) {
-        const int k = m.count[px];
-        if (k < 2)
+        const double n0 = m.repCount[0][px], n1 = m.repCount[1][px];
+        if (!(n0 > 0.0 && n1 > 0.0))
             continue;
-        for (int c = 0; c < 3; ++c)
-            sum += m.m2[3 * px + size_t(c)] / (double(k - 1) * double(k));
+        const double n = n0 + n1;
+        for (size_t c = 0; c < 3; ++c) {
+            const double d = m.repMean[0][3 * px + c] - m.repMean[1][3 * px + c];
+            sum += d * d * (n0 * n1) / (n * n);
+        }
         terms += 3;
     }
     s.noise = terms ? std::sqrt(sum / double(terms)) : 0.0;

@@ -9,8 +9,9 @@
 //           + k_m ⊙ L_in(p, 2(n·v)n − v)                    the perfect mirror
 //
 // Progressive: every pass adds one path per pixel; an image is available after every pass.
-// Deterministic: path k of pixel (i, j) draws its random numbers from a generator seeded by
-// (seed, i, j, k) alone, so the image depends on neither the thread count nor the schedule.
+// Deterministic: path k of pixel (i, j) draws its numbers from randomised quasi-Monte Carlo
+// sequences (core/cpu/qmc.h) keyed by (seed, i, j, k mod 2, the dimension) alone, so the image
+// depends on neither the thread count nor the schedule.
 #include "core/model/image.h"
 #include "core/model/mesh.h"
 #include "core/model/scene.h"
@@ -31,8 +32,8 @@ struct PathTraceOptions
     /// cells as core::stratifiedSamples does (§3) and path k goes through the centre of cell
     /// order(k); passes beyond it start over. 1 = the pixel centre.
     int samples = 1;
-    int bounces = -1;   ///< B; −1: the scene's illumination.bounces
-    int threads = 0;    ///< 0 = every hardware thread (TBB)
+    int bounces = -1;  ///< B; −1: the scene's illumination.bounces
+    int threads = 0;   ///< 0 = every hardware thread (TBB)
     std::uint64_t seed = 0;
     /// Optional per-object meshes for File geometry (as CpuRenderOptions::meshes).
     const std::vector<Mesh> *meshes = nullptr;
@@ -41,12 +42,16 @@ struct PathTraceOptions
 /// What the accumulated estimate says about itself.
 struct PathTraceStats
 {
-    int passes = 0;               ///< paths per pixel so far
-    long long paths = 0;          ///< paths traced (every pixel, every pass)
-    long long nonFinitePaths = 0; ///< paths whose value was NaN or infinite: counted, never accumulated
+    int passes = 0;                ///< paths per pixel so far
+    long long paths = 0;           ///< paths traced (every pixel, every pass)
+    long long nonFinitePaths = 0;  ///< paths whose value was NaN or infinite: counted, never accumulated
     /// The estimated noise of the image: the root mean square over pixels and channels of the
-    /// standard error of each pixel's mean, sqrt(s²/n) with s² the per-pixel sample variance of
-    /// the linear (unclamped) radiance. 0 before two passes.
+    /// standard error of each pixel's mean of the linear (unclamped) radiance. The paths of a
+    /// pixel alternate between two independent randomisations of the sampler (replicates); the
+    /// squared difference of their two means, (m0 − m1)²/4, is an unbiased estimate of the
+    /// variance of the pixel's mean, however fast the quasi-Monte Carlo sequences converge
+    /// (the spread of single paths would overstate it). So noise estimates the RMSE against the
+    /// exact image. 0 before two passes.
     double noise = 0.0;
 };
 

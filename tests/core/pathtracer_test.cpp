@@ -1,6 +1,7 @@
 // CONTRACT §5: the path tracer (core/cpu/pathtracer) against closed forms derived from the
 // rendering equation (furnaces, mirrors, enclosures), the bounces = 0 identity with the local
-// renderer, determinism, the 1/√N law of its noise, cancel, and no NaN at the extremes.
+// renderer, determinism, its noise (at least as fast as 1/√N, and the estimate is the error),
+// cancel, and no NaN at the extremes.
 #include "core/cpu/cpurenderer.h"
 #include "core/cpu/pathtracer.h"
 #include "core/model/phongshading.h"
@@ -19,8 +20,8 @@ using core::Color;
 using core::Light;
 using core::LightType;
 using core::Object;
-using core::PathTracer;
 using core::PathTraceOptions;
+using core::PathTracer;
 using core::Scene;
 using core::Vec3;
 
@@ -371,7 +372,23 @@ TEST(PathTracerDeterminism, theSameSceneAndSampleCountGiveTheSameImageWhateverTh
     EXPECT_NE(traced(s, other, 8)->meanRadiance(), first);  // the seed is the only source of change
 }
 
-TEST(PathTracerNoise, noiseFallsLikeOneOverTheSquareRootOfTheSampleCount)
+/// The RMSE between two renders of n paths per pixel with different seeds: √2 times the RMSE
+/// of one against the exact image (the two are independent and unbiased).
+double rmseBetweenSeeds(const Scene &s, int w, int h, int n)
+{
+    PathTraceOptions a = small(w, h, n), b = a;
+    b.seed = 99;
+    const auto ta = traced(s, a, n), tb = traced(s, b, n);
+    double se = 0.0;
+    for (size_t k = 0; k < ta->meanRadiance().size(); ++k)
+        se += std::pow(ta->meanRadiance()[k] - tb->meanRadiance()[k], 2);
+    return std::sqrt(se / double(ta->meanRadiance().size()));
+}
+
+// Independent sampling gives an error ∝ 1/√N; the randomised quasi-Monte Carlo sampler
+// (core/cpu/qmc.h) falls at least that fast (faster where the integrand is smooth). Both the
+// estimate and the measured error between two seeds fall at least 4× from N to 16 N.
+TEST(PathTracerNoise, noiseFallsAtLeastLikeOneOverTheSquareRootOfTheSampleCount)
 {
     const Scene s = cornell();
     const auto t = std::make_unique<PathTracer>(s, small(20, 16, 256));
@@ -383,18 +400,79 @@ TEST(PathTracerNoise, noiseFallsLikeOneOverTheSquareRootOfTheSampleCount)
     }
     const double at256 = t->stats().noise;
     ASSERT_GT(at256, 0.0);
-    EXPECT_NEAR(at16 / at256, 4.0, 0.8);  // √(256/16)
-    // The RMSE between two independent renders (seeds) falls the same way: 4× from N to 16 N.
-    auto rmseBetweenSeeds = [&](int n) {
-        PathTraceOptions a = small(20, 16, n), b = a;
-        b.seed = 99;
-        const auto ta = traced(s, a, n), tb = traced(s, b, n);
-        double se = 0.0;
-        for (size_t k = 0; k < ta->meanRadiance().size(); ++k)
-            se += std::pow(ta->meanRadiance()[k] - tb->meanRadiance()[k], 2);
-        return std::sqrt(se / double(ta->meanRadiance().size()));
-    };
-    EXPECT_NEAR(rmseBetweenSeeds(4) / rmseBetweenSeeds(64), 4.0, 0.8);
+    EXPECT_GT(at16 / at256, 4.0 * 0.85);  // √(256/16), less the estimate's own spread
+    EXPECT_GT(rmseBetweenSeeds(s, 20, 16, 4) / rmseBetweenSeeds(s, 20, 16, 64), 4.0 * 0.85);
+}
+
+/// RMSE of t's mean against ref's, less ref's own noise (in quadrature).
+double errorAgainst(const PathTracer &t, const PathTracer &ref)
+{
+    double se = 0.0;
+    for (size_t k = 0; k < t.meanRadiance().size(); ++k)
+        se += std::pow(t.meanRadiance()[k] - ref.meanRadiance()[k], 2);
+    const double rmse2 = se / double(t.meanRadiance().size());
+    return std::sqrt(std::max(0.0, rmse2 - std::pow(ref.stats().noise, 2)));
+}
+
+// The noise shown to the user is the error of the image: the RMSE against a converged render
+// (1024 paths per pixel; its own small noise taken out in quadrature). Here the eye is inside
+// a lit room (a sphere, a sphere light, two bounces): no edges, every pixel a smooth integral,
+// where quasi-Monte Carlo gains most and the spread of single paths would overstate the error
+// most (a "stop at noise ≤ e" would then run long). Measured: 1.02 at 8 paths, 1.01 at 64.
+TEST(PathTracerNoise, theNoiseEstimateIsTheErrorAgainstTheConvergedImage)
+{
+    Scene s = globalScene(2);
+    s.camera.eye = Vec3(0.5, -0.5, 1.0);
+    s.camera.target = Vec3(0.0, 0.0, -3.0);
+    Object room = sphere(Vec3(0.0), 3.0);
+    room.material = matte(Color(0.6, 0.5, 0.4));
+    s.objects = {room};
+    Light lamp;
+    lamp.type = LightType::Point;
+    lamp.position = Vec3(0.5, 1.8, -0.5);
+    lamp.intensity = Color(1.0);
+    lamp.radius = 0.6;
+    s.lights = {lamp};
+    const int w = 24, h = 18;
+    const auto ref = traced(s, small(w, h, 1024), 1024);
+    for (int n : {8, 64}) {
+        PathTraceOptions o = small(w, h, n);
+        o.seed = 5;
+        const auto t = traced(s, o, n);
+        EXPECT_NEAR(t->stats().noise / errorAgainst(*t, *ref), 1.0, 0.15) << n << " paths per pixel";
+    }
+}
+
+// The Cornell box has edges: there the estimate is somewhat high, never low. Its two
+// replicates go through different halves of the pixel's cells (§3's stratification), and it
+// counts the difference of the two halves at an edge as noise, which the error against the
+// converged image (all the cells) does not have. Measured: 1.01 at 8 paths, 1.34 at 64 on this
+// coarse 32×24 picture (1.05 on the 160×120 Cornell box of the benchmarks, docs/performance.md).
+TEST(PathTracerNoise, atEdgesTheNoiseEstimateErsOnTheHighSide)
+{
+    const Scene s = cornell();
+    const int w = 32, h = 24;
+    const auto ref = traced(s, small(w, h, 1024), 1024);
+    for (int n : {8, 64}) {
+        PathTraceOptions o = small(w, h, n);
+        o.seed = 5;
+        const auto t = traced(s, o, n);
+        const double ratio = t->stats().noise / errorAgainst(*t, *ref);
+        EXPECT_GT(ratio, 0.95) << n << " paths per pixel";
+        EXPECT_LT(ratio, 1.5) << n << " paths per pixel";
+    }
+}
+
+// Stratified light samples: at 0 bounces the image is the soft shadow of a sphere light, a
+// smooth integral over the light's cone per pixel. Its error falls clearly faster than the
+// 1/√N of independent samples (16× the paths: 4× less error); here it falls more than 5×.
+TEST(PathTracerNoise, aSoftShadowConvergesFasterThanIndependentSamplesWould)
+{
+    Scene s = cornell();
+    s.illumination.bounces = 0;
+    s.lights[0].radius = 0.3;
+    const double ratio = rmseBetweenSeeds(s, 40, 30, 4) / rmseBetweenSeeds(s, 40, 30, 64);
+    EXPECT_GT(ratio, 5.0);
 }
 
 TEST(PathTracerProgress, anImageIsAvailableAfterEveryPassAndTheRenderStopsAtTheSampleCount)
@@ -403,12 +481,12 @@ TEST(PathTracerProgress, anImageIsAvailableAfterEveryPassAndTheRenderStopsAtTheS
     int calls = 0;
     core::PathTraceStats last;
     core::PathTraceStats final;
-    const core::Image img = core::renderPathTraced(s, small(12, 9, 5), &final, nullptr,
-                                                   [&](const core::PathTraceStats &st) {
-                                                       ++calls;
-                                                       EXPECT_EQ(st.passes, calls);
-                                                       last = st;
-                                                   });
+    const core::Image img =
+        core::renderPathTraced(s, small(12, 9, 5), &final, nullptr, [&](const core::PathTraceStats &st) {
+            ++calls;
+            EXPECT_EQ(st.passes, calls);
+            last = st;
+        });
     EXPECT_EQ(calls, 5);
     EXPECT_EQ(final.passes, 5);
     EXPECT_EQ(final.paths, 5LL * 12 * 9);
@@ -487,36 +565,50 @@ TEST(PathTracerNumerics, theNonFiniteCounterStaysZeroAtTheExtremes)
         std::function<void(Scene &)> edit;
     };
     const std::vector<Case> cases = {
-        {"alpha 0", [](Scene &s) { s.objects[5].material.shininess = 0.0; s.objects[5].material.ks = Color(0.5); }},
-        {"alpha 1e6", [](Scene &s) { s.objects[5].material.shininess = 1e6; s.objects[5].material.ks = Color(0.5); }},
-        {"light on a surface", [](Scene &s) {
+        {"alpha 0",
+         [](Scene &s) {
+             s.objects[5].material.shininess = 0.0;
+             s.objects[5].material.ks = Color(0.5);
+         }},
+        {"alpha 1e6",
+         [](Scene &s) {
+             s.objects[5].material.shininess = 1e6;
+             s.objects[5].material.ks = Color(0.5);
+         }},
+        {"light on a surface",
+         [](Scene &s) {
              s.lights[0].position = Vec3(0.0, 1.0, 0.0);
              s.lights[0].attenuation = Vec3(0.0, 0.0, 1.0);
          }},
         {"light inside the ball", [](Scene &s) { s.lights[0].position = Vec3(0.3, -0.6, -0.2); }},
-        {"spot with a zero axis", [](Scene &s) {
+        {"spot with a zero axis",
+         [](Scene &s) {
              s.lights[0].type = LightType::Spot;
              s.lights[0].cutoffDeg = 30.0;
              s.lights[0].direction = Vec3(0.0);
          }},
         {"zero scale", [](Scene &s) { s.objects[5].transform.scale = Vec3(0.0); }},
-        {"huge environment", [](Scene &s) {
+        {"huge environment",
+         [](Scene &s) {
              s.objects.resize(1);
              s.illumination.environment = Color(1e300);
          }},
         {"huge light", [](Scene &s) { s.lights[0].intensity = Color(1e300); }},
-        {"kd 1 and km 1, 64 bounces", [](Scene &s) {
+        {"kd 1 and km 1, 64 bounces",
+         [](Scene &s) {
              s.illumination.bounces = 64;
              for (Object &o : s.objects) {
                  o.material.kd = Color(1.0);
                  o.material.km = Color(1.0);
              }
          }},
-        {"eye inside the ball", [](Scene &s) {
+        {"eye inside the ball",
+         [](Scene &s) {
              s.camera.eye = Vec3(0.3, -0.6, -0.2);
              s.camera.target = Vec3(0.0, -0.6, -1.0);
          }},
-        {"grazing view of the floor", [](Scene &s) {
+        {"grazing view of the floor",
+         [](Scene &s) {
              s.camera.eye = Vec3(0.0, -1.0 + 1e-9, 0.9);
              s.camera.target = Vec3(0.0, -1.0 + 1e-9, -1.0);
          }},
