@@ -56,6 +56,157 @@ struct Cap
     double beta;  ///< half-angle
 };
 
+/// A convex set of directions an occluder hides from p: a cap, or the cone over a convex
+/// polygon or polyhedron, the intersection of the hemispheres N_i·ω ≥ 0 (no N: every direction,
+/// p inside the body). The tangent plane of the convex body p lies on is the cap of half-angle
+/// π/2 around −n, also the one hemisphere N = −n (`halfSpace`).
+struct Region
+{
+    static constexpr int kMaxPlanes = 8;  ///< a cube's silhouette has at most 6 edges
+    bool cap = false;
+    bool halfSpace = false;  ///< a cap of half-angle π/2: N[0] = its centre, count = 1
+    Cap c {};
+    int count = 0;
+    Vec3 N[kMaxPlanes];
+};
+
+/// Ω(D ∩ Q): D the disc |x| ≤ ρ of the gnomonic plane (the cone C of half-angle α, ρ = tan α,
+/// ω ∝ a + x e1 + y e2), Q the intersection of the half-planes c0 + cx·x + cy·y ≥ 0 (the
+/// hemispheres N·ω ≥ 0 seen in that plane: great circles are lines). The solid angle is
+/// ∫∫ dx dy / (1 + x² + y²)^{3/2} = ∮ (1 − 1/√(1 + r²)) dφ around the boundary (Green; the form
+/// is smooth at the origin), which is closed form on both kinds of boundary piece:
+///   - an arc of the circle r = ρ: (1 − cos α)·Δφ;
+///   - a segment on the line at signed distance H from the origin, X(t) = F + t·u, r² = H² + t²:
+///     dφ = H dt/(H² + t²), and ∫ (1 − 1/√(1 + H² + t²)) dφ = [atan(t/H) − atan(t/(H·S))] with
+///     S = √(1 + H² + t²), i.e. [atan(t·H·(S − 1)/(H²·S + t²))] (one atan: both terms have the
+///     sign of t·H; 0 for a segment through the origin).
+/// Q is clipped from the square |x|, |y| ≤ 2ρ (its sides lie outside D, so they only turn into
+/// arcs).
+double discConvexSolidAngle(const glm::dvec3 *halfPlanes, int count, double rho, double oneMinusCos)
+{
+    using P2 = glm::dvec2;
+    constexpr int kMax = 4 + 64;
+    P2 buf[2][kMax];
+    int n = 4;
+    const double L = 2.0 * rho;
+    buf[0][0] = P2(-L, -L);
+    buf[0][1] = P2(L, -L);
+    buf[0][2] = P2(L, L);
+    buf[0][3] = P2(-L, L);
+    int cur = 0;
+    bool originInside = true;
+    for (int h = 0; h < count && n > 0; ++h) {
+        const glm::dvec3 &hp = halfPlanes[h];
+        originInside = originInside && hp.x >= 0.0;
+        if (!(std::abs(hp.y) + std::abs(hp.z) > 0.0)) {
+            if (hp.x < 0.0)
+                return 0.0;
+            continue;
+        }
+        const P2 *in = buf[cur];
+        P2 *out = buf[1 - cur];
+        int m = 0;
+        for (int i = 0; i < n && m + 2 <= kMax; ++i) {
+            const P2 &A = in[i], &B = in[(i + 1) % n];
+            const double ga = hp.x + hp.y * A.x + hp.z * A.y, gb = hp.x + hp.y * B.x + hp.z * B.y;
+            if (ga >= 0.0)
+                out[m++] = A;
+            if ((ga >= 0.0) != (gb >= 0.0))
+                out[m++] = A + (ga / (ga - gb)) * (B - A);
+        }
+        n = m;
+        cur = 1 - cur;
+    }
+    if (n < 3)
+        return 0.0;
+    const P2 *q = buf[cur];
+    struct Piece
+    {
+        P2 s, e;
+        bool exits;
+    };
+    Piece pieces[kMax];
+    int np = 0;
+    const double rho2 = rho * rho;
+    for (int i = 0; i < n; ++i) {
+        const P2 &A = q[i], &B = q[(i + 1) % n];
+        const P2 D = B - A;
+        const double a2 = glm::dot(D, D);
+        if (!(a2 > 0.0))
+            continue;
+        const double b = glm::dot(A, D), c = glm::dot(A, A) - rho2;
+        const double disc = b * b - a2 * c;
+        if (!(disc > 0.0))
+            continue;
+        const double qq = -(b + std::copysign(std::sqrt(disc), b));
+        double s0 = qq / a2, s1 = qq != 0.0 ? c / qq : 0.0;
+        if (s0 > s1)
+            std::swap(s0, s1);
+        const double lo = std::max(0.0, s0), hi = std::min(1.0, s1);
+        if (!(lo < hi))
+            continue;
+        pieces[np++] = {lo == 0.0 ? A : A + lo * D, hi == 1.0 ? B : A + hi * D, hi < 1.0};
+    }
+    if (np == 0)  // Q misses the open disc, or contains it
+        return originInside ? 2.0 * kPi * oneMinusCos : 0.0;
+    double segments = 0.0, arcs = 0.0;
+    auto f = [](double t, double H) {
+        const double S = std::sqrt(1.0 + H * H + t * t);
+        const double den = H * H * S + t * t;
+        return den > 0.0 ? std::atan(t * H * ((H * H + t * t) / (S + 1.0)) / den) : 0.0;
+    };
+    for (int j = 0; j < np; ++j) {
+        const Piece &pc = pieces[j];
+        const P2 D = pc.e - pc.s;
+        const double len = glm::length(D);
+        if (len > 0.0) {
+            const P2 u = D / len;
+            const double H = pc.s.x * u.y - pc.s.y * u.x;
+            const double t1 = glm::dot(pc.s, u);
+            segments += f(t1 + len, H) - f(t1, H);
+        }
+        if (!pc.exits)
+            continue;
+        const P2 &E = pc.e, &S = pieces[(j + 1) % np].s;
+        double dphi;
+        if (glm::length(E - S) <= 1e-12 * rho) {
+            // The same point: no arc, unless a lone piece cuts off a sliver and Q holds the rest.
+            const bool originLeft = len > 0.0 && (D.x * (-pc.s.y) - D.y * (-pc.s.x)) > 0.0;
+            dphi = np == 1 && originLeft ? 2.0 * kPi : 0.0;
+        } else {
+            dphi = std::atan2(E.x * S.y - E.y * S.x, glm::dot(E, S));
+            if (dphi < 0.0)
+                dphi += 2.0 * kPi;
+        }
+        arcs += dphi;
+    }
+    return std::clamp(segments + oneMinusCos * arcs, 0.0, 2.0 * kPi * oneMinusCos);
+}
+
+/// Ω(C ∩ (R_1 ∪ … ∪ R_k)) for regions that are all intersections of hemispheres (polygons and
+/// tangent planes), by inclusion–exclusion: each term is a disc ∩ convex polygon (above).
+double unionOfConvexSolidAngle(const Vec3 &a, const Vec3 &e1, const Vec3 &e2, double rho, double oneMinusCos,
+                               const Region *regions, int k)
+{
+    double total = 0.0;
+    glm::dvec3 hp[4 * Region::kMaxPlanes];
+    for (int mask = 1; mask < (1 << k); ++mask) {
+        int m = 0, bits = 0;
+        for (int r = 0; r < k; ++r) {
+            if (!(mask & (1 << r)))
+                continue;
+            ++bits;
+            for (int i = 0; i < regions[r].count; ++i) {
+                const Vec3 &N = regions[r].N[i];
+                hp[m++] = glm::dvec3(glm::dot(N, a), glm::dot(N, e1), glm::dot(N, e2));
+            }
+        }
+        const double omega = discConvexSolidAngle(hp, m, rho, oneMinusCos);
+        total += bits % 2 ? omega : -omega;
+    }
+    return std::clamp(total, 0.0, 2.0 * kPi * oneMinusCos);
+}
+
 }  // namespace
 
 double capSolidAngle(double a)
@@ -84,6 +235,17 @@ double capIntersectionSolidAngle(double a1, double a2, double g)
     return std::clamp(omega, 0.0, capSolidAngle(std::min(a1, a2)));
 }
 
+double coneConvexSolidAngle(const Vec3 &a, double alpha, const std::vector<Vec3> &halfSpaces)
+{
+    Vec3 e1, e2;
+    basis(a, e1, e2);
+    std::vector<glm::dvec3> hp;
+    for (const Vec3 &N : halfSpaces)
+        hp.emplace_back(glm::dot(N, a), glm::dot(N, e1), glm::dot(N, e2));
+    const double s = std::sin(0.5 * alpha);
+    return discConvexSolidAngle(hp.data(), int(hp.size()), std::tan(alpha), 2.0 * s * s);
+}
+
 struct ShadowTracer::Occluder
 {
     GeometryKind kind = GeometryKind::Sphere;
@@ -99,6 +261,18 @@ struct ShadowTracer::Occluder
     int planeCount = 0;
     Vec3 planeN[6];
     double planeD[6] = {};
+    /// Plane: its 4 corners in order around it. Cube: its 8 corners, corner k at
+    /// M·(±1, ±1, ±1) with bit j of k the sign of coordinate j (kCubeEdges).
+    int vertexCount = 0;
+    Vec3 vertex[8];
+};
+
+struct ShadowTracer::Node
+{
+    Vec3 centre {0.0};  ///< a sphere around every occluder's bounding sphere below
+    double radius = 0.0;
+    int first = 0;  ///< leaf: m_order[first, first + count); inner: the right child's index
+    int count = 0;  ///< 0: inner node, its left child follows it
 };
 
 struct ShadowTracer::Cone
@@ -163,15 +337,25 @@ ShadowTracer::ShadowTracer(const Scene &scene, const std::vector<Mesh> *meshes)
                 o.planeD[o.planeCount] = glm::dot(nw, Vec3(model * glm::dvec4(pointObj, 1.0)));
                 ++o.planeCount;
             };
-            if (o.kind == GeometryKind::Plane)
+            auto corner = [&](double x, double y, double z) {
+                o.vertex[o.vertexCount++] = Vec3(model * glm::dvec4(x, y, z, 1.0));
+            };
+            if (o.kind == GeometryKind::Plane) {
                 addPlane(Vec3(0, 1, 0), Vec3(0.0));
-            else if (o.kind == GeometryKind::Cube)
+                corner(-1, 0, -1);
+                corner(1, 0, -1);
+                corner(1, 0, 1);
+                corner(-1, 0, 1);
+            } else if (o.kind == GeometryKind::Cube) {
                 for (int k = 0; k < 3; ++k)
                     for (double sgn : {-1.0, 1.0}) {
                         Vec3 e(0.0);
                         e[k] = sgn;
                         addPlane(e, e);
                     }
+                for (int k = 0; k < 8; ++k)
+                    corner(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1);
+            }
             m_occluders.push_back(o);
             continue;
         }
@@ -207,6 +391,53 @@ ShadowTracer::ShadowTracer(const Scene &scene, const std::vector<Mesh> *meshes)
     }
     if (m_meshRays)
         m_meshRays->commit();
+    m_selfOccluder.assign(scene.objects.size(), -1);
+    for (size_t k = 0; k < m_occluders.size(); ++k) {
+        m_order.push_back(int(k));
+        m_selfOccluder[size_t(m_occluders[k].objectIndex)] = int(k);
+    }
+    if (!m_occluders.empty())
+        buildTree(0, int(m_occluders.size()));
+}
+
+void ShadowTracer::buildTree(int first, int count)
+{
+    // Median split of the bounding spheres' centres along their longest extent; leaves of ≤ 2.
+    Vec3 lo(HUGE_VAL), hi(-HUGE_VAL);
+    for (int k = first; k < first + count; ++k) {
+        const Occluder &o = m_occluders[size_t(m_order[size_t(k)])];
+        lo = glm::min(lo, o.centre - Vec3(o.boundRadius));
+        hi = glm::max(hi, o.centre + Vec3(o.boundRadius));
+    }
+    Node node;
+    node.centre = 0.5 * (lo + hi);
+    for (int k = first; k < first + count; ++k) {
+        const Occluder &o = m_occluders[size_t(m_order[size_t(k)])];
+        node.radius = std::max(node.radius, glm::length(o.centre - node.centre) + o.boundRadius);
+    }
+    node.radius *= 1.0 + 1e-12;
+    const size_t at = m_nodes.size();
+    m_nodes.push_back(node);
+    if (count <= 2) {
+        m_nodes[at].first = first;
+        m_nodes[at].count = count;
+        return;
+    }
+    Vec3 clo(HUGE_VAL), chi(-HUGE_VAL);
+    for (int k = first; k < first + count; ++k) {
+        clo = glm::min(clo, m_occluders[size_t(m_order[size_t(k)])].centre);
+        chi = glm::max(chi, m_occluders[size_t(m_order[size_t(k)])].centre);
+    }
+    const Vec3 ext = chi - clo;
+    const int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
+    const int half = count / 2;
+    std::nth_element(m_order.begin() + first, m_order.begin() + first + half, m_order.begin() + first + count,
+                     [&](int a, int b) {
+                         return m_occluders[size_t(a)].centre[axis] < m_occluders[size_t(b)].centre[axis];
+                     });
+    buildTree(first, half);
+    m_nodes[at].first = int(m_nodes.size());
+    buildTree(first + half, count - half);
 }
 
 ShadowTracer::~ShadowTracer() = default;
@@ -247,22 +478,42 @@ bool ShadowTracer::occludedBy(int index, const Vec3 &p, const Vec3 &w, double tM
 
 bool ShadowTracer::occluded(const Vec3 &p, const Vec3 &w, double tMax, int self) const
 {
-    bool meshesTried = false;
-    for (size_t i = 0; i < m_occluders.size(); ++i) {
-        const Occluder &o = m_occluders[i];
-        // Cull: the bounding sphere against the segment (distance of its centre from it).
-        const Vec3 v = o.centre - p;
+    if (m_nodes.empty())
+        return false;
+    // The bounding sphere (centre, r) against the segment: the distance of its centre from it.
+    auto meets = [&](const Vec3 &centre, double r) {
+        const Vec3 v = centre - p;
         const double along = std::clamp(glm::dot(v, w), 0.0, tMax);
         const Vec3 off = v - along * w;
-        if (glm::dot(off, off) > o.boundRadius * o.boundRadius * (1.0 + 1e-9) + 1e-300)
+        return glm::dot(off, off) <= r * r * (1.0 + 1e-9) + 1e-300;
+    };
+    bool meshesTried = false;
+    int stack[64];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const Node &node = m_nodes[size_t(stack[--top])];
+        if (!meets(node.centre, node.radius))
             continue;
-        if (o.kind == GeometryKind::File) {
-            if (meshesTried)
-                continue;
-            meshesTried = true;
+        if (node.count == 0) {
+            const int left = int(&node - m_nodes.data()) + 1;
+            stack[top++] = node.first;
+            stack[top++] = left;
+            continue;
         }
-        if (occludedBy(int(i), p, w, tMax, self))
-            return true;
+        for (int k = node.first; k < node.first + node.count; ++k) {
+            const int i = m_order[size_t(k)];
+            const Occluder &o = m_occluders[size_t(i)];
+            if (!meets(o.centre, o.boundRadius))
+                continue;
+            if (o.kind == GeometryKind::File) {
+                if (meshesTried)
+                    continue;
+                meshesTried = true;
+            }
+            if (occludedBy(i, p, w, tMax, self))
+                return true;
+        }
     }
     return false;
 }
@@ -300,27 +551,54 @@ bool ShadowTracer::separated(const Occluder &o, const Cone &cone)
 bool ShadowTracer::anyCandidate(const Cone &cone, int self, std::vector<int> &candidates) const
 {
     candidates.clear();
-    bool meshAdded = false;
-    for (size_t i = 0; i < m_occluders.size(); ++i) {
-        const Occluder &o = m_occluders[i];
-        const Vec3 v = o.centre - cone.p;
+    if (m_nodes.empty())
+        return false;
+    // A bounding sphere that p is outside of can matter only if it reaches nearer than the
+    // light's far side and into the cone. The object p lies on is always a candidate (below).
+    auto mayMeet = [&](const Vec3 &centre, double radius) {
+        const Vec3 v = centre - cone.p;
         const double D = glm::length(v);
-        const double r = o.boundRadius * (1.0 + 1e-9);
-        if (!(D <= r) && o.objectIndex != self) {
-            if (D - r > cone.d)
-                continue;  // wholly beyond every point of the light the segments reach
-            const double g = std::acos(clampUnit(glm::dot(v, cone.a) / D));
-            if (g - std::asin(std::min(1.0, r / D)) > cone.alpha)
-                continue;  // outside the cone
-        }
+        const double r = radius * (1.0 + 1e-9);
+        if (D <= r)
+            return true;
+        if (D - r > cone.d)
+            return false;  // wholly beyond every point of the light the segments reach
+        const double g = std::acos(clampUnit(glm::dot(v, cone.a) / D));
+        return g - std::asin(std::min(1.0, r / D)) <= cone.alpha;
+    };
+    bool meshAdded = false;
+    auto consider = [&](int i) {
+        const Occluder &o = m_occluders[size_t(i)];
         if (separated(o, cone))
-            continue;
+            return;
         if (o.kind == GeometryKind::File) {
             if (meshAdded)
-                continue;
+                return;
             meshAdded = true;
         }
-        candidates.push_back(int(i));
+        candidates.push_back(i);
+    };
+    const int selfEntry =
+        self >= 0 && size_t(self) < m_selfOccluder.size() ? m_selfOccluder[size_t(self)] : -1;
+    if (selfEntry >= 0)
+        consider(selfEntry);
+    int stack[64];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const Node &node = m_nodes[size_t(stack[--top])];
+        if (!mayMeet(node.centre, node.radius))
+            continue;
+        if (node.count == 0) {
+            stack[top++] = node.first;
+            stack[top++] = int(&node - m_nodes.data()) + 1;
+            continue;
+        }
+        for (int k = node.first; k < node.first + node.count; ++k) {
+            const int i = m_order[size_t(k)];
+            if (i != selfEntry && mayMeet(m_occluders[size_t(i)].centre, m_occluders[size_t(i)].boundRadius))
+                consider(i);
+        }
     }
     return !candidates.empty();
 }
@@ -367,39 +645,61 @@ double ShadowTracer::sampleCone(const Cone &cone, const std::vector<int> &candid
 
 namespace {
 
-/// The occluded solid angle of C by a union of caps: exact along each meridian θ ∈ [0, α] of C,
-/// midpoint rule over K azimuth slices.
-double azimuthalOccluded(const Vec3 &a, double alpha, const std::vector<Cap> &caps, int K)
+/// The occluded solid angle of C by a union of regions: exact along each meridian θ ∈ [0, α] of
+/// C (a cap meets it in an interval; a hemisphere N·ω ≥ 0 too, and a polygon in the
+/// intersection of its hemispheres' intervals, one interval since α < π/2), midpoint rule over
+/// K azimuth slices.
+double azimuthalOccluded(const Vec3 &a, double alpha, const std::vector<Region> &regions, int K)
 {
     Vec3 e1, e2;
     basis(a, e1, e2);
     double sum = 0.0;
     std::vector<std::pair<double, double>> iv;
+    // The θ-interval of [0, α] where ρ cos(θ − ψ) ≥ cos β (A = c·a, B = c·e); false if none.
+    auto capInterval = [alpha](double A, double B, double cb, double &lo, double &hi) {
+        const double rho = std::hypot(A, B);
+        if (rho <= 0.0) {
+            lo = 0.0;
+            hi = alpha;
+            return cb <= 0.0;
+        }
+        const double x = cb / rho;
+        if (x > 1.0)
+            return false;
+        const double gamma = x < -1.0 ? kPi : std::acos(x);
+        const double psi = std::atan2(B, A);
+        lo = HUGE_VAL;
+        hi = -HUGE_VAL;
+        for (double shift : {-2.0 * kPi, 0.0, 2.0 * kPi}) {
+            const double l = std::max(0.0, psi + shift - gamma), h = std::min(alpha, psi + shift + gamma);
+            if (l < h) {
+                lo = std::min(lo, l);
+                hi = std::max(hi, h);
+            }
+        }
+        return lo < hi;
+    };
     for (int k = 0; k < K; ++k) {
         const double phi = 2.0 * kPi * (k + 0.5) / K;
         const Vec3 e = std::cos(phi) * e1 + std::sin(phi) * e2;
         iv.clear();
-        for (const Cap &c : caps) {
-            const double A = glm::dot(a, c.c), B = glm::dot(e, c.c);
-            const double rho = std::hypot(A, B);
-            const double cb = std::cos(c.beta);
-            // ω(θ) = cos θ a + sin θ e is in the cap iff ρ cos(θ − ψ) ≥ cos β.
-            if (rho <= 0.0) {
-                if (cb <= 0.0)
-                    iv.emplace_back(0.0, alpha);
-                continue;
-            }
-            const double x = cb / rho;
-            if (x > 1.0)
-                continue;
-            const double gamma = x < -1.0 ? kPi : std::acos(x);
-            const double psi = std::atan2(B, A);
-            for (double shift : {-2.0 * kPi, 0.0, 2.0 * kPi}) {
-                const double lo = std::max(0.0, psi + shift - gamma),
-                             hi = std::min(alpha, psi + shift + gamma);
-                if (lo < hi)
+        for (const Region &r : regions) {
+            double lo = 0.0, hi = alpha;
+            if (r.cap) {
+                if (capInterval(glm::dot(a, r.c.c), glm::dot(e, r.c.c), std::cos(r.c.beta), lo, hi))
                     iv.emplace_back(lo, hi);
+                continue;
             }
+            bool any = true;
+            for (int i = 0; i < r.count && any; ++i) {
+                double l = 0.0, h = 0.0;
+                any = capInterval(glm::dot(a, r.N[i]), glm::dot(e, r.N[i]), 0.0, l, h);
+                lo = std::max(lo, l);
+                hi = std::min(hi, h);
+                any = any && lo < hi;
+            }
+            if (any)
+                iv.emplace_back(lo, hi);
         }
         std::sort(iv.begin(), iv.end());
         double curLo = 0.0, curHi = -1.0;
@@ -420,6 +720,66 @@ double azimuthalOccluded(const Vec3 &a, double alpha, const std::vector<Cap> &ca
         flush();
     }
     return sum * (2.0 * kPi / K);
+}
+
+}  // namespace
+
+namespace {
+
+/// The cone of directions from p over a cube or a plane's square (CONTRACT §4's occluder), as
+/// the hemispheres through p and its silhouette edges, each N·ω ≥ 0 on the body's side. False
+/// when the body reaches past the plane (x − p)·a = d − R that bounds the light's sphere (then
+/// a segment may reach the light first: not a region of directions); `hidesNothing` when p lies
+/// in the square's plane (it is seen edge-on).
+bool polygonRegion(const ShadowTracer::Occluder &o, const ShadowTracer::Cone &cone, Region &out,
+                   bool &hidesNothing)
+{
+    hidesNothing = false;
+    out = Region {};
+    if (!cone.directional) {
+        const double limit = cone.d - cone.R;
+        for (int k = 0; k < o.vertexCount; ++k)
+            if (!(glm::dot(o.vertex[k] - cone.p, cone.a) <= limit))
+                return false;
+    }
+    const Vec3 toCentre = o.centre - cone.p;
+    auto addEdge = [&](const Vec3 &v0, const Vec3 &v1) {
+        Vec3 N = glm::cross(v0 - cone.p, v1 - cone.p);
+        const double len = glm::length(N);
+        if (!(len > 0.0))
+            return;  // p on the edge's line: the neighbouring edges bound the cone
+        N /= len;
+        out.N[out.count++] = glm::dot(N, toCentre) < 0.0 ? -N : N;
+    };
+    if (o.kind == GeometryKind::Plane) {
+        const double side = glm::dot(o.planeN[0], cone.p) - o.planeD[0];
+        const double scale = std::max({std::abs(cone.p.x), std::abs(cone.p.y), std::abs(cone.p.z),
+                                       std::abs(o.planeD[0]), o.boundRadius});
+        if (std::abs(side) <= 1e-12 * scale) {
+            hidesNothing = true;
+            return true;
+        }
+        for (int k = 0; k < 4; ++k)
+            addEdge(o.vertex[k], o.vertex[(k + 1) % 4]);
+        return true;
+    }
+    // Cube: face 2j + b is the face of axis j on side b (the order of the constructor); an edge
+    // along axis m joins the faces of the two other axes; it is on the silhouette when exactly
+    // one of them faces p.
+    bool facing[6];
+    for (int f = 0; f < 6; ++f)
+        facing[f] = glm::dot(o.planeN[f], cone.p) - o.planeD[f] > 0.0;
+    for (int m = 0; m < 3; ++m) {
+        const int i = (m + 1) % 3, j = (m + 2) % 3;
+        for (int bi = 0; bi < 2; ++bi)
+            for (int bj = 0; bj < 2; ++bj) {
+                if (facing[2 * i + bi] == facing[2 * j + bj])
+                    continue;
+                const int k0 = (bi << i) | (bj << j);
+                addEdge(o.vertex[k0], o.vertex[k0 | (1 << m)]);
+            }
+    }
+    return true;
 }
 
 }  // namespace
@@ -499,9 +859,11 @@ VisibilityResult ShadowTracer::visibility(const Light &light, const Vec3 &p, con
         out.method = VisibilityMethod::NoOccluder;
         return out;
     }
-    // Closed forms: every candidate must be a cap of directions (see the top of the file).
-    std::vector<Cap> caps;
-    bool capsOnly = true;
+    // Closed forms: every candidate must be a convex region of directions (see the top of the
+    // file): a cap, or the cone over a polygon or polyhedron wholly nearer than the light.
+    thread_local std::vector<Region> regions;
+    regions.clear();
+    bool exact = true;
     for (int c : candidates) {
         const Occluder &o = m_occluders[size_t(c)];
         if (o.objectIndex == self) {
@@ -512,41 +874,77 @@ VisibilityResult ShadowTracer::visibility(const Light &light, const Vec3 &p, con
                 continue;  // never met again from a point on it
             if (o.convex && apart && glm::dot(n, n) > 0.5) {
                 const double g = std::acos(clampUnit(glm::dot(-n, cone.a)));
-                if (g < 0.5 * kPi + cone.alpha)  // else the cone lies wholly above the tangent plane
-                    caps.push_back({-n, 0.5 * kPi});
+                if (g < 0.5 * kPi + cone.alpha) {  // else the cone lies wholly above the tangent plane
+                    Region r;
+                    r.cap = true;
+                    r.halfSpace = true;
+                    r.c = {-n, 0.5 * kPi};
+                    r.count = 1;
+                    r.N[0] = -n;
+                    regions.push_back(r);
+                }
                 continue;
             }
-            capsOnly = false;
+            exact = false;
             break;
         }
         const Vec3 v = o.centre - p;
         const double D = glm::length(v);
         const double r = o.boundRadius;
-        if (o.round && D > r && (directional || D + r <= cone.d - cone.R)) {
-            caps.push_back({v / D, std::asin(r / D)});
+        // Wholly on p's side of the plane ((x − p)·a = d − R) that bounds the light's sphere:
+        // every segment that meets the occluder meets it before the light.
+        if (o.round && D > r && (directional || glm::dot(v, cone.a) + r <= cone.d - cone.R)) {
+            Region reg;
+            reg.cap = true;
+            reg.c = {v / D, std::asin(r / D)};
+            regions.push_back(reg);
             continue;
         }
-        capsOnly = false;
+        if (o.kind == GeometryKind::Cube || o.kind == GeometryKind::Plane) {
+            Region reg;
+            bool hidesNothing = false;
+            if (polygonRegion(o, cone, reg, hidesNothing)) {
+                if (!hidesNothing)
+                    regions.push_back(reg);
+                continue;
+            }
+        }
+        exact = false;
         break;
     }
-    if (capsOnly) {
+    if (exact) {
         const double omegaC = capSolidAngle(cone.alpha);
-        if (caps.empty()) {
+        if (regions.empty()) {
             out.method = VisibilityMethod::NoOccluder;
             return out;
         }
-        if (caps.size() == 1) {
-            const double g = std::acos(clampUnit(glm::dot(caps[0].c, cone.a)));
+        if (regions.size() == 1 && regions[0].cap) {
+            const Cap &cap = regions[0].c;
+            const double g = std::acos(clampUnit(glm::dot(cap.c, cone.a)));
             out.method = VisibilityMethod::ClosedForm;
-            out.v =
-                std::clamp(1.0 - capIntersectionSolidAngle(cone.alpha, caps[0].beta, g) / omegaC, 0.0, 1.0);
+            out.v = std::clamp(1.0 - capIntersectionSolidAngle(cone.alpha, cap.beta, g) / omegaC, 0.0, 1.0);
             return out;
         }
-        // Several caps: exact per meridian, midpoint over the azimuth (error ~ K⁻², docs/shadows.md).
+        // Polygons and tangent planes only (great circles: lines of the gnomonic plane), a few of
+        // them: inclusion–exclusion of disc ∩ convex polygon, each in closed form. The gnomonic
+        // plane needs α well below π/2 (ρ = tan α; a light nearly touching p goes on below).
+        const bool linesOnly = std::all_of(regions.begin(), regions.end(),
+                                           [](const Region &r) { return !r.cap || r.halfSpace; });
+        if (linesOnly && regions.size() <= 4 && cone.alpha < 1.4) {
+            Vec3 e1, e2;
+            basis(cone.a, e1, e2);
+            const double omega = unionOfConvexSolidAngle(
+                cone.a, e1, e2, std::tan(cone.alpha), cone.oneMinusCos, regions.data(), int(regions.size()));
+            out.method = VisibilityMethod::ClosedForm;
+            out.v = std::clamp(1.0 - omega / omegaC, 0.0, 1.0);
+            return out;
+        }
+        // Several regions with a cap among them: exact per meridian, midpoint over the azimuth
+        // (error ~ K⁻², docs/shadows.md).
         const int K = std::clamp(int(std::ceil(4.0 / std::sqrt(std::max(tolerance, 1e-8)))), 64, 4096);
         out.method = VisibilityMethod::Azimuthal;
         out.samples = K;
-        out.v = std::clamp(1.0 - azimuthalOccluded(cone.a, cone.alpha, caps, K) / omegaC, 0.0, 1.0);
+        out.v = std::clamp(1.0 - azimuthalOccluded(cone.a, cone.alpha, regions, K) / omegaC, 0.0, 1.0);
         return out;
     }
     out.method = VisibilityMethod::Sampled;

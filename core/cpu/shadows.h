@@ -26,6 +26,13 @@ double capSolidAngle(double a);
 /// the smaller cap when one contains the other, 0 when they are apart.
 double capIntersectionSolidAngle(double a1, double a2, double g);
 
+/// Solid angle of the directions ω within `alpha` (in (0, 1.4], below π/2) of the unit axis
+/// `a` that lie in every hemisphere N_i·ω ≥ 0 (at most 64; the cone over a convex polygon or polyhedron seen
+/// from its apex, the tangent plane of a convex body; no N: the whole cap). Closed form
+/// (docs/shadows.md): in the gnomonic plane the cap is a disc and the great circles are lines,
+/// and the solid angle is a boundary integral with a closed form on every piece.
+double coneConvexSolidAngle(const Vec3 &a, double alpha, const std::vector<Vec3> &halfSpaces);
+
 /// How visibility was found at a point (for tests and docs: which path was taken).
 enum class VisibilityMethod { Unshadowed, NoOccluder, Segment, ClosedForm, Azimuthal, Sampled };
 
@@ -67,6 +74,7 @@ public:
 
     struct Occluder;
     struct Cone;
+    struct Node;
 
 private:
     static bool separated(const Occluder &o, const Cone &cone);
@@ -75,7 +83,15 @@ private:
     bool occludedBy(int index, const Vec3 &p, const Vec3 &w, double tMax, int self) const;
     bool meshesOccluded(const Vec3 &p, const Vec3 &w, double tMax) const;
 
+    void buildTree(int first, int count);
+
     std::vector<Occluder> m_occluders;
+    /// A bounding-sphere tree over m_occluders (docs/shadows.md, "Cost"): a segment or a light's
+    /// cone visits the nodes whose sphere it meets, so the occluders that cannot matter cost a
+    /// few node tests, not one test each. m_order: occluder indices, each leaf a range of it.
+    std::vector<Node> m_nodes;
+    std::vector<int> m_order;
+    std::vector<int> m_selfOccluder;           ///< per object index: its entry in m_occluders, or −1
     std::unique_ptr<TriangleRays> m_meshRays;  ///< the casting meshes; null when there are none
     unsigned m_meshCount = 0;
     double m_meshExtent = 0.0;  ///< largest |coordinate| of any mesh vertex (for tnear)

@@ -432,6 +432,180 @@ TEST(ShadowVisibility, aMeshOccluderThroughEmbreeCastsTheShadowOfTheSameBuiltinC
     }
 }
 
+/// A cube or a card (a plane's square) of the given transform.
+Object box(Vec3 centre, Vec3 scale, Vec3 rotateDeg, core::GeometryKind kind = core::GeometryKind::Cube)
+{
+    Object o;
+    o.name = kind == core::GeometryKind::Cube ? "box" : "card";
+    o.geometry.kind = kind;
+    o.transform.translate = centre;
+    o.transform.scale = scale;
+    o.transform.rotateDeg = rotateDeg;
+    return o;
+}
+
+/// The hemisphere N·ω ≥ 0 whose great circle cuts the cone around `a` at `g` from its centre is
+/// a cap of half-angle π/2: the gnomonic closed form against the two-cap closed form, for every
+/// cut from missing the cone to containing it, narrow and wide cones.
+TEST(ShadowPolygons, aGreatCircleCuttingTheConeHidesWhatTheTwoCapClosedFormSays)
+{
+    const Vec3 a = glm::normalize(Vec3(0.3, 1.0, -0.2));
+    Vec3 e = glm::normalize(glm::cross(a, Vec3(1, 0, 0)));
+    for (double alpha : {1e-3, 0.05, 0.3, 0.8, 1.3}) {
+        for (int i = 0; i <= 40; ++i) {
+            const double g = 0.5 * kPi - 1.2 * alpha + 2.4 * alpha * i / 40.0;
+            const Vec3 N = std::cos(g) * a + std::sin(g) * e;
+            const double closed = core::coneConvexSolidAngle(a, alpha, {N});
+            const double caps = core::capIntersectionSolidAngle(alpha, 0.5 * kPi, g);
+            // 1e-9 for the tiniest cone: the two-cap form's acos of values near 1 loses digits.
+            EXPECT_NEAR(closed / core::capSolidAngle(alpha), caps / core::capSolidAngle(alpha),
+                        alpha < 0.01 ? 1e-9 : 1e-12)
+                << alpha << " " << g;
+        }
+        EXPECT_NEAR(core::coneConvexSolidAngle(a, alpha, {}), core::capSolidAngle(alpha),
+                    1e-15 * core::capSolidAngle(alpha));
+    }
+}
+
+/// A spherical triangle wholly inside the cone: its solid angle is Van Oosterom & Strackee's
+/// tan(Ω/2) = |v1·(v2 × v3)| / (1 + v1·v2 + v2·v3 + v3·v1); half-way out, it agrees with
+/// Monte Carlo over the cone; a wedge (two great circles through the axis) is its angle's share.
+TEST(ShadowPolygons, aTriangleInsideTheConeHasGirardsAreaAndOneHalfOutAgreesWithMonteCarlo)
+{
+    const Vec3 a(0, 0, 1);
+    const double alpha = 0.4;
+    auto halfSpaces = [](const Vec3 &v1, const Vec3 &v2, const Vec3 &v3) {
+        std::vector<Vec3> hs;
+        const Vec3 c = v1 + v2 + v3;
+        for (const auto &[p, q] : {std::pair(v1, v2), std::pair(v2, v3), std::pair(v3, v1)}) {
+            Vec3 N = glm::normalize(glm::cross(p, q));
+            hs.push_back(glm::dot(N, c) < 0 ? -N : N);
+        }
+        return hs;
+    };
+    auto dir = [](double x, double y) { return glm::normalize(Vec3(x, y, 1.0)); };
+    {
+        const Vec3 v1 = dir(0.1, -0.05), v2 = dir(-0.2, 0.15), v3 = dir(0.05, 0.3);
+        const double num = std::abs(glm::dot(v1, glm::cross(v2, v3)));
+        const double den = 1 + glm::dot(v1, v2) + glm::dot(v2, v3) + glm::dot(v3, v1);
+        const double girard = 2.0 * std::atan2(num, den);
+        EXPECT_NEAR(core::coneConvexSolidAngle(a, alpha, halfSpaces(v1, v2, v3)), girard, 1e-14);
+    }
+    {
+        const Vec3 v1 = dir(0.1, -0.05), v2 = dir(-0.9, 0.15), v3 = dir(0.25, 0.8);
+        const std::vector<Vec3> hs = halfSpaces(v1, v2, v3);
+        std::mt19937_64 rng(3);
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        const int n = 400000;
+        int in = 0;
+        const double omc = 1.0 - std::cos(alpha);
+        for (int i = 0; i < n; ++i) {
+            const double z = 1.0 - omc * u(rng), phi = 2.0 * kPi * u(rng), s = std::sqrt(1 - z * z);
+            const Vec3 w(s * std::cos(phi), s * std::sin(phi), z);
+            in += std::all_of(hs.begin(), hs.end(), [&](const Vec3 &N) { return glm::dot(N, w) >= 0; });
+        }
+        const double mc = double(in) / n;
+        EXPECT_NEAR(core::coneConvexSolidAngle(a, alpha, hs) / core::capSolidAngle(alpha), mc, 3e-3);
+    }
+    for (double wedge : {0.3, 1.0, 2.5}) {
+        const Vec3 N1(0, 1, 0), N2(std::sin(wedge), -std::cos(wedge), 0);  // 0 ≤ φ ≤ wedge
+        EXPECT_NEAR(core::coneConvexSolidAngle(a, alpha, {N1, N2}) / core::capSolidAngle(alpha),
+                    wedge / (2 * kPi), 1e-13)
+            << wedge;
+    }
+}
+
+/// The floor's penumbra of a rotated cube and of a tilted card under a sphere light and a sun:
+/// the closed form (the silhouette polygon clipped to the light's cone) against 65536-ray
+/// sampling, which ShadowSampling bounds to 2.4e-4; the cube's umbra is exactly 0.
+TEST(ShadowPolygons, theCubesAndTheCardsPenumbraOnTheFloorIsTheClosedFormAndAgreesWithSampling)
+{
+    Light sun;
+    sun.type = LightType::Directional;
+    sun.direction = Vec3(-0.4, -1.0, -0.2);
+    sun.angularDiameterDeg = 12.0;
+    sun.shadows = true;
+    const Light point = sphereLight(Vec3(1.5, 4, 1), 0.3);
+    for (core::GeometryKind kind : {core::GeometryKind::Cube, core::GeometryKind::Plane}) {
+        Scene s;
+        s.objects = {box(Vec3(0, 1, 0), Vec3(0.7), Vec3(10, 30, 20), kind), floorPlane()};
+        const ShadowTracer t(s, nullptr);
+        for (const Light &l : {point, sun}) {
+            int closed = 0, umbra = 0, penumbra = 0;
+            double worst = 0.0;
+            for (int i = 0; i < 15; ++i)
+                for (int j = 0; j < 15; ++j) {
+                    const Vec3 p(-2.0 + 4.0 * i / 14.0, 0.0, -2.0 + 4.0 * j / 14.0);
+                    const core::VisibilityResult r = t.visibility(l, p, kUp, 1, 1e-3);
+                    if (r.method == VisibilityMethod::NoOccluder)
+                        continue;
+                    EXPECT_EQ(r.method, VisibilityMethod::ClosedForm) << p.x << " " << p.z;
+                    ++closed;
+                    umbra += r.v == 0.0;
+                    penumbra += r.v > 0.0 && r.v < 1.0;
+                    const double ref = t.sampledVisibility(l, p, kUp, 1, 65536);
+                    worst = std::max(worst, std::abs(r.v - ref));
+                    if (ref == 0.0) {
+                        EXPECT_LT(r.v, 1e-12);
+                    }
+                }
+            std::printf("%s, %s light: %d points in the cone of an occluder (%d umbra, %d penumbra), "
+                        "largest |V - V_65536| %.3g\n",
+                        kind == core::GeometryKind::Cube ? "cube" : "card",
+                        l.type == LightType::Point ? "sphere" : "sun", closed, umbra, penumbra, worst);
+            EXPECT_GT(closed, 10);
+            EXPECT_GT(penumbra, 5);
+            if (kind == core::GeometryKind::Cube) {
+                EXPECT_GT(umbra, 0);
+            }
+            EXPECT_LT(worst, 5e-4) << (kind == core::GeometryKind::Cube ? "cube" : "card");
+        }
+    }
+}
+
+/// A point on a cube's face sees its own tangent plane and a second cube; a point on the floor
+/// two cubes: inclusion–exclusion of the regions, each a closed form, against sampling.
+TEST(ShadowPolygons, twoCubesAndACubesOwnTangentPlaneUniteByInclusionExclusion)
+{
+    Scene s;
+    s.objects = {box(Vec3(0, 0.5, 0), Vec3(0.5), Vec3(0, 20, 0)),
+                 box(Vec3(0.9, 1.6, 0.1), Vec3(0.3), Vec3(30, 0, 15)), floorPlane()};
+    const ShadowTracer t(s, nullptr);
+    const Light l = sphereLight(Vec3(2.5, 1.8, 0.3), 1.0);  // low: its cone dips below the top face
+    int both = 0;
+    for (int i = 0; i <= 20; ++i) {
+        // The top face of the first cube (turned by 20° about y: its normal is still +y).
+        const Vec3 top(-0.4 + 0.8 * i / 20.0, 1.0, 0.1);
+        const core::VisibilityResult r = t.visibility(l, top, kUp, 0, 1e-3);
+        const double ref = t.sampledVisibility(l, top, kUp, 0, 65536);
+        if (r.method != VisibilityMethod::NoOccluder) {
+            EXPECT_EQ(r.method, VisibilityMethod::ClosedForm) << top.x;
+            ++both;
+        }
+        EXPECT_NEAR(r.v, ref, 5e-4) << top.x;
+        const Vec3 ground(-1.0 + 2.5 * i / 20.0, 0.0, -0.8);
+        const core::VisibilityResult g = t.visibility(l, ground, kUp, 2, 1e-3);
+        EXPECT_NEAR(g.v, t.sampledVisibility(l, ground, kUp, 2, 65536),
+                    g.method == VisibilityMethod::Sampled ? 1.5e-3 : 5e-4)
+            << ground.x;
+    }
+    EXPECT_GT(both, 3);
+}
+
+/// A cube that reaches past the light's near side (the light sits in a notch above it, the
+/// segments to its far part pass beside the cube) is no region of directions: sampled, within
+/// the asked tolerance of a high-count sampling.
+TEST(ShadowPolygons, aCubeReachingPastTheLightsNearSideFallsBackToSampling)
+{
+    Scene s;
+    s.objects = {box(Vec3(2.0, 2.0, 0), Vec3(1.0, 2.0, 1.0), Vec3(0.0)), floorPlane()};
+    const ShadowTracer t(s, nullptr);
+    const Light l = sphereLight(Vec3(0.9, 4.2, 0), 0.4);
+    const core::VisibilityResult r = t.visibility(l, Vec3(0, 0, 0), kUp, 1, 1e-2);
+    EXPECT_EQ(r.method, VisibilityMethod::Sampled);
+    EXPECT_NEAR(r.v, t.sampledVisibility(l, Vec3(0, 0, 0), kUp, 1, 65536), 1e-2);
+}
+
 /// The sampled path's error law (docs/shadows.md): over penumbra points of the similar-
 /// triangles scene (closed form) and the plane cutting the light (closed form), the largest
 /// |V_N − V| stays below 1/N^¾ for every N the renderer may pick. Prints the table for the docs.
