@@ -9,23 +9,29 @@
 #include <numbers>
 
 // CONTRACT §4 visibility. Every castsShadows object is an occluder with a world bounding
-// sphere (the cull test: cost grows with the occluders whose bound meets the light's cone or
-// segment, not with the scene). Builtins are intersected analytically in object space; File
-// meshes go through one Embree scene of their own (core::TriangleRays::occluded).
+// sphere, and a tree of spheres over them answers segments and cones (cost grows with the
+// occluders whose bound meets the light's cone or segment, not with the scene). Builtins are
+// intersected analytically in object space; File meshes go through one Embree scene of their
+// own (core::TriangleRays::occluded).
 //
 // The start point: a ray from p on object `self` must not count p itself. A sphere's start root
 // is the one near 0, so its other root q/a (the chord) is the hit; a plane cannot be met again;
 // a cube's other slab root is the hit; a mesh ray starts at tnear = 1e-5 · (|p|∞ + the mesh's
 // size) (Embree is float; its own error is ~1e-7 of the coordinates).
 //
-// Finite lights (R > 0, θ > 0): the light's cone C (half-angle α around l) against
-//   - round spheres wholly nearer than the light (|c − p| + r ≤ d − R): a cap;
+// Finite lights (R > 0, θ > 0): the light's cone C (half-angle α around l) against regions of
+// directions, for occluders wholly on p's side of the plane (x − p)·l = d − R bounding the light:
+//   - round spheres: a cap;
+//   - cubes and planes' squares: the cone over them, the hemispheres through p and their
+//     silhouette edges;
 //   - the object p lies on, when it is convex (sphere, cube) and apart from the light: the
 //     half-space ω·n < 0 of its tangent plane, a cap of half-angle π/2;
-// one cap → the closed form for two intersecting caps; several caps → exact along every
-// meridian of C (union of θ-intervals, ∫ sin θ dθ) and the midpoint rule over the azimuth.
-// Anything else (meshes, cubes and planes in the cone, ellipsoids, a sphere that reaches past
-// the light's near side, a light touching the object p is on) → stratified sampling of C.
+// one cap → the closed form for two intersecting caps; hemispheres only → the disc clipped by
+// lines in the gnomonic plane, in closed form (discConvexSolidAngle), several regions by
+// inclusion–exclusion; caps among several → exact along every meridian of C (union of
+// θ-intervals, ∫ sin θ dθ) and the midpoint rule over the azimuth. Anything else (meshes, a
+// body reaching past the light's near side, ellipsoids, a light touching the object p is on)
+// → stratified sampling of C.
 
 namespace core {
 
