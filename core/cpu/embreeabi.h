@@ -1,6 +1,6 @@
 #pragma once
 // The plain C interface of the phong_embree module (core/cpu/embree/embreemodule.cpp), which
-// core::TriangleRays (trianglerays.h) loads at run time: Embree 3 behind seven functions of
+// core::TriangleRays (trianglerays.h) loads at run time: Embree 3 behind eight functions of
 // plain data, so that nothing but that module links libembree.
 #include <cstddef>
 
@@ -31,6 +31,13 @@ int phongRaysIntersect(const void *scene, const float *org, const float *dir, fl
 /// 1 when any triangle meets the ray with t in [tnear, tfar].
 int phongRaysOccluded(const void *scene, const float *org, const float *dir, float tnear, float tfar,
                       unsigned mask);
+/// For each of `count` rays (origins and directions: 3 floats each; tnear, tfar: 1 each; all
+/// rays share `mask`), hit[i] = 1 when a triangle meets it with t in [tnear, tfar], else 0.
+/// `mode`: how Embree is asked — 1: rtcOccluded1 per ray; 0: one stream, rtcOccluded1M with
+/// the coherent flag; 4, 8, 16: packets of that size (rtcOccluded4/8/16).
+void phongRaysOccludedMany(const void *scene, size_t count, const float *org, const float *dir,
+                           const float *tnear, const float *tfar, unsigned mask, int mode,
+                           unsigned char *hit);
 /// The Embree version as major·10000 + minor·100 + patch.
 int phongRaysVersion(void);
 }

@@ -5,8 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <numbers>
+#include <string>
 
 // CONTRACT §4 visibility. Every castsShadows object is an occluder with a world bounding
 // sphere, and a tree of spheres over them answers segments and cones (cost grows with the
@@ -54,6 +56,29 @@ void basis(const Vec3 &a, Vec3 &e1, Vec3 &e2)
     const double h = a.x * a.y * g;
     e1 = Vec3(1.0 + s * a.x * a.x * g, s * h, -s * a.x);
     e2 = Vec3(h, s + a.y * a.y * g, -a.y);
+}
+
+/// How the sampled path asks Embree for the meshes' rays: PHONG_MESH_SHADOW_RAYS = 1 (one
+/// rtcOccluded1 per ray), 1M (one rtcOccluded1M stream), 4, 8 or 16 (packets); the default is
+/// the fastest measured (docs/performance.md, "Embree packets"). Read once.
+TriangleRays::Batch meshBatch()
+{
+    static const TriangleRays::Batch batch = [] {
+        const char *env = std::getenv("PHONG_MESH_SHADOW_RAYS");
+        const std::string v = env ? env : "";
+        if (v == "1")
+            return TriangleRays::Batch::Single;
+        if (v == "1M")
+            return TriangleRays::Batch::Stream;
+        if (v == "4")
+            return TriangleRays::Batch::Packet4;
+        if (v == "16")
+            return TriangleRays::Batch::Packet16;
+        if (v == "8")
+            return TriangleRays::Batch::Packet8;
+        return TriangleRays::Batch::Stream;
+    }();
+    return batch;
 }
 
 struct Cap
@@ -629,6 +654,20 @@ double ShadowTracer::sampleCone(const Cone &cone, const std::vector<int> &candid
     Vec3 e1, e2;
     basis(cone.a, e1, e2);
     const double golden = kPi * (3.0 - std::sqrt(5.0));
+    // The meshes, if a candidate, are asked last and for all the rays the builtins left open at
+    // once (TriangleRays::occludedMany: packets or a stream, docs/performance.md).
+    const auto meshAt = std::find_if(candidates.begin(), candidates.end(), [&](int c) {
+        return m_occluders[size_t(c)].kind == GeometryKind::File;
+    });
+    const bool batchMeshes = meshAt != candidates.end() && m_meshRays && !m_meshRays->empty();
+    thread_local std::vector<float> org, dir, tnear, tfar;
+    thread_local std::vector<unsigned char> hit;
+    org.clear();
+    dir.clear();
+    tnear.clear();
+    tfar.clear();
+    const double eps =
+        1e-5 * (std::max({std::abs(cone.p.x), std::abs(cone.p.y), std::abs(cone.p.z)}) + m_meshExtent);
     int visible = 0;
     for (int k = 0; k < count; ++k) {
         const double r2 = (k + 0.5) / count;
@@ -639,12 +678,28 @@ double ShadowTracer::sampleCone(const Cone &cone, const std::vector<int> &candid
         const Vec3 w = glm::normalize(ct * cone.a + st * (std::cos(phi) * e1 + std::sin(phi) * e2));
         const double tMax = cone.reach(w);
         bool blocked = false;
-        for (int c : candidates)
+        for (int c : candidates) {
+            if (batchMeshes && m_occluders[size_t(c)].kind == GeometryKind::File)
+                continue;
             if (occludedBy(c, cone.p, w, tMax, self)) {
                 blocked = true;
                 break;
             }
+        }
+        if (!blocked && batchMeshes && tMax > eps) {  // as meshesOccluded, for the batch
+            org.insert(org.end(), {float(cone.p.x), float(cone.p.y), float(cone.p.z)});
+            dir.insert(dir.end(), {float(w.x), float(w.y), float(w.z)});
+            tnear.push_back(float(eps));
+            tfar.push_back(std::isfinite(tMax) ? float(tMax - eps) : std::numeric_limits<float>::infinity());
+            continue;
+        }
         visible += blocked ? 0 : 1;
+    }
+    if (!tnear.empty()) {
+        hit.resize(tnear.size());
+        m_meshRays->occludedMany(tnear.size(), org.data(), dir.data(), tnear.data(), tfar.data(), hit.data(),
+                                 meshBatch());
+        visible += int(std::count(hit.begin(), hit.end(), static_cast<unsigned char>(0)));
     }
     return double(visible) / double(count);
 }

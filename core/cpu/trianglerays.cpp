@@ -3,6 +3,7 @@
 #include "core/cpu/embreeabi.h"
 #include "core/module/runtimemodule.h"
 
+#include <algorithm>
 #include <mutex>
 
 namespace core {
@@ -18,6 +19,7 @@ struct RaysApi
     decltype(&phongRaysCommit) commit = nullptr;
     decltype(&phongRaysIntersect) intersect = nullptr;
     decltype(&phongRaysOccluded) occluded = nullptr;
+    decltype(&phongRaysOccludedMany) occludedMany = nullptr;
     std::string problem;  ///< why there is none
 };
 
@@ -37,7 +39,9 @@ const RaysApi &api()
         a.commit = reinterpret_cast<decltype(a.commit)>(m.symbol("phongRaysCommit"));
         a.intersect = reinterpret_cast<decltype(a.intersect)>(m.symbol("phongRaysIntersect"));
         a.occluded = reinterpret_cast<decltype(a.occluded)>(m.symbol("phongRaysOccluded"));
-        if (!a.create || !a.destroy || !a.add || !a.commit || !a.intersect || !a.occluded) {
+        a.occludedMany = reinterpret_cast<decltype(a.occludedMany)>(m.symbol("phongRaysOccludedMany"));
+        if (!a.create || !a.destroy || !a.add || !a.commit || !a.intersect || !a.occluded ||
+            !a.occludedMany) {
             a.problem = "the Embree module lacks its entry points";
             a.create = nullptr;
         }
@@ -103,6 +107,16 @@ bool TriangleRays::occluded(const glm::vec3 &org, const glm::vec3 &dir, float tn
                             unsigned mask) const
 {
     return m_any && api().occluded(m_scene, &org.x, &dir.x, tnear, tfar, mask) != 0;
+}
+
+void TriangleRays::occludedMany(size_t count, const float *org, const float *dir, const float *tnear,
+                                const float *tfar, unsigned char *hit, Batch batch, unsigned mask) const
+{
+    if (!m_any) {
+        std::fill(hit, hit + count, static_cast<unsigned char>(0));
+        return;
+    }
+    api().occludedMany(m_scene, count, org, dir, tnear, tfar, mask, int(batch), hit);
 }
 
 }  // namespace core

@@ -47,6 +47,14 @@ public:
     bool occluded(const glm::vec3 &org, const glm::vec3 &dir, float tnear, float tfar,
                   unsigned mask = ~0u) const;
 
+    /// How occludedMany asks Embree (docs/performance.md, "Embree packets"): one rtcOccluded1
+    /// per ray, one rtcOccluded1M stream, or packets of 4, 8 or 16.
+    enum class Batch { Single = 1, Stream = 0, Packet4 = 4, Packet8 = 8, Packet16 = 16 };
+    /// occluded() for `count` rays at once: hit[i] = 1 when ray i (origins, directions: 3
+    /// floats each) meets a triangle with t in [tnear[i], tfar[i]], else 0.
+    void occludedMany(size_t count, const float *org, const float *dir, const float *tnear, const float *tfar,
+                      unsigned char *hit, Batch batch, unsigned mask = ~0u) const;
+
 private:
     void *m_scene = nullptr;  ///< the module's
     bool m_any = false;

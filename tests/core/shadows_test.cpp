@@ -606,6 +606,53 @@ TEST(ShadowPolygons, aCubeReachingPastTheLightsNearSideFallsBackToSampling)
     EXPECT_NEAR(r.v, t.sampledVisibility(l, Vec3(0, 0, 0), kUp, 1, 65536), 1e-2);
 }
 
+/// The sampled path asks Embree for the meshes' rays in one batch (docs/performance.md): every
+/// way of asking — one rtcOccluded1 per ray, a 1M stream, packets of 4, 8 and 16, with counts
+/// that leave partial packets — answers each ray as occluded() does, hits and misses both.
+TEST(ShadowMeshes, everyBatchOfMeshRaysAnswersAsOneRayAtATime)
+{
+    const core::Mesh cube = core::makeCube();
+    std::vector<glm::vec3> world;
+    for (const glm::vec3 &v : cube.positions)
+        world.push_back(v * 0.5f + glm::vec3(0.0f, 2.0f, 0.0f));
+    core::TriangleRays rays;
+    ASSERT_TRUE(rays.add(0, world, cube.indices));
+    rays.commit();
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    for (size_t count : {size_t(1), size_t(7), size_t(37), size_t(300)}) {
+        std::vector<float> org, dir, tnear, tfar;
+        for (size_t i = 0; i < count; ++i) {
+            const glm::vec3 o(2.0f * u(rng), 0.0f, 2.0f * u(rng));
+            const glm::vec3 d =
+                glm::normalize(glm::vec3(0.0f, 2.0f, 0.0f) + 0.8f * glm::vec3(u(rng), u(rng), u(rng)) - o);
+            org.insert(org.end(), {o.x, o.y, o.z});
+            dir.insert(dir.end(), {d.x, d.y, d.z});
+            tnear.push_back(1e-4f);
+            tfar.push_back(i % 5 == 0 ? 1.0f : 10.0f);  // some stop short of the cube
+        }
+        std::vector<unsigned char> one(count);
+        int hits = 0;
+        for (size_t i = 0; i < count; ++i) {
+            one[i] = rays.occluded(glm::vec3(org[3 * i], org[3 * i + 1], org[3 * i + 2]),
+                                   glm::vec3(dir[3 * i], dir[3 * i + 1], dir[3 * i + 2]), tnear[i], tfar[i])
+                         ? 1
+                         : 0;
+            hits += one[i];
+        }
+        if (count >= 37) {
+            EXPECT_GT(hits, 0);
+            EXPECT_LT(hits, int(count));
+        }
+        using B = core::TriangleRays::Batch;
+        for (B b : {B::Single, B::Stream, B::Packet4, B::Packet8, B::Packet16}) {
+            std::vector<unsigned char> many(count, 7);
+            rays.occludedMany(count, org.data(), dir.data(), tnear.data(), tfar.data(), many.data(), b);
+            EXPECT_EQ(many, one) << "batch " << int(b) << ", " << count << " rays";
+        }
+    }
+}
+
 /// The sampled path's error law (docs/shadows.md): over penumbra points of the similar-
 /// triangles scene (closed form) and the plane cutting the light (closed form), the largest
 /// |V_N − V| stays below 1/N^¾ for every N the renderer may pick. Prints the table for the docs.

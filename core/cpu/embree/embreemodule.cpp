@@ -5,6 +5,7 @@
 #include <embree3/rtcore.h>
 
 #include <algorithm>
+#include <vector>
 
 namespace {
 
@@ -120,6 +121,93 @@ phongRaysOccluded(const void *s, const float *org, const float *dir, float tnear
     ray.flags = 0;
     rtcOccluded1(p->scene, &ctx, &ray);
     return ray.tfar < 0.0f ? 1 : 0;  // Embree sets tfar = −inf on a hit
+}
+
+}  // extern "C"
+
+namespace {
+
+template<typename Packet, int N>
+void occludedPackets(RTCScene scene, RTCIntersectContext *ctx, size_t count, const float *org,
+                     const float *dir, const float *tnear, const float *tfar, unsigned mask,
+                     unsigned char *hit,
+                     void (*trace)(const int *, RTCScene, RTCIntersectContext *, Packet *))
+{
+    alignas(64) Packet packet;
+    alignas(64) int valid[N];
+    for (size_t base = 0; base < count; base += N) {
+        const int n = int(std::min<size_t>(N, count - base));
+        for (int k = 0; k < N; ++k) {
+            const size_t i = base + size_t(std::min(k, n - 1));
+            valid[k] = k < n ? -1 : 0;
+            packet.org_x[k] = org[3 * i];
+            packet.org_y[k] = org[3 * i + 1];
+            packet.org_z[k] = org[3 * i + 2];
+            packet.dir_x[k] = dir[3 * i];
+            packet.dir_y[k] = dir[3 * i + 1];
+            packet.dir_z[k] = dir[3 * i + 2];
+            packet.tnear[k] = tnear[i];
+            packet.tfar[k] = tfar[i];
+            packet.time[k] = 0.0f;
+            packet.mask[k] = mask;
+            packet.id[k] = unsigned(k);
+            packet.flags[k] = 0;
+        }
+        trace(valid, scene, ctx, &packet);
+        for (int k = 0; k < n; ++k)
+            hit[base + size_t(k)] = packet.tfar[k] < 0.0f ? 1 : 0;
+    }
+}
+
+}  // namespace
+
+extern "C" {
+
+__attribute__((visibility("default"))) void phongRaysOccludedMany(const void *s, size_t count,
+                                                                  const float *org, const float *dir,
+                                                                  const float *tnear, const float *tfar,
+                                                                  unsigned mask, int mode, unsigned char *hit)
+{
+    const auto *p = static_cast<const Scene *>(s);
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    switch (mode) {
+    case 4:
+        occludedPackets<RTCRay4, 4>(p->scene, &ctx, count, org, dir, tnear, tfar, mask, hit, rtcOccluded4);
+        return;
+    case 8:
+        occludedPackets<RTCRay8, 8>(p->scene, &ctx, count, org, dir, tnear, tfar, mask, hit, rtcOccluded8);
+        return;
+    case 16:
+        occludedPackets<RTCRay16, 16>(p->scene, &ctx, count, org, dir, tnear, tfar, mask, hit, rtcOccluded16);
+        return;
+    case 0: {
+        ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+        thread_local std::vector<RTCRay> rays;  // RTCRay is 16-byte aligned; the vector honours it
+        rays.resize(count);
+        for (size_t i = 0; i < count; ++i) {
+            RTCRay &r = rays[i];
+            r = RTCRay {};
+            r.org_x = org[3 * i];
+            r.org_y = org[3 * i + 1];
+            r.org_z = org[3 * i + 2];
+            r.dir_x = dir[3 * i];
+            r.dir_y = dir[3 * i + 1];
+            r.dir_z = dir[3 * i + 2];
+            r.tnear = tnear[i];
+            r.tfar = tfar[i];
+            r.mask = mask;
+        }
+        rtcOccluded1M(p->scene, &ctx, rays.data(), unsigned(count), sizeof(RTCRay));
+        for (size_t i = 0; i < count; ++i)
+            hit[i] = rays[i].tfar < 0.0f ? 1 : 0;
+        return;
+    }
+    default:
+        for (size_t i = 0; i < count; ++i)
+            hit[i] = phongRaysOccluded(s, org + 3 * i, dir + 3 * i, tnear[i], tfar[i], mask) ? 1 : 0;
+        return;
+    }
 }
 
 __attribute__((visibility("default"))) int phongRaysVersion(void)

@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""mesh-shadow-rays.py BUILD_DIR [OTHER_BUILD_DIR] — how the exact CPU renderer's sampled V asks
+Embree for mesh occluders (docs/performance.md, "Embree packets against rtcOccluded1"), run by
+`make bench`.
+
+Scene: app/bench/configs/shadows-cat-soft.json (glmark2's cat, 8.8 k triangles... a mesh, over a
+floor, under a sphere light of radius 0.3 with shadows): the floor's penumbra under the cat and
+the cat's own shadows are sampled (V by stratified rays, N ≈ 1 000–2 000 per point), every ray
+through the mesh. Each run sets PHONG_MESH_SHADOW_RAYS: 1 (one rtcOccluded1 per ray), 1M (one
+rtcOccluded1M stream per point), 4, 8, 16 (packets); every mode gives the same image (checked
+here, byte for byte). With OTHER_BUILD_DIR (e.g. the binaries from before the batching) its
+default is timed in the same rounds. Whole command, `--backend cpu`, wall clock and CPU time
+(user + sys), ROUNDS (5) interleaved rounds, medians.
+
+Environment: ROUNDS (5), SIZE (400x300), WORK (a temp dir).
+"""
+import os
+import resource
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+MODES = ["1", "1M", "4", "8", "16"]
+
+
+def timed(cmd, env):
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t = time.perf_counter()
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    wall = time.perf_counter() - t
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if p.returncode != 0:
+        sys.exit(f"mesh-shadow-rays: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr[-2000:]}")
+    return wall, r1.ru_utime - r0.ru_utime + r1.ru_stime - r0.ru_stime
+
+
+def main():
+    if len(sys.argv) < 2 or sys.argv[1] in ("-h", "--help"):
+        print(__doc__)
+        return 0 if len(sys.argv) >= 2 else 2
+    build = os.path.abspath(sys.argv[1])
+    other = os.path.abspath(sys.argv[2]) if len(sys.argv) > 2 else None
+    rounds = int(os.environ.get("ROUNDS", "5"))
+    size = os.environ.get("SIZE", "400x300")
+    work = os.environ.get("WORK") or tempfile.mkdtemp(prefix="mesh-shadow-rays.")
+    scene = os.path.join(HERE, "..", "configs", "shadows-cat-soft.json")
+    if not os.path.exists("/usr/share/glmark2/models/cat.3ds"):
+        print("mesh-shadow-rays: /usr/share/glmark2/models/cat.3ds not found (Debian package glmark2-data)",
+              file=sys.stderr)
+        return 2
+    runs = [(build, m) for m in MODES] + ([(other, None)] if other else [])
+    print(f"== mesh occluders through Embree: {size}, {rounds} rounds, modes {MODES}")
+    print(f"load: {open('/proc/loadavg').read().split()[:3]} at start")
+    res, images = {}, {}
+    for _ in range(rounds):
+        for b, m in runs:
+            env = dict(os.environ)
+            env.pop("PHONG_MESH_SHADOW_RAYS", None)
+            if m is not None:
+                env["PHONG_MESH_SHADOW_RAYS"] = m
+            out = os.path.join(work, f"{'other' if m is None else m}.png")
+            res.setdefault((b, m), []).append(
+                timed([os.path.join(b, "bin", "phong-render"), scene, "-o", out, "--size", size, "--backend", "cpu"],
+                      env))
+            with open(out, "rb") as f:
+                images[b, m] = f.read()
+    same = len({images[build, m] for m in MODES}) == 1
+    print(f"every mode's image the same bytes: {same}")
+    print("| build, mode | wall: median (spread) | CPU (user + sys): median |")
+    print("| --- | ---: | ---: |")
+    for b, m in runs:
+        r = res[b, m]
+        print(f"| {b}, {m or 'its default'} | {statistics.median(w for w, _ in r):.3f} s "
+              f"({min(w for w, _ in r):.3f}–{max(w for w, _ in r):.3f}) | {statistics.median(c for _, c in r):.3f} s |")
+    print(f"load: {open('/proc/loadavg').read().split()[:3]} at end; work files in {work}")
+    return 0 if same else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
