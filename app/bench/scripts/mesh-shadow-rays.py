@@ -3,7 +3,7 @@
 Embree for mesh occluders (docs/performance.md, "Embree packets against rtcOccluded1"), run by
 `make bench`.
 
-Scene: app/bench/configs/shadows-cat-soft.json (glmark2's cat, 8.8 k triangles... a mesh, over a
+Scene: app/bench/configs/shadows-cat-soft.json (glmark2's cat, 14 348 triangles, over a
 floor, under a sphere light of radius 0.3 with shadows): the floor's penumbra under the cat and
 the cat's own shadows are sampled (V by stratified rays, N ≈ 1 000–2 000 per point), every ray
 through the mesh. Each run sets PHONG_MESH_SHADOW_RAYS: 1 (one rtcOccluded1 per ray), 1M (one
