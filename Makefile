@@ -83,12 +83,15 @@ test: build
 	else cd $(BUILD_DIR) && $(XVFB) $(CTEST); fi
 
 # After the frame-time benchmarks, the peer anchors: Cycles and POV-Ray radiosity against the
-# path tracer (issue 13), POV-Ray area_light against the exact CPU shadows (issue 12).
+# path tracer (issue 13), POV-Ray area_light against the exact CPU shadows (issue 12), then the
+# shadows' cost against occluders that cannot matter and Embree's ways of tracing mesh occluders.
 bench: build
 	@$(MAKE) --no-print-directory deps PACKAGES="$(PACKAGES) $(BENCH_PACKAGES)"
 	bash app/bench/scripts/run-benchmarks.sh $(BUILD_DIR)
 	python3 app/bench/scripts/gi-anchors.py $(BUILD_DIR)
 	python3 app/bench/scripts/shadow-anchor.py $(BUILD_DIR)
+	python3 app/bench/scripts/shadow-occluders.py $(BUILD_DIR)
+	python3 app/bench/scripts/mesh-shadow-rays.py $(BUILD_DIR)
 
 # Core and CLI tests run with LeakSanitizer on. GL tests run with it off: Qt's D-Bus connection
 # and Mesa's dlopen()ed driver keep allocations until exit that are not the project's (seen as
