@@ -592,6 +592,28 @@ TEST(ShadowPolygons, twoCubesAndACubesOwnTangentPlaneUniteByInclusionExclusion)
     EXPECT_GT(both, 3);
 }
 
+/// A ball beside a box under one light: a cap and a polygon together are neither one closed
+/// form nor lines only, so V is exact along each meridian of the cone (the cap's and the
+/// polygon's θ-intervals) with the midpoint rule over the azimuth; it agrees with sampling.
+TEST(ShadowPolygons, aBallBesideABoxIsExactAlongEveryMeridianAndAgreesWithSampling)
+{
+    Scene s;
+    s.objects = {sphere(Vec3(-0.35, 1.5, 0), 0.3), box(Vec3(0.4, 1.0, 0.1), Vec3(0.3), Vec3(0, 35, 10)),
+                 floorPlane()};
+    const ShadowTracer t(s, nullptr);
+    const Light l = sphereLight(Vec3(0.1, 5, 0), 1.0);
+    int azimuthal = 0;
+    for (int i = 0; i <= 20; ++i) {
+        const Vec3 p(-1.0 + 2.0 * i / 20.0, 0.0, 0.05);
+        const core::VisibilityResult r = t.visibility(l, p, kUp, 2, 1e-4);
+        azimuthal += r.method == VisibilityMethod::Azimuthal;
+        EXPECT_NE(r.method, VisibilityMethod::Sampled) << p.x;
+        EXPECT_NEAR(r.v, t.sampledVisibility(l, p, kUp, 2, 65536), 5e-4)
+            << p.x << " method " << int(r.method);
+    }
+    EXPECT_GT(azimuthal, 5);
+}
+
 /// A cube that reaches past the light's near side (the light sits in a notch above it, the
 /// segments to its far part pass beside the cube) is no region of directions: sampled, within
 /// the asked tolerance of a high-count sampling.
