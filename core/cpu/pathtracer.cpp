@@ -47,17 +47,17 @@ constexpr int kReplicates = 2;
 struct PathSamples
 {
     std::uint64_t stream;
-    std::uint32_t index;
-    int stride;  ///< dimension pairs per depth: one per light, the diffuse direction, the choices
+    std::uint32_t index;  ///< reversed: qmc::scrambledPointReversed
+    int stride;           ///< dimension pairs per depth: one per light, the diffuse direction, the choices
     PathSamples(std::uint64_t seed, std::uint64_t pixel, int sample, int pairsPerDepth) :
         stream(qmc::mix64(qmc::mix64(seed ^ 0xA0761D6478BD642Full) + 0x9E3779B97F4A7C15ull * (pixel + 1)) ^
                (0xD1B54A32D192ED03ull * std::uint64_t(sample % kReplicates + 1))),
-        index(std::uint32_t(sample / kReplicates)), stride(pairsPerDepth)
+        index(qmc::reverseBits(std::uint32_t(sample / kReplicates))), stride(pairsPerDepth)
     { }
     /// Pair `slot` of depth `depth`: slot i < lights for light i's sample, then kDirection, kChoice.
     qmc::Point2 at(int depth, int slot) const
     {
-        return qmc::scrambledPoint(index, qmc::pairKey(stream, std::uint32_t(depth * stride + slot)));
+        return qmc::scrambledPointReversed(index, qmc::pairKey(stream, std::uint32_t(depth * stride + slot)));
     }
 };
 
@@ -294,9 +294,22 @@ struct PathTracer::Impl
                 if (glm::dot(off, off) > s.boundRadius * s.boundRadius)
                     continue;
             }
+            const bool isSelf = s.objectIndex == self;
+            if (s.kind == GeometryKind::Plane) {
+                // A plane is never met again from itself; else its root t = −o_y/d_y in object
+                // space needs only the y rows: reject before the whole transform.
+                if (isSelf)
+                    continue;
+                const double oy =
+                    camera ? s.eyeObj.y
+                           : s.inv[0][1] * o.x + s.inv[1][1] * o.y + s.inv[2][1] * o.z + s.inv[3][1];
+                const double dy = s.invLinear[0][1] * d.x + s.invLinear[1][1] * d.y + s.invLinear[2][1] * d.z;
+                const double t = -oy / dy;
+                if (!(t > 0.0) || !(t < hit.t))
+                    continue;
+            }
             const Vec3 oo = camera ? s.eyeObj : Vec3(s.inv * glm::dvec4(o, 1.0));
             const Vec3 od = s.invLinear * d;
-            const bool isSelf = s.objectIndex == self;
             double t = 0.0;
             Vec3 nObj(0.0);
             bool ok = false;

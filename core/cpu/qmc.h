@@ -47,9 +47,10 @@ inline std::uint32_t reverseBits(std::uint32_t x)
 /// bit i of y by a function of the lower bits only (adding a constant: carries come from
 /// below; multiplying by an odd number: y + y·(c − 1) with c − 1 even; xor with y times an
 /// even number: its bit i depends on bits below i), and each step is a bijection.
-inline std::uint32_t nestedPermutation(std::uint32_t x, std::uint64_t key)
+/// The permutation above as it acts on the reversed value: bit i of the result is bit i of y
+/// flipped by a function of the bits of y below i (and of the key) alone.
+inline std::uint32_t permuteReversed(std::uint32_t y, std::uint64_t key)
 {
-    std::uint32_t y = reverseBits(x);
     const auto a = std::uint32_t(key), b = std::uint32_t(key >> 32);
     y += a;
     y ^= y * 0x3C6EF372u;
@@ -57,7 +58,12 @@ inline std::uint32_t nestedPermutation(std::uint32_t x, std::uint64_t key)
     y ^= y * 0xDAA66D2Eu;
     y ^= y * 0xA54FF53Au;
     y += b;
-    return reverseBits(y);
+    return y;
+}
+
+inline std::uint32_t nestedPermutation(std::uint32_t x, std::uint64_t key)
+{
+    return reverseBits(permuteReversed(reverseBits(x), key));
 }
 
 /// The second coordinate of the base-2 (0, 2)-sequence (Sobol's second dimension): the index's
@@ -66,6 +72,16 @@ inline std::uint32_t nestedPermutation(std::uint32_t x, std::uint64_t key)
 struct SobolSecondTables
 {
     std::uint32_t byte[4][256] {};
+    /// The same map on reversed bits: rev(sobolSecond(rev(r))), also linear over xor.
+    std::uint32_t reversedByte[4][256] {};
+    static constexpr std::uint32_t reverse(std::uint32_t x)
+    {
+        std::uint32_t r = 0;
+        for (int b = 0; b < 32; ++b)
+            if (x & (1u << b))
+                r |= 1u << (31 - b);
+        return r;
+    }
     constexpr SobolSecondTables()
     {
         std::uint32_t v[32] {};
@@ -75,8 +91,11 @@ struct SobolSecondTables
         for (int k = 0; k < 4; ++k)
             for (int x = 0; x < 256; ++x)
                 for (int b = 0; b < 8; ++b)
-                    if (x & (1 << b))
+                    if (x & (1 << b)) {
                         byte[k][x] ^= v[8 * k + b];
+                        // Bit 8k + b of r is bit 31 − 8k − b of the index.
+                        reversedByte[k][x] ^= reverse(v[31 - 8 * k - b]);
+                    }
     }
 };
 inline constexpr SobolSecondTables kSobolSecond {};
@@ -85,6 +104,13 @@ inline std::uint32_t sobolSecond(std::uint32_t index)
 {
     return kSobolSecond.byte[0][index & 0xFFu] ^ kSobolSecond.byte[1][(index >> 8) & 0xFFu] ^
            kSobolSecond.byte[2][(index >> 16) & 0xFFu] ^ kSobolSecond.byte[3][index >> 24];
+}
+
+/// rev(sobolSecond(rev(r))).
+inline std::uint32_t sobolSecondReversed(std::uint32_t r)
+{
+    return kSobolSecond.reversedByte[0][r & 0xFFu] ^ kSobolSecond.reversedByte[1][(r >> 8) & 0xFFu] ^
+           kSobolSecond.reversedByte[2][(r >> 16) & 0xFFu] ^ kSobolSecond.reversedByte[3][r >> 24];
 }
 
 struct Point2
@@ -99,23 +125,40 @@ inline void sequencePoint(std::uint32_t index, std::uint32_t &x, std::uint32_t &
     y = sobolSecond(index);
 }
 
+/// The keys of one pair's scrambles, from its (already hashed) key: the index is shuffled with
+/// the key itself; x, y and the low bits get one multiply by a distinct odd constant each,
+/// after folding the high half in, so that they differ in every bit.
+struct SubKeys
+{
+    std::uint64_t x, y, low;
+};
+inline SubKeys subKeys(std::uint64_t key)
+{
+    const std::uint64_t f = key ^ (key >> 29);
+    return {f * 0x632BE59BD9B4E019ull, f * 0x8CB92BA72F3D8DD7ull, f * 0x2545F4914F6CDD1Dull};
+}
+
 /// Point `index` of the randomised sequence keyed by `key` (one key per pixel, replicate and
 /// dimension pair): the index shuffled, both coordinates scrambled, then 20 random bits below
 /// the 32 of the net (so that u and v are uniform in [0, 1), not on a grid). u, v < 1 exactly.
+/// `reversedIndex` is reverseBits(index) (the same for every pair of a path: computed once).
+inline Point2 scrambledPointReversed(std::uint32_t reversedIndex, std::uint64_t key)
+{
+    const SubKeys k = subKeys(key);
+    // With s = nestedPermutation(index) = rev(r), r = permuteReversed(rev(index)): the point
+    // (rev(s), sobolSecond(s)) scrambled is x = rev(permuteReversed(s)) and
+    // y = rev(permuteReversed(rev(sobolSecond(s)))) = rev(permuteReversed(sobolSecondReversed(r))).
+    const std::uint32_t r = permuteReversed(reversedIndex, key);
+    const std::uint32_t x = reverseBits(permuteReversed(reverseBits(r), k.x));
+    const std::uint32_t y = reverseBits(permuteReversed(sobolSecondReversed(r), k.y));
+    constexpr double kBelow = 0x1.0p-20;
+    const double fu = double(k.low >> 44) * kBelow, fv = double((k.low >> 8) & 0xFFFFFu) * kBelow;
+    return {(double(x) + fu) * 0x1.0p-32, (double(y) + fv) * 0x1.0p-32};
+}
+
 inline Point2 scrambledPoint(std::uint32_t index, std::uint64_t key)
 {
-    // Four sub-keys from the (already hashed) key: one multiply by a distinct odd constant each,
-    // after folding the high half in, so that they differ in every bit.
-    const std::uint64_t f = key ^ (key >> 29);
-    const std::uint64_t k1 = key, k2 = f * 0x632BE59BD9B4E019ull;
-    const std::uint64_t k3 = f * 0x8CB92BA72F3D8DD7ull, k4 = f * 0x2545F4914F6CDD1Dull;
-    std::uint32_t x, y;
-    sequencePoint(nestedPermutation(index, k1), x, y);
-    x = nestedPermutation(x, k2);
-    y = nestedPermutation(y, k3);
-    constexpr double kBelow = 0x1.0p-20;
-    const double fu = double(k4 >> 44) * kBelow, fv = double((k4 >> 8) & 0xFFFFFu) * kBelow;
-    return {(double(x) + fu) * 0x1.0p-32, (double(y) + fv) * 0x1.0p-32};
+    return scrambledPointReversed(reverseBits(index), key);
 }
 
 /// The key of dimension pair `pair` of one path stream (pixel and replicate folded into `stream`).

@@ -62,6 +62,21 @@ TEST(QmcSampler, theUnscrambledSequenceIsTheBaseTwoZeroTwoSequence)
     }
 }
 
+TEST(QmcSampler, aPointIsTheShuffledIndexsSequencePointWithBothCoordinatesScrambled)
+{
+    // scrambledPoint works on reversed bits to save reversals: it must equal the definition.
+    for (std::uint64_t key : {1ull, 0xC0FFEEull, 0x8000000000000001ull}) {
+        const qmc::SubKeys k = qmc::subKeys(key);
+        for (std::uint32_t index : {0u, 1u, 2u, 3u, 17u, 1000u, 65535u, 0xFFFFFFFFu}) {
+            std::uint32_t x, y;
+            qmc::sequencePoint(qmc::nestedPermutation(index, key), x, y);
+            const qmc::Point2 p = qmc::scrambledPoint(index, key);
+            EXPECT_EQ(std::uint32_t(p.u * 0x1.0p32), qmc::nestedPermutation(x, k.x)) << index;
+            EXPECT_EQ(std::uint32_t(p.v * 0x1.0p32), qmc::nestedPermutation(y, k.y)) << index;
+        }
+    }
+}
+
 TEST(QmcSampler, everyAlignedBlockOfEveryRandomisedSequenceIsAZeroMTwoNet)
 {
     for (std::uint64_t key : {3ull, 77ull, 0xDEADBEEFull, 0xFEDCBA9876543210ull}) {
