@@ -524,7 +524,7 @@ bool ShadowTracer::occluded(const Vec3 &p, const Vec3 &w, double tMax, int self)
     stack[top++] = 0;
     while (top > 0) {
         const Node &node = m_nodes[size_t(stack[--top])];
-        if (!meets(node.centre, node.radius))
+        if (node.count == 0 && !meets(node.centre, node.radius))  // a leaf's occluders are tested below
             continue;
         if (node.count == 0) {
             const int left = int(&node - m_nodes.data()) + 1;
@@ -618,7 +618,7 @@ bool ShadowTracer::anyCandidate(const Cone &cone, int self, std::vector<int> &ca
     stack[top++] = 0;
     while (top > 0) {
         const Node &node = m_nodes[size_t(stack[--top])];
-        if (!mayMeet(node.centre, node.radius))
+        if (node.count == 0 && !mayMeet(node.centre, node.radius))  // a leaf's occluders are tested below
             continue;
         if (node.count == 0) {
             stack[top++] = node.first;
