@@ -850,7 +850,6 @@ double ShadowTracer::sampledVisibility(const Light &light, const Vec3 &p, const 
 {
     Light l = light;
     l.shadows = true;
-    VisibilityResult r;
     // Build the cone as visibility() does, then sample it whatever the occluders.
     const bool directional = l.type == LightType::Directional;
     Cone cone;

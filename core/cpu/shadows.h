@@ -95,7 +95,6 @@ private:
     std::unique_ptr<TriangleRays> m_meshRays;  ///< the casting meshes; null when there are none
     unsigned m_meshCount = 0;
     double m_meshExtent = 0.0;  ///< largest |coordinate| of any mesh vertex (for tnear)
-    int m_meshOccluder = -1;    ///< index into m_occluders of the one entry standing for all meshes
 };
 
 }  // namespace core

@@ -16,9 +16,14 @@ std::vector<std::uint8_t> Image::toRgba8() const
 // v in [0, 1] the truncation of the positive 255·v + 0.5 is its floor: CONTRACT §1's rounding
 // without a libm call. GCC if-converts (and so vectorises) the comparisons only without
 // -ftrapping-math; the project never enables floating-point traps, so the attribute changes no
-// result.
-__attribute__((optimize("no-trapping-math"))) void quantizeRgba8(const float *src, std::uint8_t *dst,
-                                                                 std::size_t n)
+// result. Clang has no per-function `optimize` attribute (it warns on it) and does not trap by
+// default (-fno-trapping-math), so it needs none.
+#if defined(__GNUC__) && !defined(__clang__)
+#define PHONG_NO_TRAPPING_MATH __attribute__((optimize("no-trapping-math")))
+#else
+#define PHONG_NO_TRAPPING_MATH
+#endif
+PHONG_NO_TRAPPING_MATH void quantizeRgba8(const float *src, std::uint8_t *dst, std::size_t n)
 {
     for (std::size_t k = 0; k < n; ++k) {
         float v = src[k];
