@@ -13,7 +13,7 @@ file(GLOB CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.c
 foreach(src IN LISTS CORE_TESTS)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE phong_core phong_io phong_cpu phong_analysis GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE phong_core phong_io phong_cpu phong_analysis phong_view GTest::gtest GTest::gtest_main)
   if(rapidcheck_FOUND)
     target_link_libraries(${name} PRIVATE rapidcheck)
     target_compile_definitions(${name} PRIVATE PHONG_HAVE_RAPIDCHECK=1)

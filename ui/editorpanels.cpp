@@ -1,5 +1,6 @@
 #include "ui/editorpanels.h"
 
+#include "core/view/cameragestures.h"
 #include "ui/editing/document.h"
 #include "ui/editing/settings.h"
 #include "ui/panels/globaltargets.h"
@@ -141,17 +142,9 @@ EditorPanels::EditorPanels(const WindowParts &parts) :
     window->installEventFilter(this);
 }
 
-core::Camera EditorPanels::frameSelected(const core::Scene &scene, const std::vector<core::Mesh> &meshes,
-                                         int object)
+core::Camera EditorPanels::frameSelected(const core::Scene &scene, const core::MeshList &meshes, int object)
 {
-    if (object < 0 || object >= int(scene.objects.size()))
-        return ScenePanel::frameAll(scene, meshes);
-    core::Scene only = scene;
-    only.objects = {scene.objects[size_t(object)]};
-    std::vector<core::Mesh> mesh;
-    if (size_t(object) < meshes.size())
-        mesh.push_back(meshes[size_t(object)]);
-    return ScenePanel::frameAll(only, mesh);
+    return core::frameObject(scene, meshes, object);
 }
 
 bool EditorPanels::eventFilter(QObject *watched, QEvent *event)

@@ -5,7 +5,7 @@
 // Reset Camera, and the window's geometry and dock layout remembered in the editor's settings
 // (ui/editing/settings.h):
 // restored when the window is first shown, saved when it closes.
-#include "core/model/mesh.h"
+#include "core/model/meshset.h"
 #include "core/model/scene.h"
 #include "ui/windowparts.h"
 
@@ -48,8 +48,7 @@ public:
     QAction *frameSelectedAction() const { return m_frameSelected; }
     /// ScenePanel::frameAll for object `object` alone (View → Frame Selected, Shift+F); an
     /// out-of-range index frames everything.
-    static core::Camera frameSelected(const core::Scene &scene, const std::vector<core::Mesh> &meshes,
-                                      int object);
+    static core::Camera frameSelected(const core::Scene &scene, const core::MeshList &meshes, int object);
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override;

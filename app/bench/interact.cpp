@@ -149,7 +149,8 @@ void declareInteractOptions(cli::Command &command, InteractOptions &opt)
         .integer("--input-hz", opt.inputHz, 1, 1000)
         .option("--viewport",
                 [&opt](const std::string &v) -> std::optional<std::string> {
-                    const std::optional<ui::ViewportHost> host = ui::viewportHostFromName(QString::fromStdString(v));
+                    const std::optional<ui::ViewportHost> host =
+                        ui::viewportHostFromName(QString::fromStdString(v));
                     if (!host)
                         return "bad --viewport '" + v + "': expected widget or native";
                     opt.host = *host;
@@ -416,7 +417,7 @@ int runInteractBench(int argc, char **argv)
         return command.usageError("--qt-native goes with --viewport widget");
 
     core::Scene scene = core::defaultScene();
-    std::vector<core::Mesh> meshes;
+    core::MeshList meshes;
     QString scenePath;
     if (opt.scenePath != ":default") {
         core::Result<core::OpenedScene> opened = core::openSceneFile(opt.scenePath);

@@ -259,10 +259,10 @@ int runTradeoffCommand(const Options &opt, int argc, char **argv)
     }
 
     // File geometry: meshes read once, paths relative to the scene file's folder.
-    std::vector<core::Mesh> meshes;
+    core::MeshList meshes;
 #ifdef PHONG_HAVE_MODEL_IMPORT
     core::SceneMeshFailure failed;
-    core::Result<std::vector<core::Mesh>> loaded =
+    core::Result<core::MeshList> loaded =
         core::loadSceneMeshes(scene, core::cliDirectoryOf(opt.scenePath), {}, &failed);
     if (!loaded)
         return kErrors.inputError(opt.scenePath + ": objects[" + std::to_string(failed.object) +

@@ -131,8 +131,8 @@ int main(int argc, char **argv)
         return fail(kExitBadInput, QStringLiteral("--size and --samples go with --screenshot"));
     int width = 0, height = 0;
     if (parser.isSet(sizeOption) && !parseSize(parser.value(sizeOption), width, height))
-        return fail(kExitBadInput,
-                    QString::fromStdString(core::cliBadImageSizeMessage(parser.value(sizeOption).toStdString())));
+        return fail(kExitBadInput, QString::fromStdString(
+                                       core::cliBadImageSizeMessage(parser.value(sizeOption).toStdString())));
     std::optional<ui::ViewportHost> host;
     if (parser.isSet(viewportOption)) {
         host = ui::viewportHostFromName(parser.value(viewportOption));
@@ -157,7 +157,7 @@ int main(int argc, char **argv)
 
     // The scene is read before the window exists: bad input is exit 2 even without a display.
     core::Scene scene = core::defaultScene();
-    std::vector<core::Mesh> meshes;
+    core::MeshList meshes;
     QString scenePath;
     if (!positional.isEmpty()) {
         scenePath = positional.first();

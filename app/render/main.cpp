@@ -269,18 +269,18 @@ int run(int argc, char **argv)
             return command.inputError(error.empty() ? opt.scenePath + ": the GL backend failed" : error);
     } else {
         // File geometry: the meshes are read here, paths relative to the scene file's folder.
-        std::vector<core::Mesh> meshes;
+        core::MeshList meshes;
 #ifdef PHONG_HAVE_MODEL_IMPORT
         // In a child process with a time limit: a model that hangs Assimp is stopped.
         core::SceneMeshFailure failed;
-        core::Result<std::vector<core::Mesh>> loaded = core::loadSceneMeshes(scene, sceneDir, {}, &failed);
+        core::Result<core::MeshList> loaded = core::loadSceneMeshes(scene, sceneDir, {}, &failed);
         if (!loaded)
             return command.inputError(opt.scenePath + ": objects[" + std::to_string(failed.object) +
                                       "].geometry.file: " + loaded.error().message());
         meshes = std::move(loaded).value();
         // Meshes are traced through the Embree module: say so in one line if it cannot load.
         if (std::any_of(meshes.begin(), meshes.end(),
-                        [](const core::Mesh &m) { return !m.positions.empty(); }))
+                        [](const core::MeshHandle &m) { return m && !m->positions.empty(); }))
             if (const std::optional<std::string> why = core::TriangleRays::unavailable())
                 return command.inputError(opt.scenePath + ": " + *why);
 #else

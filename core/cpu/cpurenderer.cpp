@@ -318,9 +318,10 @@ private:
             m_analytic.push_back(a);
             return;
         }
-        if (!m_options.meshes || index >= m_options.meshes->size())
+        const Mesh *handle = meshAt(m_options.meshes, index);
+        if (!handle)
             return;
-        const Mesh &mesh = (*m_options.meshes)[index];
+        const Mesh &mesh = *handle;
         WorldMesh<T> w;
         w.material = material;
         w.objectIndex = int(index);

@@ -3,7 +3,7 @@
 // Evaluates CONTRACT §1 per pixel in double precision (or float, to measure precision) on
 // exact geometry: builtin spheres, planes and cubes are intersected analytically.
 #include "core/model/image.h"
-#include "core/model/mesh.h"
+#include "core/model/meshset.h"
 #include "core/model/scene.h"
 
 #include <vector>
@@ -22,9 +22,9 @@ struct CpuRenderOptions
     /// view shows the V of core::visibilityViewLight(scene, visibilityLight) as a grey (see
     /// renderCpu). Ignored by the other views.
     int visibilityLight = -1;
-    /// Optional per-object meshes for File geometry (index = object index; null or empty =
-    /// object skipped). Builtins ignore it.
-    const std::vector<Mesh> *meshes = nullptr;
+    /// Optional per-object meshes for File geometry (index = object index; no set, no handle
+    /// or an empty mesh = object skipped). Builtins ignore it.
+    const MeshList *meshes = nullptr;
 };
 
 /// Most samples per pixel the CPU renderer takes (a 64 × 64 grid); more count as this many.

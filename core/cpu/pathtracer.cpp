@@ -241,9 +241,10 @@ struct PathTracer::Impl
             surfaces.push_back(s);
             return;
         }
-        if (!options.meshes || index >= options.meshes->size())
+        const Mesh *handle = meshAt(options.meshes, index);
+        if (!handle)
             return;
-        const Mesh &mesh = (*options.meshes)[index];
+        const Mesh &mesh = *handle;
         MeshData m;
         m.material = toEval<double>(object.material);
         m.km = object.material.km;

@@ -13,7 +13,7 @@
 // sequences (core/cpu/qmc.h) keyed by (seed, i, j, k mod 2, the dimension) alone, so the image
 // depends on neither the thread count nor the schedule.
 #include "core/model/image.h"
-#include "core/model/mesh.h"
+#include "core/model/meshset.h"
 #include "core/model/scene.h"
 
 #include <atomic>
@@ -36,7 +36,7 @@ struct PathTraceOptions
     int threads = 0;   ///< 0 = every hardware thread (TBB)
     std::uint64_t seed = 0;
     /// Optional per-object meshes for File geometry (as CpuRenderOptions::meshes).
-    const std::vector<Mesh> *meshes = nullptr;
+    const MeshList *meshes = nullptr;
 };
 
 /// What the accumulated estimate says about itself.

@@ -330,7 +330,7 @@ struct ShadowTracer::Cone
     }
 };
 
-ShadowTracer::ShadowTracer(const Scene &scene, const std::vector<Mesh> *meshes)
+ShadowTracer::ShadowTracer(const Scene &scene, const MeshList *meshes)
 {
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const Object &object = scene.objects[i];
@@ -390,9 +390,10 @@ ShadowTracer::ShadowTracer(const Scene &scene, const std::vector<Mesh> *meshes)
             m_occluders.push_back(o);
             continue;
         }
-        if (!meshes || i >= meshes->size() || (*meshes)[i].positions.empty())
+        const Mesh *handle = meshAt(meshes, i);
+        if (!handle || handle->positions.empty())
             continue;
-        const Mesh &mesh = (*meshes)[i];
+        const Mesh &mesh = *handle;
         std::vector<glm::vec3> world;
         world.reserve(mesh.positions.size());
         Vec3 lo(HUGE_VAL), hi(-HUGE_VAL);

@@ -4,7 +4,7 @@
 // See docs/shadows.md for the method (closed forms where the occluders allow, else stratified
 // sampling with a count chosen for the asked tolerance) and its measured error.
 #include "core/cpu/trianglerays.h"
-#include "core/model/mesh.h"
+#include "core/model/meshset.h"
 #include "core/model/scene.h"
 
 #include <memory>
@@ -49,7 +49,7 @@ class ShadowTracer
 {
 public:
     /// `meshes`: per-object meshes for File geometry (as CpuRenderOptions::meshes).
-    ShadowTracer(const Scene &scene, const std::vector<Mesh> *meshes);
+    ShadowTracer(const Scene &scene, const MeshList *meshes);
     ~ShadowTracer();
     ShadowTracer(const ShadowTracer &) = delete;
     ShadowTracer &operator=(const ShadowTracer &) = delete;

@@ -13,13 +13,13 @@ std::string resolveInFolder(const std::string &folder, const std::string &relati
     return (fs::path(folder) / rel).lexically_normal().string();
 }
 
-Result<std::vector<Mesh>> loadSceneMeshes(const Scene &scene, const std::string &sceneFolder,
-                                          const SceneMeshOptions &options, SceneMeshFailure *failure)
+Result<MeshList> loadSceneMeshes(const Scene &scene, const std::string &sceneFolder,
+                                 const SceneMeshOptions &options, SceneMeshFailure *failure)
 {
     size_t files = 0;
     for (const Object &o : scene.objects)
         files += o.geometry.kind == GeometryKind::File;
-    std::vector<Mesh> meshes(scene.objects.size());
+    MeshList meshes(scene.objects.size());
     size_t done = 0;
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const Geometry &g = scene.objects[i].geometry;
@@ -36,13 +36,14 @@ Result<std::vector<Mesh>> loadSceneMeshes(const Scene &scene, const std::string 
             iso.import.progress = [&options, done, files](float f) {
                 return options.progress(float((double(done) + f) / double(files)));
             };
-        Result<ImportedModel> model = importModelIsolated(path, iso);  // a hanging or crashing Assimp is stopped
+        Result<ImportedModel> model =
+            importModelIsolated(path, iso);  // a hanging or crashing Assimp is stopped
         if (!model) {
             if (failure)
                 *failure = SceneMeshFailure {i, path};
             return model.error();
         }
-        meshes[i] = std::move(model.value().mesh);
+        meshes[i] = std::make_shared<const Mesh>(std::move(model.value().mesh));
         ++done;
     }
     return meshes;
@@ -58,7 +59,7 @@ Result<OpenedScene> openSceneFile(const std::string &path, const MaterialResolve
     std::filesystem::path folder = std::filesystem::absolute(path, ec).parent_path();
     if (ec)
         folder = std::filesystem::path(path).parent_path();
-    Result<std::vector<Mesh>> meshes = loadSceneMeshes(scene.value(), folder.string(), options, failure);
+    Result<MeshList> meshes = loadSceneMeshes(scene.value(), folder.string(), options, failure);
     if (!meshes)
         return meshes.error();
     return OpenedScene {std::move(scene).value(), std::move(meshes).value()};

@@ -6,7 +6,7 @@
 #include "core/io/error.h"
 #include "core/io/isolatedimport.h"
 #include "core/io/sceneio.h"
-#include "core/model/mesh.h"
+#include "core/model/meshset.h"
 #include "core/model/scene.h"
 
 #include <cstddef>
@@ -38,19 +38,18 @@ struct SceneMeshFailure
 /// folder leave it unchanged, else folder/relative, lexically normalised.
 std::string resolveInFolder(const std::string &folder, const std::string &relative);
 
-/// One mesh per object of `scene` (index = object index; empty for builtins), the File
+/// One mesh handle per object of `scene` (index = object index; null for builtins), the File
 /// objects' models read from resolveInFolder(sceneFolder, geometry.file). The first model that
 /// cannot be read gives its Error (importModel's: the model's path, place and reason) and,
 /// when `failure` is given, the object and path; a cancel gives the Error "cancelled".
-Result<std::vector<Mesh>> loadSceneMeshes(const Scene &scene, const std::string &sceneFolder,
-                                          const SceneMeshOptions &options = {},
-                                          SceneMeshFailure *failure = nullptr);
+Result<MeshList> loadSceneMeshes(const Scene &scene, const std::string &sceneFolder,
+                                 const SceneMeshOptions &options = {}, SceneMeshFailure *failure = nullptr);
 
 /// A scene file and its File models, as a program opens it.
 struct OpenedScene
 {
     Scene scene;
-    std::vector<Mesh> meshes;  ///< loadSceneMeshes's: index = object index
+    MeshList meshes;  ///< loadSceneMeshes's: index = object index
 };
 
 /// The one way to open a scene file in one go: readSceneFile(path, resolver), then

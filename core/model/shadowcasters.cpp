@@ -104,8 +104,8 @@ bool canShadow(const Light &light, const BoundingSphere &caster, const BoundingS
     const Vec3 l = -light.direction / len;
     const double halfAngle = 0.5 * glm::radians(std::clamp(light.angularDiameterDeg, 0.0, 90.0));
     double t = 0.0;
-    const double dist = distanceToSegment(caster.centre, receiver.centre, l,
-                                          std::numeric_limits<double>::infinity(), t);
+    const double dist =
+        distanceToSegment(caster.centre, receiver.centre, l, std::numeric_limits<double>::infinity(), t);
     return dist <= slack + t * std::tan(halfAngle);
 }
 
@@ -144,7 +144,7 @@ bool planeCanShadow(const Object &plane, const Light &light, const BoundingSpher
 
 }  // namespace
 
-std::vector<int> shadowCasters(const Scene &scene, const Light &light, const std::vector<Mesh> *meshes,
+std::vector<int> shadowCasters(const Scene &scene, const Light &light, const MeshList *meshes,
                                const std::vector<bool> *receivers)
 {
     std::vector<int> casters;
@@ -153,7 +153,7 @@ std::vector<int> shadowCasters(const Scene &scene, const Light &light, const std
     const size_t n = scene.objects.size();
     std::vector<std::optional<BoundingSphere>> spheres(n);
     for (size_t i = 0; i < n; ++i)
-        spheres[i] = worldBoundingSphere(scene.objects[i], meshes && i < meshes->size() ? &(*meshes)[i] : nullptr);
+        spheres[i] = worldBoundingSphere(scene.objects[i], meshAt(meshes, i));
     for (size_t c = 0; c < n; ++c) {
         if (!scene.objects[c].castsShadows || !spheres[c])
             continue;

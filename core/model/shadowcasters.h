@@ -2,7 +2,7 @@
 // Which objects can shadow what (CONTRACT §4), from bounding spheres alone: the part of the
 // shadow work both renderers share and the variant key asks about (HAS_SHADOWS). "Can" is
 // conservative: a caster that passes may still hide nothing, one that fails hides nothing.
-#include "core/model/mesh.h"
+#include "core/model/meshset.h"
 #include "core/model/scene.h"
 
 #include <optional>
@@ -40,7 +40,7 @@ bool canShadow(const Light &light, const BoundingSphere &caster, const BoundingS
 /// here: its self-shadow is its terminator, which needs no caster (isConvexBuiltin). Empty
 /// when the light is disabled, ambient or has shadows false. `meshes` as CpuRenderOptions::meshes;
 /// a File object without a mesh is neither caster nor receiver.
-std::vector<int> shadowCasters(const Scene &scene, const Light &light, const std::vector<Mesh> *meshes,
+std::vector<int> shadowCasters(const Scene &scene, const Light &light, const MeshList *meshes,
                                const std::vector<bool> *receivers = nullptr);
 
 /// Whether the light is a finite one for §4: radius > 0 (point, spot) or angularDiameterDeg > 0

@@ -90,7 +90,7 @@ namespace {
 /// Whether the shader needs the shadow code for `light`: shadows on, and a caster that can
 /// reach a receiver (a finite light also softens a convex object's own terminator, so any
 /// object that casts is enough).
-bool needsShadowCode(const Scene &scene, const Light &light, const std::vector<Mesh> *meshes)
+bool needsShadowCode(const Scene &scene, const Light &light, const MeshList *meshes)
 {
     return light.enabled && light.shadows && usesField(light.type, kFieldShadows) &&
            (!shadowCasters(scene, light, meshes).empty() ||
@@ -100,7 +100,7 @@ bool needsShadowCode(const Scene &scene, const Light &light, const std::vector<M
 
 /// The visibility view's key: the light counts (the array the shader indexes), the shown
 /// light and its own shadow flags; no term of the equation.
-VariantKey visibilityKeyFor(const Scene &scene, const std::vector<Mesh> *meshes, int selectedLight)
+VariantKey visibilityKeyFor(const Scene &scene, const MeshList *meshes, int selectedLight)
 {
     VariantKey key;
     for (const Light &light : scene.lights)
@@ -123,8 +123,7 @@ VariantKey visibilityKeyFor(const Scene &scene, const std::vector<Mesh> *meshes,
 
 }  // namespace
 
-VariantKey variantKeyFor(const Scene &scene, TermView termView, const std::vector<Mesh> *meshes,
-                         int selectedLight)
+VariantKey variantKeyFor(const Scene &scene, TermView termView, const MeshList *meshes, int selectedLight)
 {
     if (termView == TermView::Visibility)
         return visibilityKeyFor(scene, meshes, selectedLight);

@@ -3,7 +3,7 @@
 // Computed here without a GPU and unit-tested; ui/ turns it into #defines after #version
 // (glslDefines) and caches one program per key; the CPU renderer skips the same features.
 #include "core/model/lighttypes.h"
-#include "core/model/mesh.h"
+#include "core/model/meshset.h"
 #include "core/model/scene.h"
 
 #include <array>
@@ -69,7 +69,7 @@ int visibilityViewLight(const Scene &scene, int selected);
 /// its key has no specular, attenuation, cone or steep-power code, the shadow flags of that
 /// light alone, and the scene's encoding (V is written like any other colour).
 VariantKey variantKeyFor(const Scene &scene, TermView termView = TermView::Combined,
-                         const std::vector<Mesh> *meshes = nullptr, int selectedLight = -1);
+                         const MeshList *meshes = nullptr, int selectedLight = -1);
 /// The key that enables every feature with `maxLightsPerType` lights each: the uber shader.
 /// Every HAS_* flag is true and every light count is `maxLightsPerType` (negative → 0);
 /// interpolation, reflection, term view and encoding are not features but choices, so they

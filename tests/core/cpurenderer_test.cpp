@@ -333,7 +333,7 @@ TEST(CpuRenderer, meshCubeMatchesBuiltinCube)
     const Image builtin = render(s, w, h);
     s.objects[0].geometry.kind = core::GeometryKind::File;
     s.objects[0].geometry.file = "cube.obj";
-    const std::vector<core::Mesh> meshes = {core::makeCube()};
+    const core::MeshList meshes = core::shareMeshes({core::makeCube()});
     core::CpuRenderOptions o;
     o.width = w;
     o.height = h;
@@ -369,7 +369,7 @@ TEST(CpuRenderer, meshInterpolationModesAgreeWhereLightingIsLinearAndDifferOnCur
     o.transform.rotateDeg = {20, 30, 0};
     o.material.ks = core::Color(0.0);
     s.objects = {o};
-    const std::vector<core::Mesh> cube = {core::makeCube()};
+    const core::MeshList cube = core::shareMeshes({core::makeCube()});
     core::CpuRenderOptions opt;
     opt.width = 64;
     opt.height = 48;
@@ -385,7 +385,7 @@ TEST(CpuRenderer, meshInterpolationModesAgreeWhereLightingIsLinearAndDifferOnCur
         ASSERT_NEAR(images[0].rgba[k], images[2].rgba[k], 1e-5f) << k;
     }
 
-    const std::vector<core::Mesh> ball = {core::makeSphere(12)};
+    const core::MeshList ball = core::shareMeshes({core::makeSphere(12)});
     opt.meshes = &ball;
     s.objects[0].material.ks = core::Color(0.6);
     s.objects[0].material.shininess = 40;
@@ -472,7 +472,7 @@ TEST(CpuRenderer, eightBitRowsEqualTheQuantisedFloatImage)
     s.objects.push_back(cube);
     s.lights[1].shadows = true;
     s.lights[1].radius = 0.3;
-    const std::vector<core::Mesh> meshes = {core::Mesh(), core::Mesh(), core::makeCube()};
+    const core::MeshList meshes = core::shareMeshes({core::Mesh(), core::Mesh(), core::makeCube()});
     struct Case
     {
         int samples;

@@ -37,7 +37,7 @@ bool mapped(const std::string &library)
 /// What phong-render does for a local scene on the cpu backend, to a file.
 void renderLikePhongRender(const core::Scene &scene, const std::string &folder)
 {
-    const core::Result<std::vector<core::Mesh>> meshes = core::loadSceneMeshes(scene, folder);
+    const core::Result<core::MeshList> meshes = core::loadSceneMeshes(scene, folder);
     ASSERT_TRUE(meshes) << meshes.error().rawMessage();
     core::CpuRenderOptions o;
     o.width = 48;

@@ -1,6 +1,6 @@
 // core/io/scenemeshes.h: the one scene-to-meshes loader and its one path rule.
-#include "core/io/scenemeshes.h"
 #include "core/io/sceneio.h"
+#include "core/io/scenemeshes.h"
 
 #include <gtest/gtest.h>
 
@@ -40,12 +40,13 @@ TEST(SceneMeshes, pathsAreRelativeToTheSceneFolderAndAbsolutePathsStay)
 TEST(SceneMeshes, aFileObjectGetsItsModelAndBuiltinsGetEmptyMeshes)
 {
     const core::Scene s = sceneWithModel("tetra.obj");
-    const core::Result<std::vector<core::Mesh>> meshes = core::loadSceneMeshes(s, kModels);
+    const core::Result<core::MeshList> meshes = core::loadSceneMeshes(s, kModels);
     ASSERT_TRUE(meshes) << meshes.error().rawMessage();
     ASSERT_EQ(meshes.value().size(), s.objects.size());
     for (size_t i = 0; i + 1 < s.objects.size(); ++i)
-        EXPECT_TRUE(meshes.value()[i].positions.empty()) << "builtin object " << i;
-    EXPECT_EQ(meshes.value().back().triangleCount(), 4u);  // a tetrahedron
+        EXPECT_EQ(meshes.value()[i], nullptr) << "builtin object " << i;
+    ASSERT_NE(meshes.value().back(), nullptr);
+    EXPECT_EQ(meshes.value().back()->triangleCount(), 4u);  // a tetrahedron
 }
 
 TEST(SceneMeshes, theFirstUnreadableModelNamesItsObjectAndThePathOpened)
@@ -53,8 +54,7 @@ TEST(SceneMeshes, theFirstUnreadableModelNamesItsObjectAndThePathOpened)
     core::Scene s = sceneWithModel("tetra.obj");
     s.objects.push_back(sceneWithModel("missing/none.obj").objects.back());
     core::SceneMeshFailure failed;
-    const core::Result<std::vector<core::Mesh>> meshes =
-        core::loadSceneMeshes(s, kModels, {}, &failed);
+    const core::Result<core::MeshList> meshes = core::loadSceneMeshes(s, kModels, {}, &failed);
     ASSERT_FALSE(meshes);
     EXPECT_EQ(failed.object, s.objects.size() - 1);
     EXPECT_EQ(failed.path, std::string(kModels) + "/missing/none.obj");
@@ -93,7 +93,8 @@ namespace {
 
 TEST(SceneMeshes, openingASceneFileReadsItsModelsFromTheFilesFolder)
 {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("scenemeshes_test-" + std::to_string(::getpid()));
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("scenemeshes_test-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir / "sub");
     std::filesystem::copy_file(kModels + "/tetra.obj", dir / "sub" / "tetra.obj",
                                std::filesystem::copy_options::overwrite_existing);
@@ -103,7 +104,8 @@ TEST(SceneMeshes, openingASceneFileReadsItsModelsFromTheFilesFolder)
     ASSERT_TRUE(opened) << opened.error().rawMessage();
     EXPECT_EQ(opened.value().scene, sceneWithModel("sub/tetra.obj"));
     ASSERT_EQ(opened.value().meshes.size(), opened.value().scene.objects.size());
-    EXPECT_EQ(opened.value().meshes.back().triangleCount(), 4u);
+    ASSERT_NE(opened.value().meshes.back(), nullptr);
+    EXPECT_EQ(opened.value().meshes.back()->triangleCount(), 4u);
 
     // A model that is not there: the model's error, the scene not half-opened.
     ASSERT_TRUE(core::writeFileAtomically(file, core::writeScene(sceneWithModel("sub/gone.obj"))));

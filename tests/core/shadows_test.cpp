@@ -420,7 +420,7 @@ TEST(ShadowVisibility, aMeshOccluderThroughEmbreeCastsTheShadowOfTheSameBuiltinC
     Scene mesh = builtin;
     mesh.objects[0].geometry.kind = core::GeometryKind::File;
     mesh.objects[0].geometry.file = "cube.obj";
-    const std::vector<core::Mesh> meshes = {core::makeCube(), core::Mesh {}};
+    const core::MeshList meshes = core::shareMeshes({core::makeCube(), core::Mesh {}});
     const ShadowTracer tb(builtin, nullptr), tm(mesh, &meshes);
     const Light hard = sphereLight(Vec3(0.3, 6, 0.2), 0.0);
     const Light soft = sphereLight(Vec3(0.3, 6, 0.2), 0.4);

@@ -729,7 +729,7 @@ TEST(VariantKeyShadows, aLoneMeshCanShadowItselfOnceItsMeshIsKnown)
     s.objects[0].geometry.kind = GeometryKind::File;
     s.objects[0].geometry.file = "cup.obj";
     EXPECT_FALSE(keyOf(s).shadows) << "a File object without a mesh is not drawn";
-    const std::vector<Mesh> meshes = {core::makeBuiltin(Geometry {})};
+    const MeshList meshes = core::shareMeshes({core::makeBuiltin(Geometry {})});
     EXPECT_TRUE(variantKeyFor(s, TermView::Combined, &meshes).shadows);
 }
 

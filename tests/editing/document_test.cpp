@@ -32,26 +32,26 @@ TEST(Document, emitsChangedOnlyWhenAValueReallyChanges)
 }
 
 /// A scene whose first object is a File model with a (small) mesh, and its mesh set.
-core::Scene sceneWithModel(std::vector<core::Mesh> &meshes)
+core::Scene sceneWithModel(core::MeshList &meshes)
 {
     core::Scene scene = core::defaultScene();
     scene.objects.resize(1);
     scene.objects[0].geometry.kind = core::GeometryKind::File;
     scene.objects[0].geometry.file = "model.obj";
-    meshes = {core::makeSphere(32)};
+    meshes = core::shareMeshes({core::makeSphere(32)});
     return scene;
 }
 
 TEST(Document, undoStepsShareTheOneMeshSetAndUndoPutsBackThatVerySet)
 {
     ui::Document doc;
-    std::vector<core::Mesh> meshes;
+    core::MeshList meshes;
     const core::Scene scene = sceneWithModel(meshes);
     doc.setScene(scene, {}, meshes);
     const core::MeshSet loaded = doc.meshSet();
     ASSERT_TRUE(loaded);
     ASSERT_EQ(loaded->size(), 1u);
-    EXPECT_EQ(loaded->front().positions, meshes.front().positions);
+    EXPECT_EQ(loaded->front(), meshes.front());  // the handle itself, not a copy
 
     // Value edits keep the set: the same pointer, and no step holds a copy of it.
     core::Material m = doc.scene().objects[0].material;
@@ -90,7 +90,7 @@ TEST(Document, aSceneWithoutModelsHoldsNoMeshSet)
     EXPECT_TRUE(doc.objectMeshes().empty());
     ASSERT_EQ(doc.addObject(core::GeometryKind::Cube), int(core::defaultScene().objects.size()));
     EXPECT_FALSE(doc.meshSet());  // builtins need no mesh list
-    std::vector<core::Mesh> meshes;
+    core::MeshList meshes;
     const core::Scene scene = sceneWithModel(meshes);
     doc.setScene(scene, {}, meshes);
     const core::MeshSet held = doc.meshSet();
@@ -100,6 +100,39 @@ TEST(Document, aSceneWithoutModelsHoldsNoMeshSet)
     doc.setScene(scene, {}, meshes);  // equal meshes, a new set: a replacement
     EXPECT_EQ(replaced.count(), 1);
     EXPECT_NE(doc.meshSet(), held);
+}
+
+TEST(Document, addingOrRemovingAnObjectKeepsEveryOtherMeshHandleAndCopiesNoMesh)
+{
+    ui::Document doc;
+    core::Scene scene = core::defaultScene();
+    scene.objects.resize(3);
+    for (size_t i = 0; i < 3; ++i) {
+        scene.objects[i].geometry.kind = core::GeometryKind::File;
+        scene.objects[i].geometry.file = "model" + std::to_string(i) + ".obj";
+    }
+    const core::MeshList meshes =
+        core::shareMeshes({core::makeSphere(8), core::makeCube(), core::makeSphere(16)});
+    doc.setScene(scene, {}, meshes);
+    ASSERT_EQ(doc.objectMeshes(), meshes);
+
+    // Add: the three handles stay at their indices, the builtin gets none.
+    ASSERT_EQ(doc.addObject(core::GeometryKind::Cube), 3);
+    ASSERT_EQ(doc.objectMeshes().size(), 4u);
+    for (size_t i = 0; i < 3; ++i)
+        EXPECT_EQ(doc.objectMeshes()[i], meshes[i]) << i;
+    EXPECT_EQ(doc.objectMeshes()[3], nullptr);
+    // Remove the first: the others move down one index, the same handles.
+    ASSERT_TRUE(doc.removeObject(0));
+    ASSERT_EQ(doc.objectMeshes().size(), 3u);
+    EXPECT_EQ(doc.objectMeshes()[0], meshes[1]);
+    EXPECT_EQ(doc.objectMeshes()[1], meshes[2]);
+    // Undo puts back the very handles, at their first indices.
+    doc.undoStack()->undo();
+    EXPECT_EQ(doc.objectMeshes().size(), 4u);
+    EXPECT_EQ(doc.objectMeshes()[0], meshes[0]);
+    doc.undoStack()->undo();
+    EXPECT_EQ(doc.objectMeshes(), meshes);
 }
 
 }  // namespace

@@ -645,7 +645,8 @@ TEST_F(Files, bunnyLoadsOnTheWorkerAddsAFileObjectAndTheCameraFramesIt)
     EXPECT_EQ(bunny.geometry.kind, core::GeometryKind::File);
     EXPECT_EQ(bunny.geometry.file, kBunny.toStdString());  // absolute: the scene is untitled
     ASSERT_EQ(window.document()->objectMeshes().size(), scene.objects.size());
-    const core::Mesh &mesh = window.document()->objectMeshes().back();
+    ASSERT_NE(window.document()->objectMeshes().back(), nullptr);
+    const core::Mesh &mesh = *window.document()->objectMeshes().back();
     ASSERT_FALSE(mesh.positions.empty());
     glm::dvec3 lo(1e300), hi(-1e300);
     for (const auto &p : mesh.positions) {

@@ -87,7 +87,7 @@ double fractionDiffering(const core::Image &a, const core::Image &b, double thre
     return 1.0 - compare(a, b, threshold).fractionWithin;
 }
 
-core::Image cpuImage(const core::Scene &scene, const std::vector<core::Mesh> *meshes = nullptr)
+core::Image cpuImage(const core::Scene &scene, const core::MeshList *meshes = nullptr)
 {
     core::CpuRenderOptions o;
     o.width = kW;
@@ -115,7 +115,7 @@ protected:
 
     /// GL against the CPU, printed, with the law that the shadow is in the picture at all.
     Agreement expectAgreement(const core::Scene &scene, const char *what, double fraction,
-                              const std::vector<core::Mesh> *meshes = nullptr, ui::RenderOptions options = {})
+                              const core::MeshList *meshes = nullptr, ui::RenderOptions options = {})
     {
         const core::Image g = gl(scene, options);
         const core::Image c = cpuImage(scene, meshes);
@@ -175,7 +175,7 @@ TEST_F(ShadowsGlTest, noAcneOnBuiltinsOrMeshesDownToGrazingLight)
         meshBall.transform.translate = {1.5, 0.5, 1.5};
         meshBall.transform.scale = glm::dvec3(0.5);
         s.objects.push_back(meshBall);
-        const std::vector<core::Mesh> meshes = {{}, {}, ballMesh};
+        const core::MeshList meshes = core::shareMeshes({{}, {}, ballMesh});
         m_renderer.setObjectMeshes(meshes);
         const core::Image g = gl(s);
         ASSERT_TRUE(m_renderer.lastSceneKey().shadows);

@@ -282,8 +282,8 @@ TEST_F(VariantsTest, theSameMeshSetAfterAMaterialEditUploadsNothingAndIsNotCompa
     core::Scene scene = baseScene();
     for (core::Object &o : scene.objects)
         o.geometry.kind = core::GeometryKind::File;
-    const core::MeshSet meshes = std::make_shared<const std::vector<core::Mesh>>(
-        std::vector<core::Mesh> {core::makeCube(), core::makeSphere(24)});
+    const core::MeshSet meshes =
+        std::make_shared<const core::MeshList>(core::shareMeshes({core::makeCube(), core::makeSphere(24)}));
     m_renderer.setObjectMeshes(meshes);
     render(scene, core::TermView::Combined, std::nullopt);
     const long long uploads = m_renderer.counters().meshUploads;
@@ -295,12 +295,58 @@ TEST_F(VariantsTest, theSameMeshSetAfterAMaterialEditUploadsNothingAndIsNotCompa
     render(scene, core::TermView::Combined, std::nullopt);
     EXPECT_EQ(m_renderer.counters().meshUploads, uploads);
     // A grown set (an object added) keeps the buffers of the meshes that stayed.
-    std::vector<core::Mesh> grown = *meshes;
-    grown.push_back(core::makeSphere(8));
+    core::MeshList grown = *meshes;
+    grown.push_back(std::make_shared<const core::Mesh>(core::makeSphere(8)));
     scene.objects.push_back(scene.objects[1]);
-    m_renderer.setObjectMeshes(std::make_shared<const std::vector<core::Mesh>>(std::move(grown)));
+    m_renderer.setObjectMeshes(std::make_shared<const core::MeshList>(std::move(grown)));
     render(scene, core::TermView::Combined, std::nullopt);
     EXPECT_EQ(m_renderer.counters().meshUploads, uploads + 1);
+}
+
+TEST_F(VariantsTest, addingAnObjectUploadsOnlyItsMeshAndRemovingOneUploadsNothing)
+{
+    // Three models; the document's edits make new sets of the same handles, shifted on removal.
+    core::Scene scene = baseScene();
+    scene.objects.resize(3, scene.objects[1]);
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        scene.objects[i].geometry.kind = core::GeometryKind::File;
+        scene.objects[i].transform.translate = {double(i) - 1.0, 0.0, 0.0};
+        scene.objects[i].transform.scale = glm::dvec3(0.4);
+    }
+    const core::MeshList three =
+        core::shareMeshes({core::makeCube(), core::makeSphere(24), core::makeSphere(12)});
+    m_renderer.setObjectMeshes(std::make_shared<const core::MeshList>(three));
+    render(scene, core::TermView::Combined, std::nullopt);
+    const long long uploads = m_renderer.counters().meshUploads;
+    EXPECT_EQ(uploads, 3);
+
+    // Add a fourth: one upload, the new mesh's.
+    core::MeshList four = three;
+    four.push_back(std::make_shared<const core::Mesh>(core::makeSphere(6)));
+    core::Scene added = scene;
+    added.objects.push_back(scene.objects[0]);
+    added.objects.back().transform.translate = {0.0, 1.0, 0.0};
+    m_renderer.setObjectMeshes(std::make_shared<const core::MeshList>(four));
+    render(added, core::TermView::Combined, std::nullopt);
+    EXPECT_EQ(m_renderer.counters().meshUploads, uploads + 1);
+    EXPECT_EQ(m_renderer.lastDraws(), 4);
+
+    // Remove the first: every other mesh moves down one index and keeps its buffers.
+    core::MeshList rest(four.begin() + 1, four.end());
+    core::Scene removed = added;
+    removed.objects.erase(removed.objects.begin());
+    m_renderer.setObjectMeshes(std::make_shared<const core::MeshList>(rest));
+    const core::Image afterRemoval = render(removed, core::TermView::Combined, std::nullopt);
+    EXPECT_EQ(m_renderer.counters().meshUploads, uploads + 1);
+    EXPECT_EQ(m_renderer.lastDraws(), 3);
+    // ... and draws the image a renderer that never saw the removed object draws.
+    ui::GlRenderer fresh;
+    ASSERT_TRUE(fresh.initialize());
+    fresh.setObjectMeshes(std::make_shared<const core::MeshList>(rest));
+    const core::Image direct = fresh.renderToImage(removed, 48, 36, 1, {});
+    fresh.releaseResources();
+    ASSERT_FALSE(direct.empty());
+    EXPECT_EQ(afterRemoval.rgba, direct.rgba);
 }
 
 TEST_F(VariantsTest, closedMeshesSeenFromOutsideAreCulledAndOthersAreNot)

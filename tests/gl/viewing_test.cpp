@@ -467,7 +467,8 @@ TEST_F(Viewing, importNormalisesAZUpModelSizesAndPlacesItBesideTheSceneFramesAnd
     EXPECT_EQ(o.transform.rotateDeg, glm::dvec3(-90.0, 0.0, 0.0));  // 3DS is Z-up
     EXPECT_EQ(doc()->selectedObject(), 1);
     // World box: largest extent 2 (a builtin's size), right of the sphere, bottoms level.
-    const core::Mesh &mesh = doc()->objectMeshes()[1];
+    ASSERT_NE(doc()->objectMeshes()[1], nullptr);
+    const core::Mesh &mesh = *doc()->objectMeshes()[1];
     const glm::dmat4 m = core::modelMatrix(o.transform);
     glm::dvec3 lo(1e300), hi(-1e300);
     for (const glm::vec3 &p : mesh.positions) {

@@ -143,7 +143,7 @@ TEST(Gizmos, spotConeLinesLeaveTheApexAtTheCutoffAngle)
     spot.cutoffDeg = 25.0;
     s.lights = {spot};
     ui::OverlayLines lines;
-    ui::appendLightGizmos(s, ui::sceneSphere(s, {}), -1, 300, lines);
+    ui::appendLightGizmos(s, core::sceneSphere(s, {}), -1, 300, lines);
     int atCutoff = 0;
     for (size_t k = 0; k + 1 < lines.vertices.size(); k += 2) {
         const glm::dvec3 a(lines.vertices[k].position), b(lines.vertices[k + 1].position);

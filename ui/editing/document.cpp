@@ -110,19 +110,17 @@ Document::~Document()
     m_undoStack->clear();
 }
 
-const std::vector<core::Mesh> &Document::objectMeshes() const
+const core::MeshList &Document::objectMeshes() const
 {
-    static const std::vector<core::Mesh> none;
+    static const core::MeshList none;
     return m_meshes ? *m_meshes : none;
 }
 
-void Document::setScene(const core::Scene &scene, const QString &filePath,
-                        std::vector<core::Mesh> objectMeshes)
+void Document::setScene(const core::Scene &scene, const QString &filePath, core::MeshList objectMeshes)
 {
     setSceneSharing(scene, filePath,
-                    objectMeshes.empty()
-                        ? core::MeshSet()
-                        : std::make_shared<const std::vector<core::Mesh>>(std::move(objectMeshes)));
+                    objectMeshes.empty() ? core::MeshSet()
+                                         : std::make_shared<const core::MeshList>(std::move(objectMeshes)));
 }
 
 void Document::setSceneSharing(const core::Scene &scene, const QString &filePath, core::MeshSet objectMeshes)
@@ -153,7 +151,7 @@ bool Document::resetToDefaults()
         return false;
     SceneCommand::Meshes meshes;
     if (m_meshes)
-        meshes = std::make_shared<const std::vector<core::Mesh>>();
+        meshes = std::make_shared<const core::MeshList>();
     if (!pushEdit(tr("Reset to defaults"), {}, defaults, meshes))
         return false;
     setSelectedObject(0);
@@ -190,7 +188,7 @@ bool Document::pushEdit(const QString &text, const QString &key, const core::Sce
     }
     SceneCommand::Meshes meshesBefore;
     if (meshesAfter)  // the set held now, shared: undo puts back this very set
-        meshesBefore = m_meshes ? m_meshes : std::make_shared<const std::vector<core::Mesh>>();
+        meshesBefore = m_meshes ? m_meshes : std::make_shared<const core::MeshList>();
     const int index = m_undoStack->index();
     const QUndoCommand *previousTop = index > 0 ? m_undoStack->command(index - 1) : nullptr;
     auto *command = new SceneCommand(this, text, key, m_scene, after, std::move(meshesBefore),
@@ -357,7 +355,7 @@ int Document::addObject(core::GeometryKind builtin)
     // Keep the mesh list aligned with the objects when it is in use (File objects exist).
     SceneCommand::Meshes meshes;
     if (m_meshes) {
-        auto grown = std::make_shared<std::vector<core::Mesh>>(*m_meshes);
+        auto grown = std::make_shared<core::MeshList>(*m_meshes);  // handles, not meshes
         grown->resize(after.objects.size());
         meshes = std::move(grown);
     }
@@ -378,7 +376,7 @@ bool Document::removeObject(int index)
     after.objects.erase(after.objects.begin() + index);
     SceneCommand::Meshes meshes;
     if (m_meshes) {
-        auto shrunk = std::make_shared<std::vector<core::Mesh>>(*m_meshes);
+        auto shrunk = std::make_shared<core::MeshList>(*m_meshes);
         if (size_t(index) < shrunk->size())
             shrunk->erase(shrunk->begin() + index);
         meshes = std::move(shrunk);

@@ -50,18 +50,18 @@ public:
     const core::Scene &scene() const { return m_scene; }
     /// The file the scene came from ("" for the default scene).
     QString filePath() const { return m_filePath; }
-    /// Meshes for File geometry, index = object index (empty entries: not loaded).
-    const std::vector<core::Mesh> &objectMeshes() const;
+    /// Meshes for File geometry, index = object index (null handles: builtins, not loaded).
+    const core::MeshList &objectMeshes() const;
     /// The same meshes as the shared, immutable set the undo steps, the renderer and the
-    /// analysis jobs hold (null: none). An edit that keeps the meshes keeps the pointer.
+    /// analysis jobs hold (null: none). An edit that keeps the meshes keeps the pointer; one
+    /// that adds or removes an object makes a new set of the same mesh handles.
     const core::MeshSet &meshSet() const { return m_meshes; }
     /// The history of edits; MainWindow makes its Undo/Redo actions from it.
     QUndoStack *undoStack() const { return m_undoStack; }
 
     /// Replaces the whole scene (File→Open). Emits sceneReplaced() and changed() when the
     /// scene, path or meshes differ. Not undoable: clears the undo stack (a new document).
-    void setScene(const core::Scene &scene, const QString &filePath = {},
-                  std::vector<core::Mesh> objectMeshes = {});
+    void setScene(const core::Scene &scene, const QString &filePath = {}, core::MeshList objectMeshes = {});
     /// The same, sharing a set already held (Save As that rewrote paths keeps the meshes).
     void setSceneSharing(const core::Scene &scene, const QString &filePath, core::MeshSet objectMeshes);
     /// Undoable: the scene becomes core::defaultScene() (no File meshes); false if it is already.

@@ -1,6 +1,6 @@
 #include "ui/editing/importplacement.h"
 
-#include "ui/editing/scenebounds.h"
+#include "core/view/scenebounds.h"
 
 #include <algorithm>
 #include <cctype>
@@ -19,7 +19,7 @@ bool isZUpFormat(const std::string &path)
     return ext == "3ds" || ext == "stl";
 }
 
-core::Transform normalisedPlacement(const core::Scene &scene, const std::vector<core::Mesh> &meshes,
+core::Transform normalisedPlacement(const core::Scene &scene, const core::MeshList &meshes,
                                     const glm::dvec3 &lo, const glm::dvec3 &hi, const std::string &path)
 {
     core::Transform t;
@@ -39,10 +39,10 @@ core::Transform normalisedPlacement(const core::Scene &scene, const std::vector<
         mhi = glm::max(mhi, w);
     }
     // The other objects' world box.
-    glm::dvec3 slo, shi;
-    if (!sceneWorldBox(scene, meshes, slo, shi)) {
-        slo = glm::dvec3(std::numeric_limits<double>::infinity());
-        shi = -slo;
+    glm::dvec3 slo(std::numeric_limits<double>::infinity()), shi(-std::numeric_limits<double>::infinity());
+    if (const std::optional<core::Box> box = core::sceneWorldBox(scene, meshes)) {
+        slo = box->lo;
+        shi = box->hi;
     }
     const glm::dvec3 modelCentre = 0.5 * (mlo + mhi);
     glm::dvec3 target(0.0);  // where the model's box centre goes

@@ -8,8 +8,8 @@
 //   builtin ([−1, 1]³), whatever units the file used (glmark2's cat is 100 times that).
 // - Placed beside what the scene holds: to the right (+X) of the other objects' world box,
 //   a quarter of its size apart, bottoms level; at the origin in an empty scene.
-// Then ModelLoader frames everything (ScenePanel::frameAll) and selects the new object.
-#include "core/model/mesh.h"
+// Then ModelLoader frames everything (core::sceneWorldBox) and selects the new object.
+#include "core/model/meshset.h"
 #include "core/model/scene.h"
 
 #include <string>
@@ -24,7 +24,7 @@ bool isZUpFormat(const std::string &path);
 
 /// The transform of a model whose object-space bounds are [lo, hi], imported from `path`
 /// into `scene` (whose objects and File meshes `meshes` stay as they are).
-core::Transform normalisedPlacement(const core::Scene &scene, const std::vector<core::Mesh> &meshes,
+core::Transform normalisedPlacement(const core::Scene &scene, const core::MeshList &meshes,
                                     const glm::dvec3 &lo, const glm::dvec3 &hi, const std::string &path);
 
 }  // namespace ui

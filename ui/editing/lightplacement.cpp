@@ -1,7 +1,7 @@
 #include "ui/editing/lightplacement.h"
 
 #include "core/model/phongshading.h"
-#include "ui/editing/scenebounds.h"
+#include "core/view/scenebounds.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +20,7 @@ bool insideView(const core::Camera &camera, const glm::dvec3 &p, double fraction
     return std::abs(x) <= fraction && std::abs(y) <= fraction;
 }
 
-core::Light placeNewLight(core::Light light, const core::Scene &scene, const std::vector<core::Mesh> &meshes,
+core::Light placeNewLight(core::Light light, const core::Scene &scene, const core::MeshList &meshes,
                           int ordinal)
 {
     if (light.type == core::LightType::Ambient)
@@ -35,11 +35,11 @@ core::Light placeNewLight(core::Light light, const core::Scene &scene, const std
     const double theta = glm::radians(45.0 + 100.0 * ordinal);
     const glm::dvec3 side = std::cos(theta) * right + std::sin(theta) * up;
     // The scene's bounding sphere (the box's centre and half diagonal), as gizmoAnchor uses.
-    glm::dvec3 lo, hi, c = cam.target;
+    glm::dvec3 c = cam.target;
     double r = 1.0;
-    if (sceneWorldBox(scene, meshes, lo, hi)) {
-        c = 0.5 * (lo + hi);
-        r = std::max(0.5 * glm::length(hi - lo), 1e-6);
+    if (const std::optional<core::Box> box = core::sceneWorldBox(scene, meshes)) {
+        c = 0.5 * (box->lo + box->hi);
+        r = std::max(0.5 * glm::length(box->hi - box->lo), 1e-6);
     }
     if (light.type == core::LightType::Directional) {
         // The handle at c + 1.6 r · dir with dir towards the eye and to the side.

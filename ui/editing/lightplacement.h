@@ -5,7 +5,7 @@
 // the default view (80 % of the frustum at aspect 4:3); a spot aims at the scene's centre; a
 // directional light's handle (centre − 1.6·r·s, see gizmoAnchor) is placed the same way.
 // Names are unique in the scene ("Point 2", "Key copy 2").
-#include "core/model/mesh.h"
+#include "core/model/meshset.h"
 #include "core/model/scene.h"
 
 #include <string>
@@ -16,7 +16,7 @@ namespace ui {
 /// `light` (type and intensity already set) with position/direction chosen as above for the
 /// `ordinal`-th light added (0, 1, …).
 /// `meshes`: the File meshes (index = object index), for the scene's bounds.
-core::Light placeNewLight(core::Light light, const core::Scene &scene, const std::vector<core::Mesh> &meshes,
+core::Light placeNewLight(core::Light light, const core::Scene &scene, const core::MeshList &meshes,
                           int ordinal);
 /// `base` if no light of `scene` has that name, else "base 2", "base 3", … the first free one.
 std::string uniqueLightName(const core::Scene &scene, const std::string &base);

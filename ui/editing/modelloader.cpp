@@ -3,10 +3,10 @@
 #include "core/io/isolatedimport.h"
 #include "core/io/sceneio.h"
 #include "core/io/scenemeshes.h"
+#include "core/view/scenebounds.h"
 #include "ui/editing/dialogs.h"
 #include "ui/editing/document.h"
 #include "ui/editing/importplacement.h"
-#include "ui/editing/scenebounds.h"
 #include "ui/editing/settings.h"
 
 #include <QDir>
@@ -53,7 +53,7 @@ struct ModelLoader::Job
     QString error;
     QString failedFile;
     core::ImportedModel model;
-    std::vector<core::Mesh> meshes;
+    core::MeshList meshes;
 };
 
 std::uint64_t ModelLoader::maxFileBytes()
@@ -186,7 +186,7 @@ void ModelLoader::jobEnded()
     }
     if (ok && job->importOne) {
         core::Scene scene = m_document->scene();
-        std::vector<core::Mesh> meshes = m_document->objectMeshes();
+        core::MeshList meshes = m_document->objectMeshes();  // handles: the other meshes stay shared
         meshes.resize(scene.objects.size());
         core::Object object;
         const QFileInfo info(job->path);
@@ -209,11 +209,12 @@ void ModelLoader::jobEnded()
             object.transform = normalisedPlacement(scene, meshes, job->model.boundsMin, job->model.boundsMax,
                                                    job->path.toStdString());
         scene.objects.push_back(object);
-        meshes.push_back(std::move(job->model.mesh));
+        meshes.push_back(std::make_shared<const core::Mesh>(std::move(job->model.mesh)));
         m_document->setScene(scene, m_document->filePath(), std::move(meshes));
-        glm::dvec3 lo, hi;
-        if (normalise && sceneWorldBox(m_document->scene(), m_document->objectMeshes(), lo, hi))
-            m_document->setCamera(frameBounds(m_document->scene().camera, lo, hi));  // everything
+        const std::optional<core::Box> all =
+            normalise ? core::sceneWorldBox(m_document->scene(), m_document->objectMeshes()) : std::nullopt;
+        if (all)
+            m_document->setCamera(frameBounds(m_document->scene().camera, all->lo, all->hi));  // everything
         else
             m_document->setCamera(
                 frameBounds(m_document->scene().camera, job->model.boundsMin, job->model.boundsMax));
@@ -258,7 +259,7 @@ void ModelLoader::runJob(Job *job)
         return !job->cancel.load();
     };
     core::SceneMeshFailure failed;
-    core::Result<std::vector<core::Mesh>> meshes = core::loadSceneMeshes(
+    core::Result<core::MeshList> meshes = core::loadSceneMeshes(
         job->scene, std::filesystem::path(job->path.toStdString()).parent_path().string(), load, &failed);
     if (!meshes) {
         if (failed.object == core::SceneMeshFailure::kNoObject)

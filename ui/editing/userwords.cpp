@@ -1,5 +1,7 @@
 #include "ui/editing/userwords.h"
 
+#include "core/model/lighttypes.h"
+
 #include <QCoreApplication>
 #include <QRegularExpression>
 
@@ -12,19 +14,15 @@ QString tr(const char *text)
     return QCoreApplication::translate("ui::UserWords", text);
 }
 
+/// "Ambient light", "Point light", …: the light-type table's name, capitalised (so a new type
+/// needs no case here).
 QString typeName(core::LightType type)
 {
-    switch (type) {
-    case core::LightType::Ambient:
-        return tr("Ambient light");
-    case core::LightType::Point:
-        return tr("Point light");
-    case core::LightType::Directional:
-        return tr("Directional light");
-    case core::LightType::Spot:
-        return tr("Spot light");
-    }
-    return tr("Light");
+    const std::string_view name = core::lightTypeInfo(type).name;
+    QString word = QString::fromLatin1(name.data(), qsizetype(name.size()));
+    if (!word.isEmpty())
+        word[0] = word[0].toUpper();
+    return tr("%1 light").arg(word);
 }
 
 /// The panels' names of a field (last path component), the lecture's symbols included.

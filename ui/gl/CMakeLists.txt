@@ -4,7 +4,7 @@
 file(GLOB PHONG_UI_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_library(phong_ui_gl STATIC ${PHONG_UI_GL_SOURCES})
 set_target_properties(phong_ui_gl PROPERTIES AUTOMOC ON POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(phong_ui_gl PUBLIC phong_ui_base Qt6::Gui Qt6::OpenGL phong_core phong_io)
+target_link_libraries(phong_ui_gl PUBLIC phong_ui_base Qt6::Gui Qt6::OpenGL phong_core phong_io phong_view)
 
 # The GLSL is compiled in as Qt resources (":/shaders/phong.vert"), so the binaries need no
 # shader files at run time. For a static library, Qt links the resource object into every

@@ -80,58 +80,8 @@ std::vector<ViewRect> viewRects(ViewLayout layout, int width, int height, core::
             ViewRect {w0, h0, width - w0, height - h0, core::TermView::Specular}};
 }
 
-bool objectBounds(const core::Object &o, const core::Mesh *mesh, glm::dvec3 &lo, glm::dvec3 &hi)
-{
-    switch (o.geometry.kind) {
-    case core::GeometryKind::Sphere:
-    case core::GeometryKind::Cube:
-        lo = glm::dvec3(-1.0);
-        hi = glm::dvec3(1.0);
-        return true;
-    case core::GeometryKind::Plane:
-        lo = glm::dvec3(-1.0, 0.0, -1.0);
-        hi = glm::dvec3(1.0, 0.0, 1.0);
-        return true;
-    case core::GeometryKind::File:
-        if (!mesh || mesh->positions.empty())
-            return false;
-        lo = glm::dvec3(std::numeric_limits<double>::infinity());
-        hi = -lo;
-        for (const glm::vec3 &p : mesh->positions) {
-            lo = glm::min(lo, glm::dvec3(p));
-            hi = glm::max(hi, glm::dvec3(p));
-        }
-        return true;
-    }
-    return false;
-}
-
-SceneSphere sceneSphere(const core::Scene &scene, const std::vector<core::Mesh> &meshes)
-{
-    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-    for (size_t i = 0; i < scene.objects.size(); ++i) {
-        glm::dvec3 a, b;
-        if (!objectBounds(scene.objects[i], i < meshes.size() ? &meshes[i] : nullptr, a, b))
-            continue;
-        const glm::dmat4 m = core::modelMatrix(scene.objects[i].transform);
-        for (int c = 0; c < 8; ++c) {
-            const glm::dvec3 corner((c & 1) ? b.x : a.x, (c & 2) ? b.y : a.y, (c & 4) ? b.z : a.z);
-            const glm::dvec3 w(m * glm::dvec4(corner, 1.0));
-            lo = glm::min(lo, w);
-            hi = glm::max(hi, w);
-        }
-    }
-    SceneSphere s;
-    if (!(lo.x <= hi.x) || !std::isfinite(glm::length(hi - lo))) {
-        s.centre = scene.camera.target;
-        return s;
-    }
-    s.centre = 0.5 * (lo + hi);
-    s.radius = std::max(0.5 * glm::length(hi - lo), 1e-3);
-    return s;
-}
-
-std::optional<glm::dvec3> gizmoAnchor(const core::Scene &scene, const SceneSphere &bounds, int lightIndex)
+std::optional<glm::dvec3> gizmoAnchor(const core::Scene &scene, const core::SceneSphere &bounds,
+                                      int lightIndex)
 {
     if (lightIndex < 0 || size_t(lightIndex) >= scene.lights.size())
         return std::nullopt;
@@ -150,7 +100,7 @@ std::optional<glm::dvec3> gizmoAnchor(const core::Scene &scene, const SceneSpher
     return std::nullopt;
 }
 
-core::Light moveGizmo(const core::Light &light, const SceneSphere &bounds, const glm::dvec3 &anchor)
+core::Light moveGizmo(const core::Light &light, const core::SceneSphere &bounds, const glm::dvec3 &anchor)
 {
     core::Light l = light;
     switch (core::lightTypeInfo(l.type).gizmo) {
@@ -168,14 +118,6 @@ core::Light moveGizmo(const core::Light &light, const SceneSphere &bounds, const
     }
     }
     return l;
-}
-
-double worldPerPixel(const core::Camera &camera, const glm::dvec3 &point, int viewHeight, double pixels)
-{
-    const glm::dvec3 forward = core::safeNormalize(camera.target - camera.eye);
-    const double depth = std::max(glm::dot(point - camera.eye, forward), 1e-6);
-    return pixels * 2.0 * depth * std::tan(glm::radians(camera.fovYDeg) / 2.0) /
-           double(std::max(viewHeight, 1));
 }
 
 namespace {
@@ -196,8 +138,8 @@ void addCircle(OverlayLines &out, const glm::dvec3 &centre, const glm::dvec3 &u,
 
 }  // namespace
 
-void appendLightGizmos(const core::Scene &scene, const SceneSphere &bounds, int selectedLight, int viewHeight,
-                       OverlayLines &out)
+void appendLightGizmos(const core::Scene &scene, const core::SceneSphere &bounds, int selectedLight,
+                       int viewHeight, OverlayLines &out)
 {
     for (size_t i = 0; i < scene.lights.size(); ++i) {
         const core::Light &l = scene.lights[i];
@@ -206,7 +148,7 @@ void appendLightGizmos(const core::Scene &scene, const SceneSphere &bounds, int 
             continue;
         const bool selected = int(i) == selectedLight;
         const glm::vec3 colour = lightColour(l, selected);
-        const double px = worldPerPixel(scene.camera, *anchor, viewHeight, 1.0);
+        const double px = core::worldPerPixel(scene.camera, *anchor, viewHeight, 1.0);
         const double marker = (selected ? 11.0 : 8.0) * px;
         const core::GizmoKind kind = core::lightTypeInfo(l.type).gizmo;
         if (kind == core::GizmoKind::Arrow) {

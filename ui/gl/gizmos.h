@@ -3,8 +3,9 @@
 // world-space line lists, the probe's arrows, the view layouts (single, four-up, A/B compare)
 // as screen rectangles, and the camera rays used to pick and drag. No GL here (GlRenderer
 // draws the lines), so all of it is testable without a context.
-#include "core/model/mesh.h"
 #include "core/model/scene.h"
+#include "core/view/cameragestures.h"
+#include "core/view/scenebounds.h"
 
 #include <optional>
 #include <vector>
@@ -50,40 +51,24 @@ struct ViewRect
 /// `single` term view), FourUp four quadrants (left/top ones ⌊w/2⌋ × ⌊h/2⌋ wide/high).
 std::vector<ViewRect> viewRects(ViewLayout layout, int width, int height, core::TermView single);
 
-/// Object-space bounds: builtins within [−1, 1]³ (the plane flat in y), a File mesh from its
-/// positions. False when there is nothing to bound (no or an empty mesh).
-bool objectBounds(const core::Object &object, const core::Mesh *mesh, glm::dvec3 &lo, glm::dvec3 &hi);
-
-/// The objects' world bounding sphere (centre of the world box of all object boxes, radius
-/// half its diagonal); no objects: the camera target with radius 1.
-struct SceneSphere
-{
-    glm::dvec3 centre {0.0};
-    double radius = 1.0;
-};
-SceneSphere sceneSphere(const core::Scene &scene, const std::vector<core::Mesh> &meshes);
-
 /// Where a light's gizmo sits and is grabbed: point and spot lights at their position; a
 /// directional light's handle at centre − s · 1.6 · radius (s its unit direction, so the
 /// arrow points into the scene from the side the light comes from). Ambient (no place) and
 /// out-of-range indices: nullopt.
-std::optional<glm::dvec3> gizmoAnchor(const core::Scene &scene, const SceneSphere &bounds, int lightIndex);
+std::optional<glm::dvec3> gizmoAnchor(const core::Scene &scene, const core::SceneSphere &bounds,
+                                      int lightIndex);
 /// The light with its gizmo moved to `anchor`: point/spot get position = anchor; a
 /// directional light gets direction = normalize(centre − anchor) (unchanged if anchor is the
 /// centre). Ambient: unchanged.
-core::Light moveGizmo(const core::Light &light, const SceneSphere &bounds, const glm::dvec3 &anchor);
-
-/// World length that covers `pixels` screen pixels at `point` for a view `viewHeight` pixels
-/// high: pixels · 2·depth·tan(fovY/2) / viewHeight (depth along the view axis, at least 1e-6).
-double worldPerPixel(const core::Camera &camera, const glm::dvec3 &point, int viewHeight, double pixels);
+core::Light moveGizmo(const core::Light &light, const core::SceneSphere &bounds, const glm::dvec3 &anchor);
 
 /// Appends every light's gizmo: point light a wire octahedron with axis ticks; spot light the
 /// same marker, its axis and 16 lines along the cone at the cutoff angle to length
 /// clamp(|centre − position|, radius/2, 4·radius), joined by a circle; directional light an
 /// arrow from its handle towards the scene. Colour: the light's intensity scaled to a
 /// maximum of 1 (grey when disabled); the selected light is drawn in white and larger.
-void appendLightGizmos(const core::Scene &scene, const SceneSphere &bounds, int selectedLight, int viewHeight,
-                       OverlayLines &out);
+void appendLightGizmos(const core::Scene &scene, const core::SceneSphere &bounds, int selectedLight,
+                       int viewHeight, OverlayLines &out);
 
 /// The camera ray through widget pixel (px, py) of `rect`: eye + t·d, d unit, NDC as in
 /// CONTRACT §2 with the rect's aspect.

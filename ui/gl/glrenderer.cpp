@@ -7,10 +7,10 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QOffscreenSurface>
 #include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
 #include <QOpenGLShaderProgram>
-#include <QOffscreenSurface>
 #include <QOpenGLVersionFunctionsFactory>
 #include <QThread>
 #include <QTimer>
@@ -21,16 +21,16 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <condition_variable>
-#include <deque>
-#include <mutex>
-#include <set>
 #include <array>
 #include <cmath>
+#include <condition_variable>
 #include <cstddef>
 #include <cstdio>
 #include <cstring>
+#include <deque>
 #include <limits>
+#include <mutex>
+#include <set>
 #include <utility>
 
 namespace ui {
@@ -71,7 +71,8 @@ constexpr GLenum kFloatFormat = GL_RGBA32F;
 
 /// Compiles and links a program in the current context (any thread): the program, or the
 /// compiler's or linker's log.
-Outcome<GLuint> buildProgram(QOpenGLFunctions_3_3_Core *gl, const QByteArray &vertex, const QByteArray &fragment)
+Outcome<GLuint> buildProgram(QOpenGLFunctions_3_3_Core *gl, const QByteArray &vertex,
+                             const QByteArray &fragment)
 {
     QString log;
     const auto shader = [&](GLenum stage, const QByteArray &source, const char *what) -> GLuint {
@@ -87,7 +88,8 @@ Outcome<GLuint> buildProgram(QOpenGLFunctions_3_3_Core *gl, const QByteArray &ve
             gl->glGetShaderiv(id, GL_INFO_LOG_LENGTH, &size);
             QByteArray infoLog(std::max(size, 1), '\0');
             gl->glGetShaderInfoLog(id, size, nullptr, infoLog.data());
-            log += QStringLiteral("%1 shader: %2").arg(QLatin1String(what), QString::fromUtf8(infoLog.constData()));
+            log += QStringLiteral("%1 shader: %2")
+                       .arg(QLatin1String(what), QString::fromUtf8(infoLog.constData()));
             gl->glDeleteShader(id);
             return 0;
         }
@@ -366,15 +368,26 @@ bool sameMesh(const core::Mesh &a, const core::Mesh &b)
 }
 }  // namespace
 
-const std::vector<core::Mesh> &GlRenderer::objectMeshes() const
+const core::MeshList &GlRenderer::objectMeshes() const
 {
-    static const std::vector<core::Mesh> none;
+    static const core::MeshList none;
     return m_meshSet ? *m_meshSet : none;
 }
 
 void GlRenderer::setObjectMeshes(std::vector<core::Mesh> meshes)
 {
-    setObjectMeshes(std::make_shared<const std::vector<core::Mesh>>(std::move(meshes)));
+    // Not shared yet: a mesh equal to the one held for its index keeps that handle.
+    core::MeshList next = core::shareMeshes(std::move(meshes));
+    const core::MeshList &held = objectMeshes();
+    for (size_t i = 0; i < next.size() && i < held.size(); ++i)
+        if (next[i] && held[i] && sameMesh(*next[i], *held[i]))
+            next[i] = held[i];
+    setObjectMeshes(std::move(next));
+}
+
+void GlRenderer::setObjectMeshes(core::MeshList meshes)
+{
+    setObjectMeshes(std::make_shared<const core::MeshList>(std::move(meshes)));
 }
 
 void GlRenderer::setObjectMeshes(core::MeshSet meshes)
@@ -383,17 +396,23 @@ void GlRenderer::setObjectMeshes(core::MeshSet meshes)
     // material keeps it): nothing to compare, nothing to upload.
     if (meshes == m_meshSet)
         return;
-    // A new set: only a mesh that differs from the one uploaded for its index goes again.
-    static const std::vector<core::Mesh> none;
-    const std::vector<core::Mesh> &next = meshes ? *meshes : none;
-    const std::vector<core::Mesh> &held = objectMeshes();
+    // A new set: an object whose mesh is not the one drawn for its index before makes the
+    // shadow maps stale; an uploaded mesh that the new set does not hold is freed on the next
+    // draw; a mesh it holds keeps its buffers wherever it moved in the list.
+    static const core::MeshList none;
+    const core::MeshList &next = meshes ? *meshes : none;
+    const core::MeshList &held = objectMeshes();
     const size_t n = std::max(next.size(), held.size());
-    for (size_t i = 0; i < n; ++i) {
-        const bool same = i < next.size() && i < held.size() && sameMesh(next[i], held[i]);
-        if (!same) {
-            m_staleFileMeshes.push_back(i);
+    for (size_t i = 0; i < n; ++i)
+        if (core::meshAt(next, i) != core::meshAt(held, i)) {
             ++m_meshGeneration;  // the shadow maps drawn with the old mesh are stale
+            break;
         }
+    for (const auto &uploaded : m_fileMeshes) {
+        const core::Mesh *mesh = uploaded.first;
+        if (std::none_of(next.begin(), next.end(),
+                         [mesh](const core::MeshHandle &h) { return h.get() == mesh; }))
+            m_staleFileMeshes.push_back(mesh);
     }
     m_meshSet = std::move(meshes);
 }
@@ -410,8 +429,7 @@ void GlRenderer::setUniform(ProgramEntry &entry, const char *name, UniformKind k
 {
     auto loc = entry.locations.find(name);
     if (loc == entry.locations.end())
-        loc =
-            entry.locations.emplace(name, m_gl->glGetUniformLocation(entry.id, name)).first;
+        loc = entry.locations.emplace(name, m_gl->glGetUniformLocation(entry.id, name)).first;
     const GLint location = loc->second;
     if (location < 0 || count <= 0)
         return;
@@ -511,27 +529,31 @@ GlRenderer::ProgramEntry *GlRenderer::cachedProgram(const std::string &name)
     return it == m_programs.end() ? nullptr : &it->second;
 }
 
-GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bool uber, const std::string &baked,
-                                                 RenderOptions::Bake mode, bool accumulate)
+GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bool uber,
+                                                 const std::string &baked, RenderOptions::Bake mode,
+                                                 bool accumulate)
 {
     if (accumulate && mode != RenderOptions::Bake::Off)
         mode = RenderOptions::Bake::Now;  // export waits for its program; its fallback would not accumulate
     const std::string name = key.name() + (uber ? "+uber" : "") + (accumulate ? "+accum" : "");
     // A baked program's cache name carries its constants: "scene:NAME\n#define BAKED_…".
-    const std::string cacheName = std::string(passName(Pass::Scene)) + ":" + name + (baked.empty() ? "" : "\n" + baked);
+    const std::string cacheName =
+        std::string(passName(Pass::Scene)) + ":" + name + (baked.empty() ? "" : "\n" + baked);
     const bool bakedLights = baked.find("#define BAKED_LIGHTS") != std::string::npos;
     if (ProgramEntry *cached = cachedProgram(cacheName)) {
         if (!cached->id && !baked.empty())
-            return programFor(key, uber, {}, RenderOptions::Bake::Off, accumulate);  // a failed baked build: the uniform program draws
+            return programFor(key, uber, {}, RenderOptions::Bake::Off,
+                              accumulate);  // a failed baked build: the uniform program draws
         cached->lastUse = m_frameCounter;
         return cached->id ? cached : nullptr;
     }
     if (!baked.empty() && mode == RenderOptions::Bake::IfReady)
         return programFor(key, uber, {}, RenderOptions::Bake::Off, accumulate);
     if (!baked.empty() && mode == RenderOptions::Bake::Background && m_compiler) {
-        m_compiler->request({cacheName, shaderSource(key, false, uber, baked, accumulate), shaderSource(key, true, uber, baked, accumulate),
-                             bakedLights});
-        return programFor(key, uber, {}, RenderOptions::Bake::Off, accumulate);  // drawn with uniforms until the baked one is ready
+        m_compiler->request({cacheName, shaderSource(key, false, uber, baked, accumulate),
+                             shaderSource(key, true, uber, baked, accumulate), bakedLights});
+        return programFor(key, uber, {}, RenderOptions::Bake::Off,
+                          accumulate);  // drawn with uniforms until the baked one is ready
     }
     QElapsedTimer timer;
     timer.start();
@@ -542,7 +564,8 @@ GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bo
     m_lastCompileKey = QString::fromStdString(name);
     ++m_counters.programBuilds;
     if (!id)  // cached as 0: a broken variant is not recompiled every frame
-        m_lastError = QStringLiteral("shader variant %1: %2").arg(QString::fromStdString(name), built.error());
+        m_lastError =
+            QStringLiteral("shader variant %1: %2").arg(QString::fromStdString(name), built.error());
     ProgramEntry &entry = m_programs[cacheName];
     entry.id = id;
     entry.uber = uber;
@@ -560,79 +583,21 @@ GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bo
     return id ? &entry : nullptr;
 }
 
-namespace {
-
-/// Spreads the low 21 bits of v to every third bit (for a 63-bit Morton code).
-std::uint64_t spreadBits(std::uint64_t v)
-{
-    v &= 0x1fffff;
-    v = (v | v << 32) & 0x1f00000000ffffULL;
-    v = (v | v << 16) & 0x1f0000ff0000ffULL;
-    v = (v | v << 8) & 0x100f00f00f00f00fULL;
-    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-    v = (v | v << 2) & 0x1249249249249249ULL;
-    return v;
-}
-
-constexpr int kRunTriangles = 128;
-
-}  // namespace
-
 GlRenderer::GpuMesh GlRenderer::upload(const core::Mesh &mesh)
 {
     GpuMesh g;
     if (mesh.positions.empty() || mesh.indices.empty() || mesh.normals.size() != mesh.positions.size())
         return g;
-    g.lo = glm::dvec3(std::numeric_limits<double>::infinity());
-    g.hi = -g.lo;
-    for (const glm::vec3 &p : mesh.positions) {
-        g.lo = glm::min(g.lo, glm::dvec3(p));
-        g.hi = glm::max(g.hi, glm::dvec3(p));
-    }
-    // Orientation and holes once per upload (a geometry change), not per frame. A surface
-    // without volume (a plane: mesh + cap enclose nothing) has no outside to cull from, and
-    // one with many holes would have its second pass cover most of it.
-    core::SurfaceTopology topology = core::surfaceTopology(mesh);
-    const glm::dvec3 size = g.hi - g.lo;
-    const double extent = std::max({size.x, size.y, size.z});
-    const double minVolume = 1e-6 * extent * extent * extent;
-    g.cullable = topology.oriented && std::abs(topology.cappedVolume) > minVolume &&
-                 topology.caps.size() / 3 <= mesh.triangleCount() / 4;
-    g.outward = topology.cappedVolume >= 0.0;
-    std::vector<std::uint32_t> indices = mesh.indices;
-    if (g.cullable && !topology.caps.empty()) {
-        g.caps = std::move(topology.caps);
-        // Runs of nearby triangles for the hole pass: sort by the Morton code of the centroid.
-        const size_t n = mesh.triangleCount();
-        std::vector<std::pair<std::uint64_t, std::uint32_t>> order(n);
-        const glm::dvec3 scale = 2097151.0 / glm::max(size, glm::dvec3(1e-30));
-        for (size_t t = 0; t < n; ++t) {
-            glm::dvec3 c(0.0);
-            for (int k = 0; k < 3; ++k)
-                c += glm::dvec3(mesh.positions[mesh.indices[t * 3 + size_t(k)]]);
-            const glm::dvec3 q = glm::clamp((c / 3.0 - g.lo) * scale, 0.0, 2097151.0);
-            order[t] = {spreadBits(std::uint64_t(q.x)) | spreadBits(std::uint64_t(q.y)) << 1 |
-                            spreadBits(std::uint64_t(q.z)) << 2,
-                        std::uint32_t(t)};
-        }
-        std::sort(order.begin(), order.end());
-        for (size_t k = 0; k < n; ++k)
-            for (int v = 0; v < 3; ++v)
-                indices[k * 3 + size_t(v)] = mesh.indices[size_t(order[k].second) * 3 + size_t(v)];
-        for (size_t first = 0; first < n; first += kRunTriangles) {
-            GpuMesh::Run run;
-            run.firstIndex = int(first * 3);
-            run.indexCount = int(std::min<size_t>(kRunTriangles, n - first) * 3);
-            run.lo = glm::dvec3(std::numeric_limits<double>::infinity());
-            run.hi = -run.lo;
-            for (int i = 0; i < run.indexCount; ++i) {
-                const glm::dvec3 p(mesh.positions[indices[size_t(run.firstIndex + i)]]);
-                run.lo = glm::min(run.lo, p);
-                run.hi = glm::max(run.hi, p);
-            }
-            g.runs.push_back(run);
-        }
-    }
+    // Orientation, holes and the runs of the hole pass once per upload (a geometry change),
+    // not per frame.
+    core::MeshCulling culling = core::prepareCulling(mesh);
+    g.cullable = culling.cullable;
+    g.outward = culling.outward;
+    g.caps = std::move(culling.caps);
+    g.runs = std::move(culling.runs);
+    g.lo = culling.lo;
+    g.hi = culling.hi;
+    const std::vector<std::uint32_t> &indices = culling.indices;
     // Interleaved position, normal.
     std::vector<float> data;
     data.reserve(mesh.positions.size() * 6);
@@ -675,54 +640,28 @@ void GlRenderer::freeMesh(GpuMesh &mesh)
 const GlRenderer::GpuMesh *GlRenderer::meshFor(size_t objectIndex, const core::Object &object)
 {
     if (object.geometry.kind == core::GeometryKind::File) {
-        for (size_t stale : m_staleFileMeshes) {
+        for (const core::Mesh *stale : m_staleFileMeshes) {
             auto old = m_fileMeshes.find(stale);
             if (old != m_fileMeshes.end()) {
-                freeMesh(old->second);
+                freeMesh(old->second.gpu);
                 m_fileMeshes.erase(old);
             }
         }
         m_staleFileMeshes.clear();
-        auto it = m_fileMeshes.find(objectIndex);
-        if (it == m_fileMeshes.end()) {
-            GpuMesh g;
-            if (objectIndex < objectMeshes().size())
-                g = upload(objectMeshes()[objectIndex]);
-            it = m_fileMeshes.emplace(objectIndex, g).first;
-        }
-        return it->second.indexCount > 0 ? &it->second : nullptr;
+        const core::MeshHandle &handle =
+            objectIndex < objectMeshes().size() ? objectMeshes()[objectIndex] : core::MeshHandle();
+        if (!handle)
+            return nullptr;
+        auto it = m_fileMeshes.find(handle.get());
+        if (it == m_fileMeshes.end())
+            it = m_fileMeshes.emplace(handle.get(), FileMesh {handle, upload(*handle)}).first;
+        return it->second.gpu.indexCount > 0 ? &it->second.gpu : nullptr;
     }
     const std::string key = builtinMeshKey(object.geometry);
     auto it = m_builtinMeshes.find(key);
     if (it == m_builtinMeshes.end())
         it = m_builtinMeshes.emplace(key, upload(core::makeBuiltin(object.geometry))).first;
     return it->second.indexCount > 0 ? &it->second : nullptr;
-}
-
-ClipPlanes GlRenderer::clipPlanes(const core::Scene &scene, const std::vector<core::Mesh> &meshes)
-{
-    const glm::dmat4 view = core::viewMatrix(scene.camera);
-    double minDepth = std::numeric_limits<double>::infinity();
-    double maxDepth = -minDepth;
-    for (size_t i = 0; i < scene.objects.size(); ++i) {
-        const core::Object &o = scene.objects[i];
-        glm::dvec3 lo, hi;
-        if (!objectBounds(o, i < meshes.size() ? &meshes[i] : nullptr, lo, hi))
-            continue;
-        const glm::dmat4 mv = view * core::modelMatrix(o.transform);
-        for (int c = 0; c < 8; ++c) {
-            const glm::dvec3 corner((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z);
-            const double depth = -(mv * glm::dvec4(corner, 1.0)).z;  // the camera looks along −z
-            minDepth = std::min(minDepth, depth);
-            maxDepth = std::max(maxDepth, depth);
-        }
-    }
-    ClipPlanes planes;
-    if (!(maxDepth > 0.0) || !std::isfinite(maxDepth))
-        return planes;  // nothing in front of the eye
-    planes.zFar = maxDepth * 1.01;
-    planes.zNear = std::max(minDepth * 0.99, planes.zFar * 1e-4);
-    return planes;
 }
 
 core::GpuLights GlRenderer::setLights(ProgramEntry &entry, const core::Scene &scene, int slotCount)
@@ -836,7 +775,7 @@ bool GlRenderer::scenePass(const Frame &frame)
     const RenderOptions &options = frame.options;
     const int width = frame.width, height = frame.height;
     bool ok = true;
-    m_termExposure = options.termExposure;  // drawObjects sends it to the term variants
+    m_termExposure = options.termExposure;    // drawObjects sends it to the term variants
     m_selectedLight = options.selectedLight;  // the visibility view's light (drawObjects' key)
     if (m_accumulating) {
         m_gl->glEnable(GL_BLEND);
@@ -877,7 +816,7 @@ bool GlRenderer::overlayPass(const Frame &frame)
     bool ok = true;
     m_lastOverlayVertices = 0;
     if (options.overlays) {
-        const SceneSphere bounds = sceneSphere(scene, objectMeshes());
+        const core::SceneSphere bounds = core::sceneSphere(scene, objectMeshes());
         for (const ViewRect &r : frame.rects) {
             OverlayLines lines;
             appendLightGizmos(scene, bounds, options.selectedLight, r.height, lines);
@@ -1014,11 +953,12 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
             const core::MaterialT<float> m = core::toEval<float>(o.material);
             bakedMaterials.push_back(core::glslBakedMaterial(m, core::ambientTerm(m, gpu)));
         }
-        if (int(std::set<std::string>(bakedMaterials.begin(), bakedMaterials.end()).size()) > kMaxBakedMaterials)
+        if (int(std::set<std::string>(bakedMaterials.begin(), bakedMaterials.end()).size()) >
+            kMaxBakedMaterials)
             bakedMaterials.clear();
     }
 
-    const ClipPlanes planes = clipPlanes(scene, objectMeshes());
+    const core::ClipPlanes planes = core::clipPlanes(scene, objectMeshes());
     const glm::dmat4 view = core::viewMatrix(scene.camera);
     const glm::dmat4 viewProjection =
         core::projectionMatrix(scene.camera, double(width) / double(height), planes.zNear, planes.zFar) *
@@ -1296,7 +1236,8 @@ void main() { fragColour = vec4(lineColour, 1.0); }
                                         reinterpret_cast<const void *>(offsetof(OverlayVertex, colour)));
             m_gl->glBindVertexArray(0);
         } else {
-            m_lastError = QStringLiteral("overlay program: %1").arg(built.error());  // cached as 0: not rebuilt
+            m_lastError =
+                QStringLiteral("overlay program: %1").arg(built.error());  // cached as 0: not rebuilt
         }
         entry = &m_programs[cacheName];
         entry->id = id;
@@ -1312,8 +1253,8 @@ void main() { fragColour = vec4(lineColour, 1.0); }
     m_gl->glViewport(x, y, width, height);
     m_gl->glDisable(GL_DEPTH_TEST);
     m_gl->glUseProgram(entry->id);
-    m_gl->glUniformMatrix4fv(m_gl->glGetUniformLocation(entry->id, "viewProjection"), 1,
-                             GL_FALSE, glm::value_ptr(viewProjection));
+    m_gl->glUniformMatrix4fv(m_gl->glGetUniformLocation(entry->id, "viewProjection"), 1, GL_FALSE,
+                             glm::value_ptr(viewProjection));
     m_gl->glBindVertexArray(m_overlayVao);
     m_gl->glBindBuffer(GL_ARRAY_BUFFER, m_overlayVbo);
     m_gl->glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(lines.size() * sizeof(OverlayVertex)), lines.data(),
@@ -1680,8 +1621,7 @@ bool GlRenderer::shadowPass(const Frame &frame)
     std::vector<bool> inView(n, false);
     const double aspect = double(frame.width) / double(std::max(frame.height, 1));
     for (size_t i = 0; i < n; ++i) {
-        const auto b = core::worldBoundingSphere(scene.objects[i],
-                                                 i < objectMeshes().size() ? &objectMeshes()[i] : nullptr);
+        const auto b = core::worldBoundingSphere(scene.objects[i], core::meshAt(objectMeshes(), i));
         if (!b)
             continue;
         spheres[i] = *b;
@@ -1753,7 +1693,8 @@ bool GlRenderer::shadowPass(const Frame &frame)
         const GLenum status = m_gl->glCheckFramebufferStatus(GL_FRAMEBUFFER);
         m_gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previousFbo));
         if (status != GL_FRAMEBUFFER_COMPLETE) {
-            m_lastError = QStringLiteral("cannot make a %1x%1 shadow-map array of %2 layers").arg(size).arg(layers);
+            m_lastError =
+                QStringLiteral("cannot make a %1x%1 shadow-map array of %2 layers").arg(size).arg(layers);
             releaseShadowMaps();
             m_shadowPlans.assign(scene.lights.size(), ShadowMapPlan {});
             return false;
@@ -1917,7 +1858,7 @@ void GlRenderer::releaseResources()
         freeMesh(entry.second);
     m_builtinMeshes.clear();
     for (auto &entry : m_fileMeshes)
-        freeMesh(entry.second);
+        freeMesh(entry.second.gpu);
     m_fileMeshes.clear();
     m_staleFileMeshes.clear();
     m_compiler.reset();  // its thread deletes the programs nobody took

@@ -9,6 +9,8 @@
 #include "core/model/meshset.h"
 #include "core/model/scene.h"
 #include "core/model/variantkey.h"
+#include "core/view/meshculling.h"
+#include "core/view/scenebounds.h"
 #include "ui/base/outcome.h"
 #include "ui/gl/gizmos.h"
 #include "ui/gl/shadowplan.h"
@@ -101,16 +103,6 @@ struct RenderOptions
     int shadowSamples = 64;
 };
 
-/// Clip planes chosen from the scene: the view-space depth range of the objects' world
-/// bounding boxes, widened by 1 % each way; near is at least far · 1e-4 (the eye may sit
-/// inside the bounds) so the 24-bit depth buffer keeps its resolution. An empty scene gives
-/// [0.1, 100].
-struct ClipPlanes
-{
-    double zNear = 0.1;
-    double zFar = 100.0;
-};
-
 class GlRenderer
 {
 public:
@@ -131,12 +123,16 @@ public:
     QString lastError() const { return m_lastError; }
 
     /// Meshes for File geometry, index = object index (as core::CpuRenderOptions::meshes);
-    /// objects with no or an empty mesh are not drawn. Uploaded on the next render. The set
-    /// held (core::MeshSet) is compared by identity: the same set again costs nothing, not
-    /// even a comparison; a new set uploads only the meshes that differ from those uploaded
-    /// for their index (a set grown by an object keeps the others' buffers).
+    /// objects with no or an empty mesh are not drawn. Uploaded on the next render. Both the
+    /// set and each mesh are compared by identity (core/model/meshset.h): the same set again
+    /// costs nothing, not even a comparison; a new set uploads only the meshes (handles) the
+    /// renderer has not uploaded yet, wherever they sit in the list, and frees those it no
+    /// longer holds, so adding or removing an object uploads nothing for the others.
     void setObjectMeshes(core::MeshSet meshes);
-    /// The same for meshes not yet shared (phong-render, phong-bench, tests): a new set.
+    /// The same for a list (phong-render, phong-bench, the GL backend): a new set.
+    void setObjectMeshes(core::MeshList meshes);
+    /// The same for meshes not yet shared (tests): a mesh equal, element by element, to the
+    /// one held for its index keeps that handle (and its buffers); the others get new ones.
     void setObjectMeshes(std::vector<core::Mesh> meshes);
 
     /// Draws the scene into the currently bound framebuffer, viewport (0, 0, w, h): clears to
@@ -175,8 +171,6 @@ public:
     int pendingBackgroundCompiles() const;
     /// Number of overlay vertices the last render drew (0 without overlays; for tests).
     int lastOverlayVertexCount() const { return m_lastOverlayVertices; }
-    /// Near and far planes for a scene (see ClipPlanes).
-    static ClipPlanes clipPlanes(const core::Scene &scene, const std::vector<core::Mesh> &meshes);
 
     /// True for a key of the form core::uberKey(n, base): every HAS_* flag on and the same
     /// count n ≥ 1 for every light type. As RenderOptions::forcedKey it selects the UBER program.
@@ -234,19 +228,13 @@ private:
     {
         unsigned vao = 0, vbo = 0, ibo = 0;
         int indexCount = 0;
-        /// Back faces may be culled (see drawObjects): the surface is consistently oriented
-        /// (core::surfaceTopology), its holes are few (cap triangles ≤ a quarter of the
-        /// triangles) and mesh + caps encloses a volume whose sign says which side is out.
+        /// Back faces may be culled (see drawObjects; core::prepareCulling says when).
         bool cullable = false;
         bool outward = true;          ///< capped volume > 0: counter-clockwise from outside
         std::vector<glm::vec3> caps;  ///< core::SurfaceTopology::caps (empty: closed)
         /// With caps: the triangles are stored in runs of nearby ones (Morton order of their
         /// centroids), so the hole pass draws only the runs whose bounds meet the hole window.
-        struct Run
-        {
-            int firstIndex = 0, indexCount = 0;
-            glm::dvec3 lo {0.0}, hi {0.0};
-        };
+        using Run = core::MeshCulling::Run;
         std::vector<Run> runs;
         glm::dvec3 lo {0.0}, hi {0.0};  ///< object-space bounds of the positions
     };
@@ -337,9 +325,17 @@ private:
     QString m_lastError;
     std::map<std::string, GpuMesh> m_builtinMeshes;  // by "sphere:64", "plane", "cube"
     core::MeshSet m_meshSet;                         // File geometry, by object index (null: none)
-    const std::vector<core::Mesh> &objectMeshes() const;
-    std::map<size_t, GpuMesh> m_fileMeshes;          // uploaded m_objectMeshes
-    std::vector<size_t> m_staleFileMeshes;           // indices whose mesh changed
+    const core::MeshList &objectMeshes() const;
+    /// The uploaded File meshes by identity; each entry holds its handle, so no other mesh
+    /// can take its address while it is here.
+    struct FileMesh
+    {
+        core::MeshHandle mesh;
+        GpuMesh gpu;
+    };
+    std::map<const core::Mesh *, FileMesh> m_fileMeshes;
+    std::vector<const core::Mesh *>
+        m_staleFileMeshes;  // in m_fileMeshes, no longer held: freed on the next draw
     std::map<std::string, ProgramEntry> m_programs;  // by "PASS:NAME" (cachedProgram); id 0: failed
     class BackgroundCompiler;
     std::unique_ptr<BackgroundCompiler> m_compiler;  // Bake::Background's worker (or none)

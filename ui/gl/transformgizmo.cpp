@@ -110,7 +110,7 @@ void appendTransformGizmo(const core::Transform &transform, GizmoMode mode, doub
 
 double handleLength(const core::Camera &camera, const core::Transform &transform, int viewHeight)
 {
-    return worldPerPixel(camera, transform.translate, std::max(viewHeight, 1), kHandlePixels);
+    return core::worldPerPixel(camera, transform.translate, std::max(viewHeight, 1), kHandlePixels);
 }
 
 int pickTransformHandle(const core::Camera &camera, const ViewRect &rect, const core::Transform &transform,

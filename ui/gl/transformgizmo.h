@@ -10,7 +10,7 @@
 //   the grabbed angle by the angle the cursor sweeps around the object's centre on screen.
 // - Scale: three lines along the object's own axes ending in a small square; a drag scales
 //   that axis by the ratio of the cursor's distance along it (Shift: all three alike).
-// Handle length: 90 screen pixels at the object's position (worldPerPixel).
+// Handle length: 90 screen pixels at the object's position (core::worldPerPixel).
 #include "ui/gl/gizmos.h"
 
 #include <QPointF>

@@ -266,7 +266,7 @@ void AccuracyPanel::startJob()
         o.width = job->width;
         o.height = job->height;
         o.threads = threads;
-        static const std::vector<core::Mesh> none;
+        static const core::MeshList none;
         o.meshes = job->meshes ? job->meshes.get() : &none;
         o.samples = 1;
         if (!job->cancelled) {

@@ -176,7 +176,7 @@ void GlobalView::restart()
     scene.illumination.model = core::IlluminationModel::Global;
     core::MeshSet meshes = m_document->meshSet();  // shared with the document: no copy
     if (!meshes)
-        meshes = std::make_shared<const std::vector<core::Mesh>>();
+        meshes = std::make_shared<const core::MeshList>();
     Run run;
     run.cancel = std::make_shared<std::atomic<bool>>(false);
     run.finished = std::make_shared<std::atomic<bool>>(false);
@@ -190,8 +190,8 @@ void GlobalView::restart()
     update();
 }
 
-void GlobalView::work(core::Scene scene, std::shared_ptr<const std::vector<core::Mesh>> meshes, int width,
-                      int height, int target, double targetNoise, std::shared_ptr<std::atomic<bool>> cancel,
+void GlobalView::work(core::Scene scene, core::MeshSet meshes, int width, int height, int target,
+                      double targetNoise, std::shared_ptr<std::atomic<bool>> cancel,
                       std::shared_ptr<std::atomic<bool>> finished, unsigned generation)
 {
     struct Finish
@@ -259,9 +259,9 @@ Outcome<> GlobalView::exportConverged(const ExportSettings &settings, QWidget *p
             tr("%1: size %2x%3 is too large").arg(settings.path).arg(settings.width).arg(settings.height)};
     core::Scene scene = m_document->scene();
     scene.illumination.model = core::IlluminationModel::Global;
-    static const std::vector<core::Mesh> none;
+    static const core::MeshList none;
     const core::MeshSet held = m_document->meshSet();  // kept for the export, whatever is edited meanwhile
-    const std::vector<core::Mesh> &meshes = held ? *held : none;
+    const core::MeshList &meshes = held ? *held : none;
     core::PathTraceOptions po;
     po.width = settings.width;
     po.height = settings.height;

@@ -5,7 +5,7 @@
 // the user's own scene. Shows paths per pixel, paths/s and the noise estimate; stops at a target
 // sample count or noise; any edit cancels the running pass and restarts at once.
 #include "core/model/image.h"
-#include "core/model/mesh.h"
+#include "core/model/meshset.h"
 #include "core/model/scene.h"
 #include "ui/base/outcome.h"
 
@@ -88,9 +88,9 @@ private:
         std::shared_ptr<std::atomic<bool>> cancel;
         std::shared_ptr<std::atomic<bool>> finished;
     };
-    void work(core::Scene scene, std::shared_ptr<const std::vector<core::Mesh>> meshes, int width, int height,
-              int target, double targetNoise, std::shared_ptr<std::atomic<bool>> cancel,
-              std::shared_ptr<std::atomic<bool>> finished, unsigned generation);
+    void work(core::Scene scene, core::MeshSet meshes, int width, int height, int target, double targetNoise,
+              std::shared_ptr<std::atomic<bool>> cancel, std::shared_ptr<std::atomic<bool>> finished,
+              unsigned generation);
     void forgetFinishedRuns();
     QSize renderSize() const;
 

@@ -1,5 +1,6 @@
 #include "ui/panels/scenepanel.h"
 
+#include "core/view/cameragestures.h"
 #include "ui/editing/document.h"
 #include "ui/widgets/colorbutton.h"
 #include "ui/widgets/numberslider.h"
@@ -35,38 +36,9 @@ void selectData(QComboBox *box, int value)
 
 }  // namespace
 
-core::Camera ScenePanel::frameAll(const core::Scene &scene, const std::vector<core::Mesh> &meshes)
+core::Camera ScenePanel::frameAll(const core::Scene &scene, const core::MeshList &meshes)
 {
-    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-    for (size_t k = 0; k < scene.objects.size(); ++k) {
-        const core::Object &o = scene.objects[k];
-        const glm::dmat4 m = core::modelMatrix(o.transform);
-        const auto add = [&](const glm::dvec3 &p) {
-            const glm::dvec3 w(m * glm::dvec4(p, 1.0));
-            lo = glm::min(lo, w);
-            hi = glm::max(hi, w);
-        };
-        if (o.geometry.kind == core::GeometryKind::File) {
-            if (k < meshes.size())
-                for (const glm::vec3 &p : meshes[k].positions)
-                    add(glm::dvec3(p));
-            continue;
-        }
-        const double yExtent = o.geometry.kind == core::GeometryKind::Plane ? 0.0 : 1.0;
-        for (int corner = 0; corner < 8; ++corner)
-            add({corner & 1 ? 1.0 : -1.0, corner & 2 ? yExtent : -yExtent, corner & 4 ? 1.0 : -1.0});
-    }
-    core::Camera c = scene.camera;
-    if (!(lo.x <= hi.x))
-        return c;  // nothing to frame
-    const glm::dvec3 centre = 0.5 * (lo + hi);
-    const double radius = std::max(0.5 * glm::length(hi - lo), 1e-3);
-    glm::dvec3 back = c.eye - c.target;
-    back = glm::length(back) > 0.0 ? glm::normalize(back) : glm::dvec3(0.0, 0.0, 1.0);
-    const double distance = radius / std::sin(glm::radians(c.fovYDeg) / 2.0) * 1.05;
-    c.target = centre;
-    c.eye = centre + back * distance;
-    return c;
+    return core::frameObjects(scene, meshes);
 }
 
 ScenePanel::ScenePanel(Document *document, Viewport *viewport, QWidget *parent) :

@@ -3,7 +3,7 @@
 // Gouraud, Phong) — scene data, undoable; the term view (combined / ambient / diffuse /
 // specular) — a view option of the viewport, not saved and not undone; output encoding;
 // background colour; camera field of view, frame all and reset.
-#include "core/model/mesh.h"
+#include "core/model/meshset.h"
 #include "core/model/scene.h"
 
 #include <QWidget>
@@ -31,7 +31,7 @@ public:
     /// centre of the objects' world bounding box from the distance r / sin(fovY / 2) · 1.05
     /// (r = half its diagonal), so the bounding sphere fits the view vertically. Builtins are
     /// [−1, 1]³ (the plane flat), File objects their mesh positions; no objects: unchanged.
-    static core::Camera frameAll(const core::Scene &scene, const std::vector<core::Mesh> &meshes);
+    static core::Camera frameAll(const core::Scene &scene, const core::MeshList &meshes);
 
     // The controls, for tests.
     QComboBox *reflectionControl() const { return m_reflection; }

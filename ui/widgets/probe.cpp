@@ -46,8 +46,8 @@ Probe evaluateProbe(const core::Scene &scene, int objectIndex, const core::Mater
     return probe;
 }
 
-Probe probeAt(const core::Scene &scene, const std::vector<core::Mesh> &meshes, const ViewRect &rect,
-              double px, double py)
+Probe probeAt(const core::Scene &scene, const core::MeshList &meshes, const ViewRect &rect, double px,
+              double py)
 {
     core::CpuRenderOptions options;
     options.width = std::max(rect.width, 1);
@@ -57,8 +57,8 @@ Probe probeAt(const core::Scene &scene, const std::vector<core::Mesh> &meshes, c
     const core::RayHit hit = core::castRay(scene, options, ndc.x, ndc.y);
     if (!hit.hit || hit.objectIndex < 0 || size_t(hit.objectIndex) >= scene.objects.size())
         return {};
-    Probe probe = evaluateProbe(scene, hit.objectIndex, scene.objects[size_t(hit.objectIndex)].material, hit.p,
-                                hit.n);
+    Probe probe =
+        evaluateProbe(scene, hit.objectIndex, scene.objects[size_t(hit.objectIndex)].material, hit.p, hit.n);
     const bool anyShadowed = std::any_of(scene.lights.begin(), scene.lights.end(),
                                          [](const core::Light &l) { return l.enabled && l.shadows; });
     if (anyShadowed) {

@@ -3,7 +3,7 @@
 // (core::castRay), and the equation's terms there per light, evaluated with the same
 // core::shadeLight the CPU renderer calls, in double precision. The viewport draws its
 // vectors; the Probe dock shows its numbers.
-#include "core/model/mesh.h"
+#include "core/model/meshset.h"
 #include "core/model/phongshading.h"
 #include "core/model/scene.h"
 #include "ui/gl/gizmos.h"
@@ -20,9 +20,9 @@ struct ProbeLight
     core::Terms<double> terms;  ///< core::shadeLight at (p, n, v), times V
     /// CONTRACT §4: the light's visibility at p (core::ShadowTracer; 1 without shadows).
     double V = 1.0;
-    glm::dvec3 l {0.0};         ///< towards the light
-    glm::dvec3 r {0.0};         ///< 2(n·l)n − l
-    glm::dvec3 h {0.0};         ///< normalize(l + v)
+    glm::dvec3 l {0.0};  ///< towards the light
+    glm::dvec3 r {0.0};  ///< 2(n·l)n − l
+    glm::dvec3 h {0.0};  ///< normalize(l + v)
 };
 
 struct Probe
@@ -47,8 +47,8 @@ Probe evaluateProbe(const core::Scene &scene, int objectIndex, const core::Mater
 /// renderer's intersection) and evaluates there with the hit object's material; each light
 /// with shadows gets its V from core::ShadowTracer (tolerance 1e-3), which scales its diffuse
 /// and specular terms as in the renderer. No hit: valid = false.
-Probe probeAt(const core::Scene &scene, const std::vector<core::Mesh> &meshes, const ViewRect &rect,
-              double px, double py);
+Probe probeAt(const core::Scene &scene, const core::MeshList &meshes, const ViewRect &rect, double px,
+              double py);
 
 /// The light whose l, r and h the probe draws: `preferred` when it is an enabled non-ambient
 /// light among the probe's lights, else the first such; −1 when none.

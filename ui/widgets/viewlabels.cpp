@@ -155,7 +155,7 @@ void ViewLabels::refresh()
     // user knows where the light is (the default key light sits beside and behind the eye).
     if (m_viewport->viewLayout() != ViewLayout::FourUp && w > 0 && h > 0) {
         const core::Scene &scene = m_document->scene();
-        const SceneSphere bounds = sceneSphere(scene, m_document->objectMeshes());
+        const core::SceneSphere bounds = core::sceneSphere(scene, m_document->objectMeshes());
         const ViewRect rect = viewRects(ViewLayout::Single, w, h, core::TermView::Combined).front();
         const glm::dmat4 view = core::viewMatrix(scene.camera);
         static const char *const arrows[8] = {"→", "↗", "↑", "↖", "←", "↙", "↓", "↘"};

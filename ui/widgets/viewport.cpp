@@ -5,6 +5,7 @@
 
 #include "core/cpu/raycast.h"
 #include "core/io/materiallibrary.h"
+#include "core/view/cameragestures.h"
 #include "ui/editing/document.h"
 #include "ui/editing/settings.h"
 #include "ui/widgets/viewlabels.h"
@@ -26,47 +27,6 @@
 #include <cmath>
 
 namespace ui {
-
-core::Camera orbitCamera(const core::Camera &camera, double yawRad, double pitchRad)
-{
-    core::Camera c = camera;
-    const glm::dvec3 up = glm::normalize(camera.up);
-    glm::dvec3 offset = camera.eye - camera.target;
-    const double distance = glm::length(offset);
-    if (!(distance > 0.0))
-        return camera;
-    offset = glm::dvec3(glm::rotate(glm::dmat4(1.0), yawRad, up) * glm::dvec4(offset, 0.0));
-    // Angle between up and the offset (eye side); pitch moves it, clamped to [1°, 179°].
-    const double current = std::acos(std::clamp(glm::dot(up, offset / distance), -1.0, 1.0));
-    const double wanted = std::clamp(current - pitchRad, glm::radians(1.0), glm::radians(179.0));
-    const glm::dvec3 axis = glm::cross(up, offset);
-    if (glm::length(axis) > 0.0)
-        offset = glm::dvec3(glm::rotate(glm::dmat4(1.0), wanted - current, glm::normalize(axis)) *
-                            glm::dvec4(offset, 0.0));
-    c.eye = camera.target + offset;
-    return c;
-}
-
-core::Camera panCamera(const core::Camera &camera, double right, double up)
-{
-    const glm::dmat4 invView = glm::inverse(core::viewMatrix(camera));
-    const glm::dvec3 shift = right * glm::dvec3(invView[0]) + up * glm::dvec3(invView[1]);
-    core::Camera c = camera;
-    c.eye += shift;
-    c.target += shift;
-    return c;
-}
-
-core::Camera zoomCamera(const core::Camera &camera, double factor)
-{
-    core::Camera c = camera;
-    const glm::dvec3 offset = camera.eye - camera.target;
-    const double distance = glm::length(offset);
-    if (!(distance > 0.0) || !(factor > 0.0))
-        return camera;
-    c.eye = camera.target + offset * (std::max(distance * factor, 1e-3) / distance);
-    return c;
-}
 
 namespace {
 
@@ -511,7 +471,7 @@ void Viewport::paintGl()
         const core::Scene &scene = m_document->scene();
         OverlayLines arrows;
         appendProbeArrows(m_probe, scene, probeFocusLight(m_probe, scene, m_options.selectedLight),
-                          worldPerPixel(scene.camera, m_probe.p, r.height, 60.0), arrows);
+                          core::worldPerPixel(scene.camera, m_probe.p, r.height, 60.0), arrows);
         options.overlayLines = std::move(arrows.vertices);
     }
     if (const int object = m_document->selectedObject(); object >= 0 &&
@@ -649,7 +609,7 @@ std::optional<QPointF> Viewport::gizmoPosition(int index, const QPointF &near) c
 {
     const core::Scene &scene = m_document->scene();
     const std::optional<glm::dvec3> anchor =
-        gizmoAnchor(scene, sceneSphere(scene, m_document->objectMeshes()), index);
+        gizmoAnchor(scene, core::sceneSphere(scene, m_document->objectMeshes()), index);
     if (!anchor)
         return std::nullopt;
     const std::optional<glm::dvec2> p = projectToRect(scene.camera, rectAt(near), *anchor);
@@ -746,7 +706,7 @@ void Viewport::mousePressEvent(QMouseEvent *event)
         const core::Scene &scene = m_document->scene();
         m_dragLight = light;
         m_dragRect = rectAt(pos);
-        m_dragBounds = sceneSphere(scene, m_document->objectMeshes());
+        m_dragBounds = core::sceneSphere(scene, m_document->objectMeshes());
         const glm::dvec3 anchor = *gizmoAnchor(scene, m_dragBounds, light);
         const std::optional<glm::dvec3> grab =
             intersectViewPlane(scene.camera, anchor, cameraRay(scene.camera, m_dragRect, pos.x(), pos.y()));
@@ -795,8 +755,8 @@ void Viewport::mouseMoveEvent(QMouseEvent *event)
     case Drag::Pan: {
         // The target's plane follows the cursor: world units per pixel at the target's depth.
         const core::Camera &c = m_document->scene().camera;
-        const double perPixel = worldPerPixel(c, c.target, rectAt(posF).height, 1.0);
-        m_document->setCamera(panCamera(c, -delta.x() * perPixel, delta.y() * perPixel));
+        const double perPixel = core::worldPerPixel(c, c.target, rectAt(posF).height, 1.0);
+        m_document->setCamera(core::panCamera(c, -delta.x() * perPixel, delta.y() * perPixel));
         return;
     }
     case Drag::Orbit: {
@@ -806,8 +766,8 @@ void Viewport::mouseMoveEvent(QMouseEvent *event)
         m_dragged = true;
         // Half a turn per viewport width.
         const double radiansPerPixel = M_PI / std::max(width(), 1);
-        m_document->setCamera(orbitCamera(m_document->scene().camera, -delta.x() * radiansPerPixel,
-                                          -delta.y() * radiansPerPixel));
+        m_document->setCamera(core::orbitCamera(m_document->scene().camera, -delta.x() * radiansPerPixel,
+                                                -delta.y() * radiansPerPixel));
         return;
     }
     }
@@ -831,7 +791,7 @@ void Viewport::wheelEvent(QWheelEvent *event)
     // One notch (120) moves the eye 10 % closer; the inverse factor moves it back exactly.
     const double notches = event->angleDelta().y() / 120.0;
     if (notches != 0.0)
-        m_document->setCamera(zoomCamera(m_document->scene().camera, std::pow(0.9, notches)));
+        m_document->setCamera(core::zoomCamera(m_document->scene().camera, std::pow(0.9, notches)));
     event->accept();
 }
 

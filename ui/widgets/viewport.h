@@ -225,7 +225,7 @@ private:
     int m_dragLight = -1;
     ViewRect m_dragRect;
     glm::dvec3 m_grabOffset {0.0};
-    SceneSphere m_dragBounds;
+    core::SceneSphere m_dragBounds;
     // Probe: where it was placed (surface point and raw normal), and on which compare side.
     bool m_probeTool = false;
     Probe m_probe;
@@ -249,15 +249,5 @@ private:
     bool m_statsPending = false;
     QTimer m_bakeSettle;  ///< runs for kBakeSettleMs after each document change
 };
-
-/// Orbits the camera's eye about its target: `yawRad` about `up`, `pitchRad` about the
-/// horizontal axis, keeping the angle between view direction and up within [1°, 179°] so
-/// that up never becomes parallel to the view (which CONTRACT §2 rejects).
-core::Camera orbitCamera(const core::Camera &camera, double yawRad, double pitchRad);
-/// Moves the eye along the view ray: distance · factor, at least 1e-3.
-core::Camera zoomCamera(const core::Camera &camera, double factor);
-/// Moves eye and target together by `right`·R + `up`·U in the view plane (R, U the camera's
-/// unit right and up vectors), in world units.
-core::Camera panCamera(const core::Camera &camera, double right, double up);
 
 }  // namespace ui

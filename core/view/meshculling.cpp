@@ -1,0 +1,76 @@
+#include "core/view/meshculling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+namespace core {
+
+std::uint64_t spreadBits(std::uint64_t v)
+{
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+}
+
+MeshCulling prepareCulling(const Mesh &mesh)
+{
+    MeshCulling g;
+    g.lo = glm::dvec3(std::numeric_limits<double>::infinity());
+    g.hi = -g.lo;
+    for (const glm::vec3 &p : mesh.positions) {
+        g.lo = glm::min(g.lo, glm::dvec3(p));
+        g.hi = glm::max(g.hi, glm::dvec3(p));
+    }
+    // A surface without volume (a plane: mesh + cap enclose nothing) has no outside to cull
+    // from, and one with many holes would have its second pass cover most of it.
+    SurfaceTopology topology = surfaceTopology(mesh);
+    const glm::dvec3 size = g.hi - g.lo;
+    const double extent = std::max({size.x, size.y, size.z});
+    const double minVolume = 1e-6 * extent * extent * extent;
+    g.cullable = topology.oriented && std::abs(topology.cappedVolume) > minVolume &&
+                 topology.caps.size() / 3 <= mesh.triangleCount() / 4;
+    g.outward = topology.cappedVolume >= 0.0;
+    g.indices = mesh.indices;
+    if (g.cullable && !topology.caps.empty()) {
+        g.caps = std::move(topology.caps);
+        // Runs of nearby triangles for the hole pass: sort by the Morton code of the centroid.
+        const size_t n = mesh.triangleCount();
+        std::vector<std::pair<std::uint64_t, std::uint32_t>> order(n);
+        const glm::dvec3 scale = 2097151.0 / glm::max(size, glm::dvec3(1e-30));
+        for (size_t t = 0; t < n; ++t) {
+            glm::dvec3 c(0.0);
+            for (int k = 0; k < 3; ++k)
+                c += glm::dvec3(mesh.positions[mesh.indices[t * 3 + size_t(k)]]);
+            const glm::dvec3 q = glm::clamp((c / 3.0 - g.lo) * scale, 0.0, 2097151.0);
+            order[t] = {spreadBits(std::uint64_t(q.x)) | spreadBits(std::uint64_t(q.y)) << 1 |
+                            spreadBits(std::uint64_t(q.z)) << 2,
+                        std::uint32_t(t)};
+        }
+        std::sort(order.begin(), order.end());
+        for (size_t k = 0; k < n; ++k)
+            for (int v = 0; v < 3; ++v)
+                g.indices[k * 3 + size_t(v)] = mesh.indices[size_t(order[k].second) * 3 + size_t(v)];
+        for (size_t first = 0; first < n; first += MeshCulling::kRunTriangles) {
+            MeshCulling::Run run;
+            run.firstIndex = int(first * 3);
+            run.indexCount = int(std::min<size_t>(MeshCulling::kRunTriangles, n - first) * 3);
+            run.lo = glm::dvec3(std::numeric_limits<double>::infinity());
+            run.hi = -run.lo;
+            for (int i = 0; i < run.indexCount; ++i) {
+                const glm::dvec3 p(mesh.positions[g.indices[size_t(run.firstIndex + i)]]);
+                run.lo = glm::min(run.lo, p);
+                run.hi = glm::max(run.hi, p);
+            }
+            g.runs.push_back(run);
+        }
+    }
+    return g;
+}
+
+}  // namespace core

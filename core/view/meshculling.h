@@ -1,0 +1,44 @@
+#pragma once
+// What exact back-face culling of one mesh needs, prepared once when its buffers are made (a
+// geometry change), not per frame: whether its back faces may be culled at all, which side is
+// out, the caps that close its holes, and the draw order of its triangles in runs of nearby
+// ones for the hole pass (ui::GlRenderer's drawObjects, docs/performance.md "Culling open
+// meshes"). No GL: the renderer uploads `indices` as they are.
+#include "core/model/mesh.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace core {
+
+struct MeshCulling
+{
+    /// Back faces may be culled: the surface is consistently oriented (surfaceTopology), its
+    /// holes are few (cap triangles ≤ a quarter of the triangles) and mesh + caps encloses a
+    /// volume (|capped volume| > 1e-6 · extent³) whose sign says which side is out.
+    bool cullable = false;
+    bool outward = true;          ///< capped volume ≥ 0: counter-clockwise from outside
+    std::vector<glm::vec3> caps;  ///< SurfaceTopology::caps when cullable (empty: closed)
+    /// With caps: the triangles in runs of kRunTriangles nearby ones (Morton order of their
+    /// centroids), each with the object-space box of its vertices, so the hole pass draws only
+    /// the runs whose bounds meet the hole window.
+    struct Run
+    {
+        int firstIndex = 0, indexCount = 0;
+        glm::dvec3 lo {0.0}, hi {0.0};
+    };
+    static constexpr int kRunTriangles = 128;
+    std::vector<Run> runs;
+    /// The triangles in draw order: mesh.indices, reordered into the runs when there are caps.
+    std::vector<std::uint32_t> indices;
+    glm::dvec3 lo {0.0}, hi {0.0};  ///< object-space bounds of the positions
+};
+
+/// The culling preparation of `mesh` (positions non-empty; an empty mesh gives a box of
+/// infinities and no culling).
+MeshCulling prepareCulling(const Mesh &mesh);
+
+/// The low 21 bits of v spread to every third bit (one axis of a 63-bit Morton code).
+std::uint64_t spreadBits(std::uint64_t v);
+
+}  // namespace core

@@ -1,0 +1,133 @@
+// core/view/meshculling.h: when back faces of a mesh may be culled, and the runs of the hole
+// pass.
+#include "core/view/meshculling.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace {
+
+/// `mesh` without the triangles whose three vertices have y above `cut`: an open cup.
+core::Mesh withoutTop(core::Mesh mesh, float cut)
+{
+    std::vector<std::uint32_t> kept;
+    for (size_t t = 0; t < mesh.triangleCount(); ++t) {
+        bool top = true;
+        for (int k = 0; k < 3; ++k)
+            top = top && mesh.positions[mesh.indices[t * 3 + size_t(k)]].y > cut;
+        if (!top)
+            kept.insert(kept.end(), mesh.indices.begin() + std::ptrdiff_t(t * 3),
+                        mesh.indices.begin() + std::ptrdiff_t(t * 3 + 3));
+    }
+    mesh.indices = kept;
+    return mesh;
+}
+
+std::vector<std::array<std::uint32_t, 3>> triangles(const std::vector<std::uint32_t> &indices)
+{
+    std::vector<std::array<std::uint32_t, 3>> t;
+    for (size_t k = 0; k + 2 < indices.size(); k += 3)
+        t.push_back({indices[k], indices[k + 1], indices[k + 2]});
+    std::sort(t.begin(), t.end());
+    return t;
+}
+
+/// The mean diagonal of the boxes of runs of kRunTriangles consecutive triangles of `indices`.
+double meanRunDiagonal(const core::Mesh &mesh, const std::vector<std::uint32_t> &indices)
+{
+    const size_t run = size_t(core::MeshCulling::kRunTriangles) * 3;
+    double sum = 0.0;
+    int runs = 0;
+    for (size_t first = 0; first < indices.size(); first += run, ++runs) {
+        glm::dvec3 lo(1e300), hi(-1e300);
+        for (size_t i = first; i < std::min(first + run, indices.size()); ++i) {
+            lo = glm::min(lo, glm::dvec3(mesh.positions[indices[i]]));
+            hi = glm::max(hi, glm::dvec3(mesh.positions[indices[i]]));
+        }
+        sum += glm::length(hi - lo);
+    }
+    return sum / runs;
+}
+
+TEST(MeshCulling, aClosedMeshIsCullableWithoutCapsOrRunsAndKeepsItsOrder)
+{
+    const core::Mesh ball = core::makeSphere(24);
+    const core::MeshCulling c = core::prepareCulling(ball);
+    EXPECT_TRUE(c.cullable);
+    EXPECT_TRUE(c.outward);  // counter-clockwise from outside
+    EXPECT_TRUE(c.caps.empty());
+    EXPECT_TRUE(c.runs.empty());
+    EXPECT_EQ(c.indices, ball.indices);
+    EXPECT_EQ(c.lo, glm::dvec3(-1.0));
+    EXPECT_EQ(c.hi, glm::dvec3(1.0));
+}
+
+TEST(MeshCulling, aSurfaceWithoutVolumeIsNotCullable)
+{
+    const core::MeshCulling c = core::prepareCulling(core::makePlane());
+    EXPECT_FALSE(c.cullable);  // mesh + cap enclose nothing: no outside to cull from
+    EXPECT_TRUE(c.caps.empty());
+    EXPECT_EQ(c.indices, core::makePlane().indices);
+}
+
+TEST(MeshCulling, aMeshTurnedInsideOutCullsTheOtherSide)
+{
+    core::Mesh ball = core::makeSphere(16);
+    for (size_t t = 0; t < ball.triangleCount(); ++t)
+        std::swap(ball.indices[t * 3 + 1], ball.indices[t * 3 + 2]);
+    const core::MeshCulling c = core::prepareCulling(ball);
+    EXPECT_TRUE(c.cullable);
+    EXPECT_FALSE(c.outward);
+}
+
+TEST(MeshCulling, anOpenMeshGetsCapsAndRunsThatHoldEveryTriangleOnceInsideTheirBoxes)
+{
+    const core::Mesh cup = withoutTop(core::makeSphere(48), 0.95f);
+    const core::MeshCulling c = core::prepareCulling(cup);
+    ASSERT_TRUE(c.cullable);
+    EXPECT_FALSE(c.caps.empty());
+    // The same triangles, reordered.
+    EXPECT_EQ(triangles(c.indices), triangles(cup.indices));
+    // Runs of kRunTriangles (the last one shorter) that tile the index list.
+    ASSERT_EQ(c.runs.size(), (cup.triangleCount() + core::MeshCulling::kRunTriangles - 1) /
+                                 core::MeshCulling::kRunTriangles);
+    int next = 0;
+    for (const core::MeshCulling::Run &run : c.runs) {
+        EXPECT_EQ(run.firstIndex, next);
+        next += run.indexCount;
+        for (int i = 0; i < run.indexCount; ++i) {
+            const glm::dvec3 p(cup.positions[c.indices[size_t(run.firstIndex + i)]]);
+            EXPECT_TRUE(glm::all(glm::lessThanEqual(run.lo, p)) && glm::all(glm::lessThanEqual(p, run.hi)));
+        }
+    }
+    EXPECT_EQ(next, int(cup.indices.size()));
+    // Nearby triangles: the runs' boxes are smaller than runs of the mesh's own order would be.
+    double mean = 0.0;
+    for (const core::MeshCulling::Run &run : c.runs)
+        mean += glm::length(run.hi - run.lo) / double(c.runs.size());
+    EXPECT_LT(mean, meanRunDiagonal(cup, cup.indices));
+}
+
+TEST(MeshCulling, aMeshWithManyHolesIsNotCulled)
+{
+    // Every other triangle gone: the caps would cover as much as the mesh.
+    core::Mesh sieve = core::makeSphere(16);
+    std::vector<std::uint32_t> kept;
+    for (size_t t = 0; t < sieve.triangleCount(); t += 2)
+        kept.insert(kept.end(), sieve.indices.begin() + std::ptrdiff_t(t * 3),
+                    sieve.indices.begin() + std::ptrdiff_t(t * 3 + 3));
+    sieve.indices = kept;
+    EXPECT_FALSE(core::prepareCulling(sieve).cullable);
+}
+
+TEST(MeshCulling, spreadBitsPutsBitKOfTheInputAtBit3K)
+{
+    EXPECT_EQ(core::spreadBits(0), 0u);
+    EXPECT_EQ(core::spreadBits(1), 1u);
+    EXPECT_EQ(core::spreadBits(0b101), 0b1000001u);
+    EXPECT_EQ(core::spreadBits(0x1fffff), 0x1249249249249249ULL);
+    EXPECT_EQ(core::spreadBits(0x200000), 0u);  // above 21 bits: dropped
+}
+
+}  // namespace
