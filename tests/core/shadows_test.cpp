@@ -614,6 +614,50 @@ TEST(ShadowPolygons, aBallBesideABoxIsExactAlongEveryMeridianAndAgreesWithSampli
     EXPECT_GT(azimuthal, 5);
 }
 
+/// Random boxes and cards (any rotation, non-uniform scale), sphere lights and suns, points on
+/// the floor around the shadow: wherever V takes a closed form it agrees with 16384-ray
+/// sampling (its error bound 6.9e-4), so no silhouette, orientation or clipping case is wrong.
+TEST(ShadowPolygons, randomBoxesCardsAndLightsAgreeWithSamplingWhereverTheClosedFormIsTaken)
+{
+    std::mt19937_64 rng(23);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
+    int closedForms = 0, penumbra = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+        const core::GeometryKind kind = trial % 3 == 2 ? core::GeometryKind::Plane : core::GeometryKind::Cube;
+        Scene s;
+        s.objects = {box(Vec3(0.5 * u(rng), 1.0 + 0.5 * pos(rng), 0.5 * u(rng)),
+                         Vec3(0.2 + 0.5 * pos(rng), 0.2 + 0.5 * pos(rng), 0.2 + 0.5 * pos(rng)),
+                         Vec3(180 * u(rng), 180 * u(rng), 180 * u(rng)), kind),
+                     floorPlane()};
+        const ShadowTracer t(s, nullptr);
+        Light l = sphereLight(Vec3(2 * u(rng), 3.5 + pos(rng), 2 * u(rng)), 0.1 + 0.6 * pos(rng));
+        if (trial % 4 == 1) {
+            l.type = LightType::Directional;
+            l.direction = Vec3(u(rng), -1.0, u(rng));
+            l.angularDiameterDeg = 2.0 + 20.0 * pos(rng);
+        }
+        const Vec3 toward = l.type == LightType::Directional
+                                ? -glm::normalize(l.direction)
+                                : glm::normalize(l.position - s.objects[0].transform.translate);
+        for (int i = 0; i < 12; ++i) {
+            // Floor points under the box, spread around the foot of its shadow.
+            const Vec3 c = s.objects[0].transform.translate;
+            const Vec3 foot = c - (c.y / std::max(0.2, toward.y)) * toward;
+            const Vec3 p(foot.x + 0.8 * u(rng), 0.0, foot.z + 0.8 * u(rng));
+            const core::VisibilityResult r = t.visibility(l, p, kUp, 1, 1e-3);
+            if (r.method != VisibilityMethod::ClosedForm)
+                continue;
+            ++closedForms;
+            penumbra += r.v > 0.0 && r.v < 1.0;
+            EXPECT_NEAR(r.v, t.sampledVisibility(l, p, kUp, 1, 16384), 1.5e-3)
+                << trial << " " << p.x << " " << p.z;
+        }
+    }
+    std::printf("%d closed forms, %d of them in a penumbra\n", closedForms, penumbra);
+    EXPECT_GT(closedForms, 200);
+    EXPECT_GT(penumbra, 40);
+}
+
 /// A cube that reaches past the light's near side (the light sits in a notch above it, the
 /// segments to its far part pass beside the cube) is no region of directions: sampled, within
 /// the asked tolerance of a high-count sampling.
