@@ -28,11 +28,12 @@
 //     silhouette edges;
 //   - the object p lies on, when it is convex (sphere, cube) and apart from the light: the
 //     half-space ω·n < 0 of its tangent plane, a cap of half-angle π/2;
+//   - ellipsoids: an elliptic cone, per meridian a quadratic in tan θ;
 // one cap → the closed form for two intersecting caps; hemispheres only → the disc clipped by
 // lines in the gnomonic plane, in closed form (discConvexSolidAngle), several regions by
 // inclusion–exclusion; caps among several → exact along every meridian of C (union of
-// θ-intervals, ∫ sin θ dθ) and the midpoint rule over the azimuth. Anything else (meshes, a
-// body reaching past the light's near side, ellipsoids, a light touching the object p is on)
+// θ-intervals, ∫ sin θ dθ) and the midpoint rule over the azimuth (also for an ellipsoid). Anything
+// else (meshes, a body reaching past the light's near side, a light touching the object p is on)
 // → stratified sampling of C.
 
 namespace core {
@@ -96,6 +97,11 @@ struct Region
     static constexpr int kMaxPlanes = 8;  ///< a cube's silhouette has at most 6 edges
     bool cap = false;
     bool halfSpace = false;  ///< a cap of half-angle π/2: N[0] = its centre, count = 1
+    /// An ellipsoid M·(unit sphere) + c: the directions ω whose ray from p meets it, i.e. whose
+    /// u = M⁻¹ω from pObj = M⁻¹(p − c) meets the unit sphere (an elliptic cone; per meridian only).
+    bool quadric = false;
+    glm::dmat3 invLinear {1.0};
+    Vec3 pObj {0.0};
     Cap c {};
     int count = 0;
     Vec3 N[kMaxPlanes];
@@ -283,7 +289,8 @@ struct ShadowTracer::Occluder
     int objectIndex = -1;
     glm::dmat4 inv {1.0};
     glm::dmat3 invLinear {1.0};
-    Vec3 centre {0.0};  ///< world bounding sphere
+    glm::dmat3 linear {1.0};  ///< the model's linear part (builtins)
+    Vec3 centre {0.0};        ///< world bounding sphere
     double boundRadius = 0.0;
     bool round = false;  ///< a sphere scaled uniformly: a world sphere (centre, boundRadius)
     bool convex = true;  ///< sphere, ellipsoid, cube: the tangent-plane rule applies to self
@@ -349,6 +356,7 @@ ShadowTracer::ShadowTracer(const Scene &scene, const MeshList *meshes)
         if (o.kind != GeometryKind::File) {
             o.inv = glm::inverse(model);
             o.invLinear = glm::dmat3(o.inv);
+            o.linear = glm::dmat3(model);
             o.centre = Vec3(model[3]);
             const glm::dmat3 lin(model);
             const double sx = glm::length(lin[0]), sy = glm::length(lin[1]), sz = glm::length(lin[2]);
@@ -707,6 +715,66 @@ double ShadowTracer::sampleCone(const Cone &cone, const std::vector<int> &candid
 
 namespace {
 
+/// The θ-intervals of [0, α] (α < π/2) of the meridian ω(θ) = cos θ a + sin θ e whose ray
+/// meets the ellipsoid of `r`. With t = tan θ and u = M⁻¹ω ∝ A + t B (A = M⁻¹a, B = M⁻¹e), the
+/// ray from pObj meets the unit sphere iff (pObj·u)² − |u|²(|pObj|² − 1) ≥ 0 and pObj·u < 0:
+/// a quadratic g(t) = a2 t² + 2 a1 t + a0 ≥ 0 on the side where pObj·A + t pObj·B < 0. A convex
+/// cone meets the meridian's half-plane in one interval; the pieces found are merged anyway.
+void quadricIntervals(const Region &r, const Vec3 &a, const Vec3 &e, double alpha,
+                      std::vector<std::pair<double, double>> &iv)
+{
+    const Vec3 A = r.invLinear * a, B = r.invLinear * e;
+    const double pA = glm::dot(r.pObj, A), pB = glm::dot(r.pObj, B);
+    const double k = glm::dot(r.pObj, r.pObj) - 1.0;
+    const double a2 = pB * pB - k * glm::dot(B, B), a1 = pA * pB - k * glm::dot(A, B),
+                 a0 = pA * pA - k * glm::dot(A, A);
+    const double T = std::tan(alpha);
+    // The side of the ray that faces the body: pA + t·pB < 0.
+    double sLo = 0.0, sHi = T;
+    if (pB > 0.0)
+        sHi = std::min(sHi, -pA / pB);
+    else if (pB < 0.0)
+        sLo = std::max(sLo, -pA / pB);
+    else if (!(pA < 0.0))
+        return;
+    if (!(sLo < sHi))
+        return;
+    auto push = [&](double lo, double hi) {
+        lo = std::max(lo, sLo);
+        hi = std::min(hi, sHi);
+        if (lo < hi)
+            iv.emplace_back(std::atan(lo), std::atan(hi));
+    };
+    const double scale = std::abs(a2) + std::abs(a1) + std::abs(a0);
+    if (!(scale > 0.0))
+        return;
+    if (std::abs(a2) <= 1e-14 * scale) {  // linear: 2 a1 t + a0 ≥ 0
+        if (a1 > 0.0)
+            push(-a0 / (2.0 * a1), HUGE_VAL);
+        else if (a1 < 0.0)
+            push(-HUGE_VAL, -a0 / (2.0 * a1));
+        else if (a0 >= 0.0)
+            push(-HUGE_VAL, HUGE_VAL);
+        return;
+    }
+    const double disc = a1 * a1 - a2 * a0;
+    if (disc < 0.0) {  // no root: g keeps the sign of a2
+        if (a2 > 0.0)
+            push(-HUGE_VAL, HUGE_VAL);
+        return;
+    }
+    const double q = -(a1 + std::copysign(std::sqrt(disc), a1));
+    double r1 = q / a2, r2 = q != 0.0 ? a0 / q : 0.0;
+    if (r1 > r2)
+        std::swap(r1, r2);
+    if (a2 < 0.0) {
+        push(r1, r2);
+    } else {
+        push(-HUGE_VAL, r1);
+        push(r2, HUGE_VAL);
+    }
+}
+
 /// The occluded solid angle of C by a union of regions: exact along each meridian θ ∈ [0, α] of
 /// C (a cap meets it in an interval; a hemisphere N·ω ≥ 0 too, and a polygon in the
 /// intersection of its hemispheres' intervals, one interval since α < π/2), midpoint rule over
@@ -750,6 +818,10 @@ double azimuthalOccluded(const Vec3 &a, double alpha, const std::vector<Region> 
             if (r.cap) {
                 if (capInterval(glm::dot(a, r.c.c), glm::dot(e, r.c.c), std::cos(r.c.beta), lo, hi))
                     iv.emplace_back(lo, hi);
+                continue;
+            }
+            if (r.quadric) {
+                quadricIntervals(r, a, e, alpha, iv);
                 continue;
             }
             bool any = true;
@@ -961,6 +1033,21 @@ VisibilityResult ShadowTracer::visibility(const Light &light, const Vec3 &p, con
             regions.push_back(reg);
             continue;
         }
+        if (o.kind == GeometryKind::Sphere && !o.round) {
+            // An ellipsoid wholly on p's side of the light's bounding plane: its support along
+            // l is |Mᵀ l| from its centre.
+            const Vec3 pObj = Vec3(o.inv * glm::dvec4(p, 1.0));
+            if (glm::dot(pObj, pObj) > 1.0 &&
+                (directional ||
+                 glm::dot(v, cone.a) + glm::length(glm::transpose(o.linear) * cone.a) <= cone.d - cone.R)) {
+                Region reg;
+                reg.quadric = true;
+                reg.invLinear = o.invLinear;
+                reg.pObj = pObj;
+                regions.push_back(reg);
+                continue;
+            }
+        }
         if (o.kind == GeometryKind::Cube || o.kind == GeometryKind::Plane) {
             Region reg;
             bool hidesNothing = false;
@@ -989,8 +1076,9 @@ VisibilityResult ShadowTracer::visibility(const Light &light, const Vec3 &p, con
         // Polygons and tangent planes only (great circles: lines of the gnomonic plane), a few of
         // them: inclusion–exclusion of disc ∩ convex polygon, each in closed form. The gnomonic
         // plane needs α well below π/2 (ρ = tan α; a light nearly touching p goes on below).
-        const bool linesOnly = std::all_of(regions.begin(), regions.end(),
-                                           [](const Region &r) { return !r.cap || r.halfSpace; });
+        const bool linesOnly = std::all_of(regions.begin(), regions.end(), [](const Region &r) {
+            return !r.quadric && (!r.cap || r.halfSpace);
+        });
         if (linesOnly && regions.size() <= 4 && cone.alpha < 1.4) {
             Vec3 e1, e2;
             basis(cone.a, e1, e2);

@@ -658,6 +658,54 @@ TEST(ShadowPolygons, randomBoxesCardsAndLightsAgreeWithSamplingWhereverTheClosed
     EXPECT_GT(penumbra, 40);
 }
 
+/// An ellipsoid (a sphere scaled unevenly and turned) is an elliptic cone of directions: exact
+/// along each meridian (a quadratic in tan θ) with the midpoint rule over the azimuth, alone or
+/// beside a box, under a sphere light and a sun; it agrees with 65536-ray sampling.
+TEST(ShadowPolygons, anEllipsoidIsExactAlongEveryMeridianAndAgreesWithSampling)
+{
+    Light sun;
+    sun.type = LightType::Directional;
+    sun.direction = Vec3(0.3, -1.0, 0.2);
+    sun.angularDiameterDeg = 15.0;
+    sun.shadows = true;
+    const Light point = sphereLight(Vec3(0.4, 4.5, 0.2), 0.8);
+    Object egg = sphere(Vec3(0.0, 1.2, 0.0), 1.0, "egg");
+    egg.transform.scale = Vec3(0.6, 0.25, 0.4);
+    egg.transform.rotateDeg = Vec3(20, 40, 10);
+    for (bool withBox : {false, true}) {
+        Scene s;
+        s.objects = {egg, floorPlane()};
+        if (withBox)
+            s.objects.push_back(box(Vec3(0.25, 0.5, 0.05), Vec3(0.15), Vec3(0, 25, 0)));  // under the egg
+        const ShadowTracer t(s, nullptr);
+        for (const Light &l : {point, sun}) {
+            int meridians = 0, penumbra = 0;
+            double sumV = 0.0;
+            // Along a line through the foot of the egg's shadow.
+            const Vec3 toward = l.type == LightType::Directional
+                                    ? -glm::normalize(l.direction)
+                                    : glm::normalize(l.position - egg.transform.translate);
+            const Vec3 foot = egg.transform.translate - (egg.transform.translate.y / toward.y) * toward;
+            for (int i = 0; i <= 24; ++i) {
+                const Vec3 p(foot.x - 1.2 + 2.4 * i / 24.0, 0.0, foot.z + 0.3 - 0.025 * i);
+                const core::VisibilityResult r = t.visibility(l, p, kUp, 1, 1e-4);
+                if (r.method == VisibilityMethod::NoOccluder)
+                    continue;
+                EXPECT_EQ(r.method, VisibilityMethod::Azimuthal) << p.x;
+                ++meridians;
+                penumbra += r.v > 0.0 && r.v < 1.0;
+                sumV += r.v;
+                EXPECT_NEAR(r.v, t.sampledVisibility(l, p, kUp, 1, 65536), 5e-4) << withBox << " " << p.x;
+            }
+            std::printf("egg%s, %s: %d points in an occluder's cone, %d in a penumbra, sum of V %.4f\n",
+                        withBox ? " and box" : "", l.type == LightType::Point ? "sphere light" : "sun",
+                        meridians, penumbra, sumV);
+            EXPECT_GT(meridians, 5);
+            EXPECT_GT(penumbra, 3);
+        }
+    }
+}
+
 /// A cube that reaches past the light's near side (the light sits in a notch above it, the
 /// segments to its far part pass beside the cube) is no region of directions: sampled, within
 /// the asked tolerance of a high-count sampling.
