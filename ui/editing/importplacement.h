@@ -8,7 +8,8 @@
 //   builtin ([−1, 1]³), whatever units the file used (glmark2's cat is 100 times that).
 // - Placed beside what the scene holds: to the right (+X) of the other objects' world box,
 //   a quarter of its size apart, bottoms level; at the origin in an empty scene.
-// Then ModelLoader frames everything (core::sceneWorldBox) and selects the new object.
+// Then ModelLoader frames everything (core::frameBox of core::sceneWorldBox, core/view) and
+// selects the new object.
 #include "core/model/meshset.h"
 #include "core/model/scene.h"
 

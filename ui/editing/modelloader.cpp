@@ -3,6 +3,7 @@
 #include "core/io/isolatedimport.h"
 #include "core/io/sceneio.h"
 #include "core/io/scenemeshes.h"
+#include "core/view/framing.h"
 #include "core/view/scenebounds.h"
 #include "ui/editing/dialogs.h"
 #include "ui/editing/document.h"
@@ -21,22 +22,6 @@
 #include <limits>
 
 namespace ui {
-
-core::Camera frameBounds(const core::Camera &camera, const glm::dvec3 &boundsMin, const glm::dvec3 &boundsMax)
-{
-    const glm::dvec3 c = 0.5 * (boundsMin + boundsMax);
-    const double r = std::max(0.5 * glm::length(boundsMax - boundsMin), 1e-6);
-    glm::dvec3 dir = camera.target - camera.eye;
-    dir = glm::length(dir) > 0.0 ? glm::normalize(dir) : glm::dvec3(0.0, 0.0, -1.0);
-    const double halfFov = 0.5 * glm::radians(camera.fovYDeg);
-    const double d = 1.1 * r / std::sin(halfFov);
-    core::Camera out = camera;
-    out.target = c;
-    out.eye = c - d * dir;
-    if (glm::length(glm::cross(dir, glm::normalize(out.up))) < 1e-6)
-        out.up = std::abs(dir.y) > 0.9 ? glm::dvec3(0.0, 0.0, 1.0) : glm::dvec3(0.0, 1.0, 0.0);
-    return out;
-}
 
 struct ModelLoader::Job
 {
@@ -214,10 +199,10 @@ void ModelLoader::jobEnded()
         const std::optional<core::Box> all =
             normalise ? core::sceneWorldBox(m_document->scene(), m_document->objectMeshes()) : std::nullopt;
         if (all)
-            m_document->setCamera(frameBounds(m_document->scene().camera, all->lo, all->hi));  // everything
+            m_document->setCamera(core::frameBox(m_document->scene().camera, *all));  // everything
         else
             m_document->setCamera(
-                frameBounds(m_document->scene().camera, job->model.boundsMin, job->model.boundsMax));
+                core::frameBox(m_document->scene().camera, {job->model.boundsMin, job->model.boundsMax}));
         m_document->setSelectedObject(int(m_document->scene().objects.size()) - 1);
         if (!job->model.materials.empty())
             emit modelMaterials(info.fileName(), job->model.materials);

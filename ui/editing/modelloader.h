@@ -26,13 +26,6 @@ class Document;
 /// QSettings key of the model size cap in bytes (default core::defaultMaxModelFileBytes()).
 inline constexpr char kMaxModelBytesKey[] = "models/maxFileBytes";
 
-/// The camera moved along its current view direction so that the bounding sphere of
-/// [boundsMin, boundsMax] fills the vertical field of view with a 10 % margin:
-/// target = centre c, eye = c − d·dir with d = 1.1 · r / sin(fovY/2), r = half the diagonal
-/// (at least 1e-6). `up` is kept (replaced by +z or +y if it became parallel to the view).
-core::Camera frameBounds(const core::Camera &camera, const glm::dvec3 &boundsMin,
-                         const glm::dvec3 &boundsMax);
-
 class ModelLoader : public QObject
 {
     Q_OBJECT
