@@ -14,6 +14,7 @@
 #include <iterator>
 #include <vector>
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <zlib.h>
 
@@ -82,65 +83,114 @@ void appendBytes(void *context, void *data, int size)
 // --- PNG (ISO/IEC 15948): signature, IHDR, one IDAT holding the zlib stream of the filtered
 // rows, IEND. The filtered rows are the image's own bytes (Rgba8Image keeps a spare byte in
 // front of every row for the filter type), and zlib deflates them straight into the file's
-// buffer, whose size is known before: no copy of the pixels on the way.
+// buffer, whose size is known before: no copy of the pixels on the way (a large image's
+// deflate pieces go to slots of that buffer and only their compressed bytes are moved).
 
 constexpr std::size_t kBpp = 4;  // RGBA, 8 bits per channel
 
-inline std::uint8_t paeth(int a, int b, int c)
+/// |v as a signed byte|: the weight of a filtered byte v (mod 256) in the filter choice.
+inline int signedMagnitude(int v)
 {
-    const int p = a + b - c, pa = std::abs(p - a), pb = std::abs(p - b), pc = std::abs(p - c);
-    if (pa <= pb && pa <= pc)
-        return std::uint8_t(a);
-    return std::uint8_t(pb <= pc ? b : c);
+    v &= 255;
+    return v < 128 ? v : 256 - v;
 }
 
-/// Filters one row in place: `row` is its n pixel bytes, row[-1] its filter-type byte, `up` the
-/// unfiltered row above (nullptr for the first row, which sees zeros above, as PNG says).
-/// The filter is the one whose output has the least sum of |byte as signed| (the heuristic of
-/// the PNG specification's §12.8, as libpng and stb_image_write use it), the first of equals in
-/// the order None, Sub, Up, Average, Paeth.
-void filterRow(std::uint8_t *row, const std::uint8_t *up, std::size_t n)
+/// PNG's Paeth predictor of x from its left a, upper b and upper-left c neighbours (§9.4),
+/// written without branches (pa = |p − a| = |b − c| and so on, p = a + b − c) so that it
+/// vectorises.
+inline int paethPredictor(int a, int b, int c)
 {
-    auto above = [&](std::size_t i) -> int { return up ? up[i] : 0; };
-    auto mag = [](int v) { return std::abs(int(std::int8_t(std::uint8_t(v)))); };
-    long long est[5] = {0, 0, 0, 0, 0};
-    for (std::size_t i = 0; i < n; ++i) {
-        const int x = row[i], a = i >= kBpp ? row[i - kBpp] : 0, b = above(i),
-                  c = i >= kBpp ? above(i - kBpp) : 0;
-        est[0] += mag(x);
-        est[1] += mag(x - a);
-        est[2] += mag(x - b);
-        est[3] += mag(x - ((a + b) >> 1));
-        est[4] += mag(x - paeth(a, b, c));
+    const int pa = std::abs(b - c), pb = std::abs(a - c), pc = std::abs(a + b - 2 * c);
+    return ((pa <= pb) & (pa <= pc)) ? a : (pb <= pc ? b : c);
+}
+
+/// The filter type of the row `x` (n bytes; `up` the unfiltered row above, zeros when !HasUp):
+/// the one whose output has the least sum of |byte as signed| (the heuristic of the PNG
+/// specification's §12.8, as libpng and stb_image_write use it), the first of equals in the
+/// order None, Sub, Up, Average, Paeth. The sums fit an int: a row has at most 4·16384 bytes.
+template<bool HasUp>
+__attribute__((always_inline)) inline int chooseFilter(const std::uint8_t *__restrict x,
+                                                       const std::uint8_t *__restrict up, std::size_t n)
+{
+    int e0 = 0, e1 = 0, e2 = 0, e3 = 0, e4 = 0;
+    const std::size_t head = std::min(n, kBpp);
+    for (std::size_t i = 0; i < head; ++i) {  // the first pixel: no left neighbours (a = c = 0)
+        const int xi = x[i], b = HasUp ? up[i] : 0;
+        e0 += signedMagnitude(xi);
+        e1 += signedMagnitude(xi);
+        e2 += signedMagnitude(xi - b);
+        e3 += signedMagnitude(xi - (b >> 1));
+        e4 += signedMagnitude(xi - b);
     }
+    for (std::size_t i = kBpp; i < n; ++i) {
+        const int xi = x[i], a = x[i - kBpp], b = HasUp ? up[i] : 0, c = HasUp ? up[i - kBpp] : 0;
+        e0 += signedMagnitude(xi);
+        e1 += signedMagnitude(xi - a);
+        e2 += signedMagnitude(xi - b);
+        e3 += signedMagnitude(xi - ((a + b) >> 1));
+        e4 += signedMagnitude(xi - paethPredictor(a, b, c));
+    }
+    const int est[5] = {e0, e1, e2, e3, e4};
     int best = 0;
     for (int f = 1; f < 5; ++f)
         if (est[f] < est[best])
             best = f;
-    row[-1] = std::uint8_t(best);
-    if (best == 0)
+    return best;
+}
+
+/// Filters one row in place: `row` is its n pixel bytes, row[-1] its filter-type byte, `up` the
+/// unfiltered row above (ignored when !HasUp: the first row sees zeros above, as PNG says).
+/// The row is read from a copy, so each filter is one loop with no dependence between bytes.
+template<bool HasUp>
+__attribute__((always_inline)) inline void filterRowWith(std::uint8_t *row, const std::uint8_t *__restrict up,
+                                                         std::size_t n)
+{
+    const int f = chooseFilter<HasUp>(row, up, n);
+    row[-1] = std::uint8_t(f);
+    const std::size_t head = std::min(n, kBpp);
+    auto b = [&](std::size_t i) -> int { return HasUp ? up[i] : 0; };
+    if (f == 0)
         return;
-    // Right to left, so that the left neighbour is still unfiltered when it is read.
-    for (std::size_t i = n; i-- > 0;) {
-        const int x = row[i], a = i >= kBpp ? row[i - kBpp] : 0, b = above(i),
-                  c = i >= kBpp ? above(i - kBpp) : 0;
-        int predicted = 0;
-        switch (best) {
-        case 1:
-            predicted = a;
-            break;
-        case 2:
-            predicted = b;
-            break;
-        case 3:
-            predicted = (a + b) >> 1;
-            break;
-        default:
-            predicted = paeth(a, b, c);
-            break;
-        }
-        row[i] = std::uint8_t(x - predicted);
+    if (f == 2) {  // Up reads no left neighbour: in place
+        for (std::size_t i = 0; i < n; ++i)
+            row[i] = std::uint8_t(row[i] - b(i));
+        return;
     }
+    thread_local std::vector<std::uint8_t> copy;
+    copy.assign(row, row + n);
+    const std::uint8_t *__restrict x = copy.data();
+    std::uint8_t *__restrict out = row;
+    if (f == 1) {  // Sub: the first pixel stays as it is
+        for (std::size_t i = kBpp; i < n; ++i)
+            out[i] = std::uint8_t(x[i] - x[i - kBpp]);
+    } else if (f == 3) {  // Average
+        for (std::size_t i = 0; i < head; ++i)
+            out[i] = std::uint8_t(x[i] - (b(i) >> 1));
+        for (std::size_t i = kBpp; i < n; ++i)
+            out[i] = std::uint8_t(x[i] - ((x[i - kBpp] + b(i)) >> 1));
+    } else {  // Paeth: the first pixel predicted by b alone
+        for (std::size_t i = 0; i < head; ++i)
+            out[i] = std::uint8_t(x[i] - b(i));
+        for (std::size_t i = kBpp; i < n; ++i)
+            out[i] = std::uint8_t(x[i] - paethPredictor(x[i - kBpp], b(i), HasUp ? up[i - kBpp] : 0));
+    }
+}
+
+// On x86-64 the filter is also compiled for AVX2 (32-byte vectors, and the byte abs/min/max
+// SSE2 lacks), chosen once at load time; elsewhere, and on older x86, the portable build.
+#if defined(__x86_64__) && defined(__GNUC__)
+#define PHONG_FILTER_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define PHONG_FILTER_CLONES
+#endif
+
+/// filterRowWith for one row; `up` nullptr for the first row.
+PHONG_FILTER_CLONES void filterRow(std::uint8_t *row, const std::uint8_t *up, std::size_t n)
+{
+    if (up)
+        filterRowWith<true>(row, up, n);
+    else
+        filterRowWith<false>(row, nullptr, n);
 }
 
 /// Filters every row in place on TBB's workers. Each row's filter reads the unfiltered row
@@ -181,6 +231,69 @@ void putCrc(std::uint8_t *type, std::size_t dataLength)
 
 }  // namespace
 
+namespace {
+
+/// Filtered bytes per deflate piece. An image of more is deflated in pieces of this size on
+/// TBB's workers (as pigz does): each piece a raw deflate stream primed with the 32 KiB before
+/// it (so the matches across a seam are still found) and ended by a sync flush (an empty
+/// stored block, so that the pieces join at byte boundaries), the last one final; the zlib
+/// header and the Adler-32 (adler32_combine of the pieces') go around them. The split
+/// depends on the size only, never on the threads, so the bytes are the same on every run.
+/// An image of at most one piece is one zlib stream, byte for byte what it was before the
+/// split existed (ImageIo.pngBytesAreThoseOfTheEarlierStbEncoder).
+constexpr std::size_t kDeflatePiece = std::size_t(1) << 18;
+constexpr std::size_t kDeflateWindow = std::size_t(1) << 15;
+
+/// A raw deflate stream kept by one thread for all the pieces it deflates in one encodePng
+/// (deflateReset between them): zlib's 256 KiB of state is faulted in once per thread, not
+/// once per piece.
+struct PieceDeflater
+{
+    z_stream zs {};
+    bool ready = false;
+    PieceDeflater()
+    {
+        ready = deflateInit2(&zs, kPngZlibLevel, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) == Z_OK;
+    }
+    ~PieceDeflater()
+    {
+        if (ready)
+            deflateEnd(&zs);
+    }
+    PieceDeflater(const PieceDeflater &) = delete;
+    PieceDeflater &operator=(const PieceDeflater &) = delete;
+};
+
+/// The most a piece of n bytes deflates to: deflateBound of a raw stream covers Z_FINISH; a
+/// sync flush adds at most an empty stored block (5 bytes) and the bits pending before it.
+std::size_t pieceCapacity(std::size_t n)
+{
+    return n + (n >> 12) + (n >> 14) + (n >> 25) + 7 + 16;
+}
+
+/// Deflates data[0, n) into out (pieceCapacity(n) bytes), primed with the `dictionary` bytes
+/// before data; the size written, or 0 when zlib fails.
+std::size_t deflatePiece(PieceDeflater &d, const std::uint8_t *data, std::size_t n, std::size_t dictionary,
+                         bool last, std::uint8_t *out)
+{
+    z_stream &zs = d.zs;
+    if (!d.ready || deflateReset(&zs) != Z_OK)
+        return 0;
+    if (dictionary > 0 && deflateSetDictionary(&zs, data - dictionary, uInt(dictionary)) != Z_OK)
+        return 0;
+    const std::size_t capacity = pieceCapacity(n);
+    zs.next_in = const_cast<std::uint8_t *>(data);
+    zs.avail_in = uInt(n);
+    zs.next_out = out;
+    zs.avail_out = uInt(capacity);
+    const int status = deflate(&zs, last ? Z_FINISH : Z_SYNC_FLUSH);
+    if (last ? status != Z_STREAM_END : (status != Z_OK || zs.avail_in != 0 || zs.avail_out == 0))
+        return 0;
+    return capacity - zs.avail_out;
+}
+
+}  // namespace
+
 EncodedImage encodePng(Rgba8Image &&image)
 {
     EncodedImage out;
@@ -188,19 +301,68 @@ EncodedImage encodePng(Rgba8Image &&image)
         return out;
     filterRows(image);
     const std::size_t raw = std::size_t(image.height) * image.stride();
-    z_stream zs {};
-    if (raw > std::size_t(UINT_MAX) || deflateInit(&zs, kPngZlibLevel) != Z_OK)
+    if (raw > std::size_t(UINT_MAX))
         return out;
-    struct Ender
-    {
-        z_stream &zs;
-        ~Ender() { deflateEnd(&zs); }
-    } ender {zs};
-    const std::size_t bound = deflateBound(&zs, uLong(raw));
+    const std::uint8_t *in = image.bytes.get();
     // signature 8, IHDR 12 + 13, IDAT 12 + data, IEND 12. Not zeroed: only what deflate
     // writes is touched (a few pages for a typical render, not deflateBound's whole size).
     constexpr std::size_t kHead = 8 + 25 + 8;
-    std::unique_ptr<std::uint8_t[]> buffer(new std::uint8_t[kHead + bound + 4 + 12]);
+    std::unique_ptr<std::uint8_t[]> buffer;
+    std::size_t zlen = 0;
+    if (raw <= kDeflatePiece) {
+        // One zlib stream, deflated straight into the file's buffer.
+        z_stream zs {};
+        if (deflateInit(&zs, kPngZlibLevel) != Z_OK)
+            return out;
+        struct Ender
+        {
+            z_stream &zs;
+            ~Ender() { deflateEnd(&zs); }
+        } ender {zs};
+        const std::size_t bound = deflateBound(&zs, uLong(raw));
+        buffer.reset(new std::uint8_t[kHead + bound + 4 + 12]);
+        zs.next_in = const_cast<std::uint8_t *>(in);
+        zs.avail_in = uInt(raw);
+        zs.next_out = buffer.get() + kHead;
+        zs.avail_out = uInt(bound);
+        if (deflate(&zs, Z_FINISH) != Z_STREAM_END)
+            return out;
+        zlen = zs.total_out;
+    } else {
+        // Each piece deflates into its own slot of one buffer (not zeroed: only the bytes
+        // written are faulted in), then the slots are moved together, left to right.
+        const std::size_t pieces = (raw + kDeflatePiece - 1) / kDeflatePiece;
+        const std::size_t slot = pieceCapacity(kDeflatePiece);
+        buffer.reset(new std::uint8_t[kHead + 2 + pieces * slot + 4 + 12]);
+        std::uint8_t *z = buffer.get() + kHead;
+        std::vector<std::size_t> sizes(pieces);
+        std::vector<uLong> adlers(pieces);
+        {
+            tbb::enumerable_thread_specific<PieceDeflater> deflaters;
+            tbb::parallel_for(std::size_t(0), pieces, [&](std::size_t k) {
+                const std::size_t first = k * kDeflatePiece, n = std::min(kDeflatePiece, raw - first);
+                sizes[k] = deflatePiece(deflaters.local(), in + first, n, std::min(first, kDeflateWindow),
+                                        k + 1 == pieces, z + 2 + k * slot);
+                adlers[k] = adler32(1L, in + first, uInt(n));
+            });
+        }
+        // The zlib header of level 1 (CMF 0x78: deflate, 32 KiB window; FLG 0x01: fastest, no
+        // dictionary, check bits), as deflateInit writes it.
+        z[0] = 0x78;
+        z[1] = 0x01;
+        zlen = 2;
+        uLong adler = 1;
+        for (std::size_t k = 0; k < pieces; ++k) {
+            if (sizes[k] == 0)
+                return out;
+            std::memmove(z + zlen, z + 2 + k * slot, sizes[k]);
+            zlen += sizes[k];
+            const std::size_t n = std::min(kDeflatePiece, raw - k * kDeflatePiece);
+            adler = k == 0 ? adlers[k] : adler32_combine(adler, adlers[k], z_off_t(n));
+        }
+        put32(z + zlen, std::uint32_t(adler));
+        zlen += 4;
+    }
     std::uint8_t *o = buffer.get();
     static const std::uint8_t kSignature[8] = {137, 80, 78, 71, 13, 10, 26, 10};
     std::copy_n(kSignature, 8, o);
@@ -211,15 +373,8 @@ EncodedImage encodePng(Rgba8Image &&image)
     const std::uint8_t ihdr[5] = {8, 6, 0, 0, 0};  // 8 bits, RGBA, deflate, adaptive filters, no interlace
     std::copy_n(ihdr, 5, o + 24);
     putCrc(o + 12, 13);
-    std::memcpy(o + 37, "IDAT", 4);
-    zs.next_in = image.bytes.get();
-    zs.avail_in = uInt(raw);
-    zs.next_out = o + kHead;
-    zs.avail_out = uInt(bound);
-    if (deflate(&zs, Z_FINISH) != Z_STREAM_END)
-        return out;
-    const std::size_t zlen = zs.total_out;
     put32(o + 33, std::uint32_t(zlen));
+    std::memcpy(o + 37, "IDAT", 4);
     putCrc(o + 37, zlen);
     std::uint8_t *end = o + kHead + zlen + 4;
     put32(end, 0);

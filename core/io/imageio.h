@@ -29,7 +29,9 @@ struct EncodedImage
 
 /// The PNG file of `image` (RGBA, 8 bits, one IDAT chunk; row filters chosen per row by the
 /// least sum of |filtered byte| among None, Sub, Up, Average, Paeth; zlib level 1): what
-/// writeImageFile writes. Consumes the pixels (filtered in place); size 0 when zlib fails.
+/// writeImageFile writes. Rows are filtered in bands and, above 256 KiB of them, deflated in
+/// pieces on TBB's workers and joined into one zlib stream; the bytes depend on the image
+/// only, not on the threads. Consumes the pixels (filtered in place); size 0 when zlib fails.
 EncodedImage encodePng(Rgba8Image &&image);
 /// Reads a PNG/JPEG into an Image (values = 8-bit / 255). For tests and golden images.
 Result<Image> readImageFile(const std::string &path);

@@ -43,17 +43,28 @@ void quantizeRgba8(const float *src, std::uint8_t *dst, std::size_t n);
 /// spare byte in front of every row (PNG's filter-type byte, so that a PNG is encoded in place,
 /// core::writeImageFile). Made by renderCpuRgba8 (rows quantised on the threads that render
 /// them) or from a float Image; no float image is needed on the way.
+/// Frees an Rgba8Image's pixels: a mapping of `mapped` bytes (Rgba8Image::uninitialized's huge
+/// pages), or new[]ed memory when mapped is 0.
+struct Rgba8Deleter
+{
+    std::size_t mapped = 0;
+    void operator()(std::uint8_t *p) const noexcept;
+};
+
 struct Rgba8Image
 {
     int width = 0;
     int height = 0;
     /// height·stride() bytes; row j's pixels at bytes[j·stride() + 1]. See uninitialized().
-    std::unique_ptr<std::uint8_t[]> bytes;
+    std::unique_ptr<std::uint8_t[], Rgba8Deleter> bytes;
 
     Rgba8Image() = default;
-    /// Memory for w×h pixels that is NOT zeroed (a fresh page costs a fault on first touch, and
-    /// the writer of each row should take it, not one thread for all): fill every row.
+    /// Memory for w×h pixels that is NOT zeroed: fill every row. From a quarter of
+    /// kHugePageBytes on (Linux) it is a mapping of its own in transparent huge pages (madvise),
+    /// so that 800x600 costs one page fault instead of 470 (~10 µs each on the build machines,
+    /// docs/performance.md); smaller images are new[]ed.
     static Rgba8Image uninitialized(int w, int h);
+    static constexpr std::size_t kHugePageBytes = std::size_t(1) << 21;
     /// The quantised pixels of `image` (quantizeRgba8 per row).
     static Rgba8Image fromImage(const Image &image);
     std::size_t stride() const { return 4 * std::size_t(width) + 1; }

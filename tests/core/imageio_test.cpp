@@ -6,12 +6,15 @@
 #include <zlib.h>
 
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -222,6 +225,118 @@ TEST(ImageIo, pngBytesAreThoseOfTheEarlierStbEncoder)
     EXPECT_TRUE(readAll(b) == golden);
     std::remove(a.c_str());
     std::remove(b.c_str());
+}
+
+/// The image data of a PNG file (the IDAT chunks joined) inflated by zlib, which checks the
+/// stream's Adler-32: empty when the stream is not valid or not exactly `size` bytes.
+std::string inflatedImageData(const std::string &png, std::size_t size)
+{
+    std::string idat;
+    for (size_t p = 8; p + 12 <= png.size();) {
+        const std::uint32_t n =
+            (std::uint32_t(std::uint8_t(png[p])) << 24) | (std::uint32_t(std::uint8_t(png[p + 1])) << 16) |
+            (std::uint32_t(std::uint8_t(png[p + 2])) << 8) | std::uint32_t(std::uint8_t(png[p + 3]));
+        if (png.compare(p + 4, 4, "IDAT") == 0)
+            idat += png.substr(p + 8, n);
+        p += 12 + n;
+    }
+    std::string raw(size + 1, '\0');
+    uLongf len = uLongf(raw.size());
+    if (uncompress(reinterpret_cast<Bytef *>(raw.data()), &len, reinterpret_cast<const Bytef *>(idat.data()),
+                   uLong(idat.size())) != Z_OK ||
+        len != size)
+        return {};
+    raw.resize(len);
+    return raw;
+}
+
+TEST(ImageIo, pngDeflatedInPiecesIsOneValidZlibStreamNoLargerThanOneDeflate)
+{
+    // Images of more than one deflate piece (256 KiB of filtered rows) are deflated in pieces
+    // on TBB's workers and joined: the result must be one zlib stream of exactly the filtered
+    // rows whose Adler-32 zlib accepts, decode to the image, and stay within 1 % of deflating
+    // the same rows in one stream (the split must not cost compression).
+    for (auto [w, h] : {std::pair {300, 300}, std::pair {800, 600}, std::pair {1021, 257}}) {
+        const core::Image img = testImage(w, h);
+        const core::EncodedImage png = core::encodePng(core::Rgba8Image::fromImage(img));
+        ASSERT_GT(png.size, 57u) << w << "x" << h;
+        const std::string file(png.view());
+        const std::size_t rawSize = std::size_t(h) * (4 * std::size_t(w) + 1);
+        ASSERT_GT(rawSize, std::size_t(1) << 18) << "the image must span several pieces";
+        const std::string raw = inflatedImageData(file, rawSize);
+        ASSERT_EQ(raw.size(), rawSize) << w << "x" << h << ": not a valid zlib stream of the rows";
+        uLongf oneSize = compressBound(uLong(raw.size()));
+        std::vector<Bytef> one(oneSize);
+        ASSERT_EQ(compress2(one.data(), &oneSize, reinterpret_cast<const Bytef *>(raw.data()),
+                            uLong(raw.size()), 1),
+                  Z_OK);
+        const std::size_t idatSize = png.size - (8 + 25 + 12 + 12);
+        EXPECT_LE(double(idatSize), 1.01 * double(oneSize)) << w << "x" << h;
+        // And the pixels are the image's (stb's decoder).
+        const std::string path = tempPath("pieces.png");
+        {
+            std::ofstream out(path, std::ios::binary);
+            out.write(file.data(), std::streamsize(file.size()));
+        }
+        const auto back = core::readImageFile(path);
+        ASSERT_TRUE(back) << w << "x" << h;
+        EXPECT_EQ(back.value().toRgba8(), core::Rgba8Image::fromImage(img).packed()) << w << "x" << h;
+        std::remove(path.c_str());
+    }
+}
+
+TEST(ImageIo, pngBytesDoNotDependOnTheNumberOfThreads)
+{
+    // Rows are filtered in bands and deflated in pieces on TBB's workers; the split depends on
+    // the image alone, so one thread and all of them give the same file.
+    const core::Image img = testImage(640, 480);
+    const core::EncodedImage all = core::encodePng(core::Rgba8Image::fromImage(img));
+    core::EncodedImage one;
+    tbb::task_arena single(1);
+    single.execute([&] { one = core::encodePng(core::Rgba8Image::fromImage(img)); });
+    ASSERT_GT(all.size, 0u);
+    EXPECT_TRUE(all.view() == one.view());
+}
+
+/// The "THPeligible" line of /proc/self/smaps for the mapping that holds `p`: 1 when the
+/// kernel may back it with transparent huge pages, 0 when not, −1 when not found.
+int hugePageEligible(const void *p)
+{
+    std::ifstream smaps("/proc/self/smaps");
+    const auto addr = reinterpret_cast<std::uintptr_t>(p);
+    bool inside = false;
+    for (std::string line; std::getline(smaps, line);) {
+        unsigned long long lo = 0, hi = 0;
+        if (std::sscanf(line.c_str(), "%llx-%llx ", &lo, &hi) == 2 && line.find(':') > line.find(' ')) {
+            inside = addr >= lo && addr < hi;
+            continue;
+        }
+        if (inside && line.rfind("THPeligible:", 0) == 0)
+            return std::atoi(line.c_str() + 12);
+    }
+    return -1;
+}
+
+TEST(ImageIo, largeEightBitImagesLiveInHugePagesAndSmallOnesOnTheHeap)
+{
+    // An 800x600 8-bit image would cost 470 page faults of ~10 µs on the build machines; from
+    // 512 KiB on it is a 2 MiB-aligned mapping of its own, marked for huge pages (one fault).
+    std::ifstream thp("/sys/kernel/mm/transparent_hugepage/enabled");
+    std::string mode((std::istreambuf_iterator<char>(thp)), std::istreambuf_iterator<char>());
+    if (mode.empty() || mode.find("[never]") != std::string::npos)
+        GTEST_SKIP() << "transparent huge pages are off on this machine";
+    core::Rgba8Image big = core::Rgba8Image::uninitialized(800, 600);
+    ASSERT_FALSE(big.empty());
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(big.bytes.get()) % core::Rgba8Image::kHugePageBytes, 0u);
+    EXPECT_EQ(hugePageEligible(big.bytes.get()), 1);
+    EXPECT_EQ(big.bytes.get_deleter().mapped, core::Rgba8Image::kHugePageBytes);
+    // Every byte is usable, and the image frees its mapping (ASan and the kernel would see a
+    // wrong length).
+    for (int j = 0; j < big.height; ++j)
+        std::fill_n(big.row(j) - 1, big.stride(), std::uint8_t(j));
+    EXPECT_EQ(big.row(599)[3199], std::uint8_t(599 % 256));
+    const core::Rgba8Image small = core::Rgba8Image::uninitialized(64, 64);
+    EXPECT_EQ(small.bytes.get_deleter().mapped, 0u);
 }
 
 TEST(ImageIo, pngOfEveryShapeDecodesToItsPixels)
