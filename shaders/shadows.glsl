@@ -79,7 +79,14 @@ float shadowPcf(vec2 uv, int layer, float ref)
     return texture(shadowMaps, vec4(uv, float(layer), ref));
 }
 
-#if defined(HAS_SOFT_SHADOWS) && !defined(ACCUMULATE)
+#if defined(HAS_SOFT_SHADOWS)
+#ifdef ACCUMULATE
+// The part of the light each accumulated pass stands for, as a fraction of its size (R, or
+// tan(θ/2) of a sun): κ/√N for N passes (κ = 1.5). Each pass filters its map over the penumbra
+// of that part (PCSS of a light that small) instead of a hard compare, so that the mean of the
+// N passes is a smooth V rather than a staircase of N steps of 1/N (at N = 64 a step is 4/255).
+uniform float shadowSubLight;
+#endif
 // PCSS (Fernando 2005): the mean depth of the blockers in the region of the map the light can
 // be seen through, then a filter as wide as the penumbra those blockers cast there.
 // World sizes at the receiver: sun, search tan(θ/2)·(m − near), penumbra tan(θ/2)·(m − d_b);
@@ -149,14 +156,19 @@ float visibility(int i, vec3 p, vec3 n, vec3 l, float d)
 #endif
 #endif
 #if defined(HAS_SOFT_SHADOWS) && defined(ACCUMULATE)
-    // This pass's map looks from one point of the light: a convex receiver hides it exactly
-    // when the point lies below its tangent plane.
-    if (size > 0.0 && shadowSelfConvex != 0 && dot(n, s.toOrigin) <= 0.0)
-        return 0.0;
+    // This pass's map looks from one point of the light, standing for a part of it of size
+    // size·shadowSubLight around that point: a convex receiver hides the part of that part
+    // below its tangent plane (the disc cut by a line; a hard 0 or 1 as the part shrinks).
+    float self = 1.0;
+    if (size > 0.0 && shadowSelfConvex != 0) {
+        float sub = size * shadowSubLight;
+        self = convexSelfVisibility(dot(n, s.toOrigin),
+                                    kind == 1 ? sub / sqrt(1.0 + sub * sub) : min(sub / max(s.metric, 1e-30), 1.0));
+    }
 #endif
     // Outside the map no caster is: no fetch there.
     if (!s.inside) {
-#if defined(HAS_SOFT_SHADOWS) && !defined(ACCUMULATE)
+#if defined(HAS_SOFT_SHADOWS)
         return self;
 #else
         return 1.0;
@@ -171,6 +183,8 @@ float visibility(int i, vec3 p, vec3 n, vec3 l, float d)
     if (size > 0.0) {
 #ifndef ACCUMULATE
         return self * shadowPcss(s, kind == 1, size, shadowParamB[i].w, c, ref);
+#else
+        return self * shadowPcss(s, kind == 1, size * shadowSubLight, shadowParamB[i].w, c, ref);
 #endif
     }
 #endif

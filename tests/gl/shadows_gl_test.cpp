@@ -9,6 +9,7 @@
 #include "core/model/names.h"
 #include "support/gltestsupport.h"
 #include "ui/gl/glrenderer.h"
+#include "ui/gl/shadowplan.h"
 #include "ui/widgets/probe.h"
 
 #include <gtest/gtest.h>
@@ -543,10 +544,24 @@ TEST_F(ShadowsGlTest, visibilityViewMatchesTheCpuVisibilityViewOn98PercentOfEach
             EXPECT_GT(counts[r], 200) << name << " region " << r << " must be in the picture";
         EXPECT_GE(f[0], 0.98) << name << ": lit";
         EXPECT_GE(f[2], 0.98) << name << ": umbra";
-        // The penumbra at V's full scale misses the 98 % target (docs/shadows.md: 69-70 %,
-        // more maps or larger ones do not close it); held at what it is, on average within 4/255.
-        EXPECT_GE(f[1], 0.65) << name << ": penumbra";
+        // The penumbra at V's full scale, 64 maps (docs/shadows.md): 81.7 % for the sphere
+        // lights (sampled in their ball: 70 % on a disc facing the casters). The sun's 67 % is
+        // the 64-segment ball's outline and terminator against the exact sphere, not the maps
+        // (256 segments: 100 %).
+        const bool sun = type == core::LightType::Directional;
+        EXPECT_GE(f[1], sun ? 0.65 : 0.80) << name << ": penumbra";
         EXPECT_LT(mean[1], 4.0 / 255.0) << name << ": penumbra";
+        if (!sun) {
+            // More maps converge to the exact V, not to a V beside it: 256 maps, ≥ 96 %
+            // (measured 99.0 %; the disc sampled before gave 73.7 %).
+            ui::RenderOptions more = options;
+            more.shadowSamples = 256;
+            const std::array<double, 3> f256 = visibilityRegions(gl(s, more), exact, counts, &mean);
+            std::printf("visibility view, soft %s, 256 maps: penumbra %.2f %% (mean error %.2f/255)\n", name,
+                        100.0 * f256[1], 255.0 * mean[1]);
+            EXPECT_GE(f256[1], 0.96) << name << ": penumbra, 256 maps";
+            EXPECT_GE(f256[1], f[1]) << name << ": more maps, closer";
+        }
         for (size_t p = 0; p < g.rgba.size(); p += 4) {
             if (g.rgba[p + 3] < 1.0f)
                 continue;  // the background, as in every view
@@ -606,6 +621,51 @@ TEST_F(ShadowsGlTest, theCombinedImageIsTheSameBytesWhicheverLightIsSelected)
     EXPECT_EQ(gl(s, light).rgba, a.rgba);
     EXPECT_EQ(m_renderer.lastSceneKey().name(), key);
     EXPECT_EQ(key.find("visibility"), std::string::npos) << key;
+}
+
+// CONTRACT §4's V of a sphere light is a fraction of the solid angle of the cone it fills
+// seen from p: from every receiver the light must look like a disc of radius R, uniformly
+// covered. The accumulated maps' points (ui::lightSamplePoint) lie in its ball with density
+// ∝ 1/√(1 − r²/R²), whose shadow along any direction is uniform on that disc; a disc of points
+// facing the casters (the sampling before) is an ellipse seen from the side.
+TEST(ShadowSampling, sphereLightSamplesProjectUniformlyOntoADiscOfRadiusRFromEveryDirection)
+{
+    core::Light light = makeLight(core::LightType::Point, {1.0, 1.0, 1.0});
+    light.position = {1.0, 2.0, 3.0};
+    light.radius = 0.5;
+    light.shadows = true;
+    const glm::dvec3 towards = glm::normalize(glm::dvec3(-0.3, -1.0, 0.2));
+    constexpr int n = 4096;
+    std::vector<glm::dvec3> points;
+    for (int k = 0; k < n; ++k) {
+        points.push_back(ui::lightSamplePoint(light, towards, k, n) - light.position);
+        ASSERT_LE(glm::length(points.back()), light.radius * (1.0 + 1e-12)) << k;
+    }
+    const glm::dvec3 side = glm::normalize(glm::cross(towards, glm::dvec3(1.0, 0.0, 0.0)));
+    for (double angleDeg : {0.0, 15.0, 45.0, 90.0}) {
+        const double a = glm::radians(angleDeg);
+        const glm::dvec3 along = std::cos(a) * towards + std::sin(a) * side;
+        // Uniform on the disc: the fraction within ρ·R of the centre is ρ², and the mean
+        // of the projection on any line across it is 0 with the variance R²/4.
+        double maxGap = 0.0, meanX = 0.0, varX = 0.0;
+        const glm::dvec3 x = glm::normalize(glm::cross(along, glm::dvec3(0.0, 0.0, 1.0)));
+        const glm::dvec3 y = glm::cross(along, x);
+        for (double rho : {0.25, 0.5, 0.75, 0.9}) {
+            int inside = 0;
+            for (const glm::dvec3 &p : points) {
+                const glm::dvec3 q = p - glm::dot(p, along) * along;
+                inside += glm::length(q) <= rho * light.radius ? 1 : 0;
+            }
+            maxGap = std::max(maxGap, std::abs(double(inside) / n - rho * rho));
+        }
+        for (const glm::dvec3 &p : points) {
+            meanX += glm::dot(p, x) / n;
+            varX += glm::dot(p, y) * glm::dot(p, y) / n;
+        }
+        EXPECT_LT(maxGap, 0.01) << angleDeg << "°: the fraction within ρR is ρ²";
+        EXPECT_NEAR(meanX, 0.0, 0.01 * light.radius) << angleDeg;
+        EXPECT_NEAR(varX, light.radius * light.radius / 4.0, 0.01 * light.radius * light.radius) << angleDeg;
+    }
 }
 
 TEST(ShadowProbe, theProbeShowsVZeroInTheUmbraAndOneOutsideAndScalesTheTermsByIt)

@@ -37,6 +37,11 @@ namespace ui {
 
 namespace {
 
+/// κ of shadows.glsl's shadowSubLight: an accumulated pass of N filters over the penumbra of
+/// a part of size κ/√N of its light (a part of area 1/N has κ = 1; wider smooths the mean of
+/// the passes further, docs/shadows.md has the figures).
+constexpr double kShadowSubLightScale = 1.5;
+
 QByteArray readResource(const QString &path)
 {
     QFile f(path);
@@ -1838,6 +1843,12 @@ void GlRenderer::setShadowUniforms(ProgramEntry &entry, const core::Scene &scene
     setUniform(entry, "shadowParamB", UniformKind::Vec4, b.data(), slotCount);
     setUniform(entry, "shadowParamC", UniformKind::Vec2, c.data(), slotCount);
     setUniform(entry, "shadowMatrix", UniformKind::Mat4, matrices.data(), kMaxShadowLayers);
+    // An accumulated pass stands for 1/N of the light: it filters over the penumbra of a part of
+    // size κ/√N of it (shadows.glsl; κ = 1.5, the figures in docs/shadows.md).
+    const GLfloat subLight = m_accumulating && m_shadowSampleCount > 0
+                                 ? GLfloat(kShadowSubLightScale / std::sqrt(double(m_shadowSampleCount)))
+                                 : 0.0f;
+    setUniform(entry, "shadowSubLight", UniformKind::Float, &subLight);
     const GLint units[2] = {kShadowTextureUnit, kShadowRawUnit};
     setUniform(entry, "shadowMaps", UniformKind::Int, &units[0]);
     setUniform(entry, "shadowDepths", UniformKind::Int, &units[1]);

@@ -13,8 +13,9 @@ namespace ui {
 namespace {
 
 constexpr double kGoldenAngle = 2.399963229728653;  // π(3 − √5)
+constexpr double kPi = 3.14159265358979323846;
 /// Widest half-angle one perspective map covers before a cube is cheaper and sharper.
-constexpr double kMaxConeHalfAngle = 60.0 * 3.14159265358979323846 / 180.0;
+constexpr double kMaxConeHalfAngle = 60.0 * kPi / 180.0;
 /// Texels of margin around the fitted casters, so that the 4 × 4 filter never reads past them.
 constexpr double kMarginTexels = 3.0;
 
@@ -37,12 +38,29 @@ glm::dvec3 lightSamplePoint(const core::Light &light, const glm::dvec3 &towards,
     if (core::usesField(light.type, core::kFieldPosition)) {
         if (sample < 0 || count <= 0 || !(light.radius > 0.0))
             return light.position;
+        // Points in the light's ball with density ∝ 1/√(1 − (r/R)²): every chord through
+        // the ball at distance s from the centre integrates it to the same π, so the ball's
+        // shadow along ANY direction is uniform on a disc of radius R — what each receiver
+        // sees of the sphere (CONTRACT §4: the solid angle of its cone; the directions to a
+        // uniform disc through the centre, up to O((R/d)²)). A disc facing the casters, as
+        // before, is foreshortened by cos β for a receiver β off its axis: a smaller light
+        // seen from there, a biased penumbra. Built as the disc's golden-angle spiral
+        // (ρ² = (k + ½)/N, φ = k·137.5°: its projection along `towards` is exactly that
+        // spiral) lifted by z = √(1 − ρ²)·cos(π·u_k), the arcsine law of the density along
+        // the chord, u_k the base-2 radical inverse of k (stratified in z too).
         const glm::dvec3 w = safeUnit(towards, glm::dvec3(0.0, -1.0, 0.0));
         const glm::dvec3 u = anyPerpendicular(w);
         const glm::dvec3 v = glm::cross(w, u);
-        const double r = light.radius * std::sqrt((double(sample) + 0.5) / double(count));
+        const double rho2 = (double(sample) + 0.5) / double(count);
+        const double r = light.radius * std::sqrt(rho2);
         const double phi = double(sample) * kGoldenAngle;
-        return light.position + r * (std::cos(phi) * u + std::sin(phi) * v);
+        double radicalInverse = 0.0;
+        for (unsigned k = unsigned(sample), bit = 0; k != 0; k >>= 1, ++bit)
+            if (k & 1u)
+                radicalInverse += std::ldexp(1.0, -int(bit) - 1);
+        const double uk = radicalInverse + 0.5 / double(count);
+        const double z = light.radius * std::sqrt(std::max(0.0, 1.0 - rho2)) * std::cos(kPi * uk);
+        return light.position + r * (std::cos(phi) * u + std::sin(phi) * v) + z * w;
     }
     const glm::dvec3 s = safeUnit(light.direction, glm::dvec3(0.0, -1.0, 0.0));
     if (sample < 0 || count <= 0 || !(light.angularDiameterDeg > 0.0))

@@ -6,8 +6,9 @@
 //   spot: one perspective map over the cone (or over the casters, when narrower);
 //   point: one perspective map when every caster lies inside one cone of ≤ 60° half-angle
 //          seen from the light, else a cube (six 90° maps, a few texels wider for the filter).
-// A finite light is sampled at `sampleCount` points (sphere lights: a disc of radius R facing
-// the casters; a sun: directions within θ/2 of l), golden-angle spiral, equal areas.
+// A finite light is sampled at `sampleCount` points (sphere lights: points in its ball whose
+// shadow along every direction is uniform on a disc of radius R; a sun: directions within
+// θ/2 of l), golden-angle spiral, equal areas.
 #include "core/model/scene.h"
 #include "core/model/shadowcasters.h"
 
@@ -41,8 +42,10 @@ struct ShadowMapPlan
 };
 
 /// The point (or direction) the map of a finite light is rendered from for sample `sample`
-/// of `count` (sample < 0: the centre). Sphere lights: the disc of radius R through the
-/// centre, perpendicular to `towards` (unit), at r = R·√((k + ½)/N), φ = k·137.508°. Sun: the
+/// of `count` (sample < 0: the centre). Sphere lights: a point of the ball of radius R with
+/// density ∝ 1/√(1 − (r/R)²), whose shadow along every direction is uniform on a disc of
+/// radius R: along `towards` (unit) at r = R·√((k + ½)/N), φ = k·137.508°, lifted along it by
+/// z = R·√(1 − (k + ½)/N)·cos(π·u_k), u_k the radical inverse of k in base 2. Sun: the
 /// direction l_k within θ/2 of l, 1 − cos = (k + ½)/N · (1 − cos θ/2); returns the travel
 /// direction −l_k.
 glm::dvec3 lightSamplePoint(const core::Light &light, const glm::dvec3 &towards, int sample, int count);
