@@ -19,6 +19,9 @@
 // from the light, so it never hides its lit side from itself and a caster touching a receiver
 // keeps its contact shadow; every receiver compares with a slope-scaled bias of 2.5 texels ·
 // tan(angle between n and the light) (a mesh's and a plane's own texels are its own depth).
+//
+// SHADOW_SELF_ONLY (with HAS_SOFT_SHADOWS): the variant GlRenderer draws a convex builtin
+// with outside the footprint of every other caster: its own soft terminator, no lookup.
 
 #ifdef HAS_SHADOWS
 #ifndef MAX_SHADOW_LAYERS
@@ -132,6 +135,26 @@ float convexSelfVisibility(float nl, float sinAlpha)
     float x = clamp(nl / max(sinAlpha, 1e-30), -1.0, 1.0);
     return 0.5 + (x * sqrt(1.0 - x * x) + asin(x)) / 3.14159265358979;
 }
+
+// A convex receiver's own terminator: the part of light i (kind, size as shadowParamA) below
+// its tangent plane is hidden by the receiver itself. While dragging the whole light from its
+// centre (l, d); in an accumulated pass the share of it that the pass's point stands for (size
+// size·shadowSubLight around that point: a hard 0 or 1 as the share shrinks). 1 for other
+// receivers and hard lights.
+float selfVisibility(int i, vec3 p, vec3 n, vec3 l, float d, int kind, float size)
+{
+    if (!(size > 0.0) || shadowSelfConvex == 0)
+        return 1.0;
+#ifdef ACCUMULATE
+    vec3 w = shadowParamB[i].xyz - p;
+    float dist = kind == 1 ? 1.0 : length(w);
+    vec3 toOrigin = kind == 1 ? -shadowParamB[i].xyz : w / max(dist, 1e-30);
+    float sub = size * shadowSubLight;
+    return convexSelfVisibility(dot(n, toOrigin), kind == 1 ? sub / sqrt(1.0 + sub * sub) : min(sub / max(dist, 1e-30), 1.0));
+#else
+    return convexSelfVisibility(dot(n, l), kind == 1 ? size / sqrt(1.0 + size * size) : size / d);
+#endif
+}
 #endif
 
 float visibility(int i, vec3 p, vec3 n, vec3 l, float d)
@@ -147,25 +170,15 @@ float visibility(int i, vec3 p, vec3 n, vec3 l, float d)
     // Behind the surface the term is 0 whatever V is (shadeDirectLight): no lookups there.
     if (!(dot(n, l) > 0.0))
         return 1.0;
-    ShadowLookup s = shadowLookup(i, p);
 #ifdef HAS_SOFT_SHADOWS
-#ifndef ACCUMULATE
-    float self = 1.0;
-    if (size > 0.0 && shadowSelfConvex != 0)
-        self = convexSelfVisibility(dot(n, l), kind == 1 ? size / sqrt(1.0 + size * size) : size / d);
+    float self = selfVisibility(i, p, n, l, d, kind, size);
+#ifdef SHADOW_SELF_ONLY
+    // Drawn where no caster's map can reach this receiver (GlRenderer::drawObjects, the
+    // footprint): every lookup would find V = 1, so there is none; the terminator stays.
+    return self;
 #endif
 #endif
-#if defined(HAS_SOFT_SHADOWS) && defined(ACCUMULATE)
-    // This pass's map looks from one point of the light, standing for a part of it of size
-    // size·shadowSubLight around that point: a convex receiver hides the part of that part
-    // below its tangent plane (the disc cut by a line; a hard 0 or 1 as the part shrinks).
-    float self = 1.0;
-    if (size > 0.0 && shadowSelfConvex != 0) {
-        float sub = size * shadowSubLight;
-        self = convexSelfVisibility(dot(n, s.toOrigin),
-                                    kind == 1 ? sub / sqrt(1.0 + sub * sub) : min(sub / max(s.metric, 1e-30), 1.0));
-    }
-#endif
+    ShadowLookup s = shadowLookup(i, p);
     // Outside the map no caster is: no fetch there.
     if (!s.inside) {
 #if defined(HAS_SOFT_SHADOWS)

@@ -623,6 +623,40 @@ TEST_F(ShadowsGlTest, theCombinedImageIsTheSameBytesWhicheverLightIsSelected)
     EXPECT_EQ(key.find("visibility"), std::string::npos) << key;
 }
 
+TEST_F(ShadowsGlTest, lookupsRunOnlyWhereACasterCanReachAndThePictureIsTheOneTheyGiveEverywhere)
+{
+    // drawObjects draws the shadowed program only in a receiver's footprint (the map's frustum
+    // and the casters' disc in it, widened by the filter's reach); outside it the floor takes the
+    // plain program and the ball, under a finite light, the SHADOW_SELF_ONLY one (its own soft
+    // terminator, no lookup: nothing else can shadow it). A forced key draws the shadowed
+    // program everywhere: the same picture.
+    for (const double radius : {0.0, 0.5}) {
+        for (const auto mode : {ui::RenderOptions::SoftShadows::Pcss, ui::RenderOptions::SoftShadows::Accumulated}) {
+            if (radius == 0.0 && mode == ui::RenderOptions::SoftShadows::Accumulated)
+                continue;
+            core::Scene s = sphereOnFloor(core::LightType::Point);
+            s.lights[1].radius = radius;
+            ui::RenderOptions o;
+            o.softShadows = mode;
+            o.shadowSamples = 16;
+            const core::Image split = gl(s, o);
+            const long long shadowed = m_renderer.lastShadowedPixels();
+            const int selfOnly = m_renderer.lastSelfOnlyDraws();
+            o.forcedKey = m_renderer.lastSceneKey();
+            const core::Image whole = gl(s, o);
+            const Agreement a = compare(split, whole, 0.5 / 255.0);
+            std::printf("R = %.1f, %s: the lookups run on %lld of %d pixels, %d self-only draws; max difference "
+                        "to the shadowed program everywhere %.2f/255\n",
+                        radius, mode == ui::RenderOptions::SoftShadows::Pcss ? "PCSS" : "16 maps", shadowed,
+                        kW * kH, selfOnly, 255.0 * a.maxDiff);
+            EXPECT_LT(shadowed, kW * kH / 4) << radius;
+            EXPECT_EQ(selfOnly, radius > 0.0 ? 1 : 0) << "the ball, not the floor under a light above it";
+            EXPECT_LE(a.maxDiff, 1.0 / 255.0) << radius;
+            EXPECT_GE(a.fractionWithin, 0.999) << radius;
+        }
+    }
+}
+
 // CONTRACT §4's V of a sphere light is a fraction of the solid angle of the cone it fills
 // seen from p: from every receiver the light must look like a disc of radius R, uniformly
 // covered. The accumulated maps' points (ui::lightSamplePoint) lie in its ball with density

@@ -42,6 +42,27 @@ namespace {
 /// the passes further, docs/shadows.md has the figures).
 constexpr double kShadowSubLightScale = 1.5;
 
+/// Whether a convex builtin's own soft terminator can show under a finite light: not for a
+/// plane that the light's sphere (a sun: its cone of directions) lies wholly on one side of —
+/// on its lit side V's own part is 1 wherever the light's centre is above the surface, and on
+/// the other the term is 0 — and always for a sphere or a cube (their normals turn all round).
+bool terminatorCanShow(const core::Object &object, const glm::dmat4 &model, const core::Light &light)
+{
+    if (object.geometry.kind != core::GeometryKind::Plane)
+        return true;
+    const glm::dvec3 n = core::normalMatrix(model) * glm::dvec3(0.0, 1.0, 0.0);
+    const double len = glm::length(n);
+    if (!(len > 0.0) || !std::isfinite(len))
+        return true;
+    if (core::usesField(light.type, core::kFieldPosition)) {
+        const double h = glm::dot(n / len, light.position - glm::dvec3(model[3]));
+        return !(std::abs(h) >= light.radius);
+    }
+    const glm::dvec3 l = -light.direction / std::max(glm::length(light.direction), 1e-300);
+    const double half = 0.5 * glm::radians(std::clamp(light.angularDiameterDeg, 0.0, 90.0));
+    return !(std::abs(glm::dot(n / len, l)) >= std::sin(half));
+}
+
 QByteArray readResource(const QString &path)
 {
     QFile f(path);
@@ -495,7 +516,7 @@ void GlRenderer::setUniform(ProgramEntry &entry, const char *name, UniformKind k
 }
 
 QByteArray GlRenderer::shaderSource(const core::VariantKey &key, bool fragmentStage, bool uber,
-                                    const std::string &baked, bool accumulate)
+                                    const std::string &baked, bool accumulate, bool selfOnly)
 {
     QByteArray src = "#version 330 core\n";
     src += QByteArray::fromStdString(core::glslDefines(key));
@@ -504,6 +525,8 @@ QByteArray GlRenderer::shaderSource(const core::VariantKey &key, bool fragmentSt
     src += QByteArray::fromStdString(baked);
     if (accumulate)
         src += "#define ACCUMULATE 1\n";
+    if (selfOnly && key.softShadows)
+        src += "#define SHADOW_SELF_ONLY 1\n";
     if (key.shadows)
         src += "#define MAX_SHADOW_LAYERS " + QByteArray::number(kMaxShadowLayers) + "\n";
     // The unrolled light list of a specialised variant: each light's type function with its
@@ -536,11 +559,12 @@ GlRenderer::ProgramEntry *GlRenderer::cachedProgram(const std::string &name)
 
 GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bool uber,
                                                  const std::string &baked, RenderOptions::Bake mode,
-                                                 bool accumulate)
+                                                 bool accumulate, bool selfOnly)
 {
+    selfOnly = selfOnly && key.softShadows;
     if (accumulate && mode != RenderOptions::Bake::Off)
         mode = RenderOptions::Bake::Now;  // export waits for its program; its fallback would not accumulate
-    const std::string name = key.name() + (uber ? "+uber" : "") + (accumulate ? "+accum" : "");
+    const std::string name = key.name() + (uber ? "+uber" : "") + (accumulate ? "+accum" : "") + (selfOnly ? "+self" : "");
     // A baked program's cache name carries its constants: "scene:NAME\n#define BAKED_…".
     const std::string cacheName =
         std::string(passName(Pass::Scene)) + ":" + name + (baked.empty() ? "" : "\n" + baked);
@@ -548,22 +572,22 @@ GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bo
     if (ProgramEntry *cached = cachedProgram(cacheName)) {
         if (!cached->id && !baked.empty())
             return programFor(key, uber, {}, RenderOptions::Bake::Off,
-                              accumulate);  // a failed baked build: the uniform program draws
+                              accumulate, selfOnly);  // a failed baked build: the uniform program draws
         cached->lastUse = m_frameCounter;
         return cached->id ? cached : nullptr;
     }
     if (!baked.empty() && mode == RenderOptions::Bake::IfReady)
-        return programFor(key, uber, {}, RenderOptions::Bake::Off, accumulate);
+        return programFor(key, uber, {}, RenderOptions::Bake::Off, accumulate, selfOnly);
     if (!baked.empty() && mode == RenderOptions::Bake::Background && m_compiler) {
-        m_compiler->request({cacheName, shaderSource(key, false, uber, baked, accumulate),
-                             shaderSource(key, true, uber, baked, accumulate), bakedLights});
+        m_compiler->request({cacheName, shaderSource(key, false, uber, baked, accumulate, selfOnly),
+                             shaderSource(key, true, uber, baked, accumulate, selfOnly), bakedLights});
         return programFor(key, uber, {}, RenderOptions::Bake::Off,
-                          accumulate);  // drawn with uniforms until the baked one is ready
+                          accumulate, selfOnly);  // drawn with uniforms until the baked one is ready
     }
     QElapsedTimer timer;
     timer.start();
-    const Outcome<GLuint> built = buildProgram(m_gl, shaderSource(key, false, uber, baked, accumulate),
-                                               shaderSource(key, true, uber, baked, accumulate));
+    const Outcome<GLuint> built = buildProgram(m_gl, shaderSource(key, false, uber, baked, accumulate, selfOnly),
+                                               shaderSource(key, true, uber, baked, accumulate, selfOnly));
     const GLuint id = built ? built.value() : 0;
     m_lastCompileMs = double(timer.nsecsElapsed()) / 1e6;
     m_lastCompileKey = QString::fromStdString(name);
@@ -582,7 +606,7 @@ GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bo
     if (!baked.empty()) {
         evictBakedPrograms();
         if (!id)
-            return programFor(key, uber, {}, RenderOptions::Bake::Off, accumulate);
+            return programFor(key, uber, {}, RenderOptions::Bake::Off, accumulate, selfOnly);
         return cachedProgram(cacheName);
     }
     return id ? &entry : nullptr;
@@ -977,13 +1001,15 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
     // whose V = 1 is what the lookup would give there. The shadowed program draws first,
     // scissored to the footprint; the plain one then draws the rest, where the depth test
     // (LESS against the equal depth of the same triangles, gl_Position is invariant) keeps
-    // the footprint's pixels. A convex builtin under a finite light needs the shadow code
-    // everywhere (its own soft terminator).
+    // the footprint's pixels. A convex builtin under a finite light whose sphere (or cone)
+    // its surface can cut draws the rest with the SHADOW_SELF_ONLY variant instead: its own
+    // soft terminator, no lookup.
     core::VariantKey plainKey = sceneKey;
     plainKey.shadows = plainKey.softShadows = false;
     const bool splitShadows = !forcedKey && sceneKey.shadows;
     const WindowBox wholeView {x, y, x + width, y + height};
     m_lastShadowedPixels = 0;
+    m_lastSelfOnlyDraws = 0;
 
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const core::Object &o = scene.objects[i];
@@ -995,6 +1021,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         const std::string baked = bakedLights + (bakedMaterials.empty() ? std::string() : bakedMaterials[i]);
         const glm::dmat4 model = core::modelMatrix(o.transform);
         WindowBox footprint = wholeView;
+        bool needsSelf = false;  // outside the footprint: its own soft terminator
         if (splitShadows) {
             footprint = {};
             std::vector<bool> onlyThis(scene.objects.size(), false);
@@ -1003,10 +1030,8 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                 const ShadowMapPlan &plan = m_shadowPlans[li];
                 if (plan.kind == ShadowMapKind::None)
                     continue;
-                if (plan.size > 0.0 && core::isConvexBuiltin(o)) {
-                    footprint = wholeView;
-                    break;
-                }
+                if (plan.size > 0.0 && core::isConvexBuiltin(o) && terminatorCanShow(o, model, scene.lights[li]))
+                    needsSelf = true;
                 // No caster of this light can reach this receiver (a convex builtin is not its
                 // own): its lookups would all find V = 1.
                 if (core::shadowCasters(scene, scene.lights[li], &objectMeshes(), &onlyThis).empty())
@@ -1023,8 +1048,9 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         }
         m_lastShadowedPixels +=
             footprint.empty() ? 0 : (long long)(footprint.x1 - footprint.x0) * (footprint.y1 - footprint.y0);
-        const auto drawWith = [&](const core::VariantKey &key) -> bool {
-            entry = programFor(key, uber, baked, bake, m_accumulating);
+        const auto drawWith = [&](const core::VariantKey &key, bool selfOnly = false) -> bool {
+            entry = programFor(key, uber, baked, bake, m_accumulating, selfOnly);
+            m_lastSelfOnlyDraws += selfOnly ? 1 : 0;
             if (!entry)
                 return false;
             useProgram(*entry, scene, key.totalLights(), sceneKey);
@@ -1134,7 +1160,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
             return true;
         };
         if (footprint.empty()) {
-            if (!drawWith(plainKey))
+            if (!(needsSelf ? drawWith(programKey, true) : drawWith(plainKey)))
                 return false;
         } else if (footprint == wholeView) {
             if (!drawWith(programKey))
@@ -1162,7 +1188,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                 else
                     m_gl->glDisable(GL_SCISSOR_TEST);
             }
-            if (!ok || !drawWith(plainKey))
+            if (!ok || !(needsSelf ? drawWith(programKey, true) : drawWith(plainKey)))
                 return false;
         }
     }

@@ -155,9 +155,12 @@ public:
     /// The program source of one stage for a key (for tests and the docs).
     /// uber: with `#define UBER 1` (see RenderOptions::forcedKey). baked: the #defines of
     /// core::glslBakedLights / glslBakedMaterial, after the variant's. accumulate: with
-    /// `#define ACCUMULATE 1` (the passes over points of a finite light).
+    /// `#define ACCUMULATE 1` (the passes over points of a finite light). selfOnly:
+    /// `#define SHADOW_SELF_ONLY 1` (a convex builtin's own soft terminator, no map lookup:
+    /// drawn outside the footprint of every other caster).
     static QByteArray shaderSource(const core::VariantKey &key, bool fragmentStage, bool uber = false,
-                                   const std::string &baked = {}, bool accumulate = false);
+                                   const std::string &baked = {}, bool accumulate = false,
+                                   bool selfOnly = false);
     /// Baked programs kept at most (least recently used ones are deleted beyond).
     static constexpr int kMaxBakedPrograms = 32;
     static constexpr int kMaxBakedMaterials = 8;
@@ -222,6 +225,9 @@ public:
     /// overlapping objects count twice); the rest of a shadowed scene is drawn without shadow
     /// code. For tests and the performance notes.
     long long lastShadowedPixels() const { return m_lastShadowedPixels; }
+    /// Draws of the last drawObjects with the SHADOW_SELF_ONLY program (a convex builtin's own
+    /// soft terminator outside every other caster's footprint); for tests.
+    int lastSelfOnlyDraws() const { return m_lastSelfOnlyDraws; }
 
 private:
     struct GpuMesh
@@ -293,8 +299,10 @@ private:
     /// `fallback`'s program while the baked one compiles. Null when the build failed.
     /// accumulate: the ACCUMULATE program of renderToImage's passes over a finite light (always
     /// built at once: its fallback is the accumulating uniform program, never the viewport's).
+    /// selfOnly: the SHADOW_SELF_ONLY program of a key with soft shadows (shaderSource).
     ProgramEntry *programFor(const core::VariantKey &key, bool uber, const std::string &baked = {},
-                             RenderOptions::Bake mode = RenderOptions::Bake::Off, bool accumulate = false);
+                             RenderOptions::Bake mode = RenderOptions::Bake::Off, bool accumulate = false,
+                             bool selfOnly = false);
     ProgramEntry *shadowProgram();
     /// Sends the shadow uniforms of the frame's plans (when the key has HAS_SHADOWS).
     void setShadowUniforms(ProgramEntry &entry, const core::Scene &scene, int slotCount);
@@ -352,6 +360,7 @@ private:
     int m_lastDraws = 0;
     int m_lastBakedDraws = 0;
     long long m_lastShadowedPixels = 0;
+    int m_lastSelfOnlyDraws = 0;
     float m_termExposure = 1.0f;  ///< RenderOptions::termExposure of the frame being drawn
     int m_selectedLight = -1;     ///< RenderOptions::selectedLight of the frame being drawn
     RenderOptions::Bake m_bake = RenderOptions::Bake::Off;  ///< of the frame being drawn

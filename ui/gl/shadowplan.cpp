@@ -98,11 +98,12 @@ ShadowMapPlan planShadowMap(const core::Light &light, const std::vector<int> &ca
         const glm::dvec3 up = anyPerpendicular(s);
         const glm::dmat4 view = glm::lookAt(centroid - s, centroid, up);
         double half = 0.0, zMin = std::numeric_limits<double>::infinity(), zMax = -zMin;
-        double nearMetric = std::numeric_limits<double>::infinity();
+        double nearMetric = std::numeric_limits<double>::infinity(), radial = 0.0;
         for (int c : casters) {
             const core::BoundingSphere &b = spheres[size_t(c)];
             const glm::dvec3 q(view * glm::dvec4(b.centre, 1.0));
             half = std::max({half, std::abs(q.x) + b.radius, std::abs(q.y) + b.radius});
+            radial = std::max(radial, std::hypot(q.x, q.y) + b.radius);
             zMin = std::min(zMin, -q.z - b.radius);
             zMax = std::max(zMax, -q.z + b.radius);
             nearMetric = std::min(nearMetric, glm::dot(b.centre, s) - b.radius);
@@ -112,6 +113,8 @@ ShadowMapPlan planShadowMap(const core::Light &light, const std::vector<int> &ca
         plan.kind = ShadowMapKind::Ortho;
         plan.origin = s;
         plan.texel = 2.0 * half / texels;
+        plan.reach = radial / half;
+        plan.mapTexels = mapSize;
         const double tanHalf = std::tan(0.5 * glm::radians(std::clamp(light.angularDiameterDeg, 0.0, 90.0)));
         plan.size = light.angularDiameterDeg > 0.0 ? tanHalf : 0.0;
         plan.nearMetric = nearMetric;
@@ -172,6 +175,8 @@ ShadowMapPlan planShadowMap(const core::Light &light, const std::vector<int> &ca
         const double tanHalf = std::tan(std::max(halfAngle, 1e-6)) * (1.0 + 2.0 * kMarginTexels / texels);
         plan.kind = ShadowMapKind::Perspective;
         plan.texel = 2.0 * tanHalf / texels;
+        plan.reach = std::tan(std::max(halfAngle, 1e-6)) / tanHalf;
+        plan.mapTexels = mapSize;
         plan.layers = {glm::perspective(2.0 * std::atan(tanHalf), 1.0, zNear, zFar) *
                        glm::lookAt(eye, eye + axis, anyPerpendicular(axis))};
         return plan;
@@ -204,6 +209,17 @@ WindowBox shadowFootprint(const ShadowMapPlan &plan, const glm::dmat4 &model, co
     std::vector<glm::dvec4> planes = {row(3) + row(0), row(3) - row(0), row(3) + row(1), row(3) - row(1)};
     if (plan.kind == ShadowMapKind::Perspective)
         planes.push_back(row(3));
+    // The casters lie in a disc of the map (reach): a lookup farther from it than its filter
+    // reads finds none. A 16-gon about that disc, where it is tighter than the square (an
+    // oblique square's window bounds are up to twice the disc's).
+    if (plan.mapTexels > 0) {
+        const double r = plan.reach + 2.0 * (plan.size > 0.0 ? 36.0 : 3.0) / double(plan.mapTexels);
+        if (r < std::sqrt(2.0))
+            for (int k = 0; k < 16; ++k) {
+                const double a = double(k) * kPi / 8.0;
+                planes.push_back(r * row(3) - std::cos(a) * row(0) - std::sin(a) * row(1));
+            }
+    }
     // The box's six faces in world space, each clipped by every plane (Sutherland–Hodgman):
     // the clipped faces' vertices, with the map's eye when it lies in the box, are the
     // vertices of box ∩ frustum.

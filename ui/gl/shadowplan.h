@@ -38,7 +38,11 @@ struct ShadowMapPlan
     double depthOffset = 0.0;
     double depthRange = 1.0;
     std::vector<glm::dmat4> layers;  ///< world → clip, one per layer (cube: +x −x +y −y +z −z)
-    std::vector<int> casters;        ///< object indices drawn into the maps
+    /// Every caster's outline lies in the disc x² + y² ≤ (reach·w)² of the (single) layer's
+    /// clip coordinates (≥ √2: not known, the whole square). shadowFootprint clips to it.
+    double reach = 2.0;
+    int mapTexels = 0;         ///< texels a side
+    std::vector<int> casters;  ///< object indices drawn into the maps
 };
 
 /// The point (or direction) the map of a finite light is rendered from for sample `sample`
@@ -68,7 +72,8 @@ struct WindowBox
 /// Where in the viewport (x, y, width, height; GL's origin) a receiver can lie inside the map
 /// of `plan` — the only place its lookup can find a caster: the window bounds of the
 /// receiver's box (object-space [lo, hi] under `model`) clipped to the map's frustum (its four
-/// side planes, and in front of a perspective map's eye), widened by two pixels. Empty when
+/// side planes, and in front of a perspective map's eye) and to the 16-gon about the casters'
+/// disc (`reach`) widened by the filter's reach (3 texels hard, 36 soft), widened by two pixels. Empty when
 /// they do not meet; the whole viewport for a cube map, or when a clipped point lies at or
 /// behind the camera's eye. `viewProjection`: world → the camera's clip space.
 WindowBox shadowFootprint(const ShadowMapPlan &plan, const glm::dmat4 &model, const glm::dvec3 &lo,
