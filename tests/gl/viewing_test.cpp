@@ -263,6 +263,56 @@ TEST_F(Viewing, aLightOutOfViewIsMarkedAtTheEdgeInItsDirection)
     EXPECT_TRUE(viewport()->labels()->lightMarkers().empty());
 }
 
+TEST_F(Viewing, aLightMarkerNeverCoversTheVisibilityViewsLabel)
+{
+    // At 1366×768 the visibility view's two-line label ran under "↗ Point light 1": a light
+    // out of view above the eye is marked at the top edge, where the label is. At the
+    // screen sizes of the layout tests, every marker moves past the label and stays in view.
+    core::Scene s = doc()->scene();
+    core::Light ambient;
+    ambient.type = core::LightType::Ambient;
+    ambient.intensity = {0.2, 0.2, 0.2};
+    core::Light key;
+    key.type = core::LightType::Point;
+    key.position = {1.5, 4.0, 1.0};
+    key.shadows = true;
+    key.radius = 0.3;
+    s.lights = {ambient, key};
+    for (const glm::dvec3 &at :
+         {glm::dvec3(-1.0, 40.0, 4.0), glm::dvec3(1.0, 40.0, 4.0), glm::dvec3(-30.0, 20.0, 4.0)}) {
+        core::Light above = key;
+        above.shadows = false;
+        above.radius = 0.0;
+        above.position = s.camera.eye + at;
+        s.lights.push_back(above);
+    }
+    doc()->setScene(s);
+    doc()->setSelectedLight(0);  // the ambient light: the label's second line says why
+    viewport()->setTermView(core::TermView::Visibility);
+    for (const QSize size : {QSize(1366, 768), QSize(1920, 1080), QSize(1366, 768)}) {
+        m_window->resize(size);
+        for (int k = 0; k < 5; ++k)
+            QApplication::processEvents(QEventLoop::AllEvents, 50);
+
+        const std::vector<QLabel *> labels = viewport()->labels()->visibleLabels();
+        const std::vector<QLabel *> markers = viewport()->labels()->lightMarkers();
+        ASSERT_EQ(labels.size(), 1u);
+        ASSERT_GE(markers.size(), 2u) << "the lights above the eye are out of view";
+        EXPECT_TRUE(labels[0]->text().contains(QStringLiteral("casts no shadows")))
+            << labels[0]->text().toStdString();
+        for (size_t i = 0; i < markers.size(); ++i) {
+            EXPECT_FALSE(markers[i]->geometry().intersects(labels[0]->geometry()))
+                << size.width() << "x" << size.height() << ": " << markers[i]->text().toStdString()
+                << " over the label";
+            EXPECT_TRUE(viewport()->rect().contains(markers[i]->geometry()))
+                << markers[i]->text().toStdString();
+            for (size_t j = 0; j < i; ++j)
+                EXPECT_FALSE(markers[i]->geometry().intersects(markers[j]->geometry()))
+                    << markers[i]->text().toStdString() << " over " << markers[j]->text().toStdString();
+        }
+    }
+}
+
 // ---- selecting, lights, framing ---------------------------------------------------------------
 
 TEST_F(Viewing, clickSelectsTheObjectUnderTheCursorAndADragDoesNot)

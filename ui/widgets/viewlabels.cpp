@@ -8,6 +8,7 @@
 #include "ui/widgets/viewport.h"
 
 #include <QLabel>
+#include <QRect>
 
 #include <algorithm>
 #include <cmath>
@@ -189,6 +190,10 @@ void ViewLabels::refresh()
                              int(edge.x) - 40, int(edge.y) - 10, false, true});
         }
     }
+    // The view's labels first (they come first in `shown`); a marker that would cover one
+    // moves past it, below it in the upper half of the view and above it in the lower half
+    // (at 1366×768 the visibility view's two-line label ran under "↗ Point light 1").
+    std::vector<QRect> placed;
     for (size_t i = 0; i < m_labels.size() || i < shown.size(); ++i) {
         if (i >= shown.size()) {
             m_labels[i]->hide();
@@ -198,7 +203,18 @@ void ViewLabels::refresh()
         l->setProperty("lightMarker", shown[i].marker);
         l->setText(shown[i].text);
         l->adjustSize();
-        l->move(shown[i].right ? shown[i].x - l->width() : shown[i].x, shown[i].y);
+        QRect r(QPoint(shown[i].right ? shown[i].x - l->width() : shown[i].x, shown[i].y), l->size());
+        if (shown[i].marker) {
+            for (int pass = 0; pass < 2; ++pass)  // a move past one label may meet another
+                for (const QRect &other : placed)
+                    if (r.intersects(other.adjusted(-2, -2, 2, 2)))
+                        r.moveTop(r.center().y() < h / 2 ? other.bottom() + 1 + margin
+                                                         : other.top() - margin - r.height());
+            r.moveLeft(std::clamp(r.left(), 0, std::max(0, w - r.width())));
+            r.moveTop(std::clamp(r.top(), 0, std::max(0, h - r.height())));
+        }
+        placed.push_back(r);
+        l->move(r.topLeft());
         l->show();
         l->raise();
     }
