@@ -175,8 +175,8 @@ float patternValue(int i, int j, int c, int w, int h)
     return float(x % 256u) / 255.0f;
 }
 
-/// The filter-type byte of every row of a PNG's image data (one IDAT chunk or several).
-std::vector<int> pngRowFilters(const std::string &png, int w, int h)
+/// The payloads of a PNG file's IDAT chunks, joined in order (one zlib stream).
+std::string joinedImageData(const std::string &png)
 {
     std::string idat;
     for (size_t p = 8; p + 12 <= png.size();) {
@@ -187,6 +187,13 @@ std::vector<int> pngRowFilters(const std::string &png, int w, int h)
             idat += png.substr(p + 8, n);
         p += 12 + n;
     }
+    return idat;
+}
+
+/// The filter-type byte of every row of a PNG's image data (one IDAT chunk or several).
+std::vector<int> pngRowFilters(const std::string &png, int w, int h)
+{
+    const std::string idat = joinedImageData(png);
     std::vector<unsigned char> raw(size_t(h) * (4 * size_t(w) + 1));
     uLongf len = uLongf(raw.size());
     if (uncompress(raw.data(), &len, reinterpret_cast<const Bytef *>(idat.data()), uLong(idat.size())) !=
@@ -231,15 +238,7 @@ TEST(ImageIo, pngBytesAreThoseOfTheEarlierStbEncoder)
 /// stream's Adler-32: empty when the stream is not valid or not exactly `size` bytes.
 std::string inflatedImageData(const std::string &png, std::size_t size)
 {
-    std::string idat;
-    for (size_t p = 8; p + 12 <= png.size();) {
-        const std::uint32_t n =
-            (std::uint32_t(std::uint8_t(png[p])) << 24) | (std::uint32_t(std::uint8_t(png[p + 1])) << 16) |
-            (std::uint32_t(std::uint8_t(png[p + 2])) << 8) | std::uint32_t(std::uint8_t(png[p + 3]));
-        if (png.compare(p + 4, 4, "IDAT") == 0)
-            idat += png.substr(p + 8, n);
-        p += 12 + n;
-    }
+    const std::string idat = joinedImageData(png);
     std::string raw(size + 1, '\0');
     uLongf len = uLongf(raw.size());
     if (uncompress(reinterpret_cast<Bytef *>(raw.data()), &len, reinterpret_cast<const Bytef *>(idat.data()),

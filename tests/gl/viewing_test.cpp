@@ -158,18 +158,31 @@ TEST_F(Viewing, termExposureScalesTermViewsAndLeavesTheCombinedViewAlone)
     EXPECT_EQ(combined8.rgba, combined1.rgba);
 }
 
-TEST_F(Viewing, visibilityViewFromTheViewMenuShowsTheSelectedLightsVAndNamesTheLight)
+/// The visibility tests' lights: an ambient fill, and a sphere light of radius 0.3 above the
+/// default ball, casting shadows.
+core::Light ambientLight()
 {
-    core::Scene s = doc()->scene();
     core::Light ambient;
     ambient.type = core::LightType::Ambient;
     ambient.intensity = {0.2, 0.2, 0.2};
+    return ambient;
+}
+
+core::Light shadowedSphereLight(const std::string &name)
+{
     core::Light key;
     key.type = core::LightType::Point;
-    key.name = "key";
+    key.name = name;
     key.position = {1.5, 4.0, 1.0};
     key.shadows = true;
     key.radius = 0.3;
+    return key;
+}
+
+TEST_F(Viewing, visibilityViewFromTheViewMenuShowsTheSelectedLightsVAndNamesTheLight)
+{
+    core::Scene s = doc()->scene();
+    const core::Light ambient = ambientLight(), key = shadowedSphereLight("key");
     core::Light fill = key;
     fill.name = "fill";
     fill.shadows = false;
@@ -269,15 +282,8 @@ TEST_F(Viewing, aLightMarkerNeverCoversTheVisibilityViewsLabel)
     // out of view above the eye is marked at the top edge, where the label is. At the
     // screen sizes of the layout tests, every marker moves past the label and stays in view.
     core::Scene s = doc()->scene();
-    core::Light ambient;
-    ambient.type = core::LightType::Ambient;
-    ambient.intensity = {0.2, 0.2, 0.2};
-    core::Light key;
-    key.type = core::LightType::Point;
-    key.position = {1.5, 4.0, 1.0};
-    key.shadows = true;
-    key.radius = 0.3;
-    s.lights = {ambient, key};
+    const core::Light key = shadowedSphereLight("");
+    s.lights = {ambientLight(), key};
     for (const glm::dvec3 &at :
          {glm::dvec3(-1.0, 40.0, 4.0), glm::dvec3(1.0, 40.0, 4.0), glm::dvec3(-30.0, 20.0, 4.0)}) {
         core::Light above = key;
