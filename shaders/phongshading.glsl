@@ -174,6 +174,19 @@ vec3 safeNormalize(vec3 v)
     return (m > 0.0 && m <= 3.40282347e38) ? r : vec3(0.0);
 }
 
+// l for a point or spot light: the scaled safeNormalize only when some light or object lies
+// where |toLight|² could overflow or underflow float (HAS_EXTREME_LIGHT, core::VariantKey::
+// extremeLight, docs/numerics.md "Plain normalize of l"); otherwise plain normalize, which
+// gives the same l there and saves a max, a reciprocal and a select per light.
+vec3 lightVector(vec3 toLight)
+{
+#ifdef HAS_EXTREME_LIGHT
+    return safeNormalize(toLight);
+#else
+    return normalize(toLight);
+#endif
+}
+
 // |v| without overflow of the squares.
 float safeLength(vec3 v)
 {
@@ -269,7 +282,7 @@ float visibility(int i, vec3 p, vec3 n, vec3 l, float d);
 void pointLight(inout Terms t, int i, vec3 p, vec3 n, vec3 v, bool hasV)
 {
     vec3 toLight = lights[i].position - p;
-    vec3 l = safeNormalize(toLight);
+    vec3 l = lightVector(toLight);
 #ifdef HAS_ATTENUATION
     float fatt = attenuationFactor(lights[i].attenuation, safeLength(toLight));
 #ifdef UBER
@@ -301,7 +314,7 @@ void directionalLight(inout Terms t, int i, vec3 p, vec3 n, vec3 v, bool hasV)
 void spotLight(inout Terms t, int i, vec3 p, vec3 n, vec3 v, bool hasV)
 {
     vec3 toLight = lights[i].position - p;
-    vec3 l = safeNormalize(toLight);
+    vec3 l = lightVector(toLight);
     float scale = 1.0;
 #ifdef HAS_ATTENUATION
     float fatt = attenuationFactor(lights[i].attenuation, safeLength(toLight));

@@ -5,6 +5,7 @@
 #include "core/model/shadowcasters.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace core {
 
@@ -55,6 +56,8 @@ std::string VariantKey::name() const
         s += "-shadow";
     if (softShadows)
         s += "-soft";
+    if (extremeLight)
+        s += "-extreme";
     s += '-';
     s += nameOf(interpolation);
     s += '-';
@@ -121,6 +124,62 @@ VariantKey visibilityKeyFor(const Scene &scene, const MeshList *meshes, int sele
     return key;
 }
 
+// docs/numerics.md, "Plain normalize of l": the bounds within which |toLight|² can neither
+// overflow nor underflow float. With every light coordinate and every scene point within
+// kPlainFar of the origin, |toLight| ≤ √3 · 2e18 and |toLight|² ≤ 1.2e37 < 3.4e38. A light
+// coordinate that is 0 or at least kPlainNear in magnitude has a float ulp above 1.1e-19 =
+// √FLT_MIN, so a fragment differs from it there by 0 or enough not to underflow; a nonzero
+// coordinate below kPlainNear (a light 1e-30 above a surface) may not.
+constexpr double kPlainFar = 1e18;
+constexpr double kPlainNear = 1e-12;
+
+double maxAbs(const Vec3 &v)
+{
+    return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+}
+
+bool coordinateNeedsScaling(double c)
+{
+    const double a = std::abs(c);
+    return !(a <= kPlainFar) || (a != 0.0 && a < kPlainNear);  // NaN fails a <= kPlainFar
+}
+
+/// Whether some point of object `index` may lie beyond kPlainFar: its translation plus √3 times
+/// its largest scale times the largest vertex coordinate of its mesh (1 for the builtin
+/// primitives, which lie in [−1, 1]³; a File object's mesh from `meshes`, 1 without one).
+bool objectReachesFar(const Scene &scene, size_t index, const MeshList *meshes)
+{
+    const Object &object = scene.objects[index];
+    double radius = 1.0;
+    if (const Mesh *mesh = object.geometry.kind == GeometryKind::File ? meshAt(meshes, index) : nullptr)
+        for (const glm::vec3 &q : mesh->positions)
+            radius = std::max({radius, double(std::abs(q.x)), double(std::abs(q.y)), double(std::abs(q.z))});
+    const double extent =
+        maxAbs(object.transform.translate) + 1.7320508075688772 * maxAbs(object.transform.scale) * radius;
+    return !(extent <= kPlainFar);
+}
+
+/// VariantKey::extremeLight: some enabled light with a position outside the bounds above, or
+/// such a light and some object reaching beyond kPlainFar.
+bool needsScaledLightVector(const Scene &scene, const MeshList *meshes)
+{
+    bool anyPositional = false;
+    for (const Light &light : scene.lights) {
+        if (!light.enabled || !usesField(light.type, kFieldPosition))
+            continue;
+        anyPositional = true;
+        const Vec3 &c = light.position;
+        if (coordinateNeedsScaling(c.x) || coordinateNeedsScaling(c.y) || coordinateNeedsScaling(c.z))
+            return true;
+    }
+    if (!anyPositional)
+        return false;
+    for (size_t i = 0; i < scene.objects.size(); ++i)
+        if (objectReachesFar(scene, i, meshes))
+            return true;
+    return false;
+}
+
 }  // namespace
 
 VariantKey variantKeyFor(const Scene &scene, TermView termView, const MeshList *meshes, int selectedLight)
@@ -162,6 +221,7 @@ VariantKey variantKeyFor(const Scene &scene, TermView termView, const MeshList *
                 key.shadows = true;
                 key.softShadows = key.softShadows || hasSoftShadows(light);
             }
+    key.extremeLight = needsScaledLightVector(scene, meshes);
     key.interpolation = scene.shading.interpolation;
     key.reflection = scene.shading.reflection;
     key.termView = termView;
@@ -184,6 +244,7 @@ VariantKey uberKey(int maxLightsPerType, const VariantKey &base)
     key.spotExponent = true;
     key.specular = true;
     key.steepPower = true;
+    key.extremeLight = true;
     return key;
 }
 
@@ -216,6 +277,8 @@ std::string glslDefines(const VariantKey &key)
         define("HAS_SHADOWS", 1);
     if (key.softShadows)
         define("HAS_SOFT_SHADOWS", 1);
+    if (key.extremeLight)
+        define("HAS_EXTREME_LIGHT", 1);
     switch (key.interpolation) {
     case Interpolation::Flat:
         define("INTERP_FLAT", 1);

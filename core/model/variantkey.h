@@ -34,6 +34,11 @@ struct VariantKey
     /// Of those lights, some is finite (core::hasSoftShadows): the soft-shadow code (PCSS, the
     /// convex self-shadow of a finite light).
     bool softShadows = false;
+    /// Some enabled point or spot light whose l = toLight/|toLight| may need the scaled
+    /// safeNormalize: |toLight|² could overflow or underflow float at some point of the scene
+    /// (far, near or non-finite; the rule is in docs/numerics.md, "Plain normalize of l").
+    /// False: the shader normalises l with plain normalize (cheaper per light).
+    bool extremeLight = false;
     Interpolation interpolation = Interpolation::Phong;
     Reflection reflection = Reflection::Phong;
     TermView termView = TermView::Combined;
@@ -51,7 +56,8 @@ struct VariantKey
 
     /// Short stable name, e.g. "A1P1D0S0-att-spec-phong-phong-combined-direct" (one letter
     /// and count per light type, LightTypeInfo::keyLetter; "-shadow", "-soft" for the shadow
-    /// flags; the visibility view adds its light: "visibility@1", "visibility@none").
+    /// flags, "-extreme" for extremeLight; the visibility view adds its light: "visibility@1",
+    /// "visibility@none").
     std::string name() const;
 };
 
@@ -79,7 +85,7 @@ VariantKey uberKey(int maxLightsPerType);
 VariantKey uberKey(int maxLightsPerType, const VariantKey &base);
 /// The #define lines (after #version) for a key: NUM_LIGHTS (all), NUM_<TYPE>_LIGHTS per row
 /// of core::lightTypes() (NUM_AMBIENT_LIGHTS, NUM_POINT_LIGHTS, …), HAS_ATTENUATION, HAS_SPOT_CONE, HAS_SPOT_EXPONENT,
-/// HAS_SPECULAR, HAS_STEEP_POWER, HAS_SHADOWS, HAS_SOFT_SHADOWS, INTERP_FLAT / INTERP_GOURAUD / INTERP_PHONG, REFLECT_BLINN_PHONG,
+/// HAS_SPECULAR, HAS_STEEP_POWER, HAS_SHADOWS, HAS_SOFT_SHADOWS, HAS_EXTREME_LIGHT, INTERP_FLAT / INTERP_GOURAUD / INTERP_PHONG, REFLECT_BLINN_PHONG,
 /// TERM_AMBIENT / TERM_DIFFUSE / TERM_SPECULAR / TERM_VISIBILITY (absent = combined; with
 /// TERM_VISIBILITY, VISIBILITY_LIGHT k when visibilityLight ≥ 0), ENCODE_SRGB.
 std::string glslDefines(const VariantKey &key);

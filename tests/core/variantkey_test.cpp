@@ -11,6 +11,7 @@
 #endif
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -98,6 +99,7 @@ VariantKey keyFromDefines(const std::string &text)
     k.steepPower = has("HAS_STEEP_POWER");
     k.shadows = has("HAS_SHADOWS");
     k.softShadows = has("HAS_SOFT_SHADOWS");
+    k.extremeLight = has("HAS_EXTREME_LIGHT");
     const int interps = int(has("INTERP_FLAT")) + int(has("INTERP_GOURAUD")) + int(has("INTERP_PHONG"));
     EXPECT_EQ(interps, 1) << "exactly one INTERP_* expected in:\n" << text;
     k.interpolation = has("INTERP_FLAT")      ? Interpolation::Flat
@@ -118,12 +120,12 @@ VariantKey keyFromDefines(const std::string &text)
     }
     k.encoding = has("ENCODE_SRGB") ? Encoding::Srgb : Encoding::Direct;
     static const std::set<std::string> known = {
-        "NUM_LIGHTS",       "NUM_AMBIENT_LIGHTS", "NUM_POINT_LIGHTS", "NUM_DIRECTIONAL_LIGHTS",
-        "NUM_SPOT_LIGHTS",  "HAS_ATTENUATION",    "HAS_SPOT_CONE",    "HAS_SPOT_EXPONENT",
-        "HAS_SPECULAR",     "HAS_STEEP_POWER",    "HAS_SHADOWS",      "HAS_SOFT_SHADOWS",
-        "INTERP_FLAT",      "INTERP_GOURAUD",     "INTERP_PHONG",     "REFLECT_BLINN_PHONG",
-        "TERM_AMBIENT",     "TERM_DIFFUSE",       "TERM_SPECULAR",    "TERM_VISIBILITY",
-        "VISIBILITY_LIGHT", "ENCODE_SRGB"};
+        "NUM_LIGHTS",          "NUM_AMBIENT_LIGHTS", "NUM_POINT_LIGHTS", "NUM_DIRECTIONAL_LIGHTS",
+        "NUM_SPOT_LIGHTS",     "HAS_ATTENUATION",    "HAS_SPOT_CONE",    "HAS_SPOT_EXPONENT",
+        "HAS_SPECULAR",        "HAS_STEEP_POWER",    "HAS_SHADOWS",      "HAS_SOFT_SHADOWS",
+        "HAS_EXTREME_LIGHT",   "INTERP_FLAT",        "INTERP_GOURAUD",   "INTERP_PHONG",
+        "REFLECT_BLINN_PHONG", "TERM_AMBIENT",       "TERM_DIFFUSE",     "TERM_SPECULAR",
+        "TERM_VISIBILITY",     "VISIBILITY_LIGHT",   "ENCODE_SRGB"};
     for (const auto &[name, value] : defs)
         EXPECT_EQ(known.count(name), 1u) << "unknown define " << name;
     return k;
@@ -133,7 +135,7 @@ VariantKey keyFromDefines(const std::string &text)
 std::vector<VariantKey> allKeys()
 {
     std::vector<VariantKey> keys;
-    for (int bits = 0; bits < (1 << 11); ++bits)
+    for (int bits = 0; bits < (1 << 12); ++bits)
         for (int interp = 0; interp < 3; ++interp)
             for (int refl = 0; refl < 2; ++refl)
                 for (int term = 0; term < 6; ++term)  // 4, 5: the visibility view without and with a light
@@ -150,6 +152,7 @@ std::vector<VariantKey> allKeys()
                         k.steepPower = bits & 256;
                         k.shadows = bits & 512;
                         k.softShadows = bits & 1024;
+                        k.extremeLight = bits & 2048;
                         k.interpolation = Interpolation(interp);
                         k.reflection = Reflection(refl);
                         k.termView = TermView(std::min(term, 4));
@@ -303,7 +306,7 @@ std::string checkRandomScene(std::uint32_t seed)
             u.lights(core::LightType::Point) >= k.lights(core::LightType::Point) &&
             u.lights(core::LightType::Directional) >= k.lights(core::LightType::Directional) &&
             u.lights(core::LightType::Spot) >= k.lights(core::LightType::Spot) && u.attenuation &&
-            u.spotCone && u.spotExponent && u.specular && u.termView == k.termView &&
+            u.spotCone && u.spotExponent && u.specular && u.extremeLight && u.termView == k.termView &&
             u.interpolation == k.interpolation && u.reflection == k.reflection && u.encoding == k.encoding;
         if (!covers)
             return where + "uber key " + u.name() + " does not cover " + k.name();
@@ -367,6 +370,76 @@ TEST(VariantKey, defaultSceneKeyMatchesItsLights)
     EXPECT_EQ(k.lights(core::LightType::Point), counts[1]);
     EXPECT_EQ(k.lights(core::LightType::Directional), counts[2]);
     EXPECT_EQ(k.lights(core::LightType::Spot), counts[3]);
+}
+
+TEST(VariantKeyExtremeLight, defaultSceneNormalisesLWithPlainNormalize)
+{
+    const VariantKey k = keyOf(defaultScene());
+    EXPECT_FALSE(k.extremeLight);
+    EXPECT_EQ(k.name().find("-extreme"), std::string::npos) << k.name();
+    EXPECT_EQ(glslDefines(k).find("HAS_EXTREME_LIGHT"), std::string::npos);
+    EXPECT_FALSE(keyOf(baseScene()).extremeLight);
+}
+
+TEST(VariantKeyExtremeLight, aLightAt1e20NeedsTheScaledNormalisation)
+{
+    // |toLight|² = 1e40 overflows float: only safeNormalize keeps it a directional light.
+    Scene s = defaultScene();
+    Light far = makeLight(LightType::Point);
+    far.position = 1e20 * glm::normalize(Vec3(0.3, 1.0, 0.2));
+    s.lights.push_back(far);
+    const VariantKey k = keyOf(s);
+    EXPECT_TRUE(k.extremeLight);
+    EXPECT_NE(k.name().find("-extreme-"), std::string::npos) << k.name();
+    EXPECT_NE(glslDefines(k).find("#define HAS_EXTREME_LIGHT 1\n"), std::string::npos);
+    s.lights.back().enabled = false;  // a disabled light needs no code
+    EXPECT_FALSE(keyOf(s).extremeLight);
+    s.lights.back().enabled = true;
+    s.lights.back().type = LightType::Spot;
+    EXPECT_TRUE(keyOf(s).extremeLight);
+    s.lights.back().type = LightType::Directional;  // no position: l = −s is unit already
+    EXPECT_FALSE(keyOf(s).extremeLight);
+}
+
+TEST(VariantKeyExtremeLight, theBoundsAre1e18AndATinyNonzeroCoordinate)
+{
+    Scene s = defaultScene();
+    Light p = makeLight(LightType::Point);
+    p.position = {1e18, 0.0, -1e18};  // |toLight|² ≤ 3·(2e18)² < 3.4e38: plain normalize
+    s.lights.push_back(p);
+    EXPECT_FALSE(keyOf(s).extremeLight);
+    s.lights.back().position.x = std::nextafter(1e18, 2e18);
+    EXPECT_TRUE(keyOf(s).extremeLight);
+    s.lights.back().position = {0.1, 1e-30, 0.2};  // 1e-30 above a floor: |toLight|² underflows
+    EXPECT_TRUE(keyOf(s).extremeLight);
+    s.lights.back().position = {0.1, 1e-12, 0.2};  // ulp(1e-12 in float) > √FLT_MIN
+    EXPECT_FALSE(keyOf(s).extremeLight);
+    s.lights.back().position = {0.1, std::nan(""), 0.2};
+    EXPECT_TRUE(keyOf(s).extremeLight);
+    s.lights.back().position = {0.0, 3.0, 0.0};
+    EXPECT_FALSE(keyOf(s).extremeLight);
+    // An object reaching beyond 1e18 makes a light at an ordinary place far from it.
+    ASSERT_FALSE(s.objects.empty());
+    s.objects[0].transform.translate.x = 1e20;
+    EXPECT_TRUE(keyOf(s).extremeLight);
+    s.objects[0].transform.translate.x = 0.0;
+    s.objects[0].transform.scale = Vec3(1e18);
+    EXPECT_TRUE(keyOf(s).extremeLight);
+}
+
+TEST(VariantKeyExtremeLight, aFileMeshWithFarVerticesCountsOnceItsMeshIsKnown)
+{
+    Scene s;
+    s.lights.push_back(makeLight(LightType::Point));
+    Object o;
+    o.geometry.kind = GeometryKind::File;
+    s.objects.push_back(o);
+    Mesh m;
+    m.positions = {glm::vec3(0.0f), glm::vec3(1e19f, 0.0f, 0.0f), glm::vec3(0.0f, 1.0f, 0.0f)};
+    m.indices = {0, 1, 2};
+    const MeshList meshes = shareMeshes({m});
+    EXPECT_FALSE(variantKeyFor(s, TermView::Combined).extremeLight);
+    EXPECT_TRUE(variantKeyFor(s, TermView::Combined, &meshes).extremeLight);
 }
 
 // ---- relevant properties change the key ----
@@ -804,6 +877,8 @@ TEST(VariantKeyName, everyFlagAndChoiceAppearsInOrder)
     k.termView = TermView::Diffuse;
     k.encoding = Encoding::Srgb;
     EXPECT_EQ(k.name(), "A1P2D0S3-att-cone-spotexp-spec-steep-gouraud-blinn-diffuse-srgb");
+    k.extremeLight = true;
+    EXPECT_EQ(k.name(), "A1P2D0S3-att-cone-spotexp-spec-steep-extreme-gouraud-blinn-diffuse-srgb");
 }
 
 TEST(VariantKeyName, distinctKeysHaveDistinctNames)
@@ -902,18 +977,19 @@ TEST(VariantKeyUber, setsEveryFeatureAndCountKeepingChoices)
     EXPECT_TRUE(u.spotExponent);
     EXPECT_TRUE(u.specular);
     EXPECT_TRUE(u.steepPower);
+    EXPECT_TRUE(u.extremeLight);  // the uber program serves any scene, a light at 1e20 included
     EXPECT_EQ(u.interpolation, Interpolation::Gouraud);
     EXPECT_EQ(u.reflection, Reflection::BlinnPhong);
     EXPECT_EQ(u.termView, TermView::Ambient);
     EXPECT_EQ(u.encoding, Encoding::Srgb);
-    EXPECT_EQ(u.name(), "A4P4D4S4-att-cone-spotexp-spec-steep-gouraud-blinn-ambient-srgb");
+    EXPECT_EQ(u.name(), "A4P4D4S4-att-cone-spotexp-spec-steep-extreme-gouraud-blinn-ambient-srgb");
 }
 
 TEST(VariantKeyUber, oneArgumentFormUsesDefaultChoices)
 {
     const VariantKey u = uberKey(2);
     EXPECT_EQ(u, uberKey(2, VariantKey {}));
-    EXPECT_EQ(u.name(), "A2P2D2S2-att-cone-spotexp-spec-steep-phong-phong-combined-direct");
+    EXPECT_EQ(u.name(), "A2P2D2S2-att-cone-spotexp-spec-steep-extreme-phong-phong-combined-direct");
 }
 
 TEST(VariantKeyUber, negativeCountClampsToZero)

@@ -80,6 +80,17 @@ core::Scene oneLightScene()
     return s;
 }
 
+/// oneLightScene with a second point light 1e20 away: its |toLight|² overflows float, so both
+/// programs take the scaled safeNormalize (VariantKey::extremeLight, HAS_EXTREME_LIGHT).
+core::Scene farLightScene()
+{
+    core::Scene s = oneLightScene();
+    core::Light far = makeLight(core::LightType::Point, {0.5, 0.5, 0.5});
+    far.position = 1e20 * glm::normalize(glm::dvec3(-0.4, 1.0, 0.3));
+    s.lights.push_back(far);
+    return s;
+}
+
 /// 16 lights of every type and feature: attenuation, cones (narrow, wide, 180°), exponents.
 core::Scene sixteenLightScene()
 {
@@ -143,12 +154,15 @@ int litPixels(const core::Image &image, const core::Image &background)
     return n;
 }
 
-TEST_F(BakedTest, bakedProgramDrawsTheUniformProgramsImageByteForByteAtOneAndSixteenLights)
+TEST_F(BakedTest, bakedProgramDrawsTheUniformProgramsImageByteForByteAtOneAndSixteenLightsAndWithALightAt1e20)
 {
     core::Scene empty = baseScene();
     empty.objects.clear();
     const core::Image background = render(empty, ui::RenderOptions::Bake::Off);
-    for (const core::Scene &scene : {oneLightScene(), sixteenLightScene()}) {
+    ASSERT_FALSE(core::variantKeyFor(oneLightScene()).extremeLight);
+    ASSERT_FALSE(core::variantKeyFor(sixteenLightScene()).extremeLight);
+    ASSERT_TRUE(core::variantKeyFor(farLightScene()).extremeLight);
+    for (const core::Scene &scene : {oneLightScene(), sixteenLightScene(), farLightScene()}) {
         for (core::TermView view :
              {core::TermView::Combined, core::TermView::Ambient, core::TermView::Specular}) {
             const core::Image uniforms = render(scene, ui::RenderOptions::Bake::Off, view);

@@ -386,6 +386,7 @@ TEST_F(NumericsGl, lightOnTheSurfaceIsFiniteAndGivesNoDiffuse)
     p.attenuation = {0.0, 0.0, 1.0};
     s.lights.push_back(p);
     s.objects[0].material.shininess = 4.0;
+    ASSERT_TRUE(core::variantKeyFor(s).extremeLight);  // |toLight|² may underflow: safeNormalize
     expectAgrees(compare(s), "light 1e-30 above the floor");
     // Exactly on the floor, n·l = 0 is the [n·l > 0] decision itself: the GL interpolates
     // points exactly on y = 0 and gives ambient only, as the contract says. The CPU ray hit
@@ -406,6 +407,9 @@ TEST_F(NumericsGl, lightAtDistance1e20ActsAsDirectionalOrVanishes)
     core::Light far = makeLight(core::LightType::Point);
     far.position = 1e20 * glm::normalize(D3(0.3, 1.0, 0.2));
     s.lights.push_back(far);
+    // The key must take the scaled safeNormalize (HAS_EXTREME_LIGHT): plain normalize squares
+    // |toLight| = 1e20 to inf and gives l = 0.
+    ASSERT_TRUE(core::variantKeyFor(s).extremeLight);
     const Comparison c = compare(s);
     expectAgrees(c, "light at 1e20, [1, 0, 0]");
     core::Scene dir = floorScene();

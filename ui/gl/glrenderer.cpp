@@ -446,7 +446,8 @@ void GlRenderer::setObjectMeshes(core::MeshSet meshes)
 bool GlRenderer::isUberKey(const core::VariantKey &key)
 {
     const int n = key.lightCounts[0];
-    return key.attenuation && key.spotCone && key.spotExponent && key.specular && key.steepPower && n >= 1 &&
+    return key.attenuation && key.spotCone && key.spotExponent && key.specular && key.steepPower &&
+           key.extremeLight && n >= 1 &&
            std::all_of(key.lightCounts.begin(), key.lightCounts.end(), [n](int c) { return c == n; });
 }
 
