@@ -297,6 +297,22 @@ TEST_F(ShadowsGlTest, accumulatedSoftShadowsOfASphereLightAndASunMatchTheCpuOn98
     expectAgreement(spot, "soft spot R = 0.4, 64 maps", 0.98);
 }
 
+TEST_F(ShadowsGlTest, anAccumulatedPictureShowsOnlyTheNearestSurfaceWhateverTheDrawingOrder)
+{
+    // The passes are added with blending: a floor drawn before the ball in front of it must not
+    // be added under the ball (the Cornell box drew its walls first and showed its box and ball
+    // half transparent).
+    core::Scene ballFirst = sphereOnFloor(core::LightType::Point);
+    ballFirst.lights[1].radius = 0.5;
+    core::Scene floorFirst = ballFirst;
+    std::swap(floorFirst.objects[0], floorFirst.objects[1]);
+    const core::Image a = gl(ballFirst), b = gl(floorFirst);
+    EXPECT_EQ(m_renderer.lastAccumulatedPasses(), 64);
+    const Agreement same = compare(a, b, 1.0 / 255.0);
+    EXPECT_GE(same.fractionWithin, 0.999) << "max " << 255.0 * same.maxDiff << "/255";
+    expectAgreement(floorFirst, "soft point R = 0.5, 64 maps, floor drawn first", 0.98);
+}
+
 /// The exact picture's regions for light `light`: 0 lit (V = 1: as without shadows), 2 umbra
 /// (V = 0: as without the light), 1 penumbra (between), −1 background or where the light adds
 /// nothing visible.
@@ -631,7 +647,8 @@ TEST_F(ShadowsGlTest, lookupsRunOnlyWhereACasterCanReachAndThePictureIsTheOneThe
     // terminator, no lookup: nothing else can shadow it). A forced key draws the shadowed
     // program everywhere: the same picture.
     for (const double radius : {0.0, 0.5}) {
-        for (const auto mode : {ui::RenderOptions::SoftShadows::Pcss, ui::RenderOptions::SoftShadows::Accumulated}) {
+        for (const auto mode :
+             {ui::RenderOptions::SoftShadows::Pcss, ui::RenderOptions::SoftShadows::Accumulated}) {
             if (radius == 0.0 && mode == ui::RenderOptions::SoftShadows::Accumulated)
                 continue;
             core::Scene s = sphereOnFloor(core::LightType::Point);
@@ -645,10 +662,11 @@ TEST_F(ShadowsGlTest, lookupsRunOnlyWhereACasterCanReachAndThePictureIsTheOneThe
             o.forcedKey = m_renderer.lastSceneKey();
             const core::Image whole = gl(s, o);
             const Agreement a = compare(split, whole, 0.5 / 255.0);
-            std::printf("R = %.1f, %s: the lookups run on %lld of %d pixels, %d self-only draws; max difference "
-                        "to the shadowed program everywhere %.2f/255\n",
-                        radius, mode == ui::RenderOptions::SoftShadows::Pcss ? "PCSS" : "16 maps", shadowed,
-                        kW * kH, selfOnly, 255.0 * a.maxDiff);
+            std::printf(
+                "R = %.1f, %s: the lookups run on %lld of %d pixels, %d self-only draws; max difference "
+                "to the shadowed program everywhere %.2f/255\n",
+                radius, mode == ui::RenderOptions::SoftShadows::Pcss ? "PCSS" : "16 maps", shadowed, kW * kH,
+                selfOnly, 255.0 * a.maxDiff);
             EXPECT_LT(shadowed, kW * kH / 4) << radius;
             EXPECT_EQ(selfOnly, radius > 0.0 ? 1 : 0) << "the ball, not the floor under a light above it";
             EXPECT_LE(a.maxDiff, 1.0 / 255.0) << radius;

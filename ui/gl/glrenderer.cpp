@@ -31,6 +31,7 @@
 #include <limits>
 #include <mutex>
 #include <set>
+#include <tuple>
 #include <utility>
 
 namespace ui {
@@ -565,15 +566,16 @@ GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bo
     selfOnly = selfOnly && key.softShadows;
     if (accumulate && mode != RenderOptions::Bake::Off)
         mode = RenderOptions::Bake::Now;  // export waits for its program; its fallback would not accumulate
-    const std::string name = key.name() + (uber ? "+uber" : "") + (accumulate ? "+accum" : "") + (selfOnly ? "+self" : "");
+    const std::string name =
+        key.name() + (uber ? "+uber" : "") + (accumulate ? "+accum" : "") + (selfOnly ? "+self" : "");
     // A baked program's cache name carries its constants: "scene:NAME\n#define BAKED_…".
     const std::string cacheName =
         std::string(passName(Pass::Scene)) + ":" + name + (baked.empty() ? "" : "\n" + baked);
     const bool bakedLights = baked.find("#define BAKED_LIGHTS") != std::string::npos;
     if (ProgramEntry *cached = cachedProgram(cacheName)) {
         if (!cached->id && !baked.empty())
-            return programFor(key, uber, {}, RenderOptions::Bake::Off,
-                              accumulate, selfOnly);  // a failed baked build: the uniform program draws
+            return programFor(key, uber, {}, RenderOptions::Bake::Off, accumulate,
+                              selfOnly);  // a failed baked build: the uniform program draws
         cached->lastUse = m_frameCounter;
         return cached->id ? cached : nullptr;
     }
@@ -582,13 +584,14 @@ GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bo
     if (!baked.empty() && mode == RenderOptions::Bake::Background && m_compiler) {
         m_compiler->request({cacheName, shaderSource(key, false, uber, baked, accumulate, selfOnly),
                              shaderSource(key, true, uber, baked, accumulate, selfOnly), bakedLights});
-        return programFor(key, uber, {}, RenderOptions::Bake::Off,
-                          accumulate, selfOnly);  // drawn with uniforms until the baked one is ready
+        return programFor(key, uber, {}, RenderOptions::Bake::Off, accumulate,
+                          selfOnly);  // drawn with uniforms until the baked one is ready
     }
     QElapsedTimer timer;
     timer.start();
-    const Outcome<GLuint> built = buildProgram(m_gl, shaderSource(key, false, uber, baked, accumulate, selfOnly),
-                                               shaderSource(key, true, uber, baked, accumulate, selfOnly));
+    const Outcome<GLuint> built =
+        buildProgram(m_gl, shaderSource(key, false, uber, baked, accumulate, selfOnly),
+                     shaderSource(key, true, uber, baked, accumulate, selfOnly));
     const GLuint id = built ? built.value() : 0;
     m_lastCompileMs = double(timer.nsecsElapsed()) / 1e6;
     m_lastCompileKey = QString::fromStdString(name);
@@ -801,16 +804,40 @@ int GlRenderer::glY(const Frame &frame, const ViewRect &r)
 /// Compare through two scissors.
 bool GlRenderer::scenePass(const Frame &frame)
 {
+    const RenderOptions &options = frame.options;
+    bool ok = true;
+    m_termExposure = options.termExposure;    // drawObjects sends it to the term variants
+    m_selectedLight = options.selectedLight;  // the visibility view's light (drawObjects' key)
+    // An accumulation pass adds its colour to the passes before it (GL_ONE, GL_ONE), so each
+    // pixel must receive the nearest surface only: with blending, a wall drawn before the box
+    // in front of it would be added too. A depth-only pass first (the same programs, so the
+    // same depths), then the colour with GL_LEQUAL and the depth buffer kept.
+    if (m_accumulating) {
+        const auto counters =
+            std::make_tuple(m_lastDraws, m_lastBakedDraws, m_lastCulledDraws, m_lastHoleDraws);
+        m_gl->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        ok = drawScene(frame) && ok;
+        m_gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        std::tie(m_lastDraws, m_lastBakedDraws, m_lastCulledDraws, m_lastHoleDraws) = counters;
+        m_gl->glEnable(GL_BLEND);
+        m_gl->glBlendFunc(GL_ONE, GL_ONE);
+        m_gl->glDepthFunc(GL_LEQUAL);
+        m_gl->glDepthMask(GL_FALSE);
+    }
+    ok = drawScene(frame) && ok;
+    m_gl->glDisable(GL_BLEND);
+    m_gl->glDepthFunc(GL_LESS);
+    m_gl->glDepthMask(GL_TRUE);
+    return ok;
+}
+
+/// scenePass's draws: one view per ViewRect, or Compare's two halves.
+bool GlRenderer::drawScene(const Frame &frame)
+{
     const core::Scene &scene = frame.scene;
     const RenderOptions &options = frame.options;
     const int width = frame.width, height = frame.height;
     bool ok = true;
-    m_termExposure = options.termExposure;    // drawObjects sends it to the term variants
-    m_selectedLight = options.selectedLight;  // the visibility view's light (drawObjects' key)
-    if (m_accumulating) {
-        m_gl->glEnable(GL_BLEND);
-        m_gl->glBlendFunc(GL_ONE, GL_ONE);
-    }
     if (options.layout == ViewLayout::Compare) {
         const int split = width / 2;
         core::Scene b = scene;
@@ -832,7 +859,6 @@ bool GlRenderer::scenePass(const Frame &frame)
                              options.cullHidden) &&
                  ok;
     }
-    m_gl->glDisable(GL_BLEND);
     return ok;
 }
 
@@ -1031,7 +1057,8 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                 const ShadowMapPlan &plan = m_shadowPlans[li];
                 if (plan.kind == ShadowMapKind::None)
                     continue;
-                if (plan.size > 0.0 && core::isConvexBuiltin(o) && terminatorCanShow(o, model, scene.lights[li]))
+                if (plan.size > 0.0 && core::isConvexBuiltin(o) &&
+                    terminatorCanShow(o, model, scene.lights[li]))
                     needsSelf = true;
                 // No caster of this light can reach this receiver (a convex builtin is not its
                 // own): its lookups would all find V = 1.
@@ -1189,8 +1216,39 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                 else
                     m_gl->glDisable(GL_SCISSOR_TEST);
             }
-            if (!ok || !(needsSelf ? drawWith(programKey, true) : drawWith(plainKey)))
+            if (!ok)
                 return false;
+            if (!m_accumulating || box[2] <= 0 || box[3] <= 0) {
+                if (!(needsSelf ? drawWith(programKey, true) : drawWith(plainKey)))
+                    return false;
+            } else {
+                // An accumulation pass draws with GL_LEQUAL after a depth-only pass (scenePass),
+                // so the depth test cannot keep the footprint's pixels: the rest is drawn in
+                // the four strips around the footprint instead.
+                const std::array<int, 4> r = outer ? *outer : std::array<int, 4> {x, y, width, height};
+                const std::array<int, 4> strips[4] = {
+                    {r[0], r[1], r[2], box[1] - r[1]},
+                    {r[0], box[1] + box[3], r[2], r[1] + r[3] - (box[1] + box[3])},
+                    {r[0], box[1], box[0] - r[0], box[3]},
+                    {box[0] + box[2], box[1], r[0] + r[2] - (box[0] + box[2]), box[3]}};
+                m_gl->glEnable(GL_SCISSOR_TEST);
+                for (const std::array<int, 4> &strip : strips) {
+                    if (strip[2] <= 0 || strip[3] <= 0)
+                        continue;
+                    m_scissor = strip;
+                    m_gl->glScissor(strip[0], strip[1], strip[2], strip[3]);
+                    ok = needsSelf ? drawWith(programKey, true) : drawWith(plainKey);
+                    if (!ok)
+                        break;
+                }
+                m_scissor = outer;
+                if (outer)
+                    m_gl->glScissor((*outer)[0], (*outer)[1], (*outer)[2], (*outer)[3]);
+                else
+                    m_gl->glDisable(GL_SCISSOR_TEST);
+                if (!ok)
+                    return false;
+            }
         }
     }
     m_gl->glBindVertexArray(0);

@@ -279,6 +279,7 @@ private:
     /// light, their casters or the map size changed (m_shadowCache), into m_shadowTexture.
     bool shadowPass(const Frame &frame);
     bool scenePass(const Frame &frame);
+    bool drawScene(const Frame &frame);
     /// SoftShadows::Progressive: adds passes into m_progressive's target (restarting it when
     /// what it shows changed), then draws their mean into the bound framebuffer and the
     /// overlays on top.
