@@ -55,11 +55,19 @@ void main()
     // winding agrees with the vertex normals, which imported models do not promise), and the
     // interpolated normal is flipped to g's side. A degenerate g (no area on screen) falls
     // back to the flip by n·v.
-    vec3 v = safeNormalize(eye - worldPosition);
-    vec3 n = safeNormalize(worldNormal);
+    vec3 v = unitVector(eye - worldPosition);
+    vec3 n = unitVector(worldNormal);
+#ifdef SIDE_BY_WINDING
+    // The mesh's vertex normals all lie on one side of its triangles (core::normalSide) and
+    // GlRenderer made that side the front face: an interpolated normal, a blend of its
+    // triangle's three, lies on that side too, so the triangle's facing is gl_FrontFacing
+    // (no derivatives, no degenerate case).
+    n = gl_FrontFacing ? n : -n;
+#else
     vec3 g = cross(dFdx(worldPosition), dFdy(worldPosition));
     vec3 side = dot(g, g) > 0.0 ? faceForward(g, v) : v;
     n = dot(n, side) < 0.0 ? -n : n;
+#endif
     vec3 color = selectTerm(shadeFacing(worldPosition, n, v));
 #endif
 #if defined(TERM_AMBIENT) || defined(TERM_DIFFUSE) || defined(TERM_SPECULAR)

@@ -174,16 +174,31 @@ vec3 safeNormalize(vec3 v)
     return (m > 0.0 && m <= 3.40282347e38) ? r : vec3(0.0);
 }
 
-// l for a point or spot light: the scaled safeNormalize only when some light or object lies
-// where |toLight|² could overflow or underflow float (HAS_EXTREME_LIGHT, core::VariantKey::
-// extremeLight, docs/numerics.md "Plain normalize of l"); otherwise plain normalize, which
-// gives the same l there and saves a max, a reciprocal and a select per light.
+// l for a point or spot light: the scaled safeNormalize only when some light, object or the eye
+// lies where |toLight|² could overflow or underflow float (HAS_EXTREME_GEOMETRY, core::VariantKey::
+// extremeGeometry, docs/numerics.md "Plain normalize of l, v and n"); otherwise plain normalize,
+// which gives the same l there and saves a max, a reciprocal and a select per light.
 vec3 lightVector(vec3 toLight)
 {
-#ifdef HAS_EXTREME_LIGHT
+#ifdef HAS_EXTREME_GEOMETRY
     return safeNormalize(toLight);
 #else
     return normalize(toLight);
+#endif
+}
+
+// v = eye − p and the interpolated normal n of the fragment stage, made unit once per pixel:
+// the scaled safeNormalize under HAS_EXTREME_GEOMETRY; otherwise dot(x, x) lies in
+// [FLT_MIN, FLT_MAX] wherever x ≠ 0 (the eye's coordinates and the scene within the bounds of
+// docs/numerics.md, the normal matrix scaled to a largest entry of 1 and every object's
+// scale within a ratio of 1e15), so x·inversesqrt(dot(x, x)) is the same direction; the max
+// keeps x = 0 at 0, as safeNormalize does, instead of NaN.
+vec3 unitVector(vec3 x)
+{
+#ifdef HAS_EXTREME_GEOMETRY
+    return safeNormalize(x);
+#else
+    return x * inversesqrt(max(dot(x, x), 1.17549435e-38));
 #endif
 }
 

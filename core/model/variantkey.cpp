@@ -56,8 +56,10 @@ std::string VariantKey::name() const
         s += "-shadow";
     if (softShadows)
         s += "-soft";
-    if (extremeLight)
+    if (extremeGeometry)
         s += "-extreme";
+    if (sideByWinding)
+        s += "-winding";
     s += '-';
     s += nameOf(interpolation);
     s += '-';
@@ -124,7 +126,8 @@ VariantKey visibilityKeyFor(const Scene &scene, const MeshList *meshes, int sele
     return key;
 }
 
-// docs/numerics.md, "Plain normalize of l": the bounds within which |toLight|² can neither
+// docs/numerics.md, "Plain normalize of l, v and n": the bounds within which |toLight|² and
+// |eye − p|² can neither
 // overflow nor underflow float. With every light coordinate and every scene point within
 // kPlainFar of the origin, |toLight| ≤ √3 · 2e18 and |toLight|² ≤ 1.2e37 < 3.4e38. A light
 // coordinate that is 0 or at least kPlainNear in magnitude has a float ulp above 1.1e-19 =
@@ -132,6 +135,9 @@ VariantKey visibilityKeyFor(const Scene &scene, const MeshList *meshes, int sele
 // coordinate below kPlainNear (a light 1e-30 above a surface) may not.
 constexpr double kPlainFar = 1e18;
 constexpr double kPlainNear = 1e-12;
+// The largest ratio of an object's scale components for which a unit normal through the normal
+// matrix (scaled to a largest entry of 1) keeps a length of at least 1e-15: |n|² ≥ 1e-30 > FLT_MIN.
+constexpr double kMaxScaleRatio = 1e15;
 
 double maxAbs(const Vec3 &v)
 {
@@ -159,23 +165,40 @@ bool objectReachesFar(const Scene &scene, size_t index, const MeshList *meshes)
     return !(extent <= kPlainFar);
 }
 
-/// VariantKey::extremeLight: some enabled light with a position outside the bounds above, or
-/// such a light and some object reaching beyond kPlainFar.
-bool needsScaledLightVector(const Scene &scene, const MeshList *meshes)
+/// Whether object `index`'s scale makes its normal matrix, scaled to a largest entry of 1, shorten
+/// a unit normal below 1/kMaxScaleRatio (docs/numerics.md), or the object is so small or so
+/// near the origin without being at it that the eye may come within √FLT_MIN of its points: a
+/// scale component zero or not finite, the largest over the smallest above kMaxScaleRatio, the
+/// object's reach (|scale|∞ · r) below kPlainNear, or a translation coordinate that
+/// coordinateNeedsScaling.
+bool objectNeedsScaling(const Scene &scene, size_t index, const MeshList *meshes)
 {
-    bool anyPositional = false;
-    for (const Light &light : scene.lights) {
-        if (!light.enabled || !usesField(light.type, kFieldPosition))
-            continue;
-        anyPositional = true;
-        const Vec3 &c = light.position;
-        if (coordinateNeedsScaling(c.x) || coordinateNeedsScaling(c.y) || coordinateNeedsScaling(c.z))
+    const Transform &t = scene.objects[index].transform;
+    const double hi = maxAbs(t.scale);
+    const double lo = std::min({std::abs(t.scale.x), std::abs(t.scale.y), std::abs(t.scale.z)});
+    if (!std::isfinite(t.scale.x) || !std::isfinite(t.scale.y) || !std::isfinite(t.scale.z) || !(lo > 0.0) ||
+        !(hi <= kPlainFar) || hi > lo * kMaxScaleRatio || hi < kPlainNear)
+        return true;
+    if (coordinateNeedsScaling(t.translate.x) || coordinateNeedsScaling(t.translate.y) ||
+        coordinateNeedsScaling(t.translate.z))
+        return true;
+    return objectReachesFar(scene, index, meshes);
+}
+
+/// VariantKey::extremeGeometry: the eye or some enabled light with a position has a coordinate
+/// outside the bounds above, or some object needs scaling (objectNeedsScaling).
+bool needsScaledVectors(const Scene &scene, const MeshList *meshes)
+{
+    const auto outside = [](const Vec3 &c) {
+        return coordinateNeedsScaling(c.x) || coordinateNeedsScaling(c.y) || coordinateNeedsScaling(c.z);
+    };
+    if (outside(scene.camera.eye))
+        return true;
+    for (const Light &light : scene.lights)
+        if (light.enabled && usesField(light.type, kFieldPosition) && outside(light.position))
             return true;
-    }
-    if (!anyPositional)
-        return false;
     for (size_t i = 0; i < scene.objects.size(); ++i)
-        if (objectReachesFar(scene, i, meshes))
+        if (objectNeedsScaling(scene, i, meshes))
             return true;
     return false;
 }
@@ -221,7 +244,7 @@ VariantKey variantKeyFor(const Scene &scene, TermView termView, const MeshList *
                 key.shadows = true;
                 key.softShadows = key.softShadows || hasSoftShadows(light);
             }
-    key.extremeLight = needsScaledLightVector(scene, meshes);
+    key.extremeGeometry = needsScaledVectors(scene, meshes);
     key.interpolation = scene.shading.interpolation;
     key.reflection = scene.shading.reflection;
     key.termView = termView;
@@ -244,7 +267,7 @@ VariantKey uberKey(int maxLightsPerType, const VariantKey &base)
     key.spotExponent = true;
     key.specular = true;
     key.steepPower = true;
-    key.extremeLight = true;
+    key.extremeGeometry = true;
     return key;
 }
 
@@ -277,8 +300,10 @@ std::string glslDefines(const VariantKey &key)
         define("HAS_SHADOWS", 1);
     if (key.softShadows)
         define("HAS_SOFT_SHADOWS", 1);
-    if (key.extremeLight)
-        define("HAS_EXTREME_LIGHT", 1);
+    if (key.extremeGeometry)
+        define("HAS_EXTREME_GEOMETRY", 1);
+    if (key.sideByWinding)
+        define("SIDE_BY_WINDING", 1);
     switch (key.interpolation) {
     case Interpolation::Flat:
         define("INTERP_FLAT", 1);

@@ -34,11 +34,18 @@ struct VariantKey
     /// Of those lights, some is finite (core::hasSoftShadows): the soft-shadow code (PCSS, the
     /// convex self-shadow of a finite light).
     bool softShadows = false;
-    /// Some enabled point or spot light whose l = toLight/|toLight| may need the scaled
-    /// safeNormalize: |toLight|² could overflow or underflow float at some point of the scene
-    /// (far, near or non-finite; the rule is in docs/numerics.md, "Plain normalize of l").
-    /// False: the shader normalises l with plain normalize (cheaper per light).
-    bool extremeLight = false;
+    /// Some squared length the fragment stage takes could overflow or underflow float: of a
+    /// point or spot light's toLight, of v = eye − p, or of the normal through the normal
+    /// matrix (the eye, a light or an object far, near or non-finite, or an object's scale
+    /// zero or spanning more than 1e15; the rule is in docs/numerics.md, "Plain normalize of
+    /// l, v and n"). True: l, v and n take the scaled safeNormalize. False: plain normalize
+    /// for l, and x·inversesqrt(max(x·x, FLT_MIN)) for v and n (cheaper per light and pixel).
+    bool extremeGeometry = false;
+    /// Set by the renderer per object, not by variantKeyFor: the object's mesh has every vertex
+    /// normal on one side of its triangles (core::normalSide) and the renderer made that side
+    /// the front face, so the Phong fragment stage takes the side the eye sees from
+    /// gl_FrontFacing (SIDE_BY_WINDING) instead of the plane of the triangle (derivatives).
+    bool sideByWinding = false;
     Interpolation interpolation = Interpolation::Phong;
     Reflection reflection = Reflection::Phong;
     TermView termView = TermView::Combined;
@@ -56,7 +63,7 @@ struct VariantKey
 
     /// Short stable name, e.g. "A1P1D0S0-att-spec-phong-phong-combined-direct" (one letter
     /// and count per light type, LightTypeInfo::keyLetter; "-shadow", "-soft" for the shadow
-    /// flags, "-extreme" for extremeLight; the visibility view adds its light: "visibility@1",
+    /// flags, "-extreme" for extremeGeometry, "-winding" for sideByWinding; the visibility view adds its light: "visibility@1",
     /// "visibility@none").
     std::string name() const;
 };
@@ -85,7 +92,7 @@ VariantKey uberKey(int maxLightsPerType);
 VariantKey uberKey(int maxLightsPerType, const VariantKey &base);
 /// The #define lines (after #version) for a key: NUM_LIGHTS (all), NUM_<TYPE>_LIGHTS per row
 /// of core::lightTypes() (NUM_AMBIENT_LIGHTS, NUM_POINT_LIGHTS, …), HAS_ATTENUATION, HAS_SPOT_CONE, HAS_SPOT_EXPONENT,
-/// HAS_SPECULAR, HAS_STEEP_POWER, HAS_SHADOWS, HAS_SOFT_SHADOWS, HAS_EXTREME_LIGHT, INTERP_FLAT / INTERP_GOURAUD / INTERP_PHONG, REFLECT_BLINN_PHONG,
+/// HAS_SPECULAR, HAS_STEEP_POWER, HAS_SHADOWS, HAS_SOFT_SHADOWS, HAS_EXTREME_GEOMETRY, INTERP_FLAT / INTERP_GOURAUD / INTERP_PHONG, REFLECT_BLINN_PHONG,
 /// TERM_AMBIENT / TERM_DIFFUSE / TERM_SPECULAR / TERM_VISIBILITY (absent = combined; with
 /// TERM_VISIBILITY, VISIBILITY_LIGHT k when visibilityLight ≥ 0), ENCODE_SRGB.
 std::string glslDefines(const VariantKey &key);

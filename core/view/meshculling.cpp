@@ -73,4 +73,28 @@ MeshCulling prepareCulling(const Mesh &mesh)
     return g;
 }
 
+int normalSide(const Mesh &mesh)
+{
+    if (mesh.normals.size() != mesh.positions.size())
+        return 0;
+    bool ccw = true, cw = true, any = false;
+    for (size_t t = 0; t + 2 < mesh.indices.size() && (ccw || cw); t += 3) {
+        const std::uint32_t i[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
+        if (i[0] >= mesh.positions.size() || i[1] >= mesh.positions.size() || i[2] >= mesh.positions.size())
+            return 0;
+        const glm::dvec3 a(mesh.positions[i[0]]), b(mesh.positions[i[1]]), c(mesh.positions[i[2]]);
+        const glm::dvec3 f = glm::cross(b - a, c - a);
+        const double area2 = glm::length(f);
+        if (!(area2 > 0.0) || !std::isfinite(area2))
+            continue;  // no area: never rasterised
+        any = true;
+        for (const std::uint32_t v : i) {
+            const double s = glm::dot(glm::dvec3(mesh.normals[v]), f);
+            ccw = ccw && s > kNormalSideMargin * area2;
+            cw = cw && s < -kNormalSideMargin * area2;
+        }
+    }
+    return !any ? 0 : ccw ? 1 : cw ? -1 : 0;
+}
+
 }  // namespace core

@@ -131,3 +131,59 @@ TEST(MeshCulling, spreadBitsPutsBitKOfTheInputAtBit3K)
 }
 
 }  // namespace
+
+namespace {
+
+/// `mesh` with every triangle's winding turned (b and c swapped).
+core::Mesh withWindingTurned(core::Mesh mesh)
+{
+    for (size_t k = 0; k + 2 < mesh.indices.size(); k += 3)
+        std::swap(mesh.indices[k + 1], mesh.indices[k + 2]);
+    return mesh;
+}
+
+}  // namespace
+
+TEST(NormalSide, builtinNormalsLieOnTheCounterClockwiseSideOfEveryTriangle)
+{
+    EXPECT_EQ(core::normalSide(core::makeSphere(64)), 1);
+    EXPECT_EQ(core::normalSide(core::makeSphere(5)), 1);
+    EXPECT_EQ(core::normalSide(core::makeCube()), 1);
+    EXPECT_EQ(core::normalSide(core::makePlane()), 1);
+    EXPECT_EQ(core::normalSide(withoutTop(core::makeSphere(32), 0.5f)), 1);  // open: still one side
+}
+
+TEST(NormalSide, turnedWindingPutsTheNormalsOnTheClockwiseSide)
+{
+    EXPECT_EQ(core::normalSide(withWindingTurned(core::makeSphere(32))), -1);
+    EXPECT_EQ(core::normalSide(withWindingTurned(core::makeCube())), -1);
+}
+
+TEST(NormalSide, oneTriangleTheOtherWayOrANormalInItsPlaneMakesNoSide)
+{
+    core::Mesh mixed = core::makeCube();
+    std::swap(mixed.indices[1], mixed.indices[2]);  // one triangle turned
+    EXPECT_EQ(core::normalSide(mixed), 0);
+    core::Mesh grazing = core::makePlane();
+    // A normal at 0.05° to the plane of its triangles: inside the margin, no side.
+    grazing.normals[0] = glm::normalize(glm::vec3(1.0f, 1e-3f * 0.8f, 0.0f));
+    EXPECT_EQ(core::normalSide(grazing), 0);
+    grazing.normals[0] = glm::normalize(glm::vec3(1.0f, 0.01f, 0.0f));  // 0.6°: a side
+    EXPECT_EQ(core::normalSide(grazing), 1);
+}
+
+TEST(NormalSide, trianglesWithoutAreaAreSkippedAndAMeshWithoutAnyHasNoSide)
+{
+    core::Mesh m = core::makePlane();
+    const std::uint32_t a = m.indices[0];
+    m.indices.insert(m.indices.end(), {a, a, a});  // degenerate, never drawn
+    m.normals[a] = m.normals[a];
+    EXPECT_EQ(core::normalSide(m), 1);
+    core::Mesh flat;
+    flat.positions = {glm::vec3(0.0f), glm::vec3(1.0f, 0.0f, 0.0f), glm::vec3(2.0f, 0.0f, 0.0f)};
+    flat.normals = {glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(0.0f, 1.0f, 0.0f)};
+    flat.indices = {0, 1, 2};
+    EXPECT_EQ(core::normalSide(flat), 0);
+    flat.normals.pop_back();  // normals do not match the positions
+    EXPECT_EQ(core::normalSide(flat), 0);
+}

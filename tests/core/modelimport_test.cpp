@@ -1,6 +1,7 @@
 // Model import through the Assimp adapter: every listed format loads the same tetrahedron,
 // real models load, and every kind of bad file gives a one-line Error quickly.
 #include "core/io/modelimport.h"
+#include "core/view/meshculling.h"
 #include "support/testfiles.h"
 
 #include <gtest/gtest.h>
@@ -346,6 +347,8 @@ void expectRealModel(const std::string &name, size_t minTriangles)
     std::printf("[ info     ] %s: %zu triangles, %zu vertices, bounds (%g %g %g)..(%g %g %g)\n", name.c_str(),
                 m.mesh.triangleCount(), m.mesh.positions.size(), m.boundsMin.x, m.boundsMin.y, m.boundsMin.z,
                 m.boundsMax.x, m.boundsMax.y, m.boundsMax.z);
+    std::printf("[ info     ] %s: vertex normals on one side of every triangle: %s\n", name.c_str(),
+                core::normalSide(m.mesh) > 0 ? "yes, counter-clockwise" : core::normalSide(m.mesh) < 0 ? "yes, clockwise" : "no");
     EXPECT_GE(m.mesh.triangleCount(), minTriangles);
     expectIndicesInRange(m.mesh);
     expectUnitNormals(m.mesh);

@@ -1,6 +1,7 @@
 // Laws of the shader variant key: it changes exactly when a property that needs different
 // shader code changes, and never for properties that are only uniform values.
 #include "core/model/gpulight.h"
+#include "core/model/lighttypes.h"
 #include "core/model/shadowcasters.h"
 #include "core/model/variantkey.h"
 
@@ -14,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -99,7 +101,8 @@ VariantKey keyFromDefines(const std::string &text)
     k.steepPower = has("HAS_STEEP_POWER");
     k.shadows = has("HAS_SHADOWS");
     k.softShadows = has("HAS_SOFT_SHADOWS");
-    k.extremeLight = has("HAS_EXTREME_LIGHT");
+    k.extremeGeometry = has("HAS_EXTREME_GEOMETRY");
+    k.sideByWinding = has("SIDE_BY_WINDING");
     const int interps = int(has("INTERP_FLAT")) + int(has("INTERP_GOURAUD")) + int(has("INTERP_PHONG"));
     EXPECT_EQ(interps, 1) << "exactly one INTERP_* expected in:\n" << text;
     k.interpolation = has("INTERP_FLAT")      ? Interpolation::Flat
@@ -123,9 +126,9 @@ VariantKey keyFromDefines(const std::string &text)
         "NUM_LIGHTS",          "NUM_AMBIENT_LIGHTS", "NUM_POINT_LIGHTS", "NUM_DIRECTIONAL_LIGHTS",
         "NUM_SPOT_LIGHTS",     "HAS_ATTENUATION",    "HAS_SPOT_CONE",    "HAS_SPOT_EXPONENT",
         "HAS_SPECULAR",        "HAS_STEEP_POWER",    "HAS_SHADOWS",      "HAS_SOFT_SHADOWS",
-        "HAS_EXTREME_LIGHT",   "INTERP_FLAT",        "INTERP_GOURAUD",   "INTERP_PHONG",
+        "HAS_EXTREME_GEOMETRY",   "INTERP_FLAT",        "INTERP_GOURAUD",   "INTERP_PHONG",
         "REFLECT_BLINN_PHONG", "TERM_AMBIENT",       "TERM_DIFFUSE",     "TERM_SPECULAR",
-        "TERM_VISIBILITY",     "VISIBILITY_LIGHT",   "ENCODE_SRGB"};
+        "TERM_VISIBILITY",     "VISIBILITY_LIGHT",   "ENCODE_SRGB",      "SIDE_BY_WINDING"};
     for (const auto &[name, value] : defs)
         EXPECT_EQ(known.count(name), 1u) << "unknown define " << name;
     return k;
@@ -135,7 +138,7 @@ VariantKey keyFromDefines(const std::string &text)
 std::vector<VariantKey> allKeys()
 {
     std::vector<VariantKey> keys;
-    for (int bits = 0; bits < (1 << 12); ++bits)
+    for (int bits = 0; bits < (1 << 13); ++bits)
         for (int interp = 0; interp < 3; ++interp)
             for (int refl = 0; refl < 2; ++refl)
                 for (int term = 0; term < 6; ++term)  // 4, 5: the visibility view without and with a light
@@ -152,7 +155,8 @@ std::vector<VariantKey> allKeys()
                         k.steepPower = bits & 256;
                         k.shadows = bits & 512;
                         k.softShadows = bits & 1024;
-                        k.extremeLight = bits & 2048;
+                        k.extremeGeometry = bits & 2048;
+                        k.sideByWinding = bits & 4096;
                         k.interpolation = Interpolation(interp);
                         k.reflection = Reflection(refl);
                         k.termView = TermView(std::min(term, 4));
@@ -306,7 +310,7 @@ std::string checkRandomScene(std::uint32_t seed)
             u.lights(core::LightType::Point) >= k.lights(core::LightType::Point) &&
             u.lights(core::LightType::Directional) >= k.lights(core::LightType::Directional) &&
             u.lights(core::LightType::Spot) >= k.lights(core::LightType::Spot) && u.attenuation &&
-            u.spotCone && u.spotExponent && u.specular && u.extremeLight && u.termView == k.termView &&
+            u.spotCone && u.spotExponent && u.specular && u.extremeGeometry && u.termView == k.termView &&
             u.interpolation == k.interpolation && u.reflection == k.reflection && u.encoding == k.encoding;
         if (!covers)
             return where + "uber key " + u.name() + " does not cover " + k.name();
@@ -372,16 +376,16 @@ TEST(VariantKey, defaultSceneKeyMatchesItsLights)
     EXPECT_EQ(k.lights(core::LightType::Spot), counts[3]);
 }
 
-TEST(VariantKeyExtremeLight, defaultSceneNormalisesLWithPlainNormalize)
+TEST(VariantKeyExtremeGeometry, defaultSceneNormalisesLVAndNWithThePlainForms)
 {
     const VariantKey k = keyOf(defaultScene());
-    EXPECT_FALSE(k.extremeLight);
+    EXPECT_FALSE(k.extremeGeometry);
     EXPECT_EQ(k.name().find("-extreme"), std::string::npos) << k.name();
-    EXPECT_EQ(glslDefines(k).find("HAS_EXTREME_LIGHT"), std::string::npos);
-    EXPECT_FALSE(keyOf(baseScene()).extremeLight);
+    EXPECT_EQ(glslDefines(k).find("HAS_EXTREME_GEOMETRY"), std::string::npos);
+    EXPECT_FALSE(keyOf(baseScene()).extremeGeometry);
 }
 
-TEST(VariantKeyExtremeLight, aLightAt1e20NeedsTheScaledNormalisation)
+TEST(VariantKeyExtremeGeometry, aLightAt1e20NeedsTheScaledNormalisation)
 {
     // |toLight|² = 1e40 overflows float: only safeNormalize keeps it a directional light.
     Scene s = defaultScene();
@@ -389,45 +393,97 @@ TEST(VariantKeyExtremeLight, aLightAt1e20NeedsTheScaledNormalisation)
     far.position = 1e20 * glm::normalize(Vec3(0.3, 1.0, 0.2));
     s.lights.push_back(far);
     const VariantKey k = keyOf(s);
-    EXPECT_TRUE(k.extremeLight);
+    EXPECT_TRUE(k.extremeGeometry);
     EXPECT_NE(k.name().find("-extreme-"), std::string::npos) << k.name();
-    EXPECT_NE(glslDefines(k).find("#define HAS_EXTREME_LIGHT 1\n"), std::string::npos);
+    EXPECT_NE(glslDefines(k).find("#define HAS_EXTREME_GEOMETRY 1\n"), std::string::npos);
     s.lights.back().enabled = false;  // a disabled light needs no code
-    EXPECT_FALSE(keyOf(s).extremeLight);
+    EXPECT_FALSE(keyOf(s).extremeGeometry);
     s.lights.back().enabled = true;
     s.lights.back().type = LightType::Spot;
-    EXPECT_TRUE(keyOf(s).extremeLight);
+    EXPECT_TRUE(keyOf(s).extremeGeometry);
     s.lights.back().type = LightType::Directional;  // no position: l = −s is unit already
-    EXPECT_FALSE(keyOf(s).extremeLight);
+    EXPECT_FALSE(keyOf(s).extremeGeometry);
 }
 
-TEST(VariantKeyExtremeLight, theBoundsAre1e18AndATinyNonzeroCoordinate)
+TEST(VariantKeyExtremeGeometry, theBoundsAre1e18AndATinyNonzeroCoordinate)
 {
     Scene s = defaultScene();
     Light p = makeLight(LightType::Point);
     p.position = {1e18, 0.0, -1e18};  // |toLight|² ≤ 3·(2e18)² < 3.4e38: plain normalize
     s.lights.push_back(p);
-    EXPECT_FALSE(keyOf(s).extremeLight);
+    EXPECT_FALSE(keyOf(s).extremeGeometry);
     s.lights.back().position.x = std::nextafter(1e18, 2e18);
-    EXPECT_TRUE(keyOf(s).extremeLight);
+    EXPECT_TRUE(keyOf(s).extremeGeometry);
     s.lights.back().position = {0.1, 1e-30, 0.2};  // 1e-30 above a floor: |toLight|² underflows
-    EXPECT_TRUE(keyOf(s).extremeLight);
+    EXPECT_TRUE(keyOf(s).extremeGeometry);
     s.lights.back().position = {0.1, 1e-12, 0.2};  // ulp(1e-12 in float) > √FLT_MIN
-    EXPECT_FALSE(keyOf(s).extremeLight);
+    EXPECT_FALSE(keyOf(s).extremeGeometry);
     s.lights.back().position = {0.1, std::nan(""), 0.2};
-    EXPECT_TRUE(keyOf(s).extremeLight);
+    EXPECT_TRUE(keyOf(s).extremeGeometry);
     s.lights.back().position = {0.0, 3.0, 0.0};
-    EXPECT_FALSE(keyOf(s).extremeLight);
+    EXPECT_FALSE(keyOf(s).extremeGeometry);
     // An object reaching beyond 1e18 makes a light at an ordinary place far from it.
     ASSERT_FALSE(s.objects.empty());
     s.objects[0].transform.translate.x = 1e20;
-    EXPECT_TRUE(keyOf(s).extremeLight);
+    EXPECT_TRUE(keyOf(s).extremeGeometry);
     s.objects[0].transform.translate.x = 0.0;
     s.objects[0].transform.scale = Vec3(1e18);
-    EXPECT_TRUE(keyOf(s).extremeLight);
+    EXPECT_TRUE(keyOf(s).extremeGeometry);
 }
 
-TEST(VariantKeyExtremeLight, aFileMeshWithFarVerticesCountsOnceItsMeshIsKnown)
+TEST(VariantKeyExtremeGeometry, theEyeTakesTheBoundsOfALightBecauseVIsEyeMinusP)
+{
+    Scene s = defaultScene();
+    s.lights.erase(std::remove_if(s.lights.begin(), s.lights.end(),
+                                  [](const Light &l) { return usesField(l.type, kFieldPosition); }),
+                   s.lights.end());
+    s.lights.push_back(makeLight(LightType::Directional));  // no toLight at all: only v is left
+    EXPECT_FALSE(keyOf(s).extremeGeometry);
+    s.camera.eye = {0.0, 2.0, 1e18};  // |v|² ≤ 3·(2e18)²: plain
+    EXPECT_FALSE(keyOf(s).extremeGeometry);
+    s.camera.eye.z = 1e19;
+    EXPECT_TRUE(keyOf(s).extremeGeometry);
+    s.camera.eye = {0.0, 1e-30, 5.0};  // a nonzero coordinate below 1e-12
+    EXPECT_TRUE(keyOf(s).extremeGeometry);
+    s.camera.eye = {0.0, 1e-12, 5.0};
+    EXPECT_FALSE(keyOf(s).extremeGeometry);
+    s.camera.eye = {0.0, std::numeric_limits<double>::infinity(), 5.0};
+    EXPECT_TRUE(keyOf(s).extremeGeometry);
+    s.camera.eye = {0.0, 2.0, 5.0};
+    ASSERT_FALSE(s.objects.empty());
+    s.objects[0].transform.translate.x = 1e20;  // far from the eye, with no positional light
+    EXPECT_TRUE(keyOf(s).extremeGeometry);
+}
+
+TEST(VariantKeyExtremeGeometry, anObjectsScaleIsNonzeroFiniteAndSpansAtMost1e15ForPlainNormals)
+{
+    // The normal matrix, scaled to a largest entry of 1, keeps a unit normal at least
+    // min|s| / max|s| long: ≥ 1e-15 keeps its square above FLT_MIN.
+    Scene s = defaultScene();
+    ASSERT_FALSE(s.objects.empty());
+    Transform &t = s.objects[0].transform;
+    t.scale = {1.0, 1.0, 1e-15};
+    EXPECT_FALSE(keyOf(s).extremeGeometry);
+    t.scale.z = 1e-16;
+    EXPECT_TRUE(keyOf(s).extremeGeometry);
+    t.scale.z = -1e-15;  // a mirror is no extreme
+    EXPECT_FALSE(keyOf(s).extremeGeometry);
+    t.scale.z = 0.0;
+    EXPECT_TRUE(keyOf(s).extremeGeometry);
+    t.scale.z = std::nan("");
+    EXPECT_TRUE(keyOf(s).extremeGeometry);
+    t.scale = Vec3(1e-12);  // small, but not within √FLT_MIN of the eye
+    EXPECT_FALSE(keyOf(s).extremeGeometry);
+    t.scale = Vec3(1e-13);
+    EXPECT_TRUE(keyOf(s).extremeGeometry);
+    t.scale = Vec3(1.0);
+    t.translate = {1e-13, 0.0, 0.0};
+    EXPECT_TRUE(keyOf(s).extremeGeometry);
+    t.translate = {1e-12, 0.0, -1e-12};
+    EXPECT_FALSE(keyOf(s).extremeGeometry);
+}
+
+TEST(VariantKeyExtremeGeometry, aFileMeshWithFarVerticesCountsOnceItsMeshIsKnown)
 {
     Scene s;
     s.lights.push_back(makeLight(LightType::Point));
@@ -438,8 +494,8 @@ TEST(VariantKeyExtremeLight, aFileMeshWithFarVerticesCountsOnceItsMeshIsKnown)
     m.positions = {glm::vec3(0.0f), glm::vec3(1e19f, 0.0f, 0.0f), glm::vec3(0.0f, 1.0f, 0.0f)};
     m.indices = {0, 1, 2};
     const MeshList meshes = shareMeshes({m});
-    EXPECT_FALSE(variantKeyFor(s, TermView::Combined).extremeLight);
-    EXPECT_TRUE(variantKeyFor(s, TermView::Combined, &meshes).extremeLight);
+    EXPECT_FALSE(variantKeyFor(s, TermView::Combined).extremeGeometry);
+    EXPECT_TRUE(variantKeyFor(s, TermView::Combined, &meshes).extremeGeometry);
 }
 
 // ---- relevant properties change the key ----
@@ -877,8 +933,19 @@ TEST(VariantKeyName, everyFlagAndChoiceAppearsInOrder)
     k.termView = TermView::Diffuse;
     k.encoding = Encoding::Srgb;
     EXPECT_EQ(k.name(), "A1P2D0S3-att-cone-spotexp-spec-steep-gouraud-blinn-diffuse-srgb");
-    k.extremeLight = true;
+    k.extremeGeometry = true;
     EXPECT_EQ(k.name(), "A1P2D0S3-att-cone-spotexp-spec-steep-extreme-gouraud-blinn-diffuse-srgb");
+    k.sideByWinding = true;
+    EXPECT_EQ(k.name(), "A1P2D0S3-att-cone-spotexp-spec-steep-extreme-winding-gouraud-blinn-diffuse-srgb");
+    EXPECT_NE(glslDefines(k).find("#define SIDE_BY_WINDING 1\n"), std::string::npos);
+}
+
+TEST(VariantKey, sideByWindingIsTheRenderersToSetNeverTheScenes)
+{
+    // The flag belongs to an object's mesh as the renderer draws it (core::normalSide and the
+    // front face it sets), so the scene's key never has it.
+    EXPECT_FALSE(keyOf(defaultScene()).sideByWinding);
+    EXPECT_FALSE(uberKey(4).sideByWinding);
 }
 
 TEST(VariantKeyName, distinctKeysHaveDistinctNames)
@@ -977,7 +1044,7 @@ TEST(VariantKeyUber, setsEveryFeatureAndCountKeepingChoices)
     EXPECT_TRUE(u.spotExponent);
     EXPECT_TRUE(u.specular);
     EXPECT_TRUE(u.steepPower);
-    EXPECT_TRUE(u.extremeLight);  // the uber program serves any scene, a light at 1e20 included
+    EXPECT_TRUE(u.extremeGeometry);  // the uber program serves any scene, a light at 1e20 included
     EXPECT_EQ(u.interpolation, Interpolation::Gouraud);
     EXPECT_EQ(u.reflection, Reflection::BlinnPhong);
     EXPECT_EQ(u.termView, TermView::Ambient);

@@ -81,7 +81,7 @@ core::Scene oneLightScene()
 }
 
 /// oneLightScene with a second point light 1e20 away: its |toLight|² overflows float, so both
-/// programs take the scaled safeNormalize (VariantKey::extremeLight, HAS_EXTREME_LIGHT).
+/// programs take the scaled safeNormalize (VariantKey::extremeGeometry, HAS_EXTREME_GEOMETRY).
 core::Scene farLightScene()
 {
     core::Scene s = oneLightScene();
@@ -159,9 +159,9 @@ TEST_F(BakedTest, bakedProgramDrawsTheUniformProgramsImageByteForByteAtOneAndSix
     core::Scene empty = baseScene();
     empty.objects.clear();
     const core::Image background = render(empty, ui::RenderOptions::Bake::Off);
-    ASSERT_FALSE(core::variantKeyFor(oneLightScene()).extremeLight);
-    ASSERT_FALSE(core::variantKeyFor(sixteenLightScene()).extremeLight);
-    ASSERT_TRUE(core::variantKeyFor(farLightScene()).extremeLight);
+    ASSERT_FALSE(core::variantKeyFor(oneLightScene()).extremeGeometry);
+    ASSERT_FALSE(core::variantKeyFor(sixteenLightScene()).extremeGeometry);
+    ASSERT_TRUE(core::variantKeyFor(farLightScene()).extremeGeometry);
     for (const core::Scene &scene : {oneLightScene(), sixteenLightScene(), farLightScene()}) {
         for (core::TermView view :
              {core::TermView::Combined, core::TermView::Ambient, core::TermView::Specular}) {

@@ -4,6 +4,7 @@
 // context: run under Xvfb (`xvfb-run -a ctest -L gl`).
 #include "core/io/modelimport.h"
 #include "core/model/mesh.h"
+#include "core/view/meshculling.h"
 #include "support/gltestsupport.h"
 #include "ui/gl/glrenderer.h"
 
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -218,6 +220,83 @@ TEST_F(CullingTest, realModelsFromEveryAngleCoverTheSamePixelsCulledAndUnculled)
         }
     }
     EXPECT_GT(catHoleDraws, 0);
+}
+
+// SIDE_BY_WINDING (RenderOptions::sideByWinding): where every vertex normal of a mesh lies on
+// one side of its triangles (core::normalSide), the side the eye sees comes from gl_FrontFacing
+// with that side made the front face, not from the plane of the triangle by derivatives. Both
+// name the same side of every triangle, so the picture is the same: builtins, a cup seen into
+// (the hole pass), mirrored, a plane from below and real models all the way round. Where the two
+// could differ is a triangle seen exactly edge-on (its plane through the eye), which covers no
+// pixel centre; up to 2 of 10 800 pixels are allowed for such slivers.
+TEST_F(CullingTest, theSideTheEyeSeesByWindingIsTheSideByThePlaneOfTheTriangle)
+{
+    const auto expectSame = [this](const core::Scene &scene, bool windingExpected, int w, int h,
+                                   int allowed, const std::string &where) {
+        ui::RenderOptions byPlane, byWinding;
+        byPlane.sideByWinding = false;
+        const core::Image a = m_renderer.renderToImage(scene, w, h, 1, byPlane);
+        EXPECT_EQ(m_renderer.lastWindingDraws(), 0) << where;
+        const core::Image b = m_renderer.renderToImage(scene, w, h, 1, byWinding);
+        EXPECT_EQ(m_renderer.lastWindingDraws() > 0, windingExpected) << where;
+        const Comparison c = compare(a, b);
+        EXPECT_EQ(c.coverageDiffers, 0) << where;
+        EXPECT_LE(c.differing, allowed) << where;
+    };
+    m_renderer.setObjectMeshes({cup()});
+    core::Scene cupScene = oneFileObject({0.8, 4.0, 2.0});
+    expectSame(cupScene, true, 96, 72, 0, "cup seen into");
+    EXPECT_EQ(m_renderer.lastHoleDraws(), 1);
+    cupScene.objects[0].transform.scale = {-1.0, 1.0, 1.0};
+    expectSame(cupScene, true, 96, 72, 0, "mirrored cup");
+    cupScene.camera.eye = {0.8, -4.0, 2.0};
+    expectSame(cupScene, true, 96, 72, 0, "mirrored cup from below");
+
+    m_renderer.setObjectMeshes({core::makePlane()});
+    for (double y : {2.0, -2.0})
+        expectSame(oneFileObject({0.3, y, 2.0}), true, 96, 72, 0, "plane, eye at y " + std::to_string(y));
+
+    core::Scene builtins = oneFileObject({1.5, 2.0, 4.0});
+    builtins.objects[0].geometry.kind = core::GeometryKind::Sphere;
+    core::Object cube = builtins.objects[0];
+    cube.geometry.kind = core::GeometryKind::Cube;
+    cube.transform.translate = {1.6, 0.0, -0.5};
+    cube.transform.rotateDeg = {20.0, 35.0, 0.0};
+    cube.transform.scale = {0.6, -0.5, 0.7};  // mirrored
+    builtins.objects.push_back(cube);
+    expectSame(builtins, true, 96, 72, 0, "sphere and mirrored cube");
+
+    // A turned winding on a mesh whose normals still point out: the normals' side is clockwise.
+    core::Mesh inward = cup();
+    for (size_t k = 0; k + 2 < inward.indices.size(); k += 3)
+        std::swap(inward.indices[k + 1], inward.indices[k + 2]);
+    ASSERT_EQ(core::normalSide(inward), -1);
+    m_renderer.setObjectMeshes({inward});
+    expectSame(oneFileObject({0.8, 4.0, 2.0}), true, 96, 72, 0, "cup wound clockwise");
+
+    const std::string dir = "/usr/share/glmark2/models/";
+    ASSERT_TRUE(std::filesystem::exists(dir + "cat.3ds")) << "glmark2-data is needed";
+    for (const char *name : {"cat.3ds", "asteroid-low.3ds"}) {
+        auto imported = core::importModel(dir + name);
+        ASSERT_TRUE(imported) << name << ": " << imported.error().message();
+        const core::ImportedModel &model = imported.value();
+        const int side = core::normalSide(model.mesh);
+        std::printf("%s: normal side %d\n", name, side);
+        const glm::dvec3 centre = 0.5 * (model.boundsMin + model.boundsMax);
+        const double radius = 0.5 * glm::length(model.boundsMax - model.boundsMin);
+        m_renderer.setObjectMeshes(std::vector<core::Mesh> {model.mesh});
+        core::Scene scene = oneFileObject({0.0, 0.0, 0.0});
+        scene.objects[0].transform.translate = {-centre.x / radius, -centre.y / radius, -centre.z / radius};
+        scene.objects[0].transform.scale = {1.0 / radius, 1.0 / radius, 1.0 / radius};
+        for (int turn = 0; turn < 12; turn += 2)
+            for (double elevation : {-0.6, 0.0, 0.7}) {
+                const double a = turn * M_PI / 6.0;
+                scene.camera.eye = {3.2 * std::sin(a), 3.2 * elevation, 3.2 * std::cos(a)};
+                expectSame(scene, side != 0, 120, 90, 2,
+                           std::string(name) + " turn " + std::to_string(turn) + " elevation " +
+                               std::to_string(elevation));
+            }
+    }
 }
 
 }  // namespace

@@ -386,7 +386,7 @@ TEST_F(NumericsGl, lightOnTheSurfaceIsFiniteAndGivesNoDiffuse)
     p.attenuation = {0.0, 0.0, 1.0};
     s.lights.push_back(p);
     s.objects[0].material.shininess = 4.0;
-    ASSERT_TRUE(core::variantKeyFor(s).extremeLight);  // |toLight|² may underflow: safeNormalize
+    ASSERT_TRUE(core::variantKeyFor(s).extremeGeometry);  // |toLight|² may underflow: safeNormalize
     expectAgrees(compare(s), "light 1e-30 above the floor");
     // Exactly on the floor, n·l = 0 is the [n·l > 0] decision itself: the GL interpolates
     // points exactly on y = 0 and gives ambient only, as the contract says. The CPU ray hit
@@ -407,9 +407,9 @@ TEST_F(NumericsGl, lightAtDistance1e20ActsAsDirectionalOrVanishes)
     core::Light far = makeLight(core::LightType::Point);
     far.position = 1e20 * glm::normalize(D3(0.3, 1.0, 0.2));
     s.lights.push_back(far);
-    // The key must take the scaled safeNormalize (HAS_EXTREME_LIGHT): plain normalize squares
+    // The key must take the scaled safeNormalize (HAS_EXTREME_GEOMETRY): plain normalize squares
     // |toLight| = 1e20 to inf and gives l = 0.
-    ASSERT_TRUE(core::variantKeyFor(s).extremeLight);
+    ASSERT_TRUE(core::variantKeyFor(s).extremeGeometry);
     const Comparison c = compare(s);
     expectAgrees(c, "light at 1e20, [1, 0, 0]");
     core::Scene dir = floorScene();
@@ -424,6 +424,50 @@ TEST_F(NumericsGl, lightAtDistance1e20ActsAsDirectionalOrVanishes)
     s.lights[1].attenuation = {0.0, 0.0, 1.0};
     expectAgrees(compare(s), "light at 1e20, [0, 0, 1]");
     expectEveryCoveredPixel(renderGl(s), s.objects[0].material.ka * 0.1, 1e-6, "light at 1e20, [0, 0, 1]");
+}
+
+TEST_F(NumericsGl, plainAndScaledNormalizeDrawTheSamePicture)
+{
+    // Within the bounds of docs/numerics.md ("Plain normalize of l, v and n") the variant
+    // without HAS_EXTREME_GEOMETRY normalises l, v and n without scaling: the same directions,
+    // so the same picture as the scaled safeNormalize, on curved surfaces under point, spot
+    // and directional lights, a rotated and a non-uniformly scaled (and a mirrored) object.
+    core::Scene s = core::defaultScene();
+    s.lights.push_back(makeLight(core::LightType::Spot));
+    s.lights.back().position = {1.5, 2.5, 2.0};
+    s.lights.back().direction = glm::normalize(D3(-0.5, -1.0, -0.6));
+    s.lights.back().cutoffDeg = 40.0;
+    s.lights.push_back(makeLight(core::LightType::Directional));
+    s.lights.back().direction = glm::normalize(D3(0.4, -1.0, 0.3));
+    core::Object egg = s.objects.front();
+    egg.transform.translate = {1.2, 0.3, 0.4};
+    egg.transform.scale = {0.3, 0.7, -0.45};
+    egg.transform.rotateDeg = {25.0, 40.0, -10.0};
+    egg.material.shininess = 60.0;
+    s.objects.push_back(egg);
+    const core::VariantKey plainKey = core::variantKeyFor(s);
+    ASSERT_FALSE(plainKey.extremeGeometry) << plainKey.name();
+    core::VariantKey scaledKey = plainKey;
+    scaledKey.extremeGeometry = true;
+    ui::RenderOptions plain, scaled;
+    plain.forcedKey = plainKey;
+    scaled.forcedKey = scaledKey;
+    const int w = 160, h = 120;
+    const core::Image a = m_renderer.renderToImage(s, w, h, 1, plain);
+    const core::Image b = m_renderer.renderToImage(s, w, h, 1, scaled);
+    ASSERT_EQ(a.rgba.size(), size_t(w) * h * 4);
+    ASSERT_EQ(b.rgba.size(), a.rgba.size());
+    double maxDiff = 0.0;
+    size_t lit = 0;
+    for (size_t i = 0; i < a.rgba.size(); ++i) {
+        ASSERT_TRUE(std::isfinite(a.rgba[i])) << i;
+        maxDiff = std::max(maxDiff, double(std::abs(a.rgba[i] - b.rgba[i])));
+        lit += a.rgba[i] > 0.1f ? 1 : 0;
+    }
+    std::printf("plain against scaled normalize: max difference %.3g (of 1/255 = %.3g)\n", maxDiff,
+                1.0 / 255.0);
+    EXPECT_GT(lit, size_t(w) * h / 4);  // a lit picture, not two black ones
+    EXPECT_LE(maxDiff, 1e-4);
 }
 
 // ---- spot lights ---------------------------------------------------------------------------

@@ -38,6 +38,21 @@ namespace ui {
 
 namespace {
 
+/// The normal matrix divided by its largest |entry| (in double, before rounding to float): the
+/// fragment stage only wants n's direction, and at a largest entry of 1 a unit normal keeps a
+/// length in [1/ratio of the scale's components, √3], so its square neither overflows nor
+/// underflows float (docs/numerics.md, "Plain normalize of l, v and n"). A matrix with no finite
+/// positive largest entry (a zero scale) is passed on as it is.
+glm::dmat3 directionNormalMatrix(const glm::dmat4 &model)
+{
+    const glm::dmat3 nm = core::normalMatrix(model);
+    double big = 0.0;
+    for (int c = 0; c < 3; ++c)
+        for (int r = 0; r < 3; ++r)
+            big = std::max(big, std::abs(nm[c][r]));
+    return big > 0.0 && std::isfinite(big) ? nm * (1.0 / big) : nm;
+}
+
 /// κ of shadows.glsl's shadowSubLight: an accumulated pass of N filters over the penumbra of
 /// a part of size κ/√N of its light (a part of area 1/N has κ = 1; wider smooths the mean of
 /// the passes further, docs/shadows.md has the figures).
@@ -448,7 +463,7 @@ bool GlRenderer::isUberKey(const core::VariantKey &key)
 {
     const int n = key.lightCounts[0];
     return key.attenuation && key.spotCone && key.spotExponent && key.specular && key.steepPower &&
-           key.extremeLight && n >= 1 &&
+           key.extremeGeometry && n >= 1 &&
            std::all_of(key.lightCounts.begin(), key.lightCounts.end(), [n](int c) { return c == n; });
 }
 
@@ -630,6 +645,7 @@ GlRenderer::GpuMesh GlRenderer::upload(const core::Mesh &mesh)
     g.runs = std::move(culling.runs);
     g.lo = culling.lo;
     g.hi = culling.hi;
+    g.normalSide = core::normalSide(mesh);
     const std::vector<std::uint32_t> &indices = culling.indices;
     // Interleaved position, normal.
     std::vector<float> data;
@@ -750,6 +766,7 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
     m_gl->glDisable(GL_FRAMEBUFFER_SRGB);  // encoding is the shader's job (ENCODE_SRGB)
     m_gl->glDisable(GL_CULL_FACE);         // two-sided lighting: culled per object in drawObjects
     m_lastCulledDraws = 0;
+    m_lastWindingDraws = 0;
     m_lastHoleDraws = 0;
     m_lastDraws = 0;
     m_lastBakedDraws = 0;
@@ -814,11 +831,11 @@ bool GlRenderer::scenePass(const Frame &frame)
     // same depths), then the colour with GL_LEQUAL and the depth buffer kept.
     if (m_accumulating) {
         const auto counters =
-            std::make_tuple(m_lastDraws, m_lastBakedDraws, m_lastCulledDraws, m_lastHoleDraws);
+            std::make_tuple(m_lastDraws, m_lastBakedDraws, m_lastCulledDraws, m_lastHoleDraws, m_lastWindingDraws);
         m_gl->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
         ok = drawScene(frame) && ok;
         m_gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        std::tie(m_lastDraws, m_lastBakedDraws, m_lastCulledDraws, m_lastHoleDraws) = counters;
+        std::tie(m_lastDraws, m_lastBakedDraws, m_lastCulledDraws, m_lastHoleDraws, m_lastWindingDraws) = counters;
         m_gl->glEnable(GL_BLEND);
         m_gl->glBlendFunc(GL_ONE, GL_ONE);
         m_gl->glDepthFunc(GL_LEQUAL);
@@ -846,17 +863,19 @@ bool GlRenderer::drawScene(const Frame &frame)
         m_gl->glEnable(GL_SCISSOR_TEST);
         m_scissor = std::array<int, 4> {0, 0, split, height};
         m_gl->glScissor(0, 0, split, height);
-        ok = drawObjects(scene, 0, 0, width, height, options.termView, options.forcedKey, options.cullHidden);
+        ok = drawObjects(scene, 0, 0, width, height, options.termView, options.forcedKey, options.cullHidden,
+                         options.sideByWinding);
         m_scissor = std::array<int, 4> {split, 0, width - split, height};
         m_gl->glScissor(split, 0, width - split, height);
-        ok = drawObjects(b, 0, 0, width, height, options.termView, options.forcedKey, options.cullHidden) &&
+        ok = drawObjects(b, 0, 0, width, height, options.termView, options.forcedKey, options.cullHidden,
+                         options.sideByWinding) &&
              ok;
         m_scissor.reset();
         m_gl->glDisable(GL_SCISSOR_TEST);
     } else {
         for (const ViewRect &r : frame.rects)
             ok = drawObjects(scene, r.x, glY(frame, r), r.width, r.height, r.termView, options.forcedKey,
-                             options.cullHidden) &&
+                             options.cullHidden, options.sideByWinding) &&
                  ok;
     }
     return ok;
@@ -971,7 +990,7 @@ bool boxMeetsWindow(const glm::dvec3 &lo, const glm::dvec3 &hi, const glm::dmat4
 
 bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, int height,
                              core::TermView termView, const std::optional<core::VariantKey> &forcedKey,
-                             bool cullHidden)
+                             bool cullHidden, bool sideByWinding)
 {
     if (scene.objects.empty() || width <= 0 || height <= 0)
         return true;
@@ -1076,17 +1095,28 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         }
         m_lastShadowedPixels +=
             footprint.empty() ? 0 : (long long)(footprint.x1 - footprint.x0) * (footprint.y1 - footprint.y0);
-        const auto drawWith = [&](const core::VariantKey &key, bool selfOnly = false) -> bool {
+        // The side the eye sees by the winding (SIDE_BY_WINDING) where the mesh's normals all
+        // lie on one side of its triangles (core::normalSide), in the per-pixel Phong views:
+        // that side, mirrored by a transform with det < 0, is made the front face below.
+        const double det = glm::determinant(glm::dmat3(model));
+        const bool byWinding = sideByWinding && mesh->normalSide != 0 && std::isfinite(det) && det != 0.0 &&
+                               programKey.interpolation == core::Interpolation::Phong &&
+                               termView != core::TermView::Visibility;
+        const bool normalSideCcw = (mesh->normalSide > 0) == (det > 0.0);
+        const auto drawWith = [&](const core::VariantKey &drawKey, bool selfOnly = false) -> bool {
+            core::VariantKey key = drawKey;
+            key.sideByWinding = byWinding;
             entry = programFor(key, uber, baked, bake, m_accumulating, selfOnly);
             m_lastSelfOnlyDraws += selfOnly ? 1 : 0;
             if (!entry)
                 return false;
             useProgram(*entry, scene, key.totalLights(), sceneKey);
             m_lastBakedDraws += entry->baked ? 1 : 0;
+            m_lastWindingDraws += byWinding ? 1 : 0;
             const glm::mat4 modelF(model);
             const glm::dmat4 objectToClip = viewProjection * model;
             const glm::mat4 mvp(objectToClip);  // multiplied in double, then rounded
-            const glm::mat3 normalF(core::normalMatrix(model));
+            const glm::mat3 normalF(directionNormalMatrix(model));
             setUniform(*entry, "modelMatrix", UniformKind::Mat4, glm::value_ptr(modelF));
             setUniform(*entry, "modelViewProjection", UniformKind::Mat4, glm::value_ptr(mvp));
             setUniform(*entry, "normalMatrix", UniformKind::Mat3, glm::value_ptr(normalF));
@@ -1112,7 +1142,6 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
             // builtins, on cups seen into and on real models (docs/performance.md).
             // Otherwise (no volume, many holes, the eye inside the bounds) every face is drawn.
             bool cull = false;
-            const double det = glm::determinant(glm::dmat3(model));
             if (cullHidden && mesh->cullable && std::isfinite(det) && det != 0.0) {
                 const glm::dmat4 mv = view * model;
                 double nearest = std::numeric_limits<double>::infinity();
@@ -1128,14 +1157,21 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
             m_gl->glBindVertexArray(mesh->vao);
             if (!cull) {
                 m_gl->glDisable(GL_CULL_FACE);
+                if (byWinding)
+                    m_gl->glFrontFace(normalSideCcw ? GL_CCW : GL_CW);
                 m_gl->glDrawElements(GL_TRIANGLES, mesh->indexCount, GL_UNSIGNED_INT, nullptr);
                 return true;
             }
-            // A mirroring transform (det < 0) or an inward-facing mesh turns the winding.
+            // A mirroring transform (det < 0) or an inward-facing mesh turns the winding. The
+            // front face is the outside, or with SIDE_BY_WINDING the normals' side; `outside`
+            // names the faces whose outside the eye sees (kept by pass 1, culled by the hole pass).
             const bool ccwOutside = mesh->outward == (det > 0.0);
+            const bool frontCcw = byWinding ? normalSideCcw : ccwOutside;
+            const GLenum outside = frontCcw == ccwOutside ? GL_FRONT : GL_BACK;
+            const GLenum inside = outside == GL_FRONT ? GL_BACK : GL_FRONT;
             m_gl->glEnable(GL_CULL_FACE);
-            m_gl->glFrontFace(ccwOutside ? GL_CCW : GL_CW);
-            m_gl->glCullFace(GL_BACK);
+            m_gl->glFrontFace(frontCcw ? GL_CCW : GL_CW);
+            m_gl->glCullFace(inside);
             m_gl->glDrawElements(GL_TRIANGLES, mesh->indexCount, GL_UNSIGNED_INT, nullptr);
             ++m_lastCulledDraws;
             if (mesh->caps.empty())
@@ -1156,7 +1192,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                 return true;
             m_gl->glEnable(GL_SCISSOR_TEST);
             m_gl->glScissor(hole.x0, hole.y0, hole.x1 - hole.x0, hole.y1 - hole.y0);
-            m_gl->glCullFace(GL_FRONT);
+            m_gl->glCullFace(outside);
             // Only the runs of triangles whose window bounds meet the hole window, contiguous
             // runs in one call.
             int first = 0, count = 0;
@@ -1177,7 +1213,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                 count += run.indexCount;
             }
             flush();
-            m_gl->glCullFace(GL_BACK);
+            m_gl->glCullFace(inside);
             if (m_scissor) {
                 const std::array<int, 4> &sc = *m_scissor;
                 m_gl->glScissor(sc[0], sc[1], sc[2], sc[3]);
@@ -1404,7 +1440,8 @@ bool samePicture(const RenderOptions &a, const RenderOptions &b)
 {
     return a.termView == b.termView && a.forcedKey == b.forcedKey && a.layout == b.layout &&
            a.compareObject == b.compareObject && a.compareMaterial == b.compareMaterial &&
-           a.cullHidden == b.cullHidden && a.termExposure == b.termExposure &&
+           a.cullHidden == b.cullHidden && a.sideByWinding == b.sideByWinding &&
+           a.termExposure == b.termExposure &&
            a.shadowMapSize == b.shadowMapSize && a.shadowSamples == b.shadowSamples &&
            // the visibility view shows the selected light's V; the highlight alone is an overlay
            (a.termView != core::TermView::Visibility || a.selectedLight == b.selectedLight);

@@ -70,6 +70,11 @@ struct RenderOptions
     /// are drawn through; see GlRenderer::drawObjects). False draws every face of every
     /// object in one pass, for the tests that hold the two images equal.
     bool cullHidden = true;
+    /// Take the side the eye sees from the winding (gl_FrontFacing, SIDE_BY_WINDING) for a mesh
+    /// whose normals all lie on one side of its triangles (core::normalSide), instead of from
+    /// the plane of each triangle by derivatives. The same picture (tests/gl/culling_test.cpp);
+    /// false is for the tests and `phong-bench frame --no-winding`.
+    bool sideByWinding = true;
 
     /// Interactive overlays, drawn after the scene in the same pass with the depth test off:
     /// the light gizmos (ui::appendLightGizmos), `overlayLines` and, in Compare, the split
@@ -202,6 +207,9 @@ public:
     /// Of those, the draws of back faces seen through a hole (the second pass of an open mesh,
     /// scissored to its holes; see drawObjects); for tests.
     int lastHoleDraws() const { return m_lastHoleDraws; }
+    /// Of all draws, those whose program took the side the eye sees from the winding
+    /// (SIDE_BY_WINDING, RenderOptions::sideByWinding); for tests.
+    int lastWindingDraws() const { return m_lastWindingDraws; }
     int lastDraws() const { return m_lastDraws; }
     /// The shadow maps of the last frame, by scene light index (kind None: unshadowed), and
     /// how many passes over points of the lights the last renderToImage accumulated (1: none).
@@ -243,6 +251,9 @@ private:
         using Run = core::MeshCulling::Run;
         std::vector<Run> runs;
         glm::dvec3 lo {0.0}, hi {0.0};  ///< object-space bounds of the positions
+        /// core::normalSide: +1 / −1 every vertex normal on the counter-clockwise / clockwise
+        /// side of its triangles (drawn with SIDE_BY_WINDING, that side the front face), 0 not.
+        int normalSide = 0;
     };
     /// A program and the uniform state it holds, so that an unchanged value is not sent again.
     struct ProgramEntry
@@ -323,7 +334,8 @@ private:
     bool ensureFramebuffers(int width, int height, int samples);
     /// The objects into viewport (x, y, w, h) (GL's bottom-left origin), no clear.
     bool drawObjects(const core::Scene &scene, int x, int y, int width, int height, core::TermView termView,
-                     const std::optional<core::VariantKey> &forcedKey, bool cullHidden);
+                     const std::optional<core::VariantKey> &forcedKey, bool cullHidden,
+                     bool sideByWinding = true);
     /// Overlay lines into viewport (x, y, w, h) with the scene camera, depth test off.
     bool drawOverlays(const core::Scene &scene, const std::vector<OverlayVertex> &lines, int x, int y,
                       int width, int height);
@@ -355,6 +367,7 @@ private:
     double m_lastCompileMs = 0.0;
     QString m_lastCompileKey;
     int m_lastCulledDraws = 0;
+    int m_lastWindingDraws = 0;
     int m_lastHoleDraws = 0;
     /// The scissor box render() has set around drawObjects (Compare halves), else none.
     std::optional<std::array<int, 4>> m_scissor;

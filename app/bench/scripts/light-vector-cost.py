@@ -5,9 +5,9 @@
 One binary, three programs per light count (1, 4, 16 point lights, the glmark2 cat scenes of
 app/bench/configs), interleaved within each round (the order reverses every other round):
   glmark2   glmark2 --off-screen -b shading:shading=phong:num-lights=N
-  plain     phong-bench frame on the scene as it is: VariantKey::extremeLight false, l by normalize
+  plain     phong-bench frame on the scene as it is: VariantKey::extremeGeometry false, l by normalize
   safe      the same scene with the first point light's x moved from 0 to 1e-13: a nonzero
-            coordinate below 1e-12 sets extremeLight (docs/numerics.md), so l takes the scaled
+            coordinate below 1e-12 sets extremeGeometry (docs/numerics.md), so l takes the scaled
             safeNormalize, as every variant did before the flag; the picture is the same
 Per light = (t16 - t1) / 15 of the medians. Prints wall and CPU (user + sys of the process,
 llvmpipe's threads included) per frame. Run under X (xvfb-run -a -s "-screen 0 1920x1080x24").
