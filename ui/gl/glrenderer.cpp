@@ -1240,22 +1240,26 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                           y1 = std::min(box[1] + box[3], sc[1] + sc[3]);
                 box = {x0, y0, std::max(x1 - x0, 0), std::max(y1 - y0, 0)};
             }
-            bool ok = true;
-            if (box[2] > 0 && box[3] > 0) {
-                m_scissor = box;
+            // Draws under the scissor `sc` (inside the outer one), then restores the outer.
+            const auto drawScissored = [&](const std::array<int, 4> &sc, const auto &draw) -> bool {
+                if (sc[2] <= 0 || sc[3] <= 0)
+                    return true;
+                m_scissor = sc;
                 m_gl->glEnable(GL_SCISSOR_TEST);
-                m_gl->glScissor(box[0], box[1], box[2], box[3]);
-                ok = drawWith(programKey);
+                m_gl->glScissor(sc[0], sc[1], sc[2], sc[3]);
+                const bool drawn = draw();
                 m_scissor = outer;
                 if (outer)
                     m_gl->glScissor((*outer)[0], (*outer)[1], (*outer)[2], (*outer)[3]);
                 else
                     m_gl->glDisable(GL_SCISSOR_TEST);
-            }
-            if (!ok)
+                return drawn;
+            };
+            const auto drawPlain = [&] { return needsSelf ? drawWith(programKey, true) : drawWith(plainKey); };
+            if (!drawScissored(box, [&] { return drawWith(programKey); }))
                 return false;
             if (!m_accumulating || box[2] <= 0 || box[3] <= 0) {
-                if (!(needsSelf ? drawWith(programKey, true) : drawWith(plainKey)))
+                if (!drawPlain())
                     return false;
             } else {
                 // An accumulation pass draws with GL_LEQUAL after a depth-only pass (scenePass),
@@ -1267,23 +1271,9 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                     {r[0], box[1] + box[3], r[2], r[1] + r[3] - (box[1] + box[3])},
                     {r[0], box[1], box[0] - r[0], box[3]},
                     {box[0] + box[2], box[1], r[0] + r[2] - (box[0] + box[2]), box[3]}};
-                m_gl->glEnable(GL_SCISSOR_TEST);
-                for (const std::array<int, 4> &strip : strips) {
-                    if (strip[2] <= 0 || strip[3] <= 0)
-                        continue;
-                    m_scissor = strip;
-                    m_gl->glScissor(strip[0], strip[1], strip[2], strip[3]);
-                    ok = needsSelf ? drawWith(programKey, true) : drawWith(plainKey);
-                    if (!ok)
-                        break;
-                }
-                m_scissor = outer;
-                if (outer)
-                    m_gl->glScissor((*outer)[0], (*outer)[1], (*outer)[2], (*outer)[3]);
-                else
-                    m_gl->glDisable(GL_SCISSOR_TEST);
-                if (!ok)
-                    return false;
+                for (const std::array<int, 4> &strip : strips)
+                    if (!drawScissored(strip, drawPlain))
+                        return false;
             }
         }
     }
