@@ -45,8 +45,9 @@ COVERAGE_DIR ?= build-fuzz-coverage
 COVERAGE_FLAGS := -fprofile-instr-generate -fcoverage-mapping
 FUZZ_TMPDIR ?= $(if $(wildcard /dev/shm/.),/dev/shm,/tmp)
 # make bench only: the peer renderers of docs/performance.md's anchors (Blender 3.4 Cycles,
-# POV-Ray 3.7), installed like PACKAGES; make test never needs them.
-BENCH_PACKAGES := python3 blender povray
+# POV-Ray 3.7) and valgrind (instructions per frame, section 8 of run-benchmarks.sh), installed
+# like PACKAGES; make test never needs them.
+BENCH_PACKAGES := python3 blender povray valgrind
 
 .PHONY: all deps configure build run test bench asan fuzz fuzz-build fuzz-merge fuzz-coverage format format-check clean
 

@@ -12,15 +12,18 @@
 #   7. the editor's real frame (phong-bench interact, 1920x1080 maximised): α drag and orbit,
 #      the default scene and 16 lights, the widget and the native viewport interleaved,
 #      IROUNDS rounds (default 3) of ISECONDS (default 4) per gesture; with LP_NUM_THREADS=0
-#      its CPU time per frame is a load-robust estimate of the frame on a quiet core.
+#      its CPU time per frame is a load-robust estimate of the frame on a quiet core;
+#   8. section 3's scenes as instructions per frame of ours under callgrind
+#      (frame-instructions.py: a cost no load can move; needs valgrind).
 # Everything runs under one X server (Xvfb when there is no DISPLAY), offscreen, 800x600.
 # Environment: ROUNDS (default 5), FRAMES (timed frames per phong-bench run, default 300),
-# GLMARK2_DURATION (seconds per glmark2 run, default 4), SKIP_CPU_TIME=1 skips the CPU-time part,
-# SECTIONS (default "1 2 3 4 5 6 7") the sections to run, e.g. SECTIONS=3.
+# GLMARK2_DURATION (seconds per glmark2 run, default 4), LIGHT_ROUNDS (section 3's rounds, default 5),
+# SKIP_CPU_TIME=1 skips the CPU-time part,
+# SECTIONS (default "1 2 3 4 5 6 7 8") the sections to run, e.g. SECTIONS=3.
 set -euo pipefail
 
 if [[ $# -lt 1 || "$1" == "-h" || "$1" == "--help" ]]; then
-    sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'
     [[ $# -lt 1 ]] && exit 2 || exit 0
 fi
 
@@ -52,7 +55,7 @@ median() {
     sort -g | awk '{ v[NR] = $1 } END { if (NR == 0) print "nan"; else if (NR % 2) print v[(NR + 1) / 2];
                                            else printf "%.4f\n", (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
 }
-want() { [[ " ${SECTIONS:-1 2 3 4 5 6 7} " == *" $1 "* ]]; }
+want() { [[ " ${SECTIONS:-1 2 3 4 5 6 7 8} " == *" $1 "* ]]; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { if (b > 0) printf "%.2f", a / b; else print "nan" }'; }
 
 # glmark2 frame time in ms (FrameTime = 1000 / FPS over the run); extra scene options in $1.
@@ -177,14 +180,17 @@ echo
 
 fi
 if want 3; then
-echo "== 3. lights: 1, 4, 16 point lights (glmark2 num-lights=N), turning, 3 rounds each (100 frames)"
+L3=${LIGHT_ROUNDS:-5}
+echo "== 3. lights: 1, 4, 16 point lights (glmark2 num-lights=N), turning, $L3 rounds each (100 frames)"
 echo "   (ours: lights and material baked into the program as GLSL const, the default; no-bake:"
-echo "   the same program reading them as uniforms; the order within a round alternates)"
+echo "   the same program reading them as uniforms; the order within a round alternates;"
+echo "   paired: the median of each round's ours/glmark2, which a drift in load between rounds"
+echo "   cannot move)"
 declare -A GL_MED OURS_MED
 for n in 1 4 16; do
     if ((n == 1)); then scene="$scene1"; else scene="$HERE/../configs/glmark2-shading-lights$n.json"; fi
-    g=(); o=(); nb=(); u=(); ov=; uv=
-    for ((r = 1; r <= 3; ++r)); do
+    g=(); o=(); nb=(); u=(); pr=(); ov=; uv=
+    for ((r = 1; r <= L3; ++r)); do
         if ((r % 2)); then
             g+=("$(glmark2_ms ":num-lights=$n")")
             read -r w _ ov < <(FRAMES=100 ours "$scene" --turn "$TURN")
@@ -195,14 +201,16 @@ for n in 1 4 16; do
             g+=("$(glmark2_ms ":num-lights=$n")")
         fi
         read -r wu _ uv < <(FRAMES=100 ours "$scene" --turn "$TURN" --uber)
-        o+=("$w"); nb+=("$wn"); u+=("$wu")
+        o+=("$w"); nb+=("$wn"); u+=("$wu"); pr+=("$(ratio "$w" "${g[-1]}")")
     done
+    prmed=$(printf '%s\n' "${pr[@]}" | median)
     gmed=$(printf '%s\n' "${g[@]}" | median)
     omed=$(printf '%s\n' "${o[@]}" | median)
     nbmed=$(printf '%s\n' "${nb[@]}" | median)
     umed=$(printf '%s\n' "${u[@]}" | median)
     GL_MED[$n]=$gmed; OURS_MED[$n]=$omed
-    echo "lights $n: glmark2 $gmed ms; ours $omed ms (ratio $(ratio "$omed" "$gmed"), target <= 1.00);" \
+    echo "lights $n: glmark2 $gmed ms; ours $omed ms (ratio $(ratio "$omed" "$gmed"), target <= 1.00;" \
+         "paired $prmed, rounds ${pr[*]});" \
          "no-bake $nbmed ms (ratio $(ratio "$nbmed" "$gmed")); uber $umed ms" \
          "(uber/specialised $(ratio "$umed" "$omed")); variant $ov; uber $uv"
 done
@@ -292,6 +300,14 @@ for (scene, gesture, host), runs in sorted(rows.items()):
           f" {m('latency_ms_median'):>11.1f} ms {m('latency_ms_p95'):>7.1f} {m('cpu_ms_per_frame'):>7.1f} ms  {len(runs)}")
 PY
 rm -f "$IOUT"
+echo
+fi
+if want 8; then
+if command -v valgrind >/dev/null; then
+    python3 "$HERE/frame-instructions.py" "$BUILD_DIR"
+else
+    echo "== 8. skipped: valgrind not found (Debian package valgrind; make bench installs it)"
+fi
 echo
 fi
 echo "load:     $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min) at end"
