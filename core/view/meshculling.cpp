@@ -73,28 +73,46 @@ MeshCulling prepareCulling(const Mesh &mesh)
     return g;
 }
 
-int normalSide(const Mesh &mesh)
+NormalSide normalSide(const Mesh &mesh)
 {
+    NormalSide result;
     if (mesh.normals.size() != mesh.positions.size())
-        return 0;
-    bool ccw = true, cw = true, any = false;
-    for (size_t t = 0; t + 2 < mesh.indices.size() && (ccw || cw); t += 3) {
-        const std::uint32_t i[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
+        return result;
+    std::vector<std::uint32_t> ccwOthers, cwOthers;  // the triangles not on each side
+    size_t counted = 0;
+    const size_t n = mesh.triangleCount();
+    for (size_t t = 0; t < n; ++t) {
+        const std::uint32_t i[3] = {mesh.indices[t * 3], mesh.indices[t * 3 + 1], mesh.indices[t * 3 + 2]};
         if (i[0] >= mesh.positions.size() || i[1] >= mesh.positions.size() || i[2] >= mesh.positions.size())
-            return 0;
+            return result;
         const glm::dvec3 a(mesh.positions[i[0]]), b(mesh.positions[i[1]]), c(mesh.positions[i[2]]);
         const glm::dvec3 f = glm::cross(b - a, c - a);
         const double area2 = glm::length(f);
         if (!(area2 > 0.0) || !std::isfinite(area2))
             continue;  // no area: never rasterised
-        any = true;
+        ++counted;
+        bool ccw = true, cw = true;
         for (const std::uint32_t v : i) {
             const double s = glm::dot(glm::dvec3(mesh.normals[v]), f);
             ccw = ccw && s > kNormalSideMargin * area2;
             cw = cw && s < -kNormalSideMargin * area2;
         }
+        if (!ccw)
+            ccwOthers.push_back(std::uint32_t(t));
+        if (!cw)
+            cwOthers.push_back(std::uint32_t(t));
     }
-    return !any ? 0 : ccw ? 1 : cw ? -1 : 0;
+    const size_t allowed = counted / kNormalSideOthersPer * kMaxNormalSideOthers;
+    if (counted == 0)
+        return result;
+    if (ccwOthers.size() <= allowed && ccwOthers.size() <= cwOthers.size()) {
+        result.side = 1;
+        result.others = std::move(ccwOthers);
+    } else if (cwOthers.size() <= allowed) {
+        result.side = -1;
+        result.others = std::move(cwOthers);
+    }
+    return result;
 }
 
 }  // namespace core

@@ -38,17 +38,27 @@ struct MeshCulling
 /// infinities and no culling).
 MeshCulling prepareCulling(const Mesh &mesh);
 
-/// On which side of its triangles' winding a mesh's vertex normals lie, when that is the same
-/// side for every triangle: +1 every vertex normal of every triangle points to the side from
-/// which the triangle is seen counter-clockwise (n · (b − a) × (c − a) > kNormalSideMargin ·
-/// |(b − a) × (c − a)| for its three vertices), −1 every one to the clockwise side, 0 neither
-/// (mixed, or some normal within the margin of its triangle's plane). Triangles without area
-/// are skipped (they are never drawn). Where it is ±1, an interpolated normal (a convex blend
-/// of its triangle's three) lies on the same side as they do, so the fragment stage may take
-/// the side the eye sees from gl_FrontFacing instead of the plane of the triangle
-/// (ui::GlRenderer, shaders/phong.frag SIDE_BY_WINDING).
-int normalSide(const Mesh &mesh);
+/// On which side of its triangles' winding a mesh's vertex normals lie. A triangle is on the
+/// counter-clockwise side (+1) when all three of its vertex normals n satisfy
+/// n · (b − a) × (c − a) > kNormalSideMargin · |(b − a) × (c − a)|, on the clockwise side (−1)
+/// when all three satisfy the opposite, on neither otherwise (mixed, or a normal within the
+/// margin of the triangle's plane). `side` is the side of all triangles but those listed in
+/// `others` (triangle numbers, ascending), when at most kMaxNormalSideOthers of every
+/// kNormalSideOthersPer triangles are on another side or none; 0 otherwise (`others` empty).
+/// Triangles without area are skipped (never drawn). On a triangle of `side`, an
+/// interpolated normal (a convex blend of its three) lies on that side too, so the fragment
+/// stage may take the side the eye sees from gl_FrontFacing, with that side made the front
+/// face, instead of from the plane of the triangle (ui::GlRenderer, shaders/phong.frag
+/// SIDE_BY_WINDING); the `others` are drawn the plane's way.
+struct NormalSide
+{
+    int side = 0;
+    std::vector<std::uint32_t> others;
+};
+NormalSide normalSide(const Mesh &mesh);
 constexpr double kNormalSideMargin = 1e-3;
+constexpr std::size_t kMaxNormalSideOthers = 1;
+constexpr std::size_t kNormalSideOthersPer = 64;
 
 /// The low 21 bits of v spread to every third bit (one axis of a 63-bit Morton code).
 std::uint64_t spreadBits(std::uint64_t v);

@@ -144,32 +144,57 @@ core::Mesh withWindingTurned(core::Mesh mesh)
 
 }  // namespace
 
+/// The side, when every triangle is on it (no others).
+int sideOfEvery(const core::Mesh &mesh)
+{
+    const core::NormalSide s = core::normalSide(mesh);
+    return s.others.empty() ? s.side : 99;
+}
+
 TEST(NormalSide, builtinNormalsLieOnTheCounterClockwiseSideOfEveryTriangle)
 {
-    EXPECT_EQ(core::normalSide(core::makeSphere(64)), 1);
-    EXPECT_EQ(core::normalSide(core::makeSphere(5)), 1);
-    EXPECT_EQ(core::normalSide(core::makeCube()), 1);
-    EXPECT_EQ(core::normalSide(core::makePlane()), 1);
-    EXPECT_EQ(core::normalSide(withoutTop(core::makeSphere(32), 0.5f)), 1);  // open: still one side
+    EXPECT_EQ(sideOfEvery(core::makeSphere(64)), 1);
+    EXPECT_EQ(sideOfEvery(core::makeSphere(5)), 1);
+    EXPECT_EQ(sideOfEvery(core::makeCube()), 1);
+    EXPECT_EQ(sideOfEvery(core::makePlane()), 1);
+    EXPECT_EQ(sideOfEvery(withoutTop(core::makeSphere(32), 0.5f)), 1);  // open: still one side
 }
 
 TEST(NormalSide, turnedWindingPutsTheNormalsOnTheClockwiseSide)
 {
-    EXPECT_EQ(core::normalSide(withWindingTurned(core::makeSphere(32))), -1);
-    EXPECT_EQ(core::normalSide(withWindingTurned(core::makeCube())), -1);
+    EXPECT_EQ(sideOfEvery(withWindingTurned(core::makeSphere(32))), -1);
+    EXPECT_EQ(sideOfEvery(withWindingTurned(core::makeCube())), -1);
 }
 
-TEST(NormalSide, oneTriangleTheOtherWayOrANormalInItsPlaneMakesNoSide)
+TEST(NormalSide, aFewTrianglesTheOtherWayAreListedAndMoreThanOneIn64MakeNoSide)
 {
-    core::Mesh mixed = core::makeCube();
-    std::swap(mixed.indices[1], mixed.indices[2]);  // one triangle turned
-    EXPECT_EQ(core::normalSide(mixed), 0);
+    core::Mesh sphere = core::makeSphere(64);
+    const size_t n = sphere.triangleCount();
+    std::swap(sphere.indices[3 * 100 + 1], sphere.indices[3 * 100 + 2]);  // triangle 100 turned
+    core::NormalSide s = core::normalSide(sphere);
+    EXPECT_EQ(s.side, 1);
+    EXPECT_EQ(s.others, std::vector<std::uint32_t> {100});
+    const core::NormalSide turned = core::normalSide(withWindingTurned(sphere));
+    EXPECT_EQ(turned.side, -1);
+    EXPECT_EQ(turned.others, std::vector<std::uint32_t> {100});
+    for (size_t t = 0; t <= n / core::kNormalSideOthersPer; ++t)  // one more than allowed
+        std::swap(sphere.indices[3 * (t * 7 + 1) + 1], sphere.indices[3 * (t * 7 + 1) + 2]);
+    s = core::normalSide(sphere);
+    EXPECT_EQ(s.side, 0);
+    EXPECT_TRUE(s.others.empty());
+    core::Mesh mixed = core::makeCube();  // 12 triangles: none may be another way
+    std::swap(mixed.indices[1], mixed.indices[2]);
+    EXPECT_EQ(core::normalSide(mixed).side, 0);
+}
+
+TEST(NormalSide, aNormalInThePlaneOfItsTriangleIsOnNoSide)
+{
     core::Mesh grazing = core::makePlane();
     // A normal at 0.05° to the plane of its triangles: inside the margin, no side.
     grazing.normals[0] = glm::normalize(glm::vec3(1.0f, 1e-3f * 0.8f, 0.0f));
-    EXPECT_EQ(core::normalSide(grazing), 0);
+    EXPECT_EQ(core::normalSide(grazing).side, 0);
     grazing.normals[0] = glm::normalize(glm::vec3(1.0f, 0.01f, 0.0f));  // 0.6°: a side
-    EXPECT_EQ(core::normalSide(grazing), 1);
+    EXPECT_EQ(sideOfEvery(grazing), 1);
 }
 
 TEST(NormalSide, trianglesWithoutAreaAreSkippedAndAMeshWithoutAnyHasNoSide)
@@ -177,13 +202,12 @@ TEST(NormalSide, trianglesWithoutAreaAreSkippedAndAMeshWithoutAnyHasNoSide)
     core::Mesh m = core::makePlane();
     const std::uint32_t a = m.indices[0];
     m.indices.insert(m.indices.end(), {a, a, a});  // degenerate, never drawn
-    m.normals[a] = m.normals[a];
-    EXPECT_EQ(core::normalSide(m), 1);
+    EXPECT_EQ(sideOfEvery(m), 1);
     core::Mesh flat;
     flat.positions = {glm::vec3(0.0f), glm::vec3(1.0f, 0.0f, 0.0f), glm::vec3(2.0f, 0.0f, 0.0f)};
     flat.normals = {glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(0.0f, 1.0f, 0.0f)};
     flat.indices = {0, 1, 2};
-    EXPECT_EQ(core::normalSide(flat), 0);
+    EXPECT_EQ(core::normalSide(flat).side, 0);
     flat.normals.pop_back();  // normals do not match the positions
-    EXPECT_EQ(core::normalSide(flat), 0);
+    EXPECT_EQ(core::normalSide(flat).side, 0);
 }

@@ -347,8 +347,9 @@ void expectRealModel(const std::string &name, size_t minTriangles)
     std::printf("[ info     ] %s: %zu triangles, %zu vertices, bounds (%g %g %g)..(%g %g %g)\n", name.c_str(),
                 m.mesh.triangleCount(), m.mesh.positions.size(), m.boundsMin.x, m.boundsMin.y, m.boundsMin.z,
                 m.boundsMax.x, m.boundsMax.y, m.boundsMax.z);
-    std::printf("[ info     ] %s: vertex normals on one side of every triangle: %s\n", name.c_str(),
-                core::normalSide(m.mesh) > 0 ? "yes, counter-clockwise" : core::normalSide(m.mesh) < 0 ? "yes, clockwise" : "no");
+    const core::NormalSide side = core::normalSide(m.mesh);
+    std::printf("[ info     ] %s: vertex normals on the %s side of all triangles but %zu\n", name.c_str(),
+                side.side > 0 ? "counter-clockwise" : side.side < 0 ? "clockwise" : "same (no side)", side.others.size());
     EXPECT_GE(m.mesh.triangleCount(), minTriangles);
     expectIndicesInRange(m.mesh);
     expectUnitNormals(m.mesh);

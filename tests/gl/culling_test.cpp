@@ -222,8 +222,8 @@ TEST_F(CullingTest, realModelsFromEveryAngleCoverTheSamePixelsCulledAndUnculled)
     EXPECT_GT(catHoleDraws, 0);
 }
 
-// SIDE_BY_WINDING (RenderOptions::sideByWinding): where every vertex normal of a mesh lies on
-// one side of its triangles (core::normalSide), the side the eye sees comes from gl_FrontFacing
+// SIDE_BY_WINDING (RenderOptions::sideByWinding): where the vertex normals of a mesh lie on one
+// side of its triangles but a few (core::normalSide), the side the eye sees comes from gl_FrontFacing
 // with that side made the front face, not from the plane of the triangle by derivatives. Both
 // name the same side of every triangle, so the picture is the same: builtins, a cup seen into
 // (the hole pass), mirrored, a plane from below and real models all the way round. Where the two
@@ -270,9 +270,25 @@ TEST_F(CullingTest, theSideTheEyeSeesByWindingIsTheSideByThePlaneOfTheTriangle)
     core::Mesh inward = cup();
     for (size_t k = 0; k + 2 < inward.indices.size(); k += 3)
         std::swap(inward.indices[k + 1], inward.indices[k + 2]);
-    ASSERT_EQ(core::normalSide(inward), -1);
+    ASSERT_EQ(core::normalSide(inward).side, -1);
     m_renderer.setObjectMeshes({inward});
     expectSame(oneFileObject({0.8, 4.0, 2.0}), true, 96, 72, 0, "cup wound clockwise");
+
+    // A few triangles off the normals' side (turned here) are drawn apart, by the plane,
+    // every face: a closed sphere (culled, no holes) and an open one (the hole pass).
+    for (const bool open : {false, true}) {
+        core::Mesh sphere = open ? cup() : core::makeSphere(48);
+        if (!open)
+            for (size_t t : {7u, 300u, 1201u})
+                std::swap(sphere.indices[3 * t + 1], sphere.indices[3 * t + 2]);
+        else
+            std::swap(sphere.indices[1], sphere.indices[2]);
+        const core::NormalSide side = core::normalSide(sphere);
+        ASSERT_EQ(side.side, open ? 0 : 1);  // the cup has 10 triangles: none may be off
+        m_renderer.setObjectMeshes({sphere});
+        expectSame(oneFileObject({0.8, 2.5, 2.0}), !open, 96, 72, 0,
+                   open ? "cup with a turned triangle" : "sphere with three turned triangles");
+    }
 
     const std::string dir = "/usr/share/glmark2/models/";
     ASSERT_TRUE(std::filesystem::exists(dir + "cat.3ds")) << "glmark2-data is needed";
@@ -280,8 +296,9 @@ TEST_F(CullingTest, theSideTheEyeSeesByWindingIsTheSideByThePlaneOfTheTriangle)
         auto imported = core::importModel(dir + name);
         ASSERT_TRUE(imported) << name << ": " << imported.error().message();
         const core::ImportedModel &model = imported.value();
-        const int side = core::normalSide(model.mesh);
-        std::printf("%s: normal side %d\n", name, side);
+        const core::NormalSide normals = core::normalSide(model.mesh);
+        const int side = normals.side;
+        std::printf("%s: normal side %d, %zu triangles off it\n", name, side, normals.others.size());
         const glm::dvec3 centre = 0.5 * (model.boundsMin + model.boundsMax);
         const double radius = 0.5 * glm::length(model.boundsMax - model.boundsMin);
         m_renderer.setObjectMeshes(std::vector<core::Mesh> {model.mesh});

@@ -645,8 +645,16 @@ GlRenderer::GpuMesh GlRenderer::upload(const core::Mesh &mesh)
     g.runs = std::move(culling.runs);
     g.lo = culling.lo;
     g.hi = culling.hi;
-    g.normalSide = core::normalSide(mesh);
-    const std::vector<std::uint32_t> &indices = culling.indices;
+    // The side of the normals over the triangles in draw order; the others move to the end.
+    std::vector<std::uint32_t> indices = std::move(culling.indices);
+    const core::NormalSide side = core::normalSide(core::Mesh {mesh.positions, mesh.normals, indices});
+    g.normalSide = side.side;
+    g.mainCount = int(indices.size());
+    for (const std::uint32_t t : side.others) {
+        const std::uint32_t a = indices[size_t(t) * 3], b = indices[size_t(t) * 3 + 1], c = indices[size_t(t) * 3 + 2];
+        indices.insert(indices.end(), {a, b, c});
+        indices[size_t(t) * 3 + 1] = indices[size_t(t) * 3 + 2] = indices[size_t(t) * 3];  // no area
+    }
     // Interleaved position, normal.
     std::vector<float> data;
     data.reserve(mesh.positions.size() * 6);
@@ -670,7 +678,7 @@ GlRenderer::GpuMesh GlRenderer::upload(const core::Mesh &mesh)
     m_gl->glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
                        indices.data(), GL_STATIC_DRAW);
     m_gl->glBindVertexArray(0);
-    g.indexCount = int(mesh.indices.size());
+    g.indexCount = int(indices.size());
     ++m_counters.meshUploads;
     return g;
 }
@@ -1103,16 +1111,15 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                                programKey.interpolation == core::Interpolation::Phong &&
                                termView != core::TermView::Visibility;
         const bool normalSideCcw = (mesh->normalSide > 0) == (det > 0.0);
-        const auto drawWith = [&](const core::VariantKey &drawKey, bool selfOnly = false) -> bool {
-            core::VariantKey key = drawKey;
-            key.sideByWinding = byWinding;
+        // The program for `key`, in use with this object's uniforms; `counted` for the draw
+        // counters (the triangles off the normals' side are part of the same draw).
+        const auto bindProgram = [&](const core::VariantKey &key, bool selfOnly, bool counted) -> bool {
             entry = programFor(key, uber, baked, bake, m_accumulating, selfOnly);
-            m_lastSelfOnlyDraws += selfOnly ? 1 : 0;
+            m_lastSelfOnlyDraws += selfOnly && counted ? 1 : 0;
             if (!entry)
                 return false;
             useProgram(*entry, scene, key.totalLights(), sceneKey);
-            m_lastBakedDraws += entry->baked ? 1 : 0;
-            m_lastWindingDraws += byWinding ? 1 : 0;
+            m_lastBakedDraws += entry->baked && counted ? 1 : 0;
             const glm::mat4 modelF(model);
             const glm::dmat4 objectToClip = viewProjection * model;
             const glm::mat4 mvp(objectToClip);  // multiplied in double, then rounded
@@ -1129,6 +1136,31 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                 const GLint convex = core::isConvexBuiltin(o) ? 1 : 0;
                 setUniform(*entry, "shadowSelfConvex", UniformKind::Int, &convex);
             }
+            return true;
+        };
+        const auto drawWith = [&](const core::VariantKey &drawKey, bool selfOnly = false) -> bool {
+            core::VariantKey key = drawKey;
+            key.sideByWinding = byWinding;
+            if (!bindProgram(key, selfOnly, true))
+                return false;
+            m_lastWindingDraws += byWinding ? 1 : 0;
+            const glm::dmat4 objectToClip = viewProjection * model;
+            // The triangles off the normals' side (core::NormalSide::others, stored after the
+            // rest): every face, with the side the eye sees by the plane of the triangle.
+            const int mainCount = mesh->mainCount;
+            const auto drawOthers = [&]() -> bool {
+                if (mesh->indexCount == mainCount)
+                    return true;
+                if (byWinding) {
+                    key.sideByWinding = false;
+                    if (!bindProgram(key, selfOnly, false))
+                        return false;
+                }
+                m_gl->glDisable(GL_CULL_FACE);
+                m_gl->glDrawElements(GL_TRIANGLES, mesh->indexCount - mainCount, GL_UNSIGNED_INT,
+                                     reinterpret_cast<const void *>(size_t(mainCount) * sizeof(std::uint32_t)));
+                return true;
+            };
 
             // Back-face culling where it changes no pixel. Take mesh + caps (its holes closed,
             // core::SurfaceTopology): a closed, consistently oriented surface. Along a ray
@@ -1159,8 +1191,8 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                 m_gl->glDisable(GL_CULL_FACE);
                 if (byWinding)
                     m_gl->glFrontFace(normalSideCcw ? GL_CCW : GL_CW);
-                m_gl->glDrawElements(GL_TRIANGLES, mesh->indexCount, GL_UNSIGNED_INT, nullptr);
-                return true;
+                m_gl->glDrawElements(GL_TRIANGLES, mainCount, GL_UNSIGNED_INT, nullptr);
+                return drawOthers();
             }
             // A mirroring transform (det < 0) or an inward-facing mesh turns the winding. The
             // front face is the outside, or with SIDE_BY_WINDING the normals' side; `outside`
@@ -1172,10 +1204,10 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
             m_gl->glEnable(GL_CULL_FACE);
             m_gl->glFrontFace(frontCcw ? GL_CCW : GL_CW);
             m_gl->glCullFace(inside);
-            m_gl->glDrawElements(GL_TRIANGLES, mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+            m_gl->glDrawElements(GL_TRIANGLES, mainCount, GL_UNSIGNED_INT, nullptr);
             ++m_lastCulledDraws;
             if (mesh->caps.empty())
-                return true;
+                return drawOthers();
             const WindowRect viewport {x, y, x + width, y + height};
             WindowRect bounds = viewport;
             if (m_scissor) {
@@ -1184,12 +1216,12 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                           std::min(bounds.x1, sc[0] + sc[2]), std::min(bounds.y1, sc[1] + sc[3])};
             }
             if (bounds.empty())
-                return true;
+                return drawOthers();
             const glm::dvec3 eyeObject(glm::inverse(model) * glm::dvec4(scene.camera.eye, 1.0));
             const WindowRect hole =
                 holeWindow(mesh->caps, mesh->outward, eyeObject, objectToClip, viewport, bounds);
             if (hole.empty())
-                return true;
+                return drawOthers();
             m_gl->glEnable(GL_SCISSOR_TEST);
             m_gl->glScissor(hole.x0, hole.y0, hole.x1 - hole.x0, hole.y1 - hole.y0);
             m_gl->glCullFace(outside);
@@ -1221,7 +1253,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                 m_gl->glDisable(GL_SCISSOR_TEST);
             }
             ++m_lastHoleDraws;
-            return true;
+            return drawOthers();
         };
         if (footprint.empty()) {
             if (!(needsSelf ? drawWith(programKey, true) : drawWith(plainKey)))

@@ -251,9 +251,13 @@ private:
         using Run = core::MeshCulling::Run;
         std::vector<Run> runs;
         glm::dvec3 lo {0.0}, hi {0.0};  ///< object-space bounds of the positions
-        /// core::normalSide: +1 / −1 every vertex normal on the counter-clockwise / clockwise
-        /// side of its triangles (drawn with SIDE_BY_WINDING, that side the front face), 0 not.
+        /// core::normalSide: +1 / −1 the vertex normals on the counter-clockwise / clockwise
+        /// side of the triangles in [0, mainCount) (drawn with SIDE_BY_WINDING, that side the
+        /// front face), 0 not. The triangles off that side (NormalSide::others) are stored in
+        /// [mainCount, indexCount) and replaced by triangles without area in [0, mainCount), so
+        /// the culling runs keep their offsets; they are drawn every face, by the plane.
         int normalSide = 0;
+        int mainCount = 0;
     };
     /// A program and the uniform state it holds, so that an unchanged value is not sent again.
     struct ProgramEntry
