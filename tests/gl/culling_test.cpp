@@ -58,6 +58,17 @@ core::Scene oneFileObject(const core::Vec3 &eye)
     return s;
 }
 
+/// oneFileObject with `model` centred at the origin and scaled into the unit ball.
+core::Scene unitModelScene(const core::ImportedModel &model)
+{
+    const glm::dvec3 centre = 0.5 * (model.boundsMin + model.boundsMax);
+    const double radius = 0.5 * glm::length(model.boundsMax - model.boundsMin);
+    core::Scene scene = oneFileObject({0.0, 0.0, 0.0});
+    scene.objects[0].transform.translate = {-centre.x / radius, -centre.y / radius, -centre.z / radius};
+    scene.objects[0].transform.scale = {1.0 / radius, 1.0 / radius, 1.0 / radius};
+    return scene;
+}
+
 class CullingTest : public gltest::RendererTest
 {
 protected:
@@ -196,12 +207,8 @@ TEST_F(CullingTest, realModelsFromEveryAngleCoverTheSamePixelsCulledAndUnculled)
         auto imported = core::importModel(dir + m.name);
         ASSERT_TRUE(imported) << m.name << ": " << imported.error().message();
         const core::ImportedModel &model = imported.value();
-        const glm::dvec3 centre = 0.5 * (model.boundsMin + model.boundsMax);
-        const double radius = 0.5 * glm::length(model.boundsMax - model.boundsMin);
         m_renderer.setObjectMeshes(std::vector<core::Mesh> {model.mesh});
-        core::Scene scene = oneFileObject({0.0, 0.0, 0.0});
-        scene.objects[0].transform.translate = {-centre.x / radius, -centre.y / radius, -centre.z / radius};
-        scene.objects[0].transform.scale = {1.0 / radius, 1.0 / radius, 1.0 / radius};
+        core::Scene scene = unitModelScene(model);
         for (int turn = 0; turn < 12; ++turn) {
             for (double elevation : {-0.6, 0.0, 0.7}) {
                 const double a = turn * M_PI / 6.0;
@@ -299,12 +306,8 @@ TEST_F(CullingTest, theSideTheEyeSeesByWindingIsTheSideByThePlaneOfTheTriangle)
         const core::NormalSide normals = core::normalSide(model.mesh);
         const int side = normals.side;
         std::printf("%s: normal side %d, %zu triangles off it\n", name, side, normals.others.size());
-        const glm::dvec3 centre = 0.5 * (model.boundsMin + model.boundsMax);
-        const double radius = 0.5 * glm::length(model.boundsMax - model.boundsMin);
         m_renderer.setObjectMeshes(std::vector<core::Mesh> {model.mesh});
-        core::Scene scene = oneFileObject({0.0, 0.0, 0.0});
-        scene.objects[0].transform.translate = {-centre.x / radius, -centre.y / radius, -centre.z / radius};
-        scene.objects[0].transform.scale = {1.0 / radius, 1.0 / radius, 1.0 / radius};
+        core::Scene scene = unitModelScene(model);
         for (int turn = 0; turn < 12; turn += 2)
             for (double elevation : {-0.6, 0.0, 0.7}) {
                 const double a = turn * M_PI / 6.0;
