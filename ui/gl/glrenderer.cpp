@@ -1103,9 +1103,10 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         }
         m_lastShadowedPixels +=
             footprint.empty() ? 0 : (long long)(footprint.x1 - footprint.x0) * (footprint.y1 - footprint.y0);
-        // The side the eye sees by the winding (SIDE_BY_WINDING) where the mesh's normals all
-        // lie on one side of its triangles (core::normalSide), in the per-pixel Phong views:
-        // that side, mirrored by a transform with det < 0, is made the front face below.
+        // The side the eye sees by the winding (SIDE_BY_WINDING) where the mesh's normals lie
+        // on one side of all its triangles but a few (core::normalSide; those few are drawn
+        // apart, by the plane), in the per-pixel Phong views: that side, mirrored by a
+        // transform with det < 0, is made the front face below.
         const double det = glm::determinant(glm::dmat3(model));
         const bool byWinding = sideByWinding && mesh->normalSide != 0 && std::isfinite(det) && det != 0.0 &&
                                programKey.interpolation == core::Interpolation::Phong &&
