@@ -58,10 +58,10 @@ void main()
     vec3 v = unitVector(eye - worldPosition);
     vec3 n = unitVector(worldNormal);
 #ifdef SIDE_BY_WINDING
-    // The mesh's vertex normals all lie on one side of its triangles (core::normalSide) and
-    // GlRenderer made that side the front face: an interpolated normal, a blend of its
-    // triangle's three, lies on that side too, so the triangle's facing is gl_FrontFacing
-    // (no derivatives, no degenerate case).
+    // The vertex normals of the triangles drawn lie on one side of them (core::normalSide;
+    // GlRenderer draws the few that do not without this define) and GlRenderer made that side
+    // the front face: an interpolated normal, a blend of its triangle's three, lies on that
+    // side too, so the triangle's facing is gl_FrontFacing (no derivatives, no degenerate case).
     n = gl_FrontFacing ? n : -n;
 #else
     vec3 g = cross(dFdx(worldPosition), dFdy(worldPosition));

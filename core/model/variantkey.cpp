@@ -127,8 +127,7 @@ VariantKey visibilityKeyFor(const Scene &scene, const MeshList *meshes, int sele
 }
 
 // docs/numerics.md, "Plain normalize of l, v and n": the bounds within which |toLight|² and
-// |eye − p|² can neither
-// overflow nor underflow float. With every light coordinate and every scene point within
+// |eye − p|² can neither overflow nor underflow float. With every light coordinate and every scene point within
 // kPlainFar of the origin, |toLight| ≤ √3 · 2e18 and |toLight|² ≤ 1.2e37 < 3.4e38. A light
 // coordinate that is 0 or at least kPlainNear in magnitude has a float ulp above 1.1e-19 =
 // √FLT_MIN, so a fragment differs from it there by 0 or enough not to underflow; a nonzero
@@ -148,6 +147,11 @@ bool coordinateNeedsScaling(double c)
 {
     const double a = std::abs(c);
     return !(a <= kPlainFar) || (a != 0.0 && a < kPlainNear);  // NaN fails a <= kPlainFar
+}
+
+bool pointNeedsScaling(const Vec3 &p)
+{
+    return coordinateNeedsScaling(p.x) || coordinateNeedsScaling(p.y) || coordinateNeedsScaling(p.z);
 }
 
 /// Whether some point of object `index` may lie beyond kPlainFar: its translation plus √3 times
@@ -177,25 +181,19 @@ bool objectNeedsScaling(const Scene &scene, size_t index, const MeshList *meshes
     const double hi = maxAbs(t.scale);
     const double lo = std::min({std::abs(t.scale.x), std::abs(t.scale.y), std::abs(t.scale.z)});
     if (!std::isfinite(t.scale.x) || !std::isfinite(t.scale.y) || !std::isfinite(t.scale.z) || !(lo > 0.0) ||
-        !(hi <= kPlainFar) || hi > lo * kMaxScaleRatio || hi < kPlainNear)
+        hi > lo * kMaxScaleRatio || hi < kPlainNear)
         return true;
-    if (coordinateNeedsScaling(t.translate.x) || coordinateNeedsScaling(t.translate.y) ||
-        coordinateNeedsScaling(t.translate.z))
-        return true;
-    return objectReachesFar(scene, index, meshes);
+    return pointNeedsScaling(t.translate) || objectReachesFar(scene, index, meshes);
 }
 
 /// VariantKey::extremeGeometry: the eye or some enabled light with a position has a coordinate
 /// outside the bounds above, or some object needs scaling (objectNeedsScaling).
 bool needsScaledVectors(const Scene &scene, const MeshList *meshes)
 {
-    const auto outside = [](const Vec3 &c) {
-        return coordinateNeedsScaling(c.x) || coordinateNeedsScaling(c.y) || coordinateNeedsScaling(c.z);
-    };
-    if (outside(scene.camera.eye))
+    if (pointNeedsScaling(scene.camera.eye))
         return true;
     for (const Light &light : scene.lights)
-        if (light.enabled && usesField(light.type, kFieldPosition) && outside(light.position))
+        if (light.enabled && usesField(light.type, kFieldPosition) && pointNeedsScaling(light.position))
             return true;
     for (size_t i = 0; i < scene.objects.size(); ++i)
         if (objectNeedsScaling(scene, i, meshes))

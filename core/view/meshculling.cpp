@@ -75,14 +75,19 @@ MeshCulling prepareCulling(const Mesh &mesh)
 
 NormalSide normalSide(const Mesh &mesh)
 {
+    return normalSide(mesh, mesh.indices);
+}
+
+NormalSide normalSide(const Mesh &mesh, const std::vector<std::uint32_t> &indices)
+{
     NormalSide result;
     if (mesh.normals.size() != mesh.positions.size())
         return result;
     std::vector<std::uint32_t> ccwOthers, cwOthers;  // the triangles not on each side
     size_t counted = 0;
-    const size_t n = mesh.triangleCount();
+    const size_t n = indices.size() / 3;
     for (size_t t = 0; t < n; ++t) {
-        const std::uint32_t i[3] = {mesh.indices[t * 3], mesh.indices[t * 3 + 1], mesh.indices[t * 3 + 2]};
+        const std::uint32_t i[3] = {indices[t * 3], indices[t * 3 + 1], indices[t * 3 + 2]};
         if (i[0] >= mesh.positions.size() || i[1] >= mesh.positions.size() || i[2] >= mesh.positions.size())
             return result;
         const glm::dvec3 a(mesh.positions[i[0]]), b(mesh.positions[i[1]]), c(mesh.positions[i[2]]);
@@ -102,9 +107,9 @@ NormalSide normalSide(const Mesh &mesh)
         if (!cw)
             cwOthers.push_back(std::uint32_t(t));
     }
-    const size_t allowed = counted / kNormalSideOthersPer * kMaxNormalSideOthers;
     if (counted == 0)
         return result;
+    const size_t allowed = counted / kNormalSideOthersPer * kMaxNormalSideOthers;
     if (ccwOthers.size() <= allowed && ccwOthers.size() <= cwOthers.size()) {
         result.side = 1;
         result.others = std::move(ccwOthers);

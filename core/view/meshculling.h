@@ -56,6 +56,8 @@ struct NormalSide
     std::vector<std::uint32_t> others;
 };
 NormalSide normalSide(const Mesh &mesh);
+/// The same for the triangles `indices` over mesh's vertices (mesh.indices reordered, say).
+NormalSide normalSide(const Mesh &mesh, const std::vector<std::uint32_t> &indices);
 constexpr double kNormalSideMargin = 1e-3;
 constexpr std::size_t kMaxNormalSideOthers = 1;
 constexpr std::size_t kNormalSideOthersPer = 64;

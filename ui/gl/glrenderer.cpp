@@ -647,7 +647,7 @@ GlRenderer::GpuMesh GlRenderer::upload(const core::Mesh &mesh)
     g.hi = culling.hi;
     // The side of the normals over the triangles in draw order; the others move to the end.
     std::vector<std::uint32_t> indices = std::move(culling.indices);
-    const core::NormalSide side = core::normalSide(core::Mesh {mesh.positions, mesh.normals, indices});
+    const core::NormalSide side = core::normalSide(mesh, indices);
     g.normalSide = side.side;
     g.mainCount = int(indices.size());
     for (const std::uint32_t t : side.others) {
@@ -871,20 +871,15 @@ bool GlRenderer::drawScene(const Frame &frame)
         m_gl->glEnable(GL_SCISSOR_TEST);
         m_scissor = std::array<int, 4> {0, 0, split, height};
         m_gl->glScissor(0, 0, split, height);
-        ok = drawObjects(scene, 0, 0, width, height, options.termView, options.forcedKey, options.cullHidden,
-                         options.sideByWinding);
+        ok = drawObjects(scene, 0, 0, width, height, options.termView, options);
         m_scissor = std::array<int, 4> {split, 0, width - split, height};
         m_gl->glScissor(split, 0, width - split, height);
-        ok = drawObjects(b, 0, 0, width, height, options.termView, options.forcedKey, options.cullHidden,
-                         options.sideByWinding) &&
-             ok;
+        ok = drawObjects(b, 0, 0, width, height, options.termView, options) && ok;
         m_scissor.reset();
         m_gl->glDisable(GL_SCISSOR_TEST);
     } else {
         for (const ViewRect &r : frame.rects)
-            ok = drawObjects(scene, r.x, glY(frame, r), r.width, r.height, r.termView, options.forcedKey,
-                             options.cullHidden, options.sideByWinding) &&
-                 ok;
+            ok = drawObjects(scene, r.x, glY(frame, r), r.width, r.height, r.termView, options) && ok;
     }
     return ok;
 }
@@ -997,9 +992,9 @@ bool boxMeetsWindow(const glm::dvec3 &lo, const glm::dvec3 &hi, const glm::dmat4
 }  // namespace
 
 bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, int height,
-                             core::TermView termView, const std::optional<core::VariantKey> &forcedKey,
-                             bool cullHidden, bool sideByWinding)
+                             core::TermView termView, const RenderOptions &options)
 {
+    const std::optional<core::VariantKey> &forcedKey = options.forcedKey;
     if (scene.objects.empty() || width <= 0 || height <= 0)
         return true;
     m_gl->glViewport(x, y, width, height);
@@ -1108,10 +1103,14 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         // apart, by the plane), in the per-pixel Phong views: that side, mirrored by a
         // transform with det < 0, is made the front face below.
         const double det = glm::determinant(glm::dmat3(model));
-        const bool byWinding = sideByWinding && mesh->normalSide != 0 && std::isfinite(det) && det != 0.0 &&
+        const bool byWinding = options.sideByWinding && mesh->normalSide != 0 && std::isfinite(det) && det != 0.0 &&
                                programKey.interpolation == core::Interpolation::Phong &&
                                termView != core::TermView::Visibility;
         const bool normalSideCcw = (mesh->normalSide > 0) == (det > 0.0);
+        const glm::dmat4 objectToClip = viewProjection * model;
+        const glm::mat4 modelF(model);
+        const glm::mat4 mvp(objectToClip);  // multiplied in double, then rounded
+        const glm::mat3 normalF(directionNormalMatrix(model));
         // The program for `key`, in use with this object's uniforms; `counted` for the draw
         // counters (the triangles off the normals' side are part of the same draw).
         const auto bindProgram = [&](const core::VariantKey &key, bool selfOnly, bool counted) -> bool {
@@ -1121,10 +1120,6 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                 return false;
             useProgram(*entry, scene, key.totalLights(), sceneKey);
             m_lastBakedDraws += entry->baked && counted ? 1 : 0;
-            const glm::mat4 modelF(model);
-            const glm::dmat4 objectToClip = viewProjection * model;
-            const glm::mat4 mvp(objectToClip);  // multiplied in double, then rounded
-            const glm::mat3 normalF(directionNormalMatrix(model));
             setUniform(*entry, "modelMatrix", UniformKind::Mat4, glm::value_ptr(modelF));
             setUniform(*entry, "modelViewProjection", UniformKind::Mat4, glm::value_ptr(mvp));
             setUniform(*entry, "normalMatrix", UniformKind::Mat3, glm::value_ptr(normalF));
@@ -1145,7 +1140,6 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
             if (!bindProgram(key, selfOnly, true))
                 return false;
             m_lastWindingDraws += byWinding ? 1 : 0;
-            const glm::dmat4 objectToClip = viewProjection * model;
             // The triangles off the normals' side (core::NormalSide::others, stored after the
             // rest): every face, with the side the eye sees by the plane of the triangle.
             const int mainCount = mesh->mainCount;
@@ -1175,7 +1169,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
             // builtins, on cups seen into and on real models (docs/performance.md).
             // Otherwise (no volume, many holes, the eye inside the bounds) every face is drawn.
             bool cull = false;
-            if (cullHidden && mesh->cullable && std::isfinite(det) && det != 0.0) {
+            if (options.cullHidden && mesh->cullable && std::isfinite(det) && det != 0.0) {
                 const glm::dmat4 mv = view * model;
                 double nearest = std::numeric_limits<double>::infinity();
                 for (int c = 0; c < 8; ++c) {

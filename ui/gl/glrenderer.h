@@ -71,7 +71,8 @@ struct RenderOptions
     /// object in one pass, for the tests that hold the two images equal.
     bool cullHidden = true;
     /// Take the side the eye sees from the winding (gl_FrontFacing, SIDE_BY_WINDING) for a mesh
-    /// whose normals all lie on one side of its triangles (core::normalSide), instead of from
+    /// whose normals lie on one side of all its triangles but a few (core::normalSide; those
+    /// few are drawn the other way), instead of from
     /// the plane of each triangle by derivatives. The same picture (tests/gl/culling_test.cpp);
     /// false is for the tests and `phong-bench frame --no-winding`.
     bool sideByWinding = true;
@@ -337,9 +338,10 @@ private:
     core::GpuLights setLights(ProgramEntry &entry, const core::Scene &scene, int slotCount);
     bool ensureFramebuffers(int width, int height, int samples);
     /// The objects into viewport (x, y, w, h) (GL's bottom-left origin), no clear.
+    /// termView is the view's (a ViewRect's may differ from options.termView); forcedKey,
+    /// cullHidden and sideByWinding come from `options`.
     bool drawObjects(const core::Scene &scene, int x, int y, int width, int height, core::TermView termView,
-                     const std::optional<core::VariantKey> &forcedKey, bool cullHidden,
-                     bool sideByWinding = true);
+                     const RenderOptions &options);
     /// Overlay lines into viewport (x, y, w, h) with the scene camera, depth test off.
     bool drawOverlays(const core::Scene &scene, const std::vector<OverlayVertex> &lines, int x, int y,
                       int width, int height);
