@@ -13,7 +13,13 @@ in vec3 worldNormal;
 in vec3 vertexColor;
 #endif
 
+// BAKED_EYE (core::glslBakedEye): the camera position as a constant, like the lights and the
+// material (phongshading.glsl); the program without it draws while the camera moves.
+#ifdef BAKED_EYE
+const vec3 eye = BAKED_EYE;
+#else
 uniform vec3 eye;
+#endif
 #if defined(TERM_AMBIENT) || defined(TERM_DIFFUSE) || defined(TERM_SPECULAR)
 // The term views' exposure (ui::RenderOptions::termExposure): scaled before clamping.
 uniform float exposure;

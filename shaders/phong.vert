@@ -10,7 +10,13 @@ layout(location = 1) in vec3 normal;
 uniform mat4 modelMatrix;
 uniform mat4 modelViewProjection;
 uniform mat3 normalMatrix;
+// BAKED_EYE (core::glslBakedEye): the camera position as a constant, like the lights and the
+// material (phongshading.glsl); the program without it draws while the camera moves.
+#ifdef BAKED_EYE
+const vec3 eye = BAKED_EYE;
+#else
 uniform vec3 eye;
+#endif
 
 // The same clip position in every variant: a receiver drawn by the shadowed program inside its
 // shadow footprint and by the plain one outside it (GlRenderer::drawObjects) relies on equal

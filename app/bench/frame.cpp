@@ -35,7 +35,7 @@ constexpr int kMaxLightsPerType = 64;
 const char *const kFrameUsage =
     "usage: phong-bench frame SCENE [--size WxH] [--frames N] [--warmup N] [--uber] [--uber-lights N]"
     " [--turn DEG] [--target rgba8|rgba32f] [--term combined|ambient|diffuse|specular|visibility] [--no-cull]"
-    " [--no-bake] [--no-winding]";
+    " [--no-bake] [--no-winding] [--no-run-cull]";
 
 struct FrameOptions
 {
@@ -52,6 +52,7 @@ struct FrameOptions
     bool cull = true;  ///< ui::RenderOptions::cullHidden
     bool bake = true;  ///< ui::RenderOptions::Bake::Now (lights and materials as GLSL const)
     bool winding = true;  ///< ui::RenderOptions::sideByWinding
+    bool runCull = true;  ///< ui::RenderOptions::skipFacingAway
 };
 
 void printFrameHelp()
@@ -78,7 +79,9 @@ void printFrameHelp()
               << "  --no-bake        lights and materials as uniforms (RenderOptions::Bake::Off) instead\n"
               << "                   of baked into the program as GLSL const (the default, Bake::Now)\n"
               << "  --no-winding     the side the eye sees from the plane of each triangle for every mesh\n"
-              << "                   (RenderOptions::sideByWinding off), not from gl_FrontFacing\n\n"
+              << "                   (RenderOptions::sideByWinding off), not from gl_FrontFacing\n"
+              << "  --no-run-cull    draw the runs of triangles that face the eye only the culled way\n"
+              << "                   too (RenderOptions::skipFacingAway off): the GL culling drops them\n\n"
               << "gpu_ms is a GL_TIME_ELAPSED query around the frame's draw calls; wall_ms is the wall\n"
               << "clock from the start of the frame to the end of glFinish; cpu_ms is the CPU time of the\n"
               << "whole process over the same span (every thread: llvmpipe's rasteriser threads too),\n"
@@ -142,6 +145,7 @@ void declareFrameOptions(cli::Command &command, FrameOptions &opt)
         .flag("--no-cull", [&opt] { opt.cull = false; })
         .flag("--no-bake", [&opt] { opt.bake = false; })
         .flag("--no-winding", [&opt] { opt.winding = false; })
+        .flag("--no-run-cull", [&opt] { opt.runCull = false; })
         .flag("--uber", [&opt] { opt.uber = true; })
         .positional(opt.scenePath);
 }
@@ -236,6 +240,7 @@ int runFrameBench(int argc, char **argv)
         renderOptions.termView = opt.termView;
         renderOptions.cullHidden = opt.cull;
         renderOptions.sideByWinding = opt.winding;
+        renderOptions.skipFacingAway = opt.runCull;
         renderOptions.bake = opt.bake ? ui::RenderOptions::Bake::Now : ui::RenderOptions::Bake::Off;
         if (opt.uber)
             renderOptions.forcedKey =

@@ -115,4 +115,13 @@ std::string glslBakedMaterial(const MaterialT<float> &m, const glm::vec3 &ambien
     return out;
 }
 
+std::string glslBakedEye(const glm::vec3 &eye)
+{
+    std::string out = "#define BAKED_EYE ";
+    if (!appendVec3(out, eye))
+        return {};
+    out += '\n';
+    return out;
+}
+
 }  // namespace core

@@ -34,4 +34,10 @@ std::string glslBakedLights(const GpuLights &lights);
 /// ambientTerm of this material and these lights); "" when a value has no literal.
 std::string glslBakedMaterial(const MaterialT<float> &m, const glm::vec3 &ambient);
 
+/// `#define BAKED_EYE vec3(…)`: the eye of the frame (the fragment stage's v = eye − p reads
+/// three uniform scalars per pixel otherwise); "" when a coordinate has no literal. A program
+/// with it is specialised to one camera position, so the renderer keeps the program without
+/// it to draw with while the camera moves (ui::GlRenderer::programFor's fallback).
+std::string glslBakedEye(const glm::vec3 &eye);
+
 }  // namespace core

@@ -37,10 +37,11 @@ MeshCulling prepareCulling(const Mesh &mesh)
                  topology.caps.size() / 3 <= mesh.triangleCount() / 4;
     g.outward = topology.cappedVolume >= 0.0;
     g.indices = mesh.indices;
-    if (g.cullable && !topology.caps.empty()) {
+    if (g.cullable)
         g.caps = std::move(topology.caps);
-        // Runs of nearby triangles for the hole pass: sort by the Morton code of the centroid.
-        const size_t n = mesh.triangleCount();
+    const size_t n = mesh.triangleCount();
+    if (g.cullable && (!g.caps.empty() || n >= size_t(MeshCulling::kMinRuns * MeshCulling::kRunTriangles))) {
+        // Runs of nearby triangles: sort by the Morton code of the centroid.
         std::vector<std::pair<std::uint64_t, std::uint32_t>> order(n);
         const glm::dvec3 scale = 2097151.0 / glm::max(size, glm::dvec3(1e-30));
         for (size_t t = 0; t < n; ++t) {
@@ -69,8 +70,37 @@ MeshCulling prepareCulling(const Mesh &mesh)
             }
             g.runs.push_back(run);
         }
+        g.planes.resize(n, glm::dvec4(0.0));
+        for (size_t t = 0; t < n; ++t) {
+            const glm::dvec3 a(mesh.positions[g.indices[t * 3]]), b(mesh.positions[g.indices[t * 3 + 1]]),
+                c(mesh.positions[g.indices[t * 3 + 2]]);
+            const glm::dvec3 f = glm::cross(b - a, c - a);
+            const double length = glm::length(f);
+            if (length > 0.0 && std::isfinite(length))
+                g.planes[t] = glm::dvec4(f / length, glm::dot(f / length, a));
+        }
     }
     return g;
+}
+
+RunFacing runFacing(const MeshCulling::Run &run, const std::vector<glm::dvec4> &planes, const glm::dvec3 &eye)
+{
+    RunFacing facing;
+    const glm::dvec3 far = glm::max(glm::abs(eye - run.lo), glm::abs(eye - run.hi));
+    const double margin = kRunFacingMargin * glm::length(far);
+    const size_t first = size_t(run.firstIndex / 3), last = first + size_t(run.indexCount / 3);
+    for (size_t t = first; t < last && t < planes.size(); ++t) {
+        const glm::dvec4 &p = planes[t];
+        if (p.x == 0.0 && p.y == 0.0 && p.z == 0.0)
+            continue;
+        const double s = p.x * eye.x + p.y * eye.y + p.z * eye.z - p.w;
+        // Written so that a NaN (an eye not finite) counts as both.
+        facing.mayCcw = facing.mayCcw || !(s <= -margin);
+        facing.mayCw = facing.mayCw || !(s >= margin);
+        if (facing.mayCcw && facing.mayCw)
+            break;
+    }
+    return facing;
 }
 
 NormalSide normalSide(const Mesh &mesh)

@@ -2,8 +2,10 @@
 // What exact back-face culling of one mesh needs, prepared once when its buffers are made (a
 // geometry change), not per frame: whether its back faces may be culled at all, which side is
 // out, the caps that close its holes, and the draw order of its triangles in runs of nearby
-// ones for the hole pass (ui::GlRenderer's drawObjects, docs/performance.md "Culling open
-// meshes"). No GL: the renderer uploads `indices` as they are.
+// ones, each of which a frame draws only where some triangle of it faces the eye the way the
+// pass keeps, and in the hole pass only where its bounds meet a hole (ui::GlRenderer's
+// drawObjects, docs/performance.md "Culling open meshes", "Runs that face away"). No GL: the
+// renderer uploads `indices` as they are.
 #include "core/model/mesh.h"
 
 #include <cstdint>
@@ -19,24 +21,45 @@ struct MeshCulling
     bool cullable = false;
     bool outward = true;          ///< capped volume ≥ 0: counter-clockwise from outside
     std::vector<glm::vec3> caps;  ///< SurfaceTopology::caps when cullable (empty: closed)
-    /// With caps: the triangles in runs of kRunTriangles nearby ones (Morton order of their
-    /// centroids), each with the object-space box of its vertices, so the hole pass draws only
-    /// the runs whose bounds meet the hole window.
+    /// When cullable, with caps or at least kMinRuns runs' worth of triangles: the triangles in runs of
+    /// kRunTriangles nearby ones (Morton order of their centroids), each with the object-space
+    /// box of its vertices. A frame skips the runs that face the eye only the culled way
+    /// (runFacing), and the hole pass draws only the runs whose bounds meet the hole window.
     struct Run
     {
         int firstIndex = 0, indexCount = 0;
         glm::dvec3 lo {0.0}, hi {0.0};
     };
-    static constexpr int kRunTriangles = 128;
+    static constexpr int kRunTriangles = 32;
+    static constexpr int kMinRuns = 2;
     std::vector<Run> runs;
-    /// The triangles in draw order: mesh.indices, reordered into the runs when there are caps.
+    /// The triangles in draw order: mesh.indices, reordered into the runs when there are any.
     std::vector<std::uint32_t> indices;
+    /// With runs: per triangle of `indices`, the plane of its counter-clockwise winding, unit
+    /// normal n = (b − a) × (c − a) / |…| in xyz and n · a in w; all zero for a triangle without
+    /// area (never rasterised; a caller may zero a triangle it draws elsewhere).
+    std::vector<glm::dvec4> planes;
     glm::dvec3 lo {0.0}, hi {0.0};  ///< object-space bounds of the positions
 };
 
 /// The culling preparation of `mesh` (positions non-empty; an empty mesh gives a box of
 /// infinities and no culling).
 MeshCulling prepareCulling(const Mesh &mesh);
+
+/// Which windings the triangles of one run may show an eye at `eye` (object space): a
+/// triangle with s = n · eye − w shows it counter-clockwise when s > 0 and clockwise when
+/// s < 0 (the window-space winding, up to a mirroring transform). Within
+/// kRunFacingMargin · (the greatest distance from `eye` to the run's box) of 0 it counts as
+/// both: the rasteriser decides the side of a triangle seen nearly edge-on from snapped
+/// vertices, and a skipped run must hold no triangle it would draw. Triangles without area
+/// (zero planes) count as neither. A pass that culls one winding draws a run only when it may
+/// show the other.
+struct RunFacing
+{
+    bool mayCcw = false, mayCw = false;
+};
+RunFacing runFacing(const MeshCulling::Run &run, const std::vector<glm::dvec4> &planes, const glm::dvec3 &eye);
+constexpr double kRunFacingMargin = 1e-3;
 
 /// On which side of its triangles' winding a mesh's vertex normals lie. A triangle is on the
 /// counter-clockwise side (+1) when all three of its vertex normals n satisfy

@@ -103,4 +103,12 @@ TEST(BakedConstants, bakedLightsListEveryLightInTheArraysOrderAndMaterialHasItsF
     EXPECT_EQ(core::glslBakedMaterial(m, glm::vec3(0.0f)), "") << "no literal: the material stays uniform";
 }
 
+TEST(BakedConstants, bakedEyeIsTheCameraPositionAndNoneWithoutALiteral)
+{
+    EXPECT_EQ(core::glslBakedEye(glm::vec3(0.3f, -2.0f, 1e20f)), "#define BAKED_EYE vec3(0.3, -2.0, 1e+20)\n");
+    EXPECT_EQ(core::glslBakedEye(glm::vec3(0.0f, std::numeric_limits<float>::quiet_NaN(), 0.0f)), "")
+        << "no literal: the eye stays a uniform";
+    EXPECT_EQ(core::glslBakedEye(glm::vec3(std::numeric_limits<float>::infinity(), 0.0f, 0.0f)), "");
+}
+
 }  // namespace

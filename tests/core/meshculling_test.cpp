@@ -1,10 +1,11 @@
-// core/view/meshculling.h: when back faces of a mesh may be culled, and the runs of the hole
-// pass.
+// core/view/meshculling.h: when back faces of a mesh may be culled, the runs of its triangles
+// and which windings a run may show an eye.
 #include "core/view/meshculling.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 
 namespace {
 
@@ -50,17 +51,46 @@ double meanRunDiagonal(const core::Mesh &mesh, const std::vector<std::uint32_t> 
     return sum / runs;
 }
 
-TEST(MeshCulling, aClosedMeshIsCullableWithoutCapsOrRunsAndKeepsItsOrder)
+TEST(MeshCulling, aSmallClosedMeshIsCullableWithoutCapsOrRunsAndKeepsItsOrder)
 {
-    const core::Mesh ball = core::makeSphere(24);
-    const core::MeshCulling c = core::prepareCulling(ball);
+    const core::Mesh cube = core::makeCube();
+    ASSERT_LT(cube.triangleCount(), size_t(core::MeshCulling::kMinRuns * core::MeshCulling::kRunTriangles));
+    const core::MeshCulling c = core::prepareCulling(cube);
     EXPECT_TRUE(c.cullable);
     EXPECT_TRUE(c.outward);  // counter-clockwise from outside
     EXPECT_TRUE(c.caps.empty());
     EXPECT_TRUE(c.runs.empty());
-    EXPECT_EQ(c.indices, ball.indices);
+    EXPECT_TRUE(c.planes.empty());
+    EXPECT_EQ(c.indices, cube.indices);
     EXPECT_EQ(c.lo, glm::dvec3(-1.0));
     EXPECT_EQ(c.hi, glm::dvec3(1.0));
+}
+
+TEST(MeshCulling, aLargerClosedMeshGetsRunsWithoutCapsAndAPlanePerTriangle)
+{
+    const core::Mesh ball = core::makeSphere(24);
+    const core::MeshCulling c = core::prepareCulling(ball);
+    EXPECT_TRUE(c.cullable);
+    EXPECT_TRUE(c.caps.empty());
+    EXPECT_EQ(triangles(c.indices), triangles(ball.indices));
+    ASSERT_EQ(c.runs.size(), (ball.triangleCount() + core::MeshCulling::kRunTriangles - 1) /
+                                 core::MeshCulling::kRunTriangles);
+    ASSERT_EQ(c.planes.size(), ball.triangleCount());
+    // Each plane holds its triangle's three vertices and has the counter-clockwise normal:
+    // on a ball wound counter-clockwise from outside, it points away from the centre.
+    for (size_t t = 0; t < ball.triangleCount(); ++t) {
+        const glm::dvec4 &p = c.planes[t];
+        if (p == glm::dvec4(0.0))
+            continue;  // a triangle without area at a pole
+        EXPECT_NEAR(glm::length(glm::dvec3(p)), 1.0, 1e-12);
+        glm::dvec3 centroid(0.0);
+        for (int k = 0; k < 3; ++k) {
+            const glm::dvec3 v(ball.positions[c.indices[t * 3 + size_t(k)]]);
+            EXPECT_NEAR(glm::dot(glm::dvec3(p), v), p.w, 1e-6);
+            centroid += v / 3.0;
+        }
+        EXPECT_GT(glm::dot(glm::dvec3(p), centroid), 0.0);
+    }
 }
 
 TEST(MeshCulling, aSurfaceWithoutVolumeIsNotCullable)
@@ -107,6 +137,73 @@ TEST(MeshCulling, anOpenMeshGetsCapsAndRunsThatHoldEveryTriangleOnceInsideTheirB
     for (const core::MeshCulling::Run &run : c.runs)
         mean += glm::length(run.hi - run.lo) / double(c.runs.size());
     EXPECT_LT(mean, meanRunDiagonal(cup, cup.indices));
+}
+
+/// A flat patch of `n` × `n` unit squares in z = 0, each two triangles wound counter-clockwise
+/// seen from +z, as one run.
+std::vector<glm::dvec4> patchPlanes(int n, core::MeshCulling::Run &run, double z = 0.0)
+{
+    std::vector<glm::dvec4> planes(size_t(2 * n * n), glm::dvec4(0.0, 0.0, 1.0, z));
+    run.firstIndex = 0;
+    run.indexCount = int(planes.size()) * 3;
+    run.lo = glm::dvec3(0.0, 0.0, z);
+    run.hi = glm::dvec3(n, n, z);
+    return planes;
+}
+
+TEST(MeshCulling, aRunShowsTheEyeOnlyTheWindingOfTheSideItIsOn)
+{
+    core::MeshCulling::Run run;
+    const std::vector<glm::dvec4> planes = patchPlanes(4, run);
+    const core::RunFacing front = core::runFacing(run, planes, {2.0, 2.0, 5.0});
+    EXPECT_TRUE(front.mayCcw);
+    EXPECT_FALSE(front.mayCw);
+    const core::RunFacing back = core::runFacing(run, planes, {2.0, 2.0, -5.0});
+    EXPECT_FALSE(back.mayCcw);
+    EXPECT_TRUE(back.mayCw);
+    // Far off to the side, still above the plane: the sign of the distance to the plane decides.
+    const core::RunFacing grazing = core::runFacing(run, planes, {1e4, 0.0, 30.0});
+    EXPECT_TRUE(grazing.mayCcw);
+    EXPECT_FALSE(grazing.mayCw);
+}
+
+TEST(MeshCulling, aRunSeenNearlyEdgeOnMayShowEitherWindingAndAMixedRunShowsBoth)
+{
+    core::MeshCulling::Run run;
+    std::vector<glm::dvec4> planes = patchPlanes(4, run);
+    // Within kRunFacingMargin of the greatest distance to the run's box: both, since the
+    // rasteriser takes the side of a triangle seen edge-on from snapped vertices.
+    const glm::dvec3 eye(100.0, 2.0, 0.5 * core::kRunFacingMargin * 100.0);
+    const core::RunFacing edgeOn = core::runFacing(run, planes, eye);
+    EXPECT_TRUE(edgeOn.mayCcw);
+    EXPECT_TRUE(edgeOn.mayCw);
+    const core::RunFacing clear = core::runFacing(run, planes, {100.0, 2.0, 3.0 * core::kRunFacingMargin * 100.0});
+    EXPECT_TRUE(clear.mayCcw);
+    EXPECT_FALSE(clear.mayCw);
+    // One triangle turned over: the run may show both windings from either side.
+    planes[5] = -planes[5];
+    for (const double z : {5.0, -5.0}) {
+        const core::RunFacing mixed = core::runFacing(run, planes, {2.0, 2.0, z});
+        EXPECT_TRUE(mixed.mayCcw && mixed.mayCw) << z;
+    }
+}
+
+TEST(MeshCulling, trianglesWithoutAreaShowNothingAndAnEyeNotFiniteShowsBoth)
+{
+    core::MeshCulling::Run run;
+    std::vector<glm::dvec4> planes = patchPlanes(2, run);
+    std::fill(planes.begin(), planes.end(), glm::dvec4(0.0));
+    const core::RunFacing none = core::runFacing(run, planes, {1.0, 1.0, 5.0});
+    EXPECT_FALSE(none.mayCcw || none.mayCw) << "a run of zero-area triangles: nothing to draw";
+    planes = patchPlanes(2, run);
+    for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+        const core::RunFacing f = core::runFacing(run, planes, {1.0, bad, 5.0});
+        EXPECT_TRUE(f.mayCcw && f.mayCw) << bad << ": never skipped on a NaN";
+    }
+    // An eye at 1e20 along the normal: still one winding, no overflow into a NaN.
+    const core::RunFacing far = core::runFacing(run, planes, {1.0, 1.0, 1e20});
+    EXPECT_TRUE(far.mayCcw);
+    EXPECT_FALSE(far.mayCw);
 }
 
 TEST(MeshCulling, aMeshWithManyHolesIsNotCulled)

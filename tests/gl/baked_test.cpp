@@ -1,6 +1,7 @@
 // Baked constants (core/model/bakedconstants.h, RenderOptions::bake): the program with the
-// scene's lights and materials as GLSL const draws the uniform program's image byte for byte,
-// is keyed by what it baked, and in the background mode never makes a frame wait for it.
+// scene's lights, materials and eye as GLSL const draws the uniform program's image byte for
+// byte, is keyed by what it baked, and in the background mode never makes a frame wait for it;
+// while the camera moves, the program without the eye baked draws.
 // Needs an OpenGL 3.3 context: run under Xvfb (`xvfb-run -a ctest -L gl`).
 #include "support/gltestsupport.h"
 #include "ui/gl/glrenderer.h"
@@ -25,6 +26,16 @@ using gltest::makeLight;
 class BakedTest : public gltest::RendererTest
 {
 protected:
+    /// Waits (at most a minute) until the background worker has reported `count` programs.
+    static void waitForBuilds(const int &ready, int count)
+    {
+        QElapsedTimer timer;
+        timer.start();
+        while (ready < count && timer.elapsed() < 60000)
+            QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+        ASSERT_EQ(ready, count) << "the worker reports each program on this thread";
+    }
+
     core::Image render(const core::Scene &scene, ui::RenderOptions::Bake bake,
                        core::TermView view = core::TermView::Combined)
     {
@@ -261,28 +272,59 @@ TEST_F(BakedTest, backgroundBakeDrawsWithUniformsUntilTheBakedProgramIsReadyThen
     ASSERT_TRUE(started) << started.error().toStdString();
     const core::Scene scene = sixteenLightScene();
     const core::Image uniforms = render(scene, ui::RenderOptions::Bake::Off);
-    // The first background frame: drawn at once with the uniform program; three baked programs
-    // (one per material) are requested, not built on this thread.
+    // The first background frame: drawn at once with the uniform program; six baked programs
+    // are requested, not built on this thread: per material, one with the eye baked and the
+    // one without it that draws while the camera moves.
     const long long builds = m_renderer.counters().programBuilds;
     const core::Image first = render(scene, ui::RenderOptions::Bake::Background);
     EXPECT_EQ(m_renderer.lastBakedDraws(), 0);
     EXPECT_EQ(m_renderer.counters().programBuilds, builds) << "no compile on the drawing thread";
     EXPECT_TRUE(sameImage(first, uniforms));
-    EXPECT_EQ(m_renderer.pendingBackgroundCompiles(), 3);
+    EXPECT_EQ(m_renderer.pendingBackgroundCompiles(), 6);
     // A second frame before they are ready does not ask again.
     render(scene, ui::RenderOptions::Bake::Background);
-    EXPECT_LE(m_renderer.pendingBackgroundCompiles(), 3);
-    QElapsedTimer timer;
-    timer.start();
-    while (ready < 3 && timer.elapsed() < 60000)
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-    ASSERT_EQ(ready, 3) << "the worker reports each program on this thread";
+    EXPECT_LE(m_renderer.pendingBackgroundCompiles(), 6);
+    waitForBuilds(ready, 6);
     // The next frame takes them into use: every object baked, the same image.
     const core::Image swapped = render(scene, ui::RenderOptions::Bake::Background);
     EXPECT_EQ(m_renderer.pendingBackgroundCompiles(), 0);
     EXPECT_EQ(m_renderer.lastBakedDraws(), 3);
-    EXPECT_EQ(m_renderer.counters().programBuilds, builds + 3);
+    EXPECT_EQ(m_renderer.counters().programBuilds, builds + 6);
     EXPECT_TRUE(sameImage(swapped, uniforms)) << m_renderer.lastError().toStdString();
+}
+
+TEST_F(BakedTest, aMovedCameraDrawsWithLightsAndMaterialsStillBakedWhileItsOwnProgramCompiles)
+{
+    int ready = 0;
+    const ui::Outcome<> started = m_renderer.setBackgroundCompile([&ready] { ++ready; });
+    ASSERT_TRUE(started) << started.error().toStdString();
+    core::Scene scene = oneLightScene();
+    render(scene, ui::RenderOptions::Bake::Background);
+    ASSERT_EQ(m_renderer.pendingBackgroundCompiles(), 6);
+    waitForBuilds(ready, 6);
+    render(scene, ui::RenderOptions::Bake::Background);
+    ASSERT_EQ(m_renderer.lastBakedDraws(), 3);
+
+    // The camera orbits (the editor draws with IfReady while anything is dragged): no program
+    // is built or requested, and every object still draws with its lights and material baked,
+    // the uniform program's picture from the new eye.
+    scene.camera.eye = {-1.9, 1.4, 2.6};
+    const long long builds = m_renderer.counters().programBuilds;
+    const core::Image moving = render(scene, ui::RenderOptions::Bake::IfReady);
+    EXPECT_EQ(m_renderer.counters().programBuilds, builds);
+    EXPECT_EQ(m_renderer.pendingBackgroundCompiles(), 0);
+    EXPECT_EQ(m_renderer.lastBakedDraws(), 3) << "the programs without the eye baked";
+    const core::Image uniforms = render(scene, ui::RenderOptions::Bake::Off);
+    EXPECT_TRUE(sameImage(moving, uniforms)) << differences(moving, uniforms);
+
+    // It settles: only the three programs for the new eye are requested.
+    render(scene, ui::RenderOptions::Bake::Background);
+    EXPECT_EQ(m_renderer.pendingBackgroundCompiles(), 3);
+    EXPECT_EQ(m_renderer.lastBakedDraws(), 3);
+    waitForBuilds(ready, 9);
+    const core::Image settled = render(scene, ui::RenderOptions::Bake::Background);
+    EXPECT_EQ(m_renderer.pendingBackgroundCompiles(), 0);
+    EXPECT_TRUE(sameImage(settled, uniforms)) << differences(settled, uniforms);
 }
 
 }  // namespace

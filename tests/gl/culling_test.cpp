@@ -229,6 +229,54 @@ TEST_F(CullingTest, realModelsFromEveryAngleCoverTheSamePixelsCulledAndUnculled)
     EXPECT_GT(catHoleDraws, 0);
 }
 
+// RenderOptions::skipFacingAway: the runs of a mesh's triangles that face the eye only the
+// culled way (core::runFacing) are not drawn at all, in the first pass and in the hole pass.
+// GL would have culled every triangle of them, so the picture is the same byte for byte: the
+// cat, the asteroid and a finely tessellated ball from 18 views each, a mirrored ball, and the
+// cat seen through its holes; and runs are skipped, or the test would not test anything.
+TEST_F(CullingTest, runsThatFaceTheEyeOnlyTheCulledWayAreSkippedAndNoPixelChanges)
+{
+    const auto expectSame = [this](const core::Scene &scene, int w, int h, const std::string &where) {
+        ui::RenderOptions all, skipping;
+        all.skipFacingAway = false;
+        const core::Image a = m_renderer.renderToImage(scene, w, h, 1, all);
+        EXPECT_EQ(m_renderer.lastSkippedRuns(), 0) << where;
+        const core::Image b = m_renderer.renderToImage(scene, w, h, 1, skipping);
+        EXPECT_FALSE(a.empty()) << where;
+        EXPECT_EQ(compare(a, b).differing, 0) << where;
+        return m_renderer.lastSkippedRuns();
+    };
+    const std::string dir = "/usr/share/glmark2/models/";
+    ASSERT_TRUE(std::filesystem::exists(dir + "cat.3ds")) << "glmark2-data is needed";
+    for (const char *name : {"cat.3ds", "asteroid-low.3ds"}) {
+        auto imported = core::importModel(dir + name);
+        ASSERT_TRUE(imported) << name << ": " << imported.error().message();
+        m_renderer.setObjectMeshes(std::vector<core::Mesh> {imported.value().mesh});
+        core::Scene scene = unitModelScene(imported.value());
+        int skipped = 0, holeDraws = 0;
+        for (int turn = 0; turn < 6; ++turn)
+            for (double elevation : {-0.6, 0.0, 0.7}) {
+                const double a = turn * M_PI / 3.0;
+                scene.camera.eye = {3.2 * std::sin(a), 3.2 * elevation, 3.2 * std::cos(a)};
+                skipped += expectSame(scene, 120, 90,
+                                      std::string(name) + " turn " + std::to_string(turn) + " elevation " +
+                                          std::to_string(elevation));
+                holeDraws += m_renderer.lastHoleDraws();
+            }
+        EXPECT_GT(skipped, 18) << name;
+        if (std::string(name) == "cat.3ds") {
+            EXPECT_GT(holeDraws, 0) << "the cat is seen through its holes";
+        }
+    }
+
+    core::Scene ball = oneFileObject({1.5, 2.0, 4.0});
+    ball.objects[0].geometry.kind = core::GeometryKind::Sphere;
+    ball.objects[0].geometry.segments = 96;
+    EXPECT_GT(expectSame(ball, 96, 72, "ball"), 0);
+    ball.objects[0].transform.scale = {-1.0, 1.0, 1.0};
+    EXPECT_GT(expectSame(ball, 96, 72, "mirrored ball"), 0);
+}
+
 // SIDE_BY_WINDING (RenderOptions::sideByWinding): where the vertex normals of a mesh lie on one
 // side of its triangles but a few (core::normalSide), the side the eye sees comes from gl_FrontFacing
 // with that side made the front face, not from the plane of the triangle by derivatives. Both

@@ -576,7 +576,7 @@ GlRenderer::ProgramEntry *GlRenderer::cachedProgram(const std::string &name)
 
 GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bool uber,
                                                  const std::string &baked, RenderOptions::Bake mode,
-                                                 bool accumulate, bool selfOnly)
+                                                 bool accumulate, bool selfOnly, const std::string &bakedFallback)
 {
     selfOnly = selfOnly && key.softShadows;
     if (accumulate && mode != RenderOptions::Bake::Off)
@@ -588,19 +588,22 @@ GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bo
         std::string(passName(Pass::Scene)) + ":" + name + (baked.empty() ? "" : "\n" + baked);
     const bool bakedLights = baked.find("#define BAKED_LIGHTS") != std::string::npos;
     if (ProgramEntry *cached = cachedProgram(cacheName)) {
-        if (!cached->id && !baked.empty())
-            return programFor(key, uber, {}, RenderOptions::Bake::Off, accumulate,
-                              selfOnly);  // a failed baked build: the uniform program draws
+        if (!cached->id && !baked.empty())  // a failed baked build: the fallback draws
+            return programFor(key, uber, bakedFallback, bakedFallback.empty() ? RenderOptions::Bake::Off : mode,
+                              accumulate, selfOnly);
         cached->lastUse = m_frameCounter;
         return cached->id ? cached : nullptr;
     }
     if (!baked.empty() && mode == RenderOptions::Bake::IfReady)
-        return programFor(key, uber, {}, RenderOptions::Bake::Off, accumulate, selfOnly);
+        return programFor(key, uber, bakedFallback, bakedFallback.empty() ? RenderOptions::Bake::Off : mode,
+                          accumulate, selfOnly);
     if (!baked.empty() && mode == RenderOptions::Bake::Background && m_compiler) {
         m_compiler->request({cacheName, shaderSource(key, false, uber, baked, accumulate, selfOnly),
                              shaderSource(key, true, uber, baked, accumulate, selfOnly), bakedLights});
-        return programFor(key, uber, {}, RenderOptions::Bake::Off, accumulate,
-                          selfOnly);  // drawn with uniforms until the baked one is ready
+        // Drawn with the fallback (requested too when missing), else with uniforms, until the
+        // baked one is ready.
+        return programFor(key, uber, bakedFallback, bakedFallback.empty() ? RenderOptions::Bake::Off : mode,
+                          accumulate, selfOnly);
     }
     QElapsedTimer timer;
     timer.start();
@@ -625,7 +628,8 @@ GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bo
     if (!baked.empty()) {
         evictBakedPrograms();
         if (!id)
-            return programFor(key, uber, {}, RenderOptions::Bake::Off, accumulate, selfOnly);
+            return programFor(key, uber, bakedFallback, bakedFallback.empty() ? RenderOptions::Bake::Off : mode,
+                              accumulate, selfOnly);
         return cachedProgram(cacheName);
     }
     return id ? &entry : nullptr;
@@ -643,6 +647,7 @@ GlRenderer::GpuMesh GlRenderer::upload(const core::Mesh &mesh)
     g.outward = culling.outward;
     g.caps = std::move(culling.caps);
     g.runs = std::move(culling.runs);
+    g.planes = std::move(culling.planes);
     g.lo = culling.lo;
     g.hi = culling.hi;
     // The side of the normals over the triangles in draw order; the others move to the end.
@@ -654,6 +659,8 @@ GlRenderer::GpuMesh GlRenderer::upload(const core::Mesh &mesh)
         const std::uint32_t a = indices[size_t(t) * 3], b = indices[size_t(t) * 3 + 1], c = indices[size_t(t) * 3 + 2];
         indices.insert(indices.end(), {a, b, c});
         indices[size_t(t) * 3 + 1] = indices[size_t(t) * 3 + 2] = indices[size_t(t) * 3];  // no area
+        if (size_t(t) < g.planes.size())
+            g.planes[t] = glm::dvec4(0.0);  // drawn by drawOthers, not in its run
     }
     // Interleaved position, normal.
     std::vector<float> data;
@@ -776,6 +783,8 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
     m_lastCulledDraws = 0;
     m_lastWindingDraws = 0;
     m_lastHoleDraws = 0;
+    m_lastSkippedRuns = 0;
+    m_lastRuns = 0;
     m_lastDraws = 0;
     m_lastBakedDraws = 0;
     m_gl->glEnable(GL_DEPTH_TEST);
@@ -1025,8 +1034,10 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
     const core::GpuLights gpu = core::gpuLights(scene);
     std::string bakedLights;
     std::vector<std::string> bakedMaterials;  // per object, empty beyond kMaxBakedMaterials
+    std::string bakedEye;
     if (bake != RenderOptions::Bake::Off) {
         bakedLights = core::glslBakedLights(gpu);
+        bakedEye = core::glslBakedEye(glm::vec3(scene.camera.eye));
         for (const core::Object &o : scene.objects) {
             const core::MaterialT<float> m = core::toEval<float>(o.material);
             bakedMaterials.push_back(core::glslBakedMaterial(m, core::ambientTerm(m, gpu)));
@@ -1067,7 +1078,10 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
             continue;
         const core::MaterialT<float> m = core::toEval<float>(o.material);
         const glm::vec3 ambient = core::ambientTerm(m, gpu);
-        const std::string baked = bakedLights + (bakedMaterials.empty() ? std::string() : bakedMaterials[i]);
+        // The eye last: the program without it (bakedFallback) draws while the camera moves.
+        const std::string bakedFallback =
+            bakedLights + (bakedMaterials.empty() ? std::string() : bakedMaterials[i]);
+        const std::string baked = bakedFallback.empty() ? std::string() : bakedFallback + bakedEye;
         const glm::dmat4 model = core::modelMatrix(o.transform);
         WindowBox footprint = wholeView;
         bool needsSelf = false;  // outside the footprint: its own soft terminator
@@ -1114,7 +1128,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         // The program for `key`, in use with this object's uniforms; `counted` for the draw
         // counters (the triangles off the normals' side are part of the same draw).
         const auto bindProgram = [&](const core::VariantKey &key, bool selfOnly, bool counted) -> bool {
-            entry = programFor(key, uber, baked, bake, m_accumulating, selfOnly);
+            entry = programFor(key, uber, baked, bake, m_accumulating, selfOnly, bakedFallback);
             m_lastSelfOnlyDraws += selfOnly && counted ? 1 : 0;
             if (!entry)
                 return false;
@@ -1199,7 +1213,51 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
             m_gl->glEnable(GL_CULL_FACE);
             m_gl->glFrontFace(frontCcw ? GL_CCW : GL_CW);
             m_gl->glCullFace(inside);
-            m_gl->glDrawElements(GL_TRIANGLES, mainCount, GL_UNSIGNED_INT, nullptr);
+            // The runs that face the eye only the culled way are not drawn at all: the culling
+            // would drop every triangle of them, but only after the vertex stage, clipping and
+            // triangle setup (the main thread's work under llvmpipe). Pass 1 keeps the faces
+            // of type `outside`; in object space (a mirroring model turns the winding) those
+            // are the ones wound keepCcw as the eye sees them.
+            const glm::dvec3 eyeObject(glm::inverse(model) * glm::dvec4(scene.camera.eye, 1.0));
+            const bool keepCcw = ((outside == GL_FRONT) == frontCcw) != (det < 0.0);
+            const bool skipRuns = options.skipFacingAway && !mesh->runs.empty();
+            std::vector<core::RunFacing> &facings = m_runFacings;
+            facings.clear();
+            if (skipRuns)
+                for (const GpuMesh::Run &run : mesh->runs)
+                    facings.push_back(core::runFacing(run, mesh->planes, eyeObject));
+            const auto drawRuns = [&](const auto &wanted) {
+                m_runCounts.clear();
+                m_runStarts.clear();
+                int end = -1;
+                for (size_t r = 0; r < mesh->runs.size(); ++r) {
+                    const GpuMesh::Run &run = mesh->runs[r];
+                    ++m_lastRuns;
+                    if (!wanted(r)) {
+                        continue;
+                    }
+                    if (run.firstIndex == end) {
+                        m_runCounts.back() += run.indexCount;
+                    } else {
+                        m_runCounts.push_back(run.indexCount);
+                        m_runStarts.push_back(
+                            reinterpret_cast<const void *>(size_t(run.firstIndex) * sizeof(std::uint32_t)));
+                    }
+                    end = run.firstIndex + run.indexCount;
+                }
+                if (!m_runCounts.empty())
+                    m_gl->glMultiDrawElements(GL_TRIANGLES, m_runCounts.data(), GL_UNSIGNED_INT,
+                                              m_runStarts.data(), GLsizei(m_runCounts.size()));
+            };
+            if (skipRuns) {
+                drawRuns([&](size_t r) {
+                    const bool kept = keepCcw ? facings[r].mayCcw : facings[r].mayCw;
+                    m_lastSkippedRuns += kept ? 0 : 1;
+                    return kept;
+                });
+            } else {
+                m_gl->glDrawElements(GL_TRIANGLES, mainCount, GL_UNSIGNED_INT, nullptr);
+            }
             ++m_lastCulledDraws;
             if (mesh->caps.empty())
                 return drawOthers();
@@ -1212,7 +1270,6 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
             }
             if (bounds.empty())
                 return drawOthers();
-            const glm::dvec3 eyeObject(glm::inverse(model) * glm::dvec4(scene.camera.eye, 1.0));
             const WindowRect hole =
                 holeWindow(mesh->caps, mesh->outward, eyeObject, objectToClip, viewport, bounds);
             if (hole.empty())
@@ -1220,26 +1277,15 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
             m_gl->glEnable(GL_SCISSOR_TEST);
             m_gl->glScissor(hole.x0, hole.y0, hole.x1 - hole.x0, hole.y1 - hole.y0);
             m_gl->glCullFace(outside);
-            // Only the runs of triangles whose window bounds meet the hole window, contiguous
-            // runs in one call.
-            int first = 0, count = 0;
-            const auto flush = [&] {
-                if (count > 0)
-                    m_gl->glDrawElements(
-                        GL_TRIANGLES, count, GL_UNSIGNED_INT,
-                        reinterpret_cast<const void *>(size_t(first) * sizeof(std::uint32_t)));
-                count = 0;
-            };
-            for (const GpuMesh::Run &run : mesh->runs) {
-                if (!boxMeetsWindow(run.lo, run.hi, objectToClip, viewport, hole)) {
-                    flush();
-                    continue;
+            // Only the runs of triangles whose window bounds meet the hole window and that may
+            // face the eye the way this pass keeps, contiguous runs in one list.
+            drawRuns([&](size_t r) {
+                if (skipRuns && !(keepCcw ? facings[r].mayCw : facings[r].mayCcw)) {
+                    ++m_lastSkippedRuns;
+                    return false;
                 }
-                if (count == 0)
-                    first = run.firstIndex;
-                count += run.indexCount;
-            }
-            flush();
+                return boxMeetsWindow(mesh->runs[r].lo, mesh->runs[r].hi, objectToClip, viewport, hole);
+            });
             m_gl->glCullFace(inside);
             if (m_scissor) {
                 const std::array<int, 4> &sc = *m_scissor;

@@ -76,6 +76,11 @@ struct RenderOptions
     /// the plane of each triangle by derivatives. The same picture (tests/gl/culling_test.cpp);
     /// false is for the tests and `phong-bench frame --no-winding`.
     bool sideByWinding = true;
+    /// With cullHidden: skip the runs of a mesh's triangles (core::MeshCulling::runs) that
+    /// face the eye only the culled way (core::runFacing), before the vertex stage rather than
+    /// after it. The same picture (tests/gl/culling_test.cpp); false is for the tests and
+    /// `phong-bench frame --no-run-cull`.
+    bool skipFacingAway = true;
 
     /// Interactive overlays, drawn after the scene in the same pass with the depth test off:
     /// the light gizmos (ui::appendLightGizmos), `overlayLines` and, in Compare, the split
@@ -211,6 +216,11 @@ public:
     /// Of all draws, those whose program took the side the eye sees from the winding
     /// (SIDE_BY_WINDING, RenderOptions::sideByWinding); for tests.
     int lastWindingDraws() const { return m_lastWindingDraws; }
+    /// Runs of triangles the last render skipped because they face the eye only the culled
+    /// way (RenderOptions::skipFacingAway; both passes of an open mesh), and all runs it
+    /// could have drawn; for tests.
+    int lastSkippedRuns() const { return m_lastSkippedRuns; }
+    int lastRuns() const { return m_lastRuns; }
     int lastDraws() const { return m_lastDraws; }
     /// The shadow maps of the last frame, by scene light index (kind None: unshadowed), and
     /// how many passes over points of the lights the last renderToImage accumulated (1: none).
@@ -251,6 +261,7 @@ private:
         /// centroids), so the hole pass draws only the runs whose bounds meet the hole window.
         using Run = core::MeshCulling::Run;
         std::vector<Run> runs;
+        std::vector<glm::dvec4> planes;  ///< core::MeshCulling::planes, zero for the others below
         glm::dvec3 lo {0.0}, hi {0.0};  ///< object-space bounds of the positions
         /// core::normalSide: +1 / −1 the vertex normals on the counter-clockwise / clockwise
         /// side of the triangles in [0, mainCount) (drawn with SIDE_BY_WINDING, that side the
@@ -312,14 +323,16 @@ private:
     const GpuMesh *meshFor(size_t objectIndex, const core::Object &object);
     GpuMesh upload(const core::Mesh &mesh);
     void freeMesh(GpuMesh &mesh);
-    /// The program for a key and baked constants ("" for none); Background may answer with
-    /// `fallback`'s program while the baked one compiles. Null when the build failed.
+    /// The program for a key and baked constants ("" for none). While the baked one is not
+    /// ready (IfReady, Background) it answers with the program for `bakedFallback` (fewer
+    /// constants: the lights and material without the eye) if that one is ready, else with the
+    /// uniform program; Background requests both when missing. Null when the build failed.
     /// accumulate: the ACCUMULATE program of renderToImage's passes over a finite light (always
     /// built at once: its fallback is the accumulating uniform program, never the viewport's).
     /// selfOnly: the SHADOW_SELF_ONLY program of a key with soft shadows (shaderSource).
     ProgramEntry *programFor(const core::VariantKey &key, bool uber, const std::string &baked = {},
                              RenderOptions::Bake mode = RenderOptions::Bake::Off, bool accumulate = false,
-                             bool selfOnly = false);
+                             bool selfOnly = false, const std::string &bakedFallback = {});
     ProgramEntry *shadowProgram();
     /// Sends the shadow uniforms of the frame's plans (when the key has HAS_SHADOWS).
     void setShadowUniforms(ProgramEntry &entry, const core::Scene &scene, int slotCount);
@@ -375,6 +388,11 @@ private:
     int m_lastCulledDraws = 0;
     int m_lastWindingDraws = 0;
     int m_lastHoleDraws = 0;
+    int m_lastSkippedRuns = 0;
+    int m_lastRuns = 0;
+    std::vector<core::RunFacing> m_runFacings;  // drawObjects' per run, kept likewise
+    std::vector<GLsizei> m_runCounts;      // drawRuns' glMultiDrawElements lists, kept to
+    std::vector<const void *> m_runStarts;  // spare an allocation per draw
     /// The scissor box render() has set around drawObjects (Compare halves), else none.
     std::optional<std::array<int, 4>> m_scissor;
     int m_lastDraws = 0;
