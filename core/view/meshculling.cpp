@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <utility>
 
 namespace core {
@@ -41,22 +42,31 @@ MeshCulling prepareCulling(const Mesh &mesh)
         g.caps = std::move(topology.caps);
     const size_t n = mesh.triangleCount();
     if (g.cullable && (!g.caps.empty() || n >= size_t(MeshCulling::kMinRuns * MeshCulling::kRunTriangles))) {
-        // Runs of nearby triangles: sort by the Morton code of the centroid.
-        std::vector<std::pair<std::uint64_t, std::uint32_t>> order(n);
+        // Runs of nearby triangles: sort by the direction the triangle faces, then by the
+        // Morton code of its centroid.
+        std::vector<std::tuple<int, std::uint64_t, std::uint32_t>> order(n);
         const glm::dvec3 scale = 2097151.0 / glm::max(size, glm::dvec3(1e-30));
         for (size_t t = 0; t < n; ++t) {
             glm::dvec3 c(0.0);
             for (int k = 0; k < 3; ++k)
                 c += glm::dvec3(mesh.positions[mesh.indices[t * 3 + size_t(k)]]);
             const glm::dvec3 q = glm::clamp((c / 3.0 - g.lo) * scale, 0.0, 2097151.0);
-            order[t] = {spreadBits(std::uint64_t(q.x)) | spreadBits(std::uint64_t(q.y)) << 1 |
+            // The face of the cube its normal points through (±x, ±y, ±z), before the Morton code:
+            // a run then holds nearby triangles that face about the same way, so more runs face
+            // the eye one way only (runFacing) than runs by position alone.
+            const glm::dvec3 a(mesh.positions[mesh.indices[t * 3]]), b(mesh.positions[mesh.indices[t * 3 + 1]]),
+                d(mesh.positions[mesh.indices[t * 3 + 2]]);
+            const glm::dvec3 f = glm::cross(b - a, d - a), m = glm::abs(f);
+            const int axis = m.x >= m.y && m.x >= m.z ? 0 : m.y >= m.z ? 1 : 2;
+            const int bucket = axis * 2 + (f[axis] < 0.0 ? 1 : 0);
+            order[t] = {bucket, spreadBits(std::uint64_t(q.x)) | spreadBits(std::uint64_t(q.y)) << 1 |
                             spreadBits(std::uint64_t(q.z)) << 2,
                         std::uint32_t(t)};
         }
         std::sort(order.begin(), order.end());
         for (size_t k = 0; k < n; ++k)
             for (int v = 0; v < 3; ++v)
-                g.indices[k * 3 + size_t(v)] = mesh.indices[size_t(order[k].second) * 3 + size_t(v)];
+                g.indices[k * 3 + size_t(v)] = mesh.indices[size_t(std::get<2>(order[k])) * 3 + size_t(v)];
         for (size_t first = 0; first < n; first += MeshCulling::kRunTriangles) {
             MeshCulling::Run run;
             run.firstIndex = int(first * 3);

@@ -22,7 +22,8 @@ struct MeshCulling
     bool outward = true;          ///< capped volume ≥ 0: counter-clockwise from outside
     std::vector<glm::vec3> caps;  ///< SurfaceTopology::caps when cullable (empty: closed)
     /// When cullable, with caps or at least kMinRuns runs' worth of triangles: the triangles in runs of
-    /// kRunTriangles nearby ones (Morton order of their centroids), each with the object-space
+    /// kRunTriangles nearby ones that face about the same way (sorted by the cube face their
+    /// normal points through, then by the Morton code of their centroids), each with the object-space
     /// box of its vertices. A frame skips the runs that face the eye only the culled way
     /// (runFacing), and the hole pass draws only the runs whose bounds meet the hole window.
     struct Run
