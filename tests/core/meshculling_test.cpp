@@ -34,6 +34,13 @@ std::vector<std::array<std::uint32_t, 3>> triangles(const std::vector<std::uint3
     return t;
 }
 
+/// Runs of kRunTriangles (the last one shorter) for all of `mesh`'s triangles.
+size_t runCount(const core::Mesh &mesh)
+{
+    const size_t k = size_t(core::MeshCulling::kRunTriangles);
+    return (mesh.triangleCount() + k - 1) / k;
+}
+
 /// The mean diagonal of the boxes of runs of kRunTriangles consecutive triangles of `indices`.
 double meanRunDiagonal(const core::Mesh &mesh, const std::vector<std::uint32_t> &indices)
 {
@@ -73,8 +80,7 @@ TEST(MeshCulling, aLargerClosedMeshGetsRunsWithoutCapsAndAPlanePerTriangle)
     EXPECT_TRUE(c.cullable);
     EXPECT_TRUE(c.caps.empty());
     EXPECT_EQ(triangles(c.indices), triangles(ball.indices));
-    ASSERT_EQ(c.runs.size(), (ball.triangleCount() + core::MeshCulling::kRunTriangles - 1) /
-                                 core::MeshCulling::kRunTriangles);
+    ASSERT_EQ(c.runs.size(), runCount(ball));
     ASSERT_EQ(c.planes.size(), ball.triangleCount());
     // Each plane holds its triangle's three vertices and has the counter-clockwise normal:
     // on a ball wound counter-clockwise from outside, it points away from the centre.
@@ -120,8 +126,7 @@ TEST(MeshCulling, anOpenMeshGetsCapsAndRunsThatHoldEveryTriangleOnceInsideTheirB
     // The same triangles, reordered.
     EXPECT_EQ(triangles(c.indices), triangles(cup.indices));
     // Runs of kRunTriangles (the last one shorter) that tile the index list.
-    ASSERT_EQ(c.runs.size(), (cup.triangleCount() + core::MeshCulling::kRunTriangles - 1) /
-                                 core::MeshCulling::kRunTriangles);
+    ASSERT_EQ(c.runs.size(), runCount(cup));
     int next = 0;
     for (const core::MeshCulling::Run &run : c.runs) {
         EXPECT_EQ(run.firstIndex, next);
