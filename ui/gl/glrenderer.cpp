@@ -587,23 +587,24 @@ GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bo
     const std::string cacheName =
         std::string(passName(Pass::Scene)) + ":" + name + (baked.empty() ? "" : "\n" + baked);
     const bool bakedLights = baked.find("#define BAKED_LIGHTS") != std::string::npos;
+    // What draws while this baked program is not ready or failed: the fallback's program (with
+    // the same mode), or without one the uniform program.
+    const auto fallback = [&] {
+        return programFor(key, uber, bakedFallback, bakedFallback.empty() ? RenderOptions::Bake::Off : mode,
+                          accumulate, selfOnly);
+    };
     if (ProgramEntry *cached = cachedProgram(cacheName)) {
         if (!cached->id && !baked.empty())  // a failed baked build: the fallback draws
-            return programFor(key, uber, bakedFallback, bakedFallback.empty() ? RenderOptions::Bake::Off : mode,
-                              accumulate, selfOnly);
+            return fallback();
         cached->lastUse = m_frameCounter;
         return cached->id ? cached : nullptr;
     }
     if (!baked.empty() && mode == RenderOptions::Bake::IfReady)
-        return programFor(key, uber, bakedFallback, bakedFallback.empty() ? RenderOptions::Bake::Off : mode,
-                          accumulate, selfOnly);
+        return fallback();
     if (!baked.empty() && mode == RenderOptions::Bake::Background && m_compiler) {
         m_compiler->request({cacheName, shaderSource(key, false, uber, baked, accumulate, selfOnly),
                              shaderSource(key, true, uber, baked, accumulate, selfOnly), bakedLights});
-        // Drawn with the fallback (requested too when missing), else with uniforms, until the
-        // baked one is ready.
-        return programFor(key, uber, bakedFallback, bakedFallback.empty() ? RenderOptions::Bake::Off : mode,
-                          accumulate, selfOnly);
+        return fallback();  // which Background requests too when missing
     }
     QElapsedTimer timer;
     timer.start();
@@ -628,8 +629,7 @@ GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bo
     if (!baked.empty()) {
         evictBakedPrograms();
         if (!id)
-            return programFor(key, uber, bakedFallback, bakedFallback.empty() ? RenderOptions::Bake::Off : mode,
-                              accumulate, selfOnly);
+            return fallback();
         return cachedProgram(cacheName);
     }
     return id ? &entry : nullptr;
@@ -784,7 +784,6 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
     m_lastWindingDraws = 0;
     m_lastHoleDraws = 0;
     m_lastSkippedRuns = 0;
-    m_lastRuns = 0;
     m_lastDraws = 0;
     m_lastBakedDraws = 0;
     m_gl->glEnable(GL_DEPTH_TEST);
@@ -848,11 +847,13 @@ bool GlRenderer::scenePass(const Frame &frame)
     // same depths), then the colour with GL_LEQUAL and the depth buffer kept.
     if (m_accumulating) {
         const auto counters =
-            std::make_tuple(m_lastDraws, m_lastBakedDraws, m_lastCulledDraws, m_lastHoleDraws, m_lastWindingDraws);
+            std::make_tuple(m_lastDraws, m_lastBakedDraws, m_lastCulledDraws, m_lastHoleDraws,
+                            m_lastWindingDraws, m_lastSkippedRuns);
         m_gl->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
         ok = drawScene(frame) && ok;
         m_gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        std::tie(m_lastDraws, m_lastBakedDraws, m_lastCulledDraws, m_lastHoleDraws, m_lastWindingDraws) = counters;
+        std::tie(m_lastDraws, m_lastBakedDraws, m_lastCulledDraws, m_lastHoleDraws, m_lastWindingDraws,
+                 m_lastSkippedRuns) = counters;
         m_gl->glEnable(GL_BLEND);
         m_gl->glBlendFunc(GL_ONE, GL_ONE);
         m_gl->glDepthFunc(GL_LEQUAL);
@@ -1125,6 +1126,51 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         const glm::mat4 modelF(model);
         const glm::mat4 mvp(objectToClip);  // multiplied in double, then rounded
         const glm::mat3 normalF(directionNormalMatrix(model));
+        // Back-face culling where it changes no pixel. Take mesh + caps (its holes closed,
+        // core::SurfaceTopology): a closed, consistently oriented surface. Along a ray
+        // from an eye outside its bounds the first crossing enters it, through a front face or
+        // through a cap from outside; so a back face that is the nearest hit of the mesh lies
+        // behind a cap that faces the eye, inside the window bounds of that cap. Pass 1 draws
+        // the front faces; pass 2 the back faces, scissored to those bounds (none when every
+        // hole faces away; a closed mesh has no caps). Both passes keep the nearest fragment,
+        // so the image is the one-pass image. This assumes the capped surface does not pass
+        // through itself inside out; tests/gl/culling_test.cpp holds the images equal on the
+        // builtins, on cups seen into and on real models (docs/performance.md).
+        // Otherwise (no volume, many holes, the eye inside the bounds) every face is drawn.
+        // Decided once per object: drawWith may draw it in up to five scissored parts.
+        bool cull = false;
+        if (options.cullHidden && mesh->cullable && std::isfinite(det) && det != 0.0) {
+            const glm::dmat4 mv = view * model;
+            double nearest = std::numeric_limits<double>::infinity();
+            for (int c = 0; c < 8; ++c) {
+                const glm::dvec3 corner((c & 1) ? mesh->hi.x : mesh->lo.x,
+                                        (c & 2) ? mesh->hi.y : mesh->lo.y,
+                                        (c & 4) ? mesh->hi.z : mesh->lo.z);
+                nearest = std::min(nearest, -(mv * glm::dvec4(corner, 1.0)).z);
+            }
+            cull = nearest > planes.zNear;
+        }
+        // A mirroring transform (det < 0) or an inward-facing mesh turns the winding. The
+        // front face is the outside, or with SIDE_BY_WINDING the normals' side; `outside`
+        // names the faces whose outside the eye sees (kept by pass 1, culled by the hole pass).
+        const bool ccwOutside = mesh->outward == (det > 0.0);
+        const bool frontCcw = byWinding ? normalSideCcw : ccwOutside;
+        const GLenum outside = frontCcw == ccwOutside ? GL_FRONT : GL_BACK;
+        const GLenum inside = outside == GL_FRONT ? GL_BACK : GL_FRONT;
+        // The runs that face the eye only the culled way are not drawn at all: the culling
+        // would drop every triangle of them, but only after the vertex stage, clipping and
+        // triangle setup (the main thread's work under llvmpipe). Pass 1 keeps the faces
+        // of type `outside`; in object space (a mirroring model turns the winding) those
+        // are the ones wound keepCcw as the eye sees them.
+        const glm::dvec3 eyeObject =
+            cull ? glm::dvec3(glm::inverse(model) * glm::dvec4(scene.camera.eye, 1.0)) : glm::dvec3(0.0);
+        const bool keepCcw = ((outside == GL_FRONT) == frontCcw) != (det < 0.0);
+        const bool skipRuns = cull && options.skipFacingAway && !mesh->runs.empty();
+        std::vector<core::RunFacing> &facings = m_runFacings;
+        facings.clear();
+        if (skipRuns)
+            for (const GpuMesh::Run &run : mesh->runs)
+                facings.push_back(core::runFacing(run, mesh->planes, eyeObject));
         // The program for `key`, in use with this object's uniforms; `counted` for the draw
         // counters (the triangles off the normals' side are part of the same draw).
         const auto bindProgram = [&](const core::VariantKey &key, bool selfOnly, bool counted) -> bool {
@@ -1171,29 +1217,6 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                 return true;
             };
 
-            // Back-face culling where it changes no pixel. Take mesh + caps (its holes closed,
-            // core::SurfaceTopology): a closed, consistently oriented surface. Along a ray
-            // from an eye outside its bounds the first crossing enters it, through a front face or
-            // through a cap from outside; so a back face that is the nearest hit of the mesh lies
-            // behind a cap that faces the eye, inside the window bounds of that cap. Pass 1 draws
-            // the front faces; pass 2 the back faces, scissored to those bounds (none when every
-            // hole faces away; a closed mesh has no caps). Both passes keep the nearest fragment,
-            // so the image is the one-pass image. This assumes the capped surface does not pass
-            // through itself inside out; tests/gl/culling_test.cpp holds the images equal on the
-            // builtins, on cups seen into and on real models (docs/performance.md).
-            // Otherwise (no volume, many holes, the eye inside the bounds) every face is drawn.
-            bool cull = false;
-            if (options.cullHidden && mesh->cullable && std::isfinite(det) && det != 0.0) {
-                const glm::dmat4 mv = view * model;
-                double nearest = std::numeric_limits<double>::infinity();
-                for (int c = 0; c < 8; ++c) {
-                    const glm::dvec3 corner((c & 1) ? mesh->hi.x : mesh->lo.x,
-                                            (c & 2) ? mesh->hi.y : mesh->lo.y,
-                                            (c & 4) ? mesh->hi.z : mesh->lo.z);
-                    nearest = std::min(nearest, -(mv * glm::dvec4(corner, 1.0)).z);
-                }
-                cull = nearest > planes.zNear;
-            }
             ++m_lastDraws;
             m_gl->glBindVertexArray(mesh->vao);
             if (!cull) {
@@ -1203,39 +1226,17 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                 m_gl->glDrawElements(GL_TRIANGLES, mainCount, GL_UNSIGNED_INT, nullptr);
                 return drawOthers();
             }
-            // A mirroring transform (det < 0) or an inward-facing mesh turns the winding. The
-            // front face is the outside, or with SIDE_BY_WINDING the normals' side; `outside`
-            // names the faces whose outside the eye sees (kept by pass 1, culled by the hole pass).
-            const bool ccwOutside = mesh->outward == (det > 0.0);
-            const bool frontCcw = byWinding ? normalSideCcw : ccwOutside;
-            const GLenum outside = frontCcw == ccwOutside ? GL_FRONT : GL_BACK;
-            const GLenum inside = outside == GL_FRONT ? GL_BACK : GL_FRONT;
             m_gl->glEnable(GL_CULL_FACE);
             m_gl->glFrontFace(frontCcw ? GL_CCW : GL_CW);
             m_gl->glCullFace(inside);
-            // The runs that face the eye only the culled way are not drawn at all: the culling
-            // would drop every triangle of them, but only after the vertex stage, clipping and
-            // triangle setup (the main thread's work under llvmpipe). Pass 1 keeps the faces
-            // of type `outside`; in object space (a mirroring model turns the winding) those
-            // are the ones wound keepCcw as the eye sees them.
-            const glm::dvec3 eyeObject(glm::inverse(model) * glm::dvec4(scene.camera.eye, 1.0));
-            const bool keepCcw = ((outside == GL_FRONT) == frontCcw) != (det < 0.0);
-            const bool skipRuns = options.skipFacingAway && !mesh->runs.empty();
-            std::vector<core::RunFacing> &facings = m_runFacings;
-            facings.clear();
-            if (skipRuns)
-                for (const GpuMesh::Run &run : mesh->runs)
-                    facings.push_back(core::runFacing(run, mesh->planes, eyeObject));
             const auto drawRuns = [&](const auto &wanted) {
                 m_runCounts.clear();
                 m_runStarts.clear();
                 int end = -1;
                 for (size_t r = 0; r < mesh->runs.size(); ++r) {
                     const GpuMesh::Run &run = mesh->runs[r];
-                    ++m_lastRuns;
-                    if (!wanted(r)) {
+                    if (!wanted(r))
                         continue;
-                    }
                     if (run.firstIndex == end) {
                         m_runCounts.back() += run.indexCount;
                     } else {

@@ -217,10 +217,8 @@ public:
     /// (SIDE_BY_WINDING, RenderOptions::sideByWinding); for tests.
     int lastWindingDraws() const { return m_lastWindingDraws; }
     /// Runs of triangles the last render skipped because they face the eye only the culled
-    /// way (RenderOptions::skipFacingAway; both passes of an open mesh), and all runs it
-    /// could have drawn; for tests.
+    /// way (RenderOptions::skipFacingAway; both passes of an open mesh); for tests.
     int lastSkippedRuns() const { return m_lastSkippedRuns; }
-    int lastRuns() const { return m_lastRuns; }
     int lastDraws() const { return m_lastDraws; }
     /// The shadow maps of the last frame, by scene light index (kind None: unshadowed), and
     /// how many passes over points of the lights the last renderToImage accumulated (1: none).
@@ -389,7 +387,6 @@ private:
     int m_lastWindingDraws = 0;
     int m_lastHoleDraws = 0;
     int m_lastSkippedRuns = 0;
-    int m_lastRuns = 0;
     std::vector<core::RunFacing> m_runFacings;  // drawObjects' per run, kept likewise
     std::vector<GLsizei> m_runCounts;      // drawRuns' glMultiDrawElements lists, kept to
     std::vector<const void *> m_runStarts;  // spare an allocation per draw
