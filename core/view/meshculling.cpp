@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <tuple>
 #include <utility>
 
@@ -67,10 +68,16 @@ MeshCulling prepareCulling(const Mesh &mesh)
         for (size_t k = 0; k < n; ++k)
             for (int v = 0; v < 3; ++v)
                 g.indices[k * 3 + size_t(v)] = mesh.indices[size_t(std::get<2>(order[k])) * 3 + size_t(v)];
-        for (size_t first = 0; first < n; first += MeshCulling::kRunTriangles) {
+        // A run ends at kRunTriangles or where the next face of the cube begins, so that its
+        // normals stay within one face's cone.
+        for (size_t first = 0, end = 0; first < n; first = end) {
+            end = first + 1;
+            while (end < n && end - first < size_t(MeshCulling::kRunTriangles) &&
+                   std::get<0>(order[end]) == std::get<0>(order[first]))
+                ++end;
             MeshCulling::Run run;
             run.firstIndex = int(first * 3);
-            run.indexCount = int(std::min<size_t>(MeshCulling::kRunTriangles, n - first) * 3);
+            run.indexCount = int((end - first) * 3);
             run.lo = glm::dvec3(std::numeric_limits<double>::infinity());
             run.hi = -run.lo;
             for (int i = 0; i < run.indexCount; ++i) {
@@ -89,27 +96,94 @@ MeshCulling prepareCulling(const Mesh &mesh)
             if (length > 0.0 && std::isfinite(length))
                 g.planes[t] = glm::dvec4(f / length, glm::dot(f / length, a));
         }
+        // Each run's cone of normals: the mean direction of its triangles' unit normals and
+        // how far the farthest strays from it.
+        for (MeshCulling::Run &run : g.runs) {
+            const size_t first = size_t(run.firstIndex / 3), last = first + size_t(run.indexCount / 3);
+            glm::dvec3 sum(0.0);
+            for (size_t t = first; t < last; ++t) {
+                sum += glm::dvec3(g.planes[t]);
+                if (glm::dvec3(g.planes[t]) != glm::dvec3(0.0))
+                    run.withArea |= std::uint32_t(1) << (t - first);
+            }
+            const double length = glm::length(sum);
+            if (!(length > 0.0))
+                continue;  // no triangle with area, or normals that cancel: no cone
+            run.axis = sum / length;
+            double spread = 0.0;
+            for (size_t t = first; t < last; ++t) {
+                const glm::dvec3 normal(g.planes[t]);
+                if (normal != glm::dvec3(0.0))
+                    spread = std::max(spread, glm::length(normal - run.axis));
+            }
+            run.spread = spread * (1.0 + 1e-12) + 1e-15;
+        }
     }
     return g;
 }
 
+namespace {
+
+/// runFacing's margin for `run` seen from `eye`.
+double runMargin(const MeshCulling::Run &run, const glm::dvec3 &eye)
+{
+    const glm::dvec3 far = glm::max(glm::abs(eye - run.lo), glm::abs(eye - run.hi));
+    return kRunFacingMargin * glm::length(far);
+}
+
+}  // namespace
+
+std::optional<RunFacing> coneFacing(const MeshCulling::Run &run, const glm::dvec3 &eye)
+{
+    if (!(run.spread < 1.0))
+        return std::nullopt;
+    // A triangle of the run with plane (n, w) through its vertex a: s = n · eye − w
+    // = n · (eye − a), with n = axis + d, |d| ≤ spread, and a in the run's box, so
+    // axis · eye − max over the box of axis · p − spread · |eye − a| ≤ s ≤ the same with min, +.
+    const glm::dvec3 centre = 0.5 * (run.lo + run.hi), half = 0.5 * (run.hi - run.lo);
+    const double reach = glm::dot(glm::abs(run.axis), half);
+    const double along = glm::dot(run.axis, eye - centre);
+    const glm::dvec3 far = glm::max(glm::abs(eye - run.lo), glm::abs(eye - run.hi));
+    const double distance = glm::length(far);
+    const double margin = kRunFacingMargin * distance;
+    // Rounding of the stored planes and of s (relative 1e-16), with room to spare.
+    const double slack = 1e-9 * (distance + glm::length(glm::abs(eye)) +
+                                 glm::length(glm::max(glm::abs(run.lo), glm::abs(run.hi))));
+    const double lower = along - reach - run.spread * distance;
+    const double upper = along + reach + run.spread * distance;
+    if (lower > margin + slack)
+        return RunFacing {true, false, run.withArea, 0};
+    if (upper < -(margin + slack))
+        return RunFacing {false, true, 0, run.withArea};
+    return std::nullopt;  // not finite, or the cone straddles the eye: triangle by triangle
+}
+
 RunFacing runFacing(const MeshCulling::Run &run, const std::vector<glm::dvec4> &planes, const glm::dvec3 &eye)
 {
+    if (const std::optional<RunFacing> byCone = coneFacing(run, eye))
+        return *byCone;
     RunFacing facing;
-    const glm::dvec3 far = glm::max(glm::abs(eye - run.lo), glm::abs(eye - run.hi));
-    const double margin = kRunFacingMargin * glm::length(far);
-    const size_t first = size_t(run.firstIndex / 3), last = first + size_t(run.indexCount / 3);
-    for (size_t t = first; t < last && t < planes.size(); ++t) {
-        const glm::dvec4 &p = planes[t];
-        if (p.x == 0.0 && p.y == 0.0 && p.z == 0.0)
-            continue;
+    const double margin = runMargin(run, eye);
+    const size_t first = size_t(run.firstIndex / 3);
+    const size_t count = std::min(size_t(run.indexCount / 3), planes.size() - std::min(first, planes.size()));
+    std::uint32_t ccw = 0, cw = 0;
+    for (size_t i = 0; i < count; ++i) {
+        const glm::dvec4 &p = planes[first + i];
         const double s = p.x * eye.x + p.y * eye.y + p.z * eye.z - p.w;
-        // Written so that a NaN (an eye not finite) counts as both.
-        facing.mayCcw = facing.mayCcw || !(s <= -margin);
-        facing.mayCw = facing.mayCw || !(s >= margin);
-        if (facing.mayCcw && facing.mayCw)
-            break;
+        const std::uint32_t bit = std::uint32_t(1) << i;
+        if (s >= margin) {
+            ccw |= bit;
+        } else if (s <= -margin) {
+            cw |= bit;
+        } else {  // within the margin of edge-on, or a NaN (an eye not finite): both
+            ccw |= bit;
+            cw |= bit;
+        }
     }
+    facing.ccwTriangles = ccw & run.withArea;
+    facing.cwTriangles = cw & run.withArea;
+    facing.mayCcw = facing.ccwTriangles != 0;
+    facing.mayCw = facing.cwTriangles != 0;
     return facing;
 }
 

@@ -9,6 +9,8 @@
 #include "core/model/mesh.h"
 
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <vector>
 
 namespace core {
@@ -30,6 +32,14 @@ struct MeshCulling
     {
         int firstIndex = 0, indexCount = 0;
         glm::dvec3 lo {0.0}, hi {0.0};
+        /// The cone of the unit normals of its triangles with area (planes): every one lies
+        /// within `spread` of the unit `axis` (|n − axis| ≤ spread). Infinite spread: no cone
+        /// (none with area, or normals that cancel); coneFacing then decides nothing.
+        glm::dvec3 axis {0.0};
+        double spread = std::numeric_limits<double>::infinity();
+        /// Bit i: triangle i of the run has a plane (area); runFacing shows no other. Whoever
+        /// zeroes a plane clears its bit.
+        std::uint32_t withArea = 0;
     };
     static constexpr int kRunTriangles = 32;
     static constexpr int kMinRuns = 2;
@@ -54,13 +64,25 @@ MeshCulling prepareCulling(const Mesh &mesh);
 /// both: the rasteriser decides the side of a triangle seen nearly edge-on from snapped
 /// vertices, and a skipped run must hold no triangle it would draw. Triangles without area
 /// (zero planes) count as neither. A pass that culls one winding draws a run only when it may
-/// show the other.
+/// show the other, and of it only the triangles that may.
 struct RunFacing
 {
     bool mayCcw = false, mayCw = false;
+    /// Which of the run's triangles may show each winding: bit i for its triangle i (the one
+    /// at firstIndex + 3i). mayCcw is ccwTriangles != 0, mayCw likewise.
+    std::uint32_t ccwTriangles = 0, cwTriangles = 0;
 };
 RunFacing runFacing(const MeshCulling::Run &run, const std::vector<glm::dvec4> &planes, const glm::dvec3 &eye);
 constexpr double kRunFacingMargin = 1e-3;
+static_assert(MeshCulling::kRunTriangles <= 32, "RunFacing holds a bit per triangle of a run");
+
+/// runFacing's answer from the run's cone of normals and its box alone, in a few operations
+/// instead of one per triangle, when they decide it: every triangle shows `eye` one winding
+/// by more than the margin (a bound through |n − axis| ≤ spread and the box, with room for
+/// rounding). Nothing when the cone straddles the eye, the run has no cone or the eye is not
+/// finite; runFacing then tests each triangle. Never an answer the triangles would not give
+/// (the bits of the triangles with area, MeshCulling::Run::withArea, on the side decided).
+std::optional<RunFacing> coneFacing(const MeshCulling::Run &run, const glm::dvec3 &eye);
 
 /// On which side of its triangles' winding a mesh's vertex normals lie. A triangle is on the
 /// counter-clockwise side (+1) when all three of its vertex normals n satisfy

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace {
@@ -34,11 +35,31 @@ std::vector<std::array<std::uint32_t, 3>> triangles(const std::vector<std::uint3
     return t;
 }
 
-/// Runs of kRunTriangles (the last one shorter) for all of `mesh`'s triangles.
-size_t runCount(const core::Mesh &mesh)
+/// Runs of at most kRunTriangles for all of `mesh`'s triangles, each cut short only where the
+/// next face of the cube begins (six faces: at most five more runs than full ones would take),
+/// its triangles' normals all through that one face.
+void expectRunsOfOneFaceEach(const core::MeshCulling &c, const core::Mesh &mesh)
 {
     const size_t k = size_t(core::MeshCulling::kRunTriangles);
-    return (mesh.triangleCount() + k - 1) / k;
+    const size_t full = (mesh.triangleCount() + k - 1) / k;
+    EXPECT_GE(c.runs.size(), full);
+    EXPECT_LE(c.runs.size(), full + 5);
+    int shortRuns = 0;
+    for (const core::MeshCulling::Run &run : c.runs) {
+        EXPECT_LE(run.indexCount, int(k) * 3);
+        shortRuns += run.indexCount < int(k) * 3 ? 1 : 0;
+        int face = -1;
+        for (int i = run.firstIndex; i < run.firstIndex + run.indexCount; i += 3) {
+            const glm::dvec3 a(mesh.positions[c.indices[size_t(i)]]), b(mesh.positions[c.indices[size_t(i) + 1]]),
+                d(mesh.positions[c.indices[size_t(i) + 2]]);
+            const glm::dvec3 f = glm::cross(b - a, d - a), m = glm::abs(f);
+            const int axis = m.x >= m.y && m.x >= m.z ? 0 : m.y >= m.z ? 1 : 2;
+            const int thisFace = axis * 2 + (f[axis] < 0.0 ? 1 : 0);
+            EXPECT_TRUE(face < 0 || face == thisFace) << "run at " << run.firstIndex;
+            face = thisFace;
+        }
+    }
+    EXPECT_LE(shortRuns, 6);
 }
 
 /// The mean diagonal of the boxes of runs of kRunTriangles consecutive triangles of `indices`.
@@ -80,7 +101,7 @@ TEST(MeshCulling, aLargerClosedMeshGetsRunsWithoutCapsAndAPlanePerTriangle)
     EXPECT_TRUE(c.cullable);
     EXPECT_TRUE(c.caps.empty());
     EXPECT_EQ(triangles(c.indices), triangles(ball.indices));
-    ASSERT_EQ(c.runs.size(), runCount(ball));
+    expectRunsOfOneFaceEach(c, ball);
     ASSERT_EQ(c.planes.size(), ball.triangleCount());
     // Each plane holds its triangle's three vertices and has the counter-clockwise normal:
     // on a ball wound counter-clockwise from outside, it points away from the centre.
@@ -126,7 +147,7 @@ TEST(MeshCulling, anOpenMeshGetsCapsAndRunsThatHoldEveryTriangleOnceInsideTheirB
     // The same triangles, reordered.
     EXPECT_EQ(triangles(c.indices), triangles(cup.indices));
     // Runs of kRunTriangles (the last one shorter) that tile the index list.
-    ASSERT_EQ(c.runs.size(), runCount(cup));
+    expectRunsOfOneFaceEach(c, cup);
     int next = 0;
     for (const core::MeshCulling::Run &run : c.runs) {
         EXPECT_EQ(run.firstIndex, next);
@@ -153,6 +174,7 @@ std::vector<glm::dvec4> patchPlanes(int n, core::MeshCulling::Run &run, double z
     run.indexCount = int(planes.size()) * 3;
     run.lo = glm::dvec3(0.0, 0.0, z);
     run.hi = glm::dvec3(n, n, z);
+    run.withArea = planes.size() >= 32 ? ~0u : (1u << planes.size()) - 1u;
     return planes;
 }
 
@@ -198,6 +220,7 @@ TEST(MeshCulling, trianglesWithoutAreaShowNothingAndAnEyeNotFiniteShowsBoth)
     core::MeshCulling::Run run;
     std::vector<glm::dvec4> planes = patchPlanes(2, run);
     std::fill(planes.begin(), planes.end(), glm::dvec4(0.0));
+    run.withArea = 0;
     const core::RunFacing none = core::runFacing(run, planes, {1.0, 1.0, 5.0});
     EXPECT_FALSE(none.mayCcw || none.mayCw) << "a run of zero-area triangles: nothing to draw";
     planes = patchPlanes(2, run);
@@ -209,6 +232,106 @@ TEST(MeshCulling, trianglesWithoutAreaShowNothingAndAnEyeNotFiniteShowsBoth)
     const core::RunFacing far = core::runFacing(run, planes, {1.0, 1.0, 1e20});
     EXPECT_TRUE(far.mayCcw);
     EXPECT_FALSE(far.mayCw);
+}
+
+/// runFacing's bits decided here, triangle by triangle from the rule (s = n · eye − w shows
+/// counter-clockwise unless s ≤ −margin, clockwise unless s ≥ margin; a zero plane neither), as
+/// a reference.
+core::RunFacing facingOfEachTriangle(const core::MeshCulling::Run &run, const std::vector<glm::dvec4> &planes,
+                                     const glm::dvec3 &eye)
+{
+    const glm::dvec3 far = glm::max(glm::abs(eye - run.lo), glm::abs(eye - run.hi));
+    const double margin = core::kRunFacingMargin * glm::length(far);
+    core::RunFacing f;
+    for (int i = 0; i < run.indexCount / 3; ++i) {
+        const glm::dvec4 &p = planes[size_t(run.firstIndex / 3 + i)];
+        if (glm::dvec3(p) == glm::dvec3(0.0))
+            continue;
+        const double s = glm::dot(glm::dvec3(p), eye) - p.w;
+        f.ccwTriangles |= !(s <= -margin) ? 1u << i : 0u;
+        f.cwTriangles |= !(s >= margin) ? 1u << i : 0u;
+    }
+    f.mayCcw = f.ccwTriangles != 0;
+    f.mayCw = f.cwTriangles != 0;
+    return f;
+}
+
+void expectSameFacing(const core::RunFacing &f, const core::RunFacing &exact, int k)
+{
+    EXPECT_EQ(f.mayCcw, exact.mayCcw) << k;
+    EXPECT_EQ(f.mayCw, exact.mayCw) << k;
+    EXPECT_EQ(f.ccwTriangles, exact.ccwTriangles) << k;
+    EXPECT_EQ(f.cwTriangles, exact.cwTriangles) << k;
+}
+
+TEST(MeshCulling, aRunsFacingHasABitForEachTriangleThatMayShowEachWinding)
+{
+    core::MeshCulling::Run run;
+    std::vector<glm::dvec4> planes = patchPlanes(4, run);  // 32 triangles, ccw seen from +z
+    planes[5] = -planes[5];
+    planes[9] = -planes[9];
+    planes[12] = glm::dvec4(0.0);  // no area: shows neither
+    run.withArea &= ~(1u << 12);
+    const std::uint32_t turned = (1u << 5) | (1u << 9), all = ~turned & ~(1u << 12);
+    const core::RunFacing above = core::runFacing(run, planes, {2.0, 2.0, 5.0});
+    EXPECT_EQ(above.ccwTriangles, all);
+    EXPECT_EQ(above.cwTriangles, turned);
+    const core::RunFacing below = core::runFacing(run, planes, {2.0, 2.0, -5.0});
+    EXPECT_EQ(below.ccwTriangles, turned);
+    EXPECT_EQ(below.cwTriangles, all);
+    // Seen nearly edge-on, within the run's margin: every triangle with area, either way.
+    const glm::dvec3 edgeOn(100.0, 2.0, 0.5 * core::kRunFacingMargin * 100.0);
+    const core::RunFacing grazing = core::runFacing(run, planes, edgeOn);
+    EXPECT_EQ(grazing.ccwTriangles, all | turned);
+    EXPECT_EQ(grazing.cwTriangles, all | turned);
+    // An eye not finite: every triangle with area, both ways.
+    const core::RunFacing bad = core::runFacing(run, planes, {1.0, std::numeric_limits<double>::quiet_NaN(), 5.0});
+    EXPECT_EQ(bad.ccwTriangles, all | turned);
+    EXPECT_EQ(bad.cwTriangles, all | turned);
+    // The same as the rule, over eyes all round the patch.
+    for (int k = 0; k < 200; ++k) {
+        const double a = 0.1 * k, z = 3.0 * std::sin(1.7 * k);
+        const glm::dvec3 eye(2.0 + 10.0 * std::cos(a), 2.0 + 10.0 * std::sin(a), z);
+        expectSameFacing(core::runFacing(run, planes, eye), facingOfEachTriangle(run, planes, eye), k);
+    }
+}
+
+TEST(MeshCulling, aRunsConeOfNormalsDecidesItsFacingOnlyAsItsTrianglesWouldAndDecidesMostRunsSeenFromAfar)
+{
+    core::Mesh ball = core::makeSphere(48);
+    for (glm::vec3 &p : ball.positions)
+        p = glm::vec3(2.0f * p.x, p.y, 0.5f * p.z + 0.2f * p.x * p.y);  // not a ball: cones of all widths
+    const core::MeshCulling c = core::prepareCulling(ball);
+    ASSERT_GT(c.runs.size(), 50u);
+    int decided = 0, total = 0;
+    for (int k = 0; k < 60; ++k) {
+        // Eyes all round, near and far, and some almost in the plane of a run's triangles.
+        const double a = 0.37 * k, b = 0.23 * k, r = k % 3 == 0 ? 2.6 : k % 3 == 1 ? 12.0 : 1e6;
+        const glm::dvec3 eye(r * std::cos(a) * std::cos(b), r * std::sin(b), r * std::sin(a) * std::cos(b));
+        for (const core::MeshCulling::Run &run : c.runs) {
+            ASSERT_LT(run.spread, 1.5) << "a run's normals point through one face of the cube";
+            const core::RunFacing exact = facingOfEachTriangle(run, c.planes, eye);
+            const std::optional<core::RunFacing> cone = core::coneFacing(run, eye);
+            expectSameFacing(core::runFacing(run, c.planes, eye), exact, k);
+            if (cone)
+                expectSameFacing(*cone, exact, k);
+            decided += cone ? 1 : 0;
+            ++total;
+        }
+    }
+    EXPECT_GT(decided, total / 2) << "the cone decides most runs, or it saves nothing";
+    // Seen nearly edge-on (within the margin) the triangles say both; the cone must not decide.
+    const core::MeshCulling::Run &run = c.runs.front();
+    const glm::dvec4 plane = c.planes[size_t(run.firstIndex / 3)];
+    const glm::dvec3 onPlane = glm::dvec3(plane) * plane.w + 50.0 * glm::normalize(glm::cross(glm::dvec3(plane), glm::dvec3(0.3, 0.5, 0.7)));
+    EXPECT_FALSE(core::coneFacing(run, onPlane).has_value());
+    // Not finite: no cone answer, and the triangles say both.
+    const glm::dvec3 nan(std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0);
+    EXPECT_FALSE(core::coneFacing(run, nan).has_value());
+    EXPECT_TRUE(core::runFacing(run, c.planes, nan).mayCcw && core::runFacing(run, c.planes, nan).mayCw);
+    // A run without a cone (all triangles without area) decides nothing by it.
+    core::MeshCulling::Run flat;
+    EXPECT_FALSE(core::coneFacing(flat, {0.0, 0.0, 5.0}).has_value());
 }
 
 TEST(MeshCulling, aMeshWithManyHolesIsNotCulled)

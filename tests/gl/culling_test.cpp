@@ -230,20 +230,28 @@ TEST_F(CullingTest, realModelsFromEveryAngleCoverTheSamePixelsCulledAndUnculled)
 }
 
 // RenderOptions::skipFacingAway: the runs of a mesh's triangles that face the eye only the
-// culled way (core::runFacing) are not drawn at all, in the first pass and in the hole pass.
-// GL would have culled every triangle of them, so the picture is the same byte for byte: the
-// cat, the asteroid and a finely tessellated ball from 18 views each, a mirrored ball, and the
-// cat seen through its holes; and runs are skipped, or the test would not test anything.
-TEST_F(CullingTest, runsThatFaceTheEyeOnlyTheCulledWayAreSkippedAndNoPixelChanges)
+// culled way (core::runFacing) are not drawn at all, in the first pass and in the hole pass,
+// and of the others only the triangles that may show the winding the pass keeps (in the hole
+// pass, also within the hole window) are submitted. GL would have culled (or scissored away)
+// every triangle left out, so the picture is the same byte for byte: the cat, the asteroid and
+// a finely tessellated ball from 18 views each, a mirrored ball, and the cat seen through its
+// holes; and runs and triangles are left out, or the test would not test anything.
+TEST_F(CullingTest, runsAndTrianglesThatFaceTheEyeOnlyTheCulledWayAreNotSubmittedAndNoPixelChanges)
 {
-    const auto expectSame = [this](const core::Scene &scene, int w, int h, const std::string &where) {
+    long long allTriangles = 0, keptTriangles = 0;  // submitted, over the views of one model
+    const auto expectSame = [&](const core::Scene &scene, int w, int h, const std::string &where) {
         ui::RenderOptions all, skipping;
         all.skipFacingAway = false;
         const core::Image a = m_renderer.renderToImage(scene, w, h, 1, all);
         EXPECT_EQ(m_renderer.lastSkippedRuns(), 0) << where;
+        const long long submittedAll = m_renderer.lastSubmittedTriangles();
         const core::Image b = m_renderer.renderToImage(scene, w, h, 1, skipping);
         EXPECT_FALSE(a.empty()) << where;
         EXPECT_EQ(compare(a, b).differing, 0) << where;
+        // Only the triangles that may show the winding a pass keeps are submitted at all.
+        EXPECT_LT(m_renderer.lastSubmittedTriangles(), submittedAll) << where;
+        allTriangles += submittedAll;
+        keptTriangles += m_renderer.lastSubmittedTriangles();
         return m_renderer.lastSkippedRuns();
     };
     const std::string dir = "/usr/share/glmark2/models/";
@@ -254,6 +262,7 @@ TEST_F(CullingTest, runsThatFaceTheEyeOnlyTheCulledWayAreSkippedAndNoPixelChange
         m_renderer.setObjectMeshes(std::vector<core::Mesh> {imported.value().mesh});
         core::Scene scene = unitModelScene(imported.value());
         int skipped = 0, holeDraws = 0;
+        allTriangles = keptTriangles = 0;
         for (int turn = 0; turn < 6; ++turn)
             for (double elevation : {-0.6, 0.0, 0.7}) {
                 const double a = turn * M_PI / 3.0;
@@ -264,6 +273,8 @@ TEST_F(CullingTest, runsThatFaceTheEyeOnlyTheCulledWayAreSkippedAndNoPixelChange
                 holeDraws += m_renderer.lastHoleDraws();
             }
         EXPECT_GT(skipped, 18) << name;
+        // About half of a closed surface faces the eye: well under the whole mesh per view.
+        EXPECT_LT(keptTriangles, allTriangles * 3 / 4) << name;
         if (std::string(name) == "cat.3ds") {
             EXPECT_GT(holeDraws, 0) << "the cat is seen through its holes";
         }

@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <bit>
 #include <array>
 #include <cmath>
 #include <condition_variable>
@@ -662,6 +663,10 @@ GlRenderer::GpuMesh GlRenderer::upload(const core::Mesh &mesh)
         if (size_t(t) < g.planes.size())
             g.planes[t] = glm::dvec4(0.0);  // drawn by drawOthers, not in its run
     }
+    for (GpuMesh::Run &run : g.runs)
+        for (int i = 0; i < run.indexCount / 3; ++i)
+            if (g.planes[size_t(run.firstIndex / 3 + i)] == glm::dvec4(0.0))
+                run.withArea &= ~(std::uint32_t(1) << i);
     // Interleaved position, normal.
     std::vector<float> data;
     data.reserve(mesh.positions.size() * 6);
@@ -686,6 +691,23 @@ GlRenderer::GpuMesh GlRenderer::upload(const core::Mesh &mesh)
                        indices.data(), GL_STATIC_DRAW);
     m_gl->glBindVertexArray(0);
     g.indexCount = int(indices.size());
+    if (!g.runs.empty()) {
+        // drawObjects lists the triangles of the runs it keeps per frame into a buffer of its
+        // own, drawn through a second vertex array over the same vertices.
+        m_gl->glGenVertexArrays(1, &g.listVao);
+        m_gl->glBindVertexArray(g.listVao);
+        m_gl->glBindBuffer(GL_ARRAY_BUFFER, g.vbo);
+        m_gl->glEnableVertexAttribArray(0);
+        m_gl->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+        m_gl->glEnableVertexAttribArray(1);
+        m_gl->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                                    reinterpret_cast<const void *>(3 * sizeof(float)));
+        m_gl->glBindVertexArray(0);
+        indices.resize(size_t(g.mainCount));
+        g.indices = std::move(indices);
+        if (!g.caps.empty())
+            g.positions = mesh.positions;
+    }
     ++m_counters.meshUploads;
     return g;
 }
@@ -698,6 +720,8 @@ void GlRenderer::freeMesh(GpuMesh &mesh)
         m_gl->glDeleteBuffers(1, &mesh.vbo);
     if (mesh.ibo)
         m_gl->glDeleteBuffers(1, &mesh.ibo);
+    if (mesh.listVao)
+        m_gl->glDeleteVertexArrays(1, &mesh.listVao);
     mesh = {};
 }
 
@@ -784,6 +808,7 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
     m_lastWindingDraws = 0;
     m_lastHoleDraws = 0;
     m_lastSkippedRuns = 0;
+    m_lastSubmittedTriangles = 0;
     m_lastDraws = 0;
     m_lastBakedDraws = 0;
     m_gl->glEnable(GL_DEPTH_TEST);
@@ -848,12 +873,12 @@ bool GlRenderer::scenePass(const Frame &frame)
     if (m_accumulating) {
         const auto counters =
             std::make_tuple(m_lastDraws, m_lastBakedDraws, m_lastCulledDraws, m_lastHoleDraws,
-                            m_lastWindingDraws, m_lastSkippedRuns);
+                            m_lastWindingDraws, m_lastSkippedRuns, m_lastSubmittedTriangles);
         m_gl->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
         ok = drawScene(frame) && ok;
         m_gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         std::tie(m_lastDraws, m_lastBakedDraws, m_lastCulledDraws, m_lastHoleDraws, m_lastWindingDraws,
-                 m_lastSkippedRuns) = counters;
+                 m_lastSkippedRuns, m_lastSubmittedTriangles) = counters;
         m_gl->glEnable(GL_BLEND);
         m_gl->glBlendFunc(GL_ONE, GL_ONE);
         m_gl->glDepthFunc(GL_LEQUAL);
@@ -979,6 +1004,56 @@ WindowRect holeWindow(const std::vector<glm::vec3> &caps, bool outward, const gl
     r.y1 = clampTo(std::ceil(hi.y) + 1.0, within.y0, within.y1);
     return r;
 }
+
+/// boxMeetsWindow for boxes and triangles against one rect, without a division:
+/// a point in front of the eye (clip w > 0) has its window x ≥ X exactly when
+/// (row 0 − u · row 3) · (p, 1) ≥ 0, u the clip x/w of X; likewise for the other three edges,
+/// each widened by a pixel as there. Points meet the rect unless all are in front of the eye
+/// and all beyond one edge.
+class WindowPlanes
+{
+public:
+    WindowPlanes(const glm::dmat4 &objectToClip, const WindowRect &viewport, const WindowRect &rect)
+    {
+        const glm::dmat4 m = glm::transpose(objectToClip);  // m[i]: row i of objectToClip
+        const double sx = 2.0 / double(viewport.x1 - viewport.x0), sy = 2.0 / double(viewport.y1 - viewport.y0);
+        const double ux0 = (rect.x0 - 1.0 - viewport.x0) * sx - 1.0, ux1 = (rect.x1 + 1.0 - viewport.x0) * sx - 1.0;
+        const double uy0 = (rect.y0 - 1.0 - viewport.y0) * sy - 1.0, uy1 = (rect.y1 + 1.0 - viewport.y0) * sy - 1.0;
+        m_planes = {m[0] - ux0 * m[3], ux1 * m[3] - m[0], m[1] - uy0 * m[3], uy1 * m[3] - m[1], m[3]};
+    }
+    bool meetsTriangle(const glm::dvec3 &a, const glm::dvec3 &b, const glm::dvec3 &c) const
+    {
+        const glm::dvec4 pa(a, 1.0), pb(b, 1.0), pc(c, 1.0);
+        const glm::dvec4 &w = m_planes[4];
+        if (!(glm::dot(w, pa) > 0.0 && glm::dot(w, pb) > 0.0 && glm::dot(w, pc) > 0.0))
+            return true;
+        for (size_t e = 0; e < 4; ++e) {
+            const glm::dvec4 &q = m_planes[e];
+            if (glm::dot(q, pa) < 0.0 && glm::dot(q, pb) < 0.0 && glm::dot(q, pc) < 0.0)
+                return false;
+        }
+        return true;
+    }
+    bool meetsBox(const glm::dvec3 &lo, const glm::dvec3 &hi) const
+    {
+        const glm::dvec3 centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+        const auto least = [&](const glm::dvec4 &q) {
+            return glm::dot(glm::dvec3(q), centre) + q.w - glm::dot(glm::abs(glm::dvec3(q)), half);
+        };
+        const auto most = [&](const glm::dvec4 &q) {
+            return glm::dot(glm::dvec3(q), centre) + q.w + glm::dot(glm::abs(glm::dvec3(q)), half);
+        };
+        if (!(least(m_planes[4]) > 0.0))
+            return true;
+        for (size_t e = 0; e < 4; ++e)
+            if (most(m_planes[e]) < 0.0)
+                return false;
+        return true;
+    }
+
+private:
+    std::array<glm::dvec4, 5> m_planes;
+};
 
 /// Whether the window bounds of the object-space box [lo, hi] meet `rect` (true when a corner
 /// cannot be projected).
@@ -1171,6 +1246,88 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
         if (skipRuns)
             for (const GpuMesh::Run &run : mesh->runs)
                 facings.push_back(core::runFacing(run, mesh->planes, eyeObject));
+        // Within the runs kept, the triangles too, listed per frame in draw order. Pass 1's:
+        // those that may show the eye the winding it keeps (core::RunFacing's bits; a run all of
+        // whose triangles with area may, whole). The hole pass's: those that may show the other
+        // winding and whose window bounds meet the hole window (taken in the whole viewport:
+        // the scissored parts below draw within it). GL would cull or scissor away every
+        // triangle left out, but only after the vertex stage and clipping (llvmpipe's main
+        // thread). One index buffer per object and frame holds both lists, a new one each
+        // time, so that no write waits on a draw still queued.
+        const WindowRect viewport {x, y, x + width, y + height};
+        GLsizei frontCount = 0, holeCount = 0;
+        unsigned listBuffer = 0;
+        if (skipRuns) {
+            std::vector<std::uint32_t> &list = m_triangleList;
+            if (list.size() < size_t(mesh->mainCount) * 2)
+                list.resize(size_t(mesh->mainCount) * 2);  // at most every triangle in each pass; kept
+            size_t used = 0;
+            const std::uint32_t *const indices = mesh->indices.data();
+            // The triangles of run `run` whose bits are set in `bits`, in order.
+            const auto appendTriangles = [&](const GpuMesh::Run &run, std::uint32_t bits) {
+                const std::uint32_t *first = indices + run.firstIndex;
+                for (; bits != 0; bits &= bits - 1) {
+                    std::copy_n(first + 3 * std::countr_zero(bits), 3, list.data() + used);
+                    used += 3;
+                }
+            };
+            for (size_t r = 0; r < mesh->runs.size(); ++r) {
+                const GpuMesh::Run &run = mesh->runs[r];
+                const std::uint32_t keeps = keepCcw ? facings[r].ccwTriangles : facings[r].cwTriangles;
+                if (keeps == 0) {
+                    ++m_lastSkippedRuns;
+                } else if (keeps == run.withArea) {
+                    std::copy_n(indices + run.firstIndex, run.indexCount, list.data() + used);
+                    used += size_t(run.indexCount);
+                } else {
+                    appendTriangles(run, keeps);
+                }
+            }
+            frontCount = GLsizei(used);
+            const WindowRect hole = mesh->caps.empty() ? WindowRect {}
+                                                       : holeWindow(mesh->caps, mesh->outward, eyeObject,
+                                                                    objectToClip, viewport, viewport);
+            if (!hole.empty()) {
+                const WindowPlanes window(objectToClip, viewport, hole);
+                for (size_t r = 0; r < mesh->runs.size(); ++r) {
+                    const GpuMesh::Run &run = mesh->runs[r];
+                    std::uint32_t shows = keepCcw ? facings[r].cwTriangles : facings[r].ccwTriangles;
+                    if (shows == 0) {
+                        ++m_lastSkippedRuns;
+                        continue;
+                    }
+                    if (!window.meetsBox(run.lo, run.hi))
+                        continue;
+                    for (std::uint32_t bits = shows; bits != 0; bits &= bits - 1) {
+                        const int k = std::countr_zero(bits);
+                        const std::uint32_t *v = indices + run.firstIndex + 3 * k;
+                        if (!window.meetsTriangle(mesh->positions[v[0]], mesh->positions[v[1]], mesh->positions[v[2]]))
+                            shows &= ~(std::uint32_t(1) << k);
+                    }
+                    appendTriangles(run, shows);
+                }
+            }
+            holeCount = GLsizei(used) - frontCount;
+            if (used > 0) {
+                m_gl->glBindVertexArray(mesh->listVao);
+                m_gl->glGenBuffers(1, &listBuffer);
+                m_gl->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, listBuffer);
+                m_gl->glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(used * sizeof(std::uint32_t)),
+                                   list.data(), GL_STREAM_DRAW);
+            }
+        }
+        // Deleted when this object is drawn (llvmpipe reads the indices at the draw call; a
+        // driver that reads them later keeps the storage alive until then).
+        const struct ListBufferGuard
+        {
+            QOpenGLFunctions_3_3_Core *gl;
+            unsigned id;
+            ~ListBufferGuard()
+            {
+                if (id)
+                    gl->glDeleteBuffers(1, &id);
+            }
+        } listBufferGuard {m_gl, listBuffer};
         // The program for `key`, in use with this object's uniforms; `counted` for the draw
         // counters (the triangles off the normals' side are part of the same draw).
         const auto bindProgram = [&](const core::VariantKey &key, bool selfOnly, bool counted) -> bool {
@@ -1212,6 +1369,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                         return false;
                 }
                 m_gl->glDisable(GL_CULL_FACE);
+                m_gl->glBindVertexArray(mesh->vao);
                 m_gl->glDrawElements(GL_TRIANGLES, mesh->indexCount - mainCount, GL_UNSIGNED_INT,
                                      reinterpret_cast<const void *>(size_t(mainCount) * sizeof(std::uint32_t)));
                 return true;
@@ -1229,13 +1387,47 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
             m_gl->glEnable(GL_CULL_FACE);
             m_gl->glFrontFace(frontCcw ? GL_CCW : GL_CW);
             m_gl->glCullFace(inside);
-            const auto drawRuns = [&](const auto &wanted) {
+            if (skipRuns) {
+                if (frontCount > 0) {
+                    m_gl->glBindVertexArray(mesh->listVao);
+                    m_gl->glDrawElements(GL_TRIANGLES, frontCount, GL_UNSIGNED_INT, nullptr);
+                    m_lastSubmittedTriangles += frontCount / 3;
+                }
+            } else {
+                m_gl->glDrawElements(GL_TRIANGLES, mainCount, GL_UNSIGNED_INT, nullptr);
+                m_lastSubmittedTriangles += mainCount / 3;
+            }
+            ++m_lastCulledDraws;
+            if (mesh->caps.empty())
+                return drawOthers();
+            WindowRect bounds = viewport;
+            if (m_scissor) {
+                const std::array<int, 4> &sc = *m_scissor;
+                bounds = {std::max(bounds.x0, sc[0]), std::max(bounds.y0, sc[1]),
+                          std::min(bounds.x1, sc[0] + sc[2]), std::min(bounds.y1, sc[1] + sc[3])};
+            }
+            if (bounds.empty() || (skipRuns && holeCount == 0))
+                return drawOthers();
+            const WindowRect hole =
+                holeWindow(mesh->caps, mesh->outward, eyeObject, objectToClip, viewport, bounds);
+            if (hole.empty())
+                return drawOthers();
+            m_gl->glEnable(GL_SCISSOR_TEST);
+            m_gl->glScissor(hole.x0, hole.y0, hole.x1 - hole.x0, hole.y1 - hole.y0);
+            m_gl->glCullFace(outside);
+            if (skipRuns) {
+                m_gl->glBindVertexArray(mesh->listVao);
+                m_gl->glDrawElements(GL_TRIANGLES, holeCount, GL_UNSIGNED_INT,
+                                     reinterpret_cast<const void *>(size_t(frontCount) * sizeof(std::uint32_t)));
+                m_lastSubmittedTriangles += holeCount / 3;
+            } else {
+                // Only the runs of triangles whose window bounds meet the hole window, contiguous
+                // runs in one list.
                 m_runCounts.clear();
                 m_runStarts.clear();
                 int end = -1;
-                for (size_t r = 0; r < mesh->runs.size(); ++r) {
-                    const GpuMesh::Run &run = mesh->runs[r];
-                    if (!wanted(r))
+                for (const GpuMesh::Run &run : mesh->runs) {
+                    if (!boxMeetsWindow(run.lo, run.hi, objectToClip, viewport, hole))
                         continue;
                     if (run.firstIndex == end) {
                         m_runCounts.back() += run.indexCount;
@@ -1245,48 +1437,12 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                             reinterpret_cast<const void *>(size_t(run.firstIndex) * sizeof(std::uint32_t)));
                     }
                     end = run.firstIndex + run.indexCount;
+                    m_lastSubmittedTriangles += run.indexCount / 3;
                 }
                 if (!m_runCounts.empty())
                     m_gl->glMultiDrawElements(GL_TRIANGLES, m_runCounts.data(), GL_UNSIGNED_INT,
                                               m_runStarts.data(), GLsizei(m_runCounts.size()));
-            };
-            if (skipRuns) {
-                drawRuns([&](size_t r) {
-                    const bool kept = keepCcw ? facings[r].mayCcw : facings[r].mayCw;
-                    m_lastSkippedRuns += kept ? 0 : 1;
-                    return kept;
-                });
-            } else {
-                m_gl->glDrawElements(GL_TRIANGLES, mainCount, GL_UNSIGNED_INT, nullptr);
             }
-            ++m_lastCulledDraws;
-            if (mesh->caps.empty())
-                return drawOthers();
-            const WindowRect viewport {x, y, x + width, y + height};
-            WindowRect bounds = viewport;
-            if (m_scissor) {
-                const std::array<int, 4> &sc = *m_scissor;
-                bounds = {std::max(bounds.x0, sc[0]), std::max(bounds.y0, sc[1]),
-                          std::min(bounds.x1, sc[0] + sc[2]), std::min(bounds.y1, sc[1] + sc[3])};
-            }
-            if (bounds.empty())
-                return drawOthers();
-            const WindowRect hole =
-                holeWindow(mesh->caps, mesh->outward, eyeObject, objectToClip, viewport, bounds);
-            if (hole.empty())
-                return drawOthers();
-            m_gl->glEnable(GL_SCISSOR_TEST);
-            m_gl->glScissor(hole.x0, hole.y0, hole.x1 - hole.x0, hole.y1 - hole.y0);
-            m_gl->glCullFace(outside);
-            // Only the runs of triangles whose window bounds meet the hole window and that may
-            // face the eye the way this pass keeps, contiguous runs in one list.
-            drawRuns([&](size_t r) {
-                if (skipRuns && !(keepCcw ? facings[r].mayCw : facings[r].mayCcw)) {
-                    ++m_lastSkippedRuns;
-                    return false;
-                }
-                return boxMeetsWindow(mesh->runs[r].lo, mesh->runs[r].hi, objectToClip, viewport, hole);
-            });
             m_gl->glCullFace(inside);
             if (m_scissor) {
                 const std::array<int, 4> &sc = *m_scissor;

@@ -77,9 +77,10 @@ struct RenderOptions
     /// false is for the tests and `phong-bench frame --no-winding`.
     bool sideByWinding = true;
     /// With cullHidden: skip the runs of a mesh's triangles (core::MeshCulling::runs) that
-    /// face the eye only the culled way (core::runFacing), before the vertex stage rather than
-    /// after it. The same picture (tests/gl/culling_test.cpp); false is for the tests and
-    /// `phong-bench frame --no-run-cull`.
+    /// face the eye only the culled way (core::runFacing), and of the other runs submit only
+    /// the triangles that may show the winding each pass keeps (the hole pass: also only those
+    /// within the hole window), before the vertex stage rather than after it. The same picture
+    /// (tests/gl/culling_test.cpp); false is for the tests and `phong-bench frame --no-run-cull`.
     bool skipFacingAway = true;
 
     /// Interactive overlays, drawn after the scene in the same pass with the depth test off:
@@ -219,6 +220,11 @@ public:
     /// Runs of triangles the last render skipped because they face the eye only the culled
     /// way (RenderOptions::skipFacingAway; both passes of an open mesh); for tests.
     int lastSkippedRuns() const { return m_lastSkippedRuns; }
+    /// Triangles the last render submitted in the culled draws (pass 1 and the hole pass).
+    /// With skipFacingAway only those of the runs kept that may show the winding each pass
+    /// keeps, and in the hole pass only those whose window bounds meet the hole window; for
+    /// tests and the performance notes.
+    long long lastSubmittedTriangles() const { return m_lastSubmittedTriangles; }
     int lastDraws() const { return m_lastDraws; }
     /// The shadow maps of the last frame, by scene light index (kind None: unshadowed), and
     /// how many passes over points of the lights the last renderToImage accumulated (1: none).
@@ -268,6 +274,12 @@ private:
         /// the culling runs keep their offsets; they are drawn every face, by the plane.
         int normalSide = 0;
         int mainCount = 0;
+        /// With runs: the vertex array drawObjects draws its per-frame triangle lists through
+        /// (the same vertices, an index buffer of its own), the triangles [0, mainCount) in
+        /// draw order, and with caps the positions (the hole pass's window test).
+        unsigned listVao = 0;
+        std::vector<std::uint32_t> indices;
+        std::vector<glm::vec3> positions;
     };
     /// A program and the uniform state it holds, so that an unchanged value is not sent again.
     struct ProgramEntry
@@ -387,8 +399,10 @@ private:
     int m_lastWindingDraws = 0;
     int m_lastHoleDraws = 0;
     int m_lastSkippedRuns = 0;
+    long long m_lastSubmittedTriangles = 0;
     std::vector<core::RunFacing> m_runFacings;  // drawObjects' per run, kept likewise
-    std::vector<GLsizei> m_runCounts;      // drawRuns' glMultiDrawElements lists, kept to
+    std::vector<std::uint32_t> m_triangleList;  // its triangle lists, likewise
+    std::vector<GLsizei> m_runCounts;      // the hole pass's glMultiDrawElements lists, kept to
     std::vector<const void *> m_runStarts;  // spare an allocation per draw
     /// The scissor box render() has set around drawObjects (Compare halves), else none.
     std::optional<std::array<int, 4>> m_scissor;
