@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <map>
 
 namespace core {
@@ -67,6 +69,44 @@ Mesh makeCube()
             m.indices.insert(m.indices.end(), {base, base + 2, base + 1, base, base + 3, base + 2});
     }
     return m;
+}
+
+void positionBounds(const std::vector<glm::vec3> &positions, glm::vec3 &lo, glm::vec3 &hi)
+{
+    // Four positions (twelve floats) per step into three vectors of four running bounds each
+    // (GCC's and Clang's vector extension: one compare and one select per four floats); lane
+    // j of vector w holds coordinate (4w + j) % 3. Then the lanes of each coordinate
+    // together, and the last positions one by one. `x < b ? x : b` never lets a NaN in.
+    using Float4 = float __attribute__((vector_size(16)));
+    const float inf = std::numeric_limits<float>::infinity();
+    Float4 least[3], most[3];
+    for (int w = 0; w < 3; ++w) {
+        least[w] = Float4 {inf, inf, inf, inf};
+        most[w] = -least[w];
+    }
+    static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "positions are packed floats");
+    const float *f = positions.empty() ? nullptr : &positions[0].x;
+    const size_t n = positions.size() * 3, whole = n / 12 * 12;
+    for (size_t i = 0; i < whole; i += 12)
+        for (int w = 0; w < 3; ++w) {
+            Float4 x;
+            std::memcpy(&x, f + i + size_t(4 * w), sizeof(x));
+            least[w] = x < least[w] ? x : least[w];
+            most[w] = most[w] < x ? x : most[w];
+        }
+    lo = glm::vec3(inf);
+    hi = glm::vec3(-inf);
+    for (int w = 0; w < 3; ++w)
+        for (int j = 0; j < 4; ++j) {
+            const int c = (4 * w + j) % 3;
+            lo[c] = least[w][j] < lo[c] ? least[w][j] : lo[c];
+            hi[c] = hi[c] < most[w][j] ? most[w][j] : hi[c];
+        }
+    for (size_t i = whole; i < n; ++i) {
+        const int c = int(i % 3);
+        lo[c] = f[i] < lo[c] ? f[i] : lo[c];
+        hi[c] = hi[c] < f[i] ? f[i] : hi[c];
+    }
 }
 
 Mesh makeBuiltin(const Geometry &g)

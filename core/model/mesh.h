@@ -27,6 +27,11 @@ Mesh makeCube();
 /// yields an empty mesh (model import fills it).
 Mesh makeBuiltin(const Geometry &g);
 
+/// Per coordinate, the least and the greatest of `positions` (a NaN coordinate is passed
+/// over; none: lo = +∞, hi = −∞). Exact, in float, and written so that the compiler can run it
+/// on four floats at once: the scene's boxes and the variant key read it every frame.
+void positionBounds(const std::vector<glm::vec3> &positions, glm::vec3 &lo, glm::vec3 &hi);
+
 /// True when the mesh is a closed, consistently oriented surface: after welding vertices at
 /// the same position (to within 1e-6 of the largest coordinate, so a UV seam or a split
 /// vertex of an imported model counts as one vertex) and dropping triangles that collapse to

@@ -161,9 +161,14 @@ bool objectReachesFar(const Scene &scene, size_t index, const MeshList *meshes)
 {
     const Object &object = scene.objects[index];
     double radius = 1.0;
-    if (const Mesh *mesh = object.geometry.kind == GeometryKind::File ? meshAt(meshes, index) : nullptr)
-        for (const glm::vec3 &q : mesh->positions)
-            radius = std::max({radius, double(std::abs(q.x)), double(std::abs(q.y)), double(std::abs(q.z))});
+    if (const Mesh *mesh = object.geometry.kind == GeometryKind::File ? meshAt(meshes, index) : nullptr) {
+        // The largest |coordinate| is the largest |bound| of a coordinate with any (not NaN).
+        glm::vec3 lo, hi;
+        positionBounds(mesh->positions, lo, hi);
+        for (int c = 0; c < 3; ++c)
+            if (lo[c] <= hi[c])
+                radius = std::max({radius, double(std::abs(lo[c])), double(std::abs(hi[c]))});
+    }
     const double extent =
         maxAbs(object.transform.translate) + 1.7320508075688772 * maxAbs(object.transform.scale) * radius;
     return !(extent <= kPlainFar);

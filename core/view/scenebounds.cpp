@@ -26,12 +26,9 @@ std::optional<Box> objectBox(const Object &object, const Mesh *mesh)
     case GeometryKind::File: {
         if (!mesh || mesh->positions.empty())
             return std::nullopt;
-        Box b {Vec3(std::numeric_limits<double>::infinity()), Vec3(-std::numeric_limits<double>::infinity())};
-        for (const glm::vec3 &p : mesh->positions) {
-            b.lo = glm::min(b.lo, Vec3(p));
-            b.hi = glm::max(b.hi, Vec3(p));
-        }
-        return b;
+        glm::vec3 lo, hi;
+        positionBounds(mesh->positions, lo, hi);
+        return Box {Vec3(lo), Vec3(hi)};
     }
     }
     return std::nullopt;

@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <utility>
 #include <vector>
@@ -264,3 +266,43 @@ TEST(MeshHoles, anInconsistentOrientationHasNoCaps)
 }
 
 }  // namespace
+
+TEST(PositionBounds, areTheLeastAndGreatestOfEachCoordinatePassingOverNaNForEveryCount)
+{
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    std::vector<glm::vec3> positions;
+    glm::vec3 lo, hi;
+    core::positionBounds(positions, lo, hi);
+    EXPECT_EQ(lo, glm::vec3(inf));
+    EXPECT_EQ(hi, glm::vec3(-inf));
+    // Every count from 1 to 40 (whole steps of four positions and the rest), the extremes
+    // at every place in turn, NaN coordinates among them.
+    for (size_t count = 1; count <= 40; ++count) {
+        positions.clear();
+        for (size_t i = 0; i < count; ++i)
+            positions.push_back({std::sin(1.3f * float(i)), std::cos(0.7f * float(i)), 0.25f * float(i % 5)});
+        for (size_t at = 0; at < count; ++at) {
+            std::vector<glm::vec3> p = positions;
+            p[at] = {-1e30f, 1e30f, nan};
+            if (at + 1 < count)
+                p[at + 1].x = nan;
+            glm::vec3 want(inf), wantHi(-inf);
+            for (const glm::vec3 &q : p)
+                for (int c = 0; c < 3; ++c)
+                    if (!std::isnan(q[c])) {
+                        want[c] = std::min(want[c], q[c]);
+                        wantHi[c] = std::max(wantHi[c], q[c]);
+                    }
+            core::positionBounds(p, lo, hi);
+            EXPECT_EQ(lo, want) << count << " " << at;
+            EXPECT_EQ(hi, wantHi) << count << " " << at;
+            EXPECT_EQ(lo.x, -1e30f);
+            EXPECT_EQ(hi.y, 1e30f);
+        }
+    }
+    // Infinite coordinates are bounds like any other.
+    positions = {{inf, 0.0f, -inf}, {1.0f, 2.0f, 3.0f}};
+    core::positionBounds(positions, lo, hi);
+    EXPECT_EQ(lo, glm::vec3(1.0f, 0.0f, -inf));
+    EXPECT_EQ(hi, glm::vec3(inf, 2.0f, 3.0f));
+}
