@@ -18,16 +18,15 @@ std::optional<BoundingSphere> worldBoundingSphere(const Object &object, const Me
     case GeometryKind::Plane:
         lo.y = hi.y = 0.0;
         break;
-    case GeometryKind::File:
+    case GeometryKind::File: {
         if (!mesh || mesh->positions.empty())
             return std::nullopt;
-        lo = Vec3(std::numeric_limits<double>::infinity());
-        hi = -lo;
-        for (const glm::vec3 &p : mesh->positions) {
-            lo = glm::min(lo, Vec3(p));
-            hi = glm::max(hi, Vec3(p));
-        }
+        glm::vec3 meshLo, meshHi;
+        positionBounds(mesh->positions, meshLo, meshHi);
+        lo = Vec3(meshLo);
+        hi = Vec3(meshHi);
         break;
+    }
     }
     const glm::dmat4 m = modelMatrix(object.transform);
     if (object.geometry.kind == GeometryKind::Sphere) {

@@ -23,12 +23,10 @@ std::uint64_t spreadBits(std::uint64_t v)
 MeshCulling prepareCulling(const Mesh &mesh)
 {
     MeshCulling g;
-    g.lo = glm::dvec3(std::numeric_limits<double>::infinity());
-    g.hi = -g.lo;
-    for (const glm::vec3 &p : mesh.positions) {
-        g.lo = glm::min(g.lo, glm::dvec3(p));
-        g.hi = glm::max(g.hi, glm::dvec3(p));
-    }
+    glm::vec3 lo, hi;
+    positionBounds(mesh.positions, lo, hi);
+    g.lo = glm::dvec3(lo);
+    g.hi = glm::dvec3(hi);
     // A surface without volume (a plane: mesh + cap enclose nothing) has no outside to cull
     // from, and one with many holes would have its second pass cover most of it.
     SurfaceTopology topology = surfaceTopology(mesh);
@@ -46,6 +44,7 @@ MeshCulling prepareCulling(const Mesh &mesh)
         // Runs of nearby triangles: sort by the direction the triangle faces, then by the
         // Morton code of its centroid.
         std::vector<std::tuple<int, std::uint64_t, std::uint32_t>> order(n);
+        std::vector<glm::dvec4> planeOf(n, glm::dvec4(0.0));  // by the mesh's own triangle order
         const glm::dvec3 scale = 2097151.0 / glm::max(size, glm::dvec3(1e-30));
         for (size_t t = 0; t < n; ++t) {
             glm::dvec3 c(0.0);
@@ -58,6 +57,9 @@ MeshCulling prepareCulling(const Mesh &mesh)
             const glm::dvec3 a(mesh.positions[mesh.indices[t * 3]]), b(mesh.positions[mesh.indices[t * 3 + 1]]),
                 d(mesh.positions[mesh.indices[t * 3 + 2]]);
             const glm::dvec3 f = glm::cross(b - a, d - a), m = glm::abs(f);
+            const double length = glm::length(f);
+            if (length > 0.0 && std::isfinite(length))
+                planeOf[t] = glm::dvec4(f / length, glm::dot(f / length, a));
             const int axis = m.x >= m.y && m.x >= m.z ? 0 : m.y >= m.z ? 1 : 2;
             const int bucket = axis * 2 + (f[axis] < 0.0 ? 1 : 0);
             order[t] = {bucket, spreadBits(std::uint64_t(q.x)) | spreadBits(std::uint64_t(q.y)) << 1 |
@@ -87,15 +89,9 @@ MeshCulling prepareCulling(const Mesh &mesh)
             }
             g.runs.push_back(run);
         }
-        g.planes.resize(n, glm::dvec4(0.0));
-        for (size_t t = 0; t < n; ++t) {
-            const glm::dvec3 a(mesh.positions[g.indices[t * 3]]), b(mesh.positions[g.indices[t * 3 + 1]]),
-                c(mesh.positions[g.indices[t * 3 + 2]]);
-            const glm::dvec3 f = glm::cross(b - a, c - a);
-            const double length = glm::length(f);
-            if (length > 0.0 && std::isfinite(length))
-                g.planes[t] = glm::dvec4(f / length, glm::dot(f / length, a));
-        }
+        g.planes.resize(n);
+        for (size_t k = 0; k < n; ++k)
+            g.planes[k] = planeOf[std::get<2>(order[k])];
         // Each run's cone of normals: the mean direction of its triangles' unit normals and
         // how far the farthest strays from it.
         for (MeshCulling::Run &run : g.runs) {
@@ -124,11 +120,11 @@ MeshCulling prepareCulling(const Mesh &mesh)
 
 namespace {
 
-/// runFacing's margin for `run` seen from `eye`.
-double runMargin(const MeshCulling::Run &run, const glm::dvec3 &eye)
+/// The greatest distance from `eye` to a corner of the run's box (runFacing's margin is
+/// kRunFacingMargin times it).
+double farthestCorner(const MeshCulling::Run &run, const glm::dvec3 &eye)
 {
-    const glm::dvec3 far = glm::max(glm::abs(eye - run.lo), glm::abs(eye - run.hi));
-    return kRunFacingMargin * glm::length(far);
+    return glm::length(glm::max(glm::abs(eye - run.lo), glm::abs(eye - run.hi)));
 }
 
 }  // namespace
@@ -143,8 +139,7 @@ std::optional<RunFacing> coneFacing(const MeshCulling::Run &run, const glm::dvec
     const glm::dvec3 centre = 0.5 * (run.lo + run.hi), half = 0.5 * (run.hi - run.lo);
     const double reach = glm::dot(glm::abs(run.axis), half);
     const double along = glm::dot(run.axis, eye - centre);
-    const glm::dvec3 far = glm::max(glm::abs(eye - run.lo), glm::abs(eye - run.hi));
-    const double distance = glm::length(far);
+    const double distance = farthestCorner(run, eye);
     const double margin = kRunFacingMargin * distance;
     // Rounding of the stored planes and of s (relative 1e-16), with room to spare.
     const double slack = 1e-9 * (distance + glm::length(glm::abs(eye)) +
@@ -152,9 +147,9 @@ std::optional<RunFacing> coneFacing(const MeshCulling::Run &run, const glm::dvec
     const double lower = along - reach - run.spread * distance;
     const double upper = along + reach + run.spread * distance;
     if (lower > margin + slack)
-        return RunFacing {true, false, run.withArea, 0};
+        return RunFacing {run.withArea, 0};
     if (upper < -(margin + slack))
-        return RunFacing {false, true, 0, run.withArea};
+        return RunFacing {0, run.withArea};
     return std::nullopt;  // not finite, or the cone straddles the eye: triangle by triangle
 }
 
@@ -163,7 +158,7 @@ RunFacing runFacing(const MeshCulling::Run &run, const std::vector<glm::dvec4> &
     if (const std::optional<RunFacing> byCone = coneFacing(run, eye))
         return *byCone;
     RunFacing facing;
-    const double margin = runMargin(run, eye);
+    const double margin = kRunFacingMargin * farthestCorner(run, eye);
     const size_t first = size_t(run.firstIndex / 3);
     const size_t count = std::min(size_t(run.indexCount / 3), planes.size() - std::min(first, planes.size()));
     std::uint32_t ccw = 0, cw = 0;
@@ -182,8 +177,6 @@ RunFacing runFacing(const MeshCulling::Run &run, const std::vector<glm::dvec4> &
     }
     facing.ccwTriangles = ccw & run.withArea;
     facing.cwTriangles = cw & run.withArea;
-    facing.mayCcw = facing.ccwTriangles != 0;
-    facing.mayCw = facing.cwTriangles != 0;
     return facing;
 }
 

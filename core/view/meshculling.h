@@ -67,10 +67,11 @@ MeshCulling prepareCulling(const Mesh &mesh);
 /// show the other, and of it only the triangles that may.
 struct RunFacing
 {
-    bool mayCcw = false, mayCw = false;
     /// Which of the run's triangles may show each winding: bit i for its triangle i (the one
-    /// at firstIndex + 3i). mayCcw is ccwTriangles != 0, mayCw likewise.
+    /// at firstIndex + 3i).
     std::uint32_t ccwTriangles = 0, cwTriangles = 0;
+    bool mayCcw() const { return ccwTriangles != 0; }
+    bool mayCw() const { return cwTriangles != 0; }
 };
 RunFacing runFacing(const MeshCulling::Run &run, const std::vector<glm::dvec4> &planes, const glm::dvec3 &eye);
 constexpr double kRunFacingMargin = 1e-3;

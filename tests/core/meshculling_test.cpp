@@ -183,15 +183,15 @@ TEST(MeshCulling, aRunShowsTheEyeOnlyTheWindingOfTheSideItIsOn)
     core::MeshCulling::Run run;
     const std::vector<glm::dvec4> planes = patchPlanes(4, run);
     const core::RunFacing front = core::runFacing(run, planes, {2.0, 2.0, 5.0});
-    EXPECT_TRUE(front.mayCcw);
-    EXPECT_FALSE(front.mayCw);
+    EXPECT_TRUE(front.mayCcw());
+    EXPECT_FALSE(front.mayCw());
     const core::RunFacing back = core::runFacing(run, planes, {2.0, 2.0, -5.0});
-    EXPECT_FALSE(back.mayCcw);
-    EXPECT_TRUE(back.mayCw);
+    EXPECT_FALSE(back.mayCcw());
+    EXPECT_TRUE(back.mayCw());
     // Far off to the side, still above the plane: the sign of the distance to the plane decides.
     const core::RunFacing grazing = core::runFacing(run, planes, {1e4, 0.0, 30.0});
-    EXPECT_TRUE(grazing.mayCcw);
-    EXPECT_FALSE(grazing.mayCw);
+    EXPECT_TRUE(grazing.mayCcw());
+    EXPECT_FALSE(grazing.mayCw());
 }
 
 TEST(MeshCulling, aRunSeenNearlyEdgeOnMayShowEitherWindingAndAMixedRunShowsBoth)
@@ -202,16 +202,16 @@ TEST(MeshCulling, aRunSeenNearlyEdgeOnMayShowEitherWindingAndAMixedRunShowsBoth)
     // rasteriser takes the side of a triangle seen edge-on from snapped vertices.
     const glm::dvec3 eye(100.0, 2.0, 0.5 * core::kRunFacingMargin * 100.0);
     const core::RunFacing edgeOn = core::runFacing(run, planes, eye);
-    EXPECT_TRUE(edgeOn.mayCcw);
-    EXPECT_TRUE(edgeOn.mayCw);
+    EXPECT_TRUE(edgeOn.mayCcw());
+    EXPECT_TRUE(edgeOn.mayCw());
     const core::RunFacing clear = core::runFacing(run, planes, {100.0, 2.0, 3.0 * core::kRunFacingMargin * 100.0});
-    EXPECT_TRUE(clear.mayCcw);
-    EXPECT_FALSE(clear.mayCw);
+    EXPECT_TRUE(clear.mayCcw());
+    EXPECT_FALSE(clear.mayCw());
     // One triangle turned over: the run may show both windings from either side.
     planes[5] = -planes[5];
     for (const double z : {5.0, -5.0}) {
         const core::RunFacing mixed = core::runFacing(run, planes, {2.0, 2.0, z});
-        EXPECT_TRUE(mixed.mayCcw && mixed.mayCw) << z;
+        EXPECT_TRUE(mixed.mayCcw() && mixed.mayCw()) << z;
     }
 }
 
@@ -222,16 +222,16 @@ TEST(MeshCulling, trianglesWithoutAreaShowNothingAndAnEyeNotFiniteShowsBoth)
     std::fill(planes.begin(), planes.end(), glm::dvec4(0.0));
     run.withArea = 0;
     const core::RunFacing none = core::runFacing(run, planes, {1.0, 1.0, 5.0});
-    EXPECT_FALSE(none.mayCcw || none.mayCw) << "a run of zero-area triangles: nothing to draw";
+    EXPECT_FALSE(none.mayCcw() || none.mayCw()) << "a run of zero-area triangles: nothing to draw";
     planes = patchPlanes(2, run);
     for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
         const core::RunFacing f = core::runFacing(run, planes, {1.0, bad, 5.0});
-        EXPECT_TRUE(f.mayCcw && f.mayCw) << bad << ": never skipped on a NaN";
+        EXPECT_TRUE(f.mayCcw() && f.mayCw()) << bad << ": never skipped on a NaN";
     }
     // An eye at 1e20 along the normal: still one winding, no overflow into a NaN.
     const core::RunFacing far = core::runFacing(run, planes, {1.0, 1.0, 1e20});
-    EXPECT_TRUE(far.mayCcw);
-    EXPECT_FALSE(far.mayCw);
+    EXPECT_TRUE(far.mayCcw());
+    EXPECT_FALSE(far.mayCw());
 }
 
 /// runFacing's bits decided here, triangle by triangle from the rule (s = n · eye − w shows
@@ -251,15 +251,13 @@ core::RunFacing facingOfEachTriangle(const core::MeshCulling::Run &run, const st
         f.ccwTriangles |= !(s <= -margin) ? 1u << i : 0u;
         f.cwTriangles |= !(s >= margin) ? 1u << i : 0u;
     }
-    f.mayCcw = f.ccwTriangles != 0;
-    f.mayCw = f.cwTriangles != 0;
     return f;
 }
 
 void expectSameFacing(const core::RunFacing &f, const core::RunFacing &exact, int k)
 {
-    EXPECT_EQ(f.mayCcw, exact.mayCcw) << k;
-    EXPECT_EQ(f.mayCw, exact.mayCw) << k;
+    EXPECT_EQ(f.mayCcw(), exact.mayCcw()) << k;
+    EXPECT_EQ(f.mayCw(), exact.mayCw()) << k;
     EXPECT_EQ(f.ccwTriangles, exact.ccwTriangles) << k;
     EXPECT_EQ(f.cwTriangles, exact.cwTriangles) << k;
 }
@@ -328,7 +326,7 @@ TEST(MeshCulling, aRunsConeOfNormalsDecidesItsFacingOnlyAsItsTrianglesWouldAndDe
     // Not finite: no cone answer, and the triangles say both.
     const glm::dvec3 nan(std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0);
     EXPECT_FALSE(core::coneFacing(run, nan).has_value());
-    EXPECT_TRUE(core::runFacing(run, c.planes, nan).mayCcw && core::runFacing(run, c.planes, nan).mayCw);
+    EXPECT_TRUE(core::runFacing(run, c.planes, nan).mayCcw() && core::runFacing(run, c.planes, nan).mayCw());
     // A run without a cone (all triangles without area) decides nothing by it.
     core::MeshCulling::Run flat;
     EXPECT_FALSE(core::coneFacing(flat, {0.0, 0.0, 5.0}).has_value());

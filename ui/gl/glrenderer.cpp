@@ -1005,11 +1005,12 @@ WindowRect holeWindow(const std::vector<glm::vec3> &caps, bool outward, const gl
     return r;
 }
 
-/// boxMeetsWindow for boxes and triangles against one rect, without a division:
-/// a point in front of the eye (clip w > 0) has its window x ≥ X exactly when
-/// (row 0 − u · row 3) · (p, 1) ≥ 0, u the clip x/w of X; likewise for the other three edges,
-/// each widened by a pixel as there. Points meet the rect unless all are in front of the eye
-/// and all beyond one edge.
+/// Whether the window bounds of a box or a triangle (object space) meet one rect, without a
+/// division: a point in front of the eye (clip w > 0) has its window x ≥ X exactly when
+/// (row 0 − u · row 3) · (p, 1) ≥ 0, u the clip x/w of X; likewise for the other three edges.
+/// Each edge is widened by a pixel, since a pixel is covered when its centre (i + 0.5) is
+/// inside. Points meet the rect unless all are in front of the eye and all beyond one edge
+/// (so a point behind the eye, which has no window position, meets it).
 class WindowPlanes
 {
 public:
@@ -1054,25 +1055,6 @@ public:
 private:
     std::array<glm::dvec4, 5> m_planes;
 };
-
-/// Whether the window bounds of the object-space box [lo, hi] meet `rect` (true when a corner
-/// cannot be projected).
-bool boxMeetsWindow(const glm::dvec3 &lo, const glm::dvec3 &hi, const glm::dmat4 &objectToClip,
-                    const WindowRect &viewport, const WindowRect &rect)
-{
-    glm::dvec2 wlo(std::numeric_limits<double>::infinity()), whi = -wlo;
-    for (int c = 0; c < 8; ++c) {
-        glm::dvec2 w;
-        if (!toWindow(objectToClip, viewport,
-                      {(c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z}, w))
-            return true;
-        wlo = glm::min(wlo, w);
-        whi = glm::max(whi, w);
-    }
-    // A pixel is covered when its centre (i + 0.5) is inside: widened by a pixel for rounding.
-    return whi.x + 1.0 >= rect.x0 && wlo.x - 1.0 <= rect.x1 && whi.y + 1.0 >= rect.y0 &&
-           wlo.y - 1.0 <= rect.y1;
-}
 
 }  // namespace
 
@@ -1426,8 +1408,9 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                 m_runCounts.clear();
                 m_runStarts.clear();
                 int end = -1;
+                const WindowPlanes window(objectToClip, viewport, hole);
                 for (const GpuMesh::Run &run : mesh->runs) {
-                    if (!boxMeetsWindow(run.lo, run.hi, objectToClip, viewport, hole))
+                    if (!window.meetsBox(run.lo, run.hi))
                         continue;
                     if (run.firstIndex == end) {
                         m_runCounts.back() += run.indexCount;
