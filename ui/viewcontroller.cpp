@@ -159,6 +159,14 @@ ViewController::ViewController(QMainWindow *window, QMenu *viewMenu, Document *d
                 [a, mode = mode](GizmoMode m) { a->setChecked(m == mode); });
     }
 
+    QAction *gizmos = viewMenu->addAction(tr("Show &Gizmos (lights, spot cones, handles, probe)"));
+    gizmos->setObjectName(QStringLiteral("showGizmosAction"));
+    gizmos->setCheckable(true);
+    gizmos->setChecked(m_viewport->showGizmos());
+    gizmos->setShortcut(QKeySequence(tr("Ctrl+Shift+G")));
+    connect(gizmos, &QAction::toggled, m_viewport, &Viewport::setShowGizmos);
+    connect(m_viewport, &Viewport::showGizmosChanged, gizmos, &QAction::setChecked);
+
     viewMenu->addSeparator();
     m_probeTool = viewMenu->addAction(tr("&Probe Tool (click a surface; Ctrl+click works always)"));
     m_probeTool->setCheckable(true);

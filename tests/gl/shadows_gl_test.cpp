@@ -434,6 +434,41 @@ TEST_F(ShadowsGlTest, theStillViewAccumulatesOverFramesToTheExactVAndThenDrawsNo
     EXPECT_FALSE(m_renderer.progressivePending());
 }
 
+TEST_F(ShadowsGlTest, theStillViewShowsThePcssPictureUntilItsPassesAreAllInNeverAPartialMean)
+{
+    // A mean of the first few passes is a staircase of hard shadows from a few points of the
+    // light (rings along the penumbra), which the view showed for seconds after every drag.
+    // Until the last pass is in, the still view shows the drag's one-pass PCSS picture; then
+    // the converged mean, which export gives too.
+    core::Scene s = sphereOnFloor(core::LightType::Point);
+    s.lights[1].radius = 0.5;
+    ui::RenderOptions pcss;
+    pcss.softShadows = ui::RenderOptions::SoftShadows::Pcss;
+    const core::Image dragged = gl(s, pcss);
+    ui::RenderOptions still;
+    still.softShadows = ui::RenderOptions::SoftShadows::Progressive;
+    still.shadowSamples = 4096;  // far more than one frame's budget of passes
+    int frames = 0;
+    for (; frames < 3; ++frames) {
+        const core::Image shown = gl(s, still);
+        ASSERT_TRUE(m_renderer.progressivePending());
+        ASSERT_GT(m_renderer.progressivePasses(), 0);
+        // The preview is kept as the window keeps its frame, in 8 bits: within half a step.
+        EXPECT_EQ(compare(shown, dragged, 0.5001 / 255.0).fractionWithin, 1.0)
+            << "frame " << frames << " after " << m_renderer.progressivePasses() << " passes";
+    }
+    still.shadowSamples = 16;  // a new picture: converges in a few frames
+    core::Image shown;
+    do {
+        shown = gl(s, still);
+    } while (m_renderer.progressivePending() && ++frames < 1000);
+    ASSERT_FALSE(m_renderer.progressivePending());
+    ui::RenderOptions exported;
+    exported.shadowSamples = 16;
+    EXPECT_GE(compare(shown, gl(s, exported), 1.5 / 255.0).fractionWithin, 0.999);
+    EXPECT_LT(compare(shown, dragged, 0.5 / 255.0).fractionWithin, 0.999) << "the mean, not PCSS";
+}
+
 // The trade of docs/tradeoff.md ("Shadows"): map size × filter against the exact renderer, per
 // region. Printed; the laws checked are that accumulating converges (64 maps: ≥ 98 % of the
 // lit and umbra pixels and of the whole picture, ≥ 90 % of the penumbra's, at 1024 and up)

@@ -180,11 +180,13 @@ Outcome<GLuint> buildProgram(QOpenGLFunctions_3_3_Core *gl, const QByteArray &ve
 class GlRenderer::BackgroundCompiler
 {
 public:
+    /// `entry` describes the program (ProgramEntry::describing): what the GUI thread must
+    /// send it (shadow uniforms, the accumulation weight…); the built program inherits it.
     struct Job
     {
         std::string name;
         QByteArray vertex, fragment;
-        bool bakedLights = false;
+        ProgramEntry entry;
     };
     struct Result
     {
@@ -192,7 +194,7 @@ public:
         GLuint id = 0;
         QString log;
         double ms = 0.0;
-        bool bakedLights = false;
+        ProgramEntry entry;
     };
 
     Outcome<> start(QOpenGLContext *share, std::function<void()> ready)
@@ -277,7 +279,7 @@ private:
             }
             Result r;
             r.name = job.name;
-            r.bakedLights = job.bakedLights;
+            r.entry = std::move(job.entry);
             QElapsedTimer timer;
             timer.start();
             if (gl) {
@@ -356,10 +358,8 @@ void GlRenderer::adoptBackgroundBuilds()
         ProgramEntry &entry = m_programs[r.name];
         if (entry.id)
             m_gl->glDeleteProgram(entry.id);
-        entry = ProgramEntry {};
+        entry = std::move(r.entry);
         entry.id = r.id;
-        entry.baked = true;
-        entry.bakedLights = r.bakedLights;
         entry.lastUse = m_frameCounter;
     }
     evictBakedPrograms();
@@ -575,6 +575,18 @@ GlRenderer::ProgramEntry *GlRenderer::cachedProgram(const std::string &name)
     return it == m_programs.end() ? nullptr : &it->second;
 }
 
+GlRenderer::ProgramEntry GlRenderer::ProgramEntry::describing(const core::VariantKey &key, bool uber,
+                                                              const std::string &baked, bool accumulate)
+{
+    ProgramEntry entry;
+    entry.uber = uber;
+    entry.baked = !baked.empty();
+    entry.bakedLights = baked.find("#define BAKED_LIGHTS") != std::string::npos;
+    entry.shadows = key.shadows;
+    entry.accumulate = accumulate;
+    return entry;
+}
+
 GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bool uber,
                                                  const std::string &baked, RenderOptions::Bake mode,
                                                  bool accumulate, bool selfOnly, const std::string &bakedFallback)
@@ -587,7 +599,7 @@ GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bo
     // A baked program's cache name carries its constants: "scene:NAME\n#define BAKED_…".
     const std::string cacheName =
         std::string(passName(Pass::Scene)) + ":" + name + (baked.empty() ? "" : "\n" + baked);
-    const bool bakedLights = baked.find("#define BAKED_LIGHTS") != std::string::npos;
+    const ProgramEntry described = ProgramEntry::describing(key, uber, baked, accumulate);
     // What draws while this baked program is not ready or failed: the fallback's program (with
     // the same mode), or without one the uniform program.
     const auto fallback = [&] {
@@ -604,7 +616,7 @@ GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bo
         return fallback();
     if (!baked.empty() && mode == RenderOptions::Bake::Background && m_compiler) {
         m_compiler->request({cacheName, shaderSource(key, false, uber, baked, accumulate, selfOnly),
-                             shaderSource(key, true, uber, baked, accumulate, selfOnly), bakedLights});
+                             shaderSource(key, true, uber, baked, accumulate, selfOnly), described});
         return fallback();  // which Background requests too when missing
     }
     QElapsedTimer timer;
@@ -620,12 +632,8 @@ GlRenderer::ProgramEntry *GlRenderer::programFor(const core::VariantKey &key, bo
         m_lastError =
             QStringLiteral("shader variant %1: %2").arg(QString::fromStdString(name), built.error());
     ProgramEntry &entry = m_programs[cacheName];
+    entry = described;
     entry.id = id;
-    entry.uber = uber;
-    entry.baked = !baked.empty();
-    entry.bakedLights = bakedLights;
-    entry.shadows = key.shadows;
-    entry.accumulate = accumulate;
     entry.lastUse = m_frameCounter;
     if (!baked.empty()) {
         evictBakedPrograms();
@@ -1682,8 +1690,33 @@ bool GlRenderer::renderProgressive(const core::Scene &scene, int width, int heig
         p.meshGeneration = m_meshGeneration;
         p.passes = 0;
         p.total = std::min(options.shadowSamples, 4096);
+        p.previewValid = false;
     }
     bool ok = true;
+    // Until every pass is in, the view shows the one-pass PCSS picture (what the drag showed),
+    // drawn once into p.preview and copied each frame: a mean of the first few passes is a
+    // staircase of hard shadows from a few points of the light (rings at the penumbra), which
+    // showed for seconds after every drag. The converged mean replaces it in one step.
+    if (p.passes < p.total && !p.previewValid) {
+        if (!p.preview || p.preview->size() != size) {
+            QOpenGLFramebufferObjectFormat format;
+            format.setAttachment(QOpenGLFramebufferObject::Depth);
+            format.setInternalTextureFormat(GL_RGBA8);  // as the window's own framebuffer
+            p.preview = std::make_unique<QOpenGLFramebufferObject>(size, format);
+        }
+        if (p.preview->isValid()) {
+            RenderOptions previewOptions = options;
+            previewOptions.overlays = false;
+            previewOptions.softShadows = RenderOptions::SoftShadows::Pcss;
+            // The drag's programs: a baked one if it is there, no new compile for a preview.
+            if (previewOptions.bake != RenderOptions::Bake::Off)
+                previewOptions.bake = RenderOptions::Bake::IfReady;
+            p.preview->bind();
+            ok = render(scene, width, height, previewOptions);
+            m_gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previousFbo));
+            p.previewValid = ok;
+        }
+    }
     if (p.passes < p.total) {
         // The passes of renderToImage's accumulation (weight 1 each: the mean is Σ / passes),
         // a few per frame, uniforms only (no baked compile stalls a frame).
@@ -1712,6 +1745,19 @@ bool GlRenderer::renderProgressive(const core::Scene &scene, int width, int heig
         }
     }
     m_lastAccumulatedPasses = p.passes;
+    const Frame frame {scene, width, height, options,
+                       viewRects(options.layout, width, height, options.termView)};
+    if (p.passes < p.total && p.previewValid) {
+        m_gl->glBindFramebuffer(GL_READ_FRAMEBUFFER, p.preview->handle());
+        m_gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(previousFbo));
+        m_gl->glDisable(GL_SCISSOR_TEST);
+        m_gl->glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        m_gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previousFbo));
+        m_gl->glViewport(0, 0, width, height);
+        ok = overlayPass(frame);
+        m_gl->glViewport(0, 0, width, height);
+        return ok;
+    }
 
     // Resolve: the mean of the passes, clamped, encoded and laid over the background by the
     // coverage, as renderToImage does on the CPU.
@@ -1778,8 +1824,6 @@ void main()
     m_gl->glBindTexture(GL_TEXTURE_2D, 0);
     m_gl->glUseProgram(0);
     m_gl->glEnable(GL_DEPTH_TEST);
-    const Frame frame {scene, width, height, options,
-                       viewRects(options.layout, width, height, options.termView)};
     ok = overlayPass(frame);
     m_gl->glViewport(0, 0, width, height);
     return ok;

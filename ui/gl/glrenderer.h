@@ -107,7 +107,8 @@ struct RenderOptions
     /// blockers cast (the viewport, and renderToImage with overlays).
     ///   Progressive (the viewport while the view is still): render() accumulates the same
     ///   passes as Accumulated into a float target it keeps across frames, a few per call
-    ///   (GlRenderer::progressivePending), and shows their mean; any change of the scene, the
+    ///   (GlRenderer::progressivePending); until the last is in it shows the one-pass Pcss
+    ///   picture (drawn once, kept in 8 bits), then their mean; any change of the scene, the
     ///   options or the size starts again; once `shadowSamples` passes are in, a render()
     ///   adds none and only shows the result.
     enum class SoftShadows { Accumulated, Pcss, Progressive };
@@ -293,6 +294,12 @@ private:
         long long lastUse = 0;                 ///< frame counter of the last draw (baked programs' LRU)
         std::map<std::string, int> locations;  ///< by uniform name (−1: not active)
         std::map<int, std::vector<unsigned char>> values;  ///< by location: bytes last sent
+        /// The flags of the program built for these arguments of programFor (no id yet): the
+        /// one description a build on this thread and a background build both take, so a
+        /// background-built program is sent the same uniforms (a baked HAS_SHADOWS program
+        /// without its shadow uniforms drew no shadow in the still viewport).
+        static ProgramEntry describing(const core::VariantKey &key, bool uber, const std::string &baked,
+                                       bool accumulate);
     };
     enum class UniformKind { Float, Vec2, Vec3, Vec4, Mat3, Mat4, Int };
 
@@ -458,6 +465,9 @@ private:
     struct ProgressiveState
     {
         std::unique_ptr<QOpenGLFramebufferObject> target;  ///< RGBA32F + depth: Σ (colour, 1)
+        /// RGBA8 + depth: the one-pass PCSS picture shown until the passes are all in.
+        std::unique_ptr<QOpenGLFramebufferObject> preview;
+        bool previewValid = false;
         bool active = false;
         core::Scene scene;
         RenderOptions options;  ///< the fields that change the picture (overlays excluded)

@@ -269,6 +269,15 @@ void Viewport::setTermView(core::TermView view)
     requestFrame();
 }
 
+void Viewport::setShowGizmos(bool on)
+{
+    if (on == m_showGizmos)
+        return;
+    m_showGizmos = on;
+    emit showGizmosChanged(on);
+    requestFrame();
+}
+
 void Viewport::setTermExposure(double exposure)
 {
     if (!(exposure > 0.0) || !std::isfinite(exposure) || float(exposure) == m_options.termExposure)
@@ -291,9 +300,9 @@ void Viewport::setGizmoMode(GizmoMode mode)
 int Viewport::transformHandleAt(const QPointF &pos) const
 {
     const int object = m_document->selectedObject();
-    if (object < 0 || object >= int(m_document->scene().objects.size()) ||
+    if (!m_showGizmos || object < 0 || object >= int(m_document->scene().objects.size()) ||
         m_options.layout == ViewLayout::FourUp)
-        return -1;
+        return -1;  // hidden handles are not grabbed
     const ViewRect r = rects().front();
     const core::Camera &camera = m_document->scene().camera;
     const core::Transform &t = m_document->scene().objects[size_t(object)].transform;
@@ -455,7 +464,7 @@ void Viewport::paintGl()
     syncMeshes();
     const qreal dpr = devicePixelRatioF();
     RenderOptions options = m_options;
-    options.overlays = true;
+    options.overlays = m_showGizmos;
     const bool settled =
         !m_bakeSettle.isActive() && m_drag == Drag::None && m_document->interactionKey().isEmpty();
     options.bake = settled ? RenderOptions::Bake::Background : RenderOptions::Bake::IfReady;
@@ -620,6 +629,8 @@ std::optional<QPointF> Viewport::gizmoPosition(int index, const QPointF &near) c
 
 int Viewport::gizmoAt(const QPointF &pos) const
 {
+    if (!m_showGizmos)
+        return -1;  // hidden gizmos are not grabbed
     int best = -1;
     double bestDistance = kPickRadius;
     for (size_t i = 0; i < m_document->scene().lights.size(); ++i) {

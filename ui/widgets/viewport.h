@@ -91,6 +91,11 @@ public:
     /// The term views' exposure (RenderOptions::termExposure), > 0; default 1.
     double termExposure() const { return m_options.termExposure; }
     void setTermExposure(double exposure);
+    /// The editing aids drawn over the picture (light gizmos and spot cones, the selected
+    /// object's handles, the probe's arrows; RenderOptions::overlays). On by default; off, the
+    /// still view is the export's picture (tests/gl/liveview_test.cpp).
+    bool showGizmos() const { return m_showGizmos; }
+    void setShowGizmos(bool on);
     /// The labels drawn over the picture (four-up quadrants, A/B halves, term view).
     ViewLabels *labels() const { return m_labels; }
 
@@ -181,6 +186,7 @@ signals:
     void termViewChanged(core::TermView view);
     void gizmoModeChanged(GizmoMode mode);
     void probeToolChanged(bool on);
+    void showGizmosChanged(bool on);
 
 protected:
     void resizeEvent(QResizeEvent *event) override;
@@ -228,6 +234,7 @@ private:
     core::SceneSphere m_dragBounds;
     // Probe: where it was placed (surface point and raw normal), and on which compare side.
     bool m_probeTool = false;
+    bool m_showGizmos = true;
     Probe m_probe;
     glm::dvec3 m_probeNormal {0.0};
     bool m_probeOnCompareSide = false;
