@@ -20,7 +20,7 @@
 // keeps its contact shadow; every receiver compares with a slope-scaled bias of 2.5 texels ·
 // tan(angle between n and the light) (a mesh's and a plane's own texels are its own depth).
 //
-// SHADOW_SELF_ONLY (with HAS_SOFT_SHADOWS): the variant GlRenderer draws a convex builtin
+// SHADOW_SELF_ONLY (with HAS_SOFT_SHADOWS): the variant GlRenderer draws a sphere or a cube
 // with outside the footprint of every other caster: its own soft terminator, no lookup.
 
 #ifdef HAS_SHADOWS
@@ -34,7 +34,7 @@ uniform mat4 shadowMatrix[MAX_SHADOW_LAYERS];
 uniform vec4 shadowParamA[NUM_LIGHTS];
 uniform vec4 shadowParamB[NUM_LIGHTS];
 uniform vec2 shadowParamC[NUM_LIGHTS];
-uniform int shadowSelfConvex;  // 1: the receiver is a convex builtin (its own terminator)
+uniform int shadowSelfConvex;  // 1: the receiver is a closed convex builtin (its own terminator)
 
 struct ShadowLookup
 {
@@ -90,12 +90,44 @@ float shadowPcf(vec2 uv, int layer, float ref)
 // N passes is a smooth V rather than a staircase of N steps of 1/N (at N = 64 a step is 4/255).
 uniform float shadowSubLight;
 #endif
+// Where light i's map sees the point q: its uv on `layer` and its metric.
+vec3 shadowProject(int i, int layer, vec3 q)
+{
+    vec4 b = shadowParamB[i];
+    float metric = int(shadowParamA[i].x + 0.5) == 1 ? dot(q, b.xyz) : length(q - b.xyz);
+    vec4 c = shadowMatrix[layer] * vec4(q, 1.0);
+    return vec3(c.xy / c.w * 0.5 + 0.5, metric);
+}
+
+// The receiver's own tangent plane in the map (receiver-plane depth bias, Isidoro 2006): at
+// uv + δ the plane through p with normal n has the stored depth ref + dot(g, δ), to first
+// order; g from two points a texel away from p along the plane. PCSS's search and filter
+// reach up to 32 texels: without it a receiver seen at a slant found its own nearer texels
+// there as blockers and shadowed itself (a floor under a light near it: V ≈ 0.84 everywhere).
+vec2 receiverPlaneGradient(int i, ShadowLookup s, vec3 p, vec3 n, vec2 c)
+{
+    vec3 t1 = normalize(cross(n, abs(n.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0)));
+    vec3 t2 = cross(n, t1);
+    float eps = max(s.texelAtP, 1e-30);
+    vec3 a = shadowProject(i, s.layer, p + eps * t1);
+    vec3 b = shadowProject(i, s.layer, p + eps * t2);
+    mat2 J = mat2(a.xy - s.uv, b.xy - s.uv);  // columns: uv per step along t1, t2
+    float det = determinant(J);
+    if (!(abs(det) > 1e-20))
+        return vec2(0.0);
+    // δ = J·k for steps k along (t1, t2), the metric changes by dm·k = dot(J⁻ᵀ·dm, δ).
+    vec2 dm = vec2(a.z - s.metric, b.z - s.metric);
+    vec2 g = transpose(inverse(J)) * dm * c.y;
+    return all(lessThan(abs(g), vec2(1e30))) ? g : vec2(0.0);
+}
+
 // PCSS (Fernando 2005): the mean depth of the blockers in the region of the map the light can
-// be seen through, then a filter as wide as the penumbra those blockers cast there.
+// be seen through, then a filter as wide as the penumbra those blockers cast there. g: the
+// receiver's plane (receiverPlaneGradient), so that its own texels are never blockers.
 // World sizes at the receiver: sun, search tan(θ/2)·(m − near), penumbra tan(θ/2)·(m − d_b);
 // sphere light, search R·(m − near)/near, penumbra R·(m − d_b)/d_b. `ref` and the raw values
 // are stored depths ((metric − m0) / range); c = (m0, 1 / range).
-float shadowPcss(ShadowLookup s, bool ortho, float size, float nearMetric, vec2 c, float ref)
+float shadowPcss(ShadowLookup s, bool ortho, float size, float nearMetric, vec2 c, float ref, vec2 g)
 {
     float mapSize = float(textureSize(shadowDepths, 0).x);
     float nearM = max(nearMetric, 1e-30);
@@ -105,8 +137,9 @@ float shadowPcss(ShadowLookup s, bool ortho, float size, float nearMetric, vec2 
     float blockers = 0.0, blockerSum = 0.0;
     for (int y = 0; y < 2; ++y)
         for (int x = 0; x < 2; ++x) {
-            float t = textureLod(shadowDepths, vec3(s.uv + (vec2(x, y) - 0.5) * search, float(s.layer)), 0.0).r;
-            if (t < ref) {
+            vec2 o = (vec2(x, y) - 0.5) * search;
+            float t = textureLod(shadowDepths, vec3(s.uv + o, float(s.layer)), 0.0).r;
+            if (t < ref + dot(g, o)) {
                 blockers += 1.0;
                 blockerSum += t;
             }
@@ -121,10 +154,11 @@ float shadowPcss(ShadowLookup s, bool ortho, float size, float nearMetric, vec2 
     // pixel, taken or not; this many kept the penumbra as close to the exact V as the 21
     // nearest-texel taps before them (tests/gl/shadows_gl_test.cpp, docs/performance.md).
     float lit = shadowPcf(s.uv, s.layer, ref);
+    float r = 0.95 * radius;
     const vec2 outer[8] = vec2[8](vec2(0.924, 0.383), vec2(0.383, 0.924), vec2(-0.383, 0.924), vec2(-0.924, 0.383),
                                   vec2(-0.924, -0.383), vec2(-0.383, -0.924), vec2(0.383, -0.924), vec2(0.924, -0.383));
     for (int k = 0; k < 8; ++k)
-        lit += shadowPcf(s.uv + outer[k] * (0.95 * radius), s.layer, ref);
+        lit += shadowPcf(s.uv + outer[k] * r, s.layer, clamp(ref + r * dot(g, outer[k]), 0.0, 1.0));
     return lit / 9.0;
 }
 
@@ -136,8 +170,9 @@ float convexSelfVisibility(float nl, float sinAlpha)
     return 0.5 + (x * sqrt(1.0 - x * x) + asin(x)) / 3.14159265358979;
 }
 
-// A convex receiver's own terminator: the part of light i (kind, size as shadowParamA) below
-// its tangent plane is hidden by the receiver itself. While dragging the whole light from its
+// A closed convex receiver's own terminator (a sphere, a cube; not a plane, which hides nothing
+// of a light from itself): the part of light i (kind, size as shadowParamA) below its tangent
+// plane is hidden by the receiver itself. While dragging the whole light from its
 // centre (l, d); in an accumulated pass the share of it that the pass's point stands for (size
 // size·shadowSubLight around that point: a hard 0 or 1 as the share shrinks). 1 for other
 // receivers and hard lights.
@@ -194,10 +229,17 @@ float visibility(int i, vec3 p, vec3 n, vec3 l, float d)
     float ref = clamp((s.metric - bias - c.x) * c.y, 0.0, 1.0);
 #ifdef HAS_SOFT_SHADOWS
     if (size > 0.0) {
+        // Only where the receiver's plane cuts the light (its sphere; a sun's cone): there part
+        // of the light sees the receiver edge-on and PCSS's wide search met its own texels. A
+        // sphere's or a cube's own surface is never in front of it in the map (their faces
+        // turned to the light are not drawn; selfVisibility is their own shadow).
+        float nl = abs(dot(n, l));
+        bool cut = kind == 1 ? nl < size / sqrt(1.0 + size * size) : nl * d < size;
+        vec2 g = shadowSelfConvex == 0 && cut ? receiverPlaneGradient(i, s, p, n, c) : vec2(0.0);
 #ifndef ACCUMULATE
-        return self * shadowPcss(s, kind == 1, size, shadowParamB[i].w, c, ref);
+        return self * shadowPcss(s, kind == 1, size, shadowParamB[i].w, c, ref, g);
 #else
-        return self * shadowPcss(s, kind == 1, size * shadowSubLight, shadowParamB[i].w, c, ref);
+        return self * shadowPcss(s, kind == 1, size * shadowSubLight, shadowParamB[i].w, c, ref, g);
 #endif
     }
 #endif

@@ -58,6 +58,11 @@ bool isConvexBuiltin(const Object &object)
     return object.geometry.kind != GeometryKind::File;
 }
 
+bool isClosedConvexBuiltin(const Object &object)
+{
+    return object.geometry.kind == GeometryKind::Sphere || object.geometry.kind == GeometryKind::Cube;
+}
+
 bool hasSoftShadows(const Light &light)
 {
     if (usesField(light.type, kFieldRadius))

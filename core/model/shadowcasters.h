@@ -26,6 +26,12 @@ std::optional<BoundingSphere> worldBoundingSphere(const Object &object, const Me
 /// transform) — it never hides a point of its own surface from a light the point faces, so
 /// a hard light's self-shadow is already the n·l > 0 of the equation.
 bool isConvexBuiltin(const Object &object);
+/// Whether a builtin is a closed convex solid (sphere, cube under any transform): the part of
+/// a finite light below the tangent plane at a point of its surface is hidden by the solid
+/// itself (its soft terminator). Not a plane: it is a surface without inside, and a ray from
+/// a point of it that goes below it meets it nowhere else (CONTRACT §4: the start does not
+/// count), so it hides no part of a light from itself (core/cpu/shadows.cpp does the same).
+bool isClosedConvexBuiltin(const Object &object);
 
 /// Whether some segment from a point in `receiver` to a point of `light` (its sphere of
 /// radius R, or for a directional light the cone of rays of half-angle θ/2 around l) can meet

@@ -469,6 +469,56 @@ TEST_F(ShadowsGlTest, theStillViewShowsThePcssPictureUntilItsPassesAreAllInNever
     EXPECT_LT(compare(shown, dragged, 0.5 / 255.0).fractionWithin, 0.999) << "the mean, not PCSS";
 }
 
+TEST_F(ShadowsGlTest, aPlaneHidesNoPartOfALightFromItselfWhenTheLightsSphereCutsIt)
+{
+    // A sphere light of radius 0.9 whose centre is 0.6 above the floor, beside a ball that
+    // casts (so the floor takes the shadowed program). A plane is a surface without inside: the
+    // part of the light below it stays seen from every point of it (CONTRACT §4; the CPU), so
+    // V = 1 on the floor away from the ball's shadow, not only within d ≤ R. The GL gave the
+    // plane a sphere's terminator (V ≈ 0.89 beyond the radius, a hard-edged bright disc), and
+    // PCSS took the floor's own nearer texels for blockers (V ≈ 0.84) until the receiver-plane
+    // bias (shadows.glsl, receiverPlaneGradient).
+    core::Scene s = sphereOnFloor(core::LightType::Point);
+    s.objects[0].transform.translate = {-1.0, 0.8, -0.5};
+    s.objects[0].transform.scale = core::Vec3(0.8);
+    s.lights[1].position = {1.2, 0.6, 0.6};
+    s.lights[1].radius = 0.9;
+    s.lights[1].attenuation = {1.0, 0.0, 0.0};
+    for (auto mode : {ui::RenderOptions::SoftShadows::Accumulated, ui::RenderOptions::SoftShadows::Pcss}) {
+        ui::RenderOptions view;
+        view.softShadows = mode;
+        view.termView = core::TermView::Visibility;
+        view.selectedLight = 1;
+        const core::Image v = gl(s, view);
+        // The floor on the light's side, beyond its radius, away from the ball (right of it).
+        int floorPixels = 0, seen = 0;
+        const core::Image exact = cpuImage(s);
+        for (int y = kH / 2; y < kH; ++y)
+            for (int x = kW / 2; x < kW; ++x) {
+                const float *px = v.pixel(x, y);
+                if (exact.pixel(x, y)[0] < 0.05f)
+                    continue;  // off the floor
+                ++floorPixels;
+                seen += px[0] >= 0.99f ? 1 : 0;
+            }
+        ASSERT_GT(floorPixels, kW * kH / 8);
+        // Measured: 98.9 % (a few pixels at the ball's shadow); 7 % before.
+        EXPECT_GE(seen, floorPixels * 98 / 100) << (mode == ui::RenderOptions::SoftShadows::Pcss ? "PCSS" : "accumulated");
+    }
+    // And the picture: within 4/255 of the exact renderer on that part of the floor.
+    const core::Image g = gl(s), c = cpuImage(s);
+    int near = 0, total = 0;
+    for (int y = kH / 2; y < kH; ++y)
+        for (int x = kW / 2; x < kW; ++x) {
+            ++total;
+            double d = 0.0;
+            for (int k = 0; k < 3; ++k)
+                d = std::max(d, double(std::abs(g.pixel(x, y)[k] - c.pixel(x, y)[k])));
+            near += d <= 4.0 / 255.0 ? 1 : 0;
+        }
+    EXPECT_GE(near, total * 99 / 100);
+}
+
 // The trade of docs/tradeoff.md ("Shadows"): map size × filter against the exact renderer, per
 // region. Printed; the laws checked are that accumulating converges (64 maps: ≥ 98 % of the
 // lit and umbra pixels and of the whole picture, ≥ 90 % of the penumbra's, at 1024 and up)

@@ -59,27 +59,6 @@ glm::dmat3 directionNormalMatrix(const glm::dmat4 &model)
 /// the passes further, docs/shadows.md has the figures).
 constexpr double kShadowSubLightScale = 1.5;
 
-/// Whether a convex builtin's own soft terminator can show under a finite light: not for a
-/// plane that the light's sphere (a sun: its cone of directions) lies wholly on one side of —
-/// on its lit side V's own part is 1 wherever the light's centre is above the surface, and on
-/// the other the term is 0 — and always for a sphere or a cube (their normals turn all round).
-bool terminatorCanShow(const core::Object &object, const glm::dmat4 &model, const core::Light &light)
-{
-    if (object.geometry.kind != core::GeometryKind::Plane)
-        return true;
-    const glm::dvec3 n = core::normalMatrix(model) * glm::dvec3(0.0, 1.0, 0.0);
-    const double len = glm::length(n);
-    if (!(len > 0.0) || !std::isfinite(len))
-        return true;
-    if (core::usesField(light.type, core::kFieldPosition)) {
-        const double h = glm::dot(n / len, light.position - glm::dvec3(model[3]));
-        return !(std::abs(h) >= light.radius);
-    }
-    const glm::dvec3 l = -light.direction / std::max(glm::length(light.direction), 1e-300);
-    const double half = 0.5 * glm::radians(std::clamp(light.angularDiameterDeg, 0.0, 90.0));
-    return !(std::abs(glm::dot(n / len, l)) >= std::sin(half));
-}
-
 QByteArray readResource(const QString &path)
 {
     QFile f(path);
@@ -1127,9 +1106,9 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
     // whose V = 1 is what the lookup would give there. The shadowed program draws first,
     // scissored to the footprint; the plain one then draws the rest, where the depth test
     // (LESS against the equal depth of the same triangles, gl_Position is invariant) keeps
-    // the footprint's pixels. A convex builtin under a finite light whose sphere (or cone)
-    // its surface can cut draws the rest with the SHADOW_SELF_ONLY variant instead: its own
-    // soft terminator, no lookup.
+    // the footprint's pixels. A sphere or a cube under a finite light draws the rest with the
+    // SHADOW_SELF_ONLY variant instead: its own soft terminator, no lookup (a plane has none:
+    // core::isClosedConvexBuiltin).
     core::VariantKey plainKey = sceneKey;
     plainKey.shadows = plainKey.softShadows = false;
     const bool splitShadows = !forcedKey && sceneKey.shadows;
@@ -1159,8 +1138,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
                 const ShadowMapPlan &plan = m_shadowPlans[li];
                 if (plan.kind == ShadowMapKind::None)
                     continue;
-                if (plan.size > 0.0 && core::isConvexBuiltin(o) &&
-                    terminatorCanShow(o, model, scene.lights[li]))
+                if (plan.size > 0.0 && core::isClosedConvexBuiltin(o))
                     needsSelf = true;
                 // No caster of this light can reach this receiver (a convex builtin is not its
                 // own): its lookups would all find V = 1.
@@ -1336,7 +1314,7 @@ bool GlRenderer::drawObjects(const core::Scene &scene, int x, int y, int width, 
             setUniform(*entry, "ks", UniformKind::Vec3, glm::value_ptr(m.ks));
             setUniform(*entry, "alpha", UniformKind::Float, &m.alpha);
             if (entry->shadows) {
-                const GLint convex = core::isConvexBuiltin(o) ? 1 : 0;
+                const GLint convex = core::isClosedConvexBuiltin(o) ? 1 : 0;
                 setUniform(*entry, "shadowSelfConvex", UniformKind::Int, &convex);
             }
             return true;
@@ -2144,7 +2122,7 @@ bool GlRenderer::shadowPass(const Frame &frame)
                 // hides that side from itself, and its outline (its shadow) is the same.
                 const double det = glm::determinant(glm::dmat3(model));
                 const bool backOnly =
-                    core::isConvexBuiltin(o) && mesh->cullable && std::isfinite(det) && det != 0.0;
+                    core::isClosedConvexBuiltin(o) && mesh->cullable && std::isfinite(det) && det != 0.0;
                 if (backOnly) {
                     m_gl->glEnable(GL_CULL_FACE);
                     m_gl->glFrontFace(mesh->outward == (det > 0.0) ? GL_CCW : GL_CW);
