@@ -1,76 +1,89 @@
 // The builtins' ray roots in object space (unit sphere, the square [−1, 1]² in y = 0, the cube
-// [−1, 1]³), shared by the shadow tracer (visibility: is there a root below tMax) and the path
-// tracer (the nearest root and its normal). `self`: the ray starts on this object, so the root
-// at the start never counts (a sphere's chord root q/a, a cube's other slab root; a plane is
-// never met again). Double precision, no Qt, no GL.
+// [−1, 1]³): the one intersection code of the CPU renderer (primary rays, float or double), the
+// shadow tracer (visibility: is there a root below tMax) and the path tracer (the nearest root
+// and its normal). `self`: the ray starts on this object, so the root at the start never counts
+// (a sphere's chord root q/a, a cube's other slab root; a plane is never met again). No Qt, no GL.
 #pragma once
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace core::builtin {
 
-using Vec3 = glm::dvec3;
+template<typename T>
+using Vec = glm::vec<3, T, glm::defaultp>;
 
-/// Nearest root of the unit sphere in (0, tMax); from a point on it (`self`) the chord's far
-/// root q/a, so the start itself never counts.
-inline bool sphereRoot(const Vec3 &o, const Vec3 &d, double tMax, bool self, double &tHit)
+/// Nearest root of the unit sphere |o + t·d| = 1 in (0, tMax), in the stable form (Ray Tracing
+/// Gems, ch. 7): the discriminant from the line's distance to the centre, the smaller root as
+/// c/q. From a point on the sphere (`self`) the chord's far root q/a, so the start never counts.
+/// The object-space normal at the root is o + t·d.
+template<typename T>
+inline bool sphereRoot(const Vec<T> &o, const Vec<T> &d, T tMax, bool self, T &tHit)
 {
-    const double a = glm::dot(d, d);
-    const double b = glm::dot(o, d);
-    const double c = glm::dot(o, o) - 1.0;
-    const Vec3 od = glm::cross(o, d);
-    const double disc = a - glm::dot(od, od);
-    if (!(disc >= 0.0) || !(a > 0.0))
+    const T a = glm::dot(d, d);
+    const T b = glm::dot(o, d);  // half of the usual b
+    const T c = glm::dot(o, o) - T(1);
+    // b² − a·c = a·(1 − |o × d|²/a): the squared distance of the line from the centre is
+    // |o × d|²/a, which keeps the digits that b² − a·c would cancel, and needs no division.
+    const Vec<T> od = glm::cross(o, d);
+    const T disc = a - glm::dot(od, od);
+    if (!(disc >= T(0)) || !(a > T(0)))
         return false;
-    const double q = -b - std::copysign(std::sqrt(disc), b);
-    double t;
+    const T q = -b - std::copysign(std::sqrt(disc), b);
+    T t;
     if (self) {
-        if (!(b < 0.0))
+        if (!(b < T(0)))
             return false;  // leaving the sphere: only the start point lies on the ray
         t = q / a;
     } else {
-        double t0 = q / a;
-        double t1 = q != 0.0 ? c / q : 0.0;
+        // Roots q/a and c/q of a·t² + 2b·t + c = 0 (q = 0 only when o is on the sphere, b = 0).
+        T t0 = q / a;
+        T t1 = q != T(0) ? c / q : T(0);
         if (t0 > t1)
             std::swap(t0, t1);
-        t = t0 > 0.0 ? t0 : t1;
+        t = t0 > T(0) ? t0 : t1;
     }
-    if (!(t > 0.0) || !(t < tMax))
+    if (!(t > T(0)) || !(t < tMax))
         return false;
     tHit = t;
     return true;
 }
 
-inline bool planeRoot(const Vec3 &o, const Vec3 &d, double tMax, bool self, double &tHit)
+/// The root in (0, tMax) of the square [−1, 1]² in y = 0; its normal is +y.
+template<typename T>
+inline bool planeRoot(const Vec<T> &o, const Vec<T> &d, T tMax, bool self, T &tHit)
 {
-    if (self || d.y == 0.0)
+    if (self || d.y == T(0))
         return false;
-    const double t = -o.y / d.y;
-    if (!(t > 0.0) || !(t < tMax))
+    const T t = -o.y / d.y;
+    if (!(t > T(0)) || !(t < tMax))
         return false;
-    if (!(std::abs(o.x + t * d.x) <= 1.0) || !(std::abs(o.z + t * d.z) <= 1.0))
+    if (!(std::abs(o.x + t * d.x) <= T(1)) || !(std::abs(o.z + t * d.z) <= T(1)))
         return false;
     tHit = t;
     return true;
 }
 
-/// The cube by slabs; the normal is the face the hit lies on. From a point on it (`self`) the
-/// slab root nearer 0 is the start and not counted.
-inline bool cubeRoot(const Vec3 &o, const Vec3 &d, double tMax, bool self, double &tHit, Vec3 &nObj)
+/// The cube by slabs; `nObj` is the normal of the face the root lies on, outwards (from the
+/// direction alone: a ray enters a face against its normal and leaves along it). From a point
+/// on it (`self`) the slab root nearer 0 is the start and not counted.
+template<typename T>
+inline bool cubeRoot(const Vec<T> &o, const Vec<T> &d, T tMax, bool self, T &tHit, Vec<T> &nObj)
 {
-    double tNear = -HUGE_VAL, tFar = HUGE_VAL;
+    T tNear = -std::numeric_limits<T>::infinity(), tFar = std::numeric_limits<T>::infinity();
     int nearAxis = -1, farAxis = -1;
     for (int k = 0; k < 3; ++k) {
-        if (d[k] == 0.0) {
-            if (std::abs(o[k]) > 1.0)
+        if (d[k] == T(0)) {
+            if (std::abs(o[k]) > T(1))
                 return false;
             continue;
         }
-        double t1 = (-1.0 - o[k]) / d[k], t2 = (1.0 - o[k]) / d[k];
+        T t1 = (T(-1) - o[k]) / d[k];
+        T t2 = (T(1) - o[k]) / d[k];
         if (t1 > t2)
             std::swap(t1, t2);
         if (t1 > tNear) {
@@ -84,24 +97,15 @@ inline bool cubeRoot(const Vec3 &o, const Vec3 &d, double tMax, bool self, doubl
     }
     if (!(tNear <= tFar))
         return false;
-    double t;
-    int axis;
-    if (self) {
-        const bool farIsHit = std::abs(tNear) < std::abs(tFar);
-        t = farIsHit ? tFar : tNear;
-        axis = farIsHit ? farAxis : nearAxis;
-    } else if (tNear > 0.0) {
-        t = tNear;
-        axis = nearAxis;
-    } else {
-        t = tFar;
-        axis = farAxis;
-    }
-    if (axis < 0 || !(t > 0.0) || !(t < tMax))
+    // The near root unless it is the start (self) or behind the origin (inside).
+    const bool entering = self ? !(std::abs(tNear) < std::abs(tFar)) : tNear > T(0);
+    const T t = entering ? tNear : tFar;
+    const int axis = entering ? nearAxis : farAxis;
+    if (axis < 0 || !(t > T(0)) || !(t < tMax))
         return false;
     tHit = t;
-    nObj = Vec3(0.0);
-    nObj[axis] = o[axis] + t * d[axis] > 0.0 ? 1.0 : -1.0;
+    nObj = Vec<T>(T(0));
+    nObj[axis] = (d[axis] < T(0)) == entering ? T(1) : T(-1);
     return true;
 }
 

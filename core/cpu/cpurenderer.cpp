@@ -1,4 +1,5 @@
 #include "core/cpu/cpurenderer.h"
+#include "core/cpu/builtinhits.h"
 #include "core/cpu/raycast.h"
 #include "core/cpu/shadows.h"
 #include "core/cpu/trianglerays.h"
@@ -99,95 +100,6 @@ struct Hit
     V3<T> n;
     V3<T> ambient, diffuse, specular;  // the interpolated Gouraud terms when hasTerms
 };
-
-/// Unit sphere |x| = 1. Roots of |o + t d|² = 1 in the stable form (Ray Tracing Gems, ch. 7):
-/// the discriminant from the line's distance to the centre, the smaller root as c/q.
-template<typename T>
-bool intersectSphere(V3<T> o, V3<T> d, T tMax, T &tHit, V3<T> &nObj)
-{
-    const T a = glm::dot(d, d);
-    const T b = glm::dot(o, d);  // half of the usual b
-    const T c = glm::dot(o, o) - T(1);
-    // b² − a·c = a·(1 − |o × d|²/a): the squared distance of the line from the centre is
-    // |o × d|²/a, which keeps the digits that b² − a·c would cancel, and needs no division.
-    const V3<T> od = glm::cross(o, d);
-    const T disc = a - glm::dot(od, od);
-    if (!(disc >= T(0)))
-        return false;
-    const T q = -b - std::copysign(std::sqrt(disc), b);
-    // Roots q/a and c/q of a·t² + 2b·t + c = 0 (q = 0 only when o is on the sphere, b = 0).
-    T t0 = q / a;
-    T t1 = q != T(0) ? c / q : T(0);
-    if (t0 > t1)
-        std::swap(t0, t1);
-    T t = t0 > T(0) ? t0 : t1;
-    if (!(t > T(0)) || !(t < tMax))
-        return false;
-    tHit = t;
-    nObj = o + t * d;
-    return true;
-}
-
-/// The square [−1, 1]² in y = 0.
-template<typename T>
-bool intersectPlane(V3<T> o, V3<T> d, T tMax, T &tHit, V3<T> &nObj)
-{
-    if (d.y == T(0))
-        return false;
-    const T t = -o.y / d.y;
-    if (!(t > T(0)) || !(t < tMax))
-        return false;
-    const T x = o.x + t * d.x, z = o.z + t * d.z;
-    if (!(std::abs(x) <= T(1)) || !(std::abs(z) <= T(1)))
-        return false;
-    tHit = t;
-    nObj = V3<T>(T(0), T(1), T(0));
-    return true;
-}
-
-/// The cube [−1, 1]³ by slabs; the normal is the face the ray enters (or leaves, from inside).
-template<typename T>
-bool intersectCube(V3<T> o, V3<T> d, T tMax, T &tHit, V3<T> &nObj)
-{
-    T tNear = -std::numeric_limits<T>::infinity(), tFar = std::numeric_limits<T>::infinity();
-    int nearAxis = -1, farAxis = -1;
-    for (int k = 0; k < 3; ++k) {
-        if (d[k] == T(0)) {
-            if (std::abs(o[k]) > T(1))
-                return false;
-            continue;
-        }
-        T t1 = (T(-1) - o[k]) / d[k];
-        T t2 = (T(1) - o[k]) / d[k];
-        if (t1 > t2)
-            std::swap(t1, t2);
-        if (t1 > tNear) {
-            tNear = t1;
-            nearAxis = k;
-        }
-        if (t2 < tFar) {
-            tFar = t2;
-            farAxis = k;
-        }
-    }
-    if (!(tNear <= tFar))
-        return false;
-    T t;
-    int axis;
-    if (tNear > T(0)) {
-        t = tNear;
-        axis = nearAxis;
-    } else {
-        t = tFar;
-        axis = farAxis;
-    }
-    if (axis < 0 || !(t > T(0)) || !(t < tMax))
-        return false;
-    tHit = t;
-    nObj = V3<T>(T(0));
-    nObj[axis] = d[axis] < T(0) ? T(tNear > T(0) ? 1 : -1) : T(tNear > T(0) ? -1 : 1);
-    return true;
-}
 
 template<typename T>
 class Renderer
@@ -390,13 +302,16 @@ private:
             bool ok = false;
             switch (a.kind) {
             case GeometryKind::Sphere:
-                ok = intersectSphere(o, od, hit.t, t, nObj);
+                ok = builtin::sphereRoot(o, od, hit.t, false, t);
+                if (ok)
+                    nObj = o + t * od;
                 break;
             case GeometryKind::Plane:
-                ok = intersectPlane(o, od, hit.t, t, nObj);
+                ok = builtin::planeRoot(o, od, hit.t, false, t);
+                nObj = V3<T>(T(0), T(1), T(0));
                 break;
             case GeometryKind::Cube:
-                ok = intersectCube(o, od, hit.t, t, nObj);
+                ok = builtin::cubeRoot(o, od, hit.t, false, t, nObj);
                 break;
             case GeometryKind::File:
                 break;
