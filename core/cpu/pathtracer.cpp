@@ -5,6 +5,7 @@
 #include "core/cpu/qmc.h"
 #include "core/cpu/shadows.h"
 #include "core/cpu/trianglerays.h"
+#include "core/model/geometry.h"
 #include "core/model/phongshading.h"
 
 #include <tbb/blocked_range.h>
@@ -14,7 +15,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 #include <numeric>
 
 // The estimator (docs/global-illumination.md). One path per pixel and pass, from the camera:
@@ -34,7 +34,6 @@ namespace core {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kRouletteBelow = 0.25;
 /// Independent randomisations of the sampler, interleaved over the passes (path k of a pixel
 /// belongs to replicate k mod 2): the spread between their means is the noise estimate.
@@ -61,21 +60,11 @@ struct PathSamples
     }
 };
 
-/// An orthonormal basis (e1, e2) perpendicular to the unit vector a (Duff et al. 2017).
-void basis(const Vec3 &a, Vec3 &e1, Vec3 &e2)
-{
-    const double s = std::copysign(1.0, a.z);
-    const double g = -1.0 / (s + a.z);
-    const double h = a.x * a.y * g;
-    e1 = Vec3(1.0 + s * a.x * a.x * g, s * h, -s * a.x);
-    e2 = Vec3(h, s + a.y * a.y * g, -a.y);
-}
-
 /// A direction about the unit axis a with cos θ = 1 − c (c in [0, 2]) and azimuth φ.
 Vec3 around(const Vec3 &a, double c, double phi)
 {
     Vec3 e1, e2;
-    basis(a, e1, e2);
+    orthonormalBasis(a, e1, e2);
     const double cosT = 1.0 - c;
     const double sinT = std::sqrt(std::max(0.0, c * (2.0 - c)));
     return cosT * a + sinT * (std::cos(phi) * e1 + std::sin(phi) * e2);

@@ -1,13 +1,13 @@
 #include "core/cpu/shadows.h"
 
 #include "core/cpu/builtinhits.h"
+#include "core/model/geometry.h"
 #include "core/model/phongshading.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
-#include <numbers>
 #include <string>
 
 // CONTRACT §4 visibility. Every castsShadows object is an occluder with a world bounding
@@ -40,23 +40,12 @@ namespace core {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 /// The measured error law of the sampled path (docs/shadows.md): |V_N − V| ≤ this / N^¾.
 constexpr double kSpiralErrorScale = 1.0;
 
 double clampUnit(double x)
 {
     return std::clamp(x, -1.0, 1.0);
-}
-
-/// An orthonormal basis (e1, e2) perpendicular to the unit vector a (Duff et al. 2017).
-void basis(const Vec3 &a, Vec3 &e1, Vec3 &e2)
-{
-    const double s = std::copysign(1.0, a.z);
-    const double g = -1.0 / (s + a.z);
-    const double h = a.x * a.y * g;
-    e1 = Vec3(1.0 + s * a.x * a.x * g, s * h, -s * a.x);
-    e2 = Vec3(h, s + a.y * a.y * g, -a.y);
 }
 
 /// How the sampled path asks Embree for the meshes' rays: PHONG_MESH_SHADOW_RAYS = 1 (one
@@ -275,7 +264,7 @@ double capIntersectionSolidAngle(double a1, double a2, double g)
 double coneConvexSolidAngle(const Vec3 &a, double alpha, const std::vector<Vec3> &halfSpaces)
 {
     Vec3 e1, e2;
-    basis(a, e1, e2);
+    orthonormalBasis(a, e1, e2);
     std::vector<glm::dvec3> hp;
     for (const Vec3 &N : halfSpaces)
         hp.emplace_back(glm::dot(N, a), glm::dot(N, e1), glm::dot(N, e2));
@@ -661,7 +650,7 @@ double ShadowTracer::sampleCone(const Cone &cone, const std::vector<int> &candid
     // circle about the axis (a plane cutting the light, a centred occluder) is met with an
     // error below 1/N. The disc's equal areas are equal solid angles: 1 − cos θ = r²(1 − cos α).
     Vec3 e1, e2;
-    basis(cone.a, e1, e2);
+    orthonormalBasis(cone.a, e1, e2);
     const double golden = kPi * (3.0 - std::sqrt(5.0));
     // The meshes, if a candidate, are asked last and for all the rays the builtins left open at
     // once (TriangleRays::occludedMany: packets or a stream, docs/performance.md).
@@ -782,7 +771,7 @@ void quadricIntervals(const Region &r, const Vec3 &a, const Vec3 &e, double alph
 double azimuthalOccluded(const Vec3 &a, double alpha, const std::vector<Region> &regions, int K)
 {
     Vec3 e1, e2;
-    basis(a, e1, e2);
+    orthonormalBasis(a, e1, e2);
     double sum = 0.0;
     std::vector<std::pair<double, double>> iv;
     // The θ-interval of [0, α] where ρ cos(θ − ψ) ≥ cos β (A = c·a, B = c·e); false if none.
@@ -1081,7 +1070,7 @@ VisibilityResult ShadowTracer::visibility(const Light &light, const Vec3 &p, con
         });
         if (linesOnly && regions.size() <= 4 && cone.alpha < 1.4) {
             Vec3 e1, e2;
-            basis(cone.a, e1, e2);
+            orthonormalBasis(cone.a, e1, e2);
             const double omega = unionOfConvexSolidAngle(
                 cone.a, e1, e2, std::tan(cone.alpha), cone.oneMinusCos, regions.data(), int(regions.size()));
             out.method = VisibilityMethod::ClosedForm;

@@ -1,5 +1,7 @@
 #include "core/model/mesh.h"
 
+#include "core/model/geometry.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -210,9 +212,8 @@ std::vector<std::array<size_t, 3>> earClip(const std::vector<glm::dvec3> &loop, 
     if (!(area2 > 0.0) || !std::isfinite(area2))
         return {};
     normal /= area2;
-    const glm::dvec3 u = glm::normalize(std::abs(normal.x) < 0.9 ? glm::cross(normal, glm::dvec3(1, 0, 0))
-                                                                 : glm::cross(normal, glm::dvec3(0, 1, 0)));
-    const glm::dvec3 w = glm::cross(normal, u);  // (u, w, normal) right-handed: the loop runs CCW in (u, w)
+    glm::dvec3 u, w;
+    orthonormalBasis(normal, u, w);  // (u, w, normal) right-handed: the loop runs CCW in (u, w)
     std::vector<glm::dvec2> p(n);
     for (size_t i = 0; i < n; ++i)
         p[i] = {glm::dot(loop[i], u), glm::dot(loop[i], w)};

@@ -1,5 +1,6 @@
 #include "ui/gl/gizmos.h"
 
+#include "core/model/geometry.h"
 #include "core/model/lighttypes.h"
 #include "core/model/phongshading.h"
 
@@ -10,14 +11,6 @@
 namespace ui {
 
 namespace {
-
-/// Two unit vectors perpendicular to unit `a` and to each other.
-void basisAround(const glm::dvec3 &a, glm::dvec3 &u, glm::dvec3 &w)
-{
-    const glm::dvec3 helper = std::abs(a.x) < 0.9 ? glm::dvec3(1.0, 0.0, 0.0) : glm::dvec3(0.0, 1.0, 0.0);
-    u = glm::normalize(glm::cross(a, helper));
-    w = glm::cross(a, u);
-}
 
 glm::vec3 lightColour(const core::Light &light, bool selected)
 {
@@ -63,7 +56,7 @@ void OverlayLines::addArrow(const glm::dvec3 &from, const glm::dvec3 &to, const 
     const glm::dvec3 a = d / len;
     head = std::min(head, 0.35 * len);
     glm::dvec3 u, w;
-    basisAround(a, u, w);
+    core::orthonormalBasis(a, u, w);
     const glm::dvec3 base = to - a * head;
     for (const glm::dvec3 &side : {u, -u, w, -w})
         add(to, base + side * (0.4 * head), colour);
@@ -160,7 +153,7 @@ void appendLightGizmos(const core::Scene &scene, const core::SceneSphere &bounds
             // the handle, perpendicular to the light.
             if (l.angularDiameterDeg > 0.0 && s != glm::dvec3(0.0)) {
                 glm::dvec3 u, w;
-                basisAround(s, u, w);
+                core::orthonormalBasis(s, u, w);
                 const double half = 0.5 * glm::radians(std::clamp(l.angularDiameterDeg, 0.0, 90.0));
                 addCircle(out, *anchor, u, w, glm::length(*anchor - bounds.centre) * std::tan(half), colour);
             }
@@ -186,7 +179,7 @@ void appendLightGizmos(const core::Scene &scene, const core::SceneSphere &bounds
             continue;  // a 180° spot lights every direction: no cone to draw
         const double theta = glm::radians(std::clamp(l.cutoffDeg, 0.0, 180.0));
         glm::dvec3 u, w;
-        basisAround(s, u, w);
+        core::orthonormalBasis(s, u, w);
         constexpr int kLines = 16;
         glm::dvec3 previous {0.0};
         for (int k = 0; k <= kLines; ++k) {

@@ -1,5 +1,6 @@
 #include "ui/gl/shadowplan.h"
 
+#include "core/model/geometry.h"
 #include "core/model/lighttypes.h"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -13,12 +14,16 @@ namespace ui {
 namespace {
 
 constexpr double kGoldenAngle = 2.399963229728653;  // π(3 − √5)
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 /// Widest half-angle one perspective map covers before a cube is cheaper and sharper.
 constexpr double kMaxConeHalfAngle = 60.0 * kPi / 180.0;
 /// Texels of margin around the fitted casters, so that the 4 × 4 filter never reads past them.
 constexpr double kMarginTexels = 3.0;
 
+/// A unit vector perpendicular to unit `a`. Not core::orthonormalBasis on purpose: this one
+/// turns every shadow map about its axis and the light-sample spiral about `towards`, so any
+/// other perpendicular changes the GL shadow pixels (measured with Duff's frame: hard shadows
+/// 45 values by up to 44, soft ones up to 5.6k values by up to 32, of 200x150x4).
 glm::dvec3 anyPerpendicular(const glm::dvec3 &a)
 {
     const glm::dvec3 helper = std::abs(a.y) < 0.9 ? glm::dvec3(0.0, 1.0, 0.0) : glm::dvec3(1.0, 0.0, 0.0);

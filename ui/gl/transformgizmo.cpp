@@ -1,5 +1,7 @@
 #include "ui/gl/transformgizmo.h"
 
+#include "core/model/geometry.h"
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
@@ -67,9 +69,8 @@ std::vector<std::vector<glm::dvec3>> transformHandles(const core::Transform &tra
         const glm::dvec3 a = handleAxis(transform, mode, axis);
         if (mode == GizmoMode::Rotate) {
             // A ring in the plane perpendicular to the axis.
-            glm::dvec3 u = glm::cross(a, std::abs(a.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0));
-            u = glm::normalize(u);
-            const glm::dvec3 w = glm::cross(a, u);
+            glm::dvec3 u, w;
+            core::orthonormalBasis(a, u, w);
             const int n = 48;
             for (int k = 0; k <= n; ++k) {
                 const double t = 2.0 * M_PI * k / n;

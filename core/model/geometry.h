@@ -1,0 +1,27 @@
+#pragma once
+// Small geometric helpers that the renderers, the mesh code and the gizmos share: π and a frame
+// around a unit vector. GLM and the standard library only.
+#include <glm/vec3.hpp>
+
+#include <cmath>
+#include <numbers>
+
+namespace core {
+
+inline constexpr double kPi = std::numbers::pi;
+
+/// Unit vectors e1, e2 that make (e1, e2, a) a right-handed orthonormal frame (e1 × e2 = a)
+/// around the unit vector a, without branches on a's direction except the sign of a.z
+/// (Duff et al. 2017, "Building an Orthonormal Basis, Revisited", listing 3). The frame is
+/// continuous except across the plane a.z = 0 (where the sign flips), and exact to rounding
+/// for every unit a, ±z included.
+inline void orthonormalBasis(const glm::dvec3 &a, glm::dvec3 &e1, glm::dvec3 &e2)
+{
+    const double s = std::copysign(1.0, a.z);
+    const double g = -1.0 / (s + a.z);
+    const double h = a.x * a.y * g;
+    e1 = glm::dvec3(1.0 + s * a.x * a.x * g, s * h, -s * a.x);
+    e2 = glm::dvec3(h, s + a.y * a.y * g, -a.y);
+}
+
+}  // namespace core
