@@ -5,6 +5,7 @@
 
 #include "app/bench/glbench.h"
 #include "app/common/commandline.h"
+#include "core/analysis/tradeoff.h"
 
 #include "core/io/sceneio.h"
 #include "core/io/scenemeshes.h"
@@ -150,16 +151,6 @@ void declareFrameOptions(cli::Command &command, FrameOptions &opt)
         .positional(opt.scenePath);
 }
 
-/// The median of `v` (mean of the two middle values for an even count).
-double median(std::vector<double> v)
-{
-    if (v.empty())
-        return std::nan("");
-    std::sort(v.begin(), v.end());
-    const size_t m = v.size() / 2;
-    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
-
 std::string jsonEscape(const std::string &s)
 {
     std::string out;
@@ -287,10 +278,11 @@ int runFrameBench(int argc, char **argv)
                       << "x" << opt.height << (opt.floatTarget ? " rgba32f" : " rgba8")
                       << ", first frame (compile) "
                       << formatMs(firstFrameMs.empty() ? std::nan("") : firstFrameMs.front()) << " ms\n";
-            std::cout << "{\"frames\":" << opt.frames << ",\"gpu_ms_median\":" << formatMs(median(gpuMs))
-                      << ",\"wall_ms_median\":" << formatMs(median(wallMs)) << ",\"variant\":\""
-                      << jsonEscape(usedKey.name()) << "\",\"cpu_ms_median\":" << formatMs(median(cpuMs))
-                      << "}" << std::endl;
+            std::cout << "{\"frames\":" << opt.frames
+                      << ",\"gpu_ms_median\":" << formatMs(core::median(gpuMs))
+                      << ",\"wall_ms_median\":" << formatMs(core::median(wallMs)) << ",\"variant\":\""
+                      << jsonEscape(usedKey.name())
+                      << "\",\"cpu_ms_median\":" << formatMs(core::median(cpuMs)) << "}" << std::endl;
         }
     }
     return status;  // offscreen releases the renderer's GL objects, then the context

@@ -3,6 +3,7 @@
 #include "app/bench/interact.h"
 
 #include "app/common/commandline.h"
+#include "core/analysis/tradeoff.h"
 #include "core/io/scenemeshes.h"
 #include "core/model/image.h"
 #include "ui/editing/document.h"
@@ -169,15 +170,6 @@ void declareInteractOptions(cli::Command &command, InteractOptions &opt)
                     return std::nullopt;
                 })
         .positional(opt.scenePath);
-}
-
-double median(std::vector<double> v)
-{
-    if (v.empty())
-        return std::nan("");
-    std::sort(v.begin(), v.end());
-    const size_t m = v.size() / 2;
-    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
 /// The nearest-rank 95th percentile.
@@ -364,9 +356,10 @@ std::string gestureJson(const GestureResult &r, bool alpha)
 {
     std::ostringstream s;
     s << "{\"frames\":" << r.frames << ",\"other_frames\":" << r.otherFrames
-      << ",\"other_swaps\":" << r.otherSwaps << ",\"interval_ms_median\":" << number(median(r.intervals))
+      << ",\"other_swaps\":" << r.otherSwaps
+      << ",\"interval_ms_median\":" << number(core::median(r.intervals))
       << ",\"interval_ms_p95\":" << number(p95(r.intervals))
-      << ",\"latency_ms_median\":" << number(median(r.latencies))
+      << ",\"latency_ms_median\":" << number(core::median(r.latencies))
       << ",\"latency_ms_p95\":" << number(p95(r.latencies)) << ",\"inputs\":" << r.inputs
       << ",\"edits\":" << r.edits << ",\"status_updates\":" << r.statusUpdates
       << ",\"status_fps\":" << number(r.statusFps, 1)
