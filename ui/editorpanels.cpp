@@ -16,8 +16,6 @@
 #include <QEvent>
 #include <QMainWindow>
 #include <QMenu>
-#include <QScrollArea>
-#include <QScrollBar>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -27,29 +25,12 @@ namespace ui {
 
 namespace {
 
-/// A dock's scroll area that asks for little height: the docks share the window's height with
-/// the viewport, whose default size (800x600, as phong-render's) must not grow because a panel
-/// is long. Long panels scroll instead.
-class DockScrollArea : public QScrollArea
-{
-public:
-    using QScrollArea::QScrollArea;
-    QSize sizeHint() const override
-    {
-        const QSize content = widget() ? widget()->sizeHint() : QSize(200, 150);
-        return {content.width() + verticalScrollBar()->sizeHint().width(), std::min(content.height(), 160)};
-    }
-};
-
 QDockWidget *makeDock(QMainWindow *window, const QString &title, const char *objectName, QWidget *content)
 {
     auto *dock = new QDockWidget(title, window);
     dock->setObjectName(QLatin1String(objectName));
-    auto *scroll = new DockScrollArea(dock);
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
-    scroll->setWidget(content);
-    dock->setWidget(scroll);
+    dock->setWidget(content);
+    WindowLayout::makeScrolling(dock);
     return dock;
 }
 

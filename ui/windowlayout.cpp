@@ -18,8 +18,11 @@ namespace ui {
 
 namespace {
 
-/// A scroll area that asks for little height: docks share the window's height, and a long
-/// panel must scroll rather than push the window past the screen.
+/// Every dock's scroll area (makeScrolling; EditorPanels' docks too): it asks for little
+/// height, because the docks share the window's height with the viewport, whose size at the
+/// window's size hint (800x600, phong-render's default: --screenshot, mainwindow_test) must
+/// not grow because a panel is long, and no panel may push the window past the screen. Long
+/// panels scroll instead.
 class DockScrollArea : public QScrollArea
 {
 public:
@@ -27,7 +30,8 @@ public:
     QSize sizeHint() const override
     {
         const QSize content = widget() ? widget()->sizeHint() : QSize(200, 150);
-        return {content.width() + verticalScrollBar()->sizeHint().width(), std::min(content.height(), 240)};
+        return {content.width() + verticalScrollBar()->sizeHint().width(),
+                std::min(content.height(), WindowLayout::kDockHintHeight)};
     }
     QSize minimumSizeHint() const override
     {

@@ -38,7 +38,12 @@ public:
 
     /// Puts a dock's content into a scroll area that asks for little height, once (a no-op for
     /// a dock whose widget already scrolls). Long panels scroll instead of growing the window.
+    /// Every dock of the window scrolls this way (EditorPanels' docks too).
     static void makeScrolling(QDockWidget *dock);
+    /// The most height such a scroll area asks for: the right column holds two docks (Material
+    /// over Lights and its tabs) with their titles and tab bars, and at the window's size hint
+    /// it must stay below the viewport's 600 (phong-render's default 800x600).
+    static constexpr int kDockHintHeight = 160;
 
     /// Window geometry for its current screen (defaultGeometry) and the default dock
     /// arrangement and sizes. What View → Reset Layout does.

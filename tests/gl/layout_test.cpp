@@ -16,6 +16,7 @@
 #include <QDockWidget>
 #include <QMenuBar>
 #include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QSurfaceFormat>
@@ -23,6 +24,8 @@
 #include <QTest>
 
 #include <gtest/gtest.h>
+
+#include <typeinfo>
 
 namespace {
 
@@ -160,6 +163,30 @@ TEST_F(Layout, layoutIsRememberedAndResetLayoutRestoresTheDefault)
         EXPECT_GE(window.viewport()->width(), window.width() / 2);
         window.close();
     }
+}
+
+TEST_F(Layout, everyDockScrollsThroughOneScrollAreaThatAsksForLittleHeight)
+{
+    ui::MainWindow window;
+    window.resize(window.sizeHint());
+    window.show();
+    settle();
+    const QScrollArea *first = nullptr;
+    int docks = 0;
+    for (QDockWidget *d : window.findChildren<QDockWidget *>()) {
+        const auto *scroll = qobject_cast<const QScrollArea *>(d->widget());
+        ASSERT_NE(scroll, nullptr) << d->objectName().toStdString();
+        ++docks;
+        if (!first)
+            first = scroll;
+        // One class for every dock, EditorPanels' (Objects, Lights, Scene) and the others.
+        EXPECT_EQ(typeid(*scroll), typeid(*first)) << d->objectName().toStdString();
+        EXPECT_LE(scroll->sizeHint().height(), ui::WindowLayout::kDockHintHeight)
+            << d->objectName().toStdString();
+    }
+    EXPECT_GE(docks, 8);
+    // What the limit is for: at the window's size hint the viewport has phong-render's size.
+    EXPECT_EQ(window.viewport()->size(), QSize(800, 600));
 }
 
 TEST_F(Layout, resetLayoutIsInTheViewMenu)
