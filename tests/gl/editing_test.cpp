@@ -3,7 +3,9 @@
 // way the lecture predicts. Plus the Document's undo laws (exact restore, one step per drag,
 // a signal only on a real change, a consistent selection). Needs a display (Xvfb).
 #include "core/cpu/cpurenderer.h"
+#include "core/io/sceneio.h"
 #include "core/model/lighttypes.h"
+#include "core/model/validation.h"
 #include "ui/editing/document.h"
 #include "ui/editing/userwords.h"
 #include "ui/editorpanels.h"
@@ -15,6 +17,7 @@
 #include "ui/widgets/attenuationplot.h"
 #include "ui/widgets/colorbutton.h"
 #include "ui/widgets/numberslider.h"
+#include "ui/widgets/numberspinbox.h"
 #include "ui/widgets/viewport.h"
 
 #include <QApplication>
@@ -259,6 +262,27 @@ TEST_F(Editor, flatGouraudAndPhongGiveDifferentImagesOnACoarseSphere)
     EXPECT_GT(meanAbsDifference(images[0], images[1]), 1e-3);
     EXPECT_GT(meanAbsDifference(images[1], images[2]), 1e-4);
     EXPECT_GT(meanAbsDifference(images[0], images[2]), 1e-3);
+}
+
+TEST_F(Editor, segmentsControlAllowsEverySphereAFileMayHold)
+{
+    // One limit (core::kMaxSphereSegments) for the reader and the editor: the most a file may
+    // hold is read, and the Objects dock's control reaches it; one more is refused by both.
+    core::Scene scene = core::defaultScene();
+    ASSERT_EQ(scene.objects[0].geometry.kind, core::GeometryKind::Sphere);
+    scene.objects[0].geometry.segments = core::kMaxSphereSegments;
+    EXPECT_TRUE(core::parseScene(core::writeScene(scene)));
+    scene.objects[0].geometry.segments = core::kMaxSphereSegments + 1;
+    EXPECT_FALSE(core::parseScene(core::writeScene(scene)));
+
+    ui::NumberSlider *control = objects->segmentsControl();
+    EXPECT_EQ(control->numberSpinBox()->allowedMaximum(), double(core::kMaxSphereSegments));
+    typeInto(control, 8.0);
+    ASSERT_EQ(doc()->scene().objects[0].geometry.segments, 8);
+    control->slider()->setValue(control->slider()->maximum());  // the slider's far end
+    EXPECT_EQ(doc()->scene().objects[0].geometry.segments, core::kMaxSphereSegments);
+    EXPECT_TRUE(control->numberSpinBox()->allows(double(core::kMaxSphereSegments)));
+    EXPECT_FALSE(control->numberSpinBox()->allows(double(core::kMaxSphereSegments + 1)));
 }
 
 TEST_F(Editor, sixteenAddedLightsRenderAsTheCpuRendererDoes)
@@ -580,7 +604,7 @@ TEST(DocumentUndo, segmentsAreClampedAndOpeningAFileStartsANewHistory)
     EXPECT_EQ(doc.scene().objects[0].geometry.segments, ui::Document::kMinSegments);
     o.geometry.segments = 100000;
     EXPECT_TRUE(doc.setObject(0, o));
-    EXPECT_EQ(doc.scene().objects[0].geometry.segments, ui::Document::kMaxSegments);
+    EXPECT_EQ(doc.scene().objects[0].geometry.segments, core::kMaxSphereSegments);
     core::Scene other = core::defaultScene();
     other.background = core::Color(1.0, 0.0, 0.0);
     doc.setScene(other, QStringLiteral("other.json"));

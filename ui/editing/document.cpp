@@ -3,6 +3,7 @@
 #include "core/io/sceneio.h"
 #include "core/model/lighttypes.h"
 #include "core/model/names.h"
+#include "core/model/validation.h"
 #include "ui/editing/inputfeedback.h"
 #include "ui/editing/lightplacement.h"
 #include "ui/editing/userwords.h"
@@ -396,7 +397,7 @@ bool Document::setObject(int index, const core::Object &object, const QString &m
     if (o.geometry.kind == core::GeometryKind::File && !(o.geometry == current.geometry))
         return false;  // a different file would need a mesh the document does not have
     if (o.geometry.kind == core::GeometryKind::Sphere)
-        o.geometry.segments = std::clamp(o.geometry.segments, kMinSegments, kMaxSegments);
+        o.geometry.segments = std::clamp(o.geometry.segments, kMinSegments, core::kMaxSphereSegments);
     if (!(o.material == current.material))
         o.materialRef.clear();
     core::Scene after = m_scene;

@@ -44,8 +44,9 @@ public:
 
     /// Edits closer together than this (same key, no interaction open) are one undo step.
     static constexpr qint64 kMergeWindowMs = 750;
+    /// Sphere segments from here up to core::kMaxSphereSegments (core/model/validation.h), the
+    /// most a scene file may hold: a file's sphere opens, and is edited, as it is.
     static constexpr int kMinSegments = 4;
-    static constexpr int kMaxSegments = 512;
 
     const core::Scene &scene() const { return m_scene; }
     /// The file the scene came from ("" for the default scene).
@@ -97,7 +98,7 @@ public:
     /// Removes object `index` (and its File mesh); the selection moves as for removeLight.
     bool removeObject(int index);
     /// Object `index` (name, geometry, transform, material). Sphere segments are clamped to
-    /// [kMinSegments, kMaxSegments]; a File geometry must stay the file it is (no mesh else).
+    /// [kMinSegments, core::kMaxSphereSegments]; a File geometry must stay the file it is (no mesh else).
     bool setObject(int index, const core::Object &object, const QString &mergeKey = {});
     bool setCamera(const core::Camera &camera, const QString &mergeKey = {});
     bool setBackground(const core::Color &background, const QString &mergeKey = {});

@@ -1,6 +1,7 @@
 #include "ui/panels/objectspanel.h"
 
 #include "core/model/names.h"
+#include "core/model/validation.h"
 #include "ui/editing/document.h"
 #include "ui/widgets/numberslider.h"
 
@@ -63,9 +64,9 @@ ObjectsPanel::ObjectsPanel(Document *document, QWidget *parent) : QWidget(parent
     m_segmentsRow = new QWidget(m_details);
     auto *segmentsForm = new QFormLayout(m_segmentsRow);
     segmentsForm->setContentsMargins(0, 0, 0, 0);
-    m_segments = new NumberSlider(Document::kMinSegments, Document::kMaxSegments, Document::kMinSegments,
-                                  Document::kMaxSegments, 0, m_segmentsRow,
-                                  Document::kMaxSegments - Document::kMinSegments);
+    m_segments = new NumberSlider(Document::kMinSegments, core::kMaxSphereSegments, Document::kMinSegments,
+                                  core::kMaxSphereSegments, 0, m_segmentsRow,
+                                  core::kMaxSphereSegments - Document::kMinSegments);
     m_segments->setTermToolTip(tr("Sphere tessellation: N longitudes and N/2 latitudes; coarse spheres show "
                                   "flat against Gouraud against Phong interpolation"));
     segmentsForm->addRow(tr("segments"), m_segments);

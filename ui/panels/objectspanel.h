@@ -1,7 +1,7 @@
 #pragma once
 // The "Objects" dock: the scene's objects as a list that is the Document's object selection
 // (the Material dock edits the selected one), add sphere/plane/cube, remove, rename by
-// double-click; for the selected object: sphere segments (4–512; N longitudes, N/2
+// double-click; for the selected object: sphere segments (4–1024, core::kMaxSphereSegments; N longitudes, N/2
 // latitudes) and the transform M = T · Rz · Ry · Rx · S (CONTRACT §2).
 #include <QWidget>
 
