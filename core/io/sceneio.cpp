@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cstdlib>
@@ -183,6 +184,19 @@ Scene readSceneJson(const Json &root, const MaterialResolver &resolver)
     for (size_t i = 0; i < objects.size(); ++i)
         s.objects.push_back(readObject(objects[i], objectsPath.index(i), resolver));
     return s;
+}
+
+void collectKeys(const JsonSchema &schema, std::vector<std::string> &out)
+{
+    for (size_t i = 0; i < schema.memberCount; ++i) {
+        const JsonSchema::Member &m = schema.members[i];
+        if (std::find(out.begin(), out.end(), m.key) == out.end())
+            out.emplace_back(m.key);
+        if (m.schema)
+            collectKeys(*m.schema, out);
+    }
+    if (schema.element)
+        collectKeys(*schema.element, out);
 }
 
 /// Whether a string material reference still names exactly the values the object has: true for
@@ -462,6 +476,13 @@ Result<void> validateScene(const Scene &s)
     if (std::optional<Problem> p = sceneProblem(s))
         return Error {"", std::move(p->where), std::move(p->reason)};
     return {};
+}
+
+std::vector<std::string> sceneFieldKeys()
+{
+    std::vector<std::string> keys;
+    collectKeys(sceneSchema(), keys);
+    return keys;
 }
 
 std::string writeScene(const Scene &s)

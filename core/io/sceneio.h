@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace core {
 
@@ -33,6 +34,11 @@ Result<Scene> readSceneFile(const std::string &path, const MaterialResolver &res
 /// Checks a scene value against every value rule of CONTRACT §2 (finite numbers, ranges,
 /// non-zero directions, camera). The Error has the JSON path the value would have in a file.
 Result<void> validateScene(const Scene &scene);
+
+/// Every key the scene reader reads, at any depth, each once in schema order ("format",
+/// "camera", "eye", …, "angularDiameterDeg", …): the keys a JSON path of a scene may name, so
+/// what the editor's words for a path (ui/editing/userwords.h) must cover.
+std::vector<std::string> sceneFieldKeys();
 
 /// The path of a `{"file": …}` geometry as a program opens it: `relative` resolved against the
 /// folder of `sceneFile` (absolute paths and an empty `sceneFile` leave it unchanged).

@@ -25,10 +25,30 @@ QString typeName(core::LightType type)
     return tr("%1 light").arg(word);
 }
 
-/// The panels' names of a field (last path component), the lecture's symbols included.
+/// A field's name, else the key itself.
 QString fieldName(const QString &field)
 {
+    const QString words = fieldWords(field);
+    return words.isEmpty() ? field : words;
+}
+
+}  // namespace
+
+QString fieldWords(const QString &key)
+{
+    // Every key the scene reader reads (core::sceneFieldKeys(); tests/editing/userwords_test).
     static const std::pair<const char *, const char *> names[] = {
+        {"format", "file format"},
+        {"version", "format version"},
+        {"camera", "camera"},
+        {"shading", "shading"},
+        {"reflection", "reflection model"},
+        {"interpolation", "interpolation"},
+        {"output", "output"},
+        {"encoding", "output encoding"},
+        {"lights", "lights"},
+        {"objects", "objects"},
+        {"type", "light type"},
         {"intensity", "intensity I"},
         {"position", "position"},
         {"direction", "direction"},
@@ -52,14 +72,24 @@ QString fieldName(const QString &field)
         {"fovYDeg", "field of view"},
         {"background", "background colour"},
         {"radius", "light radius"},
+        {"shadows", "shadows on/off"},
+        {"angularDiameterDeg", "sun's angular diameter"},
+        {"km", "mirror k_m"},
+        {"geometry", "geometry"},
+        {"builtin", "shape"},
+        {"file", "model file"},
+        {"transform", "transform"},
+        {"castsShadows", "casts shadows"},
+        {"illumination", "illumination"},
+        {"model", "illumination model"},
+        {"bounces", "bounces"},
+        {"environment", "environment radiance"},
     };
-    for (const auto &[key, name] : names)
-        if (field == QLatin1String(key))
+    for (const auto &[field, name] : names)
+        if (key == QLatin1String(field))
             return tr(name);
-    return field;
+    return {};
 }
-
-}  // namespace
 
 QString lightLabel(const core::Scene &scene, int index)
 {
@@ -105,11 +135,8 @@ QString describeScenePath(const std::string &path, const core::Scene &scene)
         const QString field = rest.section(QLatin1Char('.'), -1);
         return tr("%1: %2").arg(owner, fieldName(field) + which);
     }
-    if (p.startsWith(QLatin1String("camera.")))
-        return fieldName(p.mid(7));
-    if (p.startsWith(QLatin1String("shading.")) || p.startsWith(QLatin1String("output.")))
-        return p.section(QLatin1Char('.'), -1);
-    return fieldName(p);
+    // "camera.eye", "shading.reflection", "illumination.bounces", "background".
+    return fieldName(p.section(QLatin1Char('.'), -1));
 }
 
 QString describeProblem(const std::string &path, const std::string &reason, const core::Scene &scene)

@@ -14,6 +14,9 @@ namespace ui {
 /// `path` (a JSON path into `scene`, as core::validateScene and core::stabilityWarnings give
 /// it) as the user sees that value in the panels. Unknown paths come back unchanged.
 QString describeScenePath(const std::string &path, const core::Scene &scene);
+/// The panels' words for a scene-file key (a path's last component: "cutoffDeg" → "cone cutoff
+/// angle", "ka" → "ambient k_a"); empty for a key the table lacks.
+QString fieldWords(const QString &key);
 /// "WHAT: REASON" with WHAT = describeScenePath(path) (just REASON when path is empty).
 QString describeProblem(const std::string &path, const std::string &reason, const core::Scene &scene);
 /// The label the panels use for a light: its name, else its type and 1-based number among
