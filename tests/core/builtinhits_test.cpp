@@ -12,6 +12,8 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -30,13 +32,27 @@ double sphereDistance(const dvec3 &o, const dvec3 &d)
     return t0 > 0.0 ? t0 : t1 > 0.0 ? t1 : std::nan("");
 }
 
+using Ray = std::pair<dvec3, dvec3>;  // origin, direction
+
+/// `n` rays with origin and direction uniform in [−3, 3]³: they start inside and outside.
+std::vector<Ray> randomRays(unsigned seed, int n)
+{
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    std::vector<Ray> rays;
+    for (int k = 0; k < n; ++k) {
+        const dvec3 o(u(rng), u(rng), u(rng));
+        rays.emplace_back(o, dvec3(u(rng), u(rng), u(rng)));
+    }
+    return rays;
+}
+
 TEST(BuiltinHits, sphereRootIsTheAnalyticDistanceForRandomRays)
 {
-    std::mt19937_64 rng(4);
-    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    const std::vector<Ray> rays = randomRays(4, 20000);
     int hits = 0;
-    for (int k = 0; k < 20000; ++k) {
-        const dvec3 o(u(rng), u(rng), u(rng)), d(u(rng), u(rng), u(rng));
+    for (size_t k = 0; k < rays.size(); ++k) {
+        const auto &[o, d] = rays[k];
         const double expected = sphereDistance(o, d);
         double t = -1.0;
         const bool hit = builtin::sphereRoot(o, d, kInf, false, t);
@@ -116,11 +132,10 @@ TEST(BuiltinHits, cubeRootIsTheSlabDistanceWithTheFaceNormal)
 
 TEST(BuiltinHits, cubeRootLandsOnTheFaceItsNormalNames)
 {
-    std::mt19937_64 rng(9);
-    std::uniform_real_distribution<double> u(-3.0, 3.0);
+    const std::vector<Ray> rays = randomRays(9, 20000);
     int hits = 0;
-    for (int k = 0; k < 20000; ++k) {
-        const dvec3 o(u(rng), u(rng), u(rng)), d(u(rng), u(rng), u(rng));
+    for (size_t k = 0; k < rays.size(); ++k) {
+        const auto &[o, d] = rays[k];
         double t = 0.0;
         dvec3 n(0.0);
         if (!builtin::cubeRoot(o, d, kInf, false, t, n))
