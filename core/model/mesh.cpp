@@ -193,7 +193,7 @@ double cross2(const glm::dvec2 &a, const glm::dvec2 &b, const glm::dvec2 &c)
 /// pathological loop stops here and is capped by a fan instead. That closes the hole too: for
 /// a flat loop every cap gives the same winding off its plane, so only the hole window gets
 /// wider (folded fan triangles face the eye); a twisted loop rests on the same assumption as
-/// any cap (ui::GlRenderer::drawObjects: mesh + caps never inside out).
+/// any cap (core::planObjectDraw: mesh + caps never inside out).
 constexpr long long kEarClipBudget = 50'000'000;
 
 /// Triangles (corner indices into `loop`) of the polygon `loop` by ear clipping in the plane

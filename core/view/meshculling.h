@@ -4,7 +4,7 @@
 // out, the caps that close its holes, and the draw order of its triangles in runs of nearby
 // ones, each of which a frame draws only where some triangle of it faces the eye the way the
 // pass keeps, and in the hole pass only where its bounds meet a hole (ui::GlRenderer's
-// drawObjects, docs/performance.md "Culling open meshes", "Runs that face away"). No GL: the
+// core::planObjectDraw, docs/performance.md "Culling open meshes", "Runs that face away"). No GL: the
 // renderer uploads `indices` as they are.
 #include "core/model/mesh.h"
 

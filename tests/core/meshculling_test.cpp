@@ -1,6 +1,7 @@
 // core/view/meshculling.h: when back faces of a mesh may be culled, the runs of its triangles
 // and which windings a run may show an eye.
 #include "core/view/meshculling.h"
+#include "support/cups.h"
 
 #include <gtest/gtest.h>
 
@@ -10,21 +11,7 @@
 
 namespace {
 
-/// `mesh` without the triangles whose three vertices have y above `cut`: an open cup.
-core::Mesh withoutTop(core::Mesh mesh, float cut)
-{
-    std::vector<std::uint32_t> kept;
-    for (size_t t = 0; t < mesh.triangleCount(); ++t) {
-        bool top = true;
-        for (int k = 0; k < 3; ++k)
-            top = top && mesh.positions[mesh.indices[t * 3 + size_t(k)]].y > cut;
-        if (!top)
-            kept.insert(kept.end(), mesh.indices.begin() + std::ptrdiff_t(t * 3),
-                        mesh.indices.begin() + std::ptrdiff_t(t * 3 + 3));
-    }
-    mesh.indices = kept;
-    return mesh;
-}
+using testsupport::withoutTop;
 
 std::vector<std::array<std::uint32_t, 3>> triangles(const std::vector<std::uint32_t> &indices)
 {
