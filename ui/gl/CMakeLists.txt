@@ -1,4 +1,4 @@
-# phong_ui_gl: GlRenderer (every GL object, the one drawing path), its gizmo geometry, File
+# phong_ui_gl: GlRenderer (the one drawing path: its resource cache, passes and frame), gizmo geometry, File
 # meshes for the renderer and the process set-up of a Qt GUI application. Qt Gui + OpenGL
 # only: the GL backend module and phong-bench link this and nothing else of ui/.
 file(GLOB PHONG_UI_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
@@ -15,4 +15,10 @@ qt_add_resources(phong_ui_gl phong_shaders
     FILES ${PROJECT_SOURCE_DIR}/shaders/phong.vert
           ${PROJECT_SOURCE_DIR}/shaders/phong.frag
           ${PROJECT_SOURCE_DIR}/shaders/phongshading.glsl
-          ${PROJECT_SOURCE_DIR}/shaders/shadows.glsl)
+          ${PROJECT_SOURCE_DIR}/shaders/shadows.glsl
+          ${PROJECT_SOURCE_DIR}/shaders/overlay.vert
+          ${PROJECT_SOURCE_DIR}/shaders/overlay.frag
+          ${PROJECT_SOURCE_DIR}/shaders/resolve.vert
+          ${PROJECT_SOURCE_DIR}/shaders/resolve.frag
+          ${PROJECT_SOURCE_DIR}/shaders/shadowmetric.vert
+          ${PROJECT_SOURCE_DIR}/shaders/shadowmetric.frag)

@@ -1,0 +1,166 @@
+#include "ui/gl/accumulator.h"
+
+#include "core/model/phongshading.h"
+
+#include <QElapsedTimer>
+#include <QOpenGLFramebufferObject>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+
+namespace ui {
+
+namespace {
+
+/// Whether two option sets draw the same picture (the overlays aside).
+bool samePicture(const RenderOptions &a, const RenderOptions &b)
+{
+    return a.termView == b.termView && a.forcedKey == b.forcedKey && a.layout == b.layout &&
+           a.compareObject == b.compareObject && a.compareMaterial == b.compareMaterial &&
+           a.cullHidden == b.cullHidden && a.sideByWinding == b.sideByWinding &&
+           a.termExposure == b.termExposure &&
+           a.shadowMapSize == b.shadowMapSize && a.shadowSamples == b.shadowSamples &&
+           // the visibility view shows the selected light's V; the highlight alone is an overlay
+           (a.termView != core::TermView::Visibility || a.selectedLight == b.selectedLight);
+}
+
+}  // namespace
+
+Accumulator::Accumulator(ResourceCache &cache) : m_cache(cache) {}
+Accumulator::~Accumulator() = default;
+
+bool Accumulator::accumulate(int count, const DrawPass &pass)
+{
+    Accumulation acc;
+    acc.active = true;
+    acc.count = count;
+    acc.weight = 1.0f / float(count);
+    bool ok = true;
+    for (int k = 0; k < count && ok; ++k) {
+        acc.sample = k;
+        ok = pass(acc);
+    }
+    m_lastPasses = count;
+    return ok;
+}
+
+void Accumulator::resolveImage(core::Image &image, const core::Scene &scene)
+{
+    // Each pixel holds Σ w·(colour, 1) over its covered samples: the coverage a and a times the
+    // mean linear colour. Clamp and encode the mean, then lay it over the encoded background
+    // by the coverage (a multisampled edge mixes as the one-pass image does, up to encoding
+    // the mean instead of meaning the encoded samples).
+    const glm::vec3 bg = encodedBackground(scene);
+    for (size_t p = 0; p < size_t(image.width) * size_t(image.height); ++p) {
+        float *px = image.rgba.data() + p * 4;
+        const double a = std::clamp(double(px[3]), 0.0, 1.0);
+        for (int c = 0; c < 3; ++c) {
+            const double mean = a > 0.0 ? double(px[c]) / double(px[3]) : 0.0;
+            px[c] = float(a * core::encodeChannel(mean, scene.encoding) + (1.0 - a) * double(bg[c]));
+        }
+        px[3] = float(a);
+    }
+}
+
+bool Accumulator::addProgressivePasses(const core::Scene &scene, int width, int height,
+                                       const RenderOptions &options, const DrawPass &pass)
+{
+    QOpenGLFunctions_3_3_Core *gl = m_cache.gl();
+    GLint previousFbo = 0;
+    gl->glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previousFbo);
+    ProgressiveState &p = m_progressive;
+    const QSize size(width, height);
+    if (!p.target || p.target->size() != size) {
+        QOpenGLFramebufferObjectFormat format;
+        format.setAttachment(QOpenGLFramebufferObject::Depth);
+        format.setInternalTextureFormat(GL_RGBA32F);
+        p.target = std::make_unique<QOpenGLFramebufferObject>(size, format);
+        p.active = false;
+        if (!p.target->isValid()) {
+            p.target.reset();
+            gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previousFbo));
+            m_cache.setError(QStringLiteral("cannot make a %1x%2 float framebuffer").arg(width).arg(height));
+            return false;
+        }
+    }
+    if (!p.active || !(p.scene == scene) || !samePicture(p.options, options) || p.width != width ||
+        p.height != height || p.meshGeneration != m_cache.meshGeneration()) {
+        p.active = true;
+        p.scene = scene;
+        p.options = options;
+        p.width = width;
+        p.height = height;
+        p.meshGeneration = m_cache.meshGeneration();
+        p.passes = 0;
+        p.total = std::min(options.shadowSamples, 4096);
+    }
+    bool ok = true;
+    if (p.passes < p.total) {
+        // Weight 1 each: the mean is Σ / passes.
+        p.target->bind();
+        Accumulation acc;
+        acc.active = true;
+        acc.count = p.total;
+        acc.weight = 1.0f;
+        QElapsedTimer timer;
+        timer.start();
+        do {
+            acc.sample = p.passes;
+            ok = pass(acc);
+            ++p.passes;
+        } while (ok && p.passes < p.total && double(timer.nsecsElapsed()) / 1e6 < kProgressiveBudgetMs);
+        gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previousFbo));
+        if (!ok) {
+            p.active = false;
+            return false;
+        }
+    }
+    m_lastPasses = p.passes;
+    return true;
+}
+
+bool Accumulator::drawMean(const core::Scene &scene, int width, int height)
+{
+    // The mean of the passes, clamped, encoded and laid over the background by the coverage,
+    // as resolveImage does on the CPU.
+    ProgramEntry *entry = m_cache.helperProgram("scene:resolve", "resolve.vert", "resolve.frag", "resolve", true);
+    if (!entry)
+        return false;
+    QOpenGLFunctions_3_3_Core *gl = m_cache.gl();
+    if (!m_resolveVao)
+        gl->glGenVertexArrays(1, &m_resolveVao);
+    gl->glViewport(0, 0, width, height);
+    gl->glDisable(GL_SCISSOR_TEST);
+    gl->glDisable(GL_BLEND);
+    gl->glDisable(GL_DEPTH_TEST);
+    gl->glDisable(GL_CULL_FACE);
+    gl->glUseProgram(entry->id);
+    const GLint unit = 0;
+    const GLfloat passes = GLfloat(std::max(m_progressive.passes, 1));
+    const glm::vec3 bg = encodedBackground(scene);
+    const GLint srgb = scene.encoding == core::Encoding::Srgb ? 1 : 0;
+    m_cache.setUniform(*entry, "sums", UniformKind::Int, &unit);
+    m_cache.setUniform(*entry, "passes", UniformKind::Float, &passes);
+    m_cache.setUniform(*entry, "background", UniformKind::Vec3, glm::value_ptr(bg));
+    m_cache.setUniform(*entry, "srgb", UniformKind::Int, &srgb);
+    gl->glActiveTexture(GL_TEXTURE0);
+    gl->glBindTexture(GL_TEXTURE_2D, m_progressive.target->texture());
+    gl->glBindVertexArray(m_resolveVao);
+    gl->glDrawArrays(GL_TRIANGLES, 0, 3);
+    gl->glBindVertexArray(0);
+    gl->glBindTexture(GL_TEXTURE_2D, 0);
+    gl->glUseProgram(0);
+    gl->glEnable(GL_DEPTH_TEST);
+    return true;
+}
+
+void Accumulator::release()
+{
+    m_progressive = ProgressiveState {};
+    if (QOpenGLFunctions_3_3_Core *gl = m_cache.gl(); gl && m_resolveVao)
+        gl->glDeleteVertexArrays(1, &m_resolveVao);
+    m_resolveVao = 0;
+}
+
+}  // namespace ui

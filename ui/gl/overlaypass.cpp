@@ -1,0 +1,92 @@
+#include "ui/gl/overlaypass.h"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cstddef>
+
+namespace ui {
+
+bool OverlayPass::run(const Frame &frame)
+{
+    const core::Scene &scene = frame.scene;
+    const RenderOptions &options = frame.options;
+    const int width = frame.width, height = frame.height;
+    bool ok = true;
+    m_lastVertices = 0;
+    if (!options.overlays)
+        return ok;
+    const core::SceneSphere bounds = core::sceneSphere(scene, m_cache.objectMeshes());
+    for (const ViewRect &r : frame.rects) {
+        OverlayLines lines;
+        appendLightGizmos(scene, bounds, options.selectedLight, r.height, lines);
+        lines.vertices.insert(lines.vertices.end(), options.overlayLines.begin(), options.overlayLines.end());
+        ok = drawLines(scene, lines.vertices, r.x, frame.glY(r), r.width, r.height) && ok;
+    }
+    if (options.layout == ViewLayout::Compare && width > 1) {
+        // The split line: a one-pixel column cleared to light grey.
+        QOpenGLFunctions_3_3_Core *gl = m_cache.gl();
+        gl->glEnable(GL_SCISSOR_TEST);
+        gl->glScissor(width / 2, 0, 1, height);
+        gl->glClearColor(0.85f, 0.85f, 0.85f, 1.0f);
+        gl->glClear(GL_COLOR_BUFFER_BIT);
+        gl->glDisable(GL_SCISSOR_TEST);
+    }
+    return ok;
+}
+
+bool OverlayPass::drawLines(const core::Scene &scene, const std::vector<OverlayVertex> &lines, int x, int y,
+                            int width, int height)
+{
+    if (lines.empty() || width <= 0 || height <= 0)
+        return true;
+    ProgramEntry *entry = m_cache.helperProgram("overlay:lines", "overlay.vert", "overlay.frag", "overlay", false);
+    if (!entry)
+        return false;
+    QOpenGLFunctions_3_3_Core *gl = m_cache.gl();
+    if (!m_vao) {
+        gl->glGenVertexArrays(1, &m_vao);
+        gl->glGenBuffers(1, &m_vbo);
+        gl->glBindVertexArray(m_vao);
+        gl->glBindBuffer(GL_ARRAY_BUFFER, m_vbo);
+        gl->glEnableVertexAttribArray(0);
+        gl->glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(OverlayVertex), nullptr);
+        gl->glEnableVertexAttribArray(1);
+        gl->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(OverlayVertex),
+                                  reinterpret_cast<const void *>(offsetof(OverlayVertex, colour)));
+        gl->glBindVertexArray(0);
+    }
+    // Own clip planes: gizmos may lie far outside the objects' depth range, and with the depth
+    // test off only the clipping matters, so a wide range costs nothing.
+    const double distance = std::max(glm::length(scene.camera.eye - scene.camera.target), 1e-6);
+    const glm::mat4 viewProjection(core::projectionMatrix(scene.camera, double(width) / double(height),
+                                                          distance * 1e-4, distance * 1e5) *
+                                   core::viewMatrix(scene.camera));
+    gl->glViewport(x, y, width, height);
+    gl->glDisable(GL_DEPTH_TEST);
+    gl->glUseProgram(entry->id);
+    gl->glUniformMatrix4fv(gl->glGetUniformLocation(entry->id, "viewProjection"), 1, GL_FALSE,
+                           glm::value_ptr(viewProjection));
+    gl->glBindVertexArray(m_vao);
+    gl->glBindBuffer(GL_ARRAY_BUFFER, m_vbo);
+    gl->glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(lines.size() * sizeof(OverlayVertex)), lines.data(),
+                     GL_STREAM_DRAW);
+    gl->glDrawArrays(GL_LINES, 0, GLsizei(lines.size()));
+    gl->glBindVertexArray(0);
+    gl->glUseProgram(0);
+    gl->glEnable(GL_DEPTH_TEST);
+    m_lastVertices += int(lines.size());
+    return true;
+}
+
+void OverlayPass::release()
+{
+    QOpenGLFunctions_3_3_Core *gl = m_cache.gl();
+    if (gl && m_vao)
+        gl->glDeleteVertexArrays(1, &m_vao);
+    if (gl && m_vbo)
+        gl->glDeleteBuffers(1, &m_vbo);
+    m_vao = m_vbo = 0;
+}
+
+}  // namespace ui
