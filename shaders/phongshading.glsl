@@ -68,7 +68,7 @@ struct Light
     vec3 I;
     float exponent;
     vec3 attenuation;
-    int flags;          // 1: a cone (cutoff < 180°), 2: a wide cone (cutoff > 90°)
+    int flags;          // 1: a cone (cutoff < 180°), 2: a wide cone (cutoff > 90°), 4: positional
 };
 
 #if NUM_LIGHTS > 0
@@ -229,22 +229,61 @@ float attenuationFactor(vec3 abc, float d)
     return 1.0 / denom;
 }
 
-// f_spot: 1 for a 180° spot; 0 outside the cone; max(cosγ, 0)^exponent inside, cosγ = (−l)·s.
-// No axis (s = 0) or no l (light at p) gives 0. The inside test is on chords (u = −l):
+// Whether −l lies inside the spot's cone (f_spot's test without its falloff): true without a
+// cone; false with no axis (s = 0) or no l (light at p). On chords (u = −l):
 // cutoff <= 90°: outside when |u − s|² > coneChord2 = 4 sin²(cutoff/2);
 // cutoff > 90° (coneWide): outside when |u + s|² < coneChord2 = 4 cos²(cutoff/2).
+bool spotInside(bool isCone, vec3 s, bool coneWide, float coneChord2, vec3 l)
+{
+    if (!isCone)
+        return true;
+    vec3 u = -l;
+    if (dot(s, s) == 0.0 || dot(u, u) == 0.0)
+        return false;
+    return coneWide ? !(dot(u + s, u + s) < coneChord2) : !(dot(u - s, u - s) > coneChord2);
+}
+
+// f_spot: 1 for a 180° spot; 0 outside the cone (spotInside); max(cosγ, 0)^exponent inside,
+// cosγ = (−l)·s.
 float spotFactor(bool isCone, vec3 s, bool coneWide, float coneChord2, float exponent, vec3 l)
 {
     if (!isCone)
         return 1.0;
-    vec3 u = -l;
-    if (dot(s, s) == 0.0 || dot(u, u) == 0.0)
+    if (!spotInside(isCone, s, coneWide, coneChord2, l))
         return 0.0;
-    bool outside = coneWide ? dot(u + s, u + s) < coneChord2 : dot(u - s, u - s) > coneChord2;
-    if (outside)
-        return 0.0;
-    return powCosine(oneMinusCos(u, s), exponent);
+    return powCosine(oneMinusCos(-l, s), exponent);
 }
+
+// What arrives at p from one light (core::incidentLight, the reference): l towards its centre,
+// d = |position − p| (+inf at infinity), fatt, fspot and inCone (spotInside). The cone of
+// directions of CONTRACT §4 is the shadow plan's here (shaders/shadows.glsl: shadowParamA).
+// The tuned per-type functions below do not call it; the visibility view does.
+struct IncidentLight
+{
+    vec3 l;
+    float d;
+    float fatt;
+    float fspot;
+    bool inCone;
+};
+
+#if NUM_LIGHTS > 0
+IncidentLight incidentLight(int i, vec3 p)
+{
+    IncidentLight e = IncidentLight(-lights[i].s, 1.0 / 0.0, 1.0, 1.0, true);
+    int flags = lights[i].flags;
+    if ((flags & 4) != 0) {
+        vec3 toLight = lights[i].position - p;
+        e.l = safeNormalize(toLight);
+        e.d = safeLength(toLight);
+        e.fatt = attenuationFactor(lights[i].attenuation, e.d);
+    }
+    e.fspot = spotFactor((flags & 1) != 0, lights[i].s, (flags & 2) != 0, lights[i].coneChord2,
+                         lights[i].exponent, e.l);
+    e.inCone = spotInside((flags & 1) != 0, lights[i].s, (flags & 2) != 0, lights[i].coneChord2, e.l);
+    return e;
+}
+#endif
 
 // The non-ambient part of shadeLight():
 //   scale · ( kd ⊙ I · max(n·l, 0) + [n·l > 0] · ks ⊙ I · max(r·v, 0)^alpha ),  scale = f_att · f_spot
@@ -414,23 +453,11 @@ float visibilityView(vec3 p, vec3 n)
 {
 #ifdef VISIBILITY_LIGHT
     const int i = VISIBILITY_LIGHT;
-    vec3 l;
-    float d = 0.0;
-    if (lights[i].type == 2) {
-        l = -lights[i].s;
-    } else {
-        vec3 toLight = lights[i].position - p;
-        l = safeNormalize(toLight);
-        d = safeLength(toLight);
-    }
-    if (!(dot(n, l) > 0.0))
-        return 0.0;
-    int flags = lights[i].flags;
-    if (lights[i].type == 3 &&
-        spotFactor((flags & 1) != 0, lights[i].s, (flags & 2) != 0, lights[i].coneChord2, 0.0, l) == 0.0)
+    IncidentLight e = incidentLight(i, p);
+    if (!(dot(n, e.l) > 0.0) || !e.inCone)
         return 0.0;
 #ifdef HAS_SHADOWS
-    return visibility(i, p, n, l, d);
+    return visibility(i, p, n, e.l, e.d);
 #else
     return 1.0;  // no caster can reach a receiver: V = 1
 #endif

@@ -1,5 +1,7 @@
 #include "core/analysis/stability.h"
 
+#include "core/model/phongshading.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -26,17 +28,6 @@ double maxChannel(const Color &c)
     return std::max({c.r, c.g, c.b});
 }
 
-/// 1/(a + b·d + c·d²) in double with the terms of zero coefficients left out (as the shader).
-double attenuationAt(const Vec3 &abc, double d)
-{
-    double denom = abc.x;
-    if (abc.y > 0.0)
-        denom += abc.y * d;
-    if (abc.z > 0.0)
-        denom += abc.z * d * d;
-    return denom > 0.0 ? 1.0 / denom : std::numeric_limits<double>::infinity();
-}
-
 }  // namespace
 
 std::vector<StabilityWarning> stabilityWarnings(const Scene &scene)
@@ -57,7 +48,8 @@ std::vector<StabilityWarning> stabilityWarnings(const Scene &scene)
             out.push_back({lightPath(j, "intensity"),
                            "intensity " + num(maxChannel(l.intensity)) + " is beyond float's range (" +
                                num(kStableIntensityMax) + "): the viewport computes it as infinite"});
-        if (l.type == LightType::Ambient && !scene.objects.empty()) {
+        const LightT<double> e = toEval<double>(l);
+        if (e.ambient && !scene.objects.empty()) {
             bool hidesAll = true;
             for (const Object &o : scene.objects) {
                 const Color a = o.material.ka * l.intensity;
@@ -68,7 +60,7 @@ std::vector<StabilityWarning> stabilityWarnings(const Scene &scene)
                                "ambient intensity " + num(maxChannel(l.intensity)) +
                                    " saturates every object on its own: clamping hides all shading"});
         }
-        if (l.type == LightType::Spot && l.cutoffDeg < 180.0) {
+        if (e.isCone) {
             if (l.exponent > kStableSpotExponentMax)
                 out.push_back({lightPath(j, "exponent"),
                                "spot exponent " + num(l.exponent) + " is above " +
@@ -83,21 +75,25 @@ std::vector<StabilityWarning> stabilityWarnings(const Scene &scene)
                                "cutoff " + num(l.cutoffDeg) + "° leaves a dark cone narrower than " +
                                    num(kStableCutoffBehindMinDeg) + "°: float cannot resolve it"});
         }
-        if (l.type == LightType::Point || l.type == LightType::Spot) {
+        if (e.positional) {
             const Vec3 &abc = l.attenuation;
             if ((abc.y > 0.0 && abc.y < kFloatMinNormal) || (abc.z > 0.0 && abc.z < kFloatMinNormal))
                 out.push_back({lightPath(j, "attenuation"),
                                "attenuation coefficient below " + num(kFloatMinNormal) +
                                    " is zero or subnormal in float: the viewport drops it"});
             else if (!scene.objects.empty()) {
-                double nearest = std::numeric_limits<double>::infinity();
-                for (const Object &o : scene.objects)
-                    nearest = std::min(nearest, glm::length(l.position - o.transform.translate));
-                if (attenuationAt(abc, nearest) < kFloatMinNormal)
-                    out.push_back(
-                        {lightPath(j, "position"), "light " + num(nearest) + " away: its attenuation " +
-                                                       num(attenuationAt(abc, nearest)) +
-                                                       " underflows in float (the light is black)"});
+                // The light as the nearest object's centre receives it (f_att falls with d).
+                IncidentLight<double> nearest;
+                nearest.d = std::numeric_limits<double>::infinity();
+                for (const Object &o : scene.objects) {
+                    const IncidentLight<double> in = incidentLight(e, o.transform.translate);
+                    if (in.d < nearest.d)
+                        nearest = in;
+                }
+                if (nearest.fatt < kFloatMinNormal)
+                    out.push_back({lightPath(j, "position"),
+                                   "light " + num(nearest.d) + " away: its attenuation " + num(nearest.fatt) +
+                                       " underflows in float (the light is black)"});
             }
         }
     }

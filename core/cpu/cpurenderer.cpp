@@ -3,6 +3,7 @@
 #include "core/cpu/shadows.h"
 #include "core/cpu/trianglerays.h"
 
+#include "core/model/lighttypes.h"
 #include "core/model/phongshading.h"
 #include "core/model/variantkey.h"
 
@@ -199,20 +200,22 @@ public:
         for (const Light &l : scene.lights)
             if (l.enabled) {
                 m_sceneLights.push_back(&l);
-                m_anyShadows = m_anyShadows || (l.shadows && l.type != LightType::Ambient);
+                m_anyShadows = m_anyShadows || (l.shadows && usesField(l.type, kFieldShadows));
             }
         // The visibility view's light (−1: V = 1 everywhere), as a position in m_lights.
         if (options.termView == TermView::Visibility) {
             const int shown = visibilityViewLight(scene, options.visibilityLight);
             for (size_t k = 0; k < m_sceneLights.size(); ++k)
                 if (shown >= 0 && m_sceneLights[k] == &scene.lights[size_t(shown)] &&
-                    m_sceneLights[k]->shadows && m_sceneLights[k]->type != LightType::Ambient)
+                    m_sceneLights[k]->shadows && usesField(m_sceneLights[k]->type, kFieldShadows))
                     m_visibilityLight = int(k);
         }
         // CONTRACT §4: occluders only when some light casts shadows (a scene without them
         // renders exactly as before, at the same cost).
-        if (m_anyShadows)
+        if (m_anyShadows) {
             m_shadows = std::make_unique<ShadowTracer>(scene, options.meshes);
+            m_shadowLights = enabledLights<double>(scene);
+        }
         m_reflection = scene.shading.reflection;
         m_interpolation = scene.shading.interpolation;
 
@@ -513,12 +516,13 @@ private:
         for (size_t i = 0; i < m_lights.size(); ++i) {
             Terms<T> &t = perLight[i];
             const Light &l = *m_sceneLights[i];
-            if (l.shadows && l.type != LightType::Ambient) {
+            if (l.shadows && usesField(l.type, kFieldShadows)) {
                 const V3<T> shown = selectTerm(Terms<T> {V3<T>(T(0)), t.diffuse, t.specular});
                 const double magnitude = std::max({double(shown.x), double(shown.y), double(shown.z)});
                 if (magnitude > 0.0) {
                     const double tolerance = 0.9 / (255.0 * slope * magnitude * std::max(soft, 1));
-                    const T vis = T(m_shadows->visibility(l, p, nOut, hit.objectIndex, tolerance).v);
+                    const T vis =
+                        T(m_shadows->visibility(m_shadowLights[i], p, nOut, hit.objectIndex, tolerance).v);
                     t.diffuse *= vis;
                     t.specular *= vis;
                 }
@@ -538,19 +542,14 @@ private:
         const LightT<T> &light = m_lights[size_t(m_visibilityLight)];
         const V3<T> v = safeNormalize(V3<T>(m_eye - hit.p));
         const V3<T> n = faceForward(safeNormalize(hit.n), v);
-        const V3<T> l =
-            light.type == LightType::Directional ? -light.s : safeNormalize(V3<T>(light.position - hit.p));
-        if (!(glm::dot(n, l) > T(0)))
+        const IncidentLight<T> in = incidentLight(light, hit.p);
+        if (!(glm::dot(n, in.l) > T(0)))
             return 0.0;  // the surface faces away from the light's centre: its term is 0
-        if (light.type == LightType::Spot && light.isCone) {
-            LightT<T> evenCone = light;  // inside the cone whatever the falloff exponent
-            evenCone.exponent = T(0);
-            if (spotFactor(evenCone, l) == T(0))
-                return 0.0;
-        }
+        if (!in.inCone)
+            return 0.0;  // outside the spot's cone, whatever its falloff exponent
         const double slope = m_scene.encoding == Encoding::Srgb ? 12.92 : 1.0;
         return m_shadows
-            ->visibility(*m_sceneLights[size_t(m_visibilityLight)], Vec3(hit.p), safeNormalize(Vec3(hit.n)),
+            ->visibility(m_shadowLights[size_t(m_visibilityLight)], Vec3(hit.p), safeNormalize(Vec3(hit.n)),
                          hit.objectIndex, 0.9 / (255.0 * slope))
             .v;
     }
@@ -650,7 +649,8 @@ private:
     const Scene &m_scene;
     const CpuRenderOptions &m_options;
     std::vector<LightT<T>> m_lights;
-    std::vector<const Light *> m_sceneLights;  ///< the enabled lights, parallel to m_lights
+    std::vector<const Light *> m_sceneLights;    ///< the enabled lights, parallel to m_lights
+    std::vector<LightT<double>> m_shadowLights;  ///< m_lights in double for the ShadowTracer
     bool m_anyShadows = false;
     int m_visibilityLight = -1;  ///< TermView::Visibility: the shown light in m_lights (−1: V = 1)
     std::unique_ptr<ShadowTracer> m_shadows;

@@ -6,6 +6,7 @@
 #include "core/cpu/shadows.h"
 #include "core/cpu/trianglerays.h"
 #include "core/model/phongshading.h"
+#include "core/model/shadowcasters.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -141,9 +142,7 @@ struct PathTracer::Impl
     int bounces = 4;
     std::unique_ptr<ShadowTracer> shadows;
     std::vector<LightT<double>> lights;
-    std::vector<Light> sceneLights;  ///< the enabled lights, parallel to `lights`, each with shadows on (§5)
-    std::vector<char> softLight;     ///< a sphere or disc light: V is sampled over its cone
-    std::vector<double> sunOneMinusCos;  ///< a disc light's 1 − cos of its half angle
+    std::vector<char> softLight;  ///< a sphere or disc light: V is sampled over its cone
     std::vector<Surface> surfaces;
     std::vector<MeshData> meshes;
     TriangleRays meshRays;
@@ -174,12 +173,7 @@ struct PathTracer::Impl
         for (const Light &l : scene.lights)
             if (l.enabled) {
                 lights.push_back(toEval<double>(l));
-                sceneLights.push_back(l);
-                sceneLights.back().shadows = true;  // §5: every light is shadowed, whatever its flag
-                const bool directional = l.type == LightType::Directional;
-                softLight.push_back(directional ? l.angularDiameterDeg > 0.0 : l.radius > 0.0);
-                const double sHalf = std::sin(0.25 * glm::radians(l.angularDiameterDeg));
-                sunOneMinusCos.push_back(directional ? 2.0 * sHalf * sHalf : 0.0);
+                softLight.push_back(hasSoftShadows(l));
             }
         // ShadowTracer keeps references into the scene: ours, which lives as long as it does.
         shadows = std::make_unique<ShadowTracer>(scene, options.meshes);
@@ -380,33 +374,21 @@ struct PathTracer::Impl
     /// `nUnit`: the unit normal at p (not turned to the viewer).
     double visibility(size_t i, const Hit &hit, const Vec3 &nUnit, const qmc::Point2 &xi) const
     {
-        const Light &l = sceneLights[i];
-        const bool directional = l.type == LightType::Directional;
         if (!softLight[i])
-            return shadows->visibility(l, hit.p, nUnit, hit.objectIndex, 1.0).v;
-        Vec3 axis;
-        double d = HUGE_VAL, oneMinusCosAlpha;
-        if (directional) {
-            axis = -lights[i].s;
-            oneMinusCosAlpha = sunOneMinusCos[i];
-        } else {
-            const Vec3 toLight = l.position - hit.p;
-            d = safeLength(toLight);
-            if (!(d > l.radius))
-                return 1.0;  // p inside or on the light's sphere: V = 1
-            axis = toLight / d;
-            // sin α = R/d: 1 − cos α = sin²α / (1 + cos α), without cancellation or asin.
-            const double s = l.radius / d;
-            oneMinusCosAlpha = s * s / (1.0 + std::sqrt(std::max(0.0, 1.0 - s * s)));
-        }
-        const double c = oneMinusCosAlpha * xi.u;  // 1 − cos θ uniform in [0, 1 − cos α]
-        const Vec3 w = around(axis, c, 2.0 * kPi * xi.v);
+            return shadows->visibility(lights[i], hit.p, nUnit, hit.objectIndex, 1.0).v;
+        const IncidentLight<double> in = incidentLight(lights[i], hit.p);
+        const LightCone<double> &cone = in.cone;
+        if (cone.kind == ConeKind::None)
+            return 1.0;                                       // p inside or on the light's sphere: V = 1
+        const double c = cone.oneMinusCosHalfAngle() * xi.u;  // 1 − cos θ uniform in [0, 1 − cos α]
+        const Vec3 w = around(cone.axis, c, 2.0 * kPi * xi.v);
         double tMax = HUGE_VAL;
-        if (!directional) {
+        if (cone.kind == ConeKind::Sphere) {
             // The nearer intersection of the ray with the light's sphere.
-            const double ct = glm::dot(w, axis);
+            const double d = in.d;
+            const double ct = glm::dot(w, cone.axis);
             const double st2 = std::max(0.0, 1.0 - ct * ct);
-            tMax = std::max(0.0, d * ct - std::sqrt(std::max(0.0, l.radius * l.radius - d * d * st2)));
+            tMax = std::max(0.0, d * ct - std::sqrt(std::max(0.0, cone.radius * cone.radius - d * d * st2)));
         }
         return shadows->occluded(hit.p, w, tMax, hit.objectIndex) ? 0.0 : 1.0;
     }
@@ -422,7 +404,7 @@ struct PathTracer::Impl
         Color ambient(0.0), direct(0.0);
         for (size_t i = 0; i < lights.size(); ++i) {
             const Terms<double> t = shadeLight(m, lights[i], hit.p, n, vLit, scene.shading.reflection);
-            if (lights[i].type == LightType::Ambient) {
+            if (lights[i].ambient) {
                 ambient += t.ambient;
                 continue;
             }

@@ -1,6 +1,7 @@
 #include "core/cpu/shadows.h"
 
 #include "core/cpu/builtinhits.h"
+#include "core/model/lighttypes.h"
 #include "core/model/phongshading.h"
 
 #include <algorithm>
@@ -918,29 +919,33 @@ bool polygonRegion(const ShadowTracer::Occluder &o, const ShadowTracer::Cone &co
 
 }  // namespace
 
+namespace {
+
+/// The cone C of CONTRACT §4 at p from the light's incident geometry (core::incidentLight):
+/// false when there is none (an ambient light, p within a sphere light, or the light at p).
+bool lightCone(const IncidentLight<double> &in, const Vec3 &p, const Vec3 &n, ShadowTracer::Cone &cone)
+{
+    if (in.cone.kind == ConeKind::None || in.l == Vec3(0.0))
+        return false;
+    cone.p = p;
+    cone.n = n;
+    cone.directional = in.cone.kind == ConeKind::Disc;
+    cone.a = in.l;
+    cone.d = in.d;
+    cone.R = in.cone.radius;
+    cone.alpha = in.cone.halfAngle();
+    return true;
+}
+
+}  // namespace
+
 double ShadowTracer::sampledVisibility(const Light &light, const Vec3 &p, const Vec3 &n, int self,
                                        int count) const
 {
-    Light l = light;
-    l.shadows = true;
     // Build the cone as visibility() does, then sample it whatever the occluders.
-    const bool directional = l.type == LightType::Directional;
     Cone cone;
-    cone.p = p;
-    cone.n = n;
-    cone.directional = directional;
-    if (directional) {
-        cone.a = -safeNormalize(l.direction);
-        cone.alpha = glm::radians(0.5 * l.angularDiameterDeg);
-    } else {
-        const Vec3 toLight = l.position - p;
-        cone.d = safeLength(toLight);
-        cone.R = l.radius;
-        if (!(cone.d > cone.R))
-            return 1.0;
-        cone.a = safeNormalize(toLight);
-        cone.alpha = std::asin(cone.R / cone.d);
-    }
+    if (!lightCone(incidentLight(toEval<double>(light), p), p, n, cone))
+        return 1.0;
     const double s = std::sin(0.5 * cone.alpha);
     cone.oneMinusCos = 2.0 * s * s;
     std::vector<int> candidates;
@@ -952,36 +957,25 @@ double ShadowTracer::sampledVisibility(const Light &light, const Vec3 &p, const 
 VisibilityResult ShadowTracer::visibility(const Light &light, const Vec3 &p, const Vec3 &n, int self,
                                           double tolerance) const
 {
+    if (!light.shadows || !usesField(light.type, kFieldShadows))
+        return {};
+    return visibility(toEval<double>(light), p, n, self, tolerance);
+}
+
+VisibilityResult ShadowTracer::visibility(const LightT<double> &light, const Vec3 &p, const Vec3 &n, int self,
+                                          double tolerance) const
+{
     VisibilityResult out;
-    if (!light.shadows || light.type == LightType::Ambient)
-        return out;
-    const bool directional = light.type == LightType::Directional;
     Cone cone;
-    cone.p = p;
-    cone.n = n;
-    cone.directional = directional;
-    if (directional) {
-        cone.a = -safeNormalize(light.direction);
-        cone.alpha = glm::radians(0.5 * std::clamp(light.angularDiameterDeg, 0.0, 90.0));
-    } else {
-        const Vec3 toLight = light.position - p;
-        cone.d = safeLength(toLight);
-        cone.R = std::max(0.0, light.radius);
-        cone.a = safeNormalize(toLight);
-        if (cone.R > 0.0 && !(cone.d > cone.R)) {
-            out.method = VisibilityMethod::NoOccluder;  // d ≤ R: V = 1 (CONTRACT §4)
-            return out;
-        }
-        cone.alpha = cone.R > 0.0 ? std::asin(cone.R / cone.d) : 0.0;
-    }
-    if (cone.a == Vec3(0.0)) {
-        out.method = VisibilityMethod::NoOccluder;  // the light at p: no direction to block
+    if (!lightCone(incidentLight(light, p), p, n, cone)) {
+        out.method = VisibilityMethod::NoOccluder;  // d ≤ R: V = 1 (CONTRACT §4), or no direction to block
         return out;
     }
+    const bool directional = cone.directional;
     if (cone.alpha == 0.0) {  // hard shadow: one segment
         out.method = VisibilityMethod::Segment;
         out.samples = 1;
-        out.v = occluded(p, cone.a, directional ? HUGE_VAL : cone.d, self) ? 0.0 : 1.0;
+        out.v = occluded(p, cone.a, cone.d, self) ? 0.0 : 1.0;
         return out;
     }
     const double s = std::sin(0.5 * cone.alpha);

@@ -5,6 +5,7 @@
 // sampling with a count chosen for the asked tolerance) and its measured error.
 #include "core/cpu/trianglerays.h"
 #include "core/model/meshset.h"
+#include "core/model/phongshading.h"
 #include "core/model/scene.h"
 
 #include <memory>
@@ -59,6 +60,10 @@ public:
     /// the largest error in V the caller accepts where V must be sampled (closed forms and
     /// hard shadows are exact up to rounding); the sample count is chosen from it.
     VisibilityResult visibility(const Light &light, const Vec3 &p, const Vec3 &n, int self,
+                                double tolerance) const;
+    /// The same for a light already in evaluation form (core::toEval<double>), as if its
+    /// `shadows` were true: for callers that ask per pixel and convert each light once.
+    VisibilityResult visibility(const LightT<double> &light, const Vec3 &p, const Vec3 &n, int self,
                                 double tolerance) const;
 
     /// Whether the open segment from p along the unit direction w, of length tMax (may be

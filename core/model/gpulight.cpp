@@ -23,7 +23,8 @@ GpuLight pack(const LightT<float> &l)
     copy3(g.I, l.I);
     g.exponent = l.exponent;
     copy3(g.attenuation, l.attenuation);
-    g.flags = (l.isCone ? kGpuLightIsCone : 0) | (l.coneWide ? kGpuLightConeWide : 0);
+    g.flags = (l.isCone ? kGpuLightIsCone : 0) | (l.coneWide ? kGpuLightConeWide : 0) |
+              (l.positional ? kGpuLightPositional : 0);
     return g;
 }
 

@@ -20,8 +20,9 @@ namespace core {
 
 /// Bits of GpuLight::flags.
 enum GpuLightFlag : std::int32_t {
-    kGpuLightIsCone = 1 << 0,    ///< spot with cutoff < 180° (LightT::isCone)
-    kGpuLightConeWide = 1 << 1,  ///< cutoff > 90° (LightT::coneWide)
+    kGpuLightIsCone = 1 << 0,      ///< spot with cutoff < 180° (LightT::isCone)
+    kGpuLightConeWide = 1 << 1,    ///< cutoff > 90° (LightT::coneWide)
+    kGpuLightPositional = 1 << 2,  ///< l, d and f_att from the position (LightT::positional)
 };
 
 struct GpuLight

@@ -2,8 +2,9 @@
 // Light types as data: the one table every reader of a light's type consults — the scene
 // JSON reader and writer, the Lights panel (type menu, which fields it shows), the Document
 // (a new light's name and defaults), the Probe panel, the variant key (its per-type counts and
-// letters) and the gizmos (their kind). A new light type is one row here plus its equation
-// (docs/architecture.md "How to add a light type").
+// letters), the gizmos (their kind) and core::toEval (the geometry core::incidentLight reads).
+// A new light type is one row here plus its geometry (docs/architecture.md "How to add a light
+// type").
 #include "core/model/scene.h"
 
 #include <array>

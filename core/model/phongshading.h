@@ -4,6 +4,7 @@
 //   ka kd ks alpha  material;  l n v r h  unit vectors;  I  light intensity.
 // Templated on the scalar so the same code runs in double (ground truth) and float (to measure
 // what the GPU's precision costs). shaders/phong.frag follows the same names and term order.
+#include "core/model/lighttypes.h"
 #include "core/model/scene.h"
 
 #include <algorithm>
@@ -52,6 +53,14 @@ struct LightT
     /// cutoff ≤ 90°: 4·sin²(cutoff/2) = |s_boundary − s|²;  cutoff > 90°: 4·cos²(cutoff/2) = |s_boundary + s|².
     T coneChord2 = T(4);
     bool coneWide = false;  ///< cutoff > 90°: compare against −s (see spotFactor)
+    /// The light's geometry, from its type's row of core::lightTypes() (toEval): ambient (no
+    /// direction: k_a ⊙ I), positional (l, d and f_att from `position`) or else along −s.
+    bool ambient = false;
+    bool positional = true;
+    T radius = T(0);         ///< CONTRACT §4: R of a sphere light (kFieldRadius), else 0
+    T discHalfAngle = T(0);  ///< θ/2 in radians of a disc of directions (kFieldAngularDiameter)
+    T discSinHalf = T(0);    ///< sin(θ/2)
+    bool disc = false;       ///< a light at infinity whose cone is a disc of directions
 };
 
 /// `x^a` for a cosine x, with the contract's `0^0 = 1` for every power: x ≤ 0 or NaN → 0
@@ -145,25 +154,117 @@ T attenuationFactor(V3<T> abc, T d)
     return T(1) / denom;
 }
 
-/// f_spot of CONTRACT §1: 1 for a 180° spot; else 0 outside the cone (cosγ < cos cutoff),
-/// max(cosγ, 0)^exponent inside, with cosγ = (−l)·s. A cone with no axis (s = 0) or an
-/// undefined l (l = 0, light at p) gives 0.
-/// The inside test is done on chords, not cosines: with u = −l, cosγ < cos θ is the same as
+/// Whether −l lies inside the light's spot cone (f_spot's test without its falloff): true for
+/// a light without a cone (not a spot, or a 180° spot); false for a cone with no axis (s = 0)
+/// or an undefined l (l = 0, light at p).
+/// The test is done on chords, not cosines: with u = −l, cosγ < cos θ is the same as
 /// |u − s|² > 4 sin²(θ/2) (θ ≤ 90°) and as |u + s|² < 4 cos²(θ/2) (θ > 90°); both sides stay
 /// well-conditioned near the axis, where cosines of small angles all round to 1 in float.
+template<typename T>
+bool spotInside(const LightT<T> &light, V3<T> l)
+{
+    if (!light.isCone)
+        return true;
+    const V3<T> u = -l;
+    if (glm::dot(light.s, light.s) == T(0) || glm::dot(u, u) == T(0))
+        return false;
+    return light.coneWide ? !(glm::dot(u + light.s, u + light.s) < light.coneChord2)
+                          : !(glm::dot(u - light.s, u - light.s) > light.coneChord2);
+}
+
+/// f_spot of CONTRACT §1: 1 for a 180° spot; else 0 outside the cone (cosγ < cos cutoff, see
+/// spotInside), max(cosγ, 0)^exponent inside, with cosγ = (−l)·s.
 template<typename T>
 T spotFactor(const LightT<T> &light, V3<T> l)
 {
     if (!light.isCone)
         return T(1);
-    const V3<T> u = -l;
-    if (glm::dot(light.s, light.s) == T(0) || glm::dot(u, u) == T(0))
+    if (!spotInside(light, l))
         return T(0);
-    const bool outside = light.coneWide ? glm::dot(u + light.s, u + light.s) < light.coneChord2
-                                        : glm::dot(u - light.s, u - light.s) > light.coneChord2;
-    if (outside)
-        return T(0);
-    return powCosine(oneMinusCos(u, light.s), light.exponent);
+    return powCosine(oneMinusCos(-l, light.s), light.exponent);
+}
+
+/// The shape of the light as seen from p (CONTRACT §4): the cone C of directions V averages over.
+enum class ConeKind {
+    None,    ///< no cone: an ambient light, or p inside or on a sphere light (d ≤ R: V = 1)
+    Sphere,  ///< a point or spot light of radius R ≥ 0 at distance d > R: half-angle asin(R/d)
+    Disc,    ///< a light at infinity of angular diameter θ ≥ 0: half-angle θ/2
+};
+
+template<typename T>
+struct LightCone
+{
+    ConeKind kind = ConeKind::None;
+    V3<T> axis {T(0)};       ///< l, the direction of the light's centre
+    T sinHalfAngle = T(0);   ///< Sphere: R/d; Disc: sin(θ/2)
+    T radius = T(0);         ///< Sphere: R (the rays end on the sphere); Disc: 0
+    T discHalfAngle = T(0);  ///< Disc: θ/2
+    /// The half-angle α of C: asin(R/d) for a sphere, θ/2 for a disc, 0 for none.
+    T halfAngle() const { return kind == ConeKind::Sphere ? std::asin(sinHalfAngle) : discHalfAngle; }
+    /// 1 − cos α without cancellation: sin²α / (1 + cos α) for a sphere, 2 sin²(α/2) for a disc.
+    T oneMinusCosHalfAngle() const
+    {
+        if (kind == ConeKind::Sphere)
+            return sinHalfAngle * sinHalfAngle /
+                   (T(1) + std::sqrt(std::max(T(0), T(1) - sinHalfAngle * sinHalfAngle)));
+        const T s = std::sin(T(0.5) * discHalfAngle);
+        return T(2) * s * s;
+    }
+};
+
+/// What arrives at p from one light, its geometry in one place (CONTRACT §1 and §4):
+///   l      unit vector from p towards the light's centre (−s at infinity; 0 for an ambient
+///          light or a light at p)
+///   d      |position − p| (+inf for a light at infinity, 0 for an ambient light)
+///   fatt   attenuationFactor(attenuation, d) for a positional light, else 1
+///   fspot  spotFactor(light, l)
+///   inCone spotInside(light, l): −l within the spot's cone whatever its exponent
+///   cone   the light's cone of directions seen from p
+template<typename T>
+struct IncidentLight
+{
+    bool ambient = false;  ///< no direction: the light adds k_a ⊙ I
+    V3<T> l {T(0)};
+    T d = T(0);
+    T fatt = T(1);
+    T fspot = T(1);
+    bool inCone = true;
+    LightCone<T> cone;
+};
+
+/// The incident light of `light` at p: the one place that derives l, d, f_att, f_spot and the
+/// cone from the light's type (through LightT's geometry, set from core::lightTypes()).
+template<typename T>
+IncidentLight<T> incidentLight(const LightT<T> &light, V3<T> p)
+{
+    IncidentLight<T> e;
+    if (light.ambient) {
+        e.ambient = true;
+        return e;
+    }
+    if (light.positional) {
+        const V3<T> toLight = light.position - p;
+        e.l = safeNormalize(toLight);
+        e.d = safeLength(toLight);
+        e.fatt = attenuationFactor(light.attenuation, e.d);
+        if (e.d > light.radius) {
+            e.cone.kind = ConeKind::Sphere;
+            e.cone.radius = light.radius;
+            e.cone.sinHalfAngle = light.radius > T(0) ? light.radius / e.d : T(0);
+        }
+    } else {
+        e.l = -light.s;
+        e.d = std::numeric_limits<T>::infinity();
+        if (light.disc) {
+            e.cone.kind = ConeKind::Disc;
+            e.cone.discHalfAngle = light.discHalfAngle;
+            e.cone.sinHalfAngle = light.discSinHalf;
+        }
+    }
+    e.cone.axis = e.l;
+    e.fspot = spotFactor(light, e.l);
+    e.inCone = spotInside(light, e.l);
+    return e;
 }
 
 /// What one light contributes at point p with unit normal n (already flipped towards v) and
@@ -176,20 +277,14 @@ Terms<T> shadeLight(const MaterialT<T> &m, const LightT<T> &light, V3<T> p, V3<T
                     Reflection reflection)
 {
     Terms<T> t;
-    if (light.type == LightType::Ambient) {
+    const IncidentLight<T> in = incidentLight(light, p);
+    if (in.ambient) {
         t.ambient = m.ka * light.I;
         return t;
     }
-    V3<T> l;
-    T fatt = T(1);
-    if (light.type == LightType::Directional) {
-        l = -light.s;
-    } else {
-        const V3<T> toLight = light.position - p;
-        l = safeNormalize(toLight);
-        fatt = attenuationFactor(light.attenuation, safeLength(toLight));
-    }
-    const T fspot = light.type == LightType::Spot ? spotFactor(light, l) : T(1);
+    const V3<T> l = in.l;
+    const T fatt = in.fatt;
+    const T fspot = in.fspot;
     const T nl = glm::dot(n, l);
     if (!(nl > T(0)) || fspot == T(0))
         return t;  // light behind the surface or outside the cone: no diffuse, no specular
@@ -250,7 +345,7 @@ LightT<T> toEval(const Light &l)
     e.position = V3<T>(l.position);
     e.s = V3<T>(safeNormalize(l.direction));
     e.attenuation = V3<T>(l.attenuation);
-    e.isCone = l.type == LightType::Spot && l.cutoffDeg < 180.0;
+    e.isCone = usesField(l.type, kFieldCone) && l.cutoffDeg < 180.0;
     const double cutoffDeg = std::clamp(l.cutoffDeg, 0.0, 180.0);
     const double theta = glm::radians(cutoffDeg);
     e.cosCutoff = T(std::cos(theta));
@@ -258,6 +353,16 @@ LightT<T> toEval(const Light &l)
     e.coneChord2 =
         T(e.coneWide ? 4.0 * std::pow(std::cos(0.5 * theta), 2) : 4.0 * std::pow(std::sin(0.5 * theta), 2));
     e.exponent = T(l.exponent);
+    e.positional = usesField(l.type, kFieldPosition);
+    e.ambient = !e.positional && !usesField(l.type, kFieldDirection);
+    if (usesField(l.type, kFieldRadius))
+        e.radius = T(std::max(0.0, l.radius));
+    if (usesField(l.type, kFieldAngularDiameter)) {
+        const double half = glm::radians(0.5 * std::clamp(l.angularDiameterDeg, 0.0, 90.0));
+        e.disc = true;
+        e.discHalfAngle = T(half);
+        e.discSinHalf = T(std::sin(half));
+    }
     return e;
 }
 

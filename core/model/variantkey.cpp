@@ -79,7 +79,7 @@ int visibilityViewLight(const Scene &scene, int selected)
 {
     if (selected >= 0 && size_t(selected) < scene.lights.size()) {
         const Light &l = scene.lights[size_t(selected)];
-        if (l.enabled && l.type != LightType::Ambient)
+        if (l.enabled && usesField(l.type, kFieldShadows))  // a light that can cast shadows
             return selected;
     }
     for (size_t i = 0; i < scene.lights.size(); ++i) {

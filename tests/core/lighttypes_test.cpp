@@ -114,7 +114,7 @@ TEST(GpuLights, fieldsAreTheCpusFloatConversionBitForBit)
     EXPECT_EQ(g.attenuation[2], e.attenuation.z);
     EXPECT_EQ(g.coneChord2, e.coneChord2);
     EXPECT_EQ(g.exponent, e.exponent);
-    EXPECT_EQ(g.flags, core::kGpuLightIsCone | core::kGpuLightConeWide);
+    EXPECT_EQ(g.flags, core::kGpuLightIsCone | core::kGpuLightConeWide | core::kGpuLightPositional);
     spot.cutoffDeg = 180.0;  // no cone at all (the wide bit is then never read)
     scene.lights = {spot};
     EXPECT_EQ(core::gpuLights(scene).lights.at(0).flags & core::kGpuLightIsCone, 0);

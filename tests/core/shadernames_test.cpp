@@ -48,7 +48,7 @@ TEST(ShaderNames, cppAndGlslDefineTheSameBuildingBlocksOfTheEquation)
 {
     for (const char *name :
          {"powContract", "powCosine", "oneMinusCos", "safeNormalize", "safeLength", "attenuationFactor",
-          "spotFactor", "faceForward", "shade", "clamp01", "srgbEncode"}) {
+          "spotInside", "spotFactor", "incidentLight", "faceForward", "shade", "clamp01", "srgbEncode"}) {
         EXPECT_TRUE(definesFunction(kCpp, name)) << name << " missing in phongshading.h";
         EXPECT_TRUE(definesFunction(kGlsl, name)) << name << " missing in phongshading.glsl";
     }
@@ -77,4 +77,34 @@ TEST(ShaderNames, reflectionHalfVectorAndLambertCosineAreTheSameFormulaOnBothSid
     // n·l
     EXPECT_NE(cpp.find("nl=glm::dot(n,l);"), std::string::npos);
     EXPECT_NE(glsl.find("nl=dot(n,l);"), std::string::npos);
+}
+
+TEST(ShaderNames, incidentLightHasTheSameFieldsAndTheSameFactorsOnBothSides)
+{
+    // core::IncidentLight and the GLSL struct: l, d, fatt, fspot, inCone (the cone's size lives in
+    // the shadow plan on the GPU, shaders/shadows.glsl).
+    const std::regex cppStruct("struct IncidentLight\\s*\\{([\\s\\S]*?)\\n\\};");
+    std::smatch cm, gm;
+    ASSERT_TRUE(std::regex_search(kCpp, cm, cppStruct));
+    ASSERT_TRUE(std::regex_search(kGlsl, gm, cppStruct));
+    const std::string cppFields = cm[1].str(), glslFields = gm[1].str();
+    for (const char *field : {" l", " d", " fatt", " fspot", " inCone"}) {
+        const std::regex declared(std::string("[A-Za-z0-9_<>]+") + field + " *[;{=]");
+        EXPECT_TRUE(std::regex_search(cppFields, declared)) << field << " missing in core::IncidentLight";
+        EXPECT_TRUE(std::regex_search(glslFields, declared)) << field << " missing in the GLSL IncidentLight";
+    }
+    // The factors come from the same functions, applied to the same l and d.
+    const std::string cpp = withoutSpaces(kCpp);
+    const std::string glsl = withoutSpaces(kGlsl);
+    EXPECT_NE(cpp.find("e.l=safeNormalize(toLight);"), std::string::npos);
+    EXPECT_NE(glsl.find("e.l=safeNormalize(toLight);"), std::string::npos);
+    EXPECT_NE(cpp.find("e.d=safeLength(toLight);"), std::string::npos);
+    EXPECT_NE(glsl.find("e.d=safeLength(toLight);"), std::string::npos);
+    EXPECT_NE(cpp.find("e.fatt=attenuationFactor(light.attenuation,e.d);"), std::string::npos);
+    EXPECT_NE(glsl.find("e.fatt=attenuationFactor(lights[i].attenuation,e.d);"), std::string::npos);
+    EXPECT_NE(cpp.find("e.fspot=spotFactor("), std::string::npos);
+    EXPECT_NE(glsl.find("e.fspot=spotFactor("), std::string::npos);
+    // The visibility view derives l and d through it, not per light type.
+    EXPECT_NE(glsl.find("IncidentLighte=incidentLight(i,p);"), std::string::npos);
+    EXPECT_EQ(glsl.find("type=="), std::string::npos);
 }

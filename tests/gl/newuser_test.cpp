@@ -71,10 +71,10 @@ TEST_F(NewUser, equationPanelShowsTheEquationWithTheProbesValuesLightByLight)
     glm::dvec3 sum(0.0);
     for (size_t i = 0; i < lights.size(); ++i) {
         EXPECT_EQ(lights[i].lightIndex, probe.lights[i].lightIndex);
-        EXPECT_NEAR(glm::length(lights[i].diffuse - probe.lights[i].terms.diffuse), 0.0, 1e-12);
-        EXPECT_NEAR(glm::length(lights[i].specular - probe.lights[i].terms.specular), 0.0, 1e-12);
-        sum += lights[i].ambient + lights[i].diffuse + lights[i].specular;
-        if (lights[i].type != core::LightType::Ambient) {
+        EXPECT_NEAR(glm::length(lights[i].terms.diffuse - probe.lights[i].terms.diffuse), 0.0, 1e-12);
+        EXPECT_NEAR(glm::length(lights[i].terms.specular - probe.lights[i].terms.specular), 0.0, 1e-12);
+        sum += lights[i].terms.sum();
+        if (!lights[i].incident.ambient) {
             EXPECT_NEAR(lights[i].nl, glm::dot(probe.n, probe.lights[i].l), 1e-12);
             EXPECT_TRUE(allLines().contains(QStringLiteral("n·l = %1").arg(lights[i].nl, 0, 'f', 3)))
                 << allLines().toStdString();

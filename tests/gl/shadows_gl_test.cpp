@@ -594,6 +594,23 @@ TEST_F(ShadowsGlTest, visibilityViewMatchesTheCpuVisibilityViewOn98PercentOfEach
     }
 }
 
+TEST_F(ShadowsGlTest, visibilityViewInsideASpotsConeIgnoresItsFalloffAsTheCpuDoes)
+{
+    // incidentLight's inCone on both sides (core/model/phongshading.h, shaders/phongshading.glsl):
+    // with exponent 1e6, f_spot is 0 but on the axis, yet the view shows V over the whole cone.
+    core::Scene s = sphereOnFloor(core::LightType::Spot);
+    s.lights[1].exponent = 1e6;
+    ui::RenderOptions view;
+    view.termView = core::TermView::Visibility;
+    view.selectedLight = 1;
+    std::array<int, 3> counts {};
+    const std::array<double, 3> f = visibilityRegions(gl(s, view), cpuVisibility(s, 1), counts);
+    EXPECT_GT(counts[0], 2000) << "the lit part of the cone must be in the picture";
+    EXPECT_GT(counts[2], 200) << "outside the cone and the shadow";
+    EXPECT_GE(f[0], 0.98) << "lit";
+    EXPECT_GE(f[2], 0.98) << "umbra and outside the cone";
+}
+
 TEST_F(ShadowsGlTest, visibilityViewOfALightWithoutShadowsIsWhiteWhereverAnObjectIs)
 {
     core::Scene s = sphereOnFloor(core::LightType::Point);

@@ -1,5 +1,6 @@
 #include "ui/editing/lightplacement.h"
 
+#include "core/model/lighttypes.h"
 #include "core/model/phongshading.h"
 #include "core/view/scenebounds.h"
 
@@ -23,7 +24,10 @@ bool insideView(const core::Camera &camera, const glm::dvec3 &p, double fraction
 core::Light placeNewLight(core::Light light, const core::Scene &scene, const core::MeshList &meshes,
                           int ordinal)
 {
-    if (light.type == core::LightType::Ambient)
+    // What to place follows the type's fields (core::lightTypes()): a position, a direction, both or neither.
+    const bool hasPosition = core::usesField(light.type, core::kFieldPosition);
+    const bool hasDirection = core::usesField(light.type, core::kFieldDirection);
+    if (!hasPosition && !hasDirection)
         return light;
     const core::Camera &cam = scene.camera;
     const glm::dvec3 f = core::safeNormalize(cam.target - cam.eye);
@@ -41,8 +45,8 @@ core::Light placeNewLight(core::Light light, const core::Scene &scene, const cor
         c = 0.5 * (box->lo + box->hi);
         r = std::max(0.5 * glm::length(box->hi - box->lo), 1e-6);
     }
-    if (light.type == core::LightType::Directional) {
-        // The handle at c + 1.6 r · dir with dir towards the eye and to the side.
+    if (!hasPosition) {
+        // A light at infinity: the handle at c + 1.6 r · dir with dir towards the eye and to the side.
         glm::dvec3 dir = core::safeNormalize(side - f);
         for (double a = 1.0; a > 0.02; a *= 0.7) {
             dir = core::safeNormalize(a * side - f);
@@ -52,7 +56,7 @@ core::Light placeNewLight(core::Light light, const core::Scene &scene, const cor
         light.direction = -dir;  // from the handle into the scene
         return light;
     }
-    // Point and spot: beside the centre and half a radius towards the eye, pulled in until
+    // A light with a position: beside the centre and half a radius towards the eye, pulled in until
     // it is inside the view.
     glm::dvec3 p = c + 1.3 * r * side - 0.5 * r * f;
     for (double k = 1.0; k > 0.02; k *= 0.8) {
@@ -61,7 +65,7 @@ core::Light placeNewLight(core::Light light, const core::Scene &scene, const cor
             break;
     }
     light.position = p;
-    if (light.type == core::LightType::Spot) {
+    if (hasDirection) {  // aimed at the centre
         const glm::dvec3 aim = c - p;
         light.direction = glm::dot(aim, aim) > 0.0 ? glm::normalize(aim) : glm::dvec3(0.0, -1.0, 0.0);
     }

@@ -1,6 +1,6 @@
 #include "ui/panels/equationpanel.h"
 
-#include "core/model/phongshading.h"
+#include "core/model/lightevaluation.h"
 #include "ui/editing/document.h"
 #include "ui/editing/userwords.h"
 #include "ui/widgets/viewport.h"
@@ -19,45 +19,7 @@ namespace ui {
 std::vector<EquationLight> equationLights(const core::Scene &scene, const core::Material &material,
                                           const glm::dvec3 &p, const glm::dvec3 &n, const glm::dvec3 &v)
 {
-    std::vector<EquationLight> out;
-    const core::MaterialT<double> m = core::toEval<double>(material);
-    for (size_t i = 0; i < scene.lights.size(); ++i) {
-        const core::Light &light = scene.lights[i];
-        if (!light.enabled)
-            continue;
-        const core::LightT<double> e = core::toEval<double>(light);
-        EquationLight q;
-        q.lightIndex = int(i);
-        q.type = light.type;
-        const core::Terms<double> t = core::shadeLight(m, e, p, n, v, scene.shading.reflection);
-        q.ambient = t.ambient;
-        q.diffuse = t.diffuse;
-        q.specular = t.specular;
-        if (light.type != core::LightType::Ambient) {
-            glm::dvec3 l;
-            if (light.type == core::LightType::Directional) {
-                l = -e.s;
-            } else {
-                const glm::dvec3 toLight = e.position - p;
-                l = core::safeNormalize(toLight);
-                q.d = core::safeLength(toLight);
-                q.fatt = core::attenuationFactor(e.attenuation, q.d);
-            }
-            if (light.type == core::LightType::Spot) {
-                q.fspot = core::spotFactor(e, l);
-                q.cosGamma = glm::dot(-l, e.s);
-            }
-            q.nl = glm::dot(n, l);
-            if (scene.shading.reflection == core::Reflection::Phong) {
-                const glm::dvec3 r = 2.0 * q.nl * n - l;
-                q.rv = glm::dot(r, v);
-            } else {
-                q.rv = glm::dot(n, core::safeNormalize(l + v));
-            }
-        }
-        out.push_back(q);
-    }
-    return out;
+    return core::evaluateLights(scene, material, p, n, v);
 }
 
 namespace {
@@ -404,20 +366,20 @@ void EquationPanel::refresh()
         const core::Light &light = scene.lights[size_t(q.lightIndex)];
         lines.push_back({});
         lines.push_back({text(lightLabel(scene, q.lightIndex), true)});
-        if (q.type == core::LightType::Ambient) {
+        if (q.incident.ambient) {
             Line l {text(tr("   ambient  = k_a ⊙ I = "))};
             materialVector(l, 0);
             l.push_back(text(QStringLiteral(" ⊙ ")));
             intensityVector(l, q.lightIndex);
             lines.push_back(std::move(l));
-            lines.push_back({text(QStringLiteral("            = ")), text(vec(q.ambient), true)});
-            sum += q.ambient;
+            lines.push_back({text(QStringLiteral("            = ")), text(vec(q.terms.ambient), true)});
+            sum += q.terms.ambient;
             continue;
         }
-        if (q.type == core::LightType::Directional) {
+        if (!q.positional) {
             lines.push_back({text(tr("   f_att = 1 (directional)   f_spot = 1"))});
         } else {
-            lines.push_back({text(tr("   d = %1").arg(num(q.d)))});
+            lines.push_back({text(tr("   d = %1").arg(num(q.incident.d)))});
             Line att {text(tr("   f_att = 1 / ("))};
             att.push_back(lightNumber(q.lightIndex, 1, 0));
             att.push_back(text(QStringLiteral(" + ")));
@@ -425,18 +387,18 @@ void EquationPanel::refresh()
             att.push_back(text(QStringLiteral("·d + ")));
             att.push_back(lightNumber(q.lightIndex, 1, 2));
             att.push_back(text(QStringLiteral("·d²) = ")));
-            att.push_back(text(num(q.fatt), true));
+            att.push_back(text(num(q.incident.fatt), true));
             lines.push_back(std::move(att));
-            if (q.type == core::LightType::Spot && light.cutoffDeg < 180.0) {
+            if (q.isCone) {
                 const double gamma = glm::degrees(std::acos(std::clamp(q.cosGamma, -1.0, 1.0)));
                 Line spot {text(tr("   f_spot: γ = %1°, cutoff ").arg(QString::number(gamma, 'f', 1)))};
                 spot.push_back(lightNumber(q.lightIndex, 3, 0));
                 lines.push_back(std::move(spot));
-                if (q.fspot > 0.0) {
+                if (q.incident.fspot > 0.0) {
                     Line f {text(tr("     = max(cos γ, 0)^e = %1^").arg(num(q.cosGamma)))};
                     f.push_back(lightNumber(q.lightIndex, 2, 0));
                     f.push_back(text(QStringLiteral(" = ")));
-                    f.push_back(text(num(q.fspot), true));
+                    f.push_back(text(num(q.incident.fspot), true));
                     lines.push_back(std::move(f));
                 } else {
                     lines.push_back({text(tr("     outside the cone: f_spot = 0"), true)});
@@ -446,7 +408,7 @@ void EquationPanel::refresh()
             }
         }
         lines.push_back({text(tr("   n·l = %1   %2 = %3").arg(num(q.nl), spec, num(q.rv)))});
-        if (!(q.nl > 0.0) || q.fspot == 0.0) {
+        if (!(q.nl > 0.0) || q.incident.fspot == 0.0) {
             Token why =
                 text(q.nl > 0.0 ? tr("   outside the cone: no diffuse, no specular")
                                 : tr("   n·l ≤ 0, the light is behind the surface: no diffuse, no specular"));
@@ -465,8 +427,8 @@ void EquationPanel::refresh()
                     V = pl.V;
             lines.push_back({text(tr("   V = %1 of the light is seen from p").arg(num(V)), true)});
         }
-        const double scale = q.fatt * q.fspot * V;
-        const glm::dvec3 diffuseV = q.diffuse * V, specularV = q.specular * V;
+        const double scale = q.incident.fatt * q.incident.fspot * V;
+        const glm::dvec3 diffuseV = q.terms.diffuse * V, specularV = q.terms.specular * V;
         Line iLine {text(tr("   I = "))};
         intensityVector(iLine, q.lightIndex);
         lines.push_back(std::move(iLine));

@@ -14,8 +14,9 @@
 // document change. With no probe it shows the equation with the selected object's
 // coefficients and says how to place one (Ctrl+click).
 //
-// The numbers come from the same core functions the probe and the CPU renderer use
-// (core::shadeLight, attenuationFactor, spotFactor), so the panel agrees with the Probe dock.
+// The numbers come from the loop the probe runs too (core::evaluateLights: core::incidentLight
+// and core::shadeLight, as the CPU renderer), so the panel agrees with the Probe dock.
+#include "core/model/lightevaluation.h"
 #include "core/model/scene.h"
 
 #include <QWidget>
@@ -30,23 +31,12 @@ namespace ui {
 class Document;
 class Viewport;
 
-/// One light's factors at the probe point (what the panel prints).
-struct EquationLight
-{
-    int lightIndex = -1;
-    core::LightType type = core::LightType::Point;
-    double d = 0.0;         ///< |light − p| (point, spot)
-    double fatt = 1.0;      ///< 1 / (a + b·d + c·d²); 1 for ambient and directional
-    double fspot = 1.0;     ///< CONTRACT §1; 1 unless a spot with a cone
-    double cosGamma = 1.0;  ///< (−l)·s for a spot
-    double nl = 0.0;        ///< n·l
-    double rv = 0.0;        ///< r·v (Phong) or n·h (Blinn-Phong)
-    glm::dvec3 ambient {0.0}, diffuse {0.0}, specular {0.0};
-};
+/// One light's factors at the probe point (what the panel prints): core::LightEvaluation.
+using EquationLight = core::LightEvaluation;
 
 /// The factors for every enabled light of `scene` at the surface point p with unit normal n
-/// (already turned towards v) and unit view vector v, for `material`: the same numbers as
-/// core::shadeLight<double>.
+/// (already turned towards v) and unit view vector v, for `material`: core::evaluateLights,
+/// the loop the Probe dock runs too.
 std::vector<EquationLight> equationLights(const core::Scene &scene, const core::Material &material,
                                           const glm::dvec3 &p, const glm::dvec3 &n, const glm::dvec3 &v);
 

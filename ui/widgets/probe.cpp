@@ -3,6 +3,7 @@
 #include "core/cpu/shadows.h"
 
 #include "core/cpu/raycast.h"
+#include "core/model/lightevaluation.h"
 #include "core/model/lighttypes.h"
 
 #include <algorithm>
@@ -20,24 +21,13 @@ Probe evaluateProbe(const core::Scene &scene, int objectIndex, const core::Mater
     // The same preparation as core::shade: unit v, unit n turned to the viewer.
     probe.v = core::safeNormalize(scene.camera.eye - p);
     probe.n = core::faceForward(core::safeNormalize(normal), probe.v);
-    const core::MaterialT<double> m = core::toEval<double>(material);
-    for (size_t i = 0; i < scene.lights.size(); ++i) {
-        const core::Light &light = scene.lights[i];
-        if (!light.enabled)
-            continue;
-        const core::LightT<double> e = core::toEval<double>(light);
+    for (const core::LightEvaluation &q : core::evaluateLights(scene, material, p, probe.n, probe.v)) {
         ProbeLight pl;
-        pl.lightIndex = int(i);
-        pl.terms = core::shadeLight(m, e, p, probe.n, probe.v, scene.shading.reflection);
-        // l: towards the light's position when it has one, else against its direction.
-        if (core::usesField(light.type, core::kFieldPosition))
-            pl.l = core::safeNormalize(e.position - p);
-        else if (core::usesField(light.type, core::kFieldDirection))
-            pl.l = -e.s;
-        if (pl.l != glm::dvec3(0.0)) {
-            pl.r = 2.0 * glm::dot(probe.n, pl.l) * probe.n - pl.l;
-            pl.h = core::safeNormalize(pl.l + probe.v);
-        }
+        pl.lightIndex = q.lightIndex;
+        pl.terms = q.terms;
+        pl.l = q.incident.l;
+        pl.r = q.r;
+        pl.h = q.h;
         probe.total.ambient += pl.terms.ambient;
         probe.total.diffuse += pl.terms.diffuse;
         probe.total.specular += pl.terms.specular;
@@ -79,11 +69,11 @@ Probe probeAt(const core::Scene &scene, const core::MeshList &meshes, const View
     return probe;
 }
 
-int probeFocusLight(const Probe &probe, const core::Scene &scene, int preferred)
+int probeFocusLight(const Probe &probe, int preferred)
 {
     int first = -1;
     for (const ProbeLight &pl : probe.lights) {
-        if (scene.lights[size_t(pl.lightIndex)].type == core::LightType::Ambient || pl.l == glm::dvec3(0.0))
+        if (pl.l == glm::dvec3(0.0))  // an ambient light, or a light at p
             continue;
         if (pl.lightIndex == preferred)
             return preferred;

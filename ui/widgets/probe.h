@@ -50,9 +50,9 @@ Probe evaluateProbe(const core::Scene &scene, int objectIndex, const core::Mater
 Probe probeAt(const core::Scene &scene, const core::MeshList &meshes, const ViewRect &rect, double px,
               double py);
 
-/// The light whose l, r and h the probe draws: `preferred` when it is an enabled non-ambient
-/// light among the probe's lights, else the first such; −1 when none.
-int probeFocusLight(const Probe &probe, const core::Scene &scene, int preferred);
+/// The light whose l, r and h the probe draws: `preferred` when it is among the probe's lights
+/// and has an l (not ambient, not at p), else the first such; −1 when none.
+int probeFocusLight(const Probe &probe, int preferred);
 
 /// Colours of the probe's arrows (the lecture's figure): l yellow, n blue, v green, r red,
 /// h magenta.

@@ -470,7 +470,7 @@ void Viewport::paintGl()
         const ViewRect r = rects().front();
         const core::Scene &scene = m_document->scene();
         OverlayLines arrows;
-        appendProbeArrows(m_probe, scene, probeFocusLight(m_probe, scene, m_options.selectedLight),
+        appendProbeArrows(m_probe, scene, probeFocusLight(m_probe, m_options.selectedLight),
                           core::worldPerPixel(scene.camera, m_probe.p, r.height, 60.0), arrows);
         options.overlayLines = std::move(arrows.vertices);
     }
