@@ -278,7 +278,7 @@ int Document::addLight(core::LightType type)
     int sameType = 1, placed = 0;
     for (const core::Light &other : m_scene.lights) {
         sameType += other.type == type ? 1 : 0;
-        placed += other.type != core::LightType::Ambient ? 1 : 0;
+        placed += isPlaced(other.type) ? 1 : 0;
     }
     l.name = uniqueLightName(m_scene, typeName(type) + " " + std::to_string(sameType));
     // Placed where the user sees it, each new one elsewhere (ui/editing/lightplacement.h).

@@ -21,14 +21,19 @@ bool insideView(const core::Camera &camera, const glm::dvec3 &p, double fraction
     return std::abs(x) <= fraction && std::abs(y) <= fraction;
 }
 
+bool isPlaced(core::LightType type)
+{
+    return core::usesField(type, core::kFieldPosition) || core::usesField(type, core::kFieldDirection);
+}
+
 core::Light placeNewLight(core::Light light, const core::Scene &scene, const core::MeshList &meshes,
                           int ordinal)
 {
     // What to place follows the type's fields (core::lightTypes()): a position, a direction, both or neither.
+    if (!isPlaced(light.type))
+        return light;
     const bool hasPosition = core::usesField(light.type, core::kFieldPosition);
     const bool hasDirection = core::usesField(light.type, core::kFieldDirection);
-    if (!hasPosition && !hasDirection)
-        return light;
     const core::Camera &cam = scene.camera;
     const glm::dvec3 f = core::safeNormalize(cam.target - cam.eye);
     glm::dvec3 right = core::safeNormalize(glm::cross(f, cam.up));

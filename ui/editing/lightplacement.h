@@ -13,6 +13,10 @@
 
 namespace ui {
 
+/// Whether placeNewLight places a light of `type`: it has a position or a direction
+/// (core::lightTypes()' fields; an ambient light has neither).
+bool isPlaced(core::LightType type);
+
 /// `light` (type and intensity already set) with position/direction chosen as above for the
 /// `ordinal`-th light added (0, 1, …).
 /// `meshes`: the File meshes (index = object index), for the scene's bounds.
