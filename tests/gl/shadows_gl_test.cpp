@@ -9,7 +9,7 @@
 #include "core/model/names.h"
 #include "support/gltestsupport.h"
 #include "ui/gl/glrenderer.h"
-#include "ui/gl/shadowplan.h"
+#include "core/view/shadowplan.h"
 #include "ui/widgets/probe.h"
 
 #include <gtest/gtest.h>
@@ -139,9 +139,9 @@ TEST_F(ShadowsGlTest, hardShadowsOfPointSpotAndDirectionalLightsMatchTheCpuOn98P
         const core::Scene s = sphereOnFloor(type);
         const std::string what = std::string("hard ") + std::string(core::lightTypeInfo(type).name);
         expectAgreement(s, what.c_str(), 0.98);
-        const ui::ShadowMapKind kind = m_renderer.lastShadowPlans()[1].kind;
-        EXPECT_EQ(kind, type == core::LightType::Directional ? ui::ShadowMapKind::Ortho
-                                                             : ui::ShadowMapKind::Perspective)
+        const core::ShadowMapKind kind = m_renderer.lastShadowPlans()[1].kind;
+        EXPECT_EQ(kind, type == core::LightType::Directional ? core::ShadowMapKind::Ortho
+                                                             : core::ShadowMapKind::Perspective)
             << what;
     }
 }
@@ -157,7 +157,7 @@ TEST_F(ShadowsGlTest, aPointLightAmongItsCastersUsesACubeMapAndMatchesTheCpu)
     other.transform.translate = {1.6, 0.6, 0.0};
     s.objects.push_back(other);
     expectAgreement(s, "hard point, cube map", 0.98);
-    EXPECT_EQ(m_renderer.lastShadowPlans()[1].kind, ui::ShadowMapKind::Cube);
+    EXPECT_EQ(m_renderer.lastShadowPlans()[1].kind, core::ShadowMapKind::Cube);
     EXPECT_EQ(m_renderer.lastShadowPlans()[1].layers.size(), 6u);
 }
 
@@ -269,7 +269,7 @@ TEST_F(ShadowsGlTest, theProgramHasNoShadowCodeWhenNothingCanShadowAVisibleRecei
     EXPECT_FALSE(m_renderer.lastSceneKey().shadows);
     EXPECT_FALSE(
         ui::GlRenderer::shaderSource(m_renderer.lastSceneKey(), true).contains("#define HAS_SHADOWS"));
-    EXPECT_EQ(m_renderer.lastShadowPlans()[1].kind, ui::ShadowMapKind::None);
+    EXPECT_EQ(m_renderer.lastShadowPlans()[1].kind, core::ShadowMapKind::None);
     // The floor turned away out of view behind the camera, the ball beside: the ball could
     // shadow only the floor, which is not in view.
     core::Scene away = s;
@@ -779,7 +779,7 @@ TEST_F(ShadowsGlTest, lookupsRunOnlyWhereACasterCanReachAndThePictureIsTheOneThe
 
 // CONTRACT §4's V of a sphere light is a fraction of the solid angle of the cone it fills
 // seen from p: from every receiver the light must look like a disc of radius R, uniformly
-// covered. The accumulated maps' points (ui::lightSamplePoint) lie in its ball with density
+// covered. The accumulated maps' points (core::lightSamplePoint) lie in its ball with density
 // ∝ 1/√(1 − r²/R²), whose shadow along any direction is uniform on that disc; a disc of points
 // facing the casters (the sampling before) is an ellipse seen from the side.
 TEST(ShadowSampling, sphereLightSamplesProjectUniformlyOntoADiscOfRadiusRFromEveryDirection)
@@ -792,7 +792,7 @@ TEST(ShadowSampling, sphereLightSamplesProjectUniformlyOntoADiscOfRadiusRFromEve
     constexpr int n = 4096;
     std::vector<glm::dvec3> points;
     for (int k = 0; k < n; ++k) {
-        points.push_back(ui::lightSamplePoint(light, towards, k, n) - light.position);
+        points.push_back(core::lightSamplePoint(light, towards, k, n) - light.position);
         ASSERT_LE(glm::length(points.back()), light.radius * (1.0 + 1e-12)) << k;
     }
     const glm::dvec3 side = glm::normalize(glm::cross(towards, glm::dvec3(1.0, 0.0, 0.0)));

@@ -19,7 +19,7 @@
 #include "ui/gl/resourcecache.h"
 #include "ui/gl/scenepass.h"
 #include "ui/gl/shadowmappass.h"
-#include "ui/gl/shadowplan.h"
+#include "core/view/shadowplan.h"
 
 #include <QOpenGLFunctions_3_3_Core>
 #include <QString>
@@ -141,7 +141,7 @@ public:
     int lastDraws() const { return m_scene.counters().draws; }
     /// The shadow maps of the last frame, by scene light index (kind None: unshadowed), and
     /// how many passes over points of the lights the last renderToImage accumulated (1: none).
-    const std::vector<ShadowMapPlan> &lastShadowPlans() const { return m_shadowMaps.plans(); }
+    const std::vector<core::ShadowMapPlan> &lastShadowPlans() const { return m_shadowMaps.plans(); }
     int lastAccumulatedPasses() const { return m_accumulator.lastPasses(); }
     /// SoftShadows::Progressive: passes accumulated so far for the picture last shown, and
     /// whether more are due (the caller schedules another frame while this holds; false once
@@ -154,7 +154,7 @@ public:
     /// Of those, the draws with a baked program (RenderOptions::bake); for tests.
     int lastBakedDraws() const { return m_scene.counters().bakedDraws; }
     /// Pixels of the last view's viewport inside the receivers' shadow footprints
-    /// (ui::shadowFootprint: where the shadowed program draws; summed over objects, so
+    /// (core::shadowFootprint: where the shadowed program draws; summed over objects, so
     /// overlapping objects count twice); the rest of a shadowed scene is drawn without shadow
     /// code. For tests and the performance notes.
     long long lastShadowedPixels() const { return m_scene.shadowedPixels(); }

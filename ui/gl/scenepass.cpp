@@ -64,7 +64,7 @@ struct ScenePass::View
     core::ObjectView objectView;              // model set per object
     glm::vec3 eye {0.0f};
     bool splitShadows = false;
-    WindowBox wholeView;
+    core::WindowBox wholeView;
 };
 
 /// One object of a view.
@@ -191,7 +191,7 @@ bool ScenePass::prepareView(View &v)
                        v.termView != core::TermView::Visibility;
     v.eye = glm::vec3(scene.camera.eye);
     // Shadow code only where a lookup can find a caster: a receiver's pixels outside every
-    // map's frustum (ui::shadowFootprint) are drawn with the same variant without shadows,
+    // map's frustum (core::shadowFootprint) are drawn with the same variant without shadows,
     // whose V = 1 is what the lookup would give there (drawSplit).
     v.plainKey = v.sceneKey;
     v.plainKey.shadows = v.plainKey.softShadows = false;
@@ -237,10 +237,10 @@ bool ScenePass::drawObject(View &v, size_t i)
     std::string bakedFallback = v.bakedLights + (v.bakedMaterials.empty() ? std::string() : v.bakedMaterials[i]);
     std::string baked = bakedFallback.empty() ? std::string() : bakedFallback + v.bakedEye;
     const glm::dmat4 model = core::modelMatrix(o.transform);
-    WindowBox footprint = v.wholeView;
+    core::WindowBox footprint = v.wholeView;
     bool needsSelf = false;  // outside the footprint: its own soft terminator
     if (v.splitShadows) {
-        const ShadowMapPass::Footprint f = m_shadows.footprint(v.scene, i, model, mesh->lo, mesh->hi,
+        const core::ReceiverFootprint f = m_shadows.footprint(v.scene, i, model, mesh->lo, mesh->hi,
                                                                v.objectView.viewProjection, v.wholeView);
         footprint = f.box;
         needsSelf = f.needsSelf;
@@ -281,7 +281,7 @@ bool ScenePass::drawObject(View &v, size_t i)
     return drawSplit(v, od, footprint, needsSelf);
 }
 
-bool ScenePass::drawSplit(View &v, ObjectDraw &od, const WindowBox &footprint, bool needsSelf)
+bool ScenePass::drawSplit(View &v, ObjectDraw &od, const core::WindowBox &footprint, bool needsSelf)
 {
     // The shadowed program draws first, scissored to the footprint; the plain one then draws
     // the rest, where the depth test (LESS against the equal depth of the same triangles,

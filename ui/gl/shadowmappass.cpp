@@ -60,7 +60,7 @@ int ShadowMapPass::plan(const Frame &frame, int size)
         if (!b)
             continue;
         spheres[i] = *b;
-        inView[i] = sphereInView(scene.camera, aspect, *b);
+        inView[i] = core::sphereInView(scene.camera, aspect, *b);
     }
     const Accumulation &acc = frame.accumulation;
     int layers = 0;
@@ -74,9 +74,9 @@ int ShadowMapPass::plan(const Frame &frame, int size)
         const bool soft = core::hasSoftShadows(light);
         const int sample = soft && acc.active ? acc.sample : -1;
         const int count = soft && acc.active ? acc.count : 0;
-        ShadowMapPlan plan = planShadowMap(light, casters, spheres, size, sample, count);
-        if (plan.kind == ShadowMapKind::None || layers + int(plan.layers.size()) > kMaxShadowLayers) {
-            if (plan.kind != ShadowMapKind::None)
+        core::ShadowMapPlan plan = core::planShadowMap(light, casters, spheres, size, sample, count);
+        if (plan.kind == core::ShadowMapKind::None || layers + int(plan.layers.size()) > kMaxShadowLayers) {
+            if (plan.kind != core::ShadowMapKind::None)
                 m_cache.setError(QStringLiteral("more than %1 shadow-map layers: light %2 drawn unshadowed")
                                      .arg(kMaxShadowLayers)
                                      .arg(li));
@@ -98,7 +98,7 @@ bool ShadowMapPass::ensureTexture(const core::Scene &scene, int size, int layers
     GLint previousFbo = 0;
     gl->glGetIntegerv(GL_FRAMEBUFFER_BINDING, &previousFbo);
     // New storage: every map is drawn again (the cache goes), the plans stay.
-    std::vector<ShadowMapPlan> plans = std::move(m_plans);
+    std::vector<core::ShadowMapPlan> plans = std::move(m_plans);
     releaseMaps();
     m_plans = std::move(plans);
     m_signatures.resize(scene.lights.size());
@@ -132,7 +132,7 @@ bool ShadowMapPass::ensureTexture(const core::Scene &scene, int size, int layers
     if (status != GL_FRAMEBUFFER_COMPLETE) {
         m_cache.setError(QStringLiteral("cannot make a %1x%1 shadow-map array of %2 layers").arg(size).arg(layers));
         releaseMaps();
-        m_plans.assign(scene.lights.size(), ShadowMapPlan {});
+        m_plans.assign(scene.lights.size(), core::ShadowMapPlan {});
         return false;
     }
     m_textureSize = size;
@@ -144,7 +144,7 @@ bool ShadowMapPass::run(const Frame &frame)
 {
     const core::Scene &scene = frame.scene;
     m_anyMap = m_anySoftMap = false;
-    m_plans.assign(scene.lights.size(), ShadowMapPlan {});
+    m_plans.assign(scene.lights.size(), core::ShadowMapPlan {});
     m_signatures.resize(scene.lights.size());
     if (!std::any_of(scene.lights.begin(), scene.lights.end(), castsShadows) || scene.objects.empty())
         return true;
@@ -164,7 +164,7 @@ bool ShadowMapPass::run(const Frame &frame)
         return false;
     bool bound = false;
     for (size_t li = 0; li < scene.lights.size(); ++li) {
-        if (m_plans[li].kind == ShadowMapKind::None)
+        if (m_plans[li].kind == core::ShadowMapKind::None)
             continue;
         m_anyMap = true;
         m_anySoftMap = m_anySoftMap || m_plans[li].size > 0.0;
@@ -185,7 +185,7 @@ bool ShadowMapPass::run(const Frame &frame)
 void ShadowMapPass::renderLight(const Frame &frame, size_t li, int size, ProgramEntry &entry, bool &bound)
 {
     const core::Scene &scene = frame.scene;
-    const ShadowMapPlan &plan = m_plans[li];
+    const core::ShadowMapPlan &plan = m_plans[li];
     // What the layers would be drawn from; equal to the last drawing: nothing to do.
     Signature sig;
     sig.light = scene.lights[li];
@@ -220,7 +220,7 @@ void ShadowMapPass::renderLight(const Frame &frame, size_t li, int size, Program
         bound = true;
     }
     const glm::vec3 origin(plan.origin);
-    const GLint ortho = plan.kind == ShadowMapKind::Ortho ? 1 : 0;
+    const GLint ortho = plan.kind == core::ShadowMapKind::Ortho ? 1 : 0;
     const GLfloat depthMap[2] = {GLfloat(plan.depthOffset), GLfloat(1.0 / plan.depthRange)};
     m_cache.setUniform(entry, "origin", UniformKind::Vec3, glm::value_ptr(origin));
     m_cache.setUniform(entry, "ortho", UniformKind::Int, &ortho);
@@ -260,35 +260,13 @@ void ShadowMapPass::renderLight(const Frame &frame, size_t li, int size, Program
     m_signatures[li] = std::move(sig);
 }
 
-ShadowMapPass::Footprint ShadowMapPass::footprint(const core::Scene &scene, size_t objectIndex,
-                                                  const glm::dmat4 &model, const glm::dvec3 &lo,
-                                                  const glm::dvec3 &hi, const glm::dmat4 &viewProjection,
-                                                  const WindowBox &view) const
+core::ReceiverFootprint ShadowMapPass::footprint(const core::Scene &scene, size_t objectIndex,
+                                                 const glm::dmat4 &model, const glm::dvec3 &lo,
+                                                 const glm::dvec3 &hi, const glm::dmat4 &viewProjection,
+                                                 const core::WindowBox &view) const
 {
-    Footprint out;
-    const core::Object &o = scene.objects[objectIndex];
-    std::vector<bool> onlyThis(scene.objects.size(), false);
-    onlyThis[objectIndex] = true;
-    for (size_t li = 0; li < m_plans.size() && li < scene.lights.size(); ++li) {
-        const ShadowMapPlan &plan = m_plans[li];
-        if (plan.kind == ShadowMapKind::None)
-            continue;
-        if (plan.size > 0.0 && core::isClosedConvexBuiltin(o))  // a plane has no terminator
-            out.needsSelf = true;
-        // No caster of this light can reach this receiver (a convex builtin is not its own):
-        // its lookups would all find V = 1.
-        if (core::shadowCasters(scene, scene.lights[li], &m_cache.objectMeshes(), &onlyThis).empty())
-            continue;
-        const WindowBox f = shadowFootprint(plan, model, lo, hi, viewProjection, view.x0, view.y0,
-                                            view.x1 - view.x0, view.y1 - view.y0);
-        if (f.empty())
-            continue;
-        const WindowBox &b = out.box;
-        out.box = b.empty() ? f
-                            : WindowBox {std::min(b.x0, f.x0), std::min(b.y0, f.y0), std::max(b.x1, f.x1),
-                                         std::max(b.y1, f.y1)};
-    }
-    return out;
+    return core::receiverFootprint(m_plans, scene, &m_cache.objectMeshes(), objectIndex, model, lo, hi,
+                                   viewProjection, view);
 }
 
 void ShadowMapPass::bind(ProgramEntry &entry, const core::Scene &scene, int slotCount,
@@ -306,8 +284,8 @@ void ShadowMapPass::bind(ProgramEntry &entry, const core::Scene &scene, int slot
                 continue;
             if (g >= slotCount)
                 break;
-            if (li < m_plans.size() && m_plans[li].kind != ShadowMapKind::None) {
-                const ShadowMapPlan &plan = m_plans[li];
+            if (li < m_plans.size() && m_plans[li].kind != core::ShadowMapKind::None) {
+                const core::ShadowMapPlan &plan = m_plans[li];
                 GLfloat *pa = &a[size_t(g) * 4];
                 GLfloat *pb = &b[size_t(g) * 4];
                 pa[0] = GLfloat(int(plan.kind));
@@ -324,7 +302,7 @@ void ShadowMapPass::bind(ProgramEntry &entry, const core::Scene &scene, int slot
             ++g;
         }
     std::vector<GLfloat> matrices(size_t(kMaxShadowLayers) * 16, 0.0f);
-    for (const ShadowMapPlan &plan : m_plans)
+    for (const core::ShadowMapPlan &plan : m_plans)
         for (size_t layer = 0; layer < plan.layers.size(); ++layer) {
             const glm::mat4 m(plan.layers[layer]);
             std::copy_n(glm::value_ptr(m), 16, matrices.data() + size_t(plan.firstLayer + int(layer)) * 16);

@@ -1,13 +1,13 @@
 #pragma once
 // The shadow-map pass (CONTRACT §4; docs/shadows.md "The GL side"). Reads: the scene's
-// shadowed lights and their casters (ui::planShadowMap), the meshes of the resource cache,
+// shadowed lights and their casters (core::planShadowMap), the meshes of the resource cache,
 // RenderOptions::shadowMapSize and the frame's accumulation sample. Writes: one
 // DEPTH_COMPONENT32F texture array of every shadowed light's layers (the casters' metric,
 // shaders/shadowmetric.*) and the plans, which the scene pass consumes (bind, footprint).
 // A light whose light, casters and map size did not change is not rendered again.
 #include "ui/gl/frame.h"
 #include "ui/gl/resourcecache.h"
-#include "ui/gl/shadowplan.h"
+#include "core/view/shadowplan.h"
 
 #include <optional>
 #include <vector>
@@ -22,7 +22,7 @@ public:
     void release() override;
 
     /// The maps of the last frame, by scene light index (kind None: unshadowed).
-    const std::vector<ShadowMapPlan> &plans() const { return m_plans; }
+    const std::vector<core::ShadowMapPlan> &plans() const { return m_plans; }
     /// Some light has a map; some light with a map is finite (PCSS).
     bool anyMap() const { return m_anyMap; }
     bool anySoftMap() const { return m_anySoftMap; }
@@ -32,17 +32,12 @@ public:
     /// Unbinds the raw sampler object after a scene pass (the unit's texture reads as before).
     void unbind() const;
 
-    /// Where in the viewport object `objectIndex` (model, object-space box [lo, hi]) can find
-    /// a caster in some map (the union of ui::shadowFootprint over the lights whose casters can
-    /// reach it), and whether it needs its own soft terminator outside that (a convex builtin
-    /// under a finite light whose sphere or cone its surface can cut).
-    struct Footprint
-    {
-        WindowBox box;
-        bool needsSelf = false;
-    };
-    Footprint footprint(const core::Scene &scene, size_t objectIndex, const glm::dmat4 &model, const glm::dvec3 &lo,
-                        const glm::dvec3 &hi, const glm::dmat4 &viewProjection, const WindowBox &view) const;
+    /// Where in the viewport object `objectIndex` can find a caster in this frame's maps, and
+    /// whether it needs its own soft terminator outside that: core::receiverFootprint over the
+    /// plans.
+    core::ReceiverFootprint footprint(const core::Scene &scene, size_t objectIndex, const glm::dmat4 &model,
+                                      const glm::dvec3 &lo, const glm::dvec3 &hi, const glm::dmat4 &viewProjection,
+                                      const core::WindowBox &view) const;
 
 private:
     /// The plans of every shadowed light; the layer count.
@@ -60,7 +55,7 @@ private:
     // and a framebuffer.
     unsigned m_texture = 0, m_rawSampler = 0, m_fbo = 0;
     int m_textureSize = 0, m_textureLayers = 0;
-    std::vector<ShadowMapPlan> m_plans;
+    std::vector<core::ShadowMapPlan> m_plans;
     /// Per light what its layers were last rendered from, so that an unchanged light with
     /// unchanged casters is not rendered again.
     struct Signature

@@ -9,6 +9,7 @@
 // A finite light is sampled at `sampleCount` points (sphere lights: points in its ball whose
 // shadow along every direction is uniform on a disc of radius R; a sun: directions within
 // θ/2 of l), golden-angle spiral, equal areas.
+#include "core/model/meshset.h"
 #include "core/model/scene.h"
 #include "core/model/shadowcasters.h"
 
@@ -16,7 +17,7 @@
 
 #include <vector>
 
-namespace ui {
+namespace core {
 
 enum class ShadowMapKind { None = 0, Ortho = 1, Perspective = 2, Cube = 3 };
 
@@ -80,7 +81,24 @@ WindowBox shadowFootprint(const ShadowMapPlan &plan, const glm::dmat4 &model, co
                           const glm::dvec3 &hi, const glm::dmat4 &viewProjection, int x, int y, int width,
                           int height);
 
+/// Where in the viewport `view` object `objectIndex` (model, object-space box [lo, hi]) can
+/// find a caster in some map of `plans` (by scene light index): the union of shadowFootprint
+/// over the lights some of whose casters can reach it (core::shadowCasters with it as the
+/// only receiver; a convex builtin is not its own) — outside it every lookup finds V = 1, so
+/// the scene pass draws it there without shadow code. `needsSelf`: a sphere or a cube under a
+/// finite light, which outside the box still needs its own soft terminator
+/// (isClosedConvexBuiltin; a plane has none).
+struct ReceiverFootprint
+{
+    WindowBox box;
+    bool needsSelf = false;
+};
+ReceiverFootprint receiverFootprint(const std::vector<ShadowMapPlan> &plans, const Scene &scene,
+                                    const MeshList *meshes, size_t objectIndex, const glm::dmat4 &model,
+                                    const glm::dvec3 &lo, const glm::dvec3 &hi, const glm::dmat4 &viewProjection,
+                                    const WindowBox &view);
+
 /// Whether a bounding sphere meets the view frustum of `camera` (aspect = width / height).
 bool sphereInView(const core::Camera &camera, double aspect, const core::BoundingSphere &sphere);
 
-}  // namespace ui
+}  // namespace core

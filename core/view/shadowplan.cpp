@@ -1,4 +1,4 @@
-#include "ui/gl/shadowplan.h"
+#include "core/view/shadowplan.h"
 
 #include "core/model/geometry.h"
 #include "core/model/lighttypes.h"
@@ -9,7 +9,7 @@
 #include <cmath>
 #include <limits>
 
-namespace ui {
+namespace core {
 
 namespace {
 
@@ -285,6 +285,35 @@ WindowBox shadowFootprint(const ShadowMapPlan &plan, const glm::dmat4 &model, co
     return r.empty() ? WindowBox {} : r;
 }
 
+ReceiverFootprint receiverFootprint(const std::vector<ShadowMapPlan> &plans, const Scene &scene,
+                                    const MeshList *meshes, size_t objectIndex, const glm::dmat4 &model,
+                                    const glm::dvec3 &lo, const glm::dvec3 &hi, const glm::dmat4 &viewProjection,
+                                    const WindowBox &view)
+{
+    ReceiverFootprint out;
+    const Object &o = scene.objects[objectIndex];
+    std::vector<bool> onlyThis(scene.objects.size(), false);
+    onlyThis[objectIndex] = true;
+    for (size_t li = 0; li < plans.size() && li < scene.lights.size(); ++li) {
+        const ShadowMapPlan &plan = plans[li];
+        if (plan.kind == ShadowMapKind::None)
+            continue;
+        if (plan.size > 0.0 && isClosedConvexBuiltin(o))
+            out.needsSelf = true;
+        if (shadowCasters(scene, scene.lights[li], meshes, &onlyThis).empty())
+            continue;
+        const WindowBox f = shadowFootprint(plan, model, lo, hi, viewProjection, view.x0, view.y0,
+                                            view.x1 - view.x0, view.y1 - view.y0);
+        if (f.empty())
+            continue;
+        const WindowBox &b = out.box;
+        out.box = b.empty() ? f
+                            : WindowBox {std::min(b.x0, f.x0), std::min(b.y0, f.y0), std::max(b.x1, f.x1),
+                                         std::max(b.y1, f.y1)};
+    }
+    return out;
+}
+
 bool sphereInView(const core::Camera &camera, double aspect, const core::BoundingSphere &sphere)
 {
     const glm::dvec3 q(core::viewMatrix(camera) * glm::dvec4(sphere.centre, 1.0));
@@ -301,4 +330,4 @@ bool sphereInView(const core::Camera &camera, double aspect, const core::Boundin
     return !outside(q.x, tanX) && !outside(q.y, tanY);
 }
 
-}  // namespace ui
+}  // namespace core
