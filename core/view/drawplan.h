@@ -77,6 +77,39 @@ private:
     std::array<glm::dvec4, 5> m_planes;
 };
 
+// Defined here, inline: planObjectDraw calls them per triangle and per run of every culled
+// mesh each frame, and out of line they cost the frame 44 k instructions (the cat at 1 light).
+inline bool WindowPlanes::meetsTriangle(const glm::dvec3 &a, const glm::dvec3 &b, const glm::dvec3 &c) const
+{
+    const glm::dvec4 pa(a, 1.0), pb(b, 1.0), pc(c, 1.0);
+    const glm::dvec4 &w = m_planes[4];
+    if (!(glm::dot(w, pa) > 0.0 && glm::dot(w, pb) > 0.0 && glm::dot(w, pc) > 0.0))
+        return true;
+    for (size_t e = 0; e < 4; ++e) {
+        const glm::dvec4 &q = m_planes[e];
+        if (glm::dot(q, pa) < 0.0 && glm::dot(q, pb) < 0.0 && glm::dot(q, pc) < 0.0)
+            return false;
+    }
+    return true;
+}
+
+inline bool WindowPlanes::meetsBox(const glm::dvec3 &lo, const glm::dvec3 &hi) const
+{
+    const glm::dvec3 centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+    const auto least = [&](const glm::dvec4 &q) {
+        return glm::dot(glm::dvec3(q), centre) + q.w - glm::dot(glm::abs(glm::dvec3(q)), half);
+    };
+    const auto most = [&](const glm::dvec4 &q) {
+        return glm::dot(glm::dvec3(q), centre) + q.w + glm::dot(glm::abs(glm::dvec3(q)), half);
+    };
+    if (!(least(m_planes[4]) > 0.0))
+        return true;
+    for (size_t e = 0; e < 4; ++e)
+        if (most(m_planes[e]) < 0.0)
+            return false;
+    return true;
+}
+
 /// One object in one view.
 struct ObjectView
 {
