@@ -474,7 +474,8 @@ void Viewport::paintGl()
     // something changes.
     options.softShadows =
         settled ? RenderOptions::SoftShadows::Progressive : RenderOptions::SoftShadows::Pcss;
-    if (m_probe.valid) {
+    // The editing aids' lines only when they are shown (RenderOptions::overlays).
+    if (m_showGizmos && m_probe.valid) {
         // Arrows about 60 pixels long in the (first) view rectangle.
         const ViewRect r = rects().front();
         const core::Scene &scene = m_document->scene();
@@ -483,7 +484,7 @@ void Viewport::paintGl()
                           core::worldPerPixel(scene.camera, m_probe.p, r.height, 60.0), arrows);
         options.overlayLines = std::move(arrows.vertices);
     }
-    if (const int object = m_document->selectedObject(); object >= 0 &&
+    if (const int object = m_document->selectedObject(); m_showGizmos && object >= 0 &&
                                                          object < int(m_document->scene().objects.size()) &&
                                                          m_options.layout != ViewLayout::FourUp) {
         const ViewRect r = rects().front();
