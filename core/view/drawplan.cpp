@@ -42,11 +42,6 @@ DrawMesh prepareDrawMesh(const Mesh &mesh)
     return g;
 }
 
-WindowRect intersect(const WindowRect &a, const WindowRect &b)
-{
-    return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
-}
-
 namespace {
 
 /// Window coordinates (GL's bottom-left origin) of object-space point p in `viewport`; false
@@ -85,13 +80,7 @@ WindowRect holeWindow(const std::vector<glm::vec3> &caps, bool outward, const gl
     }
     if (!(lo.x <= hi.x) || !(lo.y <= hi.y))
         return {};  // no cap faces the eye
-    const auto clampTo = [](double v, int a, int b) { return int(std::clamp(v, double(a), double(b))); };
-    WindowRect r;
-    r.x0 = clampTo(std::floor(lo.x) - 1.0, within.x0, within.x1);
-    r.y0 = clampTo(std::floor(lo.y) - 1.0, within.y0, within.y1);
-    r.x1 = clampTo(std::ceil(hi.x) + 1.0, within.x0, within.x1);
-    r.y1 = clampTo(std::ceil(hi.y) + 1.0, within.y0, within.y1);
-    return r;
+    return pixelBounds(lo, hi, 1.0, within);
 }
 
 WindowPlanes::WindowPlanes(const glm::dmat4 &objectToClip, const WindowRect &viewport, const WindowRect &rect)

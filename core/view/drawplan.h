@@ -7,6 +7,7 @@
 // object and view. No GL; tests in tests/core/drawplan_test.cpp.
 #include "core/model/mesh.h"
 #include "core/view/meshculling.h"
+#include "core/view/windowrect.h"
 
 #include <glm/glm.hpp>
 
@@ -43,14 +44,6 @@ struct DrawMesh
 /// non-empty).
 DrawMesh prepareDrawMesh(const Mesh &mesh);
 
-/// A window rectangle in pixels (GL's bottom-left origin; x0 ≤ x < x1, y0 ≤ y < y1).
-struct WindowRect
-{
-    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-    bool empty() const { return x0 >= x1 || y0 >= y1; }
-    bool operator==(const WindowRect &) const = default;
-};
-WindowRect intersect(const WindowRect &a, const WindowRect &b);
 
 /// The window rectangle through which a ray from the eye can enter an open mesh: the union of
 /// the window bounds of the cap triangles whose outer side faces the eye (`eyeObject`, object

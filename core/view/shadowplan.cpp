@@ -198,11 +198,11 @@ ShadowMapPlan planShadowMap(const core::Light &light, const std::vector<int> &ca
     return plan;
 }
 
-WindowBox shadowFootprint(const ShadowMapPlan &plan, const glm::dmat4 &model, const glm::dvec3 &lo,
+WindowRect shadowFootprint(const ShadowMapPlan &plan, const glm::dmat4 &model, const glm::dvec3 &lo,
                           const glm::dvec3 &hi, const glm::dmat4 &viewProjection, int x, int y, int width,
                           int height)
 {
-    const WindowBox whole {x, y, x + width, y + height};
+    const WindowRect whole {x, y, x + width, y + height};
     if (plan.kind == ShadowMapKind::None || plan.layers.empty())
         return {};
     if (plan.kind == ShadowMapKind::Cube || plan.layers.size() != 1)
@@ -276,19 +276,14 @@ WindowBox shadowFootprint(const ShadowMapPlan &plan, const glm::dmat4 &model, co
     }
     if (!std::isfinite(wlo.x) || !std::isfinite(wlo.y) || !std::isfinite(whi.x) || !std::isfinite(whi.y))
         return whole;
-    const auto clampTo = [](double v, int a, int b) { return int(std::clamp(v, double(a), double(b))); };
-    WindowBox r;
-    r.x0 = clampTo(std::floor(wlo.x) - 2.0, whole.x0, whole.x1);
-    r.y0 = clampTo(std::floor(wlo.y) - 2.0, whole.y0, whole.y1);
-    r.x1 = clampTo(std::ceil(whi.x) + 2.0, whole.x0, whole.x1);
-    r.y1 = clampTo(std::ceil(whi.y) + 2.0, whole.y0, whole.y1);
-    return r.empty() ? WindowBox {} : r;
+    const WindowRect r = pixelBounds(wlo, whi, 2.0, whole);
+    return r.empty() ? WindowRect {} : r;
 }
 
 ReceiverFootprint receiverFootprint(const std::vector<ShadowMapPlan> &plans, const Scene &scene,
                                     const MeshList *meshes, size_t objectIndex, const glm::dmat4 &model,
                                     const glm::dvec3 &lo, const glm::dvec3 &hi, const glm::dmat4 &viewProjection,
-                                    const WindowBox &view)
+                                    const WindowRect &view)
 {
     ReceiverFootprint out;
     const Object &o = scene.objects[objectIndex];
@@ -302,14 +297,9 @@ ReceiverFootprint receiverFootprint(const std::vector<ShadowMapPlan> &plans, con
             out.needsSelf = true;
         if (shadowCasters(scene, scene.lights[li], meshes, &onlyThis).empty())
             continue;
-        const WindowBox f = shadowFootprint(plan, model, lo, hi, viewProjection, view.x0, view.y0,
+        const WindowRect f = shadowFootprint(plan, model, lo, hi, viewProjection, view.x0, view.y0,
                                             view.x1 - view.x0, view.y1 - view.y0);
-        if (f.empty())
-            continue;
-        const WindowBox &b = out.box;
-        out.box = b.empty() ? f
-                            : WindowBox {std::min(b.x0, f.x0), std::min(b.y0, f.y0), std::max(b.x1, f.x1),
-                                         std::max(b.y1, f.y1)};
+        out.box = unite(out.box, f);
     }
     return out;
 }

@@ -12,6 +12,7 @@
 #include "core/model/meshset.h"
 #include "core/model/scene.h"
 #include "core/model/shadowcasters.h"
+#include "core/view/windowrect.h"
 
 #include <glm/glm.hpp>
 
@@ -62,14 +63,6 @@ ShadowMapPlan planShadowMap(const core::Light &light, const std::vector<int> &ca
                             const std::vector<core::BoundingSphere> &spheres, int mapSize, int sample,
                             int count);
 
-/// A window rectangle in pixels, GL's bottom-left origin, [x0, x1) × [y0, y1).
-struct WindowBox
-{
-    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-    bool empty() const { return x0 >= x1 || y0 >= y1; }
-    bool operator==(const WindowBox &) const = default;
-};
-
 /// Where in the viewport (x, y, width, height; GL's origin) a receiver can lie inside the map
 /// of `plan` — the only place its lookup can find a caster: the window bounds of the
 /// receiver's box (object-space [lo, hi] under `model`) clipped to the map's frustum (its four
@@ -77,7 +70,7 @@ struct WindowBox
 /// disc (`reach`) widened by the filter's reach (3 texels hard, 36 soft), widened by two pixels. Empty when
 /// they do not meet; the whole viewport for a cube map, or when a clipped point lies at or
 /// behind the camera's eye. `viewProjection`: world → the camera's clip space.
-WindowBox shadowFootprint(const ShadowMapPlan &plan, const glm::dmat4 &model, const glm::dvec3 &lo,
+WindowRect shadowFootprint(const ShadowMapPlan &plan, const glm::dmat4 &model, const glm::dvec3 &lo,
                           const glm::dvec3 &hi, const glm::dmat4 &viewProjection, int x, int y, int width,
                           int height);
 
@@ -90,13 +83,13 @@ WindowBox shadowFootprint(const ShadowMapPlan &plan, const glm::dmat4 &model, co
 /// (isClosedConvexBuiltin; a plane has none).
 struct ReceiverFootprint
 {
-    WindowBox box;
+    WindowRect box;
     bool needsSelf = false;
 };
 ReceiverFootprint receiverFootprint(const std::vector<ShadowMapPlan> &plans, const Scene &scene,
                                     const MeshList *meshes, size_t objectIndex, const glm::dmat4 &model,
                                     const glm::dvec3 &lo, const glm::dvec3 &hi, const glm::dmat4 &viewProjection,
-                                    const WindowBox &view);
+                                    const WindowRect &view);
 
 /// Whether a bounding sphere meets the view frustum of `camera` (aspect = width / height).
 bool sphereInView(const core::Camera &camera, double aspect, const core::BoundingSphere &sphere);

@@ -54,7 +54,19 @@ core::ReceiverFootprint footprintOf(const core::Scene &s, const std::vector<core
                                                                                        : glm::dvec3(-1.0);
     const glm::dvec3 hi(1.0);
     return core::receiverFootprint(plans, s, nullptr, object, core::modelMatrix(s.objects[object].transform), lo,
-                                   hi, vp, core::WindowBox {0, 0, kW, kH});
+                                   hi, vp, core::WindowRect {0, 0, kW, kH});
+}
+
+TEST(WindowRect, anEmptyRectIsTheUnitOfUniteAndPixelBoundsRoundOutwardsThenClamp)
+{
+    const core::WindowRect a {10, 20, 30, 40}, b {25, 5, 50, 35};
+    EXPECT_EQ(core::unite(a, {}), a);
+    EXPECT_EQ(core::unite({}, b), b);
+    EXPECT_EQ(core::unite(a, b), (core::WindowRect {10, 5, 50, 40}));
+    EXPECT_EQ(core::intersect(a, b), (core::WindowRect {25, 20, 30, 35}));
+    // [10.5, 20.2] × [3.9, 7.0] widened by 2: floor − 2 and ceil + 2, then clamped to the view.
+    const core::WindowRect view {0, 0, 21, 100};
+    EXPECT_EQ(core::pixelBounds({10.5, 3.9}, {20.2, 7.0}, 2.0, view), (core::WindowRect {8, 1, 21, 9}));
 }
 
 TEST(ReceiverFootprint, aReceiverNoCasterCanReachHasNoFootprintAndTheFloorUnderTheBallHasOne)
@@ -65,7 +77,7 @@ TEST(ReceiverFootprint, aReceiverNoCasterCanReachHasNoFootprintAndTheFloorUnderT
     // The ball is convex and the only other object, the floor, lies below it, away from the
     // light: nothing can shadow the ball, so no lookup of it can find a caster.
     EXPECT_TRUE(footprintOf(s, plans, 0).box.empty());
-    const core::WindowBox floor = footprintOf(s, plans, 1).box;
+    const core::WindowRect floor = footprintOf(s, plans, 1).box;
     ASSERT_FALSE(floor.empty());
     EXPECT_GE(floor.x0, 0);
     EXPECT_LE(floor.x1, kW);
@@ -79,19 +91,19 @@ TEST(ReceiverFootprint, theFootprintOfTwoLightsIsTheUnionOfEachLightsFootprint)
     second.position = {-2.0, 4.0, 0.5};
     s.lights.push_back(second);
     const std::vector<core::ShadowMapPlan> both = plansFor(s);
-    const core::WindowBox u = footprintOf(s, both, 1).box;
+    const core::WindowRect u = footprintOf(s, both, 1).box;
     for (size_t li = 0; li < 2; ++li) {
         std::vector<core::ShadowMapPlan> one = both;
         one[1 - li] = {};
-        const core::WindowBox b = footprintOf(s, one, 1).box;
+        const core::WindowRect b = footprintOf(s, one, 1).box;
         ASSERT_FALSE(b.empty());
         EXPECT_LE(u.x0, b.x0);
         EXPECT_LE(u.y0, b.y0);
         EXPECT_GE(u.x1, b.x1);
         EXPECT_GE(u.y1, b.y1);
     }
-    const core::WindowBox left = footprintOf(s, {both[0], {}}, 1).box;
-    const core::WindowBox right = footprintOf(s, {{}, both[1]}, 1).box;
+    const core::WindowRect left = footprintOf(s, {both[0], {}}, 1).box;
+    const core::WindowRect right = footprintOf(s, {{}, both[1]}, 1).box;
     EXPECT_EQ(u.x0, std::min(left.x0, right.x0));
     EXPECT_EQ(u.x1, std::max(left.x1, right.x1));
 }

@@ -64,7 +64,7 @@ struct ScenePass::View
     core::ObjectView objectView;              // model set per object
     glm::vec3 eye {0.0f};
     bool splitShadows = false;
-    core::WindowBox wholeView;
+    core::WindowRect wholeView;
 };
 
 /// One object of a view.
@@ -237,7 +237,7 @@ bool ScenePass::drawObject(View &v, size_t i)
     std::string bakedFallback = v.bakedLights + (v.bakedMaterials.empty() ? std::string() : v.bakedMaterials[i]);
     std::string baked = bakedFallback.empty() ? std::string() : bakedFallback + v.bakedEye;
     const glm::dmat4 model = core::modelMatrix(o.transform);
-    core::WindowBox footprint = v.wholeView;
+    core::WindowRect footprint = v.wholeView;
     bool needsSelf = false;  // outside the footprint: its own soft terminator
     if (v.splitShadows) {
         const core::ReceiverFootprint f = m_shadows.footprint(v.scene, i, model, mesh->lo, mesh->hi,
@@ -281,7 +281,7 @@ bool ScenePass::drawObject(View &v, size_t i)
     return drawSplit(v, od, footprint, needsSelf);
 }
 
-bool ScenePass::drawSplit(View &v, ObjectDraw &od, const core::WindowBox &footprint, bool needsSelf)
+bool ScenePass::drawSplit(View &v, ObjectDraw &od, const core::WindowRect &footprint, bool needsSelf)
 {
     // The shadowed program draws first, scissored to the footprint; the plain one then draws
     // the rest, where the depth test (LESS against the equal depth of the same triangles,

@@ -51,7 +51,7 @@ private:
     bool drawObject(View &view, size_t index);
     /// With a footprint smaller than the view: the shadowed program inside it, the plain one
     /// (or SHADOW_SELF_ONLY) around it.
-    bool drawSplit(View &view, ObjectDraw &od, const core::WindowBox &footprint, bool needsSelf);
+    bool drawSplit(View &view, ObjectDraw &od, const core::WindowRect &footprint, bool needsSelf);
     /// The program for `key`, in use with this object's uniforms; `counted` for the draw counters.
     bool bindProgram(View &view, ObjectDraw &od, const core::VariantKey &key, bool selfOnly, bool counted);
     /// One draw of the object (both culling passes) with the program of `drawKey`.

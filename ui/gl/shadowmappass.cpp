@@ -263,7 +263,7 @@ void ShadowMapPass::renderLight(const Frame &frame, size_t li, int size, Program
 core::ReceiverFootprint ShadowMapPass::footprint(const core::Scene &scene, size_t objectIndex,
                                                  const glm::dmat4 &model, const glm::dvec3 &lo,
                                                  const glm::dvec3 &hi, const glm::dmat4 &viewProjection,
-                                                 const core::WindowBox &view) const
+                                                 const core::WindowRect &view) const
 {
     return core::receiverFootprint(m_plans, scene, &m_cache.objectMeshes(), objectIndex, model, lo, hi,
                                    viewProjection, view);

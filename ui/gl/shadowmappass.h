@@ -37,7 +37,7 @@ public:
     /// plans.
     core::ReceiverFootprint footprint(const core::Scene &scene, size_t objectIndex, const glm::dmat4 &model,
                                       const glm::dvec3 &lo, const glm::dvec3 &hi, const glm::dmat4 &viewProjection,
-                                      const core::WindowBox &view) const;
+                                      const core::WindowRect &view) const;
 
 private:
     /// The plans of every shadowed light; the layer count.
