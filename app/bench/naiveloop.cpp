@@ -1,13 +1,13 @@
 // phong-naive-loop: the floor that `phong-render --backend cpu` is measured against
-// (docs/performance.md, issue 14). The default scene — one unit sphere, an ambient and a point
-// light — as the plainest program can render it: a double loop over the pixels in double
-// precision, split between two std::threads by halves, quantised straight into 8 bits, written
-// as a binary PPM with fwrite (no PNG, no fsync, no rename, no scene file, no threading library).
+// (docs/performance.md). The ball scene (core::ballScene, app/bench/configs/ball.json): one unit
+// sphere, an ambient and a point light, as the plainest program can render it: a double loop
+// over the pixels in double precision, split between two std::threads by halves, quantised
+// straight into 8 bits, written as a binary PPM with fwrite (no PNG, no fsync, no rename, no scene file, no threading library).
 //
 //   phong-naive-loop OUT.ppm [WxH]      (default 800x600)
 //
 // Its image is the exact renderer's, pixel for pixel (tests/cli/naiveloop_cli_test.cpp checks
-// it against phong-render's PNG). The scene's values come from core::defaultScene(), a plain
+// it against phong-render's PNG). The scene's values come from core::ballScene(), a plain
 // struct (no I/O), so that the two cannot drift apart; anything but the shape above is refused.
 #include "core/model/scene.h"
 
@@ -69,14 +69,14 @@ int main(int argc, char **argv)
     if (argc == 3 && (std::sscanf(argv[2], "%dx%d", &w, &h) != 2 || w < 1 || h < 1 || w > 16384 || h > 16384))
         return usage("bad size");
 
-    const core::Scene s = core::defaultScene();
+    const core::Scene s = core::ballScene();
     if (s.objects.size() != 1 || s.objects[0].geometry.kind != core::GeometryKind::Sphere ||
         s.objects[0].transform != core::Transform {} || s.encoding != core::Encoding::Direct)
-        return usage("the default scene is no longer one untransformed sphere in direct encoding");
+        return usage("the ball scene is no longer one untransformed sphere in direct encoding");
     for (const core::Light &l : s.lights)
         if (l.type != core::LightType::Ambient &&
             (l.type != core::LightType::Point || l.attenuation != core::Vec3(1, 0, 0) || l.shadows))
-            return usage("the default scene has a light other than ambient and unattenuated point lights");
+            return usage("the ball scene has a light other than ambient and unattenuated point lights");
     const core::Material &m = s.objects[0].material;
 
     // Camera basis: forward, right and up scaled by the half-field of view (CONTRACT §2).

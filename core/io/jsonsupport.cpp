@@ -647,6 +647,17 @@ Light readLight(const Json &j, const JsonPath &path)
         l.shadows = readBool(*v, path.key("shadows"));
     num("radius", false, l.radius);
     num("angularDiameterDeg", false, l.angularDiameterDeg);
+    // The editor's extension: what a spot stays aimed at ({"object": NAME} or {"point": [x, y, z]}).
+    if (const Json *v = member(j, "lookAt")) {
+        const JsonPath at = path.key("lookAt");
+        expectObject(*v, at);
+        Light::LookAt look;
+        if (const Json *object = member(*v, "object"))
+            look.object = readString(*object, at.key("object"));
+        else
+            look.point = readVec3(required(*v, "point", at), at.key("point"));
+        l.lookAt = look;
+    }
     check(lightProblem(l), path);
     return l;
 }
@@ -721,6 +732,12 @@ OrderedJson lightJson(const Light &l)
         j["radius"] = numberJson(l.radius);
     if (l.angularDiameterDeg != defaults.angularDiameterDeg)
         j["angularDiameterDeg"] = numberJson(l.angularDiameterDeg);
+    if (l.lookAt) {
+        if (!l.lookAt->object.empty())
+            j["lookAt"] = OrderedJson {{"object", l.lookAt->object}};
+        else
+            j["lookAt"] = OrderedJson {{"point", vec3Json(l.lookAt->point)}};
+    }
     return j;
 }
 
@@ -789,10 +806,13 @@ const M kShadingMembers[] = {{"reflection", nullptr}, {"interpolation", nullptr}
 const JsonSchema kShading {kShadingMembers, std::size(kShadingMembers)};
 const M kOutputMembers[] = {{"encoding", nullptr}};
 const JsonSchema kOutput {kOutputMembers, std::size(kOutputMembers)};
+const M kLookAtMembers[] = {{"object", nullptr}, {"point", nullptr}};
+const JsonSchema kLookAt {kLookAtMembers, std::size(kLookAtMembers)};
 const M kLightMembers[] = {{"type", nullptr},        {"name", nullptr},      {"enabled", nullptr},
                            {"intensity", nullptr},   {"position", nullptr},  {"direction", nullptr},
                            {"attenuation", nullptr}, {"cutoffDeg", nullptr}, {"exponent", nullptr},
-                           {"shadows", nullptr},     {"radius", nullptr},    {"angularDiameterDeg", nullptr}};
+                           {"shadows", nullptr},     {"radius", nullptr},    {"angularDiameterDeg", nullptr},
+                           {"lookAt", &kLookAt}};
 const JsonSchema kLight {kLightMembers, std::size(kLightMembers)};
 const JsonSchema kLights {nullptr, 0, &kLight, kMaxLights, "lights"};
 const M kMaterialMembers[] = {{"name", nullptr}, {"ka", nullptr},        {"kd", nullptr},
@@ -811,9 +831,14 @@ const JsonSchema kObject {kObjectMembers, std::size(kObjectMembers)};
 const JsonSchema kObjects {nullptr, 0, &kObject, kMaxObjects, "objects"};
 const M kIlluminationMembers[] = {{"model", nullptr}, {"bounces", nullptr}, {"environment", nullptr}};
 const JsonSchema kIllumination {kIlluminationMembers, std::size(kIlluminationMembers)};
+const M kViewMembers[] = {
+    {"name", nullptr}, {"eye", nullptr}, {"target", nullptr}, {"up", nullptr}, {"fovYDeg", nullptr}};
+const JsonSchema kView {kViewMembers, std::size(kViewMembers)};
+const JsonSchema kViews {nullptr, 0, &kView, kMaxViews, "views"};
 const M kSceneMembers[] = {{"format", nullptr},     {"version", nullptr},   {"camera", &kCamera},
                            {"background", nullptr}, {"shading", &kShading}, {"output", &kOutput},
-                           {"lights", &kLights},    {"objects", &kObjects}, {"illumination", &kIllumination}};
+                           {"lights", &kLights},    {"objects", &kObjects}, {"illumination", &kIllumination},
+                           {"views", &kViews}};
 const JsonSchema kScene {kSceneMembers, std::size(kSceneMembers)};
 const M kMaterialPresetMembers[] = {{"format", nullptr}, {"version", nullptr}, {"material", &kMaterial}};
 const JsonSchema kMaterialPreset {kMaterialPresetMembers, std::size(kMaterialPresetMembers)};

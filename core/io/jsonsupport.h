@@ -88,6 +88,8 @@ inline constexpr size_t kMaxStringBytes = 65536;
 /// Most lights in a scene or light rig, and most objects in a scene.
 inline constexpr size_t kMaxLights = 1024;
 inline constexpr size_t kMaxObjects = 10000;
+/// Most saved views in a scene (the optional "views").
+inline constexpr size_t kMaxViews = 256;
 
 const JsonSchema &sceneSchema();
 const JsonSchema &materialPresetSchema();

@@ -183,6 +183,21 @@ Scene readSceneJson(const Json &root, const MaterialResolver &resolver)
     const JsonPath objectsPath("objects");
     for (size_t i = 0; i < objects.size(); ++i)
         s.objects.push_back(readObject(objects[i], objectsPath.index(i), resolver));
+    // The editor's saved cameras: an extension (unknown to other readers, which ignore it).
+    if (const Json *views = member(root, "views")) {
+        if (!views->is_array())
+            fail("views", "must be an array");
+        const JsonPath viewsPath("views");
+        for (size_t i = 0; i < views->size(); ++i) {
+            const Json &v = (*views)[i];
+            const JsonPath at = viewsPath.index(i);
+            expectObject(v, at);
+            SavedView view;
+            view.name = readString(required(v, "name", at), at.key("name"));
+            view.camera = readCamera(v, at);
+            s.views.push_back(std::move(view));
+        }
+    }
     return s;
 }
 
@@ -511,6 +526,16 @@ std::string writeScene(const Scene &s)
     for (const Object &o : s.objects)
         objects.push_back(objectJson(o));
     doc["objects"] = std::move(objects);
+    if (!s.views.empty()) {  // written only when there are any (a plain v1 file otherwise)
+        OrderedJson views = OrderedJson::array();
+        for (const SavedView &v : s.views)
+            views.push_back(OrderedJson {{"name", v.name},
+                                         {"eye", vec3Json(v.camera.eye)},
+                                         {"target", vec3Json(v.camera.target)},
+                                         {"up", vec3Json(v.camera.up)},
+                                         {"fovYDeg", numberJson(v.camera.fovYDeg)}});
+        doc["views"] = std::move(views);
+    }
     return dumpDocument(doc);
 }
 

@@ -58,7 +58,7 @@ glm::dmat4 projectionMatrix(const Camera &c, double aspect, double zNear, double
     return glm::perspective(glm::radians(c.fovYDeg), aspect, zNear, zFar);
 }
 
-Scene defaultScene()
+Scene ballScene()
 {
     Scene s;
     Light ambient;
@@ -82,6 +82,33 @@ Scene defaultScene()
     ball.material.ks = Color(0.5, 0.5, 0.5);
     ball.material.shininess = 32.0;
     s.objects = {ball};
+    return s;
+}
+
+Scene defaultScene()
+{
+    Scene s = ballScene();
+    // Seen from above the floor, so that the floor and the ball's shadow are in the picture.
+    s.camera.eye = Vec3(0.0, 2.0, 5.4);
+    s.camera.target = Vec3(0.0, -0.35, 0.0);
+    // The key light in view (above, right and in front of the ball, inside the default
+    // frustum), a sphere of radius 0.25: a soft shadow under the ball, on the floor.
+    Light &key = s.lights[1];
+    key.position = Vec3(1.4, 1.5, 0.9);
+    key.shadows = true;
+    key.radius = 0.25;
+
+    Object floor;
+    floor.name = "floor";
+    floor.geometry.kind = GeometryKind::Plane;
+    floor.transform.translate = Vec3(0.0, -1.0, 0.0);  // the ball rests on it
+    floor.transform.scale = Vec3(4.0);
+    floor.material.name = "grey matte";
+    floor.material.ka = Color(0.2);
+    floor.material.kd = Color(0.5);
+    floor.material.ks = Color(0.05);
+    floor.material.shininess = 8.0;
+    s.objects.push_back(floor);
     return s;
 }
 

@@ -5,6 +5,7 @@
 // (../shared/CONTRACT.md §2) and are written next to each field.
 #include <glm/glm.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,17 @@ struct Light
     bool shadows = false;             ///< point, spot, directional
     double radius = 0.0;              ///< point, spot: the light is a sphere of radius R ≥ 0
     double angularDiameterDeg = 0.0;  ///< directional: disc of directions θ in [0, 90] (sun 0.53)
+    /// What a spot keeps aiming at as it or its target moves (the optional "lookAt", an
+    /// editor extension of v1 that other readers ignore): the object named `object` (the
+    /// centre of its world box), else `point`. The renderers read only `direction`; the
+    /// editor's document re-aims the spot after every edit (core::aimAtLookAt).
+    struct LookAt
+    {
+        std::string object;  ///< an object's name; empty: `point`
+        Vec3 point {0.0, 0.0, 0.0};
+        bool operator==(const LookAt &) const = default;
+    };
+    std::optional<LookAt> lookAt;
     bool operator==(const Light &) const = default;
 };
 
@@ -124,6 +136,15 @@ struct Illumination
 /// Largest `illumination.bounces` (CONTRACT §5).
 inline constexpr int kMaxBounces = 64;
 
+/// A camera the user saved under a name (the optional top-level "views" of a scene file, an
+/// extension of v1 that other readers ignore; docs/scene-format.md).
+struct SavedView
+{
+    std::string name;
+    Camera camera;
+    bool operator==(const SavedView &) const = default;
+};
+
 struct Scene
 {
     Camera camera;
@@ -133,6 +154,7 @@ struct Scene
     Illumination illumination;             ///< CONTRACT §5 (optional)
     std::vector<Light> lights;
     std::vector<Object> objects;
+    std::vector<SavedView> views;  ///< optional "views": the editor's saved cameras
     bool operator==(const Scene &) const = default;
 };
 
@@ -145,7 +167,11 @@ glm::dmat4 viewMatrix(const Camera &c);
 /// Perspective projection with fovYDeg, aspect = width/height and the given clip planes.
 glm::dmat4 projectionMatrix(const Camera &c, double aspect, double zNear, double zFar);
 
-/// The scene the editor opens with (also printed by `phong-render --print-default-scene`).
+/// The scene the editor opens with (also printed by `phong-render --print-default-scene`):
+/// a red plastic ball on a grey floor under a key light in view, with a soft shadow.
 Scene defaultScene();
+/// The smallest lit scene: a red plastic unit ball at the origin, eye at (0, 0, 4), an ambient
+/// light and a point light at (2, 2, 3) without shadows (the "Ball" preset; many tests' base).
+Scene ballScene();
 
 }  // namespace core

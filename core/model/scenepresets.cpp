@@ -87,7 +87,10 @@ Scene cornellBoxScene()
 const std::vector<ScenePreset> &scenePresets()
 {
     static const std::vector<ScenePreset> presets = {
-        {"Default", "A red plastic ball under a key light: the editor's start scene.", &defaultScene},
+        {"Default", "A red plastic ball on a floor under a soft key light: the editor's start scene.",
+         &defaultScene},
+        {"Ball", "A red plastic ball under a point light, nothing else: the lecture's first picture.",
+         &ballScene},
         {"Cornell box", "Global illumination: the red and green walls bleed colour onto the white floor and box.",
          &cornellBoxScene},
     };

@@ -196,6 +196,13 @@ std::optional<Problem> lightProblem(const Light &l)
             if (l.angularDiameterDeg < 0.0 || l.angularDiameterDeg > 90.0)
                 return problem("angularDiameterDeg", "must be within [0, 90]");
             return Check();
+        },
+        [&] {
+            if (!l.lookAt)
+                return Check();
+            if (Check p = text(l.lookAt->object, "lookAt.object"))
+                return p;
+            return finite(l.lookAt->point, "lookAt.point");
         });
 }
 
@@ -274,6 +281,13 @@ std::optional<Problem> sceneProblem(const Scene &s)
     for (size_t i = 0; i < s.objects.size(); ++i)
         if (Check p = objectProblem(s.objects[i]))
             return within("objects[" + std::to_string(i) + "]", std::move(p));
+    for (size_t i = 0; i < s.views.size(); ++i) {
+        const std::string where = "views[" + std::to_string(i) + "]";
+        if (!isValidUtf8(s.views[i].name))
+            return problem(where + ".name", "must be valid UTF-8");
+        if (Check p = within(where, cameraProblem(s.views[i].camera)))
+            return p;
+    }
     return std::nullopt;
 }
 

@@ -21,4 +21,37 @@ Camera frameBox(const Camera &camera, const Box &box)
     return out;
 }
 
+Camera axisView(const Camera &camera, AxisView view)
+{
+    double d = glm::length(camera.eye - camera.target);
+    if (!(d > 0.0) || !std::isfinite(d))
+        d = 4.0;
+    glm::dvec3 side(0.0, 0.0, 1.0), up(0.0, 1.0, 0.0);
+    switch (view) {
+    case AxisView::Front:
+        break;
+    case AxisView::Back:
+        side = {0.0, 0.0, -1.0};
+        break;
+    case AxisView::Right:
+        side = {1.0, 0.0, 0.0};
+        break;
+    case AxisView::Left:
+        side = {-1.0, 0.0, 0.0};
+        break;
+    case AxisView::Top:
+        side = {0.0, 1.0, 0.0};
+        up = {0.0, 0.0, -1.0};
+        break;
+    case AxisView::Bottom:
+        side = {0.0, -1.0, 0.0};
+        up = {0.0, 0.0, 1.0};
+        break;
+    }
+    Camera out = camera;
+    out.eye = camera.target + d * side;
+    out.up = up;
+    return out;
+}
+
 }  // namespace core

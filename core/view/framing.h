@@ -13,4 +13,12 @@ namespace core {
 /// 1e-6). `up` is kept (replaced by +z or +y if it is parallel to the view).
 Camera frameBox(const Camera &camera, const Box &box);
 
+/// The six views along the axes (Blender's numeric keypad 1, 3, 7 and, with Ctrl, the opposite):
+/// the eye on the axis through the target, on the side named (Front: +Z, Right: +X, Top: +Y).
+enum class AxisView { Front, Back, Right, Left, Top, Bottom };
+/// `camera` turned to `view`: target and field of view kept, the eye at the same distance
+/// (4 when eye = target) on that side; up +Y, or −Z looking down (Top) and +Z looking up
+/// (Bottom), so that the front stays at the bottom of the picture seen from above.
+Camera axisView(const Camera &camera, AxisView view);
+
 }  // namespace core

@@ -127,10 +127,10 @@ protected:
         return r;
     }
 
-    std::string defaultScenePath()
+    std::string ballScenePath()
     {
         const std::string p = path("default.json");
-        writeAll(p, core::writeScene(core::defaultScene()));
+        writeAll(p, core::writeScene(core::ballScene()));
         return p;
     }
 
@@ -160,7 +160,7 @@ protected:
 
 TEST_F(RenderCli, rendersPngOfRequestedSize)
 {
-    const std::string scene = defaultScenePath(), out = path("out.png");
+    const std::string scene = ballScenePath(), out = path("out.png");
     const RunResult r = run({scene, "-o", out, "--size", "320x240", "--backend", "cpu"});
     ASSERT_EQ(r.status, 0) << r.err;
     const core::Result<core::Image> img = core::readImageFile(out);
@@ -179,7 +179,7 @@ TEST_F(RenderCli, rendersPngOfRequestedSize)
 
 TEST_F(RenderCli, rendersJpegOfRequestedSizeWithSamples)
 {
-    const std::string scene = defaultScenePath();
+    const std::string scene = ballScenePath();
     for (const char *name : {"out.jpg", "out.JPEG"}) {
         const std::string out = path(name);
         const RunResult r = run({scene, "-o", out, "--size", "64x48", "--backend", "cpu", "--samples", "4"});
@@ -194,7 +194,7 @@ TEST_F(RenderCli, rendersJpegOfRequestedSizeWithSamples)
 
 TEST_F(RenderCli, defaultSizeIs800x600)
 {
-    const std::string scene = defaultScenePath(), out = path("out.png");
+    const std::string scene = ballScenePath(), out = path("out.png");
     const RunResult r = run({scene, "-o", out, "--backend", "cpu"});
     ASSERT_EQ(r.status, 0) << r.err;
     const core::Result<core::Image> img = core::readImageFile(out);
@@ -250,10 +250,10 @@ TEST_F(RenderCli, unreadableScenesExitTwoNamingTheFile)
     expectBadInput({syntax, "-o", out, "--backend", "cpu"}, out, "line 3");
 }
 
-/// The default scene's JSON with one textual replacement applied.
-std::string defaultSceneWith(const std::string &from, const std::string &to)
+/// The ball scene's JSON with one textual replacement applied.
+std::string ballSceneWith(const std::string &from, const std::string &to)
 {
-    std::string text = core::writeScene(core::defaultScene());
+    std::string text = core::writeScene(core::ballScene());
     const size_t at = text.find(from);
     if (at == std::string::npos)
         return "";
@@ -282,7 +282,7 @@ TEST_F(RenderCli, invalidSceneValuesExitTwoWithTheJsonPath)
          "objects[0].castsShadows"},
     };
     for (const Case &c : cases) {
-        const std::string text = defaultSceneWith(c.from, c.to);
+        const std::string text = ballSceneWith(c.from, c.to);
         ASSERT_FALSE(text.empty()) << c.from;
         const std::string file = path(c.name);
         writeAll(file, text);
@@ -294,7 +294,7 @@ TEST_F(RenderCli, invalidSceneValuesExitTwoWithTheJsonPath)
 
 TEST_F(RenderCli, badArgumentsExitTwoWithUsage)
 {
-    const std::string scene = defaultScenePath(), out = path("out.png");
+    const std::string scene = ballScenePath(), out = path("out.png");
     const std::vector<std::vector<std::string>> cases = {
         {scene, "-o", out, "--size", "0x10"},
         {scene, "-o", out, "--size", "800"},
@@ -323,7 +323,7 @@ TEST_F(RenderCli, badArgumentsAreNamedAsTyped)
 {
     // The command-line layer (app/common/commandline.h): the problem names the argument as the
     // user wrote it, whichever spelling of the option was used.
-    const std::string scene = defaultScenePath(), out = path("out.png");
+    const std::string scene = ballScenePath(), out = path("out.png");
     expectBadInput({scene, "--backend", "cpu", "-o"}, out, "option -o needs a value");
     expectBadInput({scene, "-o", out, "--backend=vulkan"}, out, "bad --backend 'vulkan': expected gl or cpu");
     expectBadInput({scene, "-o", out, "--frobnicate=1"}, out, "unknown option '--frobnicate=1'");
@@ -335,7 +335,7 @@ TEST_F(RenderCli, badArgumentsAreNamedAsTyped)
 
 TEST_F(RenderCli, optionValuesMayFollowAnEqualsSign)
 {
-    const std::string scene = defaultScenePath(), out = path("out.png");
+    const std::string scene = ballScenePath(), out = path("out.png");
     const RunResult r = run({scene, "--output=" + out, "--size=40x30", "--backend=cpu", "--samples=2"});
     ASSERT_EQ(r.status, 0) << r.err;
     const core::Result<core::Image> img = core::readImageFile(out);
@@ -346,7 +346,7 @@ TEST_F(RenderCli, optionValuesMayFollowAnEqualsSign)
 
 TEST_F(RenderCli, unwritableOutputExitsTwoNamingIt)
 {
-    const std::string scene = defaultScenePath();
+    const std::string scene = ballScenePath();
     const std::string out = path("no-such-folder/out.png");
     const RunResult r = run({scene, "-o", out, "--backend", "cpu", "--size", "16x16"});
     EXPECT_EQ(r.status, 2);
@@ -367,7 +367,7 @@ bool mentionsGlLibrary(const std::string &trace, std::string &which)
 
 TEST_F(RenderCli, cpuBackendNeedsNoDisplayAndLoadsNoGlLibrary)
 {
-    const std::string scene = defaultScenePath(), out = path("out.png");
+    const std::string scene = ballScenePath(), out = path("out.png");
     const RunResult r = run({scene, "-o", out, "--backend", "cpu", "--size", "64x48"},
                             {"DISPLAY", "WAYLAND_DISPLAY"}, {"LD_DEBUG=files"});
     ASSERT_EQ(r.status, 0) << r.err;
@@ -392,7 +392,7 @@ std::string mentionedMeshLibraries(const std::string &trace)
 TEST_F(RenderCli, cpuBackendOnBuiltinsLoadsNeitherAssimpNorEmbree)
 {
     // Assimp and Embree are modules loaded at run time, only for a scene with a model file.
-    const std::string scene = defaultScenePath(), out = path("out.png");
+    const std::string scene = ballScenePath(), out = path("out.png");
     const RunResult r = run({scene, "-o", out, "--backend", "cpu", "--size", "64x48"},
                             {"DISPLAY", "WAYLAND_DISPLAY"}, {"LD_DEBUG=files"});
     ASSERT_EQ(r.status, 0) << r.err;
@@ -401,7 +401,7 @@ TEST_F(RenderCli, cpuBackendOnBuiltinsLoadsNeitherAssimpNorEmbree)
     EXPECT_TRUE(exists(out));
 
     // The same trace with a model in the scene names both modules and both libraries.
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     core::Object tetra;
     tetra.geometry.kind = core::GeometryKind::File;
     tetra.geometry.file = std::string(PHONG_TEST_DATA_DIR) + "/models/tetra.obj";
@@ -421,11 +421,11 @@ TEST_F(RenderCli, missingModulesAreOneClearLineAndBuiltinsStillRender)
     ASSERT_EQ(std::system(("mkdir -p '" + bin + "' && cp '" + kRender + "' '" + bin + "/'").c_str()), 0);
     const std::string lonely = bin + "/phong-render", out = path("out.png");
     const RunResult ok =
-        runProgram(lonely, {defaultScenePath(), "-o", out, "--backend", "cpu", "--size", "32x24"});
+        runProgram(lonely, {ballScenePath(), "-o", out, "--backend", "cpu", "--size", "32x24"});
     EXPECT_EQ(ok.status, 0) << ok.err;
     EXPECT_TRUE(exists(out));
 
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     s.objects[0].geometry.kind = core::GeometryKind::File;
     s.objects[0].geometry.file = std::string(PHONG_TEST_DATA_DIR) + "/models/tetra.obj";
     writeAll(path("model.json"), core::writeScene(s));
@@ -446,7 +446,7 @@ TEST_F(RenderCli, theNaiveLoopOfTheBenchmarkGivesPhongRendersPixels)
     const std::string ppm = path("naive.ppm"), png = path("render.png");
     const RunResult n = runProgram(std::string(PHONG_BIN_DIR) + "/phong-naive-loop", {ppm, "800x600"});
     ASSERT_EQ(n.status, 0) << n.err;
-    const RunResult r = run({defaultScenePath(), "-o", png, "--backend", "cpu", "--size", "800x600"});
+    const RunResult r = run({ballScenePath(), "-o", png, "--backend", "cpu", "--size", "800x600"});
     ASSERT_EQ(r.status, 0) << r.err;
     const std::string bytes = readAll(ppm);
     const std::string header = "P6\n800 600\n255\n";
@@ -469,7 +469,7 @@ TEST_F(RenderCli, theNaiveLoopOfTheBenchmarkGivesPhongRendersPixels)
 
 TEST_F(RenderCli, withoutDisplayDefaultBackendIsCpuAndSaysSo)
 {
-    const std::string scene = defaultScenePath(), out = path("out.png");
+    const std::string scene = ballScenePath(), out = path("out.png");
     const RunResult r =
         run({scene, "-o", out, "--size", "32x24"}, {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"});
     ASSERT_EQ(r.status, 0) << r.err;
@@ -481,7 +481,7 @@ TEST_F(RenderCli, withoutDisplayDefaultBackendIsCpuAndSaysSo)
 TEST_F(RenderCli, withoutBackendBadInputIsStillOneLine)
 {
     // The backend note must not come on top of the error line.
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     s.objects[0].geometry.kind = core::GeometryKind::File;
     s.objects[0].geometry.file = "absent.obj";
     writeAll(path("absent.json"), core::writeScene(s));
@@ -496,7 +496,7 @@ TEST_F(RenderCli, withoutBackendBadInputIsStillOneLine)
 
 TEST_F(RenderCli, glBackendWithoutContextExitsThree)
 {
-    const std::string scene = defaultScenePath(), out = path("out.png");
+    const std::string scene = ballScenePath(), out = path("out.png");
     const RunResult r = run({scene, "-o", out, "--backend", "gl", "--size", "32x24"},
                             {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"});
     EXPECT_EQ(r.status, 3) << r.err;
@@ -538,7 +538,7 @@ std::string cubeObj()
 TEST_F(RenderCli, fileGeometryRendersLikeTheBuiltinCube)
 {
     writeAll(path("cube.obj"), cubeObj());
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     s.objects[0].geometry.kind = core::GeometryKind::Cube;
     s.objects[0].transform.rotateDeg = {25, 40, 0};
     s.objects[0].transform.scale = core::Vec3(0.8);
@@ -586,7 +586,7 @@ namespace {
 /// The default scene under global illumination (model, bounces), as a file's text.
 std::string globalSceneText(int bounces)
 {
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     s.illumination.model = core::IlluminationModel::Global;
     s.illumination.bounces = bounces;
     return core::writeScene(s);
@@ -619,7 +619,7 @@ TEST_F(RenderCli, illuminationAndBouncesOverrideTheFileAndBouncesZeroIsTheShadow
 {
     // The default scene with its key light shadowed renders the same locally and with
     // --illumination global --bounces 0 (one path per pixel: the pixel centre, as --samples 1).
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     for (core::Light &l : s.lights)
         l.shadows = true;
     const std::string scene = path("local.json"), a = path("a.png"), b = path("b.png");
@@ -644,7 +644,7 @@ TEST_F(RenderCli, theGlBackendWithAGlobalSceneExitsTwoSayingItNeedsTheCpu)
     const std::string scene = path("global.json"), out = path("out.png");
     writeAll(scene, globalSceneText(4));
     expectBadInput({scene, "-o", out, "--backend", "gl"}, out, "global illumination needs --backend cpu");
-    const std::string local = defaultScenePath();
+    const std::string local = ballScenePath();
     expectBadInput({local, "-o", out, "--backend", "gl", "--illumination", "global"}, out,
                    "global illumination needs --backend cpu");
 }
@@ -672,7 +672,7 @@ TEST_F(RenderCli, badIlluminationFieldsExitTwoWithTheJsonPathAndWriteNothing)
          "objects[0].material.km: must not be negative"},
     };
     for (const Case &c : cases) {
-        const std::string text = defaultSceneWith(c.from, c.to);
+        const std::string text = ballSceneWith(c.from, c.to);
         ASSERT_FALSE(text.empty()) << c.from;
         const std::string file = path(c.name);
         writeAll(file, text);
@@ -684,7 +684,7 @@ TEST_F(RenderCli, badIlluminationFieldsExitTwoWithTheJsonPathAndWriteNothing)
 
 TEST_F(RenderCli, badIlluminationArgumentsExitTwoWithUsage)
 {
-    const std::string scene = defaultScenePath(), out = path("out.png");
+    const std::string scene = ballScenePath(), out = path("out.png");
     for (const std::vector<std::string> &args : std::vector<std::vector<std::string>> {
              {scene, "-o", out, "--illumination", "radiosity"},
              {scene, "-o", out, "--illumination"},

@@ -11,7 +11,7 @@ namespace {
 
 core::Scene twoObjects()
 {
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     s.objects.resize(2);
     s.objects[0].geometry.kind = core::GeometryKind::Sphere;
     s.objects[0].transform.translate = {-3.0, 0.5, 1.0};
@@ -111,7 +111,7 @@ TEST(CameraGestures, frameAllPutsEveryObjectInsideTheViewAndKeepsItsDirection)
 
 TEST(CameraGestures, frameAllOfNothingKeepsTheCameraAndFrameSelectedLooksAtThatObject)
 {
-    core::Scene empty = core::defaultScene();
+    core::Scene empty = core::ballScene();
     empty.objects.clear();
     EXPECT_EQ(core::frameObjects(empty, {}), empty.camera);
     // A File object without a mesh has nothing to frame either.

@@ -447,9 +447,9 @@ core::Scene multiLightScene(core::Reflection reflection, core::Encoding encoding
     return s;
 }
 
-TEST(CpuReference, defaultSceneMatchesIndependentImplementation)
+TEST(CpuReference, ballSceneMatchesIndependentImplementation)
 {
-    expectAgreement("default", core::defaultScene(), 800, 600);
+    expectAgreement("ball", core::ballScene(), 800, 600);  // the reference has no planes or shadows
 }
 
 TEST(CpuReference, multiLightBlinnPhongSrgbSceneMatchesIndependentImplementation)

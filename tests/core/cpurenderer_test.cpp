@@ -81,7 +81,7 @@ Box coverageBox(const Image &img)
 
 TEST(CpuRenderer, sphereSilhouetteRadiusMatchesProjection)
 {
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     const int w = 400, h = 400;
     const Image img = render(s, w, h);
     // Unit sphere seen from distance 4: angular radius asin(1/4); in pixels tanθ / tan(fov/2) · H/2.
@@ -104,7 +104,7 @@ TEST(CpuRenderer, sphereSilhouetteRadiusMatchesProjection)
 
 TEST(CpuRenderer, backgroundWhereNothingIs)
 {
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     s.background = {0.25, 0.5, 2.0};  // 2.0 is clamped like every pixel
     s.encoding = core::Encoding::Srgb;
     const Image img = render(s, 64, 48);
@@ -180,7 +180,7 @@ TEST(CpuRenderer, fourSamplesEqualMeanOfSubPixelSamples)
 {
     // With 4 samples a pixel's samples sit at the centres of its 2×2 quarters, which are the
     // pixel centres of the same view at twice the resolution.
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     s.encoding = core::Encoding::Srgb;  // averaging happens after encoding
     const int w = 80, h = 60;
     const Image four = render(s, w, h, 4);
@@ -213,7 +213,7 @@ TEST(CpuRenderer, fourSamplesEqualMeanOfSubPixelSamples)
 
 TEST(CpuRenderer, floatAgreesWithDoubleOnDefaultScene)
 {
-    const core::Scene s = core::defaultScene();
+    const core::Scene s = core::ballScene();
     const Image d = render(s, 200, 150, 1, core::TermView::Combined, false);
     const Image f = render(s, 200, 150, 1, core::TermView::Combined, true);
     double maxDiff = 0.0;
@@ -236,7 +236,7 @@ TEST(CpuRenderer, floatAgreesWithDoubleOnDefaultScene)
 TEST(CpuRenderer, termViewsAddUpToCombined)
 {
     // A dim scene so that nothing is clamped: then ambient + diffuse + specular = combined.
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     s.background = {0, 0, 0};
     core::Light spot;
     spot.type = core::LightType::Spot;
@@ -246,7 +246,7 @@ TEST(CpuRenderer, termViewsAddUpToCombined)
     spot.exponent = 4;
     spot.intensity = core::Color(0.2);
     s.lights = {ambientLight(0.1), directionalLight({-1, -1, -1}, 0.2), spot};
-    s.lights.push_back(core::defaultScene().lights[1]);
+    s.lights.push_back(core::ballScene().lights[1]);
     s.lights.back().intensity = core::Color(0.3);
     core::Object floor = object(core::GeometryKind::Plane);
     floor.transform.translate = {0, -1, 0};
@@ -297,7 +297,7 @@ Box projectedCubeBox(const core::Scene &s, const glm::dmat4 &m, int w, int h)
 
 TEST(CpuRenderer, transformOrderIsTranslateRzRyRxScale)
 {
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     s.camera.eye = {0, 0, 8};
     core::Object cube = object(core::GeometryKind::Cube);
     cube.transform.translate = {0.4, -0.3, 0.2};
@@ -324,7 +324,7 @@ TEST(CpuRenderer, meshCubeMatchesBuiltinCube)
 {
     // File geometry goes through Embree with interpolated vertex normals; a cube mesh with face
     // normals must look like the analytic cube everywhere but on its silhouette.
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     core::Object cube = object(core::GeometryKind::Cube);
     cube.transform.rotateDeg = {20, 35, 0};
     cube.transform.scale = core::Vec3(0.8);
@@ -407,7 +407,7 @@ TEST(CpuRenderer, meshInterpolationModesAgreeWhereLightingIsLinearAndDifferOnCur
 TEST(CpuRenderer, objectsAroundOrBehindTheEyeAreStillHit)
 {
     // Screen-space culling must not drop objects whose box reaches behind the eye.
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     s.camera.eye = {0, 0, 0.5};  // inside the unit sphere: its inside covers every pixel
     s.camera.target = {0, 0, -1};
     Image img = render(s, 40, 30);
@@ -431,7 +431,7 @@ TEST(CpuRenderer, objectsAroundOrBehindTheEyeAreStillHit)
 TEST(CpuRenderer, disabledLightsChangeNothing)
 {
     // Disabled lights do no work and change nothing.
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     const Image before = render(s, 40, 30);
     core::Light off = directionalLight({0, 0, -1}, 5.0);
     off.enabled = false;
@@ -442,7 +442,7 @@ TEST(CpuRenderer, disabledLightsChangeNothing)
 
 TEST(CpuRenderer, threadCountDoesNotChangeTheImage)
 {
-    const core::Scene s = core::defaultScene();
+    const core::Scene s = core::ballScene();
     core::CpuRenderOptions o;
     o.width = 64;
     o.height = 48;
@@ -459,7 +459,7 @@ TEST(CpuRenderer, eightBitRowsEqualTheQuantisedFloatImage)
     // renderCpuRgba8 quantises each row on its worker: the bytes must be the float image's
     // toRgba8() exactly, for every sample count, precision, term view and thread count, with
     // soft shadows (per-light V), an sRGB encoding and a mesh among the objects.
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     s.encoding = core::Encoding::Srgb;
     core::Object floor = object(core::GeometryKind::Plane);
     floor.transform.translate = {0, -1, 0};

@@ -43,4 +43,33 @@ TEST(Framing, frameBoxOfAPointKeepsADistanceAndAnUpParallelToTheViewIsReplaced)
     EXPECT_EQ(f.eye.x, f.target.x);
 }
 
+TEST(Framing, anAxisViewPutsTheEyeOnThatAxisAtTheSameDistanceAndKeepsTheTarget)
+{
+    core::Camera cam;
+    cam.eye = {3.0, 2.0, 5.0};
+    cam.target = {1.0, 0.5, -1.0};
+    cam.fovYDeg = 40.0;
+    const double d = glm::length(cam.eye - cam.target);
+    const struct
+    {
+        core::AxisView view;
+        glm::dvec3 side, up;
+    } cases[] = {
+        {core::AxisView::Front, {0, 0, 1}, {0, 1, 0}}, {core::AxisView::Back, {0, 0, -1}, {0, 1, 0}},
+        {core::AxisView::Right, {1, 0, 0}, {0, 1, 0}}, {core::AxisView::Left, {-1, 0, 0}, {0, 1, 0}},
+        {core::AxisView::Top, {0, 1, 0}, {0, 0, -1}},  {core::AxisView::Bottom, {0, -1, 0}, {0, 0, 1}},
+    };
+    for (const auto &c : cases) {
+        const core::Camera v = core::axisView(cam, c.view);
+        EXPECT_EQ(v.target, cam.target);
+        EXPECT_EQ(v.fovYDeg, cam.fovYDeg);
+        EXPECT_NEAR(glm::length(v.eye - (cam.target + d * c.side)), 0.0, 1e-12);
+        EXPECT_EQ(v.up, c.up);
+        EXPECT_GT(glm::length(glm::cross(v.up, v.target - v.eye)), 0.0);  // a valid camera
+    }
+    core::Camera at = cam;
+    at.eye = at.target;  // no distance: 4
+    EXPECT_NEAR(glm::length(core::axisView(at, core::AxisView::Front).eye - at.target), 4.0, 1e-12);
+}
+
 }  // namespace

@@ -81,7 +81,7 @@ TEST(HostilePaths, controlCharacterInGeometryFileIsRejectedWithItsPosition)
 
 TEST(HostilePaths, sceneWithNulInFileIsNotSavedEither)
 {
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     s.objects[0].geometry.kind = core::GeometryKind::File;
     s.objects[0].geometry.file = std::string("m.ply\0.obj", 10);
     const auto v = core::validateScene(s);

@@ -53,7 +53,7 @@ TEST(LightTypes, fieldsAreTheLecturesPositionForPointAndSpotDirectionForDirectio
 TEST(LightTypes, theSceneReaderAcceptsEveryNameOfTheTableAndListsThemForAnUnknownOne)
 {
     for (const core::LightTypeInfo &info : core::lightTypes()) {
-        core::Scene scene = core::defaultScene();
+        core::Scene scene = core::ballScene();
         core::Light l = info.defaults;
         scene.lights = {l};
         const std::string text = core::writeScene(scene);
@@ -79,7 +79,7 @@ core::Light makeLight(LightType type, double value)
 
 TEST(GpuLights, enabledLightsAreGroupedByTypeInTableOrderKeepingSceneOrderWithinAType)
 {
-    core::Scene scene = core::defaultScene();
+    core::Scene scene = core::ballScene();
     scene.lights = {makeLight(LightType::Spot, 0.1),        makeLight(LightType::Point, 0.2),
                     makeLight(LightType::Ambient, 0.3),     makeLight(LightType::Point, 0.4),
                     makeLight(LightType::Directional, 0.5), makeLight(LightType::Point, 0.6)};
@@ -99,7 +99,7 @@ TEST(GpuLights, enabledLightsAreGroupedByTypeInTableOrderKeepingSceneOrderWithin
 
 TEST(GpuLights, fieldsAreTheCpusFloatConversionBitForBit)
 {
-    core::Scene scene = core::defaultScene();
+    core::Scene scene = core::ballScene();
     core::Light spot = makeLight(LightType::Spot, 0.7);
     spot.direction = {0.3, -2.0, 0.1};
     spot.cutoffDeg = 120.0;  // a wide cone

@@ -69,7 +69,7 @@ TEST(Names, theExpectedListIsWhatTheReaderSays)
 {
     EXPECT_EQ(core::expectedNames<core::Interpolation>(), "\"flat\", \"gouraud\" or \"phong\"");
     EXPECT_EQ(core::expectedNames<core::TermView>(0), "combined, ambient, diffuse, specular or visibility");
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     std::string text = core::writeScene(s);
     const std::string written =
         "\"interpolation\": \"" + std::string(core::nameOf(s.shading.interpolation)) + "\"";
@@ -85,7 +85,7 @@ TEST(Names, theExpectedListIsWhatTheReaderSays)
 
 TEST(Names, theSceneFileSpellsEachValueByTheTable)
 {
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     s.shading.reflection = core::Reflection::BlinnPhong;
     s.shading.interpolation = core::Interpolation::Gouraud;
     s.encoding = core::Encoding::Srgb;

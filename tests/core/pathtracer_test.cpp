@@ -242,7 +242,7 @@ TEST(PathTracerMirror, twoFacingMirrorsEndThePathAtBouncesWithBPlusOneTimesTheLo
 
 Scene litScene()
 {
-    Scene s = core::defaultScene();
+    Scene s = core::ballScene();
     Object floor = plane(Vec3(0.0, -1.0, 0.0), Vec3(0.0), 4.0);
     floor.material = matte(Color(0.6, 0.6, 0.5), Color(0.1));
     Object box = sphere(Vec3(1.3, -0.5, -0.8), 0.5);

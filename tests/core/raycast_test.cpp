@@ -8,7 +8,7 @@ namespace {
 
 core::Scene sphereScene()
 {
-    core::Scene s = core::defaultScene();  // unit sphere at the origin, eye at (0, 0, 4)
+    core::Scene s = core::ballScene();  // unit sphere at the origin, eye at (0, 0, 4)
     return s;
 }
 

@@ -51,7 +51,7 @@ void renderLikePhongRender(const core::Scene &scene, const std::string &folder)
 TEST(RuntimeModules, aSceneOfBuiltinsMapsNeitherAssimpNorEmbree)
 {
     ASSERT_TRUE(mapped("libc.so")) << "not a maps listing";  // the check can see a library
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     core::Object cube;
     cube.geometry.kind = core::GeometryKind::Cube;
     cube.castsShadows = true;
@@ -64,7 +64,7 @@ TEST(RuntimeModules, aSceneOfBuiltinsMapsNeitherAssimpNorEmbree)
 
 TEST(RuntimeModules, aModelFileMapsAssimpAndEmbreeThroughTheirModules)
 {
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     core::Object tetra;
     tetra.geometry.kind = core::GeometryKind::File;
     tetra.geometry.file = "tetra.obj";

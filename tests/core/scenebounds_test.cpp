@@ -9,7 +9,7 @@ namespace {
 
 core::Scene threeObjects()
 {
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     s.objects.resize(3);
     s.objects[0].geometry.kind = core::GeometryKind::Sphere;
     s.objects[0].transform.translate = {-2.0, 0.0, 0.0};

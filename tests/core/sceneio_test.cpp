@@ -231,6 +231,47 @@ TEST(SceneIo, unknownKeysAreIgnoredEverywhere)
     EXPECT_EQ(mustParse(j.dump()), mustParse(kBase));
 }
 
+TEST(SceneIo, savedViewsRoundTripAndAPlainSceneWritesNone)
+{
+    Scene s = mustParse(kBase);
+    EXPECT_TRUE(s.views.empty());
+    EXPECT_EQ(core::writeScene(s).find("\"views\""), std::string::npos);
+    core::Camera top;
+    top.eye = {0.0, 5.0, 0.0};
+    top.up = {0.0, 0.0, -1.0};
+    top.fovYDeg = 30.0;
+    s.views = {{"top", top}, {"close", s.camera}};
+    const Scene back = mustParse(core::writeScene(s));
+    EXPECT_EQ(back.views, s.views);
+    EXPECT_EQ(back, s);
+}
+
+TEST(SceneIo, aSpotsLookAtRoundTripsAsAnObjectNameOrAPoint)
+{
+    Scene s = mustParse(kBase);
+    s.lights[3].lookAt = core::Light::LookAt {"ball", {}};
+    EXPECT_EQ(mustParse(core::writeScene(s)), s);
+    s.lights[3].lookAt = core::Light::LookAt {{}, {1.0, -2.5, 3.0}};
+    EXPECT_EQ(mustParse(core::writeScene(s)), s);
+    json j = base();
+    j["lights"][3]["lookAt"] = {{"point", {0, "x", 0}}};
+    EXPECT_EQ(rejection(j).where.rfind("lights[3].lookAt.point", 0), 0u) << rejection(j).message();
+}
+
+TEST(SceneIo, aSavedViewIsHeldToTheCameraRulesWithItsPath)
+{
+    json j = base();
+    j["views"] = json::array({{{"name", "a"}, {"eye", {0, 0, 4}}, {"target", {0, 0, 4}}, {"up", {0, 1, 0}},
+                               {"fovYDeg", 45}}});
+    const Error e = rejection(j);
+    EXPECT_EQ(e.where.rfind("views[0]", 0), 0u) << e.message();
+    j["views"] = json::array({{{"eye", {0, 0, 4}}, {"target", {0, 0, 0}}, {"up", {0, 1, 0}}, {"fovYDeg", 45}}});
+    expectRejected(j, "views[0].name", rejection(j).reason);
+    EXPECT_EQ(rejection(j).reason, "is required");
+    j["views"] = "top";
+    expectRejected(j, "views", "must be an array");
+}
+
 TEST(SceneIo, stringMaterialResolvesThroughTheLibraryIgnoringCase)
 {
     json j = base();
@@ -303,7 +344,7 @@ TEST(SceneIo, boundaryValuesAreAccepted)
 
 TEST(SceneIo, roundTripIsExactForTheDefaultScene)
 {
-    const Scene s = core::defaultScene();
+    const Scene s = core::ballScene();
     EXPECT_EQ(mustParse(core::writeScene(s)), s);
 }
 
@@ -322,7 +363,7 @@ TEST(SceneIo, roundTripIsExactWhenEveryFieldIsNonDefault)
 
 TEST(SceneIo, roundTripKeepsDoublesBitExact)
 {
-    Scene s = core::defaultScene();
+    Scene s = core::ballScene();
     const double values[] = {
         0.1 + 0.2,     1.0 / 3.0,         std::nextafter(1.0, 2.0), 1e-300, 5e-324, 1.7976931348623157e308,
         123456789.125, 9007199254740993.0};
@@ -337,7 +378,7 @@ TEST(SceneIo, roundTripKeepsDoublesBitExact)
 
 TEST(SceneIo, editedLibraryMaterialIsWrittenInline)
 {
-    Scene s = core::defaultScene();
+    Scene s = core::ballScene();
     s.objects[0].material = *core::findLibraryMaterial("jade");
     s.objects[0].materialRef = "jade";
     EXPECT_NE(core::writeScene(s).find("\"material\": \"jade\""), std::string::npos);
@@ -530,7 +571,7 @@ TEST(SceneRejects, nonFiniteNumbers)
     for (const Case &c : cases) {
         for (double bad : {nan, inf, -inf}) {
             SCOPED_TRACE(std::string(c.where) + " = " + std::to_string(bad));
-            Scene s = core::defaultScene();
+            Scene s = core::ballScene();
             c.poke(s, bad);
             const core::Result<void> v = core::validateScene(s);
             ASSERT_FALSE(v.ok());
@@ -918,7 +959,7 @@ TEST(SceneFile, invalidSceneIsNotSavedAndTheOldFileStays)
     TempDir dir;
     const std::string path = dir.file("s.json");
     writeBytes(path, "old");
-    Scene s = core::defaultScene();
+    Scene s = core::ballScene();
     s.camera.up = s.camera.target - s.camera.eye;
     const core::Result<void> r = core::saveSceneFile(s, path);
     ASSERT_FALSE(r.ok());
@@ -949,7 +990,7 @@ TEST(SceneFile, geometryPathsResolveAgainstTheSceneFolder)
 
 TEST(SceneFile, namesThatAreNotUtf8AreNotSaved)
 {
-    Scene s = core::defaultScene();
+    Scene s = core::ballScene();
     s.lights[1].name = "caf\xe9";
     const core::Result<void> v = core::validateScene(s);
     ASSERT_FALSE(v.ok());

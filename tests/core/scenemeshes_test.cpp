@@ -15,7 +15,7 @@ const std::string kModels = std::string(PHONG_TEST_DATA_DIR) + "/models";
 
 core::Scene sceneWithModel(const std::string &file)
 {
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     core::Object o;
     o.name = "tetra";
     o.geometry.kind = core::GeometryKind::File;

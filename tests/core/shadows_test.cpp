@@ -190,7 +190,7 @@ TEST(ShadowVisibility, aPlaneCuttingTheLightHidesTheCapBeyondItWithinTheAskedTol
 
 TEST(ShadowVisibility, visibilityIsOneWithNoOccluderAndTheRenderIsUnchanged)
 {
-    Scene s = core::defaultScene();  // one sphere, an ambient and a point light
+    Scene s = core::ballScene();  // one sphere, an ambient and a point light
     for (Light &l : s.lights)
         l.shadows = true;
     const ShadowTracer t(s, nullptr);

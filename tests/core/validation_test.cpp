@@ -90,7 +90,7 @@ TEST(Validation, anObjectsMaterialProblemIsPlacedUnderMaterial)
 
 TEST(Validation, aSceneProblemCarriesTheFullPathOfTheValue)
 {
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     ASSERT_GE(s.lights.size(), 2u);
     s.lights[1].exponent = -2;
     EXPECT_EQ(core::sceneProblem(s), (core::Problem {"lights[1].exponent", "must not be negative"}));
@@ -107,7 +107,7 @@ TEST(Validation, aSceneProblemCarriesTheFullPathOfTheValue)
 TEST(Validation, aSceneFileWithTheSameValueFailsWithTheSameProblem)
 {
     // One place for the rules: the reader reports what sceneProblem reports for that value.
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     s.lights[0].cutoffDeg = 190;
     const std::optional<core::Problem> direct = core::sceneProblem(s);
     ASSERT_TRUE(direct);

@@ -365,7 +365,7 @@ TEST(VariantKey, countsEnabledLightsPerType)
 
 TEST(VariantKey, defaultSceneKeyMatchesItsLights)
 {
-    const Scene s = defaultScene();
+    const Scene s = ballScene();
     const VariantKey k = keyOf(s);
     int counts[4] = {0, 0, 0, 0};
     for (const Light &l : s.lights)
@@ -388,7 +388,7 @@ TEST(VariantKeyExtremeGeometry, defaultSceneNormalisesLVAndNWithThePlainForms)
 TEST(VariantKeyExtremeGeometry, aLightAt1e20NeedsTheScaledNormalisation)
 {
     // |toLight|² = 1e40 overflows float: only safeNormalize keeps it a directional light.
-    Scene s = defaultScene();
+    Scene s = ballScene();
     Light far = makeLight(LightType::Point);
     far.position = 1e20 * glm::normalize(Vec3(0.3, 1.0, 0.2));
     s.lights.push_back(far);
@@ -407,7 +407,7 @@ TEST(VariantKeyExtremeGeometry, aLightAt1e20NeedsTheScaledNormalisation)
 
 TEST(VariantKeyExtremeGeometry, theBoundsAre1e18AndATinyNonzeroCoordinate)
 {
-    Scene s = defaultScene();
+    Scene s = ballScene();
     Light p = makeLight(LightType::Point);
     p.position = {1e18, 0.0, -1e18};  // |toLight|² ≤ 3·(2e18)² < 3.4e38: plain normalize
     s.lights.push_back(p);
@@ -433,7 +433,7 @@ TEST(VariantKeyExtremeGeometry, theBoundsAre1e18AndATinyNonzeroCoordinate)
 
 TEST(VariantKeyExtremeGeometry, theEyeTakesTheBoundsOfALightBecauseVIsEyeMinusP)
 {
-    Scene s = defaultScene();
+    Scene s = ballScene();
     s.lights.erase(std::remove_if(s.lights.begin(), s.lights.end(),
                                   [](const Light &l) { return usesField(l.type, kFieldPosition); }),
                    s.lights.end());
@@ -459,7 +459,7 @@ TEST(VariantKeyExtremeGeometry, anObjectsScaleIsNonzeroFiniteAndSpansAtMost1e15F
 {
     // The normal matrix, scaled to a largest entry of 1, keeps a unit normal at least
     // min|s| / max|s| long: ≥ 1e-15 keeps its square above FLT_MIN.
-    Scene s = defaultScene();
+    Scene s = ballScene();
     ASSERT_FALSE(s.objects.empty());
     Transform &t = s.objects[0].transform;
     t.scale = {1.0, 1.0, 1e-15};

@@ -34,7 +34,7 @@ TEST(Document, emitsChangedOnlyWhenAValueReallyChanges)
 /// A scene whose first object is a File model with a (small) mesh, and its mesh set.
 core::Scene sceneWithModel(core::MeshList &meshes)
 {
-    core::Scene scene = core::defaultScene();
+    core::Scene scene = core::ballScene();
     scene.objects.resize(1);
     scene.objects[0].geometry.kind = core::GeometryKind::File;
     scene.objects[0].geometry.file = "model.obj";
@@ -105,7 +105,7 @@ TEST(Document, aSceneWithoutModelsHoldsNoMeshSet)
 TEST(Document, addingOrRemovingAnObjectKeepsEveryOtherMeshHandleAndCopiesNoMesh)
 {
     ui::Document doc;
-    core::Scene scene = core::defaultScene();
+    core::Scene scene = core::ballScene();
     scene.objects.resize(3);
     for (size_t i = 0; i < 3; ++i) {
         scene.objects[i].geometry.kind = core::GeometryKind::File;

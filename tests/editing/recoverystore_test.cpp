@@ -27,7 +27,7 @@ protected:
 
 core::Scene sceneWithShininess(double s)
 {
-    core::Scene scene = core::defaultScene();
+    core::Scene scene = core::ballScene();
     scene.objects[0].material.shininess = s;
     return scene;
 }

@@ -75,7 +75,7 @@ TEST_F(SceneFileTest, saveAsElsewhereRebasesRelativeModelPathsSoTheyNameTheSameF
 {
     QDir(dir.path()).mkpath(QStringLiteral("old/models"));
     QDir(dir.path()).mkpath(QStringLiteral("new"));
-    core::Scene scene = core::defaultScene();
+    core::Scene scene = core::ballScene();
     scene.objects[0].geometry.kind = core::GeometryKind::File;
     scene.objects[0].geometry.file = "models/cat.obj";
     document.setScene(scene, path(QStringLiteral("old/scene.json")), {});

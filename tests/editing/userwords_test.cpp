@@ -29,13 +29,13 @@ TEST(UserWords, everyKeyTheSceneReaderReadsHasWords)
 TEST(UserWords, aKeyTheTableLacksHasNoWords)
 {
     EXPECT_TRUE(ui::fieldWords(QStringLiteral("noSuchField")).isEmpty());
-    const core::Scene scene = core::defaultScene();
+    const core::Scene scene = core::ballScene();
     EXPECT_EQ(ui::describeScenePath("noSuchField", scene), QStringLiteral("noSuchField"));
 }
 
 TEST(UserWords, pathsOfTheShadowAndGlobalFieldsAreInThePanelsWords)
 {
-    const core::Scene scene = core::defaultScene();
+    const core::Scene scene = core::ballScene();
     ASSERT_FALSE(scene.lights.empty());
     ASSERT_FALSE(scene.objects.empty());
     const QString light = ui::describeScenePath("lights[0].angularDiameterDeg", scene);

@@ -24,9 +24,8 @@ render = os.path.join(build, "bin", "phong-render")
 naive = os.path.join(build, "bin", "phong-naive-loop")
 
 tmp = tempfile.mkdtemp(prefix="phong-floor-")
-scene = os.path.join(tmp, "s.json")
-with open(scene, "w") as f:
-    f.write(subprocess.run([render, "--print-default-scene"], capture_output=True, text=True, check=True).stdout)
+# The naive loop's scene: core::ballScene (one sphere, an ambient and a point light).
+scene = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "configs", "ball.json")
 
 commands = {"phong-render --backend cpu 800x600": f"{render} {scene} -o {tmp}/a.png --backend cpu",
             "naive 2-thread loop, PPM": f"{naive} {tmp}/n.ppm 800x600",
