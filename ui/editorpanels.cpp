@@ -1,6 +1,7 @@
 #include "ui/editorpanels.h"
 
 #include "core/view/cameragestures.h"
+#include "core/view/framing.h"
 #include "ui/editing/document.h"
 #include "ui/editing/settings.h"
 #include "ui/panels/globaltargets.h"
@@ -14,6 +15,8 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QEvent>
+#include <QInputDialog>
+#include <QLineEdit>
 #include <QMainWindow>
 #include <QMenu>
 #include <QUndoStack>
@@ -94,6 +97,12 @@ EditorPanels::EditorPanels(const WindowParts &parts) :
     edit->addAction(m_undo);
     edit->addAction(m_redo);
     edit->addSeparator();
+    QAction *duplicate =
+        edit->addAction(tr("&Duplicate Object"), QKeySequence(Qt::CTRL | Qt::Key_D), this,
+                        [this] { m_document->duplicateObject(m_document->selectedObject()); });
+    duplicate->setObjectName(QStringLiteral("duplicateObject"));
+    duplicate->setToolTip(tr("A copy of the selected object, placed beside the others"));
+    edit->addSeparator();
     m_reset = edit->addAction(tr("Reset to &Defaults"), document, &Document::resetToDefaults);
     m_reset->setToolTip(tr("The default scene (undoable)"));
     QMenu *view = parts.viewMenu;
@@ -110,6 +119,30 @@ EditorPanels::EditorPanels(const WindowParts &parts) :
     m_frameSelected->setToolTip(tr("Aim the camera at the selected object and fit it in the view"));
     view->addAction(tr("Reset &Camera"), QKeySequence(Qt::CTRL | Qt::Key_0), m_scene,
                     &ScenePanel::resetCamera);
+    // The six axis views on the numeric keypad, as in Blender: 1 front, 3 right, 7 top, and with
+    // Ctrl the opposite side (core::axisView).
+    QMenu *axes = view->addMenu(tr("Camera &Views"));
+    axes->setObjectName(QStringLiteral("cameraViewsMenu"));
+    const struct
+    {
+        const char *name;
+        core::AxisView view;
+        QKeySequence key;
+    } axisViews[] = {
+        {"&Front", core::AxisView::Front, QKeySequence(Qt::KeypadModifier | Qt::Key_1)},
+        {"&Back", core::AxisView::Back, QKeySequence(Qt::ControlModifier | Qt::KeypadModifier | Qt::Key_1)},
+        {"&Right", core::AxisView::Right, QKeySequence(Qt::KeypadModifier | Qt::Key_3)},
+        {"&Left", core::AxisView::Left, QKeySequence(Qt::ControlModifier | Qt::KeypadModifier | Qt::Key_3)},
+        {"&Top", core::AxisView::Top, QKeySequence(Qt::KeypadModifier | Qt::Key_7)},
+        {"B&ottom", core::AxisView::Bottom,
+         QKeySequence(Qt::ControlModifier | Qt::KeypadModifier | Qt::Key_7)},
+    };
+    for (const auto &a : axisViews) {
+        QAction *action = axes->addAction(tr(a.name), a.key, m_scene,
+                                          [this, v = int(a.view)] { m_scene->showAxisView(v); });
+        action->setObjectName(QStringLiteral("axisView%1").arg(int(a.view)));
+    }
+    buildSavedViewsMenu(view);
     QAction *toggleGlobal = global->toggleViewAction();
     toggleGlobal->setText(tr("&Global View (path traced)"));
     toggleGlobal->setShortcut(QKeySequence(Qt::Key_F7));
@@ -139,6 +172,76 @@ bool EditorPanels::eventFilter(QObject *watched, QEvent *event)
         }
     }
     return QObject::eventFilter(watched, event);
+}
+
+void EditorPanels::buildSavedViewsMenu(QMenu *view)
+{
+    QMenu *saved = view->addMenu(tr("Saved Vie&ws"));
+    saved->setObjectName(QStringLiteral("savedViewsMenu"));
+    // Rebuilt each time it opens, from the scene's list.
+    connect(saved, &QMenu::aboutToShow, this, [this, saved] {
+        saved->clear();
+        QAction *save = saved->addAction(tr("&Save Current View…"), this, [this] {
+            const std::vector<core::SavedView> &views = m_document->scene().views;
+            bool ok = false;
+            const QString name =
+                QInputDialog::getText(m_window, tr("Save View"), tr("Name of the view:"), QLineEdit::Normal,
+                                      tr("View %1").arg(views.size() + 1), &ok)
+                    .trimmed();
+            if (ok && !name.isEmpty())
+                saveCurrentView(name);
+        });
+        save->setObjectName(QStringLiteral("saveViewAction"));
+        const std::vector<core::SavedView> &views = m_document->scene().views;
+        if (views.empty())
+            return;
+        saved->addSeparator();
+        QMenu *remove = nullptr;
+        for (size_t i = 0; i < views.size(); ++i) {
+            const QString name = QString::fromStdString(views[i].name);
+            QAction *go = saved->addAction(name, this, [this, i] { goToSavedView(int(i)); });
+            go->setObjectName(QStringLiteral("savedView%1").arg(i));
+            if (i < 9)
+                go->setShortcut(QKeySequence(Qt::ALT | Qt::Key(Qt::Key_1 + int(i))));
+            if (!remove) {
+                saved->addSeparator();
+                remove = saved->addMenu(tr("&Delete"));
+            }
+        }
+        for (size_t i = 0; i < views.size(); ++i)
+            remove->addAction(QString::fromStdString(views[i].name), this, [this, i] {
+                std::vector<core::SavedView> after = m_document->scene().views;
+                if (i >= after.size())
+                    return;
+                const QString name = QString::fromStdString(after[i].name);
+                after.erase(after.begin() + long(i));
+                m_document->setViews(after, tr("Delete view %1").arg(name));
+            });
+    });
+}
+
+void EditorPanels::saveCurrentView(const QString &name)
+{
+    std::vector<core::SavedView> views = m_document->scene().views;
+    core::SavedView v {name.toStdString(), m_document->scene().camera};
+    // A view of the same name is replaced (it is the user's way to update one).
+    const auto same =
+        std::find_if(views.begin(), views.end(), [&](const core::SavedView &o) { return o.name == v.name; });
+    if (same != views.end())
+        *same = v;
+    else
+        views.push_back(v);
+    m_document->setViews(views, tr("Save view %1").arg(name));
+}
+
+void EditorPanels::goToSavedView(int index)
+{
+    const std::vector<core::SavedView> &views = m_document->scene().views;
+    if (index < 0 || size_t(index) >= views.size())
+        return;
+    m_document->endInteraction();
+    m_document->setCamera(views[size_t(index)].camera, QStringLiteral("camera:saved"));
+    m_document->endInteraction();
 }
 
 void EditorPanels::restoreLayout()

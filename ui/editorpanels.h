@@ -46,6 +46,10 @@ public:
     QAction *redoAction() const { return m_redo; }
     QAction *resetAction() const { return m_reset; }
     QAction *frameSelectedAction() const { return m_frameSelected; }
+    /// View → Saved Views' actions without their dialog (also for tests): the current camera
+    /// saved as `name` (replacing a view of that name), and the camera of saved view `index`.
+    void saveCurrentView(const QString &name);
+    void goToSavedView(int index);
     /// ScenePanel::frameAll for object `object` alone (View → Frame Selected, Shift+F); an
     /// out-of-range index frames everything.
     static core::Camera frameSelected(const core::Scene &scene, const core::MeshList &meshes, int object);
@@ -54,6 +58,9 @@ protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
+    /// View → Saved Views: save the current camera under a name, go to a saved one (Alt+1…9),
+    /// delete one; the views live in the scene (core::Scene::views), each change one undo step.
+    void buildSavedViewsMenu(QMenu *view);
     void restoreLayout();
     void saveLayout();
 

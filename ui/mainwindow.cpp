@@ -106,8 +106,12 @@ MainWindow::MainWindow(QWidget *parent, std::optional<ViewportHost> host) :
             [this](const QString &reason) { statusBar()->showMessage(reason, 10000); });
     new DocumentUndoKeys(this);  // Ctrl+Z undoes the document, whatever has the focus
     connect(m_viewport, &Viewport::glInitialized, this, [this](bool ok) {
-        m_rendererLabel->setText(
-            errorLine(ok ? m_viewport->glRendererName() : tr("no OpenGL: %1").arg(m_viewport->glError())));
+        QString text = ok ? m_viewport->glRendererName() : tr("no OpenGL: %1").arg(m_viewport->glError());
+        // Which surface draws the view, and why when it is the software default.
+        if (ok && m_viewport->host() == ViewportHost::Native)
+            text += softwareOpenGlRenderer().isEmpty() ? tr("  ·  native viewport")
+                                                       : tr("  ·  native viewport (software OpenGL)");
+        m_rendererLabel->setText(errorLine(text));
     });
 }
 
@@ -174,9 +178,13 @@ QMenu *MainWindow::buildViewMenu()
     native->setObjectName(QStringLiteral("nativeViewportAction"));
     native->setCheckable(true);
     native->setChecked(savedViewportHost() == ViewportHost::Native);
+    const QString software = softwareOpenGlRenderer();
+    if (!software.isEmpty())
+        native->setText(tr("&Native Viewport Window (default on software OpenGL)"));
     native->setToolTip(tr("Draw the 3D view in a window of its own instead of a widget, so that only the "
                           "view is redrawn each frame, not the whole window (much faster with software "
-                          "OpenGL). Takes effect when the editor starts next."));
+                          "OpenGL, the default there). The choice is kept; it takes effect when the "
+                          "editor starts next."));
     connect(native, &QAction::toggled, this, [this](bool on) {
         saveViewportHost(on ? ViewportHost::Native : ViewportHost::Widget);
         statusBar()->showMessage(on == (m_viewport->host() == ViewportHost::Native)

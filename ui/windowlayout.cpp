@@ -1,9 +1,11 @@
 #include "ui/windowlayout.h"
 
 #include <QAction>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QEvent>
 #include <QGuiApplication>
+#include <QLayout>
 #include <QMainWindow>
 #include <QMenu>
 #include <QScreen>
@@ -22,11 +24,16 @@ namespace {
 /// height, because the docks share the window's height with the viewport, whose size at the
 /// window's size hint (800x600, phong-render's default: --screenshot, mainwindow_test) must
 /// not grow because a panel is long, and no panel may push the window past the screen. Long
-/// panels scroll instead.
+/// panels scroll instead, vertically only: a dock is never narrower than its panel's minimum
+/// width, so nothing is cut off at the side and no panel scrolls sideways (the panels keep
+/// that minimum small: combos shrink and give their full text in the tooltip).
 class DockScrollArea : public QScrollArea
 {
 public:
-    using QScrollArea::QScrollArea;
+    explicit DockScrollArea(QWidget *parent) : QScrollArea(parent)
+    {
+        setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    }
     QSize sizeHint() const override
     {
         const QSize content = widget() ? widget()->sizeHint() : QSize(200, 150);
@@ -36,7 +43,7 @@ public:
     QSize minimumSizeHint() const override
     {
         const QSize content = widget() ? widget()->minimumSizeHint() : QSize(100, 60);
-        return {std::min(content.width(), 160) + verticalScrollBar()->sizeHint().width(), 60};
+        return {content.width() + verticalScrollBar()->sizeHint().width(), 60};
     }
 };
 
@@ -56,11 +63,48 @@ QRect WindowLayout::defaultGeometry(const QRect &available)
     return r;
 }
 
+void WindowLayout::fitWidth(QWidget *content)
+{
+    // A combo box's closed width follows a short text, not its longest item; the full text of
+    // the current item leads its tooltip (the open list shows every item in full).
+    for (QComboBox *combo : content->findChildren<QComboBox *>()) {
+        if (combo->property("fitWidth").toBool())
+            continue;
+        combo->setProperty("fitWidth", true);
+        combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        combo->setMinimumContentsLength(kComboMinimumCharacters);
+        // An explicit minimum: layouts use it instead of the minimum size hint, which Qt 6.4
+        // caches from the longest item until the combo is next polished.
+        combo->setMinimumWidth(combo->fontMetrics().horizontalAdvance(QLatin1Char('x')) *
+                                   kComboMinimumCharacters +
+                               kComboFrameWidth);
+        combo->setProperty("baseToolTip", combo->toolTip());
+        const auto tip = [combo] {
+            const QString base = combo->property("baseToolTip").toString();
+            combo->setToolTip(base.isEmpty() ? combo->currentText()
+                                             : combo->currentText() + QStringLiteral("\n\n") + base);
+        };
+        tip();
+        QObject::connect(combo, &QComboBox::currentTextChanged, combo, tip);
+    }
+    // The panel's layouts and their items cached minimum widths with the wide combos.
+    for (QWidget *w : content->findChildren<QWidget *>())
+        w->updateGeometry();
+    for (QLayout *layout : content->findChildren<QLayout *>())
+        layout->invalidate();
+}
+
 void WindowLayout::makeScrolling(QDockWidget *dock)
 {
-    if (!dock || !dock->widget() || qobject_cast<QScrollArea *>(dock->widget()))
+    if (!dock || !dock->widget())
         return;
+    if (auto *scroll = qobject_cast<QScrollArea *>(dock->widget())) {
+        if (scroll->widget())
+            fitWidth(scroll->widget());
+        return;
+    }
     QWidget *content = dock->widget();
+    fitWidth(content);
     auto *scroll = new DockScrollArea(dock);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);

@@ -33,13 +33,18 @@ public:
     /// centred. Never larger than `available`.
     static QRect defaultGeometry(const QRect &available);
     /// Fraction of the window width the side columns start with (left, right).
-    static constexpr double kLeftShare = 0.18;
+    static constexpr double kLeftShare = 0.2;
     static constexpr double kRightShare = 0.27;
 
     /// Puts a dock's content into a scroll area that asks for little height, once (a no-op for
     /// a dock whose widget already scrolls). Long panels scroll instead of growing the window.
     /// Every dock of the window scrolls this way (EditorPanels' docks too).
     static void makeScrolling(QDockWidget *dock);
+    /// Lets a panel be narrow: its combo boxes show kComboMinimumCharacters when closed, the
+    /// current item in full in the tooltip (makeScrolling calls it).
+    static void fitWidth(QWidget *content);
+    static constexpr int kComboMinimumCharacters = 10;
+    static constexpr int kComboFrameWidth = 40;  ///< the drop-down arrow and frame, in pixels
     /// The most height such a scroll area asks for: the right column holds two docks (Material
     /// over Lights and its tabs) with their titles and tab bars, and at the window's size hint
     /// it must stay below the viewport's 600 (phong-render's default 800x600).

@@ -59,6 +59,8 @@ protected:
         while (!window.viewport()->glInitializeAttempted() && !deadline.hasExpired())
             QApplication::processEvents(QEventLoop::AllEvents, 50);
         ASSERT_TRUE(window.viewport()->glReady()) << window.viewport()->glError().toStdString();
+        // The laws below are shown on the bare ball (core::ballScene): no floor in the counts.
+        window.document()->setScene(core::ballScene(), {});
         // Window shortcuts (Ctrl+Z) need the active window; Xvfb has no window manager to make it so.
         QApplication::setActiveWindow(&window);
         panels = window.findChild<ui::EditorPanels *>();
@@ -268,7 +270,7 @@ TEST_F(Editor, segmentsControlAllowsEverySphereAFileMayHold)
 {
     // One limit (core::kMaxSphereSegments) for the reader and the editor: the most a file may
     // hold is read, and the Objects dock's control reaches it; one more is refused by both.
-    core::Scene scene = core::defaultScene();
+    core::Scene scene = core::ballScene();
     ASSERT_EQ(scene.objects[0].geometry.kind, core::GeometryKind::Sphere);
     scene.objects[0].geometry.segments = core::kMaxSphereSegments;
     EXPECT_TRUE(core::parseScene(core::writeScene(scene)));
@@ -326,7 +328,7 @@ TEST_F(Editor, removingTheSelectedLightKeepsTheDocumentConsistent)
     EXPECT_FALSE(render().empty());  // no light: ambient-free black ball, still a frame
     panels->undoAction()->trigger();
     panels->undoAction()->trigger();
-    EXPECT_EQ(doc()->scene(), core::defaultScene());
+    EXPECT_EQ(doc()->scene(), core::ballScene());
     EXPECT_GE(doc()->selectedLight(), 0);
     EXPECT_LT(doc()->selectedLight(), 2);
 }
@@ -442,7 +444,7 @@ TEST_F(Editor, undoRestoresExactlyTheEarlierImageAndRedoReappliesTheEdit)
     ASSERT_FALSE(identical(original, edited));
     QTest::keySequence(&window, QKeySequence::Undo);
     QTest::keySequence(&window, QKeySequence::Undo);
-    EXPECT_EQ(doc()->scene(), core::defaultScene());
+    EXPECT_EQ(doc()->scene(), core::ballScene());
     EXPECT_TRUE(identical(render(), original));
     // The panels follow the undone document.
     EXPECT_NEAR(material->strengthControl(1)->value(), 0.6, 1e-9);
@@ -576,6 +578,7 @@ TEST(DocumentUndo, aDragBackToTheStartLeavesNoStep)
 TEST(DocumentUndo, undoingAnAddKeepsTheSelectionInRange)
 {
     ui::Document doc;
+    doc.setScene(core::ballScene(), {});  // one object, two lights
     QSignalSpy selection(&doc, &ui::Document::selectedLightChanged);
     const int added = doc.addLight(core::LightType::Spot);
     EXPECT_EQ(added, 2);
@@ -605,7 +608,7 @@ TEST(DocumentUndo, segmentsAreClampedAndOpeningAFileStartsANewHistory)
     o.geometry.segments = 100000;
     EXPECT_TRUE(doc.setObject(0, o));
     EXPECT_EQ(doc.scene().objects[0].geometry.segments, core::kMaxSphereSegments);
-    core::Scene other = core::defaultScene();
+    core::Scene other = core::ballScene();
     other.background = core::Color(1.0, 0.0, 0.0);
     doc.setScene(other, QStringLiteral("other.json"));
     EXPECT_EQ(doc.undoStack()->count(), 0);
@@ -617,7 +620,7 @@ TEST(DocumentUndo, segmentsAreClampedAndOpeningAFileStartsANewHistory)
 
 TEST(ScenePanel, frameAllCentresTheObjectsAndKeepsTheViewDirection)
 {
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     s.objects[0].transform.translate = {5.0, 0.0, 0.0};
     const core::Camera c = ui::ScenePanel::frameAll(s, {});
     EXPECT_NEAR(glm::distance(c.target, glm::dvec3(5.0, 0.0, 0.0)), 0.0, 1e-12);

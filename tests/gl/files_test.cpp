@@ -688,7 +688,7 @@ TEST_F(Files, garbageModelShowsTheFileAndReasonAndKeepsThePreviousScene)
     EXPECT_EQ(window.document()->scene(), before);
 
     // A scene naming the bad model does not open; the scene before stays.
-    core::Scene withModel = core::defaultScene();
+    core::Scene withModel = core::ballScene();
     withModel.objects[0].geometry.kind = core::GeometryKind::File;
     withModel.objects[0].geometry.file = "garbage.obj";
     const QString sceneFile = path(QStringLiteral("withmodel.json"));
@@ -763,7 +763,7 @@ TEST_F(Files, transparentExportHasAlphaZeroOffTheObjectAnd255OnIt)
     DialogRecorder dialogs;
     ui::MainWindow window;
     showAndWaitForGl(window);
-    core::Scene scene = core::defaultScene();
+    core::Scene scene = core::ballScene();
     scene.objects.resize(1);
     scene.objects[0].geometry.kind = core::GeometryKind::Sphere;
     scene.objects[0].transform = core::Transform {};
@@ -832,7 +832,7 @@ TEST_F(Files, droppedSceneOpensAndDroppedMaterialPresetIsImportedAndApplied)
 {
     DialogRecorder dialogs;
     ui::MainWindow window;
-    core::Scene scene = core::defaultScene();
+    core::Scene scene = core::ballScene();
     scene.background = {0.3, 0.2, 0.1};
     const QString sceneFile = path(QStringLiteral("dropped.json"));
     ASSERT_TRUE(core::saveSceneFile(scene, sceneFile.toStdString()).ok());

@@ -174,7 +174,7 @@ TEST_F(GlRendererTest, veryShinyHighlightMatchesCpuInFloat)
 
 TEST_F(GlRendererTest, sphereCentreIsLitInItsMaterialColourAboveBackground)
 {
-    const core::Scene scene = core::defaultScene();  // red plastic ball, key light
+    const core::Scene scene = core::ballScene();  // red plastic ball, key light
     const core::Image img = render(scene, 128, 128);
     const float *centre = img.pixel(64, 64);
     const float *corner = img.pixel(0, 0);
@@ -189,7 +189,7 @@ TEST_F(GlRendererTest, sphereCentreIsLitInItsMaterialColourAboveBackground)
 
 TEST_F(GlRendererTest, renderToImageHasTheAskedSizeWithAndWithoutMultisampling)
 {
-    const core::Scene scene = core::defaultScene();
+    const core::Scene scene = core::ballScene();
     for (int samples : {1, 4}) {
         const core::Image img = render(scene, 123, 45, core::TermView::Combined, samples);
         EXPECT_EQ(img.width, 123);
@@ -210,7 +210,7 @@ TEST_F(GlRendererTest, imageRowZeroIsTheTop)
 
 TEST_F(GlRendererTest, multisamplingAveragesCoverageAtTheSilhouette)
 {
-    const core::Scene scene = core::defaultScene();
+    const core::Scene scene = core::ballScene();
     const core::Image img = render(scene, 96, 96, core::TermView::Combined, 4);
     size_t partial = 0;
     for (size_t p = 0; p < size_t(96) * 96; ++p) {
@@ -227,7 +227,7 @@ TEST_F(GlRendererTest, ambientDiffuseAndSpecularTermViewsAddUpToCombined)
     scene.background = {0.0, 0.0, 0.0};
     for (core::Light &l : scene.lights)
         l.intensity *= 0.25;
-    scene.objects.push_back(core::defaultScene().objects.front());
+    scene.objects.push_back(core::ballScene().objects.front());
     scene.objects.back().transform.translate = {0.0, 0.6, 0.0};
     scene.objects.back().transform.scale = {0.5, 0.5, 0.5};
     const int w = 120, h = 90;
@@ -278,7 +278,7 @@ TEST_F(GlRendererTest, gouraudInterpolatesVertexColoursSoItMissesAHighlightInsid
 
 TEST_F(GlRendererTest, srgbEncodingAppliesToObjectsAndBackground)
 {
-    core::Scene scene = core::defaultScene();
+    core::Scene scene = core::ballScene();
     const core::Image direct = render(scene, 64, 64);
     scene.encoding = core::Encoding::Srgb;
     const core::Image srgb = render(scene, 64, 64);

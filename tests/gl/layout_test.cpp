@@ -189,6 +189,28 @@ TEST_F(Layout, everyDockScrollsThroughOneScrollAreaThatAsksForLittleHeight)
     EXPECT_EQ(window.viewport()->size(), QSize(800, 600));
 }
 
+TEST_F(Layout, noDockIsCutOffOrScrollsSidewaysAtTheDefaultLayout)
+{
+    ui::MainWindow window;
+    showAsTheEditorDoes(window);
+    int docks = 0;
+    for (QDockWidget *d : window.findChildren<QDockWidget *>()) {
+        if (d->isFloating() || d->isHidden())
+            continue;  // the Global view starts floating (a window of its own), Accuracy hidden
+        const auto *scroll = qobject_cast<const QScrollArea *>(d->widget());
+        ASSERT_NE(scroll, nullptr) << d->objectName().toStdString();
+        ++docks;
+        const int needed = scroll->widget()->minimumSizeHint().width();
+        const int shown = scroll->viewport()->width();
+        std::printf("%-16s needs %4d px, has %4d px\n", qPrintable(d->objectName()), needed, shown);
+        EXPECT_LE(needed, shown) << d->objectName().toStdString() << " is cut off at the side";
+        EXPECT_EQ(scroll->horizontalScrollBarPolicy(), Qt::ScrollBarAlwaysOff)
+            << d->objectName().toStdString();
+    }
+    EXPECT_GE(docks, 6);
+    EXPECT_GE(window.viewport()->width(), window.width() / 2);  // still half the width
+}
+
 TEST_F(Layout, resetLayoutIsInTheViewMenu)
 {
     ui::MainWindow window;

@@ -24,7 +24,7 @@ TEST(MainWindow, openingABadSceneKeepsThePreviousSceneAndSaysWhy)
     ui::MainWindow window;
     QTemporaryDir dir;
     const QString good = dir.filePath(QStringLiteral("good.json"));
-    core::Scene scene = core::defaultScene();
+    core::Scene scene = core::ballScene();
     scene.objects[0].material.shininess = 77.0;
     ASSERT_TRUE(core::saveSceneFile(scene, good.toStdString()).ok());
     const ui::Outcome<> opened = window.openScene(good);

@@ -31,6 +31,7 @@ struct ShownView
 {
     explicit ShownView(ui::ViewportHost host) : view(&document, nullptr, host)
     {
+        document.setScene(core::ballScene(), {});  // no soft shadow to accumulate before it settles
         view.resize(320, 240);
         view.show();
     }
@@ -132,14 +133,32 @@ TEST(NativeViewport, aWheelNotchZoomsAsInTheWidgetHost)
         QApplication::sendEvent(window, &wheel);
     }
     EXPECT_EQ(native.document.scene().camera, widget.document.scene().camera);
-    EXPECT_NE(native.document.scene().camera, core::defaultScene().camera);
+    EXPECT_NE(native.document.scene().camera, core::ballScene().camera);
+}
+
+TEST(NativeViewport, onASoftwareRasteriserTheDefaultIsTheNativeViewportAndItIsSaid)
+{
+    ui::setEditorSettingsApplication(QStringLiteral("nativeviewport_test"));
+    ui::editorSettings()->clear();
+    // These machines draw with Mesa's llvmpipe (no GPU): a software rasteriser.
+    ASSERT_TRUE(ui::softwareOpenGlRenderer().contains(QStringLiteral("llvmpipe")))
+        << ui::softwareOpenGlRenderer().toStdString();
+    EXPECT_EQ(ui::defaultViewportHost(), ui::ViewportHost::Native);
+    EXPECT_EQ(ui::savedViewportHost(), ui::ViewportHost::Native);  // nothing saved: the default
+    ui::MainWindow window;
+    EXPECT_EQ(window.viewport()->host(), ui::ViewportHost::Native);
+    auto *action = window.findChild<QAction *>(QStringLiteral("nativeViewportAction"));
+    ASSERT_NE(action, nullptr);
+    EXPECT_TRUE(action->isChecked());
+    EXPECT_TRUE(action->text().contains(QStringLiteral("default on software OpenGL")));
 }
 
 TEST(NativeViewport, thePreferenceChoosesTheHostOfTheNextWindowAndIsKept)
 {
     ui::setEditorSettingsApplication(QStringLiteral("nativeviewport_test"));
     ui::editorSettings()->clear();
-    EXPECT_EQ(ui::savedViewportHost(), ui::ViewportHost::Widget);  // the default
+    ui::saveViewportHost(ui::ViewportHost::Widget);  // the hardware default, chosen
+    EXPECT_EQ(ui::savedViewportHost(), ui::ViewportHost::Widget);
     {
         ui::MainWindow window;
         EXPECT_EQ(window.viewport()->host(), ui::ViewportHost::Widget);

@@ -432,7 +432,7 @@ TEST_F(NumericsGl, plainAndScaledNormalizeDrawTheSamePicture)
     // without HAS_EXTREME_GEOMETRY normalises l, v and n without scaling: the same directions,
     // so the same picture as the scaled safeNormalize, on curved surfaces under point, spot
     // and directional lights, a rotated and a non-uniformly scaled (and a mirrored) object.
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     s.lights.push_back(makeLight(core::LightType::Spot));
     s.lights.back().position = {1.5, 2.5, 2.0};
     s.lights.back().direction = glm::normalize(D3(-0.5, -1.0, -0.6));

@@ -18,6 +18,7 @@
 #endif
 
 #include <QApplication>
+#include <QDeadlineTimer>
 
 #include <gtest/gtest.h>
 
@@ -59,7 +60,7 @@ protected:
 /// The default scene's sphere made strongly specular (white highlight, α = 100).
 core::Scene specularSphere(core::Interpolation interpolation, int segments)
 {
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     s.shading.interpolation = interpolation;
     s.objects[0].geometry.segments = segments;
     s.objects[0].material.ks = core::Color(1.0, 1.0, 1.0);
@@ -227,8 +228,12 @@ TEST(TradeoffBenchCsv, holdsEveryConfigurationWithFiniteValues)
 TEST(AccuracyPanel, metricsOfTheCurrentViewEqualCompareImagesOfItsImages)
 {
     ui::MainWindow window;
+    window.document()->setScene(core::ballScene(), {});  // no soft shadows to integrate: quick
     window.resize(700, 500);
     window.show();
+    const QDeadlineTimer ready(20000);  // the native viewport (software GL's default) starts on exposure
+    while (!window.viewport()->glInitializeAttempted() && !ready.hasExpired())
+        QApplication::processEvents(QEventLoop::AllEvents, 50);
     ui::AccuracyPanel *panel = window.findChild<ui::AccuracyPanel *>();
     ASSERT_NE(panel, nullptr) << "MainWindow has no Accuracy panel";
     QSignalSpy measured(panel, &ui::AccuracyPanel::measured);

@@ -394,6 +394,7 @@ TEST_F(VariantsTest, closedMeshesSeenFromOutsideAreCulledAndOthersAreNot)
 TEST(VariantsViewport, stillSceneDrawsNoFramesAndUploadsNothing)
 {
     ui::Document document;
+    document.setScene(core::ballScene(), {});  // the laws below are shown on the bare ball
     ui::Viewport viewport(&document);
     viewport.resize(200, 150);
     viewport.show();

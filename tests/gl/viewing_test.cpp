@@ -49,6 +49,8 @@ protected:
             QApplication::processEvents(QEventLoop::AllEvents, 50);
         ASSERT_TRUE(viewport()->glReady()) << viewport()->glError().toStdString();
         ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
+        // The laws below are shown on the bare ball (core::ballScene): its key light is off view.
+        m_window->document()->setScene(core::ballScene(), {});
         QApplication::processEvents();
     }
     void TearDown() override

@@ -34,7 +34,7 @@ constexpr float kTol = 1.0f / 255.0f;
 // (1.2, 0.9, 1.5), where its gizmo is in view and not over the sphere's centre.
 core::Scene gizmoScene()
 {
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     s.lights[1].position = core::Vec3(1.2, 0.9, 1.5);
     return s;
 }
@@ -108,7 +108,7 @@ TEST(ViewportGizmo, pressAwayFromEveryGizmoOrbitsAndMovesNoLight)
 
 TEST(ViewportGizmo, draggingADirectionalArrowRotatesItsDirectionTowardsTheSceneCentre)
 {
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     core::Light sun;
     sun.type = core::LightType::Directional;
     sun.direction = glm::normalize(core::Vec3(-1.0, -0.5, -1.0));
@@ -135,7 +135,7 @@ TEST(ViewportGizmo, draggingADirectionalArrowRotatesItsDirectionTowardsTheSceneC
 
 TEST(Gizmos, spotConeLinesLeaveTheApexAtTheCutoffAngle)
 {
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     core::Light spot;
     spot.type = core::LightType::Spot;
     spot.position = core::Vec3(0.0, 3.0, 0.0);
@@ -161,7 +161,7 @@ TEST(Gizmos, spotConeLinesLeaveTheApexAtTheCutoffAngle)
 
 TEST(ViewportProbe, ctrlClickProbesAndItsNumbersEqualCoreShadeAtTheRayHitAndTheCpuPixel)
 {
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     core::Light fill;
     fill.type = core::LightType::Directional;
     fill.direction = core::Vec3(1.0, -0.2, -0.6);
@@ -218,6 +218,7 @@ TEST(ViewportProbe, ctrlClickProbesAndItsNumbersEqualCoreShadeAtTheRayHitAndTheC
 TEST(ViewportProbe, probeFollowsLightEditsAndClearsOnAMiss)
 {
     ui::Document document;
+    document.setScene(core::ballScene(), {});  // the laws below are shown on the bare ball
     ui::Viewport viewport(&document);
     viewport.resize(400, 300);
     viewport.show();
@@ -235,6 +236,7 @@ TEST(ViewportProbe, probeFollowsLightEditsAndClearsOnAMiss)
 TEST(ViewportProbe, probePanelShowsOneRowPerEnabledLightAndTheTotalOfTheProbe)
 {
     ui::Document document;
+    document.setScene(core::ballScene(), {});  // the laws below are shown on the bare ball
     ui::Viewport viewport(&document);
     viewport.resize(400, 300);
     ui::ProbePanel panel(&document, &viewport);
@@ -255,7 +257,7 @@ TEST(ViewportProbe, probePanelShowsOneRowPerEnabledLightAndTheTotalOfTheProbe)
 
 TEST(Probe, reflectedVectorMirrorsLAboutNAndHalfVectorAppearsOnlyForBlinnPhong)
 {
-    core::Scene s = core::defaultScene();
+    core::Scene s = core::ballScene();
     const ui::Probe probe =
         ui::evaluateProbe(s, 0, s.objects[0].material, core::Vec3(0.0, 0.6, 0.8), core::Vec3(0.0, 0.6, 0.8));
     const ui::ProbeLight &key = probe.lights[1];
@@ -313,7 +315,7 @@ float maxChannel(const core::Image &a, int x0, int y0, int w, int h)
 
 TEST_F(ViewModes, fourUpQuadrantsEqualTheSingleTermViewRendersAtQuadrantSize)
 {
-    const core::Scene s = core::defaultScene();
+    const core::Scene s = core::ballScene();
     ui::RenderOptions four;
     four.layout = ui::ViewLayout::FourUp;
     const core::Image all = render(s, 200, 150, four);
@@ -348,7 +350,7 @@ TEST_F(ViewModes, fourUpQuadrantsEqualTheSingleTermViewRendersAtQuadrantSize)
 
 TEST_F(ViewModes, compareSplitShowsMaterialAOnTheLeftAndTheCompareMaterialOnTheRight)
 {
-    const core::Scene a = core::defaultScene();
+    const core::Scene a = core::ballScene();
     core::Scene b = a;
     const std::optional<core::Material> chrome = core::findLibraryMaterial("chrome");
     ASSERT_TRUE(chrome);
@@ -393,6 +395,7 @@ TEST_F(ViewModes, overlaysAreDrawnOnlyWhenAskedSoExportsHaveNoGizmos)
 TEST(ViewportShown, stillSceneSchedulesNoRepaintsAndAnEditSchedulesOne)
 {
     ui::Document document;
+    document.setScene(core::ballScene(), {});  // the laws below are shown on the bare ball
     ui::Viewport viewport(&document);
     viewport.resize(320, 240);
     viewport.show();
@@ -469,6 +472,7 @@ TEST(ViewportShown, aStillViewWithASoftShadowConvergesOverFramesAndThenRepaintsN
 TEST(ViewportShown, fpsReadoutCountsRealFrameIntervalsNotDrawTime)
 {
     ui::Document document;
+    document.setScene(core::ballScene(), {});  // the laws below are shown on the bare ball
     ui::Viewport viewport(&document);
     viewport.resize(160, 120);
     viewport.show();

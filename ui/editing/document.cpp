@@ -4,6 +4,8 @@
 #include "core/model/lighttypes.h"
 #include "core/model/names.h"
 #include "core/model/validation.h"
+#include "core/view/placement.h"
+#include "core/view/scenebounds.h"
 #include "ui/editing/inputfeedback.h"
 #include "ui/editing/lightplacement.h"
 #include "ui/editing/userwords.h"
@@ -63,6 +65,19 @@ private:
 };
 
 namespace {
+
+/// `base` if no object of `scene` has that name, else "base 2", "base 3", … the first free one.
+std::string uniqueObjectName(const core::Scene &scene, const std::string &base)
+{
+    const auto taken = [&](const std::string &name) {
+        return std::any_of(scene.objects.begin(), scene.objects.end(),
+                           [&](const core::Object &o) { return o.name == name; });
+    };
+    std::string candidate = base;
+    for (int n = 2; taken(candidate); ++n)
+        candidate = base + " " + std::to_string(n);
+    return candidate;
+}
 
 std::string typeName(core::LightType type)
 {
@@ -176,9 +191,12 @@ void Document::endInteraction()
         emit interactionEnded();
 }
 
-bool Document::pushEdit(const QString &text, const QString &key, const core::Scene &after,
+bool Document::pushEdit(const QString &text, const QString &key, const core::Scene &edited,
                         core::MeshSet meshesAfter)
 {
+    // A spot with a lookAt follows its target in the same step, whichever of the two moved.
+    core::Scene after = edited;
+    core::aimAtLookAt(after, meshesAfter ? *meshesAfter : objectMeshes());
     if (after == m_scene && !meshesAfter)
         return false;
     if (const core::Result<void> valid = core::validateScene(after); !valid) {
@@ -267,7 +285,11 @@ bool Document::setLight(int index, const core::Light &light, const QString &merg
     if (!inRange(index, m_scene.lights.size()))
         return false;
     core::Scene after = m_scene;
+    const core::Light &current = m_scene.lights[size_t(index)];
     after.lights[size_t(index)] = light;
+    // A direction the user set (typed, or the arrow dragged) frees the spot from its lookAt.
+    if (light.direction != current.direction && light.lookAt == current.lookAt)
+        after.lights[size_t(index)].lookAt.reset();
     return pushEdit(tr("Edit light %1").arg(QString::fromStdString(light.name)),
                     mergeKey.isEmpty() ? QStringLiteral("light:%1").arg(index) : mergeKey, after);
 }
@@ -283,7 +305,17 @@ int Document::addLight(core::LightType type)
     }
     l.name = uniqueLightName(m_scene, typeName(type) + " " + std::to_string(sameType));
     // Placed where the user sees it, each new one elsewhere (ui/editing/lightplacement.h).
-    l = placeNewLight(l, m_scene, objectMeshes(), placed);
+    l = placeNewLight(l, m_scene, objectMeshes(), placed, m_selectedObject);
+    // A new spot keeps aiming at what it was aimed at: the selected object, else the point.
+    if (core::usesField(type, core::kFieldDirection) && core::usesField(type, core::kFieldPosition)) {
+        core::Light::LookAt look;
+        if (inRange(m_selectedObject, m_scene.objects.size()) &&
+            !m_scene.objects[size_t(m_selectedObject)].name.empty())
+            look.object = m_scene.objects[size_t(m_selectedObject)].name;
+        else
+            look.point = core::placementSubject(m_scene, objectMeshes(), -1).centre;
+        l.lookAt = look;
+    }
     core::Scene after = m_scene;
     after.lights.push_back(l);
     if (!pushEdit(tr("Add %1 light").arg(QString::fromStdString(typeName(type))), {}, after))
@@ -351,6 +383,9 @@ int Document::addObject(core::GeometryKind builtin)
         sameKind += other.geometry.kind == builtin ? 1 : 0;
     o.name = kindName(builtin) + " " + std::to_string(sameKind);
     o.geometry.kind = builtin;
+    // Beside the others, on the floor if there is one (core/view/placement.h), not inside them.
+    if (const std::optional<core::Box> box = core::objectWorldBox(o, nullptr))
+        o.transform.translate += core::besideOthers(m_scene, objectMeshes(), *box);
     core::Scene after = m_scene;
     after.objects.push_back(o);
     // Keep the mesh list aligned with the objects when it is in use (File objects exist).
@@ -365,6 +400,32 @@ int Document::addObject(core::GeometryKind builtin)
     const int index = int(m_scene.objects.size()) - 1;
     setSelectedObject(index);
     return index;
+}
+
+int Document::duplicateObject(int index)
+{
+    if (!inRange(index, m_scene.objects.size()))
+        return -1;
+    core::Object copy = m_scene.objects[size_t(index)];
+    copy.name = uniqueObjectName(m_scene, copy.name + " copy");
+    // The copy stands beside the others (core::besideOthers), so it is seen and can be picked.
+    const core::Mesh *mesh = core::meshAt(objectMeshes(), size_t(index));
+    if (const std::optional<core::Box> box = core::objectWorldBox(copy, mesh))
+        copy.transform.translate += core::besideOthers(m_scene, objectMeshes(), *box);
+    core::Scene after = m_scene;
+    after.objects.insert(after.objects.begin() + index + 1, copy);
+    SceneCommand::Meshes meshes;
+    if (m_meshes) {
+        auto grown = std::make_shared<core::MeshList>(*m_meshes);  // handles: the copy shares the mesh
+        grown->resize(m_scene.objects.size());
+        grown->insert(grown->begin() + index + 1, (*grown)[size_t(index)]);
+        meshes = std::move(grown);
+    }
+    if (!pushEdit(tr("Duplicate %1").arg(QString::fromStdString(m_scene.objects[size_t(index)].name)), {},
+                  after, meshes))
+        return -1;
+    setSelectedObject(index + 1);
+    return index + 1;
 }
 
 bool Document::removeObject(int index)
@@ -419,6 +480,13 @@ bool Document::setBackground(const core::Color &background, const QString &merge
     after.background = background;
     return pushEdit(tr("Background colour"), mergeKey.isEmpty() ? QStringLiteral("background") : mergeKey,
                     after);
+}
+
+bool Document::setViews(const std::vector<core::SavedView> &views, const QString &label)
+{
+    core::Scene after = m_scene;
+    after.views = views;
+    return pushEdit(label, {}, after);
 }
 
 bool Document::setShading(const core::Shading &shading)

@@ -96,12 +96,17 @@ public:
     /// the default material, selects it and returns its index (−1 for File).
     int addObject(core::GeometryKind builtin);
     /// Removes object `index` (and its File mesh); the selection moves as for removeLight.
+    /// Undoable: a copy of object `index` (named "NAME copy", sharing its mesh) inserted after
+    /// it, placed beside the others (core::besideOthers) and selected; its index, or −1.
+    int duplicateObject(int index);
     bool removeObject(int index);
     /// Object `index` (name, geometry, transform, material). Sphere segments are clamped to
     /// [kMinSegments, core::kMaxSphereSegments]; a File geometry must stay the file it is (no mesh else).
     bool setObject(int index, const core::Object &object, const QString &mergeKey = {});
     bool setCamera(const core::Camera &camera, const QString &mergeKey = {});
     bool setBackground(const core::Color &background, const QString &mergeKey = {});
+    /// Undoable: the scene's saved views (the optional "views"); `label` names the undo step.
+    bool setViews(const std::vector<core::SavedView> &views, const QString &label);
     /// Sets reflection model and interpolation.
     bool setShading(const core::Shading &shading);
     bool setEncoding(core::Encoding encoding);

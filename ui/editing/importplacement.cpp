@@ -1,5 +1,6 @@
 #include "ui/editing/importplacement.h"
 
+#include "core/view/placement.h"
 #include "core/view/scenebounds.h"
 
 #include <algorithm>
@@ -38,22 +39,8 @@ core::Transform normalisedPlacement(const core::Scene &scene, const core::MeshLi
         mlo = glm::min(mlo, w);
         mhi = glm::max(mhi, w);
     }
-    // The other objects' world box.
-    glm::dvec3 slo(std::numeric_limits<double>::infinity()), shi(-std::numeric_limits<double>::infinity());
-    if (const std::optional<core::Box> box = core::sceneWorldBox(scene, meshes)) {
-        slo = box->lo;
-        shi = box->hi;
-    }
-    const glm::dvec3 modelCentre = 0.5 * (mlo + mhi);
-    glm::dvec3 target(0.0);  // where the model's box centre goes
-    if (slo.x <= shi.x) {
-        const glm::dvec3 size = shi - slo;
-        const double gap = 0.25 * std::max({size.x, size.y, size.z, 1e-3});
-        target.x = shi.x + gap + 0.5 * (mhi.x - mlo.x);
-        target.y = slo.y + 0.5 * (mhi.y - mlo.y);  // bottoms level
-        target.z = 0.5 * (slo.z + shi.z);
-    }
-    t.translate = target - modelCentre;
+    // Beside the others, standing on the floor when there is one (core/view/placement.h).
+    t.translate = core::besideOthers(scene, meshes, core::Box {mlo, mhi});
     return t;
 }
 

@@ -6,8 +6,10 @@
 //   Other formats are Y-up or are converted by Assimp itself (Collada's and FBX's up axis).
 // - Size to the scene: scaled uniformly so that its largest extent is 2, the size of a
 //   builtin ([−1, 1]³), whatever units the file used (glmark2's cat is 100 times that).
-// - Placed beside what the scene holds: to the right (+X) of the other objects' world box,
-//   a quarter of its size apart, bottoms level; at the origin in an empty scene.
+// - Placed beside what the scene holds (core::besideOthers): standing on the floor when there
+//   is one, to the right (+X) of the other objects, a quarter of their size apart (else left,
+//   behind or in front, whichever lies on the floor); bottoms level without a floor; at the
+//   origin in an empty scene.
 // Then ModelLoader frames everything (core::frameBox of core::sceneWorldBox, core/view) and
 // selects the new object.
 #include "core/model/meshset.h"

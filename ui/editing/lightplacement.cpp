@@ -2,10 +2,12 @@
 
 #include "core/model/lighttypes.h"
 #include "core/model/phongshading.h"
+#include "core/view/placement.h"
 #include "core/view/scenebounds.h"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace ui {
 
@@ -27,7 +29,7 @@ bool isPlaced(core::LightType type)
 }
 
 core::Light placeNewLight(core::Light light, const core::Scene &scene, const core::MeshList &meshes,
-                          int ordinal)
+                          int ordinal, int selected)
 {
     // What to place follows the type's fields (core::lightTypes()): a position, a direction, both or neither.
     if (!isPlaced(light.type))
@@ -43,35 +45,66 @@ core::Light placeNewLight(core::Light light, const core::Scene &scene, const cor
     // Up-right first (the lecture's key light), then 100° further round each time.
     const double theta = glm::radians(45.0 + 100.0 * ordinal);
     const glm::dvec3 side = std::cos(theta) * right + std::sin(theta) * up;
-    // The scene's bounding sphere (the box's centre and half diagonal), as gizmoAnchor uses.
-    glm::dvec3 c = cam.target;
-    double r = 1.0;
-    if (const std::optional<core::Box> box = core::sceneWorldBox(scene, meshes)) {
-        c = 0.5 * (box->lo + box->hi);
-        r = std::max(0.5 * glm::length(box->hi - box->lo), 1e-6);
-    }
     if (!hasPosition) {
-        // A light at infinity: the handle at c + 1.6 r · dir with dir towards the eye and to the side.
+        // A light at infinity: the handle at c + 1.6 r · dir (gizmoAnchor, the scene's sphere)
+        // with dir towards the eye and to the side.
+        const core::SceneSphere bounds = core::sceneSphere(scene, meshes);
         glm::dvec3 dir = core::safeNormalize(side - f);
         for (double a = 1.0; a > 0.02; a *= 0.7) {
             dir = core::safeNormalize(a * side - f);
-            if (insideView(cam, c + 1.6 * r * dir))
+            if (insideView(cam, bounds.centre + 1.6 * bounds.radius * dir))
                 break;
         }
         light.direction = -dir;  // from the handle into the scene
         return light;
     }
-    // A light with a position: beside the centre and half a radius towards the eye, pulled in until
-    // it is inside the view.
-    glm::dvec3 p = c + 1.3 * r * side - 0.5 * r * f;
-    for (double k = 1.0; k > 0.02; k *= 0.8) {
-        p = c + k * (1.3 * r * side - 0.5 * r * f);
-        if (insideView(cam, p))
-            break;
+    // A light with a position: beside the subject (the selection, else the objects on the
+    // floor) and towards the eye, far enough that a spot's cone covers the subject, in view and
+    // outside every object. Directions in the upper half of the view are tried first.
+    const core::SceneSphere subject = core::placementSubject(scene, meshes, selected);
+    const glm::dvec3 c = subject.centre;
+    const double r = subject.radius;
+    double distance = 2.2 * r;
+    if (hasDirection && light.cutoffDeg < 90.0) {
+        const double t = std::tan(glm::radians(std::max(light.cutoffDeg, 5.0)));
+        distance = std::max(distance, 1.6 * r / t);  // the lit patch a little wider than the subject
     }
-    light.position = p;
-    if (hasDirection) {  // aimed at the centre
-        const glm::dvec3 aim = c - p;
+    const double margin = 0.1 * r + light.radius;
+    std::optional<glm::dvec3> chosen, inView;
+    for (int pass = 0; pass < 2 && !chosen; ++pass) {
+        for (int step = 0; step < 9 && !chosen; ++step) {
+            const double a = theta + glm::radians(40.0 * step);
+            const glm::dvec3 around = std::cos(a) * right + std::sin(a) * up;
+            if ((pass == 0) != (glm::dot(around, cam.up) >= -1e-9))
+                continue;  // the upper half first, then the lower
+            const glm::dvec3 dir = core::safeNormalize(1.3 * around - 0.5 * f);
+            for (const double k : {1.0, 0.85, 0.7, 1.25, 1.5, 0.55}) {
+                const glm::dvec3 p = c + k * distance * dir;
+                if (!insideView(cam, p))
+                    continue;
+                if (!inView)
+                    inView = p;
+                if (core::outsideObjects(scene, meshes, p, margin)) {
+                    chosen = p;
+                    break;
+                }
+            }
+        }
+    }
+    if (!chosen)  // nothing both in view and outside: in view, else pulled in as before
+        chosen = inView;
+    if (!chosen) {
+        glm::dvec3 p = c + 1.3 * r * side - 0.5 * r * f;
+        for (double k = 1.0; k > 0.02; k *= 0.8) {
+            p = c + k * (1.3 * r * side - 0.5 * r * f);
+            if (insideView(cam, p))
+                break;
+        }
+        chosen = p;
+    }
+    light.position = *chosen;
+    if (hasDirection) {  // aimed at the subject
+        const glm::dvec3 aim = c - light.position;
         light.direction = glm::dot(aim, aim) > 0.0 ? glm::normalize(aim) : glm::dvec3(0.0, -1.0, 0.0);
     }
     return light;

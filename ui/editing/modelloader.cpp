@@ -4,6 +4,7 @@
 #include "core/io/sceneio.h"
 #include "core/io/scenemeshes.h"
 #include "core/view/framing.h"
+#include "core/view/placement.h"
 #include "core/view/scenebounds.h"
 #include "ui/editing/dialogs.h"
 #include "ui/editing/document.h"
@@ -196,10 +197,15 @@ void ModelLoader::jobEnded()
         scene.objects.push_back(object);
         meshes.push_back(std::make_shared<const core::Mesh>(std::move(job->model.mesh)));
         m_document->setScene(scene, m_document->filePath(), std::move(meshes));
+        // Framed with what it stands beside: every object but the floor (a floor several times
+        // the size of the objects would make them look tiny).
+        const core::Scene &placed = m_document->scene();
         const std::optional<core::Box> all =
-            normalise ? core::sceneWorldBox(m_document->scene(), m_document->objectMeshes()) : std::nullopt;
+            normalise ? core::worldBoxWithout(placed, m_document->objectMeshes(),
+                                              core::floorObject(placed, m_document->objectMeshes()))
+                      : std::nullopt;
         if (all)
-            m_document->setCamera(core::frameBox(m_document->scene().camera, *all));  // everything
+            m_document->setCamera(core::frameBox(m_document->scene().camera, *all));  // all but the floor
         else
             m_document->setCamera(
                 core::frameBox(m_document->scene().camera, {job->model.boundsMin, job->model.boundsMax}));

@@ -84,6 +84,10 @@ QString fieldWords(const QString &key)
         {"model", "illumination model"},
         {"bounces", "bounces"},
         {"environment", "environment radiance"},
+        {"lookAt", "aim at"},
+        {"object", "object aimed at"},
+        {"point", "point aimed at"},
+        {"views", "saved views"},
     };
     for (const auto &[field, name] : names)
         if (key == QLatin1String(field))

@@ -27,7 +27,7 @@ bool OverlayPass::run(const Frame &frame)
         // The split line: a one-pixel column cleared to light grey.
         QOpenGLFunctions_3_3_Core *gl = m_cache.gl();
         gl->glEnable(GL_SCISSOR_TEST);
-        gl->glScissor(width / 2, 0, 1, height);
+        gl->glScissor(compareSplitX(options, width), 0, 1, height);
         gl->glClearColor(0.85f, 0.85f, 0.85f, 1.0f);
         gl->glClear(GL_COLOR_BUFFER_BIT);
         gl->glDisable(GL_SCISSOR_TEST);

@@ -5,6 +5,8 @@
 #include "core/model/variantkey.h"
 #include "ui/gl/gizmos.h"
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -40,10 +42,13 @@ struct RenderOptions
     /// Single (the default), FourUp (combined/ambient/diffuse/specular quadrants, termView
     /// unused) or Compare (A/B split, see ui::ViewLayout).
     ViewLayout layout = ViewLayout::Single;
-    /// Compare: object `compareObject` wears `compareMaterial` on the right half
-    /// (x ≥ ⌊width/2⌋); the left half shows the scene as it is. Out of range: both halves alike.
+    /// Compare: object `compareObject` wears `compareMaterial` right of the split
+    /// (x ≥ compareSplitX); the left part shows the scene as it is. Out of range: both alike.
     int compareObject = 0;
     core::Material compareMaterial;
+    /// Compare: where the split sits, as a fraction of the width (the user drags it; 0.5 is
+    /// ⌊width/2⌋ as before).
+    double compareSplit = 0.5;
 
     /// Cull back faces where that changes no pixel (closed meshes, and open ones whose holes
     /// are drawn through; see core::planObjectDraw). False draws every face of every
@@ -94,5 +99,15 @@ struct RenderOptions
     SoftShadows softShadows = SoftShadows::Accumulated;
     int shadowSamples = 64;
 };
+
+/// The first pixel column right of the Compare split: round(width · compareSplit), kept one
+/// column from either edge (width/2 for 0.5).
+inline int compareSplitX(const RenderOptions &options, int width)
+{
+    if (width < 2)
+        return width;
+    const double split = options.compareSplit == 0.5 ? double(width / 2) : options.compareSplit * width;
+    return std::clamp(int(std::lround(split)), 1, width - 1);
+}
 
 }  // namespace ui

@@ -116,7 +116,7 @@ bool ScenePass::drawScene(const Frame &frame)
     QOpenGLFunctions_3_3_Core *gl = m_cache.gl();
     bool ok = true;
     if (options.layout == ViewLayout::Compare) {
-        const int split = width / 2;
+        const int split = compareSplitX(options, width);
         core::Scene b = scene;
         if (options.compareObject >= 0 && size_t(options.compareObject) < b.objects.size())
             b.objects[size_t(options.compareObject)].material = options.compareMaterial;

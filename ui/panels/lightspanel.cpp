@@ -1,5 +1,8 @@
 #include "ui/panels/lightspanel.h"
 
+#include "core/model/phongshading.h"
+#include "core/view/placement.h"
+
 #include "ui/editing/document.h"
 #include "ui/editing/userwords.h"
 #include "ui/widgets/attenuationplot.h"
@@ -179,6 +182,30 @@ LightsPanel::LightsPanel(Document *document, QWidget *parent) : QWidget(parent),
                       QStringLiteral("direction.%1").arg(QLatin1String(kAxes[axis])),
                       [axis](core::Light &l, double v) { l.direction[axis] = v; });
     }
+    // A spot's "look at": it stays aimed at an object (or a point) as either moves.
+    m_aimAt = new QComboBox(m_directionGroup);
+    m_aimAt->setObjectName(QStringLiteral("aimAt"));
+    m_aimAt->setToolTip(tr("lookAt: what the spot keeps aiming at as it or its target moves (the "
+                           "direction follows); \"free\" keeps the direction as typed"));
+    direction->insertRow(0, tr("aim at"), m_aimAt);
+    connect(m_aimAt, &QComboBox::activated, this, [this](int row) {
+        const int choice = m_aimAt->itemData(row).toInt();
+        const auto &objects = m_document->scene().objects;
+        editLight("lookAt", [&](core::Light &l) {
+            if (choice == kAimFree) {
+                l.lookAt.reset();
+            } else if (choice == kAimPoint) {
+                // The point it aims at now, as far away as what it lights (at least 1).
+                const core::Vec3 subject =
+                    core::placementSubject(m_document->scene(), m_document->objectMeshes(), -1).centre;
+                const double d = std::max(glm::length(subject - l.position), 1.0);
+                l.lookAt = core::Light::LookAt {{}, l.position + d * core::safeNormalize(l.direction)};
+            } else if (choice >= 0 && size_t(choice) < objects.size()) {
+                l.lookAt = core::Light::LookAt {objects[size_t(choice)].name, {}};
+            }
+        });
+        m_document->endInteraction();
+    });
     details->addWidget(m_positionGroup);
     details->addWidget(m_directionGroup);
 
@@ -360,6 +387,14 @@ void LightsPanel::refreshList()
     }
     const int selected = m_document->selectedLight();
     m_list->setCurrentItem(selected >= 0 ? m_list->topLevelItem(selected) : nullptr);
+    // The list grows with the lights, up to kMaxShownLights rows (the dock scrolls beyond), and
+    // the selected light (a new one is selected) is scrolled into view.
+    const int rowHeight = std::max(m_list->sizeHintForRow(0), m_list->fontMetrics().height() + 4);
+    const int rows = std::clamp(int(lights.size()), 3, kMaxShownLights);
+    m_list->setMinimumHeight(m_list->header()->sizeHint().height() + rows * rowHeight +
+                             2 * m_list->frameWidth());
+    if (QTreeWidgetItem *current = m_list->currentItem())
+        m_list->scrollToItem(current);
     m_refreshing = false;
     m_remove->setEnabled(selected >= 0);
     m_duplicate->setEnabled(selected >= 0);
@@ -380,6 +415,36 @@ void LightsPanel::onItemChanged(QTreeWidgetItem *item, int column)
              !(item->data(0, Qt::UserRole).toBool() &&
                item->text(0) == lightLabel(m_document->scene(), index)))
         m_document->renameLight(index, item->text(0));
+}
+
+void LightsPanel::refreshAimAt(const core::Light &l)
+{
+    const bool spot = usesPosition(l.type) && usesDirection(l.type);
+    m_aimAt->setVisible(spot);
+    if (auto *form = qobject_cast<QFormLayout *>(m_directionGroup->layout()))
+        if (QWidget *label = form->labelForField(m_aimAt))
+            label->setVisible(spot);
+    const QSignalBlocker block(m_aimAt);
+    m_aimAt->clear();
+    m_aimAt->addItem(tr("free (the direction below)"), kAimFree);
+    const auto &objects = m_document->scene().objects;
+    int current = 0;
+    for (size_t i = 0; i < objects.size(); ++i) {
+        if (objects[i].name.empty())
+            continue;  // a lookAt names its object
+        m_aimAt->addItem(tr("object: %1").arg(QString::fromStdString(objects[i].name)), int(i));
+        if (l.lookAt && l.lookAt->object == objects[i].name && current == 0)
+            current = m_aimAt->count() - 1;
+    }
+    m_aimAt->addItem(l.lookAt && l.lookAt->object.empty() ? tr("the point (%1, %2, %3)")
+                                                                .arg(l.lookAt->point.x, 0, 'g', 4)
+                                                                .arg(l.lookAt->point.y, 0, 'g', 4)
+                                                                .arg(l.lookAt->point.z, 0, 'g', 4)
+                                                          : tr("the point it aims at now"),
+                     kAimPoint);
+    if (l.lookAt && l.lookAt->object.empty())
+        current = m_aimAt->count() - 1;
+    m_aimAt->setCurrentIndex(current);
 }
 
 void LightsPanel::refreshDetails()
@@ -409,6 +474,7 @@ void LightsPanel::refreshDetails()
         m_direction[size_t(axis)]->setValue(l.direction[axis]);
         m_attenuation[size_t(axis)]->setValue(l.attenuation[axis]);
     }
+    refreshAimAt(l);
     m_cutoff->setValue(l.cutoffDeg);
     m_exponent->setValue(l.exponent);
     m_positionGroup->setVisible(usesPosition(l.type));

@@ -34,6 +34,9 @@ class LightsPanel : public QWidget
 {
     Q_OBJECT
 public:
+    /// The most rows the light list shows before it scrolls (it shows at least 3).
+    static constexpr int kMaxShownLights = 8;
+
     explicit LightsPanel(Document *document, QWidget *parent = nullptr);
 
     // The controls, for tests.
@@ -55,6 +58,7 @@ public:
     AttenuationPlot *attenuationPlot() const { return m_plot; }
     QGroupBox *positionGroup() const { return m_positionGroup; }
     QGroupBox *directionGroup() const { return m_directionGroup; }
+    QComboBox *aimAtControl() const { return m_aimAt; }
     QGroupBox *spotGroup() const { return m_spotGroup; }
     QGroupBox *attenuationGroup() const { return m_attenuationGroup; }
     /// CONTRACT §4: shadows on/off, the sphere light's radius R, the sun's angular diameter θ
@@ -78,6 +82,8 @@ public:
 private:
     void refreshList();
     void refreshDetails();
+    /// The "aim at" row: shown for spots, listing the named objects and the point.
+    void refreshAimAt(const core::Light &l);
     void onItemChanged(QTreeWidgetItem *item, int column);
     /// Applies `edit` to a copy of the selected light and sends it with merge key
     /// "light:<i>:<control>"; a rejected value (CONTRACT §2) puts the controls back.
@@ -103,6 +109,9 @@ private:
     QGroupBox *m_positionGroup;
     std::array<NumberSlider *, 3> m_position {};
     QGroupBox *m_directionGroup;
+    QComboBox *m_aimAt;  ///< a spot's lookAt (kAimFree, kAimPoint or an object index)
+    static constexpr int kAimFree = -1;
+    static constexpr int kAimPoint = -2;
     std::array<NumberSlider *, 3> m_direction {};
     QGroupBox *m_spotGroup;
     NumberSlider *m_cutoff;

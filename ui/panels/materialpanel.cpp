@@ -76,7 +76,7 @@ protected:
         // Each label is centred under its band unless the two would touch (a narrow dock): then
         // they are pushed apart about the point between the bands, and kept inside the widget.
         const QFontMetrics fm = fontMetrics();
-        const int gap = fm.horizontalAdvance(QLatin1Char(' '));
+        const int gap = 2 * fm.horizontalAdvance(QLatin1Char('M'));  // two words, not one run together
         int labelLeft[2], labelWidth[2];
         for (int i = 0; i < 2; ++i) {
             const int x0 = xOf(bands[i].lo), x1 = std::max(xOf(bands[i].hi), x0 + 2);

@@ -49,8 +49,14 @@ ObjectsPanel::ObjectsPanel(Document *document, QWidget *parent) : QWidget(parent
     }
     add->setMenu(menu);
     m_remove = new QPushButton(tr("Remove"), this);
+    auto *duplicate = new QPushButton(tr("Duplicate"), this);
+    duplicate->setObjectName(QStringLiteral("duplicateObjectButton"));
+    duplicate->setToolTip(tr("A copy of the selected object, placed beside the others (Ctrl+D)"));
     buttons->addWidget(add);
+    buttons->addWidget(duplicate);
     buttons->addWidget(m_remove);
+    connect(duplicate, &QPushButton::clicked, this,
+            [this] { m_document->duplicateObject(m_document->selectedObject()); });
     buttons->addStretch(1);
     layout->addLayout(buttons);
     connect(m_remove, &QPushButton::clicked, this,

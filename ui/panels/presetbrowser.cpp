@@ -8,10 +8,12 @@
 #include "ui/editing/document.h"
 
 #include <QAction>
+#include <QBoxLayout>
 #include <QDir>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QGridLayout>
 #include <QHeaderView>
 #include <QInputDialog>
 #include <QJsonDocument>
@@ -20,7 +22,7 @@
 #include <QRegularExpression>
 #include <QSet>
 #include <QStandardPaths>
-#include <QToolBar>
+#include <QToolButton>
 #include <QTreeWidget>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -458,7 +460,7 @@ void PresetBrowser::addModelMaterials(const QString &modelFile, const std::vecto
 
 QImage PresetBrowser::renderThumbnail(const core::Material &material, int size)
 {
-    core::Scene scene = core::defaultScene();
+    core::Scene scene = core::ballScene();  // its lights: the key from the upper right front
     core::Object sphere;
     sphere.name = "thumbnail";
     sphere.geometry.kind = core::GeometryKind::Sphere;
@@ -518,18 +520,37 @@ const PresetBrowser::Preset *PresetBrowser::selectedPreset() const
 
 void PresetBrowser::buildActions()
 {
-    auto *bar = new QToolBar(this);
-    bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
-    bar->addAction(tr("Apply"), this, &PresetBrowser::askApply);
-    bar->addAction(tr("Save Material…"), this, &PresetBrowser::askSaveMaterial);
-    bar->addAction(tr("Save Lights…"), this, &PresetBrowser::askSaveLights);
-    bar->addAction(tr("Rename…"), this, &PresetBrowser::askRename);
-    bar->addAction(tr("Delete"), this, &PresetBrowser::askDelete);
-    bar->addAction(tr("Import…"), this, &PresetBrowser::askImport);
-    bar->addAction(tr("Export…"), this, &PresetBrowser::askExport);
-    bar->addAction(tr("Import MTL…"), this, &PresetBrowser::askImportMtl);
-    bar->addAction(tr("Export MTL…"), this, &PresetBrowser::askExportMtl);
-    layout()->addWidget(bar);
+    // Buttons in two columns that take the dock's width, so that none hides behind a toolbar's
+    // overflow in a narrow dock (MTL import and export are frequent).
+    const struct
+    {
+        QString text;
+        void (PresetBrowser::*slot)();
+    } actions[] = {
+        {tr("Apply"), &PresetBrowser::askApply},
+        {tr("Rename…"), &PresetBrowser::askRename},
+        {tr("Save Material…"), &PresetBrowser::askSaveMaterial},
+        {tr("Save Lights…"), &PresetBrowser::askSaveLights},
+        {tr("Import…"), &PresetBrowser::askImport},
+        {tr("Export…"), &PresetBrowser::askExport},
+        {tr("Import MTL…"), &PresetBrowser::askImportMtl},
+        {tr("Export MTL…"), &PresetBrowser::askExportMtl},
+        {tr("Delete"), &PresetBrowser::askDelete},
+    };
+    auto *grid = new QGridLayout;
+    grid->setSpacing(2);
+    int k = 0;
+    for (const auto &a : actions) {
+        auto *action = new QAction(a.text, this);
+        connect(action, &QAction::triggered, this, a.slot);
+        auto *button = new QToolButton(this);
+        button->setDefaultAction(action);
+        button->setToolButtonStyle(Qt::ToolButtonTextOnly);
+        button->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+        grid->addWidget(button, k / 2, k % 2);
+        ++k;
+    }
+    static_cast<QBoxLayout *>(layout())->addLayout(grid);
 }
 
 void PresetBrowser::askApply()

@@ -1,9 +1,12 @@
 #include "ui/panels/scenepanel.h"
 
 #include "core/view/cameragestures.h"
+#include "core/view/framing.h"
 #include "ui/editing/document.h"
+#include "ui/editing/inputfeedback.h"
 #include "ui/widgets/colorbutton.h"
 #include "ui/widgets/numberslider.h"
+#include "ui/widgets/numberspinbox.h"
 #include "ui/widgets/viewport.h"
 
 #include <QComboBox>
@@ -92,6 +95,51 @@ ScenePanel::ScenePanel(Document *document, Viewport *viewport, QWidget *parent) 
 
     auto *camera = new QGroupBox(tr("Camera"), this);
     auto *cameraForm = new QFormLayout(camera);
+    // eye, target and up: three boxes a row, each typed value one undo step; a camera the
+    // contract refuses (eye = target, up along the view) keeps the old one and says why.
+    static const char *const rowNames[3] = {"eye", "target", "up"};
+    static const char *const rowTips[3] = {"the eye's position", "the point looked at",
+                                           "which way is up in the picture (not along the view)"};
+    for (int row = 0; row < 3; ++row) {
+        auto *line = new QHBoxLayout;
+        line->setSpacing(2);
+        for (int axis = 0; axis < 3; ++axis) {
+            auto *box = new NumberSpinBox(camera);
+            box->setObjectName(QStringLiteral("camera_%1_%2").arg(QLatin1String(rowNames[row])).arg(axis));
+            box->setAllowedRange(-1e6, 1e6);
+            box->setDecimals(3);
+            box->setButtonSymbols(QAbstractSpinBox::NoButtons);
+            box->setMinimumWidth(40);
+            box->setNormalToolTip(
+                tr("camera.%1[%2]: %3").arg(QLatin1String(rowNames[row])).arg(axis).arg(tr(rowTips[row])));
+            line->addWidget(box, 1);
+            m_cameraFields[size_t(row)][size_t(axis)] = box;
+            box->setKeyboardTracking(false);  // valueChanged on Enter or leaving the box
+            connect(box, &QDoubleSpinBox::valueChanged, this, [this, row, axis, box](double v) {
+                core::Camera c = m_document->scene().camera;
+                glm::dvec3 &vec = row == 0 ? c.eye : row == 1 ? c.target : c.up;
+                if (vec[axis] == v)
+                    return;
+                if (!box->allows(v)) {
+                    box->setInvalid(box->rangeReason(v));
+                    InputFeedback::reportRejected(
+                        tr("Not applied: camera %1: %2")
+                            .arg(QLatin1String(rowNames[row]), box->rangeReason(v)));
+                    return;
+                }
+                vec[axis] = v;
+                m_document->endInteraction();
+                const int before = InputFeedback::rejectionCount();
+                const bool applied = m_document->setCamera(c, QStringLiteral("camera:fields"));
+                m_document->endInteraction();
+                if (!applied && InputFeedback::rejectionCount() != before)
+                    box->setInvalid(InputFeedback::lastReason());
+                else
+                    box->setInvalid({});
+            });
+        }
+        cameraForm->addRow(tr(rowNames[row]), line);
+    }
     m_fov = new NumberSlider(5.0, 120.0, 0.1, 179.9, 1, camera, 1150);
     m_fov->setTermToolTip(tr("fovYDeg — vertical field of view of the perspective camera (0, 180)"));
     cameraForm->addRow(tr("field of view °"), m_fov);
@@ -99,7 +147,7 @@ ScenePanel::ScenePanel(Document *document, Viewport *viewport, QWidget *parent) 
     m_frameAll = new QPushButton(tr("Frame all"), camera);
     m_frameAll->setToolTip(tr("Look at the centre of all objects from a distance that fits them (F)"));
     m_resetCamera = new QPushButton(tr("Reset"), camera);
-    m_resetCamera->setToolTip(tr("The default camera: eye (0, 0, 4), target 0, up +Y, 45°"));
+    m_resetCamera->setToolTip(tr("The default scene's camera (Ctrl+0)"));
     buttons->addWidget(m_frameAll);
     buttons->addWidget(m_resetCamera);
     cameraForm->addRow(buttons);
@@ -147,7 +195,15 @@ void ScenePanel::frameAllObjects()
 void ScenePanel::resetCamera()
 {
     m_document->endInteraction();
-    m_document->setCamera(core::Camera {}, QStringLiteral("camera:reset"));
+    m_document->setCamera(core::defaultScene().camera, QStringLiteral("camera:reset"));
+    m_document->endInteraction();
+}
+
+void ScenePanel::showAxisView(int view)
+{
+    m_document->endInteraction();
+    m_document->setCamera(core::axisView(m_document->scene().camera, core::AxisView(view)),
+                          QStringLiteral("camera:axis"));
     m_document->endInteraction();
 }
 
@@ -171,6 +227,16 @@ void ScenePanel::refresh()
     selectData(m_encoding, int(s.encoding));
     m_background->setColor(toQColor(s.background));
     m_fov->setValue(s.camera.fovYDeg);
+    const glm::dvec3 *vectors[3] = {&s.camera.eye, &s.camera.target, &s.camera.up};
+    for (int row = 0; row < 3; ++row)
+        for (int axis = 0; axis < 3; ++axis) {
+            NumberSpinBox *box = m_cameraFields[size_t(row)][size_t(axis)];
+            if (box->hasFocus() && box->isInvalid())
+                continue;  // the user's rejected text stays shown with its reason
+            const QSignalBlocker block(box);
+            box->setValue((*vectors[row])[axis]);
+            box->setInvalid({});
+        }
     syncTermView();
 }
 

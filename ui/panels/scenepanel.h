@@ -2,12 +2,14 @@
 // The "Scene" dock: reflection model (Phong r·v / Blinn-Phong n·h) and interpolation (flat,
 // Gouraud, Phong) — scene data, undoable; the term view (combined / ambient / diffuse /
 // specular) — a view option of the viewport, not saved and not undone; output encoding;
-// background colour; camera field of view, frame all and reset.
+// background colour; the camera's eye, target, up and field of view, the six axis views,
+// frame all and reset.
 #include "core/model/meshset.h"
 #include "core/model/scene.h"
 
 #include <QWidget>
 
+#include <array>
 #include <vector>
 
 class QComboBox;
@@ -18,6 +20,7 @@ namespace ui {
 class ColorButton;
 class Document;
 class NumberSlider;
+class NumberSpinBox;
 class Viewport;
 
 class ScenePanel : public QWidget
@@ -42,10 +45,14 @@ public:
     NumberSlider *fovControl() const { return m_fov; }
     QPushButton *frameAllButton() const { return m_frameAll; }
     QPushButton *resetCameraButton() const { return m_resetCamera; }
+    /// The camera's vectors: row 0 eye, 1 target, 2 up; column x, y, z.
+    NumberSpinBox *cameraField(int row, int axis) const { return m_cameraFields[size_t(row)][size_t(axis)]; }
 
     /// Document edits for the View menu's Frame All / Reset Camera actions.
     void frameAllObjects();
     void resetCamera();
+    /// The View menu's axis views (core::axisView), one undo step each.
+    void showAxisView(int view);
 
 protected:
     void showEvent(QShowEvent *event) override;
@@ -64,6 +71,7 @@ private:
     NumberSlider *m_fov;
     QPushButton *m_frameAll;
     QPushButton *m_resetCamera;
+    std::array<std::array<NumberSpinBox *, 3>, 3> m_cameraFields {};
 };
 
 }  // namespace ui

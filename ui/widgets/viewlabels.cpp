@@ -1,13 +1,17 @@
 #include "ui/widgets/viewlabels.h"
 
 #include "core/model/variantkey.h"
+#include "core/view/framing.h"
+#include "core/view/placement.h"
 
 #include "ui/editing/document.h"
 #include "ui/editing/userwords.h"
 #include "ui/gl/gizmos.h"
 #include "ui/widgets/viewport.h"
 
+#include <QEvent>
 #include <QLabel>
+#include <QMouseEvent>
 #include <QRect>
 
 #include <algorithm>
@@ -79,6 +83,7 @@ QLabel *ViewLabels::label(size_t i)
         auto *l = new QLabel(m_viewport);
         l->setObjectName(QStringLiteral("viewLabel%1").arg(m_labels.size()));
         l->setAttribute(Qt::WA_TransparentForMouseEvents);
+        l->installEventFilter(this);
         if (m_viewport->host() == ViewportHost::Native) {
             // Over a native window only another native window shows, and it cannot be
             // translucent: an opaque plate.
@@ -94,6 +99,48 @@ QLabel *ViewLabels::label(size_t i)
         m_labels.push_back(l);
     }
     return m_labels[i];
+}
+
+bool ViewLabels::eventFilter(QObject *watched, QEvent *event)
+{
+    auto *l = qobject_cast<QLabel *>(watched);
+    if (l && event->type() == QEvent::MouseButtonPress && l->property("lightMarker").toBool() &&
+        static_cast<QMouseEvent *>(event)->button() == Qt::LeftButton) {
+        bringLightIntoView(l->property("lightIndex").toInt());
+        return true;
+    }
+    return QObject::eventFilter(watched, event);
+}
+
+void ViewLabels::bringLightIntoView(int light)
+{
+    const core::Scene &scene = m_document->scene();
+    if (light < 0 || size_t(light) >= scene.lights.size())
+        return;
+    m_document->setSelectedLight(light);
+    const core::MeshList &meshes = m_document->objectMeshes();
+    const std::optional<glm::dvec3> anchor = gizmoAnchor(scene, core::sceneSphere(scene, meshes), light);
+    if (!anchor)
+        return;
+    // The objects a user looks at (the floor left out) and the light's gizmo, fitted along the
+    // current view direction (core::frameBox): the light is then inside the view.
+    core::Box box {*anchor, *anchor};
+    if (const std::optional<core::Box> objects =
+            core::worldBoxWithout(scene, meshes, core::floorObject(scene, meshes))) {
+        box.lo = glm::min(box.lo, objects->lo);
+        box.hi = glm::max(box.hi, objects->hi);
+    }
+    core::Camera camera = core::frameBox(scene.camera, box);
+    // frameBox fits the vertical field of view; a view narrower than it is tall fits less
+    // across: back off until the sphere fits horizontally too.
+    const double aspect = double(std::max(m_viewport->width(), 1)) / double(std::max(m_viewport->height(), 1));
+    const double halfY = 0.5 * glm::radians(camera.fovYDeg);
+    const double halfX = std::atan(aspect * std::tan(halfY));
+    if (halfX < halfY)
+        camera.eye = camera.target + (camera.eye - camera.target) * (std::sin(halfY) / std::sin(halfX));
+    m_document->endInteraction();
+    m_document->setCamera(camera, QStringLiteral("camera:frame"));
+    m_document->endInteraction();
 }
 
 std::vector<QLabel *> ViewLabels::visibleLabels() const
@@ -122,6 +169,7 @@ void ViewLabels::refresh()
         int x, y;
         bool right;           // anchored at its right edge (the right half of the compare view)
         bool marker = false;  // an off-view light's marker
+        int light = -1;       // the marker's light
     };
     std::vector<Shown> shown;
     const int w = m_viewport->width(), h = m_viewport->height();
@@ -154,7 +202,7 @@ void ViewLabels::refresh()
     }
     // Lights whose gizmo is outside the view: a marker at the edge, pointing at it, so the
     // user knows where the light is (the default key light sits beside and behind the eye).
-    if (m_viewport->viewLayout() != ViewLayout::FourUp && w > 0 && h > 0) {
+    if (m_viewport->viewLayout() != ViewLayout::FourUp && m_viewport->showGizmos() && w > 0 && h > 0) {
         const core::Scene &scene = m_document->scene();
         const core::SceneSphere bounds = core::sceneSphere(scene, m_document->objectMeshes());
         const ViewRect rect = viewRects(ViewLayout::Single, w, h, core::TermView::Combined).front();
@@ -187,7 +235,7 @@ void ViewLabels::refresh()
             const double t = std::max(0.0, std::min(tx, ty));
             const glm::dvec2 edge = glm::dvec2(w / 2.0, h / 2.0) + t * dir;
             shown.push_back({tr("%1 %2").arg(QString::fromUtf8(arrows[octant]), lightLabel(scene, int(i))),
-                             int(edge.x) - 40, int(edge.y) - 10, false, true});
+                             int(edge.x) - 40, int(edge.y) - 10, false, true, int(i)});
         }
     }
     // The view's labels first (they come first in `shown`); a marker that would cover one
@@ -201,6 +249,11 @@ void ViewLabels::refresh()
         }
         QLabel *l = label(i);
         l->setProperty("lightMarker", shown[i].marker);
+        l->setProperty("lightIndex", shown[i].light);
+        // A marker is a button: a click selects its light and brings it into view.
+        l->setAttribute(Qt::WA_TransparentForMouseEvents, !shown[i].marker);
+        l->setCursor(shown[i].marker ? Qt::PointingHandCursor : Qt::ArrowCursor);
+        l->setToolTip(shown[i].marker ? tr("Click: select this light and bring it into view") : QString());
         l->setText(shown[i].text);
         l->adjustSize();
         QRect r(QPoint(shown[i].right ? shown[i].x - l->width() : shown[i].x, shown[i].y), l->size());

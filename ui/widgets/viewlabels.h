@@ -24,8 +24,14 @@ public:
     void refresh();
     /// The view labels shown now (terms, materials), top-left first (for tests).
     std::vector<QLabel *> visibleLabels() const;
-    /// The markers of lights whose gizmo is out of view.
+    /// The markers of lights whose gizmo is out of view (none while the gizmos are hidden).
     std::vector<QLabel *> lightMarkers() const;
+    /// What a click on a light's marker does: selects light `light` and moves the camera back
+    /// along its view direction until the light's gizmo and the objects (but the floor) fit.
+    void bringLightIntoView(int light);
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
     QLabel *label(size_t i);

@@ -59,10 +59,34 @@ std::optional<ViewportHost> viewportHostFromName(const QString &name)
     return std::nullopt;
 }
 
+QString softwareOpenGlRenderer()
+{
+    // Probed once, on a context of its own (before any window exists).
+    static const QString name = [] {
+        OffscreenContext context;
+        if (!context.create().ok())
+            return QString();
+        const auto *r =
+            reinterpret_cast<const char *>(context.context()->functions()->glGetString(GL_RENDERER));
+        const QString renderer = r ? QString::fromLatin1(r) : QString();
+        context.doneCurrent();
+        for (const char *software : {"llvmpipe", "softpipe", "swrast", "Software Rasterizer"})
+            if (renderer.contains(QLatin1String(software), Qt::CaseInsensitive))
+                return renderer;
+        return QString();
+    }();
+    return name;
+}
+
+ViewportHost defaultViewportHost()
+{
+    return softwareOpenGlRenderer().isEmpty() ? ViewportHost::Widget : ViewportHost::Native;
+}
+
 ViewportHost savedViewportHost()
 {
     return viewportHostFromName(editorSettings()->value(QStringLiteral("view/viewport")).toString())
-        .value_or(ViewportHost::Widget);
+        .value_or(defaultViewportHost());
 }
 
 void saveViewportHost(ViewportHost host)
@@ -274,6 +298,7 @@ void Viewport::setShowGizmos(bool on)
     if (on == m_showGizmos)
         return;
     m_showGizmos = on;
+    m_labels->refresh();  // the off-view light markers go with the gizmos
     emit showGizmosChanged(on);
     requestFrame();
 }
@@ -378,6 +403,17 @@ void Viewport::setCompareMaterial(const core::Material &material)
     m_options.compareMaterial = material;
     m_labels->refresh();
     reevaluateProbe();
+    if (m_options.layout == ViewLayout::Compare)
+        requestFrame();
+}
+
+void Viewport::setCompareSplit(double fraction)
+{
+    fraction = std::clamp(std::isfinite(fraction) ? fraction : 0.5, 0.02, 0.98);
+    if (fraction == m_options.compareSplit)
+        return;
+    m_options.compareSplit = fraction;
+    m_labels->refresh();
     if (m_options.layout == ViewLayout::Compare)
         requestFrame();
 }
@@ -577,7 +613,8 @@ bool Viewport::probeAt(const QPointF &pos)
     }
     // Kept: the point and the normal before face-forwarding, to re-evaluate after edits.
     m_probeNormal = hit.n;
-    m_probeOnCompareSide = m_options.layout == ViewLayout::Compare && pos.x() >= width() / 2;
+    m_probeOnCompareSide =
+        m_options.layout == ViewLayout::Compare && pos.x() >= compareSplitX(m_options, width());
     m_probe.valid = true;
     m_probe.objectIndex = hit.objectIndex;
     m_probe.p = hit.p;
@@ -679,6 +716,8 @@ void Viewport::endDrag()
         m_document->endInteraction();
     if (m_drag == Drag::Transform)
         requestFrame();
+    if (m_drag == Drag::Split)
+        unsetCursor();
     m_dragObject = -1;
     m_dragAxis = -1;
     m_drag = Drag::None;
@@ -700,6 +739,12 @@ void Viewport::mousePressEvent(QMouseEvent *event)
     }
     if (event->button() != Qt::LeftButton)
         return;
+    if (m_options.layout == ViewLayout::Compare &&
+        std::abs(pos.x() - compareSplitX(m_options, width())) <= kSplitGrab) {
+        m_drag = Drag::Split;  // the A/B split line: drag it sideways
+        setCursor(Qt::SplitHCursor);
+        return;
+    }
     if (const int axis = transformHandleAt(pos); axis >= 0 && !(event->modifiers() & Qt::ControlModifier)) {
         // The selected object's handle: one drag, one undo step.
         m_dragObject = m_document->selectedObject();
@@ -753,6 +798,9 @@ void Viewport::mouseMoveEvent(QMouseEvent *event)
         return;
     case Drag::Probe:
         probeAt(posF);
+        return;
+    case Drag::Split:
+        setCompareSplit(posF.x() / std::max(width(), 1));
         return;
     case Drag::Transform: {
         if (m_dragObject < 0 || m_dragObject >= int(m_document->scene().objects.size()))

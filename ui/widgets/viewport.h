@@ -39,8 +39,14 @@ enum class ViewportHost { Widget, Native };
 /// "widget" / "native", and back (nullopt for anything else).
 QString viewportHostName(ViewportHost host);
 std::optional<ViewportHost> viewportHostFromName(const QString &name);
-/// The View menu's preference (editorSettings() "view/viewport"), Widget when unset; the
-/// editor reads it at start unless `--viewport` is given.
+/// The name of the OpenGL renderer when it is a software rasteriser (llvmpipe, softpipe,
+/// swrast), else empty. Probed once on an offscreen context; needs a QGuiApplication.
+QString softwareOpenGlRenderer();
+/// Native on a software rasteriser, where QOpenGLWidget's composition of the whole window
+/// costs about as much as the frame (docs/performance.md), else Widget.
+ViewportHost defaultViewportHost();
+/// The View menu's preference (editorSettings() "view/viewport"), defaultViewportHost() when
+/// unset; the editor reads it at start unless `--viewport` is given.
 ViewportHost savedViewportHost();
 void saveViewportHost(ViewportHost host);
 
@@ -88,6 +94,10 @@ public:
     /// (default: the library's "chrome", a metal against the default scene's red plastic).
     const core::Material &compareMaterial() const { return m_options.compareMaterial; }
     void setCompareMaterial(const core::Material &material);
+    /// The A/B split's place as a fraction of the width (0.5 by default; dragging the line in
+    /// the viewport moves it; kept within [0.02, 0.98]). A view option: not saved, not undone.
+    double compareSplit() const { return m_options.compareSplit; }
+    void setCompareSplit(double fraction);
     /// The term views' exposure (RenderOptions::termExposure), > 0; default 1.
     double termExposure() const { return m_options.termExposure; }
     void setTermExposure(double exposure);
@@ -197,7 +207,9 @@ protected:
     void keyPressEvent(QKeyEvent *event) override;
 
 private:
-    enum class Drag { None, Orbit, Pan, Gizmo, Probe, Transform };
+    enum class Drag { None, Orbit, Pan, Gizmo, Probe, Transform, Split };
+    /// Pixels either side of the A/B split line that grab it.
+    static constexpr int kSplitGrab = 5;
     friend class WidgetSurface;
     friend class NativeSurface;
 
