@@ -241,7 +241,7 @@ private:
         w.material = material;
         w.objectIndex = int(index);
         const bool hasNormals = mesh.normals.size() == mesh.positions.size();
-        std::vector<glm::vec3> embreePositions;
+        std::vector<glm::dvec3> embreePositions;
         embreePositions.reserve(mesh.positions.size());
         for (size_t k = 0; k < mesh.positions.size(); ++k) {
             const glm::dvec3 p = glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.positions[k]), 1.0));
@@ -333,8 +333,7 @@ private:
         }
         if (!m_meshRays.empty()) {
             TriangleRays::Hit h;
-            const float tMax = std::isfinite(hit.t) ? float(hit.t) : std::numeric_limits<float>::infinity();
-            if (m_meshRays.intersect(glm::vec3(m_eye), glm::vec3(d), 0.0f, tMax, ~0u, h) &&
+            if (m_meshRays.intersect(glm::dvec3(m_eye), glm::dvec3(d), 0.0, double(hit.t), ~0u, h) &&
                 h.geomId < m_meshes.size() && T(h.t) < hit.t) {
                 meshHit(m_meshes[h.geomId], h.primId, T(h.u), T(h.v), T(h.t), hit);
                 best = nullptr;

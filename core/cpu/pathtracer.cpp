@@ -29,7 +29,10 @@
 //   Russian roulette  where max(β) < 1/4 the path goes on with probability q = 4·max(β) and
 //                     β /= q: unbiased (E[β/q · 1{survive}] = β), it only adds variance;
 //   a miss            adds β ⊙ environment and ends the path; at depth 0 a miss is `background`.
-// Nothing is clamped: a non-finite path value is counted and left out of the mean.
+// Nothing is clamped below the largest double: products are taken with 0 · x = 0 (times), so no
+// path is NaN, and a radiance beyond the largest double is that double (saturated), which
+// clamps to 1 as the contract says (docs/numerics.md). A non-finite path value would be a bug:
+// it is counted and left out of the mean.
 
 namespace core {
 
@@ -74,6 +77,26 @@ Vec3 around(const Vec3 &a, double c, double phi)
 double maxComponent(const Color &c)
 {
     return std::max({c.x, c.y, c.z});
+}
+
+/// a ⊙ b per channel with 0 · x = 0 for every x: a zero factor (no reflectance, no throughput,
+/// no visibility) passes no light, whatever the other factor overflowed to. So a path's value
+/// is never NaN; a product beyond the largest double is +inf, saturated at the end of the path.
+Color times(const Color &a, const Color &b)
+{
+    Color out(0.0);
+    for (int c = 0; c < 3; ++c)
+        out[c] = a[c] == 0.0 || b[c] == 0.0 ? 0.0 : a[c] * b[c];
+    return out;
+}
+
+/// A path's value as the contract reads it: a radiance beyond the largest double is that
+/// double (it clamps to 1 like any value above 1), so every path has a finite value and the
+/// running means stay finite.
+Color saturated(const Color &c)
+{
+    const double top = std::numeric_limits<double>::max();
+    return Color(std::min(c.x, top), std::min(c.y, top), std::min(c.z, top));
 }
 
 struct Surface
@@ -135,7 +158,6 @@ struct PathTracer::Impl
     std::vector<Surface> surfaces;
     std::vector<MeshData> meshes;
     TriangleRays meshRays;
-    double meshExtent = 0.0;
     Vec3 eye {0.0}, right {0.0}, up {0.0}, forward {0.0};
     std::vector<glm::dvec2> cells;
     std::vector<int> order;
@@ -159,8 +181,10 @@ struct PathTracer::Impl
     {
         bounces = options.bounces >= 0 ? std::min(options.bounces, kMaxBounces) : scene.illumination.bounces;
         bounces = std::clamp(bounces, 0, kMaxBounces);
+        // A light of intensity 0 adds exactly 0 (shadeLight's terms are products with I): it is
+        // left out, so that it takes no sampler dimension and leaves the noise pattern as it was.
         for (const Light &l : scene.lights)
-            if (l.enabled) {
+            if (l.enabled && l.intensity != Color(0.0)) {
                 lights.push_back(toEval<double>(l));
                 softLight.push_back(hasSoftShadows(l));
             }
@@ -237,9 +261,6 @@ struct PathTracer::Impl
             m.positions.push_back(Vec3(model * glm::dvec4(Vec3(mesh.positions[k]), 1.0)));
             if (hasNormals)
                 m.normals.push_back(nm * Vec3(mesh.normals[k]));
-            meshExtent =
-                std::max(meshExtent, std::abs(m.positions.back().x) + std::abs(m.positions.back().y) +
-                                         std::abs(m.positions.back().z));
         }
         for (size_t k = 0; k + 2 < mesh.indices.size(); k += 3)
             if (mesh.indices[k] < mesh.positions.size() && mesh.indices[k + 1] < mesh.positions.size() &&
@@ -248,12 +269,8 @@ struct PathTracer::Impl
                                  {mesh.indices[k], mesh.indices[k + 1], mesh.indices[k + 2]});
         if (m.indices.empty())
             return;
-        std::vector<glm::vec3> xyz;
-        xyz.reserve(m.positions.size());
-        for (const Vec3 &p : m.positions)
-            xyz.emplace_back(p);
         // Mask bit 1: seen by camera rays; bit 2: a surface for L_in (castsShadows, §5).
-        if (!meshRays.add(unsigned(meshes.size()), xyz, m.indices, object.castsShadows ? 3u : 1u))
+        if (!meshRays.add(unsigned(meshes.size()), m.positions, m.indices, object.castsShadows ? 3u : 1u))
             return;
         meshes.push_back(std::move(m));
     }
@@ -334,12 +351,9 @@ struct PathTracer::Impl
     bool intersectMeshes(const Vec3 &o, const Vec3 &d, bool camera, Hit &hit) const
     {
         // Embree is float: a secondary ray starts a little off its surface (as ShadowTracer's).
-        const float tnear =
-            camera ? 0.0f
-                   : float(1e-5 * (std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)}) + meshExtent));
-        const float tfar = std::isfinite(hit.t) ? float(hit.t) : std::numeric_limits<float>::infinity();
+        const double tnear = camera ? 0.0 : meshRays.startOffset(o);
         TriangleRays::Hit rh;
-        if (!meshRays.intersect(glm::vec3(o), glm::vec3(d), tnear, tfar, camera ? 1u : 2u, rh) ||
+        if (!meshRays.intersect(o, d, tnear, hit.t, camera ? 1u : 2u, rh) ||
             rh.geomId >= meshes.size() || !(rh.t < hit.t))
             return false;
         const MeshData &m = meshes[rh.geomId];
@@ -401,7 +415,8 @@ struct PathTracer::Impl
             if (!(maxComponent(term) > 0.0))
                 continue;  // nothing to shadow (V is asked for only where the term shows, as §4's renderer)
             const double vis = visibility(i, hit, nUnit, xi.at(depth, int(i)));
-            direct += vis * term;
+            if (vis > 0.0)  // 0 · (a term that overflowed) is no light, not NaN
+                direct += vis * term;
         }
         return ambient + direct;
     }
@@ -422,12 +437,17 @@ struct PathTracer::Impl
         for (int depth = 0;; ++depth) {
             const Vec3 nUnit = safeNormalize(hit.n);
             const Vec3 n = faceForward(nUnit, v);
-            L += beta * local(hit, n, nUnit, v, xi, depth);
+            L += times(beta, local(hit, n, nUnit, v, xi, depth));
             if (depth >= bounces || n == Vec3(0.0))
                 break;  // at depth B the integral terms are left out; no normal, no hemisphere
             const Color &kd = hit.material->kd;
             const Color &km = *hit.km;
-            const double wd = maxComponent(kd), wm = maxComponent(km);
+            double wd = maxComponent(kd), wm = maxComponent(km);
+            if (!std::isfinite(wd + wm)) {  // kd and km of 1e308 each: the weights scaled by the larger
+                const double top = std::max(wd, wm);
+                wd /= top;
+                wm /= top;
+            }
             if (!(wd + wm > 0.0))
                 break;
             // The pair (which lobe, Russian roulette) is drawn only when one of them is a choice.
@@ -444,10 +464,10 @@ struct PathTracer::Impl
                 // Cosine-weighted: the pdf (n·ω)/π cancels (1/π)(n·ω); β ⊙= k_d / P(diffuse).
                 const qmc::Point2 dir = xi.at(depth, directionSlot);
                 w = around(n, 1.0 - std::sqrt(1.0 - dir.u), 2.0 * kPi * dir.v);
-                beta *= kd * ((wd + wm) / wd);
+                beta = times(beta, kd * ((wd + wm) / wd));
             } else {
                 w = 2.0 * glm::dot(n, v) * n - v;
-                beta *= km * ((wd + wm) / wm);
+                beta = times(beta, km * ((wd + wm) / wm));
             }
             const double b = maxComponent(beta);
             if (!(b > 0.0))
@@ -462,12 +482,12 @@ struct PathTracer::Impl
             const int self = hit.objectIndex;
             hit = Hit {};
             if (!intersect(origin, w, false, self, hit)) {
-                L += beta * scene.illumination.environment;
+                L += times(beta, scene.illumination.environment);
                 break;
             }
             v = -w;
         }
-        return L;
+        return saturated(L);
     }
 
     void traceRow(int j, int sample)

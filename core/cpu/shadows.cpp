@@ -19,8 +19,9 @@
 //
 // The start point: a ray from p on object `self` must not count p itself. A sphere's start root
 // is the one near 0, so its other root q/a (the chord) is the hit; a plane cannot be met again;
-// a cube's other slab root is the hit; a mesh ray starts at tnear = 1e-5 · (|p|∞ + the mesh's
-// size) (Embree is float; its own error is ~1e-7 of the coordinates).
+// a cube's other slab root is the hit; a mesh ray starts at TriangleRays::startOffset, 1e-5 ·
+// (|p − o|∞ + the meshes' size) about the meshes' own origin o (Embree is float; its own error
+// is ~1e-7 of those coordinates, whatever the distance of the scene from the world's origin).
 //
 // Finite lights (R > 0, θ > 0): the light's cone C (half-angle α around l) against regions of
 // directions, for occluders wholly on p's side of the plane (x − p)·l = d − R bounding the light:
@@ -392,7 +393,7 @@ ShadowTracer::ShadowTracer(const Scene &scene, const MeshList *meshes)
         if (!handle || handle->positions.empty())
             continue;
         const Mesh &mesh = *handle;
-        std::vector<glm::vec3> world;
+        std::vector<Vec3> world;
         world.reserve(mesh.positions.size());
         Vec3 lo(HUGE_VAL), hi(-HUGE_VAL);
         for (const glm::vec3 &v : mesh.positions) {
@@ -413,7 +414,6 @@ ShadowTracer::ShadowTracer(const Scene &scene, const MeshList *meshes)
         if (!m_meshRays->add(m_meshCount, world, tris))
             continue;
         ++m_meshCount;
-        m_meshExtent = std::max({m_meshExtent, glm::length(lo), glm::length(hi)});
         o.centre = 0.5 * (lo + hi);
         o.boundRadius = 0.5 * glm::length(hi - lo) * (1.0 + 1e-6);
         o.convex = false;
@@ -476,11 +476,10 @@ bool ShadowTracer::meshesOccluded(const Vec3 &p, const Vec3 &w, double tMax) con
 {
     if (!m_meshRays || m_meshRays->empty())
         return false;
-    const double eps = 1e-5 * (std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) + m_meshExtent);
+    const double eps = m_meshRays->startOffset(p);
     if (!(tMax > eps))
         return false;
-    const float tfar = std::isfinite(tMax) ? float(tMax - eps) : std::numeric_limits<float>::infinity();
-    return m_meshRays->occluded(glm::vec3(p), glm::vec3(w), float(eps), tfar);
+    return m_meshRays->occluded(p, w, eps, tMax - eps);
 }
 
 bool ShadowTracer::occludedBy(int index, const Vec3 &p, const Vec3 &w, double tMax, int self) const
@@ -665,8 +664,8 @@ double ShadowTracer::sampleCone(const Cone &cone, const std::vector<int> &candid
     dir.clear();
     tnear.clear();
     tfar.clear();
-    const double eps =
-        1e-5 * (std::max({std::abs(cone.p.x), std::abs(cone.p.y), std::abs(cone.p.z)}) + m_meshExtent);
+    const double eps = batchMeshes ? m_meshRays->startOffset(cone.p) : 0.0;
+    const glm::vec3 localP = batchMeshes ? m_meshRays->local(cone.p) : glm::vec3(0.0f);
     int visible = 0;
     for (int k = 0; k < count; ++k) {
         const double r2 = (k + 0.5) / count;
@@ -686,7 +685,7 @@ double ShadowTracer::sampleCone(const Cone &cone, const std::vector<int> &candid
             }
         }
         if (!blocked && batchMeshes && tMax > eps) {  // as meshesOccluded, for the batch
-            org.insert(org.end(), {float(cone.p.x), float(cone.p.y), float(cone.p.z)});
+            org.insert(org.end(), {localP.x, localP.y, localP.z});
             dir.insert(dir.end(), {float(w.x), float(w.y), float(w.z)});
             tnear.push_back(float(eps));
             tfar.push_back(std::isfinite(tMax) ? float(tMax - eps) : std::numeric_limits<float>::infinity());

@@ -99,7 +99,6 @@ private:
     std::vector<int> m_selfOccluder;           ///< per object index: its entry in m_occluders, or −1
     std::unique_ptr<TriangleRays> m_meshRays;  ///< the casting meshes; null when there are none
     unsigned m_meshCount = 0;
-    double m_meshExtent = 0.0;  ///< largest |coordinate| of any mesh vertex (for tnear)
 };
 
 }  // namespace core

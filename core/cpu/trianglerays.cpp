@@ -3,7 +3,11 @@
 #include "core/cpu/embreeabi.h"
 #include "core/module/runtimemodule.h"
 
+#include <glm/common.hpp>
+
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <mutex>
 
 namespace core {
@@ -69,7 +73,7 @@ std::optional<std::string> TriangleRays::unavailable()
     return std::nullopt;
 }
 
-bool TriangleRays::add(unsigned id, const std::vector<glm::vec3> &positions,
+bool TriangleRays::add(unsigned id, const std::vector<glm::dvec3> &positions,
                        const std::vector<std::uint32_t> &indices, unsigned mask)
 {
     const RaysApi &a = api();
@@ -77,12 +81,40 @@ bool TriangleRays::add(unsigned id, const std::vector<glm::vec3> &positions,
         return false;
     if (!m_scene && !(m_scene = a.create()))
         return false;
+    if (!m_any) {
+        glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
+        for (const glm::dvec3 &p : positions) {
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+        m_origin = 0.5 * (lo + hi);
+    }
+    std::vector<glm::vec3> xyz;
+    xyz.reserve(positions.size());
+    double extent = m_extent;
+    for (const glm::dvec3 &p : positions) {
+        const glm::dvec3 r = p - m_origin;
+        extent = std::max({extent, std::abs(r.x), std::abs(r.y), std::abs(r.z)});
+        xyz.emplace_back(r);
+    }
     static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
     static_assert(sizeof(std::uint32_t) == sizeof(unsigned));
-    if (!a.add(m_scene, id, &positions[0].x, positions.size(), indices.data(), indices.size() / 3, mask))
+    if (!a.add(m_scene, id, &xyz[0].x, xyz.size(), indices.data(), indices.size() / 3, mask))
         return false;
     m_any = true;
+    m_extent = extent;
     return true;
+}
+
+double TriangleRays::startOffset(const glm::dvec3 &p) const
+{
+    const glm::dvec3 r = p - m_origin;
+    return 1e-5 * (std::max({std::abs(r.x), std::abs(r.y), std::abs(r.z)}) + m_extent);
+}
+
+glm::vec3 TriangleRays::local(const glm::dvec3 &p) const
+{
+    return glm::vec3(p - m_origin);
 }
 
 void TriangleRays::commit()
@@ -91,22 +123,36 @@ void TriangleRays::commit()
         api().commit(m_scene);
 }
 
-bool TriangleRays::intersect(const glm::vec3 &org, const glm::vec3 &dir, float tnear, float tfar,
+namespace {
+
+/// A ray parameter as Embree's float: +inf stays +inf.
+float toFloatT(double t)
+{
+    return std::isfinite(t) ? float(t) : std::numeric_limits<float>::infinity();
+}
+
+}  // namespace
+
+bool TriangleRays::intersect(const glm::dvec3 &org, const glm::dvec3 &dir, double tnear, double tfar,
                              unsigned mask, Hit &hit) const
 {
     if (!m_any)
         return false;
     PhongRaysHit h;
-    if (!api().intersect(m_scene, &org.x, &dir.x, tnear, tfar, mask, &h))
+    const glm::vec3 o = local(org), d(dir);
+    if (!api().intersect(m_scene, &o.x, &d.x, float(tnear), toFloatT(tfar), mask, &h))
         return false;
     hit = Hit {h.geomId, h.primId, h.t, h.u, h.v};
     return true;
 }
 
-bool TriangleRays::occluded(const glm::vec3 &org, const glm::vec3 &dir, float tnear, float tfar,
+bool TriangleRays::occluded(const glm::dvec3 &org, const glm::dvec3 &dir, double tnear, double tfar,
                             unsigned mask) const
 {
-    return m_any && api().occluded(m_scene, &org.x, &dir.x, tnear, tfar, mask) != 0;
+    if (!m_any)
+        return false;
+    const glm::vec3 o = local(org), d(dir);
+    return api().occluded(m_scene, &o.x, &d.x, float(tnear), toFloatT(tfar), mask) != 0;
 }
 
 void TriangleRays::occludedMany(size_t count, const float *org, const float *dir, const float *tnear,

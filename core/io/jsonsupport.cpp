@@ -13,6 +13,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <optional>
 
 namespace core::jsonio {
@@ -104,7 +105,10 @@ public:
     bool boolean(bool v) override { return scalar(Json(v)); }
     bool number_integer(number_integer_t v) override { return scalar(Json(v)); }
     bool number_unsigned(number_unsigned_t v) override { return scalar(Json(v)); }
-    bool number_float(number_float_t v, const string_t &) override { return scalar(Json(v)); }
+    bool number_float(number_float_t v, const string_t &text) override
+    {
+        return scalar(Json(v == 0.0 ? underflowed(text, v) : v));
+    }
     bool string(string_t &v) override { return scalar(Json(std::move(v))); }
     bool binary(binary_t &) override { return scalar(Json(nullptr)); }  // not in JSON text
     bool start_object(std::size_t) override { return open(true); }
@@ -160,6 +164,20 @@ public:
     std::string m_errorWhat;
 
 private:
+    /// A literal that is not zero but underflows to 0 (1e-400) is read as the smallest
+    /// subnormal of its sign, as 4.9e-324 is: one rule for every tiny number, so an integer
+    /// field refuses both and a coefficient reads both as (nearly) 0 (docs/numerics.md).
+    static double underflowed(const string_t &text, double zero)
+    {
+        for (const char c : text) {
+            if (c == 'e' || c == 'E')
+                break;
+            if (c >= '1' && c <= '9')
+                return std::copysign(std::numeric_limits<double>::denorm_min(), text[0] == '-' ? -1.0 : 1.0);
+        }
+        return zero;
+    }
+
     struct Frame
     {
         Json *value;

@@ -289,6 +289,8 @@ Terms<T> shadeLight(const MaterialT<T> &m, const LightT<T> &light, V3<T> p, V3<T
     if (!(nl > T(0)) || fspot == T(0))
         return t;  // light behind the surface or outside the cone: no diffuse, no specular
     const T scale = fatt * fspot;
+    if (!(scale > T(0)))
+        return t;  // f_att underflowed: no light arrives (and 0 · (kd ⊙ I overflowed) is no NaN)
     t.diffuse = scale * (m.kd * light.I * nl);
     if (v == V3<T>(T(0)))
         return t;
@@ -301,7 +303,9 @@ Terms<T> shadeLight(const MaterialT<T> &m, const LightT<T> &light, V3<T> p, V3<T
         const V3<T> h = safeNormalize(l + v);
         specC = h == V3<T>(T(0)) ? T(1) : oneMinusCos(n, h);
     }
-    t.specular = scale * (m.ks * light.I * powCosine(specC, m.alpha));
+    const T lobe = powCosine(specC, m.alpha);
+    if (lobe > T(0))  // a zero lobe gives 0 even where ks ⊙ I overflowed to inf
+        t.specular = scale * (m.ks * light.I * lobe);
     return t;
 }
 

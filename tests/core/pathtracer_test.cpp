@@ -372,6 +372,24 @@ TEST(PathTracerDeterminism, theSameSceneAndSampleCountGiveTheSameImageWhateverTh
     EXPECT_NE(traced(s, other, 8)->meanRadiance(), first);  // the seed is the only source of change
 }
 
+/// An enabled light of intensity 0 adds nothing to any path, so the image is the same to the
+/// bit with it, in front of the other lights or after them: it draws no random numbers.
+TEST(PathTracerDeterminism, anEnabledLightOfIntensityZeroLeavesTheNoisePatternUnchanged)
+{
+    const Scene s = cornell();
+    const std::vector<double> plain = traced(s, small(16, 12, 4), 4)->meanRadiance();
+    Light dark;
+    dark.type = LightType::Point;
+    dark.position = Vec3(0.5, 0.5, 0.5);
+    dark.intensity = Color(0.0);
+    dark.radius = 0.1;
+    for (bool first : {true, false}) {
+        Scene d = s;
+        d.lights.insert(first ? d.lights.begin() : d.lights.end(), dark);
+        EXPECT_EQ(traced(d, small(16, 12, 4), 4)->meanRadiance(), plain) << (first ? "first" : "last");
+    }
+}
+
 /// The RMSE between two renders of n paths per pixel with different seeds: √2 times the RMSE
 /// of one against the exact image (the two are independent and unbiased).
 double rmseBetweenSeeds(const Scene &s, int w, int h, int n)
@@ -622,6 +640,50 @@ TEST(PathTracerNumerics, theNonFiniteCounterStaysZeroAtTheExtremes)
             ASSERT_TRUE(std::isfinite(x)) << c.name;
         for (float x : t->image().rgba)
             ASSERT_TRUE(std::isfinite(x)) << c.name;
+    }
+}
+
+/// The two scenes of issue 30 that dropped paths: a mirror ball (km 2) under an environment of
+/// 1e308, and a light of 1e308 on a kd of 1e308 with attenuation 1e-308. Every path has a
+/// finite value (a radiance beyond the largest double is that double, which clamps to 1), so
+/// the ball is white, as the local renderer draws it, not the background.
+TEST(PathTracerNumerics, radianceBeyondTheLargestDoubleIsKeptAndClampsToOneNotDropped)
+{
+    Scene mirror = globalScene(4, Color(1e308));
+    mirror.camera.eye = Vec3(0.0, 0.0, 3.0);
+    mirror.camera.target = Vec3(0.0);
+    Object ball = sphere(Vec3(0.0), 1.0);
+    ball.material = matte(Color(0.0));
+    ball.material.km = Color(2.0);
+    mirror.objects = {ball};
+    mirror.lights = {ambientLight(Color(0.1))};
+
+    Scene hot = globalScene(4);
+    hot.camera = mirror.camera;
+    Object hotBall = sphere(Vec3(0.0), 1.0);
+    hotBall.material = matte(Color(1e308));
+    hotBall.material.km = Color(0.5);
+    Object floor = plane(Vec3(0.0, -1.0, 0.0), Vec3(0.0), 5.0);
+    floor.material = matte(Color(0.5, 0.0, 0.2));  // zero channels: 0 · (1e308 · 1e308) must stay 0
+    hot.objects = {hotBall, floor};
+    Light lamp;
+    lamp.type = LightType::Point;
+    lamp.position = Vec3(1.0, 2.0, 2.0);
+    lamp.intensity = Color(1e308);
+    lamp.attenuation = Vec3(1e-308, 0.0, 0.0);
+    hot.lights = {lamp};
+
+    for (const Scene *s : {&mirror, &hot}) {
+        const auto t = traced(*s, small(16, 16, 4), 4);
+        EXPECT_EQ(t->stats().nonFinitePaths, 0);
+        for (double x : t->meanRadiance())
+            ASSERT_TRUE(std::isfinite(x));
+        const core::Image image = t->image();
+        const float *centre = image.pixel(8, 8);
+        EXPECT_EQ(centre[0], 1.0f);
+        EXPECT_EQ(centre[1], 1.0f);
+        EXPECT_EQ(centre[2], 1.0f);
+        EXPECT_EQ(centre[3], 1.0f);
     }
 }
 

@@ -1127,6 +1127,40 @@ TEST(SceneIlluminationRejects, unknownModelBouncesOutsideZeroToSixtyFourNegative
     expectRejected(j, "objects[0].material.km", "must be an array of 3 numbers");
 }
 
+/// One rule for every tiny literal: 1e-400, which underflows to 0 in double, is read as the
+/// smallest subnormal of its sign, as 4.9e-324 is. So an integer field refuses both, a
+/// coefficient reads both as that subnormal, and a negative one is refused as negative.
+TEST(SceneIlluminationRejects, aLiteralThatUnderflowsIsReadAsTheSmallestSubnormalNotAsZero)
+{
+    const std::string text = base().dump();
+    const auto with = [&](const std::string &from, const std::string &to) {
+        std::string t = text;
+        const size_t at = t.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        return t.replace(at, from.size(), to);
+    };
+    const std::string objects = "\"objects\":";
+    for (const char *tiny : {"1e-400", "4.9e-324", "0.00001e-399"}) {
+        const core::Result<Scene> r =
+            parseScene(with(objects, std::string("\"illumination\":{\"bounces\":") + tiny + "}," + objects),
+                       "scene.json");
+        ASSERT_FALSE(r.ok()) << tiny;
+        EXPECT_EQ(r.error().where, "illumination.bounces") << tiny;
+        EXPECT_EQ(r.error().reason, "must be an integer") << tiny;
+    }
+    for (const char *zero : {"0e-400", "0.0", "-0.0e5"}) {
+        const Scene s =
+            mustParse(with(objects, std::string("\"illumination\":{\"bounces\":") + zero + "}," + objects));
+        EXPECT_EQ(s.illumination.bounces, 0) << zero;
+    }
+    const Scene tiny = mustParse(with(objects, "\"illumination\":{\"environment\":[1e-400, 0, 0]}," + objects));
+    EXPECT_EQ(tiny.illumination.environment.x, std::numeric_limits<double>::denorm_min());
+    const core::Result<Scene> negative =
+        parseScene(with(objects, "\"illumination\":{\"environment\":[-1e-400, 0, 0]}," + objects), "scene.json");
+    ASSERT_FALSE(negative.ok());
+    EXPECT_EQ(negative.error().reason, "must not be negative");
+}
+
 TEST(SceneIlluminationRejects, validateSceneHoldsAnEditedSceneToTheSameRules)
 {
     Scene s = mustParse(kBase);

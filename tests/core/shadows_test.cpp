@@ -726,21 +726,23 @@ TEST(ShadowPolygons, aCubeReachingPastTheLightsNearSideFallsBackToSampling)
 TEST(ShadowMeshes, everyBatchOfMeshRaysAnswersAsOneRayAtATime)
 {
     const core::Mesh cube = core::makeCube();
-    std::vector<glm::vec3> world;
+    std::vector<glm::dvec3> world;
     for (const glm::vec3 &v : cube.positions)
-        world.push_back(v * 0.5f + glm::vec3(0.0f, 2.0f, 0.0f));
+        world.push_back(glm::dvec3(v) * 0.5 + glm::dvec3(0.0, 2.0, 0.0));
     core::TriangleRays rays;
     ASSERT_TRUE(rays.add(0, world, cube.indices));
     rays.commit();
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
     for (size_t count : {size_t(1), size_t(7), size_t(37), size_t(300)}) {
-        std::vector<float> org, dir, tnear, tfar;
+        std::vector<float> org, orgLocal, dir, tnear, tfar;
         for (size_t i = 0; i < count; ++i) {
             const glm::vec3 o(2.0f * u(rng), 0.0f, 2.0f * u(rng));
             const glm::vec3 d =
                 glm::normalize(glm::vec3(0.0f, 2.0f, 0.0f) + 0.8f * glm::vec3(u(rng), u(rng), u(rng)) - o);
             org.insert(org.end(), {o.x, o.y, o.z});
+            const glm::vec3 ol = rays.local(glm::dvec3(o));  // occludedMany's frame
+            orgLocal.insert(orgLocal.end(), {ol.x, ol.y, ol.z});
             dir.insert(dir.end(), {d.x, d.y, d.z});
             tnear.push_back(1e-4f);
             tfar.push_back(i % 5 == 0 ? 1.0f : 10.0f);  // some stop short of the cube
@@ -748,8 +750,8 @@ TEST(ShadowMeshes, everyBatchOfMeshRaysAnswersAsOneRayAtATime)
         std::vector<unsigned char> one(count);
         int hits = 0;
         for (size_t i = 0; i < count; ++i) {
-            one[i] = rays.occluded(glm::vec3(org[3 * i], org[3 * i + 1], org[3 * i + 2]),
-                                   glm::vec3(dir[3 * i], dir[3 * i + 1], dir[3 * i + 2]), tnear[i], tfar[i])
+            one[i] = rays.occluded(glm::dvec3(org[3 * i], org[3 * i + 1], org[3 * i + 2]),
+                                   glm::dvec3(dir[3 * i], dir[3 * i + 1], dir[3 * i + 2]), tnear[i], tfar[i])
                          ? 1
                          : 0;
             hits += one[i];
@@ -761,8 +763,91 @@ TEST(ShadowMeshes, everyBatchOfMeshRaysAnswersAsOneRayAtATime)
         using B = core::TriangleRays::Batch;
         for (B b : {B::Single, B::Stream, B::Packet4, B::Packet8, B::Packet16}) {
             std::vector<unsigned char> many(count, 7);
-            rays.occludedMany(count, org.data(), dir.data(), tnear.data(), tfar.data(), many.data(), b);
+            rays.occludedMany(count, orgLocal.data(), dir.data(), tnear.data(), tfar.data(), many.data(), b);
             EXPECT_EQ(many, one) << "batch " << int(b) << ", " << count << " rays";
+        }
+    }
+}
+
+/// A scene with mesh occluders and a mesh floor, moved by `shift` (camera, lights, objects).
+Scene shiftedMeshScene(std::mt19937_64 &rng, core::MeshList &meshes)
+{
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Scene s;
+    Light ambient;
+    ambient.type = LightType::Ambient;
+    ambient.intensity = Vec3(0.1);
+    Light key = sphereLight(Vec3(2.0 * u(rng), 4.0 + u(rng), 2.0 * u(rng)), 0.3 + 0.3 * u(rng));
+    Light sun;
+    sun.type = LightType::Directional;
+    sun.direction = Vec3(u(rng), -1.5, u(rng));
+    sun.intensity = Vec3(0.5);
+    sun.shadows = true;
+    s.lights = {ambient, key, sun};
+    Object mesh;
+    mesh.geometry.kind = core::GeometryKind::File;
+    mesh.geometry.file = "cube.obj";
+    Object caster = mesh, floor = mesh, ball = mesh;
+    // A box standing on the floor (turned about y) and a tessellated ball resting on it: the
+    // contact lines and the ball's terminator are where a ray's start offset shows.
+    caster.transform.translate = Vec3(0.5 * u(rng), 0.5, 0.5 * u(rng));
+    caster.transform.rotateDeg = Vec3(0.0, 45.0 * u(rng), 0.0);
+    caster.transform.scale = Vec3(0.5);
+    floor.transform.scale = Vec3(4.0, 1.0, 4.0);  // a mesh square that receives the shadows
+    ball.transform.translate = Vec3(-1.2, 0.4, 0.8 * u(rng));
+    ball.transform.scale = Vec3(0.4);
+    s.objects = {caster, floor, ball};
+    s.camera.eye = Vec3(1.5 * u(rng), 5.0, 6.0);
+    s.camera.target = Vec3(0.0);
+    s.camera.fovYDeg = 40.0;
+    meshes = core::shareMeshes({core::makeCube(), core::makePlane(), core::makeSphere(48)});
+    return s;
+}
+
+Scene shifted(Scene s, const Vec3 &by)
+{
+    s.camera.eye += by;
+    s.camera.target += by;
+    for (Light &l : s.lights)
+        l.position += by;
+    for (Object &o : s.objects)
+        o.transform.translate += by;
+    return s;
+}
+
+/// CONTRACT §4 promises V within 1/255 wherever the scene is: random scenes of mesh occluders
+/// over a mesh floor, lit by a sphere light and a sun, moved by 10³, 10⁴ and 10⁸ along a
+/// diagonal, match the unmoved render within one 8-bit step on 99.9 % of the pixels and differ
+/// nowhere by more than one step (docs/numerics.md, "Meshes far from the origin": from 1e10 on,
+/// the double rounding of the move itself shows).
+TEST(ShadowMeshes, meshShadowsAreInvariantUnderTranslationsOfTenToTheThreeAndFour)
+{
+    std::mt19937_64 rng(30);
+    core::CpuRenderOptions o;
+    o.width = 96;
+    o.height = 72;
+    for (int trial = 0; trial < 3; ++trial) {
+        core::MeshList meshes;
+        const Scene base = shiftedMeshScene(rng, meshes);
+        o.meshes = &meshes;
+        const std::vector<std::uint8_t> ref = core::renderCpu(base, o).toRgba8();
+        int shadowed = 0;
+        for (size_t k = 0; k < ref.size(); k += 4)
+            shadowed += ref[k] < 40 ? 1 : 0;
+        EXPECT_GT(shadowed, 20) << "trial " << trial << ": the scene should show shadows";
+        for (double shift : {1e3, 1e4, 1e8}) {
+            const std::vector<std::uint8_t> moved =
+                core::renderCpu(shifted(base, Vec3(shift, 0.5 * shift, -0.7 * shift)), o).toRgba8();
+            int off = 0, worst = 0;
+            for (size_t k = 0; k < ref.size(); k += 4) {
+                int d = 0;
+                for (size_t c = 0; c < 3; ++c)
+                    d = std::max(d, std::abs(int(ref[k + c]) - int(moved[k + c])));
+                off += d > 1 ? 1 : 0;
+                worst = std::max(worst, d);
+            }
+            EXPECT_LE(off, int(0.001 * o.width * o.height)) << "trial " << trial << ", shift " << shift;
+            EXPECT_LE(worst, 1) << "trial " << trial << ", shift " << shift;  // before: up to 70/255 at 1e4
         }
     }
 }
