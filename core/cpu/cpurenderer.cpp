@@ -517,7 +517,7 @@ private:
             }
             if (!pixelMeetsAnything) {
                 for (int k = 0; k < 3; ++k)
-                    px[k] = float(m_background[k]);
+                    px[k] = float(m_options.linear ? m_scene.background[k] : m_background[k]);
                 px[3] = 0.0f;
                 continue;
             }
@@ -530,14 +530,14 @@ private:
                 Hit<T> hit;
                 if (!trace(d, x, y, hit)) {
                     for (int c = 0; c < 3; ++c)
-                        acc[c] += m_background[c];
+                        acc[c] += m_scene.background[c];
                     continue;
                 }
                 covered += 1.0;
                 if (m_options.termView == TermView::Visibility) {
                     const double vis = shownVisibility(hit);
                     for (int c = 0; c < 3; ++c)
-                        acc[c] += encodeChannel(vis, m_scene.encoding);
+                        acc[c] += vis;
                     continue;
                 }
                 Terms<T> terms;
@@ -552,10 +552,11 @@ private:
                 }
                 const V3<T> value = selectTerm(terms);
                 for (int c = 0; c < 3; ++c)
-                    acc[c] += encodeChannel(double(value[c]), m_scene.encoding);
+                    acc[c] += double(value[c]);
             }
+            // CONTRACT §3: the mean of the samples' linear values, then clamped and encoded.
             for (int k = 0; k < 3; ++k)
-                px[k] = float(acc[k] * invN);
+                px[k] = float(m_options.linear ? acc[k] * invN : encodeChannel(acc[k] * invN, m_scene.encoding));
             px[3] = float(covered * invN);
         }
     }

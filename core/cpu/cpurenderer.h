@@ -25,6 +25,9 @@ struct CpuRenderOptions
     /// Optional per-object meshes for File geometry (index = object index; no set, no handle
     /// or an empty mesh = object skipped). Builtins ignore it.
     const MeshList *meshes = nullptr;
+    /// The pixel means before clamping and encoding (linear radiance, CONTRACT §3's float
+    /// output) instead of the final values.
+    bool linear = false;
 };
 
 /// Most samples per pixel the CPU renderer takes (a 64 × 64 grid); more count as this many.
@@ -46,9 +49,9 @@ std::vector<glm::dvec2> stratifiedSamples(int n);
 /// where no light of L arrives whatever V is; V = 1 (white) when L's shadows are off or
 /// there is no such light.
 /// Alpha is 1 where an object covers the pixel sample(s) (fraction for several samples), else 0.
-/// With several samples (at stratifiedSamples(n)), every sample is clamped and encoded on its
-/// own (it is a final value of CONTRACT §1, background included) and the pixel is the mean of
-/// its samples' final values.
+/// With several samples (at stratifiedSamples(n)), the pixel is the mean of its samples'
+/// linear, unclamped values (background included), then clamped and encoded (CONTRACT §3; the
+/// visibility view: the mean V, then encoded). `options.linear`: the mean itself.
 Image renderCpu(const Scene &scene, const CpuRenderOptions &options);
 
 /// renderCpu's image quantised to 8 bits (quantizeRgba8, the values of Image::toRgba8), each

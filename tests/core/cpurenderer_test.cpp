@@ -176,31 +176,47 @@ TEST(CpuRenderer, stratifiedSamplesAreCentresOfEqualAreaCells)
     EXPECT_EQ(four[3], glm::dvec2(0.75, 0.75));
 }
 
-TEST(CpuRenderer, fourSamplesEqualMeanOfSubPixelSamples)
+TEST(CpuRenderer, fourSamplesAreTheEncodedMeanOfTheLinearSubPixelSamples)
 {
     // With 4 samples a pixel's samples sit at the centres of its 2×2 quarters, which are the
-    // pixel centres of the same view at twice the resolution.
+    // pixel centres of the same view at twice the resolution. CONTRACT §3: the pixel is the mean
+    // of the samples' linear, unclamped values, then clamped and encoded; the lights are made
+    // four times brighter so that the silhouettes are overexposed edges, where clamping each
+    // sample first would give a darker value.
     core::Scene s = core::defaultScene();
-    s.encoding = core::Encoding::Srgb;  // averaging happens after encoding
+    s.encoding = core::Encoding::Srgb;
+    for (core::Light &l : s.lights)
+        l.intensity *= 4.0;
     const int w = 80, h = 60;
     const Image four = render(s, w, h, 4);
-    const Image fine = render(s, 2 * w, 2 * h, 1);
-    int compared = 0, silhouette = 0;
+    core::CpuRenderOptions linear;
+    linear.width = 2 * w;
+    linear.height = 2 * h;
+    linear.linear = true;
+    const Image fine = core::renderCpu(s, linear);
+    int compared = 0, silhouette = 0, overexposedEdges = 0;
     for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i) {
-            float mean[4] = {0, 0, 0, 0};
+            double mean[4] = {0, 0, 0, 0};
+            bool clips = false;
             for (int dj = 0; dj < 2; ++dj)
                 for (int di = 0; di < 2; ++di)
-                    for (int k = 0; k < 4; ++k)
-                        mean[k] += 0.25f * fine.pixel(2 * i + di, 2 * j + dj)[k];
-            if (std::abs(mean[3] - four.pixel(i, j)[3]) > 1e-6f) {
+                    for (int k = 0; k < 4; ++k) {
+                        const float x = fine.pixel(2 * i + di, 2 * j + dj)[k];
+                        mean[k] += 0.25 * double(x);
+                        clips = clips || (k < 3 && x > 1.0f);
+                    }
+            if (std::abs(float(mean[3]) - four.pixel(i, j)[3]) > 1e-6f) {
                 ++silhouette;  // a sample on the very edge may fall either way in rounding
                 continue;
             }
-            for (int k = 0; k < 4; ++k)
-                ASSERT_NEAR(four.pixel(i, j)[k], mean[k], 2e-6f) << i << "," << j;
+            overexposedEdges += clips && mean[3] > 0.1 && mean[3] < 0.9;
+            for (int k = 0; k < 3; ++k)
+                ASSERT_NEAR(four.pixel(i, j)[k], core::encodeChannel(mean[k], s.encoding), 2e-6) << i << "," << j;
+            ASSERT_NEAR(four.pixel(i, j)[3], mean[3], 2e-6) << i << "," << j;
             ++compared;
         }
+    EXPECT_GT(overexposedEdges, 5);
     EXPECT_LE(silhouette, 2);
     EXPECT_GT(compared, w * h - 3);
     // And the sampled image really is anti-aliased: some pixels are partly covered.
