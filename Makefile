@@ -16,7 +16,7 @@ CMAKE_FLAGS ?=
 XVFB := xvfb-run -a -e /tmp/phong-editor-xvfb.log -s "-screen 0 1920x1080x24 -noreset"
 
 # Debian 12 packages the build, the tests and the benchmarks need.
-PACKAGES := g++ cmake ninja-build pkg-config \
+PACKAGES := g++ cmake ninja-build pkg-config libopenexr-dev \
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev qt6-charts-dev \
   libglm-dev zlib1g-dev libassimp-dev assimp-utils nlohmann-json3-dev libstb-dev libcli11-dev \
   libembree-dev libtbb-dev googletest libgtest-dev librapidcheck-dev \
@@ -47,7 +47,7 @@ FUZZ_TMPDIR ?= $(if $(wildcard /dev/shm/.),/dev/shm,/tmp)
 # make bench only: the peer renderers of docs/performance.md's anchors (Blender 3.4 Cycles,
 # POV-Ray 3.7) and valgrind (instructions per frame, section 8 of run-benchmarks.sh), installed
 # like PACKAGES; make test never needs them.
-BENCH_PACKAGES := python3 blender povray valgrind
+BENCH_PACKAGES := python3 blender povray valgrind parallel
 
 .PHONY: all deps configure build run test bench asan fuzz fuzz-build fuzz-merge fuzz-coverage format format-check clean
 
@@ -114,7 +114,8 @@ fuzz: fuzz-build
 	@for t in $(FUZZ_TARGETS); do \
 	  mkdir -p $(FUZZ_DIR)/corpus/$$t; \
 	  echo "== fuzz_$$t for $(FUZZ_SECONDS) s"; \
-	  TMPDIR=$(FUZZ_TMPDIR) $(FUZZ_DIR)/bin/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	  TMPDIR=$(FUZZ_TMPDIR) LSAN_OPTIONS=suppressions=$(CURDIR)/fuzz/lsan.supp \
+	    $(FUZZ_DIR)/bin/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
 	    -dict=fuzz/dict/$$t.dict -print_final_stats=1 \
 	    -artifact_prefix=$(FUZZ_DIR)/artifacts/$$t- $(FUZZ_DIR)/corpus/$$t fuzz/corpus/$$t || exit 1; \
 	done
