@@ -179,6 +179,22 @@ struct PathTracer::Impl
 
     void prepare()
     {
+        prepareScene();
+        const size_t n = size_t(options.width) * size_t(options.height);
+        mean.assign(3 * n, 0.0);
+        for (int r = 0; r < kReplicates; ++r) {
+            repMean[r].assign(3 * n, 0.0);
+            repCount[r].assign(n, 0);
+        }
+        count.assign(n, 0);
+        covered.assign(n, 0);
+        passValue.assign(3 * n, 0.0);
+        passState.assign(n, 0);
+    }
+
+    /// Everything but the per-pixel accumulation: the lights, the surfaces, the camera, the cells.
+    void prepareScene()
+    {
         bounces = options.bounces >= 0 ? std::min(options.bounces, kMaxBounces) : scene.illumination.bounces;
         bounces = std::clamp(bounces, 0, kMaxBounces);
         // A light of intensity 0 adds exactly 0 (shadeLight's terms are products with I): it is
@@ -203,18 +219,8 @@ struct PathTracer::Impl
             addObject(i, scene.objects[i]);
         meshRays.commit();
 
-        cells = stratifiedSamples(options.samples);
+        cells = stratifiedSamples(options.strata > 0 ? options.strata : options.firstSample + options.samples);
         order = stratumOrder(int(cells.size()));
-        const size_t n = size_t(options.width) * size_t(options.height);
-        mean.assign(3 * n, 0.0);
-        for (int r = 0; r < kReplicates; ++r) {
-            repMean[r].assign(3 * n, 0.0);
-            repCount[r].assign(n, 0);
-        }
-        count.assign(n, 0);
-        covered.assign(n, 0);
-        passValue.assign(3 * n, 0.0);
-        passState.assign(n, 0);
     }
 
     void addObject(size_t index, const Object &object)
@@ -490,18 +496,26 @@ struct PathTracer::Impl
         return saturated(L);
     }
 
-    void traceRow(int j, int sample)
+    /// Path `sample` of pixel (i, j) (its cell, its random numbers); `state` 2 when non-finite.
+    Color pathAt(int i, int j, int sample, unsigned char &state) const
     {
         const glm::dvec2 cell = cells[size_t(order[size_t(sample % int(cells.size()))])];
         const double y = 1.0 - 2.0 * (double(j) + cell.y) / double(options.height);
+        const size_t px = size_t(j) * size_t(options.width) + size_t(i);
+        const double x = 2.0 * (double(i) + cell.x) / double(options.width) - 1.0;
+        const PathSamples xi(options.seed, px, sample, int(lights.size()) + 2);
+        const Color c = tracePath(x, y, xi, state);
+        if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z))
+            state = 2;
+        return c;
+    }
+
+    void traceRow(int j, int sample)
+    {
         for (int i = 0; i < options.width; ++i) {
             const size_t px = size_t(j) * size_t(options.width) + size_t(i);
-            const double x = 2.0 * (double(i) + cell.x) / double(options.width) - 1.0;
-            const PathSamples xi(options.seed, px, sample, int(lights.size()) + 2);
             unsigned char state = 0;
-            const Color c = tracePath(x, y, xi, state);
-            if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z))
-                state = 2;
+            const Color c = pathAt(i, j, sample, state);
             passState[px] = state;
             passValue[3 * px] = c.x;
             passValue[3 * px + 1] = c.y;
@@ -511,7 +525,7 @@ struct PathTracer::Impl
 
     bool runPass(const std::atomic<bool> *cancel)
     {
-        const int sample = passes;
+        const int sample = options.firstSample + passes;
         std::atomic<bool> stopped {false};
         auto body = [&](const tbb::blocked_range<int> &rows) {
             for (int j = rows.begin(); j != rows.end(); ++j) {
@@ -629,6 +643,88 @@ int PathTracer::width() const
 int PathTracer::height() const
 {
     return m_impl->options.height;
+}
+
+PathTraceStats renderPathTracedRows(const Scene &scene, const PathTraceOptions &options,
+                                    const PathTraceRowSink &sink, const std::atomic<bool> *cancel)
+{
+    PathTracer::Impl m;
+    m.scene = scene;
+    m.options = options;
+    m.options.width = std::max(options.width, 1);
+    m.options.height = std::max(options.height, 1);
+    m.prepareScene();
+    const int w = m.options.width, h = m.options.height;
+    const int first = std::max(0, options.firstSample), n = std::max(1, options.samples);
+    std::vector<double> rowNoise(size_t(h), 0.0);
+    std::vector<long long> rowTerms(size_t(h), 0);
+    std::atomic<long long> nonFinite {0};
+    std::atomic<int> rowsDone {0};
+    auto body = [&](const tbb::blocked_range<int> &rows) {
+        thread_local std::vector<double> means;
+        thread_local std::vector<float> coverage;
+        means.resize(3 * size_t(w));
+        coverage.resize(size_t(w));
+        for (int j = rows.begin(); j != rows.end(); ++j) {
+            if (cancel && cancel->load(std::memory_order_relaxed))
+                return;
+            long long bad = 0;
+            for (int i = 0; i < w; ++i) {
+                // As PathTracer's passes, per pixel: Welford's running means over every path and
+                // over each replicate's, in path order, so the means are the same to the bit.
+                double mean[3] = {0.0, 0.0, 0.0}, rep[kReplicates][3] = {};
+                int count = 0, covered = 0, repCount[kReplicates] = {};
+                for (int k = first; k < first + n; ++k) {
+                    unsigned char state = 0;
+                    const Color c = m.pathAt(i, j, k, state);
+                    if (state == 2) {
+                        ++bad;
+                        continue;
+                    }
+                    const int kr = ++repCount[k % kReplicates];
+                    ++count;
+                    covered += state;
+                    for (int ch = 0; ch < 3; ++ch) {
+                        mean[ch] += (c[ch] - mean[ch]) / double(count);
+                        rep[k % kReplicates][ch] += (c[ch] - rep[k % kReplicates][ch]) / double(kr);
+                    }
+                }
+                for (int ch = 0; ch < 3; ++ch)
+                    means[3 * size_t(i) + size_t(ch)] = count > 0 ? mean[ch] : scene.background[ch];
+                coverage[size_t(i)] = count > 0 ? float(double(covered) / double(count)) : 0.0f;
+                const double n0 = repCount[0], n1 = repCount[1];
+                if (n0 > 0.0 && n1 > 0.0) {
+                    for (int ch = 0; ch < 3; ++ch) {
+                        const double d = rep[0][ch] - rep[1][ch];
+                        rowNoise[size_t(j)] += d * d * (n0 * n1) / ((n0 + n1) * (n0 + n1));
+                    }
+                    rowTerms[size_t(j)] += 3;
+                }
+            }
+            nonFinite += bad;
+            sink(j, means.data(), coverage.data());
+            ++rowsDone;
+        }
+    };
+    if (options.threads > 0) {
+        tbb::task_arena arena(options.threads);
+        arena.execute([&] { tbb::parallel_for(tbb::blocked_range<int>(0, h, 1), body); });
+    } else {
+        tbb::parallel_for(tbb::blocked_range<int>(0, h, 1), body);
+    }
+    PathTraceStats st;
+    const bool complete = rowsDone.load() == h;
+    st.passes = complete ? n : 0;
+    st.paths = (long long)rowsDone.load() * w * n;
+    st.nonFinitePaths = nonFinite.load();
+    double sum = 0.0;
+    long long terms = 0;
+    for (int j = 0; j < h; ++j) {
+        sum += rowNoise[size_t(j)];
+        terms += rowTerms[size_t(j)];
+    }
+    st.noise = terms ? std::sqrt(sum / double(terms)) : 0.0;
+    return st;
 }
 
 Image renderPathTraced(const Scene &scene, const PathTraceOptions &options, PathTraceStats *stats,

@@ -32,6 +32,13 @@ struct PathTraceOptions
     /// cells as core::stratifiedSamples does (§3) and path k goes through the centre of cell
     /// order(k); passes beyond it start over. 1 = the pixel centre.
     int samples = 1;
+    /// The pixel's area is cut into this many cells (core::stratifiedSamples); 0: `samples` (plus
+    /// firstSample). A render split over machines gives every part the whole render's count, so
+    /// that its paths are those of the single render (CONTRACT §5, docs/global-illumination.md).
+    int strata = 0;
+    /// The first path of each pixel's deterministic sequence (CONTRACT §5 --first-sample): the
+    /// render computes paths firstSample … firstSample + samples − 1.
+    int firstSample = 0;
     int bounces = -1;  ///< B; −1: the scene's illumination.bounces
     int threads = 0;   ///< 0 = every hardware thread (TBB)
     std::uint64_t seed = 0;
@@ -84,7 +91,24 @@ public:
 private:
     struct Impl;
     std::unique_ptr<Impl> m_impl;
+    friend PathTraceStats renderPathTracedRows(const Scene &, const PathTraceOptions &,
+                                               const std::function<void(int, const double *, const float *)> &,
+                                               const std::atomic<bool> *);
 };
+
+/// Called once per row j (on a worker thread, rows in any order, each once) with the row's
+/// pixel means of the linear radiance (3 doubles a pixel; `background` where no path counted)
+/// and the fraction of paths whose camera ray met an object (1 float a pixel).
+using PathTraceRowSink = std::function<void(int j, const double *meanRgb, const float *coverage)>;
+
+/// The bounded-memory render of `options.samples` paths per pixel, from path
+/// `options.firstSample` on: every pixel's paths are traced one after the other on one worker
+/// and their mean handed to `sink` row by row, so no per-pixel state outlives its row (the
+/// memory is the caller's output plus a few rows per worker; docs/performance.md). The means
+/// are those PathTracer gives after as many passes, to the bit. Returns the stats; `cancel`
+/// stops between rows (the rows not yet done are never handed over).
+PathTraceStats renderPathTracedRows(const Scene &scene, const PathTraceOptions &options,
+                                    const PathTraceRowSink &sink, const std::atomic<bool> *cancel = nullptr);
 
 /// Called on the rendering thread after every pass with the stats so far.
 using PathTraceProgress = std::function<void(const PathTraceStats &)>;

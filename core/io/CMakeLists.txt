@@ -4,7 +4,10 @@ file(GLOB PHONG_IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(phong_io STATIC ${PHONG_IO_SOURCES})
 # zlib (Debian zlib1g-dev) compresses PNG data (imageio.cpp); TBB filters its rows in parallel.
 find_package(ZLIB REQUIRED)
-target_link_libraries(phong_io PUBLIC phong_core PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB TBB::tbb phong_module)
+# OpenEXR (Debian libopenexr-dev): the .exr float output of phong-render (floatimage.cpp).
+find_package(OpenEXR CONFIG REQUIRED)
+target_link_libraries(phong_io PUBLIC phong_core PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB TBB::tbb phong_module
+                      OpenEXR::OpenEXR)
 
 # Assimp (Debian libassimp-dev) is in the module phong_assimp (lib/libphong_assimp.so): every
 # Assimp call (assimp/assimpmodule.cpp), loaded by modelimport.cpp the first time a model is

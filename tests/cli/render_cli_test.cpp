@@ -1,8 +1,10 @@
 // phong-render as a user runs it (CONTRACT §3): build/bin/phong-render started with
 // posix_spawn, its exit status, stdout and stderr captured. Every failure must exit 2 with one
 // stderr line naming the file, and never leave an OUT file behind (nor touch an existing one).
+#include "core/io/floatimage.h"
 #include "core/io/imageio.h"
 #include "core/io/sceneio.h"
+#include "core/model/phongshading.h"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +15,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -698,5 +701,126 @@ TEST_F(RenderCli, badIlluminationArgumentsExitTwoWithUsage)
         EXPECT_EQ(r.status, 2) << args[3];
         EXPECT_NE(r.err.find("usage:"), std::string::npos) << r.err;
         EXPECT_FALSE(exists(out));
+    }
+}
+
+namespace {
+
+/// The default scene under global illumination with a sphere light casting soft shadows: noisy
+/// at 64 paths, so that a split whose paths were not the single render's would show.
+std::string noisyGlobalSceneText()
+{
+    core::Scene s = core::defaultScene();
+    s.illumination.model = core::IlluminationModel::Global;
+    s.illumination.bounces = 2;
+    for (core::Light &l : s.lights)
+        if (l.type == core::LightType::Point) {
+            l.shadows = true;
+            l.radius = 0.5;
+        }
+    return core::writeScene(s);
+}
+
+int largestDifference(const core::Image &a, const core::Image &b)
+{
+    const std::vector<std::uint8_t> x = a.toRgba8(), y = b.toRgba8();
+    int worst = x.size() == y.size() ? 0 : 255;
+    for (size_t k = 0; k < std::min(x.size(), y.size()); ++k)
+        worst = std::max(worst, std::abs(int(x[k]) - int(y[k])));
+    return worst;
+}
+
+}  // namespace
+
+/// CONTRACT §5: the halves 0–31 and 32–63 of a 64-path render, made as separate runs and
+/// merged, give the single 64-path render within one 8-bit step; parts that overlap, or of
+/// another size or scene, exit 2.
+TEST_F(RenderCli, mergingTwoHalvesOfASixtyFourPathRenderEqualsTheSingleRender)
+{
+    const std::string scene = path("global.json");
+    writeAll(scene, noisyGlobalSceneText());
+    const std::vector<std::string> common = {"--size", "48x36"};
+    auto render = [&](std::vector<std::string> args) {
+        args.insert(args.begin(), scene);
+        args.insert(args.end(), common.begin(), common.end());
+        const RunResult r = run(args);
+        EXPECT_EQ(r.status, 0) << r.err;
+    };
+    render({"-o", path("full.png"), "--samples", "64"});
+    render({"-o", path("a.exr"), "--samples", "32", "--total-samples", "64"});
+    render({"-o", path("b.exr"), "--samples", "32", "--first-sample", "32"});
+    RunResult r = run({"--merge", path("a.exr"), path("b.exr"), "-o", path("merged.png")});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const core::Result<core::Image> full = core::readImageFile(path("full.png")),
+                                    merged = core::readImageFile(path("merged.png"));
+    ASSERT_TRUE(full.ok() && merged.ok());
+    EXPECT_LE(largestDifference(full.value(), merged.value()), 1);
+    // A half alone is visibly another estimate: the split is what makes them agree.
+    r = run({"--merge", path("a.exr"), "-o", path("half.png")});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_GT(largestDifference(full.value(), core::readImageFile(path("half.png")).value()), 1);
+    // The merged .exr records the whole range.
+    ASSERT_EQ(run({"--merge", path("b.exr"), path("a.exr"), "-o", path("merged.exr")}).status, 0);
+    core::FloatImageInfo info;
+    ASSERT_TRUE(core::readExrFile(path("merged.exr"), info).ok());
+    EXPECT_EQ(info.samples, 64);
+    EXPECT_EQ(info.firstSample, 0);
+
+    expectBadInput({"--merge", path("a.exr"), path("a.exr"), "-o", path("x.exr")}, path("x.exr"), "overlap");
+    ASSERT_EQ(run({scene, "-o", path("c.exr"), "--samples", "4", "--first-sample", "64", "--size", "48x30"}).status, 0);
+    expectBadInput({"--merge", path("a.exr"), path("c.exr"), "-o", path("x.exr")}, path("x.exr"), "not the 48x36");
+    writeAll(path("other.json"), globalSceneText(3));
+    ASSERT_EQ(run({path("other.json"), "-o", path("d.exr"), "--samples", "4", "--first-sample", "64", "--size",
+                   "48x36"})
+                  .status,
+              0);
+    expectBadInput({"--merge", path("a.exr"), path("d.exr"), "-o", path("x.exr")}, path("x.exr"), "another scene");
+}
+
+/// CONTRACT §3: a .pfm holds the pixel means before clamping and encoding. Where no channel
+/// clips, clamping and encoding its values gives the .png of the same render; elsewhere it
+/// holds values above 1. For the local CPU renderer (4 samples) and the path tracer alike.
+TEST_F(RenderCli, pfmValuesAreTheUnclampedMeansOfWhatThePngShows)
+{
+    core::Scene s = core::defaultScene();
+    s.encoding = core::Encoding::Srgb;
+    for (core::Light &l : s.lights)
+        l.intensity *= 2.0;  // some highlights clip
+    const std::string scene = path("bright.json");
+    writeAll(scene, core::writeScene(s));
+    for (const char *model : {"local", "global"}) {
+        const std::vector<std::string> common = {"--size", "40x30", "--samples", "4", "--illumination", model,
+                                                 "--backend", "cpu"};
+        std::vector<std::string> a = {scene, "-o", path("x.pfm")}, b = {scene, "-o", path("x.png")};
+        a.insert(a.end(), common.begin(), common.end());
+        b.insert(b.end(), common.begin(), common.end());
+        ASSERT_EQ(run(a).status, 0) << model;
+        ASSERT_EQ(run(b).status, 0) << model;
+        const core::Result<core::FloatImage> pfm = core::readPfmFile(path("x.pfm"));
+        const core::Result<core::Image> png = core::readImageFile(path("x.png"));
+        ASSERT_TRUE(pfm.ok() && png.ok()) << model;
+        ASSERT_EQ(pfm.value().width, 40);
+        ASSERT_EQ(pfm.value().height, 30);
+        const std::vector<std::uint8_t> shown = png.value().toRgba8();
+        int compared = 0, clipped = 0, off = 0;
+        for (size_t p = 0; p < 40 * 30; ++p) {
+            const float *v = &pfm.value().data[3 * p];
+            if (std::max({v[0], v[1], v[2]}) > 1.0f) {
+                ++clipped;
+                for (int c = 0; c < 3; ++c)
+                    EXPECT_TRUE(v[c] <= 1.0f || shown[4 * p + size_t(c)] == 255) << model << " pixel " << p;
+                continue;
+            }
+            for (int c = 0; c < 3; ++c) {
+                const double expected = std::floor(255.0 * core::encodeChannel(double(v[c]), s.encoding) + 0.5);
+                const int d = std::abs(int(expected) - int(shown[4 * p + size_t(c)]));
+                EXPECT_LE(d, 1) << model << " pixel " << p;
+                off += d;  // a float mean may round the other way at a half step: rarely
+            }
+            ++compared;
+        }
+        EXPECT_GT(clipped, 10) << model;
+        EXPECT_GT(compared, 600) << model;
+        EXPECT_LE(off, 3) << model;
     }
 }
