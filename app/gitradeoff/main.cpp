@@ -15,6 +15,8 @@
 #include "app/common/commandline.h"
 #include "core/cpu/cpurenderer.h"
 #include "core/cpu/pathtracer.h"
+#include "core/cpu/trianglerays.h"
+#include "core/io/scenemeshes.h"
 #include "core/io/sceneio.h"
 #include "core/model/phongshading.h"
 #include "core/model/scenepresets.h"
@@ -44,9 +46,11 @@ struct Run
     core::PathTraceStats stats;
 };
 
-Run trace(const core::Scene &scene, int w, int h, int paths, std::uint64_t seed, int bounces = -1)
+Run trace(const core::Scene &scene, const core::MeshList &meshes, int w, int h, int paths, std::uint64_t seed,
+          int bounces = -1)
 {
     core::PathTraceOptions o;
+    o.meshes = &meshes;
     o.width = w;
     o.height = h;
     o.samples = paths;
@@ -213,17 +217,26 @@ int main(int argc, char **argv)
     if (const std::optional<int> status = command.parse(argc, argv))
         return *status;
     core::Scene scene = core::cornellBoxScene();
+    core::MeshList meshes;
     if (!scenePath.empty()) {
-        core::Result<core::Scene> r = core::readSceneFile(scenePath);
+        // The scene's File models too (as phong-render reads them): a mesh is never dropped.
+        core::SceneMeshFailure failed;
+        core::Result<core::OpenedScene> r = core::openSceneFile(scenePath, {}, {}, &failed);
         if (!r)
-            return command.inputError(r.error().message());
-        scene = r.value();
+            return command.inputError(failed.object != core::SceneMeshFailure::kNoObject ? scenePath + ": objects[" + std::to_string(failed.object) +
+                                                               "].geometry.file: " + r.error().message()
+                                                         : r.error().message());
+        scene = r.value().scene;
+        meshes = r.value().meshes;
+        if (std::any_of(meshes.begin(), meshes.end(), [](const core::MeshHandle &m) { return m && !m->positions.empty(); }))
+            if (const std::optional<std::string> why = core::TriangleRays::unavailable())
+                return command.inputError(scenePath + ": " + *why);
     }
     scene.illumination.model = core::IlluminationModel::Global;
     if (renderPaths > 0 || !pfmPath.empty()) {
         if (renderPaths == 0 || pfmPath.empty())
             return command.usageError("--render N and --pfm OUT.pfm go together");
-        const Run r = trace(scene, w, h, renderPaths, seed);
+        const Run r = trace(scene, meshes, w, h, renderPaths, seed);
         if (!writePfm(pfmPath, r.radiance, w, h)) {
             std::fprintf(stderr, "phong-gi-tradeoff: %s: cannot write the file\n", pfmPath.c_str());
             return 1;
@@ -236,7 +249,7 @@ int main(int argc, char **argv)
     std::printf("Scene: %s, %dx%d, %d bounces; reference: %d paths per pixel.\n\n",
                 scenePath.empty() ? "the Cornell box preset" : scenePath.c_str(), w, h, B, reference);
 
-    const Run ref = trace(scene, w, h, reference, 1000);
+    const Run ref = trace(scene, meshes, w, h, reference, 1000);
     std::printf("Reference: %.1f s, %.3g paths/s, its own noise estimate %.3g (RMS standard error), "
                 "%lld non-finite paths.\n\n",
                 ref.seconds, double(ref.stats.paths) / ref.seconds, ref.stats.noise,
@@ -249,7 +262,7 @@ int main(int argc, char **argv)
     std::vector<std::pair<double, double>> bySamples, byTime;
     for (int n = 1; n <= std::min(1024, reference / 4); n *= 2) {
         std::fprintf(stderr, "samples %d\n", n);
-        const Run r = trace(scene, w, h, n, 7);
+        const Run r = trace(scene, meshes, w, h, n, 7);
         const double e = rmse(r.radiance, ref.radiance);
         std::printf("| %d | %.3f | %.4g | %.4g | %.3g |\n", n, r.seconds, e, r.stats.noise,
                     rmse8(r.radiance, ref.radiance, scene.encoding));
@@ -260,7 +273,7 @@ int main(int argc, char **argv)
 
     // 2. bounces against 64 (same seed: identical paths up to the cut).
     const int nB = 128;
-    const Run deep = trace(scene, w, h, nB, 11, 64);
+    const Run deep = trace(scene, meshes, w, h, nB, 11, 64);
     std::printf(
         "| bounces | RMSE vs 64 bounces (linear) | relative to the 64-bounce mean | RMSE of 8-bit values | time (s) |\n");
     std::printf("| ---: | ---: | ---: | ---: | ---: |\n");
@@ -270,7 +283,7 @@ int main(int argc, char **argv)
     meanDeep /= double(deep.radiance.size());
     std::vector<std::pair<double, double>> byBounces;
     for (int b = 0; b <= 8; ++b) {
-        const Run r = trace(scene, w, h, nB, 11, b);
+        const Run r = trace(scene, meshes, w, h, nB, 11, b);
         const double e = rmse(r.radiance, deep.radiance);
         std::printf("| %d | %.4g | %.3g | %.3g | %.2f |\n", b, e, e / meanDeep,
                     rmse8(r.radiance, deep.radiance, scene.encoding), r.seconds);
@@ -295,9 +308,9 @@ int main(int argc, char **argv)
     for (core::Light &l : globalNoAmbient.lights)
         if (l.type == core::LightType::Ambient)
             l.enabled = false;
-    const Run g = trace(globalNoAmbient, w, h, reference, 1000);
-    const Run l0 = trace(local, w, h, std::min(reference, 512), 1000);
-    const Run a1 = trace(ambientOnly, w, h, 1, 1000);
+    const Run g = trace(globalNoAmbient, meshes, w, h, reference, 1000);
+    const Run l0 = trace(local, meshes, w, h, std::min(reference, 512), 1000);
+    const Run a1 = trace(ambientOnly, meshes, w, h, 1, 1000);
     double num = 0.0, den = 0.0;
     for (size_t k = 0; k < g.radiance.size(); ++k) {
         num += (g.radiance[k] - l0.radiance[k]) * a1.radiance[k];

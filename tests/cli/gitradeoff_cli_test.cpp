@@ -170,4 +170,43 @@ TEST_F(GiTradeoffCli, badRenderArgumentsExitTwoAndAnUnwritablePfmExitsOneWriting
     EXPECT_FALSE(exists(path("no/such/a.pfm.tmp")));
 }
 
+/// A scene's {"file": …} objects are traced, not dropped: with a box model in the Cornell box,
+/// phong-gi-tradeoff's PFM is phong-render's (the same paths, byte for byte) and differs from
+/// the box without its model; a model that cannot be read exits 2 and writes nothing.
+TEST_F(GiTradeoffCli, fileObjectsAreTracedAsPhongRenderTracesThemOrRefusedWithExitTwo)
+{
+    std::ofstream(path("box.obj")) << "v -1 -1 -1\nv 1 -1 -1\nv 1 1 -1\nv -1 1 -1\n"
+                                      "v -1 -1 1\nv 1 -1 1\nv 1 1 1\nv -1 1 1\n"
+                                      "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n"
+                                      "f 4 7 3\nf 4 8 7\nf 1 5 8\nf 1 8 4\nf 2 3 7\nf 2 7 6\n";
+    core::Scene s = core::cornellBoxScene();
+    s.illumination.bounces = 2;
+    core::Object box;
+    box.name = "box";
+    box.geometry.kind = core::GeometryKind::File;
+    box.geometry.file = "box.obj";
+    box.transform.translate = glm::dvec3(0.0, -0.6, 0.0);
+    box.transform.scale = glm::dvec3(0.35);
+    s.objects.push_back(box);
+    std::ofstream(path("withbox.json")) << core::writeScene(s);
+    ASSERT_EQ(run("phong-gi-tradeoff", {path("withbox.json"), "--size", "24x18", "--render", "2", "--seed", "0",
+                                        "--pfm", path("gi.pfm")}),
+              0);
+    ASSERT_EQ(run("phong-render", {path("withbox.json"), "-o", path("render.pfm"), "--size", "24x18", "--samples",
+                                   "2"}),
+              0);
+    EXPECT_EQ(readAll(path("gi.pfm")), readAll(path("render.pfm")));
+    ASSERT_EQ(run("phong-gi-tradeoff",
+                  {m_scene, "--size", "24x18", "--render", "2", "--seed", "0", "--pfm", path("nobox.pfm")}),
+              0);
+    EXPECT_NE(readAll(path("gi.pfm")), readAll(path("nobox.pfm")));
+
+    s.objects.back().geometry.file = "missing.obj";
+    std::ofstream(path("missing.json")) << core::writeScene(s);
+    EXPECT_EQ(run("phong-gi-tradeoff", {path("missing.json"), "--size", "8x6", "--render", "1", "--pfm",
+                                        path("m.pfm")}),
+              2);
+    EXPECT_FALSE(exists(path("m.pfm")));
+}
+
 }  // namespace
