@@ -80,18 +80,6 @@ void printHelp()
         << "Exit status: 0 success, 2 bad input or arguments, 3 no OpenGL context for --backend gl.\n";
 }
 
-std::string lowerExtension(const std::string &path)
-{
-    const size_t slash = path.find_last_of('/');
-    const size_t dot = path.find_last_of('.');
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-        return "";
-    std::string ext = path.substr(dot + 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return ext;
-}
-
 /// The dlopen()ed GL backend, or why there is none.
 struct GlBackend
 {
@@ -232,7 +220,7 @@ int runMerge(cli::Command &command, const std::vector<std::string> &args)
         return command.usageError("--merge needs at least one .exr part");
     if (out.empty())
         return command.usageError("no output file given (-o OUT)");
-    const std::string ext = lowerExtension(out);
+    const std::string ext = core::lowerExtension(out);
     if (ext != "exr" && ext != "pfm" && ext != "png" && ext != "jpg" && ext != "jpeg")
         return command.usageError(out + ": unsupported output format '" + ext + "' (use .exr, .pfm, .png or .jpg)");
     core::FloatImage sum;
@@ -362,7 +350,7 @@ int run(int argc, char **argv)
         return command.usageError("no scene file given");
     if (opt.outPath.empty())
         return command.usageError("no output file given (-o OUT.png)");
-    const std::string ext = lowerExtension(opt.outPath);
+    const std::string ext = core::lowerExtension(opt.outPath);
     const bool floatOut = ext == "exr" || ext == "pfm";
     if (ext != "png" && ext != "jpg" && ext != "jpeg" && !floatOut)
         return command.usageError(opt.outPath + ": unsupported output format '" + ext +
@@ -554,29 +542,22 @@ int run(int argc, char **argv)
             }
         }
     }
+    core::Result<void> written;
     if (floatOut) {
         if (linear.width != opt.width || linear.height != opt.height)
             return command.inputError(opt.outPath + ": the renderer returned no image of the requested size");
-        const core::Result<void> written = core::writeFloatImageFile(linear, opt.outPath, linearInfo);
-        if (!written)
-            return command.inputError(written.error().message());
-        if (!backendNote.empty())
-            std::cerr << core::errorLine(backendNote) << "\n";
-        if (!summary.empty())
-            std::cerr << summary << "\n";
-        return cli::kExitOk;
+        written = core::writeFloatImageFile(linear, opt.outPath, linearInfo);
+    } else {
+        const bool eightBit = !image8.empty();
+        if ((eightBit ? image8.width : image.width) != opt.width ||
+            (eightBit ? image8.height : image.height) != opt.height)
+            return command.inputError(opt.outPath + ": the renderer returned no image of the requested size");
+        // The file is opaque: CONTRACT §1 gives uncovered pixels the background colour, and a
+        // viewer would show transparency instead if alpha (the coverage) were kept.
+        for (size_t k = 3; k < image.rgba.size(); k += 4)
+            image.rgba[k] = 1.0f;
+        written = eightBit ? core::writeImageFile(std::move(image8), opt.outPath) : core::writeImageFile(image, opt.outPath);
     }
-    const bool eightBit = !image8.empty();
-    if ((eightBit ? image8.width : image.width) != opt.width ||
-        (eightBit ? image8.height : image.height) != opt.height)
-        return command.inputError(opt.outPath + ": the renderer returned no image of the requested size");
-
-    // The file is opaque: CONTRACT §1 gives uncovered pixels the background colour, and a
-    // viewer would show transparency instead if alpha (the coverage) were kept.
-    for (size_t k = 3; k < image.rgba.size(); k += 4)
-        image.rgba[k] = 1.0f;
-    const core::Result<void> written = eightBit ? core::writeImageFile(std::move(image8), opt.outPath)
-                                                : core::writeImageFile(image, opt.outPath);
     if (!written)
         return command.inputError(written.error().message());
     if (!backendNote.empty())

@@ -25,17 +25,6 @@ namespace core {
 
 namespace {
 
-std::string lowerExtension(const std::string &path)
-{
-    const size_t slash = path.find_last_of('/');
-    const size_t dot = path.find_last_of('.');
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-        return "";
-    std::string ext = path.substr(dot + 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return ext;
-}
-
 /// OpenEXR writes into this string, which writeFileAtomically then puts in place.
 class StringOStream final : public Imf::OStream
 {
@@ -110,6 +99,17 @@ Result<void> writePfm(const FloatImage &image, const std::string &path)
 }
 
 }  // namespace
+
+std::string lowerExtension(const std::string &path)
+{
+    const size_t slash = path.find_last_of('/');
+    const size_t dot = path.find_last_of('.');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+        return "";
+    std::string ext = path.substr(dot + 1);
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext;
+}
 
 bool isFloatImagePath(const std::string &path)
 {

@@ -32,6 +32,8 @@ struct FloatImageInfo
     bool operator==(const FloatImageInfo &) const = default;
 };
 
+/// The extension of `path`'s file name in lower case, without the dot ("" when it has none).
+std::string lowerExtension(const std::string &path);
 /// Whether `path` names a float image format by its extension (.exr or .pfm, any case).
 bool isFloatImagePath(const std::string &path);
 /// Writes `image` as .exr or .pfm (by the extension) atomically. A .pfm holds RGB only (an
