@@ -1,10 +1,11 @@
 #version 330 core
-// The mean of the accumulated passes (sums: Σ (colour, 1) per covered sample), clamped,
-// encoded and laid over the background by the coverage, as GlRenderer::renderToImage does
-// on the CPU for an export.
+// The mean of the accumulated passes (sums: Σ (colour, 1) per covered sample) over every
+// sample, an uncovered one counting as the linear background, then clamped and encoded
+// (CONTRACT §3), as Accumulator::resolveImage does on the CPU for an export.
 uniform sampler2D sums;
 uniform float passes;
-uniform vec3 background;
+uniform vec3 background;        // encoded: where nothing is covered
+uniform vec3 backgroundLinear;  // the scene's value, for the mean
 uniform int srgb;
 out vec4 fragColor;
 float encode(float x)
@@ -16,6 +17,6 @@ void main()
 {
     vec4 s = texelFetch(sums, ivec2(gl_FragCoord.xy), 0);
     float a = clamp(s.a / passes, 0.0, 1.0);
-    vec3 mean = s.a > 0.0 ? s.rgb / s.a : vec3(0.0);
-    fragColor = vec4(a * vec3(encode(mean.r), encode(mean.g), encode(mean.b)) + (1.0 - a) * background, a);
+    vec3 mean = s.a > 0.0 ? a * (s.rgb / s.a) + (1.0 - a) * backgroundLinear : vec3(0.0);
+    fragColor = vec4(a > 0.0 ? vec3(encode(mean.r), encode(mean.g), encode(mean.b)) : background, a);
 }

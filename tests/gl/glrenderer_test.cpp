@@ -220,6 +220,31 @@ TEST_F(GlRendererTest, multisamplingAveragesCoverageAtTheSilhouette)
     EXPECT_GT(partial, size_t(20));  // edge pixels have fractional alpha
 }
 
+/// CONTRACT §3: a multisampled pixel is the mean of its samples' linear values, then clamped.
+/// A ball ten times overexposed (every covered sample 10, the black background 0): an edge
+/// pixel with coverage a is clamp(10 a), white from a = 0.1 on; clamping each sample first
+/// would give a instead.
+TEST_F(GlRendererTest, multisampledOverexposedEdgesAreTheClampOfTheLinearMean)
+{
+    core::Scene scene = core::defaultScene();
+    scene.background = core::Color(0.0);
+    scene.lights.resize(1);
+    scene.lights[0].type = core::LightType::Ambient;
+    scene.lights[0].intensity = core::Color(10.0);
+    scene.objects[0].material.ka = core::Color(1.0);
+    const core::Image img = render(scene, 96, 96, core::TermView::Combined, 4);
+    size_t edges = 0;
+    for (size_t p = 0; p < size_t(96) * 96; ++p) {
+        const float a = img.rgba[p * 4 + 3];
+        if (!(a >= 0.2f && a < 1.0f))
+            continue;
+        ++edges;
+        for (int c = 0; c < 3; ++c)
+            EXPECT_FLOAT_EQ(img.rgba[p * 4 + size_t(c)], 1.0f) << "pixel " << p << ", coverage " << a;
+    }
+    EXPECT_GT(edges, size_t(20));
+}
+
 TEST_F(GlRendererTest, ambientDiffuseAndSpecularTermViewsAddUpToCombined)
 {
     // Dim enough that no channel clamps, background black so it does not add up three times.

@@ -47,17 +47,18 @@ bool Accumulator::accumulate(int count, const DrawPass &pass)
 
 void Accumulator::resolveImage(core::Image &image, const core::Scene &scene)
 {
-    // Each pixel holds Σ w·(colour, 1) over its covered samples: the coverage a and a times the
-    // mean linear colour. Clamp and encode the mean, then lay it over the encoded background
-    // by the coverage (a multisampled edge mixes as the one-pass image does, up to encoding
-    // the mean instead of meaning the encoded samples).
+    // Each pixel holds the mean over its samples of Σ w·(colour, 1), an uncovered sample adding
+    // 0: the coverage a and the sum of the covered samples' linear colours over all samples.
+    // CONTRACT §3: the pixel is the mean of every sample's linear value, the uncovered ones the
+    // background's, clamped and encoded after the mean.
     const glm::vec3 bg = encodedBackground(scene);
     for (size_t p = 0; p < size_t(image.width) * size_t(image.height); ++p) {
         float *px = image.rgba.data() + p * 4;
         const double a = std::clamp(double(px[3]), 0.0, 1.0);
         for (int c = 0; c < 3; ++c) {
-            const double mean = a > 0.0 ? double(px[c]) / double(px[3]) : 0.0;
-            px[c] = float(a * core::encodeChannel(mean, scene.encoding) + (1.0 - a) * double(bg[c]));
+            const double covered = a > 0.0 ? a * double(px[c]) / double(px[3]) : 0.0;  // Σ w = 1 up to rounding
+            px[c] = a == 0.0 ? bg[c]
+                             : float(core::encodeChannel(covered + (1.0 - a) * scene.background[c], scene.encoding));
         }
         px[3] = float(a);
     }
@@ -175,6 +176,8 @@ bool Accumulator::drawMean(const core::Scene &scene, int width, int height)
     m_cache.setUniform(*entry, "sums", UniformKind::Int, &unit);
     m_cache.setUniform(*entry, "passes", UniformKind::Float, &passes);
     m_cache.setUniform(*entry, "background", UniformKind::Vec3, glm::value_ptr(bg));
+    const glm::vec3 bgLinear(scene.background);
+    m_cache.setUniform(*entry, "backgroundLinear", UniformKind::Vec3, glm::value_ptr(bgLinear));
     m_cache.setUniform(*entry, "srgb", UniformKind::Int, &srgb);
     gl->glActiveTexture(GL_TEXTURE0);
     gl->glBindTexture(GL_TEXTURE_2D, m_progressive.target->texture());

@@ -233,16 +233,20 @@ core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int h
     // Finite lights, converged: the picture from `shadowSamples` points of each such light,
     // averaged in linear light before the clamp (V enters the sum linearly, so the mean of
     // the passes is the picture with the mean V), then clamped and encoded below.
-    const bool accumulate =
-        options.softShadows == RenderOptions::SoftShadows::Accumulated && !options.overlays &&
-        options.shadowSamples > 1 &&
+    const bool softShadows =
         core::variantKeyFor(scene, core::TermView::Combined, &m_cache.objectMeshes()).softShadows;
+    const bool accumulate = options.softShadows == RenderOptions::SoftShadows::Accumulated && !options.overlays &&
+                            options.shadowSamples > 1 && softShadows;
+    // CONTRACT §3, multisampling: the samples' linear colours are averaged before the clamp and
+    // the encoding, as one accumulation pass of weight 1 (linear colour, coverage in alpha)
+    // resolved below. A scene with finite lights keeps the one-pass picture (a single pass of
+    // the accumulation would draw one point of each light, not the light).
+    const bool linearSamples = !accumulate && m_targets.resolve && !options.overlays && !softShadows;
     bool ok = true;
     m_accumulator.setLastPasses(1);
-    if (accumulate)
-        ok = m_accumulator.accumulate(std::min(options.shadowSamples, 4096), [&](const Accumulation &a) {
-            return drawFrame(scene, width, height, options, a);
-        });
+    if (accumulate || linearSamples)
+        ok = m_accumulator.accumulate(accumulate ? std::min(options.shadowSamples, 4096) : 1,
+                                      [&](const Accumulation &a) { return drawFrame(scene, width, height, options, a); });
     else
         ok = render(scene, width, height, options);
     QOpenGLFramebufferObject *source = m_targets.render.get();
@@ -262,7 +266,7 @@ core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int h
         for (int j = 0; j < height; ++j)  // GL's row 0 is the bottom
             std::copy_n(rows.data() + size_t(height - 1 - j) * rowFloats, rowFloats,
                         image.rgba.data() + size_t(j) * rowFloats);
-        if (accumulate)
+        if (accumulate || linearSamples)
             Accumulator::resolveImage(image, scene);
     }
     restore();
