@@ -22,6 +22,7 @@
 #define PHONG_HAVE_MODEL_IMPORT 1
 #endif
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -152,17 +153,28 @@ struct Options
     int totalSamples = 0;      // 0: firstSample + samples
 };
 
-/// Bytes the system can give this process now (MemAvailable), or 0 when unknown.
+/// The value of `key` (in kB) in a /proc file of "Key: value kB" lines, in bytes; 0 when absent.
+double procKibibytes(const char *file, const std::string &key)
+{
+    std::ifstream in(file);
+    std::string line;
+    while (std::getline(in, line))
+        if (line.rfind(key, 0) == 0)
+            return std::atof(line.c_str() + key.size()) * 1024.0;
+    return 0.0;
+}
+
+/// Bytes this process can still get: the system's MemAvailable, and below an address-space
+/// limit (ulimit -v) what is left of it; 0 when unknown.
 double availableMemoryBytes()
 {
-    std::ifstream in("/proc/meminfo");
-    std::string key;
-    double kib = 0.0;
-    std::string unit;
-    while (in >> key >> kib >> unit)
-        if (key == "MemAvailable:")
-            return kib * 1024.0;
-    return 0.0;
+    double available = procKibibytes("/proc/meminfo", "MemAvailable:");
+    struct rlimit limit {};
+    if (::getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+        const double left = std::max(0.0, double(limit.rlim_cur) - procKibibytes("/proc/self/status", "VmSize:"));
+        available = available > 0.0 ? std::min(available, left) : left;
+    }
+    return available;
 }
 
 /// The one check before a big render: the image's bytes against the memory available, with a

@@ -824,3 +824,19 @@ TEST_F(RenderCli, pfmValuesAreTheUnclampedMeansOfWhatThePngShows)
         EXPECT_LE(off, 3) << model;
     }
 }
+
+/// A global render checks its memory before the first path: under an address-space limit too
+/// small for the image (ulimit -v 1 GB, an 8192² float image: ~1.6 GB), one line saying what
+/// it needs and what is available, exit 2, no file.
+TEST_F(RenderCli, aGlobalRenderThatCannotFitInMemoryIsRefusedBeforeItStarts)
+{
+    const std::string scene = path("global.json"), out = path("big.exr");
+    writeAll(scene, globalSceneText(1));
+    const RunResult r = runProgram("/bin/sh", {"-c", "ulimit -v 1000000 && exec " + kRender + " " + scene + " -o " +
+                                                         out + " --size 8192x8192"});
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_NE(r.err.find("--size 8192x8192 needs about"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("MiB available"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(exists(out));
+}
