@@ -402,7 +402,7 @@ int run(int argc, char **argv)
     // pixel for 8 bits, 12 for float RGB) and the encoded file, checked before the first path.
     if (global)
         if (const std::optional<std::string> why = memoryProblem(opt.width, opt.height, floatOut ? 24.0 : 8.0))
-            return command.inputError("phong-render: " + *why);
+            return command.inputError(*why);
 
     // Backend choice (CONTRACT §3): gl where a context can be made, else cpu, said on stderr.
     GlBackend gl;
