@@ -241,7 +241,7 @@ private:
         w.material = material;
         w.objectIndex = int(index);
         const bool hasNormals = mesh.normals.size() == mesh.positions.size();
-        std::vector<glm::vec3> embreePositions;
+        std::vector<glm::dvec3> embreePositions;
         embreePositions.reserve(mesh.positions.size());
         for (size_t k = 0; k < mesh.positions.size(); ++k) {
             const glm::dvec3 p = glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.positions[k]), 1.0));
@@ -333,8 +333,7 @@ private:
         }
         if (!m_meshRays.empty()) {
             TriangleRays::Hit h;
-            const float tMax = std::isfinite(hit.t) ? float(hit.t) : std::numeric_limits<float>::infinity();
-            if (m_meshRays.intersect(glm::vec3(m_eye), glm::vec3(d), 0.0f, tMax, ~0u, h) &&
+            if (m_meshRays.intersect(glm::dvec3(m_eye), glm::dvec3(d), 0.0, double(hit.t), ~0u, h) &&
                 h.geomId < m_meshes.size() && T(h.t) < hit.t) {
                 meshHit(m_meshes[h.geomId], h.primId, T(h.u), T(h.v), T(h.t), hit);
                 best = nullptr;
@@ -518,7 +517,7 @@ private:
             }
             if (!pixelMeetsAnything) {
                 for (int k = 0; k < 3; ++k)
-                    px[k] = float(m_background[k]);
+                    px[k] = float(m_options.linear ? m_scene.background[k] : m_background[k]);
                 px[3] = 0.0f;
                 continue;
             }
@@ -531,14 +530,14 @@ private:
                 Hit<T> hit;
                 if (!trace(d, x, y, hit)) {
                     for (int c = 0; c < 3; ++c)
-                        acc[c] += m_background[c];
+                        acc[c] += m_scene.background[c];
                     continue;
                 }
                 covered += 1.0;
                 if (m_options.termView == TermView::Visibility) {
                     const double vis = shownVisibility(hit);
                     for (int c = 0; c < 3; ++c)
-                        acc[c] += encodeChannel(vis, m_scene.encoding);
+                        acc[c] += vis;
                     continue;
                 }
                 Terms<T> terms;
@@ -553,10 +552,11 @@ private:
                 }
                 const V3<T> value = selectTerm(terms);
                 for (int c = 0; c < 3; ++c)
-                    acc[c] += encodeChannel(double(value[c]), m_scene.encoding);
+                    acc[c] += double(value[c]);
             }
+            // CONTRACT §3: the mean of the samples' linear values, then clamped and encoded.
             for (int k = 0; k < 3; ++k)
-                px[k] = float(acc[k] * invN);
+                px[k] = float(m_options.linear ? acc[k] * invN : encodeChannel(acc[k] * invN, m_scene.encoding));
             px[3] = float(covered * invN);
         }
     }

@@ -29,7 +29,10 @@
 //   Russian roulette  where max(β) < 1/4 the path goes on with probability q = 4·max(β) and
 //                     β /= q: unbiased (E[β/q · 1{survive}] = β), it only adds variance;
 //   a miss            adds β ⊙ environment and ends the path; at depth 0 a miss is `background`.
-// Nothing is clamped: a non-finite path value is counted and left out of the mean.
+// Nothing is clamped below the largest double: products are taken with 0 · x = 0 (times), so no
+// path is NaN, and a radiance beyond the largest double is that double (saturated), which
+// clamps to 1 as the contract says (docs/numerics.md). A non-finite path value would be a bug:
+// it is counted and left out of the mean.
 
 namespace core {
 
@@ -74,6 +77,26 @@ Vec3 around(const Vec3 &a, double c, double phi)
 double maxComponent(const Color &c)
 {
     return std::max({c.x, c.y, c.z});
+}
+
+/// a ⊙ b per channel with 0 · x = 0 for every x: a zero factor (no reflectance, no throughput,
+/// no visibility) passes no light, whatever the other factor overflowed to. So a path's value
+/// is never NaN; a product beyond the largest double is +inf, saturated at the end of the path.
+Color times(const Color &a, const Color &b)
+{
+    Color out(0.0);
+    for (int c = 0; c < 3; ++c)
+        out[c] = a[c] == 0.0 || b[c] == 0.0 ? 0.0 : a[c] * b[c];
+    return out;
+}
+
+/// A path's value as the contract reads it: a radiance beyond the largest double is that
+/// double (it clamps to 1 like any value above 1), so every path has a finite value and the
+/// running means stay finite.
+Color saturated(const Color &c)
+{
+    const double top = std::numeric_limits<double>::max();
+    return Color(std::min(c.x, top), std::min(c.y, top), std::min(c.z, top));
 }
 
 struct Surface
@@ -135,7 +158,6 @@ struct PathTracer::Impl
     std::vector<Surface> surfaces;
     std::vector<MeshData> meshes;
     TriangleRays meshRays;
-    double meshExtent = 0.0;
     Vec3 eye {0.0}, right {0.0}, up {0.0}, forward {0.0};
     std::vector<glm::dvec2> cells;
     std::vector<int> order;
@@ -157,10 +179,28 @@ struct PathTracer::Impl
 
     void prepare()
     {
+        prepareScene();
+        const size_t n = size_t(options.width) * size_t(options.height);
+        mean.assign(3 * n, 0.0);
+        for (int r = 0; r < kReplicates; ++r) {
+            repMean[r].assign(3 * n, 0.0);
+            repCount[r].assign(n, 0);
+        }
+        count.assign(n, 0);
+        covered.assign(n, 0);
+        passValue.assign(3 * n, 0.0);
+        passState.assign(n, 0);
+    }
+
+    /// Everything but the per-pixel accumulation: the lights, the surfaces, the camera, the cells.
+    void prepareScene()
+    {
         bounces = options.bounces >= 0 ? std::min(options.bounces, kMaxBounces) : scene.illumination.bounces;
         bounces = std::clamp(bounces, 0, kMaxBounces);
+        // A light of intensity 0 adds exactly 0 (shadeLight's terms are products with I): it is
+        // left out, so that it takes no sampler dimension and leaves the noise pattern as it was.
         for (const Light &l : scene.lights)
-            if (l.enabled) {
+            if (l.enabled && l.intensity != Color(0.0)) {
                 lights.push_back(toEval<double>(l));
                 softLight.push_back(hasSoftShadows(l));
             }
@@ -179,18 +219,8 @@ struct PathTracer::Impl
             addObject(i, scene.objects[i]);
         meshRays.commit();
 
-        cells = stratifiedSamples(options.samples);
+        cells = stratifiedSamples(options.strata > 0 ? options.strata : options.firstSample + options.samples);
         order = stratumOrder(int(cells.size()));
-        const size_t n = size_t(options.width) * size_t(options.height);
-        mean.assign(3 * n, 0.0);
-        for (int r = 0; r < kReplicates; ++r) {
-            repMean[r].assign(3 * n, 0.0);
-            repCount[r].assign(n, 0);
-        }
-        count.assign(n, 0);
-        covered.assign(n, 0);
-        passValue.assign(3 * n, 0.0);
-        passState.assign(n, 0);
     }
 
     void addObject(size_t index, const Object &object)
@@ -237,9 +267,6 @@ struct PathTracer::Impl
             m.positions.push_back(Vec3(model * glm::dvec4(Vec3(mesh.positions[k]), 1.0)));
             if (hasNormals)
                 m.normals.push_back(nm * Vec3(mesh.normals[k]));
-            meshExtent =
-                std::max(meshExtent, std::abs(m.positions.back().x) + std::abs(m.positions.back().y) +
-                                         std::abs(m.positions.back().z));
         }
         for (size_t k = 0; k + 2 < mesh.indices.size(); k += 3)
             if (mesh.indices[k] < mesh.positions.size() && mesh.indices[k + 1] < mesh.positions.size() &&
@@ -248,12 +275,8 @@ struct PathTracer::Impl
                                  {mesh.indices[k], mesh.indices[k + 1], mesh.indices[k + 2]});
         if (m.indices.empty())
             return;
-        std::vector<glm::vec3> xyz;
-        xyz.reserve(m.positions.size());
-        for (const Vec3 &p : m.positions)
-            xyz.emplace_back(p);
         // Mask bit 1: seen by camera rays; bit 2: a surface for L_in (castsShadows, §5).
-        if (!meshRays.add(unsigned(meshes.size()), xyz, m.indices, object.castsShadows ? 3u : 1u))
+        if (!meshRays.add(unsigned(meshes.size()), m.positions, m.indices, object.castsShadows ? 3u : 1u))
             return;
         meshes.push_back(std::move(m));
     }
@@ -334,12 +357,9 @@ struct PathTracer::Impl
     bool intersectMeshes(const Vec3 &o, const Vec3 &d, bool camera, Hit &hit) const
     {
         // Embree is float: a secondary ray starts a little off its surface (as ShadowTracer's).
-        const float tnear =
-            camera ? 0.0f
-                   : float(1e-5 * (std::max({std::abs(o.x), std::abs(o.y), std::abs(o.z)}) + meshExtent));
-        const float tfar = std::isfinite(hit.t) ? float(hit.t) : std::numeric_limits<float>::infinity();
+        const double tnear = camera ? 0.0 : meshRays.startOffset(o);
         TriangleRays::Hit rh;
-        if (!meshRays.intersect(glm::vec3(o), glm::vec3(d), tnear, tfar, camera ? 1u : 2u, rh) ||
+        if (!meshRays.intersect(o, d, tnear, hit.t, camera ? 1u : 2u, rh) ||
             rh.geomId >= meshes.size() || !(rh.t < hit.t))
             return false;
         const MeshData &m = meshes[rh.geomId];
@@ -401,7 +421,8 @@ struct PathTracer::Impl
             if (!(maxComponent(term) > 0.0))
                 continue;  // nothing to shadow (V is asked for only where the term shows, as §4's renderer)
             const double vis = visibility(i, hit, nUnit, xi.at(depth, int(i)));
-            direct += vis * term;
+            if (vis > 0.0)  // 0 · (a term that overflowed) is no light, not NaN
+                direct += vis * term;
         }
         return ambient + direct;
     }
@@ -422,12 +443,17 @@ struct PathTracer::Impl
         for (int depth = 0;; ++depth) {
             const Vec3 nUnit = safeNormalize(hit.n);
             const Vec3 n = faceForward(nUnit, v);
-            L += beta * local(hit, n, nUnit, v, xi, depth);
+            L += times(beta, local(hit, n, nUnit, v, xi, depth));
             if (depth >= bounces || n == Vec3(0.0))
                 break;  // at depth B the integral terms are left out; no normal, no hemisphere
             const Color &kd = hit.material->kd;
             const Color &km = *hit.km;
-            const double wd = maxComponent(kd), wm = maxComponent(km);
+            double wd = maxComponent(kd), wm = maxComponent(km);
+            if (!std::isfinite(wd + wm)) {  // kd and km of 1e308 each: the weights scaled by the larger
+                const double top = std::max(wd, wm);
+                wd /= top;
+                wm /= top;
+            }
             if (!(wd + wm > 0.0))
                 break;
             // The pair (which lobe, Russian roulette) is drawn only when one of them is a choice.
@@ -444,10 +470,10 @@ struct PathTracer::Impl
                 // Cosine-weighted: the pdf (n·ω)/π cancels (1/π)(n·ω); β ⊙= k_d / P(diffuse).
                 const qmc::Point2 dir = xi.at(depth, directionSlot);
                 w = around(n, 1.0 - std::sqrt(1.0 - dir.u), 2.0 * kPi * dir.v);
-                beta *= kd * ((wd + wm) / wd);
+                beta = times(beta, kd * ((wd + wm) / wd));
             } else {
                 w = 2.0 * glm::dot(n, v) * n - v;
-                beta *= km * ((wd + wm) / wm);
+                beta = times(beta, km * ((wd + wm) / wm));
             }
             const double b = maxComponent(beta);
             if (!(b > 0.0))
@@ -462,26 +488,34 @@ struct PathTracer::Impl
             const int self = hit.objectIndex;
             hit = Hit {};
             if (!intersect(origin, w, false, self, hit)) {
-                L += beta * scene.illumination.environment;
+                L += times(beta, scene.illumination.environment);
                 break;
             }
             v = -w;
         }
-        return L;
+        return saturated(L);
+    }
+
+    /// Path `sample` of pixel (i, j) (its cell, its random numbers); `state` 2 when non-finite.
+    Color pathAt(int i, int j, int sample, unsigned char &state) const
+    {
+        const glm::dvec2 cell = cells[size_t(order[size_t(sample % int(cells.size()))])];
+        const double y = 1.0 - 2.0 * (double(j) + cell.y) / double(options.height);
+        const size_t px = size_t(j) * size_t(options.width) + size_t(i);
+        const double x = 2.0 * (double(i) + cell.x) / double(options.width) - 1.0;
+        const PathSamples xi(options.seed, px, sample, int(lights.size()) + 2);
+        const Color c = tracePath(x, y, xi, state);
+        if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z))
+            state = 2;
+        return c;
     }
 
     void traceRow(int j, int sample)
     {
-        const glm::dvec2 cell = cells[size_t(order[size_t(sample % int(cells.size()))])];
-        const double y = 1.0 - 2.0 * (double(j) + cell.y) / double(options.height);
         for (int i = 0; i < options.width; ++i) {
             const size_t px = size_t(j) * size_t(options.width) + size_t(i);
-            const double x = 2.0 * (double(i) + cell.x) / double(options.width) - 1.0;
-            const PathSamples xi(options.seed, px, sample, int(lights.size()) + 2);
             unsigned char state = 0;
-            const Color c = tracePath(x, y, xi, state);
-            if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z))
-                state = 2;
+            const Color c = pathAt(i, j, sample, state);
             passState[px] = state;
             passValue[3 * px] = c.x;
             passValue[3 * px + 1] = c.y;
@@ -491,7 +525,7 @@ struct PathTracer::Impl
 
     bool runPass(const std::atomic<bool> *cancel)
     {
-        const int sample = passes;
+        const int sample = options.firstSample + passes;
         std::atomic<bool> stopped {false};
         auto body = [&](const tbb::blocked_range<int> &rows) {
             for (int j = rows.begin(); j != rows.end(); ++j) {
@@ -609,6 +643,88 @@ int PathTracer::width() const
 int PathTracer::height() const
 {
     return m_impl->options.height;
+}
+
+PathTraceStats renderPathTracedRows(const Scene &scene, const PathTraceOptions &options,
+                                    const PathTraceRowSink &sink, const std::atomic<bool> *cancel)
+{
+    PathTracer::Impl m;
+    m.scene = scene;
+    m.options = options;
+    m.options.width = std::max(options.width, 1);
+    m.options.height = std::max(options.height, 1);
+    m.prepareScene();
+    const int w = m.options.width, h = m.options.height;
+    const int first = std::max(0, options.firstSample), n = std::max(1, options.samples);
+    std::vector<double> rowNoise(size_t(h), 0.0);
+    std::vector<long long> rowTerms(size_t(h), 0);
+    std::atomic<long long> nonFinite {0};
+    std::atomic<int> rowsDone {0};
+    auto body = [&](const tbb::blocked_range<int> &rows) {
+        thread_local std::vector<double> means;
+        thread_local std::vector<float> coverage;
+        means.resize(3 * size_t(w));
+        coverage.resize(size_t(w));
+        for (int j = rows.begin(); j != rows.end(); ++j) {
+            if (cancel && cancel->load(std::memory_order_relaxed))
+                return;
+            long long bad = 0;
+            for (int i = 0; i < w; ++i) {
+                // As PathTracer's passes, per pixel: Welford's running means over every path and
+                // over each replicate's, in path order, so the means are the same to the bit.
+                double mean[3] = {0.0, 0.0, 0.0}, rep[kReplicates][3] = {};
+                int count = 0, covered = 0, repCount[kReplicates] = {};
+                for (int k = first; k < first + n; ++k) {
+                    unsigned char state = 0;
+                    const Color c = m.pathAt(i, j, k, state);
+                    if (state == 2) {
+                        ++bad;
+                        continue;
+                    }
+                    const int kr = ++repCount[k % kReplicates];
+                    ++count;
+                    covered += state;
+                    for (int ch = 0; ch < 3; ++ch) {
+                        mean[ch] += (c[ch] - mean[ch]) / double(count);
+                        rep[k % kReplicates][ch] += (c[ch] - rep[k % kReplicates][ch]) / double(kr);
+                    }
+                }
+                for (int ch = 0; ch < 3; ++ch)
+                    means[3 * size_t(i) + size_t(ch)] = count > 0 ? mean[ch] : scene.background[ch];
+                coverage[size_t(i)] = count > 0 ? float(double(covered) / double(count)) : 0.0f;
+                const double n0 = repCount[0], n1 = repCount[1];
+                if (n0 > 0.0 && n1 > 0.0) {
+                    for (int ch = 0; ch < 3; ++ch) {
+                        const double d = rep[0][ch] - rep[1][ch];
+                        rowNoise[size_t(j)] += d * d * (n0 * n1) / ((n0 + n1) * (n0 + n1));
+                    }
+                    rowTerms[size_t(j)] += 3;
+                }
+            }
+            nonFinite += bad;
+            sink(j, means.data(), coverage.data());
+            ++rowsDone;
+        }
+    };
+    if (options.threads > 0) {
+        tbb::task_arena arena(options.threads);
+        arena.execute([&] { tbb::parallel_for(tbb::blocked_range<int>(0, h, 1), body); });
+    } else {
+        tbb::parallel_for(tbb::blocked_range<int>(0, h, 1), body);
+    }
+    PathTraceStats st;
+    const bool complete = rowsDone.load() == h;
+    st.passes = complete ? n : 0;
+    st.paths = (long long)rowsDone.load() * w * n;
+    st.nonFinitePaths = nonFinite.load();
+    double sum = 0.0;
+    long long terms = 0;
+    for (int j = 0; j < h; ++j) {
+        sum += rowNoise[size_t(j)];
+        terms += rowTerms[size_t(j)];
+    }
+    st.noise = terms ? std::sqrt(sum / double(terms)) : 0.0;
+    return st;
 }
 
 Image renderPathTraced(const Scene &scene, const PathTraceOptions &options, PathTraceStats *stats,
