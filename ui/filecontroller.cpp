@@ -14,6 +14,7 @@
 #include "ui/panels/presetbrowser.h"
 #include "ui/widgets/viewport.h"
 
+#include <QActionGroup>
 #include <QApplication>
 #include <QDir>
 #include <QDockWidget>
@@ -27,6 +28,7 @@
 #include <QMainWindow>
 #include <QMenu>
 #include <QMimeData>
+#include <QStatusBar>
 
 namespace ui {
 
@@ -71,6 +73,8 @@ FileController::FileController(const WindowParts &parts) :
     parts.window->installEventFilter(this);
 
     connect(m_loader, &ModelLoader::modelMaterials, m_presets, &PresetBrowser::addModelMaterials);
+    connect(m_loader, &ModelLoader::modelImported, this,
+            [this](const QString &line) { m_window->statusBar()->showMessage(line, 20000); });
 }
 
 FileController::~FileController() = default;
@@ -101,10 +105,29 @@ void FileController::buildMenus()
     normalise->setCheckable(true);
     normalise->setChecked(editorSettings()->value(QLatin1String(kNormaliseImportsKey), true).toBool());
     normalise->setToolTip(
-        tr("On import: turn Z-up models (3DS, STL) upright, size them like the scene's objects, "
-           "place them beside them, frame the view and select the model"));
+        tr("On import: turn the model's up axis (Import Up Axis) onto +Y, size it like the scene's "
+           "objects, place it beside them, frame the view and select the model"));
     connect(normalise, &QAction::toggled, this,
             [](bool on) { editorSettings()->setValue(QLatin1String(kNormaliseImportsKey), on); });
+    QMenu *upMenu = file->addMenu(tr("Import &Up Axis"));
+    upMenu->setObjectName(QStringLiteral("importUpAxisMenu"));
+    auto *upGroup = new QActionGroup(upMenu);
+    const ImportUpAxis current = importUpAxisFromName(
+        editorSettings()->value(QLatin1String(kImportUpAxisKey), QStringLiteral("auto")).toString().toStdString());
+    const std::pair<ImportUpAxis, QString> upChoices[] = {
+        {ImportUpAxis::Auto, tr("&Auto (the file's, else its format's convention)")},
+        {ImportUpAxis::PosY, tr("+&Y")},
+        {ImportUpAxis::PosZ, tr("+&Z")}};
+    for (const auto &[option, text] : upChoices) {
+        QAction *a = upMenu->addAction(text);
+        const QString name = QString::fromStdString(importUpAxisName(option));
+        a->setObjectName(QStringLiteral("importUpAxis:") + name);
+        a->setCheckable(true);
+        a->setChecked(option == current);
+        upGroup->addAction(a);
+        connect(a, &QAction::triggered, this,
+                [name] { editorSettings()->setValue(QLatin1String(kImportUpAxisKey), name); });
+    }
     file->addAction(tr("&Export Image…"), QKeySequence(tr("Ctrl+E")), this,
                     &FileController::exportImageDialog);
     file->addSeparator();
@@ -112,6 +135,20 @@ void FileController::buildMenus()
     file->addAction(tr("&Quit"), QKeySequence::Quit, m_window, &QWidget::close);
     m_editMenu->addAction(tr("&Copy Image"), QKeySequence(tr("Ctrl+Shift+C")), this,
                           &FileController::copyImage);
+    for (const int sign : {1, -1}) {
+        QAction *turn = m_editMenu->addAction(sign > 0 ? tr("Turn Upright +90° about X") : tr("Turn Upright −90° about X"));
+        turn->setObjectName(sign > 0 ? QStringLiteral("turnUprightPlusAction") : QStringLiteral("turnUprightMinusAction"));
+        turn->setToolTip(tr("Turn the selected object 90° about its own X axis (one undo step)"));
+        connect(turn, &QAction::triggered, this, [this, sign] {
+            const int index = m_document->selectedObject();
+            if (index < 0 || index >= int(m_document->scene().objects.size()))
+                return;
+            core::Object object = m_document->scene().objects[size_t(index)];
+            object.transform = turnedUpright(object.transform, sign);
+            m_document->endInteraction();
+            m_document->setObject(index, object);
+        });
+    }
 }
 
 QString FileController::currentPath() const

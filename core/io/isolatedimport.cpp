@@ -122,6 +122,13 @@ bool writeAll(int fd, const std::string &bytes)
         ::setrlimit(RLIMIT_AS, &lim);
 #endif
     }
+    // Nothing Assimp or its parsers print reaches the caller's terminal: the OpenDDL parser of
+    // the OpenGEX reader writes to std::cerr past Assimp's logger. The answer goes on `fd`.
+    if (const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC); null >= 0) {
+        ::dup2(null, STDOUT_FILENO);
+        ::dup2(null, STDERR_FILENO);
+        ::close(null);
+    }
     if (options.inChildBeforeImport)
         options.inChildBeforeImport();
     if (std::getenv("PHONG_TEST_IMPORT_STALL"))
@@ -162,6 +169,9 @@ bool writeAll(int fd, const std::string &bytes)
             }
             put(out, m.boundsMin);
             put(out, m.boundsMax);
+            put(out, m.up.axis);
+            put(out, m.up.fromFile);
+            putString(out, m.up.source);
         }
     } catch (const std::bad_alloc &) {
         out = "E";
@@ -313,6 +323,11 @@ Result<ImportedModel> importModelIsolated(const std::string &path, const Isolate
         }
         m.boundsMin = r.get<glm::dvec3>();
         m.boundsMax = r.get<glm::dvec3>();
+        m.up.axis = r.get<ModelAxis>();
+        m.up.fromFile = r.get<bool>();
+        m.up.source = r.getString();
+        if (int(m.up.axis) < 0 || int(m.up.axis) > int(ModelAxis::NegZ))
+            r.ok = false;
         if (r.ok && r.at == answer.size()) {
             if (options.import.progress)
                 options.import.progress(1.0f);

@@ -659,10 +659,17 @@ std::optional<std::string> checkGltf(const std::string &bytes, bool binary)
         const auto asset = doc.find("asset");
         if (!doc.is_object() || asset == doc.end() || !asset->is_object())
             return std::string("glTF JSON has no \"asset\" object");
+        // A string "2…" or "1…" (the specification's form), or a number in [1, 2): Assimp's
+        // glTF 1 reader takes the number 1 that some glTF 1.0 exporters wrote; its glTF 2
+        // reader takes only a string, so a number 2 would only start the fallback.
         const auto version = asset->find("version");
-        if (version == asset->end() || !version->is_string() || version->get<std::string>().empty() ||
-            (version->get<std::string>()[0] != '2' && version->get<std::string>()[0] != '1'))
-            return std::string("glTF asset.version must be \"2.0\" (or 1.x)");
+        const bool versionOk =
+            version != asset->end() &&
+            ((version->is_string() && !version->get<std::string>().empty() &&
+              (version->get<std::string>()[0] == '2' || version->get<std::string>()[0] == '1')) ||
+             (version->is_number() && version->get<double>() >= 1.0 && version->get<double>() < 2.0));
+        if (!versionOk)
+            return std::string("glTF asset.version must be \"2.0\" (or 1.x, as a string or a number)");
         // Assimp walks the node tree recursively: a chain of 20000 nodes overflows its stack
         // (checked). Depth is measured without recursion; a cycle is Assimp's to report.
         const auto nodes = doc.find("nodes");
@@ -1117,6 +1124,19 @@ std::string assimpVersion()
     if (assimp)
         assimp.version(&version);
     return version;
+}
+
+std::string axisName(ModelAxis axis)
+{
+    switch (axis) {
+    case ModelAxis::PosX: return "+X";
+    case ModelAxis::NegX: return "-X";
+    case ModelAxis::PosY: return "+Y";
+    case ModelAxis::NegY: return "-Y";
+    case ModelAxis::PosZ: return "+Z";
+    case ModelAxis::NegZ: return "-Z";
+    }
+    return "+Y";
 }
 
 }  // namespace core

@@ -21,6 +21,9 @@ inline constexpr std::uint64_t kDefaultMaxModelFileBytes = 512ull * 1024ull * 10
 /// Built-in cap on the triangles of one model: 50 million (about 1.2 GiB of vertex data once
 /// imported). Overridden by PHONG_MAX_MODEL_TRIANGLES (a positive whole number).
 inline constexpr std::uint64_t kDefaultMaxModelTriangles = 50'000'000ull;
+/// Default crease angle of the normals made for a file without normals: 30°, Blender's
+/// auto-smooth default (docs/models.md, "Normals").
+inline constexpr double kDefaultCreaseAngleDeg = 30.0;
 
 /// kDefaultMaxModelFileBytes, or PHONG_MAX_MODEL_MIB × 2^20 when that variable holds a positive
 /// whole number.
@@ -30,6 +33,9 @@ std::uint64_t defaultMaxModelTriangles();
 
 struct ImportOptions
 {
+    // Not an aggregate: GCC 12 takes the std::function of a temporary ImportOptions made by
+    // aggregate initialisation (`= {}` defaults) for uninitialised, and warnings are errors.
+    ImportOptions() { }
     /// Files larger than this are refused before any parsing (default 512 MiB, see above).
     std::uint64_t maxFileBytes = defaultMaxModelFileBytes();
     /// Models with more triangles are refused, checked after reading and after each
@@ -40,7 +46,32 @@ struct ImportOptions
     /// ignores its own handler's return value, so a cancel takes effect at the next stage
     /// boundary (after reading, between post-processing steps, during conversion).
     std::function<bool(float)> progress;
+    /// Where a file gives no normals: a corner's normal is the mean of the face normals of the
+    /// triangles around its position whose normal is within this angle of its own face's, so
+    /// edges sharper than it stay hard (a cube is flat-faced, a sphere smooth). Degrees,
+    /// clamped to [0, 175]; at 175 every face around a position is averaged (Assimp's "no
+    /// limit"). Normals the file gives are kept whatever this is.
+    double creaseAngleDeg = kDefaultCreaseAngleDeg;
 };
+
+/// An axis of a model's own coordinates, with its sign.
+enum class ModelAxis { PosX, NegX, PosY, NegY, PosZ, NegZ };
+
+/// Which axis of the imported mesh points up, and why that one.
+struct ModelUpAxis
+{
+    ModelAxis axis = ModelAxis::PosY;
+    /// True when the file says it (glTF by specification, Collada's up_axis, FBX's UpAxis);
+    /// false for a format's convention (STL is taken as Z-up, 3DS's Z-up is turned by
+    /// Assimp's reader) or the default +Y of formats that say nothing.
+    bool fromFile = false;
+    /// Where the axis came from, for the user: "glTF: +Y by specification", "FBX UpAxis".
+    std::string source;
+    bool operator==(const ModelUpAxis &) const = default;
+};
+
+/// "+X", "−Y" … as the user reads it (ASCII minus: "-Y").
+std::string axisName(ModelAxis axis);
 
 struct ImportedModel
 {
@@ -54,11 +85,15 @@ struct ImportedModel
     /// Axis-aligned bounds of mesh.positions.
     glm::dvec3 boundsMin {0.0, 0.0, 0.0};
     glm::dvec3 boundsMax {0.0, 0.0, 0.0};
+    /// The up axis of `mesh` (after Assimp's own conversions, which Collada and 3DS get).
+    ModelUpAxis up;
 };
 
 /// Reads the model at `path` through Assimp with Triangulate, GenSmoothNormals (only where a
-/// mesh has no normals), JoinIdenticalVertices, ValidateDataStructure, FindInvalidData,
-/// FindDegenerates (degenerate triangles removed), SortByPType (points and lines dropped),
+/// mesh has no normals, with options.creaseAngleDeg), JoinIdenticalVertices,
+/// ValidateDataStructure, FindInvalidData, FindDegenerates (removing only the triangles that are
+/// degenerate at their mesh's own scale: twice the area at most (2⁻²⁴·D)², D the diagonal of
+/// the mesh's box; Assimp's absolute area test is off), SortByPType (points and lines dropped),
 /// ImproveCacheLocality and PreTransformVertices.
 /// Before Assimp runs: the path must hold no NUL or control character (core::pathProblem; the
 /// format is judged from the same string the OS opens), the file must exist, be a regular file, be non-empty, be no larger than

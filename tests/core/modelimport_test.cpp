@@ -213,17 +213,20 @@ bool contains(const std::string &s, const std::string &part)
 
 // ---- every listed format loads ---------------------------------------------------------------
 
-TEST(ModelImport, objWithoutNormalsGetsSmoothUnitNormals)
+TEST(ModelImport, objWithoutNormalsGetsFlatNormalsAtEdgesSharperThanTheCreaseAngle)
 {
     auto r = importModel(kModels + "tetra.obj");
     ASSERT_TRUE(r.ok()) << r.error().message();
     const core::Mesh &m = r.value().mesh;
-    // JoinIdenticalVertices merges the per-face corners back into the 4 vertices, and the
-    // smooth normal at a corner of a regular tetrahedron is the corner's own direction.
-    ASSERT_EQ(m.positions.size(), 4u);
-    for (size_t v = 0; v < 4; ++v) {
-        const glm::vec3 expected = glm::normalize(m.positions[v]);
-        EXPECT_NEAR(glm::dot(m.normals[v], expected), 1.0f, 1e-5f) << "vertex " << v;
+    // The faces of a regular tetrahedron meet at 109.5°, beyond the 30° crease angle: every
+    // corner keeps its face's normal, so JoinIdenticalVertices leaves three vertices a corner.
+    ASSERT_EQ(m.positions.size(), 12u);
+    for (size_t t = 0; t < m.indices.size(); t += 3) {
+        const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]],
+                        c = m.positions[m.indices[t + 2]];
+        const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+        for (int k = 0; k < 3; ++k)
+            EXPECT_NEAR(glm::dot(m.normals[m.indices[t + k]], n), 1.0f, 1e-5f) << "triangle " << t / 3;
     }
     expectTetrahedron(kModels + "tetra.obj");
 }

@@ -23,6 +23,7 @@
 #include <QMouseEvent>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
@@ -512,7 +513,7 @@ bool importAndWait(ui::MainWindow &window, const QString &path)
     return !spy.isEmpty() && spy.last().at(0).toBool();
 }
 
-TEST_F(Viewing, importNormalisesAZUpModelSizesAndPlacesItBesideTheSceneFramesAndSelectsIt)
+TEST_F(Viewing, importNormalisesA3dsModelSizesAndPlacesItBesideTheSceneFramesAndSelectsIt)
 {
     const QString cat = QStringLiteral("/usr/share/glmark2/models/cat.3ds");
     const QString model = QFile::exists(cat) ? cat : QStringLiteral(PHONG_TEST_DATA_DIR "/models/tetra.3ds");
@@ -520,7 +521,8 @@ TEST_F(Viewing, importNormalisesAZUpModelSizesAndPlacesItBesideTheSceneFramesAnd
     const core::Scene &scene = doc()->scene();
     ASSERT_EQ(scene.objects.size(), 2u);
     const core::Object &o = scene.objects[1];
-    EXPECT_EQ(o.transform.rotateDeg, glm::dvec3(-90.0, 0.0, 0.0));  // 3DS is Z-up
+    // 3DS is Z-up, but Assimp's reader has turned it to +Y already: no second turn.
+    EXPECT_EQ(o.transform.rotateDeg, glm::dvec3(0.0, 0.0, 0.0));
     EXPECT_EQ(doc()->selectedObject(), 1);
     // World box: largest extent 2 (a builtin's size), right of the sphere, bottoms level.
     ASSERT_NE(doc()->objectMeshes()[1], nullptr);
@@ -550,13 +552,70 @@ TEST_F(Viewing, importNormalisesAZUpModelSizesAndPlacesItBesideTheSceneFramesAnd
     EXPECT_EQ(doc()->scene().objects.back().transform, core::Transform {});
 }
 
-TEST(ImportPlacement, zUpFormatsAreTheOnesWhoseToolsAreZUp)
+TEST_F(Viewing, theUpAxisTheFileSaysIsTurnedOntoYAndNamedInTheStatusBar)
 {
-    EXPECT_TRUE(ui::isZUpFormat("a/cat.3DS"));
-    EXPECT_TRUE(ui::isZUpFormat("part.stl"));
-    EXPECT_FALSE(ui::isZUpFormat("bunny.obj"));
-    EXPECT_FALSE(ui::isZUpFormat("scene.gltf"));
-    EXPECT_FALSE(ui::isZUpFormat("noextension"));
+    // FBX with UpAxis 2: its +Z becomes the editor's +Y.
+    ASSERT_TRUE(importAndWait(*m_window, QStringLiteral(PHONG_TEST_DATA_DIR "/models/tetra-zup.fbx")));
+    EXPECT_EQ(doc()->scene().objects.back().transform.rotateDeg, glm::dvec3(-90.0, 0.0, 0.0));
+    const QString line = m_window->statusBar()->currentMessage();
+    EXPECT_TRUE(line.contains(QStringLiteral("+Z")) && line.contains(QStringLiteral("FBX UpAxis")))
+        << line.toStdString();
+}
+
+TEST_F(Viewing, theImportUpAxisOptionOverridesTheFormatsConvention)
+{
+    // A Y-up STL: Auto takes STL as Z-up and tips it onto its back; +Y keeps it standing.
+    const QString stl = QStringLiteral(PHONG_TEST_DATA_DIR "/models/tetra-ascii.stl");
+    ASSERT_TRUE(importAndWait(*m_window, stl));
+    EXPECT_EQ(doc()->scene().objects.back().transform.rotateDeg, glm::dvec3(-90.0, 0.0, 0.0));
+    auto *plusY = m_window->findChild<QAction *>(QStringLiteral("importUpAxis:+y"));
+    ASSERT_NE(plusY, nullptr);
+    plusY->trigger();
+    EXPECT_EQ(ui::editorSettings()->value(QLatin1String(ui::kImportUpAxisKey)).toString(), QStringLiteral("+y"));
+    ASSERT_TRUE(importAndWait(*m_window, stl));
+    EXPECT_EQ(doc()->scene().objects.back().transform.rotateDeg, glm::dvec3(0.0, 0.0, 0.0));
+    EXPECT_TRUE(m_window->statusBar()->currentMessage().contains(QStringLiteral("+Y")));
+}
+
+TEST_F(Viewing, turnUprightTurnsTheSelectedObjectAboutItsXAxisInOneUndoStep)
+{
+    ASSERT_TRUE(importAndWait(*m_window, QStringLiteral(PHONG_TEST_DATA_DIR "/models/tetra-ascii.stl")));
+    const int index = doc()->selectedObject();
+    const core::Transform before = doc()->scene().objects[size_t(index)].transform;
+    auto *plus = m_window->findChild<QAction *>(QStringLiteral("turnUprightPlusAction"));
+    auto *minus = m_window->findChild<QAction *>(QStringLiteral("turnUprightMinusAction"));
+    ASSERT_NE(plus, nullptr);
+    ASSERT_NE(minus, nullptr);
+    const int steps = doc()->undoStack()->count();
+    plus->trigger();
+    EXPECT_EQ(doc()->scene().objects[size_t(index)].transform.rotateDeg, before.rotateDeg + glm::dvec3(90, 0, 0));
+    EXPECT_EQ(doc()->undoStack()->count(), steps + 1);
+    doc()->undoStack()->undo();
+    EXPECT_EQ(doc()->scene().objects[size_t(index)].transform, before);
+    minus->trigger();  // the STL's −90° less 90°: −180°, kept as 180°
+    EXPECT_EQ(doc()->scene().objects[size_t(index)].transform.rotateDeg, glm::dvec3(180, 0, 0));
+    EXPECT_EQ(doc()->undoStack()->count(), steps + 1);
+}
+
+TEST(ImportPlacement, uprightRotationTurnsEachAxisOntoPlusY)
+{
+    using core::ModelAxis;
+    const std::pair<ModelAxis, glm::dvec3> axes[] = {{ModelAxis::PosX, {1, 0, 0}}, {ModelAxis::NegX, {-1, 0, 0}},
+                                                     {ModelAxis::PosY, {0, 1, 0}}, {ModelAxis::NegY, {0, -1, 0}},
+                                                     {ModelAxis::PosZ, {0, 0, 1}}, {ModelAxis::NegZ, {0, 0, -1}}};
+    for (const auto &[axis, direction] : axes) {
+        core::Transform t;
+        t.rotateDeg = ui::uprightRotationDeg(axis);
+        const glm::dvec3 turned(core::modelMatrix(t) * glm::dvec4(direction, 0.0));
+        EXPECT_NEAR(glm::distance(turned, glm::dvec3(0, 1, 0)), 0.0, 1e-12) << core::axisName(axis);
+    }
+    core::Transform t;
+    t.rotateDeg = {150, 10, 20};
+    EXPECT_EQ(ui::turnedUpright(t, 1).rotateDeg, glm::dvec3(-120, 10, 20));
+    EXPECT_EQ(ui::turnedUpright(t, -1).rotateDeg, glm::dvec3(60, 10, 20));
+    EXPECT_EQ(ui::chosenUpAxis(ui::ImportUpAxis::PosZ, {}).axis, core::ModelAxis::PosZ);
+    const core::ModelUpAxis fbx {core::ModelAxis::NegZ, true, "FBX UpAxis and UpAxisSign"};
+    EXPECT_EQ(ui::chosenUpAxis(ui::ImportUpAxis::Auto, fbx), fbx);
 }
 
 }  // namespace

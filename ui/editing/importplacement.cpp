@@ -3,28 +3,70 @@
 #include "core/view/scenebounds.h"
 
 #include <algorithm>
-#include <cctype>
+#include <cmath>
 #include <limits>
 
 namespace ui {
 
-bool isZUpFormat(const std::string &path)
+ImportUpAxis importUpAxisFromName(const std::string &name)
 {
-    const size_t dot = path.find_last_of('.');
-    if (dot == std::string::npos)
-        return false;
-    std::string ext = path.substr(dot + 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return char(std::tolower(c)); });
-    return ext == "3ds" || ext == "stl";
+    if (name == "+y")
+        return ImportUpAxis::PosY;
+    if (name == "+z")
+        return ImportUpAxis::PosZ;
+    return ImportUpAxis::Auto;
+}
+
+std::string importUpAxisName(ImportUpAxis option)
+{
+    switch (option) {
+    case ImportUpAxis::PosY: return "+y";
+    case ImportUpAxis::PosZ: return "+z";
+    case ImportUpAxis::Auto: break;
+    }
+    return "auto";
+}
+
+core::ModelUpAxis chosenUpAxis(ImportUpAxis option, const core::ModelUpAxis &model)
+{
+    switch (option) {
+    case ImportUpAxis::PosY: return {core::ModelAxis::PosY, false, "File > Import Up Axis"};
+    case ImportUpAxis::PosZ: return {core::ModelAxis::PosZ, false, "File > Import Up Axis"};
+    case ImportUpAxis::Auto: break;
+    }
+    return model;
+}
+
+glm::dvec3 uprightRotationDeg(core::ModelAxis axis)
+{
+    switch (axis) {
+    case core::ModelAxis::PosY: break;
+    case core::ModelAxis::NegY: return {180.0, 0.0, 0.0};
+    case core::ModelAxis::PosZ: return {-90.0, 0.0, 0.0};
+    case core::ModelAxis::NegZ: return {90.0, 0.0, 0.0};
+    case core::ModelAxis::PosX: return {0.0, 0.0, 90.0};
+    case core::ModelAxis::NegX: return {0.0, 0.0, -90.0};
+    }
+    return {0.0, 0.0, 0.0};
+}
+
+core::Transform turnedUpright(const core::Transform &t, int sign)
+{
+    core::Transform out = t;
+    double x = std::fmod(t.rotateDeg.x + (sign > 0 ? 90.0 : -90.0), 360.0);
+    if (x > 180.0)
+        x -= 360.0;
+    else if (x <= -180.0)
+        x += 360.0;
+    out.rotateDeg.x = x;
+    return out;
 }
 
 core::Transform normalisedPlacement(const core::Scene &scene, const core::MeshList &meshes,
-                                    const glm::dvec3 &lo, const glm::dvec3 &hi, const std::string &path)
+                                    const glm::dvec3 &lo, const glm::dvec3 &hi, core::ModelAxis up)
 {
     core::Transform t;
-    if (isZUpFormat(path))
-        t.rotateDeg = glm::dvec3(-90.0, 0.0, 0.0);
+    t.rotateDeg = uprightRotationDeg(up);
     const glm::dvec3 extent = hi - lo;
     const double largest = std::max({extent.x, extent.y, extent.z});
     const double s = largest > 0.0 && std::isfinite(largest) ? 2.0 / largest : 1.0;

@@ -190,9 +190,13 @@ void ModelLoader::jobEnded()
             object.material = job->model.materials.front();
         // Normalise and frame (ui/importplacement.h), unless the user turned it off.
         const bool normalise = editorSettings()->value(QLatin1String(kNormaliseImportsKey), true).toBool();
+        const core::ModelUpAxis up = chosenUpAxis(
+            importUpAxisFromName(
+                editorSettings()->value(QLatin1String(kImportUpAxisKey), QStringLiteral("auto")).toString().toStdString()),
+            job->model.up);
         if (normalise)
-            object.transform = normalisedPlacement(scene, meshes, job->model.boundsMin, job->model.boundsMax,
-                                                   job->path.toStdString());
+            object.transform =
+                normalisedPlacement(scene, meshes, job->model.boundsMin, job->model.boundsMax, up.axis);
         scene.objects.push_back(object);
         meshes.push_back(std::make_shared<const core::Mesh>(std::move(job->model.mesh)));
         m_document->setScene(scene, m_document->filePath(), std::move(meshes));
@@ -206,6 +210,13 @@ void ModelLoader::jobEnded()
         m_document->setSelectedObject(int(m_document->scene().objects.size()) - 1);
         if (!job->model.materials.empty())
             emit modelMaterials(info.fileName(), job->model.materials);
+        emit modelImported(normalise ? tr("Imported %1: up axis %2 (%3)")
+                                           .arg(info.fileName(), QString::fromStdString(core::axisName(up.axis)),
+                                                QString::fromStdString(up.source))
+                                     : tr("Imported %1 as the file has it (Normalise Imported Models is off; "
+                                          "its up axis would be %2: %3)")
+                                           .arg(info.fileName(), QString::fromStdString(core::axisName(up.axis)),
+                                                QString::fromStdString(up.source)));
     } else if (ok) {
         m_document->setScene(job->scene, job->path, std::move(job->meshes));
     }

@@ -62,6 +62,8 @@ public:
 signals:
     /// A load ended: ok, or the one-line error ("cancelled" after cancel()).
     void finished(bool ok, const QString &error);
+    /// A model was imported: the line for the status bar, naming the up axis used and why.
+    void modelImported(const QString &statusLine);
     /// A model's own materials (non-empty list), offered as presets.
     void modelMaterials(const QString &modelFile, const std::vector<core::Material> &materials);
 

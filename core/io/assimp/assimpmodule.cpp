@@ -9,6 +9,7 @@
 #include <assimp/DefaultLogger.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/Logger.hpp>
+#include <assimp/commonMetaData.h>
 #include <assimp/ProgressHandler.hpp>
 #include <assimp/config.h>
 #include <assimp/material.h>
@@ -17,12 +18,14 @@
 #include <assimp/version.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <unordered_set>
 #include <vector>
 
@@ -306,6 +309,154 @@ void repairNormals(Mesh &mesh)
             mesh.normals[v] = glm::vec3(0.0f, 0.0f, 1.0f);
 }
 
+/// Marks the triangles that are degenerate at their mesh's own scale so that FindDegenerates,
+/// whose absolute area test (PP_FD_CHECKAREA: below 10⁻⁶ square units) is off, removes them:
+/// a triangle whose |(b − a) × (c − a)| (twice its area, in double from the float corners) is
+/// at most (2⁻²⁴·D)², D the diagonal of the mesh's box — smaller than one step of a float at
+/// the mesh's size in both directions, so no test of positions could tell it from a line. The
+/// bound scales with the mesh, so a model scaled by 10⁻³ or 10³ keeps the same triangles.
+/// Marking gives the triangle one vertex three times, which FindDegenerates removes exactly.
+void markDegenerateTriangles(aiScene &scene)
+{
+    for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+        aiMesh *mesh = scene.mMeshes[m];
+        if (!mesh || !mesh->mVertices || mesh->mNumVertices == 0)
+            continue;
+        glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+        for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+            const glm::dvec3 p(mesh->mVertices[v].x, mesh->mVertices[v].y, mesh->mVertices[v].z);
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+        const double cell = std::ldexp(glm::length(hi - lo), -24);
+        const double limit = cell * cell;
+        for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+            aiFace &face = mesh->mFaces[f];
+            if (face.mNumIndices != 3 || face.mIndices[0] >= mesh->mNumVertices ||
+                face.mIndices[1] >= mesh->mNumVertices || face.mIndices[2] >= mesh->mNumVertices)
+                continue;
+            const auto at = [&](unsigned k) {
+                const aiVector3D &p = mesh->mVertices[face.mIndices[k]];
+                return glm::dvec3(p.x, p.y, p.z);
+            };
+            const glm::dvec3 a = at(0);
+            if (glm::length(glm::cross(at(1) - a, at(2) - a)) <= limit)
+                face.mIndices[1] = face.mIndices[2] = face.mIndices[0];
+        }
+    }
+}
+
+/// Gives every face corner of each mesh without normals a vertex of its own (Assimp's
+/// "verbose" form), copying every per-vertex channel and the bone weights. GenSmoothNormals
+/// writes a face's normal into its corners' vertices before it averages the faces within the
+/// crease angle, so on a mesh whose faces share vertices (PLY, OFF: a cube of 8 corners) a
+/// shared vertex would keep only the last face's normal. JoinIdenticalVertices, in the same
+/// step, merges the corners whose position, normal and other channels agree back into one.
+void giveCornersTheirOwnVertices(aiScene &scene)
+{
+    for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+        aiMesh *mesh = scene.mMeshes[m];
+        if (!mesh || mesh->mNormals || !mesh->mVertices || mesh->mNumAnimMeshes > 0)
+            continue;
+        std::uint64_t corners = 0;
+        std::vector<char> used(mesh->mNumVertices, 0);
+        bool shared = false;
+        for (unsigned f = 0; f < mesh->mNumFaces; ++f)
+            for (unsigned k = 0; k < mesh->mFaces[f].mNumIndices; ++k) {
+                const unsigned i = mesh->mFaces[f].mIndices[k];
+                if (i >= mesh->mNumVertices)
+                    return;  // validation has run; never the case
+                shared = shared || used[i];
+                used[i] = 1;
+                ++corners;
+            }
+        if (!shared || corners > std::numeric_limits<std::uint32_t>::max() / 2)
+            continue;
+        const unsigned n = unsigned(corners);
+        std::vector<unsigned> source;  // new vertex -> old vertex
+        source.reserve(n);
+        for (unsigned f = 0; f < mesh->mNumFaces; ++f)
+            for (unsigned k = 0; k < mesh->mFaces[f].mNumIndices; ++k) {
+                source.push_back(mesh->mFaces[f].mIndices[k]);
+                mesh->mFaces[f].mIndices[k] = unsigned(source.size() - 1);
+            }
+        const auto remap = [&](auto *&array) {
+            if (!array)
+                return;
+            using T = std::remove_pointer_t<std::remove_reference_t<decltype(array)>>;
+            T *out = new T[n];
+            for (unsigned v = 0; v < n; ++v)
+                out[v] = array[source[v]];
+            delete[] array;
+            array = out;
+        };
+        remap(mesh->mVertices);
+        remap(mesh->mTangents);
+        remap(mesh->mBitangents);
+        for (auto *&colors : mesh->mColors)
+            remap(colors);
+        for (auto *&uvs : mesh->mTextureCoords)
+            remap(uvs);
+        if (mesh->mNumBones > 0) {
+            std::vector<std::vector<unsigned>> copies(mesh->mNumVertices);
+            for (unsigned v = 0; v < n; ++v)
+                copies[source[v]].push_back(v);
+            for (unsigned b = 0; b < mesh->mNumBones; ++b) {
+                aiBone *bone = mesh->mBones[b];
+                if (!bone || !bone->mWeights)
+                    continue;
+                std::vector<aiVertexWeight> weights;
+                for (unsigned w = 0; w < bone->mNumWeights; ++w)
+                    if (bone->mWeights[w].mVertexId < mesh->mNumVertices)
+                        for (unsigned v : copies[bone->mWeights[w].mVertexId])
+                            weights.emplace_back(v, bone->mWeights[w].mWeight);
+                delete[] bone->mWeights;
+                bone->mWeights = new aiVertexWeight[std::max<size_t>(weights.size(), 1)];
+                std::copy(weights.begin(), weights.end(), bone->mWeights);
+                bone->mNumWeights = unsigned(weights.size());
+            }
+        }
+        mesh->mNumVertices = n;
+    }
+}
+
+/// The file's up axis where it says one, else its format's convention (docs/models.md, "Up
+/// axis"), for the positions as Assimp delivers them.
+ModelUpAxis upAxisOf(const aiScene &scene, const std::string &path)
+{
+    std::string format;
+    if (aiString name; scene.mMetaData && scene.mMetaData->Get(AI_METADATA_SOURCE_FORMAT, name))
+        format = name.C_Str();
+    std::string ext = path.substr(std::min(path.size(), path.find_last_of('.') + 1));
+    if (path.find_last_of('.') == std::string::npos)
+        ext.clear();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    const auto has = [&](const char *part) { return format.find(part) != std::string::npos; };
+    if (has("glTF") || ext == "gltf" || ext == "glb")
+        return {ModelAxis::PosY, true, "glTF: +Y by specification"};
+    if (has("Collada") || ext == "dae")
+        return {ModelAxis::PosY, true, "Collada up_axis, applied by Assimp's reader"};
+    if (has("FBX") || ext == "fbx") {
+        std::int32_t axis = 1, sign = 1;
+        if (scene.mMetaData && scene.mMetaData->Get("UpAxis", axis) && axis >= 0 && axis <= 2) {
+            if (!scene.mMetaData->Get("UpAxisSign", sign))
+                sign = 1;
+            static const ModelAxis kAxes[3][2] = {{ModelAxis::PosX, ModelAxis::NegX},
+                                                  {ModelAxis::PosY, ModelAxis::NegY},
+                                                  {ModelAxis::PosZ, ModelAxis::NegZ}};
+            return {kAxes[axis][sign < 0 ? 1 : 0], true, "FBX UpAxis and UpAxisSign"};
+        }
+        return {ModelAxis::PosY, false, "FBX without UpAxis: +Y"};
+    }
+    if (has("3DS") || ext == "3ds")
+        return {ModelAxis::PosY, false, "3DS is Z-up, turned to +Y by Assimp's reader"};
+    if (ext == "stl")
+        return {ModelAxis::PosZ, false, "STL says nothing: taken as Z-up, CAD's convention"};
+    std::string upper = ext;
+    std::transform(upper.begin(), upper.end(), upper.begin(), [](unsigned char c) { return char(std::toupper(c)); });
+    return {ModelAxis::PosY, false, (upper.empty() ? std::string("the file") : upper) + " says nothing: +Y"};
+}
+
 std::string assimpReason(Assimp::Importer &importer, const std::vector<std::string> &logged)
 {
     std::string reason = importer.GetErrorString();
@@ -333,6 +484,10 @@ Result<ImportedModel> readModel(const std::string &path, const std::string &offT
     // Points and lines are dropped by SortByPType; degenerate triangles removed outright.
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
     importer.SetPropertyBool(AI_CONFIG_PP_FD_REMOVE, true);
+    // No absolute area test: markDegenerateTriangles judges each triangle at its mesh's scale.
+    importer.SetPropertyBool(AI_CONFIG_PP_FD_CHECKAREA, false);
+    const double crease = std::isfinite(options.creaseAngleDeg) ? options.creaseAngleDeg : kDefaultCreaseAngleDeg;
+    importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, float(std::clamp(crease, 0.0, 175.0)));
     importer.SetPropertyBool(AI_CONFIG_PP_PTV_NORMALIZE, false);
 
     if (!progress.report(0.0f))
@@ -359,6 +514,7 @@ Result<ImportedModel> readModel(const std::string &path, const std::string &offT
             return importError(path, "Assimp: " + logged);
     if (auto bad = findNonFinite(*scene))
         return importError(path, *bad);
+    const ModelUpAxis up = upAxisOf(*scene, path);
     const std::uint64_t trianglesRead = instancedTriangles(*scene);
     if (trianglesRead > options.maxTriangles)
         return importError(
@@ -382,6 +538,10 @@ Result<ImportedModel> readModel(const std::string &path, const std::string &offT
     const float stepCount = float(std::size(steps));
     for (size_t s = 0; s < std::size(steps); ++s) {
         progress.setWindow(0.4f + 0.55f * float(s) / stepCount, 0.4f + 0.55f * float(s + 1) / stepCount);
+        if (steps[s] == aiProcess_FindDegenerates)  // the scene is the importer's, ours to edit
+            markDegenerateTriangles(*const_cast<aiScene *>(scene));
+        if (steps[s] & aiProcess_GenSmoothNormals)
+            giveCornersTheirOwnVertices(*const_cast<aiScene *>(scene));
         try {
             scene = importer.ApplyPostProcessing(steps[s]);
         } catch (const std::exception &e) {
@@ -397,6 +557,7 @@ Result<ImportedModel> readModel(const std::string &path, const std::string &offT
     }
 
     ImportedModel model;
+    model.up = up;
     Mesh &mesh = model.mesh;
     std::vector<char> materialUsed(scene->mNumMaterials, 0);
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
