@@ -577,6 +577,68 @@ TEST_F(RenderCli, fileGeometryRendersLikeTheBuiltinCube)
     expectBadInput({path("missing-model.json"), "-o", out, "--backend", "cpu"}, out, "nowhere.obj");
 }
 
+/// The largest difference of any channel between two 8-bit renders, and how many pixels
+/// differ by more than 1.
+std::pair<int, int> imageDifference(const std::string &a, const std::string &b)
+{
+    const core::Result<core::Image> ia = core::readImageFile(a), ib = core::readImageFile(b);
+    if (!ia.ok() || !ib.ok())
+        return {256, -1};
+    const std::vector<std::uint8_t> pa = ia.value().toRgba8(), pb = ib.value().toRgba8();
+    if (pa.size() != pb.size())
+        return {256, -1};
+    int maxDiff = 0, over = 0;
+    for (size_t k = 0; k < pa.size(); k += 4) {
+        int d = 0;
+        for (size_t c = 0; c < 3; ++c)
+            d = std::max(d, std::abs(int(pa[k + c]) - int(pb[k + c])));
+        maxDiff = std::max(maxDiff, d);
+        over += d > 1 ? 1 : 0;
+    }
+    return {maxDiff, over};
+}
+
+TEST_F(RenderCli, aMillimetreCubeRendersLikeItsMetreTwinScaledUp)
+{
+    // docs/models.md "Degenerate triangles": Assimp's absolute area test refused the 1 mm cube.
+    const std::string models = std::string(PHONG_TEST_DATA_DIR) + "/models/";
+    core::Scene s = core::defaultScene();
+    s.objects[0].geometry.kind = core::GeometryKind::File;
+    s.objects[0].geometry.file = models + "cube-1m.obj";
+    s.objects[0].transform.rotateDeg = {25, 40, 0};
+    writeAll(path("metre.json"), core::writeScene(s));
+    s.objects[0].geometry.file = models + "cube-1mm.obj";
+    s.objects[0].transform.scale = core::Vec3(1000.0);
+    writeAll(path("millimetre.json"), core::writeScene(s));
+    for (const char *name : {"metre", "millimetre"}) {
+        const RunResult r = run({path(std::string(name) + ".json"), "-o", path(std::string(name) + ".png"),
+                                 "--backend", "cpu", "--size", "160x120"});
+        ASSERT_EQ(r.status, 0) << r.err;
+    }
+    const auto [maxDiff, over] = imageDifference(path("metre.png"), path("millimetre.png"));
+    EXPECT_LE(maxDiff, 1);
+    EXPECT_EQ(over, 0);
+}
+
+TEST_F(RenderCli, aModelWhoseParserPrintsOnStderrStillGivesOnlyOurLine)
+{
+    // Assimp's OpenGEX reader parses with OpenDDL, which writes "nullptr returned by creating
+    // DDLNode." to std::cerr past Assimp's logger; the import's child process sends it nowhere.
+    core::Scene s = core::defaultScene();
+    s.objects[0].geometry.kind = core::GeometryKind::File;
+    s.objects[0].geometry.file = std::string(PHONG_TEST_DATA_DIR) + "/models/no-node.ogex";
+    writeAll(path("ogex.json"), core::writeScene(s));
+    const std::string out = path("ogex.png");
+    const RunResult r = run({path("ogex.json"), "-o", out, "--backend", "cpu"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("phong-render: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("no-node.ogex"), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("DDLNode"), std::string::npos) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_FALSE(exists(out));
+}
+
 }  // namespace
 
 // ---- CONTRACT §5: global illumination on the command line ---------------------------------------
