@@ -12,42 +12,28 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <sstream>
 #include <string>
-#include <tuple>
 
 #include <fcntl.h>
 #include <unistd.h>
 
-namespace fs = std::filesystem;
-using core::ImportedModel;
-using core::importModel;
-using core::ModelAxis;
-
 namespace {
 
-const std::string kModels = std::string(PHONG_TEST_DATA_DIR) + "/models/";
+using ImportedModel = core::ImportedModel;
+using ModelAxis = core::ModelAxis;
+const std::string kModels = PHONG_TEST_DATA_DIR "/models/";
 
-fs::path scratchDir()
+/// Writes `text` as `name` in the running test's own folder; its path.
+std::string writeIn(const testfiles::TempDir &dir, const std::string &name, const std::string &text)
 {
-    static const fs::path dir = testfiles::makeScratchDir("phong-importfidelity-");
-    return dir;
-}
-
-[[maybe_unused]] ::testing::Environment *const kScratchCleanup =
-    ::testing::AddGlobalTestEnvironment(new testfiles::RemoveAtEnd(scratchDir));
-
-std::string writeFile(const std::string &name, const std::string &text)
-{
-    const fs::path p = scratchDir() / name;
-    std::ofstream(p, std::ios::binary | std::ios::trunc) << text;
-    return p.string();
+    testfiles::writeBytes(dir.file(name), text);
+    return dir.file(name);
 }
 
 ImportedModel load(const std::string &path, const core::ImportOptions &options = {})
 {
-    auto r = importModel(path, options);
+    auto r = core::importModel(path, options);
     EXPECT_TRUE(r.ok()) << path << ": " << (r.ok() ? "" : r.error().message());
     return r.ok() ? std::move(r).value() : ImportedModel {};
 }
@@ -120,20 +106,22 @@ void expectFlatFaces(const core::Mesh &m)
 
 TEST(ImportFidelity, aFineSphereATenthOfAUnitAcrossKeepsEveryTriangle)
 {
+    const testfiles::TempDir dir("phong-importfidelity-");
     // Its pole triangles have areas near 10⁻⁷: Assimp's absolute test (below 10⁻⁶) removed them.
-    const ImportedModel m = load(writeFile("fine-sphere.obj", sphereObj(0.05, kSphereSegments)));
+    const ImportedModel m = load(writeIn(dir, "fine-sphere.obj", sphereObj(0.05, kSphereSegments)));
     EXPECT_EQ(m.mesh.triangleCount(), kSphereTriangles);
     EXPECT_NEAR(m.boundsMax.y - m.boundsMin.y, 0.1, 1e-7);
 }
 
 TEST(ImportFidelity, aSphereScaledByAThousandthOrAThousandImportsExactlyAsTheUnscaledOne)
 {
-    const ImportedModel base = load(writeFile("sphere-1.obj", sphereObj(1.0, kSphereSegments)));
+    const testfiles::TempDir dir("phong-importfidelity-");
+    const ImportedModel base = load(writeIn(dir, "sphere-1.obj", sphereObj(1.0, kSphereSegments)));
     ASSERT_EQ(base.mesh.triangleCount(), kSphereTriangles);
     for (double factor : {1e-3, 1e3}) {
         SCOPED_TRACE(factor);
         const ImportedModel scaled =
-            load(writeFile("sphere-scaled.obj", sphereObj(factor, kSphereSegments)));
+            load(writeIn(dir, "sphere-scaled.obj", sphereObj(factor, kSphereSegments)));
         expectSameUpToScale(base, scaled, factor);
     }
 }
@@ -148,14 +136,15 @@ TEST(ImportFidelity, aMillimetreCubeLoadsAsTheMetreCubeAndTheKilometreCube)
 
 TEST(ImportFidelity, onlyTrianglesDegenerateAtTheirMeshsOwnScaleAreRemoved)
 {
+    const testfiles::TempDir dir("phong-importfidelity-");
     // A unit square of two triangles plus a triangle with all corners on one line and one
     // with two corners at the same place: the two degenerate ones go, the square stays.
     const std::string obj = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0.5 0\n"
                             "f 1 2 3\nf 1 3 4\nf 1 5 3\nf 2 2 4\n";
-    const ImportedModel m = load(writeFile("degenerate.obj", obj));
+    const ImportedModel m = load(writeIn(dir, "degenerate.obj", obj));
     EXPECT_EQ(m.mesh.triangleCount(), 2u);
     // A triangle of 10⁻¹⁰ square units in a mesh of that size is a triangle, not a point.
-    const ImportedModel tiny = load(writeFile("tiny.obj", "v 0 0 0\nv 1e-5 0 0\nv 0 2e-5 0\nf 1 2 3\n"));
+    const ImportedModel tiny = load(writeIn(dir, "tiny.obj", "v 0 0 0\nv 1e-5 0 0\nv 0 2e-5 0\nf 1 2 3\n"));
     EXPECT_EQ(tiny.mesh.triangleCount(), 1u);
 }
 
@@ -174,7 +163,8 @@ TEST(ImportFidelity, aCubeWithoutNormalsHasFlatFacesWhetherOrNotItsCornersAreSha
 
 TEST(ImportFidelity, aSphereWithoutNormalsStaysSmooth)
 {
-    const ImportedModel m = load(writeFile("smooth-sphere.obj", sphereObj(1.0, kSphereSegments)));
+    const testfiles::TempDir dir("phong-importfidelity-");
+    const ImportedModel m = load(writeIn(dir, "smooth-sphere.obj", sphereObj(1.0, kSphereSegments)));
     // One vertex per position: no edge of the sphere is a crease.
     EXPECT_EQ(m.mesh.positions.size(), size_t(kSphereSegments * (kSphereSegments / 2 - 1) + 2));
     for (size_t v = 0; v < m.mesh.positions.size(); ++v)
@@ -196,6 +186,7 @@ TEST(ImportFidelity, theCreaseAngleIsAnImportOption)
 
 TEST(ImportFidelity, normalsTheFileGivesAreKept)
 {
+    const testfiles::TempDir dir("phong-importfidelity-");
     // A cube whose author gave each corner the diagonal normal (a smooth cube, on purpose).
     std::string obj;
     for (int c = 0; c < 8; ++c) {
@@ -213,7 +204,7 @@ TEST(ImportFidelity, normalsTheFileGivesAreKept)
         }
         obj += "\n";
     }
-    const ImportedModel m = load(writeFile("smooth-cube.obj", obj));
+    const ImportedModel m = load(writeIn(dir, "smooth-cube.obj", obj));
     ASSERT_EQ(m.mesh.positions.size(), 8u);
     for (size_t v = 0; v < 8; ++v)
         EXPECT_NEAR(glm::dot(m.mesh.normals[v], glm::normalize(m.mesh.positions[v])), 1.0f, 1e-6f);
@@ -265,7 +256,7 @@ TEST(ImportFidelity, theUpAxisCrossesTheIsolatedImport)
 TEST(ImportFidelity, glmarksHorseStandsOnItsFeetAlongTheAxisReported)
 {
     const std::string horse = "/usr/share/glmark2/models/horse.3ds";
-    if (!fs::exists(horse))
+    if (!std::filesystem::exists(horse))
         GTEST_SKIP() << horse << " is not installed (Debian glmark2-data)";
     const ImportedModel m = load(horse);
     ASSERT_EQ(m.up.axis, ModelAxis::PosY) << m.up.source;
@@ -296,8 +287,9 @@ TEST(ImportFidelity, aGltf1FileWithTheNumberOneAsItsVersionLoads)
 
 TEST(ImportFidelity, theOpenDdlParsersLineNeverReachesStderr)
 {
+    const testfiles::TempDir dir("phong-importfidelity-");
     // This process's stderr goes to a file for the call; the import's child inherits it.
-    const std::string capture = (scratchDir() / "stderr.txt").string();
+    const std::string capture = dir.file("stderr.txt");
     std::fflush(stderr);
     const int saved = ::dup(STDERR_FILENO);
     const int fd = ::open(capture.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);

@@ -219,15 +219,9 @@ TEST(ModelImport, objWithoutNormalsGetsFlatNormalsAtEdgesSharperThanTheCreaseAng
     ASSERT_TRUE(r.ok()) << r.error().message();
     const core::Mesh &m = r.value().mesh;
     // The faces of a regular tetrahedron meet at 109.5°, beyond the 30° crease angle: every
-    // corner keeps its face's normal, so JoinIdenticalVertices leaves three vertices a corner.
-    ASSERT_EQ(m.positions.size(), 12u);
-    for (size_t t = 0; t < m.indices.size(); t += 3) {
-        const glm::vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]],
-                        c = m.positions[m.indices[t + 2]];
-        const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
-        for (int k = 0; k < 3; ++k)
-            EXPECT_NEAR(glm::dot(m.normals[m.indices[t + k]], n), 1.0f, 1e-5f) << "triangle " << t / 3;
-    }
+    // corner keeps its face's normal, so JoinIdenticalVertices leaves three vertices a corner
+    // (tests/core/importfidelity_test.cpp checks each normal against its face's).
+    EXPECT_EQ(m.positions.size(), 12u);
     expectTetrahedron(kModels + "tetra.obj");
 }
 
