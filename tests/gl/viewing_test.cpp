@@ -633,6 +633,9 @@ int main(int argc, char **argv)
     // One name per process (ctest runs the cases in parallel processes): presets of their own.
     QCoreApplication::setApplicationName(
         QStringLiteral("phong-viewing-test-%1").arg(QCoreApplication::applicationPid()));
+    // Settings of its own too: the import tests change File menu settings (normalise, up axis)
+    // that the cases running beside it in other processes would otherwise see or reset.
+    ui::setEditorSettingsApplication(QCoreApplication::applicationName());
     const int status = RUN_ALL_TESTS();
     QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).removeRecursively();
     return status;
