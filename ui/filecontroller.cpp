@@ -23,6 +23,7 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QMainWindow>
@@ -128,6 +129,17 @@ void FileController::buildMenus()
         connect(a, &QAction::triggered, this,
                 [name] { editorSettings()->setValue(QLatin1String(kImportUpAxisKey), name); });
     }
+    QAction *crease = file->addAction(tr("Import &Crease Angle…"));
+    crease->setObjectName(QStringLiteral("importCreaseAngleAction"));
+    crease->setToolTip(tr("For models without normals: edges sharper than this stay hard (30° like "
+                          "Blender's auto-smooth; 180° smooths everything). Kept in the object's geometry."));
+    connect(crease, &QAction::triggered, this, [this] {
+        bool ok = false;
+        const double deg = QInputDialog::getDouble(m_window, tr("Import Crease Angle"), tr("Crease angle (°):"),
+                                                   ModelLoader::importCreaseAngleDeg(), 0.0, 180.0, 1, &ok);
+        if (ok)
+            editorSettings()->setValue(QLatin1String(kImportCreaseAngleKey), deg);
+    });
     file->addAction(tr("&Export Image…"), QKeySequence(tr("Ctrl+E")), this,
                     &FileController::exportImageDialog);
     file->addSeparator();

@@ -798,7 +798,8 @@ const JsonSchema kLights {nullptr, 0, &kLight, kMaxLights, "lights"};
 const M kMaterialMembers[] = {{"name", nullptr}, {"ka", nullptr},        {"kd", nullptr},
                               {"ks", nullptr},   {"shininess", nullptr}, {"km", nullptr}};
 const JsonSchema kMaterial {kMaterialMembers, std::size(kMaterialMembers)};
-const M kGeometryMembers[] = {{"builtin", nullptr}, {"file", nullptr}, {"segments", nullptr}};
+const M kGeometryMembers[] = {
+    {"builtin", nullptr}, {"file", nullptr}, {"segments", nullptr}, {"creaseAngleDeg", nullptr}};
 const JsonSchema kGeometry {kGeometryMembers, std::size(kGeometryMembers)};
 const M kTransformMembers[] = {{"translate", nullptr}, {"rotateDeg", nullptr}, {"scale", nullptr}};
 const JsonSchema kTransform {kTransformMembers, std::size(kTransformMembers)};

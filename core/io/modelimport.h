@@ -21,9 +21,6 @@ inline constexpr std::uint64_t kDefaultMaxModelFileBytes = 512ull * 1024ull * 10
 /// Built-in cap on the triangles of one model: 50 million (about 1.2 GiB of vertex data once
 /// imported). Overridden by PHONG_MAX_MODEL_TRIANGLES (a positive whole number).
 inline constexpr std::uint64_t kDefaultMaxModelTriangles = 50'000'000ull;
-/// Default crease angle of the normals made for a file without normals: 30°, Blender's
-/// auto-smooth default (docs/models.md, "Normals").
-inline constexpr double kDefaultCreaseAngleDeg = 30.0;
 
 /// kDefaultMaxModelFileBytes, or PHONG_MAX_MODEL_MIB × 2^20 when that variable holds a positive
 /// whole number.
@@ -50,7 +47,8 @@ struct ImportOptions
     /// triangles around its position whose normal is within this angle of its own face's, so
     /// edges sharper than it stay hard (a cube is flat-faced, a sphere smooth). Degrees,
     /// clamped to [0, 175]; at 175 every face around a position is averaged (Assimp's "no
-    /// limit"). Normals the file gives are kept whatever this is.
+    /// limit"). Normals the file gives are kept whatever this is. The default is
+    /// core::kDefaultCreaseAngleDeg (30°); a scene's File geometry says its own.
     double creaseAngleDeg = kDefaultCreaseAngleDeg;
 };
 

@@ -80,6 +80,8 @@ Geometry readGeometry(const Json &j, const JsonPath &path)
     }
     if (const Json *seg = member(j, "segments"))
         g.segments = static_cast<int>(readInteger(*seg, path.key("segments"), 3, kMaxSphereSegments));
+    if (const Json *crease = member(j, "creaseAngleDeg"))
+        g.creaseAngleDeg = readNumber(*crease, path.key("creaseAngleDeg"));
     return g;
 }
 
@@ -225,6 +227,8 @@ OrderedJson objectJson(const Object &o)
     }
     if (o.geometry.kind == GeometryKind::Sphere || o.geometry.segments != defaults.segments)
         g["segments"] = o.geometry.segments;
+    if (o.geometry.creaseAngleDeg != defaults.creaseAngleDeg)
+        g["creaseAngleDeg"] = o.geometry.creaseAngleDeg;
     j["geometry"] = std::move(g);
     j["transform"] = OrderedJson {{"translate", vec3Json(o.transform.translate)},
                                   {"rotateDeg", vec3Json(o.transform.rotateDeg)},

@@ -32,6 +32,7 @@ Result<MeshList> loadSceneMeshes(const Scene &scene, const std::string &sceneFol
         }
         const std::string path = resolveInFolder(sceneFolder, g.file);
         IsolatedImportOptions iso = options.import;
+        iso.import.creaseAngleDeg = g.creaseAngleDeg;  // the scene's, for this object
         if (options.progress)
             iso.import.progress = [&options, done, files](float f) {
                 return options.progress(float((double(done) + f) / double(files)));

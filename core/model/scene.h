@@ -71,11 +71,18 @@ struct Transform
 
 enum class GeometryKind { Sphere, Plane, Cube, File };
 
+/// Default crease angle of the normals made for a model file without normals: 30°, Blender's
+/// auto-smooth default (docs/models.md, "What comes out").
+inline constexpr double kDefaultCreaseAngleDeg = 30.0;
+
 struct Geometry
 {
     GeometryKind kind = GeometryKind::Sphere;
     int segments = 64;  ///< sphere only: N longitudes, N/2 latitudes when tessellated
     std::string file;   ///< File only: path as written in the scene (relative to the scene's folder)
+    /// File only, optional field "creaseAngleDeg" in [0, 180] (default 30): where the model
+    /// file has no normals, edges sharper than this stay hard (core::ImportOptions).
+    double creaseAngleDeg = kDefaultCreaseAngleDeg;
     bool operator==(const Geometry &) const = default;
 };
 

@@ -249,6 +249,11 @@ std::optional<Problem> objectProblem(const Object &o)
                      return Check();
                  },
                  [&] {
+                     if (!(g.creaseAngleDeg >= 0.0 && g.creaseAngleDeg <= 180.0))
+                         return problem("geometry.creaseAngleDeg", "must be within [0, 180]");
+                     return Check();
+                 },
+                 [&] {
                      if (g.kind == GeometryKind::File && g.file.empty())
                          return problem("geometry.file", "must not be empty");
                      return Check();

@@ -52,7 +52,8 @@ std::optional<Problem> lightProblem(const Light &l);
 std::optional<Problem> cameraProblem(const Camera &c);
 /// CONTRACT §5: bounces in [0, kMaxBounces], a finite non-negative environment.
 std::optional<Problem> illuminationProblem(const Illumination &i);
-/// Name and material reference UTF-8, geometry (segments in [3, kMaxSphereSegments], a File
+/// Name and material reference UTF-8, geometry (segments in [3, kMaxSphereSegments], the crease
+/// angle in [0, 180], a File
 /// geometry names a file, a file path the OS can be given), transform finite, the material.
 std::optional<Problem> objectProblem(const Object &o);
 /// Every rule above for the camera, the background (finite), the illumination, each light and each object;

@@ -4,6 +4,8 @@
 // the up axis comes from the file where it says it, and what Assimp accepts is accepted.
 #include "core/io/isolatedimport.h"
 #include "core/io/modelimport.h"
+#include "core/io/sceneio.h"
+#include "core/io/scenemeshes.h"
 #include "support/testfiles.h"
 
 #include <gtest/gtest.h>
@@ -182,6 +184,37 @@ TEST(ImportFidelity, theCreaseAngleIsAnImportOption)
     // octant, 19.5° from it. Not one face's normal, as at 30°.
     for (size_t v = 0; v < 8; ++v)
         EXPECT_GE(glm::dot(m.mesh.normals[v], glm::normalize(m.mesh.positions[v])), std::sqrt(8.0f / 9.0f) - 1e-5f);
+}
+
+TEST(ImportFidelity, aScenesFileGeometryCarriesItsCreaseAngleToTheImport)
+{
+    core::Scene s = core::defaultScene();
+    s.objects[0].geometry.kind = core::GeometryKind::File;
+    s.objects[0].geometry.file = "cube-shared.ply";
+    const std::string plain = core::writeScene(s);
+    EXPECT_EQ(plain.find("creaseAngleDeg"), std::string::npos) << "the default is not written";
+    s.objects[0].geometry.creaseAngleDeg = 100.0;
+    const std::string text = core::writeScene(s);
+    auto read = core::parseScene(text, "scene.json");
+    ASSERT_TRUE(read.ok()) << read.error().message();
+    EXPECT_EQ(read.value().objects[0].geometry.creaseAngleDeg, 100.0);
+    auto meshes = core::loadSceneMeshes(read.value(), kModels, core::SceneMeshOptions());
+    ASSERT_TRUE(meshes.ok()) << meshes.error().message();
+    EXPECT_EQ(meshes.value()[0]->positions.size(), 8u) << "100° smooths the cube's 90° edges";
+    auto plainRead = core::parseScene(plain, "scene.json");
+    ASSERT_TRUE(plainRead.ok());
+    meshes = core::loadSceneMeshes(plainRead.value(), kModels, core::SceneMeshOptions());
+    ASSERT_TRUE(meshes.ok()) << meshes.error().message();
+    EXPECT_EQ(meshes.value()[0]->positions.size(), 24u) << "30° keeps them hard";
+
+    for (const char *bad : {"-1", "181", "\"wide\""}) {
+        std::string wrong = text;
+        const size_t at = wrong.find("100", wrong.find("creaseAngleDeg"));
+        wrong.replace(at, wrong.find_first_not_of("0123456789.", at) - at, bad);
+        auto r = core::parseScene(wrong, "scene.json");
+        ASSERT_FALSE(r.ok()) << bad;
+        EXPECT_EQ(r.error().where, "objects[0].geometry.creaseAngleDeg") << r.error().message();
+    }
 }
 
 TEST(ImportFidelity, normalsTheFileGivesAreKept)

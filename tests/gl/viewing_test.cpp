@@ -597,6 +597,18 @@ TEST_F(Viewing, turnUprightTurnsTheSelectedObjectAboutItsXAxisInOneUndoStep)
     EXPECT_EQ(doc()->undoStack()->count(), steps + 1);
 }
 
+TEST_F(Viewing, theImportCreaseAngleGoesIntoTheNewObjectsGeometryAndItsNormals)
+{
+    const QString cube = QStringLiteral(PHONG_TEST_DATA_DIR "/models/cube-shared.ply");
+    ASSERT_TRUE(importAndWait(*m_window, cube));
+    EXPECT_EQ(doc()->scene().objects.back().geometry.creaseAngleDeg, core::kDefaultCreaseAngleDeg);
+    EXPECT_EQ(doc()->objectMeshes().back()->positions.size(), 24u);  // flat faces
+    ui::editorSettings()->setValue(QLatin1String(ui::kImportCreaseAngleKey), 100.0);
+    ASSERT_TRUE(importAndWait(*m_window, cube));
+    EXPECT_EQ(doc()->scene().objects.back().geometry.creaseAngleDeg, 100.0);
+    EXPECT_EQ(doc()->objectMeshes().back()->positions.size(), 8u);  // smoothed corners
+}
+
 TEST(ImportPlacement, uprightRotationTurnsEachAxisOntoPlusY)
 {
     using core::ModelAxis;

@@ -23,6 +23,9 @@ namespace ui {
 inline constexpr const char *kNormaliseImportsKey = "import/normalise";
 /// QSettings key of File → Import Up Axis: "auto" (default), "+y" or "+z".
 inline constexpr const char *kImportUpAxisKey = "import/upAxis";
+/// QSettings key of File → Import Crease Angle: degrees in [0, 180] (default
+/// core::kDefaultCreaseAngleDeg), written into the new object's geometry.creaseAngleDeg.
+inline constexpr const char *kImportCreaseAngleKey = "import/creaseAngleDeg";
 
 /// File → Import Up Axis: the model's own (Auto) or the one the user says.
 enum class ImportUpAxis { Auto, PosY, PosZ };

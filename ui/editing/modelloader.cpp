@@ -31,6 +31,7 @@ struct ModelLoader::Job
     core::Scene scene;
     std::function<void(bool)> done;
     std::uint64_t maxBytes = core::defaultMaxModelFileBytes();
+    double creaseAngleDeg = core::kDefaultCreaseAngleDeg;  // import: File > Import Crease Angle
     std::atomic<bool> cancel {false};
     std::atomic<int> permille {0};
     // Results, written by the worker, read after it finished.
@@ -47,6 +48,13 @@ std::uint64_t ModelLoader::maxFileBytes()
     bool ok = false;
     const qulonglong bytes = v.toULongLong(&ok);
     return ok && bytes > 0 ? std::uint64_t(bytes) : core::defaultMaxModelFileBytes();
+}
+
+double ModelLoader::importCreaseAngleDeg()
+{
+    bool ok = false;
+    const double deg = editorSettings()->value(QLatin1String(kImportCreaseAngleKey)).toDouble(&ok);
+    return ok && deg >= 0.0 && deg <= 180.0 ? deg : core::kDefaultCreaseAngleDeg;
 }
 
 ModelLoader::ModelLoader(Document *document, QWidget *dialogParent) :
@@ -80,6 +88,7 @@ bool ModelLoader::importModel(const QString &path, const QString &scenePath)
     job->importOne = true;
     job->path = path;
     job->scenePath = scenePath;
+    job->creaseAngleDeg = importCreaseAngleDeg();
     return start(std::move(job));
 }
 
@@ -162,6 +171,7 @@ void ModelLoader::jobEnded()
                 retry->scene = job->scene;
                 retry->done = std::move(job->done);
                 retry->maxBytes = std::numeric_limits<std::uint64_t>::max();
+                retry->creaseAngleDeg = job->creaseAngleDeg;
                 start(std::move(retry));
                 return;
             }
@@ -186,6 +196,7 @@ void ModelLoader::jobEnded()
                 file = rel;
         }
         object.geometry.file = file.toStdString();
+        object.geometry.creaseAngleDeg = job->creaseAngleDeg;
         if (!job->model.materials.empty())
             object.material = job->model.materials.front();
         // Normalise and frame (ui/importplacement.h), unless the user turned it off.
@@ -229,6 +240,7 @@ void ModelLoader::runJob(Job *job)
 {
     core::ImportOptions options;
     options.maxFileBytes = job->maxBytes;
+    options.creaseAngleDeg = job->creaseAngleDeg;
     if (job->importOne) {
         options.progress = [job](float f) {
             job->permille = int(std::lround(1000.0f * f));

@@ -38,6 +38,9 @@ public:
 
     /// The size cap in force: QSettings kMaxModelBytesKey, else core::defaultMaxModelFileBytes().
     static std::uint64_t maxFileBytes();
+    /// The crease angle of the next import: QSettings kImportCreaseAngleKey when within
+    /// [0, 180], else core::kDefaultCreaseAngleDeg (30°). The new object's geometry keeps it.
+    static double importCreaseAngleDeg();
 
     /// Imports `path` on the worker. Success: the document gets a new object with File geometry
     /// (path relative to the folder of `scenePath`, the scene's file, when below it, else
