@@ -66,6 +66,7 @@ QString fieldWords(const QString &key)
         {"rotateDeg", "rotation"},
         {"scale", "scale"},
         {"segments", "sphere segments"},
+        {"creaseAngleDeg", "crease angle of a model without normals"},
         {"eye", "camera position"},
         {"target", "camera target"},
         {"up", "camera up direction"},
