@@ -213,18 +213,15 @@ bool contains(const std::string &s, const std::string &part)
 
 // ---- every listed format loads ---------------------------------------------------------------
 
-TEST(ModelImport, objWithoutNormalsGetsSmoothUnitNormals)
+TEST(ModelImport, objWithoutNormalsGetsFlatNormalsAtEdgesSharperThanTheCreaseAngle)
 {
     auto r = importModel(kModels + "tetra.obj");
     ASSERT_TRUE(r.ok()) << r.error().message();
     const core::Mesh &m = r.value().mesh;
-    // JoinIdenticalVertices merges the per-face corners back into the 4 vertices, and the
-    // smooth normal at a corner of a regular tetrahedron is the corner's own direction.
-    ASSERT_EQ(m.positions.size(), 4u);
-    for (size_t v = 0; v < 4; ++v) {
-        const glm::vec3 expected = glm::normalize(m.positions[v]);
-        EXPECT_NEAR(glm::dot(m.normals[v], expected), 1.0f, 1e-5f) << "vertex " << v;
-    }
+    // The faces of a regular tetrahedron meet at 109.5°, beyond the 30° crease angle: every
+    // corner keeps its face's normal, so JoinIdenticalVertices leaves three vertices a corner
+    // (tests/core/importfidelity_test.cpp checks each normal against its face's).
+    EXPECT_EQ(m.positions.size(), 12u);
     expectTetrahedron(kModels + "tetra.obj");
 }
 

@@ -32,6 +32,7 @@ struct ModelLoader::Job
     core::Scene scene;
     std::function<void(bool)> done;
     std::uint64_t maxBytes = core::defaultMaxModelFileBytes();
+    double creaseAngleDeg = core::kDefaultCreaseAngleDeg;  // import: File > Import Crease Angle
     std::atomic<bool> cancel {false};
     std::atomic<int> permille {0};
     // Results, written by the worker, read after it finished.
@@ -48,6 +49,13 @@ std::uint64_t ModelLoader::maxFileBytes()
     bool ok = false;
     const qulonglong bytes = v.toULongLong(&ok);
     return ok && bytes > 0 ? std::uint64_t(bytes) : core::defaultMaxModelFileBytes();
+}
+
+double ModelLoader::importCreaseAngleDeg()
+{
+    bool ok = false;
+    const double deg = editorSettings()->value(QLatin1String(kImportCreaseAngleKey)).toDouble(&ok);
+    return ok && deg >= 0.0 && deg <= 180.0 ? deg : core::kDefaultCreaseAngleDeg;
 }
 
 ModelLoader::ModelLoader(Document *document, QWidget *dialogParent) :
@@ -81,6 +89,7 @@ bool ModelLoader::importModel(const QString &path, const QString &scenePath)
     job->importOne = true;
     job->path = path;
     job->scenePath = scenePath;
+    job->creaseAngleDeg = importCreaseAngleDeg();
     return start(std::move(job));
 }
 
@@ -163,6 +172,7 @@ void ModelLoader::jobEnded()
                 retry->scene = job->scene;
                 retry->done = std::move(job->done);
                 retry->maxBytes = std::numeric_limits<std::uint64_t>::max();
+                retry->creaseAngleDeg = job->creaseAngleDeg;
                 start(std::move(retry));
                 return;
             }
@@ -187,13 +197,18 @@ void ModelLoader::jobEnded()
                 file = rel;
         }
         object.geometry.file = file.toStdString();
+        object.geometry.creaseAngleDeg = job->creaseAngleDeg;
         if (!job->model.materials.empty())
             object.material = job->model.materials.front();
         // Normalise and frame (ui/importplacement.h), unless the user turned it off.
         const bool normalise = editorSettings()->value(QLatin1String(kNormaliseImportsKey), true).toBool();
+        const core::ModelUpAxis up = chosenUpAxis(
+            importUpAxisFromName(
+                editorSettings()->value(QLatin1String(kImportUpAxisKey), QStringLiteral("auto")).toString().toStdString()),
+            job->model.up);
         if (normalise)
-            object.transform = normalisedPlacement(scene, meshes, job->model.boundsMin, job->model.boundsMax,
-                                                   job->path.toStdString());
+            object.transform =
+                normalisedPlacement(scene, meshes, job->model.boundsMin, job->model.boundsMax, up.axis);
         scene.objects.push_back(object);
         meshes.push_back(std::make_shared<const core::Mesh>(std::move(job->model.mesh)));
         m_document->setScene(scene, m_document->filePath(), std::move(meshes));
@@ -212,6 +227,13 @@ void ModelLoader::jobEnded()
         m_document->setSelectedObject(int(m_document->scene().objects.size()) - 1);
         if (!job->model.materials.empty())
             emit modelMaterials(info.fileName(), job->model.materials);
+        emit modelImported(normalise ? tr("Imported %1: up axis %2 (%3)")
+                                           .arg(info.fileName(), QString::fromStdString(core::axisName(up.axis)),
+                                                QString::fromStdString(up.source))
+                                     : tr("Imported %1 as the file has it (Normalise Imported Models is off; "
+                                          "its up axis would be %2: %3)")
+                                           .arg(info.fileName(), QString::fromStdString(core::axisName(up.axis)),
+                                                QString::fromStdString(up.source)));
     } else if (ok) {
         m_document->setScene(job->scene, job->path, std::move(job->meshes));
     }
@@ -224,6 +246,7 @@ void ModelLoader::runJob(Job *job)
 {
     core::ImportOptions options;
     options.maxFileBytes = job->maxBytes;
+    options.creaseAngleDeg = job->creaseAngleDeg;
     if (job->importOne) {
         options.progress = [job](float f) {
             job->permille = int(std::lround(1000.0f * f));
