@@ -34,7 +34,7 @@ endif
 # go to build-fuzz/corpus/<target>; `make fuzz-merge` folds them into fuzz/corpus (minimised).
 FUZZ_DIR ?= build-fuzz
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS := scene mtl material_preset light_preset model_precheck model_import
+FUZZ_TARGETS := scene mtl material_preset light_preset model_precheck model_import texture
 FUZZ_PACKAGES := clang-14 libclang-rt-14-dev
 # The harnesses write each input to a scratch file (model_import: the file Assimp opens), and
 # fork mode keeps its jobs' files in TMPDIR: on a disk next to busy builds every create and

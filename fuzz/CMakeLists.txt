@@ -3,7 +3,7 @@
 #    corpus/<target>/ once; ctest runs it (label core), so every input ever found stays fixed.
 #  - With -DPHONG_FUZZ=ON (clang, `make fuzz`): fuzz_<target>, the libFuzzer binary
 #    (-fsanitize=fuzzer,address,undefined; the project's code is built with coverage).
-set(PHONG_FUZZ_TARGETS scene mtl material_preset light_preset model_precheck model_import)
+set(PHONG_FUZZ_TARGETS scene mtl material_preset light_preset model_precheck model_import texture)
 
 foreach(t IN LISTS PHONG_FUZZ_TARGETS)
   add_executable(fuzz_replay_${t} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${t}.cpp

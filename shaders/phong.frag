@@ -10,7 +10,20 @@
 in vec3 worldPosition;
 in vec3 worldNormal;
 #if defined(INTERP_GOURAUD) && !defined(TERM_VISIBILITY)
+#ifdef HAS_TEXTURES
+in vec3 vertexAmbient;
+in vec3 vertexDiffuse;
+in vec3 vertexSpecular;
+#else
 in vec3 vertexColor;
+#endif
+#endif
+#ifdef HAS_TEXTURES
+// CONTRACT §6: the terms with kd and ks at the pixel's (u, v) (phongshading.glsl).
+in vec2 uv;
+#define MAPPED(t) materialAt(t, uv)
+#else
+#define MAPPED(t) t
 #endif
 
 // BAKED_EYE (core::glslBakedEye): the camera position as a constant, like the lights and the
@@ -47,11 +60,13 @@ void main()
     n = dot(n, side) < 0.0 ? -n : n;
 #endif
     vec3 color = vec3(visibilityView(worldPosition, n));
+#elif defined(INTERP_GOURAUD) && defined(HAS_TEXTURES)
+    vec3 color = selectTerm(MAPPED(Terms(vertexAmbient, vertexDiffuse, vertexSpecular)));
 #elif defined(INTERP_GOURAUD)
     vec3 color = vertexColor;
 #elif defined(INTERP_FLAT)
     vec3 faceNormal = cross(dFdx(worldPosition), dFdy(worldPosition));
-    vec3 color = selectTerm(shade(worldPosition, faceNormal, eye - worldPosition));
+    vec3 color = selectTerm(MAPPED(shade(worldPosition, faceNormal, eye - worldPosition)));
 #else
     // Two-sided lighting on a mesh: the side is the triangle's, not the interpolated normal's.
     // Near a tessellated silhouette the interpolated normal of a triangle that faces the eye
@@ -74,7 +89,7 @@ void main()
     vec3 side = dot(g, g) > 0.0 ? faceForward(g, v) : v;
     n = dot(n, side) < 0.0 ? -n : n;
 #endif
-    vec3 color = selectTerm(shadeFacing(worldPosition, n, v));
+    vec3 color = selectTerm(MAPPED(shadeFacing(worldPosition, n, v)));
 #endif
 #if defined(TERM_AMBIENT) || defined(TERM_DIFFUSE) || defined(TERM_SPECULAR)
     color *= exposure;

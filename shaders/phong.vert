@@ -6,6 +6,10 @@
 // the selected term.
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
+#ifdef HAS_TEXTURES
+layout(location = 2) in vec2 texCoord;  // CONTRACT §6 (u, v); (0, 0) for a mesh without them
+out vec2 uv;
+#endif
 
 uniform mat4 modelMatrix;
 uniform mat4 modelViewProjection;
@@ -26,15 +30,32 @@ invariant gl_Position;
 out vec3 worldPosition;
 out vec3 worldNormal;
 #if defined(INTERP_GOURAUD) && !defined(TERM_VISIBILITY)
+#ifdef HAS_TEXTURES
+// The terms apart: the maps scale the diffuse and specular ones per pixel (CONTRACT §6).
+out vec3 vertexAmbient;
+out vec3 vertexDiffuse;
+out vec3 vertexSpecular;
+#else
 out vec3 vertexColor;  // the visibility view is per pixel under every interpolation
+#endif
 #endif
 
 void main()
 {
     worldPosition = (modelMatrix * vec4(position, 1.0)).xyz;
     worldNormal = normalMatrix * normal;
+#ifdef HAS_TEXTURES
+    uv = texCoord;
+#endif
 #if defined(INTERP_GOURAUD) && !defined(TERM_VISIBILITY)
+#ifdef HAS_TEXTURES
+    Terms t = shade(worldPosition, worldNormal, eye - worldPosition);
+    vertexAmbient = t.ambient;
+    vertexDiffuse = t.diffuse;
+    vertexSpecular = t.specular;
+#else
     vertexColor = selectTerm(shade(worldPosition, worldNormal, eye - worldPosition));
+#endif
 #endif
     gl_Position = modelViewProjection * vec4(position, 1.0);
 }

@@ -6,6 +6,7 @@
 
 #include "core/model/lighttypes.h"
 #include "core/model/phongshading.h"
+#include "core/model/texturelookup.h"
 #include "core/model/variantkey.h"
 
 #include <algorithm>
@@ -66,6 +67,7 @@ struct AnalyticObject
     M3<T> invLinear {T(1)};  ///< upper 3×3 of M⁻¹, maps world directions to object space
     M3<T> normalMat {T(1)};
     MaterialT<T> material;
+    SurfaceMaps maps;      ///< CONTRACT §6: the material's loaded maps
     int objectIndex = -1;  ///< index into scene.objects (for core::castRay)
     /// Conservative screen bounds in NDC (the projected corners of the object's box); rays
     /// outside skip the object. Infinite when part of the box is behind the eye.
@@ -80,6 +82,8 @@ struct WorldMesh
     std::vector<V3<T>> normals;  // empty when the mesh has none: the geometric normal is used
     std::vector<std::uint32_t> indices;
     MaterialT<T> material;
+    SurfaceMaps maps;            ///< CONTRACT §6: none when the mesh has no uvs
+    std::vector<glm::vec2> uvs;  ///< the mesh's, when it has maps
     int objectIndex = -1;
 };
 
@@ -92,6 +96,8 @@ struct Hit
 {
     T t = std::numeric_limits<T>::infinity();
     const MaterialT<T> *material = nullptr;
+    const SurfaceMaps *maps = nullptr;  ///< CONTRACT §6: set when the object has maps, with uv
+    glm::dvec2 uv;
     int objectIndex = -1;
     bool hasTerms = false;
     const WorldMesh<T> *mesh = nullptr;  ///< the mesh hit (Gouraud with shadows recomputes per light)
@@ -228,6 +234,7 @@ private:
             a.invLinear = M3<T>(glm::dmat3(inv));
             a.normalMat = M3<T>(nm);
             a.material = material;
+            a.maps = surfaceMaps(object.material, m_scene.encoding);
             a.objectIndex = int(index);
             screenBounds(model, object.geometry.kind == GeometryKind::Plane, a);
             m_analytic.push_back(a);
@@ -240,6 +247,11 @@ private:
         WorldMesh<T> w;
         w.material = material;
         w.objectIndex = int(index);
+        if (mesh.hasUvs()) {  // CONTRACT §6: a mesh without coordinates has no maps applied
+            w.maps = surfaceMaps(object.material, m_scene.encoding, &mesh);
+            if (w.maps.any())
+                w.uvs = mesh.uvs;
+        }
         const bool hasNormals = mesh.normals.size() == mesh.positions.size();
         std::vector<glm::vec3> embreePositions;
         embreePositions.reserve(mesh.positions.size());
@@ -330,6 +342,11 @@ private:
             hit.n = best->normalMat * bestNormalObj;
             hit.material = &best->material;
             hit.objectIndex = best->objectIndex;
+            if (best->maps.any()) {
+                hit.maps = &best->maps;
+                hit.uv = builtinUv(best->kind, glm::dvec3(best->eyeObj + hit.t * (best->invLinear * d)),
+                                   glm::dvec3(bestNormalObj));
+            }
         }
         if (!m_meshRays.empty()) {
             TriangleRays::Hit h;
@@ -358,6 +375,13 @@ private:
         hit.v = v;
         hit.material = &m.material;
         hit.objectIndex = m.objectIndex;
+        if (m.maps.any()) {
+            hit.maps = &m.maps;
+            hit.uv = double(w) * glm::dvec2(m.uvs[i0]) + double(u) * glm::dvec2(m.uvs[i1]) +
+                     double(v) * glm::dvec2(m.uvs[i2]);
+        } else {
+            hit.maps = nullptr;
+        }
         const V3<T> faceNormal = glm::cross(p1 - p0, p2 - p0);
         if (m.normals.empty() || m_interpolation == Interpolation::Flat) {
             hit.n = faceNormal;
@@ -381,6 +405,7 @@ private:
             hit.diffuse += ws[k] * tk.diffuse;
             hit.specular += ws[k] * tk.specular;
         }
+        texturedTerms(hit, hit.diffuse, hit.specular);
     }
 
     const Scene &scene() const { return m_scene; }
@@ -404,7 +429,30 @@ private:
             sum.diffuse += ws[k] * t.diffuse;
             sum.specular += ws[k] * t.specular;
         }
+        texturedTerms(hit, sum.diffuse, sum.specular);
         return sum;
+    }
+
+    /// CONTRACT §6 at the hit: its material becomes the one at its (u, v) (kept in `storage`).
+    /// Gouraud's interpolated terms, made with the vertices' untextured coefficients, are
+    /// multiplied by the maps' T at the point where they are made (texturedTerms).
+    void applyMaps(Hit<T> &hit, MaterialT<T> &storage) const
+    {
+        if (!hit.maps)
+            return;
+        storage = materialAt(*hit.material, *hit.maps, hit.uv);
+        hit.material = &storage;
+    }
+
+    /// Terms made with the untextured coefficients, times the maps' T at the hit.
+    static void texturedTerms(const Hit<T> &hit, V3<T> &diffuse, V3<T> &specular)
+    {
+        if (!hit.maps)
+            return;
+        if (hit.maps->kd)
+            diffuse *= V3<T>(textureAt(*hit.maps->kd, hit.uv, hit.maps->encoding));
+        if (hit.maps->ks)
+            specular *= V3<T>(textureAt(*hit.maps->ks, hit.uv, hit.maps->encoding));
     }
 
     /// CONTRACT §4: Σ over lights of V · (the light's term). V is asked for only where the term
@@ -535,6 +583,8 @@ private:
                     continue;
                 }
                 covered += 1.0;
+                MaterialT<T> textured;
+                applyMaps(hit, textured);
                 if (m_options.termView == TermView::Visibility) {
                     const double vis = shownVisibility(hit);
                     for (int c = 0; c < 3; ++c)
@@ -617,6 +667,9 @@ RayHit castRay(const Scene &scene, const CpuRenderOptions &options, double ndcX,
     out.t = hit.t;
     out.p = hit.p;
     out.n = safeNormalize(hit.n);
+    out.hasUv = hit.maps != nullptr;
+    if (out.hasUv)
+        out.uv = hit.uv;
     return out;
 }
 

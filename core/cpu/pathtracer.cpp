@@ -8,6 +8,7 @@
 #include "core/model/geometry.h"
 #include "core/model/phongshading.h"
 #include "core/model/shadowcasters.h"
+#include "core/model/texturelookup.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -86,6 +87,7 @@ struct Surface
     Vec3 centre {0.0};  ///< world bounding sphere (cull test for secondary rays)
     double boundRadius = HUGE_VAL;
     MaterialT<double> material;
+    SurfaceMaps maps;  ///< CONTRACT §6
     Color km {0.0};
     int objectIndex = -1;
     bool casts = true;
@@ -96,6 +98,8 @@ struct MeshData
     std::vector<Vec3> positions, normals;
     std::vector<std::uint32_t> indices;
     MaterialT<double> material;
+    SurfaceMaps maps;            ///< CONTRACT §6: none when the mesh has no uvs
+    std::vector<glm::vec2> uvs;  ///< the mesh's, when it has maps
     Color km {0.0};
     int objectIndex = -1;
 };
@@ -106,6 +110,8 @@ struct Hit
     Vec3 p {0.0};
     Vec3 n {0.0};  ///< not unit, not turned towards the viewer
     const MaterialT<double> *material = nullptr;
+    const SurfaceMaps *maps = nullptr;  ///< CONTRACT §6: set when the object has maps, with uv
+    glm::dvec2 uv {0.0};
     const Color *km = nullptr;
     int objectIndex = -1;
 };
@@ -211,6 +217,7 @@ struct PathTracer::Impl
             s.normalMat = nm;
             s.eyeObj = Vec3(s.inv * glm::dvec4(scene.camera.eye, 1.0));
             s.material = toEval<double>(object.material);
+            s.maps = surfaceMaps(object.material, scene.encoding);
             s.km = object.material.km;
             s.objectIndex = int(index);
             s.casts = object.castsShadows;
@@ -232,6 +239,11 @@ struct PathTracer::Impl
         m.material = toEval<double>(object.material);
         m.km = object.material.km;
         m.objectIndex = int(index);
+        if (mesh.hasUvs()) {  // CONTRACT §6: a mesh without coordinates has no maps applied
+            m.maps = surfaceMaps(object.material, scene.encoding, &mesh);
+            if (m.maps.any())
+                m.uvs = mesh.uvs;
+        }
         const bool hasNormals = mesh.normals.size() == mesh.positions.size();
         for (size_t k = 0; k < mesh.positions.size(); ++k) {
             m.positions.push_back(Vec3(model * glm::dvec4(Vec3(mesh.positions[k]), 1.0)));
@@ -317,11 +329,14 @@ struct PathTracer::Impl
                 hit.t = t;
                 best = &s;
                 bestN = nObj;
+                if (s.maps.any())
+                    hit.uv = builtinUv(s.kind, oo + t * od, nObj);
             }
         }
         if (best) {
             hit.p = o + hit.t * d;
             hit.n = best->normalMat * bestN;
+            hit.maps = best->maps.any() ? &best->maps : nullptr;
             hit.material = &best->material;
             hit.km = &best->km;
             hit.objectIndex = best->objectIndex;
@@ -353,6 +368,9 @@ struct PathTracer::Impl
         else  // phong and gouraud: the interpolated normal (the path tracer shades per point)
             hit.n = w * m.normals[ix[0]] + u * m.normals[ix[1]] + v * m.normals[ix[2]];
         hit.material = &m.material;
+        hit.maps = m.maps.any() ? &m.maps : nullptr;
+        if (hit.maps)
+            hit.uv = w * glm::dvec2(m.uvs[ix[0]]) + u * glm::dvec2(m.uvs[ix[1]]) + v * glm::dvec2(m.uvs[ix[2]]);
         hit.km = &m.km;
         hit.objectIndex = m.objectIndex;
         return true;
@@ -419,7 +437,12 @@ struct PathTracer::Impl
         Color L(0.0), beta(1.0);
         Vec3 v = safeNormalize(Vec3(eye - hit.p));
         const int directionSlot = int(lights.size()), choiceSlot = directionSlot + 1;
+        MaterialT<double> textured;
         for (int depth = 0;; ++depth) {
+            if (hit.maps) {  // CONTRACT §6: kd and ks at the hit's (u, v), for every term below
+                textured = materialAt(*hit.material, *hit.maps, hit.uv);
+                hit.material = &textured;
+            }
             const Vec3 nUnit = safeNormalize(hit.n);
             const Vec3 n = faceForward(nUnit, v);
             L += beta * local(hit, n, nUnit, v, xi, depth);

@@ -19,6 +19,9 @@ struct RayHit
     /// meshes per shading.interpolation: face normal when flat, interpolated vertex normals
     /// otherwise, Gouraud included). Not yet turned towards the viewer (core::faceForward).
     Vec3 n {0.0};
+    /// CONTRACT §6: the point's (u, v), when the object has a map it can apply (hasUv).
+    bool hasUv = false;
+    glm::dvec2 uv {0.0};
 };
 
 /// The nearest hit of the primary ray through NDC (x, y) (CONTRACT §2: x = −1 left edge,

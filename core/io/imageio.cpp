@@ -3,6 +3,7 @@
 #include "core/io/errorline.h"
 
 #include "core/io/sceneio.h"
+#include "core/io/textureio.h"
 
 #include <algorithm>
 #include <cctype>
@@ -448,6 +449,57 @@ Result<Image> readImageFile(const std::string &path)
         image.rgba[k] = float(data[k]) / 255.0f;
     stbi_image_free(data);
     return image;
+}
+
+Result<Texture> decodeTexture(std::string_view bytes, const std::string &label)
+{
+    if (bytes.empty())
+        return Error {label, "", "is empty"};
+    if (bytes.size() > kMaxTextureFileBytes)
+        return Error {label, "", "is too large (the limit is " + std::to_string(kMaxTextureFileBytes) + " bytes)"};
+    const auto *data = reinterpret_cast<const stbi_uc *>(bytes.data());
+    const int size = int(bytes.size());
+    long long w = 0, h = 0;
+    int channels = 0;
+    // The header first: a size the project does not accept is refused before any allocation.
+    // A PNG's IHDR is read here (stb_image would only say "unknown image type" for a size it
+    // refuses itself); JPEG's size comes from stb_image.
+    static const unsigned char kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    const auto be32 = [&](size_t at) {
+        return (long long)data[at] << 24 | (long long)data[at + 1] << 16 | (long long)data[at + 2] << 8 |
+               (long long)data[at + 3];
+    };
+    if (bytes.size() >= 24 && std::memcmp(data, kPngSignature, 8) == 0) {
+        w = be32(16);
+        h = be32(20);
+    } else {
+        int iw = 0, ih = 0;
+        if (!stbi_info_from_memory(data, size, &iw, &ih, &channels))
+            return Error {label, "", std::string("not a readable PNG or JPEG (") + stbi_failure_reason() + ")"};
+        w = iw;
+        h = ih;
+    }
+    if (!imageSizeAllowed(w, h))
+        return Error {label, "",
+                      "the image is " + std::to_string(w) + "x" + std::to_string(h) +
+                          ", larger than textures may be (each side at most " + std::to_string(kMaxImageSide) +
+                          ", at most " + std::to_string(kMaxImagePixels) + " texels)"};
+    int dw = 0, dh = 0;
+    stbi_uc *pixels = stbi_load_from_memory(data, size, &dw, &dh, &channels, 3);
+    if (!pixels)
+        return Error {label, "", std::string("not a readable PNG or JPEG (") + stbi_failure_reason() + ")"};
+    struct Freer
+    {
+        stbi_uc *p;
+        ~Freer() { stbi_image_free(p); }
+    } freer {pixels};
+    if (dw != w || dh != h)
+        return Error {label, "", "the image's size changed while it was decoded"};
+    Texture t;
+    t.width = w;
+    t.height = h;
+    t.rgb.assign(pixels, pixels + std::size_t(w) * std::size_t(h) * 3);
+    return t;
 }
 
 }  // namespace core

@@ -1,5 +1,7 @@
 #include "core/io/isolatedimport.h"
 
+#include "core/io/textureio.h"
+
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -152,6 +154,7 @@ bool writeAll(int fd, const std::string &bytes)
             putVector(out, m.mesh.positions);
             putVector(out, m.mesh.normals);
             putVector(out, m.mesh.indices);
+            putVector(out, m.mesh.uvs);
             put(out, std::uint64_t(m.materials.size()));
             for (const Material &mat : m.materials) {
                 putString(out, mat.name);
@@ -159,7 +162,12 @@ bool writeAll(int fd, const std::string &bytes)
                 put(out, mat.kd);
                 put(out, mat.ks);
                 put(out, mat.shininess);
+                putString(out, mat.kdMap.path);
+                putString(out, mat.ksMap.path);
             }
+            put(out, std::uint64_t(m.embeddedImages.size()));
+            for (const std::string &image : m.embeddedImages)
+                putString(out, image);
             put(out, m.boundsMin);
             put(out, m.boundsMax);
         }
@@ -301,6 +309,7 @@ Result<ImportedModel> importModelIsolated(const std::string &path, const Isolate
         m.mesh.positions = r.getVector<glm::vec3>();
         m.mesh.normals = r.getVector<glm::vec3>();
         m.mesh.indices = r.getVector<std::uint32_t>();
+        m.mesh.uvs = r.getVector<glm::vec2>();
         const auto count = r.get<std::uint64_t>();
         for (std::uint64_t i = 0; r.ok && i < count; ++i) {
             Material mat;
@@ -309,11 +318,17 @@ Result<ImportedModel> importModelIsolated(const std::string &path, const Isolate
             mat.kd = r.get<Color>();
             mat.ks = r.get<Color>();
             mat.shininess = r.get<double>();
+            mat.kdMap.path = r.getString();
+            mat.ksMap.path = r.getString();
             m.materials.push_back(mat);
         }
+        const auto images = r.get<std::uint64_t>();
+        for (std::uint64_t i = 0; r.ok && i < images; ++i)
+            m.embeddedImages.push_back(r.getString());
         m.boundsMin = r.get<glm::dvec3>();
         m.boundsMax = r.get<glm::dvec3>();
         if (r.ok && r.at == answer.size()) {
+            loadModelTextures(m);  // CONTRACT §6, decoded here, not in the importer's process
             if (options.import.progress)
                 options.import.progress(1.0f);
             return m;

@@ -403,7 +403,7 @@ std::string errnoText(int err)
     return s;
 }
 
-Result<std::string> readTextFile(const std::string &path, size_t maxBytes)
+Result<std::string> readFileBytes(const std::string &path, size_t maxBytes)
 {
     if (auto bad = pathProblem(path))
         return Error {path, "", *bad};
@@ -457,7 +457,13 @@ Result<std::string> readTextFile(const std::string &path, size_t maxBytes)
         return Error {path, "", "is too large (the limit is " + limit + ")"};
     if (text.empty())
         return Error {path, "", "is empty"};
-    if (text.find('\0') != std::string::npos)
+    return text;
+}
+
+Result<std::string> readTextFile(const std::string &path, size_t maxBytes)
+{
+    Result<std::string> text = readFileBytes(path, maxBytes);
+    if (text && text.value().find('\0') != std::string::npos)
         return Error {path, "", "is a binary file, not JSON text (it contains NUL bytes)"};
     return text;
 }
@@ -606,6 +612,11 @@ Material readMaterial(const Json &j, const JsonPath &path)
     m.shininess = readNumber(required(j, "shininess", path), path.key("shininess"));
     if (const Json *km = member(j, "km"))  // CONTRACT §5, optional
         m.km = readVec3(*km, path.key("km"));
+    // CONTRACT §6, optional: the paths only; core::loadSceneTextures reads the images.
+    if (const Json *map = member(j, "kdMap"))
+        m.kdMap.path = readString(*map, path.key("kdMap"));
+    if (const Json *map = member(j, "ksMap"))
+        m.ksMap.path = readString(*map, path.key("ksMap"));
     check(materialProblem(m), path);
     return m;
 }
@@ -685,6 +696,10 @@ OrderedJson materialJson(const Material &m)
     j["shininess"] = numberJson(m.shininess);
     if (m.km != Material {}.km)
         j["km"] = vec3Json(m.km);  // CONTRACT §5: only when not the default
+    if (!m.kdMap.empty())
+        j["kdMap"] = m.kdMap.path;  // CONTRACT §6: only when given
+    if (!m.ksMap.empty())
+        j["ksMap"] = m.ksMap.path;
     return j;
 }
 
@@ -796,7 +811,8 @@ const M kLightMembers[] = {{"type", nullptr},        {"name", nullptr},      {"e
 const JsonSchema kLight {kLightMembers, std::size(kLightMembers)};
 const JsonSchema kLights {nullptr, 0, &kLight, kMaxLights, "lights"};
 const M kMaterialMembers[] = {{"name", nullptr}, {"ka", nullptr},        {"kd", nullptr},
-                              {"ks", nullptr},   {"shininess", nullptr}, {"km", nullptr}};
+                              {"ks", nullptr},   {"shininess", nullptr}, {"km", nullptr},
+                              {"kdMap", nullptr}, {"ksMap", nullptr}};
 const JsonSchema kMaterial {kMaterialMembers, std::size(kMaterialMembers)};
 const M kGeometryMembers[] = {{"builtin", nullptr}, {"file", nullptr}, {"segments", nullptr}};
 const JsonSchema kGeometry {kGeometryMembers, std::size(kGeometryMembers)};

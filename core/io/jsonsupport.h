@@ -114,8 +114,10 @@ std::string lineColumn(std::string_view text, size_t offset);
 Result<Json> parseJsonText(const std::string &text, const std::string &fileLabel,
                            const JsonSchema *schema = nullptr, const HeaderRule *header = nullptr);
 
-/// Reads a whole regular file of at most `maxBytes` bytes that is not empty and has no NUL byte
-/// (a JSON text never does). FIFOs and devices are refused without blocking.
+/// Reads a whole regular file of at most `maxBytes` bytes that is not empty (a path with a
+/// control character, a directory, a FIFO or a device: an Error, without blocking).
+Result<std::string> readFileBytes(const std::string &path, size_t maxBytes);
+/// readFileBytes of a file that has no NUL byte (a JSON text never does).
 Result<std::string> readTextFile(const std::string &path, size_t maxBytes);
 
 /// `strerror(err)` with a lower-case first letter (Error reasons are lower case).

@@ -51,6 +51,11 @@ struct ImportedModel
     /// Phong (Ka, Kd, Ks × shininess strength, shininess). Placeholders that Assimp invents
     /// for formats without materials (unnamed, or named "DefaultMaterial") are left out.
     std::vector<Material> materials;
+    /// CONTRACT §6: the images embedded in the file (a GLB's buffer views, a glTF's data URIs,
+    /// …) by Assimp's texture index, as their encoded bytes (PNG or JPEG; "" for one Assimp
+    /// holds decoded, which is not kept); a material's map "*N" names image N. importModelIsolated
+    /// decodes them into mesh.embeddedTextures.
+    std::vector<std::string> embeddedImages;
     /// Axis-aligned bounds of mesh.positions.
     glm::dvec3 boundsMin {0.0, 0.0, 0.0};
     glm::dvec3 boundsMax {0.0, 0.0, 0.0};

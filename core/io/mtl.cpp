@@ -96,6 +96,49 @@ std::string cleanName(const std::string &name)
     return n.empty() ? "unnamed" : n;
 }
 
+/// The file of a `map_Kd` line `w` (its words): the options the MTL spec defines are skipped with
+/// their arguments (numbers, or on/off for -blendu, -blendv, -clamp; -imfchan's channel
+/// letter), and the rest of the line, trimmed, is the file (it may hold spaces).
+std::optional<std::string> mapFile(const std::string &line, const std::vector<std::string> &w, std::string &file)
+{
+    size_t k = 1;
+    while (k < w.size() && w[k].size() > 1 && w[k][0] == '-') {
+        const std::string option = lower(w[k]);
+        size_t most = 0;
+        if (option == "-o" || option == "-s" || option == "-t")
+            most = 3;
+        else if (option == "-mm")
+            most = 2;
+        else if (option == "-blendu" || option == "-blendv" || option == "-bm" || option == "-boost" ||
+                 option == "-cc" || option == "-clamp" || option == "-imfchan" || option == "-texres" ||
+                 option == "-type")
+            most = 1;
+        else
+            return "unknown option " + w[k];
+        ++k;
+        for (size_t n = 0; n < most && k < w.size(); ++n) {
+            double v = 0.0;
+            const std::string a = lower(w[k]);
+            const bool word = a == "on" || a == "off" || (option == "-imfchan" && a.size() == 1) || option == "-type";
+            if (!word && parseNumber(w[k], v))
+                break;  // not an argument: the file begins here
+            ++k;
+        }
+    }
+    if (k >= w.size())
+        return std::string("needs a file name");
+    // The rest of the line from word k on, as written (spaces inside the name kept).
+    size_t at = 0;
+    for (size_t i = 0; i <= k; ++i)
+        at = line.find(w[i], at) + (i < k ? w[i].size() : 0);
+    file = trim(line.substr(at));
+    if (auto bad = pathProblem(file))
+        return *bad;
+    if (!isValidUtf8(file))
+        return std::string("the file name is not valid UTF-8");
+    return std::nullopt;
+}
+
 }  // namespace
 
 Result<std::vector<Material>> parseMtl(const std::string &text, const std::string &label)
@@ -157,8 +200,16 @@ Result<std::vector<Material>> parseMtl(const std::string &text, const std::strin
             if (v < 0.0)
                 return fail(w[0] + " must not be negative");
             out.back().shininess = v;  // MTL Ns is the Phong exponent: 1:1
+        } else if (key == "map_kd" || key == "map_ks") {
+            // CONTRACT §6: `map_Kd [-option args…] FILE`, FILE the rest of the line.
+            if (out.empty())
+                return fail(w[0] + " before any newmtl");
+            std::string file;
+            if (auto bad = mapFile(line, w, file))
+                return fail(w[0] + ": " + *bad);
+            (key == "map_kd" ? out.back().kdMap : out.back().ksMap) = TextureMap(file);
         }
-        // Every other keyword (d, Tr, illum, Ke, Ni, map_Kd, ...) is ignored on purpose.
+        // Every other keyword (d, Tr, illum, Ke, Ni, map_Ka, ...) is ignored on purpose.
         if (eol == text.size())
             break;
     }
@@ -195,7 +246,17 @@ Result<std::vector<Material>> readMtl(const std::string &path)
     text.resize(static_cast<size_t>(std::max<std::streamsize>(in.gcount(), 0)));
     if (const size_t nul = text.find('\0'); nul != std::string::npos)
         return Error {path, "", "not a text file (NUL byte at offset " + std::to_string(nul) + ")"};
-    return parseMtl(text, path);
+    Result<std::vector<Material>> materials = parseMtl(text, path);
+    if (!materials)
+        return materials;
+    // CONTRACT §6: a map is relative to the MTL file's folder; the materials leave it absolute,
+    // so a scene that takes them can name the file from its own folder.
+    const fs::path folder = fs::absolute(fs::path(path), ec).parent_path();
+    for (Material &m : materials.value())
+        for (TextureMap *map : {&m.kdMap, &m.ksMap})
+            if (!map->empty() && !fs::path(map->path).is_absolute())
+                map->path = (folder / map->path).lexically_normal().string();
+    return materials;
 }
 
 std::string writeMtl(const std::vector<Material> &materials)
@@ -212,6 +273,10 @@ std::string writeMtl(const std::vector<Material> &materials)
         s += triple("Kd", m.kd);
         s += triple("Ks", m.ks);
         s += "Ns " + formatDouble(m.shininess) + "\n";
+        if (!m.kdMap.empty())
+            s += "map_Kd " + m.kdMap.path + "\n";
+        if (!m.ksMap.empty())
+            s += "map_Ks " + m.ksMap.path + "\n";
     }
     return s;
 }

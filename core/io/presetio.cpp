@@ -2,6 +2,10 @@
 
 #include "core/io/jsonsupport.h"
 #include "core/io/sceneio.h"
+#include "core/io/scenemeshes.h"
+#include "core/io/textureio.h"
+
+#include <filesystem>
 
 namespace core {
 
@@ -74,7 +78,24 @@ Result<Material> readMaterialPresetFile(const std::string &path)
     Result<std::string> text = readTextFile(path, kMaxPresetFileBytes);
     if (!text)
         return text.error();
-    return parseMaterialPreset(text.value(), path);
+    Result<Material> material = parseMaterialPreset(text.value(), path);
+    if (!material)
+        return material;
+    // CONTRACT §6: the preset's maps, relative to its own folder, read as a scene's are (one
+    // object of a scene in that folder), and left absolute so that any scene can use them.
+    Scene holder;
+    holder.objects.resize(1);
+    holder.objects[0].material = material.value();
+    const std::string folder = std::filesystem::absolute(std::filesystem::path(path)).parent_path().string();
+    for (TextureMap *map : {&holder.objects[0].material.kdMap, &holder.objects[0].material.ksMap})
+        if (!map->empty())
+            map->path = resolveInFolder(folder, map->path);
+    if (Result<void> maps = loadSceneTextures(holder, folder, path); !maps) {
+        Error e = maps.error();
+        e.where = e.where.substr(e.where.find("material"));  // "material.kdMap", as the file has it
+        return e;
+    }
+    return holder.objects[0].material;
 }
 
 Result<void> saveMaterialPresetFile(const Material &material, const std::string &path)

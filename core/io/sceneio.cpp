@@ -4,6 +4,7 @@
 #include "core/io/jsonsupport.h"
 #include "core/io/materiallibrary.h"
 #include "core/io/scenemeshes.h"
+#include "core/io/textureio.h"
 #include "core/model/names.h"
 
 #include <dirent.h>
@@ -468,7 +469,15 @@ Result<Scene> readSceneFile(const std::string &path, const MaterialResolver &res
     Result<std::string> text = readTextFile(path, kMaxSceneFileBytes);
     if (!text)
         return text.error();
-    return parseScene(text.value(), path, resolver);
+    Result<Scene> scene = parseScene(text.value(), path, resolver);
+    if (!scene)
+        return scene;
+    // CONTRACT §6: a map that cannot be read is a bad scene, the texture named.
+    if (Result<void> maps =
+            loadSceneTextures(scene.value(), std::filesystem::path(path).parent_path().string(), path);
+        !maps)
+        return maps.error();
+    return scene;
 }
 
 Result<void> validateScene(const Scene &s)

@@ -1,6 +1,7 @@
 #include "core/model/mesh.h"
 
 #include "core/model/geometry.h"
+#include "core/model/texturelookup.h"
 
 #include <algorithm>
 #include <array>
@@ -25,6 +26,10 @@ Mesh makeSphere(int segments)
                                -std::sin(theta) * std::sin(phi));
             m.positions.emplace_back(p);
             m.normals.emplace_back(p);
+            // sphereUv of p without its wrap: atan2(x, z) = φ + π/2 here. A pole vertex serves
+            // one triangle, the one to its left at the top and to its right at the bottom.
+            const double column = j == 0 ? double(i) - 0.5 : j == stacks ? double(i) + 0.5 : double(i);
+            m.uvs.emplace_back(0.75 + column / double(slices), 1.0 - double(j) / double(stacks));
         }
     }
     const auto at = [slices](int i, int j) { return std::uint32_t(j * (slices + 1) + i); };
@@ -46,6 +51,8 @@ Mesh makePlane()
     m.positions = {{-1, 0, -1}, {-1, 0, 1}, {1, 0, 1}, {1, 0, -1}};
     m.normals.assign(4, glm::vec3(0, 1, 0));
     m.indices = {0, 1, 2, 0, 2, 3};
+    for (const glm::vec3 &p : m.positions)
+        m.uvs.emplace_back(planeUv(p));
     return m;
 }
 
@@ -62,6 +69,8 @@ Mesh makeCube()
         m.positions.push_back(n + uu + w);
         m.positions.push_back(n - uu + w);
         m.normals.insert(m.normals.end(), 4, n);
+        for (std::uint32_t k = base; k < base + 4; ++k)
+            m.uvs.emplace_back(cubeUv(m.positions[k], n));
         // Orient each triangle so its geometric normal agrees with n.
         const glm::vec3 g =
             glm::cross(m.positions[base + 1] - m.positions[base], m.positions[base + 2] - m.positions[base]);

@@ -2,6 +2,7 @@
 // Triangle meshes for rasterizers: the builtin geometry of CONTRACT §2 tessellated, and the
 // container that model import fills. Positions and normals in object space.
 #include "core/model/scene.h"
+#include "core/model/texture.h"
 
 #include <cstdint>
 #include <vector>
@@ -13,15 +14,24 @@ struct Mesh
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;      ///< per vertex, unit length
     std::vector<std::uint32_t> indices;  ///< triangles, counter-clockwise seen from outside
+    /// CONTRACT §6 texture coordinates (u, v) per vertex: a model's first set (Assimp's channel
+    /// 0), the builtins' as the contract defines them; empty when the mesh has none.
+    std::vector<glm::vec2> uvs;
+    bool hasUvs() const { return !uvs.empty() && uvs.size() == positions.size(); }
+    /// CONTRACT §6: the images embedded in the model file, by Assimp's index (null: one that
+    /// could not be decoded); a map "*N" of the object names image N (core::mapTexture).
+    std::vector<TextureHandle> embeddedTextures;
     size_t triangleCount() const { return indices.size() / 3; }
 };
 
 /// Unit UV sphere at the origin: `segments` longitudes and segments/2 latitudes (segments ≥ 3;
 /// odd counts round the latitudes down, at least 2), exact normals (= positions) at vertices.
+/// Its uvs are core::sphereUv's, unwrapped along each row (u runs from 0.75 to 1.75: the
+/// lookup repeats), and each pole vertex takes the u of the middle of its one triangle.
 Mesh makeSphere(int segments);
-/// The square [−1, 1]² in the XZ plane at y = 0, normal +Y (two triangles).
+/// The square [−1, 1]² in the XZ plane at y = 0, normal +Y (two triangles), uvs core::planeUv's.
 Mesh makePlane();
-/// The cube [−1, 1]³ with face normals (24 vertices, 12 triangles).
+/// The cube [−1, 1]³ with face normals (24 vertices, 12 triangles), uvs core::cubeUv's.
 Mesh makeCube();
 /// The mesh for a builtin geometry (Sphere, Plane, Cube); File geometry is not builtin and
 /// yields an empty mesh (model import fills it).

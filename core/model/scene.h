@@ -3,6 +3,8 @@
 // Units: positions and distances in scene units (metres by convention), angles in degrees,
 // colours and coefficients as linear RGB triples. No Qt, no GL. Defaults are the contract's
 // (../shared/CONTRACT.md §2) and are written next to each field.
+#include "core/model/texture.h"
+
 #include <glm/glm.hpp>
 
 #include <string>
@@ -25,6 +27,10 @@ struct Material
     /// CONTRACT §5: the perfect mirror's reflectance k_m (per channel, ≥ 0; default 0). Only
     /// the global illumination model uses it; the local model (§1) ignores it.
     Color km {0.0, 0.0, 0.0};
+    /// CONTRACT §6: k_d(p) = kd ⊙ T(p) and k_s(p) = ks ⊙ T(p) where a map is given (default
+    /// none: T = 1). See core/model/texture.h; sampled by core::textureAt.
+    TextureMap kdMap {};
+    TextureMap ksMap {};
     bool operator==(const Material &) const = default;
 };
 

@@ -78,6 +78,18 @@ Check text(const std::string &s, const char *where)
     return std::nullopt;
 }
 
+/// CONTRACT §6: a given map names a path the OS can be given (UTF-8, no control character).
+Check mapPath(const TextureMap &map, const char *where)
+{
+    if (map.empty())
+        return std::nullopt;
+    if (Check p = text(map.path, where))
+        return p;
+    if (std::optional<std::string> bad = pathProblem(map.path))
+        return problem(where, *bad);
+    return std::nullopt;
+}
+
 /// The first problem of a list of checks, in order.
 template<typename... Checks>
 Check first(Checks &&...checks)
@@ -166,7 +178,8 @@ std::optional<Problem> materialProblem(const Material &m)
                  [&] { return nonNegative(m.ka, "ka"); }, [&] { return nonNegative(m.kd, "kd"); },
                  [&] { return nonNegative(m.ks, "ks"); },
                  [&] { return nonNegative(m.shininess, "shininess"); },
-                 [&] { return nonNegative(m.km, "km"); });
+                 [&] { return nonNegative(m.km, "km"); }, [&] { return mapPath(m.kdMap, "kdMap"); },
+                 [&] { return mapPath(m.ksMap, "ksMap"); });
 }
 
 std::optional<Problem> lightProblem(const Light &l)

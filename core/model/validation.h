@@ -40,7 +40,8 @@ bool isValidUtf8(std::string_view text);
 /// "the path has a NUL byte (\x00) at byte 9" (an empty path: "the path is empty").
 std::optional<std::string> pathProblem(std::string_view path);
 
-/// Name (UTF-8), ka, kd, ks finite and ≥ 0, shininess finite and ≥ 0, km (CONTRACT §5) finite and ≥ 0.
+/// Name (UTF-8), ka, kd, ks finite and ≥ 0, shininess finite and ≥ 0, km (CONTRACT §5) finite and ≥ 0,
+/// kdMap and ksMap (CONTRACT §6), where given, UTF-8 paths without a control character.
 std::optional<Problem> materialProblem(const Material &m);
 /// Name (UTF-8), intensity finite ≥ 0, position finite, direction finite and non-zero,
 /// attenuation finite ≥ 0 and not all zero, cutoff in [0, 180], exponent ≥ 0, radius ≥ 0,

@@ -3,6 +3,7 @@
 #include "core/model/gpulight.h"
 #include "core/model/names.h"
 #include "core/model/shadowcasters.h"
+#include "core/model/texturelookup.h"
 
 #include <algorithm>
 #include <cmath>
@@ -58,6 +59,8 @@ std::string VariantKey::name() const
         s += "-soft";
     if (extremeGeometry)
         s += "-extreme";
+    if (textures)
+        s += "-tex";
     if (sideByWinding)
         s += "-winding";
     s += '-';
@@ -248,6 +251,11 @@ VariantKey variantKeyFor(const Scene &scene, TermView termView, const MeshList *
                 key.softShadows = key.softShadows || hasSoftShadows(light);
             }
     key.extremeGeometry = needsScaledVectors(scene, meshes);
+    // CONTRACT §6: maps scale k_d and k_s, never the ambient term.
+    if (termView != TermView::Ambient)
+        for (size_t i = 0; i < scene.objects.size(); ++i)
+            key.textures = key.textures || surfaceMaps(scene.objects[i].material, scene.encoding,
+                                                       meshAt(meshes, i)).any();
     key.interpolation = scene.shading.interpolation;
     key.reflection = scene.shading.reflection;
     key.termView = termView;
@@ -305,6 +313,8 @@ std::string glslDefines(const VariantKey &key)
         define("HAS_SOFT_SHADOWS", 1);
     if (key.extremeGeometry)
         define("HAS_EXTREME_GEOMETRY", 1);
+    if (key.textures)
+        define("HAS_TEXTURES", 1);
     if (key.sideByWinding)
         define("SIDE_BY_WINDING", 1);
     switch (key.interpolation) {

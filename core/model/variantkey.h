@@ -41,6 +41,10 @@ struct VariantKey
     /// l, v and n"). True: l, v and n take the scaled safeNormalize. False: plain normalize
     /// for l, and x·inversesqrt(max(x·x, FLT_MIN)) for v and n (cheaper per light and pixel).
     bool extremeGeometry = false;
+    /// CONTRACT §6: some object has a loaded kdMap or ksMap and the term view shows a term a
+    /// map scales (diffuse or specular): the texture coordinates and the two samplers
+    /// (HAS_TEXTURES; an object without a map samples a white texel, T = 1).
+    bool textures = false;
     /// Set by the renderer per object, not by variantKeyFor: the object's mesh has every vertex
     /// normal on one side of its triangles (core::normalSide) and the renderer made that side
     /// the front face, so the Phong fragment stage takes the side the eye sees from
@@ -63,7 +67,7 @@ struct VariantKey
 
     /// Short stable name, e.g. "A1P1D0S0-att-spec-phong-phong-combined-direct" (one letter
     /// and count per light type, LightTypeInfo::keyLetter; "-shadow", "-soft" for the shadow
-    /// flags, "-extreme" for extremeGeometry, "-winding" for sideByWinding; the visibility view adds its light: "visibility@1",
+    /// flags, "-extreme" for extremeGeometry, "-tex" for textures, "-winding" for sideByWinding; the visibility view adds its light: "visibility@1",
     /// "visibility@none").
     std::string name() const;
 };
@@ -92,7 +96,7 @@ VariantKey uberKey(int maxLightsPerType);
 VariantKey uberKey(int maxLightsPerType, const VariantKey &base);
 /// The #define lines (after #version) for a key: NUM_LIGHTS (all), NUM_<TYPE>_LIGHTS per row
 /// of core::lightTypes() (NUM_AMBIENT_LIGHTS, NUM_POINT_LIGHTS, …), HAS_ATTENUATION, HAS_SPOT_CONE, HAS_SPOT_EXPONENT,
-/// HAS_SPECULAR, HAS_STEEP_POWER, HAS_SHADOWS, HAS_SOFT_SHADOWS, HAS_EXTREME_GEOMETRY, INTERP_FLAT / INTERP_GOURAUD / INTERP_PHONG, REFLECT_BLINN_PHONG,
+/// HAS_SPECULAR, HAS_STEEP_POWER, HAS_SHADOWS, HAS_SOFT_SHADOWS, HAS_EXTREME_GEOMETRY, HAS_TEXTURES, INTERP_FLAT / INTERP_GOURAUD / INTERP_PHONG, REFLECT_BLINN_PHONG,
 /// TERM_AMBIENT / TERM_DIFFUSE / TERM_SPECULAR / TERM_VISIBILITY (absent = combined; with
 /// TERM_VISIBILITY, VISIBILITY_LIGHT k when visibilityLight ≥ 0), ENCODE_SRGB.
 std::string glslDefines(const VariantKey &key);

@@ -2,6 +2,7 @@
 // posix_spawn, its exit status, stdout and stderr captured. Every failure must exit 2 with one
 // stderr line naming the file, and never leave an OUT file behind (nor touch an existing one).
 #include "core/io/imageio.h"
+#include "core/io/isolatedimport.h"
 #include "core/io/sceneio.h"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -698,5 +700,61 @@ TEST_F(RenderCli, badIlluminationArgumentsExitTwoWithUsage)
         EXPECT_EQ(r.status, 2) << args[3];
         EXPECT_NE(r.err.find("usage:"), std::string::npos) << r.err;
         EXPECT_FALSE(exists(out));
+    }
+}
+
+/// CONTRACT §6 on import: a glTF's base-colour texture (a file beside it, or embedded as a data
+/// URI) becomes the object's kdMap, and phong-render shows it on both backends: under a light
+/// along the view (kd = 1, n·l = 1) each pixel is the texture's colour, the red and white
+/// squares of tests/data/models/checker-8x8.png where they lie on the quad.
+TEST_F(RenderCli, importedTexturedModelShowsItsTextureOnBothBackends)
+{
+    for (const char *model : {"textured-quad.gltf", "textured-quad-embedded.gltf"}) {
+        const std::string file = std::string(PHONG_TEST_DATA_DIR) + "/models/" + model;
+        const core::Result<core::ImportedModel> imported = core::importModelIsolated(file);
+        ASSERT_TRUE(imported.ok()) << imported.error().message();
+        ASSERT_TRUE(imported.value().mesh.hasUvs()) << model;
+        ASSERT_FALSE(imported.value().materials.empty()) << model;
+        const core::Material &m = imported.value().materials.front();
+        ASSERT_TRUE(m.kdMap.loaded()) << model << ": " << m.kdMap.path;
+        core::Scene s;
+        s.camera.eye = {0, 0, 3};  // the quad spans NDC ±0.80; a square 8 pixels of 64
+        s.background = {0, 0, 0};
+        core::Light light;
+        light.type = core::LightType::Directional;
+        light.direction = {0, 0, -1};
+        s.lights = {light};
+        core::Object o;
+        o.geometry.kind = core::GeometryKind::File;
+        o.geometry.file = file;
+        o.material = m;
+        o.material.ka = o.material.ks = {0, 0, 0};
+        o.material.kd = {1, 1, 1};
+        s.objects = {o};
+        const std::string scene = path("scene.json");
+        writeAll(scene, core::writeScene(s));
+        for (const char *backend : {"cpu", "gl"}) {
+            const std::string out = path(std::string(backend) + ".png");
+            const RunResult r = run({scene, "-o", out, "--backend", backend, "--size", "64x64"});
+            if (r.status == 3 && std::string(backend) == "gl")
+                continue;  // no OpenGL here: the cpu half still holds
+            ASSERT_EQ(r.status, 0) << model << " " << backend << ": " << r.err;
+            const core::Result<core::Image> img = core::readImageFile(out);
+            ASSERT_TRUE(img.ok());
+            const auto at = [&](int i, int j) {
+                const float *p = img.value().pixel(i, j);
+                return std::vector<int> {int(std::lround(255 * p[0])), int(std::lround(255 * p[1])),
+                                         int(std::lround(255 * p[2]))};
+            };
+            // The top-left square is red, the ones beside and below it white, the next red: the
+            // pixels chosen sample between two texels of one square.
+            const std::vector<int> red {220, 30, 30}, white {240, 240, 240};
+            for (int c = 0; c < 3; ++c) {
+                EXPECT_NEAR(at(12, 12)[size_t(c)], red[size_t(c)], 1) << model << " " << backend;
+                EXPECT_NEAR(at(25, 12)[size_t(c)], white[size_t(c)], 1) << model << " " << backend;
+                EXPECT_NEAR(at(12, 25)[size_t(c)], white[size_t(c)], 1) << model << " " << backend;
+                EXPECT_NEAR(at(25, 25)[size_t(c)], red[size_t(c)], 1) << model << " " << backend;
+            }
+        }
     }
 }

@@ -223,3 +223,29 @@ TEST(Mtl, modelTestMaterialFileReads)
     ASSERT_EQ(r.value().size(), 1u);
     EXPECT_EQ(r.value()[0], make("brass", {0.25, 0.125, 0.0625}, {0.5, 0.375, 0.25}, {0.75, 0.75, 0.5}, 64));
 }
+
+TEST(MtlTextureMaps, mapKdAndMapKsAreReadWithTheirOptionsDroppedAndWrittenBack)
+{
+    const auto r = core::parseMtl("newmtl wood\nKd 1 1 1\nmap_Kd -s 2 2 1 -clamp on textures/oak grain.png\n"
+                                  "map_Ks spec.jpg\nmap_Ka ignored.png\n",
+                                  "w.mtl");
+    ASSERT_TRUE(r.ok()) << r.error().message();
+    ASSERT_EQ(r.value().size(), 1u);
+    EXPECT_EQ(r.value()[0].kdMap.path, "textures/oak grain.png");
+    EXPECT_EQ(r.value()[0].ksMap.path, "spec.jpg");
+    const auto back = core::parseMtl(core::writeMtl(r.value()));
+    ASSERT_TRUE(back.ok());
+    EXPECT_EQ(back.value(), r.value());
+}
+
+TEST(MtlTextureMaps, aMapWithoutAFileOrWithAControlCharacterIsOneErrorLine)
+{
+    const auto none = core::parseMtl("newmtl a\nmap_Kd -o 1 1\n", "w.mtl");
+    ASSERT_FALSE(none.ok());
+    EXPECT_EQ(none.error().message(), "w.mtl: line 2: map_Kd: needs a file name");
+    const auto ctl = core::parseMtl("newmtl a\nmap_Ks a\x1b[2Jb.png\n", "w.mtl");
+    ASSERT_FALSE(ctl.ok());
+    EXPECT_EQ(ctl.error().where, "line 2");
+    EXPECT_EQ(ctl.error().message().find('\x1b'), std::string::npos);
+    EXPECT_FALSE(core::parseMtl("map_Kd x.png\n").ok());  // before any newmtl
+}

@@ -108,3 +108,15 @@ TEST(ShaderNames, incidentLightHasTheSameFieldsAndTheSameFactorsOnBothSides)
     EXPECT_NE(glsl.find("IncidentLighte=incidentLight(i,p);"), std::string::npos);
     EXPECT_EQ(glsl.find("type=="), std::string::npos);
 }
+
+TEST(ShaderNames, textureLookupHasOneNameOnBothSides)
+{
+    // CONTRACT §6: core::textureAt (texturelookup.h) and its GLSL twin, and the material at a
+    // point, materialAt; the GLSL reads the image's rows top first, so t = 1 − v.
+    const std::string cpp = readSource("core/model/texturelookup.h");
+    for (const char *name : {"textureAt", "materialAt"}) {
+        EXPECT_TRUE(definesFunction(cpp, name)) << name << " missing in texturelookup.h";
+        EXPECT_TRUE(definesFunction(kGlsl, name)) << name << " missing in phongshading.glsl";
+    }
+    EXPECT_NE(withoutSpaces(kGlsl).find("vec2(uv.x,1.0-uv.y)"), std::string::npos);
+}

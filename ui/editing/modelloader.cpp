@@ -188,6 +188,15 @@ void ModelLoader::jobEnded()
         object.geometry.file = file.toStdString();
         if (!job->model.materials.empty())
             object.material = job->model.materials.front();
+        // CONTRACT §6: the model's texture files as the model's path (its "*N" images stay).
+        for (core::TextureMap *map : {&object.material.kdMap, &object.material.ksMap})
+            if (!map->empty() && map->path[0] != '*' && !job->scenePath.isEmpty()) {
+                const QString rel = QFileInfo(job->scenePath)
+                                        .absoluteDir()
+                                        .relativeFilePath(QString::fromStdString(map->path));
+                if (!rel.startsWith(QLatin1String("..")))
+                    map->path = rel.toStdString();
+            }
         // Normalise and frame (ui/importplacement.h), unless the user turned it off.
         const bool normalise = editorSettings()->value(QLatin1String(kNormaliseImportsKey), true).toBool();
         if (normalise)

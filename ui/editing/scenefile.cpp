@@ -173,20 +173,26 @@ bool SceneFile::saveAs(const QString &target)
     // then made relative to the new one (absolute when outside it).
     bool rebased = false;
     const QDir newDir = QFileInfo(path).absoluteDir();
-    for (core::Object &o : scene.objects) {
-        if (o.geometry.kind != core::GeometryKind::File ||
-            QDir::isAbsolutePath(QString::fromStdString(o.geometry.file)))
-            continue;
+    const auto rebase = [&](std::string &file) {
+        if (QDir::isAbsolutePath(QString::fromStdString(file)))
+            return;
         const QString abs =
-            QFileInfo(QString::fromStdString(core::resolveScenePath(m_path.toStdString(), o.geometry.file)))
-                .absoluteFilePath();
+            QFileInfo(QString::fromStdString(core::resolveScenePath(m_path.toStdString(), file))).absoluteFilePath();
         QString rel = newDir.relativeFilePath(abs);
         if (rel.startsWith(QLatin1String("..")))
             rel = abs;
-        if (rel.toStdString() != o.geometry.file) {
-            o.geometry.file = rel.toStdString();
+        if (rel.toStdString() != file) {
+            file = rel.toStdString();
             rebased = true;
         }
+    };
+    for (core::Object &o : scene.objects) {
+        if (o.geometry.kind == core::GeometryKind::File)
+            rebase(o.geometry.file);
+        // CONTRACT §6: maps are relative to the scene's folder too ("*N" names a model's image).
+        for (core::TextureMap *map : {&o.material.kdMap, &o.material.ksMap})
+            if (!map->empty() && map->path[0] != '*')
+                rebase(map->path);
     }
     const core::Result<void> saved = core::saveSceneFile(scene, path.toStdString());
     if (!saved) {
@@ -244,12 +250,18 @@ bool SceneFile::writeRecovery()
     }
     // Absolute model paths: the recovery file lives elsewhere than the scene.
     core::Scene scene = m_document->scene();
-    for (core::Object &o : scene.objects)
+    const auto absolute = [&](std::string &file) {
+        file = QFileInfo(QString::fromStdString(core::resolveScenePath(m_path.toStdString(), file)))
+                   .absoluteFilePath()
+                   .toStdString();
+    };
+    for (core::Object &o : scene.objects) {
         if (o.geometry.kind == core::GeometryKind::File)
-            o.geometry.file = QFileInfo(QString::fromStdString(
-                                            core::resolveScenePath(m_path.toStdString(), o.geometry.file)))
-                                  .absoluteFilePath()
-                                  .toStdString();
+            absolute(o.geometry.file);
+        for (core::TextureMap *map : {&o.material.kdMap, &o.material.ksMap})
+            if (!map->empty() && map->path[0] != '*')
+                absolute(map->path);
+    }
     m_recovery->save(scene, m_path);  // serialised and written on the store's own thread
     return true;
 }

@@ -75,6 +75,8 @@ QString fieldWords(const QString &key)
         {"shadows", "shadows on/off"},
         {"angularDiameterDeg", "sun's angular diameter"},
         {"km", "mirror k_m"},
+        {"kdMap", "diffuse map"},
+        {"ksMap", "specular map"},
         {"geometry", "geometry"},
         {"builtin", "shape"},
         {"file", "model file"},

@@ -52,6 +52,9 @@ public:
     QString rendererName() const { return m_rendererName; }
     /// The last compile/link/framebuffer error ("" if none).
     QString lastError() const { return m_cache.lastError(); }
+    /// The anisotropy of RenderOptions::TextureFilter::Anisotropic (1: the driver has none);
+    /// needs the renderer's context current.
+    float maxTextureAnisotropy() { return m_cache.maxAnisotropy(); }
 
     /// Meshes for File geometry, index = object index (as core::CpuRenderOptions::meshes);
     /// objects with no or an empty mesh are not drawn. Uploaded on the next render. Both the

@@ -93,6 +93,13 @@ struct RenderOptions
     enum class SoftShadows { Accumulated, Pcss, Progressive };
     SoftShadows softShadows = SoftShadows::Accumulated;
     int shadowSamples = 64;
+    /// CONTRACT §6: how the scene pass filters kdMap and ksMap (docs/tradeoff.md measures
+    /// each against the CPU's box-filtered mean): Bilinear, the exact lookup at the pixel's
+    /// centre (GL_LINEAR, no mipmaps); Trilinear (GL_LINEAR_MIPMAP_LINEAR); Anisotropic,
+    /// trilinear with the most anisotropy the driver offers (GL_EXT/ARB_texture_filter_anisotropic;
+    /// trilinear where it has none).
+    enum class TextureFilter { Bilinear, Trilinear, Anisotropic };
+    TextureFilter textureFilter = TextureFilter::Anisotropic;
 };
 
 }  // namespace ui

@@ -275,6 +275,94 @@ void ResourceCache::beginFrame()
 {
     ++m_frameCounter;
     adoptBackgroundBuilds();  // a baked program finished since the last frame is used now
+    freeUnheldTextures();
+}
+
+namespace {
+
+// GL_EXT_texture_filter_anisotropic's enums, the same values as GL 4.6's
+// GL_TEXTURE_MAX_ANISOTROPY and GL_MAX_TEXTURE_MAX_ANISOTROPY (ARB_texture_filter_anisotropic).
+constexpr GLenum kTextureMaxAnisotropy = 0x84FE;
+constexpr GLenum kMaxTextureMaxAnisotropy = 0x84FF;
+
+}  // namespace
+
+float ResourceCache::maxAnisotropy()
+{
+    if (m_maxAnisotropy > 0.0f)
+        return m_maxAnisotropy;
+    m_maxAnisotropy = 1.0f;
+    const QOpenGLContext *ctx = QOpenGLContext::currentContext();
+    if (m_gl && ctx &&
+        (ctx->hasExtension("GL_EXT_texture_filter_anisotropic") ||
+         ctx->hasExtension("GL_ARB_texture_filter_anisotropic") || ctx->format().version() >= qMakePair(4, 6))) {
+        GLfloat most = 1.0f;
+        m_gl->glGetFloatv(kMaxTextureMaxAnisotropy, &most);
+        m_maxAnisotropy = std::max(1.0f, most);
+    }
+    return m_maxAnisotropy;
+}
+
+unsigned ResourceCache::textureSampler(RenderOptions::TextureFilter filter)
+{
+    const size_t k = size_t(filter);
+    if (m_textureSamplers[k])
+        return m_textureSamplers[k];
+    GLuint s = 0;
+    m_gl->glGenSamplers(1, &s);
+    m_gl->glSamplerParameteri(s, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    m_gl->glSamplerParameteri(s, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    m_gl->glSamplerParameteri(s, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    m_gl->glSamplerParameteri(s, GL_TEXTURE_MIN_FILTER,
+                              filter == RenderOptions::TextureFilter::Bilinear ? GL_LINEAR : GL_LINEAR_MIPMAP_LINEAR);
+    if (filter == RenderOptions::TextureFilter::Anisotropic && maxAnisotropy() > 1.0f)
+        m_gl->glSamplerParameterf(s, kTextureMaxAnisotropy, maxAnisotropy());
+    m_textureSamplers[k] = s;
+    return s;
+}
+
+unsigned ResourceCache::textureFor(const core::TextureHandle &texture, core::Encoding encoding)
+{
+    const bool white = !texture || texture->empty();
+    if (white && m_whiteTexture)
+        return m_whiteTexture;
+    if (!white) {
+        auto found = m_textures.find({texture.get(), encoding});
+        if (found != m_textures.end())
+            return found->second.id;
+    }
+    static const std::uint8_t kWhite[3] = {255, 255, 255};
+    const int w = white ? 1 : texture->width, h = white ? 1 : texture->height;
+    // The upload binds on the active unit: what was bound there is put back afterwards.
+    GLint bound = 0;
+    m_gl->glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+    GLuint id = 0;
+    m_gl->glGenTextures(1, &id);
+    m_gl->glBindTexture(GL_TEXTURE_2D, id);
+    GLint alignment = 4;
+    m_gl->glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
+    m_gl->glPixelStorei(GL_UNPACK_ALIGNMENT, 1);  // rows of 3·W bytes
+    m_gl->glTexImage2D(GL_TEXTURE_2D, 0, encoding == core::Encoding::Srgb ? GL_SRGB8 : GL_RGB8, w, h, 0, GL_RGB,
+                       GL_UNSIGNED_BYTE, white ? kWhite : texture->rgb.data());
+    m_gl->glPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
+    m_gl->glGenerateMipmap(GL_TEXTURE_2D);
+    m_gl->glBindTexture(GL_TEXTURE_2D, GLuint(bound));
+    if (white)
+        return m_whiteTexture = id;
+    m_textures[{texture.get(), encoding}] = GpuTexture {texture, id};
+    return id;
+}
+
+void ResourceCache::freeUnheldTextures()
+{
+    for (auto it = m_textures.begin(); it != m_textures.end();) {
+        if (it->second.texture.use_count() == 1) {  // only this cache holds it
+            m_gl->glDeleteTextures(1, &it->second.id);
+            it = m_textures.erase(it);
+        } else {
+            ++it;
+        }
+    }
 }
 
 Outcome<> ResourceCache::setBackgroundCompile(std::function<void()> ready)
@@ -585,6 +673,15 @@ GpuMesh ResourceCache::upload(const core::Mesh &mesh)
     m_gl->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ibo);
     m_gl->glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * sizeof(std::uint32_t)),
                        indices.data(), GL_STATIC_DRAW);
+    if (mesh.hasUvs()) {  // CONTRACT §6: attribute 2, in a buffer of its own
+        g.hasUvs = true;
+        m_gl->glGenBuffers(1, &g.uvVbo);
+        m_gl->glBindBuffer(GL_ARRAY_BUFFER, g.uvVbo);
+        m_gl->glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(mesh.uvs.size() * sizeof(glm::vec2)), mesh.uvs.data(),
+                           GL_STATIC_DRAW);
+        m_gl->glEnableVertexAttribArray(2);
+        m_gl->glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+    }
     m_gl->glBindVertexArray(0);
     g.indexCount = int(indices.size());
     if (!g.runs.empty()) {
@@ -598,6 +695,11 @@ GpuMesh ResourceCache::upload(const core::Mesh &mesh)
         m_gl->glEnableVertexAttribArray(1);
         m_gl->glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
                                     reinterpret_cast<const void *>(3 * sizeof(float)));
+        if (g.uvVbo) {
+            m_gl->glBindBuffer(GL_ARRAY_BUFFER, g.uvVbo);
+            m_gl->glEnableVertexAttribArray(2);
+            m_gl->glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, 2 * sizeof(float), nullptr);
+        }
         m_gl->glBindVertexArray(0);
         indices.resize(size_t(g.mainCount));
         g.indices = std::move(indices);
@@ -616,6 +718,8 @@ void ResourceCache::freeMesh(GpuMesh &mesh)
         m_gl->glDeleteBuffers(1, &mesh.ibo);
     if (mesh.listVao)
         m_gl->glDeleteVertexArrays(1, &mesh.listVao);
+    if (mesh.uvVbo)
+        m_gl->glDeleteBuffers(1, &mesh.uvVbo);
     mesh = {};
 }
 
@@ -686,6 +790,17 @@ void ResourceCache::release()
         freeMesh(entry.second.gpu);
     m_fileMeshes.clear();
     m_staleFileMeshes.clear();
+    for (auto &entry : m_textures)
+        m_gl->glDeleteTextures(1, &entry.second.id);
+    m_textures.clear();
+    if (m_whiteTexture)
+        m_gl->glDeleteTextures(1, &m_whiteTexture);
+    m_whiteTexture = 0;
+    for (unsigned &s : m_textureSamplers)
+        if (s) {
+            m_gl->glDeleteSamplers(1, &s);
+            s = 0;
+        }
     m_compiler.reset();  // its thread deletes the programs nobody took
     for (auto &entry : m_programs)
         if (entry.second.id)

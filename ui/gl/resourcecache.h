@@ -15,10 +15,12 @@
 #include <QOpenGLFunctions_3_3_Core>
 #include <QString>
 
+#include <array>
 #include <functional>
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ui {
@@ -48,6 +50,9 @@ struct GpuMesh : core::DrawMesh
     /// With runs: the vertex array the scene pass draws its per-frame triangle lists through
     /// (the same vertices, an index buffer of its own).
     unsigned listVao = 0;
+    /// CONTRACT §6: the mesh's uvs (attribute 2) when it has them; else no map applies to it.
+    unsigned uvVbo = 0;
+    bool hasUvs = false;
 };
 
 /// A program and the uniform state it holds, so that an unchanged value is not sent again.
@@ -106,6 +111,17 @@ public:
     long long meshGeneration() const { return m_meshGeneration; }
     /// The buffers of object `objectIndex`, uploaded when first needed; null for no mesh.
     const GpuMesh *meshFor(size_t objectIndex, const core::Object &object);
+
+    // ---- textures (CONTRACT §6) ----
+    /// The GL texture of `texture` read in `encoding` (GL_SRGB8 for "srgb", so that filtering
+    /// blends decoded values as the CPU does; GL_RGB8 for "direct"), its rows in image order
+    /// (GL's t = 1 − v) with a full mipmap chain; uploaded when first asked for and freed at the
+    /// first frame after no scene holds its handle. Null or empty: a 1×1 white texture (T = 1).
+    unsigned textureFor(const core::TextureHandle &texture, core::Encoding encoding);
+    /// The sampler object of a filter (GL_REPEAT both ways; RenderOptions::TextureFilter).
+    unsigned textureSampler(RenderOptions::TextureFilter filter);
+    /// The anisotropy the Anisotropic filter uses: the driver's maximum, 1 without the extension.
+    float maxAnisotropy();
 
     // ---- programs ----
     /// By "PASS:NAME"; null when not cached (an entry with id 0 is a failed build).
@@ -168,6 +184,17 @@ private:
     std::map<const core::Mesh *, FileMesh> m_fileMeshes;
     std::vector<const core::Mesh *> m_staleFileMeshes;  // in m_fileMeshes, no longer held: freed on the next draw
     long long m_meshGeneration = 0;                     // bumped when a File mesh changes
+
+    struct GpuTexture
+    {
+        core::TextureHandle texture;  // held, so that no other texture takes its address
+        unsigned id = 0;
+    };
+    std::map<std::pair<const core::Texture *, core::Encoding>, GpuTexture> m_textures;
+    unsigned m_whiteTexture = 0;
+    std::array<unsigned, 3> m_textureSamplers {};
+    float m_maxAnisotropy = 0.0f;  // 0: not asked yet
+    void freeUnheldTextures();
 
     std::map<std::string, ProgramEntry> m_programs;  // by "PASS:NAME"; id 0: failed
     class BackgroundCompiler;

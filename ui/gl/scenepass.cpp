@@ -2,6 +2,7 @@
 
 #include "core/model/bakedconstants.h"
 #include "core/model/phongshading.h"
+#include "core/model/texturelookup.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -353,7 +354,36 @@ bool ScenePass::bindProgram(View &v, ObjectDraw &od, const core::VariantKey &key
         const GLint convex = core::isClosedConvexBuiltin(od.o) ? 1 : 0;
         m_cache.setUniform(entry, "shadowSelfConvex", UniformKind::Int, &convex);
     }
+    if (key.textures)
+        bindMaps(v, od, entry);
     return true;
+}
+
+void ScenePass::bindMaps(View &v, ObjectDraw &od, ProgramEntry &entry)
+{
+    // CONTRACT §6: the object's maps on their units (white, T = 1, for a map not given and for
+    // a mesh without uvs, which has no maps applied), filtered as the options say.
+    const core::Material &m = od.o.material;
+    const bool uvs = od.mesh->hasUvs;
+    const size_t index = size_t(&od.o - v.scene.objects.data());
+    const core::Mesh *model = core::meshAt(m_cache.objectMeshes(), index);
+    const unsigned sampler = m_cache.textureSampler(v.frame.options.textureFilter);
+    const struct
+    {
+        const char *name;
+        GLint unit;
+        const core::TextureMap &map;
+    } maps[2] = {{"kdMap", kKdMapUnit, m.kdMap}, {"ksMap", kKsMapUnit, m.ksMap}};
+    QOpenGLFunctions_3_3_Core *gl = m_cache.gl();
+    for (const auto &map : maps) {
+        const core::TextureHandle t = uvs ? core::mapTexture(map.map, model) : nullptr;
+        const unsigned id = m_cache.textureFor(t, v.scene.encoding);
+        gl->glActiveTexture(GL_TEXTURE0 + GLenum(map.unit));
+        gl->glBindTexture(GL_TEXTURE_2D, id);
+        gl->glBindSampler(GLuint(map.unit), sampler);
+        m_cache.setUniform(entry, map.name, UniformKind::Int, &map.unit);
+    }
+    gl->glActiveTexture(GL_TEXTURE0);
 }
 
 bool ScenePass::drawOthers(View &v, ObjectDraw &od, core::VariantKey key, bool selfOnly)

@@ -359,7 +359,16 @@ void EquationPanel::refresh()
     lines.push_back({text(tr("   n = %1").arg(vec(probe.n)))});
     lines.push_back({text(tr("   v = %1").arg(vec(probe.v)))});
 
-    const std::vector<EquationLight> terms = equationLights(scene, material, probe.p, probe.n, probe.v);
+    // CONTRACT §6: with a map, the terms take k_d(p) = k_d ⊙ T_kd(p) and k_s(p) = k_s ⊙ T_ks(p).
+    core::Material shaded = material;
+    if (probe.textured) {
+        lines.push_back({text(tr("   (u, v) = (%1, %2)").arg(num(probe.uv.x), num(probe.uv.y)))});
+        lines.push_back({text(tr("   T(p): k_d map %1, k_s map %2").arg(vec(probe.tkd), vec(probe.tks)))});
+        shaded.kd *= probe.tkd;
+        shaded.ks *= probe.tks;
+        lines.push_back({text(tr("   k_d(p) = k_d ⊙ T = %1,  k_s(p) = k_s ⊙ T = %2").arg(vec(shaded.kd), vec(shaded.ks)))});
+    }
+    const std::vector<EquationLight> terms = equationLights(scene, shaded, probe.p, probe.n, probe.v);
     glm::dvec3 sum(0.0);
     const QColor dim = palette().color(QPalette::PlaceholderText);
     for (const EquationLight &q : terms) {

@@ -1,6 +1,7 @@
 #include "ui/panels/materialpanel.h"
 
 #include "ui/editing/document.h"
+#include "ui/panels/texturemapslots.h"
 #include "ui/widgets/colorbutton.h"
 #include "ui/widgets/colorfield.h"
 #include "ui/widgets/numberslider.h"
@@ -183,6 +184,7 @@ MaterialPanel::MaterialPanel(Document *document, QWidget *parent) : QWidget(pare
     connect(m_alpha, &NumberSlider::interactionStarted, this,
             [this] { m_document->beginInteraction(mergeKey("alpha")); });
     connect(m_alpha, &NumberSlider::interactionFinished, m_document, &Document::endInteraction);
+    grid->addWidget(new TextureMapSlots(document, this), grid->rowCount(), 0, 1, 3);  // CONTRACT §6
     connect(m_document, &Document::changed, this, &MaterialPanel::refresh);
     connect(m_document, &Document::selectedObjectChanged, this, &MaterialPanel::setObjectIndex);
     m_objectIndex = m_document->selectedObject();

@@ -4,6 +4,7 @@
 #include "core/io/materiallibrary.h"
 #include "core/io/mtl.h"
 #include "core/io/presetio.h"
+#include "core/io/sceneio.h"
 #include "ui/editing/dialogs.h"
 #include "ui/editing/document.h"
 
@@ -295,6 +296,13 @@ Outcome<> PresetBrowser::saveCurrentMaterial(const QString &name)
         return Failure {tr("a preset needs a name")};
     core::Material m = m_document->scene().objects[size_t(index)].material;
     m.name = name.trimmed().toStdString();
+    // CONTRACT §6: a preset lives apart from the scene, so its maps are saved absolute.
+    for (core::TextureMap *map : {&m.kdMap, &m.ksMap})
+        if (!map->empty() && map->path[0] != '*')
+            map->path = QFileInfo(QString::fromStdString(
+                                      core::resolveScenePath(m_document->filePath().toStdString(), map->path)))
+                            .absoluteFilePath()
+                            .toStdString();
     const auto saved =
         core::saveMaterialPresetFile(m, presetPath(Kind::UserMaterial, name.trimmed()).toStdString());
     if (!saved)

@@ -5,6 +5,7 @@
 #include "core/cpu/raycast.h"
 #include "core/model/lightevaluation.h"
 #include "core/model/lighttypes.h"
+#include "core/model/texturelookup.h"
 
 #include <algorithm>
 
@@ -47,8 +48,25 @@ Probe probeAt(const core::Scene &scene, const core::MeshList &meshes, const View
     const core::RayHit hit = core::castRay(scene, options, ndc.x, ndc.y);
     if (!hit.hit || hit.objectIndex < 0 || size_t(hit.objectIndex) >= scene.objects.size())
         return {};
-    Probe probe =
-        evaluateProbe(scene, hit.objectIndex, scene.objects[size_t(hit.objectIndex)].material, hit.p, hit.n);
+    const core::Material &material = scene.objects[size_t(hit.objectIndex)].material;
+    core::Material shaded = material;
+    glm::dvec3 tkd(1.0), tks(1.0);
+    if (hit.hasUv) {  // CONTRACT §6: k_d and k_s at p
+        const core::SurfaceMaps maps =
+            core::surfaceMaps(material, scene.encoding, core::meshAt(meshes, size_t(hit.objectIndex)));
+        if (maps.kd)
+            tkd = core::textureAt(*maps.kd, hit.uv, scene.encoding);
+        if (maps.ks)
+            tks = core::textureAt(*maps.ks, hit.uv, scene.encoding);
+        shaded.kd *= tkd;
+        shaded.ks *= tks;
+    }
+    Probe probe = evaluateProbe(scene, hit.objectIndex, shaded, hit.p, hit.n);
+    probe.material = material;
+    probe.textured = hit.hasUv;
+    probe.uv = hit.uv;
+    probe.tkd = tkd;
+    probe.tks = tks;
     const bool anyShadowed = std::any_of(scene.lights.begin(), scene.lights.end(),
                                          [](const core::Light &l) { return l.enabled && l.shadows; });
     if (anyShadowed) {

@@ -35,6 +35,12 @@ struct Probe
     glm::dvec3 v {0.0};  ///< unit, towards the eye
     std::vector<ProbeLight> lights;
     core::Terms<double> total;  ///< Σ of the lights' terms: core::shade at the point
+    /// CONTRACT §6: the object has a map at p: its (u, v) and T of each map (1 without one);
+    /// the terms above are made with k_d ⊙ tkd and k_s ⊙ tks (`material` keeps k_d and k_s).
+    bool textured = false;
+    glm::dvec2 uv {0.0};
+    glm::dvec3 tkd {1.0};
+    glm::dvec3 tks {1.0};
 };
 
 /// Evaluates the equation at world point p with raw normal `normal` on an object wearing

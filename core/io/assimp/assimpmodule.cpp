@@ -19,6 +19,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
+#include <initializer_list>
 #include <limits>
 #include <mutex>
 #include <optional>
@@ -241,6 +243,32 @@ Color colorOr(const aiMaterial &m, const char *key, unsigned type, unsigned inde
     return out;
 }
 
+/// CONTRACT §6: the material's first texture of one of `types` as a map path: Assimp's "*N" for
+/// an image embedded in the file (N its index in the scene's textures), else the file's path
+/// resolved against the model's folder; "" for none.
+std::string mapPath(const aiScene &scene, const aiMaterial &m, std::initializer_list<aiTextureType> types,
+                    const std::string &modelFolder)
+{
+    for (const aiTextureType type : types) {
+        aiString file;
+        if (m.GetTextureCount(type) == 0 || m.GetTexture(type, 0, &file) != AI_SUCCESS || file.length == 0)
+            continue;
+        std::string s = file.C_Str();
+        if (const aiTexture *embedded = scene.GetEmbeddedTexture(file.C_Str()))
+            for (unsigned i = 0; i < scene.mNumTextures; ++i)
+                if (scene.mTextures[i] == embedded)
+                    return "*" + std::to_string(i);
+        if (s.rfind("file://", 0) == 0)
+            s.erase(0, 7);
+        std::replace(s.begin(), s.end(), '\\', '/');
+        const std::filesystem::path p(s);
+        return (p.is_absolute() || modelFolder.empty() ? p : std::filesystem::path(modelFolder) / p)
+            .lexically_normal()
+            .string();
+    }
+    return {};
+}
+
 Material convertMaterial(const aiMaterial &m)
 {
     Material out;
@@ -399,6 +427,7 @@ Result<ImportedModel> readModel(const std::string &path, const std::string &offT
     ImportedModel model;
     Mesh &mesh = model.mesh;
     std::vector<char> materialUsed(scene->mNumMaterials, 0);
+    bool hasUvs = true;
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
         const aiMesh *in = scene->mMeshes[m];
         if (!in || !(in->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || !in->mVertices)
@@ -420,9 +449,13 @@ Result<ImportedModel> readModel(const std::string &path, const std::string &offT
             }
             usedAny = true;
         }
+        // CONTRACT §6: channel 0's (u, v); the model has uvs only when every mesh has them.
+        hasUvs = hasUvs && in->mTextureCoords[0];
         for (unsigned v = 0; v < in->mNumVertices; ++v) {
             const aiVector3D &p = in->mVertices[v];
             mesh.positions.emplace_back(p.x, p.y, p.z);
+            if (hasUvs)
+                mesh.uvs.emplace_back(in->mTextureCoords[0][v].x, in->mTextureCoords[0][v].y);
             if (in->mNormals)
                 mesh.normals.emplace_back(in->mNormals[v].x, in->mNormals[v].y, in->mNormals[v].z);
             else
@@ -436,6 +469,8 @@ Result<ImportedModel> readModel(const std::string &path, const std::string &offT
     if (mesh.indices.empty())
         return importError(path, "no faces (the file holds only points, lines or degenerate "
                                  "triangles)");
+    if (!hasUvs || mesh.uvs.size() != mesh.positions.size())
+        mesh.uvs.clear();
     for (const glm::vec3 &p : mesh.positions)
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
             return importError(path, "a node transform makes a coordinate non-finite");
@@ -448,8 +483,21 @@ Result<ImportedModel> readModel(const std::string &path, const std::string &offT
         model.boundsMax = glm::max(model.boundsMax, glm::dvec3(p));
     }
     for (unsigned i = 0; i < scene->mNumMaterials; ++i)
-        if (materialUsed[i] && scene->mMaterials[i] && !isPlaceholderMaterial(*scene->mMaterials[i]))
+        if (materialUsed[i] && scene->mMaterials[i] && !isPlaceholderMaterial(*scene->mMaterials[i])) {
             model.materials.push_back(convertMaterial(*scene->mMaterials[i]));
+            // CONTRACT §6: the first diffuse or base-colour texture and the first specular one.
+            const std::string folder = std::filesystem::path(path).parent_path().string();
+            model.materials.back().kdMap.path =
+                mapPath(*scene, *scene->mMaterials[i], {aiTextureType_DIFFUSE, aiTextureType_BASE_COLOR}, folder);
+            model.materials.back().ksMap.path = mapPath(*scene, *scene->mMaterials[i], {aiTextureType_SPECULAR}, folder);
+        }
+    for (unsigned i = 0; i < scene->mNumTextures; ++i) {
+        const aiTexture *t = scene->mTextures[i];
+        // mHeight 0: mWidth bytes of an encoded file; else decoded texels, not kept.
+        model.embeddedImages.emplace_back(t && t->mHeight == 0 && t->pcData
+                                              ? std::string(reinterpret_cast<const char *>(t->pcData), t->mWidth)
+                                              : std::string());
+    }
 
     if (!progress.report(1.0f))
         return cancelled();
