@@ -19,8 +19,38 @@ in vec3 vertexColor;
 #endif
 #endif
 #ifdef HAS_TEXTURES
-// CONTRACT §6: the terms with kd and ks at the pixel's (u, v) (phongshading.glsl).
+// CONTRACT §6, the twin of core::textureAt and core::materialAt (core/model/texturelookup.h),
+// in the fragment stage (it takes derivatives). The texture's rows are the image's, top row
+// first, so GL's t is 1 − v; GL_REPEAT wraps; the texels are decoded before they are filtered
+// (GL_SRGB8 under "srgb"). The filter (ui::RenderOptions::TextureFilter) stands for the CPU's
+// mean of exact bilinear lookups over --samples; docs/tradeoff.md measures how closely. An
+// object without a map samples a white texel (T = 1). Each map is bound twice: `kdMap` with
+// the chosen filter, `kdMapNear` trilinear; where the map is magnified (a pixel spans at most
+// one texel) the second is read, since Mesa llvmpipe's anisotropic filter rings there
+// (docs/tradeoff.md, "Texture filtering"), and anisotropy has nothing to do at magnification.
 in vec2 uv;
+uniform sampler2D kdMap;
+uniform sampler2D ksMap;
+uniform sampler2D kdMapNear;
+uniform sampler2D ksMapNear;
+
+vec3 textureAt(sampler2D map, sampler2D near, vec2 uv)
+{
+    vec2 st = vec2(uv.x, 1.0 - uv.y);
+    vec2 dx = dFdx(st), dy = dFdy(st);
+    vec2 size = vec2(textureSize(map, 0));
+    bool magnified = max(dot(dx * size, dx * size), dot(dy * size, dy * size)) <= 1.0;
+    return magnified ? textureGrad(near, st, dx, dy).rgb : textureGrad(map, st, dx, dy).rgb;
+}
+
+// k_d(p) = kd ⊙ T_kd(p), k_s(p) = ks ⊙ T_ks(p): the diffuse and specular terms are linear in
+// kd and ks, so the terms made with kd and ks are scaled by T.
+Terms materialAt(Terms t, vec2 uv)
+{
+    t.diffuse *= textureAt(kdMap, kdMapNear, uv);
+    t.specular *= textureAt(ksMap, ksMapNear, uv);
+    return t;
+}
 #define MAPPED(t) materialAt(t, uv)
 #else
 #define MAPPED(t) t

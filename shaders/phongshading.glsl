@@ -101,30 +101,6 @@ struct Terms
     vec3 specular;
 };
 
-#ifdef HAS_TEXTURES
-// CONTRACT §6, the twin of core::textureAt and core::materialAt (core/model/texturelookup.h).
-// The texture's rows are the image's, top row first, so GL's t is 1 − v; GL_REPEAT wraps; the
-// texels are decoded before they are filtered (GL_SRGB8 under "srgb"). The filter
-// (ui::RenderOptions::TextureFilter: bilinear, trilinear or anisotropic) stands for the CPU's
-// mean of exact bilinear lookups over --samples; docs/tradeoff.md measures how closely. An
-// object without a map samples a white texel (T = 1).
-uniform sampler2D kdMap;
-uniform sampler2D ksMap;
-
-vec3 textureAt(sampler2D map, vec2 uv)
-{
-    return texture(map, vec2(uv.x, 1.0 - uv.y)).rgb;
-}
-
-// k_d(p) = kd ⊙ T_kd(p), k_s(p) = ks ⊙ T_ks(p): the diffuse and specular terms are linear in
-// kd and ks, so the terms made with kd and ks are scaled by T.
-Terms materialAt(Terms t, vec2 uv)
-{
-    t.diffuse *= textureAt(kdMap, uv);
-    t.specular *= textureAt(ksMap, uv);
-    return t;
-}
-#endif
 
 bool isFiniteFloat(float x)
 {

@@ -278,6 +278,17 @@ int run(int argc, char **argv)
             return command.inputError(opt.scenePath + ": objects[" + std::to_string(failed.object) +
                                       "].geometry.file: " + loaded.error().message());
         meshes = std::move(loaded).value();
+        // CONTRACT §6: a model without texture coordinates has no maps applied; said once.
+        for (size_t i = 0; i < scene.objects.size(); ++i) {
+            const core::Material &m = scene.objects[i].material;
+            const core::Mesh *mesh = core::meshAt(meshes, i);
+            if (mesh && !mesh->hasUvs() && (!m.kdMap.empty() || !m.ksMap.empty())) {
+                std::cerr << core::errorLine("phong-render: objects[" + std::to_string(i) +
+                                             "]: the model has no texture coordinates, so its maps are not applied")
+                          << "\n";
+                break;
+            }
+        }
         // Meshes are traced through the Embree module: say so in one line if it cannot load.
         if (std::any_of(meshes.begin(), meshes.end(),
                         [](const core::MeshHandle &m) { return m && !m->positions.empty(); }))

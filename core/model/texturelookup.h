@@ -2,7 +2,7 @@
 // CONTRACT §6's texture lookup, the one C++ definition every CPU path reads kd and ks through
 // (renderCpu, the path tracer, the probe): the builtins' (u, v), the bilinear T(u, v) with
 // wrapping, and the material's coefficients at a point. Its GLSL twin is textureAt in
-// shaders/phongshading.glsl (tests/core/shadernames_test.cpp holds the two to one vocabulary).
+// shaders/phong.frag (tests/core/shadernames_test.cpp holds the two to one vocabulary).
 #include "core/model/mesh.h"
 #include "core/model/phongshading.h"
 #include "core/model/scene.h"

@@ -113,10 +113,12 @@ TEST(ShaderNames, textureLookupHasOneNameOnBothSides)
 {
     // CONTRACT §6: core::textureAt (texturelookup.h) and its GLSL twin, and the material at a
     // point, materialAt; the GLSL reads the image's rows top first, so t = 1 − v.
+    // The GLSL is in the fragment stage (phong.frag): it takes derivatives.
     const std::string cpp = readSource("core/model/texturelookup.h");
+    const std::string frag = readSource("shaders/phong.frag");
     for (const char *name : {"textureAt", "materialAt"}) {
         EXPECT_TRUE(definesFunction(cpp, name)) << name << " missing in texturelookup.h";
-        EXPECT_TRUE(definesFunction(kGlsl, name)) << name << " missing in phongshading.glsl";
+        EXPECT_TRUE(definesFunction(frag, name)) << name << " missing in phong.frag";
     }
-    EXPECT_NE(withoutSpaces(kGlsl).find("vec2(uv.x,1.0-uv.y)"), std::string::npos);
+    EXPECT_NE(withoutSpaces(frag).find("vec2(uv.x,1.0-uv.y)"), std::string::npos);
 }

@@ -5,6 +5,7 @@
 #include "core/io/materiallibrary.h"
 #include "core/model/phongshading.h"
 #include "support/gltestsupport.h"
+#include "tests/core/support/textures.h"
 #include "ui/editing/document.h"
 #include "ui/gl/gizmos.h"
 #include "ui/gl/glrenderer.h"
@@ -230,6 +231,27 @@ TEST(ViewportProbe, probeFollowsLightEditsAndClearsOnAMiss)
     viewport.setProbeTool(true);
     QTest::mouseClick(&viewport, Qt::LeftButton, Qt::NoModifier, QPoint(5, 5));  // background
     EXPECT_FALSE(viewport.probe().valid);
+}
+
+TEST(ViewportProbe, ctrlClickOnAMappedSurfaceGivesTAtItsUvAndKeepsItAfterEdits)
+{
+    // CONTRACT §6: the probe's terms take k_d ⊙ T(p); the equation panel prints T(p).
+    ui::Document document;
+    core::Material m = document.scene().objects[0].material;
+    m.kdMap = core::TextureMap("c.png", std::make_shared<const core::Texture>(testtextures::solid(2, 2, 51, 102, 204)));
+    ASSERT_TRUE(document.setMaterial(0, m));
+    ui::Viewport viewport(&document);
+    viewport.resize(400, 300);
+    viewport.show();
+    ASSERT_TRUE(viewport.probeAt(QPointF(200, 150)));
+    ASSERT_TRUE(viewport.probe().textured);
+    EXPECT_NEAR(viewport.probe().tkd.g, 102.0 / 255.0, 1e-12);
+    EXPECT_EQ(viewport.probe().tks, glm::dvec3(1.0));
+    core::Light key = document.scene().lights[1];
+    key.intensity = core::Color(2.0);
+    ASSERT_TRUE(document.setLight(1, key));  // re-evaluated: still at the same (u, v)
+    EXPECT_TRUE(viewport.probe().textured);
+    EXPECT_NEAR(viewport.probe().tkd.b, 204.0 / 255.0, 1e-12);
 }
 
 TEST(ViewportProbe, probePanelShowsOneRowPerEnabledLightAndTheTotalOfTheProbe)

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <tuple>
 
 namespace ui {
 
@@ -367,21 +368,29 @@ void ScenePass::bindMaps(View &v, ObjectDraw &od, ProgramEntry &entry)
     const bool uvs = od.mesh->hasUvs;
     const size_t index = size_t(&od.o - v.scene.objects.data());
     const core::Mesh *model = core::meshAt(m_cache.objectMeshes(), index);
-    const unsigned sampler = m_cache.textureSampler(v.frame.options.textureFilter);
+    using Filter = RenderOptions::TextureFilter;
+    const Filter filter = v.frame.options.textureFilter;
+    const unsigned sampler = m_cache.textureSampler(filter);
+    // Where the map is magnified: trilinear instead of anisotropic (phong.frag, textureAt).
+    const unsigned near = m_cache.textureSampler(filter == Filter::Anisotropic ? Filter::Trilinear : filter);
     const struct
     {
-        const char *name;
-        GLint unit;
+        const char *name, *nearName;
+        GLint unit, nearUnit;
         const core::TextureMap &map;
-    } maps[2] = {{"kdMap", kKdMapUnit, m.kdMap}, {"ksMap", kKsMapUnit, m.ksMap}};
+    } maps[2] = {{"kdMap", "kdMapNear", kKdMapUnit, kKdMapUnit + 2, m.kdMap},
+                 {"ksMap", "ksMapNear", kKsMapUnit, kKsMapUnit + 2, m.ksMap}};
     QOpenGLFunctions_3_3_Core *gl = m_cache.gl();
     for (const auto &map : maps) {
         const core::TextureHandle t = uvs ? core::mapTexture(map.map, model) : nullptr;
         const unsigned id = m_cache.textureFor(t, v.scene.encoding);
-        gl->glActiveTexture(GL_TEXTURE0 + GLenum(map.unit));
-        gl->glBindTexture(GL_TEXTURE_2D, id);
-        gl->glBindSampler(GLuint(map.unit), sampler);
-        m_cache.setUniform(entry, map.name, UniformKind::Int, &map.unit);
+        for (const auto &[unit, s, name] : {std::tuple {map.unit, sampler, map.name},
+                                            std::tuple {map.nearUnit, near, map.nearName}}) {
+            gl->glActiveTexture(GL_TEXTURE0 + GLenum(unit));
+            gl->glBindTexture(GL_TEXTURE_2D, id);
+            gl->glBindSampler(GLuint(unit), s);
+            m_cache.setUniform(entry, name, UniformKind::Int, &unit);
+        }
     }
     gl->glActiveTexture(GL_TEXTURE0);
 }

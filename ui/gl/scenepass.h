@@ -56,8 +56,8 @@ private:
     bool bindProgram(View &view, ObjectDraw &od, const core::VariantKey &key, bool selfOnly, bool counted);
     /// CONTRACT §6: the object's kdMap and ksMap on kKdMapUnit and kKsMapUnit (HAS_TEXTURES).
     void bindMaps(View &view, ObjectDraw &od, ProgramEntry &entry);
-    static constexpr int kKdMapUnit = 3;  // the shadow maps take units 1 and 2
-    static constexpr int kKsMapUnit = 4;
+    static constexpr int kKdMapUnit = 3;  // the shadow maps take units 1 and 2; 5 and 6: the
+    static constexpr int kKsMapUnit = 4;  // same maps, trilinear, where they are magnified
     /// One draw of the object (both culling passes) with the program of `drawKey`.
     bool drawWith(View &view, ObjectDraw &od, const core::VariantKey &drawKey, bool selfOnly = false);
     /// The hole pass of a culled open mesh: its back faces through the hole window.

@@ -37,6 +37,31 @@ Probe evaluateProbe(const core::Scene &scene, int objectIndex, const core::Mater
     return probe;
 }
 
+Probe evaluateMappedProbe(const core::Scene &scene, const core::MeshList &meshes, int objectIndex,
+                          const core::Material &material, const glm::dvec3 &p, const glm::dvec3 &normal,
+                          const glm::dvec2 *uv)
+{
+    core::Material shaded = material;
+    glm::dvec3 tkd(1.0), tks(1.0);
+    if (uv) {  // CONTRACT §6: k_d and k_s at p
+        const core::SurfaceMaps maps =
+            core::surfaceMaps(material, scene.encoding, core::meshAt(meshes, size_t(objectIndex)));
+        if (maps.kd)
+            tkd = core::textureAt(*maps.kd, *uv, scene.encoding);
+        if (maps.ks)
+            tks = core::textureAt(*maps.ks, *uv, scene.encoding);
+        shaded.kd *= tkd;
+        shaded.ks *= tks;
+    }
+    Probe probe = evaluateProbe(scene, objectIndex, shaded, p, normal);
+    probe.material = material;
+    probe.textured = uv != nullptr;
+    probe.uv = uv ? *uv : glm::dvec2(0.0);
+    probe.tkd = tkd;
+    probe.tks = tks;
+    return probe;
+}
+
 Probe probeAt(const core::Scene &scene, const core::MeshList &meshes, const ViewRect &rect, double px,
               double py)
 {
@@ -48,25 +73,8 @@ Probe probeAt(const core::Scene &scene, const core::MeshList &meshes, const View
     const core::RayHit hit = core::castRay(scene, options, ndc.x, ndc.y);
     if (!hit.hit || hit.objectIndex < 0 || size_t(hit.objectIndex) >= scene.objects.size())
         return {};
-    const core::Material &material = scene.objects[size_t(hit.objectIndex)].material;
-    core::Material shaded = material;
-    glm::dvec3 tkd(1.0), tks(1.0);
-    if (hit.hasUv) {  // CONTRACT §6: k_d and k_s at p
-        const core::SurfaceMaps maps =
-            core::surfaceMaps(material, scene.encoding, core::meshAt(meshes, size_t(hit.objectIndex)));
-        if (maps.kd)
-            tkd = core::textureAt(*maps.kd, hit.uv, scene.encoding);
-        if (maps.ks)
-            tks = core::textureAt(*maps.ks, hit.uv, scene.encoding);
-        shaded.kd *= tkd;
-        shaded.ks *= tks;
-    }
-    Probe probe = evaluateProbe(scene, hit.objectIndex, shaded, hit.p, hit.n);
-    probe.material = material;
-    probe.textured = hit.hasUv;
-    probe.uv = hit.uv;
-    probe.tkd = tkd;
-    probe.tks = tks;
+    Probe probe = evaluateMappedProbe(scene, meshes, hit.objectIndex, scene.objects[size_t(hit.objectIndex)].material,
+                                      hit.p, hit.n, hit.hasUv ? &hit.uv : nullptr);
     const bool anyShadowed = std::any_of(scene.lights.begin(), scene.lights.end(),
                                          [](const core::Light &l) { return l.enabled && l.shadows; });
     if (anyShadowed) {

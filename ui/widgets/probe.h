@@ -49,6 +49,13 @@ struct Probe
 Probe evaluateProbe(const core::Scene &scene, int objectIndex, const core::Material &material,
                     const glm::dvec3 &p, const glm::dvec3 &normal);
 
+/// evaluateProbe with CONTRACT §6's maps: at `uv` (the point's coordinates; null when no map
+/// applies there) the terms take k_d ⊙ T_kd and k_s ⊙ T_ks (the maps found through
+/// core::surfaceMaps, `meshes` for a model's embedded images); `material` stays as given.
+Probe evaluateMappedProbe(const core::Scene &scene, const core::MeshList &meshes, int objectIndex,
+                          const core::Material &material, const glm::dvec3 &p, const glm::dvec3 &normal,
+                          const glm::dvec2 *uv);
+
 /// Casts the camera ray through widget pixel (px, py) of `rect` with core::castRay (the exact
 /// renderer's intersection) and evaluates there with the hit object's material; each light
 /// with shadows gets its V from core::ShadowTracer (tolerance 1e-3), which scales its diffuse

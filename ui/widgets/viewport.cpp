@@ -581,6 +581,8 @@ bool Viewport::probeAt(const QPointF &pos)
     m_probe.valid = true;
     m_probe.objectIndex = hit.objectIndex;
     m_probe.p = hit.p;
+    m_probe.textured = hit.hasUv;  // CONTRACT §6: the point's (u, v) for its maps
+    m_probe.uv = hit.uv;
     reevaluateProbe();
     requestFrame();
     return true;
@@ -607,9 +609,10 @@ void Viewport::reevaluateProbe()
     }
     const bool compare =
         m_probeOnCompareSide && m_options.layout == ViewLayout::Compare && object == m_options.compareObject;
-    m_probe = evaluateProbe(scene, object,
-                            compare ? m_options.compareMaterial : scene.objects[size_t(object)].material,
-                            m_probe.p, m_probeNormal);
+    const glm::dvec2 uv = m_probe.uv;  // CONTRACT §6: the point keeps its coordinates
+    m_probe = evaluateMappedProbe(scene, m_document->objectMeshes(), object,
+                                  compare ? m_options.compareMaterial : scene.objects[size_t(object)].material,
+                                  m_probe.p, m_probeNormal, m_probe.textured ? &uv : nullptr);
     emit probeChanged();
 }
 
