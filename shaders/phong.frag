@@ -10,7 +10,50 @@
 in vec3 worldPosition;
 in vec3 worldNormal;
 #if defined(INTERP_GOURAUD) && !defined(TERM_VISIBILITY)
+#ifdef HAS_TEXTURES
+in vec3 vertexAmbient;
+in vec3 vertexDiffuse;
+in vec3 vertexSpecular;
+#else
 in vec3 vertexColor;
+#endif
+#endif
+#ifdef HAS_TEXTURES
+// CONTRACT §6, the twin of core::textureAt and core::materialAt (core/model/texturelookup.h),
+// in the fragment stage (it takes derivatives). The texture's rows are the image's, top row
+// first, so GL's t is 1 − v; GL_REPEAT wraps; the texels are decoded before they are filtered
+// (GL_SRGB8 under "srgb"). The filter (ui::RenderOptions::TextureFilter) stands for the CPU's
+// mean of exact bilinear lookups over --samples; docs/tradeoff.md measures how closely. An
+// object without a map samples a white texel (T = 1). Each map is bound twice: `kdMap` with
+// the chosen filter, `kdMapNear` trilinear; where the map is magnified (a pixel spans at most
+// one texel) the second is read, since Mesa llvmpipe's anisotropic filter rings there
+// (docs/tradeoff.md, "Texture filtering"), and anisotropy has nothing to do at magnification.
+in vec2 uv;
+uniform sampler2D kdMap;
+uniform sampler2D ksMap;
+uniform sampler2D kdMapNear;
+uniform sampler2D ksMapNear;
+
+vec3 textureAt(sampler2D map, sampler2D near, vec2 uv)
+{
+    vec2 st = vec2(uv.x, 1.0 - uv.y);
+    vec2 dx = dFdx(st), dy = dFdy(st);
+    vec2 size = vec2(textureSize(map, 0));
+    bool magnified = max(dot(dx * size, dx * size), dot(dy * size, dy * size)) <= 1.0;
+    return magnified ? textureGrad(near, st, dx, dy).rgb : textureGrad(map, st, dx, dy).rgb;
+}
+
+// k_d(p) = kd ⊙ T_kd(p), k_s(p) = ks ⊙ T_ks(p): the diffuse and specular terms are linear in
+// kd and ks, so the terms made with kd and ks are scaled by T.
+Terms materialAt(Terms t, vec2 uv)
+{
+    t.diffuse *= textureAt(kdMap, kdMapNear, uv);
+    t.specular *= textureAt(ksMap, ksMapNear, uv);
+    return t;
+}
+#define MAPPED(t) materialAt(t, uv)
+#else
+#define MAPPED(t) t
 #endif
 
 // BAKED_EYE (core::glslBakedEye): the camera position as a constant, like the lights and the
@@ -47,11 +90,13 @@ void main()
     n = dot(n, side) < 0.0 ? -n : n;
 #endif
     vec3 color = vec3(visibilityView(worldPosition, n));
+#elif defined(INTERP_GOURAUD) && defined(HAS_TEXTURES)
+    vec3 color = selectTerm(MAPPED(Terms(vertexAmbient, vertexDiffuse, vertexSpecular)));
 #elif defined(INTERP_GOURAUD)
     vec3 color = vertexColor;
 #elif defined(INTERP_FLAT)
     vec3 faceNormal = cross(dFdx(worldPosition), dFdy(worldPosition));
-    vec3 color = selectTerm(shade(worldPosition, faceNormal, eye - worldPosition));
+    vec3 color = selectTerm(MAPPED(shade(worldPosition, faceNormal, eye - worldPosition)));
 #else
     // Two-sided lighting on a mesh: the side is the triangle's, not the interpolated normal's.
     // Near a tessellated silhouette the interpolated normal of a triangle that faces the eye
@@ -74,7 +119,7 @@ void main()
     vec3 side = dot(g, g) > 0.0 ? faceForward(g, v) : v;
     n = dot(n, side) < 0.0 ? -n : n;
 #endif
-    vec3 color = selectTerm(shadeFacing(worldPosition, n, v));
+    vec3 color = selectTerm(MAPPED(shadeFacing(worldPosition, n, v)));
 #endif
 #if defined(TERM_AMBIENT) || defined(TERM_DIFFUSE) || defined(TERM_SPECULAR)
     color *= exposure;

@@ -101,6 +101,7 @@ struct Terms
     vec3 specular;
 };
 
+
 bool isFiniteFloat(float x)
 {
     return !isinf(x) && !isnan(x);

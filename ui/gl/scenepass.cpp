@@ -2,12 +2,14 @@
 
 #include "core/model/bakedconstants.h"
 #include "core/model/phongshading.h"
+#include "core/model/texturelookup.h"
 
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <tuple>
 
 namespace ui {
 
@@ -353,7 +355,44 @@ bool ScenePass::bindProgram(View &v, ObjectDraw &od, const core::VariantKey &key
         const GLint convex = core::isClosedConvexBuiltin(od.o) ? 1 : 0;
         m_cache.setUniform(entry, "shadowSelfConvex", UniformKind::Int, &convex);
     }
+    if (key.textures)
+        bindMaps(v, od, entry);
     return true;
+}
+
+void ScenePass::bindMaps(View &v, ObjectDraw &od, ProgramEntry &entry)
+{
+    // CONTRACT §6: the object's maps on their units (white, T = 1, for a map not given and for
+    // a mesh without uvs, which has no maps applied), filtered as the options say.
+    const core::Material &m = od.o.material;
+    const bool uvs = od.mesh->hasUvs;
+    const size_t index = size_t(&od.o - v.scene.objects.data());
+    const core::Mesh *model = core::meshAt(m_cache.objectMeshes(), index);
+    using Filter = RenderOptions::TextureFilter;
+    const Filter filter = v.frame.options.textureFilter;
+    const unsigned sampler = m_cache.textureSampler(filter);
+    // Where the map is magnified: trilinear instead of anisotropic (phong.frag, textureAt).
+    const unsigned near = m_cache.textureSampler(filter == Filter::Anisotropic ? Filter::Trilinear : filter);
+    const struct
+    {
+        const char *name, *nearName;
+        GLint unit, nearUnit;
+        const core::TextureMap &map;
+    } maps[2] = {{"kdMap", "kdMapNear", kKdMapUnit, kKdMapUnit + 2, m.kdMap},
+                 {"ksMap", "ksMapNear", kKsMapUnit, kKsMapUnit + 2, m.ksMap}};
+    QOpenGLFunctions_3_3_Core *gl = m_cache.gl();
+    for (const auto &map : maps) {
+        const core::TextureHandle t = uvs ? core::mapTexture(map.map, model) : nullptr;
+        const unsigned id = m_cache.textureFor(t, v.scene.encoding);
+        for (const auto &[unit, s, name] : {std::tuple {map.unit, sampler, map.name},
+                                            std::tuple {map.nearUnit, near, map.nearName}}) {
+            gl->glActiveTexture(GL_TEXTURE0 + GLenum(unit));
+            gl->glBindTexture(GL_TEXTURE_2D, id);
+            gl->glBindSampler(GLuint(unit), s);
+            m_cache.setUniform(entry, name, UniformKind::Int, &unit);
+        }
+    }
+    gl->glActiveTexture(GL_TEXTURE0);
 }
 
 bool ScenePass::drawOthers(View &v, ObjectDraw &od, core::VariantKey key, bool selfOnly)

@@ -35,6 +35,12 @@ struct Probe
     glm::dvec3 v {0.0};  ///< unit, towards the eye
     std::vector<ProbeLight> lights;
     core::Terms<double> total;  ///< Σ of the lights' terms: core::shade at the point
+    /// CONTRACT §6: the object has a map at p: its (u, v) and T of each map (1 without one);
+    /// the terms above are made with k_d ⊙ tkd and k_s ⊙ tks (`material` keeps k_d and k_s).
+    bool textured = false;
+    glm::dvec2 uv {0.0};
+    glm::dvec3 tkd {1.0};
+    glm::dvec3 tks {1.0};
 };
 
 /// Evaluates the equation at world point p with raw normal `normal` on an object wearing
@@ -42,6 +48,13 @@ struct Probe
 /// v = normalize(eye − p), each light through core::shadeLight<double> (as core::shade does).
 Probe evaluateProbe(const core::Scene &scene, int objectIndex, const core::Material &material,
                     const glm::dvec3 &p, const glm::dvec3 &normal);
+
+/// evaluateProbe with CONTRACT §6's maps: at `uv` (the point's coordinates; null when no map
+/// applies there) the terms take k_d ⊙ T_kd and k_s ⊙ T_ks (the maps found through
+/// core::surfaceMaps, `meshes` for a model's embedded images); `material` stays as given.
+Probe evaluateMappedProbe(const core::Scene &scene, const core::MeshList &meshes, int objectIndex,
+                          const core::Material &material, const glm::dvec3 &p, const glm::dvec3 &normal,
+                          const glm::dvec2 *uv);
 
 /// Casts the camera ray through widget pixel (px, py) of `rect` with core::castRay (the exact
 /// renderer's intersection) and evaluates there with the hit object's material; each light
