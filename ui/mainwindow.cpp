@@ -104,6 +104,10 @@ MainWindow::MainWindow(QWidget *parent, std::optional<ViewportHost> host) :
     // Refused inputs (out of range, or what CONTRACT §2 forbids) are said, not swallowed.
     connect(InputFeedback::instance(), &InputFeedback::rejected, this,
             [this](const QString &reason) { statusBar()->showMessage(reason, 10000); });
+    connect(InputFeedback::instance(), &InputFeedback::resolved, this, [this](const QString &reason) {
+        if (statusBar()->currentMessage() == reason)
+            statusBar()->clearMessage();  // the box that was refused holds a usable value now
+    });
     new DocumentUndoKeys(this);  // Ctrl+Z undoes the document, whatever has the focus
     connect(m_viewport, &Viewport::glInitialized, this, [this](bool ok) {
         m_rendererLabel->setText(

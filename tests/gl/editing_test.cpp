@@ -10,12 +10,14 @@
 #include "ui/editing/userwords.h"
 #include "ui/editorpanels.h"
 #include "ui/mainwindow.h"
+#include "ui/panels/equationpanel.h"
 #include "ui/panels/lightspanel.h"
 #include "ui/panels/materialpanel.h"
 #include "ui/panels/objectspanel.h"
 #include "ui/panels/scenepanel.h"
 #include "ui/widgets/attenuationplot.h"
 #include "ui/widgets/colorbutton.h"
+#include "ui/widgets/colorfield.h"
 #include "ui/widgets/numberslider.h"
 #include "ui/widgets/numberspinbox.h"
 #include "ui/widgets/viewport.h"
@@ -467,6 +469,93 @@ TEST_F(Editor, oneSliderDragIsOneUndoStep)
     panels->redoAction()->trigger();
     dragSlider(slider, -8, 3);
     EXPECT_EQ(doc()->undoStack()->count(), steps + 2);
+}
+
+// ---- CONTRACT §5 on controls ---------------------------------------------------------------
+
+TEST_F(Editor, kmHasASliderABoxAndAFloatFieldEachOneUndoStep)
+{
+    const int km = 3;
+    ui::NumberSlider *strength = material->strengthControl(km);
+    ASSERT_NE(strength, nullptr);
+    EXPECT_TRUE(strength->slider()->toolTip().contains(QStringLiteral("k_m")));
+    const core::Material before = doc()->scene().objects[0].material;
+    ASSERT_EQ(before.km, core::Color(0.0));
+    const int steps = doc()->undoStack()->count();
+    typeInto(strength, 0.8);
+    EXPECT_EQ(doc()->scene().objects[0].material.km, core::Color(0.8));
+    EXPECT_EQ(doc()->undoStack()->count(), steps + 1);
+    // The float field: three channels, above 1 allowed.
+    ui::ColorField *field = material->colorFieldControl(km);
+    field->setFocus();
+    field->selectAll();
+    QTest::keyClicks(field, QStringLiteral("0.9, 0.5, 0.25"));
+    QTest::keyClick(field, Qt::Key_Return);
+    EXPECT_EQ(doc()->scene().objects[0].material.km, core::Color(0.9, 0.5, 0.25));
+    EXPECT_EQ(doc()->undoStack()->count(), steps + 2);
+    // A drag is one step.
+    dragSlider(strength->slider(), -10, 4);
+    EXPECT_EQ(doc()->undoStack()->count(), steps + 3);
+    panels->undoAction()->trigger();
+    panels->undoAction()->trigger();
+    panels->undoAction()->trigger();
+    EXPECT_EQ(doc()->scene().objects[0].material, before);
+}
+
+TEST_F(Editor, theIlluminationGroupEditsModelBouncesAndEnvironment)
+{
+    QComboBox *model = scenePanel->illuminationModelControl();
+    ASSERT_NE(model, nullptr);
+    const int steps = doc()->undoStack()->count();
+    model->setCurrentIndex(model->findData(int(core::IlluminationModel::Global)));
+    emit model->activated(model->currentIndex());
+    EXPECT_EQ(doc()->scene().illumination.model, core::IlluminationModel::Global);
+    typeInto(scenePanel->bouncesControl(), 7);
+    EXPECT_EQ(doc()->scene().illumination.bounces, 7);
+    typeInto(scenePanel->bouncesControl(), 65);  // CONTRACT §5: [0, 64]
+    EXPECT_EQ(doc()->scene().illumination.bounces, 7);
+    EXPECT_TRUE(scenePanel->bouncesControl()->isInvalid());
+    ui::ColorField *environment = scenePanel->environmentFieldControl();
+    environment->setFocus();
+    environment->selectAll();
+    QTest::keyClicks(environment, QStringLiteral("0.2, 0.3, 1.5"));
+    QTest::keyClick(environment, Qt::Key_Return);
+    EXPECT_EQ(doc()->scene().illumination.environment, core::Color(0.2, 0.3, 1.5));
+    EXPECT_EQ(doc()->undoStack()->count(), steps + 3);
+    // The file says so.
+    const std::string json = core::writeScene(doc()->scene());
+    EXPECT_NE(json.find("\"global\""), std::string::npos);
+    EXPECT_NE(json.find("\"bounces\": 7"), std::string::npos) << json;
+    // Undo steps back one field at a time; the panel follows.
+    panels->undoAction()->trigger();
+    EXPECT_EQ(doc()->scene().illumination.environment, core::Color(0.0));
+    panels->undoAction()->trigger();
+    EXPECT_EQ(doc()->scene().illumination.bounces, 4);
+    EXPECT_EQ(scenePanel->bouncesControl()->value(), 4.0);
+    panels->undoAction()->trigger();
+    EXPECT_EQ(doc()->scene().illumination.model, core::IlluminationModel::Local);
+    EXPECT_EQ(model->currentData().toInt(), int(core::IlluminationModel::Local));
+}
+
+TEST_F(Editor, theEquationShowsKmAndSaysWhenTheGlobalModelIsOn)
+{
+    ui::EquationPanel *equation = window.equationPanel();
+    ASSERT_NE(equation, nullptr);
+    core::Material m = doc()->scene().objects[0].material;
+    m.km = core::Color(0.25, 0.5, 0.75);
+    ASSERT_TRUE(doc()->setMaterial(0, m));
+    QApplication::processEvents();
+    const QString local = equation->lines().join(QLatin1Char('\n'));
+    EXPECT_TRUE(local.contains(QStringLiteral("k_m = (0.250, 0.500, 0.750)"))) << local.toStdString();
+    EXPECT_FALSE(local.contains(QStringLiteral("Global model on")));
+    EXPECT_FALSE(equation->numberRect(QStringLiteral("material:km:1")).isEmpty());
+    core::Illumination g = doc()->scene().illumination;
+    g.model = core::IlluminationModel::Global;
+    ASSERT_TRUE(doc()->setIllumination(g));
+    QApplication::processEvents();
+    const QString global = equation->lines().join(QLatin1Char('\n'));
+    EXPECT_TRUE(global.contains(QStringLiteral("Global model on"))) << global.toStdString();
+    EXPECT_TRUE(global.contains(QStringLiteral("k_m ⊙ L_in"))) << global.toStdString();
 }
 
 TEST_F(Editor, editMenuHasUndoRedoWithTheStandardKeysAndAnUndoableReset)

@@ -14,6 +14,7 @@
 #include <QApplication>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
+#include <QSlider>
 #include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
@@ -21,6 +22,8 @@
 #include <QUndoStack>
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 namespace {
 
@@ -112,6 +115,93 @@ TEST_F(Inputs, allZeroAttenuationIsRefusedAndSaidInTheUsersWords)
     EXPECT_TRUE(said.contains(QStringLiteral("light \""))) << said.toStdString();
 }
 
+TEST_F(Inputs, aRejectedEntryFollowedByAValidOneGivesTheValidOne)
+{
+    // −5 is refused (red frame); select all, type 0.05, Enter: 0.05, not 5.
+    ui::NumberSlider *ks = m_material->strengthControl(2);
+    typeInto(ks->spinBox(), QStringLiteral("-5"));
+    ASSERT_TRUE(ks->isInvalid());
+    typeInto(ks->spinBox(), QStringLiteral("0.05"));
+    const core::Color k = doc()->scene().objects[0].material.ks;
+    EXPECT_NEAR(std::max({k.r, k.g, k.b}), 0.05, 1e-9);
+    EXPECT_NEAR(ks->value(), 0.05, 1e-9);
+    EXPECT_FALSE(ks->isInvalid());
+
+    const int point = firstLightOf(doc()->scene(), core::LightType::Point);
+    ASSERT_GE(point, 0);
+    doc()->setSelectedLight(point);
+    QApplication::processEvents();
+    ui::NumberSlider *b = m_lights->attenuationControl(1);
+    typeInto(b->spinBox(), QStringLiteral("-5"));
+    ASSERT_TRUE(b->isInvalid());
+    typeInto(b->spinBox(), QStringLiteral("0.05"));
+    EXPECT_NEAR(doc()->scene().lights[size_t(point)].attenuation[1], 0.05, 1e-9);
+    EXPECT_EQ(b->spinBox()->text(), QStringLiteral("0.0500"));
+}
+
+TEST_F(Inputs, lettersAndNanAreKeptFramedRedWithAReasonAndChangeNothing)
+{
+    const double before = doc()->scene().objects[0].material.shininess;
+    QDoubleSpinBox *alpha = m_material->alphaControl()->spinBox();
+    typeInto(alpha, QStringLiteral("abc"));
+    EXPECT_EQ(alpha->text(), QStringLiteral("abc"));  // not swallowed
+    EXPECT_TRUE(m_material->alphaControl()->isInvalid());
+    EXPECT_TRUE(status().contains(QStringLiteral("\"abc\" is not a number"))) << status().toStdString();
+    EXPECT_DOUBLE_EQ(doc()->scene().objects[0].material.shininess, before);
+    typeInto(alpha, QStringLiteral("nan"));
+    EXPECT_TRUE(m_material->alphaControl()->isInvalid());
+    EXPECT_TRUE(status().contains(QStringLiteral("finite"))) << status().toStdString();
+    EXPECT_DOUBLE_EQ(doc()->scene().objects[0].material.shininess, before);
+    // Leaving the box keeps the text and says why too.
+    alpha->setFocus(Qt::OtherFocusReason);
+    alpha->selectAll();
+    QTest::keyClicks(alpha, QStringLiteral("x1"));
+    m_material->nameControl()->setFocus(Qt::OtherFocusReason);
+    QApplication::processEvents();
+    EXPECT_EQ(alpha->text(), QStringLiteral("x1"));
+    EXPECT_TRUE(status().contains(QStringLiteral("\"x1\" is not a number"))) << status().toStdString();
+    typeInto(alpha, QStringLiteral("12"));
+    EXPECT_DOUBLE_EQ(doc()->scene().objects[0].material.shininess, 12.0);
+    EXPECT_FALSE(m_material->alphaControl()->isInvalid());
+}
+
+TEST_F(Inputs, theStatusBarDropsTheReasonOnceTheBoxHoldsAUsableValue)
+{
+    QDoubleSpinBox *alpha = m_material->alphaControl()->spinBox();
+    typeInto(alpha, QStringLiteral("-3"));
+    ASSERT_TRUE(status().contains(QStringLiteral("α must be"))) << status().toStdString();
+    typeInto(alpha, QStringLiteral("12"));
+    EXPECT_TRUE(status().isEmpty()) << status().toStdString();
+    // A later message (not the box's reason) is left alone.
+    typeInto(alpha, QStringLiteral("-4"));
+    m_window.statusBar()->showMessage(QStringLiteral("something else"));
+    typeInto(alpha, QStringLiteral("14"));
+    EXPECT_EQ(status(), QStringLiteral("something else"));
+}
+
+TEST_F(Inputs, aSliderFollowsATypedValueBeyondItsEnd)
+{
+    const int point = firstLightOf(doc()->scene(), core::LightType::Point);
+    ASSERT_GE(point, 0);
+    doc()->setSelectedLight(point);
+    QApplication::processEvents();
+    // Intensity and attenuation span decades: logarithmic, and 3 lies inside the slider.
+    for (ui::NumberSlider *control : {m_lights->intensityControl(), m_lights->attenuationControl(2),
+                                      m_material->strengthControl(1)}) {
+        typeInto(control->spinBox(), QStringLiteral("3"));
+        ASSERT_NEAR(control->value(), 3.0, 1e-9);
+        QSlider *slider = control->slider();
+        EXPECT_LT(slider->value(), slider->maximum()) << "the handle sits at the end, not at 3";
+        EXPECT_GE(control->sliderMaximum(), 3.0);
+        typeInto(control->spinBox(), QStringLiteral("0.5"));
+    }
+    // A logarithmic slider still reaches 0 at its left end and holds 0.5 inside.
+    ui::NumberSlider *intensity = m_lights->intensityControl();
+    EXPECT_GT(intensity->slider()->value(), 0);
+    intensity->slider()->setValue(0);
+    EXPECT_EQ(doc()->scene().lights[size_t(point)].intensity, core::Color(0.0, 0.0, 0.0));
+}
+
 TEST_F(Inputs, ctrlZInASpinBoxUndoesTheDocument)
 {
     const double before = doc()->scene().objects[0].material.shininess;
@@ -143,8 +233,9 @@ TEST(NumberSpinBoxParse, acceptsCommonNotations)
     int pos = 0;
     QString partial = QStringLiteral("1e");
     EXPECT_EQ(box.validate(partial, pos), QValidator::Intermediate);
+    // Letters are typed as they are, so that Enter can say why they are no number.
     QString letters = QStringLiteral("1x");
-    EXPECT_EQ(box.validate(letters, pos), QValidator::Invalid);
+    EXPECT_EQ(box.validate(letters, pos), QValidator::Intermediate);
 }
 
 }  // namespace

@@ -435,4 +435,11 @@ bool Document::setEncoding(core::Encoding encoding)
     return pushEdit(tr("Output encoding"), {}, after);
 }
 
+bool Document::setIllumination(const core::Illumination &illumination, const QString &mergeKey)
+{
+    core::Scene after = m_scene;
+    after.illumination = illumination;
+    return pushEdit(tr("Illumination"), mergeKey.isEmpty() ? QStringLiteral("illumination") : mergeKey, after);
+}
+
 }  // namespace ui

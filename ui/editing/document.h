@@ -105,6 +105,8 @@ public:
     /// Sets reflection model and interpolation.
     bool setShading(const core::Shading &shading);
     bool setEncoding(core::Encoding encoding);
+    /// CONTRACT §5: model (local/global), bounces and environment; merge key as setBackground.
+    bool setIllumination(const core::Illumination &illumination, const QString &mergeKey = {});
 
     // ---- selection (not undoable) ---------------------------------------------------------
     /// The object the Material panel edits; −1 when the scene has none.

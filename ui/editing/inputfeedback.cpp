@@ -20,6 +20,11 @@ void InputFeedback::reportRejected(const QString &reason)
     emit hub->rejected(reason);
 }
 
+void InputFeedback::reportResolved(const QString &reason)
+{
+    emit instance()->resolved(reason);
+}
+
 int InputFeedback::rejectionCount()
 {
     return instance()->m_count;

@@ -23,9 +23,13 @@ public:
     static void reportRejected(const QString &reason);
     static int rejectionCount();
     static QString lastReason();
+    /// The control that reported `reason` holds a usable value again: emits resolved(reason),
+    /// so the status bar drops that line if it still shows it.
+    static void reportResolved(const QString &reason);
 
 signals:
     void rejected(const QString &reason);
+    void resolved(const QString &reason);
 
 private:
     using QObject::QObject;

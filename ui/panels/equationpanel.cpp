@@ -227,9 +227,19 @@ void EquationPanel::refresh()
     const bool blinn = scene.shading.reflection == core::Reflection::BlinnPhong;
     const QString spec = blinn ? QStringLiteral("n·h") : QStringLiteral("r·v");
 
+    const bool global = scene.illumination.model == core::IlluminationModel::Global;
     lines.push_back({text(tr("I = Σ_ambient k_a ⊙ I"), true)});
-    lines.push_back({text(tr("  + Σ_others f_att · f_spot · (k_d ⊙ I · max(n·l, 0)"), true)});
+    lines.push_back({text(tr("  + Σ_others f_att · f_spot · %1(k_d ⊙ I · max(n·l, 0)").arg(global ? QStringLiteral("V · ") : QString()),
+                          true)});
     lines.push_back({text(tr("             + [n·l > 0] · k_s ⊙ I · max(%1, 0)^α)").arg(spec), true)});
+    if (global) {
+        // CONTRACT §5: the light other surfaces send on, path traced (the Global view).
+        lines.push_back({text(tr("  + k_d ⊙ (1/π) ∫ L_in(p, ω) (n·ω) dω"), true)});
+        lines.push_back({text(tr("  + k_m ⊙ L_in(p, 2(n·v)n − v)"), true)});
+        lines.push_back({text(tr("Global model on (%n bounce(s)): the integral and mirror terms are path "
+                                 "traced in the Global view (F7); below, the local part at p.",
+                                 nullptr, scene.illumination.bounces))});
+    }
     if (object < 0 || object >= int(scene.objects.size())) {
         lines.push_back({text(tr("No object in the scene."))});
         m_view->setLines(std::move(lines));
@@ -241,9 +251,13 @@ void EquationPanel::refresh()
     // A draggable number bound to a material channel (0..2) of k_a/k_d/k_s or α.
     const auto materialNumber = [&](int which, int channel) {
         Token t;
-        const glm::dvec3 *k = which == 0 ? &material.ka : which == 1 ? &material.kd : &material.ks;
-        static const char *const names[] = {"ka", "kd", "ks"};
-        if (which < 3) {
+        // which: 0 k_a, 1 k_d, 2 k_s, 3 α, 4 k_m.
+        const glm::dvec3 *k = which == 0   ? &material.ka
+                              : which == 1 ? &material.kd
+                              : which == 4 ? &material.km
+                                           : &material.ks;
+        static const char *const names[] = {"ka", "kd", "ks", "alpha", "km"};
+        if (which != 3) {
             t.value = (*k)[channel];
             t.key = QStringLiteral("material:%1:%2").arg(QLatin1String(names[which])).arg(channel);
             t.hi = 1e6;
@@ -253,7 +267,7 @@ void EquationPanel::refresh()
             t.multiplicative = true;
             t.hi = 1e9;
         }
-        t.text = which < 3 ? num(t.value) : QString::number(t.value, 'g', 4);
+        t.text = which != 3 ? num(t.value) : QString::number(t.value, 'g', 4);
         t.set = [doc, object, which, channel](double value, const QString &key) {
             if (object >= int(doc->scene().objects.size()))
                 return false;
@@ -264,6 +278,8 @@ void EquationPanel::refresh()
                 m.kd[channel] = value;
             else if (which == 2)
                 m.ks[channel] = value;
+            else if (which == 4)
+                m.km[channel] = value;
             else
                 m.shininess = value;
             return doc->setMaterial(object, m, key);
@@ -347,6 +363,14 @@ void EquationPanel::refresh()
         ks.push_back(text(tr("   α = ")));
         ks.push_back(materialNumber(3, 0));
         lines.push_back(std::move(ks));
+        Line km {text(tr("  k_m = "))};
+        materialVector(km, 4);
+        if (!global) {
+            Token unused = text(tr("   (mirror: used by the global model only)"));
+            unused.colour = palette().color(QPalette::PlaceholderText);
+            km.push_back(unused);
+        }
+        lines.push_back(std::move(km));
     }
     if (!probed) {
         lines.push_back({});

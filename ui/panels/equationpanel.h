@@ -7,8 +7,10 @@
 //
 // Per light: d and f_att = 1/(a + b·d + c·d²) with its numbers, f_spot (cos γ, cutoff,
 // exponent), n·l, r·v (or n·h under Blinn-Phong), then the diffuse and specular products and
-// their values; the sum at the end, before and after clamping. Every coefficient in it (k_a,
-// k_d, k_s per channel, α, each light's I, a, b, c, the spot exponent and cutoff) can be
+// their values; the sum at the end, before and after clamping. The material's k_m is listed
+// with the other coefficients; under the global model (CONTRACT §5) the header adds the
+// integral and mirror terms and says that the Global view path traces them. Every coefficient
+// in it (k_a, k_d, k_s, k_m per channel, α, each light's I, a, b, c, the spot exponent and cutoff) can be
 // dragged left/right like a slider, as in Nate Robins' tutors: one drag is one undo step
 // (Document::beginInteraction). It follows the probe (Viewport::probeChanged) and every
 // document change. With no probe it shows the equation with the selected object's

@@ -131,8 +131,11 @@ LightsPanel::LightsPanel(Document *document, QWidget *parent) : QWidget(parent),
     m_intensityColor->setToolTip(tr("Colour of I — the light's intensity, multiplied into every term: "
                                     "k_a ⊙ I, k_d ⊙ I · max(n·l, 0), k_s ⊙ I · max(r·v, 0)^α"));
     m_intensity = new NumberSlider(0.0, 1.0, 0.0, 1e6, 3, m_details);
+    m_intensity->setLogarithmic(1e-3, 10.0);  // the lecture's intensities span decades
+    m_intensity->setLabel(tr("intensity"));
     m_intensity->setTermToolTip(tr("Strength (largest channel) of I — the light's intensity: "
-                                   "k_a ⊙ I, k_d ⊙ I · max(n·l, 0), k_s ⊙ I · max(r·v, 0)^α"));
+                                   "k_a ⊙ I, k_d ⊙ I · max(n·l, 0), k_s ⊙ I · max(r·v, 0)^α "
+                                   "(logarithmic slider, 0.001 … 10; a typed value beyond extends it)"));
     intensityRow->addWidget(m_intensityColor);
     intensityRow->addWidget(m_intensity, 1);
     general->addRow(tr("I (intensity)"), intensityRow);
@@ -206,6 +209,7 @@ LightsPanel::LightsPanel(Document *document, QWidget *parent) : QWidget(parent),
     for (int term = 0; term < 3; ++term) {
         m_attenuation[size_t(term)] =
             new NumberSlider(0.0, term == 0 ? 2.0 : 1.0, 0.0, 1e6, 4, m_attenuationGroup);
+        m_attenuation[size_t(term)]->setLogarithmic(1e-4, term == 0 ? 10.0 : 1.0);
         m_attenuation[size_t(term)]->setTermToolTip(termTips[term]);
         m_attenuation[size_t(term)]->setLabel(tr("attenuation %1").arg(QLatin1String(terms[term])));
         attenuation->addRow(QLatin1String(terms[term]), m_attenuation[size_t(term)]);
@@ -284,18 +288,12 @@ LightsPanel::LightsPanel(Document *document, QWidget *parent) : QWidget(parent),
 
 double LightsPanel::logSliderValue(int position, int steps, double lo, double hi)
 {
-    if (position <= 0 || steps <= 1)
-        return 0.0;
-    const double t = double(std::min(position, steps) - 1) / double(steps - 1);
-    return lo * std::pow(hi / lo, t);
+    return NumberSlider::logSliderValue(position, steps, lo, hi);
 }
 
 int LightsPanel::logSliderPosition(double value, int steps, double lo, double hi)
 {
-    if (!(value > 0.0) || steps <= 1)
-        return 0;
-    const double t = std::log(std::clamp(value, lo, hi) / lo) / std::log(hi / lo);
-    return 1 + int(std::lround(t * double(steps - 1)));
+    return NumberSlider::logSliderPosition(value, steps, lo, hi);
 }
 
 QString LightsPanel::mergeKey(const QString &control) const

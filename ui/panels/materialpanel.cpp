@@ -20,8 +20,8 @@ namespace ui {
 
 namespace {
 
-const char *const kRowNames[3] = {"k_a (ambient)", "k_d (diffuse)", "k_s (specular)"};
-const char *const kRowKeys[3] = {"ka", "kd", "ks"};
+const char *const kRowNames[] = {"k_a (ambient)", "k_d (diffuse)", "k_s (specular)", "k_m (mirror)"};
+const char *const kRowKeys[] = {"ka", "kd", "ks", "km"};
 
 double maxChannel(const core::Color &c)
 {
@@ -36,7 +36,7 @@ QColor toQColor(const core::Color &c)
 
 core::Color &coefficient(core::Material &m, int row)
 {
-    return row == 0 ? m.ka : row == 1 ? m.kd : m.ks;
+    return row == 0 ? m.ka : row == 1 ? m.kd : row == 2 ? m.ks : m.km;
 }
 
 /// The lecture's two shininess bands drawn under alpha's log slider, aligned with the slider's
@@ -118,10 +118,12 @@ int MaterialPanel::sliderFromAlpha(double alpha)
 
 MaterialPanel::MaterialPanel(Document *document, QWidget *parent) : QWidget(parent), m_document(document)
 {
-    const QString tips[3] = {
+    const QString tips[kCoefficientRows] = {
         tr("k_a — ambient reflectance: Σ_ambient k_a ⊙ I"),
         tr("k_d — diffuse reflectance: f_att · f_spot · k_d ⊙ I · max(n·l, 0)"),
-        tr("k_s — specular reflectance: f_att · f_spot · k_s ⊙ I · max(r·v, 0)^α (Blinn-Phong: max(n·h, 0)^α)")};
+        tr("k_s — specular reflectance: f_att · f_spot · k_s ⊙ I · max(r·v, 0)^α (Blinn-Phong: max(n·h, 0)^α)"),
+        tr("k_m — mirror reflectance: + k_m ⊙ L_in(p, 2(n·v)n − v), the perfect mirror of the global "
+           "model (Scene → Illumination); the local model leaves it out")};
     auto *grid = new QGridLayout(this);
     m_objectLabel = new QLabel(this);
     grid->addWidget(m_objectLabel, 0, 0, 1, 3);
@@ -130,7 +132,7 @@ MaterialPanel::MaterialPanel(Document *document, QWidget *parent) : QWidget(pare
     grid->addWidget(new QLabel(tr("name"), this), 1, 0);
     grid->addWidget(m_name, 1, 1, 1, 2);
     connect(m_name, &QLineEdit::editingFinished, this, &MaterialPanel::applyName);
-    for (int row = 0; row < 3; ++row) {
+    for (int row = 0; row < kCoefficientRows; ++row) {
         CoefficientRow &r = m_rows[size_t(row)];
         r.colorButton = new ColorButton(this);
         r.colorButton->setToolTip(tr("Colour of %1").arg(tips[row]));
@@ -175,10 +177,11 @@ MaterialPanel::MaterialPanel(Document *document, QWidget *parent) : QWidget(pare
     m_alpha->setLabel(tr("α"));
     m_alpha->setTermToolTip(tr("α — shininess, the exponent of max(r·v, 0)^α (Blinn-Phong: max(n·h, 0)^α); "
                                "logarithmic slider: 5–10 looks like plastic, 100–200 like metal"));
-    grid->addWidget(new QLabel(tr("α (shininess)"), this), 8, 0);
-    grid->addWidget(m_alpha, 8, 1, 1, 2);
-    grid->addWidget(new AlphaMarks(m_alpha->slider(), this), 9, 1, 1, 2);
-    grid->setRowStretch(10, 1);
+    const int alphaRow = 2 + 2 * kCoefficientRows;
+    grid->addWidget(new QLabel(tr("α (shininess)"), this), alphaRow, 0);
+    grid->addWidget(m_alpha, alphaRow, 1, 1, 2);
+    grid->addWidget(new AlphaMarks(m_alpha->slider(), this), alphaRow + 1, 1, 1, 2);
+    grid->setRowStretch(alphaRow + 2, 1);
     connect(m_alpha, &NumberSlider::valueEdited, this, &MaterialPanel::applyAlpha);
     connect(m_alpha, &NumberSlider::interactionStarted, this,
             [this] { m_document->beginInteraction(mergeKey("alpha")); });
@@ -214,7 +217,7 @@ void MaterialPanel::refresh()
     const core::Material &m = o.material;
     if (!m_name->hasFocus())
         m_name->setText(QString::fromStdString(m.name));
-    for (int row = 0; row < 3; ++row) {
+    for (int row = 0; row < kCoefficientRows; ++row) {
         CoefficientRow &r = m_rows[size_t(row)];
         core::Material copy = m;
         const core::Color k = coefficient(copy, row);

@@ -1,6 +1,7 @@
 #pragma once
 // The "Material" dock's content: edits the material of the Document's selected object.
-// ka, kd, ks each as a colour (QColorDialog) times a strength (slider + spin box), so
+// ka, kd, ks and km (CONTRACT §5's mirror, used by the global model) each as a colour
+// (QColorDialog) times a strength (slider + spin box) and an r, g, b float field, so
 // k = colour · strength with strength = the largest channel; alpha (shininess) on a
 // logarithmic slider over [0, 1e4] with marks for plastic (5–10) and metal (100–200), and a
 // spin box that takes any value ≥ 0; the material's name. Each slider drag is one undo step.
@@ -36,7 +37,9 @@ public:
     static constexpr int kAlphaSteps = 1000;
     static constexpr double kAlphaSliderMax = 1e4;
 
-    /// The controls, for tests and for other panels' layouts: row 0 ka, 1 kd, 2 ks.
+    /// The coefficient rows: 0 ka, 1 kd, 2 ks, 3 km.
+    static constexpr int kCoefficientRows = 4;
+    /// The controls, for tests and for other panels' layouts: row 0 ka, 1 kd, 2 ks, 3 km.
     NumberSlider *strengthControl(int row) const { return m_rows[size_t(row)].strength; }
     ColorButton *colorControl(int row) const { return m_rows[size_t(row)].colorButton; }
     ColorField *colorFieldControl(int row) const { return m_rows[size_t(row)].field; }
@@ -61,7 +64,7 @@ private:
     int m_objectIndex = 0;
     QLabel *m_objectLabel = nullptr;
     QLineEdit *m_name = nullptr;
-    std::array<CoefficientRow, 3> m_rows;  // ka, kd, ks
+    std::array<CoefficientRow, kCoefficientRows> m_rows;  // ka, kd, ks, km
     NumberSlider *m_alpha = nullptr;
 };
 

@@ -3,6 +3,7 @@
 #include "core/view/cameragestures.h"
 #include "ui/editing/document.h"
 #include "ui/widgets/colorbutton.h"
+#include "ui/widgets/colorfield.h"
 #include "ui/widgets/numberslider.h"
 #include "ui/widgets/viewport.h"
 
@@ -90,6 +91,35 @@ ScenePanel::ScenePanel(Document *document, Viewport *viewport, QWidget *parent) 
     form->addRow(tr("background"), m_background);
     layout->addWidget(shading);
 
+    // CONTRACT §5, the lecture's second half: which equation the renderers solve.
+    auto *illumination = new QGroupBox(tr("Illumination"), this);
+    illumination->setObjectName(QStringLiteral("illuminationGroup"));
+    auto *illuminationForm = new QFormLayout(illumination);
+    m_model = new QComboBox(illumination);
+    m_model->addItem(tr("local (Phong, shadows)"), int(core::IlluminationModel::Local));
+    m_model->addItem(tr("global (path traced)"), int(core::IlluminationModel::Global));
+    m_model->setToolTip(tr("illumination.model: local solves the Phong equation with its shadows; global "
+                           "adds the light every surface sends on — k_d ⊙ (1/π)∫L_in(n·ω)dω + k_m ⊙ "
+                           "L_in(mirror) — path traced in the Global view (F7), its export and "
+                           "phong-render. The viewport always shows the local model."));
+    illuminationForm->addRow(tr("model"), m_model);
+    m_bounces = new NumberSlider(0.0, double(core::kMaxBounces), 0.0, double(core::kMaxBounces), 0, illumination,
+                                 core::kMaxBounces);
+    m_bounces->setLabel(tr("bounces"));
+    m_bounces->setTermToolTip(tr("bounces B — at depth B the integral terms are left out: 0 is the local "
+                                 "model with every light shadowed"));
+    illuminationForm->addRow(tr("bounces B"), m_bounces);
+    auto *environmentRow = new QHBoxLayout;
+    m_environment = new ColorButton(illumination);
+    m_environment->setDialogTitle(tr("Environment colour"));
+    m_environment->setToolTip(tr("environment — the radiance a ray that meets nothing receives (global model)"));
+    m_environmentField = new ColorField(illumination);
+    m_environmentField->setToolTip(tr("environment as red, green, blue (linear; above 1 allowed); Enter applies"));
+    environmentRow->addWidget(m_environment);
+    environmentRow->addWidget(m_environmentField, 1);
+    illuminationForm->addRow(tr("environment"), environmentRow);
+    layout->addWidget(illumination);
+
     auto *camera = new QGroupBox(tr("Camera"), this);
     auto *cameraForm = new QFormLayout(camera);
     m_fov = new NumberSlider(5.0, 120.0, 0.1, 179.9, 1, camera, 1150);
@@ -121,6 +151,35 @@ ScenePanel::ScenePanel(Document *document, Viewport *viewport, QWidget *parent) 
         m_document->setBackground(core::Color(c.redF(), c.greenF(), c.blueF()));
         m_document->endInteraction();
     });
+    const auto editIllumination = [this](const QString &key, const auto &change) {
+        core::Illumination i = m_document->scene().illumination;
+        change(i);
+        if (!m_document->setIllumination(i, key))
+            refresh();
+    };
+    connect(m_model, &QComboBox::activated, this, [this, editIllumination](int row) {
+        m_document->endInteraction();
+        editIllumination(QStringLiteral("illumination:model"), [&](core::Illumination &i) {
+            i.model = core::IlluminationModel(m_model->itemData(row).toInt());
+        });
+        m_document->endInteraction();
+    });
+    connect(m_bounces, &NumberSlider::valueEdited, this, [editIllumination](double v) {
+        editIllumination(QStringLiteral("illumination:bounces"),
+                         [&](core::Illumination &i) { i.bounces = int(std::lround(v)); });
+    });
+    connect(m_bounces, &NumberSlider::interactionStarted, this,
+            [this] { m_document->beginInteraction(QStringLiteral("illumination:bounces")); });
+    connect(m_bounces, &NumberSlider::interactionFinished, m_document, &Document::endInteraction);
+    const auto setEnvironment = [this, editIllumination](const core::Color &c) {
+        m_document->endInteraction();  // a picked or typed colour is a step of its own
+        editIllumination(QStringLiteral("illumination:environment"),
+                         [&](core::Illumination &i) { i.environment = c; });
+        m_document->endInteraction();
+    };
+    connect(m_environment, &ColorButton::colorChosen, this,
+            [setEnvironment](const QColor &c) { setEnvironment(core::Color(c.redF(), c.greenF(), c.blueF())); });
+    connect(m_environmentField, &ColorField::colorEdited, this, setEnvironment);
     connect(m_fov, &NumberSlider::valueEdited, this, [this](double v) {
         core::Camera c = m_document->scene().camera;
         c.fovYDeg = v;
@@ -171,6 +230,10 @@ void ScenePanel::refresh()
     selectData(m_encoding, int(s.encoding));
     m_background->setColor(toQColor(s.background));
     m_fov->setValue(s.camera.fovYDeg);
+    selectData(m_model, int(s.illumination.model));
+    m_bounces->setValue(double(s.illumination.bounces));
+    m_environment->setColor(toQColor(s.illumination.environment));
+    m_environmentField->setColor(s.illumination.environment);
     syncTermView();
 }
 

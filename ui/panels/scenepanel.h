@@ -2,7 +2,9 @@
 // The "Scene" dock: reflection model (Phong r·v / Blinn-Phong n·h) and interpolation (flat,
 // Gouraud, Phong) — scene data, undoable; the term view (combined / ambient / diffuse /
 // specular) — a view option of the viewport, not saved and not undone; output encoding;
-// background colour; camera field of view, frame all and reset.
+// background colour; illumination (CONTRACT §5: the local or global model, bounces B and
+// the environment's radiance, as a swatch and an r, g, b float field); camera field of view,
+// frame all and reset.
 #include "core/model/meshset.h"
 #include "core/model/scene.h"
 
@@ -16,6 +18,7 @@ class QPushButton;
 namespace ui {
 
 class ColorButton;
+class ColorField;
 class Document;
 class NumberSlider;
 class Viewport;
@@ -40,6 +43,10 @@ public:
     QComboBox *encodingControl() const { return m_encoding; }
     ColorButton *backgroundControl() const { return m_background; }
     NumberSlider *fovControl() const { return m_fov; }
+    QComboBox *illuminationModelControl() const { return m_model; }
+    NumberSlider *bouncesControl() const { return m_bounces; }
+    ColorButton *environmentControl() const { return m_environment; }
+    ColorField *environmentFieldControl() const { return m_environmentField; }
     QPushButton *frameAllButton() const { return m_frameAll; }
     QPushButton *resetCameraButton() const { return m_resetCamera; }
 
@@ -62,6 +69,10 @@ private:
     QComboBox *m_encoding;
     ColorButton *m_background;
     NumberSlider *m_fov;
+    QComboBox *m_model;
+    NumberSlider *m_bounces;
+    ColorButton *m_environment;
+    ColorField *m_environmentField;
     QPushButton *m_frameAll;
     QPushButton *m_resetCamera;
 };

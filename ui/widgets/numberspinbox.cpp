@@ -1,8 +1,9 @@
 #include "ui/widgets/numberspinbox.h"
 
+#include <QCoreApplication>
+#include <QKeyEvent>
 #include <QLineEdit>
 #include <QLocale>
-#include <QRegularExpression>
 
 #include <algorithm>
 #include <cmath>
@@ -30,6 +31,9 @@ NumberSpinBox::NumberSpinBox(QWidget *parent) : QDoubleSpinBox(parent)
 {
     QDoubleSpinBox::setRange(-kWide, kWide);
     setCorrectionMode(QAbstractSpinBox::CorrectToPreviousValue);
+    // A typed number applies on Enter (or when the focus leaves), not key by key: typing "65"
+    // into a box that allows 0…64 must not apply 6 on the way.
+    setKeyboardTracking(false);
 }
 
 void NumberSpinBox::setAllowedRange(double lo, double hi)
@@ -77,6 +81,7 @@ void NumberSpinBox::setNormalToolTip(const QString &text)
 double NumberSpinBox::parse(const QString &text, bool *ok)
 {
     QString t = text.trimmed();
+    t.replace(QChar(0x2212), QLatin1Char('-'));  // the typographic minus sign
     bool parsed = false;
     double v = QLocale::c().toDouble(t, &parsed);
     if (!parsed)
@@ -100,9 +105,54 @@ QValidator::State NumberSpinBox::validate(QString &input, int &) const
     const double v = parse(t, &ok);
     if (ok && std::abs(v) <= kWide)
         return QValidator::Acceptable;
-    // A number being typed: "-", "1e", "1e-", "2.", ".".
-    static const QRegularExpression partial(QStringLiteral(R"(^[+-]?(\d+[.,]?\d*|[.,]\d*)?([eE][+-]?)?$)"));
-    return partial.match(t).hasMatch() ? QValidator::Intermediate : QValidator::Invalid;
+    // A number being typed ("-", "1e", "2.") or no number at all ("abc", "nan"): shown as
+    // typed either way, so that Enter can say what is wrong with it (textProblem) rather than
+    // the keys being swallowed.
+    return QValidator::Intermediate;
+}
+
+QString NumberSpinBox::textProblem() const
+{
+    const QString t = trimmed(lineEdit()->text(), prefix(), suffix());
+    if (t.isEmpty())
+        return {};
+    bool ok = false;
+    parse(t, &ok);
+    if (ok)
+        return {};
+    bool parsed = false;
+    const double v = QLocale::c().toDouble(t, &parsed);
+    if (parsed && !std::isfinite(v))
+        return tr("must be a finite number, not \"%1\"").arg(t);
+    return tr("\"%1\" is not a number").arg(t);
+}
+
+void NumberSpinBox::keyPressEvent(QKeyEvent *event)
+{
+    if (event->key() == Qt::Key_Return || event->key() == Qt::Key_Enter) {
+        if (const QString problem = textProblem(); !problem.isEmpty()) {
+            // QAbstractSpinBox would put the previous value back without a word.
+            selectAll();
+            event->ignore();
+            emit textRejected(problem);
+            emit editingFinished();
+            return;
+        }
+    }
+    QDoubleSpinBox::keyPressEvent(event);
+}
+
+void NumberSpinBox::focusOutEvent(QFocusEvent *event)
+{
+    if (const QString problem = textProblem(); !problem.isEmpty()) {
+        // The text stays as typed (the base class would replace it by the previous value).
+        QCoreApplication::sendEvent(lineEdit(), event);
+        QWidget::focusOutEvent(event);
+        emit textRejected(problem);
+        emit editingFinished();
+        return;
+    }
+    QDoubleSpinBox::focusOutEvent(event);
 }
 
 double NumberSpinBox::valueFromText(const QString &text) const

@@ -2,7 +2,10 @@
 // The spin box of every number control (NumberSlider): takes what a user types, scientific
 // notation included ("1e6", "2.5E-3"), in the C locale or the user's; a value outside the
 // allowed range is kept as typed and reported (outOfRange), never clamped or reverted
-// behind the user's back. Shows large and tiny values in scientific notation too.
+// behind the user's back. Text that is no number ("abc", "nan", "1e") is kept as typed too:
+// Enter or leaving the box reports it (textRejected) instead of putting the previous value back
+// in silence. A typed value applies on Enter or when the focus leaves, never key by key (no
+// keyboard tracking). Shows large and tiny values in scientific notation too.
 #include <QDoubleSpinBox>
 
 namespace ui {
@@ -29,14 +32,28 @@ public:
     /// The tooltip shown while valid (the control's explanation).
     void setNormalToolTip(const QString &text);
 
-    /// Parses `text` as a number (C locale first, then the user's); nullopt-like: ok false.
+    /// Parses `text` as a number (C locale first, then the user's; "−" as a minus sign);
+    /// ok false for text that is no finite number.
     static double parse(const QString &text, bool *ok);
+    /// Why the box's text is no usable number ("\"abc\" is not a number", "must be a finite
+    /// number"); empty when it parses, or when the box is empty.
+    QString textProblem() const;
+
+signals:
+    /// Enter was pressed, or the focus left, with text that is no number: the text stays.
+    void textRejected(const QString &reason);
+
+public:
 
     QValidator::State validate(QString &input, int &pos) const override;
     double valueFromText(const QString &text) const override;
     QString textFromValue(double value) const override;
     void fixup(QString &input) const override;
     void stepBy(int steps) override;
+
+protected:
+    void keyPressEvent(QKeyEvent *event) override;
+    void focusOutEvent(QFocusEvent *event) override;
 
 private:
     double m_lo = 0.0;
