@@ -90,3 +90,7 @@ foreach(src IN LISTS CLI_TESTS)
   add_dependencies(${name} phong-render phong-gi-tradeoff phong-naive-loop)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 endforeach()
+# editor_cli_test runs phong-editor --screenshot beside phong-render (skipped without a display).
+if(PHONG_BUILD_UI AND TARGET editor_cli_test)
+  add_dependencies(editor_cli_test phong-editor)
+endif()

@@ -27,6 +27,7 @@
 #include <QMainWindow>
 #include <QMenu>
 #include <QMimeData>
+#include <QStatusBar>
 
 namespace ui {
 
@@ -71,6 +72,8 @@ FileController::FileController(const WindowParts &parts) :
     parts.window->installEventFilter(this);
 
     connect(m_loader, &ModelLoader::modelMaterials, m_presets, &PresetBrowser::addModelMaterials);
+    connect(m_presets, &PresetBrowser::statusMessage, this,
+            [this](const QString &text) { m_window->statusBar()->showMessage(text, 15000); });
 }
 
 FileController::~FileController() = default;
@@ -327,23 +330,46 @@ void FileController::exportImageDialog()
     const qreal dpr = m_viewport->devicePixelRatioF();
     initial.width = std::clamp(int(m_viewport->width() * dpr), 1, kMaxExportSide);
     initial.height = std::clamp(int(m_viewport->height() * dpr), 1, kMaxExportSide);
-    initial.path = !m_lastExportPath.isEmpty() ? m_lastExportPath
-                   : scenePath.isEmpty()
+    initial.path = scenePath.isEmpty()
                        ? QDir::home().filePath(QStringLiteral("render.png"))
                        : QFileInfo(scenePath).absoluteDir().filePath(QFileInfo(scenePath).completeBaseName() +
                                                                      QStringLiteral(".png"));
+    // A global scene, or the Global view on screen, suggests the path-traced export.
+    const GlobalView *global = m_global;
+    initial.global = m_document->scene().illumination.model == core::IlluminationModel::Global ||
+                     (global && global->isActive());
+    if (global) {
+        initial.paths = global->targetSamples();
+        initial.targetNoise = global->targetNoise();
+    }
+    // What the dialog had last time (the editor's settings store), over those defaults.
+    initial = loadExportSettings(initial);
     ExportDialog dialog(initial, m_window);
     if (dialog.exec() != QDialog::Accepted)
         return;
     const ExportSettings s = dialog.settings();
-    // While the Global view is shown, the export is its converged global image (CONTRACT §5).
-    const GlobalView *global = m_global;
-    const Outcome<> exported = global && global->isActive() ? global->exportConverged(s, m_window)
-                                                            : exportImage(m_viewport, *m_document, s);
-    if (!exported)
+    saveExportSettings(s);
+    QString detail;
+    Outcome<> exported;
+    if (s.global) {
+        const Outcome<QString> done = exportGlobalImage(*m_document, s, m_window);
+        exported = done ? Outcome<>() : Outcome<>(Failure {done.error()});
+        if (done)
+            detail = tr("global illumination, %1").arg(done.value());
+    } else {
+        exported = exportImage(m_viewport, *m_document, s, m_window);
+        detail = s.samples > 1 ? tr("local model, %1× multisampling").arg(s.samples) : tr("local model");
+    }
+    if (!exported) {
         showError(m_window, tr("Cannot export image"), exported.error());
-    else
-        m_lastExportPath = s.path;
+        return;
+    }
+    m_lastExportPath = s.path;
+    m_window->statusBar()->showMessage(tr("Saved %1×%2 image (%3) to %4")
+                                           .arg(s.width)
+                                           .arg(s.height)
+                                           .arg(detail, QDir::toNativeSeparators(s.path)),
+                                       20000);
 }
 
 void FileController::copyImage()

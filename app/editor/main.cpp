@@ -1,7 +1,11 @@
 // phong-editor [SCENE.json] [--viewport widget|native]
 // phong-editor SCENE.json --screenshot OUT.png [--size WxH] [--samples N]
+//              [--illumination local|global] [--bounces B]
 // The screenshot path opens the real window, then renders through the viewport's own export
 // path (GlRenderer::renderToImage), so it gives the same image as `phong-render --backend gl`.
+// A global scene (or --illumination global) is written as File → Export Image's "global
+// illumination (path traced)" writes it (ui::renderGlobalImage, ui::writeGlobalImageFile):
+// the same file, byte for byte, as phong-render gives for the scene, size and --samples paths.
 #include "core/io/cliargs.h"
 #include "core/io/errorline.h"
 #include "core/io/sceneio.h"
@@ -12,6 +16,7 @@
 #include "ui/gl/offscreencontext.h"
 #include "ui/gl/qtenvironment.h"
 #include "ui/mainwindow.h"
+#include "ui/panels/exportdialog.h"
 #include "ui/widgets/viewport.h"
 #include "ui/windowlayout.h"
 
@@ -103,7 +108,15 @@ int main(int argc, char **argv)
             "spares composing the whole window each frame on software OpenGL). Default: View → "
             "Native Viewport Window, else widget."),
         QStringLiteral("widget|native"));
-    parser.addOptions({screenshotOption, sizeOption, samplesOption, viewportOption});
+    const QCommandLineOption illuminationOption(
+        QStringLiteral("illumination"),
+        QStringLiteral("With --screenshot: override the scene's illumination.model (CONTRACT 5); global is "
+                       "path traced with --samples paths per pixel (at most 65536)."),
+        QStringLiteral("local|global"));
+    const QCommandLineOption bouncesOption(QStringLiteral("bounces"),
+                                           QStringLiteral("With --screenshot: override illumination.bounces (0 to 64)."),
+                                           QStringLiteral("B"));
+    parser.addOptions({screenshotOption, sizeOption, samplesOption, viewportOption, illuminationOption, bouncesOption});
     parser.addPositionalArgument(QStringLiteral("SCENE.json"), QStringLiteral("Scene file to open."),
                                  QStringLiteral("[SCENE.json]"));
 
@@ -127,8 +140,23 @@ int main(int argc, char **argv)
     const QString outPath = parser.value(screenshotOption);
     if (screenshot && positional.isEmpty())
         return fail(kExitBadInput, QStringLiteral("--screenshot needs a scene file"));
-    if (!screenshot && (parser.isSet(sizeOption) || parser.isSet(samplesOption)))
-        return fail(kExitBadInput, QStringLiteral("--size and --samples go with --screenshot"));
+    if (!screenshot && (parser.isSet(sizeOption) || parser.isSet(samplesOption) ||
+                        parser.isSet(illuminationOption) || parser.isSet(bouncesOption)))
+        return fail(kExitBadInput, QStringLiteral("--size, --samples, --illumination and --bounces go with --screenshot"));
+    const QString illumination = parser.value(illuminationOption);
+    if (parser.isSet(illuminationOption) && illumination != QLatin1String("local") &&
+        illumination != QLatin1String("global"))
+        return fail(kExitBadInput,
+                    QStringLiteral("bad --illumination '%1': expected local or global").arg(illumination));
+    int bounces = -1;
+    if (parser.isSet(bouncesOption)) {
+        bool ok = false;
+        bounces = parser.value(bouncesOption).toInt(&ok);
+        if (!ok || bounces < 0 || bounces > core::kMaxBounces)
+            return fail(kExitBadInput, QStringLiteral("--bounces %1: expected a whole number 0..%2")
+                                           .arg(parser.value(bouncesOption))
+                                           .arg(core::kMaxBounces));
+    }
     int width = 0, height = 0;
     if (parser.isSet(sizeOption) && !parseSize(parser.value(sizeOption), width, height))
         return fail(kExitBadInput, QString::fromStdString(
@@ -143,10 +171,6 @@ int main(int argc, char **argv)
     }
     bool samplesOk = false;
     const int samples = parser.value(samplesOption).toInt(&samplesOk);
-    if (!samplesOk || samples < 1 || samples > 64)
-        return fail(
-            kExitBadInput,
-            QStringLiteral("--samples %1: expected a whole number 1..64").arg(parser.value(samplesOption)));
     if (screenshot) {
         const QString ext = QFileInfo(outPath).suffix().toLower();
         if (ext != QLatin1String("png") && ext != QLatin1String("jpg") && ext != QLatin1String("jpeg"))
@@ -167,6 +191,19 @@ int main(int argc, char **argv)
         scene = std::move(opened.value().scene);
         meshes = std::move(opened.value().meshes);
     }
+    if (illumination == QLatin1String("global"))
+        scene.illumination.model = core::IlluminationModel::Global;
+    else if (illumination == QLatin1String("local"))
+        scene.illumination.model = core::IlluminationModel::Local;
+    if (bounces >= 0)
+        scene.illumination.bounces = bounces;
+    // CONTRACT §5: under the global model --samples counts paths per pixel, as for phong-render.
+    const bool global = scene.illumination.model == core::IlluminationModel::Global;
+    const int maxSamples = global ? ui::kMaxExportPaths : 64;
+    if (!samplesOk || samples < 1 || samples > maxSamples)
+        return fail(kExitBadInput, QStringLiteral("--samples %1: expected a whole number 1..%2")
+                                       .arg(parser.value(samplesOption))
+                                       .arg(maxSamples));
 
     if (!displayAvailable())
         return fail(kExitNoContext, QStringLiteral("no OpenGL 3.3 context: no display (DISPLAY is not set)"));
@@ -207,6 +244,16 @@ int main(int argc, char **argv)
         const qreal dpr = viewport->devicePixelRatioF();
         width = int(viewport->width() * dpr);
         height = int(viewport->height() * dpr);
+    }
+    if (global) {
+        // What File → Export Image writes with "global illumination (path traced)".
+        static const core::MeshList none;
+        const core::MeshSet held = window.document()->meshSet();
+        core::Image traced = ui::renderGlobalImage(window.document()->scene(), held ? *held : none, width, height,
+                                                   samples);
+        if (const ui::Outcome<> written = ui::writeGlobalImageFile(std::move(traced), outPath); !written)
+            return fail(kExitBadInput, written.error());
+        return kExitOk;
     }
     const ui::Outcome<core::Image> image = viewport->renderToImage(width, height, samples);
     if (!image)

@@ -13,6 +13,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QColorDialog>
 #include <QDeadlineTimer>
 #include <QDialog>
 #include <QDockWidget>
@@ -20,12 +21,14 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMouseEvent>
+#include <QPushButton>
 #include <QRegularExpression>
 #include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
+#include <QTimer>
 #include <QUndoStack>
 
 #include <gtest/gtest.h>
@@ -226,6 +229,49 @@ TEST_F(NewUser, colourTakesFloatsPerChannelBesideTheSwatch)
     ui::ColorButton *swatch = material->colorControl(1);
     EXPECT_TRUE(swatch->styleSheet().startsWith(QStringLiteral("QPushButton {")));
     EXPECT_TRUE(swatch->toolTip().contains(QStringLiteral("0.200, 0.400, 0.600")));
+}
+
+TEST_F(NewUser, theColourDialogKeepsThePlatformsButtonColours)
+{
+    auto *material = m_window.findChild<ui::MaterialPanel *>();
+    ASSERT_NE(material, nullptr);
+    ui::ColorButton *swatch = material->colorControl(1);
+    swatch->setColor(QColor(255, 0, 0));
+    int buttons = 0, redButtons = 0;
+    QStringList leaks;
+    bool seen = false;
+    QTimer poll;
+    QObject::connect(&poll, &QTimer::timeout, [&] {
+        auto *dialog = qobject_cast<QColorDialog *>(QApplication::activeModalWidget());
+        if (!dialog || !dialog->isVisible())
+            return;
+        poll.stop();
+        seen = true;
+        QApplication::processEvents();
+        for (QWidget *w = dialog->parentWidget(); w; w = w->parentWidget())
+            if (w->styleSheet().contains(QStringLiteral("background-color")))
+                leaks << w->metaObject()->className();
+        for (QPushButton *b : dialog->findChildren<QPushButton *>()) {
+            if (!b->isVisible())
+                continue;
+            ++buttons;
+            const QImage img = b->grab().toImage();
+            int red = 0;
+            for (int y = 0; y < img.height(); ++y)
+                for (int x = 0; x < img.width(); ++x) {
+                    const QColor c = img.pixelColor(x, y);
+                    red += c.red() > 200 && c.green() < 60 && c.blue() < 60 ? 1 : 0;
+                }
+            redButtons += red > img.width() * img.height() / 3 ? 1 : 0;
+        }
+        dialog->reject();
+    });
+    poll.start(20);
+    swatch->click();
+    ASSERT_TRUE(seen);
+    EXPECT_GT(buttons, 0);
+    EXPECT_EQ(redButtons, 0) << "the swatch's colour leaks into the dialog's buttons";
+    EXPECT_TRUE(leaks.isEmpty()) << leaks.join(QLatin1Char(' ')).toStdString();
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "ui/editing/document.h"
 
+#include "core/io/materiallibrary.h"
 #include "core/io/sceneio.h"
 #include "core/model/lighttypes.h"
 #include "core/model/names.h"
@@ -256,10 +257,33 @@ bool Document::setMaterial(int index, const core::Material &material, const QStr
     core::Object &o = after.objects[size_t(index)];
     if (o.material == material)
         return false;
-    o.material = material;
+    core::Material named = material;
+    if (named.name == o.material.name) {
+        // The values changed under a shared name: the object's own material from now on.
+        core::Material valuesBefore = o.material;
+        valuesBefore.name = named.name;
+        if (!(valuesBefore == named))
+            named.name = editedMaterialName(named.name);
+    }
+    o.material = named;
     o.materialRef.clear();
     return pushEdit(tr("Edit material of %1").arg(QString::fromStdString(o.name)),
                     mergeKey.isEmpty() ? QStringLiteral("material:%1").arg(index) : mergeKey, after);
+}
+
+void Document::setSharedMaterialName(std::function<bool(const std::string &)> isShared)
+{
+    m_isSharedName = std::move(isShared);
+}
+
+bool Document::isSharedMaterialName(const std::string &name) const
+{
+    return core::findLibraryMaterial(name).has_value() || (m_isSharedName && m_isSharedName(name));
+}
+
+std::string Document::editedMaterialName(const std::string &name) const
+{
+    return isSharedMaterialName(name) ? tr("%1 (edited)").arg(QString::fromStdString(name)).toStdString() : name;
 }
 
 bool Document::setLight(int index, const core::Light &light, const QString &mergeKey)

@@ -26,7 +26,9 @@
 #include <QObject>
 #include <QString>
 
+#include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 class QUndoStack;
@@ -80,6 +82,13 @@ public:
     /// Object `index`'s material. A changed material drops the object's materialRef (the
     /// values no longer are the named library material).
     bool setMaterial(int index, const core::Material &material, const QString &mergeKey = {});
+    /// Whether a material name is shared — the built-in library's, or (set by the Presets
+    /// dock) a user preset's. An edit of a shared material's values that keeps its name makes
+    /// the material the object's own: "gold" becomes "gold (edited)" (the user may rename it).
+    void setSharedMaterialName(std::function<bool(const std::string &)> isShared);
+    bool isSharedMaterialName(const std::string &name) const;
+    /// The name an edit of `name`'s values gets: "NAME (edited)" for a shared name, else `name`.
+    std::string editedMaterialName(const std::string &name) const;
     /// Light `index` (any field, type included). Rejected when CONTRACT §2 would reject it.
     bool setLight(int index, const core::Light &light, const QString &mergeKey = {});
     /// Appends a light of `type` with the contract example's values (ambient 0.2; directional
@@ -147,6 +156,7 @@ private:
     const SceneCommand *m_mergeTarget = nullptr;
     bool m_pushing = false;
     QElapsedTimer m_clock;
+    std::function<bool(const std::string &)> m_isSharedName;
 };
 
 }  // namespace ui

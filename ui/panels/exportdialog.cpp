@@ -1,13 +1,17 @@
 #include "ui/panels/exportdialog.h"
 
+#include "core/io/imageio.h"
 #include "core/io/sceneio.h"
 #include "ui/editing/document.h"
+#include "ui/editing/settings.h"
 #include "ui/widgets/viewport.h"
 
 #include <QCheckBox>
 #include <QClipboard>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QEventLoop>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -15,11 +19,15 @@
 #include <QHBoxLayout>
 #include <QImageWriter>
 #include <QLineEdit>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QSaveFile>
 #include <QSpinBox>
+#include <QThreadPool>
+#include <QTimer>
 
 #include <algorithm>
+#include <mutex>
 
 namespace ui {
 
@@ -82,7 +90,72 @@ Outcome<> writeImageFile(const core::Image &image, const QString &path, const Im
     return {};
 }
 
-Outcome<> exportImage(Viewport *viewport, const Document &document, const ExportSettings &settings)
+ExportSettings loadExportSettings(const ExportSettings &defaults)
+{
+    const auto store = editorSettings();
+    ExportSettings s = defaults;
+    s.path = store->value(QStringLiteral("export/path"), s.path).toString();
+    s.format = store->value(QStringLiteral("export/format"), s.format).toByteArray();
+    s.width = std::clamp(store->value(QStringLiteral("export/width"), s.width).toInt(), 1, kMaxExportSide);
+    s.height = std::clamp(store->value(QStringLiteral("export/height"), s.height).toInt(), 1, kMaxExportSide);
+    s.samples = store->value(QStringLiteral("export/samples"), s.samples).toInt();
+    s.transparent = store->value(QStringLiteral("export/transparent"), s.transparent).toBool();
+    s.global = store->value(QStringLiteral("export/global"), s.global).toBool();
+    s.paths = std::clamp(store->value(QStringLiteral("export/paths"), s.paths).toInt(), 1, kMaxExportPaths);
+    s.targetNoise = std::max(0.0, store->value(QStringLiteral("export/targetNoise"), s.targetNoise).toDouble());
+    return s;
+}
+
+void saveExportSettings(const ExportSettings &s)
+{
+    const auto store = editorSettings();
+    store->setValue(QStringLiteral("export/path"), s.path);
+    store->setValue(QStringLiteral("export/format"), s.format);
+    store->setValue(QStringLiteral("export/width"), s.width);
+    store->setValue(QStringLiteral("export/height"), s.height);
+    store->setValue(QStringLiteral("export/samples"), s.samples);
+    store->setValue(QStringLiteral("export/transparent"), s.transparent);
+    store->setValue(QStringLiteral("export/global"), s.global);
+    store->setValue(QStringLiteral("export/paths"), s.paths);
+    store->setValue(QStringLiteral("export/targetNoise"), s.targetNoise);
+}
+
+bool runWithProgress(QWidget *parent, const QString &label, int total,
+                     const std::function<void(const std::atomic<bool> &cancel, std::atomic<int> &done)> &work)
+{
+    std::atomic<bool> cancel {false};
+    std::atomic<int> done {0};
+    std::atomic<bool> finished {false};
+    QThreadPool worker;  // one task; waited for below, before the locals it uses go
+    worker.start([&] {
+        work(cancel, done);
+        finished = true;
+    });
+    QProgressDialog progress(label, QObject::tr("Cancel"), 0, total, parent);
+    progress.setWindowModality(Qt::WindowModal);
+    progress.setMinimumDuration(500);  // anything over half a second shows its progress
+    progress.setValue(0);
+    QEventLoop loop;
+    QTimer poll;
+    QObject::connect(&poll, &QTimer::timeout, &loop, [&] {
+        if (total > 0)
+            progress.setValue(std::min(int(done), total - 1));
+        else
+            progress.setValue(0);
+        if (progress.wasCanceled())
+            cancel = true;
+        if (finished)
+            loop.quit();
+    });
+    poll.start(30);
+    if (!finished)
+        loop.exec();
+    worker.waitForDone();
+    return !cancel;
+}
+
+Outcome<> exportImage(Viewport *viewport, const Document &document, const ExportSettings &settings,
+                      QWidget *parent)
 {
     if (!core::imageSizeAllowed(settings.width, settings.height))
         return Failure {QStringLiteral("%1: size %2x%3 is outside 1..%4 a side or over %5 pixels")
@@ -99,7 +172,99 @@ Outcome<> exportImage(Viewport *viewport, const Document &document, const Export
     options.format = settings.format;
     options.transparent = settings.transparent;
     options.sceneJson = QString::fromStdString(core::writeScene(document.scene()));
-    return writeImageFile(image.value(), settings.path, options);
+    // The encoding of a large image takes seconds: on a worker, with progress, and a Cancel
+    // that leaves no file (QSaveFile is only committed at the end).
+    Outcome<> written = Failure {QString()};
+    const bool ran = runWithProgress(parent, QObject::tr("Writing %1…").arg(QFileInfo(settings.path).fileName()), 0,
+                                     [&](const std::atomic<bool> &, std::atomic<int> &) {
+                                         written = writeImageFile(image.value(), settings.path, options);
+                                     });
+    if (!ran) {
+        QFile::remove(settings.path);  // written meanwhile: the user asked for no file
+        return Failure {QObject::tr("%1: export cancelled; nothing was written").arg(settings.path)};
+    }
+    return written;
+}
+
+core::Image renderGlobalImage(const core::Scene &scene, const core::MeshList &meshes, int width, int height,
+                              int paths, double targetNoise, const std::atomic<bool> *cancel,
+                              const std::function<void(const core::PathTraceStats &)> &progress)
+{
+    core::Scene global = scene;
+    global.illumination.model = core::IlluminationModel::Global;
+    core::PathTraceOptions po;
+    po.width = width;
+    po.height = height;
+    po.samples = paths;
+    po.meshes = &meshes;
+    // The noise target stops the passes as Cancel does: the image is then of the passes done.
+    std::atomic<bool> stop {false};
+    core::Image image = core::renderPathTraced(global, po, nullptr, &stop, [&](const core::PathTraceStats &st) {
+        if (progress)
+            progress(st);
+        if ((targetNoise > 0.0 && st.passes >= 4 && st.noise <= targetNoise) || (cancel && *cancel))
+            stop = true;
+    });
+    if (cancel && *cancel)
+        return {};  // cancelled: no image
+    return image;
+}
+
+Outcome<> writeGlobalImageFile(core::Image image, const QString &path)
+{
+    // The file is opaque, as phong-render's: the same bytes for the same scene, size and paths.
+    for (size_t k = 3; k < image.rgba.size(); k += 4)
+        image.rgba[k] = 1.0f;
+    if (const core::Result<void> written = core::writeImageFile(image, path.toStdString()); !written)
+        return Failure {QString::fromStdString(written.error().message())};
+    return {};
+}
+
+Outcome<QString> exportGlobalImage(const Document &document, const ExportSettings &settings, QWidget *parent)
+{
+    if (!core::imageSizeAllowed(settings.width, settings.height))
+        return Failure {
+            QObject::tr("%1: size %2x%3 is too large").arg(settings.path).arg(settings.width).arg(settings.height)};
+    const QByteArray format =
+        settings.format.isEmpty() ? QFileInfo(settings.path).suffix().toLower().toLatin1() : settings.format;
+    const core::Scene scene = document.scene();
+    static const core::MeshList none;
+    const core::MeshSet held = document.meshSet();  // kept for the export, whatever is edited meanwhile
+    const core::MeshList &meshes = held ? *held : none;
+    const int paths = std::clamp(settings.paths, 1, kMaxExportPaths);
+    core::Image image;
+    core::PathTraceStats last;
+    std::mutex statsMutex;
+    const QString label =
+        settings.targetNoise > 0.0
+            ? QObject::tr("Path tracing %1×%2 (at most %3 paths per pixel, or noise ≤ %4)…")
+                  .arg(settings.width)
+                  .arg(settings.height)
+                  .arg(paths)
+                  .arg(settings.targetNoise, 0, 'g', 3)
+            : QObject::tr("Path tracing %1×%2 (%3 paths per pixel)…").arg(settings.width).arg(settings.height).arg(paths);
+    const bool ran = runWithProgress(parent, label, paths, [&](const std::atomic<bool> &cancel, std::atomic<int> &done) {
+        image = renderGlobalImage(scene, meshes, settings.width, settings.height, paths, settings.targetNoise, &cancel,
+                                  [&](const core::PathTraceStats &st) {
+                                      done = st.passes;
+                                      const std::lock_guard lock(statsMutex);
+                                      last = st;
+                                  });
+    });
+    if (!ran || image.empty())
+        return Failure {QObject::tr("%1: export cancelled; nothing was written").arg(settings.path)};
+    Outcome<> written = Failure {QString()};
+    if (format == "png" || format == "jpg" || format == "jpeg") {
+        written = writeGlobalImageFile(std::move(image), settings.path);  // phong-render's bytes
+    } else {
+        ImageWriteOptions options;
+        options.format = format;
+        options.transparent = settings.transparent;
+        written = writeImageFile(image, settings.path, options);
+    }
+    if (!written)
+        return Failure {written.error()};
+    return QObject::tr("%1 paths per pixel, noise %2").arg(last.passes).arg(last.noise, 0, 'g', 3);
 }
 
 Outcome<> copyImageToClipboard(Viewport *viewport)
@@ -115,7 +280,8 @@ Outcome<> copyImageToClipboard(Viewport *viewport)
 
 ExportDialog::ExportDialog(const ExportSettings &initial, QWidget *parent) :
     QDialog(parent), m_path(new QLineEdit(initial.path, this)), m_format(new QComboBox(this)),
-    m_width(new QSpinBox(this)), m_height(new QSpinBox(this)), m_samples(new QComboBox(this)),
+    m_width(new QSpinBox(this)), m_height(new QSpinBox(this)), m_illumination(new QComboBox(this)),
+    m_samples(new QComboBox(this)), m_paths(new QSpinBox(this)), m_noise(new QDoubleSpinBox(this)),
     m_transparent(new QCheckBox(tr("Transparent background (alpha 0 where no object is)"), this))
 {
     setWindowTitle(tr("Export Image"));
@@ -142,10 +308,28 @@ ExportDialog::ExportDialog(const ExportSettings &initial, QWidget *parent) :
     m_height->setValue(initial.height);
     form->addRow(tr("Width:"), m_width);
     form->addRow(tr("Height:"), m_height);
+    m_illumination->addItem(tr("local model (as the viewport shows it)"), false);
+    m_illumination->addItem(tr("global illumination (path traced)"), true);
+    m_illumination->setCurrentIndex(initial.global ? 1 : 0);
+    m_illumination->setToolTip(tr("Global: CONTRACT §5 path traced on the CPU, the image phong-render "
+                                  "--illumination global gives for the same size and paths per pixel"));
+    form->addRow(tr("Illumination:"), m_illumination);
     for (int n : {1, 2, 4, 8})
         m_samples->addItem(n == 1 ? tr("off") : tr("%1×").arg(n), n);
     m_samples->setCurrentIndex(std::max(0, m_samples->findData(initial.samples)));
     form->addRow(tr("Multisampling:"), m_samples);
+    m_paths->setRange(1, kMaxExportPaths);
+    m_paths->setValue(std::clamp(initial.paths, 1, kMaxExportPaths));
+    m_paths->setToolTip(tr("Paths per pixel of the path tracer (phong-render --samples)"));
+    form->addRow(tr("Paths per pixel:"), m_paths);
+    m_noise->setRange(0.0, 1.0);
+    m_noise->setDecimals(4);
+    m_noise->setSingleStep(0.001);
+    m_noise->setSpecialValueText(tr("off (all paths)"));
+    m_noise->setValue(std::max(0.0, initial.targetNoise));
+    m_noise->setToolTip(tr("Stop before the last path once the noise estimate (RMS standard error of the "
+                           "pixel means) is at most this; 0 = off"));
+    form->addRow(tr("Or stop at noise ≤:"), m_noise);
     m_transparent->setChecked(initial.transparent);
     form->addRow(m_transparent);
 
@@ -155,7 +339,17 @@ ExportDialog::ExportDialog(const ExportSettings &initial, QWidget *parent) :
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     connect(browseButton, &QPushButton::clicked, this, &ExportDialog::browse);
     connect(m_format, &QComboBox::currentIndexChanged, this, &ExportDialog::formatChanged);
+    connect(m_illumination, &QComboBox::currentIndexChanged, this, &ExportDialog::illuminationChanged);
     formatChanged();
+    illuminationChanged();
+}
+
+void ExportDialog::illuminationChanged()
+{
+    const bool global = m_illumination->currentData().toBool();
+    m_samples->setEnabled(!global);
+    m_paths->setEnabled(global);
+    m_noise->setEnabled(global);
 }
 
 void ExportDialog::formatChanged()
@@ -189,6 +383,9 @@ ExportSettings ExportDialog::settings() const
     s.width = m_width->value();
     s.height = m_height->value();
     s.samples = m_samples->currentData().toInt();
+    s.global = m_illumination->currentData().toBool();
+    s.paths = m_paths->value();
+    s.targetNoise = m_noise->value();
     s.transparent = m_transparent->isChecked() && m_transparent->isEnabled();
     return s;
 }

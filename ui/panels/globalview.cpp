@@ -254,52 +254,14 @@ void GlobalView::work(core::Scene scene, core::MeshSet meshes, int width, int he
 
 Outcome<> GlobalView::exportConverged(const ExportSettings &settings, QWidget *parent) const
 {
-    if (!core::imageSizeAllowed(settings.width, settings.height))
-        return Failure {
-            tr("%1: size %2x%3 is too large").arg(settings.path).arg(settings.width).arg(settings.height)};
-    core::Scene scene = m_document->scene();
-    scene.illumination.model = core::IlluminationModel::Global;
-    static const core::MeshList none;
-    const core::MeshSet held = m_document->meshSet();  // kept for the export, whatever is edited meanwhile
-    const core::MeshList &meshes = held ? *held : none;
-    core::PathTraceOptions po;
-    po.width = settings.width;
-    po.height = settings.height;
-    po.samples = m_targetSamples;
-    po.meshes = &meshes;
-    std::atomic<bool> cancel {false};
-    std::atomic<int> done {0};
-    std::atomic<bool> finished {false};
-    core::Image image;
-    QThreadPool worker;  // one task; waited for below, before the locals it uses go
-    worker.start([&] {
-        image = core::renderPathTraced(scene, po, nullptr, &cancel,
-                                       [&](const core::PathTraceStats &st) { done = st.passes; });
-        finished = true;
-    });
-    QProgressDialog progress(tr("Path tracing the export (%1 paths per pixel)…").arg(m_targetSamples),
-                             tr("Cancel"), 0, m_targetSamples, parent);
-    progress.setWindowModality(Qt::WindowModal);
-    progress.setMinimumDuration(300);
-    QEventLoop loop;
-    QTimer poll;
-    QObject::connect(&poll, &QTimer::timeout, &loop, [&] {
-        progress.setValue(done);
-        if (progress.wasCanceled())
-            cancel = true;
-        if (finished)
-            loop.quit();
-    });
-    poll.start(30);
-    loop.exec();
-    worker.waitForDone();
-    if (cancel || done < m_targetSamples)
-        return Failure {tr("%1: export cancelled; nothing was written").arg(settings.path)};
-    ImageWriteOptions options;
-    options.format = settings.format;
-    options.transparent = settings.transparent;
-    options.sceneJson = QString::fromStdString(core::writeScene(scene));
-    return writeImageFile(image, settings.path, options);
+    ExportSettings s = settings;
+    s.global = true;
+    s.paths = m_targetSamples;
+    s.targetNoise = m_targetNoise;
+    const Outcome<QString> exported = exportGlobalImage(*m_document, s, parent);
+    if (!exported)
+        return Failure {exported.error()};
+    return {};
 }
 
 void GlobalView::paintEvent(QPaintEvent *)

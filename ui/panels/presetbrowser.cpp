@@ -17,6 +17,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QPixmap>
+#include <QPointer>
 #include <QRegularExpression>
 #include <QSet>
 #include <QStandardPaths>
@@ -102,6 +103,10 @@ PresetBrowser::PresetBrowser(Document *document, QWidget *parent) :
             apply(m_presets[size_t(v.toInt())]);
     });
     connect(this, &PresetBrowser::thumbnailReady, this, &PresetBrowser::rebuildTree);
+    // A user preset's name is shared like a library name: editing its values makes it "NAME (edited)".
+    m_document->setSharedMaterialName([self = QPointer<PresetBrowser>(this)](const std::string &name) {
+        return self && self->findUserMaterial(name).has_value();
+    });
     reload();
 }
 
@@ -656,26 +661,52 @@ void PresetBrowser::askImportMtl()
         showError(this, tr("Cannot import MTL"), imported.error());
 }
 
+Outcome<QString> PresetBrowser::exportSelectedObjectMtl(const QString &path)
+{
+    // The selected object's material: what the Material panel shows, never a library row
+    // left selected somewhere in the list.
+    const int index = m_document->selectedObject();
+    const auto &objects = m_document->scene().objects;
+    if (index < 0 || size_t(index) >= objects.size())
+        return Failure {tr("Select an object first: Export MTL writes the selected object's material")};
+    const core::Object &object = objects[size_t(index)];
+    if (const auto exported = exportMtl({object.material}, path); !exported)
+        return Failure {exported.error()};
+    return tr("Wrote material \"%1\" of %2 to %3")
+        .arg(QString::fromStdString(object.material.name), QString::fromStdString(object.name),
+             QDir::toNativeSeparators(path));
+}
+
+QString PresetBrowser::suggestedMtlPath() const
+{
+    const int index = m_document->selectedObject();
+    const auto &objects = m_document->scene().objects;
+    QString base = index >= 0 && size_t(index) < objects.size()
+                       ? QString::fromStdString(objects[size_t(index)].material.name)
+                       : QStringLiteral("material");
+    static const QRegularExpression unsafe(QStringLiteral("[^A-Za-z0-9 _.()-]"));
+    base.replace(unsafe, QStringLiteral("_"));
+    const QString folder = m_document->filePath().isEmpty() ? QDir::homePath()
+                                                            : QFileInfo(m_document->filePath()).absolutePath();
+    return QDir(folder).filePath((base.trimmed().isEmpty() ? QStringLiteral("material") : base.trimmed()) +
+                                 QStringLiteral(".mtl"));
+}
+
 void PresetBrowser::askExportMtl()
 {
-    // The selected materials, else the selected object's material.
-    std::vector<core::Material> materials;
-    for (QTreeWidgetItem *item : m_tree->selectedItems()) {
-        const QVariant v = item->data(0, kPresetIndexRole);
-        if (v.isValid() && m_presets[size_t(v.toInt())].kind != Kind::UserLights)
-            materials.push_back(m_presets[size_t(v.toInt())].material);
-    }
-    const int index = m_document->selectedObject();
-    if (materials.empty() && index >= 0 && size_t(index) < m_document->scene().objects.size())
-        materials.push_back(m_document->scene().objects[size_t(index)].material);
-    if (materials.empty())
+    if (m_document->selectedObject() < 0) {
+        showError(this, tr("Cannot export MTL"), tr("Select an object first"));
         return;
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export MTL"), QStringLiteral("materials.mtl"),
-                                                      tr("Wavefront MTL (*.mtl)"));
+    }
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export MTL of the selected object's material"),
+                                                      suggestedMtlPath(), tr("Wavefront MTL (*.mtl)"));
     if (path.isEmpty())
         return;
-    if (const auto exported = exportMtl(materials, path); !exported)
-        showError(this, tr("Cannot export MTL"), exported.error());
+    const Outcome<QString> said = exportSelectedObjectMtl(path);
+    if (!said)
+        showError(this, tr("Cannot export MTL"), said.error());
+    else
+        emit statusMessage(said.value());
 }
 
 }  // namespace ui

@@ -80,6 +80,11 @@ public:
     Outcome<int> importMtl(const QString &path);
     /// Writes materials as MTL (core::saveMtl, atomic).
     static Outcome<> exportMtl(const std::vector<core::Material> &materials, const QString &path);
+    /// Export MTL…: writes the selected object's material (whatever rows the list has
+    /// selected) and gives the line that says so, naming the material, the object and the file.
+    Outcome<QString> exportSelectedObjectMtl(const QString &path);
+    /// The file Export MTL… suggests: MATERIAL NAME.mtl beside the scene file (else in home).
+    QString suggestedMtlPath() const;
 
     /// Shows a model's own materials in a group "From FILE" (not saved until the user does).
     void addModelMaterials(const QString &modelFile, const std::vector<core::Material> &materials);
@@ -97,6 +102,8 @@ signals:
     void thumbnailReady();
     /// The list of presets changed (reload, save, import, …).
     void presetsChanged();
+    /// A line for the window's status bar ("Wrote material … to FILE").
+    void statusMessage(const QString &text);
 
 private:
     void rebuildTree();

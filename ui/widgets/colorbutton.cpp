@@ -9,7 +9,9 @@ ColorButton::ColorButton(QWidget *parent) : QPushButton(parent)
     setFixedWidth(40);
     setColor(m_color);
     connect(this, &QPushButton::clicked, this, [this] {
-        const QColor chosen = QColorDialog::getColor(m_color, this, m_title);
+        // Parented to the window, not to the button: a style sheet cascades to its widget's
+        // children, and the swatch's would paint the dialog's own buttons in the swatch colour.
+        const QColor chosen = QColorDialog::getColor(m_color, window(), m_title);
         if (!chosen.isValid())
             return;
         setColor(chosen);
