@@ -14,24 +14,33 @@
 #include "ui/filecontroller.h"
 #include "ui/mainwindow.h"
 #include "ui/panels/exportdialog.h"
+#include "ui/panels/materialpanel.h"
 #include "ui/panels/presetbrowser.h"
+#include "ui/widgets/numberslider.h"
 #include "ui/widgets/viewport.h"
 
+#include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QDeadlineTimer>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QDropEvent>
 #include <QFile>
+#include <QFileDialog>
 #include <QImageReader>
+#include <QLineEdit>
 #include <QMimeData>
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QSaveFile>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QTreeWidget>
 #include <QUndoStack>
 #include <QUrl>
@@ -44,6 +53,7 @@
 #include <memory>
 
 #include <deque>
+#include <functional>
 
 namespace {
 
@@ -86,6 +96,30 @@ void writeBytes(const QString &path, const QByteArray &bytes)
     QFile f(path);
     ASSERT_TRUE(f.open(QIODevice::WriteOnly));
     f.write(bytes);
+}
+
+// Calls `answer` with the next modal widget (a file dialog, the Export dialog) once it is shown.
+void whenModal(const std::function<void(QWidget *)> &answer)
+{
+    auto *poll = new QTimer;
+    poll->setInterval(20);
+    QObject::connect(poll, &QTimer::timeout, [poll, answer] {
+        QWidget *modal = QApplication::activeModalWidget();
+        if (!modal || !modal->isVisible())
+            return;
+        poll->stop();
+        poll->deleteLater();
+        answer(modal);
+    });
+    poll->start();
+}
+
+QAction *actionNamed(QWidget *root, const QString &text)
+{
+    for (QAction *a : root->findChildren<QAction *>())
+        if (a->text() == text)
+            return a;
+    return nullptr;
 }
 
 // A fresh AppDataLocation and settings for each test (QStandardPaths test mode).
@@ -589,6 +623,127 @@ TEST_F(Files, libraryHasTheClassicGroupsAndApplyingOneIsOneUndoStep)
     EXPECT_EQ(doc->scene().objects[0].material, gold);
     stack->undo();
     EXPECT_EQ(doc->scene().objects[0].material, before);
+}
+
+TEST_F(Files, exportMtlWritesTheSelectedObjectsMaterialNotALibraryRowLeftSelectedAndSaysWhere)
+{
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    ui::PresetBrowser *presets = window.fileController()->presetBrowser();
+    window.document()->setSelectedObject(0);
+    ASSERT_TRUE(presets->applyLibraryMaterial(QStringLiteral("gold")));
+    // A library row still selected, scrolled out of view.
+    const auto rows = presets->tree()->findItems(QStringLiteral("red plastic"), Qt::MatchRecursive);
+    ASSERT_FALSE(rows.isEmpty());
+    rows.first()->setSelected(true);
+    const QString file = path(QStringLiteral("out.mtl"));
+    QString suggested;
+    whenModal([&](QWidget *modal) {
+        auto *picker = qobject_cast<QFileDialog *>(modal);
+        ASSERT_NE(picker, nullptr);
+        suggested = picker->selectedFiles().value(0);
+        picker->selectFile(file);
+        static_cast<QDialog *>(picker)->accept();  // QFileDialog::accept, as the Save button
+    });
+    QAction *exportMtl = actionNamed(presets, QStringLiteral("Export MTL…"));
+    ASSERT_NE(exportMtl, nullptr);
+    exportMtl->trigger();
+    EXPECT_TRUE(suggested.endsWith(QStringLiteral("gold.mtl"))) << suggested.toStdString();
+    const QByteArray written = readAll(file);
+    EXPECT_TRUE(written.contains("newmtl gold")) << written.toStdString();
+    EXPECT_FALSE(written.contains("red plastic")) << written.toStdString();
+    const QString said = window.statusBar()->currentMessage();
+    EXPECT_TRUE(said.contains(QStringLiteral("gold")) && said.contains(file)) << said.toStdString();
+    EXPECT_EQ(dialogs.warnings(), 0);
+}
+
+TEST_F(Files, anEditedLibraryMaterialBecomesTheObjectsOwnUnderANameThatSaysSo)
+{
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    window.show();
+    ui::Document *doc = window.document();
+    doc->setSelectedObject(0);
+    // The default ball is "red plastic", a library name: recoloured, it is no longer that.
+    auto *material = window.findChild<ui::MaterialPanel *>();
+    ASSERT_NE(material, nullptr);
+    QDoubleSpinBox *kd = material->strengthControl(1)->spinBox();
+    kd->setFocus();
+    kd->selectAll();
+    QTest::keyClicks(kd, QStringLiteral("0.3"));
+    QTest::keyClick(kd, Qt::Key_Return);
+    EXPECT_EQ(doc->scene().objects[0].material.name, "red plastic (edited)");
+    EXPECT_EQ(material->nameControl()->text(), QStringLiteral("red plastic (edited)"));
+    // A second edit keeps the name; applying gold and editing it gives "gold (edited)".
+    kd->selectAll();
+    QTest::keyClicks(kd, QStringLiteral("0.4"));
+    QTest::keyClick(kd, Qt::Key_Return);
+    EXPECT_EQ(doc->scene().objects[0].material.name, "red plastic (edited)");
+    ASSERT_TRUE(window.fileController()->presetBrowser()->applyLibraryMaterial(QStringLiteral("gold")));
+    core::Material m = doc->scene().objects[0].material;
+    m.km = core::Color(0.5);
+    ASSERT_TRUE(doc->setMaterial(0, m));
+    EXPECT_EQ(doc->scene().objects[0].material.name, "gold (edited)");
+    // Undo gives back the library material under its own name; a name the user gives stays.
+    doc->undoStack()->undo();
+    EXPECT_EQ(doc->scene().objects[0].material.name, "gold");
+    m.name = "my gold";
+    ASSERT_TRUE(doc->setMaterial(0, m));
+    EXPECT_EQ(doc->scene().objects[0].material.name, "my gold");
+}
+
+TEST_F(Files, exportImageRemembersItsSettingsAndSaysWhereItSaved)
+{
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    showAndWaitForGl(window);
+    QAction *exportAction = actionNamed(&window, QStringLiteral("&Export Image…"));
+    ASSERT_NE(exportAction, nullptr);
+    const QString file = path(QStringLiteral("remembered.png"));
+    const auto fill = [&](QWidget *modal, bool global) {
+        auto *dialog = qobject_cast<ui::ExportDialog *>(modal);
+        ASSERT_NE(dialog, nullptr);
+        dialog->findChildren<QLineEdit *>(Qt::FindDirectChildrenOnly).value(0)->setText(file);
+        const auto spins = dialog->findChildren<QSpinBox *>(Qt::FindDirectChildrenOnly);
+        ASSERT_GE(spins.size(), 3);
+        spins[0]->setValue(123);  // width
+        spins[1]->setValue(77);   // height
+        spins[2]->setValue(4);    // paths per pixel
+        auto *illumination = dialog->illuminationControl();
+        illumination->setCurrentIndex(global ? 1 : 0);
+        for (QComboBox *box : dialog->findChildren<QComboBox *>(Qt::FindDirectChildrenOnly))
+            if (box != illumination && box->findData(2) >= 0)
+                box->setCurrentIndex(box->findData(2));  // 2× multisampling
+        dialog->accept();
+    };
+    whenModal([&](QWidget *modal) { fill(modal, false); });
+    exportAction->trigger();
+    EXPECT_EQ(QImageReader(file).size(), QSize(123, 77));
+    QString said = window.statusBar()->currentMessage();
+    EXPECT_TRUE(said.contains(QStringLiteral("Saved 123×77")) && said.contains(file)) << said.toStdString();
+    // The next time it opens with those settings (the settings store, so a new editor too).
+    ui::ExportSettings seen;
+    whenModal([&](QWidget *modal) {
+        auto *dialog = qobject_cast<ui::ExportDialog *>(modal);
+        ASSERT_NE(dialog, nullptr);
+        seen = dialog->settings();
+        dialog->reject();
+    });
+    exportAction->trigger();
+    EXPECT_EQ(seen.path, file);
+    EXPECT_EQ(seen.width, 123);
+    EXPECT_EQ(seen.height, 77);
+    EXPECT_EQ(seen.samples, 2);
+    EXPECT_FALSE(seen.global);
+    // Global illumination (path traced) from the same dialog, and the line says so.
+    QFile::remove(file);
+    whenModal([&](QWidget *modal) { fill(modal, true); });
+    exportAction->trigger();
+    EXPECT_EQ(QImageReader(file).size(), QSize(123, 77));
+    said = window.statusBar()->currentMessage();
+    EXPECT_TRUE(said.contains(QStringLiteral("global illumination, 4 paths per pixel"))) << said.toStdString();
+    EXPECT_TRUE(ui::loadExportSettings({}).global);
+    EXPECT_EQ(dialogs.warnings(), 0);
 }
 
 TEST_F(Files, thumbnailsAreRenderedSpheresAndCachedPerMaterial)
