@@ -14,8 +14,10 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QEvent>
+#include <QLabel>
 #include <QMainWindow>
 #include <QMenu>
+#include <QTimer>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -55,34 +57,51 @@ EditorPanels::EditorPanels(const WindowParts &parts) :
     window->addDockWidget(Qt::RightDockWidgetArea, lights);
 
     // The Global view (CONTRACT §5): local | global of the current view, path traced while the
-    // dock is shown. Hidden at first, floating, so it never takes room from the viewport.
-    // Above it, its stopping rule (ui::GlobalTargets: paths per pixel or noise, kept in settings).
+    // dock is shown, at the viewport's aspect (it follows its camera and its shape). Above it,
+    // its stopping rule (ui::GlobalTargets: paths per pixel or noise, kept in settings); below
+    // it, the status as word-wrapped text, so a narrow dock shows it all without overlap.
     m_global = new GlobalView(document);
+    m_global->followView(parts.viewport);
     auto *globalPanel = new QWidget;
     auto *globalLayout = new QVBoxLayout(globalPanel);
     globalLayout->setContentsMargins(0, 0, 0, 0);
-    globalLayout->setSpacing(0);
+    globalLayout->setSpacing(2);
     globalLayout->addWidget(new GlobalTargets(m_global, globalPanel));
     globalLayout->addWidget(m_global, 1);
+    auto *globalStatus = new QLabel(globalPanel);
+    globalStatus->setObjectName(QStringLiteral("globalStatus"));
+    globalStatus->setWordWrap(true);
+    globalStatus->setContentsMargins(6, 0, 6, 2);
+    globalStatus->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);  // never widens the dock
+    globalLayout->addWidget(globalStatus);
+    connect(m_global, &GlobalView::progressed, globalStatus,
+            [this, globalStatus] { globalStatus->setText(m_global->statusText()); });
     auto *global = new QDockWidget(tr("Global"), window);
     global->setObjectName(QStringLiteral("globalDock"));
     global->setWidget(globalPanel);
-    window->addDockWidget(Qt::RightDockWidgetArea, global);
-    global->setFloating(true);
+    // A column of its own between the Objects column and the viewport: beside the viewport.
+    window->addDockWidget(Qt::LeftDockWidgetArea, global, Qt::Horizontal);
     global->hide();
     connect(global, &QDockWidget::visibilityChanged, m_global, &GlobalView::setActive);
-    // Shown for the first time, the floating dock covers the viewport's right two thirds, so the
-    // comparison is at the size of the picture it compares (and never off the window: without a
-    // window manager a new floating dock sits at the screen's corner).
+    // Shown for the first time, the dock takes half of the viewport's width beside it, so the
+    // comparison sits next to the picture it compares, at its size (the float button undocks it).
     QWidget *viewport = parts.viewport;
-    connect(global, &QDockWidget::visibilityChanged, this, [global, viewport](bool visible) {
-        if (!visible || !global->isFloating() || global->property("placed").toBool())
+    connect(global, &QDockWidget::visibilityChanged, this, [global, viewport, window, objects](bool visible) {
+        if (!visible || global->property("placed").toBool())
             return;
         global->setProperty("placed", true);
-        const QRect area(viewport->mapToGlobal(QPoint(0, 0)), viewport->size());
-        const int width = std::max(320, area.width() * 2 / 3);
-        const int height = std::max(240, area.height() * 2 / 3);
-        global->setGeometry(area.right() - width, area.top(), width, height);
+        if (global->isFloating()) {
+            const QRect area(viewport->mapToGlobal(QPoint(0, 0)), viewport->size());
+            global->setGeometry(area.right() - area.width() / 2, area.top(), area.width() / 2, area.height());
+            return;
+        }
+        // Half of the viewport's first width (ui/windowlayout.h); the Objects column keeps its own.
+        const int w = window->width();
+        const int left = int(w * WindowLayout::kLeftShare);
+        const int half = std::max(240, int(w * (1.0 - WindowLayout::kLeftShare - WindowLayout::kRightShare) / 2));
+        QTimer::singleShot(0, window, [window, objects, global, left, half] {
+            window->resizeDocks({objects, global}, {left, half}, Qt::Horizontal);
+        });
     });
 
     // The Edit menu (MainWindow puts it between File and View).

@@ -91,7 +91,8 @@ void WindowLayout::firstShowWithoutSavedLayout()
 void WindowLayout::arrangeDocks()
 {
     for (QDockWidget *d : m_window->findChildren<QDockWidget *>())
-        makeScrolling(d);
+        if (d->objectName() != QLatin1String("globalDock"))  // a picture: it stretches, never scrolls
+            makeScrolling(d);
     QDockWidget *material = dock(m_window, "materialDock");
     QDockWidget *lights = dock(m_window, "lightsDock");
     if (material && lights) {

@@ -6,18 +6,23 @@
 #include "core/model/scenepresets.h"
 #include "ui/editing/document.h"
 #include "ui/editing/settings.h"
+#include "ui/filecontroller.h"
+#include "ui/mainwindow.h"
 #include "ui/panels/exportdialog.h"
 #include "ui/panels/globaltargets.h"
 #include "ui/panels/globalview.h"
+#include "ui/widgets/viewport.h"
 
 #include <QImage>
 #include <QTemporaryDir>
 
 #include <QApplication>
 #include <QCoreApplication>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QLabel>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTest>
@@ -199,6 +204,62 @@ TEST(GlobalView, theTargetsOnScreenAreKeptInTheSettingsAndReadBackByTheNextEdito
     ui::GlobalTargets back(&fresh);
     EXPECT_EQ(back.samplesBox()->value(), 256);
     EXPECT_EQ(back.noiseBox()->value(), 0.0);
+}
+
+TEST(GlobalView, docksBesideTheViewportAndFollowsItsCameraAndAspectAfterAPreset)
+{
+    ui::MainWindow window;
+    window.resize(1366, 740);
+    window.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+    auto *dock = window.findChild<QDockWidget *>(QStringLiteral("globalDock"));
+    ASSERT_NE(dock, nullptr);
+    ui::GlobalView *view = window.findChild<ui::GlobalView *>();
+    ASSERT_NE(view, nullptr);
+    view->setTargetSamples(4);
+    dock->toggleViewAction()->trigger();
+    QTest::qWait(100);
+    ASSERT_TRUE(view->isActive());
+    // Docked, beside the viewport, not a strip: at least a third of the viewport's size each way.
+    EXPECT_FALSE(dock->isFloating());
+    const QRect docked(dock->mapTo(&window, QPoint(0, 0)), dock->size());
+    const QRect viewport(window.viewport()->mapTo(&window, QPoint(0, 0)), window.viewport()->size());
+    EXPECT_FALSE(docked.intersects(viewport));
+    EXPECT_LE(std::abs(docked.right() + 1 - viewport.left()), 8) << "not beside the viewport";
+    EXPECT_GE(view->height(), viewport.height() / 2);
+    EXPECT_GE(view->width(), viewport.width() / 3);
+    // File → New from Preset → Cornell box: the same camera and the same shape as the viewport.
+    ASSERT_TRUE(window.fileController()->newSceneFrom(core::cornellBoxScene()));
+    QTest::qWait(50);
+    const QSize render = view->renderSize();
+    const double viewportAspect = double(window.viewport()->width()) / window.viewport()->height();
+    EXPECT_NEAR(double(render.width()) / render.height(), viewportAspect, 2.0 / render.height());
+    const QRect picture = view->pictureRect();
+    EXPECT_NEAR(double(picture.width()) / picture.height(), viewportAspect, 2.0 / picture.height());
+    ASSERT_TRUE(waitFor([&] { return view->converged(); }, 60000));
+    // The preset's own camera, with no Reset Camera (Ctrl+0) needed.
+    EXPECT_EQ(window.document()->scene().camera, core::cornellBoxScene().camera);
+    // The status is text of its own (word-wrapped, never painted over the picture), with the
+    // paths per pixel, the time, the noise and the time left.
+    auto *status = window.findChild<QLabel *>(QStringLiteral("globalStatus"));
+    ASSERT_NE(status, nullptr);
+    EXPECT_TRUE(status->wordWrap());
+    EXPECT_FALSE(QRect(status->mapTo(&window, QPoint(0, 0)), status->size())
+                     .intersects(QRect(view->mapTo(&window, picture.topLeft()), picture.size())));
+    const QString text = view->statusText();
+    EXPECT_TRUE(text.contains(QStringLiteral("4 / 4 paths per pixel"))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral(" s ·"))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("noise"))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QStringLiteral("converged"))) << text.toStdString();
+    // While it runs, the time left to the target.
+    view->setTargetSamples(4096);
+    ASSERT_TRUE(waitFor([&] { return view->passes() >= 2; }, 60000));
+    EXPECT_TRUE(view->statusText().contains(QStringLiteral("left"))) << view->statusText().toStdString();
+    // Undocked, the same view, whole.
+    dock->setFloating(true);
+    QTest::qWait(50);
+    EXPECT_TRUE(view->isActive());
+    dock->hide();
 }
 
 }  // namespace

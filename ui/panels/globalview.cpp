@@ -127,14 +127,100 @@ bool GlobalView::waitConverged(int ms)
     return converged();
 }
 
+void GlobalView::followView(QWidget *view)
+{
+    if (m_followed)
+        m_followed->removeEventFilter(this);
+    m_followed = view;
+    if (view) {
+        view->installEventFilter(this);
+        m_aspect = view->height() > 0 ? double(view->width()) / double(view->height()) : 0.0;
+    }
+    if (m_active)
+        restart();
+}
+
+bool GlobalView::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched == m_followed && event->type() == QEvent::Resize) {
+        const double aspect =
+            m_followed->height() > 0 ? double(m_followed->width()) / double(m_followed->height()) : 0.0;
+        if (std::abs(aspect - m_aspect) > 1e-3) {
+            m_aspect = aspect;
+            if (m_active)
+                restart();
+            update();
+        }
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+QRect GlobalView::pictureRect() const
+{
+    const QRect r = rect();
+    if (!(m_aspect > 0.0) || r.isEmpty())
+        return r;
+    // Letterboxed: the viewport's aspect, as large as fits.
+    int w = r.width(), h = int(std::lround(double(w) / m_aspect));
+    if (h > r.height()) {
+        h = r.height();
+        w = int(std::lround(double(h) * m_aspect));
+    }
+    return QRect(r.x() + (r.width() - w) / 2, r.y() + (r.height() - h) / 2, std::max(w, 1), std::max(h, 1));
+}
+
 QSize GlobalView::renderSize() const
 {
     // Half the device pixels, at most 640 wide: a path tracer's image converges 4× sooner at
     // half the resolution, and the view scales it up.
-    const QSize s = size() * devicePixelRatioF();
+    const QSize s = pictureRect().size() * devicePixelRatioF();
     int w = std::clamp(s.width() / 2, 16, 640);
     int h = std::max(12, int(double(w) * double(s.height()) / double(std::max(s.width(), 1))));
     return {w, h};
+}
+
+QString GlobalView::statusText() const
+{
+    if (!m_active)
+        return tr("The global view renders while it is shown.");
+    int passes;
+    double pps, noise, seconds;
+    long long bad;
+    bool done;
+    {
+        std::lock_guard lock(m_mutex);
+        passes = m_passes;
+        pps = m_pathsPerSecond;
+        noise = m_noise;
+        seconds = m_seconds;
+        bad = m_nonFinite;
+        done = m_converged;
+    }
+    QString line = tr("%1 / %2 paths per pixel · %3 s · %4 paths/s")
+                       .arg(passes)
+                       .arg(m_targetSamples)
+                       .arg(seconds, 0, 'f', 1)
+                       .arg(pps, 0, 'g', 3);
+    line += QLatin1Char('\n');
+    line += passes >= 2 ? tr("noise %1").arg(noise, 0, 'g', 3) : tr("noise: after 2 passes");
+    if (m_targetNoise > 0.0)
+        line += tr(" (stop at ≤ %1)").arg(m_targetNoise, 0, 'g', 3);
+    if (done) {
+        line += tr(" · converged");
+    } else if (passes > 0 && seconds > 0.0) {
+        // Time left to the target: passes go at a steady rate; noise falls as 1/√N.
+        double needed = double(m_targetSamples);
+        if (m_targetNoise > 0.0 && passes >= 2 && noise > 0.0)
+            needed = std::min(needed, std::max(4.0, double(passes) * (noise / m_targetNoise) * (noise / m_targetNoise)));
+        const double left = std::max(0.0, (needed - double(passes)) * seconds / double(passes));
+        line += left < 60.0 ? tr(" · about %1 s left").arg(left, 0, 'f', 0)
+                            : tr(" · about %1 min left").arg(left / 60.0, 0, 'f', 1);
+    } else {
+        line += tr(" · starting");
+    }
+    if (bad > 0)
+        line += tr(" · %1 non-finite paths (a bug)").arg(bad);
+    return line;
 }
 
 void GlobalView::stop()
@@ -164,6 +250,7 @@ void GlobalView::restart()
         m_passes = 0;
         m_converged = false;
         m_pathsPerSecond = 0.0;
+        m_seconds = 0.0;
         m_noise = 0.0;
         m_nonFinite = 0;
         m_global = QImage();
@@ -238,6 +325,7 @@ void GlobalView::work(core::Scene scene, core::MeshSet meshes, int width, int he
             m_noise = st.noise;
             m_nonFinite = st.nonFinitePaths;
             m_pathsPerSecond = seconds > 0.0 ? double(st.paths) / seconds : 0.0;
+            m_seconds = seconds;
             m_converged = done;
         }
         QMetaObject::invokeMethod(
@@ -270,61 +358,44 @@ void GlobalView::paintEvent(QPaintEvent *)
     p.fillRect(rect(), QColor(32, 32, 36));
     if (!m_active) {
         p.setPen(Qt::white);
-        p.drawText(rect(), Qt::AlignCenter, tr("The global view renders while it is shown."));
+        p.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap, statusText());
         return;
     }
     QImage local, global;
-    int passes;
-    double pps, noise;
-    long long bad;
-    bool done;
     {
         std::lock_guard lock(m_mutex);
         local = m_local;
         global = m_global;
-        passes = m_passes;
-        pps = m_pathsPerSecond;
-        noise = m_noise;
-        bad = m_nonFinite;
-        done = m_converged;
     }
-    const QRect r = rect();
-    const int splitX = int(std::lround(m_split * r.width()));
+    const QRect r = pictureRect();
+    const int splitX = r.left() + int(std::lround(m_split * r.width()));
     p.setRenderHint(QPainter::SmoothPixmapTransform);
     if (!local.isNull())
         p.drawImage(r, local);
     if (!global.isNull()) {
         p.save();
-        p.setClipRect(QRect(splitX, 0, r.width() - splitX, r.height()));
+        p.setClipRect(QRect(splitX, r.top(), r.right() + 1 - splitX, r.height()));
         p.drawImage(r, global);
         p.restore();
     }
     p.setPen(QPen(Qt::white, 2));
-    p.drawLine(splitX, 0, splitX, r.height());
-    // Two lines, so that a dock a third of the screen wide still shows all of it.
-    const QString status =
-        tr("global: %1/%2 paths per pixel · %3 paths/s").arg(passes).arg(m_targetSamples).arg(pps, 0, 'g', 3);
-    const QString noiseStatus =
-        tr("noise %1%2%3%4")
-            .arg(noise, 0, 'g', 3)
-            .arg(m_targetNoise > 0.0 ? tr(" (stop at ≤ %1)").arg(m_targetNoise, 0, 'g', 3) : QString())
-            .arg(done ? tr(" · converged") : QString())
-            .arg(bad > 0 ? tr(" · %1 non-finite paths (a bug)").arg(bad) : QString());
+    p.drawLine(splitX, r.top(), splitX, r.bottom());
+    // Each half named in its top corner (the status is text beside the picture: statusText).
     const QFontMetrics fm(font());
-    auto label = [&](const QString &text, int x, int y, Qt::Alignment align) {
-        QRect box = fm.boundingRect(text).adjusted(-4, -2, 4, 2);
-        box.moveTop(y);
+    auto label = [&](const QString &text, int x, Qt::Alignment align) {
+        const QString shown = fm.elidedText(text, Qt::ElideRight, std::max(r.width() / 2 - 12, 24));
+        QRect box = fm.boundingRect(shown).adjusted(-4, -2, 4, 2);
+        box.moveTop(r.top() + 6);
         if (align & Qt::AlignRight)
             box.moveRight(x);
         else
             box.moveLeft(x);
         p.fillRect(box, QColor(0, 0, 0, 160));
         p.setPen(Qt::white);
-        p.drawText(box, Qt::AlignCenter, text);
+        p.drawText(box, Qt::AlignCenter, shown);
     };
-    label(tr("local"), 6, 6, Qt::AlignLeft);
-    label(status, r.width() - 6, 6, Qt::AlignRight);
-    label(noiseStatus, r.width() - 6, 6 + fm.height() + 6, Qt::AlignRight);
+    label(tr("local model"), r.left() + 6, Qt::AlignLeft);
+    label(tr("global (path traced)"), r.right() - 6, Qt::AlignRight);
 }
 
 void GlobalView::resizeEvent(QResizeEvent *)
@@ -340,13 +411,14 @@ void GlobalView::resizeEvent(QResizeEvent *)
 
 void GlobalView::mousePressEvent(QMouseEvent *e)
 {
-    setSplit(e->position().x() / std::max(1, width()));
+    const QRect r = pictureRect();
+    setSplit((e->position().x() - r.left()) / std::max(1, r.width()));
 }
 
 void GlobalView::mouseMoveEvent(QMouseEvent *e)
 {
     if (e->buttons() & Qt::LeftButton)
-        setSplit(e->position().x() / std::max(1, width()));
+        mousePressEvent(e);
 }
 
 }  // namespace ui

@@ -2,8 +2,11 @@
 // The "Global" view (CONTRACT §5): the document's current view path-traced progressively on a
 // worker thread (core::PathTracer), beside the local model of the same view (core::renderCpu)
 // with a draggable split line — the lecture's comparison of the local and the global model on
-// the user's own scene. Shows paths per pixel, paths/s and the noise estimate; stops at a target
-// sample count or noise; any edit cancels the running pass and restarts at once.
+// the user's own scene. The picture has the aspect of the view it follows (the viewport:
+// followView), letterboxed, so both show the same camera; each half is labelled in it. The
+// status (statusText: paths per pixel, time, paths/s, noise and the time left to the target)
+// is text beside the picture, never over it. Stops at a target sample count or noise; any edit
+// cancels the running pass and restarts at once.
 #include "core/model/image.h"
 #include "core/model/meshset.h"
 #include "core/model/scene.h"
@@ -34,6 +37,17 @@ public:
     /// Runs the path tracer while active (the dock is shown); stops and frees it otherwise.
     void setActive(bool active);
     bool isActive() const { return m_active; }
+
+    /// Renders at the aspect of `view` (the viewport), following its resizes, so the picture
+    /// frames what the viewport frames.
+    void followView(QWidget *view);
+    /// The rectangle the picture is drawn in (the widget, letterboxed to the followed aspect).
+    QRect pictureRect() const;
+    /// The size the path tracer renders at (half the picture's device pixels, at most 640 wide).
+    QSize renderSize() const;
+    /// Paths per pixel of the target, the time so far, paths/s, noise, and the time left to the
+    /// target (estimated from the passes so far, noise falling as 1/√N).
+    QString statusText() const;
 
     /// Where the split line is, as a fraction of the width: local to its left, global to its right.
     double split() const { return m_split; }
@@ -78,6 +92,7 @@ protected:
     void resizeEvent(QResizeEvent *) override;
     void mousePressEvent(QMouseEvent *) override;
     void mouseMoveEvent(QMouseEvent *) override;
+    bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
     void restart();
@@ -92,13 +107,14 @@ private:
               std::shared_ptr<std::atomic<bool>> cancel, std::shared_ptr<std::atomic<bool>> finished,
               unsigned generation);
     void forgetFinishedRuns();
-    QSize renderSize() const;
 
     Document *m_document;
     bool m_active = false;
     double m_split = 0.5;
     int m_targetSamples = 256;
     double m_targetNoise = 0.0;
+    QWidget *m_followed = nullptr;
+    double m_aspect = 0.0;  // of the followed view; 0: the widget's own
 
     // An edit cancels the current run and starts a new one at once, without waiting for the old
     // one (its local image, core::renderCpu, cannot stop midway): cancelled runs finish on their
@@ -109,6 +125,7 @@ private:
     QImage m_local, m_global;
     int m_passes = 0;
     double m_pathsPerSecond = 0.0;
+    double m_seconds = 0.0;  // the current run's path tracing so far
     double m_noise = 0.0;
     long long m_nonFinite = 0;
     bool m_converged = false;
