@@ -31,6 +31,7 @@
 #include <QImageReader>
 #include <QLineEdit>
 #include <QMimeData>
+#include <QOpenGLWidget>
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QSaveFile>
@@ -744,6 +745,36 @@ TEST_F(Files, exportImageRemembersItsSettingsAndSaysWhereItSaved)
     EXPECT_TRUE(said.contains(QStringLiteral("global illumination, 4 paths per pixel"))) << said.toStdString();
     EXPECT_TRUE(ui::loadExportSettings({}).global);
     EXPECT_EQ(dialogs.warnings(), 0);
+}
+
+TEST_F(Files, theViewportKeepsItsObjectsWhileTheExportDialogIsOpen)
+{
+    DialogRecorder dialogs;
+    ui::MainWindow window(nullptr, ui::ViewportHost::Widget);
+    showAndWaitForGl(window);
+    auto *surface = window.viewport()->findChild<QOpenGLWidget *>();
+    ASSERT_NE(surface, nullptr);
+    QTest::qWait(300);
+    const QImage before = surface->grabFramebuffer();
+    const auto differing = [&](const QImage &a) {
+        int n = 0;
+        for (int y = 0; y < a.height(); y += 2)
+            for (int x = 0; x < a.width(); x += 2) {
+                const QColor p = a.pixelColor(x, y), q = before.pixelColor(x, y);
+                n += std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) + std::abs(p.blue() - q.blue()) > 6;
+            }
+        return n;
+    };
+    int changed = -1;
+    whenModal([&](QWidget *modal) {
+        QTest::qWait(300);  // a frame or two with the dialog up
+        changed = differing(surface->grabFramebuffer());
+        modal->close();
+    });
+    QAction *exportAction = actionNamed(&window, QStringLiteral("&Export Image…"));
+    ASSERT_NE(exportAction, nullptr);
+    exportAction->trigger();
+    EXPECT_EQ(changed, 0) << "the viewport drew another picture while the dialog was open";
 }
 
 TEST_F(Files, thumbnailsAreRenderedSpheresAndCachedPerMaterial)

@@ -175,6 +175,11 @@ TEST_F(Layout, everyDockScrollsThroughOneScrollAreaThatAsksForLittleHeight)
     int docks = 0;
     for (QDockWidget *d : window.findChildren<QDockWidget *>()) {
         const auto *scroll = qobject_cast<const QScrollArea *>(d->widget());
+        if (d->objectName() == QLatin1String("globalDock")) {
+            // The one exception: a picture stretches with its dock instead of scrolling.
+            EXPECT_EQ(scroll, nullptr);
+            continue;
+        }
         ASSERT_NE(scroll, nullptr) << d->objectName().toStdString();
         ++docks;
         if (!first)
@@ -184,7 +189,7 @@ TEST_F(Layout, everyDockScrollsThroughOneScrollAreaThatAsksForLittleHeight)
         EXPECT_LE(scroll->sizeHint().height(), ui::WindowLayout::kDockHintHeight)
             << d->objectName().toStdString();
     }
-    EXPECT_GE(docks, 8);
+    EXPECT_GE(docks, 7);  // and the Global dock
     // What the limit is for: at the window's size hint the viewport has phong-render's size.
     EXPECT_EQ(window.viewport()->size(), QSize(800, 600));
 }
