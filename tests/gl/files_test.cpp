@@ -777,6 +777,33 @@ TEST_F(Files, theViewportKeepsItsObjectsWhileTheExportDialogIsOpen)
     EXPECT_EQ(changed, 0) << "the viewport drew another picture while the dialog was open";
 }
 
+TEST_F(Files, aSoftShadowExportReportsEachPassAndTheSamePicture)
+{
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    showAndWaitForGl(window);
+    core::Scene scene = window.document()->scene();
+    for (core::Light &l : scene.lights)
+        if (l.type == core::LightType::Point) {
+            l.shadows = true;
+            l.radius = 0.4;
+        }
+    window.document()->setScene(scene);
+    const ui::Outcome<core::Image> plain = window.viewport()->renderToImage(64, 48, 1);
+    ASSERT_TRUE(plain) << plain.error().toStdString();
+    int calls = 0, last = 0, total = 0;
+    const ui::Outcome<core::Image> watched = window.viewport()->renderToImage(64, 48, 1, [&](int done, int all) {
+        ++calls;
+        last = done;
+        total = all;
+    });
+    ASSERT_TRUE(watched) << watched.error().toStdString();
+    EXPECT_GT(total, 1);
+    EXPECT_EQ(calls, total);
+    EXPECT_EQ(last, total);
+    EXPECT_TRUE(plain.value().rgba == watched.value().rgba);
+}
+
 TEST_F(Files, thumbnailsAreRenderedSpheresAndCachedPerMaterial)
 {
     core::Material red;

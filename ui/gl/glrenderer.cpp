@@ -239,10 +239,18 @@ core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int h
         core::variantKeyFor(scene, core::TermView::Combined, &m_cache.objectMeshes()).softShadows;
     bool ok = true;
     m_accumulator.setLastPasses(1);
-    if (accumulate)
-        ok = m_accumulator.accumulate(std::min(options.shadowSamples, 4096), [&](const Accumulation &a) {
-            return drawFrame(scene, width, height, options, a);
+    if (accumulate) {
+        const int passes = std::min(options.shadowSamples, 4096);
+        int done = 0;
+        ok = m_accumulator.accumulate(passes, [&](const Accumulation &a) {
+            const bool drawn = drawFrame(scene, width, height, options, a);
+            if (m_exportProgress) {
+                m_exportProgress(++done, passes);
+                m_targets.render->bind();  // the callback may have let Qt bind its own
+            }
+            return drawn;
         });
+    }
     else
         ok = render(scene, width, height, options);
     QOpenGLFramebufferObject *source = m_targets.render.get();

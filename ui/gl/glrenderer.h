@@ -74,6 +74,10 @@ public:
     /// False if a program fails.
     bool render(const core::Scene &scene, int width, int height, const RenderOptions &options = {});
 
+    /// Called after each pass of renderToImage's accumulation with (passes done, passes in
+    /// all): the export's progress bar. It must not draw with this renderer. Empty: none.
+    void setExportProgress(std::function<void(int, int)> progress) { m_exportProgress = std::move(progress); }
+
     /// Renders into an offscreen RGBA32F framebuffer (samples > 1: multisampled, resolved by a
     /// blit) and reads it back, row 0 at the top. The previously bound framebuffer and viewport
     /// are restored. Empty image (and lastError) on failure or a size beyond the GL's limits.
@@ -182,6 +186,7 @@ private:
     /// The frame: its passes in order. A new pass is one member above and one entry here.
     std::array<FramePass *, 3> m_passes {&m_shadowMaps, &m_scene, &m_overlays};
     Accumulator m_accumulator {m_cache};
+    std::function<void(int, int)> m_exportProgress;
     /// The frame targets of renderToImage (a window's frame draws into the window's own).
     struct FrameTargets
     {

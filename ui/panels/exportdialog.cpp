@@ -10,7 +10,9 @@
 #include <QClipboard>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QEventLoop>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -27,6 +29,7 @@
 #include <QTimer>
 
 #include <algorithm>
+#include <memory>
 #include <mutex>
 
 namespace ui {
@@ -164,8 +167,31 @@ Outcome<> exportImage(Viewport *viewport, const Document &document, const Export
                             .arg(settings.height)
                             .arg(kMaxExportSide)
                             .arg(core::kMaxImagePixels)};
+    // The GL render runs on this thread (the viewport's context): its passes over the finite
+    // lights move a bar from half a second on. The bar only repaints itself — no events are
+    // processed mid-render, which would let the viewport draw with the renderer in use — so it
+    // has no Cancel; the writing below has.
+    std::unique_ptr<QProgressDialog> rendering;
+    QElapsedTimer clock;
+    clock.start();
+    const auto renderProgress = [&](int done, int total) {
+        if (!rendering && clock.elapsed() >= 500 && done < total) {
+            rendering = std::make_unique<QProgressDialog>(
+                QObject::tr("Rendering %1×%2 (soft shadows: %3 passes)…").arg(settings.width).arg(settings.height).arg(total),
+                QString(), 0, total, parent);
+            rendering->setCancelButton(nullptr);
+            rendering->setMinimumDuration(0);
+            rendering->show();
+            QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents | QEventLoop::ExcludeSocketNotifiers);
+        }
+        if (rendering) {
+            rendering->setValue(done);
+            rendering->repaint();
+        }
+    };
     const Outcome<core::Image> image =
-        viewport->renderToImage(settings.width, settings.height, settings.samples);
+        viewport->renderToImage(settings.width, settings.height, settings.samples, renderProgress);
+    rendering.reset();
     if (!image)
         return Failure {QStringLiteral("%1: cannot render: %2").arg(settings.path, image.error())};
     ImageWriteOptions options;

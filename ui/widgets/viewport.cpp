@@ -443,6 +443,8 @@ void Viewport::initializeGl()
 
 void Viewport::paintGl()
 {
+    if (m_exporting)
+        return;  // an export's progress bar let Qt paint mid-export: the renderer is busy
     // The native host keeps its last frame (PartialUpdateBlit): a paint that nobody asked for
     // at an unchanged size is an expose, and the kept frame is shown again as it is.
     const QSize size = this->size();
@@ -544,7 +546,8 @@ double Viewport::framesPerSecond() const
     return ms > 0.0 ? 1000.0 / ms : 0.0;
 }
 
-Outcome<core::Image> Viewport::renderToImage(int width, int height, int samples)
+Outcome<core::Image> Viewport::renderToImage(int width, int height, int samples,
+                                             const std::function<void(int, int)> &progress)
 {
     if (!m_renderer.isInitialized())
         return Failure {m_glError.isEmpty() ? QStringLiteral("OpenGL is not initialized") : m_glError};
@@ -552,7 +555,17 @@ Outcome<core::Image> Viewport::renderToImage(int width, int height, int samples)
     syncMeshes();
     RenderOptions options = m_options;
     options.overlays = false;  // exports show the scene, never the editing aids
+    // The progress bar may let Qt paint; the viewport then draws nothing (m_exporting) and the
+    // context is made current again for the export's next pass.
+    if (progress)
+        m_renderer.setExportProgress([this, &progress](int done, int total) {
+            progress(done, total);
+            m_surface->makeGlCurrent();
+        });
+    m_exporting = true;
     core::Image image = m_renderer.renderToImage(m_document->scene(), width, height, samples, options);
+    m_exporting = false;
+    m_renderer.setExportProgress({});
     m_surface->doneGlCurrent();
     if (image.empty())
         return Failure {m_renderer.lastError()};

@@ -24,6 +24,7 @@
 #include <QWidget>
 
 #include <deque>
+#include <functional>
 #include <optional>
 
 class QWindow;
@@ -70,7 +71,10 @@ public:
     /// Renders the document's scene offscreen at width×height with `samples`× MSAA through
     /// GlRenderer::renderToImage (the export path): the current term view and layout (four-up,
     /// A/B compare), never the overlays (gizmos, probe): the image, or why there is none.
-    Outcome<core::Image> renderToImage(int width, int height, int samples);
+    /// `progress`, when given, hears (passes done, passes in all) of a soft-shadow export's
+    /// accumulation; it must not draw with the viewport.
+    Outcome<core::Image> renderToImage(int width, int height, int samples,
+                                       const std::function<void(int, int)> &progress = {});
     /// True once initializeGL succeeded; glError() says why not otherwise.
     bool glReady() const { return m_renderer.isInitialized(); }
     bool glInitializeAttempted() const { return m_initAttempted; }
@@ -219,6 +223,7 @@ private:
     ViewLabels *m_labels = nullptr;
     GlRenderer m_renderer;
     RenderOptions m_options;
+    bool m_exporting = false;  // inside renderToImage
     bool m_initAttempted = false;
     bool m_meshesDirty = true;
     QString m_glError;
