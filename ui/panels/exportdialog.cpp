@@ -140,7 +140,11 @@ bool runWithProgress(QWidget *parent, const QString &label, int total,
     progress.setValue(0);
     QEventLoop loop;
     QTimer poll;
+    QElapsedTimer clock;
+    clock.start();
     QObject::connect(&poll, &QTimer::timeout, &loop, [&] {
+        if (!progress.isVisible() && clock.elapsed() >= 500)
+            progress.show();  // a busy bar (total 0) never moves the value that would show it
         if (total > 0)
             progress.setValue(std::min(int(done), total - 1));
         else

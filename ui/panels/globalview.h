@@ -75,10 +75,10 @@ public:
     /// Waits (for tests and export) until the render is converged or `ms` passed; true if converged.
     bool waitConverged(int ms);
 
-    /// File → Export Image while the view is active: path-traces the document's view at the
-    /// export size to the view's target sample count (worker thread, a progress dialog with
-    /// Cancel over `parent`) and writes that converged global image. False with `error` when
-    /// cancelled or the file cannot be written (nothing is written then).
+    /// The global export at the view's targets (paths per pixel, noise): ui::exportGlobalImage
+    /// with them — the document's view path traced at the export size on a worker thread, a
+    /// progress dialog with Cancel over `parent` — and writes that converged global image.
+    /// A failure when cancelled or the file cannot be written (nothing is written then).
     Outcome<> exportConverged(const ExportSettings &settings, QWidget *parent) const;
 
     QSize sizeHint() const override { return {480, 360}; }
