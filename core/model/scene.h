@@ -64,7 +64,7 @@ struct Light
         Vec3 point {0.0, 0.0, 0.0};
         bool operator==(const LookAt &) const = default;
     };
-    std::optional<LookAt> lookAt;
+    std::optional<LookAt> lookAt {};
     bool operator==(const Light &) const = default;
 };
 
@@ -167,7 +167,7 @@ struct Scene
     Illumination illumination;             ///< CONTRACT §5 (optional)
     std::vector<Light> lights;
     std::vector<Object> objects;
-    std::vector<SavedView> views;  ///< optional "views": the editor's saved cameras
+    std::vector<SavedView> views {};  ///< optional "views": the editor's saved cameras
     bool operator==(const Scene &) const = default;
 };
 

@@ -2,7 +2,9 @@
 // The "Scene" dock: reflection model (Phong r·v / Blinn-Phong n·h) and interpolation (flat,
 // Gouraud, Phong) — scene data, undoable; the term view (combined / ambient / diffuse /
 // specular) — a view option of the viewport, not saved and not undone; output encoding;
-// background colour; the camera's eye, target, up and field of view, the six axis views,
+// background colour; illumination (CONTRACT §5: the local or global model, bounces B and
+// the environment's radiance, as a swatch and an r, g, b float field); the camera's eye,
+// target, up and field of view, the six axis views,
 // frame all and reset.
 #include "core/model/meshset.h"
 #include "core/model/scene.h"
@@ -18,6 +20,7 @@ class QPushButton;
 namespace ui {
 
 class ColorButton;
+class ColorField;
 class Document;
 class NumberSlider;
 class NumberSpinBox;
@@ -43,6 +46,10 @@ public:
     QComboBox *encodingControl() const { return m_encoding; }
     ColorButton *backgroundControl() const { return m_background; }
     NumberSlider *fovControl() const { return m_fov; }
+    QComboBox *illuminationModelControl() const { return m_model; }
+    NumberSlider *bouncesControl() const { return m_bounces; }
+    ColorButton *environmentControl() const { return m_environment; }
+    ColorField *environmentFieldControl() const { return m_environmentField; }
     QPushButton *frameAllButton() const { return m_frameAll; }
     QPushButton *resetCameraButton() const { return m_resetCamera; }
     /// The camera's vectors: row 0 eye, 1 target, 2 up; column x, y, z.
@@ -69,6 +76,10 @@ private:
     QComboBox *m_encoding;
     ColorButton *m_background;
     NumberSlider *m_fov;
+    QComboBox *m_model;
+    NumberSlider *m_bounces;
+    ColorButton *m_environment;
+    ColorField *m_environmentField;
     QPushButton *m_frameAll;
     QPushButton *m_resetCamera;
     std::array<std::array<NumberSpinBox *, 3>, 3> m_cameraFields {};
