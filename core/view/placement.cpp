@@ -142,22 +142,33 @@ Vec3 besideOthers(const Scene &scene, const MeshList &meshes, const Box &box, st
     return candidates[0] - centre;  // nothing fits on the floor: to the right all the same
 }
 
-bool outsideObjects(const Scene &scene, const MeshList &meshes, const Vec3 &p, double margin)
+Obstacles::Obstacles(const Scene &scene, const MeshList &meshes)
 {
     const std::optional<size_t> floor = floorObject(scene, meshes);
     for (size_t i = 0; i < scene.objects.size(); ++i) {
         const std::optional<Box> b = objectWorldBox(scene.objects[i], meshAt(meshes, i));
         if (!b)
             continue;
-        if (floor && i == *floor) {
-            if (!(p.y > b->hi.y + margin))
-                return false;
-            continue;
-        }
-        if (glm::all(glm::greaterThan(p, b->lo - margin)) && glm::all(glm::lessThan(p, b->hi + margin)))
-            return false;
+        if (floor && i == *floor)
+            m_floorTop = b->hi.y;
+        else
+            m_boxes.push_back(*b);
     }
+}
+
+bool Obstacles::outside(const Vec3 &p, double margin) const
+{
+    if (m_floorTop && !(p.y > *m_floorTop + margin))
+        return false;
+    for (const Box &b : m_boxes)
+        if (glm::all(glm::greaterThan(p, b.lo - margin)) && glm::all(glm::lessThan(p, b.hi + margin)))
+            return false;
     return true;
+}
+
+bool outsideObjects(const Scene &scene, const MeshList &meshes, const Vec3 &p, double margin)
+{
+    return Obstacles(scene, meshes).outside(p, margin);
 }
 
 std::optional<Vec3> lookAtTarget(const Light &light, const Scene &scene, const MeshList &meshes)

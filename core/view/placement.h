@@ -13,6 +13,7 @@
 #include "core/view/scenebounds.h"
 
 #include <optional>
+#include <vector>
 
 namespace core {
 
@@ -37,8 +38,22 @@ SceneSphere placementSubject(const Scene &scene, const MeshList &meshes, int sel
 Vec3 besideOthers(const Scene &scene, const MeshList &meshes, const Box &box,
                   std::optional<size_t> skip = std::nullopt);
 
-/// Whether world point `p` lies outside every object's world box grown by `margin`, and above
-/// the floor's top by `margin` when there is a floor.
+/// The objects' world boxes and the floor's top, found once for many points (a new light's
+/// candidate places).
+class Obstacles
+{
+public:
+    Obstacles(const Scene &scene, const MeshList &meshes);
+    /// Whether `p` lies outside every object's world box grown by `margin`, and above the
+    /// floor's top by `margin` when there is a floor.
+    bool outside(const Vec3 &p, double margin) const;
+
+private:
+    std::vector<Box> m_boxes;  ///< every object's but the floor's
+    std::optional<double> m_floorTop;
+};
+
+/// Obstacles(scene, meshes).outside(p, margin), for one point.
 bool outsideObjects(const Scene &scene, const MeshList &meshes, const Vec3 &p, double margin);
 
 /// The point light `light`'s lookAt names: the centre of the world box of the first object

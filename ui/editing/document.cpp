@@ -67,19 +67,6 @@ private:
 
 namespace {
 
-/// `base` if no object of `scene` has that name, else "base 2", "base 3", … the first free one.
-std::string uniqueObjectName(const core::Scene &scene, const std::string &base)
-{
-    const auto taken = [&](const std::string &name) {
-        return std::any_of(scene.objects.begin(), scene.objects.end(),
-                           [&](const core::Object &o) { return o.name == name; });
-    };
-    std::string candidate = base;
-    for (int n = 2; taken(candidate); ++n)
-        candidate = base + " " + std::to_string(n);
-    return candidate;
-}
-
 std::string typeName(core::LightType type)
 {
     return std::string(core::lightTypeInfo(type).name);
@@ -301,7 +288,8 @@ bool Document::isSharedMaterialName(const std::string &name) const
 
 std::string Document::editedMaterialName(const std::string &name) const
 {
-    return isSharedMaterialName(name) ? tr("%1 (edited)").arg(QString::fromStdString(name)).toStdString() : name;
+    return isSharedMaterialName(name) ? tr("%1 (edited)").arg(QString::fromStdString(name)).toStdString()
+                                      : name;
 }
 
 bool Document::setLight(int index, const core::Light &light, const QString &mergeKey)
@@ -431,7 +419,7 @@ int Document::duplicateObject(int index)
     if (!inRange(index, m_scene.objects.size()))
         return -1;
     core::Object copy = m_scene.objects[size_t(index)];
-    copy.name = uniqueObjectName(m_scene, copy.name + " copy");
+    copy.name = uniqueName(m_scene.objects, copy.name + " copy");
     // The copy stands beside the others (core::besideOthers), so it is seen and can be picked.
     const core::Mesh *mesh = core::meshAt(objectMeshes(), size_t(index));
     if (const std::optional<core::Box> box = core::objectWorldBox(copy, mesh))
@@ -531,7 +519,8 @@ bool Document::setIllumination(const core::Illumination &illumination, const QSt
 {
     core::Scene after = m_scene;
     after.illumination = illumination;
-    return pushEdit(tr("Illumination"), mergeKey.isEmpty() ? QStringLiteral("illumination") : mergeKey, after);
+    return pushEdit(tr("Illumination"), mergeKey.isEmpty() ? QStringLiteral("illumination") : mergeKey,
+                    after);
 }
 
 }  // namespace ui

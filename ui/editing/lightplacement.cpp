@@ -70,6 +70,7 @@ core::Light placeNewLight(core::Light light, const core::Scene &scene, const cor
         distance = std::max(distance, 1.6 * r / t);  // the lit patch a little wider than the subject
     }
     const double margin = 0.1 * r + light.radius;
+    const core::Obstacles obstacles(scene, meshes);  // the boxes, once for every candidate
     std::optional<glm::dvec3> chosen, inView;
     for (int pass = 0; pass < 2 && !chosen; ++pass) {
         for (int step = 0; step < 9 && !chosen; ++step) {
@@ -84,7 +85,7 @@ core::Light placeNewLight(core::Light light, const core::Scene &scene, const cor
                     continue;
                 if (!inView)
                     inView = p;
-                if (core::outsideObjects(scene, meshes, p, margin)) {
+                if (obstacles.outside(p, margin)) {
                     chosen = p;
                     break;
                 }
@@ -108,23 +109,6 @@ core::Light placeNewLight(core::Light light, const core::Scene &scene, const cor
         light.direction = glm::dot(aim, aim) > 0.0 ? glm::normalize(aim) : glm::dvec3(0.0, -1.0, 0.0);
     }
     return light;
-}
-
-std::string uniqueLightName(const core::Scene &scene, const std::string &base)
-{
-    const auto taken = [&](const std::string &name) {
-        for (const core::Light &l : scene.lights)
-            if (l.name == name)
-                return true;
-        return false;
-    };
-    if (!taken(base))
-        return base;
-    for (int n = 2;; ++n) {
-        const std::string candidate = base + " " + std::to_string(n);
-        if (!taken(candidate))
-            return candidate;
-    }
 }
 
 }  // namespace ui

@@ -25,8 +25,26 @@ bool isPlaced(core::LightType type);
 /// selected object (−1: none).
 core::Light placeNewLight(core::Light light, const core::Scene &scene, const core::MeshList &meshes,
                           int ordinal, int selected = -1);
-/// `base` if no light of `scene` has that name, else "base 2", "base 3", … the first free one.
-std::string uniqueLightName(const core::Scene &scene, const std::string &base);
+/// `base` if no item (a light or an object) has that name, else "base 2", "base 3", … the
+/// first free one.
+template<typename Named>
+std::string uniqueName(const std::vector<Named> &items, const std::string &base)
+{
+    const auto taken = [&](const std::string &name) {
+        for (const Named &item : items)
+            if (item.name == name)
+                return true;
+        return false;
+    };
+    std::string candidate = base;
+    for (int n = 2; taken(candidate); ++n)
+        candidate = base + " " + std::to_string(n);
+    return candidate;
+}
+inline std::string uniqueLightName(const core::Scene &scene, const std::string &base)
+{
+    return uniqueName(scene.lights, base);
+}
 /// True when world point `p` projects inside `fraction` of the camera's view (aspect 4:3) and
 /// lies in front of the eye.
 bool insideView(const core::Camera &camera, const glm::dvec3 &p, double fraction = 0.8);
