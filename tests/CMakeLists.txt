@@ -46,7 +46,7 @@ if(PHONG_BUILD_UI)
   set(PHONG_GL_TEST_ENV "HOME=${PHONG_TEST_HOME}")
   # Set-up every GL test shares (main with the Qt application, offscreen context, fixture).
   add_library(phong_gltest_support STATIC gl/support/gltestsupport.cpp)
-  target_link_libraries(phong_gltest_support PUBLIC phong_ui GTest::gtest)
+  target_link_libraries(phong_gltest_support PUBLIC phong_ui Qt6::Test GTest::gtest)
   file(GLOB GL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gl/*_test.cpp)
   foreach(src IN LISTS GL_TESTS)
     get_filename_component(name ${src} NAME_WE)

@@ -3,6 +3,8 @@
 // (one undo step), models on the worker thread (load, bad file, cancel, size cap), image export
 // (size, transparency, scene JSON in the PNG) and drag and drop. Needs a display (Xvfb).
 // Every box goes through ui::setDialogHook, which answers it and records what it said.
+#include "support/gltestsupport.h"
+
 #include "core/io/presetio.h"
 #include "core/io/sceneio.h"
 #include "ui/editing/dialogs.h"
@@ -754,7 +756,8 @@ TEST_F(Files, theViewportKeepsItsObjectsWhileTheExportDialogIsOpen)
     showAndWaitForGl(window);
     auto *surface = window.viewport()->findChild<QOpenGLWidget *>();
     ASSERT_NE(surface, nullptr);
-    QTest::qWait(300);
+    // The default scene's soft shadow accumulates over many frames: compare once it is in.
+    ASSERT_NO_FATAL_FAILURE(gltest::settle(*window.viewport()));
     const QImage before = surface->grabFramebuffer();
     const auto differing = [&](const QImage &a) {
         int n = 0;

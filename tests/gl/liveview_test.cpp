@@ -69,30 +69,6 @@ core::Scene ballOnFloor(core::LightType type, double size)
     return s;
 }
 
-/// Shows `view`, then waits until it is still: GL up, no compile pending, the baked programs
-/// in use or the progressive passes all in, and no frame drawn for a while after that.
-void settle(ui::Viewport &view)
-{
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view, 20000));
-    const QDeadlineTimer deadline(60000);
-    while (!view.glInitializeAttempted() && !deadline.hasExpired())
-        QApplication::processEvents(QEventLoop::AllEvents, 20);
-    ASSERT_TRUE(view.glReady()) << view.glError().toStdString();
-    const auto still = [&view] {
-        const ui::GlRenderer &r = view.renderer();
-        const bool converged = r.progressivePasses() > 0 && !r.progressivePending();
-        return r.pendingBackgroundCompiles() == 0 && (view.bakedAndSettled() || converged);
-    };
-    int quiet = 0;  // frames of 20 ms in a row with no paint and still
-    while (quiet < 15 && !deadline.hasExpired()) {
-        const int painted = view.paintCount();
-        QApplication::processEvents(QEventLoop::AllEvents, 20);
-        QTest::qWait(20);
-        quiet = still() && view.paintCount() == painted ? quiet + 1 : 0;
-    }
-    ASSERT_EQ(quiet, 15) << "the view did not settle";
-}
-
 struct Difference
 {
     int worst = 0;      ///< largest channel difference, 8-bit steps
@@ -167,7 +143,7 @@ void expectShownIsExported(ui::ViewportHost host)
             c.setUp(view);
         view.resize(320, 240);
         view.show();
-        ASSERT_NO_FATAL_FAILURE(settle(view));
+        ASSERT_NO_FATAL_FAILURE(gltest::settle(view));
         const QImage shown = view.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
         ASSERT_EQ(shown.size(), QSize(320, 240));
         const ui::Outcome<core::Image> exported = view.renderToImage(320, 240, 1);
@@ -206,13 +182,13 @@ TEST(LiveView, aHardShadowIsDarkUnderTheBallInTheShownFrameOfBothHosts)
             ui::Viewport view(&document, nullptr, host);
             view.resize(320, 240);
             view.show();
-            ASSERT_NO_FATAL_FAILURE(settle(view));
+            ASSERT_NO_FATAL_FAILURE(gltest::settle(view));
             ASSERT_TRUE(view.renderer().lastSceneKey().shadows);
             EXPECT_GT(view.renderer().lastBakedDraws(), 0);  // the background-built program drew
             const QImage shown = view.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
             scene.lights[1].shadows = false;
             document.setScene(scene);
-            ASSERT_NO_FATAL_FAILURE(settle(view));
+            ASSERT_NO_FATAL_FAILURE(gltest::settle(view));
             const QImage unshadowed = view.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
             // The floor in the ball's shadow: pixels of the open floor (lit without shadows, far
             // from red) that the shadow makes less than half as bright.

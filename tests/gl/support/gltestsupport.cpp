@@ -1,8 +1,11 @@
 #include "gltestsupport.h"
 
 #include "ui/gl/offscreencontext.h"
+#include "ui/widgets/viewport.h"
 
 #include <QApplication>
+#include <QDeadlineTimer>
+#include <QTest>
 #include <QGuiApplication>
 
 #include <cstdio>
@@ -65,6 +68,28 @@ void RendererTest::TearDown()
 {
     m_renderer.releaseResources();
     g_context->doneCurrent();
+}
+
+void settle(ui::Viewport &view)
+{
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view, 20000));
+    const QDeadlineTimer deadline(60000);
+    while (!view.glInitializeAttempted() && !deadline.hasExpired())
+        QApplication::processEvents(QEventLoop::AllEvents, 20);
+    ASSERT_TRUE(view.glReady()) << view.glError().toStdString();
+    const auto still = [&view] {
+        const ui::GlRenderer &r = view.renderer();
+        const bool converged = r.progressivePasses() > 0 && !r.progressivePending();
+        return r.pendingBackgroundCompiles() == 0 && (view.bakedAndSettled() || converged);
+    };
+    int quiet = 0;  // frames of 20 ms in a row with no paint and still
+    while (quiet < 15 && !deadline.hasExpired()) {
+        const int painted = view.paintCount();
+        QApplication::processEvents(QEventLoop::AllEvents, 20);
+        QTest::qWait(20);
+        quiet = still() && view.paintCount() == painted ? quiet + 1 : 0;
+    }
+    ASSERT_EQ(quiet, 15) << "the view did not settle";
 }
 
 core::Light makeLight(core::LightType type, core::Color intensity)

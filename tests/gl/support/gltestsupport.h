@@ -9,6 +9,9 @@
 #include <gtest/gtest.h>
 
 class QOffscreenSurface;
+namespace ui {
+class Viewport;
+}
 class QOpenGLContext;
 
 namespace gltest {
@@ -39,6 +42,11 @@ protected:
     void TearDown() override;
     ui::GlRenderer m_renderer;
 };
+
+/// Waits (bounded) until `view`, shown, is still: GL up, no compile pending, the baked programs
+/// in use or the progressive passes all in, and no frame drawn for 300 ms after that. A
+/// failed assertion when it does not settle within a minute.
+void settle(ui::Viewport &view);
 
 /// A light of the given type and intensity, every other field at its default.
 core::Light makeLight(core::LightType type, core::Color intensity);
