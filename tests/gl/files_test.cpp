@@ -645,7 +645,11 @@ TEST_F(Files, exportMtlWritesTheSelectedObjectsMaterialNotALibraryRowLeftSelecte
         auto *picker = qobject_cast<QFileDialog *>(modal);
         ASSERT_NE(picker, nullptr);
         suggested = picker->selectedFiles().value(0);
-        picker->selectFile(file);
+        // Typed into the name box, as a user does: QFileDialog::selectFile leaves that box
+        // alone once it has the focus, which happens sooner or later after the dialog shows.
+        auto *name = picker->findChild<QLineEdit *>(QStringLiteral("fileNameEdit"));
+        ASSERT_NE(name, nullptr);
+        name->setText(file);
         static_cast<QDialog *>(picker)->accept();  // QFileDialog::accept, as the Save button
     });
     QAction *exportMtl = actionNamed(presets, QStringLiteral("Export MTL…"));
