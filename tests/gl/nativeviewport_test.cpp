@@ -39,18 +39,6 @@ struct ShownView
     ui::Viewport view;
 };
 
-void settle(ui::Viewport &view)
-{
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view, 20000));
-    const QDeadlineTimer deadline(20000);
-    while (!view.glInitializeAttempted() && !deadline.hasExpired())
-        QApplication::processEvents(QEventLoop::AllEvents, 20);
-    ASSERT_TRUE(view.glReady()) << view.glError().toStdString();
-    while (!view.bakedAndSettled() && !deadline.hasExpired())
-        QApplication::processEvents(QEventLoop::AllEvents, 20);
-    ASSERT_TRUE(view.bakedAndSettled());
-}
-
 /// A left drag in the view through the window its input arrives at (as the platform sends it).
 void orbitDrag(ui::Viewport &view, QPoint from, QPoint by, int steps)
 {
@@ -80,8 +68,8 @@ TEST(NativeViewport, drawsTheSamePictureAsTheWidgetHostForTheSameScene)
 {
     ShownView widget(ui::ViewportHost::Widget);
     ShownView native(ui::ViewportHost::Native);
-    ASSERT_NO_FATAL_FAILURE(settle(widget.view));
-    ASSERT_NO_FATAL_FAILURE(settle(native.view));
+    ASSERT_NO_FATAL_FAILURE(gltest::settle(widget.view));
+    ASSERT_NO_FATAL_FAILURE(gltest::settle(native.view));
     EXPECT_EQ(native.view.host(), ui::ViewportHost::Native);
     const QImage a = widget.view.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
     const QImage b = native.view.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
@@ -105,8 +93,8 @@ TEST(NativeViewport, anOrbitDragTurnsTheCameraExactlyAsInTheWidgetHost)
 {
     ShownView widget(ui::ViewportHost::Widget);
     ShownView native(ui::ViewportHost::Native);
-    ASSERT_NO_FATAL_FAILURE(settle(widget.view));
-    ASSERT_NO_FATAL_FAILURE(settle(native.view));
+    ASSERT_NO_FATAL_FAILURE(gltest::settle(widget.view));
+    ASSERT_NO_FATAL_FAILURE(gltest::settle(native.view));
     const core::Camera before = widget.document.scene().camera;
     ASSERT_EQ(native.document.scene().camera, before);
     // From the left of the sphere, clear of the handles of the selected ball.
@@ -123,8 +111,8 @@ TEST(NativeViewport, aWheelNotchZoomsAsInTheWidgetHost)
 {
     ShownView widget(ui::ViewportHost::Widget);
     ShownView native(ui::ViewportHost::Native);
-    ASSERT_NO_FATAL_FAILURE(settle(widget.view));
-    ASSERT_NO_FATAL_FAILURE(settle(native.view));
+    ASSERT_NO_FATAL_FAILURE(gltest::settle(widget.view));
+    ASSERT_NO_FATAL_FAILURE(gltest::settle(native.view));
     for (ShownView *v : {&widget, &native}) {
         QPointF at;
         QWindow *window = v->view.inputWindow(QPointF(160, 120), at);
