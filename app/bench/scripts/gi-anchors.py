@@ -1,19 +1,14 @@
 #!/usr/bin/env python3
-"""gi-anchors.py BUILD_DIR — the peer anchors of issue 13 (docs/performance.md, "Peer anchors:
-Blender Cycles and POV-Ray radiosity"), run by `make bench`.
-
-Scene: app/bench/configs/cornell-box.json (CONTRACT §5, 4 bounces, sphere lamp R = 0.12), translated by
-app/bench/scripts/peerscenes.py for Blender 3.4 Cycles (CPU) and POV-Ray 3.7 (radiosity). Each renderer
-is measured against ITS OWN converged image: the time it takes to reach a given RMSE of the
-linear radiance. Ours: phong-gi-tradeoff --render N (N paths per pixel); Cycles: N samples per
-pixel; POV-Ray: a ladder of radiosity quality levels (it is not a sampler: see the docs).
-Times are each renderer's in-process render time (ours: building the tracer to the last pass;
-Cycles: bpy.ops.render.render, i.e. sync, BVH and render; POV-Ray: its whole process, parse to
-file, start-up < 0.1 s). The timed runs are interleaved (the order alternates per round).
-
-Environment: ROUNDS (3), SIZE (160x120), LADDER ("4 8 16 32 64", paths/samples per pixel),
-REF (1024, paths/samples of the converged images), POV_LEVELS ("1 2 3 4"), WORK (a temp dir).
-Prints the tables and one line per target. Exit 2 if a tool is missing.
+"""gi-anchors.py BUILD_DIR — global illumination against Blender Cycles and POV-Ray radiosity
+at equal error (docs/performance.md, "Peer anchors"), run by `make bench`. Per scene of SCENES
+(app/bench/configs/NAME.json, translated by peerscenes.py) each renderer is measured against
+its own converged image: ours (phong-gi-tradeoff --render N paths per pixel), Cycles (N samples,
+CPU) and POV-Ray (a ladder of radiosity levels, not a sampler). Prints the converged agreement
+with ours (mean ratio, RMSE), a table of time and RMSE per setting, and the time each needs to a
+common RMSE, as wall and as CPU time (user + sys; the figure to trust on a shared machine).
+Timed: ours and POV-Ray the whole process; Cycles bpy.ops.render.render (sync, BVH, render).
+Environment: SCENES ("cornell-box mirror-room open-scene"), ROUNDS (3), SIZE (160x120), LADDER
+("4 8 16 32 64"), REF (1024), POV_LEVELS ("1 2 3 4"), WORK (a temp dir). Exit 2: a tool missing.
 """
 import math
 import os
@@ -27,6 +22,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import peerscenes as ps  # noqa: E402
+import resource  # noqa: E402
 
 # POV-Ray radiosity quality levels: count, error_bound, pretrace_end, nearest_count, and the
 # area_light grid (n × n, circular, oriented, jittered) that stands for the sphere lamp.
@@ -44,21 +40,24 @@ POV_AA = ["+A0.0", "+AM1", "+R3", "-J"]
 
 
 def run(cmd, nice=False):
+    """(stdout, wall seconds, CPU seconds of the process and its threads)"""
     if nice:
         cmd = ["nice", "-n", "10"] + cmd
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
     p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     wall = time.perf_counter() - t
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     if p.returncode != 0:
         sys.exit(f"gi-anchors: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr[-2000:]}")
-    return p.stdout, wall
+    return p.stdout, wall, r1.ru_utime - r0.ru_utime + r1.ru_stime - r0.ru_stime
 
 
-def seconds_of(stdout):
+def seconds_of(stdout, key="seconds"):
     for line in stdout.splitlines():
-        if line.startswith("seconds "):
+        if line.startswith(key + " "):
             return float(line.split()[1])
-    sys.exit("gi-anchors: no 'seconds' line in:\n" + stdout[-2000:])
+    sys.exit(f"gi-anchors: no '{key}' line in:\n" + stdout[-2000:])
 
 
 class Ours:
@@ -69,43 +68,44 @@ class Ours:
         self.scene, self.size, self.work = scene_path, f"{w}x{h}", work
 
     def render(self, n, seed, out, nice=False):
-        o, _ = run([self.exe, self.scene, "--size", self.size, "--render", str(n), "--seed", str(seed),
-                    "--pfm", out], nice)
-        return seconds_of(o)
+        o, _, cpu = run([self.exe, self.scene, "--size", self.size, "--render", str(n), "--seed", str(seed),
+                         "--pfm", out], nice)
+        return seconds_of(o), cpu
 
 
 class Cycles:
     name = "Cycles"
 
-    def __init__(self, scene, w, h, work):
-        self.script = os.path.join(work, "cornell-box-cycles.py")
+    def __init__(self, scene, tag, w, h, work, meshes):
+        self.script = os.path.join(work, f"{tag}-cycles.py")
         with open(self.script, "w") as f:
-            f.write(ps.blender_script(scene, w, h, "app/bench/configs/cornell-box.json"))
+            f.write(ps.blender_script(scene, w, h, f"app/bench/configs/{tag}.json", meshes=meshes))
 
     def render(self, n, seed, out, nice=False):
-        o, _ = run(["blender", "-b", "--factory-startup", "--python", self.script, "--", str(n), str(seed), out], nice)
-        return seconds_of(o)
+        o, _, _ = run(["blender", "-b", "--factory-startup", "--python", self.script, "--", str(n), str(seed), out],
+                      nice)
+        return seconds_of(o), seconds_of(o, "cpu_seconds")
 
 
 class Pov:
     name = "POV-Ray"
 
-    def __init__(self, scene, w, h, work):
-        self.scene, self.w, self.h, self.work = scene, w, h, work
+    def __init__(self, scene, tag, w, h, work, meshes):
+        self.scene, self.tag, self.w, self.h, self.work, self.meshes = scene, tag, w, h, work, meshes
 
     def render(self, level, out, nice=False):
         q = dict(POV_LEVELS[level])
         area = q.pop("area")
-        src = os.path.join(self.work, f"cornell-box-pov-{level}.pov")
+        src = os.path.join(self.work, f"{self.tag}-pov-{level}.pov")
         with open(src, "w") as f:
-            f.write(ps.pov_scene(self.scene, self.w, self.h, area_n=area, radiosity=q))
+            f.write(ps.pov_scene(self.scene, self.w, self.h, area_n=area, radiosity=q, meshes=self.meshes))
         ppm = out + ".ppm"
-        _, wall = run(["povray", "+I" + src, "+O" + ppm, "+FP16", f"+W{self.w}", f"+H{self.h}", "-D", "-V",
-                       "File_Gamma=1.0"] + POV_AA, nice)
+        _, wall, cpu = run(["povray", "+I" + src, "+O" + ppm, "+FP16", f"+W{self.w}", f"+H{self.h}", "-D", "-V",
+                            "File_Gamma=1.0"] + POV_AA, nice)
         w, h, rgb = ps.read_ppm(ppm)
         os.remove(ppm)
         ps.write_pfm(out, w, h, rgb)
-        return wall
+        return wall, cpu
 
 
 def time_at(points, target):
@@ -123,110 +123,133 @@ def time_at(points, target):
     return math.exp(math.log(t0) + u * (math.log(t1) - math.log(t0))), True
 
 
+def load():
+    return open("/proc/loadavg").read().split()[:3]
+
+
+def anchor(build, tag, cfg):
+    """One scene: converged agreement, the timed ladder, the time to a common RMSE."""
+    w, h, rounds, ladder, ref_n, levels, work = cfg
+    scene_path = os.path.join(HERE, "..", "configs", tag + ".json")
+    scene = ps.load_scene(scene_path)
+    meshes = ps.PeerMeshes(work)
+    ours = Ours(build, scene_path, w, h, work)
+    cy, pov = Cycles(scene, tag, w, h, work, meshes), Pov(scene, tag, w, h, work, meshes)
+    print(f"\n== {tag}: {w}x{h}, {scene['illumination']['bounces']} bounces; {rounds} rounds; ladder {ladder}; "
+          f"references {ref_n} per pixel; POV-Ray levels {levels}; load {load()}")
+
+    # The converged images (niced: they are long), each renderer its own.
+    refs = {}
+    for r, args in ((ours, (ref_n, 1000)), (cy, (ref_n, 1000))):
+        path = os.path.join(work, f"{tag}-ref-{r.name}.pfm")
+        t, c = r.render(*args, path, nice=True)
+        refs[r.name] = ps.read_pfm(path)[2]
+        print(f"reference {r.name}: {ref_n} per pixel, {t:.1f} s wall, {c:.1f} s CPU")
+    path = os.path.join(work, f"{tag}-ref-pov.pfm")
+    t, c = pov.render("ref", path, nice=True)
+    refs[pov.name] = ps.read_pfm(path)[2]
+    print(f"reference POV-Ray: level ref {POV_LEVELS['ref']}, {t:.1f} s wall, {c:.1f} s CPU")
+    mo = ps.mean(refs["ours"])
+    # Below the top quarter too: in the boxes, the ceiling round the lamp is where a sphere
+    # light lit from its centre (CONTRACT §4) and Cycles' disc or POV-Ray's grid differ most.
+    low = slice(3 * w * (h // 4), None)
+    agreement = {}
+    for other in ("Cycles", "POV-Ray"):
+        e = ps.rmse(refs[other], refs["ours"])
+        el = ps.rmse(refs[other][low], refs["ours"][low])
+        agreement[other] = (ps.mean(refs[other]) / mo, e)
+        print(f"converged {other} vs converged ours: mean ratio {agreement[other][0]:.4f}, "
+              f"RMSE {e:.4g} ({100 * e / mo:.2f} % of our mean {mo:.4g}); below the top quarter: mean ratio "
+              f"{ps.mean(refs[other][low]) / ps.mean(refs['ours'][low]):.4f}, RMSE {el:.4g}")
+
+    # Timed, interleaved. T: wall, C: CPU, E: RMSE against the renderer's own converged image.
+    T, C, E = ({(n, k): [] for n in ("ours", "Cycles") for k in ladder} for _ in range(3))
+    TP, CP, EP = {k: [] for k in levels}, {k: [] for k in levels}, {}
+    for rd in range(rounds):
+        order = [ours, cy] if rd % 2 == 0 else [cy, ours]
+        for k in ladder:
+            for r in order:
+                out = os.path.join(work, f"{tag}-{r.name}-{k}.pfm")
+                t, c = r.render(k, rd + 1, out)
+                T[(r.name, k)].append(t)
+                C[(r.name, k)].append(c)
+                E[(r.name, k)].append(ps.rmse(ps.read_pfm(out)[2], refs[r.name]))
+        for k in levels:
+            out = os.path.join(work, f"{tag}-pov-{k}.pfm")
+            t, c = pov.render(k, out)
+            TP[k].append(t)
+            CP[k].append(c)
+            EP[k] = ps.rmse(ps.read_pfm(out)[2], refs[pov.name])  # POV-Ray is deterministic
+        print(f"round {rd + 1} done; load {load()}", flush=True)
+
+    wall, cpu = {}, {}
+    med = statistics.median
+    print("\n| renderer | per pixel | median wall (s) | spread (s) | median CPU (s) | median RMSE vs its own converged |")
+    print("| --- | ---: | ---: | ---: | ---: | ---: |")
+    for name in ("ours", "Cycles"):
+        wall[name], cpu[name] = [], []
+        for k in ladder:
+            t, c, e = med(T[(name, k)]), med(C[(name, k)]), med(E[(name, k)])
+            wall[name].append((e, t))
+            cpu[name].append((e, c))
+            print(f"| {name} | {k} | {t:.3f} | {min(T[(name, k)]):.3f}–{max(T[(name, k)]):.3f} | {c:.3f} | {e:.4g} |")
+    wall["POV-Ray"], cpu["POV-Ray"] = [], []
+    for k in levels:
+        wall["POV-Ray"].append((EP[k], med(TP[k])))
+        cpu["POV-Ray"].append((EP[k], med(CP[k])))
+        q = POV_LEVELS[k]
+        print(f"| POV-Ray | level {k} (count {q['count']}, error_bound {q['error_bound']}, area {q['area']}²) "
+              f"| {med(TP[k]):.3f} | {min(TP[k]):.3f}–{max(TP[k]):.3f} | {med(CP[k]):.3f} | {EP[k]:.4g} |")
+
+    # The common RMSE: the geometric middle of the range both ours and Cycles reach.
+    lo = max(min(e for e, _ in wall["ours"]), min(e for e, _ in wall["Cycles"]))
+    hi = min(max(e for e, _ in wall["ours"]), max(e for e, _ in wall["Cycles"]))
+    target = math.sqrt(lo * hi) if lo <= hi else lo
+    print(f"\ncommon RMSE {target:.4g} ({100 * target / mo:.2f} % of the mean radiance)")
+    at = {}
+    for name in ("ours", "Cycles", "POV-Ray"):
+        (tw, xw), (tc, xc) = time_at(wall[name], target), time_at(cpu[name], target)
+        at[name] = (tw, tc)
+        print(f"time to it: {name} {tw:.3f} s wall, {tc:.3f} s CPU{' (extrapolated)' if xw or xc else ''}")
+    rw, rc = at["ours"][0] / at["Cycles"][0], at["ours"][1] / at["Cycles"][1]
+    print(f"ours / Cycles = {rw:.3f} wall, {rc:.3f} CPU")
+    # The ratio depends on the RMSE asked for (Cycles pays a fixed sync/BVH time): both ends.
+    for e in (lo, hi):
+        a, xa = time_at(cpu["ours"], e)
+        b, xb = time_at(cpu["Cycles"], e)
+        print(f"  at RMSE {e:.4g}: ours {a:.3f} s CPU, Cycles {b:.3f} s CPU, ours / Cycles = {a / b:.3f}"
+              f"{' (extrapolated)' if xa or xb else ''}")
+    print(f"ours / POV-Ray radiosity = {at['ours'][1] / at['POV-Ray'][1]:.3f} CPU (a reference point)")
+    return agreement, target / mo, at
+
+
 def main():
     if len(sys.argv) < 2 or sys.argv[1] in ("-h", "--help"):
         print(__doc__)
         return 0 if len(sys.argv) >= 2 else 2
     build = os.path.abspath(sys.argv[1])
-    for tool in ("blender", "povray"):
+    for tool in ("blender", "povray", "assimp"):
         if shutil.which(tool) is None:
-            print(f"gi-anchors: {tool} not found (Debian packages blender and povray: make bench installs them)",
-                  file=sys.stderr)
+            print(f"gi-anchors: {tool} not found (Debian packages blender, povray, assimp-utils: make bench "
+                  "installs them)", file=sys.stderr)
             return 2
-    rounds = int(os.environ.get("ROUNDS", "3"))
     w, h = (int(x) for x in os.environ.get("SIZE", "160x120").split("x"))
-    ladder = [int(x) for x in os.environ.get("LADDER", "4 8 16 32 64").split()]
-    ref_n = int(os.environ.get("REF", "1024"))
-    levels = [int(x) for x in os.environ.get("POV_LEVELS", "1 2 3 4").split()]
-    scene_path = os.path.join(HERE, "..", "configs", "cornell-box.json")
-    scene = ps.load_scene(scene_path)
     work = os.environ.get("WORK") or tempfile.mkdtemp(prefix="gi-anchors.")
     os.makedirs(work, exist_ok=True)
-    ours, cy, pov = Ours(build, scene_path, w, h, work), Cycles(scene, w, h, work), Pov(scene, w, h, work)
-    print(f"== GI anchors: {os.path.basename(scene_path)}, {w}x{h}, {scene['illumination']['bounces']} bounces; "
-          f"{rounds} rounds; ladder {ladder}; references {ref_n} paths/samples per pixel; POV-Ray levels {levels}")
-    print(f"load: {open('/proc/loadavg').read().split()[:3]} at start; blender {subprocess.run(['blender', '--version'], capture_output=True, text=True).stdout.split(chr(10))[0]}")
-
-    # The converged images (niced: they are long), each renderer its own.
-    refs = {}
-    for r, args in ((ours, (ref_n, 1000)), (cy, (ref_n, 1000))):
-        path = os.path.join(work, f"ref-{r.name}.pfm")
-        t = r.render(*args, path, nice=True)
-        refs[r.name] = ps.read_pfm(path)[2]
-        print(f"reference {r.name}: {ref_n} per pixel, {t:.1f} s")
-    path = os.path.join(work, "ref-pov.pfm")
-    t = pov.render("ref", path, nice=True)
-    refs[pov.name] = ps.read_pfm(path)[2]
-    print(f"reference POV-Ray: level ref {POV_LEVELS['ref']}, {t:.1f} s")
-    mo = ps.mean(refs["ours"])
-    # Below the top quarter of the picture, i.e. without the ceiling round the lamp, where a
-    # sphere light lit from its centre (CONTRACT §4) and Cycles' disc or POV-Ray's oriented grid
-    # differ most (they are 0.15 from the ceiling, R = 0.12).
-    low = slice(3 * w * (h // 4), None)
-    for other in ("Cycles", "POV-Ray"):
-        e = ps.rmse(refs[other], refs["ours"])
-        el = ps.rmse(refs[other][low], refs["ours"][low])
-        print(f"converged {other} vs converged ours: mean ratio {ps.mean(refs[other]) / mo:.4f}, "
-              f"RMSE {e:.4g} ({100 * e / mo:.2f} % of our mean {mo:.4g}); below the top quarter: mean ratio "
-              f"{ps.mean(refs[other][low]) / ps.mean(refs['ours'][low]):.4f}, RMSE {el:.4g}")
-
-    # Timed, interleaved.
-    T = {(n, k): [] for n in ("ours", "Cycles") for k in ladder}
-    E = {(n, k): [] for n in ("ours", "Cycles") for k in ladder}
-    TP = {k: [] for k in levels}
-    EP = {}
-    for rd in range(rounds):
-        order = [ours, cy] if rd % 2 == 0 else [cy, ours]
-        for k in ladder:
-            for r in order:
-                out = os.path.join(work, f"{r.name}-{k}.pfm")
-                t = r.render(k, rd + 1, out)
-                e = ps.rmse(ps.read_pfm(out)[2], refs[r.name])
-                T[(r.name, k)].append(t)
-                E[(r.name, k)].append(e)
-        for k in levels:
-            out = os.path.join(work, f"pov-{k}.pfm")
-            TP[k].append(pov.render(k, out))
-            EP[k] = ps.rmse(ps.read_pfm(out)[2], refs[pov.name])  # POV-Ray is deterministic
-        print(f"round {rd + 1} done; load {open('/proc/loadavg').read().split()[:3]}", flush=True)
-
-    curves = {}
-    print("\n| renderer | per pixel | median time (s) | spread (s) | median RMSE vs its own converged |")
-    print("| --- | ---: | ---: | ---: | ---: |")
-    for name in ("ours", "Cycles"):
-        curves[name] = []
-        for k in ladder:
-            t, e = statistics.median(T[(name, k)]), statistics.median(E[(name, k)])
-            curves[name].append((e, t))
-            print(f"| {name} | {k} | {t:.3f} | {min(T[(name, k)]):.3f}–{max(T[(name, k)]):.3f} | {e:.4g} |")
-    curves["POV-Ray"] = []
-    for k in levels:
-        t = statistics.median(TP[k])
-        curves["POV-Ray"].append((EP[k], t))
-        q = POV_LEVELS[k]
-        print(f"| POV-Ray | level {k} (count {q['count']}, error_bound {q['error_bound']}, area {q['area']}²) "
-              f"| {t:.3f} | {min(TP[k]):.3f}–{max(TP[k]):.3f} | {EP[k]:.4g} |")
-
-    # The common RMSE: the geometric middle of the range both ours and Cycles reach.
-    lo = max(min(e for e, _ in curves["ours"]), min(e for e, _ in curves["Cycles"]))
-    hi = min(max(e for e, _ in curves["ours"]), max(e for e, _ in curves["Cycles"]))
-    target = math.sqrt(lo * hi) if lo <= hi else lo
-    print(f"\ncommon RMSE {target:.4g} ({100 * target / mo:.2f} % of the mean radiance)")
-    tt = {}
-    for name in ("ours", "Cycles", "POV-Ray"):
-        tt[name], ext = time_at(curves[name], target)
-        print(f"time to it: {name} {tt[name]:.3f} s{' (extrapolated)' if ext else ''}")
-    rc = tt["ours"] / tt["Cycles"]
-    print(f"ours / Cycles = {rc:.3f} (target <= 0.5: {'met' if rc <= 0.5 else 'NOT met'})")
-    # The ratio depends on the RMSE asked for (Cycles pays a fixed sync/BVH time, its samples
-    # converge a little faster): the same ratio at both ends of the common range.
-    for e in (lo, hi):
-        a, xa = time_at(curves["ours"], e)
-        b, xb = time_at(curves["Cycles"], e)
-        print(f"  at RMSE {e:.4g}: ours {a:.3f} s, Cycles {b:.3f} s, ours / Cycles = {a / b:.3f}"
-              f"{' (extrapolated)' if xa or xb else ''}")
-    print(f"ours / POV-Ray radiosity = {tt['ours'] / tt['POV-Ray']:.3f} (a reference point, no target)")
-    print(f"load: {open('/proc/loadavg').read().split()[:3]} at end; work files in {work}")
+    cfg = (w, h, int(os.environ.get("ROUNDS", "3")), [int(x) for x in os.environ.get("LADDER", "4 8 16 32 64").split()],
+           int(os.environ.get("REF", "1024")), [int(x) for x in os.environ.get("POV_LEVELS", "1 2 3 4").split()], work)
+    tags = os.environ.get("SCENES", "cornell-box mirror-room open-scene").split()
+    blender = subprocess.run(["blender", "--version"], capture_output=True, text=True).stdout.split("\n")[0]
+    print(f"== GI anchors: {tags}; {blender}; load {load()} at start")
+    rows = [(tag,) + anchor(build, tag, cfg) for tag in tags]
+    print("\n| scene | Cycles mean ratio | Cycles RMSE | POV-Ray mean ratio | POV-Ray RMSE "
+          "| common RMSE (% of mean) | ours CPU (s) | Cycles CPU (s) | ours / Cycles CPU | ours / Cycles wall |")
+    print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+    for tag, ag, rel, at in rows:
+        print(f"| {tag} | {ag['Cycles'][0]:.4f} | {ag['Cycles'][1]:.4g} | {ag['POV-Ray'][0]:.4f} | {ag['POV-Ray'][1]:.4g} "
+              f"| {100 * rel:.2f} | {at['ours'][1]:.3f} | {at['Cycles'][1]:.3f} | {at['ours'][1] / at['Cycles'][1]:.3f} "
+              f"| {at['ours'][0] / at['Cycles'][0]:.3f} |")
+    print(f"load: {load()} at end; work files in {work}")
     return 0
 
 

@@ -3,9 +3,10 @@ of docs/performance.md ("Peer anchors"), and the image files they exchange. Stan
 (any python3; the Blender side runs inside Blender's own Python).
 
   load_scene(path)          -> the scene as a dict, materials resolved, defaults filled in
-  blender_script(scene, W, H) -> a Blender Python script that builds the scene for Cycles;
+  PeerMeshes(work)          -> each {"file": …} model exported once through `assimp export`
+  blender_script(scene, W, H, meshes=…) -> a Blender Python script that builds the scene for Cycles;
                                run it as `blender -b --factory-startup --python S -- SAMPLES SEED OUT.pfm`
-  pov_scene(scene, W, H, ...) -> a POV-Ray 3.7 scene (area_light; radiosity when asked)
+  pov_scene(scene, W, H, ..., meshes=…) -> a POV-Ray 3.7 scene (area_light; radiosity when asked)
   read_pfm / write_pfm / read_png / read_ppm -> (W, H, list of floats rgb row-major top row first)
   rmse(a, b), mean(a)
 
@@ -22,12 +23,25 @@ Conventions (derived from CONTRACT §1, §4, §5; docs/performance.md "How the s
   that leaves every surface and is gathered by the others: an emission k_a ⊙ I (Cycles Emission,
   POV-Ray emission). k_s (a direct-light lobe only) has no Cycles counterpart and is left out
   there (POV-Ray's `phong` is the same lobe and keeps it).
+- Spot lights: Cycles, a point light whose strength is multiplied by f_spot (§1) built from
+  nodes on the light's own Texture Coordinate "Normal" (the direction from the lamp to the
+  shaded point, −l); POV-Ray, a spotlight with radius = falloff = cutoffDeg (a hard edge) and
+  tightness = exponent, which is max(cosγ, 0)^exponent there too. Directional lights: π I as a
+  Cycles sun of angle θ = angularDiameterDeg (irradiance, W/m²); POV-Ray, a parallel light, or
+  for θ > 0 a light 1e5 away with a circular area_light of that angular size.
+- Models: `assimp export` to OBJ with the steps our importer runs (pre-transformed vertices,
+  triangles, joined vertices; smooth normals made here where the file has none), then the same
+  positions, normals and triangles to both peers, under the object's M as for builtins.
+  See docs/performance.md ("How the scenes match") for what still differs.
 """
 
 import json
 import math
 import os
+import shutil
 import struct
+import subprocess
+import tempfile
 import zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -65,7 +79,11 @@ def load_scene(path):
     with open(path) as f:
         s = json.load(f)
     lib = None
+    folder = os.path.dirname(os.path.abspath(path))
     for k, o in enumerate(s.get("objects", [])):
+        g = o.get("geometry", {})
+        if "file" in g:  # CONTRACT §2: relative to the scene file's folder
+            g["path"] = os.path.normpath(os.path.join(folder, g["file"]))
         m = o.get("material")
         if isinstance(m, str):
             lib = lib or _library()
@@ -87,6 +105,9 @@ def load_scene(path):
         l["attenuation"] = _vec(l.get("attenuation", [1, 0, 0]))
         l.setdefault("radius", 0.0)
         l.setdefault("shadows", False)
+        l.setdefault("cutoffDeg", 180.0)
+        l.setdefault("exponent", 0.0)
+        l.setdefault("angularDiameterDeg", 0.0)
     ill = s.setdefault("illumination", {})
     ill.setdefault("model", "local")
     ill.setdefault("bounces", 4)
@@ -158,14 +179,140 @@ def _warn(msg):
         print("peerscenes: " + msg, file=sys.stderr)
 
 
+# ---------------------------------------------------------------- models
+
+def _smooth_normals(positions, triangles, crease_deg):
+    """Assimp's GenSmoothNormals on corners of their own, as our importer runs it, then joined:
+    each corner gets the normalised sum of the unit normals of the triangles at its position
+    within crease_deg of its own triangle's. -> (positions, normals, triangles)."""
+    limit = math.cos(math.radians(min(max(crease_deg, 0.0), 175.0)))
+    face, at = [], {}
+    for k, t in enumerate(triangles):
+        a, b, c = (positions[i] for i in t)
+        n = _cross(_sub(b, a), _sub(c, a))
+        ln = math.sqrt(sum(x * x for x in n))
+        face.append([x / ln for x in n] if ln > 0 else [0.0, 0.0, 0.0])
+        for i in t:
+            at.setdefault(tuple(positions[i]), []).append(k)
+    out_p, out_n, index, out_t = [], [], {}, []
+    for k, t in enumerate(triangles):
+        tri = []
+        for i in t:
+            s = [0.0, 0.0, 0.0]
+            for f in at[tuple(positions[i])]:
+                if sum(face[f][j] * face[k][j] for j in range(3)) >= limit:
+                    s = [s[j] + face[f][j] for j in range(3)]
+            ln = math.sqrt(sum(x * x for x in s)) or 1.0
+            n = [x / ln for x in s]
+            key = (tuple(positions[i]), tuple(round(x, 9) for x in n))
+            if key not in index:
+                index[key] = len(out_p)
+                out_p.append(list(positions[i]))
+                out_n.append(n)
+            tri.append(index[key])
+        out_t.append(tri)
+    return out_p, out_n, out_t
+
+
+def read_obj(path):
+    """(positions, normals, triangles) of an OBJ's `v`, `vn` and triangular `f` records, one
+    vertex per distinct (v, vn) pair; normals None when the file has none."""
+    v, vn, verts, index, tris = [], [], [], {}, []
+    with open(path) as f:
+        for line in f:
+            p = line.split()
+            if not p:
+                continue
+            if p[0] == "v":
+                v.append([float(x) for x in p[1:4]])
+            elif p[0] == "vn":
+                vn.append([float(x) for x in p[1:4]])
+            elif p[0] == "f" and len(p) == 4:
+                tri = []
+                for c in p[1:]:
+                    parts = c.split("/")
+                    key = (int(parts[0]), int(parts[2]) if len(parts) > 2 and parts[2] else 0)
+                    if key not in index:
+                        index[key] = len(verts)
+                        verts.append(key)
+                    tri.append(index[key])
+                if len(set(tri)) == 3:
+                    tris.append(tri)
+    positions = [v[a - 1 if a > 0 else a] for a, _ in verts]
+    if any(n == 0 for _, n in verts):
+        return positions, None, tris
+    return positions, [vn[n - 1 if n > 0 else n] for _, n in verts], tris
+
+
+class PeerMeshes:
+    """Each model file of a scene exported once through `assimp export` (Debian assimp-utils)
+    into WORK, and written there as JSON for the Blender script and as a POV-Ray mesh2 include."""
+
+    def __init__(self, work=None):
+        self.work = work or tempfile.mkdtemp(prefix="peerscenes.")
+        os.makedirs(self.work, exist_ok=True)
+        self.done = {}
+
+    def of(self, geometry):
+        """The exported model of a loaded scene's {"file": …} geometry."""
+        return self.get(geometry["path"], float(geometry.get("creaseAngleDeg", 30.0)))
+
+    def get(self, path, crease_deg=30.0):
+        """The exported model of PATH, normals made with crease_deg where the file has none."""
+        if (path, crease_deg) in self.done:
+            return self.done[(path, crease_deg)]
+        if shutil.which("assimp") is None:
+            raise SceneError("assimp not found (Debian package assimp-utils)")
+        k = len(self.done)
+        obj = os.path.join(self.work, f"mesh-{k}.obj")
+        # Our importer's steps (core/io/assimp): -ptv pre-transformed vertices, -tri, -jiv.
+        p = subprocess.run(["assimp", "export", path, obj, "-ptv", "-tri", "-jiv"],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        if p.returncode != 0 or not os.path.exists(obj):
+            raise SceneError(f"{path}: assimp export failed: {p.stdout.strip()[-300:]}")
+        positions, normals, tris = read_obj(obj)
+        if not tris:
+            raise SceneError(f"{path}: no triangles")
+        # Where the file has no normals, the command line's export makes them on the shared
+        # vertices (a PLY cube's corner keeps one face's normal); ours are made per corner.
+        dump = os.path.join(self.work, f"mesh-{k}.xml")
+        subprocess.run(["assimp", "dump", path, dump], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        with open(dump, errors="replace") as f:
+            has_normals = "<normals" in f.read().lower()
+        if normals is None or not has_normals:
+            positions, normals, tris = _smooth_normals(positions, tris, crease_deg)
+        base = os.path.join(self.work, f"mesh-{k}")
+        with open(base + ".json", "w") as f:
+            json.dump({"positions": positions, "normals": normals, "triangles": tris}, f)
+        name = f"PEER_MESH_{k}"
+        with open(base + ".inc", "w") as f:
+            f.write(f"#declare {name} = mesh2 {{\n vertex_vectors {{ {len(positions)},\n")
+            f.write(",\n".join(_pv(x) for x in positions))
+            f.write(f"\n }}\n normal_vectors {{ {len(normals)},\n")
+            f.write(",\n".join(_pv(x) for x in normals))
+            f.write(f"\n }}\n face_indices {{ {len(tris)},\n")
+            f.write(",\n".join("<%d, %d, %d>" % tuple(t) for t in tris))
+            f.write("\n }\n}\n")
+        self.done[(path, crease_deg)] = {"json": base + ".json", "inc": base + ".inc", "pov_name": name,
+                           "vertices": len(positions), "triangles": len(tris)}
+        return self.done[(path, crease_deg)]
+
+
+def _meshes_for(scene, meshes):
+    if meshes is None and any("path" in o["geometry"] for o in scene.get("objects", [])):
+        meshes = PeerMeshes()
+    return meshes
+
+
 # ---------------------------------------------------------------- Blender (Cycles)
 
 BLENDER_TEMPLATE = r'''# Generated by app/bench/scripts/peerscenes.py from {source}: do not edit.
 # blender -b --factory-startup --python THIS.py -- SAMPLES SEED OUT.pfm
-# Builds the scene for Cycles on the CPU, renders SAMPLES samples per pixel, prints
-# "seconds S" (bpy.ops.render.render only: sync, BVH, render) and writes the linear radiance as PFM.
-import bpy, math, os, sys, time
-from mathutils import Matrix
+# Builds the scene for Cycles on the CPU, renders SAMPLES samples per pixel, prints "seconds S"
+# and "cpu_seconds C" (bpy.ops.render.render only: sync, BVH, render; C all threads' CPU time)
+# and writes the linear radiance as PFM.
+import bpy, json, math, os, sys, time
+from mathutils import Matrix, Vector
 
 args = sys.argv[sys.argv.index("--") + 1:]
 samples, seed, out = int(args[0]), int(args[1]), args[2]
@@ -184,7 +331,9 @@ cy.diffuse_bounces = B
 cy.glossy_bounces = B
 cy.transmission_bounces = 0
 cy.volume_bounces = 0
-cy.transparent_max_bounces = 0
+# A ray that meets a lamp goes on as a transparent bounce: with too few, mirror rays towards a
+# lamp and diffuse paths through it would end black.
+cy.transparent_max_bounces = 1024
 cy.sample_clamp_direct = 0.0
 cy.sample_clamp_indirect = 0.0
 cy.light_sampling_threshold = 0.0
@@ -268,13 +417,47 @@ def mesh_object(name, kind, matrix, mat, casts):
         me.update()
         ob = bpy.data.objects.new(name, me)
         sc.collection.objects.link(ob)
+    return place(ob, matrix, mat, casts)
+
+def place(ob, matrix, mat, casts):
     ob.matrix_world = Matrix(matrix)
     ob.data.materials.clear()
     ob.data.materials.append(mat)
     ob.visible_shadow = casts
+    ob.cycles.shadow_terminator_geometry_offset = 0.0  # ours offsets no shadow ray
     return ob
 
-def point_light(name, position, color, power, radius, falloff):
+def file_object(name, path, matrix, mat, casts):
+    with open(path) as f:
+        d = json.load(f)
+    me = bpy.data.meshes.new(name)
+    me.from_pydata(d["positions"], [], d["triangles"])
+    me.update()
+    me.use_auto_smooth = True  # Blender 3.4 uses custom normals only with auto smooth
+    me.auto_smooth_angle = math.pi
+    for p in me.polygons:
+        p.use_smooth = True
+    me.normals_split_custom_set_from_vertices(d["normals"])
+    ob = bpy.data.objects.new(name, me)
+    sc.collection.objects.link(ob)
+    return place(ob, matrix, mat, casts)
+
+def hide_lamp(ob):
+    ob.visible_camera = False  # CONTRACT §4: lights are not surfaces
+    ob.visible_glossy = False  # (a mirror shows no lamp; diffuse rays may hit it: MIS, same mean)
+    sc.collection.objects.link(ob)
+
+def math_node(nt, op, a, b):
+    m = nt.nodes.new("ShaderNodeMath")
+    m.operation = op
+    for k, x in enumerate((a, b)):
+        if isinstance(x, float):
+            m.inputs[k].default_value = x
+        else:
+            nt.links.new(x, m.inputs[k])
+    return m.outputs["Value"]
+
+def point_light(name, position, color, power, radius, falloff, spot=None):
     ld = bpy.data.lights.new(name, type="POINT")
     ld.energy = power
     ld.color = color
@@ -288,18 +471,41 @@ def point_light(name, position, color, power, radius, falloff):
     lf = nt.nodes.new("ShaderNodeLightFalloff")
     lf.inputs["Strength"].default_value = 1.0
     lf.inputs["Smooth"].default_value = 0.0
-    nt.links.new(lf.outputs[falloff], emission.inputs["Strength"])
+    strength = lf.outputs[falloff]
+    if spot is not None:
+        # CONTRACT §1 f_spot: [cosγ >= cos(cutoff)] · max(cosγ, 0)^exponent, cosγ = (−l)·s; a
+        # point light's Texture Coordinate "Normal" is the direction from the lamp, −l.
+        s, cos_cutoff, exponent = spot
+        dot = nt.nodes.new("ShaderNodeVectorMath")
+        dot.operation = "DOT_PRODUCT"
+        nt.links.new(nt.nodes.new("ShaderNodeTexCoord").outputs["Normal"], dot.inputs[0])
+        dot.inputs[1].default_value = s
+        cos_g = dot.outputs["Value"]
+        cone = math_node(nt, "GREATER_THAN", cos_g, cos_cutoff)
+        lobe = math_node(nt, "POWER", math_node(nt, "MAXIMUM", cos_g, 0.0), exponent)
+        strength = math_node(nt, "MULTIPLY", math_node(nt, "MULTIPLY", cone, lobe), strength)
+    nt.links.new(strength, emission.inputs["Strength"])
     ob = bpy.data.objects.new(name, ld)
     ob.location = position
-    ob.visible_camera = False  # CONTRACT §4: lights are not surfaces
-    ob.visible_glossy = False  # (a mirror shows no lamp; diffuse rays may hit it: MIS, same mean)
-    sc.collection.objects.link(ob)
+    hide_lamp(ob)
+
+def sun_light(name, direction, color, strength, angle):
+    ld = bpy.data.lights.new(name, type="SUN")
+    ld.energy = strength
+    ld.color = color
+    ld.angle = angle
+    ld.cycles.max_bounces = 1024
+    ld.cycles.cast_shadow = True
+    ld.cycles.use_multiple_importance_sampling = True
+    ob = bpy.data.objects.new(name, ld)
+    ob.rotation_euler = Vector(direction).to_track_quat("-Z", "Y").to_euler()  # a sun shines along -Z
+    hide_lamp(ob)
 
 {body}
 
-t0 = time.perf_counter()
+t0, c0 = time.perf_counter(), time.process_time()
 bpy.ops.render.render()
-seconds = time.perf_counter() - t0
+seconds, cpu_seconds = time.perf_counter() - t0, time.process_time() - c0
 exr = out + ".exr"
 bpy.data.images["Render Result"].save_render(exr)
 img = bpy.data.images.load(exr)
@@ -313,10 +519,11 @@ with open(tmp, "wb") as f:
 os.replace(tmp, out)
 os.remove(exr)
 print("seconds %.6f" % seconds, flush=True)
+print("cpu_seconds %.6f" % cpu_seconds, flush=True)
 '''
 
 
-def blender_script(scene, W, H, source="scene"):
+def blender_script(scene, W, H, source="scene", meshes=None):
     ill = scene["illumination"]
     if ill["model"] != "global":
         _warn("the scene's illumination.model is local: Cycles renders it as global with its bounces")
@@ -328,35 +535,49 @@ def blender_script(scene, W, H, source="scene"):
         _warn("background differs from environment: Cycles shows the environment behind the objects")
     ambient = [0.0, 0.0, 0.0]
     body = []
+    meshes = _meshes_for(scene, meshes)
     for k, l in enumerate(scene.get("lights", [])):
         if not l["enabled"]:
             continue
+        name = json.dumps(l.get("name", f"light {k}"))
+        I = _vec(l.get("intensity", [0, 0, 0]))
+        peak = max(I)
         if l["type"] == "ambient":
-            ambient = [ambient[i] + _vec(l["intensity"])[i] for i in range(3)]
-        elif l["type"] == "point":
+            ambient = [ambient[i] + I[i] for i in range(3)]
+        elif peak <= 0:
+            continue
+        elif l["type"] in ("point", "spot"):
             kind, a = _falloff(l, f"lights[{k}]")
-            I = _vec(l["intensity"])
-            peak = max(I)
-            if peak <= 0:
-                continue
             power = 4.0 * math.pi * math.pi * peak / a
             color = [x / peak for x in I]
-            body.append(f"point_light({json.dumps(l.get('name', f'light {k}'))}, {_vec(l['position'])}, {color}, "
-                        f"{power!r}, {float(l['radius'])!r}, {json.dumps(kind.capitalize())})")
+            spot = None
+            if l["type"] == "spot" and float(l["cutoffDeg"]) < 180.0:
+                spot = (_norm(_vec(l["direction"])), math.cos(math.radians(float(l["cutoffDeg"]))),
+                        float(l["exponent"]))
+            body.append(f"point_light({name}, {_vec(l['position'])}, {color}, {power!r}, "
+                        f"{float(l['radius'])!r}, {json.dumps(kind.capitalize())}, {spot!r})")
+        elif l["type"] == "directional":
+            # E = π I on a surface facing the light (see the module's conventions)
+            body.append(f"sun_light({name}, {_norm(_vec(l['direction']))}, {[x / peak for x in I]}, "
+                        f"{math.pi * peak!r}, {math.radians(float(l['angularDiameterDeg']))!r})")
         else:
-            raise SceneError(f"lights[{k}]: type '{l['type']}' is not translated for Cycles (point lights only)")
+            raise SceneError(f"lights[{k}]: type '{l['type']}' is not translated for Cycles")
     for k, o in enumerate(scene.get("objects", [])):
         g = o["geometry"]
         kind = g.get("builtin")
-        if kind not in ("sphere", "plane", "cube"):
-            raise SceneError(f"objects[{k}].geometry: only builtins are translated")
+        if kind not in ("sphere", "plane", "cube") and "path" not in g:
+            raise SceneError(f"objects[{k}].geometry: neither a builtin nor a file")
         m = o["material"]
         if max(m["ks"]) > 0:
             _warn(f"objects[{k}].material.ks: the direct-light highlight has no Cycles counterpart; left out")
         emission = [m["ka"][i] * ambient[i] for i in range(3)]
-        body.append(f"mesh_object({json.dumps(o['name'])}, {json.dumps(kind)}, {model_matrix(o['transform'])}, "
-                    f"material({json.dumps(o['name'])}, {m['kd']}, {m['km']}, {emission}), "
-                    f"{bool(o['castsShadows'])})")
+        mat = f"material({json.dumps(o['name'])}, {m['kd']}, {m['km']}, {emission})"
+        if kind is None:
+            body.append(f"file_object({json.dumps(o['name'])}, {json.dumps(meshes.of(g)['json'])}, "
+                        f"{model_matrix(o['transform'])}, {mat}, {bool(o['castsShadows'])})")
+        else:
+            body.append(f"mesh_object({json.dumps(o['name'])}, {json.dumps(kind)}, {model_matrix(o['transform'])}, "
+                        f"{mat}, {bool(o['castsShadows'])})")
     env = ", ".join(repr(x) for x in ill["environment"])
     return BLENDER_TEMPLATE.format(source=source, W=W, H=H, B=B, env=env, fov=float(scene["camera"]["fovYDeg"]),
                                    cam_matrix=cam, body="\n".join(body))
@@ -368,7 +589,7 @@ def _pv(v):
     return "<%s>" % ", ".join("%.17g" % x for x in v)
 
 
-def pov_scene(scene, W, H, area_n=0, adaptive=0, radiosity=None, jitter=True, force_global=None):
+def pov_scene(scene, W, H, area_n=0, adaptive=0, radiosity=None, jitter=True, meshes=None):
     """POV-Ray 3.7 text. area_n: the area_light grid (n × n, circular, oriented to face each
     point); 0 leaves the light a point light. radiosity: None (the local model, §1 and §4), or a
     dict of radiosity settings (count, error_bound, pretrace_end, nearest_count, ...): the
@@ -398,29 +619,49 @@ def pov_scene(scene, W, H, area_n=0, adaptive=0, radiosity=None, jitter=True, fo
     out.append("background { rgb %s }" % _pv(bg))
     out.append("camera { perspective location %s direction %s right %s up %s }" %
                (_pv(eye), _pv(f), _pv([x * t * aspect for x in r]), _pv([x * t for x in u])))
+    meshes = _meshes_for(scene, meshes)
+    for o in scene.get("objects", []):
+        if "path" in o["geometry"]:
+            g = o["geometry"]
+            out.append('#include "%s"' % meshes.of(g)["inc"])
     for k, l in enumerate(_active_lights(scene)):
         if l["type"] == "ambient":
             continue
-        if l["type"] != "point":
-            raise SceneError(f"lights[{k}]: type '{l['type']}' is not translated for POV-Ray (point lights only)")
-        kind, a = _falloff(l, f"lights[{k}]")
         I = _vec(l["intensity"])
-        fade = ""
-        if kind == "constant":
+        kind = "directional"
+        if l["type"] in ("point", "spot"):
+            kind, a = _falloff(l, f"lights[{k}]")
+            if kind != "constant":
+                # POV-Ray: 2 / (1 + (d / fade_distance)^fade_power); ours 1 / (b d) or 1 / (c d²) has
+                # no constant part, which POV-Ray cannot express.
+                raise SceneError(f"lights[{k}].attenuation: POV-Ray's fade has a constant part; only [a, 0, 0]")
             I = [x / a for x in I]
+            position, R, kind_text = _vec(l["position"]), float(l["radius"]), ""
+            if l["type"] == "spot" and float(l["cutoffDeg"]) < 180.0:
+                c = float(l["cutoffDeg"])
+                if c > 90.0:
+                    _warn(f"lights[{k}]: POV-Ray's spotlight is dark beyond 90°; cutoffDeg {c} is not kept there")
+                kind_text = " spotlight point_at %s radius %.17g falloff %.17g tightness %.17g" % (
+                    _pv([position[i] + _norm(_vec(l["direction"]))[i] for i in range(3)]), c, c, float(l["exponent"]))
+        elif l["type"] == "directional":
+            d = _norm(_vec(l["direction"]))
+            theta = math.radians(float(l["angularDiameterDeg"]))
+            far = 1e5
+            position = [-far * x for x in d]
+            R = far * math.tan(theta / 2.0)
+            # θ = 0: a parallel light (its rays are exact); θ > 0: a far light whose area_light
+            # spans θ (l is off by at most the scene's size / 1e5 rad).
+            kind_text = "" if theta > 0 else " parallel point_at <0, 0, 0>"
         else:
-            # POV-Ray: 2 / (1 + (d / fade_distance)^fade_power); ours 1 / (b d) or 1 / (c d²) has
-            # no constant part, which POV-Ray cannot express.
-            raise SceneError(f"lights[{k}].attenuation: POV-Ray's fade has a constant part; only [a, 0, 0]")
+            raise SceneError(f"lights[{k}]: type '{l['type']}' is not translated for POV-Ray")
         area = ""
-        R = float(l["radius"])
         shadowed = glob or l["shadows"]
         if area_n > 0 and R > 0 and shadowed:
             area = " area_light %s, %s, %d, %d circular orient%s%s" % (
                 _pv([2 * R, 0, 0]), _pv([0, 2 * R, 0]), area_n, area_n,
                 " adaptive %d" % adaptive if adaptive > 0 else "", " jitter" if jitter else "")
         out.append("light_source { %s color rgb %s%s%s%s }" %
-                   (_pv(_vec(l["position"])), _pv(I), fade, area, "" if shadowed else " shadowless"))
+                   (_pv(position), _pv(I), kind_text, area, "" if shadowed else " shadowless"))
     refl = scene["shading"]["reflection"]
     for k, o in enumerate(scene.get("objects", [])):
         g = o["geometry"]
@@ -432,8 +673,10 @@ def pov_scene(scene, W, H, area_n=0, adaptive=0, radiosity=None, jitter=True, fo
         elif kind == "plane":
             shape = ("mesh { triangle { <-1, 0, -1>, <1, 0, -1>, <1, 0, 1> } "
                      "triangle { <-1, 0, -1>, <1, 0, 1>, <-1, 0, 1> }")
+        elif "path" in g:
+            shape = "object { %s" % meshes.of(g)["pov_name"]
         else:
-            raise SceneError(f"objects[{k}].geometry: only builtins are translated")
+            raise SceneError(f"objects[{k}].geometry: neither a builtin nor a file")
         m = o["material"]
         kd, ka, ks, km = m["kd"], m["ka"], m["ks"], m["km"]
         fin = ["diffuse 1", "brilliance 1", "specular 0", "phong 0", "crand 0"]
