@@ -70,6 +70,14 @@ if(PHONG_BUILD_UI)
   endif()
 endif()
 
+# tests/bench: laws of the benchmark scripts (python3; peerscenes_test needs `assimp`).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME PeerScenes.spotSunAndModelTranslateForCyclesAndPovRay
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/peerscenes_test.py)
+  set_tests_properties(PeerScenes.spotSunAndModelTranslateForCyclesAndPovRay PROPERTIES LABELS bench)
+endif()
+
 if(PHONG_BUILD_UI)
   # The install rules: `cmake --install` into a temporary prefix, then both commands run from
   # another folder and find their GL module there. Needs a display (gl) for the GL backend.
