@@ -3,6 +3,9 @@
 #   make test   install what is missing, build, run the whole test suite (ctest; Xvfb if no DISPLAY)
 #   make build  build only            make bench   run the benchmarks of docs/performance.md
 #                                     (installs blender and povray for its peer anchors)
+#   make bench-compare BEFORE=DIR AFTER=DIR   two builds' pictures and frame times (bin/ dirs)
+#   make bench-tradeoff                the trade-off figures of docs/tradeoff.md
+#   make bench-glmark2-grab            glmark2's first frame as PNG (build/bench/)
 #   make asan   build and test under AddressSanitizer + UBSan (build-asan/)
 #   make format apply .clang-format to every C++ file git knows; format-check only reports
 # Options: WERROR=1 turns warnings into errors (CI sets it). BUILD_DIR=... changes build/.
@@ -45,11 +48,11 @@ COVERAGE_DIR ?= build-fuzz-coverage
 COVERAGE_FLAGS := -fprofile-instr-generate -fcoverage-mapping
 FUZZ_TMPDIR ?= $(if $(wildcard /dev/shm/.),/dev/shm,/tmp)
 # make bench only: the peer renderers of docs/performance.md's anchors (Blender 3.4 Cycles,
-# POV-Ray 3.7) and valgrind (instructions per frame, section 8 of run-benchmarks.sh), installed
-# like PACKAGES; make test never needs them.
-BENCH_PACKAGES := python3 blender povray valgrind parallel
+# POV-Ray 3.7), valgrind (instructions per frame, section 8 of run-benchmarks.sh) and libpng-dev
+# (bench-glmark2-grab's shim), installed like PACKAGES; make test never needs them.
+BENCH_PACKAGES := python3 blender povray valgrind parallel libpng-dev
 
-.PHONY: all deps configure build run test bench asan fuzz fuzz-build fuzz-merge fuzz-coverage format format-check clean
+.PHONY: all deps configure build run test bench bench-compare bench-tradeoff bench-glmark2-grab asan fuzz fuzz-build fuzz-merge fuzz-coverage format format-check clean
 
 all: build
 
@@ -83,16 +86,39 @@ test: build
 	@if [ -n "$$DISPLAY" ]; then cd $(BUILD_DIR) && $(CTEST); \
 	else cd $(BUILD_DIR) && $(XVFB) $(CTEST); fi
 
-# After the frame-time benchmarks, the peer anchors: Cycles and POV-Ray radiosity against the
-# path tracer (issue 13), POV-Ray area_light against the exact CPU shadows (issue 12), then the
-# shadows' cost against occluders that cannot matter and Embree's ways of tracing mesh occluders.
+# The frame-time benchmarks, the CPU renderer against its floor, the shadows' cost, the peer
+# anchors (Cycles and POV-Ray radiosity against the path tracer, POV-Ray area_light against the
+# exact CPU shadows), the cost against occluders that cannot matter, Embree's mesh shadow rays.
+# app/bench/README.md says what each script measures and prints.
 bench: build
 	@$(MAKE) --no-print-directory deps PACKAGES="$(PACKAGES) $(BENCH_PACKAGES)"
 	bash app/bench/scripts/run-benchmarks.sh $(BUILD_DIR)
+	python3 app/bench/scripts/cpu-floor-bench.py $(BUILD_DIR)
+	python3 app/bench/scripts/shadows-cost.py $(BUILD_DIR)
 	python3 app/bench/scripts/gi-anchors.py $(BUILD_DIR)
 	python3 app/bench/scripts/shadow-anchor.py $(BUILD_DIR)
 	python3 app/bench/scripts/shadow-occluders.py $(BUILD_DIR)
 	python3 app/bench/scripts/mesh-shadow-rays.py $(BUILD_DIR)
+
+# Before/after a change: BEFORE and AFTER are two builds' bin/ folders (e.g. main's and yours).
+bench-compare:
+	@test -n "$(BEFORE)" -a -n "$(AFTER)" || { echo "make bench-compare BEFORE=DIR/bin AFTER=DIR/bin"; exit 2; }
+	$(XVFB) bash app/bench/scripts/compare-images.sh $(BEFORE) $(AFTER)
+	$(XVFB) bash app/bench/scripts/compare-frames.sh $(BEFORE) $(AFTER)
+
+bench-tradeoff: build
+	@mkdir -p $(BUILD_DIR)/bench
+	$(XVFB) $(BUILD_DIR)/bin/phong-bench tradeoff :default --out $(BUILD_DIR)/bench/default --size 800x600
+	$(XVFB) $(BUILD_DIR)/bin/phong-bench tradeoff app/bench/configs/tradeoff-metal.json --out $(BUILD_DIR)/bench/metal --size 800x600
+	$(XVFB) $(BUILD_DIR)/bin/phong-bench tradeoff app/bench/configs/tradeoff-plastic.json --out $(BUILD_DIR)/bench/plastic --size 800x600
+	$(XVFB) python3 app/bench/scripts/tradeoff-highlight.py $(BUILD_DIR)/bin/phong-render 100 800x600
+
+bench-glmark2-grab:
+	@$(MAKE) --no-print-directory deps PACKAGES="$(PACKAGES) $(BENCH_PACKAGES)"
+	@mkdir -p $(BUILD_DIR)/bench
+	cc -shared -fPIC -O1 -o $(BUILD_DIR)/bench/glmark2-grab.so app/bench/scripts/glmark2-grab.c -ldl -lpng
+	cd $(BUILD_DIR)/bench && GRAB_FRAMES=1 GRAB_SIZE=800x600 LD_PRELOAD=$(abspath $(BUILD_DIR))/bench/glmark2-grab.so \
+	  $(XVFB) glmark2 --size 800x600 -b shading:shading=phong:duration=1
 
 # Core and CLI tests run with LeakSanitizer on. GL tests run with it off: Qt's D-Bus connection
 # and Mesa's dlopen()ed driver keep allocations until exit that are not the project's (seen as

@@ -1,14 +1,11 @@
 #!/usr/bin/env python3
-"""phong-render --backend cpu against its floor (docs/performance.md, issue 14 part 3).
-
-Runs the commands interleaved (A B C A B C ...) so that the load of a shared machine hits
-them alike, each under `hyperfine -N -r 1` (one timed run, no shell), and prints the median,
-minimum and interquartile range of the wall times per command, and the median CPU time.
-
-    python3 app/bench/scripts/cpu-floor-bench.py ROUNDS [BEFORE_PHONG_RENDER]
-
-BUILD (environment, default build) holds bin/phong-render and bin/phong-naive-loop; a second
-phong-render (an older build) is compared when given.
+"""cpu-floor-bench.py BUILD_DIR [BEFORE_PHONG_RENDER] — the CPU renderer against its floor
+(docs/performance.md, the CPU render against the naive loop), run by `make bench`: `phong-render
+--backend cpu` on app/bench/configs/ball.json at 800x600, `phong-naive-loop` (the same picture
+by a plain two-thread loop writing PPM) and `phong-render --version` (start-up alone), and an
+older phong-render when given. ROUNDS (15) interleaved rounds, each command one `hyperfine -N -r 1`
+run; prints per command the median, minimum and interquartile range of the wall times and the
+median CPU time (user + sys).
 """
 import json
 import os
@@ -17,9 +14,12 @@ import subprocess
 import sys
 import tempfile
 
-rounds = int(sys.argv[1]) if len(sys.argv) > 1 else 15
+if len(sys.argv) < 2 or sys.argv[1] in ("-h", "--help"):
+    print(__doc__)
+    sys.exit(0 if len(sys.argv) >= 2 else 2)
+build = sys.argv[1]
 before = sys.argv[2] if len(sys.argv) > 2 else None
-build = os.environ.get("BUILD", "build")
+rounds = int(os.environ.get("ROUNDS", "15"))
 render = os.path.join(build, "bin", "phong-render")
 naive = os.path.join(build, "bin", "phong-naive-loop")
 

@@ -1,20 +1,11 @@
 #!/usr/bin/env python3
-"""Instructions per frame of `phong-bench frame`: a cost measure that load cannot move.
-
-    xvfb-run -a -s "-screen 0 1920x1080x24" python3 app/bench/scripts/frame-instructions.py BUILD [OTHER_BUILD ...]
-
-Section 8 of run-benchmarks.sh (docs/performance.md, issue 14 part 1). The wall-clock ratios of
-section 3 move by ±10 % between runs on this VM even when it is quiet, more than a change of a
-few per cent in the shader. This counts what a frame costs instead: every instruction of the
-process under valgrind's callgrind, with llvmpipe drawing on the main thread (LP_NUM_THREADS=0)
-and both shader caches off (Mesa's and Qt's, so every run compiles the same way). Per frame =
-(Ir(N2 frames) - Ir(N1 frames)) / (N2 - N1): start-up and compiles cancel. The scenes are
-section 3's glmark2-matched cat at 1, 4 and 16 point lights (`--turn 144`). Each further BUILD
-is measured the same way and given as a ratio to the first (before/after).
-glmark2 itself cannot be counted this way: under valgrind its instruction count does not grow
-with `nframes` (4 and 24 frames give the same count to 6 digits), so its frames are not what
-is counted; the comparison with glmark2 stays section 3's, by time.
-Instructions are not time (a gather costs more than an add); this complements section 3.
+"""frame-instructions.py BUILD [OTHER_BUILD ...] — instructions per frame of `phong-bench frame`,
+a cost that no load can move; section 8 of run-benchmarks.sh (`make bench`; run it under X).
+Counts every instruction of the process under callgrind, llvmpipe on the main thread
+(LP_NUM_THREADS=0), Mesa's and Qt's shader caches off; per frame = (Ir(N2) − Ir(N1)) / (N2 − N1),
+so start-up and compiles cancel. Scenes: the glmark2-matched cat at 1, 4 and 16 point lights
+(`--turn 144`). Prints Mi instructions per frame per scene and build, and each further BUILD as
+a ratio to the first. glmark2 cannot be counted so (app/bench/README.md).
 """
 import os
 import re

@@ -1,15 +1,11 @@
-/* glmark2-grab: an LD_PRELOAD shim that saves glmark2's first on-screen frames as PNG, so
- * docs/performance.md can show glmark2's image beside ours at the same angle (frame 1 is
- * drawn at rotation ~0, the angle glmark2 itself validates).
- *
- * glmark2 dlopen()s libGL and looks glXSwapBuffers up with dlsym, so a plain LD_PRELOAD of
- * glXSwapBuffers would not be seen; this shim wraps dlsym instead and hands back its own
- * swap function, which reads the back buffer before swapping.
- *
- * Build: cc -shared -fPIC -O1 -o glmark2-grab.so glmark2-grab.c -ldl -lpng
- * Use:   GRAB_FRAMES=1 GRAB_SIZE=800x600 LD_PRELOAD=$PWD/glmark2-grab.so \
- *          xvfb-run -a glmark2 --size 800x600 -b shading:shading=phong:duration=1
- *        writes glmark2-frame01.png (GRAB_PREFIX changes the name's start). */
+/* glmark2-grab: an LD_PRELOAD shim that saves glmark2's first frames as PNG (frame 1 is drawn at
+ * rotation ~0, the angle glmark2 validates), so docs/performance.md can show glmark2's image
+ * beside ours; `make bench-glmark2-grab` builds it and writes build/bench/glmark2-frame01.png.
+ * glmark2 dlopen()s libGL and finds glXSwapBuffers with dlsym, so the shim wraps dlsym and hands
+ * back its own swap, which reads the back buffer first.
+ * Use: GRAB_FRAMES=1 GRAB_SIZE=800x600 LD_PRELOAD=$PWD/glmark2-grab.so \
+ *        xvfb-run -a glmark2 --size 800x600 -b shading:shading=phong:duration=1
+ * writes glmark2-frame01.png (GRAB_PREFIX changes the name's start). */
 #define _GNU_SOURCE
 #include <dlfcn.h>
 #include <png.h>

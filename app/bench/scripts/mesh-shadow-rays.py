@@ -1,17 +1,10 @@
 #!/usr/bin/env python3
 """mesh-shadow-rays.py BUILD_DIR [OTHER_BUILD_DIR] — how the exact CPU renderer's sampled V asks
-Embree for mesh occluders (docs/performance.md, "Embree packets against rtcOccluded1"), run by
-`make bench`.
-
-Scene: app/bench/configs/shadows-cat-soft.json (glmark2's cat, 14 348 triangles, over a
-floor, under a sphere light of radius 0.3 with shadows): the floor's penumbra under the cat and
-the cat's own shadows are sampled (V by stratified rays, N ≈ 1 000–2 000 per point), every ray
-through the mesh. Each run sets PHONG_MESH_SHADOW_RAYS: 1 (one rtcOccluded1 per ray), 1M (one
-rtcOccluded1M stream per point), 4, 8, 16 (packets); every mode gives the same image (checked
-here, byte for byte). With OTHER_BUILD_DIR (e.g. the binaries from before the batching) its
-default is timed in the same rounds. Whole command, `--backend cpu`, wall clock and CPU time
-(user + sys), ROUNDS (5) interleaved rounds, medians.
-
+Embree for mesh occluders (docs/performance.md), run by `make bench`. Scene:
+app/bench/configs/shadows-cat-soft.json (glmark2's cat over a floor under a sphere light with
+shadows). Each run sets PHONG_MESH_SHADOW_RAYS: 1 (rtcOccluded1 per ray), 1M (one stream per
+point), 4, 8, 16 (packets); checks that every mode gives the same image byte for byte, and prints
+per mode (and OTHER_BUILD_DIR's default) the medians of wall and CPU time of the whole command.
 Environment: ROUNDS (5), SIZE (400x300), WORK (a temp dir).
 """
 import os

@@ -1,38 +1,11 @@
-"""peerscenes: our phong-scene v1 files (CONTRACT §2, §4, §5) translated for the peer renderers
-of docs/performance.md ("Peer anchors"), and the image files they exchange. Standard library only
-(any python3; the Blender side runs inside Blender's own Python).
-
-  load_scene(path)          -> the scene as a dict, materials resolved, defaults filled in
-  PeerMeshes(work)          -> each {"file": …} model exported once through `assimp export`
-  blender_script(scene, W, H, meshes=…) -> a Blender Python script that builds the scene for Cycles;
-                               run it as `blender -b --factory-startup --python S -- SAMPLES SEED OUT.pfm`
-  pov_scene(scene, W, H, ..., meshes=…) -> a POV-Ray 3.7 scene (area_light; radiosity when asked)
-  read_pfm / write_pfm / read_png / read_ppm -> (W, H, list of floats rgb row-major top row first)
-  rmse(a, b), mean(a)
-
-Conventions (derived from CONTRACT §1, §4, §5; docs/performance.md "How the scenes match"):
-- Our point light with attenuation [1, 0, 0] adds k_d ⊙ I (n·l) V to the radiance leaving a
-  diffuse point: for the Lambertian BRDF k_d/π that is an irradiance E = π I (n·l), the same at
-  every distance. A physical point light of radiant intensity J (W/sr) gives E = J (n·l)/d², and
-  Cycles' point light of power P watts has J = P/(4π). So P = 4π² I, with the Light Falloff
-  node's "Constant" output (strength × d²) to undo 1/d²; [0, 0, c]: the quadratic output and
-  P = 4π² I / c; [0, b, 0]: linear, P = 4π² I / b. POV-Ray's diffuse is pigment × light colour ×
-  (n·l) with no 1/π, and its lights do not fade by default: its colour is I itself.
-- k_m: Cycles adds a sharp Glossy BSDF of colour k_m to the Diffuse BSDF (Add Shader: no energy
-  split, as in §5); POV-Ray: reflection k_m. An ambient light under "global" is, in §5, light
-  that leaves every surface and is gathered by the others: an emission k_a ⊙ I (Cycles Emission,
-  POV-Ray emission). k_s (a direct-light lobe only) has no Cycles counterpart and is left out
-  there (POV-Ray's `phong` is the same lobe and keeps it).
-- Spot lights: Cycles, a point light whose strength is multiplied by f_spot (§1) built from
-  nodes on the light's own Texture Coordinate "Normal" (the direction from the lamp to the
-  shaded point, −l); POV-Ray, a spotlight with radius = falloff = cutoffDeg (a hard edge) and
-  tightness = exponent, which is max(cosγ, 0)^exponent there too. Directional lights: π I as a
-  Cycles sun of angle θ = angularDiameterDeg (irradiance, W/m²); POV-Ray, a parallel light, or
-  for θ > 0 a light 1e5 away with a circular area_light of that angular size.
-- Models: `assimp export` to OBJ with the steps our importer runs (pre-transformed vertices,
-  triangles, joined vertices; smooth normals made here where the file has none), then the same
-  positions, normals and triangles to both peers, under the object's M as for builtins.
-  See docs/performance.md ("How the scenes match") for what still differs.
+"""peerscenes: our phong-scene v1 files translated for the peer renderers of the anchors, Blender
+Cycles and POV-Ray 3.7, and the image files they exchange; used by gi-anchors.py and
+shadow-anchor.py. Standard library only (the Blender side runs in Blender's own Python).
+  load_scene(path); PeerMeshes(work): each {"file": …} model exported once through `assimp export`
+  blender_script(scene, W, H, meshes=…): run as `blender -b --factory-startup --python S -- SAMPLES SEED OUT.pfm`
+  pov_scene(scene, W, H, area_n, adaptive, radiosity, meshes=…): area_light; radiosity when asked
+  read_pfm / write_pfm / read_png / read_ppm -> (W, H, rgb floats row-major, top row first); rmse, mean
+How each light, material and model is matched, and what still differs: app/bench/README.md.
 """
 
 import json

@@ -1,29 +1,18 @@
 #!/usr/bin/env bash
-# run-benchmarks.sh BUILD_DIR — the frame-time benchmarks of docs/performance.md ("Peer:
-# glmark2 shading=phong"), run as `make bench`:
-#   1. glmark2 `shading:shading=phong` against `phong-bench frame app/bench/configs/glmark2-shading.json`,
-#      interleaved, ROUNDS rounds (wall clock), and the same pair as CPU time per frame with
-#      single-threaded llvmpipe (robust when other jobs share the machine);
-#   2. the specialised variant against the uber shader on that one-light scene;
-#   3. 1, 4 and 16 lights (glmark2 num-lights=N against app/bench/configs/glmark2-shading[-lightsN].json),
-#      ours specialised and uber;
-#   4. program compile time per new variant; 5. the CPU renderer at 1, 4, 16 lights (CPU time);
-#   6. editor start-up to first frame and peak RSS on the default scene (/usr/bin/time -v);
-#   7. the editor's real frame (phong-bench interact, 1920x1080 maximised): α drag and orbit,
-#      the default scene and 16 lights, the widget and the native viewport interleaved,
-#      IROUNDS rounds (default 3) of ISECONDS (default 4) per gesture; with LP_NUM_THREADS=0
-#      its CPU time per frame is a load-robust estimate of the frame on a quiet core;
-#   8. section 3's scenes as instructions per frame of ours under callgrind
-#      (frame-instructions.py: a cost no load can move; needs valgrind).
-# Everything runs under one X server (Xvfb when there is no DISPLAY), offscreen, 800x600.
-# Environment: ROUNDS (default 5), FRAMES (timed frames per phong-bench run, default 300),
-# GLMARK2_DURATION (seconds per glmark2 run, default 4), LIGHT_ROUNDS (section 3's rounds, default 5),
-# SKIP_CPU_TIME=1 skips the CPU-time part,
-# SECTIONS (default "1 2 3 4 5 6 7 8") the sections to run, e.g. SECTIONS=3.
+# run-benchmarks.sh BUILD_DIR — the frame-time benchmarks of docs/performance.md, the first step
+# of `make bench`, all under one X server (Xvfb when there is no DISPLAY), offscreen, 800x600.
+# Sections: 1 glmark2 shading=phong against `phong-bench frame` on the matched cat (wall, and CPU
+# time per frame with single-threaded llvmpipe); 2 specialised variant against the uber shader;
+# 3 1, 4 and 16 lights against glmark2 num-lights=N; 4 compile time of a new variant; 5 the CPU
+# renderer at 1, 4, 16 lights; 6 editor start-up and peak RSS; 7 the editor's real frame
+# (phong-bench interact: α drag and orbit, widget and native viewport); 8 instructions per frame
+# (frame-instructions.py, valgrind). Prints each section's rounds, medians and ratios.
+# Environment: ROUNDS (5), FRAMES (300), GLMARK2_DURATION (4), LIGHT_ROUNDS (5), IROUNDS (3),
+# ISECONDS (4), SKIP_CPU_TIME=1, SECTIONS ("1 2 3 4 5 6 7 8").
 set -euo pipefail
 
 if [[ $# -lt 1 || "$1" == "-h" || "$1" == "--help" ]]; then
-    sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'
     [[ $# -lt 1 ]] && exit 2 || exit 0
 fi
 

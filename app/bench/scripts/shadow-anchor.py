@@ -1,22 +1,11 @@
 #!/usr/bin/env python3
-"""shadow-anchor.py BUILD_DIR — issue 12's anchor for the exact CPU renderer (docs/performance.md,
-"Peer anchor: POV-Ray area_light"), run by `make bench`.
-
-Scenes: app/bench/configs/shadows-soft.json (a sphere on a floor) and shadows-cube-soft.json (a cube),
-each lit by a sphere light of radius R = 0.3 with shadows (CONTRACT §4), translated by
-app/bench/scripts/peerscenes.py for POV-Ray 3.7: a light_source with an `area_light` of the same size
-(diameter 2R, `circular`, `orient`ed to face each point, `jitter`), lighting from its centre as
-§4 says (POV-Ray's default without area_illumination).
-
-Ours, `phong-render --backend cpu`, computes V exactly (closed forms) or by stratified sampling
-with enough samples that every 8-bit value is within 1 of the exact V's (§4, tested in
-tests/core/shadows_test.cpp): one render IS its converged image, to ±1 in 8 bits. POV-Ray's
-error is measured against its own converged image (a 33 × 33 jittered grid, no adaptive
-subdivision) for a ladder of grids; "the same error" is read two ways: an RMSE of the 8-bit
-values ≤ 1 (weaker than our max ≤ 1, so in POV-Ray's favour), and that plus at most 0.1 % of the
-values off by more than 1; POV-Ray's time is its fastest setting that meets it. Both: the whole command (start, parse, render, PNG), wall clock,
-pixel centres (no anti-aliasing), interleaved rounds, medians.
-
+"""shadow-anchor.py BUILD_DIR — the exact CPU shadows against POV-Ray's area_light at the same
+error (docs/performance.md), run by `make bench`. Scenes: app/bench/configs/shadows-soft.json and
+shadows-cube-soft.json (sphere light R = 0.3), translated by peerscenes.py. Ours is its own
+converged image (every 8-bit value within 1 of the exact V's, CONTRACT §4); POV-Ray's ladder of
+area_light grids is measured against its own 33 × 33 reference. Prints per scene a table of
+time and error, then POV-Ray's fastest setting with RMSE <= 1 level (and with <= 0.1 % of values
+off by more than 1), and ours / POV-Ray in wall and CPU time. Whole commands, interleaved.
 Environment: ROUNDS (3), SIZE (400x300), WORK (a temp dir).
 """
 import math

@@ -1,18 +1,10 @@
 #!/usr/bin/env python3
-"""shadow-occluders.py BUILD_DIR [OTHER_BUILD_DIR] — issue 12's "cost grows with the occluders that
-can matter, not with everything in the scene" (docs/performance.md, "Shadow cost against the number
-of occluders"), run by `make bench`.
-
-The scene is app/bench/configs/shadows-cube-soft.json (a rotated cube on a floor under a sphere
-light of radius 0.3 with shadows) plus N small spheres that cast shadows but cannot shadow any
-visible point: a grid far to the left of the view (x in [-40, -15], y = 0.2), out of every
-light cone of the visible points and out of the camera's view (so the camera rays skip them by
-their screen bounds). The same scene with the light's shadows off gives the cost without
-shadows; "shadow cost" is the difference. Whole command (start, parse, render, PNG),
-`phong-render --backend cpu`, wall clock and CPU time (user + sys), ROUNDS (5) interleaved rounds
-over every N and both builds, medians. With OTHER_BUILD_DIR (e.g. the binaries from before the
-sphere tree) its figures come in the same rounds.
-
+"""shadow-occluders.py BUILD_DIR [OTHER_BUILD_DIR] — the shadows' cost grows with the occluders that
+can matter, not with everything in the scene (docs/performance.md), run by `make bench`. Scene:
+app/bench/configs/shadows-cube-soft.json plus N small shadow-casting spheres far outside every
+light cone and the view; the shadow cost is the difference from the same scene with shadows
+off. Prints per N (and build) the medians of wall and CPU time of `phong-render --backend cpu`,
+whole command, over interleaved rounds.
 Environment: ROUNDS (5), SIZE (400x300), COUNTS ("0,10,100,1000,4000"), WORK (a temp dir).
 """
 import json

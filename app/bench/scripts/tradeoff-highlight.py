@@ -1,46 +1,20 @@
 #!/usr/bin/env python3
-"""How much of a specular highlight each interpolation keeps (docs/tradeoff.md).
+"""tradeoff-highlight.py PHONG_RENDER [ALPHA] [WxH] — how much of a specular highlight each
+interpolation keeps (docs/tradeoff.md), run by `make bench-tradeoff` (needs a display for the GL
+backend). A specular-only sphere (ka = kd = 0, ks = 1, black background, the default scene's
+camera and light) through `--backend gl` at 16–128 segments, flat, Gouraud and Phong, against
+the exact `--backend cpu`; prints per case, as CSV: energy kept (Σ GL / Σ reference, red
+channel), peak kept, the largest error in 8-bit steps, and the share of the reference's
+highlight pixels (> 10 % of its peak) off by more than 2 steps."""
+import json, os, subprocess, sys, tempfile
 
-Renders a specular-only sphere (ka = kd = 0, ks = 1, black background, one point light, the
-default scene's camera and light) with phong-render's GL backend at several sphere segments
-and interpolations, and the exact CPU renderer once, then compares the 8-bit images:
-  energy kept  = sum of the GL image's red channel / the reference's (the highlight's light),
-  peak kept    = brightest GL pixel / brightest reference pixel,
-  max_err      = largest |GL - reference| in 8-bit steps,
-  over2        = share of the reference's highlight pixels (> 10 % of its peak) off by > 2 steps.
-Usage (under Xvfb): app/bench/scripts/tradeoff-highlight.py BUILD/bin/phong-render [ALPHA] [WxH]
-Needs only the Python standard library (a minimal PNG reader below)."""
-import json, os, struct, subprocess, sys, tempfile, zlib
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import peerscenes  # noqa: E402  (its PNG reader)
+
 
 def read_png(path):
-    data = open(path, 'rb').read()
-    assert data[:8] == b'\x89PNG\r\n\x1a\n', path
-    pos, idat, w = 8, b'', 0
-    while pos < len(data):
-        n, kind = struct.unpack('>I4s', data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + n]
-        if kind == b'IHDR':
-            w, h, depth, ctype = struct.unpack('>IIBB', body[:10])
-            assert depth == 8 and ctype in (2, 6), 'only 8-bit RGB/RGBA'
-            bpp = 3 if ctype == 2 else 4
-        elif kind == b'IDAT':
-            idat += body
-        pos += 12 + n
-    raw, stride = zlib.decompress(idat), w * bpp
-    rows, prev = [], bytearray(stride)
-    for y in range(h):
-        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for i in range(stride):
-            a = line[i - bpp] if i >= bpp else 0
-            b, c = prev[i], (prev[i - bpp] if i >= bpp else 0)
-            if f == 1: line[i] = (line[i] + a) & 255
-            elif f == 2: line[i] = (line[i] + b) & 255
-            elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append(line[0::bpp]); prev = line  # red channel (the highlight is white)
-    return [v for r in rows for v in r]
+    """The red channel in 8-bit steps (the highlight is white)."""
+    return [int(round(255 * v)) for v in peerscenes.read_png(path)[2][0::3]]
 
 def scene(alpha, interp, segments):
     return {"format": "phong-scene", "version": 1,
@@ -59,6 +33,9 @@ def render(exe, alpha, interp, segments, backend, size, tmp):
     return read_png(out)
 
 def main():
+    if len(sys.argv) < 2 or sys.argv[1] in ("-h", "--help"):
+        print(__doc__)
+        sys.exit(0 if len(sys.argv) >= 2 else 2)
     exe = sys.argv[1]
     alpha = float(sys.argv[2]) if len(sys.argv) > 2 else 100.0
     size = sys.argv[3] if len(sys.argv) > 3 else '800x600'
