@@ -17,12 +17,11 @@ import statistics
 import subprocess
 import sys
 import tempfile
-import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+import benchtime  # noqa: E402
 import peerscenes as ps  # noqa: E402
-import resource  # noqa: E402
 
 # POV-Ray radiosity quality levels: count, error_bound, pretrace_end, nearest_count, and the
 # area_light grid (n × n, circular, oriented, jittered) that stands for the sphere lamp.
@@ -41,16 +40,7 @@ POV_AA = ["+A0.0", "+AM1", "+R3", "-J"]
 
 def run(cmd, nice=False):
     """(stdout, wall seconds, CPU seconds of the process and its threads)"""
-    if nice:
-        cmd = ["nice", "-n", "10"] + cmd
-    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    t = time.perf_counter()
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    wall = time.perf_counter() - t
-    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    if p.returncode != 0:
-        sys.exit(f"gi-anchors: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr[-2000:]}")
-    return p.stdout, wall, r1.ru_utime - r0.ru_utime + r1.ru_stime - r0.ru_stime
+    return benchtime.timed(cmd, "gi-anchors", nice=nice)
 
 
 def seconds_of(stdout, key="seconds"):

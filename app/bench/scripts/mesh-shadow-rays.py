@@ -8,26 +8,18 @@ per mode (and OTHER_BUILD_DIR's default) the medians of wall and CPU time of the
 Environment: ROUNDS (5), SIZE (400x300), WORK (a temp dir).
 """
 import os
-import resource
 import statistics
-import subprocess
 import sys
 import tempfile
-import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import benchtime  # noqa: E402
 MODES = ["1", "1M", "4", "8", "16"]
 
 
 def timed(cmd, env):
-    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    t = time.perf_counter()
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
-    wall = time.perf_counter() - t
-    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    if p.returncode != 0:
-        sys.exit(f"mesh-shadow-rays: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr[-2000:]}")
-    return wall, r1.ru_utime - r0.ru_utime + r1.ru_stime - r0.ru_stime
+    return benchtime.timed(cmd, "mesh-shadow-rays", env=env)[1:]
 
 
 def main():

@@ -430,14 +430,18 @@ def math_node(nt, op, a, b):
             nt.links.new(x, m.inputs[k])
     return m.outputs["Value"]
 
-def point_light(name, position, color, power, radius, falloff, spot=None):
-    ld = bpy.data.lights.new(name, type="POINT")
-    ld.energy = power
+def lamp(name, kind, color, energy):
+    ld = bpy.data.lights.new(name, type=kind)
+    ld.energy = energy
     ld.color = color
-    ld.shadow_soft_size = radius
     ld.cycles.max_bounces = 1024
     ld.cycles.cast_shadow = True
     ld.cycles.use_multiple_importance_sampling = True
+    return ld
+
+def point_light(name, position, color, power, radius, falloff, spot=None):
+    ld = lamp(name, "POINT", color, power)
+    ld.shadow_soft_size = radius
     ld.use_nodes = True
     nt = ld.node_tree
     emission = nt.nodes["Emission"]
@@ -463,13 +467,8 @@ def point_light(name, position, color, power, radius, falloff, spot=None):
     hide_lamp(ob)
 
 def sun_light(name, direction, color, strength, angle):
-    ld = bpy.data.lights.new(name, type="SUN")
-    ld.energy = strength
-    ld.color = color
+    ld = lamp(name, "SUN", color, strength)
     ld.angle = angle
-    ld.cycles.max_bounces = 1024
-    ld.cycles.cast_shadow = True
-    ld.cycles.use_multiple_importance_sampling = True
     ob = bpy.data.objects.new(name, ld)
     ob.rotation_euler = Vector(direction).to_track_quat("-Z", "Y").to_euler()  # a sun shines along -Z
     hide_lamp(ob)

@@ -10,16 +10,14 @@ Environment: ROUNDS (3), SIZE (400x300), WORK (a temp dir).
 """
 import math
 import os
-import resource
 import shutil
 import statistics
-import subprocess
 import sys
 import tempfile
-import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+import benchtime  # noqa: E402
 import peerscenes as ps  # noqa: E402
 
 SCENES = ["soft", "cube-soft"]
@@ -33,17 +31,10 @@ CPU = []  # (label, cpu seconds) of every timed command, for the CPU-time summar
 
 
 def wall_of(cmd, label=None):
-    """Wall seconds of the command; its CPU time (user + sys of the process and its threads)
-    is kept in CPU under `label`: CPU time does not count the waiting a loaded machine imposes."""
-    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    t = time.perf_counter()
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    wall = time.perf_counter() - t
-    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    if p.returncode != 0:
-        sys.exit(f"shadow-anchor: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr[-2000:]}")
+    """Wall seconds of the command; its CPU time is kept in CPU under `label`."""
+    _, wall, cpu = benchtime.timed(cmd, "shadow-anchor")
     if label is not None:
-        CPU.append((label, r1.ru_utime - r0.ru_utime + r1.ru_stime - r0.ru_stime))
+        CPU.append((label, cpu))
     return wall
 
 

@@ -9,25 +9,17 @@ Environment: ROUNDS (5), SIZE (400x300), COUNTS ("0,10,100,1000,4000"), WORK (a 
 """
 import json
 import os
-import resource
 import statistics
-import subprocess
 import sys
 import tempfile
-import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import benchtime  # noqa: E402
 
 
 def timed(cmd):
-    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    t = time.perf_counter()
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    wall = time.perf_counter() - t
-    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    if p.returncode != 0:
-        sys.exit(f"shadow-occluders: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr[-2000:]}")
-    return wall, r1.ru_utime - r0.ru_utime + r1.ru_stime - r0.ru_stime
+    return benchtime.timed(cmd, "shadow-occluders")[1:]
 
 
 def scene_with(base, n, shadows):

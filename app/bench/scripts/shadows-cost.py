@@ -10,28 +10,18 @@ Environment: ROUNDS (5), FRAMES (100). The GL part runs under xvfb-run when ther
 """
 import json
 import os
-import resource
 import shutil
 import statistics
 import subprocess
 import sys
 import tempfile
-import time
 
-CONFIGS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "configs")
+HERE = os.path.dirname(os.path.abspath(__file__))
+CONFIGS = os.path.join(HERE, "..", "configs")
+sys.path.insert(0, HERE)
+import benchtime  # noqa: E402
 CPU_SCENES = ["off", "hard", "soft", "cube-off", "cube-soft"]
 GL_SCENES = ["off", "hard", "soft"]
-
-
-def timed(cmd):
-    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    t = time.perf_counter()
-    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    wall = time.perf_counter() - t
-    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    if p.returncode != 0:
-        sys.exit(f"shadows-cost: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr[-2000:]}")
-    return p.stdout, wall, r1.ru_utime - r0.ru_utime + r1.ru_stime - r0.ru_stime
 
 
 def main():
@@ -51,8 +41,8 @@ def main():
     for _ in range(rounds):
         for s in CPU_SCENES:
             for b in builds:
-                _, w, c = timed([os.path.join(b, "bin", "phong-render"), os.path.join(CONFIGS, f"shadows-{s}.json"),
-                                 "-o", os.path.join(work, f"{s}.png"), "--backend", "cpu"])
+                _, w, c = benchtime.timed([os.path.join(b, "bin", "phong-render"), os.path.join(CONFIGS, f"shadows-{s}.json"),
+                                 "-o", os.path.join(work, f"{s}.png"), "--backend", "cpu"], "shadows-cost")
                 wall.setdefault((b, s), []).append(1000 * w)
                 cpu.setdefault((b, s), []).append(1000 * c)
     print("-- CPU renderer, whole command (ms)")
@@ -69,7 +59,7 @@ def main():
                 for b in builds:
                     cmd = [os.path.join(b, "bin", "phong-bench"), "frame", os.path.join(CONFIGS, f"shadows-{s}.json"),
                            "--size", "800x600", "--frames", frames, "--warmup", "5"] + (["--turn", "30"] if turn else [])
-                    line = json.loads(timed(cmd)[0].strip().splitlines()[-1])
+                    line = json.loads(benchtime.timed(cmd, "shadows-cost")[0].strip().splitlines()[-1])
                     gw.setdefault((b, s, turn), []).append(line["wall_ms_median"])
                     gc.setdefault((b, s, turn), []).append(line.get("cpu_ms_median", float("nan")))
     print("-- GL frame (phong-bench frame, 800x600), medians over the rounds of each run's median")
