@@ -4,7 +4,8 @@
 # each round runs both builds on each scene, the order flipping every round, so load from other
 # processes falls on both alike. LP_NUM_THREADS=1; process CPU time from /usr/bin/time. One line
 # per run: round scene side(A=before, B=after) JSON "TIME user sys" load-average; then the
-# medians and the median of the per-round ratios B/A. GL needs a display: run under xvfb-run -a.
+# medians and the median of the per-round ratios B/A. Run by `make bench-compare`; GL needs a
+# display: run under xvfb-run -a.
 set -euo pipefail
 A=$1
 B=$2

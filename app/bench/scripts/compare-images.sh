@@ -3,7 +3,7 @@
 # make-test-scenes.py plus app/bench/configs' scenes with two builds' phong-render, on both backends
 # (--backend cpu and gl, 400x300, and gl with 4 samples), and reports for each image whether
 # the two PNG files decode to the same pixels. Exit status 1 when any pair differs.
-# GL needs a display: run under xvfb-run -a when there is none.
+# Run by `make bench-compare`; GL needs a display: run under xvfb-run -a when there is none.
 set -euo pipefail
 BEFORE=$1
 AFTER=$2

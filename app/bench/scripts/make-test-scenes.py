@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """make-test-scenes.py DEFAULT.json OUTDIR — writes the scenes the before/after image comparison
-(compare-images.sh) renders: the default scene and variations that switch on every shader
+(compare-images.sh, `make bench-compare`) renders: the default scene and variations that switch on every shader
 feature (each light type, attenuation, cones with and without exponent, 16 lights, disabled
 lights, Blinn-Phong, flat and Gouraud, sRGB, a File model, a zero-k_s object)."""
 import copy
