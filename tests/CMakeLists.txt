@@ -76,6 +76,9 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME PeerScenes.spotSunAndModelTranslateForCyclesAndPovRay
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/peerscenes_test.py)
   set_tests_properties(PeerScenes.spotSunAndModelTranslateForCyclesAndPovRay PROPERTIES LABELS bench)
+  add_test(NAME BenchScripts.eachIsRunByAMakeBenchTargetAndHasAShortHeader
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench/benchscripts_test.py)
+  set_tests_properties(BenchScripts.eachIsRunByAMakeBenchTargetAndHasAShortHeader PROPERTIES LABELS bench)
 endif()
 
 if(PHONG_BUILD_UI)
