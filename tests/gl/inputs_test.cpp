@@ -7,6 +7,8 @@
 #include "ui/mainwindow.h"
 #include "ui/panels/lightspanel.h"
 #include "ui/panels/materialpanel.h"
+#include "ui/widgets/colorbutton.h"
+#include "ui/widgets/colorfield.h"
 #include "ui/widgets/numberslider.h"
 #include "ui/widgets/numberspinbox.h"
 #include "ui/widgets/viewport.h"
@@ -216,6 +218,52 @@ TEST_F(Inputs, ctrlZInASpinBoxUndoesTheDocument)
     QTest::keyClick(alpha, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
     QApplication::processEvents();
     EXPECT_DOUBLE_EQ(doc()->scene().objects[0].material.shininess, 77.0);
+}
+
+/// Counts the events of one type that reach the watched widgets.
+class EventCounter : public QObject
+{
+public:
+    explicit EventCounter(QEvent::Type type) : m_type(type) { }
+    void watch(QObject *o) { o->installEventFilter(this); }
+    int count = 0;
+
+protected:
+    bool eventFilter(QObject *, QEvent *e) override
+    {
+        count += e->type() == m_type ? 1 : 0;
+        return false;
+    }
+
+private:
+    QEvent::Type m_type;
+};
+
+TEST_F(Inputs, anAlphaStepRepolishesNoColourSwatchOrField)
+{
+    // Every step of an α drag is a document change that refreshes every panel: a colour that
+    // did not change must not be styled again (setStyleSheet re-polishes and redraws the
+    // widget; phong-bench interact times these steps).
+    QTest::qWait(100);
+    EventCounter styles(QEvent::StyleChange);
+    const auto buttons = m_window.findChildren<ui::ColorButton *>();
+    const auto fields = m_window.findChildren<ui::ColorField *>();
+    ASSERT_FALSE(buttons.isEmpty());
+    ASSERT_FALSE(fields.isEmpty());
+    for (QWidget *w : buttons)
+        styles.watch(w);
+    for (QWidget *w : fields)
+        styles.watch(w);
+    core::Material m = doc()->scene().objects[0].material;
+    m.shininess += 3.0;
+    ASSERT_TRUE(doc()->setMaterial(0, m, QStringLiteral("material:0:alpha")));
+    QApplication::processEvents();
+    EXPECT_EQ(styles.count, 0);
+    // A colour that does change still shows.
+    m.kd = core::Color(0.1, 0.7, 0.2);
+    ASSERT_TRUE(doc()->setMaterial(0, m));
+    QApplication::processEvents();
+    EXPECT_GT(styles.count, 0);
 }
 
 TEST(NumberSpinBoxParse, acceptsCommonNotations)

@@ -78,6 +78,28 @@ TEST(TextureMapSlots, loadAndClearAreOneUndoStepEach)
     EXPECT_EQ(doc.scene().objects[0].material, core::defaultScene().objects[0].material);
 }
 
+TEST(TextureMapSlots, aShininessEditKeepsTheThumbnailItDrew)
+{
+    // Each step of an α drag refreshes the slots: the thumbnail is scaled again only when its
+    // texture changes.
+    QTemporaryDir dir;
+    const core::Result<core::TextureHandle> read = core::readTextureFile(writeTexture(dir).toStdString());
+    ASSERT_TRUE(read);
+    ui::Document doc;
+    core::Material m = doc.scene().objects[0].material;
+    m.kdMap = core::TextureMap("rgbw.png", read.value());
+    ASSERT_TRUE(doc.setMaterial(0, m));
+    doc.setSelectedObject(0);
+    ui::TextureMapSlots panel(&doc);
+    const qint64 drawn = panel.thumbnail(ui::TextureMapSlots::KdMap)->pixmap().cacheKey();
+    ASSERT_NE(drawn, QPixmap().cacheKey());
+    m.shininess += 5.0;
+    ASSERT_TRUE(doc.setMaterial(0, m));
+    EXPECT_EQ(panel.thumbnail(ui::TextureMapSlots::KdMap)->pixmap().cacheKey(), drawn);
+    ASSERT_TRUE(panel.clear(ui::TextureMapSlots::KdMap));
+    EXPECT_TRUE(panel.thumbnail(ui::TextureMapSlots::KdMap)->pixmap().isNull());
+}
+
 TEST(TextureMapSlots, aFileThatCannotBeReadIsOneErrorLineAndChangesNothing)
 {
     QTemporaryDir dir;

@@ -295,6 +295,8 @@ void ScenePanel::refresh()
             NumberSpinBox *box = m_cameraFields[size_t(row)][size_t(axis)];
             if (box->hasFocus() && box->isInvalid())
                 continue;  // the user's rejected text stays shown with its reason
+            if (box->showsValue((*vectors[row])[axis]) && !box->isInvalid())
+                continue;  // unchanged (an α drag refreshes this panel at every step)
             const QSignalBlocker block(box);
             box->setValue((*vectors[row])[axis]);
             box->setInvalid({});

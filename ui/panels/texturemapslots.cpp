@@ -150,6 +150,12 @@ void TextureMapSlots::refresh()
                             (t ? QStringLiteral(" (%1×%2)").arg(t->width).arg(t->height) : tr(" (not loaded)")));
             r.file->setToolTip(errorLine(path));
         }
+        // Every document change (each step of an α drag) lands here: the thumbnail is scaled
+        // and redrawn only when its texture changes.
+        if (r.drawn && t == r.shown)
+            continue;
+        r.shown = t;
+        r.drawn = true;
         if (t)
             r.thumbnail->setPixmap(thumbnailOf(*t, kThumbnail));
         else

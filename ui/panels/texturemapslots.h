@@ -3,6 +3,8 @@
 // each with a thumbnail of its image, the file's name, Load… and Clear. Each Load and each
 // Clear is one undo step (Document::setMaterial); a file that cannot be read is one error line
 // in a box and the material stays as it was. It follows Document::selectedObject() itself.
+#include "core/model/texture.h"
+
 #include <QGroupBox>
 
 #include <array>
@@ -40,6 +42,8 @@ private:
         QLabel *file = nullptr;
         QPushButton *load = nullptr;
         QPushButton *clear = nullptr;
+        core::TextureHandle shown;  ///< the texture the thumbnail shows (none: empty)
+        bool drawn = false;         ///< the thumbnail was set once
     };
     void refresh();
     void chooseFile(Slot slot);

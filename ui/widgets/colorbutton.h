@@ -20,6 +20,8 @@ signals:
     void colorChosen(const QColor &color);
 
 private:
+    void applyColor(const QColor &color);
+
     QColor m_color = Qt::white;
     QString m_title;
 };

@@ -59,6 +59,8 @@ void ColorField::setColor(const core::Color &color)
 
 void ColorField::setInvalid(const QString &reason)
 {
+    if (reason.isEmpty() && !m_invalid)
+        return;  // already valid: no re-polish on every refresh of its panel
     m_invalid = !reason.isEmpty();
     setProperty("invalidInput", m_invalid);
     setStyleSheet(m_invalid ? QStringLiteral("QLineEdit { border: 2px solid #d01818; border-radius: 2px; }")

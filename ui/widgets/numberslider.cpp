@@ -175,8 +175,7 @@ void NumberSlider::setValue(double value)
     // under the user's cursor while they type would get in their way (after a refused "-5",
     // re-setting it at the first key of "0.05" left the cursor behind "0" and made "5").
     // Text that is no number always gives way to the document's value.
-    if (std::abs(m_spin->value() - value) > 0.5 * std::pow(10.0, -m_spin->decimals()) ||
-        !m_spin->textProblem().isEmpty() || (m_spin->isInvalid() && !m_spin->hasFocus()))
+    if (!m_spin->showsValue(value) || (m_spin->isInvalid() && !m_spin->hasFocus()))
         m_spin->setValue(value);
     accept();  // the document's value is a valid one
     follow(value);

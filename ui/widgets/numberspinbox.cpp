@@ -58,6 +58,11 @@ QString NumberSpinBox::rangeReason(double value) const
     return tr("must be between %1 and %2").arg(c.toString(m_lo, 'g', 6), c.toString(m_hi, 'g', 6));
 }
 
+bool NumberSpinBox::showsValue(double v) const
+{
+    return std::abs(value() - v) <= 0.5 * std::pow(10.0, -decimals()) && textProblem().isEmpty();
+}
+
 void NumberSpinBox::setInvalid(const QString &reason)
 {
     if (reason == m_reason)

@@ -38,6 +38,9 @@ public:
     /// Why the box's text is no usable number ("\"abc\" is not a number", "must be a finite
     /// number"); empty when it parses, or when the box is empty.
     QString textProblem() const;
+    /// Whether the box already shows `value`: its text parses and its value is `value` at the
+    /// box's decimals. setValue() would then only redraw it.
+    bool showsValue(double value) const;
 
 signals:
     /// Enter was pressed, or the focus left, with text that is no number: the text stays.
