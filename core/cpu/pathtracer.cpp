@@ -65,16 +65,6 @@ struct PathSamples
     }
 };
 
-/// A direction about the unit axis a with cos θ = 1 − c (c in [0, 2]) and azimuth φ.
-Vec3 around(const Vec3 &a, double c, double phi)
-{
-    Vec3 e1, e2;
-    orthonormalBasis(a, e1, e2);
-    const double cosT = 1.0 - c;
-    const double sinT = std::sqrt(std::max(0.0, c * (2.0 - c)));
-    return cosT * a + sinT * (std::cos(phi) * e1 + std::sin(phi) * e2);
-}
-
 double maxComponent(const Color &c)
 {
     return std::max({c.x, c.y, c.z});
@@ -406,18 +396,9 @@ struct PathTracer::Impl
         const IncidentLight<double> in = incidentLight(lights[i], hit.p);
         const LightCone<double> &cone = in.cone;
         if (cone.kind == ConeKind::None)
-            return 1.0;                                       // p inside or on the light's sphere: V = 1
-        const double c = cone.oneMinusCosHalfAngle() * xi.u;  // 1 − cos θ uniform in [0, 1 − cos α]
-        const Vec3 w = around(cone.axis, c, 2.0 * kPi * xi.v);
-        double tMax = HUGE_VAL;
-        if (cone.kind == ConeKind::Sphere) {
-            // The nearer intersection of the ray with the light's sphere.
-            const double d = in.d;
-            const double ct = glm::dot(w, cone.axis);
-            const double st2 = std::max(0.0, 1.0 - ct * ct);
-            tMax = std::max(0.0, d * ct - std::sqrt(std::max(0.0, cone.radius * cone.radius - d * d * st2)));
-        }
-        return shadows->occluded(hit.p, w, tMax, hit.objectIndex) ? 0.0 : 1.0;
+            return 1.0;  // p inside or on the light's sphere: V = 1
+        const Vec3 w = cone.sample(xi.u, xi.v);
+        return shadows->occluded(hit.p, w, cone.reach(w), hit.objectIndex) ? 0.0 : 1.0;
     }
 
     /// local(p, v) of §5: §1 with every non-ambient light's term times V. `n`: the unit normal

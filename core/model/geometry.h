@@ -1,8 +1,9 @@
 #pragma once
-// Small geometric helpers that the renderers, the mesh code and the gizmos share: π and a frame
-// around a unit vector. GLM and the standard library only.
+// Small geometric helpers that the renderers, the mesh code and the gizmos share: π, a frame
+// around a unit vector and a direction about one. GLM and the standard library only.
 #include <glm/vec3.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -22,6 +23,17 @@ inline void orthonormalBasis(const glm::dvec3 &a, glm::dvec3 &e1, glm::dvec3 &e2
     const double h = a.x * a.y * g;
     e1 = glm::dvec3(1.0 + s * a.x * a.x * g, s * h, -s * a.x);
     e2 = glm::dvec3(h, s + a.y * a.y * g, -a.y);
+}
+
+/// A direction about the unit axis a with cos θ = 1 − c (c in [0, 2]) and azimuth φ in the
+/// frame of orthonormalBasis.
+inline glm::dvec3 around(const glm::dvec3 &a, double c, double phi)
+{
+    glm::dvec3 e1, e2;
+    orthonormalBasis(a, e1, e2);
+    const double cosT = 1.0 - c;
+    const double sinT = std::sqrt(std::max(0.0, c * (2.0 - c)));
+    return cosT * a + sinT * (std::cos(phi) * e1 + std::sin(phi) * e2);
 }
 
 }  // namespace core

@@ -4,6 +4,7 @@
 //   ka kd ks alpha  material;  l n v r h  unit vectors;  I  light intensity.
 // Templated on the scalar so the same code runs in double (ground truth) and float (to measure
 // what the GPU's precision costs). shaders/phong.frag follows the same names and term order.
+#include "core/model/geometry.h"
 #include "core/model/lighttypes.h"
 #include "core/model/scene.h"
 
@@ -199,6 +200,7 @@ struct LightCone
     T sinHalfAngle = T(0);   ///< Sphere: R/d; Disc: sin(θ/2)
     T radius = T(0);         ///< Sphere: R (the rays end on the sphere); Disc: 0
     T discHalfAngle = T(0);  ///< Disc: θ/2
+    T distance = T(0);       ///< Sphere: d, from p to the light's centre
     /// The half-angle α of C: asin(R/d) for a sphere, θ/2 for a disc, 0 for none.
     T halfAngle() const { return kind == ConeKind::Sphere ? std::asin(sinHalfAngle) : discHalfAngle; }
     /// 1 − cos α without cancellation: sin²α / (1 + cos α) for a sphere, 2 sin²(α/2) for a disc.
@@ -209,6 +211,22 @@ struct LightCone
                    (T(1) + std::sqrt(std::max(T(0), T(1) - sinHalfAngle * sinHalfAngle)));
         const T s = std::sin(T(0.5) * discHalfAngle);
         return T(2) * s * s;
+    }
+    /// A direction of C for (u, v) uniform in [0, 1)², uniform by solid angle: 1 − cos θ
+    /// uniform in [0, 1 − cos α], azimuth 2πv about the axis (core::around).
+    V3<T> sample(T u, T v) const
+    {
+        return V3<T>(around(glm::dvec3(axis), double(oneMinusCosHalfAngle() * u), 2.0 * kPi * double(v)));
+    }
+    /// The length of the segment from p along the unit direction w of C to the light: the
+    /// nearer intersection with a sphere light, +inf for a disc of directions.
+    T reach(V3<T> w) const
+    {
+        if (kind != ConeKind::Sphere)
+            return std::numeric_limits<T>::infinity();
+        const T ct = glm::dot(w, axis);
+        const T st2 = std::max(T(0), T(1) - ct * ct);
+        return std::max(T(0), distance * ct - std::sqrt(std::max(T(0), radius * radius - distance * distance * st2)));
     }
 };
 
@@ -250,6 +268,7 @@ IncidentLight<T> incidentLight(const LightT<T> &light, V3<T> p)
         if (e.d > light.radius) {
             e.cone.kind = ConeKind::Sphere;
             e.cone.radius = light.radius;
+            e.cone.distance = e.d;
             e.cone.sinHalfAngle = light.radius > T(0) ? light.radius / e.d : T(0);
         }
     } else {

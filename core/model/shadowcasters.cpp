@@ -1,6 +1,7 @@
 #include "core/model/shadowcasters.h"
 
 #include "core/model/lighttypes.h"
+#include "core/model/phongshading.h"
 
 #include <algorithm>
 #include <cmath>
@@ -65,11 +66,8 @@ bool isClosedConvexBuiltin(const Object &object)
 
 bool hasSoftShadows(const Light &light)
 {
-    if (usesField(light.type, kFieldRadius))
-        return light.radius > 0.0;
-    if (usesField(light.type, kFieldAngularDiameter))
-        return light.angularDiameterDeg > 0.0;
-    return false;
+    const LightT<double> e = toEval<double>(light);
+    return e.radius > 0.0 || e.discHalfAngle > 0.0;
 }
 
 namespace {
@@ -82,17 +80,18 @@ double distanceToSegment(const Vec3 &c, const Vec3 &a, const Vec3 &dir, double l
     return glm::length(c - (a + t * dir));
 }
 
-}  // namespace
+// The light's body as core::toEval gives it (the one place that reads it from the type): a
+// sphere of radius `radius` about `position` when positional, else the disc of directions of
+// half-angle `discHalfAngle` about −direction. Every test below bounds the light by it.
 
-bool canShadow(const Light &light, const BoundingSphere &caster, const BoundingSphere &receiver)
+bool canShadow(const Light &light, const LightT<double> &body, const BoundingSphere &caster,
+               const BoundingSphere &receiver)
 {
-    if (!usesField(light.type, kFieldShadows))
-        return false;
     const double slack = caster.radius + receiver.radius;
-    if (usesField(light.type, kFieldPosition)) {
+    if (body.positional) {
         const Vec3 axis = light.position - receiver.centre;
         const double length = glm::length(axis);
-        const double R = usesField(light.type, kFieldRadius) ? std::max(light.radius, 0.0) : 0.0;
+        const double R = body.radius;
         if (!(length > 0.0))
             return glm::length(caster.centre - receiver.centre) <= slack + R;
         double t = 0.0;
@@ -106,20 +105,19 @@ bool canShadow(const Light &light, const BoundingSphere &caster, const BoundingS
     if (!(len > 0.0))
         return false;
     const Vec3 l = -light.direction / len;
-    const double halfAngle = 0.5 * glm::radians(std::clamp(light.angularDiameterDeg, 0.0, 90.0));
+    const double halfAngle = body.discHalfAngle;
     double t = 0.0;
     const double dist =
         distanceToSegment(caster.centre, receiver.centre, l, std::numeric_limits<double>::infinity(), t);
     return dist <= slack + t * std::tan(halfAngle);
 }
 
-namespace {
-
 /// A plane caster lies wholly on one side of neither the receiver nor the light: false when
 /// the receiver's sphere and the light (its sphere, or a directional light's rays leaving the
 /// receiver) are on the same side of the plane's supporting plane, so no segment between them
 /// crosses it.
-bool planeCanShadow(const Object &plane, const Light &light, const BoundingSphere &receiver)
+bool planeCanShadow(const Object &plane, const Light &light, const LightT<double> &body,
+                    const BoundingSphere &receiver)
 {
     const glm::dmat4 m = modelMatrix(plane.transform);
     const Vec3 p0(m * glm::dvec4(0.0, 0.0, 0.0, 1.0));
@@ -132,21 +130,23 @@ bool planeCanShadow(const Object &plane, const Light &light, const BoundingSpher
     if (std::abs(dr) < receiver.radius)
         return true;  // the receiver reaches across the plane (touching it does not count)
     const double side = dr > 0.0 ? 1.0 : -1.0;
-    if (usesField(light.type, kFieldPosition)) {
-        const double R = usesField(light.type, kFieldRadius) ? std::max(light.radius, 0.0) : 0.0;
-        return !(side * glm::dot(u, light.position - p0) > R);
-    }
+    if (body.positional)
+        return !(side * glm::dot(u, light.position - p0) > body.radius);
     const Vec3 l = -light.direction;
     // Rays along l leave the plane's side, or run parallel to it: they never reach it. A sun's
     // cone of rays within θ/2 of l, likewise when l points away by more than θ/2.
     const double ll = glm::length(l);
     if (!(ll > 0.0))
         return false;
-    const double halfAngle = 0.5 * glm::radians(std::clamp(light.angularDiameterDeg, 0.0, 90.0));
-    return !(side * glm::dot(u, l / ll) >= std::sin(halfAngle));
+    return !(side * glm::dot(u, l / ll) >= std::sin(body.discHalfAngle));
 }
 
 }  // namespace
+
+bool canShadow(const Light &light, const BoundingSphere &caster, const BoundingSphere &receiver)
+{
+    return usesField(light.type, kFieldShadows) && canShadow(light, toEval<double>(light), caster, receiver);
+}
 
 std::vector<int> shadowCasters(const Scene &scene, const Light &light, const MeshList *meshes,
                                const std::vector<bool> *receivers)
@@ -154,6 +154,7 @@ std::vector<int> shadowCasters(const Scene &scene, const Light &light, const Mes
     std::vector<int> casters;
     if (!light.enabled || !light.shadows || !usesField(light.type, kFieldShadows))
         return casters;
+    const LightT<double> body = toEval<double>(light);
     const size_t n = scene.objects.size();
     std::vector<std::optional<BoundingSphere>> spheres(n);
     for (size_t i = 0; i < n; ++i)
@@ -169,9 +170,9 @@ std::vector<int> shadowCasters(const Scene &scene, const Light &light, const Mes
             if (r == c && isConvexBuiltin(scene.objects[c]))
                 continue;
             if (scene.objects[c].geometry.kind == GeometryKind::Plane &&
-                !planeCanShadow(scene.objects[c], light, *spheres[r]))
+                !planeCanShadow(scene.objects[c], light, body, *spheres[r]))
                 continue;
-            if (canShadow(light, *spheres[c], *spheres[r])) {
+            if (canShadow(light, body, *spheres[c], *spheres[r])) {
                 casters.push_back(int(c));
                 break;
             }

@@ -120,6 +120,34 @@ TEST(IncidentLight, sphereConeHalfAngleIsAsinROverDOutsideTheSphere)
     EXPECT_NEAR(in.cone.oneMinusCosHalfAngle(), 1.0 - std::cos(in.cone.halfAngle()), 1e-15);
 }
 
+TEST(IncidentLight, coneSamplesLieWithinTheHalfAngleAndReachEndsOnTheLight)
+{
+    core::Light sphere = light(LightType::Point);
+    sphere.radius = 0.5;
+    core::Light sun = light(LightType::Directional);
+    sun.angularDiameterDeg = 20.0;
+    for (const core::Light &l : {sphere, sun}) {
+        const auto in = core::incidentLight(core::toEval<double>(l), kP);
+        const double cosAlpha = std::cos(in.cone.halfAngle());
+        for (double u : {0.0, 0.3, 0.999})
+            for (double v : {0.0, 0.25, 0.7}) {
+                const D3 w = in.cone.sample(u, v);
+                EXPECT_NEAR(glm::length(w), 1.0, 1e-14);
+                EXPECT_GE(glm::dot(w, in.cone.axis), cosAlpha - 1e-14);
+                const double t = in.cone.reach(w);
+                if (in.cone.kind == ConeKind::Disc) {
+                    EXPECT_EQ(t, std::numeric_limits<double>::infinity());
+                } else {  // the segment ends on the light's sphere, its nearer side
+                    EXPECT_NEAR(glm::length(kP + t * w - l.position), sphere.radius, 1e-12);
+                }
+            }
+        // u = 0 is the axis: the nearest point of the sphere, d − R away.
+        if (in.cone.kind == ConeKind::Sphere) {
+            EXPECT_NEAR(in.cone.reach(in.cone.sample(0.0, 0.0)), in.d - sphere.radius, 1e-12);
+        }
+    }
+}
+
 TEST(IncidentLight, noConeWithinOrOnTheSphere)
 {
     core::Light l = light(LightType::Spot);
