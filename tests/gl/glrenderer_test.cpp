@@ -245,6 +245,36 @@ TEST_F(GlRendererTest, multisampledOverexposedEdgesAreTheClampOfTheLinearMean)
     EXPECT_GT(edges, size_t(20));
 }
 
+/// CONTRACT §3's float output from the export path: ImageValues::Linear holds the pixel means
+/// before the clamp and the encoding, so where nothing clips the encoded image is their
+/// encoding (within the 8-bit step), and an overexposed surface keeps its value above 1.
+TEST_F(GlRendererTest, linearImageValuesAreTheUnclampedMeansTheEncodedImageClampsAndEncodes)
+{
+    core::Scene scene = planeScene();
+    scene.encoding = core::Encoding::Srgb;
+    scene.objects.push_back(core::ballScene().objects.front());
+    scene.objects.back().transform.translate = {0.0, 0.6, 0.0};
+    scene.objects.back().transform.scale = {0.5, 0.5, 0.5};
+    scene.objects.back().material.ka = core::Color(20.0);  // 20 × ambient 0.2: 4, overexposed
+    for (int samples : {1, 4}) {
+        const core::Image encoded = m_renderer.renderToImage(scene, 120, 90, samples);
+        const core::Image linear =
+            m_renderer.renderToImage(scene, 120, 90, samples, {}, ui::GlRenderer::ImageValues::Linear);
+        ASSERT_FALSE(encoded.empty() || linear.empty()) << m_renderer.lastError().toStdString();
+        size_t over = 0;
+        for (size_t p = 0; p < size_t(120) * 90; ++p) {
+            EXPECT_EQ(linear.rgba[p * 4 + 3], encoded.rgba[p * 4 + 3]) << "coverage, pixel " << p;
+            for (int c = 0; c < 3; ++c) {
+                const double v = linear.rgba[p * 4 + size_t(c)];
+                over += v > 1.5 ? 1 : 0;
+                EXPECT_NEAR(core::encodeChannel(v, scene.encoding), encoded.rgba[p * 4 + size_t(c)], 1.0 / 255.0)
+                    << samples << " samples, pixel " << p;
+            }
+        }
+        EXPECT_GT(over, size_t(300)) << "the ball's overexposed values are kept above 1";
+    }
+}
+
 TEST_F(GlRendererTest, ambientDiffuseAndSpecularTermViewsAddUpToCombined)
 {
     // Dim enough that no channel clamps, background black so it does not add up three times.

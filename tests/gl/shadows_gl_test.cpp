@@ -847,3 +847,50 @@ int main(int argc, char **argv)
 {
     return gltest::runGlTests(argc, argv, gltest::AppKind::Gui, true, "shadows_gl_test");
 }
+
+/// CONTRACT §3 with a finite light drawn in one pass (PCSS, as with shadowSamples 1): the
+/// multisampled pixel is the mean of its samples' linear values, then clamped, as the
+/// accumulated passes and the CPU form it. A ball ten times overexposed (every covered sample
+/// at least 10) on black under a soft light: an edge pixel of coverage a is clamp(10 a), white
+/// from a = 0.1 on, and the CPU's 4 samples give the same; clamping each sample first gave a.
+TEST_F(ShadowsGlTest, aMultisampledOnePassSoftShadowPictureIsTheClampOfTheLinearMeanAtOverexposedEdges)
+{
+    core::Scene s = sphereOnFloor(core::LightType::Point);
+    s.objects.resize(1);  // the ball alone: its edges against the background
+    s.background = core::Color(0.0);
+    s.lights[0].intensity = core::Color(10.0);
+    s.lights[1].radius = 0.5;
+    s.objects[0].material.ka = core::Color(1.0);
+    core::CpuRenderOptions o;
+    o.width = kW;
+    o.height = kH;
+    o.samples = 4;
+    const core::Image cpu = core::renderCpu(s, o);
+    for (auto mode : {ui::RenderOptions::SoftShadows::Pcss, ui::RenderOptions::SoftShadows::Accumulated}) {
+        ui::RenderOptions options;
+        options.softShadows = mode;
+        const core::Image g = m_renderer.renderToImage(s, kW, kH, 4, options);
+        ASSERT_FALSE(g.empty()) << m_renderer.lastError().toStdString();
+        const char *what = mode == ui::RenderOptions::SoftShadows::Pcss ? "PCSS" : "accumulated";
+        // The CPU's 4 samples lie on a 2 × 2 grid, GL's on its own pattern: compared where both
+        // cover the pixel to at least a quarter.
+        size_t edges = 0, compared = 0;
+        for (size_t p = 0; p < size_t(kW) * kH; ++p) {
+            const float a = g.rgba[p * 4 + 3];
+            if (!(a >= 0.2f && a < 1.0f))
+                continue;
+            ++edges;
+            const bool cpuCovered = cpu.rgba[p * 4 + 3] >= 0.25f;
+            compared += cpuCovered ? 1 : 0;
+            for (int c = 0; c < 3; ++c) {
+                EXPECT_FLOAT_EQ(g.rgba[p * 4 + size_t(c)], 1.0f) << what << ", pixel " << p << ", coverage " << a;
+                if (cpuCovered) {
+                    EXPECT_NEAR(g.rgba[p * 4 + size_t(c)], cpu.rgba[p * 4 + size_t(c)], 1.0 / 255.0)
+                        << what << ", pixel " << p << " against the CPU's mean of 4 samples";
+                }
+            }
+        }
+        EXPECT_GT(edges, size_t(20)) << what;
+        EXPECT_GT(compared, edges * 3 / 4) << what;
+    }
+}

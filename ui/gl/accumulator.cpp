@@ -45,7 +45,7 @@ bool Accumulator::accumulate(int count, const DrawPass &pass)
     return ok;
 }
 
-void Accumulator::resolveImage(core::Image &image, const core::Scene &scene)
+void Accumulator::resolveImage(core::Image &image, const core::Scene &scene, bool linear)
 {
     // Each pixel holds the mean over its samples of Σ w·(colour, 1), an uncovered sample adding
     // 0: the coverage a and the sum of the covered samples' linear colours over all samples.
@@ -57,8 +57,11 @@ void Accumulator::resolveImage(core::Image &image, const core::Scene &scene)
         const double a = std::clamp(double(px[3]), 0.0, 1.0);
         for (int c = 0; c < 3; ++c) {
             const double covered = a > 0.0 ? a * double(px[c]) / double(px[3]) : 0.0;  // Σ w = 1 up to rounding
-            px[c] = a == 0.0 ? bg[c]
-                             : float(core::encodeChannel(covered + (1.0 - a) * scene.background[c], scene.encoding));
+            const double mean = covered + (1.0 - a) * scene.background[c];
+            if (linear)
+                px[c] = float(mean);
+            else
+                px[c] = a == 0.0 ? bg[c] : float(core::encodeChannel(mean, scene.encoding));
         }
         px[3] = float(a);
     }

@@ -29,8 +29,9 @@ public:
     /// the first pass), stopping at the first failure.
     bool accumulate(int count, const DrawPass &pass);
     /// An exported image of accumulated passes: each pixel holds Σ w·(colour, 1) over its
-    /// covered samples; becomes the clamped, encoded mean over the encoded background.
-    static void resolveImage(core::Image &image, const core::Scene &scene);
+    /// covered samples; becomes the clamped, encoded mean over the encoded background, or with
+    /// `linear` the mean itself (the linear background where nothing is covered).
+    static void resolveImage(core::Image &image, const core::Scene &scene, bool linear = false);
 
     /// The still view: restarts when the picture changed (scene, picture options, size, File
     /// meshes), then adds passes into the kept target, a few per call (kProgressiveBudgetMs),

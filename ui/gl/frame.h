@@ -19,6 +19,9 @@ struct Accumulation
     bool active = false;
     int sample = -1, count = 0;
     float weight = 1.0f;
+    /// Whether the pass draws one point of each finite light (pass `sample` of `count` > 1);
+    /// a single pass (count 1) stands for the whole light, as a plain pass does.
+    bool overLightPoints() const { return active && count > 1; }
 };
 
 /// The background clamped and encoded per output.encoding, as every pixel no object covers.

@@ -204,7 +204,7 @@ bool GlRenderer::ensureFramebuffers(int width, int height, int samples)
 }
 
 core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int height, int samples,
-                                      const RenderOptions &options)
+                                      const RenderOptions &options, ImageValues values)
 {
     if (!m_initialized) {
         m_cache.setError(QStringLiteral("renderer not initialized"));
@@ -237,11 +237,12 @@ core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int h
         core::variantKeyFor(scene, core::TermView::Combined, &m_cache.objectMeshes()).softShadows;
     const bool accumulate = options.softShadows == RenderOptions::SoftShadows::Accumulated && !options.overlays &&
                             options.shadowSamples > 1 && softShadows;
-    // CONTRACT §3, multisampling: the samples' linear colours are averaged before the clamp and
-    // the encoding, as one accumulation pass of weight 1 (linear colour, coverage in alpha)
-    // resolved below. A scene with finite lights keeps the one-pass picture (a single pass of
-    // the accumulation would draw one point of each light, not the light).
-    const bool linearSamples = !accumulate && m_targets.resolve && !options.overlays && !softShadows;
+    // CONTRACT §3, multisampling (or linear values asked for): the samples' linear colours are
+    // averaged before the clamp and the encoding, as one accumulation pass of weight 1 (linear
+    // colour, coverage in alpha) resolved below. A single pass stands for the whole of each
+    // finite light (Accumulation::overLightPoints): the one-pass picture, in linear light.
+    const bool linearSamples =
+        !accumulate && !options.overlays && (m_targets.resolve || values == ImageValues::Linear);
     bool ok = true;
     m_accumulator.setLastPasses(1);
     if (accumulate || linearSamples) {
@@ -276,7 +277,7 @@ core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int h
             std::copy_n(rows.data() + size_t(height - 1 - j) * rowFloats, rowFloats,
                         image.rgba.data() + size_t(j) * rowFloats);
         if (accumulate || linearSamples)
-            Accumulator::resolveImage(image, scene);
+            Accumulator::resolveImage(image, scene, values == ImageValues::Linear);
     }
     restore();
     return image;

@@ -81,11 +81,16 @@ public:
     /// all): the export's progress bar. It must not draw with this renderer. Empty: none.
     void setExportProgress(std::function<void(int, int)> progress) { m_exportProgress = std::move(progress); }
 
+    /// What renderToImage's pixels hold: CONTRACT §1's clamped, encoded values, or the linear,
+    /// unclamped means before that (an .exr or .pfm, CONTRACT §3).
+    enum class ImageValues { Encoded, Linear };
     /// Renders into an offscreen RGBA32F framebuffer (samples > 1: multisampled, resolved by a
     /// blit) and reads it back, row 0 at the top. The previously bound framebuffer and viewport
     /// are restored. Empty image (and lastError) on failure or a size beyond the GL's limits.
+    /// CONTRACT §3: every pixel is the mean of its samples' linear values (an uncovered one the
+    /// background's), then clamped and encoded (`Encoded`) or not (`Linear`); alpha = coverage.
     core::Image renderToImage(const core::Scene &scene, int width, int height, int samples = 1,
-                              const RenderOptions &options = {});
+                              const RenderOptions &options = {}, ImageValues values = ImageValues::Encoded);
 
     /// Frees every GL object; needs the renderer's context current. Idempotent.
     void releaseResources();

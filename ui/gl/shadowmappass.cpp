@@ -72,8 +72,8 @@ int ShadowMapPass::plan(const Frame &frame, int size)
         }
         const std::vector<int> casters = core::shadowCasters(scene, light, &meshes, &inView);
         const bool soft = core::hasSoftShadows(light);
-        const int sample = soft && acc.active ? acc.sample : -1;
-        const int count = soft && acc.active ? acc.count : 0;
+        const int sample = soft && acc.overLightPoints() ? acc.sample : -1;
+        const int count = soft && acc.overLightPoints() ? acc.count : 0;
         core::ShadowMapPlan plan = core::planShadowMap(light, casters, spheres, size, sample, count);
         if (plan.kind == core::ShadowMapKind::None || layers + int(plan.layers.size()) > kMaxShadowLayers) {
             if (plan.kind != core::ShadowMapKind::None)
@@ -199,8 +199,8 @@ void ShadowMapPass::renderLight(const Frame &frame, size_t li, int size, Program
         sig.casters.emplace_back(c, std::move(o));
     }
     const bool soft = plan.size > 0.0;
-    sig.sample = soft && frame.accumulation.active ? frame.accumulation.sample : -1;
-    sig.count = soft && frame.accumulation.active ? frame.accumulation.count : 0;
+    sig.sample = soft && frame.accumulation.overLightPoints() ? frame.accumulation.sample : -1;
+    sig.count = soft && frame.accumulation.overLightPoints() ? frame.accumulation.count : 0;
     sig.size = size;
     sig.firstLayer = plan.firstLayer;
     sig.meshGeneration = m_cache.meshGeneration();
@@ -313,7 +313,7 @@ void ShadowMapPass::bind(ProgramEntry &entry, const core::Scene &scene, int slot
     m_cache.setUniform(entry, "shadowMatrix", UniformKind::Mat4, matrices.data(), kMaxShadowLayers);
     // An accumulated pass stands for 1/N of the light: it filters over the penumbra of a part of
     // size κ/√N of it (shadows.glsl; κ = 1.5, the figures in docs/shadows.md).
-    const GLfloat subLight = accumulation.active && accumulation.count > 0
+    const GLfloat subLight = accumulation.overLightPoints()
                                  ? GLfloat(kShadowSubLightScale / std::sqrt(double(accumulation.count)))
                                  : 0.0f;
     m_cache.setUniform(entry, "shadowSubLight", UniformKind::Float, &subLight);
