@@ -93,7 +93,7 @@ int main(int argc, char **argv)
     const QCommandLineOption helpOption = parser.addHelpOption();
     const QCommandLineOption versionOption = parser.addVersionOption();
     const QCommandLineOption screenshotOption(
-        QStringLiteral("screenshot"), QStringLiteral("Render the viewport to <OUT> (PNG, JPEG) and exit."),
+        QStringLiteral("screenshot"), QStringLiteral("Render the viewport to <OUT> (PNG, JPEG; EXR, PFM: the linear means) and exit."),
         QStringLiteral("OUT"));
     const QCommandLineOption sizeOption(QStringLiteral("size"),
                                         QStringLiteral("Screenshot size, default the viewport's size."),
@@ -173,9 +173,10 @@ int main(int argc, char **argv)
     const int samples = parser.value(samplesOption).toInt(&samplesOk);
     if (screenshot) {
         const QString ext = QFileInfo(outPath).suffix().toLower();
-        if (ext != QLatin1String("png") && ext != QLatin1String("jpg") && ext != QLatin1String("jpeg"))
+        if (ext != QLatin1String("png") && ext != QLatin1String("jpg") && ext != QLatin1String("jpeg") &&
+            !ui::isFloatFormat(ext.toLatin1()))
             return fail(kExitBadInput,
-                        QStringLiteral("%1: unsupported image format '%2' (use .png, .jpg or .jpeg)")
+                        QStringLiteral("%1: unsupported image format '%2' (use .png, .jpg, .jpeg, .exr or .pfm)")
                             .arg(outPath, ext));
     }
 
@@ -245,17 +246,22 @@ int main(int argc, char **argv)
         width = int(viewport->width() * dpr);
         height = int(viewport->height() * dpr);
     }
+    // .exr, .pfm: the linear means before clamping and encoding (CONTRACT §3).
+    const bool linear = ui::isFloatFormat(QFileInfo(outPath).suffix().toLower().toLatin1());
     if (global) {
         // What File → Export Image writes with "global illumination (path traced)".
         static const core::MeshList none;
         const core::MeshSet held = window.document()->meshSet();
         core::Image traced = ui::renderGlobalImage(window.document()->scene(), held ? *held : none, width, height,
-                                                   samples);
-        if (const ui::Outcome<> written = ui::writeGlobalImageFile(std::move(traced), outPath); !written)
+                                                   samples, 0.0, nullptr, {}, linear);
+        if (const ui::Outcome<> written = linear ? ui::MainWindow::writeImage(traced, outPath)
+                                                 : ui::writeGlobalImageFile(std::move(traced), outPath);
+            !written)
             return fail(kExitBadInput, written.error());
         return kExitOk;
     }
-    const ui::Outcome<core::Image> image = viewport->renderToImage(width, height, samples);
+    const ui::Outcome<core::Image> image = viewport->renderToImage(
+        width, height, samples, {}, linear ? ui::GlRenderer::ImageValues::Linear : ui::GlRenderer::ImageValues::Encoded);
     if (!image)
         return fail(kExitBadInput, QStringLiteral("%1: cannot render: %2").arg(scenePath, image.error()));
     if (const ui::Outcome<> written = ui::MainWindow::writeImage(image.value(), outPath); !written)

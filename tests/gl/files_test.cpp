@@ -5,7 +5,10 @@
 // Every box goes through ui::setDialogHook, which answers it and records what it said.
 #include "support/gltestsupport.h"
 
+#include "core/cpu/pathtracer.h"
+#include "core/io/floatimage.h"
 #include "core/io/presetio.h"
+#include "core/model/phongshading.h"
 #include "core/io/sceneio.h"
 #include "ui/editing/dialogs.h"
 #include "ui/editing/document.h"
@@ -1007,6 +1010,94 @@ TEST_F(Files, transparentExportHasAlphaZeroOffTheObjectAnd255OnIt)
     s.transparent = false;
     ASSERT_TRUE(ui::exportImage(window.viewport(), *window.document(), s));
     EXPECT_EQ(qAlpha(QImage(s.path).pixel(0, 0)), 255);
+}
+
+/// CONTRACT §3 from File → Export Image: a .pfm holds the pixel means before the clamp and the
+/// encoding, so where nothing clips its encoding is the .png of the same export, and an
+/// overexposed surface keeps its value above 1 (the .png's 255).
+TEST_F(Files, aPfmExportHoldsTheUnclampedMeansWhichThePngEncodesWhereNothingClips)
+{
+    DialogRecorder dialogs;
+    ui::MainWindow window;
+    showAndWaitForGl(window);
+    core::Scene scene = core::ballScene();
+    scene.encoding = core::Encoding::Srgb;
+    window.document()->setScene(scene);
+    ui::ExportSettings s;
+    s.width = 96;
+    s.height = 64;
+    s.samples = 4;
+    for (const double ka : {0.0, 20.0}) {  // 20: the ball's ambient term alone is far above 1
+        core::Scene lit = scene;
+        lit.objects[0].material.ka = core::Color(ka);
+        window.document()->setScene(lit);
+        s.path = path(QStringLiteral("means.pfm"));
+        ui::Outcome<> exported = ui::exportImage(window.viewport(), *window.document(), s);
+        ASSERT_TRUE(exported) << exported.error().toStdString();
+        s.path = path(QStringLiteral("means.png"));
+        exported = ui::exportImage(window.viewport(), *window.document(), s);
+        ASSERT_TRUE(exported) << exported.error().toStdString();
+        const core::Result<core::FloatImage> pfm = core::readPfmFile(path(QStringLiteral("means.pfm")).toStdString());
+        ASSERT_TRUE(pfm.ok()) << pfm.error().message();
+        const QImage png = QImage(s.path).convertToFormat(QImage::Format_RGB888);
+        ASSERT_EQ(pfm.value().width, 96);
+        ASSERT_EQ(png.size(), QSize(96, 64));
+        size_t over = 0, unclipped = 0;
+        for (int j = 0; j < 64; ++j)
+            for (int i = 0; i < 96; ++i)
+                for (int c = 0; c < 3; ++c) {
+                    const double v = pfm.value().data[(size_t(j) * 96 + size_t(i)) * 3 + size_t(c)];
+                    const int byte = png.constScanLine(j)[i * 3 + c];
+                    over += v > 1.5 ? 1 : 0;
+                    if (v > 1.0) {
+                        EXPECT_EQ(byte, 255) << "pixel " << i << ", " << j;
+                        continue;
+                    }
+                    ++unclipped;
+                    EXPECT_NEAR(255.0 * core::encodeChannel(v, scene.encoding), double(byte), 1.0)
+                        << "ka " << ka << ", pixel " << i << ", " << j;
+                }
+        EXPECT_GT(unclipped, size_t(1000));
+        if (ka > 0.0) {
+            EXPECT_GT(over, size_t(300)) << "the overexposed ball keeps its linear value";
+        }
+    }
+}
+
+/// The global export's .pfm: PathTracer::meanRadiance of the same render, unclamped.
+TEST_F(Files, aGlobalPfmExportHoldsThePathTracersUnclampedMeans)
+{
+    core::Scene scene = core::ballScene();
+    scene.objects[0].material.ka = core::Color(20.0);
+    ui::Document document;
+    document.setScene(scene);
+    ui::ExportSettings s;
+    s.path = path(QStringLiteral("global.pfm"));
+    s.width = 32;
+    s.height = 24;
+    s.global = true;
+    s.paths = 4;
+    const ui::Outcome<QString> exported = ui::exportGlobalImage(document, s, nullptr);
+    ASSERT_TRUE(exported) << exported.error().toStdString();
+    const core::Result<core::FloatImage> pfm = core::readPfmFile(s.path.toStdString());
+    ASSERT_TRUE(pfm.ok()) << pfm.error().message();
+    core::Scene global = scene;
+    global.illumination.model = core::IlluminationModel::Global;
+    core::PathTraceOptions po;
+    po.width = 32;
+    po.height = 24;
+    po.samples = 4;
+    core::PathTracer tracer(global, po);
+    for (int k = 0; k < 4; ++k)
+        ASSERT_TRUE(tracer.pass());
+    const std::vector<double> &mean = tracer.meanRadiance();
+    ASSERT_EQ(pfm.value().data.size(), mean.size());
+    size_t over = 0;
+    for (size_t k = 0; k < mean.size(); ++k) {
+        EXPECT_EQ(pfm.value().data[k], float(mean[k])) << "value " << k;
+        over += mean[k] > 1.5 ? 1 : 0;
+    }
+    EXPECT_GT(over, size_t(30));
 }
 
 TEST_F(Files, pngMetadataHoldsTheSceneJsonWhichParsesBack)

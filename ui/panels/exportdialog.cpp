@@ -37,18 +37,39 @@ namespace ui {
 bool formatSupportsAlpha(const QByteArray &format)
 {
     const QByteArray f = format.toLower();
-    return f == "png" || f == "tif" || f == "tiff" || f == "webp";
+    return f == "png" || f == "tif" || f == "tiff" || f == "webp" || f == "exr";
+}
+
+bool isFloatFormat(const QByteArray &format)
+{
+    return core::isFloatImagePath("." + format.toStdString());
 }
 
 QList<QByteArray> writableImageFormats()
 {
-    QList<QByteArray> formats;
+    QList<QByteArray> formats {"exr", "pfm"};
     for (const QByteArray &f : QImageWriter::supportedImageFormats())
         formats << f.toLower();
     std::sort(formats.begin(), formats.end());
     formats.erase(std::unique(formats.begin(), formats.end()), formats.end());
     return formats;
 }
+
+namespace {
+
+/// What an .exr of `scene` at width × height records: `samples` per pixel of a sequence over
+/// `strata` cells (phong-render's header for the same render).
+core::FloatImageInfo floatInfoOf(const core::Scene &scene, int width, int height, int samples, int strata)
+{
+    core::FloatImageInfo info;
+    info.samples = samples;
+    info.strata = strata;
+    info.scene = core::sceneFingerprint(scene, width, height);
+    info.encoding = scene.encoding;
+    return info;
+}
+
+}  // namespace
 
 QImage toQImage(const core::Image &image, bool transparent)
 {
@@ -73,8 +94,22 @@ Outcome<> writeImageFile(const core::Image &image, const QString &path, const Im
     if (!writableImageFormats().contains(format))
         return fail(QStringLiteral("unsupported image format '%1'").arg(QString::fromLatin1(format)));
     if (options.transparent && !formatSupportsAlpha(format))
-        return fail(QStringLiteral("a transparent background needs PNG, TIFF or WebP, not '%1'")
+        return fail(QStringLiteral("a transparent background needs PNG, TIFF, WebP or EXR, not '%1'")
                         .arg(QString::fromLatin1(format)));
+    if (isFloatFormat(format)) {
+        core::FloatImage linear {image.width, image.height, options.transparent ? 4 : 3, {}};
+        const size_t pixels = size_t(image.width) * size_t(image.height);
+        linear.data.resize(pixels * size_t(linear.channels));
+        for (size_t p = 0; p < pixels; ++p)
+            std::copy_n(image.rgba.data() + 4 * p, linear.channels, linear.data.data() + p * size_t(linear.channels));
+        // core's writer (atomic itself) picks the format by the extension.
+        const std::string target = path.toStdString();
+        if (core::lowerExtension(target) != format.toStdString())
+            return fail(QStringLiteral("a float image file must end in .%1").arg(QString::fromLatin1(format)));
+        if (const core::Result<void> written = core::writeFloatImageFile(linear, target, options.floatInfo); !written)
+            return Failure {QString::fromStdString(written.error().message())};
+        return {};
+    }
     QImage q = toQImage(image, options.transparent);
     if (!options.sceneJson.isEmpty())
         q.setText(QString::fromLatin1(kSceneTextKey), options.sceneJson);
@@ -193,8 +228,12 @@ Outcome<> exportImage(Viewport *viewport, const Document &document, const Export
             rendering->repaint();
         }
     };
+    const QByteArray format =
+        settings.format.isEmpty() ? QFileInfo(settings.path).suffix().toLower().toLatin1() : settings.format;
+    const bool linear = isFloatFormat(format);
     const Outcome<core::Image> image =
-        viewport->renderToImage(settings.width, settings.height, settings.samples, renderProgress);
+        viewport->renderToImage(settings.width, settings.height, settings.samples, renderProgress,
+                                linear ? GlRenderer::ImageValues::Linear : GlRenderer::ImageValues::Encoded);
     rendering.reset();
     if (!image)
         return Failure {QStringLiteral("%1: cannot render: %2").arg(settings.path, image.error())};
@@ -202,6 +241,8 @@ Outcome<> exportImage(Viewport *viewport, const Document &document, const Export
     options.format = settings.format;
     options.transparent = settings.transparent;
     options.sceneJson = QString::fromStdString(core::writeScene(document.scene()));
+    options.floatInfo = floatInfoOf(document.scene(), settings.width, settings.height, settings.samples,
+                                    settings.samples);
     // The encoding of a large image takes seconds: on a worker, with progress, and a Cancel
     // that leaves no file (QSaveFile is only committed at the end).
     Outcome<> written = Failure {QString()};
@@ -218,7 +259,7 @@ Outcome<> exportImage(Viewport *viewport, const Document &document, const Export
 
 core::Image renderGlobalImage(const core::Scene &scene, const core::MeshList &meshes, int width, int height,
                               int paths, double targetNoise, const std::atomic<bool> *cancel,
-                              const std::function<void(const core::PathTraceStats &)> &progress)
+                              const std::function<void(const core::PathTraceStats &)> &progress, bool linear)
 {
     core::Scene global = scene;
     global.illumination.model = core::IlluminationModel::Global;
@@ -227,16 +268,28 @@ core::Image renderGlobalImage(const core::Scene &scene, const core::MeshList &me
     po.height = height;
     po.samples = paths;
     po.meshes = &meshes;
-    // The noise target stops the passes as Cancel does: the image is then of the passes done.
+    // core::renderPathTraced's passes, so the same image; the noise target stops them as Cancel
+    // does: the image is then of the passes done.
     std::atomic<bool> stop {false};
-    core::Image image = core::renderPathTraced(global, po, nullptr, &stop, [&](const core::PathTraceStats &st) {
+    core::PathTracer tracer(global, po);
+    for (int k = 0; k < std::max(1, paths); ++k) {
+        if (!tracer.pass(&stop))
+            break;
+        const core::PathTraceStats st = tracer.stats();
         if (progress)
             progress(st);
         if ((targetNoise > 0.0 && st.passes >= 4 && st.noise <= targetNoise) || (cancel && *cancel))
             stop = true;
-    });
+    }
     if (cancel && *cancel)
         return {};  // cancelled: no image
+    core::Image image = tracer.image();
+    if (linear) {
+        const std::vector<double> &mean = tracer.meanRadiance();
+        for (size_t p = 0; p < size_t(width) * size_t(height); ++p)
+            for (size_t c = 0; c < 3; ++c)
+                image.rgba[4 * p + c] = float(mean[3 * p + c]);
+    }
     return image;
 }
 
@@ -273,13 +326,15 @@ Outcome<QString> exportGlobalImage(const Document &document, const ExportSetting
                   .arg(paths)
                   .arg(settings.targetNoise, 0, 'g', 3)
             : QObject::tr("Path tracing %1×%2 (%3 paths per pixel)…").arg(settings.width).arg(settings.height).arg(paths);
+    const bool linear = isFloatFormat(format);
     const bool ran = runWithProgress(parent, label, paths, [&](const std::atomic<bool> &cancel, std::atomic<int> &done) {
         image = renderGlobalImage(scene, meshes, settings.width, settings.height, paths, settings.targetNoise, &cancel,
                                   [&](const core::PathTraceStats &st) {
                                       done = st.passes;
                                       const std::lock_guard lock(statsMutex);
                                       last = st;
-                                  });
+                                  },
+                                  linear);
     });
     if (!ran || image.empty())
         return Failure {QObject::tr("%1: export cancelled; nothing was written").arg(settings.path)};
@@ -290,6 +345,10 @@ Outcome<QString> exportGlobalImage(const Document &document, const ExportSetting
         ImageWriteOptions options;
         options.format = format;
         options.transparent = settings.transparent;
+        core::Scene global = scene;
+        global.illumination.model = core::IlluminationModel::Global;
+        // As phong-render's .exr: the paths it holds, of a sequence stratified over `paths` cells.
+        options.floatInfo = floatInfoOf(global, settings.width, settings.height, last.passes, paths);
         written = writeImageFile(image, settings.path, options);
     }
     if (!written)

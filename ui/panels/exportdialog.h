@@ -3,6 +3,7 @@
 // (MainWindow::writeImage and `phong-editor --screenshot` forward to writeImageFile).
 // Images come from the viewport's export path (GlRenderer::renderToImage), so a file shows
 // what phong-render --backend gl gives for the same scene and size.
+#include "core/io/floatimage.h"
 #include "core/model/image.h"
 #include "ui/base/outcome.h"
 
@@ -42,17 +43,24 @@ struct ImageWriteOptions
     bool transparent = false;  ///< keep alpha (object coverage); PNG, TIFF and WebP only
     QString sceneJson;         ///< stored as the text chunk kSceneTextKey when not empty
     int quality = -1;          ///< QImageWriter quality, -1 = the format's default
+    core::FloatImageInfo floatInfo;  ///< exr: what its header records (samples, scene, encoding)
 };
 
-/// True for formats whose files keep an alpha channel here: png, tif/tiff, webp.
+/// True for formats whose files keep an alpha channel here: png, tif/tiff, webp, exr.
 bool formatSupportsAlpha(const QByteArray &format);
-/// The formats QImageWriter can write, lower case, sorted, without duplicates.
+/// True for exr and pfm: CONTRACT §3's float files, written from the linear, unclamped pixel
+/// means (GlRenderer::ImageValues::Linear, PathTracer::meanRadiance) by core's writer.
+bool isFloatFormat(const QByteArray &format);
+/// The formats QImageWriter can write and the float formats, lower case, sorted, without
+/// duplicates.
 QList<QByteArray> writableImageFormats();
 /// 8-bit per CONTRACT §1 (floor(255·v + 0.5)); opaque RGB888 unless `transparent`, then RGBA8888
 /// with alpha = coverage (0 where no object is, 255 on a fully covered pixel).
 QImage toQImage(const core::Image &image, bool transparent);
 /// Writes `image` atomically (QSaveFile: temporary file, then rename), so a failed write keeps
-/// an old file at `path` intact. A failure says "PATH: reason".
+/// an old file at `path` intact. A failure says "PATH: reason". A float format (isFloatFormat)
+/// writes the image's values as they are — the linear means — through core::writeFloatImageFile,
+/// RGB, plus the coverage as A in an .exr when `transparent`.
 Outcome<> writeImageFile(const core::Image &image, const QString &path, const ImageWriteOptions &options);
 
 struct ExportSettings
@@ -90,9 +98,11 @@ Outcome<> exportImage(Viewport *viewport, const Document &document, const Export
 /// core::renderPathTraced, so the image phong-render gives for the same scene, size and
 /// --samples — stopping early, when `targetNoise` > 0, once the noise estimate is at most that
 /// (after 4 passes). `progress` is called after every pass; `cancel` stops between rows.
+/// `linear`: the pixels hold the mean linear radiance (PathTracer::meanRadiance), unclamped.
 core::Image renderGlobalImage(const core::Scene &scene, const core::MeshList &meshes, int width, int height,
                               int paths, double targetNoise = 0.0, const std::atomic<bool> *cancel = nullptr,
-                              const std::function<void(const core::PathTraceStats &)> &progress = {});
+                              const std::function<void(const core::PathTraceStats &)> &progress = {},
+                              bool linear = false);
 /// Writes a path-traced image as phong-render does (opaque, core::writeImageFile), so both
 /// commands give the same file byte for byte.
 Outcome<> writeGlobalImageFile(core::Image image, const QString &path);

@@ -583,7 +583,8 @@ double Viewport::framesPerSecond() const
 }
 
 Outcome<core::Image> Viewport::renderToImage(int width, int height, int samples,
-                                             const std::function<void(int, int)> &progress)
+                                             const std::function<void(int, int)> &progress,
+                                             GlRenderer::ImageValues values)
 {
     if (!m_renderer.isInitialized())
         return Failure {m_glError.isEmpty() ? QStringLiteral("OpenGL is not initialized") : m_glError};
@@ -599,7 +600,7 @@ Outcome<core::Image> Viewport::renderToImage(int width, int height, int samples,
             m_surface->makeGlCurrent();
         });
     m_exporting = true;
-    core::Image image = m_renderer.renderToImage(m_document->scene(), width, height, samples, options);
+    core::Image image = m_renderer.renderToImage(m_document->scene(), width, height, samples, options, values);
     m_exporting = false;
     m_renderer.setExportProgress({});
     m_surface->doneGlCurrent();

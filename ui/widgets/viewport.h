@@ -78,9 +78,11 @@ public:
     /// GlRenderer::renderToImage (the export path): the current term view and layout (four-up,
     /// A/B compare), never the overlays (gizmos, probe): the image, or why there is none.
     /// `progress`, when given, hears (passes done, passes in all) of a soft-shadow export's
-    /// accumulation; it must not draw with the viewport.
+    /// accumulation; it must not draw with the viewport. `values`: encoded 8-bit-ready pixels,
+    /// or the linear unclamped means (an .exr or .pfm export).
     Outcome<core::Image> renderToImage(int width, int height, int samples,
-                                       const std::function<void(int, int)> &progress = {});
+                                       const std::function<void(int, int)> &progress = {},
+                                       GlRenderer::ImageValues values = GlRenderer::ImageValues::Encoded);
     /// True once initializeGL succeeded; glError() says why not otherwise.
     bool glReady() const { return m_renderer.isInitialized(); }
     bool glInitializeAttempted() const { return m_initAttempted; }
