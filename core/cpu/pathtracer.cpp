@@ -671,14 +671,30 @@ int PathTracer::height() const
 PathTraceStats renderPathTracedRows(const Scene &scene, const PathTraceOptions &options,
                                     const PathTraceRowSink &sink, const std::atomic<bool> *cancel)
 {
-    PathTracer::Impl m;
+    return PathTraceRows(scene, options).trace(options.firstSample, options.samples, sink, cancel);
+}
+
+PathTraceRows::PathTraceRows(const Scene &scene, const PathTraceOptions &options) :
+    m_impl(std::make_unique<PathTracer::Impl>())
+{
+    PathTracer::Impl &m = *m_impl;
     m.scene = scene;
     m.options = options;
     m.options.width = std::max(options.width, 1);
     m.options.height = std::max(options.height, 1);
     m.prepareScene();
+}
+
+PathTraceRows::~PathTraceRows() = default;
+
+PathTraceStats PathTraceRows::trace(int firstSample, int samples, const PathTraceRowSink &sink,
+                                    const std::atomic<bool> *cancel) const
+{
+    const PathTracer::Impl &m = *m_impl;
+    const Scene &scene = m.scene;
+    const PathTraceOptions &options = m.options;
     const int w = m.options.width, h = m.options.height;
-    const int first = std::max(0, options.firstSample), n = std::max(1, options.samples);
+    const int first = std::max(0, firstSample), n = std::max(1, samples);
     std::vector<double> rowNoise(size_t(h), 0.0);
     std::vector<long long> rowTerms(size_t(h), 0);
     std::atomic<long long> nonFinite {0};
@@ -748,6 +764,46 @@ PathTraceStats renderPathTracedRows(const Scene &scene, const PathTraceOptions &
     }
     st.noise = terms ? std::sqrt(sum / double(terms)) : 0.0;
     return st;
+}
+
+ReplicateMeans::ReplicateMeans(int width, int height) : m_width(std::max(width, 1))
+{
+    const size_t n = 3 * size_t(m_width) * size_t(std::max(height, 1));
+    m_rep[0].assign(n, 0.0f);
+    m_rep[1].assign(n, 0.0f);
+}
+
+void ReplicateMeans::addRow(int sample, int j, const double *rgb)
+{
+    // Welford's update, in double, of the replicate's mean over its sample / 2 + 1 paths.
+    std::vector<float> &rep = m_rep[sample % kReplicates];
+    const double k = double(sample / kReplicates + 1);
+    float *row = rep.data() + 3 * size_t(j) * size_t(m_width);
+    for (size_t x = 0; x < 3 * size_t(m_width); ++x)
+        row[x] = float(double(row[x]) + (rgb[x] - double(row[x])) / k);
+}
+
+double ReplicateMeans::mean(size_t p, int c) const
+{
+    const double n0 = double((m_passes + 1) / 2), n1 = double(m_passes / 2);
+    if (m_passes == 0)
+        return 0.0;
+    const size_t x = 3 * p + size_t(c);
+    return (n0 * double(m_rep[0][x]) + n1 * double(m_rep[1][x])) / (n0 + n1);
+}
+
+double ReplicateMeans::noise() const
+{
+    // PathTracer::stats' estimate, every pixel holding n0 and n1 paths.
+    if (m_passes < 2)
+        return 0.0;
+    const double n0 = double((m_passes + 1) / 2), n1 = double(m_passes / 2), n = n0 + n1;
+    double sum = 0.0;
+    for (size_t x = 0; x < m_rep[0].size(); ++x) {
+        const double d = double(m_rep[0][x]) - double(m_rep[1][x]);
+        sum += d * d;
+    }
+    return std::sqrt(sum * (n0 * n1) / (n * n) / double(m_rep[0].size()));
 }
 
 Image renderPathTraced(const Scene &scene, const PathTraceOptions &options, PathTraceStats *stats,

@@ -17,6 +17,7 @@
 #include "core/model/scene.h"
 
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -91,9 +92,7 @@ public:
 private:
     struct Impl;
     std::unique_ptr<Impl> m_impl;
-    friend PathTraceStats renderPathTracedRows(const Scene &, const PathTraceOptions &,
-                                               const std::function<void(int, const double *, const float *)> &,
-                                               const std::atomic<bool> *);
+    friend class PathTraceRows;
 };
 
 /// Called once per row j (on a worker thread, rows in any order, each once) with the row's
@@ -109,6 +108,53 @@ using PathTraceRowSink = std::function<void(int j, const double *meanRgb, const 
 /// stops between rows (the rows not yet done are never handed over).
 PathTraceStats renderPathTracedRows(const Scene &scene, const PathTraceOptions &options,
                                     const PathTraceRowSink &sink, const std::atomic<bool> *cancel = nullptr);
+
+/// renderPathTracedRows over a scene prepared once (lights, surfaces, the mesh rays, the cells
+/// of `options.strata`, else of `options.firstSample + options.samples`), for a caller that
+/// traces its paths in several batches (the editor's Global view: one path per pixel a pass,
+/// its means kept in core::ReplicateMeans). No per-pixel state.
+class PathTraceRows
+{
+public:
+    PathTraceRows(const Scene &scene, const PathTraceOptions &options);
+    ~PathTraceRows();
+    PathTraceRows(const PathTraceRows &) = delete;
+    PathTraceRows &operator=(const PathTraceRows &) = delete;
+    /// Paths firstSample … firstSample + samples − 1 of every pixel, as renderPathTracedRows
+    /// with those options gives them (to the bit).
+    PathTraceStats trace(int firstSample, int samples, const PathTraceRowSink &sink,
+                         const std::atomic<bool> *cancel = nullptr) const;
+
+private:
+    std::unique_ptr<PathTracer::Impl> m_impl;
+};
+
+/// The running means of a progressive path-traced image in 24 bytes a pixel (the editor's
+/// Global view; docs/performance.md): for each of the two replicates of PathTracer (paths of
+/// even and of odd index), the mean of its paths' linear radiance, RGB in float. Each pass adds
+/// one path to every pixel (addRow for every row, then finishPass); the image is the mean of
+/// both, and the noise PathTraceStats::noise's estimate from their difference. A pixel whose
+/// path was non-finite adds the value its row sink gave it (the background).
+class ReplicateMeans
+{
+public:
+    ReplicateMeans(int width, int height);
+    /// Row j of path `sample` (3 doubles a pixel); rows of one pass in any order, on any thread.
+    void addRow(int sample, int j, const double *rgb);
+    void finishPass() { ++m_passes; }
+    int passes() const { return m_passes; }
+    /// The mean of every path of pixel `p` (row-major), channel `c`: 0 before the first pass.
+    double mean(std::size_t p, int c) const;
+    /// As PathTraceStats::noise: 0 before two passes.
+    double noise() const;
+    /// The bytes of the per-pixel state: 24 a pixel.
+    std::size_t bytes() const { return (m_rep[0].size() + m_rep[1].size()) * sizeof(float); }
+
+private:
+    int m_width;
+    int m_passes = 0;
+    std::vector<float> m_rep[2];  ///< RGB per pixel, per replicate (path index mod 2)
+};
 
 /// Called on the rendering thread after every pass with the stats so far.
 using PathTraceProgress = std::function<void(const PathTraceStats &)>;

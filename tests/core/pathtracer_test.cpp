@@ -688,3 +688,32 @@ TEST(PathTracerNumerics, radianceBeyondTheLargestDoubleIsKeptAndClampsToOneNotDr
 }
 
 }  // namespace
+
+namespace {
+
+/// The Global view's bounded accumulation (core::PathTraceRows, one path a pixel a pass, into
+/// core::ReplicateMeans) against PathTracer's passes over the same scene and sequence.
+TEST(PathTracerBoundedMemory, replicateMeansOfOnePathPassesAreThePathTracersMeansIn24BytesAPixel)
+{
+    const Scene s = cornell();
+    const PathTraceOptions o = small(20, 15, 7);
+    std::unique_ptr<PathTracer> t = traced(s, o, 7);
+    const core::PathTraceRows rows(s, o);
+    core::ReplicateMeans means(20, 15);
+    for (int k = 0; k < 7; ++k) {
+        const core::PathTraceStats st =
+            rows.trace(k, 1, [&](int j, const double *rgb, const float *) { means.addRow(k, j, rgb); });
+        ASSERT_EQ(st.passes, 1);
+        means.finishPass();
+    }
+    EXPECT_EQ(means.passes(), 7);
+    EXPECT_EQ(means.bytes(), size_t(24) * 20 * 15);
+    const std::vector<double> &exact = t->meanRadiance();
+    for (size_t x = 0; x < exact.size(); ++x)
+        EXPECT_NEAR(means.mean(x / 3, int(x % 3)), exact[x], 1e-6 * std::max(1.0, std::abs(exact[x]))) << x;
+    const double noise = t->stats().noise;
+    ASSERT_GT(noise, 0.0);
+    EXPECT_NEAR(means.noise(), noise, 1e-4 * noise);
+}
+
+}  // namespace

@@ -3,6 +3,8 @@
 // hide. It needs a QApplication (a widget) but no GL context.
 #include "support/gltestsupport.h"
 
+#include "core/cpu/pathtracer.h"
+#include "core/model/phongshading.h"
 #include "core/model/scenepresets.h"
 #include "ui/editing/document.h"
 #include "ui/editing/settings.h"
@@ -28,6 +30,9 @@
 #include <QTest>
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
 
 namespace {
 
@@ -66,6 +71,24 @@ TEST(GlobalView, rendersProgressivelyWhileActiveAndStopsAtTheTargetSampleCount)
     // Colour bleed on screen: the floor beside the red wall (lower left) is redder than green.
     const QColor floor = img.pixelColor(img.width() * 23 / 100, img.height() * 91 / 100);
     EXPECT_GT(floor.red(), floor.green());
+    // The view keeps float means (core::ReplicateMeans, 24 bytes a pixel) of PathTracer's paths:
+    // its picture is PathTracer's within one 8-bit step.
+    core::Scene global = doc.scene();
+    global.illumination.model = core::IlluminationModel::Global;
+    core::PathTraceOptions po;
+    po.width = img.width();
+    po.height = img.height();
+    po.samples = 6;
+    const core::Image traced = core::renderPathTraced(global, po);
+    int worst = 0;
+    for (int j = 0; j < img.height(); ++j)
+        for (int i = 0; i < img.width(); ++i) {
+            const QColor shown = img.pixelColor(i, j);
+            const int rgb[3] = {shown.red(), shown.green(), shown.blue()};
+            for (int c = 0; c < 3; ++c)
+                worst = std::max(worst, std::abs(rgb[c] - core::quantize8(traced.pixel(i, j)[c])));
+        }
+    EXPECT_LE(worst, 1);
 }
 
 TEST(GlobalView, anEditCancelsTheRunningRenderAndRestartsItOnTheNewScene)

@@ -39,6 +39,21 @@ QImage toQImage(const core::Image &img)
     return out;
 }
 
+/// The mean of `means`' paths, clamped, encoded and quantised as PathTracer::image() and
+/// toQImage make it, as an opaque 8-bit QImage.
+QImage toQImage(const core::ReplicateMeans &means, int width, int height, core::Encoding encoding)
+{
+    QImage out(width, height, QImage::Format_RGB888);
+    for (int j = 0; j < height; ++j) {
+        uchar *line = out.scanLine(j);
+        for (int i = 0; i < width; ++i)
+            for (int c = 0; c < 3; ++c)
+                line[3 * i + c] = uchar(core::quantize8(
+                    float(core::encodeChannel(means.mean(size_t(j) * size_t(width) + size_t(i), c), encoding))));
+    }
+    return out;
+}
+
 }  // namespace
 
 GlobalView::GlobalView(Document *document, QWidget *parent) : QWidget(parent), m_document(document)
@@ -300,22 +315,33 @@ void GlobalView::work(core::Scene scene, core::MeshSet meshes, int width, int he
             return;
         m_local = local;
     }
+    // The paths of core::PathTracer's passes (the same sequence, over `target` cells), one per
+    // pixel a pass, their means in 24 bytes a pixel (core::ReplicateMeans; PathTracer keeps
+    // 113), so the view's memory is bounded as phong-render's global render is.
     core::PathTraceOptions po;
     po.width = width;
     po.height = height;
     po.samples = target;
     po.meshes = meshes.get();
-    core::PathTracer tracer(scene, po);
+    const core::PathTraceRows rows(scene, po);
+    core::ReplicateMeans means(width, height);
+    core::PathTraceStats st;
     const auto start = std::chrono::steady_clock::now();
     for (int k = 0; k < target; ++k) {
-        if (!tracer.pass(cancel.get()))
-            return;
-        const core::PathTraceStats st = tracer.stats();
+        const core::PathTraceStats pass = rows.trace(
+            k, 1, [&](int j, const double *rgb, const float *) { means.addRow(k, j, rgb); }, cancel.get());
+        if (*cancel || pass.passes != 1)
+            return;  // a cancelled pass leaves rows of its path: the run is dropped with it
+        means.finishPass();
+        st.passes = means.passes();
+        st.paths += pass.paths;
+        st.nonFinitePaths += pass.nonFinitePaths;
+        st.noise = means.noise();
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const bool done =
             st.passes >= target || (targetNoise > 0.0 && st.passes >= 4 && st.noise <= targetNoise);
-        const QImage image = toQImage(tracer.image());
+        const QImage image = toQImage(means, width, height, scene.encoding);
         {
             std::lock_guard lock(m_mutex);
             if (generation != m_generation)
