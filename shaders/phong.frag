@@ -11,11 +11,11 @@ in vec3 worldPosition;
 in vec3 worldNormal;
 #if defined(INTERP_GOURAUD) && !defined(TERM_VISIBILITY)
 #ifdef HAS_TEXTURES
-in vec3 vertexAmbient;
-in vec3 vertexDiffuse;
-in vec3 vertexSpecular;
+centroid in vec3 vertexAmbient;  // centroid: phong.vert says why
+centroid in vec3 vertexDiffuse;
+centroid in vec3 vertexSpecular;
 #else
-in vec3 vertexColor;
+centroid in vec3 vertexColor;
 #endif
 #endif
 #ifdef HAS_TEXTURES

@@ -30,13 +30,17 @@ invariant gl_Position;
 out vec3 worldPosition;
 out vec3 worldNormal;
 #if defined(INTERP_GOURAUD) && !defined(TERM_VISIBILITY)
+// Centroid: under multisampling a pixel the triangle covers in part takes its colour inside
+// the triangle, as the CPU's samples do, not extrapolated to the pixel's centre beyond the
+// edge (below 0 at a dark limb, which the linear mean of CONTRACT §3 keeps). One sample a
+// pixel: the centre, as before.
 #ifdef HAS_TEXTURES
 // The terms apart: the maps scale the diffuse and specular ones per pixel (CONTRACT §6).
-out vec3 vertexAmbient;
-out vec3 vertexDiffuse;
-out vec3 vertexSpecular;
+centroid out vec3 vertexAmbient;
+centroid out vec3 vertexDiffuse;
+centroid out vec3 vertexSpecular;
 #else
-out vec3 vertexColor;  // the visibility view is per pixel under every interpolation
+centroid out vec3 vertexColor;  // the visibility view is per pixel under every interpolation
 #endif
 #endif
 

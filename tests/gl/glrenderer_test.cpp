@@ -2,6 +2,7 @@
 // context: run under Xvfb (`xvfb-run -a ctest -L gl`). Own main: a QGuiApplication and one
 // offscreen context current for every test.
 #include "core/cpu/cpurenderer.h"
+#include "core/io/sceneio.h"
 #include "core/model/phongshading.h"
 #include "support/gltestsupport.h"
 #include "ui/gl/glrenderer.h"
@@ -273,6 +274,41 @@ TEST_F(GlRendererTest, linearImageValuesAreTheUnclampedMeansTheEncodedImageClamp
         }
         EXPECT_GT(over, size_t(300)) << "the ball's overexposed values are kept above 1";
     }
+}
+
+/// Gouraud under multisampling: a pixel a triangle covers in part takes the colour inside the
+/// triangle (centroid), not the one extrapolated to the pixel's centre beyond its edge, which
+/// went below 0 at dark edges and, kept by the linear mean (CONTRACT §3), darkened them. The
+/// scene is app/bench/scripts' "four-types-gouraud" (a ball, a box and a floor under the four
+/// light types): 202 negative values at 400 × 300 with 4 samples before.
+TEST_F(GlRendererTest, multisampledGouraudColoursAreTakenInsideTheTriangleSoNoneIsNegative)
+{
+    const auto parsed = core::parseScene(
+        R"({"format":"phong-scene","version":1,"camera":{"eye":[0,1.5,5],"target":[0,-0.35,0],"up":)"
+        R"([0,1,0],"fovYDeg":45},"background":[0.05,0.05,0.08],"shading":{"reflection":"phong","int)"
+        R"(erpolation":"gouraud"},"output":{"encoding":"direct"},"lights":[{"type":"ambient","inten)"
+        R"(sity":[0.15,0.15,0.15]},{"type":"point","intensity":[0.7,0.7,0.7],"position":[2,2,3],"at)"
+        R"(tenuation":[1,0.05,0.01]},{"type":"directional","intensity":[0.4,0.3,0.3],"direction":[-)"
+        R"(1,-0.5,-1]},{"type":"spot","intensity":[0.9,0.9,0.6],"position":[0,3,1],"direction":[0,-)"
+        R"(1,-0.2],"cutoffDeg":35,"exponent":6,"attenuation":[1,0,0.05]}],"objects":[{"name":"ball")"
+        R"(,"geometry":{"builtin":"sphere","segments":48},"transform":{"translate":[-1.1,0,0],"rota)"
+        R"(teDeg":[0,0,0],"scale":[1,1,1]},"material":{"name":"red plastic","ka":[0.1,0,0],"kd":[0.)"
+        R"(6,0.05,0.05],"ks":[0.5,0.5,0.5],"shininess":32}},{"name":"box","geometry":{"builtin":"cu)"
+        R"(be"},"transform":{"translate":[1.1,0,0],"rotateDeg":[20,35,0],"scale":[0.7,0.7,0.7]},"ma)"
+        R"(terial":{"name":"gold","ka":[0.25,0.2,0.07],"kd":[0.75,0.6,0.23],"ks":[0.63,0.56,0.37],")"
+        R"(shininess":51.2}},{"name":"floor","geometry":{"builtin":"plane"},"transform":{"translate)"
+        R"(":[0,-1,0],"rotateDeg":[0,0,0],"scale":[4,1,4]},"material":{"name":"matte","ka":[0.1,0.1)"
+        R"(,0.1],"kd":[0.2,0.6,0.3],"ks":[0,0,0],"shininess":10}}]})",
+        "four-types-gouraud");
+    ASSERT_TRUE(parsed.ok()) << parsed.error().message();
+    const core::Image linear =
+        m_renderer.renderToImage(parsed.value(), 400, 300, 4, {}, ui::GlRenderer::ImageValues::Linear);
+    ASSERT_FALSE(linear.empty()) << m_renderer.lastError().toStdString();
+    size_t negative = 0;
+    for (size_t p = 0; p < size_t(400) * 300; ++p)
+        for (int c = 0; c < 3; ++c)
+            negative += linear.rgba[p * 4 + size_t(c)] < 0.0f ? 1 : 0;
+    EXPECT_EQ(negative, size_t(0));
 }
 
 TEST_F(GlRendererTest, ambientDiffuseAndSpecularTermViewsAddUpToCombined)

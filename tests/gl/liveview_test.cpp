@@ -121,6 +121,11 @@ std::vector<Case> cases()
                    [](ui::Viewport &v) { v.setViewLayout(ui::ViewLayout::FourUp); }});
     all.push_back({"soft point, A/B compare", ballOnFloor(LightType::Point, 0.3),
                    [](ui::Viewport &v) { v.setViewLayout(ui::ViewLayout::Compare); }});
+    // CONTRACT §3 in the still view: the mean of the passes over the light, then the clamp (in
+    // the penumbra of a light six times too bright, clamping each pass first would darken it).
+    core::Scene overexposed = ballOnFloor(LightType::Point, 0.3);
+    overexposed.lights[1].intensity = core::Color(6.0);
+    all.push_back({"soft point, overexposed", overexposed, {}});
     core::Scene flat = ballOnFloor(LightType::Point, 0.0);
     flat.shading.interpolation = core::Interpolation::Flat;
     all.push_back({"hard point, flat", flat, {}});

@@ -2,6 +2,7 @@
 
 #include "core/io/imageio.h"
 #include "core/io/sceneio.h"
+#include "core/model/phongshading.h"
 #include "ui/editing/document.h"
 #include "ui/editing/settings.h"
 #include "ui/widgets/viewport.h"
@@ -268,6 +269,38 @@ core::Image renderGlobalImage(const core::Scene &scene, const core::MeshList &me
     po.height = height;
     po.samples = paths;
     po.meshes = &meshes;
+    if (!(targetNoise > 0.0)) {
+        // phong-render's own render (core::renderPathTracedRows: the same means to the bit as the
+        // passes, in bounded memory: the image and a few rows per worker), row by row into the
+        // image; `progress` hears the paths per pixel the rows done stand for.
+        core::Image image(width, height);
+        std::atomic<int> rowsDone {0};
+        std::mutex progressMutex;
+        const core::PathTraceStats st = core::renderPathTracedRows(
+            global, po,
+            [&](int j, const double *mean, const float *coverage) {
+                for (int i = 0; i < width; ++i) {
+                    float *out = image.pixel(i, j);
+                    for (int c = 0; c < 3; ++c) {
+                        const double v = mean[3 * size_t(i) + size_t(c)];
+                        out[c] = float(linear ? v : core::encodeChannel(v, global.encoding));
+                    }
+                    out[3] = coverage[i];
+                }
+                if (progress) {
+                    core::PathTraceStats partial;
+                    partial.passes = int((long long)paths * ++rowsDone / height);
+                    const std::lock_guard lock(progressMutex);
+                    progress(partial);
+                }
+            },
+            cancel);
+        if (st.passes != std::max(1, paths) || (cancel && *cancel))
+            return {};  // cancelled: no image
+        if (progress)
+            progress(st);
+        return image;
+    }
     // core::renderPathTraced's passes, so the same image; the noise target stops them as Cancel
     // does: the image is then of the passes done.
     std::atomic<bool> stop {false};

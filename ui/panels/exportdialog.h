@@ -94,10 +94,13 @@ bool runWithProgress(QWidget *parent, const QString &label, int total,
 Outcome<> exportImage(Viewport *viewport, const Document &document, const ExportSettings &settings,
                       QWidget *parent = nullptr);
 
-/// CONTRACT §5: `scene` path traced at width × height with `paths` paths per pixel —
-/// core::renderPathTraced, so the image phong-render gives for the same scene, size and
-/// --samples — stopping early, when `targetNoise` > 0, once the noise estimate is at most that
-/// (after 4 passes). `progress` is called after every pass; `cancel` stops between rows.
+/// CONTRACT §5: `scene` path traced at width × height with `paths` paths per pixel — the image
+/// phong-render gives for the same scene, size and --samples. Without a noise target it is
+/// phong-render's render, core::renderPathTracedRows (bounded memory: the image and a few rows;
+/// `progress` hears the paths per pixel of the rows done, then the final stats); with
+/// `targetNoise` > 0 core::PathTracer's passes (113 bytes a pixel), stopping once the noise
+/// estimate is at most that (after 4 passes), `progress` after every pass. `cancel` stops
+/// between rows.
 /// `linear`: the pixels hold the mean linear radiance (PathTracer::meanRadiance), unclamped.
 core::Image renderGlobalImage(const core::Scene &scene, const core::MeshList &meshes, int width, int height,
                               int paths, double targetNoise = 0.0, const std::atomic<bool> *cancel = nullptr,
