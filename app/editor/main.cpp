@@ -246,16 +246,21 @@ int main(int argc, char **argv)
         width = int(viewport->width() * dpr);
         height = int(viewport->height() * dpr);
     }
-    // .exr, .pfm: the linear means before clamping and encoding (CONTRACT §3).
+    // .exr, .pfm: the linear means before clamping and encoding (CONTRACT §3), with the header
+    // phong-render writes for the same render.
     const bool linear = ui::isFloatFormat(QFileInfo(outPath).suffix().toLower().toLatin1());
+    ui::ImageWriteOptions floatFile;
     if (global) {
         // What File → Export Image writes with "global illumination (path traced)".
         static const core::MeshList none;
         const core::MeshSet held = window.document()->meshSet();
-        core::Image traced = ui::renderGlobalImage(window.document()->scene(), held ? *held : none, width, height,
-                                                   samples, 0.0, nullptr, {}, linear);
-        if (const ui::Outcome<> written = linear ? ui::MainWindow::writeImage(traced, outPath)
-                                                 : ui::writeGlobalImageFile(std::move(traced), outPath);
+        core::Scene traced = window.document()->scene();
+        traced.illumination.model = core::IlluminationModel::Global;
+        core::Image image =
+            ui::renderGlobalImage(traced, held ? *held : none, width, height, samples, 0.0, nullptr, {}, linear);
+        floatFile.floatInfo = ui::floatInfoOf(traced, width, height, samples, samples);
+        if (const ui::Outcome<> written = linear ? ui::writeImageFile(image, outPath, floatFile)
+                                                 : ui::writeGlobalImageFile(std::move(image), outPath);
             !written)
             return fail(kExitBadInput, written.error());
         return kExitOk;
@@ -264,7 +269,10 @@ int main(int argc, char **argv)
         width, height, samples, {}, linear ? ui::GlRenderer::ImageValues::Linear : ui::GlRenderer::ImageValues::Encoded);
     if (!image)
         return fail(kExitBadInput, QStringLiteral("%1: cannot render: %2").arg(scenePath, image.error()));
-    if (const ui::Outcome<> written = ui::MainWindow::writeImage(image.value(), outPath); !written)
+    floatFile.floatInfo = ui::floatInfoOf(window.document()->scene(), width, height, samples, samples);
+    if (const ui::Outcome<> written = linear ? ui::writeImageFile(image.value(), outPath, floatFile)
+                                             : ui::MainWindow::writeImage(image.value(), outPath);
+        !written)
         return fail(kExitBadInput, written.error());
     return kExitOk;
 }

@@ -87,9 +87,10 @@ protected:
         return m_dir + "/" + name;
     }
     /// Both commands on `scene` with `options`; the two files' bytes.
-    std::pair<std::string, std::string> both(const std::string &scene, const std::string &options)
+    std::pair<std::string, std::string> both(const std::string &scene, const std::string &options,
+                                             const std::string &ext = ".png")
     {
-        const std::string editorOut = m_dir + "/editor.png", renderOut = m_dir + "/render.png";
+        const std::string editorOut = m_dir + "/editor" + ext, renderOut = m_dir + "/render" + ext;
         // A home of its own: the editor reads and writes its settings there.
         const std::string home = "HOME='" + m_dir + "/home' ";
         EXPECT_EQ(run(home + "'" + kBin + "/phong-editor' '" + scene + "' --screenshot '" + editorOut + "' " +
@@ -121,6 +122,17 @@ TEST_F(EditorCli, aGlobalSceneFileAndTheBouncesOverrideGiveTheSameFileAsPhongRen
     const auto [editor, render] = both(scene, "--bounces 2 --samples 16 --size 96x72");
     ASSERT_FALSE(render.empty());
     EXPECT_TRUE(editor == render) << "phong-editor --screenshot and phong-render wrote different files";
+}
+
+TEST_F(EditorCli, aGlobalFloatScreenshotIsPhongRendersFloatFileByteForByte)
+{
+    // CONTRACT §3: the path tracer's unclamped means; an .exr with phong-render's header too.
+    const std::string scene = write("mirrors.json", kMirrorScene);
+    for (const std::string ext : {".pfm", ".exr"}) {
+        const auto [editor, render] = both(scene, "--illumination global --samples 16 --size 96x72", ext);
+        ASSERT_FALSE(render.empty()) << ext;
+        EXPECT_TRUE(editor == render) << ext << ": phong-editor --screenshot and phong-render wrote different files";
+    }
 }
 
 }  // namespace

@@ -210,6 +210,10 @@ core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int h
         m_cache.setError(QStringLiteral("renderer not initialized"));
         return {};
     }
+    if (values == ImageValues::Linear && options.overlays) {
+        m_cache.setError(QStringLiteral("linear image values are of the scene alone: overlays must be off"));
+        return {};
+    }
     GLint maxSize = 0;
     m_gl->glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
     if (width <= 0 || height <= 0 || width > maxSize || height > maxSize) {

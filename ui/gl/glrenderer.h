@@ -88,7 +88,8 @@ public:
     /// blit) and reads it back, row 0 at the top. The previously bound framebuffer and viewport
     /// are restored. Empty image (and lastError) on failure or a size beyond the GL's limits.
     /// CONTRACT §3: every pixel is the mean of its samples' linear values (an uncovered one the
-    /// background's), then clamped and encoded (`Encoded`) or not (`Linear`); alpha = coverage.
+    /// background's), then clamped and encoded (`Encoded`) or not (`Linear`, which refuses
+    /// `options.overlays`: the editing aids have no linear value); alpha = coverage.
     core::Image renderToImage(const core::Scene &scene, int width, int height, int samples = 1,
                               const RenderOptions &options = {}, ImageValues values = ImageValues::Encoded);
 

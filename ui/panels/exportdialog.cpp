@@ -56,10 +56,6 @@ QList<QByteArray> writableImageFormats()
     return formats;
 }
 
-namespace {
-
-/// What an .exr of `scene` at width × height records: `samples` per pixel of a sequence over
-/// `strata` cells (phong-render's header for the same render).
 core::FloatImageInfo floatInfoOf(const core::Scene &scene, int width, int height, int samples, int strata)
 {
     core::FloatImageInfo info;
@@ -69,8 +65,6 @@ core::FloatImageInfo floatInfoOf(const core::Scene &scene, int width, int height
     info.encoding = scene.encoding;
     return info;
 }
-
-}  // namespace
 
 QImage toQImage(const core::Image &image, bool transparent)
 {

@@ -51,6 +51,9 @@ bool formatSupportsAlpha(const QByteArray &format);
 /// True for exr and pfm: CONTRACT §3's float files, written from the linear, unclamped pixel
 /// means (GlRenderer::ImageValues::Linear, PathTracer::meanRadiance) by core's writer.
 bool isFloatFormat(const QByteArray &format);
+/// What an .exr of `scene` at width × height records: `samples` per pixel of a sequence over
+/// `strata` cells, the scene's fingerprint and encoding (phong-render's header for the same render).
+core::FloatImageInfo floatInfoOf(const core::Scene &scene, int width, int height, int samples, int strata);
 /// The formats QImageWriter can write and the float formats, lower case, sorted, without
 /// duplicates.
 QList<QByteArray> writableImageFormats();
