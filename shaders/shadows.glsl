@@ -154,12 +154,22 @@ float shadowPcss(ShadowLookup s, bool ortho, float size, float nearMetric, vec2 
     // pixel, taken or not; this many kept the penumbra as close to the exact V as the 21
     // nearest-texel taps before them (tests/gl/shadows_gl_test.cpp, docs/performance.md).
     float lit = shadowPcf(s.uv, s.layer, ref);
+#ifdef SHADOW_DRAG
+    // The drag's filter (ui::RenderOptions::dragShadows): the centre and 4 compares on the
+    // diagonals at 0.75 of the radius, 9 fetches a pixel instead of 13; the still view and
+    // every export keep the 9-compare filter below (docs/tradeoff.md, "The drag's soft shadow").
+    const int kRing = 4;
+    float r = 0.75 * radius;
+    const vec2 outer[4] = vec2[4](vec2(0.707, 0.707), vec2(-0.707, 0.707), vec2(-0.707, -0.707), vec2(0.707, -0.707));
+#else
+    const int kRing = 8;
     float r = 0.95 * radius;
     const vec2 outer[8] = vec2[8](vec2(0.924, 0.383), vec2(0.383, 0.924), vec2(-0.383, 0.924), vec2(-0.924, 0.383),
                                   vec2(-0.924, -0.383), vec2(-0.383, -0.924), vec2(0.383, -0.924), vec2(0.924, -0.383));
-    for (int k = 0; k < 8; ++k)
+#endif
+    for (int k = 0; k < kRing; ++k)
         lit += shadowPcf(s.uv + outer[k] * r, s.layer, clamp(ref + r * dot(g, outer[k]), 0.0, 1.0));
-    return lit / 9.0;
+    return lit / float(kRing + 1);
 }
 
 // The part of a light of angular radius asin(sinAlpha) above the tangent plane of a convex
@@ -194,6 +204,16 @@ float selfVisibility(int i, vec3 p, vec3 n, vec3 l, float d, int kind, float siz
 
 float visibility(int i, vec3 p, vec3 n, vec3 l, float d)
 {
+#ifdef SHADOW_LIGHTS
+    // Bits of the lights with shadows, and with soft ones (ui::ScenePass::shadowDefines): with
+    // i constant the code of every other light folds away, which V = 1 (no map) and the hard
+    // path (size 0) give anyway.
+    if (((SHADOW_LIGHTS >> i) & 1) == 0)
+        return 1.0;
+    bool softLight = ((SOFT_SHADOW_LIGHTS >> i) & 1) != 0;
+#else
+    bool softLight = true;
+#endif
     vec4 a = shadowParamA[i];
     int kind = int(a.x + 0.5);
     if (kind == 0)
@@ -206,7 +226,7 @@ float visibility(int i, vec3 p, vec3 n, vec3 l, float d)
     if (!(dot(n, l) > 0.0))
         return 1.0;
 #ifdef HAS_SOFT_SHADOWS
-    float self = selfVisibility(i, p, n, l, d, kind, size);
+    float self = softLight ? selfVisibility(i, p, n, l, d, kind, size) : 1.0;
 #ifdef SHADOW_SELF_ONLY
     // Drawn where no caster's map can reach this receiver (GlRenderer::drawObjects, the
     // footprint): every lookup would find V = 1, so there is none; the terminator stays.
@@ -228,7 +248,7 @@ float visibility(int i, vec3 p, vec3 n, vec3 l, float d)
     vec2 c = shadowParamC[i];
     float ref = clamp((s.metric - bias - c.x) * c.y, 0.0, 1.0);
 #ifdef HAS_SOFT_SHADOWS
-    if (size > 0.0) {
+    if (softLight && size > 0.0) {
         // Only where the receiver's plane cuts the light (its sphere; a sun's cone): there part
         // of the light sees the receiver edge-on and PCSS's wide search met its own texels. A
         // sphere's or a cube's own surface is never in front of it in the map (their faces

@@ -161,6 +161,18 @@ EditorPanels::EditorPanels(const WindowParts &parts) :
                                           [this, v = int(a.view)] { m_scene->showAxisView(v); });
         action->setObjectName(QStringLiteral("axisView%1").arg(int(a.view)));
     }
+    // Keypad 5 switches between perspective and orthographic, as in Blender: a view setting
+    // (Viewport::setOrthographic), not a scene field, since CONTRACT §2's camera is perspective.
+    axes->addSeparator();
+    Viewport *viewport3d = parts.viewport;
+    QAction *ortho = axes->addAction(tr("&Orthographic"));
+    ortho->setObjectName(QStringLiteral("orthographicAction"));
+    ortho->setCheckable(true);
+    ortho->setChecked(viewport3d->orthographic());
+    ortho->setShortcut(QKeySequence(Qt::KeypadModifier | Qt::Key_5));
+    ortho->setToolTip(tr("A parallel projection of the view (the saved scene and exports stay perspective)"));
+    connect(ortho, &QAction::toggled, viewport3d, &Viewport::setOrthographic);
+    connect(viewport3d, &Viewport::orthographicChanged, ortho, &QAction::setChecked);
     buildSavedViewsMenu(view);
     QAction *toggleGlobal = global->toggleViewAction();
     toggleGlobal->setText(tr("&Global View (path traced)"));

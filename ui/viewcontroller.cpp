@@ -166,6 +166,13 @@ ViewController::ViewController(QMainWindow *window, QMenu *viewMenu, Document *d
     gizmos->setShortcut(QKeySequence(tr("Ctrl+Shift+G")));
     connect(gizmos, &QAction::toggled, m_viewport, &Viewport::setShowGizmos);
     connect(m_viewport, &Viewport::showGizmosChanged, gizmos, &QAction::setChecked);
+    QAction *grid = viewMenu->addAction(tr("Ground G&rid"));
+    grid->setObjectName(QStringLiteral("groundGridAction"));
+    grid->setCheckable(true);
+    grid->setChecked(m_viewport->showGrid());
+    grid->setToolTip(tr("Lines on the floor, hidden behind the objects; never in exported images"));
+    connect(grid, &QAction::toggled, m_viewport, &Viewport::setShowGrid);
+    connect(m_viewport, &Viewport::showGridChanged, grid, &QAction::setChecked);
 
     viewMenu->addSeparator();
     m_probeTool = viewMenu->addAction(tr("&Probe Tool (click a surface; Ctrl+click works always)"));

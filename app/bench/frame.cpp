@@ -36,7 +36,7 @@ constexpr int kMaxLightsPerType = 64;
 const char *const kFrameUsage =
     "usage: phong-bench frame SCENE [--size WxH] [--frames N] [--warmup N] [--uber] [--uber-lights N]"
     " [--turn DEG] [--target rgba8|rgba32f] [--term combined|ambient|diffuse|specular|visibility] [--no-cull]"
-    " [--no-bake] [--no-winding] [--no-run-cull]";
+    " [--no-bake] [--no-winding] [--no-run-cull] [--drag-shadows] [--shadow-map N]";
 
 struct FrameOptions
 {
@@ -54,6 +54,8 @@ struct FrameOptions
     bool bake = true;  ///< ui::RenderOptions::Bake::Now (lights and materials as GLSL const)
     bool winding = true;  ///< ui::RenderOptions::sideByWinding
     bool runCull = true;  ///< ui::RenderOptions::skipFacingAway
+    bool dragShadows = false;  ///< ui::RenderOptions::dragShadows
+    int shadowMapSize = ui::RenderOptions {}.shadowMapSize;
 };
 
 void printFrameHelp()
@@ -82,7 +84,10 @@ void printFrameHelp()
               << "  --no-winding     the side the eye sees from the plane of each triangle for every mesh\n"
               << "                   (RenderOptions::sideByWinding off), not from gl_FrontFacing\n"
               << "  --no-run-cull    draw the runs of triangles that face the eye only the culled way\n"
-              << "                   too (RenderOptions::skipFacingAway off): the GL culling drops them\n\n"
+              << "                   too (RenderOptions::skipFacingAway off): the GL culling drops them\n"
+              << "  --drag-shadows   the editor's drag filter for soft shadows (RenderOptions::dragShadows)\n"
+              << "  --shadow-map N   shadow maps N texels a side (default 1024; 16..8192): with --turn the\n"
+              << "                   maps are redrawn every frame, as while a light or an object moves\n\n"
               << "gpu_ms is a GL_TIME_ELAPSED query around the frame's draw calls; wall_ms is the wall\n"
               << "clock from the start of the frame to the end of glFinish; cpu_ms is the CPU time of the\n"
               << "whole process over the same span (every thread: llvmpipe's rasteriser threads too),\n"
@@ -147,6 +152,8 @@ void declareFrameOptions(cli::Command &command, FrameOptions &opt)
         .flag("--no-bake", [&opt] { opt.bake = false; })
         .flag("--no-winding", [&opt] { opt.winding = false; })
         .flag("--no-run-cull", [&opt] { opt.runCull = false; })
+        .flag("--drag-shadows", [&opt] { opt.dragShadows = true; })
+        .integer("--shadow-map", opt.shadowMapSize, 16, 8192)
         .flag("--uber", [&opt] { opt.uber = true; })
         .positional(opt.scenePath);
 }
@@ -232,6 +239,8 @@ int runFrameBench(int argc, char **argv)
         renderOptions.cullHidden = opt.cull;
         renderOptions.sideByWinding = opt.winding;
         renderOptions.skipFacingAway = opt.runCull;
+        renderOptions.dragShadows = opt.dragShadows;
+        renderOptions.shadowMapSize = opt.shadowMapSize;
         renderOptions.bake = opt.bake ? ui::RenderOptions::Bake::Now : ui::RenderOptions::Bake::Off;
         if (opt.uber)
             renderOptions.forcedKey =

@@ -46,7 +46,7 @@ namespace {
 constexpr int kExitNothingMeasured = 1;
 
 const char *const kInteractUsage =
-    "usage: phong-bench interact [SCENE|:default] [--size WxH] [--maximized] [--gesture alpha|orbit|both]"
+    "usage: phong-bench interact [SCENE|:default] [--size WxH] [--maximized] [--gesture alpha|orbit|both|light|undo|all]"
     " [--seconds S] [--warmup S] [--input-hz N] [--viewport widget|native] [--qt-native none|viewport|parent]";
 
 /// Which of Qt's native-window arrangements the QOpenGLWidget viewport runs in (measured in
@@ -61,6 +61,8 @@ struct InteractOptions
     bool maximized = false;
     bool alpha = true;
     bool orbit = true;
+    bool light = false;
+    bool undo = false;
     double seconds = 4.0;
     double warmup = 1.0;
     int inputHz = 250;
@@ -91,7 +93,11 @@ void printInteractHelp()
         << "  --maximized      instead, open as the editor does (fitted to the screen, docks at their\n"
         << "                   default shares), then maximise to the screen's available area\n"
         << "  --gesture G      alpha (drag the Material panel's alpha slider), orbit (left drag in the\n"
-        << "                   viewport) or both (default, in that order)\n"
+        << "                   viewport), both (default, in that order), light (drag the first light\n"
+        << "                   gizmo in view sideways: its shadow maps redrawn every frame), undo (a\n"
+        << "                   light moved by the document, the view left to settle, then Ctrl+Z on the\n"
+        << "                   window: \"undo\":{samples, latency_ms_median, latency_ms_p95} from the key\n"
+        << "                   to the swap of the first frame after it) or all (the four in that order)\n"
         << "  --seconds S      measured length of each gesture (default 4)\n"
         << "  --warmup S       unmeasured drag first (default 1: the first frame of an alpha drag\n"
         << "                   builds the uniform program)\n"
@@ -139,10 +145,12 @@ void declareInteractOptions(cli::Command &command, InteractOptions &opt)
         .flag("--maximized", [&opt] { opt.maximized = true; })
         .option("--gesture",
                 [&opt](const std::string &v) -> std::optional<std::string> {
-                    if (v != "alpha" && v != "orbit" && v != "both")
-                        return "bad --gesture '" + v + "': expected alpha, orbit or both";
-                    opt.alpha = v != "orbit";
-                    opt.orbit = v != "alpha";
+                    if (v != "alpha" && v != "orbit" && v != "both" && v != "light" && v != "undo" && v != "all")
+                        return "bad --gesture '" + v + "': expected alpha, orbit, both, light, undo or all";
+                    opt.alpha = v == "alpha" || v == "both" || v == "all";
+                    opt.orbit = v == "orbit" || v == "both" || v == "all";
+                    opt.light = v == "light" || v == "all";
+                    opt.undo = v == "undo" || v == "all";
                     return std::nullopt;
                 })
         .option("--seconds", secondsOption("--seconds", opt.seconds, 0.1, "0.1 to 600"))
@@ -352,7 +360,9 @@ void settle(QApplication &app, ui::Viewport *viewport, int ms)
     QTest::qWait(200);
 }
 
-std::string gestureJson(const GestureResult &r, bool alpha)
+enum class Gesture { Alpha, Orbit, Light };
+
+std::string gestureJson(const GestureResult &r, Gesture gesture)
 {
     std::ostringstream s;
     s << "{\"frames\":" << r.frames << ",\"other_frames\":" << r.otherFrames
@@ -364,9 +374,9 @@ std::string gestureJson(const GestureResult &r, bool alpha)
       << ",\"edits\":" << r.edits << ",\"status_updates\":" << r.statusUpdates
       << ",\"status_fps\":" << number(r.statusFps, 1)
       << ",\"cpu_ms_per_frame\":" << number(r.frames > 0 ? r.cpuMs / r.frames : std::nan(""));
-    if (alpha)
+    if (gesture == Gesture::Alpha)
         s << ",\"alpha_min\":" << number(r.alphaMin, 4) << ",\"alpha_max\":" << number(r.alphaMax, 4);
-    else
+    else if (gesture == Gesture::Orbit)
         s << ",\"orbit_deg\":" << number(r.orbitDeg, 2);
     s << "}";
     return s.str();
@@ -383,6 +393,65 @@ QRect sliderHandle(QSlider *slider)
     o.sliderValue = slider->value();
     o.subControls = QStyle::SC_All;
     return slider->style()->subControlRect(QStyle::CC_Slider, &o, QStyle::SC_SliderHandle, slider);
+}
+
+/// Where the first light whose gizmo is in view is grabbed (a left press there drags it).
+std::optional<QPointF> lightStart(ui::Viewport *viewport, const ui::Document &document)
+{
+    for (int i = 0; i < int(document.scene().lights.size()); ++i) {
+        const std::optional<QPointF> p = viewport->gizmoPosition(i);
+        if (p && viewport->rect().adjusted(20, 20, -20, -20).contains(p->toPoint()) && viewport->gizmoAt(*p) == i)
+            return *p;
+    }
+    return std::nullopt;
+}
+
+/// Undo latency: `samples` times, a light moved through the document (one undo step), the
+/// view left to settle, then Ctrl+Z through the window-system path; each sample is the time
+/// from the key to the swap of the first frame the view drew after it.
+std::string undoJson(QApplication &app, QWindow *window, ui::Viewport *viewport, ui::Document *document,
+                     int samples)
+{
+    std::vector<double> latencies;
+    QElapsedTimer clock;
+    clock.start();
+    double keyAt = -1.0;
+    bool painted = false;
+    const QMetaObject::Connection paint =
+        QObject::connect(viewport, &ui::Viewport::frameRendered, [&] { painted = keyAt >= 0.0; });
+    const QMetaObject::Connection swap = QObject::connect(viewport, &ui::Viewport::frameSwapped, [&] {
+        if (keyAt >= 0.0 && std::exchange(painted, false)) {
+            latencies.push_back(double(clock.nsecsElapsed()) / 1e6 - keyAt);
+            keyAt = -1.0;
+        }
+    });
+    int light = -1;
+    for (int i = 0; i < int(document->scene().lights.size()) && light < 0; ++i)
+        if (document->scene().lights[size_t(i)].type != core::LightType::Ambient)
+            light = i;
+    double cpuMs = 0.0;
+    for (int k = 0; k < samples && light >= 0; ++k) {
+        core::Light moved = document->scene().lights[size_t(light)];
+        moved.position += core::Vec3(k % 2 ? -0.3 : 0.3, 0.0, 0.0);
+        document->setLight(light, moved, QStringLiteral("bench:%1").arg(k));
+        settle(app, viewport, 3000);
+        const double cpuFrom = processCpuMs();
+        painted = false;
+        keyAt = double(clock.nsecsElapsed()) / 1e6;
+        QTest::keyClick(window, Qt::Key_Z, Qt::ControlModifier);
+        const QDeadlineTimer deadline(5000);
+        while (keyAt >= 0.0 && !deadline.hasExpired())
+            app.processEvents(QEventLoop::AllEvents, 5);
+        cpuMs += processCpuMs() - cpuFrom;
+        keyAt = -1.0;
+    }
+    QObject::disconnect(paint);
+    QObject::disconnect(swap);
+    std::ostringstream s;
+    s << "{\"samples\":" << latencies.size() << ",\"latency_ms_median\":" << number(core::median(latencies))
+      << ",\"latency_ms_p95\":" << number(p95(latencies)) << ",\"cpu_ms_per_undo\":"
+      << number(latencies.empty() ? std::nan("") : cpuMs / double(latencies.size())) << "}";
+    return latencies.empty() ? std::string() : s.str();
 }
 
 /// A point of the viewport where a left press orbits: no light gizmo, no transform handle.
@@ -491,7 +560,7 @@ int runInteractBench(int argc, char **argv)
         const double room = std::min(handle.center().x(), slider->width() - 1 - handle.center().x()) - 6.0;
         const double amplitude = std::clamp(room, 4.0, 100.0);
         const GestureResult r = drag(slider, handle.center(), amplitude, opt, viewport, window.document());
-        out << ",\"alpha\":" << gestureJson(r, true);
+        out << ",\"alpha\":" << gestureJson(r, Gesture::Alpha);
         ok = ok && r.frames > 0 && r.alphaMax > r.alphaMin;
         settle(app, viewport, 20000);
     }
@@ -503,8 +572,29 @@ int runInteractBench(int argc, char **argv)
         }
         const double amplitude = std::max(8.0, 0.3 * viewport->width());
         const GestureResult r = drag(viewport, *start, amplitude, opt, viewport, window.document());
-        out << ",\"orbit\":" << gestureJson(r, false);
+        out << ",\"orbit\":" << gestureJson(r, Gesture::Orbit);
         ok = ok && r.frames > 0 && r.orbitDeg > 0.0;
+    }
+    if (opt.light) {
+        settle(app, viewport, 20000);
+        const std::optional<QPointF> start = lightStart(viewport, *window.document());
+        if (!start) {
+            std::cerr << "phong-bench interact: no light gizmo is in view to drag\n";
+            return kExitNothingMeasured;
+        }
+        const double amplitude = std::max(8.0, 0.1 * viewport->width());
+        const GestureResult r = drag(viewport, *start, amplitude, opt, viewport, window.document());
+        out << ",\"light\":" << gestureJson(r, Gesture::Light);
+        ok = ok && r.frames > 0 && r.edits > 0;
+    }
+    if (opt.undo) {
+        settle(app, viewport, 20000);
+        const std::string undo = undoJson(app, window.windowHandle(), viewport, window.document(), 10);
+        if (undo.empty()) {
+            std::cerr << "phong-bench interact: no undo was shown (no light to move, or no frame)\n";
+            return kExitNothingMeasured;
+        }
+        out << ",\"undo\":" << undo;
     }
     out << "}";
     std::cout << out.str() << std::endl;

@@ -30,6 +30,17 @@ Camera orbitCamera(const Camera &camera, double yawRad, double pitchRad)
     return c;
 }
 
+Camera orthographicStandIn(const Camera &camera)
+{
+    const glm::dvec3 offset = camera.eye - camera.target;
+    if (!(glm::length(offset) > 0.0))
+        return camera;
+    Camera c = camera;
+    c.eye = camera.target + kOrthographicStandIn * offset;
+    c.fovYDeg = 2.0 * glm::degrees(std::atan(std::tan(glm::radians(camera.fovYDeg) / 2.0) / kOrthographicStandIn));
+    return c;
+}
+
 Camera panCamera(const Camera &camera, double right, double up)
 {
     const glm::dmat4 invView = glm::inverse(viewMatrix(camera));

@@ -19,6 +19,16 @@ Camera zoomCamera(const Camera &camera, double factor);
 /// unit right and up vectors), in world units.
 Camera panCamera(const Camera &camera, double right, double up);
 
+/// The orthographic view (View → Orthographic, keypad 5: an editor view setting, since CONTRACT
+/// §2's camera is perspective only): the camera moved back along its view axis to
+/// kOrthographicStandIn times its distance to the target, its field of view narrowed so that
+/// the plane through the target is framed as before. Every renderer, pick and gizmo draws
+/// through this camera unchanged, and the gestures keep moving the camera itself (zooming
+/// scales the view). Parallel to within the depth over the distance: a point r nearer or
+/// farther than the target plane is drawn scaled by 1 ± r / (k · distance).
+Camera orthographicStandIn(const Camera &camera);
+inline constexpr double kOrthographicStandIn = 1000.0;
+
 /// World length that covers `pixels` screen pixels at `point` for a view `viewHeight` pixels
 /// high: pixels · 2·depth·tan(fovY/2) / viewHeight (depth along the view axis, at least 1e-6).
 double worldPerPixel(const Camera &camera, const Vec3 &point, int viewHeight, double pixels);

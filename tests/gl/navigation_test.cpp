@@ -1,7 +1,10 @@
 // Navigating the editor as a user from other 3D tools expects (issue 28): the camera's fields,
-// the keypad's axis views, saved views, Duplicate, the draggable A/B split and the off-view
-// light marker that brings its light into view. QTest on the real MainWindow (Xvfb).
+// the keypad's axis views and orthographic toggle, saved views, Duplicate, the draggable A/B
+// split, the ground grid, the spot cones behind the objects and the off-view light marker that
+// brings its light into view. QTest on the real MainWindow (Xvfb).
+#include "core/view/cameragestures.h"
 #include "core/view/placement.h"
+#include "ui/gl/gizmos.h"
 #include "support/gltestsupport.h"
 #include "ui/editing/document.h"
 #include "ui/editing/lightplacement.h"
@@ -54,6 +57,117 @@ protected:
     ui::MainWindow window {nullptr, ui::ViewportHost::Widget};
     ui::EditorPanels *panels = nullptr;
 };
+
+/// A ball at the origin seen from +z, lit by an ambient light and an unshadowed spot behind it
+/// (at z = −3, aimed away from the eye): the spot's whole cone lies behind the ball as seen.
+core::Scene ballBeforeASpot()
+{
+    core::Scene s;
+    s.camera.eye = {0.0, 0.0, 6.0};
+    s.camera.target = {0.0, 0.0, 0.0};
+    core::Light ambient = gltest::makeLight(core::LightType::Ambient, {0.3, 0.3, 0.3});
+    core::Light spot = gltest::makeLight(core::LightType::Spot, {1.0, 1.0, 1.0});
+    spot.position = {0.0, 0.0, -3.0};
+    spot.direction = {0.0, 0.0, -1.0};
+    spot.cutoffDeg = 30.0;
+    s.lights = {ambient, spot};
+    core::Object ball;
+    ball.name = "ball";
+    s.objects = {ball};
+    return s;
+}
+
+/// Pixels of `a` and `b` that differ, among those at a distance in [inner, outer] from `centre`.
+int differingPixels(const QImage &a, const QImage &b, QPointF centre, double inner, double outer)
+{
+    int n = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const double d = std::hypot(x + 0.5 - centre.x(), y + 0.5 - centre.y());
+            if (d >= inner && d <= outer && a.pixel(x, y) != b.pixel(x, y))
+                ++n;
+        }
+    return n;
+}
+
+TEST_F(Navigation, aSpotsConeIsHiddenBehindTheBallAndGoesWithShowGizmos)
+{
+    doc()->setScene(ballBeforeASpot(), {});
+    doc()->setSelectedObject(-1);  // no transform handles over the ball
+    ui::Viewport *viewport = window.viewport();
+    gltest::settle(*viewport);
+    const QImage shown = viewport->grabFramebuffer();
+    EXPECT_GT(viewport->renderer().lastDepthTestedOverlayVertexCount(), 0) << "the cone is drawn";
+    viewport->setShowGizmos(false);
+    gltest::settle(*viewport);
+    const QImage hidden = viewport->grabFramebuffer();
+    EXPECT_EQ(viewport->renderer().lastOverlayVertexCount(), 0) << "Show Gizmos off hides the cone";
+    // The ball's silhouette: asin(1/6) from the view axis. Its pixels are the same with the
+    // cone or without it, but for the marker and the axis arrow at the apex (drawn over
+    // everything, at the centre).
+    const double h = viewport->height();
+    const double radius = std::tan(std::asin(1.0 / 6.0)) / std::tan(glm::radians(22.5)) * h / 2.0;
+    const QPointF centre(viewport->width() / 2.0, h / 2.0);
+    ASSERT_EQ(shown.size(), hidden.size());
+    EXPECT_EQ(differingPixels(shown, hidden, centre, 30.0, 0.9 * radius), 0);
+    EXPECT_GT(differingPixels(shown, hidden, centre, 0.0, 30.0), 0) << "the marker is over the ball";
+}
+
+TEST_F(Navigation, theGroundGridLiesOnTheFloorBehindTheBallAndNeverInAnExport)
+{
+    doc()->setSelectedObject(-1);
+    ui::Viewport *viewport = window.viewport();
+    viewport->setShowGizmos(false);
+    gltest::settle(*viewport);
+    const QImage without = viewport->grabFramebuffer();
+    const ui::Outcome<core::Image> exportBefore = viewport->renderToImage(200, 150, 1);
+    QAction *grid = window.findChild<QAction *>(QStringLiteral("groundGridAction"));
+    ASSERT_NE(grid, nullptr);
+    grid->trigger();
+    EXPECT_TRUE(viewport->showGrid());
+    gltest::settle(*viewport);
+    const QImage with = viewport->grabFramebuffer();
+    EXPECT_GT(viewport->renderer().lastDepthTestedOverlayVertexCount(), 0);
+    // The grid changes the floor, not the ball: the ball's centre and the pixels about it.
+    const core::Scene &s = doc()->scene();
+    const ui::ViewRect rect {0, 0, viewport->width(), viewport->height()};
+    const std::optional<glm::dvec2> ball = ui::projectToRect(s.camera, rect, s.objects[0].transform.translate);
+    ASSERT_TRUE(ball);
+    const double ballPixels = 0.5 / core::worldPerPixel(s.camera, s.objects[0].transform.translate, rect.height, 1.0);
+    EXPECT_EQ(differingPixels(with, without, QPointF(ball->x, ball->y), 0.0, ballPixels), 0);
+    EXPECT_GT(differingPixels(with, without, QPointF(0.0, 0.0), 0.0, 1e9), 100) << "no grid drawn";
+    const ui::Outcome<core::Image> exportAfter = viewport->renderToImage(200, 150, 1);
+    ASSERT_TRUE(exportBefore.ok() && exportAfter.ok());
+    EXPECT_EQ(exportAfter.value().rgba, exportBefore.value().rgba);
+}
+
+TEST_F(Navigation, keypadFiveDrawsAParallelProjectionAndKeepsTheScenesPerspectiveCamera)
+{
+    ui::Viewport *viewport = window.viewport();
+    const core::Camera before = camera();
+    const int steps = doc()->undoStack()->count();
+    QTest::keyClick(&window, Qt::Key_5, Qt::KeypadModifier);
+    ASSERT_TRUE(viewport->orthographic());
+    EXPECT_EQ(camera(), before) << "a view setting: the scene's camera stays";
+    EXPECT_EQ(doc()->undoStack()->count(), steps);
+    // Parallel: a unit step across the view is as long on screen near the eye as at the target.
+    const core::Camera &view = viewport->viewScene().camera;
+    const ui::ViewRect rect {0, 0, viewport->width(), viewport->height()};
+    const glm::dvec3 toEye = glm::normalize(before.eye - before.target);
+    const glm::dvec3 across = glm::normalize(glm::cross(toEye, before.up));
+    const auto screenLength = [&](const glm::dvec3 &at) {
+        return glm::length(*ui::projectToRect(view, rect, at + across) - *ui::projectToRect(view, rect, at));
+    };
+    const double atTarget = screenLength(before.target);
+    const double nearer = screenLength(before.target + 2.0 * toEye);
+    EXPECT_NEAR(nearer / atTarget, 1.0, 2e-3);
+    // The target's plane is framed as the perspective view frames it.
+    EXPECT_NEAR(core::worldPerPixel(view, before.target, rect.height, 1.0),
+                core::worldPerPixel(before, before.target, rect.height, 1.0), 1e-9);
+    QTest::keyClick(&window, Qt::Key_5, Qt::KeypadModifier);
+    EXPECT_FALSE(viewport->orthographic());
+    EXPECT_EQ(viewport->viewScene().camera, before);
+}
 
 TEST_F(Navigation, theKeypadsAxisViewsPutTheEyeOnEachAxisOneUndoStepEach)
 {

@@ -379,6 +379,105 @@ TEST_F(ShadowsGlTest, pcssApproachesTheSoftShadowInOnePassAndBeatsTheHardShadowI
     EXPECT_GT(accumulated, soft);
 }
 
+TEST_F(ShadowsGlTest, theDragsCheaperFilterStaysNearTheSettledPictureAndNeverReachesAnExport)
+{
+    core::Scene s = sphereOnFloor(core::LightType::Point);
+    s.lights[1].radius = 0.5;
+    ui::RenderOptions pcss;
+    pcss.softShadows = ui::RenderOptions::SoftShadows::Pcss;
+    ui::RenderOptions drag = pcss;
+    drag.dragShadows = true;
+    const core::Image settled = gl(s);  // the accumulated picture: the export's and the still view's
+    const core::Image one = gl(s, pcss);
+    const core::Image cheap = gl(s, drag);
+    EXPECT_GT(fractionDiffering(one, cheap, 0.5 / 255.0), 0.0) << "the drag's filter is the PCSS one";
+    const Agreement a = compare(cheap, settled, 4.0 / 255.0);
+    const Agreement b = compare(one, settled, 4.0 / 255.0);
+    std::printf("against the settled picture, within 4/255: drag filter %.2f %% (max %.1f/255), PCSS %.2f %% "
+                "(max %.1f/255)\n",
+                100.0 * a.fractionWithin, 255.0 * a.maxDiff, 100.0 * b.fractionWithin, 255.0 * b.maxDiff);
+    EXPECT_GE(a.fractionWithin, 0.95);
+    // Accumulated passes ignore it: an export asked with it is the export, byte for byte.
+    ui::RenderOptions exportWithDrag;
+    exportWithDrag.dragShadows = true;
+    EXPECT_EQ(gl(s, exportWithDrag).rgba, settled.rgba);
+}
+
+/// 8-bit error of `a` against `b` (floor(255·v + 0.5) of each clamped channel): the largest and
+/// the mean over every channel, and the share of pixels whose channels are all within 4.
+struct ByteError
+{
+    int max = 0;
+    double mean = 0.0;
+    double within4 = 0.0;
+};
+ByteError byteError(const core::Image &a, const core::Image &b)
+{
+    const auto byte = [](float v) { return int(std::floor(255.0 * std::clamp(double(v), 0.0, 1.0) + 0.5)); };
+    ByteError e;
+    size_t within = 0;
+    double sum = 0.0;
+    const size_t n = size_t(a.width) * size_t(a.height);
+    for (size_t p = 0; p < n; ++p) {
+        int worst = 0;
+        for (int c = 0; c < 3; ++c) {
+            const int d = std::abs(byte(a.rgba[p * 4 + size_t(c)]) - byte(b.rgba[p * 4 + size_t(c)]));
+            worst = std::max(worst, d);
+            sum += d;
+        }
+        e.max = std::max(e.max, worst);
+        within += worst <= 4 ? 1 : 0;
+    }
+    e.mean = sum / double(3 * n);
+    e.within4 = double(within) / double(n);
+    return e;
+}
+
+TEST_F(ShadowsGlTest, theDragPicturesOfTheDefaultScenesStayWithinTheirRecordedErrorOfTheSettledPicture)
+{
+    // docs/tradeoff.md, "The drag's soft shadow": the editor's default scene and the same with a
+    // soft spot aimed at the ball, at 800x600, each drag picture against the settled one (the
+    // export's accumulated passes).
+    core::Scene withSpot = core::defaultScene();
+    core::Light spot = makeLight(core::LightType::Spot, {0.8, 0.8, 0.8});
+    spot.position = {-1.6, 2.2, 1.4};
+    spot.direction = -spot.position;
+    spot.cutoffDeg = 30.0;
+    spot.exponent = 8.0;
+    spot.shadows = true;
+    spot.radius = 0.25;
+    withSpot.lights.push_back(spot);
+    const struct
+    {
+        const char *name;
+        core::Scene scene;
+    } scenes[] = {{"default", core::defaultScene()}, {"default + soft spot", withSpot}};
+    for (const auto &[name, scene] : scenes) {
+        const core::Image settled = m_renderer.renderToImage(scene, 800, 600);
+        ASSERT_FALSE(settled.empty()) << m_renderer.lastError().toStdString();
+        const struct
+        {
+            const char *what;
+            bool drag;
+            int mapSize;
+        } pictures[] = {{"PCSS, 1024 maps", false, 1024},
+                        {"drag filter, 1024 maps", true, 1024},
+                        {"PCSS, 512 maps", false, 512},
+                        {"drag filter, 512 maps", true, 512}};
+        for (const auto &p : pictures) {
+            ui::RenderOptions o;
+            o.softShadows = ui::RenderOptions::SoftShadows::Pcss;
+            o.dragShadows = p.drag;
+            o.shadowMapSize = p.mapSize;
+            const ByteError e = byteError(m_renderer.renderToImage(scene, 800, 600, 1, o), settled);
+            std::printf("%s, %s: max %d/255, mean %.3f/255, %.2f %% of pixels within 4/255\n", name, p.what,
+                        e.max, e.mean, 100.0 * e.within4);
+            EXPECT_GE(e.within4, 0.93) << name << ", " << p.what;
+            EXPECT_LE(e.mean, 1.0) << name << ", " << p.what;
+        }
+    }
+}
+
 TEST_F(ShadowsGlTest, theStillViewAccumulatesOverFramesToTheExactVAndThenDrawsNoMorePasses)
 {
     // The viewport's still view (SoftShadows::Progressive): each frame adds a few of the

@@ -21,6 +21,7 @@ bool samePicture(const RenderOptions &a, const RenderOptions &b)
            a.cullHidden == b.cullHidden && a.sideByWinding == b.sideByWinding &&
            a.termExposure == b.termExposure &&
            a.shadowMapSize == b.shadowMapSize && a.shadowSamples == b.shadowSamples &&
+           a.dragShadows == b.dragShadows &&
            // the visibility view shows the selected light's V; the highlight alone is an overlay
            (a.termView != core::TermView::Visibility || a.selectedLight == b.selectedLight);
 }
@@ -75,7 +76,7 @@ bool Accumulator::addProgressivePasses(const core::Scene &scene, int width, int 
     const QSize size(width, height);
     if (!p.target || p.target->size() != size) {
         QOpenGLFramebufferObjectFormat format;
-        format.setAttachment(QOpenGLFramebufferObject::Depth);
+        format.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);  // as the window's (copyDepth)
         format.setInternalTextureFormat(GL_RGBA32F);
         p.target = std::make_unique<QOpenGLFramebufferObject>(size, format);
         p.active = false;
@@ -102,7 +103,7 @@ bool Accumulator::addProgressivePasses(const core::Scene &scene, int width, int 
     if (p.passes < p.total && !p.previewValid) {
         if (!p.preview || p.preview->size() != size) {
             QOpenGLFramebufferObjectFormat format;
-            format.setAttachment(QOpenGLFramebufferObject::Depth);
+            format.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);  // as the window's (copyDepth)
             format.setInternalTextureFormat(GL_RGBA8);
             p.preview = std::make_unique<QOpenGLFramebufferObject>(size, format);
         }
@@ -151,6 +152,22 @@ bool Accumulator::drawProgressive(const core::Scene &scene, int width, int heigh
     gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
     gl->glViewport(0, 0, width, height);
     return true;
+}
+
+void Accumulator::copyDepth(int width, int height)
+{
+    const ProgressiveState &p = m_progressive;
+    QOpenGLFramebufferObject *source = p.passes < p.total && p.previewValid ? p.preview.get() : p.target.get();
+    if (!source)
+        return;
+    QOpenGLFunctions_3_3_Core *gl = m_cache.gl();
+    GLint target = 0;
+    gl->glGetIntegerv(GL_FRAMEBUFFER_BINDING, &target);
+    gl->glBindFramebuffer(GL_READ_FRAMEBUFFER, source->handle());
+    gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));
+    gl->glDisable(GL_SCISSOR_TEST);
+    gl->glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
 }
 
 bool Accumulator::drawMean(const core::Scene &scene, int width, int height)

@@ -45,6 +45,10 @@ public:
     /// Until the passes are all in, the preview into the bound framebuffer (a copy), else the
     /// mean of the still view's passes (drawMean).
     bool drawProgressive(const core::Scene &scene, int width, int height);
+    /// The depth of the picture drawProgressive shows (the preview's, else the last pass's: the
+    /// scene's depth) into the bound framebuffer, for the depth-tested overlays. Both targets
+    /// have a packed depth-stencil buffer, as Qt's window framebuffers do, so the blit copies.
+    void copyDepth(int width, int height);
     /// The mean of the still view's passes into the bound framebuffer, viewport (0, 0, w, h).
     bool drawMean(const core::Scene &scene, int width, int height);
     /// The one-pass picture is exact (no finite light): the still view stops.

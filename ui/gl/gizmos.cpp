@@ -3,6 +3,7 @@
 #include "core/model/geometry.h"
 #include "core/model/lighttypes.h"
 #include "core/model/phongshading.h"
+#include "core/view/placement.h"
 
 #include <algorithm>
 #include <cmath>
@@ -132,7 +133,7 @@ void addCircle(OverlayLines &out, const glm::dvec3 &centre, const glm::dvec3 &u,
 }  // namespace
 
 void appendLightGizmos(const core::Scene &scene, const core::SceneSphere &bounds, int selectedLight,
-                       int viewHeight, OverlayLines &out)
+                       int viewHeight, OverlayLines &out, OverlayLines *cones)
 {
     for (size_t i = 0; i < scene.lights.size(); ++i) {
         const core::Light &l = scene.lights[i];
@@ -177,6 +178,7 @@ void appendLightGizmos(const core::Scene &scene, const core::SceneSphere &bounds
         out.addArrow(*anchor, *anchor + s * (0.35 * length), colour, 10.0 * px);
         if (l.cutoffDeg >= 180.0)
             continue;  // a 180° spot lights every direction: no cone to draw
+        OverlayLines &cone = cones ? *cones : out;
         const double theta = glm::radians(std::clamp(l.cutoffDeg, 0.0, 180.0));
         glm::dvec3 u, w;
         core::orthonormalBasis(s, u, w);
@@ -188,11 +190,35 @@ void appendLightGizmos(const core::Scene &scene, const core::SceneSphere &bounds
                 std::cos(theta) * s + std::sin(theta) * (std::cos(phi) * u + std::sin(phi) * w);
             const glm::dvec3 end = *anchor + dir * length;
             if (k < kLines)
-                out.add(*anchor, end, colour);
+                cone.add(*anchor, end, colour);
             if (k > 0)
-                out.add(previous, end, colour);
+                cone.add(previous, end, colour);
             previous = end;
         }
+    }
+}
+
+void appendGroundGrid(const core::Scene &scene, const core::MeshList &meshes, const core::SceneSphere &bounds,
+                      OverlayLines &out)
+{
+    double y = 0.0;
+    const std::optional<size_t> floor = core::floorObject(scene, meshes);
+    const std::optional<core::Box> floorBox =
+        floor ? core::objectWorldBox(scene.objects[*floor], core::meshAt(meshes, *floor)) : std::nullopt;
+    if (floorBox)
+        y = floorBox->hi.y;
+    else if (const std::optional<core::Box> box = core::sceneWorldBox(scene, meshes))
+        y = box->lo.y;
+    const double radius = std::isfinite(bounds.radius) && bounds.radius > 0.0 ? bounds.radius : 1.0;
+    const double step = std::pow(10.0, std::round(std::log10(0.25 * radius)));
+    const int half = int(std::ceil(radius / step));
+    const double cx = std::round(bounds.centre.x / step) * step, cz = std::round(bounds.centre.z / step) * step;
+    const double extent = double(half) * step;
+    const glm::vec3 grey(0.35f), xAxis(0.6f, 0.25f, 0.25f), zAxis(0.25f, 0.3f, 0.65f);
+    for (int k = -half; k <= half; ++k) {
+        const double o = double(k) * step;
+        out.add({cx - extent, y, cz + o}, {cx + extent, y, cz + o}, k == 0 ? xAxis : grey);
+        out.add({cx + o, y, cz - extent}, {cx + o, y, cz + extent}, k == 0 ? zAxis : grey);
     }
 }
 

@@ -67,8 +67,17 @@ core::Light moveGizmo(const core::Light &light, const core::SceneSphere &bounds,
 /// clamp(|centre − position|, radius/2, 4·radius), joined by a circle; directional light an
 /// arrow from its handle towards the scene. Colour: the light's intensity scaled to a
 /// maximum of 1 (grey when disabled); the selected light is drawn in white and larger.
+/// `cones`, when given, receives a spot's cone lines and circle instead of `out`: the overlay
+/// pass draws them depth-tested (hidden behind objects), the rest over everything.
 void appendLightGizmos(const core::Scene &scene, const core::SceneSphere &bounds, int selectedLight,
-                       int viewHeight, OverlayLines &out);
+                       int viewHeight, OverlayLines &out, OverlayLines *cones = nullptr);
+
+/// The ground grid (View → Ground Grid): lines on the plane y = the floor's top
+/// (core::floorObject), else the bottom of the scene's box, else 0; spacing a power of ten
+/// near a quarter of the scene's radius, reaching past the scene's sphere to a whole step; the
+/// lines through the scene's centre tinted (x red, z blue), the others grey.
+void appendGroundGrid(const core::Scene &scene, const core::MeshList &meshes, const core::SceneSphere &bounds,
+                      OverlayLines &out);
 
 /// The camera ray through widget pixel (px, py) of `rect`: eye + t·d, d unit, NDC as in
 /// CONTRACT §2 with the rect's aspect.

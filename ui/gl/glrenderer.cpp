@@ -157,6 +157,8 @@ bool GlRenderer::renderProgressive(const core::Scene &scene, int width, int heig
         return false;
     if (!m_accumulator.drawProgressive(scene, width, height))
         return false;
+    if (options.overlays || options.groundGrid)
+        m_accumulator.copyDepth(width, height);  // the grid and the cones hide behind the objects
     const Frame frame {scene, width, height, options, viewRects(options.layout, width, height, options.termView),
                        Accumulation {}};
     const bool ok = m_overlays.run(frame);

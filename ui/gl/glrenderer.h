@@ -112,6 +112,8 @@ public:
     int pendingBackgroundCompiles() const;
     /// Number of overlay vertices the last render drew (0 without overlays; for tests).
     int lastOverlayVertexCount() const { return m_overlays.lastVertexCount(); }
+    /// Of those, the depth-tested ones (the ground grid, the spots' cones; for tests).
+    int lastDepthTestedOverlayVertexCount() const { return m_overlays.lastDepthTestedVertexCount(); }
 
     /// True for a key of the form core::uberKey(n, base): every HAS_* flag on and the same
     /// count n ≥ 1 for every light type. As RenderOptions::forcedKey it selects the UBER program.

@@ -14,16 +14,25 @@ bool OverlayPass::run(const Frame &frame)
     const int width = frame.width, height = frame.height;
     bool ok = true;
     m_lastVertices = 0;
-    if (!options.overlays)
+    m_lastDepthTestedVertices = 0;
+    if (!options.overlays && !options.groundGrid)
         return ok;
     const core::SceneSphere bounds = core::sceneSphere(scene, m_cache.objectMeshes());
+    OverlayLines grid;
+    if (options.groundGrid)
+        appendGroundGrid(scene, m_cache.objectMeshes(), bounds, grid);
     for (const ViewRect &r : frame.rects) {
-        OverlayLines lines;
-        appendLightGizmos(scene, bounds, options.selectedLight, r.height, lines);
-        lines.vertices.insert(lines.vertices.end(), options.overlayLines.begin(), options.overlayLines.end());
-        ok = drawLines(scene, lines.vertices, r.x, frame.glY(r), r.width, r.height) && ok;
+        // Behind the objects: the grid and the spots' cones; over everything: the markers,
+        // arrows and handles a user grabs, and the probe's arrows.
+        OverlayLines behind = grid, onTop;
+        if (options.overlays) {
+            appendLightGizmos(scene, bounds, options.selectedLight, r.height, onTop, &behind);
+            onTop.vertices.insert(onTop.vertices.end(), options.overlayLines.begin(), options.overlayLines.end());
+        }
+        ok = drawLines(scene, behind.vertices, r.x, frame.glY(r), r.width, r.height, true) && ok;
+        ok = drawLines(scene, onTop.vertices, r.x, frame.glY(r), r.width, r.height, false) && ok;
     }
-    if (options.layout == ViewLayout::Compare && width > 1) {
+    if (options.overlays && options.layout == ViewLayout::Compare && width > 1) {
         // The split line: a one-pixel column cleared to light grey.
         QOpenGLFunctions_3_3_Core *gl = m_cache.gl();
         gl->glEnable(GL_SCISSOR_TEST);
@@ -36,7 +45,7 @@ bool OverlayPass::run(const Frame &frame)
 }
 
 bool OverlayPass::drawLines(const core::Scene &scene, const std::vector<OverlayVertex> &lines, int x, int y,
-                            int width, int height)
+                            int width, int height, bool depthTested)
 {
     if (lines.empty() || width <= 0 || height <= 0)
         return true;
@@ -56,17 +65,31 @@ bool OverlayPass::drawLines(const core::Scene &scene, const std::vector<OverlayV
                                   reinterpret_cast<const void *>(offsetof(OverlayVertex, colour)));
         gl->glBindVertexArray(0);
     }
-    // Own clip planes: gizmos may lie far outside the objects' depth range, and with the depth
-    // test off only the clipping matters, so a wide range costs nothing.
+    // Over everything: own clip planes (gizmos may lie far outside the objects' depth range, and
+    // with the depth test off only the clipping matters, so a wide range costs nothing).
+    // Depth-tested: the scene pass's clip planes, so the depths compare with the objects', and
+    // depth clamping instead of near/far clipping (a line beyond the far plane is kept at depth
+    // 1, where only the background is), a little nearer than the surface a line lies on (the
+    // grid on the floor) so that it is not hidden by its own surface's depth.
     const double distance = std::max(glm::length(scene.camera.eye - scene.camera.target), 1e-6);
+    const core::ClipPlanes planes = depthTested ? core::clipPlanes(scene, m_cache.objectMeshes())
+                                                : core::ClipPlanes {distance * 1e-4, distance * 1e5};
     const glm::mat4 viewProjection(core::projectionMatrix(scene.camera, double(width) / double(height),
-                                                          distance * 1e-4, distance * 1e5) *
+                                                          planes.zNear, planes.zFar) *
                                    core::viewMatrix(scene.camera));
     gl->glViewport(x, y, width, height);
-    gl->glDisable(GL_DEPTH_TEST);
+    if (depthTested) {
+        gl->glEnable(GL_DEPTH_TEST);
+        gl->glEnable(GL_DEPTH_CLAMP);
+        gl->glDepthFunc(GL_LEQUAL);
+        gl->glDepthMask(GL_FALSE);
+    } else {
+        gl->glDisable(GL_DEPTH_TEST);
+    }
     gl->glUseProgram(entry->id);
     gl->glUniformMatrix4fv(gl->glGetUniformLocation(entry->id, "viewProjection"), 1, GL_FALSE,
                            glm::value_ptr(viewProjection));
+    gl->glUniform1f(gl->glGetUniformLocation(entry->id, "depthBias"), depthTested ? kDepthBias : 0.0f);
     gl->glBindVertexArray(m_vao);
     gl->glBindBuffer(GL_ARRAY_BUFFER, m_vbo);
     gl->glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(lines.size() * sizeof(OverlayVertex)), lines.data(),
@@ -74,8 +97,12 @@ bool OverlayPass::drawLines(const core::Scene &scene, const std::vector<OverlayV
     gl->glDrawArrays(GL_LINES, 0, GLsizei(lines.size()));
     gl->glBindVertexArray(0);
     gl->glUseProgram(0);
+    gl->glDisable(GL_DEPTH_CLAMP);
+    gl->glDepthFunc(GL_LESS);
+    gl->glDepthMask(GL_TRUE);
     gl->glEnable(GL_DEPTH_TEST);
     m_lastVertices += int(lines.size());
+    m_lastDepthTestedVertices += depthTested ? int(lines.size()) : 0;
     return true;
 }
 

@@ -67,9 +67,10 @@ struct RenderOptions
     /// (tests/gl/culling_test.cpp); false is for the tests and `phong-bench frame --no-run-cull`.
     bool skipFacingAway = true;
 
-    /// Interactive overlays, drawn after the scene in the same pass with the depth test off:
-    /// the light gizmos (ui::appendLightGizmos), `overlayLines` and, in Compare, the split
-    /// line. Off by default, so exports (renderToImage) never show them unless asked.
+    /// Interactive overlays, drawn after the scene: the light gizmos (ui::appendLightGizmos;
+    /// the markers and arrows over everything, a spot's cone hidden behind the objects by the
+    /// depth test), `overlayLines` (over everything) and, in Compare, the split line. Off by
+    /// default, so exports (renderToImage) never show them unless asked.
     bool overlays = false;
     /// The light drawn highlighted (−1: none), and the one whose V the visibility term view
     /// shows (core::visibilityViewLight: with none, or an ambient one, the first light with
@@ -77,6 +78,10 @@ struct RenderOptions
     int selectedLight = -1;
     /// Extra world-space line pairs drawn with the overlays, e.g. the probe's arrows.
     std::vector<OverlayVertex> overlayLines;
+    /// The ground grid (View → Ground Grid; ui::appendGroundGrid): drawn by the overlay pass,
+    /// hidden behind the objects by the depth test, whether or not the overlays are. Off by
+    /// default, so exports (renderToImage) never show it unless asked.
+    bool groundGrid = false;
     /// Exposure of the term views (ambient, diffuse, specular; the single view and the
     /// four-up quadrants): the term is multiplied by it before clamping, so a dim ambient term
     /// becomes visible. The combined view is never scaled. 1 = the term as it is.
@@ -98,6 +103,11 @@ struct RenderOptions
     enum class SoftShadows { Accumulated, Pcss, Progressive };
     SoftShadows softShadows = SoftShadows::Accumulated;
     int shadowSamples = 64;
+    /// The drag's soft shadow (the editor while anything moves; never an export or the still
+    /// view): the one-pass PCSS with a cheaper filter (SHADOW_DRAG in shaders/shadows.glsl: 5
+    /// compares over the penumbra instead of 9). docs/tradeoff.md measures it against the
+    /// settled picture. Ignored by the accumulated passes.
+    bool dragShadows = false;
     /// CONTRACT §6: how the scene pass filters kdMap and ksMap (docs/tradeoff.md measures
     /// each against the CPU's box-filtered mean): Bilinear, the exact lookup at the pixel's
     /// centre (GL_LINEAR, no mipmaps); Trilinear (GL_LINEAR_MIPMAP_LINEAR); Anisotropic,

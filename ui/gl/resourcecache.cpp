@@ -519,7 +519,7 @@ void ResourceCache::setUniform(ProgramEntry &entry, const char *name, UniformKin
 }
 
 QByteArray sceneShaderSource(const core::VariantKey &key, bool fragmentStage, bool uber, const std::string &baked,
-                             bool accumulate, bool selfOnly)
+                             bool accumulate, bool selfOnly, const std::string &shadowDefines)
 {
     QByteArray src = "#version 330 core\n";
     src += QByteArray::fromStdString(core::glslDefines(key));
@@ -530,6 +530,8 @@ QByteArray sceneShaderSource(const core::VariantKey &key, bool fragmentStage, bo
         src += "#define ACCUMULATE 1\n";
     if (selfOnly && key.softShadows)
         src += "#define SHADOW_SELF_ONLY 1\n";
+    if (key.shadows)
+        src += QByteArray::fromStdString(shadowDefines);
     if (key.shadows)
         src += "#define MAX_SHADOW_LAYERS " + QByteArray::number(kMaxShadowLayers) + "\n";
     // The unrolled light list of a specialised variant: each light's type function with its
@@ -573,13 +575,14 @@ ProgramEntry ProgramEntry::describing(const core::VariantKey &key, bool uber, co
 
 ProgramEntry *ResourceCache::sceneProgram(const core::VariantKey &key, bool uber, const std::string &baked,
                                           RenderOptions::Bake mode, bool accumulate, bool selfOnly,
-                                          const std::string &bakedFallback)
+                                          const std::string &bakedFallback, const std::string &shadowDefines)
 {
     selfOnly = selfOnly && key.softShadows;
     if (accumulate && mode != RenderOptions::Bake::Off)
         mode = RenderOptions::Bake::Now;  // export waits for its program; its fallback would not accumulate
     const std::string name =
-        key.name() + (uber ? "+uber" : "") + (accumulate ? "+accum" : "") + (selfOnly ? "+self" : "");
+        key.name() + (uber ? "+uber" : "") + (accumulate ? "+accum" : "") + (selfOnly ? "+self" : "") +
+        (key.shadows && !shadowDefines.empty() ? "\n" + shadowDefines : std::string());
     // A baked program's cache name carries its constants: "scene:NAME\n#define BAKED_…".
     const std::string cacheName =
         std::string("scene:") + name + (baked.empty() ? "" : "\n" + baked);
@@ -588,7 +591,7 @@ ProgramEntry *ResourceCache::sceneProgram(const core::VariantKey &key, bool uber
     // the same mode), or without one the uniform program.
     const auto fallback = [&] {
         return sceneProgram(key, uber, bakedFallback, bakedFallback.empty() ? RenderOptions::Bake::Off : mode,
-                          accumulate, selfOnly);
+                          accumulate, selfOnly, {}, shadowDefines);
     };
     if (ProgramEntry *cached = cachedProgram(cacheName)) {
         if (!cached->id && !baked.empty())  // a failed baked build: the fallback draws
@@ -599,15 +602,15 @@ ProgramEntry *ResourceCache::sceneProgram(const core::VariantKey &key, bool uber
     if (!baked.empty() && mode == RenderOptions::Bake::IfReady)
         return fallback();
     if (!baked.empty() && mode == RenderOptions::Bake::Background && m_compiler) {
-        m_compiler->request({cacheName, sceneShaderSource(key, false, uber, baked, accumulate, selfOnly),
-                             sceneShaderSource(key, true, uber, baked, accumulate, selfOnly), described});
+        m_compiler->request({cacheName, sceneShaderSource(key, false, uber, baked, accumulate, selfOnly, shadowDefines),
+                             sceneShaderSource(key, true, uber, baked, accumulate, selfOnly, shadowDefines), described});
         return fallback();  // which Background requests too when missing
     }
     QElapsedTimer timer;
     timer.start();
     const Outcome<GLuint> built =
-        buildProgram(m_gl, sceneShaderSource(key, false, uber, baked, accumulate, selfOnly),
-                     sceneShaderSource(key, true, uber, baked, accumulate, selfOnly));
+        buildProgram(m_gl, sceneShaderSource(key, false, uber, baked, accumulate, selfOnly, shadowDefines),
+                     sceneShaderSource(key, true, uber, baked, accumulate, selfOnly, shadowDefines));
     const GLuint id = built ? built.value() : 0;
     m_lastCompileMs = double(timer.nsecsElapsed()) / 1e6;
     m_lastCompileKey = QString::fromStdString(name);

@@ -81,8 +81,10 @@ bool isUberKey(const core::VariantKey &key);
 /// A file of the shaders/ resources (":/shaders/NAME"), empty when missing.
 QByteArray shaderResource(const char *name);
 /// The scene program's source of one stage (GlRenderer::shaderSource).
+/// shadowDefines: #define lines for shaders/shadows.glsl after the variant's (ScenePass: which
+/// lights have shadows and soft shadows, the drag's filter), "" for none.
 QByteArray sceneShaderSource(const core::VariantKey &key, bool fragmentStage, bool uber, const std::string &baked,
-                             bool accumulate, bool selfOnly);
+                             bool accumulate, bool selfOnly, const std::string &shadowDefines = {});
 
 class ResourceCache
 {
@@ -136,9 +138,11 @@ public:
     /// constants: the lights and material without the eye) if that one is ready, else with the
     /// uniform program; Background requests both when missing. Null when the build failed.
     /// accumulate: the ACCUMULATE program (always built at once). selfOnly: SHADOW_SELF_ONLY.
+    /// shadowDefines: as sceneShaderSource's (part of the program's cache name).
     ProgramEntry *sceneProgram(const core::VariantKey &key, bool uber, const std::string &baked = {},
                                RenderOptions::Bake mode = RenderOptions::Bake::Off, bool accumulate = false,
-                               bool selfOnly = false, const std::string &bakedFallback = {});
+                               bool selfOnly = false, const std::string &bakedFallback = {},
+                               const std::string &shadowDefines = {});
     /// Sends `count` values of `kind` to uniform `name` unless the program already holds them.
     void setUniform(ProgramEntry &entry, const char *name, UniformKind kind, const void *data, int count = 1);
     /// Uploads the scene's lights (core::gpuLights, std140) into the light uniform buffer, which

@@ -1,7 +1,9 @@
 #include "ui/gl/scenepass.h"
 
 #include "core/model/bakedconstants.h"
+#include "core/model/lighttypes.h"
 #include "core/model/phongshading.h"
+#include "core/model/shadowcasters.h"
 #include "core/model/texturelookup.h"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -9,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <string>
 #include <tuple>
 
 namespace ui {
@@ -333,10 +336,46 @@ bool ScenePass::drawSplit(View &v, ObjectDraw &od, const core::WindowRect &footp
     return true;
 }
 
+std::string ScenePass::shadowDefines(const View &v, const core::VariantKey &key, bool selfOnly)
+{
+    if (!key.shadows)
+        return {};
+    std::string defines;
+    // The lights with shadows, and with soft ones, as bits of their index in `lights` (the GPU
+    // order: core::gpuLights, grouped by type in table order, enabled only): a specialised
+    // program calls visibility() with constant indices, so the code of every other light
+    // folds away (llvmpipe pays for the code of a branch not taken). From the lights' own
+    // fields, not this frame's plans, so that a program is not rebuilt as casters move in and
+    // out of view. UBER loops over indices, and more than 31 lights need no help: neither.
+    if (!v.uber) {
+        unsigned shadowed = 0, soft = 0;
+        int g = 0;
+        for (const core::LightTypeInfo &info : core::lightTypes())
+            for (const core::Light &light : v.frame.scene.lights) {
+                if (!light.enabled || light.type != info.type)
+                    continue;
+                const bool casts = light.shadows && core::usesField(light.type, core::kFieldShadows);
+                if (g < 31) {
+                    shadowed |= casts ? 1u << g : 0u;
+                    soft |= casts && core::hasSoftShadows(light) ? 1u << g : 0u;
+                }
+                ++g;
+            }
+        if (g <= 31)
+            defines = "#define SHADOW_LIGHTS " + std::to_string(shadowed) + "\n#define SOFT_SHADOW_LIGHTS " +
+                      std::to_string(soft) + "\n";
+    }
+    // The drag's cheaper filter (RenderOptions::dragShadows): never in an accumulated pass,
+    // and a self-only program has no filter.
+    if (v.frame.options.dragShadows && key.softShadows && !v.frame.accumulation.active && !selfOnly)
+        defines += "#define SHADOW_DRAG 1\n";
+    return defines;
+}
+
 bool ScenePass::bindProgram(View &v, ObjectDraw &od, const core::VariantKey &key, bool selfOnly, bool counted)
 {
     od.entry = m_cache.sceneProgram(key, v.uber, od.baked, v.bake, v.frame.accumulation.active, selfOnly,
-                                    od.bakedFallback);
+                                    od.bakedFallback, shadowDefines(v, key, selfOnly));
     m_selfOnlyDraws += selfOnly && counted ? 1 : 0;
     if (!od.entry)
         return false;

@@ -54,6 +54,9 @@ private:
     bool drawSplit(View &view, ObjectDraw &od, const core::WindowRect &footprint, bool needsSelf);
     /// The program for `key`, in use with this object's uniforms; `counted` for the draw counters.
     bool bindProgram(View &view, ObjectDraw &od, const core::VariantKey &key, bool selfOnly, bool counted);
+    /// The #defines of shaders/shadows.glsl for this view's program of `key`: which lights
+    /// have shadows and soft shadows (SHADOW_LIGHTS, SOFT_SHADOW_LIGHTS), the drag's filter.
+    static std::string shadowDefines(const View &view, const core::VariantKey &key, bool selfOnly);
     /// CONTRACT §6: the object's kdMap and ksMap on kKdMapUnit and kKsMapUnit (HAS_TEXTURES).
     void bindMaps(View &view, ObjectDraw &od, ProgramEntry &entry);
     static constexpr int kKdMapUnit = 3;  // the shadow maps take units 1 and 2; 5 and 6: the

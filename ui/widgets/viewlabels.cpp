@@ -203,7 +203,7 @@ void ViewLabels::refresh()
     // Lights whose gizmo is outside the view: a marker at the edge, pointing at it, so the
     // user knows where the light is (the default key light sits beside and behind the eye).
     if (m_viewport->viewLayout() != ViewLayout::FourUp && m_viewport->showGizmos() && w > 0 && h > 0) {
-        const core::Scene &scene = m_document->scene();
+        const core::Scene &scene = m_viewport->viewScene();  // the orthographic view's camera too
         const core::SceneSphere bounds = core::sceneSphere(scene, m_document->objectMeshes());
         const ViewRect rect = viewRects(ViewLayout::Single, w, h, core::TermView::Combined).front();
         const glm::dmat4 view = core::viewMatrix(scene.camera);

@@ -303,6 +303,42 @@ void Viewport::setShowGizmos(bool on)
     requestFrame();
 }
 
+const core::Scene &Viewport::viewScene() const
+{
+    if (!m_orthographic)
+        return m_document->scene();
+    m_viewScene = m_document->scene();
+    m_viewScene.camera = core::orthographicStandIn(m_viewScene.camera);
+    return m_viewScene;
+}
+
+void Viewport::setOrthographic(bool on)
+{
+    if (on == m_orthographic)
+        return;
+    m_orthographic = on;
+    clearProbe();  // it was placed through the other projection
+    m_labels->refresh();
+    emit orthographicChanged(on);
+    requestFrame();
+}
+
+void Viewport::setShowGrid(bool on)
+{
+    if (on == m_options.groundGrid)
+        return;
+    m_options.groundGrid = on;
+    emit showGridChanged(on);
+    requestFrame();
+}
+
+bool Viewport::movingShadows() const
+{
+    const QString key = m_document->interactionKey();
+    return m_drag == Drag::Gizmo || m_drag == Drag::Transform || key.startsWith(QLatin1String("light:")) ||
+           key.startsWith(QLatin1String("gizmo:")) || key.startsWith(QLatin1String("transform:"));
+}
+
 void Viewport::setTermExposure(double exposure)
 {
     if (!(exposure > 0.0) || !std::isfinite(exposure) || float(exposure) == m_options.termExposure)
@@ -329,7 +365,7 @@ int Viewport::transformHandleAt(const QPointF &pos) const
         m_options.layout == ViewLayout::FourUp)
         return -1;  // hidden handles are not grabbed
     const ViewRect r = rects().front();
-    const core::Camera &camera = m_document->scene().camera;
+    const core::Camera camera = viewScene().camera;
     const core::Transform &t = m_document->scene().objects[size_t(object)].transform;
     return pickTransformHandle(camera, r, t, m_gizmoMode, handleLength(camera, t, r.height), pos,
                                kPickRadius);
@@ -341,7 +377,7 @@ std::optional<QPointF> Viewport::transformHandlePosition(int axis) const
     if (object < 0 || object >= int(m_document->scene().objects.size()) || axis < 0 || axis > 2)
         return std::nullopt;
     const ViewRect r = rects().front();
-    const core::Camera &camera = m_document->scene().camera;
+    const core::Camera camera = viewScene().camera;
     const core::Transform &t = m_document->scene().objects[size_t(object)].transform;
     const auto handles = transformHandles(t, m_gizmoMode, handleLength(camera, t, r.height));
     const auto &line = handles[size_t(axis)];
@@ -380,7 +416,7 @@ void Viewport::resizeEvent(QResizeEvent *event)
 int Viewport::objectAt(const QPointF &pos) const
 {
     const ViewRect r = rectAt(pos);
-    const Probe hit = ui::probeAt(m_document->scene(), m_document->objectMeshes(), r, pos.x(), pos.y());
+    const Probe hit = ui::probeAt(viewScene(), m_document->objectMeshes(), r, pos.x(), pos.y());
     return hit.valid ? hit.objectIndex : -1;
 }
 
@@ -512,11 +548,17 @@ void Viewport::paintGl()
     // something changes.
     options.softShadows =
         settled ? RenderOptions::SoftShadows::Progressive : RenderOptions::SoftShadows::Pcss;
+    // The drag's cheaper soft shadow (docs/tradeoff.md, "The drag's soft shadow"): the PCSS
+    // filter with fewer compares, and while a light or an object moves (its maps redrawn every
+    // frame) maps of at most kDragShadowMapSize. The settled picture is the export's.
+    options.dragShadows = !settled;
+    if (!settled && movingShadows())
+        options.shadowMapSize = std::min(options.shadowMapSize, kDragShadowMapSize);
     // The editing aids' lines only when they are shown (RenderOptions::overlays).
+    const core::Scene &scene = viewScene();
     if (m_showGizmos && m_probe.valid) {
         // Arrows about 60 pixels long in the (first) view rectangle.
         const ViewRect r = rects().front();
-        const core::Scene &scene = m_document->scene();
         OverlayLines arrows;
         appendProbeArrows(m_probe, scene, probeFocusLight(m_probe, m_options.selectedLight),
                           core::worldPerPixel(scene.camera, m_probe.p, r.height, 60.0), arrows);
@@ -528,14 +570,14 @@ void Viewport::paintGl()
         const ViewRect r = rects().front();
         const core::Transform &t = m_document->scene().objects[size_t(object)].transform;
         OverlayLines handles;
-        appendTransformGizmo(t, m_gizmoMode, handleLength(m_document->scene().camera, t, r.height),
+        appendTransformGizmo(t, m_gizmoMode, handleLength(scene.camera, t, r.height),
                              m_drag == Drag::Transform ? m_dragAxis : -1, handles);
         options.overlayLines.insert(options.overlayLines.end(), handles.vertices.begin(),
                                     handles.vertices.end());
     }
     QElapsedTimer timer;
     timer.start();
-    if (!m_renderer.render(m_document->scene(), int(std::lround(width() * dpr)),
+    if (!m_renderer.render(scene, int(std::lround(width() * dpr)),
                            int(std::lround(height() * dpr)), options))
         m_glError = m_renderer.lastError();
     // glFinish so the figure is the frame's cost, not the time to queue commands.
@@ -591,6 +633,7 @@ Outcome<core::Image> Viewport::renderToImage(int width, int height, int samples,
     syncMeshes();
     RenderOptions options = m_options;
     options.overlays = false;  // exports show the scene, never the editing aids
+    options.groundGrid = false;
     // The progress bar may let Qt paint; the viewport then draws nothing (m_exporting) and the
     // context is made current again for the export's next pass.
     if (progress)
@@ -613,7 +656,7 @@ Outcome<core::Image> Viewport::renderToImage(int width, int height, int samples,
 bool Viewport::probeAt(const QPointF &pos)
 {
     const ViewRect r = rectAt(pos);
-    const core::Scene &scene = m_document->scene();
+    const core::Scene &scene = viewScene();
     core::CpuRenderOptions o;
     o.width = std::max(r.width, 1);
     o.height = std::max(r.height, 1);
@@ -651,7 +694,7 @@ void Viewport::reevaluateProbe()
 {
     if (!m_probe.valid)
         return;
-    const core::Scene &scene = m_document->scene();
+    const core::Scene &scene = viewScene();
     const int object = m_probe.objectIndex;
     if (object < 0 || size_t(object) >= scene.objects.size()) {
         clearProbe();
@@ -670,7 +713,7 @@ void Viewport::reevaluateProbe()
 
 std::optional<QPointF> Viewport::gizmoPosition(int index, const QPointF &near) const
 {
-    const core::Scene &scene = m_document->scene();
+    const core::Scene &scene = viewScene();
     const std::optional<glm::dvec3> anchor =
         gizmoAnchor(scene, core::sceneSphere(scene, m_document->objectMeshes()), index);
     if (!anchor)
@@ -702,7 +745,7 @@ int Viewport::gizmoAt(const QPointF &pos) const
 
 void Viewport::dragGizmoTo(const QPointF &pos)
 {
-    const core::Scene &scene = m_document->scene();
+    const core::Scene &scene = viewScene();
     if (m_dragLight < 0 || size_t(m_dragLight) >= scene.lights.size())
         return;
     const core::Light &light = scene.lights[size_t(m_dragLight)];
@@ -768,7 +811,7 @@ void Viewport::mousePressEvent(QMouseEvent *event)
         m_dragRect = rects().front();
         m_dragStart = m_document->scene().objects[size_t(m_dragObject)].transform;
         m_dragFrom = pos;
-        m_dragLength = handleLength(m_document->scene().camera, m_dragStart, m_dragRect.height);
+        m_dragLength = handleLength(viewScene().camera, m_dragStart, m_dragRect.height);
         m_document->beginInteraction(QStringLiteral("transform:%1").arg(m_dragObject));
         m_drag = Drag::Transform;
         requestFrame();
@@ -776,7 +819,7 @@ void Viewport::mousePressEvent(QMouseEvent *event)
     }
     const int light = gizmoAt(pos);
     if (light >= 0) {
-        const core::Scene &scene = m_document->scene();
+        const core::Scene &scene = viewScene();
         m_dragLight = light;
         m_dragRect = rectAt(pos);
         m_dragBounds = core::sceneSphere(scene, m_document->objectMeshes());
@@ -823,7 +866,7 @@ void Viewport::mouseMoveEvent(QMouseEvent *event)
             return;
         core::Object o = m_document->scene().objects[size_t(m_dragObject)];
         o.transform =
-            dragTransform(m_document->scene().camera, m_dragRect, m_dragStart, m_gizmoMode, m_dragAxis,
+            dragTransform(viewScene().camera, m_dragRect, m_dragStart, m_gizmoMode, m_dragAxis,
                           m_dragLength, m_dragFrom, posF, event->modifiers() & Qt::ShiftModifier);
         m_document->setObject(m_dragObject, o, QStringLiteral("transform:%1").arg(m_dragObject));
         return;

@@ -110,6 +110,24 @@ public:
     /// still view is the export's picture (tests/gl/liveview_test.cpp).
     bool showGizmos() const { return m_showGizmos; }
     void setShowGizmos(bool on);
+    /// View → Orthographic (keypad 5): the view drawn, picked and dragged through
+    /// core::orthographicStandIn of the document's camera, a parallel projection of the plane
+    /// through the target as the perspective view frames it. A view option like the layout: the
+    /// scene file, the undo history and exports keep the perspective camera (CONTRACT §2 has
+    /// no other). The gestures still move the document's camera.
+    bool orthographic() const { return m_orthographic; }
+    void setOrthographic(bool on);
+    /// The scene as the view draws it: the document's, with the orthographic stand-in camera
+    /// when orthographic() (a copy made per call then).
+    const core::Scene &viewScene() const;
+    /// The ground grid under the scene (RenderOptions::groundGrid, View → Ground Grid): off by
+    /// default, hidden behind the objects, never in exports. A view option: not saved, not undone.
+    bool showGrid() const { return m_options.groundGrid; }
+    void setShowGrid(bool on);
+    /// While a light or an object is being moved (a gizmo or transform drag, or a light's
+    /// control held), the shadow maps are drawn this many texels a side at most, then again at
+    /// RenderOptions::shadowMapSize once the edit settles (docs/tradeoff.md).
+    static constexpr int kDragShadowMapSize = 512;
     /// The labels drawn over the picture (four-up quadrants, A/B halves, term view).
     ViewLabels *labels() const { return m_labels; }
 
@@ -201,6 +219,8 @@ signals:
     void gizmoModeChanged(GizmoMode mode);
     void probeToolChanged(bool on);
     void showGizmosChanged(bool on);
+    void showGridChanged(bool on);
+    void orthographicChanged(bool on);
 
 protected:
     void resizeEvent(QResizeEvent *event) override;
@@ -228,6 +248,8 @@ private:
     void reevaluateProbe();
     void dragGizmoTo(const QPointF &pos);
     void endDrag();
+    /// A drag or a held control that moves a light or an object: its shadow maps change.
+    bool movingShadows() const;
 
     Document *m_document;
     ViewportHost m_host;
@@ -252,6 +274,8 @@ private:
     // Probe: where it was placed (surface point and raw normal), and on which compare side.
     bool m_probeTool = false;
     bool m_showGizmos = true;
+    bool m_orthographic = false;
+    mutable core::Scene m_viewScene;  ///< viewScene()'s copy when orthographic
     Probe m_probe;
     glm::dvec3 m_probeNormal {0.0};
     bool m_probeOnCompareSide = false;
