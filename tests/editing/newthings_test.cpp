@@ -60,6 +60,21 @@ TEST(NewThings, aNewSpotIsInViewOutsideEveryObjectFarEnoughAndAimedAtTheSelectio
     EXPECT_GE(d * std::tan(glm::radians(l.cutoffDeg)), std::sqrt(3.0));
 }
 
+TEST(NewThings, aNewSpotInTheDefaultViewLightsTheBallFromAboveItWithAConeThatCoversIt)
+{
+    ui::Document doc;  // the default scene, the ball selected
+    doc.setSelectedObject(0);
+    const int spot = doc.addLight(core::LightType::Spot);
+    ASSERT_GE(spot, 0);
+    const core::Light &l = doc.scene().lights[size_t(spot)];
+    const core::Vec3 centre = 0.5 * (boxOf(doc, 0).lo + boxOf(doc, 0).hi);
+    EXPECT_TRUE(ui::insideView(doc.scene().camera, l.position));
+    EXPECT_TRUE(core::outsideObjects(doc.scene(), {}, l.position, 0.1)) << "above the floor, outside the ball";
+    EXPECT_GT(l.position.y, centre.y + 0.5) << "from above, so the shadow falls on the floor";
+    const double d = glm::length(centre - l.position);
+    EXPECT_GE(d * std::tan(glm::radians(l.cutoffDeg)), std::sqrt(3.0));
+}
+
 TEST(NewThings, everyNewPointLightIsInViewAndOutsideEveryObject)
 {
     ui::Document doc;

@@ -672,7 +672,7 @@ TEST(DocumentUndo, undoingAnAddKeepsTheSelectionInRange)
     const int added = doc.addLight(core::LightType::Spot);
     EXPECT_EQ(added, 2);
     EXPECT_EQ(doc.selectedLight(), 2);
-    EXPECT_EQ(doc.scene().lights[2].cutoffDeg, 30.0);
+    EXPECT_GE(doc.scene().lights[2].cutoffDeg, 30.0);  // the type's, or wider to cover the ball
     doc.undoStack()->undo();
     EXPECT_EQ(doc.scene().lights.size(), 2u);
     EXPECT_EQ(doc.selectedLight(), 1);

@@ -60,7 +60,10 @@ core::Light placeNewLight(core::Light light, const core::Scene &scene, const cor
     }
     // A light with a position: beside the subject (the selection, else the objects on the
     // floor) and towards the eye, far enough that a spot's cone covers the subject, in view and
-    // outside every object. Directions in the upper half of the view are tried first.
+    // outside every object. Directions in the upper half of the view are tried first, nearer
+    // (down to 0.4 of that distance) before the lower half: a spot below the subject lit it from
+    // under the floor in the default view. A spot nearer than its distance gets a cone wide
+    // enough to cover the subject.
     const core::SceneSphere subject = core::placementSubject(scene, meshes, selected);
     const glm::dvec3 c = subject.centre;
     const double r = subject.radius;
@@ -79,7 +82,7 @@ core::Light placeNewLight(core::Light light, const core::Scene &scene, const cor
             if ((pass == 0) != (glm::dot(around, cam.up) >= -1e-9))
                 continue;  // the upper half first, then the lower
             const glm::dvec3 dir = core::safeNormalize(1.3 * around - 0.5 * f);
-            for (const double k : {1.0, 0.85, 0.7, 1.25, 1.5, 0.55}) {
+            for (const double k : {1.0, 0.85, 0.7, 1.25, 1.5, 0.55, 0.5, 0.45, 0.4}) {
                 const glm::dvec3 p = c + k * distance * dir;
                 if (!insideView(cam, p))
                     continue;
@@ -107,6 +110,9 @@ core::Light placeNewLight(core::Light light, const core::Scene &scene, const cor
     if (hasDirection) {  // aimed at the subject
         const glm::dvec3 aim = c - light.position;
         light.direction = glm::dot(aim, aim) > 0.0 ? glm::normalize(aim) : glm::dvec3(0.0, -1.0, 0.0);
+        const double d = glm::length(aim);
+        if (light.cutoffDeg < 90.0 && d > 0.0)  // the cone's radius at the subject at least 1.2 r
+            light.cutoffDeg = std::min(std::max(light.cutoffDeg, glm::degrees(std::atan(1.2 * r / d))), 75.0);
     }
     return light;
 }

@@ -332,13 +332,6 @@ void Viewport::setShowGrid(bool on)
     requestFrame();
 }
 
-bool Viewport::movingShadows() const
-{
-    const QString key = m_document->interactionKey();
-    return m_drag == Drag::Gizmo || m_drag == Drag::Transform || key.startsWith(QLatin1String("light:")) ||
-           key.startsWith(QLatin1String("gizmo:")) || key.startsWith(QLatin1String("transform:"));
-}
-
 void Viewport::setTermExposure(double exposure)
 {
     if (!(exposure > 0.0) || !std::isfinite(exposure) || float(exposure) == m_options.termExposure)
@@ -549,10 +542,12 @@ void Viewport::paintGl()
     options.softShadows =
         settled ? RenderOptions::SoftShadows::Progressive : RenderOptions::SoftShadows::Pcss;
     // The drag's cheaper soft shadow (docs/tradeoff.md, "The drag's soft shadow"): the PCSS
-    // filter with fewer compares, and while a light or an object moves (its maps redrawn every
-    // frame) maps of at most kDragShadowMapSize. The settled picture is the export's.
+    // filter with fewer compares on maps of at most kDragShadowMapSize, which a moving light or
+    // object redraws every frame. Its first frame redraws the maps anyway (the still view's
+    // last pass drew them from a point of the light, not its centre). The settled picture is
+    // the export's.
     options.dragShadows = !settled;
-    if (!settled && movingShadows())
+    if (!settled)
         options.shadowMapSize = std::min(options.shadowMapSize, kDragShadowMapSize);
     // The editing aids' lines only when they are shown (RenderOptions::overlays).
     const core::Scene &scene = viewScene();

@@ -124,9 +124,10 @@ public:
     /// default, hidden behind the objects, never in exports. A view option: not saved, not undone.
     bool showGrid() const { return m_options.groundGrid; }
     void setShowGrid(bool on);
-    /// While a light or an object is being moved (a gizmo or transform drag, or a light's
-    /// control held), the shadow maps are drawn this many texels a side at most, then again at
-    /// RenderOptions::shadowMapSize once the edit settles (docs/tradeoff.md).
+    /// While anything moves (the frames that draw the drag's soft shadow), the shadow maps are
+    /// drawn this many texels a side at most, then at RenderOptions::shadowMapSize once the
+    /// edit settles: cheaper to redraw as a light or an object moves, and PCSS on them is no
+    /// farther from the settled picture (docs/tradeoff.md, "The drag's soft shadow").
     static constexpr int kDragShadowMapSize = 512;
     /// The labels drawn over the picture (four-up quadrants, A/B halves, term view).
     ViewLabels *labels() const { return m_labels; }
@@ -248,8 +249,6 @@ private:
     void reevaluateProbe();
     void dragGizmoTo(const QPointF &pos);
     void endDrag();
-    /// A drag or a held control that moves a light or an object: its shadow maps change.
-    bool movingShadows() const;
 
     Document *m_document;
     ViewportHost m_host;

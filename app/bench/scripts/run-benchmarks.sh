@@ -10,7 +10,8 @@
 #   4. program compile time per new variant; 5. the CPU renderer at 1, 4, 16 lights (CPU time);
 #   6. editor start-up to first frame and peak RSS on the default scene (/usr/bin/time -v);
 #   7. the editor's real frame (phong-bench interact, 1920x1080 maximised): α drag and orbit,
-#      the default scene and 16 lights, the widget and the native viewport interleaved,
+#      the default scene, the default scene with a soft spot (also a light moved and the undo
+#      latency) and 16 lights, the widget and the native viewport interleaved,
 #      IROUNDS rounds (default 3) of ISECONDS (default 4) per gesture; with LP_NUM_THREADS=0
 #      its CPU time per frame is a load-robust estimate of the frame on a quiet core;
 #   8. section 3's scenes as instructions per frame of ours under callgrind
@@ -271,33 +272,43 @@ echo "== 7. the editor's real frame: phong-bench interact --maximized (1920x1080
      "widget and native interleaved (order flips each round), median of the rounds' medians"
 IOUT="/tmp/phong-bench-interact.$$"
 : > "$IOUT"
-for scene in :default "$HERE/../configs/interact-lights16.json"; do
+for scene in :default "$HERE/../configs/interact-soft-spot.json" "$HERE/../configs/interact-lights16.json"; do
+    gestures=both
+    [[ $scene == *soft-spot* ]] && gestures=all
     for ((r = 1; r <= IROUNDS; ++r)); do
         hosts=(widget native)
         ((r % 2 == 0)) && hosts=(native widget)
         for h in "${hosts[@]}"; do
-            line=$("$BENCH" interact "$scene" --maximized --viewport "$h" --seconds "$ISECONDS" 2>/dev/null || true)
+            line=$("$BENCH" interact "$scene" --maximized --viewport "$h" --seconds "$ISECONDS" --gesture "$gestures" \
+                   2>/dev/null || true)
             echo "$(basename "$scene") $h $line" >> "$IOUT"
         done
     done
 done
 python3 - "$IOUT" <<'PY'
 import json, statistics, sys
-rows = {}
+rows, undo = {}, {}
 for line in open(sys.argv[1]):
     scene, host, text = line.split(' ', 2)
     try:
         run = json.loads(text)
     except ValueError:
         print(f"{scene} {host}: a run failed"); continue
-    for gesture in ('alpha', 'orbit'):
-        rows.setdefault((scene, gesture, host), []).append(run[gesture])
+    for gesture in ('alpha', 'orbit', 'light'):
+        if gesture in run:
+            rows.setdefault((scene, gesture, host), []).append(run[gesture])
+    if 'undo' in run:
+        undo.setdefault((scene, host), []).append(run['undo'])
 print(f"{'scene':<24} {'gesture':<6} {'viewport':<7} {'interval median':>15} {'p95':>7} {'latency median':>14} {'p95':>7}"
       f" {'CPU/frame':>10}  runs")
 for (scene, gesture, host), runs in sorted(rows.items()):
     m = lambda k: statistics.median(g[k] for g in runs if g[k] is not None)
     print(f"{scene:<24} {gesture:<6} {host:<7} {m('interval_ms_median'):>12.1f} ms {m('interval_ms_p95'):>7.1f}"
           f" {m('latency_ms_median'):>11.1f} ms {m('latency_ms_p95'):>7.1f} {m('cpu_ms_per_frame'):>7.1f} ms  {len(runs)}")
+for (scene, host), runs in sorted(undo.items()):
+    m = lambda k: statistics.median(u[k] for u in runs if u[k] is not None)
+    print(f"{scene:<24} undo   {host:<7} key to swap median {m('latency_ms_median'):.1f} ms, p95 {m('latency_ms_p95'):.1f},"
+          f" CPU {m('cpu_ms_per_undo'):.1f} ms  {len(runs)}")
 PY
 rm -f "$IOUT"
 echo
