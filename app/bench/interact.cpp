@@ -564,28 +564,33 @@ int runInteractBench(int argc, char **argv)
         ok = ok && r.frames > 0 && r.alphaMax > r.alphaMin;
         settle(app, viewport, 20000);
     }
-    if (opt.orbit) {
-        const std::optional<QPointF> start = orbitStart(viewport);
+    // A drag in the viewport from `start` (none: `missing` on stderr), `share` of its width each
+    // way, written as `name`.
+    const auto viewDrag = [&](std::optional<QPointF> start, const char *missing, double share, Gesture gesture,
+                              const char *name) -> std::optional<GestureResult> {
         if (!start) {
-            std::cerr << "phong-bench interact: no point of the viewport is free of gizmos to orbit from\n";
-            return kExitNothingMeasured;
+            std::cerr << "phong-bench interact: " << missing << "\n";
+            return std::nullopt;
         }
-        const double amplitude = std::max(8.0, 0.3 * viewport->width());
-        const GestureResult r = drag(viewport, *start, amplitude, opt, viewport, window.document());
-        out << ",\"orbit\":" << gestureJson(r, Gesture::Orbit);
-        ok = ok && r.frames > 0 && r.orbitDeg > 0.0;
+        const GestureResult r =
+            drag(viewport, *start, std::max(8.0, share * viewport->width()), opt, viewport, window.document());
+        out << ",\"" << name << "\":" << gestureJson(r, gesture);
+        return r;
+    };
+    if (opt.orbit) {
+        const std::optional<GestureResult> r = viewDrag(
+            orbitStart(viewport), "no point of the viewport is free of gizmos to orbit from", 0.3, Gesture::Orbit, "orbit");
+        if (!r)
+            return kExitNothingMeasured;
+        ok = ok && r->frames > 0 && r->orbitDeg > 0.0;
     }
     if (opt.light) {
         settle(app, viewport, 20000);
-        const std::optional<QPointF> start = lightStart(viewport, *window.document());
-        if (!start) {
-            std::cerr << "phong-bench interact: no light gizmo is in view to drag\n";
+        const std::optional<GestureResult> r = viewDrag(lightStart(viewport, *window.document()),
+                                                        "no light gizmo is in view to drag", 0.1, Gesture::Light, "light");
+        if (!r)
             return kExitNothingMeasured;
-        }
-        const double amplitude = std::max(8.0, 0.1 * viewport->width());
-        const GestureResult r = drag(viewport, *start, amplitude, opt, viewport, window.document());
-        out << ",\"light\":" << gestureJson(r, Gesture::Light);
-        ok = ok && r.frames > 0 && r.edits > 0;
+        ok = ok && r->frames > 0 && r->edits > 0;
     }
     if (opt.undo) {
         settle(app, viewport, 20000);
