@@ -416,9 +416,13 @@ std::string undoJson(QApplication &app, QWindow *window, ui::Viewport *viewport,
     QElapsedTimer clock;
     clock.start();
     double keyAt = -1.0;
-    bool painted = false;
+    bool undone = false, painted = false;
+    // Only the frames drawn after the undo changed the document count (the still view may be
+    // drawing its passes when the key comes).
+    const QMetaObject::Connection change =
+        QObject::connect(document, &ui::Document::changed, [&] { undone = keyAt >= 0.0; });
     const QMetaObject::Connection paint =
-        QObject::connect(viewport, &ui::Viewport::frameRendered, [&] { painted = keyAt >= 0.0; });
+        QObject::connect(viewport, &ui::Viewport::frameRendered, [&] { painted = undone; });
     const QMetaObject::Connection swap = QObject::connect(viewport, &ui::Viewport::frameSwapped, [&] {
         if (keyAt >= 0.0 && std::exchange(painted, false)) {
             latencies.push_back(double(clock.nsecsElapsed()) / 1e6 - keyAt);
@@ -436,7 +440,9 @@ std::string undoJson(QApplication &app, QWindow *window, ui::Viewport *viewport,
         document->setLight(light, moved, QStringLiteral("bench:%1").arg(k));
         settle(app, viewport, 3000);
         const double cpuFrom = processCpuMs();
-        painted = false;
+        painted = undone = false;
+        window->requestActivate();  // a window shortcut needs its window active (no window manager under Xvfb)
+        QGuiApplication::processEvents();
         keyAt = double(clock.nsecsElapsed()) / 1e6;
         QTest::keyClick(window, Qt::Key_Z, Qt::ControlModifier);
         const QDeadlineTimer deadline(5000);
@@ -445,6 +451,7 @@ std::string undoJson(QApplication &app, QWindow *window, ui::Viewport *viewport,
         cpuMs += processCpuMs() - cpuFrom;
         keyAt = -1.0;
     }
+    QObject::disconnect(change);
     QObject::disconnect(paint);
     QObject::disconnect(swap);
     std::ostringstream s;
