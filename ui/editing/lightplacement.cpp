@@ -60,8 +60,8 @@ core::Light placeNewLight(core::Light light, const core::Scene &scene, const cor
     }
     // A light with a position: beside the subject (the selection, else the objects on the
     // floor) and towards the eye, far enough that a spot's cone covers the subject, in view and
-    // outside every object. Directions in the upper half of the view are tried first, nearer
-    // (down to 0.4 of that distance) before the lower half: a spot below the subject lit it from
+    // outside every object. Directions in the upper half of the view are tried first, a spot
+    // nearer (down to 0.4 of that distance) before the lower half: a spot below the subject lit it from
     // under the floor in the default view. A spot nearer than its distance gets a cone wide
     // enough to cover the subject.
     const core::SceneSphere subject = core::placementSubject(scene, meshes, selected);
@@ -83,6 +83,8 @@ core::Light placeNewLight(core::Light light, const core::Scene &scene, const cor
                 continue;  // the upper half first, then the lower
             const glm::dvec3 dir = core::safeNormalize(1.3 * around - 0.5 * f);
             for (const double k : {1.0, 0.85, 0.7, 1.25, 1.5, 0.55, 0.5, 0.45, 0.4}) {
+                if (k < 0.55 && !hasDirection)
+                    break;  // a point light keeps its places; a spot may come nearer (its cone widens)
                 const glm::dvec3 p = c + k * distance * dir;
                 if (!insideView(cam, p))
                     continue;
