@@ -12,6 +12,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QDeadlineTimer>
+#include <QFile>
 #include <QTest>
 #include <QUndoStack>
 #include <QWheelEvent>
@@ -37,6 +38,23 @@ struct ShownView
     }
     ui::Document document;
     ui::Viewport view;
+};
+
+/// An empty settings store of this process's own for the scope's life, then removed: ctest
+/// runs this binary's tests in parallel processes, which must not see each other's preference.
+struct OwnSettingsStore
+{
+    OwnSettingsStore()
+    {
+        ui::setEditorSettingsApplication(
+            QStringLiteral("phong-nativeviewport-test-%1").arg(QCoreApplication::applicationPid()));
+        ui::editorSettings()->clear();
+    }
+    ~OwnSettingsStore()
+    {
+        QFile::remove(ui::editorSettings()->fileName());
+        ui::setEditorSettingsApplication({});
+    }
 };
 
 /// A left drag in the view through the window its input arrives at (as the platform sends it).
@@ -126,8 +144,7 @@ TEST(NativeViewport, aWheelNotchZoomsAsInTheWidgetHost)
 
 TEST(NativeViewport, onASoftwareRasteriserTheDefaultIsTheNativeViewportAndItIsSaid)
 {
-    ui::setEditorSettingsApplication(QStringLiteral("nativeviewport_test"));
-    ui::editorSettings()->clear();
+    const OwnSettingsStore store;
     // These machines draw with Mesa's llvmpipe (no GPU): a software rasteriser.
     ASSERT_TRUE(ui::softwareOpenGlRenderer().contains(QStringLiteral("llvmpipe")))
         << ui::softwareOpenGlRenderer().toStdString();
@@ -143,8 +160,7 @@ TEST(NativeViewport, onASoftwareRasteriserTheDefaultIsTheNativeViewportAndItIsSa
 
 TEST(NativeViewport, thePreferenceChoosesTheHostOfTheNextWindowAndIsKept)
 {
-    ui::setEditorSettingsApplication(QStringLiteral("nativeviewport_test"));
-    ui::editorSettings()->clear();
+    const OwnSettingsStore store;
     ui::saveViewportHost(ui::ViewportHost::Widget);  // the hardware default, chosen
     EXPECT_EQ(ui::savedViewportHost(), ui::ViewportHost::Widget);
     {
@@ -165,8 +181,6 @@ TEST(NativeViewport, thePreferenceChoosesTheHostOfTheNextWindowAndIsKept)
         ui::MainWindow forced(nullptr, ui::ViewportHost::Widget);
         EXPECT_EQ(forced.viewport()->host(), ui::ViewportHost::Widget);
     }
-    ui::editorSettings()->clear();
-    ui::setEditorSettingsApplication({});
 }
 
 }  // namespace
