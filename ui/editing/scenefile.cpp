@@ -26,6 +26,20 @@ bool hasFileObjects(const core::Scene &scene)
     return false;
 }
 
+/// Calls `edit` on every path in `scene` that names a file relative to the scene's folder: the
+/// File models and, by CONTRACT §6, the texture maps ("*N" names an image inside a model).
+template <typename Edit>
+void forEachFilePath(core::Scene &scene, const Edit &edit)
+{
+    for (core::Object &o : scene.objects) {
+        if (o.geometry.kind == core::GeometryKind::File)
+            edit(o.geometry.file);
+        for (core::TextureMap *map : {&o.material.kdMap, &o.material.ksMap})
+            if (!map->empty() && map->path[0] != '*')
+                edit(map->path);
+    }
+}
+
 }  // namespace
 
 SceneFile::SceneFile(Document *document, ModelLoader *loader, QMainWindow *window) :
@@ -186,14 +200,7 @@ bool SceneFile::saveAs(const QString &target)
             rebased = true;
         }
     };
-    for (core::Object &o : scene.objects) {
-        if (o.geometry.kind == core::GeometryKind::File)
-            rebase(o.geometry.file);
-        // CONTRACT §6: maps are relative to the scene's folder too ("*N" names a model's image).
-        for (core::TextureMap *map : {&o.material.kdMap, &o.material.ksMap})
-            if (!map->empty() && map->path[0] != '*')
-                rebase(map->path);
-    }
+    forEachFilePath(scene, rebase);
     const core::Result<void> saved = core::saveSceneFile(scene, path.toStdString());
     if (!saved) {
         showError(m_window, tr("Cannot save scene"), QString::fromStdString(saved.error().message()));
@@ -255,13 +262,7 @@ bool SceneFile::writeRecovery()
                    .absoluteFilePath()
                    .toStdString();
     };
-    for (core::Object &o : scene.objects) {
-        if (o.geometry.kind == core::GeometryKind::File)
-            absolute(o.geometry.file);
-        for (core::TextureMap *map : {&o.material.kdMap, &o.material.ksMap})
-            if (!map->empty() && map->path[0] != '*')
-                absolute(map->path);
-    }
+    forEachFilePath(scene, absolute);
     m_recovery->save(scene, m_path);  // serialised and written on the store's own thread
     return true;
 }

@@ -312,6 +312,12 @@ const core::Scene &Viewport::viewScene() const
     return m_viewScene;
 }
 
+core::Camera Viewport::viewCamera() const
+{
+    const core::Camera &camera = m_document->scene().camera;
+    return m_orthographic ? core::orthographicStandIn(camera) : camera;
+}
+
 void Viewport::setOrthographic(bool on)
 {
     if (on == m_orthographic)
@@ -358,7 +364,7 @@ int Viewport::transformHandleAt(const QPointF &pos) const
         m_options.layout == ViewLayout::FourUp)
         return -1;  // hidden handles are not grabbed
     const ViewRect r = rects().front();
-    const core::Camera camera = viewScene().camera;
+    const core::Camera camera = viewCamera();
     const core::Transform &t = m_document->scene().objects[size_t(object)].transform;
     return pickTransformHandle(camera, r, t, m_gizmoMode, handleLength(camera, t, r.height), pos,
                                kPickRadius);
@@ -370,7 +376,7 @@ std::optional<QPointF> Viewport::transformHandlePosition(int axis) const
     if (object < 0 || object >= int(m_document->scene().objects.size()) || axis < 0 || axis > 2)
         return std::nullopt;
     const ViewRect r = rects().front();
-    const core::Camera camera = viewScene().camera;
+    const core::Camera camera = viewCamera();
     const core::Transform &t = m_document->scene().objects[size_t(object)].transform;
     const auto handles = transformHandles(t, m_gizmoMode, handleLength(camera, t, r.height));
     const auto &line = handles[size_t(axis)];
@@ -807,7 +813,7 @@ void Viewport::mousePressEvent(QMouseEvent *event)
         m_dragRect = rects().front();
         m_dragStart = m_document->scene().objects[size_t(m_dragObject)].transform;
         m_dragFrom = pos;
-        m_dragLength = handleLength(viewScene().camera, m_dragStart, m_dragRect.height);
+        m_dragLength = handleLength(viewCamera(), m_dragStart, m_dragRect.height);
         m_document->beginInteraction(QStringLiteral("transform:%1").arg(m_dragObject));
         m_drag = Drag::Transform;
         requestFrame();
@@ -862,7 +868,7 @@ void Viewport::mouseMoveEvent(QMouseEvent *event)
             return;
         core::Object o = m_document->scene().objects[size_t(m_dragObject)];
         o.transform =
-            dragTransform(viewScene().camera, m_dragRect, m_dragStart, m_gizmoMode, m_dragAxis,
+            dragTransform(viewCamera(), m_dragRect, m_dragStart, m_gizmoMode, m_dragAxis,
                           m_dragLength, m_dragFrom, posF, event->modifiers() & Qt::ShiftModifier);
         m_document->setObject(m_dragObject, o, QStringLiteral("transform:%1").arg(m_dragObject));
         return;

@@ -122,6 +122,8 @@ public:
     /// The scene as the view draws it: the document's, with the orthographic stand-in camera
     /// when orthographic() (a copy made per call then).
     const core::Scene &viewScene() const;
+    /// viewScene()'s camera, without copying the scene.
+    core::Camera viewCamera() const;
     /// The ground grid under the scene (RenderOptions::groundGrid, View → Ground Grid): off by
     /// default, hidden behind the objects, never in exports. A view option: not saved, not undone.
     bool showGrid() const { return m_options.groundGrid; }
