@@ -88,7 +88,8 @@ test: build
 
 # The frame-time benchmarks, the CPU renderer against its floor, the shadows' cost, the peer
 # anchors (Cycles and POV-Ray radiosity against the path tracer, POV-Ray area_light against the
-# exact CPU shadows), the cost against occluders that cannot matter, Embree's mesh shadow rays.
+# exact CPU shadows), the cost against occluders that cannot matter, Embree's mesh shadow rays,
+# import against `assimp info`, and the peak memory of global renders.
 # app/bench/README.md says what each script measures and prints.
 bench: build
 	@$(MAKE) --no-print-directory deps PACKAGES="$(PACKAGES) $(BENCH_PACKAGES)"
@@ -99,6 +100,8 @@ bench: build
 	python3 app/bench/scripts/shadow-anchor.py $(BUILD_DIR)
 	python3 app/bench/scripts/shadow-occluders.py $(BUILD_DIR)
 	python3 app/bench/scripts/mesh-shadow-rays.py $(BUILD_DIR)
+	python3 app/bench/scripts/import-bench.py $(BUILD_DIR)
+	python3 app/bench/scripts/memory-bench.py $(BUILD_DIR)
 
 # Before/after a change: BEFORE and AFTER are two builds' bin/ folders (e.g. main's and yours).
 bench-compare:
