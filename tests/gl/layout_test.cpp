@@ -7,18 +7,22 @@
 #include "ui/editing/settings.h"
 #include "ui/editorpanels.h"
 #include "ui/mainwindow.h"
+#include "ui/widgets/briefcombobox.h"
 #include "ui/widgets/viewport.h"
 #include "ui/windowlayout.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QDeadlineTimer>
+#include <QComboBox>
 #include <QDockWidget>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
+#include <QStyleOptionComboBox>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
@@ -214,6 +218,51 @@ TEST_F(Layout, noDockIsCutOffOrScrollsSidewaysAtTheDefaultLayout)
     }
     EXPECT_GE(docks, 6);
     EXPECT_GE(window.viewport()->width(), window.width() / 2);  // still half the width
+}
+
+// Text a box cannot show is as lost as a dock cut off at the side: every combo box, spin box
+// and line edit of every dock (each dock raised in turn) shows its whole text, the combo boxes
+// their short names (BriefComboBox) with the full entry in the list and the tooltip.
+TEST_F(Layout, everyBoxInEveryDockShowsItsWholeTextAtTheDefaultLayout)
+{
+    ui::MainWindow window;
+    showAsTheEditorDoes(window);
+    int checked = 0;
+    for (QDockWidget *d : window.findChildren<QDockWidget *>()) {
+        if (d->isFloating() || d->isHidden())
+            continue;
+        d->raise();
+        settle(100);
+        const std::string dock = d->objectName().toStdString();
+        for (QComboBox *box : d->findChildren<QComboBox *>()) {
+            if (!box->isVisible())
+                continue;
+            const auto *brief = qobject_cast<ui::BriefComboBox *>(box);
+            const QString text = brief ? brief->briefText() : box->currentText();
+            QStyleOptionComboBox opt;
+            opt.initFrom(box);
+            opt.editable = box->isEditable();
+            const int room =
+                box->style()->subControlRect(QStyle::CC_ComboBox, &opt, QStyle::SC_ComboBoxEditField, box).width();
+            EXPECT_LE(box->fontMetrics().horizontalAdvance(text), room)
+                << dock << ": combo box shows \"" << text.toStdString() << "\" cut off";
+            if (brief) {  // the full entry is one hover away
+                EXPECT_TRUE(box->toolTip().contains(box->currentText())) << box->toolTip().toStdString();
+            }
+            ++checked;
+        }
+        for (QLineEdit *line : d->findChildren<QLineEdit *>()) {
+            if (!line->isVisible() || qobject_cast<QComboBox *>(line->parentWidget()))
+                continue;
+            const QMargins m = line->textMargins();
+            const int room = line->contentsRect().width() - m.left() - m.right() - 4;  // QLineEdit's 2 px a side
+            EXPECT_LE(line->fontMetrics().horizontalAdvance(line->text()), room)
+                << dock << ": " << line->parentWidget()->objectName().toStdString() << " shows \""
+                << line->text().toStdString() << "\" cut off";
+            ++checked;
+        }
+    }
+    EXPECT_GE(checked, 20);
 }
 
 TEST_F(Layout, resetLayoutIsInTheViewMenu)

@@ -4,6 +4,7 @@
 #include "core/view/framing.h"
 #include "ui/editing/document.h"
 #include "ui/editing/inputfeedback.h"
+#include "ui/widgets/briefcombobox.h"
 #include "ui/widgets/colorbutton.h"
 #include "ui/widgets/colorfield.h"
 #include "ui/widgets/numberslider.h"
@@ -51,29 +52,35 @@ ScenePanel::ScenePanel(Document *document, Viewport *viewport, QWidget *parent) 
     auto *layout = new QVBoxLayout(this);
     auto *shading = new QGroupBox(tr("Shading"), this);
     auto *form = new QFormLayout(shading);
-    m_reflection = new QComboBox(shading);
-    m_reflection->addItem(tr("Phong: max(r·v, 0)^α"), int(core::Reflection::Phong));
-    m_reflection->addItem(tr("Blinn-Phong: max(n·h, 0)^α"), int(core::Reflection::BlinnPhong));
-    m_reflection->setToolTip(tr("The specular term: Phong uses r = 2(n·l)n − l against v; Blinn-Phong uses "
-                                "h = normalize(l + v) against n"));
+    // Closed, the boxes show short names (the dock stays narrow); their lists the full entries.
+    auto *reflection = new BriefComboBox(shading);
+    reflection->addChoice(tr("Phong"), tr("Phong: max(r·v, 0)^α"), int(core::Reflection::Phong));
+    reflection->addChoice(tr("Blinn-Phong"), tr("Blinn-Phong: max(n·h, 0)^α"), int(core::Reflection::BlinnPhong));
+    reflection->setExplanation(tr("The specular term: Phong uses r = 2(n·l)n − l against v; Blinn-Phong uses "
+                                  "h = normalize(l + v) against n"));
+    m_reflection = reflection;
     form->addRow(tr("reflection"), m_reflection);
-    m_interpolation = new QComboBox(shading);
-    m_interpolation->addItem(tr("flat (one normal per face)"), int(core::Interpolation::Flat));
-    m_interpolation->addItem(tr("Gouraud (colour interpolated)"), int(core::Interpolation::Gouraud));
-    m_interpolation->addItem(tr("Phong (normal interpolated)"), int(core::Interpolation::Phong));
-    m_interpolation->setToolTip(
+    auto *interpolation = new BriefComboBox(shading);
+    interpolation->addChoice(tr("flat"), tr("flat (one normal per face)"), int(core::Interpolation::Flat));
+    interpolation->addChoice(tr("Gouraud"), tr("Gouraud (colour interpolated)"), int(core::Interpolation::Gouraud));
+    interpolation->addChoice(tr("Phong"), tr("Phong (normal interpolated)"), int(core::Interpolation::Phong));
+    interpolation->setExplanation(
         tr("Where the equation is evaluated: per face (flat), per vertex with the colour "
            "interpolated (Gouraud) or per pixel with n interpolated (Phong)"));
+    m_interpolation = interpolation;
     form->addRow(tr("interpolation"), m_interpolation);
     if (m_viewport) {
-        m_termView = new QComboBox(shading);
-        m_termView->addItem(tr("combined"), int(core::TermView::Combined));
-        m_termView->addItem(tr("ambient only: Σ k_a ⊙ I"), int(core::TermView::Ambient));
-        m_termView->addItem(tr("diffuse only: k_d ⊙ I · max(n·l, 0)"), int(core::TermView::Diffuse));
-        m_termView->addItem(tr("specular only: k_s ⊙ I · max(r·v, 0)^α"), int(core::TermView::Specular));
-        m_termView->addItem(tr("visibility V of the selected light (grey)"), int(core::TermView::Visibility));
-        m_termView->setToolTip(
+        auto *termView = new BriefComboBox(shading);
+        termView->addChoice(tr("combined"), tr("combined"), int(core::TermView::Combined));
+        termView->addChoice(tr("ambient"), tr("ambient only: Σ k_a ⊙ I"), int(core::TermView::Ambient));
+        termView->addChoice(tr("diffuse"), tr("diffuse only: k_d ⊙ I · max(n·l, 0)"), int(core::TermView::Diffuse));
+        termView->addChoice(tr("specular"), tr("specular only: k_s ⊙ I · max(r·v, 0)^α"),
+                            int(core::TermView::Specular));
+        termView->addChoice(tr("visibility V"), tr("visibility V of the selected light (grey)"),
+                            int(core::TermView::Visibility));
+        termView->setExplanation(
             tr("Which terms of the sum the viewport shows (a view option: not saved, not undone)"));
+        m_termView = termView;
         form->addRow(tr("term view"), m_termView);
         connect(m_termView, &QComboBox::activated, this, [this](int row) {
             m_viewport->setTermView(core::TermView(m_termView->itemData(row).toInt()));
@@ -98,10 +105,11 @@ ScenePanel::ScenePanel(Document *document, Viewport *viewport, QWidget *parent) 
     auto *illumination = new QGroupBox(tr("Illumination"), this);
     illumination->setObjectName(QStringLiteral("illuminationGroup"));
     auto *illuminationForm = new QFormLayout(illumination);
-    m_model = new QComboBox(illumination);
-    m_model->addItem(tr("local (Phong, shadows)"), int(core::IlluminationModel::Local));
-    m_model->addItem(tr("global (path traced)"), int(core::IlluminationModel::Global));
-    m_model->setToolTip(tr("illumination.model: local solves the Phong equation with its shadows; global "
+    auto *model = new BriefComboBox(illumination);
+    model->addChoice(tr("local"), tr("local (Phong, shadows)"), int(core::IlluminationModel::Local));
+    model->addChoice(tr("global"), tr("global (path traced)"), int(core::IlluminationModel::Global));
+    m_model = model;
+    model->setExplanation(tr("illumination.model: local solves the Phong equation with its shadows; global "
                            "adds the light every surface sends on — k_d ⊙ (1/π)∫L_in(n·ω)dω + k_m ⊙ "
                            "L_in(mirror) — path traced in the Global view (F7), its export and "
                            "phong-render. The viewport always shows the local model."));
@@ -138,6 +146,7 @@ ScenePanel::ScenePanel(Document *document, Viewport *viewport, QWidget *parent) 
             box->setAllowedRange(-1e6, 1e6);
             box->setDecimals(3);
             box->setButtonSymbols(QAbstractSpinBox::NoButtons);
+            box->setTrimsTrailingZeros(true);
             box->setMinimumWidth(40);
             box->setNormalToolTip(
                 tr("camera.%1[%2]: %3").arg(QLatin1String(rowNames[row])).arg(axis).arg(tr(rowTips[row])));

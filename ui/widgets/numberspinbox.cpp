@@ -173,7 +173,15 @@ QString NumberSpinBox::textFromValue(double value) const
     const double smallest = std::pow(10.0, -decimals());
     if (value != 0.0 && (a >= 1e7 || a < smallest))
         return QLocale().toString(value, 'g', 6);
-    return QDoubleSpinBox::textFromValue(value);
+    QString text = QDoubleSpinBox::textFromValue(value);
+    const QString point = locale().decimalPoint();
+    if (m_trimZeros && text.contains(point)) {
+        while (text.endsWith(QLatin1Char('0')))
+            text.chop(1);
+        if (text.endsWith(point))
+            text.chop(point.size());
+    }
+    return text;
 }
 
 void NumberSpinBox::fixup(QString &input) const

@@ -41,6 +41,9 @@ public:
     /// Whether the box already shows `value`: its text parses and its value is `value` at the
     /// box's decimals. setValue() would then only redraw it.
     bool showsValue(double value) const;
+    /// Show "5.4" and "-0.35" rather than "5.400" and "-0.350" (typed values keep the box's
+    /// decimals): for rows of boxes too narrow for every digit.
+    void setTrimsTrailingZeros(bool trim) { m_trimZeros = trim; }
 
 signals:
     /// Enter was pressed, or the focus left, with text that is no number: the text stays.
@@ -63,6 +66,7 @@ private:
     double m_hi = 99.99;
     QString m_reason;
     QString m_toolTip;
+    bool m_trimZeros = false;
 };
 
 }  // namespace ui
