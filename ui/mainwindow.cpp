@@ -40,6 +40,7 @@ MainWindow::MainWindow(QWidget *parent, std::optional<ViewportHost> host) :
 {
     setWindowTitle(tr("Phong Editor"));
     setCentralWidget(m_viewport);
+    m_viewport->setReducedWhileMoving(savedReducedWhileMoving());
 
     auto *dock = new QDockWidget(tr("Material"), this);
     dock->setObjectName(QStringLiteral("materialDock"));
@@ -91,6 +92,8 @@ MainWindow::MainWindow(QWidget *parent, std::optional<ViewportHost> host) :
         const double ms = m_viewport->lastFrameMs();
         const GlRenderer &r = m_viewport->renderer();
         QString text = tr("frame %1 ms").arg(ms, 0, 'f', 2);
+        if (m_viewport->lastFrameReduced())  // View → Reduced Resolution While Moving, in effect
+            text += tr("  ·  1/%1 resolution while moving").arg(Viewport::kMovingDivisor);
         if (!r.lastCompileKey().isEmpty()) {
             // In the user's words; the variant key (docs/variants.md) is in the tooltip.
             text += tr("  ·  shader for this scene built in %1 ms").arg(r.lastCompileMs(), 0, 'f', 1);
@@ -196,6 +199,20 @@ QMenu *MainWindow::buildViewMenu()
                                      : tr("The viewport will be drawn %1 when the editor starts next.")
                                            .arg(on ? tr("in a window of its own") : tr("as a widget")),
                                  10000);
+    });
+    // The moving view's resolution (ui/widgets/viewport.h, docs/tradeoff.md): applies at once.
+    QAction *reduced = view->addAction(tr("&Reduced Resolution While Moving"));
+    reduced->setObjectName(QStringLiteral("reducedResolutionAction"));
+    reduced->setCheckable(true);
+    reduced->setChecked(m_viewport->reducedWhileMoving());
+    if (!software.isEmpty())
+        reduced->setText(tr("&Reduced Resolution While Moving (default on software OpenGL)"));
+    reduced->setToolTip(tr("While the view orbits, a value is dragged or a light moves, and just after an "
+                           "undo, draw the scene at half the width and height and stretch it over the "
+                           "view; the full picture returns when the view is still. The choice is kept."));
+    connect(reduced, &QAction::toggled, this, [this](bool on) {
+        saveReducedWhileMoving(on);
+        m_viewport->setReducedWhileMoving(on);
     });
     return view;
 }

@@ -36,7 +36,7 @@ constexpr int kMaxLightsPerType = 64;
 const char *const kFrameUsage =
     "usage: phong-bench frame SCENE [--size WxH] [--frames N] [--warmup N] [--uber] [--uber-lights N]"
     " [--turn DEG] [--target rgba8|rgba32f] [--term combined|ambient|diffuse|specular|visibility] [--no-cull]"
-    " [--no-bake] [--no-winding] [--no-run-cull] [--drag-shadows] [--shadow-map N]";
+    " [--no-bake] [--no-winding] [--no-run-cull] [--drag-shadows] [--shadow-map N] [--scene-divisor D]";
 
 struct FrameOptions
 {
@@ -56,6 +56,7 @@ struct FrameOptions
     bool runCull = true;  ///< ui::RenderOptions::skipFacingAway
     bool dragShadows = false;  ///< ui::RenderOptions::dragShadows
     int shadowMapSize = ui::RenderOptions {}.shadowMapSize;
+    int sceneDivisor = 1;  ///< ui::RenderOptions::sceneDivisor
 };
 
 void printFrameHelp()
@@ -87,7 +88,10 @@ void printFrameHelp()
               << "                   too (RenderOptions::skipFacingAway off): the GL culling drops them\n"
               << "  --drag-shadows   the editor's drag filter for soft shadows (RenderOptions::dragShadows)\n"
               << "  --shadow-map N   shadow maps N texels a side (default 1024; 16..8192): with --turn the\n"
-              << "                   maps are redrawn every frame, as while a light or an object moves\n\n"
+              << "                   maps are redrawn every frame, as while a light or an object moves\n"
+              << "  --scene-divisor D the scene drawn at 1/D of the width and height and stretched over\n"
+              << "                   the frame, as the editor's view while it moves (RenderOptions::\n"
+              << "                   sceneDivisor; default 1, the full size; 1..8)\n\n"
               << "gpu_ms is a GL_TIME_ELAPSED query around the frame's draw calls; wall_ms is the wall\n"
               << "clock from the start of the frame to the end of glFinish; cpu_ms is the CPU time of the\n"
               << "whole process over the same span (every thread: llvmpipe's rasteriser threads too),\n"
@@ -154,6 +158,7 @@ void declareFrameOptions(cli::Command &command, FrameOptions &opt)
         .flag("--no-run-cull", [&opt] { opt.runCull = false; })
         .flag("--drag-shadows", [&opt] { opt.dragShadows = true; })
         .integer("--shadow-map", opt.shadowMapSize, 16, 8192)
+        .integer("--scene-divisor", opt.sceneDivisor, 1, 8)
         .flag("--uber", [&opt] { opt.uber = true; })
         .positional(opt.scenePath);
 }
@@ -223,7 +228,9 @@ int runFrameBench(int argc, char **argv)
         // The frame target: RGBA8 (the format of a window and of glmark2's --off-screen FBO)
         // or RGBA32F (the editor's export), with a depth attachment, one sample.
         QOpenGLFramebufferObjectFormat format;
-        format.setAttachment(QOpenGLFramebufferObject::Depth);
+        // A reduced scene copies its depth, which needs the same packed format as a window's.
+        format.setAttachment(opt.sceneDivisor > 1 ? QOpenGLFramebufferObject::CombinedDepthStencil
+                                                  : QOpenGLFramebufferObject::Depth);
         format.setInternalTextureFormat(opt.floatTarget ? GL_RGBA32F : GL_RGBA8);
         QOpenGLFramebufferObject fbo(opt.width, opt.height, format);
         if (!fbo.isValid()) {
@@ -241,6 +248,7 @@ int runFrameBench(int argc, char **argv)
         renderOptions.skipFacingAway = opt.runCull;
         renderOptions.dragShadows = opt.dragShadows;
         renderOptions.shadowMapSize = opt.shadowMapSize;
+        renderOptions.sceneDivisor = opt.sceneDivisor;
         renderOptions.bake = opt.bake ? ui::RenderOptions::Bake::Now : ui::RenderOptions::Bake::Off;
         if (opt.uber)
             renderOptions.forcedKey =

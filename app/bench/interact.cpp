@@ -47,7 +47,8 @@ constexpr int kExitNothingMeasured = 1;
 
 const char *const kInteractUsage =
     "usage: phong-bench interact [SCENE|:default] [--size WxH] [--maximized] [--gesture alpha|orbit|both|light|undo|all]"
-    " [--seconds S] [--warmup S] [--input-hz N] [--viewport widget|native] [--qt-native none|viewport|parent]";
+    " [--seconds S] [--warmup S] [--input-hz N] [--viewport widget|native] [--qt-native none|viewport|parent]"
+    " [--reduced-while-moving on|off]";
 
 /// Which of Qt's native-window arrangements the QOpenGLWidget viewport runs in (measured in
 /// docs/performance.md, "The editor's real frame").
@@ -68,6 +69,7 @@ struct InteractOptions
     int inputHz = 250;
     QtNative qtNative = QtNative::None;
     ui::ViewportHost host = ui::ViewportHost::Widget;
+    std::optional<bool> reducedWhileMoving;  ///< default: the editor's (ui::defaultReducedWhileMoving)
 };
 
 void printInteractHelp()
@@ -107,7 +109,10 @@ void printInteractHelp()
         << "                   window container), as phong-editor --viewport\n"
         << "  --qt-native M    none (default); viewport: Qt::WA_NativeWindow on the QOpenGLWidget;\n"
         << "                   parent: on its parent, the Viewport widget (measurements of Qt's\n"
-        << "                   native-window options for the widget, docs/performance.md)\n\n"
+        << "                   native-window options for the widget, docs/performance.md)\n"
+        << "  --reduced-while-moving on|off\n"
+        << "                   View -> Reduced Resolution While Moving (default: the editor's default,\n"
+        << "                   on with a software rasteriser)\n\n"
         << "The settings are the bench's own (a fresh layout each run). Needs a display: run under\n"
         << "xvfb-run -a -s \"-screen 0 1920x1080x24\" without one.\n"
         << "Exit status: 0 success, 1 a gesture drew no frame or changed nothing, 2 bad input or\n"
@@ -175,6 +180,13 @@ void declareInteractOptions(cli::Command &command, InteractOptions &opt)
                         opt.qtNative = QtNative::Parent;
                     else
                         return "bad --qt-native '" + v + "': expected none, viewport or parent";
+                    return std::nullopt;
+                })
+        .option("--reduced-while-moving",
+                [&opt](const std::string &v) -> std::optional<std::string> {
+                    if (v != "on" && v != "off")
+                        return "bad --reduced-while-moving '" + v + "': expected on or off";
+                    opt.reducedWhileMoving = v == "on";
                     return std::nullopt;
                 })
         .positional(opt.scenePath);
@@ -511,6 +523,8 @@ int runInteractBench(int argc, char **argv)
     // A store of the bench's own, emptied: the window opens in the default layout every run.
     ui::setEditorSettingsApplication(QStringLiteral("phong-bench interact"));
     ui::editorSettings()->clear();
+    if (opt.reducedWhileMoving)
+        ui::saveReducedWhileMoving(*opt.reducedWhileMoving);
 
     ui::MainWindow window(nullptr, opt.host);
     window.document()->setScene(scene, scenePath, std::move(meshes));
@@ -553,7 +567,8 @@ int runInteractBench(int argc, char **argv)
         << (opt.qtNative == QtNative::None       ? ui::viewportHostName(opt.host).toStdString()
             : opt.qtNative == QtNative::Viewport ? std::string("widget-native")
                                                  : std::string("widget-native-parent"))
-        << "\",\"lights\":" << window.document()->scene().lights.size() << ",\"input_hz\":" << opt.inputHz;
+        << "\",\"lights\":" << window.document()->scene().lights.size() << ",\"input_hz\":" << opt.inputHz
+        << ",\"reduced_while_moving\":" << (viewport->reducedWhileMoving() ? "true" : "false");
     bool ok = true;
     if (opt.alpha) {
         ui::MaterialPanel *panel = window.findChild<ui::MaterialPanel *>();

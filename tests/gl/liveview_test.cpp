@@ -14,6 +14,7 @@
 #include <QDeadlineTimer>
 #include <QImage>
 #include <QTest>
+#include <QUndoStack>
 
 #include <gtest/gtest.h>
 
@@ -169,6 +170,86 @@ TEST(LiveView, theStillWidgetViewShowsWhatTheExportShowsForEveryLightViewAndLayo
 TEST(LiveView, theStillNativeViewShowsWhatTheExportShowsForEveryLightViewAndLayout)
 {
     expectShownIsExported(ui::ViewportHost::Native);
+}
+
+/// Processes events until the view has drawn a frame more (bounded).
+void waitForFrame(ui::Viewport &view)
+{
+    const int before = view.paintCount();
+    const QDeadlineTimer deadline(20000);
+    while (view.paintCount() == before && !deadline.hasExpired())
+        QApplication::processEvents(QEventLoop::AllEvents, 10);
+    ASSERT_GT(view.paintCount(), before) << "no frame drawn";
+}
+
+// View → Reduced Resolution While Moving (Viewport::kMovingDivisor): while a value is dragged,
+// and in the first frames after an undo, the scene pass draws at half the width and height and
+// the frame is its picture stretched (near the still picture, not black or stale); once still,
+// the frame is the export's again. Off, a drag draws at the full size.
+TEST(LiveView, whileMovingTheSceneIsDrawnAtHalfSizeAndOnceStillTheFrameIsTheExportAgain)
+{
+    for (ui::ViewportHost host : {ui::ViewportHost::Widget, ui::ViewportHost::Native}) {
+        SCOPED_TRACE(ui::viewportHostName(host).toStdString());
+        ui::Document document;
+        document.setScene(ballOnFloor(core::LightType::Point, 0.3));
+        ui::Viewport view(&document, nullptr, host);
+        view.setShowGizmos(false);
+        view.setReducedWhileMoving(true);
+        view.resize(320, 240);
+        view.show();
+        ASSERT_NO_FATAL_FAILURE(gltest::settle(view));
+        EXPECT_EQ(view.renderer().lastSceneSize(), QSize(320, 240));
+        EXPECT_FALSE(view.lastFrameReduced());
+        const QImage still = view.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+
+        // An α drag: the ball's shininess moved inside an interaction, as the slider does.
+        const QString key = QStringLiteral("material:0:shininess");
+        document.beginInteraction(key);
+        core::Material m = document.scene().objects[0].material;
+        m.shininess = 40.0;
+        ASSERT_TRUE(document.setMaterial(0, m, key));
+        ASSERT_NO_FATAL_FAILURE(waitForFrame(view));
+        EXPECT_EQ(view.renderer().lastSceneSize(), QSize(160, 120));
+        EXPECT_TRUE(view.lastFrameReduced());
+        // The frame is the stretched half-size picture: as large as the view and near the still
+        // one (a highlight a little narrower, the edges softer), not a blank or a quarter.
+        const QImage moving = view.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+        ASSERT_EQ(moving.size(), QSize(320, 240));
+        int near = 0;
+        for (int y = 0; y < moving.height(); ++y)
+            for (int x = 0; x < moving.width(); ++x) {
+                const QRgb a = moving.pixel(x, y), b = still.pixel(x, y);
+                near += std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)),
+                                  std::abs(qBlue(a) - qBlue(b))}) <= 16 ? 1 : 0;
+            }
+        EXPECT_GE(near, moving.width() * moving.height() * 9 / 10);
+        document.endInteraction();
+
+        ASSERT_NO_FATAL_FAILURE(gltest::settle(view));
+        EXPECT_EQ(view.renderer().lastSceneSize(), QSize(320, 240));
+        const QImage shown = view.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+        const ui::Outcome<core::Image> exported = view.renderToImage(320, 240, 1);
+        ASSERT_TRUE(exported) << exported.error().toStdString();
+        const Difference d = compare(shown, exported.value());
+        EXPECT_LE(d.worst, 1) << d.differing << " pixels differ";
+        EXPECT_LE(d.differing, shown.width() * shown.height() / 200);
+
+        // The first frame after an undo is a moving one too.
+        document.undoStack()->undo();
+        ASSERT_NO_FATAL_FAILURE(waitForFrame(view));
+        EXPECT_EQ(view.renderer().lastSceneSize(), QSize(160, 120));
+        ASSERT_NO_FATAL_FAILURE(gltest::settle(view));
+
+        // Off: the drag draws at the full size.
+        view.setReducedWhileMoving(false);
+        document.beginInteraction(key);
+        m.shininess = 50.0;
+        ASSERT_TRUE(document.setMaterial(0, m, key));
+        ASSERT_NO_FATAL_FAILURE(waitForFrame(view));
+        EXPECT_EQ(view.renderer().lastSceneSize(), QSize(320, 240));
+        EXPECT_FALSE(view.lastFrameReduced());
+        document.endInteraction();
+    }
 }
 
 // The defect the comparison above was written for: a point light of radius 0 with shadows on

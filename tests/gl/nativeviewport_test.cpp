@@ -13,6 +13,9 @@
 #include <QApplication>
 #include <QDeadlineTimer>
 #include <QFile>
+#include <QLabel>
+#include <QMenu>
+#include <QStatusBar>
 #include <QTest>
 #include <QUndoStack>
 #include <QWheelEvent>
@@ -181,6 +184,69 @@ TEST(NativeViewport, thePreferenceChoosesTheHostOfTheNextWindowAndIsKept)
         ui::MainWindow forced(nullptr, ui::ViewportHost::Widget);
         EXPECT_EQ(forced.viewport()->host(), ui::ViewportHost::Widget);
     }
+}
+
+// View → Reduced Resolution While Moving: on by default on a software rasteriser, said in the
+// menu, applied to the window's viewport at once, kept for the next window; the status bar
+// says so while a moving frame is drawn at the reduced size.
+TEST(NativeViewport, reducedResolutionWhileMovingIsOnBySoftwareDefaultShownInViewAndKept)
+{
+    const OwnSettingsStore store;
+    ASSERT_FALSE(ui::softwareOpenGlRenderer().isEmpty());
+    EXPECT_TRUE(ui::defaultReducedWhileMoving());
+    EXPECT_TRUE(ui::savedReducedWhileMoving());  // nothing saved: the default
+    {
+        ui::MainWindow window;
+        EXPECT_TRUE(window.viewport()->reducedWhileMoving());
+        auto *action = window.findChild<QAction *>(QStringLiteral("reducedResolutionAction"));
+        ASSERT_NE(action, nullptr);
+        EXPECT_TRUE(action->isChecked());
+        EXPECT_TRUE(action->text().contains(QStringLiteral("default on software OpenGL")));
+        auto *viewMenu = window.findChild<QMenu *>(QStringLiteral("viewMenu"));
+        ASSERT_NE(viewMenu, nullptr);
+        EXPECT_TRUE(viewMenu->actions().contains(action));
+        action->trigger();  // off, at once
+        EXPECT_FALSE(window.viewport()->reducedWhileMoving());
+    }
+    EXPECT_FALSE(ui::savedReducedWhileMoving());
+    {
+        ui::MainWindow window;
+        EXPECT_FALSE(window.viewport()->reducedWhileMoving());
+        EXPECT_FALSE(window.findChild<QAction *>(QStringLiteral("reducedResolutionAction"))->isChecked());
+    }
+}
+
+TEST(NativeViewport, theStatusBarSaysWhenAMovingFrameIsDrawnAtReducedResolution)
+{
+    const OwnSettingsStore store;
+    ui::MainWindow window;
+    window.document()->setScene(core::ballScene(), {});
+    window.resize(900, 600);
+    window.show();
+    ui::Viewport &view = *window.viewport();
+    ASSERT_NO_FATAL_FAILURE(gltest::settle(view));
+    const auto statusText = [&window] {
+        QString all;
+        for (const QLabel *label : window.statusBar()->findChildren<QLabel *>())
+            all += label->text() + QLatin1Char('\n');
+        return all;
+    };
+    const QString said = QStringLiteral("resolution while moving");
+    EXPECT_FALSE(statusText().contains(said));
+    const QString key = QStringLiteral("material:0:shininess");
+    window.document()->beginInteraction(key);
+    core::Material m = window.document()->scene().objects[0].material;
+    m.shininess = 40.0;
+    ASSERT_TRUE(window.document()->setMaterial(0, m, key));
+    const QDeadlineTimer deadline(20000);
+    while (!statusText().contains(said) && !deadline.hasExpired())
+        QApplication::processEvents(QEventLoop::AllEvents, 10);
+    EXPECT_TRUE(view.lastFrameReduced());
+    EXPECT_TRUE(statusText().contains(said)) << statusText().toStdString();
+    window.document()->endInteraction();
+    ASSERT_NO_FATAL_FAILURE(gltest::settle(view));
+    QTest::qWait(2 * ui::Viewport::kStatsIntervalMs);  // the last frame's text
+    EXPECT_FALSE(statusText().contains(said)) << statusText().toStdString();
 }
 
 }  // namespace

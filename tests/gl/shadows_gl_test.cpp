@@ -12,6 +12,10 @@
 #include "core/view/shadowplan.h"
 #include "ui/widgets/probe.h"
 
+#include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
+#include <QOpenGLFunctions>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -476,6 +480,84 @@ TEST_F(ShadowsGlTest, theDragPicturesOfTheDefaultScenesStayWithinTheirRecordedEr
             EXPECT_LE(e.mean, 1.0) << name << ", " << p.what;
         }
     }
+}
+
+/// What the editor's window shows for a frame drawn with `options` (GlRenderer::render into an
+/// RGBA8 target with a packed depth-stencil buffer, as a window's), read back, row 0 at the top.
+core::Image shownFrame(ui::GlRenderer &renderer, const core::Scene &scene, int width, int height,
+                       const ui::RenderOptions &options)
+{
+    QOpenGLFramebufferObjectFormat format;
+    format.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);
+    format.setInternalTextureFormat(GL_RGBA8);
+    QOpenGLFramebufferObject fbo(width, height, format);
+    EXPECT_TRUE(fbo.isValid());
+    fbo.bind();
+    EXPECT_TRUE(renderer.render(scene, width, height, options)) << renderer.lastError().toStdString();
+    std::vector<unsigned char> bytes(size_t(width) * size_t(height) * 4);
+    QOpenGLFunctions *gl = QOpenGLContext::currentContext()->functions();
+    gl->glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl->glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bytes.data());
+    fbo.release();
+    core::Image image(width, height);
+    for (int j = 0; j < height; ++j)  // GL's row 0 is the bottom
+        for (size_t i = 0; i < size_t(width) * 4; ++i)
+            image.rgba[size_t(j) * size_t(width) * 4 + i] =
+                float(bytes[size_t(height - 1 - j) * size_t(width) * 4 + i]) / 255.0f;
+    return image;
+}
+
+TEST_F(ShadowsGlTest, theReducedMovingPicturesStayWithinTheirRecordedErrorOfTheSettledPicture)
+{
+    // docs/tradeoff.md, "The moving view's resolution": the drag picture (drag filter, 512
+    // maps) drawn at 1/d of the width and height and stretched over the frame
+    // (RenderOptions::sceneDivisor, the editor's view while it moves), against the settled one,
+    // on the scenes of the drag-shadow table, at 800x600 and at the maximised view's size.
+    core::Scene withSpot = core::defaultScene();
+    core::Light spot = makeLight(core::LightType::Spot, {0.8, 0.8, 0.8});
+    spot.position = {-1.6, 2.2, 1.4};
+    spot.direction = -spot.position;
+    spot.cutoffDeg = 30.0;
+    spot.exponent = 8.0;
+    spot.shadows = true;
+    spot.radius = 0.25;
+    withSpot.lights.push_back(spot);
+    const struct
+    {
+        const char *name;
+        core::Scene scene;
+    } scenes[] = {{"default", core::defaultScene()}, {"default + soft spot", withSpot}};
+    for (const auto &[name, scene] : scenes)
+        for (const QSize size : {QSize(800, 600), QSize(1079, 1034)}) {
+            const core::Image settled = m_renderer.renderToImage(scene, size.width(), size.height());
+            ASSERT_FALSE(settled.empty()) << m_renderer.lastError().toStdString();
+            ByteError full;
+            for (int d : {1, 2, 3}) {
+                ui::RenderOptions o;
+                o.softShadows = ui::RenderOptions::SoftShadows::Pcss;
+                o.dragShadows = true;
+                o.shadowMapSize = 512;
+                o.sceneDivisor = d;
+                const core::Image shown = shownFrame(m_renderer, scene, size.width(), size.height(), o);
+                EXPECT_EQ(m_renderer.lastSceneSize(),
+                          QSize((size.width() + d - 1) / d, (size.height() + d - 1) / d));
+                const ByteError e = byteError(shown, settled);
+                std::printf("%s, %dx%d, drag picture at 1/%d: max %d/255, mean %.3f/255, %.2f %% of pixels "
+                            "within 4/255\n",
+                            name, size.width(), size.height(), d, e.max, e.mean, 100.0 * e.within4);
+                if (d == 1) {
+                    full = e;
+                    continue;
+                }
+                // Farther than the full-size drag picture (the edges are a stretched half-size
+                // picture's), and within the bounds docs/tradeoff.md records for it.
+                EXPECT_GT(e.mean, full.mean) << name << " at 1/" << d;
+                if (d == 2) {
+                    EXPECT_GE(e.within4, 0.85) << name;
+                    EXPECT_LE(e.mean, 2.0) << name;
+                }
+            }
+        }
 }
 
 TEST_F(ShadowsGlTest, theStillViewAccumulatesOverFramesToTheExactVAndThenDrawsNoMorePasses)

@@ -102,13 +102,61 @@ bool GlRenderer::render(const core::Scene &scene, int width, int height, const R
             return renderProgressive(scene, width, height, options);
         m_accumulator.stopProgressive();  // nothing to converge: the one-pass picture is exact
     }
+    if (options.sceneDivisor > 1)
+        return renderReduced(scene, width, height, options);
     return drawFrame(scene, width, height, options, {});
+}
+
+bool GlRenderer::renderReduced(const core::Scene &scene, int width, int height, const RenderOptions &options)
+{
+    const int d = options.sceneDivisor;
+    const QSize reduced((width + d - 1) / d, (height + d - 1) / d);
+    GLint target = 0;
+    m_gl->glGetIntegerv(GL_FRAMEBUFFER_BINDING, &target);
+    if (!m_reduced || m_reduced->size() != reduced) {
+        QOpenGLFramebufferObjectFormat format;
+        format.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);  // as the window's
+        format.setInternalTextureFormat(GL_RGBA8);
+        m_reduced = std::make_unique<QOpenGLFramebufferObject>(reduced, format);
+        if (!m_reduced->isValid()) {
+            m_reduced.reset();
+            m_gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
+            m_cache.setError(QStringLiteral("cannot make a %1x%2 scene target").arg(reduced.width()).arg(reduced.height()));
+            return false;
+        }
+    }
+    RenderOptions sceneOptions = options;
+    sceneOptions.overlays = false;
+    sceneOptions.groundGrid = false;
+    sceneOptions.overlayLines.clear();
+    m_reduced->bind();
+    bool ok = drawFrame(scene, reduced.width(), reduced.height(), sceneOptions, {});
+    // Stretched over the frame (linear filter); the depth for the depth-tested overlays.
+    const bool overlays = options.overlays || options.groundGrid;
+    m_gl->glBindFramebuffer(GL_READ_FRAMEBUFFER, m_reduced->handle());
+    m_gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));
+    m_gl->glDisable(GL_SCISSOR_TEST);
+    m_gl->glBlitFramebuffer(0, 0, reduced.width(), reduced.height(), 0, 0, width, height, GL_COLOR_BUFFER_BIT,
+                            GL_LINEAR);
+    if (overlays)
+        m_gl->glBlitFramebuffer(0, 0, reduced.width(), reduced.height(), 0, 0, width, height,
+                                GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    m_gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
+    m_gl->glViewport(0, 0, width, height);
+    if (overlays) {
+        const Frame frame {scene, width, height, options,
+                           viewRects(options.layout, width, height, options.termView), Accumulation {}};
+        ok = m_overlays.run(frame) && ok;
+        m_gl->glViewport(0, 0, width, height);
+    }
+    return ok;
 }
 
 bool GlRenderer::drawFrame(const core::Scene &scene, int width, int height, const RenderOptions &options,
                            const Accumulation &accumulation)
 {
     m_cache.beginFrame();
+    m_lastSceneSize = QSize(width, height);
     m_gl->glViewport(0, 0, width, height);
     m_gl->glDisable(GL_SCISSOR_TEST);
     const glm::vec3 bg = accumulation.active ? glm::vec3(0.0f) : encodedBackground(scene);
@@ -263,7 +311,11 @@ core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int h
             return drawn;
         });
     }
-    else
+    else if (options.sceneDivisor > 1) {  // an export is always at its full resolution
+        RenderOptions full = options;
+        full.sceneDivisor = 1;
+        ok = render(scene, width, height, full);
+    } else
         ok = render(scene, width, height, options);
     QOpenGLFramebufferObject *source = m_targets.render.get();
     if (ok && m_targets.resolve) {
@@ -296,6 +348,7 @@ void GlRenderer::releaseResources()
     m_targets.render.reset();
     m_targets.resolve.reset();
     m_targets.samples = 0;
+    m_reduced.reset();
     m_accumulator.release();
     for (FramePass *pass : m_passes)
         pass->release();

@@ -22,6 +22,7 @@
 #include "core/view/shadowplan.h"
 
 #include <QOpenGLFunctions_3_3_Core>
+#include <QSize>
 #include <QString>
 
 #include <array>
@@ -176,6 +177,9 @@ public:
     /// Draws of the last view with the SHADOW_SELF_ONLY program (a convex builtin's own
     /// soft terminator outside every other caster's footprint); for tests.
     int lastSelfOnlyDraws() const { return m_scene.selfOnlyDraws(); }
+    /// The size the last frame's scene pass drew at (RenderOptions::sceneDivisor: smaller than
+    /// the frame while the editor's view moves); for tests and the status bar.
+    QSize lastSceneSize() const { return m_lastSceneSize; }
 
 private:
     /// One frame with `accumulation` into the bound framebuffer: clears it (an accumulation
@@ -185,6 +189,9 @@ private:
     /// SoftShadows::Progressive: adds passes into the accumulator's target, then draws their
     /// mean into the bound framebuffer and the overlays on top.
     bool renderProgressive(const core::Scene &scene, int width, int height, const RenderOptions &options);
+    /// RenderOptions::sceneDivisor > 1: the scene into m_reduced, stretched over the bound
+    /// framebuffer, its depth copied, then the overlays at the full size.
+    bool renderReduced(const core::Scene &scene, int width, int height, const RenderOptions &options);
     bool ensureFramebuffers(int width, int height, int samples);
 
     QOpenGLFunctions_3_3_Core *m_gl = nullptr;
@@ -206,6 +213,10 @@ private:
         int samples = 0;
     };
     FrameTargets m_targets;
+    /// The reduced scene target of renderReduced: RGBA8 + packed depth-stencil, as the
+    /// window's framebuffer, so that its depth blits into it.
+    std::unique_ptr<QOpenGLFramebufferObject> m_reduced;
+    QSize m_lastSceneSize;
 };
 
 }  // namespace ui

@@ -108,6 +108,15 @@ struct RenderOptions
     /// compares over the penumbra instead of 9). docs/tradeoff.md measures it against the
     /// settled picture. Ignored by the accumulated passes.
     bool dragShadows = false;
+    /// The scene drawn at a reduced resolution (the editor while anything moves, View →
+    /// Reduced Resolution While Moving; never an export or the still view): with a divisor
+    /// d > 1, render() draws the shadow maps and the scene pass into an 8-bit target of
+    /// ⌈width/d⌉ × ⌈height/d⌉ pixels (GlRenderer::lastSceneSize), stretches it over the bound
+    /// framebuffer with a linear filter, copies its depth (nearest) for the depth-tested
+    /// overlays and draws the overlays at the full size on top. docs/tradeoff.md measures the
+    /// picture against the full-resolution one. Ignored by renderToImage and the progressive
+    /// still view. 1: the full resolution.
+    int sceneDivisor = 1;
     /// CONTRACT §6: how the scene pass filters kdMap and ksMap (docs/tradeoff.md measures
     /// each against the CPU's box-filtered mean): Bilinear, the exact lookup at the pixel's
     /// centre (GL_LINEAR, no mipmaps); Trilinear (GL_LINEAR_MIPMAP_LINEAR); Anisotropic,

@@ -94,6 +94,23 @@ void saveViewportHost(ViewportHost host)
     editorSettings()->setValue(QStringLiteral("view/viewport"), viewportHostName(host));
 }
 
+bool defaultReducedWhileMoving()
+{
+    return !softwareOpenGlRenderer().isEmpty();
+}
+
+bool savedReducedWhileMoving()
+{
+    return editorSettings()
+        ->value(QStringLiteral("view/reducedWhileMoving"), defaultReducedWhileMoving())
+        .toBool();
+}
+
+void saveReducedWhileMoving(bool on)
+{
+    editorSettings()->setValue(QStringLiteral("view/reducedWhileMoving"), on);
+}
+
 /// What both hosts give the Viewport: a context to make current, a frame to schedule, the
 /// last frame read back, and the widget that sits in the Viewport.
 class ViewSurface
@@ -329,6 +346,14 @@ void Viewport::setOrthographic(bool on)
     requestFrame();
 }
 
+void Viewport::setReducedWhileMoving(bool on)
+{
+    if (on == m_reducedWhileMoving)
+        return;
+    m_reducedWhileMoving = on;
+    emit reducedWhileMovingChanged(on);
+}
+
 void Viewport::setShowGrid(bool on)
 {
     if (on == m_options.groundGrid)
@@ -555,6 +580,10 @@ void Viewport::paintGl()
     options.dragShadows = !settled;
     if (!settled)
         options.shadowMapSize = std::min(options.shadowMapSize, kDragShadowMapSize);
+    // And at a reduced resolution, the gizmos at the full one (docs/tradeoff.md, "The moving
+    // view's resolution"); the first frame after a document change too (an undo).
+    options.sceneDivisor = !settled && m_reducedWhileMoving ? kMovingDivisor : 1;
+    m_lastFrameReduced = options.sceneDivisor > 1;
     // The editing aids' lines only when they are shown (RenderOptions::overlays).
     const core::Scene &scene = viewScene();
     if (m_showGizmos && m_probe.valid) {

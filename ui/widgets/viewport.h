@@ -50,6 +50,12 @@ ViewportHost defaultViewportHost();
 /// unset; the editor reads it at start unless `--viewport` is given.
 ViewportHost savedViewportHost();
 void saveViewportHost(ViewportHost host);
+/// View → Reduced Resolution While Moving (Viewport::setReducedWhileMoving): on by default on a
+/// software rasteriser, where a frame costs in proportion to its pixels, off with a hardware
+/// driver. The preference is editorSettings() "view/reducedWhileMoving", the default when unset.
+bool defaultReducedWhileMoving();
+bool savedReducedWhileMoving();
+void saveReducedWhileMoving(bool on);
 
 class Viewport : public QWidget
 {
@@ -133,6 +139,16 @@ public:
     /// edit settles: cheaper to redraw as a light or an object moves, and PCSS on them is no
     /// farther from the settled picture (docs/tradeoff.md, "The drag's soft shadow").
     static constexpr int kDragShadowMapSize = 512;
+    /// While anything moves (as kDragShadowMapSize) and reducedWhileMoving(), the scene is drawn
+    /// at 1/kMovingDivisor of the width and height and stretched over the view, the gizmos at the
+    /// full size on top (RenderOptions::sceneDivisor); the still view is drawn at the full size,
+    /// the export's picture (docs/tradeoff.md, "The moving view's resolution"). Off by default
+    /// here; the window applies the saved preference (savedReducedWhileMoving).
+    static constexpr int kMovingDivisor = 2;
+    bool reducedWhileMoving() const { return m_reducedWhileMoving; }
+    void setReducedWhileMoving(bool on);
+    /// Whether the last frame drew its scene at the reduced size (for the status bar).
+    bool lastFrameReduced() const { return m_lastFrameReduced; }
     /// The labels drawn over the picture (four-up quadrants, A/B halves, term view).
     ViewLabels *labels() const { return m_labels; }
 
@@ -226,6 +242,7 @@ signals:
     void showGizmosChanged(bool on);
     void showGridChanged(bool on);
     void orthographicChanged(bool on);
+    void reducedWhileMovingChanged(bool on);
 
 protected:
     void resizeEvent(QResizeEvent *event) override;
@@ -278,6 +295,8 @@ private:
     bool m_probeTool = false;
     bool m_showGizmos = true;
     bool m_orthographic = false;
+    bool m_reducedWhileMoving = false;
+    bool m_lastFrameReduced = false;
     mutable core::Scene m_viewScene;  ///< viewScene()'s copy when orthographic
     Probe m_probe;
     glm::dvec3 m_probeNormal {0.0};
