@@ -1,5 +1,6 @@
 #include "ui/gl/glrenderer.h"
 
+#include "core/model/lighttypes.h"
 #include "core/model/phongshading.h"
 
 #include <QOpenGLContext>
@@ -14,6 +15,19 @@ namespace ui {
 namespace {
 
 constexpr GLenum kFloatFormat = GL_RGBA32F;
+
+/// Whether the overlay pass draws anything depth-tested (the ground grid, a spot's cone:
+/// ui::appendLightGizmos), which needs the scene's depth in the frame.
+bool depthTestedOverlays(const core::Scene &scene, const RenderOptions &options)
+{
+    if (options.groundGrid)
+        return true;
+    if (!options.overlays)
+        return false;
+    return std::any_of(scene.lights.begin(), scene.lights.end(), [](const core::Light &l) {
+        return core::lightTypeInfo(l.type).gizmo == core::GizmoKind::Cone && l.cutoffDeg < 180.0;
+    });
+}
 
 bool sameMesh(const core::Mesh &a, const core::Mesh &b)
 {
@@ -133,12 +147,13 @@ bool GlRenderer::renderReduced(const core::Scene &scene, int width, int height, 
     bool ok = drawFrame(scene, reduced.width(), reduced.height(), sceneOptions, {});
     // Stretched over the frame (linear filter); the depth for the depth-tested overlays.
     const bool overlays = options.overlays || options.groundGrid;
+    const bool depth = depthTestedOverlays(scene, options);
     m_gl->glBindFramebuffer(GL_READ_FRAMEBUFFER, m_reduced->handle());
     m_gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));
     m_gl->glDisable(GL_SCISSOR_TEST);
     m_gl->glBlitFramebuffer(0, 0, reduced.width(), reduced.height(), 0, 0, width, height, GL_COLOR_BUFFER_BIT,
                             GL_LINEAR);
-    if (overlays)
+    if (depth)
         m_gl->glBlitFramebuffer(0, 0, reduced.width(), reduced.height(), 0, 0, width, height,
                                 GL_DEPTH_BUFFER_BIT, GL_NEAREST);
     m_gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
