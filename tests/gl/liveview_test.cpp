@@ -172,16 +172,6 @@ TEST(LiveView, theStillNativeViewShowsWhatTheExportShowsForEveryLightViewAndLayo
     expectShownIsExported(ui::ViewportHost::Native);
 }
 
-/// Processes events until the view has drawn a frame more (bounded).
-void waitForFrame(ui::Viewport &view)
-{
-    const int before = view.paintCount();
-    const QDeadlineTimer deadline(20000);
-    while (view.paintCount() == before && !deadline.hasExpired())
-        QApplication::processEvents(QEventLoop::AllEvents, 10);
-    ASSERT_GT(view.paintCount(), before) << "no frame drawn";
-}
-
 // View → Reduced Resolution While Moving (Viewport::kMovingDivisor): while a value is dragged,
 // and in the first frames after an undo, the scene pass draws at half the width and height and
 // the frame is its picture stretched (near the still picture, not black or stale); once still,
@@ -208,7 +198,7 @@ TEST(LiveView, whileMovingTheSceneIsDrawnAtHalfSizeAndOnceStillTheFrameIsTheExpo
         core::Material m = document.scene().objects[0].material;
         m.shininess = 40.0;
         ASSERT_TRUE(document.setMaterial(0, m, key));
-        ASSERT_NO_FATAL_FAILURE(waitForFrame(view));
+        ASSERT_NO_FATAL_FAILURE(gltest::waitForFrame(view));
         EXPECT_EQ(view.renderer().lastSceneSize(), QSize(160, 120));
         EXPECT_TRUE(view.lastFrameReduced());
         // The frame is the stretched half-size picture: as large as the view and near the still
@@ -236,7 +226,7 @@ TEST(LiveView, whileMovingTheSceneIsDrawnAtHalfSizeAndOnceStillTheFrameIsTheExpo
 
         // The first frame after an undo is a moving one too.
         document.undoStack()->undo();
-        ASSERT_NO_FATAL_FAILURE(waitForFrame(view));
+        ASSERT_NO_FATAL_FAILURE(gltest::waitForFrame(view));
         EXPECT_EQ(view.renderer().lastSceneSize(), QSize(160, 120));
         ASSERT_NO_FATAL_FAILURE(gltest::settle(view));
 
@@ -245,7 +235,7 @@ TEST(LiveView, whileMovingTheSceneIsDrawnAtHalfSizeAndOnceStillTheFrameIsTheExpo
         document.beginInteraction(key);
         m.shininess = 50.0;
         ASSERT_TRUE(document.setMaterial(0, m, key));
-        ASSERT_NO_FATAL_FAILURE(waitForFrame(view));
+        ASSERT_NO_FATAL_FAILURE(gltest::waitForFrame(view));
         EXPECT_EQ(view.renderer().lastSceneSize(), QSize(320, 240));
         EXPECT_FALSE(view.lastFrameReduced());
         document.endInteraction();

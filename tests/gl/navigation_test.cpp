@@ -113,16 +113,6 @@ TEST_F(Navigation, aSpotsConeIsHiddenBehindTheBallAndGoesWithShowGizmos)
     EXPECT_GT(differingPixels(shown, hidden, centre, 0.0, 30.0), 0) << "the marker is over the ball";
 }
 
-/// Processes events until `view` has drawn a frame more (bounded).
-void waitForFrame(ui::Viewport &view)
-{
-    const int before = view.paintCount();
-    const QDeadlineTimer deadline(20000);
-    while (view.paintCount() == before && !deadline.hasExpired())
-        QApplication::processEvents(QEventLoop::AllEvents, 10);
-    ASSERT_GT(view.paintCount(), before) << "no frame drawn";
-}
-
 // View → Reduced Resolution While Moving: the moving frame's scene is drawn at half size, and
 // its depth, copied into the frame, still hides the cone (drawn at the full size) behind the
 // ball where the ball has moved to (the frame's own depth was the still view's, elsewhere).
@@ -141,13 +131,13 @@ TEST_F(Navigation, aSpotsConeStaysHiddenBehindTheBallInAMovingFrameAtReducedReso
     moved.target.x -= 0.25;
     ASSERT_TRUE(doc()->setCamera(moved, key));
     doc()->setSelectedObject(-1);  // an edit selects the object again: no handles over the ball
-    ASSERT_NO_FATAL_FAILURE(waitForFrame(*viewport));
+    ASSERT_NO_FATAL_FAILURE(gltest::waitForFrame(*viewport));
     ASSERT_EQ(viewport->renderer().lastSceneSize(),
               QSize((viewport->width() + 1) / 2, (viewport->height() + 1) / 2));
     EXPECT_GT(viewport->renderer().lastDepthTestedOverlayVertexCount(), 0) << "the cone is drawn";
     const QImage shown = viewport->grabFramebuffer();
     viewport->setShowGizmos(false);
-    ASSERT_NO_FATAL_FAILURE(waitForFrame(*viewport));
+    ASSERT_NO_FATAL_FAILURE(gltest::waitForFrame(*viewport));
     ASSERT_TRUE(viewport->lastFrameReduced());
     const QImage hidden = viewport->grabFramebuffer();
     doc()->endInteraction();

@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -437,11 +438,16 @@ ByteError byteError(const core::Image &a, const core::Image &b)
     return e;
 }
 
-TEST_F(ShadowsGlTest, theDragPicturesOfTheDefaultScenesStayWithinTheirRecordedErrorOfTheSettledPicture)
+struct NamedScene
 {
-    // docs/tradeoff.md, "The drag's soft shadow": the editor's default scene and the same with a
-    // soft spot aimed at the ball, at 800x600, each drag picture against the settled one (the
-    // export's accumulated passes).
+    const char *name;
+    core::Scene scene;
+};
+
+/// The scenes of docs/tradeoff.md's drag tables: the editor's default scene, and the same with
+/// a soft spot aimed at the ball (as app/bench/configs/interact-soft-spot.json).
+std::vector<NamedScene> dragTableScenes()
+{
     core::Scene withSpot = core::defaultScene();
     core::Light spot = makeLight(core::LightType::Spot, {0.8, 0.8, 0.8});
     spot.position = {-1.6, 2.2, 1.4};
@@ -451,11 +457,15 @@ TEST_F(ShadowsGlTest, theDragPicturesOfTheDefaultScenesStayWithinTheirRecordedEr
     spot.shadows = true;
     spot.radius = 0.25;
     withSpot.lights.push_back(spot);
-    const struct
-    {
-        const char *name;
-        core::Scene scene;
-    } scenes[] = {{"default", core::defaultScene()}, {"default + soft spot", withSpot}};
+    return {{"default", core::defaultScene()}, {"default + soft spot", withSpot}};
+}
+
+TEST_F(ShadowsGlTest, theDragPicturesOfTheDefaultScenesStayWithinTheirRecordedErrorOfTheSettledPicture)
+{
+    // docs/tradeoff.md, "The drag's soft shadow": the editor's default scene and the same with a
+    // soft spot aimed at the ball, at 800x600, each drag picture against the settled one (the
+    // export's accumulated passes).
+    const std::vector<NamedScene> scenes = dragTableScenes();
     for (const auto &[name, scene] : scenes) {
         const core::Image settled = m_renderer.renderToImage(scene, 800, 600);
         ASSERT_FALSE(settled.empty()) << m_renderer.lastError().toStdString();
@@ -513,20 +523,7 @@ TEST_F(ShadowsGlTest, theReducedMovingPicturesStayWithinTheirRecordedErrorOfTheS
     // maps) drawn at 1/d of the width and height and stretched over the frame
     // (RenderOptions::sceneDivisor, the editor's view while it moves), against the settled one,
     // on the scenes of the drag-shadow table, at 800x600 and at the maximised view's size.
-    core::Scene withSpot = core::defaultScene();
-    core::Light spot = makeLight(core::LightType::Spot, {0.8, 0.8, 0.8});
-    spot.position = {-1.6, 2.2, 1.4};
-    spot.direction = -spot.position;
-    spot.cutoffDeg = 30.0;
-    spot.exponent = 8.0;
-    spot.shadows = true;
-    spot.radius = 0.25;
-    withSpot.lights.push_back(spot);
-    const struct
-    {
-        const char *name;
-        core::Scene scene;
-    } scenes[] = {{"default", core::defaultScene()}, {"default + soft spot", withSpot}};
+    const std::vector<NamedScene> scenes = dragTableScenes();
     for (const auto &[name, scene] : scenes)
         for (const QSize size : {QSize(800, 600), QSize(1079, 1034)}) {
             const core::Image settled = m_renderer.renderToImage(scene, size.width(), size.height());

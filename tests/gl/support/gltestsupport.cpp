@@ -92,6 +92,15 @@ void settle(ui::Viewport &view)
     ASSERT_EQ(quiet, 15) << "the view did not settle";
 }
 
+void waitForFrame(ui::Viewport &view)
+{
+    const int before = view.paintCount();
+    const QDeadlineTimer deadline(20000);
+    while (view.paintCount() == before && !deadline.hasExpired())
+        QApplication::processEvents(QEventLoop::AllEvents, 10);
+    ASSERT_GT(view.paintCount(), before) << "no frame drawn";
+}
+
 core::Light makeLight(core::LightType type, core::Color intensity)
 {
     core::Light l;

@@ -47,6 +47,9 @@ protected:
 /// in use or the progressive passes all in, and no frame drawn for 300 ms after that. A
 /// failed assertion when it does not settle within a minute.
 void settle(ui::Viewport &view);
+/// Processes events until `view` has drawn one frame more: a failed assertion when it draws
+/// none within 20 s.
+void waitForFrame(ui::Viewport &view);
 
 /// A light of the given type and intensity, every other field at its default.
 core::Light makeLight(core::LightType type, core::Color intensity);
