@@ -286,6 +286,30 @@ IncidentLight incidentLight(int i, vec3 p)
 }
 #endif
 
+// The light's cone of directions C seen from p (core::LightCone) as the viewport's shadows know
+// it: `disc` a light at infinity of size tan(θ/2), else a sphere of radius `size` at distance d
+// (size as core::shadowSize, shadowParamA.w of shadows.glsl). A new shape of C is written here.
+#ifdef HAS_SHADOWS
+// withinLight: p inside or on a sphere light, where C is none and V = 1 (CONTRACT §4).
+bool withinLight(bool disc, float size, float d)
+{
+    return !disc && size > 0.0 && d <= size;
+}
+
+// sin α of C: sin(θ/2) of a disc of directions, R/d of a sphere (at most 1).
+float coneSinHalfAngle(bool disc, float size, float d)
+{
+    return disc ? size / sqrt(1.0 + size * size) : min(size / max(d, 1e-30), 1.0);
+}
+
+// Whether the plane through p at which |n·l| = nl cuts C (|n·l| < sin α): part of the light is
+// then below the receiver's tangent plane.
+bool coneCutBy(bool disc, float size, float d, float nl)
+{
+    return disc ? nl < size / sqrt(1.0 + size * size) : nl * d < size;
+}
+#endif
+
 // The non-ambient part of shadeLight():
 //   scale · ( kd ⊙ I · max(n·l, 0) + [n·l > 0] · ks ⊙ I · max(r·v, 0)^alpha ),  scale = f_att · f_spot
 // r = 2(n·l)n − l (Phong) or max(n·h, 0)^alpha with h = normalize(l + v) (Blinn-Phong); the

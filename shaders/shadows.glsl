@@ -194,10 +194,9 @@ float selfVisibility(int i, vec3 p, vec3 n, vec3 l, float d, int kind, float siz
     vec3 w = shadowParamB[i].xyz - p;
     float dist = kind == 1 ? 1.0 : length(w);
     vec3 toOrigin = kind == 1 ? -shadowParamB[i].xyz : w / max(dist, 1e-30);
-    float sub = size * shadowSubLight;
-    return convexSelfVisibility(dot(n, toOrigin), kind == 1 ? sub / sqrt(1.0 + sub * sub) : min(sub / max(dist, 1e-30), 1.0));
+    return convexSelfVisibility(dot(n, toOrigin), coneSinHalfAngle(kind == 1, size * shadowSubLight, dist));
 #else
-    return convexSelfVisibility(dot(n, l), kind == 1 ? size / sqrt(1.0 + size * size) : size / d);
+    return convexSelfVisibility(dot(n, l), coneSinHalfAngle(kind == 1, size, d));
 #endif
 }
 #endif
@@ -219,8 +218,9 @@ float visibility(int i, vec3 p, vec3 n, vec3 l, float d)
     if (kind == 0)
         return 1.0;
     float size = a.w;
-    // CONTRACT §4: V = 1 within a sphere light.
-    if (kind != 1 && size > 0.0 && d <= size)
+    // An orthographic map is a light at infinity (core::shadowProjection): its C a disc.
+    bool disc = kind == 1;
+    if (withinLight(disc, size, d))
         return 1.0;
     // Behind the surface the term is 0 whatever V is (shadeDirectLight): no lookups there.
     if (!(dot(n, l) > 0.0))
@@ -254,7 +254,7 @@ float visibility(int i, vec3 p, vec3 n, vec3 l, float d)
         // sphere's or a cube's own surface is never in front of it in the map (their faces
         // turned to the light are not drawn; selfVisibility is their own shadow).
         float nl = abs(dot(n, l));
-        bool cut = kind == 1 ? nl < size / sqrt(1.0 + size * size) : nl * d < size;
+        bool cut = coneCutBy(disc, size, d, nl);
         vec2 g = shadowSelfConvex == 0 && cut ? receiverPlaneGradient(i, s, p, n, c) : vec2(0.0);
 #ifndef ACCUMULATE
         return self * shadowPcss(s, kind == 1, size, shadowParamB[i].w, c, ref, g);

@@ -304,28 +304,16 @@ struct ShadowTracer::Node
     int count = 0;  ///< 0: inner node, its left child follows it
 };
 
+/// The cone C at p as the tracer walks it. Its shape is the light's (core::LightCone): every
+/// test below that depends on it asks `light`, never the light's type.
 struct ShadowTracer::Cone
 {
     Vec3 p {0.0};
     Vec3 a {0.0};              ///< unit axis, towards the light's centre
-    double alpha = 0.0;        ///< half-angle
+    double alpha = 0.0;        ///< half-angle (of C's bounding circular cone)
     double oneMinusCos = 0.0;  ///< 1 − cos α, as 2 sin²(α/2)
-    double d = HUGE_VAL;       ///< distance to the light's centre (inf: directional)
-    double R = 0.0;
     Vec3 n {0.0};  ///< the self normal
-    bool directional = false;
-
-    /// The segment length along unit ω in C: to the light sphere's nearer intersection.
-    double reach(const Vec3 &w) const
-    {
-        if (directional)
-            return HUGE_VAL;
-        const double ct = glm::dot(w, a);
-        const Vec3 perp = w - ct * a;
-        const double st2 = glm::dot(perp, perp);
-        const double under = std::max(0.0, (R - d * std::sqrt(st2)) * (R + d * std::sqrt(st2)));
-        return std::max(0.0, d * ct - std::sqrt(under));
-    }
+    LightCone<double> light;
 };
 
 ShadowTracer::ShadowTracer(const Scene &scene, const MeshList *meshes)
@@ -558,10 +546,7 @@ bool sameSide(const Vec3 &n, double offset, const ShadowTracer::Cone &cone, doub
     const double dp = sign * (glm::dot(n, cone.p) - offset);
     if (dp < -1e-12 * scale)
         return false;
-    if (cone.directional)  // every direction of C points away: the angle of a to n ≤ π/2 − α
-        return std::acos(clampUnit(sign * glm::dot(n, cone.a))) <= 0.5 * kPi - cone.alpha;
-    const Vec3 centre = cone.p + cone.d * cone.a;
-    return sign * (glm::dot(n, centre) - offset) >= cone.R;
+    return cone.light.withinHalfSpace(cone.p, n, offset, sign);
 }
 
 }  // namespace
@@ -590,7 +575,7 @@ bool ShadowTracer::anyCandidate(const Cone &cone, int self, std::vector<int> &ca
         const double r = radius * (1.0 + 1e-9);
         if (D <= r)
             return true;
-        if (D - r > cone.d)
+        if (D - r > cone.light.maxReach())
             return false;  // wholly beyond every point of the light the segments reach
         const double g = std::acos(clampUnit(glm::dot(v, cone.a) / D));
         return g - std::asin(std::min(1.0, r / D)) <= cone.alpha;
@@ -651,7 +636,6 @@ double ShadowTracer::sampleCone(const Cone &cone, const std::vector<int> &candid
     // error below 1/N. The disc's equal areas are equal solid angles: 1 − cos θ = r²(1 − cos α).
     Vec3 e1, e2;
     orthonormalBasis(cone.a, e1, e2);
-    const double golden = kPi * (3.0 - std::sqrt(5.0));
     // The meshes, if a candidate, are asked last and for all the rays the builtins left open at
     // once (TriangleRays::occludedMany: packets or a stream, docs/performance.md).
     const auto meshAt = std::find_if(candidates.begin(), candidates.end(), [&](int c) {
@@ -668,13 +652,8 @@ double ShadowTracer::sampleCone(const Cone &cone, const std::vector<int> &candid
     const glm::vec3 localP = batchMeshes ? m_meshRays->local(cone.p) : glm::vec3(0.0f);
     int visible = 0;
     for (int k = 0; k < count; ++k) {
-        const double r2 = (k + 0.5) / count;
-        const double phi = golden * k;
-        const double omc = r2 * cone.oneMinusCos;
-        const double ct = 1.0 - omc;
-        const double st = std::sqrt(std::max(0.0, omc * (2.0 - omc)));
-        const Vec3 w = glm::normalize(ct * cone.a + st * (std::cos(phi) * e1 + std::sin(phi) * e2));
-        const double tMax = cone.reach(w);
+        const Vec3 w = cone.light.spiral(k, count, cone.oneMinusCos, e1, e2);
+        const double tMax = cone.light.reach(w);
         bool blocked = false;
         for (int c : candidates) {
             if (batchMeshes && m_occluders[size_t(c)].kind == GeometryKind::File)
@@ -859,8 +838,7 @@ bool polygonRegion(const ShadowTracer::Occluder &o, const ShadowTracer::Cone &co
 {
     hidesNothing = false;
     out = Region {};
-    if (!cone.directional) {
-        const double limit = cone.d - cone.R;
+    if (const double limit = cone.light.nearPlane(); limit < HUGE_VAL) {
         for (int k = 0; k < o.vertexCount; ++k)
             if (!(glm::dot(o.vertex[k] - cone.p, cone.a) <= limit))
                 return false;
@@ -917,11 +895,9 @@ bool lightCone(const IncidentLight<double> &in, const Vec3 &p, const Vec3 &n, Sh
         return false;
     cone.p = p;
     cone.n = n;
-    cone.directional = in.cone.kind == ConeKind::Disc;
     cone.a = in.l;
-    cone.d = in.d;
-    cone.R = in.cone.radius;
     cone.alpha = in.cone.halfAngle();
+    cone.light = in.cone;
     return true;
 }
 
@@ -959,11 +935,10 @@ VisibilityResult ShadowTracer::visibility(const LightT<double> &light, const Vec
         out.method = VisibilityMethod::NoOccluder;  // d ≤ R: V = 1 (CONTRACT §4), or no direction to block
         return out;
     }
-    const bool directional = cone.directional;
     if (cone.alpha == 0.0) {  // hard shadow: one segment
         out.method = VisibilityMethod::Segment;
         out.samples = 1;
-        out.v = occluded(p, cone.a, cone.d, self) ? 0.0 : 1.0;
+        out.v = occluded(p, cone.a, cone.light.distance, self) ? 0.0 : 1.0;
         return out;
     }
     const double s = std::sin(0.5 * cone.alpha);
@@ -978,13 +953,14 @@ VisibilityResult ShadowTracer::visibility(const LightT<double> &light, const Vec
     // file): a cap, or the cone over a polygon or polyhedron wholly nearer than the light.
     thread_local std::vector<Region> regions;
     regions.clear();
-    bool exact = true;
+    bool exact = cone.light.circular();  // the closed forms below integrate over a circular C
     for (int c : candidates) {
+        if (!exact)
+            break;
         const Occluder &o = m_occluders[size_t(c)];
         if (o.objectIndex == self) {
             // A convex body apart from the light hides exactly the directions entering it.
-            const bool apart =
-                directional || glm::length(light.position - o.centre) >= cone.R + o.boundRadius;
+            const bool apart = cone.light.apartFrom(o.centre, o.boundRadius);
             if (o.kind == GeometryKind::Plane)
                 continue;  // never met again from a point on it
             if (o.convex && apart && glm::dot(n, n) > 0.5) {
@@ -1008,7 +984,7 @@ VisibilityResult ShadowTracer::visibility(const LightT<double> &light, const Vec
         const double r = o.boundRadius;
         // Wholly on p's side of the plane ((x − p)·a = d − R) that bounds the light's sphere:
         // every segment that meets the occluder meets it before the light.
-        if (o.round && D > r && (directional || glm::dot(v, cone.a) + r <= cone.d - cone.R)) {
+        if (o.round && D > r && glm::dot(v, cone.a) + r <= cone.light.nearPlane()) {
             Region reg;
             reg.cap = true;
             reg.c = {v / D, std::asin(r / D)};
@@ -1020,8 +996,7 @@ VisibilityResult ShadowTracer::visibility(const LightT<double> &light, const Vec
             // l is |Mᵀ l| from its centre.
             const Vec3 pObj = Vec3(o.inv * glm::dvec4(p, 1.0));
             if (glm::dot(pObj, pObj) > 1.0 &&
-                (directional ||
-                 glm::dot(v, cone.a) + glm::length(glm::transpose(o.linear) * cone.a) <= cone.d - cone.R)) {
+                glm::dot(v, cone.a) + glm::length(glm::transpose(o.linear) * cone.a) <= cone.light.nearPlane()) {
                 Region reg;
                 reg.quadric = true;
                 reg.invLinear = o.invLinear;

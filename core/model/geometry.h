@@ -1,6 +1,7 @@
 #pragma once
 // Small geometric helpers that the renderers, the mesh code and the gizmos share: π, a frame
 // around a unit vector and a direction about one. GLM and the standard library only.
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include <algorithm>
@@ -34,6 +35,23 @@ inline glm::dvec3 around(const glm::dvec3 &a, double c, double phi)
     const double cosT = 1.0 - c;
     const double sinT = std::sqrt(std::max(0.0, c * (2.0 - c)));
     return cosT * a + sinT * (std::cos(phi) * e1 + std::sin(phi) * e2);
+}
+
+/// A unit vector perpendicular to unit `a`. Not core::orthonormalBasis on purpose: this one
+/// turns every shadow map about its axis and the light-sample spiral about `towards`, so any
+/// other perpendicular changes the GL shadow pixels (measured with Duff's frame: hard shadows
+/// 45 values by up to 44, soft ones up to 5.6k values by up to 32, of 200x150x4).
+inline glm::dvec3 anyPerpendicular(const glm::dvec3 &a)
+{
+    const glm::dvec3 helper = std::abs(a.y) < 0.9 ? glm::dvec3(0.0, 1.0, 0.0) : glm::dvec3(1.0, 0.0, 0.0);
+    return glm::normalize(glm::cross(helper, a));
+}
+
+/// v / |v|, or `fallback` when |v| is 0 or not finite.
+inline glm::dvec3 safeUnit(const glm::dvec3 &v, const glm::dvec3 &fallback)
+{
+    const double len = glm::length(v);
+    return len > 0.0 && std::isfinite(len) ? v / len : fallback;
 }
 
 }  // namespace core

@@ -20,7 +20,7 @@ Light makeDefaults(LightType type, Color intensity, Vec3 position, Vec3 directio
 
 const Light kBase;  // the contract's field defaults
 
-const std::array<LightTypeInfo, kLightTypeCount> kTable = {{
+const auto kTable = std::to_array<LightTypeInfo>({
     {LightType::Ambient, "ambient", "AMBIENT", 'A', 0u, GizmoKind::None,
      makeDefaults(LightType::Ambient, Color(0.2), kBase.position, kBase.direction, kBase.attenuation,
                   kBase.cutoffDeg, kBase.exponent)},
@@ -37,7 +37,8 @@ const std::array<LightTypeInfo, kLightTypeCount> kTable = {{
      GizmoKind::Cone,
      makeDefaults(LightType::Spot, kBase.intensity, Vec3(0.0, 3.0, 0.0), Vec3(0.0, -1.0, 0.0),
                   Vec3(1.0, 0.0, 0.1), 30.0, 8.0)},
-}};
+});
+static_assert(std::tuple_size_v<decltype(kTable)> == kLightTypeCount, "one row per LightType");
 
 }  // namespace
 

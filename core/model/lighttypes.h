@@ -46,11 +46,9 @@ struct LightTypeInfo
     Light defaults;
 };
 
-/// Number of light types (the rows of lightTypes(), in LightType order).
-inline constexpr std::size_t kLightTypeCount = 4;
-
-/// The table, one row per LightType in enum order (row i has type LightType(i)). Lights are
-/// summed per type in this order on the GPU (docs/variants.md).
+/// The table, one row per LightType in enum order (row i has type LightType(i)), kLightTypeCount
+/// rows (core/model/scene.h). Lights are summed per type in this order on the GPU
+/// (docs/variants.md).
 std::span<const LightTypeInfo, kLightTypeCount> lightTypes();
 const LightTypeInfo &lightTypeInfo(LightType type);
 /// The type whose name is `name`, if any.

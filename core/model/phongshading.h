@@ -36,6 +36,25 @@ struct MaterialT
     T alpha = T(0);
 };
 
+/// The shape of the light as seen from p (CONTRACT §4): the cone C of directions V averages over.
+enum class ConeKind {
+    None,    ///< no cone: an ambient light, or p inside or on a sphere light (d ≤ R: V = 1)
+    Sphere,  ///< a point or spot light of radius R ≥ 0 at distance d > R: half-angle asin(R/d)
+    Disc,    ///< a light at infinity of angular diameter θ ≥ 0: half-angle θ/2
+};
+
+/// The kind of cone a light of this type casts on a point outside it, from its type's fields
+/// (core::lightTypes()): a sphere light (kFieldRadius), a disc of directions
+/// (kFieldAngularDiameter) or none (ambient). The one place a type is given its shape.
+inline ConeKind coneKindOf(LightType type)
+{
+    if (usesField(type, kFieldRadius))
+        return ConeKind::Sphere;
+    if (usesField(type, kFieldAngularDiameter))
+        return ConeKind::Disc;
+    return ConeKind::None;
+}
+
 /// Light in the evaluation precision, with the values the equation needs precomputed
 /// (s = normalize(direction), cos(cutoff)).
 template<typename T>
@@ -61,7 +80,7 @@ struct LightT
     T radius = T(0);         ///< CONTRACT §4: R of a sphere light (kFieldRadius), else 0
     T discHalfAngle = T(0);  ///< θ/2 in radians of a disc of directions (kFieldAngularDiameter)
     T discSinHalf = T(0);    ///< sin(θ/2)
-    bool disc = false;       ///< a light at infinity whose cone is a disc of directions
+    ConeKind cone = ConeKind::Sphere;  ///< coneKindOf(type): the shape incidentLight gives C
 };
 
 /// `x^a` for a cosine x, with the contract's `0^0 = 1` for every power: x ≤ 0 or NaN → 0
@@ -185,13 +204,10 @@ T spotFactor(const LightT<T> &light, V3<T> l)
     return powCosine(oneMinusCos(-l, light.s), light.exponent);
 }
 
-/// The shape of the light as seen from p (CONTRACT §4): the cone C of directions V averages over.
-enum class ConeKind {
-    None,    ///< no cone: an ambient light, or p inside or on a sphere light (d ≤ R: V = 1)
-    Sphere,  ///< a point or spot light of radius R ≥ 0 at distance d > R: half-angle asin(R/d)
-    Disc,    ///< a light at infinity of angular diameter θ ≥ 0: half-angle θ/2
-};
-
+/// The light's cone of directions C seen from p (CONTRACT §4) and every operation on it that
+/// the shadow tracer and the path tracer ask (core/cpu/shadows.cpp, core/cpu/pathtracer.cpp)
+/// instead of knowing the light's shape: a new ConeKind is written here, and -Wswitch names
+/// each shape-dependent operation (sample and spiral are written for a circular C).
 template<typename T>
 struct LightCone
 {
@@ -200,17 +216,45 @@ struct LightCone
     T sinHalfAngle = T(0);   ///< Sphere: R/d; Disc: sin(θ/2)
     T radius = T(0);         ///< Sphere: R (the rays end on the sphere); Disc: 0
     T discHalfAngle = T(0);  ///< Disc: θ/2
-    T distance = T(0);       ///< Sphere: d, from p to the light's centre
+    T distance = T(0);       ///< d, from p to the light's centre (Disc: +inf)
+    V3<T> centre {T(0)};     ///< Sphere: the light's position
     /// The half-angle α of C: asin(R/d) for a sphere, θ/2 for a disc, 0 for none.
-    T halfAngle() const { return kind == ConeKind::Sphere ? std::asin(sinHalfAngle) : discHalfAngle; }
+    T halfAngle() const
+    {
+        switch (kind) {
+        case ConeKind::Sphere:
+            return std::asin(sinHalfAngle);
+        case ConeKind::Disc:
+        case ConeKind::None:
+            break;
+        }
+        return discHalfAngle;
+    }
     /// 1 − cos α without cancellation: sin²α / (1 + cos α) for a sphere, 2 sin²(α/2) for a disc.
     T oneMinusCosHalfAngle() const
     {
-        if (kind == ConeKind::Sphere)
+        switch (kind) {
+        case ConeKind::Sphere:
             return sinHalfAngle * sinHalfAngle /
                    (T(1) + std::sqrt(std::max(T(0), T(1) - sinHalfAngle * sinHalfAngle)));
+        case ConeKind::Disc:
+        case ConeKind::None:
+            break;
+        }
         const T s = std::sin(T(0.5) * discHalfAngle);
         return T(2) * s * s;
+    }
+    /// Whether C is exactly the circular cone of half-angle halfAngle() about the axis, so that
+    /// the shadow tracer may integrate over it in closed form; else it samples C (spiral).
+    bool circular() const
+    {
+        switch (kind) {
+        case ConeKind::None:
+        case ConeKind::Sphere:
+        case ConeKind::Disc:
+            return true;
+        }
+        return true;
     }
     /// A direction of C for (u, v) uniform in [0, 1)², uniform by solid angle: 1 − cos θ
     /// uniform in [0, 1 − cos α], azimuth 2πv about the axis (core::around).
@@ -218,15 +262,86 @@ struct LightCone
     {
         return V3<T>(around(glm::dvec3(axis), double(oneMinusCosHalfAngle() * u), 2.0 * kPi * double(v)));
     }
+    /// Point k of the N-point golden-angle spiral over C (r² = (k + ½)/N, φ = k·golden angle;
+    /// equal areas of the unit disc are equal solid angles, docs/shadows.md): `oneMinusCos` =
+    /// 1 − cos α and (e1, e2) a frame about the axis, both computed once per cone by the caller.
+    V3<T> spiral(int k, int count, T oneMinusCos, const V3<T> &e1, const V3<T> &e2) const
+    {
+        const T golden = T(kPi) * (T(3) - std::sqrt(T(5)));
+        const T r2 = (T(k) + T(0.5)) / T(count);
+        const T phi = golden * T(k);
+        const T omc = r2 * oneMinusCos;
+        const T ct = T(1) - omc;
+        const T st = std::sqrt(std::max(T(0), omc * (T(2) - omc)));
+        return glm::normalize(ct * axis + st * (std::cos(phi) * e1 + std::sin(phi) * e2));
+    }
     /// The length of the segment from p along the unit direction w of C to the light: the
     /// nearer intersection with a sphere light, +inf for a disc of directions.
     T reach(V3<T> w) const
     {
-        if (kind != ConeKind::Sphere)
+        switch (kind) {
+        case ConeKind::Sphere:
+            break;
+        case ConeKind::Disc:
+        case ConeKind::None:
             return std::numeric_limits<T>::infinity();
+        }
         const T ct = glm::dot(w, axis);
-        const T st2 = std::max(T(0), T(1) - ct * ct);
-        return std::max(T(0), distance * ct - std::sqrt(std::max(T(0), radius * radius - distance * distance * st2)));
+        const V3<T> perp = w - ct * axis;
+        const T st = std::sqrt(glm::dot(perp, perp));
+        const T under = std::max(T(0), (radius - distance * st) * (radius + distance * st));
+        return std::max(T(0), distance * ct - std::sqrt(under));
+    }
+    /// No segment from p into C is longer than this: d for a sphere (its nearer side), +inf.
+    T maxReach() const
+    {
+        switch (kind) {
+        case ConeKind::Sphere:
+            return distance;
+        case ConeKind::Disc:
+        case ConeKind::None:
+            break;
+        }
+        return std::numeric_limits<T>::infinity();
+    }
+    /// The plane (x − p)·axis = nearPlane() bounds the light: all of it lies at or beyond
+    /// (d − R for a sphere; +inf for a light at infinity).
+    T nearPlane() const
+    {
+        switch (kind) {
+        case ConeKind::Sphere:
+            return distance - radius;
+        case ConeKind::Disc:
+        case ConeKind::None:
+            break;
+        }
+        return std::numeric_limits<T>::infinity();
+    }
+    /// Whether the half-space sign·(n·x − offset) ≥ 0, which holds p, holds all of the light:
+    /// the sphere, or every direction of C (the angle of the axis to n at most π/2 − α).
+    bool withinHalfSpace(const V3<T> &p, const V3<T> &n, T offset, T sign) const
+    {
+        switch (kind) {
+        case ConeKind::Disc:
+            return std::acos(std::clamp(sign * glm::dot(n, axis), T(-1), T(1))) <= T(0.5 * kPi) - discHalfAngle;
+        case ConeKind::Sphere:
+        case ConeKind::None:
+            break;
+        }
+        const V3<T> c = p + distance * axis;
+        return sign * (glm::dot(n, c) - offset) >= radius;
+    }
+    /// Whether a body within the sphere (c, r) has no point in common with the light.
+    bool apartFrom(const V3<T> &c, T r) const
+    {
+        switch (kind) {
+        case ConeKind::Sphere:
+            return glm::length(centre - c) >= radius + r;
+        case ConeKind::Disc:
+        case ConeKind::None:
+            break;
+        }
+        return true;
     }
 };
 
@@ -265,20 +380,28 @@ IncidentLight<T> incidentLight(const LightT<T> &light, V3<T> p)
         e.l = safeNormalize(toLight);
         e.d = safeLength(toLight);
         e.fatt = attenuationFactor(light.attenuation, e.d);
+    } else {
+        e.l = -light.s;
+        e.d = std::numeric_limits<T>::infinity();
+    }
+    switch (light.cone) {
+    case ConeKind::Sphere:
         if (e.d > light.radius) {
             e.cone.kind = ConeKind::Sphere;
             e.cone.radius = light.radius;
             e.cone.distance = e.d;
+            e.cone.centre = light.position;
             e.cone.sinHalfAngle = light.radius > T(0) ? light.radius / e.d : T(0);
         }
-    } else {
-        e.l = -light.s;
-        e.d = std::numeric_limits<T>::infinity();
-        if (light.disc) {
-            e.cone.kind = ConeKind::Disc;
-            e.cone.discHalfAngle = light.discHalfAngle;
-            e.cone.sinHalfAngle = light.discSinHalf;
-        }
+        break;
+    case ConeKind::Disc:
+        e.cone.kind = ConeKind::Disc;
+        e.cone.discHalfAngle = light.discHalfAngle;
+        e.cone.sinHalfAngle = light.discSinHalf;
+        e.cone.distance = e.d;
+        break;
+    case ConeKind::None:
+        break;
     }
     e.cone.axis = e.l;
     e.fspot = spotFactor(light, e.l);
@@ -378,13 +501,19 @@ LightT<T> toEval(const Light &l)
     e.exponent = T(l.exponent);
     e.positional = usesField(l.type, kFieldPosition);
     e.ambient = !e.positional && !usesField(l.type, kFieldDirection);
-    if (usesField(l.type, kFieldRadius))
+    e.cone = coneKindOf(l.type);
+    switch (e.cone) {
+    case ConeKind::Sphere:
         e.radius = T(std::max(0.0, l.radius));
-    if (usesField(l.type, kFieldAngularDiameter)) {
+        break;
+    case ConeKind::Disc: {
         const double half = glm::radians(0.5 * std::clamp(l.angularDiameterDeg, 0.0, 90.0));
-        e.disc = true;
         e.discHalfAngle = T(half);
         e.discSinHalf = T(std::sin(half));
+        break;
+    }
+    case ConeKind::None:
+        break;
     }
     return e;
 }
@@ -398,6 +527,98 @@ std::vector<LightT<T>> enabledLights(const Scene &scene)
         if (l.enabled)
             out.push_back(toEval<T>(l));
     return out;
+}
+
+/// How the viewport's shadow maps look at a light whose cone is of this kind
+/// (core::planShadowMap, docs/shadows.md "The GL side"): from a point of the light
+/// (perspective or cube maps), along a direction of it (one orthographic map), or not at all.
+enum class ShadowProjection { None, FromPoint, AlongDirection };
+inline ShadowProjection shadowProjection(ConeKind kind)
+{
+    switch (kind) {
+    case ConeKind::Sphere:
+        return ShadowProjection::FromPoint;
+    case ConeKind::Disc:
+        return ShadowProjection::AlongDirection;
+    case ConeKind::None:
+        break;
+    }
+    return ShadowProjection::None;
+}
+
+/// The light's size as the viewport's soft shadows use it (shadowParamA.w of
+/// shaders/shadows.glsl, the GLSL cone functions of phongshading.glsl): R of a sphere light,
+/// tan(θ/2) of a disc of directions, 0 for a hard light.
+inline double shadowSize(const Light &light)
+{
+    switch (coneKindOf(light.type)) {
+    case ConeKind::Sphere:
+        return light.radius > 0.0 ? light.radius : 0.0;
+    case ConeKind::Disc:
+        return light.angularDiameterDeg > 0.0
+                   ? std::tan(0.5 * glm::radians(std::clamp(light.angularDiameterDeg, 0.0, 90.0)))
+                   : 0.0;
+    case ConeKind::None:
+        break;
+    }
+    return 0.0;
+}
+
+/// The point (or direction) the map of a finite light is rendered from (core::planShadowMap)
+/// for sample `sample` of `count` (sample < 0: the centre). Sphere lights: a point of the ball of radius R with
+/// density ∝ 1/√(1 − (r/R)²), whose shadow along every direction is uniform on a disc of
+/// radius R: along `towards` (unit) at r = R·√((k + ½)/N), φ = k·137.508°, lifted along it by
+/// z = R·√(1 − (k + ½)/N)·cos(π·u_k), u_k the radical inverse of k in base 2. Sun: the
+/// direction l_k within θ/2 of l, 1 − cos = (k + ½)/N · (1 − cos θ/2); returns the travel
+/// direction −l_k.
+inline glm::dvec3 lightSamplePoint(const Light &light, const glm::dvec3 &towards, int sample, int count)
+{
+    constexpr double kGoldenAngle = 2.399963229728653;  // π(3 − √5)
+    switch (coneKindOf(light.type)) {
+    case ConeKind::Sphere: {
+        if (sample < 0 || count <= 0 || !(light.radius > 0.0))
+            return light.position;
+        // Points in the light's ball with density ∝ 1/√(1 − (r/R)²): every chord through
+        // the ball at distance s from the centre integrates it to the same π, so the ball's
+        // shadow along ANY direction is uniform on a disc of radius R — what each receiver
+        // sees of the sphere (CONTRACT §4: the solid angle of its cone; the directions to a
+        // uniform disc through the centre, up to O((R/d)²)). A disc facing the casters, as
+        // before, is foreshortened by cos β for a receiver β off its axis: a smaller light
+        // seen from there, a biased penumbra. Built as the disc's golden-angle spiral
+        // (ρ² = (k + ½)/N, φ = k·137.5°: its projection along `towards` is exactly that
+        // spiral) lifted by z = √(1 − ρ²)·cos(π·u_k), the arcsine law of the density along
+        // the chord, u_k the base-2 radical inverse of k (stratified in z too).
+        const glm::dvec3 w = safeUnit(towards, glm::dvec3(0.0, -1.0, 0.0));
+        const glm::dvec3 u = anyPerpendicular(w);
+        const glm::dvec3 v = glm::cross(w, u);
+        const double rho2 = (double(sample) + 0.5) / double(count);
+        const double r = light.radius * std::sqrt(rho2);
+        const double phi = double(sample) * kGoldenAngle;
+        double radicalInverse = 0.0;
+        for (unsigned k = unsigned(sample), bit = 0; k != 0; k >>= 1, ++bit)
+            if (k & 1u)
+                radicalInverse += std::ldexp(1.0, -int(bit) - 1);
+        const double uk = radicalInverse + 0.5 / double(count);
+        const double z = light.radius * std::sqrt(std::max(0.0, 1.0 - rho2)) * std::cos(kPi * uk);
+        return light.position + r * (std::cos(phi) * u + std::sin(phi) * v) + z * w;
+    }
+    case ConeKind::Disc:
+    case ConeKind::None:
+        break;
+    }
+    const glm::dvec3 s = safeUnit(light.direction, glm::dvec3(0.0, -1.0, 0.0));
+    if (sample < 0 || count <= 0 || !(light.angularDiameterDeg > 0.0))
+        return s;
+    const glm::dvec3 l = -s;
+    const double half = 0.5 * glm::radians(std::clamp(light.angularDiameterDeg, 0.0, 90.0));
+    const double oneMinusCosHalf = 2.0 * std::sin(0.5 * half) * std::sin(0.5 * half);
+    const double oneMinusCos = (double(sample) + 0.5) / double(count) * oneMinusCosHalf;
+    const double cosT = 1.0 - oneMinusCos;
+    const double sinT = std::sqrt(std::max(0.0, oneMinusCos * (2.0 - oneMinusCos)));
+    const double phi = double(sample) * kGoldenAngle;
+    const glm::dvec3 u = anyPerpendicular(l);
+    const glm::dvec3 v = glm::cross(l, u);
+    return -(cosT * l + sinT * (std::cos(phi) * u + std::sin(phi) * v));
 }
 
 /// Final pixel value of CONTRACT §1: clamp to [0, 1], NaN → 0.

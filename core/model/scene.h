@@ -7,6 +7,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,6 +37,9 @@ struct Material
 };
 
 enum class LightType { Ambient, Point, Directional, Spot };
+/// Number of light types: the last enumerator + 1, beside the enum so that a new type is one
+/// line here (core::lightTypes() holds a row per type, docs/architecture.md).
+inline constexpr std::size_t kLightTypeCount = std::size_t(LightType::Spot) + 1;
 
 /// One light of the lecture. A single value type for all four kinds, so that the editor can
 /// change a light's type without losing its other fields; fields a type does not use are ignored.

@@ -13,74 +13,13 @@ namespace core {
 
 namespace {
 
-constexpr double kGoldenAngle = 2.399963229728653;  // π(3 − √5)
 using core::kPi;
 /// Widest half-angle one perspective map covers before a cube is cheaper and sharper.
 constexpr double kMaxConeHalfAngle = 60.0 * kPi / 180.0;
 /// Texels of margin around the fitted casters, so that the 4 × 4 filter never reads past them.
 constexpr double kMarginTexels = 3.0;
 
-/// A unit vector perpendicular to unit `a`. Not core::orthonormalBasis on purpose: this one
-/// turns every shadow map about its axis and the light-sample spiral about `towards`, so any
-/// other perpendicular changes the GL shadow pixels (measured with Duff's frame: hard shadows
-/// 45 values by up to 44, soft ones up to 5.6k values by up to 32, of 200x150x4).
-glm::dvec3 anyPerpendicular(const glm::dvec3 &a)
-{
-    const glm::dvec3 helper = std::abs(a.y) < 0.9 ? glm::dvec3(0.0, 1.0, 0.0) : glm::dvec3(1.0, 0.0, 0.0);
-    return glm::normalize(glm::cross(helper, a));
-}
-
-glm::dvec3 safeUnit(const glm::dvec3 &v, const glm::dvec3 &fallback)
-{
-    const double len = glm::length(v);
-    return len > 0.0 && std::isfinite(len) ? v / len : fallback;
-}
-
 }  // namespace
-
-glm::dvec3 lightSamplePoint(const core::Light &light, const glm::dvec3 &towards, int sample, int count)
-{
-    if (core::usesField(light.type, core::kFieldPosition)) {
-        if (sample < 0 || count <= 0 || !(light.radius > 0.0))
-            return light.position;
-        // Points in the light's ball with density ∝ 1/√(1 − (r/R)²): every chord through
-        // the ball at distance s from the centre integrates it to the same π, so the ball's
-        // shadow along ANY direction is uniform on a disc of radius R — what each receiver
-        // sees of the sphere (CONTRACT §4: the solid angle of its cone; the directions to a
-        // uniform disc through the centre, up to O((R/d)²)). A disc facing the casters, as
-        // before, is foreshortened by cos β for a receiver β off its axis: a smaller light
-        // seen from there, a biased penumbra. Built as the disc's golden-angle spiral
-        // (ρ² = (k + ½)/N, φ = k·137.5°: its projection along `towards` is exactly that
-        // spiral) lifted by z = √(1 − ρ²)·cos(π·u_k), the arcsine law of the density along
-        // the chord, u_k the base-2 radical inverse of k (stratified in z too).
-        const glm::dvec3 w = safeUnit(towards, glm::dvec3(0.0, -1.0, 0.0));
-        const glm::dvec3 u = anyPerpendicular(w);
-        const glm::dvec3 v = glm::cross(w, u);
-        const double rho2 = (double(sample) + 0.5) / double(count);
-        const double r = light.radius * std::sqrt(rho2);
-        const double phi = double(sample) * kGoldenAngle;
-        double radicalInverse = 0.0;
-        for (unsigned k = unsigned(sample), bit = 0; k != 0; k >>= 1, ++bit)
-            if (k & 1u)
-                radicalInverse += std::ldexp(1.0, -int(bit) - 1);
-        const double uk = radicalInverse + 0.5 / double(count);
-        const double z = light.radius * std::sqrt(std::max(0.0, 1.0 - rho2)) * std::cos(kPi * uk);
-        return light.position + r * (std::cos(phi) * u + std::sin(phi) * v) + z * w;
-    }
-    const glm::dvec3 s = safeUnit(light.direction, glm::dvec3(0.0, -1.0, 0.0));
-    if (sample < 0 || count <= 0 || !(light.angularDiameterDeg > 0.0))
-        return s;
-    const glm::dvec3 l = -s;
-    const double half = 0.5 * glm::radians(std::clamp(light.angularDiameterDeg, 0.0, 90.0));
-    const double oneMinusCosHalf = 2.0 * std::sin(0.5 * half) * std::sin(0.5 * half);
-    const double oneMinusCos = (double(sample) + 0.5) / double(count) * oneMinusCosHalf;
-    const double cosT = 1.0 - oneMinusCos;
-    const double sinT = std::sqrt(std::max(0.0, oneMinusCos * (2.0 - oneMinusCos)));
-    const double phi = double(sample) * kGoldenAngle;
-    const glm::dvec3 u = anyPerpendicular(l);
-    const glm::dvec3 v = glm::cross(l, u);
-    return -(cosT * l + sinT * (std::cos(phi) * u + std::sin(phi) * v));
-}
 
 ShadowMapPlan planShadowMap(const core::Light &light, const std::vector<int> &casters,
                             const std::vector<core::BoundingSphere> &spheres, int mapSize, int sample,
@@ -97,8 +36,11 @@ ShadowMapPlan planShadowMap(const core::Light &light, const std::vector<int> &ca
         centroid += spheres[size_t(c)].centre;
     centroid /= double(casters.size());
 
-    if (!core::usesField(light.type, core::kFieldPosition)) {
-        // Directional: orthographic, looking along s_k, square around the casters' spheres.
+    const ShadowProjection looks = shadowProjection(coneKindOf(light.type));
+    if (looks == ShadowProjection::None)
+        return plan;
+    if (looks == ShadowProjection::AlongDirection) {
+        // A light at infinity: orthographic, looking along s_k, square around the casters' spheres.
         const glm::dvec3 s = lightSamplePoint(light, {}, sample, count);
         const glm::dvec3 up = anyPerpendicular(s);
         const glm::dmat4 view = glm::lookAt(centroid - s, centroid, up);
@@ -120,8 +62,7 @@ ShadowMapPlan planShadowMap(const core::Light &light, const std::vector<int> &ca
         plan.texel = 2.0 * half / texels;
         plan.reach = radial / half;
         plan.mapTexels = mapSize;
-        const double tanHalf = std::tan(0.5 * glm::radians(std::clamp(light.angularDiameterDeg, 0.0, 90.0)));
-        plan.size = light.angularDiameterDeg > 0.0 ? tanHalf : 0.0;
+        plan.size = shadowSize(light);
         plan.nearMetric = nearMetric;
         // dot(p, s) of the casters spans [nearMetric, nearMetric + zMax − zMin].
         plan.depthOffset = nearMetric - depthPad;
@@ -133,7 +74,7 @@ ShadowMapPlan planShadowMap(const core::Light &light, const std::vector<int> &ca
     const glm::dvec3 towards = safeUnit(centroid - light.position, glm::dvec3(0.0, -1.0, 0.0));
     const glm::dvec3 eye = lightSamplePoint(light, towards, sample, count);
     plan.origin = eye;
-    plan.size = light.radius > 0.0 ? light.radius : 0.0;
+    plan.size = shadowSize(light);
     double nearest = std::numeric_limits<double>::infinity(), farthest = 0.0;
     bool inside = false;
     glm::dvec3 axisSum(0.0);

@@ -10,6 +10,7 @@
 // shadow along every direction is uniform on a disc of radius R; a sun: directions within
 // θ/2 of l), golden-angle spiral, equal areas.
 #include "core/model/meshset.h"
+#include "core/model/phongshading.h"
 #include "core/model/scene.h"
 #include "core/model/shadowcasters.h"
 #include "core/view/windowrect.h"
@@ -47,18 +48,11 @@ struct ShadowMapPlan
     std::vector<int> casters;  ///< object indices drawn into the maps
 };
 
-/// The point (or direction) the map of a finite light is rendered from for sample `sample`
-/// of `count` (sample < 0: the centre). Sphere lights: a point of the ball of radius R with
-/// density ∝ 1/√(1 − (r/R)²), whose shadow along every direction is uniform on a disc of
-/// radius R: along `towards` (unit) at r = R·√((k + ½)/N), φ = k·137.508°, lifted along it by
-/// z = R·√(1 − (k + ½)/N)·cos(π·u_k), u_k the radical inverse of k in base 2. Sun: the
-/// direction l_k within θ/2 of l, 1 − cos = (k + ½)/N · (1 − cos θ/2); returns the travel
-/// direction −l_k.
-glm::dvec3 lightSamplePoint(const core::Light &light, const glm::dvec3 &towards, int sample, int count);
-
 /// The plan of one light's maps: `casters` as core::shadowCasters, `spheres` the objects'
 /// world bounding spheres (index = object), `mapSize` texels a side. kind None when there is
-/// nothing to draw. `sample`/`count` as lightSamplePoint (hard lights ignore them).
+/// nothing to draw. `sample`/`count` as core::lightSamplePoint (phongshading.h; hard lights
+/// ignore them). The light's shape reaches the plan only through its cone (coneKindOf,
+/// shadowProjection, shadowSize, lightSamplePoint).
 ShadowMapPlan planShadowMap(const core::Light &light, const std::vector<int> &casters,
                             const std::vector<core::BoundingSphere> &spheres, int mapSize, int sample,
                             int count);

@@ -122,3 +122,35 @@ TEST(ShaderNames, textureLookupHasOneNameOnBothSides)
     }
     EXPECT_NE(withoutSpaces(frag).find("vec2(uv.x,1.0-uv.y)"), std::string::npos);
 }
+
+TEST(ShaderNames, theShadowCodeAsksTheLightConeAndNamesNoShape)
+{
+    // The light's cone C (CONTRACT §4) has one home per language: core::LightCone, coneKindOf,
+    // shadowProjection, shadowSize and lightSamplePoint in phongshading.h; withinLight,
+    // coneSinHalfAngle and coneCutBy in phongshading.glsl. The shadow tracer, the shadow plan
+    // and shadows.glsl ask them, so a light of a new shape does not touch those three files.
+    for (const char *name : {"coneKindOf", "shadowProjection", "shadowSize", "lightSamplePoint"})
+        EXPECT_TRUE(definesFunction(kCpp, name)) << name << " missing in phongshading.h";
+    const std::string cpp = withoutSpaces(kCpp);
+    for (const char *op : {"Treach(", "TmaxReach()", "TnearPlane()", "boolwithinHalfSpace(", "boolapartFrom(",
+                           "boolcircular()", "V3<T>spiral(", "TsinHalfAngle="})
+        EXPECT_NE(cpp.find(op), std::string::npos) << op << " missing in core::LightCone";
+    for (const char *name : {"withinLight", "coneSinHalfAngle", "coneCutBy"})
+        EXPECT_TRUE(definesFunction(kGlsl, name)) << name << " missing in phongshading.glsl";
+
+    const std::string tracer = readSource("core/cpu/shadows.cpp");
+    const std::string plan = readSource("core/view/shadowplan.cpp");
+    const std::string shadowsGlsl = withoutSpaces(readSource("shaders/shadows.glsl"));
+    ASSERT_FALSE(tracer.empty());
+    ASSERT_FALSE(plan.empty());
+    for (const std::string *source : {&tracer, &plan})
+        for (const char *shape : {"ConeKind::Sphere", "ConeKind::Disc", "LightType::", "kFieldPosition",
+                                  "kFieldRadius", "kFieldAngularDiameter", "light.radius",
+                                  "angularDiameterDeg", "directional"})
+            EXPECT_EQ(source->find(shape), std::string::npos)
+                << shape << (source == &tracer ? " in core/cpu/shadows.cpp" : " in core/view/shadowplan.cpp");
+    for (const char *call : {"withinLight(", "coneSinHalfAngle(", "coneCutBy("})
+        EXPECT_NE(shadowsGlsl.find(call), std::string::npos) << call << " not called by shadows.glsl";
+    for (const char *shape : {"sqrt(1.0+size*size)", "sqrt(1.0+sub*sub)", "d<=size", "size/d"})
+        EXPECT_EQ(shadowsGlsl.find(shape), std::string::npos) << shape << " in shadows.glsl";
+}
