@@ -6,6 +6,7 @@
 #include "core/io/sceneio.h"
 #include "core/model/lighttypes.h"
 #include "core/model/validation.h"
+#include "support/gltestsupport.h"
 #include "ui/editing/document.h"
 #include "ui/editing/userwords.h"
 #include "ui/editorpanels.h"
@@ -25,7 +26,6 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
-#include <QDeadlineTimer>
 #include <QDoubleSpinBox>
 #include <QGroupBox>
 #include <QPushButton>
@@ -56,10 +56,7 @@ protected:
     void SetUp() override
     {
         window.resize(1400, 900);
-        window.show();
-        const QDeadlineTimer deadline(20000);
-        while (!window.viewport()->glInitializeAttempted() && !deadline.hasExpired())
-            QApplication::processEvents(QEventLoop::AllEvents, 50);
+        gltest::showAndWaitForGl(window, *window.viewport());
         ASSERT_TRUE(window.viewport()->glReady()) << window.viewport()->glError().toStdString();
         // The laws below are shown on the bare ball (core::ballScene): no floor in the counts.
         window.document()->setScene(core::ballScene(), {});

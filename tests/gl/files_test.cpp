@@ -157,10 +157,7 @@ protected:
     static void showAndWaitForGl(ui::MainWindow &window)
     {
         window.resize(window.sizeHint());
-        window.show();
-        const QDeadlineTimer deadline(20000);
-        while (!window.viewport()->glInitializeAttempted() && !deadline.hasExpired())
-            QApplication::processEvents(QEventLoop::AllEvents, 50);
+        gltest::showAndWaitForGl(window, *window.viewport());
         ASSERT_TRUE(window.viewport()->glReady()) << window.viewport()->glError().toStdString();
     }
 

@@ -4,6 +4,7 @@
 // View → Reset Layout brings the default back. Runs in a real window under Xvfb; ctest runs
 // it twice, on the suite's 1920x1080 screen and on its own 1366x768 Xvfb (layout-1366x768),
 // where PHONG_EXPECT_SCREEN says which screen the test must find.
+#include "support/gltestsupport.h"
 #include "ui/editing/settings.h"
 #include "ui/editorpanels.h"
 #include "ui/mainwindow.h"
@@ -54,10 +55,7 @@ QRect globalRect(const QWidget *w)
 // Shown as phong-editor shows it (no resize: the window fits itself), GL ready.
 void showAsTheEditorDoes(ui::MainWindow &window)
 {
-    window.show();
-    const QDeadlineTimer deadline(20000);
-    while (!window.viewport()->glInitializeAttempted() && !deadline.hasExpired())
-        QApplication::processEvents(QEventLoop::AllEvents, 50);
+    gltest::showAndWaitForGl(window, *window.viewport());
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
     settle();
 }

@@ -8,7 +8,6 @@
 #include "ui/widgets/viewport.h"
 
 #include <QApplication>
-#include <QDeadlineTimer>
 #include <QDir>
 #include <QFile>
 #include <QMouseEvent>
@@ -83,11 +82,8 @@ TEST(MainWindow, shownViewportRendersTheDocumentThroughTheExportPath)
 {
     ui::MainWindow window;
     window.resize(window.sizeHint());
-    window.show();
     ui::Viewport *viewport = window.viewport();
-    const QDeadlineTimer deadline(20000);
-    while (!viewport->glInitializeAttempted() && !deadline.hasExpired())
-        QApplication::processEvents(QEventLoop::AllEvents, 50);
+    gltest::showAndWaitForGl(window, *viewport);
     ASSERT_TRUE(viewport->glReady()) << viewport->glError().toStdString();
     EXPECT_FALSE(viewport->glRendererName().isEmpty());
     EXPECT_EQ(viewport->size(), QSize(800, 600));  // the default size phong-render uses

@@ -18,7 +18,6 @@
 
 #include <QApplication>
 #include <QComboBox>
-#include <QDeadlineTimer>
 #include <QLabel>
 #include <QMouseEvent>
 #include <QTest>
@@ -35,10 +34,7 @@ protected:
     void SetUp() override
     {
         window.resize(1366, 768);
-        window.show();
-        const QDeadlineTimer deadline(20000);
-        while (!window.viewport()->glInitializeAttempted() && !deadline.hasExpired())
-            QApplication::processEvents(QEventLoop::AllEvents, 50);
+        gltest::showAndWaitForGl(window, *window.viewport());
         ASSERT_TRUE(window.viewport()->glReady()) << window.viewport()->glError().toStdString();
         QApplication::setActiveWindow(&window);
         panels = window.findChild<ui::EditorPanels *>();

@@ -2,6 +2,7 @@
 // inputs_test): the live equation panel, the Help menu, the colour entry and the status bar's
 // words. Needs a display (Xvfb) for the window and its GL viewport.
 #include "core/io/modelimport.h"
+#include "support/gltestsupport.h"
 #include "ui/editing/document.h"
 #include "ui/helpmenu.h"
 #include "ui/mainwindow.h"
@@ -40,10 +41,7 @@ class NewUser : public ::testing::Test
 protected:
     void SetUp() override
     {
-        m_window.show();
-        const QDeadlineTimer deadline(20000);
-        while (!m_window.viewport()->glInitializeAttempted() && !deadline.hasExpired())
-            QApplication::processEvents(QEventLoop::AllEvents, 50);
+        gltest::showAndWaitForGl(m_window, *m_window.viewport());
         ASSERT_TRUE(m_window.viewport()->glReady()) << m_window.viewport()->glError().toStdString();
         ASSERT_TRUE(QTest::qWaitForWindowExposed(&m_window));
         QApplication::processEvents();

@@ -2,6 +2,7 @@
 // the picture for four-up and A/B, the term exposure, A/B against the user's presets, click to
 // select, new lights placed in view and named uniquely, Frame Selected, and the
 // normalise-and-frame step of model import. Needs a display (Xvfb).
+#include "support/gltestsupport.h"
 #include "ui/editing/document.h"
 #include "ui/editing/importplacement.h"
 #include "ui/editing/modelloader.h"
@@ -44,10 +45,7 @@ protected:
         ui::editorSettings()->clear();
         QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).removeRecursively();
         m_window = std::make_unique<ui::MainWindow>();
-        m_window->show();
-        const QDeadlineTimer deadline(20000);
-        while (!viewport()->glInitializeAttempted() && !deadline.hasExpired())
-            QApplication::processEvents(QEventLoop::AllEvents, 50);
+        gltest::showAndWaitForGl(*m_window, *viewport());
         ASSERT_TRUE(viewport()->glReady()) << viewport()->glError().toStdString();
         ASSERT_TRUE(QTest::qWaitForWindowExposed(m_window.get()));
         // The laws below are shown on the bare ball (core::ballScene): its key light is off view.

@@ -16,7 +16,6 @@
 
 #include <QAction>
 #include <QApplication>
-#include <QDeadlineTimer>
 #include <QElapsedTimer>
 #include <QTableWidget>
 #include <QTest>
@@ -38,13 +37,6 @@ core::Scene gizmoScene()
     core::Scene s = core::ballScene();
     s.lights[1].position = core::Vec3(1.2, 0.9, 1.5);
     return s;
-}
-
-void waitForGl(ui::Viewport &viewport)
-{
-    const QDeadlineTimer deadline(20000);
-    while (!viewport.glInitializeAttempted() && !deadline.hasExpired())
-        QApplication::processEvents(QEventLoop::AllEvents, 20);
 }
 
 void spin(int ms)
@@ -420,8 +412,7 @@ TEST(ViewportShown, stillSceneSchedulesNoRepaintsAndAnEditSchedulesOne)
     document.setScene(core::ballScene(), {});  // the laws below are shown on the bare ball
     ui::Viewport viewport(&document);
     viewport.resize(320, 240);
-    viewport.show();
-    waitForGl(viewport);
+    gltest::showAndWaitForGl(viewport, viewport);
     ASSERT_TRUE(viewport.glReady()) << viewport.glError().toStdString();
     spin(300);  // first expose and paint
     ASSERT_GT(viewport.paintCount(), 0);
@@ -468,8 +459,7 @@ TEST(ViewportShown, aStillViewWithASoftShadowConvergesOverFramesAndThenRepaintsN
     document.setScene(scene);
     ui::Viewport viewport(&document);
     viewport.resize(320, 240);
-    viewport.show();
-    waitForGl(viewport);
+    gltest::showAndWaitForGl(viewport, viewport);
     ASSERT_TRUE(viewport.glReady()) << viewport.glError().toStdString();
     QElapsedTimer t;
     t.start();
@@ -497,8 +487,7 @@ TEST(ViewportShown, fpsReadoutCountsRealFrameIntervalsNotDrawTime)
     document.setScene(core::ballScene(), {});  // the laws below are shown on the bare ball
     ui::Viewport viewport(&document);
     viewport.resize(160, 120);
-    viewport.show();
-    waitForGl(viewport);
+    gltest::showAndWaitForGl(viewport, viewport);
     ASSERT_TRUE(viewport.glReady()) << viewport.glError().toStdString();
     spin(300);
     // Twelve edits 80 ms apart: twelve frames, each interval about 80 ms however cheap the draw.
@@ -523,8 +512,7 @@ TEST(ViewportShown, shownFrameHasTheGizmoAndTheExportOfTheSameViewDoesNot)
     document.setScene(gizmoScene());
     ui::Viewport viewport(&document);
     viewport.resize(320, 240);
-    viewport.show();
-    waitForGl(viewport);
+    gltest::showAndWaitForGl(viewport, viewport);
     ASSERT_TRUE(viewport.glReady()) << viewport.glError().toStdString();
     const QImage frame = viewport.grabFramebuffer();
     const ui::Outcome<core::Image> rendered = viewport.renderToImage(viewport.width(), viewport.height(), 1);

@@ -70,6 +70,14 @@ void RendererTest::TearDown()
     g_context->doneCurrent();
 }
 
+void showAndWaitForGl(QWidget &window, ui::Viewport &viewport)
+{
+    window.show();
+    const QDeadlineTimer deadline(20000);
+    while (!viewport.glInitializeAttempted() && !deadline.hasExpired())
+        QApplication::processEvents(QEventLoop::AllEvents, 50);
+}
+
 void settle(ui::Viewport &view)
 {
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&view, 20000));

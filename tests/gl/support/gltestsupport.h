@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 class QOffscreenSurface;
+class QWidget;
 namespace ui {
 class Viewport;
 }
@@ -42,6 +43,11 @@ protected:
     void TearDown() override;
     ui::GlRenderer m_renderer;
 };
+
+/// Shows `window` and waits (at most 20 s) until `viewport`, in it or the window itself, has
+/// tried to initialise GL (ui::Viewport::glInitializeAttempted). Asserts nothing: the caller
+/// asserts glReady() where it needs GL.
+void showAndWaitForGl(QWidget &window, ui::Viewport &viewport);
 
 /// Waits (bounded) until `view`, shown, is still: GL up, no compile pending, the baked programs
 /// in use or the progressive passes all in, and no frame drawn for 300 ms after that. A
