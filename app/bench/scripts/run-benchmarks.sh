@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # run-benchmarks.sh BUILD_DIR — the frame-time benchmarks of docs/performance.md, the first step
 # of `make bench`, all under one X server (Xvfb when there is no DISPLAY), offscreen, 800x600.
-# Sections: 1 glmark2 shading=phong against `phong-bench frame` on the matched cat (wall, and CPU
-# time per frame with single-threaded llvmpipe); 2 specialised variant against the uber shader;
-# 3 1, 4 and 16 lights against glmark2 num-lights=N; 4 compile time of a new variant; 5 the CPU
-# renderer at 1, 4, 16 lights; 6 editor start-up and peak RSS; 7 the editor's real frame
-# (phong-bench interact: α drag, orbit, light move and undo, widget and native); 8 instructions per frame
-# (frame-instructions.py, valgrind). Prints each section's rounds, medians and ratios.
+# Sections: 1 glmark2 shading=phong against `phong-bench frame` on the matched cat (wall; CPU per
+# frame, llvmpipe on one thread); 2 specialised variant against the uber shader; 3 1, 4 and 16
+# lights against glmark2 num-lights=N; 4 compile time of a new variant; 5 the CPU renderer at 1,
+# 4, 16 lights; 6 editor start-up and peak RSS; 7 the editor's real frame (phong-bench interact:
+# α drag, orbit, light move, undo; widget, native, and native at full size while moving); 8
+# instructions per frame (frame-instructions.py, valgrind). Prints rounds, medians and ratios.
 # Environment: ROUNDS (5), FRAMES (300), GLMARK2_DURATION (4), LIGHT_ROUNDS (5), IROUNDS (3),
 # ISECONDS (4), SKIP_CPU_TIME=1, SECTIONS ("1 2 3 4 5 6 7 8").
 set -euo pipefail
@@ -257,18 +257,21 @@ if want 7; then
 IROUNDS=${IROUNDS:-3}
 ISECONDS=${ISECONDS:-4}
 echo "== 7. the editor's real frame: phong-bench interact --maximized (1920x1080), $IROUNDS rounds," \
-     "widget and native interleaved (order flips each round), median of the rounds' medians"
+     "widget, native and native-full (--reduced-while-moving off) interleaved (order flips each" \
+     "round), median of the rounds' medians"
 IOUT="/tmp/phong-bench-interact.$$"
 : > "$IOUT"
 for scene in :default "$HERE/../configs/interact-soft-spot.json" "$HERE/../configs/interact-lights16.json"; do
     gestures=both
     [[ $scene == *soft-spot* ]] && gestures=all
     for ((r = 1; r <= IROUNDS; ++r)); do
-        hosts=(widget native)
-        ((r % 2 == 0)) && hosts=(native widget)
+        hosts=(widget native native-full)
+        ((r % 2 == 0)) && hosts=(native-full native widget)
         for h in "${hosts[@]}"; do
-            line=$("$BENCH" interact "$scene" --maximized --viewport "$h" --seconds "$ISECONDS" --gesture "$gestures" \
-                   2>/dev/null || true)
+            reduced=on
+            [[ $h == native-full ]] && reduced=off
+            line=$("$BENCH" interact "$scene" --maximized --viewport "${h%-full}" --reduced-while-moving "$reduced" \
+                   --seconds "$ISECONDS" --gesture "$gestures" 2>/dev/null || true)
             echo "$(basename "$scene") $h $line" >> "$IOUT"
         done
     done
@@ -287,15 +290,15 @@ for line in open(sys.argv[1]):
             rows.setdefault((scene, gesture, host), []).append(run[gesture])
     if 'undo' in run:
         undo.setdefault((scene, host), []).append(run['undo'])
-print(f"{'scene':<24} {'gesture':<6} {'viewport':<7} {'interval median':>15} {'p95':>7} {'latency median':>14} {'p95':>7}"
+print(f"{'scene':<24} {'gesture':<6} {'viewport':<11} {'interval median':>15} {'p95':>7} {'latency median':>14} {'p95':>7}"
       f" {'CPU/frame':>10}  runs")
 for (scene, gesture, host), runs in sorted(rows.items()):
     m = lambda k: statistics.median(g[k] for g in runs if g[k] is not None)
-    print(f"{scene:<24} {gesture:<6} {host:<7} {m('interval_ms_median'):>12.1f} ms {m('interval_ms_p95'):>7.1f}"
+    print(f"{scene:<24} {gesture:<6} {host:<11} {m('interval_ms_median'):>12.1f} ms {m('interval_ms_p95'):>7.1f}"
           f" {m('latency_ms_median'):>11.1f} ms {m('latency_ms_p95'):>7.1f} {m('cpu_ms_per_frame'):>7.1f} ms  {len(runs)}")
 for (scene, host), runs in sorted(undo.items()):
     m = lambda k: statistics.median(u[k] for u in runs if u[k] is not None)
-    print(f"{scene:<24} undo   {host:<7} key to swap median {m('latency_ms_median'):.1f} ms, p95 {m('latency_ms_p95'):.1f},"
+    print(f"{scene:<24} undo   {host:<11} key to swap median {m('latency_ms_median'):.1f} ms, p95 {m('latency_ms_p95'):.1f},"
           f" CPU {m('cpu_ms_per_undo'):.1f} ms  {len(runs)}")
 PY
 rm -f "$IOUT"
