@@ -326,12 +326,11 @@ core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int h
             return drawn;
         });
     }
-    else if (options.sceneDivisor > 1) {  // an export is always at its full resolution
+    else {
         RenderOptions full = options;
-        full.sceneDivisor = 1;
+        full.sceneDivisor = 1;  // an export is always at its full resolution
         ok = render(scene, width, height, full);
-    } else
-        ok = render(scene, width, height, options);
+    }
     QOpenGLFramebufferObject *source = m_targets.render.get();
     if (ok && m_targets.resolve) {
         QOpenGLFramebufferObject::blitFramebuffer(m_targets.resolve.get(), m_targets.render.get(),
