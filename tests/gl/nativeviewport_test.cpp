@@ -15,6 +15,7 @@
 #include <QFile>
 #include <QLabel>
 #include <QMenu>
+#include <QScreen>
 #include <QStatusBar>
 #include <QTest>
 #include <QUndoStack>
@@ -108,6 +109,51 @@ TEST(NativeViewport, drawsTheSamePictureAsTheWidgetHostForTheSameScene)
             differing += a.pixel(x, y) != b.pixel(x, y) ? 1 : 0;
     EXPECT_LE(maxChannelDifference(a, b), 1);
     EXPECT_LE(differing, a.width() * a.height() / 1000) << differing << " pixels differ";
+}
+
+/// On a software rasteriser the native host draws straight into the window's back buffer
+/// (QOpenGLWindow::NoPartialUpdate) and an expose draws nothing: the swap shows the kept back
+/// buffer again. Read off the X server, the live window's pixels after a window covered it
+/// and went away are the frame's, and no frame was drawn for it.
+TEST(NativeViewport, anExposeShowsTheLastFrameAgainInTheLiveWindowWithoutDrawingIt)
+{
+    if (ui::softwareOpenGlRenderer().isEmpty())
+        GTEST_SKIP() << "a hardware driver: the host keeps its frame in a framebuffer object";
+    ShownView native(ui::ViewportHost::Native);
+    ASSERT_NO_FATAL_FAILURE(gltest::settle(native.view));
+    QPointF at;
+    QWindow *window = native.view.inputWindow(QPointF(10, 10), at);
+    ASSERT_NE(window, nullptr);
+    QScreen *screen = window->screen();
+    ASSERT_NE(screen, nullptr);
+    const auto live = [&] {
+        return screen->grabWindow(window->winId()).toImage().convertToFormat(QImage::Format_RGB32);
+    };
+    const QImage before = live();
+    ASSERT_EQ(before.size(), QSize(320, 240));
+    const QRgb lit = before.pixel(130, 140);  // the red sphere, as in the test above
+    ASSERT_GT(qRed(lit), 2 * qGreen(lit) + 20) << "the live window shows the frame";
+    const int paints = native.view.paintCount();
+    int swaps = 0;
+    QObject::connect(&native.view, &ui::Viewport::frameSwapped, [&swaps] { ++swaps; });
+
+    QWidget cover;  // a top-level window over the view, then gone: the view is exposed
+    cover.setWindowFlags(Qt::FramelessWindowHint);
+    cover.setGeometry(QRect(native.view.mapToGlobal(QPoint(0, 0)), QSize(320, 240)));
+    cover.setStyleSheet(QStringLiteral("background: #00ff00"));
+    cover.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&cover));
+    QTest::qWait(100);
+    cover.hide();
+    const QDeadlineTimer deadline(5000);
+    while (swaps == 0 && !deadline.hasExpired())
+        QTest::qWait(20);
+    QTest::qWait(100);
+    EXPECT_GT(swaps, 0) << "the expose was answered with a swap";
+    EXPECT_EQ(native.view.paintCount(), paints) << "and with no frame drawn";
+    const QImage after = live();
+    ASSERT_EQ(after.size(), before.size());
+    EXPECT_EQ(maxChannelDifference(before, after), 0) << "the live window shows the same frame again";
 }
 
 TEST(NativeViewport, anOrbitDragTurnsTheCameraExactlyAsInTheWidgetHost)

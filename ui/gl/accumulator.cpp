@@ -125,10 +125,15 @@ bool Accumulator::addProgressivePasses(const core::Scene &scene, int width, int 
         acc.weight = 1.0f;
         QElapsedTimer timer;
         timer.start();
+        // The budget counts finished passes: the driver may only queue a pass's commands (a
+        // software rasteriser draws them later), and a frame that queued many would hold the
+        // next input back for all of them.
         do {
             acc.sample = p.passes;
             ok = pass(acc);
             ++p.passes;
+            if (ok && p.passes < p.total)
+                gl->glFinish();
         } while (ok && p.passes < p.total && double(timer.nsecsElapsed()) / 1e6 < kProgressiveBudgetMs);
         gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(previousFbo));
         if (!ok) {

@@ -9,6 +9,9 @@ QSurfaceFormat glSurfaceFormat()
     f.setVersion(3, 3);
     f.setProfile(QSurfaceFormat::CoreProfile);
     f.setDepthBufferSize(24);
+    // Depth and stencil as the framebuffer objects' (CombinedDepthStencil): a depth blit from
+    // one into the native viewport's window needs the same depth format.
+    f.setStencilBufferSize(8);
     f.setSamples(0);
     return f;
 }

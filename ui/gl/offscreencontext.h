@@ -12,7 +12,8 @@
 
 namespace ui {
 
-/// OpenGL 3.3 core, 24-bit depth, no multisampling (exports multisample in their own FBO).
+/// OpenGL 3.3 core, 24-bit depth, 8-bit stencil, no multisampling (exports multisample in
+/// their own FBO).
 QSurfaceFormat glSurfaceFormat();
 
 /// An OpenGL 3.3 core context on an offscreen surface. Needs a QGuiApplication and the GUI

@@ -171,10 +171,17 @@ private:
 class NativeSurface final : public QOpenGLWindow, public ViewSurface
 {
 public:
-    // PartialUpdateBlit: the frame is kept in a framebuffer object and blitted to the window,
-    // so an expose alone (a label window moving over the view as the camera turns) costs a
-    // blit, not a frame: Viewport::paintGl draws nothing when nothing changed.
-    explicit NativeSurface(Viewport *view) : QOpenGLWindow(QOpenGLWindow::PartialUpdateBlit), m_view(view)
+    // An expose alone (a label window moving over the view as the camera turns) must show the
+    // last frame again without drawing it: Viewport::paintGl draws nothing when nothing changed.
+    // On a software rasteriser the frame is drawn straight into the window's back buffer,
+    // which Mesa's software swap copies to the window and keeps, so swapping it again shows
+    // the same frame (NoPartialUpdate). That saves a full-size copy per frame, a quarter of
+    // the moving frame's cost (docs/performance.md). Other drivers may discard the back buffer
+    // at a swap, so there the frame is kept in a framebuffer object and blitted to the window
+    // (PartialUpdateBlit).
+    explicit NativeSurface(Viewport *view) :
+        QOpenGLWindow(keepsBackBuffer() ? QOpenGLWindow::NoPartialUpdate : QOpenGLWindow::PartialUpdateBlit),
+        m_view(view)
     {
         setFormat(Viewport::requestedFormat());
         m_container = QWidget::createWindowContainer(this, view);  // owns this window
@@ -199,6 +206,8 @@ protected:
     void keyPressEvent(QKeyEvent *e) override { forwardInput(m_view, e); }  // it may have the focus
 
 private:
+    static bool keepsBackBuffer() { return !softwareOpenGlRenderer().isEmpty(); }
+
     Viewport *m_view;
     QWidget *m_container = nullptr;
 };
@@ -612,8 +621,10 @@ void Viewport::paintGl()
         m_glError = m_renderer.lastError();
     // glFinish so the figure is the frame's cost, not the time to queue commands.
     m_surface->glContext()->functions()->glFinish();
-    if (m_renderer.progressivePending())
-        requestFrame();  // the still view's next passes; none once they are all in
+    // The still view's next passes; none once they are all in, and none after a moving frame
+    // (the passes it left pending start again when the view is still).
+    if (options.softShadows == RenderOptions::SoftShadows::Progressive && m_renderer.progressivePending())
+        requestFrame();
     const double ms = double(timer.nsecsElapsed()) / 1e6;
     reportStartupOnce();  // PHONG_MEASURE_STARTUP (ui/widgets/startupmeasure.h)
     m_frameTimes.push_back(ms);
