@@ -145,14 +145,16 @@ bool GlRenderer::renderReduced(const core::Scene &scene, int width, int height, 
     sceneOptions.overlayLines.clear();
     m_reduced->bind();
     bool ok = drawFrame(scene, reduced.width(), reduced.height(), sceneOptions, {});
-    // Stretched over the frame (linear filter); the depth for the depth-tested overlays.
+    // Stretched over the frame, each reduced pixel a block (GL_NEAREST: on llvmpipe a linear
+    // filter cost 3-4 ms more of one thread's time at 1079x1034, docs/tradeoff.md "The
+    // moving view's resolution"); the depth for the depth-tested overlays.
     const bool overlays = options.overlays || options.groundGrid;
     const bool depth = depthTestedOverlays(scene, options);
     m_gl->glBindFramebuffer(GL_READ_FRAMEBUFFER, m_reduced->handle());
     m_gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));
     m_gl->glDisable(GL_SCISSOR_TEST);
     m_gl->glBlitFramebuffer(0, 0, reduced.width(), reduced.height(), 0, 0, width, height, GL_COLOR_BUFFER_BIT,
-                            GL_LINEAR);
+                            GL_NEAREST);
     if (depth)
         m_gl->glBlitFramebuffer(0, 0, reduced.width(), reduced.height(), 0, 0, width, height,
                                 GL_DEPTH_BUFFER_BIT, GL_NEAREST);

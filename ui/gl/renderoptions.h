@@ -112,7 +112,7 @@ struct RenderOptions
     /// Reduced Resolution While Moving; never an export or the still view): with a divisor
     /// d > 1, render() draws the shadow maps and the scene pass into an 8-bit target of
     /// ⌈width/d⌉ × ⌈height/d⌉ pixels (GlRenderer::lastSceneSize), stretches it over the bound
-    /// framebuffer with a linear filter, copies its depth (nearest) for the depth-tested
+    /// framebuffer (nearest: each reduced pixel a block), copies its depth for the depth-tested
     /// overlays and draws the overlays at the full size on top. docs/tradeoff.md measures the
     /// picture against the full-resolution one. Ignored by renderToImage and the progressive
     /// still view. 1: the full resolution.
