@@ -36,7 +36,8 @@ constexpr int kMaxLightsPerType = 64;
 const char *const kFrameUsage =
     "usage: phong-bench frame SCENE [--size WxH] [--frames N] [--warmup N] [--uber] [--uber-lights N]"
     " [--turn DEG] [--target rgba8|rgba32f] [--term combined|ambient|diffuse|specular|visibility] [--no-cull]"
-    " [--no-bake] [--no-winding] [--no-run-cull] [--drag-shadows] [--shadow-map N] [--scene-divisor D]";
+    " [--no-bake] [--no-winding] [--no-run-cull] [--drag-shadows] [--shadow-map N] [--scene-divisor D]"
+    " [--overlays]";
 
 struct FrameOptions
 {
@@ -50,13 +51,14 @@ struct FrameOptions
     double turnDeg = 0.0;           ///< y-rotation swept over the timed frames
     bool floatTarget = false;       ///< RGBA32F like the image export, else RGBA8 like a window
     core::TermView termView = core::TermView::Combined;
-    bool cull = true;  ///< ui::RenderOptions::cullHidden
-    bool bake = true;  ///< ui::RenderOptions::Bake::Now (lights and materials as GLSL const)
-    bool winding = true;  ///< ui::RenderOptions::sideByWinding
-    bool runCull = true;  ///< ui::RenderOptions::skipFacingAway
+    bool cull = true;          ///< ui::RenderOptions::cullHidden
+    bool bake = true;          ///< ui::RenderOptions::Bake::Now (lights and materials as GLSL const)
+    bool winding = true;       ///< ui::RenderOptions::sideByWinding
+    bool runCull = true;       ///< ui::RenderOptions::skipFacingAway
     bool dragShadows = false;  ///< ui::RenderOptions::dragShadows
     int shadowMapSize = ui::RenderOptions {}.shadowMapSize;
-    int sceneDivisor = 1;  ///< ui::RenderOptions::sceneDivisor
+    int sceneDivisor = 1;   ///< ui::RenderOptions::sceneDivisor
+    bool overlays = false;  ///< ui::RenderOptions::overlays (the editor's gizmos)
 };
 
 void printFrameHelp()
@@ -91,7 +93,10 @@ void printFrameHelp()
               << "                   maps are redrawn every frame, as while a light or an object moves\n"
               << "  --scene-divisor D the scene drawn at 1/D of the width and height and stretched over\n"
               << "                   the frame, as the editor's view while it moves (RenderOptions::\n"
-              << "                   sceneDivisor; default 1, the full size; 1..8)\n\n"
+              << "                   sceneDivisor; default 1, the full size; 1..8)\n"
+              << "  --overlays       the editor's gizmos drawn over the frame (RenderOptions::overlays):\n"
+              << "                   light markers, and spots' cones hidden behind the objects, as in\n"
+              << "                   the editor's view (with --scene-divisor, against the reduced depth)\n\n"
               << "gpu_ms is a GL_TIME_ELAPSED query around the frame's draw calls; wall_ms is the wall\n"
               << "clock from the start of the frame to the end of glFinish; cpu_ms is the CPU time of the\n"
               << "whole process over the same span (every thread: llvmpipe's rasteriser threads too),\n"
@@ -159,6 +164,7 @@ void declareFrameOptions(cli::Command &command, FrameOptions &opt)
         .flag("--drag-shadows", [&opt] { opt.dragShadows = true; })
         .integer("--shadow-map", opt.shadowMapSize, 16, 8192)
         .integer("--scene-divisor", opt.sceneDivisor, 1, 8)
+        .flag("--overlays", [&opt] { opt.overlays = true; })
         .flag("--uber", [&opt] { opt.uber = true; })
         .positional(opt.scenePath);
 }
@@ -249,6 +255,7 @@ int runFrameBench(int argc, char **argv)
         renderOptions.dragShadows = opt.dragShadows;
         renderOptions.shadowMapSize = opt.shadowMapSize;
         renderOptions.sceneDivisor = opt.sceneDivisor;
+        renderOptions.overlays = opt.overlays;
         renderOptions.bake = opt.bake ? ui::RenderOptions::Bake::Now : ui::RenderOptions::Bake::Off;
         if (opt.uber)
             renderOptions.forcedKey =

@@ -4,11 +4,11 @@
 // brings its light into view. QTest on the real MainWindow (Xvfb).
 #include "core/view/cameragestures.h"
 #include "core/view/placement.h"
-#include "ui/gl/gizmos.h"
 #include "support/gltestsupport.h"
 #include "ui/editing/document.h"
 #include "ui/editing/lightplacement.h"
 #include "ui/editorpanels.h"
+#include "ui/gl/gizmos.h"
 #include "ui/mainwindow.h"
 #include "ui/panels/lightspanel.h"
 #include "ui/panels/scenepanel.h"
@@ -110,11 +110,15 @@ TEST_F(Navigation, aSpotsConeIsHiddenBehindTheBallAndGoesWithShowGizmos)
 }
 
 // View → Reduced Resolution While Moving: the moving frame's scene is drawn at half size, and
-// its depth, copied into the frame, still hides the cone (drawn at the full size) behind the
-// ball where the ball has moved to (the frame's own depth was the still view's, elsewhere).
+// its depth (read by the cone's shader, not copied into the frame) still hides the cone, drawn
+// at the full size, behind the ball where the ball has moved to, and nowhere else.
 TEST_F(Navigation, aSpotsConeStaysHiddenBehindTheBallInAMovingFrameAtReducedResolution)
 {
-    doc()->setScene(ballBeforeASpot(), {});
+    // The ball at half its size, so that the cone's rim reaches past its silhouette.
+    core::Scene scene = ballBeforeASpot();
+    const double ballRadius = 0.5;
+    scene.objects[0].transform.scale = glm::dvec3(ballRadius);
+    doc()->setScene(scene, {});
     doc()->setSelectedObject(-1);
     ui::Viewport *viewport = window.viewport();
     viewport->setReducedWhileMoving(true);
@@ -138,12 +142,15 @@ TEST_F(Navigation, aSpotsConeStaysHiddenBehindTheBallInAMovingFrameAtReducedReso
     const QImage hidden = viewport->grabFramebuffer();
     doc()->endInteraction();
     const double h = viewport->height();
-    const double radius = std::tan(std::asin(1.0 / 6.0)) / std::tan(glm::radians(22.5)) * h / 2.0;
+    const double radius = std::tan(std::asin(ballRadius / 6.0)) / std::tan(glm::radians(22.5)) * h / 2.0;
     const ui::ViewRect rect {0, 0, viewport->width(), viewport->height()};
     const std::optional<glm::dvec2> ball = ui::projectToRect(camera(), rect, glm::dvec3(0.0));
     ASSERT_TRUE(ball);
     ASSERT_EQ(shown.size(), hidden.size());
     EXPECT_EQ(differingPixels(shown, hidden, QPointF(ball->x, ball->y), 30.0, 0.8 * radius), 0);
+    const int beside = differingPixels(shown, hidden, QPointF(ball->x, ball->y), 1.2 * radius, 1e9);
+    std::printf("cone pixels beside the ball: %d\n", beside);
+    EXPECT_GT(beside, 100) << "the cone is seen where the ball does not hide it";
 }
 
 TEST_F(Navigation, theGroundGridLiesOnTheFloorBehindTheBallAndNeverInAnExport)
@@ -164,9 +171,11 @@ TEST_F(Navigation, theGroundGridLiesOnTheFloorBehindTheBallAndNeverInAnExport)
     // The grid changes the floor, not the ball: the ball's centre and the pixels about it.
     const core::Scene &s = doc()->scene();
     const ui::ViewRect rect {0, 0, viewport->width(), viewport->height()};
-    const std::optional<glm::dvec2> ball = ui::projectToRect(s.camera, rect, s.objects[0].transform.translate);
+    const std::optional<glm::dvec2> ball =
+        ui::projectToRect(s.camera, rect, s.objects[0].transform.translate);
     ASSERT_TRUE(ball);
-    const double ballPixels = 0.5 / core::worldPerPixel(s.camera, s.objects[0].transform.translate, rect.height, 1.0);
+    const double ballPixels =
+        0.5 / core::worldPerPixel(s.camera, s.objects[0].transform.translate, rect.height, 1.0);
     EXPECT_EQ(differingPixels(with, without, QPointF(ball->x, ball->y), 0.0, ballPixels), 0);
     EXPECT_GT(differingPixels(with, without, QPointF(0.0, 0.0), 0.0, 1e9), 100) << "no grid drawn";
     const ui::Outcome<core::Image> exportAfter = viewport->renderToImage(200, 150, 1);

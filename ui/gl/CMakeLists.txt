@@ -18,6 +18,7 @@ qt_add_resources(phong_ui_gl phong_shaders
           ${PROJECT_SOURCE_DIR}/shaders/shadows.glsl
           ${PROJECT_SOURCE_DIR}/shaders/overlay.vert
           ${PROJECT_SOURCE_DIR}/shaders/overlay.frag
+          ${PROJECT_SOURCE_DIR}/shaders/overlaydepth.frag
           ${PROJECT_SOURCE_DIR}/shaders/resolve.vert
           ${PROJECT_SOURCE_DIR}/shaders/resolve.frag
           ${PROJECT_SOURCE_DIR}/shaders/shadowmetric.vert

@@ -32,6 +32,17 @@ inline glm::vec3 encodedBackground(const core::Scene &scene)
                      float(core::encodeChannel(scene.background.b, scene.encoding)));
 }
 
+/// The scene's depth as a texture, for a frame whose bound framebuffer holds none of it: the
+/// scene drawn at a reduced size and stretched (GlRenderer::renderReduced). The depth-tested
+/// overlays compare with it in their shader (shaders/overlaydepth.frag) instead of a copy of
+/// it stretched into the frame's own depth. texture 0: the bound framebuffer's depth is the
+/// scene's.
+struct SceneDepth
+{
+    unsigned texture = 0;
+    int width = 0, height = 0;  ///< in texels, each a block of the frame's pixels
+};
+
 /// What every pass of one frame sees.
 struct Frame
 {
@@ -40,6 +51,7 @@ struct Frame
     const RenderOptions &options;
     std::vector<ViewRect> rects;  ///< ui::viewRects of the layout, widget pixels from the top
     Accumulation accumulation;
+    SceneDepth sceneDepth;
     /// GL's bottom-left y of a view rect (rects are in widget pixels from the top).
     int glY(const ViewRect &r) const { return height - r.y - r.height; }
 };

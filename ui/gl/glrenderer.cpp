@@ -16,19 +16,6 @@ namespace {
 
 constexpr GLenum kFloatFormat = GL_RGBA32F;
 
-/// Whether the overlay pass draws anything depth-tested (the ground grid, a spot's cone:
-/// ui::appendLightGizmos), which needs the scene's depth in the frame.
-bool depthTestedOverlays(const core::Scene &scene, const RenderOptions &options)
-{
-    if (options.groundGrid)
-        return true;
-    if (!options.overlays)
-        return false;
-    return std::any_of(scene.lights.begin(), scene.lights.end(), [](const core::Light &l) {
-        return core::lightTypeInfo(l.type).gizmo == core::GizmoKind::Cone && l.cutoffDeg < 180.0;
-    });
-}
-
 bool sameMesh(const core::Mesh &a, const core::Mesh &b)
 {
     return a.positions == b.positions && a.normals == b.normals && a.indices == b.indices;
@@ -127,46 +114,80 @@ bool GlRenderer::renderReduced(const core::Scene &scene, int width, int height, 
     const QSize reduced((width + d - 1) / d, (height + d - 1) / d);
     GLint target = 0;
     m_gl->glGetIntegerv(GL_FRAMEBUFFER_BINDING, &target);
-    if (!m_reduced || m_reduced->size() != reduced) {
-        QOpenGLFramebufferObjectFormat format;
-        format.setAttachment(QOpenGLFramebufferObject::CombinedDepthStencil);  // as the window's
-        format.setInternalTextureFormat(GL_RGBA8);
-        m_reduced = std::make_unique<QOpenGLFramebufferObject>(reduced, format);
-        if (!m_reduced->isValid()) {
-            m_reduced.reset();
-            m_gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
-            m_cache.setError(QStringLiteral("cannot make a %1x%2 scene target").arg(reduced.width()).arg(reduced.height()));
-            return false;
-        }
+    if (!ensureReducedTarget(reduced)) {
+        m_gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
+        m_cache.setError(
+            QStringLiteral("cannot make a %1x%2 scene target").arg(reduced.width()).arg(reduced.height()));
+        return false;
     }
     RenderOptions sceneOptions = options;
     sceneOptions.overlays = false;
     sceneOptions.groundGrid = false;
     sceneOptions.overlayLines.clear();
-    m_reduced->bind();
+    m_reduced.colour->bind();
     bool ok = drawFrame(scene, reduced.width(), reduced.height(), sceneOptions, {});
     // Stretched over the frame, each reduced pixel a block (GL_NEAREST: on llvmpipe a linear
     // filter cost 3-4 ms more of one thread's time at 1079x1034, docs/tradeoff.md "The
-    // moving view's resolution"); the depth for the depth-tested overlays.
-    const bool overlays = options.overlays || options.groundGrid;
-    const bool depth = depthTestedOverlays(scene, options);
-    m_gl->glBindFramebuffer(GL_READ_FRAMEBUFFER, m_reduced->handle());
+    // moving view's resolution"). The depth stays in its texture: the depth-tested overlays
+    // read it there (SceneDepth), where a stretched copy into the frame's depth cost about as
+    // much again as the colour's (docs/performance.md).
+    m_gl->glBindFramebuffer(GL_READ_FRAMEBUFFER, m_reduced.colour->handle());
     m_gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target));
     m_gl->glDisable(GL_SCISSOR_TEST);
     m_gl->glBlitFramebuffer(0, 0, reduced.width(), reduced.height(), 0, 0, width, height, GL_COLOR_BUFFER_BIT,
                             GL_NEAREST);
-    if (depth)
-        m_gl->glBlitFramebuffer(0, 0, reduced.width(), reduced.height(), 0, 0, width, height,
-                                GL_DEPTH_BUFFER_BIT, GL_NEAREST);
     m_gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
     m_gl->glViewport(0, 0, width, height);
-    if (overlays) {
-        const Frame frame {scene, width, height, options,
-                           viewRects(options.layout, width, height, options.termView), Accumulation {}};
+    if (options.overlays || options.groundGrid) {
+        const Frame frame {scene,
+                           width,
+                           height,
+                           options,
+                           viewRects(options.layout, width, height, options.termView),
+                           Accumulation {},
+                           SceneDepth {m_reduced.depth, reduced.width(), reduced.height()}};
         ok = m_overlays.run(frame) && ok;
         m_gl->glViewport(0, 0, width, height);
     }
     return ok;
+}
+
+bool GlRenderer::ensureReducedTarget(const QSize &size)
+{
+    if (m_reduced.colour && m_reduced.colour->size() == size)
+        return true;
+    releaseReducedTarget();
+    m_reduced.colour = std::make_unique<QOpenGLFramebufferObject>(
+        size, QOpenGLFramebufferObject::NoAttachment, GL_TEXTURE_2D, GL_RGBA8);
+    if (!m_reduced.colour->isValid()) {
+        releaseReducedTarget();
+        return false;
+    }
+    m_gl->glGenTextures(1, &m_reduced.depth);
+    m_gl->glBindTexture(GL_TEXTURE_2D, m_reduced.depth);
+    m_gl->glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, size.width(), size.height(), 0,
+                       GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+    m_gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    m_gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    m_gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    m_gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    m_gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_NONE);
+    m_gl->glBindTexture(GL_TEXTURE_2D, 0);
+    m_reduced.colour->bind();
+    m_gl->glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, m_reduced.depth, 0);
+    const bool complete = m_gl->glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    m_reduced.colour->release();
+    if (!complete)
+        releaseReducedTarget();
+    return complete;
+}
+
+void GlRenderer::releaseReducedTarget()
+{
+    m_reduced.colour.reset();
+    if (m_reduced.depth && m_gl)
+        m_gl->glDeleteTextures(1, &m_reduced.depth);
+    m_reduced.depth = 0;
 }
 
 bool GlRenderer::drawFrame(const core::Scene &scene, int width, int height, const RenderOptions &options,
@@ -188,10 +209,15 @@ bool GlRenderer::drawFrame(const core::Scene &scene, int width, int height, cons
     m_gl->glDepthFunc(GL_LESS);
     // An accumulation pass after the first adds to the colour so far (ui::Accumulator).
     m_gl->glClear(accumulation.active && accumulation.sample > 0 ? GL_DEPTH_BUFFER_BIT
-                                                                  : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+                                                                 : GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    const Frame frame {scene, width, height, options, viewRects(options.layout, width, height, options.termView),
-                       accumulation};
+    const Frame frame {scene,
+                       width,
+                       height,
+                       options,
+                       viewRects(options.layout, width, height, options.termView),
+                       accumulation,
+                       SceneDepth {}};
     bool ok = true;
     for (FramePass *pass : m_passes)
         ok = pass->run(frame) && ok;
@@ -199,7 +225,8 @@ bool GlRenderer::drawFrame(const core::Scene &scene, int width, int height, cons
     return ok;
 }
 
-bool GlRenderer::renderProgressive(const core::Scene &scene, int width, int height, const RenderOptions &options)
+bool GlRenderer::renderProgressive(const core::Scene &scene, int width, int height,
+                                   const RenderOptions &options)
 {
     // The passes of renderToImage's accumulation, a few per frame, uniforms only (no baked
     // compile stalls a frame).
@@ -224,8 +251,13 @@ bool GlRenderer::renderProgressive(const core::Scene &scene, int width, int heig
         return false;
     if (options.overlays || options.groundGrid)
         m_accumulator.copyDepth(width, height);  // the grid and the cones hide behind the objects
-    const Frame frame {scene, width, height, options, viewRects(options.layout, width, height, options.termView),
-                       Accumulation {}};
+    const Frame frame {scene,
+                       width,
+                       height,
+                       options,
+                       viewRects(options.layout, width, height, options.termView),
+                       Accumulation {},
+                       SceneDepth {}};
     const bool ok = m_overlays.run(frame);
     m_gl->glViewport(0, 0, width, height);
     return ok;
@@ -262,7 +294,8 @@ bool GlRenderer::ensureFramebuffers(int width, int height, int samples)
         if (!m_targets.resolve->isValid()) {
             m_targets.render.reset();
             m_targets.resolve.reset();
-            m_cache.setError(QStringLiteral("cannot make a %1x%2 float resolve framebuffer").arg(width).arg(height));
+            m_cache.setError(
+                QStringLiteral("cannot make a %1x%2 float resolve framebuffer").arg(width).arg(height));
             return false;
         }
     }
@@ -284,7 +317,8 @@ core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int h
     GLint maxSize = 0;
     m_gl->glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
     if (width <= 0 || height <= 0 || width > maxSize || height > maxSize) {
-        m_cache.setError(QStringLiteral("image size %1x%2 outside 1..%3").arg(width).arg(height).arg(maxSize));
+        m_cache.setError(
+            QStringLiteral("image size %1x%2 outside 1..%3").arg(width).arg(height).arg(maxSize));
         return {};
     }
     GLint previousFbo = 0;
@@ -306,8 +340,8 @@ core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int h
     // the passes is the picture with the mean V), then clamped and encoded below.
     const bool softShadows =
         core::variantKeyFor(scene, core::TermView::Combined, &m_cache.objectMeshes()).softShadows;
-    const bool accumulate = options.softShadows == RenderOptions::SoftShadows::Accumulated && !options.overlays &&
-                            options.shadowSamples > 1 && softShadows;
+    const bool accumulate = options.softShadows == RenderOptions::SoftShadows::Accumulated &&
+                            !options.overlays && options.shadowSamples > 1 && softShadows;
     // CONTRACT §3, multisampling (or linear values asked for): the samples' linear colours are
     // averaged before the clamp and the encoding, as one accumulation pass of weight 1 (linear
     // colour, coverage in alpha) resolved below. A single pass stands for the whole of each
@@ -327,8 +361,7 @@ core::Image GlRenderer::renderToImage(const core::Scene &scene, int width, int h
             }
             return drawn;
         });
-    }
-    else {
+    } else {
         RenderOptions full = options;
         full.sceneDivisor = 1;  // an export is always at its full resolution
         ok = render(scene, width, height, full);
@@ -364,7 +397,7 @@ void GlRenderer::releaseResources()
     m_targets.render.reset();
     m_targets.resolve.reset();
     m_targets.samples = 0;
-    m_reduced.reset();
+    releaseReducedTarget();
     m_accumulator.release();
     for (FramePass *pass : m_passes)
         pass->release();

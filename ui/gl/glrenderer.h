@@ -12,6 +12,7 @@
 #include "core/model/meshset.h"
 #include "core/model/scene.h"
 #include "core/model/variantkey.h"
+#include "core/view/shadowplan.h"
 #include "ui/base/outcome.h"
 #include "ui/gl/accumulator.h"
 #include "ui/gl/overlaypass.h"
@@ -19,7 +20,6 @@
 #include "ui/gl/resourcecache.h"
 #include "ui/gl/scenepass.h"
 #include "ui/gl/shadowmappass.h"
-#include "core/view/shadowplan.h"
 
 #include <QOpenGLFunctions_3_3_Core>
 #include <QSize>
@@ -190,8 +190,11 @@ private:
     /// mean into the bound framebuffer and the overlays on top.
     bool renderProgressive(const core::Scene &scene, int width, int height, const RenderOptions &options);
     /// RenderOptions::sceneDivisor > 1: the scene into m_reduced, stretched over the bound
-    /// framebuffer, its depth copied, then the overlays at the full size.
+    /// framebuffer, then the overlays at the full size, depth-tested against m_reduced's depth.
     bool renderReduced(const core::Scene &scene, int width, int height, const RenderOptions &options);
+    /// m_reduced at `size` (made anew when the size changes); false when the driver cannot.
+    bool ensureReducedTarget(const QSize &size);
+    void releaseReducedTarget();
     bool ensureFramebuffers(int width, int height, int samples);
 
     QOpenGLFunctions_3_3_Core *m_gl = nullptr;
@@ -213,9 +216,14 @@ private:
         int samples = 0;
     };
     FrameTargets m_targets;
-    /// The reduced scene target of renderReduced: RGBA8 + packed depth-stencil, as the
-    /// window's framebuffer, so that its depth blits into it.
-    std::unique_ptr<QOpenGLFramebufferObject> m_reduced;
+    /// The reduced scene target of renderReduced: RGBA8 colour, and its depth in a texture
+    /// (DEPTH_COMPONENT24) that the overlays read (SceneDepth).
+    struct ReducedTarget
+    {
+        std::unique_ptr<QOpenGLFramebufferObject> colour;  ///< with `depth` attached
+        unsigned depth = 0;
+    };
+    ReducedTarget m_reduced;
     QSize m_lastSceneSize;
 };
 

@@ -27,10 +27,11 @@ bool OverlayPass::run(const Frame &frame)
         OverlayLines behind = grid, onTop;
         if (options.overlays) {
             appendLightGizmos(scene, bounds, options.selectedLight, r.height, onTop, &behind);
-            onTop.vertices.insert(onTop.vertices.end(), options.overlayLines.begin(), options.overlayLines.end());
+            onTop.vertices.insert(onTop.vertices.end(), options.overlayLines.begin(),
+                                  options.overlayLines.end());
         }
-        ok = drawLines(scene, behind.vertices, r.x, frame.glY(r), r.width, r.height, true) && ok;
-        ok = drawLines(scene, onTop.vertices, r.x, frame.glY(r), r.width, r.height, false) && ok;
+        ok = drawLines(frame, behind.vertices, r.x, frame.glY(r), r.width, r.height, true) && ok;
+        ok = drawLines(frame, onTop.vertices, r.x, frame.glY(r), r.width, r.height, false) && ok;
     }
     if (options.overlays && options.layout == ViewLayout::Compare && width > 1) {
         // The split line: a one-pixel column cleared to light grey.
@@ -44,12 +45,18 @@ bool OverlayPass::run(const Frame &frame)
     return ok;
 }
 
-bool OverlayPass::drawLines(const core::Scene &scene, const std::vector<OverlayVertex> &lines, int x, int y,
+bool OverlayPass::drawLines(const Frame &frame, const std::vector<OverlayVertex> &lines, int x, int y,
                             int width, int height, bool depthTested)
 {
     if (lines.empty() || width <= 0 || height <= 0)
         return true;
-    ProgramEntry *entry = m_cache.helperProgram("overlay:lines", "overlay.vert", "overlay.frag", "overlay", false);
+    const core::Scene &scene = frame.scene;
+    // Depth-tested over a reduced scene: against its depth texture, in the shader.
+    const bool depthTexture = depthTested && frame.sceneDepth.texture != 0;
+    ProgramEntry *entry = depthTexture ? m_cache.helperProgram("overlay:lines-depth", "overlay.vert",
+                                                               "overlaydepth.frag", "overlay", false)
+                                       : m_cache.helperProgram("overlay:lines", "overlay.vert",
+                                                               "overlay.frag", "overlay", false);
     if (!entry)
         return false;
     QOpenGLFunctions_3_3_Core *gl = m_cache.gl();
@@ -74,11 +81,14 @@ bool OverlayPass::drawLines(const core::Scene &scene, const std::vector<OverlayV
     const double distance = std::max(glm::length(scene.camera.eye - scene.camera.target), 1e-6);
     const core::ClipPlanes planes = depthTested ? core::clipPlanes(scene, m_cache.objectMeshes())
                                                 : core::ClipPlanes {distance * 1e-4, distance * 1e5};
-    const glm::mat4 viewProjection(core::projectionMatrix(scene.camera, double(width) / double(height),
-                                                          planes.zNear, planes.zFar) *
-                                   core::viewMatrix(scene.camera));
+    const glm::mat4 viewProjection(
+        core::projectionMatrix(scene.camera, double(width) / double(height), planes.zNear, planes.zFar) *
+        core::viewMatrix(scene.camera));
     gl->glViewport(x, y, width, height);
-    if (depthTested) {
+    if (depthTexture) {
+        gl->glDisable(GL_DEPTH_TEST);
+        gl->glEnable(GL_DEPTH_CLAMP);
+    } else if (depthTested) {
         gl->glEnable(GL_DEPTH_TEST);
         gl->glEnable(GL_DEPTH_CLAMP);
         gl->glDepthFunc(GL_LEQUAL);
@@ -90,12 +100,23 @@ bool OverlayPass::drawLines(const core::Scene &scene, const std::vector<OverlayV
     gl->glUniformMatrix4fv(gl->glGetUniformLocation(entry->id, "viewProjection"), 1, GL_FALSE,
                            glm::value_ptr(viewProjection));
     gl->glUniform1f(gl->glGetUniformLocation(entry->id, "depthBias"), depthTested ? kDepthBias : 0.0f);
+    if (depthTexture) {
+        gl->glActiveTexture(GL_TEXTURE0);
+        gl->glBindTexture(GL_TEXTURE_2D, frame.sceneDepth.texture);
+        gl->glBindSampler(0, 0);
+        gl->glUniform1i(gl->glGetUniformLocation(entry->id, "sceneDepth"), 0);
+        gl->glUniform2f(gl->glGetUniformLocation(entry->id, "sceneDepthScale"),
+                        float(frame.sceneDepth.width) / float(std::max(frame.width, 1)),
+                        float(frame.sceneDepth.height) / float(std::max(frame.height, 1)));
+    }
     gl->glBindVertexArray(m_vao);
     gl->glBindBuffer(GL_ARRAY_BUFFER, m_vbo);
     gl->glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(lines.size() * sizeof(OverlayVertex)), lines.data(),
                      GL_STREAM_DRAW);
     gl->glDrawArrays(GL_LINES, 0, GLsizei(lines.size()));
     gl->glBindVertexArray(0);
+    if (depthTexture)
+        gl->glBindTexture(GL_TEXTURE_2D, 0);
     gl->glUseProgram(0);
     gl->glDisable(GL_DEPTH_CLAMP);
     gl->glDepthFunc(GL_LESS);
