@@ -363,12 +363,17 @@ GestureResult drag(QWidget *widget, QPointF start, double amplitude, const Inter
     return r;
 }
 
-/// Lets the view settle after an edit: the baked program compiled and drawing (bounded).
-void settle(QApplication &app, ui::Viewport *viewport, int ms)
+/// Lets the view settle after an edit: the baked program compiled and drawing (bounded; says
+/// on stderr when the bound ran out). Waits without spinning (QTest::qWait sleeps between its
+/// event loops), so the background compile has the cores.
+void settle(ui::Viewport *viewport, int ms)
 {
-    const QDeadlineTimer deadline(ms);
-    while (!viewport->bakedAndSettled() && !deadline.hasExpired())
-        app.processEvents(QEventLoop::AllEvents, 20);
+    QElapsedTimer waited;
+    waited.start();
+    while (!viewport->bakedAndSettled() && waited.elapsed() < ms)
+        QTest::qWait(20);
+    if (!viewport->bakedAndSettled())
+        std::cerr << "phong-bench interact: the view had not settled after " << ms << " ms\n";
     QTest::qWait(200);
 }
 
@@ -450,7 +455,7 @@ std::string undoJson(QApplication &app, QWindow *window, ui::Viewport *viewport,
         core::Light moved = document->scene().lights[size_t(light)];
         moved.position += core::Vec3(k % 2 ? -0.3 : 0.3, 0.0, 0.0);
         document->setLight(light, moved, QStringLiteral("bench:%1").arg(k));
-        settle(app, viewport, 3000);
+        settle(viewport, 3000);
         const double cpuFrom = processCpuMs();
         painted = undone = false;
         window->requestActivate();  // a window shortcut needs its window active (no window manager under Xvfb)
@@ -559,7 +564,7 @@ int runInteractBench(int argc, char **argv)
                   << "\n";
         return cli::kExitNoContext;
     }
-    settle(app, viewport, 20000);
+    settle(viewport, 20000);
 
     std::ostringstream out;
     out << "{\"window\":\"" << window.width() << "x" << window.height() << "\",\"view\":\""
@@ -584,7 +589,7 @@ int runInteractBench(int argc, char **argv)
         const GestureResult r = drag(slider, handle.center(), amplitude, opt, viewport, window.document());
         out << ",\"alpha\":" << gestureJson(r, Gesture::Alpha);
         ok = ok && r.frames > 0 && r.alphaMax > r.alphaMin;
-        settle(app, viewport, 20000);
+        settle(viewport, 20000);
     }
     // A drag in the viewport from `start` (none: `missing` on stderr), `share` of its width each
     // way, written as `name`.
@@ -607,7 +612,7 @@ int runInteractBench(int argc, char **argv)
         ok = ok && r->frames > 0 && r->orbitDeg > 0.0;
     }
     if (opt.light) {
-        settle(app, viewport, 20000);
+        settle(viewport, 20000);
         const std::optional<GestureResult> r = viewDrag(lightStart(viewport, *window.document()),
                                                         "no light gizmo is in view to drag", 0.1, Gesture::Light, "light");
         if (!r)
@@ -615,7 +620,7 @@ int runInteractBench(int argc, char **argv)
         ok = ok && r->frames > 0 && r->edits > 0;
     }
     if (opt.undo) {
-        settle(app, viewport, 20000);
+        settle(viewport, 20000);
         const std::string undo = undoJson(app, window.windowHandle(), viewport, window.document(), 10);
         if (undo.empty()) {
             std::cerr << "phong-bench interact: no undo was shown (no light to move, or no frame)\n";
