@@ -272,24 +272,25 @@ TEST_F(BakedTest, backgroundBakeDrawsWithUniformsUntilTheBakedProgramIsReadyThen
     ASSERT_TRUE(started) << started.error().toStdString();
     const core::Scene scene = sixteenLightScene();
     const core::Image uniforms = render(scene, ui::RenderOptions::Bake::Off);
-    // The first background frame: drawn at once with the uniform program; six baked programs
+    // The first background frame: drawn at once with the uniform program; seven baked programs
     // are requested, not built on this thread: per material, one with the eye baked and the
-    // one without it that draws while the camera moves.
+    // one without it that draws while the camera moves, and one with the lights alone that
+    // draws while a material changes.
     const long long builds = m_renderer.counters().programBuilds;
     const core::Image first = render(scene, ui::RenderOptions::Bake::Background);
     EXPECT_EQ(m_renderer.lastBakedDraws(), 0);
     EXPECT_EQ(m_renderer.counters().programBuilds, builds) << "no compile on the drawing thread";
     EXPECT_TRUE(sameImage(first, uniforms));
-    EXPECT_EQ(m_renderer.pendingBackgroundCompiles(), 6);
+    EXPECT_EQ(m_renderer.pendingBackgroundCompiles(), 7);
     // A second frame before they are ready does not ask again.
     render(scene, ui::RenderOptions::Bake::Background);
-    EXPECT_LE(m_renderer.pendingBackgroundCompiles(), 6);
-    waitForBuilds(ready, 6);
+    EXPECT_LE(m_renderer.pendingBackgroundCompiles(), 7);
+    waitForBuilds(ready, 7);
     // The next frame takes them into use: every object baked, the same image.
     const core::Image swapped = render(scene, ui::RenderOptions::Bake::Background);
     EXPECT_EQ(m_renderer.pendingBackgroundCompiles(), 0);
     EXPECT_EQ(m_renderer.lastBakedDraws(), 3);
-    EXPECT_EQ(m_renderer.counters().programBuilds, builds + 6);
+    EXPECT_EQ(m_renderer.counters().programBuilds, builds + 7);
     EXPECT_TRUE(sameImage(swapped, uniforms)) << m_renderer.lastError().toStdString();
 }
 
@@ -300,8 +301,8 @@ TEST_F(BakedTest, aMovedCameraDrawsWithLightsAndMaterialsStillBakedWhileItsOwnPr
     ASSERT_TRUE(started) << started.error().toStdString();
     core::Scene scene = oneLightScene();
     render(scene, ui::RenderOptions::Bake::Background);
-    ASSERT_EQ(m_renderer.pendingBackgroundCompiles(), 6);
-    waitForBuilds(ready, 6);
+    ASSERT_EQ(m_renderer.pendingBackgroundCompiles(), 7);
+    waitForBuilds(ready, 7);
     render(scene, ui::RenderOptions::Bake::Background);
     ASSERT_EQ(m_renderer.lastBakedDraws(), 3);
 
@@ -321,9 +322,41 @@ TEST_F(BakedTest, aMovedCameraDrawsWithLightsAndMaterialsStillBakedWhileItsOwnPr
     render(scene, ui::RenderOptions::Bake::Background);
     EXPECT_EQ(m_renderer.pendingBackgroundCompiles(), 3);
     EXPECT_EQ(m_renderer.lastBakedDraws(), 3);
-    waitForBuilds(ready, 9);
+    waitForBuilds(ready, 10);
     const core::Image settled = render(scene, ui::RenderOptions::Bake::Background);
     EXPECT_EQ(m_renderer.pendingBackgroundCompiles(), 0);
+    EXPECT_TRUE(sameImage(settled, uniforms)) << differences(settled, uniforms);
+}
+
+TEST_F(BakedTest, aChangedMaterialDrawsWithTheLightsStillBakedWhileItsOwnProgramsCompile)
+{
+    int ready = 0;
+    const ui::Outcome<> started = m_renderer.setBackgroundCompile([&ready] { ++ready; });
+    ASSERT_TRUE(started) << started.error().toStdString();
+    core::Scene scene = oneLightScene();
+    render(scene, ui::RenderOptions::Bake::Background);
+    waitForBuilds(ready, 7);
+    render(scene, ui::RenderOptions::Bake::Background);
+    ASSERT_EQ(m_renderer.lastBakedDraws(), 3);
+
+    // An α drag on the first object (IfReady): neither of its programs with the material baked
+    // is ready, so it draws with the lights alone baked; the others keep theirs. Nothing is
+    // built or requested, and the picture is the uniform program's.
+    scene.objects[0].material.shininess *= 3.0;
+    const long long builds = m_renderer.counters().programBuilds;
+    const core::Image dragged = render(scene, ui::RenderOptions::Bake::IfReady);
+    EXPECT_EQ(m_renderer.counters().programBuilds, builds);
+    EXPECT_EQ(m_renderer.pendingBackgroundCompiles(), 0);
+    EXPECT_EQ(m_renderer.lastBakedDraws(), 3) << "the changed object with its lights baked";
+    const core::Image uniforms = render(scene, ui::RenderOptions::Bake::Off);
+    EXPECT_TRUE(sameImage(dragged, uniforms)) << differences(dragged, uniforms);
+
+    // It settles: the changed object's two programs with its new material are requested.
+    render(scene, ui::RenderOptions::Bake::Background);
+    EXPECT_EQ(m_renderer.pendingBackgroundCompiles(), 2);
+    waitForBuilds(ready, 9);
+    const core::Image settled = render(scene, ui::RenderOptions::Bake::Background);
+    EXPECT_EQ(m_renderer.lastBakedDraws(), 3);
     EXPECT_TRUE(sameImage(settled, uniforms)) << differences(settled, uniforms);
 }
 

@@ -575,7 +575,8 @@ ProgramEntry ProgramEntry::describing(const core::VariantKey &key, bool uber, co
 
 ProgramEntry *ResourceCache::sceneProgram(const core::VariantKey &key, bool uber, const std::string &baked,
                                           RenderOptions::Bake mode, bool accumulate, bool selfOnly,
-                                          const std::string &bakedFallback, const std::string &shadowDefines)
+                                          const std::vector<std::string> &bakedFallbacks,
+                                          const std::string &shadowDefines)
 {
     selfOnly = selfOnly && key.softShadows;
     if (accumulate && mode != RenderOptions::Bake::Off)
@@ -587,11 +588,14 @@ ProgramEntry *ResourceCache::sceneProgram(const core::VariantKey &key, bool uber
     const std::string cacheName =
         std::string("scene:") + name + (baked.empty() ? "" : "\n" + baked);
     const ProgramEntry described = ProgramEntry::describing(key, uber, baked, accumulate);
-    // What draws while this baked program is not ready or failed: the fallback's program (with
-    // the same mode), or without one the uniform program.
+    // What draws while this baked program is not ready or failed: the first fallback's program
+    // (with the same mode, and the rest of the list as its own fallbacks), or without one the
+    // uniform program.
     const auto fallback = [&] {
-        return sceneProgram(key, uber, bakedFallback, bakedFallback.empty() ? RenderOptions::Bake::Off : mode,
-                          accumulate, selfOnly, {}, shadowDefines);
+        if (bakedFallbacks.empty())
+            return sceneProgram(key, uber, {}, RenderOptions::Bake::Off, accumulate, selfOnly, {}, shadowDefines);
+        const std::vector<std::string> rest(bakedFallbacks.begin() + 1, bakedFallbacks.end());
+        return sceneProgram(key, uber, bakedFallbacks.front(), mode, accumulate, selfOnly, rest, shadowDefines);
     };
     if (ProgramEntry *cached = cachedProgram(cacheName)) {
         if (!cached->id && !baked.empty())  // a failed baked build: the fallback draws

@@ -134,14 +134,15 @@ public:
     ProgramEntry *helperProgram(const std::string &name, const char *vertexFile, const char *fragmentFile,
                                 const char *what, bool counted);
     /// The scene program for a key and baked constants ("" for none). While the baked one is
-    /// not ready (IfReady, Background) it answers with the program for `bakedFallback` (fewer
-    /// constants: the lights and material without the eye) if that one is ready, else with the
-    /// uniform program; Background requests both when missing. Null when the build failed.
+    /// not ready (IfReady, Background) it answers with the first of `bakedFallbacks` (fewer
+    /// constants each: the lights and material without the eye, then the lights alone) that
+    /// is ready, else with the uniform program; Background requests each one down the list
+    /// that is missing. Null when the build failed.
     /// accumulate: the ACCUMULATE program (always built at once). selfOnly: SHADOW_SELF_ONLY.
     /// shadowDefines: as sceneShaderSource's (part of the program's cache name).
     ProgramEntry *sceneProgram(const core::VariantKey &key, bool uber, const std::string &baked = {},
                                RenderOptions::Bake mode = RenderOptions::Bake::Off, bool accumulate = false,
-                               bool selfOnly = false, const std::string &bakedFallback = {},
+                               bool selfOnly = false, const std::vector<std::string> &bakedFallbacks = {},
                                const std::string &shadowDefines = {});
     /// Sends `count` values of `kind` to uniform `name` unless the program already holds them.
     void setUniform(ProgramEntry &entry, const char *name, UniformKind kind, const void *data, int count = 1);

@@ -79,7 +79,8 @@ struct ScenePass::ObjectDraw
     const GpuMesh *mesh;
     core::MaterialT<float> m;
     glm::vec3 ambient;
-    std::string baked, bakedFallback;
+    std::string baked;
+    std::vector<std::string> bakedFallbacks;  // ResourceCache::sceneProgram's
     glm::mat4 modelF, mvp;
     glm::mat3 normalF;
     core::ObjectDrawPlan plan;
@@ -238,9 +239,15 @@ bool ScenePass::drawObject(View &v, size_t i)
     if (!mesh)
         return true;
     const core::MaterialT<float> m = core::toEval<float>(o.material);
-    // The eye last: the program without it (bakedFallback) draws while the camera moves.
-    std::string bakedFallback = v.bakedLights + (v.bakedMaterials.empty() ? std::string() : v.bakedMaterials[i]);
-    std::string baked = bakedFallback.empty() ? std::string() : bakedFallback + v.bakedEye;
+    // The eye last: the program without it draws while the camera moves; the one with the
+    // lights alone while a material changes (an α drag), where the others are not ready.
+    std::string withMaterial = v.bakedLights + (v.bakedMaterials.empty() ? std::string() : v.bakedMaterials[i]);
+    std::string baked = withMaterial.empty() ? std::string() : withMaterial + v.bakedEye;
+    std::vector<std::string> bakedFallbacks;
+    if (!withMaterial.empty())
+        bakedFallbacks.push_back(withMaterial);
+    if (!v.bakedLights.empty() && v.bakedLights != withMaterial)
+        bakedFallbacks.push_back(v.bakedLights);
     const glm::dmat4 model = core::modelMatrix(o.transform);
     core::WindowRect footprint = v.wholeView;
     bool needsSelf = false;  // outside the footprint: its own soft terminator
@@ -258,7 +265,7 @@ bool ScenePass::drawObject(View &v, size_t i)
                    m,
                    core::ambientTerm(m, v.gpu),
                    std::move(baked),
-                   std::move(bakedFallback),
+                   std::move(bakedFallbacks),
                    glm::mat4(model),
                    glm::mat4(1.0f),
                    glm::mat3(directionNormalMatrix(model)),
@@ -375,7 +382,7 @@ std::string ScenePass::shadowDefines(const View &v, const core::VariantKey &key,
 bool ScenePass::bindProgram(View &v, ObjectDraw &od, const core::VariantKey &key, bool selfOnly, bool counted)
 {
     od.entry = m_cache.sceneProgram(key, v.uber, od.baked, v.bake, v.frame.accumulation.active, selfOnly,
-                                    od.bakedFallback, shadowDefines(v, key, selfOnly));
+                                    od.bakedFallbacks, shadowDefines(v, key, selfOnly));
     m_selfOnlyDraws += selfOnly && counted ? 1 : 0;
     if (!od.entry)
         return false;
