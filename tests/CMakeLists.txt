@@ -67,6 +67,12 @@ if(PHONG_BUILD_UI)
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1366x768x24 -noreset" $<TARGET_FILE:layout_test>)
     set_tests_properties(layout-1366x768 PROPERTIES LABELS gl FIXTURES_REQUIRED test-home
                          ENVIRONMENT "${PHONG_GL_TEST_ENV};PHONG_EXPECT_SCREEN=1366x768")
+    # The live window read off the X server: on a display no other test's window can cover.
+    add_test(NAME nativeviewport-live-window
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1920x1080x24 -noreset" $<TARGET_FILE:nativeviewport_test>
+                     --gtest_filter=NativeViewport.anExposeShowsTheLastFrameAgainInTheLiveWindowWithoutDrawingIt)
+    set_tests_properties(nativeviewport-live-window PROPERTIES LABELS gl FIXTURES_REQUIRED test-home
+                         ENVIRONMENT "${PHONG_GL_TEST_ENV};PHONG_OWN_DISPLAY=1")
   endif()
 endif()
 

@@ -117,6 +117,11 @@ TEST(NativeViewport, drawsTheSamePictureAsTheWidgetHostForTheSameScene)
 /// and went away are the frame's, and no frame was drawn for it.
 TEST(NativeViewport, anExposeShowsTheLastFrameAgainInTheLiveWindowWithoutDrawingIt)
 {
+    // It reads the X server's pixels, where another test's window over this one would be read
+    // instead: ctest runs it on an Xvfb of its own (nativeviewport-live-window in
+    // tests/CMakeLists.txt, which sets PHONG_OWN_DISPLAY), and skips it in the shared run.
+    if (qEnvironmentVariableIsEmpty("PHONG_OWN_DISPLAY"))
+        GTEST_SKIP() << "runs on a display of its own: ctest -R nativeviewport-live-window";
     if (ui::softwareOpenGlRenderer().isEmpty())
         GTEST_SKIP() << "a hardware driver: the host keeps its frame in a framebuffer object";
     ShownView native(ui::ViewportHost::Native);
