@@ -16,6 +16,15 @@ namespace {
 
 constexpr GLenum kFloatFormat = GL_RGBA32F;
 
+/// What the overlay pass sees after the scene: the whole target, no accumulation, and the
+/// scene's depth where the target holds none of it (renderReduced).
+Frame overlayFrame(const core::Scene &scene, int width, int height, const RenderOptions &options,
+                   SceneDepth depth = {})
+{
+    return {scene, width, height, options, viewRects(options.layout, width, height, options.termView),
+            Accumulation {}, depth};
+}
+
 bool sameMesh(const core::Mesh &a, const core::Mesh &b)
 {
     return a.positions == b.positions && a.normals == b.normals && a.indices == b.indices;
@@ -139,14 +148,8 @@ bool GlRenderer::renderReduced(const core::Scene &scene, int width, int height, 
     m_gl->glBindFramebuffer(GL_FRAMEBUFFER, GLuint(target));
     m_gl->glViewport(0, 0, width, height);
     if (options.overlays || options.groundGrid) {
-        const Frame frame {scene,
-                           width,
-                           height,
-                           options,
-                           viewRects(options.layout, width, height, options.termView),
-                           Accumulation {},
-                           SceneDepth {m_reduced.depth, reduced.width(), reduced.height()}};
-        ok = m_overlays.run(frame) && ok;
+        const SceneDepth depth {m_reduced.depth, reduced.width(), reduced.height()};
+        ok = m_overlays.run(overlayFrame(scene, width, height, options, depth)) && ok;
         m_gl->glViewport(0, 0, width, height);
     }
     return ok;
@@ -251,14 +254,7 @@ bool GlRenderer::renderProgressive(const core::Scene &scene, int width, int heig
         return false;
     if (options.overlays || options.groundGrid)
         m_accumulator.copyDepth(width, height);  // the grid and the cones hide behind the objects
-    const Frame frame {scene,
-                       width,
-                       height,
-                       options,
-                       viewRects(options.layout, width, height, options.termView),
-                       Accumulation {},
-                       SceneDepth {}};
-    const bool ok = m_overlays.run(frame);
+    const bool ok = m_overlays.run(overlayFrame(scene, width, height, options));
     m_gl->glViewport(0, 0, width, height);
     return ok;
 }
