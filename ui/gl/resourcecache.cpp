@@ -575,7 +575,7 @@ ProgramEntry ProgramEntry::describing(const core::VariantKey &key, bool uber, co
 
 ProgramEntry *ResourceCache::sceneProgram(const core::VariantKey &key, bool uber, const std::string &baked,
                                           RenderOptions::Bake mode, bool accumulate, bool selfOnly,
-                                          const std::vector<std::string> &bakedFallbacks,
+                                          std::span<const std::string> bakedFallbacks,
                                           const std::string &shadowDefines)
 {
     selfOnly = selfOnly && key.softShadows;
@@ -594,8 +594,8 @@ ProgramEntry *ResourceCache::sceneProgram(const core::VariantKey &key, bool uber
     const auto fallback = [&] {
         if (bakedFallbacks.empty())
             return sceneProgram(key, uber, {}, RenderOptions::Bake::Off, accumulate, selfOnly, {}, shadowDefines);
-        const std::vector<std::string> rest(bakedFallbacks.begin() + 1, bakedFallbacks.end());
-        return sceneProgram(key, uber, bakedFallbacks.front(), mode, accumulate, selfOnly, rest, shadowDefines);
+        return sceneProgram(key, uber, bakedFallbacks.front(), mode, accumulate, selfOnly, bakedFallbacks.subspan(1),
+                            shadowDefines);
     };
     if (ProgramEntry *cached = cachedProgram(cacheName)) {
         if (!cached->id && !baked.empty())  // a failed baked build: the fallback draws

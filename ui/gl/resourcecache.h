@@ -21,6 +21,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <span>
 #include <vector>
 
 namespace ui {
@@ -142,7 +143,7 @@ public:
     /// shadowDefines: as sceneShaderSource's (part of the program's cache name).
     ProgramEntry *sceneProgram(const core::VariantKey &key, bool uber, const std::string &baked = {},
                                RenderOptions::Bake mode = RenderOptions::Bake::Off, bool accumulate = false,
-                               bool selfOnly = false, const std::vector<std::string> &bakedFallbacks = {},
+                               bool selfOnly = false, std::span<const std::string> bakedFallbacks = {},
                                const std::string &shadowDefines = {});
     /// Sends `count` values of `kind` to uniform `name` unless the program already holds them.
     void setUniform(ProgramEntry &entry, const char *name, UniformKind kind, const void *data, int count = 1);

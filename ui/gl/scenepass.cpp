@@ -246,7 +246,7 @@ bool ScenePass::drawObject(View &v, size_t i)
     std::vector<std::string> bakedFallbacks;
     if (!withMaterial.empty())
         bakedFallbacks.push_back(withMaterial);
-    if (!v.bakedLights.empty() && v.bakedLights != withMaterial)
+    if (!v.bakedLights.empty() && !v.bakedMaterials.empty())
         bakedFallbacks.push_back(v.bakedLights);
     const glm::dmat4 model = core::modelMatrix(o.transform);
     core::WindowRect footprint = v.wholeView;
