@@ -93,7 +93,7 @@ MainWindow::MainWindow(QWidget *parent, std::optional<ViewportHost> host) :
         const GlRenderer &r = m_viewport->renderer();
         QString text = tr("frame %1 ms").arg(ms, 0, 'f', 2);
         if (m_viewport->lastFrameReduced())  // View → Reduced Resolution While Moving, in effect
-            text += tr("  ·  1/%1 resolution while moving").arg(Viewport::kMovingDivisor);
+            text += tr("  ·  1/%1 resolution while moving").arg(m_viewport->lastFrameDivisor());
         if (!r.lastCompileKey().isEmpty()) {
             // In the user's words; the variant key (docs/variants.md) is in the tooltip.
             text += tr("  ·  shader for this scene built in %1 ms").arg(r.lastCompileMs(), 0, 'f', 1);

@@ -242,6 +242,67 @@ TEST(LiveView, whileMovingTheSceneIsDrawnAtHalfSizeAndOnceStillTheFrameIsTheExpo
     }
 }
 
+// Two soft-shadowed lights each evaluate their PCSS per pixel, so while moving the scene is
+// drawn at a third of each side (Viewport::kMovingDivisorSoftLights); the rule counts only
+// enabled lights with shadows on and a size, and the status bar's divisor is the frame's.
+TEST(LiveView, withTwoSoftShadowedLightsTheMovingSceneIsDrawnAtAThirdOfEachSide)
+{
+    core::Scene one = ballOnFloor(core::LightType::Point, 0.3);
+    EXPECT_EQ(ui::Viewport::movingDivisor(one), ui::Viewport::kMovingDivisor);
+    core::Scene two = one;
+    core::Light spot = ballOnFloor(core::LightType::Spot, 0.3).lights[1];
+    spot.position = core::Vec3(-2.0, 4.0, 1.0);
+    spot.direction = core::Vec3(2.0, -3.2, -1.0);
+    two.lights.push_back(spot);
+    EXPECT_EQ(ui::Viewport::movingDivisor(two), ui::Viewport::kMovingDivisorSoftLights);
+    for (auto unsoft : {+[](core::Light &l) { l.enabled = false; }, +[](core::Light &l) { l.shadows = false; },
+                        +[](core::Light &l) { l.radius = 0.0; }}) {
+        core::Scene s = two;
+        unsoft(s.lights[2]);
+        EXPECT_EQ(ui::Viewport::movingDivisor(s), ui::Viewport::kMovingDivisor);
+    }
+    core::Scene sun = two;
+    sun.lights[2] = ballOnFloor(core::LightType::Directional, 6.0).lights[1];
+    EXPECT_EQ(ui::Viewport::movingDivisor(sun), ui::Viewport::kMovingDivisorSoftLights);
+
+    for (ui::ViewportHost host : {ui::ViewportHost::Widget, ui::ViewportHost::Native}) {
+        SCOPED_TRACE(ui::viewportHostName(host).toStdString());
+        ui::Document document;
+        document.setScene(two);
+        ui::Viewport view(&document, nullptr, host);
+        view.setShowGizmos(false);
+        view.setReducedWhileMoving(true);
+        view.resize(320, 240);
+        view.show();
+        ASSERT_NO_FATAL_FAILURE(gltest::settle(view));
+        EXPECT_EQ(view.lastFrameDivisor(), 1);
+        const QImage still = view.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+        const QString key = QStringLiteral("material:0:shininess");
+        document.beginInteraction(key);
+        core::Material m = document.scene().objects[0].material;
+        m.shininess = 40.0;
+        ASSERT_TRUE(document.setMaterial(0, m, key));
+        ASSERT_NO_FATAL_FAILURE(gltest::waitForFrame(view));
+        EXPECT_EQ(view.renderer().lastSceneSize(), QSize(107, 80));
+        EXPECT_EQ(view.lastFrameDivisor(), 3);
+        // Stretched over the whole view and near the still picture, as at half size.
+        const QImage moving = view.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+        ASSERT_EQ(moving.size(), QSize(320, 240));
+        int near = 0;
+        for (int y = 0; y < moving.height(); ++y)
+            for (int x = 0; x < moving.width(); ++x) {
+                const QRgb a = moving.pixel(x, y), b = still.pixel(x, y);
+                near += std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)),
+                                  std::abs(qBlue(a) - qBlue(b))}) <= 16 ? 1 : 0;
+            }
+        EXPECT_GE(near, moving.width() * moving.height() * 9 / 10) << near << " of " << moving.width() * moving.height();
+        document.endInteraction();
+        ASSERT_NO_FATAL_FAILURE(gltest::settle(view));
+        EXPECT_EQ(view.renderer().lastSceneSize(), QSize(320, 240));
+        EXPECT_EQ(view.lastFrameDivisor(), 1);
+    }
+}
+
 // The defect the comparison above was written for: a point light of radius 0 with shadows on
 // (what ticking "shadows" gives) and a sun of angular diameter 0 cast their hard shadow in the
 // live view. Its baked program, compiled in the background, was never sent the shadow

@@ -5,6 +5,7 @@
 
 #include "core/cpu/raycast.h"
 #include "core/io/materiallibrary.h"
+#include "core/model/shadowcasters.h"
 #include "core/view/cameragestures.h"
 #include "ui/editing/document.h"
 #include "ui/editing/settings.h"
@@ -291,6 +292,14 @@ QWindow *Viewport::inputWindow(QPointF local, QPointF &inWindow) const
         host = window();
     inWindow = host == this ? local : QPointF(mapTo(host, local.toPoint()));
     return host->windowHandle();
+}
+
+int Viewport::movingDivisor(const core::Scene &scene)
+{
+    const auto soft = std::count_if(scene.lights.begin(), scene.lights.end(), [](const core::Light &l) {
+        return l.enabled && l.shadows && l.type != core::LightType::Ambient && core::hasSoftShadows(l);
+    });
+    return soft >= 2 ? kMovingDivisorSoftLights : kMovingDivisor;
 }
 
 void Viewport::requestFrame()
@@ -591,8 +600,9 @@ void Viewport::paintGl()
         options.shadowMapSize = std::min(options.shadowMapSize, kDragShadowMapSize);
     // And at a reduced resolution, the gizmos at the full one (docs/tradeoff.md, "The moving
     // view's resolution"); the first frame after a document change too (an undo).
-    options.sceneDivisor = !settled && m_reducedWhileMoving ? kMovingDivisor : 1;
+    options.sceneDivisor = !settled && m_reducedWhileMoving ? movingDivisor(m_document->scene()) : 1;
     m_lastFrameReduced = options.sceneDivisor > 1;
+    m_lastFrameDivisor = options.sceneDivisor;
     // The editing aids' lines only when they are shown (RenderOptions::overlays).
     const core::Scene &scene = viewScene();
     if (m_showGizmos && m_probe.valid) {

@@ -140,15 +140,23 @@ public:
     /// farther from the settled picture (docs/tradeoff.md, "The drag's soft shadow").
     static constexpr int kDragShadowMapSize = 512;
     /// While anything moves (as kDragShadowMapSize) and reducedWhileMoving(), the scene is drawn
-    /// at 1/kMovingDivisor of the width and height and stretched over the view, the gizmos at the
-    /// full size on top (RenderOptions::sceneDivisor); the still view is drawn at the full size,
-    /// the export's picture (docs/tradeoff.md, "The moving view's resolution"). Off by default
-    /// here; the window applies the saved preference (savedReducedWhileMoving).
+    /// at 1/movingDivisor(scene) of the width and height and stretched over the view, the gizmos
+    /// at the full size on top (RenderOptions::sceneDivisor); the still view is drawn at the full
+    /// size, the export's picture (docs/tradeoff.md, "The moving view's resolution"). Off by
+    /// default here; the window applies the saved preference (savedReducedWhileMoving).
     static constexpr int kMovingDivisor = 2;
+    /// The divisor with two soft-shadowed lights or more: each evaluates its PCSS per pixel, so
+    /// the moving frame is drawn at a third of each side (a ninth of the pixels, not a quarter).
+    static constexpr int kMovingDivisorSoftLights = 3;
+    /// kMovingDivisorSoftLights when at least two enabled lights cast soft shadows (shadows on,
+    /// core::hasSoftShadows), else kMovingDivisor.
+    static int movingDivisor(const core::Scene &scene);
     bool reducedWhileMoving() const { return m_reducedWhileMoving; }
     void setReducedWhileMoving(bool on);
     /// Whether the last frame drew its scene at the reduced size (for the status bar).
     bool lastFrameReduced() const { return m_lastFrameReduced; }
+    /// The last frame's divisor: 1 at the full size, else movingDivisor() of its scene.
+    int lastFrameDivisor() const { return m_lastFrameDivisor; }
     /// The labels drawn over the picture (four-up quadrants, A/B halves, term view).
     ViewLabels *labels() const { return m_labels; }
 
@@ -297,6 +305,7 @@ private:
     bool m_orthographic = false;
     bool m_reducedWhileMoving = false;
     bool m_lastFrameReduced = false;
+    int m_lastFrameDivisor = 1;
     mutable core::Scene m_viewScene;  ///< viewScene()'s copy when orthographic
     Probe m_probe;
     glm::dvec3 m_probeNormal {0.0};
