@@ -95,6 +95,19 @@ Difference compare(const QImage &shown, const core::Image &exported)
     return d;
 }
 
+/// The pixels of two same-size frames whose channels are all within `tolerance` of each other.
+int pixelsWithin(const QImage &a, const QImage &b, int tolerance)
+{
+    int n = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const QRgb p = a.pixel(x, y), q = b.pixel(x, y);
+            n += std::max({std::abs(qRed(p) - qRed(q)), std::abs(qGreen(p) - qGreen(q)),
+                           std::abs(qBlue(p) - qBlue(q))}) <= tolerance ? 1 : 0;
+        }
+    return n;
+}
+
 struct Case
 {
     std::string name;
@@ -205,14 +218,8 @@ TEST(LiveView, whileMovingTheSceneIsDrawnAtHalfSizeAndOnceStillTheFrameIsTheExpo
         // one (a highlight a little narrower, the edges softer), not a blank or a quarter.
         const QImage moving = view.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
         ASSERT_EQ(moving.size(), QSize(320, 240));
-        int near = 0;
-        for (int y = 0; y < moving.height(); ++y)
-            for (int x = 0; x < moving.width(); ++x) {
-                const QRgb a = moving.pixel(x, y), b = still.pixel(x, y);
-                near += std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)),
-                                  std::abs(qBlue(a) - qBlue(b))}) <= 16 ? 1 : 0;
-            }
-        EXPECT_GE(near, moving.width() * moving.height() * 9 / 10);
+        const int near = pixelsWithin(moving, still, 16);
+        EXPECT_GE(near, moving.width() * moving.height() * 9 / 10) << near << " of " << moving.width() * moving.height();
         document.endInteraction();
 
         ASSERT_NO_FATAL_FAILURE(gltest::settle(view));
@@ -288,13 +295,7 @@ TEST(LiveView, withTwoSoftShadowedLightsTheMovingSceneIsDrawnAtAThirdOfEachSide)
         // Stretched over the whole view and near the still picture, as at half size.
         const QImage moving = view.grabFramebuffer().convertToFormat(QImage::Format_RGB32);
         ASSERT_EQ(moving.size(), QSize(320, 240));
-        int near = 0;
-        for (int y = 0; y < moving.height(); ++y)
-            for (int x = 0; x < moving.width(); ++x) {
-                const QRgb a = moving.pixel(x, y), b = still.pixel(x, y);
-                near += std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)),
-                                  std::abs(qBlue(a) - qBlue(b))}) <= 16 ? 1 : 0;
-            }
+        const int near = pixelsWithin(moving, still, 16);
         EXPECT_GE(near, moving.width() * moving.height() * 9 / 10) << near << " of " << moving.width() * moving.height();
         document.endInteraction();
         ASSERT_NO_FATAL_FAILURE(gltest::settle(view));

@@ -5,6 +5,7 @@
 
 #include "core/cpu/raycast.h"
 #include "core/io/materiallibrary.h"
+#include "core/model/lighttypes.h"
 #include "core/model/shadowcasters.h"
 #include "core/view/cameragestures.h"
 #include "ui/editing/document.h"
@@ -296,8 +297,10 @@ QWindow *Viewport::inputWindow(QPointF local, QPointF &inWindow) const
 
 int Viewport::movingDivisor(const core::Scene &scene)
 {
+    // The lights whose PCSS the program compiles in (ScenePass's SOFT_SHADOW_LIGHTS): by their
+    // fields, so the divisor does not change as casters move in and out of view.
     const auto soft = std::count_if(scene.lights.begin(), scene.lights.end(), [](const core::Light &l) {
-        return l.enabled && l.shadows && l.type != core::LightType::Ambient && core::hasSoftShadows(l);
+        return l.enabled && l.shadows && core::usesField(l.type, core::kFieldShadows) && core::hasSoftShadows(l);
     });
     return soft >= 2 ? kMovingDivisorSoftLights : kMovingDivisor;
 }
@@ -601,7 +604,6 @@ void Viewport::paintGl()
     // And at a reduced resolution, the gizmos at the full one (docs/tradeoff.md, "The moving
     // view's resolution"); the first frame after a document change too (an undo).
     options.sceneDivisor = !settled && m_reducedWhileMoving ? movingDivisor(m_document->scene()) : 1;
-    m_lastFrameReduced = options.sceneDivisor > 1;
     m_lastFrameDivisor = options.sceneDivisor;
     // The editing aids' lines only when they are shown (RenderOptions::overlays).
     const core::Scene &scene = viewScene();

@@ -154,7 +154,7 @@ public:
     bool reducedWhileMoving() const { return m_reducedWhileMoving; }
     void setReducedWhileMoving(bool on);
     /// Whether the last frame drew its scene at the reduced size (for the status bar).
-    bool lastFrameReduced() const { return m_lastFrameReduced; }
+    bool lastFrameReduced() const { return m_lastFrameDivisor > 1; }
     /// The last frame's divisor: 1 at the full size, else movingDivisor() of its scene.
     int lastFrameDivisor() const { return m_lastFrameDivisor; }
     /// The labels drawn over the picture (four-up quadrants, A/B halves, term view).
@@ -304,7 +304,6 @@ private:
     bool m_showGizmos = true;
     bool m_orthographic = false;
     bool m_reducedWhileMoving = false;
-    bool m_lastFrameReduced = false;
     int m_lastFrameDivisor = 1;
     mutable core::Scene m_viewScene;  ///< viewScene()'s copy when orthographic
     Probe m_probe;
